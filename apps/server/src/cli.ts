@@ -1,0 +1,92 @@
+import { parseArgs } from 'node:util';
+import { resolve } from 'node:path';
+import { formatIssue } from '@skillflow/core';
+import { loadScenarioDir } from './scenario.ts';
+import { startServer } from './server.ts';
+
+export const DEFAULT_MODELS = 'models/mrk40';
+export const DEFAULT_HOST = '127.0.0.1';
+/** Fixed so the README's link works; change with --port. */
+export const DEFAULT_PORT = 8740;
+
+const USAGE = `Usage: skillflow <command> [options]
+
+Commands:
+  serve     [--models DIR] [--host H] [--port N]   start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
+  validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
+  help                                             show this text
+`;
+
+/** Runs one CLI command and resolves to the process exit code. */
+export async function main(argv: readonly string[]): Promise<number> {
+  const [command, ...rest] = argv;
+  try {
+    switch (command) {
+      case 'serve':
+        return await serve(rest);
+      case 'validate':
+        return validate(rest);
+      case undefined:
+      case 'help':
+      case '--help':
+      case '-h':
+        process.stdout.write(USAGE);
+        return command === undefined ? 1 : 0;
+      default:
+        process.stderr.write(`skillflow: unknown command '${command}'\n\n${USAGE}`);
+        return 2;
+    }
+  } catch (e) {
+    // parseArgs throws for unknown options; say so in one line instead of a stack trace.
+    process.stderr.write(`skillflow ${command}: ${(e as Error).message}\n`);
+    return 2;
+  }
+}
+
+function validate(args: readonly string[]): number {
+  const { values } = parseArgs({ args: [...args], options: { models: { type: 'string' } }, strict: true });
+  if (!values.models) {
+    process.stderr.write('skillflow validate: --models DIR is required\n');
+    return 2;
+  }
+  const r = loadScenarioDir(resolve(values.models));
+  if (!r.ok) {
+    for (const issue of r.issues) process.stderr.write(`${formatIssue(issue)}\n`);
+    process.stderr.write(`${r.issues.length} error${r.issues.length === 1 ? '' : 's'} in ${values.models}\n`);
+    return 1;
+  }
+  const kb = r.value.kb;
+  const concepts = [...kb.tbox.getConcepts()].filter((c) => !c.builtin).length;
+  process.stdout.write(
+    `${values.models}: ok — ${concepts} concepts, ${kb.getInstanceCount()} instances, ${[...kb.getRobots()].length} robots, ${[...kb.getLocations()].length} locations\n`,
+  );
+  return 0;
+}
+
+async function serve(args: readonly string[]): Promise<number> {
+  const { values } = parseArgs({
+    args: [...args],
+    options: { models: { type: 'string' }, host: { type: 'string' }, port: { type: 'string' } },
+    strict: true,
+  });
+  const port = values.port === undefined ? DEFAULT_PORT : Number(values.port);
+  if (!Number.isInteger(port) || port < 0 || port > 65535) {
+    process.stderr.write(`skillflow serve: --port must be an integer 0–65535, got '${values.port}'\n`);
+    return 2;
+  }
+  const models = values.models ?? DEFAULT_MODELS;
+  const server = await startServer({ modelsDir: resolve(models), host: values.host ?? DEFAULT_HOST, port });
+  if (!server.ok) {
+    for (const issue of server.issues) process.stderr.write(`${formatIssue(issue)}\n`);
+    return 1;
+  }
+  process.stdout.write(`Skillflow serving ${models} on ${server.value.url}\n`);
+  await new Promise<void>((done) => {
+    const stop = () => {
+      void server.value.close().then(done);
+    };
+    process.once('SIGINT', stop);
+    process.once('SIGTERM', stop);
+  });
+  return 0;
+}

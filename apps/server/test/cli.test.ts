@@ -1,0 +1,92 @@
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { runCli, startServe } from './helpers.ts';
+
+describe('skillflow validate', () => {
+  it('accepts the bundled MRK4.0 scenario', async () => {
+    const r = await runCli(['validate', '--models', 'models/mrk40']);
+    expect(r.stderr).toBe('');
+    expect(r.code).toBe(0);
+    expect(r.stdout).toMatch(/models\/mrk40: ok — \d+ concepts, \d+ instances, 7 robots, 5 locations/);
+  });
+
+  it('lists every error with file and line and exits 1', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skillflow-bad-'));
+    writeFileSync(join(dir, 'concepts.yaml'), 'Housing:\n  parents: [Objekt]\nLoop: { parents: [Loop] }\n');
+    writeFileSync(join(dir, 'instances.yaml'), 'h1:\n  concepts: [Housing]\n  properties:\n    location: Nowhere\n');
+    const r = await runCli(['validate', '--models', dir]);
+    expect(r.code).toBe(1);
+    const lines = r.stderr.trim().split('\n');
+    expect(lines).toEqual([
+      expect.stringMatching(/concepts\.yaml:2: .*unknown parent concept 'Objekt' \(did you mean 'Object'\?\) \[unknown_parent\]$/),
+      expect.stringMatching(/concepts\.yaml:3: .*'Loop' inherits from itself \[inheritance_cycle\]$/),
+      expect.stringMatching(/instances\.yaml:4: .*unknown location 'Nowhere' \[unknown_location\]$/),
+      expect.stringMatching(/^3 errors in /),
+    ]);
+  });
+
+  it('reports a missing folder and missing arguments without a stack trace', async () => {
+    const missing = await runCli(['validate', '--models', 'models/does-not-exist']);
+    expect(missing.code).toBe(1);
+    expect(missing.stderr).toMatch(/scenario folder .* does not exist \[scenario_not_found\]/);
+    const noArg = await runCli(['validate']);
+    expect(noArg.code).toBe(2);
+    expect(noArg.stderr).toContain('--models DIR is required');
+    const badOpt = await runCli(['validate', '--model', 'x']);
+    expect(badOpt.code).toBe(2);
+    expect(badOpt.stderr).not.toMatch(/\n\s+at /);
+  });
+
+  it('rejects an unknown command with usage', async () => {
+    const r = await runCli(['frobnicate']);
+    expect(r.code).toBe(2);
+    expect(r.stderr).toContain("unknown command 'frobnicate'");
+    expect(r.stderr).toContain('Usage: skillflow');
+  });
+});
+
+describe('skillflow serve', () => {
+  let server: Awaited<ReturnType<typeof startServe>>;
+  beforeAll(async () => {
+    server = await startServe(['--models', 'models/mrk40']);
+  });
+  afterAll(async () => {
+    await server?.stop();
+  });
+
+  it('serves the start page with the fleet', async () => {
+    const res = await fetch(server.url + '/');
+    expect(res.status).toBe(200);
+    const html = await res.text();
+    expect(html).toContain('data-testid="fleet.skills"');
+    expect(html).toContain('MobiPick');
+    expect(html).toContain('<b data-testid="count.robots">7</b>');
+  });
+
+  it('answers the KB API from the live knowledge base', async () => {
+    const inst = await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('EdelGold B-'))).json();
+    expect(inst.properties.location).toBe('Storage');
+    expect(inst.properties.manufacturer).toBe('Edelmeier');
+    expect(inst.concepts).toEqual(['Edelmeier_Housing', 'GoldFinish']);
+    const missing = await fetch(server.url + '/api/kb/instances/nope');
+    expect(missing.status).toBe(404);
+    expect(await missing.json()).toEqual({ code: 'unknown_instance', message: "no instance 'nope'" });
+  });
+
+  it('refuses to start on a broken scenario and says why', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skillflow-bad-'));
+    writeFileSync(join(dir, 'concepts.yaml'), 'A: { parents: [B] }\nB: { parents: [A] }\n');
+    const r = await runCli(['serve', '--port', '0', '--models', dir]);
+    expect(r.code).toBe(1);
+    expect(r.stderr).toContain('inheritance cycle: A → B → A');
+  });
+
+  it('says so when the port is taken', async () => {
+    const port = new URL(server.url).port;
+    const r = await runCli(['serve', '--port', port]);
+    expect(r.code).toBe(1);
+    expect(r.stderr).toContain('port already in use');
+  });
+});

@@ -1,0 +1,44 @@
+// Public surface of @skillflow/core. Named exports only (no `export *`), so that what other
+// packages may use is visible in one place.
+
+export type { CoreIssue, Result } from './issues.ts';
+export { ok, fail, formatIssue, exhaustiveSwitchError } from './issues.ts';
+
+export type { ConceptId, InstanceId, LocationId, RobotId, Capability, TaskId, LocationVariable, LocationTerm } from './ids.ts';
+export { conceptId, instanceId, locationId, robotId, capability, taskId, locationVariable, isLocationVariable } from './ids.ts';
+
+export type { CapabilitySpec } from './capabilities.ts';
+export { CAPABILITIES, capabilitySpec, capabilityOfSkillConcept } from './capabilities.ts';
+
+export type { Skill, Skillset, CollectionMember, RobotCollection } from './skills.ts';
+export { skill, skillset } from './skills.ts';
+export type { SimpleRequirement, RobotRequirement, TaskRequirement } from './requirements.ts';
+export { simpleRequirement, aggregate, formatRobotRequirement, formatTaskRequirement } from './requirements.ts';
+export type { LocationBinding, LocationDomains, CollectionMatch } from './matching.ts';
+export { satisfies, skillsetSatisfies, robotRequirementDomains, collectionMatches, collectionSatisfies } from './matching.ts';
+
+export type { PropertyValue } from './kb/values.ts';
+export type { Concept, Ancestor } from './kb/tbox.ts';
+export { TBox } from './kb/tbox.ts';
+export type { Instance, Location, Robot, PropertyOrigin, KbChange, InstanceQuery } from './kb/knowledgeBase.ts';
+export { KnowledgeBase, valueEquals, inverseChange } from './kb/knowledgeBase.ts';
+export { BUILTIN_CONCEPTS, BUILTIN_ALIASES } from './kb/builtins.ts';
+export { LayeredMap } from './kb/layered.ts';
+
+export type { SourceFile, ParsedYaml } from './model/yamlSource.ts';
+export { parseYaml, dumpYaml } from './model/yamlSource.ts';
+export type { KnowledgeBaseSources } from './model/loadKnowledgeBase.ts';
+export { loadKnowledgeBase, suggest } from './model/loadKnowledgeBase.ts';
+export { MODEL_FILE_SCHEMAS, modelJsonSchema } from './model/schemas.ts';
+
+export type {
+  EntitySpan,
+  TrainingExample,
+  TrainingIntent,
+  EntityValue,
+  EntityType,
+  TrainingCorpus,
+  IntentScore,
+  ParsedEntity,
+  NluParse,
+} from './nlu.ts';

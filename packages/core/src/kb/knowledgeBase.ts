@@ -1,0 +1,352 @@
+import type { Capability, ConceptId, InstanceId, LocationId, RobotId } from '../ids.ts';
+import type { CollectionMember, Skillset } from '../skills.ts';
+import { LayeredMap } from './layered.ts';
+import type { TBox } from './tbox.ts';
+import type { PropertyValue } from './values.ts';
+
+/**
+ * An instance of the ABox (thesis §4.1): of one or more concepts, with its own values. A key
+ * `Concept.property` sets the value of one origin only, when two parents declare the same name.
+ */
+export interface Instance {
+  readonly id: InstanceId;
+  readonly concepts: readonly ConceptId[];
+  readonly properties: Readonly<Record<string, PropertyValue>>;
+  /** Display name for speech and NLU; the id when the model gives none. */
+  readonly name: string;
+  readonly synonyms: readonly string[];
+}
+
+/** A location is a first-class instance of the built-in concept `Location` (thesis §4.4). */
+export interface Location {
+  readonly id: LocationId;
+  readonly name: string;
+  /** The number the thesis's map gives it (MRK4.0: 1 Storage … 5 Shipping). */
+  readonly number?: number;
+  /** Metres on the floor plan; used for "nearest" queries and travel estimates. */
+  readonly position?: readonly [number, number];
+  /** Named areas it belongs to (e.g. the drone's flight zone). */
+  readonly zones: readonly string[];
+  readonly synonyms: readonly string[];
+}
+
+/** A robot instance with its skillset: per capability the locations where it can use it (§4.3). */
+export interface Robot {
+  readonly id: RobotId;
+  readonly skillset: Skillset;
+}
+
+/** Where a property's value comes from, one entry per origin (thesis §4.1: kept apart, not overwritten). */
+export interface PropertyOrigin {
+  /** The concept that declares the slot, or `instance` for a property no concept declares. */
+  readonly origin: ConceptId | 'instance';
+  readonly value: PropertyValue;
+  /** What supplied the value: the instance itself, an override in `by`, or the declaring concept's default. */
+  readonly source: 'instance' | 'override' | 'default';
+  readonly by?: ConceptId;
+}
+
+/** A typed, reversible change of the live KB; simulation, execution and undo all speak it. */
+export type KbChange =
+  | { readonly type: 'property_set'; readonly instance: InstanceId; readonly property: string; readonly before: PropertyValue | undefined; readonly after: PropertyValue | undefined }
+  | { readonly type: 'instance_add'; readonly instance: Instance }
+  | { readonly type: 'instance_remove'; readonly instance: Instance };
+
+/** Criteria of a "find instance" query (thesis §4.5.4). */
+export interface InstanceQuery {
+  /** Concepts the instance must all be (transitively). */
+  readonly concepts?: readonly string[];
+  /** Resolved property values the instance must have. */
+  readonly properties?: Readonly<Record<string, PropertyValue>>;
+}
+
+/** Bound on `location` chains (object on a robot on …), so a bad model cannot loop forever. */
+const MAX_LOCATION_HOPS = 16;
+
+/**
+ * The knowledge base: an immutable TBox, and an ABox that changes at run time (objects move, get
+ * painted). `fork()` gives an independent copy in O(1) for simulation; the live KB never sees the
+ * copy's writes and vice versa.
+ */
+export class KnowledgeBase {
+  readonly tbox: TBox;
+  readonly #instances: LayeredMap<InstanceId, Instance>;
+  readonly #locations: ReadonlyMap<LocationId, Location>;
+  readonly #robots: ReadonlyMap<RobotId, Robot>;
+
+  constructor(
+    tbox: TBox,
+    instances: LayeredMap<InstanceId, Instance> | Iterable<Instance>,
+    locations: ReadonlyMap<LocationId, Location>,
+    robots: ReadonlyMap<RobotId, Robot>,
+  ) {
+    this.tbox = tbox;
+    this.#instances = instances instanceof LayeredMap ? instances : LayeredMap.from([...instances].map((i) => [i.id, i] as const));
+    this.#locations = locations;
+    this.#robots = robots;
+  }
+
+  /** An independent copy that shares all unchanged data with this one. */
+  fork(): KnowledgeBase {
+    return new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, this.#robots);
+  }
+
+  // ── ABox ──────────────────────────────────────────────────────────────────────────────────────
+
+  getInstance(id: string): Instance | undefined {
+    return this.#instances.get(id as InstanceId);
+  }
+
+  getInstances(): Iterable<Instance> {
+    return this.#instances.values();
+  }
+
+  getInstanceCount(): number {
+    return this.#instances.size;
+  }
+
+  /** Whether instance `id` is of `concept`, directly or through inheritance. */
+  isA(id: string, concept: string): boolean {
+    const inst = this.getInstance(id);
+    const target = this.tbox.resolve(concept);
+    return !!inst && target !== undefined && this.tbox.ancestorSet(inst.concepts).has(target);
+  }
+
+  /** Every instance of `concept`, transitively, in model order. */
+  instancesOf(concept: string): Instance[] {
+    const target = this.tbox.resolve(concept);
+    if (target === undefined) return [];
+    const out: Instance[] = [];
+    for (const inst of this.#instances.values()) if (this.tbox.ancestorSet(inst.concepts).has(target)) out.push(inst);
+    return out;
+  }
+
+  /**
+   * The resolved value of a property. Lookup rule: the instance's own value; else the nearest
+   * override of that name among its concepts and their ancestors (breadth-first, parents in
+   * declared order); else the nearest declaring concept with a default value. `null` means
+   * declared without a value, `undefined` means nobody declares it.
+   */
+  getProperty(id: string, property: string): PropertyValue | undefined {
+    const inst = this.getInstance(id);
+    if (!inst) return undefined;
+    if (Object.hasOwn(inst.properties, property)) return inst.properties[property]!;
+    const lin = this.tbox.linearise(inst.concepts);
+    for (const { concept } of lin) {
+      const c = this.tbox.getConcept(concept);
+      if (c && Object.hasOwn(c.overrides, property)) return c.overrides[property]!;
+    }
+    let declared = false;
+    for (const { concept } of lin) {
+      const c = this.tbox.getConcept(concept);
+      if (!c || !Object.hasOwn(c.properties, property)) continue;
+      declared = true;
+      if (c.properties[property] !== null) return c.properties[property]!;
+    }
+    return declared ? null : undefined;
+  }
+
+  /**
+   * The value of every slot named `property`, one per declaring concept (nearest first), plus the
+   * instance's own property when no concept declares the name.
+   */
+  getPropertyOrigins(id: string, property: string): PropertyOrigin[] {
+    const inst = this.getInstance(id);
+    if (!inst) return [];
+    const lin = this.tbox.linearise(inst.concepts);
+    const out: PropertyOrigin[] = [];
+    for (const { concept: origin } of lin) {
+      const declaring = this.tbox.getConcept(origin);
+      if (!declaring || !Object.hasOwn(declaring.properties, property)) continue;
+      const qualified = `${origin}.${property}`;
+      if (Object.hasOwn(inst.properties, qualified)) {
+        out.push({ origin, value: inst.properties[qualified]!, source: 'instance' });
+        continue;
+      }
+      if (Object.hasOwn(inst.properties, property)) {
+        out.push({ origin, value: inst.properties[property]!, source: 'instance' });
+        continue;
+      }
+      const override = this.#nearestOverride(lin, origin, property);
+      out.push(override ?? { origin, value: declaring.properties[property]!, source: 'default' });
+    }
+    if (out.length === 0 && Object.hasOwn(inst.properties, property)) {
+      out.push({ origin: 'instance', value: inst.properties[property]!, source: 'instance' });
+    }
+    return out;
+  }
+
+  /** Names of all properties the instance has: declared by its concepts or added by itself. */
+  getPropertyNames(id: string): string[] {
+    const inst = this.getInstance(id);
+    if (!inst) return [];
+    const names = new Set<string>();
+    for (const { concept } of this.tbox.linearise(inst.concepts)) {
+      for (const p of Object.keys(this.tbox.getConcept(concept)?.properties ?? {})) names.add(p);
+    }
+    for (const p of Object.keys(inst.properties)) if (!p.includes('.')) names.add(p);
+    return [...names];
+  }
+
+  /** Sets an instance's own value (run time: paint changes colour, moves change location). */
+  setProperty(id: string, property: string, value: PropertyValue | undefined): KbChange {
+    const inst = this.getInstance(id);
+    if (!inst) throw new Error(`setProperty: unknown instance '${id}'`);
+    const change: KbChange = {
+      type: 'property_set',
+      instance: inst.id,
+      property,
+      before: Object.hasOwn(inst.properties, property) ? inst.properties[property] : undefined,
+      after: value,
+    };
+    this.applyChange(change);
+    return change;
+  }
+
+  applyChange(change: KbChange): void {
+    switch (change.type) {
+      case 'property_set': {
+        const inst = this.getInstance(change.instance);
+        if (!inst) throw new Error(`applyChange: unknown instance '${change.instance}'`);
+        const properties = { ...inst.properties };
+        if (change.after === undefined) delete properties[change.property];
+        else properties[change.property] = change.after;
+        this.#instances.set(inst.id, { ...inst, properties });
+        return;
+      }
+      case 'instance_add':
+        this.#instances.set(change.instance.id, change.instance);
+        return;
+      case 'instance_remove':
+        this.#instances.delete(change.instance.id);
+        return;
+    }
+  }
+
+  applyChanges(changes: Iterable<KbChange>): void {
+    for (const c of changes) this.applyChange(c);
+  }
+
+  // ── Locations ─────────────────────────────────────────────────────────────────────────────────
+
+  getLocation(id: string): Location | undefined {
+    return this.#locations.get(id as LocationId);
+  }
+
+  getLocations(): Iterable<Location> {
+    return this.#locations.values();
+  }
+
+  /**
+   * Where an instance physically is: its `location` property, followed through carriers (an object
+   * stored on a robot is where the robot is).
+   */
+  locationOf(id: string): LocationId | undefined {
+    let current: string = id;
+    for (let hop = 0; hop < MAX_LOCATION_HOPS; hop++) {
+      if (this.#locations.has(current as LocationId)) return current as LocationId;
+      const value = this.getProperty(current, 'location');
+      if (typeof value !== 'string') return undefined;
+      current = value;
+    }
+    return undefined;
+  }
+
+  /** Floor distance in metres; 0 for the same place, Infinity when a position is unknown. */
+  distance(a: string, b: string): number {
+    if (a === b) return 0;
+    const pa = this.getLocation(a)?.position;
+    const pb = this.getLocation(b)?.position;
+    if (!pa || !pb) return Infinity;
+    return Math.hypot(pa[0] - pb[0], pa[1] - pb[1]);
+  }
+
+  /** All instances matching `query` (concepts transitively, properties by resolved value). */
+  findInstances(query: InstanceQuery): Instance[] {
+    const targets = (query.concepts ?? []).map((c) => this.tbox.resolve(c));
+    if (targets.some((t) => t === undefined)) return [];
+    const props = Object.entries(query.properties ?? {});
+    const out: Instance[] = [];
+    for (const inst of this.#instances.values()) {
+      const ancestors = this.tbox.ancestorSet(inst.concepts);
+      if (!targets.every((t) => ancestors.has(t!))) continue;
+      if (!props.every(([p, v]) => valueEquals(this.getProperty(inst.id, p), v))) continue;
+      out.push(inst);
+    }
+    return out;
+  }
+
+  /**
+   * The instance matching `query` nearest to location `from` (thesis §4.5.4: "find the nearest round
+   * object"). Ties go to the instance that comes first in the model, so the answer is deterministic.
+   */
+  nearestInstance(query: InstanceQuery, from: string): Instance | undefined {
+    let best: Instance | undefined;
+    let bestDistance = Infinity;
+    for (const inst of this.findInstances(query)) {
+      const at = this.locationOf(inst.id);
+      const d = at === undefined ? Infinity : this.distance(from, at);
+      if (best === undefined || d < bestDistance) {
+        best = inst;
+        bestDistance = d;
+      }
+    }
+    return best;
+  }
+
+  // ── Robots ────────────────────────────────────────────────────────────────────────────────────
+
+  getRobot(id: string): Robot | undefined {
+    return this.#robots.get(id as RobotId);
+  }
+
+  getRobots(): Iterable<Robot> {
+    return this.#robots.values();
+  }
+
+  /** The fleet as a robot collection (Definition 8), e.g. for matching. */
+  robotCollection(): CollectionMember[] {
+    return [...this.#robots.values()].map((r) => ({ robot: r.id, skillset: r.skillset }));
+  }
+
+  /** Capabilities the robot's concepts provide. */
+  capabilitiesOf(id: string): Capability[] {
+    return [...(this.getRobot(id)?.skillset.keys() ?? [])];
+  }
+
+  #nearestOverride(lin: readonly { concept: ConceptId }[], origin: ConceptId, property: string): PropertyOrigin | undefined {
+    const qualified = `${origin}.${property}`;
+    for (const { concept } of lin) {
+      const c = this.tbox.getConcept(concept);
+      if (!c || !this.tbox.ancestorSet([concept]).has(origin)) continue;
+      if (Object.hasOwn(c.overrides, qualified)) return { origin, value: c.overrides[qualified]!, source: 'override', by: concept };
+      if (Object.hasOwn(c.overrides, property)) return { origin, value: c.overrides[property]!, source: 'override', by: concept };
+    }
+    return undefined;
+  }
+}
+
+/** Structural equality of property values (lists and maps compared element by element). */
+export function valueEquals(a: PropertyValue | undefined, b: PropertyValue | undefined): boolean {
+  if (a === b) return true;
+  if (a === null || b === null || a === undefined || b === undefined) return false;
+  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => valueEquals(x, b[i]));
+  if (typeof a === 'object' && typeof b === 'object' && !Array.isArray(a) && !Array.isArray(b)) {
+    const ka = Object.keys(a);
+    const kb = Object.keys(b);
+    return ka.length === kb.length && ka.every((k) => valueEquals((a as Record<string, PropertyValue>)[k], (b as Record<string, PropertyValue>)[k]));
+  }
+  return false;
+}
+
+/** The change that undoes `change`. */
+export function inverseChange(change: KbChange): KbChange {
+  switch (change.type) {
+    case 'property_set':
+      return { ...change, before: change.after, after: change.before };
+    case 'instance_add':
+      return { type: 'instance_remove', instance: change.instance };
+    case 'instance_remove':
+      return { type: 'instance_add', instance: change.instance };
+  }
+}

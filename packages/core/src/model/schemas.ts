@@ -1,0 +1,120 @@
+import { z } from 'zod';
+
+/**
+ * The shape of every model file, as zod schemas: the loader validates against them, and
+ * `npm run schemas` publishes them as JSON Schema (`models/schema/*.schema.json`) so that editors
+ * validate the YAML while it is typed. Semantics (unknown parents, cycles) are checked afterwards.
+ */
+
+type Json = null | boolean | number | string | Json[] | { [k: string]: Json };
+export const propertyValue: z.ZodType<Json> = z.lazy(() =>
+  z.union([z.null(), z.boolean(), z.number(), z.string(), z.array(propertyValue), z.record(z.string(), propertyValue)]),
+);
+
+const conceptName = z
+  .string()
+  .regex(/^[A-Za-z_][A-Za-z0-9_]*$/, 'a concept name is a letter or _ followed by letters, digits or _')
+  .describe('Name of a concept (TBox)');
+const propertyName = z.string().min(1).describe('Property name; `Concept.property` addresses the slot of one origin');
+const properties = z.record(propertyName, propertyValue);
+const synonyms = z.array(z.string().min(1)).describe('Other words a worker may use for it (NLU synonyms)');
+
+export const conceptSchema = z
+  .object({
+    parents: z.array(conceptName).optional().describe('Parent concepts, in lookup order'),
+    properties: properties.optional().describe('Declared properties; null = declared without a value'),
+    override: properties.optional().describe('New values for inherited properties'),
+    synonyms: synonyms.optional(),
+    description: z.string().optional(),
+  })
+  .strict();
+
+export const conceptsFileSchema = z.record(conceptName, conceptSchema.nullable()).describe('concepts.yaml: the TBox (thesis Fig. 43, left)');
+
+export const instanceSchema = z
+  .object({
+    concepts: z.array(conceptName).min(1).describe('Concepts this instance is of'),
+    properties: properties.optional().describe('Values, including properties no concept declares'),
+    name: z.string().min(1).optional().describe('Display name; defaults to the id'),
+    synonyms: synonyms.optional(),
+  })
+  .strict();
+
+export const instancesFileSchema = z.record(z.string().min(1), instanceSchema).describe('instances.yaml: the ABox (thesis Fig. 43, right)');
+
+export const locationSchema = z
+  .object({
+    name: z.string().min(1).optional(),
+    number: z.number().int().optional().describe('Number on the floor plan'),
+    position: z.tuple([z.number(), z.number()]).optional().describe('x, y in metres'),
+    zones: z.array(z.string().min(1)).optional().describe('Named areas this location belongs to'),
+    synonyms: synonyms.optional(),
+  })
+  .strict();
+
+export const locationsFileSchema = z.record(z.string().min(1), locationSchema).describe('locations.yaml: the places of the floor plan');
+
+const locationList = z
+  .array(z.string().min(1))
+  .describe('Location ids; `@zone` stands for every location of a zone, `*` for all locations');
+
+export const robotSchema = z
+  .object({
+    concepts: z.array(conceptName).min(1).describe('Robot concepts; skills come from the skill concepts they inherit'),
+    location: z.string().min(1).describe('Current location'),
+    locations: locationList.optional().describe('Where every skill can be used, unless `skills` says otherwise'),
+    skills: z.record(z.string(), locationList).optional().describe('Per capability, where the robot can use it'),
+    properties: properties.optional().describe('Further properties (payload, gripper, speed …)'),
+    name: z.string().min(1).optional(),
+    synonyms: synonyms.optional(),
+  })
+  .strict();
+
+export const robotsFileSchema = z.record(z.string().min(1), robotSchema).describe('robots.yaml: the fleet, with skillsets');
+
+export type ConceptsFile = z.infer<typeof conceptsFileSchema>;
+export type InstancesFile = z.infer<typeof instancesFileSchema>;
+export type LocationsFile = z.infer<typeof locationsFileSchema>;
+export type RobotsFile = z.infer<typeof robotsFileSchema>;
+
+/** Every published schema, by the file name it describes. */
+export const MODEL_FILE_SCHEMAS = {
+  concepts: conceptsFileSchema,
+  instances: instancesFileSchema,
+  locations: locationsFileSchema,
+  robots: robotsFileSchema,
+} as const;
+
+/** JSON Schema of a model file, for editors (`# yaml-language-server: $schema=…`). */
+export function modelJsonSchema(kind: keyof typeof MODEL_FILE_SCHEMAS): unknown {
+  return z.toJSONSchema(MODEL_FILE_SCHEMAS[kind], { target: 'draft-2020-12' });
+}
+
+/** Validates data against a schema; issues carry the data path, the caller adds file and line. */
+export function checkShape<T>(schema: z.ZodType<T>, data: unknown): { ok: true; value: T } | { ok: false; problems: { path: (string | number)[]; message: string }[] } {
+  const r = schema.safeParse(data, { reportInput: true });
+  if (r.success) return { ok: true, value: r.data };
+  return {
+    ok: false,
+    problems: r.error.issues.flatMap((i) => {
+      const path = i.path.filter((p): p is string | number => typeof p !== 'symbol');
+      // Point at the offending key itself, so the reported line is the key's line.
+      if (i.code === 'unrecognized_keys') return i.keys.map((k) => ({ path: [...path, k], message: `unknown key '${k}'` }));
+      return [{ path, message: describeZodIssue(i) }];
+    }),
+  };
+}
+
+function describeZodIssue(i: z.core.$ZodIssue): string {
+  if (i.code === 'unrecognized_keys') return `unknown key${i.keys.length > 1 ? 's' : ''} ${i.keys.map((k) => `'${k}'`).join(', ')}`;
+  if (i.code === 'invalid_type') return `expected ${i.expected}${'input' in i ? `, got ${describeValue(i.input)}` : ''}`;
+  return i.message;
+}
+
+function describeValue(v: unknown): string {
+  if (v === undefined) return 'nothing';
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return 'a list';
+  if (typeof v === 'object') return 'a mapping';
+  return `${typeof v} ${JSON.stringify(v)}`;
+}
