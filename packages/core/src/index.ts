@@ -42,3 +42,24 @@ export type {
   ParsedEntity,
   NluParse,
 } from './nlu.ts';
+
+// Safe expression language of computation/if nodes and speech templates.
+export type { Expr, Value, InstanceRef, LocationRef, ExprEnv, ExprFunction, ExprFailure, ExprIssue, ExprType, Template, ValueType } from './expr/index.ts';
+export {
+  parse as parseExpression,
+  printExpression,
+  evaluate as evaluateExpression,
+  evaluateCondition,
+  instanceRef,
+  locationRef,
+  exprFailure,
+  isRef,
+  typeOfValue,
+  freeVariables,
+  inferType,
+  referencedConcepts,
+  referencedFunctions,
+  parseTemplate,
+  renderTemplate,
+  formatValue,
+} from './expr/index.ts';
