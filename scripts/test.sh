@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Debian package → a command it provides.
-declare -A needs=( [mosquitto]=mosquitto )
+declare -A needs=( [mosquitto]=mosquitto [openssl]=openssl )
 missing=()
 for pkg in "${!needs[@]}"; do
   bin=${needs[$pkg]}

@@ -66,7 +66,7 @@ describe('skillflow serve', () => {
   });
 
   it('answers the KB API from the live knowledge base', async () => {
-    const inst = await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('EdelGold B-'))).json();
+    const inst = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('EdelGold B-'))).json()) as { properties: Record<string, unknown>; concepts: string[] };
     expect(inst.properties.location).toBe('Storage');
     expect(inst.properties.manufacturer).toBe('Edelmeier');
     expect(inst.concepts).toEqual(['Edelmeier_Housing', 'GoldFinish']);

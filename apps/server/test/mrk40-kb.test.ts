@@ -66,6 +66,6 @@ describe('MRK4.0 objects (§7.3.1)', () => {
     expect(kb.getProperty('Precise Clock A3', 'clockwork_diameter_mm')).toBe(kb.getProperty('EdelGold B-', 'clockwork_diameter_mm'));
     expect(kb.getProperty('Crystalclear 45mm', 'glass_diameter_mm')).toBe(kb.getProperty('Precise Clock A3', 'glass_diameter_mm'));
     const thread = kb.getProperty('EdelGold B-', 'thread_diameter_mm');
-    expect(kb.findInstances({ concepts: ['Screw'], properties: { thread_diameter_mm: thread } }).map((s) => s.id)).toEqual(['Screw M1.0x4', 'Screw M1.0x3']);
+    expect(kb.findInstances({ concepts: ['Screw'], properties: { thread_diameter_mm: thread ?? null } }).map((s) => s.id)).toEqual(['Screw M1.0x4', 'Screw M1.0x3']);
   });
 });

@@ -1,0 +1,69 @@
+// Embedded MQTT 3.1.1 broker (Aedes) for dev, tests and single-site deployments.
+// Aedes speaks MQTT 3.1/3.1.1 only; VDA 5050 needs nothing more (PROTOCOL-NOTES §0.2).
+import net from 'node:net';
+import { Aedes, type AedesOptions } from 'aedes';
+
+export interface EmbeddedBrokerOptions {
+  /** Bind address. Loopback by default so a dev broker is never exposed by accident. */
+  readonly host?: string;
+  /** 0 = pick a free port (read it back from the result). */
+  readonly port?: number;
+  /**
+   * TCP_NODELAY on accepted sockets. Leave true: with Nagle + delayed ACK a QoS 1 round trip
+   * stalls ~88 ms on loopback (PROTOCOL-NOTES §2.4). false exists only for the bench comparison.
+   */
+  readonly noDelay?: boolean;
+  /** Passed to Aedes (authenticate, authorizePublish, authorizeSubscribe, …). */
+  readonly aedes?: AedesOptions;
+}
+
+export interface EmbeddedBroker {
+  readonly url: string;
+  readonly port: number;
+  readonly aedes: Aedes;
+  /** Ends every client, frees the port. Idempotent. */
+  close(): Promise<void>;
+}
+
+export async function startEmbeddedBroker(options: EmbeddedBrokerOptions = {}): Promise<EmbeddedBroker> {
+  const { host = '127.0.0.1', port = 0, noDelay = true } = options;
+  const aedes = await Aedes.createBroker(options.aedes);
+  // Track raw sockets: aedes.close() only ends sockets that completed CONNECT, and server.close()
+  // waits for every socket, so a half-open connection would otherwise keep the port busy.
+  const sockets = new Set<net.Socket>();
+  const server = net.createServer((socket) => {
+    socket.setNoDelay(noDelay);
+    sockets.add(socket);
+    socket.once('close', () => sockets.delete(socket));
+    aedes.handle(socket);
+  });
+  try {
+    await new Promise<void>((resolve, reject) => {
+      server.once('error', reject);
+      server.listen(port, host, () => {
+        server.off('error', reject);
+        resolve();
+      });
+    });
+  } catch (err) {
+    await new Promise<void>((resolve) => aedes.close(() => resolve()));
+    throw err;
+  }
+  const bound = (server.address() as net.AddressInfo).port;
+
+  let closing: Promise<void> | undefined;
+  const close = (): Promise<void> =>
+    (closing ??= (async () => {
+      const serverClosed = new Promise<void>((resolve) => server.close(() => resolve()));
+      await new Promise<void>((resolve) => aedes.close(() => resolve()));
+      for (const s of sockets) s.destroy();
+      await serverClosed;
+    })());
+
+  return { url: `mqtt://${formatHost(host)}:${bound}`, port: bound, aedes, close };
+}
+
+/** IPv6 literals need brackets in URLs. */
+export function formatHost(host: string): string {
+  return net.isIPv6(host) ? `[${host}]` : host;
+}

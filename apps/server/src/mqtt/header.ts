@@ -1,0 +1,41 @@
+// VDA 5050 header factory (2.1 §6.4): headerId is counted per topic (+1 for every message sent,
+// received or not), timestamp is ISO 8601 UTC. The clock is injected so tests and replays are
+// deterministic.
+import { VDA5050_VERSION, type Header, type RobotId, type TopicMessageMap, type VdaTopic } from './vda5050-types.ts';
+
+export interface HeaderFactoryOptions {
+  readonly now?: () => Date;
+  /** Protocol version written into every header; default "2.1.0". */
+  readonly version?: string;
+  /** First headerId per topic; default 0. Set it when resuming a counter after a restart. */
+  readonly firstHeaderId?: number;
+}
+
+export interface HeaderFactory {
+  /** Next header for `topic` of `robot`; each (robot, topic) pair has its own counter. */
+  next(robot: RobotId, topic: VdaTopic): Header;
+  /** Header + body, e.g. `stamp(robot, 'order', { orderId, orderUpdateId, nodes, edges })`. */
+  stamp<T extends VdaTopic>(robot: RobotId, topic: T, body: Omit<TopicMessageMap[T], keyof Header>): TopicMessageMap[T];
+}
+
+export function createHeaderFactory(options: HeaderFactoryOptions = {}): HeaderFactory {
+  const { now = () => new Date(), version = VDA5050_VERSION, firstHeaderId = 0 } = options;
+  const counters = new Map<string, number>();
+  const next = (robot: RobotId, topic: VdaTopic): Header => {
+    // '/' cannot occur in a valid manufacturer or serial, so the key is unambiguous.
+    const key = `${robot.manufacturer}/${robot.serialNumber}/${topic}`;
+    const headerId = counters.get(key) ?? firstHeaderId;
+    counters.set(key, (headerId + 1) >>> 0); // uint32 in the schema text: wrap rather than overflow
+    return {
+      headerId,
+      timestamp: now().toISOString(),
+      version,
+      manufacturer: robot.manufacturer,
+      serialNumber: robot.serialNumber,
+    };
+  };
+  return {
+    next,
+    stamp: (robot, topic, body) => ({ ...next(robot, topic), ...body }) as TopicMessageMap[typeof topic],
+  };
+}

@@ -1,0 +1,57 @@
+// Helpers shared by the MQTT tests and the bench: bounded waits on real brokers, no mocks.
+import type { IPublishPacket } from 'mqtt';
+import type { MqttClient } from './client.ts';
+
+export interface Received {
+  readonly topic: string;
+  readonly payload: Buffer;
+  readonly packet: IPublishPacket;
+}
+
+/**
+ * Resolves with the first message on `client` that satisfies `match`, rejects after `timeoutMs`.
+ * Install it *before* subscribing: retained messages arrive right after SUBACK.
+ */
+export function waitForMessage(
+  client: MqttClient,
+  match: (m: Received) => boolean,
+  timeoutMs = 5000,
+): Promise<Received> {
+  return new Promise((resolve, reject) => {
+    const onMessage = (topic: string, payload: Buffer, packet: IPublishPacket) => {
+      const m = { topic, payload, packet };
+      if (!match(m)) return;
+      clearTimeout(timer);
+      client.off('message', onMessage);
+      resolve(m);
+    };
+    const timer = setTimeout(() => {
+      client.off('message', onMessage);
+      reject(new Error(`no matching message within ${timeoutMs} ms`));
+    }, timeoutMs);
+    client.on('message', onMessage);
+  });
+}
+
+/** Records every message the client receives, for "never received" assertions. */
+export function recordMessages(client: MqttClient): Received[] {
+  const seen: Received[] = [];
+  client.on('message', (topic, payload, packet) => seen.push({ topic, payload, packet }));
+  return seen;
+}
+
+export function waitForEvent(emitter: MqttClient, event: 'connect' | 'close' | 'offline', timeoutMs = 5000): Promise<void> {
+  return new Promise((resolve, reject) => {
+    const on = () => {
+      clearTimeout(timer);
+      resolve();
+    };
+    const timer = setTimeout(() => {
+      emitter.off(event, on);
+      reject(new Error(`no '${event}' within ${timeoutMs} ms`));
+    }, timeoutMs);
+    emitter.once(event, on);
+  });
+}
+
+export const sleep = (ms: number) => new Promise<void>((r) => setTimeout(r, ms));
