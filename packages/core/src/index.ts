@@ -63,3 +63,52 @@ export {
   renderTemplate,
   formatValue,
 } from './expr/index.ts';
+
+// Task graphs (§4.5) and their life cycle up to requirements (§6.1–6.2).
+export type {
+  NodeId,
+  Expression,
+  ParameterType,
+  Parameter,
+  EntryNode,
+  EndNode,
+  RobotNode,
+  TurnoverNode,
+  InteractionNode,
+  ComputationStep,
+  ComputationNode,
+  IfNode,
+  SelectorNode,
+  ParallelNode,
+  CallNode,
+  ExceptionNode,
+  LogNode,
+  TaskNode,
+  NodeType,
+  TaskDefinition,
+  Transition,
+} from './task/model.ts';
+export { nodeId, NODE_TYPES, transitionsOf, entryOf } from './task/model.ts';
+export type { ActionInputType, ActionInputSpec, ActionContext, EffectResult, RobotActionSpec } from './task/robotActions.ts';
+export { robotActionSpec, ROBOT_ACTION_SPECS, whereIs } from './task/robotActions.ts';
+export { taskFileSchema, taskNodeSchema } from './task/schema.ts';
+export type { LoadedTask } from './task/taskFile.ts';
+export { loadTaskFile, saveTaskFile } from './task/taskFile.ts';
+export { TaskLibrary, loadTaskLibrary } from './task/library.ts';
+export { validateLibrary, validateTask } from './task/validate.ts';
+export type { ITaxClass } from './task/itax.ts';
+export { classifyTask } from './task/itax.ts';
+export type { ArgumentValue, TaskCall, ArgumentIssue, InitializedTask } from './task/initialize.ts';
+export { initializeTask, bindArguments, describeParameter } from './task/initialize.ts';
+export type {
+  PlannedAction,
+  RobotSegment,
+  VariantChoice,
+  LocationConstraints,
+  SpeechEvent,
+  ExecutionVariant,
+  SimulationProblem,
+  SimulationOutcome,
+  SimulationOptions,
+} from './task/simulate.ts';
+export { simulateVariants, simulateAll, toValue, toProperty } from './task/simulate.ts';

@@ -1,0 +1,684 @@
+import {
+  evaluate,
+  instanceRef,
+  isRef,
+  locationRef,
+  parse,
+  parseTemplate,
+  renderTemplate,
+  type Expr,
+  type ExprEnv,
+  type Value,
+} from '../expr/index.ts';
+import { isLocationVariable, type LocationId, type LocationTerm, type LocationVariable, type TaskId } from '../ids.ts';
+import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import type { PropertyValue } from '../kb/values.ts';
+import { aggregate, simpleRequirement, type RobotRequirement, type SimpleRequirement, type TaskRequirement } from '../requirements.ts';
+import { bindArguments, type ArgumentIssue, type InitializedTask } from './initialize.ts';
+import type { TaskLibrary } from './library.ts';
+import { entryOf, type NodeId, type TaskDefinition, type TaskNode } from './model.ts';
+import { robotActionSpec } from './robotActions.ts';
+
+/**
+ * Simulation and requirement enumeration (thesis §6.2.2–6.2.3). The unfolded task is run on a
+ * fork of the KB with the start parameters; subtask calls are unfolded as they are reached, each
+ * with a fresh scope holding only its arguments, so calls whose arguments are known only at run
+ * time resolve naturally. Every execution variant — a choice per skill selector, and both sides of
+ * an `if` whose condition depends on a still-open location variable — is one path; each path that
+ * reaches an end yields its task requirement (Algorithm 1 per robot segment). Paths are produced
+ * lazily, depth first, so the planner can stop early. The live KB is never touched.
+ *
+ * Segments: a chain of robot nodes is done by one robot (§4.5.2). A turnover node starts a new
+ * segment; so does each parallel branch and the continuation after a parallel. Splitting at every
+ * turnover is exact for "may, not must" hand over: Definition 9 lets one robot serve several
+ * robot requirements, and a skillset satisfies two requirements iff it satisfies their aggregate.
+ * Only the success outcome of robot nodes is planned; failure transitions are taken at run time.
+ */
+
+/** One robot action of a variant, with its concrete parameters (for the feasibility check). */
+export interface PlannedAction {
+  /** Unique within the variant: the node id, prefixed by the calls it sits in (`bring/move_object:grab_a`). */
+  readonly key: string;
+  readonly task: TaskId;
+  readonly node: NodeId;
+  readonly skill: string;
+  /** Concrete location id, or an open `$variable` the planner binds. */
+  readonly location: LocationTerm;
+  readonly inputs: Readonly<Record<string, PropertyValue>>;
+  readonly segment: number;
+  readonly retry?: number;
+  readonly timeout?: number;
+}
+
+/** Robot actions done by one robot in sequence; becomes one robot requirement. */
+export interface RobotSegment {
+  readonly index: number;
+  readonly actions: readonly PlannedAction[];
+  readonly requirement: RobotRequirement;
+  /** Segments that must finish before this one starts. */
+  readonly after: readonly number[];
+  /** Id of the parallel group this segment is a branch of, if any. */
+  readonly parallelGroup?: string;
+}
+
+export interface VariantChoice {
+  readonly node: string;
+  readonly kind: 'selector' | 'assumption';
+  /** Selector: 0-based branch. Assumption: 0 = the open variable equals the location, 1 = it does not. */
+  readonly branch: number;
+  /** Readable form: `branch 2 of choose_way`, `$location_B = Workplace`. */
+  readonly label: string;
+}
+
+/** What a path assumed about open location variables; the planner's binding must respect it. */
+export interface LocationConstraints {
+  /** Variables the path fixed (an `if` compared them with a known location and took "equal"). */
+  readonly bound: ReadonlyMap<LocationVariable, LocationId>;
+  /** Locations a variable must not take (the path took "not equal"). */
+  readonly excluded: ReadonlyMap<LocationVariable, ReadonlySet<LocationId>>;
+}
+
+export interface SpeechEvent {
+  readonly node: string;
+  readonly text: string;
+  readonly kind: 'say' | 'log';
+}
+
+/** One way to do the task. */
+export interface ExecutionVariant {
+  readonly index: number;
+  readonly choices: readonly VariantChoice[];
+  /** Non-empty robot segments, in execution order. */
+  readonly segments: readonly RobotSegment[];
+  /** Definition 7: one robot requirement per segment. */
+  readonly requirement: TaskRequirement;
+  readonly actions: readonly PlannedAction[];
+  readonly messages: readonly SpeechEvent[];
+  /** Assumptions the path relies on, e.g. `$location_B ≠ Workplace`. */
+  readonly assumptions: readonly string[];
+  readonly constraints: LocationConstraints;
+  /** The KB as the simulation left it. */
+  readonly finalKb: KnowledgeBase;
+  readonly steps: number;
+}
+
+/** A path that cannot succeed, and why (spoken before any robot moves). */
+export interface SimulationProblem {
+  readonly code: string;
+  readonly message: string;
+  readonly task: TaskId;
+  readonly node: string;
+  readonly choices: readonly VariantChoice[];
+  readonly argumentIssues?: readonly ArgumentIssue[];
+}
+
+export type SimulationOutcome = { readonly kind: 'variant'; readonly variant: ExecutionVariant } | { readonly kind: 'problem'; readonly problem: SimulationProblem };
+
+export interface SimulationOptions {
+  /** Steps one path may take before it is declared a probable endless loop. */
+  readonly maxStepsPerPath?: number;
+  /** Steps all paths together may take. */
+  readonly maxTotalSteps?: number;
+  /** Maximum depth of nested subtask calls. */
+  readonly maxCallDepth?: number;
+  /** Injected clock (ms) and budget; without a clock there is no time budget. */
+  readonly now?: () => number;
+  readonly timeBudgetMs?: number;
+}
+
+const DEFAULTS = { maxStepsPerPath: 10_000, maxTotalSteps: 1_000_000, maxCallDepth: 32 };
+
+interface Frame {
+  readonly task: TaskDefinition;
+  readonly byId: ReadonlyMap<string, TaskNode>;
+  readonly prefix: string;
+  readonly vars: Map<string, Value>;
+  /** Parameters bound to an open location variable of a caller. */
+  readonly aliases: Map<string, LocationVariable>;
+  /** Where the caller continues, and where it goes on a subtask exception. */
+  readonly returnTo?: NodeId;
+  readonly onError?: NodeId;
+}
+
+interface Block {
+  readonly kind: 'selector' | 'parallel';
+  readonly frameDepth: number;
+  readonly node: TaskNode & { type: 'selector' | 'parallel' };
+  readonly qualified: string;
+  nextBranch: number;
+  readonly branchSegments: number[];
+  readonly segmentBefore: number;
+}
+
+interface State {
+  kb: KnowledgeBase;
+  frames: Frame[];
+  blocks: Block[];
+  at: NodeId;
+  segments: { actions: PlannedAction[]; after: number[]; parallelGroup?: string }[];
+  current: number;
+  choices: VariantChoice[];
+  messages: SpeechEvent[];
+  assumptions: string[];
+  bound: Map<LocationVariable, LocationId>;
+  excluded: Map<LocationVariable, Set<LocationId>>;
+  steps: number;
+  visits: Map<string, number>;
+  callCount: number;
+}
+
+class Abort {
+  constructor(readonly problem: Omit<SimulationProblem, 'choices'>) {}
+}
+
+/** Lazily enumerates the execution variants (and failing paths) of an initialized task. */
+export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init: InitializedTask, options: SimulationOptions = {}): Generator<SimulationOutcome> {
+  const opts = { ...DEFAULTS, ...options };
+  const entry = entryOf(init.task);
+  if (!entry) return;
+  const started = opts.now?.();
+  const root: State = {
+    // Generate (§6.2.1): a working copy of the KB and a variable memory; the library is never modified.
+    kb: kb.fork(),
+    frames: [frame(init.task, '', new Map(init.variables), new Map())],
+    blocks: [],
+    at: entry.next,
+    segments: [{ actions: [], after: [] }],
+    current: 0,
+    choices: [],
+    messages: [],
+    assumptions: [],
+    bound: new Map(),
+    excluded: new Map(),
+    steps: 0,
+    visits: new Map(),
+    callCount: 0,
+  };
+  const stack: State[] = [root];
+  let total = 0;
+  let index = 0;
+  while (stack.length) {
+    const state = stack.pop()!;
+    try {
+      for (;;) {
+        total++;
+        state.steps++;
+        if (state.steps > opts.maxStepsPerPath || total > opts.maxTotalSteps || (started !== undefined && opts.timeBudgetMs !== undefined && opts.now!() - started > opts.timeBudgetMs)) {
+          const hottest = [...state.visits].sort((a, b) => b[1] - a[1])[0];
+          throw new Abort({
+            code: 'probable_endless_loop',
+            message: `simulation stopped after ${state.steps} steps; node '${hottest?.[0] ?? state.at}' ran ${hottest?.[1] ?? 0} times — probably an endless loop`,
+            task: top(state).task.id,
+            node: hottest?.[0] ?? state.at,
+          });
+        }
+        const result = step(state, library, opts);
+        if (result === 'continue') continue;
+        if (result === 'end') {
+          yield { kind: 'variant', variant: finish(state, index++) };
+          break;
+        }
+        // A branch point: explore the alternatives depth first, in their declared order.
+        for (let i = result.length - 1; i >= 0; i--) stack.push(result[i]!);
+        break;
+      }
+    } catch (e) {
+      if (!(e instanceof Abort)) throw e;
+      yield { kind: 'problem', problem: { ...e.problem, choices: [...state.choices] } };
+      if (e.problem.code === 'probable_endless_loop' && total > opts.maxTotalSteps) return;
+    }
+  }
+}
+
+/** Collects every variant and problem (tests and small tasks; the planner uses the generator). */
+export function simulateAll(library: TaskLibrary, kb: KnowledgeBase, init: InitializedTask, options: SimulationOptions = {}): { variants: ExecutionVariant[]; problems: SimulationProblem[] } {
+  const variants: ExecutionVariant[] = [];
+  const problems: SimulationProblem[] = [];
+  for (const o of simulateVariants(library, kb, init, options)) {
+    if (o.kind === 'variant') variants.push(o.variant);
+    else problems.push(o.problem);
+  }
+  return { variants, problems };
+}
+
+function frame(task: TaskDefinition, prefix: string, vars: Map<string, Value>, aliases: Map<string, LocationVariable>, returnTo?: NodeId, onError?: NodeId): Frame {
+  return {
+    task,
+    byId: new Map(task.nodes.map((n) => [n.id as string, n])),
+    prefix,
+    vars,
+    aliases,
+    ...(returnTo ? { returnTo } : {}),
+    ...(onError ? { onError } : {}),
+  };
+}
+
+function top(s: State): Frame {
+  return s.frames[s.frames.length - 1]!;
+}
+
+function clone(s: State): State {
+  return {
+    kb: s.kb.fork(),
+    frames: s.frames.map((f) => ({ ...f, vars: new Map(f.vars), aliases: new Map(f.aliases) })),
+    blocks: s.blocks.map((b) => ({ ...b, branchSegments: [...b.branchSegments] })),
+    at: s.at,
+    segments: s.segments.map((g) => ({ ...g, actions: [...g.actions], after: [...g.after] })),
+    current: s.current,
+    choices: [...s.choices],
+    messages: [...s.messages],
+    assumptions: [...s.assumptions],
+    bound: new Map(s.bound),
+    excluded: new Map([...s.excluded].map(([k, v]) => [k, new Set(v)])),
+    steps: s.steps,
+    visits: new Map(s.visits),
+    callCount: s.callCount,
+  };
+}
+
+function qualify(f: Frame, node: string): string {
+  return f.prefix ? `${f.prefix}:${node}` : node;
+}
+
+/** Moves to `target`, closing selector/parallel blocks whose continuation it is. */
+function goTo(s: State, target: NodeId): void {
+  const block = s.blocks[s.blocks.length - 1];
+  if (block && block.frameDepth === s.frames.length && target === block.node.next) {
+    if (block.kind === 'parallel') {
+      block.branchSegments.push(s.current);
+      if (block.nextBranch < block.node.branches.length) {
+        s.current = newSegment(s, [block.segmentBefore], block.qualified);
+        s.at = block.node.branches[block.nextBranch++]!;
+        return;
+      }
+      // All branches done: the continuation waits for every branch (synchronisation, §4.5.5).
+      s.blocks.pop();
+      s.current = newSegment(s, [...new Set(block.branchSegments)]);
+    } else s.blocks.pop();
+  }
+  s.at = target;
+}
+
+function newSegment(s: State, after: number[], parallelGroup?: string): number {
+  s.segments.push({ actions: [], after, ...(parallelGroup ? { parallelGroup } : {}) });
+  return s.segments.length - 1;
+}
+
+/** Runs one node. */
+function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS): 'continue' | 'end' | State[] {
+  const f = top(s);
+  const node = f.byId.get(s.at);
+  if (!node) throw new Abort({ code: 'dangling_transition', message: `no node '${s.at}' in task '${f.task.id}'`, task: f.task.id, node: s.at });
+  const q = qualify(f, node.id);
+  s.visits.set(q, (s.visits.get(q) ?? 0) + 1);
+  const abort = (code: string, message: string, extra: Partial<SimulationProblem> = {}): never => {
+    throw new Abort({ code, message, task: f.task.id, node: q, ...extra });
+  };
+  const env = makeEnv(s, f);
+  const value = (source: string, what: string): Value => {
+    const ast = parseCached(source);
+    if (!ast.ok) return abort('invalid_expression', `${what}: ${ast.message}`);
+    const r = evaluate(ast.ast, env);
+    if (!r.ok) return abort('evaluation_failed', `${what} '${source}': ${r.issues.map((i) => i.message).join('; ')}`);
+    return r.value;
+  };
+
+  switch (node.type) {
+    case 'entry':
+      goTo(s, node.next);
+      return 'continue';
+    case 'end':
+      if (s.frames.length === 1) return 'end';
+      s.frames.pop();
+      goTo(s, f.returnTo!);
+      return 'continue';
+    case 'exception': {
+      const text = render(node.message, env) ?? node.message;
+      s.messages.push({ node: q, text, kind: 'say' });
+      // Unwind to the nearest call that handles subtask errors (§7.3.3: the caller handles them).
+      while (s.frames.length > 1) {
+        const callee = s.frames.pop()!;
+        if (callee.onError) {
+          goTo(s, callee.onError);
+          return 'continue';
+        }
+      }
+      return abort('exception', text);
+    }
+    case 'turnover':
+      if (s.segments[s.current]!.actions.length) s.current = newSegment(s, [s.current]);
+      goTo(s, node.next);
+      return 'continue';
+    case 'interaction':
+    case 'log': {
+      const text = render(node.type === 'interaction' ? node.say : node.message, env);
+      s.messages.push({ node: q, text: text ?? '', kind: node.type === 'interaction' ? 'say' : 'log' });
+      goTo(s, node.next);
+      return 'continue';
+    }
+    case 'computation': {
+      for (const st of node.steps) {
+        switch (st.op) {
+          case 'set':
+            f.vars.set(st.variable, value(st.value, `set ${st.variable}`));
+            break;
+          case 'increment': {
+            const cur = f.vars.get(st.variable) ?? 0;
+            const by = value(st.by, `increment ${st.variable}`);
+            if (typeof cur !== 'number' || typeof by !== 'number') abort('type_mismatch', `cannot increment '${st.variable}' (${JSON.stringify(cur)}) by ${JSON.stringify(by)}`);
+            f.vars.set(st.variable, (cur as number) + (by as number));
+            break;
+          }
+          case 'find': {
+            const where: Record<string, PropertyValue> = {};
+            for (const [p, e] of Object.entries(st.where)) where[p] = toProperty(value(e, `find ${st.variable} where ${p}`));
+            let found;
+            if (st.nearestTo) {
+              const near = value(st.nearestTo, `find ${st.variable} nearest to`);
+              const from = isRef(near) ? (near.ref === 'location' ? near.id : s.kb.locationOf(near.id)) : undefined;
+              if (!from) abort('evaluation_failed', `find ${st.variable}: '${st.nearestTo}' is not a location`);
+              found = s.kb.nearestInstance({ concepts: st.concepts, properties: where }, from!);
+            } else found = s.kb.findInstances({ concepts: st.concepts, properties: where })[0];
+            if (!found) {
+              if (node.notFound) {
+                goTo(s, node.notFound);
+                return 'continue';
+              }
+              const props = Object.entries(where).map(([k, v]) => `${k} = ${JSON.stringify(v)}`);
+              abort('not_found', `no ${st.concepts.join(' and ')}${props.length ? ` with ${props.join(', ')}` : ''} in the knowledge base`);
+            }
+            f.vars.set(st.variable, s.kb.getLocation(found!.id) ? locationRef(found!.id) : instanceRef(found!.id));
+            break;
+          }
+          case 'write': {
+            const target = value(st.instance, `write ${st.property}`);
+            if (!isRef(target)) abort('type_mismatch', `write ${st.property}: '${st.instance}' is not an instance`);
+            s.kb.setProperty((target as { id: string }).id, st.property, toProperty(value(st.value, `write ${st.property}`)));
+            break;
+          }
+        }
+      }
+      goTo(s, node.next);
+      return 'continue';
+    }
+    case 'if': {
+      const ast = parseCached(node.condition);
+      if (!ast.ok) return abort('invalid_expression', `condition: ${ast.message}`);
+      // A comparison of a still-open location with a known one decides nothing yet: split the
+      // path into "equal" (the variable is bound here) and "not equal" (that value is excluded),
+      // then run this node again on each side.
+      const open = undecidedComparison(ast.ast, env, s);
+      if (open) {
+        return [0, 1].map((branch) => {
+          const c = clone(s);
+          const label = `${open.variable} ${branch === 0 ? '=' : '≠'} ${open.location}`;
+          c.choices.push({ node: q, kind: 'assumption', branch, label });
+          c.assumptions.push(label);
+          if (branch === 0) bindOpen(c, open.variable, open.location);
+          else {
+            const set = c.excluded.get(open.variable) ?? new Set();
+            set.add(open.location);
+            c.excluded.set(open.variable, set);
+          }
+          c.visits.set(q, (c.visits.get(q) ?? 1) - 1);
+          c.steps--;
+          return c;
+        });
+      }
+      const r = evaluate(ast.ast, env);
+      if (!r.ok) return abort('evaluation_failed', `condition '${node.condition}': ${r.issues.map((i) => i.message).join('; ')}`);
+      if (typeof r.value !== 'boolean') abort('type_mismatch', `condition '${node.condition}' is ${JSON.stringify(r.value)}, not true or false`);
+      goTo(s, r.value ? node.then : node.else);
+      return 'continue';
+    }
+    case 'selector':
+      return node.branches.map((b, branch) => {
+        const c = clone(s);
+        c.choices.push({ node: q, kind: 'selector', branch, label: `branch ${branch + 1} of ${q}` });
+        c.blocks.push({ kind: 'selector', frameDepth: c.frames.length, node, qualified: q, nextBranch: 1, branchSegments: [], segmentBefore: c.current });
+        c.at = b;
+        return c;
+      });
+    case 'parallel': {
+      const before = s.current;
+      s.blocks.push({ kind: 'parallel', frameDepth: s.frames.length, node, qualified: q, nextBranch: 1, branchSegments: [], segmentBefore: before });
+      s.current = newSegment(s, [before], q);
+      s.at = node.branches[0]!;
+      return 'continue';
+    }
+    case 'call': {
+      const callee = library.get(node.task);
+      if (!callee) return abort('unknown_task', `calls unknown task '${node.task}'`);
+      if (s.frames.length > opts.maxCallDepth) abort('call_depth_exceeded', `subtask calls nested deeper than ${opts.maxCallDepth} (recursion without end?)`);
+      const args: Record<string, Value> = {};
+      const aliases = new Map<string, LocationVariable>();
+      for (const [name, source] of Object.entries(node.args)) {
+        if (source.startsWith('$')) {
+          const t = resolveLocation(s, f, source);
+          if (isLocationVariable(t)) aliases.set(name, t);
+          else args[name] = locationRef(t);
+          continue;
+        }
+        const v = value(source, `argument ${name}`);
+        if (isRef(v) && v.ref === 'location' && isLocationVariable(v.id)) {
+          aliases.set(name, v.id);
+          continue;
+        }
+        args[name] = v;
+      }
+      const params = (entryOf(callee)?.parameters ?? []).filter((p) => !aliases.has(p.name));
+      const bound = bindArguments(params, args, s.kb);
+      if (!bound.ok) {
+        return abort('invalid_subtask_arguments', `call of '${node.task}': ${bound.issues.map((i) => i.message).join('; ')}`, { argumentIssues: bound.issues });
+      }
+      s.callCount++;
+      const prefix = `${f.prefix ? `${f.prefix}/` : ''}${node.id}`;
+      s.frames.push(frame(callee, prefix, bound.value, aliases, node.next, node.onError));
+      s.at = entryOf(callee)!.next;
+      return 'continue';
+    }
+    case 'robot': {
+      const spec = robotActionSpec(node.skill);
+      if (!spec) return abort('unknown_skill', `unknown skill '${node.skill}'`);
+      const location = resolveLocation(s, f, node.location);
+      const inputs: Record<string, PropertyValue> = {};
+      for (const [name, source] of Object.entries(node.inputs)) inputs[name] = toProperty(value(source, `input ${name}`));
+      const robot = segmentRobot(s);
+      // A robot acting at a place is there (stationary robots never move; mobile ones moved).
+      if (s.kb.getProperty(robot, 'location') === undefined) s.kb.setProperty(robot, 'location', location);
+      const effect = spec.effect({ kb: s.kb, robot, location, inputs });
+      if (!effect.ok) abort(effect.code, `${node.skill} at ${location}: ${effect.message}`);
+      if (effect.ok) s.kb.applyChanges(effect.changes);
+      s.segments[s.current]!.actions.push({
+        key: q,
+        task: f.task.id,
+        node: node.id,
+        skill: node.skill,
+        location,
+        inputs,
+        segment: s.current,
+        ...(node.retry !== undefined ? { retry: node.retry } : {}),
+        ...(node.timeout !== undefined ? { timeout: node.timeout } : {}),
+      });
+      goTo(s, node.on['success']!);
+      return 'continue';
+    }
+  }
+}
+
+/** The stand-in instance for "the robot of the current segment" in the simulated KB. */
+function segmentRobot(s: State): string {
+  const id = `⟨robot of segment ${s.current}⟩`;
+  if (!s.kb.getInstance(id)) {
+    s.kb.applyChange({ type: 'instance_add', instance: { id: id as never, concepts: ['Robot' as never], properties: {}, name: id, synonyms: [] } });
+  }
+  return id;
+}
+
+/** `$x` through the frame: a bound location, an alias of a caller's open variable, or open itself. */
+function resolveLocation(s: State, f: Frame, term: string): LocationTerm {
+  if (!term.startsWith('$')) return term as LocationTerm;
+  const name = term.slice(1);
+  const v = f.vars.get(name);
+  if (v !== undefined && isRef(v)) return substitute(s, v.id);
+  const alias = f.aliases.get(name);
+  if (alias) return substitute(s, alias);
+  // Open variables of the root task keep their name (`$location_B`, as in §7.4); those of subtasks
+  // are qualified by the call so that two calls do not share one by accident.
+  return substitute(s, f.prefix ? `$${f.prefix}:${name}` : term);
+}
+
+function substitute(s: State, id: string): LocationTerm {
+  return (s.bound.get(id as LocationVariable) ?? id) as LocationTerm;
+}
+
+/** Fixes an open variable for the rest of the path, including where the KB already mentions it. */
+function bindOpen(s: State, variable: LocationVariable, location: LocationId): void {
+  s.bound.set(variable, location);
+  for (const inst of [...s.kb.getInstances()]) {
+    if (inst.properties['location'] === variable) s.kb.setProperty(inst.id, 'location', location);
+  }
+}
+
+/** The first `a == b` / `a != b` in `ast` comparing an open location variable with a known location. */
+function undecidedComparison(ast: Expr, env: ExprEnv, s: State): { variable: LocationVariable; location: LocationId } | undefined {
+  let found: { variable: LocationVariable; location: LocationId } | undefined;
+  const visit = (e: Expr): void => {
+    if (found) return;
+    if (e.kind === 'binary' && (e.operator === '==' || e.operator === '!=')) {
+      const l = evaluate(e.left, env);
+      const r = evaluate(e.right, env);
+      if (l.ok && r.ok && isRef(l.value) && isRef(r.value) && l.value.ref === 'location' && r.value.ref === 'location') {
+        const [a, b] = [l.value.id, r.value.id];
+        const open = isLocationVariable(a) && !isLocationVariable(b) ? { variable: a, location: b } : isLocationVariable(b) && !isLocationVariable(a) ? { variable: b, location: a } : undefined;
+        if (open && !s.excluded.get(open.variable)?.has(open.location as LocationId)) found = open as { variable: LocationVariable; location: LocationId };
+      }
+    }
+    for (const child of childrenOf(e)) visit(child);
+  };
+  visit(ast);
+  return found;
+}
+
+function childrenOf(e: Expr): readonly Expr[] {
+  switch (e.kind) {
+    case 'binary':
+      return [e.left, e.right];
+    case 'unary':
+      return [e.operand];
+    case 'member':
+      return [e.object];
+    case 'call':
+      return e.args;
+    case 'list':
+      return e.items;
+    case 'is':
+      return [e.subject];
+    case 'literal':
+    case 'variable':
+      return [];
+  }
+}
+
+/** Open location variables appear in expressions as location references whose id is `$name`. */
+function makeEnv(s: State, f: Frame): ExprEnv {
+  return {
+    getVariable(name) {
+      const v = f.vars.get(name);
+      if (v !== undefined) return isRef(v) && v.ref === 'location' ? locationRef(substitute(s, v.id)) : v;
+      const alias = f.aliases.get(name);
+      return alias ? locationRef(substitute(s, alias)) : undefined;
+    },
+    getProperty(id, property) {
+      const pv = s.kb.getProperty(id, property);
+      if (pv === undefined) return undefined;
+      return toValue(s.kb, pv, (v) => substitute(s, v));
+    },
+    isA: (id, concept) => s.kb.isA(id, concept),
+    hasConcept: (concept) => s.kb.tbox.resolve(concept) !== undefined,
+  };
+}
+
+/** KB value → expression value: ids of locations and instances become references. */
+export function toValue(kb: KnowledgeBase, pv: PropertyValue, resolveOpen: (v: string) => string = (v) => v): Value {
+  if (typeof pv === 'string') {
+    if (pv.startsWith('$')) {
+      const resolved = resolveOpen(pv);
+      return locationRef(resolved);
+    }
+    if (kb.getLocation(pv)) return locationRef(pv);
+    if (kb.getInstance(pv)) return instanceRef(pv);
+    return pv;
+  }
+  if (pv === null || typeof pv === 'number' || typeof pv === 'boolean') return pv;
+  if (Array.isArray(pv)) return pv.map((x) => toValue(kb, x, resolveOpen));
+  return JSON.stringify(pv);
+}
+
+/** Expression value → KB value: references become their ids. */
+export function toProperty(v: Value): PropertyValue {
+  if (Array.isArray(v)) return v.map(toProperty);
+  if (isRef(v as Value)) return (v as { id: string }).id;
+  return v as PropertyValue;
+}
+
+function render(source: string, env: ExprEnv): string | undefined {
+  const t = parseTemplate(source);
+  if (!t.ok) return undefined;
+  const r = renderTemplate(t.template, env);
+  return r.ok ? r.text : undefined;
+}
+
+const parsed = new Map<string, { ok: true; ast: Expr } | { ok: false; message: string }>();
+function parseCached(source: string): { ok: true; ast: Expr } | { ok: false; message: string } {
+  let r = parsed.get(source);
+  if (!r) {
+    const p = parse(source);
+    r = p.ok ? { ok: true, ast: p.ast } : { ok: false, message: p.issues.map((i) => i.message).join('; ') };
+    if (parsed.size > 10_000) parsed.clear();
+    parsed.set(source, r);
+  }
+  return r;
+}
+
+function finish(s: State, index: number): ExecutionVariant {
+  // Renumber the non-empty segments 0..n-1 and remap the ordering constraints through empty ones.
+  const keep = s.segments.map((g) => g.actions.length > 0);
+  const newIndex = new Map<number, number>();
+  s.segments.forEach((_, i) => keep[i] && newIndex.set(i, newIndex.size));
+  const predecessors = (i: number, seen = new Set<number>()): number[] => {
+    const out: number[] = [];
+    for (const p of s.segments[i]!.after) {
+      if (seen.has(p)) continue;
+      seen.add(p);
+      if (keep[p]) out.push(newIndex.get(p)!);
+      else out.push(...predecessors(p, seen));
+    }
+    return [...new Set(out)];
+  };
+  const segments: RobotSegment[] = [];
+  s.segments.forEach((g, i) => {
+    if (!keep[i]) return;
+    const idx = newIndex.get(i)!;
+    const actions = g.actions.map((a) => ({ ...a, location: substitute(s, a.location), segment: idx }));
+    segments.push({
+      index: idx,
+      actions,
+      requirement: aggregate(actions.map((a): SimpleRequirement => simpleRequirement(a.skill, [a.location]))),
+      after: predecessors(i),
+      ...(g.parallelGroup ? { parallelGroup: g.parallelGroup } : {}),
+    });
+  });
+  return {
+    index,
+    choices: s.choices,
+    segments,
+    requirement: segments.map((g) => g.requirement),
+    actions: segments.flatMap((g) => g.actions),
+    messages: s.messages,
+    assumptions: s.assumptions,
+    constraints: { bound: s.bound, excluded: s.excluded },
+    finalKb: s.kb,
+    steps: s.steps,
+  };
+}
