@@ -1,6 +1,7 @@
 import { parseArgs } from 'node:util';
-import { resolve } from 'node:path';
-import { formatIssue } from '@skillflow/core';
+import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { formatIssue, loadTaskFile, saveTaskFile } from '@skillflow/core';
 import { loadScenarioDir } from './scenario.ts';
 import { startServer } from './server.ts';
 
@@ -14,6 +15,7 @@ const USAGE = `Usage: skillflow <command> [options]
 Commands:
   serve     [--models DIR] [--host H] [--port N]   start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
   validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
+  fmt       --models DIR [--check]                 rewrite task files in canonical form (--check: only report)
   help                                             show this text
 `;
 
@@ -26,6 +28,8 @@ export async function main(argv: readonly string[]): Promise<number> {
         return await serve(rest);
       case 'validate':
         return validate(rest);
+      case 'fmt':
+        return fmt(rest);
       case undefined:
       case 'help':
       case '--help':
@@ -55,12 +59,48 @@ function validate(args: readonly string[]): number {
     process.stderr.write(`${r.issues.length} error${r.issues.length === 1 ? '' : 's'} in ${values.models}\n`);
     return 1;
   }
-  const kb = r.value.kb;
+  const { kb, library, warnings } = r.value;
+  for (const w of warnings) process.stderr.write(`warning: ${formatIssue(w)}\n`);
   const concepts = [...kb.tbox.getConcepts()].filter((c) => !c.builtin).length;
   process.stdout.write(
-    `${values.models}: ok — ${concepts} concepts, ${kb.getInstanceCount()} instances, ${[...kb.getRobots()].length} robots, ${[...kb.getLocations()].length} locations\n`,
+    `${values.models}: ok — ${concepts} concepts, ${kb.getInstanceCount()} instances, ${[...kb.getRobots()].length} robots, ${[...kb.getLocations()].length} locations, ${library.ids().length} tasks\n`,
   );
   return 0;
+}
+
+/** Canonical task files: what the editor writes, so hand edits and saves never fight. */
+function fmt(args: readonly string[]): number {
+  const { values } = parseArgs({ args: [...args], options: { models: { type: 'string' }, check: { type: 'boolean' } }, strict: true });
+  if (!values.models) {
+    process.stderr.write('skillflow fmt: --models DIR is required\n');
+    return 2;
+  }
+  const dir = join(resolve(values.models), 'tasks');
+  if (!existsSync(dir)) {
+    process.stderr.write(`skillflow fmt: no tasks folder in ${values.models}\n`);
+    return 1;
+  }
+  let failed = 0;
+  let changed = 0;
+  for (const name of readdirSync(dir).filter((f) => f.endsWith('.yaml')).sort()) {
+    const path = join(dir, name);
+    const text = readFileSync(path, 'utf8');
+    const r = loadTaskFile({ path: join(values.models, 'tasks', name), text });
+    if (!r.ok) {
+      for (const issue of r.issues) process.stderr.write(`${formatIssue(issue)}\n`);
+      failed++;
+      continue;
+    }
+    const canonical = saveTaskFile(r.value.task);
+    if (canonical === text) continue;
+    changed++;
+    if (values.check) process.stdout.write(`${join(values.models, 'tasks', name)}: not in canonical form\n`);
+    else {
+      writeFileSync(path, canonical);
+      process.stdout.write(`${join(values.models, 'tasks', name)}: rewritten\n`);
+    }
+  }
+  return failed ? 1 : values.check && changed ? 1 : 0;
 }
 
 async function serve(args: readonly string[]): Promise<number> {

@@ -1,6 +1,6 @@
-import { existsSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
-import { loadKnowledgeBase, type CoreIssue, type KnowledgeBase, type KnowledgeBaseSources, type Result, type SourceFile } from '@skillflow/core';
+import { loadKnowledgeBase, loadTaskLibrary, type CoreIssue, type KnowledgeBase, type KnowledgeBaseSources, type Result, type SourceFile, type TaskLibrary } from '@skillflow/core';
 
 /** The files of a scenario folder (`models/<scenario>/`) that hold its knowledge base. */
 export const KB_FILES = ['concepts', 'instances', 'locations', 'robots'] as const;
@@ -8,6 +8,9 @@ export const KB_FILES = ['concepts', 'instances', 'locations', 'robots'] as cons
 export interface Scenario {
   readonly dir: string;
   readonly kb: KnowledgeBase;
+  readonly library: TaskLibrary;
+  /** Problems that do not block loading (e.g. a callable task without sentences). */
+  readonly warnings: readonly CoreIssue[];
 }
 
 /** Reads a scenario folder from disk and hands the texts to core's pure loader. */
@@ -31,7 +34,30 @@ export function loadScenarioDir(dir: string): Result<Scenario> {
   }
   if (issues.length) return { ok: false, issues };
   const kb = loadKnowledgeBase(sources as KnowledgeBaseSources);
-  return kb.ok ? { ok: true, value: { dir, kb: kb.value } } : kb;
+  const taskFiles = readTaskFiles(join(dir, 'tasks'), issues);
+  if (!kb.ok) {
+    // Tasks cannot be checked without a KB; report the KB's problems (and unreadable task files).
+    return { ok: false, issues: [...kb.issues, ...issues] };
+  }
+  const tasks = loadTaskLibrary(taskFiles, kb.value);
+  const errors = [...issues, ...tasks.issues.filter((i) => i.severity !== 'warning')];
+  if (errors.length) return { ok: false, issues: errors };
+  return { ok: true, value: { dir, kb: kb.value, library: tasks.library, warnings: tasks.issues.filter((i) => i.severity === 'warning') } };
+}
+
+/** Task files are `tasks/<id>.yaml`, read in name order so that messages are stable. */
+function readTaskFiles(dir: string, issues: CoreIssue[]): SourceFile[] {
+  if (!existsSync(dir)) return [];
+  const out: SourceFile[] = [];
+  for (const name of readdirSync(dir).filter((f) => /\.ya?ml$/.test(f)).sort()) {
+    const file = join(dir, name);
+    try {
+      out.push({ path: displayPath(file), text: readFileSync(file, 'utf8') });
+    } catch (e) {
+      issues.push({ code: 'file_unreadable', file: displayPath(file), message: `cannot read: ${(e as Error).message}` });
+    }
+  }
+  return out;
 }
 
 /** Paths in messages are relative to the working directory, so terminals can link them. */

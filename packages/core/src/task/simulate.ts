@@ -18,6 +18,7 @@ import { bindArguments, type ArgumentIssue, type InitializedTask } from './initi
 import type { TaskLibrary } from './library.ts';
 import { entryOf, type NodeId, type TaskDefinition, type TaskNode } from './model.ts';
 import { robotActionSpec } from './robotActions.ts';
+import { taskFunctions } from './functions.ts';
 
 /**
  * Simulation and requirement enumeration (thesis §6.2.2–6.2.3). The unfolded task is run on a
@@ -29,7 +30,10 @@ import { robotActionSpec } from './robotActions.ts';
  * lazily, depth first, so the planner can stop early. The live KB is never touched.
  *
  * Segments: a chain of robot nodes is done by one robot (§4.5.2). A turnover node starts a new
- * segment; so does each parallel branch and the continuation after a parallel. Splitting at every
+ * segment. A parallel node forks: its first branch goes on with the robot that reached it, every
+ * other branch starts a segment of its own, and after the join the first branch's robot goes on
+ * (put a turnover after the join to hand over). Ordering is kept per action (`dependsOn`): a
+ * branch starts after what preceded the fork, the join waits for every branch. Splitting at every
  * turnover is exact for "may, not must" hand over: Definition 9 lets one robot serve several
  * robot requirements, and a skillset satisfies two requirements iff it satisfies their aggregate.
  * Only the success outcome of robot nodes is planned; failure transitions are taken at run time.
@@ -46,6 +50,8 @@ export interface PlannedAction {
   readonly location: LocationTerm;
   readonly inputs: Readonly<Record<string, PropertyValue>>;
   readonly segment: number;
+  /** Keys of the actions that must have finished before this one starts. */
+  readonly dependsOn: readonly string[];
   readonly retry?: number;
   readonly timeout?: number;
 }
@@ -55,9 +61,7 @@ export interface RobotSegment {
   readonly index: number;
   readonly actions: readonly PlannedAction[];
   readonly requirement: RobotRequirement;
-  /** Segments that must finish before this one starts. */
-  readonly after: readonly number[];
-  /** Id of the parallel group this segment is a branch of, if any. */
+  /** The parallel node whose second or later branch this segment is, if any. */
   readonly parallelGroup?: string;
 }
 
@@ -146,8 +150,11 @@ interface Block {
   readonly node: TaskNode & { type: 'selector' | 'parallel' };
   readonly qualified: string;
   nextBranch: number;
-  readonly branchSegments: number[];
-  readonly segmentBefore: number;
+  /** Parallel: the actions the fork followed, the segment of branch 1, and the branches' last actions. */
+  readonly frontierBefore: readonly string[];
+  /** The segment branch 1 ended in (it may have handed over inside); the join continues there. */
+  firstSegment: number;
+  readonly collected: string[];
 }
 
 interface State {
@@ -155,8 +162,10 @@ interface State {
   frames: Frame[];
   blocks: Block[];
   at: NodeId;
-  segments: { actions: PlannedAction[]; after: number[]; parallelGroup?: string }[];
+  segments: { actions: PlannedAction[]; parallelGroup?: string }[];
   current: number;
+  /** Actions the next action must wait for. */
+  frontier: string[];
   choices: VariantChoice[];
   messages: SpeechEvent[];
   assumptions: string[];
@@ -183,8 +192,9 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
     frames: [frame(init.task, '', new Map(init.variables), new Map())],
     blocks: [],
     at: entry.next,
-    segments: [{ actions: [], after: [] }],
+    segments: [{ actions: [] }],
     current: 0,
+    frontier: [],
     choices: [],
     messages: [],
     assumptions: [],
@@ -261,10 +271,11 @@ function clone(s: State): State {
   return {
     kb: s.kb.fork(),
     frames: s.frames.map((f) => ({ ...f, vars: new Map(f.vars), aliases: new Map(f.aliases) })),
-    blocks: s.blocks.map((b) => ({ ...b, branchSegments: [...b.branchSegments] })),
+    blocks: s.blocks.map((b) => ({ ...b, collected: [...b.collected] })),
     at: s.at,
-    segments: s.segments.map((g) => ({ ...g, actions: [...g.actions], after: [...g.after] })),
+    segments: s.segments.map((g) => ({ ...g, actions: [...g.actions] })),
     current: s.current,
+    frontier: [...s.frontier],
     choices: [...s.choices],
     messages: [...s.messages],
     assumptions: [...s.assumptions],
@@ -280,27 +291,31 @@ function qualify(f: Frame, node: string): string {
   return f.prefix ? `${f.prefix}:${node}` : node;
 }
 
-/** Moves to `target`, closing selector/parallel blocks whose continuation it is. */
+/** Moves to `target`, closing the selector/parallel blocks whose continuation it is. */
 function goTo(s: State, target: NodeId): void {
-  const block = s.blocks[s.blocks.length - 1];
-  if (block && block.frameDepth === s.frames.length && target === block.node.next) {
+  for (;;) {
+    const block = s.blocks[s.blocks.length - 1];
+    if (!block || block.frameDepth !== s.frames.length || target !== block.node.next) break;
     if (block.kind === 'parallel') {
-      block.branchSegments.push(s.current);
+      block.collected.push(...s.frontier);
+      if (block.nextBranch === 1) block.firstSegment = s.current;
       if (block.nextBranch < block.node.branches.length) {
-        s.current = newSegment(s, [block.segmentBefore], block.qualified);
+        s.current = newSegment(s, block.qualified);
+        s.frontier = [...block.frontierBefore];
         s.at = block.node.branches[block.nextBranch++]!;
         return;
       }
-      // All branches done: the continuation waits for every branch (synchronisation, §4.5.5).
-      s.blocks.pop();
-      s.current = newSegment(s, [...new Set(block.branchSegments)]);
-    } else s.blocks.pop();
+      // All branches done: the join waits for every branch (synchronisation, §4.5.5).
+      s.current = block.firstSegment;
+      s.frontier = [...new Set(block.collected)];
+    }
+    s.blocks.pop();
   }
   s.at = target;
 }
 
-function newSegment(s: State, after: number[], parallelGroup?: string): number {
-  s.segments.push({ actions: [], after, ...(parallelGroup ? { parallelGroup } : {}) });
+function newSegment(s: State, parallelGroup?: string): number {
+  s.segments.push({ actions: [], ...(parallelGroup ? { parallelGroup } : {}) });
   return s.segments.length - 1;
 }
 
@@ -346,7 +361,7 @@ function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS): 'continue'
       return abort('exception', text);
     }
     case 'turnover':
-      if (s.segments[s.current]!.actions.length) s.current = newSegment(s, [s.current]);
+      if (s.segments[s.current]!.actions.length) s.current = newSegment(s);
       goTo(s, node.next);
       return 'continue';
     case 'interaction':
@@ -435,14 +450,12 @@ function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS): 'continue'
       return node.branches.map((b, branch) => {
         const c = clone(s);
         c.choices.push({ node: q, kind: 'selector', branch, label: `branch ${branch + 1} of ${q}` });
-        c.blocks.push({ kind: 'selector', frameDepth: c.frames.length, node, qualified: q, nextBranch: 1, branchSegments: [], segmentBefore: c.current });
+        c.blocks.push({ kind: 'selector', frameDepth: c.frames.length, node, qualified: q, nextBranch: 1, frontierBefore: [], firstSegment: c.current, collected: [] });
         c.at = b;
         return c;
       });
     case 'parallel': {
-      const before = s.current;
-      s.blocks.push({ kind: 'parallel', frameDepth: s.frames.length, node, qualified: q, nextBranch: 1, branchSegments: [], segmentBefore: before });
-      s.current = newSegment(s, [before], q);
+      s.blocks.push({ kind: 'parallel', frameDepth: s.frames.length, node, qualified: q, nextBranch: 1, frontierBefore: [...s.frontier], firstSegment: s.current, collected: [] });
       s.at = node.branches[0]!;
       return 'continue';
     }
@@ -489,17 +502,22 @@ function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS): 'continue'
       const effect = spec.effect({ kb: s.kb, robot, location, inputs });
       if (!effect.ok) abort(effect.code, `${node.skill} at ${location}: ${effect.message}`);
       if (effect.ok) s.kb.applyChanges(effect.changes);
+      // A node run again (a loop) is a new action with its own key.
+      const runs = s.visits.get(q)!;
+      const key = runs > 1 ? `${q}#${runs}` : q;
       s.segments[s.current]!.actions.push({
-        key: q,
+        key,
         task: f.task.id,
         node: node.id,
         skill: node.skill,
         location,
         inputs,
         segment: s.current,
+        dependsOn: [...s.frontier],
         ...(node.retry !== undefined ? { retry: node.retry } : {}),
         ...(node.timeout !== undefined ? { timeout: node.timeout } : {}),
       });
+      s.frontier = [key];
       goTo(s, node.on['success']!);
       return 'continue';
     }
@@ -596,6 +614,7 @@ function makeEnv(s: State, f: Frame): ExprEnv {
     },
     isA: (id, concept) => s.kb.isA(id, concept),
     hasConcept: (concept) => s.kb.tbox.resolve(concept) !== undefined,
+    functions: taskFunctions(s.kb),
   };
 }
 
@@ -642,20 +661,10 @@ function parseCached(source: string): { ok: true; ast: Expr } | { ok: false; mes
 }
 
 function finish(s: State, index: number): ExecutionVariant {
-  // Renumber the non-empty segments 0..n-1 and remap the ordering constraints through empty ones.
+  // Renumber the non-empty segments 0..n-1; ordering lives on the actions, so empty ones just vanish.
   const keep = s.segments.map((g) => g.actions.length > 0);
   const newIndex = new Map<number, number>();
   s.segments.forEach((_, i) => keep[i] && newIndex.set(i, newIndex.size));
-  const predecessors = (i: number, seen = new Set<number>()): number[] => {
-    const out: number[] = [];
-    for (const p of s.segments[i]!.after) {
-      if (seen.has(p)) continue;
-      seen.add(p);
-      if (keep[p]) out.push(newIndex.get(p)!);
-      else out.push(...predecessors(p, seen));
-    }
-    return [...new Set(out)];
-  };
   const segments: RobotSegment[] = [];
   s.segments.forEach((g, i) => {
     if (!keep[i]) return;
@@ -665,7 +674,6 @@ function finish(s: State, index: number): ExecutionVariant {
       index: idx,
       actions,
       requirement: aggregate(actions.map((a): SimpleRequirement => simpleRequirement(a.skill, [a.location]))),
-      after: predecessors(i),
       ...(g.parallelGroup ? { parallelGroup: g.parallelGroup } : {}),
     });
   });

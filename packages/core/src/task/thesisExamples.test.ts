@@ -132,15 +132,16 @@ nodes:
   prepare:
     type: parallel
     branches: [fetch_ball, fetch_screw]
-    next: screw_together
+    next: hand_over
+  hand_over: { type: turnover, next: screw_together }
   fetch_ball: { type: robot, skill: grab, location: Storage, inputs: { object: '"ball"' }, next: to_paint }
   to_paint: { type: robot, skill: move, location: PaintStation, next: drop_ball }
   drop_ball: { type: robot, skill: place, location: PaintStation, inputs: { object: '"ball"' }, next: paint_ball }
-  paint_ball: { type: robot, skill: paint, location: PaintStation, inputs: { object: '"ball"', colour: '"red"' }, next: screw_together }
+  paint_ball: { type: robot, skill: paint, location: PaintStation, inputs: { object: '"ball"', colour: '"red"' }, next: hand_over }
   fetch_screw: { type: robot, skill: grab, location: Storage, inputs: { object: '"screw"' }, next: load_screw }
   load_screw: { type: robot, skill: store, location: Storage, inputs: { object: '"screw"' }, next: to_bench }
   to_bench: { type: robot, skill: move, location: bench, next: unload_screw }
-  unload_screw: { type: robot, skill: grab, location: bench, inputs: { object: '"screw"' }, next: screw_together }
+  unload_screw: { type: robot, skill: grab, location: bench, inputs: { object: '"screw"' }, next: hand_over }
   screw_together: { type: robot, skill: screw, location: bench, inputs: { object: '"screw"', to: '"workpiece"' }, next: done }
   done: { type: end }
 `,
@@ -157,8 +158,11 @@ nodes:
       '{(grab, {Storage, bench}), (move, {bench}), (store, {Storage})}',
       '{(screw, {bench})}',
     ]);
-    expect(v.segments.map((s) => s.after)).toEqual([[], [], [0, 1]]);
-    expect(v.segments[0]!.parallelGroup).toBe('prepare');
+    // Both branches start at once; the screwing waits for both (the join).
+    const deps = Object.fromEntries(v.actions.map((a) => [a.key, a.dependsOn]));
+    expect(deps['fetch_ball']).toEqual([]);
+    expect(deps['fetch_screw']).toEqual([]);
+    expect(deps['screw_together']).toEqual(['paint_ball', 'unload_screw']);
     expect(v.segments[1]!.parallelGroup).toBe('prepare');
     expect(v.finalKb.getProperty('ball', 'colour')).toBe('red');
     expect(v.finalKb.getProperty('screw', 'attached_to')).toBe('workpiece');

@@ -1,5 +1,6 @@
 import { capabilitySpec } from '../capabilities.ts';
-import { freeVariables, inferType, parse, parseTemplate, referencedConcepts, type Expr, type ExprType } from '../expr/index.ts';
+import { freeVariables, inferType, parse, parseTemplate, referencedConcepts, referencedFunctions, type Expr, type ExprType } from '../expr/index.ts';
+import { TASK_FUNCTION_NAMES, TASK_FUNCTION_TYPES } from './functions.ts';
 import type { CoreIssue } from '../issues.ts';
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { suggest } from '../model/loadKnowledgeBase.ts';
@@ -108,7 +109,7 @@ export function validateTask(id: string, library: TaskLibrary, kb: KnowledgeBase
     for (const s of n.steps) {
       if (s.op === 'set' && !varTypes.has(s.variable)) {
         const ast = parse(s.value);
-        if (ast.ok) varTypes.set(s.variable, inferType(ast.ast, varTypes).type);
+        if (ast.ok) varTypes.set(s.variable, inferType(ast.ast, varTypes, { functionTypes: TASK_FUNCTION_TYPES }).type);
       }
     }
   }
@@ -125,7 +126,10 @@ export function validateTask(id: string, library: TaskLibrary, kb: KnowledgeBase
     for (const c of referencedConcepts(r.ast)) {
       if (kb.tbox.resolve(c) === undefined) report(node.id, 'unknown_concept', `'${source}' refers to unknown concept '${c}'${suggest(c, [...kb.tbox.getConcepts()].map((x) => x.id))}`, field);
     }
-    const inferred = inferType(r.ast, varTypes);
+    for (const fn of referencedFunctions(r.ast)) {
+      if (!(TASK_FUNCTION_NAMES as readonly string[]).includes(fn)) report(node.id, 'unknown_function', `'${source}' calls unknown function '${fn}' (available: ${TASK_FUNCTION_NAMES.join(', ')})`, field);
+    }
+    const inferred = inferType(r.ast, varTypes, { functionTypes: TASK_FUNCTION_TYPES });
     for (const i of inferred.issues) report(node.id, 'type_mismatch', `${i.message} in '${source}'`, field);
     // An object input may name a fixed instance by its id, as a string literal.
     if ((expected === 'instance' || expected === 'location') && inferred.type === 'string') {
