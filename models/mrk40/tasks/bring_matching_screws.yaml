@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schema/task.schema.json
 id: bring_matching_screws
 description: >-
   Bring screws that fit the workpiece at hand (thesis §7.3.1, Fig. 76, and §7.5 step 3): the thread must match the

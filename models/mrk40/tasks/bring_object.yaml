@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schema/task.schema.json
 id: bring_object
 description: >-
   Bring an object from the storage to the worker's workplace (thesis Fig. 89). The few nodes around the move catch what

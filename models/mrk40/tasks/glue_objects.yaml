@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schema/task.schema.json
 id: glue_objects
 description: >-
   Glue a part to the current workpiece (thesis §7.5 step 5). Part and workpiece travel to a gluing station G at the same

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schema/task.schema.json
 id: inspect_object
 description: >-
   Inspect an object, e.g. a gold finish for scratches (thesis Fig. 86). The object is taken to any location B where a

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schema/task.schema.json
 id: move_object
 description: >-
   Move an object to a target location (thesis Fig. 87). Either one robot does everything (way 1), or several cooperate:

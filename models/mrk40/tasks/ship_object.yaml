@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schema/task.schema.json
 id: ship_object
 description: >-
   Send a finished wristwatch to the shipping area (thesis Fig. 88); a gold finish is inspected for scratches first, and

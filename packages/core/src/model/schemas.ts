@@ -1,4 +1,5 @@
 import { z } from 'zod';
+import { taskFileSchema } from '../task/schema.ts';
 
 /**
  * The shape of every model file, as zod schemas: the loader validates against them, and
@@ -83,6 +84,7 @@ export const MODEL_FILE_SCHEMAS = {
   instances: instancesFileSchema,
   locations: locationsFileSchema,
   robots: robotsFileSchema,
+  task: taskFileSchema,
 } as const;
 
 /** JSON Schema of a model file, for editors (`# yaml-language-server: $schema=…`). */

@@ -132,8 +132,11 @@ function fromFile(id: string, n: TaskFileNode): TaskNode {
 export function saveTaskFile(task: TaskDefinition): string {
   const nodes: Record<string, unknown> = {};
   for (const n of task.nodes) nodes[n.id] = toFile(n);
-  return dumpYaml({ id: task.id, ...(task.description !== undefined ? { description: task.description } : {}), nodes });
+  return TASK_FILE_HEADER + dumpYaml({ id: task.id, ...(task.description !== undefined ? { description: task.description } : {}), nodes });
 }
+
+/** Lets editors with the YAML language server validate task files as they are typed. */
+export const TASK_FILE_HEADER = '# yaml-language-server: $schema=../../schema/task.schema.json\n';
 
 function toFile(n: TaskNode): Record<string, unknown> {
   const head: Record<string, unknown> = { type: n.type };

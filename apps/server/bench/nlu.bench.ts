@@ -1,0 +1,95 @@
+// NLU engine bench: training time, parse latency, held-out intent accuracy, entity F1 and
+// calibration of the embedded engine, each against the trivial nearest-neighbour (Jaccard) engine
+// measured in the same run. `nluBenchRows` takes any corpus and held-out list, so the scenarios'
+// own sets can be plugged in next to the robot-factory fixture.
+import { medianMs, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
+import { NearestNeighbourEngine } from '../src/nlu/baseline.ts';
+import { EmbeddedNluEngine } from '../src/nlu/embedded/index.ts';
+import type { NluEngine } from '../src/nlu/engine.ts';
+import { evaluateEngine, type HeldOutExample } from '../src/nlu/evaluate.ts';
+import type { TrainingCorpus } from '@skillflow/core';
+import { robotFactoryCorpora, robotFactoryHeldOut, robotFactoryOutOfScope } from '../src/nlu/test/robot-factory.fixture.ts';
+import { syntheticCorpus } from '../src/nlu/test/synthetic.fixture.ts';
+
+export interface NluBenchSet {
+  readonly name: string;
+  readonly corpora: readonly TrainingCorpus[];
+  /** In-scope held-out utterances (accuracy, entity F1). */
+  readonly heldOut: readonly HeldOutExample[];
+  /** Utterances that should be rejected (intent null); they count for ECE and rejection rate. */
+  readonly outOfScope?: readonly HeldOutExample[];
+}
+
+const ratio = (value: number, reference: number): number | undefined =>
+  Number.isFinite(value / reference) ? value / reference : undefined;
+
+function row(name: string, value: number, unit: string, reference?: { name: string; value: number }): BenchRow {
+  if (reference === undefined) return { name, value, unit };
+  const r = ratio(value, reference.value);
+  return r === undefined ? { name, value, unit, reference: reference.name } : { name, value, unit, reference: reference.name, ratio: r };
+}
+
+export async function nluBenchRows(
+  set: NluBenchSet,
+  makeEngine: () => NluEngine = () => new EmbeddedNluEngine(),
+  makeReference: () => NluEngine = () => new NearestNeighbourEngine(),
+): Promise<BenchRow[]> {
+  const engine = makeEngine();
+  const reference = makeReference();
+  const trainMs = await medianMs(() => makeEngine().train(set.corpora), 5, 1);
+  const refTrainMs = await medianMs(() => makeReference().train(set.corpora), 5, 1);
+  const all = [...set.heldOut, ...(set.outOfScope ?? [])];
+  const options = { extraLatencyPasses: 10 };
+  const inScope = await evaluateEngine(engine, set.corpora, set.heldOut, options);
+  const refInScope = await evaluateEngine(reference, set.corpora, set.heldOut, options);
+  const withRejects = await evaluateEngine(engine, set.corpora, all, { train: false });
+  const refName = `${reference.kind}`;
+  const rows: BenchRow[] = [
+    row(`${set.name}: train`, trainMs, 'ms', { name: `${refName} train`, value: refTrainMs }),
+    row(`${set.name}: parse p50`, inScope.latencyMs.p50, 'ms', { name: `${refName} parse p50`, value: refInScope.latencyMs.p50 }),
+    row(`${set.name}: parse p95`, inScope.latencyMs.p95, 'ms', { name: `${refName} parse p95`, value: refInScope.latencyMs.p95 }),
+    row(`${set.name}: held-out accuracy (n=${set.heldOut.length})`, inScope.accuracy, 'ratio', {
+      name: `${refName} accuracy`,
+      value: refInScope.accuracy,
+    }),
+  ];
+  for (const [lang, acc] of Object.entries(inScope.accuracyByLang)) {
+    rows.push(
+      row(`${set.name}: held-out accuracy ${lang}`, acc, 'ratio', {
+        name: `${refName} accuracy ${lang}`,
+        value: refInScope.accuracyByLang[lang] ?? NaN,
+      }),
+    );
+  }
+  rows.push(
+    row(`${set.name}: entity F1`, inScope.entities.f1, 'ratio'),
+    row(`${set.name}: entity precision`, inScope.entities.precision, 'ratio'),
+    row(`${set.name}: entity recall`, inScope.entities.recall, 'ratio'),
+    row(`${set.name}: ECE (held-out + out-of-scope, n=${all.length})`, withRejects.ece, 'ratio'),
+  );
+  if ((set.outOfScope ?? []).length > 0) {
+    const rejected = all.length * withRejects.accuracy - set.heldOut.length * inScope.accuracy;
+    rows.push(row(`${set.name}: out-of-scope rejected`, rejected / set.outOfScope!.length, 'ratio'));
+  }
+  return rows;
+}
+
+const suite: BenchSuite = {
+  name: 'NLU (embedded engine vs nearest-neighbour baseline)',
+  async run() {
+    const rows = await nluBenchRows({
+      name: 'robot-factory en+de',
+      corpora: robotFactoryCorpora,
+      heldOut: robotFactoryHeldOut,
+      outOfScope: robotFactoryOutOfScope,
+    });
+    // Training cost at scenario scale: ~20 intents × 200 examples, 100 entity values.
+    const large = [syntheticCorpus()];
+    const largeMs = await medianMs(() => new EmbeddedNluEngine().train(large), 3, 1);
+    const largeRefMs = await medianMs(() => new NearestNeighbourEngine().train(large), 3, 1);
+    rows.push(row('synthetic 20×200: train', largeMs, 'ms', { name: 'nearest-neighbour-jaccard train', value: largeRefMs }));
+    return rows;
+  },
+};
+
+export default suite;

@@ -1,0 +1,321 @@
+// Sentence → sparse feature vector for the intent classifier.
+//
+// Entity occurrences are first replaced by a placeholder token (`__object__`), so that the
+// classifier learns sentence shapes ("bring me the __object__") rather than the 100 object names.
+// Features, each group L2-normalised on its own so that the ~100 character n-grams of a sentence do
+// not drown its ~10 words:
+//   w:  word unigrams (NFKC lower case, plus the umlaut-folded spelling when it differs),
+//   b:  word bigrams over folded words, with sentence boundaries <s> … </s>,
+//   c:  character 3–5-grams of each folded word padded with '#' ("#brin", "inge#"), which carry
+//       German inflection (bringe/bring/bringen) and misspellings,
+//   #oov: the share of words the training corpus never contained (as NLP.js' "None" feature): it
+//       lets the out-of-scope class recognise unfamiliar input.
+// A word the corpus does not know is replaced, for the unigram and bigram features, by the nearest
+// known word within the entity matcher's edit budget ("brnig" → "bring"); its own character
+// n-grams stay. Placeholders cannot collide with user words: the tokeniser drops underscores.
+// Unknown features are dropped but still count in the group norms, so a sentence that is mostly
+// unknown yields a short vector and a low-confidence, near-prior prediction instead of letting one
+// accidentally known trigram speak for the whole sentence.
+import { allowedEdits, damerauLevenshtein } from './edit-distance.ts';
+import { hasDigit, type Token } from './normalise.ts';
+
+export interface ShapeToken {
+  /** Folded word, or the placeholder name for an entity occurrence. */
+  readonly folded: string;
+  /** NFKC lower-case word (equals `folded` for placeholders). */
+  readonly norm: string;
+  readonly placeholder: boolean;
+}
+
+export interface SparseVector {
+  /** Ascending feature indices. */
+  readonly indices: Int32Array;
+  readonly values: Float64Array;
+}
+
+export interface SpanLike {
+  readonly entity: string;
+  readonly start: number;
+  readonly end: number;
+}
+
+export function placeholderFor(entity: string): string {
+  return `__${entity.toLowerCase()}__`;
+}
+
+/** Replaces the tokens overlapping each span by one placeholder token per span. */
+export function toShape(tokens: readonly Token[], spans: readonly SpanLike[]): ShapeToken[] {
+  const sorted = [...spans].sort((a, b) => a.start - b.start);
+  const shape: ShapeToken[] = [];
+  let s = 0;
+  let lastSpan: SpanLike | undefined;
+  for (const t of tokens) {
+    while (s < sorted.length && sorted[s]!.end <= t.start) s++;
+    const span = sorted[s];
+    if (span !== undefined && span.start < t.end && span.end > t.start) {
+      if (span !== lastSpan) {
+        const p = placeholderFor(span.entity);
+        shape.push({ folded: p, norm: p, placeholder: true });
+        lastSpan = span;
+      }
+      continue;
+    }
+    shape.push({ folded: t.folded, norm: t.norm, placeholder: false });
+  }
+  return shape;
+}
+
+export function shapeKey(shape: readonly ShapeToken[]): string {
+  return shape.map((t) => t.folded).join(' ');
+}
+
+const OOV_INDEX = 0;
+const WEIGHT = { word: 1, bigram: 0.8, char: 1, oov: 1 } as const;
+const MIN_N = 3;
+const MAX_N = 5;
+/** A correction found for a misspelt word counts half as unknown. */
+const CORRECTED_OOV = 0.5;
+const CORRECTION_CACHE_LIMIT = 10_000;
+const PAD = 35; // '#'
+const SPACE = 32;
+
+// Features are identified by a 32-bit FNV-1a hash of their name, computed straight from the
+// characters, so featurising builds no strings (it was the most expensive part of training). A
+// collision merely makes two rare features share a weight; names are recomputed for `explain`.
+const SEED = { word: 0x811c9dc5, bigram: 0x01000193, char: 0x050c5d1f } as const;
+
+function mix(h: number, code: number): number {
+  return Math.imul(h ^ code, 0x01000193) >>> 0;
+}
+
+function hashWord(seed: number, w: string): number {
+  let h = seed;
+  for (let i = 0; i < w.length; i++) h = mix(h, w.charCodeAt(i));
+  return h;
+}
+
+function hashBigram(a: string, b: string): number {
+  let h: number = SEED.bigram;
+  for (let i = 0; i < a.length; i++) h = mix(h, a.charCodeAt(i));
+  h = mix(h, SPACE);
+  for (let i = 0; i < b.length; i++) h = mix(h, b.charCodeAt(i));
+  return h;
+}
+
+/** Hashes of the character n-grams of "#word#". */
+function charNgrams(word: string, into: number[]): void {
+  const len = word.length + 2;
+  for (let n = MIN_N; n <= MAX_N; n++) {
+    for (let i = 0; i + n <= len; i++) {
+      let h: number = SEED.char;
+      for (let j = i; j < i + n; j++) h = mix(h, j === 0 || j === len - 1 ? PAD : word.charCodeAt(j - 1));
+      into.push(h);
+    }
+  }
+}
+
+/** One feature group of a sentence: distinct hashes with their counts, and the L2 norm. */
+interface Group {
+  readonly hashes: readonly number[];
+  readonly counts: readonly number[];
+  readonly norm: number;
+}
+
+interface RawFeatures {
+  readonly word: Group;
+  readonly bigram: Group;
+  readonly char: Group;
+  readonly oov: number;
+}
+
+function group(all: readonly number[]): Group {
+  const counts = new Map<number, number>();
+  for (const h of all) counts.set(h, (counts.get(h) ?? 0) + 1);
+  let sumSq = 0;
+  for (const c of counts.values()) sumSq += c * c;
+  return { hashes: [...counts.keys()], counts: [...counts.values()], norm: Math.sqrt(sumSq) };
+}
+
+/**
+ * Raw features of shapes without corrections, which do not depend on the vocabulary when every
+ * word is known. Training vectorises each sentence for every calibration fold and the final model;
+ * computing them once saves about half of the featurisation time.
+ */
+const plainFeatures = new WeakMap<readonly ShapeToken[], RawFeatures>();
+
+function plainRawFeatures(shape: readonly ShapeToken[]): RawFeatures {
+  let raw = plainFeatures.get(shape);
+  if (raw === undefined) plainFeatures.set(shape, (raw = rawFeatures(shape, (w) => w)));
+  return raw;
+}
+
+const BOS = '<s>';
+const EOS = '</s>';
+
+function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): RawFeatures {
+  const word: number[] = [];
+  const bigram: number[] = [];
+  const char: number[] = [];
+  let unknown = 0;
+  let words = 0;
+  let prev = BOS;
+  for (const t of shape) {
+    let effective = t.folded;
+    word.push(hashWord(SEED.word, t.folded));
+    if (!t.placeholder) {
+      words++;
+      if (t.norm !== t.folded) word.push(hashWord(SEED.word, t.norm));
+      charNgrams(t.folded, char);
+      const corrected = correct(t.folded);
+      if (corrected === undefined) {
+        unknown++;
+      } else if (corrected !== t.folded) {
+        // "brnig" → "bring": the known word joins the unigrams and takes its place in the bigrams.
+        unknown += CORRECTED_OOV;
+        word.push(hashWord(SEED.word, corrected));
+        effective = corrected;
+      }
+    }
+    bigram.push(hashBigram(prev, effective));
+    prev = effective;
+  }
+  bigram.push(hashBigram(prev, EOS));
+  return { word: group(word), bigram: group(bigram), char: group(char), oov: words === 0 ? 0 : unknown / words };
+}
+
+/** Human-readable names of a shape's features by hash, for `explain` (not used in training). */
+function featureNames(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): Map<number, string> {
+  const names = new Map<number, string>();
+  let prev = BOS;
+  for (const t of shape) {
+    let effective = t.folded;
+    names.set(hashWord(SEED.word, t.folded), 'w:' + t.folded);
+    if (!t.placeholder) {
+      names.set(hashWord(SEED.word, t.norm), 'w:' + t.norm);
+      const padded = `#${t.folded}#`;
+      const hashes: number[] = [];
+      charNgrams(t.folded, hashes);
+      let h = 0;
+      for (let n = MIN_N; n <= MAX_N; n++) {
+        for (let i = 0; i + n <= padded.length; i++) names.set(hashes[h++]!, 'c:' + padded.slice(i, i + n));
+      }
+      const corrected = correct(t.folded);
+      if (corrected !== undefined && corrected !== t.folded) {
+        names.set(hashWord(SEED.word, corrected), 'w:' + corrected);
+        effective = corrected;
+      }
+    }
+    names.set(hashBigram(prev, effective), `b:${prev} ${effective}`);
+    prev = effective;
+  }
+  names.set(hashBigram(prev, EOS), `b:${prev} ${EOS}`);
+  return names;
+}
+
+/**
+ * The vocabulary: feature hashes ↔ indices, plus the set of known words used for the `#oov`
+ * feature and for correcting misspelt words to their nearest known word.
+ */
+export class FeatureSpace {
+  private readonly index = new Map<number, number>();
+  /** Hash of each feature index (index 0, `#oov`, has none). */
+  private readonly hashes: number[] = [0];
+  private readonly words = new Set<string>();
+  /** Known words by first character: misspellings rarely hit the first letter (see entities.ts). */
+  private readonly wordsByInitial = new Map<string, string[]>();
+  private readonly corrections = new Map<string, string | undefined>();
+  private scratch = new Float64Array(0);
+
+  /** Registers every feature of the given (in-domain, real-language) sentences. */
+  static build(shapes: Iterable<readonly ShapeToken[]>): FeatureSpace {
+    const space = new FeatureSpace();
+    for (const shape of shapes) {
+      for (const t of shape) {
+        if (t.placeholder || space.words.has(t.folded)) continue;
+        space.words.add(t.folded);
+        const initial = t.folded[0]!;
+        let list = space.wordsByInitial.get(initial);
+        if (list === undefined) space.wordsByInitial.set(initial, (list = []));
+        list.push(t.folded);
+      }
+      const raw = plainRawFeatures(shape);
+      for (const g of [raw.word, raw.bigram, raw.char]) {
+        for (const h of g.hashes) {
+          if (!space.index.has(h)) {
+            space.index.set(h, space.hashes.length);
+            space.hashes.push(h);
+          }
+        }
+      }
+    }
+    return space;
+  }
+
+  get size(): number {
+    return this.hashes.length;
+  }
+
+  /** A readable name for each feature index of `x`, given the shape it was computed from. */
+  describe(shape: readonly ShapeToken[], x: SparseVector): string[] {
+    const names = featureNames(shape, (w) => this.correct(w));
+    return Array.from(x.indices, (i) => (i === OOV_INDEX ? '#oov' : (names.get(this.hashes[i]!) ?? `#${i}`)));
+  }
+
+  /** The word itself if known, else the nearest known word within the edit budget, else undefined. */
+  correct(folded: string): string | undefined {
+    if (this.words.has(folded)) return folded;
+    if (this.corrections.has(folded)) return this.corrections.get(folded);
+    let best: string | undefined;
+    if (folded.length >= 4 && !hasDigit(folded)) {
+      let bestDistance = Infinity;
+      for (const w of this.wordsByInitial.get(folded[0]!) ?? []) {
+        const max = allowedEdits(w.length);
+        if (max === 0 || hasDigit(w)) continue;
+        const d = damerauLevenshtein(folded, w, max);
+        if (d <= max && d < bestDistance) {
+          bestDistance = d;
+          best = w;
+        }
+      }
+    }
+    // Parse-time input is unbounded; keep the cache from growing without limit.
+    if (this.corrections.size >= CORRECTION_CACHE_LIMIT) this.corrections.clear();
+    this.corrections.set(folded, best);
+    return best;
+  }
+
+  vectorise(shape: readonly ShapeToken[]): SparseVector {
+    const allKnown = shape.every((t) => t.placeholder || this.words.has(t.folded));
+    const raw = allKnown ? plainRawFeatures(shape) : rawFeatures(shape, (w) => this.correct(w));
+    // Accumulate into a dense scratch row and remember which entries were touched: cheaper than
+    // a Map per sentence, and vectorise runs for every training sentence of every fold.
+    if (this.scratch.length < this.size) this.scratch = new Float64Array(this.size);
+    const acc = this.scratch;
+    const touched: number[] = [];
+    const add = (g: Group, weight: number): void => {
+      if (g.norm === 0) return;
+      // The norm runs over ALL features, known or not (see the file comment).
+      const scale = weight / g.norm;
+      for (let j = 0; j < g.hashes.length; j++) {
+        const i = this.index.get(g.hashes[j]!);
+        if (i === undefined) continue;
+        if (acc[i] === 0) touched.push(i);
+        acc[i] += g.counts[j]! * scale;
+      }
+    };
+    add(raw.word, WEIGHT.word);
+    add(raw.bigram, WEIGHT.bigram);
+    add(raw.char, WEIGHT.char);
+    if (raw.oov > 0) {
+      touched.push(OOV_INDEX);
+      acc[OOV_INDEX] = raw.oov * WEIGHT.oov;
+    }
+    const indices = Int32Array.from(touched).sort();
+    const values = new Float64Array(indices.length);
+    for (let k = 0; k < indices.length; k++) {
+      values[k] = acc[indices[k]!]!;
+      acc[indices[k]!] = 0;
+    }
+    return { indices, values };
+  }
+}

@@ -1,0 +1,1 @@
+export { EmbeddedNluEngine, type EmbeddedNluOptions, type FeatureContribution } from './engine.ts';
