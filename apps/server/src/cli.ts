@@ -4,6 +4,7 @@ import { join, resolve } from 'node:path';
 import { formatIssue, loadTaskFile, saveTaskFile } from '@skillflow/core';
 import { loadScenarioDir } from './scenario.ts';
 import { startServer } from './server.ts';
+import { planCommand } from './planCommand.ts';
 
 export const DEFAULT_MODELS = 'models/mrk40';
 export const DEFAULT_HOST = '127.0.0.1';
@@ -16,6 +17,8 @@ Commands:
   serve     [--models DIR] [--host H] [--port N]   start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
   validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
   fmt       --models DIR [--check]                 rewrite task files in canonical form (--check: only report)
+  plan      --models DIR --task T [--arg k=v]… [--at instance=location]… [--json] [--exhaustive] [--planner-cmd CMD]
+                                                   plan a task call: robots per step, costs, runners-up
   help                                             show this text
 `;
 
@@ -30,6 +33,8 @@ export async function main(argv: readonly string[]): Promise<number> {
         return validate(rest);
       case 'fmt':
         return fmt(rest);
+      case 'plan':
+        return await planCommand(rest);
       case undefined:
       case 'help':
       case '--help':

@@ -1,6 +1,6 @@
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
-import { loadKnowledgeBase, loadTaskLibrary, type CoreIssue, type KnowledgeBase, type KnowledgeBaseSources, type Result, type SourceFile, type TaskLibrary } from '@skillflow/core';
+import { DEFAULT_PLANNER_CONFIG, loadKnowledgeBase, loadPlannerConfig, loadTaskLibrary, type PlannerConfig, type CoreIssue, type KnowledgeBase, type KnowledgeBaseSources, type Result, type SourceFile, type TaskLibrary } from '@skillflow/core';
 
 /** The files of a scenario folder (`models/<scenario>/`) that hold its knowledge base. */
 export const KB_FILES = ['concepts', 'instances', 'locations', 'robots'] as const;
@@ -9,6 +9,7 @@ export interface Scenario {
   readonly dir: string;
   readonly kb: KnowledgeBase;
   readonly library: TaskLibrary;
+  readonly planner: PlannerConfig;
   /** Problems that do not block loading (e.g. a callable task without sentences). */
   readonly warnings: readonly CoreIssue[];
 }
@@ -40,9 +41,11 @@ export function loadScenarioDir(dir: string): Result<Scenario> {
     return { ok: false, issues: [...kb.issues, ...issues] };
   }
   const tasks = loadTaskLibrary(taskFiles, kb.value);
-  const errors = [...issues, ...tasks.issues.filter((i) => i.severity !== 'warning')];
-  if (errors.length) return { ok: false, issues: errors };
-  return { ok: true, value: { dir, kb: kb.value, library: tasks.library, warnings: tasks.issues.filter((i) => i.severity === 'warning') } };
+  const plannerFile = join(dir, 'planner.yaml');
+  const planner = existsSync(plannerFile) ? loadPlannerConfig({ path: displayPath(plannerFile), text: readFileSync(plannerFile, 'utf8') }) : { ok: true as const, value: DEFAULT_PLANNER_CONFIG };
+  const errors = [...issues, ...tasks.issues.filter((i) => i.severity !== 'warning'), ...(planner.ok ? [] : planner.issues)];
+  if (errors.length || !planner.ok) return { ok: false, issues: errors };
+  return { ok: true, value: { dir, kb: kb.value, library: tasks.library, planner: planner.value, warnings: tasks.issues.filter((i) => i.severity === 'warning') } };
 }
 
 /** Task files are `tasks/<id>.yaml`, read in name order so that messages are stable. */

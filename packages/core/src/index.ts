@@ -112,3 +112,15 @@ export type {
   SimulationOptions,
 } from './task/simulate.ts';
 export { simulateVariants, simulateAll, toValue, toProperty } from './task/simulate.ts';
+
+// Skill matching, assignment with costs, plans (§6.3).
+export type { ActionQuery, ActionAssessment, FeasibilityOracle } from './plan/feasibility.ts';
+export { assessFromModel, estimateSeconds, modelOracle, DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE } from './plan/feasibility.ts';
+export type { PlannerConfig } from './plan/config.ts';
+export { plannerConfigSchema, DEFAULT_PLANNER_CONFIG, loadPlannerConfig } from './plan/config.ts';
+export type { FleetRobot, CostBreakdown } from './plan/cost.ts';
+export { buildFleet, assignmentCost, actionSeconds } from './plan/cost.ts';
+export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchMethod, SearchInput } from './plan/search.ts';
+export { searchAssignments, compare as compareCandidates } from './plan/search.ts';
+export type { PlanStep, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
+export { planTask, planningProblem, planWithExternal, fleetOf } from './plan/plan.ts';

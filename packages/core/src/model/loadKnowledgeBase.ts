@@ -6,7 +6,8 @@ import { KnowledgeBase, type Instance, type Location, type Robot } from '../kb/k
 import { TBox, type Concept } from '../kb/tbox.ts';
 import type { PropertyValue } from '../kb/values.ts';
 import { skill, skillset, type Skill } from '../skills.ts';
-import { checkShape, conceptsFileSchema, instancesFileSchema, locationsFileSchema, robotsFileSchema } from './schemas.ts';
+import { checkShape } from './shape.ts';
+import { conceptsFileSchema, instancesFileSchema, locationsFileSchema, robotsFileSchema } from './schemas.ts';
 import { parseYaml, type ParsedYaml, type SourceFile } from './yamlSource.ts';
 import type { z } from 'zod';
 

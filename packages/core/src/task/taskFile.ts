@@ -1,6 +1,6 @@
 import { capability, taskId } from '../ids.ts';
 import type { CoreIssue } from '../issues.ts';
-import { checkShape } from '../model/schemas.ts';
+import { checkShape } from '../model/shape.ts';
 import { dumpYaml, parseYaml, type ParsedYaml, type SourceFile } from '../model/yamlSource.ts';
 import { nodeId, type ComputationStep, type Parameter, type TaskDefinition, type TaskNode } from './model.ts';
 import { taskFileSchema, type TaskFileNode } from './schema.ts';

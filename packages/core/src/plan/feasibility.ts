@@ -1,0 +1,83 @@
+import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import type { PropertyValue } from '../kb/values.ts';
+
+/** One concrete action a robot is asked about: "can you grab `EdelGold B-` at Storage?" */
+export interface ActionQuery {
+  readonly robot: string;
+  readonly skill: string;
+  /** Concrete location id. */
+  readonly location: string;
+  readonly inputs: Readonly<Record<string, PropertyValue>>;
+  /** Where the robot will come from, for travel estimates of `move`. */
+  readonly from?: string;
+}
+
+export interface ActionAssessment {
+  readonly feasible: boolean;
+  /** Why not, in words a worker or planner understands. */
+  readonly reason?: string;
+  /** The robot's own estimate of how long the action takes, in seconds. */
+  readonly durationS: number;
+}
+
+/**
+ * The robot services' answer to "can you do this, and how long will it take?" (thesis §6.3.1:
+ * gripping usually works only for objects the robot was trained on). Injected: the server
+ * implements it over MQTT; tests and `skillflow plan` use {@link assessFromModel}.
+ */
+export interface FeasibilityOracle {
+  assess(query: ActionQuery): Promise<ActionAssessment>;
+}
+
+/** Seconds an action takes when the robot model gives no estimate. */
+export const DEFAULT_ACTION_SECONDS = 10;
+/** Seconds per metre when a mobile robot gives no speed. */
+export const DEFAULT_SECONDS_PER_METRE = 1;
+
+/**
+ * The reference answer from scenario data, used by the simulated fleet and by offline planning:
+ * payload (`payload_kg` ≥ the object's `weight_kg`) for actions that carry or lift, the gripper
+ * (`gripper` must equal the object's `required_gripper`, e.g. textile for gold finishes), and
+ * durations from the robot's `durations` map (`move_per_m` for travel).
+ */
+export function assessFromModel(kb: KnowledgeBase, q: ActionQuery): ActionAssessment {
+  const durations = asRecord(kb.getProperty(q.robot, 'durations'));
+  const durationS = estimateSeconds(kb, q, durations);
+  const object = typeof q.inputs['object'] === 'string' ? (q.inputs['object'] as string) : undefined;
+  if (object && (q.skill === 'grab' || q.skill === 'store' || q.skill === 'magnetize' || q.skill === 'place')) {
+    const weight = kb.getProperty(object, 'weight_kg');
+    const payload = kb.getProperty(q.robot, 'payload_kg');
+    if (typeof weight === 'number' && typeof payload === 'number' && weight > payload) {
+      return { feasible: false, reason: `${object} weighs ${weight} kg, more than the ${payload} kg ${q.robot} can carry`, durationS };
+    }
+  }
+  if (object && q.skill === 'grab') {
+    const needed = kb.getProperty(object, 'required_gripper');
+    const gripper = kb.getProperty(q.robot, 'gripper');
+    if (typeof needed === 'string' && gripper !== needed) {
+      return { feasible: false, reason: `${object} may only be touched with a ${needed} gripper; ${q.robot} has ${typeof gripper === 'string' ? `a ${gripper} one` : 'none'}`, durationS };
+    }
+  }
+  return { feasible: true, durationS };
+}
+
+/** Seconds for one action by one robot: its own estimate, travel for moves. */
+export function estimateSeconds(kb: KnowledgeBase, q: ActionQuery, durations = asRecord(kb.getProperty(q.robot, 'durations'))): number {
+  if (q.skill === 'move') {
+    const from = q.from ?? kb.locationOf(q.robot);
+    const metres = from === undefined ? 0 : kb.distance(from, q.location);
+    const perMetre = typeof durations['move_per_m'] === 'number' ? durations['move_per_m'] : DEFAULT_SECONDS_PER_METRE;
+    return Number.isFinite(metres) ? metres * perMetre : 0;
+  }
+  const own = durations[q.skill];
+  return typeof own === 'number' ? own : DEFAULT_ACTION_SECONDS;
+}
+
+/** Wraps the model-based answer as an oracle (for tests and offline planning). */
+export function modelOracle(kb: KnowledgeBase): FeasibilityOracle {
+  return { assess: async (q) => assessFromModel(kb, q) };
+}
+
+function asRecord(v: PropertyValue | undefined): Record<string, PropertyValue> {
+  return v !== null && typeof v === 'object' && !Array.isArray(v) ? (v as Record<string, PropertyValue>) : {};
+}
