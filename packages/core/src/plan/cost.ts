@@ -63,19 +63,118 @@ export function actionSeconds(r: FleetRobot, skill: string): number {
   return r.durations[skill] ?? DEFAULT_ACTION_SECONDS;
 }
 
-/** Lower bound of a segment's work for a robot: its action durations without any travel. */
-export function segmentWorkLowerBound(r: FleetRobot, actions: readonly PlannedAction[], overheadS: number): number {
+/**
+ * Lower bound of what a segment adds to a robot's runtime, wherever the robot comes from: its
+ * actions' durations with the command overhead, plus the travel between the segment's own known
+ * locations (the way from A to B is driven whoever drives it; only the way to the first action
+ * depends on where the robot was before).
+ */
+export function segmentWorkLowerBound(kb: KnowledgeBase, r: FleetRobot, actions: readonly PlannedAction[], overheadS: number, location: (term: string) => string | undefined = (t) => (t.startsWith('$') ? undefined : t)): number {
   let s = 0;
-  for (const a of actions) s += overheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
+  let pos: string | undefined;
+  for (const a of actions) {
+    const at = location(a.location);
+    if ((a.skill === 'move' || r.mobile) && at !== undefined && pos !== undefined && at !== pos) {
+      const d = kb.distance(pos, at);
+      if (Number.isFinite(d)) s += d * r.secondsPerMetre;
+    }
+    s += overheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
+    if (at !== undefined) pos = at;
+    else if (a.skill === 'move') pos = undefined;
+  }
   return s;
 }
 
+interface RobotProgress {
+  readonly pos: string | undefined;
+  readonly runtime: number;
+  /** Location of the robot's first action (for the location term), once known. */
+  readonly first: string | undefined;
+  readonly started: boolean;
+}
+
 /**
- * The cost of an assignment (thesis §6.3.2): per robot, the runtime (queued work, travel and its
- * actions in order) times its robot cost (static part plus a small location term for the way to
- * its first action); summed over the robots used. `location(term)` resolves bound variables;
- * an unresolved (open) location adds no travel, which keeps partial costs a lower bound.
+ * The cost of an assignment (thesis §6.3.2), built up one robot segment at a time: per robot,
+ * the runtime (queued work, travel, and its actions in order, each with the command overhead) times
+ * its robot cost (static part plus a small location term for the way to its first action), summed
+ * over the robots used. `push` and `pop` let branch-and-bound extend and undo in O(segment).
+ * An open location (resolve gives undefined) adds no travel, so partial costs stay lower bounds:
+ * every term only grows as segments are added or locations become known.
  */
+export class CostAccumulator {
+  readonly #progress = new Map<string, RobotProgress>();
+  readonly #undo: { id: string; prev: RobotProgress | undefined; total: number }[] = [];
+  #total = 0;
+
+  constructor(
+    private readonly kb: KnowledgeBase,
+    private readonly config: PlannerConfig,
+    private readonly maxDistance: number,
+  ) {}
+
+  total(): number {
+    return this.#total;
+  }
+
+  push(r: FleetRobot, actions: readonly PlannedAction[], location: (term: string) => string | undefined): void {
+    const prev = this.#progress.get(r.id);
+    let pos = prev ? prev.pos : r.location;
+    let runtime = prev ? prev.runtime : r.queuedS;
+    let first = prev?.first;
+    let started = prev?.started ?? false;
+    for (const a of actions) {
+      const at = location(a.location);
+      if (!started) {
+        first = at;
+        started = true;
+      }
+      if ((a.skill === 'move' || r.mobile) && at !== undefined && pos !== undefined && at !== pos) {
+        const d = this.kb.distance(pos, at);
+        if (Number.isFinite(d)) runtime += d * r.secondsPerMetre;
+      }
+      runtime += this.config.actionOverheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
+      if (at !== undefined) pos = at;
+      else if (a.skill === 'move') pos = undefined;
+    }
+    const next: RobotProgress = { pos, runtime, first, started };
+    this.#undo.push({ id: r.id, prev, total: this.#total });
+    this.#progress.set(r.id, next);
+    this.#total += this.#contribution(r, next) - (prev ? this.#contribution(r, prev) : 0);
+  }
+
+  pop(): void {
+    const u = this.#undo.pop();
+    if (!u) return;
+    if (u.prev) this.#progress.set(u.id, u.prev);
+    else this.#progress.delete(u.id);
+    this.#total = u.total;
+  }
+
+  breakdown(robots: ReadonlyMap<string, FleetRobot>): { total: number; perRobot: CostBreakdown[] } {
+    const perRobot: CostBreakdown[] = [];
+    let total = 0;
+    for (const [id, p] of this.#progress) {
+      const r = robots.get(id)!;
+      const robotCost = this.#robotCost(r, p);
+      const cost = p.runtime * robotCost;
+      perRobot.push({ robot: id, runtimeS: p.runtime, robotCost, cost });
+      total += cost;
+    }
+    return { total, perRobot };
+  }
+
+  #robotCost(r: FleetRobot, p: RobotProgress): number {
+    const d = p.first !== undefined && r.location !== undefined && this.maxDistance > 0 ? this.kb.distance(r.location, p.first) : 0;
+    const term = Number.isFinite(d) ? Math.min(1, d / (this.maxDistance || 1)) : 1;
+    return r.staticCost + this.config.weights.location * term;
+  }
+
+  #contribution(r: FleetRobot, p: RobotProgress): number {
+    return p.runtime * this.#robotCost(r, p);
+  }
+}
+
+/** The exact cost of a complete assignment, computed afresh (the one both search methods use). */
 export function assignmentCost(
   kb: KnowledgeBase,
   config: PlannerConfig,
@@ -84,42 +183,15 @@ export function assignmentCost(
   location: (term: string) => string | undefined,
   maxDistance: number,
 ): { total: number; perRobot: CostBreakdown[] } {
-  const state = new Map<string, { r: FleetRobot; pos: string | undefined; runtime: number; first: string | undefined; firstKnown: boolean }>();
+  const acc = new CostAccumulator(kb, config, maxDistance);
+  const used = new Map<string, FleetRobot>();
   segments.forEach((actions, i) => {
     const r = robots[i];
     if (!r) return;
-    let st = state.get(r.id);
-    if (!st) {
-      st = { r, pos: r.location, runtime: r.queuedS, first: undefined, firstKnown: false };
-      state.set(r.id, st);
-    }
-    for (const a of actions) {
-      const at = location(a.location);
-      if (!st.firstKnown) {
-        st.first = at;
-        st.firstKnown = true;
-      }
-      if (a.skill === 'move' || (r.mobile && at !== undefined && st.pos !== undefined && at !== st.pos)) {
-        if (at !== undefined && st.pos !== undefined) {
-          const d = kb.distance(st.pos, at);
-          if (Number.isFinite(d)) st.runtime += d * r.secondsPerMetre;
-        }
-      }
-      st.runtime += config.actionOverheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
-      if (at !== undefined) st.pos = at;
-      else if (a.skill === 'move') st.pos = undefined;
-    }
+    used.set(r.id, r);
+    acc.push(r, actions, location);
   });
-  const perRobot: CostBreakdown[] = [];
-  let total = 0;
-  for (const st of state.values()) {
-    const travel = st.first !== undefined && st.r.location !== undefined && maxDistance > 0 ? Math.min(1, kb.distance(st.r.location, st.first) / maxDistance) : 0;
-    const robotCost = st.r.staticCost + config.weights.location * (Number.isFinite(travel) ? travel : 1);
-    const cost = st.runtime * robotCost;
-    perRobot.push({ robot: st.r.id, runtimeS: st.runtime, robotCost, cost });
-    total += cost;
-  }
-  return { total, perRobot };
+  return acc.breakdown(used);
 }
 
 export function maxFloorDistance(kb: KnowledgeBase): number {

@@ -1,9 +1,9 @@
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
-import { isLocationVariable, type LocationVariable } from '../ids.ts';
-import { collectionMatches, robotRequirementDomains, type LocationDomains } from '../matching.ts';
+import { isLocationVariable, type LocationId, type LocationVariable } from '../ids.ts';
+import { robotRequirementDomains, type LocationDomains } from '../matching.ts';
 import type { ExecutionVariant, PlannedAction } from '../task/simulate.ts';
 import type { PlannerConfig } from './config.ts';
-import { assignmentCost, maxFloorDistance, segmentWorkLowerBound, type CostBreakdown, type FleetRobot } from './cost.ts';
+import { assignmentCost, CostAccumulator, maxFloorDistance, segmentWorkLowerBound, type CostBreakdown, type FleetRobot } from './cost.ts';
 import type { ActionAssessment, FeasibilityOracle } from './feasibility.ts';
 
 /** A complete, checked way to do the task: a variant, a robot per robot segment, and locations for the open variables. */
@@ -29,6 +29,8 @@ export interface InfeasibleCandidate {
 export interface SearchStats {
   variants: number;
   variantsPruned: number;
+  /** Variants no robot collection of the fleet can satisfy (or whose every way is refused). */
+  variantsUnsatisfiable: number;
   /** Partial assignments (search nodes) expanded and cut off by the bound. */
   nodesExplored: number;
   nodesPruned: number;
@@ -42,7 +44,10 @@ export interface SearchStats {
 }
 
 export interface SearchResult {
-  /** Best first; the first is the plan, the others are the ranked runners-up. */
+  /**
+   * Best first; the first is the plan (exact), the others are ranked runners-up: distinct robot
+   * sets or bindings, the best the search evaluated (all of them for exhaustive search).
+   */
   readonly ranked: readonly Candidate[];
   /** Candidates that would have been good enough but a robot said no. */
   readonly infeasible: readonly InfeasibleCandidate[];
@@ -61,34 +66,49 @@ export interface SearchInput {
 
 /**
  * Exact search for the cheapest feasible assignment (thesis §6.3). Branch-and-bound assigns robots
- * to segments depth first, in robot-id order, and cuts a subtree when its lower bound — the exact
- * cost of the segments assigned so far plus, for each remaining segment, the cheapest robot's bare
- * work without travel or queue — cannot beat the K-th best feasible candidate found. Since every
- * term of the cost only grows as segments are added, the bound is admissible and the result equals
- * exhaustive enumeration, ties included (both order candidates by cost, then variant, robots and
- * binding; the depth-first order visits them in that order, so a tie never beats a found one).
+ * to segments depth first, cheapest-looking robot first, and cuts a subtree when its lower bound —
+ * the cost of the segments assigned so far plus, for each remaining segment, the cheapest robot's
+ * bare work without travel or queue — is above the K-th best feasible candidate found. Every term
+ * of the cost only grows as segments are added, so the bound is admissible, and the cut is strict,
+ * so the result equals exhaustive enumeration, ties included (both keep the K best under one total
+ * order: cost, then variant, robots and binding).
  * Robot services are asked about feasibility only for candidates that would enter the top K.
  */
 export async function searchAssignments(input: SearchInput, method: SearchMethod = 'branch-and-bound'): Promise<SearchResult> {
   const { kb, fleet, oracle, config } = input;
   const keep = config.runnersUp + 1;
   const maxDistance = maxFloorDistance(kb);
-  const stats: SearchStats = { variants: 0, variantsPruned: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 0, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, truncated: false };
+  const stats: SearchStats = { variants: 0, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 0, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, truncated: false };
   const ranked: Candidate[] = [];
   const infeasible: InfeasibleCandidate[] = [];
   const answers = new Map<string, Promise<ActionAssessment>>();
-  const kth = () => (ranked.length >= keep ? ranked[keep - 1]!.cost : Infinity);
+  const known = new Map<string, ActionAssessment>();
+  // The bound prunes against the best feasible candidate only: that keeps the optimum exact and
+  // the search small. Runners-up are the best distinct candidates the search met on its way —
+  // exhaustive search meets them all, branch-and-bound the ones worth a look.
+  const kth = () => (ranked.length ? ranked[0]!.cost : Infinity);
   const byId = new Map(fleet.map((r) => [r.id, r]));
 
-  const ask = (robot: string, a: PlannedAction, location: string): Promise<ActionAssessment> => {
-    const key = JSON.stringify([robot, a.skill, location, a.inputs]);
+  const inputKeys = new WeakMap<PlannedAction, string>();
+  const keyOf = (robot: string, a: PlannedAction, location: string) => {
+    let k = inputKeys.get(a);
+    if (k === undefined) inputKeys.set(a, (k = `${a.skill}\u0000${JSON.stringify(a.inputs)}`));
+    return `${robot}\u0000${location}\u0000${k}`;
+  };
+  /** Each (robot, action, place) is asked once; answers are kept for the rest of the search. */
+  const ask = async (robot: string, a: PlannedAction, location: string): Promise<ActionAssessment> => {
+    const key = keyOf(robot, a, location);
+    const done = known.get(key);
+    if (done) return done;
     let p = answers.get(key);
     if (!p) {
       stats.feasibilityQueries++;
       p = oracle.assess({ robot, skill: a.skill, location, inputs: a.inputs });
       answers.set(key, p);
     }
-    return p;
+    const answer = await p;
+    known.set(key, answer);
+    return answer;
   };
 
   const refusals = async (robot: string, actions: readonly PlannedAction[], resolve: (t: string) => string | undefined): Promise<string[]> => {
@@ -96,7 +116,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     for (const a of actions) {
       const location = resolve(a.location);
       if (location === undefined) continue;
-      const answer = await ask(robot, a, location);
+      const answer = known.get(keyOf(robot, a, location)) ?? (await ask(robot, a, location));
       if (!answer.feasible) out.push(`${robot}: ${a.skill}${typeof a.inputs['object'] === 'string' ? ` ${a.inputs['object']}` : ''} at ${location}: ${answer.reason ?? 'refused'}`);
     }
     return [...new Set(out)];
@@ -140,43 +160,68 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     stats.robotsDropped += fleet.length - useful.length;
     const excluded = variant.constraints.excluded;
 
-    if (method === 'exhaustive') {
-      const collection = useful.map((r) => ({ robot: r.robot.id, skillset: r.robot.skillset }));
-      for (const match of collectionMatches(collection, tr)) {
-        stats.nodesExplored++;
-        for (const binding of bindings(match.domains, excluded)) await consider(variant, match.assignment, binding);
-      }
+    const segs = variant.segments.map((s) => s.actions);
+    const bounded = method === 'branch-and-bound';
+    // Narrow the open variables before searching (arc consistency): a variable can only take a
+    // location that, for every segment using it, some robot can serve. `$location_G` of the glue
+    // task becomes YuMi's cell before any robot is tried, so travel to it counts from the start.
+    const start = propagate(useful, tr, excluded);
+    if (!start) {
+      stats.variantsUnsatisfiable++;
       continue;
     }
-
-    // Per segment, the cheapest possible bare work of any robot that could do it at all.
-    const segs = variant.segments.map((s) => s.actions);
-    const minRest: number[] = new Array(tr.length + 1).fill(0);
-    for (let j = tr.length - 1; j >= 0; j--) {
-      let best = Infinity;
-      for (const r of useful) if (robotRequirementDomains(r.robot.skillset, tr[j]!) !== null) best = Math.min(best, r.staticCost * segmentWorkLowerBound(r, segs[j]!, config.actionOverheadS));
-      minRest[j] = minRest[j + 1]! + best;
+    const known = (t: string) => (isLocationVariable(t) ? singleton(start, t) : t);
+    // Per segment, the robots that can do it at all: the skills at the places (Definition 6) and no
+    // refusal of an action at a known place. Both methods enumerate the same; exhaustive search
+    // stops there, branch-and-bound also cuts by the bound. Robots that look cheapest for a segment
+    // come first, so good incumbents come early; the cut is strict (only subtrees that must cost
+    // more go), so the visiting order cannot change the result.
+    const order: FleetRobot[][] = [];
+    const minWork: number[] = [];
+    for (let j = 0; j < segs.length; j++) {
+      const capable: { r: FleetRobot; guess: number }[] = [];
+      for (const r of useful) {
+        if (robotRequirementDomains(r.robot.skillset, tr[j]!, new Map(), start) === null) continue;
+        const refused = await refusals(r.id, segs[j]!, known);
+        if (refused.length) {
+          stats.infeasible++;
+          if (infeasible.length < config.maxInfeasibleListed) infeasible.push({ variant: variant.index, assignment: [...new Array(j).fill('·'), r.id], binding: new Map(), cost: NaN, reasons: refused });
+          continue;
+        }
+        capable.push({ r, guess: r.staticCost * segmentWorkLowerBound(kb, r, segs[j]!, config.actionOverheadS, known) });
+      }
+      capable.sort((a, b) => a.guess - b.guess || (a.r.id < b.r.id ? -1 : 1));
+      order.push(capable.map((x) => x.r));
+      minWork.push(capable.length ? capable[0]!.guess : Infinity);
     }
-    if (!Number.isFinite(minRest[0]!) || minRest[0]! - 1e-9 >= kth()) {
+    // The cheapest bare work any capable robot needs for the segments from j on.
+    const minRest: number[] = new Array(tr.length + 1).fill(0);
+    for (let k = tr.length - 1; k >= 0; k--) minRest[k] = minRest[k + 1]! + minWork[k]!;
+    if (!Number.isFinite(minRest[0]!)) {
+      stats.variantsUnsatisfiable++;
+      continue;
+    }
+    if (bounded && minRest[0]! - 1e-9 > kth()) {
       stats.variantsPruned++;
       continue;
     }
     const assignment: string[] = [];
-    const robotsSoFar: FleetRobot[] = [];
+    const partial = new CostAccumulator(kb, config, maxDistance);
     const dfs = async (j: number, domains: LocationDomains): Promise<void> => {
       if (j === tr.length) {
         for (const binding of bindings(domains, excluded)) await consider(variant, [...assignment], binding);
         return;
       }
-      for (const r of useful) {
+      for (const r of order[j]!) {
         const next = robotRequirementDomains(r.robot.skillset, tr[j]!, new Map(), domains);
         if (next === null || emptiedByExclusion(next, excluded)) continue;
         stats.nodesExplored++;
-        robotsSoFar[j] = r;
         const resolve = (t: string) => (isLocationVariable(t) ? singleton(next, t) : t);
-        const partial = assignmentCost(kb, config, segs.slice(0, j + 1), robotsSoFar.slice(0, j + 1), resolve, maxDistance).total;
-        if (partial + minRest[j + 1]! - 1e-9 >= kth()) {
+        partial.push(r, segs[j]!, resolve);
+        const bound = partial.total() + minRest[j + 1]!;
+        if (bounded && bound - 1e-9 > kth()) {
           stats.nodesPruned++;
+          partial.pop();
           continue;
         }
         // A robot that refuses one of the segment's concrete actions refuses every completion.
@@ -185,17 +230,18 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
           stats.infeasible++;
           if (infeasible.length < config.maxInfeasibleListed) {
             const binding = new Map([...next].filter(([, d]) => d.size === 1).map(([v, d]) => [v, [...d][0]!] as const));
-            infeasible.push({ variant: variant.index, assignment: [...assignment.slice(0, j), r.id], binding, cost: partial + minRest[j + 1]!, reasons: refused });
+            infeasible.push({ variant: variant.index, assignment: [...assignment.slice(0, j), r.id], binding, cost: bound, reasons: refused });
           }
+          partial.pop();
           continue;
         }
         assignment[j] = r.id;
         await dfs(j + 1, next);
+        partial.pop();
       }
       assignment.length = j;
-      robotsSoFar.length = j;
     };
-    await dfs(0, new Map());
+    await dfs(0, start);
   }
   return { ranked, infeasible, stats };
 }
@@ -250,6 +296,42 @@ function* bindings(domains: LocationDomains, excluded: ReadonlyMap<LocationVaria
     while (k >= 0 && ++idx[k] === choices[k]!.length) idx[k--] = 0;
     if (k < 0) return;
   }
+}
+
+/** Domains of the open variables after arc consistency over the segments; null if one empties. */
+function propagate(robots: readonly FleetRobot[], tr: ExecutionVariant['requirement'], excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>): LocationDomains | null {
+  let domains = new Map<LocationVariable, ReadonlySet<LocationId>>();
+  for (let round = 0; round < 4; round++) {
+    let changed = false;
+    for (const rr of tr) {
+      const union = new Map<LocationVariable, Set<LocationId>>();
+      let anyRobot = false;
+      for (const r of robots) {
+        const d = robotRequirementDomains(r.robot.skillset, rr, new Map(), domains);
+        if (d === null) continue;
+        anyRobot = true;
+        for (const sr of rr) for (const t of sr.locations) {
+          if (!isLocationVariable(t)) continue;
+          const set = union.get(t) ?? new Set<LocationId>();
+          for (const l of d.get(t) ?? []) set.add(l);
+          union.set(t, set);
+        }
+      }
+      if (!anyRobot) return null;
+      for (const [v, set] of union) {
+        const ex = excluded.get(v);
+        const next = new Set([...set].filter((l) => !ex?.has(l)));
+        const prev = domains.get(v);
+        if (next.size === 0) return null;
+        if (!prev || prev.size !== next.size) {
+          domains = new Map(domains).set(v, next);
+          changed = true;
+        }
+      }
+    }
+    if (!changed) break;
+  }
+  return domains;
 }
 
 function emptiedByExclusion(domains: LocationDomains, excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>): boolean {
