@@ -1,0 +1,101 @@
+// Small text helpers shared by the corpus generator and both exporters. Pure functions only.
+
+/**
+ * The one normal form every sentence and surface form goes through before it enters a corpus:
+ * Unicode NFC (so `Gehäuse` typed with a combining diaeresis equals the precomposed one), control
+ * characters replaced by spaces (neither Rasa's one-line examples nor XML 1.0 can carry them), runs of
+ * whitespace collapsed to one space, and trimmed (Rasa strips examples anyway, NLU-NOTES §1.5).
+ */
+export function normalizeText(s: string): string {
+  return s.normalize('NFC').replace(/[\u0000-\u001F\u007F-\u009F\u2028\u2029]/g, ' ').replace(/\s+/g, ' ').trim();
+}
+
+/**
+ * Code-point offset of a UTF-16 index. Core's spans are JavaScript string indices; Rasa (Python) and
+ * most external tools count code points, which differ after an astral character (NLU-NOTES §1.5).
+ */
+export function codePointOffset(text: string, utf16Index: number): number {
+  return [...text.slice(0, utf16Index)].length;
+}
+
+/** UTF-16 index of a code-point offset (inverse of `codePointOffset`). */
+export function utf16Offset(text: string, codePoints: number): number {
+  return [...text].slice(0, codePoints).join('').length;
+}
+
+/** Python's `\w` under the `regex` module on str: letters, digits, marks, connector punctuation. */
+const W = '\\p{L}\\p{N}\\p{M}\\p{Pc}';
+
+/**
+ * The clean-up regex of Rasa 3.x's `WhitespaceTokenizer.tokenize` (rasa/nlu/tokenizers/
+ * whitespace_tokenizer.py), ported to a JavaScript Unicode regex. It removes punctuation at token
+ * edges before splitting on whitespace, which is why `EdelGold B-` becomes the tokens `EdelGold`, `B`.
+ */
+const RASA_WS_CLEANUP = new RegExp(
+  [
+    // not a word character if there is a space or the end of the string after it
+    `[^${W}#@&]+(?=\\s|$)`,
+    // there is a space or the beginning of the string before it, not followed by a number
+    `(\\s|^)[^${W}#@&]+(?=[^0-9\\s])`,
+    // not between numbers and not . @ & - # or URL characters
+    `(?<=[^0-9\\s])[^${W}._~:/?#\\[\\]()@!$&*+,;=-]+(?=[^0-9\\s])`,
+  ].join('|'),
+  'gu',
+);
+
+export interface Token {
+  readonly text: string;
+  /** UTF-16 offsets into the original text; `end` exclusive. */
+  readonly start: number;
+  readonly end: number;
+}
+
+/**
+ * Tokens as Rasa's WhitespaceTokenizer finds them (approximation of its Python `regex` behaviour;
+ * emoji removal is not ported). Used to warn about entity annotations that do not fall on token
+ * boundaries, which DIET reports as "misaligned entity annotation" and which truncates extracted
+ * values.
+ */
+export function rasaWhitespaceTokens(text: string): Token[] {
+  let words = text.replace(RASA_WS_CLEANUP, ' ').split(/\s+/).filter((w) => w.length > 0);
+  if (words.length === 0) words = [text];
+  const tokens: Token[] = [];
+  let offset = 0;
+  for (const word of words) {
+    const start = text.indexOf(word, offset);
+    if (start < 0) continue;
+    offset = start + word.length;
+    tokens.push({ text: word, start, end: offset });
+  }
+  return tokens;
+}
+
+/** The part of `surface` that Rasa's tokenizer keeps as whole tokens (`EdelGold B-` → `EdelGold B`). */
+export function rasaTokenAligned(surface: string): string {
+  const tokens = rasaWhitespaceTokens(surface);
+  if (tokens.length === 0) return surface;
+  return surface.slice(tokens[0]!.start, tokens[tokens.length - 1]!.end);
+}
+
+/** Lower-case word tokens for similarity measures (not Rasa's tokenizer: punctuation is dropped). */
+export function simpleTokens(text: string): string[] {
+  return text
+    .toLocaleLowerCase()
+    .split(/[^\p{L}\p{N}{}_]+/u)
+    .filter((t) => t.length > 0);
+}
+
+/** Levenshtein distance between two token sequences. */
+export function tokenEditDistance(a: readonly string[], b: readonly string[]): number {
+  const prev = Array.from({ length: b.length + 1 }, (_, j) => j);
+  for (let i = 1; i <= a.length; i++) {
+    let diag = prev[0]!;
+    prev[0] = i;
+    for (let j = 1; j <= b.length; j++) {
+      const up = prev[j]!;
+      prev[j] = Math.min(up + 1, prev[j - 1]! + 1, diag + (a[i - 1] === b[j - 1] ? 0 : 1));
+      diag = up;
+    }
+  }
+  return prev[b.length]!;
+}
