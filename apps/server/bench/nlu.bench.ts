@@ -10,6 +10,25 @@ import { evaluateEngine, type HeldOutExample } from '../src/nlu/evaluate.ts';
 import type { TrainingCorpus } from '@skillflow/core';
 import { robotFactoryCorpora, robotFactoryHeldOut, robotFactoryOutOfScope } from '../src/nlu/test/robot-factory.fixture.ts';
 import { syntheticCorpus } from '../src/nlu/test/synthetic.fixture.ts';
+import { readFileSync } from 'node:fs';
+import { buildCorpora, parseHeldOut } from '@skillflow/nlu-export';
+import { loadScenarioDir } from '../src/scenario.ts';
+
+/** The MRK4.0 corpus generated from its task models, and its held-out paraphrases (models/mrk40/nlu). */
+function mrk40Set(): NluBenchSet {
+  const dir = new URL('../../../models/mrk40/', import.meta.url).pathname;
+  const scenario = loadScenarioDir(dir);
+  if (!scenario.ok) throw new Error('models/mrk40 does not load');
+  const { utterances, problems } = parseHeldOut(readFileSync(`${dir}nlu/heldout.yaml`, 'utf8'));
+  if (problems.length) throw new Error(problems.join('\n'));
+  const examples = utterances as unknown as HeldOutExample[];
+  return {
+    name: 'mrk40 en+de',
+    corpora: buildCorpora(scenario.value.kb, scenario.value.library),
+    heldOut: examples.filter((u) => u.intent !== null),
+    outOfScope: examples.filter((u) => u.intent === null),
+  };
+}
 
 export interface NluBenchSet {
   readonly name: string;
@@ -77,12 +96,13 @@ export async function nluBenchRows(
 const suite: BenchSuite = {
   name: 'NLU (embedded engine vs nearest-neighbour baseline)',
   async run() {
-    const rows = await nluBenchRows({
+    const rows = await nluBenchRows(mrk40Set());
+    rows.push(...(await nluBenchRows({
       name: 'robot-factory en+de',
       corpora: robotFactoryCorpora,
       heldOut: robotFactoryHeldOut,
       outOfScope: robotFactoryOutOfScope,
-    });
+    })));
     // Training cost at scenario scale: ~20 intents × 200 examples, 100 entity values.
     const large = [syntheticCorpus()];
     const largeMs = await medianMs(() => new EmbeddedNluEngine().train(large), 3, 1);

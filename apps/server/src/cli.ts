@@ -5,6 +5,7 @@ import { formatIssue, loadTaskFile, saveTaskFile } from '@skillflow/core';
 import { loadScenarioDir } from './scenario.ts';
 import { startServer } from './server.ts';
 import { planCommand } from './planCommand.ts';
+import { exportCommand } from './exportCommand.ts';
 
 export const DEFAULT_MODELS = 'models/mrk40';
 export const DEFAULT_HOST = '127.0.0.1';
@@ -17,6 +18,7 @@ Commands:
   serve     [--models DIR] [--host H] [--port N]   start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
   validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
   fmt       --models DIR [--check]                 rewrite task files in canonical form (--check: only report)
+  export    rasa|mix --models DIR --out PATH       training data for Rasa 3.x or Cerence Mix (TRSX), validated
   plan      --models DIR --task T [--arg k=v]… [--at instance=location]… [--json] [--exhaustive] [--planner-cmd CMD]
                                                    plan a task call: robots per step, costs, runners-up
   help                                             show this text
@@ -35,6 +37,8 @@ export async function main(argv: readonly string[]): Promise<number> {
         return fmt(rest);
       case 'plan':
         return await planCommand(rest);
+      case 'export':
+        return exportCommand(rest);
       case undefined:
       case 'help':
       case '--help':

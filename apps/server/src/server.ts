@@ -3,6 +3,8 @@ import type { AddressInfo } from 'node:net';
 import type { CoreIssue, Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { loadScenarioDir } from './scenario.ts';
+import { buildCorpora } from '@skillflow/nlu-export';
+import { EmbeddedNluEngine } from './nlu/embedded/index.ts';
 
 export interface ServerOptions {
   readonly modelsDir: string;
@@ -21,7 +23,11 @@ export interface RunningServer {
 export async function startServer(options: ServerOptions): Promise<Result<RunningServer>> {
   const scenario = loadScenarioDir(options.modelsDir);
   if (!scenario.ok) return scenario;
-  const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb });
+  // The embedded NLU engine learns the scenario's corpus before the server answers (well under a
+  // second for the bundled scenarios).
+  const nlu = new EmbeddedNluEngine();
+  await nlu.train(buildCorpora(scenario.value.kb, scenario.value.library));
+  const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu });
   const http: Server = createServer(app);
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>

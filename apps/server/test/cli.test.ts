@@ -90,3 +90,21 @@ describe('skillflow serve', () => {
     expect(r.stderr).toContain('port already in use');
   });
 });
+
+describe('skillflow export', () => {
+  it('writes Rasa and Mix training data for models/mrk40 that pass their validators', async () => {
+    const out = mkdtempSync(join(tmpdir(), 'skillflow-export-'));
+    const rasa = await runCli(['export', 'rasa', '--models', 'models/mrk40', '--out', join(out, 'rasa')]);
+    expect(rasa.code).toBe(0);
+    expect(rasa.stderr).not.toContain('invalid:');
+    expect(rasa.stdout.trim().split('\n').map((l) => l.slice(out.length + 1)).sort()).toEqual([
+      'rasa/de/config.yml', 'rasa/de/data/nlu.yml', 'rasa/de/domain.yml', 'rasa/en/config.yml', 'rasa/en/data/nlu.yml', 'rasa/en/domain.yml',
+    ]);
+    const mix = await runCli(['export', 'mix', '--models', 'models/mrk40', '--out', join(out, 'mix')]);
+    expect(mix.code).toBe(0);
+    expect(mix.stdout).toContain('mrk40.eng-USA.trsx');
+    expect(mix.stdout).toContain('mrk40.deu-DEU.trsx');
+    const bad = await runCli(['export', 'csv', '--out', out]);
+    expect(bad.code).toBe(2);
+  });
+});

@@ -1,5 +1,8 @@
 import express, { type NextFunction, type Request, type Response } from 'express';
-import type { KnowledgeBase } from '@skillflow/core';
+import { modelOracle, planTask, type KnowledgeBase, type PlannerConfig, type TaskLibrary } from '@skillflow/core';
+import { entryOf } from '@skillflow/core';
+import { exportNlu } from '../exportCommand.ts';
+import type { NluEngine } from '../nlu/engine.ts';
 import { renderHomePage } from './homePage.ts';
 
 /** An error a route raises on purpose; mapped to JSON in exactly one place (`errorHandler`). */
@@ -16,6 +19,15 @@ export class HttpError extends Error {
 export interface AppContext {
   readonly scenarioDir: string;
   readonly kb: KnowledgeBase;
+  readonly library: TaskLibrary;
+  readonly planner: PlannerConfig;
+  readonly nlu: NluEngine;
+}
+
+function body(req: Request): Record<string, unknown> {
+  const b: unknown = req.body;
+  if (b === null || typeof b !== 'object' || Array.isArray(b)) throw new HttpError(400, 'bad_request', 'expected a JSON object body');
+  return b as Record<string, unknown>;
 }
 
 export function createApp(ctx: AppContext): express.Express {
@@ -66,6 +78,39 @@ export function createApp(ctx: AppContext): express.Express {
 
   app.get('/api/locations', (_req, res) => {
     res.json([...ctx.kb.getLocations()]);
+  });
+
+  app.get('/api/tasks/library', (_req, res) => {
+    res.json(
+      ctx.library.tasks().map((t) => {
+        const entry = entryOf(t);
+        return { id: t.id, description: t.description ?? null, callable: entry?.callable ?? false, parameters: entry?.parameters ?? [], sentences: entry?.sentences ?? {} };
+      }),
+    );
+  });
+
+  // Plans a task call against the robots' models without running it (what `skillflow plan` does).
+  app.post('/api/plan', async (req, res) => {
+    const b = body(req);
+    if (typeof b['task'] !== 'string') throw new HttpError(400, 'bad_request', "'task' must be a task id");
+    const args = (b['args'] ?? {}) as Record<string, string | number>;
+    if (typeof args !== 'object' || Array.isArray(args)) throw new HttpError(400, 'bad_request', "'args' must be an object");
+    const result = await planTask({ kb: ctx.kb, library: ctx.library, oracle: modelOracle(ctx.kb), config: ctx.planner }, { task: b['task'], args });
+    if (result.ok) res.json(result.plan);
+    else res.status(422).json({ code: result.issue.code, message: result.issue.message, issue: result.issue });
+  });
+
+  app.get('/api/export/:format', (req, res) => {
+    const format = req.params['format'];
+    if (format !== 'rasa' && format !== 'mix') throw new HttpError(404, 'unknown_format', `no export format '${format}' (rasa, mix)`);
+    res.json(exportNlu(ctx.kb, ctx.library, format, ctx.scenarioDir.split(/[\\/]/).pop() ?? 'skillflow'));
+  });
+
+  app.post('/api/nlu/parse', async (req, res) => {
+    const b = body(req);
+    if (typeof b['text'] !== 'string' || b['text'].length > 2000) throw new HttpError(400, 'bad_request', "'text' must be a string of at most 2000 characters");
+    const lang = typeof b['lang'] === 'string' ? b['lang'] : 'en';
+    res.json(await ctx.nlu.parse(b['text'], lang));
   });
 
   app.use('/api', (req) => {

@@ -1,0 +1,57 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { startServe } from './helpers.ts';
+
+describe('HTTP API', () => {
+  let server: Awaited<ReturnType<typeof startServe>>;
+  beforeAll(async () => {
+    server = await startServe(['--models', 'models/mrk40']);
+  });
+  afterAll(async () => {
+    await server?.stop();
+  });
+  const post = (path: string, body: unknown) =>
+    fetch(server.url + path, { method: 'POST', headers: { 'content-type': 'application/json' }, body: typeof body === 'string' ? body : JSON.stringify(body) });
+
+  it('parses an utterance with the embedded NLU engine', async () => {
+    const res = await post('/api/nlu/parse', { text: 'please bring me the gold housing', lang: 'en' });
+    const parse = (await res.json()) as { intent: { name: string; confidence: number }; entities: { value: string; start: number; end: number }[] };
+    expect(parse.intent.name).toBe('bring_object');
+    expect(parse.intent.confidence).toBeGreaterThan(0.8);
+    expect(parse.entities).toEqual([expect.objectContaining({ value: 'EdelGold B-', start: 20, end: 32 })]);
+  });
+
+  it('plans a task call and explains refused arguments', async () => {
+    const ok = await post('/api/plan', { task: 'bring_object', args: { object: 'Precise Clock A3' } });
+    expect(ok.status).toBe(200);
+    const plan = (await ok.json()) as { steps: { location: string }[] };
+    expect(plan.steps.at(-1)!.location).toBe('Workplace');
+    const bad = await post('/api/plan', { task: 'bring_object', args: { object: 'Mars rover' } });
+    expect(bad.status).toBe(422);
+    expect(((await bad.json()) as { message: string }).message).toBe("I do not know any object called 'Mars rover'");
+  });
+
+  it('answers malformed bodies with 400 and a code, never a crash', async () => {
+    const res = await post('/api/plan', '{not json');
+    expect(res.status).toBe(400);
+    expect(((await res.json()) as { code: string }).code).toBe('bad_request');
+    const arr = await post('/api/nlu/parse', [1, 2]);
+    expect(arr.status).toBe(400);
+    const big = await post('/api/nlu/parse', { text: 'x'.repeat(5000) });
+    expect(big.status).toBe(400);
+    expect((await fetch(server.url + '/api/health')).status).toBe(200);
+  });
+
+  it('exports both NLU formats over HTTP', async () => {
+    const rasa = (await (await fetch(server.url + '/api/export/rasa')).json()) as { files: Record<string, string>; problems: string[] };
+    expect(Object.keys(rasa.files)).toContain('en/data/nlu.yml');
+    expect(rasa.problems).toEqual([]);
+    const mix = (await (await fetch(server.url + '/api/export/mix')).json()) as { files: Record<string, string>; problems: string[] };
+    expect(Object.keys(mix.files).sort()).toEqual(['mrk40.deu-DEU.trsx', 'mrk40.eng-USA.trsx']);
+    expect(mix.problems).toEqual([]);
+  });
+
+  it('lists the task library', async () => {
+    const tasks = (await (await fetch(server.url + '/api/tasks/library')).json()) as { id: string; callable: boolean }[];
+    expect(tasks.filter((t) => t.callable).map((t) => t.id).sort()).toEqual(['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object']);
+  });
+});
