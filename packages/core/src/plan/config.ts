@@ -35,6 +35,8 @@ export const plannerConfigSchema = z
     runnersUp: z.number().int().min(0).max(50).default(5),
     /** Execution variants considered at most (a safety net for huge task trees). */
     maxVariants: z.number().int().positive().default(100_000),
+    /** Search nodes expanded at most before the search stops and reports `truncated` (safety net). */
+    maxNodes: z.number().int().positive().default(50_000_000),
     /** Infeasible candidates listed in the plan output at most. */
     maxInfeasibleListed: z.number().int().min(0).default(20),
   })

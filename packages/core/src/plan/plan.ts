@@ -328,6 +328,6 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
   const resolve = (t: string) => (isLocationVariable(t) ? binding.get(t) : t);
   const { total, perRobot } = assignmentCost(ctx.kb, config, variant.segments.map((s) => s.actions), answer.assignment.map((id) => byId.get(id)), resolve, maxFloorDistance(ctx.kb));
   const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: total, perRobot };
-  const stats = { variants: built.variants.length, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 1, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, truncated: false };
+  const stats = { variants: built.variants.length, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 1, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
   return { ok: true, plan: assemblePlan(ctx, config, call, candidate, [], [], { ...stats, method: 'branch-and-bound', simulationProblems: 0 }, fleet) };
 }

@@ -40,6 +40,8 @@ export interface SearchStats {
   feasibilityQueries: number;
   /** Robots left out of a variant because they offer none of its skills (summed over variants). */
   robotsDropped: number;
+  /** Complete robot assignments over all variants (Π of capable robots per segment): what exhaustive search must visit. */
+  searchSpace: number;
   truncated: boolean;
 }
 
@@ -78,7 +80,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
   const { kb, fleet, oracle, config } = input;
   const keep = config.runnersUp + 1;
   const maxDistance = maxFloorDistance(kb);
-  const stats: SearchStats = { variants: 0, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 0, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, truncated: false };
+  const stats: SearchStats = { variants: 0, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 0, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
   const ranked: Candidate[] = [];
   const infeasible: InfeasibleCandidate[] = [];
   const answers = new Map<string, Promise<ActionAssessment>>();
@@ -122,6 +124,18 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     return [...new Set(out)];
   };
 
+  const refusalsKnown = (robot: string, actions: readonly PlannedAction[], resolve: (t: string) => string | undefined): string[] | undefined => {
+    let out: string[] | undefined;
+    for (const a of actions) {
+      const location = resolve(a.location);
+      if (location === undefined) continue;
+      const answer = known.get(keyOf(robot, a, location));
+      if (!answer) return undefined;
+      if (!answer.feasible) (out ??= []).push(`${robot}: ${a.skill}${typeof a.inputs['object'] === 'string' ? ` ${a.inputs['object']}` : ''} at ${location}: ${answer.reason ?? 'refused'}`);
+    }
+    return out ? [...new Set(out)] : [];
+  };
+
   /** Cost, then (only if it could enter the top K) feasibility; records the outcome. */
   const consider = async (variant: ExecutionVariant, assignment: readonly string[], binding: ReadonlyMap<LocationVariable, string>): Promise<void> => {
     stats.candidatesEvaluated++;
@@ -149,6 +163,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
   };
 
   for (const variant of input.variants) {
+    if (stats.truncated) break;
     if (stats.variants >= config.maxVariants) {
       stats.truncated = true;
       break;
@@ -194,6 +209,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
       order.push(capable.map((x) => x.r));
       minWork.push(capable.length ? capable[0]!.guess : Infinity);
     }
+    stats.searchSpace += order.reduce((p, list) => p * list.length, 1);
     // The cheapest bare work any capable robot needs for the segments from j on.
     const minRest: number[] = new Array(tr.length + 1).fill(0);
     for (let k = tr.length - 1; k >= 0; k--) minRest[k] = minRest[k + 1]! + minWork[k]!;
@@ -213,6 +229,10 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
         return;
       }
       for (const r of order[j]!) {
+        if (stats.nodesExplored >= config.maxNodes) {
+          stats.truncated = true;
+          return;
+        }
         const next = robotRequirementDomains(r.robot.skillset, tr[j]!, new Map(), domains);
         if (next === null || emptiedByExclusion(next, excluded)) continue;
         stats.nodesExplored++;
@@ -225,7 +245,8 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
           continue;
         }
         // A robot that refuses one of the segment's concrete actions refuses every completion.
-        const refused = await refusals(r.id, segs[j]!, resolve);
+        // Answers are usually known already; only a new question costs an await.
+        const refused = refusalsKnown(r.id, segs[j]!, resolve) ?? (await refusals(r.id, segs[j]!, resolve));
         if (refused.length) {
           stats.infeasible++;
           if (infeasible.length < config.maxInfeasibleListed) {
