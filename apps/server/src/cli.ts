@@ -6,19 +6,26 @@ import { loadScenarioDir } from './scenario.ts';
 import { startServer } from './server.ts';
 import { planCommand } from './planCommand.ts';
 import { exportCommand } from './exportCommand.ts';
+import { runSimRobotsCommand } from './fleet/simFleet.ts';
 
 export const DEFAULT_MODELS = 'models/mrk40';
 export const DEFAULT_HOST = '127.0.0.1';
 /** Fixed so the README's link works; change with --port. */
 export const DEFAULT_PORT = 8740;
+/** The standard MQTT port; robot services connect here unless --broker names another broker. */
+export const DEFAULT_MQTT_PORT = 1883;
 
 const USAGE = `Usage: skillflow <command> [options]
 
 Commands:
-  serve     [--models DIR] [--host H] [--port N]   start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
+  serve     [--models DIR] [--host H] [--port N] [--mqtt-port N | --broker URL]
+                                                   start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
+                                                   with an embedded MQTT broker on port ${DEFAULT_MQTT_PORT}, or use an external broker
   validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
   fmt       --models DIR [--check]                 rewrite task files in canonical form (--check: only report)
   export    rasa|mix --models DIR --out PATH       training data for Rasa 3.x or Cerence Mix (TRSX), validated
+  sim-robots --models DIR [--broker URL] [--speed N] [--robot ID]… [--fault robot:kind[:skill[:outcome]]]…
+                                                   one simulated VDA 5050 robot service per robot of the scenario
   plan      --models DIR --task T [--arg k=v]… [--at instance=location]… [--json] [--exhaustive] [--planner-cmd CMD]
                                                    plan a task call: robots per step, costs, runners-up
   help                                             show this text
@@ -39,6 +46,8 @@ export async function main(argv: readonly string[]): Promise<number> {
         return await planCommand(rest);
       case 'export':
         return exportCommand(rest);
+      case 'sim-robots':
+        return await runSimRobotsCommand(rest);
       case undefined:
       case 'help':
       case '--help':
@@ -115,20 +124,35 @@ function fmt(args: readonly string[]): number {
 async function serve(args: readonly string[]): Promise<number> {
   const { values } = parseArgs({
     args: [...args],
-    options: { models: { type: 'string' }, host: { type: 'string' }, port: { type: 'string' } },
+    options: { models: { type: 'string' }, host: { type: 'string' }, port: { type: 'string' }, 'mqtt-port': { type: 'string' }, broker: { type: 'string' } },
     strict: true,
   });
+  const mqttPort = values['mqtt-port'] === undefined ? DEFAULT_MQTT_PORT : Number(values['mqtt-port']);
+  if (!Number.isInteger(mqttPort) || mqttPort < 0 || mqttPort > 65535) {
+    process.stderr.write(`skillflow serve: --mqtt-port must be an integer 0–65535, got '${values['mqtt-port']}'\n`);
+    return 2;
+  }
+  if (values.broker !== undefined && !/^(mqtts?|wss?):\/\//.test(values.broker)) {
+    process.stderr.write(`skillflow serve: --broker must be an mqtt://, mqtts://, ws:// or wss:// URL, got '${values.broker}'\n`);
+    return 2;
+  }
   const port = values.port === undefined ? DEFAULT_PORT : Number(values.port);
   if (!Number.isInteger(port) || port < 0 || port > 65535) {
     process.stderr.write(`skillflow serve: --port must be an integer 0–65535, got '${values.port}'\n`);
     return 2;
   }
   const models = values.models ?? DEFAULT_MODELS;
-  const server = await startServer({ modelsDir: resolve(models), host: values.host ?? DEFAULT_HOST, port });
+  const server = await startServer({
+    modelsDir: resolve(models),
+    host: values.host ?? DEFAULT_HOST,
+    port,
+    mqtt: values.broker !== undefined ? { url: values.broker } : { port: mqttPort },
+  });
   if (!server.ok) {
     for (const issue of server.issues) process.stderr.write(`${formatIssue(issue)}\n`);
     return 1;
   }
+  process.stdout.write(`MQTT broker for robot services: ${server.value.brokerUrl}${server.value.embeddedBroker ? ' (embedded)' : ''}\n`);
   process.stdout.write(`Skillflow serving ${models} on ${server.value.url}\n`);
   await new Promise<void>((done) => {
     const stop = () => {

@@ -3,6 +3,7 @@ import type { AddressInfo } from 'node:net';
 import type { CoreIssue, Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { loadScenarioDir } from './scenario.ts';
+import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { buildCorpora } from '@skillflow/nlu-export';
 import { EmbeddedNluEngine } from './nlu/embedded/index.ts';
 
@@ -11,11 +12,19 @@ export interface ServerOptions {
   readonly host: string;
   /** 0 picks a free port (tests). */
   readonly port: number;
+  /**
+   * The MQTT broker robot services connect to: an embedded one on this port (default), or an
+   * external broker URL (Mosquitto, EMQX, HiveMQ …), in which case none is started here.
+   */
+  readonly mqtt: { readonly port: number } | { readonly url: string };
 }
 
 export interface RunningServer {
   readonly url: string;
   readonly port: number;
+  /** URL robot services use; embedded or external. */
+  readonly brokerUrl: string;
+  readonly embeddedBroker: boolean;
   close(): Promise<void>;
 }
 
@@ -36,6 +45,16 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     http.listen(options.port, options.host, () => done(null));
   });
   if (listening) return { ok: false, issues: [listening] };
+  let broker: EmbeddedBroker | undefined;
+  if ('port' in options.mqtt) {
+    try {
+      broker = await startEmbeddedBroker({ host: options.host, port: options.mqtt.port });
+    } catch (e) {
+      http.close();
+      const busy = (e as NodeJS.ErrnoException).code === 'EADDRINUSE';
+      return { ok: false, issues: [{ code: 'listen_failed', message: `cannot start the embedded MQTT broker on ${options.host}:${options.mqtt.port}: ${busy ? 'port already in use (another broker? use --mqtt-port or --broker URL)' : (e as Error).message}` }] };
+    }
+  }
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {
@@ -43,11 +62,15 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     value: {
       url: `http://${host}:${port}`,
       port,
-      close: () =>
-        new Promise<void>((done) => {
+      brokerUrl: broker ? broker.url : (options.mqtt as { url: string }).url,
+      embeddedBroker: broker !== undefined,
+      close: async () => {
+        await broker?.close();
+        await new Promise<void>((done) => {
           http.closeAllConnections();
           http.close(() => done());
-        }),
+        });
+      },
     },
   };
 }

@@ -3,6 +3,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { runCli, startServe } from './helpers.ts';
+import { connectMqtt } from '../src/mqtt/client.ts';
 
 describe('skillflow validate', () => {
   it('accepts the bundled MRK4.0 scenario', async () => {
@@ -56,6 +57,13 @@ describe('skillflow serve', () => {
     await server?.stop();
   });
 
+  it('starts an embedded MQTT broker that robot services can use', async () => {
+    const broker = /MQTT broker for robot services: (mqtt:\/\/\S+) \(embedded\)/.exec(server.output)?.[1];
+    expect(broker).toMatch(/^mqtt:\/\/127\.0\.0\.1:\d+$/);
+    const client = await connectMqtt(broker!, { clientId: 'cli-test' });
+    await client.endAsync();
+  });
+
   it('serves the start page with the fleet', async () => {
     const res = await fetch(server.url + '/');
     expect(res.status).toBe(200);
@@ -78,14 +86,14 @@ describe('skillflow serve', () => {
   it('refuses to start on a broken scenario and says why', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'skillflow-bad-'));
     writeFileSync(join(dir, 'concepts.yaml'), 'A: { parents: [B] }\nB: { parents: [A] }\n');
-    const r = await runCli(['serve', '--port', '0', '--models', dir]);
+    const r = await runCli(['serve', '--port', '0', '--mqtt-port', '0', '--models', dir]);
     expect(r.code).toBe(1);
     expect(r.stderr).toContain('inheritance cycle: A → B → A');
   });
 
   it('says so when the port is taken', async () => {
     const port = new URL(server.url).port;
-    const r = await runCli(['serve', '--port', port]);
+    const r = await runCli(['serve', '--port', port, '--mqtt-port', '0']);
     expect(r.code).toBe(1);
     expect(r.stderr).toContain('port already in use');
   });

@@ -30,9 +30,9 @@ export function runCli(args: readonly string[], timeoutMs = 20_000): Promise<Cli
 }
 
 /** Starts `skillflow serve` on a free port and resolves once it prints its URL. */
-export function startServe(args: readonly string[] = []): Promise<{ url: string; child: ChildProcess; stop(): Promise<void> }> {
+export function startServe(args: readonly string[] = []): Promise<{ url: string; output: string; child: ChildProcess; stop(): Promise<void> }> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', ...args], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', '--mqtt-port', '0', ...args], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     let err = '';
     const timer = setTimeout(() => {
@@ -47,6 +47,7 @@ export function startServe(args: readonly string[] = []): Promise<{ url: string;
         clearTimeout(timer);
         resolve({
           url: m[1]!,
+          output: out,
           child,
           stop: () =>
             new Promise<void>((done) => {
