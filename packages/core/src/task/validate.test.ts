@@ -214,3 +214,36 @@ ${entry('done', "    parameters:\n      object: { label: box, type: object, conc
     expect(initializeTask(lib, kb, { task: 'nope', args: {} })).toEqual({ ok: false, issues: [{ code: 'unknown_task', message: "there is no task 'nope'" }] });
   });
 });
+
+describe('computation steps', () => {
+  it('write sets a KB property on the simulation copy; find, set and increment feed later nodes', () => {
+    const lib = libraryOf(kb, {
+      label: `id: label
+nodes:
+${entry('work')}  work:
+    type: computation
+    steps:
+      - find: b
+        concepts: [Box]
+        nearest_to: location("bench")
+      - set: n
+        value: "count('Box')"
+      - increment: n
+        by: "2"
+      - write: checked_by
+        of: b
+        value: "'line ' + 'A'"
+    next: say
+  say: { type: interaction, say: "{b} checked, n = {n}", next: done }
+  done: { type: end }
+`,
+    });
+    const init = initializeTask(lib, kb, { task: 'label', args: {} });
+    if (!init.ok) throw new Error('init');
+    const { variants, problems } = simulateAll(lib, kb, init.value);
+    expect(problems).toEqual([]);
+    expect(variants[0]!.finalKb.getProperty('box', 'checked_by')).toBe('line A');
+    expect(kb.getProperty('box', 'checked_by')).toBeUndefined();
+    expect(variants[0]!.messages.map((m) => m.text)).toEqual(['box checked, n = 3']);
+  });
+});
