@@ -1,3 +1,4 @@
+import { editDistance } from '@skillflow/core';
 // Small text helpers shared by the corpus generator and both exporters. Pure functions only.
 
 /**
@@ -85,17 +86,7 @@ export function simpleTokens(text: string): string[] {
     .filter((t) => t.length > 0);
 }
 
-/** Levenshtein distance between two token sequences. */
+/** Levenshtein distance between two token sequences (core's, over tokens). */
 export function tokenEditDistance(a: readonly string[], b: readonly string[]): number {
-  const prev = Array.from({ length: b.length + 1 }, (_, j) => j);
-  for (let i = 1; i <= a.length; i++) {
-    let diag = prev[0]!;
-    prev[0] = i;
-    for (let j = 1; j <= b.length; j++) {
-      const up = prev[j]!;
-      prev[j] = Math.min(up + 1, prev[j - 1]! + 1, diag + (a[i - 1] === b[j - 1] ? 0 : 1));
-      diag = up;
-    }
-  }
-  return prev[b.length]!;
+  return editDistance(a, b);
 }

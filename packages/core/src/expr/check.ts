@@ -25,7 +25,8 @@ export interface InferResult {
   readonly issues: readonly ExprIssue[];
 }
 
-function children(e: Expr): readonly Expr[] {
+/** The direct sub-expressions of `e`, for generic walks over an expression. */
+export function childrenOf(e: Expr): readonly Expr[] {
   switch (e.kind) {
     case 'literal':
     case 'variable':
@@ -50,7 +51,7 @@ function* nodes(ast: Expr): Generator<Expr> {
   const stack: Expr[] = [ast];
   for (let e = stack.pop(); e !== undefined; e = stack.pop()) {
     yield e;
-    const c = children(e);
+    const c = childrenOf(e);
     for (let i = c.length - 1; i >= 0; i--) stack.push(c[i]!);
   }
 }

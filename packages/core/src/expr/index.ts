@@ -52,7 +52,7 @@ export type {
   ValueType,
 } from './evaluate.ts';
 
-export { freeVariables, inferType, referencedConcepts, referencedFunctions } from './check.ts';
+export { childrenOf, freeVariables, inferType, referencedConcepts, referencedFunctions } from './check.ts';
 export type { ExprType, InferOptions, InferResult, VariableTypes } from './check.ts';
 
 export { formatValue, parseTemplate, printTemplate, renderTemplate } from './template.ts';

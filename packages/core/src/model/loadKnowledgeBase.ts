@@ -6,6 +6,7 @@ import { KnowledgeBase, type Instance, type Location, type Robot } from '../kb/k
 import { TBox, type Concept } from '../kb/tbox.ts';
 import type { PropertyValue } from '../kb/values.ts';
 import { skill, skillset, type Skill } from '../skills.ts';
+import { editDistance } from '../editDistance.ts';
 import { checkShape } from './shape.ts';
 import { conceptsFileSchema, instancesFileSchema, locationsFileSchema, robotsFileSchema } from './schemas.ts';
 import { parseYaml, type ParsedYaml, type SourceFile } from './yamlSource.ts';
@@ -329,17 +330,4 @@ export function suggest(name: string, candidates: Iterable<string>): string {
   return best === undefined ? '' : ` (did you mean '${best}'?)`;
 }
 
-function editDistance(a: string, b: string): number {
-  const prev = Array.from({ length: b.length + 1 }, (_, i) => i);
-  for (let i = 1; i <= a.length; i++) {
-    let diag = prev[0]!;
-    prev[0] = i;
-    for (let j = 1; j <= b.length; j++) {
-      const tmp = prev[j]!;
-      prev[j] = Math.min(prev[j]! + 1, prev[j - 1]! + 1, diag + (a[i - 1] === b[j - 1] ? 0 : 1));
-      diag = tmp;
-    }
-  }
-  return prev[b.length]!;
-}
 

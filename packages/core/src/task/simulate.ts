@@ -1,4 +1,5 @@
 import {
+  childrenOf,
   evaluate,
   instanceRef,
   isRef,
@@ -578,25 +579,6 @@ function undecidedComparison(ast: Expr, env: ExprEnv, s: State): { variable: Loc
   return found;
 }
 
-function childrenOf(e: Expr): readonly Expr[] {
-  switch (e.kind) {
-    case 'binary':
-      return [e.left, e.right];
-    case 'unary':
-      return [e.operand];
-    case 'member':
-      return [e.object];
-    case 'call':
-      return e.args;
-    case 'list':
-      return e.items;
-    case 'is':
-      return [e.subject];
-    case 'literal':
-    case 'variable':
-      return [];
-  }
-}
 
 /** Open location variables appear in expressions as location references whose id is `$name`. */
 function makeEnv(s: State, f: Frame): ExprEnv {
