@@ -1,4 +1,6 @@
 import type { z } from 'zod';
+import type { CoreIssue } from '../issues.ts';
+import type { ParsedYaml } from './yamlSource.ts';
 
 /** Validates data against a schema; issues carry the data path, the caller adds file and line. */
 export function checkShape<T>(schema: z.ZodType<T>, data: unknown): { ok: true; value: T } | { ok: false; problems: { path: (string | number)[]; message: string }[] } {
@@ -27,4 +29,12 @@ function describeValue(v: unknown): string {
   if (Array.isArray(v)) return 'a list';
   if (typeof v === 'object') return 'a mapping';
   return `${typeof v} ${JSON.stringify(v)}`;
+}
+
+/** Shape problems as issues with file and line; `prefix` may name the thing (a node) per path. */
+export function shapeIssues(file: string, parsed: ParsedYaml, problems: readonly { path: (string | number)[]; message: string }[], prefix: (path: readonly (string | number)[]) => string = () => ''): CoreIssue[] {
+  return problems.map((p) => {
+    const line = parsed.lineOf(p.path);
+    return { code: 'invalid_shape', message: `${prefix(p.path)}${p.message}`, file, ...(line !== undefined ? { line } : {}), path: p.path, severity: 'error' as const };
+  });
 }

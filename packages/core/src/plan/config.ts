@@ -1,6 +1,6 @@
 import { z } from 'zod';
 import type { CoreIssue } from '../issues.ts';
-import { checkShape } from '../model/shape.ts';
+import { checkShape, shapeIssues } from '../model/shape.ts';
 import { parseYaml, type SourceFile } from '../model/yamlSource.ts';
 
 /**
@@ -54,10 +54,7 @@ export function loadPlannerConfig(file: SourceFile): { ok: true; value: PlannerC
   if (!shape.ok) {
     return {
       ok: false,
-      issues: shape.problems.map((p) => {
-        const line = parsed.parsed.lineOf(p.path);
-        return { code: 'invalid_shape', message: p.message, file: file.path, ...(line !== undefined ? { line } : {}), path: p.path, severity: 'error' as const };
-      }),
+      issues: shapeIssues(file.path, parsed.parsed, shape.problems),
     };
   }
   return { ok: true, value: shape.value as PlannerConfig };

@@ -1,6 +1,6 @@
 import { capability, taskId } from '../ids.ts';
 import type { CoreIssue } from '../issues.ts';
-import { checkShape } from '../model/shape.ts';
+import { checkShape, shapeIssues } from '../model/shape.ts';
 import { dumpYaml, parseYaml, type ParsedYaml, type SourceFile } from '../model/yamlSource.ts';
 import { nodeId, type ComputationStep, type Parameter, type TaskDefinition, type TaskNode } from './model.ts';
 import { taskFileSchema, type TaskFileNode } from './schema.ts';
@@ -21,18 +21,7 @@ export function loadTaskFile(file: SourceFile): { ok: true; value: LoadedTask } 
   if (!shape.ok) {
     return {
       ok: false,
-      issues: shape.problems.map((p) => {
-        const line = parsed.parsed.lineOf(p.path);
-        const nodeName = p.path[0] === 'nodes' && typeof p.path[1] === 'string' ? p.path[1] : undefined;
-        return {
-          code: 'invalid_shape',
-          file: file.path,
-          ...(line !== undefined ? { line } : {}),
-          path: p.path,
-          message: nodeName ? `node '${nodeName}': ${p.message}` : p.message,
-          severity: 'error' as const,
-        };
-      }),
+      issues: shapeIssues(file.path, parsed.parsed, shape.problems, (path) => (path[0] === 'nodes' && typeof path[1] === 'string' ? `node '${path[1]}': ` : '')),
     };
   }
   const data = shape.value;
