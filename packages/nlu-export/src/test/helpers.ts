@@ -1,14 +1,17 @@
 // Test-only helpers: the only place of this package that touches the file system.
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
 import { loadKnowledgeBase, loadTaskLibrary, type KnowledgeBase, type TaskLibrary } from '@skillflow/core';
 import { loadScenarioDir } from '../../../../apps/server/src/scenario.ts';
 
 export const REPO = fileURLToPath(new URL('../../../../', import.meta.url));
-/** shared/ lies beside the repository (work tree and CI clone alike); tests that need it skip without it. */
-export const SHARED = join(REPO, '..', 'shared');
-export const HAS_SHARED = existsSync(join(SHARED, 'formats', 'rasa', 'nlu.yml'));
+/**
+ * Real format files the tests check against: Rasa's own schemas (Apache-2.0) and two public Mix
+ * TRSX exports (MIT), vendored verbatim with their licences and sources in fixtures/formats, so
+ * the tests run on any clone.
+ */
+export const SHARED = fileURLToPath(new URL('./fixtures/', import.meta.url));
 
 export function readRepoFile(path: string): string {
   return readFileSync(join(REPO, path), 'utf8');

@@ -18,7 +18,7 @@ import {
   validateRasaDomain,
   validateRasaNlu,
 } from '../index.ts';
-import { fixture, HAS_SHARED, loadMrk40, readSharedFile, SPECIAL } from './helpers.ts';
+import { fixture, loadMrk40, readSharedFile, SPECIAL } from './helpers.ts';
 
 /** Everything Rasa would learn from an nlu.yml, compared with the corpus it came from. */
 function expectRoundTrip(nluYml: string, corpus: TrainingCorpus): void {
@@ -238,7 +238,7 @@ describe('the pykwalify port', () => {
   });
 });
 
-describe.skipIf(!HAS_SHARED)('Rasa schema data', () => {
+describe('Rasa schema data', () => {
   it('is a verbatim copy of shared/formats/rasa', () => {
     expect(NLU_SCHEMA_YAML).toBe(readSharedFile('formats/rasa/nlu.yml'));
     expect(RESPONSES_SCHEMA_YAML).toBe(readSharedFile('formats/rasa/responses.yml'));

@@ -2,7 +2,7 @@ import { XMLParser } from 'fast-xml-parser';
 import { describe, expect, it } from 'vitest';
 import { entryOf, type TrainingCorpus } from '@skillflow/core';
 import { buildCorpora, buildCorpusReport, examplePattern, exportTrsx, mixLocale, mixName, parseTrsx, trsxNames, trsxSamples, trsxSegments, validateTrsx } from '../index.ts';
-import { fixture, HAS_SHARED, loadMrk40, readSharedFile, SPECIAL } from './helpers.ts';
+import { fixture, loadMrk40, readSharedFile, SPECIAL } from './helpers.ts';
 
 /** fast-xml-parser's plain object form, independent of our own reader. */
 function plain(xml: string): Record<string, any> {
@@ -172,7 +172,7 @@ describe('validateTrsx', () => {
   });
 });
 
-describe.skipIf(!HAS_SHARED)('validateTrsx on real Mix exports', () => {
+describe('validateTrsx on real Mix exports', () => {
   for (const file of ['nuance-quickstart-travel-ivr-digital.en-US.trsx', 'nuance-quickstart-omnichannel-showcase.en-US.trsx']) {
     it(`accepts ${file} and reads its samples like Mix`, () => {
       const xml = readSharedFile(`formats/trsx/${file}`);
