@@ -32,11 +32,21 @@ export interface RunningServer {
 export async function startServer(options: ServerOptions): Promise<Result<RunningServer>> {
   const scenario = loadScenarioDir(options.modelsDir);
   if (!scenario.ok) return scenario;
+  let broker: EmbeddedBroker | undefined;
+  if ('port' in options.mqtt) {
+    try {
+      broker = await startEmbeddedBroker({ host: options.host, port: options.mqtt.port });
+    } catch (e) {
+      const busy = (e as NodeJS.ErrnoException).code === 'EADDRINUSE';
+      return { ok: false, issues: [{ code: 'listen_failed', message: `cannot start the embedded MQTT broker on ${options.host}:${options.mqtt.port}: ${busy ? 'port already in use (another broker? use --mqtt-port or --broker URL)' : (e as Error).message}` }] };
+    }
+  }
   // The embedded NLU engine learns the scenario's corpus before the server answers (well under a
   // second for the bundled scenarios).
   const nlu = new EmbeddedNluEngine();
   await nlu.train(buildCorpora(scenario.value.kb, scenario.value.library));
-  const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu });
+  const brokerUrl = broker ? broker.url : 'url' in options.mqtt ? options.mqtt.url : '';
+  const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl });
   const http: Server = createServer(app);
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>
@@ -44,16 +54,9 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     );
     http.listen(options.port, options.host, () => done(null));
   });
-  if (listening) return { ok: false, issues: [listening] };
-  let broker: EmbeddedBroker | undefined;
-  if ('port' in options.mqtt) {
-    try {
-      broker = await startEmbeddedBroker({ host: options.host, port: options.mqtt.port });
-    } catch (e) {
-      http.close();
-      const busy = (e as NodeJS.ErrnoException).code === 'EADDRINUSE';
-      return { ok: false, issues: [{ code: 'listen_failed', message: `cannot start the embedded MQTT broker on ${options.host}:${options.mqtt.port}: ${busy ? 'port already in use (another broker? use --mqtt-port or --broker URL)' : (e as Error).message}` }] };
-    }
+  if (listening) {
+    await broker?.close();
+    return { ok: false, issues: [listening] };
   }
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
@@ -62,7 +65,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     value: {
       url: `http://${host}:${port}`,
       port,
-      brokerUrl: broker ? broker.url : (options.mqtt as { url: string }).url,
+      brokerUrl,
       embeddedBroker: broker !== undefined,
       close: async () => {
         await broker?.close();

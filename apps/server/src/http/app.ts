@@ -22,6 +22,8 @@ export interface AppContext {
   readonly library: TaskLibrary;
   readonly planner: PlannerConfig;
   readonly nlu: NluEngine;
+  /** Where robot services connect (shown on the start page). */
+  readonly brokerUrl?: string;
 }
 
 function body(req: Request): Record<string, unknown> {
