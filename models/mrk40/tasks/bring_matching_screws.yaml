@@ -22,11 +22,48 @@ nodes:
         - hand me the appropriate screws
         - bring me the matching screws for {housing}
         - I need screws for the {housing} and the {clockwork}
+        - I need matching screws
+        - bring me screws that fit the {housing}
+        - get me the right screws for the {housing}
+        - which screws do I need for the {housing}
+        - fetch the screws for the {housing} and the {clockwork}
+        - I need screws to mount the {clockwork} in the {housing}
+        - bring screws for {housing} with {clockwork}
+        - give me fitting screws for the {housing}
+        - can you bring me suitable screws
+        - I need the right screws
+        - please bring the screws for this housing
+        - hand me screws for the {housing}
+        - get me screws that fit {housing} and {clockwork}
         - which screws fit the {housing}? bring them
+        - I'm out of screws for the {housing}
+        - screws for the {housing} please
+        - could you bring the correct screws for the {clockwork} and {housing}
+        - bring the matching screws
+        - I need screws to fasten the {clockwork} into the {housing}
+        - what screws fit the {housing} and the {clockwork}? bring me some
       de:
         - gib mir die passenden Schrauben
         - bring mir passende Schrauben für {housing}
         - ich brauche Schrauben für {housing} und {clockwork}
+        - ich brauche passende Schrauben
+        - bring mir die passenden Schrauben
+        - hol mir Schrauben für {housing}
+        - welche Schrauben passen zu {housing}
+        - welche Schrauben brauche ich für {housing} und {clockwork}
+        - bring mir Schrauben, die zu {housing} passen
+        - ich bräuchte die richtigen Schrauben für {housing}
+        - gib mir Schrauben für {housing} und {clockwork}
+        - kannst du mir passende Schrauben für {housing} bringen
+        - bringen Sie mir bitte die passenden Schrauben
+        - hol die richtigen Schrauben für {clockwork} und {housing}
+        - ich brauche Schrauben, um {clockwork} in {housing} zu befestigen
+        - mir fehlen Schrauben für {housing}
+        - Schrauben für {housing} bitte
+        - besorg mir passende Schrauben für {housing}
+        - könnten Sie mir die Schrauben für {housing} holen
+        - welche Schrauben passen, bring sie mir
+        - die passenden Schrauben für {housing} und {clockwork} bitte
     next: find_screw
   find_screw:
     type: computation

@@ -23,6 +23,28 @@ nodes:
         - fetch the {object}
         - supply me with a {object}
         - hand me the {object}
+        - could you bring me the {object} please
+        - would you fetch me the {object}
+        - get me the {object}
+        - bring the {object} over here
+        - bring the {object} to my workplace
+        - I'd like the {object}
+        - I would like to have the {object}
+        - can I have the {object}
+        - can you bring the {object} to my desk
+        - please get the {object} from the storage
+        - fetch the {object} from the warehouse for me
+        - the {object} please
+        - I'm missing the {object}
+        - I still need the {object} here
+        - pass me the {object}
+        - give me the {object}
+        - grab me a {object}
+        - I want the {object} at my station
+        - the {object} should be brought to me
+        - go get the {object}
+        - could I get a {object}
+        - please deliver the {object} to my workplace
       de:
         - bring mir {object}
         - bitte bring mir {object}
@@ -30,6 +52,29 @@ nodes:
         - hol mir {object}
         - kannst du mir {object} bringen
         - gib mir {object}
+        - bring mir bitte den {object}
+        - bringen Sie mir bitte {object}
+        - könnten Sie mir {object} bringen
+        - kannst du mir bitte die {object} holen
+        - hol mir mal das {object}
+        - holen Sie mir {object} aus dem Lager
+        - ich bräuchte {object}
+        - ich hätte gern {object}
+        - ich möchte {object} haben
+        - ich benötige {object} an meinem Arbeitsplatz
+        - mir fehlt noch {object}
+        - gib mir mal {object}
+        - geben Sie mir bitte {object}
+        - reich mir {object}
+        - besorg mir {object}
+        - würdest du mir {object} bringen
+        - "{object} bitte zu mir"
+        - bring {object} an meinen Arbeitsplatz
+        - ich brauche noch den {object} hier
+        - kann ich {object} haben
+        - bitte {object} aus dem Lager holen
+        - hast du {object} für mich
+        - liefere {object} an meinen Platz
     next: locate
   locate:
     type: computation

@@ -24,10 +24,46 @@ nodes:
         - glue a {part} to my current workpiece {workpiece}
         - please glue {part} onto {workpiece}
         - attach the {part} to the {workpiece} with glue
+        - glue {part} onto the {workpiece}
+        - stick the {part} onto the {workpiece}
+        - could you glue the {part} to the {workpiece}
+        - please attach the {part} to the {workpiece}
+        - fix the {part} to the {workpiece} with glue
+        - bond the {part} to the {workpiece}
+        - the {part} has to be glued onto the {workpiece}
+        - I want the {part} glued to the {workpiece}
+        - glue the {part} and the {workpiece} together
+        - put the {part} on the {workpiece} and glue it
+        - can you stick {part} on {workpiece}
+        - have the {part} glued onto the {workpiece}
+        - mount the {part} on the {workpiece} with adhesive
+        - use glue to attach the {part} to the {workpiece}
+        - the {workpiece} needs the {part} glued on
+        - please apply the {part} to the {workpiece} with glue
+        - let's glue the {part} on the {workpiece}
       de:
         - klebe {part} an {workpiece}
         - bitte klebe {part} auf {workpiece}
         - kleb {part} an {workpiece}
+        - kleb {part} auf {workpiece}
+        - klebe bitte {part} auf {workpiece}
+        - kleben Sie {part} auf {workpiece}
+        - kannst du {part} auf {workpiece} kleben
+        - könnten Sie {part} an {workpiece} kleben
+        - "{part} soll auf {workpiece} geklebt werden"
+        - "{part} muss an {workpiece} geklebt werden"
+        - ich möchte {part} auf {workpiece} kleben
+        - bitte {part} auf {workpiece} kleben
+        - verklebe {part} mit {workpiece}
+        - verkleb bitte {part} mit {workpiece}
+        - "{part} und {workpiece} zusammenkleben"
+        - kleb {part} und {workpiece} zusammen
+        - befestige {part} mit Kleber an {workpiece}
+        - klebe den {part} auf das {workpiece}
+        - "{part} auf {workpiece} aufkleben"
+        - kleb mir {part} an {workpiece} dran
+        - kannst du {workpiece} mit {part} verkleben
+        - würdest du {part} auf {workpiece} kleben
     next: remember
   remember:
     type: computation

@@ -20,11 +20,52 @@ nodes:
         - can you inspect {object}
         - have the {object} inspected
         - check whether the {object} is flawless
+        - check the {object}
+        - please inspect the {object}
+        - could you check {object} for scratches
+        - look at the {object} for defects
+        - examine the {object}
+        - have a look at the {object}
+        - is the {object} scratched
+        - does the {object} have any scratches
+        - check if the {object} is damaged
+        - run an inspection on the {object}
+        - I want the {object} checked
+        - the {object} needs to be inspected
+        - inspect {object} for scratches please
+        - can you have the {object} checked for defects
+        - take a look at the {object} and check it
+        - test the {object} for flaws
+        - make sure the {object} has no scratches
+        - quality check the {object}
+        - please do a quality check on {object}
+        - I think the {object} is scratched, can you check
       de:
         - prüfe {object}
         - bitte prüfe {object} auf Kratzer
         - kannst du {object} inspizieren
         - lass {object} prüfen
+        - prüf {object}
+        - überprüfe {object}
+        - bitte überprüf {object} auf Schäden
+        - inspiziere {object}
+        - kontrolliere {object}
+        - kontrollier bitte {object} auf Kratzer
+        - könnten Sie {object} prüfen
+        - prüfen Sie bitte {object}
+        - schau dir {object} mal an
+        - hat {object} Kratzer
+        - ist {object} zerkratzt
+        - ist {object} in Ordnung
+        - check mal {object}
+        - "{object} muss geprüft werden"
+        - "{object} soll auf Kratzer untersucht werden"
+        - untersuche {object} auf Fehler
+        - ich möchte {object} prüfen lassen
+        - bitte {object} auf Kratzer kontrollieren
+        - kannst du nachsehen ob {object} Kratzer hat
+        - mach eine Sichtprüfung von {object}
+        - lass bitte {object} inspizieren
     next: locate
   locate:
     type: computation

@@ -22,11 +22,52 @@ nodes:
         - send the {x} to the customer
         - ship the {x}
         - the {x} is ready for shipping
+        - ship {x} to the customer
+        - please get the {x} shipped
+        - could you ship the {x} now
+        - send {x} off
+        - send the {x} to shipping
+        - take the {x} to the shipping area
+        - bring the {x} to shipping
+        - the {x} is finished, send it out
+        - the {x} is done and can go out
+        - get the {x} ready for dispatch
+        - dispatch the {x}
+        - please dispatch the {x} to the customer
+        - move the {x} to the shipping station
+        - the {x} can be shipped
+        - "{x} is ready to ship"
+        - pack up the {x} and send it
+        - I'm done with the {x}, please ship it
+        - can you send off the {x}
+        - deliver the {x} to the customer
+        - the {x} goes to shipping now
+        - send out the finished {x}
       de:
         - schick {x} zum Versand
         - bitte bring {x} zum Versand
         - "{x} kann verschickt werden"
         - versende {x}
+        - verschicke {x}
+        - bitte verschick {x}
+        - schicken Sie {x} an den Kunden
+        - kannst du {x} an den Kunden versenden
+        - könnten Sie {x} bitte verschicken
+        - "{x} ist fertig und kann raus"
+        - "{x} ist versandbereit"
+        - "{x} ist fertig zum Versand"
+        - bring {x} in den Versand
+        - bringen Sie {x} bitte zur Versandstation
+        - "{x} soll verschickt werden"
+        - "{x} geht jetzt in den Versand"
+        - schick {x} an den Kunden
+        - ich bin mit {x} fertig, bitte versenden
+        - schick {x} raus
+        - liefere {x} an den Kunden aus
+        - bitte {x} zum Versand bringen
+        - versende bitte {x} an den Kunden
+        - kannst du {x} zum Versandbereich bringen
+        - "{x} kann jetzt raus zum Kunden"
     next: gold
   gold:
     type: if

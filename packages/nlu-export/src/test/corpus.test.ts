@@ -136,7 +136,12 @@ describe('buildCorpus on models/mrk40', () => {
     for (const n of Object.values(small.stats.examplesPerIntent)) expect(n).toBeGreaterThan(5);
     const large = buildCorpusReport(kb, library, 'en', { examplesPerIntent: 120 });
     expect(large.stats.examplesPerIntent['bring_object']).toBe(120);
-    expect(large.stats.examplesPerIntent['ship_object']).toBe(60); // 6 sentences × 10 surfaces: all there is
+    expect(large.stats.examplesPerIntent['ship_object']).toBe(120);
+    // With a cap above what exists, an intent gets every combination and no more: ship_object's
+    // sentences each name the watch once, and the one finished watch has 10 surface forms.
+    const all = buildCorpusReport(kb, library, 'en', { examplesPerIntent: 100_000 });
+    const sentences = entryOf(library.get('ship_object')!)!.sentences['en']!.length;
+    expect(all.stats.examplesPerIntent['ship_object']).toBe(sentences * 10);
   });
 });
 

@@ -20,7 +20,8 @@
 //    (transcribed speech drops them), a different symbol costs more. Values with a leading/trailing
 //    or free-standing "-", "+" or "&" also match their spoken form ("EdelGold B minus", "nuts and
 //    bolts"). Quotes, brackets and sentence punctuation are never part of a value.
-//  - A match may not cross sentence punctuation (, . ; : ! ?).
+//  - A match may not cross sentence punctuation (, . ; : ! ?); a "." or "," between two tokens
+//    without spaces ("M1.0x4", "1,5") is part of a value, not punctuation.
 //  - Candidates are chosen greedily, longest (in tokens, then characters) first, then by score;
 //    chosen spans never overlap. Equally good readings of the same span (the same surface form
 //    listed under two entity types or two values) are all returned; the engine decides between
@@ -86,6 +87,7 @@ const MIN_CONFIDENCE = 0.5;
 /** Never part of a value: quotes, brackets, sentence punctuation. */
 const IGNORABLE = /[\s"'`„“”‚‘’«»‹›()[\]{}<>.,;:!?¿¡]/u;
 const CLAUSE_BREAK = /[.,;:!?]/u;
+const INTRA_WORD_SEPARATOR = /^[.,]$/u;
 const WORD_CHAR = /[\p{L}\p{N}\p{M}]/u;
 const DASHES = /[\u2010-\u2015\u2212]/g;
 
@@ -107,9 +109,14 @@ function significant(chars: string): string {
   return out;
 }
 
-/** Characters between two tokens contain no sentence punctuation. */
+/**
+ * Characters between two tokens contain no sentence punctuation. A lone "." or "," directly
+ * between two tokens, without spaces, is a decimal or part-number separator ("M1.0x4", "1,5 mm"),
+ * not the end of a clause.
+ */
 function joinable(text: string, from: number, to: number): boolean {
-  return !CLAUSE_BREAK.test(text.slice(from, to));
+  const gap = text.slice(from, to);
+  return !CLAUSE_BREAK.test(gap) || INTRA_WORD_SEPARATOR.test(gap);
 }
 
 export class EntityMatcher {

@@ -118,6 +118,15 @@ describe('dictionary entity matching', () => {
     expect(find('the brown, leather band')).toMatchObject([{ text: 'leather', value: 'leather' }]);
   });
 
+  it('matches values with a decimal point or comma inside (part numbers, sizes)', () => {
+    const screws: EntityType[] = [{ name: 'object', values: [{ value: 'Screw M1.0x4', synonyms: ['M1.2 screws'] }] }];
+    const m = new EntityMatcher({ lang: 'en', types: screws, annotated: [], ordinaryWords: new Set(['screws']) });
+    expect(find('bring the Screw M1.0x4 please', m)).toMatchObject([{ text: 'Screw M1.0x4', confidence: 1 }]);
+    expect(find('give me the M1.2 screws', m)).toMatchObject([{ text: 'M1.2 screws', value: 'Screw M1.0x4' }]);
+    // A decimal point inside a value is no licence to join across a real sentence break.
+    expect(find('the screw. M1 0x4', m)).toEqual([]);
+  });
+
   it('reports every type of an ambiguous surface form, in declaration order', () => {
     const text = 'the gearbox';
     const [m] = matcher().find(text, tokenise(text));
