@@ -26,7 +26,7 @@ Commands:
   export    rasa|mix --models DIR --out PATH       training data for Rasa 3.x or Cerence Mix (TRSX), validated
   sim-robots --models DIR [--broker URL] [--speed N] [--robot ID]… [--fault robot:kind[:skill[:outcome]]]…
                                                    one simulated VDA 5050 robot service per robot of the scenario
-  plan      --models DIR --task T [--arg k=v]… [--at instance=location]… [--json] [--exhaustive] [--planner-cmd CMD]
+  plan      --models DIR --task T [--arg k=v]… [--at instance=location]… [--json] [--exhaustive] [--planner-cmd CMD] [--broker URL]
                                                    plan a task call: robots per step, costs, runners-up
   help                                             show this text
 `;

@@ -3,9 +3,10 @@ import { parseArgs } from 'node:util';
 import { resolve } from 'node:path';
 import { formatIssue, modelOracle, planTask, planWithExternal, type ExternalPlanner, type Plan, type PlanningAnswer } from '@skillflow/core';
 import { loadScenarioDir } from './scenario.ts';
+import { FleetGateway } from './execution/fleetGateway.ts';
 
 /**
- * `skillflow plan --models DIR --task T --arg name=value … [--json] [--exhaustive] [--planner-cmd CMD]`:
+ * `skillflow plan --models DIR --task T --arg name=value … [--json] [--exhaustive] [--planner-cmd CMD] [--broker URL]`:
  * plans one task call offline against the scenario's robot models (feasibility answered from the
  * robots' data, as the simulated fleet does) and prints the plan.
  */
@@ -20,6 +21,7 @@ export async function planCommand(args: readonly string[], out = process.stdout,
       exhaustive: { type: 'boolean', default: false },
       'planner-cmd': { type: 'string' },
       at: { type: 'string', multiple: true, default: [], short: 'l' },
+      broker: { type: 'string' },
     },
     strict: true,
   });
@@ -52,11 +54,32 @@ export async function planCommand(args: readonly string[], out = process.stdout,
     }
     kb.setProperty(id, 'location', where);
   }
-  const ctx = { kb, library: scenario.value.library, oracle: modelOracle(kb), config: scenario.value.planner };
+  // With --broker the robot services themselves answer "can you?" over MQTT, and only robots whose
+  // services are online take part; without it the robots' models answer.
+  let gateway: FleetGateway | undefined;
+  if (values.broker) {
+    try {
+      gateway = await FleetGateway.connect(values.broker);
+    } catch (e) {
+      err.write(`skillflow plan: cannot reach the broker ${values.broker}: ${(e as Error).message}\n`);
+      return 1;
+    }
+    // Retained connection and factsheet messages arrive right after subscribing.
+    await new Promise((r) => setTimeout(r, 500));
+    if (gateway.onlineRobots().length === 0) {
+      err.write(`skillflow plan: no robot service is online on ${values.broker} (start one: skillflow sim-robots --broker ${values.broker})\n`);
+      await gateway.close();
+      return 1;
+    }
+  }
+  const ctx = gateway
+    ? { kb, library: scenario.value.library, oracle: gateway.oracle(), robots: gateway.onlineRobots(), config: scenario.value.planner }
+    : { kb, library: scenario.value.library, oracle: modelOracle(kb), config: scenario.value.planner };
   const call = { task: values.task, args: callArgs };
   const started = performance.now();
   const result = values['planner-cmd'] ? await planWithExternal(ctx, call, commandPlanner(values['planner-cmd'])) : await planTask(ctx, call, values.exhaustive ? 'exhaustive' : 'branch-and-bound');
   const ms = performance.now() - started;
+  await gateway?.close();
   if (!result.ok) {
     if (values.json) out.write(JSON.stringify({ ok: false, issue: result.issue }, null, 2) + '\n');
     err.write(`skillflow plan: ${result.issue.message} [${result.issue.code}]\n`);

@@ -1,0 +1,70 @@
+// Feasibility over MQTT: the planner asks the (simulated) robot services themselves.
+import { join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { modelOracle, planTask } from '@skillflow/core';
+import { startEmbeddedBroker, type EmbeddedBroker } from '../mqtt/broker.ts';
+import { connectMqtt } from '../mqtt/client.ts';
+import { startSimFleet } from '../fleet/simFleet.ts';
+import { loadScenarioDir } from '../scenario.ts';
+import { FleetGateway } from './fleetGateway.ts';
+
+const dir = join(new URL('../../../../', import.meta.url).pathname, 'models/mrk40');
+const scenario = loadScenarioDir(dir);
+if (!scenario.ok) throw new Error('mrk40');
+const { library, planner } = scenario.value;
+const kb = scenario.value.kb.fork();
+kb.setProperty('EdelGold B-', 'location', 'Workplace');
+
+describe('planning with feasibility asked over MQTT', () => {
+  let broker: EmbeddedBroker;
+  let fleet: Awaited<ReturnType<typeof startSimFleet>>;
+  let gateway: FleetGateway;
+  const all = ['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi'];
+
+  beforeAll(async () => {
+    broker = await startEmbeddedBroker();
+    fleet = await startSimFleet({ kb: scenario.value.kb, brokerUrl: broker.url, speed: 50 });
+    gateway = await FleetGateway.connect(broker.url);
+    await gateway.waitForRobots(all);
+  });
+  afterAll(async () => {
+    await gateway?.close();
+    await fleet?.stop();
+    await broker?.close();
+  });
+
+  it('sees the fleet come online from retained connection and factsheet messages', () => {
+    expect(gateway.onlineRobots().sort()).toEqual(all);
+  });
+
+  it('makes the same plan as with the robot models, and the drone itself refuses the housing', async () => {
+    const call = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
+    const overMqtt = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, call);
+    const offline = await planTask({ kb, library, config: planner, oracle: modelOracle(kb) }, call);
+    if (!overMqtt.ok || !offline.ok) throw new Error('no plan');
+    expect(overMqtt.plan.segments.map((s) => s.robot)).toEqual(offline.plan.segments.map((s) => s.robot));
+    expect(overMqtt.plan.bindings).toEqual(offline.plan.bindings);
+    expect(overMqtt.plan.stats.feasibilityQueries).toBeGreaterThan(0);
+    expect(overMqtt.plan.infeasible.flatMap((c) => c.reasons).some((r) => r.startsWith('Mavic2: ') && /heavy|weighs/.test(r))).toBe(true);
+  });
+
+  it('drops invalid messages and keeps working', async () => {
+    const rogue = await connectMqtt(broker.url, { clientId: 'rogue' });
+    await rogue.publishAsync('uagv/v2/DJI/Mavic2/state', Buffer.from('{"not": "a state"'));
+    await rogue.publishAsync('uagv/v2/Nobody/ghost/connection', Buffer.alloc(1024 * 1024, 120));
+    await rogue.endAsync();
+    const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, { task: 'bring_object', args: { object: 'Precise Clock A3' } });
+    expect(p.ok).toBe(true);
+    expect(gateway.onlineRobots()).not.toContain('ghost');
+  });
+
+  it('plans without a robot whose service went offline', async () => {
+    await fleet.robots.get('Kuka')!.stop();
+    await new Promise((r) => setTimeout(r, 200));
+    expect(gateway.onlineRobots()).not.toContain('Kuka');
+    const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, { task: 'inspect_object', args: { object: 'EdelGold B-' } });
+    if (!p.ok) throw new Error(p.issue.message);
+    expect(p.plan.steps.find((s) => s.skill === 'inspect')!.robot).toBe('YuMi');
+    expect(p.plan.bindings['$location_B']).toBe('YuMiCell');
+  });
+});
