@@ -4,6 +4,9 @@ import type { CoreIssue, Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { loadScenarioDir } from './scenario.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
+import { FleetGateway } from './execution/fleetGateway.ts';
+import { Executor } from './execution/executor.ts';
+import { EventHub } from './http/events.ts';
 import { buildCorpora } from '@skillflow/nlu-export';
 import { EmbeddedNluEngine } from './nlu/embedded/index.ts';
 
@@ -46,7 +49,16 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const nlu = new EmbeddedNluEngine();
   await nlu.train(buildCorpora(scenario.value.kb, scenario.value.library));
   const brokerUrl = broker ? broker.url : 'url' in options.mqtt ? options.mqtt.url : '';
-  const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl });
+  let gateway: FleetGateway;
+  try {
+    gateway = await FleetGateway.connect(brokerUrl, { log: (l) => process.stderr.write(`${l}\n`) });
+  } catch (e) {
+    await broker?.close();
+    return { ok: false, issues: [{ code: 'broker_unreachable', message: `cannot connect to the MQTT broker ${brokerUrl}: ${(e as Error).message}` }] };
+  }
+  const events = new EventHub();
+  const executor = new Executor({ kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, gateway, emit: (e) => events.publish(e), workerLocation: 'Workplace' });
+  const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway });
   const http: Server = createServer(app);
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>
@@ -55,9 +67,12 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     http.listen(options.port, options.host, () => done(null));
   });
   if (listening) {
+    await gateway.close();
     await broker?.close();
     return { ok: false, issues: [listening] };
   }
+  // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
+  events.attach(http, '/api/events');
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {
@@ -68,6 +83,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       brokerUrl,
       embeddedBroker: broker !== undefined,
       close: async () => {
+        events.close();
+        await gateway.close();
         await broker?.close();
         await new Promise<void>((done) => {
           http.closeAllConnections();

@@ -50,8 +50,26 @@ describe('HTTP API', () => {
     expect(mix.problems).toEqual([]);
   });
 
+  it('task runs: unknown tasks, runs and wrong answers get codes, not crashes', async () => {
+    expect((await post('/api/tasks', { task: 'move_object', args: {} })).status).toBe(404); // not callable
+    expect((await post('/api/tasks', { task: 42 })).status).toBe(400);
+    expect((await fetch(server.url + '/api/tasks/nope')).status).toBe(404);
+    // No robot service is online on this server's broker: the run fails at planning and says why.
+    const res = await post('/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } });
+    expect(res.status).toBe(202);
+    const { id } = (await res.json()) as { id: string };
+    let run: { state: string; reason: string };
+    do run = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as typeof run;
+    while (run.state === 'planning' || run.state === 'queued');
+    expect(run.state).toBe('failed');
+    expect(run.reason).toMatch(/no robot/);
+    const resolve = await post(`/api/tasks/${id}/resolve`, { action: 'retry' });
+    expect(resolve.status).toBe(409);
+    expect((await post(`/api/tasks/${id}/resolve`, { action: 'dance' })).status).toBe(400);
+  });
+
   it('lists the task library', async () => {
-    const tasks = (await (await fetch(server.url + '/api/tasks/library')).json()) as { id: string; callable: boolean }[];
+    const tasks = (await (await fetch(server.url + '/api/library')).json()) as { id: string; callable: boolean }[];
     expect(tasks.filter((t) => t.callable).map((t) => t.id).sort()).toEqual(['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object']);
   });
 });

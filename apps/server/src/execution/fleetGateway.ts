@@ -1,5 +1,5 @@
 import { randomUUID } from 'node:crypto';
-import type { ActionAssessment, ActionQuery, FeasibilityOracle } from '@skillflow/core';
+import type { ActionAssessment, ActionQuery, FeasibilityOracle, PropertyValue } from '@skillflow/core';
 import { connectMqtt, type MqttClient } from '../mqtt/client.ts';
 import {
   buildTopic,
@@ -25,7 +25,25 @@ export interface RobotPresence {
   rejected: number;
 }
 
+/** How one robot action ended, in the task model's outcome names (success, navigation_error, defect, error…). */
+export interface ActionOutcome {
+  readonly outcome: string;
+  readonly detail?: string;
+}
+
+export interface ActionRequest {
+  readonly skill: string;
+  readonly location: string;
+  readonly inputs: Readonly<Record<string, PropertyValue>>;
+  /** Seconds before the action is given up (the robot node's timeout). */
+  readonly timeoutS?: number;
+}
+
 export interface FleetGatewayOptions {
+  /** Seconds an action may take at most when its node sets no timeout. */
+  readonly defaultActionTimeoutS?: number;
+  /** How often an order is sent again until the robot's state shows it (VDA 5050: resend). */
+  readonly resendMs?: number;
   /** How long a feasibility question may wait for its answer. */
   readonly queryTimeoutMs?: number;
   readonly log?: (line: string) => void;
@@ -46,11 +64,16 @@ export class FleetGateway {
   readonly #waiting = new Map<string, { robot: string; done: (a: ActionAssessment) => void }>();
   readonly #timeoutMs: number;
   readonly #log: (line: string) => void;
+  readonly #actionTimeoutS: number;
+  readonly #resendMs: number;
+  readonly #watchers = new Set<(robot: string) => void>();
 
   private constructor(client: MqttClient, options: FleetGatewayOptions) {
     this.#client = client;
     this.#timeoutMs = options.queryTimeoutMs ?? 2000;
     this.#log = options.log ?? (() => {});
+    this.#actionTimeoutS = options.defaultActionTimeoutS ?? 600;
+    this.#resendMs = options.resendMs ?? 1000;
     client.on('message', (topic, payload) => this.#receive(topic, payload));
   }
 
@@ -85,6 +108,96 @@ export class FleetGateway {
   /** Feasibility over MQTT: the robot service itself answers; no answer in time counts as "no". */
   oracle(): FeasibilityOracle {
     return { assess: (q) => this.#ask(q) };
+  }
+
+  /**
+   * Sends one action as a one-node VDA 5050 order (a mobile robot away from the node drives there
+   * first; `move` is travel only) and resolves with its outcome: success when the action is
+   * FINISHED (inspect with a failing verdict is `defect`), the error type when it FAILED, and
+   * `disconnected`, `timeout` or `rejected` otherwise. The order is resent until the robot's state
+   * shows it, so a lost message or a broker restart does not lose the command.
+   */
+  perform(serial: string, request: ActionRequest): Promise<ActionOutcome> {
+    const presence = this.#robots.get(serial);
+    if (!presence?.online) return Promise.resolve({ outcome: 'disconnected', detail: `${serial} is not online` });
+    const orderId = randomUUID();
+    const actionId = randomUUID();
+    const actions =
+      request.skill === 'move'
+        ? []
+        : [{ actionType: request.skill, actionId, blockingType: 'HARD' as const, actionParameters: protocolParameters(request.skill, request.location, request.inputs) }];
+    const body = { orderId, orderUpdateId: 0, nodes: [{ nodeId: request.location, sequenceId: 0, released: true, actions }], edges: [] };
+    const send = () => {
+      const message = this.#headers.stamp(presence.robot, 'order', body);
+      this.#client.publish(buildTopic(presence.robot, 'order'), JSON.stringify(message), { qos: 0 });
+    };
+    return new Promise<ActionOutcome>((resolve) => {
+      let accepted = false;
+      const finish = (o: ActionOutcome) => {
+        clearInterval(resend);
+        clearTimeout(timer);
+        this.#watchers.delete(watch);
+        resolve(o);
+      };
+      const resend = setInterval(() => {
+        if (!accepted) send();
+      }, this.#resendMs);
+      const timer = setTimeout(() => {
+        this.cancel(serial);
+        finish({ outcome: 'timeout', detail: `${serial} did not finish ${request.skill} within ${request.timeoutS ?? this.#actionTimeoutS} s` });
+      }, (request.timeoutS ?? this.#actionTimeoutS) * 1000);
+      const watch = (robot: string) => {
+        if (robot !== serial) return;
+        const p = this.#robots.get(serial)!;
+        if (!p.online) return finish({ outcome: 'disconnected', detail: `the connection to ${serial} broke` });
+        const st = p.state;
+        if (!st) return;
+        const refersTo = (e: { errorReferences?: { referenceKey: string; referenceValue: string }[] }, key: string, value: string) =>
+          (e.errorReferences ?? []).some((r) => r.referenceKey === key && r.referenceValue === value);
+        if (st.orderId !== orderId) {
+          const rejection = st.errors.find((e) => refersTo(e, 'orderId', orderId));
+          if (rejection) finish({ outcome: 'rejected', detail: rejection.errorDescription ?? rejection.errorType });
+          return;
+        }
+        accepted = true;
+        if (request.skill === 'move') {
+          const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
+          if (failed) return finish({ outcome: failed.errorType, detail: failed.errorDescription ?? '' });
+          if (!st.driving && st.nodeStates.length === 0 && st.lastNodeId === request.location) finish({ outcome: 'success' });
+          return;
+        }
+        const as = st.actionStates.find((a) => a.actionId === actionId);
+        if (!as) return;
+        if (as.actionStatus === 'FINISHED') {
+          const verdict = parseVerdict(as.resultDescription);
+          finish(verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' });
+        } else if (as.actionStatus === 'FAILED') {
+          const e = st.errors.find((x) => refersTo(x, 'actionId', actionId));
+          finish({ outcome: as.resultDescription === 'cancelled' ? 'cancelled' : (e?.errorType ?? 'error'), detail: e?.errorDescription ?? as.resultDescription ?? '' });
+        }
+      };
+      this.#watchers.add(watch);
+      send();
+    });
+  }
+
+  /** VDA 5050 cancelOrder: the robot stops its running action and reports it FAILED (cancelled). */
+  cancel(serial: string): void {
+    const presence = this.#robots.get(serial);
+    if (!presence) return;
+    const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: [{ actionType: 'cancelOrder', actionId: randomUUID(), blockingType: 'HARD' }] });
+    this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
+  }
+
+  #requestFactsheet(presence: RobotPresence): void {
+    const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: [{ actionType: 'factsheetRequest', actionId: randomUUID(), blockingType: 'NONE' }] });
+    this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
+  }
+
+  /** Called with a robot's serial number whenever its connection or state changes. */
+  onRobotChange(listener: (robot: string) => void): () => void {
+    this.#watchers.add(listener);
+    return () => this.#watchers.delete(listener);
   }
 
   async close(): Promise<void> {
@@ -131,9 +244,23 @@ export class FleetGateway {
       presence = { robot: v.robot, online: false, rejected: 0 };
       this.#robots.set(key, presence);
     }
-    if (v.topic === 'connection') presence.online = (v.message as Connection).connectionState === 'ONLINE';
+    if (v.topic === 'connection') {
+      presence.online = (v.message as Connection).connectionState === 'ONLINE';
+      // A robot that comes online while we listen published its retained factsheet just before.
+      // Aedes 1.2 does not forward a retained QoS 0 publish to existing subscribers (measured), so
+      // subscribe to that robot's factsheet topic as well: a new subscription gets the retained
+      // copy from any broker. factsheetRequest covers robots that do not retain it.
+      if (presence.online && !presence.factsheet) {
+        this.#client.subscribe(buildTopic(presence.robot, 'factsheet'), { qos: 1 });
+        this.#requestFactsheet(presence);
+      }
+    }
     else if (v.topic === 'factsheet') presence.factsheet = v.message as Factsheet;
-    else {
+    if (v.topic !== 'state') {
+      for (const w of [...this.#watchers]) w(key);
+      return;
+    }
+    {
       presence.state = v.message as State;
       for (const [actionId, w] of [...this.#waiting]) {
         if (w.robot !== key) continue;
@@ -144,6 +271,17 @@ export class FleetGateway {
         else if (answer.result.feasible) w.done({ feasible: true, durationS: answer.result.durationS ?? 0 });
         else w.done({ feasible: false, reason: answer.result.detail ?? answer.result.reason, durationS: 0 });
       }
+      for (const w of [...this.#watchers]) w(key);
     }
+  }
+}
+
+function parseVerdict(text: string | undefined): string | undefined {
+  if (!text) return undefined;
+  try {
+    const v = JSON.parse(text) as { verdict?: unknown };
+    return typeof v.verdict === 'string' ? v.verdict : undefined;
+  } catch {
+    return undefined;
   }
 }

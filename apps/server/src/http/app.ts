@@ -3,6 +3,8 @@ import { modelOracle, planTask, type KnowledgeBase, type PlannerConfig, type Tas
 import { entryOf } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
 import type { NluEngine } from '../nlu/engine.ts';
+import type { Executor, Resolution, TaskRun } from '../execution/executor.ts';
+import type { FleetGateway } from '../execution/fleetGateway.ts';
 import { renderHomePage } from './homePage.ts';
 
 /** An error a route raises on purpose; mapped to JSON in exactly one place (`errorHandler`). */
@@ -24,6 +26,8 @@ export interface AppContext {
   readonly nlu: NluEngine;
   /** Where robot services connect (shown on the start page). */
   readonly brokerUrl?: string;
+  readonly executor?: Executor;
+  readonly gateway?: FleetGateway;
 }
 
 function body(req: Request): Record<string, unknown> {
@@ -69,20 +73,66 @@ export function createApp(ctx: AppContext): express.Express {
   });
 
   app.get('/api/robots', (_req, res) => {
+    const presence = new Map((ctx.gateway?.robots() ?? []).map((p) => [p.robot.serialNumber, p]));
+    const running = new Map((ctx.executor?.list() ?? []).flatMap((t) => t.steps.filter((s) => s.status === 'sent').map((s) => [s.robot, { task: t.id, step: s.key, skill: s.skill, location: s.location }] as const)));
     res.json(
       [...ctx.kb.getRobots()].map((r) => ({
         id: r.id,
+        online: presence.get(r.id)?.online ?? false,
         location: ctx.kb.getProperty(r.id, 'location'),
+        currentAction: running.get(r.id) ?? null,
         skills: Object.fromEntries([...r.skillset.values()].map((s) => [s.capability, [...s.locations]])),
       })),
     );
+  });
+
+  const executor = () => {
+    if (!ctx.executor) throw new HttpError(503, 'no_executor', 'task execution is not available on this server');
+    return ctx.executor;
+  };
+  const runView = (t: TaskRun) => ({ id: t.id, task: t.call.task, args: t.call.args, state: t.state, reason: t.reason ?? null, plan: t.plan ?? null, steps: t.steps });
+  const runOf = (id: string) => {
+    const t = executor().get(id);
+    if (!t) throw new HttpError(404, 'unknown_task_run', `no task run '${id}'`);
+    return t;
+  };
+
+  // Starts a callable task: plan against the robots that are online, then execute.
+  app.post('/api/tasks', (req, res) => {
+    const b = body(req);
+    if (typeof b['task'] !== 'string') throw new HttpError(400, 'bad_request', "'task' must be a task id");
+    const task = ctx.library.get(b['task']);
+    if (!task || !entryOf(task)?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${b['task']}'`);
+    const args = (b['args'] ?? {}) as Record<string, string | number>;
+    if (typeof args !== 'object' || Array.isArray(args)) throw new HttpError(400, 'bad_request', "'args' must be an object");
+    const run = executor().submit({ task: b['task'], args });
+    res.status(202).json({ id: run.id, state: run.state });
+  });
+  app.get('/api/tasks', (_req, res) => {
+    res.json(executor().list().map((t) => ({ id: t.id, task: t.call.task, state: t.state })));
+  });
+  app.get('/api/tasks/:id', (req, res) => {
+    res.json(runView(runOf(req.params['id']!)));
+  });
+  app.post('/api/tasks/:id/cancel', (req, res) => {
+    const t = runOf(req.params['id']!);
+    if (!executor().cancel(t.id)) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
+    res.json(runView(t));
+  });
+  // Transfer of control: answer a blocked task with retry, skip, replan or abort.
+  app.post('/api/tasks/:id/resolve', (req, res) => {
+    const t = runOf(req.params['id']!);
+    const action = body(req)['action'];
+    if (!['retry', 'skip', 'replan', 'abort'].includes(action as string)) throw new HttpError(400, 'bad_request', "'action' must be retry, skip, replan or abort");
+    if (!executor().resolve(t.id, action as Resolution)) throw new HttpError(409, 'not_blocked', `task run '${t.id}' is ${t.state}, not blocked`);
+    res.json(runView(t));
   });
 
   app.get('/api/locations', (_req, res) => {
     res.json([...ctx.kb.getLocations()]);
   });
 
-  app.get('/api/tasks/library', (_req, res) => {
+  app.get('/api/library', (_req, res) => {
     res.json(
       ctx.library.tasks().map((t) => {
         const entry = entryOf(t);

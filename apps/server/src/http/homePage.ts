@@ -49,7 +49,7 @@ thead th{background:#eef1f6} tbody th{background:#f7f8fb;font-weight:600}
 <li><a href="/api/robots">/api/robots</a> — the fleet with skillsets and current locations</li>
 <li><a href="/api/locations">/api/locations</a></li>
 <li><a href="/api/kb/concepts">/api/kb/concepts</a>, <a href="/api/kb/instances">/api/kb/instances</a>, <code>/api/kb/instances/:id</code> — resolved properties with their origins</li>
-<li><a href="/api/tasks/library">/api/tasks/library</a> — tasks with parameters and NLU sentences</li>
+<li><a href="/api/library">/api/library</a> — tasks with parameters and NLU sentences</li>
 <li><code>POST /api/plan {task, args}</code> — plan a task call (robot per step, costs, runners-up)</li>
 <li><code>POST /api/nlu/parse {text, lang}</code> — intent and entities from the embedded NLU engine</li>
 <li><a href="/api/export/rasa">/api/export/rasa</a>, <a href="/api/export/mix">/api/export/mix</a> — training data for Rasa and Cerence Mix</li>

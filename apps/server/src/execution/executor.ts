@@ -1,0 +1,257 @@
+import { randomUUID } from 'node:crypto';
+import { planTask, robotActionSpec, type KbChange, type KnowledgeBase, type Plan, type PlannerConfig, type TaskCall, type TaskLibrary } from '@skillflow/core';
+import type { ActionOutcome, FleetGateway } from './fleetGateway.ts';
+
+export type TaskState = 'planning' | 'queued' | 'running' | 'blocked' | 'done' | 'failed' | 'cancelled';
+export type StepStatus = 'waiting' | 'sent' | 'finished' | 'failed' | 'skipped' | 'cancelled';
+
+export interface StepRecord {
+  readonly key: string;
+  readonly robot: string;
+  readonly skill: string;
+  readonly location: string;
+  readonly inputs: Plan['steps'][number]['inputs'];
+  readonly dependsOn: readonly string[];
+  status: StepStatus;
+  outcome?: string;
+  detail?: string;
+}
+
+/** Every state change, for the WebSocket stream and the log (typed union keyed by `type`). */
+export type ExecutionEvent =
+  | { readonly type: 'task_created'; readonly task: string; readonly call: TaskCall }
+  | { readonly type: 'task_state'; readonly task: string; readonly state: TaskState; readonly reason?: string }
+  | { readonly type: 'task_planned'; readonly task: string; readonly plan: Plan }
+  | { readonly type: 'action_sent'; readonly task: string; readonly step: string; readonly robot: string; readonly skill: string; readonly location: string }
+  | { readonly type: 'action_state'; readonly task: string; readonly step: string; readonly robot: string; readonly status: StepStatus; readonly outcome?: string; readonly detail?: string }
+  | { readonly type: 'kb_change'; readonly task: string; readonly change: KbChange }
+  | { readonly type: 'kb_conflict'; readonly task: string; readonly step: string; readonly reason: string }
+  | { readonly type: 'speech'; readonly task: string; readonly text: string }
+  | { readonly type: 'transfer_of_control'; readonly task: string; readonly step: string; readonly reason: string; readonly options: readonly Resolution[] };
+
+/** What a person or external software may answer when a task is blocked (thesis §4.5.7, §6.4.3). */
+export type Resolution = 'retry' | 'skip' | 'replan' | 'abort';
+
+export interface TaskRun {
+  readonly id: string;
+  readonly call: TaskCall;
+  state: TaskState;
+  plan?: Plan;
+  steps: StepRecord[];
+  reason?: string;
+  readonly events: ExecutionEvent[];
+}
+
+export interface ExecutorOptions {
+  readonly kb: KnowledgeBase;
+  readonly library: TaskLibrary;
+  readonly planner: PlannerConfig;
+  readonly gateway: FleetGateway;
+  readonly emit?: (event: ExecutionEvent) => void;
+  /** Where the worker is: moves there are announced before the robot starts (§5.2.6). */
+  readonly workerLocation?: string;
+}
+
+/**
+ * The central queue (thesis §6.4.1): plans a task call against the robots that are online, then
+ * sends the smallest step — one action — to one robot at a time, waits for its result and
+ * schedules what has become ready; parallel branches run at once on different robots. The KB is
+ * changed only when an action FINISHES. A failure blocks the task and asks for a decision
+ * (transfer of control): retry, skip, re-plan from the current KB, or abort.
+ */
+export class Executor {
+  readonly #o: ExecutorOptions;
+  readonly #runs = new Map<string, TaskRun>();
+  readonly #decisions = new Map<string, (r: Resolution) => void>();
+  /** Robots busy with an action, so that a robot runs one action at a time across tasks. */
+  readonly #busy = new Set<string>();
+
+  constructor(options: ExecutorOptions) {
+    this.#o = options;
+  }
+
+  get(id: string): TaskRun | undefined {
+    return this.#runs.get(id);
+  }
+
+  list(): TaskRun[] {
+    return [...this.#runs.values()];
+  }
+
+  /** Starts a task call; resolves with its id at once, the run continues in the background. */
+  submit(call: TaskCall): TaskRun {
+    const run: TaskRun = { id: randomUUID(), call, state: 'planning', steps: [], events: [] };
+    this.#runs.set(run.id, run);
+    this.#emit(run, { type: 'task_created', task: run.id, call });
+    void this.#run(run);
+    return run;
+  }
+
+  /** Cancels a task: robots with a running action get cancelOrder; what finished stays done. */
+  cancel(id: string): boolean {
+    const run = this.#runs.get(id);
+    if (!run || ['done', 'failed', 'cancelled'].includes(run.state)) return false;
+    this.#setState(run, 'cancelled', 'cancelled on request');
+    for (const s of run.steps) if (s.status === 'sent') this.#o.gateway.cancel(s.robot);
+    this.#decisions.get(id)?.('abort');
+    return true;
+  }
+
+  /** Answers a blocked task. */
+  resolve(id: string, resolution: Resolution): boolean {
+    const decide = this.#decisions.get(id);
+    if (!decide) return false;
+    this.#decisions.delete(id);
+    decide(resolution);
+    return true;
+  }
+
+  async #run(run: TaskRun): Promise<void> {
+    for (;;) {
+      const planned = await this.#plan(run);
+      if (!planned) return;
+      const result = await this.#execute(run);
+      if (result === 'replan') continue;
+      return;
+    }
+  }
+
+  async #plan(run: TaskRun): Promise<boolean> {
+    this.#setState(run, 'planning');
+    const robots = this.#o.gateway.onlineRobots();
+    const result = await planTask({ kb: this.#o.kb, library: this.#o.library, config: this.#o.planner, oracle: this.#o.gateway.oracle(), robots }, run.call);
+    if (cancelled(run)) return false;
+    if (!result.ok) {
+      this.#speak(run, `I cannot do that: ${result.issue.message}.`);
+      this.#setState(run, 'failed', result.issue.message);
+      return false;
+    }
+    run.plan = result.plan;
+    run.steps = result.plan.steps.map((s) => ({ key: s.key, robot: s.robot, skill: s.skill, location: s.location, inputs: s.inputs, dependsOn: s.dependsOn, status: 'waiting' }));
+    this.#emit(run, { type: 'task_planned', task: run.id, plan: result.plan });
+    this.#setState(run, 'queued');
+    return true;
+  }
+
+  async #execute(run: TaskRun): Promise<'done' | 'replan' | 'stopped'> {
+    this.#setState(run, 'running');
+    this.#speak(run, `Starting ${run.call.task.replaceAll('_', ' ')}.`);
+    const inFlight = new Map<string, Promise<{ step: StepRecord; outcome: ActionOutcome }>>();
+    for (;;) {
+      if (cancelled(run)) {
+        await Promise.all(inFlight.values());
+        return 'stopped';
+      }
+      const done = (k: string) => run.steps.find((s) => s.key === k)?.status === 'finished' || run.steps.find((s) => s.key === k)?.status === 'skipped';
+      for (const step of run.steps) {
+        if (step.status !== 'waiting' || this.#busy.has(step.robot) || !step.dependsOn.every(done)) continue;
+        inFlight.set(step.key, this.#send(run, step));
+      }
+      if (inFlight.size === 0) {
+        if (run.steps.every((s) => s.status === 'finished' || s.status === 'skipped')) {
+          this.#speak(run, `Done: ${run.call.task.replaceAll('_', ' ')}.`);
+          this.#setState(run, 'done');
+          return 'done';
+        }
+        // Waiting for a robot that another task holds.
+        await new Promise((r) => setTimeout(r, 50));
+        continue;
+      }
+      const { step, outcome } = await Promise.race(inFlight.values());
+      inFlight.delete(step.key);
+      this.#busy.delete(step.robot);
+      if (cancelled(run)) {
+        step.status = outcome.outcome === 'success' ? 'finished' : 'cancelled';
+        if (outcome.outcome === 'success') this.#applyEffect(run, step);
+        this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: step.status, outcome: outcome.outcome });
+        continue;
+      }
+      if (outcome.outcome === 'success') {
+        step.status = 'finished';
+        this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: 'finished', outcome: 'success' });
+        this.#applyEffect(run, step);
+        continue;
+      }
+      step.status = 'failed';
+      step.outcome = outcome.outcome;
+      if (outcome.detail !== undefined) step.detail = outcome.detail;
+      this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: 'failed', outcome: outcome.outcome, ...(outcome.detail ? { detail: outcome.detail } : {}) });
+      // Let the other robots finish what they are doing before deciding.
+      for (const [, p] of inFlight) {
+        const r = await p;
+        this.#busy.delete(r.step.robot);
+        r.step.status = r.outcome.outcome === 'success' ? 'finished' : 'failed';
+        if (r.outcome.outcome === 'success') this.#applyEffect(run, r.step);
+      }
+      inFlight.clear();
+      const decision = await this.#block(run, step, outcome);
+      if (decision === 'retry') step.status = 'waiting';
+      else if (decision === 'skip') step.status = 'skipped';
+      else if (decision === 'replan') return 'replan';
+      else {
+        if (!cancelled(run)) this.#setState(run, 'failed', `${step.robot}: ${step.skill} at ${step.location}: ${outcome.outcome}`);
+        return 'stopped';
+      }
+      this.#setState(run, 'running');
+    }
+  }
+
+  #send(run: TaskRun, step: StepRecord): Promise<{ step: StepRecord; outcome: ActionOutcome }> {
+    this.#busy.add(step.robot);
+    step.status = 'sent';
+    if (step.skill === 'move' && step.location === this.#o.workerLocation) this.#speak(run, `${step.robot} is coming to your workplace.`);
+    this.#emit(run, { type: 'action_sent', task: run.id, step: step.key, robot: step.robot, skill: step.skill, location: step.location });
+    const timeout = run.plan?.steps.find((s) => s.key === step.key)?.timeout;
+    return this.#o.gateway.perform(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}) }).then((outcome) => ({ step, outcome }));
+  }
+
+  /** KB effects apply when the robot reports FINISHED, with the robot that actually did it. */
+  #applyEffect(run: TaskRun, step: StepRecord): void {
+    const spec = robotActionSpec(step.skill);
+    if (!spec) return;
+    // The robot did it at the step's location, so that is where it is now (a mobile robot drives
+    // to the node of a one-node order on its own), and what it carries is there with it.
+    if (this.#o.kb.getProperty(step.robot, 'location') !== step.location) {
+      const moved = this.#o.kb.setProperty(step.robot, 'location', step.location);
+      this.#emit(run, { type: 'kb_change', task: run.id, change: moved });
+    }
+    const effect = spec.effect({ kb: this.#o.kb, robot: step.robot, location: step.location, inputs: step.inputs });
+    if (!effect.ok) {
+      // The world and the KB disagree (someone moved the part by hand?): say so, change nothing.
+      this.#emit(run, { type: 'kb_conflict', task: run.id, step: step.key, reason: effect.message });
+      return;
+    }
+    for (const change of effect.changes) {
+      this.#o.kb.applyChange(change);
+      this.#emit(run, { type: 'kb_change', task: run.id, change });
+    }
+  }
+
+  #block(run: TaskRun, step: StepRecord, outcome: ActionOutcome): Promise<Resolution> {
+    const reason = `${step.robot} could not ${step.skill}${typeof step.inputs['object'] === 'string' ? ` ${step.inputs['object']}` : ''} at ${step.location}: ${outcome.outcome}${outcome.detail ? ` (${outcome.detail})` : ''}`;
+    this.#setState(run, 'blocked', reason);
+    this.#speak(run, `Problem: ${reason}. The task waits for a decision.`);
+    this.#emit(run, { type: 'transfer_of_control', task: run.id, step: step.key, reason, options: ['retry', 'skip', 'replan', 'abort'] });
+    return new Promise((resolve) => this.#decisions.set(run.id, resolve));
+  }
+
+  #setState(run: TaskRun, state: TaskState, reason?: string): void {
+    run.state = state;
+    if (reason !== undefined) run.reason = reason;
+    this.#emit(run, { type: 'task_state', task: run.id, state, ...(reason !== undefined ? { reason } : {}) });
+  }
+
+  #speak(run: TaskRun, text: string): void {
+    this.#emit(run, { type: 'speech', task: run.id, text });
+  }
+
+  #emit(run: TaskRun, event: ExecutionEvent): void {
+    run.events.push(event);
+    this.#o.emit?.(event);
+  }
+}
+
+/** Read through a function so the compiler does not narrow a state another callback may change. */
+function cancelled(run: TaskRun): boolean {
+  return run.state === 'cancelled';
+}

@@ -1,0 +1,110 @@
+// End to end: plan and execute MRK4.0 tasks on the simulated fleet over MQTT, on the embedded
+// broker and on a real Mosquitto.
+import { join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import WebSocket from 'ws';
+import { startServer, type RunningServer } from '../src/server.ts';
+import { startSimFleet } from '../src/fleet/simFleet.ts';
+import { startMosquitto } from '../src/mqtt/mosquitto.ts';
+import { REPO } from './helpers.ts';
+
+const MODELS = join(REPO, 'models/mrk40');
+
+interface RunView {
+  id: string;
+  state: string;
+  reason: string | null;
+  steps: { key: string; robot: string; skill: string; status: string }[];
+}
+
+async function until(url: string, id: string, states: string[], timeoutMs = 30_000): Promise<RunView> {
+  const started = Date.now();
+  for (;;) {
+    const run = (await (await fetch(`${url}/api/tasks/${id}`)).json()) as RunView;
+    if (states.includes(run.state)) return run;
+    if (Date.now() - started > timeoutMs) throw new Error(`task ${id} is ${run.state}, not ${states.join('/')} after ${timeoutMs} ms`);
+    await new Promise((r) => setTimeout(r, 50));
+  }
+}
+
+const post = (url: string, body: unknown) => fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
+
+function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } | { url: string }; stop(): Promise<void> }>) {
+  describe(name, () => {
+    let server: RunningServer;
+    let fleet: Awaited<ReturnType<typeof startSimFleet>>;
+    let stopBroker: () => Promise<void>;
+    const events: { type: string; text?: string; state?: string }[] = [];
+    let ws: WebSocket;
+
+    beforeAll(async () => {
+      const b = await brokerFor();
+      stopBroker = b.stop;
+      const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: b.mqtt });
+      if (!r.ok) throw new Error(JSON.stringify(r.issues));
+      server = r.value;
+      fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 400 });
+      ws = new WebSocket(server.url.replace('http', 'ws') + '/api/events');
+      ws.on('message', (d) => events.push(JSON.parse(String(d))));
+      await new Promise((r) => ws.once('open', r));
+      // Wait until the server sees all seven robot services.
+      for (let i = 0; i < 200; i++) {
+        const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
+        if (robots.filter((x) => x.online).length === 7) break;
+        await new Promise((r) => setTimeout(r, 25));
+      }
+    }, 60_000);
+
+    afterAll(async () => {
+      ws?.close();
+      await fleet?.stop();
+      await server?.close();
+      await stopBroker?.();
+    });
+
+    it('ships the finished watch: every action runs, the KB follows, the worker hears it', async () => {
+      const res = await post(server.url + '/api/tasks', { task: 'ship_object', args: { x: 'Watch 0815' } });
+      expect(res.status).toBe(202);
+      const { id } = (await res.json()) as { id: string };
+      const run = await until(server.url, id, ['done', 'failed', 'blocked']);
+      expect(run.reason).toBeNull();
+      expect(run.state).toBe('done');
+      expect(run.steps.every((s) => s.status === 'finished')).toBe(true);
+      expect(run.steps.some((s) => s.skill === 'inspect')).toBe(true);
+      const watch = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string };
+      expect(watch.location).toBe('Shipping');
+      const types = new Set(events.map((e) => e.type));
+      for (const t of ['task_created', 'task_planned', 'action_sent', 'action_state', 'kb_change', 'speech']) expect(types).toContain(t);
+      expect(events.filter((e) => e.type === 'speech').map((e) => e.text)).toContain('Done: ship object.');
+    }, 60_000);
+
+    it('a failed inspection reaches the worker as speech and waits for a decision', async () => {
+      // The watch is at Shipping now; both inspecting robots will fail their inspection.
+      fleet.injectFault('Kuka', { kind: 'fail', skill: 'inspect' });
+      fleet.injectFault('YuMi', { kind: 'fail', skill: 'inspect' });
+      const { id } = (await (await post(server.url + '/api/tasks', { task: 'inspect_object', args: { object: 'Watch 0815' } })).json()) as { id: string };
+      const blocked = await until(server.url, id, ['blocked', 'done', 'failed']);
+      expect(blocked.state).toBe('blocked');
+      expect(blocked.reason).toMatch(/could not inspect Watch 0815/);
+      expect(events.some((e) => e.type === 'speech' && /Problem: .*inspect Watch 0815/.test(e.text ?? ''))).toBe(true);
+      expect(events.some((e) => e.type === 'transfer_of_control')).toBe(true);
+      const aborted = await post(server.url + `/api/tasks/${id}/resolve`, { action: 'abort' });
+      expect(aborted.status).toBe(200);
+      expect((await until(server.url, id, ['failed'])).state).toBe('failed');
+      fleet.clearFaults();
+    }, 60_000);
+
+    it('refuses what cannot be done before any robot moves', async () => {
+      const { id } = (await (await post(server.url + '/api/tasks', { task: 'ship_object', args: { x: 'EdelGold B-' } })).json()) as { id: string };
+      const run = await until(server.url, id, ['failed']);
+      expect(run.reason).toContain('cannot be used as the finished watch');
+      expect(run.steps).toEqual([]);
+    });
+  });
+}
+
+suite('on the embedded broker', async () => ({ mqtt: { port: 0 }, stop: async () => {} }));
+suite('on Mosquitto', async () => {
+  const m = await startMosquitto();
+  return { mqtt: { url: m.url }, stop: () => m.stop() };
+});
