@@ -125,3 +125,46 @@ export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchM
 export { searchAssignments, compare as compareCandidates } from './plan/search.ts';
 export type { PlanStep, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
 export { planTask, planningProblem, planWithExternal, fleetOf } from './plan/plan.ts';
+
+// Dialogue manager (§5.2): a pure state machine from NLU results to task starts and speech.
+export type {
+  DialogueLang,
+  GridCell,
+  WorkspaceGrid,
+  DialogueConfig,
+  DialogueContext,
+  UtteranceInput,
+  AnswerInput,
+  FeedbackInput,
+  TaskEventInput,
+  CancelInput,
+  DialogueInput,
+  DialogueTaskEvent,
+  SpeechReply,
+  DialogueEffect,
+  DialogueStepResult,
+  DialoguePhase,
+  RequestOutcome,
+  GroundingKind,
+  GroundedArgument,
+  EnquiryAnswer,
+  UtteranceRecord,
+  PendingRequest,
+  DiscourseMemory,
+  RunningRequest,
+  DialogueState,
+  DialogueMessageKey,
+  GridDirection,
+} from './dialogue/index.ts';
+export {
+  step as dialogueStep,
+  initialDialogueState,
+  expectsAnswer as dialogueExpectsAnswer,
+  checkDialogueConfig,
+  DEFAULT_DIALOGUE_CONFIG,
+  DIALOGUE_MESSAGES,
+  DIALOGUE_LEXICON,
+  gridFromCells,
+  describeRequest,
+  taskTitle,
+} from './dialogue/index.ts';

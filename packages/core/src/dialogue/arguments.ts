@@ -1,0 +1,341 @@
+/**
+ * From speech to task arguments: the entities of an utterance's parse assigned to parameters
+ * (§5.1.1: NLU cannot relate two entities of one type, so constraints and order decide), grounding
+ * of what is left (§5.2.5), and the reading of an answer to an enquiry, which only accepts a value
+ * of the asked parameter's kind (§5.2.3: "the question about a location cannot be answered with a
+ * colour").
+ */
+import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import type { NluParse, ParsedEntity } from '../nlu.ts';
+import type { ArgumentValue } from '../task/initialize.ts';
+import type { EntryNode, Parameter } from '../task/model.ts';
+import {
+  conceptsFor,
+  fits,
+  isObject,
+  lastObjectFor,
+  locationNames,
+  mentionedConcepts,
+  nameOf,
+  objectNames,
+  relationWords,
+  resolveRelative,
+  type RelativeResult,
+} from './grounding.ts';
+import { listOf, reply } from './messages.ts';
+import type { GridDirection } from './messages.ts';
+import { directionIn, distinctIds, hasContextCue, hasLocationPronoun, hasObjectPronoun, matchNames, numberIn, words } from './text.ts';
+import type { DialogueConfig, DiscourseMemory, GroundedArgument, GroundingKind, DialogueLang, SpeechReply, WorkspaceGrid } from './types.ts';
+
+export interface Env {
+  readonly kb: KnowledgeBase;
+  readonly grid: WorkspaceGrid | undefined;
+  readonly config: DialogueConfig;
+}
+
+/** What an utterance supplies for a task. */
+export interface Extraction {
+  readonly args: Record<string, ArgumentValue>;
+  readonly grounded: GroundedArgument[];
+  /** Things worth saying even though the request goes on (a relative position that led nowhere). */
+  readonly notes: SpeechReply[];
+}
+
+/** The text with the entity spans blanked out: what is left is what the NLU did not explain. */
+function outsideEntities(text: string, entities: readonly ParsedEntity[]): string {
+  let out = text;
+  for (const e of entities) {
+    if (e.start < 0 || e.end > text.length || e.end <= e.start) continue;
+    out = out.slice(0, e.start) + ' '.repeat(e.end - e.start) + out.slice(e.end);
+  }
+  return out;
+}
+
+/** An entity an engine tagged on a pronoun ("bring it"): no value of the KB, so grounding gets it. */
+function isPronounEntity(e: ParsedEntity, kb: KnowledgeBase, lang: DialogueLang): boolean {
+  if (kb.getInstance(e.value) || kb.getLocation(e.value)) return false;
+  const surface = e.text || e.value;
+  return words(surface).length <= 2 && (hasObjectPronoun(surface, lang) || hasLocationPronoun(surface, lang));
+}
+
+type Kind = Parameter['type'];
+
+function kindOfEntity(e: ParsedEntity, kb: KnowledgeBase, params: readonly Parameter[]): Kind | null {
+  if (kb.getLocation(e.value)) return 'location';
+  if (isObject(kb, e.value)) return 'object';
+  if (e.entity === 'object') return 'object';
+  if (e.entity === 'location') return 'location';
+  if (e.entity === 'number') return 'number';
+  if (params.some((p) => p.type === 'enum' && p.values?.includes(e.value))) return 'enum';
+  if (params.some((p) => p.type === 'string' && entityIsFor(e, p))) return 'string';
+  return null;
+}
+
+/** An engine names entities after the kind (`object`) or, for enums and free text, after the parameter (`colour`, `colour_string`). */
+function entityIsFor(e: ParsedEntity, p: Parameter): boolean {
+  return e.entity === p.name || e.entity.startsWith(`${p.name}_`);
+}
+
+function entityValue(e: ParsedEntity, kind: Kind): ArgumentValue | undefined {
+  if (kind !== 'number') return e.value;
+  const n = Number(e.value.replace(',', '.'));
+  return Number.isFinite(n) ? n : undefined;
+}
+
+/**
+ * Arguments of an utterance: its entities (an object entity goes to the first free object parameter
+ * whose concepts it satisfies, one that satisfies none to the first free one, so that initialize
+ * can say why it does not fit), then grounding of the free object parameters from the discourse
+ * memory when the utterance refers to something known ("it", "the appropriate screws", "my
+ * current workpiece"), and of location parameters from relative positions.
+ */
+export function argumentsFromUtterance(entry: EntryNode, text: string, parse: NluParse, env: Env, memory: DiscourseMemory, lang: DialogueLang): Extraction {
+  const { kb } = env;
+  const params = entry.parameters;
+  const args: Record<string, ArgumentValue> = {};
+  const grounded: GroundedArgument[] = [];
+  const notes: SpeechReply[] = [];
+  const entities = [...parse.entities].sort((a, b) => a.start - b.start).filter((e) => !isPronounEntity(e, kb, lang));
+  const free = (p: Parameter) => args[p.name] === undefined;
+
+  // Pass 1: values that satisfy their parameter; pass 2: the rest, to be refused with a reason.
+  const leftover: { e: ParsedEntity; kind: Kind }[] = [];
+  for (const e of entities) {
+    const kind = kindOfEntity(e, kb, params);
+    if (kind === null) continue;
+    const value = entityValue(e, kind);
+    if (value === undefined) continue;
+    const candidates = params.filter((p) => p.type === kind && free(p));
+    const good = candidates.filter((p) => acceptsDirectly(p, value, kb));
+    const target = good.find((p) => entityIsFor(e, p)) ?? good[0];
+    if (target) args[target.name] = value;
+    else leftover.push({ e, kind });
+  }
+  for (const { e, kind } of leftover) {
+    const value = entityValue(e, kind)!;
+    if (Object.values(args).includes(value)) continue;
+    const candidates = params.filter((p) => p.type === kind && free(p));
+    const target = candidates.find((p) => entityIsFor(e, p)) ?? candidates[0];
+    if (target) args[target.name] = value;
+  }
+
+  const rest = outsideEntities(parse.text || text, entities);
+  const pronoun = hasObjectPronoun(rest, lang);
+  const cue = hasContextCue(rest, lang);
+  if (pronoun || cue) {
+    // A concept named beside an entity of that concept is explained by it ("a Crystalclear 45mm cover glass").
+    const named = Object.values(args).filter((v): v is string => typeof v === 'string');
+    const mentioned = mentionedConcepts(kb, rest, lang).filter((c) => !named.some((v) => kb.isA(v, c)));
+    for (const p of params) {
+      if (p.type !== 'object' || !free(p)) continue;
+      const used = Object.values(args).filter((v): v is string => typeof v === 'string');
+      const id = lastObjectFor(memory, kb, p, used, conceptsFor(kb, p, mentioned));
+      if (id === undefined) continue;
+      args[p.name] = id;
+      grounded.push({ parameter: p.name, value: id, via: cue ? 'context' : 'pronoun' });
+      // One pronoun stands for one thing; context words ("the matching screws") for all that is missing.
+      if (!cue) break;
+    }
+  }
+
+  for (const p of params) {
+    if (p.type !== 'location' || !free(p)) continue;
+    const dir = directionIn(rest, lang);
+    if (dir) {
+      const r = resolveRelative(dir.direction, memory, kb, env.grid);
+      if (r.ok) {
+        args[p.name] = r.location;
+        grounded.push({ parameter: p.name, value: r.location, via: 'relative' });
+      } else notes.push(relativeRefusal(r, dir.direction, dir.word, kb, lang));
+      break;
+    }
+    if (hasLocationPronoun(rest, lang) && memory.locations[0] !== undefined) {
+      args[p.name] = memory.locations[0];
+      grounded.push({ parameter: p.name, value: memory.locations[0], via: 'pronoun' });
+      break;
+    }
+  }
+  return { args, grounded, notes };
+}
+
+function acceptsDirectly(p: Parameter, value: ArgumentValue, kb: KnowledgeBase): boolean {
+  switch (p.type) {
+    case 'object':
+      return typeof value === 'string' && fits(kb, p, value);
+    case 'location':
+      return typeof value === 'string' && kb.getLocation(value) !== undefined;
+    case 'enum':
+      return typeof value === 'string' && (p.values?.includes(value) ?? false);
+    case 'number':
+      return typeof value === 'number';
+    case 'string':
+      return typeof value === 'string';
+  }
+}
+
+function relativeRefusal(r: Extract<RelativeResult, { ok: false }>, direction: GridDirection, word: string, kb: KnowledgeBase, lang: DialogueLang): SpeechReply {
+  switch (r.reason) {
+    case 'no_grid':
+      return reply('relative_no_grid', lang, { direction: word });
+    case 'no_reference':
+      return reply('relative_no_reference', lang, { direction: word });
+    case 'off_grid':
+      return reply('relative_off_grid', lang, { relation: relationWords(direction, lang), name: nameOf(kb, r.reference ?? '') });
+  }
+}
+
+// ── Answers to an enquiry ────────────────────────────────────────────────────────────────────────
+
+export type AnswerReading =
+  | { readonly kind: 'value'; readonly value: ArgumentValue; readonly via?: GroundingKind }
+  /** Understood, but not a usable answer; `reply` says why. */
+  | { readonly kind: 'refused'; readonly code: string; readonly reply: SpeechReply }
+  /** Nothing of the asked kind in it. */
+  | { readonly kind: 'none' };
+
+/** Reads an answer to "Which {label}?" for parameter `p`; `args` are the values already given. */
+export function readAnswer(p: Parameter, text: string, parse: NluParse | undefined, env: Env, memory: DiscourseMemory, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang): AnswerReading {
+  const { kb } = env;
+  const entities = parse?.entities ?? [];
+  const label = spokenLabel(p, lang, env.config);
+  const exclude = Object.entries(args)
+    .filter(([k, v]) => k !== p.name && typeof v === 'string')
+    .map(([, v]) => v as string);
+  switch (p.type) {
+    case 'object': {
+      const objectEntities = entities.filter((e) => isObject(kb, e.value));
+      const freshEntities = objectEntities.filter((e) => !exclude.includes(e.value));
+      const fitting = [...new Set(freshEntities.filter((e) => fits(kb, p, e.value)).map((e) => e.value))];
+      if (fitting.length === 1) return { kind: 'value', value: fitting[0]! };
+      if (fitting.length > 1) return ambiguous(fitting, kb, lang);
+      if (freshEntities.length) return { kind: 'value', value: freshEntities[0]!.value };
+      if (objectEntities.length) return { kind: 'refused', code: 'already_used', reply: reply('already_used', lang, { name: nameOf(kb, objectEntities[0]!.value) }) };
+      const objects = matchNames(text, objectNames(kb), lang);
+      const fittingNames = distinctIds(objects).filter((id) => fits(kb, p, id) && !exclude.includes(id));
+      if (fittingNames.length === 1) return { kind: 'value', value: fittingNames[0]! };
+      if (fittingNames.length > 1) return ambiguous(fittingNames, kb, lang);
+      const fresh = objects.filter((m) => !exclude.includes(m.id));
+      if (fresh.length) return { kind: 'value', value: fresh[0]!.id };
+      if (objects.length) return { kind: 'refused', code: 'already_used', reply: reply('already_used', lang, { name: nameOf(kb, objects[0]!.id) }) };
+      const place = entities.find((e) => kb.getLocation(e.value))?.value ?? matchNames(text, locationNames(kb), lang)[0]?.id;
+      if (place !== undefined) return { kind: 'refused', code: 'wrong_type', reply: reply('location_for_object', lang, { name: nameOf(kb, place), label }) };
+      const mentioned = conceptsFor(kb, p, mentionedConcepts(kb, text, lang));
+      const pronoun = hasObjectPronoun(text, lang);
+      const cue = hasContextCue(text, lang);
+      if (pronoun || cue || mentioned.length) {
+        const id = lastObjectFor(memory, kb, p, exclude, mentioned);
+        if (id !== undefined) return { kind: 'value', value: id, via: pronoun ? 'pronoun' : cue ? 'context' : 'concept' };
+        if (mentioned.length) {
+          const candidates = kb.instancesOf(mentioned[0]!).filter((i) => fits(kb, p, i.id) && mentioned.every((c) => kb.isA(i.id, c)) && !exclude.includes(i.id));
+          if (candidates.length === 1) return { kind: 'value', value: candidates[0]!.id, via: 'concept' };
+          if (candidates.length > 1) return ambiguous(candidates.map((c) => c.id), kb, lang);
+        }
+      }
+      return { kind: 'none' };
+    }
+    case 'location': {
+      const fromParse = entities.find((e) => kb.getLocation(e.value));
+      if (fromParse) return { kind: 'value', value: fromParse.value };
+      const places = distinctIds(matchNames(text, locationNames(kb), lang));
+      if (places.length === 1) return { kind: 'value', value: places[0]! };
+      if (places.length > 1) return ambiguous(places, kb, lang);
+      const dir = directionIn(text, lang);
+      if (dir) {
+        const r = resolveRelative(dir.direction, memory, kb, env.grid);
+        if (r.ok) return { kind: 'value', value: r.location, via: 'relative' };
+        return { kind: 'refused', code: `relative_${r.reason}`, reply: relativeRefusal(r, dir.direction, dir.word, kb, lang) };
+      }
+      if (hasLocationPronoun(text, lang) && memory.locations[0] !== undefined) return { kind: 'value', value: memory.locations[0], via: 'pronoun' };
+      const thing = entities.find((e) => isObject(kb, e.value))?.value ?? matchNames(text, objectNames(kb), lang)[0]?.id;
+      if (thing !== undefined) return { kind: 'refused', code: 'wrong_type', reply: reply('object_for_location', lang, { name: nameOf(kb, thing) }) };
+      return { kind: 'none' };
+    }
+    case 'number': {
+      const e = entities.find((x) => x.entity === 'number' || entityIsFor(x, p));
+      const fromEntity = e ? Number(e.value.replace(',', '.')) : NaN;
+      if (Number.isFinite(fromEntity)) return { kind: 'value', value: fromEntity };
+      const n = numberIn(text, lang);
+      if (n !== null) return { kind: 'value', value: n };
+      return { kind: 'refused', code: 'wrong_type', reply: reply('no_number', lang, { label }) };
+    }
+    case 'enum': {
+      const values = p.values ?? [];
+      const e = entities.find((x) => values.includes(x.value));
+      if (e) return { kind: 'value', value: e.value };
+      const hits = distinctIds(matchNames(text, values.map((v) => ({ id: v, surfaces: [v] })), lang));
+      if (hits.length === 1) return { kind: 'value', value: hits[0]! };
+      if (hits.length > 1) return { kind: 'refused', code: 'ambiguous', reply: reply('ambiguous', lang, { options: listOf(hits, lang) }) };
+      return { kind: 'none' };
+    }
+    case 'string': {
+      const e = entities.find((x) => entityIsFor(x, p));
+      if (e) return { kind: 'value', value: e.value };
+      const t = text.trim();
+      return t ? { kind: 'value', value: t } : { kind: 'none' };
+    }
+  }
+}
+
+function ambiguous(ids: readonly string[], kb: KnowledgeBase, lang: DialogueLang): AnswerReading {
+  return { kind: 'refused', code: 'ambiguous', reply: reply('ambiguous', lang, { options: listOf(ids.map((id) => nameOf(kb, id)), lang) }) };
+}
+
+// ── What the dialogue says about a task ──────────────────────────────────────────────────────────
+
+/** A parameter's label as spoken in `lang` (config `labels`, else the model's label). */
+export function spokenLabel(p: Parameter, lang: DialogueLang, config: DialogueConfig): string {
+  return config.labels[lang]?.[p.label] ?? p.label;
+}
+
+/** "Which finished watch?", with the possible answers when there are only a few. */
+export function question(p: Parameter, lang: DialogueLang, env: Env, exclude: readonly string[]): SpeechReply {
+  const { kb, config } = env;
+  const label = spokenLabel(p, lang, config);
+  switch (p.type) {
+    case 'object':
+    case 'location': {
+      const q = reply(p.type === 'object' ? 'ask_object' : 'ask_location', lang, { label });
+      const options = p.type === 'object' ? objectNames(kb).filter((o) => fits(kb, p, o.id) && !exclude.includes(o.id)) : locationNames(kb);
+      if (options.length === 0 || options.length > config.suggestUpTo) return q;
+      return { ...q, text: `${q.text.replace(/\?$/, '')}? (${listOf(options.map((o) => nameOf(kb, o.id)), lang)})` };
+    }
+    case 'number':
+      return reply('ask_number', lang, { label });
+    case 'enum':
+      return reply('ask_enum', lang, { label, options: listOf(p.values ?? [], lang) });
+    case 'string':
+      return reply('ask_string', lang, { label });
+  }
+}
+
+function spokenValue(kb: KnowledgeBase, v: ArgumentValue): string {
+  return typeof v === 'string' ? nameOf(kb, v) : String(v);
+}
+
+/**
+ * The request in the worker's words, for "I understood: …" (§5.2.3): the task's own NLU sentence
+ * that uses exactly the given arguments, filled in; a sentence using fewer of them, else the
+ * task id with the values.
+ */
+export function describeRequest(entry: EntryNode, taskId: string, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang, kb: KnowledgeBase): string {
+  const given = new Set(Object.keys(args).filter((k) => args[k] !== undefined));
+  const sentences = entry.sentences[lang] ?? entry.sentences['en'] ?? [];
+  const slots = (s: string) => new Set([...s.matchAll(/\{(\w+)\}/g)].map((m) => m[1]!));
+  const exact = sentences.find((s) => {
+    const used = slots(s);
+    return used.size === given.size && [...used].every((u) => given.has(u));
+  });
+  const subset = sentences
+    .filter((s) => [...slots(s)].every((u) => given.has(u)))
+    .sort((a, b) => slots(b).size - slots(a).size)[0];
+  const chosen = exact ?? subset;
+  if (chosen !== undefined) return chosen.replace(/\{(\w+)\}/g, (_, name: string) => spokenValue(kb, args[name]!));
+  return taskTitle(taskId, args, kb);
+}
+
+/** Short name of a task for status speech: `bring object (EdelGold B-)`. */
+export function taskTitle(taskId: string, args: Readonly<Record<string, ArgumentValue>>, kb: KnowledgeBase): string {
+  const values = Object.values(args).map((v) => spokenValue(kb, v));
+  const name = taskId.replace(/_/g, ' ');
+  return values.length ? `${name} (${values.join(', ')})` : name;
+}
