@@ -14,11 +14,13 @@ export const DEFAULT_HOST = '127.0.0.1';
 export const DEFAULT_PORT = 8740;
 /** The standard MQTT port; robot services connect here unless --broker names another broker. */
 export const DEFAULT_MQTT_PORT = 1883;
+/** Where serve keeps its execution database by default (relative to the working directory). */
+export const DEFAULT_DATA_DIR = '.data';
 
 const USAGE = `Usage: skillflow <command> [options]
 
 Commands:
-  serve     [--models DIR] [--host H] [--port N] [--mqtt-port N | --broker URL]
+  serve     [--models DIR] [--host H] [--port N] [--mqtt-port N | --broker URL] [--data DIR]
                                                    start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
                                                    with an embedded MQTT broker on port ${DEFAULT_MQTT_PORT}, or use an external broker
   validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
@@ -124,7 +126,7 @@ function fmt(args: readonly string[]): number {
 async function serve(args: readonly string[]): Promise<number> {
   const { values } = parseArgs({
     args: [...args],
-    options: { models: { type: 'string' }, host: { type: 'string' }, port: { type: 'string' }, 'mqtt-port': { type: 'string' }, broker: { type: 'string' } },
+    options: { models: { type: 'string' }, host: { type: 'string' }, port: { type: 'string' }, 'mqtt-port': { type: 'string' }, broker: { type: 'string' }, data: { type: 'string' } },
     strict: true,
   });
   const mqttPort = values['mqtt-port'] === undefined ? DEFAULT_MQTT_PORT : Number(values['mqtt-port']);
@@ -147,6 +149,8 @@ async function serve(args: readonly string[]): Promise<number> {
     host: values.host ?? DEFAULT_HOST,
     port,
     mqtt: values.broker !== undefined ? { url: values.broker } : { port: mqttPort },
+    // Task runs, the live KB and the event log survive restarts in this folder ('' = nowhere).
+    ...((values.data ?? DEFAULT_DATA_DIR) ? { dataDir: resolve(values.data ?? DEFAULT_DATA_DIR) } : {}),
   });
   if (!server.ok) {
     for (const issue of server.issues) process.stderr.write(`${formatIssue(issue)}\n`);

@@ -7,6 +7,8 @@ import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
 import { Executor } from './execution/executor.ts';
 import { EventHub } from './http/events.ts';
+import { ExecutionStore } from './execution/store.ts';
+import { basename, join } from 'node:path';
 import { buildCorpora } from '@skillflow/nlu-export';
 import { EmbeddedNluEngine } from './nlu/embedded/index.ts';
 
@@ -20,6 +22,8 @@ export interface ServerOptions {
    * external broker URL (Mosquitto, EMQX, HiveMQ …), in which case none is started here.
    */
   readonly mqtt: { readonly port: number } | { readonly url: string };
+  /** Folder of the execution database (task runs, live KB, event log); none = nothing persists. */
+  readonly dataDir?: string;
 }
 
 export interface RunningServer {
@@ -57,7 +61,13 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     return { ok: false, issues: [{ code: 'broker_unreachable', message: `cannot connect to the MQTT broker ${brokerUrl}: ${(e as Error).message}` }] };
   }
   const events = new EventHub();
-  const executor = new Executor({ kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, gateway, emit: (e) => events.publish(e), workerLocation: 'Workplace' });
+  let store: ExecutionStore | undefined;
+  if (options.dataDir) {
+    store = new ExecutionStore(join(options.dataDir, `${basename(options.modelsDir)}.db`));
+    // The live KB is the scenario's KB plus every change execution made to it.
+    scenario.value.kb.applyChanges(store.loadKbChanges());
+  }
+  const executor = new Executor({ kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, gateway, emit: (e) => events.publish(e), workerLocation: 'Workplace', ...(store ? { store } : {}) });
   const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway });
   const http: Server = createServer(app);
   const listening = await new Promise<CoreIssue | null>((done) => {
@@ -67,12 +77,17 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     http.listen(options.port, options.host, () => done(null));
   });
   if (listening) {
+    store?.close();
     await gateway.close();
     await broker?.close();
     return { ok: false, issues: [listening] };
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
   events.attach(http, '/api/events');
+  // Give robot services a moment to report (retained connection, factsheet, state) first; the
+  // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
+  const previous = store?.loadRuns() ?? [];
+  const restoring = setTimeout(() => executor.restore(previous), 1000);
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {
@@ -83,6 +98,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       brokerUrl,
       embeddedBroker: broker !== undefined,
       close: async () => {
+        clearTimeout(restoring);
         events.close();
         await gateway.close();
         await broker?.close();
@@ -90,6 +106,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
           http.closeAllConnections();
           http.close(() => done());
         });
+        store?.close();
       },
     },
   };

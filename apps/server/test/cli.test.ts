@@ -86,14 +86,14 @@ describe('skillflow serve', () => {
   it('refuses to start on a broken scenario and says why', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'skillflow-bad-'));
     writeFileSync(join(dir, 'concepts.yaml'), 'A: { parents: [B] }\nB: { parents: [A] }\n');
-    const r = await runCli(['serve', '--port', '0', '--mqtt-port', '0', '--models', dir]);
+    const r = await runCli(['serve', '--port', '0', '--mqtt-port', '0', '--data', '', '--models', dir]);
     expect(r.code).toBe(1);
     expect(r.stderr).toContain('inheritance cycle: A → B → A');
   });
 
   it('says so when the port is taken', async () => {
     const port = new URL(server.url).port;
-    const r = await runCli(['serve', '--port', port, '--mqtt-port', '0']);
+    const r = await runCli(['serve', '--port', port, '--mqtt-port', '0', '--data', '']);
     expect(r.code).toBe(1);
     expect(r.stderr).toContain('port already in use');
   });

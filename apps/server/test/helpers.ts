@@ -1,4 +1,7 @@
 import { spawn, type ChildProcess } from 'node:child_process';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const REPO = fileURLToPath(new URL('../../../', import.meta.url));
@@ -32,7 +35,7 @@ export function runCli(args: readonly string[], timeoutMs = 20_000): Promise<Cli
 /** Starts `skillflow serve` on a free port and resolves once it prints its URL. */
 export function startServe(args: readonly string[] = []): Promise<{ url: string; output: string; child: ChildProcess; stop(): Promise<void> }> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', '--mqtt-port', '0', ...args], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', '--mqtt-port', '0', '--data', mkdtempSync(join(tmpdir(), 'skillflow-data-')), ...args], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     let err = '';
     const timer = setTimeout(() => {

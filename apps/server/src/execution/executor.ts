@@ -1,6 +1,7 @@
 import { randomUUID } from 'node:crypto';
 import { planTask, robotActionSpec, type KbChange, type KnowledgeBase, type Plan, type PlannerConfig, type TaskCall, type TaskLibrary } from '@skillflow/core';
 import type { ActionOutcome, FleetGateway } from './fleetGateway.ts';
+import type { ExecutionStore } from './store.ts';
 
 export type TaskState = 'planning' | 'queued' | 'running' | 'blocked' | 'done' | 'failed' | 'cancelled';
 export type StepStatus = 'waiting' | 'sent' | 'finished' | 'failed' | 'skipped' | 'cancelled';
@@ -15,6 +16,9 @@ export interface StepRecord {
   status: StepStatus;
   outcome?: string;
   detail?: string;
+  /** Ids of the VDA 5050 order and action that carry it, kept so a restarted server can ask. */
+  orderId?: string;
+  actionId?: string;
 }
 
 /** Every state change, for the WebSocket stream and the log (typed union keyed by `type`). */
@@ -50,6 +54,8 @@ export interface ExecutorOptions {
   readonly emit?: (event: ExecutionEvent) => void;
   /** Where the worker is: moves there are announced before the robot starts (§5.2.6). */
   readonly workerLocation?: string;
+  /** Persistence; without it a restart forgets the runs. */
+  readonly store?: ExecutionStore;
 }
 
 /**
@@ -85,6 +91,29 @@ export class Executor {
     this.#emit(run, { type: 'task_created', task: run.id, call });
     void this.#run(run);
     return run;
+  }
+
+  /**
+   * After a restart: takes up every run that had not ended. Runs still planning are planned again;
+   * running ones go on — confirmed actions are not sent again, actions in flight are asked about
+   * from the robots' states (or reported interrupted), blocked ones ask again for a decision.
+   */
+  restore(stored: readonly Omit<TaskRun, 'events'>[] = this.#o.store?.loadRuns() ?? []): number {
+    let resumed = 0;
+    for (const r of stored) {
+      // Only runs of the previous process: one submitted since is already running here.
+      if (this.#runs.has(r.id)) continue;
+      const run: TaskRun = { ...r, events: [] };
+      this.#runs.set(run.id, run);
+      if (['done', 'failed', 'cancelled'].includes(run.state)) continue;
+      resumed++;
+      if (run.state === 'planning' || run.state === 'queued' || !run.plan) void this.#run(run);
+      else
+        void this.#execute(run).then((r2) => {
+          if (r2 === 'replan') void this.#run(run);
+        });
+    }
+    return resumed;
   }
 
   /** Cancels a task: robots with a running action get cancelOrder; what finished stays done. */
@@ -134,9 +163,29 @@ export class Executor {
   }
 
   async #execute(run: TaskRun): Promise<'done' | 'replan' | 'stopped'> {
+    const resuming = run.steps.some((s) => s.status !== 'waiting');
     this.#setState(run, 'running');
-    this.#speak(run, `Starting ${run.call.task.replaceAll('_', ' ')}.`);
+    if (!resuming) this.#speak(run, `Starting ${run.call.task.replaceAll('_', ' ')}.`);
     const inFlight = new Map<string, Promise<{ step: StepRecord; outcome: ActionOutcome }>>();
+    // Resumed after a restart: actions that were in flight are asked about, not sent again.
+    for (const step of run.steps) {
+      if (step.status !== 'sent') continue;
+      this.#busy.add(step.robot);
+      const request = { skill: step.skill, location: step.location, inputs: step.inputs };
+      const outcome = step.orderId && step.actionId ? this.#o.gateway.resume(step.robot, request, step.orderId, step.actionId) : Promise.resolve({ outcome: 'interrupted' });
+      inFlight.set(step.key, outcome.then((o) => ({ step, outcome: o })));
+    }
+    const failed = run.steps.find((s) => s.status === 'failed');
+    if (failed && inFlight.size === 0) {
+      const decision = await this.#block(run, failed, { outcome: failed.outcome ?? 'error', ...(failed.detail ? { detail: failed.detail } : {}) });
+      if (decision === 'replan') return 'replan';
+      if (decision === 'abort') {
+        if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+        return 'stopped';
+      }
+      failed.status = decision === 'retry' ? 'waiting' : 'skipped';
+      this.#setState(run, 'running');
+    }
     for (;;) {
       if (cancelled(run)) {
         await Promise.all(inFlight.values());
@@ -202,7 +251,11 @@ export class Executor {
     if (step.skill === 'move' && step.location === this.#o.workerLocation) this.#speak(run, `${step.robot} is coming to your workplace.`);
     this.#emit(run, { type: 'action_sent', task: run.id, step: step.key, robot: step.robot, skill: step.skill, location: step.location });
     const timeout = run.plan?.steps.find((s) => s.key === step.key)?.timeout;
-    return this.#o.gateway.perform(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}) }).then((outcome) => ({ step, outcome }));
+    const sent = this.#o.gateway.dispatch(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}) });
+    step.orderId = sent.orderId;
+    step.actionId = sent.actionId;
+    this.#o.store?.saveRun(run);
+    return sent.outcome.then((outcome) => ({ step, outcome }));
   }
 
   /** KB effects apply when the robot reports FINISHED, with the robot that actually did it. */
@@ -213,6 +266,7 @@ export class Executor {
     // to the node of a one-node order on its own), and what it carries is there with it.
     if (this.#o.kb.getProperty(step.robot, 'location') !== step.location) {
       const moved = this.#o.kb.setProperty(step.robot, 'location', step.location);
+      this.#o.store?.appendKbChange(moved);
       this.#emit(run, { type: 'kb_change', task: run.id, change: moved });
     }
     const effect = spec.effect({ kb: this.#o.kb, robot: step.robot, location: step.location, inputs: step.inputs });
@@ -223,6 +277,7 @@ export class Executor {
     }
     for (const change of effect.changes) {
       this.#o.kb.applyChange(change);
+      this.#o.store?.appendKbChange(change);
       this.#emit(run, { type: 'kb_change', task: run.id, change });
     }
   }
@@ -247,6 +302,9 @@ export class Executor {
 
   #emit(run: TaskRun, event: ExecutionEvent): void {
     run.events.push(event);
+    // The run as it now stands and the event are written before anyone hears of it.
+    this.#o.store?.appendEvent(event);
+    this.#o.store?.saveRun(run);
     this.#o.emit?.(event);
   }
 }

@@ -118,21 +118,42 @@ export class FleetGateway {
    * shows it, so a lost message or a broker restart does not lose the command.
    */
   perform(serial: string, request: ActionRequest): Promise<ActionOutcome> {
-    const presence = this.#robots.get(serial);
-    if (!presence?.online) return Promise.resolve({ outcome: 'disconnected', detail: `${serial} is not online` });
+    return this.dispatch(serial, request).outcome;
+  }
+
+  /** Like `perform`, and says which order and action ids it used (persisted by the executor). */
+  dispatch(serial: string, request: ActionRequest): { orderId: string; actionId: string; outcome: Promise<ActionOutcome> } {
     const orderId = randomUUID();
     const actionId = randomUUID();
+    return { orderId, actionId, outcome: this.#track(serial, request, orderId, actionId, true) };
+  }
+
+  /**
+   * After a restart: waits for the outcome of an action sent before, from the robot's state
+   * (never sends it again). `interrupted` when the robot's state shows another order — it never
+   * got ours or lost it — so a person decides (retry sends it anew).
+   */
+  resume(serial: string, request: ActionRequest, orderId: string, actionId: string): Promise<ActionOutcome> {
+    return this.#track(serial, request, orderId, actionId, false);
+  }
+
+  #track(serial: string, request: ActionRequest, orderId: string, actionId: string, sendIt: boolean): Promise<ActionOutcome> {
+    const presence = this.#robots.get(serial);
+    if (sendIt && !presence?.online) return Promise.resolve({ outcome: 'disconnected', detail: `${serial} is not online` });
     const actions =
       request.skill === 'move'
         ? []
         : [{ actionType: request.skill, actionId, blockingType: 'HARD' as const, actionParameters: protocolParameters(request.skill, request.location, request.inputs) }];
     const body = { orderId, orderUpdateId: 0, nodes: [{ nodeId: request.location, sequenceId: 0, released: true, actions }], edges: [] };
     const send = () => {
-      const message = this.#headers.stamp(presence.robot, 'order', body);
-      this.#client.publish(buildTopic(presence.robot, 'order'), JSON.stringify(message), { qos: 0 });
+      const p = this.#robots.get(serial);
+      if (!sendIt || !p) return;
+      const message = this.#headers.stamp(p.robot, 'order', body);
+      this.#client.publish(buildTopic(p.robot, 'order'), JSON.stringify(message), { qos: 0 });
     };
     return new Promise<ActionOutcome>((resolve) => {
       let accepted = false;
+      const waitedSince = Date.now();
       const finish = (o: ActionOutcome) => {
         clearInterval(resend);
         clearTimeout(timer);
@@ -148,10 +169,15 @@ export class FleetGateway {
       }, (request.timeoutS ?? this.#actionTimeoutS) * 1000);
       const watch = (robot: string) => {
         if (robot !== serial) return;
-        const p = this.#robots.get(serial)!;
-        if (!p.online) return finish({ outcome: 'disconnected', detail: `the connection to ${serial} broke` });
+        const p = this.#robots.get(serial);
+        if (!p) return;
+        if (!p.online) {
+          if (sendIt || Date.now() - waitedSince > 5000) finish({ outcome: 'disconnected', detail: `the connection to ${serial} broke` });
+          return;
+        }
         const st = p.state;
         if (!st) return;
+        if (!sendIt && st.orderId !== orderId) return finish({ outcome: 'interrupted', detail: `${serial} is not working on the order sent before the restart` });
         const refersTo = (e: { errorReferences?: { referenceKey: string; referenceValue: string }[] }, key: string, value: string) =>
           (e.errorReferences ?? []).some((r) => r.referenceKey === key && r.referenceValue === value);
         if (st.orderId !== orderId) {
@@ -178,6 +204,8 @@ export class FleetGateway {
       };
       this.#watchers.add(watch);
       send();
+      // Resuming: decide from the state the robot has already reported, if any.
+      if (!sendIt) watch(serial);
     });
   }
 

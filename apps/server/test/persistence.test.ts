@@ -1,0 +1,80 @@
+// Nothing lost on restart: the server is killed with SIGKILL in the middle of a task and started
+// again on the same data folder; the task finishes, no action is sent twice, the KB is right.
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { connectMqtt, type MqttClient } from '../src/mqtt/client.ts';
+import { startMosquitto } from '../src/mqtt/mosquitto.ts';
+import { startSimFleet } from '../src/fleet/simFleet.ts';
+import { REPO, startServe } from './helpers.ts';
+
+interface RunView {
+  state: string;
+  reason: string | null;
+  steps: { key: string; status: string }[];
+}
+
+describe('server crash (SIGKILL) mid-task', () => {
+  let mosquitto: Awaited<ReturnType<typeof startMosquitto>>;
+  let fleet: Awaited<ReturnType<typeof startSimFleet>>;
+  let listener: MqttClient;
+  const orders = new Map<string, number>();
+
+  beforeAll(async () => {
+    mosquitto = await startMosquitto();
+    fleet = await startSimFleet({ scenarioDir: join(REPO, 'models/mrk40'), brokerUrl: mosquitto.url, speed: 40 });
+    listener = await connectMqtt(mosquitto.url, { clientId: 'order-listener' });
+    await listener.subscribeAsync('uagv/v2/+/+/order', { qos: 1 });
+    listener.on('message', (_t, p) => {
+      const id = (JSON.parse(String(p)) as { orderId: string }).orderId;
+      orders.set(id, (orders.get(id) ?? 0) + 1);
+    });
+  }, 60_000);
+
+  afterAll(async () => {
+    await listener?.endAsync();
+    await fleet?.stop();
+    await mosquitto?.stop();
+  });
+
+  it('resumes the task: confirmed actions are not sent again, the KB survives', async () => {
+    const data = mkdtempSync(join(tmpdir(), 'skillflow-crash-'));
+    const args = ['--broker', mosquitto.url, '--data', data];
+    const first = await startServe(args);
+    const get = async (url: string, path: string) => (await fetch(url + path)).json();
+    for (let i = 0; i < 200 && ((await get(first.url, '/api/robots')) as { online: boolean }[]).filter((r) => r.online).length < 7; i++) await new Promise((r) => setTimeout(r, 25));
+    const res = await fetch(first.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
+    const { id } = (await res.json()) as { id: string };
+    let before: RunView;
+    for (;;) {
+      before = (await get(first.url, `/api/tasks/${id}`)) as RunView;
+      // Kill while an action is in flight, after some were confirmed.
+      if (before.steps.filter((s) => s.status === 'finished').length >= 3 && before.steps.some((s) => s.status === 'sent')) break;
+      if (['done', 'failed', 'blocked'].includes(before.state)) throw new Error(`ended before the crash: ${before.state} ${before.reason}`);
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    first.child.kill('SIGKILL');
+    await new Promise((r) => first.child.once('close', r));
+
+    const second = await startServe(args);
+    try {
+      let after: RunView;
+      for (let i = 0; ; i++) {
+        const r = await fetch(`${second.url}/api/tasks/${id}`);
+        after = (r.status === 200 ? await r.json() : { state: 'unknown', reason: null, steps: [] }) as RunView;
+        if (['done', 'failed', 'blocked'].includes(after.state)) break;
+        if (i > 1500) throw new Error(`not finished after restart: ${after.state}`);
+        await new Promise((r) => setTimeout(r, 20));
+      }
+      expect(after.reason).toBeNull();
+      expect(after.state).toBe('done');
+      // Every step was sent under exactly one order id: nothing was sent twice after the restart.
+      expect(orders.size).toBe(after.steps.length);
+      const watch = (await get(second.url, '/api/kb/instances/' + encodeURIComponent('Watch 0815'))) as { location: string };
+      expect(watch.location).toBe('Shipping');
+    } finally {
+      await second.stop();
+    }
+  }, 120_000);
+});
