@@ -94,6 +94,52 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       fleet.clearFaults();
     }, 60_000);
 
+    it('pauses: actions in flight finish, nothing new starts until it resumes', async () => {
+      const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
+      let run: RunView;
+      do run = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
+      while (!run.steps.some((s) => s.status === 'sent') && !['done', 'failed'].includes(run.state));
+      expect((await post(`${server.url}/api/tasks/${id}/pause`, {})).status).toBe(200);
+      await new Promise((r) => setTimeout(r, 400));
+      const held = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
+      await new Promise((r) => setTimeout(r, 400));
+      const still = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
+      expect(still.steps.map((s) => s.status)).toEqual(held.steps.map((s) => s.status));
+      expect(held.steps.some((s) => s.status === 'sent')).toBe(false);
+      expect((await post(`${server.url}/api/tasks/${id}/resume`, {})).status).toBe(200);
+      expect((await until(server.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
+    }, 60_000);
+
+    it('cancels: robots stop cleanly and the KB reflects only what was finished', async () => {
+      const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'brown leather band' } })).json()) as { id: string };
+      let run: RunView;
+      do run = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
+      while (!run.steps.some((s) => s.status === 'sent') && !['done', 'failed'].includes(run.state));
+      expect((await post(`${server.url}/api/tasks/${id}/cancel`, {})).status).toBe(200);
+      const ended = await until(server.url, id, ['cancelled']);
+      await new Promise((r) => setTimeout(r, 300));
+      const final = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
+      expect(ended.state).toBe('cancelled');
+      expect(final.steps.some((s) => s.status === 'sent')).toBe(false);
+      // Not at the workplace: the last unload never ran.
+      const band = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('brown leather band'))).json()) as { location: string };
+      expect(band.location).not.toBe('Workplace');
+    }, 60_000);
+
+    it('a robot that drops mid-action is planned around', async () => {
+      const planned = (await (await post(server.url + '/api/plan', { task: 'bring_object', args: { object: 'Crystalclear 40mm' } })).json()) as { steps: { robot: string; skill: string }[] };
+      const victim = planned.steps.find((s) => s.skill === 'grab')!.robot;
+      fleet.injectFault(victim, { kind: 'disconnect', skill: 'grab', reconnectAfterMs: 3000 });
+      const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Crystalclear 40mm' } })).json()) as { id: string };
+      const run = await until(server.url, id, ['done', 'failed', 'blocked']);
+      expect(run.state).toBe('done');
+      expect(events.some((e) => e.type === 'speech' && e.text === `${victim} is not responding; looking for another way.`)).toBe(true);
+      expect(run.steps.filter((s) => s.skill === 'grab').every((s) => s.robot !== victim)).toBe(true);
+      const glass = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Crystalclear 40mm'))).json()) as { location: string };
+      expect(glass.location).toBe('Workplace');
+      fleet.clearFaults();
+    }, 60_000);
+
     it('refuses what cannot be done before any robot moves', async () => {
       const { id } = (await (await post(server.url + '/api/tasks', { task: 'ship_object', args: { x: 'EdelGold B-' } })).json()) as { id: string };
       const run = await until(server.url, id, ['failed']);

@@ -40,6 +40,10 @@ export interface TaskRun {
   readonly id: string;
   readonly call: TaskCall;
   state: TaskState;
+  /** Paused: actions in flight finish, no new ones are sent until resumed. */
+  paused?: boolean;
+  /** Automatic re-plans after a robot dropped out, so that a flapping fleet cannot loop forever. */
+  replans?: number;
   plan?: Plan;
   steps: StepRecord[];
   reason?: string;
@@ -126,6 +130,16 @@ export class Executor {
     return true;
   }
 
+  /** Pause: what runs finishes, nothing new is sent. */
+  pause(id: string, paused: boolean): boolean {
+    const run = this.#runs.get(id);
+    if (!run || ['done', 'failed', 'cancelled'].includes(run.state)) return false;
+    run.paused = paused;
+    this.#speak(run, paused ? `Pausing ${run.call.task.replaceAll('_', ' ')}.` : `Continuing ${run.call.task.replaceAll('_', ' ')}.`);
+    this.#o.store?.saveRun(run);
+    return true;
+  }
+
   /** Answers a blocked task. */
   resolve(id: string, resolution: Resolution): boolean {
     const decide = this.#decisions.get(id);
@@ -188,11 +202,18 @@ export class Executor {
     }
     for (;;) {
       if (cancelled(run)) {
-        await Promise.all(inFlight.values());
+        // Cancelled: wait for the robots to report (cancelOrder ends their action), and keep in
+        // the KB whatever they did finish.
+        for (const { step, outcome } of await Promise.all(inFlight.values())) {
+          this.#busy.delete(step.robot);
+          step.status = outcome.outcome === 'success' ? 'finished' : 'cancelled';
+          if (outcome.outcome === 'success') this.#applyEffect(run, step);
+          this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: step.status, outcome: outcome.outcome });
+        }
         return 'stopped';
       }
       const done = (k: string) => run.steps.find((s) => s.key === k)?.status === 'finished' || run.steps.find((s) => s.key === k)?.status === 'skipped';
-      for (const step of run.steps) {
+      for (const step of run.paused ? [] : run.steps) {
         if (step.status !== 'waiting' || this.#busy.has(step.robot) || !step.dependsOn.every(done)) continue;
         inFlight.set(step.key, this.#send(run, step));
       }
@@ -233,6 +254,13 @@ export class Executor {
         if (r.outcome.outcome === 'success') this.#applyEffect(run, r.step);
       }
       inFlight.clear();
+      // A robot that dropped out or stopped answering is not coming back for this step: look for
+      // another assignment from the current KB (once or twice), otherwise ask a person.
+      if ((outcome.outcome === 'disconnected' || outcome.outcome === 'timeout') && (run.replans ?? 0) < 2) {
+        run.replans = (run.replans ?? 0) + 1;
+        this.#speak(run, `${step.robot} is not responding; looking for another way.`);
+        return 'replan';
+      }
       const decision = await this.#block(run, step, outcome);
       if (decision === 'retry') step.status = 'waiting';
       else if (decision === 'skip') step.status = 'skipped';

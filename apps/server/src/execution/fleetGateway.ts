@@ -67,6 +67,8 @@ export class FleetGateway {
   readonly #actionTimeoutS: number;
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
+  /** Robots we sent cancelOrder to, until they take a new order. */
+  readonly #cancelled = new Set<string>();
 
   private constructor(client: MqttClient, options: FleetGatewayOptions) {
     this.#client = client;
@@ -139,6 +141,7 @@ export class FleetGateway {
 
   #track(serial: string, request: ActionRequest, orderId: string, actionId: string, sendIt: boolean): Promise<ActionOutcome> {
     const presence = this.#robots.get(serial);
+    if (sendIt) this.#cancelled.delete(serial);
     if (sendIt && !presence?.online) return Promise.resolve({ outcome: 'disconnected', detail: `${serial} is not online` });
     const actions =
       request.skill === 'move'
@@ -189,7 +192,11 @@ export class FleetGateway {
         if (request.skill === 'move') {
           const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
           if (failed) return finish({ outcome: failed.errorType, detail: failed.errorDescription ?? '' });
-          if (!st.driving && st.nodeStates.length === 0 && st.lastNodeId === request.location) finish({ outcome: 'success' });
+          if (!st.driving && st.nodeStates.length === 0) {
+            // The order is over: arrived, or stopped short (cancelOrder, or a failed travel).
+            if (st.lastNodeId === request.location) finish({ outcome: 'success' });
+            else finish(this.#cancelled.has(serial) ? { outcome: 'cancelled' } : { outcome: 'navigation_error', detail: `${serial} stopped at ${st.lastNodeId}` });
+          }
           return;
         }
         const as = st.actionStates.find((a) => a.actionId === actionId);
@@ -213,6 +220,7 @@ export class FleetGateway {
   cancel(serial: string): void {
     const presence = this.#robots.get(serial);
     if (!presence) return;
+    this.#cancelled.add(serial);
     const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: [{ actionType: 'cancelOrder', actionId: randomUUID(), blockingType: 'HARD' }] });
     this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
   }

@@ -90,7 +90,7 @@ export function createApp(ctx: AppContext): express.Express {
     if (!ctx.executor) throw new HttpError(503, 'no_executor', 'task execution is not available on this server');
     return ctx.executor;
   };
-  const runView = (t: TaskRun) => ({ id: t.id, task: t.call.task, args: t.call.args, state: t.state, reason: t.reason ?? null, plan: t.plan ?? null, steps: t.steps });
+  const runView = (t: TaskRun) => ({ id: t.id, task: t.call.task, args: t.call.args, state: t.state, paused: t.paused ?? false, reason: t.reason ?? null, plan: t.plan ?? null, steps: t.steps });
   const runOf = (id: string) => {
     const t = executor().get(id);
     if (!t) throw new HttpError(404, 'unknown_task_run', `no task run '${id}'`);
@@ -117,6 +117,16 @@ export function createApp(ctx: AppContext): express.Express {
   app.post('/api/tasks/:id/cancel', (req, res) => {
     const t = runOf(req.params['id']!);
     if (!executor().cancel(t.id)) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
+    res.json(runView(t));
+  });
+  app.post('/api/tasks/:id/pause', (req, res) => {
+    const t = runOf(req.params['id']!);
+    if (!executor().pause(t.id, true)) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
+    res.json(runView(t));
+  });
+  app.post('/api/tasks/:id/resume', (req, res) => {
+    const t = runOf(req.params['id']!);
+    if (!executor().pause(t.id, false)) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
     res.json(runView(t));
   });
   // Transfer of control: answer a blocked task with retry, skip, replan or abort.
