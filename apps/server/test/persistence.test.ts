@@ -78,3 +78,54 @@ describe('server crash (SIGKILL) mid-task', () => {
     }
   }, 120_000);
 });
+
+describe('broker restart mid-task', () => {
+  it('robot services and the server reconnect; the task finishes with no action lost or sent twice', async () => {
+    const mosquitto = await startMosquitto();
+    const fleet = await startSimFleet({ scenarioDir: join(REPO, 'models/mrk40'), brokerUrl: mosquitto.url, speed: 40 });
+    const server = await startServe(['--broker', mosquitto.url, '--data', '']);
+    const orders = new Map<string, number>();
+    let listener: MqttClient | undefined;
+    try {
+      for (let i = 0; i < 200 && ((await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[]).filter((r) => r.online).length < 7; i++) await new Promise((r) => setTimeout(r, 25));
+      const res = await fetch(server.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock B5' } }) });
+      const { id } = (await res.json()) as { id: string };
+      let atRestart: RunView;
+      for (;;) {
+        atRestart = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
+        if (atRestart.steps.some((s) => s.status === 'sent')) break;
+        await new Promise((r) => setTimeout(r, 10));
+      }
+      await mosquitto.restart();
+      const waiting = atRestart.steps.filter((s) => s.status === 'waiting').length;
+      const inFlight = atRestart.steps.filter((s) => s.status === 'sent').length;
+      // Count orders from here on: a step sent again would show up under a second order id.
+      listener = await connectMqtt(mosquitto.url, { clientId: 'order-listener-2' });
+      await listener.subscribeAsync('uagv/v2/+/+/order', { qos: 1 });
+      listener.on('message', (_t, p) => {
+        const oid = (JSON.parse(String(p)) as { orderId: string }).orderId;
+        orders.set(oid, (orders.get(oid) ?? 0) + 1);
+      });
+      let run: RunView;
+      for (let i = 0; ; i++) {
+        run = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
+        if (['done', 'failed', 'blocked'].includes(run.state)) break;
+        if (i > 1500) throw new Error(`still ${run.state} after the broker restart`);
+        await new Promise((r) => setTimeout(r, 20));
+      }
+      expect(run.reason).toBeNull();
+      expect(run.state).toBe('done');
+      // Every step still waiting went out under one new order id; the one in flight at most
+      // again under its own id (resent until the robot's state shows it), never under a new one.
+      expect(orders.size).toBeGreaterThanOrEqual(waiting);
+      expect(orders.size).toBeLessThanOrEqual(waiting + inFlight);
+      const part = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Precise Clock B5'))).json()) as { location: string };
+      expect(part.location).toBe('Workplace');
+    } finally {
+      await listener?.endAsync();
+      await server.stop();
+      await fleet.stop();
+      await mosquitto.stop();
+    }
+  }, 120_000);
+});
