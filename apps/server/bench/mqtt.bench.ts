@@ -27,7 +27,7 @@ interface PingPongOptions {
 }
 
 /** Round-trip times in ms. */
-async function pingPong(url: string, o: PingPongOptions): Promise<number[]> {
+export async function pingPong(url: string, o: PingPongOptions): Promise<number[]> {
   const cmdTopic = buildTopic(robot, 'instantActions');
   const replyTopic = buildTopic(robot, 'state');
   const common = { noDelay: o.noDelay, reconnectPeriod: 0 } as const;
