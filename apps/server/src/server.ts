@@ -68,6 +68,14 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     scenario.value.kb.applyChanges(store.loadKbChanges());
   }
   const executor = new Executor({ kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, gateway, emit: (e) => events.publish(e), workerLocation: 'Workplace', ...(store ? { store } : {}) });
+  // Robot services coming online or dropping out go to the event stream as well.
+  const online = new Map<string, boolean>();
+  gateway.onRobotChange((serial) => {
+    const p = gateway.robots().find((r) => r.robot.serialNumber === serial);
+    if (!p || online.get(serial) === p.online) return;
+    online.set(serial, p.online);
+    events.publish({ type: 'robot_presence', robot: serial, online: p.online, location: p.state?.lastNodeId ?? null });
+  });
   const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway });
   const http: Server = createServer(app);
   const listening = await new Promise<CoreIssue | null>((done) => {

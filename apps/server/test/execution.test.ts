@@ -43,10 +43,10 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: b.mqtt });
       if (!r.ok) throw new Error(JSON.stringify(r.issues));
       server = r.value;
-      fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 400 });
       ws = new WebSocket(server.url.replace('http', 'ws') + '/api/events');
       ws.on('message', (d) => events.push(JSON.parse(String(d))));
       await new Promise((r) => ws.once('open', r));
+      fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 400 });
       // Wait until the server sees all seven robot services.
       for (let i = 0; i < 200; i++) {
         const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
@@ -75,6 +75,8 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       expect(watch.location).toBe('Shipping');
       const types = new Set(events.map((e) => e.type));
       for (const t of ['task_created', 'task_planned', 'action_sent', 'action_state', 'kb_change', 'speech']) expect(types).toContain(t);
+      // The fleet came online after the stream opened: each robot announced itself.
+      expect(new Set(events.filter((e) => e.type === 'robot_presence').map((e) => (e as { robot?: string }).robot)).size).toBe(7);
       expect(events.filter((e) => e.type === 'speech').map((e) => e.text)).toContain('Done: ship object.');
     }, 60_000);
 

@@ -2,6 +2,9 @@ import type { Server } from 'node:http';
 import { WebSocketServer, type WebSocket } from 'ws';
 import type { ExecutionEvent } from '../execution/executor.ts';
 
+/** Everything the stream carries: execution events, and robot services coming and going. */
+export type ServerEvent = ExecutionEvent | { readonly type: 'robot_presence'; readonly robot: string; readonly online: boolean; readonly location: string | null };
+
 /** Pushes every execution event as JSON to the WebSocket clients of `/api/events`. */
 export class EventHub {
   #wss: WebSocketServer | undefined;
@@ -17,7 +20,7 @@ export class EventHub {
     });
   }
 
-  publish(event: ExecutionEvent): void {
+  publish(event: ServerEvent): void {
     const text = JSON.stringify(event);
     for (const c of this.#clients) if (c.readyState === c.OPEN) c.send(text);
   }
