@@ -73,3 +73,39 @@ describe('HTTP API', () => {
     expect(tasks.filter((t) => t.callable).map((t) => t.id).sort()).toEqual(['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object']);
   });
 });
+
+describe('dialogue over HTTP', () => {
+  let server: Awaited<ReturnType<typeof startServe>>;
+  beforeAll(async () => {
+    server = await startServe(['--models', 'models/mrk40']);
+  });
+  afterAll(async () => {
+    await server?.stop();
+  });
+  const say = async (session: string, text: string, lang = 'en') =>
+    (await (await fetch(`${server.url}/api/dialogue/${session}/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang }) })).json()) as {
+      replies: { text: string }[];
+      phase: string;
+      started: { run: string | null; task: string; args: Record<string, string> }[];
+    };
+
+  it('understands a request, asks back for what is missing, and starts the task', async () => {
+    const direct = await say('w1', 'please bring me the gold housing');
+    expect(direct.started).toEqual([expect.objectContaining({ task: 'bring_object', args: { object: 'EdelGold B-' } })]);
+    expect(direct.started[0]!.run).toEqual(expect.any(String));
+    const vague = await say('w2', 'ship it to the customer please');
+    expect(vague.phase).toBe('asking_parameter');
+    expect(vague.replies.map((r) => r.text).join(' ')).toMatch(/finished watch/i);
+    const answered = await say('w2', 'the finished watch');
+    expect(answered.started).toEqual([expect.objectContaining({ task: 'ship_object', args: { x: 'Watch 0815' } })]);
+  });
+
+  it('keeps records of what was said for learning from use, with feedback', async () => {
+    await say('w3', 'hand me the Crystalclear 40mm');
+    const fb = await fetch(`${server.url}/api/dialogue/w3/feedback`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ correct: false }) });
+    expect(fb.status).toBe(200);
+    const problems = (await (await fetch(`${server.url}/api/dialogue/utterances?problems=true`)).json()) as { text: string; feedback: boolean | null }[];
+    expect(problems).toContainEqual(expect.objectContaining({ text: 'hand me the Crystalclear 40mm', feedback: false }));
+    expect((await fetch(`${server.url}/api/dialogue/nobody/feedback`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: '{"correct":true}' })).status).toBe(404);
+  });
+});

@@ -2,6 +2,7 @@ import express, { type NextFunction, type Request, type Response } from 'express
 import { modelOracle, planTask, type KnowledgeBase, type PlannerConfig, type TaskLibrary } from '@skillflow/core';
 import { entryOf } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
+import { mountDialogue } from './dialogueRoutes.ts';
 import type { NluEngine } from '../nlu/engine.ts';
 import type { Executor, Resolution, TaskRun } from '../execution/executor.ts';
 import type { FleetGateway } from '../execution/fleetGateway.ts';
@@ -173,6 +174,10 @@ export function createApp(ctx: AppContext): express.Express {
     if (typeof b['text'] !== 'string' || b['text'].length > 2000) throw new HttpError(400, 'bad_request', "'text' must be a string of at most 2000 characters");
     const lang = typeof b['lang'] === 'string' ? b['lang'] : 'en';
     res.json(await ctx.nlu.parse(b['text'], lang));
+  });
+
+  mountDialogue(app, ctx, (status, code, message) => {
+    throw new HttpError(status, code, message);
   });
 
   app.use('/api', (req) => {
