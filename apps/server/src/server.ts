@@ -67,7 +67,23 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     // The live KB is the scenario's KB plus every change execution made to it.
     scenario.value.kb.applyChanges(store.loadKbChanges());
   }
-  const executor = new Executor({ kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, gateway, emit: (e) => events.publish(e), workerLocation: 'Workplace', ...(store ? { store } : {}) });
+  const executor = new Executor({
+    kb: scenario.value.kb,
+    library: scenario.value.library,
+    planner: scenario.value.planner,
+    gateway,
+    emit: (e) => {
+      events.publish(e);
+      // Transfer of control also goes out over MQTT, for software that is not on the WebSocket.
+      if (e.type === 'transfer_of_control') gateway.announceBlocked(e.task, { reason: e.reason, step: e.step, options: e.options });
+      else if (e.type === 'task_state' && e.state !== 'blocked') gateway.announceBlocked(e.task, null);
+    },
+    workerLocation: 'Workplace',
+    ...(store ? { store } : {}),
+  });
+  await gateway.listenForResolutions((run, action) => {
+    if (['retry', 'skip', 'replan', 'abort'].includes(action)) executor.resolve(run, action as 'retry');
+  });
   // Robot services coming online or dropping out go to the event stream as well.
   const online = new Map<string, boolean>();
   gateway.onRobotChange((serial) => {

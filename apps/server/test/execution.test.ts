@@ -6,6 +6,7 @@ import WebSocket from 'ws';
 import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { startMosquitto } from '../src/mqtt/mosquitto.ts';
+import { connectMqtt } from '../src/mqtt/client.ts';
 import { REPO } from './helpers.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
@@ -90,9 +91,21 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       expect(blocked.reason).toMatch(/could not inspect Watch 0815/);
       expect(events.some((e) => e.type === 'speech' && /Problem: .*inspect Watch 0815/.test(e.text ?? ''))).toBe(true);
       expect(events.some((e) => e.type === 'transfer_of_control')).toBe(true);
-      const aborted = await post(server.url + `/api/tasks/${id}/resolve`, { action: 'abort' });
-      expect(aborted.status).toBe(200);
+      // The same transfer of control is on MQTT, retained, and an answer there is heard.
+      const client = await connectMqtt(server.brokerUrl, { clientId: 'control-room' });
+      const announced = new Promise<{ reason: string; options: string[] }>((resolve) => {
+        client.on('message', (topic, payload) => {
+          if (topic === `skillflow/v1/tasks/${id}/blocked` && payload.length) resolve(JSON.parse(String(payload)));
+        });
+      });
+      await client.subscribeAsync(`skillflow/v1/tasks/${id}/blocked`, { qos: 1 });
+      const blockedMessage = await announced;
+      expect(blockedMessage.reason).toMatch(/could not inspect Watch 0815/);
+      expect(blockedMessage.options).toEqual(['retry', 'skip', 'replan', 'abort']);
+      await client.publishAsync(`skillflow/v1/tasks/${id}/resolve`, JSON.stringify({ action: 'abort' }), { qos: 1 });
       expect((await until(server.url, id, ['failed'])).state).toBe('failed');
+      await client.endAsync();
+      expect((await post(server.url + `/api/tasks/${id}/resolve`, { action: 'abort' })).status).toBe(409);
       fleet.clearFaults();
     }, 60_000);
 

@@ -230,6 +230,32 @@ export class FleetGateway {
     this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
   }
 
+  /**
+   * Transfer of control over MQTT (thesis §1.2, §6.4.3): a blocked task is announced, retained, on
+   * `skillflow/v1/tasks/<run>/blocked` so external software or a person's app can see it, and an
+   * answer `{"action": "retry" | "skip" | "replan" | "abort"}` on `skillflow/v1/tasks/<run>/resolve`
+   * reaches `onResolve`. Clearing the retained message when the task moves on is `announceBlocked(run, null)`.
+   */
+  async listenForResolutions(onResolve: (run: string, action: string) => void): Promise<void> {
+    this.#client.on('message', (topic, payload) => {
+      const m = /^skillflow\/v1\/tasks\/([^/]+)\/resolve$/.exec(topic);
+      if (!m) return;
+      try {
+        const action = (JSON.parse(String(payload)) as { action?: unknown }).action;
+        if (typeof action === 'string') onResolve(m[1]!, action);
+        else this.#log(`ignored resolution on ${topic}: no action`);
+      } catch {
+        this.#log(`ignored resolution on ${topic}: not JSON`);
+      }
+    });
+    await this.#client.subscribeAsync('skillflow/v1/tasks/+/resolve', { qos: 1 });
+  }
+
+  announceBlocked(run: string, blocked: { reason: string; step: string; options: readonly string[] } | null): void {
+    const topic = `skillflow/v1/tasks/${run}/blocked`;
+    this.#client.publish(topic, blocked ? JSON.stringify({ run, ...blocked, timestamp: new Date().toISOString() }) : '', { qos: 1, retain: true });
+  }
+
   /** Called with a robot's serial number whenever its connection or state changes. */
   onRobotChange(listener: (robot: string) => void): () => void {
     this.#watchers.add(listener);
