@@ -109,6 +109,25 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       fleet.clearFaults();
     }, 60_000);
 
+    it('a defect found by the inspection follows the model: the watch is brought back, not shipped, and the worker hears why', async () => {
+      fleet.injectFault('Kuka', { kind: 'fail', skill: 'inspect', outcome: 'defect' });
+      fleet.injectFault('YuMi', { kind: 'fail', skill: 'inspect', outcome: 'defect' });
+      const before = ((await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string }).location;
+      const { id } = (await (await post(server.url + '/api/tasks', { task: 'ship_object', args: { x: 'Watch 0815' } })).json()) as { id: string };
+      const run = await until(server.url, id, ['done', 'failed', 'blocked']);
+      fleet.clearFaults();
+      // ship_object's on_error catches inspect_object's exception (thesis Fig. 88): the task ends
+      // normally after telling the worker, and nothing goes to shipping.
+      expect(run.state).toBe('done');
+      expect(run.steps.some((s) => s.key.startsWith('ship:'))).toBe(false);
+      expect(run.steps.find((s) => s.skill === 'inspect')).toMatchObject({ status: 'finished', outcome: 'defect' });
+      const said = events.filter((e) => e.type === 'speech').map((e) => e.text);
+      expect(said).toContain('The inspection found a defect on Watch 0815.');
+      expect(said).toContain('The inspection of Watch 0815 failed, so it was not shipped. Please have a look at it.');
+      const after = ((await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string }).location;
+      expect(after).toBe(before);
+    }, 60_000);
+
     it('pauses: actions in flight finish, nothing new starts until it resumes', async () => {
       const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
       let run: RunView;

@@ -1,5 +1,5 @@
 import { randomUUID } from 'node:crypto';
-import { planTask, robotActionSpec, type KbChange, type KnowledgeBase, type Plan, type PlannerConfig, type TaskCall, type TaskLibrary } from '@skillflow/core';
+import { initializeTask, planTask, robotActionSpec, simulateVariants, type KbChange, type KnowledgeBase, type Plan, type PlannerConfig, type TaskCall, type TaskLibrary } from '@skillflow/core';
 import type { ActionOutcome, FleetGateway } from './fleetGateway.ts';
 import type { ExecutionStore } from './store.ts';
 
@@ -44,6 +44,10 @@ export interface TaskRun {
   paused?: boolean;
   /** Automatic re-plans after a robot dropped out, so that a flapping fleet cannot loop forever. */
   replans?: number;
+  /** Outcomes other than success that robots reported, by step key: the path the task took. */
+  outcomes?: Record<string, string>;
+  /** The exception the model raised on that path: the task fails with it once its actions are done. */
+  raised?: string;
   plan?: Plan;
   steps: StepRecord[];
   reason?: string;
@@ -75,6 +79,8 @@ export class Executor {
   readonly #decisions = new Map<string, (r: Resolution) => void>();
   /** Robots busy with an action, so that a robot runs one action at a time across tasks. */
   readonly #busy = new Set<string>();
+  /** The KB as it was when a run was planned: replaying what happened starts from there. */
+  readonly #planKbs = new Map<string, KnowledgeBase>();
 
   constructor(options: ExecutorOptions) {
     this.#o = options;
@@ -161,6 +167,8 @@ export class Executor {
 
   async #plan(run: TaskRun): Promise<boolean> {
     this.#setState(run, 'planning');
+    this.#planKbs.set(run.id, this.#o.kb.fork());
+    run.outcomes = {};
     const robots = this.#o.gateway.onlineRobots();
     const result = await planTask({ kb: this.#o.kb, library: this.#o.library, config: this.#o.planner, oracle: this.#o.gateway.oracle(), robots }, run.call);
     if (cancelled(run)) return false;
@@ -219,6 +227,10 @@ export class Executor {
       }
       if (inFlight.size === 0) {
         if (run.steps.every((s) => s.status === 'finished' || s.status === 'skipped')) {
+          if (run.raised !== undefined) {
+            this.#setState(run, 'failed', run.raised);
+            return 'stopped';
+          }
           this.#speak(run, `Done: ${run.call.task.replaceAll('_', ' ')}.`);
           this.#setState(run, 'done');
           return 'done';
@@ -254,6 +266,12 @@ export class Executor {
         if (r.outcome.outcome === 'success') this.#applyEffect(run, r.step);
       }
       inFlight.clear();
+      // What the robot reported may be an outcome the task model handles (inspect → defect →
+      // the caller's on_error): follow the model's transition, with the robots already assigned.
+      if (!['disconnected', 'timeout', 'cancelled', 'rejected', 'interrupted'].includes(outcome.outcome) && this.#followModel(run, step, outcome.outcome)) {
+        this.#setState(run, 'running');
+        continue;
+      }
       // A robot that dropped out or stopped answering is not coming back for this step: look for
       // another assignment from the current KB (once or twice), otherwise ask a person.
       if ((outcome.outcome === 'disconnected' || outcome.outcome === 'timeout') && (run.replans ?? 0) < 2) {
@@ -271,6 +289,42 @@ export class Executor {
       }
       this.#setState(run, 'running');
     }
+  }
+
+  /**
+   * Replays the run with the outcomes that happened, from the KB it was planned on. If that path
+   * needs no robot action the plan did not already assign, the run goes on along it: steps off
+   * the path are dropped, the failed step counts as done with its outcome, what the model says
+   * on the way is spoken, and an exception it raises ends the run once the path's actions ran.
+   */
+  #followModel(run: TaskRun, step: StepRecord, outcome: string): boolean {
+    const base = this.#planKbs.get(run.id);
+    if (!base || !run.plan) return false;
+    const outcomes = { ...(run.outcomes ?? {}), [step.key]: outcome };
+    const init = initializeTask(this.#o.library, base, run.call);
+    if (!init.ok) return false;
+    const byKey = new Map(run.steps.map((s) => [s.key, s]));
+    const spoken = new Set(run.plan.messages.map((m) => `${m.node}\u0000${m.text}`));
+    let n = 0;
+    for (const o of simulateVariants(this.#o.library, base, init.value, { outcomes: new Map(Object.entries(outcomes)), maxTotalSteps: 200_000 })) {
+      if (++n > 10_000) break;
+      const path = o.kind === 'variant' ? o.variant.actions : o.problem.code === 'exception' ? (o.problem.actions ?? []) : undefined;
+      if (!path || !path.some((a) => a.key === step.key)) continue;
+      if (!path.every((a) => byKey.has(a.key))) continue;
+      if (!run.steps.every((s) => (s.status !== 'finished' && s.status !== 'skipped') || path.some((a) => a.key === s.key))) continue;
+      run.outcomes = outcomes;
+      step.status = 'finished';
+      step.outcome = outcome;
+      run.steps = path.map((a) => byKey.get(a.key)!);
+      const messages = o.kind === 'variant' ? o.variant.messages : [];
+      for (const m of messages) if (!spoken.has(`${m.node}\u0000${m.text}`)) this.#speak(run, m.text);
+      if (o.kind === 'problem') {
+        run.raised = o.problem.message;
+        this.#speak(run, o.problem.message);
+      }
+      return true;
+    }
+    return false;
   }
 
   #send(run: TaskRun, step: StepRecord): Promise<{ step: StepRecord; outcome: ActionOutcome }> {

@@ -206,7 +206,8 @@ export class FleetGateway {
           finish(verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' });
         } else if (as.actionStatus === 'FAILED') {
           const e = st.errors.find((x) => refersTo(x, 'actionId', actionId));
-          finish({ outcome: as.resultDescription === 'cancelled' ? 'cancelled' : (e?.errorType ?? 'error'), detail: e?.errorDescription ?? as.resultDescription ?? '' });
+          const type = e?.errorType === 'actionFailed' || !e ? 'error' : e.errorType;
+          finish({ outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type, detail: e?.errorDescription ?? as.resultDescription ?? '' });
         }
       };
       this.#watchers.add(watch);

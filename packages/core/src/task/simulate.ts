@@ -51,6 +51,8 @@ export interface PlannedAction {
   readonly location: LocationTerm;
   readonly inputs: Readonly<Record<string, PropertyValue>>;
   readonly segment: number;
+  /** Set when a replayed outcome other than success was taken (see SimulationOptions.outcomes). */
+  readonly outcome?: string;
   /** Keys of the actions that must have finished before this one starts. */
   readonly dependsOn: readonly string[];
   readonly retry?: number;
@@ -115,6 +117,8 @@ export interface SimulationProblem {
   readonly node: string;
   readonly choices: readonly VariantChoice[];
   readonly argumentIssues?: readonly ArgumentIssue[];
+  /** The robot actions of the path up to the problem (an exception still lets them run first). */
+  readonly actions?: readonly PlannedAction[];
 }
 
 export type SimulationOutcome = { readonly kind: 'variant'; readonly variant: ExecutionVariant } | { readonly kind: 'problem'; readonly problem: SimulationProblem };
@@ -129,6 +133,11 @@ export interface SimulationOptions {
   /** Injected clock (ms) and budget; without a clock there is no time budget. */
   readonly now?: () => number;
   readonly timeBudgetMs?: number;
+  /**
+   * Outcomes that actually happened, by action key (execution replays them): the action's
+   * transition for that outcome is taken instead of `success`, and its effect is not applied.
+   */
+  readonly outcomes?: ReadonlyMap<string, string>;
 }
 
 const DEFAULTS = { maxStepsPerPath: 10_000, maxTotalSteps: 1_000_000, maxCallDepth: 32 };
@@ -235,7 +244,7 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
       }
     } catch (e) {
       if (!(e instanceof Abort)) throw e;
-      yield { kind: 'problem', problem: { ...e.problem, choices: [...state.choices] } };
+      yield { kind: 'problem', problem: { ...e.problem, choices: [...state.choices], actions: state.segments.flatMap((g) => g.actions) } };
       if (e.problem.code === 'probable_endless_loop' && total > opts.maxTotalSteps) return;
     }
   }
@@ -321,7 +330,7 @@ function newSegment(s: State, parallelGroup?: string): number {
 }
 
 /** Runs one node. */
-function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS): 'continue' | 'end' | State[] {
+function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS & { outcomes?: ReadonlyMap<string, string> }): 'continue' | 'end' | State[] {
   const f = top(s);
   const node = f.byId.get(s.at);
   if (!node) throw new Abort({ code: 'dangling_transition', message: `no node '${s.at}' in task '${f.task.id}'`, task: f.task.id, node: s.at });
@@ -500,12 +509,15 @@ function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS): 'continue'
       const robot = segmentRobot(s);
       // A robot acting at a place is there (stationary robots never move; mobile ones moved).
       if (s.kb.getProperty(robot, 'location') === undefined) s.kb.setProperty(robot, 'location', location);
-      const effect = spec.effect({ kb: s.kb, robot, location, inputs });
-      if (!effect.ok) abort(effect.code, `${node.skill} at ${location}: ${effect.message}`);
-      if (effect.ok) s.kb.applyChanges(effect.changes);
       // A node run again (a loop) is a new action with its own key.
       const runs = s.visits.get(q)!;
       const key = runs > 1 ? `${q}#${runs}` : q;
+      const happened = opts.outcomes?.get(key);
+      if (happened === undefined || happened === 'success') {
+        const effect = spec.effect({ kb: s.kb, robot, location, inputs });
+        if (!effect.ok) abort(effect.code, `${node.skill} at ${location}: ${effect.message}`);
+        if (effect.ok) s.kb.applyChanges(effect.changes);
+      }
       s.segments[s.current]!.actions.push({
         key,
         task: f.task.id,
@@ -517,8 +529,16 @@ function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS): 'continue'
         dependsOn: [...s.frontier],
         ...(node.retry !== undefined ? { retry: node.retry } : {}),
         ...(node.timeout !== undefined ? { timeout: node.timeout } : {}),
+        ...(happened !== undefined && happened !== 'success' ? { outcome: happened } : {}),
       });
       s.frontier = [key];
+      if (happened !== undefined && happened !== 'success') {
+        // The model's transition for what happened; `error` catches any outcome it does not name.
+        const next = node.on[happened] ?? node.on['error'];
+        if (!next) abort('unhandled_outcome', `${node.skill} at ${location} ended with '${happened}', and the task has no transition for it`);
+        goTo(s, next!);
+        return 'continue';
+      }
       goTo(s, node.on['success']!);
       return 'continue';
     }
