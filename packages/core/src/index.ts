@@ -107,6 +107,7 @@ export type {
   VariantChoice,
   LocationConstraints,
   SpeechEvent,
+  KbWrite,
   ExecutionVariant,
   SimulationProblem,
   SimulationOutcome,

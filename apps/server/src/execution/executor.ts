@@ -48,6 +48,9 @@ export interface TaskRun {
   outcomes?: Record<string, string>;
   /** The exception the model raised on that path: the task fails with it once its actions are done. */
   raised?: string;
+  /** KB writes of the path's computation nodes, and which of them were applied already. */
+  writes?: Plan['writes'];
+  appliedWrites?: number[];
   plan?: Plan;
   steps: StepRecord[];
   reason?: string;
@@ -178,6 +181,8 @@ export class Executor {
       return false;
     }
     run.plan = result.plan;
+    run.writes = result.plan.writes;
+    run.appliedWrites = [];
     run.steps = result.plan.steps.map((s) => ({ key: s.key, robot: s.robot, skill: s.skill, location: s.location, inputs: s.inputs, dependsOn: s.dependsOn, status: 'waiting' }));
     this.#emit(run, { type: 'task_planned', task: run.id, plan: result.plan });
     this.#setState(run, 'queued');
@@ -209,6 +214,7 @@ export class Executor {
       this.#setState(run, 'running');
     }
     for (;;) {
+      this.#applyWrites(run);
       if (cancelled(run)) {
         // Cancelled: wait for the robots to report (cancelOrder ends their action), and keep in
         // the KB whatever they did finish.
@@ -227,6 +233,7 @@ export class Executor {
       }
       if (inFlight.size === 0) {
         if (run.steps.every((s) => s.status === 'finished' || s.status === 'skipped')) {
+          this.#applyWrites(run);
           if (run.raised !== undefined) {
             this.#setState(run, 'failed', run.raised);
             return 'stopped';
@@ -316,6 +323,12 @@ export class Executor {
       step.status = 'finished';
       step.outcome = outcome;
       run.steps = path.map((a) => byKey.get(a.key)!);
+      if (o.kind === 'variant') {
+        // The path changed: its writes replace the plan's (those applied stay applied).
+        const applied = (run.appliedWrites ?? []).length;
+        run.writes = o.variant.writes;
+        run.appliedWrites = Array.from({ length: Math.min(applied, o.variant.writes.length) }, (_, i) => i);
+      }
       const messages = o.kind === 'variant' ? o.variant.messages : [];
       for (const m of messages) if (!spoken.has(`${m.node}\u0000${m.text}`)) this.#speak(run, m.text);
       if (o.kind === 'problem') {
@@ -325,6 +338,27 @@ export class Executor {
       return true;
     }
     return false;
+  }
+
+  /** Computation writes whose preceding actions have all finished go into the live KB, in order. */
+  #applyWrites(run: TaskRun): void {
+    const writes = run.writes ?? [];
+    const applied = new Set(run.appliedWrites ?? []);
+    const done = new Set(run.steps.filter((s) => s.status === 'finished' || s.status === 'skipped').map((s) => s.key));
+    const onPath = new Set(run.steps.map((s) => s.key));
+    let changed = false;
+    for (let i = 0; i < writes.length; i++) {
+      if (applied.has(i)) continue;
+      const w = writes[i]!;
+      // Writes stay in model order: one waiting for an action blocks the ones after it.
+      if (!w.after.every((k) => done.has(k) || !onPath.has(k))) break;
+      this.#o.kb.applyChange(w.change);
+      this.#o.store?.appendKbChange(w.change);
+      applied.add(i);
+      changed = true;
+      this.#emit(run, { type: 'kb_change', task: run.id, change: w.change });
+    }
+    if (changed) run.appliedWrites = [...applied];
   }
 
   #send(run: TaskRun, step: StepRecord): Promise<{ step: StepRecord; outcome: ActionOutcome }> {

@@ -57,6 +57,8 @@ export interface Plan {
   readonly runnersUp: readonly RunnerUp[];
   readonly infeasible: readonly { readonly variant: number; readonly assignment: readonly string[]; readonly bindings: Readonly<Record<string, string>>; readonly cost: number; readonly reasons: readonly string[] }[];
   readonly messages: readonly { readonly node: string; readonly text: string }[];
+  /** KB writes of computation nodes, applied during execution after the actions they follow. */
+  readonly writes: ExecutionVariant['writes'];
   readonly stats: SearchStats & { readonly method: SearchMethod; readonly simulationProblems: number };
 }
 
@@ -193,6 +195,7 @@ function assemblePlan(
     })),
     infeasible: infeasible.map((c) => ({ variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons })),
     messages: v.messages.map((m) => ({ node: m.node, text: m.text })),
+    writes: v.writes,
     stats,
   };
 }

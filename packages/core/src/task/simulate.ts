@@ -12,7 +12,7 @@ import {
   type Value,
 } from '../expr/index.ts';
 import { isLocationVariable, type LocationId, type LocationTerm, type LocationVariable, type TaskId } from '../ids.ts';
-import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import type { KbChange, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../kb/values.ts';
 import { aggregate, simpleRequirement, type RobotRequirement, type SimpleRequirement, type TaskRequirement } from '../requirements.ts';
 import { bindArguments, type ArgumentIssue, type InitializedTask } from './initialize.ts';
@@ -85,6 +85,16 @@ export interface LocationConstraints {
   readonly excluded: ReadonlyMap<LocationVariable, ReadonlySet<LocationId>>;
 }
 
+/**
+ * A KB write of a computation node (`write` step). Execution applies it once the robot actions
+ * it followed (`after`) have finished, so the live KB records what the model says, in order.
+ */
+export interface KbWrite {
+  readonly node: string;
+  readonly after: readonly string[];
+  readonly change: KbChange;
+}
+
 export interface SpeechEvent {
   readonly node: string;
   readonly text: string;
@@ -101,6 +111,8 @@ export interface ExecutionVariant {
   readonly requirement: TaskRequirement;
   readonly actions: readonly PlannedAction[];
   readonly messages: readonly SpeechEvent[];
+  /** What computation nodes wrote into the KB, each after the actions it followed. */
+  readonly writes: readonly KbWrite[];
   /** Assumptions the path relies on, e.g. `$location_B ≠ Workplace`. */
   readonly assumptions: readonly string[];
   readonly constraints: LocationConstraints;
@@ -178,6 +190,7 @@ interface State {
   frontier: string[];
   choices: VariantChoice[];
   messages: SpeechEvent[];
+  writes: KbWrite[];
   assumptions: string[];
   bound: Map<LocationVariable, LocationId>;
   excluded: Map<LocationVariable, Set<LocationId>>;
@@ -207,6 +220,7 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
     frontier: [],
     choices: [],
     messages: [],
+    writes: [],
     assumptions: [],
     bound: new Map(),
     excluded: new Map(),
@@ -288,6 +302,7 @@ function clone(s: State): State {
     frontier: [...s.frontier],
     choices: [...s.choices],
     messages: [...s.messages],
+    writes: [...s.writes],
     assumptions: [...s.assumptions],
     bound: new Map(s.bound),
     excluded: new Map([...s.excluded].map(([k, v]) => [k, new Set(v)])),
@@ -418,7 +433,8 @@ function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS & { outcomes
           case 'write': {
             const target = value(st.instance, `write ${st.property}`);
             if (!isRef(target)) abort('type_mismatch', `write ${st.property}: '${st.instance}' is not an instance`);
-            s.kb.setProperty((target as { id: string }).id, st.property, toProperty(value(st.value, `write ${st.property}`)));
+            const change = s.kb.setProperty((target as { id: string }).id, st.property, toProperty(value(st.value, `write ${st.property}`)));
+            s.writes.push({ node: q, after: [...s.frontier], change });
             break;
           }
         }
@@ -686,6 +702,7 @@ function finish(s: State, index: number): ExecutionVariant {
     requirement: segments.map((g) => g.requirement),
     actions: segments.flatMap((g) => g.actions),
     messages: s.messages,
+    writes: s.writes,
     assumptions: s.assumptions,
     constraints: { bound: s.bound, excluded: s.excluded },
     finalKb: s.kb,
