@@ -20,7 +20,7 @@ export const DEFAULT_DATA_DIR = '.data';
 const USAGE = `Usage: skillflow <command> [options]
 
 Commands:
-  serve     [--models DIR] [--host H] [--port N] [--mqtt-port N | --broker URL] [--data DIR]
+  serve     [--models DIR] [--host H] [--port N] [--mqtt-port N | --broker URL] [--data DIR] [--nlu embedded|rasa:LANG=URL,…]
                                                    start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
                                                    with an embedded MQTT broker on port ${DEFAULT_MQTT_PORT}, or use an external broker
   validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
@@ -126,7 +126,7 @@ function fmt(args: readonly string[]): number {
 async function serve(args: readonly string[]): Promise<number> {
   const { values } = parseArgs({
     args: [...args],
-    options: { models: { type: 'string' }, host: { type: 'string' }, port: { type: 'string' }, 'mqtt-port': { type: 'string' }, broker: { type: 'string' }, data: { type: 'string' } },
+    options: { models: { type: 'string' }, host: { type: 'string' }, port: { type: 'string' }, 'mqtt-port': { type: 'string' }, broker: { type: 'string' }, data: { type: 'string' }, nlu: { type: 'string' } },
     strict: true,
   });
   const mqttPort = values['mqtt-port'] === undefined ? DEFAULT_MQTT_PORT : Number(values['mqtt-port']);
@@ -144,11 +144,23 @@ async function serve(args: readonly string[]): Promise<number> {
     return 2;
   }
   const models = values.models ?? DEFAULT_MODELS;
+  // --nlu rasa:en=http://localhost:5005,de=http://localhost:5006 uses running Rasa servers.
+  let nlu: { kind: 'embedded' } | { kind: 'rasa'; urls: Record<string, string> } = { kind: 'embedded' };
+  if (values.nlu && values.nlu !== 'embedded') {
+    const m = /^rasa:(.+)$/.exec(values.nlu);
+    const urls = m ? Object.fromEntries(m[1]!.split(',').map((p) => p.split('=') as [string, string])) : {};
+    if (!m || Object.entries(urls).some(([l, u]) => !l || !/^https?:\/\//.test(u ?? ''))) {
+      process.stderr.write(`skillflow serve: --nlu is 'embedded' or 'rasa:LANG=URL[,LANG=URL]', got '${values.nlu}'\n`);
+      return 2;
+    }
+    nlu = { kind: 'rasa', urls };
+  }
   const server = await startServer({
     modelsDir: resolve(models),
     host: values.host ?? DEFAULT_HOST,
     port,
     mqtt: values.broker !== undefined ? { url: values.broker } : { port: mqttPort },
+    nlu,
     // Task runs, the live KB and the event log survive restarts in this folder ('' = nowhere).
     ...((values.data ?? DEFAULT_DATA_DIR) ? { dataDir: resolve(values.data ?? DEFAULT_DATA_DIR) } : {}),
   });

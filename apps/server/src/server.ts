@@ -11,6 +11,8 @@ import { ExecutionStore } from './execution/store.ts';
 import { basename, join } from 'node:path';
 import { buildCorpora } from '@skillflow/nlu-export';
 import { EmbeddedNluEngine } from './nlu/embedded/index.ts';
+import { RasaHttpEngine } from './nlu/remote.ts';
+import type { NluEngine } from './nlu/engine.ts';
 
 export interface ServerOptions {
   readonly modelsDir: string;
@@ -24,6 +26,8 @@ export interface ServerOptions {
   readonly mqtt: { readonly port: number } | { readonly url: string };
   /** Folder of the execution database (task runs, live KB, event log); none = nothing persists. */
   readonly dataDir?: string;
+  /** The NLU engine: embedded (default, trained here) or running Rasa servers, one URL per language. */
+  readonly nlu?: { readonly kind: 'embedded' } | { readonly kind: 'rasa'; readonly urls: Readonly<Record<string, string>> };
 }
 
 export interface RunningServer {
@@ -50,8 +54,12 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   }
   // The embedded NLU engine learns the scenario's corpus before the server answers (well under a
   // second for the bundled scenarios).
-  const nlu = new EmbeddedNluEngine();
-  await nlu.train(buildCorpora(scenario.value.kb, scenario.value.library));
+  let nlu: NluEngine;
+  if (options.nlu?.kind === 'rasa') nlu = new RasaHttpEngine(options.nlu.urls);
+  else {
+    nlu = new EmbeddedNluEngine();
+    await nlu.train(buildCorpora(scenario.value.kb, scenario.value.library));
+  }
   const brokerUrl = broker ? broker.url : 'url' in options.mqtt ? options.mqtt.url : '';
   let gateway: FleetGateway;
   try {
