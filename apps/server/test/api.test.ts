@@ -1,5 +1,8 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { startServe } from './helpers.ts';
+import { cpSync, mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { REPO, startServe } from './helpers.ts';
 
 describe('HTTP API', () => {
   let server: Awaited<ReturnType<typeof startServe>>;
@@ -107,5 +110,38 @@ describe('dialogue over HTTP', () => {
     const problems = (await (await fetch(`${server.url}/api/dialogue/utterances?problems=true`)).json()) as { text: string; feedback: boolean | null }[];
     expect(problems).toContainEqual(expect.objectContaining({ text: 'hand me the Crystalclear 40mm', feedback: false }));
     expect((await fetch(`${server.url}/api/dialogue/nobody/feedback`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: '{"correct":true}' })).status).toBe(404);
+  });
+});
+
+describe('learning from use: adopting an utterance into a task', () => {
+  let server: Awaited<ReturnType<typeof startServe>>;
+  let dir: string;
+  beforeAll(async () => {
+    // A copy of the scenario: adopting writes the task file.
+    dir = mkdtempSync(join(tmpdir(), 'skillflow-adopt-'));
+    cpSync(join(REPO, 'models/mrk40'), dir, { recursive: true });
+    server = await startServe(['--models', dir]);
+  });
+  afterAll(async () => {
+    await server?.stop();
+  });
+  const adopt = (body: unknown) => fetch(`${server.url}/api/dialogue/utterances/adopt`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
+
+  it('adds the sentence with its entity as the parameter, to the file, and the engine learns it', async () => {
+    const res = await adopt({ text: 'would you kindly pass over the Precise Clock A3', lang: 'en', task: 'bring_object' });
+    expect(res.status).toBe(200);
+    expect(await res.json()).toEqual({ task: 'bring_object', lang: 'en', sentence: 'would you kindly pass over the {object}', added: true });
+    expect(readFileSync(join(dir, 'tasks/bring_object.yaml'), 'utf8')).toContain('- would you kindly pass over the {object}');
+    const again = await adopt({ text: 'would you kindly pass over the Precise Clock A3', lang: 'en', task: 'bring_object' });
+    expect(((await again.json()) as { added: boolean }).added).toBe(false);
+    const parse = (await (await fetch(`${server.url}/api/nlu/parse`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text: 'would you kindly pass over the steel band', lang: 'en' }) })).json()) as { intent: { name: string } };
+    expect(parse.intent.name).toBe('bring_object');
+  });
+
+  it('refuses unknown tasks and entities no parameter takes', async () => {
+    expect((await adopt({ text: 'hello', task: 'nope' })).status).toBe(404);
+    const res = await adopt({ text: 'bring Storage', task: 'bring_object', entities: [{ start: 6, end: 13, entity: 'location' }] });
+    expect(res.status).toBe(422);
+    expect(((await res.json()) as { code: string }).code).toBe('unplaceable_entity');
   });
 });

@@ -8,10 +8,15 @@ import { validateLibrary } from './validate.ts';
 
 /** All tasks of a scenario, by id. The library is never modified by planning or execution. */
 export class TaskLibrary {
-  readonly #tasks: ReadonlyMap<TaskId, LoadedTask>;
+  readonly #tasks: Map<TaskId, LoadedTask>;
 
   constructor(tasks: Iterable<LoadedTask>) {
     this.#tasks = new Map([...tasks].map((t) => [t.task.id, t]));
+  }
+
+  /** A planner's edit of a task (e.g. a sentence learnt from use); planning never calls it. */
+  replace(task: LoadedTask): void {
+    this.#tasks.set(task.task.id, task);
   }
 
   get(id: string): TaskDefinition | undefined {
