@@ -6,7 +6,7 @@ import { loadScenarioDir } from './scenario.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
 import { Executor } from './execution/executor.ts';
-import { EventHub } from './http/events.ts';
+import { dialogueSocket, EventHub, routeUpgrades } from './http/events.ts';
 import { ExecutionStore } from './execution/store.ts';
 import { basename, join } from 'node:path';
 import { buildCorpora } from '@skillflow/nlu-export';
@@ -115,7 +115,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     return { ok: false, issues: [listening] };
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
-  events.attach(http, '/api/events');
+  const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn) : undefined;
+  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}) });
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];
@@ -132,6 +133,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       close: async () => {
         clearTimeout(restoring);
         events.close();
+        for (const c of dialogueWs?.clients ?? []) c.terminate();
+        dialogueWs?.close();
         await gateway.close();
         await broker?.close();
         await new Promise<void>((done) => {

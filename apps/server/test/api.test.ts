@@ -3,6 +3,7 @@ import { cpSync, mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { REPO, startServe } from './helpers.ts';
+import WebSocket from 'ws';
 
 describe('HTTP API', () => {
   let server: Awaited<ReturnType<typeof startServe>>;
@@ -101,6 +102,18 @@ describe('dialogue over HTTP', () => {
     expect(vague.replies.map((r) => r.text).join(' ')).toMatch(/finished watch/i);
     const answered = await say('w2', 'the finished watch');
     expect(answered.started).toEqual([expect.objectContaining({ task: 'ship_object', args: { x: 'Watch 0815' } })]);
+  });
+
+  it('talks over a WebSocket session too', async () => {
+    const ws = new WebSocket(`${server.url.replace('http', 'ws')}/api/dialogue/ws?session=voice-tab`);
+    await new Promise((r) => ws.once('open', r));
+    const next = () => new Promise<{ replies?: { text: string }[]; started?: { task: string }[]; code?: string }>((r) => ws.once('message', (d) => r(JSON.parse(String(d)))));
+    ws.send('not json');
+    expect((await next()).code).toBe('bad_request');
+    ws.send(JSON.stringify({ text: 'bitte bring mir das goldene Gehäuse', lang: 'de' }));
+    const reply = await next();
+    expect(reply.started).toEqual([expect.objectContaining({ task: 'bring_object' })]);
+    ws.close();
   });
 
   it('keeps records of what was said for learning from use, with feedback', async () => {

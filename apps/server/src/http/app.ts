@@ -2,7 +2,7 @@ import express, { type NextFunction, type Request, type Response } from 'express
 import { modelOracle, planTask, type KnowledgeBase, type PlannerConfig, type TaskLibrary } from '@skillflow/core';
 import { entryOf } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
-import { mountDialogue } from './dialogueRoutes.ts';
+import { mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
 import type { NluEngine } from '../nlu/engine.ts';
 import type { Executor, Resolution, TaskRun } from '../execution/executor.ts';
 import type { FleetGateway } from '../execution/fleetGateway.ts';
@@ -37,7 +37,7 @@ function body(req: Request): Record<string, unknown> {
   return b as Record<string, unknown>;
 }
 
-export function createApp(ctx: AppContext): express.Express {
+export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: DialogueTurn } {
   const app = express();
   app.disable('x-powered-by');
   app.use(express.json({ limit: '1mb' }));
@@ -176,7 +176,7 @@ export function createApp(ctx: AppContext): express.Express {
     res.json(await ctx.nlu.parse(b['text'], lang));
   });
 
-  mountDialogue(app, ctx, (status, code, message) => {
+  const dialogueTurn = mountDialogue(app, ctx, (status, code, message) => {
     throw new HttpError(status, code, message);
   });
 
@@ -184,7 +184,7 @@ export function createApp(ctx: AppContext): express.Express {
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl}`);
   });
   app.use(errorHandler);
-  return app;
+  return Object.assign(app, { dialogueTurn });
 }
 
 /** The one place errors become responses; anything without a code is a bug and is logged. */

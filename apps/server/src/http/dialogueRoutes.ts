@@ -18,15 +18,15 @@ const MAX_SESSIONS = 1000;
  * dialogue state machine of core; `start_task` effects become task runs of the executor, and the
  * utterance records (parse, outcome, feedback) are kept so misunderstood sentences can be found.
  */
-export function mountDialogue(app: express.Express, ctx: AppContext, fail: (status: number, code: string, message: string) => never): void {
+export type DialogueTurn = (session: string, text: unknown, lang: unknown) => Promise<object>;
+
+export function mountDialogue(app: express.Express, ctx: AppContext, fail: (status: number, code: string, message: string) => never): DialogueTurn {
   const sessions: DialogueSessions = { states: new Map(), records: new Map() };
 
-  app.post('/api/dialogue/:session/utterance', async (req, res) => {
-    const session = req.params['session']!;
-    const b = req.body as Record<string, unknown> | undefined;
-    const text = b?.['text'];
+  /** One turn of a session, for HTTP and the WebSocket alike. */
+  const turn: DialogueTurn = async (session, text, langIn) => {
     if (typeof text !== 'string' || text.length === 0 || text.length > 2000) fail(400, 'bad_request', "'text' must be a non-empty string of at most 2000 characters");
-    const lang = typeof b?.['lang'] === 'string' ? (b['lang'] as string) : 'en';
+    const lang = typeof langIn === 'string' ? langIn : 'en';
     if (!sessions.states.has(session) && sessions.states.size >= MAX_SESSIONS) sessions.states.delete(sessions.states.keys().next().value!);
     const state = sessions.states.get(session) ?? initialDialogueState(lang === 'de' ? 'de' : 'en');
     const parse = await ctx.nlu.parse(text as string, lang);
@@ -40,7 +40,12 @@ export function mountDialogue(app: express.Express, ctx: AppContext, fail: (stat
         started.push({ run: run?.id ?? null, task: effect.task, args: { ...effect.args } });
       } else sessions.records.set(`${session}:${effect.record.request}`, effect.record);
     }
-    res.json({ replies: result.replies, phase: result.state.phase, started, parse });
+    return { replies: result.replies, phase: result.state.phase, started, parse };
+  };
+
+  app.post('/api/dialogue/:session/utterance', async (req, res) => {
+    const b = req.body as Record<string, unknown> | undefined;
+    res.json(await turn(req.params['session']!, b?.['text'], b?.['lang']));
   });
 
   app.post('/api/dialogue/:session/feedback', (req, res) => {
@@ -114,4 +119,5 @@ export function mountDialogue(app: express.Express, ctx: AppContext, fail: (stat
     const list = [...sessions.records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
     res.json(list);
   });
+  return turn;
 }
