@@ -115,4 +115,13 @@ describe('skillflow export', () => {
     const bad = await runCli(['export', 'csv', '--out', out]);
     expect(bad.code).toBe(2);
   });
+
+  it('exports the workshop scenario in both formats, valid', async () => {
+    const out = mkdtempSync(join(tmpdir(), 'skillflow-export-ws-'));
+    for (const format of ['rasa', 'mix']) {
+      const r = await runCli(['export', format, '--models', 'models/workshop', '--out', join(out, format)]);
+      expect(r.code, r.stderr).toBe(0);
+      expect(r.stderr).not.toContain('invalid:');
+    }
+  });
 });
