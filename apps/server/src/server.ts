@@ -4,7 +4,8 @@ import type { CoreIssue, Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { loadScenarioDir } from './scenario.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
-import { FleetGateway } from './execution/fleetGateway.ts';
+import { FleetGateway, type RobotPresence } from './execution/fleetGateway.ts';
+import { joinFleet } from './execution/joinFleet.ts';
 import { Executor } from './execution/executor.ts';
 import { dialogueSocket, EventHub, routeUpgrades } from './http/events.ts';
 import { ExecutionStore } from './execution/store.ts';
@@ -92,6 +93,14 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   await gateway.listenForResolutions((run, action) => {
     if (['retry', 'skip', 'replan', 'abort'].includes(action)) executor.resolve(run, action as 'retry');
   });
+  // A robot service the scenario does not model joins the fleet with its factsheet.
+  const joinRobot = (p: RobotPresence) => {
+    const why = joinFleet(scenario.value.kb, p);
+    if (why === null) events.publish({ type: 'robot_joined', robot: p.robot.serialNumber });
+    else if (why !== 'known') process.stderr.write(`${why}\n`);
+  };
+  gateway.onFactsheet(joinRobot);
+  for (const p of gateway.robots()) joinRobot(p);
   // Robot services coming online or dropping out go to the event stream as well.
   const online = new Map<string, boolean>();
   gateway.onRobotChange((serial) => {

@@ -1,6 +1,7 @@
 // End to end: plan and execute MRK4.0 tasks on the simulated fleet over MQTT, on the embedded
 // broker and on a real Mosquitto.
 import { join } from 'node:path';
+import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
 import { startServer, type RunningServer } from '../src/server.ts';
@@ -8,6 +9,7 @@ import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { startMosquitto } from '../src/mqtt/mosquitto.ts';
 import { connectMqtt } from '../src/mqtt/client.ts';
 import { REPO } from './helpers.ts';
+import { kbOf } from '../../../packages/core/src/task/testing.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 
@@ -172,6 +174,35 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       const glass = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Crystalclear 40mm'))).json()) as { location: string };
       expect(glass.location).toBe('Workplace');
       fleet.clearFaults();
+    }, 60_000);
+
+    it('a robot service the scenario does not know joins the fleet with its factsheet', async () => {
+      // A robot service of another vendor: it knows the parts and places, not the scenario's robots.
+      const file = (f: string) => readFileSync(join(MODELS, f), 'utf8');
+      const courierKb = kbOf({
+        concepts: file('concepts.yaml') + '\nCourier: { parents: [Robot, MoveSkill, GrabSkill, StoreSkill] }\n',
+        locations: file('locations.yaml'),
+        instances: file('instances.yaml'),
+        robots: "Courier: { concepts: [Courier], location: Storage, locations: ['*'], properties: { manufacturer: Acme, payload_kg: 5, gripper: textile, durations: { grab: 1, store: 1, move_per_m: 0.1 } } }",
+      });
+      const extra = await startSimFleet({ kb: courierKb, brokerUrl: server.brokerUrl, speed: 400 });
+      try {
+        let courier: { id: string; online: boolean; skills: Record<string, string[]> } | undefined;
+        for (let i = 0; i < 200 && !courier?.online; i++) {
+          courier = ((await (await fetch(server.url + '/api/robots')).json()) as NonNullable<typeof courier>[]).find((r) => r.id === 'Courier');
+          await new Promise((r) => setTimeout(r, 25));
+        }
+        expect(courier?.online).toBe(true);
+        expect(Object.keys(courier!.skills).sort()).toEqual(['grab', 'move', 'store']);
+        expect(events.some((e) => e.type === 'robot_joined' && (e as { robot?: string }).robot === 'Courier')).toBe(true);
+        // The fast newcomer is the cheapest way to bring a housing (too heavy for the drone).
+        const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'EdelSilver C' } })).json()) as { id: string };
+        const run = await until(server.url, id, ['done', 'failed', 'blocked']);
+        expect(run.state).toBe('done');
+        expect(run.steps.some((s) => s.robot === 'Courier')).toBe(true);
+      } finally {
+        await extra.stop();
+      }
     }, 60_000);
 
     it('refuses what cannot be done before any robot moves', async () => {

@@ -67,6 +67,7 @@ export class FleetGateway {
   readonly #actionTimeoutS: number;
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
+  readonly #factsheetListeners = new Set<(p: RobotPresence) => void>();
   /** Robots we sent cancelOrder to, until they take a new order. */
   readonly #cancelled = new Set<string>();
 
@@ -257,6 +258,12 @@ export class FleetGateway {
     this.#client.publish(topic, blocked ? JSON.stringify({ run, ...blocked, timestamp: new Date().toISOString() }) : '', { qos: 1, retain: true });
   }
 
+  /** Called with every factsheet a robot service publishes (how robots join the fleet). */
+  onFactsheet(listener: (presence: RobotPresence) => void): () => void {
+    this.#factsheetListeners.add(listener);
+    return () => this.#factsheetListeners.delete(listener);
+  }
+
   /** Called with a robot's serial number whenever its connection or state changes. */
   onRobotChange(listener: (robot: string) => void): () => void {
     this.#watchers.add(listener);
@@ -318,7 +325,10 @@ export class FleetGateway {
         this.#requestFactsheet(presence);
       }
     }
-    else if (v.topic === 'factsheet') presence.factsheet = v.message as Factsheet;
+    else if (v.topic === 'factsheet') {
+      presence.factsheet = v.message as Factsheet;
+      for (const l of [...this.#factsheetListeners]) l(presence);
+    }
     if (v.topic !== 'state') {
       for (const w of [...this.#watchers]) w(key);
       return;

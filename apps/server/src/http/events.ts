@@ -3,7 +3,10 @@ import { WebSocketServer, type WebSocket } from 'ws';
 import type { ExecutionEvent } from '../execution/executor.ts';
 
 /** Everything the stream carries: execution events, and robot services coming and going. */
-export type ServerEvent = ExecutionEvent | { readonly type: 'robot_presence'; readonly robot: string; readonly online: boolean; readonly location: string | null };
+export type ServerEvent =
+  | ExecutionEvent
+  | { readonly type: 'robot_presence'; readonly robot: string; readonly online: boolean; readonly location: string | null }
+  | { readonly type: 'robot_joined'; readonly robot: string };
 
 /** Pushes every execution event as JSON to the WebSocket clients of `/api/events`. */
 export class EventHub {

@@ -72,7 +72,7 @@ export class KnowledgeBase {
   readonly tbox: TBox;
   readonly #instances: LayeredMap<InstanceId, Instance>;
   readonly #locations: ReadonlyMap<LocationId, Location>;
-  readonly #robots: ReadonlyMap<RobotId, Robot>;
+  readonly #robots: Map<RobotId, Robot>;
 
   constructor(
     tbox: TBox,
@@ -83,7 +83,8 @@ export class KnowledgeBase {
     this.tbox = tbox;
     this.#instances = instances instanceof LayeredMap ? instances : LayeredMap.from([...instances].map((i) => [i.id, i] as const));
     this.#locations = locations;
-    this.#robots = robots;
+    // Own copy: a robot joining one KB at run time does not appear in its forks or vice versa.
+    this.#robots = new Map(robots);
   }
 
   /** An independent copy that shares all unchanged data with this one. */
@@ -302,6 +303,17 @@ export class KnowledgeBase {
 
   getRobots(): Iterable<Robot> {
     return this.#robots.values();
+  }
+
+  /**
+   * A robot that joined at run time: its robot service announced itself with a factsheet that
+   * declares its skills and where it can use them (thesis §6.4.2). Returns false if it was known.
+   */
+  addRobot(robot: Robot, instance: Instance): boolean {
+    if (this.#robots.has(robot.id)) return false;
+    this.#robots.set(robot.id, robot);
+    if (!this.getInstance(instance.id)) this.applyChange({ type: 'instance_add', instance });
+    return true;
   }
 
   /** The fleet as a robot collection (Definition 8), e.g. for matching. */
