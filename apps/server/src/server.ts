@@ -9,6 +9,7 @@ import { joinFleet } from './execution/joinFleet.ts';
 import { Executor } from './execution/executor.ts';
 import { dialogueSocket, EventHub, routeUpgrades } from './http/events.ts';
 import { ExecutionStore } from './execution/store.ts';
+import { createRequestPolicy } from './http/requestPolicy.ts';
 import { basename, join } from 'node:path';
 import { buildCorpora } from '@skillflow/nlu-export';
 import { EmbeddedNluEngine } from './nlu/embedded/index.ts';
@@ -29,6 +30,10 @@ export interface ServerOptions {
   readonly dataDir?: string;
   /** The NLU engine: embedded (default, trained here) or running Rasa servers, one URL per language. */
   readonly nlu?: { readonly kind: 'embedded' } | { readonly kind: 'rasa'; readonly urls: Readonly<Record<string, string>> };
+  /** Further names the server is reached under (behind a proxy, a DNS name); loopback names always work on loopback. */
+  readonly allowedHosts?: readonly string[];
+  /** Further browser origins allowed to use the API (a dev server). */
+  readonly allowedOrigins?: readonly string[];
 }
 
 export interface RunningServer {
@@ -109,7 +114,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     online.set(serial, p.online);
     events.publish({ type: 'robot_presence', robot: serial, online: p.online, location: p.state?.lastNodeId ?? null });
   });
-  const app = createApp({ scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway });
+  const requestPolicy = createRequestPolicy({ listenHost: options.host, ...(options.allowedHosts ? { allowedHosts: options.allowedHosts } : {}), ...(options.allowedOrigins ? { allowedOrigins: options.allowedOrigins } : {}) });
+  const app = createApp({ requestPolicy, scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway });
   const http: Server = createServer(app);
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>
@@ -125,7 +131,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
   const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn) : undefined;
-  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}) });
+  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}) }, requestPolicy);
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];

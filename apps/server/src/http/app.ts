@@ -1,35 +1,14 @@
-import express, { type NextFunction, type Request, type Response } from 'express';
-import { modelOracle, planTask, type KnowledgeBase, type PlannerConfig, type TaskLibrary } from '@skillflow/core';
-import { entryOf } from '@skillflow/core';
+import express, { type Request } from 'express';
+import { entryOf, modelOracle, planTask } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
 import { mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
-import type { NluEngine } from '../nlu/engine.ts';
-import type { Executor, Resolution, TaskRun } from '../execution/executor.ts';
-import type { FleetGateway } from '../execution/fleetGateway.ts';
+import type { Resolution, TaskRun } from '../execution/executor.ts';
 import { renderHomePage } from './homePage.ts';
+import type { AppContext } from './context.ts';
+import { errorHandler, HttpError } from './errors.ts';
 
-/** An error a route raises on purpose; mapped to JSON in exactly one place (`errorHandler`). */
-export class HttpError extends Error {
-  constructor(
-    readonly status: number,
-    readonly code: string,
-    message: string,
-  ) {
-    super(message);
-  }
-}
-
-export interface AppContext {
-  readonly scenarioDir: string;
-  readonly kb: KnowledgeBase;
-  readonly library: TaskLibrary;
-  readonly planner: PlannerConfig;
-  readonly nlu: NluEngine;
-  /** Where robot services connect (shown on the start page). */
-  readonly brokerUrl?: string;
-  readonly executor?: Executor;
-  readonly gateway?: FleetGateway;
-}
+export type { AppContext } from './context.ts';
+export { HttpError } from './errors.ts';
 
 function body(req: Request): Record<string, unknown> {
   const b: unknown = req.body;
@@ -40,6 +19,14 @@ function body(req: Request): Record<string, unknown> {
 export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: DialogueTurn } {
   const app = express();
   app.disable('x-powered-by');
+  // Host and Origin first: a request from a foreign page or under a rebound name gets nothing.
+  const policy = ctx.requestPolicy;
+  if (policy) {
+    app.use((req, _res, next) => {
+      const why = policy.check(req, !['GET', 'HEAD', 'OPTIONS'].includes(req.method));
+      next(why ? new HttpError(403, 'forbidden_origin', why) : undefined);
+    });
+  }
   app.use(express.json({ limit: '1mb' }));
 
   app.get('/', (_req, res) => {
@@ -187,18 +174,3 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   return Object.assign(app, { dialogueTurn });
 }
 
-/** The one place errors become responses; anything without a code is a bug and is logged. */
-function errorHandler(err: unknown, _req: Request, res: Response, _next: NextFunction): void {
-  if (err instanceof HttpError) {
-    res.status(err.status).json({ code: err.code, message: err.message });
-    return;
-  }
-  const status = (err as { status?: number }).status;
-  if (typeof status === 'number' && status >= 400 && status < 500) {
-    // Body-parser errors (malformed JSON, too large) carry a status of their own.
-    res.status(status).json({ code: 'bad_request', message: (err as Error).message });
-    return;
-  }
-  console.error('unexpected_error', err);
-  res.status(500).json({ code: 'unexpected_error', message: 'internal error' });
-}

@@ -3,7 +3,7 @@ import { join } from 'node:path';
 import type express from 'express';
 import { dialogueExpectsAnswer, dialogueStep, entryOf, initialDialogueState, loadTaskFile, saveTaskFile, validateTask, type DialogueState, type EntryNode, type UtteranceRecord } from '@skillflow/core';
 import { buildCorpora } from '@skillflow/nlu-export';
-import type { AppContext } from './app.ts';
+import type { AppContext } from './context.ts';
 
 /** One conversation per session id (a worker's voice tab), and the utterance records for learning. */
 interface DialogueSessions {
