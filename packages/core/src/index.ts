@@ -121,7 +121,7 @@ export { assessFromModel, estimateSeconds, modelOracle, DEFAULT_ACTION_SECONDS, 
 export type { PlannerConfig } from './plan/config.ts';
 export { plannerConfigSchema, DEFAULT_PLANNER_CONFIG, loadPlannerConfig } from './plan/config.ts';
 export type { FleetRobot, CostBreakdown } from './plan/cost.ts';
-export { buildFleet, assignmentCost, actionSeconds } from './plan/cost.ts';
+export { buildFleet, assignmentCost, actionSeconds, walkSegment } from './plan/cost.ts';
 export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchMethod, SearchInput } from './plan/search.ts';
 export { searchAssignments, compare as compareCandidates } from './plan/search.ts';
 export type { PlanStep, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';

@@ -73,6 +73,8 @@ export class KnowledgeBase {
   readonly #instances: LayeredMap<InstanceId, Instance>;
   readonly #locations: ReadonlyMap<LocationId, Location>;
   readonly #robots: Map<RobotId, Robot>;
+  /** Set on a fork made by {@link recordReads} and on its forks: what they read of the original. */
+  #reads: { readonly log: KbReadLog; readonly original: KnowledgeBase } | undefined;
 
   constructor(
     tbox: TBox,
@@ -89,20 +91,63 @@ export class KnowledgeBase {
 
   /** An independent copy that shares all unchanged data with this one. */
   fork(): KnowledgeBase {
-    return new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, this.#robots);
+    const copy = new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, this.#robots);
+    copy.#reads = this.#reads;
+    return copy;
+  }
+
+  /**
+   * A fork that records what is read through it (and through its own forks) of this KB as it is
+   * now: every instance read, the instance set when one iterates over all, the robots. Whatever
+   * a computation on that fork derives (a simulation) holds as long as
+   * {@link KbReadLog.unchanged} says this KB still answers those reads alike. Writes to the fork
+   * are its own, so reading them back is not a dependency.
+   */
+  recordReads(): { kb: KnowledgeBase; log: KbReadLog } {
+    const log = new KbReadLog();
+    const kb = this.fork();
+    kb.#reads = { log, original: this };
+    return { kb, log };
+  }
+
+  #noteInstance(id: string, seen: Instance | undefined): void {
+    const r = this.#reads;
+    // Instances are replaced, never changed in place: the same object means the same content.
+    if (r && r.original.#instances.get(id as InstanceId) === seen) r.log.instances.set(id, seen);
+  }
+
+  #noteAllInstances(): void {
+    const r = this.#reads;
+    if (r && r.log.instanceCount === undefined) r.log.instanceCount = r.original.#instances.size;
+  }
+
+  #noteRobots(): void {
+    const r = this.#reads;
+    if (r && r.log.robots === undefined) r.log.robots = [...r.original.#robots.values()];
+  }
+
+  *#allInstances(): IterableIterator<Instance> {
+    this.#noteAllInstances();
+    for (const inst of this.#instances.values()) {
+      if (this.#reads) this.#noteInstance(inst.id, inst);
+      yield inst;
+    }
   }
 
   // ── ABox ──────────────────────────────────────────────────────────────────────────────────────
 
   getInstance(id: string): Instance | undefined {
-    return this.#instances.get(id as InstanceId);
+    const inst = this.#instances.get(id as InstanceId);
+    if (this.#reads) this.#noteInstance(id, inst);
+    return inst;
   }
 
   getInstances(): Iterable<Instance> {
-    return this.#instances.values();
+    return this.#reads ? this.#allInstances() : this.#instances.values();
   }
 
   getInstanceCount(): number {
+    this.#noteAllInstances();
     return this.#instances.size;
   }
 
@@ -118,7 +163,7 @@ export class KnowledgeBase {
     const target = this.tbox.resolve(concept);
     if (target === undefined) return [];
     const out: Instance[] = [];
-    for (const inst of this.#instances.values()) if (this.tbox.ancestorSet(inst.concepts).has(target)) out.push(inst);
+    for (const inst of this.getInstances()) if (this.tbox.ancestorSet(inst.concepts).has(target)) out.push(inst);
     return out;
   }
 
@@ -268,7 +313,7 @@ export class KnowledgeBase {
     if (targets.some((t) => t === undefined)) return [];
     const props = Object.entries(query.properties ?? {});
     const out: Instance[] = [];
-    for (const inst of this.#instances.values()) {
+    for (const inst of this.getInstances()) {
       const ancestors = this.tbox.ancestorSet(inst.concepts);
       if (!targets.every((t) => ancestors.has(t!))) continue;
       if (!props.every(([p, v]) => valueEquals(this.getProperty(inst.id, p), v))) continue;
@@ -298,10 +343,12 @@ export class KnowledgeBase {
   // ── Robots ────────────────────────────────────────────────────────────────────────────────────
 
   getRobot(id: string): Robot | undefined {
+    this.#noteRobots();
     return this.#robots.get(id as RobotId);
   }
 
   getRobots(): Iterable<Robot> {
+    this.#noteRobots();
     return this.#robots.values();
   }
 
@@ -318,6 +365,7 @@ export class KnowledgeBase {
 
   /** The fleet as a robot collection (Definition 8), e.g. for matching. */
   robotCollection(): CollectionMember[] {
+    this.#noteRobots();
     return [...this.#robots.values()].map((r) => ({ robot: r.id, skillset: r.skillset }));
   }
 
@@ -335,6 +383,28 @@ export class KnowledgeBase {
       if (Object.hasOwn(c.overrides, property)) return { origin, value: c.overrides[property]!, source: 'override', by: concept };
     }
     return undefined;
+  }
+}
+
+/**
+ * What a computation read of a KB (see {@link KnowledgeBase.recordReads}): the instances by id
+ * (as they were, or absent), whether it depended on the whole instance set, and on the robots.
+ */
+export class KbReadLog {
+  readonly instances = new Map<string, Instance | undefined>();
+  instanceCount: number | undefined;
+  robots: readonly Robot[] | undefined;
+
+  /** Whether `kb` still answers every recorded read as it did. */
+  unchanged(kb: KnowledgeBase): boolean {
+    for (const [id, seen] of this.instances) if (kb.getInstance(id) !== seen) return false;
+    if (this.instanceCount !== undefined && kb.getInstanceCount() !== this.instanceCount) return false;
+    if (this.robots !== undefined) {
+      let i = 0;
+      for (const r of kb.getRobots()) if (this.robots[i++] !== r) return false;
+      if (i !== this.robots.length) return false;
+    }
+    return true;
   }
 }
 

@@ -4,6 +4,8 @@ import type { PropertyValue } from '../kb/values.ts';
 import type { PlannedAction } from '../task/simulate.ts';
 import type { PlannerConfig } from './config.ts';
 import { DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE } from './feasibility.ts';
+import type { Floor, Place } from './floor.ts';
+import { timetable, type ExecutionOrder } from './schedule.ts';
 
 /** What the planner knows of one robot while it searches. */
 export interface FleetRobot {
@@ -21,7 +23,10 @@ export interface FleetRobot {
 
 export interface CostBreakdown {
   readonly robot: string;
+  /** Queued work, then from its first action to its last: busy, and waiting while bound to the task. */
   readonly runtimeS: number;
+  /** Of the runtime, the seconds it waits between its actions for other robots. */
+  readonly waitingS: number;
   readonly robotCost: number;
   /** runtime × robot cost */
   readonly cost: number;
@@ -58,150 +63,268 @@ export function buildFleet(kb: KnowledgeBase, config: PlannerConfig, queuedS: Re
     .sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
 }
 
-/** Seconds of one non-move action by a robot, from its own estimates. */
+/** Seconds of one non-move action by a robot, from its model's estimates. */
 export function actionSeconds(r: FleetRobot, skill: string): number {
   return r.durations[skill] ?? DEFAULT_ACTION_SECONDS;
 }
 
 /**
- * Lower bound of what a segment adds to a robot's runtime, wherever the robot comes from: its
- * actions' durations with the command overhead, plus the travel between the segment's own known
- * locations (the way from A to B is driven whoever drives it; only the way to the first action
- * depends on where the robot was before).
+ * How long a robot takes for one non-move action at a place: the robot's own answer to the
+ * feasibility query where it gave one, its model's estimate otherwise. For a set of places, the
+ * fewest seconds over them (bounds); for an unknown place, a lower bound.
  */
-export function segmentWorkLowerBound(kb: KnowledgeBase, r: FleetRobot, actions: readonly PlannedAction[], overheadS: number, location: (term: string) => string | undefined = (t) => (t.startsWith('$') ? undefined : t)): number {
-  let s = 0;
-  let pos: string | undefined;
-  for (const a of actions) {
-    const at = location(a.location);
-    if ((a.skill === 'move' || r.mobile) && at !== undefined && pos !== undefined && at !== pos) {
-      const d = kb.distance(pos, at);
-      if (Number.isFinite(d)) s += d * r.secondsPerMetre;
-    }
-    s += overheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
-    if (at !== undefined) pos = at;
-    else if (a.skill === 'move') pos = undefined;
-  }
-  return s;
+export interface ActionTimes {
+  /** `index`: the action's place in its segment. */
+  seconds(r: FleetRobot, a: PlannedAction, at: Place, index: number): number;
 }
 
-interface RobotProgress {
-  readonly pos: string | undefined;
-  readonly runtime: number;
-  /** Location of the robot's first action (for the location term), once known. */
-  readonly first: string | undefined;
-  readonly started: boolean;
+/** Durations from the robots' models only (an external planner's view, tests). */
+export const MODEL_TIMES: ActionTimes = { seconds: (r, a) => actionSeconds(r, a.skill) };
+
+export interface Walk {
+  readonly seconds: number;
+  /** Where the robot is after the segment. */
+  readonly end: Place;
 }
 
 /**
- * The cost of an assignment (thesis §6.3.2), built up one robot segment at a time: per robot,
- * the runtime (queued work, travel, and its actions in order, each with the command overhead) times
- * its robot cost (static part plus a small location term for the way to its first action), summed
- * over the robots used. `push` and `pop` let branch-and-bound extend and undo in O(segment).
- * An open location (resolve gives undefined) adds no travel, so partial costs stay lower bounds:
- * every term only grows as segments are added or locations become known.
+ * The one loop that prices a robot segment (thesis §6.3.2): every action costs the command
+ * overhead plus its duration, and a mobile robot first drives from where it is to the action's
+ * place. Both the exact cost (locations bound) and every bound of the search (open places as the
+ * sets they may still take, the start unknown) come from here, so a bound can never drift from
+ * the cost it bounds: with fewer known places each term is a minimum over more, never larger.
+ * @param each called with every action's index and seconds (the schedule's durations)
  */
-export class CostAccumulator {
-  readonly #progress = new Map<string, RobotProgress>();
-  readonly #undo: { id: string; prev: RobotProgress | undefined; total: number }[] = [];
+export function walkSegment(
+  r: FleetRobot,
+  actions: readonly PlannedAction[],
+  from: Place,
+  place: (term: string) => Place,
+  times: ActionTimes,
+  floor: Floor,
+  overheadS: number,
+  each?: (index: number, seconds: number) => void,
+): Walk {
+  let total = 0;
+  let pos = from;
+  for (let i = 0; i < actions.length; i++) {
+    const a = actions[i]!;
+    const at = place(a.location);
+    let s = overheadS;
+    if (r.mobile) s += floor.fewestMetres(pos, at) * r.secondsPerMetre;
+    if (a.skill !== 'move') s += times.seconds(r, a, at, i);
+    if (each) each(i, s);
+    total += s;
+    pos = at;
+  }
+  return { seconds: total, end: pos };
+}
+
+/**
+ * A lower bound of an assignment's cost, built up one robot segment at a time, for
+ * branch-and-bound. Per robot used: its static robot cost × (queued work + the seconds of its
+ * actions so far, from {@link walkSegment} with the places known at that depth + the waits it
+ * cannot avoid: between two of its actions that follow each other, at least the longest chain of
+ * other actions that the later one waits for). The exact runtime spans every interval counted
+ * here — the actions' own and the gaps between them are disjoint — and durations only grow as
+ * places narrow and segments are assigned, so the bound never overestimates; the location term
+ * of the robot cost only adds. `push` and `pop` extend and undo in O(actions of the variant).
+ */
+export class CostBound {
+  readonly #pos: Place[];
+  readonly #busy: Float64Array;
+  readonly #gaps: Float64Array;
+  readonly #uses: Int32Array;
+  /** Per robot, the execution positions of its actions so far. */
+  readonly #mine: number[][];
+  /** Per action (index in segment order), its seconds once assigned, 0 before. */
+  readonly #seconds: Float64Array;
+  readonly #offsets: number[];
+  /** Execution position of each action, and the action at each position. */
+  readonly #position: Int32Array;
+  readonly #scratch: Float64Array;
+  readonly #undo: { robot: number; segment: number; pos: Place; busy: number; gaps: number; total: number }[] = [];
   #total = 0;
 
   constructor(
-    private readonly kb: KnowledgeBase,
-    private readonly config: PlannerConfig,
-    private readonly maxDistance: number,
-  ) {}
+    private readonly robots: readonly FleetRobot[],
+    private readonly segments: readonly (readonly PlannedAction[])[],
+    private readonly order: ExecutionOrder,
+    private readonly times: ActionTimes,
+    private readonly floor: Floor,
+    private readonly overheadS: number,
+  ) {
+    this.#pos = robots.map((r) => r.location);
+    this.#busy = new Float64Array(robots.length);
+    this.#gaps = new Float64Array(robots.length);
+    this.#uses = new Int32Array(robots.length);
+    this.#mine = robots.map(() => []);
+    let n = 0;
+    this.#offsets = segments.map((s) => {
+      const o = n;
+      n += s.length;
+      return o;
+    });
+    this.#seconds = new Float64Array(n);
+    this.#position = new Int32Array(n);
+    order.order.forEach((action, p) => (this.#position[action] = p));
+    this.#scratch = new Float64Array(n);
+  }
 
   total(): number {
     return this.#total;
   }
 
-  push(r: FleetRobot, actions: readonly PlannedAction[], location: (term: string) => string | undefined): void {
-    const prev = this.#progress.get(r.id);
-    let pos = prev ? prev.pos : r.location;
-    let runtime = prev ? prev.runtime : r.queuedS;
-    let first = prev?.first;
-    let started = prev?.started ?? false;
-    for (const a of actions) {
-      const at = location(a.location);
-      if (!started) {
-        first = at;
-        started = true;
-      }
-      if ((a.skill === 'move' || r.mobile) && at !== undefined && pos !== undefined && at !== pos) {
-        const d = this.kb.distance(pos, at);
-        if (Number.isFinite(d)) runtime += d * r.secondsPerMetre;
-      }
-      runtime += this.config.actionOverheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
-      if (at !== undefined) pos = at;
-      else if (a.skill === 'move') pos = undefined;
-    }
-    const next: RobotProgress = { pos, runtime, first, started };
-    this.#undo.push({ id: r.id, prev, total: this.#total });
-    this.#progress.set(r.id, next);
-    this.#total += this.#contribution(r, next) - (prev ? this.#contribution(r, prev) : 0);
+  /** How many segments robot `i` serves so far. */
+  uses(i: number): number {
+    return this.#uses[i]!;
+  }
+
+  /** Robot `i` takes segment `j`, whose places are as `place` says at this depth (durations from `times`, default the bound's). */
+  push(i: number, j: number, place: (term: string) => Place, times: ActionTimes = this.times): void {
+    const r = this.robots[i]!;
+    this.#undo.push({ robot: i, segment: j, pos: this.#pos[i], busy: this.#busy[i]!, gaps: this.#gaps[i]!, total: this.#total });
+    const base = this.#offsets[j]!;
+    const seconds = this.#seconds;
+    const walk = walkSegment(r, this.segments[j]!, this.#pos[i], place, times, this.floor, this.overheadS, (k, s) => (seconds[base + k] = s));
+    const mine = this.#mine[i]!;
+    for (let k = 0; k < this.segments[j]!.length; k++) mine.push(this.#position[base + k]!);
+    // What the robot contributed before this segment: nothing if unused, else queue, work and gaps.
+    const before = this.#uses[i] === 0 ? 0 : r.queuedS + this.#busy[i]! + this.#gaps[i]!;
+    this.#busy[i] = this.#busy[i]! + walk.seconds;
+    this.#gaps[i] = mine.length > this.segments[j]!.length ? this.#forcedGaps(mine) : 0;
+    this.#pos[i] = walk.end;
+    this.#uses[i] = this.#uses[i]! + 1;
+    this.#total += (r.queuedS + this.#busy[i]! + this.#gaps[i]! - before) * r.staticCost;
   }
 
   pop(): void {
     const u = this.#undo.pop();
     if (!u) return;
-    if (u.prev) this.#progress.set(u.id, u.prev);
-    else this.#progress.delete(u.id);
+    const n = this.segments[u.segment]!.length;
+    this.#mine[u.robot]!.length -= n;
+    this.#seconds.fill(0, this.#offsets[u.segment]!, this.#offsets[u.segment]! + n);
+    this.#pos[u.robot] = u.pos;
+    this.#busy[u.robot] = u.busy;
+    this.#gaps[u.robot] = u.gaps;
+    this.#uses[u.robot] = this.#uses[u.robot]! - 1;
     this.#total = u.total;
   }
 
-  breakdown(robots: ReadonlyMap<string, FleetRobot>): { total: number; perRobot: CostBreakdown[] } {
-    const perRobot: CostBreakdown[] = [];
-    let total = 0;
-    for (const [id, p] of this.#progress) {
-      const r = robots.get(id)!;
-      const robotCost = this.#robotCost(r, p);
-      const cost = p.runtime * robotCost;
-      perRobot.push({ robot: id, runtimeS: p.runtime, robotCost, cost });
-      total += cost;
+  /**
+   * The least a robot waits between its actions: for each two of them that follow each other in
+   * execution, the longest chain of actions between them that the later one waits for (seconds
+   * known so far; actions nobody has yet count 0).
+   */
+  #forcedGaps(positions: readonly number[]): number {
+    const sorted = [...positions].sort((a, b) => a - b);
+    const { order, waitsFor } = this.order;
+    const reach = this.#scratch;
+    let gaps = 0;
+    for (let k = 1; k < sorted.length; k++) {
+      const from = sorted[k - 1]!;
+      const to = sorted[k]!;
+      if (to === from + 1) continue;
+      const a = order[from]!;
+      // reach[p]: how long after `a` ends the action at position p can end at the earliest.
+      for (let p = from + 1; p < to; p++) {
+        const z = order[p]!;
+        let best = -Infinity;
+        for (const d of waitsFor[z]!) {
+          const via = d === a ? 0 : this.#position[d]! > from && this.#position[d]! < to ? reach[this.#position[d]!]! : -Infinity;
+          if (via > best) best = via;
+        }
+        reach[p] = best === -Infinity ? -Infinity : best + this.#seconds[z]!;
+      }
+      let gap = 0;
+      for (const d of waitsFor[order[to]!]!) {
+        const pd = this.#position[d]!;
+        if (pd > from && pd < to && reach[pd]! > gap) gap = reach[pd]!;
+      }
+      gaps += gap;
     }
-    return { total, perRobot };
-  }
-
-  #robotCost(r: FleetRobot, p: RobotProgress): number {
-    const d = p.first !== undefined && r.location !== undefined && this.maxDistance > 0 ? this.kb.distance(r.location, p.first) : 0;
-    const term = Number.isFinite(d) ? Math.min(1, d / (this.maxDistance || 1)) : 1;
-    return r.staticCost + this.config.weights.location * term;
-  }
-
-  #contribution(r: FleetRobot, p: RobotProgress): number {
-    return p.runtime * this.#robotCost(r, p);
+    return gaps;
   }
 }
 
-/** The exact cost of a complete assignment, computed afresh (the one both search methods use). */
+/** The exact cost of a complete assignment and the timetable it implies. */
+export interface AssignmentCost {
+  readonly total: number;
+  /** In the order the robots first appear in the segments. */
+  readonly perRobot: readonly CostBreakdown[];
+  /** Per action of the variant (segment order): start and end, seconds from now. */
+  readonly start: Float64Array;
+  readonly end: Float64Array;
+}
+
+/**
+ * The cost of an assignment (thesis §6.3.2): per robot its runtime — the work queued on it, then
+ * from its first action of this task to its last: its actions with travel and command overhead
+ * ({@link walkSegment}, segment by segment) and the time it waits in between for other robots
+ * while it is bound to the task — times its robot cost (static part plus a small location term
+ * for the way to its first action), summed over the robots used. Waiting comes from the same list
+ * schedule the executor follows ({@link timetable}).
+ * @param segments the variant's segments' actions; their concatenation is the action order of `order`
+ * @param robots the robot of each segment
+ * @param location the bound location of every action's term
+ */
 export function assignmentCost(
-  kb: KnowledgeBase,
-  config: PlannerConfig,
   segments: readonly (readonly PlannedAction[])[],
-  robots: readonly (FleetRobot | undefined)[],
-  location: (term: string) => string | undefined,
-  maxDistance: number,
-): { total: number; perRobot: CostBreakdown[] } {
-  const acc = new CostAccumulator(kb, config, maxDistance);
-  const used = new Map<string, FleetRobot>();
-  segments.forEach((actions, i) => {
-    const r = robots[i];
-    if (!r) return;
-    used.set(r.id, r);
-    acc.push(r, actions, location);
-  });
-  return acc.breakdown(used);
-}
-
-export function maxFloorDistance(kb: KnowledgeBase): number {
-  const locs = [...kb.getLocations()];
-  let max = 0;
-  for (const a of locs) for (const b of locs) {
-    const d = kb.distance(a.id, b.id);
-    if (Number.isFinite(d) && d > max) max = d;
+  order: ExecutionOrder,
+  robots: readonly FleetRobot[],
+  location: (term: string) => string,
+  times: ActionTimes,
+  floor: Floor,
+  config: PlannerConfig,
+): AssignmentCost {
+  const used: FleetRobot[] = [];
+  const local = new Map<string, number>();
+  const offsets: number[] = [];
+  let n = 0;
+  for (let j = 0; j < segments.length; j++) {
+    offsets.push(n);
+    n += segments[j]!.length;
+    if (!local.has(robots[j]!.id)) {
+      local.set(robots[j]!.id, used.length);
+      used.push(robots[j]!);
+    }
   }
-  return max;
+  const seconds = new Float64Array(n);
+  const robotOf = new Int32Array(n);
+  const pos: Place[] = used.map((r) => r.location);
+  const first: (string | undefined)[] = used.map(() => undefined);
+  for (let j = 0; j < segments.length; j++) {
+    const r = robots[j]!;
+    const k = local.get(r.id)!;
+    const actions = segments[j]!;
+    const base = offsets[j]!;
+    if (first[k] === undefined && actions.length) first[k] = location(actions[0]!.location);
+    pos[k] = walkSegment(r, actions, pos[k], location, times, floor, config.actionOverheadS, (i, s) => {
+      seconds[base + i] = s;
+      robotOf[base + i] = k;
+    }).end;
+  }
+  const { start, end } = timetable(order, robotOf, seconds, used.map((r) => r.queuedS));
+  const firstStart = new Float64Array(used.length).fill(Infinity);
+  const lastEnd = new Float64Array(used.length);
+  const busy = new Float64Array(used.length);
+  for (let i = 0; i < n; i++) {
+    const k = robotOf[i]!;
+    if (start[i]! < firstStart[k]!) firstStart[k] = start[i]!;
+    if (end[i]! > lastEnd[k]!) lastEnd[k] = end[i]!;
+    busy[k] = busy[k]! + seconds[i]!;
+  }
+  const perRobot: CostBreakdown[] = [];
+  let total = 0;
+  used.forEach((r, k) => {
+    const span = firstStart[k] === Infinity ? 0 : lastEnd[k]! - firstStart[k]!;
+    const runtimeS = r.queuedS + span;
+    const robotCost = r.staticCost + config.weights.location * (r.location !== undefined && first[k] !== undefined ? floor.remoteness(r.location, first[k]!) : 0);
+    const cost = runtimeS * robotCost;
+    perRobot.push({ robot: r.id, runtimeS, waitingS: Math.max(0, span - busy[k]!), robotCost, cost });
+    total += cost;
+  });
+  return { total, perRobot, start, end };
 }
 
 function numericRecord(v: PropertyValue | undefined): Record<string, number> {

@@ -1,4 +1,4 @@
-import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { valueEquals, type KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../kb/values.ts';
 
 /** One concrete action a robot is asked about: "can you grab `EdelGold B-` at Storage?" */
@@ -16,8 +16,12 @@ export interface ActionAssessment {
   readonly feasible: boolean;
   /** Why not, in words a worker or planner understands. */
   readonly reason?: string;
-  /** The robot's own estimate of how long the action takes, in seconds. */
-  readonly durationS: number;
+  /**
+   * The robot's own estimate of how long the action takes, in seconds; the planner uses it for the
+   * action's runtime (thesis §6.3.2: "each robot can give an estimate"). Absent when the robot
+   * gives none: the planner then uses the robot's model (`durations` in the KB).
+   */
+  readonly durationS?: number;
 }
 
 /**
@@ -26,7 +30,23 @@ export interface ActionAssessment {
  * implements it over MQTT; tests and `skillflow plan` use {@link assessFromModel}.
  */
 export interface FeasibilityOracle {
+  /** What answers: `model` (the scenario data), `fleet` (the robot services over MQTT), … — the plan names it. */
+  readonly name?: string;
   assess(query: ActionQuery): Promise<ActionAssessment>;
+  /** Many questions at once (over MQTT: one message per robot); answers in the same order. */
+  assessAll?(queries: readonly ActionQuery[]): Promise<ActionAssessment[]>;
+  /**
+   * The answer at once, for an oracle that only reads data it has (the model): the search then
+   * asks exactly what it visits, without waiting. Oracles that ask someone leave it out; the
+   * search then asks everything it may need up front, in one batch.
+   */
+  assessNow?(query: ActionQuery): ActionAssessment;
+  /**
+   * True when robots a and b give the same answer to every question, so that a plan with one is
+   * as good as the plan with the other (symmetry breaking). Without it, the search compares the
+   * answers it has.
+   */
+  interchangeable?(a: string, b: string): boolean;
 }
 
 /** Seconds an action takes when the robot model gives no estimate. */
@@ -40,7 +60,7 @@ export const DEFAULT_SECONDS_PER_METRE = 1;
  * (`gripper` must equal the object's `required_gripper`, e.g. textile for gold finishes), and
  * durations from the robot's `durations` map (`move_per_m` for travel).
  */
-export function assessFromModel(kb: KnowledgeBase, q: ActionQuery): ActionAssessment {
+export function assessFromModel(kb: KnowledgeBase, q: ActionQuery): ActionAssessment & { readonly durationS: number } {
   const durations = asRecord(kb.getProperty(q.robot, 'durations'));
   const durationS = estimateSeconds(kb, q, durations);
   const object = typeof q.inputs['object'] === 'string' ? (q.inputs['object'] as string) : undefined;
@@ -73,9 +93,27 @@ export function estimateSeconds(kb: KnowledgeBase, q: ActionQuery, durations = a
   return typeof own === 'number' ? own : DEFAULT_ACTION_SECONDS;
 }
 
-/** Wraps the model-based answer as an oracle (for tests and offline planning). */
+/**
+ * Wraps the model-based answer as an oracle (offline planning, `POST /api/plan` with the model,
+ * tests). Its answers depend only on the robot's own properties and where it is, so two robots
+ * alike in both are interchangeable.
+ */
 export function modelOracle(kb: KnowledgeBase): FeasibilityOracle {
-  return { assess: async (q) => assessFromModel(kb, q) };
+  return {
+    name: 'model',
+    assess: async (q) => assessFromModel(kb, q),
+    assessAll: async (qs) => qs.map((q) => assessFromModel(kb, q)),
+    assessNow: (q) => assessFromModel(kb, q),
+    interchangeable: (a, b) => sameModel(kb, a, b),
+  };
+}
+
+/** Two robot instances with the same value for every property (whichever concept gives it) and at the same place. */
+function sameModel(kb: KnowledgeBase, a: string, b: string): boolean {
+  if (!kb.getInstance(a) || !kb.getInstance(b) || kb.locationOf(a) !== kb.locationOf(b)) return false;
+  const names = new Set([...kb.getPropertyNames(a), ...kb.getPropertyNames(b)]);
+  for (const p of names) if (!valueEquals(kb.getProperty(a, p), kb.getProperty(b, p))) return false;
+  return true;
 }
 
 function asRecord(v: PropertyValue | undefined): Record<string, PropertyValue> {

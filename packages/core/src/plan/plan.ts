@@ -6,10 +6,14 @@ import { formatRobotRequirement } from '../requirements.ts';
 import { initializeTask, type ArgumentIssue, type TaskCall } from '../task/initialize.ts';
 import type { TaskLibrary } from '../task/library.ts';
 import { simulateVariants, type ExecutionVariant, type SimulationOptions, type SimulationProblem } from '../task/simulate.ts';
+import { AnswerBook } from './answers.ts';
 import { DEFAULT_PLANNER_CONFIG, type PlannerConfig } from './config.ts';
-import { actionSeconds, assignmentCost, buildFleet, maxFloorDistance, type CostBreakdown, type FleetRobot } from './cost.ts';
+import { actionSeconds, assignmentCost, buildFleet, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
 import type { FeasibilityOracle } from './feasibility.ts';
-import { searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
+import { floorOf } from './floor.ts';
+import { orderOf, searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
+import { SearchMemo } from './searchMemo.ts';
+import { SimulationCache } from './cache.ts';
 
 /** One robot action of the plan, with its robot and estimated times (seconds from now). */
 export interface PlanStep {
@@ -60,6 +64,12 @@ export interface Plan {
   /** KB writes of computation nodes, applied during execution after the actions they follow. */
   readonly writes: ExecutionVariant['writes'];
   readonly stats: SearchStats & { readonly method: SearchMethod; readonly simulationProblems: number };
+  /**
+   * What the plan rests on, so that a plan tried and the plan run can be told apart: which oracle
+   * answered the feasibility questions (`model`: the scenario data; `fleet`: the robot services
+   * online, over MQTT) and which robots it could choose from, with the work already queued on them.
+   */
+  readonly basis: { readonly oracle: string; readonly robots: readonly string[]; readonly queuedS: Readonly<Record<string, number>> };
 }
 
 /** Why no plan could be made, in words for the worker and codes for programs. */
@@ -79,7 +89,14 @@ export interface PlanningContext {
   /** Robots that may be used (e.g. only those connected); default all of the KB. */
   readonly robots?: readonly string[];
   readonly simulation?: SimulationOptions;
+  /** What the search keeps across plans (skill analysis of variants); default one shared memo. */
+  readonly memo?: SearchMemo;
+  /** Simulations kept across plans (exact: see SimulationCache); default one shared cache. */
+  readonly cache?: SimulationCache;
 }
+
+const SHARED_MEMO = new SearchMemo();
+const SHARED_CACHE = new SimulationCache();
 
 /**
  * The whole life cycle up to a plan (thesis Fig. 65): initialize, generate, unfold and simulate,
@@ -88,19 +105,15 @@ export interface PlanningContext {
  */
 export async function planTask(ctx: PlanningContext, call: TaskCall, method: SearchMethod = 'branch-and-bound'): Promise<{ ok: true; plan: Plan } | { ok: false; issue: PlanIssue }> {
   const config = ctx.config ?? DEFAULT_PLANNER_CONFIG;
-  const init = initializeTask(ctx.library, ctx.kb, call);
-  if (!init.ok) {
-    return { ok: false, issue: { code: 'invalid_arguments', message: init.issues.map((i) => i.message).join('; '), arguments: init.issues } };
+  const sim = (ctx.cache ?? SHARED_CACHE).simulate(ctx.library, ctx.kb, call, config.maxVariants, ctx.simulation);
+  if (!sim.ok) {
+    return { ok: false, issue: { code: 'invalid_arguments', message: sim.issues.map((i) => i.message).join('; '), arguments: sim.issues } };
   }
-  const problems: SimulationProblem[] = [];
-  function* variants(): Generator<ExecutionVariant> {
-    for (const o of simulateVariants(ctx.library, ctx.kb, init.ok ? init.value : (undefined as never), ctx.simulation)) {
-      if (o.kind === 'variant') yield o.variant;
-      else problems.push(o.problem);
-    }
-  }
+  const problems = sim.problems;
   const fleet = fleetOf(ctx, config);
-  const result = await searchAssignments({ kb: ctx.kb, variants: variants(), fleet, oracle: ctx.oracle, config }, method);
+  const answers = new AnswerBook(ctx.oracle);
+  const result = await searchAssignments({ kb: ctx.kb, variants: sim.variants, fleet, oracle: ctx.oracle, config, answers, memo: ctx.memo ?? SHARED_MEMO }, method);
+  if (sim.truncated) result.stats.truncated = true;
   if (result.stats.variants === 0) {
     const first = problems[0];
     return { ok: false, issue: { code: 'simulation_failed', message: first ? first.message : 'the task has no way to an end', problems } };
@@ -112,7 +125,7 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     }
     return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs`, stats: result.stats } };
   }
-  return { ok: true, plan: assemblePlan(ctx, config, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet) };
+  return { ok: true, plan: assemblePlan(ctx, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet) };
 }
 
 export function fleetOf(ctx: PlanningContext, config: PlannerConfig): FleetRobot[] {
@@ -126,7 +139,6 @@ function record(b: ReadonlyMap<string, string>): Record<string, string> {
 
 function assemblePlan(
   ctx: PlanningContext,
-  config: PlannerConfig,
   call: TaskCall,
   best: Candidate,
   others: readonly Candidate[],
@@ -136,40 +148,26 @@ function assemblePlan(
 ): Plan {
   const v = best.variant;
   const resolve = (t: string) => (isLocationVariable(t) ? best.binding.get(t)! : t);
-  const byId = new Map(fleet.map((r) => [r.id, r]));
-  // List scheduling: an action starts when its dependencies are done and its robot is free
-  // (a robot runs one action at a time), plus travel for a mobile robot that is elsewhere.
-  const end = new Map<string, number>();
-  const free = new Map<string, number>();
-  const pos = new Map<string, string | undefined>();
+  // The timetable the cost was computed from (list scheduling: an action starts when what it
+  // waits for is done and its robot is free), so the plan's times and its cost agree.
   const steps: PlanStep[] = [];
+  let n = 0;
   for (const s of v.segments) {
     for (const a of s.actions) {
-      const robot = best.assignment[s.index]!;
-      const r = byId.get(robot)!;
-      const location = resolve(a.location);
-      const ready = Math.max(0, ...a.dependsOn.map((d) => end.get(d) ?? 0));
-      const start = Math.max(ready, free.get(robot) ?? r.queuedS);
-      const from = pos.has(robot) ? pos.get(robot) : r.location;
-      const travel = from !== undefined && (a.skill === 'move' || r.mobile) && from !== location ? ctx.kb.distance(from, location) * r.secondsPerMetre : 0;
-      const duration = (Number.isFinite(travel) ? travel : 0) + config.actionOverheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
-      const finish = start + duration;
-      end.set(a.key, finish);
-      free.set(robot, finish);
-      pos.set(robot, location);
+      const i = n++;
       steps.push({
         key: a.key,
         task: a.task,
         node: a.node,
         skill: a.skill,
-        robot,
-        location,
+        robot: best.assignment[s.index]!,
+        location: resolve(a.location),
         inputs: a.inputs,
         dependsOn: a.dependsOn,
         segment: s.index,
         ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}),
-        startS: round(start),
-        endS: round(finish),
+        startS: round(best.start[i]!),
+        endS: round(best.end[i]!),
         ...(a.retry !== undefined ? { retry: a.retry } : {}),
         ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
       });
@@ -183,7 +181,7 @@ function assemblePlan(
     bindings,
     segments: v.segments.map((s) => ({ index: s.index, robot: best.assignment[s.index]!, requirement: formatRobotRequirement(s.requirement), ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}) })),
     steps,
-    cost: { total: round(best.cost), perRobot: best.perRobot.map((p) => ({ ...p, runtimeS: round(p.runtimeS), robotCost: round(p.robotCost), cost: round(p.cost) })) },
+    cost: { total: round(best.cost), perRobot: best.perRobot.map((p) => ({ ...p, runtimeS: round(p.runtimeS), waitingS: round(p.waitingS), robotCost: round(p.robotCost), cost: round(p.cost) })) },
     estimatedDurationS: round(Math.max(0, ...steps.map((s) => s.endS))),
     runnersUp: others.map((c, i) => ({
       rank: i + 2,
@@ -197,6 +195,7 @@ function assemblePlan(
     messages: v.messages.map((m) => ({ node: m.node, text: m.text })),
     writes: v.writes,
     stats,
+    basis: { oracle: ctx.oracle.name ?? 'custom', robots: fleet.map((r) => r.id), queuedS: Object.fromEntries(fleet.filter((r) => r.queuedS > 0).map((r) => [r.id, round(r.queuedS)])) },
   };
 }
 
@@ -316,6 +315,7 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
   const fleet = fleetOf(ctx, config);
   const byId = new Map(fleet.map((r) => [r.id, r]));
   const binding = new Map<LocationVariable, string>(Object.entries(answer.bindings ?? {}) as [LocationVariable, string][]);
+  const answers = new AnswerBook(ctx.oracle);
   for (const s of variant.segments) {
     const robot = byId.get(answer.assignment[s.index]!);
     if (!robot) return bad(`segment ${s.index}: unknown robot '${answer.assignment[s.index]}'`);
@@ -324,13 +324,20 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
       if (isLocationVariable(a.location) && !binding.has(a.location)) return bad(`the answer leaves ${a.location} unbound`);
       const location = isLocationVariable(a.location) ? binding.get(a.location)! : a.location;
       if (isLocationVariable(a.location) && variant.constraints.excluded.get(a.location)?.has(location as LocationId)) return bad(`${a.location} = ${location} contradicts the variant's assumption`);
-      const ok = await ctx.oracle.assess({ robot: robot.id, skill: a.skill, location, inputs: a.inputs });
-      if (!ok.feasible) return bad(`${robot.id} cannot ${a.skill} at ${location}: ${ok.reason}`);
     }
   }
-  const resolve = (t: string) => (isLocationVariable(t) ? binding.get(t) : t);
-  const { total, perRobot } = assignmentCost(ctx.kb, config, variant.segments.map((s) => s.actions), answer.assignment.map((id) => byId.get(id)), resolve, maxFloorDistance(ctx.kb));
-  const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: total, perRobot };
-  const stats = { variants: built.variants.length, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 1, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
-  return { ok: true, plan: assemblePlan(ctx, config, call, candidate, [], [], { ...stats, method: 'branch-and-bound', simulationProblems: 0 }, fleet) };
+  const resolve = (t: string) => (isLocationVariable(t) ? binding.get(t)! : t);
+  const robots = answer.assignment.map((id) => byId.get(id)!);
+  await answers.prefetch(variant.segments.flatMap((s) => s.actions.map((a) => ({ robot: robots[s.index]!.id, action: a, location: resolve(a.location) }))));
+  for (const s of variant.segments) {
+    for (const a of s.actions) {
+      const ok = answers.get(robots[s.index]!.id, a, resolve(a.location));
+      if (!ok?.feasible) return bad(`${robots[s.index]!.id} cannot ${a.skill} at ${resolve(a.location)}: ${ok?.reason ?? 'no answer'}`);
+    }
+  }
+  const times: ActionTimes = { seconds: (r, a, at) => (typeof at === 'string' ? (answers.get(r.id, a, at)?.durationS ?? actionSeconds(r, a.skill)) : 0) };
+  const c = assignmentCost(variant.segments.map((s) => s.actions), orderOf(variant), robots, resolve, times, floorOf(ctx.kb), config);
+  const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: c.total, perRobot: c.perRobot, start: c.start, end: c.end };
+  const stats = { variants: built.variants.length, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, symmetricSkipped: 0, candidatesEvaluated: 1, runnersUpPriced: 0, infeasible: 0, feasibilityQueries: answers.asked, robotsDropped: 0, searchSpace: 0, truncated: false };
+  return { ok: true, plan: assemblePlan(ctx, call, candidate, [], [], { ...stats, method: 'branch-and-bound', simulationProblems: 0 }, fleet) };
 }

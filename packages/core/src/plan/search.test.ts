@@ -1,56 +1,65 @@
-// Branch-and-bound must return exactly what exhaustive enumeration returns — optimum, ties and
-// runners-up — on random fleets and tasks (property-based).
+// Branch-and-bound must return exactly what exhaustive enumeration returns — optimum and ties —
+// on random fleets and tasks (property-based): robots of their own kind or several of one kind
+// (interchangeable, which branch-and-bound tries in one order only), work already queued on them,
+// parallel branches (waits), open locations, and an oracle that cannot answer at once (asked up
+// front, its answers compared to find interchangeable robots).
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { kbOf, libraryOf } from '../task/testing.ts';
 import { DEFAULT_PLANNER_CONFIG } from './config.ts';
-import { modelOracle } from './feasibility.ts';
-import { planTask } from './plan.ts';
+import { assessFromModel, modelOracle, type FeasibilityOracle } from './feasibility.ts';
+import { planTask, type Plan, type PlanningContext } from './plan.ts';
 
 const LOCATIONS = ['L0', 'L1', 'L2', 'L3'];
 const SKILLS = ['move', 'grab', 'store', 'press'] as const;
 const SKILL_CONCEPT: Record<string, string> = { move: 'MoveSkill', grab: 'GrabSkill', store: 'StoreSkill', press: 'PressSkill' };
 
-const robotArb = fc.record({
+const kindArb = fc.record({
   skills: fc.subarray([...SKILLS], { minLength: 1 }),
   locations: fc.subarray(LOCATIONS, { minLength: 1 }),
-  at: fc.constantFrom(...LOCATIONS),
   payload: fc.constantFrom(0.5, 2, 10),
   grab: fc.integer({ min: 1, max: 30 }),
   perMetre: fc.constantFrom(0.5, 1, 2),
 });
+type Kind = { skills: string[]; locations: string[]; payload: number; grab: number; perMetre: number };
+type RandomRobot = { kind: number; at: string; queued: number };
 
 const nodeArb = fc.oneof(
   fc.record({ skill: fc.constant('move'), at: fc.constantFrom(...LOCATIONS, '$X', '$Y') }),
   fc.record({ skill: fc.constantFrom('grab', 'store', 'press'), at: fc.constantFrom(...LOCATIONS) }),
 );
+const chainArb = fc.array(nodeArb, { minLength: 1, maxLength: 2 });
 const partArb = fc.oneof(
-  fc.record({ kind: fc.constant('seq' as const), nodes: fc.array(nodeArb, { minLength: 1, maxLength: 2 }) }),
-  fc.record({ kind: fc.constant('sel' as const), branches: fc.array(fc.array(nodeArb, { minLength: 1, maxLength: 2 }), { minLength: 2, maxLength: 3 }) }),
+  { weight: 3, arbitrary: fc.record({ kind: fc.constant('seq' as const), nodes: chainArb }) },
+  { weight: 3, arbitrary: fc.record({ kind: fc.constant('sel' as const), branches: fc.array(chainArb, { minLength: 2, maxLength: 3 }) }) },
+  { weight: 1, arbitrary: fc.record({ kind: fc.constant('par' as const), branches: fc.array(chainArb, { minLength: 2, maxLength: 2 }) }) },
 );
-
-type RandomRobot = { skills: string[]; locations: string[]; at: string; payload: number; grab: number; perMetre: number };
 type RandomNode = { skill: string; at: string };
-type RandomPart = { kind: 'seq'; nodes: RandomNode[] } | { kind: 'sel'; branches: RandomNode[][] };
+type RandomPart = { kind: 'seq'; nodes: RandomNode[] } | { kind: 'sel' | 'par'; branches: RandomNode[][] };
 
-function scenario(robots: RandomRobot[], parts: RandomPart[], weight: number) {
+/** Robots of kinds: robots of one kind share concept, skills, payload and durations. */
+export function scenario(kinds: Kind[], robots: RandomRobot[], parts: RandomPart[], weight: number) {
+  const used = [...new Set(robots.map((r) => r.kind % kinds.length))];
   const concepts = [
     'Box: { parents: [Object, GraspableEntity, StorableEntity, PressableEntity] }',
-    ...robots.map((r, i) => `Bot${i}: { parents: [Robot, ${r.skills.map((k: string) => SKILL_CONCEPT[k]).join(', ')}] }`),
+    ...used.map((k) => `Kind${k}: { parents: [Robot, ${kinds[k]!.skills.map((s) => SKILL_CONCEPT[s]).join(', ')}], properties: { payload_kg: ${kinds[k]!.payload}, durations: { grab: ${kinds[k]!.grab}, move_per_m: ${kinds[k]!.perMetre} } } }`),
   ].join('\n');
   const locations = LOCATIONS.map((l, i) => `${l}: { position: [${i * 3}, ${(i % 2) * 4}] }`).join('\n');
   const instances = LOCATIONS.map((l) => `box_${l}: { concepts: [Box], properties: { location: ${l}, weight_kg: ${weight} } }`).join('\n');
   const robotsYaml = robots
-    .map((r, i) => `r${i}: { concepts: [Bot${i}], location: ${r.locations.includes(r.at) ? r.at : r.locations[0]}, locations: [${r.locations.join(', ')}], properties: { payload_kg: ${r.payload}, durations: { grab: ${r.grab}, move_per_m: ${r.perMetre} } } }`)
+    .map((r, i) => {
+      const kind = kinds[r.kind % kinds.length]!;
+      return `r${i}: { concepts: [Kind${r.kind % kinds.length}], location: ${kind.locations.includes(r.at) ? r.at : kind.locations[0]}, locations: [${kind.locations.join(', ')}] }`;
+    })
     .join('\n');
   const kb = kbOf({ concepts, locations, instances, robots: robotsYaml });
   const nodes: string[] = ['  start: { type: entry, next: p0 }'];
   let n = 0;
-  const robotNode = (id: string, node: { skill: string; at: string }, next: string) =>
+  const robotNode = (id: string, node: RandomNode, next: string) =>
     node.skill === 'move'
       ? `  ${id}: { type: robot, skill: move, location: ${node.at}, next: ${next} }`
       : `  ${id}: { type: robot, skill: ${node.skill}, location: ${node.at}, inputs: { object: '"box_${node.at}"' }, next: ${next} }`;
-  const chain = (list: { skill: string; at: string }[], next: string): string => {
+  const chain = (list: RandomNode[], next: string): string => {
     const ids = list.map(() => `n${n++}`);
     list.forEach((node, i) => nodes.push(robotNode(ids[i]!, node, ids[i + 1] ?? next)));
     return ids[0]!;
@@ -59,59 +68,96 @@ function scenario(robots: RandomRobot[], parts: RandomPart[], weight: number) {
     const after = i + 1 < parts.length ? `t${i}` : 'done';
     if (i + 1 < parts.length) nodes.push(`  t${i}: { type: turnover, next: p${i + 1} }`);
     if (part.kind === 'seq') {
-      const first = chain(part.nodes, after);
-      nodes.push(`  p${i}: { type: log, message: part, next: ${first} }`);
+      nodes.push(`  p${i}: { type: log, message: part, next: ${chain(part.nodes, after)} }`);
     } else {
       const heads = part.branches.map((b) => chain(b, after));
-      nodes.push(`  p${i}: { type: selector, branches: [${heads.join(', ')}], next: ${after} }`);
+      nodes.push(`  p${i}: { type: ${part.kind === 'sel' ? 'selector' : 'parallel'}, branches: [${heads.join(', ')}], next: ${after} }`);
     }
   });
   nodes.push('  done: { type: end }');
   const library = libraryOf(kb, { random_task: `id: random_task\nnodes:\n${nodes.join('\n')}\n` });
-  return { kb, library };
+  const queued = new Map(robots.map((r, i) => [`r${i}`, r.queued] as const).filter(([, q]) => q > 0));
+  return { kb, library, queued };
+}
+
+/** The model's answers, but only by waiting: the search must ask everything up front and compare answers itself. */
+export function asyncOnly(kb: Parameters<typeof assessFromModel>[0]): FeasibilityOracle {
+  return { name: 'async', assess: async (q) => assessFromModel(kb, q) };
+}
+
+const summary = (p: Plan) => ({ cost: p.cost.total, variant: p.variant.index, robots: p.segments.map((s) => s.robot), bindings: p.bindings });
+
+async function same(ctx: PlanningContext, totals: { planned: number; withRunnersUp: number; symmetric: number }) {
+  const call = { task: 'random_task', args: {} };
+  const bb = await planTask(ctx, call, 'branch-and-bound');
+  const ex = await planTask(ctx, call, 'exhaustive');
+  expect(bb.ok).toBe(ex.ok);
+  if (!bb.ok || !ex.ok) {
+    if (!bb.ok && !ex.ok) expect(bb.issue.code).toBe(ex.issue.code);
+    return;
+  }
+  expect(summary(bb.plan)).toEqual(summary(ex.plan));
+  // Runners-up are real alternatives: ranked, never cheaper than the plan, and the exhaustive
+  // ones are the true best alternatives, so none of branch-and-bound's can beat them.
+  for (const p of [bb.plan, ex.plan]) {
+    const costs = [p.cost.total, ...p.runnersUp.map((r) => r.cost)];
+    expect([...costs].sort((a, b) => a - b)).toEqual(costs);
+  }
+  bb.plan.runnersUp.forEach((r, i) => {
+    if (ex.plan.runnersUp[i]) expect(r.cost).toBeGreaterThanOrEqual(ex.plan.runnersUp[i]!.cost);
+  });
+  // It does not explore more complete candidates than the reference.
+  expect(bb.plan.stats.candidatesEvaluated).toBeLessThanOrEqual(ex.plan.stats.candidatesEvaluated);
+  totals.planned++;
+  if (bb.plan.runnersUp.length) totals.withRunnersUp++;
+  totals.symmetric += bb.plan.stats.symmetricSkipped;
 }
 
 describe('branch-and-bound equals exhaustive search', () => {
-  it('on random fleets and tasks: same optimum (cost, variant, robots, bindings)', async () => {
-    let planned = 0;
-    let withRunnersUp = 0;
+  it('on random fleets of distinct robots and tasks: same optimum (cost, variant, robots, bindings)', async () => {
+    const totals = { planned: 0, withRunnersUp: 0, symmetric: 0 };
     await fc.assert(
       fc.asyncProperty(
-        fc.array(robotArb, { minLength: 1, maxLength: 5 }),
+        fc.array(fc.tuple(kindArb, fc.constantFrom(...LOCATIONS)), { minLength: 1, maxLength: 5 }),
         fc.array(partArb, { minLength: 1, maxLength: 3 }),
         fc.constantFrom(0.2, 1, 5),
-        async (robots, parts, weight) => {
-          const { kb, library } = scenario(robots, parts as RandomPart[], weight);
-          const ctx = { kb, library, oracle: modelOracle(kb), config: { ...DEFAULT_PLANNER_CONFIG, runnersUp: 3 } };
-          const call = { task: 'random_task', args: {} };
-          const bb = await planTask(ctx, call, 'branch-and-bound');
-          const ex = await planTask(ctx, call, 'exhaustive');
-          expect(bb.ok).toBe(ex.ok);
-          if (!bb.ok || !ex.ok) {
-            if (!bb.ok && !ex.ok) expect(bb.issue.code).toBe(ex.issue.code);
-            return;
-          }
-          const summary = (p: typeof bb.plan) => ({ cost: p.cost.total, variant: p.variant.index, robots: p.segments.map((s) => s.robot), bindings: p.bindings });
-          expect(summary(bb.plan)).toEqual(summary(ex.plan));
-          // Runners-up are real alternatives: ranked, never cheaper than the plan, and the
-          // exhaustive ones are the true best alternatives, so none of B&B's can beat them.
-          for (const p of [bb.plan, ex.plan]) {
-            const costs = [p.cost.total, ...p.runnersUp.map((r) => r.cost)];
-            expect([...costs].sort((a, b) => a - b)).toEqual(costs);
-          }
-          bb.plan.runnersUp.forEach((r, i) => {
-            if (ex.plan.runnersUp[i]) expect(r.cost).toBeGreaterThanOrEqual(ex.plan.runnersUp[i]!.cost);
-          });
-          planned++;
-          if (bb.plan.runnersUp.length) withRunnersUp++;
-          // And it does not explore more complete candidates than the reference.
-          expect(bb.plan.stats.candidatesEvaluated).toBeLessThanOrEqual(ex.plan.stats.candidatesEvaluated);
+        async (fleet, parts, weight) => {
+          const { kb, library } = scenario(
+            fleet.map(([k]) => k),
+            fleet.map(([, at], i) => ({ kind: i, at, queued: 0 })),
+            parts as RandomPart[],
+            weight,
+          );
+          await same({ kb, library, oracle: modelOracle(kb), config: { ...DEFAULT_PLANNER_CONFIG, runnersUp: 3 } }, totals);
         },
       ),
       { numRuns: 150, seed: 20261213 },
     );
     // The property must be about real plans, not mostly about tasks nobody can do.
-    expect(planned).toBeGreaterThan(50);
-    expect(withRunnersUp).toBeGreaterThan(25);
+    expect(totals.planned).toBeGreaterThan(50);
+    expect(totals.withRunnersUp).toBeGreaterThan(25);
   });
+
+  it('on larger random fleets with interchangeable robots and queued work, asked up front or as it goes', async () => {
+    const totals = { planned: 0, withRunnersUp: 0, symmetric: 0 };
+    await fc.assert(
+      fc.asyncProperty(
+        fc.array(kindArb, { minLength: 2, maxLength: 4 }),
+        fc.array(fc.record({ kind: fc.nat(3), at: fc.constantFrom(...LOCATIONS), queued: fc.constantFrom(0, 0, 0, 15, 40) }), { minLength: 3, maxLength: 8 }),
+        fc.array(partArb, { minLength: 1, maxLength: 4 }),
+        fc.constantFrom(0.2, 1, 5),
+        fc.boolean(),
+        async (kinds, robots, parts, weight, upFront) => {
+          const { kb, library, queued } = scenario(kinds, robots, parts as RandomPart[], weight);
+          const oracle = upFront ? asyncOnly(kb) : modelOracle(kb);
+          await same({ kb, library, oracle, queued, config: { ...DEFAULT_PLANNER_CONFIG, runnersUp: 3 } }, totals);
+        },
+      ),
+      { numRuns: 300, seed: 20261215 },
+    );
+    expect(totals.planned).toBeGreaterThan(80);
+    // Interchangeable robots were met, and only one order of them was tried.
+    expect(totals.symmetric).toBeGreaterThan(0);
+    // The exhaustive reference is what takes the time here.
+  }, 180_000);
 });

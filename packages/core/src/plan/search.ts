@@ -1,10 +1,14 @@
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { isLocationVariable, type LocationId, type LocationVariable } from '../ids.ts';
-import { robotRequirementDomains, type LocationDomains } from '../matching.ts';
-import type { ExecutionVariant, PlannedAction } from '../task/simulate.ts';
+import type { LocationDomains } from '../matching.ts';
+import type { ExecutionVariant, PlannedAction, RobotSegment } from '../task/simulate.ts';
+import { AnswerBook, type Question } from './answers.ts';
 import type { PlannerConfig } from './config.ts';
-import { assignmentCost, CostAccumulator, maxFloorDistance, segmentWorkLowerBound, type CostBreakdown, type FleetRobot } from './cost.ts';
-import type { ActionAssessment, FeasibilityOracle } from './feasibility.ts';
+import { actionSeconds, assignmentCost, CostBound, walkSegment, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
+import type { FeasibilityOracle } from './feasibility.ts';
+import { floorOf, type Floor, type Place } from './floor.ts';
+import { executionOrder, type ExecutionOrder } from './schedule.ts';
+import { SearchMemo, type FleetMemo, type SkillOption } from './searchMemo.ts';
 
 /** A complete, checked way to do the task: a variant, a robot per robot segment, and locations for the open variables. */
 export interface Candidate {
@@ -14,13 +18,16 @@ export interface Candidate {
   readonly binding: ReadonlyMap<LocationVariable, string>;
   readonly cost: number;
   readonly perRobot: readonly CostBreakdown[];
+  /** Start and end of each of the variant's actions (segment order), seconds from now. */
+  readonly start: Float64Array;
+  readonly end: Float64Array;
 }
 
 export interface InfeasibleCandidate {
   readonly variant: number;
   readonly assignment: readonly string[];
   readonly binding: ReadonlyMap<LocationVariable, string>;
-  /** Its cost, or a lower bound of it when the refusal came before all segments were assigned. */
+  /** A lower bound of its cost when the refusal came before all segments were assigned (NaN: before any bound). */
   readonly cost: number;
   /** One line per refused action: "Mavic2: store EdelGold B- at Workplace: … too heavy". */
   readonly reasons: readonly string[];
@@ -34,8 +41,12 @@ export interface SearchStats {
   /** Partial assignments (search nodes) expanded and cut off by the bound. */
   nodesExplored: number;
   nodesPruned: number;
+  /** Choices not tried because an interchangeable robot was tried in their place (same skills, place, costs and answers). */
+  symmetricSkipped: number;
   /** Complete candidates whose cost was computed. */
   candidatesEvaluated: number;
+  /** Branch-and-bound only: the plan with one segment's robot exchanged, priced for the runners-up. */
+  runnersUpPriced: number;
   infeasible: number;
   feasibilityQueries: number;
   /** Robots left out of a variant because they offer none of its skills (summed over variants). */
@@ -64,211 +75,292 @@ export interface SearchInput {
   readonly fleet: readonly FleetRobot[];
   readonly oracle: FeasibilityOracle;
   readonly config: PlannerConfig;
+  /** The answers of this planning (shared with whoever prices the plan afterwards). */
+  readonly answers?: AnswerBook;
+  /** What the search learnt about variants and segments that does not change with the answers (kept across calls). */
+  readonly memo?: SearchMemo;
 }
 
+/** A robot that can serve a segment at all, with where it can and what it costs at least. */
+interface Option {
+  readonly i: number;
+  /** Per open variable of the segment: the start domain ∩ where the robot has the skills. */
+  readonly skill: LocationDomains;
+  /** … ∩ where it also does every action of the segment on that variable (the robot's answers). */
+  readonly allowed: LocationDomains;
+  /** Seconds of the segment without the way to its first action (a lower bound under `allowed`). */
+  readonly work: number;
+  /** Metres from where the robot stands to the segment's first place (the nearest of them). */
+  readonly fromHome: number;
+  /** Per action, its seconds by place (answers) and the fewest over the allowed places. */
+  readonly times: ActionTimes;
+}
+
+/** A segment as the search sees it: its robots (options), shared by all variants where it occurs alike. */
+interface SegmentPlan {
+  readonly options: readonly Option[];
+  /** Refusals at its known places, by robot: those robots are no option. */
+  readonly refused: readonly { readonly robot: string; readonly reasons: readonly string[] }[];
+  readonly vars: readonly LocationVariable[];
+  /** Places of its first and last actions under the start domains (for travel bounds). */
+  readonly first: Place;
+  readonly last: Place;
+}
+
+export interface VariantPlan {
+  readonly variant: ExecutionVariant;
+  readonly start: LocationDomains;
+  readonly segments: readonly SegmentPlan[];
+  /** Per segment, its options sorted cheapest-looking first, and the cheapest look. */
+  readonly order: readonly (readonly Option[])[];
+  /** The cheapest any robot can do segments j.. for (sum of per-segment lower bounds). */
+  readonly minRest: Float64Array;
+  readonly lowerBound: number;
+}
+
+const EPS = 1e-9;
+
 /**
- * Exact search for the cheapest feasible assignment (thesis §6.3). Branch-and-bound assigns robots
- * to segments depth first, cheapest-looking robot first, and cuts a subtree when its lower bound —
- * the cost of the segments assigned so far plus, for each remaining segment, the cheapest robot's
- * bare work without travel or queue — is above the K-th best feasible candidate found. Every term
- * of the cost only grows as segments are added, so the bound is admissible, and the cut is strict,
- * so the result equals exhaustive enumeration, ties included (both keep the K best under one total
- * order: cost, then variant, robots and binding).
- * Robot services are asked about feasibility only for candidates that would enter the top K.
+ * Exact search for the cheapest feasible assignment (thesis §6.3).
+ *
+ * Branch-and-bound first prices every variant from below — per segment, the cheapest robot's work
+ * with the least travel any robot could need to reach it — and visits variants cheapest bound
+ * first, so it stops at the first variant whose bound is above the best found. Within a variant it
+ * assigns robots to segments depth first, cheapest-looking first, and cuts a subtree when the
+ * bound of what is assigned plus the cheapest rest is above the best. Every term of the exact
+ * cost only grows as segments are added, places become known and waits appear, so the bounds are
+ * admissible, and the cuts are strict, so the result equals exhaustive enumeration, ties included
+ * (both keep the K best under one total order: cost, then variant, robots and binding). Robots
+ * that are interchangeable (same skills, place, durations, queue, cost and answers) are tried in
+ * one order only — the first unused of them stands for all — which keeps the lexicographically
+ * smallest of every set of equivalent assignments, the one the total order prefers.
+ *
+ * The robots' answers are in an {@link AnswerBook}: the model oracle answers as the search looks;
+ * any other oracle is asked everything the search may look at first, in one batch. A robot that
+ * refuses an action at a place removes the place from what the open variable may take, for that
+ * robot. Durations in the robots' answers are the actions' durations.
  */
 export async function searchAssignments(input: SearchInput, method: SearchMethod = 'branch-and-bound'): Promise<SearchResult> {
-  const { kb, fleet, oracle, config } = input;
+  const { fleet, config } = input;
+  const bounded = method === 'branch-and-bound';
   const keep = config.runnersUp + 1;
-  const maxDistance = maxFloorDistance(kb);
-  const stats: SearchStats = { variants: 0, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 0, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
+  const floor = floorOf(input.kb);
+  const book = input.answers ?? new AnswerBook(input.oracle);
+  const memo = (input.memo ?? new SearchMemo()).forFleet(fleet);
+  const stats: SearchStats = { variants: 0, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, symmetricSkipped: 0, candidatesEvaluated: 0, runnersUpPriced: 0, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
   const ranked: Candidate[] = [];
   const infeasible: InfeasibleCandidate[] = [];
-  const answers = new Map<string, Promise<ActionAssessment>>();
-  const known = new Map<string, ActionAssessment>();
-  // The bound prunes against the best feasible candidate only: that keeps the optimum exact and
-  // the search small. Runners-up are the best distinct candidates the search met on its way —
-  // exhaustive search meets them all, branch-and-bound the ones worth a look.
-  const kth = () => (ranked.length ? ranked[0]!.cost : Infinity);
-  const byId = new Map(fleet.map((r) => [r.id, r]));
-
-  const inputKeys = new WeakMap<PlannedAction, string>();
-  const keyOf = (robot: string, a: PlannedAction, location: string) => {
-    let k = inputKeys.get(a);
-    if (k === undefined) inputKeys.set(a, (k = `${a.skill}\u0000${JSON.stringify(a.inputs)}`));
-    return `${robot}\u0000${location}\u0000${k}`;
+  const best = () => (ranked.length ? ranked[0]!.cost : Infinity);
+  const refuse = (entry: () => InfeasibleCandidate) => {
+    stats.infeasible++;
+    if (infeasible.length < config.maxInfeasibleListed) infeasible.push(entry());
   };
-  /** Each (robot, action, place) is asked once; answers are kept for the rest of the search. */
-  const ask = async (robot: string, a: PlannedAction, location: string): Promise<ActionAssessment> => {
-    const key = keyOf(robot, a, location);
-    const done = known.get(key);
-    if (done) return done;
-    let p = answers.get(key);
-    if (!p) {
-      stats.feasibilityQueries++;
-      p = oracle.assess({ robot, skill: a.skill, location, inputs: a.inputs });
-      answers.set(key, p);
+  const variantList = Array.isArray(input.variants) ? (input.variants as readonly ExecutionVariant[]) : [...input.variants];
+  const times = answerTimes(book);
+  const prepared = await memo.prepared(variantList, fleetKey(fleet, config), book, () => prepare(variantList, fleet, config, book, memo, floor));
+  const { plans, classes } = prepared;
+  for (const k of ['variants', 'variantsUnsatisfiable', 'robotsDropped', 'searchSpace'] as const) stats[k] = prepared.stats[k];
+  stats.truncated = prepared.stats.truncated;
+  stats.infeasible = prepared.refusals.count;
+  infeasible.push(...prepared.refusals.listed);
+  stats.feasibilityQueries = book.asked;
+
+  // ── 4. the search: cheapest bound first; the first bound above the best ends it ──
+  /**
+   * Depth-first over the segments of one variant. `fixed[j] ≥ 0` allows only that robot for
+   * segment j (runners-up); `prune` cuts by the bound and breaks symmetry.
+   */
+  const searchVariant = (vp: VariantPlan, prune: boolean, fixed?: Int32Array): void => {
+    const { variant } = vp;
+    const excluded = variant.constraints.excluded;
+    const segs = variant.segments;
+    const n = segs.length;
+    const chosen = new Int32Array(n);
+    const picked: Option[] = new Array(n);
+    // At a leaf every action's seconds come from the option chosen for its segment.
+    const leafTimes: ActionTimes = { seconds: (r, a, at, k) => picked[a.segment]!.times.seconds(r, a, at, k) };
+    const bound = new CostBound(fleet, actionsOf(variant), orderOf(variant), times, floor, config.actionOverheadS);
+    const consider = (domains: LocationDomains) => {
+      const robots = Array.from(chosen, (i) => fleet[i]!);
+      for (const binding of bindings(domains, excluded)) {
+        if (fixed) stats.runnersUpPriced++;
+        else stats.candidatesEvaluated++;
+        const location = (t: string) => (isLocationVariable(t) ? binding.get(t)! : t);
+        const c = assignmentCost(actionsOf(variant), orderOf(variant), robots, location, leafTimes, floor, config);
+        const candidate: Candidate = { variant, assignment: robots.map((r) => r.id), binding, cost: c.total, perRobot: c.perRobot, start: c.start, end: c.end };
+        if (ranked.length >= keep && compare(candidate, ranked[keep - 1]!) >= 0) continue;
+        insertSorted(ranked, candidate);
+        if (ranked.length > keep) ranked.length = keep;
+      }
+    };
+    const dfs = (j: number, domains: LocationDomains): void => {
+      if (j === n) return consider(domains);
+      const p = vp.segments[j]!;
+      for (const o of vp.order[j]!) {
+        if (fixed && fixed[j]! >= 0 && o.i !== fixed[j]) continue;
+        if (stats.nodesExplored >= config.maxNodes) {
+          stats.truncated = true;
+          return;
+        }
+        if (prune && bound.uses(o.i) === 0 && classes.blockedBy(o.i, bound)) {
+          stats.symmetricSkipped++;
+          continue;
+        }
+        const next = narrow(domains, o, p.vars);
+        if (next === 'skills') continue;
+        if (next === 'refused') {
+          if (!fixed) refuse(() => ({ variant: variant.index, assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id], binding: singletons(domains), cost: bound.total() + vp.minRest[j]!, reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book) }));
+          continue;
+        }
+        if (emptiedByExclusion(next, excluded)) continue;
+        if (!fixed) stats.nodesExplored++;
+        bound.push(o.i, j, (t) => (isLocationVariable(t) ? placeIn(next, t) : t), o.times);
+        if (prune && bound.total() + vp.minRest[j + 1]! - EPS > best()) {
+          stats.nodesPruned++;
+          bound.pop();
+          continue;
+        }
+        chosen[j] = o.i;
+        picked[j] = o;
+        dfs(j + 1, next);
+        bound.pop();
+      }
+    };
+    dfs(0, vp.start);
+  };
+  const visit = bounded ? prepared.byBound : plans;
+  for (let vi = 0; vi < visit.length && !stats.truncated; vi++) {
+    const vp = visit[vi]!;
+    if (bounded && vp.lowerBound - EPS > best()) {
+      stats.variantsPruned += visit.length - vi;
+      break;
     }
-    const answer = await p;
-    known.set(key, answer);
-    return answer;
-  };
-
-  const refusals = async (robot: string, actions: readonly PlannedAction[], resolve: (t: string) => string | undefined): Promise<string[]> => {
-    const out: string[] = [];
-    for (const a of actions) {
-      const location = resolve(a.location);
-      if (location === undefined) continue;
-      const answer = known.get(keyOf(robot, a, location)) ?? (await ask(robot, a, location));
-      if (!answer.feasible) out.push(`${robot}: ${a.skill}${typeof a.inputs['object'] === 'string' ? ` ${a.inputs['object']}` : ''} at ${location}: ${answer.reason ?? 'refused'}`);
-    }
-    return [...new Set(out)];
-  };
-
-  const refusalsKnown = (robot: string, actions: readonly PlannedAction[], resolve: (t: string) => string | undefined): string[] | undefined => {
-    let out: string[] | undefined;
-    for (const a of actions) {
-      const location = resolve(a.location);
-      if (location === undefined) continue;
-      const answer = known.get(keyOf(robot, a, location));
-      if (!answer) return undefined;
-      if (!answer.feasible) (out ??= []).push(`${robot}: ${a.skill}${typeof a.inputs['object'] === 'string' ? ` ${a.inputs['object']}` : ''} at ${location}: ${answer.reason ?? 'refused'}`);
-    }
-    return out ? [...new Set(out)] : [];
-  };
-
-  /** Cost, then (only if it could enter the top K) feasibility; records the outcome. */
-  const consider = async (variant: ExecutionVariant, assignment: readonly string[], binding: ReadonlyMap<LocationVariable, string>): Promise<void> => {
-    stats.candidatesEvaluated++;
-    const segs = variant.segments.map((s) => s.actions);
-    const resolve = (t: string) => (isLocationVariable(t) ? binding.get(t) : t);
-    const { total, perRobot } = assignmentCost(kb, config, segs, assignment.map((id) => byId.get(id)), resolve, maxDistance);
-    const candidate: Candidate = { variant, assignment, binding, cost: total, perRobot };
-    if (ranked.length >= keep && compare(candidate, ranked[keep - 1]!) >= 0) return;
-    const reasons: string[] = [];
-    for (const s of variant.segments) {
-      for (const a of s.actions) {
-        const robot = assignment[s.index]!;
-        const location = resolve(a.location)!;
-        const answer = await ask(robot, a, location);
-        if (!answer.feasible) reasons.push(`${robot}: ${a.skill}${typeof a.inputs['object'] === 'string' ? ` ${a.inputs['object']}` : ''} at ${location}: ${answer.reason ?? 'refused'}`);
+    searchVariant(vp, bounded);
+  }
+  // Runners-up: exhaustive search met them all; branch-and-bound prices the plan with one
+  // segment's robot exchanged for each other robot that could serve it (what a planner asks:
+  // "why not the MiR for the transport?"), besides the candidates it met on its way.
+  const winner = ranked[0];
+  if (bounded && winner && !stats.truncated) {
+    const vp = plans.find((p) => p.variant === winner.variant)!;
+    const ids = new Map(fleet.map((r, i) => [r.id, i] as const));
+    const own = Int32Array.from(winner.assignment, (id) => ids.get(id)!);
+    for (let j = 0; j < own.length; j++) {
+      for (const o of vp.order[j]!) {
+        if (o.i === own[j] || classes.twins(o.i, own[j]!)) continue;
+        const fixed = Int32Array.from(own);
+        fixed[j] = o.i;
+        searchVariant(vp, false, fixed);
       }
     }
-    if (reasons.length) {
-      stats.infeasible++;
-      if (infeasible.length < config.maxInfeasibleListed) infeasible.push({ variant: variant.index, assignment, binding, cost: total, reasons: [...new Set(reasons)] });
-      return;
-    }
-    insertSorted(ranked, candidate);
-    if (ranked.length > keep) ranked.length = keep;
-  };
+  }
+  return { ranked, infeasible, stats };
+}
 
-  for (const variant of input.variants) {
-    if (stats.truncated) break;
+/** Phases 1–3 of the search, the part that depends only on variants, fleet, config and the answers. */
+export interface Prepared {
+  readonly plans: readonly VariantPlan[];
+  /** The same, cheapest lower bound first (branch-and-bound's order). */
+  readonly byBound: readonly VariantPlan[];
+  readonly classes: Classes;
+  readonly refusals: { readonly count: number; readonly listed: readonly InfeasibleCandidate[] };
+  readonly stats: Pick<SearchStats, 'variants' | 'variantsUnsatisfiable' | 'robotsDropped' | 'searchSpace' | 'truncated'>;
+}
+
+async function prepare(input: readonly ExecutionVariant[], fleet: readonly FleetRobot[], config: PlannerConfig, book: AnswerBook, memo: FleetMemo, floor: Floor): Promise<Prepared> {
+  const stats = { variants: 0, variantsUnsatisfiable: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
+  const refusals = { count: 0, listed: [] as InfeasibleCandidate[] };
+  const refuse = (entry: () => InfeasibleCandidate) => {
+    refusals.count++;
+    if (refusals.listed.length < config.maxInfeasibleListed) refusals.listed.push(entry());
+  };
+  // ── 1. variants, their start domains and the robots that have the skills (no answers needed) ──
+  const variants: { variant: ExecutionVariant; start: LocationDomains; skill: (readonly SkillOption[])[] }[] = [];
+  for (const variant of input) {
     if (stats.variants >= config.maxVariants) {
       stats.truncated = true;
       break;
     }
     stats.variants++;
-    const tr = variant.requirement;
-    const needed = new Set(tr.flatMap((rr) => rr.map((sr) => sr.capability)));
-    const useful = fleet.filter((r) => [...r.robot.skillset.keys()].some((c) => needed.has(c)));
-    stats.robotsDropped += fleet.length - useful.length;
-    const excluded = variant.constraints.excluded;
-
-    const segs = variant.segments.map((s) => s.actions);
-    const bounded = method === 'branch-and-bound';
-    // Narrow the open variables before searching (arc consistency): a variable can only take a
-    // location that, for every segment using it, some robot can serve. `$location_G` of the glue
-    // task becomes YuMi's cell before any robot is tried, so travel to it counts from the start.
-    const start = propagate(useful, tr, excluded);
+    stats.robotsDropped += fleet.length - memo.usefulCount(variant);
+    const start = memo.startDomains(variant);
     if (!start) {
       stats.variantsUnsatisfiable++;
       continue;
     }
-    const known = (t: string) => (isLocationVariable(t) ? singleton(start, t) : t);
-    // Per segment, the robots that can do it at all: the skills at the places (Definition 6) and no
-    // refusal of an action at a known place. Both methods enumerate the same; exhaustive search
-    // stops there, branch-and-bound also cuts by the bound. Robots that look cheapest for a segment
-    // come first, so good incumbents come early; the cut is strict (only subtrees that must cost
-    // more go), so the visiting order cannot change the result.
-    const order: FleetRobot[][] = [];
-    const minWork: number[] = [];
-    for (let j = 0; j < segs.length; j++) {
-      const capable: { r: FleetRobot; guess: number }[] = [];
-      for (const r of useful) {
-        if (robotRequirementDomains(r.robot.skillset, tr[j]!, new Map(), start) === null) continue;
-        const refused = await refusals(r.id, segs[j]!, known);
-        if (refused.length) {
-          stats.infeasible++;
-          if (infeasible.length < config.maxInfeasibleListed) infeasible.push({ variant: variant.index, assignment: [...new Array(j).fill('·'), r.id], binding: new Map(), cost: NaN, reasons: refused });
-          continue;
-        }
-        capable.push({ r, guess: r.staticCost * segmentWorkLowerBound(kb, r, segs[j]!, config.actionOverheadS, known) });
-      }
-      capable.sort((a, b) => a.guess - b.guess || (a.r.id < b.r.id ? -1 : 1));
-      order.push(capable.map((x) => x.r));
-      minWork.push(capable.length ? capable[0]!.guess : Infinity);
+    variants.push({ variant, start, skill: variant.segments.map((s) => memo.skillOptions(s, start)) });
+  }
+
+  // ── 2. the answers: asked up front from an oracle that cannot answer at once ──
+  if (book.needsPrefetch) {
+    const questions: Question[] = [];
+    for (const v of variants) {
+      v.variant.segments.forEach((s, j) => {
+        for (const o of v.skill[j]!) for (const a of s.actions) for (const location of placesOf(a.location, o.skill)) questions.push({ robot: fleet[o.i]!.id, action: a, location });
+      });
     }
-    stats.searchSpace += order.reduce((p, list) => p * list.length, 1);
-    // The cheapest bare work any capable robot needs for the segments from j on.
-    const minRest: number[] = new Array(tr.length + 1).fill(0);
-    for (let k = tr.length - 1; k >= 0; k--) minRest[k] = minRest[k + 1]! + minWork[k]!;
+    await book.prefetch(questions);
+  }
+  const times = answerTimes(book);
+  const classes = interchangeable(fleet, book, variants);
+
+  // ── 3. per variant: feasible options per segment, travel bounds, the variant's lower bound ──
+  const segmentPlans = new Map<string, SegmentPlan>();
+  const plans: VariantPlan[] = [];
+  for (const v of variants) {
+    const segments = v.variant.segments.map((s, j) => {
+      const key = memo.segmentKey(s, v.start);
+      let p = segmentPlans.get(key);
+      if (!p) segmentPlans.set(key, (p = segmentPlan(s, v.skill[j]!, v.start, fleet, book, times, floor, config)));
+      return p;
+    });
+    segments.forEach((p, j) => {
+      for (const r of p.refused) refuse(() => ({ variant: v.variant.index, assignment: [...new Array<string>(j).fill('·'), r.robot], binding: new Map(), cost: NaN, reasons: r.reasons }));
+    });
+    // Robots that alone can serve two segments are bound to the task from the first to the last
+    // of them: along a strict chain (nothing in between runs beside it), every other segment in
+    // between costs, besides its own robot, the bound robot's time waiting for it.
+    const waiting = boundWhileWaiting(v.variant, segments);
+    const order: Option[][] = [];
+    const minWork: number[] = [];
+    for (let j = 0; j < segments.length; j++) {
+      const p = segments[j]!;
+      // The least travel to the segment's first action: from where a robot stands, or from where
+      // an earlier segment of this variant ends (a robot may serve both).
+      let fromEarlier = Infinity;
+      for (let k = 0; k < j; k++) fromEarlier = Math.min(fromEarlier, floor.fewestMetres(segments[k]!.last, p.first));
+      const looks = p.options.map((o) => {
+        const r = fleet[o.i]!;
+        const metres = r.mobile ? Math.min(o.fromHome, fromEarlier) : 0;
+        const others = waiting[j] ? waiting[j]!.reduce((sum, w) => (w === o.i ? sum : sum + fleet[w]!.staticCost), 0) : 0;
+        return { o, g: (r.staticCost + others) * (o.work + metres * r.secondsPerMetre) };
+      });
+      looks.sort((a, b) => a.g - b.g || a.o.i - b.o.i);
+      order.push(looks.map((x) => x.o));
+      minWork.push(looks.length ? looks[0]!.g : Infinity);
+    }
+    stats.searchSpace += order.reduce((n, list) => n * list.length, 1);
+    const minRest = new Float64Array(segments.length + 1);
+    for (let k = segments.length - 1; k >= 0; k--) minRest[k] = minRest[k + 1]! + minWork[k]!;
     if (!Number.isFinite(minRest[0]!)) {
       stats.variantsUnsatisfiable++;
       continue;
     }
-    if (bounded && minRest[0]! - 1e-9 > kth()) {
-      stats.variantsPruned++;
-      continue;
-    }
-    const assignment: string[] = [];
-    const partial = new CostAccumulator(kb, config, maxDistance);
-    const dfs = async (j: number, domains: LocationDomains): Promise<void> => {
-      if (j === tr.length) {
-        for (const binding of bindings(domains, excluded)) await consider(variant, [...assignment], binding);
-        return;
-      }
-      for (const r of order[j]!) {
-        if (stats.nodesExplored >= config.maxNodes) {
-          stats.truncated = true;
-          return;
-        }
-        const next = robotRequirementDomains(r.robot.skillset, tr[j]!, new Map(), domains);
-        if (next === null || emptiedByExclusion(next, excluded)) continue;
-        stats.nodesExplored++;
-        const resolve = (t: string) => (isLocationVariable(t) ? singleton(next, t) : t);
-        partial.push(r, segs[j]!, resolve);
-        const bound = partial.total() + minRest[j + 1]!;
-        if (bounded && bound - 1e-9 > kth()) {
-          stats.nodesPruned++;
-          partial.pop();
-          continue;
-        }
-        // A robot that refuses one of the segment's concrete actions refuses every completion.
-        // Answers are usually known already; only a new question costs an await.
-        const refused = refusalsKnown(r.id, segs[j]!, resolve) ?? (await refusals(r.id, segs[j]!, resolve));
-        if (refused.length) {
-          stats.infeasible++;
-          if (infeasible.length < config.maxInfeasibleListed) {
-            const binding = new Map([...next].filter(([, d]) => d.size === 1).map(([v, d]) => [v, [...d][0]!] as const));
-            infeasible.push({ variant: variant.index, assignment: [...assignment.slice(0, j), r.id], binding, cost: bound, reasons: refused });
-          }
-          partial.pop();
-          continue;
-        }
-        assignment[j] = r.id;
-        await dfs(j + 1, next);
-        partial.pop();
-      }
-      assignment.length = j;
-    };
-    await dfs(0, start);
+    plans.push({ variant: v.variant, start: v.start, segments, order, minRest, lowerBound: minRest[0]! });
   }
-  return { ranked, infeasible, stats };
+  const byBound = [...plans].sort((a, b) => a.lowerBound - b.lowerBound || a.variant.index - b.variant.index);
+  return { plans, byBound, classes, refusals, stats };
+}
+
+/** What the preparation depends on besides variants and answers: the fleet's costs, places, queues, durations, and the config. */
+function fleetKey(fleet: readonly FleetRobot[], config: PlannerConfig): string {
+  let k = JSON.stringify(config);
+  for (const r of fleet) k += `\n${r.id}|${r.staticCost}|${r.location}|${r.queuedS}|${r.secondsPerMetre}|${JSON.stringify(r.durations)}`;
+  return k;
 }
 
 /** Candidate order: cost, then variant, then robots, then binding — deterministic ties. */
-export function compare(a: Candidate, b: Candidate): number {
+export function compare(a: Pick<Candidate, 'cost' | 'variant' | 'assignment' | 'binding'>, b: Pick<Candidate, 'cost' | 'variant' | 'assignment' | 'binding'>): number {
   if (a.cost !== b.cost) return a.cost < b.cost ? -1 : 1;
   if (a.variant.index !== b.variant.index) return a.variant.index - b.variant.index;
   for (let i = 0; i < Math.min(a.assignment.length, b.assignment.length); i++) {
@@ -305,57 +397,51 @@ function signature(c: Candidate): string {
   return `${[...new Set(c.assignment)].sort().join(',')}|${bindingKey(c.binding)}`;
 }
 
+const segmentActions = new WeakMap<ExecutionVariant, readonly (readonly PlannedAction[])[]>();
+function actionsOf(v: ExecutionVariant): readonly (readonly PlannedAction[])[] {
+  let a = segmentActions.get(v);
+  if (!a) segmentActions.set(v, (a = v.segments.map((s) => s.actions)));
+  return a;
+}
+
+const orders = new WeakMap<ExecutionVariant, ExecutionOrder>();
+/** The variant's execution order (assignment-independent, so computed once per variant). */
+export function orderOf(v: ExecutionVariant): ExecutionOrder {
+  let o = orders.get(v);
+  if (!o) orders.set(v, (o = executionOrder(v.segments.flatMap((s) => s.actions))));
+  return o;
+}
+
 /** Every choice of one location per open variable, in sorted order, respecting exclusions. */
 function* bindings(domains: LocationDomains, excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>): Generator<Map<LocationVariable, string>> {
   const vars = [...domains.keys()].sort();
   const choices = vars.map((v) => [...domains.get(v)!].filter((l) => !excluded.get(v)?.has(l)).sort());
   if (choices.some((c) => c.length === 0)) return;
-  const idx = new Array(vars.length).fill(0);
+  const idx = new Array<number>(vars.length).fill(0);
   for (;;) {
-    yield new Map(vars.map((v, i) => [v, choices[i]![idx[i]]!] as const));
+    yield new Map(vars.map((v, i) => [v, choices[i]![idx[i]!]!] as const));
     let k = vars.length - 1;
-    while (k >= 0 && ++idx[k] === choices[k]!.length) idx[k--] = 0;
+    while (k >= 0 && ++idx[k]! === choices[k]!.length) idx[k--] = 0;
     if (k < 0) return;
   }
 }
 
-/** Domains of the open variables after arc consistency over the segments; null if one empties. */
-function propagate(robots: readonly FleetRobot[], tr: ExecutionVariant['requirement'], excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>): LocationDomains | null {
-  let domains = new Map<LocationVariable, ReadonlySet<LocationId>>();
-  for (let round = 0; round < 4; round++) {
-    let changed = false;
-    for (const rr of tr) {
-      const union = new Map<LocationVariable, Set<LocationId>>();
-      let anyRobot = false;
-      for (const r of robots) {
-        const d = robotRequirementDomains(r.robot.skillset, rr, new Map(), domains);
-        if (d === null) continue;
-        anyRobot = true;
-        for (const sr of rr) for (const t of sr.locations) {
-          if (!isLocationVariable(t)) continue;
-          const set = union.get(t) ?? new Set<LocationId>();
-          for (const l of d.get(t) ?? []) set.add(l);
-          union.set(t, set);
-        }
-      }
-      if (!anyRobot) return null;
-      for (const [v, set] of union) {
-        const ex = excluded.get(v);
-        const next = new Set([...set].filter((l) => !ex?.has(l)));
-        const prev = domains.get(v);
-        if (next.size === 0) return null;
-        if (!prev || prev.size !== next.size) {
-          domains = new Map(domains).set(v, next);
-          changed = true;
-        }
-      }
-    }
-    if (!changed) break;
+/** The robot's option narrows the domains of the segment's variables: why not, if it empties one. */
+function narrow(domains: LocationDomains, o: Option, vars: readonly LocationVariable[]): LocationDomains | 'skills' | 'refused' {
+  let out: Map<LocationVariable, ReadonlySet<LocationId>> | undefined;
+  for (const v of vars) {
+    const d = domains.get(v)!;
+    const allowed = o.allowed.get(v)!;
+    if (d === allowed) continue;
+    const next = intersect(d, allowed);
+    if (next.size === 0) return intersect(d, o.skill.get(v)!).size === 0 ? 'skills' : 'refused';
+    if (next.size !== d.size) (out ??= new Map(domains)).set(v, next);
   }
-  return domains;
+  return out ?? domains;
 }
 
 function emptiedByExclusion(domains: LocationDomains, excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>): boolean {
+  if (excluded.size === 0) return false;
   for (const [v, d] of domains) {
     const ex = excluded.get(v);
     if (ex && [...d].every((l) => ex.has(l))) return true;
@@ -363,8 +449,251 @@ function emptiedByExclusion(domains: LocationDomains, excluded: ReadonlyMap<Loca
   return false;
 }
 
-/** A variable whose domain has narrowed to one location is as good as bound (for travel). */
-function singleton(domains: LocationDomains, v: string): string | undefined {
+/** A variable's place: the location once its domain has narrowed to one, else the set it may take. */
+function placeIn(domains: LocationDomains, v: string): Place {
   const d = domains.get(v as LocationVariable);
-  return d && d.size === 1 ? [...d][0] : undefined;
+  if (!d) return undefined;
+  return d.size === 1 ? d.values().next().value : d;
+}
+
+function singletons(domains: LocationDomains): Map<LocationVariable, string> {
+  return new Map([...domains].filter(([, d]) => d.size === 1).map(([v, d]) => [v, [...d][0]!] as const));
+}
+
+function placesOf(term: string, domains: LocationDomains): Iterable<string> {
+  return isLocationVariable(term) ? (domains.get(term) ?? []) : [term];
+}
+
+function intersect<T>(a: ReadonlySet<T>, b: ReadonlySet<T>): ReadonlySet<T> {
+  if (a.size > b.size) [a, b] = [b, a];
+  let all = true;
+  for (const x of a) if (!b.has(x)) all = false;
+  if (all) return a;
+  const out = new Set<T>();
+  for (const x of a) if (b.has(x)) out.add(x);
+  return out;
+}
+
+/** Durations from the answers (the robot's own estimate), the model's where a robot gave none. */
+function answerTimes(book: AnswerBook): ActionTimes {
+  const one = (r: FleetRobot, a: PlannedAction, at: string) => book.get(r.id, a, at)?.durationS ?? actionSeconds(r, a.skill);
+  return {
+    seconds(r, a, at) {
+      if (at === undefined) return 0;
+      if (typeof at === 'string') return one(r, a, at);
+      let min = Infinity;
+      for (const l of at) min = Math.min(min, one(r, a, l));
+      return min === Infinity ? 0 : min;
+    },
+  };
+}
+
+/**
+ * What one segment offers: per robot with the skills, whether it refuses an action at a known
+ * place (then it is no option), where it can do the actions on each open variable, and a lower
+ * bound of its work there.
+ */
+function segmentPlan(s: RobotSegment, skill: readonly SkillOption[], start: LocationDomains, fleet: readonly FleetRobot[], book: AnswerBook, times: ActionTimes, floor: Floor, config: PlannerConfig): SegmentPlan {
+  const vars = [...new Set(s.actions.map((a) => a.location).filter(isLocationVariable))];
+  const options: Option[] = [];
+  const refused: { robot: string; reasons: string[] }[] = [];
+  for (const so of skill) {
+    const r = fleet[so.i]!;
+    const reasons: string[] = [];
+    const allowed = new Map<LocationVariable, ReadonlySet<LocationId>>(start);
+    for (const v of vars) allowed.set(v, so.skill.get(v)!);
+    // Per action: seconds by place, and the fewest over the places it may still take.
+    const byAction: { at: Map<string, number>; fewest: number }[] = [];
+    for (const a of s.actions) {
+      const at = new Map<string, number>();
+      for (const l of placesOf(a.location, allowed)) {
+        const answer = book.get(r.id, a, l);
+        if (answer?.feasible) at.set(l, answer.durationS ?? actionSeconds(r, a.skill));
+        else if (!isLocationVariable(a.location)) reasons.push(AnswerBook.reason(r.id, a, l, answer));
+      }
+      if (isLocationVariable(a.location)) {
+        const d = allowed.get(a.location)!;
+        const ok = new Set([...d].filter((l) => at.has(l)));
+        if (ok.size !== d.size) allowed.set(a.location, ok as ReadonlySet<LocationId>);
+      }
+      let fewest = Infinity;
+      for (const x of at.values()) fewest = Math.min(fewest, x);
+      byAction.push({ at, fewest: fewest === Infinity ? 0 : fewest });
+    }
+    // Refused at a known place, or at every place an open variable may take: no option.
+    for (const v of vars) {
+      if (allowed.get(v)!.size > 0) continue;
+      s.actions.forEach((a, k) => {
+        if (a.location === v) for (const l of so.skill.get(v)!) if (!byAction[k]!.at.has(l)) reasons.push(AnswerBook.reason(r.id, a, l, book.get(r.id, a, l)));
+      });
+    }
+    if (reasons.length) {
+      refused.push({ robot: r.id, reasons: [...new Set(reasons)] });
+      continue;
+    }
+    // A later action may have narrowed a variable an earlier one had more places for.
+    for (let k = 0; k < s.actions.length; k++) {
+      const a = s.actions[k]!;
+      if (!isLocationVariable(a.location)) continue;
+      const t = byAction[k]!;
+      let fewest = Infinity;
+      for (const l of allowed.get(a.location)!) fewest = Math.min(fewest, t.at.get(l) ?? Infinity);
+      t.fewest = fewest === Infinity ? 0 : fewest;
+    }
+    // Content-equal segments of other variants share this plan: their actions are found by index.
+    const own: ActionTimes = {
+      seconds(robot, a, at, k) {
+        const t = byAction[k]!;
+        if (typeof at === 'string') return t.at.get(at) ?? times.seconds(robot, a, at, k);
+        return t.fewest;
+      },
+    };
+    const place = (term: string): Place => (isLocationVariable(term) ? placeIn(allowed, term) : term);
+    const work = walkSegment(r, s.actions, undefined, place, own, floor, config.actionOverheadS).seconds;
+    options.push({ i: so.i, skill: so.skill, allowed, work, fromHome: floor.fewestMetres(r.location, s.actions.length ? place(s.actions[0]!.location) : undefined), times: own });
+  }
+  const startPlace = (term: string): Place => (isLocationVariable(term) ? placeIn(start, term) : term);
+  return {
+    options,
+    refused,
+    vars,
+    first: s.actions.length ? startPlace(s.actions[0]!.location) : undefined,
+    last: s.actions.length ? startPlace(s.actions[s.actions.length - 1]!.location) : undefined,
+  };
+}
+
+function refusalsAt(s: RobotSegment, robot: string, domains: LocationDomains, o: Option, book: AnswerBook): string[] {
+  const out: string[] = [];
+  for (const a of s.actions) {
+    if (!isLocationVariable(a.location)) continue;
+    for (const l of intersect(domains.get(a.location)!, o.skill.get(a.location)!)) {
+      const answer = book.get(robot, a, l);
+      if (!answer?.feasible) out.push(AnswerBook.reason(robot, a, l, answer));
+    }
+  }
+  return [...new Set(out)];
+}
+
+/**
+ * Per segment, the robots bound to the task while it runs without doing it: a robot that is the
+ * only option of two segments serves both and is bound in between. Counted only where the
+ * actions from its first to its last segment form one chain in execution order (each waits for
+ * the one before), so that nothing runs beside them and the bound robot can do nothing else then.
+ */
+function boundWhileWaiting(v: ExecutionVariant, segments: readonly SegmentPlan[]): (number[] | undefined)[] {
+  const out: (number[] | undefined)[] = [];
+  let forced: Map<number, number[]> | undefined;
+  let twice = false;
+  for (let j = 0; j < segments.length; j++) {
+    const p = segments[j]!;
+    if (p.options.length !== 1) continue;
+    forced ??= new Map();
+    const js = forced.get(p.options[0]!.i);
+    if (js) {
+      js.push(j);
+      twice = true;
+    } else forced.set(p.options[0]!.i, [j]);
+  }
+  if (!forced || !twice) return out;
+  const { chainFrom, span } = chainsOf(v);
+  for (const [robot, js] of forced) {
+    for (let x = 1; x < js.length; x++) {
+      // Between two of its segments that follow each other: its last action of the one, its first of the other.
+      const from = span[js[x - 1]!]!.hi;
+      const to = span[js[x]!]!.lo;
+      if (to <= from || chainFrom[to]! > from) continue;
+      for (let k = 0; k < segments.length; k++) if (span[k]!.lo > from && span[k]!.hi < to) (out[k] ??= []).push(robot);
+    }
+  }
+  return out;
+}
+
+const chains = new WeakMap<ExecutionVariant, { chainFrom: Int32Array; span: readonly { lo: number; hi: number }[] }>();
+/**
+ * Where a variant's actions form chains in execution order (chainFrom[p]: the first position of
+ * the chain that ends at position p), and each segment's first and last position.
+ */
+function chainsOf(v: ExecutionVariant): { chainFrom: Int32Array; span: readonly { lo: number; hi: number }[] } {
+  let c = chains.get(v);
+  if (c) return c;
+  const { order, waitsFor } = orderOf(v);
+  const position = new Int32Array(order.length);
+  order.forEach((a, p) => (position[a] = p));
+  const chainFrom = new Int32Array(order.length);
+  for (let p = 1; p < order.length; p++) chainFrom[p] = waitsFor[order[p]!]!.includes(order[p - 1]!) ? chainFrom[p - 1]! : p;
+  let n = 0;
+  const span = v.segments.map((seg) => {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (let a = 0; a < seg.actions.length; a++) {
+      lo = Math.min(lo, position[n + a]!);
+      hi = Math.max(hi, position[n + a]!);
+    }
+    n += seg.actions.length;
+    return { lo, hi };
+  });
+  chains.set(v, (c = { chainFrom, span }));
+  return c;
+}
+
+/** Classes of interchangeable robots: for each robot, the robots of its class with a smaller index. */
+export interface Classes {
+  /** Whether robot i (unused) must wait for a smaller, equally unused twin to be tried instead. */
+  blockedBy(i: number, bound: CostBound): boolean;
+  twins(a: number, b: number): boolean;
+}
+
+function interchangeable(fleet: readonly FleetRobot[], book: AnswerBook, variants: readonly { variant: ExecutionVariant; skill: readonly (readonly SkillOption[])[]; start: LocationDomains }[]): Classes {
+  const groups = new Map<string, number[]>();
+  fleet.forEach((r, i) => {
+    const skills = [...r.robot.skillset.values()].map((s) => `${s.capability}:${[...s.locations].sort().join(',')}`).sort().join(';');
+    const key = `${skills}|${r.location}|${r.mobile}|${r.secondsPerMetre}|${r.queuedS}|${r.staticCost}|${JSON.stringify(Object.entries(r.durations).sort())}`;
+    const g = groups.get(key);
+    if (g) g.push(i);
+    else groups.set(key, [i]);
+  });
+  // Without the oracle's word, twins must have given the same answers to every question asked.
+  const sameAnswers = (a: number, b: number): boolean => {
+    if (!book.needsPrefetch) return false;
+    for (const v of variants) {
+      for (let j = 0; j < v.variant.segments.length; j++) {
+        if (!v.skill[j]!.some((o) => o.i === a)) continue;
+        const so = v.skill[j]!.find((o) => o.i === a)!;
+        for (const act of v.variant.segments[j]!.actions) {
+          for (const l of placesOf(act.location, so.skill)) {
+            const x = book.get(fleet[a]!.id, act, l);
+            const y = book.get(fleet[b]!.id, act, l);
+            if (x?.feasible !== y?.feasible || x?.durationS !== y?.durationS) return false;
+          }
+        }
+      }
+    }
+    return true;
+  };
+  const twins: (number[] | undefined)[] = new Array(fleet.length);
+  const classOf = new Int32Array(fleet.length).fill(-1);
+  for (const members of groups.values()) {
+    // Split the group into classes of robots alike in their answers.
+    const classes: number[][] = [];
+    for (const i of members) {
+      const c = classes.find((k) => (book.interchangeable ? book.interchangeable(fleet[k[0]!]!.id, fleet[i]!.id) : sameAnswers(k[0]!, i)));
+      if (c) c.push(i);
+      else classes.push([i]);
+    }
+    for (const c of classes) {
+      for (const i of c) {
+        if (c.length > 1) twins[i] = c.filter((k) => k < i);
+        classOf[i] = c[0]!;
+      }
+    }
+  }
+  return {
+    blockedBy(i, bound) {
+      const smaller = twins[i];
+      if (!smaller) return false;
+      for (const k of smaller) if (bound.uses(k) === 0) return true;
+      return false;
+    },
+    twins: (a, b) => classOf[a]! >= 0 && classOf[a] === classOf[b],
+  };
 }

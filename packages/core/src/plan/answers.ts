@@ -1,0 +1,106 @@
+import type { PlannedAction } from '../task/simulate.ts';
+import type { ActionAssessment, ActionQuery, FeasibilityOracle } from './feasibility.ts';
+
+/** One question to a robot service: this robot, this action, at this place. */
+export interface Question {
+  readonly robot: string;
+  readonly action: PlannedAction;
+  readonly location: string;
+}
+
+const inputKeys = new WeakMap<PlannedAction, string>();
+
+/** Skill and inputs of an action as a key (actions of different variants that ask the same share it). */
+export function actionKey(a: PlannedAction): string {
+  let k = inputKeys.get(a);
+  if (k === undefined) inputKeys.set(a, (k = `${a.skill}\u0000${JSON.stringify(a.inputs)}`));
+  return k;
+}
+
+/**
+ * The robots' answers during one planning: every (robot, action, place) is asked once. An oracle
+ * that answers at once (the model) is asked exactly when the search looks; any other is asked up
+ * front, everything the search may look at in one batch ({@link prefetch}), so that the search
+ * itself never waits and a round trip over MQTT is paid once per plan, not once per question.
+ */
+export class AnswerBook {
+  readonly #oracle: FeasibilityOracle;
+  readonly #known = new Map<string, ActionAssessment>();
+  readonly #questions = new Map<string, Question>();
+  #asked = 0;
+
+  constructor(oracle: FeasibilityOracle) {
+    this.#oracle = oracle;
+  }
+
+  /** Questions put to the oracle so far. */
+  get asked(): number {
+    return this.#asked;
+  }
+
+  /** Whether the search must {@link prefetch} before it looks. */
+  get needsPrefetch(): boolean {
+    return this.#oracle.assessNow === undefined;
+  }
+
+  /** The answer, if known (or, from an oracle that answers at once, asked now). */
+  get(robot: string, action: PlannedAction, location: string): ActionAssessment | undefined {
+    const key = `${robot}\u0000${location}\u0000${actionKey(action)}`;
+    let a = this.#known.get(key);
+    if (a === undefined && this.#oracle.assessNow) {
+      this.#asked++;
+      a = this.#oracle.assessNow(query(robot, action, location));
+      this.#known.set(key, a);
+      this.#questions.set(key, { robot, action, location });
+    }
+    return a;
+  }
+
+  /** The oracle's word on interchangeable robots, if it has one. */
+  get interchangeable(): ((a: string, b: string) => boolean) | undefined {
+    const o = this.#oracle;
+    return o.interchangeable ? (a, b) => o.interchangeable!(a, b) : undefined;
+  }
+
+  /** Every question answered so far, with its answer. */
+  snapshot(): readonly { readonly question: Question; readonly answer: ActionAssessment }[] {
+    return [...this.#questions].map(([key, question]) => ({ question, answer: this.#known.get(key)! }));
+  }
+
+  /** Whether the robots answer now as they did then (asking them again where needed). */
+  async confirms(then: readonly { readonly question: Question; readonly answer: ActionAssessment }[]): Promise<boolean> {
+    if (this.needsPrefetch) await this.prefetch(then.map((t) => t.question));
+    for (const { question: q, answer } of then) {
+      const now = this.get(q.robot, q.action, q.location);
+      if (!now || now.feasible !== answer.feasible || now.durationS !== answer.durationS || now.reason !== answer.reason) return false;
+    }
+    return true;
+  }
+
+  /** Asks every question not answered yet, all at once. */
+  async prefetch(questions: Iterable<Question>): Promise<void> {
+    const todo = new Map<string, Question>();
+    for (const q of questions) {
+      const key = `${q.robot}\u0000${q.location}\u0000${actionKey(q.action)}`;
+      if (!this.#known.has(key) && !todo.has(key)) todo.set(key, q);
+    }
+    if (todo.size === 0) return;
+    const list = [...todo.values()].map((q) => query(q.robot, q.action, q.location));
+    this.#asked += list.length;
+    const answers = this.#oracle.assessAll ? await this.#oracle.assessAll(list) : await Promise.all(list.map((q) => this.#oracle.assess(q)));
+    let i = 0;
+    for (const [key, q] of todo) {
+      this.#known.set(key, answers[i++] ?? { feasible: false, reason: 'no answer' });
+      this.#questions.set(key, q);
+    }
+  }
+
+  /** "Mavic2: store EdelGold B- at Workplace: … too heavy" */
+  static reason(robot: string, a: PlannedAction, location: string, answer: ActionAssessment | undefined): string {
+    return `${robot}: ${a.skill}${typeof a.inputs['object'] === 'string' ? ` ${a.inputs['object']}` : ''} at ${location}: ${answer ? (answer.reason ?? 'refused') : 'no answer'}`;
+  }
+}
+
+function query(robot: string, a: PlannedAction, location: string): ActionQuery {
+  return { robot, skill: a.skill, location, inputs: a.inputs };
+}

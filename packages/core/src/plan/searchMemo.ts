@@ -1,0 +1,174 @@
+import { isLocationVariable, type LocationId, type LocationVariable } from '../ids.ts';
+import { robotRequirementDomains, type LocationDomains } from '../matching.ts';
+import type { ExecutionVariant, RobotSegment } from '../task/simulate.ts';
+import { actionKey, type AnswerBook, type Question } from './answers.ts';
+import type { ActionAssessment } from './feasibility.ts';
+import type { Prepared } from './search.ts';
+import type { FleetRobot } from './cost.ts';
+
+/** A robot that has the skills for a segment under the variant's start domains (Definition 6). */
+export interface SkillOption {
+  /** Index in the fleet. */
+  readonly i: number;
+  /** The start domains, narrowed to where the robot has the segment's skills. */
+  readonly skill: LocationDomains;
+}
+
+/**
+ * What the search works out from skills alone — which robots can serve a segment, the start
+ * domains of a variant's open variables — per fleet (robots and their skillsets). It depends
+ * on nothing the robots answer, so it is kept across plans: variants that come from the
+ * simulation cache are the same objects each time, and so is their analysis.
+ */
+export class SearchMemo {
+  readonly #fleets = new Map<string, FleetMemo>();
+
+  forFleet(fleet: readonly FleetRobot[]): FleetMemo {
+    const key = fleet.map((r) => `${r.id}:${skillsKey(r)}`).join('\n');
+    let m = this.#fleets.get(key);
+    if (!m) {
+      // A handful of fleets in use at once (all robots, the ones online); drop the oldest beyond that.
+      if (this.#fleets.size >= 8) this.#fleets.delete(this.#fleets.keys().next().value!);
+      this.#fleets.set(key, (m = new FleetMemo(fleet)));
+    }
+    return m;
+  }
+}
+
+const skillKeys = new WeakMap<FleetRobot['robot'], string>();
+function skillsKey(r: FleetRobot): string {
+  let k = skillKeys.get(r.robot);
+  if (k === undefined) {
+    k = [...r.robot.skillset.values()].map((s) => `${s.capability}@${[...s.locations].join(',')}`).join(';');
+    skillKeys.set(r.robot, k);
+  }
+  return k;
+}
+
+export class FleetMemo {
+  readonly #fleet: readonly FleetRobot[];
+  readonly #start = new WeakMap<ExecutionVariant, LocationDomains | null>();
+  readonly #useful = new WeakMap<ExecutionVariant, number>();
+  readonly #skill = new WeakMap<RobotSegment, readonly SkillOption[]>();
+  readonly #keys = new WeakMap<RobotSegment, string>();
+  readonly #union = new Map<string, { any: boolean; union: Map<LocationVariable, Set<LocationId>> }>();
+  readonly #prepared = new WeakMap<readonly ExecutionVariant[], { key: string; answers: readonly { question: Question; answer: ActionAssessment }[]; result: Prepared }>();
+
+  constructor(fleet: readonly FleetRobot[]) {
+    this.#fleet = fleet;
+  }
+
+  /**
+   * The search's preparation of these variants (options, bounds, refusals), reused while the
+   * fleet's costs, places, queues and durations and the config are as they were (`key`) and every
+   * robot answers each question it rested on as it did; otherwise prepared anew.
+   */
+  async prepared(variants: readonly ExecutionVariant[], key: string, book: AnswerBook, prepare: () => Promise<Prepared>): Promise<Prepared> {
+    const then = this.#prepared.get(variants);
+    if (then && then.key === key && (await book.confirms(then.answers))) return then.result;
+    const result = await prepare();
+    this.#prepared.set(variants, { key, answers: book.snapshot(), result });
+    return result;
+  }
+
+  /** Robots that offer at least one of the variant's skills. */
+  usefulCount(v: ExecutionVariant): number {
+    let n = this.#useful.get(v);
+    if (n === undefined) {
+      const needed = new Set(v.requirement.flatMap((rr) => rr.map((sr) => sr.capability)));
+      n = this.#fleet.filter((r) => [...r.robot.skillset.keys()].some((c) => needed.has(c))).length;
+      this.#useful.set(v, n);
+    }
+    return n;
+  }
+
+  /**
+   * Domains of the variant's open variables after arc consistency over its segments: a variable
+   * can only take a location that, for every segment using it, some robot can serve (`$location_G`
+   * of the glue task becomes YuMi's cell before any robot is tried). Null when a segment has no
+   * robot at all or a variable no place.
+   */
+  startDomains(v: ExecutionVariant): LocationDomains | null {
+    let d = this.#start.get(v);
+    if (d === undefined) this.#start.set(v, (d = this.#propagate(v)));
+    return d;
+  }
+
+  /** The robots with the skills for segment `s` under `start` (its variant's start domains). */
+  skillOptions(s: RobotSegment, start: LocationDomains): readonly SkillOption[] {
+    let o = this.#skill.get(s);
+    if (!o) {
+      const out: SkillOption[] = [];
+      this.#fleet.forEach((r, i) => {
+        const skill = robotRequirementDomains(r.robot.skillset, s.requirement, new Map(), start);
+        if (skill) out.push({ i, skill });
+      });
+      this.#skill.set(s, (o = out));
+    }
+    return o;
+  }
+
+  /**
+   * Segments of different variants that do the same actions under the same domains are one
+   * segment for the search (most of a task's hundreds of variants share a few segments).
+   */
+  segmentKey(s: RobotSegment, start: LocationDomains): string {
+    let k = this.#keys.get(s);
+    if (k === undefined) {
+      const parts = s.actions.map((a) => `${a.location}\u0001${actionKey(a)}`);
+      const vars = [...new Set(s.actions.map((a) => a.location).filter(isLocationVariable))].sort();
+      for (const v of vars) parts.push(`${v}=${[...(start.get(v) ?? [])].sort().join(',')}`);
+      this.#keys.set(s, (k = parts.join('\u0002')));
+    }
+    return k;
+  }
+
+  #propagate(v: ExecutionVariant): LocationDomains | null {
+    const excluded = v.constraints.excluded;
+    let domains = new Map<LocationVariable, ReadonlySet<LocationId>>();
+    for (let round = 0; round < 4; round++) {
+      let changed = false;
+      for (const rr of v.requirement) {
+        const u = this.#unionFor(rr, domains);
+        if (!u.any) return null;
+        for (const [variable, set] of u.union) {
+          const ex = excluded.get(variable);
+          const next = ex ? new Set([...set].filter((l) => !ex.has(l))) : set;
+          const prev = domains.get(variable);
+          if (next.size === 0) return null;
+          if (!prev || prev.size !== next.size) {
+            domains = new Map(domains).set(variable, next);
+            changed = true;
+          }
+        }
+      }
+      if (!changed) break;
+    }
+    return domains;
+  }
+
+  /** Per variable of `rr`, the places some robot with its skills could give it under `domains` (memoized). */
+  #unionFor(rr: ExecutionVariant['requirement'][number], domains: LocationDomains): { any: boolean; union: Map<LocationVariable, Set<LocationId>> } {
+    const vars = new Set<LocationVariable>();
+    for (const sr of rr) for (const t of sr.locations) if (isLocationVariable(t)) vars.add(t);
+    const key = `${rr.map((sr) => `${sr.capability}@${[...sr.locations].join(',')}`).join(';')}|${[...vars].map((x) => `${x}=${domains.has(x) ? [...domains.get(x)!].join(',') : '*'}`).join(';')}`;
+    let u = this.#union.get(key);
+    if (!u) {
+      const union = new Map<LocationVariable, Set<LocationId>>();
+      let any = false;
+      for (const r of this.#fleet) {
+        const d = robotRequirementDomains(r.robot.skillset, rr, new Map(), domains);
+        if (d === null) continue;
+        any = true;
+        for (const x of vars) {
+          const set = union.get(x) ?? new Set<LocationId>();
+          for (const l of d.get(x) ?? []) set.add(l);
+          union.set(x, set);
+        }
+      }
+      if (this.#union.size > 50_000) this.#union.clear();
+      this.#union.set(key, (u = { any, union }));
+    }
+    return u;
+  }
+}
