@@ -1,5 +1,6 @@
+import type { KbReadLog, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PlannedAction } from '../task/simulate.ts';
-import type { ActionAssessment, ActionQuery, FeasibilityOracle } from './feasibility.ts';
+import { assessFromModel, type ActionAssessment, type ActionQuery, type FeasibilityOracle } from './feasibility.ts';
 
 /** One question to a robot service: this robot, this action, at this place. */
 export interface Question {
@@ -23,14 +24,24 @@ export function actionKey(a: PlannedAction): string {
  * front, everything the search may look at in one batch ({@link prefetch}), so that the search
  * itself never waits and a round trip over MQTT is paid once per plan, not once per question.
  */
+/** What a set of answers rested on: the questions and answers, and for a model oracle the KB reads. */
+export interface AnswersThen {
+  readonly answers: readonly { readonly question: Question; readonly answer: ActionAssessment }[];
+  readonly reads?: KbReadLog;
+  readonly model?: KnowledgeBase;
+}
+
 export class AnswerBook {
   readonly #oracle: FeasibilityOracle;
   readonly #known = new Map<string, ActionAssessment>();
   readonly #questions = new Map<string, Question>();
+  /** For a model oracle: the fork the answers are read from, and what they read. */
+  readonly #recording: { kb: KnowledgeBase; log: KbReadLog } | undefined;
   #asked = 0;
 
   constructor(oracle: FeasibilityOracle) {
     this.#oracle = oracle;
+    this.#recording = oracle.model?.recordReads();
   }
 
   /** Questions put to the oracle so far. */
@@ -40,16 +51,17 @@ export class AnswerBook {
 
   /** Whether the search must {@link prefetch} before it looks. */
   get needsPrefetch(): boolean {
-    return this.#oracle.assessNow === undefined;
+    return !this.#recording && this.#oracle.assessNow === undefined;
   }
 
   /** The answer, if known (or, from an oracle that answers at once, asked now). */
   get(robot: string, action: PlannedAction, location: string): ActionAssessment | undefined {
     const key = `${robot}\u0000${location}\u0000${actionKey(action)}`;
     let a = this.#known.get(key);
-    if (a === undefined && this.#oracle.assessNow) {
+    if (a === undefined && (this.#recording || this.#oracle.assessNow)) {
       this.#asked++;
-      a = this.#oracle.assessNow(query(robot, action, location));
+      const q = query(robot, action, location);
+      a = this.#recording ? assessFromModel(this.#recording.kb, q) : this.#oracle.assessNow!(q);
       this.#known.set(key, a);
       this.#questions.set(key, { robot, action, location });
     }
@@ -62,15 +74,21 @@ export class AnswerBook {
     return o.interchangeable ? (a, b) => o.interchangeable!(a, b) : undefined;
   }
 
-  /** Every question answered so far, with its answer. */
-  snapshot(): readonly { readonly question: Question; readonly answer: ActionAssessment }[] {
-    return [...this.#questions].map(([key, question]) => ({ question, answer: this.#known.get(key)! }));
+  /** Every question answered so far, with its answer (and for a model oracle what they read). */
+  snapshot(): AnswersThen {
+    const answers = [...this.#questions].map(([key, question]) => ({ question, answer: this.#known.get(key)! }));
+    return this.#recording ? { answers, reads: this.#recording.log, model: this.#oracle.model! } : { answers };
   }
 
-  /** Whether the robots answer now as they did then (asking them again where needed). */
-  async confirms(then: readonly { readonly question: Question; readonly answer: ActionAssessment }[]): Promise<boolean> {
-    if (this.needsPrefetch) await this.prefetch(then.map((t) => t.question));
-    for (const { question: q, answer } of then) {
+  /**
+   * Whether the robots answer now as they did then: for a model oracle on the same KB, whether
+   * the KB still answers the reads the answers made alike; otherwise by asking again.
+   */
+  async confirms(then: AnswersThen): Promise<boolean> {
+    const model = this.#oracle.model;
+    if (then.reads && model && then.model === model && this.#recording) return then.reads.unchanged(model);
+    if (this.needsPrefetch) await this.prefetch(then.answers.map((t) => t.question));
+    for (const { question: q, answer } of then.answers) {
       const now = this.get(q.robot, q.action, q.location);
       if (!now || now.feasible !== answer.feasible || now.durationS !== answer.durationS || now.reason !== answer.reason) return false;
     }

@@ -47,6 +47,12 @@ export interface FeasibilityOracle {
    * answers it has.
    */
   interchangeable?(a: string, b: string): boolean;
+  /**
+   * Set when every answer is {@link assessFromModel} on this KB: the planner then answers for the
+   * oracle on a recording fork and knows what the answers rest on, so that answers kept from an
+   * earlier plan are confirmed by checking those reads instead of asking again.
+   */
+  readonly model?: KnowledgeBase;
 }
 
 /** Seconds an action takes when the robot model gives no estimate. */
@@ -101,6 +107,7 @@ export function estimateSeconds(kb: KnowledgeBase, q: ActionQuery, durations = a
 export function modelOracle(kb: KnowledgeBase): FeasibilityOracle {
   return {
     name: 'model',
+    model: kb,
     assess: async (q) => assessFromModel(kb, q),
     assessAll: async (qs) => qs.map((q) => assessFromModel(kb, q)),
     assessNow: (q) => assessFromModel(kb, q),

@@ -109,6 +109,8 @@ interface SegmentPlan {
 
 export interface VariantPlan {
   readonly variant: ExecutionVariant;
+  /** Per segment, the open variables no later segment uses (decided there). */
+  readonly closing: readonly (readonly LocationVariable[])[];
   readonly start: LocationDomains;
   readonly segments: readonly SegmentPlan[];
   /** Per segment, its options sorted cheapest-looking first, and the cheapest look. */
@@ -170,11 +172,18 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
    * Depth-first over the segments of one variant. `fixed[j] ≥ 0` allows only that robot for
    * segment j (runners-up); `prune` cuts by the bound and breaks symmetry.
    */
+  /**
+   * Depth-first over the segments of one variant. Without `fixed`: the search for the optimum,
+   * cut by the bound against the best and with symmetry broken (branch-and-bound) or neither
+   * (exhaustive). With `fixed` (runners-up): `fixed[j] ≥ 0` allows only that robot for segment
+   * j, and the bound cuts against the last of the K kept.
+   */
   const searchVariant = (vp: VariantPlan, prune: boolean, fixed?: Int32Array): void => {
     const { variant } = vp;
     const excluded = variant.constraints.excluded;
     const segs = variant.segments;
     const n = segs.length;
+    const limit = fixed ? () => (ranked.length >= keep ? ranked[keep - 1]!.cost : Infinity) : best;
     const chosen = new Int32Array(n);
     const picked: Option[] = new Array(n);
     // At a leaf every action's seconds come from the option chosen for its segment.
@@ -193,15 +202,45 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
         if (ranked.length > keep) ranked.length = keep;
       }
     };
+    // Robot o takes segment j under `domains`; a variable used for the last time here is decided
+    // here, one place at a time, so that the bound sees each place (an open `move to $Q` at the
+    // end of a task is 40 candidates at the leaf otherwise).
+    const take = (j: number, o: Option, domains: LocationDomains, open: number): void => {
+      const closing = vp.closing[j]!;
+      for (; open < closing.length; open++) {
+        const v = closing[open]!;
+        const d = domains.get(v)!;
+        if (d.size <= 1) continue;
+        const ex = excluded.get(v);
+        for (const l of [...d].sort()) {
+          if (ex?.has(l)) continue;
+          take(j, o, new Map(domains).set(v, new Set([l])), open + 1);
+          if (stats.truncated) return;
+        }
+        return;
+      }
+      if (stats.nodesExplored >= config.maxNodes) {
+        stats.truncated = true;
+        return;
+      }
+      if (!fixed) stats.nodesExplored++;
+      bound.push(o.i, j, (t) => (isLocationVariable(t) ? placeIn(domains, t) : t), o.times);
+      if ((prune || fixed) && bound.total() + vp.minRest[j + 1]! - EPS > limit()) {
+        if (!fixed) stats.nodesPruned++;
+        bound.pop();
+        return;
+      }
+      chosen[j] = o.i;
+      picked[j] = o;
+      dfs(j + 1, domains);
+      bound.pop();
+    };
     const dfs = (j: number, domains: LocationDomains): void => {
       if (j === n) return consider(domains);
       const p = vp.segments[j]!;
       for (const o of vp.order[j]!) {
         if (fixed && fixed[j]! >= 0 && o.i !== fixed[j]) continue;
-        if (stats.nodesExplored >= config.maxNodes) {
-          stats.truncated = true;
-          return;
-        }
+        if (stats.truncated) return;
         if (prune && bound.uses(o.i) === 0 && classes.blockedBy(o.i, bound)) {
           stats.symmetricSkipped++;
           continue;
@@ -213,17 +252,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
           continue;
         }
         if (emptiedByExclusion(next, excluded)) continue;
-        if (!fixed) stats.nodesExplored++;
-        bound.push(o.i, j, (t) => (isLocationVariable(t) ? placeIn(next, t) : t), o.times);
-        if (prune && bound.total() + vp.minRest[j + 1]! - EPS > best()) {
-          stats.nodesPruned++;
-          bound.pop();
-          continue;
-        }
-        chosen[j] = o.i;
-        picked[j] = o;
-        dfs(j + 1, next);
-        bound.pop();
+        take(j, o, next, 0);
       }
     };
     dfs(0, vp.start);
@@ -346,7 +375,8 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
       stats.variantsUnsatisfiable++;
       continue;
     }
-    plans.push({ variant: v.variant, start: v.start, segments, order, minRest, lowerBound: minRest[0]! });
+    const closing = segments.map((p, j) => p.vars.filter((x) => !segments.slice(j + 1).some((q) => q.vars.includes(x))));
+    plans.push({ variant: v.variant, start: v.start, segments, order, minRest, lowerBound: minRest[0]!, closing });
   }
   const byBound = [...plans].sort((a, b) => a.lowerBound - b.lowerBound || a.variant.index - b.variant.index);
   return { plans, byBound, classes, refusals, stats };

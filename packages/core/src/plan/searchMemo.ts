@@ -1,8 +1,7 @@
 import { isLocationVariable, type LocationId, type LocationVariable } from '../ids.ts';
 import { robotRequirementDomains, type LocationDomains } from '../matching.ts';
 import type { ExecutionVariant, RobotSegment } from '../task/simulate.ts';
-import { actionKey, type AnswerBook, type Question } from './answers.ts';
-import type { ActionAssessment } from './feasibility.ts';
+import { actionKey, type AnswerBook, type AnswersThen } from './answers.ts';
 import type { Prepared } from './search.ts';
 import type { FleetRobot } from './cost.ts';
 
@@ -52,7 +51,7 @@ export class FleetMemo {
   readonly #skill = new WeakMap<RobotSegment, readonly SkillOption[]>();
   readonly #keys = new WeakMap<RobotSegment, string>();
   readonly #union = new Map<string, { any: boolean; union: Map<LocationVariable, Set<LocationId>> }>();
-  readonly #prepared = new WeakMap<readonly ExecutionVariant[], { key: string; answers: readonly { question: Question; answer: ActionAssessment }[]; result: Prepared }>();
+  readonly #prepared = new WeakMap<readonly ExecutionVariant[], { key: string; answers: AnswersThen; result: Prepared }>();
 
   constructor(fleet: readonly FleetRobot[]) {
     this.#fleet = fleet;
