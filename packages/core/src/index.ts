@@ -27,6 +27,7 @@ export { LayeredMap } from './kb/layered.ts';
 
 export type { SourceFile, ParsedYaml } from './model/yamlSource.ts';
 export { parseYaml, dumpYaml } from './model/yamlSource.ts';
+export { updateYamlText, updateYamlDocument } from './model/yamlDocument.ts';
 export type { KnowledgeBaseSources } from './model/loadKnowledgeBase.ts';
 export { loadKnowledgeBase, suggest } from './model/loadKnowledgeBase.ts';
 export { editDistance } from './editDistance.ts';
