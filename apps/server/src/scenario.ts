@@ -64,7 +64,7 @@ function readTaskFiles(dir: string, issues: CoreIssue[]): SourceFile[] {
 }
 
 /** Paths in messages are relative to the working directory, so terminals can link them. */
-function displayPath(file: string): string {
+export function displayPath(file: string): string {
   const rel = relative(process.cwd(), file);
   return rel.startsWith('..') ? file : rel;
 }

@@ -1,8 +1,13 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
-import type { CoreIssue, Result } from '@skillflow/core';
+import { entryOf, type CoreIssue, type Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
-import { loadScenarioDir } from './scenario.ts';
+import { displayPath, loadScenarioDir } from './scenario.ts';
+import { LiveTaskLibrary } from './library/liveLibrary.ts';
+import { LibraryStore } from './library/libraryStore.ts';
+import { watchTaskFolder } from './library/libraryWatcher.ts';
+import { readScenarioSources } from './library/scenarioSources.ts';
+import { latestOnly } from './library/serialQueue.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway, type RobotPresence } from './execution/fleetGateway.ts';
 import { joinFleet } from './execution/joinFleet.ts';
@@ -49,6 +54,9 @@ export interface RunningServer {
 export async function startServer(options: ServerOptions): Promise<Result<RunningServer>> {
   const scenario = loadScenarioDir(options.modelsDir);
   if (!scenario.ok) return scenario;
+  // One library object for executor, dialogue and editor API; the editor and the file watcher
+  // change its tasks while the server runs.
+  const library = LiveTaskLibrary.of(scenario.value.library);
   let broker: EmbeddedBroker | undefined;
   if ('port' in options.mqtt) {
     try {
@@ -64,7 +72,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   if (options.nlu?.kind === 'rasa') nlu = new RasaHttpEngine(options.nlu.urls);
   else {
     nlu = new EmbeddedNluEngine();
-    await nlu.train(buildCorpora(scenario.value.kb, scenario.value.library));
+    await nlu.train(buildCorpora(scenario.value.kb, library));
   }
   const brokerUrl = broker ? broker.url : 'url' in options.mqtt ? options.mqtt.url : '';
   let gateway: FleetGateway;
@@ -83,7 +91,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   }
   const executor = new Executor({
     kb: scenario.value.kb,
-    library: scenario.value.library,
+    library,
     planner: scenario.value.planner,
     gateway,
     emit: (e) => {
@@ -115,7 +123,36 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     events.publish({ type: 'robot_presence', robot: serial, online: p.online, location: p.state?.lastNodeId ?? null });
   });
   const requestPolicy = createRequestPolicy({ listenHost: options.host, ...(options.allowedHosts ? { allowedHosts: options.allowedHosts } : {}), ...(options.allowedOrigins ? { allowedOrigins: options.allowedOrigins } : {}) });
-  const app = createApp({ requestPolicy, scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway });
+  // Saved and changed task files reach open editors over the event stream, and the NLU engine
+  // learns changed sentences.
+  const log = (line: string) => process.stderr.write(`${line}\n`);
+  // Training takes the CPU for a while; only the entry nodes of callable tasks (sentences,
+  // parameters) make the corpus, not moving a node or adding a subtask.
+  const corpusKey = () => JSON.stringify(library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : [])));
+  let trainedFor = corpusKey();
+  const retrain = latestOnly(
+    async () => {
+      const key = corpusKey();
+      if (key === trainedFor) return;
+      trainedFor = key;
+      await nlu.train(buildCorpora(scenario.value.kb, library));
+    },
+    (e) => log(`NLU retraining failed: ${(e as Error).message}`),
+  );
+  const tasksDir = join(options.modelsDir, 'tasks');
+  const libraryStore = await LibraryStore.open({
+    tasksDir,
+    kb: scenario.value.kb,
+    library,
+    displayPath,
+    onEvent: (e) => {
+      events.publish(e);
+      if (e.type === 'library_changed') retrain();
+    },
+  });
+  const taskFolder = watchTaskFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
+  const libraryServices = { store: libraryStore, scenarioFiles: await readScenarioSources(options.modelsDir, displayPath) };
+  const app = createApp({ requestPolicy, scenarioDir: options.modelsDir, kb: scenario.value.kb, library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, libraryServices });
   const http: Server = createServer(app);
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>
@@ -124,6 +161,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     http.listen(options.port, options.host, () => done(null));
   });
   if (listening) {
+    taskFolder.close();
     store?.close();
     await gateway.close();
     await broker?.close();
@@ -147,6 +185,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       embeddedBroker: broker !== undefined,
       close: async () => {
         clearTimeout(restoring);
+        taskFolder.close();
+        await libraryStore.idle();
         events.close();
         for (const c of dialogueWs?.clients ?? []) c.terminate();
         dialogueWs?.close();

@@ -2,6 +2,7 @@ import express, { type Request } from 'express';
 import { entryOf, modelOracle, planTask } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
 import { mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
+import { mountLibrary } from './libraryRoutes.ts';
 import type { Resolution, TaskRun } from '../execution/executor.ts';
 import { renderHomePage } from './homePage.ts';
 import type { AppContext } from './context.ts';
@@ -162,6 +163,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     const lang = typeof b['lang'] === 'string' ? b['lang'] : 'en';
     res.json(await ctx.nlu.parse(b['text'], lang));
   });
+
+  if (ctx.libraryServices) mountLibrary(app, ctx, ctx.libraryServices);
 
   const dialogueTurn = mountDialogue(app, ctx, (status, code, message) => {
     throw new HttpError(status, code, message);

@@ -3,6 +3,7 @@ import type { NluEngine } from '../nlu/engine.ts';
 import type { Executor } from '../execution/executor.ts';
 import type { FleetGateway } from '../execution/fleetGateway.ts';
 import type { RequestPolicy } from './requestPolicy.ts';
+import type { LibraryServices } from './libraryRoutes.ts';
 
 /** What the HTTP routes work on: the loaded scenario and the running services. */
 export interface AppContext {
@@ -17,4 +18,6 @@ export interface AppContext {
   readonly gateway?: FleetGateway;
   /** Host and Origin checks for every request; the server always sets one. */
   readonly requestPolicy?: RequestPolicy;
+  /** The editor's task library API (versioned files, watcher); the server always sets it. */
+  readonly libraryServices?: LibraryServices;
 }

@@ -6,6 +6,8 @@ export class HttpError extends Error {
     readonly status: number,
     readonly code: string,
     message: string,
+    /** More fields of the JSON body (the current `version` of a 409, the `issues` of a 422). */
+    readonly details?: Readonly<Record<string, unknown>>,
   ) {
     super(message);
   }
@@ -14,7 +16,7 @@ export class HttpError extends Error {
 /** The one place errors become responses; anything without a code is a bug and is logged. */
 export function errorHandler(err: unknown, _req: Request, res: Response, _next: NextFunction): void {
   if (err instanceof HttpError) {
-    res.status(err.status).json({ code: err.code, message: err.message });
+    res.status(err.status).json({ code: err.code, message: err.message, ...err.details });
     return;
   }
   const status = (err as { status?: number }).status;

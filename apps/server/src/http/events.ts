@@ -2,11 +2,13 @@ import type { IncomingMessage, Server } from 'node:http';
 import type { Duplex } from 'node:stream';
 import { WebSocketServer, type WebSocket } from 'ws';
 import type { ExecutionEvent } from '../execution/executor.ts';
+import type { LibraryEvent } from '../library/libraryStore.ts';
 import type { RequestPolicy } from './requestPolicy.ts';
 
-/** Everything the stream carries: execution events, and robot services coming and going. */
+/** Everything the stream carries: execution events, robot services coming and going, task library changes. */
 export type ServerEvent =
   | ExecutionEvent
+  | LibraryEvent
   | { readonly type: 'robot_presence'; readonly robot: string; readonly online: boolean; readonly location: string | null }
   | { readonly type: 'robot_joined'; readonly robot: string };
 

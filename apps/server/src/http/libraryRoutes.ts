@@ -1,0 +1,93 @@
+import type { Express, Request, Response } from 'express';
+import { z } from 'zod';
+import { buildCatalogue } from '../library/catalogue.ts';
+import type { LibraryStore } from '../library/libraryStore.ts';
+import type { ScenarioFileKind } from '../library/scenarioSources.ts';
+import type { AppContext } from './context.ts';
+import { HttpError } from './errors.ts';
+import type { SourceFile } from '@skillflow/core';
+
+/** What the library routes work on, besides the app context. */
+export interface LibraryServices {
+  readonly store: LibraryStore;
+  /** The KB and planner files as the server loaded them. */
+  readonly scenarioFiles: Readonly<Record<ScenarioFileKind, SourceFile | null>>;
+}
+
+const taskId = z.string().min(1).max(200);
+// A task graph's shape is checked by the store (with the messages and lines a file would get);
+// here only that it is an object, within the JSON body limit of the app.
+const graph = z.record(z.string(), z.unknown());
+const saveBody = z.object({ data: graph }).strict();
+const createBody = z.object({ id: taskId, copyOf: taskId.optional() }).strict();
+const renameBody = z.object({ to: taskId }).strict();
+
+function parse<T>(schema: z.ZodType<T>, req: Request): T {
+  const r = schema.safeParse(req.body);
+  if (r.success) return r.data;
+  const i = r.error.issues[0]!;
+  const where = i.path.length ? `'${i.path.join('.')}': ` : '';
+  throw new HttpError(400, 'bad_request', `${where}${i.code === 'unrecognized_keys' ? `unknown field ${i.keys.map((k) => `'${k}'`).join(', ')}` : i.message}`);
+}
+
+/** The version an `If-Match: "<version>"` header names; `*` and weak tags name none. */
+function ifMatch(req: Request): string | undefined {
+  const h = req.get('if-match')?.trim();
+  if (!h || h === '*' || h.startsWith('W/')) return undefined;
+  const m = /^"([^"]*)"$/.exec(h);
+  return m ? m[1]! : h;
+}
+
+function withVersion(res: Response, version: string): Response {
+  return res.set('ETag', `"${version}"`);
+}
+
+/**
+ * The editor's side of the task library (issue 10): read, save (If-Match, 409 on a stale
+ * version), create, delete, rename, validate drafts; the skill catalogue and the scenario's files.
+ * Mounted after the app's Host/Origin policy and JSON body parser.
+ */
+export function mountLibrary(app: Express, ctx: AppContext, services: LibraryServices): void {
+  const { store } = services;
+
+  app.get('/api/library/:id', (req, res) => {
+    const snapshot = store.get(req.params['id']!);
+    withVersion(res, snapshot.version).json(snapshot);
+  });
+
+  app.put('/api/library/:id', async (req, res) => {
+    const { data } = parse(saveBody, req);
+    const saved = await store.save(req.params['id']!, ifMatch(req), data);
+    withVersion(res, saved.version).json(saved);
+  });
+
+  app.post('/api/library', async (req, res) => {
+    const { id, copyOf } = parse(createBody, req);
+    const created = await store.create(id, copyOf);
+    withVersion(res, created.version).status(201).json({ id: created.id, file: created.file, version: created.version, data: created.data });
+  });
+
+  app.delete('/api/library/:id', async (req, res) => {
+    await store.remove(req.params['id']!, ifMatch(req));
+    res.status(204).end();
+  });
+
+  app.post('/api/library/:id/rename', async (req, res) => {
+    const { to } = parse(renameBody, req);
+    const renamed = await store.rename(req.params['id']!, ifMatch(req), to);
+    withVersion(res, renamed.version).json(renamed);
+  });
+
+  app.post('/api/validate', (req, res) => {
+    const { data } = parse(saveBody, req);
+    res.json({ issues: store.validate(data) });
+  });
+
+  app.get('/api/catalogue', (_req, res) => {
+    res.json(buildCatalogue(ctx.kb));
+  });
+
+  app.get('/api/scenario/sources', (_req, res) => {
+    res.json({ ...services.scenarioFiles, tasks: store.sources() });
+  });
+}

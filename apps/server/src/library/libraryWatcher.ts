@@ -1,0 +1,50 @@
+import { watch, type FSWatcher } from 'node:fs';
+import { stat } from 'node:fs/promises';
+import { join } from 'node:path';
+
+/**
+ * Watches the tasks folder and reports each task file that changed, was added or removed, once
+ * things have settled: editors save in bursts (truncate + write, several `change` events) or
+ * replace the file by renaming a new one over it (the name is briefly gone), so a name is reported
+ * `settleMs` after its last event, and a name that is missing then is looked at once more before it
+ * counts as removed. What changed is for `onChange` to find out (it reads the file).
+ */
+export function watchTaskFolder(dir: string, onChange: (name: string) => void, options: { settleMs?: number; log?: (line: string) => void } = {}): { close(): void } {
+  const settleMs = options.settleMs ?? 60;
+  const timers = new Map<string, NodeJS.Timeout>();
+  let watcher: FSWatcher | undefined;
+  let closed = false;
+
+  const settle = (name: string, secondLook: boolean) => {
+    clearTimeout(timers.get(name));
+    timers.set(
+      name,
+      setTimeout(() => {
+        timers.delete(name);
+        if (closed) return;
+        stat(join(dir, name)).then(
+          () => onChange(name),
+          () => (secondLook ? onChange(name) : settle(name, true)),
+        );
+      }, settleMs),
+    );
+  };
+
+  try {
+    watcher = watch(dir, { persistent: false }, (_event, name) => {
+      if (typeof name !== 'string' || !/^[^.].*\.ya?ml$/.test(name)) return;
+      settle(name, false);
+    });
+    watcher.on('error', (e) => options.log?.(`task folder watcher: ${e.message}`));
+  } catch (e) {
+    options.log?.(`cannot watch ${dir} for changes: ${(e as Error).message}`);
+  }
+  return {
+    close() {
+      closed = true;
+      for (const t of timers.values()) clearTimeout(t);
+      timers.clear();
+      watcher?.close();
+    },
+  };
+}
