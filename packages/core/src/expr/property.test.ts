@@ -77,6 +77,15 @@ const tokenSoup = fc
   )
   .map((parts) => parts.join(''));
 
+/**
+ * Token soup is mostly refused by the parser; half of these inputs are printed random trees with
+ * their spacing disturbed, so properties "for every accepted input" see many accepted inputs.
+ */
+const acceptedOften = fc.oneof(
+  tokenSoup,
+  fc.tuple(exprArb, fc.constantFrom('', ' ', '  ')).map(([ast, pad]) => printExpression(ast).replace(/ /g, pad || ' ').replace(/^/, pad)),
+);
+
 const env = createMapEnv({
   variables: new Map<string, Value>([
     ['x', 1],
@@ -108,10 +117,14 @@ describe('property: total functions', () => {
   });
 
   it('evaluation, inference and templates never throw on parsed input', () => {
+    let accepted = 0;
+    let runs = 0;
     fc.assert(
-      fc.property(tokenSoup, (source) => {
+      fc.property(acceptedOften, (source) => {
+        runs++;
         const r = parse(source);
         if (r.ok) {
+          accepted++;
           const result = evaluate(r.ast, env);
           expect(typeof result.ok).toBe('boolean');
           inferType(r.ast, { x: 'number', y: 'string', object: 'instance' });
@@ -122,6 +135,9 @@ describe('property: total functions', () => {
       }),
       { numRuns: 2000 },
     );
+    // The property says nothing about inputs the parser refuses: make sure it saw plenty it accepted
+    // (token soup alone is accepted about 7 % of the time).
+    expect(accepted / runs).toBeGreaterThan(0.3);
   });
 });
 
@@ -140,10 +156,14 @@ describe('property: printing', () => {
   });
 
   it('printing is a fixed point after one parse of arbitrary accepted input', () => {
+    let accepted = 0;
+    let runs = 0;
     fc.assert(
-      fc.property(tokenSoup, (source) => {
+      fc.property(acceptedOften, (source) => {
+        runs++;
         const r = parse(source);
         if (!r.ok) return;
+        accepted++;
         const printed = printExpression(r.ast);
         const again = parse(printed);
         expect(again.ok).toBe(true);
@@ -154,6 +174,7 @@ describe('property: printing', () => {
       }),
       { numRuns: 2000 },
     );
+    expect(accepted / runs).toBeGreaterThan(0.3);
   });
 
   it('printTemplate round-trips templates', () => {
