@@ -1,4 +1,5 @@
 import { capability, conceptId, type Capability, type ConceptId } from './ids.ts';
+import { localized, type LocalizedText } from './localized.ts';
 
 /**
  * The capabilities the system knows (thesis §4.3). Each has a skill concept that robot concepts
@@ -12,29 +13,35 @@ export interface CapabilitySpec {
   /** Concept an object needs for this skill, or null when the skill acts on the robot itself. */
   readonly entityConcept: ConceptId | null;
   readonly description: string;
+  /** Name of the skill for planners (palette, inspector). */
+  readonly label: LocalizedText;
+  /** `description` for planners, in their language. */
+  readonly help: LocalizedText;
 }
 
-const row = (c: string, skill: string, entity: string | null, description: string): CapabilitySpec => ({
+const row = (c: string, skill: string, entity: string | null, description: string, label: [en: string, de: string], helpDe: string): CapabilitySpec => ({
   capability: capability(c),
   skillConcept: conceptId(skill),
   entityConcept: entity === null ? null : conceptId(entity),
   description,
+  label: localized(...label),
+  help: localized(description, helpDe),
 });
 
 export const CAPABILITIES: readonly CapabilitySpec[] = [
-  row('move', 'MoveSkill', null, 'drive or fly to a location'),
-  row('grab', 'GrabSkill', 'GraspableEntity', 'pick up an object'),
-  row('store', 'StoreSkill', 'StorableEntity', 'carry an object on board'),
-  row('place', 'PlaceSkill', 'PlaceableEntity', 'put an object down at a location'),
-  row('paint', 'PaintSkill', 'PaintableEntity', 'paint an object in a colour'),
-  row('glue', 'GlueSkill', 'GlueableEntity', 'glue two parts together'),
-  row('inspect', 'InspectSkill', 'InspectableEntity', 'inspect an object for a property'),
-  row('magnetize', 'MagnetizeSkill', 'MagneticEntity', 'lift an object by magnetism'),
-  row('press', 'PressSkill', 'PressableEntity', 'press parts together'),
-  row('drill', 'DrillSkill', 'DrillableEntity', 'drill a hole'),
-  row('screw', 'ScrewSkill', 'ScrewableEntity', 'screw parts together'),
-  row('cut', 'CutSkill', 'CuttableEntity', 'cut an object'),
-  row('engrave', 'EngraveSkill', 'EngravableEntity', 'engrave an object'),
+  row('move', 'MoveSkill', null, 'drive or fly to a location', ['Move', 'Fahren'], 'zu einem Ort fahren oder fliegen'),
+  row('grab', 'GrabSkill', 'GraspableEntity', 'pick up an object', ['Grab', 'Greifen'], 'ein Objekt aufnehmen'),
+  row('store', 'StoreSkill', 'StorableEntity', 'carry an object on board', ['Store', 'Mitnehmen'], 'ein Objekt an Bord mitnehmen'),
+  row('place', 'PlaceSkill', 'PlaceableEntity', 'put an object down at a location', ['Place', 'Ablegen'], 'ein Objekt an einem Ort ablegen'),
+  row('paint', 'PaintSkill', 'PaintableEntity', 'paint an object in a colour', ['Paint', 'Lackieren'], 'ein Objekt in einer Farbe lackieren'),
+  row('glue', 'GlueSkill', 'GlueableEntity', 'glue two parts together', ['Glue', 'Kleben'], 'zwei Teile verkleben'),
+  row('inspect', 'InspectSkill', 'InspectableEntity', 'inspect an object for a property', ['Inspect', 'Prüfen'], 'ein Objekt auf eine Eigenschaft prüfen'),
+  row('magnetize', 'MagnetizeSkill', 'MagneticEntity', 'lift an object by magnetism', ['Magnetize', 'Magnetisch heben'], 'ein Objekt magnetisch anheben'),
+  row('press', 'PressSkill', 'PressableEntity', 'press parts together', ['Press', 'Pressen'], 'Teile zusammenpressen'),
+  row('drill', 'DrillSkill', 'DrillableEntity', 'drill a hole', ['Drill', 'Bohren'], 'ein Loch bohren'),
+  row('screw', 'ScrewSkill', 'ScrewableEntity', 'screw parts together', ['Screw', 'Schrauben'], 'Teile verschrauben'),
+  row('cut', 'CutSkill', 'CuttableEntity', 'cut an object', ['Cut', 'Schneiden'], 'ein Objekt schneiden'),
+  row('engrave', 'EngraveSkill', 'EngravableEntity', 'engrave an object', ['Engrave', 'Gravieren'], 'ein Objekt gravieren'),
 ];
 
 const byCapability = new Map(CAPABILITIES.map((c) => [c.capability as string, c]));

@@ -90,13 +90,51 @@ export type {
   Transition,
 } from './task/model.ts';
 export { nodeId, NODE_TYPES, transitionsOf, entryOf } from './task/model.ts';
+// Node kinds (§4.5), declared once each in task/kinds/: schema, transitions, validation, simulation, palette, fields.
+export type { LocalizedText } from './localized.ts';
+export { localized } from './localized.ts';
+export type { NodeOfType } from './task/kinds/index.ts';
+export { NODE_KINDS, NODE_KIND_LIST, kindOf, kindOfType, handlesOf, connectHandle, createNode, calledTasks, entriesOf, isEntry } from './task/kinds/index.ts';
+export type {
+  NodeKind,
+  NodeCategory,
+  NodeIcon,
+  NodePalette,
+  HandleKind,
+  FieldPath,
+  NodeHandle,
+  ConnectOptions,
+  FieldOption,
+  FieldSpec,
+  FieldType,
+  FieldDescriptor,
+  CreateNodeOptions,
+  NodeBaseFields,
+  VariableDeclaration,
+  NodeBlock,
+  NodeValidationContext,
+  SimulationPath,
+  StepResult,
+  RecordedAction,
+  StepContext,
+} from './task/kinds/types.ts';
+export { NODE_CATEGORIES, NODE_ICONS } from './task/kinds/types.ts';
+export { readNodeField, writeNodeField } from './task/kinds/fields.ts';
+export { UNCONNECTED } from './task/kinds/shared.ts';
+export type { SkillInput, SkillOutcome, SkillInfo } from './task/skillCatalogue.ts';
+export { skillCatalogue, skillInfo, outcomeLabel } from './task/skillCatalogue.ts';
 export type { ActionInputType, ActionInputSpec, ActionContext, EffectResult, RobotActionSpec } from './task/robotActions.ts';
 export { robotActionSpec, ROBOT_ACTION_SPECS, whereIs } from './task/robotActions.ts';
 export { taskFileSchema, taskNodeSchema } from './task/schema.ts';
+export type { TaskFile, TaskFileNode } from './task/schema.ts';
 export type { LoadedTask } from './task/taskFile.ts';
 export { loadTaskFile, saveTaskFile } from './task/taskFile.ts';
+export { taskFromFileData, taskToFileData, TASK_FILE_HEADER } from './task/taskFile.ts';
+export type { TaskIssue } from './task/taskIssue.ts';
 export { TaskLibrary, loadTaskLibrary } from './task/library.ts';
 export { validateLibrary, validateTask } from './task/validate.ts';
+export type { TaskLookup, TaskLocator, TaskGraphContext } from './task/validate.ts';
+export { validateTaskGraph, parameterExprType } from './task/validate.ts';
 export type { ITaxClass } from './task/itax.ts';
 export { classifyTask } from './task/itax.ts';
 export type { ArgumentValue, TaskCall, ArgumentIssue, InitializedTask } from './task/initialize.ts';

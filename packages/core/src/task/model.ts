@@ -162,20 +162,8 @@ export type TaskNode =
 
 export type NodeType = TaskNode['type'];
 
-export const NODE_TYPES: readonly NodeType[] = [
-  'entry',
-  'end',
-  'robot',
-  'turnover',
-  'interaction',
-  'computation',
-  'if',
-  'selector',
-  'parallel',
-  'call',
-  'exception',
-  'log',
-];
+/** Every node type, in registry order (the kinds themselves live in `./kinds/`). */
+export { NODE_TYPES } from './kinds/index.ts';
 
 export interface TaskDefinition {
   readonly id: TaskId;
@@ -190,48 +178,14 @@ export interface Transition {
   readonly target: NodeId;
   /** Branch edges of selectors/parallels, and their continuation. */
   readonly kind: 'flow' | 'branch' | 'continuation' | 'error';
+  /** The node's handle it leaves from (`next`, `defect`, `branch:1`; see `NodeHandle.id`). */
+  readonly handle: string;
+  /** Where it is written in the node's file data (`['on', 'defect']`). */
+  readonly path: readonly (string | number)[];
 }
 
 /**
- * Outgoing transitions of a node. The only `switch` on node kinds outside the kinds' own
- * behaviour; generic graph algorithms use this and never look at node types themselves.
+ * Outgoing transitions of a node, and a task's entry node: declared by the node kinds
+ * (`./kinds/`), re-exported here where the rest of core has always found them.
  */
-export function transitionsOf(node: TaskNode): Transition[] {
-  switch (node.type) {
-    case 'entry':
-    case 'turnover':
-    case 'interaction':
-    case 'log':
-      return [{ label: 'next', target: node.next, kind: 'flow' }];
-    case 'end':
-    case 'exception':
-      return [];
-    case 'robot':
-      return Object.entries(node.on).map(([label, target]) => ({ label, target, kind: label === 'success' ? 'flow' : 'error' }));
-    case 'computation':
-      return [
-        { label: 'next', target: node.next, kind: 'flow' },
-        ...(node.notFound ? [{ label: 'not_found', target: node.notFound, kind: 'error' as const }] : []),
-      ];
-    case 'if':
-      return [
-        { label: 'then', target: node.then, kind: 'flow' },
-        { label: 'else', target: node.else, kind: 'flow' },
-      ];
-    case 'selector':
-    case 'parallel':
-      return [
-        ...node.branches.map((target, i) => ({ label: `branch ${i + 1}`, target, kind: 'branch' as const })),
-        { label: 'next', target: node.next, kind: 'continuation' },
-      ];
-    case 'call':
-      return [
-        { label: 'next', target: node.next, kind: 'flow' },
-        ...(node.onError ? [{ label: 'error', target: node.onError, kind: 'error' as const }] : []),
-      ];
-  }
-}
-
-export function entryOf(task: TaskDefinition): EntryNode | undefined {
-  return task.nodes.find((n): n is EntryNode => n.type === 'entry');
-}
+export { entryOf, transitionsOf } from './kinds/index.ts';

@@ -2,6 +2,7 @@ import { capabilitySpec } from '../capabilities.ts';
 import type { Capability } from '../ids.ts';
 import type { KbChange, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../kb/values.ts';
+import { localized, type LocalizedText } from '../localized.ts';
 
 /** Kinds of robot-node inputs; the location input is common to all nodes and not listed here. */
 export type ActionInputType = 'object' | 'location' | 'string' | 'number' | 'colour';
@@ -10,6 +11,10 @@ export interface ActionInputSpec {
   readonly type: ActionInputType;
   readonly required: boolean;
   readonly description: string;
+  /** Name of the input for planners (inspector). */
+  readonly label: LocalizedText;
+  /** `description` for planners, in their language. */
+  readonly help: LocalizedText;
 }
 
 /** What a robot action needs to compute its effect on the KB. */
@@ -37,7 +42,14 @@ export interface RobotActionSpec {
   effect(ctx: ActionContext): EffectResult;
 }
 
-const object = (description = 'the object to act on'): ActionInputSpec => ({ type: 'object', required: true, description });
+const input = (type: ActionInputType, required: boolean, label: [en: string, de: string], help: [en: string, de: string]): ActionInputSpec => ({
+  type,
+  required,
+  description: help[0],
+  label: localized(...label),
+  help: localized(...help),
+});
+const object = (): ActionInputSpec => input('object', true, ['Object', 'Objekt'], ['the object to act on', 'das Objekt, an dem gearbeitet wird']);
 const okChanges = (changes: KbChange[]): EffectResult => ({ ok: true, changes });
 const set = (kb: KnowledgeBase, instance: string, property: string, after: PropertyValue): KbChange => {
   const inst = kb.getInstance(instance);
@@ -127,17 +139,17 @@ const SPECS: readonly RobotActionSpec[] = [
   objectAction('store', (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)]),
   objectAction('place', (ctx, id) => [set(ctx.kb, id, 'location', ctx.location)]),
   objectAction('paint', (ctx, id) => [set(ctx.kb, id, 'colour', ctx.inputs['colour'] ?? null)], {
-    colour: { type: 'colour', required: true, description: 'the colour to paint' },
+    colour: input('colour', true, ['Colour', 'Farbe'], ['the colour to paint', 'die Farbe, in der lackiert wird']),
   }),
-  objectAction('glue', attach, { to: { type: 'object', required: false, description: 'the part to glue it to' } }),
-  objectAction('screw', attach, { to: { type: 'object', required: false, description: 'the part to screw it to' } }),
-  objectAction('inspect', () => [], { for: { type: 'string', required: false, description: 'what to inspect for, e.g. scratches' } }, ['success', 'defect', 'error']),
+  objectAction('glue', attach, { to: input('object', false, ['Glue to', 'Kleben an'], ['the part to glue it to', 'das Teil, an das es geklebt wird']) }),
+  objectAction('screw', attach, { to: input('object', false, ['Screw to', 'Schrauben an'], ['the part to screw it to', 'das Teil, an das es geschraubt wird']) }),
+  objectAction('inspect', () => [], { for: input('string', false, ['Inspect for', 'Prüfen auf'], ['what to inspect for, e.g. scratches', 'worauf geprüft wird, z. B. Kratzer']) }, ['success', 'defect', 'error']),
   objectAction('magnetize', (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)]),
   objectAction('press', () => []),
   objectAction('drill', () => []),
   objectAction('cut', () => []),
   objectAction('engrave', (ctx, id) => [set(ctx.kb, id, 'engraving', ctx.inputs['text'] ?? null)], {
-    text: { type: 'string', required: true, description: 'the text to engrave' },
+    text: input('string', true, ['Text', 'Text'], ['the text to engrave', 'der Text, der graviert wird']),
   }),
 ];
 

@@ -17,8 +17,9 @@ import type { PropertyValue } from '../kb/values.ts';
 import { aggregate, simpleRequirement, type RobotRequirement, type SimpleRequirement, type TaskRequirement } from '../requirements.ts';
 import { bindArguments, type ArgumentIssue, type InitializedTask } from './initialize.ts';
 import type { TaskLibrary } from './library.ts';
-import { entryOf, type NodeId, type TaskDefinition, type TaskNode } from './model.ts';
-import { robotActionSpec } from './robotActions.ts';
+import { entryOf, kindOf } from './kinds/index.ts';
+import type { NodeBlock, RecordedAction, SimulationPath, StepContext } from './kinds/types.ts';
+import type { NodeId, TaskDefinition, TaskNode } from './model.ts';
 import { taskFunctions } from './functions.ts';
 
 /**
@@ -169,7 +170,9 @@ interface Frame {
 interface Block {
   readonly kind: 'selector' | 'parallel';
   readonly frameDepth: number;
-  readonly node: TaskNode & { type: 'selector' | 'parallel' };
+  readonly branches: readonly NodeId[];
+  /** Where the branches meet again; reaching it closes the block. */
+  readonly join: NodeId;
   readonly qualified: string;
   nextBranch: number;
   /** Parallel: the actions the fork followed, the segment of branch 1, and the branches' last actions. */
@@ -320,14 +323,14 @@ function qualify(f: Frame, node: string): string {
 function goTo(s: State, target: NodeId): void {
   for (;;) {
     const block = s.blocks[s.blocks.length - 1];
-    if (!block || block.frameDepth !== s.frames.length || target !== block.node.next) break;
+    if (!block || block.frameDepth !== s.frames.length || target !== block.join) break;
     if (block.kind === 'parallel') {
       block.collected.push(...s.frontier);
       if (block.nextBranch === 1) block.firstSegment = s.current;
-      if (block.nextBranch < block.node.branches.length) {
+      if (block.nextBranch < block.branches.length) {
         s.current = newSegment(s, block.qualified);
         s.frontier = [...block.frontierBefore];
-        s.at = block.node.branches[block.nextBranch++]!;
+        s.at = block.branches[block.nextBranch++]!;
         return;
       }
       // All branches done: the join waits for every branch (synchronisation, §4.5.5).
@@ -344,220 +347,218 @@ function newSegment(s: State, parallelGroup?: string): number {
   return s.segments.length - 1;
 }
 
-/** Runs one node. */
-function step(s: State, library: TaskLibrary, opts: typeof DEFAULTS & { outcomes?: ReadonlyMap<string, string> }): 'continue' | 'end' | State[] {
+type StepOptions = typeof DEFAULTS & { outcomes?: ReadonlyMap<string, string> };
+
+/** Runs one node: its kind's step, through the path's step context. */
+function step(s: State, library: TaskLibrary, opts: StepOptions): 'continue' | 'end' | State[] {
   const f = top(s);
   const node = f.byId.get(s.at);
   if (!node) throw new Abort({ code: 'dangling_transition', message: `no node '${s.at}' in task '${f.task.id}'`, task: f.task.id, node: s.at });
   const q = qualify(f, node.id);
   s.visits.set(q, (s.visits.get(q) ?? 0) + 1);
-  const abort = (code: string, message: string, extra: Partial<SimulationProblem> = {}): never => {
-    throw new Abort({ code, message, task: f.task.id, node: q, ...extra });
-  };
-  const env = makeEnv(s, f);
-  const value = (source: string, what: string): Value => {
-    const ast = parseCached(source);
-    if (!ast.ok) return abort('invalid_expression', `${what}: ${ast.message}`);
-    const r = evaluate(ast.ast, env);
-    if (!r.ok) return abort('evaluation_failed', `${what} '${source}': ${r.issues.map((i) => i.message).join('; ')}`);
-    return r.value;
-  };
+  const result = kindOf(node).step(node, new PathStep(s, f, node, q, library, opts));
+  return typeof result === 'string' ? result : (result as readonly SimulationPath[] as unknown as State[]);
+}
 
-  switch (node.type) {
-    case 'entry':
-      goTo(s, node.next);
-      return 'continue';
-    case 'end':
-      if (s.frames.length === 1) return 'end';
-      s.frames.pop();
-      goTo(s, f.returnTo!);
-      return 'continue';
-    case 'exception': {
-      const text = render(node.message, env) ?? node.message;
-      s.messages.push({ node: q, text, kind: 'say' });
-      // Unwind to the nearest call that handles subtask errors (§7.3.3: the caller handles them).
-      while (s.frames.length > 1) {
-        const callee = s.frames.pop()!;
-        if (callee.onError) {
-          goTo(s, callee.onError);
-          return 'continue';
-        }
-      }
-      return abort('exception', text);
-    }
-    case 'turnover':
-      if (s.segments[s.current]!.actions.length) s.current = newSegment(s);
-      goTo(s, node.next);
-      return 'continue';
-    case 'interaction':
-    case 'log': {
-      const text = render(node.type === 'interaction' ? node.say : node.message, env);
-      s.messages.push({ node: q, text: text ?? '', kind: node.type === 'interaction' ? 'say' : 'log' });
-      goTo(s, node.next);
-      return 'continue';
-    }
-    case 'computation': {
-      for (const st of node.steps) {
-        switch (st.op) {
-          case 'set':
-            f.vars.set(st.variable, value(st.value, `set ${st.variable}`));
-            break;
-          case 'increment': {
-            const cur = f.vars.get(st.variable) ?? 0;
-            const by = value(st.by, `increment ${st.variable}`);
-            if (typeof cur !== 'number' || typeof by !== 'number') abort('type_mismatch', `cannot increment '${st.variable}' (${JSON.stringify(cur)}) by ${JSON.stringify(by)}`);
-            f.vars.set(st.variable, (cur as number) + (by as number));
-            break;
-          }
-          case 'find': {
-            const where: Record<string, PropertyValue> = {};
-            for (const [p, e] of Object.entries(st.where)) where[p] = toProperty(value(e, `find ${st.variable} where ${p}`));
-            let found;
-            if (st.nearestTo) {
-              const near = value(st.nearestTo, `find ${st.variable} nearest to`);
-              const from = isRef(near) ? (near.ref === 'location' ? near.id : s.kb.locationOf(near.id)) : undefined;
-              if (!from) abort('evaluation_failed', `find ${st.variable}: '${st.nearestTo}' is not a location`);
-              found = s.kb.nearestInstance({ concepts: st.concepts, properties: where }, from!);
-            } else found = s.kb.findInstances({ concepts: st.concepts, properties: where })[0];
-            if (!found) {
-              if (node.notFound) {
-                goTo(s, node.notFound);
-                return 'continue';
-              }
-              const props = Object.entries(where).map(([k, v]) => `${k} = ${JSON.stringify(v)}`);
-              abort('not_found', `no ${st.concepts.join(' and ')}${props.length ? ` with ${props.join(', ')}` : ''} in the knowledge base`);
-            }
-            f.vars.set(st.variable, s.kb.getLocation(found!.id) ? locationRef(found!.id) : instanceRef(found!.id));
-            break;
-          }
-          case 'write': {
-            const target = value(st.instance, `write ${st.property}`);
-            if (!isRef(target)) abort('type_mismatch', `write ${st.property}: '${st.instance}' is not an instance`);
-            const change = s.kb.setProperty((target as { id: string }).id, st.property, toProperty(value(st.value, `write ${st.property}`)));
-            s.writes.push({ node: q, after: [...s.frontier], change });
-            break;
-          }
-        }
-      }
-      goTo(s, node.next);
-      return 'continue';
-    }
-    case 'if': {
-      const ast = parseCached(node.condition);
-      if (!ast.ok) return abort('invalid_expression', `condition: ${ast.message}`);
-      // A comparison of a still-open location with a known one decides nothing yet: split the
-      // path into "equal" (the variable is bound here) and "not equal" (that value is excluded),
-      // then run this node again on each side.
-      const open = undecidedComparison(ast.ast, env, s);
-      if (open) {
-        return [0, 1].map((branch) => {
-          const c = clone(s);
-          const label = `${open.variable} ${branch === 0 ? '=' : '≠'} ${open.location}`;
-          c.choices.push({ node: q, kind: 'assumption', branch, label });
-          c.assumptions.push(label);
-          if (branch === 0) bindOpen(c, open.variable, open.location);
-          else {
-            const set = c.excluded.get(open.variable) ?? new Set();
-            set.add(open.location);
-            c.excluded.set(open.variable, set);
-          }
-          c.visits.set(q, (c.visits.get(q) ?? 1) - 1);
-          c.steps--;
-          return c;
-        });
-      }
-      const r = evaluate(ast.ast, env);
-      if (!r.ok) return abort('evaluation_failed', `condition '${node.condition}': ${r.issues.map((i) => i.message).join('; ')}`);
-      if (typeof r.value !== 'boolean') abort('type_mismatch', `condition '${node.condition}' is ${JSON.stringify(r.value)}, not true or false`);
-      goTo(s, r.value ? node.then : node.else);
-      return 'continue';
-    }
-    case 'selector':
-      return node.branches.map((b, branch) => {
+/** The step context a node kind runs in: one node on one path (see `StepContext`). */
+class PathStep implements StepContext {
+  readonly taskId: TaskId;
+  readonly kb: KnowledgeBase;
+  readonly callDepth: number;
+  readonly maxCallDepth: number;
+  #env: ExprEnv | undefined;
+
+  constructor(
+    private readonly s: State,
+    private readonly f: Frame,
+    private readonly node: TaskNode,
+    readonly qualified: string,
+    private readonly library: TaskLibrary,
+    private readonly opts: StepOptions,
+  ) {
+    this.taskId = f.task.id;
+    this.kb = s.kb;
+    this.callDepth = s.frames.length;
+    this.maxCallDepth = opts.maxCallDepth;
+  }
+
+  // Built on first use: most nodes evaluate nothing.
+  #environment(): ExprEnv {
+    return (this.#env ??= makeEnv(this.s, this.f));
+  }
+
+  goTo(target: NodeId): 'continue' {
+    goTo(this.s, target);
+    return 'continue';
+  }
+
+  abort(code: string, message: string, extra: Partial<SimulationProblem> = {}): never {
+    throw new Abort({ code, message, task: this.f.task.id, node: this.qualified, ...extra });
+  }
+
+  value(source: string, what: string): Value {
+    const ast = parseCached(source);
+    if (!ast.ok) return this.abort('invalid_expression', `${what}: ${ast.message}`);
+    const r = evaluate(ast.ast, this.#environment());
+    if (!r.ok) return this.abort('evaluation_failed', `${what} '${source}': ${r.issues.map((i) => i.message).join('; ')}`);
+    return r.value;
+  }
+
+  property(source: string, what: string): PropertyValue {
+    return toProperty(this.value(source, what));
+  }
+
+  render(template: string): string | undefined {
+    return render(template, this.#environment());
+  }
+
+  emit(text: string, kind: 'say' | 'log'): void {
+    this.s.messages.push({ node: this.qualified, text, kind });
+  }
+
+  getVariable(name: string): Value | undefined {
+    return this.f.vars.get(name);
+  }
+
+  setVariable(name: string, value: Value): void {
+    this.f.vars.set(name, value);
+  }
+
+  recordWrite(change: KbChange): void {
+    this.s.writes.push({ node: this.qualified, after: [...this.s.frontier], change });
+  }
+
+  resolveLocation(term: string): LocationTerm {
+    return resolveLocation(this.s, this.f, term);
+  }
+
+  decide(condition: string): boolean | readonly SimulationPath[] {
+    const s = this.s;
+    const q = this.qualified;
+    const ast = parseCached(condition);
+    if (!ast.ok) return this.abort('invalid_expression', `condition: ${ast.message}`);
+    const env = this.#environment();
+    // A comparison of a still-open location with a known one decides nothing yet: split the
+    // path into "equal" (the variable is bound here) and "not equal" (that value is excluded),
+    // then run this node again on each side.
+    const open = undecidedComparison(ast.ast, env, s);
+    if (open) {
+      return [0, 1].map((branch) => {
         const c = clone(s);
-        c.choices.push({ node: q, kind: 'selector', branch, label: `branch ${branch + 1} of ${q}` });
-        c.blocks.push({ kind: 'selector', frameDepth: c.frames.length, node, qualified: q, nextBranch: 1, frontierBefore: [], firstSegment: c.current, collected: [] });
-        c.at = b;
-        return c;
-      });
-    case 'parallel': {
-      s.blocks.push({ kind: 'parallel', frameDepth: s.frames.length, node, qualified: q, nextBranch: 1, frontierBefore: [...s.frontier], firstSegment: s.current, collected: [] });
-      s.at = node.branches[0]!;
-      return 'continue';
-    }
-    case 'call': {
-      const callee = library.get(node.task);
-      if (!callee) return abort('unknown_task', `calls unknown task '${node.task}'`);
-      if (s.frames.length > opts.maxCallDepth) abort('call_depth_exceeded', `subtask calls nested deeper than ${opts.maxCallDepth} (recursion without end?)`);
-      const args: Record<string, Value> = {};
-      const aliases = new Map<string, LocationVariable>();
-      for (const [name, source] of Object.entries(node.args)) {
-        if (source.startsWith('$')) {
-          const t = resolveLocation(s, f, source);
-          if (isLocationVariable(t)) aliases.set(name, t);
-          else args[name] = locationRef(t);
-          continue;
+        const label = `${open.variable} ${branch === 0 ? '=' : '≠'} ${open.location}`;
+        c.choices.push({ node: q, kind: 'assumption', branch, label });
+        c.assumptions.push(label);
+        if (branch === 0) bindOpen(c, open.variable, open.location);
+        else {
+          const set = c.excluded.get(open.variable) ?? new Set();
+          set.add(open.location);
+          c.excluded.set(open.variable, set);
         }
-        const v = value(source, `argument ${name}`);
-        if (isRef(v) && v.ref === 'location' && isLocationVariable(v.id)) {
-          aliases.set(name, v.id);
-          continue;
-        }
-        args[name] = v;
-      }
-      const params = (entryOf(callee)?.parameters ?? []).filter((p) => !aliases.has(p.name));
-      const bound = bindArguments(params, args, s.kb);
-      if (!bound.ok) {
-        return abort('invalid_subtask_arguments', `call of '${node.task}': ${bound.issues.map((i) => i.message).join('; ')}`, { argumentIssues: bound.issues });
-      }
-      s.callCount++;
-      const prefix = `${f.prefix ? `${f.prefix}/` : ''}${node.id}`;
-      s.frames.push(frame(callee, prefix, bound.value, aliases, node.next, node.onError));
-      s.at = entryOf(callee)!.next;
-      return 'continue';
-    }
-    case 'robot': {
-      const spec = robotActionSpec(node.skill);
-      if (!spec) return abort('unknown_skill', `unknown skill '${node.skill}'`);
-      const location = resolveLocation(s, f, node.location);
-      const inputs: Record<string, PropertyValue> = {};
-      for (const [name, source] of Object.entries(node.inputs)) inputs[name] = toProperty(value(source, `input ${name}`));
-      const robot = segmentRobot(s);
-      // A robot acting at a place is there (stationary robots never move; mobile ones moved).
-      if (s.kb.getProperty(robot, 'location') === undefined) s.kb.setProperty(robot, 'location', location);
-      // A node run again (a loop) is a new action with its own key.
-      const runs = s.visits.get(q)!;
-      const key = runs > 1 ? `${q}#${runs}` : q;
-      const happened = opts.outcomes?.get(key);
-      if (happened === undefined || happened === 'success') {
-        const effect = spec.effect({ kb: s.kb, robot, location, inputs });
-        if (!effect.ok) abort(effect.code, `${node.skill} at ${location}: ${effect.message}`);
-        if (effect.ok) s.kb.applyChanges(effect.changes);
-      }
-      s.segments[s.current]!.actions.push({
-        key,
-        task: f.task.id,
-        node: node.id,
-        skill: node.skill,
-        location,
-        inputs,
-        segment: s.current,
-        dependsOn: [...s.frontier],
-        ...(node.retry !== undefined ? { retry: node.retry } : {}),
-        ...(node.timeout !== undefined ? { timeout: node.timeout } : {}),
-        ...(happened !== undefined && happened !== 'success' ? { outcome: happened } : {}),
+        c.visits.set(q, (c.visits.get(q) ?? 1) - 1);
+        c.steps--;
+        return c as unknown as SimulationPath;
       });
-      s.frontier = [key];
-      if (happened !== undefined && happened !== 'success') {
-        // The model's transition for what happened; `error` catches any outcome it does not name.
-        const next = node.on[happened] ?? node.on['error'];
-        if (!next) abort('unhandled_outcome', `${node.skill} at ${location} ended with '${happened}', and the task has no transition for it`);
-        goTo(s, next!);
+    }
+    const r = evaluate(ast.ast, env);
+    if (!r.ok) return this.abort('evaluation_failed', `condition '${condition}': ${r.issues.map((i) => i.message).join('; ')}`);
+    if (typeof r.value !== 'boolean') return this.abort('type_mismatch', `condition '${condition}' is ${JSON.stringify(r.value)}, not true or false`);
+    return r.value;
+  }
+
+  handOver(): void {
+    if (this.s.segments[this.s.current]!.actions.length) this.s.current = newSegment(this.s);
+  }
+
+  chooseBranch(block: NodeBlock): readonly SimulationPath[] {
+    const q = this.qualified;
+    return block.branches.map((b, branch) => {
+      const c = clone(this.s);
+      c.choices.push({ node: q, kind: 'selector', branch, label: `branch ${branch + 1} of ${q}` });
+      c.blocks.push({ kind: 'selector', frameDepth: c.frames.length, branches: block.branches, join: block.join, qualified: q, nextBranch: 1, frontierBefore: [], firstSegment: c.current, collected: [] });
+      c.at = b;
+      return c as unknown as SimulationPath;
+    });
+  }
+
+  forkBranches(block: NodeBlock): 'continue' {
+    const s = this.s;
+    if (block.branches.length === 0) return this.goTo(block.join);
+    s.blocks.push({ kind: 'parallel', frameDepth: s.frames.length, branches: block.branches, join: block.join, qualified: this.qualified, nextBranch: 1, frontierBefore: [...s.frontier], firstSegment: s.current, collected: [] });
+    s.at = block.branches[0]!;
+    return 'continue';
+  }
+
+  enterTask(callee: TaskDefinition, args: Readonly<Record<string, Value>>, aliases: ReadonlyMap<string, LocationVariable>, returnTo: NodeId, onError?: NodeId): 'continue' {
+    const entry = entryOf(callee);
+    if (!entry) return this.abort('unknown_task', `task '${callee.id}' has no entry node`);
+    const params = entry.parameters.filter((p) => !aliases.has(p.name));
+    const bound = bindArguments(params, args, this.s.kb);
+    if (!bound.ok) {
+      return this.abort('invalid_subtask_arguments', `call of '${callee.id}': ${bound.issues.map((i) => i.message).join('; ')}`, { argumentIssues: bound.issues });
+    }
+    const s = this.s;
+    s.callCount++;
+    const prefix = `${this.f.prefix ? `${this.f.prefix}/` : ''}${this.node.id}`;
+    s.frames.push(frame(callee, prefix, bound.value, new Map(aliases), returnTo, onError));
+    s.at = entry.next;
+    return 'continue';
+  }
+
+  leaveTask(): 'continue' | 'end' {
+    const s = this.s;
+    if (s.frames.length === 1) return 'end';
+    s.frames.pop();
+    goTo(s, this.f.returnTo!);
+    return 'continue';
+  }
+
+  raise(message: string): 'continue' {
+    const s = this.s;
+    // Unwind to the nearest call that handles subtask errors (§7.3.3: the caller handles them).
+    while (s.frames.length > 1) {
+      const callee = s.frames.pop()!;
+      if (callee.onError) {
+        goTo(s, callee.onError);
         return 'continue';
       }
-      goTo(s, node.on['success']!);
-      return 'continue';
     }
+    return this.abort('exception', message);
+  }
+
+  task(id: string): TaskDefinition | undefined {
+    return this.library.get(id);
+  }
+
+  segmentRobot(): string {
+    return segmentRobot(this.s);
+  }
+
+  actionKey(): string {
+    // A node run again (a loop) is a new action with its own key.
+    const runs = this.s.visits.get(this.qualified)!;
+    return runs > 1 ? `${this.qualified}#${runs}` : this.qualified;
+  }
+
+  replayedOutcome(key: string): string | undefined {
+    return this.opts.outcomes?.get(key);
+  }
+
+  recordAction(a: RecordedAction): void {
+    const s = this.s;
+    s.segments[s.current]!.actions.push({
+      key: a.key,
+      task: this.f.task.id,
+      node: this.node.id,
+      skill: a.skill,
+      location: a.location,
+      inputs: a.inputs,
+      segment: s.current,
+      dependsOn: [...s.frontier],
+      ...(a.retry !== undefined ? { retry: a.retry } : {}),
+      ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
+      ...(a.outcome !== undefined ? { outcome: a.outcome } : {}),
+    });
+    s.frontier = [a.key];
   }
 }
 

@@ -1,9 +1,12 @@
-import { capability, taskId } from '../ids.ts';
-import type { CoreIssue } from '../issues.ts';
-import { checkShape, shapeIssues } from '../model/shape.ts';
+import { taskId } from '../ids.ts';
+import type { CoreIssue, Result } from '../issues.ts';
+import { checkShape } from '../model/shape.ts';
 import { dumpYaml, parseYaml, type ParsedYaml, type SourceFile } from '../model/yamlSource.ts';
-import { nodeId, type ComputationStep, type Parameter, type TaskDefinition, type TaskNode } from './model.ts';
-import { taskFileSchema, type TaskFileNode } from './schema.ts';
+import { kindOf, kindOfType } from './kinds/index.ts';
+import type { NodeBaseFields } from './kinds/types.ts';
+import { nodeId, type TaskDefinition, type TaskNode } from './model.ts';
+import { taskFileSchema, type TaskFile, type TaskFileNode } from './schema.ts';
+import type { TaskIssue } from './taskIssue.ts';
 
 /** A task read from its file, with a way back from nodes to lines for later messages. */
 export interface LoadedTask {
@@ -17,101 +20,64 @@ export interface LoadedTask {
 export function loadTaskFile(file: SourceFile): { ok: true; value: LoadedTask } | { ok: false; issues: CoreIssue[] } {
   const parsed = parseYaml(file);
   if (!parsed.ok) return { ok: false, issues: [parsed.issue] };
-  const shape = checkShape(taskFileSchema, parsed.parsed.data ?? {});
-  if (!shape.ok) {
+  const r = taskFromFileData(parsed.parsed.data ?? {});
+  if (!r.ok) {
     return {
       ok: false,
-      issues: shapeIssues(file.path, parsed.parsed, shape.problems, (path) => (path[0] === 'nodes' && typeof path[1] === 'string' ? `node '${path[1]}': ` : '')),
+      issues: r.issues.map((i) => {
+        const line = i.path ? parsed.parsed.lineOf(i.path) : undefined;
+        return { code: i.code, message: i.message, file: file.path, ...(line !== undefined ? { line } : {}), ...(i.path ? { path: i.path } : {}), ...(i.severity ? { severity: i.severity } : {}), ...(i.node !== undefined ? { node: i.node } : {}) };
+      }),
     };
   }
-  const data = shape.value;
-  const task: TaskDefinition = {
-    id: taskId(data.id),
-    ...(data.description !== undefined ? { description: data.description } : {}),
-    nodes: Object.entries(data.nodes).map(([id, n]) => fromFile(id, n)),
-  };
-  return { ok: true, value: { task, file: file.path, lineOf: locator(parsed.parsed) } };
+  return { ok: true, value: { task: r.value, file: file.path, lineOf: locator(parsed.parsed) } };
 }
 
 function locator(parsed: ParsedYaml) {
   return (node: string, ...field: (string | number)[]) => parsed.lineOf(['nodes', node, ...field]);
 }
 
-function fromFile(id: string, n: TaskFileNode): TaskNode {
-  const base = {
+/**
+ * A task from its file data (parsed YAML, or JSON from the editor), checked against the task
+ * schema. Issues carry the path into the data and the node id; never throws.
+ */
+export function taskFromFileData(data: unknown): Result<TaskDefinition, TaskIssue[]> {
+  const shape = checkShape(taskFileSchema, data);
+  if (!shape.ok) {
+    return {
+      ok: false,
+      issues: shape.problems.map((p): TaskIssue => {
+        const node = p.path[0] === 'nodes' && typeof p.path[1] === 'string' ? p.path[1] : undefined;
+        return { code: 'invalid_shape', message: `${node !== undefined ? `node '${node}': ` : ''}${p.message}`, path: p.path, severity: 'error', ...(node !== undefined ? { node } : {}) };
+      }),
+    };
+  }
+  const file = shape.value as TaskFile;
+  return {
+    ok: true,
+    value: {
+      id: taskId(file.id),
+      ...(file.description !== undefined ? { description: file.description } : {}),
+      nodes: Object.entries(file.nodes).map(([id, n]) => nodeFromFile(id, n)),
+    },
+  };
+}
+
+function nodeFromFile(id: string, n: TaskFileNode): TaskNode {
+  const base: NodeBaseFields = {
     id: nodeId(id),
     ...(n.label !== undefined ? { label: n.label } : {}),
     ...(n.description !== undefined ? { description: n.description } : {}),
     ...(n.position !== undefined ? { position: n.position } : {}),
   };
-  switch (n.type) {
-    case 'entry':
-      return {
-        ...base,
-        type: 'entry',
-        callable: n.callable ?? false,
-        parameters: Object.entries(n.parameters ?? {}).map(
-          ([name, p]): Parameter => ({
-            name,
-            label: p.label ?? name,
-            type: p.type,
-            concepts: p.concepts ?? [],
-            ...(p.values ? { values: p.values } : {}),
-            ...(p.optional ? { optional: true } : {}),
-          }),
-        ),
-        sentences: n.sentences ?? {},
-        next: nodeId(n.next),
-      };
-    case 'end':
-      return { ...base, type: 'end' };
-    case 'robot':
-      return {
-        ...base,
-        type: 'robot',
-        skill: capability(n.skill),
-        location: n.location,
-        inputs: n.inputs ?? {},
-        on: { success: nodeId(n.next), ...Object.fromEntries(Object.entries(n.on ?? {}).map(([k, v]) => [k, nodeId(v)])) },
-        ...(n.retry !== undefined ? { retry: n.retry } : {}),
-        ...(n.timeout !== undefined ? { timeout: n.timeout } : {}),
-      };
-    case 'turnover':
-      return { ...base, type: 'turnover', next: nodeId(n.next) };
-    case 'interaction':
-      return { ...base, type: 'interaction', say: n.say, next: nodeId(n.next) };
-    case 'computation':
-      return {
-        ...base,
-        type: 'computation',
-        steps: n.steps.map((s): ComputationStep => {
-          if ('set' in s) return { op: 'set', variable: s.set, value: s.value };
-          if ('increment' in s) return { op: 'increment', variable: s.increment, by: s.by ?? '1' };
-          if ('find' in s) return { op: 'find', variable: s.find, concepts: s.concepts, where: s.where ?? {}, ...(s.nearest_to ? { nearestTo: s.nearest_to } : {}) };
-          return { op: 'write', property: s.write, instance: s.of, value: s.value };
-        }),
-        next: nodeId(n.next),
-        ...(n.not_found ? { notFound: nodeId(n.not_found) } : {}),
-      };
-    case 'if':
-      return { ...base, type: 'if', condition: n.condition, then: nodeId(n.then), else: nodeId(n.else) };
-    case 'selector':
-    case 'parallel':
-      return { ...base, type: n.type, branches: n.branches.map(nodeId), next: nodeId(n.next) };
-    case 'call':
-      return {
-        ...base,
-        type: 'call',
-        task: taskId(n.task),
-        args: n.args ?? {},
-        next: nodeId(n.next),
-        ...(n.on_error ? { onError: nodeId(n.on_error) } : {}),
-      };
-    case 'exception':
-      return { ...base, type: 'exception', message: n.message };
-    case 'log':
-      return { ...base, type: 'log', message: n.message, level: n.level ?? 'info', next: nodeId(n.next) };
-  }
+  return kindOfType(n.type)!.fromFile(n as never, base);
+}
+
+/** A task's file data in canonical form: fixed key order, defaults left out (what `saveTaskFile` writes). */
+export function taskToFileData(task: TaskDefinition): TaskFile {
+  const nodes: Record<string, TaskFileNode> = {};
+  for (const n of task.nodes) nodes[n.id] = nodeToFile(n);
+  return { id: task.id, ...(task.description !== undefined ? { description: task.description } : {}), nodes };
 }
 
 /**
@@ -119,89 +85,17 @@ function fromFile(id: string, n: TaskFileNode): TaskNode {
  * equals `text` for every file in canonical form, so saving from the editor never churns diffs.
  */
 export function saveTaskFile(task: TaskDefinition): string {
-  const nodes: Record<string, unknown> = {};
-  for (const n of task.nodes) nodes[n.id] = toFile(n);
-  return TASK_FILE_HEADER + dumpYaml({ id: task.id, ...(task.description !== undefined ? { description: task.description } : {}), nodes });
+  return TASK_FILE_HEADER + dumpYaml(taskToFileData(task));
 }
 
 /** Lets editors with the YAML language server validate task files as they are typed. */
 export const TASK_FILE_HEADER = '# yaml-language-server: $schema=../../schema/task.schema.json\n';
 
-function toFile(n: TaskNode): Record<string, unknown> {
+function nodeToFile(n: TaskNode): TaskFileNode {
   const head: Record<string, unknown> = { type: n.type };
   if (n.label !== undefined) head['label'] = n.label;
   if (n.description !== undefined) head['description'] = n.description;
   const tail: Record<string, unknown> = {};
   if (n.position !== undefined) tail['position'] = { x: n.position.x, y: n.position.y };
-  switch (n.type) {
-    case 'entry': {
-      const body: Record<string, unknown> = {};
-      if (n.callable) body['callable'] = true;
-      if (n.parameters.length) {
-        body['parameters'] = Object.fromEntries(
-          n.parameters.map((p) => [
-            p.name,
-            {
-              ...(p.label !== p.name ? { label: p.label } : {}),
-              type: p.type,
-              ...(p.concepts.length ? { concepts: [...p.concepts] } : {}),
-              ...(p.values ? { values: [...p.values] } : {}),
-              ...(p.optional ? { optional: true } : {}),
-            },
-          ]),
-        );
-      }
-      if (Object.keys(n.sentences).length) body['sentences'] = Object.fromEntries(Object.entries(n.sentences).map(([l, s]) => [l, [...s]]));
-      return { ...head, ...body, next: n.next, ...tail };
-    }
-    case 'end':
-    case 'exception':
-      return { ...head, ...(n.type === 'exception' ? { message: n.message } : {}), ...tail };
-    case 'robot': {
-      const { success, ...others } = n.on;
-      return {
-        ...head,
-        skill: n.skill,
-        location: n.location,
-        ...(Object.keys(n.inputs).length ? { inputs: { ...n.inputs } } : {}),
-        next: success,
-        ...(Object.keys(others).length ? { on: { ...others } } : {}),
-        ...(n.retry !== undefined ? { retry: n.retry } : {}),
-        ...(n.timeout !== undefined ? { timeout: n.timeout } : {}),
-        ...tail,
-      };
-    }
-    case 'turnover':
-      return { ...head, next: n.next, ...tail };
-    case 'interaction':
-      return { ...head, say: n.say, next: n.next, ...tail };
-    case 'log':
-      return { ...head, message: n.message, ...(n.level !== 'info' ? { level: n.level } : {}), next: n.next, ...tail };
-    case 'computation':
-      return {
-        ...head,
-        steps: n.steps.map((s) => {
-          switch (s.op) {
-            case 'set':
-              return { set: s.variable, value: s.value };
-            case 'increment':
-              return { increment: s.variable, ...(s.by !== '1' ? { by: s.by } : {}) };
-            case 'find':
-              return { find: s.variable, concepts: [...s.concepts], ...(Object.keys(s.where).length ? { where: { ...s.where } } : {}), ...(s.nearestTo ? { nearest_to: s.nearestTo } : {}) };
-            case 'write':
-              return { write: s.property, of: s.instance, value: s.value };
-          }
-        }),
-        next: n.next,
-        ...(n.notFound ? { not_found: n.notFound } : {}),
-        ...tail,
-      };
-    case 'if':
-      return { ...head, condition: n.condition, then: n.then, else: n.else, ...tail };
-    case 'selector':
-    case 'parallel':
-      return { ...head, branches: [...n.branches], next: n.next, ...tail };
-    case 'call':
-      return { ...head, task: n.task, ...(Object.keys(n.args).length ? { args: { ...n.args } } : {}), next: n.next, ...(n.onError ? { on_error: n.onError } : {}), ...tail };
-  }
+  return { ...head, ...kindOf(n).toFile(n), ...tail } as TaskFileNode;
 }
