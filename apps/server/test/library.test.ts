@@ -350,16 +350,18 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
 
   it('serves the skill catalogue and the scenario texts the browser loads the same library from', async () => {
     const catalogue = (await (await fetch(`${server.url}/api/catalogue`)).json()) as {
-      skills: { skill: string; inputs: { name: string; type: string; required: boolean }[]; outcomes: string[]; objectConcept: string | null; offeredBy: { robot: string }[] }[];
-      kinds: { type: string; schema: unknown }[];
+      skills: { skill: string; label: unknown; inputs: { name: string; type: string; required: boolean }[]; outcomes: { id: string }[]; objectConcept: string | null; offeredBy: { robot: string }[] }[];
+      kinds: { type: string; schema: unknown; palette: unknown; fields: unknown[] }[];
       schemas: Record<string, unknown>;
     };
     const paint = catalogue.skills.find((s) => s.skill === 'paint')!;
+    expect(paint.label).toEqual({ en: expect.any(String), de: expect.any(String) });
     expect(paint.objectConcept).toBe('PaintableEntity');
     expect(paint.inputs).toEqual(expect.arrayContaining([expect.objectContaining({ name: 'object', type: 'object', required: true })]));
-    expect(catalogue.skills.find((s) => s.skill === 'move')!.outcomes).toEqual(['success', 'navigation_error', 'error']);
+    expect(catalogue.skills.find((s) => s.skill === 'move')!.outcomes.map((o) => o.id)).toEqual(['success', 'navigation_error', 'error']);
     expect(catalogue.skills.find((s) => s.skill === 'inspect')!.offeredBy.map((r) => r.robot)).toContain('Kuka');
     expect(catalogue.kinds.map((k) => k.type)).toContain('robot');
+    expect(catalogue.kinds.find((k) => k.type === 'if')).toMatchObject({ palette: { label: { en: expect.any(String), de: expect.any(String) } }, fields: expect.arrayContaining([expect.objectContaining({ type: 'expression', filePath: ['condition'] })]) });
     expect(catalogue.kinds.every((k) => k.schema !== null)).toBe(true);
     expect(Object.keys(catalogue.schemas).sort()).toEqual(['concepts', 'instances', 'locations', 'planner', 'robots', 'task']);
 

@@ -1,57 +1,56 @@
-import { CAPABILITIES, MODEL_FILE_SCHEMAS, modelJsonSchema, NODE_TYPES, robotActionSpec, type KnowledgeBase } from '@skillflow/core';
+import { createNode, MODEL_FILE_SCHEMAS, modelJsonSchema, NODE_KIND_LIST, skillCatalogue, type FieldDescriptor, type KnowledgeBase, type NodePalette, type SkillInfo } from '@skillflow/core';
 
-/** One skill as the editor's forms need it: its inputs, its outcomes and what an object must be. */
-export interface SkillEntry {
-  readonly skill: string;
-  readonly description: string;
-  /** The concept a robot inherits to have the skill. */
-  readonly skillConcept: string;
-  /** The capability concept an object needs for the skill to apply to it; null when it acts on the robot itself. */
-  readonly objectConcept: string | null;
-  /** Inputs besides `location` (which every robot node has). */
-  readonly inputs: readonly { readonly name: string; readonly type: string; readonly required: boolean; readonly description: string }[];
-  /** Outcomes of the action; the first is success, the others are transitions under `on:`. */
-  readonly outcomes: readonly string[];
-  /** Robots of the scenario that offer it, and where. */
+/** One skill as the editor's forms need it (core's `SkillInfo`), and who in the fleet offers it where. */
+export interface SkillEntry extends SkillInfo {
   readonly offeredBy: readonly { readonly robot: string; readonly locations: readonly string[] }[];
+}
+
+/** A node kind as the palette and the inspector need it. */
+export interface KindEntry {
+  readonly type: string;
+  readonly palette: NodePalette;
+  /** The inspector fields of a new node of the kind (a robot node's inputs follow its skill: see `skills`). */
+  readonly fields: readonly FieldDescriptor[];
+  /** Its part of the task file schema. */
+  readonly schema: unknown;
 }
 
 /** Everything the editor builds its palette and forms from. */
 export interface Catalogue {
   readonly skills: readonly SkillEntry[];
-  readonly kinds: readonly { readonly type: string; readonly schema: unknown }[];
+  readonly kinds: readonly KindEntry[];
   /** JSON Schema of every model file, by kind (`task`, `concepts`, …). */
   readonly schemas: Readonly<Record<string, unknown>>;
 }
 
 export function buildCatalogue(kb: KnowledgeBase): Catalogue {
-  const skills = CAPABILITIES.map((c): SkillEntry => {
-    const spec = robotActionSpec(c.capability);
-    return {
-      skill: c.capability,
-      description: c.description,
-      skillConcept: c.skillConcept,
-      objectConcept: c.entityConcept,
-      inputs: Object.entries(spec?.inputs ?? {}).map(([name, i]) => ({ name, type: i.type, required: i.required, description: i.description })),
-      outcomes: spec?.outcomes ?? ['success', 'error'],
+  const skills = skillCatalogue().map(
+    (s): SkillEntry => ({
+      ...s,
       offeredBy: [...kb.getRobots()].flatMap((r) => {
-        const s = [...r.skillset.values()].find((x) => x.capability === c.capability);
-        return s ? [{ robot: r.id as string, locations: [...s.locations].map(String) }] : [];
+        const offered = [...r.skillset.values()].find((x) => x.capability === s.skill);
+        return offered ? [{ robot: r.id as string, locations: [...offered.locations].map(String) }] : [];
       }),
-    };
-  });
+    }),
+  );
   return { skills, ...staticParts() };
 }
 
 let cached: Pick<Catalogue, 'kinds' | 'schemas'> | undefined;
 
-/** The schemas do not change while the server runs; the fleet (who offers which skill) does. */
+/** The kinds and schemas do not change while the server runs; the fleet (who offers which skill) does. */
 function staticParts(): Pick<Catalogue, 'kinds' | 'schemas'> {
   if (cached) return cached;
   const schemas = Object.fromEntries(Object.keys(MODEL_FILE_SCHEMAS).map((k) => [k, modelJsonSchema(k as keyof typeof MODEL_FILE_SCHEMAS)]));
-  // Until the node-kind registry describes each kind, its part of the task file schema does.
   const nodeSchemas = (schemas['task'] as { properties?: { nodes?: { additionalProperties?: { oneOf?: { properties?: { type?: { const?: string } } }[] } } } }).properties?.nodes?.additionalProperties?.oneOf ?? [];
-  const kinds = NODE_TYPES.map((type) => ({ type: type as string, schema: nodeSchemas.find((s) => s.properties?.type?.const === type) ?? null }));
+  const kinds = NODE_KIND_LIST.map(
+    (k): KindEntry => ({
+      type: k.type,
+      palette: k.palette,
+      fields: k.fields(createNode(k.type, 'node')),
+      schema: nodeSchemas.find((s) => s.properties?.type?.const === k.type) ?? null,
+    }),
+  );
   cached = { kinds, schemas };
   return cached;
 }

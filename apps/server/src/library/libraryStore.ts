@@ -2,11 +2,17 @@ import { createHash } from 'node:crypto';
 import { mkdir, readdir, readFile } from 'node:fs/promises';
 import { extname, join } from 'node:path';
 import {
+  calledTasks,
+  connectHandle,
+  createNode,
+  kindOf,
   loadTaskFile,
   parseYaml,
+  readNodeField,
   saveTaskFile,
   taskFileSchema,
   TaskLibrary,
+  taskToFileData,
   updateYamlDocument,
   updateYamlText,
   validateLibrary,
@@ -15,6 +21,7 @@ import {
   type LoadedTask,
   type SourceFile,
   type TaskDefinition,
+  type TaskIssue,
 } from '@skillflow/core';
 import { HttpError } from '../http/errors.ts';
 import { removeFileDurably, writeFileAtomic } from './atomicWrite.ts';
@@ -29,6 +36,8 @@ export interface LibraryIssue {
   /** Task the problem is in (a caller's problem can come from the task being saved). */
   readonly task?: string;
   readonly node?: string;
+  /** The transition: the node it leaves and its handle. */
+  readonly edge?: { readonly source: string; readonly handle: string };
   readonly path?: readonly (string | number)[];
   readonly line?: number;
   readonly file?: string;
@@ -212,7 +221,7 @@ export class LibraryStore {
       const renamed = { path, file, text: updateYamlText(entry.text, { ...rawData(entry.text), id: to }) };
       const updated = callers.map((c) => {
         const e = this.#entries.get(c)!;
-        return { entry: e, text: updateYamlText(e.text, retargetCalls(rawData(e.text), id, to)) };
+        return { entry: e, text: updateYamlText(e.text, retargetCalls(rawData(e.text), this.#options.library.get(c)!, id, to)) };
       });
       const loadedRenamed = loadTaskFile({ path: file, text: renamed.text });
       const loadedCallers = updated.map((u) => loadTaskFile({ path: u.entry.file, text: u.text }));
@@ -393,18 +402,19 @@ export class LibraryStore {
    * Issues as the API sends them. The live library has no errors (nothing with errors gets in), so
    * every error is caused by the change; warnings of tasks the change did not touch are left out.
    */
-  #wire(issues: readonly CoreIssue[], touched: readonly string[], library?: TaskLibrary): LibraryIssue[] {
+  #wire(issues: readonly (CoreIssue | TaskIssue)[], touched: readonly string[], library?: TaskLibrary): LibraryIssue[] {
     const taskOfFile = new Map((library?.ids() ?? []).map((id) => [library!.getLoaded(id)!.file, id as string]));
     return issues
-      .map((i): LibraryIssue => {
+      .map((i: TaskIssue): LibraryIssue => {
         const task = i.file ? taskOfFile.get(i.file) : undefined;
-        const node = i.path?.[0] === 'nodes' && typeof i.path[1] === 'string' ? i.path[1] : undefined;
+        const node = i.node ?? (i.path?.[0] === 'nodes' && typeof i.path[1] === 'string' ? i.path[1] : undefined);
         return {
           code: i.code,
           message: i.message,
           severity: i.severity ?? 'error',
           ...(task !== undefined ? { task } : touched.length === 1 ? { task: touched[0]! } : {}),
           ...(node !== undefined ? { node } : {}),
+          ...(i.edge !== undefined ? { edge: i.edge } : {}),
           ...(i.path && i.path.length ? { path: i.path } : {}),
           ...(i.line !== undefined ? { line: i.line } : {}),
           ...(i.file !== undefined ? { file: i.file } : {}),
@@ -413,11 +423,11 @@ export class LibraryStore {
       .filter((i) => i.severity === 'error' || i.task === undefined || touched.includes(i.task));
   }
 
-  /** Tasks other than `id` with a call node of `id`. */
+  /** Tasks other than `id` that call `id`. */
   #callersOf(id: string): string[] {
     return this.#options.library
       .tasks()
-      .filter((t) => t.id !== id && t.nodes.some((n) => n.type === 'call' && n.task === id))
+      .filter((t) => t.id !== id && calledTasks(t).some((c) => c === id))
       .map((t) => t.id as string)
       .sort();
   }
@@ -457,9 +467,7 @@ async function listTaskFiles(dir: string): Promise<string[]> {
 
 /** The task in the file's data shape, canonical (what `saveTaskFile` writes, as data). */
 function fileData(task: TaskDefinition): TaskData {
-  const r = parseYaml({ path: `${task.id}.yaml`, text: saveTaskFile(task) });
-  if (!r.ok) throw new Error(`canonical text of '${task.id}' does not parse: ${r.issue.message}`);
-  return r.parsed.data as TaskData;
+  return taskToFileData(task) as unknown as TaskData;
 }
 
 /** The data of a file as written (not canonical), for edits that must touch nothing else. */
@@ -474,20 +482,26 @@ function saveTaskFileOf(data: unknown): string {
   return updateYamlText('', data);
 }
 
+/** A new task: an entry connected to an end, one below the other; not callable. */
 function blankTask(id: string): TaskDefinition {
-  const r = loadTaskFile({
-    path: `${id}.yaml`,
-    text: updateYamlText('', { id, nodes: { start: { type: 'entry', next: 'end', position: { x: 0, y: 0 } }, end: { type: 'end', position: { x: 0, y: 160 } } } }),
-  });
-  if (!r.ok) throw new Error(`blank task does not load: ${r.issues.map((i) => i.message).join('; ')}`);
-  return r.value.task;
+  const end = createNode('end', 'end', { position: { x: 0, y: 160 } });
+  const start = connectHandle(createNode('entry', 'start', { position: { x: 0, y: 0 } }), 'next', end.id)!;
+  return { id: id as TaskDefinition['id'], nodes: [start, end] };
 }
 
-/** Points every call node of `from` at `to`; the file data otherwise unchanged. */
-function retargetCalls(data: TaskData, from: string, to: string): TaskData {
-  const nodes = isObject(data['nodes']) ? data['nodes'] : {};
-  return {
-    ...data,
-    nodes: Object.fromEntries(Object.entries(nodes).map(([k, n]) => [k, isObject(n) && n['type'] === 'call' && n['task'] === from ? { ...n, task: to } : n])),
-  };
+/**
+ * The file data with every reference to task `from` (the fields the node kinds declare as task
+ * references, e.g. a call node's `task:`) pointing at `to`; nothing else changed.
+ */
+function retargetCalls(data: TaskData, task: TaskDefinition, from: string, to: string): TaskData {
+  const out = structuredClone(data);
+  for (const node of task.nodes) {
+    for (const field of kindOf(node).fields(node)) {
+      if (field.type !== 'task-ref' || readNodeField(node, field.path) !== from) continue;
+      let at: unknown = (out['nodes'] as Record<string, unknown>)[node.id];
+      for (const key of field.filePath.slice(0, -1)) at = (at as Record<string | number, unknown>)[key];
+      (at as Record<string | number, unknown>)[field.filePath.at(-1)!] = to;
+    }
+  }
+  return out;
 }
