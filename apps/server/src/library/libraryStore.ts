@@ -11,6 +11,7 @@ import {
   readNodeField,
   saveTaskFile,
   taskFileSchema,
+  taskFromFileData,
   TaskLibrary,
   taskToFileData,
   updateYamlDocument,
@@ -381,9 +382,13 @@ export class LibraryStore {
       const r = updateYamlDocument(base, d);
       return r.preserved || base === entry.text ? r.text : updateYamlText(entry.text, d);
     };
-    const asGiven = loadTaskFile({ path: entry.file, text: apply(data) ?? saveTaskFileOf(data) });
-    if (!asGiven.ok) return { ok: false, issues: this.#wire(asGiven.issues, [entry.id]) };
-    const text = apply(fileData(asGiven.value.task)) ?? saveTaskFile(asGiven.value.task);
+    const task = taskFromFileData(data);
+    if (!task.ok) {
+      // Located in the text the save would have written, so the lines mean something.
+      const located = loadTaskFile({ path: entry.file, text: apply(data) ?? updateYamlText('', data) });
+      return { ok: false, issues: this.#wire(located.ok ? task.issues : located.issues, [entry.id]) };
+    }
+    const text = apply(fileData(task.value)) ?? saveTaskFile(task.value);
     const loaded = loadTaskFile({ path: entry.file, text });
     if (!loaded.ok) return { ok: false, issues: this.#wire(loaded.issues, [entry.id]) };
     return { ok: true, text, loaded: loaded.value };
@@ -475,11 +480,6 @@ function rawData(text: string): TaskData {
   const r = parseYaml({ path: 'task.yaml', text });
   if (!r.ok || !isObject(r.parsed.data)) throw new Error('a task file of the live library does not parse');
   return r.parsed.data;
-}
-
-/** Canonical text for data that has no file yet (its shape is checked by loading it). */
-function saveTaskFileOf(data: unknown): string {
-  return updateYamlText('', data);
 }
 
 /** A new task: an entry connected to an end, one below the other; not callable. */

@@ -109,9 +109,23 @@ function isScalarValue(v: Json): v is null | boolean | number | string {
 class TextEditor {
   constructor(readonly doc: Document) {}
 
+  readonly #values = new WeakMap<object, unknown>();
+
+  /** The JS value of a node, each node converted once (the diff asks for every subtree). */
   valueOf(node: unknown): unknown {
     if (node === null || node === undefined) return null;
-    return (node as YamlNode).toJS(this.doc) ?? null;
+    const known = this.#values.get(node as object);
+    if (known !== undefined || this.#values.has(node as object)) return known;
+    let value: unknown;
+    if (isScalar(node)) value = node.toJS(this.doc) ?? null;
+    else if (isMap(node) && (node.items as Pair[]).every((p) => isScalar(p.key))) {
+      const out: Record<string, unknown> = {};
+      for (const p of node.items as Pair[]) out[String((p.key as Scalar).value)] = this.valueOf(p.value);
+      value = out;
+    } else if (isSeq(node)) value = (node.items as unknown[]).map((i) => this.valueOf(i));
+    else value = (node as YamlNode).toJS(this.doc) ?? null;
+    this.#values.set(node as object, value);
+    return value;
   }
 
   /** Makes `node` read as `value` in place; false when only replacing the whole value can do it. */
