@@ -224,6 +224,25 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     for (const [id, text] of Object.entries(before)) expect(readFileSync(fileOf(id), 'utf8')).toBe(text);
   });
 
+  it('renaming a recursive task points its own calls at the new id', async () => {
+    expect((await create('countdown')).status).toBe(201);
+    const data = {
+      id: 'countdown',
+      nodes: {
+        start: { type: 'entry', parameters: { n: { type: 'number' } }, next: 'check' },
+        check: { type: 'if', condition: 'n > 0', then: 'again', else: 'end' },
+        again: { type: 'call', task: 'countdown', args: { n: 'n - 1' }, next: 'end' },
+        end: { type: 'end' },
+      },
+    };
+    const saved = await save('countdown', (await open('countdown')).version, data);
+    expect(saved.status).toBe(200);
+    const before = readFileSync(fileOf('countdown'), 'utf8');
+    const res = await json('POST', '/api/library/countdown/rename', { to: 'count_down' }, { 'if-match': `"${((await saved.json()) as { version: string }).version}"` });
+    expect(res.status).toBe(200);
+    expect(lineDiff(before, readFileSync(fileOf('count_down'), 'utf8'))).toEqual({ removed: ['id: countdown', '    task: countdown'], added: ['id: count_down', '    task: count_down'] });
+  });
+
   it('a file edited on disk (written in place or replaced by rename) reaches the event stream and the API', async () => {
     const opened = await open('ship_object');
     const text = readFileSync(fileOf('ship_object'), 'utf8');

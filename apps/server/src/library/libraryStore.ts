@@ -142,7 +142,8 @@ export class LibraryStore {
       if (!draft.ok) throw invalid(id, draft.issues);
       const issues = this.#check([draft.loaded], []);
       if (issues.some(isError)) throw invalid(id, issues);
-      if (draft.text !== entry.text) {
+      // A file the server refused on disk is replaced even by an unchanged graph: that is the fix.
+      if (draft.text !== entry.text || entry.refused) {
         await writeFileAtomic(entry.path, draft.text);
         this.#commit(entry, draft.text, draft.loaded);
         this.#options.onEvent({ type: 'library_changed', task: id, version: entry.version, by: 'editor' });
@@ -214,12 +215,13 @@ export class LibraryStore {
       if (this.#options.library.getLoaded(to) || (await listTaskFiles(this.#options.tasksDir)).some((n) => idOfFile(n) === to)) {
         throw new HttpError(409, 'task_exists', `a task '${to}' exists already`);
       }
+      for (const c of this.#callersOf(id)) await this.#takeInDisk(c);
       const callers = this.#callersOf(id);
-      for (const c of callers) await this.#takeInDisk(c);
       const path = join(this.#options.tasksDir, `${to}${extname(entry.path)}`);
       const file = this.#options.displayPath(path);
-      // Only the id line and the `task:` lines of the calls change; everything else stays as written.
-      const renamed = { path, file, text: updateYamlText(entry.text, { ...rawData(entry.text), id: to }) };
+      // Only the id line and the `task:` lines of the calls change (a recursive task's own calls
+      // too); everything else stays as written.
+      const renamed = { path, file, text: updateYamlText(entry.text, retargetCalls({ ...rawData(entry.text), id: to }, this.#options.library.get(id)!, id, to)) };
       const updated = callers.map((c) => {
         const e = this.#entries.get(c)!;
         return { entry: e, text: updateYamlText(e.text, retargetCalls(rawData(e.text), this.#options.library.get(c)!, id, to)) };
