@@ -123,6 +123,19 @@ export { readNodeField, writeNodeField } from './task/kinds/fields.ts';
 export { UNCONNECTED } from './task/kinds/shared.ts';
 export type { SkillInput, SkillOutcome, SkillInfo } from './task/skillCatalogue.ts';
 export { skillCatalogue, skillInfo, outcomeLabel } from './task/skillCatalogue.ts';
+export type {
+  NodePosition,
+  NodeAddChange,
+  NodeRemoveChange,
+  NodeUpdateChange,
+  NodeMoveChange,
+  NodeRenameChange,
+  TransitionSetChange,
+  TaskProperties,
+  TaskUpdateChange,
+  TaskChange,
+} from './task/changes.ts';
+export { applyTaskChanges, invertTaskChanges, addNodeChanges, removeNodesChanges, connectChanges, updateNodeFieldChanges, pasteNodesChanges } from './task/changes.ts';
 export type { ActionInputType, ActionInputSpec, ActionContext, EffectResult, RobotActionSpec } from './task/robotActions.ts';
 export { robotActionSpec, ROBOT_ACTION_SPECS, whereIs } from './task/robotActions.ts';
 export { taskFileSchema, taskNodeSchema } from './task/schema.ts';

@@ -75,7 +75,9 @@ describe('handles: what the editor draws and connects', () => {
     ]);
     expect(connectHandle(withBoth, 'defect', undefined)).toEqual(withError);
     expect(connectHandle(inspect, 'success', undefined)!.on).toEqual({ success: '' });
-    expect(connectHandle(inspect, 'no_such_outcome', nodeId('x'))).toBeUndefined();
+    // An outcome the skill does not have can be written (validation says so), and goes last.
+    expect(Object.keys(connectHandle(withBoth, 'jammed', nodeId('x'))!.on)).toEqual(['success', 'defect', 'error', 'jammed']);
+    expect(connectHandle(inspect, 'jammed', undefined)).toBeUndefined();
     expect(inspect.on).toEqual({ success: 'done' });
   });
 

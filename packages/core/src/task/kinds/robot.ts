@@ -33,7 +33,8 @@ function outcomeIds(n: RobotNode): string[] {
 function withOutcome(n: RobotNode, outcome: string, target: NodeId): Record<string, NodeId> {
   if (outcome in n.on) return Object.fromEntries(Object.entries(n.on).map(([k, v]) => [k, k === outcome ? target : v]));
   const order = outcomeIds(n);
-  const rank = (k: string) => order.indexOf(k);
+  // An outcome the skill does not declare goes last.
+  const rank = (k: string) => (order.includes(k) ? order.indexOf(k) : order.length);
   const entries = Object.entries(n.on);
   const at = entries.findIndex(([k]) => rank(k) > rank(outcome));
   entries.splice(at < 0 ? entries.length : at, 0, [outcome, target]);
@@ -70,8 +71,9 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
     outcomeIds(n).map((id): NodeHandle => handle(id, outcomeLabel(id), id === 'success' ? 'flow' : 'error', id === 'success' ? ['next'] : ['on', id], n.on[id] || undefined, id === 'success')),
   connect(n, outcome, target) {
     if (outcome === 'success') return { ...n, on: { ...n.on, success: target ?? UNCONNECTED } };
-    if (!outcomeIds(n).includes(outcome)) return undefined;
+    // Any outcome name may get a transition (validation flags those the skill does not have).
     if (target) return { ...n, on: withOutcome(n, outcome, target) };
+    if (!(outcome in n.on)) return outcomeIds(n).includes(outcome) ? n : undefined;
     const { [outcome]: _gone, ...rest } = n.on;
     return { ...n, on: rest as RobotNode['on'] };
   },

@@ -36,7 +36,7 @@ export function nextHandle(target: NodeId, label: LocalizedText = localized('nex
 /** Handles of a branch list (`branch:0` …) plus its "add branch" handle. */
 export function branchHandles(branches: readonly NodeId[]): NodeHandle[] {
   return [
-    ...branches.map((target, i) => handle(`branch:${i}`, localized(`branch ${i + 1}`, `Zweig ${i + 1}`), 'branch', ['branches', i], target, true, `branch ${i + 1}`)),
+    ...branches.map((target, i): NodeHandle => ({ ...handle(`branch:${i}`, localized(`branch ${i + 1}`, `Zweig ${i + 1}`), 'branch', ['branches', i], target, true, `branch ${i + 1}`), slot: true })),
     { id: 'branch:new', name: 'new branch', label: localized('add branch', 'Zweig hinzufügen'), kind: 'branch', path: ['branches', branches.length], required: false, adds: true },
   ];
 }

@@ -64,6 +64,8 @@ export interface NodeHandle {
   readonly required: boolean;
   /** Connecting it adds a new transition (a selector's "add branch"); it never has a target. */
   readonly adds?: boolean;
+  /** A slot of a list (a branch): disconnecting removes the slot, `insert` adds one before it. */
+  readonly slot?: boolean;
 }
 
 /** Options of `NodeKind.connect`. */
@@ -252,7 +254,7 @@ export interface NodeKind<N extends TaskNode = TaskNode, S extends z.ZodObject =
   handles(node: N): readonly NodeHandle[];
   /**
    * The node with `handle` pointing at `target`, or disconnected when `target` is undefined (a
-   * list slot is then removed); undefined when the node has no such handle.
+   * list slot is then removed); undefined when the node cannot have such a handle.
    */
   connect(node: N, handle: string, target: NodeId | undefined, options?: ConnectOptions): N | undefined;
   /** Per-kind checks (shared ones, like reachability, run generically over transitions). */
