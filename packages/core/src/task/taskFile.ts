@@ -2,7 +2,8 @@ import { taskId } from '../ids.ts';
 import type { CoreIssue, Result } from '../issues.ts';
 import { checkShape } from '../model/shape.ts';
 import { dumpYaml, parseYaml, type ParsedYaml, type SourceFile } from '../model/yamlSource.ts';
-import { kindOf, kindOfType } from './kinds/index.ts';
+import { suggest } from '../model/loadKnowledgeBase.ts';
+import { kindOf, kindOfType, NODE_TYPES } from './kinds/index.ts';
 import type { NodeBaseFields } from './kinds/types.ts';
 import { nodeId, type TaskDefinition, type TaskNode } from './model.ts';
 import { taskFileSchema, type TaskFile, type TaskFileNode } from './schema.ts';
@@ -48,7 +49,8 @@ export function taskFromFileData(data: unknown): Result<TaskDefinition, TaskIssu
       ok: false,
       issues: shape.problems.map((p): TaskIssue => {
         const node = p.path[0] === 'nodes' && typeof p.path[1] === 'string' ? p.path[1] : undefined;
-        return { code: 'invalid_shape', message: `${node !== undefined ? `node '${node}': ` : ''}${p.message}`, path: p.path, severity: 'error', ...(node !== undefined ? { node } : {}) };
+        const message = node !== undefined && p.path.length === 3 && p.path[2] === 'type' ? unknownType(data, node) : p.message;
+        return { code: 'invalid_shape', message: `${node !== undefined ? `node '${node}': ` : ''}${message}`, path: p.path, severity: 'error', ...(node !== undefined ? { node } : {}) };
       }),
     };
   }
@@ -61,6 +63,13 @@ export function taskFromFileData(data: unknown): Result<TaskDefinition, TaskIssu
       nodes: Object.entries(file.nodes).map(([id, n]) => nodeFromFile(id, n)),
     },
   };
+}
+
+/** What a planner reads for a node `type` that is no node kind. */
+function unknownType(data: unknown, node: string): string {
+  const type = ((data as { nodes: Record<string, { type?: unknown }> }).nodes[node] ?? {}).type;
+  if (typeof type !== 'string') return `needs a type (one of ${NODE_TYPES.join(', ')})`;
+  return `unknown node type '${type}'${suggest(type, NODE_TYPES)} (one of ${NODE_TYPES.join(', ')})`;
 }
 
 function nodeFromFile(id: string, n: TaskFileNode): TaskNode {
