@@ -29,6 +29,8 @@ export type { SourceFile, ParsedYaml } from './model/yamlSource.ts';
 export { parseYaml, dumpYaml } from './model/yamlSource.ts';
 export type { KnowledgeBaseSources } from './model/loadKnowledgeBase.ts';
 export { loadKnowledgeBase, suggest } from './model/loadKnowledgeBase.ts';
+export type { ScenarioSources, ScenarioLoad } from './model/loadScenario.ts';
+export { loadScenario } from './model/loadScenario.ts';
 export { editDistance } from './editDistance.ts';
 export { MODEL_FILE_SCHEMAS, modelJsonSchema } from './model/schemas.ts';
 
