@@ -5,11 +5,15 @@ import type { FieldDescriptor, FieldPath, HandleKind, NodeHandle } from './types
 
 // Building blocks shared by the kind modules: file-schema atoms, handles, fields.
 
-/** Schema atoms of task files, with the descriptions the published JSON Schema carries. */
+/** Schema atoms of task files, with the descriptions the published JSON Schema carries: a transition target. */
 export const nodeRef = z.string().min(1).describe('Id of the node to go to');
+/** An expression in the safe expression language. */
 export const expression = z.string().min(1).describe('Expression in the safe expression language');
+/** A location id or `$variable`. */
 export const locationTerm = z.string().min(1).describe('A location id, or $variable (an unassigned one stays open for the planner)');
+/** Speech or log text with `{expression}` placeholders. */
 export const template = z.string().describe('Text with {expression} placeholders');
+/** The branch list of selector and parallel nodes. */
 export const branchList = z.array(nodeRef).min(1).describe('First node of each branch');
 /** Fields every node may have. */
 export const common = {
@@ -21,6 +25,7 @@ export const common = {
 /** The target of a required transition that is not connected yet (a node fresh from the palette). */
 export const UNCONNECTED = '' as NodeId;
 
+/** A node id from file text (ids are the names planners write). */
 export const asNodeId = (s: string): NodeId => s as NodeId;
 
 /** A handle of a transition stored in one field. */
