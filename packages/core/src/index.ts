@@ -30,6 +30,8 @@ export { parseYaml, dumpYaml } from './model/yamlSource.ts';
 export { updateYamlText, updateYamlDocument } from './model/yamlDocument.ts';
 export type { KnowledgeBaseSources } from './model/loadKnowledgeBase.ts';
 export { loadKnowledgeBase, suggest } from './model/loadKnowledgeBase.ts';
+export type { ScenarioSources, ScenarioLoad } from './model/loadScenario.ts';
+export { loadScenario } from './model/loadScenario.ts';
 export { editDistance } from './editDistance.ts';
 export { MODEL_FILE_SCHEMAS, modelJsonSchema } from './model/schemas.ts';
 
@@ -124,6 +126,19 @@ export { readNodeField, writeNodeField } from './task/kinds/fields.ts';
 export { UNCONNECTED } from './task/kinds/shared.ts';
 export type { SkillInput, SkillOutcome, SkillInfo } from './task/skillCatalogue.ts';
 export { skillCatalogue, skillInfo, outcomeLabel } from './task/skillCatalogue.ts';
+export type {
+  NodePosition,
+  NodeAddChange,
+  NodeRemoveChange,
+  NodeUpdateChange,
+  NodeMoveChange,
+  NodeRenameChange,
+  TransitionSetChange,
+  TaskProperties,
+  TaskUpdateChange,
+  TaskChange,
+} from './task/changes.ts';
+export { applyTaskChanges, invertTaskChanges, addNodeChanges, removeNodesChanges, connectChanges, updateNodeFieldChanges, pasteNodesChanges } from './task/changes.ts';
 export type { ActionInputType, ActionInputSpec, ActionContext, EffectResult, RobotActionSpec } from './task/robotActions.ts';
 export { robotActionSpec, ROBOT_ACTION_SPECS, whereIs } from './task/robotActions.ts';
 export { taskFileSchema, taskNodeSchema } from './task/schema.ts';
