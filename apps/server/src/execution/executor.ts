@@ -1,7 +1,9 @@
 import { randomUUID } from 'node:crypto';
-import { initializeTask, planTask, robotActionSpec, simulateVariants, type KbChange, type KnowledgeBase, type Plan, type PlannerConfig, type TaskCall, type TaskLibrary } from '@skillflow/core';
+import { initializeTask, modelOracle, planTask, robotActionSpec, simulateVariants, type KbChange, type KnowledgeBase, type Plan, type PlannerConfig, type PlanningContext, type TaskCall, type TaskLibrary } from '@skillflow/core';
 import type { ActionOutcome, FleetGateway } from './fleetGateway.ts';
+import { queuedWork } from './queue.ts';
 import type { ExecutionStore } from './store.ts';
+import { UsageLedger } from './usage.ts';
 
 export type TaskState = 'planning' | 'queued' | 'running' | 'blocked' | 'done' | 'failed' | 'cancelled';
 export type StepStatus = 'waiting' | 'sent' | 'finished' | 'failed' | 'skipped' | 'cancelled';
@@ -19,6 +21,8 @@ export interface StepRecord {
   /** Ids of the VDA 5050 order and action that carry it, kept so a restarted server can ask. */
   orderId?: string;
   actionId?: string;
+  /** When it was sent (ms), so that the work left of it counts as queued for its robot. */
+  sentAt?: number;
 }
 
 /** Every state change, for the WebSocket stream and the log (typed union keyed by `type`). */
@@ -84,9 +88,23 @@ export class Executor {
   readonly #busy = new Set<string>();
   /** The KB as it was when a run was planned: replaying what happened starts from there. */
   readonly #planKbs = new Map<string, KnowledgeBase>();
+  /** Skill usage learned from finished actions (persisted in the store). */
+  readonly usage: UsageLedger;
 
   constructor(options: ExecutorOptions) {
     this.#o = options;
+    this.usage = new UsageLedger(options.store);
+  }
+
+  /**
+   * What a plan rests on, the same for trying (`POST /api/plan`) and running: the live KB, the
+   * planner config with the usage learned so far, the work queued on each robot by the other
+   * runs, and either the robot services online asked over MQTT (`fleet`, what execution uses)
+   * or the robots' models for the whole fleet (`model`).
+   */
+  planContext(oracle: 'fleet' | 'model', except?: string): PlanningContext {
+    const base = { kb: this.#o.kb, library: this.#o.library, config: this.usage.config(this.#o.planner), queued: queuedWork(this.#runs.values(), Date.now(), except) };
+    return oracle === 'fleet' ? { ...base, oracle: this.#o.gateway.oracle(), robots: this.#o.gateway.onlineRobots() } : { ...base, oracle: modelOracle(this.#o.kb) };
   }
 
   get(id: string): TaskRun | undefined {
@@ -172,8 +190,7 @@ export class Executor {
     this.#setState(run, 'planning');
     this.#planKbs.set(run.id, this.#o.kb.fork());
     run.outcomes = {};
-    const robots = this.#o.gateway.onlineRobots();
-    const result = await planTask({ kb: this.#o.kb, library: this.#o.library, config: this.#o.planner, oracle: this.#o.gateway.oracle(), robots }, run.call);
+    const result = await planTask(this.planContext('fleet', run.id), run.call);
     if (cancelled(run)) return false;
     if (!result.ok) {
       this.#speak(run, `I cannot do that: ${result.issue.message}.`);
@@ -370,12 +387,14 @@ export class Executor {
     const sent = this.#o.gateway.dispatch(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}) });
     step.orderId = sent.orderId;
     step.actionId = sent.actionId;
+    step.sentAt = Date.now();
     this.#o.store?.saveRun(run);
     return sent.outcome.then((outcome) => ({ step, outcome }));
   }
 
   /** KB effects apply when the robot reports FINISHED, with the robot that actually did it. */
   #applyEffect(run: TaskRun, step: StepRecord): void {
+    this.usage.record(step.skill);
     const spec = robotActionSpec(step.skill);
     if (!spec) return;
     // The robot did it at the step's location, so that is where it is now (a mobile robot drives

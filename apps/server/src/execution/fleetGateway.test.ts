@@ -68,3 +68,62 @@ describe('planning with feasibility asked over MQTT', () => {
     expect(p.plan.bindings['$location_B']).toBe('YuMiCell');
   });
 });
+
+describe('the robots’ own estimates over MQTT', () => {
+  let broker: EmbeddedBroker;
+  let fleet: Awaited<ReturnType<typeof startSimFleet>>;
+  let gateway: FleetGateway;
+
+  beforeAll(async () => {
+    broker = await startEmbeddedBroker();
+    // The robot services know better than the scenario file: Kuka's inspection takes 100 s, not 25.
+    const robotsOwn = scenario.value.kb.fork();
+    robotsOwn.setProperty('Kuka', 'durations', { inspect: 100 });
+    fleet = await startSimFleet({ kb: robotsOwn, brokerUrl: broker.url, speed: 50 });
+    gateway = await FleetGateway.connect(broker.url);
+    await gateway.waitForRobots([...scenario.value.kb.getRobots()].map((r) => r.id));
+  });
+  afterAll(async () => {
+    await gateway?.close();
+    await fleet?.stop();
+    await broker?.close();
+  });
+
+  it('are the durations of the plan, where the model would say otherwise', async () => {
+    const call = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
+    const asked = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, call);
+    const model = await planTask({ kb, library, config: planner, oracle: modelOracle(kb) }, call);
+    if (!asked.ok || !model.ok) throw new Error('no plan');
+    const duration = (p: typeof asked.plan, robot: string) => p.steps.filter((s) => s.robot === robot && s.skill === 'inspect').map((s) => s.endS - s.startS);
+    // With its real 100 s (+2 s command overhead), Kuka loses the inspection to YuMi (30 s).
+    expect(duration(model.plan, 'Kuka')).toEqual([27]);
+    expect(asked.plan.steps.find((s) => s.skill === 'inspect')!.robot).toBe('YuMi');
+    expect(asked.plan.basis).toMatchObject({ oracle: 'fleet' });
+    expect(model.plan.basis).toMatchObject({ oracle: 'model' });
+  });
+
+  it('asks all of a plan’s questions to a robot in one message', async () => {
+    const watcher = await connectMqtt(broker.url, { clientId: 'watcher' });
+    let messages = 0;
+    let questions = 0;
+    let seen: (n: number) => void = () => {};
+    watcher.on('message', (_t, payload) => {
+      messages++;
+      questions += (JSON.parse(String(payload)) as { actions: unknown[] }).actions.length;
+      seen(questions);
+    });
+    await watcher.subscribeAsync('uagv/v2/+/+/instantActions');
+    const t0 = performance.now();
+    const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, { task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } });
+    console.log('glue over mqtt', performance.now() - t0);
+    if (!p.ok) throw new Error(p.issue.message);
+    // The watcher sees the questions too (it may see them after the answers came back).
+    const asked = p.plan.stats.feasibilityQueries;
+    await new Promise<void>((done) => (questions >= asked ? done() : (seen = (n) => n >= asked && done())));
+    // One round trip per robot: no more messages than robots asked (7), for dozens of questions.
+    expect(questions).toBe(asked);
+    expect(questions).toBeGreaterThan(20);
+    expect(messages).toBeLessThanOrEqual(7);
+    await watcher.endAsync();
+  });
+});

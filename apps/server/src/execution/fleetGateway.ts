@@ -61,7 +61,8 @@ export class FleetGateway {
   readonly #client: MqttClient;
   readonly #robots = new Map<string, RobotPresence>();
   readonly #headers = createHeaderFactory();
-  readonly #waiting = new Map<string, { robot: string; done: (a: ActionAssessment) => void }>();
+  /** Questions waiting for their answer, per robot by actionId (answers come in that robot's state). */
+  readonly #waiting = new Map<string, Map<string, (a: ActionAssessment) => void>>();
   readonly #timeoutMs: number;
   readonly #log: (line: string) => void;
   readonly #actionTimeoutS: number;
@@ -108,9 +109,13 @@ export class FleetGateway {
     }
   }
 
-  /** Feasibility over MQTT: the robot service itself answers; no answer in time counts as "no". */
+  /**
+   * Feasibility over MQTT: the robot service itself answers, with its own estimate of how long the
+   * action takes; no answer in time counts as "no". Many questions go out as one instantActions
+   * message per robot (VDA 5050 carries a list of actions), answered in one state.
+   */
   oracle(): FeasibilityOracle {
-    return { assess: (q) => this.#ask(q) };
+    return { name: 'fleet', assess: async (q) => (await this.#askAll([q]))[0]!, assessAll: (qs) => this.#askAll(qs) };
   }
 
   /**
@@ -271,34 +276,49 @@ export class FleetGateway {
   }
 
   async close(): Promise<void> {
-    for (const w of this.#waiting.values()) w.done({ feasible: false, reason: 'the fleet connection was closed', durationS: 0 });
+    for (const w of this.#waiting.values()) for (const done of w.values()) done({ feasible: false, reason: 'the fleet connection was closed' });
     this.#waiting.clear();
     await this.#client.endAsync();
   }
 
-  #ask(q: ActionQuery): Promise<ActionAssessment> {
-    const presence = this.#robots.get(q.robot);
-    if (!presence?.online) return Promise.resolve({ feasible: false, reason: `${q.robot} is not online`, durationS: 0 });
-    const request =
-      q.skill === 'move'
-        ? { actionType: 'move', actionParameters: [{ key: 'to', value: q.location }, ...(q.from ? [{ key: 'from', value: q.from }] : [])] }
-        : { actionType: q.skill, actionParameters: protocolParameters(q.skill, q.location, q.inputs), nodeId: q.location };
-    const action = queryAction('canPerform', request);
-    return new Promise<ActionAssessment>((resolve) => {
-      const timer = setTimeout(() => {
-        this.#waiting.delete(action.actionId);
-        resolve({ feasible: false, reason: `${q.robot} did not answer within ${this.#timeoutMs} ms`, durationS: 0 });
-      }, this.#timeoutMs);
-      this.#waiting.set(action.actionId, {
-        robot: q.robot,
-        done: (a) => {
-          clearTimeout(timer);
-          resolve(a);
-        },
-      });
-      const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: [action] });
-      this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
+  #askAll(queries: readonly ActionQuery[]): Promise<ActionAssessment[]> {
+    const byRobot = new Map<string, { action: ReturnType<typeof queryAction>; index: number }[]>();
+    const out: Promise<ActionAssessment>[] = [];
+    queries.forEach((q, index) => {
+      const request =
+        q.skill === 'move'
+          ? { actionType: 'move', actionParameters: [{ key: 'to', value: q.location }, ...(q.from ? [{ key: 'from', value: q.from }] : [])] }
+          : { actionType: q.skill, actionParameters: protocolParameters(q.skill, q.location, q.inputs), nodeId: q.location };
+      const action = queryAction('canPerform', request);
+      const list = byRobot.get(q.robot) ?? [];
+      list.push({ action, index });
+      byRobot.set(q.robot, list);
+      out.push(Promise.resolve({ feasible: false, reason: `${q.robot} is not online` }));
     });
+    for (const [robot, list] of byRobot) {
+      const presence = this.#robots.get(robot);
+      if (!presence?.online) continue;
+      const waiting = this.#waiting.get(robot) ?? new Map<string, (a: ActionAssessment) => void>();
+      this.#waiting.set(robot, waiting);
+      for (const { action, index } of list) {
+        out[index] = new Promise<ActionAssessment>((resolve) => {
+          const timer = setTimeout(() => {
+            waiting.delete(action.actionId);
+            resolve({ feasible: false, reason: `${robot} did not answer within ${this.#timeoutMs} ms` });
+          }, this.#timeoutMs);
+          waiting.set(action.actionId, (a) => {
+            clearTimeout(timer);
+            resolve(a);
+          });
+        });
+      }
+      // A robot keeps the last 100 instant-action states: ask at most 50 at once.
+      for (let i = 0; i < list.length; i += 50) {
+        const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: list.slice(i, i + 50).map((x) => x.action) });
+        this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
+      }
+    }
+    return Promise.all(out);
   }
 
   #receive(topic: string, payload: Buffer): void {
@@ -335,14 +355,19 @@ export class FleetGateway {
     }
     {
       presence.state = v.message as State;
-      for (const [actionId, w] of [...this.#waiting]) {
-        if (w.robot !== key) continue;
-        const answer = queryAnswer(presence.state, actionId);
-        if (!answer || answer.status === 'pending') continue;
-        this.#waiting.delete(actionId);
-        if (answer.status === 'failed') w.done({ feasible: false, reason: answer.message, durationS: 0 });
-        else if (answer.result.feasible) w.done({ feasible: true, durationS: answer.result.durationS ?? 0 });
-        else w.done({ feasible: false, reason: answer.result.detail ?? answer.result.reason, durationS: 0 });
+      const waiting = this.#waiting.get(key);
+      if (waiting?.size) {
+        for (const s of presence.state.actionStates) {
+          const done = waiting.get(s.actionId);
+          if (!done) continue;
+          const answer = queryAnswer(presence.state, s.actionId);
+          if (!answer || answer.status === 'pending') continue;
+          waiting.delete(s.actionId);
+          if (answer.status === 'failed') done({ feasible: false, reason: answer.message });
+          // The robot's own estimate, when it gives one, is what the planner counts (thesis §6.3.2).
+          else if (answer.result.feasible) done(answer.result.durationS !== undefined ? { feasible: true, durationS: answer.result.durationS } : { feasible: true });
+          else done({ feasible: false, reason: answer.result.detail ?? answer.result.reason });
+        }
       }
       for (const w of [...this.#watchers]) w(key);
     }

@@ -15,6 +15,7 @@ export class ExecutionStore {
   readonly #putRun: Database.Statement;
   readonly #addEvent: Database.Statement;
   readonly #addChange: Database.Statement;
+  readonly #addUsage: Database.Statement;
 
   constructor(path: string) {
     if (path !== ':memory:') mkdirSync(dirname(path), { recursive: true });
@@ -25,10 +26,21 @@ export class ExecutionStore {
       CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY, json TEXT NOT NULL, updated TEXT NOT NULL);
       CREATE TABLE IF NOT EXISTS events (seq INTEGER PRIMARY KEY AUTOINCREMENT, run TEXT NOT NULL, type TEXT NOT NULL, json TEXT NOT NULL, at TEXT NOT NULL);
       CREATE TABLE IF NOT EXISTS kb_changes (seq INTEGER PRIMARY KEY AUTOINCREMENT, json TEXT NOT NULL);
+      CREATE TABLE IF NOT EXISTS usage (capability TEXT PRIMARY KEY, finished INTEGER NOT NULL);
     `);
     this.#putRun = this.#db.prepare('INSERT INTO runs (id, json, updated) VALUES (?, ?, ?) ON CONFLICT(id) DO UPDATE SET json = excluded.json, updated = excluded.updated');
     this.#addEvent = this.#db.prepare('INSERT INTO events (run, type, json, at) VALUES (?, ?, ?, ?)');
     this.#addChange = this.#db.prepare('INSERT INTO kb_changes (json) VALUES (?)');
+    this.#addUsage = this.#db.prepare('INSERT INTO usage (capability, finished) VALUES (?, 1) ON CONFLICT(capability) DO UPDATE SET finished = finished + 1');
+  }
+
+  /** Finished actions per skill (learned usage, see execution/usage.ts). */
+  loadUsage(): Record<string, number> {
+    return Object.fromEntries((this.#db.prepare('SELECT capability, finished FROM usage').all() as { capability: string; finished: number }[]).map((r) => [r.capability, r.finished]));
+  }
+
+  addUsage(capability: string): void {
+    this.#addUsage.run(capability);
   }
 
   saveRun(run: TaskRun): void {

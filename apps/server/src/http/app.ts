@@ -140,13 +140,19 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     );
   });
 
-  // Plans a task call against the robots' models without running it (what `skillflow plan` does).
+  // Plans a task call without running it (what `skillflow plan` does).
   app.post('/api/plan', async (req, res) => {
     const b = body(req);
     if (typeof b['task'] !== 'string') throw new HttpError(400, 'bad_request', "'task' must be a task id");
     const args = (b['args'] ?? {}) as Record<string, string | number>;
     if (typeof args !== 'object' || Array.isArray(args)) throw new HttpError(400, 'bad_request', "'args' must be an object");
-    const result = await planTask({ kb: ctx.kb, library: ctx.library, oracle: modelOracle(ctx.kb), config: ctx.planner }, { task: b['task'], args });
+    // Which oracle and robots: `model` (default) the robots' models for the whole fleet; `fleet`
+    // the robot services online asked over MQTT, as execution does. The plan says which (basis).
+    const oracle = b['oracle'] ?? 'model';
+    if (oracle !== 'model' && oracle !== 'fleet') throw new HttpError(400, 'bad_request', "'oracle' must be 'model' or 'fleet'");
+    if (oracle === 'fleet' && !ctx.executor) throw new HttpError(503, 'no_fleet', 'planning with the fleet needs the robot services, which this server does not connect to');
+    const planning = ctx.executor?.planContext(oracle) ?? { kb: ctx.kb, library: ctx.library, oracle: modelOracle(ctx.kb), config: ctx.planner };
+    const result = await planTask(planning, { task: b['task'], args });
     if (result.ok) res.json(result.plan);
     else res.status(422).json({ code: result.issue.code, message: result.issue.message, issue: result.issue });
   });
