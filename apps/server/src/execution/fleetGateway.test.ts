@@ -113,9 +113,7 @@ describe('the robots’ own estimates over MQTT', () => {
       seen(questions);
     });
     await watcher.subscribeAsync('uagv/v2/+/+/instantActions');
-    const t0 = performance.now();
     const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, { task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } });
-    console.log('glue over mqtt', performance.now() - t0);
     if (!p.ok) throw new Error(p.issue.message);
     // The watcher sees the questions too (it may see them after the answers came back).
     const asked = p.plan.stats.feasibilityQueries;
