@@ -77,7 +77,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const brokerUrl = broker ? broker.url : 'url' in options.mqtt ? options.mqtt.url : '';
   let gateway: FleetGateway;
   try {
-    gateway = await FleetGateway.connect(brokerUrl, { log: (l) => process.stderr.write(`${l}\n`) });
+    // The server's own gateway talks to the embedded broker through memory, not a socket.
+    gateway = await FleetGateway.connect(brokerUrl, { log: (l) => process.stderr.write(`${l}\n`), ...(broker ? { stream: broker.connectInProcess } : {}) });
   } catch (e) {
     await broker?.close();
     return { ok: false, issues: [{ code: 'broker_unreachable', message: `cannot connect to the MQTT broker ${brokerUrl}: ${(e as Error).message}` }] };

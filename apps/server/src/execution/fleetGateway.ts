@@ -1,4 +1,5 @@
 import { randomUUID } from 'node:crypto';
+import type { Duplex } from 'node:stream';
 import type { ActionAssessment, ActionQuery, FeasibilityOracle, PropertyValue } from '@skillflow/core';
 import { connectMqtt, type MqttClient } from '../mqtt/client.ts';
 import {
@@ -68,6 +69,8 @@ export class FleetGateway {
   readonly #actionTimeoutS: number;
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
+  /** The actions in flight, per robot: a state of one robot concerns only its own. */
+  readonly #tracking = new Map<string, Set<(robot: string) => void>>();
   readonly #factsheetListeners = new Set<(p: RobotPresence) => void>();
   /** Robots we sent cancelOrder to, until they take a new order. */
   readonly #cancelled = new Set<string>();
@@ -81,8 +84,8 @@ export class FleetGateway {
     client.on('message', (topic, payload) => this.#receive(topic, payload));
   }
 
-  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string } = {}): Promise<FleetGateway> {
-    const client = await connectMqtt(url, { clientId: options.clientId ?? `skillflow-master-${randomUUID().slice(0, 8)}` });
+  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string; stream?: () => Duplex } = {}): Promise<FleetGateway> {
+    const client = await connectMqtt(url, { clientId: options.clientId ?? `skillflow-master-${randomUUID().slice(0, 8)}`, ...(options.stream ? { stream: options.stream } : {}) });
     const gateway = new FleetGateway(client, options);
     for (const topic of ['connection', 'factsheet', 'state'] as const) await client.subscribeAsync(topicFilter({ topic }), { qos: 1 });
     return gateway;
@@ -161,12 +164,14 @@ export class FleetGateway {
       this.#client.publish(buildTopic(p.robot, 'order'), JSON.stringify(message), { qos: 0 });
     };
     return new Promise<ActionOutcome>((resolve) => {
+      const tracking = this.#tracking.get(serial) ?? new Set();
+      this.#tracking.set(serial, tracking);
       let accepted = false;
       const waitedSince = Date.now();
       const finish = (o: ActionOutcome) => {
         clearInterval(resend);
         clearTimeout(timer);
-        this.#watchers.delete(watch);
+        tracking.delete(watch);
         resolve(o);
       };
       const resend = setInterval(() => {
@@ -216,7 +221,7 @@ export class FleetGateway {
           finish({ outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type, detail: e?.errorDescription ?? as.resultDescription ?? '' });
         }
       };
-      this.#watchers.add(watch);
+      tracking.add(watch);
       send();
       // Resuming: decide from the state the robot has already reported, if any.
       if (!sendIt) watch(serial);
@@ -321,6 +326,12 @@ export class FleetGateway {
     return Promise.all(out);
   }
 
+  #notify(robot: string): void {
+    const tracking = this.#tracking.get(robot);
+    if (tracking?.size) for (const w of [...tracking]) w(robot);
+    for (const w of [...this.#watchers]) w(robot);
+  }
+
   #receive(topic: string, payload: Buffer): void {
     const v = validateIncoming(topic, payload);
     if (!v.ok) {
@@ -350,7 +361,7 @@ export class FleetGateway {
       for (const l of [...this.#factsheetListeners]) l(presence);
     }
     if (v.topic !== 'state') {
-      for (const w of [...this.#watchers]) w(key);
+      this.#notify(key);
       return;
     }
     {
@@ -369,7 +380,7 @@ export class FleetGateway {
           else done({ feasible: false, reason: answer.result.detail ?? answer.result.reason });
         }
       }
-      for (const w of [...this.#watchers]) w(key);
+      this.#notify(key);
     }
   }
 }

@@ -81,7 +81,7 @@ describe('simulated robot: queries', () => {
 });
 
 describe('simulated robot: orders', () => {
-  it('runs a one-node grab order WAITING → INITIALIZING → RUNNING → FINISHED, one state per change', async () => {
+  it('runs a one-node grab order to FINISHED, one state per event: accepted and RUNNING, then FINISHED', async () => {
     const { probe, robot } = await setup({ robots: ['MobiPick'] });
     const grab = action('grab', { object: 'Precise Clock A3' });
     const order = oneNodeOrder('Storage', [grab]);
@@ -89,7 +89,11 @@ describe('simulated robot: orders', () => {
     await probe.state('MobiPick', finished(grab.actionId));
     const states = probe.states('MobiPick').filter((s) => s.orderId === order.orderId);
     const sequence = states.map((s) => statusOf(s, grab.actionId)).filter((x, i, all) => x !== all[i - 1]);
-    expect(sequence).toEqual(['WAITING', 'INITIALIZING', 'RUNNING', 'FINISHED']);
+    // 2.1 §6.10: a state on every event. The order's arrival is one event (the robot takes it,
+    // is at its node, initializes and starts the grab at once: one state shows all of it, the
+    // action RUNNING); the grab's end is the next.
+    expect(sequence).toEqual(['RUNNING', 'FINISHED']);
+    expect(states.length).toBe(2);
     const ids = states.map((s) => s.headerId);
     expect(ids).toEqual([...ids].sort((a, b) => a - b));
     expect(new Set(ids).size).toBe(ids.length);

@@ -108,6 +108,9 @@ interface Running {
 
 type StateBody = Omit<State, keyof Header>;
 
+const BATTERY = { batteryCharge: 100, charging: false } as const;
+const SAFETY = { eStop: 'NONE', fieldViolation: false } as const;
+
 export class SimulatedRobot {
   readonly id: string;
   readonly vda: RobotId;
@@ -147,6 +150,8 @@ export class SimulatedRobot {
   #closedOrderId: string | undefined;
 
   #heartbeat: Timer | undefined;
+  /** A state is due at the end of the current job (see #publishState). */
+  #statePending = false;
   #reconnectTimer: NodeJS.Timeout | undefined;
   #stopping: Promise<void> | undefined;
 
@@ -221,7 +226,7 @@ export class SimulatedRobot {
 
   /** What the next state message would say (without header). */
   getState(): StateBody {
-    return this.#body();
+    return structuredClone(this.#body());
   }
 
   /** The robot's own belief of where it is (a location id). */
@@ -258,15 +263,33 @@ export class SimulatedRobot {
     client.publish(this.#topic(topic), JSON.stringify(body()), { qos, retain }, () => {});
   }
 
+  /**
+   * A state after every event (2.1 §6.10) — a message handled, a step that ends — with everything
+   * that changed in that event in one message: an order accepted, its node reached and a
+   * zero-length action done are one state. The event's handler publishes it when it is done
+   * (#flushState); anything else that changes the state is published at the end of the current job.
+   */
   #publishState(): void {
-    this.#send('state', () => ({ ...this.#headers.next(this.vda, 'state'), ...this.#body() }));
+    if (this.#statePending) return;
+    this.#statePending = true;
+    queueMicrotask(() => this.#flushState());
+  }
+
+  #flushState(): void {
+    if (!this.#statePending) return;
+    this.#statePending = false;
+    this.#publishStateNow();
+  }
+
+  #publishStateNow(): void {
+    this.#send('state', () => Object.assign(this.#headers.next(this.vda, 'state'), this.#body()));
   }
 
   async #announce(): Promise<void> {
     const client = this.#client;
     if (!client?.connected) return;
     this.#send('factsheet', () => this.#factsheet());
-    this.#publishState();
+    this.#publishStateNow();
     const online = this.#headers.stamp(this.vda, 'connection', { connectionState: 'ONLINE' });
     // QoS 1 and awaited: the broker handles one connection's packets in order, so the PUBACK also
     // proves the retained factsheet before it is stored — a subscriber that sees ONLINE sees both.
@@ -289,6 +312,7 @@ export class SimulatedRobot {
       this.#log(`sim ${this.id}: ignored message on ${topic}: ${v.code}: ${v.message.slice(0, 300)}`);
       this.#errors = this.#errors.filter((e) => e.errorType !== ERROR_TYPES.validation);
       this.#reject(warning(ERROR_TYPES.validation, `${v.code}: ${v.message.slice(0, 300)}`, [ref('topic', topic.slice(0, 200))]));
+      this.#flushState();
       return;
     }
     try {
@@ -298,6 +322,7 @@ export class SimulatedRobot {
       // A bug in the simulator must not take the process (and the whole fleet) down.
       this.#log(`sim ${this.id}: internal error on ${v.topic}: ${(err as Error).stack ?? String(err)}`);
     }
+    this.#flushState();
   }
 
   /** Simulates losing the network: the broker sees the socket close without DISCONNECT and publishes the will. */
@@ -459,21 +484,29 @@ export class SimulatedRobot {
     const event = faultAt <= r.durationMs ? 'fault' : 'end';
     const at = Math.min(faultAt, r.durationMs);
     if (!Number.isFinite(at)) return; // hang: nothing will happen until cancelOrder
-    r.timer = this.#clock.schedule(Math.max(0, at - r.elapsedMs), () => {
-      if (this.#running !== r) return;
-      r.timer = undefined;
-      r.elapsedMs = at;
-      if (event === 'end') return this.#complete(r);
-      r.faultFired = true;
-      const fault = r.fault!;
-      if (fault.kind === 'disconnect') {
-        this.#dropConnection(fault);
-        return this.#arm(); // keep going offline, as a robot that loses the broker does (2.1 §6.14)
-      }
-      const outcome = fault.outcome ?? (r.step.kind === 'travel' ? 'navigation_error' : ERROR_TYPES.actionFailed);
-      if (r.step.kind === 'action' && r.skill === 'inspect' && outcome === 'defect') return this.#complete(r, '{"verdict":"fail"}');
-      this.#fail(r.step, outcome, fault.description ?? `injected fault: ${outcome}`);
+    const wait = at - r.elapsedMs;
+    // Something due now happens now: a timer, even of 0 ms, would wait at least a millisecond.
+    if (wait <= 0) return this.#fire(r, at, event);
+    r.timer = this.#clock.schedule(wait, () => {
+      this.#fire(r, at, event);
+      this.#flushState();
     });
+  }
+
+  #fire(r: Running, at: number, event: 'fault' | 'end'): void {
+    if (this.#running !== r) return;
+    r.timer = undefined;
+    r.elapsedMs = at;
+    if (event === 'end') return this.#complete(r);
+    r.faultFired = true;
+    const fault = r.fault!;
+    if (fault.kind === 'disconnect') {
+      this.#dropConnection(fault);
+      return this.#arm(); // keep going offline, as a robot that loses the broker does (2.1 §6.14)
+    }
+    const outcome = fault.outcome ?? (r.step.kind === 'travel' ? 'navigation_error' : ERROR_TYPES.actionFailed);
+    if (r.step.kind === 'action' && r.skill === 'inspect' && outcome === 'defect') return this.#complete(r, '{"verdict":"fail"}');
+    this.#fail(r.step, outcome, fault.description ?? `injected fault: ${outcome}`);
   }
 
   #progressMs(r: Running): number {
@@ -643,13 +676,17 @@ export class SimulatedRobot {
 
   // ── state ─────────────────────────────────────────────────────────────────────────────────────
 
+  /**
+   * What the next state says (without header). It is serialized at once, so it shares the robot's
+   * own lists instead of copying them; getState() hands out a copy.
+   */
   #body(): StateBody {
     const r = this.#running;
     const travel = r?.step.kind === 'travel' ? (r as Running & { step: Step & { kind: 'travel' } }) : undefined;
     const fraction = travel ? Math.min(1, this.#progressMs(travel) / travel.durationMs) : 0;
     const position = this.#position(travel?.step.nodeId, fraction);
     const distance = travel?.from !== undefined ? this.#kb.distance(travel.from, travel.step.nodeId) * fraction : undefined;
-    return {
+    const body: StateBody = {
       orderId: this.#orderId,
       orderUpdateId: this.#orderUpdateId,
       lastNodeId: this.#lastNodeId,
@@ -657,15 +694,16 @@ export class SimulatedRobot {
       driving: travel !== undefined && !this.#paused,
       paused: this.#paused,
       operatingMode: 'AUTOMATIC',
-      nodeStates: this.#nodeStates.map((n) => ({ ...n })),
-      edgeStates: this.#edgeStates.map((e) => ({ ...e })),
-      ...(position ? { agvPosition: position } : {}),
-      ...(distance !== undefined && Number.isFinite(distance) ? { distanceSinceLastNode: distance } : {}),
-      actionStates: [...this.#actionStates.values()].map((s) => ({ ...s })),
-      batteryState: { batteryCharge: 100, charging: false },
-      errors: this.#errors.map((e) => ({ ...e, ...(e.errorReferences ? { errorReferences: e.errorReferences.map((x) => ({ ...x })) } : {}) })),
-      safetyState: { eStop: 'NONE', fieldViolation: false },
+      nodeStates: this.#nodeStates,
+      edgeStates: this.#edgeStates,
+      actionStates: [...this.#actionStates.values()],
+      batteryState: BATTERY,
+      errors: this.#errors,
+      safetyState: SAFETY,
     };
+    if (position) body.agvPosition = position;
+    if (distance !== undefined && Number.isFinite(distance)) body.distanceSinceLastNode = distance;
+    return body;
   }
 
   /** Position on the scenario map: at lastNodeId, or `fraction` of the way to `towards` while driving. */

@@ -1,6 +1,7 @@
 // Embedded MQTT 3.1.1 broker (Aedes) for dev, tests and single-site deployments.
 // Aedes speaks MQTT 3.1/3.1.1 only; VDA 5050 needs nothing more (PROTOCOL-NOTES §0.2).
 import net from 'node:net';
+import { Duplex } from 'node:stream';
 import { Aedes, type AedesOptions } from 'aedes';
 
 export interface EmbeddedBrokerOptions {
@@ -21,6 +22,12 @@ export interface EmbeddedBroker {
   readonly url: string;
   readonly port: number;
   readonly aedes: Aedes;
+  /**
+   * A connection to this broker through memory, for a client in the same process (the server's
+   * own fleet gateway): the same MQTT, the same authentication and authorization hooks, without
+   * a socket — two system calls less per message each way.
+   */
+  connectInProcess(): Duplex;
   /** Ends every client, frees the port. Idempotent. */
   close(): Promise<void>;
 }
@@ -60,7 +67,53 @@ export async function startEmbeddedBroker(options: EmbeddedBrokerOptions = {}): 
       await serverClosed;
     })());
 
-  return { url: `mqtt://${formatHost(host)}:${bound}`, port: bound, aedes, close };
+  const streams = new Set<Duplex>();
+  const connectInProcess = (): Duplex => {
+    const [client, server] = duplexPair();
+    streams.add(server);
+    server.once('close', () => streams.delete(server));
+    aedes.handle(server as unknown as net.Socket);
+    return client;
+  };
+  const closeAll = close;
+  return {
+    url: `mqtt://${formatHost(host)}:${bound}`,
+    port: bound,
+    aedes,
+    connectInProcess,
+    close: async () => {
+      await closeAll();
+      for (const s of streams) s.destroy();
+    },
+  };
+}
+
+/** Two duplex streams wired to each other: what one writes, the other reads. */
+function duplexPair(): [Duplex, Duplex] {
+  const sides: Duplex[] = [];
+  const make = (other: () => Duplex) =>
+    new Duplex({
+      read() {},
+      write(chunk: Buffer, _encoding, done) {
+        other().push(chunk);
+        done();
+      },
+      writev(chunks, done) {
+        other().push(chunks.length === 1 ? chunks[0]!.chunk : Buffer.concat(chunks.map((c) => c.chunk as Buffer)));
+        done();
+      },
+      final(done) {
+        other().push(null);
+        done();
+      },
+      destroy(err, done) {
+        const o = other();
+        if (!o.destroyed) o.destroy();
+        done(err);
+      },
+    });
+  sides.push(make(() => sides[1]!), make(() => sides[0]!));
+  return [sides[0]!, sides[1]!];
 }
 
 /** IPv6 literals need brackets in URLs. */

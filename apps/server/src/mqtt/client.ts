@@ -43,6 +43,11 @@ export interface ConnectMqttOptions {
   readonly connectTimeout?: number;
   /** TCP_NODELAY; default true. false only for the Nagle comparison in the bench. */
   readonly noDelay?: boolean;
+  /**
+   * Instead of a TCP (or TLS) connection to the URL, a stream to the broker made by this function
+   * for each (re)connect — the embedded broker's in-process connection.
+   */
+  readonly stream?: () => import('node:stream').Duplex;
 }
 
 export type MqttConnectErrorCode =
@@ -109,6 +114,7 @@ export async function connectMqtt(url: string, options: ConnectMqttOptions = {})
   const password = options.password ?? target.password;
 
   const streamBuilder = () => {
+    if (options.stream) return options.stream();
     // noDelay in the constructor options is applied as soon as the socket connects, i.e. before
     // the CONNECT packet goes out.
     const socket = net.connect({ host: target.host, port: target.port, noDelay });
