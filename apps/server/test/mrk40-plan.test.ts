@@ -3,7 +3,7 @@ import { join } from 'node:path';
 import { writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { describe, expect, it } from 'vitest';
-import { collectionMatches, initializeTask, modelOracle, planTask, simulateAll, type Plan } from '@skillflow/core';
+import { collectionMatches, initializeTask, modelOracle, planTask, SearchMemo, SimulationCache, simulateAll, type Plan } from '@skillflow/core';
 import { loadScenarioDir } from '../src/scenario.ts';
 import { REPO, runCli } from './helpers.ts';
 
@@ -132,5 +132,37 @@ describe('skillflow plan', () => {
     const refused = await runCli(['plan', '--task', 'bring_object', '--arg', 'object=Precise Clock A3', '--planner-cmd', `node ${bad}`]);
     expect(refused.code).toBe(1);
     expect(refused.stderr).toMatch(/segment 0: Kuka does not satisfy .* \[invalid_planner_answer\]/);
+  });
+});
+
+describe('the simulation cache on the MRK4.0 tasks', () => {
+  it('keeps inspect_object’s simulation while robots drive around and the housing comes back; re-simulates when it stays away', async () => {
+    const live = kb.fork();
+    live.setProperty('EdelGold B-', 'location', 'Workplace');
+    const cache = new SimulationCache();
+    const call = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
+    const ctx = () => ({ kb: live, library, oracle: modelOracle(live), config: planner, cache, memo: new SearchMemo() });
+    const first = await planTask(ctx(), call);
+    // Robots move (what every executed task does): the simulation did not depend on where they are.
+    live.setProperty('MobiPick', 'location', 'Shipping');
+    live.setProperty('Mavic2', 'location', 'KukaCell');
+    const moved = await planTask(ctx(), call);
+    expect(cache.misses).toBe(1);
+    expect(cache.hits).toBe(1);
+    // …but the plan did: MobiPick now drives from Shipping, as a fresh plan says.
+    const fresh = await planTask({ ...ctx(), cache: new SimulationCache() }, call);
+    expect(moved).toEqual(fresh);
+    expect(moved).not.toEqual(first);
+    // The housing is inspected and brought back: a new object with the same content.
+    live.setProperty('EdelGold B-', 'location', 'KukaCell');
+    live.setProperty('EdelGold B-', 'location', 'Workplace');
+    await planTask(ctx(), call);
+    expect(cache.misses).toBe(1);
+    // It stays at Storage: the simulation must run again, and its plan starts there.
+    live.setProperty('EdelGold B-', 'location', 'Storage');
+    const elsewhere = await planTask(ctx(), call);
+    expect(cache.misses).toBe(2);
+    if (!elsewhere.ok) throw new Error(elsewhere.issue.message);
+    expect(elsewhere.plan.steps.find((s) => s.skill === 'grab')!.location).toBe('Storage');
   });
 });

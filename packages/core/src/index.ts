@@ -180,6 +180,8 @@ export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchM
 export { searchAssignments, compare as compareCandidates } from './plan/search.ts';
 export type { PlanStep, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
 export { planTask, planningProblem, planWithExternal, fleetOf } from './plan/plan.ts';
+export { SimulationCache, type SimulatedCall } from './plan/cache.ts';
+export { SearchMemo } from './plan/searchMemo.ts';
 
 // Dialogue manager (§5.2): a pure state machine from NLU results to task starts and speech.
 export type {

@@ -384,11 +384,14 @@ export class Executor {
     if (step.skill === 'move' && step.location === this.#o.workerLocation) this.#speak(run, `${step.robot} is coming to your workplace.`);
     this.#emit(run, { type: 'action_sent', task: run.id, step: step.key, robot: step.robot, skill: step.skill, location: step.location });
     const timeout = run.plan?.steps.find((s) => s.key === step.key)?.timeout;
-    const sent = this.#o.gateway.dispatch(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}) });
-    step.orderId = sent.orderId;
-    step.actionId = sent.actionId;
+    // The order's ids are on disk before the order is on the wire: a restarted server asks the
+    // robot about exactly this order.
+    step.orderId = randomUUID();
+    step.actionId = randomUUID();
     step.sentAt = Date.now();
     this.#o.store?.saveRun(run);
+    this.#o.store?.commit();
+    const sent = this.#o.gateway.dispatch(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}) }, { orderId: step.orderId, actionId: step.actionId });
     return sent.outcome.then((outcome) => ({ step, outcome }));
   }
 
@@ -438,9 +441,12 @@ export class Executor {
   #emit(run: TaskRun, event: ExecutionEvent): void {
     run.events.push(event);
     // The run as it now stands and the event are written before anyone hears of it.
-    this.#o.store?.appendEvent(event);
-    this.#o.store?.saveRun(run);
-    this.#o.emit?.(event);
+    const store = this.#o.store;
+    if (!store) return this.#o.emit?.(event);
+    store.appendEvent(event);
+    store.saveRun(run);
+    const emit = this.#o.emit;
+    if (emit) store.afterCommit(() => emit(event));
   }
 }
 

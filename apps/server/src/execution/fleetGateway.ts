@@ -132,11 +132,9 @@ export class FleetGateway {
     return this.dispatch(serial, request).outcome;
   }
 
-  /** Like `perform`, and says which order and action ids it used (persisted by the executor). */
-  dispatch(serial: string, request: ActionRequest): { orderId: string; actionId: string; outcome: Promise<ActionOutcome> } {
-    const orderId = randomUUID();
-    const actionId = randomUUID();
-    return { orderId, actionId, outcome: this.#track(serial, request, orderId, actionId, true) };
+  /** Like `perform`, with the order and action ids given (persisted by the executor before), or new ones. */
+  dispatch(serial: string, request: ActionRequest, ids: { orderId: string; actionId: string } = { orderId: randomUUID(), actionId: randomUUID() }): { orderId: string; actionId: string; outcome: Promise<ActionOutcome> } {
+    return { ...ids, outcome: this.#track(serial, request, ids.orderId, ids.actionId, true) };
   }
 
   /**

@@ -151,6 +151,29 @@ export class KnowledgeBase {
     return this.#instances.size;
   }
 
+  /**
+   * Instances whose own value of `property` is `value` (a string), in model order. What it reads
+   * is its answer: a recording fork logs which instances of the original answered, not every
+   * instance looked at (binding an open location asks "who lies at `$location_B`?", which no
+   * instance of the live KB ever does).
+   */
+  instancesWhere(property: string, value: string): Instance[] {
+    const r = this.#reads;
+    if (r) {
+      const key = `${property}\u0000${value}`;
+      if (!r.log.queries.has(key)) r.log.queries.set(key, { property, value, ids: r.original.#idsWhere(property, value) });
+    }
+    const out: Instance[] = [];
+    for (const inst of this.#instances.values()) if (inst.properties[property] === value) out.push(inst);
+    return out;
+  }
+
+  #idsWhere(property: string, value: string): string[] {
+    const ids: string[] = [];
+    for (const inst of this.#instances.values()) if (inst.properties[property] === value) ids.push(inst.id);
+    return ids;
+  }
+
   /** Whether instance `id` is of `concept`, directly or through inheritance. */
   isA(id: string, concept: string): boolean {
     const inst = this.getInstance(id);
@@ -392,12 +415,22 @@ export class KnowledgeBase {
  */
 export class KbReadLog {
   readonly instances = new Map<string, Instance | undefined>();
+  /** instancesWhere questions and the ids that answered them. */
+  readonly queries = new Map<string, { readonly property: string; readonly value: string; readonly ids: readonly string[] }>();
   instanceCount: number | undefined;
   robots: readonly Robot[] | undefined;
 
-  /** Whether `kb` still answers every recorded read as it did. */
+  /**
+   * Whether `kb` still answers every recorded read as it did: each instance the same (the same
+   * object, or one with equal content — a part that went away and came back), each question the
+   * same answer, the same number of instances and the same robots where those were read.
+   */
   unchanged(kb: KnowledgeBase): boolean {
-    for (const [id, seen] of this.instances) if (kb.getInstance(id) !== seen) return false;
+    for (const [id, seen] of this.instances) if (!sameInstance(kb.getInstance(id), seen)) return false;
+    for (const q of this.queries.values()) {
+      const now = kb.instancesWhere(q.property, q.value);
+      if (now.length !== q.ids.length || now.some((inst, i) => inst.id !== q.ids[i])) return false;
+    }
     if (this.instanceCount !== undefined && kb.getInstanceCount() !== this.instanceCount) return false;
     if (this.robots !== undefined) {
       let i = 0;
@@ -406,6 +439,15 @@ export class KbReadLog {
     }
     return true;
   }
+}
+
+function sameInstance(a: Instance | undefined, b: Instance | undefined): boolean {
+  if (a === b) return true;
+  if (!a || !b || a.id !== b.id || a.name !== b.name || a.concepts.length !== b.concepts.length || a.synonyms.length !== b.synonyms.length) return false;
+  if (a.concepts.some((c, i) => c !== b.concepts[i]) || a.synonyms.some((x, i) => x !== b.synonyms[i])) return false;
+  const ka = Object.keys(a.properties);
+  if (ka.length !== Object.keys(b.properties).length) return false;
+  return ka.every((k) => Object.hasOwn(b.properties, k) && valueEquals(a.properties[k], b.properties[k]));
 }
 
 /** Structural equality of property values (lists and maps compared element by element). */

@@ -21,20 +21,49 @@ export function executionOrder(actions: readonly Precedence[]): ExecutionOrder {
   const index = new Map(actions.map((a, i) => [a.key, i] as const));
   // A dependency outside the variant (there is none in a simulated path) is taken as done.
   const waitsFor = actions.map((a) => a.dependsOn.map((k) => index.get(k)).filter((i): i is number => i !== undefined));
+  const waiting = waitsFor.map((w) => w.length);
+  const dependents: number[][] = actions.map(() => []);
+  waitsFor.forEach((w, i) => w.forEach((d) => dependents[d]!.push(i)));
+  // The ready actions, smallest index first (a binary heap): the same order as scanning the
+  // list for the first ready action each time, in O(n log n).
+  const heap: number[] = [];
+  const pushReady = (i: number) => {
+    heap.push(i);
+    for (let c = heap.length - 1; c > 0; ) {
+      const p = (c - 1) >> 1;
+      if (heap[p]! <= heap[c]!) break;
+      [heap[p], heap[c]] = [heap[c]!, heap[p]!];
+      c = p;
+    }
+  };
+  const popReady = (): number => {
+    const top = heap[0]!;
+    const last = heap.pop()!;
+    if (heap.length) {
+      heap[0] = last;
+      for (let p = 0; ; ) {
+        const l = 2 * p + 1;
+        const r = l + 1;
+        let m = p;
+        if (l < heap.length && heap[l]! < heap[m]!) m = l;
+        if (r < heap.length && heap[r]! < heap[m]!) m = r;
+        if (m === p) break;
+        [heap[p], heap[m]] = [heap[m]!, heap[p]!];
+        p = m;
+      }
+    }
+    return top;
+  };
+  waiting.forEach((n, i) => n === 0 && pushReady(i));
   const placed = new Array<boolean>(actions.length).fill(false);
   const order: number[] = [];
   while (order.length < actions.length) {
-    let next = -1;
-    for (let i = 0; i < actions.length; i++) {
-      if (!placed[i] && waitsFor[i]!.every((d) => placed[d])) {
-        next = i;
-        break;
-      }
-    }
     // A cycle cannot come out of simulation; should one appear, plan order breaks it.
-    if (next < 0) next = placed.indexOf(false);
+    const next = heap.length ? popReady() : placed.indexOf(false);
+    if (placed[next]) continue;
     placed[next] = true;
     order.push(next);
+    for (const d of dependents[next]!) if (--waiting[d]! === 0) pushReady(d);
   }
   return { order, waitsFor };
 }

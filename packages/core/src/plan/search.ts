@@ -105,6 +105,8 @@ interface SegmentPlan {
   /** Places of its first and last actions under the start domains (for travel bounds). */
   readonly first: Place;
   readonly last: Place;
+  /** Options sorted per context: by the least travel from an earlier segment, then by the robots bound while waiting. */
+  readonly looks: Map<number, Map<string, { readonly order: readonly Option[]; readonly min: number }>>;
 }
 
 export interface VariantPlan {
@@ -304,7 +306,7 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
     if (refusals.listed.length < config.maxInfeasibleListed) refusals.listed.push(entry());
   };
   // ── 1. variants, their start domains and the robots that have the skills (no answers needed) ──
-  const variants: { variant: ExecutionVariant; start: LocationDomains; skill: (readonly SkillOption[])[] }[] = [];
+  const variants: { variant: ExecutionVariant; start: LocationDomains; skill: readonly (readonly SkillOption[])[] }[] = [];
   for (const variant of input) {
     if (stats.variants >= config.maxVariants) {
       stats.truncated = true;
@@ -317,14 +319,19 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
       stats.variantsUnsatisfiable++;
       continue;
     }
-    variants.push({ variant, start, skill: variant.segments.map((s) => memo.skillOptions(s, start)) });
+    variants.push({ variant, start, skill: memo.variantSkills(variant, start) });
   }
 
   // ── 2. the answers: asked up front from an oracle that cannot answer at once ──
   if (book.needsPrefetch) {
+    // Equal segments ask equal questions: once per distinct segment.
     const questions: Question[] = [];
+    const asked = new Set<string>();
     for (const v of variants) {
+      const keys = memo.variantKeys(v.variant, v.start);
       v.variant.segments.forEach((s, j) => {
+        if (asked.has(keys[j]!)) return;
+        asked.add(keys[j]!);
         for (const o of v.skill[j]!) for (const a of s.actions) for (const location of placesOf(a.location, o.skill)) questions.push({ robot: fleet[o.i]!.id, action: a, location });
       });
     }
@@ -337,8 +344,9 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
   const segmentPlans = new Map<string, SegmentPlan>();
   const plans: VariantPlan[] = [];
   for (const v of variants) {
+    const keys = memo.variantKeys(v.variant, v.start);
     const segments = v.variant.segments.map((s, j) => {
-      const key = memo.segmentKey(s, v.start);
+      const key = keys[j]!;
       let p = segmentPlans.get(key);
       if (!p) segmentPlans.set(key, (p = segmentPlan(s, v.skill[j]!, v.start, fleet, book, times, floor, config)));
       return p;
@@ -350,23 +358,29 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
     // of them: along a strict chain (nothing in between runs beside it), every other segment in
     // between costs, besides its own robot, the bound robot's time waiting for it.
     const waiting = boundWhileWaiting(v.variant, segments);
-    const order: Option[][] = [];
+    const order: (readonly Option[])[] = [];
     const minWork: number[] = [];
+    const fromEarlier = memo.fromEarlier(v.variant, () => travelFromEarlier(segments, floor));
     for (let j = 0; j < segments.length; j++) {
       const p = segments[j]!;
-      // The least travel to the segment's first action: from where a robot stands, or from where
-      // an earlier segment of this variant ends (a robot may serve both).
-      let fromEarlier = Infinity;
-      for (let k = 0; k < j; k++) fromEarlier = Math.min(fromEarlier, floor.fewestMetres(segments[k]!.last, p.first));
-      const looks = p.options.map((o) => {
-        const r = fleet[o.i]!;
-        const metres = r.mobile ? Math.min(o.fromHome, fromEarlier) : 0;
-        const others = waiting[j] ? waiting[j]!.reduce((sum, w) => (w === o.i ? sum : sum + fleet[w]!.staticCost), 0) : 0;
-        return { o, g: (r.staticCost + others) * (o.work + metres * r.secondsPerMetre) };
-      });
-      looks.sort((a, b) => a.g - b.g || a.o.i - b.o.i);
-      order.push(looks.map((x) => x.o));
-      minWork.push(looks.length ? looks[0]!.g : Infinity);
+      // Variants that share the segment mostly share its context too: sorted once per context.
+      const metres = fromEarlier[j]!;
+      let byMetres = p.looks.get(metres);
+      if (!byMetres) p.looks.set(metres, (byMetres = new Map()));
+      const key = waiting[j]?.join(',') ?? '';
+      let look = byMetres.get(key);
+      if (!look) {
+        const looks = p.options.map((o) => {
+          const r = fleet[o.i]!;
+          const travel = r.mobile ? Math.min(o.fromHome, metres) : 0;
+          const others = waiting[j] ? waiting[j]!.reduce((sum, w) => (w === o.i ? sum : sum + fleet[w]!.staticCost), 0) : 0;
+          return { o, g: (r.staticCost + others) * (o.work + travel * r.secondsPerMetre) };
+        });
+        looks.sort((a, b) => a.g - b.g || a.o.i - b.o.i);
+        byMetres.set(key, (look = { order: looks.map((x) => x.o), min: looks.length ? looks[0]!.g : Infinity }));
+      }
+      order.push(look.order);
+      minWork.push(look.min);
     }
     stats.searchSpace += order.reduce((n, list) => n * list.length, 1);
     const minRest = new Float64Array(segments.length + 1);
@@ -375,11 +389,27 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
       stats.variantsUnsatisfiable++;
       continue;
     }
-    const closing = segments.map((p, j) => p.vars.filter((x) => !segments.slice(j + 1).some((q) => q.vars.includes(x))));
+    const lastUse = new Map<LocationVariable, number>();
+    segments.forEach((p, j) => p.vars.forEach((x) => lastUse.set(x, j)));
+    const closing = segments.map((p, j) => p.vars.filter((x) => lastUse.get(x) === j));
     plans.push({ variant: v.variant, start: v.start, segments, order, minRest, lowerBound: minRest[0]!, closing });
   }
   const byBound = [...plans].sort((a, b) => a.lowerBound - b.lowerBound || a.variant.index - b.variant.index);
   return { plans, byBound, classes, refusals, stats };
+}
+
+/**
+ * Per segment, the least travel to its first action from where an earlier segment of the variant
+ * ends (a robot may serve both): geometry of the variant alone.
+ */
+function travelFromEarlier(segments: readonly SegmentPlan[], floor: Floor): Float64Array {
+  const out = new Float64Array(segments.length);
+  for (let j = 0; j < segments.length; j++) {
+    let m = Infinity;
+    for (let k = 0; k < j; k++) m = Math.min(m, floor.fewestMetres(segments[k]!.last, segments[j]!.first));
+    out[j] = m;
+  }
+  return out;
 }
 
 /** What the preparation depends on besides variants and answers: the fleet's costs, places, queues, durations, and the config. */
@@ -589,6 +619,7 @@ function segmentPlan(s: RobotSegment, skill: readonly SkillOption[], start: Loca
     vars,
     first: s.actions.length ? startPlace(s.actions[0]!.location) : undefined,
     last: s.actions.length ? startPlace(s.actions[s.actions.length - 1]!.location) : undefined,
+    looks: new Map(),
   };
 }
 

@@ -48,8 +48,13 @@ export class FleetMemo {
   readonly #fleet: readonly FleetRobot[];
   readonly #start = new WeakMap<ExecutionVariant, LocationDomains | null>();
   readonly #useful = new WeakMap<ExecutionVariant, number>();
-  readonly #skill = new WeakMap<RobotSegment, readonly SkillOption[]>();
+  readonly #variantSkills = new WeakMap<ExecutionVariant, readonly (readonly SkillOption[])[]>();
+  readonly #variantKeys = new WeakMap<ExecutionVariant, readonly string[]>();
+  readonly #fromEarlier = new WeakMap<ExecutionVariant, Float64Array>();
+  readonly #usefulByCaps = new Map<string, number>();
+  readonly #skill = new WeakMap<RobotSegment, Map<string, readonly SkillOption[]>>();
   readonly #keys = new WeakMap<RobotSegment, string>();
+  readonly #vars = new WeakMap<RobotSegment, readonly LocationVariable[]>();
   readonly #union = new Map<string, { any: boolean; union: Map<LocationVariable, Set<LocationId>> }>();
   readonly #prepared = new WeakMap<readonly ExecutionVariant[], { key: string; answers: AnswersThen; result: Prepared }>();
 
@@ -74,8 +79,14 @@ export class FleetMemo {
   usefulCount(v: ExecutionVariant): number {
     let n = this.#useful.get(v);
     if (n === undefined) {
-      const needed = new Set(v.requirement.flatMap((rr) => rr.map((sr) => sr.capability)));
-      n = this.#fleet.filter((r) => [...r.robot.skillset.keys()].some((c) => needed.has(c))).length;
+      const needed = new Set<string>();
+      for (const rr of v.requirement) for (const sr of rr) needed.add(sr.capability);
+      const key = [...needed].sort().join(',');
+      n = this.#usefulByCaps.get(key);
+      if (n === undefined) {
+        n = this.#fleet.filter((r) => [...r.robot.skillset.keys()].some((c) => needed.has(c))).length;
+        this.#usefulByCaps.set(key, n);
+      }
       this.#useful.set(v, n);
     }
     return n;
@@ -93,16 +104,42 @@ export class FleetMemo {
     return d;
   }
 
+  /** Per segment of the variant, the robots with its skills (kept per variant). */
+  variantSkills(v: ExecutionVariant, start: LocationDomains): readonly (readonly SkillOption[])[] {
+    let k = this.#variantSkills.get(v);
+    if (!k) this.#variantSkills.set(v, (k = v.segments.map((s) => this.skillOptions(s, start))));
+    return k;
+  }
+
+  /** Per segment of the variant, the least travel from an earlier one (geometry; kept per variant). */
+  fromEarlier(v: ExecutionVariant, compute: () => Float64Array): Float64Array {
+    let m = this.#fromEarlier.get(v);
+    if (!m) this.#fromEarlier.set(v, (m = compute()));
+    return m;
+  }
+
+  /** Per segment of the variant, its {@link segmentKey} (kept per variant). */
+  variantKeys(v: ExecutionVariant, start: LocationDomains): readonly string[] {
+    let k = this.#variantKeys.get(v);
+    if (!k) this.#variantKeys.set(v, (k = v.segments.map((s) => this.segmentKey(s, start))));
+    return k;
+  }
+
   /** The robots with the skills for segment `s` under `start` (its variant's start domains). */
   skillOptions(s: RobotSegment, start: LocationDomains): readonly SkillOption[] {
-    let o = this.#skill.get(s);
+    // A segment may occur in several variants (simulation shares equal segments); what it offers
+    // depends on the domains of its own variables there.
+    let byDomains = this.#skill.get(s);
+    if (!byDomains) this.#skill.set(s, (byDomains = new Map()));
+    const k = this.#varsKey(s, start);
+    let o = byDomains.get(k);
     if (!o) {
       const out: SkillOption[] = [];
       this.#fleet.forEach((r, i) => {
         const skill = robotRequirementDomains(r.robot.skillset, s.requirement, new Map(), start);
         if (skill) out.push({ i, skill });
       });
-      this.#skill.set(s, (o = out));
+      byDomains.set(k, (o = out));
     }
     return o;
   }
@@ -113,13 +150,16 @@ export class FleetMemo {
    */
   segmentKey(s: RobotSegment, start: LocationDomains): string {
     let k = this.#keys.get(s);
-    if (k === undefined) {
-      const parts = s.actions.map((a) => `${a.location}\u0001${actionKey(a)}`);
-      const vars = [...new Set(s.actions.map((a) => a.location).filter(isLocationVariable))].sort();
-      for (const v of vars) parts.push(`${v}=${[...(start.get(v) ?? [])].sort().join(',')}`);
-      this.#keys.set(s, (k = parts.join('\u0002')));
-    }
-    return k;
+    if (k === undefined) this.#keys.set(s, (k = s.actions.map((a) => `${a.location}\u0001${actionKey(a)}`).join('\u0002')));
+    return `${k}\u0003${this.#varsKey(s, start)}`;
+  }
+
+  /** The segment's open variables with their domains, as text. */
+  #varsKey(s: RobotSegment, start: LocationDomains): string {
+    let vars = this.#vars.get(s);
+    if (!vars) this.#vars.set(s, (vars = [...new Set(s.actions.map((a) => a.location).filter(isLocationVariable))].sort()));
+    if (vars.length === 0) return '';
+    return vars.map((v) => `${v}=${domainKey(start.get(v))}`).join(';');
   }
 
   #propagate(v: ExecutionVariant): LocationDomains | null {
@@ -148,9 +188,9 @@ export class FleetMemo {
 
   /** Per variable of `rr`, the places some robot with its skills could give it under `domains` (memoized). */
   #unionFor(rr: ExecutionVariant['requirement'][number], domains: LocationDomains): { any: boolean; union: Map<LocationVariable, Set<LocationId>> } {
-    const vars = new Set<LocationVariable>();
-    for (const sr of rr) for (const t of sr.locations) if (isLocationVariable(t)) vars.add(t);
-    const key = `${rr.map((sr) => `${sr.capability}@${[...sr.locations].join(',')}`).join(';')}|${[...vars].map((x) => `${x}=${domains.has(x) ? [...domains.get(x)!].join(',') : '*'}`).join(';')}`;
+    const { key: rk, vars } = requirementKey(rr);
+    let key = rk;
+    for (const x of vars) key += `|${x}=${domains.has(x) ? domainKey(domains.get(x)) : '*'}`;
     let u = this.#union.get(key);
     if (!u) {
       const union = new Map<LocationVariable, Set<LocationId>>();
@@ -170,4 +210,25 @@ export class FleetMemo {
     }
     return u;
   }
+}
+
+const requirementKeys = new WeakMap<ExecutionVariant['requirement'][number], { key: string; vars: readonly LocationVariable[] }>();
+/** A robot requirement as text, and its open variables (kept per requirement object). */
+function requirementKey(rr: ExecutionVariant['requirement'][number]): { key: string; vars: readonly LocationVariable[] } {
+  let k = requirementKeys.get(rr);
+  if (!k) {
+    const vars = new Set<LocationVariable>();
+    for (const sr of rr) for (const t of sr.locations) if (isLocationVariable(t)) vars.add(t);
+    requirementKeys.set(rr, (k = { key: rr.map((sr) => `${sr.capability}@${[...sr.locations].join(',')}`).join(';'), vars: [...vars] }));
+  }
+  return k;
+}
+
+const domainKeys = new WeakMap<ReadonlySet<string>, string>();
+/** A domain as text (sorted), kept per domain set. */
+function domainKey(d: ReadonlySet<string> | undefined): string {
+  if (!d) return '*';
+  let k = domainKeys.get(d);
+  if (k === undefined) domainKeys.set(d, (k = [...d].sort().join(',')));
+  return k;
 }

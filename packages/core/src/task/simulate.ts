@@ -232,6 +232,7 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
     callCount: 0,
   };
   const stack: State[] = [root];
+  const shared = new Interner();
   let total = 0;
   let index = 0;
   while (stack.length) {
@@ -252,7 +253,7 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
         const result = step(state, library, opts);
         if (result === 'continue') continue;
         if (result === 'end') {
-          yield { kind: 'variant', variant: finish(state, index++) };
+          yield { kind: 'variant', variant: finish(state, index++, shared) };
           break;
         }
         // A branch point: explore the alternatives depth first, in their declared order.
@@ -444,7 +445,8 @@ class PathStep implements StepContext {
     const open = undecidedComparison(ast.ast, env, s);
     if (open) {
       return [0, 1].map((branch) => {
-        const c = clone(s);
+        // The path itself goes on as the last alternative: one copy fewer per branch point.
+        const c = branch === 1 ? s : clone(s);
         const label = `${open.variable} ${branch === 0 ? '=' : '≠'} ${open.location}`;
         c.choices.push({ node: q, kind: 'assumption', branch, label });
         c.assumptions.push(label);
@@ -471,8 +473,10 @@ class PathStep implements StepContext {
 
   chooseBranch(block: NodeBlock): readonly SimulationPath[] {
     const q = this.qualified;
+    const last = block.branches.length - 1;
     return block.branches.map((b, branch) => {
-      const c = clone(this.s);
+      // The path itself goes on as the last branch: one copy fewer per branch point.
+      const c = branch === last ? this.s : clone(this.s);
       c.choices.push({ node: q, kind: 'selector', branch, label: `branch ${branch + 1} of ${q}` });
       c.blocks.push({ kind: 'selector', frameDepth: c.frames.length, branches: block.branches, join: block.join, qualified: q, nextBranch: 1, frontierBefore: [], firstSegment: c.current, collected: [] });
       c.at = b;
@@ -591,9 +595,7 @@ function substitute(s: State, id: string): LocationTerm {
 /** Fixes an open variable for the rest of the path, including where the KB already mentions it. */
 function bindOpen(s: State, variable: LocationVariable, location: LocationId): void {
   s.bound.set(variable, location);
-  for (const inst of [...s.kb.getInstances()]) {
-    if (inst.properties['location'] === variable) s.kb.setProperty(inst.id, 'location', location);
-  }
+  for (const inst of s.kb.instancesWhere('location', variable)) s.kb.setProperty(inst.id, 'location', location);
 }
 
 /** The first `a == b` / `a != b` in `ast` comparing an open location variable with a known location. */
@@ -631,8 +633,14 @@ function makeEnv(s: State, f: Frame): ExprEnv {
       if (pv === undefined) return undefined;
       return toValue(s.kb, pv, (v) => substitute(s, v));
     },
-    isA: (id, concept) => s.kb.isA(id, concept),
-    hasConcept: (concept) => s.kb.tbox.resolve(concept) !== undefined,
+    // Methods, not arrow properties: the runtime (tsx) gives every named arrow its name at
+    // creation, and an environment is made for every step.
+    isA(id, concept) {
+      return s.kb.isA(id, concept);
+    },
+    hasConcept(concept) {
+      return s.kb.tbox.resolve(concept) !== undefined;
+    },
     functions: taskFunctions(s.kb),
   };
 }
@@ -679,7 +687,51 @@ function parseCached(source: string): { ok: true; ast: Expr } | { ok: false; mes
   return r;
 }
 
-function finish(s: State, index: number): ExecutionVariant {
+/**
+ * Equal actions and segments of one simulation's variants are one object each: paths that share
+ * a prefix share its actions, and a segment done alike in many variants (ship_object has 350
+ * variants of 8 distinct segments) is one segment. Consumers treat variants as values; whatever
+ * they work out per segment then serves every variant that has it.
+ */
+class Interner {
+  readonly #actions = new WeakMap<PlannedAction, Map<string, PlannedAction>>();
+  /** Segments by index, parallel group and then action after action (a trie of objects). */
+  readonly #segments = new Map<string, Trie>();
+
+  action(a: PlannedAction, location: LocationTerm, segment: number): PlannedAction {
+    if (a.location === location && a.segment === segment) return a;
+    let byPlace = this.#actions.get(a);
+    if (!byPlace) this.#actions.set(a, (byPlace = new Map()));
+    const key = `${segment}\u0000${location}`;
+    let out = byPlace.get(key);
+    if (!out) byPlace.set(key, (out = { ...a, location, segment }));
+    return out;
+  }
+
+  segment(index: number, actions: PlannedAction[], parallelGroup: string | undefined): RobotSegment {
+    const head = `${index}\u0000${parallelGroup ?? ''}`;
+    let node: Trie | undefined = this.#segments.get(head);
+    if (!node) this.#segments.set(head, (node = { next: new Map() }));
+    for (const a of actions) {
+      let child: Trie | undefined = node.next.get(a);
+      if (!child) node.next.set(a, (child = { next: new Map() }));
+      node = child;
+    }
+    return (node.segment ??= {
+      index,
+      actions,
+      requirement: aggregate(actions.map((a): SimpleRequirement => simpleRequirement(a.skill, [a.location]))),
+      ...(parallelGroup ? { parallelGroup } : {}),
+    });
+  }
+}
+
+interface Trie {
+  readonly next: Map<PlannedAction, Trie>;
+  segment?: RobotSegment;
+}
+
+function finish(s: State, index: number, shared: Interner): ExecutionVariant {
   // Renumber the non-empty segments 0..n-1; ordering lives on the actions, so empty ones just vanish.
   const keep = s.segments.map((g) => g.actions.length > 0);
   const newIndex = new Map<number, number>();
@@ -688,13 +740,8 @@ function finish(s: State, index: number): ExecutionVariant {
   s.segments.forEach((g, i) => {
     if (!keep[i]) return;
     const idx = newIndex.get(i)!;
-    const actions = g.actions.map((a) => ({ ...a, location: substitute(s, a.location), segment: idx }));
-    segments.push({
-      index: idx,
-      actions,
-      requirement: aggregate(actions.map((a): SimpleRequirement => simpleRequirement(a.skill, [a.location]))),
-      ...(g.parallelGroup ? { parallelGroup: g.parallelGroup } : {}),
-    });
+    const actions = g.actions.map((a) => shared.action(a, substitute(s, a.location), idx));
+    segments.push(shared.segment(idx, actions, g.parallelGroup));
   });
   return {
     index,

@@ -1,0 +1,70 @@
+// Group commit: what one turn of the event loop writes is one transaction on disk, and whoever
+// waits to hear of it hears only once another reader of the file can see it.
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import Database from 'better-sqlite3';
+import { describe, expect, it } from 'vitest';
+import type { TaskRun } from './executor.ts';
+import { ExecutionStore } from './store.ts';
+
+const run = (state: TaskRun['state']): TaskRun => ({ id: 'run-1', call: { task: 'bring_object', args: { object: 'Precise Clock A3' } }, state, steps: [], events: [] });
+
+function reader(path: string) {
+  const db = new Database(path, { readonly: true });
+  return {
+    runs: () => (db.prepare('SELECT json FROM runs').all() as { json: string }[]).map((r) => JSON.parse(r.json) as TaskRun),
+    events: () => (db.prepare('SELECT COUNT(*) AS n FROM events').get() as { n: number }).n,
+    close: () => db.close(),
+  };
+}
+
+describe('ExecutionStore group commit', () => {
+  it('writes of one turn reach the disk together; a listener hears of them once another reader sees them', async () => {
+    const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
+    const store = new ExecutionStore(path);
+    const other = reader(path);
+    const r = run('planning');
+    store.saveRun(r);
+    for (let i = 0; i < 5; i++) store.appendEvent({ type: 'task_state', task: r.id, state: 'planning' });
+    r.state = 'queued';
+    store.saveRun(r);
+    // Not yet on disk: another reader of the file sees nothing.
+    expect(other.runs()).toEqual([]);
+    expect(other.events()).toBe(0);
+    const heard = new Promise<{ runs: TaskRun[]; events: number }>((resolve) => store.afterCommit(() => resolve({ runs: other.runs(), events: other.events() })));
+    // The end of the turn commits by itself.
+    const seen = await heard;
+    expect(seen.events).toBe(5);
+    // The run as it stood at the commit, once.
+    expect(seen.runs.map((x) => x.state)).toEqual(['queued']);
+    other.close();
+    store.close();
+  });
+
+  it('commit() puts it on disk at once (before an order goes out)', () => {
+    const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
+    const store = new ExecutionStore(path);
+    const other = reader(path);
+    store.saveRun(run('running'));
+    store.commit();
+    expect(other.runs().map((x) => x.state)).toEqual(['running']);
+    let told = false;
+    store.afterCommit(() => (told = true));
+    expect(told).toBe(true);
+    other.close();
+    store.close();
+  });
+
+  it('close() commits what is pending; a new store on the file reads it', () => {
+    const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
+    const store = new ExecutionStore(path);
+    store.saveRun(run('blocked'));
+    store.appendKbChange({ type: 'property_set', instance: 'Precise Clock A3' as never, property: 'location', before: 'Storage', after: 'Workplace' });
+    store.close();
+    const again = new ExecutionStore(path);
+    expect(again.loadRuns().map((x) => x.state)).toEqual(['blocked']);
+    expect(again.loadKbChanges()).toHaveLength(1);
+    again.close();
+  });
+});
