@@ -12,6 +12,7 @@ import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway, type RobotPresence } from './execution/fleetGateway.ts';
 import { joinFleet } from './execution/joinFleet.ts';
 import { Executor } from './execution/executor.ts';
+import { warmUpPlanner } from './execution/warmup.ts';
 import { dialogueSocket, EventHub, routeUpgrades } from './http/events.ts';
 import { ExecutionStore } from './execution/store.ts';
 import { createRequestPolicy } from './http/requestPolicy.ts';
@@ -175,6 +176,9 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];
   const restoring = setTimeout(() => executor.restore(previous), 1000);
+  // The first plan of each task should not pay for compiling and analysing it (warmup.ts).
+  let closing = false;
+  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing).catch((e: Error) => log(`planner warm-up: ${e.message}`));
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {
@@ -185,6 +189,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       brokerUrl,
       embeddedBroker: broker !== undefined,
       close: async () => {
+        closing = true;
         clearTimeout(restoring);
         taskFolder.close();
         await libraryStore.idle();

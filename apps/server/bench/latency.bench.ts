@@ -1,0 +1,144 @@
+// From the worker's words to the first robot command (issue: "at the speed of speech"): a real
+// `skillflow serve` (embedded broker, execution store on disk) and `skillflow sim-robots --speed
+// 200` as processes of their own; an MQTT client times each POST of
+// /api/dialogue/:session/utterance to the first VDA 5050 `order` on the wire. A worker's session
+// on the MRK4.0 scenario: fetching parts, inspections, shipping, gluing — each request waits for
+// the previous task to end, as a worker would. Every request counts, the first of each task (its
+// simulation and search analysed for the first time) included. Reference in the same run: the
+// same server's HTTP round trip for GET /api/health.
+import { spawn, type ChildProcess } from 'node:child_process';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
+import { connectMqtt } from '../src/mqtt/client.ts';
+import { startFleetProcess } from './fleetProcess.ts';
+
+const CLI = fileURLToPath(new URL('../bin/skillflow.js', import.meta.url));
+const MODELS = fileURLToPath(new URL('../../../models/mrk40', import.meta.url));
+
+/** What a worker says during a shift (each one starts a task; parts are fetched once each). */
+const SESSION = [
+  'check the EdelGold B-',
+  'please bring me the Precise Clock B5',
+  'check the Berger Gold A1',
+  'bring me the steel band',
+  'check the EdelGold B-',
+  'can you get me the Crystalclear 40mm',
+  'check the Berger Gold A1',
+  'bring me the Screw M1.0x4',
+  'glue the Crystalclear 45mm to the EdelGold B-',
+  'check the EdelGold B-',
+  'bring me the EdelSilver C',
+  'check the Berger Gold A1',
+  'bring me the brown leather band',
+  'check the EdelGold B-',
+  'ship the Watch 0815',
+  'bring me the Screw M1.2x5',
+  'check the Berger Gold A1',
+  'bring me the Precise Clock A3',
+  'check the EdelGold B-',
+  'bring me the Screw M1.0x3',
+  'check the Berger Gold A1',
+  'check the EdelGold B-',
+];
+
+function serve(data: string): Promise<{ url: string; broker: string; child: ChildProcess; stop(): Promise<void> }> {
+  return new Promise((resolve, reject) => {
+    const child = spawn(process.execPath, [CLI, 'serve', '--models', MODELS, '--port', '0', '--mqtt-port', '0', '--data', data], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '';
+    let err = '';
+    const timer = setTimeout(() => {
+      child.kill('SIGKILL');
+      reject(new Error(`serve did not start: ${out}${err}`));
+    }, 60_000);
+    child.stderr!.on('data', (d) => {
+      err += d;
+      if (process.env['LATENCY_TRACE']) process.stdout.write(String(d).split('\n').filter((l) => l.startsWith('TRACE')).map((l) => `      ${l}\n`).join(''));
+    });
+    child.stdout!.on('data', (d) => {
+      out += d;
+      const url = /on (http:\/\/\S+)/.exec(out)?.[1];
+      const broker = /robot services: (mqtt:\/\/\S+)/.exec(out)?.[1];
+      if (!url || !broker) return;
+      clearTimeout(timer);
+      resolve({
+        url,
+        broker,
+        child,
+        stop: () =>
+          new Promise<void>((done) => {
+            if (child.exitCode !== null) return done();
+            child.once('close', () => done());
+            child.kill('SIGTERM');
+          }),
+      });
+    });
+  });
+}
+
+async function until<T>(f: () => Promise<T | undefined>, what: string, timeoutMs = 60_000): Promise<T> {
+  const started = Date.now();
+  for (;;) {
+    const v = await f();
+    if (v !== undefined) return v;
+    if (Date.now() - started > timeoutMs) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 10));
+  }
+}
+
+const suite: BenchSuite = {
+  name: 'Utterance to first robot command (skillflow serve + sim-robots --speed 200)',
+  async run() {
+    const server = await serve(mkdtempSync(join(tmpdir(), 'skillflow-latency-')));
+    const fleet = await startFleetProcess(MODELS, server.broker, 7, 200);
+    const wire = await connectMqtt(server.broker, { clientId: 'latency-bench' });
+    try {
+      await until(async () => ((await (await fetch(`${server.url}/api/robots`)).json()) as { online: boolean }[]).filter((r) => r.online).length === 7 || undefined, 'seven robots online');
+      let firstOrder: ((at: number) => void) | undefined;
+      wire.on('message', () => {
+        const f = firstOrder;
+        firstOrder = undefined;
+        f?.(performance.now());
+      });
+      await wire.subscribeAsync('uagv/v2/+/+/order');
+      const latencies: number[] = [];
+      let failed = 0;
+      for (const [i, text] of SESSION.entries()) {
+        const ordered = new Promise<number>((resolve) => (firstOrder = resolve));
+        const t0 = performance.now();
+        const res = await fetch(`${server.url}/api/dialogue/worker-${i}/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang: 'en' }) });
+        const turn = (await res.json()) as { started?: { run: string | null }[]; replies?: { text: string }[] };
+        const run = turn.started?.[0]?.run;
+        if (!run) throw new Error(`'${text}' started no task: ${JSON.stringify(turn.replies)}`);
+        latencies.push((await ordered) - t0);
+        if (process.env["LATENCY_TRACE"]) console.log(`    ${text.padEnd(48)} ${latencies.at(-1)!.toFixed(1)} ms`);
+        const end = await until(async () => {
+          const state = ((await (await fetch(`${server.url}/api/tasks/${run}`)).json()) as { state: string }).state;
+          return ['done', 'failed', 'blocked', 'cancelled'].includes(state) ? state : undefined;
+        }, `'${text}' to end`);
+        if (end !== 'done') failed++;
+      }
+      const health: number[] = [];
+      for (let k = 0; k < 50; k++) {
+        const t0 = performance.now();
+        await (await fetch(`${server.url}/api/health`)).json();
+        health.push(performance.now() - t0);
+      }
+      const ref = percentile(health, 50);
+      return [
+        { name: `HTTP round trip GET /api/health p50 (n=${health.length})`, value: ref, unit: 'ms' },
+        { name: `utterance → first command p50 (n=${latencies.length}, ${failed} tasks not done)`, value: percentile(latencies, 50), unit: 'ms', reference: 'HTTP round trip', ratio: percentile(latencies, 50) / ref },
+        { name: 'utterance → first command p95', value: percentile(latencies, 95), unit: 'ms', reference: 'HTTP round trip', ratio: percentile(latencies, 95) / ref },
+        { name: 'utterance → first command max', value: Math.max(...latencies), unit: 'ms' },
+      ] satisfies BenchRow[];
+    } finally {
+      await wire.endAsync(true);
+      await fleet.stop();
+      await server.stop();
+    }
+  },
+};
+
+export default suite;
