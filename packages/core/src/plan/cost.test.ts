@@ -1,13 +1,22 @@
 // The plan costs what it will cost (thesis §6.3.2): waiting while bound to the task counts, the
 // robots' own estimates are the durations, queued work makes a busy robot dearer, and the plan
 // says what it rests on. Caches are exact: a changed KB, robot or library changes the plan.
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { isLocationVariable } from '../ids.ts';
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { robotRequirementDomains } from '../matching.ts';
+import { initializeTask } from '../task/initialize.ts';
+import { simulateAll } from '../task/simulate.ts';
 import type { TaskLibrary } from '../task/library.ts';
 import { loadTaskFile } from '../task/taskFile.ts';
 import { kbOf, libraryOf } from '../task/testing.ts';
 import { SimulationCache } from './cache.ts';
 import { DEFAULT_PLANNER_CONFIG } from './config.ts';
+import { assignmentCost, buildFleet, CostBound, MODEL_TIMES } from './cost.ts';
+import { floorOf } from './floor.ts';
+import { orderOf } from './search.ts';
+import { scenario } from './testScenarios.ts';
 import { assessFromModel, modelOracle, type FeasibilityOracle } from './feasibility.ts';
 import { planTask, type Plan, type PlanningContext } from './plan.ts';
 import { SearchMemo } from './searchMemo.ts';
@@ -222,5 +231,53 @@ spare: { concepts: [Carrier], location: C, locations: [A, B, C], properties: { p
     const after = await plan(ctx);
     expect(after.steps.some((s) => s.skill === 'inspect')).toBe(false);
     expect(caches.cache.misses).toBe(2);
+  });
+});
+
+describe('the bound and the cost are one loop (walkSegment)', () => {
+  it('on random complete assignments the bound after the last segment never exceeds the exact cost, and equals it without waiting or location term', () => {
+    let compared = 0;
+    fc.assert(
+      fc.property(
+        fc.array(fc.record({ skills: fc.subarray(['move', 'grab', 'store', 'press'], { minLength: 1 }), locations: fc.subarray(['L0', 'L1', 'L2', 'L3'], { minLength: 1 }), payload: fc.constant(10), grab: fc.integer({ min: 1, max: 30 }), perMetre: fc.constantFrom(0.5, 1, 2) }), { minLength: 1, maxLength: 4 }),
+        fc.array(fc.record({ kind: fc.nat(3), at: fc.constantFrom('L0', 'L1', 'L2', 'L3'), queued: fc.constantFrom(0, 20) }), { minLength: 1, maxLength: 5 }),
+        fc.array(fc.oneof(
+          fc.record({ kind: fc.constant('seq' as const), nodes: fc.array(fc.record({ skill: fc.constantFrom('move', 'grab', 'press'), at: fc.constantFrom('L0', 'L1', 'L2', 'L3') }), { minLength: 1, maxLength: 3 }) }),
+          fc.record({ kind: fc.constant('par' as const), branches: fc.array(fc.array(fc.record({ skill: fc.constantFrom('move', 'press'), at: fc.constantFrom('L0', 'L1', 'L2', 'L3') }), { minLength: 1, maxLength: 2 }), { minLength: 2, maxLength: 2 }) }),
+        ), { minLength: 1, maxLength: 3 }),
+        fc.array(fc.nat(), { minLength: 8, maxLength: 8 }),
+        (kinds, robots, parts, picks) => {
+          // One robot can always do everything, so that most variants have a complete assignment.
+          const allRounder = { skills: ['move', 'grab', 'store', 'press'], locations: ['L0', 'L1', 'L2', 'L3'], payload: 10, grab: 7, perMetre: 1 };
+          const { kb, library, queued } = scenario([...kinds, allRounder], [...robots, { kind: kinds.length, at: 'L2', queued: 0 }], parts as never, 1);
+          const init = initializeTask(library, kb, { task: 'random_task', args: {} });
+          if (!init.ok) return;
+          const fleet = buildFleet(kb, DEFAULT_PLANNER_CONFIG, queued);
+          const floor = floorOf(kb);
+          for (const v of simulateAll(library, kb, init.value).variants) {
+            // A robot with the skills for every segment, chosen by `picks`.
+            const chosen = v.segments.map((s, j) => {
+              const able = fleet.filter((r) => robotRequirementDomains(r.robot.skillset, s.requirement) !== null);
+              return able.length ? able[picks[j % picks.length]! % able.length]! : undefined;
+            });
+            if (chosen.some((r) => !r) || v.constraints.excluded.size) continue;
+            const binding = new Map<string, string>();
+            for (const s of v.segments) for (const a of s.actions) if (isLocationVariable(a.location) && !binding.has(a.location)) binding.set(a.location, [...chosen[s.index]!.robot.skillset.get(a.skill as never)!.locations][0]!);
+            const location = (t: string) => (isLocationVariable(t) ? binding.get(t)! : t);
+            const segs = v.segments.map((s) => s.actions);
+            const exact = assignmentCost(segs, orderOf(v), chosen as never, location, MODEL_TIMES, floor, DEFAULT_PLANNER_CONFIG);
+            const bound = new CostBound(fleet, segs, orderOf(v), MODEL_TIMES, floor, DEFAULT_PLANNER_CONFIG.actionOverheadS);
+            v.segments.forEach((s, j) => bound.push(fleet.indexOf(chosen[j]!), j, location));
+            expect(bound.total()).toBeLessThanOrEqual(exact.total + 1e-6);
+            // Busy time and queue are counted alike by both: what is left is waiting and the location term.
+            const floorOfExact = exact.perRobot.reduce((t, r) => t + (r.runtimeS - r.waitingS) * fleet.find((f) => f.id === r.robot)!.staticCost, 0);
+            expect(bound.total()).toBeGreaterThanOrEqual(floorOfExact - 1e-6);
+            compared++;
+          }
+        },
+      ),
+      { numRuns: 200, seed: 20261216 },
+    );
+    expect(compared).toBeGreaterThan(100);
   });
 });

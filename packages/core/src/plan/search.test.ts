@@ -5,14 +5,10 @@
 // front, its answers compared to find interchangeable robots).
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { kbOf, libraryOf } from '../task/testing.ts';
 import { DEFAULT_PLANNER_CONFIG } from './config.ts';
-import { assessFromModel, modelOracle, type FeasibilityOracle } from './feasibility.ts';
+import { modelOracle } from './feasibility.ts';
 import { planTask, type Plan, type PlanningContext } from './plan.ts';
-
-const LOCATIONS = ['L0', 'L1', 'L2', 'L3'];
-const SKILLS = ['move', 'grab', 'store', 'press'] as const;
-const SKILL_CONCEPT: Record<string, string> = { move: 'MoveSkill', grab: 'GrabSkill', store: 'StoreSkill', press: 'PressSkill' };
+import { asyncOnly, LOCATIONS, scenario, SKILLS, type RandomPart } from './testScenarios.ts';
 
 const kindArb = fc.record({
   skills: fc.subarray([...SKILLS], { minLength: 1 }),
@@ -21,9 +17,6 @@ const kindArb = fc.record({
   grab: fc.integer({ min: 1, max: 30 }),
   perMetre: fc.constantFrom(0.5, 1, 2),
 });
-type Kind = { skills: string[]; locations: string[]; payload: number; grab: number; perMetre: number };
-type RandomRobot = { kind: number; at: string; queued: number };
-
 const nodeArb = fc.oneof(
   fc.record({ skill: fc.constant('move'), at: fc.constantFrom(...LOCATIONS, '$X', '$Y') }),
   fc.record({ skill: fc.constantFrom('grab', 'store', 'press'), at: fc.constantFrom(...LOCATIONS) }),
@@ -34,57 +27,6 @@ const partArb = fc.oneof(
   { weight: 3, arbitrary: fc.record({ kind: fc.constant('sel' as const), branches: fc.array(chainArb, { minLength: 2, maxLength: 3 }) }) },
   { weight: 1, arbitrary: fc.record({ kind: fc.constant('par' as const), branches: fc.array(chainArb, { minLength: 2, maxLength: 2 }) }) },
 );
-type RandomNode = { skill: string; at: string };
-type RandomPart = { kind: 'seq'; nodes: RandomNode[] } | { kind: 'sel' | 'par'; branches: RandomNode[][] };
-
-/** Robots of kinds: robots of one kind share concept, skills, payload and durations. */
-export function scenario(kinds: Kind[], robots: RandomRobot[], parts: RandomPart[], weight: number) {
-  const used = [...new Set(robots.map((r) => r.kind % kinds.length))];
-  const concepts = [
-    'Box: { parents: [Object, GraspableEntity, StorableEntity, PressableEntity] }',
-    ...used.map((k) => `Kind${k}: { parents: [Robot, ${kinds[k]!.skills.map((s) => SKILL_CONCEPT[s]).join(', ')}], properties: { payload_kg: ${kinds[k]!.payload}, durations: { grab: ${kinds[k]!.grab}, move_per_m: ${kinds[k]!.perMetre} } } }`),
-  ].join('\n');
-  const locations = LOCATIONS.map((l, i) => `${l}: { position: [${i * 3}, ${(i % 2) * 4}] }`).join('\n');
-  const instances = LOCATIONS.map((l) => `box_${l}: { concepts: [Box], properties: { location: ${l}, weight_kg: ${weight} } }`).join('\n');
-  const robotsYaml = robots
-    .map((r, i) => {
-      const kind = kinds[r.kind % kinds.length]!;
-      return `r${i}: { concepts: [Kind${r.kind % kinds.length}], location: ${kind.locations.includes(r.at) ? r.at : kind.locations[0]}, locations: [${kind.locations.join(', ')}] }`;
-    })
-    .join('\n');
-  const kb = kbOf({ concepts, locations, instances, robots: robotsYaml });
-  const nodes: string[] = ['  start: { type: entry, next: p0 }'];
-  let n = 0;
-  const robotNode = (id: string, node: RandomNode, next: string) =>
-    node.skill === 'move'
-      ? `  ${id}: { type: robot, skill: move, location: ${node.at}, next: ${next} }`
-      : `  ${id}: { type: robot, skill: ${node.skill}, location: ${node.at}, inputs: { object: '"box_${node.at}"' }, next: ${next} }`;
-  const chain = (list: RandomNode[], next: string): string => {
-    const ids = list.map(() => `n${n++}`);
-    list.forEach((node, i) => nodes.push(robotNode(ids[i]!, node, ids[i + 1] ?? next)));
-    return ids[0]!;
-  };
-  parts.forEach((part, i) => {
-    const after = i + 1 < parts.length ? `t${i}` : 'done';
-    if (i + 1 < parts.length) nodes.push(`  t${i}: { type: turnover, next: p${i + 1} }`);
-    if (part.kind === 'seq') {
-      nodes.push(`  p${i}: { type: log, message: part, next: ${chain(part.nodes, after)} }`);
-    } else {
-      const heads = part.branches.map((b) => chain(b, after));
-      nodes.push(`  p${i}: { type: ${part.kind === 'sel' ? 'selector' : 'parallel'}, branches: [${heads.join(', ')}], next: ${after} }`);
-    }
-  });
-  nodes.push('  done: { type: end }');
-  const library = libraryOf(kb, { random_task: `id: random_task\nnodes:\n${nodes.join('\n')}\n` });
-  const queued = new Map(robots.map((r, i) => [`r${i}`, r.queued] as const).filter(([, q]) => q > 0));
-  return { kb, library, queued };
-}
-
-/** The model's answers, but only by waiting: the search must ask everything up front and compare answers itself. */
-export function asyncOnly(kb: Parameters<typeof assessFromModel>[0]): FeasibilityOracle {
-  return { name: 'async', assess: async (q) => assessFromModel(kb, q) };
-}
-
 const summary = (p: Plan) => ({ cost: p.cost.total, variant: p.variant.index, robots: p.segments.map((s) => s.robot), bindings: p.bindings });
 
 async function same(ctx: PlanningContext, totals: { planned: number; withRunnersUp: number; symmetric: number }) {
