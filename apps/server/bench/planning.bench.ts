@@ -1,11 +1,12 @@
 // Task life cycle and planning benchmarks (issues: task graphs, assignment).
 // - Simulation + requirement enumeration: the largest bundled task and generated tasks with 8
 //   nested / 8 sequential skill selectors; laziness is the ratio "first variant / all variants".
-// - Planning: every MRK4.0 callable task, branch-and-bound next to exhaustive search, and a
-//   generated factory of 200 robots, 40 locations and a task with 6 selectors and 4 turnovers,
-//   where exhaustive search is run with a node budget and its full cost extrapolated.
+// - Planning: every MRK4.0 callable task, branch-and-bound next to exhaustive search (both with
+//   the caches a running server has), the first plan with empty caches, and a generated factory of
+//   200 robots, 40 locations and a task with 6 selectors and 4 turnovers, where exhaustive search
+//   is run with a node budget.
 import { join } from 'node:path';
-import { DEFAULT_PLANNER_CONFIG, initializeTask, modelOracle, planTask, simulateVariants, type KnowledgeBase, type PlannerConfig, type TaskLibrary } from '@skillflow/core';
+import { DEFAULT_PLANNER_CONFIG, initializeTask, modelOracle, planTask, SearchMemo, SimulationCache, simulateVariants, type KnowledgeBase, type PlannerConfig, type TaskLibrary } from '@skillflow/core';
 import { kbOf, libraryOf } from '../../../packages/core/src/task/testing.ts';
 import { medianMs, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
 import { loadScenarioDir } from '../src/scenario.ts';
@@ -161,6 +162,10 @@ const suite: BenchSuite = {
     rows.push({ name: `8 sequential selectors × 3: simulate all ${sn} variants`, value: seqMs, unit: 'ms', reference: '8 nested, per variant', ratio: seqMs / sn / (nestedMs / nn) });
 
     // ── planning: MRK4.0 ──
+    // Repeated plans of a call, as a running server makes them: simulation and the search's
+    // analysis cached (exact), the robots' answers asked each time. Exhaustive search on the same
+    // footing (same caches), so the ratio is the search's. "cold": the first plan of the call
+    // with empty caches (simulation, analysis, everything).
     const calls: [string, Record<string, string>][] = [
       ['bring_object', { object: 'Precise Clock A3' }],
       ['inspect_object', { object: 'EdelGold B-' }],
@@ -171,13 +176,15 @@ const suite: BenchSuite = {
     const ctx = { kb, library, oracle: modelOracle(kb), config: planner };
     for (const [task, args] of calls) {
       let bbStats = '';
+      const cold = await medianMs(() => planTask({ ...ctx, cache: new SimulationCache(), memo: new SearchMemo() }, { task, args }), 5, 1);
       const bb = await medianMs(async () => {
         const p = await planTask(ctx, { task, args });
-        if (p.ok) bbStats = `${p.plan.stats.nodesExplored} nodes, ${p.plan.stats.nodesPruned} pruned`;
-      }, 3, 1);
-      const ex = await medianMs(() => planTask(ctx, { task, args }, 'exhaustive'), 1, 0);
-      rows.push({ name: `plan ${task}: branch-and-bound (${bbStats})`, value: bb, unit: 'ms', reference: 'exhaustive', ratio: bb / ex });
-      rows.push({ name: `plan ${task}: exhaustive`, value: ex, unit: 'ms' });
+        if (p.ok) bbStats = `${p.plan.stats.nodesExplored} nodes, ${p.plan.stats.variantsPruned}/${p.plan.stats.variants} variants cut`;
+      }, 25, 3);
+      const ex = await medianMs(() => planTask(ctx, { task, args }, 'exhaustive'), 3, 1);
+      rows.push({ name: `plan ${task} p50: branch-and-bound (${bbStats})`, value: bb, unit: 'ms', reference: 'exhaustive', ratio: bb / ex });
+      rows.push({ name: `  ${task}: exhaustive p50`, value: ex, unit: 'ms' });
+      rows.push({ name: `  ${task}: cold (first plan, empty caches)`, value: cold, unit: 'ms', reference: 'repeated p50', ratio: cold / bb });
     }
 
     // ── planning: generated factory ──
@@ -185,19 +192,21 @@ const suite: BenchSuite = {
     const config: PlannerConfig = { ...DEFAULT_PLANNER_CONFIG, runnersUp: 3 };
     const fctx = { kb: f.kb, library: f.library, oracle: modelOracle(f.kb), config };
     let info = '';
+    const fcold = await medianMs(() => planTask({ ...fctx, cache: new SimulationCache(), memo: new SearchMemo() }, { task: 'factory_job', args: {} }), 3, 1);
     const bbMs = await medianMs(async () => {
       const p = await planTask(fctx, { task: 'factory_job', args: {} });
       if (!p.ok) throw new Error(p.issue.message);
       info = `${p.plan.stats.variants} variants, ${p.plan.stats.nodesExplored} nodes, ${p.plan.stats.nodesPruned} pruned, space ${p.plan.stats.searchSpace.toExponential(2)}`;
-    }, 3, 1);
+    }, 15, 3);
     const budget = 200_000;
     let exNodes = 0;
     const exMs = await medianMs(async () => {
       const p = await planTask({ ...fctx, config: { ...config, maxNodes: budget } }, { task: 'factory_job', args: {} }, 'exhaustive');
       if (p.ok) exNodes = p.plan.stats.nodesExplored;
     }, 1, 0);
-    rows.push({ name: `factory 200 robots/40 locations, 6 selectors/4 turnovers: B&B (${info})`, value: bbMs, unit: 'ms' });
+    rows.push({ name: `factory 200 robots/40 locations, 6 selectors/4 turnovers: B&B p50 (${info})`, value: bbMs, unit: 'ms' });
     rows.push({ name: `  exhaustive, stopped after ${exNodes} nodes (budget)`, value: exMs, unit: 'ms', reference: 'B&B complete', ratio: exMs / bbMs });
+    rows.push({ name: '  factory: cold (first plan, empty caches)', value: fcold, unit: 'ms', reference: 'repeated p50', ratio: fcold / bbMs });
     return rows;
   },
 };
