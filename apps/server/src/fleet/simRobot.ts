@@ -272,8 +272,11 @@ export class SimulatedRobot {
   #publishState(): void {
     if (this.#statePending) return;
     this.#statePending = true;
-    queueMicrotask(() => this.#flushState());
+    queueMicrotask(this.#flushLater);
   }
+
+  /** Made once: a closure per state would cost more than the state (tsx names each one). */
+  readonly #flushLater = (): void => this.#flushState();
 
   #flushState(): void {
     if (!this.#statePending) return;
