@@ -169,3 +169,5 @@ export {
   describeRequest,
   taskTitle,
 } from './dialogue/index.ts';
+export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';
+export { tokenize, foldWord, foldedWords, hasDigit, normalizeWord, baseLanguage, stem, allowedEdits, typoDistance, EntityMatcher } from './text/index.ts';

@@ -2,7 +2,7 @@
 // sentence by Jaccard similarity of word sets. If the embedded engine does not clearly beat this,
 // its features or training are broken. No entities, no out-of-scope handling.
 import type { NluEngine } from './engine.ts';
-import { tokenise } from './embedded/normalise.ts';
+import { tokenize } from '@skillflow/core';
 import type { NluParse, TrainingCorpus } from '@skillflow/core';
 
 interface Sample {
@@ -11,7 +11,7 @@ interface Sample {
 }
 
 function words(text: string): Set<string> {
-  return new Set(tokenise(text).map((t) => t.folded));
+  return new Set(tokenize(text).map((t) => t.folded));
 }
 
 export class NearestNeighbourEngine implements NluEngine {

@@ -46,18 +46,28 @@ export function lastObjectFor(memory: DiscourseMemory, kb: KnowledgeBase, p: Par
   return memory.objects.find((id) => !exclude.includes(id) && fits(kb, p, id) && narrowing.every((c) => kb.isA(id, c)));
 }
 
-/** Names of every object of the KB (id, display name, synonyms). */
+// Name lists are made once per KB (a KB is immutable), so the text matcher built from one is too.
+const objectNameLists = new WeakMap<KnowledgeBase, Named[]>();
+const locationNameLists = new WeakMap<KnowledgeBase, Named[]>();
+
+/** Names of every object of the KB (id, display names, synonyms in every language). */
 export function objectNames(kb: KnowledgeBase): Named[] {
-  const out: Named[] = [];
-  for (const inst of kb.getInstances()) {
-    if (!isObject(kb, inst.id)) continue;
-    out.push({ id: inst.id, surfaces: [inst.id, inst.name, ...inst.synonyms] });
+  let out = objectNameLists.get(kb);
+  if (out === undefined) {
+    out = [];
+    for (const inst of kb.getInstances()) {
+      if (!isObject(kb, inst.id)) continue;
+      out.push({ id: inst.id, surfaces: [inst.id, inst.name, ...inst.synonyms] });
+    }
+    objectNameLists.set(kb, out);
   }
   return out;
 }
 
 export function locationNames(kb: KnowledgeBase): Named[] {
-  return [...kb.getLocations()].map((l) => ({ id: l.id, surfaces: [l.id, l.name, ...l.synonyms] }));
+  let out = locationNameLists.get(kb);
+  if (out === undefined) locationNameLists.set(kb, (out = [...kb.getLocations()].map((l) => ({ id: l.id, surfaces: [l.id, l.name, ...l.synonyms] }))));
+  return out;
 }
 
 /** Concepts the text names by id or synonym ("the housing", "Uhrwerk"). */

@@ -189,7 +189,7 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
     no: ['nein', 'ne', 'nö', 'nee', 'nicht', 'falsch', 'kein', 'keine', 'lieber nicht'],
     cancel: ['abbrechen', 'abbruch', 'stopp', 'stop', 'halt', 'vergiss es', 'egal'],
     // `sie` counts only in lower case (a capitalised `Sie` is the formal "you").
-    objectPronouns: ['es', 'das', 'dies', 'dieses', 'diese', 'diesen', 'ihn', 'sie', 'dasselbe', 'dieselbe', 'denselben', 'das da', 'den da', 'die da'],
+    objectPronouns: ['es', 'das', 'dies', 'dieses', 'diese', 'diesen', 'diesem', 'dieser', 'ihn', 'ihm', 'sie', 'dasselbe', 'dieselbe', 'denselben', 'das da', 'den da', 'die da'],
     locationPronouns: ['dort', 'da', 'dorthin', 'dahin'],
     contextCues: ['passend*', 'richtig*', 'aktuell*', 'entsprechend*', 'geeignet*', 'jetzig*', 'derzeitig*', 'gleich*', 'selb*', 'werkstück*'],
     directions: {

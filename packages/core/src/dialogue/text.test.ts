@@ -2,8 +2,14 @@ import { describe, expect, it } from 'vitest';
 import { directionIn, hasContextCue, hasObjectPronoun, matchNames, numberIn, tokenize, yesOrNo } from './text.ts';
 
 describe('dialogue text helpers', () => {
-  it('keeps ids whole and drops sentence punctuation', () => {
-    expect(tokenize('Bring the EdelGold B-, and M1.0x4.').map((t) => t.norm)).toEqual(['bring', 'the', 'edelgold', 'b-', 'and', 'm1.0x4']);
+  it('cuts words with the engine\'s tokenizer (symbols of names are the matcher\'s business)', () => {
+    expect(tokenize('Bring the EdelGold B-, and M1.0x4.').map((t) => t.norm)).toEqual(['bring', 'the', 'edelgold', 'b', 'and', 'm1', '0x4']);
+  });
+
+  it('accepts "EdelGlod" as the engine does: one transposition is one edit', () => {
+    const names = [{ id: 'EdelGold B-', surfaces: ['EdelGold B-'] }];
+    expect(matchNames('the EdelGlod B-', names, 'en').map((m) => m.id)).toEqual(['EdelGold B-']);
+    expect(matchNames('das Goldgehäuse', [{ id: 'EdelGold B-', surfaces: ['goldenes Gehäuse'] }], 'de').map((m) => m.id)).toEqual(['EdelGold B-']);
   });
 
   it('matches the longest name, inflection-tolerant in German and with one typo', () => {

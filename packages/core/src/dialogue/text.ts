@@ -1,75 +1,48 @@
 /**
- * Text helpers of the dialogue: tokens, word-list lookups and matching of KB names inside a
- * transcribed answer (§5.2.3: the answers to an enquiry are checked against the valid values).
+ * Text helpers of the dialogue: word-list lookups and matching of KB names inside a transcribed
+ * answer (§5.2.3: the answers to an enquiry are checked against the valid values). Tokens, stems,
+ * the typo tolerance and the name matcher are core's text primitives (`../text/`), the same the
+ * embedded NLU engine uses: a name the engine accepts in a request is accepted in an answer too.
  */
-import { editDistance } from '../editDistance.ts';
+import { EntityMatcher } from '../text/phraseMatcher.ts';
+import { stem } from '../text/stem.ts';
+import { foldedWords, tokenize, type Token } from '../text/tokens.ts';
 import { DIALOGUE_LEXICON, type GridDirection } from './messages.ts';
 import type { DialogueLang } from './types.ts';
 
-export interface Token {
-  /** Normalised (lower case, NFC) token. */
-  readonly norm: string;
-  /** As written, for case-sensitive checks (`Sie`). */
-  readonly raw: string;
-  readonly start: number;
-  readonly end: number;
-}
+export { tokenize, type Token };
 
-// Letters, digits and the characters ids are made of (`EdelGold B-`, `M1.0x4`, `YuMi-Zelle`).
-const TOKEN = /[\p{L}\p{N}\p{M}][\p{L}\p{N}\p{M}.+\-'’_/]*/gu;
-
-export function tokenize(text: string): Token[] {
-  const out: Token[] = [];
-  for (const m of text.normalize('NFC').matchAll(TOKEN)) {
-    let raw = m[0];
-    // A sentence's full stop or an apostrophe of quotation is no part of the word.
-    while (raw.length > 1 && /[.'’]$/.test(raw)) raw = raw.slice(0, -1);
-    out.push({ norm: raw.toLowerCase().replace(/’/g, "'"), raw, start: m.index, end: m.index + raw.length });
-  }
-  return out;
-}
-
+/** Folded words (lower case, umlauts spelt out) of a text. */
 export function words(text: string): string[] {
-  return tokenize(text).map((t) => t.norm);
+  return foldedWords(text);
 }
 
-/**
- * Crude German stem for inflection-tolerant matching (`das goldene Gehäuse` ~ `goldenes Gehäuse`):
- * one common ending off words of more than four letters; both sides get the same treatment.
- */
-function stem(word: string): string {
-  if (word.length <= 4 || !/\p{L}$/u.test(word)) return word;
-  return word.replace(/(?:en|em|er|es|e|n|s)$/u, '');
-}
-
-export type MatchMode = 'exact' | 'stem' | 'fuzzy';
-
-function tokenEqual(a: string, b: string, mode: MatchMode): boolean {
-  if (a === b) return true;
-  if (mode === 'exact') return false;
-  if (stem(a) === stem(b)) return true;
-  // One typo in a long word (`brwn leather band` is not one, `leathr` is).
-  return mode === 'fuzzy' && a.length >= 5 && b.length >= 5 && editDistance(a, b) <= 1;
-}
-
-/** Start indices where `phrase` occurs as a token sequence in `tokens`. */
-export function findPhrase(tokens: readonly string[], phrase: readonly string[], mode: MatchMode = 'exact'): number[] {
+/** Start indices where `phrase` occurs as a sequence of folded words in `tokens`. */
+function findPhrase(tokens: readonly string[], phrase: readonly string[]): number[] {
   const hits: number[] = [];
   if (!phrase.length) return hits;
   for (let i = 0; i + phrase.length <= tokens.length; i++) {
-    if (phrase.every((p, j) => tokenEqual(tokens[i + j]!, p, mode))) hits.push(i);
+    if (phrase.every((p, j) => tokens[i + j] === p)) hits.push(i);
   }
   return hits;
 }
 
-/** Whether any entry of a word list occurs; entries ending in `*` are prefixes of one token. */
-export function containsAny(tokens: readonly string[], list: readonly string[]): boolean {
+/**
+ * Whether any entry of a word list occurs in the folded words `tokens`. An entry ending in `*` is
+ * the start of one word; with `lang`, a one-word entry also matches any word of its Snowball stem
+ * ("passenden" for "passend").
+ */
+export function containsAny(tokens: readonly string[], list: readonly string[], lang?: string): boolean {
   return list.some((entry) => {
     if (entry.endsWith('*')) {
-      const prefix = entry.slice(0, -1);
-      return tokens.some((t) => t.startsWith(prefix));
+      const prefix = words(entry.slice(0, -1))[0] ?? '';
+      return prefix !== '' && tokens.some((t) => t.startsWith(prefix));
     }
-    return findPhrase(tokens, words(entry)).length > 0;
+    const phrase = words(entry);
+    if (findPhrase(tokens, phrase).length > 0) return true;
+    if (lang === undefined || phrase.length !== 1) return false;
+    const s = stem(phrase[0]!, lang);
+    return s.length >= 4 && tokens.some((t) => stem(t, lang) === s);
   });
 }
 
@@ -81,37 +54,46 @@ export interface Named {
 
 export interface NameMatch {
   readonly id: string;
+  /** The words as said. */
   readonly surface: string;
   /** Token span in the text. */
   readonly start: number;
   readonly length: number;
 }
 
+// A matcher per candidate list and language; lists of KB names are made once per KB (grounding.ts).
+const matchers = new WeakMap<readonly Named[], Map<string, EntityMatcher>>();
+
+function matcherFor(candidates: readonly Named[], lang: DialogueLang): EntityMatcher {
+  let byLang = matchers.get(candidates);
+  if (byLang === undefined) matchers.set(candidates, (byLang = new Map()));
+  let m = byLang.get(lang);
+  if (m === undefined) {
+    m = new EntityMatcher({
+      lang,
+      types: [{ name: 'name', values: candidates.map((c) => ({ value: c.id, synonyms: c.surfaces })) }],
+      annotated: [],
+      ordinaryWords: new Set(),
+    });
+    byLang.set(lang, m);
+  }
+  return m;
+}
+
 /**
- * Names occurring in `text`: the longest first, a match inside a longer one dropped (so `EdelGold B-`
- * is not also `EdelGold`). Tried exactly first; German inflection and single typos only when
- * nothing matches exactly.
+ * Names occurring in `text`, in text order: the longest first, a match inside a longer one dropped
+ * (so `EdelGold B-` is not also `EdelGold`). Exact, inflected (Snowball stem), compound and
+ * misspelt forms are accepted by the same rules as in the NLU engine (text/phraseMatcher.ts); a
+ * span that names several candidates equally well gives one match per candidate.
  */
 export function matchNames(text: string, candidates: readonly Named[], lang: DialogueLang): NameMatch[] {
-  const tokens = words(text);
-  const modes: MatchMode[] = lang === 'de' ? ['exact', 'stem', 'fuzzy'] : ['exact', 'fuzzy'];
-  for (const mode of modes) {
-    const all: NameMatch[] = [];
-    for (const c of candidates) {
-      for (const surface of c.surfaces) {
-        const phrase = words(surface);
-        for (const start of findPhrase(tokens, phrase, mode)) all.push({ id: c.id, surface, start, length: phrase.length });
-      }
-    }
-    all.sort((a, b) => b.length - a.length || a.start - b.start);
-    const kept: NameMatch[] = [];
-    for (const m of all) {
-      const overlaps = kept.some((k) => m.start < k.start + k.length && k.start < m.start + m.length);
-      if (!overlaps) kept.push(m);
-    }
-    if (kept.length) return kept.sort((a, b) => a.start - b.start);
+  if (candidates.length === 0) return [];
+  const tokens = tokenize(text);
+  const out: NameMatch[] = [];
+  for (const m of matcherFor(candidates, lang).find(text, tokens)) {
+    for (const r of m.readings) out.push({ id: r.value, surface: text.slice(m.start, m.end), start: m.tokenStart, length: m.tokenEnd - m.tokenStart });
   }
-  return [];
+  return out;
 }
 
 /** Distinct ids of matches, in text order. */
@@ -133,7 +115,7 @@ export function yesOrNo(text: string, lang: DialogueLang): YesNo {
 /** Whether the whole answer is only "no" (then a question for a value is as good as cancelled). */
 export function onlyNo(text: string): boolean {
   const tokens = words(text);
-  const no = new Set([...DIALOGUE_LEXICON.en.no, ...DIALOGUE_LEXICON.de.no]);
+  const no = new Set([...DIALOGUE_LEXICON.en.no, ...DIALOGUE_LEXICON.de.no].flatMap((w) => words(w)));
   return tokens.length > 0 && tokens.every((t) => no.has(t));
 }
 
@@ -145,13 +127,13 @@ export function isCancel(text: string): boolean {
 /** A word that refers to the last object; German `sie` only in lower case (`Sie` is "you"). */
 export function hasObjectPronoun(text: string, lang: DialogueLang): boolean {
   const tokens = tokenize(text);
-  const norms = tokens.map((t) => t.norm);
+  const folded = tokens.map((t) => t.folded);
   const list = DIALOGUE_LEXICON[lang].objectPronouns;
   if (lang === 'de') {
     const others = list.filter((w) => w !== 'sie');
-    return containsAny(norms, others) || tokens.some((t) => t.raw === 'sie');
+    return containsAny(folded, others) || tokens.some((t) => t.raw === 'sie');
   }
-  return containsAny(norms, list);
+  return containsAny(folded, list);
 }
 
 export function hasLocationPronoun(text: string, lang: DialogueLang): boolean {
@@ -159,7 +141,7 @@ export function hasLocationPronoun(text: string, lang: DialogueLang): boolean {
 }
 
 export function hasContextCue(text: string, lang: DialogueLang): boolean {
-  return containsAny(words(text), DIALOGUE_LEXICON[lang].contextCues);
+  return containsAny(words(text), DIALOGUE_LEXICON[lang].contextCues, lang);
 }
 
 /** A relative position ("to the left", "links daneben"); the first one named wins. */
@@ -186,7 +168,7 @@ export function numberIn(text: string, lang: DialogueLang): number | null {
   const tokens = words(text);
   for (const l of lang === 'de' ? [DIALOGUE_LEXICON.de, DIALOGUE_LEXICON.en] : [DIALOGUE_LEXICON.en]) {
     for (const t of tokens) {
-      const i = l.numbers.indexOf(t);
+      const i = l.numbers.map((n) => words(n)[0]).indexOf(t);
       if (i >= 0) return i;
     }
   }

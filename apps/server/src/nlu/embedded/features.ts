@@ -16,8 +16,7 @@
 // Unknown features are dropped but still count in the group norms, so a sentence that is mostly
 // unknown yields a short vector and a low-confidence, near-prior prediction instead of letting one
 // accidentally known trigram speak for the whole sentence.
-import { allowedEdits, damerauLevenshtein } from './edit-distance.ts';
-import { hasDigit, type Token } from './normalise.ts';
+import { hasDigit, typoDistance, type Token } from '@skillflow/core';
 
 export interface ShapeToken {
   /** Folded word, or the placeholder name for an entity occurrence. */
@@ -221,7 +220,7 @@ export class FeatureSpace {
   /** Hash of each feature index (index 0, `#oov`, has none). */
   private readonly hashes: number[] = [0];
   private readonly words = new Set<string>();
-  /** Known words by first character: misspellings rarely hit the first letter (see entities.ts). */
+  /** Known words by first character: misspellings rarely hit the first letter (see core's text/editDistance.ts). */
   private readonly wordsByInitial = new Map<string, string[]>();
   private readonly corrections = new Map<string, string | undefined>();
   private scratch = new Float64Array(0);
@@ -269,10 +268,8 @@ export class FeatureSpace {
     if (folded.length >= 4 && !hasDigit(folded)) {
       let bestDistance = Infinity;
       for (const w of this.wordsByInitial.get(folded[0]!) ?? []) {
-        const max = allowedEdits(w.length);
-        if (max === 0 || hasDigit(w)) continue;
-        const d = damerauLevenshtein(folded, w, max);
-        if (d <= max && d < bestDistance) {
+        const d = typoDistance(folded, w);
+        if (d !== undefined && d < bestDistance) {
           bestDistance = d;
           best = w;
         }

@@ -21,13 +21,11 @@
 // is re-chosen with the best intent's preferences (`chooseReading`) and the sentence classified
 // once more. The out-of-scope class is not in the ranking but keeps its probability mass.
 import { fitTemperature, type CalibrationSample } from './calibration.ts';
-import { EntityMatcher, type AnnotatedSurface, type EntityMatch, type EntityReading } from './entities.ts';
 import { FeatureSpace, shapeKey, toShape, type ShapeToken, type SpanLike } from './features.ts';
 import { GENERIC_OUT_OF_SCOPE, pseudoWords, withUnknownWord, wordSalads } from './noise.ts';
-import { tokenise, type Token } from './normalise.ts';
 import { hashString, Prng } from './prng.ts';
 import { softmaxInPlace, trainSoftmax, type LabelledVector, type SoftmaxModel } from './softmax.ts';
-import type { IntentScore, NluParse, ParsedEntity, TrainingCorpus } from '@skillflow/core';
+import { EntityMatcher, tokenize, type AnnotatedSurface, type EntityMatch, type EntityReading, type IntentScore, type NluParse, type ParsedEntity, type Token, type TrainingCorpus } from '@skillflow/core';
 
 export interface EmbeddedNluOptions {
   /** Base seed; the per-language seed also hashes the language tag. Default 1. */
@@ -156,7 +154,7 @@ export class LanguageModel {
     const ordinaryWords = new Set<string>();
     const tokenised = corpus.intents.map((intent) =>
       intent.examples.map((ex) => {
-        const tokens = tokenise(ex.text);
+        const tokens = tokenize(ex.text);
         for (const t of tokens) if (!ex.entities.some((s) => overlaps(s, t))) ordinaryWords.add(t.folded);
         for (const s of ex.entities) annotated.push({ entity: s.entity, value: s.value, text: ex.text.slice(s.start, s.end) });
         return tokens;
@@ -208,7 +206,7 @@ export class LanguageModel {
       const salads = Math.min(150, Math.max(15, Math.round(perIntent)));
       const generic = GENERIC_OUT_OF_SCOPE[corpus.lang.split('-')[0]!.toLowerCase()] ?? [];
       for (const phrase of generic) {
-        const tokens = tokenise(phrase);
+        const tokens = tokenize(phrase);
         if (matcher.find(phrase, tokens).length > 0) continue;
         const shape = toShape(tokens, []);
         if (!inDomainKeys.has(shapeKey(shape))) examples.push({ shape, y: oos, inVocabulary: true });
@@ -304,7 +302,7 @@ export class LanguageModel {
   }
 
   parse(text: string, lang: string = this.lang): NluParse {
-    const tokens = tokenise(text);
+    const tokens = tokenize(text);
     const matches = this.matcher.find(text, tokens);
     let resolved = this.resolve(matches, this.globalUsage);
     let p = this.probabilities(tokens, resolved);
@@ -339,7 +337,7 @@ export class LanguageModel {
   /** The features that pushed the best intent (or out-of-scope) most, for debugging a corpus. */
   explain(text: string, limit = 10): { intent: string | null; contributions: FeatureContribution[] } {
     if (this.classifier === null) return { intent: null, contributions: [] };
-    const tokens = tokenise(text);
+    const tokens = tokenize(text);
     const resolved = this.resolve(this.matcher.find(text, tokens), this.globalUsage);
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
     const shape = toShape(tokens, spans);

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { fitTemperature, negativeLogLikelihood, type CalibrationSample } from '../embedded/calibration.ts';
 import { FeatureSpace, toShape } from '../embedded/features.ts';
-import { tokenise } from '../embedded/normalise.ts';
+import { tokenize as tokenise } from '@skillflow/core';
 import { Prng } from '../embedded/prng.ts';
 import { softmaxInPlace, trainSoftmax } from '../embedded/softmax.ts';
 import { expectedCalibrationError } from '../metrics.ts';

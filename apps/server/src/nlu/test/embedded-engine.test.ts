@@ -2,7 +2,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { EmbeddedNluEngine } from '../embedded/index.ts';
 import { evaluateEngine, type EvaluationReport } from '../evaluate.ts';
 import { shapeKey, toShape } from '../embedded/features.ts';
-import { tokenise } from '../embedded/normalise.ts';
+import { tokenize as tokenise } from '@skillflow/core';
 import type { EntitySpan, NluParse, TrainingCorpus } from '@skillflow/core';
 import {
   robotFactoryCorpora,

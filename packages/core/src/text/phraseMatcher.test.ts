@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { EntityMatcher } from '../embedded/entities.ts';
-import { tokenise } from '../embedded/normalise.ts';
-import type { EntityType } from '@skillflow/core';
+import { EntityMatcher } from './phraseMatcher.ts';
+import { tokenize } from './tokens.ts';
+import type { EntityType } from '../nlu.ts';
 
 const types: EntityType[] = [
   {
@@ -30,7 +30,7 @@ function matcher(lang = 'en', ordinaryWords: string[] = []): EntityMatcher {
 }
 
 function find(text: string, m = matcher()) {
-  return m.find(text, tokenise(text)).map((e) => ({
+  return m.find(text, tokenize(text)).map((e) => ({
     text: text.slice(e.start, e.end),
     value: e.readings[0]!.value,
     entity: e.readings[0]!.entity,
@@ -54,7 +54,7 @@ describe('dictionary entity matching', () => {
     expect(find('bring me the EdelGold B+ now')).toMatchObject([{ text: 'EdelGold B+', value: 'EdelGold B+', confidence: 1 }]);
     // Without the symbol both are equally good: reported as two readings at lower confidence.
     const text = 'bring the EdelGold B';
-    const [m] = matcher().find(text, tokenise(text));
+    const [m] = matcher().find(text, tokenize(text));
     expect(m!.readings.map((r) => r.value)).toEqual(['EdelGold B-', 'EdelGold B+']);
     expect(m!.confidence).toBeLessThan(1);
   });
@@ -129,7 +129,7 @@ describe('dictionary entity matching', () => {
 
   it('reports every type of an ambiguous surface form, in declaration order', () => {
     const text = 'the gearbox';
-    const [m] = matcher().find(text, tokenise(text));
+    const [m] = matcher().find(text, tokenize(text));
     expect(m!.readings).toEqual([
       { entity: 'object', value: 'Gearbox G7' },
       { entity: 'location', value: 'gearbox cell' },
@@ -146,6 +146,6 @@ describe('dictionary entity matching', () => {
     });
     expect(find('hand me the ticker', m)).toMatchObject([{ value: 'Precise Clock A3' }]);
     const text = 'the EdelGlod B- and the clockwork';
-    expect(m.find(text, tokenise(text), true).map((e) => text.slice(e.start, e.end))).toEqual(['clockwork']);
+    expect(m.find(text, tokenize(text), true).map((e) => text.slice(e.start, e.end))).toEqual(['clockwork']);
   });
 });

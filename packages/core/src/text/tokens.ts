@@ -1,11 +1,14 @@
-// Text normalisation shared by the classifier features and the entity matcher.
+// The one tokenizer of Skillflow's language handling: the embedded NLU engine, the entity matcher and
+// the dialogue's answer reading all cut text with it, so a word is the same word everywhere.
 //
 // Tokens are found in the ORIGINAL text (so their offsets are UTF-16 indices into what the user
-// said) and normalised one by one afterwards. Normalising the whole string first would be simpler
+// said) and normalized one by one afterwards. Normalizing the whole string first would be simpler
 // but NFKC changes lengths (ligatures, full-width forms), which would break the offsets that
 // entity spans must report.
 
 export interface Token {
+  /** As written (for case-sensitive checks: a capitalised German `Sie` is "you"). */
+  readonly raw: string;
   /** NFKC, lower case. Keeps umlauts: "grün". */
   readonly norm: string;
   /** `norm` with German umlauts spelt out and other Latin diacritics removed: "gruen". */
@@ -16,7 +19,8 @@ export interface Token {
 }
 
 // Letters, digits and combining marks (so decomposed "a\u0308" stays one token). Everything
-// else (spaces, punctuation, symbols such as - & " +) separates tokens.
+// else (spaces, punctuation, symbols such as - & " +) separates tokens; symbols that belong to a
+// name (`EdelGold B-`) are handled by the phrase matcher, which looks at the text between tokens.
 const WORD_RUN = /[\p{L}\p{N}\p{M}]+/gu;
 const NOT_WORD = /[^\p{L}\p{N}\p{M}]+/gu;
 // Only the Latin/Greek/Cyrillic combining-diacritics block is stripped when folding; marks of
@@ -26,7 +30,7 @@ const GERMAN_FOLDS: Readonly<Record<string, string>> = { ä: 'ae', ö: 'oe', ü:
 const GERMAN_FOLD_RE = /[äöüß]/g;
 
 /** NFKC + lower case, non-word characters removed (NFKC can produce some, e.g. "½" → "1⁄2"). */
-export function normaliseWord(raw: string): string {
+export function normalizeWord(raw: string): string {
   return raw.normalize('NFKC').toLowerCase().replace(NOT_WORD, '');
 }
 
@@ -36,15 +40,20 @@ export function foldWord(norm: string): string {
   return german.normalize('NFD').replace(LATIN_DIACRITICS, '').normalize('NFC');
 }
 
-export function tokenise(text: string): Token[] {
+export function tokenize(text: string): Token[] {
   const tokens: Token[] = [];
   for (const m of text.matchAll(WORD_RUN)) {
-    const norm = normaliseWord(m[0]);
+    const norm = normalizeWord(m[0]);
     if (norm.length === 0) continue;
     const start = m.index;
-    tokens.push({ norm, folded: foldWord(norm), start, end: start + m[0].length });
+    tokens.push({ raw: m[0], norm, folded: foldWord(norm), start, end: start + m[0].length });
   }
   return tokens;
+}
+
+/** Folded words of a text, for word-list lookups. */
+export function foldedWords(text: string): string[] {
+  return tokenize(text).map((t) => t.folded);
 }
 
 export function hasDigit(s: string): boolean {

@@ -1,15 +1,15 @@
-// Dictionary entity extraction: every value and synonym of every entity type (plus every surface
-// form annotated in the training examples) becomes a token pattern, matched against the utterance's
-// tokens.
+// Phrase matching against a dictionary: every value and synonym of every entity type (plus, in the
+// NLU engine, every surface form annotated in the training examples) becomes a token pattern,
+// matched against an utterance's tokens. The embedded NLU engine extracts its entities with it and
+// the dialogue reads names in answers with it, so both accept the same spellings.
 //
 // Rules, in the order they are applied:
 //  - Tokens are compared in folded form (lower case, NFKC, ä→ae, ß→ss, accents removed).
-//  - A token matches exactly; or with a German/English inflection suffix on either side
-//    ("Uhrwerk" ~ "Uhrwerks", "rot" ~ "rote"); or within a Damerau–Levenshtein budget of 1 edit for
-//    dictionary words of length 4–7 and 2 from length 8 ("EdelGlod" ~ "EdelGold"), optionally after
-//    stripping an inflection suffix. Approximate matches need the same first letter and an
-//    utterance word of at least 4 letters: keyboard and ASR errors rarely hit the first letter,
-//    and short function words ("let", "den") would otherwise match short values ("left", "der").
+//  - A token matches exactly; or by its Snowball stem ("Uhrwerk" ~ "Uhrwerks", "rot" ~ "rote",
+//    "goldene" ~ "goldenes"); or within the shared typo budget (editDistance.ts: 1 edit for words of
+//    length 4–7, 2 from length 8, same first letter, "EdelGlod" ~ "EdelGold"), also between stems.
+//  - A German compound matches the words it is made of: "Goldgehäuse" ~ "goldenes Gehäuse" (the
+//    stem of the compound is the stems of the words run together), "Lederarmband" ~ "Leder Armband".
 //  - Words that the corpus uses OUTSIDE entities ("ordinary words") match only exactly: a sentence
 //    word such as "lift" is not a misspelt "left" when the training data says people say "lift".
 //  - Tokens containing digits match only exactly ("A3" is not "A4", "45mm" is not "40mm").
@@ -26,9 +26,10 @@
 //    chosen spans never overlap. Equally good readings of the same span (the same surface form
 //    listed under two entity types or two values) are all returned; the engine decides between
 //    types using the predicted intent (see language-model.ts).
-import { allowedEdits, damerauLevenshtein } from './edit-distance.ts';
-import { hasDigit, tokenise, type Token } from './normalise.ts';
-import type { EntityType } from '@skillflow/core';
+import type { EntityType } from '../nlu.ts';
+import { typoDistance } from './editDistance.ts';
+import { stem } from './stem.ts';
+import { hasDigit, tokenize, type Token } from './tokens.ts';
 
 export interface EntityReading {
   readonly entity: string;
@@ -68,6 +69,8 @@ interface Pattern {
   readonly value: string;
   /** Folded words. */
   readonly words: readonly string[];
+  /** Stem of the words run together, for compounds ("goldenes Gehäuse" → "goldgehaus"). */
+  readonly compound: string | null;
   /** Significant symbols attached before the first / after the last word ("-" of "B-"). */
   readonly leading: string;
   readonly trailing: string;
@@ -75,8 +78,6 @@ interface Pattern {
   readonly order: number;
 }
 
-/** Suffixes tolerated on either side: German declension/conjugation, English plural. */
-const INFLECTION_SUFFIXES = ['ens', 'ern', 'en', 'es', 'er', 'em', 'e', 'n', 's'];
 const INFLECTED = 0.95;
 const FUZZY_PER_EDIT = 0.1;
 const SPLIT_OR_JOIN = 0.97;
@@ -124,9 +125,13 @@ export class EntityMatcher {
   /** For exact matching (training-time annotation): patterns by their first word. */
   private readonly byFirstWord = new Map<string, Pattern[]>();
   private readonly ordinaryWords: ReadonlySet<string>;
+  private readonly lang: string;
+  /** Patterns of several words by the first letter of their compound stem. */
+  private readonly compounds = new Map<string, Pattern[]>();
 
   constructor(input: EntityMatcherInput) {
     this.ordinaryWords = input.ordinaryWords;
+    this.lang = input.lang;
 
     const seen = new Set<string>();
     const surfaces = new Set<string>();
@@ -146,6 +151,11 @@ export class EntityMatcher {
         let exact = this.byFirstWord.get(p.words[0]!);
         if (exact === undefined) this.byFirstWord.set(p.words[0]!, (exact = []));
         exact.push(p);
+        if (p.compound !== null) {
+          let list2 = this.compounds.get(p.compound[0]!);
+          if (list2 === undefined) this.compounds.set(p.compound[0]!, (list2 = []));
+          list2.push(p);
+        }
       }
     };
     for (const type of input.types) {
@@ -159,17 +169,18 @@ export class EntityMatcher {
 
   /** The written pattern plus its spoken variants ("B-" → "b minus"). */
   private compile(entity: string, value: string, surface: string, lang: string, order: number): Pattern[] {
-    const tokens = tokenise(surface);
+    const tokens = tokenize(surface);
     if (tokens.length === 0) return [];
     const words = tokens.map((t) => t.folded);
     const leading = significant(surface.slice(0, tokens[0]!.start));
     const trailing = significant(surface.slice(tokens[tokens.length - 1]!.end));
-    const patterns: Pattern[] = [{ entity, value, words, leading, trailing, order }];
+    const compound = words.length > 1 && !words.some(hasDigit) ? words.map((w) => stem(w, lang)).join('') : null;
+    const patterns: Pattern[] = [{ entity, value, words, compound, leading, trailing, order }];
     for (const spoken of spokenForms(trailing, lang)) {
-      patterns.push({ entity, value, words: [...words, spoken], leading, trailing: '', order });
+      patterns.push({ entity, value, words: [...words, spoken], compound: null, leading, trailing: '', order });
     }
     for (const spoken of spokenForms(leading, lang)) {
-      patterns.push({ entity, value, words: [spoken, ...words], leading: '', trailing, order });
+      patterns.push({ entity, value, words: [spoken, ...words], compound: null, leading: '', trailing, order });
     }
     // Free-standing symbols between words ("Nuts & Bolts"): insert the spoken word.
     const internal: string[] = [];
@@ -185,7 +196,7 @@ export class EntityMatcher {
         hasSpokenGap = true;
       }
     }
-    if (hasSpokenGap) patterns.push({ entity, value, words: internal, leading, trailing, order });
+    if (hasSpokenGap) patterns.push({ entity, value, words: internal, compound: null, leading, trailing, order });
     return patterns;
   }
 
@@ -194,22 +205,14 @@ export class EntityMatcher {
     if (u === w) return 1;
     if (exactOnly || hasDigit(u) || hasDigit(w)) return 0;
     if (!composite && this.ordinaryWords.has(u)) return 0;
-    if (w.length >= 3 && u.length > w.length && u.startsWith(w) && INFLECTION_SUFFIXES.includes(u.slice(w.length))) {
-      return INFLECTED;
-    }
-    if (u.length >= 4 && w.length > u.length && w.startsWith(u) && INFLECTION_SUFFIXES.includes(w.slice(u.length))) {
-      return INFLECTED;
-    }
-    if (u.length < 4 || u[0] !== w[0]) return 0;
-    const max = allowedEdits(w.length);
-    if (max === 0) return 0;
-    const d = damerauLevenshtein(u, w, max);
-    if (d <= max) return 1 - FUZZY_PER_EDIT * d;
-    for (const suffix of INFLECTION_SUFFIXES) {
-      if (!u.endsWith(suffix) || u.length - suffix.length < 4) continue;
-      const ds = damerauLevenshtein(u.slice(0, -suffix.length), w, max);
-      if (ds <= max) return INFLECTED - FUZZY_PER_EDIT * ds;
-    }
+    const su = stem(u, this.lang);
+    const sw = stem(w, this.lang);
+    // A stem of at least 3 letters: "die" and "dies" are not one word.
+    if (su === sw && su.length >= 3) return INFLECTED;
+    const d = typoDistance(u, w);
+    if (d !== undefined) return 1 - FUZZY_PER_EDIT * d;
+    const ds = su.length >= 4 ? typoDistance(su, sw) : undefined;
+    if (ds !== undefined) return INFLECTED - FUZZY_PER_EDIT * ds;
     return 0;
   }
 
@@ -283,6 +286,18 @@ export class EntityMatcher {
     const memo = new Map<number, { end: number; score: number } | null>();
     for (let ui = 0; ui < tokens.length; ui++) {
       const t = tokens[ui]!;
+      if (!exactOnly && !hasDigit(t.folded) && t.folded.length >= 6) {
+        // One word for several: a German compound of the pattern's words.
+        const st = stem(t.folded, this.lang);
+        for (const p of this.compounds.get(st[0]!) ?? []) {
+          const d = p.compound === st ? 0 : typoDistance(st, p.compound!);
+          if (d === undefined) continue;
+          const score = SPLIT_OR_JOIN * INFLECTED - FUZZY_PER_EDIT * d;
+          const key = `${ui}:${ui + 1}:${t.start}:${t.end}:${p.entity}\u0000${p.value}`;
+          const old = candidates.get(key);
+          if (old === undefined || score > old.score) candidates.set(key, { start: t.start, end: t.end, tokenStart: ui, tokenEnd: ui + 1, score, pattern: p });
+        }
+      }
       const patterns = exactOnly ? this.byFirstWord.get(t.folded) : this.byInitial.get(t.folded[0]!);
       for (const p of patterns ?? []) {
         memo.clear();
