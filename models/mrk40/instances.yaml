@@ -1,11 +1,12 @@
 # yaml-language-server: $schema=../schema/instances.schema.json
 # ABox of the MRK4.0 wristwatch scenario (thesis §7.3.1, §7.5). Weights are real enough that the
 # drone's payload check decides: housings are too heavy for it, clockworks and glasses are not.
+# Names and synonyms per language where they differ (a German worker says "Stahlarmband").
 
 # Housings (Fig. 75)
 EdelGold B-:
   concepts: [Edelmeier_Housing, GoldFinish]
-  synonyms: [gold housing, EdelGold, Edelgold housing, goldenes Gehäuse]
+  synonyms: { en: [gold housing, EdelGold, Edelgold housing], de: [goldenes Gehäuse, EdelGold, Gehäuse EdelGold] }
   properties:
     location: Storage
     weight_kg: 0.35
@@ -14,7 +15,7 @@ EdelGold B-:
     hole_depth_mm: 2.5
 EdelSilver C:
   concepts: [Edelmeier_Housing]
-  synonyms: [silver housing, silbernes Gehäuse]
+  synonyms: { en: [silver housing, EdelSilver], de: [silbernes Gehäuse, EdelSilver] }
   properties:
     location: Storage
     weight_kg: 0.3
@@ -23,7 +24,7 @@ EdelSilver C:
     hole_depth_mm: 3.0
 Berger Gold A1:
   concepts: [Berger_Housing, GoldFinish]
-  synonyms: [Berger gold housing]
+  synonyms: { en: [Berger gold housing, Berger housing], de: [goldenes Berger-Gehäuse, Berger-Gehäuse] }
   properties:
     location: Storage
     weight_kg: 0.4
@@ -34,7 +35,7 @@ Berger Gold A1:
 # Clockworks
 Precise Clock A3:
   concepts: [Clockwork]
-  synonyms: [Precise Clock, precise clockwork, A3 clockwork]
+  synonyms: { en: [Precise Clock, precise clockwork, A3 clockwork], de: [Precise Clock, Uhrwerk A3, A3-Uhrwerk, Präzisionsuhrwerk] }
   properties:
     location: Storage
     manufacturer: Precise
@@ -44,7 +45,7 @@ Precise Clock A3:
     flange_thickness_mm: 1.5
 Precise Clock B5:
   concepts: [Clockwork]
-  synonyms: [B5 clockwork]
+  synonyms: { en: [B5 clockwork], de: [Uhrwerk B5, B5-Uhrwerk] }
   properties:
     location: Storage
     manufacturer: Precise
@@ -56,7 +57,7 @@ Precise Clock B5:
 # Cover glasses
 Crystalclear 45mm:
   concepts: [CoverGlass]
-  synonyms: [45mm cover glass, large cover glass]
+  synonyms: { en: [45mm cover glass, large cover glass], de: [45mm Deckglas, großes Deckglas] }
   properties:
     location: Storage
     manufacturer: Crystalclear
@@ -64,7 +65,7 @@ Crystalclear 45mm:
     glass_diameter_mm: 45
 Crystalclear 40mm:
   concepts: [CoverGlass]
-  synonyms: [40mm cover glass, small cover glass]
+  synonyms: { en: [40mm cover glass, small cover glass], de: [40mm Deckglas, kleines Deckglas] }
   properties:
     location: Storage
     manufacturer: Crystalclear
@@ -74,8 +75,8 @@ Crystalclear 40mm:
 # Bands
 brown leather band:
   concepts: [Band]
-  name: brown leather band
-  synonyms: [leather band, brown band, braunes Lederarmband, Lederarmband]
+  name: { en: brown leather band, de: braunes Lederarmband }
+  synonyms: { en: [leather band, brown band, leather strap], de: [Lederarmband, braunes Armband] }
   properties:
     location: Storage
     weight_kg: 0.04
@@ -84,7 +85,8 @@ brown leather band:
     lug_width_mm: 20
 steel band:
   concepts: [Band]
-  synonyms: [metal bracelet, Stahlarmband]
+  name: { en: steel band, de: Stahlarmband }
+  synonyms: { en: [metal bracelet, steel bracelet], de: [Metallarmband, Edelstahlarmband] }
   properties:
     location: Storage
     weight_kg: 0.09
@@ -96,7 +98,8 @@ steel band:
 # clockwork's flange plus the hole depth)
 Screw M1.0x4:
   concepts: [Screw]
-  synonyms: [M1 screws, small screws]
+  name: { en: Screw M1.0x4, de: Schraube M1.0x4 }
+  synonyms: { en: [M1 screws, small screws], de: [M1-Schrauben, kleine Schrauben] }
   properties:
     location: Storage
     thread_diameter_mm: 1.0
@@ -104,6 +107,7 @@ Screw M1.0x4:
     weight_kg: 0.001
 Screw M1.0x3:
   concepts: [Screw]
+  name: { en: Screw M1.0x3, de: Schraube M1.0x3 }
   properties:
     location: Storage
     thread_diameter_mm: 1.0
@@ -111,7 +115,8 @@ Screw M1.0x3:
     weight_kg: 0.001
 Screw M1.2x5:
   concepts: [Screw]
-  synonyms: [M1.2 screws]
+  name: { en: Screw M1.2x5, de: Schraube M1.2x5 }
+  synonyms: { en: [M1.2 screws], de: [M1.2-Schrauben] }
   properties:
     location: Storage
     thread_diameter_mm: 1.2
@@ -121,7 +126,8 @@ Screw M1.2x5:
 # A finished watch waiting at the workplace (ship_object's example, §7.3.3)
 Watch 0815:
   concepts: [FinishedWristwatch, GoldFinish]
-  synonyms: [finished watch, the watch, die Uhr]
+  name: { en: Watch 0815, de: Uhr 0815 }
+  synonyms: { en: [finished watch, the watch], de: [fertige Uhr, die Uhr] }
   properties:
     location: Workplace
     weight_kg: 0.5

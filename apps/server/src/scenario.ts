@@ -3,7 +3,7 @@ import { join, relative } from 'node:path';
 import { DEFAULT_PLANNER_CONFIG, loadKnowledgeBase, loadPlannerConfig, loadTaskLibrary, type PlannerConfig, type CoreIssue, type KnowledgeBase, type KnowledgeBaseSources, type Result, type SourceFile, type TaskLibrary } from '@skillflow/core';
 
 /** The files of a scenario folder (`models/<scenario>/`) that hold its knowledge base. */
-export const KB_FILES = ['concepts', 'instances', 'locations', 'robots'] as const;
+export const KB_FILES = ['concepts', 'instances', 'locations', 'robots', 'vocabulary'] as const;
 
 export interface Scenario {
   readonly dir: string;

@@ -171,3 +171,9 @@ export {
 } from './dialogue/index.ts';
 export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';
 export { tokenize, foldWord, foldedWords, hasDigit, normalizeWord, baseLanguage, stem, allowedEdits, typoDistance, EntityMatcher } from './text/index.ts';
+export type { Nameable } from './kb/names.ts';
+export { displayName, namesIn, allNames, commonSynonyms } from './kb/names.ts';
+export type { Vocabulary } from './kb/vocabulary.ts';
+export { EMPTY_VOCABULARY, valueWords, valueSurfaces, spokenValue, spokenLabelOf } from './kb/vocabulary.ts';
+export type { VocabularyFile } from './model/schemas.ts';
+export { vocabularyFileSchema } from './model/schemas.ts';

@@ -3,6 +3,7 @@ import type { CollectionMember, Skillset } from '../skills.ts';
 import { LayeredMap } from './layered.ts';
 import type { TBox } from './tbox.ts';
 import type { PropertyValue } from './values.ts';
+import { EMPTY_VOCABULARY, type Vocabulary } from './vocabulary.ts';
 
 /**
  * An instance of the ABox (thesis §4.1): of one or more concepts, with its own values. A key
@@ -12,9 +13,14 @@ export interface Instance {
   readonly id: InstanceId;
   readonly concepts: readonly ConceptId[];
   readonly properties: Readonly<Record<string, PropertyValue>>;
-  /** Display name for speech and NLU; the id when the model gives none. */
+  /** Display name for speech and NLU; the id when the model gives none (names.ts: per language). */
   readonly name: string;
+  /** Every synonym, of every language. */
   readonly synonyms: readonly string[];
+  /** Display name per language tag (`{en: Ball 1, de: Kugel 1}`). */
+  readonly names?: Readonly<Record<string, string>>;
+  /** Synonyms per language tag; the others in `synonyms` hold in every language. */
+  readonly localSynonyms?: Readonly<Record<string, readonly string[]>>;
 }
 
 /** A location is a first-class instance of the built-in concept `Location` (thesis §4.4). */
@@ -28,6 +34,8 @@ export interface Location {
   /** Named areas it belongs to (e.g. the drone's flight zone). */
   readonly zones: readonly string[];
   readonly synonyms: readonly string[];
+  readonly names?: Readonly<Record<string, string>>;
+  readonly localSynonyms?: Readonly<Record<string, readonly string[]>>;
 }
 
 /** A robot instance with its skillset: per capability the locations where it can use it (§4.3). */
@@ -73,14 +81,18 @@ export class KnowledgeBase {
   readonly #instances: LayeredMap<InstanceId, Instance>;
   readonly #locations: ReadonlyMap<LocationId, Location>;
   readonly #robots: Map<RobotId, Robot>;
+  /** The scenario's words per language (vocabulary.yaml); shared by every fork. */
+  readonly vocabulary: Vocabulary;
 
   constructor(
     tbox: TBox,
     instances: LayeredMap<InstanceId, Instance> | Iterable<Instance>,
     locations: ReadonlyMap<LocationId, Location>,
     robots: ReadonlyMap<RobotId, Robot>,
+    vocabulary: Vocabulary = EMPTY_VOCABULARY,
   ) {
     this.tbox = tbox;
+    this.vocabulary = vocabulary;
     this.#instances = instances instanceof LayeredMap ? instances : LayeredMap.from([...instances].map((i) => [i.id, i] as const));
     this.#locations = locations;
     // Own copy: a robot joining one KB at run time does not appear in its forks or vice versa.
@@ -89,7 +101,7 @@ export class KnowledgeBase {
 
   /** An independent copy that shares all unchanged data with this one. */
   fork(): KnowledgeBase {
-    return new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, this.#robots);
+    return new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, this.#robots, this.vocabulary);
   }
 
   // ── ABox ──────────────────────────────────────────────────────────────────────────────────────

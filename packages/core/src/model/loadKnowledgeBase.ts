@@ -8,7 +8,9 @@ import type { PropertyValue } from '../kb/values.ts';
 import { skill, skillset, type Skill } from '../skills.ts';
 import { editDistance } from '../editDistance.ts';
 import { checkShape } from './shape.ts';
-import { conceptsFileSchema, instancesFileSchema, locationsFileSchema, robotsFileSchema } from './schemas.ts';
+import { EMPTY_VOCABULARY } from '../kb/vocabulary.ts';
+import { buildVocabulary } from './loadVocabulary.ts';
+import { conceptsFileSchema, instancesFileSchema, locationsFileSchema, robotsFileSchema, vocabularyFileSchema } from './schemas.ts';
 import { parseYaml, type ParsedYaml, type SourceFile } from './yamlSource.ts';
 import type { z } from 'zod';
 
@@ -18,6 +20,8 @@ export interface KnowledgeBaseSources {
   readonly instances?: SourceFile;
   readonly locations?: SourceFile;
   readonly robots?: SourceFile;
+  /** The scenario's words per language (enum values, labels). */
+  readonly vocabulary?: SourceFile;
 }
 
 type Reporter = (code: string, message: string, path: readonly (string | number)[]) => void;
@@ -38,6 +42,8 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
   const instances = parseFile(sources.instances, instancesFileSchema, issues);
   const locations = parseFile(sources.locations, locationsFileSchema, issues);
   const robots = parseFile(sources.robots, robotsFileSchema, issues);
+  const vocabularyFile = parseFile(sources.vocabulary, vocabularyFileSchema, issues);
+  const vocabulary = vocabularyFile ? buildVocabulary(vocabularyFile.value, vocabularyFile.report) : EMPTY_VOCABULARY;
   // A file that failed to parse is skipped below, but the other files are still checked so that
   // the planner sees every problem in one go.
   const tbox = buildTBox(concepts, issues);
@@ -82,11 +88,13 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
       },
       name: loc.name,
       synonyms: loc.synonyms,
+      ...(loc.names ? { names: loc.names } : {}),
+      ...(loc.localSynonyms ? { localSynonyms: loc.localSynonyms } : {}),
     });
   }
   checkLocationValues(instanceList, ids, locationMap);
   if (issues.length) return fail(issues);
-  return ok(new KnowledgeBase(tbox, instanceList, locationMap, robotMap));
+  return ok(new KnowledgeBase(tbox, instanceList, locationMap, robotMap, vocabulary));
 
   function parseFile<T>(file: SourceFile | undefined, schema: z.ZodType<T>, sink: CoreIssue[]): Parsed<T> | undefined {
     if (!file) return undefined;
@@ -160,11 +168,10 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
     for (const [id, def] of Object.entries(parsed.value)) {
       out.set(locationId(id), {
         id: locationId(id),
-        name: def.name ?? id,
+        ...localizedNames(id, def),
         ...(def.number !== undefined ? { number: def.number } : {}),
         ...(def.position ? { position: def.position } : {}),
         zones: def.zones ?? [],
-        synonyms: def.synonyms ?? [],
       });
     }
     return out;
@@ -174,7 +181,7 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
     id: string,
     conceptNames: readonly string[],
     properties: Record<string, PropertyValue>,
-    def: { name?: string | undefined; synonyms?: string[] | undefined },
+    def: NamesDef,
     tbox: TBox,
     report: Reporter,
     path: (string | number)[],
@@ -195,7 +202,7 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
         }
       }
     }
-    return { id: instanceId(id), concepts, properties, name: def.name ?? id, synonyms: def.synonyms ?? [] };
+    return { id: instanceId(id), concepts, properties, ...localizedNames(id, def) };
   }
 
   function checkRobot(
@@ -281,6 +288,25 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
       }
     }
   }
+}
+
+interface NamesDef {
+  readonly name?: string | Readonly<Record<string, string>> | undefined;
+  readonly synonyms?: readonly string[] | Readonly<Record<string, readonly string[]>> | undefined;
+}
+
+/**
+ * `name` and `synonyms` in either form (names.ts): the default name is the English one, else the
+ * first given, else the id; `synonyms` holds every language's, `localSynonyms` says whose they are.
+ */
+function localizedNames(id: string, def: NamesDef): { name: string; synonyms: string[]; names?: Record<string, string>; localSynonyms?: Record<string, string[]> } {
+  const n = def.name;
+  const s = def.synonyms;
+  const names = n !== undefined && typeof n !== 'string' ? { ...n } : undefined;
+  const name = n === undefined ? id : typeof n === 'string' ? n : (names!['en'] ?? Object.values(names!)[0] ?? id);
+  const localSynonyms = s !== undefined && !Array.isArray(s) ? Object.fromEntries(Object.entries(s as Record<string, readonly string[]>).map(([l, list]) => [l, [...list]])) : undefined;
+  const synonyms = s === undefined ? [] : Array.isArray(s) ? [...(s as readonly string[])] : [...new Set(Object.values(localSynonyms!).flat())];
+  return { name, synonyms, ...(names ? { names } : {}), ...(localSynonyms ? { localSynonyms } : {}) };
 }
 
 function reporter(file: SourceFile, parsed: ParsedYaml, sink: CoreIssue[]): Reporter {

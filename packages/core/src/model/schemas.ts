@@ -20,6 +20,18 @@ const conceptName = z
 const propertyName = z.string().min(1).describe('Property name; `Concept.property` addresses the slot of one origin');
 const properties = z.record(propertyName, propertyValue);
 const synonyms = z.array(z.string().min(1)).describe('Other words a worker may use for it (NLU synonyms)');
+const languageTag = z
+  .string()
+  .regex(/^[a-z]{2,3}(-[A-Za-z0-9]{1,8})*$/, 'a language tag such as en, de or de-AT')
+  .describe('Language tag (BCP 47): en, de, de-AT …');
+/** One name for every language, or one per language (`{en: Ball 1, de: Kugel 1}`). */
+const localizedName = z
+  .union([z.string().min(1), z.record(languageTag, z.string().min(1))])
+  .describe('Display name; a plain name for every language, or a name per language ({en: Ball 1, de: Kugel 1})');
+/** One list for every language, or a list per language (`{de: [schwarze Kugel 1]}`). */
+const localizedSynonyms = z
+  .union([synonyms, z.record(languageTag, synonyms)])
+  .describe('Other words a worker may use for it (NLU synonyms): one list for every language, or a list per language ({en: [...], de: [...]})');
 
 export const conceptSchema = z
   .object({
@@ -37,8 +49,8 @@ export const instanceSchema = z
   .object({
     concepts: z.array(conceptName).min(1).describe('Concepts this instance is of'),
     properties: properties.optional().describe('Values, including properties no concept declares'),
-    name: z.string().min(1).optional().describe('Display name; defaults to the id'),
-    synonyms: synonyms.optional(),
+    name: localizedName.optional().describe('Display name, per language or for all; defaults to the id'),
+    synonyms: localizedSynonyms.optional(),
   })
   .strict();
 
@@ -46,11 +58,11 @@ export const instancesFileSchema = z.record(z.string().min(1), instanceSchema).d
 
 export const locationSchema = z
   .object({
-    name: z.string().min(1).optional(),
+    name: localizedName.optional(),
     number: z.number().int().optional().describe('Number on the floor plan'),
     position: z.tuple([z.number(), z.number()]).optional().describe('x, y in metres'),
     zones: z.array(z.string().min(1)).optional().describe('Named areas this location belongs to'),
-    synonyms: synonyms.optional(),
+    synonyms: localizedSynonyms.optional(),
   })
   .strict();
 
@@ -74,10 +86,26 @@ export const robotSchema = z
 
 export const robotsFileSchema = z.record(z.string().min(1), robotSchema).describe('robots.yaml: the fleet, with skillsets');
 
+const wordList = z.union([z.string().min(1), z.array(z.string().min(1)).min(1)]);
+export const vocabularyFileSchema = z
+  .object({
+    values: z
+      .record(z.string().min(1), z.record(languageTag, wordList))
+      .optional()
+      .describe('Enum values → per language the words a worker says for them; the first word is the one the dialogue speaks ({left: {en: left, de: [links, linke Seite]}})'),
+    labels: z
+      .record(z.string().min(1), z.record(languageTag, z.string().min(1)))
+      .optional()
+      .describe("Parameter labels as the task models write them → per language the spoken label ({housing: {de: Gehäuse}})"),
+  })
+  .strict()
+  .describe("vocabulary.yaml: the scenario's words per language for enum values and parameter labels");
+
 export type ConceptsFile = z.infer<typeof conceptsFileSchema>;
 export type InstancesFile = z.infer<typeof instancesFileSchema>;
 export type LocationsFile = z.infer<typeof locationsFileSchema>;
 export type RobotsFile = z.infer<typeof robotsFileSchema>;
+export type VocabularyFile = z.infer<typeof vocabularyFileSchema>;
 
 /** Every published schema, by the file name it describes. */
 export const MODEL_FILE_SCHEMAS = {
@@ -85,6 +113,7 @@ export const MODEL_FILE_SCHEMAS = {
   instances: instancesFileSchema,
   locations: locationsFileSchema,
   robots: robotsFileSchema,
+  vocabulary: vocabularyFileSchema,
   task: taskFileSchema,
   planner: plannerConfigSchema,
 } as const;
