@@ -318,11 +318,6 @@ utterances:
     intent: ship_object
     entities:
       - { entity: object, value: "Watch 0815", text: "finished product" }
-  - text: "dispatch the watch"
-    lang: en
-    intent: ship_object
-    entities:
-      - { entity: object, value: "Watch 0815", text: "watch" }
   - text: "Watch 0815 is done, send it off"
     lang: en
     intent: ship_object

@@ -156,6 +156,7 @@ export type {
   DialogueState,
   DialogueMessageKey,
   GridDirection,
+  ConfidenceBand,
 } from './dialogue/index.ts';
 export {
   step as dialogueStep,
@@ -168,6 +169,9 @@ export {
   gridFromCells,
   describeRequest,
   taskTitle,
+  confidenceBand,
+  requestArguments,
+  EMPTY_MEMORY,
 } from './dialogue/index.ts';
 export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';
 export { tokenize, foldWord, foldedWords, hasDigit, normalizeWord, baseLanguage, stem, allowedEdits, typoDistance, EntityMatcher } from './text/index.ts';

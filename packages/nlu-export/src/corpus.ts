@@ -17,12 +17,16 @@
 // one type; `parameterEntities` in the report records the mapping.
 //
 // VALUES. The canonical value is the instance id (the task receives it; `EdelGold B-`), the location
-// id, the enum value. Surface forms are the id, the display name and the instance's own synonyms. A
+// id, the enum value. Surface forms are what a worker of the corpus's language calls the thing: the
+// display name and synonyms of that language plus the synonyms common to all languages (core's
+// `namesIn`: `Kugel 1` in German for the instance `Ball 1`; the id only where it is the name), and
+// for enum values the words of the scenario's vocabulary.yaml (`links` for `left`; the value itself
+// when the vocabulary gives no words for that language). A
 // concept's synonyms ("finished wristwatch", "Uhr") are words for every instance of the concept, so
 // they only become surface forms of an instance when the concept has exactly one instance in the KB
 // (option `conceptSynonyms`, default 'unambiguous'); the MRK4.0 example of §7.3.3 ("send the finished
-// product") is exactly that case. The KB's synonym lists carry no language tag, so every surface form
-// is used in every language. A surface form that two values of one entity share (case-insensitively)
+// product") is exactly that case; concept synonyms carry no language tag, so they are used in every
+// language. A surface form that two values of one entity share (case-insensitively)
 // stays with the first value (ids first, then model order) and is reported.
 //
 // EXPANSION (thesis §5.1.3: "as many example sets needed so that each value of an entity occurs at least
@@ -35,7 +39,7 @@
 // intent is filled to the same target, the largest coverage need over the intents, clamped to
 // [minExamplesPerIntent, maxExamplesPerIntent]; coverage always wins over the maximum. Everything is
 // deterministic: no randomness, no clock, KB model order and task-id order.
-import { entryOf, type EntitySpan, type EntityType, type EntityValue, type KnowledgeBase, type Parameter, type TaskDefinition, type TaskLibrary, type TrainingCorpus, type TrainingExample, type TrainingIntent } from '@skillflow/core';
+import { entryOf, namesIn, valueSurfaces, type EntitySpan, type EntityType, type EntityValue, type KnowledgeBase, type Parameter, type TaskDefinition, type TaskLibrary, type TrainingCorpus, type TrainingExample, type TrainingIntent } from '@skillflow/core';
 import { normalizeText } from './text.ts';
 
 export type EntityKind = 'list' | 'number' | 'freetext';
@@ -207,17 +211,17 @@ function unambiguousConceptSynonyms(kb: KnowledgeBase): Map<string, string[]> {
   return out;
 }
 
-/** Allowed canonical values of a list parameter with their raw surface forms, in model order. */
-function listValues(kb: KnowledgeBase, p: Parameter, conceptSyn: Map<string, string[]>): Array<{ value: string; surfaces: string[] }> {
+/** Allowed canonical values of a list parameter with their raw surface forms in `lang`, in model order. */
+function listValues(kb: KnowledgeBase, p: Parameter, conceptSyn: Map<string, string[]>, lang: string): Array<{ value: string; surfaces: string[] }> {
   switch (p.type) {
     case 'object': {
       const concepts = p.concepts.length > 0 ? p.concepts : ['Object'];
-      return kb.findInstances({ concepts }).map((i) => ({ value: i.id, surfaces: [i.id, i.name, ...i.synonyms, ...(conceptSyn.get(i.id) ?? [])] }));
+      return kb.findInstances({ concepts }).map((i) => ({ value: i.id, surfaces: [...namesIn(i, lang), ...(conceptSyn.get(i.id) ?? [])] }));
     }
     case 'location':
-      return [...kb.getLocations()].map((l) => ({ value: l.id, surfaces: [l.id, l.name, ...l.synonyms] }));
+      return [...kb.getLocations()].map((l) => ({ value: l.id, surfaces: namesIn(l, lang) }));
     case 'enum':
-      return (p.values ?? []).map((v) => ({ value: v, surfaces: [v] }));
+      return (p.values ?? []).map((v) => ({ value: v, surfaces: valueSurfaces(kb.vocabulary, v, lang) }));
     default:
       return [];
   }
@@ -459,7 +463,7 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
       let reg = registry.get(name);
       if (reg === undefined) registry.set(name, (reg = { kind, values: new Map() }));
       if (kind !== 'list') continue;
-      const values = listValues(kb, p, conceptSyn);
+      const values = listValues(kb, p, conceptSyn, lang);
       if (values.length === 0) {
         warnings.push({ code: 'empty_pool', lang, task: d.task.id, message: `no KB ${p.type === 'enum' ? 'enum value' : p.type === 'location' ? 'location' : 'instance'} satisfies parameter '${p.name}' of '${d.task.id}'${p.concepts.length ? ` (${p.concepts.join(' ∧ ')})` : ''}; its sentences are skipped` });
       }
@@ -486,7 +490,9 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
     const perValue = new Map<string, string[]>();
     for (const [value, raw] of reg.values) {
       const kept: string[] = [];
-      for (const surface of uniqueNormalized([value, ...raw])) {
+      // The value itself is a surface only where it is one of the language's names (`EdelGold B-`),
+      // not in German for `left` or `Ball 1`.
+      for (const surface of uniqueNormalized(raw)) {
         const key = surface.toLocaleLowerCase();
         const o = owner.get(key);
         if (o !== undefined && o !== value) {

@@ -96,7 +96,7 @@ describe('§7.5: building a wristwatch by voice', () => {
     de('Bitte bring mir das EdelGold B-', 'bring_object', [['EdelGold B-', 'EdelGold B-']]);
     de('Ich brauche ein Precise Clock A3', 'bring_object', [['Precise Clock A3', 'Precise Clock A3']]);
     const r3 = de('Gib mir die passenden Schrauben', 'bring_matching_screws', [], ['Screw M1.0x4']);
-    expect(r3.replies).toEqual([{ key: 'grounded', lang: 'de', text: 'Ich verwende EdelGold B- als housing und Precise Clock A3 als clockwork.' }]);
+    expect(r3.replies).toEqual([{ key: 'grounded', lang: 'de', text: 'Ich verwende EdelGold B- als Gehäuse und Precise Clock A3 als Uhrwerk.' }]);
     de('Klebe ein Crystalclear 45mm Deckglas auf mein aktuelles Werkstück', 'glue_objects', [['Crystalclear 45mm', 'Crystalclear 45mm']]);
     de('Bring mir ein braunes Lederarmband', 'bring_object', [['braunes Lederarmband', 'brown leather band']]);
     de('Schick die fertige Uhr an den Kunden', 'ship_object', [['fertige Uhr', 'Watch 0815']]);

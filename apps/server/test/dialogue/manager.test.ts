@@ -135,7 +135,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
 
   it('asks in German when the worker speaks German', () => {
     const c = new Conversation(ctx, initialDialogueState('de'));
-    expect(c.send(utterance('Prüfe bitte', 'inspect_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (object)?');
+    expect(c.send(utterance('Prüfe bitte', 'inspect_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (Objekt)?');
     // German inflection: "das goldene Gehäuse" is the synonym "goldenes Gehäuse".
     expect(starts(c.send(answer('das goldene Gehäuse', 'de')).effects)).toEqual([{ task: 'inspect_object', args: { object: 'EdelGold B-' } }]);
   });
@@ -144,7 +144,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
     const c = new Conversation(ctx);
     expect(c.send(utterance('send this off', 'ship_object', 0.9)).replies.map((x) => x.text)).toEqual(['Which finished watch? (Watch 0815)']);
     const labelled = new Conversation({ ...ctx, config: { labels: { de: { 'finished watch': 'fertige Uhr' } } } }, initialDialogueState('de'));
-    expect(labelled.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (fertige Uhr)? (Watch 0815)');
+    expect(labelled.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (fertige Uhr)? (Uhr 0815)');
   });
 
   it('refuses a location as the answer to an object question, and asks again', () => {
@@ -172,7 +172,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
   it('says in German why an object does not fit', () => {
     const c = new Conversation(ctx, initialDialogueState('de'));
     c.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de'));
-    expect(c.send(answer('EdelGold B-', 'de')).replies[0]!.text).toBe('„EdelGold B-“ kann nicht als finished watch verwendet werden: es ist kein FinishedWristwatch.');
+    expect(c.send(answer('EdelGold B-', 'de')).replies[0]!.text).toBe('„EdelGold B-“ kann nicht als fertige Uhr verwendet werden: es ist kein FinishedWristwatch.');
   });
 
   it('checks the entities of the utterance too: a housing to be shipped is refused and asked for', () => {
@@ -273,7 +273,7 @@ describe('grounding of the last object (§5.2.5)', () => {
     c.send(bringGold(0.9, 'de'));
     const r = c.send(utterance('Prüfe es auf Kratzer', 'inspect_object', 0.9, [], 'de'));
     expect(starts(r.effects)).toEqual([{ task: 'inspect_object', args: { object: 'EdelGold B-' } }]);
-    expect(r.replies).toEqual([{ key: 'grounded', lang: 'de', text: 'Ich verwende EdelGold B- als object.' }]);
+    expect(r.replies).toEqual([{ key: 'grounded', lang: 'de', text: 'Ich verwende EdelGold B- als Objekt.' }]);
   });
 
   it('the formal German "Sie" is no pronoun', () => {

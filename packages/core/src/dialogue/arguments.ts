@@ -6,6 +6,7 @@
  * colour").
  */
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { spokenLabelOf, spokenValue as vocabularyWord, valueSurfaces } from '../kb/vocabulary.ts';
 import type { NluParse, ParsedEntity } from '../nlu.ts';
 import type { ArgumentValue } from '../task/initialize.ts';
 import type { EntryNode, Parameter } from '../task/model.ts';
@@ -31,6 +32,8 @@ export interface Env {
   readonly kb: KnowledgeBase;
   readonly grid: WorkspaceGrid | undefined;
   readonly config: DialogueConfig;
+  /** Where the worker stands; "this", "it" fall back to what is there. */
+  readonly workerLocation?: string | undefined;
 }
 
 /** What an utterance supplies for a task. */
@@ -129,7 +132,7 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
     for (const p of params) {
       if (p.type !== 'object' || !free(p)) continue;
       const used = Object.values(args).filter((v): v is string => typeof v === 'string');
-      const id = lastObjectFor(memory, kb, p, used, conceptsFor(kb, p, mentioned));
+      const id = lastObjectFor(memory, kb, p, used, conceptsFor(kb, p, mentioned), env.workerLocation);
       if (id === undefined) continue;
       args[p.name] = id;
       grounded.push({ parameter: p.name, value: id, via: cue ? 'context' : 'pronoun' });
@@ -180,7 +183,7 @@ function relativeRefusal(r: Extract<RelativeResult, { ok: false }>, direction: G
     case 'no_reference':
       return reply('relative_no_reference', lang, { direction: word });
     case 'off_grid':
-      return reply('relative_off_grid', lang, { relation: relationWords(direction, lang), name: nameOf(kb, r.reference ?? '') });
+      return reply('relative_off_grid', lang, { relation: relationWords(direction, lang), name: nameOf(kb, r.reference ?? '', lang) });
   }
 }
 
@@ -197,7 +200,7 @@ export type AnswerReading =
 export function readAnswer(p: Parameter, text: string, parse: NluParse | undefined, env: Env, memory: DiscourseMemory, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang): AnswerReading {
   const { kb } = env;
   const entities = parse?.entities ?? [];
-  const label = spokenLabel(p, lang, env.config);
+  const label = spokenLabel(p, lang, env.config, kb);
   const exclude = Object.entries(args)
     .filter(([k, v]) => k !== p.name && typeof v === 'string')
     .map(([, v]) => v as string);
@@ -209,21 +212,21 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
       if (fitting.length === 1) return { kind: 'value', value: fitting[0]! };
       if (fitting.length > 1) return ambiguous(fitting, kb, lang);
       if (freshEntities.length) return { kind: 'value', value: freshEntities[0]!.value };
-      if (objectEntities.length) return { kind: 'refused', code: 'already_used', reply: reply('already_used', lang, { name: nameOf(kb, objectEntities[0]!.value) }) };
+      if (objectEntities.length) return { kind: 'refused', code: 'already_used', reply: reply('already_used', lang, { name: nameOf(kb, objectEntities[0]!.value, lang) }) };
       const objects = matchNames(text, objectNames(kb), lang);
       const fittingNames = distinctIds(objects).filter((id) => fits(kb, p, id) && !exclude.includes(id));
       if (fittingNames.length === 1) return { kind: 'value', value: fittingNames[0]! };
       if (fittingNames.length > 1) return ambiguous(fittingNames, kb, lang);
       const fresh = objects.filter((m) => !exclude.includes(m.id));
       if (fresh.length) return { kind: 'value', value: fresh[0]!.id };
-      if (objects.length) return { kind: 'refused', code: 'already_used', reply: reply('already_used', lang, { name: nameOf(kb, objects[0]!.id) }) };
+      if (objects.length) return { kind: 'refused', code: 'already_used', reply: reply('already_used', lang, { name: nameOf(kb, objects[0]!.id, lang) }) };
       const place = entities.find((e) => kb.getLocation(e.value))?.value ?? matchNames(text, locationNames(kb), lang)[0]?.id;
-      if (place !== undefined) return { kind: 'refused', code: 'wrong_type', reply: reply('location_for_object', lang, { name: nameOf(kb, place), label }) };
+      if (place !== undefined) return { kind: 'refused', code: 'wrong_type', reply: reply('location_for_object', lang, { name: nameOf(kb, place, lang), label }) };
       const mentioned = conceptsFor(kb, p, mentionedConcepts(kb, text, lang));
       const pronoun = hasObjectPronoun(text, lang);
       const cue = hasContextCue(text, lang);
       if (pronoun || cue || mentioned.length) {
-        const id = lastObjectFor(memory, kb, p, exclude, mentioned);
+        const id = lastObjectFor(memory, kb, p, exclude, mentioned, env.workerLocation);
         if (id !== undefined) return { kind: 'value', value: id, via: pronoun ? 'pronoun' : cue ? 'context' : 'concept' };
         if (mentioned.length) {
           const candidates = kb.instancesOf(mentioned[0]!).filter((i) => fits(kb, p, i.id) && mentioned.every((c) => kb.isA(i.id, c)) && !exclude.includes(i.id));
@@ -247,7 +250,7 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
       }
       if (hasLocationPronoun(text, lang) && memory.locations[0] !== undefined) return { kind: 'value', value: memory.locations[0], via: 'pronoun' };
       const thing = entities.find((e) => isObject(kb, e.value))?.value ?? matchNames(text, objectNames(kb), lang)[0]?.id;
-      if (thing !== undefined) return { kind: 'refused', code: 'wrong_type', reply: reply('object_for_location', lang, { name: nameOf(kb, thing) }) };
+      if (thing !== undefined) return { kind: 'refused', code: 'wrong_type', reply: reply('object_for_location', lang, { name: nameOf(kb, thing, lang) }) };
       return { kind: 'none' };
     }
     case 'number': {
@@ -262,9 +265,10 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
       const values = p.values ?? [];
       const e = entities.find((x) => values.includes(x.value));
       if (e) return { kind: 'value', value: e.value };
-      const hits = distinctIds(matchNames(text, values.map((v) => ({ id: v, surfaces: [v] })), lang));
+      // The scenario's words for the values in the worker's language, and the values themselves.
+      const hits = distinctIds(matchNames(text, values.map((v) => ({ id: v, surfaces: [v, ...valueSurfaces(kb.vocabulary, v, lang)] })), lang));
       if (hits.length === 1) return { kind: 'value', value: hits[0]! };
-      if (hits.length > 1) return { kind: 'refused', code: 'ambiguous', reply: reply('ambiguous', lang, { options: listOf(hits, lang) }) };
+      if (hits.length > 1) return { kind: 'refused', code: 'ambiguous', reply: reply('ambiguous', lang, { options: listOf(hits.map((v) => vocabularyWord(kb.vocabulary, v, lang)), lang) }) };
       return { kind: 'none' };
     }
     case 'string': {
@@ -277,39 +281,42 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
 }
 
 function ambiguous(ids: readonly string[], kb: KnowledgeBase, lang: DialogueLang): AnswerReading {
-  return { kind: 'refused', code: 'ambiguous', reply: reply('ambiguous', lang, { options: listOf(ids.map((id) => nameOf(kb, id)), lang) }) };
+  return { kind: 'refused', code: 'ambiguous', reply: reply('ambiguous', lang, { options: listOf(ids.map((id) => nameOf(kb, id, lang)), lang) }) };
 }
 
 // ── What the dialogue says about a task ──────────────────────────────────────────────────────────
 
-/** A parameter's label as spoken in `lang` (config `labels`, else the model's label). */
-export function spokenLabel(p: Parameter, lang: DialogueLang, config: DialogueConfig): string {
-  return config.labels[lang]?.[p.label] ?? p.label;
+/** A parameter's label as spoken in `lang`: config `labels`, else the scenario's vocabulary, else the model's label. */
+export function spokenLabel(p: Parameter, lang: DialogueLang, config: DialogueConfig, kb?: KnowledgeBase): string {
+  return config.labels[lang]?.[p.label] ?? (kb ? spokenLabelOf(kb.vocabulary, p.label, lang) : undefined) ?? p.label;
 }
 
 /** "Which finished watch?", with the possible answers when there are only a few. */
 export function question(p: Parameter, lang: DialogueLang, env: Env, exclude: readonly string[]): SpeechReply {
   const { kb, config } = env;
-  const label = spokenLabel(p, lang, config);
+  const label = spokenLabel(p, lang, config, kb);
   switch (p.type) {
     case 'object':
     case 'location': {
       const q = reply(p.type === 'object' ? 'ask_object' : 'ask_location', lang, { label });
       const options = p.type === 'object' ? objectNames(kb).filter((o) => fits(kb, p, o.id) && !exclude.includes(o.id)) : locationNames(kb);
       if (options.length === 0 || options.length > config.suggestUpTo) return q;
-      return { ...q, text: `${q.text.replace(/\?$/, '')}? (${listOf(options.map((o) => nameOf(kb, o.id)), lang)})` };
+      return { ...q, text: `${q.text.replace(/\?$/, '')}? (${listOf(options.map((o) => nameOf(kb, o.id, lang)), lang)})` };
     }
     case 'number':
       return reply('ask_number', lang, { label });
     case 'enum':
-      return reply('ask_enum', lang, { label, options: listOf(p.values ?? [], lang) });
+      return reply('ask_enum', lang, { label, options: listOf((p.values ?? []).map((v) => vocabularyWord(kb.vocabulary, v, lang)), lang) });
     case 'string':
       return reply('ask_string', lang, { label });
   }
 }
 
-function spokenValue(kb: KnowledgeBase, v: ArgumentValue): string {
-  return typeof v === 'string' ? nameOf(kb, v) : String(v);
+/** An argument in the worker's words: an object's or place's name, an enum value's word, a number. */
+function spokenValue(kb: KnowledgeBase, v: ArgumentValue, lang?: DialogueLang): string {
+  if (typeof v !== 'string') return String(v);
+  if (kb.getInstance(v) || kb.getLocation(v)) return nameOf(kb, v, lang);
+  return lang ? vocabularyWord(kb.vocabulary, v, lang) : v;
 }
 
 /**
@@ -329,13 +336,13 @@ export function describeRequest(entry: EntryNode, taskId: string, args: Readonly
     .filter((s) => [...slots(s)].every((u) => given.has(u)))
     .sort((a, b) => slots(b).size - slots(a).size)[0];
   const chosen = exact ?? subset;
-  if (chosen !== undefined) return chosen.replace(/\{(\w+)\}/g, (_, name: string) => spokenValue(kb, args[name]!));
-  return taskTitle(taskId, args, kb);
+  if (chosen !== undefined) return chosen.replace(/\{(\w+)\}/g, (_, name: string) => spokenValue(kb, args[name]!, lang));
+  return taskTitle(taskId, args, kb, lang);
 }
 
 /** Short name of a task for status speech: `bring object (EdelGold B-)`. */
-export function taskTitle(taskId: string, args: Readonly<Record<string, ArgumentValue>>, kb: KnowledgeBase): string {
-  const values = Object.values(args).map((v) => spokenValue(kb, v));
+export function taskTitle(taskId: string, args: Readonly<Record<string, ArgumentValue>>, kb: KnowledgeBase, lang?: DialogueLang): string {
+  const values = Object.values(args).map((v) => spokenValue(kb, v, lang));
   const name = taskId.replace(/_/g, ' ');
   return values.length ? `${name} (${values.join(', ')})` : name;
 }

@@ -5,6 +5,7 @@
  * concepts are all it needs, no task annotates anything for it.
  */
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { allNames, displayName } from '../kb/names.ts';
 import type { Parameter } from '../task/model.ts';
 import { DIRECTION_OFFSETS, DIALOGUE_LEXICON, type GridDirection } from './messages.ts';
 import { matchNames, type Named } from './text.ts';
@@ -39,34 +40,41 @@ export function fits(kb: KnowledgeBase, p: Parameter, id: string): boolean {
 }
 
 /**
- * The most recent remembered object that fits `p` (and every concept of `narrowing`, the concepts
- * the worker named: "the housing"), skipping the values other parameters already have.
+ * What "it", "this housing" or "my current workpiece" refers to for parameter `p` (§5.2.5): the most
+ * recent remembered object that fits `p` and every concept of `narrowing` (the concepts the worker
+ * named: "the housing"), skipping the values other parameters already have; when the memory has
+ * none, the one such object at the worker's location (what is in front of them), if exactly one is.
  */
-export function lastObjectFor(memory: DiscourseMemory, kb: KnowledgeBase, p: Parameter, exclude: readonly string[], narrowing: readonly string[] = []): string | undefined {
-  return memory.objects.find((id) => !exclude.includes(id) && fits(kb, p, id) && narrowing.every((c) => kb.isA(id, c)));
+export function lastObjectFor(memory: DiscourseMemory, kb: KnowledgeBase, p: Parameter, exclude: readonly string[], narrowing: readonly string[] = [], workerLocation?: string): string | undefined {
+  const ok = (id: string) => !exclude.includes(id) && fits(kb, p, id) && narrowing.every((c) => kb.isA(id, c));
+  const remembered = memory.objects.find(ok);
+  if (remembered !== undefined || workerLocation === undefined) return remembered;
+  const here = [...kb.getInstances()].filter((i) => ok(i.id) && kb.locationOf(i.id) === workerLocation).map((i) => i.id);
+  return here.length === 1 ? here[0] : undefined;
 }
 
 // Name lists are made once per KB (a KB is immutable), so the text matcher built from one is too.
-const objectNameLists = new WeakMap<KnowledgeBase, Named[]>();
+// (An instance added at run time makes a new list: the count is part of the key.)
+const objectNameLists = new WeakMap<KnowledgeBase, { count: number; names: Named[] }>();
 const locationNameLists = new WeakMap<KnowledgeBase, Named[]>();
 
-/** Names of every object of the KB (id, display names, synonyms in every language). */
+/** Names of every object of the KB (id, display names and synonyms of every language: a worker may mix). */
 export function objectNames(kb: KnowledgeBase): Named[] {
-  let out = objectNameLists.get(kb);
-  if (out === undefined) {
-    out = [];
-    for (const inst of kb.getInstances()) {
-      if (!isObject(kb, inst.id)) continue;
-      out.push({ id: inst.id, surfaces: [inst.id, inst.name, ...inst.synonyms] });
-    }
-    objectNameLists.set(kb, out);
+  const count = kb.getInstanceCount();
+  const known = objectNameLists.get(kb);
+  if (known !== undefined && known.count === count) return known.names;
+  const names: Named[] = [];
+  for (const inst of kb.getInstances()) {
+    if (!isObject(kb, inst.id)) continue;
+    names.push({ id: inst.id, surfaces: [inst.id, ...allNames(inst)] });
   }
-  return out;
+  objectNameLists.set(kb, { count, names });
+  return names;
 }
 
 export function locationNames(kb: KnowledgeBase): Named[] {
   let out = locationNameLists.get(kb);
-  if (out === undefined) locationNameLists.set(kb, (out = [...kb.getLocations()].map((l) => ({ id: l.id, surfaces: [l.id, l.name, ...l.synonyms] }))));
+  if (out === undefined) locationNameLists.set(kb, (out = [...kb.getLocations()].map((l) => ({ id: l.id, surfaces: [l.id, ...allNames(l)] }))));
   return out;
 }
 
@@ -85,9 +93,10 @@ export function conceptsFor(kb: KnowledgeBase, p: Parameter, mentioned: readonly
   return mentioned.filter((c) => kb.instancesOf(c).some((i) => fits(kb, p, i.id)));
 }
 
-/** Display name of an instance or location (the id when unknown). */
-export function nameOf(kb: KnowledgeBase, id: string): string {
-  return kb.getLocation(id)?.name ?? kb.getInstance(id)?.name ?? id;
+/** Display name of an instance or location in `lang` (the id when unknown). */
+export function nameOf(kb: KnowledgeBase, id: string, lang?: string): string {
+  const thing = kb.getLocation(id) ?? kb.getInstance(id);
+  return thing ? displayName(thing, lang) : id;
 }
 
 // ── Relative positions ──────────────────────────────────────────────────────────────────────────

@@ -26,8 +26,10 @@ export type {
   DiscourseMemory,
   RunningRequest,
   DialogueState,
+  ConfidenceBand,
 } from './types.ts';
-export { step, initialDialogueState, expectsAnswer, checkDialogueConfig, DEFAULT_DIALOGUE_CONFIG } from './manager.ts';
+export { step, initialDialogueState, expectsAnswer, checkDialogueConfig, confidenceBand, requestArguments, DEFAULT_DIALOGUE_CONFIG } from './manager.ts';
+export { EMPTY_MEMORY } from './grounding.ts';
 export type { DialogueMessageKey, GridDirection } from './messages.ts';
 export { DIALOGUE_MESSAGES, DIALOGUE_LEXICON } from './messages.ts';
 export { gridFromCells } from './grounding.ts';

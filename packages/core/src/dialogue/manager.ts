@@ -23,6 +23,8 @@ import { EMPTY_MEMORY, nameOf, remember } from './grounding.ts';
 import { listOf, message, minutesOf, reply, toLang } from './messages.ts';
 import { isCancel, onlyNo, yesOrNo, type YesNo } from './text.ts';
 import type {
+  ConfidenceBand,
+  DiscourseMemory,
   EnquiryAnswer,
   DialogueConfig,
   DialogueContext,
@@ -42,6 +44,8 @@ import type {
 export const DEFAULT_DIALOGUE_CONFIG: DialogueConfig = {
   actThreshold: 0.8,
   confirmThreshold: 0.5,
+  clearWinnerRatio: 10,
+  clearWinnerFloor: 0.3,
   maxAttempts: 3,
   memorySize: 8,
   historySize: 200,
@@ -62,8 +66,43 @@ export function checkDialogueConfig(partial: Partial<DialogueConfig> = {}): Resu
   for (const k of ['maxAttempts', 'memorySize', 'historySize'] as const) {
     if (!Number.isInteger(c[k]) || c[k] < 1) issues.push({ code: 'bad_limit', message: `${k} must be a positive whole number, not ${c[k]}` });
   }
+  if (!unit(c.clearWinnerFloor) || !Number.isFinite(c.clearWinnerRatio) || c.clearWinnerRatio < 0) issues.push({ code: 'bad_threshold', message: 'clearWinnerFloor must lie in [0, 1] and clearWinnerRatio be ≥ 0' });
   if (!Number.isInteger(c.suggestUpTo) || c.suggestUpTo < 0) issues.push({ code: 'bad_limit', message: `suggestUpTo must be a whole number ≥ 0, not ${c.suggestUpTo}` });
   return issues.length ? fail(issues) : ok(c);
+}
+
+/**
+ * The band of §5.2.3 for a parse: at or above `actThreshold` the intent is taken, at or above
+ * `confirmThreshold` it is confirmed with a yes/no question, below it the worker is asked to
+ * rephrase, except for a clear winner (see `clearWinnerRatio`), which is confirmed.
+ */
+export function confidenceBand(parse: NluParse | null | undefined, config: Partial<DialogueConfig> = {}): ConfidenceBand {
+  const c = { ...DEFAULT_DIALOGUE_CONFIG, ...config };
+  const intent = parse?.intent;
+  if (!intent || !Number.isFinite(intent.confidence)) return 'rephrase';
+  if (intent.confidence >= c.actThreshold) return 'act';
+  if (intent.confidence >= c.confirmThreshold) return 'confirm';
+  const others = parse!.ranking.filter((r) => r.name !== intent.name);
+  if (c.clearWinnerRatio > 0 && others.length > 0 && intent.confidence >= c.clearWinnerFloor && intent.confidence >= c.clearWinnerRatio * others[0]!.confidence) return 'confirm';
+  return 'rephrase';
+}
+
+/**
+ * The arguments an utterance gives a task, after grounding (§5.2.5), without running the dialogue:
+ * for evaluation and for tools that show what a sentence would do. Unknown or non-callable tasks give none.
+ */
+export function requestArguments(
+  ctx: DialogueContext,
+  task: string,
+  parse: NluParse,
+  memory: DiscourseMemory = EMPTY_MEMORY,
+): { args: Readonly<Record<string, ArgumentValue>>; grounded: readonly GroundedArgument[] } {
+  const def = ctx.library.get(task);
+  const entry = def ? entryOf(def) : undefined;
+  if (!entry) return { args: {}, grounded: [] };
+  const config: DialogueConfig = { ...DEFAULT_DIALOGUE_CONFIG, ...ctx.config };
+  const ex = argumentsFromUtterance(entry, parse.text, parse, { kb: ctx.kb, grid: ctx.grid, config, workerLocation: ctx.workerLocation }, memory, toLang(parse.lang));
+  return { args: ex.args, grounded: ex.grounded };
 }
 
 export function initialDialogueState(lang: DialogueLang = 'en'): DialogueState {
@@ -89,7 +128,7 @@ interface Ctx extends Env {
 
 export function step(state: DialogueState, input: DialogueInput, ctx: DialogueContext): DialogueStepResult {
   const config: DialogueConfig = { ...DEFAULT_DIALOGUE_CONFIG, ...ctx.config };
-  const env: Ctx = { kb: ctx.kb, library: ctx.library, grid: ctx.grid, config };
+  const env: Ctx = { kb: ctx.kb, library: ctx.library, grid: ctx.grid, config, workerLocation: ctx.workerLocation };
   const out: Out = { replies: [], effects: [] };
   const turn = state.turn + 1;
   const s: DialogueState = { ...state, turn };
@@ -137,8 +176,10 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
   const { config, library, kb } = env;
   const intent = parse.intent;
   const base = { request: turn, text, lang, parse, args: {}, grounded: [], answers: [] };
-  // §5.2.3: below 50 % the intent is discarded and the worker asked to put it differently.
-  if (!intent || !(intent.confidence >= config.confirmThreshold)) {
+  // §5.2.3: below 50 % the intent is discarded and the worker asked to put it differently, unless
+  // it is a clear winner over every other intent (then it is confirmed).
+  const band = confidenceBand(parse, config);
+  if (!intent || band === 'rephrase') {
     out.replies.push(reply('rephrase', lang));
     return close(s, { ...base, task: intent?.name ?? null }, 'rephrase', env, out);
   }
@@ -151,7 +192,7 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
   const ex = argumentsFromUtterance(entry, text, parse, env, s.memory, lang);
   out.replies.push(...ex.notes);
   const pending: PendingRequest = { ...base, task: task.id, confidence: intent.confidence, args: ex.args, grounded: ex.grounded, asking: null, attempts: 0 };
-  if (intent.confidence < config.actThreshold) {
+  if (band === 'confirm') {
     // Tell what was understood (grounded values included) and ask yes or no.
     out.replies.push(reply('confirm_intent', lang, { request: describeRequest(entry, task.id, ex.args, lang, kb) }));
     return { ...s, phase: 'confirming_intent', pending };
@@ -282,13 +323,13 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
   } else if (reading.kind === 'refused') {
     if (newRequest) return supersede(s, p, turn, text, lang, parse!, env, out);
     refusal = reading;
-  } else refusal = { code: 'not_understood', reply: reply('not_understood', lang, { label: spokenLabel(param, lang, env.config) }) };
+  } else refusal = { code: 'not_understood', reply: reply('not_understood', lang, { label: spokenLabel(param, lang, env.config, env.kb) }) };
 
   const attempts = p.attempts + 1;
   const q: PendingRequest = { ...p, attempts, answers: answered(param.name, false, refusal.code) };
   out.replies.push(refusal.reply);
   if (attempts >= env.config.maxAttempts) {
-    out.replies.push(reply('gave_up', lang, { label: spokenLabel(param, lang, env.config) }));
+    out.replies.push(reply('gave_up', lang, { label: spokenLabel(param, lang, env.config, env.kb) }));
     return finish(s, q, 'gave_up', env, out);
   }
   out.replies.push(question(param, lang, env, usedValues(p.args, param.name)));
@@ -296,9 +337,9 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
 }
 
 /** An analysed answer that is really a new request ("no, bring me the clockwork instead"). */
-function supersedes(parse: NluParse | undefined, env: Ctx, threshold = env.config.confirmThreshold): boolean {
+function supersedes(parse: NluParse | undefined, env: Ctx, threshold?: number): boolean {
   const intent = parse?.intent;
-  if (!intent || !(intent.confidence >= threshold)) return false;
+  if (!intent || (threshold === undefined ? confidenceBand(parse, env.config) === 'rephrase' : !(intent.confidence >= threshold))) return false;
   const task = env.library.get(intent.name);
   return !!task && entryOf(task)?.callable === true;
 }
@@ -341,7 +382,7 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
         ? findLastIndex(s.active, (a) => a.task === event.task)
         : s.active.length - 1;
   const active = activeIndex >= 0 ? s.active[activeIndex] : undefined;
-  const title = (task: string) => taskTitle(task, active?.task === task ? active.args : {}, kb);
+  const title = (task: string) => taskTitle(task, active?.task === task ? active.args : {}, kb, lang);
   const withoutActive = () => (activeIndex >= 0 ? s.active.filter((_, i) => i !== activeIndex) : s.active);
   switch (event.type) {
     case 'started':
@@ -354,7 +395,7 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
     case 'approaching':
       out.replies.push(
         event.location !== undefined
-          ? reply('task_approaching_at', lang, { robot: event.robot, location: nameOf(kb, event.location) })
+          ? reply('task_approaching_at', lang, { robot: event.robot, location: nameOf(kb, event.location, lang) })
           : reply('task_approaching', lang, { robot: event.robot }),
       );
       return s;
@@ -411,20 +452,20 @@ function groundingReply(grounded: readonly GroundedArgument[], entry: EntryNode,
   if (!grounded.length) return null;
   const items = grounded.map((g) => {
     const param = entry.parameters.find((x) => x.name === g.parameter);
-    return message('grounded_item', lang, { name: nameOf(env.kb, g.value), label: param ? spokenLabel(param, lang, env.config) : g.parameter });
+    return message('grounded_item', lang, { name: nameOf(env.kb, g.value, lang), label: param ? spokenLabel(param, lang, env.config, env.kb) : g.parameter });
   });
   return reply('grounded', lang, { list: listOf(items, lang, 'and') });
 }
 
 /** initialize's issue as speech: its own message in English, the catalogue's in German. */
 function issueReply(issue: ArgumentIssue, param: Parameter, lang: DialogueLang, env: Ctx): SpeechReply {
-  const label = spokenLabel(param, lang, env.config);
+  const label = spokenLabel(param, lang, env.config, env.kb);
   const given = issue.given ?? '';
   const msg = sentence(issue.message);
   switch (issue.code) {
     case 'constraint_violated': {
       const missing = param.concepts.filter((c) => !env.kb.isA(given, c));
-      return reply('issue_constraint', lang, { message: msg, name: nameOf(env.kb, given), label, missing: missing.join(lang === 'de' ? ' und kein ' : ' and not ') });
+      return reply('issue_constraint', lang, { message: msg, name: nameOf(env.kb, given, lang), label, missing: missing.join(lang === 'de' ? ' und kein ' : ' and not ') });
     }
     case 'unknown_instance':
       return reply('issue_unknown', lang, { message: msg, given, label });

@@ -36,6 +36,14 @@ export interface DialogueConfig {
   readonly actThreshold: number;
   /** At or above (and below `actThreshold`): say what was understood and ask yes/no (50 %). Below: ask to rephrase. */
   readonly confirmThreshold: number;
+  /**
+   * A clear winner below `confirmThreshold` is confirmed rather than refused: when the best intent
+   * has at least `clearWinnerFloor` and `clearWinnerRatio` times the runner-up's confidence (thesis
+   * §7.5's "Glue a Crystalclear 45mm cover glass …": glue_objects 0.45, runner-up 0.005). Applies only
+   * when the engine ranks at least two intents; 0 switches it off.
+   */
+  readonly clearWinnerRatio: number;
+  readonly clearWinnerFloor: number;
   /** Answers tried per question (enquiry or yes/no) before the request is given up. */
   readonly maxAttempts: number;
   /** Objects and locations the discourse memory keeps, each. */
@@ -59,7 +67,12 @@ export interface DialogueContext {
   readonly library: TaskLibrary;
   readonly config?: Partial<DialogueConfig>;
   readonly grid?: WorkspaceGrid;
+  /** The worker's location (a location id): "this housing", "it" refer to what is there when the discourse memory has nothing. */
+  readonly workerLocation?: string;
 }
+
+/** What the dialogue does with an intent (§5.2.3): take it, ask yes/no, or ask to rephrase. */
+export type ConfidenceBand = 'act' | 'confirm' | 'rephrase';
 
 // ── Input ────────────────────────────────────────────────────────────────────────────────────────
 

@@ -55,8 +55,10 @@ describe('buildCorpus on models/mrk40', () => {
       expect(report.warnings).toEqual([]);
       spansOk(corpus);
       const occurring = new Set(corpus.intents.flatMap((i) => i.examples.flatMap((e) => e.entities.map((s) => `${s.value}\u0000${e.text.slice(s.start, s.end)}`))));
+      // The value itself is a surface only where it is a name in this language (not `brown leather band` in German).
+      const surfacesOf = (v: { value: string; synonyms: readonly string[] }) => (lang === 'en' ? [v.value, ...v.synonyms] : v.synonyms);
       for (const entity of corpus.entities) {
-        for (const v of entity.values) for (const s of [v.value, ...v.synonyms]) expect(occurring.has(`${v.value}\u0000${s}`), `${v.value} / ${s}`).toBe(true);
+        for (const v of entity.values) for (const s of surfacesOf(v)) expect(occurring.has(`${v.value}\u0000${s}`), `${v.value} / ${s}`).toBe(true);
       }
       // Per intent, every surface form the intent's constraints allow occurs in that intent.
       for (const intent of corpus.intents) {
@@ -64,7 +66,7 @@ describe('buildCorpus on models/mrk40', () => {
         const surfaces = new Set(intent.examples.flatMap((e) => e.entities.map((s) => e.text.slice(s.start, s.end))));
         for (const v of corpus.entities[0]!.values) {
           if (!values.has(v.value)) continue;
-          for (const s of [v.value, ...v.synonyms]) expect(surfaces.has(s), `${intent.name}: ${s}`).toBe(true);
+          for (const s of surfacesOf(v)) expect(surfaces.has(s), `${intent.name}: ${s}`).toBe(true);
         }
       }
     });
@@ -119,7 +121,10 @@ describe('buildCorpus on models/mrk40', () => {
     // Housing has three instances: "housing"/"Gehäuse" name none of them.
     for (const v of values) expect(v.synonyms).not.toContain('Gehäuse');
     const without = buildCorpus(kb, library, 'en', { conceptSynonyms: 'none' }).entities[0]!.values.find((v) => v.value === 'Watch 0815')!;
-    expect(without.synonyms).toEqual(['finished watch', 'the watch', 'die Uhr']);
+    expect(without.synonyms).toEqual(['finished watch', 'the watch']);
+    // In German the watch is called by its German names (instances.yaml: synonyms per language).
+    const de = buildCorpus(kb, library, 'de', { conceptSynonyms: 'none' }).entities[0]!.values.find((v) => v.value === 'Watch 0815')!;
+    expect(de.synonyms).toEqual(['Uhr 0815', 'fertige Uhr', 'die Uhr']);
   });
 
   it('is deterministic, whatever order the library lists its tasks in', () => {
@@ -138,10 +143,11 @@ describe('buildCorpus on models/mrk40', () => {
     expect(large.stats.examplesPerIntent['bring_object']).toBe(120);
     expect(large.stats.examplesPerIntent['ship_object']).toBe(120);
     // With a cap above what exists, an intent gets every combination and no more: ship_object's
-    // sentences each name the watch once, and the one finished watch has 10 surface forms.
+    // sentences each name the watch once, and the one finished watch has 9 English surface forms
+    // (its name and 2 synonyms, 7 of its concept's synonyms less the one it shares: "finished watch").
     const all = buildCorpusReport(kb, library, 'en', { examplesPerIntent: 100_000 });
     const sentences = entryOf(library.get('ship_object')!)!.sentences['en']!.length;
-    expect(all.stats.examplesPerIntent['ship_object']).toBe(sentences * 10);
+    expect(all.stats.examplesPerIntent['ship_object']).toBe(sentences * 9);
   });
 });
 

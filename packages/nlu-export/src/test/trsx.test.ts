@@ -76,7 +76,7 @@ describe('exportTrsx on models/mrk40', () => {
     const lines = xml.split('\n').filter((l) => l.includes('<sample '));
     expect(lines.length).toBeGreaterThan(0);
     for (const l of lines) expect(l.trim()).toMatch(/^<sample [^>]*>.*<\/sample>$/);
-    expect(xml).toContain('which screws fit the <annotation conceptref="object">silver housing</annotation> ? bring them</sample>');
+    expect(xml).toContain('which screws fit the <annotation conceptref="object">EdelSilver</annotation> ? bring them</sample>');
   });
 
   it('is deterministic', () => {
