@@ -77,20 +77,20 @@ utterances:
   - { lang: en, text: "what time is it", intent: null, rules: [oos] }
   - { lang: en, text: "how long until my lunch break", intent: null, rules: [oos] }
   - { lang: en, text: "turn off the lights in the hall", intent: null, rules: [oos] }
-  - { lang: en, text: "tell me a joke", intent: null, rules: [oos] }
-  - { lang: en, text: "what's the weather like tomorrow", intent: null, rules: [oos] }
-  - { lang: en, text: "play some music", intent: null, rules: [oos] }
+  - { lang: en, text: "tell me something funny about cats", intent: null, rules: [oos] }
+  - { lang: en, text: "will it be sunny on saturday", intent: null, rules: [oos] }
+  - { lang: en, text: "put on the radio", intent: null, rules: [oos] }
   - { lang: en, text: "call my supervisor", intent: null, rules: [oos] }
   - { lang: en, text: "I'm going to take a short break", intent: null, rules: [oos] }
   - { lang: en, text: "how many robots are there", intent: null, rules: [oos] }
   - { lang: en, text: "thanks, that's all for now", intent: null, rules: [oos] }
   - { lang: en, text: "order a pizza for the team", intent: null, rules: [oos] }
   - { lang: en, text: "set a timer for ten minutes", intent: null, rules: [oos] }
-  - { lang: en, text: "who won the football game yesterday", intent: null, rules: [oos] }
+  - { lang: en, text: "what was the score of the match last night", intent: null, rules: [oos] }
   - { lang: en, text: "open the window please", intent: null, rules: [oos] }
   - { lang: en, text: "translate hello into French", intent: null, rules: [oos] }
   - { lang: en, text: "what's two plus two", intent: null, rules: [oos] }
-  - { lang: en, text: "remind me to call my mother", intent: null, rules: [oos] }
+  - { lang: en, text: "note down that I owe Tom five euros", intent: null, rules: [oos] }
   - { lang: en, text: "good morning everyone", intent: null, rules: [oos] }
   - { lang: en, text: "book a meeting room for friday", intent: null, rules: [oos] }
   - { lang: en, text: "switch the coffee machine on", intent: null, rules: [oos] }
@@ -150,19 +150,19 @@ utterances:
   # außerhalb des Auftrags
   - { lang: de, text: "wie spät ist es", intent: null, rules: [oos] }
   - { lang: de, text: "mach bitte das Licht aus", intent: null, rules: [oos] }
-  - { lang: de, text: "erzähl mir einen Witz", intent: null, rules: [oos] }
-  - { lang: de, text: "wie wird das Wetter morgen", intent: null, rules: [oos] }
-  - { lang: de, text: "spiel etwas Musik", intent: null, rules: [oos] }
+  - { lang: de, text: "sag mal was Lustiges", intent: null, rules: [oos] }
+  - { lang: de, text: "scheint am Samstag die Sonne", intent: null, rules: [oos] }
+  - { lang: de, text: "dreh die Musik lauter", intent: null, rules: [oos] }
   - { lang: de, text: "ruf meinen Chef an", intent: null, rules: [oos] }
   - { lang: de, text: "ich mache jetzt kurz Pause", intent: null, rules: [oos] }
   - { lang: de, text: "danke, das war's erstmal", intent: null, rules: [oos] }
   - { lang: de, text: "bestell uns eine Pizza", intent: null, rules: [oos] }
   - { lang: de, text: "stell einen Timer auf zehn Minuten", intent: null, rules: [oos] }
-  - { lang: de, text: "wer hat gestern das Spiel gewonnen", intent: null, rules: [oos] }
+  - { lang: de, text: "wie ist das Spiel gestern ausgegangen", intent: null, rules: [oos] }
   - { lang: de, text: "öffne bitte das Fenster", intent: null, rules: [oos] }
   - { lang: de, text: "was heißt hallo auf Französisch", intent: null, rules: [oos] }
   - { lang: de, text: "was ist zwei plus zwei", intent: null, rules: [oos] }
-  - { lang: de, text: "erinnere mich daran, meine Mutter anzurufen", intent: null, rules: [oos] }
+  - { lang: de, text: "notier dir, dass ich Tom fünf Euro schulde", intent: null, rules: [oos] }
   - { lang: de, text: "guten Morgen zusammen", intent: null, rules: [oos] }
   - { lang: de, text: "buch einen Besprechungsraum für Freitag", intent: null, rules: [oos] }
   - { lang: de, text: "schalt die Kaffeemaschine ein", intent: null, rules: [oos] }

@@ -47,17 +47,17 @@ utterances:
   - { lang: en, text: "forward this workpiece to shipping", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [verb] }
   # out of scope
   - { lang: en, text: "what time is it", intent: null, rules: [oos] }
-  - { lang: en, text: "tell me a joke", intent: null, rules: [oos] }
+  - { lang: en, text: "say something funny", intent: null, rules: [oos] }
   - { lang: en, text: "turn off the radio", intent: null, rules: [oos] }
-  - { lang: en, text: "how is the weather outside", intent: null, rules: [oos] }
+  - { lang: en, text: "is it cold outside", intent: null, rules: [oos] }
   - { lang: en, text: "call the foreman", intent: null, rules: [oos] }
   - { lang: en, text: "I need a coffee break", intent: null, rules: [oos] }
   - { lang: en, text: "thank you very much", intent: null, rules: [oos] }
   - { lang: en, text: "who is on the late shift today", intent: null, rules: [oos] }
   - { lang: en, text: "order new gloves for me", intent: null, rules: [oos] }
-  - { lang: en, text: "set an alarm for six", intent: null, rules: [oos] }
+  - { lang: en, text: "wake me up at six tomorrow", intent: null, rules: [oos] }
   - { lang: en, text: "open the garage door", intent: null, rules: [oos] }
-  - { lang: en, text: "what's the capital of France", intent: null, rules: [oos] }
+  - { lang: en, text: "how far is it to Munich", intent: null, rules: [oos] }
   - { lang: en, text: "play my favourite song", intent: null, rules: [oos] }
   - { lang: en, text: "good night", intent: null, rules: [oos] }
   - { lang: en, text: "how do you spell workbench", intent: null, rules: [oos] }
@@ -101,17 +101,17 @@ utterances:
   - { lang: de, text: "sende das Werkstück bitte an den Auftraggeber", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [verb] }
   # außerhalb des Auftrags
   - { lang: de, text: "wie spät ist es", intent: null, rules: [oos] }
-  - { lang: de, text: "erzähl mir einen Witz", intent: null, rules: [oos] }
+  - { lang: de, text: "erzähl was Lustiges", intent: null, rules: [oos] }
   - { lang: de, text: "mach das Radio aus", intent: null, rules: [oos] }
-  - { lang: de, text: "wie ist das Wetter draußen", intent: null, rules: [oos] }
+  - { lang: de, text: "ist es draußen kalt", intent: null, rules: [oos] }
   - { lang: de, text: "ruf den Meister an", intent: null, rules: [oos] }
   - { lang: de, text: "ich brauche eine Kaffeepause", intent: null, rules: [oos] }
   - { lang: de, text: "vielen Dank", intent: null, rules: [oos] }
   - { lang: de, text: "wer hat heute Spätschicht", intent: null, rules: [oos] }
   - { lang: de, text: "bestell mir neue Handschuhe", intent: null, rules: [oos] }
-  - { lang: de, text: "stell einen Wecker auf sechs", intent: null, rules: [oos] }
+  - { lang: de, text: "weck mich morgen um sechs", intent: null, rules: [oos] }
   - { lang: de, text: "öffne das Garagentor", intent: null, rules: [oos] }
-  - { lang: de, text: "was ist die Hauptstadt von Frankreich", intent: null, rules: [oos] }
+  - { lang: de, text: "wie weit ist es bis München", intent: null, rules: [oos] }
   - { lang: de, text: "spiel mein Lieblingslied", intent: null, rules: [oos] }
   - { lang: de, text: "gute Nacht", intent: null, rules: [oos] }
   - { lang: de, text: "wie schreibt man Werkbank", intent: null, rules: [oos] }

@@ -174,7 +174,8 @@ export {
   EMPTY_MEMORY,
 } from './dialogue/index.ts';
 export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';
-export { tokenize, foldWord, foldedWords, hasDigit, normalizeWord, baseLanguage, stem, allowedEdits, typoDistance, EntityMatcher } from './text/index.ts';
+export type { ReferenceSpan } from './text/index.ts';
+export { tokenize, foldWord, foldedWords, hasDigit, normalizeWord, baseLanguage, stem, allowedEdits, typoDistance, EntityMatcher, referenceSpans, referenceWords } from './text/index.ts';
 export type { Nameable } from './kb/names.ts';
 export { displayName, namesIn, allNames, commonSynonyms } from './kb/names.ts';
 export type { Vocabulary } from './kb/vocabulary.ts';

@@ -40,3 +40,6 @@ export { parseHeldOut } from './heldout.ts';
 
 export type { Token } from './text.ts';
 export { normalizeText, codePointOffset, utf16Offset, rasaWhitespaceTokens, rasaTokenAligned } from './text.ts';
+
+export type { HeldOutRequest, HeldOutRequestSet } from './paraphrases.ts';
+export { parseHeldOutRequests, trainingSentencesMatching } from './paraphrases.ts';

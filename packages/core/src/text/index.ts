@@ -6,3 +6,5 @@ export { baseLanguage, stem } from './stem.ts';
 export { allowedEdits, editDistance, typoDistance } from './editDistance.ts';
 export type { AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './phraseMatcher.ts';
 export { EntityMatcher } from './phraseMatcher.ts';
+export type { ReferenceSpan } from './references.ts';
+export { referenceSpans, referenceWords } from './references.ts';

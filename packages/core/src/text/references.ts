@@ -1,0 +1,76 @@
+// Words that refer to an object instead of naming it ("bring it to me", "kleb es oben an", "hat das
+// da Kratzer?"), shared by the NLU engine, which reads such a word as the object slot of a sentence
+// ("bring __object__ to me" is a bring request), and the dialogue, which grounds it (§5.2.5).
+import { baseLanguage } from './stem.ts';
+import type { Token } from './tokens.ts';
+
+interface ReferenceWords {
+  /** Always a reference: "it", "es". Folded words; several words are a phrase. */
+  readonly pronouns: readonly string[];
+  /** A reference only where no noun follows ("this" in "check this one", not in "this housing"). */
+  readonly determiners: readonly string[];
+  /** Words after a determiner that do not make it a noun's article: "bring this to me", "das da". */
+  readonly after: readonly string[];
+  /** Case-sensitive exceptions: a capitalised German `Sie` is "you". */
+  readonly onlyLowerCase: readonly string[];
+}
+
+const WORDS: Readonly<Record<string, ReferenceWords>> = {
+  en: {
+    pronouns: ['it', 'them', 'this one', 'that one', 'the same'],
+    determiners: ['this', 'that', 'these', 'those'],
+    after: ['to', 'for', 'on', 'onto', 'in', 'into', 'with', 'please', 'again', 'off', 'out', 'over', 'up', 'here', 'there', 'and', 'now', 'too', 'at', 'from', 'one'],
+    onlyLowerCase: [],
+  },
+  de: {
+    pronouns: ['es', 'ihn', 'ihm', 'sie', 'dasselbe', 'dieselbe', 'denselben', 'das da', 'den da', 'die da'],
+    determiners: ['das', 'dies', 'dieses', 'diese', 'diesen', 'diesem', 'dieser'],
+    after: ['da', 'an', 'auf', 'ab', 'bitte', 'mal', 'noch', 'hier', 'dort', 'mit', 'zu', 'zum', 'zur', 'in', 'ins', 'fest', 'dran', 'drauf', 'und', 'jetzt', 'her', 'rueber', 'fuer', 'oben', 'unten', 'links', 'rechts'],
+    onlyLowerCase: ['sie'],
+  },
+};
+
+/** Every reference word of a language (for the dialogue's word lists). */
+export function referenceWords(lang: string): readonly string[] {
+  const w = WORDS[baseLanguage(lang)];
+  return w ? [...w.pronouns, ...w.determiners] : [];
+}
+
+export interface ReferenceSpan {
+  readonly tokenStart: number;
+  readonly tokenEnd: number;
+  readonly start: number;
+  readonly end: number;
+}
+
+/**
+ * Token spans of `tokens` that refer to an object. `taken` marks tokens already explained
+ * (entity names): a determiner right before a name is that name's article. `text` is the text the
+ * tokens were cut from, to see clause punctuation.
+ */
+export function referenceSpans(text: string, tokens: readonly Token[], lang: string, taken: readonly boolean[] = []): ReferenceSpan[] {
+  const w = WORDS[baseLanguage(lang)];
+  if (w === undefined) return [];
+  const out: ReferenceSpan[] = [];
+  const phrase = (i: number, words: readonly string[]) => words.every((x, k) => tokens[i + k]?.folded === x && !taken[i + k]);
+  for (let i = 0; i < tokens.length; i++) {
+    if (taken[i]) continue;
+    const t = tokens[i]!;
+    if (w.onlyLowerCase.includes(t.folded) && t.raw !== t.raw.toLowerCase()) continue;
+    let length = 0;
+    for (const p of w.pronouns) {
+      const parts = p.split(' ');
+      if (parts.length > length && phrase(i, parts)) length = parts.length;
+    }
+    if (length === 0 && w.determiners.includes(t.folded)) {
+      const next = tokens[i + 1];
+      const clauseEnds = next === undefined || /[.,;:!?]/.test(text.slice(t.end, next.start));
+      if (clauseEnds || (!taken[i + 1] && w.after.includes(next.folded))) length = 1;
+    }
+    if (length > 0) {
+      out.push({ tokenStart: i, tokenEnd: i + length, start: t.start, end: tokens[i + length - 1]!.end });
+      i += length - 1;
+    }
+  }
+  return out;
+}
