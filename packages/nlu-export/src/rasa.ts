@@ -65,7 +65,12 @@ export function defaultRasaPipeline(options: Pick<RasaExportOptions, 'epochs' | 
     // Character n-grams carry German inflection and typos.
     { name: 'CountVectorsFeaturizer', analyzer: 'char_wb', min_ngram: 1, max_ngram: 4 },
     { name: 'DIETClassifier', epochs: options.epochs ?? 100, constrain_similarities: true },
-    // Needed so that synonyms and annotated values map extracted text to the canonical value.
+    // The lookup tables (every name and synonym of the KB in the project's language) also EXTRACT
+    // entities, whatever the words around them: DIET alone learns entities from the template
+    // contexts and misses a known name in a new phrasing (issue 12: object found 0.41–0.55).
+    { name: 'RegexEntityExtractor', use_lookup_tables: true, use_regexes: false, use_word_boundaries: true, case_sensitive: false },
+    // Needed so that synonyms and annotated values map extracted text to the canonical value
+    // (after both extractors).
     { name: 'EntitySynonymMapper' },
   ];
   const threshold = options.fallbackThreshold === undefined ? 0.3 : options.fallbackThreshold;
@@ -188,7 +193,10 @@ function exportOne(corpus: TrainingCorpus, options: RasaExportOptions, warnings:
   }
   if (options.lookupTables !== false) {
     for (const entity of listEntities) {
-      const elements = [...new Set(entity.values.flatMap((v) => [v.value, ...v.synonyms]))].filter((s) => !/[\n\r]/.test(s));
+      // Every surface plus its token-aligned form: the lookup regex has word boundaries, which
+      // `EdelGold B-` cannot end on; EntitySynonymMapper maps `EdelGold B` back.
+      const surfaces = entity.values.flatMap((v) => [v.value, ...v.synonyms]);
+      const elements = [...new Set([...surfaces, ...surfaces.map(rasaTokenAligned)])].filter((s) => s.length > 0 && !/[\n\r]/.test(s));
       nlu.push({ lookup: entity.name, examples: block(elements) });
     }
   }

@@ -13,20 +13,24 @@ interface ReferenceWords {
   readonly after: readonly string[];
   /** Case-sensitive exceptions: a capitalised German `Sie` is "you". */
   readonly onlyLowerCase: readonly string[];
+  /** Next to one of these, a pronoun is the empty subject of the sentence ("what time is it", "wie spät ist es"). */
+  readonly expletiveNear: readonly string[];
 }
 
 const WORDS: Readonly<Record<string, ReferenceWords>> = {
   en: {
-    pronouns: ['it', 'them', 'this one', 'that one', 'the same'],
+    pronouns: ['it', 'them', 'this one', 'that one', 'the same', 'my current workpiece', 'the current workpiece', 'my workpiece'],
     determiners: ['this', 'that', 'these', 'those'],
     after: ['to', 'for', 'on', 'onto', 'in', 'into', 'with', 'please', 'again', 'off', 'out', 'over', 'up', 'here', 'there', 'and', 'now', 'too', 'at', 'from', 'one'],
     onlyLowerCase: [],
+    expletiveNear: ['is', 's', 'was', 'will', 'gets', 'looks', 'seems', 'rains'],
   },
   de: {
-    pronouns: ['es', 'ihn', 'ihm', 'sie', 'dasselbe', 'dieselbe', 'denselben', 'das da', 'den da', 'die da'],
+    pronouns: ['es', 'ihn', 'ihm', 'sie', 'dasselbe', 'dieselbe', 'denselben', 'das da', 'den da', 'die da', 'mein aktuelles werkstueck', 'meinem aktuellen werkstueck', 'das aktuelle werkstueck', 'dem aktuellen werkstueck', 'mein werkstueck', 'meinem werkstueck'],
     determiners: ['das', 'dies', 'dieses', 'diese', 'diesen', 'diesem', 'dieser'],
     after: ['da', 'an', 'auf', 'ab', 'bitte', 'mal', 'noch', 'hier', 'dort', 'mit', 'zu', 'zum', 'zur', 'in', 'ins', 'fest', 'dran', 'drauf', 'und', 'jetzt', 'her', 'rueber', 'fuer', 'oben', 'unten', 'links', 'rechts'],
     onlyLowerCase: ['sie'],
+    expletiveNear: ['ist', 'war', 'wird', 'gibt', 'geht', 'regnet', 'sind'],
   },
 };
 
@@ -62,6 +66,7 @@ export function referenceSpans(text: string, tokens: readonly Token[], lang: str
       const parts = p.split(' ');
       if (parts.length > length && phrase(i, parts)) length = parts.length;
     }
+    if (length === 1 && (w.expletiveNear.includes(tokens[i - 1]?.folded ?? '') || w.expletiveNear.includes(tokens[i + 1]?.folded ?? ''))) length = 0;
     if (length === 0 && w.determiners.includes(t.folded)) {
       const next = tokens[i + 1];
       const clauseEnds = next === undefined || /[.,;:!?]/.test(text.slice(t.end, next.start));

@@ -92,7 +92,7 @@ describe('exportRasa on models/mrk40', () => {
     const config = yaml.load(out.files['de/config.yml']!) as Record<string, unknown>;
     expect(config['language']).toBe('de');
     const names = (config['pipeline'] as Array<{ name: string }>).map((c) => c.name);
-    expect(names).toEqual(['WhitespaceTokenizer', 'RegexFeaturizer', 'LexicalSyntacticFeaturizer', 'CountVectorsFeaturizer', 'CountVectorsFeaturizer', 'DIETClassifier', 'EntitySynonymMapper', 'FallbackClassifier']);
+    expect(names).toEqual(['WhitespaceTokenizer', 'RegexFeaturizer', 'LexicalSyntacticFeaturizer', 'CountVectorsFeaturizer', 'CountVectorsFeaturizer', 'DIETClassifier', 'RegexEntityExtractor', 'EntitySynonymMapper', 'FallbackClassifier']);
     const domain = yaml.load(out.files['de/domain.yml']!) as Record<string, unknown>;
     expect(domain).toEqual({ version: '3.1', intents: corpora[0]!.intents.map((i) => i.name), entities: ['object'] });
   });

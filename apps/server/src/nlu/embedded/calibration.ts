@@ -60,3 +60,57 @@ export function fitTemperature(samples: readonly CalibrationSample[]): number {
   }
   return Math.exp((lo + hi) / 2);
 }
+
+/** A sample for the in-scope calibration: the classifier's in-scope log-odds and whether it was in scope. */
+export interface ScopeSample {
+  readonly z: number;
+  readonly inScope: boolean;
+}
+
+export interface PlattScaling {
+  readonly a: number;
+  readonly b: number;
+}
+
+/**
+ * Platt scaling of the in-scope log-odds, P(in scope) = σ(a·z + b), fitted by Newton's method on
+ * the held-out folds with both classes weighted equally (how often workers say something out of
+ * scope is not something a template corpus knows). Two parameters, a convex loss, a fixed number of
+ * damped steps: deterministic and cannot overfit.
+ */
+export function fitPlatt(samples: readonly ScopeSample[]): PlattScaling {
+  const pos = samples.filter((s) => s.inScope).length;
+  const neg = samples.length - pos;
+  if (pos === 0 || neg === 0) return { a: 1, b: 0 };
+  const wPos = samples.length / (2 * pos);
+  const wNeg = samples.length / (2 * neg);
+  let a = 1;
+  let b = 0;
+  const L2 = 1e-3;
+  for (let iter = 0; iter < 50; iter++) {
+    let ga = L2 * a;
+    let gb = 0;
+    let haa = L2;
+    let hab = 0;
+    let hbb = 1e-9;
+    for (const s of samples) {
+      const w = s.inScope ? wPos : wNeg;
+      const p = 1 / (1 + Math.exp(-(a * s.z + b)));
+      const r = p - (s.inScope ? 1 : 0);
+      ga += w * r * s.z;
+      gb += w * r;
+      const h = w * p * (1 - p);
+      haa += h * s.z * s.z;
+      hab += h * s.z;
+      hbb += h;
+    }
+    const det = haa * hbb - hab * hab;
+    if (!(det > 0)) break;
+    const da = (hbb * ga - hab * gb) / det;
+    const db = (haa * gb - hab * ga) / det;
+    a -= da;
+    b -= db;
+    if (Math.abs(da) + Math.abs(db) < 1e-9) break;
+  }
+  return Number.isFinite(a) && Number.isFinite(b) ? { a, b } : { a: 1, b: 0 };
+}

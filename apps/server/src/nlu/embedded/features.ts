@@ -4,7 +4,10 @@
 // classifier learns sentence shapes ("bring me the __object__") rather than the 100 object names.
 // Features, each group L2-normalised on its own so that the ~100 character n-grams of a sentence do
 // not drown its ~10 words:
-//   w:  word unigrams (NFKC lower case, plus the umlaut-folded spelling when it differs),
+//   w:  word unigrams (NFKC lower case, plus the umlaut-folded spelling when it differs, plus the
+//       Snowball stem: "befestige"/"befestigen"), and for German the verb of a separable or
+//       prefixed verb both ways: "mal … an" also gives "anmal" (= stem of "anmalen"), "anmalen"
+//       also gives "mal",
 //   b:  word bigrams over folded words, with sentence boundaries <s> … </s>,
 //   c:  character 3–5-grams of each folded word padded with '#' ("#brin", "inge#"), which carry
 //       German inflection (bringe/bring/bringen) and misspellings,
@@ -16,7 +19,7 @@
 // Unknown features are dropped but still count in the group norms, so a sentence that is mostly
 // unknown yields a short vector and a low-confidence, near-prior prediction instead of letting one
 // accidentally known trigram speak for the whole sentence.
-import { hasDigit, typoDistance, type Token } from '@skillflow/core';
+import { baseLanguage, hasDigit, stem, typoDistance, type Token } from '@skillflow/core';
 
 export interface ShapeToken {
   /** Folded word, or the placeholder name for an entity occurrence. */
@@ -24,6 +27,10 @@ export interface ShapeToken {
   /** NFKC lower-case word (equals `folded` for placeholders). */
   readonly norm: string;
   readonly placeholder: boolean;
+  /** Snowball stem of `folded` (equals `folded` for placeholders and unstemmed words). */
+  readonly stem: string;
+  /** Stemmed as German: separable and prefixed verbs give extra features. */
+  readonly german?: boolean;
 }
 
 export interface SparseVector {
@@ -42,8 +49,9 @@ export function placeholderFor(entity: string): string {
   return `__${entity.toLowerCase()}__`;
 }
 
-/** Replaces the tokens overlapping each span by one placeholder token per span. */
-export function toShape(tokens: readonly Token[], spans: readonly SpanLike[]): ShapeToken[] {
+/** Replaces the tokens overlapping each span by one placeholder token per span; stems are taken in `lang`. */
+export function toShape(tokens: readonly Token[], spans: readonly SpanLike[], lang = ''): ShapeToken[] {
+  const german = baseLanguage(lang) === 'de';
   const sorted = [...spans].sort((a, b) => a.start - b.start);
   const shape: ShapeToken[] = [];
   let s = 0;
@@ -54,14 +62,36 @@ export function toShape(tokens: readonly Token[], spans: readonly SpanLike[]): S
     if (span !== undefined && span.start < t.end && span.end > t.start) {
       if (span !== lastSpan) {
         const p = placeholderFor(span.entity);
-        shape.push({ folded: p, norm: p, placeholder: true });
+        shape.push({ folded: p, norm: p, placeholder: true, stem: p });
         lastSpan = span;
       }
       continue;
     }
-    shape.push({ folded: t.folded, norm: t.norm, placeholder: false });
+    shape.push({ folded: t.folded, norm: t.norm, placeholder: false, stem: lang ? stem(t.folded, lang) : t.folded, ...(german ? { german } : {}) });
   }
   return shape;
+}
+
+/** German separable-verb particles and verb prefixes ("mal … an" / "anmalen", "bemalen" ~ "malen"). */
+const PARTICLES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'her', 'hin', 'zu', 'mit', 'fest', 'dran', 'drauf', 'rueber', 'vorbei', 'weg', 'zusammen', 'nach', 'los', 'heran', 'herbei', 'hoch', 'runter', 'raus', 'rein']);
+const PREFIXES = [...PARTICLES, 'be', 'ver'].sort((a, b) => b.length - a.length);
+
+/**
+ * Extra stems for German verbs: a sentence-final particle joined to the sentence's first word
+ * ("male das Rechteck rot an" → "anmal"), and the verb inside a prefixed verb ("anschrauben" →
+ * "schraub"). Only for shapes whose tokens were stemmed as German (`lang` given to toShape).
+ */
+function verbStems(shape: readonly ShapeToken[], out: string[]): void {
+  const words = shape.filter((t) => !t.placeholder);
+  if (words.length === 0 || !words[0]!.german) return;
+  const last = words[words.length - 1]!;
+  const first = words[0]!;
+  if (words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2) out.push(last.folded + first.stem);
+  for (const t of words) {
+    if (t.folded.length < 7) continue;
+    const prefix = PREFIXES.find((p) => t.folded.startsWith(p) && t.stem.length - p.length >= 3 && t.stem.startsWith(p));
+    if (prefix !== undefined) out.push(t.stem.slice(prefix.length));
+  }
 }
 
 export function shapeKey(shape: readonly ShapeToken[]): string {
@@ -151,6 +181,8 @@ function plainRawFeatures(shape: readonly ShapeToken[]): RawFeatures {
 const BOS = '<s>';
 const EOS = '</s>';
 
+const STEM_MARK = '~';
+
 function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): RawFeatures {
   const word: number[] = [];
   const bigram: number[] = [];
@@ -158,12 +190,16 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
   let unknown = 0;
   let words = 0;
   let prev = BOS;
+  const extra: string[] = [];
+  verbStems(shape, extra);
+  for (const s of extra) word.push(hashWord(SEED.word, STEM_MARK + s));
   for (const t of shape) {
     let effective = t.folded;
     word.push(hashWord(SEED.word, t.folded));
     if (!t.placeholder) {
       words++;
       if (t.norm !== t.folded) word.push(hashWord(SEED.word, t.norm));
+      if (t.stem !== t.folded) word.push(hashWord(SEED.word, STEM_MARK + t.stem));
       charNgrams(t.folded, char);
       const corrected = correct(t.folded);
       if (corrected === undefined) {
@@ -186,11 +222,15 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
 function featureNames(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): Map<number, string> {
   const names = new Map<number, string>();
   let prev = BOS;
+  const extra: string[] = [];
+  verbStems(shape, extra);
+  for (const s of extra) names.set(hashWord(SEED.word, STEM_MARK + s), 'w:~' + s);
   for (const t of shape) {
     let effective = t.folded;
     names.set(hashWord(SEED.word, t.folded), 'w:' + t.folded);
     if (!t.placeholder) {
       names.set(hashWord(SEED.word, t.norm), 'w:' + t.norm);
+      names.set(hashWord(SEED.word, STEM_MARK + t.stem), 'w:~' + t.stem);
       const padded = `#${t.folded}#`;
       const hashes: number[] = [];
       charNgrams(t.folded, hashes);

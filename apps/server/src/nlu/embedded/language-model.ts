@@ -11,21 +11,34 @@
 //  3. Out-of-scope negatives (noise.ts) as one extra class, plus copies of up to 50 sentences per
 //     intent with one unknown word, so that an unfamiliar word alone does not mean "out of scope".
 //     All classes get the same total loss weight.
-//  4. Temperature: k-fold (small corpora) or one 20 % split (large ones, to bound training time)
-//     over the deduplicated examples; each fold builds its own vocabulary, so held-out sentences
-//     meet unknown words as real input does. T minimises the held-out NLL (calibration.ts).
-//  5. Final classifier on everything, with that temperature.
+//  4. Calibration on k held-out folds (small corpora) or one 20 % split (large ones, to bound
+//     training time) over the deduplicated examples; each fold builds its own vocabulary, so
+//     held-out sentences meet unknown words as real input does (calibration.ts): a temperature T for
+//     the distribution over the intents (fitted on in-scope sentences), and Platt scaling of the
+//     in-scope log-odds (in-scope sentences against the out-of-scope negatives).
+//  5. Final classifier on everything.
+//
+// Confidence. An intent's confidence is P(in scope) · P(intent | in scope), each calibrated, so it
+// estimates the chance that the intent is right; the ranking holds every intent this way and sums to
+// P(in scope). The best intent is always returned: whether to act, confirm or turn it away is the
+// dialogue's decision (§5.2.3), which also looks at the margin to the runner-up (a clear winner at
+// 0.45 over 0.005 is confirmed, thesis §7.5).
+//
+// References. A word that refers to an object instead of naming it ("bring it to me", "kleb es oben
+// an"; core's text/references.ts) fills the object slot of the sentence shape, in training and in
+// parsing alike: "bring __object__ to me" is a bring request. It is no entity of the parse: the
+// dialogue grounds it (§5.2.5).
 //
 // Parsing: dictionary entities → placeholders (a span listed under several entity types gets the
 // corpus-wide most used type) → calibrated class probabilities; if a span was ambiguous, its type
 // is re-chosen with the best intent's preferences (`chooseReading`) and the sentence classified
 // once more. The out-of-scope class is not in the ranking but keeps its probability mass.
-import { fitTemperature, type CalibrationSample } from './calibration.ts';
+import { fitPlatt, fitTemperature, type CalibrationSample, type PlattScaling, type ScopeSample } from './calibration.ts';
 import { FeatureSpace, shapeKey, toShape, type ShapeToken, type SpanLike } from './features.ts';
 import { GENERIC_OUT_OF_SCOPE, pseudoWords, withUnknownWord, wordSalads } from './noise.ts';
 import { hashString, Prng } from './prng.ts';
 import { softmaxInPlace, trainSoftmax, type LabelledVector, type SoftmaxModel } from './softmax.ts';
-import { EntityMatcher, tokenize, type AnnotatedSurface, type EntityMatch, type EntityReading, type IntentScore, type NluParse, type ParsedEntity, type Token, type TrainingCorpus } from '@skillflow/core';
+import { EntityMatcher, referenceSpans, tokenize, type AnnotatedSurface, type EntityMatch, type EntityReading, type IntentScore, type NluParse, type ParsedEntity, type Token, type TrainingCorpus } from '@skillflow/core';
 
 export interface EmbeddedNluOptions {
   /** Base seed; the per-language seed also hashes the language tag. Default 1. */
@@ -129,6 +142,29 @@ function overlaps(a: Range, b: Range): boolean {
   return a.start < b.end && b.start < a.end;
 }
 
+/** The entity type of object parameters in corpora from @skillflow/nlu-export (corpus.ts). */
+const REFERENCE_ENTITY = 'object';
+
+function sigmoid(x: number): number {
+  return 1 / (1 + Math.exp(-x));
+}
+
+/** log Σ_intents exp(l) − l_out-of-scope: the classifier's log-odds of "in scope". */
+function inScopeLogOdds(logits: Float64Array, intents: number): number {
+  let max = -Infinity;
+  for (let i = 0; i < intents; i++) if (logits[i]! > max) max = logits[i]!;
+  let sum = 0;
+  for (let i = 0; i < intents; i++) sum += Math.exp(logits[i]! - max);
+  return max + Math.log(sum) - logits[intents]!;
+}
+
+/** Entity spans plus the reference words outside them, as spans of the reference entity. */
+function withReferences(text: string, tokens: readonly Token[], spans: readonly SpanLike[], lang: string, entity: string | null): SpanLike[] {
+  if (entity === null) return [...spans];
+  const taken = tokens.map((t) => spans.some((s) => s.start < t.end && t.start < s.end));
+  return [...spans, ...referenceSpans(text, tokens, lang, taken).map((r) => ({ entity, start: r.start, end: r.end }))];
+}
+
 export class LanguageModel {
   private constructor(
     readonly lang: string,
@@ -140,6 +176,10 @@ export class LanguageModel {
     private readonly matcher: EntityMatcher,
     private readonly usageByIntent: readonly Usage[],
     private readonly globalUsage: Usage,
+    /** P(in scope) = σ(a·z + b) of the in-scope log-odds z; null without an out-of-scope class. */
+    readonly scope: PlattScaling | null,
+    /** Entity type whose placeholder a reference word takes ("it" → `__object__`), if the corpus has one. */
+    private readonly referenceEntity: string | null,
   ) {}
 
   static train(corpus: TrainingCorpus, options: EmbeddedNluOptions = {}): LanguageModel {
@@ -161,6 +201,7 @@ export class LanguageModel {
       }),
     );
     const matcher = new EntityMatcher({ lang: corpus.lang, types: corpus.entities, annotated, ordinaryWords });
+    const referenceEntity = corpus.entities.some((e) => e.name === REFERENCE_ENTITY) ? REFERENCE_ENTITY : null;
 
     // 2. Shapes. Annotated types are counted first so that the ambiguous auto-detected spans can be
     //    resolved with the same rule as at parse time.
@@ -187,7 +228,7 @@ export class LanguageModel {
           const { reading } = chooseReading(m.readings, usageByIntent[i]!, globalUsage, filled);
           spans.push({ entity: reading.entity, start: m.start, end: m.end });
         }
-        const shape = toShape(tokens, spans);
+        const shape = toShape(tokens, withReferences(ex.text, tokens, spans, corpus.lang, referenceEntity), corpus.lang);
         if (shape.length === 0) return;
         const key = shapeKey(shape);
         inDomainKeys.add(key);
@@ -201,14 +242,15 @@ export class LanguageModel {
     if (options.outOfScope !== false && intents.length > 0) {
       const real = examples.length;
       const vocabulary = new Map<string, ShapeToken>();
-      for (const e of examples) for (const t of e.shape) if (!vocabulary.has(t.folded)) vocabulary.set(t.folded, t);
+      // Salads of ordinary words only: a request names or refers to something, a salad of words does not.
+      for (const e of examples) for (const t of e.shape) if (!t.placeholder && !vocabulary.has(t.folded)) vocabulary.set(t.folded, t);
       const perIntent = real / intents.length;
       const salads = Math.min(150, Math.max(15, Math.round(perIntent)));
       const generic = GENERIC_OUT_OF_SCOPE[corpus.lang.split('-')[0]!.toLowerCase()] ?? [];
       for (const phrase of generic) {
         const tokens = tokenize(phrase);
         if (matcher.find(phrase, tokens).length > 0) continue;
-        const shape = toShape(tokens, []);
+        const shape = toShape(tokens, [], corpus.lang);
         if (!inDomainKeys.has(shapeKey(shape))) examples.push({ shape, y: oos, inVocabulary: true });
       }
       for (const shape of wordSalads([...vocabulary.values()], salads, rng)) {
@@ -219,7 +261,8 @@ export class LanguageModel {
       for (let k = 0; k < intents.length; k++) {
         const members = examples.slice(0, real).flatMap((e, idx) => (e.y === k ? [idx] : []));
         for (const i of rng.shuffle(members).slice(0, AUGMENT_PER_INTENT).sort((a, b) => a - b)) {
-          examples.push({ shape: withUnknownWord(examples[i]!.shape, rng), y: k, inVocabulary: false, origin: i });
+          // One to three unknown words: people's paraphrases bring several words a template never had.
+          examples.push({ shape: withUnknownWord(examples[i]!.shape, rng, 1 + rng.int(3)), y: k, inVocabulary: false, origin: i });
         }
       }
     }
@@ -249,7 +292,7 @@ export class LanguageModel {
     };
 
     if (intents.length === 0 || n === 0) {
-      return new LanguageModel(corpus.lang, intents, FeatureSpace.build([]), null, 1, matcher, usageByIntent, globalUsage);
+      return new LanguageModel(corpus.lang, intents, FeatureSpace.build([]), null, 1, matcher, usageByIntent, globalUsage, null, referenceEntity);
     }
 
     // 4. Temperature on held-out folds, stratified by class.
@@ -263,28 +306,44 @@ export class LanguageModel {
     });
     const folds = Math.min(PARTITIONS, Math.max(1, options.calibrationFolds ?? (n <= KFOLD_LIMIT ? PARTITIONS : 1)));
     const samples: CalibrationSample[] = [];
+    const scopeSamples: ScopeSample[] = [];
+    const withOutOfScope = options.outOfScope !== false;
     for (let f = 0; f < folds; f++) {
       const { space, model } = train(
         examples.filter((_, idx) => partition[idx] !== f),
         seed + f + 1,
       );
       examples.forEach((e, idx) => {
-        if (partition[idx] === f) samples.push({ logits: model.logits(space.vectorise(e.shape)), label: e.y });
+        if (partition[idx] !== f) return;
+        const logits = model.logits(space.vectorise(e.shape));
+        if (e.y !== oos) samples.push({ logits: logits.slice(0, intents.length), label: e.y });
+        if (withOutOfScope) scopeSamples.push({ z: inScopeLogOdds(logits, intents.length), inScope: e.y !== oos });
       });
     }
     const temperature = fitTemperature(samples);
+    const scope = withOutOfScope ? fitPlatt(scopeSamples) : null;
 
     // 5. Final model.
     const { space, model } = train(examples, seed);
-    return new LanguageModel(corpus.lang, intents, space, model, temperature, matcher, usageByIntent, globalUsage);
+    return new LanguageModel(corpus.lang, intents, space, model, temperature, matcher, usageByIntent, globalUsage, scope, referenceEntity);
   }
 
-  /** Class probabilities (intents…, out-of-scope) for a tokenised sentence with resolved entities. */
-  private probabilities(tokens: readonly Token[], resolved: readonly Resolved[]): Float64Array | null {
+  /**
+   * Calibrated confidences for a tokenised sentence with resolved entities: per intent
+   * P(in scope) · P(intent | in scope); the last entry is P(out of scope).
+   */
+  private probabilities(text: string, tokens: readonly Token[], resolved: readonly Resolved[]): Float64Array | null {
     if (this.classifier === null) return null;
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
-    const x = this.space.vectorise(toShape(tokens, spans));
-    return softmaxInPlace(this.classifier.logits(x), this.temperature);
+    const x = this.space.vectorise(toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang));
+    const logits = this.classifier.logits(x);
+    const k = this.intents.length;
+    const inScope = this.scope === null ? 1 : sigmoid(this.scope.a * inScopeLogOdds(logits, k) + this.scope.b);
+    const p = softmaxInPlace(logits.slice(0, k), this.temperature);
+    const out = new Float64Array(k + 1);
+    for (let i = 0; i < k; i++) out[i] = inScope * p[i]!;
+    out[k] = 1 - inScope;
+    return out;
   }
 
   private resolve(matches: readonly EntityMatch[], usage: Usage): Resolved[] {
@@ -305,14 +364,14 @@ export class LanguageModel {
     const tokens = tokenize(text);
     const matches = this.matcher.find(text, tokens);
     let resolved = this.resolve(matches, this.globalUsage);
-    let p = this.probabilities(tokens, resolved);
+    let p = this.probabilities(text, tokens, resolved);
     const ambiguous = matches.some((m) => new Set(m.readings.map((r) => r.entity)).size > 1);
     if (p !== null && ambiguous) {
       // Second pass: re-read ambiguous spans with the preferences of the best intent, once.
       const again = this.resolve(matches, this.usageByIntent[this.bestIntent(p)]!);
       if (again.some((r, i) => r.reading !== resolved[i]!.reading)) {
         resolved = again;
-        p = this.probabilities(tokens, resolved);
+        p = this.probabilities(text, tokens, resolved);
       }
     }
     const entities: ParsedEntity[] = resolved.map((r) => ({
@@ -328,10 +387,7 @@ export class LanguageModel {
       .map((name, k) => ({ name, confidence: p[k]!, k }))
       .sort((a, b) => b.confidence - a.confidence || a.k - b.k)
       .map(({ name, confidence }) => ({ name, confidence }));
-    const outOfScope = p[this.intents.length]!;
-    const top = ranking[0];
-    const intent = top !== undefined && top.confidence >= outOfScope ? top : null;
-    return { text, lang, intent, ranking, entities };
+    return { text, lang, intent: ranking[0] ?? null, ranking, entities };
   }
 
   /** The features that pushed the best intent (or out-of-scope) most, for debugging a corpus. */
@@ -340,7 +396,7 @@ export class LanguageModel {
     const tokens = tokenize(text);
     const resolved = this.resolve(this.matcher.find(text, tokens), this.globalUsage);
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
-    const shape = toShape(tokens, spans);
+    const shape = toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang);
     const x = this.space.vectorise(shape);
     const p = softmaxInPlace(this.classifier.logits(x), this.temperature);
     let k = 0;

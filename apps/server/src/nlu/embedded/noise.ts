@@ -99,19 +99,21 @@ function pseudoWord(rng: Prng): ShapeToken {
   const length = 3 + rng.int(7);
   let w = '';
   for (let k = 0; k < length; k++) w += LETTERS[rng.int(LETTERS.length)];
-  return { folded: w, norm: w, placeholder: false };
+  return { folded: w, norm: w, placeholder: false, stem: w };
 }
 
 /**
- * An in-domain sentence with one unknown word swapped in for a word (or inserted). Without these,
+ * An in-domain sentence with `count` unknown words swapped in for a word (or inserted). Without these,
  * every training sentence of an intent consists of known words only, while every gibberish
  * negative consists of unknown ones, so the classifier learns "an unknown word means out of
  * scope" and rejects real paraphrases such as "ich bräuchte den Kühlkörper".
  */
-export function withUnknownWord(shape: readonly ShapeToken[], rng: Prng): ShapeToken[] {
+export function withUnknownWord(shape: readonly ShapeToken[], rng: Prng, count = 1): ShapeToken[] {
   const out = [...shape];
-  const words = out.flatMap((t, i) => (t.placeholder ? [] : [i]));
-  if (words.length > 1 && rng.next() < 0.5) out[rng.pick(words)] = pseudoWord(rng);
-  else out.splice(rng.int(out.length + 1), 0, pseudoWord(rng));
+  for (let n = 0; n < count; n++) {
+    const words = out.flatMap((t, i) => (t.placeholder ? [] : [i]));
+    if (words.length > 1 && rng.next() < 0.5) out[rng.pick(words)] = pseudoWord(rng);
+    else out.splice(rng.int(out.length + 1), 0, pseudoWord(rng));
+  }
   return out;
 }

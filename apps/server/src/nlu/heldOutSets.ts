@@ -1,0 +1,33 @@
+// The bundled scenarios with their second held-out sets (models/<scenario>/nlu/paraphrases.yaml), for
+// the tests, `npm run bench` and `npm run bench:rasa`: one loader, so all three score the same data.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { buildCorpora, parseHeldOutRequests, type HeldOutRequestSet } from '@skillflow/nlu-export';
+import type { KnowledgeBase, TaskLibrary, TrainingCorpus } from '@skillflow/core';
+import { loadScenarioDir } from '../scenario.ts';
+
+export const BUNDLED_SCENARIOS = ['mrk40', 'workshop'] as const;
+
+export interface HeldOutScenario {
+  readonly name: string;
+  readonly dir: string;
+  readonly kb: KnowledgeBase;
+  readonly library: TaskLibrary;
+  readonly corpora: readonly TrainingCorpus[];
+  readonly set: HeldOutRequestSet;
+}
+
+/** A scenario folder with its paraphrase set; throws with the problems when either does not load. */
+export function loadHeldOutScenario(dir: string, name = dir.split('/').filter(Boolean).at(-1)!): HeldOutScenario {
+  const scenario = loadScenarioDir(dir);
+  if (!scenario.ok) throw new Error(`${dir} does not load: ${scenario.issues.map((i) => i.message).join('; ')}`);
+  const { set, problems } = parseHeldOutRequests(readFileSync(join(dir, 'nlu', 'paraphrases.yaml'), 'utf8'));
+  if (problems.length) throw new Error(`${dir}/nlu/paraphrases.yaml: ${problems.join('; ')}`);
+  const { kb, library } = scenario.value;
+  return { name, dir, kb, library, corpora: buildCorpora(kb, library), set };
+}
+
+/** Both bundled scenarios, from the repository's models folder. */
+export function bundledHeldOutScenarios(modelsDir = new URL('../../../../models/', import.meta.url).pathname): HeldOutScenario[] {
+  return BUNDLED_SCENARIOS.map((name) => loadHeldOutScenario(join(modelsDir, name), name));
+}
