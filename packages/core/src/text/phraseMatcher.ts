@@ -28,7 +28,7 @@
 //    types using the predicted intent (see language-model.ts).
 import type { EntityType } from '../nlu.ts';
 import { typoDistance } from './editDistance.ts';
-import { stem } from './stem.ts';
+import { baseLanguage, stem } from './stem.ts';
 import { hasDigit, tokenize, type Token } from './tokens.ts';
 
 export interface EntityReading {
@@ -79,6 +79,8 @@ interface Pattern {
 }
 
 const INFLECTED = 0.95;
+/** German separable particles and verb prefixes, for "anschrauben" ~ "schrauben". */
+const VERB_PREFIXES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'fest', 'dran', 'drauf', 'zusammen', 'ver', 'be', 'hin', 'her', 'mit', 'zu']);
 const FUZZY_PER_EDIT = 0.1;
 const SPLIT_OR_JOIN = 0.97;
 const MISSING_SYMBOL = 0.95;
@@ -126,12 +128,14 @@ export class EntityMatcher {
   private readonly byFirstWord = new Map<string, Pattern[]>();
   private readonly ordinaryWords: ReadonlySet<string>;
   private readonly lang: string;
+  private readonly german: boolean;
   /** Patterns of several words by the first letter of their compound stem. */
   private readonly compounds = new Map<string, Pattern[]>();
 
   constructor(input: EntityMatcherInput) {
     this.ordinaryWords = input.ordinaryWords;
     this.lang = input.lang;
+    this.german = baseLanguage(input.lang) === 'de';
 
     const seen = new Set<string>();
     const surfaces = new Set<string>();
@@ -213,6 +217,8 @@ export class EntityMatcher {
     if (d !== undefined) return 1 - FUZZY_PER_EDIT * d;
     const ds = su.length >= 4 ? typoDistance(su, sw) : undefined;
     if (ds !== undefined) return INFLECTED - FUZZY_PER_EDIT * ds;
+    // A German verb with a separable particle or prefix: "anschrauben", "festkleben" ~ "schrauben", "kleben".
+    if (this.german && sw.length >= 4 && su.length > sw.length && su.endsWith(sw) && VERB_PREFIXES.has(su.slice(0, su.length - sw.length))) return INFLECTED * INFLECTED;
     return 0;
   }
 
@@ -298,7 +304,13 @@ export class EntityMatcher {
           if (old === undefined || score > old.score) candidates.set(key, { start: t.start, end: t.end, tokenStart: ui, tokenEnd: ui + 1, score, pattern: p });
         }
       }
-      const patterns = exactOnly ? this.byFirstWord.get(t.folded) : this.byInitial.get(t.folded[0]!);
+      let patterns = exactOnly ? this.byFirstWord.get(t.folded) : this.byInitial.get(t.folded[0]!);
+      if (!exactOnly && this.german) {
+        // "anschrauben": also the words that start where the verb after its prefix starts.
+        for (const prefix of VERB_PREFIXES) {
+          if (t.folded.length > prefix.length + 3 && t.folded.startsWith(prefix)) patterns = [...(patterns ?? []), ...(this.byInitial.get(t.folded[prefix.length]!) ?? [])];
+        }
+      }
       for (const p of patterns ?? []) {
         memo.clear();
         const aligned = this.align(p, 0, ui, tokens, text, exactOnly, memo);
@@ -352,14 +364,25 @@ export class EntityMatcher {
         )
         .sort((a, b) => a.pattern.order - b.pattern.order)
         .map((o) => ({ entity: o.pattern.entity, value: o.pattern.value }));
-      taken.push({
-        start: c.start,
-        end: c.end,
-        tokenStart: c.tokenStart,
-        tokenEnd: c.tokenEnd,
-        confidence: c.score,
-        readings,
-      });
+      // A name said with a synonym overlapping it ("Crystalclear 45mm cover glass": the name and
+      // the synonym "45mm cover glass") is one mention: the span grows over the overlapping, free
+      // part of a candidate for the same single value.
+      let { start, end, tokenStart, tokenEnd } = c;
+      if (readings.length === 1) {
+        for (const o of sorted) {
+          if (o.pattern.entity !== c.pattern.entity || o.pattern.value !== c.pattern.value) continue;
+          if (!(o.tokenStart < tokenEnd && tokenStart < o.tokenEnd) || (o.tokenStart >= tokenStart && o.tokenEnd <= tokenEnd)) continue;
+          let free = true;
+          for (let i = o.tokenStart; i < o.tokenEnd; i++) if (used[i] && (i < tokenStart || i >= tokenEnd)) free = false;
+          if (!free) continue;
+          for (let i = o.tokenStart; i < o.tokenEnd; i++) used[i] = true;
+          tokenStart = Math.min(tokenStart, o.tokenStart);
+          tokenEnd = Math.max(tokenEnd, o.tokenEnd);
+          start = Math.min(start, o.start);
+          end = Math.max(end, o.end);
+        }
+      }
+      taken.push({ start, end, tokenStart, tokenEnd, confidence: c.score, readings });
     }
     return taken.sort((a, b) => a.start - b.start);
   }

@@ -112,5 +112,27 @@ export function fitPlatt(samples: readonly ScopeSample[]): PlattScaling {
     b -= db;
     if (Math.abs(da) + Math.abs(db) < 1e-9) break;
   }
-  return Number.isFinite(a) && Number.isFinite(b) ? { a, b } : { a: 1, b: 0 };
+  if (!Number.isFinite(a) || !Number.isFinite(b)) return { a: 1, b: 0 };
+  if (a >= MIN_SLOPE && a <= MAX_SLOPE) return { a, b };
+  // The folds are (nearly) separable: the template sentences are far from the negatives, so the
+  // likelihood wants an ever steeper step and P(in scope) would flip from 0 to 1 on one word of a
+  // real paraphrase. The slope is bounded and the offset fitted again for it.
+  a = Math.min(MAX_SLOPE, Math.max(MIN_SLOPE, a));
+  // Σ w·(σ(a·z + b) − y) grows with b: bisection finds its zero without overshooting.
+  const excess = (bb: number) => {
+    let g = 0;
+    for (const s of samples) g += (s.inScope ? wPos : wNeg) * (1 / (1 + Math.exp(-(a * s.z + bb))) - (s.inScope ? 1 : 0));
+    return g;
+  };
+  let lo = -50;
+  let hi = 50;
+  for (let iter = 0; iter < 60; iter++) {
+    const mid = (lo + hi) / 2;
+    if (excess(mid) > 0) hi = mid;
+    else lo = mid;
+  }
+  return { a, b: (lo + hi) / 2 };
 }
+
+const MIN_SLOPE = 0.25;
+const MAX_SLOPE = 2;

@@ -8,7 +8,9 @@
 //       Snowball stem: "befestige"/"befestigen"), and for German the verb of a separable or
 //       prefixed verb both ways: "mal … an" also gives "anmal" (= stem of "anmalen"), "anmalen"
 //       also gives "mal",
-//   b:  word bigrams over folded words, with sentence boundaries <s> … </s>,
+//   b:  word bigrams over folded words, with sentence boundaries <s> … </s>, and again with the
+//       articles left out ("klebe __object__ an das __object__" also gives "an __object__", as
+//       "klebe {part} an {workpiece}" does),
 //   c:  character 3–5-grams of each folded word padded with '#' ("#brin", "inge#"), which carry
 //       German inflection (bringe/bring/bringen) and misspellings,
 //   #oov: the share of words the training corpus never contained (as NLP.js' "None" feature): it
@@ -182,6 +184,7 @@ const BOS = '<s>';
 const EOS = '</s>';
 
 const STEM_MARK = '~';
+const ARTICLES = new Set(['the', 'a', 'an', 'der', 'die', 'das', 'den', 'dem', 'des', 'ein', 'eine', 'einen', 'einem', 'einer', 'eines']);
 
 function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): RawFeatures {
   const word: number[] = [];
@@ -215,6 +218,18 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
     prev = effective;
   }
   bigram.push(hashBigram(prev, EOS));
+  // Bigrams without articles; only where an article was skipped, so plain sentences are not counted twice.
+  let last = BOS;
+  let skipped = false;
+  for (const t of shape) {
+    if (!t.placeholder && ARTICLES.has(t.folded)) {
+      skipped = true;
+      continue;
+    }
+    if (skipped) bigram.push(hashBigram(last, t.folded));
+    skipped = false;
+    last = t.folded;
+  }
   return { word: group(word), bigram: group(bigram), char: group(char), oov: words === 0 ? 0 : unknown / words };
 }
 
