@@ -2,7 +2,7 @@
 // on the scenarios' own held-out sets later, for the embedded engine and any adapter alike.
 import type { NluEngine } from './engine.ts';
 import { expectedCalibrationError, percentile, type ConfidenceOutcome } from './metrics.ts';
-import type { EntitySpan, NluParse, TrainingCorpus } from '@skillflow/core';
+import { confidenceBand, type EntitySpan, type NluParse, type TrainingCorpus } from '@skillflow/core';
 
 export interface HeldOutExample {
   readonly text: string;
@@ -35,7 +35,10 @@ export interface EvaluationReport {
   /** Wall time of `engine.train` (0 when `train: false`). */
   readonly trainMs: number;
   readonly examples: number;
-  /** Share of held-out examples whose predicted intent (null = out of scope) is the expected one. */
+  /**
+   * Share of held-out examples whose predicted intent is the expected one, where an utterance the
+   * dialogue would turn away (its confidence band, §5.2.3) counts as predicted out of scope (null).
+   */
   readonly accuracy: number;
   readonly accuracyByLang: Readonly<Record<string, number>>;
   /** An entity counts as found when entity type, canonical value, start and end all agree. */
@@ -56,7 +59,7 @@ export interface EvaluateOptions {
 }
 
 function predictedConfidence(parse: NluParse): number {
-  if (parse.intent !== null) return parse.intent.confidence;
+  if (confidenceBand(parse) !== 'rephrase') return parse.intent!.confidence;
   const inScope = parse.ranking.reduce((s, r) => s + r.confidence, 0);
   return Math.min(1, Math.max(0, 1 - inScope));
 }
@@ -93,7 +96,7 @@ export async function evaluateEngine(
     const t0 = performance.now();
     const parse = await engine.parse(ex.text, ex.lang);
     latencies.push(performance.now() - t0);
-    const predicted = parse.intent?.name ?? null;
+    const predicted = confidenceBand(parse) === 'rephrase' ? null : (parse.intent?.name ?? null);
     const confidence = predictedConfidence(parse);
     const ok = predicted === ex.intent;
     outcomes.push({ confidence, correct: ok });

@@ -362,6 +362,8 @@ export class LanguageModel {
 
   parse(text: string, lang: string = this.lang): NluParse {
     const tokens = tokenize(text);
+    // Nothing said, nothing recognised.
+    if (tokens.length === 0) return { text, lang, intent: null, ranking: [], entities: [] };
     const matches = this.matcher.find(text, tokens);
     let resolved = this.resolve(matches, this.globalUsage);
     let p = this.probabilities(text, tokens, resolved);

@@ -2,7 +2,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { EmbeddedNluEngine } from '../embedded/index.ts';
 import { evaluateEngine, type EvaluationReport } from '../evaluate.ts';
 import { shapeKey, toShape } from '../embedded/features.ts';
-import { tokenize as tokenise } from '@skillflow/core';
+import { confidenceBand, tokenize as tokenise } from '@skillflow/core';
 import type { EntitySpan, NluParse, TrainingCorpus } from '@skillflow/core';
 import {
   robotFactoryCorpora,
@@ -106,11 +106,11 @@ describe('embedded engine behaviour', () => {
     ]);
   });
 
-  it('is not confident about gibberish and off-domain requests', () => {
+  it('is not confident about gibberish and off-domain requests: the dialogue turns them away', () => {
     for (const h of robotFactoryOutOfScope) {
       const p = parse(h.text, h.lang);
       expect(p.intent?.confidence ?? 0, h.text).toBeLessThan(0.5);
-      expect(p.intent, h.text).toBeNull();
+      expect(confidenceBand(p), h.text).toBe('rephrase');
     }
     expect(parse('').intent).toBeNull();
   });
@@ -126,10 +126,9 @@ describe('embedded engine behaviour', () => {
         expect(p.ranking[i]!.confidence).toBeLessThanOrEqual(1);
         if (i > 0) expect(p.ranking[i]!.confidence).toBeLessThanOrEqual(p.ranking[i - 1]!.confidence);
       }
-      if (p.intent !== null) {
-        expect(p.intent).toEqual(p.ranking[0]);
-        expect(p.intent.confidence).toBeGreaterThanOrEqual(oos(p) - 1e-12);
-      }
+      // The best intent is always given; the rest of the mass is P(out of scope).
+      expect(p.intent).toEqual(p.ranking[0]);
+      expect(oos(p)).toBeGreaterThanOrEqual(-1e-9);
       for (const e of p.entities) {
         expect(e.confidence).toBeGreaterThan(0);
         expect(e.confidence).toBeLessThanOrEqual(1);

@@ -1,0 +1,91 @@
+// The second held-out set of both bundled scenarios (models/<scenario>/nlu/paraphrases.yaml, issue
+// 12): requests written by paraphrase rules no training sentence uses, scored on what the dialogue
+// makes of them (its confidence band with the clear-winner rule, its grounding of references).
+import { beforeAll, describe, expect, it } from 'vitest';
+import { foldedWords } from '@skillflow/core';
+import { trainingSentencesMatching } from '@skillflow/nlu-export';
+import { EmbeddedNluEngine } from '../embedded/index.ts';
+import { GENERIC_OUT_OF_SCOPE } from '../embedded/noise.ts';
+import { bundledHeldOutScenarios, type HeldOutScenario } from '../heldOutSets.ts';
+import { evaluateRequests, type RequestEvaluation } from '../requests.ts';
+
+const scenarios = bundledHeldOutScenarios();
+const results = new Map<string, RequestEvaluation>();
+
+beforeAll(async () => {
+  for (const s of scenarios) {
+    const engine = new EmbeddedNluEngine();
+    await engine.train(s.corpora);
+    results.set(s.name, await evaluateRequests(engine, s, s.set));
+  }
+});
+
+const errorsOf = (r: RequestEvaluation, lang: string) => JSON.stringify(r.errors.filter((e) => e.lang === lang), null, 1);
+
+describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))('held-out requests of %s', (name, scenario) => {
+  it('is held out: no utterance has the shape of a training sentence, and none is an out-of-scope negative of the engine', () => {
+    const negatives = new Set(Object.values(GENERIC_OUT_OF_SCOPE).flat().map((t) => foldedWords(t).join(' ')));
+    for (const u of scenario.set.utterances) {
+      expect(trainingSentencesMatching(scenario.kb, scenario.library, u.text, u.lang), u.text).toEqual([]);
+      expect(negatives.has(foldedWords(u.text).join(' ')), u.text).toBe(false);
+    }
+  });
+
+  it('covers both languages, every callable task, every paraphrase rule and out-of-scope requests', () => {
+    const { utterances } = scenario.set;
+    for (const lang of ['en', 'de']) {
+      const mine = utterances.filter((u) => u.lang === lang);
+      expect(mine.filter((u) => u.intent !== null).length).toBeGreaterThanOrEqual(30);
+      expect(mine.filter((u) => u.intent === null).length).toBeGreaterThanOrEqual(15);
+      expect(new Set(mine.map((u) => u.intent).filter((i) => i !== null))).toEqual(new Set(scenario.corpora.find((c) => c.lang === lang)!.intents.map((i) => i.name)));
+    }
+    const rules = new Set(utterances.flatMap((u) => u.rules));
+    for (const r of ['verb', 'order', 'politeness', 'filler', 'typo', 'reference', 'compound', 'separable', 'oos']) if (name === 'mrk40' || !['compound'].includes(r)) expect(rules, r).toContain(r);
+  });
+
+  for (const lang of ['en', 'de']) {
+    it(`${lang}: turns away at least 90 % of out-of-scope requests`, () => {
+      expect(results.get(name)!.byLang[lang]!.outOfScopeRejected, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.9);
+    });
+
+    it(`${lang}: gives the task its arguments (objects named or referred to, enum words) in at least 95 % of requests`, () => {
+      const s = results.get(name)!.byLang[lang]!;
+      expect(s.argumentsRight, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.95);
+      expect(s.objectFound).toBeGreaterThanOrEqual(0.95);
+    });
+
+    it(`${lang}: reaches the right task after rejection in at least 90 % of requests, with calibrated confidence (ECE < 0.1)`, () => {
+      const s = results.get(name)!.byLang[lang]!;
+      expect(s.intentAfterRejection, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.9);
+      expect(s.topRanked).toBeGreaterThanOrEqual(0.92);
+      expect(s.ece).toBeLessThan(0.1);
+    });
+  }
+});
+
+describe('the thesis §7.5 sentence', () => {
+  it('is glue_objects, a clear winner: confirmed or taken, never refused', async () => {
+    const mrk40 = scenarios.find((s) => s.name === 'mrk40')!;
+    const engine = new EmbeddedNluEngine();
+    await engine.train(mrk40.corpora);
+    const p = engine.parse('Glue a Crystalclear 45mm cover glass to my current workpiece.', 'en');
+    expect(p.intent?.name).toBe('glue_objects');
+    expect(p.entities.map((e) => [e.value, e.text])).toEqual([['Crystalclear 45mm', 'Crystalclear 45mm cover glass']]);
+    expect(p.intent!.confidence).toBeGreaterThan(10 * p.ranking[1]!.confidence);
+  });
+
+  it('German requests with German enum words get their values (issue 11)', async () => {
+    const workshop = scenarios.find((s) => s.name === 'workshop')!;
+    const engine = new EmbeddedNluEngine();
+    await engine.train(workshop.corpora);
+    const attach = engine.parse('befestige Kugel 2 links', 'de');
+    expect(attach.intent?.name).toBe('attach_part');
+    expect(attach.entities.map((e) => [e.entity, e.value])).toEqual([['object', 'Ball 2'], ['direction', 'left']]);
+    const paint = engine.parse('lackiere Rechteck 1 grün', 'de');
+    expect(paint.intent?.name).toBe('paint_part');
+    expect(paint.entities.map((e) => [e.entity, e.value])).toEqual([['object', 'Rectangle 1'], ['colour', 'green']]);
+    const separable = engine.parse('male das Rechteck 1 rot an', 'de');
+    expect(separable.intent?.name).toBe('paint_part');
+    expect(separable.entities.map((e) => e.value)).toEqual(['Rectangle 1', 'red']);
+  });
+});
