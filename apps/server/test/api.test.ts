@@ -4,6 +4,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { REPO, startServe } from './helpers.ts';
 import WebSocket from 'ws';
+import { confidenceBand, type NluParse } from '@skillflow/core';
 
 describe('HTTP API', () => {
   let server: Awaited<ReturnType<typeof startServe>>;
@@ -141,14 +142,22 @@ describe('learning from use: adopting an utterance into a task', () => {
   const adopt = (body: unknown) => fetch(`${server.url}/api/dialogue/utterances/adopt`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
 
   it('adds the sentence with its entity as the parameter, to the file, and the engine learns it', async () => {
-    const res = await adopt({ text: 'would you kindly pass over the Precise Clock A3', lang: 'en', task: 'bring_object' });
+    const parse = async (text: string) =>
+      (await (await fetch(`${server.url}/api/nlu/parse`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang: 'en' }) })).json()) as NluParse;
+    // Before: a phrasing no sentence of the model has is not understood as a bring request.
+    const before = await parse('toss the steel band across');
+    expect(before.intent?.name === 'bring_object' && confidenceBand(before) === 'act', JSON.stringify(before.intent)).toBe(false);
+    const res = await adopt({ text: 'toss the Precise Clock A3 across', lang: 'en', task: 'bring_object' });
     expect(res.status).toBe(200);
-    expect(await res.json()).toEqual({ task: 'bring_object', lang: 'en', sentence: 'would you kindly pass over the {object}', added: true });
-    expect(readFileSync(join(dir, 'tasks/bring_object.yaml'), 'utf8')).toContain('- would you kindly pass over the {object}');
-    const again = await adopt({ text: 'would you kindly pass over the Precise Clock A3', lang: 'en', task: 'bring_object' });
+    expect(await res.json()).toEqual({ task: 'bring_object', lang: 'en', sentence: 'toss the {object} across', added: true });
+    expect(readFileSync(join(dir, 'tasks/bring_object.yaml'), 'utf8')).toContain('- toss the {object} across');
+    const again = await adopt({ text: 'toss the Precise Clock A3 across', lang: 'en', task: 'bring_object' });
     expect(((await again.json()) as { added: boolean }).added).toBe(false);
-    const parse = (await (await fetch(`${server.url}/api/nlu/parse`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text: 'would you kindly pass over the steel band', lang: 'en' }) })).json()) as { intent: { name: string } };
-    expect(parse.intent.name).toBe('bring_object');
+    // After: the same phrasing with another object is a bring request the dialogue acts on.
+    const after = await parse('toss the steel band across');
+    expect(after.intent?.name).toBe('bring_object');
+    expect(confidenceBand(after)).toBe('act');
+    expect(after.entities.map((e) => e.value)).toEqual(['steel band']);
   });
 
   it('refuses unknown tasks and entities no parameter takes', async () => {

@@ -4,7 +4,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { KnowledgeBase } from '@skillflow/core';
 import type { TaskLibrary } from '@skillflow/core';
-import { checkDialogueConfig, expectsAnswer, initialDialogueState, step } from '../../../../packages/core/src/dialogue/manager.ts';
+import { checkDialogueConfig, confidenceBand, expectsAnswer, initialDialogueState, step } from '../../../../packages/core/src/dialogue/manager.ts';
 import { answer, Conversation, nluParse, utterance } from '../../../../packages/core/src/dialogue/testing.ts';
 import { loadMrk40 } from './mrk40.ts';
 import type { DialogueContext, DialogueEffect, DialogueState, UtteranceRecord } from '../../../../packages/core/src/dialogue/types.ts';
@@ -104,6 +104,24 @@ describe('confidence bands (§5.2.3)', () => {
       expect(r.state.phase).toBe('idle');
     }
     expect(step(initialDialogueState('de'), bringGold(0.2, 'de'), ctx).replies[0]!.text).toBe('Entschuldigung, das habe ich nicht verstanden. Können Sie es anders formulieren?');
+  });
+
+  it('confirms a clear winner below 50 % instead of refusing it (thesis §7.5: glue_objects 0.45, runner-up 0.005)', () => {
+    const text = 'Glue a Crystalclear 45mm cover glass to my current workpiece.';
+    const clear = { ...nluParse(text, 'glue_objects', 0.45, [['Crystalclear 45mm', 'Crystalclear 45mm']]), ranking: [{ name: 'glue_objects', confidence: 0.45 }, { name: 'bring_object', confidence: 0.005 }] };
+    const c = new Conversation(ctx);
+    c.send({ kind: 'task_event', event: { type: 'completed', task: 'bring_object', objects: ['EdelGold B-'] } });
+    const r = c.send({ kind: 'utterance', text, lang: 'en', parse: clear });
+    expect(confidenceBand(clear)).toBe('confirm');
+    expect(r.state.phase).toBe('confirming_intent');
+    expect(r.replies.at(-1)!.text).toBe('I understood: "glue the Crystalclear 45mm to the EdelGold B-". Is that right?');
+    expect(starts(c.send(answer('yes')).effects)).toEqual([{ task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } }]);
+    // The same 0.45 with a close runner-up, or below the floor, is still refused.
+    const close = { ...clear, ranking: [{ name: 'glue_objects', confidence: 0.45 }, { name: 'bring_object', confidence: 0.3 }] };
+    expect(confidenceBand(close)).toBe('rephrase');
+    const low = { ...clear, intent: { name: 'glue_objects', confidence: 0.2 }, ranking: [{ name: 'glue_objects', confidence: 0.2 }, { name: 'bring_object', confidence: 0.001 }] };
+    expect(confidenceBand(low)).toBe('rephrase');
+    expect(confidenceBand(clear, { clearWinnerRatio: 0 })).toBe('rephrase');
   });
 
   it('takes its thresholds from the configuration', () => {
