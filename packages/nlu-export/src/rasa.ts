@@ -19,7 +19,7 @@ import yaml from 'js-yaml';
 import type { EntitySpan, TrainingCorpus, TrainingExample } from '@skillflow/core';
 import { inferEntityKind, type EntityKind } from './corpus.ts';
 import { parseRasaExample } from './rasa-reader.ts';
-import { codePointOffset, rasaTokenAligned, rasaWhitespaceTokens } from './text.ts';
+import { codePointOffset, germanDeclensions, rasaTokenAligned, rasaWhitespaceTokens } from './text.ts';
 import { RASA_TRAINING_DATA_FORMAT_VERSION } from './validate-rasa.ts';
 
 export interface RasaExportOptions {
@@ -185,6 +185,7 @@ function exportOne(corpus: TrainingCorpus, options: RasaExportOptions, warnings:
         if (claim(s, v.value, where)) synonyms.push(s);
       };
       for (const s of v.synonyms) add(s, `synonym of '${v.value}'`);
+      if (lang.toLowerCase().startsWith('de')) for (const s of [v.value, ...v.synonyms]) for (const d of germanDeclensions(s)) add(d, `declension of '${s}'`);
       if (options.tokenAlignedSynonyms !== false) {
         for (const s of [v.value, ...v.synonyms]) add(rasaTokenAligned(s), `token-aligned form of '${s}'`);
       }
@@ -195,7 +196,7 @@ function exportOne(corpus: TrainingCorpus, options: RasaExportOptions, warnings:
     for (const entity of listEntities) {
       // Every surface plus its token-aligned form: the lookup regex has word boundaries, which
       // `EdelGold B-` cannot end on; EntitySynonymMapper maps `EdelGold B` back.
-      const surfaces = entity.values.flatMap((v) => [v.value, ...v.synonyms]);
+      const surfaces = entity.values.flatMap((v) => [v.value, ...v.synonyms, ...(lang.toLowerCase().startsWith('de') ? [v.value, ...v.synonyms].flatMap(germanDeclensions) : [])]);
       const elements = [...new Set([...surfaces, ...surfaces.map(rasaTokenAligned)])].filter((s) => s.length > 0 && !/[\n\r]/.test(s));
       nlu.push({ lookup: entity.name, examples: block(elements) });
     }

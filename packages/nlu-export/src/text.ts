@@ -90,3 +90,23 @@ export function simpleTokens(text: string): string[] {
 export function tokenEditDistance(a: readonly string[], b: readonly string[]): number {
   return editDistance(a, b);
 }
+
+const ADJECTIVE_ENDINGS = ['es', 'en', 'er', 'em', 'e'];
+
+/**
+ * The other declension forms of a German name with lower-case adjectives before its noun
+ * ("silbernes Gehäuse" → "silberne Gehäuse", "silbernen Gehäuse", …). Rasa's EntitySynonymMapper and
+ * lookup tables match exact text only, so without these "das silberne Gehäuse" is extracted but
+ * never mapped to its instance. Only words before the last one change; the given form is not repeated.
+ */
+export function germanDeclensions(surface: string): string[] {
+  const words = surface.split(' ');
+  if (words.length < 2) return [];
+  let forms: string[][] = [[]];
+  words.forEach((w, i) => {
+    const ending = i < words.length - 1 && /^\p{Ll}+$/u.test(w) ? ADJECTIVE_ENDINGS.find((e) => w.endsWith(e) && w.length - e.length >= 3) : undefined;
+    const variants = ending === undefined ? [w] : ADJECTIVE_ENDINGS.map((e) => w.slice(0, w.length - ending.length) + e);
+    forms = forms.flatMap((f) => variants.map((v) => [...f, v]));
+  });
+  return forms.map((f) => f.join(' ')).filter((f) => f !== surface);
+}

@@ -61,6 +61,19 @@ function isPronounEntity(e: ParsedEntity, kb: KnowledgeBase, lang: DialogueLang)
   return words(surface).length <= 2 && (hasObjectPronoun(surface, lang) || hasLocationPronoun(surface, lang));
 }
 
+/**
+ * Entities in text order, one per stretch of text: engines with two extractors (Rasa's DIET and its
+ * lookup tables) report one mention twice, and one mention is one argument, not two.
+ */
+function oneReadingPerSpan(entities: readonly ParsedEntity[]): ParsedEntity[] {
+  const kept: ParsedEntity[] = [];
+  for (const e of [...entities].sort((a, b) => a.start - b.start || b.end - b.start - (a.end - a.start) || b.confidence - a.confidence)) {
+    if (kept.some((k) => e.start < k.end && k.start < e.end)) continue;
+    kept.push(e);
+  }
+  return kept;
+}
+
 type Kind = Parameter['type'];
 
 function kindOfEntity(e: ParsedEntity, kb: KnowledgeBase, params: readonly Parameter[]): Kind | null {
@@ -98,7 +111,7 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
   const args: Record<string, ArgumentValue> = {};
   const grounded: GroundedArgument[] = [];
   const notes: SpeechReply[] = [];
-  const entities = [...parse.entities].sort((a, b) => a.start - b.start).filter((e) => !isPronounEntity(e, kb, lang));
+  const entities = oneReadingPerSpan(parse.entities).filter((e) => !isPronounEntity(e, kb, lang));
   const free = (p: Parameter) => args[p.name] === undefined;
 
   // Pass 1: values that satisfy their parameter; pass 2: the rest, to be refused with a reason.
