@@ -13,6 +13,57 @@ import { syntheticCorpus } from '../src/nlu/test/synthetic.fixture.ts';
 import { readFileSync } from 'node:fs';
 import { buildCorpora, parseHeldOut } from '@skillflow/nlu-export';
 import { loadScenarioDir } from '../src/scenario.ts';
+import { bundledHeldOutScenarios, type HeldOutScenario } from '../src/nlu/heldOutSets.ts';
+import { evaluateRequests } from '../src/nlu/requests.ts';
+
+/**
+ * Issue 12's figures on a scenario's second held-out set (paraphrases.yaml), per language, for the
+ * embedded engine beside the nearest-neighbour baseline: intent right after the dialogue's
+ * rejection, top-ranked intent, out-of-scope rejected, arguments right after grounding, object
+ * found, ECE; training time and parse latency (p95 over 10 passes).
+ */
+async function requestRows(s: HeldOutScenario): Promise<BenchRow[]> {
+  const trainMs = await medianMs(() => new EmbeddedNluEngine().train(s.corpora), 5, 1);
+  const refTrainMs = await medianMs(() => new NearestNeighbourEngine().train(s.corpora), 5, 1);
+  const engine = new EmbeddedNluEngine();
+  const reference = new NearestNeighbourEngine();
+  await engine.train(s.corpora);
+  await reference.train(s.corpora);
+  const ours = await evaluateRequests(engine, s, s.set);
+  const ref = await evaluateRequests(reference, s, s.set);
+  const latency = async (e: NluEngine) => {
+    const times: number[] = [];
+    for (let pass = 0; pass < 11; pass++) {
+      for (const u of s.set.utterances) {
+        const t0 = performance.now();
+        await e.parse(u.text, u.lang);
+        if (pass > 0) times.push(performance.now() - t0);
+      }
+    }
+    times.sort((a, b) => a - b);
+    return times[Math.min(times.length - 1, Math.ceil(0.95 * times.length) - 1)]!;
+  };
+  const p95 = await latency(engine);
+  const refP95 = await latency(reference);
+  const name = `${s.name} paraphrases`;
+  const rows: BenchRow[] = [
+    row(`${name}: train`, trainMs, 'ms', { name: 'nearest-neighbour train', value: refTrainMs }),
+    row(`${name}: parse p95`, p95, 'ms', { name: 'nearest-neighbour parse p95', value: refP95 }),
+  ];
+  for (const [lang, o] of Object.entries(ours.byLang)) {
+    const r = ref.byLang[lang]!;
+    const n = `${name} ${lang} (n=${o.inScope}+${o.outOfScope})`;
+    rows.push(
+      row(`${n}: intent after rejection`, o.intentAfterRejection, 'ratio', { name: 'baseline', value: r.intentAfterRejection }),
+      row(`${n}: top-ranked intent`, o.topRanked, 'ratio', { name: 'baseline', value: r.topRanked }),
+      row(`${n}: out-of-scope rejected`, o.outOfScopeRejected, 'ratio', { name: 'baseline', value: r.outOfScopeRejected }),
+      row(`${n}: arguments right`, o.argumentsRight, 'ratio', { name: 'baseline', value: r.argumentsRight }),
+      row(`${n}: object found (n=${o.namingObjects})`, o.objectFound, 'ratio', { name: 'baseline', value: r.objectFound }),
+      row(`${n}: ECE`, o.ece, 'ratio', { name: 'baseline', value: r.ece }),
+    );
+  }
+  return rows;
+}
 
 /** The MRK4.0 corpus generated from its task models, and its held-out paraphrases (models/mrk40/nlu). */
 function mrk40Set(): NluBenchSet {
@@ -96,7 +147,9 @@ export async function nluBenchRows(
 const suite: BenchSuite = {
   name: 'NLU (embedded engine vs nearest-neighbour baseline)',
   async run() {
-    const rows = await nluBenchRows(mrk40Set());
+    const rows: BenchRow[] = [];
+    for (const scenario of bundledHeldOutScenarios()) rows.push(...(await requestRows(scenario)));
+    rows.push(...(await nluBenchRows(mrk40Set())));
     rows.push(...(await nluBenchRows({
       name: 'robot-factory en+de',
       corpora: robotFactoryCorpora,

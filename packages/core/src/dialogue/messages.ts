@@ -4,6 +4,7 @@
  * Texts that come from the model (task speech, exception messages, initialize's issues) are spoken
  * as they are: the model writes them in one language.
  */
+import { referenceWords } from '../text/references.ts';
 import type { DialogueLang, SpeechReply } from './types.ts';
 
 export const DIALOGUE_MESSAGES = {
@@ -172,7 +173,8 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
     yes: ['yes', 'yeah', 'yep', 'yup', 'correct', 'right', 'exactly', 'sure', 'ok', 'okay', 'affirmative', 'true', 'of course', 'do it', 'go ahead', 'please do'],
     no: ['no', 'nope', 'nah', 'not', 'wrong', 'incorrect', 'false', "don't", 'dont', 'negative'],
     cancel: ['cancel', 'abort', 'stop', 'never mind', 'nevermind', 'forget it'],
-    objectPronouns: ['it', 'this', 'that', 'this one', 'that one', 'the same', 'them', 'these', 'those'],
+    // The words the NLU engine also reads as an object slot (text/references.ts).
+    objectPronouns: referenceWords('en'),
     locationPronouns: ['there', 'over there'],
     contextCues: ['appropriate', 'matching', 'suitable', 'fitting', 'proper', 'correct', 'current', 'present', 'same', 'corresponding', 'workpiece'],
     directions: {
@@ -188,8 +190,8 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
     yes: ['ja', 'jawohl', 'jo', 'genau', 'richtig', 'korrekt', 'stimmt', 'ok', 'okay', 'gerne', 'gern', 'sicher', 'klar', 'natürlich', 'passt', 'bitte ja', 'mach das'],
     no: ['nein', 'ne', 'nö', 'nee', 'nicht', 'falsch', 'kein', 'keine', 'lieber nicht'],
     cancel: ['abbrechen', 'abbruch', 'stopp', 'stop', 'halt', 'vergiss es', 'egal'],
-    // `sie` counts only in lower case (a capitalised `Sie` is the formal "you").
-    objectPronouns: ['es', 'das', 'dies', 'dieses', 'diese', 'diesen', 'diesem', 'dieser', 'ihn', 'ihm', 'sie', 'dasselbe', 'dieselbe', 'denselben', 'das da', 'den da', 'die da'],
+    // `sie` counts only in lower case (a capitalised `Sie` is the formal "you"); see text/references.ts.
+    objectPronouns: referenceWords('de'),
     locationPronouns: ['dort', 'da', 'dorthin', 'dahin'],
     contextCues: ['passend*', 'richtig*', 'aktuell*', 'entsprechend*', 'geeignet*', 'jetzig*', 'derzeitig*', 'gleich*', 'selb*', 'werkstück*'],
     directions: {

@@ -79,6 +79,7 @@ interface Pattern {
 }
 
 const INFLECTED = 0.95;
+const SCORE_CACHE_LIMIT = 50_000;
 /** German separable particles and verb prefixes, for "anschrauben" ~ "schrauben". */
 const VERB_PREFIXES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'fest', 'dran', 'drauf', 'zusammen', 'ver', 'be', 'hin', 'her', 'mit', 'zu']);
 const FUZZY_PER_EDIT = 0.1;
@@ -129,6 +130,7 @@ export class EntityMatcher {
   private readonly ordinaryWords: ReadonlySet<string>;
   private readonly lang: string;
   private readonly german: boolean;
+  private readonly scores = new Map<string, number>();
   /** Patterns of several words by the first letter of their compound stem. */
   private readonly compounds = new Map<string, Pattern[]>();
 
@@ -209,6 +211,17 @@ export class EntityMatcher {
     if (u === w) return 1;
     if (exactOnly || hasDigit(u) || hasDigit(w)) return 0;
     if (!composite && this.ordinaryWords.has(u)) return 0;
+    // The same pairs come up for every pattern and every utterance: remember them (bounded).
+    const key = `${u}\u0000${w}`;
+    const known = this.scores.get(key);
+    if (known !== undefined) return known;
+    const score = this.similarity(u, w);
+    if (this.scores.size >= SCORE_CACHE_LIMIT) this.scores.clear();
+    this.scores.set(key, score);
+    return score;
+  }
+
+  private similarity(u: string, w: string): number {
     const su = stem(u, this.lang);
     const sw = stem(w, this.lang);
     // A stem of at least 3 letters: "die" and "dies" are not one word.

@@ -1,9 +1,8 @@
 // Test-only helpers: the only place of this package that touches the file system.
-import { readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
-import { loadKnowledgeBase, loadTaskLibrary, type KnowledgeBase, type TaskLibrary } from '@skillflow/core';
-import { loadScenarioDir } from '../../../../apps/server/src/scenario.ts';
+import { loadKnowledgeBase, loadTaskLibrary, type KnowledgeBase, type KnowledgeBaseSources, type SourceFile, type TaskLibrary } from '@skillflow/core';
 
 export const REPO = fileURLToPath(new URL('../../../../', import.meta.url));
 /**
@@ -21,14 +20,28 @@ export function readSharedFile(path: string): string {
   return readFileSync(join(SHARED, path), 'utf8');
 }
 
+/**
+ * A scenario folder of the repository through core's pure loaders (the package must not depend on
+ * the server): the knowledge-base files that exist, and `tasks/*.yaml` in name order.
+ */
+export function loadScenario(name: string): { kb: KnowledgeBase; library: TaskLibrary } {
+  const dir = join(REPO, 'models', name);
+  const read = (file: string): SourceFile => ({ path: `models/${name}/${file}`, text: readFileSync(join(dir, file), 'utf8') });
+  const sources: Record<string, SourceFile> = {};
+  for (const kind of ['concepts', 'instances', 'locations', 'robots', 'vocabulary']) if (existsSync(join(dir, `${kind}.yaml`))) sources[kind] = read(`${kind}.yaml`);
+  const kb = loadKnowledgeBase(sources as KnowledgeBaseSources);
+  if (!kb.ok) throw new Error(`${name} does not load: ${JSON.stringify(kb.issues)}`);
+  const tasks = readdirSync(join(dir, 'tasks')).filter((f) => f.endsWith('.yaml')).sort().map((f) => read(`tasks/${f}`));
+  const { library, issues } = loadTaskLibrary(tasks, kb.value);
+  const errors = issues.filter((i) => i.severity !== 'warning');
+  if (errors.length) throw new Error(`${name} tasks do not load: ${JSON.stringify(errors)}`);
+  return { kb: kb.value, library };
+}
+
 let mrk40: { kb: KnowledgeBase; library: TaskLibrary } | undefined;
 /** The bundled MRK4.0 scenario, loaded once. */
 export function loadMrk40(): { kb: KnowledgeBase; library: TaskLibrary } {
-  if (mrk40) return mrk40;
-  const r = loadScenarioDir(join(REPO, 'models', 'mrk40'));
-  if (!r.ok) throw new Error(`mrk40 does not load: ${JSON.stringify(r.issues)}`);
-  mrk40 = { kb: r.value.kb, library: r.value.library };
-  return mrk40;
+  return (mrk40 ??= loadScenario('mrk40'));
 }
 
 /** A small scenario from YAML texts; `tasks` maps task id → task file text. */

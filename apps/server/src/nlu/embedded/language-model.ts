@@ -49,7 +49,7 @@ export interface EmbeddedNluOptions {
   readonly l2?: number;
   /** Initial SGD step size. Default 0.5. */
   readonly learningRate?: number;
-  /** Folds for the temperature fit; 1 = a single 20 % split. Default 5 up to 1000 examples, else 1. */
+  /** Folds for the calibration fit; 1 = a single held-out part. Default 4 up to 1000 examples, else 1. */
   readonly calibrationFolds?: number;
   /** Train the implicit out-of-scope class. Default true. */
   readonly outOfScope?: boolean;
@@ -75,7 +75,7 @@ interface Resolved {
   readonly confidence: number;
 }
 
-const PARTITIONS = 5;
+const PARTITIONS = 4;
 const MIN_UPDATES = 15_000;
 const MIN_EPOCHS = 4;
 const AUGMENT_PER_INTENT = 50;
