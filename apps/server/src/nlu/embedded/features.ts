@@ -74,6 +74,13 @@ export function toShape(tokens: readonly Token[], spans: readonly SpanLike[], la
   return shape;
 }
 
+/** "Two objects" is a feature of its own: gluing one thing to another, screws for two parts. */
+function placeholderCounts(shape: readonly ShapeToken[], out: string[]): void {
+  const counts = new Map<string, number>();
+  for (const t of shape) if (t.placeholder) counts.set(t.folded, (counts.get(t.folded) ?? 0) + 1);
+  for (const [p, n] of counts) if (n >= 2) out.push(`${p}x${Math.min(n, 3)}`);
+}
+
 /** German separable-verb particles and verb prefixes ("mal … an" / "anmalen", "bemalen" ~ "malen"). */
 const PARTICLES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'her', 'hin', 'zu', 'mit', 'fest', 'dran', 'drauf', 'rueber', 'vorbei', 'weg', 'zusammen', 'nach', 'los', 'heran', 'herbei', 'hoch', 'runter', 'raus', 'rein']);
 const PREFIXES = [...PARTICLES, 'be', 'ver'].sort((a, b) => b.length - a.length);
@@ -195,6 +202,7 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
   let prev = BOS;
   const extra: string[] = [];
   verbStems(shape, extra);
+  placeholderCounts(shape, extra);
   for (const s of extra) word.push(hashWord(SEED.word, STEM_MARK + s));
   for (const t of shape) {
     let effective = t.folded;
@@ -239,6 +247,7 @@ function featureNames(shape: readonly ShapeToken[], correct: (folded: string) =>
   let prev = BOS;
   const extra: string[] = [];
   verbStems(shape, extra);
+  placeholderCounts(shape, extra);
   for (const s of extra) names.set(hashWord(SEED.word, STEM_MARK + s), 'w:~' + s);
   for (const t of shape) {
     let effective = t.folded;
@@ -275,6 +284,9 @@ export class FeatureSpace {
   /** Hash of each feature index (index 0, `#oov`, has none). */
   private readonly hashes: number[] = [0];
   private readonly words = new Set<string>();
+  /** A known word per stem of 4 letters or more, for the heads of German compounds. */
+  private readonly wordOfStem = new Map<string, string>();
+  private german = false;
   /** Known words by first character: misspellings rarely hit the first letter (see core's text/editDistance.ts). */
   private readonly wordsByInitial = new Map<string, string[]>();
   private readonly corrections = new Map<string, string | undefined>();
@@ -287,6 +299,8 @@ export class FeatureSpace {
       for (const t of shape) {
         if (t.placeholder || space.words.has(t.folded)) continue;
         space.words.add(t.folded);
+        if (t.german) space.german = true;
+        if (t.stem.length >= 4 && !space.wordOfStem.has(t.stem)) space.wordOfStem.set(t.stem, t.folded);
         const initial = t.folded[0]!;
         let list = space.wordsByInitial.get(initial);
         if (list === undefined) space.wordsByInitial.set(initial, (list = []));
@@ -328,6 +342,14 @@ export class FeatureSpace {
           bestDistance = d;
           best = w;
         }
+      }
+    }
+    // A German compound stands for its head: "Qualitätsprüfung" is a kind of "Prüfung" (the
+    // longest known stem the word ends with, of 4 letters or more).
+    if (best === undefined && this.german && folded.length >= 8 && !hasDigit(folded)) {
+      for (let k = 3; k <= folded.length - 4 && best === undefined; k++) {
+        const head = folded.slice(k);
+        best = this.words.has(head) ? head : this.wordOfStem.get(stem(head, 'de'));
       }
     }
     // Parse-time input is unbounded; keep the cache from growing without limit.
