@@ -7,11 +7,12 @@
 // dictionary entity matching with fuzzy/inflection tolerance. That is a few hundred lines, trains in
 // well under a second, is bit-for-bit deterministic (seeded PRNG, no clock, no Math.random), and
 // every decision is explainable (`explain` lists the weighted features; entity matches follow the
-// documented rules in entities.ts). A DIET-class model would need a Python service; the adapters
+// documented rules of core's text/phraseMatcher.ts). A DIET-class model would need a Python service; the adapters
 // for Rasa/Mix cover that case behind the same `NluEngine` interface.
 //
-// Modules: normalise.ts (tokens, folding) → features.ts (placeholder shapes, feature vectors) →
-// softmax.ts (classifier) → calibration.ts (temperature); entities.ts (dictionary matcher);
+// Modules: core's text/ (the tokenizer, Snowball stems, the typo tolerance, the phrase matcher and
+// the reference words, all shared with the dialogue) → features.ts (placeholder shapes, feature
+// vectors) → softmax.ts (classifier) → calibration.ts (temperature, in-scope Platt scaling);
 // noise.ts (out-of-scope negatives); language-model.ts (the pipeline for one language).
 import { LanguageModel, type EmbeddedNluOptions, type FeatureContribution } from './language-model.ts';
 import type { NluEngine } from '../engine.ts';
