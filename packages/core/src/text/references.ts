@@ -11,6 +11,8 @@ interface ReferenceWords {
   readonly determiners: readonly string[];
   /** Words after a determiner that do not make it a noun's article: "bring this to me", "das da". */
   readonly after: readonly string[];
+  /** Demonstratives that refer together with the noun after them: "this housing", "diese Kugel". */
+  readonly demonstratives: readonly string[];
   /** Case-sensitive exceptions: a capitalised German `Sie` is "you". */
   readonly onlyLowerCase: readonly string[];
   /** Next to one of these, a pronoun is the empty subject of the sentence ("what time is it", "wie spät ist es"). */
@@ -22,13 +24,15 @@ const WORDS: Readonly<Record<string, ReferenceWords>> = {
     pronouns: ['it', 'them', 'this one', 'that one', 'the same', 'my current workpiece', 'the current workpiece', 'my workpiece'],
     determiners: ['this', 'that', 'these', 'those'],
     after: ['to', 'for', 'on', 'onto', 'in', 'into', 'with', 'please', 'again', 'off', 'out', 'over', 'up', 'here', 'there', 'and', 'now', 'too', 'at', 'from', 'one'],
+    demonstratives: ['this', 'these', 'those'],
     onlyLowerCase: [],
-    expletiveNear: ['is', 's', 'was', 'will', 'gets', 'looks', 'seems', 'rains'],
+    expletiveNear: ['is', 's', 'was', 'will', 'gets', 'looks', 'seems', 'rains', 'if', 'that', 'when'],
   },
   de: {
     pronouns: ['es', 'ihn', 'ihm', 'sie', 'dasselbe', 'dieselbe', 'denselben', 'das da', 'den da', 'die da', 'mein aktuelles werkstueck', 'meinem aktuellen werkstueck', 'das aktuelle werkstueck', 'dem aktuellen werkstueck', 'mein werkstueck', 'meinem werkstueck'],
     determiners: ['das', 'dies', 'dieses', 'diese', 'diesen', 'diesem', 'dieser'],
     after: ['da', 'an', 'auf', 'ab', 'bitte', 'mal', 'noch', 'hier', 'dort', 'mit', 'zu', 'zum', 'zur', 'in', 'ins', 'fest', 'dran', 'drauf', 'und', 'jetzt', 'her', 'rueber', 'fuer', 'oben', 'unten', 'links', 'rechts'],
+    demonstratives: ['dieses', 'diese', 'diesen', 'diesem', 'dieser'],
     onlyLowerCase: ['sie'],
     expletiveNear: ['ist', 'war', 'wird', 'gibt', 'geht', 'regnet', 'sind'],
   },
@@ -39,6 +43,8 @@ export function referenceWords(lang: string): readonly string[] {
   const w = WORDS[baseLanguage(lang)];
   return w ? [...w.pronouns, ...w.determiners] : [];
 }
+
+const ARTICLES = new Set(['the', 'a', 'an', 'der', 'die', 'das', 'den', 'dem', 'des', 'ein', 'eine', 'einen', 'einem', 'einer']);
 
 export interface ReferenceSpan {
   readonly tokenStart: number;
@@ -71,6 +77,8 @@ export function referenceSpans(text: string, tokens: readonly Token[], lang: str
       const next = tokens[i + 1];
       const clauseEnds = next === undefined || /[.,;:!?]/.test(text.slice(t.end, next.start));
       if (clauseEnds || (!taken[i + 1] && w.after.includes(next.folded))) length = 1;
+      // "this housing", "diese Kugel": a demonstrative with a noun that is no name (names are taken).
+      else if (w.demonstratives.includes(t.folded) && !taken[i + 1] && !w.expletiveNear.includes(next.folded) && !ARTICLES.has(next.folded) && /^\p{L}{3,}$/u.test(next.folded)) length = 2;
     }
     if (length > 0) {
       out.push({ tokenStart: i, tokenEnd: i + length, start: t.start, end: tokens[i + length - 1]!.end });

@@ -85,21 +85,36 @@ function placeholderCounts(shape: readonly ShapeToken[], out: string[]): void {
 const PARTICLES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'her', 'hin', 'zu', 'mit', 'fest', 'dran', 'drauf', 'rueber', 'vorbei', 'weg', 'zusammen', 'nach', 'los', 'heran', 'herbei', 'hoch', 'runter', 'raus', 'rein']);
 const PREFIXES = [...PARTICLES, 'be', 'ver'].sort((a, b) => b.length - a.length);
 
+/** Words before the verb of a request: politeness, modal verbs, pronouns, fillers (folded). */
+const BEFORE_VERB = new Set([
+  'please', 'could', 'would', 'can', 'will', 'you', 'i', 'we', 'kindly', 'just', 'so', 'ok', 'okay', 'um', 'uh', 'er', 'hey', 'now', 'then', 'also', 'd', 'll',
+  'bitte', 'kannst', 'koenntest', 'koennten', 'koennen', 'wuerden', 'wuerdest', 'du', 'sie', 'mal', 'aehm', 'aeh', 'also', 'jetzt', 'eben', 'ich', 'mir', 'dir', 'sich',
+]);
+
 /**
- * Extra stems for German verbs: a sentence-final particle joined to the sentence's first word
- * ("male das Rechteck rot an" → "anmal"), and the verb inside a prefixed verb ("anschrauben" →
- * "schraub"). Only for shapes whose tokens were stemmed as German (`lang` given to toShape).
+ * Features of the verb, which carries the request: "v:" + the stem of the first word after
+ * politeness, modals and fillers ("could you please cement …" → "v:cement"); for German also a
+ * sentence-final infinitive ("würden Sie … ausliefern" → "v:ausliefer") and, for separable and
+ * prefixed verbs, both forms: "mal … an" gives "v:anmal" (= the stem of "anmalen") and "anmalen"
+ * also gives "v:mal".
  */
 function verbStems(shape: readonly ShapeToken[], out: string[]): void {
   const words = shape.filter((t) => !t.placeholder);
-  if (words.length === 0 || !words[0]!.german) return;
+  if (words.length === 0) return;
+  const first = words.find((t) => !BEFORE_VERB.has(t.folded));
+  const verbs: ShapeToken[] = first ? [first] : [];
+  if (!words[0]!.german) {
+    for (const v of verbs) out.push('v:' + v.stem);
+    return;
+  }
   const last = words[words.length - 1]!;
-  const first = words[0]!;
-  if (words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2) out.push(last.folded + first.stem);
+  if (last !== first && /(?:en|ern|eln)$/.test(last.folded) && last.folded.length >= 5) verbs.push(last);
+  for (const v of verbs) out.push('v:' + v.stem);
+  if (first && words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2) out.push('v:' + last.folded + first.stem);
   for (const t of words) {
     if (t.folded.length < 7) continue;
     const prefix = PREFIXES.find((p) => t.folded.startsWith(p) && t.stem.length - p.length >= 3 && t.stem.startsWith(p));
-    if (prefix !== undefined) out.push(t.stem.slice(prefix.length));
+    if (prefix !== undefined) out.push('v:' + t.stem.slice(prefix.length));
   }
 }
 
