@@ -39,7 +39,7 @@ export type { HeldOutUtterance } from './heldout.ts';
 export { parseHeldOut } from './heldout.ts';
 
 export type { Token } from './text.ts';
-export { normalizeText, codePointOffset, utf16Offset, rasaWhitespaceTokens, rasaTokenAligned } from './text.ts';
+export { normalizeText, codePointOffset, utf16Offset, rasaWhitespaceTokens, rasaTokenAligned, germanDeclensions } from './text.ts';
 
 export type { HeldOutRequest, HeldOutRequestSet } from './paraphrases.ts';
 export { parseHeldOutRequests, trainingSentencesMatching } from './paraphrases.ts';

@@ -3,11 +3,10 @@
 // clear-winner rule) and the argument extraction with grounding (§5.2.5), so that "intent right after
 // rejection" and "arguments right" are what the dialogue would do, for any engine behind `NluEngine`
 // (embedded, the nearest-neighbour baseline, Rasa over HTTP).
-import { confidenceBand, type DialogueConfig, type DialogueContext, type KnowledgeBase, type NluParse, type TaskLibrary } from '@skillflow/core';
+import { confidenceBand, EMPTY_MEMORY, requestArguments, type DialogueConfig, type DialogueContext, type KnowledgeBase, type NluParse, type TaskLibrary } from '@skillflow/core';
 import type { HeldOutRequest, HeldOutRequestSet } from '@skillflow/nlu-export';
 import type { NluEngine } from './engine.ts';
 import { expectedCalibrationError, percentile, type ConfidenceOutcome } from './metrics.ts';
-import { EMPTY_MEMORY, requestArguments } from '@skillflow/core';
 
 export interface RequestScores {
   readonly inScope: number;

@@ -8,6 +8,7 @@ import {
   compilePykwalifySchema,
   DOMAIN_SCHEMA_YAML,
   exportRasa,
+  germanDeclensions,
   MODEL_CONFIG_SCHEMA_YAML,
   NLU_SCHEMA_YAML,
   readRasaNlu,
@@ -248,5 +249,24 @@ describe('Rasa schema data', () => {
 
   it("accepts Rasa's default config", () => {
     expect(validateRasaConfig(readSharedFile('formats/rasa/default_config.yml'))).toEqual([]);
+  });
+});
+
+describe('exportRasa in German: what lets Rasa find the object (issue 12)', () => {
+  const { kb, library } = loadMrk40();
+  const data = readRasaNlu(yaml.load(exportRasa(buildCorpora(kb, library, ['de'])).files['de/data/nlu.yml']!));
+
+  it('writes German names in German examples, not the English ids', () => {
+    const texts = data.intents.flatMap((i) => i.examples.map((e) => e.text)).join('\n');
+    expect(texts).toContain('Stahlarmband');
+    expect(texts).not.toContain('steel band');
+    expect(texts).not.toContain('brown leather band');
+  });
+
+  it('maps declined German names to their instance, as synonyms and in the lookup tables', () => {
+    expect(germanDeclensions('silbernes Gehäuse')).toEqual(['silbernen Gehäuse', 'silberner Gehäuse', 'silbernem Gehäuse', 'silberne Gehäuse']);
+    expect(germanDeclensions('Stahlarmband')).toEqual([]);
+    expect([data.synonyms.get('silbernes Gehäuse'), data.synonyms.get('silberne Gehäuse'), data.synonyms.get('EdelGold B')]).toEqual(['EdelSilver C', 'EdelSilver C', 'EdelGold B-']);
+    expect(data.lookups.find((l) => l.name === 'object')!.elements).toEqual(expect.arrayContaining(['silberne Gehäuse', 'EdelGold B', 'EdelGold B-']));
   });
 });
