@@ -5,6 +5,12 @@
 // sets (models/<scenario>/nlu/paraphrases.yaml) through the same dialogue decisions.
 //
 // Environment: RASA_VENV (default .venv-rasa), PYTHON310 (default: pyenv's 3.10.13), RASA_PORT (5905).
+//
+// Measured once (shared 2-core machine): intent right after rejection embedded / Rasa — mrk40 en
+// 0.981 / 0.963, de 0.942 / 0.962, workshop en 0.947 / 0.947, de 0.973 / 1.00; out-of-scope rejected
+// 1.00 / 0.00–0.07; arguments right 1.00 / 0.78–0.92; object found 1.00 / 0.93–1.00 (0.41–0.55
+// before the export carried per-language names, lookup-table extraction and German declensions);
+// ECE 0.04–0.07 / 0.27–0.30; training 0.3–0.7 s / 137–263 s per language.
 import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
