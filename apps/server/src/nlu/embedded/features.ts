@@ -4,8 +4,13 @@
 // classifier learns sentence shapes ("bring me the __object__") rather than the 100 object names.
 // Features, each group L2-normalised on its own so that the ~100 character n-grams of a sentence do
 // not drown its ~10 words:
-//   w:  word unigrams (NFKC lower case, plus the umlaut-folded spelling when it differs),
-//   b:  word bigrams over folded words, with sentence boundaries <s> … </s>,
+//   w:  word unigrams (NFKC lower case, plus the umlaut-folded spelling when it differs, plus the
+//       Snowball stem: "befestige"/"befestigen"), and for German the verb of a separable or
+//       prefixed verb both ways: "mal … an" also gives "anmal" (= stem of "anmalen"), "anmalen"
+//       also gives "mal",
+//   b:  word bigrams over folded words, with sentence boundaries <s> … </s>, and again with the
+//       articles left out ("klebe __object__ an das __object__" also gives "an __object__", as
+//       "klebe {part} an {workpiece}" does),
 //   c:  character 3–5-grams of each folded word padded with '#' ("#brin", "inge#"), which carry
 //       German inflection (bringe/bring/bringen) and misspellings,
 //   #oov: the share of words the training corpus never contained (as NLP.js' "None" feature): it
@@ -16,8 +21,7 @@
 // Unknown features are dropped but still count in the group norms, so a sentence that is mostly
 // unknown yields a short vector and a low-confidence, near-prior prediction instead of letting one
 // accidentally known trigram speak for the whole sentence.
-import { allowedEdits, damerauLevenshtein } from './edit-distance.ts';
-import { hasDigit, type Token } from './normalise.ts';
+import { baseLanguage, hasDigit, stem, typoDistance, type Token } from '@skillflow/core';
 
 export interface ShapeToken {
   /** Folded word, or the placeholder name for an entity occurrence. */
@@ -25,6 +29,10 @@ export interface ShapeToken {
   /** NFKC lower-case word (equals `folded` for placeholders). */
   readonly norm: string;
   readonly placeholder: boolean;
+  /** Snowball stem of `folded` (equals `folded` for placeholders and unstemmed words). */
+  readonly stem: string;
+  /** Stemmed as German: separable and prefixed verbs give extra features. */
+  readonly german?: boolean;
 }
 
 export interface SparseVector {
@@ -43,8 +51,9 @@ export function placeholderFor(entity: string): string {
   return `__${entity.toLowerCase()}__`;
 }
 
-/** Replaces the tokens overlapping each span by one placeholder token per span. */
-export function toShape(tokens: readonly Token[], spans: readonly SpanLike[]): ShapeToken[] {
+/** Replaces the tokens overlapping each span by one placeholder token per span; stems are taken in `lang`. */
+export function toShape(tokens: readonly Token[], spans: readonly SpanLike[], lang = ''): ShapeToken[] {
+  const german = baseLanguage(lang) === 'de';
   const sorted = [...spans].sort((a, b) => a.start - b.start);
   const shape: ShapeToken[] = [];
   let s = 0;
@@ -55,14 +64,58 @@ export function toShape(tokens: readonly Token[], spans: readonly SpanLike[]): S
     if (span !== undefined && span.start < t.end && span.end > t.start) {
       if (span !== lastSpan) {
         const p = placeholderFor(span.entity);
-        shape.push({ folded: p, norm: p, placeholder: true });
+        shape.push({ folded: p, norm: p, placeholder: true, stem: p });
         lastSpan = span;
       }
       continue;
     }
-    shape.push({ folded: t.folded, norm: t.norm, placeholder: false });
+    shape.push({ folded: t.folded, norm: t.norm, placeholder: false, stem: lang ? stem(t.folded, lang) : t.folded, ...(german ? { german } : {}) });
   }
   return shape;
+}
+
+/** "Two objects" is a feature of its own: gluing one thing to another, screws for two parts. */
+function placeholderCounts(shape: readonly ShapeToken[], out: string[]): void {
+  const counts = new Map<string, number>();
+  for (const t of shape) if (t.placeholder) counts.set(t.folded, (counts.get(t.folded) ?? 0) + 1);
+  for (const [p, n] of counts) if (n >= 2) out.push(`${p}x${Math.min(n, 3)}`);
+}
+
+/** German separable-verb particles and verb prefixes ("mal … an" / "anmalen", "bemalen" ~ "malen"). */
+const PARTICLES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'her', 'hin', 'zu', 'mit', 'fest', 'dran', 'drauf', 'rueber', 'vorbei', 'weg', 'zusammen', 'nach', 'los', 'heran', 'herbei', 'hoch', 'runter', 'raus', 'rein']);
+const PREFIXES = [...PARTICLES, 'be', 'ver'].sort((a, b) => b.length - a.length);
+
+/** Words before the verb of a request: politeness, modal verbs, pronouns, fillers (folded). */
+const BEFORE_VERB = new Set([
+  'please', 'could', 'would', 'can', 'will', 'you', 'i', 'we', 'kindly', 'just', 'so', 'ok', 'okay', 'um', 'uh', 'er', 'hey', 'now', 'then', 'also', 'd', 'll',
+  'bitte', 'kannst', 'koenntest', 'koennten', 'koennen', 'wuerden', 'wuerdest', 'du', 'sie', 'mal', 'aehm', 'aeh', 'also', 'jetzt', 'eben', 'ich', 'mir', 'dir', 'sich',
+]);
+
+/**
+ * Features of the verb, which carries the request: "v:" + the stem of the first word after
+ * politeness, modals and fillers ("could you please cement …" → "v:cement"); for German also a
+ * sentence-final infinitive ("würden Sie … ausliefern" → "v:ausliefer") and, for separable and
+ * prefixed verbs, both forms: "mal … an" gives "v:anmal" (= the stem of "anmalen") and "anmalen"
+ * also gives "v:mal".
+ */
+function verbStems(shape: readonly ShapeToken[], out: string[]): void {
+  const words = shape.filter((t) => !t.placeholder);
+  if (words.length === 0) return;
+  const first = words.find((t) => !BEFORE_VERB.has(t.folded));
+  const verbs: ShapeToken[] = first ? [first] : [];
+  if (!words[0]!.german) {
+    for (const v of verbs) out.push('v:' + v.stem);
+    return;
+  }
+  const last = words[words.length - 1]!;
+  if (last !== first && /(?:en|ern|eln)$/.test(last.folded) && last.folded.length >= 5) verbs.push(last);
+  for (const v of verbs) out.push('v:' + v.stem);
+  if (first && words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2) out.push('v:' + last.folded + first.stem);
+  for (const t of words) {
+    if (t.folded.length < 7) continue;
+    const prefix = PREFIXES.find((p) => t.folded.startsWith(p) && t.stem.length - p.length >= 3 && t.stem.startsWith(p));
+    if (prefix !== undefined) out.push('v:' + t.stem.slice(prefix.length));
+  }
 }
 
 export function shapeKey(shape: readonly ShapeToken[]): string {
@@ -152,6 +205,9 @@ function plainRawFeatures(shape: readonly ShapeToken[]): RawFeatures {
 const BOS = '<s>';
 const EOS = '</s>';
 
+const STEM_MARK = '~';
+const ARTICLES = new Set(['the', 'a', 'an', 'der', 'die', 'das', 'den', 'dem', 'des', 'ein', 'eine', 'einen', 'einem', 'einer', 'eines']);
+
 function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): RawFeatures {
   const word: number[] = [];
   const bigram: number[] = [];
@@ -159,12 +215,17 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
   let unknown = 0;
   let words = 0;
   let prev = BOS;
+  const extra: string[] = [];
+  verbStems(shape, extra);
+  placeholderCounts(shape, extra);
+  for (const s of extra) word.push(hashWord(SEED.word, STEM_MARK + s));
   for (const t of shape) {
     let effective = t.folded;
     word.push(hashWord(SEED.word, t.folded));
     if (!t.placeholder) {
       words++;
       if (t.norm !== t.folded) word.push(hashWord(SEED.word, t.norm));
+      if (t.stem !== t.folded) word.push(hashWord(SEED.word, STEM_MARK + t.stem));
       charNgrams(t.folded, char);
       const corrected = correct(t.folded);
       if (corrected === undefined) {
@@ -180,6 +241,18 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
     prev = effective;
   }
   bigram.push(hashBigram(prev, EOS));
+  // Bigrams without articles; only where an article was skipped, so plain sentences are not counted twice.
+  let last = BOS;
+  let skipped = false;
+  for (const t of shape) {
+    if (!t.placeholder && ARTICLES.has(t.folded)) {
+      skipped = true;
+      continue;
+    }
+    if (skipped) bigram.push(hashBigram(last, t.folded));
+    skipped = false;
+    last = t.folded;
+  }
   return { word: group(word), bigram: group(bigram), char: group(char), oov: words === 0 ? 0 : unknown / words };
 }
 
@@ -187,11 +260,16 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
 function featureNames(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): Map<number, string> {
   const names = new Map<number, string>();
   let prev = BOS;
+  const extra: string[] = [];
+  verbStems(shape, extra);
+  placeholderCounts(shape, extra);
+  for (const s of extra) names.set(hashWord(SEED.word, STEM_MARK + s), 'w:~' + s);
   for (const t of shape) {
     let effective = t.folded;
     names.set(hashWord(SEED.word, t.folded), 'w:' + t.folded);
     if (!t.placeholder) {
       names.set(hashWord(SEED.word, t.norm), 'w:' + t.norm);
+      names.set(hashWord(SEED.word, STEM_MARK + t.stem), 'w:~' + t.stem);
       const padded = `#${t.folded}#`;
       const hashes: number[] = [];
       charNgrams(t.folded, hashes);
@@ -221,7 +299,10 @@ export class FeatureSpace {
   /** Hash of each feature index (index 0, `#oov`, has none). */
   private readonly hashes: number[] = [0];
   private readonly words = new Set<string>();
-  /** Known words by first character: misspellings rarely hit the first letter (see entities.ts). */
+  /** A known word per stem of 4 letters or more, for the heads of German compounds. */
+  private readonly wordOfStem = new Map<string, string>();
+  private german = false;
+  /** Known words by first character: misspellings rarely hit the first letter (see core's text/editDistance.ts). */
   private readonly wordsByInitial = new Map<string, string[]>();
   private readonly corrections = new Map<string, string | undefined>();
   private scratch = new Float64Array(0);
@@ -233,6 +314,8 @@ export class FeatureSpace {
       for (const t of shape) {
         if (t.placeholder || space.words.has(t.folded)) continue;
         space.words.add(t.folded);
+        if (t.german) space.german = true;
+        if (t.stem.length >= 4 && !space.wordOfStem.has(t.stem)) space.wordOfStem.set(t.stem, t.folded);
         const initial = t.folded[0]!;
         let list = space.wordsByInitial.get(initial);
         if (list === undefined) space.wordsByInitial.set(initial, (list = []));
@@ -269,13 +352,19 @@ export class FeatureSpace {
     if (folded.length >= 4 && !hasDigit(folded)) {
       let bestDistance = Infinity;
       for (const w of this.wordsByInitial.get(folded[0]!) ?? []) {
-        const max = allowedEdits(w.length);
-        if (max === 0 || hasDigit(w)) continue;
-        const d = damerauLevenshtein(folded, w, max);
-        if (d <= max && d < bestDistance) {
+        const d = typoDistance(folded, w);
+        if (d !== undefined && d < bestDistance) {
           bestDistance = d;
           best = w;
         }
+      }
+    }
+    // A German compound stands for its head: "Qualitätsprüfung" is a kind of "Prüfung" (the
+    // longest known stem the word ends with, of 4 letters or more).
+    if (best === undefined && this.german && folded.length >= 8 && !hasDigit(folded)) {
+      for (let k = 3; k <= folded.length - 4 && best === undefined; k++) {
+        const head = folded.slice(k);
+        best = this.words.has(head) ? head : this.wordOfStem.get(stem(head, 'de'));
       }
     }
     // Parse-time input is unbounded; keep the cache from growing without limit.
