@@ -382,7 +382,7 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     expect(catalogue.kinds.map((k) => k.type)).toContain('robot');
     expect(catalogue.kinds.find((k) => k.type === 'if')).toMatchObject({ palette: { label: { en: expect.any(String), de: expect.any(String) } }, fields: expect.arrayContaining([expect.objectContaining({ type: 'expression', filePath: ['condition'] })]) });
     expect(catalogue.kinds.every((k) => k.schema !== null)).toBe(true);
-    expect(Object.keys(catalogue.schemas).sort()).toEqual(['concepts', 'instances', 'locations', 'planner', 'robots', 'task']);
+    expect(Object.keys(catalogue.schemas).sort()).toEqual(['concepts', 'instances', 'locations', 'planner', 'robots', 'task', 'vocabulary']);
 
     const sources = (await (await fetch(`${server.url}/api/scenario/sources`)).json()) as Record<string, { path: string; text: string } | null> & { tasks: { path: string; text: string }[] };
     expect(sources['concepts']!.text).toBe(readFileSync(join(models, 'concepts.yaml'), 'utf8'));
