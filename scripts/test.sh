@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Debian package → a command it provides.
-declare -A needs=( [mosquitto]=mosquitto [openssl]=openssl )
+# chromium: the editor's browser tests (e2e/) drive Debian's /usr/bin/chromium with playwright-core.
+declare -A needs=( [mosquitto]=mosquitto [openssl]=openssl [chromium]=chromium )
 missing=()
 for pkg in "${!needs[@]}"; do
   bin=${needs[$pkg]}
@@ -29,4 +30,6 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 npm run --silent typecheck
+# The browser tests run against the built editor; build it now so they test these sources.
+npm run --silent build:editor >/dev/null
 npx vitest run "$@"

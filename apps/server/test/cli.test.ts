@@ -64,13 +64,25 @@ describe('skillflow serve', () => {
     await client.endAsync();
   });
 
-  it('serves the start page with the fleet', async () => {
-    const res = await fetch(server.url + '/');
-    expect(res.status).toBe(200);
-    const html = await res.text();
-    expect(html).toContain('data-testid="fleet.skills"');
-    expect(html).toContain('MobiPick');
-    expect(html).toContain('<b data-testid="count.robots">7</b>');
+  it('serves the editor at / and at every deep link, its hashed assets cached for good', async () => {
+    for (const path of ['/', '/tasks/inspect_object', '/scenario']) {
+      const res = await fetch(server.url + path);
+      expect(res.status).toBe(200);
+      expect(res.headers.get('content-type')).toMatch(/^text\/html/);
+      expect(res.headers.get('cache-control')).toBe('no-cache');
+      const html = await res.text();
+      expect(html).toContain('<div id="root"></div>');
+      const script = /<script type="module" crossorigin src="(\/assets\/[^"]+\.js)"/.exec(html)?.[1];
+      expect(script).toBeDefined();
+      const asset = await fetch(server.url + script);
+      expect(asset.status).toBe(200);
+      expect(asset.headers.get('cache-control')).toBe('public, max-age=31536000, immutable');
+    }
+    // A missing asset is a 404, not the app; an unknown API route stays a JSON 404.
+    expect((await fetch(server.url + '/assets/gone-123.js')).status).toBe(404);
+    const api = await fetch(server.url + '/api/nope');
+    expect(api.status).toBe(404);
+    expect(((await api.json()) as { code: string }).code).toBe('not_found');
   });
 
   it('answers the KB API from the live knowledge base', async () => {

@@ -3,7 +3,7 @@ import { entryOf, modelOracle, planTask } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
 import { mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
 import type { Resolution, TaskRun } from '../execution/executor.ts';
-import { renderHomePage } from './homePage.ts';
+import { mountEditorAssets } from './editorAssets.ts';
 import type { AppContext } from './context.ts';
 import { errorHandler, HttpError } from './errors.ts';
 
@@ -28,10 +28,6 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     });
   }
   app.use(express.json({ limit: '1mb' }));
-
-  app.get('/', (_req, res) => {
-    res.type('html').send(renderHomePage(ctx));
-  });
 
   app.get('/api/health', (_req, res) => {
     res.json({ status: 'ok', scenario: ctx.scenarioDir });
@@ -170,6 +166,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   app.use('/api', (req) => {
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl}`);
   });
+  // The browser editor, at `/` and every other path outside `/api` (it routes them itself).
+  mountEditorAssets(app);
   app.use(errorHandler);
   return Object.assign(app, { dialogueTurn });
 }

@@ -1,0 +1,59 @@
+import { useEffect } from 'react';
+import { useT } from '../i18n/useT.ts';
+import { useScenario } from '../store/scenarioStore.ts';
+import { useRoute } from './router.ts';
+import { Header } from '../shell/Header.tsx';
+import { StatusBar } from '../shell/StatusBar.tsx';
+import { ScenarioPage } from '../scenario/ScenarioPage.tsx';
+import { EditorView } from '../shell/EditorView.tsx';
+import { ComingSoon } from '../shell/ComingSoon.tsx';
+import { SessionGate } from '../shell/SessionGate.tsx';
+import { Toasts } from '../shell/Toasts.tsx';
+import { DialogHost } from '../shell/Dialogs.tsx';
+
+/** The app shell: header with navigation, one view per route, the status bar. */
+export function App() {
+  return (
+    <SessionGate>
+      <Shell />
+    </SessionGate>
+  );
+}
+
+function Shell() {
+  const t = useT();
+  const route = useRoute();
+  const status = useScenario((s) => s.status);
+  const error = useScenario((s) => s.error);
+  const load = useScenario((s) => s.load);
+  useEffect(() => {
+    void load();
+  }, [load]);
+
+  let view;
+  if (status === 'loading') view = <div className="centered muted" data-testid="app.loading">{t('app.loading')}</div>;
+  else if (status === 'failed')
+    view = (
+      <div className="centered">
+        <div className="empty" data-testid="app.loadFailed">
+          <p>{t('app.loadFailed', { message: error ?? '' })}</p>
+          <button className="btn" onClick={() => void load()}>
+            {t('app.retry')}
+          </button>
+        </div>
+      </div>
+    );
+  else if (route.name === 'editor') view = <EditorView taskId={route.task} />;
+  else if (route.name === 'scenario') view = <ScenarioPage />;
+  else view = <ComingSoon route={route.name} />;
+
+  return (
+    <div className="app">
+      <Header route={route} />
+      <main style={{ minHeight: 0 }}>{view}</main>
+      <StatusBar route={route} />
+      <Toasts />
+      <DialogHost />
+    </div>
+  );
+}
