@@ -47,6 +47,8 @@ export const en = {
   'editor.loading': 'Opening {task}…',
   'editor.notFound': 'There is no task “{task}”.',
   'editor.canvasEmpty': 'Drag a node from the palette onto the canvas to begin.',
+  'canvas.more': '… {n} more',
+  'canvas.problems': '{n} problems',
 
   'palette.title': 'Nodes',
   'palette.search': 'Filter nodes',
@@ -54,6 +56,12 @@ export const en = {
   'palette.offeredBy': 'Offered by {robots}',
   'palette.offeredByNone': 'No robot of the fleet offers this skill',
   'palette.dragHint': 'Drag onto the canvas',
+  'palette.category.start-end': 'Start and end',
+  'palette.category.robot': 'Robot skills',
+  'palette.category.flow': 'Flow',
+  'palette.category.structure': 'Structure',
+  'palette.category.people': 'People',
+  'palette.category.data': 'Data',
 
   'toolbar.undo': 'Undo',
   'toolbar.redo': 'Redo',
@@ -215,6 +223,8 @@ export const de: Catalogue = {
   'editor.loading': '{task} wird geöffnet…',
   'editor.notFound': 'Es gibt keine Aufgabe „{task}“.',
   'editor.canvasEmpty': 'Ziehen Sie einen Knoten aus der Palette auf die Fläche.',
+  'canvas.more': '… {n} weitere',
+  'canvas.problems': '{n} Probleme',
 
   'palette.title': 'Knoten',
   'palette.search': 'Knoten filtern',
@@ -222,6 +232,12 @@ export const de: Catalogue = {
   'palette.offeredBy': 'Angeboten von {robots}',
   'palette.offeredByNone': 'Kein Roboter der Flotte bietet diese Fähigkeit an',
   'palette.dragHint': 'Auf die Fläche ziehen',
+  'palette.category.start-end': 'Start und Ende',
+  'palette.category.robot': 'Roboterfähigkeiten',
+  'palette.category.flow': 'Ablauf',
+  'palette.category.structure': 'Struktur',
+  'palette.category.people': 'Menschen',
+  'palette.category.data': 'Daten',
 
   'toolbar.undo': 'Rückgängig',
   'toolbar.redo': 'Wiederholen',

@@ -1,14 +1,259 @@
 import { create } from 'zustand';
+import type { TaskDefinition, TaskNode } from '@skillflow/core';
+import { api, ApiError, type TaskFileData } from '../api/client.ts';
+import { applyEdits, edits, type TaskChange } from '../model/edits.ts';
+import { fingerprint, fromFileData, toFileData } from '../model/fileData.ts';
+import { layoutTask } from '../canvas/layout.ts';
+import { drafts } from './drafts.ts';
 
-/** The task open in the editor (filled in with the canvas). */
+/** One undoable step: what was done and what undoes it, both typed task changes. */
+interface HistoryEntry {
+  readonly changes: readonly TaskChange[];
+  readonly inverse: readonly TaskChange[];
+  /** Consecutive edits with the same key (typing in one field) make one step. */
+  readonly key?: string;
+  readonly at: number;
+}
+
+export type Conflict =
+  /** A save was refused: the file on the server moved on to `version`. */
+  | { readonly kind: 'stale_save'; readonly version: string }
+  /** The file changed on disk (or by another editor) while open here. */
+  | { readonly kind: 'changed_elsewhere'; readonly version: string; readonly by: string }
+  /** A draft from this browser was based on an older version than the server's. */
+  | { readonly kind: 'stale_draft'; readonly version: string };
+
+/** The task open in the editor. */
 export interface OpenDocument {
   readonly id: string;
+  readonly file: string;
+  /** Version of the file the working copy is based on (sent as If-Match). */
   readonly version: string;
+  /** What the server has, as last read or written. */
+  readonly savedData: TaskFileData;
+  readonly savedFingerprint: string;
 }
 
 export interface EditorState {
+  readonly status: 'idle' | 'loading' | 'ready' | 'missing' | 'failed';
+  readonly error?: string;
   readonly doc: OpenDocument | null;
+  /** The working copy: the source of truth of the canvas and the inspector. */
+  readonly task: TaskDefinition | null;
   readonly dirty: boolean;
+  readonly restoredDraft: boolean;
+  readonly undoStack: readonly HistoryEntry[];
+  readonly redoStack: readonly HistoryEntry[];
+  readonly selectedNodes: readonly string[];
+  readonly selectedEdges: readonly string[];
+  readonly saving: boolean;
+  readonly saveError: string | null;
+  readonly conflict: Conflict | null;
+  /** Bumped by actions that want the canvas to fit or centre (open, layout, problem click). */
+  readonly viewRequest: { readonly kind: 'fit' } | { readonly kind: 'focus'; readonly ids: readonly string[] } | null;
+  readonly viewSerial: number;
+
+  open(id: string): Promise<void>;
+  close(): void;
+  apply(changes: readonly TaskChange[], options?: { readonly key?: string; readonly select?: readonly string[] }): void;
+  undo(): void;
+  redo(): void;
+  select(nodes: readonly string[], edges?: readonly string[]): void;
+  requestView(v: NonNullable<EditorState['viewRequest']>): void;
+  save(options?: { readonly force?: boolean }): Promise<boolean>;
+  reloadFromServer(): Promise<void>;
+  dismissConflict(): void;
+  /** The server says the file changed (event stream). */
+  noteChanged(version: string, by: string): void;
+  autoLayout(): Promise<void>;
 }
 
-export const useEditor = create<EditorState>(() => ({ doc: null, dirty: false }));
+const COALESCE_MS = 1500;
+
+function isDirty(task: TaskDefinition, doc: OpenDocument): boolean {
+  return fingerprint(toFileData(task)) !== doc.savedFingerprint;
+}
+
+/** Positions for nodes the file does not place yet (hand-written YAML); none when all are placed. */
+async function withLayout(task: TaskDefinition): Promise<TaskDefinition> {
+  if (task.nodes.every((n) => n.position)) return task;
+  const positions = await layoutTask(task);
+  return { ...task, nodes: task.nodes.map((n) => (n.position ? n : { ...n, position: positions.get(n.id) ?? { x: 0, y: 0 } })) };
+}
+
+let draftTimer: ReturnType<typeof setTimeout> | undefined;
+
+export const useEditor = create<EditorState>((set, get) => {
+  /** Keeps the local draft in step with the working copy (or drops it once nothing is unsaved). */
+  const persistDraft = () => {
+    clearTimeout(draftTimer);
+    draftTimer = setTimeout(() => {
+      const { doc, task, dirty } = get();
+      if (!doc || !task) return;
+      if (dirty) drafts.put(doc.id, { baseVersion: doc.version, data: toFileData(task), savedAt: Date.now() });
+      else drafts.remove(doc.id);
+    }, 150);
+  };
+  const replaceTask = (task: TaskDefinition, patch: Partial<EditorState> = {}) => {
+    const doc = get().doc!;
+    set({ task, dirty: isDirty(task, doc), ...patch });
+    persistDraft();
+  };
+
+  return {
+    status: 'idle',
+    doc: null,
+    task: null,
+    dirty: false,
+    restoredDraft: false,
+    undoStack: [],
+    redoStack: [],
+    selectedNodes: [],
+    selectedEdges: [],
+    saving: false,
+    saveError: null,
+    conflict: null,
+    viewRequest: null,
+    viewSerial: 0,
+
+    async open(id) {
+      if (get().doc?.id === id && get().status === 'ready') return;
+      set({ status: 'loading', doc: null, task: null, undoStack: [], redoStack: [], selectedNodes: [], selectedEdges: [], conflict: null, saveError: null, restoredDraft: false, error: undefined });
+      let server;
+      try {
+        server = await api.task(id);
+      } catch (e) {
+        set({ status: e instanceof ApiError && e.status === 404 ? 'missing' : 'failed', error: (e as Error).message });
+        return;
+      }
+      if (get().status !== 'loading') return;
+      const parsed = fromFileData(server.data);
+      if (!parsed.ok) {
+        set({ status: 'failed', error: parsed.issues.map((i) => i.message).join('\n') });
+        return;
+      }
+      const doc: OpenDocument = { id, file: server.file, version: server.version, savedData: server.data, savedFingerprint: fingerprint(toFileData(parsed.task)) };
+      const draft = drafts.get(id);
+      const fromDraft = draft ? fromFileData(draft.data) : undefined;
+      let task = fromDraft?.ok ? fromDraft.task : parsed.task;
+      task = await withLayout(task);
+      const conflict: Conflict | null = fromDraft?.ok && draft!.baseVersion !== server.version ? { kind: 'stale_draft', version: server.version } : null;
+      set({ status: 'ready', doc, task, dirty: isDirty(task, doc), restoredDraft: !!fromDraft?.ok, conflict, viewRequest: { kind: 'fit' }, viewSerial: get().viewSerial + 1 });
+      if (!fromDraft?.ok && draft) drafts.remove(id);
+    },
+
+    close() {
+      set({ status: 'idle', doc: null, task: null, dirty: false, undoStack: [], redoStack: [], selectedNodes: [], selectedEdges: [], conflict: null });
+    },
+
+    apply(changes, options = {}) {
+      const { task, undoStack } = get();
+      if (!task || changes.length === 0) return;
+      const r = applyEdits(task, changes);
+      const now = Date.now();
+      const top = undoStack[undoStack.length - 1];
+      const merge = options.key !== undefined && top?.key === options.key && now - top.at < COALESCE_MS;
+      const entry: HistoryEntry = merge
+        ? { changes: [...top!.changes, ...changes], inverse: [...r.inverse, ...top!.inverse], key: options.key!, at: now }
+        : { changes, inverse: r.inverse, ...(options.key !== undefined ? { key: options.key } : {}), at: now };
+      replaceTask(r.task, {
+        undoStack: merge ? [...undoStack.slice(0, -1), entry] : [...undoStack, entry],
+        redoStack: [],
+        restoredDraft: false,
+        ...(options.select ? { selectedNodes: options.select, selectedEdges: [] } : {}),
+      });
+    },
+
+    undo() {
+      const { task, undoStack, redoStack } = get();
+      const entry = undoStack[undoStack.length - 1];
+      if (!task || !entry) return;
+      const r = applyEdits(task, entry.inverse);
+      replaceTask(r.task, { undoStack: undoStack.slice(0, -1), redoStack: [...redoStack, { changes: entry.changes, inverse: entry.inverse, at: 0 }] });
+    },
+
+    redo() {
+      const { task, undoStack, redoStack } = get();
+      const entry = redoStack[redoStack.length - 1];
+      if (!task || !entry) return;
+      const r = applyEdits(task, entry.changes);
+      replaceTask(r.task, { redoStack: redoStack.slice(0, -1), undoStack: [...undoStack, { changes: entry.changes, inverse: entry.inverse, at: 0 }] });
+    },
+
+    select(nodes, edges = []) {
+      const s = get();
+      if (same(s.selectedNodes, nodes) && same(s.selectedEdges, edges)) return;
+      set({ selectedNodes: nodes, selectedEdges: edges });
+    },
+
+    requestView(v) {
+      set({ viewRequest: v, viewSerial: get().viewSerial + 1 });
+    },
+
+    async save(options = {}) {
+      const { doc, task, saving } = get();
+      if (!doc || !task || saving) return false;
+      set({ saving: true, saveError: null });
+      const data = toFileData(task);
+      try {
+        const version = options.force && get().conflict ? get().conflict!.version : doc.version;
+        const r = await api.saveTask(doc.id, version, data);
+        const saved: OpenDocument = { ...doc, version: r.version, savedData: data, savedFingerprint: fingerprint(data) };
+        set({ doc: saved, saving: false, dirty: isDirty(get().task!, saved), conflict: null, restoredDraft: false });
+        persistDraft();
+        return true;
+      } catch (e) {
+        if (e instanceof ApiError && e.status === 409 && e.code === 'version_mismatch') {
+          set({ saving: false, conflict: { kind: 'stale_save', version: String(e.body['version'] ?? '') } });
+        } else if (e instanceof ApiError && e.status === 422) {
+          set({ saving: false, saveError: e.message });
+        } else {
+          set({ saving: false, saveError: (e as Error).message });
+        }
+        return false;
+      }
+    },
+
+    async reloadFromServer() {
+      const doc = get().doc;
+      if (!doc) return;
+      drafts.remove(doc.id);
+      set({ status: 'idle' });
+      await get().open(doc.id);
+    },
+
+    dismissConflict() {
+      set({ conflict: null });
+    },
+
+    noteChanged(version, by) {
+      const { doc, dirty, saving } = get();
+      if (!doc || saving || version === doc.version) return;
+      // Nothing unsaved here: take the new version quietly; otherwise ask.
+      if (!dirty) void get().reloadFromServer();
+      else set({ conflict: { kind: 'changed_elsewhere', version, by } });
+    },
+
+    async autoLayout() {
+      const { task } = get();
+      if (!task) return;
+      const positions = await layoutTask(task);
+      const changes: TaskChange[] = [];
+      for (const n of task.nodes) {
+        const p = positions.get(n.id);
+        if (p && (n.position?.x !== p.x || n.position?.y !== p.y)) changes.push(nodeMoved(n, p));
+      }
+      get().apply(changes);
+      get().requestView({ kind: 'fit' });
+    },
+  };
+});
+
+function same(a: readonly string[], b: readonly string[]): boolean {
+  return a.length === b.length && a.every((x, i) => x === b[i]);
+}
+
+/** A node moved to `p` (positions are part of the task, so moving is an undoable edit too). */
+export function nodeMoved(n: TaskNode, p: { x: number; y: number }): TaskChange {
+  return edits.updateNode(n, { ...n, position: { x: Math.round(p.x), y: Math.round(p.y) } });
+}

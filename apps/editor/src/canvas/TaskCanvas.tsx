@@ -1,0 +1,223 @@
+import { useCallback, useEffect, useMemo, useRef, useState, type DragEvent } from 'react';
+import {
+  Background,
+  BackgroundVariant,
+  Controls,
+  MarkerType,
+  MiniMap,
+  ReactFlow,
+  applyNodeChanges,
+  useReactFlow,
+  type Connection,
+  type EdgeChange,
+  type NodeChange,
+  type OnSelectionChangeParams,
+} from '@xyflow/react';
+import type { TaskNode } from '@skillflow/core';
+import { useLang, useT } from '../i18n/useT.ts';
+import { useEditor, nodeMoved } from '../store/editorStore.ts';
+import { connectHandle, createNode, kindOf, readNodeField, type NodeCategory } from '../model/registry.ts';
+import { edits, type TaskChange } from '../model/edits.ts';
+import { navigate } from '../app/router.ts';
+import { withDescendants } from '../model/containment.ts';
+import { toFlow, type TaskFlowEdge, type TaskFlowNode } from './toFlow.ts';
+import { ContainerNodeView, TaskNodeView } from './TaskNodeView.tsx';
+import { TransitionEdge } from './TransitionEdge.tsx';
+import { marksOf, type Problem } from '../problems/problems.ts';
+import { uniqueNodeId } from '../model/ids.ts';
+
+const nodeTypes = { task: TaskNodeView, container: ContainerNodeView };
+const edgeTypes = { transition: TransitionEdge };
+const defaultEdgeOptions = { markerEnd: { type: MarkerType.ArrowClosed, width: 16, height: 16, color: '#9aa3b2' } };
+
+/** What a palette entry puts on the drag: the node kind and, for robot nodes, the skill. */
+export interface PaletteDrop {
+  readonly type: string;
+  readonly skill?: string;
+  readonly task?: string;
+  readonly category?: NodeCategory;
+}
+export const DRAG_MIME = 'application/x-skillflow-node';
+
+/**
+ * The task graph on a React Flow canvas. The domain task in the store is the source of truth;
+ * React Flow gets a projection (`toFlow`) and every interaction comes back as typed task changes:
+ * a drag as position changes when it ends, a connection through the kind's `connect`, a drop
+ * from the palette as a new node.
+ */
+export function TaskCanvas({ problems }: { readonly problems: readonly Problem[] }) {
+  const t = useT();
+  const lang = useLang((s) => s.lang);
+  const task = useEditor((s) => s.task)!;
+  const doc = useEditor((s) => s.doc)!;
+  const apply = useEditor((s) => s.apply);
+  const select = useEditor((s) => s.select);
+  const selectedNodes = useEditor((s) => s.selectedNodes);
+  const selectedEdges = useEditor((s) => s.selectedEdges);
+  const viewRequest = useEditor((s) => s.viewRequest);
+  const viewSerial = useEditor((s) => s.viewSerial);
+  const flow = useReactFlow<TaskFlowNode, TaskFlowEdge>();
+  const [ready, setReady] = useState(false);
+
+  const marks = useMemo(() => marksOf(problems), [problems]);
+  const projection = useMemo(() => toFlow(task, { lang, marks: marks.nodes, edgeProblems: marks.edges, more: (n) => t('canvas.more', { n }) }), [task, lang, marks, t]);
+  const [nodes, setNodes] = useState<TaskFlowNode[]>([]);
+  const [edges, setEdges] = useState<TaskFlowEdge[]>([]);
+  const selection = useRef({ nodes: selectedNodes, edges: selectedEdges });
+  selection.current = { nodes: selectedNodes, edges: selectedEdges };
+
+  // A new projection replaces what React Flow shows, keeping the selection.
+  useEffect(() => {
+    const sn = new Set(selection.current.nodes);
+    const se = new Set(selection.current.edges);
+    setNodes(projection.nodes.map((n) => ({ ...n, selected: sn.has(n.id) })));
+    setEdges(projection.edges.map((e) => ({ ...e, selected: se.has(e.id) })));
+  }, [projection]);
+
+  // A selection made elsewhere (problems panel, search, paste) shows on the canvas.
+  useEffect(() => {
+    const sn = new Set(selectedNodes);
+    const se = new Set(selectedEdges);
+    setNodes((ns) => (ns.some((n) => !!n.selected !== sn.has(n.id)) ? ns.map((n) => ({ ...n, selected: sn.has(n.id) })) : ns));
+    setEdges((es) => (es.some((e) => !!e.selected !== se.has(e.id)) ? es.map((e) => ({ ...e, selected: se.has(e.id) })) : es));
+  }, [selectedNodes, selectedEdges]);
+
+  useEffect(() => {
+    if (!viewRequest || !ready) return;
+    if (viewRequest.kind === 'fit') void flow.fitView({ padding: 0.12, maxZoom: 1.1, duration: 0 });
+    else void flow.fitView({ nodes: viewRequest.ids.map((id) => ({ id })), padding: 0.6, maxZoom: 1.2, duration: 200 });
+  }, [viewSerial, ready]); // eslint-disable-line react-hooks/exhaustive-deps
+
+  const onNodesChange = useCallback((changes: NodeChange<TaskFlowNode>[]) => {
+    // Positions and selection live here while dragging; the task changes once the drag ends.
+    const local = changes.filter((c) => c.type === 'position' || c.type === 'select' || c.type === 'dimensions');
+    if (local.length) setNodes((ns) => applyNodeChanges(local, ns));
+  }, []);
+  const onEdgesChange = useCallback((changes: EdgeChange<TaskFlowEdge>[]) => {
+    const sel = changes.filter((c) => c.type === 'select');
+    if (sel.length) setEdges((es) => es.map((e) => {
+      const c = sel.find((x) => x.id === e.id);
+      return c && c.type === 'select' ? { ...e, selected: c.selected } : e;
+    }));
+  }, []);
+  const onSelectionChange = useCallback(({ nodes: ns, edges: es }: OnSelectionChangeParams) => {
+    select(ns.map((n) => n.id), es.map((e) => e.id));
+  }, [select]);
+
+  const onNodeDragStop = useCallback(
+    (_e: unknown, _node: TaskFlowNode, dragged: TaskFlowNode[]) => {
+      const current = useEditor.getState().task!;
+      const byId = new Map<string, TaskNode>(current.nodes.map((n) => [n.id, n]));
+      const abs = new Map<string, { x: number; y: number }>();
+      for (const d of dragged) {
+        const before = projection.rects.get(d.id);
+        if (!before) continue;
+        const parent = projection.containment.parentOf.get(d.id);
+        const pr = parent ? projection.rects.get(parent) : undefined;
+        const now = { x: (pr?.x ?? 0) + d.position.x, y: (pr?.y ?? 0) + d.position.y };
+        const dx = now.x - before.x;
+        const dy = now.y - before.y;
+        if (dx === 0 && dy === 0) continue;
+        // A container carries everything inside it.
+        for (const id of withDescendants(d.id, projection.containment)) {
+          if (abs.has(id)) continue;
+          const r = projection.rects.get(id)!;
+          abs.set(id, { x: r.x + dx, y: r.y + dy });
+        }
+      }
+      const changes: TaskChange[] = [];
+      for (const [id, p] of abs) {
+        const n = byId.get(id);
+        if (n) changes.push(nodeMoved(n, p));
+      }
+      apply(changes);
+    },
+    [apply, projection],
+  );
+
+  const onConnect = useCallback(
+    (c: Connection) => {
+      const current = useEditor.getState().task!;
+      const source = current.nodes.find((n) => n.id === c.source);
+      if (!source || !c.sourceHandle || !c.target) return;
+      const after = connectHandle(source, c.sourceHandle, c.target as TaskNode['id']);
+      if (after) apply([edits.updateNode(source, after)]);
+    },
+    [apply],
+  );
+
+  const onNodeDoubleClick = useCallback((_e: unknown, node: TaskFlowNode) => {
+    const n = node.data.node;
+    const ref = kindOf(n)
+      .fields(n)
+      .find((f) => f.type === 'task-ref');
+    const target = ref ? readNodeField(n, ref.path) : undefined;
+    if (typeof target === 'string' && target) navigate({ name: 'editor', task: target });
+  }, []);
+
+  const onDragOver = useCallback((e: DragEvent) => {
+    if (!e.dataTransfer.types.includes(DRAG_MIME)) return;
+    e.preventDefault();
+    e.dataTransfer.dropEffect = 'copy';
+  }, []);
+  const onDrop = useCallback(
+    (e: DragEvent) => {
+      const raw = e.dataTransfer.getData(DRAG_MIME);
+      if (!raw) return;
+      e.preventDefault();
+      let drop: PaletteDrop;
+      try {
+        drop = JSON.parse(raw) as PaletteDrop;
+      } catch {
+        return;
+      }
+      const p = flow.screenToFlowPosition({ x: e.clientX, y: e.clientY });
+      const current = useEditor.getState().task!;
+      const id = uniqueNodeId(current, drop.skill ?? drop.task ?? drop.type);
+      const node = createNode(drop.type as TaskNode['type'], id, {
+        ...(drop.skill ? { skill: drop.skill } : {}),
+        ...(drop.task ? { task: drop.task } : {}),
+        position: { x: Math.round(p.x - 40), y: Math.round(p.y - 15) },
+      });
+      apply([edits.addNode(node)], { select: [id] });
+    },
+    [apply, flow],
+  );
+
+  return (
+    <>
+      <ReactFlow<TaskFlowNode, TaskFlowEdge>
+        nodes={nodes}
+        edges={edges}
+        nodeTypes={nodeTypes}
+        edgeTypes={edgeTypes}
+        defaultEdgeOptions={defaultEdgeOptions}
+        onNodesChange={onNodesChange}
+        onEdgesChange={onEdgesChange}
+        onSelectionChange={onSelectionChange}
+        onNodeDragStop={onNodeDragStop}
+        onConnect={onConnect}
+        onNodeDoubleClick={onNodeDoubleClick}
+        onDragOver={onDragOver}
+        onDrop={onDrop}
+        onInit={() => setReady(true)}
+        deleteKeyCode={null}
+        selectionKeyCode="Shift"
+        multiSelectionKeyCode={['Meta', 'Control']}
+        zoomOnDoubleClick={false}
+        minZoom={0.1}
+        maxZoom={2}
+        snapToGrid
+        snapGrid={[8, 8]}
+        proOptions={{ hideAttribution: true }}
+        fitView
+        data-testid="canvas"
+      >
+        <Background variant={BackgroundVariant.Dots} gap={16} size={1.2} color="#c9cfda" />
+        <MiniMap pannable zoomable nodeStrokeWidth={2} nodeColor={(n) => (n as TaskFlowNode).data.colour} nodeBorderRadius={4} maskColor="rgba(241,243,247,0.7)" />
+        <Controls showInteractive={false} position="bottom-left" />
+      </ReactFlow>
+      {ready ? <span hidden data-testid={`canvas.ready.${doc.id}`} /> : null}
+    </>
+  );
+}

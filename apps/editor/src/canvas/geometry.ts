@@ -1,0 +1,52 @@
+/**
+ * Sizes of what the canvas draws, computed rather than measured, so that automatic layout,
+ * containers and handle positions agree before the browser has rendered anything (and a
+ * 300-node task lays out without a measuring pass). The CSS in `canvas.css` uses the same numbers.
+ */
+export const NODE = {
+  width: 240,
+  header: 30,
+  titleTop: 6,
+  title: 22,
+  line: 18,
+  maxLines: 3,
+  bodyBottom: 6,
+  handlesPad: 4,
+  handleRow: 22,
+} as const;
+
+export const CONTAINER = {
+  header: 38,
+  /** Room on the left inside for the branch handles and their labels. */
+  handleColumn: 112,
+  padTop: 18,
+  padRight: 28,
+  padBottom: 22,
+  branchRow: 30,
+  minWidth: 300,
+} as const;
+
+export interface CardGeometry {
+  readonly width: number;
+  readonly height: number;
+  /** Vertical centre of the incoming handle. */
+  readonly inputY: number;
+  /** Vertical centre of each outgoing handle row, in handle order. */
+  readonly handleY: readonly number[];
+}
+
+/** A node card with `lines` lines of key parameters and `handles` outgoing handles. */
+export function cardGeometry(lines: number, handles: number): CardGeometry {
+  const shown = Math.min(lines, NODE.maxLines);
+  const body = NODE.header + NODE.titleTop + NODE.title + shown * NODE.line + NODE.bodyBottom;
+  const handleY = Array.from({ length: handles }, (_, i) => body + 1 + NODE.handlesPad + i * NODE.handleRow + NODE.handleRow / 2);
+  const height = handles ? body + 1 + NODE.handlesPad * 2 + handles * NODE.handleRow : body;
+  return { width: NODE.width, height, inputY: NODE.header + NODE.titleTop + NODE.title / 2, handleY };
+}
+
+export interface Rect {
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+}

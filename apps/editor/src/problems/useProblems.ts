@@ -1,0 +1,32 @@
+import { useEffect, useMemo, useState } from 'react';
+import { useT } from '../i18n/useT.ts';
+import { useEditor } from '../store/editorStore.ts';
+import { useModel } from '../store/modelStore.ts';
+import { useScenario } from '../store/scenarioStore.ts';
+import { useCatalogue } from '../store/catalogue.ts';
+import { fleetProblems } from './fleetCheck.ts';
+import { taskProblems, type Problem } from './problems.ts';
+
+const DEBOUNCE_MS = 200;
+
+/**
+ * Core's validation of the working copy, run in the page a moment after the last edit, plus the
+ * fleet check against the robots' skills × locations. `checking` is true while an edit waits.
+ */
+export function useProblems(): { problems: readonly Problem[]; checking: boolean } {
+  const t = useT();
+  const task = useEditor((s) => s.task);
+  const { kb, library } = useModel();
+  const robots = useScenario((s) => s.robots);
+  const locations = useScenario((s) => s.locations);
+  const names = useCatalogue();
+  const [checked, setChecked] = useState<{ task: unknown; problems: readonly Problem[] }>({ task: null, problems: [] });
+  useEffect(() => {
+    if (!task || !kb || !library) return;
+    const timer = setTimeout(() => {
+      setChecked({ task, problems: [...taskProblems(task, kb, library), ...fleetProblems(task, robots, locations, t, names.skillLabel)] });
+    }, checked.task === null ? 0 : DEBOUNCE_MS);
+    return () => clearTimeout(timer);
+  }, [task, kb, library, robots, locations, t]); // eslint-disable-line react-hooks/exhaustive-deps
+  return useMemo(() => ({ problems: checked.problems, checking: checked.task !== task }), [checked, task]);
+}
