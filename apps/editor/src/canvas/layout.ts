@@ -9,7 +9,7 @@ let elk: Promise<Elk> | undefined;
 
 /** elkjs is large; it is loaded the first time a layout is asked for. */
 function loadElk(): Promise<Elk> {
-  elk ??= import('elkjs/lib/elk.bundled.js').then((m) => new m.default() as Elk);
+  elk ??= import('elkjs/lib/elk.bundled.js').then((m) => new m.default() as unknown as Elk);
   return elk;
 }
 

@@ -9,7 +9,7 @@ export function fromFileData(data: TaskFileData): { ok: true; task: TaskDefiniti
 
 /** The domain task → the data the server writes into the task file. */
 export function toFileData(task: TaskDefinition): TaskFileData {
-  return taskToFileData(task) as TaskFileData;
+  return taskToFileData(task) as unknown as TaskFileData;
 }
 
 /** Stable text of file data, for "is this what was saved?" checks. */

@@ -36,7 +36,7 @@ export interface OpenDocument {
 
 export interface EditorState {
   readonly status: 'idle' | 'loading' | 'ready' | 'missing' | 'failed';
-  readonly error?: string;
+  readonly error?: string | undefined;
   readonly doc: OpenDocument | null;
   /** The working copy: the source of truth of the canvas and the inspector. */
   readonly task: TaskDefinition | null;
