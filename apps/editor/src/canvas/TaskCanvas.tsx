@@ -8,12 +8,13 @@ import {
   ReactFlow,
   applyNodeChanges,
   useReactFlow,
+  useStoreApi,
   type Connection,
   type EdgeChange,
   type NodeChange,
   type OnSelectionChangeParams,
 } from '@xyflow/react';
-import type { TaskNode } from '@skillflow/core';
+import { entryOf, type TaskNode } from '@skillflow/core';
 import { useLang, useT } from '../i18n/useT.ts';
 import { useEditor, nodeMoved } from '../store/editorStore.ts';
 import { connectHandle, createNode, kindOf, readNodeField, type NodeCategory } from '../model/registry.ts';
@@ -28,6 +29,9 @@ import { uniqueNodeId } from '../model/ids.ts';
 
 const nodeTypes = { task: TaskNodeView, container: ContainerNodeView };
 const edgeTypes = { transition: TransitionEdge };
+/** Below this zoom node text is unreadable; a larger task opens at READABLE_ZOOM at its start. */
+const MIN_READABLE_ZOOM = 0.6;
+const READABLE_ZOOM = 0.8;
 const defaultEdgeOptions = { markerEnd: { type: MarkerType.ArrowClosed, width: 16, height: 16, color: '#9aa3b2' } };
 
 /** What a palette entry puts on the drag: the node kind and, for robot nodes, the skill. */
@@ -57,6 +61,7 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
   const viewRequest = useEditor((s) => s.viewRequest);
   const viewSerial = useEditor((s) => s.viewSerial);
   const flow = useReactFlow<TaskFlowNode, TaskFlowEdge>();
+  const rf = useStoreApi();
   const [ready, setReady] = useState(false);
 
   const marks = useMemo(() => marksOf(problems), [problems]);
@@ -84,8 +89,26 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
 
   useEffect(() => {
     if (!viewRequest || !ready) return;
-    if (viewRequest.kind === 'fit') void flow.fitView({ padding: 0.12, maxZoom: 1.1, duration: 0 });
-    else void flow.fitView({ nodes: viewRequest.ids.map((id) => ({ id })), padding: 0.6, maxZoom: 1.2, duration: 200 });
+    if (viewRequest.kind === 'focus') {
+      void flow.fitView({ nodes: viewRequest.ids.map((id) => ({ id })), padding: 0.6, maxZoom: 1.2, duration: 200 });
+      return;
+    }
+    // The whole task when it is readable that way; a long task opens at a readable zoom at its start.
+    const { width, height } = rf.getState();
+    const all = [...projection.rects.values()];
+    if (!all.length || !width || !height) return;
+    const minX = Math.min(...all.map((r) => r.x));
+    const minY = Math.min(...all.map((r) => r.y));
+    const maxX = Math.max(...all.map((r) => r.x + r.width));
+    const maxY = Math.max(...all.map((r) => r.y + r.height));
+    const zoom = Math.min(width / (maxX - minX), height / (maxY - minY)) * 0.88;
+    if (zoom >= MIN_READABLE_ZOOM) void flow.fitView({ padding: 0.1, maxZoom: 1, duration: 0 });
+    else {
+      const start = entryOf(task) ?? task.nodes[0]!;
+      const r = projection.rects.get(start.id)!;
+      const z = READABLE_ZOOM;
+      void flow.setViewport({ x: 32 - minX * z, y: height / 2 - (r.y + r.height / 2) * z, zoom: z }, { duration: 0 });
+    }
   }, [viewSerial, ready]); // eslint-disable-line react-hooks/exhaustive-deps
 
   const onNodesChange = useCallback((changes: NodeChange<TaskFlowNode>[]) => {
@@ -210,11 +233,10 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
         snapToGrid
         snapGrid={[8, 8]}
         proOptions={{ hideAttribution: true }}
-        fitView
         data-testid="canvas"
       >
         <Background variant={BackgroundVariant.Dots} gap={16} size={1.2} color="#c9cfda" />
-        <MiniMap pannable zoomable nodeStrokeWidth={2} nodeColor={(n) => (n as TaskFlowNode).data.colour} nodeBorderRadius={4} maskColor="rgba(241,243,247,0.7)" />
+        <MiniMap style={{ width: 168, height: 112 }} pannable zoomable nodeStrokeWidth={2} nodeColor={(n) => (n as TaskFlowNode).data.colour} nodeBorderRadius={4} maskColor="rgba(241,243,247,0.7)" />
         <Controls showInteractive={false} position="bottom-left" />
       </ReactFlow>
       {ready ? <span hidden data-testid={`canvas.ready.${doc.id}`} /> : null}

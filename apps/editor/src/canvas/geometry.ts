@@ -41,7 +41,9 @@ export function cardGeometry(lines: number, handles: number): CardGeometry {
   const body = NODE.header + NODE.titleTop + NODE.title + shown * NODE.line + NODE.bodyBottom;
   const handleY = Array.from({ length: handles }, (_, i) => body + 1 + NODE.handlesPad + i * NODE.handleRow + NODE.handleRow / 2);
   const height = handles ? body + 1 + NODE.handlesPad * 2 + handles * NODE.handleRow : body;
-  return { width: NODE.width, height, inputY: NODE.header + NODE.titleTop + NODE.title / 2, handleY };
+  // The incoming handle is level with the first outgoing one, so a chain of steps lays out as a
+  // straight line instead of a staircase.
+  return { width: NODE.width, height, inputY: handleY[0] ?? NODE.header + NODE.titleTop + NODE.title / 2, handleY };
 }
 
 export interface Rect {

@@ -1,5 +1,5 @@
 import type { Edge, Node } from '@xyflow/react';
-import type { TaskDefinition, TaskNode } from '@skillflow/core';
+import { isEntry, type TaskDefinition, type TaskNode } from '@skillflow/core';
 import type { Lang } from '../i18n/messages.ts';
 import { handlesOf, kindOf, say, type NodeHandle } from '../model/registry.ts';
 import { containment, type Containment } from '../model/containment.ts';
@@ -124,7 +124,7 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
       ...rest,
       lines,
       handles: handles.map((h, i) => handleView(h, g.handleY[i]!)),
-      inputY: kindOf(n).type === 'entry' ? null : g.inputY,
+      inputY: isEntry(n) ? null : g.inputY,
       width: g.width,
       height: g.height,
     });
@@ -156,7 +156,7 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
     const used: number[] = [];
     const branchY = (h: NodeHandle, i: number): number => {
       const first = h.target && c.parentOf.get(h.target) === id ? rects.get(h.target) : undefined;
-      let y = first ? first.y - rect.y + cardGeometry(0, 0).inputY : CONTAINER.header + CONTAINER.padTop + i * CONTAINER.branchRow + CONTAINER.branchRow / 2;
+      let y = first ? first.y - rect.y + (data.get(h.target!)?.inputY ?? CONTAINER.header / 2) : CONTAINER.header + CONTAINER.padTop + i * CONTAINER.branchRow + CONTAINER.branchRow / 2;
       while (used.some((u) => Math.abs(u - y) < CONTAINER.branchRow - 4)) y += CONTAINER.branchRow;
       used.push(y);
       return y;

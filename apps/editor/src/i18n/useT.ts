@@ -25,9 +25,17 @@ export const useLang = create<LangState>((set) => ({
 
 export type Translate = (key: MessageKey, params?: Readonly<Record<string, string | number>>) => string;
 
+const translators = new Map<Lang, Translate>();
+
+/** One function per language, so that components and hooks can depend on it without re-running. */
 export function translator(lang: Lang): Translate {
-  const catalogue = CATALOGUES[lang];
-  return (key, params) => format(catalogue[key], params);
+  let t = translators.get(lang);
+  if (!t) {
+    const catalogue = CATALOGUES[lang];
+    t = (key, params) => format(catalogue[key], params);
+    translators.set(lang, t);
+  }
+  return t;
 }
 
 /** The UI text function for the current language; components re-render when it changes. */

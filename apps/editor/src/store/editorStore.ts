@@ -132,11 +132,13 @@ export const useEditor = create<EditorState>((set, get) => {
         set({ status: 'failed', error: parsed.issues.map((i) => i.message).join('\n') });
         return;
       }
-      const doc: OpenDocument = { id, file: server.file, version: server.version, savedData: server.data, savedFingerprint: fingerprint(toFileData(parsed.task)) };
+      // A file without positions is laid out on opening; that alone is no unsaved change (the
+      // positions are written with the first real edit).
+      const serverTask = await withLayout(parsed.task);
+      const doc: OpenDocument = { id, file: server.file, version: server.version, savedData: server.data, savedFingerprint: fingerprint(toFileData(serverTask)) };
       const draft = drafts.get(id);
       const fromDraft = draft ? fromFileData(draft.data) : undefined;
-      let task = fromDraft?.ok ? fromDraft.task : parsed.task;
-      task = await withLayout(task);
+      const task = fromDraft?.ok ? await withLayout(fromDraft.task) : serverTask;
       const conflict: Conflict | null = fromDraft?.ok && draft!.baseVersion !== server.version ? { kind: 'stale_draft', version: server.version } : null;
       set({ status: 'ready', doc, task, dirty: isDirty(task, doc), restoredDraft: !!fromDraft?.ok, conflict, viewRequest: { kind: 'fit' }, viewSerial: get().viewSerial + 1 });
       if (!fromDraft?.ok && draft) drafts.remove(id);
