@@ -54,7 +54,7 @@ export function Inspector({ problems }: { readonly problems: readonly Problem[] 
       </div>
     );
   return (
-    <aside className="inspector" data-testid="inspector">
+    <aside className="inspector" data-testid="inspector" onBlur={() => useEditor.getState().seal()}>
       <div className="panel-head">
         <span className="grow">{t('inspector.title')}</span>
       </div>
@@ -170,14 +170,30 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
         <>
           <div className="field-group">{t('inspector.transitions')}</div>
           <ul className="transitions">
-            {handles
-              .filter((h) => !h.adds)
-              .map((h) => (
-                <li key={h.id}>
-                  <span className="muted">{say(h.label, lang)}</span>
-                  <span className={`mono ${h.target ? '' : 'muted'}`}>{h.target || t('inspector.unconnected')}</span>
-                </li>
-              ))}
+            {handles.map((h) => (
+              <li key={h.id}>
+                <span className="muted">{say(h.label, lang)}</span>
+                <select
+                  className={`select mono ${h.required && !h.target ? 'invalid' : ''}`}
+                  value={h.target ?? ''}
+                  onChange={(e) => {
+                    const current = useEditor.getState().task?.nodes.find((n) => n.id === node.id);
+                    const after = current && connectHandle(current, h.id, (e.target.value || undefined) as TaskNode['id'] | undefined);
+                    if (current && after) apply([edits.updateNode(current, after)]);
+                  }}
+                  data-testid={`inspector.transition.${h.id}`}
+                >
+                  <option value="">{h.adds ? '+' : t('inspector.unconnected')}</option>
+                  {(task?.nodes ?? [])
+                    .filter((n) => n.id !== node.id)
+                    .map((n) => (
+                      <option key={n.id} value={n.id}>
+                        {n.id}
+                      </option>
+                    ))}
+                </select>
+              </li>
+            ))}
           </ul>
         </>
       ) : null}

@@ -57,7 +57,7 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
       const draft = drafts.get(from);
       if (draft) {
         drafts.remove(from);
-        drafts.put(to, { ...draft, data: { ...draft.data, id: to } });
+        drafts.put(to, { ...draft, task: { ...draft.task, id: to as typeof draft.task.id } });
       }
       await refresh();
       if (active === from) navigate({ name: 'editor', task: to }, { replace: true });

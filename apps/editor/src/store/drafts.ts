@@ -1,5 +1,5 @@
 import { create } from 'zustand';
-import type { TaskFileData } from '../api/client.ts';
+import type { TaskDefinition } from '@skillflow/core';
 
 /**
  * Unsaved work kept in this browser (localStorage), one draft per task: a reload, a crash or a
@@ -8,7 +8,11 @@ import type { TaskFileData } from '../api/client.ts';
  */
 export interface Draft {
   readonly baseVersion: string;
-  readonly data: TaskFileData;
+  /**
+   * The working copy as the domain task, not as file data: a graph being drawn has unconnected
+   * transitions, which no task file may have.
+   */
+  readonly task: TaskDefinition;
   readonly savedAt: number;
 }
 
@@ -19,7 +23,7 @@ function read(id: string): Draft | undefined {
     const raw = localStorage.getItem(PREFIX + id);
     if (!raw) return undefined;
     const d = JSON.parse(raw) as Draft;
-    return d && typeof d.baseVersion === 'string' && d.data && typeof d.data === 'object' ? d : undefined;
+    return d && typeof d.baseVersion === 'string' && d.task && typeof d.task === 'object' && Array.isArray(d.task.nodes) ? d : undefined;
   } catch {
     return undefined;
   }

@@ -56,6 +56,8 @@ export interface EditorState {
   open(id: string): Promise<void>;
   close(): void;
   apply(changes: readonly TaskChange[], options?: { readonly key?: string; readonly select?: readonly string[] }): void;
+  /** Ends the current typing step: the next edit of the same field is a step of its own. */
+  seal(): void;
   undo(): void;
   redo(): void;
   select(nodes: readonly string[], edges?: readonly string[]): void;
@@ -85,15 +87,25 @@ let draftTimer: ReturnType<typeof setTimeout> | undefined;
 
 export const useEditor = create<EditorState>((set, get) => {
   /** Keeps the local draft in step with the working copy (or drops it once nothing is unsaved). */
+  const writeDraft = () => {
+    clearTimeout(draftTimer);
+    draftTimer = undefined;
+    const { doc, task, dirty } = get();
+    if (!doc || !task) return;
+    if (dirty) drafts.put(doc.id, { baseVersion: doc.version, task, savedAt: Date.now() });
+    else drafts.remove(doc.id);
+  };
   const persistDraft = () => {
     clearTimeout(draftTimer);
-    draftTimer = setTimeout(() => {
-      const { doc, task, dirty } = get();
-      if (!doc || !task) return;
-      if (dirty) drafts.put(doc.id, { baseVersion: doc.version, data: toFileData(task), savedAt: Date.now() });
-      else drafts.remove(doc.id);
-    }, 150);
+    draftTimer = setTimeout(writeDraft, 150);
   };
+  // A reload or a closed tab right after an edit still keeps it.
+  if (typeof window !== 'undefined') {
+    const flush = () => draftTimer !== undefined && writeDraft();
+    window.addEventListener('pagehide', flush);
+    window.addEventListener('beforeunload', flush);
+    document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && flush());
+  }
   const replaceTask = (task: TaskDefinition, patch: Partial<EditorState> = {}) => {
     const doc = get().doc!;
     set({ task, dirty: isDirty(task, doc), ...patch });
@@ -137,11 +149,9 @@ export const useEditor = create<EditorState>((set, get) => {
       const serverTask = await withLayout(parsed.task);
       const doc: OpenDocument = { id, file: server.file, version: server.version, savedData: server.data, savedFingerprint: fingerprint(toFileData(serverTask)) };
       const draft = drafts.get(id);
-      const fromDraft = draft ? fromFileData(draft.data) : undefined;
-      const task = fromDraft?.ok ? await withLayout(fromDraft.task) : serverTask;
-      const conflict: Conflict | null = fromDraft?.ok && draft!.baseVersion !== server.version ? { kind: 'stale_draft', version: server.version } : null;
-      set({ status: 'ready', doc, task, dirty: isDirty(task, doc), restoredDraft: !!fromDraft?.ok, conflict, viewRequest: { kind: 'fit' }, viewSerial: get().viewSerial + 1 });
-      if (!fromDraft?.ok && draft) drafts.remove(id);
+      const task = draft ? await withLayout(draft.task) : serverTask;
+      const conflict: Conflict | null = draft && draft.baseVersion !== server.version ? { kind: 'stale_draft', version: server.version } : null;
+      set({ status: 'ready', doc, task, dirty: isDirty(task, doc), restoredDraft: !!draft, conflict, viewRequest: { kind: 'fit' }, viewSerial: get().viewSerial + 1 });
     },
 
     close() {
@@ -164,6 +174,12 @@ export const useEditor = create<EditorState>((set, get) => {
         restoredDraft: false,
         ...(options.select ? { selectedNodes: options.select, selectedEdges: [] } : {}),
       });
+    },
+
+    seal() {
+      const { undoStack } = get();
+      const top = undoStack[undoStack.length - 1];
+      if (top?.key !== undefined) set({ undoStack: [...undoStack.slice(0, -1), { changes: top.changes, inverse: top.inverse, at: top.at }] });
     },
 
     undo() {
