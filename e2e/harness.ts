@@ -82,15 +82,17 @@ export interface ScenarioServer {
 }
 
 /**
- * Copies `models/<scenario>` (and the schemas its files point to) into a temp folder and starts
- * `skillflow serve` on it with free ports and no database.
+ * Copies `models/<scenario>` (and the schemas its files point to) into a temp folder, lets
+ * `prepare` add or change files there, and starts `skillflow serve` on it with free ports and no
+ * database.
  */
-export async function startScenarioServer(scenario = 'mrk40'): Promise<ScenarioServer> {
+export async function startScenarioServer(scenario = 'mrk40', prepare?: (dir: string) => void): Promise<ScenarioServer> {
   await ensureEditorBuilt();
   const root = mkdtempSync(join(tmpdir(), 'skillflow-e2e-'));
   cpSync(join(REPO, 'models', scenario), join(root, 'models', scenario), { recursive: true });
   cpSync(join(REPO, 'models', 'schema'), join(root, 'models', 'schema'), { recursive: true });
   const dir = join(root, 'models', scenario);
+  prepare?.(dir);
   const child: ChildProcess = spawn(process.execPath, [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', ''], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
   let out = '';
   let err = '';

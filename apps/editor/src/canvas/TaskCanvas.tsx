@@ -236,7 +236,7 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
         data-testid="canvas"
       >
         <Background variant={BackgroundVariant.Dots} gap={16} size={1.2} color="#c9cfda" />
-        <MiniMap style={{ width: 168, height: 112 }} pannable zoomable nodeStrokeWidth={2} nodeColor={(n) => (n as TaskFlowNode).data.colour} nodeBorderRadius={4} maskColor="rgba(241,243,247,0.7)" />
+        <MiniMap style={{ width: 168, height: 112 }} pannable zoomable nodeStrokeWidth={2} nodeColor={(n) => (n.type === 'container' ? 'rgba(173, 20, 87, 0.08)' : (n as TaskFlowNode).data.colour)} nodeStrokeColor={(n) => (n as TaskFlowNode).data.colour} nodeBorderRadius={4} maskColor="rgba(241,243,247,0.7)" />
         <Controls showInteractive={false} position="bottom-left" />
       </ReactFlow>
       {ready ? <span hidden data-testid={`canvas.ready.${doc.id}`} /> : null}

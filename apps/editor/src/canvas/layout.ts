@@ -7,9 +7,21 @@ import { toFlow, type TaskNodeData } from './toFlow.ts';
 type Elk = { layout(graph: ElkNode): Promise<ElkNode> };
 let elk: Promise<Elk> | undefined;
 
-/** elkjs is large; it is loaded the first time a layout is asked for. */
+/**
+ * elkjs is large and gets a chunk of its own; the app starts fetching it at start-up
+ * (`preloadLayout`), so that opening a task without positions does not wait for the download.
+ */
+export function preloadLayout(): void {
+  void loadElk();
+}
+
 function loadElk(): Promise<Elk> {
-  elk ??= import('elkjs/lib/elk.bundled.js').then((m) => new m.default() as unknown as Elk);
+  elk ??= import('elkjs/lib/elk.bundled.js').then(async (m) => {
+    const instance = new m.default() as unknown as Elk;
+    // The first layout pays for setting elkjs up; pay it now, on a graph of two nodes.
+    await instance.layout({ id: 'warm', layoutOptions: LAYERED, children: [{ id: 'a', width: 10, height: 10 }, { id: 'b', width: 10, height: 10 }], edges: [{ id: 'e', sources: ['a'], targets: ['b'] }] });
+    return instance;
+  });
   return elk;
 }
 
@@ -20,12 +32,14 @@ const LAYERED: Record<string, string> = {
   'elk.layered.spacing.nodeNodeBetweenLayers': '72',
   'elk.layered.spacing.edgeNodeBetweenLayers': '24',
   'elk.spacing.edgeNode': '20',
-  'elk.layered.nodePlacement.strategy': 'NETWORK_SIMPLEX',
+  'elk.layered.nodePlacement.strategy': 'BRANDES_KOEPF',
   'elk.layered.crossingMinimization.semiInteractive': 'false',
   // Keep the planner's (file) order where the layering leaves a choice: stable, readable layouts.
   'elk.layered.considerModelOrder.strategy': 'NODES_AND_EDGES',
   'elk.layered.cycleBreaking.strategy': 'MODEL_ORDER',
-  'elk.edgeRouting': 'ORTHOGONAL',
+  'elk.layered.thoroughness': '4',
+  // The canvas draws its own edges; ELK's routes only need to keep edges apart from nodes.
+  'elk.edgeRouting': 'POLYLINE',
 };
 
 const BRANCH_SOURCE = '__branches__';

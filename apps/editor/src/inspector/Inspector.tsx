@@ -170,7 +170,9 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
         <>
           <div className="field-group">{t('inspector.transitions')}</div>
           <ul className="transitions">
-            {handles.map((h) => (
+            {handles
+              .filter((h) => !fields.some((f) => f.filePath[0] === h.path[0] && f.type !== 'text'))
+              .map((h) => (
               <li key={h.id}>
                 <span className="muted">{say(h.label, lang)}</span>
                 <select

@@ -63,9 +63,11 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
   const [finding, setFinding] = useState(false);
   const { problems } = useProblems();
 
+  // The browser-side KB and library (for validation while typing) are built once the task is on
+  // screen: they compete with the layout for the main thread otherwise.
   useEffect(() => {
-    if (modelStatus === 'loading') void loadModel();
-  }, []); // eslint-disable-line react-hooks/exhaustive-deps
+    if (modelStatus === 'idle' && (status === 'ready' || !taskId)) void loadModel();
+  }, [status, taskId]); // eslint-disable-line react-hooks/exhaustive-deps
   useEffect(() => {
     if (taskId) void open(taskId);
     else close();

@@ -79,7 +79,10 @@ function isDirty(task: TaskDefinition, doc: OpenDocument): boolean {
 /** Positions for nodes the file does not place yet (hand-written YAML); none when all are placed. */
 async function withLayout(task: TaskDefinition): Promise<TaskDefinition> {
   if (task.nodes.every((n) => n.position)) return task;
+  const t0 = performance.now();
   const positions = await layoutTask(task);
+  // Read by `npm run bench` (apps/editor/bench): how long the automatic layout took on opening.
+  performance.measure('skillflow:layout', { start: t0, end: performance.now(), detail: { nodes: task.nodes.length } });
   return { ...task, nodes: task.nodes.map((n) => (n.position ? n : { ...n, position: positions.get(n.id) ?? { x: 0, y: 0 } })) };
 }
 

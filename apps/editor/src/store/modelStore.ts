@@ -8,7 +8,7 @@ import { api } from '../api/client.ts';
  * authority on save.
  */
 interface ModelState {
-  readonly status: 'loading' | 'ready' | 'failed';
+  readonly status: 'idle' | 'loading' | 'ready' | 'failed';
   readonly error?: string;
   readonly kb: KnowledgeBase | null;
   readonly library: TaskLibrary | null;
@@ -16,10 +16,11 @@ interface ModelState {
 }
 
 export const useModel = create<ModelState>((set) => ({
-  status: 'loading',
+  status: 'idle',
   kb: null,
   library: null,
   async load() {
+    set((s) => (s.status === 'ready' ? s : { status: 'loading' }));
     try {
       const sources = await api.scenarioSources();
       const r = loadScenario(sources as Parameters<typeof loadScenario>[0]);
