@@ -53,10 +53,14 @@ describe('the task editor', { timeout: 120_000 }, () => {
     await editor.problem('unknown_concept', 'if').waitFor({ state: 'detached' });
     await editor.selectNode('if');
     expect(await editor.field('condition').inputValue()).toBe('object is InspectableEntity');
-    // Transitions can be set from the inspector as well; a file needs every required one.
-    await page.getByTestId('inspector.transition.then').selectOption('done');
-    await page.getByTestId('inspector.transition.else').selectOption('defect_found');
+    // Transitions can be set from the inspector as well. The server saves only a graph without
+    // errors: the new nodes go between handing the object back and bringing it back.
+    await page.getByTestId('inspector.transition.then').selectOption('back');
+    await page.getByTestId('inspector.transition.else').selectOption('back');
     await page.locator('.react-flow__edge[data-id="if:else"]').waitFor();
+    await editor.selectNode('hand_back');
+    await page.getByTestId('inspector.transition.next').selectOption('grab');
+    await page.getByTestId('problems.none').waitFor();
 
     const before = await editor.version();
     await editor.shortcut('Control+s');
@@ -106,17 +110,24 @@ describe('the task editor', { timeout: 120_000 }, () => {
     const pb = new EditorPage(b.page, server.url);
     await pa.open('glue_objects');
     await pb.open('glue_objects');
+    // B has unsaved work when A saves: B is told the file changed, and B's save is refused.
+    await pb.selectNode('start');
+    await pb.setField('label', 'Glue, saved by page B');
+    await pb.waitUnsaved();
     await pa.selectNode('start');
     await pa.setField('label', 'Glue, saved by page A');
     await pa.save();
     await pa.waitSaved();
-    await pb.selectNode('start');
-    await pb.setField('label', 'Glue, saved by page B');
+    await pb.page.getByTestId('conflict').waitFor();
     const put = pb.page.waitForResponse((r) => r.request().method() === 'PUT' && r.url().endsWith('/api/library/glue_objects'));
     await pb.save();
     expect((await put).status()).toBe(409);
-    await pb.page.getByTestId('conflict').waitFor();
-    expect(await pb.page.getByTestId('conflict').textContent()).toContain('Someone else saved this task meanwhile');
+    await expect.poll(() => pb.page.getByTestId('conflict').textContent()).toContain('Someone else saved this task meanwhile');
+    // Compare shows both versions side by side.
+    await pb.page.getByTestId('conflict.compare').click();
+    await expect.poll(() => pb.page.getByTestId('compare.theirs').textContent()).toContain('Glue, saved by page A');
+    expect(await pb.page.getByTestId('compare.mine').textContent()).toContain('Glue, saved by page B');
+    await pb.page.getByTestId('compare.close').click();
     // Nothing of page B reached the file.
     const text = readFileSync(join(server.dir, 'tasks/glue_objects.yaml'), 'utf8');
     expect(text).toContain('Glue, saved by page A');
@@ -141,10 +152,11 @@ describe('the task editor', { timeout: 120_000 }, () => {
     const ids = await editor.nodeIds();
     const entry = ids.find((id) => /start|entry/.test(id)) ?? (await editor.drop('entry', { x: 60, y: 60 }));
     const end = ids.find((id) => /end|done/.test(id)) ?? (await editor.drop('end', { x: 700, y: 60 }));
-    const say = await editor.drop('interaction', { x: 380, y: 220 });
+    const say = await editor.drop('interaction', { x: 60, y: 40 });
     await editor.setField('say', 'Hello, the cell is ready.');
-    await editor.connect(entry, 'next', say);
-    await editor.connect(say, 'next', end);
+    await page.getByTestId('inspector.transition.next').selectOption(end);
+    await editor.selectNode(entry);
+    await page.getByTestId('inspector.transition.next').selectOption(say);
     await page.getByTestId('problems.none').waitFor();
     await editor.save();
     await editor.waitSaved();

@@ -81,9 +81,28 @@ export class EditorPage {
     await this.page.locator(`.react-flow__edge[data-id="${source}:${handle}"]`).waitFor();
   }
 
+  /** Clicks the node when it is in view; otherwise finds it with Ctrl+F, as a planner would. */
   async selectNode(id: string): Promise<void> {
-    await this.node(id).locator('.tnode-title, .container-header').first().click();
+    const target = this.node(id).locator('.tnode-title, .container-header').first();
+    if (await this.inView(target)) await target.click();
+    else await this.find(id);
     await this.page.getByTestId(`inspector.node.${id}`).waitFor();
+  }
+
+  async find(id: string): Promise<void> {
+    await this.focusCanvas();
+    await this.page.keyboard.press('Control+f');
+    await this.page.getByTestId('find.input').fill(id);
+    await this.page.getByTestId(`find.hit.${id}`).click();
+  }
+
+  /** Whether the element's centre lies inside the visible canvas. */
+  async inView(el: Locator): Promise<boolean> {
+    const [box, pane] = await Promise.all([el.boundingBox(), this.canvas().boundingBox()]);
+    if (!box || !pane) return false;
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    return cx > pane.x + 8 && cx < pane.x + pane.width - 190 && cy > pane.y + 8 && cy < pane.y + pane.height - 8;
   }
 
   /** Types into an inspector field and leaves it (one undo step per field visit). */

@@ -130,10 +130,10 @@ export const api = {
   saveTask: async (id: string, version: string, data: TaskFileData) =>
     (await request<{ version: string; issues: CoreIssue[] }>('PUT', `/api/library/${enc(id)}`, { data }, { 'if-match': etag(version) })).value,
   createTask: async (id: string, copyOf?: string) => (await request<TaskDocument>('POST', '/api/library', { id, ...(copyOf ? { copyOf } : {}) })).value,
-  deleteTask: async (id: string) => {
-    await request<unknown>('DELETE', `/api/library/${enc(id)}`);
+  deleteTask: async (id: string, version: string) => {
+    await request<unknown>('DELETE', `/api/library/${enc(id)}`, undefined, { 'if-match': etag(version) });
   },
-  renameTask: async (id: string, to: string) => (await request<unknown>('POST', `/api/library/${enc(id)}/rename`, { to })).value,
+  renameTask: async (id: string, version: string, to: string) => (await request<{ id: string; version: string; callers: string[] }>('POST', `/api/library/${enc(id)}/rename`, { to }, { 'if-match': etag(version) })).value,
   validate: async (data: TaskFileData) => (await request<{ issues: CoreIssue[] }>('POST', '/api/validate', { data })).value,
   scenarioSources: async () => (await request<unknown>('GET', '/api/scenario/sources')).value,
   catalogue: async () => (await request<Readonly<Record<string, unknown>>>('GET', '/api/catalogue')).value,

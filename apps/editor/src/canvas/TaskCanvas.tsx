@@ -17,8 +17,8 @@ import {
 import { entryOf, type TaskNode } from '@skillflow/core';
 import { useLang, useT } from '../i18n/useT.ts';
 import { useEditor, nodeMoved } from '../store/editorStore.ts';
-import { connectHandle, createNode, kindOf, readNodeField, type NodeCategory } from '../model/registry.ts';
-import { edits, type TaskChange } from '../model/edits.ts';
+import { createNode, kindOf, readNodeField, type NodeCategory } from '../model/registry.ts';
+import { addNodeChanges, connectChanges, type TaskChange } from '../model/edits.ts';
 import { navigate } from '../app/router.ts';
 import { withDescendants } from '../model/containment.ts';
 import { toFlow, type TaskFlowEdge, type TaskFlowNode } from './toFlow.ts';
@@ -161,10 +161,8 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
   const onConnect = useCallback(
     (c: Connection) => {
       const current = useEditor.getState().task!;
-      const source = current.nodes.find((n) => n.id === c.source);
-      if (!source || !c.sourceHandle || !c.target) return;
-      const after = connectHandle(source, c.sourceHandle, c.target as TaskNode['id']);
-      if (after) apply([edits.updateNode(source, after)]);
+      if (!c.source || !c.sourceHandle || !c.target) return;
+      apply(connectChanges(current, c.source, c.sourceHandle, c.target));
     },
     [apply],
   );
@@ -202,7 +200,7 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
         ...(drop.task ? { task: drop.task } : {}),
         position: { x: Math.round(p.x - 40), y: Math.round(p.y - 15) },
       });
-      apply([edits.addNode(node)], { select: [id] });
+      apply(addNodeChanges(current, node), { select: [id] });
     },
     [apply, flow],
   );

@@ -3,8 +3,8 @@ import type { TaskNode } from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
-import { connectHandle, handlesOf, kindOf, readNodeField, say, writeNodeField, type FieldDescriptor } from '../model/registry.ts';
-import { edits } from '../model/edits.ts';
+import { handlesOf, kindOf, readNodeField, say, type FieldDescriptor } from '../model/registry.ts';
+import { connectChanges, renameChange, updateNodeFieldChanges } from '../model/edits.ts';
 import { edgeId } from '../canvas/toFlow.ts';
 import type { Problem } from '../problems/problems.ts';
 import { FIELD_WIDGETS, type FieldProps } from './fields.tsx';
@@ -40,10 +40,7 @@ export function Inspector({ problems }: { readonly problems: readonly Problem[] 
           label={h.label}
           source={owner.id}
           target={h.target ?? ''}
-          onDisconnect={() => {
-            const after = connectHandle(owner, h.id, undefined);
-            if (after) apply([edits.updateNode(owner, after)], { select: [] });
-          }}
+          onDisconnect={() => apply(connectChanges(task, owner.id, h.id, undefined), { select: [] })}
         />
       ) : null;
   } else
@@ -89,7 +86,7 @@ function IdField({ node }: { readonly node: TaskNode }) {
       setValue(node.id);
       return;
     }
-    apply([edits.renameNode(node.id, value)], { select: [value] });
+    apply([renameChange(node.id, value)], { select: [value] });
   };
   return (
     <div className="field">
@@ -114,9 +111,9 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
     const issues = problems.filter((p) => samePrefix(p.path, prefix) && !(p.path!.length === 2 && prefix.length > 2));
     issues.forEach((p) => used.add(p.id));
     const set = (value: unknown) => {
-      const current = useEditor.getState().task?.nodes.find((n) => n.id === node.id);
-      if (!current) return;
-      apply([edits.updateNode(current, writeNodeField(current, field.path, value))], { key: `${node.id}:${key}` });
+      const current = useEditor.getState().task;
+      if (!current?.nodes.some((n) => n.id === node.id)) return;
+      apply(updateNodeFieldChanges(current, node.id, field.path, value), { key: `${node.id}:${key}` });
     };
     const taskRef = fields.find((f) => f.type === 'task-ref');
     const props: FieldProps = {
@@ -179,9 +176,8 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
                   className={`select mono ${h.required && !h.target ? 'invalid' : ''}`}
                   value={h.target ?? ''}
                   onChange={(e) => {
-                    const current = useEditor.getState().task?.nodes.find((n) => n.id === node.id);
-                    const after = current && connectHandle(current, h.id, (e.target.value || undefined) as TaskNode['id'] | undefined);
-                    if (current && after) apply([edits.updateNode(current, after)]);
+                    const current = useEditor.getState().task;
+                    if (current) apply(connectChanges(current, node.id, h.id, e.target.value || undefined));
                   }}
                   data-testid={`inspector.transition.${h.id}`}
                 >

@@ -1,6 +1,6 @@
 import { useCallback, useEffect, useState } from 'react';
 import { ReactFlowProvider, useReactFlow } from '@xyflow/react';
-import type { TaskNode } from '@skillflow/core';
+import type { TaskDefinition } from '@skillflow/core';
 import { TaskList } from './TaskList.tsx';
 import { useT } from '../i18n/useT.ts';
 import { Icon } from '../icons/Icon.tsx';
@@ -16,9 +16,9 @@ import { Inspector } from '../inspector/Inspector.tsx';
 import { ConflictBanner } from './ConflictBanner.tsx';
 import { useServerEvents, type ServerEvent } from '../api/events.ts';
 import { copyNodes, pasteChanges } from '../store/clipboard.ts';
-import { connectHandle, handlesOf } from '../model/registry.ts';
+import { handlesOf } from '../model/registry.ts';
 import { edgeId } from '../canvas/toFlow.ts';
-import { edits, type TaskChange } from '../model/edits.ts';
+import { applyEdits, connectChanges, removeNodesChanges, type TaskChange } from '../model/edits.ts';
 import { useToast } from './Toasts.tsx';
 
 /** The editor: task list and palette, canvas with toolbar and problems, inspector. */
@@ -35,21 +35,16 @@ const isTyping = (e: KeyboardEvent) => {
   return !!el && (el.tagName === 'INPUT' || el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable);
 };
 
-/** Changes that delete the selected nodes (and cut transitions into them) and the selected edges. */
-function deleteChanges(task: { nodes: readonly TaskNode[] }, nodes: readonly string[], edgesSel: readonly string[]): TaskChange[] {
-  const gone = new Set(nodes);
+/** Changes that delete the selected edges, then the selected nodes (with the transitions into them). */
+function deleteChanges(task: TaskDefinition, nodes: readonly string[], edgesSel: readonly string[]): TaskChange[] {
   const edgeSet = new Set(edgesSel);
-  const changes: TaskChange[] = [];
+  const cut: TaskChange[] = [];
   for (const n of task.nodes) {
-    if (gone.has(n.id)) continue;
-    let after = n;
-    for (const h of [...handlesOf(n)].reverse()) {
-      if (h.target && (gone.has(h.target) || edgeSet.has(edgeId(n.id, h.id)))) after = connectHandle(after, h.id, undefined) ?? after;
-    }
-    if (after !== n) changes.push(edits.updateNode(n, after));
+    // Last slot first, so that the slot numbers of the others stay valid.
+    for (const h of [...handlesOf(n)].reverse()) if (h.target && edgeSet.has(edgeId(n.id, h.id)) && !nodes.includes(n.id)) cut.push(...connectChanges(applyEdits(task, cut).task, n.id, h.id, undefined));
   }
-  for (const n of task.nodes) if (gone.has(n.id)) changes.push(edits.removeNode(n));
-  return changes;
+  const after = applyEdits(task, cut).task;
+  return [...cut, ...(nodes.length ? removeNodesChanges(after, nodes) : [])];
 }
 
 function Workbench({ taskId }: { readonly taskId: string | undefined }) {

@@ -5,6 +5,7 @@ import { Icon } from '../icons/Icon.tsx';
 import { useT, type Translate } from '../i18n/useT.ts';
 import { useScenario } from '../store/scenarioStore.ts';
 import { drafts, useDrafts } from '../store/drafts.ts';
+import { useEditor } from '../store/editorStore.ts';
 import { dialogs } from './Dialogs.tsx';
 
 const TASK_ID = /^[A-Za-z_][A-Za-z0-9_]*$/;
@@ -13,6 +14,15 @@ function idProblem(t: Translate, ids: readonly string[], value: string, except?:
   if (!TASK_ID.test(value)) return t('tasks.invalidId');
   if (value !== except && ids.includes(value)) return t('tasks.exists', { task: value });
   return null;
+}
+
+/**
+ * The version a rename or delete is made against: the open document's when it is the one being
+ * edited (so a change on disk meanwhile is refused), else the server's current one.
+ */
+async function currentVersion(id: string): Promise<string> {
+  const doc = useEditor.getState().doc;
+  return doc?.id === id ? doc.version : (await api.task(id)).version;
 }
 
 /** The scenario's tasks: search, open, and create / copy / rename / delete through the server. */
@@ -53,7 +63,7 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
     const to = await dialogs.prompt({ title: t('tasks.rename'), label: t('tasks.renamePrompt', { task: from }), initial: from, confirm: t('tasks.rename'), validate: (v) => idProblem(t, ids, v, from) });
     if (!to || to === from) return;
     try {
-      await api.renameTask(from, to);
+      await api.renameTask(from, await currentVersion(from), to);
       const draft = drafts.get(from);
       if (draft) {
         drafts.remove(from);
@@ -69,7 +79,7 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
     const ok = await dialogs.confirm({ title: t('tasks.delete'), body: t('tasks.deleteConfirm', { task: id }), confirm: t('tasks.delete'), danger: true });
     if (!ok) return;
     try {
-      await api.deleteTask(id);
+      await api.deleteTask(id, await currentVersion(id));
       drafts.remove(id);
       await refresh();
       if (active === id) navigate({ name: 'editor' }, { replace: true });

@@ -1,7 +1,5 @@
 import type { TaskDefinition, TaskNode } from '@skillflow/core';
-import { handlesOf, connectHandle } from '../model/registry.ts';
-import { edits, type TaskChange } from '../model/edits.ts';
-import { uniqueNodeId } from '../model/ids.ts';
+import { pasteNodesChanges, type TaskChange } from '../model/edits.ts';
 
 /**
  * Copy and paste of nodes, within a task and between tasks (the clipboard lives in localStorage,
@@ -22,7 +20,7 @@ export function hasClipboard(): boolean {
   return localStorage.getItem(KEY) !== null;
 }
 
-/** The changes that paste the clipboard into `task`, and the ids of the pasted nodes. */
+/** The changes that paste the clipboard into `task` (core's paste), and the ids of the pasted nodes. */
 export function pasteChanges(task: TaskDefinition): { changes: TaskChange[]; ids: string[] } {
   let nodes: TaskNode[];
   try {
@@ -31,23 +29,6 @@ export function pasteChanges(task: TaskDefinition): { changes: TaskChange[]; ids
     nodes = [];
   }
   if (!Array.isArray(nodes) || nodes.length === 0) return { changes: [], ids: [] };
-  const rename = new Map<string, string>();
-  const taken = new Set<string>();
-  for (const n of nodes) {
-    const id = uniqueNodeId(task, n.id, taken);
-    taken.add(id);
-    rename.set(n.id, id);
-  }
-  const pasted = nodes.map((n) => {
-    let node = { ...n, id: rename.get(n.id)! as TaskNode['id'], ...(n.position ? { position: { x: n.position.x + OFFSET, y: n.position.y + OFFSET } } : {}) } as TaskNode;
-    // Handles in reverse: disconnecting a list slot (a branch) shifts the slots after it.
-    for (const h of [...handlesOf(node)].reverse()) {
-      if (!h.target) continue;
-      const target = rename.get(h.target);
-      const next = connectHandle(node, h.id, target as TaskNode['id'] | undefined);
-      if (next) node = next;
-    }
-    return node;
-  });
-  return { changes: pasted.map((n) => edits.addNode(n)), ids: pasted.map((n) => n.id) };
+  const changes = pasteNodesChanges(task, nodes, { x: OFFSET, y: OFFSET });
+  return { changes, ids: changes.flatMap((c) => (c.type === 'node_add' ? [c.node.id as string] : [])) };
 }

@@ -1,7 +1,7 @@
 import { create } from 'zustand';
 import type { TaskDefinition, TaskNode } from '@skillflow/core';
 import { api, ApiError, type TaskFileData } from '../api/client.ts';
-import { applyEdits, edits, type TaskChange } from '../model/edits.ts';
+import { applyEdits, moveChange, type TaskChange } from '../model/edits.ts';
 import { fingerprint, fromFileData, toFileData } from '../model/fileData.ts';
 import { layoutTask } from '../canvas/layout.ts';
 import { drafts } from './drafts.ts';
@@ -274,7 +274,7 @@ function same(a: readonly string[], b: readonly string[]): boolean {
   return a.length === b.length && a.every((x, i) => x === b[i]);
 }
 
-/** A node moved to `p` (positions are part of the task, so moving is an undoable edit too). */
+/** A node moved to `p`. */
 export function nodeMoved(n: TaskNode, p: { x: number; y: number }): TaskChange {
-  return edits.updateNode(n, { ...n, position: { x: Math.round(p.x), y: Math.round(p.y) } });
+  return moveChange(n, p);
 }

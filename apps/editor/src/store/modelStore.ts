@@ -1,5 +1,5 @@
 import { create } from 'zustand';
-import { loadScenario, type KnowledgeBase, type TaskLibrary } from '@skillflow/core';
+import { loadScenario, type KnowledgeBase, type ScenarioSources, type TaskLibrary } from '@skillflow/core';
 import { api } from '../api/client.ts';
 
 /**
@@ -22,13 +22,15 @@ export const useModel = create<ModelState>((set) => ({
   async load() {
     set((s) => (s.status === 'ready' ? s : { status: 'loading' }));
     try {
-      const sources = await api.scenarioSources();
-      const r = loadScenario(sources as Parameters<typeof loadScenario>[0]);
-      if (!r.ok) {
+      const raw = (await api.scenarioSources()) as Record<string, unknown>;
+      // Files the scenario does not have come as null; core's loader wants them absent.
+      const sources = Object.fromEntries(Object.entries(raw).filter(([, v]) => v !== null)) as ScenarioSources;
+      const r = loadScenario(sources);
+      if (!r.kb || !r.library) {
         set({ status: 'failed', error: r.issues.map((i) => i.message).join('\n') });
         return;
       }
-      set({ status: 'ready', kb: r.value.kb, library: r.value.library });
+      set({ status: 'ready', kb: r.kb, library: r.library });
     } catch (e) {
       set({ status: 'failed', error: (e as Error).message });
     }
