@@ -13,8 +13,9 @@ import { toFileData } from '../model/fileData.ts';
  */
 export function ConflictBanner() {
   const t = useT();
-  const { conflict, doc, dirty, reloadFromServer, dismissConflict, save } = useEditor();
+  const { conflict, doc, dirty, reloadFromServer, dismissConflict, save, saveError } = useEditor();
   const [comparing, setComparing] = useState(false);
+  if (!conflict && saveError && doc) return <SaveRefused message={saveError} />;
   if (!conflict || !doc) return null;
   const title = conflict.kind === 'changed_elsewhere' ? t('disk.changed.title', { task: doc.id }) : t('save.conflict.title');
   const body =
@@ -110,6 +111,24 @@ function CompareDialog({ onClose }: { readonly onClose: () => void }) {
             {t('save.conflict.dismiss')}
           </button>
         </footer>
+      </div>
+    </div>
+  );
+}
+
+/** A save the server refused (422: the graph has errors); the work stays here and in the draft. */
+function SaveRefused({ message }: { readonly message: string }) {
+  const t = useT();
+  return (
+    <div className="banner danger" role="alert" data-testid="save.refused">
+      <h3>
+        <Icon name="error" size={14} /> {t('save.refusedTitle')}
+      </h3>
+      <p>{t('save.invalid', { message })}</p>
+      <div className="actions">
+        <button className="btn sm ghost" onClick={() => useEditor.setState({ saveError: null })} data-testid="save.refused.dismiss">
+          {t('save.conflict.dismiss')}
+        </button>
       </div>
     </div>
   );

@@ -125,6 +125,7 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
         if (!changes.length) toast(t('toast.nothingToPaste'));
         else {
           s.apply(changes, { select: ids });
+          s.requestView({ kind: 'focus', ids });
           toast(t('toast.pasted', { n: ids.length }));
         }
       } else if (mod && key === 'a') s.select(s.task.nodes.map((n) => n.id));

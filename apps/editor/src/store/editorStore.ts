@@ -175,6 +175,7 @@ export const useEditor = create<EditorState>((set, get) => {
         undoStack: merge ? [...undoStack.slice(0, -1), entry] : [...undoStack, entry],
         redoStack: [],
         restoredDraft: false,
+        saveError: null,
         ...(options.select ? { selectedNodes: options.select, selectedEdges: [] } : {}),
       });
     },
@@ -227,7 +228,9 @@ export const useEditor = create<EditorState>((set, get) => {
         if (e instanceof ApiError && e.status === 409 && e.code === 'version_mismatch') {
           set({ saving: false, conflict: { kind: 'stale_save', version: String(e.body['version'] ?? '') } });
         } else if (e instanceof ApiError && e.status === 422) {
-          set({ saving: false, saveError: e.message });
+          // The server lists every error; the problems panel shows the same ones from the page.
+          const issues = Array.isArray(e.body['issues']) ? (e.body['issues'] as { message?: string }[]).map((i) => i.message).filter(Boolean) : [];
+          set({ saving: false, saveError: issues.length ? issues.slice(0, 3).join(' · ') + (issues.length > 3 ? ` (+${issues.length - 3})` : '') : e.message });
         } else {
           set({ saving: false, saveError: (e as Error).message });
         }
