@@ -36,8 +36,14 @@ try {
       ['de', async () => {
         await editor.open('inspect_object');
         await page.getByTestId('lang.de').click();
-        await editor.selectNode('inspectable');
+        await editor.selectNode('start');
+      }],
+      ['problems', async () => {
         await page.getByTestId('lang.en').click();
+        await editor.open('bring_object');
+        await editor.drop('robot.inspect', { x: 120, y: 40 });
+        await editor.setField('location', 'Storage');
+        await page.getByTestId('problems.item.fleet_cannot').waitFor();
       }],
     ];
     for (const [name, show] of shots) {

@@ -8,6 +8,7 @@ import {
   ReactFlow,
   applyNodeChanges,
   useReactFlow,
+  useStore,
   useStoreApi,
   type Connection,
   type EdgeChange,
@@ -63,6 +64,8 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
   const flow = useReactFlow<TaskFlowNode, TaskFlowEdge>();
   const rf = useStoreApi();
   const [ready, setReady] = useState(false);
+  // The minimap only where there is room for it beside the graph.
+  const wide = useStore((s) => s.width >= 720);
 
   const marks = useMemo(() => marksOf(problems), [problems]);
   const projection = useMemo(() => toFlow(task, { lang, marks: marks.nodes, edgeProblems: marks.edges, more: (n) => t('canvas.more', { n }) }), [task, lang, marks, t]);
@@ -90,7 +93,17 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
   useEffect(() => {
     if (!viewRequest || !ready) return;
     if (viewRequest.kind === 'focus') {
-      void flow.fitView({ nodes: viewRequest.ids.map((id) => ({ id })), padding: 0.6, maxZoom: 1.2, duration: 200 });
+      // Centre what is asked for at a readable zoom; zoom out only as far as needed to show it all.
+      const rs = viewRequest.ids.map((id) => projection.rects.get(id)).filter((r) => r !== undefined);
+      if (!rs.length) return;
+      const { width, height } = rf.getState();
+      const minX = Math.min(...rs.map((r) => r.x));
+      const minY = Math.min(...rs.map((r) => r.y));
+      const maxX = Math.max(...rs.map((r) => r.x + r.width));
+      const maxY = Math.max(...rs.map((r) => r.y + r.height));
+      const fits = Math.min((width * 0.8) / (maxX - minX), (height * 0.8) / (maxY - minY));
+      const zoom = Math.max(0.25, Math.min(1, Math.max(flow.getZoom(), READABLE_ZOOM), fits));
+      void flow.setCenter((minX + maxX) / 2, (minY + maxY) / 2, { zoom, duration: 200 });
       return;
     }
     // The whole task when it is readable that way; a long task opens at a readable zoom at its start.
@@ -234,7 +247,7 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
         data-testid="canvas"
       >
         <Background variant={BackgroundVariant.Dots} gap={16} size={1.2} color="#c9cfda" />
-        <MiniMap style={{ width: 168, height: 112 }} pannable zoomable nodeStrokeWidth={2} nodeColor={(n) => (n.type === 'container' ? 'rgba(173, 20, 87, 0.08)' : (n as TaskFlowNode).data.colour)} nodeStrokeColor={(n) => (n as TaskFlowNode).data.colour} nodeBorderRadius={4} maskColor="rgba(241,243,247,0.7)" />
+        {wide ? <MiniMap style={{ width: 168, height: 112 }} pannable zoomable nodeStrokeWidth={2} nodeColor={(n) => (n.type === 'container' ? 'rgba(173, 20, 87, 0.08)' : (n as TaskFlowNode).data.colour)} nodeStrokeColor={(n) => (n as TaskFlowNode).data.colour} nodeBorderRadius={4} maskColor="rgba(241,243,247,0.7)" /> : null}
         <Controls showInteractive={false} position="bottom-left" />
       </ReactFlow>
       {ready ? <span hidden data-testid={`canvas.ready.${doc.id}`} /> : null}

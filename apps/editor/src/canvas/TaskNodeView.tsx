@@ -18,7 +18,7 @@ function MarksBadge({ data }: { readonly data: TaskNodeData }) {
 }
 
 function OutHandle({ nodeId, h, style }: { readonly nodeId: string; readonly h: HandleView; readonly style: CSSProperties }) {
-  const cls = ['thandle', `thandle-${h.kind}`, h.connected ? 'connected' : 'open', h.problem ? 'problem' : '', h.adds ? 'adds' : ''].join(' ');
+  const cls = ['thandle', `thandle-${h.kind}`, h.connected ? 'connected' : 'open', h.problem ? 'faulty' : '', h.adds ? 'adds' : ''].join(' ');
   return <Handle type="source" position={Position.Right} id={h.id} className={cls} style={style} data-testid={`canvas.handle.${nodeId}.${h.id}`} title={h.label} />;
 }
 
@@ -55,7 +55,7 @@ export const TaskNodeView = memo(function TaskNodeView({ id, data, selected }: N
       {data.handles.length ? (
         <div className="tnode-handles">
           {data.handles.map((h) => (
-            <div className={`tnode-handle-row ${h.problem ? 'problem' : ''} ${h.connected ? '' : 'open'}`} key={h.id}>
+            <div className={`tnode-handle-row ${h.problem ? 'faulty' : ''} ${h.connected ? '' : 'open'}`} key={h.id}>
               <span>{h.label}</span>
               <OutHandle nodeId={id} h={h} style={{ top: h.y }} />
             </div>
@@ -94,7 +94,7 @@ export const ContainerNodeView = memo(function ContainerNodeView({ id, data, sel
         ))}
       </div>
       {branch.map((h) => (
-        <div className={`container-branch ${h.adds ? 'adds' : ''} ${h.problem ? 'problem' : ''}`} key={h.id} style={{ top: h.y }}>
+        <div className={`container-branch ${h.adds ? 'adds' : ''} ${h.problem ? 'faulty' : ''}`} key={h.id} style={{ top: h.y }}>
           <span>{h.adds ? `+ ${h.label}` : h.label}</span>
           <OutHandle nodeId={id} h={h} style={{ top: '50%', left: CONTAINER.handleColumn - 22 }} />
         </div>

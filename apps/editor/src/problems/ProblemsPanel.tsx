@@ -44,7 +44,7 @@ export function ProblemsPanel({ problems }: { readonly problems: readonly Proble
               {problems.map((p) => (
                 <li
                   key={p.id}
-                  className={`problem ${p.node && selectedNodes.includes(p.node) ? 'selected' : ''}`}
+                  className={`problem-item ${p.node && selectedNodes.includes(p.node) ? 'selected' : ''}`}
                   onClick={() => show(p)}
                   data-testid={`problems.item.${p.code}`}
                   data-node={p.node ?? p.edgeSource ?? ''}

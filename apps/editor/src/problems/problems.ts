@@ -26,7 +26,8 @@ export function taskProblems(task: TaskDefinition, kb: KnowledgeBase, library: T
     source: 'task',
     severity: i.severity === 'warning' ? 'warning' : 'error',
     code: i.code,
-    message: i.message,
+    // The panel and the node show which node it is; the message need not repeat it.
+    message: i.node && i.message.startsWith(`node '${i.node}': `) ? i.message.slice(`node '${i.node}': `.length) : i.message,
     ...(i.node ? { node: i.node } : {}),
     ...(i.edge ? { edge: edgeId(i.edge.source, i.edge.handle), edgeSource: i.edge.source, handle: i.edge.handle } : {}),
     ...(i.path ? { path: i.path } : {}),

@@ -97,7 +97,7 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
         <span className="grow">{t('tasks.title')}</span>
         <button className="btn sm ghost" onClick={() => void create()} title={t('tasks.new')} data-testid="tasks.new">
           <Icon name="plus" size={14} />
-          {t('tasks.new')}
+          <span className="hide-narrow">{t('tasks.new')}</span>
         </button>
       </div>
       <div className="panel-tools">
@@ -123,9 +123,8 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
                 <span className="name">{e.id}</span>
                 {draftIds.includes(e.id) ? <span className="dot unsaved" title={t('tasks.draft')} data-testid={`tasks.item.${e.id}.draft`} /> : null}
                 {e.callable ? (
-                  <span className="badge accent" title={t('tasks.callableHelp')}>
-                    <Icon name="voice" size={10} />
-                    {t('tasks.callable')}
+                  <span className="badge accent icon-badge" title={t('tasks.callableHelp')} aria-label={t('tasks.callableHelp')} data-testid={`tasks.item.${e.id}.callable`}>
+                    <Icon name="voice" size={11} />
                   </span>
                 ) : null}
                 <TaskMenu
