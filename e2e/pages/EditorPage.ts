@@ -94,6 +94,22 @@ export class EditorPage {
     await this.page.keyboard.press('Control+f');
     await this.page.getByTestId('find.input').fill(id);
     await this.page.getByTestId(`find.hit.${id}`).click();
+    // The canvas glides to the node; wait until it is there.
+    await this.page.waitForFunction(
+      (nodeId) => {
+        const el = document.querySelector(`[data-testid="canvas.node.${CSS.escape(nodeId)}"]`);
+        const pane = document.querySelector('.react-flow__pane');
+        const vp = document.querySelector('.react-flow__viewport') as HTMLElement | null;
+        if (!el || !pane || !vp) return false;
+        const b = el.getBoundingClientRect();
+        const p = pane.getBoundingClientRect();
+        const cx = b.x + b.width / 2;
+        const cy = b.y + b.height / 2;
+        return Math.abs(cx - (p.x + p.width / 2)) < 4 && Math.abs(cy - (p.y + p.height / 2)) < 4;
+      },
+      id,
+      { polling: 'raf' },
+    );
   }
 
   /** Whether the element's centre lies inside the visible canvas. */
