@@ -92,4 +92,41 @@ describe('editing in the task editor', { timeout: 120_000 }, () => {
     await editor.waitSaved();
     await context.close();
   });
+
+  it('opens a called task on double-click, and refuses to delete a task other tasks call, naming them', async () => {
+    const { context, page } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    await editor.open('inspect_object');
+    await editor.selectNode('to_station');
+    await editor.node('to_station').locator('.tnode-title').dblclick();
+    await page.waitForURL(/\/tasks\/move_object$/);
+    await editor.waitReady('move_object');
+
+    await page.getByTestId('tasks.item.move_object.menu').click();
+    await page.getByTestId('tasks.menu.delete').click();
+    await page.getByTestId('dialog.confirm').click();
+    const refusal = page.getByTestId('dialog');
+    await refusal.filter({ hasText: 'cannot be deleted' }).waitFor();
+    expect(await refusal.textContent()).toMatch(/“move_object” cannot be deleted: it is called by .*inspect_object/);
+    await page.getByTestId('dialog.confirm').click();
+    await page.getByTestId('tasks.item.move_object').waitFor();
+    await context.close();
+  });
+
+  it('renames a task through the server and keeps it open under its new id', async () => {
+    const { context, page } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    await editor.open('bring_matching_screws');
+    await page.getByTestId('tasks.item.bring_matching_screws.menu').click();
+    await page.getByTestId('tasks.menu.rename').click();
+    await page.getByTestId('dialog.input').fill('bring matching screws');
+    await page.getByTestId('dialog.error').waitFor();
+    await page.getByTestId('dialog.input').fill('fetch_matching_screws');
+    await page.getByTestId('dialog.confirm').click();
+    await page.waitForURL(/\/tasks\/fetch_matching_screws$/);
+    await editor.waitReady('fetch_matching_screws');
+    await page.getByTestId('tasks.item.fetch_matching_screws').waitFor();
+    expect(await page.getByTestId('tasks.item.bring_matching_screws').count()).toBe(0);
+    await context.close();
+  });
 });

@@ -180,6 +180,16 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
     [apply],
   );
 
+  // Dragging an edge's end onto another node points the same transition there.
+  const onReconnect = useCallback(
+    (old: TaskFlowEdge, c: Connection) => {
+      const current = useEditor.getState().task!;
+      if (!old.sourceHandle || !c.target || c.source !== old.source) return;
+      apply(connectChanges(current, old.source, old.sourceHandle, c.target));
+    },
+    [apply],
+  );
+
   const onNodeDoubleClick = useCallback((_e: unknown, node: TaskFlowNode) => {
     const n = node.data.node;
     const ref = kindOf(n)
@@ -231,6 +241,8 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
         onSelectionChange={onSelectionChange}
         onNodeDragStop={onNodeDragStop}
         onConnect={onConnect}
+        onReconnect={onReconnect}
+        edgesReconnectable
         onNodeDoubleClick={onNodeDoubleClick}
         onDragOver={onDragOver}
         onDrop={onDrop}
