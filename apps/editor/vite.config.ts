@@ -15,6 +15,8 @@ export default defineConfig({
     // elkjs alone is ~1.5 MB; it is loaded on demand (layout), so the first paint does not wait for it.
     chunkSizeWarningLimit: 2000,
   },
+  // The validation worker imports core like the page does; ES module workers keep one module graph.
+  worker: { format: 'es' },
   server: {
     proxy: {
       '/api': { target: api, ws: true, changeOrigin: true },

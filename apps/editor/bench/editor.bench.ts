@@ -43,12 +43,11 @@ async function openTimes(browser: Browser, url: string, task: string, nodes: num
   const layout: number[] = [];
   for (let run = 0; run <= RUNS; run++) {
     const { context, page } = await openContext(browser);
-    const t0 = performance.now();
     await page.goto(`${url}/tasks/${task}`);
     await page.getByTestId(`canvas.ready.${task}`).waitFor({ state: 'attached' });
     await page.waitForFunction((n) => document.querySelectorAll('.react-flow__node').length >= n, nodes);
-    const elapsed = performance.now() - t0;
-    const l = await page.evaluate(() => performance.getEntriesByName('skillflow:layout').map((e) => e.duration)[0] ?? NaN);
+    // Measured in the page: from the start of navigation to React Flow's first drawing of the task.
+    const [elapsed, l] = await page.evaluate(() => [performance.getEntriesByName('skillflow:drawn')[0]?.startTime ?? NaN, performance.getEntriesByName('skillflow:layout')[0]?.duration ?? NaN]);
     if (run > 0) {
       total.push(elapsed);
       layout.push(l);
@@ -98,8 +97,8 @@ const suite: BenchSuite = {
       }
       await context.close();
       return [
-        { name: 'open 30-node task (navigate → laid out and drawn) p50', value: p50(small.total), unit: 'ms' },
-        { name: 'open 300-node task (navigate → laid out and drawn) p50', value: p50(big.total), unit: 'ms', reference: '30-node task', ratio: p50(big.total) / p50(small.total) },
+        { name: 'open 30-node task (navigation start → laid out and drawn) p50', value: p50(small.total), unit: 'ms' },
+        { name: 'open 300-node task (navigation start → laid out and drawn) p50', value: p50(big.total), unit: 'ms', reference: '30-node task', ratio: p50(big.total) / p50(small.total) },
         { name: '  of which elkjs layout, 30 nodes p50', value: p50(small.layout), unit: 'ms' },
         { name: '  of which elkjs layout, 300 nodes p50', value: p50(big.layout), unit: 'ms', reference: 'layout of 30 nodes', ratio: p50(big.layout) / p50(small.layout) },
         { name: 'open 300-node task p50 against the 1 s goal', value: p50(big.total) / 1000, unit: 's', reference: 'goal 1 s', ratio: p50(big.total) / 1000 },

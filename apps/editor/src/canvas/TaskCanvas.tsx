@@ -246,7 +246,12 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
         onNodeDoubleClick={onNodeDoubleClick}
         onDragOver={onDragOver}
         onDrop={onDrop}
-        onInit={() => setReady(true)}
+        onInit={() => {
+          // Read by `npm run bench`: when the task was first on screen, from the start of the page load.
+          performance.mark('skillflow:drawn', { detail: { task: doc.id, nodes: task.nodes.length } });
+          setReady(true);
+          useEditor.setState({ drawn: true });
+        }}
         deleteKeyCode={null}
         selectionKeyCode="Shift"
         multiSelectionKeyCode={['Meta', 'Control']}

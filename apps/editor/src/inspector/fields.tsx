@@ -1,10 +1,9 @@
 import { useMemo, type ReactNode } from 'react';
-import { entryOf, inferType, parseExpression, parseTemplate, freeVariables, type ExprType, type Parameter, type TaskNode } from '@skillflow/core';
+import { inferType, parseExpression, parseTemplate, freeVariables, type ExprType, type Parameter, type TaskNode } from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT, type Translate } from '../i18n/useT.ts';
 import { say, skillCatalogue, type FieldDescriptor, type SkillInput } from '../model/registry.ts';
 import { useScenario } from '../store/scenarioStore.ts';
-import { useModel } from '../store/modelStore.ts';
 import { navigate } from '../app/router.ts';
 import { Picker, type PickerGroup } from './Picker.tsx';
 import type { ScopeVariable } from './scope.ts';
@@ -351,11 +350,11 @@ function SkillInputsField(p: FieldProps) {
 }
 
 function CallArgumentsField(p: FieldProps) {
-  const { library: model } = useModel();
+  const library = useScenario((s) => s.library);
   const value = isRecord(p.value) ? (p.value as Record<string, string>) : {};
   const ref = typeof p.extra?.calledTask === 'string' ? p.extra.calledTask : undefined;
-  const callee = ref && model ? model.get(ref) : undefined;
-  const params: readonly Parameter[] = callee ? (entryOf(callee)?.parameters ?? []) : [];
+  // The called task's parameters, as the server lists them (GET /api/library).
+  const params = (ref ? (library.find((e) => e.id === ref)?.parameters ?? []) : []) as readonly (Parameter & { optional?: boolean })[];
   const names = [...new Set([...params.map((x) => x.name), ...Object.keys(value)])];
   const set = (name: string, v: string) => {
     const next = { ...value };

@@ -1,6 +1,4 @@
-import type { TaskDefinition } from '@skillflow/core';
-import { validateTaskGraph } from '@skillflow/core';
-import type { KnowledgeBase, TaskLibrary } from '@skillflow/core';
+import type { TaskIssue } from '@skillflow/core';
 import { edgeId, type NodeMarks } from '../canvas/toFlow.ts';
 
 /** A problem as the editor shows it: on the canvas and in the problems panel. */
@@ -19,9 +17,9 @@ export interface Problem {
   readonly path?: readonly (string | number)[];
 }
 
-/** Core's validation of the working copy against the scenario (the same checks the server runs). */
-export function taskProblems(task: TaskDefinition, kb: KnowledgeBase, library: TaskLibrary): Problem[] {
-  return validateTaskGraph(task, { kb, library }).map((i, k) => ({
+/** Core's validation issues of the working copy (the same checks the server runs) as the editor shows them. */
+export function taskProblems(issues: readonly TaskIssue[]): Problem[] {
+  return issues.map((i, k) => ({
     id: `task:${k}:${i.code}:${i.node ?? ''}:${(i.path ?? []).join('.')}`,
     source: 'task',
     severity: i.severity === 'warning' ? 'warning' : 'error',

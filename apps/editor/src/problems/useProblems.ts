@@ -1,7 +1,7 @@
 import { useEffect, useMemo, useState } from 'react';
 import { useT } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
-import { useModel } from '../store/modelStore.ts';
+import { theValidator, useModel } from '../store/modelStore.ts';
 import { useScenario } from '../store/scenarioStore.ts';
 import { useCatalogue } from '../store/catalogue.ts';
 import { fleetProblems } from './fleetCheck.ts';
@@ -16,17 +16,25 @@ const DEBOUNCE_MS = 200;
 export function useProblems(): { problems: readonly Problem[]; checking: boolean } {
   const t = useT();
   const task = useEditor((s) => s.task);
-  const { kb, library } = useModel();
+  const generation = useModel((s) => s.generation);
   const robots = useScenario((s) => s.robots);
   const locations = useScenario((s) => s.locations);
   const names = useCatalogue();
   const [checked, setChecked] = useState<{ task: unknown; problems: readonly Problem[] }>({ task: null, problems: [] });
   useEffect(() => {
-    if (!task || !kb || !library) return;
+    if (!task || generation === 0) return;
+    let live = true;
     const timer = setTimeout(() => {
-      setChecked({ task, problems: [...taskProblems(task, kb, library), ...fleetProblems(task, robots, locations, t, names.skillLabel)] });
+      void theValidator()
+        .validate(task)
+        .then((issues) => {
+          if (live && issues) setChecked({ task, problems: [...taskProblems(issues), ...fleetProblems(task, robots, locations, t, names.skillLabel)] });
+        });
     }, checked.task === null ? 0 : DEBOUNCE_MS);
-    return () => clearTimeout(timer);
-  }, [task, kb, library, robots, locations, t]); // eslint-disable-line react-hooks/exhaustive-deps
+    return () => {
+      live = false;
+      clearTimeout(timer);
+    };
+  }, [task, generation, robots, locations, t]); // eslint-disable-line react-hooks/exhaustive-deps
   return useMemo(() => ({ problems: checked.problems, checking: checked.task !== task }), [checked, task]);
 }

@@ -59,10 +59,11 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
   const { problems } = useProblems();
 
   // The browser-side KB and library (for validation while typing) are built once the task is on
-  // screen: they compete with the layout for the main thread otherwise.
+  // screen: they would compete with layout and first render for the main thread otherwise.
+  const drawn = useEditor((s) => s.drawn);
   useEffect(() => {
-    if (modelStatus === 'idle' && (status === 'ready' || !taskId)) void loadModel();
-  }, [status, taskId]); // eslint-disable-line react-hooks/exhaustive-deps
+    if (modelStatus === 'idle' && (drawn || !taskId)) void loadModel();
+  }, [drawn, taskId]); // eslint-disable-line react-hooks/exhaustive-deps
   useEffect(() => {
     if (taskId) void open(taskId);
     else close();

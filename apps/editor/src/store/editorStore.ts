@@ -52,6 +52,8 @@ export interface EditorState {
   /** Bumped by actions that want the canvas to fit or centre (open, layout, problem click). */
   readonly viewRequest: { readonly kind: 'fit' } | { readonly kind: 'focus'; readonly ids: readonly string[] } | null;
   readonly viewSerial: number;
+  /** Set once the canvas has drawn the open task the first time. */
+  readonly drawn: boolean;
 
   open(id: string): Promise<void>;
   close(): void;
@@ -130,10 +132,11 @@ export const useEditor = create<EditorState>((set, get) => {
     conflict: null,
     viewRequest: null,
     viewSerial: 0,
+    drawn: false,
 
     async open(id) {
       if (get().doc?.id === id && get().status === 'ready') return;
-      set({ status: 'loading', doc: null, task: null, undoStack: [], redoStack: [], selectedNodes: [], selectedEdges: [], conflict: null, saveError: null, restoredDraft: false, error: undefined });
+      set({ status: 'loading', drawn: false, doc: null, task: null, undoStack: [], redoStack: [], selectedNodes: [], selectedEdges: [], conflict: null, saveError: null, restoredDraft: false, error: undefined });
       let server;
       try {
         server = await api.task(id);
