@@ -102,6 +102,9 @@ const suite: BenchSuite = {
         { name: '  of which elkjs layout, 30 nodes p50', value: p50(small.layout), unit: 'ms' },
         { name: '  of which elkjs layout, 300 nodes p50', value: p50(big.layout), unit: 'ms', reference: 'layout of 30 nodes', ratio: p50(big.layout) / p50(small.layout) },
         { name: 'open 300-node task p50 against the 1 s goal', value: p50(big.total) / 1000, unit: 's', reference: 'goal 1 s', ratio: p50(big.total) / 1000 },
+        // The machine is shared: the fastest run shows what the editor needs when it gets the cores.
+        { name: 'open 300-node task, fastest of the runs', value: Math.min(...big.total), unit: 'ms', reference: 'fastest 30-node open', ratio: Math.min(...big.total) / Math.min(...small.total) },
+        { name: '  of which elkjs layout, fastest of the runs', value: Math.min(...big.layout), unit: 'ms' },
         { name: 'save round trip, 300-node task (click → saved) p50', value: p50(saves), unit: 'ms', reference: 'GET of the same task from the page', ratio: p50(saves) / p50(gets) },
         { name: 'GET /api/library/:id of the 300-node task from the page p50', value: p50(gets), unit: 'ms' },
       ];
