@@ -1,4 +1,5 @@
-import { useEffect } from 'react';
+import { useCallback, useEffect } from 'react';
+import { useServerEvents, type ServerEvent } from '../api/events.ts';
 import { useT } from '../i18n/useT.ts';
 import { useScenario } from '../store/scenarioStore.ts';
 import { useRoute } from './router.ts';
@@ -29,6 +30,17 @@ function Shell() {
   useEffect(() => {
     void load();
   }, [load]);
+  // The event stream for every view: the task list and the fleet stay current.
+  const refreshRobots = useScenario((s) => s.refreshRobots);
+  const refreshLibrary = useScenario((s) => s.refreshLibrary);
+  const onEvent = useCallback(
+    (e: ServerEvent) => {
+      if (e.type === 'robot_presence' || e.type === 'robot_joined') void refreshRobots();
+      else if (e.type === 'library_changed') void refreshLibrary();
+    },
+    [refreshRobots, refreshLibrary],
+  );
+  useServerEvents(onEvent);
 
   let view;
   // The editor opens its task while the scenario is still loading (its task list fills in).

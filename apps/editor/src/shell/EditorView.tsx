@@ -6,7 +6,6 @@ import { useT } from '../i18n/useT.ts';
 import { Icon } from '../icons/Icon.tsx';
 import { useEditor } from '../store/editorStore.ts';
 import { useModel } from '../store/modelStore.ts';
-import { useScenario } from '../store/scenarioStore.ts';
 import { TaskCanvas } from '../canvas/TaskCanvas.tsx';
 import { Palette } from '../canvas/Palette.tsx';
 import { FindBox, Toolbar } from './Toolbar.tsx';
@@ -52,7 +51,6 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
   const { status, doc, task, error, open, close, dirty } = useEditor();
   const modelStatus = useModel((s) => s.status);
   const loadModel = useModel((s) => s.load);
-  const refreshLibrary = useScenario((s) => s.refreshLibrary);
   const toast = useToast((s) => s.show);
   const flow = useReactFlow();
   const [finding, setFinding] = useState(false);
@@ -84,12 +82,12 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
   const onEvent = useCallback(
     (e: ServerEvent) => {
       if (e.type !== 'library_changed') return;
-      void refreshLibrary();
+      // The shell refreshes the task list; the editor re-checks against the changed library.
       void loadModel();
       const ev = e as Extract<ServerEvent, { type: 'library_changed' }>;
       if (ev.task === useEditor.getState().doc?.id) useEditor.getState().noteChanged(String(ev.version), ev.by);
     },
-    [refreshLibrary, loadModel],
+    [loadModel],
   );
   useServerEvents(onEvent);
 
