@@ -137,36 +137,39 @@ describe('the task editor', { timeout: 120_000 }, () => {
   });
 
   it('creates a new task, draws and saves it, and skillflow validate accepts the scenario', async () => {
-    // A scenario of its own: the other tests leave half-drawn graphs behind on purpose.
+    // A scenario of its own: the other tests change tasks of theirs.
     const server = await startScenarioServer();
-    const { context, page, errors } = await openContext(browser);
-    const editor = new EditorPage(page, server.url);
-    await page.goto(`${server.url}/tasks`);
-    await page.getByTestId('tasks.new').click();
-    await page.getByTestId('dialog.input').fill('greet_worker');
-    await page.getByTestId('dialog.confirm').click();
-    await page.waitForURL(/\/tasks\/greet_worker$/);
-    await page.getByTestId('canvas.ready.greet_worker').waitFor({ state: 'attached' });
-    await page.getByTestId('tasks.item.greet_worker').waitFor();
+    try {
+      const { context, page, errors } = await openContext(browser);
+      const editor = new EditorPage(page, server.url);
+      await page.goto(`${server.url}/tasks`);
+      await page.getByTestId('tasks.new').click();
+      await page.getByTestId('dialog.input').fill('greet_worker');
+      await page.getByTestId('dialog.confirm').click();
+      await page.waitForURL(/\/tasks\/greet_worker$/);
+      await page.getByTestId('canvas.ready.greet_worker').waitFor({ state: 'attached' });
+      await page.getByTestId('tasks.item.greet_worker').waitFor();
 
-    const ids = await editor.nodeIds();
-    const entry = ids.find((id) => /start|entry/.test(id)) ?? (await editor.drop('entry', { x: 60, y: 60 }));
-    const end = ids.find((id) => /end|done/.test(id)) ?? (await editor.drop('end', { x: 700, y: 60 }));
-    const say = await editor.drop('interaction', { x: 60, y: 40 });
-    await editor.setField('say', 'Hello, the cell is ready.');
-    await page.getByTestId('inspector.transition.next').selectOption(end);
-    await editor.selectNode(entry);
-    await page.getByTestId('inspector.transition.next').selectOption(say);
-    await page.getByTestId('problems.none').waitFor();
-    await editor.save();
-    await editor.waitSaved();
+      const ids = await editor.nodeIds();
+      const entry = ids.find((id) => /start|entry/.test(id)) ?? (await editor.drop('entry', { x: 60, y: 60 }));
+      const end = ids.find((id) => /end|done/.test(id)) ?? (await editor.drop('end', { x: 700, y: 60 }));
+      const say = await editor.drop('interaction', { x: 60, y: 40 });
+      await editor.setField('say', 'Hello, the cell is ready.');
+      await page.getByTestId('inspector.transition.next').selectOption(end);
+      await editor.selectNode(entry);
+      await page.getByTestId('inspector.transition.next').selectOption(say);
+      await page.getByTestId('problems.none').waitFor();
+      await editor.save();
+      await editor.waitSaved();
 
-    const v = runCli(['validate', '--models', server.dir]);
-    expect(v.stderr).toBe('');
-    expect(v.code).toBe(0);
-    expect(readFileSync(join(server.dir, 'tasks/greet_worker.yaml'), 'utf8')).toContain('say: Hello, the cell is ready.');
-    expect(errors).toEqual([]);
-    await context.close();
-    await server.stop();
+      const v = runCli(['validate', '--models', server.dir]);
+      expect(v.stderr).toBe('');
+      expect(v.code).toBe(0);
+      expect(readFileSync(join(server.dir, 'tasks/greet_worker.yaml'), 'utf8')).toContain('say: Hello, the cell is ready.');
+      expect(errors).toEqual([]);
+      await context.close();
+    } finally {
+      await server.stop();
+    }
   });
 });

@@ -94,6 +94,9 @@ export async function startScenarioServer(scenario = 'mrk40', prepare?: (dir: st
   const dir = join(root, 'models', scenario);
   prepare?.(dir);
   const child: ChildProcess = spawn(process.execPath, [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', ''], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+  // A test run that ends early (a timeout, Ctrl+C) takes its server with it.
+  const orphan = () => child.kill('SIGKILL');
+  process.once('exit', orphan);
   let out = '';
   let err = '';
   const url = await new Promise<string>((resolve, reject) => {
@@ -115,6 +118,7 @@ export async function startScenarioServer(scenario = 'mrk40', prepare?: (dir: st
           return done();
         }
         child.once('close', () => {
+          process.off('exit', orphan);
           rmSync(root, { recursive: true, force: true });
           done();
         });
