@@ -4,7 +4,7 @@ import { exportNlu } from '../exportCommand.ts';
 import { mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
 import { mountLibrary } from './libraryRoutes.ts';
 import type { Resolution, TaskRun } from '../execution/executor.ts';
-import { renderHomePage } from './homePage.ts';
+import { mountEditorAssets } from './editorAssets.ts';
 import type { AppContext } from './context.ts';
 import { errorHandler, HttpError } from './errors.ts';
 
@@ -29,10 +29,6 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     });
   }
   app.use(express.json({ limit: '1mb' }));
-
-  app.get('/', (_req, res) => {
-    res.type('html').send(renderHomePage(ctx));
-  });
 
   app.get('/api/health', (_req, res) => {
     res.json({ status: 'ok', scenario: ctx.scenarioDir });
@@ -173,6 +169,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   app.use('/api', (req) => {
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl}`);
   });
+  // The browser editor, at `/` and every other path outside `/api` (it routes them itself).
+  mountEditorAssets(app);
   app.use(errorHandler);
   return Object.assign(app, { dialogueTurn });
 }
