@@ -66,6 +66,11 @@ export interface RobotNode extends NodeBase {
   readonly retry?: number;
   /** Seconds before the executor gives the action up. */
   readonly timeout?: number;
+  /**
+   * Concepts of which the robot doing it must be one (`[StationaryGrabber]`); absent: any robot
+   * with the skill there. The planner refuses every other robot for this action.
+   */
+  readonly robots?: readonly string[];
 }
 
 export interface TurnoverNode extends NodeBase {

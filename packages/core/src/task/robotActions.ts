@@ -79,7 +79,7 @@ export function whereIs(kb: KnowledgeBase, id: string): string | undefined {
 
 /** The skill's own precondition shared by all object actions: the object exists, is manipulable this way and is there. */
 function objectAt(ctx: ActionContext, capability: string, needPresence: boolean): EffectResult | string {
-  const id = ctx.inputs['object'];
+  const id = ctx.inputs[OBJECT_INPUT];
   if (typeof id !== 'string' || !ctx.kb.getInstance(id)) return { ok: false, code: 'unknown_object', message: `${capability}: no object '${String(id)}' in the knowledge base` };
   const needed = capabilitySpec(capability)?.entityConcept;
   if (needed && !ctx.kb.isA(id, needed)) {
@@ -94,7 +94,11 @@ function objectAt(ctx: ActionContext, capability: string, needPresence: boolean)
   return id;
 }
 
-function pastTense(capability: string): string {
+/** The input naming the object a skill acts on (the one that must be of the skill's capability concept). */
+export const OBJECT_INPUT = 'object';
+
+/** "pressed", "cut": how messages say that a skill was applied. */
+export function pastTense(capability: string): string {
   const irregular: Record<string, string> = { grab: 'grabbed', cut: 'cut', store: 'stored', place: 'placed', engrave: 'engraved', glue: 'glued', magnetize: 'magnetized' };
   return irregular[capability] ?? `${capability}ed`;
 }

@@ -58,6 +58,8 @@ export interface PlannedAction {
   readonly dependsOn: readonly string[];
   readonly retry?: number;
   readonly timeout?: number;
+  /** Concepts of which the robot doing it must be one (the node's `robots`); the planner refuses others. */
+  readonly robots?: readonly string[];
 }
 
 /** Robot actions done by one robot in sequence; becomes one robot requirement. */
@@ -556,6 +558,7 @@ class PathStep implements StepContext {
       dependsOn: [...s.frontier],
       ...(a.retry !== undefined ? { retry: a.retry } : {}),
       ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
+      ...(a.robots !== undefined ? { robots: a.robots } : {}),
       ...(a.outcome !== undefined ? { outcome: a.outcome } : {}),
     });
     s.frontier = [a.key];

@@ -1,4 +1,6 @@
-import { freeVariables, inferType, parse, parseTemplate, referencedConcepts, referencedFunctions, type ExprType } from '../expr/index.ts';
+import { childrenOf, freeVariables, inferType, parse, parseTemplate, referencedConcepts, referencedFunctions, type Expr, type ExprType } from '../expr/index.ts';
+import { narrowingByNode, type Narrowing } from './conceptFlow.ts';
+import { checkAgainstFleet } from './fleetCheck.ts';
 import { TASK_FUNCTION_NAMES, TASK_FUNCTION_TYPES } from './functions.ts';
 import type { CoreIssue } from '../issues.ts';
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
@@ -143,10 +145,30 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
     }
   }
 
+  // What each variable is known to be: a parameter's or a find's concepts (undefined: nothing known).
+  const variableConcepts = new Map<string, readonly string[] | undefined>();
+  const learn = (name: string, concepts: readonly string[] | undefined) => variableConcepts.set(name, variableConcepts.has(name) ? undefined : concepts);
+  for (const p of params) learn(p.name, p.type === 'object' ? p.concepts : p.type === 'location' ? ['Location'] : undefined);
+  for (const d of declarations) learn(d.name, d.concepts);
+  const narrowing = entry ? narrowingByNode(task, byId, entry.id) : new Map<NodeId, Narrowing>();
+
   const lookup = (id: string) => (id === task.id ? task : library.get(id));
   const taskIds = () => (library.ids().includes(task.id) ? library.ids() : [...library.ids(), task.id]);
   for (const n of task.nodes) {
     const at = (code: string, message: string, field: FieldPath = [], severity: 'error' | 'warning' = 'error') => report(n.id, code, message, field, severity);
+    const narrowed = narrowing.get(n.id);
+    /** What the value of `e` is known to be at this node. */
+    const known = (e: Expr): { concepts: readonly string[]; instance?: string } | undefined => {
+      if (e.kind === 'variable') {
+        const base = variableConcepts.get(e.name);
+        if (base === undefined) return undefined;
+        return { concepts: [...new Set([...base, ...(narrowed?.get(e.name) ?? [])])] };
+      }
+      const id = e.kind === 'literal' ? e.value : e.kind === 'call' && e.callee === 'instance' && e.args.length === 1 && e.args[0]!.kind === 'literal' ? e.args[0]!.value : undefined;
+      if (typeof id !== 'string') return undefined;
+      const inst = kb.getInstance(id);
+      return inst ? { concepts: inst.concepts, instance: id } : undefined;
+    };
     const expression = (source: string, field: FieldPath, expected?: ExprType): void => {
       // An empty field of a graph being drawn is reported once, as a missing value.
       if (source === '') return;
@@ -163,6 +185,18 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
       }
       for (const fn of referencedFunctions(r.ast)) {
         if (!(TASK_FUNCTION_NAMES as readonly string[]).includes(fn)) at('unknown_function', `'${source}' calls unknown function '${fn}' (available: ${TASK_FUNCTION_NAMES.join(', ')})`, field);
+      }
+      const said = new Set<string>();
+      const once = (code: string, message: string, severity: 'error' | 'warning' = 'error') => {
+        if (!said.has(message)) at(code, message, field, severity);
+        said.add(message);
+      };
+      for (const e of walk(r.ast)) {
+        if (e.kind === 'call') checkFixedReference(kb, e, source, (code, message) => once(code, message));
+        if (e.kind === 'member') {
+          const problem = propertyProblem(kb, e.object.kind === 'variable' ? known(e.object) : undefined, e.object.kind === 'variable', e.property);
+          if (problem) once(problem.code, `'${source}': ${problem.message}`, problem.severity);
+        }
       }
       const inferred = inferType(r.ast, varTypes, { functionTypes: TASK_FUNCTION_TYPES });
       for (const i of inferred.issues) at('type_mismatch', `${i.message} in '${source}'`, field);
@@ -199,6 +233,10 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
           at('unknown_location', `unknown location '${term}'${hint}`, field);
         }
       },
+      conceptsOf(source) {
+        const r = parse(source);
+        return r.ok ? known(r.ast) : undefined;
+      },
       suggest,
     };
     const kind = kindOf(n);
@@ -210,11 +248,78 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
     }
     kind.validate(n, ctx);
   }
+  checkAgainstFleet(task, kb, (node, code, message, field = [], severity = 'error') => report(node, code, message, field, severity));
   if (context.recursion !== false) {
     const withDraft: TaskLookup = { get: lookup, ids: taskIds };
     issues.push(...checkRecursion(withDraft, [task.id], () => locate?.file));
   }
   return issues;
+}
+
+/** Every node of an expression (iteratively: even hand-built, very deep trees cannot overflow). */
+function* walk(ast: Expr): Generator<Expr> {
+  const stack: Expr[] = [ast];
+  for (let e = stack.pop(); e !== undefined; e = stack.pop()) {
+    yield e;
+    stack.push(...[...childrenOf(e)].reverse()); // source order
+  }
+}
+
+/** `location("Shipping")` / `instance("EdelGold B-")` with a literal: the id must exist. */
+function checkFixedReference(kb: KnowledgeBase, e: Extract<Expr, { kind: 'call' }>, source: string, at: (code: string, message: string) => void): void {
+  const arg = e.args[0];
+  if (e.args.length !== 1 || arg?.kind !== 'literal' || typeof arg.value !== 'string') return;
+  const id = arg.value;
+  if (e.callee === 'location' && !kb.getLocation(id)) {
+    const locations = [...kb.getLocations()];
+    const byName = locations.find((l) => l.name === id || l.synonyms.includes(id));
+    const hint = byName ? ` ('${id}' is what ${byName.id} is called; location() takes the id: location("${byName.id}"))` : suggest(id, locations.map((l) => l.id));
+    at('unknown_location', `'${source}' names no location '${id}'${hint}`);
+  } else if (e.callee === 'instance' && (!kb.getInstance(id) || kb.getLocation(id))) {
+    const instances = [...kb.getInstances()].filter((i) => !kb.getLocation(i.id));
+    const byName = instances.find((i) => i.name === id || i.synonyms.includes(id));
+    const hint = byName ? ` ('${id}' is what ${byName.id} is called; instance() takes the id: instance("${byName.id}"))` : suggest(id, instances.map((i) => i.id));
+    at('unknown_instance', `'${source}' names no instance '${id}'${hint}`);
+  }
+}
+
+/**
+ * Whether a property can be read from a value of the given type. Known: a property the type's
+ * concepts or their ancestors declare, and the built-in `location` of every object. A property no
+ * concept declares counts when every instance of the type in the KB has it (declared by one of its
+ * own concepts or set on the instance); when only some have it, that is a warning, and when none
+ * does, an error. Without concept constraints, any property declared or set anywhere counts.
+ */
+function propertyProblem(kb: KnowledgeBase, type: { concepts: readonly string[]; instance?: string } | undefined, isVariable: boolean, property: string): { code: string; message: string; severity: 'error' | 'warning' } | undefined {
+  if (!isVariable || type === undefined) return undefined;
+  if (type.instance !== undefined) return undefined;
+  const concepts = type.concepts.map((c) => kb.tbox.resolve(c));
+  if (concepts.some((c) => c === undefined)) return undefined; // reported as an unknown concept
+  const ids = concepts as NonNullable<(typeof concepts)[number]>[];
+  const isLocation = ids.some((c) => kb.tbox.isSubconceptOf(c, 'Location'));
+  const declared = new Set<string>(isLocation ? [] : ['location']);
+  const everywhere = new Set<string>(declared);
+  for (const { concept } of kb.tbox.linearise(ids)) for (const p of Object.keys(kb.tbox.getConcept(concept)?.properties ?? {})) declared.add(p);
+  if (declared.has(property)) return undefined;
+  if (ids.length === 0) {
+    for (const c of kb.tbox.getConcepts()) for (const p of Object.keys(c.properties)) everywhere.add(p);
+  }
+  const instances = kb.findInstances({ concepts: ids }).filter((i) => isLocation || !kb.getLocation(i.id));
+  const having = instances.filter((i) => kb.getPropertyNames(i.id).includes(property));
+  for (const i of instances) for (const p of kb.getPropertyNames(i.id)) everywhere.add(p);
+  const what = ids.length ? ids.join(' and ') : 'object';
+  if (ids.length === 0 && everywhere.has(property)) return undefined;
+  if (instances.length > 0 && having.length === instances.length) return undefined;
+  if (having.length > 0) {
+    const missing = instances.filter((i) => !having.includes(i)).map((i) => `'${i.id}'`);
+    return {
+      code: 'undeclared_property',
+      message: `not every ${what} has '${property}' (no concept of theirs declares it; ${missing.slice(0, 3).join(', ')}${missing.length > 3 ? ', …' : ''} ${missing.length === 1 ? 'has' : 'have'} none, so reading it fails for ${missing.length === 1 ? 'it' : 'them'}); declare it in a concept`,
+      severity: 'warning',
+    };
+  }
+  const candidates = ids.length ? [...declared, ...instances.flatMap((i) => kb.getPropertyNames(i.id))] : [...everywhere];
+  return { code: 'unknown_property', message: `${ids.length ? `a ${what}` : 'no object'} has no property '${property}'${suggest(property, candidates)}`.replace(/^no object has no/, 'no object has a'), severity: 'error' };
 }
 
 /** Field types whose value a complete node must have (the file schema refuses them empty). */

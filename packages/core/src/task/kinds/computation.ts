@@ -79,7 +79,7 @@ export const computationKind: NodeKind<ComputationNode, typeof schema> = {
         case 'increment':
           return [{ name: s.variable, type: 'number' }];
         case 'find':
-          return [{ name: s.variable, type: 'instance' }];
+          return [{ name: s.variable, type: 'instance', concepts: s.concepts }];
         case 'write':
           return [];
         default:

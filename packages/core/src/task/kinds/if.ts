@@ -25,6 +25,10 @@ export const ifKind: NodeKind<IfNode, typeof schema> = {
     return undefined;
   },
   validate: (n, ctx) => ctx.expression(n.condition, ['condition'], 'boolean'),
+  guards: (n) => [
+    { handle: 'then', condition: n.condition, holds: true },
+    { handle: 'else', condition: n.condition, holds: false },
+  ],
   step(n, ctx) {
     const decided = ctx.decide(n.condition);
     if (typeof decided !== 'boolean') return decided;

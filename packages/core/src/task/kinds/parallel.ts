@@ -25,6 +25,7 @@ export const parallelKind: NodeKind<ParallelNode, typeof schema> = {
   },
   step: (n, ctx) => ctx.forkBranches({ branches: n.branches, join: n.next }),
   itax: 'XD',
+  segment: 'forks',
   palette: {
     label: localized('Parallel', 'Parallel'),
     help: localized(

@@ -4,10 +4,10 @@ import { capability } from '../../ids.ts';
 import type { PropertyValue } from '../../kb/values.ts';
 import { localized } from '../../localized.ts';
 import type { NodeId, RobotNode } from '../model.ts';
-import { robotActionSpec } from '../robotActions.ts';
+import { OBJECT_INPUT, pastTense, robotActionSpec } from '../robotActions.ts';
 import { INPUT_EXPR_TYPE, outcomeLabel, skillInfo } from '../skillCatalogue.ts';
 import { asNodeId, common, COMMON_FIELDS, expression, handle, locationTerm, nodeRef, UNCONNECTED } from './shared.ts';
-import type { NodeHandle, NodeKind } from './types.ts';
+import type { NodeHandle, NodeKind, NodeValidationContext } from './types.ts';
 
 const schema = z
   .object({
@@ -20,6 +20,7 @@ const schema = z
     on: z.record(z.string(), nodeRef).optional().describe('Transitions for the other outcomes (navigation_error, error, defect, …)'),
     retry: z.number().int().min(0).max(100).optional(),
     timeout: z.number().positive().optional().describe('Seconds'),
+    robots: z.array(z.string().min(1)).min(1).optional().describe('Only a robot of one of these concepts may do it (e.g. a concept of stationary grabbers); default: any robot'),
   })
   .strict();
 
@@ -41,6 +42,58 @@ function withOutcome(n: RobotNode, outcome: string, target: NodeId): Record<stri
   return Object.fromEntries(entries);
 }
 
+/**
+ * The object a skill acts on must be able to take it (thesis §4.4: only a `PressableEntity` can be
+ * pressed), checked against what the object input is known to be here: an error when nothing of
+ * that type could be, a warning when only some instances are.
+ */
+function checkActedOn(n: RobotNode, ctx: NodeValidationContext): void {
+  const needed = capabilitySpec(n.skill)?.entityConcept;
+  const source = n.inputs[OBJECT_INPUT];
+  if (!needed || !source) return;
+  const known = ctx.conceptsOf(source);
+  if (!known) return;
+  const { kb } = ctx;
+  const done = pastTense(n.skill);
+  if (known.instance !== undefined) {
+    if (!kb.isA(known.instance, needed)) ctx.report('not_manipulable', `'${source}' is not a ${needed}, so it cannot be ${done}`, ['inputs', OBJECT_INPUT]);
+    return;
+  }
+  const type = known.concepts.map((c) => kb.tbox.resolve(c)).filter((c) => c !== undefined);
+  // An unknown concept is reported already; an object without constraints could be anything.
+  if (type.length !== known.concepts.length || type.length === 0) return;
+  if (kb.tbox.ancestorSet(type).has(needed)) return;
+  const described = type.join(' and ');
+  // Could anything of that type take the skill: a concept below all of them and the needed one, or an instance that is all of them?
+  const all = [...type, needed];
+  const conceptCan = [...kb.tbox.getConcepts()].some((c) => all.every((t) => kb.tbox.ancestorSet([c.id]).has(t)));
+  const instances = kb.findInstances({ concepts: type });
+  const able = instances.filter((i) => kb.isA(i.id, needed));
+  const hint = `add ${needed} to the concepts of '${source}', or check '${source} is ${needed}' before`;
+  if (!conceptCan && able.length === 0) {
+    ctx.report('not_manipulable', `no ${described} is a ${needed}, so '${source}' cannot be ${done} (${hint})`, ['inputs', OBJECT_INPUT]);
+  } else if (able.length < instances.length) {
+    const not = instances.filter((i) => !kb.isA(i.id, needed)).map((i) => `'${i.id}'`);
+    ctx.report('maybe_not_manipulable', `not every ${described} is a ${needed} (${not.slice(0, 3).join(', ')}${not.length > 3 ? ', …' : ''} ${not.length === 1 ? 'is' : 'are'} not), so '${source}' may not be ${done} (${hint})`, ['inputs', OBJECT_INPUT], 'warning');
+  }
+}
+
+/** `robots`: known concepts that some robot of the fleet is. */
+function checkRobotConcepts(n: RobotNode, ctx: NodeValidationContext): void {
+  const { kb } = ctx;
+  (n.robots ?? []).forEach((name, i) => {
+    const c = kb.tbox.resolve(name);
+    if (c === undefined) {
+      ctx.report('unknown_concept', `robots: unknown concept '${name}'${ctx.suggest(name, [...kb.tbox.getConcepts()].filter((x) => kb.tbox.isSubconceptOf(x.id, 'Robot')).map((x) => x.id))}`, ['robots', i]);
+      return;
+    }
+    const robots = [...kb.getRobots()];
+    if (robots.length && !robots.some((r) => kb.isA(r.id, c))) {
+      ctx.report('no_robot_of_concept', `robots: no robot of the fleet is a ${name} (robots: ${robots.map((r) => r.id).join(', ')})`, ['robots', i], 'warning');
+    }
+  });
+}
+
 /** One skill of one robot (thesis §4.5.2): where, with which inputs, and where each outcome leads. */
 export const robotKind: NodeKind<RobotNode, typeof schema> = {
   type: 'robot',
@@ -54,6 +107,7 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
     on: { success: asNodeId(n.next), ...Object.fromEntries(Object.entries(n.on ?? {}).map(([k, v]) => [k, asNodeId(v)])) },
     ...(n.retry !== undefined ? { retry: n.retry } : {}),
     ...(n.timeout !== undefined ? { timeout: n.timeout } : {}),
+    ...(n.robots !== undefined ? { robots: n.robots } : {}),
   }),
   toFile(n) {
     const { success, ...others } = n.on;
@@ -65,6 +119,7 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
       ...(Object.keys(others).length ? { on: { ...others } } : {}),
       ...(n.retry !== undefined ? { retry: n.retry } : {}),
       ...(n.timeout !== undefined ? { timeout: n.timeout } : {}),
+      ...(n.robots !== undefined ? { robots: [...n.robots] } : {}),
     };
   },
   handles: (n) =>
@@ -95,7 +150,10 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
     for (const outcome of Object.keys(n.on)) {
       if (!spec.outcomes.includes(outcome)) ctx.report('unknown_outcome', `skill '${n.skill}' has no outcome '${outcome}' (it has ${spec.outcomes.join(', ')})`, ['on', outcome]);
     }
+    checkActedOn(n, ctx);
+    checkRobotConcepts(n, ctx);
   },
+  action: (n) => ({ skill: n.skill, location: n.location, ...(n.robots ? { robots: n.robots } : {}) }),
   step(n, ctx) {
     const spec = robotActionSpec(n.skill);
     if (!spec) return ctx.abort('unknown_skill', `unknown skill '${n.skill}'`);
@@ -120,6 +178,7 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
       inputs,
       ...(n.retry !== undefined ? { retry: n.retry } : {}),
       ...(n.timeout !== undefined ? { timeout: n.timeout } : {}),
+      ...(n.robots !== undefined ? { robots: n.robots } : {}),
       ...(failed ? { outcome: happened } : {}),
     });
     if (failed) {
@@ -180,6 +239,17 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
       filePath: ['timeout'],
       label: localized('Timeout', 'Zeitlimit'),
       help: localized('Seconds before the action is given up', 'Sekunden, bis die Aktion aufgegeben wird'),
+      required: false,
+    },
+    {
+      type: 'concepts',
+      path: ['robots'],
+      filePath: ['robots'],
+      label: localized('Only robots', 'Nur Roboter'),
+      help: localized(
+        'Robot concepts of which the robot must be one, e.g. stationary grabbers; empty: any robot that can',
+        'Roboterkonzepte, von denen der Roboter eines sein muss, z. B. stationäre Greifer; leer: jeder Roboter, der es kann',
+      ),
       required: false,
     },
   ],

@@ -20,6 +20,7 @@ export const turnoverKind: NodeKind<TurnoverNode, typeof schema> = {
     return ctx.goTo(n.next);
   },
   itax: 'XD',
+  segment: 'hands-over',
   palette: {
     label: localized('Hand over', 'Übergabe'),
     help: localized(

@@ -137,6 +137,28 @@ export interface VariableDeclaration {
   readonly type?: ExprType;
   /** Otherwise the expression its type is inferred from (`set`). */
   readonly inferFrom?: Expression;
+  /** Concepts an instance it holds is all of (`find` → its concepts); validation checks properties and skills against them. */
+  readonly concepts?: readonly string[];
+}
+
+/**
+ * What taking one of a node's transitions tells about the data: an `if` node's `then` means its
+ * condition holds, its `else` that it does not. Validation narrows a variable's concepts with it
+ * (`x is PressableEntity` before a press node).
+ */
+export interface NodeGuard {
+  readonly handle: string;
+  readonly condition: Expression;
+  readonly holds: boolean;
+}
+
+/** The robot action a node stands for, as validation sees it before anything runs. */
+export interface NodeAction {
+  readonly skill: string;
+  /** A location id or `$variable`. */
+  readonly location: string;
+  /** Concepts of which the robot doing it must be one; absent: any robot. */
+  readonly robots?: readonly string[];
 }
 
 /** Selector and parallel nodes: separate branch regions that meet again at `join`. */
@@ -161,6 +183,12 @@ export interface NodeValidationContext {
   template(source: string, field: FieldPath): void;
   /** Checks a location id or `$variable`. */
   locationTerm(term: string, field: FieldPath): void;
+  /**
+   * The concepts the value of an expression is known to be all of at this node (a parameter's
+   * concepts, a `find`'s, narrowed by `is` conditions on the way here; a fixed instance's own):
+   * undefined when nothing is known statically.
+   */
+  conceptsOf(source: Expression): { readonly concepts: readonly string[]; readonly instance?: string } | undefined;
   /** ` (did you mean 'x'?)` when a candidate is close to `name`, else ''. */
   suggest(name: string, candidates: Iterable<string>): string;
 }
@@ -182,6 +210,8 @@ export interface RecordedAction {
   readonly retry?: number;
   readonly timeout?: number;
   readonly outcome?: string;
+  /** Concepts of which the robot must be one (the node's `robots`). */
+  readonly robots?: readonly string[];
 }
 
 /**
@@ -263,6 +293,16 @@ export interface NodeKind<N extends TaskNode = TaskNode, S extends z.ZodObject =
   declares?(node: N): readonly VariableDeclaration[];
   /** Branch regions that must stay apart (selector, parallel). */
   block?(node: N): NodeBlock;
+  /** What its transitions tell about the data (`if`: the condition holds on `then`). */
+  guards?(node: N): readonly NodeGuard[];
+  /** The robot action it stands for (robot nodes), for the checks against the fleet. */
+  action?(node: N): NodeAction | undefined;
+  /**
+   * How the robot of the current segment goes on through the node: along every transition
+   * (absent), not at all (`hands-over`: a turnover), or only into the first branch (`forks`: a
+   * parallel's other branches start segments of their own).
+   */
+  readonly segment?: 'hands-over' | 'forks';
   /** How reaching this node ends the task: `end` normally, `exception` in error. */
   readonly terminates?: 'end' | 'exception';
   /** Runs the node on one simulation path. */
