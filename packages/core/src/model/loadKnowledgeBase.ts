@@ -85,6 +85,15 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
     });
   }
   checkLocationValues(instanceList, ids, locationMap);
+  // A file that could not be read is reported once, at its cause: what the other files say about
+  // its contents (every location a robot names, when a tab broke locations.yaml) is not checked
+  // against nothing.
+  const unread = (f: keyof KnowledgeBaseSources, parsed: unknown) => sources[f] !== undefined && parsed === undefined;
+  const knockOn = new Set([
+    ...(unread('locations', locations) ? ['unknown_location', 'unknown_zone'] : []),
+    ...(unread('concepts', concepts) ? ['unknown_concept', 'not_a_robot', 'skill_not_provided', 'skill_without_locations', 'unknown_origin'] : []),
+  ]);
+  if (knockOn.size) issues.splice(0, issues.length, ...issues.filter((i) => !knockOn.has(i.code)));
   if (issues.length) return fail(issues);
   return ok(new KnowledgeBase(tbox, instanceList, locationMap, robotMap));
 

@@ -12,15 +12,32 @@ export function checkShape<T>(schema: z.ZodType<T>, data: unknown): { ok: true; 
       const path = i.path.filter((p): p is string | number => typeof p !== 'symbol');
       // Point at the offending key itself, so the reported line is the key's line.
       if (i.code === 'unrecognized_keys') return i.keys.map((k) => ({ path: [...path, k], message: `unknown key '${k}'` }));
-      return [{ path, message: describeZodIssue(i) }];
+      return [{ path, message: describeZodIssue(i, path) }];
     }),
   };
 }
 
-function describeZodIssue(i: z.core.$ZodIssue): string {
+function describeZodIssue(i: z.core.$ZodIssue, path: readonly (string | number)[]): string {
   if (i.code === 'unrecognized_keys') return `unknown key${i.keys.length > 1 ? 's' : ''} ${i.keys.map((k) => `'${k}'`).join(', ')}`;
+  // A schema's own message (a robot node's skill names the skills) says more than the generic one.
+  if (i.code === 'invalid_type' && !i.message.startsWith('Invalid input')) return i.message;
+  if (i.code === 'invalid_type' && i.expected === 'string' && 'input' in i) {
+    const hint = quoteHint(i.input, path);
+    if (hint) return `expected text, got ${describeValue(i.input)}${hint}`;
+  }
   if (i.code === 'invalid_type') return `expected ${i.expected}${'input' in i ? `, got ${describeValue(i.input)}` : ''}`;
   return i.message;
+}
+
+/**
+ * YAML reads unquoted `true`, `false`, numbers and `null` as such, not as text (a skill called
+ * `true`, a location called `1`): the fix is quotes.
+ */
+export function quoteHint(input: unknown, path: readonly (string | number)[]): string {
+  if (typeof input !== 'boolean' && typeof input !== 'number' && input !== null) return '';
+  const key = path[path.length - 1];
+  const text = JSON.stringify(String(input));
+  return ` (YAML reads an unquoted ${String(input)} as a ${input === null ? 'null' : typeof input === 'boolean' ? 'boolean' : 'number'}; write ${typeof key === 'string' ? `${key}: ${text}` : text} for the text)`;
 }
 
 function describeValue(v: unknown): string {
@@ -28,6 +45,7 @@ function describeValue(v: unknown): string {
   if (v === null) return 'null';
   if (Array.isArray(v)) return 'a list';
   if (typeof v === 'object') return 'a mapping';
+  if (typeof v === 'boolean') return `the YAML boolean ${v}`;
   return `${typeof v} ${JSON.stringify(v)}`;
 }
 

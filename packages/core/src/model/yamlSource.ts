@@ -89,6 +89,7 @@ const SYNTAX_MESSAGES: Partial<Record<YAMLError['code'], string>> = {
   DUPLICATE_KEY: 'duplicated mapping key',
   TAG_RESOLVE_FAILED: 'unknown tag (model files hold plain data only)',
   MULTIPLE_DOCS: 'a model file holds one YAML document (found a second one after ---)',
+  TAB_AS_INDENT: 'a tab where YAML needs spaces: indent with spaces only',
 };
 
 function syntaxIssue(path: string, e: YAMLError): CoreIssue {

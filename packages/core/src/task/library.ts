@@ -9,9 +9,17 @@ import { validateLibrary } from './validate.ts';
 /** All tasks of a scenario, by id. The library is never modified by planning or execution. */
 export class TaskLibrary {
   readonly #tasks: Map<TaskId, LoadedTask>;
+  readonly #unreadable: ReadonlySet<string>;
 
-  constructor(tasks: Iterable<LoadedTask>) {
+  /** `unreadable`: ids of task files that could not be read (their errors are reported at the file). */
+  constructor(tasks: Iterable<LoadedTask>, unreadable: Iterable<string> = []) {
     this.#tasks = new Map([...tasks].map((t) => [t.task.id, t]));
+    this.#unreadable = new Set(unreadable);
+  }
+
+  /** Whether a task's file exists but could not be read: calls to it are not reported again. */
+  unreadable(id: string): boolean {
+    return this.#unreadable.has(id) && !this.#tasks.has(id as TaskId);
   }
 
   /** A planner's edit of a task (e.g. a sentence learnt from use); planning never calls it. */
@@ -44,10 +52,12 @@ export function loadTaskLibrary(files: readonly SourceFile[], kb: KnowledgeBase)
   const issues: CoreIssue[] = [];
   const loaded: LoadedTask[] = [];
   const seen = new Map<string, string>();
+  const unreadable: string[] = [];
   for (const file of files) {
     const r = loadTaskFile(file);
     if (!r.ok) {
       issues.push(...r.issues);
+      unreadable.push(file.path.replace(/^.*[\\/]/, '').replace(/\.ya?ml$/, ''));
       continue;
     }
     const prior = seen.get(r.value.task.id);
@@ -62,7 +72,7 @@ export function loadTaskLibrary(files: readonly SourceFile[], kb: KnowledgeBase)
     seen.set(r.value.task.id, file.path);
     loaded.push(r.value);
   }
-  const library = new TaskLibrary(loaded);
+  const library = new TaskLibrary(loaded, unreadable);
   issues.push(...validateLibrary(library, kb));
   return { library, issues };
 }

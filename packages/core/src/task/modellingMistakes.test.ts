@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { formatIssue } from '../issues.ts';
 import { loadTaskLibrary } from './library.ts';
+import { loadKnowledgeBase } from '../model/loadKnowledgeBase.ts';
 import { kbOf } from './testing.ts';
 
 const kb = kbOf({
@@ -140,5 +141,33 @@ ${between}  b: { type: robot, skill: press, location: Booth, inputs: { object: p
       "warning: tasks/t.yaml:6: nodes.a.location: node 'a': no robot can grab at Dock; grab is offered by arm (at Intake) [no_capable_robot]",
       "warning: tasks/t.yaml:7: nodes.b.robots: node 'b': no robot that is a Arm can move at Dock; move is offered by cart (at Intake, Booth, Dock, not a Arm) [no_capable_robot]",
     ]);
+  });
+});
+
+describe('YAML traps get one right message, not a cascade', () => {
+  it('skill: true (a YAML boolean) names the skills and says how to quote', () => {
+    const text = task('', '  a: { type: robot, skill: true, location: Booth, next: done }\n');
+    expect(problems(text)).toEqual([
+      `tasks/t.yaml:6: nodes.a.skill: node 'a': expected a skill (move, grab, store, place, paint, glue, inspect, magnetize, press, drill, screw, cut, engrave), got the YAML boolean true (YAML reads an unquoted true as a boolean; write skill: "true" for the text) [invalid_shape]`,
+    ]);
+    // A call of the unreadable task is not reported again as a call of an unknown task.
+    const caller = `id: caller\nnodes:\n  start: { type: entry, next: c }\n  c: { type: call, task: t, next: done }\n  done: { type: end }\n`;
+    const { issues } = loadTaskLibrary([{ path: 'tasks/t.yaml', text }, { path: 'tasks/caller.yaml', text: caller }], kb);
+    expect(issues.map((i) => i.code)).toEqual(['invalid_shape']);
+  });
+
+  it('other text fields that YAML read as numbers or booleans say to quote them', () => {
+    expect(problems(task('', '  a: { type: robot, skill: move, location: 12, next: done }\n'))).toEqual([
+      `tasks/t.yaml:6: nodes.a.location: node 'a': expected text, got number 12 (YAML reads an unquoted 12 as a number; write location: "12" for the text) [invalid_shape]`,
+    ]);
+  });
+
+  it('a tab in locations.yaml is reported once, without knock-on unknown locations in robots.yaml', () => {
+    const r = loadKnowledgeBase({
+      locations: { path: 'locations.yaml', text: 'Intake:\n  name: intake\nBooth:\n\tname: booth\n' },
+      robots: { path: 'robots.yaml', text: 'arm: { concepts: [Arm], location: Intake, locations: [Intake, Booth] }\n' },
+      concepts: { path: 'concepts.yaml', text: 'Arm: { parents: [Robot, GrabSkill] }\n' },
+    });
+    expect(r.ok ? [] : r.issues.map(formatIssue)).toEqual(['locations.yaml:4: YAML syntax error: a tab where YAML needs spaces: indent with spaces only (Tabs are not allowed as indentation) [yaml_syntax]']);
   });
 });

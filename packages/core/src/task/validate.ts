@@ -19,6 +19,8 @@ export { parameterExprType };
 export interface TaskLookup {
   get(id: string): TaskDefinition | undefined;
   ids(): readonly string[];
+  /** Whether the task's file exists but could not be read (its own errors say why). */
+  unreadable?(id: string): boolean;
 }
 
 /** Where a task's nodes are written, so that issues get a file and line. A `LoadedTask` is one. */
@@ -216,6 +218,7 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
       parameters: params,
       task: lookup,
       taskIds,
+      taskUnreadable: (id) => id !== task.id && (library.unreadable?.(id) ?? false),
       report: at,
       expression,
       template(source, field) {

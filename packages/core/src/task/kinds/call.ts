@@ -43,6 +43,7 @@ export const callKind: NodeKind<CallNode, typeof schema> = {
     if (!n.task) return;
     const callee = ctx.task(n.task);
     if (!callee) {
+      if (ctx.taskUnreadable(n.task)) return;
       ctx.report('unknown_task', `calls unknown task '${n.task}'${ctx.suggest(n.task, ctx.taskIds())}`, ['task']);
       return;
     }

@@ -1,5 +1,6 @@
 import { z } from 'zod';
-import { capabilitySpec } from '../../capabilities.ts';
+import { CAPABILITIES, capabilitySpec } from '../../capabilities.ts';
+import { quoteHint } from '../../model/shape.ts';
 import { capability } from '../../ids.ts';
 import type { PropertyValue } from '../../kb/values.ts';
 import { localized } from '../../localized.ts';
@@ -13,7 +14,10 @@ const schema = z
   .object({
     type: z.literal('robot'),
     ...common,
-    skill: z.string().min(1).describe('Capability: move, grab, store, place, paint, glue, inspect, …'),
+    skill: z
+      .string({ error: (issue) => (issue.input === undefined ? undefined : `expected a skill (${CAPABILITIES.map((c) => c.capability).join(', ')}), got ${issue.input === null ? 'nothing' : typeof issue.input === 'boolean' ? `the YAML boolean ${issue.input}` : JSON.stringify(issue.input)}${quoteHint(issue.input, ['skill'])}`) })
+      .min(1)
+      .describe('Capability: move, grab, store, place, paint, glue, inspect, …'),
     location: locationTerm,
     inputs: z.record(z.string(), expression).optional(),
     next: nodeRef.describe('Where to go on success'),

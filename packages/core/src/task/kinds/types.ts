@@ -175,6 +175,8 @@ export interface NodeValidationContext {
   /** A task by id (the one being validated included, so self-calls resolve). */
   task(id: string): TaskDefinition | undefined;
   taskIds(): readonly string[];
+  /** Whether a task's file exists but could not be read: its errors are reported there, once. */
+  taskUnreadable(id: string): boolean;
   /** Reports a problem of this node; `field` is the path inside the node's file data. */
   report(code: string, message: string, field?: FieldPath, severity?: 'error' | 'warning'): void;
   /** Parses and type-checks an expression (variables, concepts, functions, expected type). */
