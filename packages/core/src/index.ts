@@ -179,6 +179,7 @@ export { buildFleet, assignmentCost, actionSeconds } from './plan/cost.ts';
 export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchMethod, SearchInput } from './plan/search.ts';
 export { searchAssignments, compare as compareCandidates } from './plan/search.ts';
 export type { PlanStep, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
+export type { NearMiss, UnmatchedRequirement } from './plan/unmatched.ts';
 export { planTask, planningProblem, planWithExternal, fleetOf } from './plan/plan.ts';
 
 // Dialogue manager (§5.2): a pure state machine from NLU results to task starts and speech.

@@ -9,6 +9,7 @@ import { simulateVariants, type ExecutionVariant, type SimulationOptions, type S
 import { DEFAULT_PLANNER_CONFIG, type PlannerConfig } from './config.ts';
 import { actionSeconds, assignmentCost, buildFleet, maxFloorDistance, type CostBreakdown, type FleetRobot } from './cost.ts';
 import type { FeasibilityOracle } from './feasibility.ts';
+import { explainUnmatched, type UnmatchedRequirement } from './unmatched.ts';
 import { searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
 
 /** One robot action of the plan, with its robot and estimated times (seconds from now). */
@@ -66,7 +67,7 @@ export interface Plan {
 export type PlanIssue =
   | { readonly code: 'invalid_arguments'; readonly message: string; readonly arguments: readonly ArgumentIssue[] }
   | { readonly code: 'simulation_failed'; readonly message: string; readonly problems: readonly SimulationProblem[] }
-  | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats }
+  | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats; readonly unmatched?: UnmatchedRequirement }
   | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: readonly InfeasibleCandidate[]; readonly stats: SearchStats };
 
 export interface PlanningContext {
@@ -93,10 +94,14 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     return { ok: false, issue: { code: 'invalid_arguments', message: init.issues.map((i) => i.message).join('; '), arguments: init.issues } };
   }
   const problems: SimulationProblem[] = [];
+  // The first variants' segments, to say which requirement no robot meets if none does.
+  const seen: { index: number; segments: ExecutionVariant['segments'] }[] = [];
   function* variants(): Generator<ExecutionVariant> {
     for (const o of simulateVariants(ctx.library, ctx.kb, init.ok ? init.value : (undefined as never), ctx.simulation)) {
-      if (o.kind === 'variant') yield o.variant;
-      else problems.push(o.problem);
+      if (o.kind === 'variant') {
+        if (seen.length < 50) seen.push({ index: o.variant.index, segments: o.variant.segments });
+        yield o.variant;
+      } else problems.push(o.problem);
     }
   }
   const fleet = fleetOf(ctx, config);
@@ -110,7 +115,8 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     if (result.infeasible.length) {
       return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible, stats: result.stats } };
     }
-    return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs`, stats: result.stats } };
+    const unmatched = explainUnmatched(seen, fleet.map((r) => ({ id: r.id, skillset: r.robot.skillset })));
+    return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs${unmatched ? `: ${unmatched.message}` : ''}`, stats: result.stats, ...(unmatched ? { unmatched } : {}) } };
   }
   return { ok: true, plan: assemblePlan(ctx, config, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet) };
 }

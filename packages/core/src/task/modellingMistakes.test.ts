@@ -4,6 +4,8 @@ import { describe, expect, it } from 'vitest';
 import { formatIssue } from '../issues.ts';
 import { loadTaskLibrary } from './library.ts';
 import { loadKnowledgeBase } from '../model/loadKnowledgeBase.ts';
+import { modelOracle } from '../plan/feasibility.ts';
+import { planTask } from '../plan/plan.ts';
 import { kbOf } from './testing.ts';
 
 const kb = kbOf({
@@ -169,5 +171,32 @@ describe('YAML traps get one right message, not a cascade', () => {
       concepts: { path: 'concepts.yaml', text: 'Arm: { parents: [Robot, GrabSkill] }\n' },
     });
     expect(r.ok ? [] : r.issues.map(formatIssue)).toEqual(['locations.yaml:4: YAML syntax error: a tab where YAML needs spaces: indent with spaces only (Tabs are not allowed as indentation) [yaml_syntax]']);
+  });
+});
+
+describe('planning says which requirement no robot meets', () => {
+  it("no_capable_robots names the segment, its nodes and the robots that came closest", async () => {
+    const text = task('      part: { type: object, concepts: [Bracket] }\n', `  a: { type: robot, skill: grab, location: Intake, inputs: { object: part }, next: b }
+  b: { type: robot, skill: press, location: Booth, inputs: { object: part }, next: done }
+`);
+    const { library } = loadTaskLibrary([{ path: 'tasks/t.yaml', text }], kb);
+    const r = await planTask({ kb, library, oracle: modelOracle(kb) }, { task: 't', args: { part: 'bracket1' } });
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.issue.code).toBe('no_capable_robots');
+    expect(r.issue.message).toBe(
+      "no robot or group of robots has the skills at the places this task needs: no robot can do {(grab, {Intake}), (press, {Booth})} alone (the work of 'a', 'b', with no turnover between); closest: arm (has grab at Intake; lacks press at Booth), press (has press at Booth; lacks grab at Intake)",
+    );
+    expect(r.issue).toMatchObject({
+      unmatched: {
+        segment: 0,
+        requirement: '{(grab, {Intake}), (press, {Booth})}',
+        actions: ['a', 'b'],
+        closest: [
+          { robot: 'arm', meets: ['grab at Intake'], lacks: ['press at Booth'] },
+          { robot: 'press', meets: ['press at Booth'], lacks: ['grab at Intake'] },
+        ],
+      },
+    });
   });
 });
