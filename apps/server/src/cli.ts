@@ -1,11 +1,11 @@
 import { parseArgs } from 'node:util';
-import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { join, resolve } from 'node:path';
-import { formatIssue, loadTaskFile, saveTaskFile } from '@skillflow/core';
+import { resolve } from 'node:path';
+import { formatIssue } from '@skillflow/core';
 import { loadScenarioDir } from './scenario.ts';
 import { startServer } from './server.ts';
 import { planCommand } from './planCommand.ts';
 import { exportCommand } from './exportCommand.ts';
+import { fmtCommand } from './fmtCommand.ts';
 import { runSimRobotsCommand } from './fleet/simFleet.ts';
 
 export const DEFAULT_MODELS = 'models/mrk40';
@@ -24,7 +24,7 @@ Commands:
                                                    start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
                                                    with an embedded MQTT broker on port ${DEFAULT_MQTT_PORT}, or use an external broker
   validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
-  fmt       --models DIR [--check]                 rewrite task files in canonical form (--check: only report)
+  fmt       --models DIR [--check]                 rewrite task files in canonical form (--check: print the diff only)
   export    rasa|mix --models DIR --out PATH       training data for Rasa 3.x or Cerence Mix (TRSX), validated
   sim-robots --models DIR [--broker URL] [--speed N] [--robot ID]… [--fault robot:kind[:skill[:outcome]]]…
                                                    one simulated VDA 5050 robot service per robot of the scenario
@@ -43,7 +43,7 @@ export async function main(argv: readonly string[]): Promise<number> {
       case 'validate':
         return validate(rest);
       case 'fmt':
-        return fmt(rest);
+        return fmtCommand(rest);
       case 'plan':
         return await planCommand(rest);
       case 'export':
@@ -86,41 +86,6 @@ function validate(args: readonly string[]): number {
     `${values.models}: ok — ${concepts} concepts, ${kb.getInstanceCount()} instances, ${[...kb.getRobots()].length} robots, ${[...kb.getLocations()].length} locations, ${library.ids().length} tasks\n`,
   );
   return 0;
-}
-
-/** Canonical task files: what the editor writes, so hand edits and saves never fight. */
-function fmt(args: readonly string[]): number {
-  const { values } = parseArgs({ args: [...args], options: { models: { type: 'string' }, check: { type: 'boolean' } }, strict: true });
-  if (!values.models) {
-    process.stderr.write('skillflow fmt: --models DIR is required\n');
-    return 2;
-  }
-  const dir = join(resolve(values.models), 'tasks');
-  if (!existsSync(dir)) {
-    process.stderr.write(`skillflow fmt: no tasks folder in ${values.models}\n`);
-    return 1;
-  }
-  let failed = 0;
-  let changed = 0;
-  for (const name of readdirSync(dir).filter((f) => f.endsWith('.yaml')).sort()) {
-    const path = join(dir, name);
-    const text = readFileSync(path, 'utf8');
-    const r = loadTaskFile({ path: join(values.models, 'tasks', name), text });
-    if (!r.ok) {
-      for (const issue of r.issues) process.stderr.write(`${formatIssue(issue)}\n`);
-      failed++;
-      continue;
-    }
-    const canonical = saveTaskFile(r.value.task);
-    if (canonical === text) continue;
-    changed++;
-    if (values.check) process.stdout.write(`${join(values.models, 'tasks', name)}: not in canonical form\n`);
-    else {
-      writeFileSync(path, canonical);
-      process.stdout.write(`${join(values.models, 'tasks', name)}: rewritten\n`);
-    }
-  }
-  return failed ? 1 : values.check && changed ? 1 : 0;
 }
 
 async function serve(args: readonly string[]): Promise<number> {

@@ -74,8 +74,8 @@ nodes:
   fits:
     type: if
     condition: >-
-      part.glass_diameter_mm == null or workpiece.clockwork_diameter_mm == null or part.glass_diameter_mm >=
-      workpiece.clockwork_diameter_mm
+      part is not ClockworkGlassInterface or workpiece is not HousingClockworkInterface or part.glass_diameter_mm ==
+      null or workpiece.clockwork_diameter_mm == null or part.glass_diameter_mm >= workpiece.clockwork_diameter_mm
     then: gather
     else: too_small
   too_small:

@@ -43,7 +43,11 @@ export function narrowingByNode(task: TaskDefinition, byId: ReadonlyMap<string, 
 /** `(variable, concept)` pairs a condition guarantees when it holds (or, `holds` false, when it does not). */
 export function guardFacts(condition: string, holds: boolean): [string, string][] {
   const r = parse(condition);
-  if (!r.ok) return [];
+  return r.ok ? guardFactsOf(r.ast, holds) : [];
+}
+
+/** `guardFacts` of a parsed condition. */
+export function guardFactsOf(ast: Expr, holds: boolean): [string, string][] {
   const out: [string, string][] = [];
   const visit = (e: Expr, positive: boolean): void => {
     if (e.kind === 'is' && e.subject.kind === 'variable' && e.negated !== positive) out.push([e.subject.name, e.concept]);
@@ -54,7 +58,7 @@ export function guardFacts(condition: string, holds: boolean): [string, string][
       visit(e.right, positive);
     }
   };
-  visit(r.ast, holds);
+  visit(ast, holds);
   return out;
 }
 

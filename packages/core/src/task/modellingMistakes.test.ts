@@ -80,13 +80,14 @@ describe('validation catches modelling mistakes before anything runs', () => {
     ]);
   });
 
-  it('a property every instance of the type has counts, though no concept declares it; after an is-test, the narrower concept counts', () => {
+  it('a property every instance of the type has counts, though no concept declares it; after an is-test (an if node, or the left of and/or), the narrower concept counts', () => {
     expect(
       problems(
         task(
           '      part: { type: object, concepts: [Part] }\n',
           `  a: { type: if, condition: part is Panel, then: b, else: done }
-  b: { type: interaction, say: "{part.serial} in {part.colour}", next: done }
+  b: { type: interaction, say: "{part.serial} in {part.colour}", next: c }
+  c: { type: if, condition: part is not Panel or part.colour == "red", then: done, else: done }
 `,
         ),
       ),

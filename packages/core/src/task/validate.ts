@@ -1,5 +1,5 @@
 import { childrenOf, freeVariables, inferType, parse, parseTemplate, referencedConcepts, referencedFunctions, type Expr, type ExprType } from '../expr/index.ts';
-import { narrowingByNode, type Narrowing } from './conceptFlow.ts';
+import { guardFactsOf, narrowingByNode, type Narrowing } from './conceptFlow.ts';
 import { checkAgainstFleet } from './fleetCheck.ts';
 import { TASK_FUNCTION_NAMES, TASK_FUNCTION_TYPES } from './functions.ts';
 import type { CoreIssue } from '../issues.ts';
@@ -160,11 +160,11 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
     const at = (code: string, message: string, field: FieldPath = [], severity: 'error' | 'warning' = 'error') => report(n.id, code, message, field, severity);
     const narrowed = narrowing.get(n.id);
     /** What the value of `e` is known to be at this node. */
-    const known = (e: Expr): { concepts: readonly string[]; instance?: string } | undefined => {
+    const known = (e: Expr, inside: Narrowing = new Map()): { concepts: readonly string[]; instance?: string } | undefined => {
       if (e.kind === 'variable') {
         const base = variableConcepts.get(e.name);
         if (base === undefined) return undefined;
-        return { concepts: [...new Set([...base, ...(narrowed?.get(e.name) ?? [])])] };
+        return { concepts: [...new Set([...base, ...(narrowed?.get(e.name) ?? []), ...(inside.get(e.name) ?? [])])] };
       }
       const id = e.kind === 'literal' ? e.value : e.kind === 'call' && e.callee === 'instance' && e.args.length === 1 && e.args[0]!.kind === 'literal' ? e.args[0]!.value : undefined;
       if (typeof id !== 'string') return undefined;
@@ -193,10 +193,10 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
         if (!said.has(message)) at(code, message, field, severity);
         said.add(message);
       };
-      for (const e of walk(r.ast)) {
+      for (const [e, inside] of walk(r.ast)) {
         if (e.kind === 'call') checkFixedReference(kb, e, source, (code, message) => once(code, message));
         if (e.kind === 'member') {
-          const problem = propertyProblem(kb, e.object.kind === 'variable' ? known(e.object) : undefined, e.object.kind === 'variable', e.property);
+          const problem = propertyProblem(kb, e.object.kind === 'variable' ? known(e.object, inside) : undefined, e.object.kind === 'variable', e.property);
           if (problem) once(problem.code, `'${source}': ${problem.message}`, problem.severity);
         }
       }
@@ -259,12 +259,21 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
   return issues;
 }
 
-/** Every node of an expression (iteratively: even hand-built, very deep trees cannot overflow). */
-function* walk(ast: Expr): Generator<Expr> {
-  const stack: Expr[] = [ast];
-  for (let e = stack.pop(); e !== undefined; e = stack.pop()) {
-    yield e;
-    stack.push(...[...childrenOf(e)].reverse()); // source order
+/**
+ * Every node of an expression in source order, with what `is` tests make sure there: the right
+ * side of `a and b` runs only when `a` holds, of `a or b` only when it does not (short-circuit),
+ * so `x is not C or x.p > 0` reads `p` of a C. Iterative: even very deep trees cannot overflow.
+ */
+function* walk(ast: Expr): Generator<[Expr, Narrowing]> {
+  const stack: [Expr, Narrowing][] = [[ast, new Map()]];
+  for (let top = stack.pop(); top !== undefined; top = stack.pop()) {
+    const [e, facts] = top;
+    yield top;
+    if (e.kind === 'binary' && (e.operator === 'and' || e.operator === 'or')) {
+      const right = new Map([...facts].map(([k, v]) => [k, new Set(v)]));
+      for (const [v, c] of guardFactsOf(e.left, e.operator === 'and')) right.set(v, new Set([...(right.get(v) ?? []), c]));
+      stack.push([e.right, right], [e.left, facts]);
+    } else stack.push(...[...childrenOf(e)].reverse().map((c): [Expr, Narrowing] => [c, facts]));
   }
 }
 
