@@ -10,6 +10,8 @@ export interface ActionQuery {
   readonly inputs: Readonly<Record<string, PropertyValue>>;
   /** Where the robot will come from, for travel estimates of `move`. */
   readonly from?: string;
+  /** The node's `robots`: concepts of which the robot must be one (checked by {@link honourRobotConcepts}). */
+  readonly robots?: readonly string[];
 }
 
 export interface ActionAssessment {
@@ -71,6 +73,22 @@ export function estimateSeconds(kb: KnowledgeBase, q: ActionQuery, durations = a
   }
   const own = durations[q.skill];
   return typeof own === 'number' ? own : DEFAULT_ACTION_SECONDS;
+}
+
+/**
+ * An oracle that first refuses a robot the task model does not allow for the action (a robot
+ * node's `robots`: it must be one of those concepts), then asks `oracle`. The planner wraps every
+ * oracle with it, so the restriction holds whoever answers "can you?".
+ */
+export function honourRobotConcepts(kb: KnowledgeBase, oracle: FeasibilityOracle): FeasibilityOracle {
+  return {
+    assess: async (q) => {
+      if (q.robots && !q.robots.some((c) => kb.isA(q.robot, c))) {
+        return { feasible: false, reason: `the task allows only ${q.robots.join(' or ')} here, and ${q.robot} is none`, durationS: 0 };
+      }
+      return oracle.assess(q);
+    },
+  };
 }
 
 /** Wraps the model-based answer as an oracle (for tests and offline planning). */

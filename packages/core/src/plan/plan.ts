@@ -8,7 +8,7 @@ import type { TaskLibrary } from '../task/library.ts';
 import { simulateVariants, type ExecutionVariant, type SimulationOptions, type SimulationProblem } from '../task/simulate.ts';
 import { DEFAULT_PLANNER_CONFIG, type PlannerConfig } from './config.ts';
 import { actionSeconds, assignmentCost, buildFleet, maxFloorDistance, type CostBreakdown, type FleetRobot } from './cost.ts';
-import type { FeasibilityOracle } from './feasibility.ts';
+import { honourRobotConcepts, type FeasibilityOracle } from './feasibility.ts';
 import { explainUnmatched, type UnmatchedRequirement } from './unmatched.ts';
 import { searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
 
@@ -105,7 +105,7 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     }
   }
   const fleet = fleetOf(ctx, config);
-  const result = await searchAssignments({ kb: ctx.kb, variants: variants(), fleet, oracle: ctx.oracle, config }, method);
+  const result = await searchAssignments({ kb: ctx.kb, variants: variants(), fleet, oracle: honourRobotConcepts(ctx.kb, ctx.oracle), config }, method);
   if (result.stats.variants === 0) {
     const first = problems[0];
     return { ok: false, issue: { code: 'simulation_failed', message: first ? first.message : 'the task has no way to an end', problems } };
@@ -330,7 +330,7 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
       if (isLocationVariable(a.location) && !binding.has(a.location)) return bad(`the answer leaves ${a.location} unbound`);
       const location = isLocationVariable(a.location) ? binding.get(a.location)! : a.location;
       if (isLocationVariable(a.location) && variant.constraints.excluded.get(a.location)?.has(location as LocationId)) return bad(`${a.location} = ${location} contradicts the variant's assumption`);
-      const ok = await ctx.oracle.assess({ robot: robot.id, skill: a.skill, location, inputs: a.inputs });
+      const ok = await honourRobotConcepts(ctx.kb, ctx.oracle).assess({ robot: robot.id, skill: a.skill, location, inputs: a.inputs, ...(a.robots ? { robots: a.robots } : {}) });
       if (!ok.feasible) return bad(`${robot.id} cannot ${a.skill} at ${location}: ${ok.reason}`);
     }
   }

@@ -94,7 +94,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
   const inputKeys = new WeakMap<PlannedAction, string>();
   const keyOf = (robot: string, a: PlannedAction, location: string) => {
     let k = inputKeys.get(a);
-    if (k === undefined) inputKeys.set(a, (k = `${a.skill}\u0000${JSON.stringify(a.inputs)}`));
+    if (k === undefined) inputKeys.set(a, (k = `${a.skill}\u0000${JSON.stringify(a.inputs)}\u0000${a.robots?.join(',') ?? ''}`));
     return `${robot}\u0000${location}\u0000${k}`;
   };
   /** Each (robot, action, place) is asked once; answers are kept for the rest of the search. */
@@ -105,7 +105,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     let p = answers.get(key);
     if (!p) {
       stats.feasibilityQueries++;
-      p = oracle.assess({ robot, skill: a.skill, location, inputs: a.inputs });
+      p = oracle.assess({ robot, skill: a.skill, location, inputs: a.inputs, ...(a.robots ? { robots: a.robots } : {}) });
       answers.set(key, p);
     }
     const answer = await p;
