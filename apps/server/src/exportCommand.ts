@@ -1,4 +1,4 @@
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import { formatIssue, type KnowledgeBase, type TaskLibrary } from '@skillflow/core';
@@ -62,13 +62,39 @@ export function exportCommand(args: readonly string[], out = process.stdout, err
   }
   const name = resolve(values.models).split(/[\\/]/).pop() ?? 'skillflow';
   const result = exportNlu(scenario.value.kb, scenario.value.library, format, name);
+  const targets = exportTargets(format, values.out, Object.keys(result.files));
+  if (!targets.ok) {
+    err.write(`skillflow export: ${targets.message}\n`);
+    return 2;
+  }
+  if (targets.note) err.write(`${targets.note}\n`);
   for (const w of result.warnings) err.write(`warning: ${w}\n`);
   for (const [path, text] of Object.entries(result.files)) {
-    const target = join(values.out, path);
+    const target = targets.paths.get(path)!;
     mkdirSync(dirname(target), { recursive: true });
     writeFileSync(target, text);
     out.write(`${target}\n`);
   }
   for (const p of result.problems) err.write(`invalid: ${p}\n`);
   return result.problems.length ? 1 : 0;
+}
+
+/**
+ * Where each exported file goes. `--out` is a folder, except for Mix when it names a `.trsx`
+ * file: that file with one language, or one file per language beside it (`mix.eng-USA.trsx`,
+ * said so). A Rasa project is several files, so a file name for it is refused with the reason.
+ */
+export function exportTargets(format: ExportFormat, outPath: string, files: readonly string[]): { ok: true; paths: Map<string, string>; note?: string } | { ok: false; message: string } {
+  const asFile = /\.trsx$/i.test(outPath);
+  if (format === 'rasa' && /\.(ya?ml|json|zip|tar(\.gz)?|tgz)$/i.test(outPath)) {
+    return { ok: false, message: `a Rasa project is several files (${files.join(', ')}); --out names the folder to write them to, not '${outPath}'` };
+  }
+  if (existsSync(outPath) && !statSync(outPath).isDirectory() && !asFile) return { ok: false, message: `--out '${outPath}' is a file; give a folder` };
+  if (format !== 'mix' || !asFile) return { ok: true, paths: new Map(files.map((f) => [f, join(outPath, f)])) };
+  if (existsSync(outPath) && statSync(outPath).isDirectory()) return { ok: false, message: `--out '${outPath}' is a folder; name a new .trsx file or the folder without .trsx` };
+  if (files.length === 1) return { ok: true, paths: new Map([[files[0]!, outPath]]) };
+  // One TRSX file holds one language: name each after the requested file and its locale.
+  const base = outPath.replace(/\.trsx$/i, '');
+  const paths = new Map(files.map((f) => [f, `${base}.${f.replace(/^.*?\.([^.]+)\.trsx$/, '$1')}.trsx`]));
+  return { ok: true, paths, note: `a TRSX file holds one language and the scenario has ${files.length}: writing ${[...paths.values()].join(' and ')} instead of ${outPath}` };
 }

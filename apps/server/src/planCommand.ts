@@ -1,7 +1,7 @@
 import { spawn } from 'node:child_process';
 import { parseArgs } from 'node:util';
 import { resolve } from 'node:path';
-import { formatIssue, modelOracle, planTask, planWithExternal, type ExternalPlanner, type Plan, type PlanningAnswer } from '@skillflow/core';
+import { entryOf, formatIssue, modelOracle, planTask, planWithExternal, resolveArgumentNames, type ExternalPlanner, type Parameter, type Plan, type PlanningAnswer } from '@skillflow/core';
 import { loadScenarioDir } from './scenario.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
 
@@ -47,13 +47,23 @@ export async function planCommand(args: readonly string[], out = process.stdout,
   // --at "EdelGold B-=Workplace": plan as if an instance were elsewhere (what-if, like §7.4).
   for (const a of values.at) {
     const eq = a.lastIndexOf('=');
-    const [id, where] = [a.slice(0, eq), a.slice(eq + 1)];
-    if (eq <= 0 || !kb.getInstance(id) || !kb.getLocation(where)) {
-      err.write(`skillflow plan: --at needs instance=location with known ids, got '${a}'\n`);
+    const at = resolveArgumentNames(kb, [WHAT, WHERE], { what: a.slice(0, eq), where: a.slice(eq + 1) });
+    if (eq <= 0 || at.issues.length) {
+      err.write(`skillflow plan: --at needs instance=location, got '${a}'${at.issues.length ? `: ${at.issues.map((i) => i.message).join('; ')}` : ''}\n`);
       return 2;
     }
-    kb.setProperty(id, 'location', where);
+    kb.setProperty(String(at.args['what']), 'location', String(at.args['where']));
   }
+  // Names and synonyms as the dialogue takes them ("gold housing"), each said back as what it meant.
+  const entry = scenario.value.library.get(values.task);
+  const named = resolveArgumentNames(kb, entry ? (entryOf(entry)?.parameters ?? []) : [], callArgs);
+  if (named.issues.length) {
+    if (values.json) out.write(JSON.stringify({ ok: false, issue: { code: 'invalid_arguments', message: named.issues.map((i) => i.message).join('; '), arguments: named.issues } }, null, 2) + '\n');
+    for (const i of named.issues) err.write(`skillflow plan: --arg ${i.parameter}: ${i.message}\n`);
+    return 2;
+  }
+  Object.assign(callArgs, named.args);
+  if (!values.json) for (const n of named.named) if (n.via !== 'id') err.write(`${n.parameter}: '${n.given}' is ${n.name}${n.id !== n.name ? ` (${n.id})` : ''}, by its ${n.via}\n`);
   // With --broker the robot services themselves answer "can you?" over MQTT, and only robots whose
   // services are online take part; without it the robots' models answer.
   let gateway: FleetGateway | undefined;
@@ -85,9 +95,13 @@ export async function planCommand(args: readonly string[], out = process.stdout,
     err.write(`skillflow plan: ${result.issue.message} [${result.issue.code}]\n`);
     return 1;
   }
-  out.write(values.json ? JSON.stringify({ ok: true, plan: result.plan, ms: Math.round(ms) }, null, 2) + '\n' : formatPlan(result.plan, ms));
+  out.write(values.json ? JSON.stringify({ ok: true, plan: result.plan, arguments: named.named, ms: Math.round(ms) }, null, 2) + '\n' : formatPlan(result.plan, ms));
   return 0;
 }
+
+/** The two sides of `--at instance=location`, read like parameters. */
+const WHAT: Parameter = { name: 'what', label: 'object', type: 'object', concepts: [] };
+const WHERE: Parameter = { name: 'where', label: 'location', type: 'location', concepts: [] };
 
 /** An external planner as a subprocess: problem JSON on stdin, answer JSON on stdout (§6.3.3). */
 function commandPlanner(command: string): ExternalPlanner {

@@ -155,6 +155,8 @@ export type { ITaxClass } from './task/itax.ts';
 export { classifyTask } from './task/itax.ts';
 export type { ArgumentValue, TaskCall, ArgumentIssue, InitializedTask } from './task/initialize.ts';
 export { initializeTask, bindArguments, describeParameter } from './task/initialize.ts';
+export { resolveArgumentNames } from './task/argumentNames.ts';
+export type { NamedArgument } from './task/argumentNames.ts';
 export type {
   PlannedAction,
   RobotSegment,
