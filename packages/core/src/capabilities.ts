@@ -1,4 +1,5 @@
 import { capability, conceptId, type Capability, type ConceptId } from './ids.ts';
+import type { PropertyValue } from './kb/values.ts';
 import { localized, type LocalizedText } from './localized.ts';
 
 /**
@@ -17,15 +18,18 @@ export interface CapabilitySpec {
   readonly label: LocalizedText;
   /** `description` for planners, in their language. */
   readonly help: LocalizedText;
+  /** Properties the capability concept declares (a `PaintableEntity` has a `colour`). */
+  readonly entityProperties: Readonly<Record<string, PropertyValue>>;
 }
 
-const row = (c: string, skill: string, entity: string | null, description: string, label: [en: string, de: string], helpDe: string): CapabilitySpec => ({
+const row = (c: string, skill: string, entity: string | null, description: string, label: [en: string, de: string], helpDe: string, entityProperties: Record<string, PropertyValue> = {}): CapabilitySpec => ({
   capability: capability(c),
   skillConcept: conceptId(skill),
   entityConcept: entity === null ? null : conceptId(entity),
   description,
   label: localized(...label),
   help: localized(description, helpDe),
+  entityProperties,
 });
 
 export const CAPABILITIES: readonly CapabilitySpec[] = [
@@ -33,7 +37,7 @@ export const CAPABILITIES: readonly CapabilitySpec[] = [
   row('grab', 'GrabSkill', 'GraspableEntity', 'pick up an object', ['Grab', 'Greifen'], 'ein Objekt aufnehmen'),
   row('store', 'StoreSkill', 'StorableEntity', 'carry an object on board', ['Store', 'Mitnehmen'], 'ein Objekt an Bord mitnehmen'),
   row('place', 'PlaceSkill', 'PlaceableEntity', 'put an object down at a location', ['Place', 'Ablegen'], 'ein Objekt an einem Ort ablegen'),
-  row('paint', 'PaintSkill', 'PaintableEntity', 'paint an object in a colour', ['Paint', 'Lackieren'], 'ein Objekt in einer Farbe lackieren'),
+  row('paint', 'PaintSkill', 'PaintableEntity', 'paint an object in a colour', ['Paint', 'Lackieren'], 'ein Objekt in einer Farbe lackieren', { colour: null }),
   row('glue', 'GlueSkill', 'GlueableEntity', 'glue two parts together', ['Glue', 'Kleben'], 'zwei Teile verkleben'),
   row('inspect', 'InspectSkill', 'InspectableEntity', 'inspect an object for a property', ['Inspect', 'Prüfen'], 'ein Objekt auf eine Eigenschaft prüfen'),
   row('magnetize', 'MagnetizeSkill', 'MagneticEntity', 'lift an object by magnetism', ['Magnetize', 'Magnetisch heben'], 'ein Objekt magnetisch anheben'),

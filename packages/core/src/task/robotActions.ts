@@ -15,7 +15,17 @@ export interface ActionInputSpec {
   readonly label: LocalizedText;
   /** `description` for planners, in their language. */
   readonly help: LocalizedText;
+  /** Its name in the robot protocol when that differs (inspect's `for` is VDA 5050's `criteria`). */
+  readonly protocolName?: string;
 }
+
+/**
+ * Limits of the robot the model-based feasibility check applies to a skill (thesis §6.3.1):
+ * `payload`: the robot's `payload_kg` must be at least the object's `weight_kg`; `gripper`: an
+ * object's `required_gripper` must be the robot's `gripper`. A robot or object without the
+ * property is not limited by it.
+ */
+export type ActionLimit = 'payload' | 'gripper';
 
 /** What a robot action needs to compute its effect on the KB. */
 export interface ActionContext {
@@ -38,16 +48,21 @@ export interface RobotActionSpec {
   readonly capability: Capability;
   readonly inputs: Readonly<Record<string, ActionInputSpec>>;
   readonly outcomes: readonly string[];
+  /** The robot limits checked before it is planned (see {@link ActionLimit}). */
+  readonly limits: readonly ActionLimit[];
+  /** What it changes in the knowledge base when it succeeds, for planners (the docs). */
+  readonly effectText: string;
   /** Checks preconditions and computes the changes; never mutates `ctx.kb`. */
   effect(ctx: ActionContext): EffectResult;
 }
 
-const input = (type: ActionInputType, required: boolean, label: [en: string, de: string], help: [en: string, de: string]): ActionInputSpec => ({
+const input = (type: ActionInputType, required: boolean, label: [en: string, de: string], help: [en: string, de: string], protocolName?: string): ActionInputSpec => ({
   type,
   required,
   description: help[0],
   label: localized(...label),
   help: localized(...help),
+  ...(protocolName ? { protocolName } : {}),
 });
 const object = (): ActionInputSpec => input('object', true, ['Object', 'Objekt'], ['the object to act on', 'das Objekt, an dem gearbeitet wird']);
 const okChanges = (changes: KbChange[]): EffectResult => ({ ok: true, changes });
@@ -103,13 +118,21 @@ export function pastTense(capability: string): string {
   return irregular[capability] ?? `${capability}ed`;
 }
 
-function objectAction(capability: string, effect: (ctx: ActionContext, id: string) => KbChange[], extraInputs: Record<string, ActionInputSpec> = {}, outcomes = ['success', 'error'], needPresence = true): RobotActionSpec {
+interface ObjectActionOptions {
+  readonly inputs?: Record<string, ActionInputSpec>;
+  readonly outcomes?: string[];
+  readonly limits?: ActionLimit[];
+}
+
+function objectAction(capability: string, effectText: string, effect: (ctx: ActionContext, id: string) => KbChange[], options: ObjectActionOptions = {}): RobotActionSpec {
   return {
     capability: capability as Capability,
-    inputs: { object: object(), ...extraInputs },
-    outcomes,
+    inputs: { object: object(), ...options.inputs },
+    outcomes: options.outcomes ?? ['success', 'error'],
+    limits: options.limits ?? [],
+    effectText,
     effect(ctx) {
-      const id = objectAt(ctx, capability, needPresence);
+      const id = objectAt(ctx, capability, true);
       return typeof id === 'string' ? okChanges(effect(ctx, id)) : id;
     },
   };
@@ -125,6 +148,8 @@ const SPECS: readonly RobotActionSpec[] = [
     capability: 'move' as Capability,
     inputs: {},
     outcomes: ['success', 'navigation_error', 'error'],
+    limits: [],
+    effectText: 'the robot is at the location; what it carries comes along',
     // Objects the robot carries reference it as their location, so they move along for free.
     effect: (ctx) => okChanges([set(ctx.kb, ctx.robot, 'location', ctx.location)]),
   },
@@ -132,28 +157,31 @@ const SPECS: readonly RobotActionSpec[] = [
   // location instead — the thesis's "move object from A to B" ends with (grab, {B}) (§4.2.2, §7.4).
   objectAction(
     'grab',
+    'an object lying at the location is then on the robot; an object on another robot standing there (a carrier) is put down at the location',
     (ctx, id) => {
       const current = ctx.kb.getProperty(id, 'location');
       const lying = typeof current === 'string' && (current.startsWith('$') || !!ctx.kb.getLocation(current));
       return [set(ctx.kb, id, 'location', lying ? ctx.robot : ctx.location)];
     },
-    {},
-    ['success', 'not_found', 'error'],
+    { outcomes: ['success', 'not_found', 'error'], limits: ['payload', 'gripper'] },
   ),
-  objectAction('store', (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)]),
-  objectAction('place', (ctx, id) => [set(ctx.kb, id, 'location', ctx.location)]),
-  objectAction('paint', (ctx, id) => [set(ctx.kb, id, 'colour', ctx.inputs['colour'] ?? null)], {
-    colour: input('colour', true, ['Colour', 'Farbe'], ['the colour to paint', 'die Farbe, in der lackiert wird']),
+  objectAction('store', 'the object is on board the robot and travels with it', (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)], { limits: ['payload'] }),
+  objectAction('place', 'the object lies at the location', (ctx, id) => [set(ctx.kb, id, 'location', ctx.location)], { limits: ['payload'] }),
+  objectAction('paint', 'the object has the colour (its `colour` property)', (ctx, id) => [set(ctx.kb, id, 'colour', ctx.inputs['colour'] ?? null)], {
+    inputs: { colour: input('colour', true, ['Colour', 'Farbe'], ['the colour to paint', 'die Farbe, in der lackiert wird']) },
   }),
-  objectAction('glue', attach, { to: input('object', false, ['Glue to', 'Kleben an'], ['the part to glue it to', 'das Teil, an das es geklebt wird']) }),
-  objectAction('screw', attach, { to: input('object', false, ['Screw to', 'Schrauben an'], ['the part to screw it to', 'das Teil, an das es geschraubt wird']) }),
-  objectAction('inspect', () => [], { for: input('string', false, ['Inspect for', 'Prüfen auf'], ['what to inspect for, e.g. scratches', 'worauf geprüft wird, z. B. Kratzer']) }, ['success', 'defect', 'error']),
-  objectAction('magnetize', (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)]),
-  objectAction('press', () => []),
-  objectAction('drill', () => []),
-  objectAction('cut', () => []),
-  objectAction('engrave', (ctx, id) => [set(ctx.kb, id, 'engraving', ctx.inputs['text'] ?? null)], {
-    text: input('string', true, ['Text', 'Text'], ['the text to engrave', 'der Text, der graviert wird']),
+  objectAction('glue', 'the object is `attached_to` the part given as `to`, at the location', attach, { inputs: { to: input('object', false, ['Glue to', 'Kleben an'], ['the part to glue it to', 'das Teil, an das es geklebt wird']) } }),
+  objectAction('screw', 'the object is `attached_to` the part given as `to`, at the location', attach, { inputs: { to: input('object', false, ['Screw to', 'Schrauben an'], ['the part to screw it to', 'das Teil, an das es geschraubt wird']) } }),
+  objectAction('inspect', 'nothing; the outcome `defect` says the object failed', () => [], {
+    inputs: { for: input('string', false, ['Inspect for', 'Prüfen auf'], ['what to inspect for, e.g. scratches', 'worauf geprüft wird, z. B. Kratzer'], 'criteria') },
+    outcomes: ['success', 'defect', 'error'],
+  }),
+  objectAction('magnetize', 'the object hangs on the robot (as after grab)', (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)], { limits: ['payload'] }),
+  objectAction('press', 'nothing the model records', () => []),
+  objectAction('drill', 'nothing the model records', () => []),
+  objectAction('cut', 'nothing the model records', () => []),
+  objectAction('engrave', 'the object has the text as its `engraving` property', (ctx, id) => [set(ctx.kb, id, 'engraving', ctx.inputs['text'] ?? null)], {
+    inputs: { text: input('string', true, ['Text', 'Text'], ['the text to engrave', 'der Text, der graviert wird']) },
   }),
 ];
 
