@@ -1,0 +1,88 @@
+// A scenario written only from docs/modelling.md (its worked example is this folder, and a test
+// keeps the two the same) validates, plans and runs on the simulated fleet: `skillflow serve` and
+// `skillflow sim-robots` as a user starts them, a task run ends done, and the KB follows.
+import { spawn, type ChildProcess } from 'node:child_process';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { CLI, REPO, runCli, startServe } from './helpers.ts';
+
+const FIXTURE = 'apps/server/test/fixtures/paint-cell';
+
+describe('the paint cell of docs/modelling.md', () => {
+  it('validates without a warning and is in canonical form', async () => {
+    const r = await runCli(['validate', '--models', FIXTURE]);
+    expect(r.stderr).toBe('');
+    expect(r.stdout).toBe(`${FIXTURE}: ok — 7 concepts, 11 instances, 6 robots, 3 locations, 2 tasks\n`);
+    expect((await runCli(['fmt', '--check', '--models', FIXTURE])).code).toBe(0);
+  });
+
+  it('plans: loaders standing at the stations load and unload (the rover is refused there), the shuttle carries, the sprayer paints', async () => {
+    const r = await runCli(['plan', '--models', FIXTURE, '--task', 'spray_panel', '--arg', 'panel=front door', '--arg', 'colour=blue', '--json']);
+    expect(r.code).toBe(0);
+    const { plan } = JSON.parse(r.stdout) as { plan: { steps: { robot: string; skill: string; location: string }[]; infeasible: { reasons: string[] }[] } };
+    expect(plan.steps.map((s) => `${s.robot} ${s.skill} ${s.location}`)).toEqual([
+      'intake_arm grab Intake',
+      'shuttle move Intake',
+      'shuttle store Intake',
+      'shuttle move SprayBooth',
+      'booth_arm grab SprayBooth',
+      'sprayer paint SprayBooth',
+      'booth_arm grab SprayBooth',
+      'shuttle move SprayBooth',
+      'shuttle store SprayBooth',
+      'shuttle move DryingRack',
+      'rack_arm grab DryingRack',
+    ]);
+    const reasons = plan.infeasible.flatMap((c) => c.reasons);
+    expect(reasons).toContain('rover: grab door A7 at Intake: the task allows only LoaderArm here, and rover is none');
+    expect(reasons).toContain('rover: grab door A7 at SprayBooth: door A7 weighs 12 kg, more than the 5 kg rover can carry');
+  });
+
+  describe('runs on the simulated fleet', () => {
+    let serve: Awaited<ReturnType<typeof startServe>>;
+    let robots: ChildProcess;
+    let robotsOutput = '';
+
+    beforeAll(async () => {
+      serve = await startServe(['--models', FIXTURE]);
+      const broker = /robot services: (\S+)/.exec(serve.output)![1]!;
+      robots = spawn(process.execPath, [CLI, 'sim-robots', '--models', FIXTURE, '--broker', broker, '--speed', '200'], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+      robots.stdout!.on('data', (d) => (robotsOutput += d));
+      robots.stderr!.on('data', (d) => (robotsOutput += d));
+      // The server sees every robot service once it announced itself.
+      for (;;) {
+        const list = (await (await fetch(`${serve.url}/api/robots`)).json()) as { online: boolean }[];
+        if (list.filter((x) => x.online).length === 6) break;
+        if (robots.exitCode !== null) throw new Error(`sim-robots exited: ${robotsOutput}`);
+        await new Promise((r) => setTimeout(r, 50));
+      }
+    }, 60_000);
+
+    afterAll(async () => {
+      if (robots && robots.exitCode === null) {
+        const gone = new Promise((r) => robots.once('close', r));
+        robots.kill('SIGTERM');
+        await gone;
+      }
+      await serve?.stop();
+    });
+
+    it('spray_panel ends done: the door is blue and on the drying rack', async () => {
+      const res = await fetch(`${serve.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'spray_panel', args: { panel: 'door A7', colour: 'blue' } }) });
+      expect(res.status).toBe(202);
+      const { id } = (await res.json()) as { id: string };
+      let run: { state: string; reason: string | null; steps: { robot: string; skill: string; status: string }[] };
+      for (;;) {
+        run = (await (await fetch(`${serve.url}/api/tasks/${id}`)).json()) as typeof run;
+        if (['done', 'failed', 'blocked', 'cancelled'].includes(run.state)) break;
+        await new Promise((r) => setTimeout(r, 50));
+      }
+      expect(run.reason).toBeNull();
+      expect(run.state).toBe('done');
+      expect(run.steps.every((s) => s.status === 'finished')).toBe(true);
+      expect(run.steps.find((s) => s.skill === 'paint')?.robot).toBe('sprayer');
+      const door = (await (await fetch(`${serve.url}/api/kb/instances/${encodeURIComponent('door A7')}`)).json()) as { location: string; properties: Record<string, unknown> };
+      expect(door.location).toBe('DryingRack');
+      expect(door.properties['colour']).toBe('blue');
+    }, 90_000);
+  });
+});
