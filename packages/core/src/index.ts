@@ -141,6 +141,8 @@ export type {
 export { applyTaskChanges, invertTaskChanges, addNodeChanges, removeNodesChanges, connectChanges, updateNodeFieldChanges, pasteNodesChanges } from './task/changes.ts';
 export type { ActionInputType, ActionInputSpec, ActionContext, EffectResult, RobotActionSpec } from './task/robotActions.ts';
 export { robotActionSpec, ROBOT_ACTION_SPECS, whereIs } from './task/robotActions.ts';
+export type { ActionLimit } from './task/robotActions.ts';
+export { TASK_FUNCTION_NAMES } from './task/functions.ts';
 export { taskFileSchema, taskNodeSchema } from './task/schema.ts';
 export type { TaskFile, TaskFileNode } from './task/schema.ts';
 export type { LoadedTask } from './task/taskFile.ts';
