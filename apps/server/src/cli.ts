@@ -1,14 +1,14 @@
 import { parseArgs } from 'node:util';
 import { resolve } from 'node:path';
 import { formatIssue } from '@skillflow/core';
-import { loadScenarioDir } from './scenario.ts';
+import { DEFAULT_MODELS, loadScenarioDir } from './scenario.ts';
 import { startServer } from './server.ts';
 import { planCommand } from './planCommand.ts';
 import { exportCommand } from './exportCommand.ts';
 import { fmtCommand } from './fmtCommand.ts';
 import { runSimRobotsCommand } from './fleet/simFleet.ts';
 
-export const DEFAULT_MODELS = 'models/mrk40';
+export { DEFAULT_MODELS };
 export const DEFAULT_HOST = '127.0.0.1';
 /** Fixed so the README's link works; change with --port. */
 export const DEFAULT_PORT = 8740;

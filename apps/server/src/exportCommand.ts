@@ -3,7 +3,7 @@ import { dirname, join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import { formatIssue, type KnowledgeBase, type TaskLibrary } from '@skillflow/core';
 import { buildCorpora, checkIntentOverlap, exportRasa, exportTrsx, mixLocale, validateRasaConfig, validateRasaDomain, validateRasaNlu, validateTrsx } from '@skillflow/nlu-export';
-import { loadScenarioDir } from './scenario.ts';
+import { DEFAULT_MODELS, loadScenarioDir } from './scenario.ts';
 
 export type ExportFormat = 'rasa' | 'mix';
 
@@ -50,7 +50,7 @@ export function exportCommand(args: readonly string[], out = process.stdout, err
     err.write("skillflow export: the format is 'rasa' or 'mix'\n");
     return 2;
   }
-  const { values } = parseArgs({ args: rest, options: { models: { type: 'string', default: 'models/mrk40' }, out: { type: 'string' } }, strict: true });
+  const { values } = parseArgs({ args: rest, options: { models: { type: 'string', default: DEFAULT_MODELS }, out: { type: 'string' } }, strict: true });
   if (!values.out) {
     err.write('skillflow export: --out PATH is required\n');
     return 2;

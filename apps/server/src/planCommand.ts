@@ -2,7 +2,7 @@ import { spawn } from 'node:child_process';
 import { parseArgs } from 'node:util';
 import { resolve } from 'node:path';
 import { entryOf, formatIssue, modelOracle, planTask, planWithExternal, resolveArgumentNames, type ExternalPlanner, type Parameter, type Plan, type PlanningAnswer } from '@skillflow/core';
-import { loadScenarioDir } from './scenario.ts';
+import { DEFAULT_MODELS, loadScenarioDir } from './scenario.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
 
 /**
@@ -14,7 +14,7 @@ export async function planCommand(args: readonly string[], out = process.stdout,
   const { values } = parseArgs({
     args: [...args],
     options: {
-      models: { type: 'string', default: 'models/mrk40' },
+      models: { type: 'string', default: DEFAULT_MODELS },
       task: { type: 'string' },
       arg: { type: 'string', multiple: true, default: [] },
       json: { type: 'boolean', default: false },

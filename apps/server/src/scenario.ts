@@ -2,6 +2,9 @@ import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { loadScenario, type PlannerConfig, type CoreIssue, type KnowledgeBase, type Result, type ScenarioSources, type SourceFile, type TaskLibrary } from '@skillflow/core';
 
+/** The scenario the commands use when no --models is given. */
+export const DEFAULT_MODELS = 'models/mrk40';
+
 /** The files of a scenario folder (`models/<scenario>/`) that hold its knowledge base. */
 export const KB_FILES = ['concepts', 'instances', 'locations', 'robots'] as const;
 

@@ -26,7 +26,7 @@ export const BUILTIN_CONCEPTS: readonly Concept[] = [
   builtin('RobotSkill', [], {}, 'The general concept of a robot skill.'),
   ...CAPABILITIES.map((c) => builtin(c.skillConcept, ['RobotSkill'], {}, `Robot skill: ${c.description}.`)),
   ...CAPABILITIES.filter((c) => c.entityConcept !== null).map((c) =>
-    builtin(c.entityConcept!, [], c.capability === 'paint' ? { colour: null } : {}, `Objects a robot can ${c.capability}.`),
+    builtin(c.entityConcept!, [], { ...c.entityProperties }, `Objects a robot can ${c.capability}.`),
   ),
 ];
 

@@ -1,5 +1,6 @@
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../kb/values.ts';
+import { robotActionSpec } from '../task/robotActions.ts';
 
 /** One concrete action a robot is asked about: "can you grab `EdelGold B-` at Storage?" */
 export interface ActionQuery {
@@ -38,22 +39,23 @@ export const DEFAULT_SECONDS_PER_METRE = 1;
 
 /**
  * The reference answer from scenario data, used by the simulated fleet and by offline planning:
- * payload (`payload_kg` ≥ the object's `weight_kg`) for actions that carry or lift, the gripper
- * (`gripper` must equal the object's `required_gripper`, e.g. textile for gold finishes), and
+ * the limits the skill registry names for the skill (`limits`): payload (`payload_kg` ≥ the
+ * object's `weight_kg`) and gripper (`gripper` must equal the object's `required_gripper`), and
  * durations from the robot's `durations` map (`move_per_m` for travel).
  */
 export function assessFromModel(kb: KnowledgeBase, q: ActionQuery): ActionAssessment {
   const durations = asRecord(kb.getProperty(q.robot, 'durations'));
   const durationS = estimateSeconds(kb, q, durations);
   const object = typeof q.inputs['object'] === 'string' ? (q.inputs['object'] as string) : undefined;
-  if (object && (q.skill === 'grab' || q.skill === 'store' || q.skill === 'magnetize' || q.skill === 'place')) {
+  const limits = robotActionSpec(q.skill)?.limits ?? [];
+  if (object && limits.includes('payload')) {
     const weight = kb.getProperty(object, 'weight_kg');
     const payload = kb.getProperty(q.robot, 'payload_kg');
     if (typeof weight === 'number' && typeof payload === 'number' && weight > payload) {
       return { feasible: false, reason: `${object} weighs ${weight} kg, more than the ${payload} kg ${q.robot} can carry`, durationS };
     }
   }
-  if (object && q.skill === 'grab') {
+  if (object && limits.includes('gripper')) {
     const needed = kb.getProperty(object, 'required_gripper');
     const gripper = kb.getProperty(q.robot, 'gripper');
     if (typeof needed === 'string' && gripper !== needed) {
