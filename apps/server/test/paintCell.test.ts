@@ -2,6 +2,9 @@
 // keeps the two the same) validates, plans and runs on the simulated fleet: `skillflow serve` and
 // `skillflow sim-robots` as a user starts them, a task run ends done, and the KB follows.
 import { spawn, type ChildProcess } from 'node:child_process';
+import { cpSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { CLI, REPO, runCli, startServe } from './helpers.ts';
 
@@ -35,6 +38,25 @@ describe('the paint cell of docs/modelling.md', () => {
     const reasons = plan.infeasible.flatMap((c) => c.reasons);
     expect(reasons).toContain('rover: grab door A7 at Intake: the task allows only LoaderArm here, and rover is none');
     expect(reasons).toContain('rover: grab door A7 at SprayBooth: door A7 weighs 12 kg, more than the 5 kg rover can carry');
+  });
+
+  it('without its turnover before the spraying, validate warns at the node and plan says which requirement no robot meets (--json too)', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'paint-cell-'));
+    cpSync(join(REPO, FIXTURE), dir, { recursive: true });
+    const file = join(dir, 'tasks/spray_panel.yaml');
+    writeFileSync(file, readFileSync(file, 'utf8').replace('    next: hand_to_sprayer\n', '    next: spray\n').replace(/  hand_to_sprayer:\n    type: turnover\n    next: spray\n/, ''));
+    const v = await runCli(['validate', '--models', dir]);
+    expect(v.code).toBe(0);
+    expect(v.stderr).toBe(
+      `warning: ${join(dir, 'tasks/spray_panel.yaml')}:37: nodes.spray: node 'spray': no single robot can grab at SprayBooth (node 'to_booth:unload_fixed'), move at SprayBooth (node 'to_booth:unload_rover_go'), grab at SprayBooth (node 'to_booth:unload_rover') and paint at SprayBooth, and no turnover lies between them; put a turnover node between them so that another robot takes over (grab at SprayBooth: booth_arm, rover; move at SprayBooth: shuttle, rover; paint at SprayBooth: sprayer) [no_robot_for_segment]\n`,
+    );
+    const p = await runCli(['plan', '--models', dir, '--task', 'spray_panel', '--arg', 'panel=door A7', '--arg', 'colour=red', '--json']);
+    expect(p.code).toBe(1);
+    const { issue } = JSON.parse(p.stdout) as { issue: { code: string; message: string; unmatched: { requirement: string; actions: string[]; closest: { robot: string; meets: string[]; lacks: string[] }[] } } };
+    expect(issue.code).toBe('no_capable_robots');
+    expect(issue.unmatched.actions).toEqual(['to_booth:unload_fixed', 'spray']);
+    expect(issue.unmatched.closest[0]).toEqual({ robot: 'booth_arm', meets: ['grab at SprayBooth'], lacks: ['paint at SprayBooth'] });
+    expect(p.stderr).toContain("no robot can do {(grab, {SprayBooth}), (paint, {SprayBooth})} alone (the work of 'to_booth:unload_fixed', 'spray', with no turnover between)");
   });
 
   describe('runs on the simulated fleet', () => {

@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { modelOracle } from '../plan/feasibility.ts';
 import { planTask } from '../plan/plan.ts';
+import { kindOf } from './kinds/index.ts';
 import { loadTaskFile, saveTaskFile } from './taskFile.ts';
 import { kbOf, libraryOf } from './testing.ts';
 
@@ -49,6 +50,9 @@ describe('robot nodes restricted to robots of a concept', () => {
     if (!r.ok) throw new Error(JSON.stringify(r.issues));
     expect(r.value.task.nodes.find((n) => n.id === 'grab')).toMatchObject({ robots: ['StationaryGrabber'] });
     expect(saveTaskFile(r.value.task)).toBe(restricted);
+    // The editor's inspector has a field for it.
+    const node = r.value.task.nodes.find((n) => n.id === 'grab')!;
+    expect(kindOf(node).fields(node).find((f) => f.path[0] === 'robots')).toMatchObject({ type: 'concepts', filePath: ['robots'], required: false, label: { en: 'Only robots', de: 'Nur Roboter' } });
   });
 
   it('the planner gives the action only to a robot of the concept, says why the others were refused, and branch-and-bound still equals exhaustive search', async () => {

@@ -251,7 +251,7 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
     }
     kind.validate(n, ctx);
   }
-  checkAgainstFleet(task, kb, (node, code, message, field = [], severity = 'error') => report(node, code, message, field, severity));
+  checkAgainstFleet(task, kb, lookup, (node, code, message, field = [], severity = 'error') => report(node, code, message, field, severity));
   if (context.recursion !== false) {
     const withDraft: TaskLookup = { get: lookup, ids: taskIds };
     issues.push(...checkRecursion(withDraft, [task.id], () => locate?.file));

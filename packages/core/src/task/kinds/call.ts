@@ -87,6 +87,7 @@ export const callKind: NodeKind<CallNode, typeof schema> = {
     return ctx.enterTask(callee, args, aliases, n.next, n.onError);
   },
   calls: (n) => [n.task],
+  subtask: (n) => ({ task: n.task, args: n.args }),
   palette: {
     label: localized('Subtask', 'Teilaufgabe'),
     help: localized(

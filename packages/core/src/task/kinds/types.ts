@@ -313,6 +313,8 @@ export interface NodeKind<N extends TaskNode = TaskNode, S extends z.ZodObject =
   readonly itax?: 'XD' | 'CD';
   /** Tasks the node calls (their iTax class and recursion count). */
   calls?(node: N): readonly TaskId[];
+  /** The subtask call it makes, with its arguments as written (`$var` or expressions). */
+  subtask?(node: N): { readonly task: TaskId; readonly args: Readonly<Record<string, Expression>> } | undefined;
   readonly palette: NodePalette;
   /** The node's editable fields (a robot node's inputs depend on its skill). */
   fields(node: N): readonly FieldDescriptor[];
