@@ -235,7 +235,7 @@ export interface PlanningProblem {
     readonly segments: readonly {
       readonly index: number;
       readonly requirement: readonly { readonly capability: string; readonly locations: readonly string[] }[];
-      readonly actions: readonly { readonly key: string; readonly skill: string; readonly location: string; readonly inputs: Readonly<Record<string, PropertyValue>>; readonly dependsOn: readonly string[] }[];
+      readonly actions: readonly { readonly key: string; readonly skill: string; readonly location: string; readonly inputs: Readonly<Record<string, PropertyValue>>; readonly dependsOn: readonly string[]; readonly robots?: readonly string[] }[];
     }[];
     readonly excluded: Readonly<Record<string, readonly string[]>>;
   }[];
@@ -280,7 +280,7 @@ export function planningProblem(ctx: PlanningContext, call: TaskCall): { ok: tru
         segments: v.segments.map((s) => ({
           index: s.index,
           requirement: s.requirement.map((sr) => ({ capability: sr.capability, locations: [...sr.locations] })),
-          actions: s.actions.map((a) => ({ key: a.key, skill: a.skill, location: a.location, inputs: a.inputs, dependsOn: a.dependsOn })),
+          actions: s.actions.map((a) => ({ key: a.key, skill: a.skill, location: a.location, inputs: a.inputs, dependsOn: a.dependsOn, ...(a.robots ? { robots: a.robots } : {}) })),
         })),
         excluded: Object.fromEntries([...v.constraints.excluded].map(([k, s]) => [k, [...s]])),
       })),

@@ -2,7 +2,7 @@
 // planner honours it: other robots are refused for that action, with the reason in the plan.
 import { describe, expect, it } from 'vitest';
 import { modelOracle } from '../plan/feasibility.ts';
-import { planTask } from '../plan/plan.ts';
+import { planningProblem, planTask, planWithExternal } from '../plan/plan.ts';
 import { kindOf } from './kinds/index.ts';
 import { loadTaskFile, saveTaskFile } from './taskFile.ts';
 import { kbOf, libraryOf } from './testing.ts';
@@ -82,5 +82,16 @@ describe('robot nodes restricted to robots of a concept', () => {
     if (r.ok) return;
     expect(r.issue.code).toBe('all_infeasible');
     expect(r.issue.message).toBe('every way that the robots could take was refused: rover: grab part1 at Table: the task allows only StationaryGrabber here, and rover is none');
+  });
+});
+
+describe('an external planner', () => {
+  it('sees the restriction in the problem, and an answer that ignores it is refused', async () => {
+    const library = libraryOf(kb, { pick: restricted });
+    const built = planningProblem({ kb, library, oracle: modelOracle(kb) }, { task: 'pick', args: { part: 'part1' } });
+    if (!built.ok) throw new Error(built.issue.message);
+    expect(built.problem.variants[0]!.segments[0]!.actions[0]).toMatchObject({ skill: 'grab', robots: ['StationaryGrabber'] });
+    const r = await planWithExternal({ kb, library, oracle: modelOracle(kb) }, { task: 'pick', args: { part: 'part1' } }, async () => ({ variant: 0, assignment: ['rover'], bindings: {} }));
+    expect(r).toEqual({ ok: false, issue: { code: 'invalid_planner_answer', message: 'rover cannot grab at Table: the task allows only StationaryGrabber here, and rover is none' } });
   });
 });
