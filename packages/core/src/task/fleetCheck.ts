@@ -48,7 +48,22 @@ export function checkAgainstFleet(task: TaskDefinition, kb: KnowledgeBase, looku
   const able = (robot: Robot, list: readonly NodeAction[]): boolean =>
     list.every((a) => !a.robots || a.robots.some((c) => kb.isA(robot.id, c))) &&
     robotRequirementDomains(robot.skillset, aggregate(list.map((a) => simpleRequirement(a.skill, [a.location])))) !== null;
-  const capable = (a: NodeAction) => robots.filter((r) => able(r, [a]));
+  // Long tasks repeat the same few actions: answers are kept per action and per pair.
+  const sig = (a: NodeAction) => `${a.skill}\u0000${a.location}\u0000${a.robots?.join(',') ?? ''}`;
+  const capableOf = new Map<string, Robot[]>();
+  const capable = (a: NodeAction): Robot[] => {
+    const k = sig(a);
+    let who = capableOf.get(k);
+    if (!who) capableOf.set(k, (who = robots.filter((r) => able(r, [a]))));
+    return who;
+  };
+  const pairs = new Map<string, boolean>();
+  const together = (a: NodeAction, b: NodeAction): boolean => {
+    const k = `${sig(a)}\u0001${sig(b)}`;
+    let ok = pairs.get(k);
+    if (ok === undefined) pairs.set(k, (ok = robots.some((r) => able(r, [a, b]))));
+    return ok;
+  };
 
   const byId = new Map(task.nodes.map((n) => [n.id as string, n]));
   const exposures = new Map<string, Exposure>();
@@ -123,7 +138,7 @@ export function checkAgainstFleet(task: TaskDefinition, kb: KnowledgeBase, looku
       for (const after of afters) {
         if (!capable(after.action).length) continue;
         // One warning per robot action, naming every earlier one it cannot share a robot with.
-        const clash = sources.filter((b) => b.where !== after.where && !reported.has(`${b.where}\u0000${after.where}`) && !robots.some((r) => able(r, [b.action, after.action])));
+        const clash = sources.filter((b) => b.where !== after.where && !reported.has(`${b.where}\u0000${after.where}`) && !together(b.action, after.action));
         if (!clash.length) continue;
         for (const b of clash) reported.add(`${b.where}\u0000${after.where}`);
         const who = new Map<string, Set<string>>();
