@@ -6,7 +6,7 @@ import { loadScenario, type PlannerConfig, type CoreIssue, type KnowledgeBase, t
 export const DEFAULT_MODELS = 'models/mrk40';
 
 /** The files of a scenario folder (`models/<scenario>/`) that hold its knowledge base. */
-export const KB_FILES = ['concepts', 'instances', 'locations', 'robots'] as const;
+export const KB_FILES = ['concepts', 'instances', 'locations', 'robots', 'vocabulary'] as const;
 
 export interface Scenario {
   readonly dir: string;

@@ -60,3 +60,79 @@ export function fitTemperature(samples: readonly CalibrationSample[]): number {
   }
   return Math.exp((lo + hi) / 2);
 }
+
+/** A sample for the in-scope calibration: the classifier's in-scope log-odds and whether it was in scope. */
+export interface ScopeSample {
+  readonly z: number;
+  readonly inScope: boolean;
+}
+
+export interface PlattScaling {
+  readonly a: number;
+  readonly b: number;
+}
+
+/**
+ * Platt scaling of the in-scope log-odds, P(in scope) = σ(a·z + b), fitted by Newton's method on
+ * the held-out folds with both classes weighted equally (how often workers say something out of
+ * scope is not something a template corpus knows). Two parameters, a convex loss, a fixed number of
+ * damped steps: deterministic and cannot overfit.
+ */
+export function fitPlatt(samples: readonly ScopeSample[]): PlattScaling {
+  const pos = samples.filter((s) => s.inScope).length;
+  const neg = samples.length - pos;
+  if (pos === 0 || neg === 0) return { a: 1, b: 0 };
+  const wPos = samples.length / (2 * pos);
+  const wNeg = samples.length / (2 * neg);
+  let a = 1;
+  let b = 0;
+  const L2 = 1e-3;
+  for (let iter = 0; iter < 50; iter++) {
+    let ga = L2 * a;
+    let gb = 0;
+    let haa = L2;
+    let hab = 0;
+    let hbb = 1e-9;
+    for (const s of samples) {
+      const w = s.inScope ? wPos : wNeg;
+      const p = 1 / (1 + Math.exp(-(a * s.z + b)));
+      const r = p - (s.inScope ? 1 : 0);
+      ga += w * r * s.z;
+      gb += w * r;
+      const h = w * p * (1 - p);
+      haa += h * s.z * s.z;
+      hab += h * s.z;
+      hbb += h;
+    }
+    const det = haa * hbb - hab * hab;
+    if (!(det > 0)) break;
+    const da = (hbb * ga - hab * gb) / det;
+    const db = (haa * gb - hab * ga) / det;
+    a -= da;
+    b -= db;
+    if (Math.abs(da) + Math.abs(db) < 1e-9) break;
+  }
+  if (!Number.isFinite(a) || !Number.isFinite(b)) return { a: 1, b: 0 };
+  if (a >= MIN_SLOPE && a <= MAX_SLOPE) return { a, b };
+  // The folds are (nearly) separable: the template sentences are far from the negatives, so the
+  // likelihood wants an ever steeper step and P(in scope) would flip from 0 to 1 on one word of a
+  // real paraphrase. The slope is bounded and the offset fitted again for it.
+  a = Math.min(MAX_SLOPE, Math.max(MIN_SLOPE, a));
+  // Σ w·(σ(a·z + b) − y) grows with b: bisection finds its zero without overshooting.
+  const excess = (bb: number) => {
+    let g = 0;
+    for (const s of samples) g += (s.inScope ? wPos : wNeg) * (1 / (1 + Math.exp(-(a * s.z + bb))) - (s.inScope ? 1 : 0));
+    return g;
+  };
+  let lo = -50;
+  let hi = 50;
+  for (let iter = 0; iter < 60; iter++) {
+    const mid = (lo + hi) / 2;
+    if (excess(mid) > 0) hi = mid;
+    else lo = mid;
+  }
+  return { a, b: (lo + hi) / 2 };
+}
+
+const MIN_SLOPE = 0.25;
+const MAX_SLOPE = 2;
