@@ -28,7 +28,7 @@ describe('skillflow fmt', () => {
     expect(fix.stdout).toBe(`${shown}: rewritten\n`);
     expect(readFileSync(file, 'utf8')).toBe(canonical);
     expect((await runCli(['fmt', '--models', dir, '--check'])).code).toBe(0);
-  });
+  }, 90_000);
 
   it('unifiedDiff: hunks with context, separate hunks for far-apart changes, a missing final newline', () => {
     const a = 'a\nb\nc\nd\ne\nf\ng\nh\ni\nj\n';

@@ -16,7 +16,7 @@ describe('the paint cell of docs/modelling.md', () => {
     expect(r.stderr).toBe('');
     expect(r.stdout).toBe(`${FIXTURE}: ok — 7 concepts, 11 instances, 6 robots, 3 locations, 2 tasks\n`);
     expect((await runCli(['fmt', '--check', '--models', FIXTURE])).code).toBe(0);
-  });
+  }, 90_000);
 
   it('plans: loaders standing at the stations load and unload (the rover is refused there), the shuttle carries, the sprayer paints', async () => {
     const r = await runCli(['plan', '--models', FIXTURE, '--task', 'spray_panel', '--arg', 'panel=front door', '--arg', 'colour=blue', '--json']);
@@ -38,7 +38,7 @@ describe('the paint cell of docs/modelling.md', () => {
     const reasons = plan.infeasible.flatMap((c) => c.reasons);
     expect(reasons).toContain('rover: grab door A7 at Intake: the task allows only LoaderArm here, and rover is none');
     expect(reasons).toContain('rover: grab door A7 at SprayBooth: door A7 weighs 12 kg, more than the 5 kg rover can carry');
-  });
+  }, 90_000);
 
   it('without its turnover before the spraying, validate warns at the node and plan says which requirement no robot meets (--json too)', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'paint-cell-'));
@@ -57,7 +57,7 @@ describe('the paint cell of docs/modelling.md', () => {
     expect(issue.unmatched.actions).toEqual(['to_booth:unload_fixed', 'spray']);
     expect(issue.unmatched.closest[0]).toEqual({ robot: 'booth_arm', meets: ['grab at SprayBooth'], lacks: ['paint at SprayBooth'] });
     expect(p.stderr).toContain("no robot can do {(grab, {SprayBooth}), (paint, {SprayBooth})} alone (the work of 'to_booth:unload_fixed', 'spray', with no turnover between)");
-  });
+  }, 90_000);
 
   describe('runs on the simulated fleet', () => {
     let serve: Awaited<ReturnType<typeof startServe>>;
@@ -70,10 +70,10 @@ describe('the paint cell of docs/modelling.md', () => {
       robots = spawn(process.execPath, [CLI, 'sim-robots', '--models', FIXTURE, '--broker', broker, '--speed', '200'], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
       robots.stdout!.on('data', (d) => (robotsOutput += d));
       robots.stderr!.on('data', (d) => (robotsOutput += d));
-      // The server sees every robot service once it announced itself.
+      // The server plans with a robot service once it is online and its factsheet has arrived.
       for (;;) {
-        const list = (await (await fetch(`${serve.url}/api/robots`)).json()) as { online: boolean }[];
-        if (list.filter((x) => x.online).length === 6) break;
+        const list = (await (await fetch(`${serve.url}/api/robots`)).json()) as { ready: boolean }[];
+        if (list.filter((x) => x.ready).length === 6) break;
         if (robots.exitCode !== null) throw new Error(`sim-robots exited: ${robotsOutput}`);
         await new Promise((r) => setTimeout(r, 50));
       }

@@ -68,6 +68,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
       [...ctx.kb.getRobots()].map((r) => ({
         id: r.id,
         online: presence.get(r.id)?.online ?? false,
+        // Online with its factsheet: the planner gives it work.
+        ready: ctx.gateway?.onlineRobots().includes(r.id) ?? false,
         location: ctx.kb.getProperty(r.id, 'location'),
         currentAction: running.get(r.id) ?? null,
         skills: Object.fromEntries([...r.skillset.values()].map((s) => [s.capability, [...s.locations]])),
