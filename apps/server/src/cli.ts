@@ -7,6 +7,8 @@ import { startServer } from './server.ts';
 import { planCommand } from './planCommand.ts';
 import { exportCommand } from './exportCommand.ts';
 import { runSimRobotsCommand } from './fleet/simFleet.ts';
+import { DEFAULT_USERS_FILE, mqttClientCommand, userCommand } from './userCommand.ts';
+import { readTlsFiles } from './mqtt/tlsFiles.ts';
 
 export const DEFAULT_MODELS = 'models/mrk40';
 export const DEFAULT_HOST = '127.0.0.1';
@@ -21,8 +23,17 @@ const USAGE = `Usage: skillflow <command> [options]
 
 Commands:
   serve     [--models DIR] [--host H] [--port N] [--mqtt-port N | --broker URL] [--data DIR] [--nlu embedded|rasa:LANG=URL,…]
+            [--auth FILE] [--allow-host NAME]… [--allow-origin URL]… [--robot-credentials FILE] [--mqtt-acl FILE]
+            [--broker-ca FILE] [--broker-cert FILE] [--broker-key FILE] [--action-timeout-factor N] [--action-timeout-floor S]
                                                    start the server (default ${DEFAULT_MODELS}, ${DEFAULT_HOST}:${DEFAULT_PORT})
-                                                   with an embedded MQTT broker on port ${DEFAULT_MQTT_PORT}, or use an external broker
+                                                   with an embedded MQTT broker on port ${DEFAULT_MQTT_PORT}, or use an external broker;
+                                                   beyond loopback (--host 0.0.0.0) it needs users (skillflow user add)
+  user      add NAME --role planner|worker|viewer | remove NAME | list   [--auth FILE]
+                                                   who may sign in (default ${DEFAULT_DATA_DIR}/${DEFAULT_USERS_FILE}); the password is asked for
+  token     add NAME --role planner|worker|viewer | remove NAME | list   [--auth FILE]
+                                                   bearer tokens for software (printed once)
+  mqtt-client add NAME [--supervisor] [--robot-credentials FILE]
+                                                   broker credentials for a robot service the scenario does not list, or a supervisor
   validate  --models DIR                           load and check a scenario; prints every error, exits 1 if any
   fmt       --models DIR [--check]                 rewrite task files in canonical form (--check: only report)
   export    rasa|mix --models DIR --out PATH       training data for Rasa 3.x or Cerence Mix (TRSX), validated
@@ -50,6 +61,11 @@ export async function main(argv: readonly string[]): Promise<number> {
         return exportCommand(rest);
       case 'sim-robots':
         return await runSimRobotsCommand(rest);
+      case 'user':
+      case 'token':
+        return await userCommand(command, rest, DEFAULT_DATA_DIR);
+      case 'mqtt-client':
+        return mqttClientCommand(rest, DEFAULT_DATA_DIR, DEFAULT_MODELS);
       case undefined:
       case 'help':
       case '--help':
@@ -126,7 +142,25 @@ function fmt(args: readonly string[]): number {
 async function serve(args: readonly string[]): Promise<number> {
   const { values } = parseArgs({
     args: [...args],
-    options: { models: { type: 'string' }, host: { type: 'string' }, port: { type: 'string' }, 'mqtt-port': { type: 'string' }, broker: { type: 'string' }, data: { type: 'string' }, nlu: { type: 'string' } },
+    options: {
+      models: { type: 'string' },
+      host: { type: 'string' },
+      port: { type: 'string' },
+      'mqtt-port': { type: 'string' },
+      broker: { type: 'string' },
+      data: { type: 'string' },
+      nlu: { type: 'string' },
+      auth: { type: 'string' },
+      'allow-host': { type: 'string', multiple: true },
+      'allow-origin': { type: 'string', multiple: true },
+      'robot-credentials': { type: 'string' },
+      'mqtt-acl': { type: 'string' },
+      'broker-ca': { type: 'string' },
+      'broker-cert': { type: 'string' },
+      'broker-key': { type: 'string' },
+      'action-timeout-factor': { type: 'string' },
+      'action-timeout-floor': { type: 'string' },
+    },
     strict: true,
   });
   const mqttPort = values['mqtt-port'] === undefined ? DEFAULT_MQTT_PORT : Number(values['mqtt-port']);
@@ -143,6 +177,25 @@ async function serve(args: readonly string[]): Promise<number> {
     process.stderr.write(`skillflow serve: --port must be an integer 0–65535, got '${values.port}'\n`);
     return 2;
   }
+  const timeout: { factor?: number; floorS?: number } = {};
+  for (const [flag, key] of [['action-timeout-factor', 'factor'], ['action-timeout-floor', 'floorS']] as const) {
+    if (values[flag] === undefined) continue;
+    const n = Number(values[flag]);
+    if (!(n > 0) || !Number.isFinite(n)) {
+      process.stderr.write(`skillflow serve: --${flag} must be a positive number, got '${values[flag]}'\n`);
+      return 2;
+    }
+    timeout[key] = n;
+  }
+  const tls = readTlsFiles({ ca: values['broker-ca'], cert: values['broker-cert'], key: values['broker-key'] });
+  if (!tls.ok) {
+    for (const issue of tls.issues) process.stderr.write(`skillflow serve: ${formatIssue(issue)}\n`);
+    return 2;
+  }
+  if (tls.value && values.broker === undefined) {
+    process.stderr.write('skillflow serve: --broker-ca/--broker-cert/--broker-key are for an external broker (--broker mqtts://…)\n');
+    return 2;
+  }
   const models = values.models ?? DEFAULT_MODELS;
   // --nlu rasa:en=http://localhost:5005,de=http://localhost:5006 uses running Rasa servers.
   let nlu: { kind: 'embedded' } | { kind: 'rasa'; urls: Record<string, string> } = { kind: 'embedded' };
@@ -155,20 +208,37 @@ async function serve(args: readonly string[]): Promise<number> {
     }
     nlu = { kind: 'rasa', urls };
   }
+  const data = values.data ?? DEFAULT_DATA_DIR;
+  // Sign-in is on when the users file names anyone (skillflow user add writes .data/users.yaml).
+  const users = values.auth ?? (data ? join(data, DEFAULT_USERS_FILE) : undefined);
   const server = await startServer({
     modelsDir: resolve(models),
     host: values.host ?? DEFAULT_HOST,
     port,
-    mqtt: values.broker !== undefined ? { url: values.broker } : { port: mqttPort },
+    mqtt: values.broker !== undefined ? { url: values.broker, ...(tls.value ? { tls: tls.value } : {}) } : { port: mqttPort },
     nlu,
     // Task runs, the live KB and the event log survive restarts in this folder ('' = nowhere).
-    ...((values.data ?? DEFAULT_DATA_DIR) ? { dataDir: resolve(values.data ?? DEFAULT_DATA_DIR) } : {}),
+    ...(data ? { dataDir: resolve(data) } : {}),
+    ...(users ? { users: resolve(users) } : {}),
+    ...(values['robot-credentials'] ? { robotCredentials: resolve(values['robot-credentials']) } : {}),
+    ...(values['mqtt-acl'] ? { mqttAcl: resolve(values['mqtt-acl']) } : {}),
+    ...(values['allow-host'] ? { allowedHosts: values['allow-host'] } : {}),
+    ...(values['allow-origin'] ? { allowedOrigins: values['allow-origin'] } : {}),
+    actionTimeout: timeout,
   });
   if (!server.ok) {
     for (const issue of server.issues) process.stderr.write(`${formatIssue(issue)}\n`);
     return 1;
   }
   process.stdout.write(`MQTT broker for robot services: ${server.value.brokerUrl}${server.value.embeddedBroker ? ' (embedded)' : ''}\n`);
+  if (server.value.embeddedBroker) {
+    process.stdout.write(
+      server.value.mqttCredentialsFile
+        ? `Robot services log in with the credentials in ${server.value.mqttCredentialsFile} (sim-robots reads them from there)\n`
+        : 'Robot credentials are kept in memory only (--data \'\'): pass --robot-credentials FILE to write them for sim-robots\n',
+    );
+  }
+  if (server.value.auth) process.stdout.write('Sign-in is on: users from the users file (skillflow user add)\n');
   process.stdout.write(`Skillflow serving ${models} on ${server.value.url}\n`);
   await new Promise<void>((done) => {
     const stop = () => {

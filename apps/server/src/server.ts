@@ -1,20 +1,29 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
+import { hostname, networkInterfaces } from 'node:os';
 import type { CoreIssue, Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { loadScenarioDir } from './scenario.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
-import { FleetGateway, type RobotPresence } from './execution/fleetGateway.ts';
-import { joinFleet } from './execution/joinFleet.ts';
-import { Executor } from './execution/executor.ts';
+import { FleetGateway } from './execution/fleetGateway.ts';
+import { FleetAdmission } from './execution/admission.ts';
+import { Executor, type Resolution } from './execution/executor.ts';
+import { DEFAULT_ACTION_TIMEOUT, type ActionTimeoutPolicy } from './execution/actionTimeout.ts';
 import { dialogueSocket, EventHub, routeUpgrades } from './http/events.ts';
 import { ExecutionStore } from './execution/store.ts';
-import { createRequestPolicy } from './http/requestPolicy.ts';
+import { createRequestPolicy, isLoopbackHost } from './http/requestPolicy.ts';
+import { createAuth } from './http/auth.ts';
+import { UserDirectory } from './http/users.ts';
+import { DEFAULT_RATE_LIMITS, type RateLimits } from './http/rateLimits.ts';
 import { basename, join } from 'node:path';
 import { buildCorpora } from '@skillflow/nlu-export';
-import { EmbeddedNluEngine } from './nlu/embedded/index.ts';
+import { WorkerNluEngine } from './nluWorker/index.ts';
 import { RasaHttpEngine } from './nlu/remote.ts';
 import type { NluEngine } from './nlu/engine.ts';
+import type { MqttTlsOptions } from './mqtt/client.ts';
+import { CredentialBook, defaultCredentialsPath, ensureMqttCredentials, readMqttCredentials, type MqttCredentials } from './mqtt/credentials.ts';
+import { Acl } from './mqtt/acl.ts';
+import { brokerAccess } from './mqtt/auth.ts';
 
 export interface ServerOptions {
   readonly modelsDir: string;
@@ -23,9 +32,11 @@ export interface ServerOptions {
   readonly port: number;
   /**
    * The MQTT broker robot services connect to: an embedded one on this port (default), or an
-   * external broker URL (Mosquitto, EMQX, HiveMQ …), in which case none is started here.
+   * external broker URL (Mosquitto, EMQX, HiveMQ …), in which case none is started here. An
+   * external broker gets the server's user name and password from the URL or the credentials
+   * file, and TLS settings for `mqtts://`.
    */
-  readonly mqtt: { readonly port: number } | { readonly url: string };
+  readonly mqtt: { readonly port: number } | { readonly url: string; readonly tls?: MqttTlsOptions };
   /** Folder of the execution database (task runs, live KB, event log); none = nothing persists. */
   readonly dataDir?: string;
   /** The NLU engine: embedded (default, trained here) or running Rasa servers, one URL per language. */
@@ -34,6 +45,21 @@ export interface ServerOptions {
   readonly allowedHosts?: readonly string[];
   /** Further browser origins allowed to use the API (a dev server). */
   readonly allowedOrigins?: readonly string[];
+  /**
+   * The users file (users.ts). Sign-in is on when it names anyone; a server listening beyond
+   * loopback refuses to start without it.
+   */
+  readonly users?: string;
+  /**
+   * MQTT credentials (mqtt/credentials.ts): for the embedded broker the file is created or
+   * completed here (default `<dataDir>/<scenario>.robots.json`; no data folder = in memory only);
+   * for an external broker it is read for the server's own login.
+   */
+  readonly robotCredentials?: string;
+  /** The Mosquitto ACL the embedded broker enforces; default the shipped config/mosquitto/acl. */
+  readonly mqttAcl?: string;
+  readonly actionTimeout?: Partial<ActionTimeoutPolicy>;
+  readonly rateLimits?: Partial<RateLimits>;
 }
 
 export interface RunningServer {
@@ -42,42 +68,95 @@ export interface RunningServer {
   /** URL robot services use; embedded or external. */
   readonly brokerUrl: string;
   readonly embeddedBroker: boolean;
+  /** The embedded broker's credentials (what robot services and supervisors log in with). */
+  readonly mqttCredentials?: MqttCredentials;
+  /** Where those are written, if anywhere. */
+  readonly mqttCredentialsFile?: string;
+  /** Whether sign-in is on. */
+  readonly auth: boolean;
   close(): Promise<void>;
 }
 
-/** Loads the scenario and starts HTTP; refuses to start on a scenario with errors. */
+const fail = (code: string, message: string): { ok: false; issues: CoreIssue[] } => ({ ok: false, issues: [{ code, message }] });
+
+/** Loads the scenario and starts HTTP; refuses to start on a scenario with errors, or beyond loopback without sign-in. */
 export async function startServer(options: ServerOptions): Promise<Result<RunningServer>> {
   const scenario = loadScenarioDir(options.modelsDir);
   if (!scenario.ok) return scenario;
+  const scenarioName = basename(options.modelsDir);
+
+  // Sign-in: on when a users file names anyone; required when the server is reachable from the network.
+  let users: UserDirectory | null = null;
+  if (options.users) {
+    const opened = UserDirectory.open(options.users);
+    if (!opened.ok) return opened;
+    if (opened.value.configured) users = opened.value;
+  }
+  if (!isLoopbackHost(options.host) && !users) {
+    return fail(
+      'credentials_required',
+      `listening on ${options.host} makes Skillflow reachable from the network, so it needs sign-in. Create a user first:\n` +
+        `  npx skillflow user add NAME --role planner${options.users ? ` --auth ${options.users}` : ''}\n` +
+        `and start again (roles: planner, worker, viewer; see SECURITY.md). Without --host the server stays on 127.0.0.1 and needs none.`,
+    );
+  }
+
+  // MQTT: the embedded broker lets in only clients from the credentials file, with the ACL's rights.
   let broker: EmbeddedBroker | undefined;
+  let credentials: MqttCredentials | undefined;
+  let credentialsFile: string | undefined;
+  let serverLogin: { username?: string; password?: string } = {};
   if ('port' in options.mqtt) {
+    credentialsFile = options.robotCredentials ?? (options.dataDir ? defaultCredentialsPath(options.dataDir, scenarioName) : undefined);
+    const ensured = ensureMqttCredentials(credentialsFile ?? null, [...scenario.value.kb.getRobots()].map((r) => r.id as string));
+    if (!ensured.ok) return ensured;
+    credentials = ensured.value;
+    const acl = Acl.load(options.mqttAcl);
+    if (!acl.ok) return acl;
+    const access = brokerAccess(new CredentialBook(credentials, credentialsFile ?? null), acl.value);
+    serverLogin = { username: credentials.server.username, password: credentials.server.password };
     try {
-      broker = await startEmbeddedBroker({ host: options.host, port: options.mqtt.port });
+      broker = await startEmbeddedBroker({ host: options.host, port: options.mqtt.port, access });
     } catch (e) {
       const busy = (e as NodeJS.ErrnoException).code === 'EADDRINUSE';
-      return { ok: false, issues: [{ code: 'listen_failed', message: `cannot start the embedded MQTT broker on ${options.host}:${options.mqtt.port}: ${busy ? 'port already in use (another broker? use --mqtt-port or --broker URL)' : (e as Error).message}` }] };
+      return fail('listen_failed', `cannot start the embedded MQTT broker on ${options.host}:${options.mqtt.port}: ${busy ? 'port already in use (another broker? use --mqtt-port or --broker URL)' : (e as Error).message}`);
     }
+  } else if (options.robotCredentials) {
+    const read = readMqttCredentials(options.robotCredentials);
+    if (!read.ok) return read;
+    if (!read.value) return fail('credentials_missing', `no MQTT credentials file at ${options.robotCredentials}`);
+    serverLogin = { username: read.value.server.username, password: read.value.server.password };
   }
   // The embedded NLU engine learns the scenario's corpus before the server answers (well under a
-  // second for the bundled scenarios).
+  // second for the bundled scenarios), in its own thread.
   let nlu: NluEngine;
   if (options.nlu?.kind === 'rasa') nlu = new RasaHttpEngine(options.nlu.urls);
   else {
-    nlu = new EmbeddedNluEngine();
+    nlu = new WorkerNluEngine();
     await nlu.train(buildCorpora(scenario.value.kb, scenario.value.library));
   }
+  const closeNlu = async () => {
+    if (nlu instanceof WorkerNluEngine) await nlu.close();
+  };
   const brokerUrl = broker ? broker.url : 'url' in options.mqtt ? options.mqtt.url : '';
+  const actionTimeout = { ...DEFAULT_ACTION_TIMEOUT, ...options.actionTimeout };
   let gateway: FleetGateway;
   try {
-    gateway = await FleetGateway.connect(brokerUrl, { log: (l) => process.stderr.write(`${l}\n`) });
+    gateway = await FleetGateway.connect(brokerUrl, {
+      log: (l) => process.stderr.write(`${l}\n`),
+      actionTimeout,
+      ...serverLogin,
+      ...('url' in options.mqtt && options.mqtt.tls ? { tls: options.mqtt.tls } : {}),
+    });
   } catch (e) {
     await broker?.close();
-    return { ok: false, issues: [{ code: 'broker_unreachable', message: `cannot connect to the MQTT broker ${brokerUrl}: ${(e as Error).message}` }] };
+    await closeNlu();
+    return fail('broker_unreachable', `cannot connect to the MQTT broker ${brokerUrl}: ${(e as Error).message}`);
   }
   const events = new EventHub();
   let store: ExecutionStore | undefined;
   if (options.dataDir) {
-    store = new ExecutionStore(join(options.dataDir, `${basename(options.modelsDir)}.db`));
+    store = new ExecutionStore(join(options.dataDir, `${scenarioName}.db`));
     // The live KB is the scenario's KB plus every change execution made to it.
     scenario.value.kb.applyChanges(store.loadKbChanges());
   }
@@ -95,17 +174,20 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     workerLocation: 'Workplace',
     ...(store ? { store } : {}),
   });
+  // Only what the blocked task offers is taken; the broker lets only the server and supervisors publish here.
   await gateway.listenForResolutions((run, action) => {
-    if (['retry', 'skip', 'replan', 'abort'].includes(action)) executor.resolve(run, action as 'retry');
+    if (executor.options(run)?.includes(action as Resolution)) executor.resolve(run, action as Resolution);
+    else process.stderr.write(`ignored MQTT resolution '${String(action).slice(0, 40)}' for task run ${run.slice(0, 80)}: not offered\n`);
   });
-  // A robot service the scenario does not model joins the fleet with its factsheet.
-  const joinRobot = (p: RobotPresence) => {
-    const why = joinFleet(scenario.value.kb, p);
-    if (why === null) events.publish({ type: 'robot_joined', robot: p.robot.serialNumber });
-    else if (why !== 'known') process.stderr.write(`${why}\n`);
-  };
-  gateway.onFactsheet(joinRobot);
-  for (const p of gateway.robots()) joinRobot(p);
+  // Only robots the scenario lists, or a planner approved, are part of the fleet.
+  const admission = new FleetAdmission({
+    kb: scenario.value.kb,
+    ...(store ? { store } : {}),
+    joined: (serial) => events.publish({ type: 'robot_joined', robot: serial }),
+    log: (l) => process.stderr.write(`${l}\n`),
+  });
+  gateway.onFactsheet((p) => admission.consider(p));
+  for (const p of gateway.robots()) if (p.factsheet) admission.consider(p);
   // Robot services coming online or dropping out go to the event stream as well.
   const online = new Map<string, boolean>();
   gateway.onRobotChange((serial) => {
@@ -114,9 +196,18 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     online.set(serial, p.online);
     events.publish({ type: 'robot_presence', robot: serial, online: p.online, location: p.state?.lastNodeId ?? null });
   });
-  const requestPolicy = createRequestPolicy({ listenHost: options.host, ...(options.allowedHosts ? { allowedHosts: options.allowedHosts } : {}), ...(options.allowedOrigins ? { allowedOrigins: options.allowedOrigins } : {}) });
-  const app = createApp({ requestPolicy, scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway });
+  const auth = createAuth(users);
+  const requestPolicy = createRequestPolicy({
+    listenHost: options.host,
+    allowedHosts: [...(options.allowedHosts ?? []), ...ownNames(options.host)],
+    ...(options.allowedOrigins ? { allowedOrigins: options.allowedOrigins } : {}),
+  });
+  const rateLimits = { ...DEFAULT_RATE_LIMITS, ...options.rateLimits };
+  const app = createApp({ requestPolicy, auth, rateLimits, scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, admission });
   const http: Server = createServer(app);
+  // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
+  http.headersTimeout = 20_000;
+  http.requestTimeout = 60_000;
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>
       done({ code: 'listen_failed', message: `cannot listen on ${options.host}:${options.port}: ${e.code === 'EADDRINUSE' ? 'port already in use' : e.message}` }),
@@ -127,11 +218,12 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     store?.close();
     await gateway.close();
     await broker?.close();
+    await closeNlu();
     return { ok: false, issues: [listening] };
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
-  const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn) : undefined;
-  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}) }, requestPolicy);
+  const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn, rateLimits.dialoguePerMinute) : undefined;
+  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}) }, requestPolicy, auth);
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];
@@ -145,6 +237,9 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       port,
       brokerUrl,
       embeddedBroker: broker !== undefined,
+      ...(credentials ? { mqttCredentials: credentials } : {}),
+      ...(credentialsFile ? { mqttCredentialsFile: credentialsFile } : {}),
+      auth: auth.enabled,
       close: async () => {
         clearTimeout(restoring);
         events.close();
@@ -152,6 +247,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
         dialogueWs?.close();
         await gateway.close();
         await broker?.close();
+        await closeNlu();
         await new Promise<void>((done) => {
           http.closeAllConnections();
           http.close(() => done());
@@ -160,4 +256,12 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       },
     },
   };
+}
+
+/** Listening on every interface: the machine's own names and addresses are names of this server. */
+function ownNames(host: string): string[] {
+  if (host !== '0.0.0.0' && host !== '::') return [];
+  const names = [hostname().toLowerCase()];
+  for (const list of Object.values(networkInterfaces())) for (const a of list ?? []) names.push(a.family === 'IPv6' ? `[${a.address.split('%')[0]}]` : a.address);
+  return names;
 }

@@ -1,4 +1,4 @@
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -57,11 +57,16 @@ describe('skillflow serve', () => {
     await server?.stop();
   });
 
-  it('starts an embedded MQTT broker that robot services can use', async () => {
+  it('starts an embedded MQTT broker that robot services can use with the credentials it wrote', async () => {
     const broker = /MQTT broker for robot services: (mqtt:\/\/\S+) \(embedded\)/.exec(server.output)?.[1];
     expect(broker).toMatch(/^mqtt:\/\/127\.0\.0\.1:\d+$/);
-    const client = await connectMqtt(broker!, { clientId: 'cli-test' });
+    const file = /log in with the credentials in (\S+) /.exec(server.output)?.[1];
+    expect(file).toMatch(/mrk40\.robots\.json$/);
+    const { robots } = JSON.parse(readFileSync(file!, 'utf8')) as { robots: Record<string, string> };
+    expect(Object.keys(robots).sort()).toEqual(['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi']);
+    const client = await connectMqtt(broker!, { clientId: 'cli-test', username: 'MobiPick', password: robots['MobiPick']!, reconnectPeriod: 0 });
     await client.endAsync();
+    await expect(connectMqtt(broker!, { clientId: 'cli-anon', reconnectPeriod: 0 })).rejects.toMatchObject({ code: 'bad_credentials' });
   });
 
   it('serves the start page with the fleet', async () => {

@@ -8,6 +8,9 @@ import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { startMosquitto } from '../src/mqtt/mosquitto.ts';
 import { connectMqtt } from '../src/mqtt/client.ts';
+import { addMqttClient } from '../src/mqtt/credentials.ts';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { REPO } from './helpers.ts';
 import { kbOf } from '../../../packages/core/src/task/testing.ts';
 
@@ -39,17 +42,22 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
     let stopBroker: () => Promise<void>;
     const events: { type: string; text?: string; state?: string }[] = [];
     let ws: WebSocket;
+    let supervisorPassword: ReturnType<typeof addMqttClient>;
 
+    let credentialsFile: string;
     beforeAll(async () => {
       const b = await brokerFor();
       stopBroker = b.stop;
-      const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: b.mqtt });
+      // A supervisor (the control room's software) may see blocked tasks and answer them over MQTT.
+      credentialsFile = join(mkdtempSync(join(tmpdir(), 'skillflow-creds-')), 'mrk40.robots.json');
+      supervisorPassword = addMqttClient(credentialsFile, 'control-room', 'supervisor');
+      const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: b.mqtt, robotCredentials: credentialsFile });
       if (!r.ok) throw new Error(JSON.stringify(r.issues));
       server = r.value;
       ws = new WebSocket(server.url.replace('http', 'ws') + '/api/events');
       ws.on('message', (d) => events.push(JSON.parse(String(d))));
       await new Promise((r) => ws.once('open', r));
-      fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 400 });
+      fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}), speed: 400 });
       // Wait until the server sees all seven robot services.
       for (let i = 0; i < 200; i++) {
         const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
@@ -94,7 +102,7 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       expect(events.some((e) => e.type === 'speech' && /Problem: .*inspect Watch 0815/.test(e.text ?? ''))).toBe(true);
       expect(events.some((e) => e.type === 'transfer_of_control')).toBe(true);
       // The same transfer of control is on MQTT, retained, and an answer there is heard.
-      const client = await connectMqtt(server.brokerUrl, { clientId: 'control-room' });
+      const client = await connectMqtt(server.brokerUrl, { clientId: 'control-room', ...(server.embeddedBroker && supervisorPassword.ok ? { username: 'control-room', password: supervisorPassword.value } : {}) });
       const announced = new Promise<{ reason: string; options: string[] }>((resolve) => {
         client.on('message', (topic, payload) => {
           if (topic === `skillflow/v1/tasks/${id}/blocked` && payload.length) resolve(JSON.parse(String(payload)));
@@ -185,8 +193,21 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
         instances: file('instances.yaml'),
         robots: "Courier: { concepts: [Courier], location: Storage, locations: ['*'], properties: { manufacturer: Acme, payload_kg: 5, gripper: textile, durations: { grab: 1, store: 1, move_per_m: 0.1 } } }",
       });
-      const extra = await startSimFleet({ kb: courierKb, brokerUrl: server.brokerUrl, speed: 400 });
+      // Its broker login (the embedded broker lets in no one without one), then a planner's approval.
+      const password = addMqttClient(credentialsFile, 'Courier', 'robot');
+      if (!password.ok) throw new Error(JSON.stringify(password.issues));
+      const extra = await startSimFleet({ kb: courierKb, brokerUrl: server.brokerUrl, credentials: { ...server.mqttCredentials!, robots: { Courier: password.value } }, speed: 400 });
       try {
+        for (let i = 0; i < 200; i++) {
+          const candidates = (await (await fetch(server.url + '/api/robots/candidates')).json()) as { serial: string }[];
+          if (candidates.some((c) => c.serial === 'Courier')) break;
+          await new Promise((r) => setTimeout(r, 25));
+        }
+        // Announced but not part of the fleet: not listed, not planned onto, until approved.
+        expect(((await (await fetch(server.url + '/api/robots')).json()) as { id: string }[]).some((r) => r.id === 'Courier')).toBe(false);
+        expect(events.some((e) => e.type === 'robot_joined')).toBe(false);
+        const approved = await post(server.url + '/api/robots/Courier/approve', {});
+        expect(approved.status).toBe(200);
         let courier: { id: string; online: boolean; skills: Record<string, string[]> } | undefined;
         for (let i = 0; i < 200 && !courier?.online; i++) {
           courier = ((await (await fetch(server.url + '/api/robots')).json()) as NonNullable<typeof courier>[]).find((r) => r.id === 'Courier');

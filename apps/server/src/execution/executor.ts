@@ -39,6 +39,8 @@ export type Resolution = 'retry' | 'skip' | 'replan' | 'abort';
 export interface TaskRun {
   readonly id: string;
   readonly call: TaskCall;
+  /** The signed-in user who started it (null: sign-in off, or robot software); a worker may steer only their own runs. */
+  readonly startedBy?: string | null;
   state: TaskState;
   /** Paused: actions in flight finish, no new ones are sent until resumed. */
   paused?: boolean;
@@ -79,7 +81,7 @@ export interface ExecutorOptions {
 export class Executor {
   readonly #o: ExecutorOptions;
   readonly #runs = new Map<string, TaskRun>();
-  readonly #decisions = new Map<string, (r: Resolution) => void>();
+  readonly #decisions = new Map<string, { readonly options: readonly Resolution[]; readonly decide: (r: Resolution) => void }>();
   /** Robots busy with an action, so that a robot runs one action at a time across tasks. */
   readonly #busy = new Set<string>();
   /** The KB as it was when a run was planned: replaying what happened starts from there. */
@@ -98,12 +100,34 @@ export class Executor {
   }
 
   /** Starts a task call; resolves with its id at once, the run continues in the background. */
-  submit(call: TaskCall): TaskRun {
-    const run: TaskRun = { id: randomUUID(), call, state: 'planning', steps: [], events: [] };
+  submit(call: TaskCall, origin: { readonly by?: string | null } = {}): TaskRun {
+    const run: TaskRun = { id: randomUUID(), call, ...(origin.by ? { startedBy: origin.by } : {}), state: 'planning', steps: [], events: [] };
     this.#runs.set(run.id, run);
-    this.#emit(run, { type: 'task_created', task: run.id, call });
+    try {
+      this.#emit(run, { type: 'task_created', task: run.id, call });
+    } catch (e) {
+      // Not recorded, so not started: no run may stay behind in "planning" that nothing drives.
+      this.#runs.delete(run.id);
+      throw e;
+    }
+    this.#forgetOldRuns();
     void this.#run(run);
     return run;
+  }
+
+  /**
+   * Ended runs stay listed up to a limit; older ones are forgotten here (the store keeps them),
+   * so memory stays bounded however many tasks a long-running server sees.
+   */
+  #forgetOldRuns(): void {
+    let ended = 0;
+    for (const r of this.#runs.values()) if (isEnded(r)) ended++;
+    for (const [id, r] of this.#runs) {
+      if (ended <= MAX_ENDED_RUNS) break;
+      if (!isEnded(r)) continue;
+      this.#runs.delete(id);
+      ended--;
+    }
   }
 
   /**
@@ -118,7 +142,7 @@ export class Executor {
       if (this.#runs.has(r.id)) continue;
       const run: TaskRun = { ...r, events: [] };
       this.#runs.set(run.id, run);
-      if (['done', 'failed', 'cancelled'].includes(run.state)) continue;
+      if (isEnded(run)) continue;
       resumed++;
       if (run.state === 'planning' || run.state === 'queued' || !run.plan) void this.#run(run);
       else
@@ -126,6 +150,7 @@ export class Executor {
           if (r2 === 'replan') void this.#run(run);
         });
     }
+    this.#forgetOldRuns();
     return resumed;
   }
 
@@ -135,7 +160,9 @@ export class Executor {
     if (!run || ['done', 'failed', 'cancelled'].includes(run.state)) return false;
     this.#setState(run, 'cancelled', 'cancelled on request');
     for (const s of run.steps) if (s.status === 'sent') this.#o.gateway.cancel(s.robot);
-    this.#decisions.get(id)?.('abort');
+    const pending = this.#decisions.get(id);
+    this.#decisions.delete(id);
+    pending?.decide('abort');
     return true;
   }
 
@@ -149,43 +176,76 @@ export class Executor {
     return true;
   }
 
-  /** Answers a blocked task. */
+  /** The answers a blocked task offers (transfer of control), or undefined when it waits for none. */
+  options(id: string): readonly Resolution[] | undefined {
+    return this.#decisions.get(id)?.options;
+  }
+
+  /** Answers a blocked task; false when it waits for no decision or does not offer this one. */
   resolve(id: string, resolution: Resolution): boolean {
-    const decide = this.#decisions.get(id);
-    if (!decide) return false;
+    const pending = this.#decisions.get(id);
+    if (!pending || !pending.options.includes(resolution)) return false;
     this.#decisions.delete(id);
-    decide(resolution);
+    pending.decide(resolution);
     return true;
   }
 
   async #run(run: TaskRun): Promise<void> {
     for (;;) {
       const planned = await this.#plan(run);
-      if (!planned) return;
+      if (planned === 'cancelled') return;
+      if (planned !== 'planned') {
+        // Re-planning after a robot dropped out found nobody to take over: a person decides (retry
+        // once it is back, re-plan, abort) instead of the task failing a second later.
+        const lost = run.plan ? run.steps.find((s) => s.status === 'failed' && s.outcome === 'disconnected') : undefined;
+        if (!lost) {
+          this.#speak(run, `I cannot do that: ${planned.message}.`);
+          this.#setState(run, 'failed', planned.message);
+          return;
+        }
+        const decision = await this.#block(run, lost, { outcome: 'disconnected', detail: `no other robot can take over: ${planned.message}` });
+        if (decision === 'replan') continue;
+        if (decision !== 'retry' || !(await this.#retry(run, lost))) {
+          if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+          return;
+        }
+      }
       const result = await this.#execute(run);
       if (result === 'replan') continue;
       return;
     }
   }
 
-  async #plan(run: TaskRun): Promise<boolean> {
+  async #plan(run: TaskRun): Promise<'planned' | 'cancelled' | { readonly message: string }> {
     this.#setState(run, 'planning');
-    this.#planKbs.set(run.id, this.#o.kb.fork());
-    run.outcomes = {};
+    const base = this.#o.kb.fork();
     const robots = this.#o.gateway.onlineRobots();
     const result = await planTask({ kb: this.#o.kb, library: this.#o.library, config: this.#o.planner, oracle: this.#o.gateway.oracle(), robots }, run.call);
-    if (cancelled(run)) return false;
-    if (!result.ok) {
-      this.#speak(run, `I cannot do that: ${result.issue.message}.`);
-      this.#setState(run, 'failed', result.issue.message);
-      return false;
-    }
+    if (cancelled(run)) return 'cancelled';
+    if (!result.ok) return { message: result.issue.message };
+    // Only a plan that exists replaces the one before (a retry after a failed re-plan goes on with it).
+    this.#planKbs.set(run.id, base);
+    run.outcomes = {};
     run.plan = result.plan;
     run.writes = result.plan.writes;
     run.appliedWrites = [];
     run.steps = result.plan.steps.map((s) => ({ key: s.key, robot: s.robot, skill: s.skill, location: s.location, inputs: s.inputs, dependsOn: s.dependsOn, status: 'waiting' }));
     this.#emit(run, { type: 'task_planned', task: run.id, plan: result.plan });
     this.#setState(run, 'queued');
+    return 'planned';
+  }
+
+  /**
+   * "Retry" a step: sent again as soon as its robot is online — at once if it is, else once it is
+   * back. False if the task was cancelled meanwhile.
+   */
+  async #retry(run: TaskRun, step: StepRecord): Promise<boolean> {
+    if (!this.#o.gateway.onlineRobots().includes(step.robot)) {
+      this.#setState(run, 'running', `waiting for ${step.robot} to come back`);
+      this.#speak(run, `Waiting for ${step.robot} to come back.`);
+      if (!(await this.#o.gateway.whenOnline(step.robot, () => cancelled(run)))) return false;
+    }
+    step.status = 'waiting';
     return true;
   }
 
@@ -206,11 +266,11 @@ export class Executor {
     if (failed && inFlight.size === 0) {
       const decision = await this.#block(run, failed, { outcome: failed.outcome ?? 'error', ...(failed.detail ? { detail: failed.detail } : {}) });
       if (decision === 'replan') return 'replan';
-      if (decision === 'abort') {
+      if (decision === 'abort' || (decision === 'retry' && !(await this.#retry(run, failed)))) {
         if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
         return 'stopped';
       }
-      failed.status = decision === 'retry' ? 'waiting' : 'skipped';
+      if (decision === 'skip') failed.status = 'skipped';
       this.#setState(run, 'running');
     }
     for (;;) {
@@ -281,14 +341,19 @@ export class Executor {
       }
       // A robot that dropped out or stopped answering is not coming back for this step: look for
       // another assignment from the current KB (once or twice), otherwise ask a person.
-      if ((outcome.outcome === 'disconnected' || outcome.outcome === 'timeout') && (run.replans ?? 0) < 2) {
+      // A robot that hangs is still online and would be chosen again: that one goes to a person.
+      if (outcome.outcome === 'disconnected' && (run.replans ?? 0) < 2) {
         run.replans = (run.replans ?? 0) + 1;
         this.#speak(run, `${step.robot} is not responding; looking for another way.`);
         return 'replan';
       }
       const decision = await this.#block(run, step, outcome);
-      if (decision === 'retry') step.status = 'waiting';
-      else if (decision === 'skip') step.status = 'skipped';
+      if (decision === 'retry') {
+        if (!(await this.#retry(run, step))) {
+          if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+          return 'stopped';
+        }
+      } else if (decision === 'skip') step.status = 'skipped';
       else if (decision === 'replan') return 'replan';
       else {
         if (!cancelled(run)) this.#setState(run, 'failed', `${step.robot}: ${step.skill} at ${step.location}: ${outcome.outcome}`);
@@ -366,8 +431,9 @@ export class Executor {
     step.status = 'sent';
     if (step.skill === 'move' && step.location === this.#o.workerLocation) this.#speak(run, `${step.robot} is coming to your workplace.`);
     this.#emit(run, { type: 'action_sent', task: run.id, step: step.key, robot: step.robot, skill: step.skill, location: step.location });
-    const timeout = run.plan?.steps.find((s) => s.key === step.key)?.timeout;
-    const sent = this.#o.gateway.dispatch(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}) });
+    const planned = run.plan?.steps.find((s) => s.key === step.key);
+    const timeout = planned?.timeout;
+    const sent = this.#o.gateway.dispatch(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}), ...(planned ? { estimateS: planned.endS - planned.startS } : {}) });
     step.orderId = sent.orderId;
     step.actionId = sent.actionId;
     this.#o.store?.saveRun(run);
@@ -400,14 +466,17 @@ export class Executor {
 
   #block(run: TaskRun, step: StepRecord, outcome: ActionOutcome): Promise<Resolution> {
     const reason = `${step.robot} could not ${step.skill}${typeof step.inputs['object'] === 'string' ? ` ${step.inputs['object']}` : ''} at ${step.location}: ${outcome.outcome}${outcome.detail ? ` (${outcome.detail})` : ''}`;
+    // A robot that is gone cannot be skipped past: its step is retried once it is back, re-planned, or the task ends.
+    const options: readonly Resolution[] = outcome.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : ['retry', 'skip', 'replan', 'abort'];
     this.#setState(run, 'blocked', reason);
     this.#speak(run, `Problem: ${reason}. The task waits for a decision.`);
-    this.#emit(run, { type: 'transfer_of_control', task: run.id, step: step.key, reason, options: ['retry', 'skip', 'replan', 'abort'] });
-    return new Promise((resolve) => this.#decisions.set(run.id, resolve));
+    this.#emit(run, { type: 'transfer_of_control', task: run.id, step: step.key, reason, options });
+    return new Promise((resolve) => this.#decisions.set(run.id, { options, decide: resolve }));
   }
 
   #setState(run: TaskRun, state: TaskState, reason?: string): void {
     run.state = state;
+    if (isEnded(run)) this.#planKbs.delete(run.id);
     if (reason !== undefined) run.reason = reason;
     this.#emit(run, { type: 'task_state', task: run.id, state, ...(reason !== undefined ? { reason } : {}) });
   }
@@ -423,6 +492,13 @@ export class Executor {
     this.#o.store?.saveRun(run);
     this.#o.emit?.(event);
   }
+}
+
+/** Ended runs (done, failed, cancelled) kept in memory and listed by GET /api/tasks. */
+export const MAX_ENDED_RUNS = 1000;
+
+function isEnded(run: TaskRun): boolean {
+  return run.state === 'done' || run.state === 'failed' || run.state === 'cancelled';
 }
 
 /** Read through a function so the compiler does not narrow a state another callback may change. */

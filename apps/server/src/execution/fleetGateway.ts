@@ -1,6 +1,7 @@
 import { randomUUID } from 'node:crypto';
 import type { ActionAssessment, ActionQuery, FeasibilityOracle, PropertyValue } from '@skillflow/core';
-import { connectMqtt, type MqttClient } from '../mqtt/client.ts';
+import { connectMqtt, type MqttClient, type MqttTlsOptions } from '../mqtt/client.ts';
+import { actionLimit, DEFAULT_ACTION_TIMEOUT, type ActionTimeoutPolicy } from './actionTimeout.ts';
 import {
   buildTopic,
   createHeaderFactory,
@@ -35,13 +36,15 @@ export interface ActionRequest {
   readonly skill: string;
   readonly location: string;
   readonly inputs: Readonly<Record<string, PropertyValue>>;
-  /** Seconds before the action is given up (the robot node's timeout). */
+  /** Seconds before the action is given up (the robot node's timeout); default derived from the robot's estimate (actionTimeout.ts). */
   readonly timeoutS?: number;
+  /** The plan's estimate for this step, for a robot that gives none itself. */
+  readonly estimateS?: number;
 }
 
 export interface FleetGatewayOptions {
-  /** Seconds an action may take at most when its node sets no timeout. */
-  readonly defaultActionTimeoutS?: number;
+  /** How long an action may take when its node sets no timeout. */
+  readonly actionTimeout?: ActionTimeoutPolicy;
   /** How often an order is sent again until the robot's state shows it (VDA 5050: resend). */
   readonly resendMs?: number;
   /** How long a feasibility question may wait for its answer. */
@@ -64,7 +67,7 @@ export class FleetGateway {
   readonly #waiting = new Map<string, { robot: string; done: (a: ActionAssessment) => void }>();
   readonly #timeoutMs: number;
   readonly #log: (line: string) => void;
-  readonly #actionTimeoutS: number;
+  readonly #actionTimeout: ActionTimeoutPolicy;
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
   readonly #factsheetListeners = new Set<(p: RobotPresence) => void>();
@@ -75,13 +78,18 @@ export class FleetGateway {
     this.#client = client;
     this.#timeoutMs = options.queryTimeoutMs ?? 2000;
     this.#log = options.log ?? (() => {});
-    this.#actionTimeoutS = options.defaultActionTimeoutS ?? 600;
+    this.#actionTimeout = options.actionTimeout ?? DEFAULT_ACTION_TIMEOUT;
     this.#resendMs = options.resendMs ?? 1000;
     client.on('message', (topic, payload) => this.#receive(topic, payload));
   }
 
-  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string } = {}): Promise<FleetGateway> {
-    const client = await connectMqtt(url, { clientId: options.clientId ?? `skillflow-master-${randomUUID().slice(0, 8)}` });
+  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string; username?: string; password?: string; tls?: MqttTlsOptions } = {}): Promise<FleetGateway> {
+    const client = await connectMqtt(url, {
+      clientId: options.clientId ?? `skillflow-master-${randomUUID().slice(0, 8)}`,
+      ...(options.username !== undefined ? { username: options.username } : {}),
+      ...(options.password !== undefined ? { password: options.password } : {}),
+      ...(options.tls ? { tls: options.tls } : {}),
+    });
     const gateway = new FleetGateway(client, options);
     for (const topic of ['connection', 'factsheet', 'state'] as const) await client.subscribeAsync(topicFilter({ topic }), { qos: 1 });
     return gateway;
@@ -106,6 +114,25 @@ export class FleetGateway {
       }
       await new Promise((r) => setTimeout(r, 25));
     }
+  }
+
+  /** Resolves true once `serial` is online, or false when `stop()` says to give up first. */
+  whenOnline(serial: string, stop: () => boolean): Promise<boolean> {
+    return new Promise((resolve) => {
+      const check = (robot?: string) => {
+        if (robot !== undefined && robot !== serial) return;
+        if (stop()) return finish(false);
+        if (this.#robots.get(serial)?.online) finish(true);
+      };
+      const timer = setInterval(() => check(), 250);
+      const off = this.onRobotChange(check);
+      const finish = (v: boolean) => {
+        clearInterval(timer);
+        off();
+        resolve(v);
+      };
+      check();
+    });
   }
 
   /** Feasibility over MQTT: the robot service itself answers; no answer in time counts as "no". */
@@ -155,10 +182,19 @@ export class FleetGateway {
       const message = this.#headers.stamp(p.robot, 'order', body);
       this.#client.publish(buildTopic(p.robot, 'order'), JSON.stringify(message), { qos: 0 });
     };
+    // A fresh order counts as started only once the robot's state shows it under way (actions
+    // WAITING…RUNNING, or the travel's node still ahead): a FINISHED, FAILED or arrival it never
+    // reported starting is not believed. A resumed order was seen under way before the restart.
+    const wasAt = presence?.state?.lastNodeId;
     return new Promise<ActionOutcome>((resolve) => {
       let accepted = false;
+      let started = !sendIt;
+      let ended = false;
       const waitedSince = Date.now();
+      let timer: NodeJS.Timeout | undefined;
       const finish = (o: ActionOutcome) => {
+        if (ended) return;
+        ended = true;
         clearInterval(resend);
         clearTimeout(timer);
         this.#watchers.delete(watch);
@@ -167,10 +203,14 @@ export class FleetGateway {
       const resend = setInterval(() => {
         if (!accepted) send();
       }, this.#resendMs);
-      const timer = setTimeout(() => {
-        this.cancel(serial);
-        finish({ outcome: 'timeout', detail: `${serial} did not finish ${request.skill} within ${request.timeoutS ?? this.#actionTimeoutS} s` });
-      }, (request.timeoutS ?? this.#actionTimeoutS) * 1000);
+      // The limit runs from when the robot's own estimate is in (it is asked as the order goes out).
+      void this.#limitFor(serial, request).then((limit) => {
+        if (ended) return;
+        timer = setTimeout(() => {
+          this.cancel(serial);
+          finish({ outcome: 'timeout', detail: `${serial} did not finish ${request.skill} at ${request.location} within ${limit.seconds} s (${limit.basis})` });
+        }, limit.seconds * 1000);
+      });
       const watch = (robot: string) => {
         if (robot !== serial) return;
         const p = this.#robots.get(serial);
@@ -191,6 +231,8 @@ export class FleetGateway {
         }
         accepted = true;
         if (request.skill === 'move') {
+          if (st.driving || st.nodeStates.some((n) => n.nodeId === request.location) || wasAt === request.location) started = true;
+          if (!started) return this.#distrust(serial, 'reports the end of a travel it never started');
           const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
           if (failed) return finish({ outcome: failed.errorType, detail: failed.errorDescription ?? '' });
           if (!st.driving && st.nodeStates.length === 0) {
@@ -202,10 +244,15 @@ export class FleetGateway {
         }
         const as = st.actionStates.find((a) => a.actionId === actionId);
         if (!as) return;
+        if (as.actionStatus !== 'FINISHED' && as.actionStatus !== 'FAILED') {
+          started = true;
+          return;
+        }
+        if (!started) return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
         if (as.actionStatus === 'FINISHED') {
           const verdict = parseVerdict(as.resultDescription);
           finish(verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' });
-        } else if (as.actionStatus === 'FAILED') {
+        } else {
           const e = st.errors.find((x) => refersTo(x, 'actionId', actionId));
           const type = e?.errorType === 'actionFailed' || !e ? 'error' : e.errorType;
           finish({ outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type, detail: e?.errorDescription ?? as.resultDescription ?? '' });
@@ -216,6 +263,29 @@ export class FleetGateway {
       // Resuming: decide from the state the robot has already reported, if any.
       if (!sendIt) watch(serial);
     });
+  }
+
+  /** How long this action may take: the robot is asked for its estimate (and for the travel there). */
+  async #limitFor(serial: string, request: ActionRequest) {
+    if (request.timeoutS !== undefined && request.timeoutS > 0) return actionLimit(this.#actionTimeout, request.timeoutS, undefined, undefined);
+    const here = this.#robots.get(serial)?.state?.lastNodeId;
+    const ask = (q: ActionQuery) => this.#ask(q).then((a) => (a.feasible ? a.durationS : undefined));
+    const travel = here && here !== request.location ? await ask({ robot: serial, skill: 'move', location: request.location, from: here, inputs: {} }) : 0;
+    let estimate: number | undefined;
+    if (request.skill === 'move') estimate = travel;
+    else {
+      const action = await ask({ robot: serial, skill: request.skill, location: request.location, inputs: request.inputs });
+      // A stationary robot has no travel to estimate; its action is the whole order.
+      estimate = action === undefined ? undefined : action + (travel ?? 0);
+    }
+    return actionLimit(this.#actionTimeout, undefined, estimate, request.estimateS);
+  }
+
+  /** A state the fleet did not ask for: counted, logged and ignored. */
+  #distrust(serial: string, what: string): void {
+    const p = this.#robots.get(serial);
+    if (p) p.rejected++;
+    this.#log(`ignored state of ${serial}: it ${what}`);
   }
 
   /** VDA 5050 cancelOrder: the robot stops its running action and reports it FAILED (cancelled). */
@@ -302,6 +372,8 @@ export class FleetGateway {
   }
 
   #receive(topic: string, payload: Buffer): void {
+    // Transfer-of-control answers have their own listener (listenForResolutions).
+    if (topic.startsWith('skillflow/')) return;
     const v = validateIncoming(topic, payload);
     if (!v.ok) {
       if (v.code !== 'empty_payload') this.#log(`dropped message on ${topic}: ${v.message} [${v.code}]`);
@@ -334,7 +406,16 @@ export class FleetGateway {
       return;
     }
     {
-      presence.state = v.message as State;
+      const state = v.message as State;
+      // A state older than the last one (a replay, or reordered delivery) does not follow from
+      // anything the robot did since: ignore it. A restarted robot counts headerIds from 0 again,
+      // but with a newer timestamp.
+      const last = presence.state;
+      if (last && state.headerId <= last.headerId && Date.parse(state.timestamp) <= Date.parse(last.timestamp)) {
+        presence.rejected++;
+        return;
+      }
+      presence.state = state;
       for (const [actionId, w] of [...this.#waiting]) {
         if (w.robot !== key) continue;
         const answer = queryAnswer(presence.state, actionId);

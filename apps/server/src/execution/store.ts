@@ -25,6 +25,7 @@ export class ExecutionStore {
       CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY, json TEXT NOT NULL, updated TEXT NOT NULL);
       CREATE TABLE IF NOT EXISTS events (seq INTEGER PRIMARY KEY AUTOINCREMENT, run TEXT NOT NULL, type TEXT NOT NULL, json TEXT NOT NULL, at TEXT NOT NULL);
       CREATE TABLE IF NOT EXISTS kb_changes (seq INTEGER PRIMARY KEY AUTOINCREMENT, json TEXT NOT NULL);
+      CREATE TABLE IF NOT EXISTS approved_robots (serial TEXT PRIMARY KEY, at TEXT NOT NULL);
     `);
     this.#putRun = this.#db.prepare('INSERT INTO runs (id, json, updated) VALUES (?, ?, ?) ON CONFLICT(id) DO UPDATE SET json = excluded.json, updated = excluded.updated');
     this.#addEvent = this.#db.prepare('INSERT INTO events (run, type, json, at) VALUES (?, ?, ?, ?)');
@@ -50,6 +51,15 @@ export class ExecutionStore {
 
   loadKbChanges(): KbChange[] {
     return (this.#db.prepare('SELECT json FROM kb_changes ORDER BY seq').all() as { json: string }[]).map((r) => JSON.parse(r.json) as KbChange);
+  }
+
+  /** Robots a planner admitted to the fleet although the scenario does not list them. */
+  approvedRobots(): string[] {
+    return (this.#db.prepare('SELECT serial FROM approved_robots ORDER BY at').all() as { serial: string }[]).map((r) => r.serial);
+  }
+
+  approveRobot(serial: string): void {
+    this.#db.prepare('INSERT OR IGNORE INTO approved_robots (serial, at) VALUES (?, ?)').run(serial, new Date().toISOString());
   }
 
   eventsOf(run: string): ExecutionEvent[] {

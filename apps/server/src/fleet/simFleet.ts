@@ -8,8 +8,13 @@ import { loadScenarioDir } from '../scenario.ts';
 import type { Clock } from './clock.ts';
 import { parseFaultSpec, type Fault } from './faults.ts';
 import { SimulatedRobot, DEFAULT_SPEED } from './simRobot.ts';
+import { defaultCredentialsPath, readMqttCredentials, type MqttCredentials } from '../mqtt/credentials.ts';
+import { readTlsFiles } from '../mqtt/tlsFiles.ts';
+import type { MqttTlsOptions } from '../mqtt/client.ts';
 
 export const DEFAULT_BROKER_URL = 'mqtt://127.0.0.1:1883';
+/** Where `skillflow serve` writes the robots' broker credentials by default (its data folder). */
+const DEFAULT_DATA_DIR = '.data';
 
 export interface SimFleetOptions {
   /** Scenario folder (models/<name>); or give `kb`. */
@@ -28,6 +33,10 @@ export interface SimFleetOptions {
   readonly stateIntervalMs?: number;
   /** agvPosition.mapId; default the scenario folder's name, else "skillflow". */
   readonly mapId?: string;
+  /** Broker logins: each robot uses its own entry (username = serialNumber); none = no password. */
+  readonly credentials?: MqttCredentials;
+  /** For mqtts:// brokers. */
+  readonly tls?: MqttTlsOptions;
 }
 
 export interface SimFleet {
@@ -61,6 +70,8 @@ export async function startSimFleet(options: SimFleetOptions): Promise<SimFleet>
         speed: options.speed ?? DEFAULT_SPEED,
         faults: options.faults?.[robotId] ?? [],
         mapId,
+        ...(options.credentials?.robots[robotId] !== undefined ? { password: options.credentials.robots[robotId] } : {}),
+        ...(options.tls ? { tls: options.tls } : {}),
         ...(options.clock ? { clock: options.clock } : {}),
         ...(options.log ? { log: options.log } : {}),
         ...(options.stateIntervalMs !== undefined ? { stateIntervalMs: options.stateIntervalMs } : {}),
@@ -103,9 +114,13 @@ export interface CommandIo {
 }
 
 export const SIM_ROBOTS_USAGE = `Usage: skillflow sim-robots --models DIR [--broker URL] [--speed N] [--robot ID]… [--fault ROBOT:KIND[:SKILL[:OUTCOME]]]…
+                            [--robot-credentials FILE | --data DIR] [--broker-ca FILE] [--broker-cert FILE --broker-key FILE]
 
 Runs one simulated VDA 5050 robot service per robot of the scenario until SIGINT/SIGTERM.
   --broker URL   MQTT broker (default ${DEFAULT_BROKER_URL})
+  --robot-credentials FILE
+                 the robots' broker passwords; default ${DEFAULT_DATA_DIR}/<scenario>.robots.json, which
+                 skillflow serve writes for its embedded broker (--data DIR: look in DIR instead)
   --speed N      simulated time runs N times faster than the robots' estimates (default ${DEFAULT_SPEED})
   --robot ID     only this robot (repeatable)
   --fault SPEC   arm a fault, e.g. Mavic2:fail:move:navigation_error, MobiPick:disconnect,
@@ -126,6 +141,11 @@ export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): P
         speed: { type: 'string' },
         robot: { type: 'string', multiple: true },
         fault: { type: 'string', multiple: true },
+        'robot-credentials': { type: 'string' },
+        data: { type: 'string' },
+        'broker-ca': { type: 'string' },
+        'broker-cert': { type: 'string' },
+        'broker-key': { type: 'string' },
         help: { type: 'boolean', short: 'h' },
       },
       strict: true,
@@ -157,6 +177,22 @@ export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): P
     (faults[f.robot] ??= []).push(f.fault);
   }
   const brokerUrl = values.broker ?? DEFAULT_BROKER_URL;
+  // The robots' passwords: the file serve writes next to its database, unless told otherwise.
+  const credentialsFile = values['robot-credentials'] ?? defaultCredentialsPath(values.data ?? DEFAULT_DATA_DIR, resolve(values.models));
+  const read = readMqttCredentials(credentialsFile);
+  if (!read.ok) {
+    err(`skillflow sim-robots: ${read.issues.map(formatIssue).join('; ')}\n`);
+    return 1;
+  }
+  if (!read.value && values['robot-credentials']) {
+    err(`skillflow sim-robots: no credentials file at ${credentialsFile}\n`);
+    return 1;
+  }
+  const tls = readTlsFiles({ ca: values['broker-ca'], cert: values['broker-cert'], key: values['broker-key'] });
+  if (!tls.ok) {
+    err(`skillflow sim-robots: ${tls.issues.map(formatIssue).join('; ')}\n`);
+    return 2;
+  }
 
   let fleet: SimFleet;
   try {
@@ -166,10 +202,19 @@ export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): P
       speed,
       faults,
       ...(values.robot ? { robots: values.robot } : {}),
+      ...(read.value ? { credentials: read.value } : {}),
+      ...(tls.value ? { tls: tls.value } : {}),
       log: (line) => err(`${line}\n`),
     });
   } catch (e) {
-    err(`skillflow sim-robots: ${(e as Error).message}\n`);
+    const code = (e as { code?: string }).code;
+    const hint =
+      code === 'bad_credentials' || code === 'not_authorized'
+        ? read.value
+          ? ` (the broker refused the passwords in ${credentialsFile}: is it the file of the server on ${brokerUrl}?)`
+          : ` (the broker wants passwords: skillflow serve writes them to ${credentialsFile}; start it first, or pass --robot-credentials FILE / --data DIR)`
+        : '';
+    err(`skillflow sim-robots: ${(e as Error).message}${hint}\n`);
     return 1;
   }
   for (const r of fleet.robots.values()) {

@@ -43,7 +43,7 @@ const finished = (actionId: string) => (s: State) => statusOf(s, actionId) === '
 const failed = (actionId: string) => (s: State) => statusOf(s, actionId) === 'FAILED';
 
 describe('simulated robot: queries', () => {
-  it('answers canPerform from the model, correlated by actionId', async () => {
+  it('answers canPerform from the model, correlated by actionId, in its own (simulated, 100× faster) time', async () => {
     const { probe, robot } = await setup({ robots: ['Mavic2', 'MobiPick'] });
     const store = (object: string) => params({ object, location: 'shelf' });
     const heavy = queryAction('canPerform', { actionType: 'store', actionParameters: store('EdelGold B-') });
@@ -60,11 +60,11 @@ describe('simulated robot: queries', () => {
       return a?.status === 'answered' ? a.result : a;
     };
     expect(answer(mavic, heavy.actionId)).toEqual({ feasible: false, reason: 'too_heavy', detail: 'EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry' });
-    expect(answer(mavic, light.actionId)).toEqual({ feasible: true, durationS: 4 });
-    expect(answer(mavic, fly.actionId)).toEqual({ feasible: true, durationS: Math.hypot(7, 1) * 0.25 });
+    expect(answer(mavic, light.actionId)).toEqual({ feasible: true, durationS: 4 / 100 });
+    expect(answer(mavic, fly.actionId)).toEqual({ feasible: true, durationS: (Math.hypot(7, 1) * 0.25) / 100 });
     expect(answer(mavic, shipping.actionId)).toMatchObject({ feasible: false, reason: 'out_of_reach' });
     const mp = await probe.state('MobiPick', (s) => queryAnswer(s, mobi.actionId)?.status === 'answered');
-    expect(answer(mp, mobi.actionId)).toEqual({ feasible: true, durationS: 10 });
+    expect(answer(mp, mobi.actionId)).toEqual({ feasible: true, durationS: 10 / 100 });
     expect(probe.invalid).toEqual([]);
   });
 
@@ -343,12 +343,12 @@ describe('simulated robot: faults', () => {
     await probe.sendInstantActions(robot('YuMi').vda, [glue, inspect]);
     let s = await probe.state('YuMi', (s) => queryAnswer(s, inspect.actionId)?.status === 'answered');
     expect(queryAnswer(s, glue.actionId)).toMatchObject({ result: { feasible: false, reason: 'refused' } });
-    expect(queryAnswer(s, inspect.actionId)).toMatchObject({ result: { feasible: true, durationS: 30 } });
+    expect(queryAnswer(s, inspect.actionId)).toMatchObject({ result: { feasible: true, durationS: 30 / 100 } });
     fleet.clearFaults('YuMi');
     const again = queryAction('canPerform', { actionType: 'glue', actionParameters: params({ object: 'Crystalclear 45mm' }) });
     await probe.sendInstantActions(robot('YuMi').vda, [again]);
     s = await probe.state('YuMi', (s) => queryAnswer(s, again.actionId)?.status === 'answered');
-    expect(queryAnswer(s, again.actionId)).toMatchObject({ result: { feasible: true, durationS: 45 } });
+    expect(queryAnswer(s, again.actionId)).toMatchObject({ result: { feasible: true, durationS: 45 / 100 } });
   });
 
   it('disconnect mid-action: the broker publishes the retained CONNECTIONBROKEN will; a late subscriber sees it', async () => {

@@ -17,7 +17,7 @@
 // - canPerform / estimateDuration are answered at once from the model. The robot uses its own fork
 //   of the KB: its own view of where it is and what it carries.
 import type { KnowledgeBase } from '@skillflow/core';
-import { connectMqtt, type MqttClient } from '../mqtt/client.ts';
+import { connectMqtt, type MqttClient, type MqttTlsOptions } from '../mqtt/client.ts';
 import {
   buildTopic,
   createHeaderFactory,
@@ -79,6 +79,8 @@ export interface SimRobotOptions {
   /** Default: the serialNumber, as config/mosquitto/acl expects of robots. */
   readonly username?: string;
   readonly password?: string;
+  /** For mqtts:// brokers. */
+  readonly tls?: MqttTlsOptions;
   /** ms between reconnect attempts after the broker went away; default 1000. */
   readonly reconnectPeriodMs?: number;
   /** Larger incoming messages are dropped unparsed; default 256 KiB (declared in the factsheet). */
@@ -175,6 +177,7 @@ export class SimulatedRobot {
       clientId: this.#options.clientId ?? `skillflow-sim-${this.vda.serialNumber}`,
       username: this.#options.username ?? this.vda.serialNumber,
       ...(this.#options.password !== undefined ? { password: this.#options.password } : {}),
+      ...(this.#options.tls ? { tls: this.#options.tls } : {}),
       will: { topic: this.#topic('connection'), payload: JSON.stringify(will), qos: 1, retain: true },
       reconnectPeriod: this.#options.reconnectPeriodMs ?? 1000,
     });
@@ -569,7 +572,11 @@ export class SimulatedRobot {
       const fault = this.#faults.take({ step: 'query', skill: typeof subject === 'string' ? subject : '' });
       if (fault) return done('FINISHED', formatQueryResult({ feasible: false, reason: 'refused', detail: fault.description ?? 'injected fault: refuse' }));
       const answer = answerQuery(this.#kb, this.profile, action, this.getLocation());
-      return answer.ok ? done('FINISHED', formatQueryResult(answer.result)) : failWith(ERROR_TYPES.instantAction, answer.message);
+      if (!answer.ok) return failWith(ERROR_TYPES.instantAction, answer.message);
+      // Durations in the robot's own time: a simulation N times faster says so, since the fleet
+      // derives its action timeouts from this answer.
+      const result = answer.result.feasible && answer.result.durationS !== undefined ? { ...answer.result, durationS: answer.result.durationS / this.#speed } : answer.result;
+      return done('FINISHED', formatQueryResult(result));
     }
     switch (action.actionType) {
       case 'cancelOrder':

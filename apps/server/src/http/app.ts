@@ -1,20 +1,19 @@
-import express, { type Request } from 'express';
+import express from 'express';
 import { entryOf, modelOracle, planTask } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
 import { mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
-import type { Resolution, TaskRun } from '../execution/executor.ts';
-import { renderHomePage } from './homePage.ts';
+import type { TaskRun } from '../execution/executor.ts';
+import { renderHomePage, HOME_CSS } from './homePage.ts';
 import type { AppContext } from './context.ts';
 import { errorHandler, HttpError } from './errors.ts';
+import { bodyOf, jsonBodies, LoginBody, NoBody, ParseBody, ResolveBody, TaskCallBody } from './bodies.ts';
+import { securityHeaders } from './securityHeaders.ts';
+import { accessControl } from './access.ts';
+import { authOf, createAuth, setSessionCookie } from './auth.ts';
+import { DEFAULT_RATE_LIMITS, limiter } from './rateLimits.ts';
 
 export type { AppContext } from './context.ts';
 export { HttpError } from './errors.ts';
-
-function body(req: Request): Record<string, unknown> {
-  const b: unknown = req.body;
-  if (b === null || typeof b !== 'object' || Array.isArray(b)) throw new HttpError(400, 'bad_request', 'expected a JSON object body');
-  return b as Record<string, unknown>;
-}
 
 export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: DialogueTurn } {
   const app = express();
@@ -27,14 +26,43 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
       next(why ? new HttpError(403, 'forbidden_origin', why) : undefined);
     });
   }
-  app.use(express.json({ limit: '1mb' }));
+  app.use(securityHeaders());
+  const auth = ctx.auth ?? createAuth(null);
+  const limits = { ...DEFAULT_RATE_LIMITS, ...ctx.rateLimits };
+  // Who is asking, and whether their role may use this route (one table: access.ts).
+  app.use(accessControl({ auth, runOwner: (id) => (ctx.executor?.get(id) ? (ctx.executor.get(id)!.startedBy ?? null) : undefined) }));
+  app.use(jsonBodies());
 
-  app.get('/', (_req, res) => {
-    res.type('html').send(renderHomePage(ctx));
+  app.get('/', (req, res) => {
+    res.type('html').send(renderHomePage(ctx, authOf(req) ?? null));
+  });
+  app.get('/home.css', (_req, res) => {
+    res.type('css').send(HOME_CSS);
   });
 
   app.get('/api/health', (_req, res) => {
     res.json({ status: 'ok', scenario: ctx.scenarioDir });
+  });
+
+  // Sign-in (SECURITY.md): a session cookie for browsers; tokens need none of this.
+  app.get('/api/session', (req, res) => {
+    const who = authOf(req);
+    if (!auth.enabled) return void res.json({ user: null, role: 'planner', auth: false });
+    if (!who) throw new HttpError(401, 'unauthenticated', 'not signed in');
+    res.json({ user: who.user, role: who.role, auth: true });
+  });
+  app.post('/api/login', limiter(limits.loginPerMinute, 'sign-in'), async (req, res) => {
+    const { user, password } = bodyOf(LoginBody, req);
+    if (!auth.enabled) throw new HttpError(409, 'auth_off', 'this server runs without sign-in (loopback, no users configured)');
+    const session = await auth.login(user, password);
+    if (!session) throw new HttpError(401, 'bad_credentials', 'unknown user or wrong password');
+    setSessionCookie(req, res, session.sid);
+    res.json({ user: session.principal.user, role: session.principal.role, auth: true });
+  });
+  app.post('/api/logout', (req, res) => {
+    auth.logout(req);
+    setSessionCookie(req, res, null);
+    res.json({ user: null, auth: auth.enabled });
   });
 
   app.get('/api/kb/concepts', (_req, res) => {
@@ -74,11 +102,23 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     );
   });
 
+  // Robot services the scenario does not list: seen with valid credentials, waiting for a planner.
+  app.get('/api/robots/candidates', (_req, res) => {
+    res.json(ctx.admission?.candidates() ?? []);
+  });
+  app.post('/api/robots/:serial/approve', (req, res) => {
+    bodyOf(NoBody, req);
+    if (!ctx.admission) throw new HttpError(503, 'no_fleet', 'this server has no fleet connection');
+    const r = ctx.admission.approve(req.params['serial']!);
+    if (!r.ok) throw new HttpError(r.status, r.code, r.message);
+    res.json(r.value);
+  });
+
   const executor = () => {
     if (!ctx.executor) throw new HttpError(503, 'no_executor', 'task execution is not available on this server');
     return ctx.executor;
   };
-  const runView = (t: TaskRun) => ({ id: t.id, task: t.call.task, args: t.call.args, state: t.state, paused: t.paused ?? false, reason: t.reason ?? null, plan: t.plan ?? null, steps: t.steps });
+  const runView = (t: TaskRun) => ({ id: t.id, task: t.call.task, args: t.call.args, state: t.state, paused: t.paused ?? false, reason: t.reason ?? null, startedBy: t.startedBy ?? null, plan: t.plan ?? null, steps: t.steps });
   const runOf = (id: string) => {
     const t = executor().get(id);
     if (!t) throw new HttpError(404, 'unknown_task_run', `no task run '${id}'`);
@@ -87,13 +127,10 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
 
   // Starts a callable task: plan against the robots that are online, then execute.
   app.post('/api/tasks', (req, res) => {
-    const b = body(req);
-    if (typeof b['task'] !== 'string') throw new HttpError(400, 'bad_request', "'task' must be a task id");
-    const task = ctx.library.get(b['task']);
-    if (!task || !entryOf(task)?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${b['task']}'`);
-    const args = (b['args'] ?? {}) as Record<string, string | number>;
-    if (typeof args !== 'object' || Array.isArray(args)) throw new HttpError(400, 'bad_request', "'args' must be an object");
-    const run = executor().submit({ task: b['task'], args });
+    const { task: taskId, args } = bodyOf(TaskCallBody, req);
+    const task = ctx.library.get(taskId);
+    if (!task || !entryOf(task)?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${taskId}'`);
+    const run = executor().submit({ task: taskId, args: args ?? {} }, { by: authOf(req)?.user ?? null });
     res.status(202).json({ id: run.id, state: run.state });
   });
   app.get('/api/tasks', (_req, res) => {
@@ -102,27 +139,25 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   app.get('/api/tasks/:id', (req, res) => {
     res.json(runView(runOf(req.params['id']!)));
   });
-  app.post('/api/tasks/:id/cancel', (req, res) => {
-    const t = runOf(req.params['id']!);
-    if (!executor().cancel(t.id)) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
-    res.json(runView(t));
-  });
-  app.post('/api/tasks/:id/pause', (req, res) => {
-    const t = runOf(req.params['id']!);
-    if (!executor().pause(t.id, true)) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
-    res.json(runView(t));
-  });
-  app.post('/api/tasks/:id/resume', (req, res) => {
-    const t = runOf(req.params['id']!);
-    if (!executor().pause(t.id, false)) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
-    res.json(runView(t));
-  });
+  const steer = (verb: 'cancel' | 'pause' | 'resume') =>
+    app.post(`/api/tasks/:id/${verb}`, (req, res) => {
+      const t = runOf(req.params['id']!);
+      bodyOf(NoBody, req);
+      const done = verb === 'cancel' ? executor().cancel(t.id) : executor().pause(t.id, verb === 'pause');
+      if (!done) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
+      res.json(runView(t));
+    });
+  steer('cancel');
+  steer('pause');
+  steer('resume');
   // Transfer of control: answer a blocked task with retry, skip, replan or abort.
   app.post('/api/tasks/:id/resolve', (req, res) => {
     const t = runOf(req.params['id']!);
-    const action = body(req)['action'];
-    if (!['retry', 'skip', 'replan', 'abort'].includes(action as string)) throw new HttpError(400, 'bad_request', "'action' must be retry, skip, replan or abort");
-    if (!executor().resolve(t.id, action as Resolution)) throw new HttpError(409, 'not_blocked', `task run '${t.id}' is ${t.state}, not blocked`);
+    const { action } = bodyOf(ResolveBody, req);
+    const offered = executor().options(t.id);
+    if (!offered) throw new HttpError(409, 'not_blocked', `task run '${t.id}' is ${t.state}, not blocked`);
+    if (!offered.includes(action)) throw new HttpError(409, 'not_offered', `task run '${t.id}' offers ${offered.join(', ')}, not ${action}`);
+    executor().resolve(t.id, action);
     res.json(runView(t));
   });
 
@@ -141,11 +176,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
 
   // Plans a task call against the robots' models without running it (what `skillflow plan` does).
   app.post('/api/plan', async (req, res) => {
-    const b = body(req);
-    if (typeof b['task'] !== 'string') throw new HttpError(400, 'bad_request', "'task' must be a task id");
-    const args = (b['args'] ?? {}) as Record<string, string | number>;
-    if (typeof args !== 'object' || Array.isArray(args)) throw new HttpError(400, 'bad_request', "'args' must be an object");
-    const result = await planTask({ kb: ctx.kb, library: ctx.library, oracle: modelOracle(ctx.kb), config: ctx.planner }, { task: b['task'], args });
+    const { task, args } = bodyOf(TaskCallBody, req);
+    const result = await planTask({ kb: ctx.kb, library: ctx.library, oracle: modelOracle(ctx.kb), config: ctx.planner }, { task, args: args ?? {} });
     if (result.ok) res.json(result.plan);
     else res.status(422).json({ code: result.issue.code, message: result.issue.message, issue: result.issue });
   });
@@ -156,21 +188,16 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     res.json(exportNlu(ctx.kb, ctx.library, format, ctx.scenarioDir.split(/[\\/]/).pop() ?? 'skillflow'));
   });
 
-  app.post('/api/nlu/parse', async (req, res) => {
-    const b = body(req);
-    if (typeof b['text'] !== 'string' || b['text'].length > 2000) throw new HttpError(400, 'bad_request', "'text' must be a string of at most 2000 characters");
-    const lang = typeof b['lang'] === 'string' ? b['lang'] : 'en';
-    res.json(await ctx.nlu.parse(b['text'], lang));
+  app.post('/api/nlu/parse', limiter(limits.parsePerMinute, 'parse'), async (req, res) => {
+    const { text, lang } = bodyOf(ParseBody, req);
+    res.json(await ctx.nlu.parse(text, lang ?? 'en'));
   });
 
-  const dialogueTurn = mountDialogue(app, ctx, (status, code, message) => {
-    throw new HttpError(status, code, message);
-  });
+  const dialogueTurn = mountDialogue(app, ctx, limits);
 
   app.use('/api', (req) => {
-    throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl}`);
+    throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl.slice(0, 200)}`);
   });
   app.use(errorHandler);
   return Object.assign(app, { dialogueTurn });
 }
-

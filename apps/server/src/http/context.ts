@@ -2,7 +2,10 @@ import type { KnowledgeBase, PlannerConfig, TaskLibrary } from '@skillflow/core'
 import type { NluEngine } from '../nlu/engine.ts';
 import type { Executor } from '../execution/executor.ts';
 import type { FleetGateway } from '../execution/fleetGateway.ts';
+import type { FleetAdmission } from '../execution/admission.ts';
 import type { RequestPolicy } from './requestPolicy.ts';
+import type { Auth } from './auth.ts';
+import type { RateLimits } from './rateLimits.ts';
 
 /** What the HTTP routes work on: the loaded scenario and the running services. */
 export interface AppContext {
@@ -15,6 +18,11 @@ export interface AppContext {
   readonly brokerUrl?: string;
   readonly executor?: Executor;
   readonly gateway?: FleetGateway;
+  /** Robot services the scenario does not list, and a planner's approval of them. */
+  readonly admission?: FleetAdmission;
   /** Host and Origin checks for every request; the server always sets one. */
   readonly requestPolicy?: RequestPolicy;
+  /** Sign-in; none = off (everyone is a planner, as on loopback without users). */
+  readonly auth?: Auth;
+  readonly rateLimits?: Partial<RateLimits>;
 }

@@ -1,123 +1,165 @@
-import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type express from 'express';
 import { dialogueExpectsAnswer, dialogueStep, entryOf, initialDialogueState, loadTaskFile, saveTaskFile, validateTask, type DialogueState, type EntryNode, type UtteranceRecord } from '@skillflow/core';
-import { buildCorpora } from '@skillflow/nlu-export';
+import { buildCorpora, corpusLanguages } from '@skillflow/nlu-export';
 import type { AppContext } from './context.ts';
+import { AdoptBody, bodyOf, DialogueMessage, FeedbackBody, valid } from './bodies.ts';
+import { HttpError } from './errors.ts';
+import { authOf, type Principal } from './auth.ts';
+import { limiter, type RateLimits } from './rateLimits.ts';
+import { serializedUpdate, writeFileAtomic } from '../atomicFile.ts';
 
-/** One conversation per session id (a worker's voice tab), and the utterance records for learning. */
-interface DialogueSessions {
-  readonly states: Map<string, DialogueState>;
-  readonly records: Map<string, UtteranceRecord>;
-}
-
-const MAX_SESSIONS = 1000;
+/** Conversations kept at once (a voice tab each); the oldest is forgotten first. */
+export const MAX_SESSIONS = 1000;
+/** Utterance records kept for learning from use; the oldest go first, so memory stays bounded. */
+export const MAX_RECORDS = 5000;
+/** Sentences one task may have per language; adopting more is refused (the corpus and the file stay bounded). */
+export const MAX_SENTENCES_PER_LANGUAGE = 200;
 
 /**
  * The dialogue over HTTP (thesis §5.2): each utterance goes through the NLU engine and the pure
  * dialogue state machine of core; `start_task` effects become task runs of the executor, and the
  * utterance records (parse, outcome, feedback) are kept so misunderstood sentences can be found.
+ * One turn, for HTTP and the WebSocket alike: `message` is `{text, lang}`, checked here.
  */
-export type DialogueTurn = (session: string, text: unknown, lang: unknown) => Promise<object>;
+export type DialogueTurn = (who: Principal | null, session: string, message: unknown) => Promise<object>;
 
-export function mountDialogue(app: express.Express, ctx: AppContext, fail: (status: number, code: string, message: string) => never): DialogueTurn {
-  const sessions: DialogueSessions = { states: new Map(), records: new Map() };
+/** Bounded insertion-ordered map: setting a new key past `max` drops the oldest. */
+function bounded<K, V>(max: number): Map<K, V> {
+  const m = new Map<K, V>();
+  const set = m.set.bind(m);
+  m.set = (k: K, v: V) => {
+    if (!m.has(k) && m.size >= max) m.delete(m.keys().next().value as K);
+    return set(k, v);
+  };
+  return m;
+}
 
-  /** One turn of a session, for HTTP and the WebSocket alike. */
-  const turn: DialogueTurn = async (session, text, langIn) => {
-    if (typeof text !== 'string' || text.length === 0 || text.length > 2000) fail(400, 'bad_request', "'text' must be a non-empty string of at most 2000 characters");
-    const lang = typeof langIn === 'string' ? langIn : 'en';
-    if (!sessions.states.has(session) && sessions.states.size >= MAX_SESSIONS) sessions.states.delete(sessions.states.keys().next().value!);
-    const state = sessions.states.get(session) ?? initialDialogueState(lang === 'de' ? 'de' : 'en');
-    const parse = await ctx.nlu.parse(text as string, lang);
-    const input = dialogueExpectsAnswer(state) ? { kind: 'answer' as const, text: text as string, lang, parse } : { kind: 'utterance' as const, text: text as string, lang, parse };
+export function mountDialogue(app: express.Express, ctx: AppContext, limits: RateLimits): DialogueTurn {
+  const states = bounded<string, DialogueState>(MAX_SESSIONS);
+  const records = bounded<string, UtteranceRecord>(MAX_RECORDS);
+  const languages = corpusLanguages(ctx.library);
+  const fallbackLang = languages.includes('en') ? 'en' : (languages[0] ?? 'en');
+  /** A language the scenario has sentences in, as a client may name it (`de`, `de-DE`). */
+  const scenarioLang = (lang: string | undefined): string => {
+    if (lang === undefined) return fallbackLang;
+    const found = languages.find((l) => l === lang) ?? languages.find((l) => l === lang.split('-')[0]);
+    if (!found) throw new HttpError(400, 'unknown_language', `'lang' must be one of ${languages.join(', ')} (the languages of this scenario), got '${lang}'`);
+    return found;
+  };
+  // With sign-in on, each user's sessions are their own: another worker cannot speak into them.
+  const sessionKey = (who: Principal | null, session: string) => (who?.user ? `${who.user}\u0000${session}` : session);
+
+  const turn: DialogueTurn = async (who, session, message) => {
+    const { text, lang: asked } = valid(DialogueMessage, message);
+    const lang = scenarioLang(asked);
+    const key = sessionKey(who, session);
+    const state = states.get(key) ?? initialDialogueState(lang === 'de' ? 'de' : 'en');
+    const parse = await ctx.nlu.parse(text, lang);
+    const input = dialogueExpectsAnswer(state) ? { kind: 'answer' as const, text, lang, parse } : { kind: 'utterance' as const, text, lang, parse };
     const result = dialogueStep(state, input, { kb: ctx.kb, library: ctx.library });
-    sessions.states.set(session, result.state);
+    states.set(key, result.state);
     const started: { run: string | null; task: string; args: Record<string, unknown> }[] = [];
     for (const effect of result.effects) {
       if (effect.kind === 'start_task') {
-        const run = ctx.executor?.submit({ task: effect.task, args: effect.args });
+        const run = ctx.executor?.submit({ task: effect.task, args: effect.args }, { by: who?.user ?? null });
         started.push({ run: run?.id ?? null, task: effect.task, args: { ...effect.args } });
-      } else sessions.records.set(`${session}:${effect.record.request}`, effect.record);
+      } else records.set(`${key}:${effect.record.request}`, effect.record);
     }
     return { replies: result.replies, phase: result.state.phase, started, parse };
   };
 
-  app.post('/api/dialogue/:session/utterance', async (req, res) => {
-    const b = req.body as Record<string, unknown> | undefined;
-    res.json(await turn(req.params['session']!, b?.['text'], b?.['lang']));
+  const dialogueLimit = limiter(limits.dialoguePerMinute, 'dialogue');
+  app.post('/api/dialogue/:session/utterance', dialogueLimit, async (req, res) => {
+    res.json(await turn(authOf(req) ?? null, req.params['session']!, req.body));
   });
 
-  app.post('/api/dialogue/:session/feedback', (req, res) => {
-    const session = req.params['session']!;
-    const state = sessions.states.get(session);
-    if (!state) fail(404, 'unknown_session', `no dialogue session '${session}'`);
-    const correct = (req.body as Record<string, unknown> | undefined)?.['correct'];
-    if (typeof correct !== 'boolean') fail(400, 'bad_request', "'correct' must be true or false");
-    const result = dialogueStep(state!, { kind: 'feedback', correct: correct as boolean }, { kb: ctx.kb, library: ctx.library });
-    sessions.states.set(session, result.state);
-    for (const effect of result.effects) if (effect.kind === 'record_utterance') sessions.records.set(`${session}:${effect.record.request}`, effect.record);
+  app.post('/api/dialogue/:session/feedback', dialogueLimit, (req, res) => {
+    const key = sessionKey(authOf(req) ?? null, req.params['session']!);
+    const state = states.get(key);
+    if (!state) throw new HttpError(404, 'unknown_session', `no dialogue session '${req.params['session']!.slice(0, 200)}'`);
+    const { correct } = bodyOf(FeedbackBody, req);
+    const result = dialogueStep(state, { kind: 'feedback', correct }, { kb: ctx.kb, library: ctx.library });
+    states.set(key, result.state);
+    for (const effect of result.effects) if (effect.kind === 'record_utterance') records.set(`${key}:${effect.record.request}`, effect.record);
     res.json({ replies: result.replies, phase: result.state.phase });
   });
 
   /**
    * Learning from use (thesis ch. 8): adds an utterance, its entities annotated as the task's
    * parameters, to the task's sentences — in the task file — and retrains the NLU engine.
-   * Entities come from the request, or from the NLU engine's parse when it gives none.
+   * Entities come from the request, or from the NLU engine's parse when it gives none. Updates of
+   * one task file run one after another (two adopts at once both land), the file is replaced
+   * atomically, and training runs off the event loop (the engine's worker thread).
    */
-  app.post('/api/dialogue/utterances/adopt', async (req, res) => {
-    const b = req.body as Record<string, unknown> | undefined;
-    const text = b?.['text'];
-    const taskId = b?.['task'];
-    const lang = typeof b?.['lang'] === 'string' ? (b['lang'] as string) : 'en';
-    if (typeof text !== 'string' || !text.trim() || text.length > 500) fail(400, 'bad_request', "'text' must be a non-empty string of at most 500 characters");
-    if (typeof taskId !== 'string') fail(400, 'bad_request', "'task' must be a task id");
-    const loaded = ctx.library.getLoaded(taskId as string);
-    const entry = loaded ? entryOf(loaded.task) : undefined;
-    if (!loaded || !entry?.callable) fail(404, 'unknown_task', `no callable task '${taskId}'`);
-    const given = b?.['entities'];
-    const spans = Array.isArray(given)
-      ? (given as { start: number; end: number; entity: string }[])
-      : (await ctx.nlu.parse(text as string, lang)).entities.map((e) => ({ start: e.start, end: e.end, entity: e.entity }));
-    // Each entity fills the first parameter of its kind not yet used (objects → object parameters …).
-    const kindOf = (p: EntryNode['parameters'][number]) => (p.type === 'object' || p.type === 'location' || p.type === 'number' ? p.type : p.name);
-    const used = new Set<string>();
-    const placed: { start: number; end: number; name: string }[] = [];
-    for (const span of [...spans].sort((x, y) => x.start - y.start)) {
-      const p = entry!.parameters.find((q) => !used.has(q.name) && (kindOf(q) === span.entity || q.name === span.entity));
-      if (!p || span.start < 0 || span.end > (text as string).length || span.start >= span.end) fail(422, 'unplaceable_entity', `no free parameter of '${taskId}' takes a '${span.entity}' (at ${span.start}–${span.end})`);
-      used.add(p!.name);
-      placed.push({ start: span.start, end: span.end, name: p!.name });
-    }
-    let sentence = text as string;
-    for (const p of [...placed].sort((x, y) => y.start - x.start)) sentence = `${sentence.slice(0, p.start)}{${p.name}}${sentence.slice(p.end)}`;
-    sentence = sentence.trim();
-    const existing = entry!.sentences[lang] ?? [];
-    const added = !existing.includes(sentence);
-    const sentences: Record<string, readonly string[]> = { ...entry!.sentences, [lang]: added ? [...existing, sentence] : existing };
-    const task = { ...loaded!.task, nodes: loaded!.task.nodes.map((n) => (n.id === entry!.id ? { ...entry!, sentences } : n)) };
-    const fileText = saveTaskFile(task);
-    const reloaded = loadTaskFile({ path: loaded!.file, text: fileText });
-    if (!reloaded.ok) fail(422, 'invalid_sentence', reloaded.issues.map((i) => i.message).join('; '));
-    const previous = loaded!;
-    ctx.library.replace(reloaded.ok ? reloaded.value : previous);
-    const problems = validateTask(taskId as string, ctx.library, ctx.kb).filter((i) => i.severity !== 'warning');
-    if (problems.length) {
-      ctx.library.replace(previous);
-      fail(422, 'invalid_sentence', problems.map((i) => i.message).join('; '));
-    }
-    if (added) {
-      writeFileSync(join(ctx.scenarioDir, 'tasks', `${taskId}.yaml`), fileText);
-      await ctx.nlu.train(buildCorpora(ctx.kb, ctx.library));
-    }
-    res.json({ task: taskId, lang, sentence, added });
+  app.post('/api/dialogue/utterances/adopt', limiter(limits.adoptPerMinute, 'adopt'), async (req, res) => {
+    const b = bodyOf(AdoptBody, req);
+    const text = b.text;
+    if (/[{}[\]]/.test(text)) throw new HttpError(400, 'bad_request', "'text' must not contain { } [ ]: they mark parameters and entities in sentences");
+    if (!text.trim()) throw new HttpError(400, 'bad_request', "'text' must not be blank");
+    const lang = scenarioLang(b.lang);
+    const taskId = b.task;
+    if (!ctx.library.getLoaded(taskId) || !entryOf(ctx.library.getLoaded(taskId)!.task)?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${taskId}'`);
+    const spans = b.entities ?? (await ctx.nlu.parse(text, lang)).entities.map((e) => ({ start: e.start, end: e.end, entity: e.entity }));
+    const file = join(ctx.scenarioDir, 'tasks', `${taskId}.yaml`);
+    const outcome = await serializedUpdate(file, () => {
+      // Read inside the queue: an adopt that finished just before is part of what we extend.
+      const loaded = ctx.library.getLoaded(taskId);
+      const entry = loaded ? entryOf(loaded.task) : undefined;
+      if (!loaded || !entry?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${taskId}'`);
+      const sentence = annotate(text, spans, entry, taskId);
+      const existing = entry.sentences[lang] ?? [];
+      const added = !existing.includes(sentence);
+      if (added && existing.length >= MAX_SENTENCES_PER_LANGUAGE) throw new HttpError(409, 'too_many_sentences', `'${taskId}' already has ${existing.length} ${lang} sentences, the most one task may have`);
+      const sentences: Record<string, readonly string[]> = { ...entry.sentences, [lang]: added ? [...existing, sentence] : existing };
+      const task = { ...loaded.task, nodes: loaded.task.nodes.map((n) => (n.id === entry.id ? { ...entry, sentences } : n)) };
+      const fileText = saveTaskFile(task);
+      const reloaded = loadTaskFile({ path: loaded.file, text: fileText });
+      if (!reloaded.ok) throw new HttpError(422, 'invalid_sentence', reloaded.issues.map((i) => i.message).join('; '));
+      ctx.library.replace(reloaded.value);
+      const problems = validateTask(taskId, ctx.library, ctx.kb).filter((i) => i.severity !== 'warning');
+      if (problems.length) {
+        ctx.library.replace(loaded);
+        throw new HttpError(422, 'invalid_sentence', problems.map((i) => i.message).join('; '));
+      }
+      if (added) {
+        try {
+          writeFileAtomic(file, fileText);
+        } catch (e) {
+          ctx.library.replace(loaded);
+          throw new HttpError(500, 'write_failed', `cannot write ${taskId}.yaml: ${(e as Error).message}`);
+        }
+      }
+      return { sentence, added };
+    });
+    if (outcome.added) await ctx.nlu.train(buildCorpora(ctx.kb, ctx.library));
+    res.json({ task: taskId, lang, sentence: outcome.sentence, added: outcome.added });
   });
 
   // Learning from use (thesis ch. 8): what was said, how it was understood, and how it ended.
   app.get('/api/dialogue/utterances', (req, res) => {
     const onlyProblems = req.query['problems'] === 'true';
-    const list = [...sessions.records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
+    const list = [...records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
     res.json(list);
   });
   return turn;
+}
+
+/** The utterance as a sentence template: each entity span becomes the first free parameter of its kind (objects → object parameters …). */
+function annotate(text: string, spans: readonly { start: number; end: number; entity: string }[], entry: EntryNode, taskId: string): string {
+  const kindOf = (p: EntryNode['parameters'][number]) => (p.type === 'object' || p.type === 'location' || p.type === 'number' ? p.type : p.name);
+  const used = new Set<string>();
+  const placed: { start: number; end: number; name: string }[] = [];
+  let lastEnd = 0;
+  for (const span of [...spans].sort((x, y) => x.start - y.start)) {
+    if (span.start < lastEnd) throw new HttpError(422, 'unplaceable_entity', `entities overlap at ${span.start}`);
+    const p = entry.parameters.find((q) => !used.has(q.name) && (kindOf(q) === span.entity || q.name === span.entity));
+    if (!p || span.start < 0 || span.end > text.length || span.start >= span.end) throw new HttpError(422, 'unplaceable_entity', `no free parameter of '${taskId}' takes a '${span.entity}' (at ${span.start}–${span.end})`);
+    used.add(p.name);
+    placed.push({ start: span.start, end: span.end, name: p.name });
+    lastEnd = span.end;
+  }
+  let sentence = text;
+  for (const p of [...placed].sort((x, y) => y.start - x.start)) sentence = `${sentence.slice(0, p.start)}{${p.name}}${sentence.slice(p.end)}`;
+  return sentence.trim();
 }

@@ -3,12 +3,18 @@ import type { Duplex } from 'node:stream';
 import { WebSocketServer, type WebSocket } from 'ws';
 import type { ExecutionEvent } from '../execution/executor.ts';
 import type { RequestPolicy } from './requestPolicy.ts';
+import { upgradeRefusal } from './access.ts';
+import { authOf, type Auth, type Principal } from './auth.ts';
+import { messageBudget } from './rateLimits.ts';
 
 /** Everything the stream carries: execution events, and robot services coming and going. */
 export type ServerEvent =
   | ExecutionEvent
   | { readonly type: 'robot_presence'; readonly robot: string; readonly online: boolean; readonly location: string | null }
   | { readonly type: 'robot_joined'; readonly robot: string };
+
+/** Bytes queued for one events client before it counts as gone. */
+const MAX_BUFFERED_BYTES = 4 * 1024 * 1024;
 
 /** Pushes every execution event as JSON to the WebSocket clients of `/api/events`. */
 export class EventHub {
@@ -29,7 +35,12 @@ export class EventHub {
 
   publish(event: ServerEvent): void {
     const text = JSON.stringify(event);
-    for (const c of this.#clients) if (c.readyState === c.OPEN) c.send(text);
+    for (const c of this.#clients) {
+      if (c.readyState !== c.OPEN) continue;
+      // A client that stopped reading is let go rather than buffered for without bound.
+      if (c.bufferedAmount > MAX_BUFFERED_BYTES) c.terminate();
+      else c.send(text);
+    }
   }
 
   close(): void {
@@ -43,23 +54,29 @@ export class EventHub {
  * the session named in the URL (`/api/dialogue/ws?session=ID`); the answer is the same JSON as the
  * HTTP route's, and a bad message gets `{code, message}` instead of closing the socket.
  */
-export function dialogueSocket(turn: (session: string, text: unknown, lang: unknown) => Promise<object>): WebSocketServer {
+export function dialogueSocket(turn: (who: Principal | null, session: string, message: unknown) => Promise<object>, perMinute: number): WebSocketServer {
   const wss = guarded(new WebSocketServer({ noServer: true, maxPayload: 16 * 1024 }));
   wss.on('connection', (socket, req) => {
     const session = new URL(req.url ?? '', 'http://x').searchParams.get('session') || `ws-${Math.random().toString(36).slice(2)}`;
+    const who = authOf(req) ?? null;
+    const budget = messageBudget(perMinute);
+    const reply = (body: object) => {
+      if (socket.readyState === socket.OPEN) socket.send(JSON.stringify(body));
+    };
     socket.on('message', async (data) => {
-      let message: { text?: unknown; lang?: unknown };
+      if (!budget.take()) return reply({ code: 'rate_limited', message: `too many dialogue messages; at most ${perMinute} a minute` });
+      let message: unknown;
       try {
-        message = JSON.parse(String(data)) as { text?: unknown; lang?: unknown };
+        message = JSON.parse(String(data));
       } catch {
-        socket.send(JSON.stringify({ code: 'bad_request', message: 'expected JSON {text, lang}' }));
-        return;
+        return reply({ code: 'bad_request', message: 'expected JSON {text, lang}' });
       }
       try {
-        socket.send(JSON.stringify(await turn(session, message.text, message.lang)));
+        reply(await turn(who, session.slice(0, 200), message));
       } catch (e) {
-        const err = e as { code?: string; message?: string };
-        socket.send(JSON.stringify({ code: err.code ?? 'unexpected_error', message: err.message ?? 'error' }));
+        const err = e as { code?: string; message?: string; status?: number };
+        if (typeof err.status !== 'number' || err.status >= 500) process.stderr.write(`dialogue socket: ${(e as Error).stack ?? String(e)}\n`);
+        reply({ code: err.code ?? 'unexpected_error', message: typeof err.status === 'number' && err.status < 500 ? (err.message ?? 'error') : 'internal error' });
       }
     });
   });
@@ -84,19 +101,25 @@ function guarded(wss: WebSocketServer): WebSocketServer {
  * One HTTP server, several WebSocket endpoints: each upgrade goes to the server of its path, once
  * the request policy (Host, Origin) accepts it.
  */
-export function routeUpgrades(server: Server, routes: Readonly<Record<string, WebSocketServer>>, policy: RequestPolicy): void {
+export function routeUpgrades(server: Server, routes: Readonly<Record<string, WebSocketServer>>, policy: RequestPolicy, auth: Auth): void {
   server.on('upgrade', (req: IncomingMessage, socket: Duplex, head: Buffer) => {
     // A client that resets mid-handshake must not take the server down with it.
     socket.on('error', () => socket.destroy());
-    const wss = routes[new URL(req.url ?? '', 'http://x').pathname];
-    if (!wss) return refuse(socket, 404, 'no WebSocket endpoint here');
+    const pathname = new URL(req.url ?? '', 'http://x').pathname;
+    const wss = routes[pathname];
+    if (!wss) return refuse(socket, 404, 'not_found', 'no WebSocket endpoint here');
     const why = policy.check(req, true);
-    if (why) return refuse(socket, 403, why);
+    if (why) return refuse(socket, 403, 'forbidden_origin', why);
+    // The same sign-in and roles as HTTP: the session cookie or a bearer token.
+    const no = upgradeRefusal(auth, req, pathname);
+    if (no) return refuse(socket, no.status, no.code, no.message);
     wss.handleUpgrade(req, socket, head, (ws) => wss.emit('connection', ws, req));
   });
 }
 
-function refuse(socket: Duplex, status: 403 | 404, message: string): void {
-  const body = JSON.stringify({ code: status === 403 ? 'forbidden_origin' : 'not_found', message });
-  socket.end(`HTTP/1.1 ${status} ${status === 403 ? 'Forbidden' : 'Not Found'}\r\nContent-Type: application/json\r\nContent-Length: ${Buffer.byteLength(body)}\r\nConnection: close\r\n\r\n${body}`);
+const REASONS: Record<number, string> = { 401: 'Unauthorized', 403: 'Forbidden', 404: 'Not Found' };
+
+function refuse(socket: Duplex, status: 401 | 403 | 404, code: string, message: string): void {
+  const body = JSON.stringify({ code, message });
+  socket.end(`HTTP/1.1 ${status} ${REASONS[status]}\r\nContent-Type: application/json\r\nContent-Length: ${Buffer.byteLength(body)}\r\nConnection: close\r\n\r\n${body}`);
 }

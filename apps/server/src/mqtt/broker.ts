@@ -2,6 +2,8 @@
 // Aedes speaks MQTT 3.1/3.1.1 only; VDA 5050 needs nothing more (PROTOCOL-NOTES §0.2).
 import net from 'node:net';
 import { Aedes, type AedesOptions } from 'aedes';
+import type { BrokerAccess } from './auth.ts';
+import { isLoopbackHost } from '../http/requestPolicy.ts';
 
 export interface EmbeddedBrokerOptions {
   /** Bind address. Loopback by default so a dev broker is never exposed by accident. */
@@ -13,8 +15,13 @@ export interface EmbeddedBrokerOptions {
    * stalls ~88 ms on loopback (PROTOCOL-NOTES §2.4). false exists only for the bench comparison.
    */
   readonly noDelay?: boolean;
-  /** Passed to Aedes (authenticate, authorizePublish, authorizeSubscribe, …). */
+  /** Passed to Aedes (limits and the like). */
   readonly aedes?: AedesOptions;
+  /**
+   * Who may connect and use which topics (auth.ts). Without it anyone may, which is allowed on a
+   * loopback address only (tests, benches); the server always passes one.
+   */
+  readonly access?: BrokerAccess;
 }
 
 export interface EmbeddedBroker {
@@ -27,7 +34,8 @@ export interface EmbeddedBroker {
 
 export async function startEmbeddedBroker(options: EmbeddedBrokerOptions = {}): Promise<EmbeddedBroker> {
   const { host = '127.0.0.1', port = 0, noDelay = true } = options;
-  const aedes = await Aedes.createBroker(options.aedes);
+  if (!options.access && !isLoopbackHost(host)) throw new Error(`an embedded MQTT broker on ${host} needs client authentication`);
+  const aedes = await Aedes.createBroker({ maxClientsIdLength: 128, ...options.aedes, ...options.access?.hooks });
   // Track raw sockets: aedes.close() only ends sockets that completed CONNECT, and server.close()
   // waits for every socket, so a half-open connection would otherwise keep the port busy.
   const sockets = new Set<net.Socket>();
