@@ -13,14 +13,15 @@ export interface CliResult {
   readonly stderr: string;
 }
 
-/** Runs the real `skillflow` command as a user would, with a hard time limit. */
-export function runCli(args: readonly string[], timeoutMs = 20_000): Promise<CliResult> {
+/** Runs the real `skillflow` command as a user would, with a hard time limit; `input` goes to its stdin. */
+export function runCli(args: readonly string[], timeoutMs = 20_000, input?: string): Promise<CliResult> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [CLI, ...args], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, [CLI, ...args], { cwd: REPO, stdio: [input === undefined ? 'ignore' : 'pipe', 'pipe', 'pipe'] });
+    if (input !== undefined) child.stdin!.end(input);
     let stdout = '';
     let stderr = '';
-    child.stdout.on('data', (d) => (stdout += d));
-    child.stderr.on('data', (d) => (stderr += d));
+    child.stdout!.on('data', (d) => (stdout += d));
+    child.stderr!.on('data', (d) => (stderr += d));
     const timer = setTimeout(() => {
       child.kill('SIGKILL');
       reject(new Error(`skillflow ${args.join(' ')} did not finish in ${timeoutMs} ms`));

@@ -1,7 +1,7 @@
 import express from 'express';
 import { entryOf, modelOracle, planTask } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
-import { mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
+import { languageCheck, mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
 import type { TaskRun } from '../execution/executor.ts';
 import { renderHomePage, HOME_CSS } from './homePage.ts';
 import type { AppContext } from './context.ts';
@@ -188,9 +188,10 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     res.json(exportNlu(ctx.kb, ctx.library, format, ctx.scenarioDir.split(/[\\/]/).pop() ?? 'skillflow'));
   });
 
+  const parseLang = languageCheck(ctx.library);
   app.post('/api/nlu/parse', limiter(limits.parsePerMinute, 'parse'), async (req, res) => {
     const { text, lang } = bodyOf(ParseBody, req);
-    res.json(await ctx.nlu.parse(text, lang ?? 'en'));
+    res.json(await ctx.nlu.parse(text, parseLang(lang)));
   });
 
   const dialogueTurn = mountDialogue(app, ctx, limits);

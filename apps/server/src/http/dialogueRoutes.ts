@@ -24,6 +24,21 @@ export const MAX_SENTENCES_PER_LANGUAGE = 200;
  */
 export type DialogueTurn = (who: Principal | null, session: string, message: unknown) => Promise<object>;
 
+/**
+ * A language the scenario has sentences in, as a client may name it (`de`, `de-DE`); none given =
+ * English if the scenario has it. Anything else is a 400, never a key into the task file.
+ */
+export function languageCheck(library: AppContext['library']): (lang: string | undefined) => string {
+  const languages = corpusLanguages(library);
+  const fallback = languages.includes('en') ? 'en' : (languages[0] ?? 'en');
+  return (lang) => {
+    if (lang === undefined) return fallback;
+    const found = languages.find((l) => l === lang) ?? languages.find((l) => l === lang.split('-')[0]);
+    if (!found) throw new HttpError(400, 'unknown_language', `'lang' must be one of ${languages.join(', ')} (the languages of this scenario), got '${lang}'`);
+    return found;
+  };
+}
+
 /** Bounded insertion-ordered map: setting a new key past `max` drops the oldest. */
 function bounded<K, V>(max: number): Map<K, V> {
   const m = new Map<K, V>();
@@ -38,15 +53,7 @@ function bounded<K, V>(max: number): Map<K, V> {
 export function mountDialogue(app: express.Express, ctx: AppContext, limits: RateLimits): DialogueTurn {
   const states = bounded<string, DialogueState>(MAX_SESSIONS);
   const records = bounded<string, UtteranceRecord>(MAX_RECORDS);
-  const languages = corpusLanguages(ctx.library);
-  const fallbackLang = languages.includes('en') ? 'en' : (languages[0] ?? 'en');
-  /** A language the scenario has sentences in, as a client may name it (`de`, `de-DE`). */
-  const scenarioLang = (lang: string | undefined): string => {
-    if (lang === undefined) return fallbackLang;
-    const found = languages.find((l) => l === lang) ?? languages.find((l) => l === lang.split('-')[0]);
-    if (!found) throw new HttpError(400, 'unknown_language', `'lang' must be one of ${languages.join(', ')} (the languages of this scenario), got '${lang}'`);
-    return found;
-  };
+  const scenarioLang = languageCheck(ctx.library);
   // With sign-in on, each user's sessions are their own: another worker cannot speak into them.
   const sessionKey = (who: Principal | null, session: string) => (who?.user ? `${who.user}\u0000${session}` : session);
 
