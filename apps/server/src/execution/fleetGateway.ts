@@ -5,6 +5,7 @@ import { actionLimit, DEFAULT_ACTION_TIMEOUT, type ActionTimeoutPolicy } from '.
 import {
   buildTopic,
   createHeaderFactory,
+  parseTopic,
   queryAction,
   queryAnswer,
   topicFilter,
@@ -376,7 +377,11 @@ export class FleetGateway {
     if (topic.startsWith('skillflow/')) return;
     const v = validateIncoming(topic, payload);
     if (!v.ok) {
-      if (v.code !== 'empty_payload') this.#log(`dropped message on ${topic}: ${v.message} [${v.code}]`);
+      if (v.code === 'empty_payload') return;
+      this.#log(`dropped message on ${topic.slice(0, 200)}: ${v.message} [${v.code}]`);
+      const t = parseTopic(topic);
+      const known = t.ok ? this.#robots.get(t.robot.serialNumber) : undefined;
+      if (known) known.rejected++;
       return;
     }
     if (v.topic !== 'connection' && v.topic !== 'factsheet' && v.topic !== 'state') return;

@@ -95,6 +95,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
       [...ctx.kb.getRobots()].map((r) => ({
         id: r.id,
         online: presence.get(r.id)?.online ?? false,
+        // Messages from its service that were dropped as invalid or as not following an order sent to it.
+        ignoredMessages: presence.get(r.id)?.rejected ?? 0,
         location: ctx.kb.getProperty(r.id, 'location'),
         currentAction: running.get(r.id) ?? null,
         skills: Object.fromEntries([...r.skillset.values()].map((s) => [s.capability, [...s.locations]])),
