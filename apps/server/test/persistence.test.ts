@@ -5,9 +5,29 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { connectMqtt, type MqttClient } from '../src/mqtt/client.ts';
-import { startMosquitto } from '../src/mqtt/mosquitto.ts';
+import { startMosquitto, writePasswordFile } from '../src/mqtt/mosquitto.ts';
+import { ensureMqttCredentials, type MqttCredentials } from '../src/mqtt/credentials.ts';
+import { loadScenarioDir } from '../src/scenario.ts';
+import { SHIPPED_ACL } from '../src/mqtt/acl.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { REPO, startServe } from './helpers.ts';
+
+/**
+ * Mosquitto as a factory would run it: no anonymous clients, the shipped ACL, one password per
+ * robot and one for the server, all from the credentials file the server and sim-robots read.
+ */
+async function securedMosquitto(): Promise<{ broker: Awaited<ReturnType<typeof startMosquitto>>; credentials: MqttCredentials; file: string }> {
+  const dir = mkdtempSync(join(tmpdir(), 'skillflow-mosq-auth-'));
+  const scenario = loadScenarioDir(join(REPO, 'models/mrk40'));
+  if (!scenario.ok) throw new Error('scenario');
+  const file = join(dir, 'mrk40.robots.json');
+  const c = ensureMqttCredentials(file, [...scenario.value.kb.getRobots()].map((r) => r.id as string));
+  if (!c.ok) throw new Error(JSON.stringify(c.issues));
+  const passwordFile = join(dir, 'passwd');
+  writePasswordFile(passwordFile, { [c.value.server.username]: c.value.server.password, ...c.value.robots });
+  const broker = await startMosquitto({ passwordFile, aclFile: SHIPPED_ACL });
+  return { broker, credentials: c.value, file };
+}
 
 interface RunView {
   state: string;
@@ -15,16 +35,19 @@ interface RunView {
   steps: { key: string; status: string }[];
 }
 
-describe('server crash (SIGKILL) mid-task', () => {
+describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosquitto with the shipped ACL', () => {
   let mosquitto: Awaited<ReturnType<typeof startMosquitto>>;
   let fleet: Awaited<ReturnType<typeof startSimFleet>>;
   let listener: MqttClient;
+  let credentialsFile: string;
   const orders = new Map<string, number>();
 
   beforeAll(async () => {
-    mosquitto = await startMosquitto();
-    fleet = await startSimFleet({ scenarioDir: join(REPO, 'models/mrk40'), brokerUrl: mosquitto.url, speed: 40 });
-    listener = await connectMqtt(mosquitto.url, { clientId: 'order-listener' });
+    const secured = await securedMosquitto();
+    mosquitto = secured.broker;
+    credentialsFile = secured.file;
+    fleet = await startSimFleet({ scenarioDir: join(REPO, 'models/mrk40'), brokerUrl: mosquitto.url, credentials: secured.credentials, speed: 40 });
+    listener = await connectMqtt(mosquitto.url, { clientId: 'order-listener', username: secured.credentials.server.username, password: secured.credentials.server.password });
     await listener.subscribeAsync('uagv/v2/+/+/order', { qos: 1 });
     listener.on('message', (_t, p) => {
       const id = (JSON.parse(String(p)) as { orderId: string }).orderId;
@@ -40,7 +63,7 @@ describe('server crash (SIGKILL) mid-task', () => {
 
   it('resumes the task: confirmed actions are not sent again, the KB survives', async () => {
     const data = mkdtempSync(join(tmpdir(), 'skillflow-crash-'));
-    const args = ['--broker', mosquitto.url, '--data', data];
+    const args = ['--broker', mosquitto.url, '--robot-credentials', credentialsFile, '--data', data];
     const first = await startServe(args);
     const get = async (url: string, path: string) => (await fetch(url + path)).json();
     for (let i = 0; i < 200 && ((await get(first.url, '/api/robots')) as { online: boolean }[]).filter((r) => r.online).length < 7; i++) await new Promise((r) => setTimeout(r, 25));
@@ -81,9 +104,9 @@ describe('server crash (SIGKILL) mid-task', () => {
 
 describe('broker restart mid-task', () => {
   it('robot services and the server reconnect; the task finishes with no action lost or sent twice', async () => {
-    const mosquitto = await startMosquitto();
-    const fleet = await startSimFleet({ scenarioDir: join(REPO, 'models/mrk40'), brokerUrl: mosquitto.url, speed: 40 });
-    const server = await startServe(['--broker', mosquitto.url, '--data', '']);
+    const { broker: mosquitto, credentials, file } = await securedMosquitto();
+    const fleet = await startSimFleet({ scenarioDir: join(REPO, 'models/mrk40'), brokerUrl: mosquitto.url, credentials, speed: 40 });
+    const server = await startServe(['--broker', mosquitto.url, '--robot-credentials', file, '--data', '']);
     const orders = new Map<string, number>();
     let listener: MqttClient | undefined;
     try {
@@ -100,7 +123,7 @@ describe('broker restart mid-task', () => {
       const waiting = atRestart.steps.filter((s) => s.status === 'waiting').length;
       const inFlight = atRestart.steps.filter((s) => s.status === 'sent').length;
       // Count orders from here on: a step sent again would show up under a second order id.
-      listener = await connectMqtt(mosquitto.url, { clientId: 'order-listener-2' });
+      listener = await connectMqtt(mosquitto.url, { clientId: 'order-listener-2', username: credentials.server.username, password: credentials.server.password });
       await listener.subscribeAsync('uagv/v2/+/+/order', { qos: 1 });
       listener.on('message', (_t, p) => {
         const oid = (JSON.parse(String(p)) as { orderId: string }).orderId;

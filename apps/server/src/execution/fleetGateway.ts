@@ -25,6 +25,8 @@ export interface RobotPresence {
   state?: State;
   /** Invalid messages received from it (logged and dropped). */
   rejected: number;
+  /** Connection messages seen: a robot that announced itself again may have lost states meanwhile. */
+  announcements?: number;
 }
 
 /** How one robot action ended, in the task model's outcome names (success, navigation_error, defect, error…). */
@@ -72,6 +74,8 @@ export class FleetGateway {
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
   readonly #factsheetListeners = new Set<(p: RobotPresence) => void>();
+  /** How often the fleet's own connection to the broker came back: states may have been lost meanwhile. */
+  #reconnects = 0;
   /** Robots we sent cancelOrder to, until they take a new order. */
   readonly #cancelled = new Set<string>();
 
@@ -82,6 +86,8 @@ export class FleetGateway {
     this.#actionTimeout = options.actionTimeout ?? DEFAULT_ACTION_TIMEOUT;
     this.#resendMs = options.resendMs ?? 1000;
     client.on('message', (topic, payload) => this.#receive(topic, payload));
+    // Fires on reconnects only (the first CONNACK came before connect() resolved).
+    client.on('connect', () => this.#reconnects++);
   }
 
   static async connect(url: string, options: FleetGatewayOptions & { clientId?: string; username?: string; password?: string; tls?: MqttTlsOptions } = {}): Promise<FleetGateway> {
@@ -186,7 +192,11 @@ export class FleetGateway {
     // A fresh order counts as started only once the robot's state shows it under way (actions
     // WAITING…RUNNING, or the travel's node still ahead): a FINISHED, FAILED or arrival it never
     // reported starting is not believed. A resumed order was seen under way before the restart.
+    // Unless states may have been lost since (the robot or the fleet reconnected): then the first
+    // state after the gap may rightly be the last one.
     const wasAt = presence?.state?.lastNodeId;
+    const gapSince = { fleet: this.#reconnects, robot: presence?.announcements ?? 0 };
+    const gap = () => this.#reconnects !== gapSince.fleet || (this.#robots.get(serial)?.announcements ?? 0) !== gapSince.robot;
     return new Promise<ActionOutcome>((resolve) => {
       let accepted = false;
       let started = !sendIt;
@@ -232,7 +242,7 @@ export class FleetGateway {
         }
         accepted = true;
         if (request.skill === 'move') {
-          if (st.driving || st.nodeStates.some((n) => n.nodeId === request.location) || wasAt === request.location) started = true;
+          if (st.driving || st.nodeStates.some((n) => n.nodeId === request.location) || wasAt === request.location || gap()) started = true;
           if (!started) return this.#distrust(serial, 'reports the end of a travel it never started');
           const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
           if (failed) return finish({ outcome: failed.errorType, detail: failed.errorDescription ?? '' });
@@ -249,7 +259,7 @@ export class FleetGateway {
           started = true;
           return;
         }
-        if (!started) return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
+        if (!started && !gap()) return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
         if (as.actionStatus === 'FINISHED') {
           const verdict = parseVerdict(as.resultDescription);
           finish(verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' });
@@ -393,6 +403,7 @@ export class FleetGateway {
     }
     if (v.topic === 'connection') {
       presence.online = (v.message as Connection).connectionState === 'ONLINE';
+      presence.announcements = (presence.announcements ?? 0) + 1;
       // A robot that comes online while we listen published its retained factsheet just before.
       // Aedes 1.2 does not forward a retained QoS 0 publish to existing subscribers (measured), so
       // subscribe to that robot's factsheet topic as well: a new subscription gets the retained
