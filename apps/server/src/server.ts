@@ -177,7 +177,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // Only what the blocked task offers is taken; the broker lets only the server and supervisors publish here.
   await gateway.listenForResolutions((run, action) => {
     if (executor.options(run)?.includes(action as Resolution)) executor.resolve(run, action as Resolution);
-    else process.stderr.write(`ignored MQTT resolution '${String(action).slice(0, 40)}' for task run ${run.slice(0, 80)}: not offered\n`);
+    else process.stderr.write(`ignored MQTT resolution ${JSON.stringify(String(action).slice(0, 40))} for task run ${JSON.stringify(run.slice(0, 80))}: not offered\n`);
   });
   // Only robots the scenario lists, or a planner approved, are part of the fleet.
   const admission = new FleetAdmission({

@@ -49,7 +49,7 @@ export class FleetAdmission {
       this.#join(p);
       return;
     }
-    if (fresh) this.#o.log(`robot service ${p.robot.manufacturer}/${serial} is not in the scenario: not part of the fleet until a planner approves it (POST /api/robots/${encodeURIComponent(serial)}/approve)`);
+    if (fresh) this.#o.log(`robot service ${JSON.stringify(p.robot.manufacturer)}/${serial} is not in the scenario: not part of the fleet until a planner approves it (POST /api/robots/${encodeURIComponent(serial)}/approve)`);
   }
 
   candidates(): Candidate[] {

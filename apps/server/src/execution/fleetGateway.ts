@@ -82,7 +82,9 @@ export class FleetGateway {
   private constructor(client: MqttClient, options: FleetGatewayOptions) {
     this.#client = client;
     this.#timeoutMs = options.queryTimeoutMs ?? 2000;
-    this.#log = options.log ?? (() => {});
+    const log = options.log ?? (() => {});
+    // Log lines quote what robots sent: control characters are escaped, so no message can forge a line.
+    this.#log = (line) => log(line.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`));
     this.#actionTimeout = options.actionTimeout ?? DEFAULT_ACTION_TIMEOUT;
     this.#resendMs = options.resendMs ?? 1000;
     client.on('message', (topic, payload) => this.#receive(topic, payload));
@@ -427,7 +429,9 @@ export class FleetGateway {
       // anything the robot did since: ignore it. A restarted robot counts headerIds from 0 again,
       // but with a newer timestamp.
       const last = presence.state;
-      if (last && state.headerId <= last.headerId && Date.parse(state.timestamp) <= Date.parse(last.timestamp)) {
+      const at = Date.parse(state.timestamp);
+      // Nor does one from the future (beyond clock skew): it would make every real state after it look old.
+      if (at > Date.now() + MAX_CLOCK_SKEW_MS || (last && state.headerId <= last.headerId && at <= Date.parse(last.timestamp))) {
         presence.rejected++;
         return;
       }
@@ -445,6 +449,9 @@ export class FleetGateway {
     }
   }
 }
+
+/** How far ahead of ours a robot's clock may be. */
+const MAX_CLOCK_SKEW_MS = 5 * 60 * 1000;
 
 function parseVerdict(text: string | undefined): string | undefined {
   if (!text) return undefined;

@@ -198,7 +198,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
 
   const dialogueTurn = mountDialogue(app, ctx, limits);
 
-  app.use('/api', (req) => {
+  // Anything not served above, API or not, is a JSON 404 (never Express's HTML page).
+  app.use((req) => {
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl.slice(0, 200)}`);
   });
   app.use(errorHandler);
