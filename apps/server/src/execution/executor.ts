@@ -112,6 +112,8 @@ export class Executor {
     }
     this.#forgetOldRuns();
     void this.#run(run);
+    // On disk before the caller answers "202, here is its id".
+    this.#o.store?.flush();
     return run;
   }
 
@@ -159,6 +161,8 @@ export class Executor {
     const run = this.#runs.get(id);
     if (!run || ['done', 'failed', 'cancelled'].includes(run.state)) return false;
     this.#setState(run, 'cancelled', 'cancelled on request');
+    // Recorded before the robots hear of it and before the caller is told.
+    this.#o.store?.flush();
     for (const s of run.steps) if (s.status === 'sent') this.#o.gateway.cancel(s.robot);
     const pending = this.#decisions.get(id);
     this.#decisions.delete(id);
@@ -187,6 +191,7 @@ export class Executor {
     if (!pending || !pending.options.includes(resolution)) return false;
     this.#decisions.delete(id);
     pending.decide(resolution);
+    this.#o.store?.flush();
     return true;
   }
 
@@ -488,9 +493,10 @@ export class Executor {
   #emit(run: TaskRun, event: ExecutionEvent): void {
     run.events.push(event);
     // The run as it now stands and the event are written before anyone hears of it.
-    this.#o.store?.appendEvent(event);
-    this.#o.store?.saveRun(run);
-    this.#o.emit?.(event);
+    const store = this.#o.store;
+    if (!store) return void this.#o.emit?.(event);
+    store.recordEvent(event, run);
+    store.afterCommit(() => this.#o.emit?.(event));
   }
 }
 

@@ -74,6 +74,8 @@ export class FleetGateway {
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
   readonly #factsheetListeners = new Set<(p: RobotPresence) => void>();
+  /** The robots' latest "yes, it takes this long" answers, by question (bounded). */
+  readonly #estimates = new Map<string, number>();
   /** How often the fleet's own connection to the broker came back: states may have been lost meanwhile. */
   #reconnects = 0;
   /** Robots we sent cancelOrder to, until they take a new order. */
@@ -278,11 +280,18 @@ export class FleetGateway {
     });
   }
 
-  /** How long this action may take: the robot is asked for its estimate (and for the travel there). */
+  /**
+   * How long this action may take: from the robot's own estimate for it (and for the travel
+   * there) — the answer it gave when the planner asked, or, if it was never asked, a new question.
+   */
   async #limitFor(serial: string, request: ActionRequest) {
     if (request.timeoutS !== undefined && request.timeoutS > 0) return actionLimit(this.#actionTimeout, request.timeoutS, undefined, undefined);
     const here = this.#robots.get(serial)?.state?.lastNodeId;
-    const ask = (q: ActionQuery) => this.#ask(q).then((a) => (a.feasible ? a.durationS : undefined));
+    const ask = (q: ActionQuery) => {
+      const known = this.#estimates.get(estimateKey(q));
+      if (known !== undefined) return Promise.resolve(known);
+      return this.#ask(q).then((a) => (a.feasible ? a.durationS : undefined));
+    };
     const travel = here && here !== request.location ? await ask({ robot: serial, skill: 'move', location: request.location, from: here, inputs: {} }) : 0;
     let estimate: number | undefined;
     if (request.skill === 'move') estimate = travel;
@@ -292,6 +301,13 @@ export class FleetGateway {
       estimate = action === undefined ? undefined : action + (travel ?? 0);
     }
     return actionLimit(this.#actionTimeout, undefined, estimate, request.estimateS);
+  }
+
+  #remember(q: ActionQuery, durationS: number): void {
+    const key = estimateKey(q);
+    this.#estimates.delete(key);
+    this.#estimates.set(key, durationS);
+    if (this.#estimates.size > MAX_ESTIMATES) this.#estimates.delete(this.#estimates.keys().next().value!);
   }
 
   /** A state the fleet did not ask for: counted, logged and ignored. */
@@ -376,6 +392,7 @@ export class FleetGateway {
         robot: q.robot,
         done: (a) => {
           clearTimeout(timer);
+          if (a.feasible) this.#remember(q, a.durationS);
           resolve(a);
         },
       });
@@ -448,6 +465,12 @@ export class FleetGateway {
       for (const w of [...this.#watchers]) w(key);
     }
   }
+}
+
+const MAX_ESTIMATES = 10_000;
+
+function estimateKey(q: ActionQuery): string {
+  return JSON.stringify([q.robot, q.skill, q.location, q.from ?? null, Object.entries(q.inputs).sort(([a], [b]) => (a < b ? -1 : 1))]);
 }
 
 /** How far ahead of ours a robot's clock may be. */

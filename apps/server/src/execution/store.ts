@@ -9,12 +9,21 @@ import type { ExecutionEvent, TaskRun } from './executor.ts';
  * live KB as the list of changes applied to the scenario's initial KB, and an append-only event
  * log. SQLite in WAL mode with synchronous=FULL: a write that returned is on disk, and a process
  * killed with SIGKILL loses nothing that was committed.
+ *
+ * Group commit: events and KB changes recorded in one synchronous stretch of work are committed
+ * together when it ends (a microtask), in one transaction — one flush to disk instead of one per
+ * write, which kept the event loop blocked for milliseconds per event under load. Whoever must
+ * know a write is on disk before going on (`afterCommit`, `saveRun`, `flush`) waits for that.
  */
 export class ExecutionStore {
   readonly #db: Database.Database;
   readonly #putRun: Database.Statement;
   readonly #addEvent: Database.Statement;
   readonly #addChange: Database.Statement;
+  readonly #commit: (writes: readonly (() => void)[]) => void;
+  #pending: (() => void)[] = [];
+  #afterCommit: (() => void)[] = [];
+  #scheduled = false;
 
   constructor(path: string) {
     if (path !== ':memory:') mkdirSync(dirname(path), { recursive: true });
@@ -30,19 +39,69 @@ export class ExecutionStore {
     this.#putRun = this.#db.prepare('INSERT INTO runs (id, json, updated) VALUES (?, ?, ?) ON CONFLICT(id) DO UPDATE SET json = excluded.json, updated = excluded.updated');
     this.#addEvent = this.#db.prepare('INSERT INTO events (run, type, json, at) VALUES (?, ?, ?, ?)');
     this.#addChange = this.#db.prepare('INSERT INTO kb_changes (json) VALUES (?)');
+    this.#commit = this.#db.transaction((writes: readonly (() => void)[]) => {
+      for (const w of writes) w();
+    });
   }
 
+  /** Saves the run now, with everything recorded before it: on disk when this returns (before an order goes out). */
   saveRun(run: TaskRun): void {
-    const { events: _events, ...rest } = run;
-    this.#putRun.run(run.id, JSON.stringify(rest), new Date().toISOString());
+    this.#defer(this.#runWrite(run));
+    this.flush();
   }
 
   appendEvent(event: ExecutionEvent): void {
-    this.#addEvent.run(event.task, event.type, JSON.stringify(event), new Date().toISOString());
+    this.#defer(this.#eventWrite(event));
+  }
+
+  /** The event and the run as it now stands (both serialized now), committed with the rest of this stretch. */
+  recordEvent(event: ExecutionEvent, run: TaskRun): void {
+    this.#defer(this.#eventWrite(event));
+    this.#defer(this.#runWrite(run));
   }
 
   appendKbChange(change: KbChange): void {
-    this.#addChange.run(JSON.stringify(change));
+    const json = JSON.stringify(change);
+    this.#defer(() => this.#addChange.run(json));
+  }
+
+  /** Runs `then` once everything recorded so far is on disk (at once if nothing is pending). */
+  afterCommit(then: () => void): void {
+    if (this.#pending.length === 0) then();
+    else this.#afterCommit.push(then);
+  }
+
+  /** Commits what is pending now, then runs what waited for it. */
+  flush(): void {
+    this.#scheduled = false;
+    const writes = this.#pending;
+    this.#pending = [];
+    if (writes.length) this.#commit(writes);
+    const waiting = this.#afterCommit;
+    this.#afterCommit = [];
+    for (const then of waiting) then();
+  }
+
+  #defer(write: () => void): void {
+    this.#pending.push(write);
+    if (this.#scheduled) return;
+    this.#scheduled = true;
+    queueMicrotask(() => {
+      if (this.#scheduled) this.flush();
+    });
+  }
+
+  #runWrite(run: TaskRun): () => void {
+    const { events: _events, ...rest } = run;
+    const json = JSON.stringify(rest);
+    const at = new Date().toISOString();
+    return () => this.#putRun.run(run.id, json, at);
+  }
+
+  #eventWrite(event: ExecutionEvent): () => void {
+    const json = JSON.stringify(event);
+    const at = new Date().toISOString();
+    return () => this.#addEvent.run(event.task, event.type, json, at);
   }
 
   loadRuns(): Omit<TaskRun, 'events'>[] {
@@ -59,6 +118,7 @@ export class ExecutionStore {
   }
 
   approveRobot(serial: string): void {
+    this.flush();
     this.#db.prepare('INSERT OR IGNORE INTO approved_robots (serial, at) VALUES (?, ?)').run(serial, new Date().toISOString());
   }
 
@@ -67,6 +127,7 @@ export class ExecutionStore {
   }
 
   close(): void {
+    this.flush();
     this.#db.close();
   }
 }

@@ -126,7 +126,11 @@ export class CredentialBook {
 
   /** The kind of client `username` is if `password` is right, else null. */
   check(username: string, password: string): ClientKind | null {
-    const c = this.credentials;
+    // A refusal looks at the file again first: the client may have been added a moment ago.
+    return this.#check(this.credentials, username, password) ?? (this.#refresh(true) ? this.#check(this.#c, username, password) : null);
+  }
+
+  #check(c: MqttCredentials, username: string, password: string): ClientKind | null {
     if (username === c.server.username) return samePassword(password, c.server.password) ? 'server' : null;
     if (Object.hasOwn(c.robots, username)) return samePassword(password, c.robots[username]!) ? 'robot' : null;
     if (Object.hasOwn(c.supervisors, username)) return samePassword(password, c.supervisors[username]!) ? 'supervisor' : null;
@@ -135,15 +139,17 @@ export class CredentialBook {
     return null;
   }
 
-  #refresh(): void {
-    if (!this.#path || Date.now() - this.#checked < 1000) return;
+  /** Reads the file again if it changed (at most once a second unless forced); whether it did. */
+  #refresh(force = false): boolean {
+    if (!this.#path || (!force && Date.now() - this.#checked < 1000)) return false;
     this.#checked = Date.now();
     const m = mtime(this.#path);
-    if (m === this.#mtime) return;
+    if (m === this.#mtime) return false;
     const r = readMqttCredentials(this.#path);
-    if (!r.ok || !r.value) return;
+    if (!r.ok || !r.value) return false;
     this.#c = r.value;
     this.#mtime = m;
+    return true;
   }
 }
 
