@@ -33,10 +33,44 @@ export function runCli(args: readonly string[], timeoutMs = 20_000, input?: stri
   });
 }
 
-/** Starts `skillflow serve` on a free port and resolves once it prints its URL. */
-export function startServe(args: readonly string[] = []): Promise<{ url: string; output: string; child: ChildProcess; stop(): Promise<void> }> {
+/** A long-running `skillflow` command (e.g. sim-robots): resolves once its output matches `ready`. */
+export function startCli(args: readonly string[], ready: RegExp, cwd = REPO): Promise<{ output: () => string; child: ChildProcess; stop(): Promise<void> }> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', '--mqtt-port', '0', '--data', mkdtempSync(join(tmpdir(), 'skillflow-data-')), ...args], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, [CLI, ...args], { cwd, stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '';
+    const timer = setTimeout(() => {
+      child.kill('SIGKILL');
+      reject(new Error(`skillflow ${args.join(' ')} did not get ready: ${out}`));
+    }, 30_000);
+    const onData = (d: Buffer) => {
+      out += d;
+      if (!ready.test(out)) return;
+      clearTimeout(timer);
+      resolve({
+        output: () => out,
+        child,
+        stop: () =>
+          new Promise<void>((done) => {
+            if (child.exitCode !== null) return done();
+            child.once('close', () => done());
+            child.kill('SIGTERM');
+          }),
+      });
+    };
+    child.stdout!.on('data', onData);
+    child.stderr!.on('data', onData);
+    child.on('close', (code) => {
+      clearTimeout(timer);
+      reject(new Error(`skillflow ${args.join(' ')} exited with ${code}: ${out}`));
+    });
+  });
+}
+
+/** Starts `skillflow serve` on a free port and resolves once it prints its URL (`--data` a fresh folder unless `cwd` is given: then its default). */
+export function startServe(args: readonly string[] = [], cwd?: string): Promise<{ url: string; output: string; child: ChildProcess; stop(): Promise<void> }> {
+  return new Promise((resolve, reject) => {
+    const data = cwd ? [] : ['--data', mkdtempSync(join(tmpdir(), 'skillflow-data-'))];
+    const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', '--mqtt-port', '0', ...data, ...args], { cwd: cwd ?? REPO, stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     let err = '';
     const timer = setTimeout(() => {
