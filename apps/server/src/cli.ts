@@ -9,6 +9,7 @@ import { exportCommand } from './exportCommand.ts';
 import { runSimRobotsCommand } from './fleet/simFleet.ts';
 import { DEFAULT_USERS_FILE, mqttClientCommand, userCommand } from './userCommand.ts';
 import { readTlsFiles } from './mqtt/tlsFiles.ts';
+import { isLoopbackHost } from './http/requestPolicy.ts';
 
 export const DEFAULT_MODELS = 'models/mrk40';
 export const DEFAULT_HOST = '127.0.0.1';
@@ -239,6 +240,9 @@ async function serve(args: readonly string[]): Promise<number> {
     );
   }
   if (server.value.auth) process.stdout.write('Sign-in is on: users from the users file (skillflow user add)\n');
+  if (server.value.embeddedBroker && !isLoopbackHost(values.host ?? DEFAULT_HOST)) {
+    process.stderr.write('warning: the embedded MQTT broker listens on the network without TLS: robot passwords and commands travel in clear text. On a network you do not trust, use Mosquitto with TLS (--broker mqtts://… --broker-ca FILE; SECURITY.md).\n');
+  }
   process.stdout.write(`Skillflow serving ${models} on ${server.value.url}\n`);
   await new Promise<void>((done) => {
     const stop = () => {
