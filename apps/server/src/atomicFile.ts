@@ -1,11 +1,12 @@
 import { closeSync, fsyncSync, mkdirSync, openSync, renameSync, rmSync, writeSync } from 'node:fs';
 import { randomBytes } from 'node:crypto';
-import { basename, dirname, join, resolve } from 'node:path';
+import { basename, dirname, join } from 'node:path';
 
 /**
- * Writes a file so that a reader (or a crash) sees the old content or the new, never half of
- * either: the text goes to a temporary file in the same folder, is flushed to disk, and is renamed
- * over the target. `mode` applies to a file created here (credentials: 0o600).
+ * Writes a credentials file so that a reader (or a crash) sees the old content or the new, never
+ * half of either: the text goes to a temporary file in the same folder with `mode` (0o600: only
+ * the server's user may read it), is flushed to disk, and is renamed over the target.
+ * Synchronous, for startup and the CLI; task files go through library/atomicWrite.ts.
  */
 export function writeFileAtomic(path: string, text: string, options: { readonly mode?: number } = {}): void {
   mkdirSync(dirname(path), { recursive: true });
@@ -28,25 +29,4 @@ export function writeFileAtomic(path: string, text: string, options: { readonly 
     rmSync(temp, { force: true });
     throw e;
   }
-}
-
-const queues = new Map<string, Promise<unknown>>();
-
-/**
- * Runs `update` for one file after every update of that file queued before it has finished, so
- * read → change → write sequences of two requests cannot interleave and lose one of them.
- */
-export function serializedUpdate<T>(path: string, update: () => Promise<T> | T): Promise<T> {
-  const key = resolve(path);
-  const previous = queues.get(key) ?? Promise.resolve();
-  const run = previous.then(update, update);
-  const settled = run.then(
-    () => undefined,
-    () => undefined,
-  );
-  queues.set(key, settled);
-  void settled.then(() => {
-    if (queues.get(key) === settled) queues.delete(key);
-  });
-  return run;
 }

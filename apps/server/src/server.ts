@@ -1,9 +1,13 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { hostname, networkInterfaces } from 'node:os';
-import type { CoreIssue, Result } from '@skillflow/core';
+import { entryOf, type CoreIssue, type Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
-import { loadScenarioDir } from './scenario.ts';
+import { displayPath, loadScenarioDir } from './scenario.ts';
+import { LiveTaskLibrary } from './library/liveLibrary.ts';
+import { LibraryStore } from './library/libraryStore.ts';
+import { watchTaskFolder } from './library/libraryWatcher.ts';
+import { readScenarioSources } from './library/scenarioSources.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
 import { FleetAdmission } from './execution/admission.ts';
@@ -101,6 +105,10 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     );
   }
 
+  // One library object for executor, dialogue and editor API; the editor and the file watcher
+  // change its tasks while the server runs.
+  const library = LiveTaskLibrary.of(scenario.value.library);
+
   // MQTT: the embedded broker lets in only clients from the credentials file, with the ACL's rights.
   let broker: EmbeddedBroker | undefined;
   let credentials: MqttCredentials | undefined;
@@ -133,7 +141,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   if (options.nlu?.kind === 'rasa') nlu = new RasaHttpEngine(options.nlu.urls);
   else {
     nlu = new WorkerNluEngine();
-    await nlu.train(buildCorpora(scenario.value.kb, scenario.value.library));
+    await nlu.train(buildCorpora(scenario.value.kb, library));
   }
   const closeNlu = async () => {
     if (nlu instanceof WorkerNluEngine) await nlu.close();
@@ -162,7 +170,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   }
   const executor = new Executor({
     kb: scenario.value.kb,
-    library: scenario.value.library,
+    library,
     planner: scenario.value.planner,
     gateway,
     emit: (e) => {
@@ -203,7 +211,40 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     ...(options.allowedOrigins ? { allowedOrigins: options.allowedOrigins } : {}),
   });
   const rateLimits = { ...DEFAULT_RATE_LIMITS, ...options.rateLimits };
-  const app = createApp({ requestPolicy, auth, rateLimits, scenarioDir: options.modelsDir, kb: scenario.value.kb, library: scenario.value.library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, admission });
+  // Saved and changed task files reach open editors over the event stream, and the NLU engine
+  // learns changed sentences.
+  const log = (line: string) => process.stderr.write(`${line}\n`);
+  // Training takes the CPU for a while; only the entry nodes of callable tasks (sentences,
+  // parameters) make the corpus, not moving a node or adding a subtask.
+  const corpusKey = () => JSON.stringify(library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : [])));
+  let trainedFor = corpusKey();
+  // One training after the other, each only if the sentences changed since the last one; the
+  // promise says when the engine knows the library as it is now (adopt waits for it).
+  let training: Promise<void> = Promise.resolve();
+  const retrainNlu = (): Promise<void> =>
+    (training = training
+      .then(async () => {
+        const key = corpusKey();
+        if (key === trainedFor) return;
+        trainedFor = key;
+        await nlu.train(buildCorpora(scenario.value.kb, library));
+      })
+      .catch((e: unknown) => void log(`NLU retraining failed: ${(e as Error).message}`)));
+  const retrain = () => void retrainNlu();
+  const tasksDir = join(options.modelsDir, 'tasks');
+  const libraryStore = await LibraryStore.open({
+    tasksDir,
+    kb: scenario.value.kb,
+    library,
+    displayPath,
+    onEvent: (e) => {
+      events.publish(e);
+      if (e.type === 'library_changed') retrain();
+    },
+  });
+  const taskFolder = watchTaskFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
+  const libraryServices = { store: libraryStore, scenarioFiles: await readScenarioSources(options.modelsDir, displayPath) };
+  const app = createApp({ requestPolicy, auth, rateLimits, scenarioDir: options.modelsDir, kb: scenario.value.kb, library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, admission, libraryServices, retrainNlu });
   const http: Server = createServer(app);
   // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
   http.headersTimeout = 20_000;
@@ -215,6 +256,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     http.listen(options.port, options.host, () => done(null));
   });
   if (listening) {
+    taskFolder.close();
     store?.close();
     await gateway.close();
     await broker?.close();
@@ -242,6 +284,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       auth: auth.enabled,
       close: async () => {
         clearTimeout(restoring);
+        taskFolder.close();
+        await libraryStore.idle();
         events.close();
         for (const c of dialogueWs?.clients ?? []) c.terminate();
         dialogueWs?.close();

@@ -155,7 +155,9 @@ describe('beyond loopback', () => {
         expect((await call(path, bob, {}, method)).status, `${method} ${path} worker`).toBe(403);
       }
       expect((await call('/api/catalogue')).status).toBe(401);
-      expect((await call('/api/catalogue', bob)).status).toBe(404);
+      expect((await call('/api/catalogue', bob)).status).toBe(200);
+      expect((await call('/api/not-yet-here')).status).toBe(401);
+      expect((await call('/api/not-yet-here', bob)).status).toBe(404);
       // Spelled differently, routed the same: the rule follows Express's routing.
       expect((await call('/API/EXPORT/rasa', bob)).status).toBe(403);
       expect((await call('/api/export/rasa/', bob)).status).toBe(403);

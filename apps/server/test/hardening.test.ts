@@ -115,12 +115,14 @@ describe('adopting an utterance: abuse is a 400, the task file stays intact', ()
     expect(server.child.exitCode).toBeNull();
   });
 
-  it('two adopts at once both land in the file', async () => {
+  it('two adopts at once both land in the file, and its comments stay', async () => {
+    writeFileSync(join(dir, 'tasks/bring_object.yaml'), file().replace('nodes:\n', 'nodes:\n  # a note by the planner, kept by every save\n'));
     const texts = ['could you hand over the Precise Clock A3 please', 'may I have the Precise Clock A3 now', 'i need the Precise Clock A3 over here'];
     const answers = await Promise.all(texts.map((text) => adopt({ text, lang: 'en', task: 'bring_object' })));
     expect(answers.map((r) => r.status)).toEqual([200, 200, 200]);
     const now = file();
     for (const t of texts) expect(now).toContain(`- ${t.replace('Precise Clock A3', '{object}')}`);
+    expect(now).toContain('# a note by the planner, kept by every save');
   });
 });
 

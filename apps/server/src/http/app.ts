@@ -2,6 +2,7 @@ import express from 'express';
 import { entryOf, modelOracle, planTask } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
 import { languageCheck, mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
+import { mountLibrary } from './libraryRoutes.ts';
 import type { TaskRun } from '../execution/executor.ts';
 import { renderHomePage, HOME_CSS } from './homePage.ts';
 import type { AppContext } from './context.ts';
@@ -195,6 +196,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     const { text, lang } = bodyOf(ParseBody, req);
     res.json(await ctx.nlu.parse(text, parseLang(lang)));
   });
+
+  if (ctx.libraryServices) mountLibrary(app, ctx, ctx.libraryServices);
 
   const dialogueTurn = mountDialogue(app, ctx, limits);
 

@@ -6,6 +6,7 @@ import type { FleetAdmission } from '../execution/admission.ts';
 import type { RequestPolicy } from './requestPolicy.ts';
 import type { Auth } from './auth.ts';
 import type { RateLimits } from './rateLimits.ts';
+import type { LibraryServices } from './libraryRoutes.ts';
 
 /** What the HTTP routes work on: the loaded scenario and the running services. */
 export interface AppContext {
@@ -25,4 +26,8 @@ export interface AppContext {
   /** Sign-in; none = off (everyone is a planner, as on loopback without users). */
   readonly auth?: Auth;
   readonly rateLimits?: Partial<RateLimits>;
+  /** The editor's task library API (versioned files, watcher); the server always sets it. */
+  readonly libraryServices?: LibraryServices;
+  /** Retrains the NLU engine if the library's sentences changed; resolves once it knows them. */
+  readonly retrainNlu?: () => Promise<void>;
 }

@@ -1,13 +1,11 @@
-import { join } from 'node:path';
 import type express from 'express';
-import { dialogueExpectsAnswer, dialogueStep, entryOf, initialDialogueState, loadTaskFile, saveTaskFile, validateTask, type DialogueState, type EntryNode, type UtteranceRecord } from '@skillflow/core';
+import { dialogueExpectsAnswer, dialogueStep, entryOf, initialDialogueState, type DialogueState, type EntryNode, type UtteranceRecord } from '@skillflow/core';
 import { buildCorpora, corpusLanguages } from '@skillflow/nlu-export';
 import type { AppContext } from './context.ts';
 import { AdoptBody, bodyOf, DialogueMessage, FeedbackBody, valid } from './bodies.ts';
 import { HttpError } from './errors.ts';
 import { authOf, type Principal } from './auth.ts';
 import { limiter, type RateLimits } from './rateLimits.ts';
-import { serializedUpdate, writeFileAtomic } from '../atomicFile.ts';
 
 /** Conversations kept at once (a voice tab each); the oldest is forgotten first. */
 export const MAX_SESSIONS = 1000;
@@ -95,9 +93,11 @@ export function mountDialogue(app: express.Express, ctx: AppContext, limits: Rat
   /**
    * Learning from use (thesis ch. 8): adds an utterance, its entities annotated as the task's
    * parameters, to the task's sentences — in the task file — and retrains the NLU engine.
-   * Entities come from the request, or from the NLU engine's parse when it gives none. Updates of
-   * one task file run one after another (two adopts at once both land), the file is replaced
-   * atomically, and training runs off the event loop (the engine's worker thread).
+   * Entities come from the request, or from the NLU engine's parse when it gives none. The file is
+   * saved through the task library (the editor's saves: validated against the whole library,
+   * comments kept, written atomically, one at a time); a save that lost a race with another one is
+   * made again on the newer version, so two adopts at once both land. Training runs in the NLU
+   * engine's worker thread.
    */
   app.post('/api/dialogue/utterances/adopt', limiter(limits.adoptPerMinute, 'adopt'), async (req, res) => {
     const b = bodyOf(AdoptBody, req);
@@ -106,41 +106,38 @@ export function mountDialogue(app: express.Express, ctx: AppContext, limits: Rat
     if (!text.trim()) throw new HttpError(400, 'bad_request', "'text' must not be blank");
     const lang = scenarioLang(b.lang);
     const taskId = b.task;
-    if (!ctx.library.getLoaded(taskId) || !entryOf(ctx.library.getLoaded(taskId)!.task)?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${taskId}'`);
-    const spans = b.entities ?? (await ctx.nlu.parse(text, lang)).entities.map((e) => ({ start: e.start, end: e.end, entity: e.entity }));
-    const file = join(ctx.scenarioDir, 'tasks', `${taskId}.yaml`);
-    const outcome = await serializedUpdate(file, () => {
-      // Read inside the queue: an adopt that finished just before is part of what we extend.
+    const callableEntry = () => {
       const loaded = ctx.library.getLoaded(taskId);
       const entry = loaded ? entryOf(loaded.task) : undefined;
       if (!loaded || !entry?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${taskId}'`);
+      return entry;
+    };
+    callableEntry();
+    const spans = b.entities ?? (await ctx.nlu.parse(text, lang)).entities.map((e) => ({ start: e.start, end: e.end, entity: e.entity }));
+    const store = ctx.libraryServices?.store;
+    if (!store) throw new HttpError(503, 'no_library', 'this server cannot save task files');
+    for (let attempt = 0; ; attempt++) {
+      const entry = callableEntry();
       const sentence = annotate(text, spans, entry, taskId);
       const existing = entry.sentences[lang] ?? [];
-      const added = !existing.includes(sentence);
-      if (added && existing.length >= MAX_SENTENCES_PER_LANGUAGE) throw new HttpError(409, 'too_many_sentences', `'${taskId}' already has ${existing.length} ${lang} sentences, the most one task may have`);
-      const sentences: Record<string, readonly string[]> = { ...entry.sentences, [lang]: added ? [...existing, sentence] : existing };
-      const task = { ...loaded.task, nodes: loaded.task.nodes.map((n) => (n.id === entry.id ? { ...entry, sentences } : n)) };
-      const fileText = saveTaskFile(task);
-      const reloaded = loadTaskFile({ path: loaded.file, text: fileText });
-      if (!reloaded.ok) throw new HttpError(422, 'invalid_sentence', reloaded.issues.map((i) => i.message).join('; '));
-      ctx.library.replace(reloaded.value);
-      const problems = validateTask(taskId, ctx.library, ctx.kb).filter((i) => i.severity !== 'warning');
-      if (problems.length) {
-        ctx.library.replace(loaded);
-        throw new HttpError(422, 'invalid_sentence', problems.map((i) => i.message).join('; '));
+      if (existing.includes(sentence)) return void res.json({ task: taskId, lang, sentence, added: false });
+      if (existing.length >= MAX_SENTENCES_PER_LANGUAGE) throw new HttpError(409, 'too_many_sentences', `'${taskId}' already has ${existing.length} ${lang} sentences, the most one task may have`);
+      const snapshot = store.get(taskId);
+      const data = structuredClone(snapshot.data) as { nodes?: Record<string, { sentences?: Record<string, string[]> }> };
+      const node = data.nodes?.[entry.id];
+      if (!node) throw new HttpError(409, 'task_changed', `'${taskId}' has no entry node '${entry.id}' any more`);
+      node.sentences = { ...node.sentences, [lang]: [...(node.sentences?.[lang] ?? []), sentence] };
+      try {
+        await store.save(taskId, snapshot.version, data);
+      } catch (e) {
+        // Someone saved the task in between (the editor, another adopt): do it again on theirs.
+        if (e instanceof HttpError && e.code === 'version_mismatch' && attempt < 5) continue;
+        if (e instanceof HttpError && e.status === 422) throw new HttpError(422, 'invalid_sentence', e.message);
+        throw e;
       }
-      if (added) {
-        try {
-          writeFileAtomic(file, fileText);
-        } catch (e) {
-          ctx.library.replace(loaded);
-          throw new HttpError(500, 'write_failed', `cannot write ${taskId}.yaml: ${(e as Error).message}`);
-        }
-      }
-      return { sentence, added };
-    });
-    if (outcome.added) await ctx.nlu.train(buildCorpora(ctx.kb, ctx.library));
-    res.json({ task: taskId, lang, sentence: outcome.sentence, added: outcome.added });
+      await (ctx.retrainNlu ? ctx.retrainNlu() : ctx.nlu.train(buildCorpora(ctx.kb, ctx.library)));
+      return void res.json({ task: taskId, lang, sentence, added: true });
+    }
   });
 
   // Learning from use (thesis ch. 8): what was said, how it was understood, and how it ended.
