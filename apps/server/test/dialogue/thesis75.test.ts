@@ -29,7 +29,7 @@ beforeAll(async () => {
   const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 } });
   if (!r.ok) throw new Error(JSON.stringify(r.issues));
   server = r.value;
-  fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 400 });
+  fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 400 });
   for (;;) {
     const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
     if (robots.filter((x) => x.online).length === fleet.robots.size) break;
