@@ -94,9 +94,13 @@ export function rememberAuth(req: IncomingMessage, p: Principal | null): void {
   principals.set(req, p);
 }
 
-/** The session cookie: HttpOnly (no script reads it), SameSite=Strict (no other site sends it), Secure behind TLS. */
+/**
+ * The session cookie: HttpOnly (no script reads it), SameSite=Strict (no other site sends it),
+ * Secure when the browser came over TLS — directly or through a TLS proxy that says so (a forged
+ * header only makes the forger's own browser drop the cookie).
+ */
 export function setSessionCookie(req: Request, res: Response, sid: string | null): void {
-  const secure = req.secure ? '; Secure' : '';
+  const secure = req.secure || req.headers['x-forwarded-proto'] === 'https' ? '; Secure' : '';
   res.setHeader(
     'Set-Cookie',
     sid === null
