@@ -1,9 +1,11 @@
 import { randomUUID } from 'node:crypto';
 import type { ActionAssessment, ActionQuery, FeasibilityOracle, PropertyValue } from '@skillflow/core';
-import { connectMqtt, type MqttClient } from '../mqtt/client.ts';
+import { connectMqtt, type MqttClient, type MqttTlsOptions } from '../mqtt/client.ts';
+import { actionLimit, DEFAULT_ACTION_TIMEOUT, type ActionTimeoutPolicy } from './actionTimeout.ts';
 import {
   buildTopic,
   createHeaderFactory,
+  parseTopic,
   queryAction,
   queryAnswer,
   topicFilter,
@@ -23,6 +25,8 @@ export interface RobotPresence {
   state?: State;
   /** Invalid messages received from it (logged and dropped). */
   rejected: number;
+  /** Connection messages seen: a robot that announced itself again may have lost states meanwhile. */
+  announcements?: number;
 }
 
 /** How one robot action ended, in the task model's outcome names (success, navigation_error, defect, error…). */
@@ -35,13 +39,15 @@ export interface ActionRequest {
   readonly skill: string;
   readonly location: string;
   readonly inputs: Readonly<Record<string, PropertyValue>>;
-  /** Seconds before the action is given up (the robot node's timeout). */
+  /** Seconds before the action is given up (the robot node's timeout); default derived from the robot's estimate (actionTimeout.ts). */
   readonly timeoutS?: number;
+  /** The plan's estimate for this step, for a robot that gives none itself. */
+  readonly estimateS?: number;
 }
 
 export interface FleetGatewayOptions {
-  /** Seconds an action may take at most when its node sets no timeout. */
-  readonly defaultActionTimeoutS?: number;
+  /** How long an action may take when its node sets no timeout. */
+  readonly actionTimeout?: ActionTimeoutPolicy;
   /** How often an order is sent again until the robot's state shows it (VDA 5050: resend). */
   readonly resendMs?: number;
   /** How long a feasibility question may wait for its answer. */
@@ -64,24 +70,37 @@ export class FleetGateway {
   readonly #waiting = new Map<string, { robot: string; done: (a: ActionAssessment) => void }>();
   readonly #timeoutMs: number;
   readonly #log: (line: string) => void;
-  readonly #actionTimeoutS: number;
+  readonly #actionTimeout: ActionTimeoutPolicy;
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
   readonly #factsheetListeners = new Set<(p: RobotPresence) => void>();
+  /** The robots' latest "yes, it takes this long" answers, by question (bounded). */
+  readonly #estimates = new Map<string, number>();
+  /** How often the fleet's own connection to the broker came back: states may have been lost meanwhile. */
+  #reconnects = 0;
   /** Robots we sent cancelOrder to, until they take a new order. */
   readonly #cancelled = new Set<string>();
 
   private constructor(client: MqttClient, options: FleetGatewayOptions) {
     this.#client = client;
     this.#timeoutMs = options.queryTimeoutMs ?? 2000;
-    this.#log = options.log ?? (() => {});
-    this.#actionTimeoutS = options.defaultActionTimeoutS ?? 600;
+    const log = options.log ?? (() => {});
+    // Log lines quote what robots sent: control characters are escaped, so no message can forge a line.
+    this.#log = (line) => log(line.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`));
+    this.#actionTimeout = options.actionTimeout ?? DEFAULT_ACTION_TIMEOUT;
     this.#resendMs = options.resendMs ?? 1000;
     client.on('message', (topic, payload) => this.#receive(topic, payload));
+    // Fires on reconnects only (the first CONNACK came before connect() resolved).
+    client.on('connect', () => this.#reconnects++);
   }
 
-  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string } = {}): Promise<FleetGateway> {
-    const client = await connectMqtt(url, { clientId: options.clientId ?? `skillflow-master-${randomUUID().slice(0, 8)}` });
+  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string; username?: string; password?: string; tls?: MqttTlsOptions } = {}): Promise<FleetGateway> {
+    const client = await connectMqtt(url, {
+      clientId: options.clientId ?? `skillflow-master-${randomUUID().slice(0, 8)}`,
+      ...(options.username !== undefined ? { username: options.username } : {}),
+      ...(options.password !== undefined ? { password: options.password } : {}),
+      ...(options.tls ? { tls: options.tls } : {}),
+    });
     const gateway = new FleetGateway(client, options);
     for (const topic of ['connection', 'factsheet', 'state'] as const) await client.subscribeAsync(topicFilter({ topic }), { qos: 1 });
     return gateway;
@@ -106,6 +125,25 @@ export class FleetGateway {
       }
       await new Promise((r) => setTimeout(r, 25));
     }
+  }
+
+  /** Resolves true once `serial` is online, or false when `stop()` says to give up first. */
+  whenOnline(serial: string, stop: () => boolean): Promise<boolean> {
+    return new Promise((resolve) => {
+      const check = (robot?: string) => {
+        if (robot !== undefined && robot !== serial) return;
+        if (stop()) return finish(false);
+        if (this.#robots.get(serial)?.online) finish(true);
+      };
+      const timer = setInterval(() => check(), 250);
+      const off = this.onRobotChange(check);
+      const finish = (v: boolean) => {
+        clearInterval(timer);
+        off();
+        resolve(v);
+      };
+      check();
+    });
   }
 
   /** Feasibility over MQTT: the robot service itself answers; no answer in time counts as "no". */
@@ -155,10 +193,23 @@ export class FleetGateway {
       const message = this.#headers.stamp(p.robot, 'order', body);
       this.#client.publish(buildTopic(p.robot, 'order'), JSON.stringify(message), { qos: 0 });
     };
+    // A fresh order counts as started only once the robot's state shows it under way (actions
+    // WAITING…RUNNING, or the travel's node still ahead): a FINISHED, FAILED or arrival it never
+    // reported starting is not believed. A resumed order was seen under way before the restart.
+    // Unless states may have been lost since (the robot or the fleet reconnected): then the first
+    // state after the gap may rightly be the last one.
+    const wasAt = presence?.state?.lastNodeId;
+    const gapSince = { fleet: this.#reconnects, robot: presence?.announcements ?? 0 };
+    const gap = () => this.#reconnects !== gapSince.fleet || (this.#robots.get(serial)?.announcements ?? 0) !== gapSince.robot;
     return new Promise<ActionOutcome>((resolve) => {
       let accepted = false;
+      let started = !sendIt;
+      let ended = false;
       const waitedSince = Date.now();
+      let timer: NodeJS.Timeout | undefined;
       const finish = (o: ActionOutcome) => {
+        if (ended) return;
+        ended = true;
         clearInterval(resend);
         clearTimeout(timer);
         this.#watchers.delete(watch);
@@ -167,10 +218,14 @@ export class FleetGateway {
       const resend = setInterval(() => {
         if (!accepted) send();
       }, this.#resendMs);
-      const timer = setTimeout(() => {
-        this.cancel(serial);
-        finish({ outcome: 'timeout', detail: `${serial} did not finish ${request.skill} within ${request.timeoutS ?? this.#actionTimeoutS} s` });
-      }, (request.timeoutS ?? this.#actionTimeoutS) * 1000);
+      // The limit runs from when the robot's own estimate is in (it is asked as the order goes out).
+      void this.#limitFor(serial, request).then((limit) => {
+        if (ended) return;
+        timer = setTimeout(() => {
+          this.cancel(serial);
+          finish({ outcome: 'timeout', detail: `${serial} did not finish ${request.skill} at ${request.location} within ${limit.seconds} s (${limit.basis})` });
+        }, limit.seconds * 1000);
+      });
       const watch = (robot: string) => {
         if (robot !== serial) return;
         const p = this.#robots.get(serial);
@@ -191,6 +246,8 @@ export class FleetGateway {
         }
         accepted = true;
         if (request.skill === 'move') {
+          if (st.driving || st.nodeStates.some((n) => n.nodeId === request.location) || wasAt === request.location || gap()) started = true;
+          if (!started) return this.#distrust(serial, 'reports the end of a travel it never started');
           const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
           if (failed) return finish({ outcome: failed.errorType, detail: failed.errorDescription ?? '' });
           if (!st.driving && st.nodeStates.length === 0) {
@@ -202,10 +259,15 @@ export class FleetGateway {
         }
         const as = st.actionStates.find((a) => a.actionId === actionId);
         if (!as) return;
+        if (as.actionStatus !== 'FINISHED' && as.actionStatus !== 'FAILED') {
+          started = true;
+          return;
+        }
+        if (!started && !gap()) return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
         if (as.actionStatus === 'FINISHED') {
           const verdict = parseVerdict(as.resultDescription);
           finish(verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' });
-        } else if (as.actionStatus === 'FAILED') {
+        } else {
           const e = st.errors.find((x) => refersTo(x, 'actionId', actionId));
           const type = e?.errorType === 'actionFailed' || !e ? 'error' : e.errorType;
           finish({ outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type, detail: e?.errorDescription ?? as.resultDescription ?? '' });
@@ -216,6 +278,43 @@ export class FleetGateway {
       // Resuming: decide from the state the robot has already reported, if any.
       if (!sendIt) watch(serial);
     });
+  }
+
+  /**
+   * How long this action may take: from the robot's own estimate for it (and for the travel
+   * there) — the answer it gave when the planner asked, or, if it was never asked, a new question.
+   */
+  async #limitFor(serial: string, request: ActionRequest) {
+    if (request.timeoutS !== undefined && request.timeoutS > 0) return actionLimit(this.#actionTimeout, request.timeoutS, undefined, undefined);
+    const here = this.#robots.get(serial)?.state?.lastNodeId;
+    const ask = (q: ActionQuery) => {
+      const known = this.#estimates.get(estimateKey(q));
+      if (known !== undefined) return Promise.resolve(known);
+      return this.#ask(q).then((a) => (a.feasible ? a.durationS : undefined));
+    };
+    const travel = here && here !== request.location ? await ask({ robot: serial, skill: 'move', location: request.location, from: here, inputs: {} }) : 0;
+    let estimate: number | undefined;
+    if (request.skill === 'move') estimate = travel;
+    else {
+      const action = await ask({ robot: serial, skill: request.skill, location: request.location, inputs: request.inputs });
+      // A stationary robot has no travel to estimate; its action is the whole order.
+      estimate = action === undefined ? undefined : action + (travel ?? 0);
+    }
+    return actionLimit(this.#actionTimeout, undefined, estimate, request.estimateS);
+  }
+
+  #remember(q: ActionQuery, durationS: number): void {
+    const key = estimateKey(q);
+    this.#estimates.delete(key);
+    this.#estimates.set(key, durationS);
+    if (this.#estimates.size > MAX_ESTIMATES) this.#estimates.delete(this.#estimates.keys().next().value!);
+  }
+
+  /** A state the fleet did not ask for: counted, logged and ignored. */
+  #distrust(serial: string, what: string): void {
+    const p = this.#robots.get(serial);
+    if (p) p.rejected++;
+    this.#log(`ignored state of ${serial}: it ${what}`);
   }
 
   /** VDA 5050 cancelOrder: the robot stops its running action and reports it FAILED (cancelled). */
@@ -293,6 +392,7 @@ export class FleetGateway {
         robot: q.robot,
         done: (a) => {
           clearTimeout(timer);
+          if (a.feasible) this.#remember(q, a.durationS);
           resolve(a);
         },
       });
@@ -302,9 +402,15 @@ export class FleetGateway {
   }
 
   #receive(topic: string, payload: Buffer): void {
+    // Transfer-of-control answers have their own listener (listenForResolutions).
+    if (topic.startsWith('skillflow/')) return;
     const v = validateIncoming(topic, payload);
     if (!v.ok) {
-      if (v.code !== 'empty_payload') this.#log(`dropped message on ${topic}: ${v.message} [${v.code}]`);
+      if (v.code === 'empty_payload') return;
+      this.#log(`dropped message on ${topic.slice(0, 200)}: ${v.message} [${v.code}]`);
+      const t = parseTopic(topic);
+      const known = t.ok ? this.#robots.get(t.robot.serialNumber) : undefined;
+      if (known) known.rejected++;
       return;
     }
     if (v.topic !== 'connection' && v.topic !== 'factsheet' && v.topic !== 'state') return;
@@ -316,6 +422,7 @@ export class FleetGateway {
     }
     if (v.topic === 'connection') {
       presence.online = (v.message as Connection).connectionState === 'ONLINE';
+      presence.announcements = (presence.announcements ?? 0) + 1;
       // A robot that comes online while we listen published its retained factsheet just before.
       // Aedes 1.2 does not forward a retained QoS 0 publish to existing subscribers (measured), so
       // subscribe to that robot's factsheet topic as well: a new subscription gets the retained
@@ -334,7 +441,18 @@ export class FleetGateway {
       return;
     }
     {
-      presence.state = v.message as State;
+      const state = v.message as State;
+      // A state older than the last one (a replay, or reordered delivery) does not follow from
+      // anything the robot did since: ignore it. A restarted robot counts headerIds from 0 again,
+      // but with a newer timestamp.
+      const last = presence.state;
+      const at = Date.parse(state.timestamp);
+      // Nor does one from the future (beyond clock skew): it would make every real state after it look old.
+      if (at > Date.now() + MAX_CLOCK_SKEW_MS || (last && state.headerId <= last.headerId && at <= Date.parse(last.timestamp))) {
+        presence.rejected++;
+        return;
+      }
+      presence.state = state;
       for (const [actionId, w] of [...this.#waiting]) {
         if (w.robot !== key) continue;
         const answer = queryAnswer(presence.state, actionId);
@@ -348,6 +466,15 @@ export class FleetGateway {
     }
   }
 }
+
+const MAX_ESTIMATES = 10_000;
+
+function estimateKey(q: ActionQuery): string {
+  return JSON.stringify([q.robot, q.skill, q.location, q.from ?? null, Object.entries(q.inputs).sort(([a], [b]) => (a < b ? -1 : 1))]);
+}
+
+/** How far ahead of ours a robot's clock may be. */
+const MAX_CLOCK_SKEW_MS = 5 * 60 * 1000;
 
 function parseVerdict(text: string | undefined): string | undefined {
   if (!text) return undefined;
