@@ -1,4 +1,4 @@
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -57,20 +57,37 @@ describe('skillflow serve', () => {
     await server?.stop();
   });
 
-  it('starts an embedded MQTT broker that robot services can use', async () => {
+  it('starts an embedded MQTT broker that robot services can use with the credentials it wrote', async () => {
     const broker = /MQTT broker for robot services: (mqtt:\/\/\S+) \(embedded\)/.exec(server.output)?.[1];
     expect(broker).toMatch(/^mqtt:\/\/127\.0\.0\.1:\d+$/);
-    const client = await connectMqtt(broker!, { clientId: 'cli-test' });
+    const file = /log in with the credentials in (\S+) /.exec(server.output)?.[1];
+    expect(file).toMatch(/mrk40\.robots\.json$/);
+    const { robots } = JSON.parse(readFileSync(file!, 'utf8')) as { robots: Record<string, string> };
+    expect(Object.keys(robots).sort()).toEqual(['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi']);
+    const client = await connectMqtt(broker!, { clientId: 'cli-test', username: 'MobiPick', password: robots['MobiPick']!, reconnectPeriod: 0 });
     await client.endAsync();
+    await expect(connectMqtt(broker!, { clientId: 'cli-anon', reconnectPeriod: 0 })).rejects.toMatchObject({ code: 'bad_credentials' });
   });
 
-  it('serves the start page with the fleet', async () => {
-    const res = await fetch(server.url + '/');
-    expect(res.status).toBe(200);
-    const html = await res.text();
-    expect(html).toContain('data-testid="fleet.skills"');
-    expect(html).toContain('MobiPick');
-    expect(html).toContain('<b data-testid="count.robots">7</b>');
+  it('serves the editor at / and at every deep link, its hashed assets cached for good', async () => {
+    for (const path of ['/', '/tasks/inspect_object', '/scenario']) {
+      const res = await fetch(server.url + path);
+      expect(res.status).toBe(200);
+      expect(res.headers.get('content-type')).toMatch(/^text\/html/);
+      expect(res.headers.get('cache-control')).toBe('no-cache');
+      const html = await res.text();
+      expect(html).toContain('<div id="root"></div>');
+      const script = /<script type="module" crossorigin src="(\/assets\/[^"]+\.js)"/.exec(html)?.[1];
+      expect(script).toBeDefined();
+      const asset = await fetch(server.url + script);
+      expect(asset.status).toBe(200);
+      expect(asset.headers.get('cache-control')).toBe('public, max-age=31536000, immutable');
+    }
+    // A missing asset is a 404, not the app; an unknown API route stays a JSON 404.
+    expect((await fetch(server.url + '/assets/gone-123.js')).status).toBe(404);
+    const api = await fetch(server.url + '/api/nope');
+    expect(api.status).toBe(404);
+    expect(((await api.json()) as { code: string }).code).toBe('not_found');
   });
 
   it('answers the KB API from the live knowledge base', async () => {

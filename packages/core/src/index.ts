@@ -141,6 +141,8 @@ export type {
 export { applyTaskChanges, invertTaskChanges, addNodeChanges, removeNodesChanges, connectChanges, updateNodeFieldChanges, pasteNodesChanges } from './task/changes.ts';
 export type { ActionInputType, ActionInputSpec, ActionContext, EffectResult, RobotActionSpec } from './task/robotActions.ts';
 export { robotActionSpec, ROBOT_ACTION_SPECS, whereIs } from './task/robotActions.ts';
+export type { ActionLimit } from './task/robotActions.ts';
+export { TASK_FUNCTION_NAMES } from './task/functions.ts';
 export { taskFileSchema, taskNodeSchema } from './task/schema.ts';
 export type { TaskFile, TaskFileNode } from './task/schema.ts';
 export type { LoadedTask } from './task/taskFile.ts';
@@ -155,6 +157,8 @@ export type { ITaxClass } from './task/itax.ts';
 export { classifyTask } from './task/itax.ts';
 export type { ArgumentValue, TaskCall, ArgumentIssue, InitializedTask } from './task/initialize.ts';
 export { initializeTask, bindArguments, describeParameter } from './task/initialize.ts';
+export { resolveArgumentNames } from './task/argumentNames.ts';
+export type { NamedArgument } from './task/argumentNames.ts';
 export type {
   PlannedAction,
   RobotSegment,
@@ -171,7 +175,7 @@ export { simulateVariants, simulateAll, toValue, toProperty } from './task/simul
 
 // Skill matching, assignment with costs, plans (§6.3).
 export type { ActionQuery, ActionAssessment, FeasibilityOracle } from './plan/feasibility.ts';
-export { assessFromModel, estimateSeconds, modelOracle, DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE } from './plan/feasibility.ts';
+export { assessFromModel, estimateSeconds, honourRobotConcepts, modelOracle, DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE } from './plan/feasibility.ts';
 export type { PlannerConfig } from './plan/config.ts';
 export { plannerConfigSchema, DEFAULT_PLANNER_CONFIG, loadPlannerConfig } from './plan/config.ts';
 export type { FleetRobot, CostBreakdown } from './plan/cost.ts';
@@ -179,6 +183,7 @@ export { buildFleet, assignmentCost, actionSeconds, walkSegment } from './plan/c
 export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchMethod, SearchInput } from './plan/search.ts';
 export { searchAssignments, compare as compareCandidates } from './plan/search.ts';
 export type { PlanStep, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
+export type { NearMiss, UnmatchedRequirement } from './plan/unmatched.ts';
 export { planTask, planningProblem, planWithExternal, fleetOf } from './plan/plan.ts';
 export { SimulationCache, type SimulatedCall } from './plan/cache.ts';
 export { SearchMemo } from './plan/searchMemo.ts';
@@ -212,6 +217,7 @@ export type {
   DialogueState,
   DialogueMessageKey,
   GridDirection,
+  ConfidenceBand,
 } from './dialogue/index.ts';
 export {
   step as dialogueStep,
@@ -224,4 +230,16 @@ export {
   gridFromCells,
   describeRequest,
   taskTitle,
+  confidenceBand,
+  requestArguments,
+  EMPTY_MEMORY,
 } from './dialogue/index.ts';
+export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';
+export type { ReferenceSpan } from './text/index.ts';
+export { tokenize, foldWord, foldedWords, hasDigit, normalizeWord, baseLanguage, stem, allowedEdits, typoDistance, EntityMatcher, referenceSpans, referenceWords } from './text/index.ts';
+export type { Nameable } from './kb/names.ts';
+export { displayName, namesIn, allNames, commonSynonyms } from './kb/names.ts';
+export type { Vocabulary } from './kb/vocabulary.ts';
+export { EMPTY_VOCABULARY, valueWords, valueSurfaces, spokenValue, spokenLabelOf } from './kb/vocabulary.ts';
+export type { VocabularyFile } from './model/schemas.ts';
+export { vocabularyFileSchema } from './model/schemas.ts';

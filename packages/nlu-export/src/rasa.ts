@@ -19,7 +19,7 @@ import yaml from 'js-yaml';
 import type { EntitySpan, TrainingCorpus, TrainingExample } from '@skillflow/core';
 import { inferEntityKind, type EntityKind } from './corpus.ts';
 import { parseRasaExample } from './rasa-reader.ts';
-import { codePointOffset, rasaTokenAligned, rasaWhitespaceTokens } from './text.ts';
+import { codePointOffset, germanDeclensions, rasaTokenAligned, rasaWhitespaceTokens } from './text.ts';
 import { RASA_TRAINING_DATA_FORMAT_VERSION } from './validate-rasa.ts';
 
 export interface RasaExportOptions {
@@ -65,7 +65,12 @@ export function defaultRasaPipeline(options: Pick<RasaExportOptions, 'epochs' | 
     // Character n-grams carry German inflection and typos.
     { name: 'CountVectorsFeaturizer', analyzer: 'char_wb', min_ngram: 1, max_ngram: 4 },
     { name: 'DIETClassifier', epochs: options.epochs ?? 100, constrain_similarities: true },
-    // Needed so that synonyms and annotated values map extracted text to the canonical value.
+    // The lookup tables (every name and synonym of the KB in the project's language) also EXTRACT
+    // entities, whatever the words around them: DIET alone learns entities from the template
+    // contexts and misses a known name in a new phrasing (issue 12: object found 0.41–0.55).
+    { name: 'RegexEntityExtractor', use_lookup_tables: true, use_regexes: false, use_word_boundaries: true, case_sensitive: false },
+    // Needed so that synonyms and annotated values map extracted text to the canonical value
+    // (after both extractors).
     { name: 'EntitySynonymMapper' },
   ];
   const threshold = options.fallbackThreshold === undefined ? 0.3 : options.fallbackThreshold;
@@ -180,6 +185,7 @@ function exportOne(corpus: TrainingCorpus, options: RasaExportOptions, warnings:
         if (claim(s, v.value, where)) synonyms.push(s);
       };
       for (const s of v.synonyms) add(s, `synonym of '${v.value}'`);
+      if (lang.toLowerCase().startsWith('de')) for (const s of [v.value, ...v.synonyms]) for (const d of germanDeclensions(s)) add(d, `declension of '${s}'`);
       if (options.tokenAlignedSynonyms !== false) {
         for (const s of [v.value, ...v.synonyms]) add(rasaTokenAligned(s), `token-aligned form of '${s}'`);
       }
@@ -188,7 +194,10 @@ function exportOne(corpus: TrainingCorpus, options: RasaExportOptions, warnings:
   }
   if (options.lookupTables !== false) {
     for (const entity of listEntities) {
-      const elements = [...new Set(entity.values.flatMap((v) => [v.value, ...v.synonyms]))].filter((s) => !/[\n\r]/.test(s));
+      // Every surface plus its token-aligned form: the lookup regex has word boundaries, which
+      // `EdelGold B-` cannot end on; EntitySynonymMapper maps `EdelGold B` back.
+      const surfaces = entity.values.flatMap((v) => [v.value, ...v.synonyms, ...(lang.toLowerCase().startsWith('de') ? [v.value, ...v.synonyms].flatMap(germanDeclensions) : [])]);
+      const elements = [...new Set([...surfaces, ...surfaces.map(rasaTokenAligned)])].filter((s) => s.length > 0 && !/[\n\r]/.test(s));
       nlu.push({ lookup: entity.name, examples: block(elements) });
     }
   }

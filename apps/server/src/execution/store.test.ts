@@ -1,5 +1,5 @@
-// Group commit: what one turn of the event loop writes is one transaction on disk, and whoever
-// waits to hear of it hears only once another reader of the file can see it.
+// Group commit: what one stretch of work records is one transaction on disk, and whoever waits
+// to hear of it hears only once another reader of the file can see it.
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -20,35 +20,35 @@ function reader(path: string) {
 }
 
 describe('ExecutionStore group commit', () => {
-  it('writes of one turn reach the disk together; a listener hears of them once another reader sees them', async () => {
+  it('events of one stretch of work reach the disk together; a listener hears of them once another reader sees them', async () => {
     const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
     const store = new ExecutionStore(path);
     const other = reader(path);
     const r = run('planning');
-    store.saveRun(r);
-    for (let i = 0; i < 5; i++) store.appendEvent({ type: 'task_state', task: r.id, state: 'planning' });
+    for (let i = 0; i < 5; i++) store.recordEvent({ type: 'task_state', task: r.id, state: 'planning' }, r);
     r.state = 'queued';
-    store.saveRun(r);
+    store.recordEvent({ type: 'task_state', task: r.id, state: 'queued' }, r);
     // Not yet on disk: another reader of the file sees nothing.
     expect(other.runs()).toEqual([]);
     expect(other.events()).toBe(0);
     const heard = new Promise<{ runs: TaskRun[]; events: number }>((resolve) => store.afterCommit(() => resolve({ runs: other.runs(), events: other.events() })));
-    // The end of the turn commits by itself.
+    // The end of the stretch commits by itself.
     const seen = await heard;
-    expect(seen.events).toBe(5);
-    // The run as it stood at the commit, once.
+    expect(seen.events).toBe(6);
+    // The run as it stood at its last event.
     expect(seen.runs.map((x) => x.state)).toEqual(['queued']);
     other.close();
     store.close();
   });
 
-  it('commit() puts it on disk at once (before an order goes out)', () => {
+  it('saveRun puts the run on disk before it returns (before an order goes out)', () => {
     const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
     const store = new ExecutionStore(path);
     const other = reader(path);
+    store.recordEvent({ type: 'task_state', task: 'run-1', state: 'running' }, run('running'));
     store.saveRun(run('running'));
-    store.commit();
     expect(other.runs().map((x) => x.state)).toEqual(['running']);
+    expect(other.events()).toBe(1);
     let told = false;
     store.afterCommit(() => (told = true));
     expect(told).toBe(true);
@@ -59,7 +59,7 @@ describe('ExecutionStore group commit', () => {
   it('close() commits what is pending; a new store on the file reads it', () => {
     const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
     const store = new ExecutionStore(path);
-    store.saveRun(run('blocked'));
+    store.recordEvent({ type: 'task_state', task: 'run-1', state: 'blocked' }, run('blocked'));
     store.appendKbChange({ type: 'property_set', instance: 'Precise Clock A3' as never, property: 'location', before: 'Storage', after: 'Workplace' });
     store.close();
     const again = new ExecutionStore(path);

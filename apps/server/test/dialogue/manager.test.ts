@@ -4,7 +4,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { KnowledgeBase } from '@skillflow/core';
 import type { TaskLibrary } from '@skillflow/core';
-import { checkDialogueConfig, expectsAnswer, initialDialogueState, step } from '../../../../packages/core/src/dialogue/manager.ts';
+import { checkDialogueConfig, confidenceBand, expectsAnswer, initialDialogueState, step } from '../../../../packages/core/src/dialogue/manager.ts';
 import { answer, Conversation, nluParse, utterance } from '../../../../packages/core/src/dialogue/testing.ts';
 import { loadMrk40 } from './mrk40.ts';
 import type { DialogueContext, DialogueEffect, DialogueState, UtteranceRecord } from '../../../../packages/core/src/dialogue/types.ts';
@@ -106,6 +106,24 @@ describe('confidence bands (§5.2.3)', () => {
     expect(step(initialDialogueState('de'), bringGold(0.2, 'de'), ctx).replies[0]!.text).toBe('Entschuldigung, das habe ich nicht verstanden. Können Sie es anders formulieren?');
   });
 
+  it('confirms a clear winner below 50 % instead of refusing it (thesis §7.5: glue_objects 0.45, runner-up 0.005)', () => {
+    const text = 'Glue a Crystalclear 45mm cover glass to my current workpiece.';
+    const clear = { ...nluParse(text, 'glue_objects', 0.45, [['Crystalclear 45mm', 'Crystalclear 45mm']]), ranking: [{ name: 'glue_objects', confidence: 0.45 }, { name: 'bring_object', confidence: 0.005 }] };
+    const c = new Conversation(ctx);
+    c.send({ kind: 'task_event', event: { type: 'completed', task: 'bring_object', objects: ['EdelGold B-'] } });
+    const r = c.send({ kind: 'utterance', text, lang: 'en', parse: clear });
+    expect(confidenceBand(clear)).toBe('confirm');
+    expect(r.state.phase).toBe('confirming_intent');
+    expect(r.replies.at(-1)!.text).toBe('I understood: "glue the Crystalclear 45mm to the EdelGold B-". Is that right?');
+    expect(starts(c.send(answer('yes')).effects)).toEqual([{ task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } }]);
+    // The same 0.45 with a close runner-up, or below the floor, is still refused.
+    const close = { ...clear, ranking: [{ name: 'glue_objects', confidence: 0.45 }, { name: 'bring_object', confidence: 0.3 }] };
+    expect(confidenceBand(close)).toBe('rephrase');
+    const low = { ...clear, intent: { name: 'glue_objects', confidence: 0.2 }, ranking: [{ name: 'glue_objects', confidence: 0.2 }, { name: 'bring_object', confidence: 0.001 }] };
+    expect(confidenceBand(low)).toBe('rephrase');
+    expect(confidenceBand(clear, { clearWinnerRatio: 0 })).toBe('rephrase');
+  });
+
   it('takes its thresholds from the configuration', () => {
     const strict: DialogueContext = { ...ctx, config: { actThreshold: 0.95, confirmThreshold: 0.9 } };
     expect(step(initialDialogueState(), bringGold(0.93), strict).state.phase).toBe('confirming_intent');
@@ -135,7 +153,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
 
   it('asks in German when the worker speaks German', () => {
     const c = new Conversation(ctx, initialDialogueState('de'));
-    expect(c.send(utterance('Prüfe bitte', 'inspect_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (object)?');
+    expect(c.send(utterance('Prüfe bitte', 'inspect_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (Objekt)?');
     // German inflection: "das goldene Gehäuse" is the synonym "goldenes Gehäuse".
     expect(starts(c.send(answer('das goldene Gehäuse', 'de')).effects)).toEqual([{ task: 'inspect_object', args: { object: 'EdelGold B-' } }]);
   });
@@ -144,7 +162,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
     const c = new Conversation(ctx);
     expect(c.send(utterance('send this off', 'ship_object', 0.9)).replies.map((x) => x.text)).toEqual(['Which finished watch? (Watch 0815)']);
     const labelled = new Conversation({ ...ctx, config: { labels: { de: { 'finished watch': 'fertige Uhr' } } } }, initialDialogueState('de'));
-    expect(labelled.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (fertige Uhr)? (Watch 0815)');
+    expect(labelled.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (fertige Uhr)? (Uhr 0815)');
   });
 
   it('refuses a location as the answer to an object question, and asks again', () => {
@@ -172,7 +190,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
   it('says in German why an object does not fit', () => {
     const c = new Conversation(ctx, initialDialogueState('de'));
     c.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de'));
-    expect(c.send(answer('EdelGold B-', 'de')).replies[0]!.text).toBe('„EdelGold B-“ kann nicht als finished watch verwendet werden: es ist kein FinishedWristwatch.');
+    expect(c.send(answer('EdelGold B-', 'de')).replies[0]!.text).toBe('„EdelGold B-“ kann nicht als fertige Uhr verwendet werden: es ist kein FinishedWristwatch.');
   });
 
   it('checks the entities of the utterance too: a housing to be shipped is refused and asked for', () => {
@@ -273,7 +291,7 @@ describe('grounding of the last object (§5.2.5)', () => {
     c.send(bringGold(0.9, 'de'));
     const r = c.send(utterance('Prüfe es auf Kratzer', 'inspect_object', 0.9, [], 'de'));
     expect(starts(r.effects)).toEqual([{ task: 'inspect_object', args: { object: 'EdelGold B-' } }]);
-    expect(r.replies).toEqual([{ key: 'grounded', lang: 'de', text: 'Ich verwende EdelGold B- als object.' }]);
+    expect(r.replies).toEqual([{ key: 'grounded', lang: 'de', text: 'Ich verwende EdelGold B- als Objekt.' }]);
   });
 
   it('the formal German "Sie" is no pronoun', () => {

@@ -1,6 +1,6 @@
 import type { KbReadLog, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PlannedAction } from '../task/simulate.ts';
-import { assessFromModel, type ActionAssessment, type ActionQuery, type FeasibilityOracle } from './feasibility.ts';
+import { assessFromModel, robotConceptRefusal, type ActionAssessment, type ActionQuery, type FeasibilityOracle } from './feasibility.ts';
 
 /** One question to a robot service: this robot, this action, at this place. */
 export interface Question {
@@ -11,10 +11,10 @@ export interface Question {
 
 const inputKeys = new WeakMap<PlannedAction, string>();
 
-/** Skill and inputs of an action as a key (actions of different variants that ask the same share it). */
+/** Skill, inputs and allowed robot concepts of an action as a key (actions of different variants that ask the same share it). */
 export function actionKey(a: PlannedAction): string {
   let k = inputKeys.get(a);
-  if (k === undefined) inputKeys.set(a, (k = `${a.skill}\u0000${JSON.stringify(a.inputs)}`));
+  if (k === undefined) inputKeys.set(a, (k = `${a.skill}\u0000${JSON.stringify(a.inputs)}\u0000${a.robots?.join(',') ?? ''}`));
   return k;
 }
 
@@ -39,9 +39,18 @@ export class AnswerBook {
   readonly #recording: { kb: KnowledgeBase; log: KbReadLog } | undefined;
   #asked = 0;
 
-  constructor(oracle: FeasibilityOracle) {
+  /** The KB that says which concepts a robot is (a robot node's `robots`); none: no restriction is checked. */
+  readonly #kb: KnowledgeBase | undefined;
+
+  constructor(oracle: FeasibilityOracle, kb?: KnowledgeBase) {
     this.#oracle = oracle;
+    this.#kb = kb;
     this.#recording = oracle.model?.recordReads();
+  }
+
+  /** A robot node's `robots` is the task model's word: a robot of none of them is refused without asking. */
+  #refusal(q: ActionQuery): ActionAssessment | undefined {
+    return this.#kb ? robotConceptRefusal(this.#kb, q) : undefined;
   }
 
   /** Questions put to the oracle so far. */
@@ -61,7 +70,7 @@ export class AnswerBook {
     if (a === undefined && (this.#recording || this.#oracle.assessNow)) {
       this.#asked++;
       const q = query(robot, action, location);
-      a = this.#recording ? assessFromModel(this.#recording.kb, q) : this.#oracle.assessNow!(q);
+      a = this.#refusal(q) ?? (this.#recording ? assessFromModel(this.#recording.kb, q) : this.#oracle.assessNow!(q));
       this.#known.set(key, a);
       this.#questions.set(key, { robot, action, location });
     }
@@ -103,13 +112,23 @@ export class AnswerBook {
       if (!this.#known.has(key) && !todo.has(key)) todo.set(key, q);
     }
     if (todo.size === 0) return;
-    const list = [...todo.values()].map((q) => query(q.robot, q.action, q.location));
-    this.#asked += list.length;
-    const answers = this.#oracle.assessAll ? await this.#oracle.assessAll(list) : await Promise.all(list.map((q) => this.#oracle.assess(q)));
-    let i = 0;
+    const refused = new Map<string, ActionAssessment>();
+    const ask: [string, Question][] = [];
     for (const [key, q] of todo) {
-      this.#known.set(key, answers[i++] ?? { feasible: false, reason: 'no answer' });
+      const r = this.#refusal(query(q.robot, q.action, q.location));
+      if (r) refused.set(key, r);
+      else ask.push([key, q]);
+    }
+    const list = ask.map(([, q]) => query(q.robot, q.action, q.location));
+    this.#asked += list.length;
+    const answers = list.length === 0 ? [] : this.#oracle.assessAll ? await this.#oracle.assessAll(list) : await Promise.all(list.map((q) => this.#oracle.assess(q)));
+    ask.forEach(([key, q], i) => {
+      this.#known.set(key, answers[i] ?? { feasible: false, reason: 'no answer' });
       this.#questions.set(key, q);
+    });
+    for (const [key, r] of refused) {
+      this.#known.set(key, r);
+      this.#questions.set(key, todo.get(key)!);
     }
   }
 
@@ -120,5 +139,5 @@ export class AnswerBook {
 }
 
 function query(robot: string, a: PlannedAction, location: string): ActionQuery {
-  return { robot, skill: a.skill, location, inputs: a.inputs };
+  return { robot, skill: a.skill, location, inputs: a.inputs, ...(a.robots ? { robots: a.robots } : {}) };
 }

@@ -19,6 +19,8 @@ export interface FleetRobot {
   readonly queuedS: number;
   /** Static part of the robot cost: skills, uniqueness, usage (thesis §6.3.2). */
   readonly staticCost: number;
+  /** The concepts of its instance (a robot node's `robots` allows robots by concept). */
+  readonly concepts: readonly string[];
 }
 
 export interface CostBreakdown {
@@ -58,6 +60,7 @@ export function buildFleet(kb: KnowledgeBase, config: PlannerConfig, queuedS: Re
         durations,
         queuedS: queuedS.get(robot.id) ?? 0,
         staticCost,
+        concepts: kb.getInstance(robot.id)?.concepts ?? [],
       };
     })
     .sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));

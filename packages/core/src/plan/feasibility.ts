@@ -1,5 +1,6 @@
 import { valueEquals, type KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../kb/values.ts';
+import { robotActionSpec } from '../task/robotActions.ts';
 
 /** One concrete action a robot is asked about: "can you grab `EdelGold B-` at Storage?" */
 export interface ActionQuery {
@@ -10,6 +11,8 @@ export interface ActionQuery {
   readonly inputs: Readonly<Record<string, PropertyValue>>;
   /** Where the robot will come from, for travel estimates of `move`. */
   readonly from?: string;
+  /** The node's `robots`: concepts of which the robot must be one (checked by {@link honourRobotConcepts}). */
+  readonly robots?: readonly string[];
 }
 
 export interface ActionAssessment {
@@ -62,22 +65,23 @@ export const DEFAULT_SECONDS_PER_METRE = 1;
 
 /**
  * The reference answer from scenario data, used by the simulated fleet and by offline planning:
- * payload (`payload_kg` ≥ the object's `weight_kg`) for actions that carry or lift, the gripper
- * (`gripper` must equal the object's `required_gripper`, e.g. textile for gold finishes), and
+ * the limits the skill registry names for the skill (`limits`): payload (`payload_kg` ≥ the
+ * object's `weight_kg`) and gripper (`gripper` must equal the object's `required_gripper`), and
  * durations from the robot's `durations` map (`move_per_m` for travel).
  */
 export function assessFromModel(kb: KnowledgeBase, q: ActionQuery): ActionAssessment & { readonly durationS: number } {
   const durations = asRecord(kb.getProperty(q.robot, 'durations'));
   const durationS = estimateSeconds(kb, q, durations);
   const object = typeof q.inputs['object'] === 'string' ? (q.inputs['object'] as string) : undefined;
-  if (object && (q.skill === 'grab' || q.skill === 'store' || q.skill === 'magnetize' || q.skill === 'place')) {
+  const limits = robotActionSpec(q.skill)?.limits ?? [];
+  if (object && limits.includes('payload')) {
     const weight = kb.getProperty(object, 'weight_kg');
     const payload = kb.getProperty(q.robot, 'payload_kg');
     if (typeof weight === 'number' && typeof payload === 'number' && weight > payload) {
       return { feasible: false, reason: `${object} weighs ${weight} kg, more than the ${payload} kg ${q.robot} can carry`, durationS };
     }
   }
-  if (object && q.skill === 'grab') {
+  if (object && limits.includes('gripper')) {
     const needed = kb.getProperty(object, 'required_gripper');
     const gripper = kb.getProperty(q.robot, 'gripper');
     if (typeof needed === 'string' && gripper !== needed) {
@@ -97,6 +101,27 @@ export function estimateSeconds(kb: KnowledgeBase, q: ActionQuery, durations = a
   }
   const own = durations[q.skill];
   return typeof own === 'number' ? own : DEFAULT_ACTION_SECONDS;
+}
+
+/**
+/**
+ * The refusal of a robot the task model does not allow for the action (a robot node's `robots`:
+ * it must be one of those concepts), or undefined when it is allowed. The planner applies it to
+ * every question before any oracle is asked (AnswerBook), so the restriction holds whoever
+ * answers "can you?".
+ */
+export function robotConceptRefusal(kb: KnowledgeBase, q: ActionQuery): ActionAssessment | undefined {
+  if (q.robots && !q.robots.some((c) => kb.isA(q.robot, c))) return { feasible: false, reason: `the task allows only ${q.robots.join(' or ')} here, and ${q.robot} is none` };
+  return undefined;
+}
+
+/** An oracle that first refuses robots the task model does not allow ({@link robotConceptRefusal}), then asks `oracle`. */
+export function honourRobotConcepts(kb: KnowledgeBase, oracle: FeasibilityOracle): FeasibilityOracle {
+  return {
+    ...(oracle.name !== undefined ? { name: oracle.name } : {}),
+    assess: async (q) => robotConceptRefusal(kb, q) ?? oracle.assess(q),
+    ...(oracle.assessNow ? { assessNow: (q: ActionQuery) => robotConceptRefusal(kb, q) ?? oracle.assessNow!(q) } : {}),
+  };
 }
 
 /**

@@ -14,6 +14,7 @@ import { floorOf } from './floor.ts';
 import { orderOf, searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
 import { SearchMemo } from './searchMemo.ts';
 import { SimulationCache } from './cache.ts';
+import { explainUnmatched, type UnmatchedRequirement } from './unmatched.ts';
 
 /** One robot action of the plan, with its robot and estimated times (seconds from now). */
 export interface PlanStep {
@@ -76,7 +77,7 @@ export interface Plan {
 export type PlanIssue =
   | { readonly code: 'invalid_arguments'; readonly message: string; readonly arguments: readonly ArgumentIssue[] }
   | { readonly code: 'simulation_failed'; readonly message: string; readonly problems: readonly SimulationProblem[] }
-  | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats }
+  | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats; readonly unmatched?: UnmatchedRequirement }
   | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: readonly InfeasibleCandidate[]; readonly stats: SearchStats };
 
 export interface PlanningContext {
@@ -111,7 +112,8 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
   }
   const problems = sim.problems;
   const fleet = fleetOf(ctx, config);
-  const answers = new AnswerBook(ctx.oracle);
+  // The robots' answers, a robot node's `robots` honoured whoever answers (AnswerBook).
+  const answers = new AnswerBook(ctx.oracle, ctx.kb);
   const result = await searchAssignments({ kb: ctx.kb, variants: sim.variants, fleet, oracle: ctx.oracle, config, answers, memo: ctx.memo ?? SHARED_MEMO }, method);
   if (sim.truncated) result.stats.truncated = true;
   if (result.stats.variants === 0) {
@@ -123,7 +125,10 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     if (result.infeasible.length) {
       return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible, stats: result.stats } };
     }
-    return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs`, stats: result.stats } };
+    // The first variants' segments say which requirement no robot meets.
+    const seen = sim.variants.slice(0, 50).map((v) => ({ index: v.index, segments: v.segments }));
+    const unmatched = explainUnmatched(seen, fleet.map((r) => ({ id: r.id, skillset: r.robot.skillset })));
+    return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs${unmatched ? `: ${unmatched.message}` : ''}`, stats: result.stats, ...(unmatched ? { unmatched } : {}) } };
   }
   return { ok: true, plan: assemblePlan(ctx, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet) };
 }
@@ -228,7 +233,7 @@ export interface PlanningProblem {
     readonly segments: readonly {
       readonly index: number;
       readonly requirement: readonly { readonly capability: string; readonly locations: readonly string[] }[];
-      readonly actions: readonly { readonly key: string; readonly skill: string; readonly location: string; readonly inputs: Readonly<Record<string, PropertyValue>>; readonly dependsOn: readonly string[] }[];
+      readonly actions: readonly { readonly key: string; readonly skill: string; readonly location: string; readonly inputs: Readonly<Record<string, PropertyValue>>; readonly dependsOn: readonly string[]; readonly robots?: readonly string[] }[];
     }[];
     readonly excluded: Readonly<Record<string, readonly string[]>>;
   }[];
@@ -273,7 +278,7 @@ export function planningProblem(ctx: PlanningContext, call: TaskCall): { ok: tru
         segments: v.segments.map((s) => ({
           index: s.index,
           requirement: s.requirement.map((sr) => ({ capability: sr.capability, locations: [...sr.locations] })),
-          actions: s.actions.map((a) => ({ key: a.key, skill: a.skill, location: a.location, inputs: a.inputs, dependsOn: a.dependsOn })),
+          actions: s.actions.map((a) => ({ key: a.key, skill: a.skill, location: a.location, inputs: a.inputs, dependsOn: a.dependsOn, ...(a.robots ? { robots: a.robots } : {}) })),
         })),
         excluded: Object.fromEntries([...v.constraints.excluded].map(([k, s]) => [k, [...s]])),
       })),
@@ -315,7 +320,7 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
   const fleet = fleetOf(ctx, config);
   const byId = new Map(fleet.map((r) => [r.id, r]));
   const binding = new Map<LocationVariable, string>(Object.entries(answer.bindings ?? {}) as [LocationVariable, string][]);
-  const answers = new AnswerBook(ctx.oracle);
+  const answers = new AnswerBook(ctx.oracle, ctx.kb);
   for (const s of variant.segments) {
     const robot = byId.get(answer.assignment[s.index]!);
     if (!robot) return bad(`segment ${s.index}: unknown robot '${answer.assignment[s.index]}'`);

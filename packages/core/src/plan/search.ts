@@ -171,10 +171,6 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
 
   // ── 4. the search: cheapest bound first; the first bound above the best ends it ──
   /**
-   * Depth-first over the segments of one variant. `fixed[j] ≥ 0` allows only that robot for
-   * segment j (runners-up); `prune` cuts by the bound and breaks symmetry.
-   */
-  /**
    * Depth-first over the segments of one variant. Without `fixed`: the search for the optimum,
    * cut by the bound against the best and with symmetry broken (branch-and-bound) or neither
    * (exhaustive). With `fixed` (runners-up): `fixed[j] ≥ 0` allows only that robot for segment
@@ -708,7 +704,8 @@ function interchangeable(fleet: readonly FleetRobot[], book: AnswerBook, variant
   const groups = new Map<string, number[]>();
   fleet.forEach((r, i) => {
     const skills = [...r.robot.skillset.values()].map((s) => `${s.capability}:${[...s.locations].sort().join(',')}`).sort().join(';');
-    const key = `${skills}|${r.location}|${r.mobile}|${r.secondsPerMetre}|${r.queuedS}|${r.staticCost}|${JSON.stringify(Object.entries(r.durations).sort())}`;
+    // Concepts too: a robot node's `robots` tells robots apart by concept.
+    const key = `${skills}|${r.location}|${r.mobile}|${r.secondsPerMetre}|${r.queuedS}|${r.staticCost}|${JSON.stringify(Object.entries(r.durations).sort())}|${[...r.concepts].sort().join(',')}`;
     const g = groups.get(key);
     if (g) g.push(i);
     else groups.set(key, [i]);

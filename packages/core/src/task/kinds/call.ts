@@ -43,6 +43,7 @@ export const callKind: NodeKind<CallNode, typeof schema> = {
     if (!n.task) return;
     const callee = ctx.task(n.task);
     if (!callee) {
+      if (ctx.taskUnreadable(n.task)) return;
       ctx.report('unknown_task', `calls unknown task '${n.task}'${ctx.suggest(n.task, ctx.taskIds())}`, ['task']);
       return;
     }
@@ -86,6 +87,7 @@ export const callKind: NodeKind<CallNode, typeof schema> = {
     return ctx.enterTask(callee, args, aliases, n.next, n.onError);
   },
   calls: (n) => [n.task],
+  subtask: (n) => ({ task: n.task, args: n.args }),
   palette: {
     label: localized('Subtask', 'Teilaufgabe'),
     help: localized(
