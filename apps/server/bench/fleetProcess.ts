@@ -24,9 +24,9 @@ export function writeScenario(files: { concepts: string; locations: string; inst
 }
 
 /** Resolves once every robot of the scenario reported "online". */
-export function startFleetProcess(modelsDir: string, brokerUrl: string, robots: number, speed: number): Promise<FleetProcess> {
+export function startFleetProcess(modelsDir: string, brokerUrl: string, robots: number, speed: number, extraArgs: readonly string[] = []): Promise<FleetProcess> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [CLI, 'sim-robots', '--models', modelsDir, '--broker', brokerUrl, '--speed', String(speed)], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, [CLI, 'sim-robots', '--models', modelsDir, '--broker', brokerUrl, '--speed', String(speed), ...extraArgs], { stdio: ['ignore', 'pipe', 'pipe'] });
     let online = 0;
     let err = '';
     const timer = setTimeout(() => {

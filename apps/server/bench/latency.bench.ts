@@ -13,6 +13,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
 import { connectMqtt } from '../src/mqtt/client.ts';
+import { defaultCredentialsPath, readMqttCredentials } from '../src/mqtt/credentials.ts';
 import { startFleetProcess } from './fleetProcess.ts';
 
 const CLI = fileURLToPath(new URL('../bin/skillflow.js', import.meta.url));
@@ -91,9 +92,14 @@ async function until<T>(f: () => Promise<T | undefined>, what: string, timeoutMs
 const suite: BenchSuite = {
   name: 'Utterance to first robot command (skillflow serve + sim-robots --speed 200)',
   async run() {
-    const server = await serve(mkdtempSync(join(tmpdir(), 'skillflow-latency-')));
-    const fleet = await startFleetProcess(MODELS, server.broker, 7, 200);
-    const wire = await connectMqtt(server.broker, { clientId: 'latency-bench' });
+    const data = mkdtempSync(join(tmpdir(), 'skillflow-latency-'));
+    const server = await serve(data);
+    // The robot services log in with the passwords serve wrote into its data folder.
+    const fleet = await startFleetProcess(MODELS, server.broker, 7, 200, ['--data', data]);
+    // Only the fleet manager may read every robot's orders (config/mosquitto/acl): listen as it.
+    const login = readMqttCredentials(defaultCredentialsPath(data, MODELS));
+    const server0 = login.ok && login.value ? login.value.server : undefined;
+    const wire = await connectMqtt(server.broker, { clientId: 'latency-bench', ...(server0 ? { username: server0.username, password: server0.password } : {}) });
     try {
       await until(async () => ((await (await fetch(`${server.url}/api/robots`)).json()) as { online: boolean }[]).filter((r) => r.online).length === 7 || undefined, 'seven robots online');
       let firstOrder: ((at: number) => void) | undefined;

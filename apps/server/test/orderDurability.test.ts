@@ -18,8 +18,10 @@ describe('every order is on disk before it is on the wire', () => {
     const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 }, dataDir: data });
     if (!r.ok) throw new Error(JSON.stringify(r.issues));
     const server = r.value;
-    const fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 400, log: () => {} });
-    const wire = await connectMqtt(server.brokerUrl, { clientId: 'wire' });
+    const fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 400, log: () => {}, ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}) });
+    // Only the fleet manager may read every robot's orders (config/mosquitto/acl): listen as it.
+    const login = server.mqttCredentials?.server;
+    const wire = await connectMqtt(server.brokerUrl, { clientId: 'wire', ...(login ? { username: login.username, password: login.password } : {}) });
     const db = new Database(join(data, 'mrk40.db'), { readonly: true });
     const checked: { orderId: string; onDisk: boolean }[] = [];
     wire.on('message', (_t, payload) => {

@@ -37,7 +37,7 @@ describe('POST /api/plan: which oracle and robots, and the work queued on them',
     if (!r.ok) throw new Error(JSON.stringify(r.issues));
     server = r.value;
     // Slow robots (real time), so that a run is still busy while another plan is made.
-    fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 1, log: () => {} });
+    fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 1, log: () => {}, ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}) });
     await online(server.url, 7);
   }, 60_000);
   afterAll(async () => {
