@@ -67,9 +67,10 @@ export function startCli(args: readonly string[], ready: RegExp, cwd = REPO): Pr
 }
 
 /** Starts `skillflow serve` on a free port and resolves once it prints its URL (`--data` a fresh folder unless `cwd` is given: then its default). */
-export function startServe(args: readonly string[] = [], cwd?: string): Promise<{ url: string; output: string; child: ChildProcess; stop(): Promise<void> }> {
+export function startServe(args: readonly string[] = [], cwd?: string): Promise<{ url: string; output: string; child: ChildProcess; dataDir: string | undefined; stop(): Promise<void> }> {
   return new Promise((resolve, reject) => {
-    const data = cwd ? [] : ['--data', mkdtempSync(join(tmpdir(), 'skillflow-data-'))];
+    const dataDir = cwd ? undefined : mkdtempSync(join(tmpdir(), 'skillflow-data-'));
+    const data = dataDir ? ['--data', dataDir] : [];
     const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', '--mqtt-port', '0', ...data, ...args], { cwd: cwd ?? REPO, stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     let err = '';
@@ -87,6 +88,8 @@ export function startServe(args: readonly string[] = [], cwd?: string): Promise<
           url: m[1]!,
           output: out,
           child,
+          // Where serve wrote its database and the robots' broker logins (sim-robots reads them there).
+          dataDir,
           stop: () =>
             new Promise<void>((done) => {
               child.once('close', () => done());

@@ -67,7 +67,7 @@ describe('the paint cell of docs/modelling.md', () => {
     beforeAll(async () => {
       serve = await startServe(['--models', FIXTURE]);
       const broker = /robot services: (\S+)/.exec(serve.output)![1]!;
-      robots = spawn(process.execPath, [CLI, 'sim-robots', '--models', FIXTURE, '--broker', broker, '--speed', '200'], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+      robots = spawn(process.execPath, [CLI, 'sim-robots', '--models', FIXTURE, '--broker', broker, '--data', serve.dataDir!, '--speed', '200'], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
       robots.stdout!.on('data', (d) => (robotsOutput += d));
       robots.stderr!.on('data', (d) => (robotsOutput += d));
       // The server plans with a robot service once it is online and its factsheet has arrived.

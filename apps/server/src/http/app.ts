@@ -196,12 +196,12 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
 
   const dialogueTurn = mountDialogue(app, ctx, limits);
 
-  // Anything not served above, API or not, is a JSON 404 (never Express's HTML page).
+  // The browser editor, at `/` and every other path outside `/api` (it routes them itself).
+  mountEditorAssets(app);
+  // Anything not served above (an API route, a missing asset) is a JSON 404, never Express's HTML page.
   app.use((req) => {
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl.slice(0, 200)}`);
   });
-  // The browser editor, at `/` and every other path outside `/api` (it routes them itself).
-  mountEditorAssets(app);
   app.use(errorHandler);
   return Object.assign(app, { dialogueTurn });
 }
