@@ -260,7 +260,7 @@ describe('run-time changes and cheap copies', () => {
     copy.setProperty('s5', 'dimension', 'changed');
     expect(copy.getInstance('s5')).not.toBe(big.getInstance('s5'));
     expect(big.getProperty('s5', 'dimension')).toBe(5);
-    // Many nested forks stay shallow: the layered map compacts itself.
+    // Many nested forks still read right (that they stay shallow is checked in layered.test.ts).
     let k = copy;
     for (let i = 0; i < 100; i++) k = k.fork();
     expect(k.getProperty('s5', 'dimension')).toBe('changed');

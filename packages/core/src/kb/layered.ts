@@ -2,7 +2,7 @@ const DELETED = Symbol('deleted');
 type Slot<V> = V | typeof DELETED;
 
 /** Above this many layers a read walks too far; the map then flattens itself once. */
-const MAX_DEPTH = 12;
+export const MAX_DEPTH = 12;
 
 /**
  * A map with O(1) copies by structural sharing: a copy shares the frozen lower layers and writes

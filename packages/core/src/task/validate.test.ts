@@ -152,6 +152,9 @@ ${entry('c')}  c: { type: computation, steps: [{ set: x, value: "1 +" }], next: 
   it('a file whose id does not match its name, and a duplicate id', () => {
     const t = `id: other\nnodes:\n${entry('done')}  done: { type: end }\n`;
     expect(problems({ t })).toEqual(["tasks/t.yaml:1: task id 'other' differs from its file name 't' [task_id_mismatch]"]);
+    // A second file claiming an id already taken is refused, naming the file that has it.
+    const original = `id: t\nnodes:\n${entry('done')}  done: { type: end }\n`;
+    expect(problems({ t: original, copy: original })).toEqual(["tasks/copy.yaml:1: task id 't' is already used by tasks/t.yaml [duplicate_task]"]);
   });
 });
 
