@@ -92,8 +92,10 @@ describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosqui
       }
       expect(after.reason).toBeNull();
       expect(after.state).toBe('done');
-      // Every step was sent under exactly one order id: nothing was sent twice after the restart.
+      // Every step was sent under exactly one order id, and each order exactly once: nothing was
+      // sent twice after the restart, neither under a new id nor again under its own.
       expect(orders.size).toBe(after.steps.length);
+      expect([...orders.values()]).toEqual(after.steps.map(() => 1));
       const watch = (await get(second.url, '/api/kb/instances/' + encodeURIComponent('Watch 0815'))) as { location: string };
       expect(watch.location).toBe('Shipping');
     } finally {
@@ -142,6 +144,7 @@ describe('broker restart mid-task', () => {
       // again under its own id (resent until the robot's state shows it), never under a new one.
       expect(orders.size).toBeGreaterThanOrEqual(waiting);
       expect(orders.size).toBeLessThanOrEqual(waiting + inFlight);
+      expect([...orders.values()].every((n) => n === 1)).toBe(true);
       const part = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Precise Clock B5'))).json()) as { location: string };
       expect(part.location).toBe('Workplace');
     } finally {
