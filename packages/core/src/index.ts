@@ -165,6 +165,8 @@ export type {
   VariantChoice,
   LocationConstraints,
   SpeechEvent,
+  NodeVisit,
+  WorkerStepSpec,
   KbWrite,
   ExecutionVariant,
   SimulationProblem,

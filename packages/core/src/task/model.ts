@@ -78,9 +78,21 @@ export interface TurnoverNode extends NodeBase {
   readonly next: NodeId;
 }
 
+/**
+ * Speaks to the worker (§4.5.3). Without `expects` it is a status message; with it, a step of the
+ * worker's own that the run waits for: `done` when they have done it, `answer` one of `options`.
+ */
 export interface InteractionNode extends NodeBase {
   readonly type: 'interaction';
   readonly say: TemplateSource;
+  readonly expects?: 'done' | 'answer';
+  readonly options?: readonly string[];
+  /** Seconds the run waits for the worker before a person decides (transfer of control). */
+  readonly timeout?: number;
+  /** Seconds the step takes the worker (the planner's estimate of their time). */
+  readonly duration?: number;
+  /** Where the worker does the step: a location id or `$variable`. */
+  readonly location?: string;
   readonly next: NodeId;
 }
 

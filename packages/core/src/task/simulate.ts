@@ -1,6 +1,7 @@
 import {
   childrenOf,
   evaluate,
+  formatValue,
   instanceRef,
   isRef,
   locationRef,
@@ -18,8 +19,9 @@ import { aggregate, simpleRequirement, type RobotRequirement, type SimpleRequire
 import { bindArguments, type ArgumentIssue, type InitializedTask } from './initialize.ts';
 import type { TaskLibrary } from './library.ts';
 import { entryOf, kindOf } from './kinds/index.ts';
-import type { NodeBlock, RecordedAction, SimulationPath, StepContext } from './kinds/types.ts';
-import type { NodeId, TaskDefinition, TaskNode } from './model.ts';
+import type { NodeBlock, RecordedAction, SimulationPath, StepContext, WorkerStepSpec } from './kinds/types.ts';
+import type { NodeId, NodeType, TaskDefinition, TaskNode } from './model.ts';
+import { displayName } from '../kb/names.ts';
 import { taskFunctions } from './functions.ts';
 
 /**
@@ -104,6 +106,27 @@ export interface SpeechEvent {
   readonly kind: 'say' | 'log';
 }
 
+export type { WorkerStepSpec } from './kinds/types.ts';
+
+/**
+ * A node the path reaches, in the order it reaches them — every kind, so that execution can
+ * report each one live (entered, left) and a run can be replayed on the graph.
+ */
+export interface NodeVisit {
+  /** The node's qualified id (`bring/move_object:grab_a`), `#n` when a loop reaches it again; a robot node's is its action's key. */
+  readonly key: string;
+  /** The task the node belongs to (a subtask's, inside a call). */
+  readonly task: TaskId;
+  readonly node: NodeId;
+  readonly kind: NodeType;
+  /** Keys of the actions and worker steps that must have finished before the node is reached (as `KbWrite.after`). */
+  readonly after: readonly string[];
+  /** What the node said or logged there. */
+  readonly speech?: SpeechEvent;
+  /** An interaction node the run waits at for the worker; later actions depend on its key. */
+  readonly workerStep?: WorkerStepSpec;
+}
+
 /** One way to do the task. */
 export interface ExecutionVariant {
   readonly index: number;
@@ -116,6 +139,8 @@ export interface ExecutionVariant {
   readonly messages: readonly SpeechEvent[];
   /** What computation nodes wrote into the KB, each after the actions it followed. */
   readonly writes: readonly KbWrite[];
+  /** Every node of the path, in order, entry and end included. */
+  readonly visits: readonly NodeVisit[];
   /** Assumptions the path relies on, e.g. `$location_B ≠ Workplace`. */
   readonly assumptions: readonly string[];
   readonly constraints: LocationConstraints;
@@ -134,6 +159,8 @@ export interface SimulationProblem {
   readonly argumentIssues?: readonly ArgumentIssue[];
   /** The robot actions of the path up to the problem (an exception still lets them run first). */
   readonly actions?: readonly PlannedAction[];
+  /** The nodes of the path up to the problem, the failing one last. */
+  readonly visits?: readonly NodeVisit[];
 }
 
 export type SimulationOutcome = { readonly kind: 'variant'; readonly variant: ExecutionVariant } | { readonly kind: 'problem'; readonly problem: SimulationProblem };
@@ -201,8 +228,18 @@ interface State {
   excluded: Map<LocationVariable, Set<LocationId>>;
   steps: number;
   visits: Map<string, number>;
+  /** The nodes reached so far, newest first; shared between paths that split (a clone costs nothing). */
+  path: PathCell | undefined;
   callCount: number;
 }
+
+interface PathCell {
+  readonly visit: NodeVisit;
+  readonly prev: PathCell | undefined;
+}
+
+/** A visit whose speech and worker step its own step fills in. */
+type OpenVisit = { -readonly [K in keyof NodeVisit]: NodeVisit[K] };
 
 class Abort {
   constructor(readonly problem: Omit<SimulationProblem, 'choices'>) {}
@@ -231,8 +268,10 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
     excluded: new Map(),
     steps: 0,
     visits: new Map(),
+    path: undefined,
     callCount: 0,
   };
+  visit(root, init.task.id, '', entry);
   const stack: State[] = [root];
   let total = 0;
   let index = 0;
@@ -263,7 +302,7 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
       }
     } catch (e) {
       if (!(e instanceof Abort)) throw e;
-      yield { kind: 'problem', problem: { ...e.problem, choices: [...state.choices], actions: state.segments.flatMap((g) => g.actions) } };
+      yield { kind: 'problem', problem: { ...e.problem, choices: [...state.choices], actions: state.segments.flatMap((g) => g.actions), visits: visitsOf(state) } };
       if (e.problem.code === 'probable_endless_loop' && total > opts.maxTotalSteps) return;
     }
   }
@@ -313,8 +352,26 @@ function clone(s: State): State {
     excluded: new Map([...s.excluded].map(([k, v]) => [k, new Set(v)])),
     steps: s.steps,
     visits: new Map(s.visits),
+    path: s.path,
     callCount: s.callCount,
   };
+}
+
+/** Records that the path reaches `node` now (after what the next action would wait for); returns its key. */
+function visit(s: State, task: TaskId, prefix: string, node: TaskNode): OpenVisit {
+  const q = prefix ? `${prefix}:${node.id}` : node.id;
+  const runs = (s.visits.get(q) ?? 0) + 1;
+  s.visits.set(q, runs);
+  // A node run again (a loop) is a new visit, and a robot node a new action, with its own key.
+  const v: OpenVisit = { key: runs > 1 ? `${q}#${runs}` : q, task, node: node.id, kind: node.type, after: s.frontier };
+  s.path = { visit: v, prev: s.path };
+  return v;
+}
+
+function visitsOf(s: State): NodeVisit[] {
+  const out: NodeVisit[] = [];
+  for (let c = s.path; c; c = c.prev) out.push(c.visit);
+  return out.reverse();
 }
 
 function qualify(f: Frame, node: string): string {
@@ -356,9 +413,8 @@ function step(s: State, library: TaskLibrary, opts: StepOptions): 'continue' | '
   const f = top(s);
   const node = f.byId.get(s.at);
   if (!node) throw new Abort({ code: 'dangling_transition', message: `no node '${s.at}' in task '${f.task.id}'`, task: f.task.id, node: s.at });
-  const q = qualify(f, node.id);
-  s.visits.set(q, (s.visits.get(q) ?? 0) + 1);
-  const result = kindOf(node).step(node, new PathStep(s, f, node, q, library, opts));
+  const v = visit(s, f.task.id, f.prefix, node);
+  const result = kindOf(node).step(node, new PathStep(s, f, node, qualify(f, node.id), v, library, opts));
   return typeof result === 'string' ? result : (result as readonly SimulationPath[] as unknown as State[]);
 }
 
@@ -375,6 +431,7 @@ class PathStep implements StepContext {
     private readonly f: Frame,
     private readonly node: TaskNode,
     readonly qualified: string,
+    private readonly v: OpenVisit,
     private readonly library: TaskLibrary,
     private readonly opts: StepOptions,
   ) {
@@ -415,7 +472,23 @@ class PathStep implements StepContext {
   }
 
   emit(text: string, kind: 'say' | 'log'): void {
-    this.s.messages.push({ node: this.qualified, text, kind });
+    const m = { node: this.qualified, text, kind };
+    this.s.messages.push(m);
+    this.v.speech = m;
+  }
+
+  renderSpoken(template: string): Readonly<Record<string, string>> | undefined {
+    const env = this.#environment();
+    const kb = this.s.kb;
+    // The model writes its texts in English.
+    const en = render(template, env, spokenFormat(kb, 'en'));
+    return en === undefined ? undefined : { en };
+  }
+
+  awaitWorker(step: WorkerStepSpec): void {
+    this.v.workerStep = step;
+    // What follows waits for the worker, like for a robot action.
+    this.s.frontier = [this.v.key];
   }
 
   getVariable(name: string): Value | undefined {
@@ -445,6 +518,8 @@ class PathStep implements StepContext {
     // then run this node again on each side.
     const open = undecidedComparison(ast.ast, env, s);
     if (open) {
+      // Each side runs this node again, and reaches it then.
+      s.path = s.path!.prev;
       return [0, 1].map((branch) => {
         const c = clone(s);
         const label = `${open.variable} ${branch === 0 ? '=' : '≠'} ${open.location}`;
@@ -502,6 +577,7 @@ class PathStep implements StepContext {
     s.callCount++;
     const prefix = `${this.f.prefix ? `${this.f.prefix}/` : ''}${this.node.id}`;
     s.frames.push(frame(callee, prefix, bound.value, new Map(aliases), returnTo, onError));
+    visit(s, callee.id, prefix, entry);
     s.at = entry.next;
     return 'continue';
   }
@@ -536,9 +612,7 @@ class PathStep implements StepContext {
   }
 
   actionKey(): string {
-    // A node run again (a loop) is a new action with its own key.
-    const runs = this.s.visits.get(this.qualified)!;
-    return runs > 1 ? `${this.qualified}#${runs}` : this.qualified;
+    return this.v.key;
   }
 
   replayedOutcome(key: string): string | undefined {
@@ -663,11 +737,25 @@ export function toProperty(v: Value): PropertyValue {
   return v as PropertyValue;
 }
 
-function render(source: string, env: ExprEnv): string | undefined {
+function render(source: string, env: ExprEnv, format?: (v: Value) => string): string | undefined {
   const t = parseTemplate(source);
   if (!t.ok) return undefined;
-  const r = renderTemplate(t.template, env);
+  const r = renderTemplate(t.template, env, format);
   return r.ok ? r.text : undefined;
+}
+
+/** Values as people hear them: instances and locations by their display name in `lang`. */
+function spokenFormat(kb: KnowledgeBase, lang: string): (v: Value) => string {
+  const say = (v: Value): string => {
+    if (Array.isArray(v)) return v.map(say).join(', ');
+    if (isRef(v as Value)) {
+      const id = (v as { id: string }).id;
+      const thing = kb.getInstance(id) ?? kb.getLocation(id);
+      return thing ? displayName(thing, lang) : id;
+    }
+    return formatValue(v);
+  };
+  return say;
 }
 
 const parsed = new Map<string, { ok: true; ast: Expr } | { ok: false; message: string }>();
@@ -707,6 +795,7 @@ function finish(s: State, index: number): ExecutionVariant {
     actions: segments.flatMap((g) => g.actions),
     messages: s.messages,
     writes: s.writes,
+    visits: visitsOf(s),
     assumptions: s.assumptions,
     constraints: { bound: s.bound, excluded: s.excluded },
     finalKb: s.kb,

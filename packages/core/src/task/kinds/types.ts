@@ -217,6 +217,24 @@ export interface RecordedAction {
 }
 
 /**
+ * An interaction node the run waits at until the worker has done what it asks (or answered):
+ * a worker step. Later robot actions depend on it.
+ */
+export interface WorkerStepSpec {
+  /** What the worker is asked, per language, with display names ("Please fetch the front wheel."). */
+  readonly text: Readonly<Record<string, string>>;
+  readonly expects: 'done' | 'answer';
+  /** The answers the worker may give (`expects: answer`). */
+  readonly options?: readonly string[];
+  /** Seconds the run waits before a person is asked what to do; absent: the planner's default. */
+  readonly timeoutS?: number;
+  /** The worker's own estimate of the step in seconds; absent: the planner's default. */
+  readonly durationS?: number;
+  /** Where the worker does it (they walk there from where they stand); absent: where they stand. */
+  readonly location?: LocationTerm;
+}
+
+/**
  * The simulation's services for one step of one path (thesis §6.2.2): the path's state (KB fork,
  * variables, segments, blocks, frames) stays inside the simulation.
  */
@@ -238,6 +256,13 @@ export interface StepContext {
   render(template: string): string | undefined;
   /** Records speech or a log line. */
   emit(text: string, kind: 'say' | 'log'): void;
+  /**
+   * Renders a template for people: instances and locations by their display names, per language
+   * the text exists in (the model's own text is English); undefined when it cannot be rendered.
+   */
+  renderSpoken(template: string): Readonly<Record<string, string>> | undefined;
+  /** Makes this node a worker step: the run waits for the worker, and what follows waits for it. */
+  awaitWorker(step: WorkerStepSpec): void;
   getVariable(name: string): Value | undefined;
   setVariable(name: string, value: Value): void;
   /** Records a KB write, applied in execution after the actions that precede it. */
