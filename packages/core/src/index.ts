@@ -179,7 +179,7 @@ export { simulateVariants, simulateAll, toValue, toProperty } from './task/simul
 export type { ActionQuery, ActionAssessment, FeasibilityOracle } from './plan/feasibility.ts';
 export { assessFromModel, estimateSeconds, honourRobotConcepts, modelOracle, DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE } from './plan/feasibility.ts';
 export type { PlannerConfig } from './plan/config.ts';
-export { plannerConfigSchema, DEFAULT_PLANNER_CONFIG, loadPlannerConfig } from './plan/config.ts';
+export { plannerConfigSchema, DEFAULT_PLANNER_CONFIG, loadPlannerConfig, workerLocation } from './plan/config.ts';
 export type { FleetRobot, CostBreakdown } from './plan/cost.ts';
 export { buildFleet, assignmentCost, actionSeconds } from './plan/cost.ts';
 export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchMethod, SearchInput } from './plan/search.ts';

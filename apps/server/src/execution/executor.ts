@@ -1,5 +1,17 @@
 import { randomUUID } from 'node:crypto';
-import { initializeTask, planTask, robotActionSpec, simulateVariants, type KbChange, type KnowledgeBase, type Plan, type PlannerConfig, type TaskCall, type TaskLibrary } from '@skillflow/core';
+import {
+  initializeTask,
+  planTask,
+  robotActionSpec,
+  simulateVariants,
+  type KbChange,
+  type KnowledgeBase,
+  type NodeVisit,
+  type Plan,
+  type PlannerConfig,
+  type TaskCall,
+  type TaskLibrary,
+} from '@skillflow/core';
 import type { ActionOutcome, FleetGateway } from './fleetGateway.ts';
 import type { ExecutionStore } from './store.ts';
 
@@ -21,17 +33,79 @@ export interface StepRecord {
   actionId?: string;
 }
 
+/** Where a node of the run's path stands: not reached yet, reached, left, or where it went wrong. */
+export type NodeState = 'pending' | 'entered' | 'left' | 'failed';
+
+/** A worker step's course: the run waits for the worker until done, or a person decides after the timeout. */
+export type WorkerStepState = 'waiting' | 'done' | 'timed_out' | 'cancelled';
+
+export interface WorkerStepRecord {
+  readonly text: Readonly<Record<string, string>>;
+  readonly expects: 'done' | 'answer';
+  readonly options?: readonly string[];
+  readonly timeoutS: number;
+  state?: WorkerStepState;
+  /** When it began to wait (ISO), so that a restarted server waits only for the rest. */
+  since?: string;
+  answer?: string;
+}
+
+/** One node of the run's path (the plan's visits) and how far the run is with it. */
+export interface NodeRecord {
+  readonly key: string;
+  readonly taskId: string;
+  readonly nodeId: string;
+  readonly kind: NodeVisit['kind'];
+  readonly after: readonly string[];
+  readonly speech?: NodeVisit['speech'];
+  readonly worker?: WorkerStepRecord;
+  state: NodeState;
+  detail?: string;
+}
+
+/** Who started a run: a voice session, the editor, or other software through the API (with the signed-in user). */
+export type StartedBy = { readonly kind: 'voice'; readonly session: string; readonly user?: string } | { readonly kind: 'editor' | 'api'; readonly user?: string };
+
 /** Every state change, for the WebSocket stream and the log (typed union keyed by `type`). */
 export type ExecutionEvent =
-  | { readonly type: 'task_created'; readonly task: string; readonly call: TaskCall }
+  | { readonly type: 'task_created'; readonly task: string; readonly call: TaskCall; readonly startedBy: StartedBy; readonly by: string | null }
   | { readonly type: 'task_state'; readonly task: string; readonly state: TaskState; readonly reason?: string }
   | { readonly type: 'task_planned'; readonly task: string; readonly plan: Plan }
   | { readonly type: 'action_sent'; readonly task: string; readonly step: string; readonly robot: string; readonly skill: string; readonly location: string }
   | { readonly type: 'action_state'; readonly task: string; readonly step: string; readonly robot: string; readonly status: StepStatus; readonly outcome?: string; readonly detail?: string }
   | { readonly type: 'kb_change'; readonly task: string; readonly change: KbChange }
   | { readonly type: 'kb_conflict'; readonly task: string; readonly step: string; readonly reason: string }
-  | { readonly type: 'speech'; readonly task: string; readonly text: string }
-  | { readonly type: 'transfer_of_control'; readonly task: string; readonly step: string; readonly reason: string; readonly options: readonly Resolution[] };
+  /** The model's texts (with the node that says it: its key, task and id) and the executor's own sentences (no node). */
+  | { readonly type: 'speech'; readonly task: string; readonly text: string; readonly node?: string; readonly taskId?: string; readonly nodeId?: string; readonly kind?: 'say' | 'log'; readonly lang?: string }
+  | { readonly type: 'transfer_of_control'; readonly task: string; readonly step: string; readonly reason: string; readonly options: readonly Resolution[] }
+  | {
+      readonly type: 'node_state';
+      readonly task: string;
+      /** The node's key on the path (`bring/move_object:grab_a`; a robot node's is its step's). */
+      readonly node: string;
+      readonly taskId: string;
+      readonly nodeId: string;
+      readonly kind: NodeVisit['kind'];
+      readonly state: 'entered' | 'left' | 'failed';
+      readonly detail?: string;
+    }
+  | {
+      readonly type: 'worker_step';
+      readonly task: string;
+      readonly step: string;
+      readonly node: string;
+      readonly taskId: string;
+      readonly nodeId: string;
+      readonly text: Readonly<Record<string, string>>;
+      readonly state: WorkerStepState;
+      readonly timeoutSeconds: number;
+      readonly expects: 'done' | 'answer';
+      readonly options?: readonly string[];
+      readonly answer?: string;
+    };
+
+/** An event as it is published and stored: numbered in order (never reused, also across restarts) and timed. */
+export type RecordedEvent = ExecutionEvent & { readonly seq: number; readonly at: string };
 
 /** What a person or external software may answer when a task is blocked (thesis §4.5.7, §6.4.3). */
 export type Resolution = 'retry' | 'skip' | 'replan' | 'abort';
@@ -39,8 +113,10 @@ export type Resolution = 'retry' | 'skip' | 'replan' | 'abort';
 export interface TaskRun {
   readonly id: string;
   readonly call: TaskCall;
-  /** The signed-in user who started it (null: sign-in off, or robot software); a worker may steer only their own runs. */
-  readonly startedBy?: string | null;
+  /** Who started it; its `user` (null: sign-in off, or robot software) may steer it as a worker. */
+  readonly startedBy: StartedBy;
+  readonly createdAt: string;
+  endedAt?: string;
   state: TaskState;
   /** Paused: actions in flight finish, no new ones are sent until resumed. */
   paused?: boolean;
@@ -55,8 +131,10 @@ export interface TaskRun {
   appliedWrites?: number[];
   plan?: Plan;
   steps: StepRecord[];
+  /** The path node by node (robot nodes and worker steps included), as far as the run got. */
+  nodes?: NodeRecord[];
   reason?: string;
-  readonly events: ExecutionEvent[];
+  readonly events: RecordedEvent[];
 }
 
 export interface ExecutorOptions {
@@ -64,19 +142,30 @@ export interface ExecutorOptions {
   readonly library: TaskLibrary;
   readonly planner: PlannerConfig;
   readonly gateway: FleetGateway;
-  readonly emit?: (event: ExecutionEvent) => void;
+  readonly emit?: (event: RecordedEvent) => void;
   /** Where the worker is: moves there are announced before the robot starts (§5.2.6). */
   readonly workerLocation?: string;
   /** Persistence; without it a restart forgets the runs. */
   readonly store?: ExecutionStore;
+  /** Injected clock (ms), for the worker steps' waiting. */
+  readonly now?: () => number;
 }
+
+/** How a worker step ended for the run loop. */
+type WorkerOutcome = { readonly node: NodeRecord; readonly state: 'done' | 'timed_out' | 'cancelled' };
+
+/** Events kept for `GET /api/events` when nothing is stored. */
+const MEMORY_EVENTS = 10_000;
 
 /**
  * The central queue (thesis §6.4.1): plans a task call against the robots that are online, then
  * sends the smallest step — one action — to one robot at a time, waits for its result and
  * schedules what has become ready; parallel branches run at once on different robots. The KB is
- * changed only when an action FINISHES. A failure blocks the task and asks for a decision
- * (transfer of control): retry, skip, re-plan from the current KB, or abort.
+ * changed only when an action FINISHES. The path's other nodes are reported as they are reached:
+ * computation, if, log, call, selector, parallel, turnover, entry and end as instant steps once the
+ * actions before them have finished; interaction nodes that expect the worker as worker steps the
+ * run waits for. A failure (or a worker step nobody confirmed in time) blocks the task and asks
+ * for a decision (transfer of control): retry, skip, re-plan from the current KB, or abort.
  */
 export class Executor {
   readonly #o: ExecutorOptions;
@@ -86,9 +175,15 @@ export class Executor {
   readonly #busy = new Set<string>();
   /** The KB as it was when a run was planned: replaying what happened starts from there. */
   readonly #planKbs = new Map<string, KnowledgeBase>();
+  /** Worker steps being waited for, by run and step: how to wake the run, and the timeout's timer. */
+  readonly #waiting = new Map<string, { readonly wake: (o: WorkerOutcome) => void; readonly timer: ReturnType<typeof setTimeout> }>();
+  /** Events of this process when there is no store (bounded), for `eventsAfter`. */
+  readonly #memory: RecordedEvent[] = [];
+  #seq = 0;
 
   constructor(options: ExecutorOptions) {
     this.#o = options;
+    this.#seq = options.store?.lastSeq() ?? 0;
   }
 
   get(id: string): TaskRun | undefined {
@@ -100,11 +195,13 @@ export class Executor {
   }
 
   /** Starts a task call; resolves with its id at once, the run continues in the background. */
-  submit(call: TaskCall, origin: { readonly by?: string | null } = {}): TaskRun {
-    const run: TaskRun = { id: randomUUID(), call, ...(origin.by ? { startedBy: origin.by } : {}), state: 'planning', steps: [], events: [] };
+  submit(call: TaskCall, origin: { readonly by?: string | null; readonly startedBy?: StartedBy } = {}): TaskRun {
+    const user = origin.by ?? undefined;
+    const startedBy: StartedBy = { ...(origin.startedBy ?? { kind: 'api' }), ...(user ? { user } : {}) };
+    const run: TaskRun = { id: randomUUID(), call, startedBy, createdAt: this.#isoNow(), state: 'planning', steps: [], events: [] };
     this.#runs.set(run.id, run);
     try {
-      this.#emit(run, { type: 'task_created', task: run.id, call });
+      this.#emit(run, { type: 'task_created', task: run.id, call, startedBy, by: user ?? null });
     } catch (e) {
       // Not recorded, so not started: no run may stay behind in "planning" that nothing drives.
       this.#runs.delete(run.id);
@@ -135,14 +232,15 @@ export class Executor {
   /**
    * After a restart: takes up every run that had not ended. Runs still planning are planned again;
    * running ones go on — confirmed actions are not sent again, actions in flight are asked about
-   * from the robots' states (or reported interrupted), blocked ones ask again for a decision.
+   * from the robots' states (or reported interrupted), worker steps wait again for the rest of
+   * their time, blocked ones ask again for a decision.
    */
   restore(stored: readonly Omit<TaskRun, 'events'>[] = this.#o.store?.loadRuns() ?? []): number {
     let resumed = 0;
     for (const r of stored) {
       // Only runs of the previous process: one submitted since is already running here.
       if (this.#runs.has(r.id)) continue;
-      const run: TaskRun = { ...r, events: [] };
+      const run: TaskRun = { ...upgradeStored(r), events: [] };
       this.#runs.set(run.id, run);
       if (isEnded(run)) continue;
       resumed++;
@@ -159,11 +257,12 @@ export class Executor {
   /** Cancels a task: robots with a running action get cancelOrder; what finished stays done. */
   cancel(id: string): boolean {
     const run = this.#runs.get(id);
-    if (!run || ['done', 'failed', 'cancelled'].includes(run.state)) return false;
+    if (!run || isEnded(run)) return false;
     this.#setState(run, 'cancelled', 'cancelled on request');
     // Recorded before the robots hear of it and before the caller is told.
     this.#o.store?.flush();
     for (const s of run.steps) if (s.status === 'sent') this.#o.gateway.cancel(s.robot);
+    for (const n of run.nodes ?? []) if (n.worker?.state === 'waiting') this.#endWait(run, n, 'cancelled');
     const pending = this.#decisions.get(id);
     this.#decisions.delete(id);
     pending?.decide('abort');
@@ -173,7 +272,7 @@ export class Executor {
   /** Pause: what runs finishes, nothing new is sent. */
   pause(id: string, paused: boolean): boolean {
     const run = this.#runs.get(id);
-    if (!run || ['done', 'failed', 'cancelled'].includes(run.state)) return false;
+    if (!run || isEnded(run)) return false;
     run.paused = paused;
     this.#speak(run, paused ? `Pausing ${run.call.task.replaceAll('_', ' ')}.` : `Continuing ${run.call.task.replaceAll('_', ' ')}.`);
     this.#o.store?.saveRun(run);
@@ -195,6 +294,55 @@ export class Executor {
     return true;
   }
 
+  /** A worker step of a run, by its key (what `workerStepDone` checks an answer against). */
+  workerStep(runId: string, stepKey: string): (WorkerStepRecord & { readonly node: string }) | undefined {
+    const n = this.#runs.get(runId)?.nodes?.find((x) => x.key === stepKey && x.worker);
+    return n?.worker ? { ...n.worker, node: n.key } : undefined;
+  }
+
+  /**
+   * The worker has done their step (or answered, one of its options): the run goes on. False when
+   * that step is not waiting (unknown, already done, timed out, or the answer is not an option).
+   */
+  workerStepDone(runId: string, stepKey: string, answer?: string): boolean {
+    const run = this.#runs.get(runId);
+    const node = run?.nodes?.find((x) => x.key === stepKey);
+    const w = node?.worker;
+    if (!run || !node || !w || w.state !== 'waiting' || !this.#waiting.has(waitKey(run.id, node.key))) return false;
+    let given: string | undefined;
+    if (w.expects === 'answer') {
+      given = w.options?.find((o) => o.trim().toLowerCase() === answer?.trim().toLowerCase());
+      if (given === undefined) return false;
+    }
+    if (given !== undefined) w.answer = given;
+    this.#endWait(run, node, 'done');
+    this.#o.store?.flush();
+    return true;
+  }
+
+  /**
+   * Events after `after` (a `seq`), in order: of one run, or of all runs (at most `limit`, with
+   * `more` when there are further ones). From the store, so ended and forgotten runs replay too.
+   */
+  eventsAfter(after: number, options: { readonly run?: string; readonly limit?: number } = {}): { events: RecordedEvent[]; more: boolean } {
+    const limit = options.limit ?? Infinity;
+    const store = this.#o.store;
+    if (store) return store.eventsAfter(after, options);
+    const source = options.run ? (this.#runs.get(options.run)?.events ?? []) : this.#memory;
+    const all = source.filter((e) => e.seq > after);
+    return { events: all.slice(0, limit), more: all.length > limit };
+  }
+
+  /** Whether a run is known here or in the store (an ended run may be forgotten in memory). */
+  knows(runId: string): boolean {
+    return this.#runs.has(runId) || (this.#o.store?.hasRun(runId) ?? false);
+  }
+
+  /** The last `seq` given to an event. */
+  lastSeq(): number {
+    return this.#seq;
+  }
+
   async #run(run: TaskRun): Promise<void> {
     for (;;) {
       const planned = await this.#plan(run);
@@ -208,7 +356,7 @@ export class Executor {
           this.#setState(run, 'failed', planned.message);
           return;
         }
-        const decision = await this.#block(run, lost, { outcome: 'disconnected', detail: `no other robot can take over: ${planned.message}` });
+        const decision = await this.#block(run, lost.key, robotProblem(lost, { outcome: 'disconnected', detail: `no other robot can take over: ${planned.message}` }), ['retry', 'replan', 'abort']);
         if (decision === 'replan') continue;
         if (decision !== 'retry' || !(await this.#retry(run, lost))) {
           if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
@@ -235,9 +383,25 @@ export class Executor {
     run.writes = result.plan.writes;
     run.appliedWrites = [];
     run.steps = result.plan.steps.map((s) => ({ key: s.key, robot: s.robot, skill: s.skill, location: s.location, inputs: s.inputs, dependsOn: s.dependsOn, status: 'waiting' }));
+    run.nodes = result.plan.visits.map((v) => this.#nodeRecord(v));
     this.#emit(run, { type: 'task_planned', task: run.id, plan: result.plan });
     this.#setState(run, 'queued');
     return 'planned';
+  }
+
+  #nodeRecord(v: NodeVisit, before?: NodeRecord): NodeRecord {
+    if (before) return before;
+    const w = v.workerStep;
+    return {
+      key: v.key,
+      taskId: v.task,
+      nodeId: v.node,
+      kind: v.kind,
+      after: v.after,
+      ...(v.speech ? { speech: v.speech } : {}),
+      ...(w ? { worker: { text: w.text, expects: w.expects, ...(w.options ? { options: w.options } : {}), timeoutS: w.timeoutS ?? this.#o.planner.worker.timeoutS } } : {}),
+      state: 'pending',
+    };
   }
 
   /**
@@ -255,10 +419,11 @@ export class Executor {
   }
 
   async #execute(run: TaskRun): Promise<'done' | 'replan' | 'stopped'> {
-    const resuming = run.steps.some((s) => s.status !== 'waiting');
+    const resuming = run.steps.some((s) => s.status !== 'waiting') || (run.nodes ?? []).some((n) => n.state !== 'pending');
     this.#setState(run, 'running');
     if (!resuming) this.#speak(run, `Starting ${run.call.task.replaceAll('_', ' ')}.`);
     const inFlight = new Map<string, Promise<{ step: StepRecord; outcome: ActionOutcome }>>();
+    const workers = new Map<string, Promise<WorkerOutcome>>();
     // Resumed after a restart: actions that were in flight are asked about, not sent again.
     for (const step of run.steps) {
       if (step.status !== 'sent') continue;
@@ -267,38 +432,47 @@ export class Executor {
       const outcome = step.orderId && step.actionId ? this.#o.gateway.resume(step.robot, request, step.orderId, step.actionId) : Promise.resolve({ outcome: 'interrupted' });
       inFlight.set(step.key, outcome.then((o) => ({ step, outcome: o })));
     }
+    // Worker steps that were waiting wait again, for the rest of their time.
+    for (const node of run.nodes ?? []) if (node.worker?.state === 'waiting') workers.set(node.key, this.#wait(run, node));
     const failed = run.steps.find((s) => s.status === 'failed');
-    if (failed && inFlight.size === 0) {
-      const decision = await this.#block(run, failed, { outcome: failed.outcome ?? 'error', ...(failed.detail ? { detail: failed.detail } : {}) });
+    const timedOut = (run.nodes ?? []).find((n) => n.worker?.state === 'timed_out' && n.state === 'failed');
+    if ((failed || timedOut) && inFlight.size === 0) {
+      const decision = failed
+        ? await this.#block(run, failed.key, robotProblem(failed, { outcome: failed.outcome ?? 'error', ...(failed.detail ? { detail: failed.detail } : {}) }), failed.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : undefined)
+        : await this.#block(run, timedOut!.key, workerProblem(timedOut!), WORKER_OPTIONS);
       if (decision === 'replan') return 'replan';
-      if (decision === 'abort' || (decision === 'retry' && !(await this.#retry(run, failed)))) {
+      if (decision === 'abort' || (failed && decision === 'retry' && !(await this.#retry(run, failed)))) {
         if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
         return 'stopped';
       }
-      if (decision === 'skip') failed.status = 'skipped';
+      if (failed) {
+        if (decision === 'skip') this.#skip(run, failed);
+      } else if (decision === 'retry') workers.set(timedOut!.key, this.#waitAgain(run, timedOut!));
+      else this.#skipWorker(run, timedOut!);
       this.#setState(run, 'running');
     }
     for (;;) {
-      this.#applyWrites(run);
+      const finished = finishedKeys(run);
+      this.#applyWrites(run, finished);
       if (cancelled(run)) {
         // Cancelled: wait for the robots to report (cancelOrder ends their action), and keep in
         // the KB whatever they did finish.
         for (const { step, outcome } of await Promise.all(inFlight.values())) {
           this.#busy.delete(step.robot);
-          step.status = outcome.outcome === 'success' ? 'finished' : 'cancelled';
-          if (outcome.outcome === 'success') this.#applyEffect(run, step);
-          this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: step.status, outcome: outcome.outcome });
+          this.#settleCancelled(run, step, outcome);
         }
         return 'stopped';
       }
-      const done = (k: string) => run.steps.find((s) => s.key === k)?.status === 'finished' || run.steps.find((s) => s.key === k)?.status === 'skipped';
-      for (const step of run.paused ? [] : run.steps) {
-        if (step.status !== 'waiting' || this.#busy.has(step.robot) || !step.dependsOn.every(done)) continue;
-        inFlight.set(step.key, this.#send(run, step));
+      if (!run.paused) {
+        this.#reach(run, finished, workers);
+        for (const step of run.steps) {
+          if (step.status !== 'waiting' || this.#busy.has(step.robot) || !step.dependsOn.every((k) => finished.has(k))) continue;
+          inFlight.set(step.key, this.#send(run, step));
+        }
       }
-      if (inFlight.size === 0) {
-        if (run.steps.every((s) => s.status === 'finished' || s.status === 'skipped')) {
-          this.#applyWrites(run);
+      if (inFlight.size === 0 && workers.size === 0) {
+        if (run.steps.every((s) => s.status === 'finished' || s.status === 'skipped') && (run.nodes ?? []).every((n) => n.state === 'left' || n.state === 'failed')) {
+          this.#applyWrites(run, finishedKeys(run));
           if (run.raised !== undefined) {
             this.#setState(run, 'failed', run.raised);
             return 'stopped';
@@ -307,23 +481,39 @@ export class Executor {
           this.#setState(run, 'done');
           return 'done';
         }
-        // Waiting for a robot that another task holds.
+        // Waiting for a robot that another task holds, or paused.
         await new Promise((r) => setTimeout(r, 50));
         continue;
       }
-      const { step, outcome } = await Promise.race(inFlight.values());
+      const next = await Promise.race<{ step: StepRecord; outcome: ActionOutcome } | WorkerOutcome>([...inFlight.values(), ...workers.values()]);
+      if ('node' in next) {
+        workers.delete(next.node.key);
+        if (next.state !== 'timed_out') continue;
+        // Nobody confirmed the step in time: the robots finish what they do, then a person decides.
+        await this.#drain(run, inFlight);
+        if (cancelled(run)) return 'stopped';
+        const decision = await this.#block(run, next.node.key, workerProblem(next.node), WORKER_OPTIONS);
+        if (decision === 'abort') {
+          if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+          return 'stopped';
+        }
+        if (decision === 'retry') workers.set(next.node.key, this.#waitAgain(run, next.node));
+        else this.#skipWorker(run, next.node);
+        this.#setState(run, 'running');
+        continue;
+      }
+      const { step, outcome } = next;
       inFlight.delete(step.key);
       this.#busy.delete(step.robot);
       if (cancelled(run)) {
-        step.status = outcome.outcome === 'success' ? 'finished' : 'cancelled';
-        if (outcome.outcome === 'success') this.#applyEffect(run, step);
-        this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: step.status, outcome: outcome.outcome });
+        this.#settleCancelled(run, step, outcome);
         continue;
       }
       if (outcome.outcome === 'success') {
         step.status = 'finished';
         this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: 'finished', outcome: 'success' });
         this.#applyEffect(run, step);
+        this.#nodeState(run, step.key, 'left');
         continue;
       }
       step.status = 'failed';
@@ -331,19 +521,15 @@ export class Executor {
       if (outcome.detail !== undefined) step.detail = outcome.detail;
       this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: 'failed', outcome: outcome.outcome, ...(outcome.detail ? { detail: outcome.detail } : {}) });
       // Let the other robots finish what they are doing before deciding.
-      for (const [, p] of inFlight) {
-        const r = await p;
-        this.#busy.delete(r.step.robot);
-        r.step.status = r.outcome.outcome === 'success' ? 'finished' : 'failed';
-        if (r.outcome.outcome === 'success') this.#applyEffect(run, r.step);
-      }
-      inFlight.clear();
+      await this.#drain(run, inFlight);
       // What the robot reported may be an outcome the task model handles (inspect → defect →
       // the caller's on_error): follow the model's transition, with the robots already assigned.
       if (!['disconnected', 'timeout', 'cancelled', 'rejected', 'interrupted'].includes(outcome.outcome) && this.#followModel(run, step, outcome.outcome)) {
+        this.#nodeState(run, step.key, 'left', outcome.outcome);
         this.#setState(run, 'running');
         continue;
       }
+      this.#nodeState(run, step.key, 'failed', describeOutcome(outcome));
       // A robot that dropped out or stopped answering is not coming back for this step: look for
       // another assignment from the current KB (once or twice), otherwise ask a person.
       // A robot that hangs is still online and would be chosen again: that one goes to a person.
@@ -352,13 +538,13 @@ export class Executor {
         this.#speak(run, `${step.robot} is not responding; looking for another way.`);
         return 'replan';
       }
-      const decision = await this.#block(run, step, outcome);
+      const decision = await this.#block(run, step.key, robotProblem(step, outcome), outcome.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : undefined);
       if (decision === 'retry') {
         if (!(await this.#retry(run, step))) {
           if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
           return 'stopped';
         }
-      } else if (decision === 'skip') step.status = 'skipped';
+      } else if (decision === 'skip') this.#skip(run, step);
       else if (decision === 'replan') return 'replan';
       else {
         if (!cancelled(run)) this.#setState(run, 'failed', `${step.robot}: ${step.skill} at ${step.location}: ${outcome.outcome}`);
@@ -368,11 +554,109 @@ export class Executor {
     }
   }
 
+  /** Waits for every action in flight and records how each ended (before a decision is asked for). */
+  async #drain(run: TaskRun, inFlight: Map<string, Promise<{ step: StepRecord; outcome: ActionOutcome }>>): Promise<void> {
+    for (const [, p] of inFlight) {
+      const r = await p;
+      this.#busy.delete(r.step.robot);
+      r.step.status = r.outcome.outcome === 'success' ? 'finished' : 'failed';
+      if (r.outcome.outcome === 'success') {
+        this.#applyEffect(run, r.step);
+        this.#nodeState(run, r.step.key, 'left');
+      } else this.#nodeState(run, r.step.key, 'failed', describeOutcome(r.outcome));
+    }
+    inFlight.clear();
+  }
+
+  #settleCancelled(run: TaskRun, step: StepRecord, outcome: ActionOutcome): void {
+    step.status = outcome.outcome === 'success' ? 'finished' : 'cancelled';
+    if (outcome.outcome === 'success') this.#applyEffect(run, step);
+    this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: step.status, outcome: outcome.outcome });
+    this.#nodeState(run, step.key, outcome.outcome === 'success' ? 'left' : 'failed', outcome.outcome === 'success' ? undefined : 'cancelled');
+  }
+
+  #skip(run: TaskRun, step: StepRecord): void {
+    step.status = 'skipped';
+    this.#nodeState(run, step.key, 'left', 'skipped');
+  }
+
+  /**
+   * Reports the nodes that are reached now, in path order: those whose preceding actions and
+   * worker steps have finished. Instant ones are entered and left at once (saying what they
+   * say); a worker step starts waiting. Robot nodes are entered when their action is sent.
+   */
+  #reach(run: TaskRun, finished: ReadonlySet<string>, workers: Map<string, Promise<WorkerOutcome>>): void {
+    for (const node of run.nodes ?? []) {
+      if (node.state !== 'pending' || node.kind === 'robot' || !node.after.every((k) => finished.has(k))) continue;
+      this.#nodeState(run, node.key, 'entered');
+      if (node.speech) this.#emit(run, { type: 'speech', task: run.id, text: node.speech.text, node: node.key, taskId: node.taskId, nodeId: node.nodeId, kind: node.speech.kind });
+      if (node.worker) {
+        workers.set(node.key, this.#wait(run, node));
+        continue;
+      }
+      // An exception node is where the run's error comes from.
+      if (node.kind === 'exception') this.#nodeState(run, node.key, 'failed', node.speech?.text ?? run.raised);
+      else this.#nodeState(run, node.key, 'left');
+    }
+  }
+
+  /** Starts (or, after a restart, resumes) waiting for the worker; resolves when the step ends. */
+  #wait(run: TaskRun, node: NodeRecord): Promise<WorkerOutcome> {
+    const w = node.worker!;
+    const now = this.#now();
+    const resumed = w.state === 'waiting' && w.since !== undefined;
+    const elapsed = resumed ? Math.max(0, now - Date.parse(w.since!)) : 0;
+    if (!resumed) {
+      w.state = 'waiting';
+      w.since = new Date(now).toISOString();
+    }
+    return new Promise<WorkerOutcome>((wake) => {
+      const timer = setTimeout(() => this.#endWait(run, node, 'timed_out'), Math.max(0, w.timeoutS * 1000 - elapsed));
+      this.#waiting.set(waitKey(run.id, node.key), { wake, timer });
+      this.#emit(run, { type: 'worker_step', ...workerStepFields(run, node), state: 'waiting' });
+    });
+  }
+
+  #endWait(run: TaskRun, node: NodeRecord, state: 'done' | 'timed_out' | 'cancelled'): void {
+    const key = waitKey(run.id, node.key);
+    const waiting = this.#waiting.get(key);
+    if (!waiting) return;
+    this.#waiting.delete(key);
+    clearTimeout(waiting.timer);
+    node.worker!.state = state;
+    this.#emit(run, { type: 'worker_step', ...workerStepFields(run, node), state });
+    if (state === 'done') this.#nodeState(run, node.key, 'left', node.worker!.answer);
+    else this.#nodeState(run, node.key, 'failed', state === 'cancelled' ? 'cancelled' : 'timed out');
+    waiting.wake({ node, state });
+  }
+
+  /** "Retry" a timed-out worker step: it is asked for again, with its full time. */
+  #waitAgain(run: TaskRun, node: NodeRecord): Promise<WorkerOutcome> {
+    this.#nodeState(run, node.key, 'entered');
+    return this.#wait(run, node);
+  }
+
+  /** "Skip" a timed-out worker step: the run goes on as if it were done. */
+  #skipWorker(run: TaskRun, node: NodeRecord): void {
+    this.#nodeState(run, node.key, 'left', 'skipped');
+  }
+
+  /** Moves a node of the path to `state` and reports it; nothing happens if it is there already. */
+  #nodeState(run: TaskRun, key: string, state: 'entered' | 'left' | 'failed', detail?: string): void {
+    const node = run.nodes?.find((n) => n.key === key);
+    if (!node || (node.state === state && node.detail === detail)) return;
+    node.state = state;
+    if (detail !== undefined) node.detail = detail;
+    else delete node.detail;
+    this.#emit(run, { type: 'node_state', task: run.id, node: node.key, taskId: node.taskId, nodeId: node.nodeId, kind: node.kind, state, ...(detail !== undefined ? { detail } : {}) });
+  }
+
   /**
    * Replays the run with the outcomes that happened, from the KB it was planned on. If that path
    * needs no robot action the plan did not already assign, the run goes on along it: steps off
-   * the path are dropped, the failed step counts as done with its outcome, what the model says
-   * on the way is spoken, and an exception it raises ends the run once the path's actions ran.
+   * the path are dropped, the failed step counts as done with its outcome, the path's nodes
+   * replace the plan's (those reached keep their state), and an exception it raises ends the run
+   * once the path's actions ran.
    */
   #followModel(run: TaskRun, step: StepRecord, outcome: string): boolean {
     const base = this.#planKbs.get(run.id);
@@ -381,7 +665,6 @@ export class Executor {
     const init = initializeTask(this.#o.library, base, run.call);
     if (!init.ok) return false;
     const byKey = new Map(run.steps.map((s) => [s.key, s]));
-    const spoken = new Set(run.plan.messages.map((m) => `${m.node}\u0000${m.text}`));
     let n = 0;
     for (const o of simulateVariants(this.#o.library, base, init.value, { outcomes: new Map(Object.entries(outcomes)), maxTotalSteps: 200_000 })) {
       if (++n > 10_000) break;
@@ -393,35 +676,32 @@ export class Executor {
       step.status = 'finished';
       step.outcome = outcome;
       run.steps = path.map((a) => byKey.get(a.key)!);
+      const visits = (o.kind === 'variant' ? o.variant.visits : o.problem.visits) ?? [];
+      // Nodes reached keep their record; those ahead are the new path's (their texts may differ).
+      const reached = new Map((run.nodes ?? []).filter((x) => x.state !== 'pending').map((x) => [x.key, x]));
+      run.nodes = visits.map((v) => this.#nodeRecord(v, reached.get(v.key)));
       if (o.kind === 'variant') {
         // The path changed: its writes replace the plan's (those applied stay applied).
         const applied = (run.appliedWrites ?? []).length;
         run.writes = o.variant.writes;
         run.appliedWrites = Array.from({ length: Math.min(applied, o.variant.writes.length) }, (_, i) => i);
-      }
-      const messages = o.kind === 'variant' ? o.variant.messages : [];
-      for (const m of messages) if (!spoken.has(`${m.node}\u0000${m.text}`)) this.#speak(run, m.text);
-      if (o.kind === 'problem') {
-        run.raised = o.problem.message;
-        this.#speak(run, o.problem.message);
-      }
+      } else run.raised = o.problem.message;
       return true;
     }
     return false;
   }
 
   /** Computation writes whose preceding actions have all finished go into the live KB, in order. */
-  #applyWrites(run: TaskRun): void {
+  #applyWrites(run: TaskRun, finished: ReadonlySet<string>): void {
     const writes = run.writes ?? [];
     const applied = new Set(run.appliedWrites ?? []);
-    const done = new Set(run.steps.filter((s) => s.status === 'finished' || s.status === 'skipped').map((s) => s.key));
-    const onPath = new Set(run.steps.map((s) => s.key));
+    const onPath = new Set([...run.steps.map((s) => s.key), ...(run.nodes ?? []).map((x) => x.key)]);
     let changed = false;
     for (let i = 0; i < writes.length; i++) {
       if (applied.has(i)) continue;
       const w = writes[i]!;
       // Writes stay in model order: one waiting for an action blocks the ones after it.
-      if (!w.after.every((k) => done.has(k) || !onPath.has(k))) break;
+      if (!w.after.every((k) => finished.has(k) || !onPath.has(k))) break;
       this.#o.kb.applyChange(w.change);
       this.#o.store?.appendKbChange(w.change);
       applied.add(i);
@@ -436,6 +716,7 @@ export class Executor {
     step.status = 'sent';
     if (step.skill === 'move' && step.location === this.#o.workerLocation) this.#speak(run, `${step.robot} is coming to your workplace.`);
     this.#emit(run, { type: 'action_sent', task: run.id, step: step.key, robot: step.robot, skill: step.skill, location: step.location });
+    this.#nodeState(run, step.key, 'entered');
     const planned = run.plan?.steps.find((s) => s.key === step.key);
     const timeout = planned?.timeout;
     const sent = this.#o.gateway.dispatch(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}), ...(planned ? { estimateS: planned.endS - planned.startS } : {}) });
@@ -469,19 +750,20 @@ export class Executor {
     }
   }
 
-  #block(run: TaskRun, step: StepRecord, outcome: ActionOutcome): Promise<Resolution> {
-    const reason = `${step.robot} could not ${step.skill}${typeof step.inputs['object'] === 'string' ? ` ${step.inputs['object']}` : ''} at ${step.location}: ${outcome.outcome}${outcome.detail ? ` (${outcome.detail})` : ''}`;
-    // A robot that is gone cannot be skipped past: its step is retried once it is back, re-planned, or the task ends.
-    const options: readonly Resolution[] = outcome.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : ['retry', 'skip', 'replan', 'abort'];
+  /** Blocks the run on one of its steps (a robot action or a worker step) until a person decides. */
+  #block(run: TaskRun, step: string, reason: string, options: readonly Resolution[] = ['retry', 'skip', 'replan', 'abort']): Promise<Resolution> {
     this.#setState(run, 'blocked', reason);
     this.#speak(run, `Problem: ${reason}. The task waits for a decision.`);
-    this.#emit(run, { type: 'transfer_of_control', task: run.id, step: step.key, reason, options });
+    this.#emit(run, { type: 'transfer_of_control', task: run.id, step, reason, options });
     return new Promise((resolve) => this.#decisions.set(run.id, { options, decide: resolve }));
   }
 
   #setState(run: TaskRun, state: TaskState, reason?: string): void {
     run.state = state;
-    if (isEnded(run)) this.#planKbs.delete(run.id);
+    if (isEnded(run)) {
+      this.#planKbs.delete(run.id);
+      run.endedAt ??= this.#isoNow();
+    }
     if (reason !== undefined) run.reason = reason;
     this.#emit(run, { type: 'task_state', task: run.id, state, ...(reason !== undefined ? { reason } : {}) });
   }
@@ -490,18 +772,34 @@ export class Executor {
     this.#emit(run, { type: 'speech', task: run.id, text });
   }
 
-  #emit(run: TaskRun, event: ExecutionEvent): void {
+  #emit(run: TaskRun, payload: ExecutionEvent): void {
+    const event = { ...payload, seq: ++this.#seq, at: this.#isoNow() } as RecordedEvent;
     run.events.push(event);
     // The run as it now stands and the event are written before anyone hears of it.
     const store = this.#o.store;
-    if (!store) return void this.#o.emit?.(event);
+    if (!store) {
+      this.#memory.push(event);
+      if (this.#memory.length > MEMORY_EVENTS) this.#memory.splice(0, this.#memory.length - MEMORY_EVENTS);
+      return void this.#o.emit?.(event);
+    }
     store.recordEvent(event, run);
     store.afterCommit(() => this.#o.emit?.(event));
+  }
+
+  #now(): number {
+    return this.#o.now?.() ?? Date.now();
+  }
+
+  #isoNow(): string {
+    return new Date(this.#now()).toISOString();
   }
 }
 
 /** Ended runs (done, failed, cancelled) kept in memory and listed by GET /api/tasks. */
 export const MAX_ENDED_RUNS = 1000;
+
+/** What a person may decide when a worker step timed out (no robot to re-plan for). */
+const WORKER_OPTIONS: readonly Resolution[] = ['retry', 'skip', 'abort'];
 
 function isEnded(run: TaskRun): boolean {
   return run.state === 'done' || run.state === 'failed' || run.state === 'cancelled';
@@ -510,4 +808,53 @@ function isEnded(run: TaskRun): boolean {
 /** Read through a function so the compiler does not narrow a state another callback may change. */
 function cancelled(run: TaskRun): boolean {
   return run.state === 'cancelled';
+}
+
+function waitKey(run: string, step: string): string {
+  return `${run}\u0000${step}`;
+}
+
+/** Keys whose work is done: actions finished or skipped, worker steps done or skipped. */
+function finishedKeys(run: TaskRun): Set<string> {
+  const out = new Set<string>();
+  for (const s of run.steps) if (s.status === 'finished' || s.status === 'skipped') out.add(s.key);
+  for (const n of run.nodes ?? []) if (n.worker && n.state === 'left') out.add(n.key);
+  return out;
+}
+
+function describeOutcome(o: ActionOutcome): string {
+  return o.detail ? `${o.outcome}: ${o.detail}` : o.outcome;
+}
+
+function robotProblem(step: StepRecord, outcome: ActionOutcome): string {
+  return `${step.robot} could not ${step.skill}${typeof step.inputs['object'] === 'string' ? ` ${step.inputs['object']}` : ''} at ${step.location}: ${outcome.outcome}${outcome.detail ? ` (${outcome.detail})` : ''}`;
+}
+
+function workerProblem(node: NodeRecord): string {
+  const w = node.worker!;
+  const text = w.text['en'] ?? Object.values(w.text)[0] ?? node.nodeId;
+  return `nobody confirmed the worker's step "${text}" within ${w.timeoutS} s`;
+}
+
+function workerStepFields(run: TaskRun, node: NodeRecord) {
+  const w = node.worker!;
+  return {
+    task: run.id,
+    step: node.key,
+    node: node.key,
+    taskId: node.taskId,
+    nodeId: node.nodeId,
+    text: w.text,
+    timeoutSeconds: w.timeoutS,
+    expects: w.expects,
+    ...(w.options ? { options: w.options } : {}),
+    ...(w.answer !== undefined ? { answer: w.answer } : {}),
+  };
+}
+
+/** A run stored by an older server: `startedBy` was the user's name, and there were no times. */
+function upgradeStored(r: Omit<TaskRun, 'events'>): Omit<TaskRun, 'events'> {
+  const by = (r as { startedBy?: unknown }).startedBy;
+  const startedBy: StartedBy = typeof by === 'object' && by !== null ? (by as StartedBy) : { kind: 'api', ...(typeof by === 'string' ? { user: by } : {}) };
+  return { ...r, startedBy, createdAt: r.createdAt ?? new Date(0).toISOString() };
 }

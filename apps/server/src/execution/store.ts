@@ -2,7 +2,7 @@ import { mkdirSync } from 'node:fs';
 import { dirname } from 'node:path';
 import Database from 'better-sqlite3';
 import type { KbChange } from '@skillflow/core';
-import type { ExecutionEvent, TaskRun } from './executor.ts';
+import type { RecordedEvent, TaskRun } from './executor.ts';
 
 /**
  * What must survive a crash (issue: nothing lost on restart): every task run as it stands, the
@@ -35,9 +35,12 @@ export class ExecutionStore {
       CREATE TABLE IF NOT EXISTS events (seq INTEGER PRIMARY KEY AUTOINCREMENT, run TEXT NOT NULL, type TEXT NOT NULL, json TEXT NOT NULL, at TEXT NOT NULL);
       CREATE TABLE IF NOT EXISTS kb_changes (seq INTEGER PRIMARY KEY AUTOINCREMENT, json TEXT NOT NULL);
       CREATE TABLE IF NOT EXISTS approved_robots (serial TEXT PRIMARY KEY, at TEXT NOT NULL);
+      CREATE INDEX IF NOT EXISTS events_of_run ON events (run, seq);
     `);
     this.#putRun = this.#db.prepare('INSERT INTO runs (id, json, updated) VALUES (?, ?, ?) ON CONFLICT(id) DO UPDATE SET json = excluded.json, updated = excluded.updated');
-    this.#addEvent = this.#db.prepare('INSERT INTO events (run, type, json, at) VALUES (?, ?, ?, ?)');
+    // `seq` is given by the executor (the event carries it before it is on disk); AUTOINCREMENT
+    // keeps every number ever used, so none is given twice across restarts.
+    this.#addEvent = this.#db.prepare('INSERT INTO events (seq, run, type, json, at) VALUES (?, ?, ?, ?, ?)');
     this.#addChange = this.#db.prepare('INSERT INTO kb_changes (json) VALUES (?)');
     this.#commit = this.#db.transaction((writes: readonly (() => void)[]) => {
       for (const w of writes) w();
@@ -50,12 +53,12 @@ export class ExecutionStore {
     this.flush();
   }
 
-  appendEvent(event: ExecutionEvent): void {
+  appendEvent(event: RecordedEvent): void {
     this.#defer(this.#eventWrite(event));
   }
 
   /** The event and the run as it now stands (both serialized now), committed with the rest of this stretch. */
-  recordEvent(event: ExecutionEvent, run: TaskRun): void {
+  recordEvent(event: RecordedEvent, run: TaskRun): void {
     this.#defer(this.#eventWrite(event));
     this.#defer(this.#runWrite(run));
   }
@@ -98,10 +101,19 @@ export class ExecutionStore {
     return () => this.#putRun.run(run.id, json, at);
   }
 
-  #eventWrite(event: ExecutionEvent): () => void {
+  #eventWrite(event: RecordedEvent): () => void {
     const json = JSON.stringify(event);
-    const at = new Date().toISOString();
-    return () => this.#addEvent.run(event.task, event.type, json, at);
+    return () => this.#addEvent.run(event.seq, event.task, event.type, json, event.at);
+  }
+
+  /**
+   * The highest `seq` ever given (committed): numbering goes on from there. A number given to an
+   * event lost in a crash before its commit was never published (events go out after commit).
+   */
+  lastSeq(): number {
+    const used = this.#db.prepare("SELECT seq FROM sqlite_sequence WHERE name = 'events'").get() as { seq: number } | undefined;
+    const max = this.#db.prepare('SELECT MAX(seq) AS seq FROM events').get() as { seq: number | null };
+    return Math.max(used?.seq ?? 0, max.seq ?? 0);
   }
 
   loadRuns(): Omit<TaskRun, 'events'>[] {
@@ -122,8 +134,29 @@ export class ExecutionStore {
     this.#db.prepare('INSERT OR IGNORE INTO approved_robots (serial, at) VALUES (?, ?)').run(serial, new Date().toISOString());
   }
 
-  eventsOf(run: string): ExecutionEvent[] {
-    return (this.#db.prepare('SELECT json FROM events WHERE run = ? ORDER BY seq').all(run) as { json: string }[]).map((r) => JSON.parse(r.json) as ExecutionEvent);
+  eventsOf(run: string): RecordedEvent[] {
+    return this.eventsAfter(0, { run }).events;
+  }
+
+  /** Events after `after`, in order: of one run or of all, at most `limit` (then `more`). Commits what is pending first. */
+  eventsAfter(after: number, options: { readonly run?: string; readonly limit?: number } = {}): { events: RecordedEvent[]; more: boolean } {
+    this.flush();
+    const limit = options.limit ?? -1;
+    const rows = (
+      options.run
+        ? this.#db.prepare('SELECT seq, json, at FROM events WHERE run = ? AND seq > ? ORDER BY seq LIMIT ?').all(options.run, after, limit < 0 ? -1 : limit + 1)
+        : this.#db.prepare('SELECT seq, json, at FROM events WHERE seq > ? ORDER BY seq LIMIT ?').all(after, limit < 0 ? -1 : limit + 1)
+    ) as { seq: number; json: string; at: string }[];
+    const more = limit >= 0 && rows.length > limit;
+    // Events written before they carried their number get it from their row.
+    const events = (more ? rows.slice(0, limit) : rows).map((r) => ({ ...(JSON.parse(r.json) as RecordedEvent), seq: r.seq, at: r.at }));
+    return { events, more };
+  }
+
+  /** Whether the store has a run of that id. */
+  hasRun(id: string): boolean {
+    this.flush();
+    return this.#db.prepare('SELECT 1 FROM runs WHERE id = ?').get(id) !== undefined;
   }
 
   close(): void {

@@ -31,6 +31,8 @@ export const ROUTE_ROLES: readonly RouteRule[] = [
   { method: 'POST', path: '/api/tasks/:id/pause', role: 'worker', own: 'task_run' },
   { method: 'POST', path: '/api/tasks/:id/resume', role: 'worker', own: 'task_run' },
   { method: 'POST', path: '/api/tasks/:id/resolve', role: 'worker', own: 'task_run' },
+  // The worker at the workplace confirms their step, whoever started the run.
+  { method: 'POST', path: '/api/tasks/:id/steps/:step/done', role: 'worker' },
   { method: 'POST', path: '/api/plan', role: 'worker' },
   { method: 'POST', path: '/api/nlu/parse', role: 'worker' },
   { method: 'POST', path: '/api/dialogue/:session/utterance', role: 'worker' },

@@ -3,11 +3,11 @@ import { entryOf, modelOracle, planTask } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
 import { languageCheck, mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
 import { mountLibrary } from './libraryRoutes.ts';
-import type { TaskRun } from '../execution/executor.ts';
+import { mountRuns } from './runRoutes.ts';
 import { mountEditorAssets } from './editorAssets.ts';
 import type { AppContext } from './context.ts';
 import { errorHandler, HttpError } from './errors.ts';
-import { bodyOf, jsonBodies, LoginBody, NoBody, ParseBody, ResolveBody, TaskCallBody } from './bodies.ts';
+import { bodyOf, jsonBodies, LoginBody, NoBody, ParseBody, TaskCallBody } from './bodies.ts';
 import { securityHeaders } from './securityHeaders.ts';
 import { accessControl } from './access.ts';
 import { authOf, createAuth, setSessionCookie } from './auth.ts';
@@ -31,7 +31,7 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   const auth = ctx.auth ?? createAuth(null);
   const limits = { ...DEFAULT_RATE_LIMITS, ...ctx.rateLimits };
   // Who is asking, and whether their role may use this route (one table: access.ts).
-  app.use(accessControl({ auth, runOwner: (id) => (ctx.executor?.get(id) ? (ctx.executor.get(id)!.startedBy ?? null) : undefined) }));
+  app.use(accessControl({ auth, runOwner: (id) => (ctx.executor?.get(id) ? (ctx.executor.get(id)!.startedBy.user ?? null) : undefined) }));
   app.use(jsonBodies());
 
   app.get('/api/health', (_req, res) => {
@@ -112,52 +112,7 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     res.json(r.value);
   });
 
-  const executor = () => {
-    if (!ctx.executor) throw new HttpError(503, 'no_executor', 'task execution is not available on this server');
-    return ctx.executor;
-  };
-  const runView = (t: TaskRun) => ({ id: t.id, task: t.call.task, args: t.call.args, state: t.state, paused: t.paused ?? false, reason: t.reason ?? null, startedBy: t.startedBy ?? null, plan: t.plan ?? null, steps: t.steps });
-  const runOf = (id: string) => {
-    const t = executor().get(id);
-    if (!t) throw new HttpError(404, 'unknown_task_run', `no task run '${id}'`);
-    return t;
-  };
-
-  // Starts a callable task: plan against the robots that are online, then execute.
-  app.post('/api/tasks', (req, res) => {
-    const { task: taskId, args } = bodyOf(TaskCallBody, req);
-    const task = ctx.library.get(taskId);
-    if (!task || !entryOf(task)?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${taskId}'`);
-    const run = executor().submit({ task: taskId, args: args ?? {} }, { by: authOf(req)?.user ?? null });
-    res.status(202).json({ id: run.id, state: run.state });
-  });
-  app.get('/api/tasks', (_req, res) => {
-    res.json(executor().list().map((t) => ({ id: t.id, task: t.call.task, state: t.state })));
-  });
-  app.get('/api/tasks/:id', (req, res) => {
-    res.json(runView(runOf(req.params['id']!)));
-  });
-  const steer = (verb: 'cancel' | 'pause' | 'resume') =>
-    app.post(`/api/tasks/:id/${verb}`, (req, res) => {
-      const t = runOf(req.params['id']!);
-      bodyOf(NoBody, req);
-      const done = verb === 'cancel' ? executor().cancel(t.id) : executor().pause(t.id, verb === 'pause');
-      if (!done) throw new HttpError(409, 'not_running', `task run '${t.id}' is ${t.state}`);
-      res.json(runView(t));
-    });
-  steer('cancel');
-  steer('pause');
-  steer('resume');
-  // Transfer of control: answer a blocked task with retry, skip, replan or abort.
-  app.post('/api/tasks/:id/resolve', (req, res) => {
-    const t = runOf(req.params['id']!);
-    const { action } = bodyOf(ResolveBody, req);
-    const offered = executor().options(t.id);
-    if (!offered) throw new HttpError(409, 'not_blocked', `task run '${t.id}' is ${t.state}, not blocked`);
-    if (!offered.includes(action)) throw new HttpError(409, 'not_offered', `task run '${t.id}' offers ${offered.join(', ')}, not ${action}`);
-    executor().resolve(t.id, action);
-    res.json(runView(t));
-  });
+  mountRuns(app, ctx);
 
   app.get('/api/locations', (_req, res) => {
     res.json([...ctx.kb.getLocations()]);

@@ -39,7 +39,7 @@ export function loadScenario(sources: ScenarioSources): ScenarioLoad {
   const kb = loadKnowledgeBase(kbSources);
   if (!kb.ok) return { ok: false, planner: DEFAULT_PLANNER_CONFIG, issues: kb.issues };
   const { library, issues: taskIssues } = loadTaskLibrary(tasks, kb.value);
-  const planner = plannerFile ? loadPlannerConfig(plannerFile) : { ok: true as const, value: DEFAULT_PLANNER_CONFIG };
+  const planner = plannerFile ? loadPlannerConfig(plannerFile, (id) => kb.value.getLocation(id) !== undefined) : { ok: true as const, value: DEFAULT_PLANNER_CONFIG };
   const issues = [...taskIssues, ...(planner.ok ? [] : planner.issues)];
   return {
     ok: planner.ok && !issues.some((i) => i.severity !== 'warning'),

@@ -60,6 +60,8 @@ export interface Plan {
   readonly messages: readonly { readonly node: string; readonly text: string }[];
   /** KB writes of computation nodes, applied during execution after the actions they follow. */
   readonly writes: ExecutionVariant['writes'];
+  /** Every node of the chosen path in order, each after the actions it waits for (execution reports them live). */
+  readonly visits: ExecutionVariant['visits'];
   readonly stats: SearchStats & { readonly method: SearchMethod; readonly simulationProblems: number };
 }
 
@@ -202,6 +204,7 @@ function assemblePlan(
     infeasible: infeasible.map((c) => ({ variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons })),
     messages: v.messages.map((m) => ({ node: m.node, text: m.text })),
     writes: v.writes,
+    visits: v.visits,
     stats,
   };
 }
