@@ -269,6 +269,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];
+  // Known (listed, replayable) at once; taken up a moment later.
+  executor.remember(previous);
   const restoring = setTimeout(() => executor.restore(previous), 1000);
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;

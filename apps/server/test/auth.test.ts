@@ -168,8 +168,8 @@ describe('beyond loopback', () => {
       const carol = await login('carol', 'carol-secret-3');
       const alice = await login('alice', 'alice-secret-1');
       const { id } = (await (await call('/api/tasks', bob, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
-      const run = (await (await call(`/api/tasks/${id}`, carol)).json()) as { startedBy: string };
-      expect(run.startedBy).toBe('bob');
+      const run = (await (await call(`/api/tasks/${id}`, carol)).json()) as { startedBy: unknown };
+      expect(run.startedBy).toEqual({ kind: 'api', user: 'bob' });
       const theirs = await call(`/api/tasks/${id}/pause`, carol, {});
       expect(theirs.status).toBe(403);
       expect(((await theirs.json()) as { code: string }).code).toBe('not_your_run');

@@ -177,6 +177,8 @@ export class Executor {
   readonly #planKbs = new Map<string, KnowledgeBase>();
   /** Worker steps being waited for, by run and step: how to wake the run, and the timeout's timer. */
   readonly #waiting = new Map<string, { readonly wake: (o: WorkerOutcome) => void; readonly timer: ReturnType<typeof setTimeout> }>();
+  /** Stored runs known again after a restart but not taken up yet (`remember`, then `restore`). */
+  readonly #dormant = new Set<string>();
   /** Events of this process when there is no store (bounded), for `eventsAfter`. */
   readonly #memory: RecordedEvent[] = [];
   #seq = 0;
@@ -230,19 +232,33 @@ export class Executor {
   }
 
   /**
+   * After a restart, at once: every stored run is known again (listed, its events replayable), but
+   * nothing is resumed yet — `restore` does that once the robot services had a moment to report.
+   */
+  remember(stored: readonly Omit<TaskRun, 'events'>[] = this.#o.store?.loadRuns() ?? []): void {
+    for (const r of stored) {
+      if (this.#runs.has(r.id)) continue;
+      const run: TaskRun = { ...upgradeStored(r), events: [] };
+      this.#runs.set(run.id, run);
+      if (!isEnded(run)) this.#dormant.add(run.id);
+    }
+    this.#forgetOldRuns();
+  }
+
+  /**
    * After a restart: takes up every run that had not ended. Runs still planning are planned again;
    * running ones go on — confirmed actions are not sent again, actions in flight are asked about
    * from the robots' states (or reported interrupted), worker steps wait again for the rest of
    * their time, blocked ones ask again for a decision.
    */
   restore(stored: readonly Omit<TaskRun, 'events'>[] = this.#o.store?.loadRuns() ?? []): number {
+    this.remember(stored);
     let resumed = 0;
-    for (const r of stored) {
-      // Only runs of the previous process: one submitted since is already running here.
-      if (this.#runs.has(r.id)) continue;
-      const run: TaskRun = { ...upgradeStored(r), events: [] };
-      this.#runs.set(run.id, run);
-      if (isEnded(run)) continue;
+    for (const id of [...this.#dormant]) {
+      this.#dormant.delete(id);
+      const run = this.#runs.get(id);
+      // Cancelled meanwhile, or forgotten: nothing to take up.
+      if (!run || isEnded(run)) continue;
       resumed++;
       if (run.state === 'planning' || run.state === 'queued' || !run.plan) void this.#run(run);
       else
@@ -250,7 +266,6 @@ export class Executor {
           if (r2 === 'replan') void this.#run(run);
         });
     }
-    this.#forgetOldRuns();
     return resumed;
   }
 
