@@ -141,9 +141,13 @@ export function formatPlan(plan: Plan, ms: number): string {
     const par = s.parallelGroup ? ' ∥' : '';
     lines.push(`${pad(i + 1, 4)}${pad(fmt(s.startS), 9)}${pad(fmt(s.endS), 9)}${pad(s.robot, 14)}${pad(`${s.skill}${object}${par}`, 34)}${s.location}`);
   });
+  for (const w of plan.worker.steps) lines.push(`    ${pad(fmt(w.startS), 9)}${pad(fmt(w.endS), 9)}${pad('the worker', 14)}${w.text['en'] ?? Object.values(w.text)[0] ?? w.node}`);
+  const robotsPart = plan.cost.perRobot.length ? `Σ runtime × robot cost: ${plan.cost.perRobot.map((p) => `${p.robot} ${fmt(p.runtimeS)} s × ${p.robotCost.toFixed(2)}`).join(', ')}` : '';
+  const workerPart = plan.worker.steps.length ? `the worker ${fmt(plan.worker.seconds)} s × ${fmt(plan.worker.weight)}` : '';
   lines.push('');
-  lines.push(`Cost ${fmt(plan.cost.total)} = Σ runtime × robot cost: ${plan.cost.perRobot.map((p) => `${p.robot} ${fmt(p.runtimeS)} s × ${p.robotCost.toFixed(2)}`).join(', ')}`);
+  lines.push(`Cost ${fmt(plan.cost.total)} = ${[robotsPart, workerPart].filter(Boolean).join(' + ') || 'nothing'}`);
   lines.push(`Estimated duration ${fmt(plan.estimatedDurationS)} s`);
+  if (plan.worker.note) lines.push(plan.worker.note);
   if (plan.runnersUp.length) {
     lines.push('');
     lines.push('Runners-up:');

@@ -1,8 +1,8 @@
 import type { Capability } from '../ids.ts';
 import type { KnowledgeBase, Robot } from '../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../kb/values.ts';
-import type { PlannedAction } from '../task/simulate.ts';
-import type { PlannerConfig } from './config.ts';
+import type { NodeVisit, PlannedAction } from '../task/simulate.ts';
+import { workerLocation, type PlannerConfig } from './config.ts';
 import { DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE } from './feasibility.ts';
 
 /** What the planner knows of one robot while it searches. */
@@ -173,6 +173,45 @@ export class CostAccumulator {
     return p.runtime * this.#robotCost(r, p);
   }
 }
+
+/** One step of the worker's on a path, with what it costs (the worker as a participant of the plan). */
+export interface WorkerStepCost {
+  readonly key: string;
+  readonly task: string;
+  readonly node: string;
+  /** Their time: the step's own duration plus the walk there and back. */
+  readonly seconds: number;
+  readonly walkS: number;
+  /** seconds × the worker's weight */
+  readonly cost: number;
+}
+
+/**
+ * What a path asks of the worker: each worker step's time — its `duration` (else the planner's
+ * `worker.stepS`) and, when it happens elsewhere, the walk from where the worker stands there and
+ * back — times the worker's weight. It depends on the path only, not on the robots, so it is the
+ * same for every assignment of a variant and adds to the bound as it adds to the cost. An open
+ * location adds no walk (a lower bound, as for robots).
+ */
+export function workerCost(kb: KnowledgeBase, config: PlannerConfig, visits: readonly NodeVisit[]): { readonly total: number; readonly steps: readonly WorkerStepCost[] } {
+  let total = 0;
+  let steps: WorkerStepCost[] | undefined;
+  let home: string | undefined | null = null;
+  for (const v of visits) {
+    const w = v.workerStep;
+    if (!w) continue;
+    if (home === null) home = workerLocation(config, kb);
+    const d = home !== undefined && w.location !== undefined && !w.location.startsWith('$') ? kb.distance(home, w.location) : 0;
+    const walkS = Number.isFinite(d) ? 2 * d * config.worker.secondsPerMetre : 0;
+    const seconds = (w.durationS ?? config.worker.stepS) + walkS;
+    const cost = seconds * config.worker.weight;
+    (steps ??= []).push({ key: v.key, task: v.task, node: v.node, seconds, walkS, cost });
+    total += cost;
+  }
+  return { total, steps: steps ?? NO_STEPS };
+}
+
+const NO_STEPS: readonly WorkerStepCost[] = [];
 
 /** The exact cost of a complete assignment, computed afresh (the one both search methods use). */
 export function assignmentCost(

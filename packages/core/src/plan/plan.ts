@@ -6,8 +6,8 @@ import { formatRobotRequirement } from '../requirements.ts';
 import { initializeTask, type ArgumentIssue, type TaskCall } from '../task/initialize.ts';
 import type { TaskLibrary } from '../task/library.ts';
 import { simulateVariants, type ExecutionVariant, type SimulationOptions, type SimulationProblem } from '../task/simulate.ts';
-import { DEFAULT_PLANNER_CONFIG, type PlannerConfig } from './config.ts';
-import { actionSeconds, assignmentCost, buildFleet, maxFloorDistance, type CostBreakdown, type FleetRobot } from './cost.ts';
+import { DEFAULT_PLANNER_CONFIG, workerLocation, type PlannerConfig } from './config.ts';
+import { actionSeconds, assignmentCost, buildFleet, maxFloorDistance, workerCost, type CostBreakdown, type FleetRobot } from './cost.ts';
 import { honourRobotConcepts, type FeasibilityOracle } from './feasibility.ts';
 import { explainUnmatched, type UnmatchedRequirement } from './unmatched.ts';
 import { searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
@@ -28,6 +28,34 @@ export interface PlanStep {
   readonly endS: number;
   readonly retry?: number;
   readonly timeout?: number;
+}
+
+/** A step the plan asks of the worker (an interaction node that waits for them), with its time and cost. */
+export interface PlanWorkerStep {
+  readonly key: string;
+  readonly task: string;
+  readonly node: string;
+  /** What the worker is asked, per language. */
+  readonly text: Readonly<Record<string, string>>;
+  /** Their time: the step itself plus the walk there and back. */
+  readonly seconds: number;
+  readonly walkS: number;
+  readonly cost: number;
+  readonly dependsOn: readonly string[];
+  readonly startS: number;
+  readonly endS: number;
+}
+
+/** The worker as a participant of the plan: where they stand, what the plan asks of them, and why. */
+export interface PlanWorker {
+  readonly location: string | null;
+  /** What a second of their time costs (planner.yaml `worker.weight`). */
+  readonly weight: number;
+  readonly steps: readonly PlanWorkerStep[];
+  readonly seconds: number;
+  readonly cost: number;
+  /** Why the worker is asked, or why a robot does it instead, when the task has ways with and without them. */
+  readonly note?: string;
 }
 
 export interface RunnerUp {
@@ -53,7 +81,9 @@ export interface Plan {
    * and the other control nodes are gone (§7.4), parallel branches share a `parallelGroup`.
    */
   readonly steps: readonly PlanStep[];
+  /** Robots' runtime × robot cost, plus the worker's time × weight (`worker.cost`). */
   readonly cost: { readonly total: number; readonly perRobot: readonly CostBreakdown[] };
+  readonly worker: PlanWorker;
   readonly estimatedDurationS: number;
   readonly runnersUp: readonly RunnerUp[];
   readonly infeasible: readonly { readonly variant: number; readonly assignment: readonly string[]; readonly bindings: Readonly<Record<string, string>>; readonly cost: number; readonly reasons: readonly string[] }[];
@@ -98,10 +128,17 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
   const problems: SimulationProblem[] = [];
   // The first variants' segments, to say which requirement no robot meets if none does.
   const seen: { index: number; segments: ExecutionVariant['segments'] }[] = [];
+  // The cheapest way that asks the worker (its worker part alone is a lower bound of its cost), so
+  // that a plan without them can say what asking them would have cost, even if the search cut it.
+  const ways: WorkerWays = {};
   function* variants(): Generator<ExecutionVariant> {
     for (const o of simulateVariants(ctx.library, ctx.kb, init.ok ? init.value : (undefined as never), ctx.simulation)) {
       if (o.kind === 'variant') {
         if (seen.length < 50) seen.push({ index: o.variant.index, segments: o.variant.segments });
+        if (o.variant.visits.some((v) => v.workerStep)) {
+          const w = workerCost(ctx.kb, config, o.variant.visits).total;
+          if (!ways.asking || w < ways.asking.cost) ways.asking = { variant: o.variant, cost: w };
+        } else ways.without = true;
         yield o.variant;
       } else problems.push(o.problem);
     }
@@ -120,7 +157,13 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     const unmatched = explainUnmatched(seen, fleet.map((r) => ({ id: r.id, skillset: r.robot.skillset })));
     return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs${unmatched ? `: ${unmatched.message}` : ''}`, stats: result.stats, ...(unmatched ? { unmatched } : {}) } };
   }
-  return { ok: true, plan: assemblePlan(ctx, config, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet) };
+  return { ok: true, plan: assemblePlan(ctx, config, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet, ways) };
+}
+
+/** What planning saw of the ways with and without the worker. */
+interface WorkerWays {
+  asking?: { readonly variant: ExecutionVariant; readonly cost: number };
+  without?: boolean;
 }
 
 export function fleetOf(ctx: PlanningContext, config: PlannerConfig): FleetRobot[] {
@@ -141,18 +184,37 @@ function assemblePlan(
   infeasible: readonly InfeasibleCandidate[],
   stats: Plan['stats'],
   fleet: readonly FleetRobot[],
+  ways: WorkerWays = {},
 ): Plan {
   const v = best.variant;
   const resolve = (t: string) => (isLocationVariable(t) ? best.binding.get(t)! : t);
   const byId = new Map(fleet.map((r) => [r.id, r]));
   // List scheduling: an action starts when its dependencies are done and its robot is free
-  // (a robot runs one action at a time), plus travel for a mobile robot that is elsewhere.
+  // (a robot runs one action at a time), plus travel for a mobile robot that is elsewhere. The
+  // worker is one more participant: their steps one after the other. In path order, so that
+  // whatever an action waits for is timed before it.
   const end = new Map<string, number>();
   const free = new Map<string, number>();
   const pos = new Map<string, string | undefined>();
-  const steps: PlanStep[] = [];
-  for (const s of v.segments) {
-    for (const a of s.actions) {
+  const timed = new Map<string, PlanStep>();
+  const bySegment = new Map(v.segments.flatMap((s) => s.actions.map((a) => [a.key, s] as const)));
+  const asked = workerCost(ctx.kb, config, v.visits);
+  const askedByKey = new Map(asked.steps.map((w) => [w.key, w]));
+  const workerSteps: PlanWorkerStep[] = [];
+  let workerFree = 0;
+  for (const visit of v.visits) {
+    const ws = askedByKey.get(visit.key);
+    if (ws) {
+      const start = Math.max(workerFree, ...visit.after.map((d) => end.get(d) ?? 0));
+      end.set(ws.key, start + ws.seconds);
+      workerFree = start + ws.seconds;
+      workerSteps.push({ key: ws.key, task: ws.task, node: ws.node, text: visit.workerStep!.text, seconds: round(ws.seconds), walkS: round(ws.walkS), cost: round(ws.cost), dependsOn: visit.after, startS: round(start), endS: round(start + ws.seconds) });
+      continue;
+    }
+    const s = bySegment.get(visit.key);
+    const a = s?.actions.find((x) => x.key === visit.key);
+    if (!s || !a) continue;
+    {
       const robot = best.assignment[s.index]!;
       const r = byId.get(robot)!;
       const location = resolve(a.location);
@@ -165,7 +227,7 @@ function assemblePlan(
       end.set(a.key, finish);
       free.set(robot, finish);
       pos.set(robot, location);
-      steps.push({
+      timed.set(a.key, {
         key: a.key,
         task: a.task,
         node: a.node,
@@ -183,7 +245,12 @@ function assemblePlan(
       });
     }
   }
+  // Listed segment by segment, as robot requirements are.
+  const steps = v.segments.flatMap((s) => s.actions.map((a) => timed.get(a.key)!));
   const bindings = { ...record(best.binding), ...record(v.constraints.bound) };
+  const home = workerLocation(config, ctx.kb);
+  const askedOf = askedOfWith(ctx.kb, config);
+  const note = workerNote(best, others, ways, askedOf);
   return {
     task: call.task,
     args: call.args,
@@ -192,14 +259,22 @@ function assemblePlan(
     segments: v.segments.map((s) => ({ index: s.index, robot: best.assignment[s.index]!, requirement: formatRobotRequirement(s.requirement), ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}) })),
     steps,
     cost: { total: round(best.cost), perRobot: best.perRobot.map((p) => ({ ...p, runtimeS: round(p.runtimeS), robotCost: round(p.robotCost), cost: round(p.cost) })) },
-    estimatedDurationS: round(Math.max(0, ...steps.map((s) => s.endS))),
+    worker: {
+      location: home ?? null,
+      weight: config.worker.weight,
+      steps: workerSteps,
+      seconds: round(asked.steps.reduce((t, w) => t + w.seconds, 0)),
+      cost: round(asked.total),
+      ...(note ? { note } : {}),
+    },
+    estimatedDurationS: round(Math.max(0, ...steps.map((s) => s.endS), ...workerSteps.map((w) => w.endS))),
     runnersUp: others.map((c, i) => ({
       rank: i + 2,
       cost: round(c.cost),
       variant: c.variant.index,
       assignment: c.assignment,
       bindings: record(c.binding),
-      why: `costs ${(c.cost - best.cost).toFixed(1)} more (${describeDifference(best, c)})`,
+      why: `costs ${(c.cost - best.cost).toFixed(1)} more (${describeDifference(best, c, askedOf)})`,
     })),
     infeasible: infeasible.map((c) => ({ variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons })),
     messages: v.messages.map((m) => ({ node: m.node, text: m.text })),
@@ -209,13 +284,54 @@ function assemblePlan(
   };
 }
 
-function describeDifference(best: Candidate, other: Candidate): string {
+function describeDifference(best: Candidate, other: Candidate, askedOf: AskedOf): string {
   const robots = (c: Candidate) => [...new Set(c.assignment)].sort().join(', ');
   const a = robots(best);
   const b = robots(other);
-  if (a !== b) return `uses ${b} instead of ${a}`;
+  const asks = (c: Candidate) => c.variant.visits.some((x) => x.workerStep);
+  if (asks(other) && !asks(best)) return `asks the worker: ${askedOf(other.variant)}${a !== b ? `, and uses ${b || 'no robot'} instead of ${a}` : ''}`;
+  if (asks(best) && !asks(other)) return `${b || 'no robot'} instead of asking the worker`;
+  if (a !== b) return a ? `uses ${b || 'no robot'} instead of ${a}` : `uses ${b}`;
   if (best.variant.index !== other.variant.index) return `another way: ${other.variant.choices.map((c) => c.label).join(', ') || 'variant ' + other.variant.index}`;
   return `binds ${record(other.binding) ? Object.entries(record(other.binding)).map(([k, v]) => `${k} = ${v}`).join(', ') : ''}`;
+}
+
+function fmt(n: number): string {
+  return String(Math.round(n * 10) / 10);
+}
+
+/** The worker steps of a way in words, with their time and cost: "'Please fetch the front wheel.' (56 s of their time × weight 10 = 560)". */
+type AskedOf = (v: ExecutionVariant) => string;
+
+function askedOfWith(kb: KnowledgeBase, config: PlannerConfig): AskedOf {
+  return (v) => {
+    const w = workerCost(kb, config, v.visits);
+    const seconds = w.steps.reduce((t, x) => t + x.seconds, 0);
+    return `${askedTexts(v)} (${fmt(seconds)} s of their time × weight ${fmt(config.worker.weight)} = ${fmt(w.total)})`;
+  };
+}
+
+/**
+ * Why the worker is asked, or why a robot does it instead (DESIGN: the worker is a participant of
+ * the plan, and the plan explains the choice either way). Only when the task has both kinds of way.
+ */
+function workerNote(best: Candidate, others: readonly Candidate[], ways: WorkerWays, askedOf: AskedOf): string | undefined {
+  const asks = (c: Candidate) => c.variant.visits.some((x) => x.workerStep);
+  if (asks(best)) {
+    const head = `The worker is asked: ${askedOf(best.variant)}`;
+    if (!ways.without) return `${head}; the task has no way without them.`;
+    const robots = others.find((c) => !asks(c));
+    if (robots) return `${head}; the best way without them (${[...new Set(robots.assignment)].sort().join(', ') || 'no robot'}) costs ${fmt(robots.cost)}, ${fmt(robots.cost - best.cost)} more.`;
+    return `${head}; every way without them costs more, or no robot can do it.`;
+  }
+  if (!ways.asking) return undefined;
+  const rival = others.find(asks);
+  if (rival) return `A robot does it: asking the worker instead, ${askedOf(rival.variant)}, makes the plan cost ${fmt(rival.cost)}, ${fmt(rival.cost - best.cost)} more.`;
+  return `A robot does it: asking the worker instead, ${askedOf(ways.asking.variant)}, costs more than this whole plan (${fmt(best.cost)}).`;
+}
+
+function askedTexts(v: ExecutionVariant): string {
+  return v.visits.flatMap((x) => (x.workerStep ? [`'${x.workerStep.text['en'] ?? Object.values(x.workerStep.text)[0] ?? x.node}'`] : [])).join(', ');
 }
 
 function round(n: number): number {
@@ -339,7 +455,8 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
   }
   const resolve = (t: string) => (isLocationVariable(t) ? binding.get(t) : t);
   const { total, perRobot } = assignmentCost(ctx.kb, config, variant.segments.map((s) => s.actions), answer.assignment.map((id) => byId.get(id)), resolve, maxFloorDistance(ctx.kb));
-  const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: total, perRobot };
+  const worker = workerCost(ctx.kb, config, variant.visits).total;
+  const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: total + worker, perRobot, worker };
   const stats = { variants: built.variants.length, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 1, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
   return { ok: true, plan: assemblePlan(ctx, config, call, candidate, [], [], { ...stats, method: 'branch-and-bound', simulationProblems: 0 }, fleet) };
 }

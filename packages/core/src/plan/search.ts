@@ -3,7 +3,7 @@ import { isLocationVariable, type LocationId, type LocationVariable } from '../i
 import { robotRequirementDomains, type LocationDomains } from '../matching.ts';
 import type { ExecutionVariant, PlannedAction } from '../task/simulate.ts';
 import type { PlannerConfig } from './config.ts';
-import { assignmentCost, CostAccumulator, maxFloorDistance, segmentWorkLowerBound, type CostBreakdown, type FleetRobot } from './cost.ts';
+import { assignmentCost, CostAccumulator, maxFloorDistance, segmentWorkLowerBound, workerCost, type CostBreakdown, type FleetRobot } from './cost.ts';
 import type { ActionAssessment, FeasibilityOracle } from './feasibility.ts';
 
 /** A complete, checked way to do the task: a variant, a robot per robot segment, and locations for the open variables. */
@@ -12,8 +12,11 @@ export interface Candidate {
   /** `assignment[i]` is the robot for segment i (Definition 9: a robot may serve several). */
   readonly assignment: readonly string[];
   readonly binding: ReadonlyMap<LocationVariable, string>;
+  /** Robots' costs plus the worker's (`worker`). */
   readonly cost: number;
   readonly perRobot: readonly CostBreakdown[];
+  /** What the path's worker steps cost (their time × the worker's weight); 0 when it asks nothing of the worker. */
+  readonly worker: number;
 }
 
 export interface InfeasibleCandidate {
@@ -137,12 +140,12 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
   };
 
   /** Cost, then (only if it could enter the top K) feasibility; records the outcome. */
-  const consider = async (variant: ExecutionVariant, assignment: readonly string[], binding: ReadonlyMap<LocationVariable, string>): Promise<void> => {
+  const consider = async (variant: ExecutionVariant, assignment: readonly string[], binding: ReadonlyMap<LocationVariable, string>, worker: number): Promise<void> => {
     stats.candidatesEvaluated++;
     const segs = variant.segments.map((s) => s.actions);
     const resolve = (t: string) => (isLocationVariable(t) ? binding.get(t) : t);
     const { total, perRobot } = assignmentCost(kb, config, segs, assignment.map((id) => byId.get(id)), resolve, maxDistance);
-    const candidate: Candidate = { variant, assignment, binding, cost: total, perRobot };
+    const candidate: Candidate = { variant, assignment, binding, cost: total + worker, perRobot, worker };
     if (ranked.length >= keep && compare(candidate, ranked[keep - 1]!) >= 0) return;
     const reasons: string[] = [];
     for (const s of variant.segments) {
@@ -155,7 +158,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     }
     if (reasons.length) {
       stats.infeasible++;
-      if (infeasible.length < config.maxInfeasibleListed) infeasible.push({ variant: variant.index, assignment, binding, cost: total, reasons: [...new Set(reasons)] });
+      if (infeasible.length < config.maxInfeasibleListed) infeasible.push({ variant: variant.index, assignment, binding, cost: total + worker, reasons: [...new Set(reasons)] });
       return;
     }
     insertSorted(ranked, candidate);
@@ -177,6 +180,9 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
 
     const segs = variant.segments.map((s) => s.actions);
     const bounded = method === 'branch-and-bound';
+    // The worker's part is the same for every assignment of the variant: it adds to the bound
+    // exactly as to the cost, so the bound stays admissible.
+    const worker = workerCost(kb, config, variant.visits).total;
     // Narrow the open variables before searching (arc consistency): a variable can only take a
     // location that, for every segment using it, some robot can serve. `$location_G` of the glue
     // task becomes YuMi's cell before any robot is tried, so travel to it counts from the start.
@@ -217,7 +223,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
       stats.variantsUnsatisfiable++;
       continue;
     }
-    if (bounded && minRest[0]! - 1e-9 > kth()) {
+    if (bounded && minRest[0]! + worker - 1e-9 > kth()) {
       stats.variantsPruned++;
       continue;
     }
@@ -225,7 +231,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     const partial = new CostAccumulator(kb, config, maxDistance);
     const dfs = async (j: number, domains: LocationDomains): Promise<void> => {
       if (j === tr.length) {
-        for (const binding of bindings(domains, excluded)) await consider(variant, [...assignment], binding);
+        for (const binding of bindings(domains, excluded)) await consider(variant, [...assignment], binding, worker);
         return;
       }
       for (const r of order[j]!) {
@@ -238,7 +244,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
         stats.nodesExplored++;
         const resolve = (t: string) => (isLocationVariable(t) ? singleton(next, t) : t);
         partial.push(r, segs[j]!, resolve);
-        const bound = partial.total() + minRest[j + 1]!;
+        const bound = partial.total() + minRest[j + 1]! + worker;
         if (bounded && bound - 1e-9 > kth()) {
           stats.nodesPruned++;
           partial.pop();
@@ -302,7 +308,9 @@ function insertSorted(list: Candidate[], c: Candidate): void {
 }
 
 function signature(c: Candidate): string {
-  return `${[...new Set(c.assignment)].sort().join(',')}|${bindingKey(c.binding)}`;
+  // Asking the worker or not makes a different plan even with the same robots.
+  const asks = c.variant.visits.filter((v) => v.workerStep).map((v) => v.key).join(',');
+  return `${[...new Set(c.assignment)].sort().join(',')}|${bindingKey(c.binding)}|${asks}`;
 }
 
 /** Every choice of one location per open variable, in sorted order, respecting exclusions. */
