@@ -99,6 +99,8 @@ export type ExecutionEvent =
       readonly text: Readonly<Record<string, string>>;
       readonly state: WorkerStepState;
       readonly timeoutSeconds: number;
+      /** When it began to wait (ISO): the timeout runs from there, also across a restart. */
+      readonly since?: string;
       readonly expects: 'done' | 'answer';
       readonly options?: readonly string[];
       readonly answer?: string;
@@ -861,6 +863,7 @@ function workerStepFields(run: TaskRun, node: NodeRecord) {
     nodeId: node.nodeId,
     text: w.text,
     timeoutSeconds: w.timeoutS,
+    ...(w.since !== undefined ? { since: w.since } : {}),
     expects: w.expects,
     ...(w.options ? { options: w.options } : {}),
     ...(w.answer !== undefined ? { answer: w.answer } : {}),
