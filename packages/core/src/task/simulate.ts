@@ -22,6 +22,7 @@ import { entryOf, kindOf } from './kinds/index.ts';
 import type { NodeBlock, RecordedAction, SimulationPath, StepContext, WorkerStepSpec } from './kinds/types.ts';
 import type { NodeId, NodeType, TaskDefinition, TaskNode } from './model.ts';
 import { displayName } from '../kb/names.ts';
+import { spokenValue } from '../kb/vocabulary.ts';
 import { taskFunctions } from './functions.ts';
 
 /**
@@ -480,9 +481,20 @@ class PathStep implements StepContext {
   renderSpoken(template: string): Readonly<Record<string, string>> | undefined {
     const env = this.#environment();
     const kb = this.s.kb;
-    // The model writes its texts in English.
+    // The model writes its texts in English; the vocabulary may give the node's text in further
+    // languages (vocabulary.yaml `tasks.<task>.say.<node>`, read through an index until every
+    // vocabulary has `tasks`).
     const en = render(template, env, spokenFormat(kb, 'en'));
-    return en === undefined ? undefined : { en };
+    if (en === undefined) return undefined;
+    const out: Record<string, string> = { en };
+    const tasks = (kb.vocabulary as { readonly tasks?: ReadonlyMap<string, { readonly say?: ReadonlyMap<string, Readonly<Record<string, string>>> }> }).tasks;
+    const more = tasks?.get(this.taskId)?.say?.get(this.node.id);
+    for (const [lang, text] of Object.entries(more ?? {})) {
+      if (lang === 'en') continue;
+      const t = render(text, env, spokenFormat(kb, lang));
+      if (t !== undefined) out[lang] = t;
+    }
+    return out;
   }
 
   awaitWorker(step: WorkerStepSpec): void {
@@ -744,7 +756,7 @@ function render(source: string, env: ExprEnv, format?: (v: Value) => string): st
   return r.ok ? r.text : undefined;
 }
 
-/** Values as people hear them: instances and locations by their display name in `lang`. */
+/** Values as people hear them: instances and locations by their display name in `lang`, enum values by the vocabulary's word. */
 function spokenFormat(kb: KnowledgeBase, lang: string): (v: Value) => string {
   const say = (v: Value): string => {
     if (Array.isArray(v)) return v.map(say).join(', ');
@@ -753,6 +765,7 @@ function spokenFormat(kb: KnowledgeBase, lang: string): (v: Value) => string {
       const thing = kb.getInstance(id) ?? kb.getLocation(id);
       return thing ? displayName(thing, lang) : id;
     }
+    if (typeof v === 'string') return spokenValue(kb.vocabulary, v, lang);
     return formatValue(v);
   };
   return say;
