@@ -436,6 +436,15 @@ export class Executor {
   }
 
   async #execute(run: TaskRun): Promise<'done' | 'replan' | 'stopped'> {
+    try {
+      return await this.#executePlan(run);
+    } finally {
+      // A re-plan starts the path anew, an ended run waits for nobody.
+      for (const n of run.nodes ?? []) if (n.worker?.state === 'waiting') this.#endWait(run, n, 'cancelled');
+    }
+  }
+
+  async #executePlan(run: TaskRun): Promise<'done' | 'replan' | 'stopped'> {
     const resuming = run.steps.some((s) => s.status !== 'waiting') || (run.nodes ?? []).some((n) => n.state !== 'pending');
     this.#setState(run, 'running');
     if (!resuming) this.#speak(run, `Starting ${run.call.task.replaceAll('_', ' ')}.`);
@@ -451,21 +460,16 @@ export class Executor {
     }
     // Worker steps that were waiting wait again, for the rest of their time.
     for (const node of run.nodes ?? []) if (node.worker?.state === 'waiting') workers.set(node.key, this.#wait(run, node));
+    // Blocked when the server stopped: ask again (a timed-out worker step is asked about in the loop).
     const failed = run.steps.find((s) => s.status === 'failed');
-    const timedOut = (run.nodes ?? []).find((n) => n.worker?.state === 'timed_out' && n.state === 'failed');
-    if ((failed || timedOut) && inFlight.size === 0) {
-      const decision = failed
-        ? await this.#block(run, failed.key, robotProblem(failed, { outcome: failed.outcome ?? 'error', ...(failed.detail ? { detail: failed.detail } : {}) }), failed.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : undefined)
-        : await this.#block(run, timedOut!.key, workerProblem(timedOut!), WORKER_OPTIONS);
+    if (failed && inFlight.size === 0) {
+      const decision = await this.#block(run, failed.key, robotProblem(failed, { outcome: failed.outcome ?? 'error', ...(failed.detail ? { detail: failed.detail } : {}) }), failed.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : undefined);
       if (decision === 'replan') return 'replan';
-      if (decision === 'abort' || (failed && decision === 'retry' && !(await this.#retry(run, failed)))) {
+      if (decision === 'abort' || (decision === 'retry' && !(await this.#retry(run, failed)))) {
         if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
         return 'stopped';
       }
-      if (failed) {
-        if (decision === 'skip') this.#skip(run, failed);
-      } else if (decision === 'retry') workers.set(timedOut!.key, this.#waitAgain(run, timedOut!));
-      else this.#skipWorker(run, timedOut!);
+      if (decision === 'skip') this.#skip(run, failed);
       this.#setState(run, 'running');
     }
     for (;;) {
@@ -488,7 +492,22 @@ export class Executor {
         }
       }
       if (inFlight.size === 0 && workers.size === 0) {
-        if (run.steps.every((s) => s.status === 'finished' || s.status === 'skipped') && (run.nodes ?? []).every((n) => n.state === 'left' || n.state === 'failed')) {
+        // A worker step that timed out while the run waited for another decision: its turn now.
+        const late = (run.nodes ?? []).find((n) => n.worker?.state === 'timed_out' && n.state === 'failed');
+        if (late) {
+          const decision = await this.#block(run, late.key, workerProblem(late), WORKER_OPTIONS);
+          if (decision === 'abort') {
+            if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+            return 'stopped';
+          }
+          if (decision === 'retry') workers.set(late.key, this.#waitAgain(run, late));
+          else this.#skipWorker(run, late);
+          this.#setState(run, 'running');
+          continue;
+        }
+        // Left, or where the run's error came from (an exception node); a worker step is never done by failing.
+        const settled = (n: NodeRecord) => n.state === 'left' || (n.state === 'failed' && !n.worker);
+        if (run.steps.every((s) => s.status === 'finished' || s.status === 'skipped') && (run.nodes ?? []).every(settled)) {
           this.#applyWrites(run, finishedKeys(run));
           if (run.raised !== undefined) {
             this.#setState(run, 'failed', run.raised);
