@@ -325,7 +325,8 @@ export class Executor {
     const run = this.#runs.get(runId);
     const node = run?.nodes?.find((x) => x.key === stepKey);
     const w = node?.worker;
-    if (!run || !node || !w || w.state !== 'waiting' || !this.#waiting.has(waitKey(run.id, node.key))) return false;
+    // A run known again after a restart but not taken up yet takes the done too.
+    if (!run || !node || !w || w.state !== 'waiting' || !(this.#waiting.has(waitKey(run.id, node.key)) || this.#dormant.has(run.id))) return false;
     let given: string | undefined;
     if (w.expects === 'answer') {
       given = w.options?.find((o) => o.trim().toLowerCase() === answer?.trim().toLowerCase());
@@ -656,14 +657,14 @@ export class Executor {
   #endWait(run: TaskRun, node: NodeRecord, state: 'done' | 'timed_out' | 'cancelled'): void {
     const key = waitKey(run.id, node.key);
     const waiting = this.#waiting.get(key);
-    if (!waiting) return;
+    if (!waiting && !(this.#dormant.has(run.id) && node.worker?.state === 'waiting')) return;
     this.#waiting.delete(key);
-    clearTimeout(waiting.timer);
+    if (waiting) clearTimeout(waiting.timer);
     node.worker!.state = state;
     this.#emit(run, { type: 'worker_step', ...workerStepFields(run, node), state });
     if (state === 'done') this.#nodeState(run, node.key, 'left', node.worker!.answer);
     else this.#nodeState(run, node.key, 'failed', state === 'cancelled' ? 'cancelled' : 'timed out');
-    waiting.wake({ node, state });
+    waiting?.wake({ node, state });
   }
 
   /** "Retry" a timed-out worker step: it is asked for again, with its full time. */
