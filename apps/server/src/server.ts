@@ -272,6 +272,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];
+  // Known (listed, replayable) at once; taken up a moment later.
+  executor.remember(previous);
   const restoring = setTimeout(() => executor.restore(previous), 1000);
   // The first plan of each task should not pay for compiling and analysing it (warmup.ts).
   let closing = false;

@@ -165,6 +165,8 @@ export type {
   VariantChoice,
   LocationConstraints,
   SpeechEvent,
+  NodeVisit,
+  WorkerStepSpec,
   KbWrite,
   ExecutionVariant,
   SimulationProblem,
@@ -177,7 +179,7 @@ export { simulateVariants, simulateAll, toValue, toProperty } from './task/simul
 export type { ActionQuery, ActionAssessment, FeasibilityOracle } from './plan/feasibility.ts';
 export { assessFromModel, estimateSeconds, honourRobotConcepts, modelOracle, DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE } from './plan/feasibility.ts';
 export type { PlannerConfig } from './plan/config.ts';
-export { plannerConfigSchema, DEFAULT_PLANNER_CONFIG, loadPlannerConfig } from './plan/config.ts';
+export { plannerConfigSchema, DEFAULT_PLANNER_CONFIG, loadPlannerConfig, workerLocation } from './plan/config.ts';
 export type { FleetRobot, CostBreakdown } from './plan/cost.ts';
 export { buildFleet, assignmentCost, actionSeconds, walkSegment } from './plan/cost.ts';
 export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchMethod, SearchInput } from './plan/search.ts';

@@ -11,6 +11,8 @@ function run(id: string, state: TaskRun['state'], steps: [key: string, robot: st
     id,
     call: { task: 'bring_object', args: {} },
     state,
+    startedBy: { kind: 'api' },
+    createdAt: '2026-01-01T00:00:00.000Z',
     plan: { steps: planned } as unknown as Plan,
     steps: steps.map(([key, robot, , status, sentAt]) => ({ key, robot, skill: 'grab', location: 'Storage', inputs: {}, dependsOn: [], status, ...(sentAt !== undefined ? { sentAt } : {}) })),
     events: [],

@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import type { TaskRun } from './executor.ts';
 import { ExecutionStore } from './store.ts';
 
-const run = (state: TaskRun['state']): TaskRun => ({ id: 'run-1', call: { task: 'bring_object', args: { object: 'Precise Clock A3' } }, state, steps: [], events: [] });
+const run = (state: TaskRun['state']): TaskRun => ({ id: 'run-1', call: { task: 'bring_object', args: { object: 'Precise Clock A3' } }, state, startedBy: { kind: 'api' }, createdAt: '2026-01-01T00:00:00.000Z', steps: [], events: [] });
 
 function reader(path: string) {
   const db = new Database(path, { readonly: true });
@@ -25,9 +25,9 @@ describe('ExecutionStore group commit', () => {
     const store = new ExecutionStore(path);
     const other = reader(path);
     const r = run('planning');
-    for (let i = 0; i < 5; i++) store.recordEvent({ type: 'task_state', task: r.id, state: 'planning' }, r);
+    for (let i = 0; i < 5; i++) store.recordEvent({ type: 'task_state', task: r.id, state: 'planning', seq: i + 1, at: '2026-01-01T00:00:00.000Z' }, r);
     r.state = 'queued';
-    store.recordEvent({ type: 'task_state', task: r.id, state: 'queued' }, r);
+    store.recordEvent({ type: 'task_state', task: r.id, state: 'queued', seq: 6, at: '2026-01-01T00:00:00.000Z' }, r);
     // Not yet on disk: another reader of the file sees nothing.
     expect(other.runs()).toEqual([]);
     expect(other.events()).toBe(0);
@@ -45,7 +45,7 @@ describe('ExecutionStore group commit', () => {
     const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
     const store = new ExecutionStore(path);
     const other = reader(path);
-    store.recordEvent({ type: 'task_state', task: 'run-1', state: 'running' }, run('running'));
+    store.recordEvent({ type: 'task_state', task: 'run-1', state: 'running', seq: 3, at: '2026-01-01T00:00:00.000Z' }, run('running'));
     store.saveRun(run('running'));
     expect(other.runs().map((x) => x.state)).toEqual(['running']);
     expect(other.events()).toBe(1);
@@ -59,7 +59,7 @@ describe('ExecutionStore group commit', () => {
   it('close() commits what is pending; a new store on the file reads it', () => {
     const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
     const store = new ExecutionStore(path);
-    store.recordEvent({ type: 'task_state', task: 'run-1', state: 'blocked' }, run('blocked'));
+    store.recordEvent({ type: 'task_state', task: 'run-1', state: 'blocked', seq: 4, at: '2026-01-01T00:00:00.000Z' }, run('blocked'));
     store.appendKbChange({ type: 'property_set', instance: 'Precise Clock A3' as never, property: 'location', before: 'Storage', after: 'Workplace' });
     store.close();
     const again = new ExecutionStore(path);

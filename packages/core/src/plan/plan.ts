@@ -7,8 +7,8 @@ import { initializeTask, type ArgumentIssue, type TaskCall } from '../task/initi
 import type { TaskLibrary } from '../task/library.ts';
 import { simulateVariants, type ExecutionVariant, type SimulationOptions, type SimulationProblem } from '../task/simulate.ts';
 import { AnswerBook } from './answers.ts';
-import { DEFAULT_PLANNER_CONFIG, type PlannerConfig } from './config.ts';
-import { actionSeconds, assignmentCost, buildFleet, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
+import { DEFAULT_PLANNER_CONFIG, workerLocation, type PlannerConfig } from './config.ts';
+import { actionSeconds, assignmentCost, buildFleet, workerCost, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
 import type { FeasibilityOracle } from './feasibility.ts';
 import { floorOf } from './floor.ts';
 import { orderOf, searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
@@ -34,6 +34,34 @@ export interface PlanStep {
   readonly timeout?: number;
 }
 
+/** A step the plan asks of the worker (an interaction node that waits for them), with its time and cost. */
+export interface PlanWorkerStep {
+  readonly key: string;
+  readonly task: string;
+  readonly node: string;
+  /** What the worker is asked, per language. */
+  readonly text: Readonly<Record<string, string>>;
+  /** Their time: the step itself plus the walk there and back. */
+  readonly seconds: number;
+  readonly walkS: number;
+  readonly cost: number;
+  readonly dependsOn: readonly string[];
+  readonly startS: number;
+  readonly endS: number;
+}
+
+/** The worker as a participant of the plan: where they stand, what the plan asks of them, and why. */
+export interface PlanWorker {
+  readonly location: string | null;
+  /** What a second of their time costs (planner.yaml `worker.weight`). */
+  readonly weight: number;
+  readonly steps: readonly PlanWorkerStep[];
+  readonly seconds: number;
+  readonly cost: number;
+  /** Why the worker is asked, or why a robot does it instead, when the task has ways with and without them. */
+  readonly note?: string;
+}
+
 export interface RunnerUp {
   readonly rank: number;
   readonly cost: number;
@@ -57,13 +85,17 @@ export interface Plan {
    * and the other control nodes are gone (§7.4), parallel branches share a `parallelGroup`.
    */
   readonly steps: readonly PlanStep[];
+  /** Robots' runtime × robot cost, plus the worker's time × weight (`worker.cost`). */
   readonly cost: { readonly total: number; readonly perRobot: readonly CostBreakdown[] };
+  readonly worker: PlanWorker;
   readonly estimatedDurationS: number;
   readonly runnersUp: readonly RunnerUp[];
   readonly infeasible: readonly { readonly variant: number; readonly assignment: readonly string[]; readonly bindings: Readonly<Record<string, string>>; readonly cost: number; readonly reasons: readonly string[] }[];
   readonly messages: readonly { readonly node: string; readonly text: string }[];
   /** KB writes of computation nodes, applied during execution after the actions they follow. */
   readonly writes: ExecutionVariant['writes'];
+  /** Every node of the chosen path in order, each after the actions it waits for (execution reports them live). */
+  readonly visits: ExecutionVariant['visits'];
   readonly stats: SearchStats & { readonly method: SearchMethod; readonly simulationProblems: number };
   /**
    * What the plan rests on, so that a plan tried and the plan run can be told apart: which oracle
@@ -130,7 +162,22 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     const unmatched = explainUnmatched(seen, fleet.map((r) => ({ id: r.id, skillset: r.robot.skillset })));
     return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs${unmatched ? `: ${unmatched.message}` : ''}`, stats: result.stats, ...(unmatched ? { unmatched } : {}) } };
   }
-  return { ok: true, plan: assemblePlan(ctx, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet) };
+  // The cheapest way that asks the worker (its worker part alone is a lower bound of its cost), so
+  // that a plan without them can say what asking them would have cost, even if the search cut it.
+  const ways: WorkerWays = {};
+  for (const v of sim.variants) {
+    if (v.visits.some((x) => x.workerStep)) {
+      const w = workerCost(ctx.kb, config, v.visits).total;
+      if (!ways.asking || w < ways.asking.cost) ways.asking = { variant: v, cost: w };
+    } else ways.without = true;
+  }
+  return { ok: true, plan: assemblePlan(ctx, config, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet, ways) };
+}
+
+/** What planning saw of the ways with and without the worker. */
+interface WorkerWays {
+  asking?: { readonly variant: ExecutionVariant; readonly cost: number };
+  without?: boolean;
 }
 
 export function fleetOf(ctx: PlanningContext, config: PlannerConfig): FleetRobot[] {
@@ -144,41 +191,75 @@ function record(b: ReadonlyMap<string, string>): Record<string, string> {
 
 function assemblePlan(
   ctx: PlanningContext,
+  config: PlannerConfig,
   call: TaskCall,
   best: Candidate,
   others: readonly Candidate[],
   infeasible: readonly InfeasibleCandidate[],
   stats: Plan['stats'],
   fleet: readonly FleetRobot[],
+  ways: WorkerWays = {},
 ): Plan {
   const v = best.variant;
   const resolve = (t: string) => (isLocationVariable(t) ? best.binding.get(t)! : t);
   // The timetable the cost was computed from (list scheduling: an action starts when what it
-  // waits for is done and its robot is free), so the plan's times and its cost agree.
-  const steps: PlanStep[] = [];
+  // waits for is done and its robot is free), so the plan's times and its cost agree. The worker
+  // is one more participant: their steps one after the other, each after what it waits for; an
+  // action that waits for a worker step moves later by as much, and its robot's later actions too.
+  const index = new Map<string, { readonly i: number; readonly s: ExecutionVariant['segments'][number]; readonly a: ExecutionVariant['segments'][number]['actions'][number] }>();
   let n = 0;
-  for (const s of v.segments) {
-    for (const a of s.actions) {
-      const i = n++;
-      steps.push({
-        key: a.key,
-        task: a.task,
-        node: a.node,
-        skill: a.skill,
-        robot: best.assignment[s.index]!,
-        location: resolve(a.location),
-        inputs: a.inputs,
-        dependsOn: a.dependsOn,
-        segment: s.index,
-        ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}),
-        startS: round(best.start[i]!),
-        endS: round(best.end[i]!),
-        ...(a.retry !== undefined ? { retry: a.retry } : {}),
-        ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
-      });
+  for (const s of v.segments) for (const a of s.actions) index.set(a.key, { i: n++, s, a });
+  const asked = workerCost(ctx.kb, config, v.visits);
+  const askedByKey = new Map(asked.steps.map((w) => [w.key, w]));
+  const end = new Map<string, number>();
+  const robotFree = new Map<string, number>();
+  const times = new Map<string, { readonly start: number; readonly end: number }>();
+  const workerSteps: PlanWorkerStep[] = [];
+  let workerFree = 0;
+  const timeAction = (key: string) => {
+    const x = index.get(key);
+    if (!x || times.has(key)) return;
+    const robot = best.assignment[x.s.index]!;
+    const planned = best.start[x.i]!;
+    const start = Math.max(planned, robotFree.get(robot) ?? 0, ...x.a.dependsOn.map((d) => end.get(d) ?? 0));
+    const finish = start + (best.end[x.i]! - planned);
+    times.set(key, { start, end: finish });
+    end.set(key, finish);
+    robotFree.set(robot, finish);
+  };
+  for (const visit of v.visits) {
+    const ws = askedByKey.get(visit.key);
+    if (!ws) {
+      timeAction(visit.key);
+      continue;
     }
+    const start = Math.max(workerFree, ...visit.after.map((d) => end.get(d) ?? 0));
+    end.set(ws.key, start + ws.seconds);
+    workerFree = start + ws.seconds;
+    workerSteps.push({ key: ws.key, task: ws.task, node: ws.node, text: visit.workerStep!.text, seconds: round(ws.seconds), walkS: round(ws.walkS), cost: round(ws.cost), dependsOn: visit.after, startS: round(start), endS: round(start + ws.seconds) });
   }
+  for (const key of index.keys()) timeAction(key);
+  // Listed segment by segment, as robot requirements are.
+  const steps: PlanStep[] = [...index.values()].map(({ s, a }) => ({
+    key: a.key,
+    task: a.task,
+    node: a.node,
+    skill: a.skill,
+    robot: best.assignment[s.index]!,
+    location: resolve(a.location),
+    inputs: a.inputs,
+    dependsOn: a.dependsOn,
+    segment: s.index,
+    ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}),
+    startS: round(times.get(a.key)!.start),
+    endS: round(times.get(a.key)!.end),
+    ...(a.retry !== undefined ? { retry: a.retry } : {}),
+    ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
+  }));
   const bindings = { ...record(best.binding), ...record(v.constraints.bound) };
+  const home = workerLocation(config, ctx.kb);
+  const askedOf = askedOfWith(ctx.kb, config);
+  const note = workerNote(best, others, ways, askedOf);
   return {
     task: call.task,
     args: call.args,
@@ -187,30 +268,80 @@ function assemblePlan(
     segments: v.segments.map((s) => ({ index: s.index, robot: best.assignment[s.index]!, requirement: formatRobotRequirement(s.requirement), ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}) })),
     steps,
     cost: { total: round(best.cost), perRobot: best.perRobot.map((p) => ({ ...p, runtimeS: round(p.runtimeS), waitingS: round(p.waitingS), robotCost: round(p.robotCost), cost: round(p.cost) })) },
-    estimatedDurationS: round(Math.max(0, ...steps.map((s) => s.endS))),
+    worker: {
+      location: home ?? null,
+      weight: config.worker.weight,
+      steps: workerSteps,
+      seconds: round(asked.steps.reduce((t, w) => t + w.seconds, 0)),
+      cost: round(asked.total),
+      ...(note ? { note } : {}),
+    },
+    estimatedDurationS: round(Math.max(0, ...steps.map((s) => s.endS), ...workerSteps.map((w) => w.endS))),
     runnersUp: others.map((c, i) => ({
       rank: i + 2,
       cost: round(c.cost),
       variant: c.variant.index,
       assignment: c.assignment,
       bindings: record(c.binding),
-      why: `costs ${(c.cost - best.cost).toFixed(1)} more (${describeDifference(best, c)})`,
+      why: `costs ${(c.cost - best.cost).toFixed(1)} more (${describeDifference(best, c, askedOf)})`,
     })),
     infeasible: infeasible.map((c) => ({ variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons })),
     messages: v.messages.map((m) => ({ node: m.node, text: m.text })),
     writes: v.writes,
+    visits: v.visits,
     stats,
     basis: { oracle: ctx.oracle.name ?? 'custom', robots: fleet.map((r) => r.id), queuedS: Object.fromEntries(fleet.filter((r) => r.queuedS > 0).map((r) => [r.id, round(r.queuedS)])) },
   };
 }
 
-function describeDifference(best: Candidate, other: Candidate): string {
+function describeDifference(best: Candidate, other: Candidate, askedOf: AskedOf): string {
   const robots = (c: Candidate) => [...new Set(c.assignment)].sort().join(', ');
   const a = robots(best);
   const b = robots(other);
-  if (a !== b) return `uses ${b} instead of ${a}`;
+  const asks = (c: Candidate) => c.variant.visits.some((x) => x.workerStep);
+  if (asks(other) && !asks(best)) return `asks the worker: ${askedOf(other.variant)}${a !== b ? `, and uses ${b || 'no robot'} instead of ${a}` : ''}`;
+  if (asks(best) && !asks(other)) return `${b || 'no robot'} instead of asking the worker`;
+  if (a !== b) return a ? `uses ${b || 'no robot'} instead of ${a}` : `uses ${b}`;
   if (best.variant.index !== other.variant.index) return `another way: ${other.variant.choices.map((c) => c.label).join(', ') || 'variant ' + other.variant.index}`;
   return `binds ${record(other.binding) ? Object.entries(record(other.binding)).map(([k, v]) => `${k} = ${v}`).join(', ') : ''}`;
+}
+
+function fmt(n: number): string {
+  return String(Math.round(n * 10) / 10);
+}
+
+/** The worker steps of a way in words, with their time and cost: "'Please fetch the front wheel.' (56 s of their time × weight 10 = 560)". */
+type AskedOf = (v: ExecutionVariant) => string;
+
+function askedOfWith(kb: KnowledgeBase, config: PlannerConfig): AskedOf {
+  return (v) => {
+    const w = workerCost(kb, config, v.visits);
+    const seconds = w.steps.reduce((t, x) => t + x.seconds, 0);
+    return `${askedTexts(v)} (${fmt(seconds)} s of their time × weight ${fmt(config.worker.weight)} = ${fmt(w.total)})`;
+  };
+}
+
+/**
+ * Why the worker is asked, or why a robot does it instead (DESIGN: the worker is a participant of
+ * the plan, and the plan explains the choice either way). Only when the task has both kinds of way.
+ */
+function workerNote(best: Candidate, others: readonly Candidate[], ways: WorkerWays, askedOf: AskedOf): string | undefined {
+  const asks = (c: Candidate) => c.variant.visits.some((x) => x.workerStep);
+  if (asks(best)) {
+    const head = `The worker is asked: ${askedOf(best.variant)}`;
+    if (!ways.without) return `${head}; the task has no way without them.`;
+    const robots = others.find((c) => !asks(c));
+    if (robots) return `${head}; the best way without them (${[...new Set(robots.assignment)].sort().join(', ') || 'no robot'}) costs ${fmt(robots.cost)}, ${fmt(robots.cost - best.cost)} more.`;
+    return `${head}; every way without them costs more, or no robot can do it.`;
+  }
+  if (!ways.asking) return undefined;
+  const rival = others.find(asks);
+  if (rival) return `A robot does it: asking the worker instead, ${askedOf(rival.variant)}, makes the plan cost ${fmt(rival.cost)}, ${fmt(rival.cost - best.cost)} more.`;
+  return `A robot does it: asking the worker instead, ${askedOf(ways.asking.variant)}, costs more than this whole plan (${fmt(best.cost)}).`;
+}
+
+function askedTexts(v: ExecutionVariant): string {
+  return v.visits.flatMap((x) => (x.workerStep ? [`'${x.workerStep.text['en'] ?? Object.values(x.workerStep.text)[0] ?? x.node}'`] : [])).join(', ');
 }
 
 function round(n: number): number {
@@ -342,7 +473,8 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
   }
   const times: ActionTimes = { seconds: (r, a, at) => (typeof at === 'string' ? (answers.get(r.id, a, at)?.durationS ?? actionSeconds(r, a.skill)) : 0) };
   const c = assignmentCost(variant.segments.map((s) => s.actions), orderOf(variant), robots, resolve, times, floorOf(ctx.kb), config);
-  const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: c.total, perRobot: c.perRobot, start: c.start, end: c.end };
+  const worker = workerCost(ctx.kb, config, variant.visits).total;
+  const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: c.total + worker, perRobot: c.perRobot, worker, start: c.start, end: c.end };
   const stats = { variants: built.variants.length, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, symmetricSkipped: 0, candidatesEvaluated: 1, runnersUpPriced: 0, infeasible: 0, feasibilityQueries: answers.asked, robotsDropped: 0, searchSpace: 0, truncated: false };
-  return { ok: true, plan: assemblePlan(ctx, call, candidate, [], [], { ...stats, method: 'branch-and-bound', simulationProblems: 0 }, fleet) };
+  return { ok: true, plan: assemblePlan(ctx, config, call, candidate, [], [], { ...stats, method: 'branch-and-bound', simulationProblems: 0 }, fleet) };
 }

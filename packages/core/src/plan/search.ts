@@ -4,7 +4,7 @@ import type { LocationDomains } from '../matching.ts';
 import type { ExecutionVariant, PlannedAction, RobotSegment } from '../task/simulate.ts';
 import { AnswerBook, type Question } from './answers.ts';
 import type { PlannerConfig } from './config.ts';
-import { actionSeconds, assignmentCost, CostBound, walkSegment, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
+import { actionSeconds, assignmentCost, CostBound, walkSegment, workerCost, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
 import type { FeasibilityOracle } from './feasibility.ts';
 import { floorOf, type Floor, type Place } from './floor.ts';
 import { executionOrder, type ExecutionOrder } from './schedule.ts';
@@ -16,8 +16,11 @@ export interface Candidate {
   /** `assignment[i]` is the robot for segment i (Definition 9: a robot may serve several). */
   readonly assignment: readonly string[];
   readonly binding: ReadonlyMap<LocationVariable, string>;
+  /** Robots' costs plus the worker's (`worker`). */
   readonly cost: number;
   readonly perRobot: readonly CostBreakdown[];
+  /** What the path's worker steps cost (their time × the worker's weight); 0 when it asks nothing of the worker. */
+  readonly worker: number;
   /** Start and end of each of the variant's actions (segment order), seconds from now. */
   readonly start: Float64Array;
   readonly end: Float64Array;
@@ -169,6 +172,12 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
   infeasible.push(...prepared.refusals.listed);
   stats.feasibilityQueries = book.asked;
 
+  // The worker's part of a variant (their steps' time × weight) is the same for every assignment of
+  // it: it adds to every bound of the variant exactly as to the cost, so the bounds stay admissible.
+  const workerOf = new Map<VariantPlan, number>();
+  for (const vp of plans) workerOf.set(vp, vp.variant.visits.some((x) => x.workerStep) ? workerCost(input.kb, config, vp.variant.visits).total : 0);
+  const boundOf = (vp: VariantPlan) => vp.lowerBound + workerOf.get(vp)!;
+
   // ── 4. the search: cheapest bound first; the first bound above the best ends it ──
   /**
    * Depth-first over the segments of one variant. Without `fixed`: the search for the optimum,
@@ -181,6 +190,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     const excluded = variant.constraints.excluded;
     const segs = variant.segments;
     const n = segs.length;
+    const worker = workerOf.get(vp)!;
     const limit = fixed ? () => (ranked.length >= keep ? ranked[keep - 1]!.cost : Infinity) : best;
     const chosen = new Int32Array(n);
     const picked: Option[] = new Array(n);
@@ -194,7 +204,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
         else stats.candidatesEvaluated++;
         const location = (t: string) => (isLocationVariable(t) ? binding.get(t)! : t);
         const c = assignmentCost(actionsOf(variant), orderOf(variant), robots, location, leafTimes, floor, config);
-        const candidate: Candidate = { variant, assignment: robots.map((r) => r.id), binding, cost: c.total, perRobot: c.perRobot, start: c.start, end: c.end };
+        const candidate: Candidate = { variant, assignment: robots.map((r) => r.id), binding, cost: c.total + worker, perRobot: c.perRobot, worker, start: c.start, end: c.end };
         if (ranked.length >= keep && compare(candidate, ranked[keep - 1]!) >= 0) continue;
         insertSorted(ranked, candidate);
         if (ranked.length > keep) ranked.length = keep;
@@ -223,7 +233,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
       }
       if (!fixed) stats.nodesExplored++;
       bound.push(o.i, j, (t) => (isLocationVariable(t) ? placeIn(domains, t) : t), o.times);
-      if ((prune || fixed) && bound.total() + vp.minRest[j + 1]! - EPS > limit()) {
+      if ((prune || fixed) && bound.total() + vp.minRest[j + 1]! + worker - EPS > limit()) {
         if (!fixed) stats.nodesPruned++;
         bound.pop();
         return;
@@ -246,7 +256,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
         const next = narrow(domains, o, p.vars);
         if (next === 'skills') continue;
         if (next === 'refused') {
-          if (!fixed) refuse(() => ({ variant: variant.index, assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id], binding: singletons(domains), cost: bound.total() + vp.minRest[j]!, reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book) }));
+          if (!fixed) refuse(() => ({ variant: variant.index, assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id], binding: singletons(domains), cost: bound.total() + vp.minRest[j]! + worker, reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book) }));
           continue;
         }
         if (emptiedByExclusion(next, excluded)) continue;
@@ -255,10 +265,11 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     };
     dfs(0, vp.start);
   };
-  const visit = bounded ? prepared.byBound : plans;
+  const asksWorker = plans.some((vp) => workerOf.get(vp)! > 0);
+  const visit = !bounded ? plans : asksWorker ? [...prepared.byBound].sort((a, b) => boundOf(a) - boundOf(b) || a.variant.index - b.variant.index) : prepared.byBound;
   for (let vi = 0; vi < visit.length && !stats.truncated; vi++) {
     const vp = visit[vi]!;
-    if (bounded && vp.lowerBound - EPS > best()) {
+    if (bounded && boundOf(vp) - EPS > best()) {
       stats.variantsPruned += visit.length - vi;
       break;
     }
@@ -278,6 +289,20 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
         const fixed = Int32Array.from(own);
         fixed[j] = o.i;
         searchVariant(vp, false, fixed);
+      }
+    }
+    // When the plan asks the worker, the planner wants to see the best way without them (and the
+    // other way round): the cheapest variants of the other kind, in bound order, while a variant
+    // could still enter the K kept.
+    const asks = (v: VariantPlan) => workerOf.get(v)! > 0;
+    const kept = () => (ranked.length >= keep ? ranked[keep - 1]!.cost : Infinity);
+    if (asksWorker) {
+      const otherKind = (c: Candidate) => c.variant.visits.some((x) => x.workerStep) !== asks(vp);
+      const bestOther = () => ranked.find(otherKind)?.cost ?? Infinity;
+      for (const other of visit) {
+        if (asks(other) === asks(vp) || ranked.some((c) => c.variant === other.variant)) continue;
+        if (boundOf(other) - EPS > Math.min(kept(), bestOther())) break;
+        searchVariant(other, false, new Int32Array(other.segments.length).fill(-1));
       }
     }
   }
@@ -450,7 +475,9 @@ function insertSorted(list: Candidate[], c: Candidate): void {
 }
 
 function signature(c: Candidate): string {
-  return `${[...new Set(c.assignment)].sort().join(',')}|${bindingKey(c.binding)}`;
+  // Asking the worker or not makes a different plan even with the same robots.
+  const asks = c.variant.visits.filter((v) => v.workerStep).map((v) => v.key).join(',');
+  return `${[...new Set(c.assignment)].sort().join(',')}|${bindingKey(c.binding)}|${asks}`;
 }
 
 const segmentActions = new WeakMap<ExecutionVariant, readonly (readonly PlannedAction[])[]>();
