@@ -2,7 +2,7 @@ import { existsSync, mkdirSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import { formatIssue, type KnowledgeBase, type TaskLibrary } from '@skillflow/core';
-import { buildCorpora, checkIntentOverlap, exportRasa, exportTrsx, mixLocale, validateRasaConfig, validateRasaDomain, validateRasaNlu, validateTrsx } from '@skillflow/nlu-export';
+import { buildCorpusReports, checkIntentOverlap, exportRasa, exportTrsx, mixLocale, validateRasaConfig, validateRasaDomain, validateRasaNlu, validateTrsx, type CorpusReport, type OverlapWarning } from '@skillflow/nlu-export';
 import { DEFAULT_MODELS, loadScenarioDir } from './scenario.ts';
 
 export type ExportFormat = 'rasa' | 'mix';
@@ -15,32 +15,66 @@ export interface NluExport {
   readonly warnings: readonly string[];
 }
 
+/** A validation problem of one exported file. */
+export interface ExportProblem {
+  readonly format: ExportFormat;
+  readonly file: string;
+  readonly message: string;
+}
+
+/** Both exports of a scenario at once, from one corpus build: what the editor previews and downloads. */
+export interface NluExports {
+  readonly reports: readonly CorpusReport[];
+  readonly overlaps: readonly OverlapWarning[];
+  readonly rasa: { readonly files: Record<string, string>; readonly warnings: readonly string[] };
+  readonly mix: { readonly files: Record<string, string> };
+  readonly problems: readonly ExportProblem[];
+  /** Corpus warnings (a task without sentences, an ambiguous name …) and exporter warnings. */
+  readonly warnings: readonly { readonly lang?: string; readonly task?: string; readonly code: string; readonly message: string }[];
+}
+
 /**
- * The training corpora of a scenario in Rasa 3.x or Cerence Mix (TRSX) form, each file checked by
- * its validator — the same function serves the CLI and the HTTP API.
+ * The training corpora of a scenario in Rasa 3.x and Cerence Mix (TRSX) form, each file checked by
+ * its validator, with the overlap warnings — the same function serves the CLI and the HTTP API.
+ * `name` names the TRSX files (`<name>.<locale>.trsx`).
  */
-export function exportNlu(kb: KnowledgeBase, library: TaskLibrary, format: ExportFormat, name = 'skillflow'): NluExport {
-  const corpora = buildCorpora(kb, library);
-  const warnings = checkIntentOverlap(corpora).map((w) => w.message);
-  const files: Record<string, string> = {};
-  const problems: string[] = [];
-  if (format === 'rasa') {
-    const r = exportRasa(corpora);
-    Object.assign(files, r.files);
-    warnings.push(...r.warnings.map((w) => w.message));
-    for (const [path, text] of Object.entries(r.files)) {
-      const check = path.endsWith('nlu.yml') ? validateRasaNlu : path.endsWith('domain.yml') ? validateRasaDomain : path.endsWith('config.yml') ? validateRasaConfig : undefined;
-      for (const p of check?.(text) ?? []) problems.push(`${path}: ${p.message}`);
-    }
-  } else {
-    for (const corpus of corpora) {
-      const locale = mixLocale(corpus.lang) ?? corpus.lang;
-      const path = `${name}.${locale}.trsx`;
-      files[path] = exportTrsx(corpus);
-      for (const p of validateTrsx(files[path]!)) problems.push(`${path}: ${p.message}`);
-    }
+export function buildNluExports(kb: KnowledgeBase, library: TaskLibrary, name = 'skillflow'): NluExports {
+  const reports = buildCorpusReports(kb, library);
+  const corpora = reports.map((r) => r.corpus);
+  const problems: ExportProblem[] = [];
+  const rasa = exportRasa(corpora);
+  for (const [path, text] of Object.entries(rasa.files)) {
+    const check = path.endsWith('nlu.yml') ? validateRasaNlu : path.endsWith('domain.yml') ? validateRasaDomain : path.endsWith('config.yml') ? validateRasaConfig : undefined;
+    for (const p of check?.(text) ?? []) problems.push({ format: 'rasa', file: path, message: p.message });
   }
-  return { files, problems, warnings };
+  const mix: Record<string, string> = {};
+  for (const corpus of corpora) {
+    const locale = mixLocale(corpus.lang) ?? corpus.lang;
+    const path = `${name}.${locale}.trsx`;
+    mix[path] = exportTrsx(corpus);
+    for (const p of validateTrsx(mix[path]!)) problems.push({ format: 'mix', file: path, message: p.message });
+  }
+  return {
+    reports,
+    overlaps: checkIntentOverlap(reports, kb.vocabulary),
+    rasa: { files: rasa.files, warnings: rasa.warnings.map((w) => w.message) },
+    mix: { files: mix },
+    problems,
+    warnings: [
+      ...reports.flatMap((r) => r.warnings.map((w) => ({ ...(w.lang ? { lang: w.lang } : {}), ...(w.task ? { task: w.task } : {}), code: w.code, message: w.message }))),
+      ...rasa.warnings.map((w) => ({ lang: w.lang, code: w.code, message: w.message })),
+    ],
+  };
+}
+
+/** One format of {@link buildNluExports}, as the CLI writes it. */
+export function exportNlu(kb: KnowledgeBase, library: TaskLibrary, format: ExportFormat, name = 'skillflow'): NluExport {
+  const all = buildNluExports(kb, library, name);
+  return {
+    files: format === 'rasa' ? all.rasa.files : all.mix.files,
+    problems: all.problems.filter((p) => p.format === format).map((p) => `${p.file}: ${p.message}`),
+    warnings: [...all.overlaps.map((w) => w.message), ...(format === 'rasa' ? all.rasa.warnings : [])],
+  };
 }
 
 /** `skillflow export rasa|mix --models DIR --out PATH` */

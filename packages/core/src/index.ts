@@ -22,6 +22,8 @@ export type { Concept, Ancestor } from './kb/tbox.ts';
 export { TBox } from './kb/tbox.ts';
 export type { Instance, Location, Robot, PropertyOrigin, KbChange, InstanceQuery } from './kb/knowledgeBase.ts';
 export { KnowledgeBase, valueEquals, inverseChange } from './kb/knowledgeBase.ts';
+export type { DroppedChange, RebasedKnowledgeBase, ReadableChange } from './kb/diff.ts';
+export { aboxChanges, robotsAdded, rebaseKnowledgeBase, readableChanges } from './kb/diff.ts';
 export { BUILTIN_CONCEPTS, BUILTIN_ALIASES } from './kb/builtins.ts';
 export { LayeredMap } from './kb/layered.ts';
 
@@ -182,9 +184,13 @@ export type { FleetRobot, CostBreakdown } from './plan/cost.ts';
 export { buildFleet, assignmentCost, actionSeconds } from './plan/cost.ts';
 export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchMethod, SearchInput } from './plan/search.ts';
 export { searchAssignments, compare as compareCandidates } from './plan/search.ts';
-export type { PlanStep, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
+export type { PlanStep, PlanTravel, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
 export type { NearMiss, UnmatchedRequirement } from './plan/unmatched.ts';
 export { planTask, planningProblem, planWithExternal, fleetOf } from './plan/plan.ts';
+export type { NodeRefusal, RunnerUpExplained, RecordingOracle, ExplainContext } from './plan/explain.ts';
+export { recordingOracle, refusalsOf, explainRunnersUp, planNames, idsOfPlan, withDisplayNames } from './plan/explain.ts';
+export type { Preflight, PreflightPath, PreflightAction, PreflightOptions } from './plan/preflight.ts';
+export { preflightTask } from './plan/preflight.ts';
 
 // Dialogue manager (§5.2): a pure state machine from NLU results to task starts and speech.
 export type {

@@ -85,8 +85,30 @@ export interface CorpusStats {
   readonly surfaceForms: number;
 }
 
+/** A placeholder sentence of an intent as written, cut at its placeholders. */
+export interface SentenceTemplate {
+  readonly sentence: string;
+  readonly segments: readonly SentenceSegment[];
+}
+
+/**
+ * An intent's sentences with what each placeholder can be filled with: every surface form of the
+ * parameter's own values in the corpus's language (not the whole entity: a task's `object` may
+ * take only housings). What the overlap check compares.
+ */
+export interface IntentTemplates {
+  readonly intent: string;
+  readonly sentences: readonly SentenceTemplate[];
+  /** Parameter → surface forms. */
+  readonly pools: Readonly<Record<string, readonly string[]>>;
+  /** Parameter → entity name. */
+  readonly entityOf: Readonly<Record<string, string>>;
+}
+
 export interface CorpusReport {
   readonly corpus: TrainingCorpus;
+  /** Per intent of the corpus, its sentences and placeholder fillers. */
+  readonly templates: readonly IntentTemplates[];
   readonly warnings: readonly CorpusWarning[];
   /** Kind of every entity of the corpus; exporters need it (Mix freetext / number concepts). */
   readonly entityKinds: Readonly<Record<string, EntityKind>>;
@@ -227,7 +249,8 @@ function listValues(kb: KnowledgeBase, p: Parameter, conceptSyn: Map<string, str
   }
 }
 
-type Segment = { readonly kind: 'text'; readonly text: string } | { readonly kind: 'slot'; readonly param: string };
+export type SentenceSegment = { readonly kind: 'text'; readonly text: string } | { readonly kind: 'slot'; readonly param: string };
+type Segment = SentenceSegment;
 
 /** Splits a sentence at `{placeholder}`s (the pattern core's task validation uses). */
 export function parseSentence(sentence: string): Segment[] {
@@ -582,8 +605,15 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
 
   const listEntities = entities.filter((e) => entityKinds[e.name] === 'list');
   const corpus: TrainingCorpus = { lang, intents, entities };
+  const templates: IntentTemplates[] = plans.map((p) => ({
+    intent: p.task,
+    sentences: p.sentences.map((s) => ({ sentence: s.sentence, segments: s.segments })),
+    pools: Object.fromEntries([...p.pools].map(([param, pool]) => [param, [...new Set(pool.map((x) => x.text))]])),
+    entityOf: { ...p.entityOf },
+  }));
   return {
     corpus,
+    templates,
     warnings,
     entityKinds,
     parameterEntities,
@@ -606,6 +636,25 @@ export function buildCorpus(kb: KnowledgeBase, library: TaskLibrary, lang: strin
 /** One corpus per language (default: every language that has sentences), sorted by language. */
 export function buildCorpora(kb: KnowledgeBase, library: TaskLibrary, langs?: readonly string[], options: CorpusOptions = {}): TrainingCorpus[] {
   return (langs ?? corpusLanguages(library)).map((lang) => buildCorpus(kb, library, lang, options));
+}
+
+/** One corpus report per language (default: every language that has sentences), sorted by language. */
+export function buildCorpusReports(kb: KnowledgeBase, library: TaskLibrary, langs?: readonly string[], options: CorpusOptions = {}): CorpusReport[] {
+  return (langs ?? corpusLanguages(library)).map((lang) => buildCorpusReport(kb, library, lang, options));
+}
+
+/**
+ * What a worker of the corpus's language says for each value of a list entity: its synonyms, and
+ * the canonical value itself only where it is one of that language's names (`EdelGold B-` in
+ * every language; the id `brown leather band` not in German, where it is "braunes Lederarmband").
+ * The corpus places every surface form in some example (coverage), so a value is one of them
+ * exactly when an example says it. Word lists of the exports (lookup tables, Mix dictionaries)
+ * take these, so that no raw id becomes training text.
+ */
+export function spokenForms(corpus: TrainingCorpus, entity: EntityType): Map<string, string[]> {
+  const said = new Set<string>();
+  for (const intent of corpus.intents) for (const ex of intent.examples) for (const e of ex.entities) if (e.entity === entity.name) said.add(ex.text.slice(e.start, e.end));
+  return new Map(entity.values.map((v) => [v.value, [...new Set([...(said.has(v.value) ? [v.value] : []), ...v.synonyms])]]));
 }
 
 /**

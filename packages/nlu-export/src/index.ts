@@ -3,11 +3,12 @@
 // §5.1.4), validators for both formats, and the held-out file reader. Pure: functions take models
 // and return strings/objects; writing files is the CLI's job. Named exports only.
 
-export type { CorpusOptions, CorpusReport, CorpusStats, CorpusWarning, EntityKind } from './corpus.ts';
+export type { CorpusOptions, CorpusReport, CorpusStats, CorpusWarning, EntityKind, IntentTemplates, SentenceSegment, SentenceTemplate } from './corpus.ts';
 export {
   buildCorpus,
   buildCorpora,
   buildCorpusReport,
+  buildCorpusReports,
   callableTasks,
   corpusLanguages,
   entityNames,
@@ -16,7 +17,7 @@ export {
   parseSentence,
 } from './corpus.ts';
 
-export type { OverlapOptions, OverlapWarning } from './overlap.ts';
+export type { OverlapWarning } from './overlap.ts';
 export { checkIntentOverlap, examplePattern } from './overlap.ts';
 
 export type { RasaExport, RasaExportOptions, RasaExportWarning } from './rasa.ts';

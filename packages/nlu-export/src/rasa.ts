@@ -17,7 +17,7 @@
 //     definitions are reported and the later one is left out.
 import yaml from 'js-yaml';
 import type { EntitySpan, TrainingCorpus, TrainingExample } from '@skillflow/core';
-import { inferEntityKind, type EntityKind } from './corpus.ts';
+import { inferEntityKind, spokenForms, type EntityKind } from './corpus.ts';
 import { parseRasaExample } from './rasa-reader.ts';
 import { codePointOffset, germanDeclensions, rasaTokenAligned, rasaWhitespaceTokens } from './text.ts';
 import { RASA_TRAINING_DATA_FORMAT_VERSION } from './validate-rasa.ts';
@@ -177,6 +177,9 @@ function exportOne(corpus: TrainingCorpus, options: RasaExportOptions, warnings:
   }
 
   const listEntities = corpus.entities.filter((e) => kinds(e.name) === 'list' && e.values.length > 0);
+  // Only what a worker of this language says: never an id that is no name here (spokenForms).
+  const spoken = new Map(listEntities.map((e) => [e.name, spokenForms(corpus, e)]));
+  const german = lang.toLowerCase().startsWith('de');
   for (const entity of listEntities) {
     for (const v of entity.values) {
       const synonyms: string[] = [];
@@ -184,10 +187,11 @@ function exportOne(corpus: TrainingCorpus, options: RasaExportOptions, warnings:
         if (s.length === 0 || s === v.value || synonyms.includes(s) || /[\n\r]/.test(s)) return;
         if (claim(s, v.value, where)) synonyms.push(s);
       };
+      const forms = spoken.get(entity.name)!.get(v.value)!;
       for (const s of v.synonyms) add(s, `synonym of '${v.value}'`);
-      if (lang.toLowerCase().startsWith('de')) for (const s of [v.value, ...v.synonyms]) for (const d of germanDeclensions(s)) add(d, `declension of '${s}'`);
+      if (german) for (const s of forms) for (const d of germanDeclensions(s)) add(d, `declension of '${s}'`);
       if (options.tokenAlignedSynonyms !== false) {
-        for (const s of [v.value, ...v.synonyms]) add(rasaTokenAligned(s), `token-aligned form of '${s}'`);
+        for (const s of forms) add(rasaTokenAligned(s), `token-aligned form of '${s}'`);
       }
       if (synonyms.length > 0) nlu.push({ synonym: v.value, examples: block(synonyms) });
     }
@@ -196,9 +200,10 @@ function exportOne(corpus: TrainingCorpus, options: RasaExportOptions, warnings:
     for (const entity of listEntities) {
       // Every surface plus its token-aligned form: the lookup regex has word boundaries, which
       // `EdelGold B-` cannot end on; EntitySynonymMapper maps `EdelGold B` back.
-      const surfaces = entity.values.flatMap((v) => [v.value, ...v.synonyms, ...(lang.toLowerCase().startsWith('de') ? [v.value, ...v.synonyms].flatMap(germanDeclensions) : [])]);
+      const forms = entity.values.flatMap((v) => spoken.get(entity.name)!.get(v.value)!);
+      const surfaces = [...forms, ...(german ? forms.flatMap(germanDeclensions) : [])];
       const elements = [...new Set([...surfaces, ...surfaces.map(rasaTokenAligned)])].filter((s) => s.length > 0 && !/[\n\r]/.test(s));
-      nlu.push({ lookup: entity.name, examples: block(elements) });
+      if (elements.length > 0) nlu.push({ lookup: entity.name, examples: block(elements) });
     }
   }
 

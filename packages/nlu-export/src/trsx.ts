@@ -13,7 +13,7 @@
 import { create } from 'xmlbuilder2';
 import type { XMLBuilder } from 'xmlbuilder2/lib/interfaces.js';
 import type { EntitySpan, TrainingCorpus, TrainingExample } from '@skillflow/core';
-import { inferEntityKind, type EntityKind } from './corpus.ts';
+import { inferEntityKind, spokenForms, type EntityKind } from './corpus.ts';
 import { examplePattern } from './overlap.ts';
 
 export const TRSX_NAMESPACE = 'https://developer.nuance.com/mix/nlu/trsx';
@@ -215,8 +215,10 @@ export function exportTrsx(corpus: TrainingCorpus, options: TrsxExportOptions = 
     for (const entity of lists) {
       const dict = child(dictionaries, 1, 'dictionary', { conceptref: names.concepts.get(entity.name)! });
       const literals = new Set<string>();
+      // Literals are what a worker of this language says, never an id that is no name here.
+      const spoken = spokenForms(corpus, entity);
       for (const v of entity.values) {
-        for (const literal of [v.value, ...v.synonyms]) {
+        for (const literal of spoken.get(v.value)!) {
           if (literal.length === 0 || literals.has(literal)) continue;
           literals.add(literal);
           child(dict, 2, 'entry', { literal, value: v.value });

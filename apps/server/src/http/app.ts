@@ -1,8 +1,9 @@
 import express from 'express';
-import { entryOf, modelOracle, planTask } from '@skillflow/core';
-import { exportNlu } from '../exportCommand.ts';
+import { entryOf } from '@skillflow/core';
 import { languageCheck, mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
 import { mountLibrary } from './libraryRoutes.ts';
+import { mountPlanning } from './planRoutes.ts';
+import { mountExport } from './exportRoutes.ts';
 import type { TaskRun } from '../execution/executor.ts';
 import { mountEditorAssets } from './editorAssets.ts';
 import type { AppContext } from './context.ts';
@@ -172,19 +173,10 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     );
   });
 
-  // Plans a task call against the robots' models without running it (what `skillflow plan` does).
-  app.post('/api/plan', async (req, res) => {
-    const { task, args } = bodyOf(TaskCallBody, req);
-    const result = await planTask({ kb: ctx.kb, library: ctx.library, oracle: modelOracle(ctx.kb), config: ctx.planner }, { task, args: args ?? {} });
-    if (result.ok) res.json(result.plan);
-    else res.status(422).json({ code: result.issue.code, message: result.issue.message, issue: result.issue });
-  });
-
-  app.get('/api/export/:format', (req, res) => {
-    const format = req.params['format'];
-    if (format !== 'rasa' && format !== 'mix') throw new HttpError(404, 'unknown_format', `no export format '${format}' (rasa, mix)`);
-    res.json(exportNlu(ctx.kb, ctx.library, format, ctx.scenarioDir.split(/[\\/]/).pop() ?? 'skillflow'));
-  });
+  // Try: plans and pre-flights, of saved tasks or graphs as drawn (planRoutes.ts).
+  mountPlanning(app, ctx, limits.planPerMinute);
+  // NLU corpora: preview, Rasa zip, Mix TRSX (exportRoutes.ts).
+  mountExport(app, ctx);
 
   const parseLang = languageCheck(ctx.library);
   app.post('/api/nlu/parse', limiter(limits.parsePerMinute, 'parse'), async (req, res) => {

@@ -72,6 +72,16 @@ export const TaskArgs = z
   .refine((a) => Object.keys(a).length <= 50, 'at most 50 arguments');
 
 export const TaskCallBody = z.object({ task: id("'task'"), args: TaskArgs.optional() }, { error: 'expected a JSON object body' });
+/** A task graph in the task file's data shape (`TaskFile`): checked by core, here only that it is an object. */
+const TaskGraph = z.record(z.string(), z.unknown(), { error: "'draft' must be a task graph object (the task file's data)" });
+/**
+ * POST /api/plan: a task call, which oracle answers (`model`: the robots' models; `fleet`: the
+ * robot services online), the graph as drawn in place of the library's task (`draft`), and the
+ * language of the display names in the answer.
+ */
+export const PlanBody = TaskCallBody.extend({ oracle: z.enum(['model', 'fleet'], { error: "'oracle' must be 'model' or 'fleet'" }).optional(), draft: TaskGraph.optional(), lang: LangTag.optional() }).strict();
+/** POST /api/preflight: a task call, optionally on the graph as drawn. */
+export const PreflightBody = TaskCallBody.extend({ draft: TaskGraph.optional(), lang: LangTag.optional() }).strict();
 export const ResolveBody = z.object({ action: z.enum(['retry', 'skip', 'replan', 'abort'], { error: "'action' must be retry, skip, replan or abort" }) }, { error: 'expected a JSON object body' });
 /** cancel, pause, resume: nothing to say, but if there is a body it is an object. */
 export const NoBody = z.union([z.undefined(), z.object({})], { error: 'expected no body or a JSON object' });

@@ -14,9 +14,11 @@ export interface RateLimits {
   readonly dialoguePerMinute: number;
   readonly adoptPerMinute: number;
   readonly loginPerMinute: number;
+  /** Plans and pre-flights tried from the editor (each simulates every path of a task). */
+  readonly planPerMinute: number;
 }
 
-export const DEFAULT_RATE_LIMITS: RateLimits = { parsePerMinute: 600, dialoguePerMinute: 1200, adoptPerMinute: 30, loginPerMinute: 10 };
+export const DEFAULT_RATE_LIMITS: RateLimits = { parsePerMinute: 600, dialoguePerMinute: 1200, adoptPerMinute: 30, loginPerMinute: 10, planPerMinute: 240 };
 
 export function limiter(perMinute: number, what: string): RequestHandler {
   return rateLimit({

@@ -30,6 +30,22 @@ export interface PlanStep {
   readonly timeout?: number;
 }
 
+/**
+ * A mobile robot driving to where its next action is, as its own entry (a Gantt chart draws it as
+ * its own bar). It happens at the start of the step it is for: that step's `startS`…`endS` spans
+ * the drive, then the action.
+ */
+export interface PlanTravel {
+  readonly robot: string;
+  readonly from: string;
+  readonly to: string;
+  readonly distanceM: number;
+  readonly startS: number;
+  readonly endS: number;
+  /** Key of the step the robot drives for. */
+  readonly beforeStep: string;
+}
+
 export interface RunnerUp {
   readonly rank: number;
   readonly cost: number;
@@ -53,6 +69,8 @@ export interface Plan {
    * and the other control nodes are gone (§7.4), parallel branches share a `parallelGroup`.
    */
   readonly steps: readonly PlanStep[];
+  /** Every drive of a mobile robot to the place of its next step, in step order. */
+  readonly travel: readonly PlanTravel[];
   readonly cost: { readonly total: number; readonly perRobot: readonly CostBreakdown[] };
   readonly estimatedDurationS: number;
   readonly runnersUp: readonly RunnerUp[];
@@ -68,7 +86,7 @@ export type PlanIssue =
   | { readonly code: 'invalid_arguments'; readonly message: string; readonly arguments: readonly ArgumentIssue[] }
   | { readonly code: 'simulation_failed'; readonly message: string; readonly problems: readonly SimulationProblem[] }
   | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats; readonly unmatched?: UnmatchedRequirement }
-  | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: readonly InfeasibleCandidate[]; readonly stats: SearchStats };
+  | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: Plan['infeasible']; readonly stats: SearchStats };
 
 export interface PlanningContext {
   readonly kb: KnowledgeBase;
@@ -113,7 +131,7 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
   const best = result.ranked[0];
   if (!best) {
     if (result.infeasible.length) {
-      return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible, stats: result.stats } };
+      return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible.map(listedInfeasible), stats: result.stats } };
     }
     const unmatched = explainUnmatched(seen, fleet.map((r) => ({ id: r.id, skillset: r.robot.skillset })));
     return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs${unmatched ? `: ${unmatched.message}` : ''}`, stats: result.stats, ...(unmatched ? { unmatched } : {}) } };
@@ -149,6 +167,7 @@ function assemblePlan(
   const free = new Map<string, number>();
   const pos = new Map<string, string | undefined>();
   const steps: PlanStep[] = [];
+  const drives: PlanTravel[] = [];
   for (const s of v.segments) {
     for (const a of s.actions) {
       const robot = best.assignment[s.index]!;
@@ -160,6 +179,7 @@ function assemblePlan(
       const travel = from !== undefined && (a.skill === 'move' || r.mobile) && from !== location ? ctx.kb.distance(from, location) * r.secondsPerMetre : 0;
       const duration = (Number.isFinite(travel) ? travel : 0) + config.actionOverheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
       const finish = start + duration;
+      if (travel > 0 && Number.isFinite(travel)) drives.push({ robot, from: from!, to: location, distanceM: round(ctx.kb.distance(from!, location)), startS: round(start), endS: round(start + travel), beforeStep: a.key });
       end.set(a.key, finish);
       free.set(robot, finish);
       pos.set(robot, location);
@@ -189,6 +209,7 @@ function assemblePlan(
     bindings,
     segments: v.segments.map((s) => ({ index: s.index, robot: best.assignment[s.index]!, requirement: formatRobotRequirement(s.requirement), ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}) })),
     steps,
+    travel: drives,
     cost: { total: round(best.cost), perRobot: best.perRobot.map((p) => ({ ...p, runtimeS: round(p.runtimeS), robotCost: round(p.robotCost), cost: round(p.cost) })) },
     estimatedDurationS: round(Math.max(0, ...steps.map((s) => s.endS))),
     runnersUp: others.map((c, i) => ({
@@ -199,11 +220,16 @@ function assemblePlan(
       bindings: record(c.binding),
       why: `costs ${(c.cost - best.cost).toFixed(1)} more (${describeDifference(best, c)})`,
     })),
-    infeasible: infeasible.map((c) => ({ variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons })),
+    infeasible: infeasible.map(listedInfeasible),
     messages: v.messages.map((m) => ({ node: m.node, text: m.text })),
     writes: v.writes,
     stats,
   };
+}
+
+/** A refused candidate as plans and issues list it: bindings as a plain record, so it survives JSON. */
+function listedInfeasible(c: InfeasibleCandidate): Plan['infeasible'][number] {
+  return { variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons };
 }
 
 function describeDifference(best: Candidate, other: Candidate): string {

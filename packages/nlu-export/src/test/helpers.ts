@@ -45,11 +45,12 @@ export function loadMrk40(): { kb: KnowledgeBase; library: TaskLibrary } {
 }
 
 /** A small scenario from YAML texts; `tasks` maps task id → task file text. */
-export function fixture(files: { concepts?: string; instances?: string; locations?: string; tasks: Record<string, string> }): { kb: KnowledgeBase; library: TaskLibrary } {
+export function fixture(files: { concepts?: string; instances?: string; locations?: string; vocabulary?: string; tasks: Record<string, string> }): { kb: KnowledgeBase; library: TaskLibrary } {
   const kb = loadKnowledgeBase({
     ...(files.concepts !== undefined ? { concepts: { path: 'concepts.yaml', text: files.concepts } } : {}),
     ...(files.instances !== undefined ? { instances: { path: 'instances.yaml', text: files.instances } } : {}),
     ...(files.locations !== undefined ? { locations: { path: 'locations.yaml', text: files.locations } } : {}),
+    ...(files.vocabulary !== undefined ? { vocabulary: { path: 'vocabulary.yaml', text: files.vocabulary } } : {}),
   });
   if (!kb.ok) throw new Error(`fixture KB does not load: ${JSON.stringify(kb.issues)}`);
   const { library, issues } = loadTaskLibrary(

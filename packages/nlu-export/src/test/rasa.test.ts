@@ -39,12 +39,15 @@ function expectRoundTrip(nluYml: string, corpus: TrainingCorpus): void {
       );
     });
   }
-  // Every synonym of every value maps to its canonical value, every surface is in the lookup table.
+  // Every synonym of every value maps to its canonical value, every surface of the language is in
+  // the lookup table — the canonical value only where the language says it (never a raw id).
   for (const entity of corpus.entities) {
     if (entity.values.length === 0) continue;
     const lookup = data.lookups.find((l) => l.name === entity.name)!;
+    const said = new Set(corpus.intents.flatMap((i) => i.examples.flatMap((e) => e.entities.filter((s) => s.entity === entity.name).map((s) => e.text.slice(s.start, s.end)))));
     for (const v of entity.values) {
-      expect(lookup.elements).toContain(v.value);
+      if (said.has(v.value)) expect(lookup.elements).toContain(v.value);
+      else expect(lookup.elements).not.toContain(v.value);
       for (const s of v.synonyms) {
         expect(data.synonyms.get(s), `${s} → ${v.value}`).toBe(v.value);
         expect(lookup.elements).toContain(s);
@@ -268,5 +271,12 @@ describe('exportRasa in German: what lets Rasa find the object (issue 12)', () =
     expect(germanDeclensions('Stahlarmband')).toEqual([]);
     expect([data.synonyms.get('silbernes Gehäuse'), data.synonyms.get('silberne Gehäuse'), data.synonyms.get('EdelGold B')]).toEqual(['EdelSilver C', 'EdelSilver C', 'EdelGold B-']);
     expect(data.lookups.find((l) => l.name === 'object')!.elements).toEqual(expect.arrayContaining(['silberne Gehäuse', 'EdelGold B', 'EdelGold B-']));
+  });
+
+  it('keeps English ids out of the German word lists, and declines only German names', () => {
+    const words = [...data.lookups.flatMap((l) => l.elements), ...data.synonyms.keys()];
+    for (const id of ['brown leather band', 'steel band', 'Screw M1.0x4']) expect(words).not.toContain(id);
+    expect(words.some((w) => /^brown leathe/.test(w))).toBe(false);
+    expect(words).toEqual(expect.arrayContaining(['braunes Lederarmband', 'Stahlarmband', 'Schraube M1.0x4']));
   });
 });

@@ -30,8 +30,13 @@ function expectComplete(xml: string, corpus: TrainingCorpus): void {
   for (const entity of corpus.entities) {
     if (entity.values.length === 0) continue;
     const dict = doc.dictionaries.find((d) => d.conceptref === names.concepts.get(entity.name))!;
-    for (const v of entity.values) for (const literal of [v.value, ...v.synonyms]) expect(dict.entries).toContainEqual({ literal, value: v.value });
-    expect(dict.entries).toHaveLength(entity.values.reduce((n, v) => n + 1 + v.synonyms.length, 0));
+    // The canonical value is a literal only where the language says it (never a raw id).
+    const said = new Set(corpus.intents.flatMap((i) => i.examples.flatMap((e) => e.entities.filter((s) => s.entity === entity.name).map((s) => e.text.slice(s.start, s.end)))));
+    for (const v of entity.values) {
+      for (const literal of v.synonyms) expect(dict.entries).toContainEqual({ literal, value: v.value });
+      expect(dict.entries.some((e) => e.literal === v.value)).toBe(said.has(v.value));
+    }
+    expect(dict.entries).toHaveLength(entity.values.reduce((n, v) => n + (said.has(v.value) ? 1 : 0) + v.synonyms.filter((s) => s !== v.value).length, 0));
   }
   // One sample per sentence pattern, text and annotation spans exact.
   const samples = trsxSamples(corpus);
