@@ -1,12 +1,13 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { hostname, networkInterfaces } from 'node:os';
-import { entryOf, type CoreIssue, type Result } from '@skillflow/core';
+import { entryOf, replayChanges, type CoreIssue, type KnowledgeBase, type Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
-import { displayPath, loadScenarioDir } from './scenario.ts';
+import { displayPath, KB_FILES, loadScenarioDir } from './scenario.ts';
 import { LiveTaskLibrary } from './library/liveLibrary.ts';
 import { LibraryStore } from './library/libraryStore.ts';
-import { watchTaskFolder } from './library/libraryWatcher.ts';
+import { watchModelFolder } from './library/libraryWatcher.ts';
+import { KnowledgeFiles } from './library/kbFiles.ts';
 import { readScenarioSources } from './library/scenarioSources.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
@@ -163,11 +164,18 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   }
   const events = new EventHub();
   let store: ExecutionStore | undefined;
+  // The KB as its files say, before execution's changes: what an edit of the files is rebased from.
+  const filesKb = scenario.value.kb.fork();
   if (options.dataDir) {
     store = new ExecutionStore(join(options.dataDir, `${scenarioName}.db`));
-    // The live KB is the scenario's KB plus every change execution made to it.
-    scenario.value.kb.applyChanges(store.loadKbChanges());
+    // The live KB is the scenario's KB plus every change execution made to it (a change of an
+    // instance the files no longer have is skipped: the KB files were edited since).
+    const skipped = replayChanges(scenario.value.kb, store.loadKbChanges());
+    if (skipped.length) process.stderr.write(`${skipped.length} recorded KB change(s) name instances the model no longer has; skipped\n`);
   }
+  // The KB every part of the server works on; the KB files service swaps it when the files change.
+  let liveKb: KnowledgeBase = scenario.value.kb;
+  let kbGeneration = 0;
   const executor = new Executor({
     kb: scenario.value.kb,
     library,
@@ -189,7 +197,9 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   });
   // Only robots the scenario lists, or a planner approved, are part of the fleet.
   const admission = new FleetAdmission({
-    kb: scenario.value.kb,
+    get kb() {
+      return liveKb;
+    },
     ...(store ? { store } : {}),
     joined: (serial) => events.publish({ type: 'robot_joined', robot: serial }),
     log: (l) => process.stderr.write(`${l}\n`),
@@ -216,7 +226,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const log = (line: string) => process.stderr.write(`${line}\n`);
   // Training takes the CPU for a while; only the entry nodes of callable tasks (sentences,
   // parameters) make the corpus, not moving a node or adding a subtask.
-  const corpusKey = () => JSON.stringify(library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : [])));
+  // A KB swap (names, synonyms, enum words edited) counts as a change too.
+  const corpusKey = () => JSON.stringify([kbGeneration, library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : []))]);
   let trainedFor = corpusKey();
   // One training after the other, each only if the sentences changed since the last one; the
   // promise says when the engine knows the library as it is now (adopt waits for it).
@@ -227,7 +238,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
         const key = corpusKey();
         if (key === trainedFor) return;
         trainedFor = key;
-        await nlu.train(buildCorpora(scenario.value.kb, library));
+        await nlu.train(buildCorpora(liveKb, library));
       })
       .catch((e: unknown) => void log(`NLU retraining failed: ${(e as Error).message}`)));
   const retrain = () => void retrainNlu();
@@ -242,9 +253,50 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       if (e.type === 'library_changed') retrain();
     },
   });
-  const taskFolder = watchTaskFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
-  const libraryServices = { store: libraryStore, scenarioFiles: await readScenarioSources(options.modelsDir, displayPath) };
-  const app = createApp({ requestPolicy, auth, rateLimits, scenarioDir: options.modelsDir, kb: scenario.value.kb, library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, admission, libraryServices, retrainNlu });
+  const taskFolder = watchModelFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
+  const kbFiles = await KnowledgeFiles.open(
+    {
+      scenarioDir: options.modelsDir,
+      displayPath,
+      library,
+      store: libraryStore,
+      live: () => liveKb,
+      swap: (kb) => {
+        liveKb = kb;
+        executor.replaceKnowledgeBase(kb);
+        libraryStore.useKnowledgeBase(kb);
+        kbGeneration++;
+        retrain();
+      },
+      ...(store ? { changeLog: store } : {}),
+      onEvent: (e) => events.publish(e),
+    },
+    filesKb,
+  );
+  const kbFolder = watchModelFolder(options.modelsDir, (name) => void kbFiles.fileChanged(name).catch((e: Error) => log(`KB file ${name}: ${e.message}`)), { log });
+  const loadedSources = await readScenarioSources(options.modelsDir, displayPath);
+  // The KB texts as the live KB was last loaded from them (the browser builds the same KB).
+  const scenarioFiles = { planner: loadedSources.planner } as Record<string, unknown>;
+  for (const kind of KB_FILES) Object.defineProperty(scenarioFiles, kind, { enumerable: true, get: () => kbFiles.source(kind) });
+  const libraryServices = { store: libraryStore, scenarioFiles: scenarioFiles as typeof loadedSources, kbFiles };
+  const app = createApp({
+    requestPolicy,
+    auth,
+    rateLimits,
+    scenarioDir: options.modelsDir,
+    get kb() {
+      return liveKb;
+    },
+    library,
+    planner: scenario.value.planner,
+    nlu,
+    brokerUrl,
+    executor,
+    gateway,
+    admission,
+    libraryServices,
+    retrainNlu,
+  });
   const http: Server = createServer(app);
   // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
   http.headersTimeout = 20_000;
@@ -257,6 +309,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   });
   if (listening) {
     taskFolder.close();
+    kbFolder.close();
     store?.close();
     await gateway.close();
     await broker?.close();
@@ -285,6 +338,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       close: async () => {
         clearTimeout(restoring);
         taskFolder.close();
+        kbFolder.close();
         await libraryStore.idle();
         events.close();
         for (const c of dialogueWs?.clients ?? []) c.terminate();

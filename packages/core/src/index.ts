@@ -23,7 +23,7 @@ export { TBox } from './kb/tbox.ts';
 export type { Instance, Location, Robot, PropertyOrigin, KbChange, InstanceQuery } from './kb/knowledgeBase.ts';
 export { KnowledgeBase, valueEquals, inverseChange } from './kb/knowledgeBase.ts';
 export type { DroppedChange, RebasedKnowledgeBase, ReadableChange } from './kb/diff.ts';
-export { aboxChanges, robotsAdded, rebaseKnowledgeBase, readableChanges } from './kb/diff.ts';
+export { aboxChanges, robotsAdded, rebaseKnowledgeBase, readableChanges, replayChanges } from './kb/diff.ts';
 export { BUILTIN_CONCEPTS, BUILTIN_ALIASES } from './kb/builtins.ts';
 export { LayeredMap } from './kb/layered.ts';
 
@@ -187,8 +187,8 @@ export { searchAssignments, compare as compareCandidates } from './plan/search.t
 export type { PlanStep, PlanTravel, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
 export type { NearMiss, UnmatchedRequirement } from './plan/unmatched.ts';
 export { planTask, planningProblem, planWithExternal, fleetOf } from './plan/plan.ts';
-export type { NodeRefusal, RunnerUpExplained, RecordingOracle, ExplainContext } from './plan/explain.ts';
-export { recordingOracle, refusalsOf, explainRunnersUp, planNames, idsOfPlan, withDisplayNames } from './plan/explain.ts';
+export type { NodeRefusal, RunnerUpExplained, ExplainContext } from './plan/explain.ts';
+export { memoizedOracle, refusalsOf, explainRunnersUp, planNames, idsOfPlan, withDisplayNames } from './plan/explain.ts';
 export type { Preflight, PreflightPath, PreflightAction, PreflightOptions } from './plan/preflight.ts';
 export { preflightTask } from './plan/preflight.ts';
 

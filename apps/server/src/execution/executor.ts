@@ -79,7 +79,7 @@ export interface ExecutorOptions {
  * (transfer of control): retry, skip, re-plan from the current KB, or abort.
  */
 export class Executor {
-  readonly #o: ExecutorOptions;
+  #o: ExecutorOptions;
   readonly #runs = new Map<string, TaskRun>();
   readonly #decisions = new Map<string, { readonly options: readonly Resolution[]; readonly decide: (r: Resolution) => void }>();
   /** Robots busy with an action, so that a robot runs one action at a time across tasks. */
@@ -89,6 +89,14 @@ export class Executor {
 
   constructor(options: ExecutorOptions) {
     this.#o = options;
+  }
+
+  /**
+   * The KB files were edited: plans and KB changes from now on use `kb` (the reloaded model with
+   * the changes execution had made, see the KB files service). Runs under way keep their plans.
+   */
+  replaceKnowledgeBase(kb: KnowledgeBase): void {
+    this.#o = { ...this.#o, kb };
   }
 
   get(id: string): TaskRun | undefined {

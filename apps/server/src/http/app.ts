@@ -4,6 +4,7 @@ import { languageCheck, mountDialogue, type DialogueTurn } from './dialogueRoute
 import { mountLibrary } from './libraryRoutes.ts';
 import { mountPlanning } from './planRoutes.ts';
 import { mountExport } from './exportRoutes.ts';
+import { mountKnowledgeFiles } from './kbRoutes.ts';
 import type { TaskRun } from '../execution/executor.ts';
 import { mountEditorAssets } from './editorAssets.ts';
 import type { AppContext } from './context.ts';
@@ -185,6 +186,7 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   });
 
   if (ctx.libraryServices) mountLibrary(app, ctx, ctx.libraryServices);
+  if (ctx.libraryServices?.kbFiles) mountKnowledgeFiles(app, ctx.libraryServices.kbFiles);
 
   const dialogueTurn = mountDialogue(app, ctx, limits);
 

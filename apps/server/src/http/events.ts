@@ -3,6 +3,7 @@ import type { Duplex } from 'node:stream';
 import { WebSocketServer, type WebSocket } from 'ws';
 import type { ExecutionEvent } from '../execution/executor.ts';
 import type { LibraryEvent } from '../library/libraryStore.ts';
+import type { KbFileEvent } from '../library/kbFiles.ts';
 import type { RequestPolicy } from './requestPolicy.ts';
 import { upgradeRefusal } from './access.ts';
 import { authOf, type Auth, type Principal } from './auth.ts';
@@ -12,6 +13,7 @@ import { messageBudget } from './rateLimits.ts';
 export type ServerEvent =
   | ExecutionEvent
   | LibraryEvent
+  | KbFileEvent
   | { readonly type: 'robot_presence'; readonly robot: string; readonly online: boolean; readonly location: string | null }
   | { readonly type: 'robot_joined'; readonly robot: string };
 

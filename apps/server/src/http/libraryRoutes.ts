@@ -3,6 +3,7 @@ import { z } from 'zod';
 import { buildCatalogue } from '../library/catalogue.ts';
 import type { LibraryStore } from '../library/libraryStore.ts';
 import type { ScenarioFileKind } from '../library/scenarioSources.ts';
+import type { KnowledgeFiles } from '../library/kbFiles.ts';
 import type { AppContext } from './context.ts';
 import { HttpError } from './errors.ts';
 import type { SourceFile } from '@skillflow/core';
@@ -10,8 +11,10 @@ import type { SourceFile } from '@skillflow/core';
 /** What the library routes work on, besides the app context. */
 export interface LibraryServices {
   readonly store: LibraryStore;
-  /** The KB and planner files as the server loaded them. */
+  /** The KB and planner files as the server runs on them. */
   readonly scenarioFiles: Readonly<Record<ScenarioFileKind, SourceFile | null>>;
+  /** The KB files as versioned documents (read, check, save, live swap). */
+  readonly kbFiles?: KnowledgeFiles;
 }
 
 const taskId = z.string().min(1).max(200);
@@ -22,7 +25,7 @@ const saveBody = z.object({ data: graph }).strict();
 const createBody = z.object({ id: taskId, copyOf: taskId.optional() }).strict();
 const renameBody = z.object({ to: taskId }).strict();
 
-function parse<T>(schema: z.ZodType<T>, req: Request): T {
+export function parse<T>(schema: z.ZodType<T>, req: Request): T {
   const r = schema.safeParse(req.body);
   if (r.success) return r.data;
   const i = r.error.issues[0]!;
@@ -31,14 +34,14 @@ function parse<T>(schema: z.ZodType<T>, req: Request): T {
 }
 
 /** The version an `If-Match: "<version>"` header names; `*` and weak tags name none. */
-function ifMatch(req: Request): string | undefined {
+export function ifMatch(req: Request): string | undefined {
   const h = req.get('if-match')?.trim();
   if (!h || h === '*' || h.startsWith('W/')) return undefined;
   const m = /^"([^"]*)"$/.exec(h);
   return m ? m[1]! : h;
 }
 
-function withVersion(res: Response, version: string): Response {
+export function withVersion(res: Response, version: string): Response {
   return res.set('ETag', `"${version}"`);
 }
 

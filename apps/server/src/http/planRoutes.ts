@@ -3,11 +3,11 @@ import {
   explainRunnersUp,
   idsOfPlan,
   loadTaskFile,
+  memoizedOracle,
   modelOracle,
   planNames,
   planTask,
   preflightTask,
-  recordingOracle,
   refusalsOf,
   saveTaskFile,
   taskFromFileData,
@@ -48,7 +48,7 @@ export function mountPlanning(app: Express, ctx: AppContext, perMinute: number):
       base = modelOracle(kb);
       robots = [...kb.getRobots()].map((r) => r.id as string);
     }
-    const oracle = recordingOracle(base);
+    const oracle = memoizedOracle(base);
     const result = await planTask({ kb, library, oracle, config: ctx.planner, robots }, { task, args: args ?? {} });
     if (!result.ok) return void sendJson(res.status(422), { code: result.issue.code, message: speakable(kb, result.issue.message, robots, lang), issue: issueView(kb, result.issue, robots, lang) });
     const plan = result.plan;

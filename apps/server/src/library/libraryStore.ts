@@ -103,9 +103,25 @@ export class LibraryStore {
   readonly #queue = new SerialQueue();
   readonly #entries = new Map<string, Entry>();
   readonly #options: LibraryStoreOptions;
+  /** What tasks are validated against: the live KB, replaced when the KB files change. */
+  #kb: KnowledgeBase;
 
   private constructor(options: LibraryStoreOptions) {
     this.#options = options;
+    this.#kb = options.kb;
+  }
+
+  /**
+   * Runs `job` in the store's queue, so that it is validated and written one after the other with
+   * every task save: a KB file save checks the whole library, which must not change meanwhile.
+   */
+  exclusive<T>(job: () => Promise<T> | T): Promise<T> {
+    return this.#queue.run(job);
+  }
+
+  /** Tasks are validated against `kb` from now on (the KB files were edited). */
+  useKnowledgeBase(kb: KnowledgeBase): void {
+    this.#kb = kb;
   }
 
   /** Reads the version of every task file of the live library. */
@@ -402,7 +418,7 @@ export class LibraryStore {
     for (const id of removed) tasks.delete(id);
     for (const t of upsert) tasks.set(t.task.id, t);
     const candidate = new TaskLibrary(tasks.values());
-    return this.#wire(validateLibrary(candidate, this.#options.kb), upsert.map((t) => t.task.id), candidate);
+    return this.#wire(validateLibrary(candidate, this.#kb), upsert.map((t) => t.task.id), candidate);
   }
 
   /**

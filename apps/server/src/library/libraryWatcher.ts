@@ -3,13 +3,14 @@ import { stat } from 'node:fs/promises';
 import { join } from 'node:path';
 
 /**
- * Watches the tasks folder and reports each task file that changed, was added or removed, once
+ * Watches a model folder — the tasks folder, or the scenario folder with its KB files — and
+ * reports each YAML file that changed, was added or removed, once
  * things have settled: editors save in bursts (truncate + write, several `change` events) or
  * replace the file by renaming a new one over it (the name is briefly gone), so a name is reported
  * `settleMs` after its last event, and a name that is missing then is looked at once more before it
  * counts as removed. What changed is for `onChange` to find out (it reads the file).
  */
-export function watchTaskFolder(dir: string, onChange: (name: string) => void, options: { settleMs?: number; log?: (line: string) => void } = {}): { close(): void } {
+export function watchModelFolder(dir: string, onChange: (name: string) => void, options: { settleMs?: number; log?: (line: string) => void } = {}): { close(): void } {
   const settleMs = options.settleMs ?? 60;
   const timers = new Map<string, NodeJS.Timeout>();
   let watcher: FSWatcher | undefined;
@@ -35,7 +36,7 @@ export function watchTaskFolder(dir: string, onChange: (name: string) => void, o
       if (typeof name !== 'string' || !/^[^.].*\.ya?ml$/.test(name)) return;
       settle(name, false);
     });
-    watcher.on('error', (e) => options.log?.(`task folder watcher: ${e.message}`));
+    watcher.on('error', (e) => options.log?.(`folder watcher (${dir}): ${e.message}`));
   } catch (e) {
     options.log?.(`cannot watch ${dir} for changes: ${(e as Error).message}`);
   }
@@ -48,3 +49,4 @@ export function watchTaskFolder(dir: string, onChange: (name: string) => void, o
     },
   };
 }
+

@@ -133,3 +133,17 @@ export function readableChanges(changes: readonly KbChange[], name: (id: Instanc
     }
   });
 }
+
+/**
+ * Applies `changes` to `kb` in order, skipping each one the model no longer fits (a property of an
+ * instance that is gone since: the KB files were edited after the change was recorded). Returns the
+ * skipped ones.
+ */
+export function replayChanges(kb: KnowledgeBase, changes: Iterable<KbChange>): KbChange[] {
+  const skipped: KbChange[] = [];
+  for (const c of changes) {
+    if (c.type === 'property_set' && !kb.getInstance(c.instance)) skipped.push(c);
+    else kb.applyChange(c);
+  }
+  return skipped;
+}

@@ -1,4 +1,3 @@
-import { isLocationVariable } from '../ids.ts';
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { displayName } from '../kb/names.ts';
 import { kindOf } from '../task/kinds/index.ts';
@@ -19,7 +18,7 @@ export interface NodeRefusal {
   readonly nodeId: string;
   readonly taskId: string;
   readonly robot: string;
-  /** Where it was asked: the place the plan chose, or another one an open location could take. */
+  /** Where it was asked: the place of the node in the plan. */
   readonly location: string;
   /** In words, with display names: "EdelGold B- weighs 0.35 kg, more than the 0.15 kg DJI Mavic 2 can carry". */
   readonly reason: string;
@@ -37,32 +36,28 @@ export interface RunnerUpExplained {
   readonly why: string;
 }
 
-/** An oracle that keeps every answer it gave, so an explanation costs no second question. */
-export interface RecordingOracle extends FeasibilityOracle {
-  /** Every question asked so far with its answer, in the order first asked. */
-  answers(): readonly { readonly query: ActionQuery; readonly answer: ActionAssessment }[];
-}
-
 function queryKey(q: ActionQuery): string {
   return JSON.stringify([q.robot, q.skill, q.location, q.inputs, q.robots ?? null]);
 }
 
-/** Wraps `oracle` so that each distinct question is asked once and remembered with its answer. */
-export function recordingOracle(oracle: FeasibilityOracle): RecordingOracle {
-  const asked = new Map<string, { query: ActionQuery; answer?: ActionAssessment; pending: Promise<ActionAssessment> }>();
+/**
+ * `oracle` asking each distinct question once: a plan tried and then explained (its refusals)
+ * costs the robot services no second round trip for what the search asked already.
+ */
+export function memoizedOracle(oracle: FeasibilityOracle): FeasibilityOracle {
+  const asked = new Map<string, Promise<ActionAssessment>>();
   return {
     ...('name' in oracle ? { name: (oracle as { name?: unknown }).name } : {}),
     assess(query) {
       const key = queryKey(query);
-      const known = asked.get(key);
-      if (known) return known.pending;
-      const entry: { query: ActionQuery; answer?: ActionAssessment; pending: Promise<ActionAssessment> } = { query, pending: oracle.assess(query) };
-      entry.pending.then((a) => (entry.answer = a), () => asked.delete(key));
-      asked.set(key, entry);
-      return entry.pending;
-    },
-    answers() {
-      return [...asked.values()].flatMap((e) => (e.answer ? [{ query: e.query, answer: e.answer }] : []));
+      let answer = asked.get(key);
+      if (!answer) {
+        answer = oracle.assess(query);
+        asked.set(key, answer);
+        // A failed question is asked again next time.
+        answer.catch(() => asked.delete(key));
+      }
+      return answer;
     },
   };
 }
@@ -107,7 +102,7 @@ export interface ExplainContext {
   readonly kb: KnowledgeBase;
   /** The library the plan was made from (with a draft in it, if one was tried). */
   readonly library: TaskLibrary;
-  /** The oracle the plan was made with; a {@link RecordingOracle} answers what the search asked already. */
+  /** The oracle the plan was made with; a {@link memoizedOracle} answers what the search asked already. */
   readonly oracle: FeasibilityOracle;
   /** The robots the plan could choose from. */
   readonly robots: readonly string[];
@@ -117,8 +112,8 @@ export interface ExplainContext {
 /**
  * The refusals per node of a plan: for each step, every other robot of the fleet whose skillset
  * has the step's skill at the step's place is asked (through `oracle`, the robot node's `robots`
- * honoured) and each "no" is listed on that node. For a node whose place was open (a location
- * variable), the "no"s the search heard at the other places it tried are listed as well.
+ * honoured) and each "no" is listed on that node. With the {@link memoizedOracle} the plan was
+ * made with, what the search asked already is not asked again.
  */
 export async function refusalsOf(ctx: ExplainContext, plan: Plan): Promise<NodeRefusal[]> {
   const oracle = honourRobotConcepts(ctx.kb, ctx.oracle);
@@ -128,37 +123,23 @@ export async function refusalsOf(ctx: ExplainContext, plan: Plan): Promise<NodeR
     return r ? [r] : [];
   });
   const out: NodeRefusal[] = [];
-  const seen = new Set<string>();
-  const add = (step: PlanStep, robot: string, location: string, reason: string | undefined) => {
-    const k = `${step.key}\u0000${robot}\u0000${location}`;
-    if (seen.has(k)) return;
-    seen.add(k);
-    out.push({ key: step.key, nodeId: step.node, taskId: step.task, robot, location, reason: withDisplayNames(reason ?? `${robot} refused`, names) });
-  };
-  const open: { step: PlanStep; robots?: readonly string[] }[] = [];
   // All questions at once: over MQTT each is a round trip to a robot service.
   const asked: Promise<void>[] = [];
   for (const step of plan.steps) {
-    const action = actionOf(ctx.library, step);
-    if (action && isLocationVariable(action.location)) open.push({ step, ...(action.robots ? { robots: action.robots } : {}) });
+    const robots = actionOf(ctx.library, step)?.robots;
     for (const r of fleet) {
       if (r.id === step.robot || !r.skillset.get(step.skill as never)?.locations.has(step.location as never)) continue;
-      const query = { robot: r.id, skill: step.skill, location: step.location, inputs: step.inputs, ...(action?.robots ? { robots: action.robots } : {}) };
-      asked.push(oracle.assess(query).then((answer) => (answer.feasible ? undefined : add(step, r.id, step.location, answer.reason))));
+      const query = { robot: r.id, skill: step.skill, location: step.location, inputs: step.inputs, ...(robots ? { robots } : {}) };
+      asked.push(
+        oracle.assess(query).then((answer) => {
+          if (!answer.feasible) out.push({ key: step.key, nodeId: step.node, taskId: step.task, robot: r.id, location: step.location, reason: withDisplayNames(answer.reason ?? `${r.id} refused`, names) });
+        }),
+      );
     }
   }
   await Promise.all(asked);
-  const recorded = 'answers' in ctx.oracle ? (ctx.oracle as RecordingOracle).answers() : [];
-  for (const { step, robots } of open) {
-    const inputs = JSON.stringify(step.inputs);
-    for (const { query, answer } of recorded) {
-      if (answer.feasible || query.skill !== step.skill || query.location === step.location || JSON.stringify(query.inputs) !== inputs) continue;
-      if (JSON.stringify(query.robots ?? null) !== JSON.stringify(robots ?? null)) continue;
-      add(step, query.robot, query.location, answer.reason);
-    }
-  }
   const order = new Map(plan.steps.map((s, i) => [s.key, i]));
-  return out.sort((a, b) => order.get(a.key)! - order.get(b.key)! || (a.robot < b.robot ? -1 : a.robot > b.robot ? 1 : 0) || (a.location < b.location ? -1 : a.location > b.location ? 1 : 0));
+  return out.sort((a, b) => order.get(a.key)! - order.get(b.key)! || (a.robot < b.robot ? -1 : a.robot > b.robot ? 1 : 0));
 }
 
 /** The runners-up with what each costs more and why it lost, in words with display names. */

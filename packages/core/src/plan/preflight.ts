@@ -1,5 +1,6 @@
 import { aboxChanges, readableChanges, type ReadableChange } from '../kb/diff.ts';
-import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { ROBOT_CONCEPT } from '../kb/builtins.ts';
+import type { KbChange, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { displayName } from '../kb/names.ts';
 import { aggregate, formatTaskRequirement, simpleRequirement } from '../requirements.ts';
 import { initializeTask, type ArgumentIssue, type TaskCall } from '../task/initialize.ts';
@@ -80,7 +81,7 @@ export function preflightTask(library: TaskLibrary, kb: KnowledgeBase, call: Tas
         variant: v.index,
         choices: v.choices.map((c) => c.label),
         ok: true,
-        kbChanges: readableChanges(aboxChanges(kb, v.finalKb), name),
+        kbChanges: readableChanges(aboxChanges(kb, v.finalKb).filter((c) => !standIn(kb, c)), name),
         requirement: formatTaskRequirement(v.requirement),
         actions: v.actions.map(actionView),
         nodes: visitedNodes(v.actions, v.choices, v.messages, v.writes),
@@ -103,6 +104,14 @@ export function preflightTask(library: TaskLibrary, kb: KnowledgeBase, call: Tas
     }
   }
   return { ok: true, value: { task: call.task, paths, truncated } };
+}
+
+/**
+ * Simulation stands in an instance for "the robot of segment n" (who it is, the planner decides
+ * later); its appearance is no change of the KB a person would see.
+ */
+function standIn(kb: KnowledgeBase, c: KbChange): boolean {
+  return c.type !== 'property_set' && !kb.getInstance(c.instance.id) && c.instance.concepts.some((k) => kb.tbox.resolve(k) === kb.tbox.resolve(ROBOT_CONCEPT));
 }
 
 function actionView(a: PlannedAction): PreflightAction {
