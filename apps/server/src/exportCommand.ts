@@ -49,8 +49,7 @@ export function buildNluExports(kb: KnowledgeBase, library: TaskLibrary, name = 
   }
   const mix: Record<string, string> = {};
   for (const corpus of corpora) {
-    const locale = mixLocale(corpus.lang) ?? corpus.lang;
-    const path = `${name}.${locale}.trsx`;
+    const path = trsxFileName(name, corpus.lang);
     mix[path] = exportTrsx(corpus);
     for (const p of validateTrsx(mix[path]!)) problems.push({ format: 'mix', file: path, message: p.message });
   }
@@ -65,6 +64,11 @@ export function buildNluExports(kb: KnowledgeBase, library: TaskLibrary, name = 
       ...rasa.warnings.map((w) => ({ lang: w.lang, code: w.code, message: w.message })),
     ],
   };
+}
+
+/** The TRSX file of one language: `<name>.<Mix locale>.trsx` (`mrk40.deu-DEU.trsx`). */
+export function trsxFileName(name: string, lang: string): string {
+  return `${name}.${mixLocale(lang) ?? lang}.trsx`;
 }
 
 /** One format of {@link buildNluExports}, as the CLI writes it. */

@@ -46,7 +46,7 @@ interface Shot {
   readonly contentType: string | null;
 }
 
-const segment = fc.oneof(fc.constantFrom('run', 'w1', 'MobiPick', 'rasa', 'mix', 'csv', '..', '%2e%2e', '%ZZ', 'a b'), fc.string({ maxLength: 12 }).map(encodeURIComponent));
+const segment = fc.oneof(fc.constantFrom('run', 'w1', 'MobiPick', 'rasa', 'mix', 'csv', '..', '%2e%2e', '%ZZ', 'a b', 'robots', 'vocabulary', 'preview', 'rasa.zip'), fc.string({ maxLength: 12 }).map(encodeURIComponent));
 const shot: fc.Arbitrary<Shot> = fc
   .record({
     route: fc.constantFrom(
@@ -55,6 +55,7 @@ const shot: fc.Arbitrary<Shot> = fc
       ['GET', '/api/dialogue/utterances'], ['POST', '/api/login'], ['POST', '/api/logout'], ['POST', '/api/tasks'], ['POST', '/api/tasks/:x/cancel'], ['POST', '/api/tasks/:x/pause'],
       ['POST', '/api/tasks/:x/resume'], ['POST', '/api/tasks/:x/resolve'], ['POST', '/api/plan'], ['POST', '/api/nlu/parse'], ['POST', '/api/dialogue/:x/utterance'], ['POST', '/api/dialogue/:x/feedback'],
       ['POST', '/api/dialogue/utterances/adopt'], ['POST', '/api/robots/:x/approve'], ['PUT', '/api/library/:x'], ['DELETE', '/api/tasks/:x'], ['PATCH', '/api/robots'], ['POST', '/api/:x'], ['GET', '/:x'],
+      ['POST', '/api/preflight'], ['GET', '/api/kb/files/:x'], ['POST', '/api/kb/files/:x/check'], ['PUT', '/api/kb/files/:x'], ['GET', '/api/export/mix/:x'],
     ),
     seg: segment,
     query: fc.option(fc.oneof(fc.constantFrom('concept=Robot', 'problems=true', 'concept=__proto__', 'concept[]=x&concept[]=y'), fc.string({ maxLength: 10 }).map((s) => `q=${encodeURIComponent(s)}`)), { nil: undefined }),

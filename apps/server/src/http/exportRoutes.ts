@@ -1,6 +1,7 @@
 import type { Express, Response } from 'express';
 import JSZip from 'jszip';
-import { buildNluExports, exportNlu, type NluExports } from '../exportCommand.ts';
+import { buildCorpus, corpusLanguages, exportTrsx } from '@skillflow/nlu-export';
+import { buildNluExports, exportNlu, trsxFileName, type NluExports } from '../exportCommand.ts';
 import type { AppContext } from './context.ts';
 import { HttpError } from './errors.ts';
 
@@ -30,10 +31,11 @@ export function mountExport(app: Express, ctx: AppContext): void {
 
   app.get('/api/export/mix/:file', (req, res) => {
     const file = req.params['file']!;
-    const files = build().mix.files;
-    const text = Object.hasOwn(files, file) ? files[file] : undefined;
-    if (text === undefined) throw new HttpError(404, 'unknown_file', `no TRSX file '${file.slice(0, 100)}' (there are ${Object.keys(files).join(', ')})`);
-    res.set('Content-Disposition', attachment(file)).type('application/xml').send(text);
+    // Which language the name asks for, before anything is built: `<scenario>.<locale>.trsx`.
+    const names = new Map(corpusLanguages(ctx.library).map((lang) => [trsxFileName(scenario(), lang), lang]));
+    const lang = names.get(file);
+    if (lang === undefined) throw new HttpError(404, 'unknown_file', `no TRSX file '${file.slice(0, 100)}' (there are ${[...names.keys()].join(', ')})`);
+    res.set('Content-Disposition', attachment(file)).type('application/xml').send(exportTrsx(buildCorpus(ctx.kb, ctx.library, lang)));
   });
 
   // The files as JSON (what the API offered before the downloads).
