@@ -46,6 +46,7 @@ describe('beyond loopback', () => {
     let url: string;
     let workerToken: string;
     let viewerToken: string;
+    let plannerToken: string;
 
     beforeAll(async () => {
       for (const [name, role, password] of [
@@ -57,12 +58,12 @@ describe('beyond loopback', () => {
         expect(r.code, r.stderr).toBe(0);
       }
       const tokens: string[] = [];
-      for (const [name, role] of [['line-3', 'worker'], ['wall', 'viewer']] as const) {
+      for (const [name, role] of [['line-3', 'worker'], ['wall', 'viewer'], ['studio', 'planner']] as const) {
         const r = await runCli(['token', 'add', name, '--role', role, '--auth', users]);
         expect(r.code, r.stderr).toBe(0);
         tokens.push(r.stdout.trim());
       }
-      [workerToken, viewerToken] = tokens as [string, string];
+      [workerToken, viewerToken, plannerToken] = tokens as [string, string, string];
       server = await startServe(['--models', 'models/mrk40', '--host', '0.0.0.0', '--auth', users]);
       url = server.url.replace('0.0.0.0', '127.0.0.1');
     }, 60_000);
@@ -162,6 +163,26 @@ describe('beyond loopback', () => {
       expect((await call('/API/EXPORT/rasa', bob)).status).toBe(403);
       expect((await call('/api/export/rasa/', bob)).status).toBe(403);
     });
+
+    it('Try and the KB editor: a worker plans library tasks but not drawn graphs; pre-flight and KB writes need a planner', async () => {
+      const bob = { token: workerToken };
+      const alice = { token: plannerToken };
+      const call_ = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
+      expect((await call('/api/plan', bob, call_)).status).toBe(200);
+      const draft = ((await (await call('/api/library/inspect_object', alice)).json()) as { data: unknown }).data;
+      const drawn = await call('/api/plan', bob, { ...call_, draft });
+      expect(drawn.status).toBe(403);
+      expect(((await drawn.json()) as { code: string }).code).toBe('forbidden_role');
+      expect((await call('/api/plan', alice, { ...call_, draft })).status).toBe(200);
+      expect((await call('/api/preflight', bob, call_)).status).toBe(403);
+      expect((await call('/api/preflight', alice, call_)).status).toBe(200);
+      expect((await call('/api/kb/files/robots', bob)).status).toBe(200);
+      expect((await call('/api/kb/files/robots/check', bob, { data: {} })).status).toBe(403);
+      expect((await call('/api/kb/files/robots', bob, { data: {} }, 'PUT')).status).toBe(403);
+      expect((await call('/api/kb/files/robots', {}, { data: {} }, 'PUT')).status).toBe(401);
+      expect((await call('/api/export/rasa.zip', bob)).status).toBe(403);
+      expect((await call('/api/export/preview', alice)).status).toBe(200);
+    }, 60_000);
 
     it('lets a worker steer only their own runs; a planner any', async () => {
       const bob = await login('bob', 'bob-secret-22');

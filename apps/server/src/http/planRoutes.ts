@@ -1,4 +1,4 @@
-import type { Express, Response } from 'express';
+import type { Express, Request, Response } from 'express';
 import {
   explainRunnersUp,
   idsOfPlan,
@@ -23,6 +23,10 @@ import type { AppContext } from './context.ts';
 import { HttpError } from './errors.ts';
 import { bodyOf, PlanBody, PreflightBody } from './bodies.ts';
 import { limiter } from './rateLimits.ts';
+import { authOf, roleAtLeast } from './auth.ts';
+
+/** Pre-flight lists paths, it does not search them: a tighter bound than planning's. */
+const PREFLIGHT_SIMULATION = { maxTotalSteps: 200_000 };
 
 /**
  * Try (issue 16): `POST /api/plan` plans a task call — the library's task or the graph as drawn
@@ -35,7 +39,7 @@ export function mountPlanning(app: Express, ctx: AppContext, perMinute: number):
   app.post('/api/plan', limit, async (req, res) => {
     const { task, args, oracle: which = 'model', draft, lang } = bodyOf(PlanBody, req);
     const kb = ctx.kb;
-    const library = draft ? withDraft(ctx.library, kb, task, draft) : ctx.library;
+    const library = draft ? withDraft(req, ctx.library, kb, task, draft) : ctx.library;
     // `model`: the robots' models for the whole fleet; `fleet`: the robot services online, asked
     // over MQTT, as execution does. The answer says which (basis), so a try and a run can be told apart.
     let base: FeasibilityOracle;
@@ -67,8 +71,8 @@ export function mountPlanning(app: Express, ctx: AppContext, perMinute: number):
   app.post('/api/preflight', limit, (req, res) => {
     const { task, args, draft, lang } = bodyOf(PreflightBody, req);
     const kb = ctx.kb;
-    const library = draft ? withDraft(ctx.library, kb, task, draft) : ctx.library;
-    const r = preflightTask(library, kb, { task, args: args ?? {} }, lang ? { lang } : {});
+    const library = draft ? withDraft(req, ctx.library, kb, task, draft) : ctx.library;
+    const r = preflightTask(library, kb, { task, args: args ?? {} }, { simulation: PREFLIGHT_SIMULATION, ...(lang ? { lang } : {}) });
     if (!r.ok) return void sendJson(res.status(422), { code: r.issue.code, message: r.issue.message, issue: r.issue });
     sendJson(res, { ...r.value, draft: draft !== undefined });
   });
@@ -79,7 +83,10 @@ export function mountPlanning(app: Express, ctx: AppContext, perMinute: number):
  * (`taskFromFileData`) of that id without errors against the KB and the other tasks; else 422
  * `invalid_task` with the issues (lines as in the file a save would write).
  */
-function withDraft(library: TaskLibrary, kb: KnowledgeBase, id: string, draft: Record<string, unknown>): TaskLibrary {
+function withDraft(req: Request, library: TaskLibrary, kb: KnowledgeBase, id: string, draft: Record<string, unknown>): TaskLibrary {
+  // Workers plan the library's tasks (the voice tab); drawing graphs is a planner's work.
+  const who = authOf(req);
+  if (who && !roleAtLeast(who.role, 'planner')) throw new HttpError(403, 'forbidden_role', `planning a drawn graph needs the planner role; ${who.user ?? 'you'} ${who.via === 'token' ? 'holds a token of' : 'is signed in as'} ${who.role}`);
   if (draft['id'] !== id) throw new HttpError(400, 'id_mismatch', `the draft's id (${JSON.stringify(draft['id'])}) must be the task planned, '${id}'`);
   const task = taskFromFileData(draft);
   if (!task.ok) throw new HttpError(422, 'invalid_task', `the drawn graph of '${id}' is not a task graph: ${task.issues[0]?.message ?? 'invalid'}`, { issues: task.issues });
