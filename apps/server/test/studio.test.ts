@@ -381,6 +381,12 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
       const fleet = await startSimFleet({ scenarioDir: models, brokerUrl: server.brokerUrl, ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}), speed: 400 });
       try {
         await waitForReady(server.url, 7);
+        // Tried with the fleet: the robot services online answer, as they will for the run.
+        const tried = await plan({ task: 'inspect_object', args: { object: 'EdelGold B-' }, oracle: 'fleet' });
+        expect(tried.status).toBe(200);
+        expect(tried.body.basis.oracle).toBe('fleet');
+        expect([...tried.body.basis.robots].sort()).toEqual(['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi']);
+        expect(tried.body.refusals.find((f) => f.robot === 'Mavic2' && f.key === 'to_station:one_grab')?.reason).toMatch(/DJI Mavic 2/);
         const from = seen.length;
         const submitted = await call<{ id: string }>('POST', '/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock B5' } });
         expect(submitted.status).toBe(202);
