@@ -3,12 +3,11 @@ import type { AddressInfo } from 'node:net';
 import { hostname, networkInterfaces } from 'node:os';
 import { entryOf, replayChanges, type CoreIssue, type KnowledgeBase, type Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
-import { displayPath, KB_FILES, loadScenarioDir } from './scenario.ts';
+import { displayPath, loadScenarioDir } from './scenario.ts';
 import { LiveTaskLibrary } from './library/liveLibrary.ts';
 import { LibraryStore } from './library/libraryStore.ts';
 import { watchModelFolder } from './library/libraryWatcher.ts';
-import { KnowledgeFiles } from './library/kbFiles.ts';
-import { readScenarioSources } from './library/scenarioSources.ts';
+import { serveKnowledgeFiles } from './library/kbFiles.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
 import { FleetAdmission } from './execution/admission.ts';
@@ -254,31 +253,26 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     },
   });
   const taskFolder = watchModelFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
-  const kbFiles = await KnowledgeFiles.open(
-    {
-      scenarioDir: options.modelsDir,
-      displayPath,
-      library,
-      store: libraryStore,
-      live: () => liveKb,
-      swap: (kb) => {
-        liveKb = kb;
-        executor.replaceKnowledgeBase(kb);
-        libraryStore.useKnowledgeBase(kb);
-        kbGeneration++;
-        retrain();
-      },
-      ...(store ? { changeLog: store } : {}),
-      onEvent: (e) => events.publish(e),
+  // The KB files in the browser (kbFiles.ts): a save or a hand edit swaps the live KB everywhere.
+  const knowledge = await serveKnowledgeFiles({
+    scenarioDir: options.modelsDir,
+    displayPath,
+    library,
+    store: libraryStore,
+    files: filesKb,
+    live: () => liveKb,
+    swap: (kb) => {
+      liveKb = kb;
+      executor.replaceKnowledgeBase(kb);
+      libraryStore.useKnowledgeBase(kb);
+      kbGeneration++;
+      retrain();
     },
-    filesKb,
-  );
-  const kbFolder = watchModelFolder(options.modelsDir, (name) => void kbFiles.fileChanged(name).catch((e: Error) => log(`KB file ${name}: ${e.message}`)), { log });
-  const loadedSources = await readScenarioSources(options.modelsDir, displayPath);
-  // The KB texts as the live KB was last loaded from them (the browser builds the same KB).
-  const scenarioFiles = { planner: loadedSources.planner } as Record<string, unknown>;
-  for (const kind of KB_FILES) Object.defineProperty(scenarioFiles, kind, { enumerable: true, get: () => kbFiles.source(kind) });
-  const libraryServices = { store: libraryStore, scenarioFiles: scenarioFiles as typeof loadedSources, kbFiles };
+    ...(store ? { changeLog: store } : {}),
+    onEvent: (e) => events.publish(e),
+    log,
+  });
+  const libraryServices = { store: libraryStore, scenarioFiles: knowledge.sources, kbFiles: knowledge.files };
   const app = createApp({
     requestPolicy,
     auth,
@@ -309,7 +303,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   });
   if (listening) {
     taskFolder.close();
-    kbFolder.close();
+    knowledge.close();
     store?.close();
     await gateway.close();
     await broker?.close();
@@ -338,7 +332,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       close: async () => {
         clearTimeout(restoring);
         taskFolder.close();
-        kbFolder.close();
+        knowledge.close();
         await libraryStore.idle();
         events.close();
         for (const c of dialogueWs?.clients ?? []) c.terminate();

@@ -22,6 +22,8 @@ import { KB_FILES } from '../scenario.ts';
 import { writeFileAtomic } from './atomicWrite.ts';
 import { versionOf, type LibraryIssue, type LibraryStore } from './libraryStore.ts';
 import type { LiveTaskLibrary } from './liveLibrary.ts';
+import { watchModelFolder } from './libraryWatcher.ts';
+import { readScenarioSources, type ScenarioFileKind } from './scenarioSources.ts';
 
 /** The knowledge-base files of a scenario folder (`concepts.yaml` …), one kind each. */
 export type KbFileKind = (typeof KB_FILES)[number];
@@ -241,6 +243,20 @@ export class KnowledgeFiles {
     this.#o.swap(rebased.kb);
     return { kept: rebased.kept.length, dropped: rebased.dropped.map(droppedView) };
   }
+}
+
+/**
+ * The KB files service as the server runs it: the files opened, their folder watched for hand
+ * edits, and the scenario's texts (`GET /api/scenario/sources`) always the ones the live KB was
+ * loaded from (the planner file as read at start).
+ */
+export async function serveKnowledgeFiles(options: KbFilesOptions & { readonly files: KnowledgeBase; readonly log: (line: string) => void }): Promise<{ files: KnowledgeFiles; sources: Record<ScenarioFileKind, SourceFile | null>; close(): void }> {
+  const files = await KnowledgeFiles.open(options, options.files);
+  const watcher = watchModelFolder(options.scenarioDir, (name) => void files.fileChanged(name).catch((e: Error) => options.log(`KB file ${name}: ${e.message}`)), { log: options.log });
+  const read = await readScenarioSources(options.scenarioDir, options.displayPath);
+  const sources = { planner: read.planner } as Record<ScenarioFileKind, SourceFile | null>;
+  for (const kind of KB_FILES) Object.defineProperty(sources, kind, { enumerable: true, get: () => files.source(kind) });
+  return { files, sources, close: () => watcher.close() };
 }
 
 function droppedView(d: DroppedChange): { instance: string; why: string } {
