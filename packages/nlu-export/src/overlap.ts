@@ -133,6 +133,17 @@ function commonSentence(a: readonly Item[], b: readonly Item[]): string[] | unde
   return undefined;
 }
 
+/** The words a sentence can begin and end with: two sentences that share none of either never collide. */
+function edgesOf(items: readonly Item[]): { first: ReadonlySet<string>; last: ReadonlySet<string> } {
+  const words = (item: Item | undefined, at: 'first' | 'last'): string[] => (!item ? [] : 'word' in item ? [item.word] : item.fillers.map((f) => (at === 'first' ? f[0]! : f[f.length - 1]!)));
+  return { first: new Set(words(items[0], 'first')), last: new Set(words(items[items.length - 1], 'last')) };
+}
+
+function meet(a: ReadonlySet<string>, b: ReadonlySet<string>): boolean {
+  for (const x of a) if (b.has(x)) return true;
+  return false;
+}
+
 /** The words two frames differ in, when the rest (placeholders included) is the same. */
 function difference(a: readonly string[], b: readonly string[]): [string, string] | undefined {
   let pre = 0;
@@ -172,7 +183,10 @@ export function checkIntentOverlap(reports: CorpusReport | readonly CorpusReport
     const known = valueWordsOf(report, vocabulary);
     const intents = report.templates.map((t) => ({
       name: t.intent,
-      sentences: t.sentences.map((s) => ({ text: s.sentence, items: itemsOf(s, t.pools), frame: frameOf(s, t.entityOf) })),
+      sentences: t.sentences.map((s) => {
+        const items = itemsOf(s, t.pools);
+        return { text: s.sentence, items, edges: edgesOf(items), frame: frameOf(s, t.entityOf) };
+      }),
     }));
     for (let x = 0; x < intents.length; x++) {
       for (let y = x + 1; y < intents.length; y++) {
@@ -180,7 +194,7 @@ export function checkIntentOverlap(reports: CorpusReport | readonly CorpusReport
         const B = intents[y]!;
         for (const sa of A.sentences) {
           for (const sb of B.sentences) {
-            const common = commonSentence(sa.items, sb.items);
+            const common = meet(sa.edges.first, sb.edges.first) && meet(sa.edges.last, sb.edges.last) ? commonSentence(sa.items, sb.items) : undefined;
             if (common) {
               const example = common.join(' ');
               warnings.push({
