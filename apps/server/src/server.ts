@@ -1,13 +1,13 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { hostname, networkInterfaces } from 'node:os';
-import { entryOf, type CoreIssue, type Result } from '@skillflow/core';
+import { entryOf, replayChanges, type CoreIssue, type KnowledgeBase, type Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { displayPath, loadScenarioDir } from './scenario.ts';
 import { LiveTaskLibrary } from './library/liveLibrary.ts';
 import { LibraryStore } from './library/libraryStore.ts';
-import { watchTaskFolder } from './library/libraryWatcher.ts';
-import { readScenarioSources } from './library/scenarioSources.ts';
+import { watchModelFolder } from './library/libraryWatcher.ts';
+import { serveKnowledgeFiles } from './library/kbFiles.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
 import { FleetAdmission } from './execution/admission.ts';
@@ -166,11 +166,18 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   }
   const events = new EventHub();
   let store: ExecutionStore | undefined;
+  // The KB as its files say, before execution's changes: what an edit of the files is rebased from.
+  const filesKb = scenario.value.kb.fork();
   if (options.dataDir) {
     store = new ExecutionStore(join(options.dataDir, `${scenarioName}.db`));
-    // The live KB is the scenario's KB plus every change execution made to it.
-    scenario.value.kb.applyChanges(store.loadKbChanges());
+    // The live KB is the scenario's KB plus every change execution made to it (a change of an
+    // instance the files no longer have is skipped: the KB files were edited since).
+    const skipped = replayChanges(scenario.value.kb, store.loadKbChanges());
+    if (skipped.length) process.stderr.write(`${skipped.length} recorded KB change(s) name instances the model no longer has; skipped\n`);
   }
+  // The KB every part of the server works on; the KB files service swaps it when the files change.
+  let liveKb: KnowledgeBase = scenario.value.kb;
+  let kbGeneration = 0;
   const executor = new Executor({
     kb: scenario.value.kb,
     library,
@@ -192,7 +199,9 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   });
   // Only robots the scenario lists, or a planner approved, are part of the fleet.
   const admission = new FleetAdmission({
-    kb: scenario.value.kb,
+    get kb() {
+      return liveKb;
+    },
     ...(store ? { store } : {}),
     joined: (serial) => events.publish({ type: 'robot_joined', robot: serial }),
     log: (l) => process.stderr.write(`${l}\n`),
@@ -219,7 +228,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const log = (line: string) => process.stderr.write(`${line}\n`);
   // Training takes the CPU for a while; only the entry nodes of callable tasks (sentences,
   // parameters) make the corpus, not moving a node or adding a subtask.
-  const corpusKey = () => JSON.stringify(library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : [])));
+  // A KB swap (names, synonyms, enum words edited) counts as a change too.
+  const corpusKey = () => JSON.stringify([kbGeneration, library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : []))]);
   let trainedFor = corpusKey();
   // One training after the other, each only if the sentences changed since the last one; the
   // promise says when the engine knows the library as it is now (adopt waits for it).
@@ -230,7 +240,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
         const key = corpusKey();
         if (key === trainedFor) return;
         trainedFor = key;
-        await nlu.train(buildCorpora(scenario.value.kb, library));
+        await nlu.train(buildCorpora(liveKb, library));
       })
       .catch((e: unknown) => void log(`NLU retraining failed: ${(e as Error).message}`)));
   const retrain = () => void retrainNlu();
@@ -245,9 +255,45 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       if (e.type === 'library_changed') retrain();
     },
   });
-  const taskFolder = watchTaskFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
-  const libraryServices = { store: libraryStore, scenarioFiles: await readScenarioSources(options.modelsDir, displayPath) };
-  const app = createApp({ requestPolicy, auth, rateLimits, scenarioDir: options.modelsDir, kb: scenario.value.kb, library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, admission, libraryServices, retrainNlu });
+  const taskFolder = watchModelFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
+  // The KB files in the browser (kbFiles.ts): a save or a hand edit swaps the live KB everywhere.
+  const knowledge = await serveKnowledgeFiles({
+    scenarioDir: options.modelsDir,
+    displayPath,
+    library,
+    store: libraryStore,
+    files: filesKb,
+    live: () => liveKb,
+    swap: (kb) => {
+      liveKb = kb;
+      executor.replaceKnowledgeBase(kb);
+      libraryStore.useKnowledgeBase(kb);
+      kbGeneration++;
+      retrain();
+    },
+    ...(store ? { changeLog: store } : {}),
+    onEvent: (e) => events.publish(e),
+    log,
+  });
+  const libraryServices = { store: libraryStore, scenarioFiles: knowledge.sources, kbFiles: knowledge.files };
+  const app = createApp({
+    requestPolicy,
+    auth,
+    rateLimits,
+    scenarioDir: options.modelsDir,
+    get kb() {
+      return liveKb;
+    },
+    library,
+    planner: scenario.value.planner,
+    nlu,
+    brokerUrl,
+    executor,
+    gateway,
+    admission,
+    libraryServices,
+    retrainNlu,
+  });
   const http: Server = createServer(app);
   // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
   http.headersTimeout = 20_000;
@@ -260,6 +306,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   });
   if (listening) {
     taskFolder.close();
+    knowledge.close();
     store?.close();
     await gateway.close();
     await broker?.close();
@@ -294,6 +341,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
         closing = true;
         clearTimeout(restoring);
         taskFolder.close();
+        knowledge.close();
         await libraryStore.idle();
         events.close();
         for (const c of dialogueWs?.clients ?? []) c.terminate();

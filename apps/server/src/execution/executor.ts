@@ -176,7 +176,7 @@ const MEMORY_EVENTS = 10_000;
  * for a decision (transfer of control): retry, skip, re-plan from the current KB, or abort.
  */
 export class Executor {
-  readonly #o: ExecutorOptions;
+  #o: ExecutorOptions;
   readonly #runs = new Map<string, TaskRun>();
   readonly #decisions = new Map<string, { readonly options: readonly Resolution[]; readonly decide: (r: Resolution) => void }>();
   /** Robots busy with an action, so that a robot runs one action at a time across tasks. */
@@ -208,6 +208,14 @@ export class Executor {
   planContext(oracle: 'fleet' | 'model', except?: string): PlanningContext {
     const base = { kb: this.#o.kb, library: this.#o.library, config: this.usage.config(this.#o.planner), queued: queuedWork(this.#runs.values(), Date.now(), except) };
     return oracle === 'fleet' ? { ...base, oracle: this.#o.gateway.oracle(), robots: this.#o.gateway.onlineRobots() } : { ...base, oracle: modelOracle(this.#o.kb) };
+  }
+
+  /**
+   * The KB files were edited: plans and KB changes from now on use `kb` (the reloaded model with
+   * the changes execution had made, see the KB files service). Runs under way keep their plans.
+   */
+  replaceKnowledgeBase(kb: KnowledgeBase): void {
+    this.#o = { ...this.#o, kb };
   }
 
   get(id: string): TaskRun | undefined {

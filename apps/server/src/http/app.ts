@@ -1,13 +1,15 @@
 import express from 'express';
-import { entryOf, modelOracle, planTask } from '@skillflow/core';
-import { exportNlu } from '../exportCommand.ts';
+import { entryOf } from '@skillflow/core';
 import { languageCheck, mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
 import { mountLibrary } from './libraryRoutes.ts';
 import { mountRuns } from './runRoutes.ts';
+import { mountPlanning } from './planRoutes.ts';
+import { mountExport } from './exportRoutes.ts';
+import { mountKnowledgeFiles } from './kbRoutes.ts';
 import { mountEditorAssets } from './editorAssets.ts';
 import type { AppContext } from './context.ts';
 import { errorHandler, HttpError } from './errors.ts';
-import { bodyOf, jsonBodies, LoginBody, NoBody, ParseBody, PlanBody } from './bodies.ts';
+import { bodyOf, jsonBodies, LoginBody, NoBody, ParseBody } from './bodies.ts';
 import { securityHeaders } from './securityHeaders.ts';
 import { accessControl } from './access.ts';
 import { authOf, createAuth, setSessionCookie } from './auth.ts';
@@ -127,23 +129,10 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     );
   });
 
-  // Plans a task call without running it (what `skillflow plan` does).
-  app.post('/api/plan', async (req, res) => {
-    // Which oracle and robots: `model` (default) the robots' models for the whole fleet; `fleet`
-    // the robot services online asked over MQTT, as execution does. The plan says which (basis).
-    const { task, args, oracle = 'model' } = bodyOf(PlanBody, req);
-    if (oracle === 'fleet' && !ctx.executor) throw new HttpError(503, 'no_fleet', 'planning with the fleet needs the robot services, which this server does not connect to');
-    const planning = ctx.executor?.planContext(oracle) ?? { kb: ctx.kb, library: ctx.library, oracle: modelOracle(ctx.kb), config: ctx.planner };
-    const result = await planTask(planning, { task, args: args ?? {} });
-    if (result.ok) res.json(result.plan);
-    else res.status(422).json({ code: result.issue.code, message: result.issue.message, issue: result.issue });
-  });
-
-  app.get('/api/export/:format', (req, res) => {
-    const format = req.params['format'];
-    if (format !== 'rasa' && format !== 'mix') throw new HttpError(404, 'unknown_format', `no export format '${format}' (rasa, mix)`);
-    res.json(exportNlu(ctx.kb, ctx.library, format, ctx.scenarioDir.split(/[\\/]/).pop() ?? 'skillflow'));
-  });
+  // Try: plans and pre-flights, of saved tasks or graphs as drawn (planRoutes.ts).
+  mountPlanning(app, ctx, limits.planPerMinute);
+  // NLU corpora: preview, Rasa zip, Mix TRSX (exportRoutes.ts).
+  mountExport(app, ctx);
 
   const parseLang = languageCheck(ctx.library);
   app.post('/api/nlu/parse', limiter(limits.parsePerMinute, 'parse'), async (req, res) => {
@@ -152,6 +141,7 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   });
 
   if (ctx.libraryServices) mountLibrary(app, ctx, ctx.libraryServices);
+  if (ctx.libraryServices?.kbFiles) mountKnowledgeFiles(app, ctx.libraryServices.kbFiles);
 
   const dialogueTurn = mountDialogue(app, ctx, limits);
 

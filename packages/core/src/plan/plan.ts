@@ -62,6 +62,22 @@ export interface PlanWorker {
   readonly note?: string;
 }
 
+/**
+ * A mobile robot driving to where its next action is, as its own entry (a Gantt chart draws it as
+ * its own bar). It happens at the start of the step it is for: that step's `startS`…`endS` spans
+ * the drive, then the action.
+ */
+export interface PlanTravel {
+  readonly robot: string;
+  readonly from: string;
+  readonly to: string;
+  readonly distanceM: number;
+  readonly startS: number;
+  readonly endS: number;
+  /** Key of the step the robot drives for. */
+  readonly beforeStep: string;
+}
+
 export interface RunnerUp {
   readonly rank: number;
   readonly cost: number;
@@ -86,6 +102,8 @@ export interface Plan {
    */
   readonly steps: readonly PlanStep[];
   /** Robots' runtime × robot cost, plus the worker's time × weight (`worker.cost`). */
+  /** Every drive of a mobile robot to the place of its next step, in step order. */
+  readonly travel: readonly PlanTravel[];
   readonly cost: { readonly total: number; readonly perRobot: readonly CostBreakdown[] };
   readonly worker: PlanWorker;
   readonly estimatedDurationS: number;
@@ -110,7 +128,7 @@ export type PlanIssue =
   | { readonly code: 'invalid_arguments'; readonly message: string; readonly arguments: readonly ArgumentIssue[] }
   | { readonly code: 'simulation_failed'; readonly message: string; readonly problems: readonly SimulationProblem[] }
   | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats; readonly unmatched?: UnmatchedRequirement }
-  | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: readonly InfeasibleCandidate[]; readonly stats: SearchStats };
+  | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: Plan['infeasible']; readonly stats: SearchStats };
 
 export interface PlanningContext {
   readonly kb: KnowledgeBase;
@@ -155,7 +173,7 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
   const best = result.ranked[0];
   if (!best) {
     if (result.infeasible.length) {
-      return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible, stats: result.stats } };
+      return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible.map(listedInfeasible), stats: result.stats } };
     }
     // The first variants' segments say which requirement no robot meets.
     const seen = sim.variants.slice(0, 50).map((v) => ({ index: v.index, segments: v.segments }));
@@ -256,6 +274,20 @@ function assemblePlan(
     ...(a.retry !== undefined ? { retry: a.retry } : {}),
     ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
   }));
+  // Drives as their own entries: a mobile robot that is elsewhere drives first, at the start of
+  // its step, as the cost model walks it (walkSegment).
+  const byId = new Map(fleet.map((r) => [r.id, r]));
+  const at = new Map<string, string | undefined>();
+  const drives: PlanTravel[] = [];
+  for (const step of steps) {
+    const r = byId.get(step.robot)!;
+    const from = at.has(r.id) ? at.get(r.id) : r.location;
+    at.set(r.id, step.location);
+    if (!r.mobile || from === undefined || from === step.location) continue;
+    const metres = ctx.kb.distance(from, step.location);
+    if (!Number.isFinite(metres) || metres <= 0) continue;
+    drives.push({ robot: r.id, from, to: step.location, distanceM: round(metres), startS: step.startS, endS: round(Math.min(step.endS, step.startS + metres * r.secondsPerMetre)), beforeStep: step.key });
+  }
   const bindings = { ...record(best.binding), ...record(v.constraints.bound) };
   const home = workerLocation(config, ctx.kb);
   const askedOf = askedOfWith(ctx.kb, config);
@@ -268,6 +300,7 @@ function assemblePlan(
     segments: v.segments.map((s) => ({ index: s.index, robot: best.assignment[s.index]!, requirement: formatRobotRequirement(s.requirement), ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}) })),
     steps,
     cost: { total: round(best.cost), perRobot: best.perRobot.map((p) => ({ ...p, runtimeS: round(p.runtimeS), waitingS: round(p.waitingS), robotCost: round(p.robotCost), cost: round(p.cost) })) },
+    travel: drives,
     worker: {
       location: home ?? null,
       weight: config.worker.weight,
@@ -285,13 +318,18 @@ function assemblePlan(
       bindings: record(c.binding),
       why: `costs ${(c.cost - best.cost).toFixed(1)} more (${describeDifference(best, c, askedOf)})`,
     })),
-    infeasible: infeasible.map((c) => ({ variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons })),
+    infeasible: infeasible.map(listedInfeasible),
     messages: v.messages.map((m) => ({ node: m.node, text: m.text })),
     writes: v.writes,
     visits: v.visits,
     stats,
     basis: { oracle: ctx.oracle.name ?? 'custom', robots: fleet.map((r) => r.id), queuedS: Object.fromEntries(fleet.filter((r) => r.queuedS > 0).map((r) => [r.id, round(r.queuedS)])) },
   };
+}
+
+/** A refused candidate as plans and issues list it: bindings as a plain record, so it survives JSON. */
+function listedInfeasible(c: InfeasibleCandidate): Plan['infeasible'][number] {
+  return { variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons };
 }
 
 function describeDifference(best: Candidate, other: Candidate, askedOf: AskedOf): string {
