@@ -28,6 +28,7 @@ Part:
   # When attached: `attached_to` (the workpiece), `neighbour` (the part it was attached to),
   # `direction` (left/right/top/bottom of the neighbour), `method` (glue/screw), `grid_x`/`grid_y`.
   parents: [Object, GraspableEntity, StorableEntity, PaintableEntity, GlueableEntity, ScrewableEntity]
+  synonyms: [part, parts, piece, pieces, Teil, Teile, Bauteil, Bauteile]
   properties:
     colour: black
     weight_kg: 0.2
@@ -49,9 +50,10 @@ Rectangle:
     shape: rectangle
 Workpiece:
   # Grows on a grid like the game Snake: each new part sits left/right/top/bottom of the last one.
-  # `last_part` is the snake's head, `head_x`/`head_y` its grid cell, `part_count` its length.
+  # `last_part` is the snake's head, `head_x`/`head_y` its grid cell, `part_count` its length. The
+  # one being built is the one on the workbench; blank ones wait in the warehouse.
   parents: [Object, GraspableEntity, StorableEntity, GlueableEntity, ScrewableEntity]
-  synonyms: [workpiece, the workpiece, my workpiece, product, Werkstück, das Werkstück, mein Werkstück]
+  synonyms: [workpiece, workpieces, product, Werkstück, Werkstücke]
   properties:
     weight_kg: 0.5
     last_part: null

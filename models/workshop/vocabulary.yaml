@@ -26,3 +26,42 @@ labels:
   workpiece: { de: Werkstück }
   object: { de: Objekt }
   target location: { de: Zielort }
+# How the dialogue speaks about each task ("I'll paint Ball 1 red", "Done: Ball 1 is red now"): of
+# several phrases the first whose placeholders all have values is spoken. `say` holds the tasks' own
+# texts (interaction and exception nodes, by node id) in German; the task files write them in English.
+tasks:
+  bring_part:
+    will: { en: "bring {part} to the workbench", de: "{part} zur Werkbank bringen" }
+    done: { en: "{part} is on the workbench", de: "{part} liegt auf der Werkbank" }
+    say:
+      tell_here: { de: "{part} liegt schon auf der Werkbank." }
+      arrived: { de: "{part} liegt auf der Werkbank." }
+  paint_part:
+    will: { en: "paint {part} {colour}", de: "{part} {colour} lackieren" }
+    done: { en: "{part} is {colour} now", de: "{part} ist jetzt {colour}" }
+    say:
+      tell_already: { de: "{part} ist schon {colour}." }
+      tell: { de: "{part} ist jetzt {colour} und liegt auf der Werkbank." }
+  attach_part:
+    will:
+      en: ["{method} {part} to the {direction} of the last part", "{method} {part} to the workpiece"]
+      de: ["{part} {direction} mit {method} befestigen", "{part} mit {method} am Werkstück befestigen"]
+    done:
+      en: ["{part} is attached to the {direction}", "{part} is attached"]
+      de: ["{part} ist {direction} befestigt", "{part} ist befestigt"]
+    say:
+      no_workpiece: { de: "Auf der Werkbank liegt kein Werkstück, an dem ich {part} befestigen kann." }
+      taken_part: { de: "{part} ist schon an {part.attached_to} befestigt." }
+      occupied: { de: "Auf der Seite {direction} von {wp.last_part} ist schon ein Teil (Feld {nx}, {ny})." }
+      tell: { de: "{part} ist jetzt ein Teil von {wp}." }
+  move_part:
+    say:
+      blocked_route: { de: "Der Weg zu {target} ist versperrt, bitte prüfen Sie die Strecke." }
+  ship_workpiece:
+    will: { en: "ship {workpiece} to the customer", de: "{workpiece} an den Kunden verschicken" }
+    done: { en: "{workpiece} is on its way to the customer", de: "{workpiece} ist unterwegs zum Kunden" }
+    say:
+      nothing: { de: "{workpiece} hat noch keine Teile, es gibt nichts zu verschicken." }
+      shipped: { de: "{workpiece} ist unterwegs zum Kunden." }
+      no_blank: { de: "Im Lager ist kein leeres Werkstück mehr." }
+      new_one: { de: "{blank} liegt für die nächste Konstruktion auf der Werkbank." }

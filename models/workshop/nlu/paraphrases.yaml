@@ -38,13 +38,13 @@ utterances:
   - { lang: en, text: "Ball 1 goes on the left, screw it", intent: attach_part, args: { part: Ball 1, direction: left, method: screw }, rules: [order] }
   - { lang: en, text: "mount the rectangle 6 above, glued", intent: attach_part, args: { part: Rectangle 6, direction: top, method: glue }, rules: [verb] }
   - { lang: en, text: "please screw on the Ball 2 to the right", intent: attach_part, args: { part: Ball 2, direction: right, method: screw }, rules: [verb] }
-  - { lang: en, text: "the workpiece is done, off to the customer", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [order] }
-  - { lang: en, text: "could you please send my workpiece out", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [politeness] }
-  - { lang: en, text: "shipp the workpiece", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [typo] }
-  - { lang: en, text: "mail the product to the client", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [verb] }
-  - { lang: en, text: "we're finished, ship it", intent: ship_workpiece, args: { workpiece: Workpiece }, grounded: [workpiece], memory: [], rules: [reference] }
-  - { lang: en, text: "ok ok send it away to the customer", intent: ship_workpiece, args: { workpiece: Workpiece }, grounded: [workpiece], memory: [], rules: [reference, filler] }
-  - { lang: en, text: "forward this workpiece to shipping", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [verb] }
+  - { lang: en, text: "the workpiece is done, off to the customer", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [order] }
+  - { lang: en, text: "could you please send my workpiece out", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [politeness] }
+  - { lang: en, text: "shipp the workpiece", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [typo] }
+  - { lang: en, text: "mail the product to the client", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [verb] }
+  - { lang: en, text: "we're finished, ship it", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, grounded: [workpiece], memory: [], rules: [reference] }
+  - { lang: en, text: "ok ok send it away to the customer", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, grounded: [workpiece], memory: [], rules: [reference, filler] }
+  - { lang: en, text: "forward this workpiece to shipping", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [verb] }
   # out of scope
   - { lang: en, text: "what time is it", intent: null, rules: [oos] }
   - { lang: en, text: "say something funny", intent: null, rules: [oos] }
@@ -93,12 +93,12 @@ utterances:
   - { lang: de, text: "schraube die Kugel 1 links fest", intent: attach_part, args: { part: Ball 1, direction: left, method: screw }, rules: [separable] }
   - { lang: de, text: "bring Rechteck 6 oben mit Klebstoff an", intent: attach_part, args: { part: Rectangle 6, direction: top, method: glue }, rules: [separable, verb] }
   - { lang: de, text: "Kugel 2 rechts anschrauben", intent: attach_part, args: { part: Ball 2, direction: right, method: screw }, rules: [separable, order] }
-  - { lang: de, text: "das Werkstück ist fertig, ab zum Kunden damit", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [order] }
-  - { lang: de, text: "würden Sie bitte mein Werkstück verschicken", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [politeness] }
-  - { lang: de, text: "verschike das Werkstück", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [typo] }
-  - { lang: de, text: "schick es ab", intent: ship_workpiece, args: { workpiece: Workpiece }, grounded: [workpiece], memory: [], rules: [reference, separable] }
-  - { lang: de, text: "das fertige Werkstück an den Kunden senden", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [verb, order] }
-  - { lang: de, text: "sende das Werkstück bitte an den Auftraggeber", intent: ship_workpiece, args: { workpiece: Workpiece }, rules: [verb] }
+  - { lang: de, text: "das Werkstück ist fertig, ab zum Kunden damit", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [order] }
+  - { lang: de, text: "würden Sie bitte mein Werkstück verschicken", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [politeness] }
+  - { lang: de, text: "verschike das Werkstück", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [typo] }
+  - { lang: de, text: "schick es ab", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, grounded: [workpiece], memory: [], rules: [reference, separable] }
+  - { lang: de, text: "das fertige Werkstück an den Kunden senden", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [verb, order] }
+  - { lang: de, text: "sende das Werkstück bitte an den Auftraggeber", intent: ship_workpiece, args: { workpiece: Workpiece 1 }, rules: [verb] }
   # außerhalb des Auftrags
   - { lang: de, text: "wie spät ist es", intent: null, rules: [oos] }
   - { lang: de, text: "erzähl was Lustiges", intent: null, rules: [oos] }

@@ -2,10 +2,12 @@
 id: attach_part
 description: >-
   Glue or screw a part to the workpiece at the workbench (thesis §8.1). The workpiece grows on a grid like the game
-  Snake: the new part goes to the left, right, top or bottom of the part added last (the first part starts the grid at
-  0,0 and its direction is only recorded). The part is fetched first if it is not on the workbench yet; a grid cell
-  already taken is refused before any robot moves. Afterwards the part records attached_to, neighbour, direction,
-  method, grid_x and grid_y and rides along with the workpiece (its location is the workpiece).
+  Snake: the new part goes to the left, right, top or bottom of the part added last. The first part starts the grid at
+  0,0, so it needs no direction (its direction stays empty); every later part does: its path reads the direction, so
+  without one the task cannot be simulated and the dialogue asks for it before any robot moves. The part is fetched
+  first if it is not on the workbench yet; a grid cell already taken is refused before any robot moves. Afterwards the
+  part records attached_to, neighbour, direction, method, grid_x and grid_y and rides along with the workpiece (its
+  location is the workpiece).
 nodes:
   start:
     type: entry
@@ -22,6 +24,7 @@ nodes:
           - right
           - top
           - bottom
+        optional: true
       method:
         type: enum
         values:
@@ -60,12 +63,13 @@ nodes:
       - find: wp
         concepts:
           - Workpiece
-        nearest_to: location("Workbench")
+        where:
+          location: location("Workbench")
     next: free
     not_found: no_workpiece
   no_workpiece:
     type: exception
-    message: There is no workpiece to attach the {part} to.
+    message: There is no workpiece on the workbench to attach the {part} to.
   free:
     type: if
     condition: part.attached_to == null
@@ -81,11 +85,14 @@ nodes:
     else: left
   origin:
     type: computation
+    label: the first part starts the grid
     steps:
       - set: nx
         value: "0"
       - set: ny
         value: "0"
+      - set: dir
+        value: "null"
     next: fetch_check
   left:
     type: if
@@ -99,6 +106,8 @@ nodes:
         value: wp.head_x - 1
       - set: ny
         value: wp.head_y
+      - set: dir
+        value: direction
     next: cell_check
   right:
     type: if
@@ -112,6 +121,8 @@ nodes:
         value: wp.head_x + 1
       - set: ny
         value: wp.head_y
+      - set: dir
+        value: direction
     next: cell_check
   top:
     type: if
@@ -125,6 +136,8 @@ nodes:
         value: wp.head_x
       - set: ny
         value: wp.head_y + 1
+      - set: dir
+        value: direction
     next: cell_check
   go_bottom:
     type: computation
@@ -133,6 +146,8 @@ nodes:
         value: wp.head_x
       - set: ny
         value: wp.head_y - 1
+      - set: dir
+        value: direction
     next: cell_check
   cell_check:
     type: computation
@@ -199,7 +214,7 @@ nodes:
         value: wp
       - write: direction
         of: part
-        value: direction
+        value: dir
       - write: method
         of: part
         value: method
@@ -227,7 +242,7 @@ nodes:
     next: tell
   tell:
     type: interaction
-    say: The {part} is attached {direction} with {method}.
+    say: The {part} is now part of the {wp}.
     next: done
   done:
     type: end

@@ -1,6 +1,8 @@
 # yaml-language-server: $schema=../../schema/task.schema.json
 id: ship_workpiece
-description: Send the finished workpiece to the customer via the shipping station (thesis §8.1).
+description: >-
+  Send the finished workpiece to the customer via the shipping station (thesis §8.1), then put the next blank workpiece
+  from the warehouse on the workbench, so that the next construction starts on a new one.
 nodes:
   start:
     type: entry
@@ -58,6 +60,33 @@ nodes:
   shipped:
     type: interaction
     say: The {workpiece} is on its way to the customer.
+    next: next_blank
+  next_blank:
+    type: computation
+    label: a blank workpiece for the next construction
+    steps:
+      - find: blank
+        concepts:
+          - Workpiece
+        where:
+          location: location("Warehouse")
+          part_count: "0"
+    next: fetch_blank
+    not_found: no_blank
+  no_blank:
+    type: interaction
+    say: There is no blank workpiece left in the warehouse.
+    next: done
+  fetch_blank:
+    type: call
+    task: move_part
+    args:
+      object: blank
+      target: location("Workbench")
+    next: new_one
+  new_one:
+    type: interaction
+    say: The {blank} is on the workbench for the next construction.
     next: done
   done:
     type: end

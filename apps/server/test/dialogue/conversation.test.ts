@@ -36,7 +36,7 @@ describe('§7.5: building a wristwatch by voice', () => {
     // 1. "Please bring me the EdelGold B-" → Bring me Object EdelGold B-
     const r1 = request(c, utterance('Please bring me the EdelGold B-', 'bring_object', 0.94, [['EdelGold B-', 'EdelGold B-']]));
     expect(startOf(r1.effects)).toEqual([{ task: 'bring_object', args: { object: 'EdelGold B-' } }]);
-    expect(r1.replies).toEqual([]);
+    expect(r1.replies.map((x) => x.text)).toEqual(["I'll bring EdelGold B- to your workplace."]);
 
     // 2. "I need a Precise Clock A3" → Bring me Precise Clock A3
     const r2 = request(c, utterance('I need a Precise Clock A3', 'bring_object', 0.91, [['Precise Clock A3', 'Precise Clock A3']]));
@@ -46,13 +46,14 @@ describe('§7.5: building a wristwatch by voice', () => {
     //    the clockwork are the last ones the robots worked with; the task finds the screws.
     const r3 = request(c, utterance('Hand me the appropriate screws', 'bring_matching_screws', 0.88), ['Screw M1.0x4']);
     expect(startOf(r3.effects)).toEqual([{ task: 'bring_matching_screws', args: { housing: 'EdelGold B-', clockwork: 'Precise Clock A3' } }]);
-    expect(r3.replies.map((x) => x.text)).toEqual(['I am using EdelGold B- as the housing and Precise Clock A3 as the clockwork.']);
+    // The summary says what the context words were taken for.
+    expect(r3.replies.map((x) => x.text)).toEqual(["I'll bring the screws for EdelGold B- and Precise Clock A3."]);
 
     // 4. The worker screws the clockwork to the housing by hand.
     // 5. "Glue a Crystalclear 45mm cover glass to my current workpiece" → the workpiece is the housing.
     const r5 = request(c, utterance('Glue a Crystalclear 45mm cover glass to my current workpiece', 'glue_objects', 0.9, [['Crystalclear 45mm', 'Crystalclear 45mm']]));
     expect(startOf(r5.effects)).toEqual([{ task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } }]);
-    expect(r5.replies.map((x) => x.text)).toEqual(['I am using EdelGold B- as the workpiece.']);
+    expect(r5.replies.map((x) => x.text)).toEqual(["I'll glue Crystalclear 45mm to EdelGold B-."]);
 
     // 6. "Supply me with a set of brown leather band" → Bring me Object brown leather band
     const r6 = request(c, utterance('Supply me with a set of brown leather band', 'bring_object', 0.86, [['brown leather band', 'brown leather band']]));
@@ -96,7 +97,7 @@ describe('§7.5: building a wristwatch by voice', () => {
     de('Bitte bring mir das EdelGold B-', 'bring_object', [['EdelGold B-', 'EdelGold B-']]);
     de('Ich brauche ein Precise Clock A3', 'bring_object', [['Precise Clock A3', 'Precise Clock A3']]);
     const r3 = de('Gib mir die passenden Schrauben', 'bring_matching_screws', [], ['Screw M1.0x4']);
-    expect(r3.replies).toEqual([{ key: 'grounded', lang: 'de', text: 'Ich verwende EdelGold B- als Gehäuse und Precise Clock A3 als Uhrwerk.' }]);
+    expect(r3.replies).toEqual([{ key: 'task_will', lang: 'de', text: 'Ich werde die Schrauben für EdelGold B- und Precise Clock A3 bringen.' }]);
     de('Klebe ein Crystalclear 45mm Deckglas auf mein aktuelles Werkstück', 'glue_objects', [['Crystalclear 45mm', 'Crystalclear 45mm']]);
     de('Bring mir ein braunes Lederarmband', 'bring_object', [['braunes Lederarmband', 'brown leather band']]);
     de('Schick die fertige Uhr an den Kunden', 'ship_object', [['fertige Uhr', 'Watch 0815']]);
@@ -109,7 +110,7 @@ describe('§7.5: building a wristwatch by voice', () => {
       { task: 'ship_object', args: { x: 'Watch 0815' } },
     ]);
     // Status speech follows the worker's language.
-    expect(c.steps.flatMap((s) => s.replies).filter((r) => r.key === 'task_started')[0]).toEqual({ key: 'task_started', lang: 'de', text: 'In Ordnung, ich kümmere mich darum.' });
+    expect(c.steps.flatMap((s) => s.replies).filter((r) => r.key === 'task_done')[0]).toEqual({ key: 'task_done', lang: 'de', text: 'Erledigt: EdelGold B- ist an Ihrem Arbeitsplatz.' });
   });
 
   it('asks for the housing and the clockwork when the memory has none (enquiry, §5.2.4)', () => {

@@ -6,15 +6,17 @@ import type { KnowledgeBase } from '@skillflow/core';
 import type { TaskLibrary } from '@skillflow/core';
 import { checkDialogueConfig, confidenceBand, expectsAnswer, initialDialogueState, step } from '../../../../packages/core/src/dialogue/manager.ts';
 import { answer, Conversation, nluParse, utterance } from '../../../../packages/core/src/dialogue/testing.ts';
-import { loadMrk40 } from './mrk40.ts';
+import { loadMrk40, loadMrk40WithoutTaskWords } from './mrk40.ts';
 import type { DialogueContext, DialogueEffect, DialogueState, UtteranceRecord } from '../../../../packages/core/src/dialogue/types.ts';
 
 let kb: KnowledgeBase;
 let library: TaskLibrary;
 let ctx: DialogueContext;
+let plainCtx: DialogueContext;
 beforeAll(async () => {
   ({ kb, library } = await loadMrk40());
   ctx = { kb, library };
+  plainCtx = await loadMrk40WithoutTaskWords();
 });
 
 const starts = (effects: readonly DialogueEffect[]) => effects.filter((e) => e.kind === 'start_task').map(({ task, args }) => ({ task, args }));
@@ -34,10 +36,10 @@ function deepFreeze<T>(value: T): T {
 }
 
 describe('confidence bands (§5.2.3)', () => {
-  it('acts at once from 80 % on, without a question', () => {
+  it('acts at once from 80 % on, without a question, and says what it will do', () => {
     for (const confidence of [0.8, 0.97]) {
       const r = step(initialDialogueState(), bringGold(confidence), ctx);
-      expect(r.replies).toEqual([]);
+      expect(r.replies).toEqual([{ key: 'task_will', lang: 'en', text: "I'll bring EdelGold B- to your workplace." }]);
       expect(starts(r.effects)).toEqual([{ task: 'bring_object', args: { object: 'EdelGold B-' } }]);
       expect(r.effects[0]).toEqual({ kind: 'start_task', request: 1, task: 'bring_object', args: { object: 'EdelGold B-' } });
       expect(records(r.effects).map((x) => x.outcome)).toEqual(['started']);
@@ -48,7 +50,7 @@ describe('confidence bands (§5.2.3)', () => {
   it('between 50 % and 80 % says what it understood and starts after a yes', () => {
     const c = new Conversation(ctx);
     const r = c.send(bringGold(0.65));
-    expect(r.replies).toEqual([{ key: 'confirm_intent', lang: 'en', text: 'I understood: "please bring me the EdelGold B-". Is that right?' }]);
+    expect(r.replies).toEqual([{ key: 'confirm_will', lang: 'en', text: 'Shall I bring EdelGold B- to your workplace?' }]);
     expect(r.effects).toEqual([]);
     expect(c.state.phase).toBe('confirming_intent');
     expect(expectsAnswer(c.state)).toBe(true);
@@ -75,7 +77,7 @@ describe('confidence bands (§5.2.3)', () => {
 
   it('accepts German yes and no', () => {
     const yes = new Conversation(ctx, initialDialogueState('de'));
-    expect(yes.send(bringGold(0.6, 'de')).replies[0]!.text).toBe('Ich habe verstanden: „bring mir EdelGold B-“. Ist das richtig?');
+    expect(yes.send(bringGold(0.6, 'de')).replies[0]!.text).toBe('Soll ich EdelGold B- zu Ihrem Arbeitsplatz bringen?');
     expect(starts(yes.send(answer('ja, genau', 'de')).effects)).toHaveLength(1);
     const no = new Conversation(ctx, initialDialogueState('de'));
     no.send(bringGold(0.6, 'de'));
@@ -114,14 +116,21 @@ describe('confidence bands (§5.2.3)', () => {
     const r = c.send({ kind: 'utterance', text, lang: 'en', parse: clear });
     expect(confidenceBand(clear)).toBe('confirm');
     expect(r.state.phase).toBe('confirming_intent');
-    expect(r.replies.at(-1)!.text).toBe('I understood: "glue the Crystalclear 45mm to the EdelGold B-". Is that right?');
+    expect(r.replies.at(-1)!.text).toBe('Shall I glue Crystalclear 45mm to EdelGold B-?');
     expect(starts(c.send(answer('yes')).effects)).toEqual([{ task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } }]);
     // The same 0.45 with a close runner-up, or below the floor, is still refused.
     const close = { ...clear, ranking: [{ name: 'glue_objects', confidence: 0.45 }, { name: 'bring_object', confidence: 0.3 }] };
     expect(confidenceBand(close)).toBe('rephrase');
     const low = { ...clear, intent: { name: 'glue_objects', confidence: 0.2 }, ranking: [{ name: 'glue_objects', confidence: 0.2 }, { name: 'bring_object', confidence: 0.001 }] };
     expect(confidenceBand(low)).toBe('rephrase');
-    expect(confidenceBand(clear, { clearWinnerRatio: 0 })).toBe('rephrase');
+    expect(confidenceBand(clear, { clearWinnerRatio: 0, clearWinnerMargin: 0 })).toBe('rephrase');
+    // Margin-aware (issue 17): 0.496 for the only plausible intent, far ahead of the rest, is confirmed too.
+    const ahead = { ...clear, intent: { name: 'glue_objects', confidence: 0.496 }, ranking: [{ name: 'glue_objects', confidence: 0.496 }, { name: 'bring_object', confidence: 0.12 }] };
+    expect(confidenceBand(ahead)).toBe('confirm');
+    expect(confidenceBand(ahead, { clearWinnerMargin: 0 })).toBe('rephrase');
+    // A runner-up that cannot take what was said does not count: a parse naming a cover glass and a
+    // colour-free task list only leaves the intents whose tasks take an object.
+    expect(confidenceBand({ ...ahead, ranking: [...ahead.ranking.slice(0, 1), { name: 'bring_object', confidence: 0.3 }] }, {}, (n) => n !== 'bring_object')).toBe('confirm');
   });
 
   it('takes its thresholds from the configuration', () => {
@@ -153,7 +162,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
 
   it('asks in German when the worker speaks German', () => {
     const c = new Conversation(ctx, initialDialogueState('de'));
-    expect(c.send(utterance('Prüfe bitte', 'inspect_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (Objekt)?');
+    expect(c.send(utterance('Prüfe bitte', 'inspect_object', 0.9, [], 'de')).replies[0]!.text).toBe('Was soll ich als Objekt nehmen?');
     // German inflection: "das goldene Gehäuse" is the synonym "goldenes Gehäuse".
     expect(starts(c.send(answer('das goldene Gehäuse', 'de')).effects)).toEqual([{ task: 'inspect_object', args: { object: 'EdelGold B-' } }]);
   });
@@ -162,7 +171,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
     const c = new Conversation(ctx);
     expect(c.send(utterance('send this off', 'ship_object', 0.9)).replies.map((x) => x.text)).toEqual(['Which finished watch? (Watch 0815)']);
     const labelled = new Conversation({ ...ctx, config: { labels: { de: { 'finished watch': 'fertige Uhr' } } } }, initialDialogueState('de'));
-    expect(labelled.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de')).replies[0]!.text).toBe('Welches Objekt meinen Sie (fertige Uhr)? (Uhr 0815)');
+    expect(labelled.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de')).replies[0]!.text).toBe('Was soll ich als fertige Uhr nehmen? (Uhr 0815)');
   });
 
   it('refuses a location as the answer to an object question, and asks again', () => {
@@ -224,7 +233,10 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
   it('confirms a request with several arguments in the task\'s own words', () => {
     const c = new Conversation(ctx);
     const r = c.send(utterance('glue glass on gold', 'glue_objects', 0.7, [['glass', 'Crystalclear 45mm'], ['gold', 'EdelGold B-']]));
-    expect(r.replies[0]!.text).toBe('I understood: "glue the Crystalclear 45mm to the EdelGold B-". Is that right?');
+    expect(r.replies[0]!.text).toBe('Shall I glue Crystalclear 45mm to EdelGold B-?');
+    // A task without words in the vocabulary is confirmed in its own sentence.
+    const plain = new Conversation(plainCtx);
+    expect(plain.send(utterance('glue glass on gold', 'glue_objects', 0.7, [['glass', 'Crystalclear 45mm'], ['gold', 'EdelGold B-']])).replies[0]!.text).toBe('I understood: "glue the Crystalclear 45mm to the EdelGold B-". Is that right?');
   });
 
   it('says it did not catch an answer it cannot read, and gives up politely after three', () => {
@@ -244,7 +256,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
     const c = new Conversation(ctx);
     c.send(utterance('please ship', 'ship_object', 0.9));
     const r = c.send(answer('never mind'));
-    expect(r.replies.map((x) => x.key)).toEqual(['cancelled']);
+    expect(r.replies.map((x) => x.key)).toEqual(['never_mind']);
     expect(records(r.effects)[0]!.outcome).toBe('cancelled');
     const d = new Conversation(ctx, initialDialogueState('de'));
     d.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de'));
@@ -282,7 +294,8 @@ describe('grounding of the last object (§5.2.5)', () => {
     c.send(bringGold(0.9));
     const r = c.send(utterance('Now inspect it', 'inspect_object', 0.9));
     expect(starts(r.effects)).toEqual([{ task: 'inspect_object', args: { object: 'EdelGold B-' } }]);
-    expect(r.replies.map((x) => x.text)).toEqual(['I am using EdelGold B- as the object.']);
+    // The summary names what "it" was taken for.
+    expect(r.replies.map((x) => x.text)).toEqual(["I'll inspect EdelGold B-."]);
     expect(records(r.effects)[0]!.grounded).toEqual([{ parameter: 'object', value: 'EdelGold B-', via: 'pronoun' }]);
   });
 
@@ -291,7 +304,7 @@ describe('grounding of the last object (§5.2.5)', () => {
     c.send(bringGold(0.9, 'de'));
     const r = c.send(utterance('Prüfe es auf Kratzer', 'inspect_object', 0.9, [], 'de'));
     expect(starts(r.effects)).toEqual([{ task: 'inspect_object', args: { object: 'EdelGold B-' } }]);
-    expect(r.replies).toEqual([{ key: 'grounded', lang: 'de', text: 'Ich verwende EdelGold B- als Objekt.' }]);
+    expect(r.replies).toEqual([{ key: 'task_will', lang: 'de', text: 'Ich werde EdelGold B- prüfen.' }]);
   });
 
   it('the formal German "Sie" is no pronoun', () => {
@@ -316,7 +329,7 @@ describe('grounding of the last object (§5.2.5)', () => {
     c.send(utterance('check something', 'inspect_object', 0.9));
     const r = c.send(answer('that one'));
     expect(starts(r.effects)).toEqual([{ task: 'inspect_object', args: { object: 'Precise Clock B5' } }]);
-    expect(r.replies.map((x) => x.key)).toEqual(['grounded']);
+    expect(r.replies.map((x) => x.text)).toEqual(["I'll inspect Precise Clock B5."]);
   });
 
   it('a named concept narrows the reference: "this housing"', () => {
@@ -333,22 +346,23 @@ describe('status speech during execution (§5.2.6)', () => {
     const c = new Conversation(ctx);
     c.send(bringGold(0.9));
     const said = (event: Parameters<Conversation['send']>[0]) => c.send(event).replies.map((r) => r.text);
-    expect(said({ kind: 'task_event', event: { type: 'started', request: 1, task: 'bring_object', estimatedSeconds: 300 } })).toEqual(['Okay, I am on it. It will take about 5 minutes.']);
+    expect(said({ kind: 'task_event', event: { type: 'started', request: 1, task: 'bring_object', estimatedSeconds: 300 } })).toEqual(['It will take about 5 minutes.']);
     expect(said({ kind: 'task_event', event: { type: 'say', request: 1, text: 'I am bringing you the EdelGold B-.' } })).toEqual(['I am bringing you the EdelGold B-.']);
     expect(said({ kind: 'task_event', event: { type: 'approaching', request: 1, robot: 'MobiPick_1', location: 'Workplace' } })).toEqual(['Attention: MobiPick_1 is about to move to Workplace, near you.']);
-    expect(said({ kind: 'task_event', event: { type: 'progress', request: 1, task: 'bring_object', remainingSeconds: 50 } })).toEqual(['Status of bring object (EdelGold B-): about 1 minute left.']);
+    expect(said({ kind: 'task_event', event: { type: 'progress', request: 1, task: 'bring_object', remainingSeconds: 50 } })).toEqual(['Status of bring EdelGold B- to your workplace: about 1 minute left.']);
     expect(c.state.active).toHaveLength(1);
-    expect(said({ kind: 'task_event', event: { type: 'completed', request: 1, task: 'bring_object' } })).toEqual(['Done: bring object (EdelGold B-).']);
+    expect(said({ kind: 'task_event', event: { type: 'completed', request: 1, task: 'bring_object' } })).toEqual(['Done: EdelGold B- is at your workplace.']);
     expect(c.state.active).toEqual([]);
   });
 
   it('short tasks get no duration; failures are spoken with their reason, in German too', () => {
     const c = new Conversation(ctx, initialDialogueState('de'));
     c.send(bringGold(0.9, 'de'));
-    expect(c.send({ kind: 'task_event', event: { type: 'started', request: 1, task: 'bring_object', estimatedSeconds: 20 } }).replies[0]!.text).toBe('In Ordnung, ich kümmere mich darum.');
+    expect(c.send({ kind: 'task_event', event: { type: 'started', request: 1, task: 'bring_object', estimatedSeconds: 20 } }).replies).toEqual([]);
     expect(c.send({ kind: 'task_event', event: { type: 'approaching', robot: 'Mavic2_1' } }).replies[0]!.text).toBe('Achtung: Mavic2_1 bewegt sich gleich in Ihre Nähe.');
-    const failed = c.send({ kind: 'task_event', event: { type: 'failed', request: 1, task: 'bring_object', reason: 'the way to Workplace is blocked' } });
-    expect(failed.replies[0]!.text).toBe('bring object (EdelGold B-) hat nicht geklappt: The way to Workplace is blocked.');
+    // The executor's own English reason is never spoken to a German worker.
+    const failed = c.send({ kind: 'task_event', event: { type: 'failed', request: 1, task: 'bring_object', reason: 'MobiPick_1: grab at Storage: error' } });
+    expect(failed.replies[0]!.text).toBe('Leider hat „EdelGold B- zu Ihrem Arbeitsplatz bringen“ nicht geklappt.');
     expect(c.state.active).toEqual([]);
   });
 });

@@ -75,7 +75,7 @@ describe('§7.5 over HTTP on the simulated fleet', () => {
     // "Using the KB and discourse memory, correct screws are delivered."
     const screws = await request('Hand me the appropriate screws');
     expect(screws).toMatchObject({ task: 'bring_matching_screws', args: { housing: 'EdelGold B-', clockwork: 'Precise Clock A3' } });
-    expect(screws.replies).toContain('I am using EdelGold B- as the housing and Precise Clock A3 as the clockwork.');
+    expect(screws.replies).toContain("I'll bring the screws for EdelGold B- and Precise Clock A3.");
     // (The worker screws the clockwork to the housing by hand.) The glue request: the §7.5 sentence
     // whose intent used to be refused at 0.45; "my current workpiece" is the housing.
     const glue = await request('Glue a Crystalclear 45mm cover glass to my current workpiece.');

@@ -6,7 +6,7 @@
  * colour").
  */
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
-import { spokenLabelOf, spokenValue as vocabularyWord, valueSurfaces } from '../kb/vocabulary.ts';
+import { spokenLabelOf, spokenValue as vocabularyWord, taskPhrases, valueSurfaces } from '../kb/vocabulary.ts';
 import type { NluParse, ParsedEntity } from '../nlu.ts';
 import type { ArgumentValue } from '../task/initialize.ts';
 import type { EntryNode, Parameter } from '../task/model.ts';
@@ -25,6 +25,7 @@ import {
 } from './grounding.ts';
 import { listOf, reply } from './messages.ts';
 import type { GridDirection } from './messages.ts';
+import { actualValue, byName, hasValues, objectMentions, type ObjectMention, type ValueWord } from './descriptions.ts';
 import { directionIn, distinctIds, hasContextCue, hasLocationPronoun, hasObjectPronoun, matchNames, numberIn, words } from './text.ts';
 import type { DialogueConfig, DiscourseMemory, GroundedArgument, GroundingKind, DialogueLang, SpeechReply, WorkspaceGrid } from './types.ts';
 
@@ -34,6 +35,15 @@ export interface Env {
   readonly config: DialogueConfig;
   /** Where the worker stands; "this", "it" fall back to what is there. */
   readonly workerLocation?: string | undefined;
+  /**
+   * Whether an object may be chosen for a parameter together with the other arguments (the manager
+   * asks initialize and the simulation); without it every fitting object may.
+   */
+  readonly usable?: ((p: Parameter, id: string, args: Readonly<Record<string, ArgumentValue>>) => boolean) | undefined;
+  /** Objects the session's running tasks use: never chosen for "a ball". */
+  readonly busy?: readonly string[] | undefined;
+  /** Property values descriptions may name (descriptions.ts); all of the vocabulary's when not given. */
+  readonly describable?: ReadonlySet<string> | undefined;
 }
 
 /** What an utterance supplies for a task. */
@@ -45,9 +55,9 @@ export interface Extraction {
 }
 
 /** The text with the entity spans blanked out: what is left is what the NLU did not explain. */
-function outsideEntities(text: string, entities: readonly ParsedEntity[]): string {
+function outsideSpans(text: string, spans: readonly { readonly start: number; readonly end: number }[]): string {
   let out = text;
-  for (const e of entities) {
+  for (const e of spans) {
     if (e.start < 0 || e.end > text.length || e.end <= e.start) continue;
     out = out.slice(0, e.start) + ' '.repeat(e.end - e.start) + out.slice(e.end);
   }
@@ -98,12 +108,18 @@ function entityValue(e: ParsedEntity, kind: Kind): ArgumentValue | undefined {
   return Number.isFinite(n) ? n : undefined;
 }
 
+const overlaps = (a: { start: number; end: number }, b: { start: number; end: number }) => a.start < b.end && b.start < a.end;
+
 /**
- * Arguments of an utterance: its entities (an object entity goes to the first free object parameter
- * whose concepts it satisfies, one that satisfies none to the first free one, so that initialize
- * can say why it does not fit), then grounding of the free object parameters from the discourse
- * memory when the utterance refers to something known ("it", "the appropriate screws", "my
- * current workpiece"), and of location parameters from relative positions.
+ * Arguments of an utterance (§5.1.1, §5.2.5). Objects come from the mentions of the text in text
+ * order (descriptions.ts): a name, checked against the property words said with it ("the black
+ * Ball 1"); a definite description ("the blue rectangle") resolved to the one object it fits; an
+ * indefinite one ("a ball") to a free object the system chooses. Mentions that say where something
+ * goes ("right of the red ball") are no arguments. The other entities fill the parameters of their
+ * kind, except property words that belong to a description. What is still free is grounded from
+ * the discourse memory when the utterance refers to something known ("it", "the appropriate
+ * screws", "my current workpiece"), locations from relative positions; last, a named object that
+ * fits no parameter goes to one of its kind, so that initialize can say why it does not fit.
  */
 export function argumentsFromUtterance(entry: EntryNode, text: string, parse: NluParse, env: Env, memory: DiscourseMemory, lang: DialogueLang): Extraction {
   const { kb } = env;
@@ -111,14 +127,127 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
   const args: Record<string, ArgumentValue> = {};
   const grounded: GroundedArgument[] = [];
   const notes: SpeechReply[] = [];
+  const said = parse.text || text;
   const entities = oneReadingPerSpan(parse.entities).filter((e) => !isPronounEntity(e, kb, lang));
   const free = (p: Parameter) => args[p.name] === undefined;
+  const mentions = objectMentions(said, lang, kb, entities, env.describable).filter((m) => !m.anchor && !m.contextual);
 
-  // Pass 1: values that satisfy their parameter; pass 2: the rest, to be refused with a reason.
+  // Property words of descriptions describe an object; the other entities are arguments.
+  let described = mentions.flatMap((m) => m.values);
+  const plain = entities.filter((e) => !isObject(kb, e.value) && !described.some((v) => overlaps(v, e)));
+  assignEntities(plain, params, args, kb);
+  // "I need a red ball" for a painting task: the colour is the task's, any ball will do.
+  const released = new Set<ValueWord>();
+  for (const p of params) {
+    if (p.type !== 'enum' || p.optional || !free(p)) continue;
+    const v = mentions.filter((m) => m.determiner === 'indefinite' && !m.named).flatMap((m) => m.values).find((w) => p.values?.includes(w.value) && !released.has(w));
+    if (v) {
+      args[p.name] = v.value;
+      released.add(v);
+    }
+  }
+  described = described.filter((v) => !released.has(v));
+
+  const refused = new Set<string>();
+  const unfitting: string[] = [];
+  const resolved: ObjectMention[] = [];
+  for (const m of mentions) {
+    const mention: ObjectMention = released.size ? { ...m, values: m.values.filter((v) => !released.has(v)) } : m;
+    const open = params.filter((p) => p.type === 'object' && free(p) && !refused.has(p.name));
+    if (!open.length) break;
+    if (mention.named !== undefined) {
+      const id = mention.named;
+      if (Object.values(args).includes(id)) continue;
+      const target = open.find((p) => fits(kb, p, id));
+      if (!target) {
+        unfitting.push(id);
+        continue;
+      }
+      const wrong = mention.values.find((v) => !hasValues(kb, id, [v]));
+      if (wrong) {
+        notes.push(mismatchReply(kb, id, wrong, lang));
+        refused.add(target.name);
+        continue;
+      }
+      args[target.name] = id;
+      continue;
+    }
+    let first: DescriptionResult | undefined;
+    for (const p of open) {
+      const r = resolveDescription(mention, p, env, memory, args, lang);
+      first ??= r;
+      if (r.kind === 'value') {
+        args[p.name] = r.id;
+        if (r.via) grounded.push({ parameter: p.name, value: r.id, via: r.via });
+        first = r;
+        break;
+      }
+      if (r.kind === 'ambiguous') {
+        first = r;
+        break;
+      }
+    }
+    if (first && first.kind === 'value') resolved.push(mention);
+    else if (first && (first.kind === 'ambiguous' || mention.values.length || mention.determiner === 'indefinite')) {
+      // A bare "the housing" that fits nothing by itself is left to the grounding below.
+      notes.push(first.reply);
+      const p = open.find((q) => descriptionConcepts(kb, mention, q).length || mention.concepts.length === 0);
+      if (p) refused.add(p.name);
+      resolved.push(mention);
+    }
+  }
+
+  const blanked = outsideSpans(said, [...entities, ...resolved]);
+  const pronoun = hasObjectPronoun(blanked, lang);
+  const cue = hasContextCue(blanked, lang);
+  if (pronoun || cue) {
+    // A concept named beside an entity of that concept is explained by it ("a Crystalclear 45mm cover glass").
+    const named = Object.values(args).filter((v): v is string => typeof v === 'string');
+    const mentioned = mentionedConcepts(kb, blanked, lang).filter((c) => !named.some((v) => kb.isA(v, c)));
+    for (const p of params) {
+      if (p.type !== 'object' || !free(p) || refused.has(p.name)) continue;
+      const used = Object.values(args).filter((v): v is string => typeof v === 'string');
+      const id = lastObjectFor(memory, kb, p, used, conceptsFor(kb, p, mentioned), env.workerLocation);
+      if (id === undefined) continue;
+      args[p.name] = id;
+      grounded.push({ parameter: p.name, value: id, via: cue ? 'context' : 'pronoun' });
+      // One pronoun stands for one thing; context words ("the matching screws") for all that is missing.
+      if (!cue) break;
+    }
+  }
+  // A named object that fits nothing, and object entities of unknown names: initialize says why.
+  for (const id of [...unfitting, ...entities.filter((e) => e.entity === 'object' && !kb.getInstance(e.value) && !kb.getLocation(e.value)).map((e) => e.value)]) {
+    const target = params.find((p) => p.type === 'object' && free(p) && !refused.has(p.name));
+    if (target && !Object.values(args).includes(id)) args[target.name] = id;
+  }
+
+  for (const p of params) {
+    if (p.type !== 'location' || !free(p)) continue;
+    const dir = directionIn(blanked, lang);
+    if (dir) {
+      const r = resolveRelative(dir.direction, memory, kb, env.grid);
+      if (r.ok) {
+        args[p.name] = r.location;
+        grounded.push({ parameter: p.name, value: r.location, via: 'relative' });
+      } else notes.push(relativeRefusal(r, dir.direction, dir.word, kb, lang));
+      break;
+    }
+    if (hasLocationPronoun(blanked, lang) && memory.locations[0] !== undefined) {
+      args[p.name] = memory.locations[0];
+      grounded.push({ parameter: p.name, value: memory.locations[0], via: 'pronoun' });
+      break;
+    }
+  }
+  return { args, grounded, notes };
+}
+
+/** Non-object entities to parameters: first those whose value fits, then the rest to one of their kind, to be refused with a reason. */
+function assignEntities(entities: readonly ParsedEntity[], params: readonly Parameter[], args: Record<string, ArgumentValue>, kb: KnowledgeBase): void {
+  const free = (p: Parameter) => args[p.name] === undefined;
   const leftover: { e: ParsedEntity; kind: Kind }[] = [];
   for (const e of entities) {
     const kind = kindOfEntity(e, kb, params);
-    if (kind === null) continue;
+    if (kind === null || kind === 'object') continue;
     const value = entityValue(e, kind);
     if (value === undefined) continue;
     const candidates = params.filter((p) => p.type === kind && free(p));
@@ -134,44 +263,67 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
     const target = candidates.find((p) => entityIsFor(e, p)) ?? candidates[0];
     if (target) args[target.name] = value;
   }
+}
 
-  const rest = outsideEntities(parse.text || text, entities);
-  const pronoun = hasObjectPronoun(rest, lang);
-  const cue = hasContextCue(rest, lang);
-  if (pronoun || cue) {
-    // A concept named beside an entity of that concept is explained by it ("a Crystalclear 45mm cover glass").
-    const named = Object.values(args).filter((v): v is string => typeof v === 'string');
-    const mentioned = mentionedConcepts(kb, rest, lang).filter((c) => !named.some((v) => kb.isA(v, c)));
-    for (const p of params) {
-      if (p.type !== 'object' || !free(p)) continue;
-      const used = Object.values(args).filter((v): v is string => typeof v === 'string');
-      const id = lastObjectFor(memory, kb, p, used, conceptsFor(kb, p, mentioned), env.workerLocation);
-      if (id === undefined) continue;
-      args[p.name] = id;
-      grounded.push({ parameter: p.name, value: id, via: cue ? 'context' : 'pronoun' });
-      // One pronoun stands for one thing; context words ("the matching screws") for all that is missing.
-      if (!cue) break;
-    }
-  }
+// ── Descriptions ─────────────────────────────────────────────────────────────────────────────────
 
-  for (const p of params) {
-    if (p.type !== 'location' || !free(p)) continue;
-    const dir = directionIn(rest, lang);
-    if (dir) {
-      const r = resolveRelative(dir.direction, memory, kb, env.grid);
-      if (r.ok) {
-        args[p.name] = r.location;
-        grounded.push({ parameter: p.name, value: r.location, via: 'relative' });
-      } else notes.push(relativeRefusal(r, dir.direction, dir.word, kb, lang));
-      break;
-    }
-    if (hasLocationPronoun(rest, lang) && memory.locations[0] !== undefined) {
-      args[p.name] = memory.locations[0];
-      grounded.push({ parameter: p.name, value: memory.locations[0], via: 'pronoun' });
-      break;
-    }
+type DescriptionResult =
+  | { readonly kind: 'value'; readonly id: string; readonly via?: GroundingKind }
+  | { readonly kind: 'ambiguous' | 'none'; readonly reply: SpeechReply };
+
+/** The concepts of a mention that objects fitting `p` can have (none when the head names none of them). */
+function descriptionConcepts(kb: KnowledgeBase, m: ObjectMention, p: Parameter): string[] {
+  return conceptsFor(kb, p, m.concepts);
+}
+
+/**
+ * The object a description means for parameter `p`. Definite ("the red ball"): the one object that
+ * fits; of several, the one last talked about, else the only one the task can be done with, else
+ * the only one at the worker's place, else the worker is asked which. Indefinite ("a ball", "one
+ * of the balls"): a free one the system chooses — not used by the request or a running task, one
+ * the task can be done with, preferably one not talked about yet — in name order.
+ */
+function resolveDescription(m: ObjectMention, p: Parameter, env: Env, memory: DiscourseMemory, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang): DescriptionResult {
+  const { kb } = env;
+  const concepts = descriptionConcepts(kb, m, p);
+  const none = (): DescriptionResult => ({ kind: 'none', reply: reply('no_such', lang, { description: m.text }) });
+  if (m.concepts.length && !concepts.length) return none();
+  if (m.among && !m.among.some((id) => fits(kb, p, id))) return none();
+  const used = Object.entries(args).filter(([k, v]) => k !== p.name && typeof v === 'string').map(([, v]) => v as string);
+  const candidates = (m.among ?? objectNames(kb).map((o) => o.id))
+    .filter((id) => fits(kb, p, id) && concepts.every((c) => kb.isA(id, c)) && hasValues(kb, id, m.values) && !used.includes(id))
+    .sort(byName(kb));
+  if (!candidates.length) return none();
+  const usable = (id: string) => env.usable?.(p, id, args) ?? true;
+  if (m.determiner === 'indefinite') {
+    const busy = new Set(env.busy ?? []);
+    const fresh = candidates.filter((id) => !busy.has(id));
+    const ordered = [...fresh.filter((id) => !memory.objects.includes(id)), ...fresh.filter((id) => memory.objects.includes(id))];
+    const chosen = ordered.find(usable);
+    return chosen !== undefined ? { kind: 'value', id: chosen, via: 'chosen' } : { kind: 'none', reply: reply('none_free', lang, { description: m.text }) };
   }
-  return { args, grounded, notes };
+  if (candidates.length === 1) return { kind: 'value', id: candidates[0]! };
+  const remembered = memory.objects.find((id) => candidates.includes(id));
+  if (remembered !== undefined) return { kind: 'value', id: remembered, via: 'context' };
+  const workable = candidates.filter(usable);
+  if (workable.length === 1) return { kind: 'value', id: workable[0]! };
+  const here = (workable.length ? workable : candidates).filter((id) => env.workerLocation !== undefined && kb.locationOf(id) === env.workerLocation);
+  if (here.length === 1) return { kind: 'value', id: here[0]! };
+  const options = workable.length ? workable : candidates;
+  return { kind: 'ambiguous', reply: ambiguousReply(options, kb, lang, env.config.suggestUpTo) };
+}
+
+/** "Ball 1 is red, not black." */
+function mismatchReply(kb: KnowledgeBase, id: string, wrong: ValueWord, lang: DialogueLang): SpeechReply {
+  const actual = actualValue(kb, id, wrong.value);
+  const params = { name: nameOf(kb, id, lang), wanted: vocabularyWord(kb.vocabulary, wrong.value, lang) };
+  return actual !== undefined ? reply('description_mismatch', lang, { ...params, actual: vocabularyWord(kb.vocabulary, actual, lang) }) : reply('description_not', lang, params);
+}
+
+function ambiguousReply(ids: readonly string[], kb: KnowledgeBase, lang: DialogueLang, upTo: number): SpeechReply {
+  const shown = ids.slice(0, Math.max(upTo, 4));
+  const names = shown.map((id) => nameOf(kb, id, lang));
+  return reply(ids.length > shown.length ? 'ambiguous_many' : 'ambiguous', lang, { options: listOf(names, lang), count: ids.length });
 }
 
 function acceptsDirectly(p: Parameter, value: ArgumentValue, kb: KnowledgeBase): boolean {
@@ -219,6 +371,18 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
     .map(([, v]) => v as string);
   switch (p.type) {
     case 'object': {
+      // Descriptions ("the blue one", "a ball") and names checked against what is said with them.
+      const mentions = objectMentions(text, lang, kb, parse?.entities.length ? parse.entities : undefined, env.describable).filter((m) => !m.anchor && !m.contextual);
+      for (const m of mentions) {
+        const wrong = m.named !== undefined ? m.values.find((v) => !hasValues(kb, m.named!, [v])) : undefined;
+        if (wrong) return { kind: 'refused', code: 'description_mismatch', reply: mismatchReply(kb, m.named!, wrong, lang) };
+      }
+      const description = mentions.find((m) => m.named === undefined);
+      if (description && !mentions.some((m) => m.named !== undefined)) {
+        const r = resolveDescription(description, p, env, memory, args, lang);
+        if (r.kind === 'value') return { kind: 'value', value: r.id, ...(r.via ? { via: r.via } : {}) };
+        return { kind: 'refused', code: r.kind === 'ambiguous' ? 'ambiguous' : 'no_such', reply: r.reply };
+      }
       const objectEntities = entities.filter((e) => isObject(kb, e.value));
       const freshEntities = objectEntities.filter((e) => !exclude.includes(e.value));
       const fitting = [...new Set(freshEntities.filter((e) => fits(kb, p, e.value)).map((e) => e.value))];
@@ -304,29 +468,29 @@ export function spokenLabel(p: Parameter, lang: DialogueLang, config: DialogueCo
   return config.labels[lang]?.[p.label] ?? (kb ? spokenLabelOf(kb.vocabulary, p.label, lang) : undefined) ?? p.label;
 }
 
-/** "Which finished watch?", with the possible answers when there are only a few. */
-export function question(p: Parameter, lang: DialogueLang, env: Env, exclude: readonly string[]): SpeechReply {
+/** "Which finished watch?", with the possible answers when there are only a few; `only` restricts them (the values the simulation found to work). */
+export function question(p: Parameter, lang: DialogueLang, env: Env, exclude: readonly string[], only?: readonly string[]): SpeechReply {
   const { kb, config } = env;
   const label = spokenLabel(p, lang, config, kb);
   switch (p.type) {
     case 'object':
     case 'location': {
       const q = reply(p.type === 'object' ? 'ask_object' : 'ask_location', lang, { label });
-      const options = p.type === 'object' ? objectNames(kb).filter((o) => fits(kb, p, o.id) && !exclude.includes(o.id)) : locationNames(kb);
+      const options = (p.type === 'object' ? objectNames(kb).filter((o) => fits(kb, p, o.id) && !exclude.includes(o.id)) : locationNames(kb)).filter((o) => !only || only.includes(o.id));
       if (options.length === 0 || options.length > config.suggestUpTo) return q;
       return { ...q, text: `${q.text.replace(/\?$/, '')}? (${listOf(options.map((o) => nameOf(kb, o.id, lang)), lang)})` };
     }
     case 'number':
       return reply('ask_number', lang, { label });
     case 'enum':
-      return reply('ask_enum', lang, { label, options: listOf((p.values ?? []).map((v) => vocabularyWord(kb.vocabulary, v, lang)), lang) });
+      return reply('ask_enum', lang, { label, options: listOf((p.values ?? []).filter((v) => !only || only.includes(v)).map((v) => vocabularyWord(kb.vocabulary, v, lang)), lang) });
     case 'string':
       return reply('ask_string', lang, { label });
   }
 }
 
 /** An argument in the worker's words: an object's or place's name, an enum value's word, a number. */
-function spokenValue(kb: KnowledgeBase, v: ArgumentValue, lang?: DialogueLang): string {
+export function spokenValue(kb: KnowledgeBase, v: ArgumentValue, lang?: DialogueLang): string {
   if (typeof v !== 'string') return String(v);
   if (kb.getInstance(v) || kb.getLocation(v)) return nameOf(kb, v, lang);
   return lang ? vocabularyWord(kb.vocabulary, v, lang) : v;
@@ -351,6 +515,18 @@ export function describeRequest(entry: EntryNode, taskId: string, args: Readonly
   const chosen = exact ?? subset;
   if (chosen !== undefined) return chosen.replace(/\{(\w+)\}/g, (_, name: string) => spokenValue(kb, args[name]!, lang));
   return taskTitle(taskId, args, kb, lang);
+}
+
+/**
+ * The vocabulary's phrase for a task (`will`: "paint Ball 1 red", `done`: "Ball 1 is red now"), the
+ * first of its phrases whose placeholders all have values, in the worker's words.
+ */
+export function taskSummary(kb: KnowledgeBase, taskId: string, which: 'will' | 'done', args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang): string | undefined {
+  for (const phrase of taskPhrases(kb.vocabulary, taskId, which, lang)) {
+    const slots = [...phrase.matchAll(/\{(\w+)\}/g)].map((m) => m[1]!);
+    if (slots.every((x) => args[x] !== undefined)) return phrase.replace(/\{(\w+)\}/g, (_, name: string) => spokenValue(kb, args[name]!, lang));
+  }
+  return undefined;
 }
 
 /** Short name of a task for status speech: `bring object (EdelGold B-)`. */

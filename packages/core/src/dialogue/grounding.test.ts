@@ -67,7 +67,7 @@ describe('relative positions on the workspace grid (§5.2.5)', () => {
     redOnB1(c);
     const r = c.send(utterance('put the blue block to the left of it', 'place_object', 0.9, [['blue block', 'blue block']]));
     expect(starts(r.effects)).toEqual([{ task: 'place_object', args: { object: 'blue block', target: 'c00' } }]);
-    expect(r.replies.map((x) => x.text)).toEqual(['I am using square A1 as the target square.']);
+    expect(r.replies.map((x) => x.text)).toEqual(['I am using square A1 as the target square.', 'Okay, I am on it: put the blue block on square A1.']);
   });
 
   it('answers an enquiry with a relative position, in German, and refuses a square off the grid', () => {

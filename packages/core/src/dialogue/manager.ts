@@ -3,25 +3,33 @@
  * the next state, what to say and what the server should do. No I/O, no clock, no randomness; the
  * KB and the task library are only read.
  *
- *   idle ──utterance──▶ confidence ≥ act ──────────────┐
- *                        confirm ≤ c < act ─▶ confirming_intent ─yes─┤   ─no─▶ idle
- *                        c < confirm ─▶ "please rephrase" (idle)     ▼
- *                              asking_parameter ◀── a parameter is missing (enquiry, §5.2.4)
+ *   idle ──utterance──▶ small talk ("hello", "thanks", "that's wrong", "is it there yet?", "stop", "done")
+ *                        confidence ≥ act ──────────────┐
+ *                        confirm ≤ c < act, or a clear winner ─▶ confirming_intent ─yes─┤   ─no─▶ idle
+ *                        c < confirm ─▶ "please rephrase" (idle)                        ▼
+ *              initialize (§6.2.1): a given value of the wrong type ─▶ say why first, ask it again
+ *              asking_parameter ◀── a parameter is missing (enquiry, §5.2.4)
  *                                     │ all given
  *                                     ▼
- *              initialize (§6.2.1) ─ refused ─▶ say why, ask that parameter again
- *              simulate (§6.2.2) ─ no variant ─▶ say the reason (before any robot moves), idle
- *              start_task effect, idle
+ *              simulate (§6.2.2) ─ no variant ─▶ an optional parameter would make one: ask it (only
+ *                                                the values that work); else say the reason, idle
+ *              start_task effect, "I'll paint Ball 1 red", idle
+ *
+ *   "stop" while a task runs ─▶ confirming_stop ─yes─▶ cancel_task effect
+ *   task events (the executor's, via the server) ─▶ status speech (§5.2.6), the worker's own steps
  */
 import { exhaustiveSwitchError, fail, ok, type CoreIssue, type Result } from '../issues.ts';
 import { entryOf, type EntryNode, type Parameter } from '../task/model.ts';
 import { initializeTask, type ArgumentIssue, type ArgumentValue, type InitializedTask } from '../task/initialize.ts';
 import { simulateVariants, type SimulationProblem } from '../task/simulate.ts';
 import type { NluParse } from '../nlu.ts';
-import { argumentsFromUtterance, describeRequest, question, readAnswer, spokenLabel, taskTitle, type Env } from './arguments.ts';
-import { EMPTY_MEMORY, nameOf, remember } from './grounding.ts';
-import { listOf, message, minutesOf, reply, toLang } from './messages.ts';
-import { isCancel, onlyNo, yesOrNo, type YesNo } from './text.ts';
+import { argumentsFromUtterance, describeRequest, question, readAnswer, spokenLabel, spokenValue, taskSummary, type Env } from './arguments.ts';
+import { describableValues } from './descriptions.ts';
+import { EMPTY_MEMORY, fits, nameOf, objectNames, remember } from './grounding.ts';
+import { ACTIVITIES, listOf, message, minutesOf, reply, toLang } from './messages.ts';
+import { modelSpeech, MODEL_LANG } from './modelText.ts';
+import { smallTalkOf, type SmallTalk } from './smallTalk.ts';
+import { distinctIds, isCancel, matchNames, onlyNo, yesOrNo, type YesNo } from './text.ts';
 import type {
   ConfidenceBand,
   DiscourseMemory,
@@ -35,10 +43,12 @@ import type {
   DialogueLang,
   PendingRequest,
   RequestOutcome,
+  RunningRequest,
   UtteranceRecord,
   SpeechReply,
   DialogueStepResult,
   DialogueTaskEvent,
+  WorkerStep,
 } from './types.ts';
 
 export const DEFAULT_DIALOGUE_CONFIG: DialogueConfig = {
@@ -46,6 +56,7 @@ export const DEFAULT_DIALOGUE_CONFIG: DialogueConfig = {
   confirmThreshold: 0.5,
   clearWinnerRatio: 10,
   clearWinnerFloor: 0.3,
+  clearWinnerMargin: 0.3,
   maxAttempts: 3,
   memorySize: 8,
   historySize: 200,
@@ -66,7 +77,7 @@ export function checkDialogueConfig(partial: Partial<DialogueConfig> = {}): Resu
   for (const k of ['maxAttempts', 'memorySize', 'historySize'] as const) {
     if (!Number.isInteger(c[k]) || c[k] < 1) issues.push({ code: 'bad_limit', message: `${k} must be a positive whole number, not ${c[k]}` });
   }
-  if (!unit(c.clearWinnerFloor) || !Number.isFinite(c.clearWinnerRatio) || c.clearWinnerRatio < 0) issues.push({ code: 'bad_threshold', message: 'clearWinnerFloor must lie in [0, 1] and clearWinnerRatio be ≥ 0' });
+  if (!unit(c.clearWinnerFloor) || !unit(c.clearWinnerMargin) || !Number.isFinite(c.clearWinnerRatio) || c.clearWinnerRatio < 0) issues.push({ code: 'bad_threshold', message: 'clearWinnerFloor and clearWinnerMargin must lie in [0, 1] and clearWinnerRatio be ≥ 0' });
   if (!Number.isInteger(c.suggestUpTo) || c.suggestUpTo < 0) issues.push({ code: 'bad_limit', message: `suggestUpTo must be a whole number ≥ 0, not ${c.suggestUpTo}` });
   return issues.length ? fail(issues) : ok(c);
 }
@@ -74,16 +85,23 @@ export function checkDialogueConfig(partial: Partial<DialogueConfig> = {}): Resu
 /**
  * The band of §5.2.3 for a parse: at or above `actThreshold` the intent is taken, at or above
  * `confirmThreshold` it is confirmed with a yes/no question, below it the worker is asked to
- * rephrase, except for a clear winner (see `clearWinnerRatio`), which is confirmed.
+ * rephrase, except for a clear winner, which is confirmed: at least `clearWinnerFloor`, and either
+ * `clearWinnerRatio` times the runner-up's confidence or `clearWinnerMargin` ahead of it. Runner-ups
+ * that `plausible` rules out (their task cannot take what the utterance names) do not count.
  */
-export function confidenceBand(parse: NluParse | null | undefined, config: Partial<DialogueConfig> = {}): ConfidenceBand {
+export function confidenceBand(parse: NluParse | null | undefined, config: Partial<DialogueConfig> = {}, plausible?: (intent: string) => boolean): ConfidenceBand {
   const c = { ...DEFAULT_DIALOGUE_CONFIG, ...config };
   const intent = parse?.intent;
   if (!intent || !Number.isFinite(intent.confidence)) return 'rephrase';
   if (intent.confidence >= c.actThreshold) return 'act';
   if (intent.confidence >= c.confirmThreshold) return 'confirm';
-  const others = parse!.ranking.filter((r) => r.name !== intent.name);
-  if (c.clearWinnerRatio > 0 && others.length > 0 && intent.confidence >= c.clearWinnerFloor && intent.confidence >= c.clearWinnerRatio * others[0]!.confidence) return 'confirm';
+  if (intent.confidence < c.clearWinnerFloor) return 'rephrase';
+  const others = parse!.ranking.filter((r) => r.name !== intent.name && (plausible?.(r.name) ?? true));
+  // Only an engine that ranks several intents says how far ahead the best one is.
+  if (parse!.ranking.length < 2) return 'rephrase';
+  const runnerUp = others[0]?.confidence ?? 0;
+  if (c.clearWinnerRatio > 0 && intent.confidence >= c.clearWinnerRatio * runnerUp) return 'confirm';
+  if (c.clearWinnerMargin > 0 && intent.confidence - runnerUp >= c.clearWinnerMargin) return 'confirm';
   return 'rephrase';
 }
 
@@ -101,12 +119,12 @@ export function requestArguments(
   const entry = def ? entryOf(def) : undefined;
   if (!entry) return { args: {}, grounded: [] };
   const config: DialogueConfig = { ...DEFAULT_DIALOGUE_CONFIG, ...ctx.config };
-  const ex = argumentsFromUtterance(entry, parse.text, parse, { kb: ctx.kb, grid: ctx.grid, config, workerLocation: ctx.workerLocation }, memory, toLang(parse.lang));
+  const ex = argumentsFromUtterance(entry, parse.text, parse, { kb: ctx.kb, grid: ctx.grid, config, workerLocation: ctx.workerLocation, describable: describableValues(ctx.kb, ctx.library) }, memory, toLang(parse.lang));
   return { args: ex.args, grounded: ex.grounded };
 }
 
 export function initialDialogueState(lang: DialogueLang = 'en'): DialogueState {
-  return { phase: 'idle', lang, turn: 0, pending: null, memory: EMPTY_MEMORY, active: [], history: [] };
+  return { phase: 'idle', lang, turn: 0, pending: null, memory: EMPTY_MEMORY, active: [], history: [], workerSteps: [], lastDone: null, stopping: null };
 }
 
 /**
@@ -124,31 +142,40 @@ interface Out {
 
 interface Ctx extends Env {
   readonly library: DialogueContext['library'];
+  /** Feasibility per task call within one step (the KB does not change during a step). */
+  readonly feasible: Map<string, Feasibility>;
 }
 
 export function step(state: DialogueState, input: DialogueInput, ctx: DialogueContext): DialogueStepResult {
   const config: DialogueConfig = { ...DEFAULT_DIALOGUE_CONFIG, ...ctx.config };
-  const env: Ctx = { kb: ctx.kb, library: ctx.library, grid: ctx.grid, config, workerLocation: ctx.workerLocation };
+  // A state persisted before workers' steps and stop questions existed gets their empty defaults.
+  const s0: DialogueState = { ...initialDialogueState(state.lang), ...state };
+  const busy = s0.active.flatMap((a) => Object.values(a.args).filter((v): v is string => typeof v === 'string'));
+  const env: Ctx = { kb: ctx.kb, library: ctx.library, grid: ctx.grid, config, workerLocation: ctx.workerLocation, busy, feasible: new Map(), describable: describableValues(ctx.kb, ctx.library) };
   const out: Out = { replies: [], effects: [] };
-  const turn = state.turn + 1;
-  const s: DialogueState = { ...state, turn };
+  const turn = s0.turn + 1;
+  const s: DialogueState = { ...s0, turn };
   let next: DialogueState;
   switch (input.kind) {
     case 'utterance': {
-      const lang = toLang(input.lang || input.parse.lang, state.lang);
+      const lang = toLang(input.lang || input.parse.lang, s0.lang);
       const t = { ...s, lang };
-      next = t.pending ? onAnswer(t, turn, input.text, lang, input.parse, env, out) : onRequest(t, turn, input.text, lang, input.parse, env, out);
+      next = t.phase !== 'idle' ? onAnswer(t, turn, input.text, lang, input.parse, env, out) : onRequest(t, turn, input.text, lang, input.parse, env, out);
       break;
     }
     case 'answer': {
-      const lang = toLang(input.lang || input.parse?.lang, state.lang);
+      const lang = toLang(input.lang || input.parse?.lang, s0.lang);
       const t = { ...s, lang };
-      if (t.pending) next = onAnswer(t, turn, input.text, lang, input.parse, env, out);
+      if (t.phase !== 'idle') next = onAnswer(t, turn, input.text, lang, input.parse, env, out);
       else if (input.parse) next = onRequest(t, turn, input.text, lang, input.parse, env, out);
       else {
-        // Nothing was asked: take it as an unanalysed request.
-        out.replies.push(reply('rephrase', lang));
-        next = close(t, { request: turn, text: input.text, lang, parse: null, task: null, args: {}, grounded: [], answers: [] }, 'rephrase', env, out);
+        const talk = smallTalkOf(input.text, lang);
+        if (talk) next = onSmallTalk(t, talk, lang, env, out);
+        else {
+          // Nothing was asked: take it as an unanalysed request.
+          out.replies.push(reply('rephrase', lang));
+          next = close(t, { request: turn, text: input.text, lang, parse: null, task: null, args: {}, grounded: [], answers: [] }, 'rephrase', env, out);
+        }
       }
       break;
     }
@@ -162,6 +189,9 @@ export function step(state: DialogueState, input: DialogueInput, ctx: DialogueCo
       if (s.pending) {
         out.replies.push(reply('cancelled', s.lang));
         next = finish(s, s.pending, 'cancelled', env, out);
+      } else if (s.stopping) {
+        out.replies.push(reply('stop_kept', s.lang));
+        next = { ...s, phase: 'idle', stopping: null };
       } else next = s;
       break;
     default:
@@ -174,11 +204,19 @@ export function step(state: DialogueState, input: DialogueInput, ctx: DialogueCo
 
 function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueLang, parse: NluParse, env: Ctx, out: Out): DialogueState {
   const { config, library, kb } = env;
+  // The worker answers a step of theirs that asked for one of a few answers.
+  const asked = s.workerSteps.find((w) => w.expects === 'answer' && w.options?.length);
+  if (asked) {
+    const hits = distinctIds(matchNames(text, asked.options!.map((o) => ({ id: o, surfaces: [o] })), lang));
+    if (hits.length === 1) return workerStepDone(s, asked, hits[0], lang, out);
+  }
+  const talk = smallTalkOf(text, lang);
+  if (talk) return onSmallTalk(s, talk, lang, env, out);
   const intent = parse.intent;
   const base = { request: turn, text, lang, parse, args: {}, grounded: [], answers: [] };
   // §5.2.3: below 50 % the intent is discarded and the worker asked to put it differently, unless
-  // it is a clear winner over every other intent (then it is confirmed).
-  const band = confidenceBand(parse, config);
+  // it is a clear winner over every plausible other intent (then it is confirmed).
+  const band = confidenceBand(parse, config, (name) => plausibleFor(name, parse, env));
   if (!intent || band === 'rephrase') {
     out.replies.push(reply('rephrase', lang));
     return close(s, { ...base, task: intent?.name ?? null }, 'rephrase', env, out);
@@ -189,56 +227,142 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
     out.replies.push(reply('unknown_task', lang));
     return close(s, { ...base, task: intent.name }, 'unknown_task', env, out);
   }
-  const ex = argumentsFromUtterance(entry, text, parse, env, s.memory, lang);
+  const ex = argumentsFromUtterance(entry, text, parse, requestEnv(env, task.id, entry), s.memory, lang);
   out.replies.push(...ex.notes);
   const pending: PendingRequest = { ...base, task: task.id, confidence: intent.confidence, args: ex.args, grounded: ex.grounded, asking: null, attempts: 0 };
   if (band === 'confirm') {
     // Tell what was understood (grounded values included) and ask yes or no.
-    out.replies.push(reply('confirm_intent', lang, { request: describeRequest(entry, task.id, ex.args, lang, kb) }));
+    const summary = taskSummary(kb, task.id, 'will', ex.args, lang);
+    out.replies.push(summary ? reply('confirm_will', lang, { summary }) : reply('confirm_intent', lang, { request: describeRequest(entry, task.id, ex.args, lang, kb) }));
     return { ...s, phase: 'confirming_intent', pending };
   }
-  const g = groundingReply(ex.grounded, entry, lang, env);
-  if (g) out.replies.push(g);
-  return proceed(s, pending, entry, env, out);
+  return proceed(s, pending, entry, env, out, ex.grounded);
 }
 
-/** Ask for the first missing parameter, or initialize, simulate and start. */
-function proceed(s: DialogueState, p: PendingRequest, entry: EntryNode, env: Ctx, out: Out): DialogueState {
-  const missing = entry.parameters.find((x) => !x.optional && p.args[x.name] === undefined);
-  if (missing) return ask(s, { ...p, attempts: 0 }, missing, env, out);
-  return finalize(s, p, entry, env, out);
+/**
+ * Whether a ranked intent could mean this utterance at all: its task takes every kind of thing the
+ * utterance names (a colour needs a task with a colour, an object one with an object parameter).
+ */
+function plausibleFor(name: string, parse: NluParse, env: Ctx): boolean {
+  const task = env.library.get(name);
+  const entry = task ? entryOf(task) : undefined;
+  if (!entry?.callable) return false;
+  return parse.entities.every((e) => {
+    if (env.kb.getLocation(e.value)) return entry.parameters.some((p) => p.type === 'location');
+    if (env.kb.getInstance(e.value)) return entry.parameters.some((p) => p.type === 'object');
+    if (e.entity === 'number') return entry.parameters.some((p) => p.type === 'number');
+    const enumFor = entry.parameters.some((p) => p.type === 'enum' && (p.values?.includes(e.value) || p.name === e.entity));
+    return enumFor || entry.parameters.some((p) => p.type === 'string' || p.type === 'object');
+  });
 }
 
-function ask(s: DialogueState, p: PendingRequest, param: Parameter, env: Ctx, out: Out): DialogueState {
-  out.replies.push(question(param, s.lang, env, usedValues(p.args, param.name)));
-  return { ...s, phase: 'asking_parameter', pending: { ...p, asking: param.name } };
+/** The environment of one request: objects are usable for it when initialize and the simulation agree. */
+function requestEnv(env: Ctx, task: string, entry: EntryNode): Ctx {
+  return {
+    ...env,
+    usable: (p, id, args) => {
+      const withIt = { ...args, [p.name]: id };
+      const missing = entry.parameters.some((x) => !x.optional && withIt[x.name] === undefined);
+      if (missing) {
+        const init = initializeTask(env.library, env.kb, { task, args: withIt }, { requireCallable: true });
+        return init.ok || !init.issues.some((i) => i.parameter === p.name && i.code !== 'missing_argument');
+      }
+      return feasibility(env, entry, task, withIt).kind !== 'impossible';
+    },
+  };
 }
 
-function finalize(s: DialogueState, p: PendingRequest, entry: EntryNode, env: Ctx, out: Out): DialogueState {
-  const { library, kb, config } = env;
+type Feasibility =
+  | { readonly kind: 'ok' }
+  /** An optional parameter the task cannot do without here, with the values that work. */
+  | { readonly kind: 'needs'; readonly param: Parameter; readonly values: readonly string[] }
+  | { readonly kind: 'impossible'; readonly problem: SimulationProblem | undefined };
+
+/** §5.2.3: can the task be done with these arguments, and if not, would an optional parameter help? */
+function feasibility(env: Ctx, entry: EntryNode, task: string, args: Readonly<Record<string, ArgumentValue>>): Feasibility {
+  const key = `${task}\u0000${JSON.stringify(Object.entries(args).sort(([a], [b]) => a.localeCompare(b)))}`;
+  const known = env.feasible.get(key);
+  if (known) return known;
+  const works = (a: Readonly<Record<string, ArgumentValue>>): { ok: true } | { ok: false; problem: SimulationProblem | undefined } => {
+    const init = initializeTask(env.library, env.kb, { task, args: a }, { requireCallable: true });
+    if (!init.ok) return { ok: false, problem: undefined };
+    if (!env.config.simulate) return { ok: true };
+    const problem = impossibility(env, init.value);
+    return problem === null ? { ok: true } : { ok: false, problem };
+  };
+  let result: Feasibility;
+  const first = works(args);
+  if (first.ok) result = { kind: 'ok' };
+  else {
+    result = { kind: 'impossible', problem: first.problem };
+    for (const q of entry.parameters) {
+      if (!q.optional || args[q.name] !== undefined) continue;
+      const candidates = q.type === 'enum' ? (q.values ?? []) : q.type === 'object' ? objectNames(env.kb).map((o) => o.id).filter((id) => fits(env.kb, q, id)).slice(0, 24) : [];
+      const values = candidates.filter((v) => works({ ...args, [q.name]: v }).ok);
+      if (values.length) {
+        result = { kind: 'needs', param: q, values };
+        break;
+      }
+    }
+  }
+  env.feasible.set(key, result);
+  return result;
+}
+
+/**
+ * Type checks first (a value of the wrong kind is refused before anything else is asked), then the
+ * first missing parameter is asked for, then the simulation decides: start, ask for an optional
+ * parameter the task needs here, or say why it cannot be done. `found` are the arguments grounded
+ * on the way, spoken when the dialogue still has a question (a started task's summary says them).
+ */
+function proceed(s: DialogueState, p: PendingRequest, entry: EntryNode, env: Ctx, out: Out, found: readonly GroundedArgument[] = []): DialogueState {
+  const { library, kb } = env;
   const init = initializeTask(library, kb, { task: p.task, args: p.args }, { requireCallable: true });
   if (!init.ok) {
-    // An argument the utterance gave does not fit (e.g. a housing to be shipped): say why, ask again.
+    // A value the utterance gave does not fit (e.g. the workpiece as the part): say why, ask again.
     const issue = init.issues.find((i) => i.code !== 'missing_argument' && entry.parameters.some((x) => x.name === i.parameter));
     const param = issue && entry.parameters.find((x) => x.name === issue.parameter);
     if (issue && param) {
       out.replies.push(issueReply(issue, param, s.lang, env));
       const { [param.name]: _dropped, ...args } = p.args;
       void _dropped;
-      return ask(s, { ...p, args, grounded: p.grounded.filter((g) => g.parameter !== param.name), attempts: 0 }, param, env, out);
+      return ask(s, { ...p, args, grounded: p.grounded.filter((g) => g.parameter !== param.name), attempts: 0 }, param, env, out, found);
     }
+    const missing = entry.parameters.find((x) => !x.optional && p.args[x.name] === undefined);
+    if (missing) return ask(s, { ...p, attempts: 0 }, missing, env, out, found);
     out.replies.push(reply('invalid', s.lang, { reason: sentence(init.issues[0]?.message ?? '') }));
     return finish(s, p, 'invalid', env, out);
   }
-  if (config.simulate) {
+  const f = feasibility(env, entry, p.task, p.args);
+  if (f.kind === 'needs') return ask(s, { ...p, attempts: 0 }, f.param, env, out, found, f.values);
+  if (f.kind === 'impossible') {
     // §5.2.3: an object asked for at x but only available at y is caught before it is executed.
-    const problem = impossibility(env, init.value);
-    if (problem !== null) {
-      out.replies.push(problem ? reply('not_possible', s.lang, { reason: sentence(problem.message) }) : reply('no_way', s.lang));
-      return finish(s, p, 'not_possible', env, out);
-    }
+    const reason = f.problem ? problemText(f.problem, env, s.lang) : null;
+    out.replies.push(reason ? reply('not_possible', s.lang, { reason: sentence(reason) }) : reply('no_way', s.lang));
+    return finish(s, p, 'not_possible', env, out);
   }
+  return start(s, p, entry, env, out, found);
+}
+
+function ask(s: DialogueState, p: PendingRequest, param: Parameter, env: Ctx, out: Out, found: readonly GroundedArgument[] = [], options?: readonly string[]): DialogueState {
+  const g = groundingReply(found, env.library.get(p.task) ? entryOf(env.library.get(p.task)!)! : undefined, s.lang, env);
+  if (g) out.replies.push(g);
+  out.replies.push(question(param, s.lang, env, usedValues(p.args, param.name), options));
+  const { options: _old, ...rest } = p;
+  void _old;
+  return { ...s, phase: 'asking_parameter', pending: { ...rest, asking: param.name, ...(options ? { options } : {}) } };
+}
+
+/** Starts the task and says what will be done ("I'll paint Ball 1 red"). */
+function start(s: DialogueState, p: PendingRequest, entry: EntryNode, env: Ctx, out: Out, found: readonly GroundedArgument[]): DialogueState {
+  const { kb, config } = env;
+  // Grounded objects the summary does not name are said before it.
+  const summary = taskSummary(kb, p.task, 'will', p.args, s.lang);
+  const unnamed = summary ? found.filter((g) => g.via !== 'chosen' && !summary.includes(nameOf(kb, g.value, s.lang))) : found;
+  const g = groundingReply(unnamed, entry, s.lang, env);
+  if (g) out.replies.push(g);
   out.effects.push({ kind: 'start_task', request: p.request, task: p.task, args: p.args });
+  out.replies.push(summary ? reply('task_will', s.lang, { summary }) : reply('task_will_request', s.lang, { request: describeRequest(entry, p.task, p.args, s.lang, kb) }));
   const values = entry.parameters.map((x) => p.args[x.name]).filter((v): v is string => typeof v === 'string');
   const memory = remember(s.memory, kb, values, config.memorySize);
   return finish({ ...s, memory, active: [...s.active, { request: p.request, task: p.task, args: p.args }] }, p, 'started', env, out);
@@ -257,9 +381,110 @@ function impossibility(env: Ctx, init: InitializedTask): SimulationProblem | und
   return first;
 }
 
+/** A simulation problem in the worker's language: the model's own message (an exception node) as the vocabulary says it, else null. */
+function problemText(problem: SimulationProblem, env: Ctx, lang: DialogueLang): string | null {
+  const said = modelSpeech(env.library, env.kb, { task: problem.task, node: `${problem.task}:${problem.node}`, text: problem.message }, lang);
+  if (said !== null) return said;
+  return lang === MODEL_LANG ? problem.message : null;
+}
+
+// ── Small talk and follow-ups ────────────────────────────────────────────────────────────────────
+
+function onSmallTalk(s: DialogueState, talk: SmallTalk, lang: DialogueLang, env: Ctx, out: Out): DialogueState {
+  switch (talk) {
+    case 'greeting':
+      out.replies.push(reply('greeting', lang));
+      return s;
+    case 'thanks':
+      out.replies.push(reply('thanks_reply', lang));
+      return s;
+    case 'never_mind':
+      out.replies.push(reply('okay', lang));
+      return s;
+    case 'progress':
+      out.replies.push(progressReply(s, env, lang));
+      return s;
+    case 'done': {
+      const waiting = s.workerSteps[0];
+      if (!waiting) {
+        out.replies.push(reply('worker_step_nothing', lang));
+        return s;
+      }
+      if (waiting.expects === 'answer' && waiting.options?.length) {
+        out.replies.push(reply('worker_step_options', lang, { options: listOf([...waiting.options], lang) }));
+        return s;
+      }
+      return workerStepDone(s, waiting, undefined, lang, out);
+    }
+    case 'correction': {
+      // The last thing done was not what was meant: record it (learning, ch. 8) and offer to stop it.
+      const index = findLastIndex(s.history, (r) => r.outcome === 'started');
+      if (index < 0) {
+        out.replies.push(reply('correction_nothing', lang));
+        return s;
+      }
+      const record: UtteranceRecord = { ...s.history[index]!, feedback: false };
+      out.effects.push({ kind: 'record_utterance', record });
+      const history = s.history.map((r, i) => (i === index ? record : r));
+      const running = s.active.find((a) => a.request === record.request);
+      if (running) {
+        out.replies.push(reply('correction_stop', lang, { summary: summaryOf(running, env, lang) }));
+        return { ...s, history, phase: 'confirming_stop', stopping: { request: running.request, attempts: 0 } };
+      }
+      out.replies.push(reply('feedback_sorry', lang));
+      return { ...s, history };
+    }
+    case 'stop': {
+      const running = s.active.at(-1);
+      if (!running) {
+        out.replies.push(reply('stop_nothing', lang));
+        return s;
+      }
+      out.replies.push(reply('stop_confirm', lang, { summary: summaryOf(running, env, lang) }));
+      return { ...s, phase: 'confirming_stop', stopping: { request: running.request, attempts: 0 } };
+    }
+    default:
+      return exhaustiveSwitchError(talk, 'small talk');
+  }
+}
+
+/** "Is it there yet?": the latest running task's steps, its robot's action now and the time left. */
+function progressReply(s: DialogueState, env: Ctx, lang: DialogueLang): SpeechReply {
+  const { kb } = env;
+  const running = s.active.at(-1);
+  if (!running) {
+    if (s.lastDone) return reply('progress_done', lang, { summary: taskSummary(kb, s.lastDone.task, 'done', s.lastDone.args, lang) ?? summaryOf(s.lastDone, env, lang) });
+    return reply('progress_none', lang);
+  }
+  const summary = summaryOf(running, env, lang);
+  const mine = s.workerSteps.find((w) => w.request === running.request);
+  if (mine) return reply('progress_worker', lang, { summary, text: workerStepText(mine, env, lang) });
+  const pr = running.progress;
+  if (!pr || pr.robot === undefined) return reply('progress_waiting', lang, { summary });
+  const object = pr.object !== undefined ? nameOf(kb, pr.object, lang) : undefined;
+  const template = (object !== undefined || pr.skill === 'move' ? ACTIVITIES[lang][pr.skill ?? ''] : undefined) ?? ACTIVITIES[lang]['at']!;
+  const activity = template.replace('{object}', object ?? '').replace('{location}', pr.location !== undefined ? nameOf(kb, pr.location, lang) : '');
+  return reply('progress', lang, { summary, done: pr.done, total: pr.total, robot: nameOf(kb, pr.robot, lang), activity, minutes: minutesOf(pr.remainingSeconds ?? 0, lang) });
+}
+
+function workerStepDone(s: DialogueState, w: WorkerStep, answer: string | undefined, lang: DialogueLang, out: Out): DialogueState {
+  out.effects.push({ kind: 'worker_step_done', run: w.run, step: w.step, ...(answer !== undefined ? { answer } : {}) });
+  out.replies.push(reply('worker_step_thanks', lang));
+  return { ...s, workerSteps: s.workerSteps.filter((x) => x !== w) };
+}
+
+/** A worker step's text in the session's language. */
+function workerStepText(w: WorkerStep, env: Ctx, lang: DialogueLang): string {
+  const said = modelSpeech(env.library, env.kb, { task: w.task, text: w.text, ...(w.node !== undefined ? { node: w.node } : {}) }, lang);
+  if (said !== null) return said;
+  if (typeof w.text === 'string' && lang === MODEL_LANG) return w.text;
+  return message('worker_step_generic', lang, { summary: w.task });
+}
+
 // ── Answers ──────────────────────────────────────────────────────────────────────────────────────
 
 function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLang, parse: NluParse | undefined, env: Ctx, out: Out): DialogueState {
+  if (s.phase === 'confirming_stop') return onStopAnswer(s, text, lang, parse, env, out);
   const p = s.pending!;
   const task = env.library.get(p.task);
   const entry = task ? entryOf(task) : undefined;
@@ -270,14 +495,26 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
     out.replies.push(reply('unknown_task', lang));
     return finish(s, { ...p, answers: answered(p.asking ?? 'confirmation', false, 'unknown_task') }, 'unknown_task', env, out);
   }
+  const talk = smallTalkOf(text, lang);
+  if (talk === 'never_mind' || talk === 'correction') {
+    out.replies.push(reply(talk === 'never_mind' ? 'never_mind' : 'correction_dropped', lang));
+    return finish(s, { ...p, answers: answered(p.asking ?? 'confirmation', false, 'cancelled') }, 'cancelled', env, out);
+  }
   if (isCancel(text)) {
     out.replies.push(reply('cancelled', lang));
     return finish(s, { ...p, answers: answered(p.asking ?? 'confirmation', false, 'cancelled') }, 'cancelled', env, out);
   }
+  const renv = requestEnv(env, p.task, entry);
+  // Follow-ups in between ("is it there yet?", "done") are answered, and the question asked again.
+  if (talk === 'progress' || talk === 'done' || talk === 'thanks' || talk === 'greeting') {
+    const after = onSmallTalk(s, talk, lang, env, out);
+    out.replies.push(s.phase === 'confirming_intent' ? reply('confirm_again', lang, { request: describeRequest(entry, p.task, p.args, lang, env.kb) }) : question(param!, lang, renv, usedValues(p.args, param!.name), p.options));
+    return after;
+  }
 
   if (s.phase === 'confirming_intent') {
     const yn = yesOrNo(text, lang) ?? yesNoIntent(parse, env);
-    if (yn === 'yes') return proceed(s, { ...p, answers: answered('confirmation', true) }, entry, env, out);
+    if (yn === 'yes') return proceed(s, { ...p, answers: answered('confirmation', true) }, entry, renv, out, p.grounded);
     if (yn === 'no') {
       out.replies.push(reply('denied', lang));
       return finish(s, { ...p, answers: answered('confirmation', true) }, 'denied', env, out);
@@ -298,7 +535,7 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
     out.replies.push(reply('cancelled', lang));
     return finish(s, { ...p, answers: answered(param.name, false, 'cancelled') }, 'cancelled', env, out);
   }
-  const reading = readAnswer(param, text, parse, env, s.memory, p.args, lang);
+  const reading = readAnswer(param, text, parse, renv, s.memory, p.args, lang);
   // Speech that gives nothing to the question but is a request is one; so is speech whose value does
   // not fit when it is confidently a request for another task ("bring me the EdelGold B-" while a watch is asked for).
   const newRequest = reading.kind === 'none' ? supersedes(parse, env) : supersedes(parse, env, env.config.actThreshold) && parse!.intent!.name !== p.task;
@@ -306,20 +543,20 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
 
   let refusal: { code: string; reply: SpeechReply };
   if (reading.kind === 'value') {
-    // §5.2.3 / §6.2.1: the value must pass initialize's type and concept checks.
+    // §5.2.3 / §6.2.1: the value must pass initialize's type and concept checks, and be one of the
+    // values the simulation found to work when it named them.
     const check = initializeTask(env.library, env.kb, { task: p.task, args: { ...p.args, [param.name]: reading.value } }, { requireCallable: true });
     const issue = check.ok ? undefined : check.issues.find((i) => i.parameter === param.name);
-    if (!issue) {
-      const grounded: readonly GroundedArgument[] = reading.via ? [...p.grounded, { parameter: param.name, value: String(reading.value), via: reading.via }] : p.grounded;
-      if (reading.via) {
-        const g = groundingReply([{ parameter: param.name, value: String(reading.value), via: reading.via }], entry, lang, env);
-        if (g) out.replies.push(g);
-      }
-      const q: PendingRequest = { ...p, args: { ...p.args, [param.name]: reading.value }, grounded, answers: answered(param.name, true), asking: null, attempts: 0 };
-      return proceed(s, q, entry, env, out);
+    const offOptions = p.options !== undefined && !p.options.includes(String(reading.value));
+    if (!issue && !offOptions) {
+      const found: GroundedArgument[] = reading.via ? [{ parameter: param.name, value: String(reading.value), via: reading.via }] : [];
+      const { options: _o, ...rest } = p;
+      void _o;
+      const q: PendingRequest = { ...rest, args: { ...p.args, [param.name]: reading.value }, grounded: [...p.grounded, ...found], answers: answered(param.name, true), asking: null, attempts: 0 };
+      return proceed(s, q, entry, renv, out, found);
     }
     if (newRequest) return supersede(s, p, turn, text, lang, parse!, env, out);
-    refusal = { code: issue.code, reply: issueReply(issue, param, lang, env) };
+    refusal = issue ? { code: issue.code, reply: issueReply(issue, param, lang, env) } : { code: 'not_possible', reply: reply('option_refused', lang, { value: spokenValue(env.kb, reading.value, lang) }) };
   } else if (reading.kind === 'refused') {
     if (newRequest) return supersede(s, p, turn, text, lang, parse!, env, out);
     refusal = reading;
@@ -332,8 +569,37 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
     out.replies.push(reply('gave_up', lang, { label: spokenLabel(param, lang, env.config, env.kb) }));
     return finish(s, q, 'gave_up', env, out);
   }
-  out.replies.push(question(param, lang, env, usedValues(p.args, param.name)));
+  out.replies.push(question(param, lang, renv, usedValues(p.args, param.name), p.options));
   return { ...s, pending: q };
+}
+
+/** The answer to "Shall I cancel …?". */
+function onStopAnswer(s: DialogueState, text: string, lang: DialogueLang, parse: NluParse | undefined, env: Ctx, out: Out): DialogueState {
+  const stopping = s.stopping;
+  const running = stopping ? s.active.find((a) => a.request === stopping.request) : undefined;
+  const idle = { ...s, phase: 'idle' as const, stopping: null };
+  if (!stopping || !running) {
+    // It ended meanwhile: nothing to stop any more; the speech may be a new request.
+    return parse ? onRequest(idle, s.turn, text, lang, parse, env, out) : idle;
+  }
+  const talk = smallTalkOf(text, lang);
+  const yn = talk === 'never_mind' ? 'no' : talk === 'stop' ? 'yes' : (yesOrNo(text, lang) ?? yesNoIntent(parse, env));
+  if (yn === 'yes') {
+    out.effects.push({ kind: 'cancel_task', request: running.request });
+    out.replies.push(reply('stop_done', lang, { summary: summaryOf(running, env, lang) }));
+    return idle;
+  }
+  if (yn === 'no') {
+    out.replies.push(reply('stop_kept', lang));
+    return idle;
+  }
+  if (supersedes(parse, env)) return onRequest(idle, s.turn, text, lang, parse!, env, out);
+  if (stopping.attempts + 1 >= env.config.maxAttempts) {
+    out.replies.push(reply('stop_kept', lang));
+    return idle;
+  }
+  out.replies.push(reply('stop_again', lang, { summary: summaryOf(running, env, lang) }));
+  return { ...s, stopping: { ...stopping, attempts: stopping.attempts + 1 } };
 }
 
 /** An analysed answer that is really a new request ("no, bring me the clockwork instead"). */
@@ -372,6 +638,15 @@ function onFeedback(s: DialogueState, correct: boolean, request: number | undefi
   return { ...s, history: s.history.map((r, i) => (i === index ? record : r)) };
 }
 
+/** A running task in the worker's words: the vocabulary's phrase ("paint Ball 1 red"), else its own sentence. */
+function summaryOf(r: { readonly task: string; readonly args: Readonly<Record<string, ArgumentValue>> }, env: Ctx, lang: DialogueLang): string {
+  const phrase = taskSummary(env.kb, r.task, 'will', r.args, lang);
+  if (phrase) return phrase;
+  const task = env.library.get(r.task);
+  const entry = task ? entryOf(task) : undefined;
+  return entry ? describeRequest(entry, r.task, r.args, lang, env.kb) : r.task.replace(/_/g, ' ');
+}
+
 function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: Out): DialogueState {
   const { kb, config } = env;
   const lang = s.lang;
@@ -381,40 +656,86 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
       : 'task' in event
         ? findLastIndex(s.active, (a) => a.task === event.task)
         : s.active.length - 1;
-  const active = activeIndex >= 0 ? s.active[activeIndex] : undefined;
-  const title = (task: string) => taskTitle(task, active?.task === task ? active.args : {}, kb, lang);
+  const active: RunningRequest | undefined = activeIndex >= 0 ? s.active[activeIndex] : undefined;
+  const summary = (task: string) => summaryOf(active?.task === task ? active : { task, args: {} }, env, lang);
   const withoutActive = () => (activeIndex >= 0 ? s.active.filter((_, i) => i !== activeIndex) : s.active);
+  const ended = (): DialogueState => ({
+    ...s,
+    active: withoutActive(),
+    workerSteps: active ? s.workerSteps.filter((w) => w.request !== active.request) : s.workerSteps,
+    ...(s.stopping && active && s.stopping.request === active.request ? { phase: 'idle' as const, stopping: null } : {}),
+  });
   switch (event.type) {
     case 'started':
-      out.replies.push(
-        event.estimatedSeconds !== undefined && event.estimatedSeconds >= config.announceDurationFrom
-          ? reply('task_duration', lang, { minutes: minutesOf(event.estimatedSeconds, lang) })
-          : reply('task_started', lang),
-      );
+      if (event.estimatedSeconds !== undefined && event.estimatedSeconds >= config.announceDurationFrom) out.replies.push(reply('task_duration', lang, { minutes: minutesOf(event.estimatedSeconds, lang) }));
       return s;
     case 'approaching':
       out.replies.push(
-        event.location !== undefined
-          ? reply('task_approaching_at', lang, { robot: event.robot, location: nameOf(kb, event.location, lang) })
-          : reply('task_approaching', lang, { robot: event.robot }),
+        event.location !== undefined && event.location === env.workerLocation
+          ? reply('task_coming', lang, { robot: nameOf(kb, event.robot, lang) })
+          : event.location !== undefined
+            ? reply('task_approaching_at', lang, { robot: nameOf(kb, event.robot, lang), location: nameOf(kb, event.location, lang) })
+            : reply('task_approaching', lang, { robot: nameOf(kb, event.robot, lang) }),
       );
       return s;
     case 'progress':
-      out.replies.push(reply('task_progress', lang, { task: title(event.task), minutes: minutesOf(event.remainingSeconds, lang) }));
+      out.replies.push(reply('task_progress', lang, { task: summary(event.task), minutes: minutesOf(event.remainingSeconds, lang) }));
       return s;
-    case 'say':
-      out.replies.push({ key: 'say', text: event.text, lang: toLang(event.lang, lang) });
+    case 'step': {
+      if (!active) return s;
+      const { type: _t, request: _r, task: _k, ...progress } = event;
+      void _t, void _r, void _k;
+      return { ...s, active: s.active.map((a, i) => (i === activeIndex ? { ...a, progress } : a)) };
+    }
+    case 'say': {
+      const text = event.model ? modelSpeech(env.library, kb, event.model, lang) : toLang(event.lang, MODEL_LANG) === lang ? event.text : null;
+      if (text) out.replies.push({ key: 'say', text, lang });
       return s;
+    }
     case 'completed': {
-      out.replies.push(reply('task_completed', lang, { task: title(event.task) }));
+      const done = active ? taskSummary(kb, active.task, 'done', active.args, lang) : undefined;
+      out.replies.push(done ? reply('task_done', lang, { summary: done }) : reply('task_completed', lang, { task: summary(event.task) }));
       let memory = remember(s.memory, kb, event.objects ?? [], config.memorySize);
       const placed = event.placed ?? placedBy(active, env);
       if (placed) memory = { ...remember(memory, kb, [placed.location, placed.object], config.memorySize), lastPlaced: placed };
-      return { ...s, memory, active: withoutActive() };
+      return { ...ended(), memory, lastDone: active ? { request: active.request, task: active.task, args: active.args } : { task: event.task, args: {} } };
     }
-    case 'failed':
-      out.replies.push(reply('task_failed', lang, { task: title(event.task), reason: sentence(event.reason) }));
-      return { ...s, active: withoutActive() };
+    case 'failed': {
+      const reason = event.model ? modelSpeech(env.library, kb, event.model, lang) : null;
+      out.replies.push(reason ? reply('task_failed', lang, { task: summary(event.task), reason: sentence(reason) }) : reply('task_failed_plain', lang, { summary: summary(event.task) }));
+      return ended();
+    }
+    case 'blocked':
+      out.replies.push(reply('task_blocked', lang, { summary: summary(event.task), robot: nameOf(kb, event.robot, lang), location: nameOf(kb, event.location, lang) }));
+      return s;
+    case 'cancelled':
+      if (!active) return s;
+      out.replies.push(reply('task_cancelled', lang, { summary: summary(event.task) }));
+      return ended();
+    case 'worker_step': {
+      const known = s.workerSteps.find((w) => w.run === event.run && w.step === event.step);
+      const rest = s.workerSteps.filter((w) => w !== known);
+      if (event.state === 'waiting') {
+        if (known) return s;
+        const w: WorkerStep = {
+          run: event.run,
+          step: event.step,
+          task: event.task,
+          text: event.text,
+          expects: event.expects,
+          ...(event.node !== undefined ? { node: event.node } : {}),
+          ...(active ? { request: active.request } : {}),
+          ...(event.options?.length ? { options: event.options } : {}),
+        };
+        const text = workerStepText(w, env, lang);
+        out.replies.push(w.options ? reply('worker_step_answer', lang, { text, options: listOf([...w.options], lang) }) : reply('worker_step', lang, { text }));
+        return { ...s, workerSteps: [...s.workerSteps, w] };
+      }
+      if (!known) return s;
+      if (event.state === 'done') out.replies.push(reply('worker_step_thanks', lang));
+      else if (event.state === 'timed_out') out.replies.push(reply('worker_step_timed_out', lang, { summary: summary(event.task) }));
+      return { ...s, workerSteps: rest };
+    }
     default:
       return exhaustiveSwitchError(event, 'task event');
   }
@@ -448,12 +769,16 @@ function finish(s: DialogueState, p: PendingRequest, outcome: RequestOutcome, en
   return close(s, { request, text, lang, parse, task, args, grounded, answers }, outcome, env, out);
 }
 
-function groundingReply(grounded: readonly GroundedArgument[], entry: EntryNode, lang: DialogueLang, env: Ctx): SpeechReply | null {
+function groundingReply(grounded: readonly GroundedArgument[], entry: EntryNode | undefined, lang: DialogueLang, env: Ctx): SpeechReply | null {
   if (!grounded.length) return null;
-  const items = grounded.map((g) => {
-    const param = entry.parameters.find((x) => x.name === g.parameter);
-    return message('grounded_item', lang, { name: nameOf(env.kb, g.value, lang), label: param ? spokenLabel(param, lang, env.config, env.kb) : g.parameter });
-  });
+  const label = (g: GroundedArgument) => {
+    const param = entry?.parameters.find((x) => x.name === g.parameter);
+    return param ? spokenLabel(param, lang, env.config, env.kb) : g.parameter;
+  };
+  const chosen = grounded.filter((g) => g.via === 'chosen');
+  const others = grounded.filter((g) => g.via !== 'chosen');
+  if (!others.length) return reply('grounded_chosen', lang, { name: listOf(chosen.map((g) => nameOf(env.kb, g.value, lang)), lang, 'and'), label: label(chosen[0]!) });
+  const items = grounded.map((g) => message('grounded_item', lang, { name: nameOf(env.kb, g.value, lang), label: label(g) }));
   return reply('grounded', lang, { list: listOf(items, lang, 'and') });
 }
 

@@ -44,6 +44,11 @@ export interface DialogueConfig {
    */
   readonly clearWinnerRatio: number;
   readonly clearWinnerFloor: number;
+  /**
+   * Margin-aware: a best intent with at least `clearWinnerFloor` that leads the runner-up by this
+   * much is confirmed too (0.496 against 0.1 is one plausible intent, not a guess). 0 switches it off.
+   */
+  readonly clearWinnerMargin: number;
   /** Answers tried per question (enquiry or yes/no) before the request is given up. */
   readonly maxAttempts: number;
   /** Objects and locations the discourse memory keeps, each. */
@@ -69,6 +74,45 @@ export interface DialogueContext {
   readonly grid?: WorkspaceGrid;
   /** The worker's location (a location id): "this housing", "it" refer to what is there when the discourse memory has nothing. */
   readonly workerLocation?: string;
+}
+
+/**
+ * Text the task model says (an interaction or exception node's text, rendered by the executor or the
+ * simulation): the dialogue speaks it in the session's language from the vocabulary's `say` texts,
+ * with display names. `node` is the qualified node key (`paint_part/move_part:go` or `tell`) when known.
+ */
+export interface ModelText {
+  readonly task: string;
+  readonly node?: string;
+  /** As rendered, or per language. */
+  readonly text: string | Readonly<Record<string, string>>;
+}
+
+/** How far a running task is (from the executor's events), for "is it there yet?". */
+export interface RunProgress {
+  readonly done: number;
+  readonly total: number;
+  /** The action being done now. */
+  readonly robot?: string;
+  readonly skill?: string;
+  readonly location?: string;
+  readonly object?: string;
+  readonly remainingSeconds?: number;
+}
+
+/** A step of the worker's own (an interaction node) that a run waits for (§5.2.6, issue 11). */
+export interface WorkerStep {
+  /** Run and step key of the executor; the dialogue hands them back in `worker_step_done`. */
+  readonly run: string;
+  readonly step: string;
+  /** The request that started the run, when this session did. */
+  readonly request?: number;
+  readonly task: string;
+  /** The interaction node's qualified key, to find its text in other languages. */
+  readonly node?: string;
+  readonly text: ModelText['text'];
+  readonly expects: 'done' | 'answer';
+  readonly options?: readonly string[];
 }
 
 /** What the dialogue does with an intent (§5.2.3): take it, ask yes/no, or ask to rephrase. */
@@ -120,8 +164,8 @@ export type DialogueTaskEvent =
   | { readonly type: 'started'; readonly request?: number; readonly task: string; readonly estimatedSeconds?: number }
   | { readonly type: 'approaching'; readonly request?: number; readonly robot: string; readonly location?: string }
   | { readonly type: 'progress'; readonly request?: number; readonly task: string; readonly remainingSeconds: number }
-  /** An interaction node's speech, already rendered by the executor. */
-  | { readonly type: 'say'; readonly request?: number; readonly text: string; readonly lang?: string }
+  /** An interaction node's speech, already rendered by the executor; `model` lets the dialogue say it in the session's language. */
+  | { readonly type: 'say'; readonly request?: number; readonly text: string; readonly lang?: string; readonly model?: ModelText }
   | {
       readonly type: 'completed';
       readonly request?: number;
@@ -131,7 +175,24 @@ export type DialogueTaskEvent =
       /** Where an object was put down, for relative positions. */
       readonly placed?: { readonly object: string; readonly location: string };
     }
-  | { readonly type: 'failed'; readonly request?: number; readonly task: string; readonly reason: string };
+  | { readonly type: 'failed'; readonly request?: number; readonly task: string; readonly reason: string; readonly model?: ModelText }
+  /** Silent: how far the run is (steps done, the action now); kept for "is it there yet?". */
+  | ({ readonly type: 'step'; readonly request?: number; readonly task: string } & RunProgress)
+  /** A robot could not finish its step; the run waits for a decision (transfer of control). */
+  | { readonly type: 'blocked'; readonly request?: number; readonly task: string; readonly robot: string; readonly location: string }
+  | { readonly type: 'cancelled'; readonly request?: number; readonly task: string }
+  | {
+      readonly type: 'worker_step';
+      readonly request?: number;
+      readonly task: string;
+      readonly run: string;
+      readonly step: string;
+      readonly state: 'waiting' | 'done' | 'timed_out' | 'cancelled';
+      readonly text: ModelText['text'];
+      readonly node?: string;
+      readonly expects: 'done' | 'answer';
+      readonly options?: readonly string[];
+    };
 
 // ── Output ───────────────────────────────────────────────────────────────────────────────────────
 
@@ -145,7 +206,11 @@ export interface SpeechReply {
 export type DialogueEffect =
   | { readonly kind: 'start_task'; readonly request: number; readonly task: string; readonly args: Readonly<Record<string, ArgumentValue>> }
   /** Learning from use (chapter 8): sent when a request ends and again when feedback arrives; upsert by `record.request`. */
-  | { readonly kind: 'record_utterance'; readonly record: UtteranceRecord };
+  | { readonly kind: 'record_utterance'; readonly record: UtteranceRecord }
+  /** The worker confirmed stopping a task the session started. */
+  | { readonly kind: 'cancel_task'; readonly request: number }
+  /** The worker finished their own step ("done", or the answer it asked for). */
+  | { readonly kind: 'worker_step_done'; readonly run: string; readonly step: string; readonly answer?: string };
 
 export interface DialogueStepResult {
   readonly state: DialogueState;
@@ -155,7 +220,7 @@ export interface DialogueStepResult {
 
 // ── State ────────────────────────────────────────────────────────────────────────────────────────
 
-export type DialoguePhase = 'idle' | 'confirming_intent' | 'asking_parameter';
+export type DialoguePhase = 'idle' | 'confirming_intent' | 'asking_parameter' | 'confirming_stop';
 
 /** How a request ended. */
 export type RequestOutcome =
@@ -177,7 +242,8 @@ export type RequestOutcome =
   | 'superseded';
 
 /** How an argument was found without the worker naming it. */
-export type GroundingKind = 'pronoun' | 'context' | 'concept' | 'relative';
+/** `chosen`: an indefinite reference ("a ball") the dialogue picked a free object for. */
+export type GroundingKind = 'pronoun' | 'context' | 'concept' | 'relative' | 'chosen';
 
 export interface GroundedArgument {
   readonly parameter: string;
@@ -227,6 +293,8 @@ export interface PendingRequest {
   readonly answers: readonly EnquiryAnswer[];
   /** Parameter being asked for (phase `asking_parameter`). */
   readonly asking: string | null;
+  /** The only values that work for it, when the simulation said so (an optional parameter the task needs). */
+  readonly options?: readonly string[];
   /** Unusable answers to the current question. */
   readonly attempts: number;
 }
@@ -244,6 +312,7 @@ export interface RunningRequest {
   readonly request: number;
   readonly task: string;
   readonly args: Readonly<Record<string, ArgumentValue>>;
+  readonly progress?: RunProgress;
 }
 
 export interface DialogueState {
@@ -257,4 +326,10 @@ export interface DialogueState {
   readonly active: readonly RunningRequest[];
   /** Finished requests, oldest first, at most `historySize`. */
   readonly history: readonly UtteranceRecord[];
+  /** Steps of the worker that runs wait for, oldest first. */
+  readonly workerSteps: readonly WorkerStep[];
+  /** The task that finished last, for "is it there yet?" after the fact. */
+  readonly lastDone: { readonly request?: number; readonly task: string; readonly args: Readonly<Record<string, ArgumentValue>> } | null;
+  /** The running request a "stop" asks to cancel (phase `confirming_stop`). */
+  readonly stopping: { readonly request: number; readonly attempts: number } | null;
 }

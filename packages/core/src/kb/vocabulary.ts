@@ -10,9 +10,23 @@ export interface Vocabulary {
   readonly values: ReadonlyMap<string, Readonly<Record<string, readonly string[]>>>;
   /** Parameter label (as the task model writes it) → language tag → spoken label. */
   readonly labels: ReadonlyMap<string, Readonly<Record<string, string>>>;
+  /** Task id → how the dialogue speaks about the task and the task's own texts per language. */
+  readonly tasks: ReadonlyMap<string, TaskWords>;
 }
 
-export const EMPTY_VOCABULARY: Vocabulary = { values: new Map(), labels: new Map() };
+/**
+ * What a task is called in speech. `will` and `done` are phrases with `{parameter}` placeholders
+ * ("paint {part} {colour}" → "I'll paint Ball 1 red"); of several, the first whose placeholders all
+ * have values is spoken. `say` gives the task's own texts (its interaction and exception nodes, by
+ * node id) in further languages, with the same `{expression}` placeholders as the node's text.
+ */
+export interface TaskWords {
+  readonly will: Readonly<Record<string, readonly string[]>>;
+  readonly done: Readonly<Record<string, readonly string[]>>;
+  readonly say: ReadonlyMap<string, Readonly<Record<string, string>>>;
+}
+
+export const EMPTY_VOCABULARY: Vocabulary = { values: new Map(), labels: new Map(), tasks: new Map() };
 
 function forLang<T>(map: Readonly<Record<string, T>> | undefined, lang: string): T | undefined {
   if (map === undefined) return undefined;
@@ -37,6 +51,16 @@ export function spokenValue(vocabulary: Vocabulary, value: string, lang: string)
 export function valueSurfaces(vocabulary: Vocabulary, value: string, lang: string): string[] {
   const words = valueWords(vocabulary, value, lang);
   return words.length ? [...new Set(words)] : [value];
+}
+
+/** The phrases of a task's `will` or `done` words in `lang` (empty when the vocabulary has none). */
+export function taskPhrases(vocabulary: Vocabulary, task: string, which: 'will' | 'done', lang: string): readonly string[] {
+  return forLang(vocabulary.tasks.get(task)?.[which], lang) ?? [];
+}
+
+/** A task node's own text in `lang`, when the vocabulary gives one. */
+export function taskNodeText(vocabulary: Vocabulary, task: string, node: string, lang: string): string | undefined {
+  return forLang(vocabulary.tasks.get(task)?.say.get(node), lang);
 }
 
 /** A parameter label in `lang`, when the vocabulary translates it. */

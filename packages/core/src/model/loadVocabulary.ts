@@ -1,5 +1,5 @@
 import { foldedWords } from '../text/tokens.ts';
-import type { Vocabulary } from '../kb/vocabulary.ts';
+import type { TaskWords, Vocabulary } from '../kb/vocabulary.ts';
 import type { VocabularyFile } from './schemas.ts';
 
 type Reporter = (code: string, message: string, path: readonly (string | number)[]) => void;
@@ -29,5 +29,11 @@ export function buildVocabulary(file: VocabularyFile, report: Reporter): Vocabul
   }
   const labels = new Map<string, Record<string, string>>();
   for (const [label, perLang] of Object.entries(file.labels ?? {})) labels.set(label, { ...perLang });
-  return { values, labels };
+  const tasks = new Map<string, TaskWords>();
+  const phrases = (perLang: Readonly<Record<string, string | readonly string[]>> | undefined) =>
+    Object.fromEntries(Object.entries(perLang ?? {}).map(([lang, given]) => [lang, typeof given === 'string' ? [given] : [...given]]));
+  for (const [task, words] of Object.entries(file.tasks ?? {})) {
+    tasks.set(task, { will: phrases(words.will), done: phrases(words.done), say: new Map(Object.entries(words.say ?? {}).map(([node, perLang]) => [node, { ...perLang }])) });
+  }
+  return { values, labels, tasks };
 }

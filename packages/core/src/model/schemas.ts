@@ -97,9 +97,25 @@ export const vocabularyFileSchema = z
       .record(z.string().min(1), z.record(languageTag, z.string().min(1)))
       .optional()
       .describe("Parameter labels as the task models write them → per language the spoken label ({housing: {de: Gehäuse}})"),
+    tasks: z
+      .record(
+        z.string().min(1),
+        z
+          .object({
+            will: z.record(languageTag, wordList).optional().describe("What the dialogue will do, per language, with {parameter} placeholders ({en: 'paint {part} {colour}', de: '{part} {colour} lackieren'}); of several phrases the first whose placeholders all have values is spoken"),
+            done: z.record(languageTag, wordList).optional().describe("What has been done, per language ({en: '{part} is {colour} now'})"),
+            say: z
+              .record(z.string().min(1), z.record(languageTag, z.string().min(1)))
+              .optional()
+              .describe('The texts of the task\'s interaction and exception nodes, by node id, in further languages, with the same {expression} placeholders as the node ({tell: {de: "{part} ist fertig."}})'),
+          })
+          .strict(),
+      )
+      .optional()
+      .describe('Task ids → how the dialogue speaks about each task, and its texts in further languages'),
   })
   .strict()
-  .describe("vocabulary.yaml: the scenario's words per language for enum values and parameter labels");
+  .describe("vocabulary.yaml: the scenario's words per language for enum values, parameter labels and tasks");
 
 export type ConceptsFile = z.infer<typeof conceptsFileSchema>;
 export type InstancesFile = z.infer<typeof instancesFileSchema>;
