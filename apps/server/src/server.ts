@@ -12,7 +12,10 @@ import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway, type RobotPresence } from './execution/fleetGateway.ts';
 import { joinFleet } from './execution/joinFleet.ts';
 import { Executor } from './execution/executor.ts';
-import { dialogueSocket, EventHub, routeUpgrades } from './http/events.ts';
+import { EventHub, routeUpgrades } from './http/events.ts';
+import { DialogueSessions } from './dialogue/sessions.ts';
+import { dialogueSocket } from './dialogue/socket.ts';
+import { workerLocationOf } from './dialogue/workerLocation.ts';
 import { ExecutionStore } from './execution/store.ts';
 import { createRequestPolicy } from './http/requestPolicy.ts';
 import { basename, join } from 'node:path';
@@ -89,6 +92,10 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     // The live KB is the scenario's KB plus every change execution made to it.
     scenario.value.kb.applyChanges(store.loadKbChanges());
   }
+  // The voice sessions hear every event of the runs they started (issue 11); the worker stands
+  // where the scenario says.
+  const workerLocation = workerLocationOf(scenario.value.planner, scenario.value.kb);
+  const dialogue = new DialogueSessions({ kb: scenario.value.kb, library, nlu, workerLocation });
   const executor = new Executor({
     kb: scenario.value.kb,
     library,
@@ -96,13 +103,15 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     gateway,
     emit: (e) => {
       events.publish(e);
+      dialogue.hear(e);
       // Transfer of control also goes out over MQTT, for software that is not on the WebSocket.
       if (e.type === 'transfer_of_control') gateway.announceBlocked(e.task, { reason: e.reason, step: e.step, options: e.options });
       else if (e.type === 'task_state' && e.state !== 'blocked') gateway.announceBlocked(e.task, null);
     },
-    workerLocation: 'Workplace',
+    ...(workerLocation !== undefined ? { workerLocation } : {}),
     ...(store ? { store } : {}),
   });
+  dialogue.attach(executor);
   await gateway.listenForResolutions((run, action) => {
     if (['retry', 'skip', 'replan', 'abort'].includes(action)) executor.resolve(run, action as 'retry');
   });
@@ -152,7 +161,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   });
   const taskFolder = watchTaskFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
   const libraryServices = { store: libraryStore, scenarioFiles: await readScenarioSources(options.modelsDir, displayPath) };
-  const app = createApp({ requestPolicy, scenarioDir: options.modelsDir, kb: scenario.value.kb, library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, libraryServices });
+  const app = createApp({ requestPolicy, scenarioDir: options.modelsDir, kb: scenario.value.kb, library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, libraryServices, dialogue });
   const http: Server = createServer(app);
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>
@@ -168,8 +177,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     return { ok: false, issues: [listening] };
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
-  const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn) : undefined;
-  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}) }, requestPolicy);
+  const dialogueWs = dialogueSocket(app.dialogue);
+  routeUpgrades(http, { '/api/events': events.attach(), '/api/dialogue/ws': dialogueWs }, requestPolicy);
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];
@@ -188,8 +197,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
         taskFolder.close();
         await libraryStore.idle();
         events.close();
-        for (const c of dialogueWs?.clients ?? []) c.terminate();
-        dialogueWs?.close();
+        for (const c of dialogueWs.clients) c.terminate();
+        dialogueWs.close();
         await gateway.close();
         await broker?.close();
         await new Promise<void>((done) => {

@@ -98,11 +98,17 @@ describe('dialogue over HTTP', () => {
     const direct = await say('w1', 'please bring me the gold housing');
     expect(direct.started).toEqual([expect.objectContaining({ task: 'bring_object', args: { object: 'EdelGold B-' } })]);
     expect(direct.started[0]!.run).toEqual(expect.any(String));
-    const vague = await say('w2', 'ship it to the customer please');
-    expect(vague.phase).toBe('asking_parameter');
-    expect(vague.replies.map((r) => r.text).join(' ')).toMatch(/finished watch/i);
+    // "it" with nothing talked about yet: the one finished watch at the worker's place (the
+    // scenario's Workplace) is meant.
+    const here = await say('w4', 'ship it to the customer please');
+    expect(here.started).toEqual([expect.objectContaining({ task: 'ship_object', args: { x: 'Watch 0815' } })]);
+    const vague = await say('w2', 'bring me something please');
+    expect(vague.phase).toBe('confirming_intent');
+    const yes = await say('w2', 'yes');
+    expect(yes.phase).toBe('asking_parameter');
+    expect(yes.replies.map((r) => r.text).join(' ')).toMatch(/which object/i);
     const answered = await say('w2', 'the finished watch');
-    expect(answered.started).toEqual([expect.objectContaining({ task: 'ship_object', args: { x: 'Watch 0815' } })]);
+    expect(answered.started).toEqual([expect.objectContaining({ task: 'bring_object', args: { object: 'Watch 0815' } })]);
   });
 
   it('talks over a WebSocket session too', async () => {

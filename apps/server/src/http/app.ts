@@ -1,7 +1,8 @@
 import express, { type Request } from 'express';
 import { entryOf, modelOracle, planTask } from '@skillflow/core';
 import { exportNlu } from '../exportCommand.ts';
-import { mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
+import { mountDialogue } from './dialogueRoutes.ts';
+import type { DialogueSessions } from '../dialogue/sessions.ts';
 import { mountLibrary } from './libraryRoutes.ts';
 import type { Resolution, TaskRun } from '../execution/executor.ts';
 import { renderHomePage } from './homePage.ts';
@@ -17,7 +18,7 @@ function body(req: Request): Record<string, unknown> {
   return b as Record<string, unknown>;
 }
 
-export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: DialogueTurn } {
+export function createApp(ctx: AppContext): express.Express & { dialogue: DialogueSessions } {
   const app = express();
   app.disable('x-powered-by');
   // Host and Origin first: a request from a foreign page or under a rebound name gets nothing.
@@ -166,7 +167,7 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
 
   if (ctx.libraryServices) mountLibrary(app, ctx, ctx.libraryServices);
 
-  const dialogueTurn = mountDialogue(app, ctx, (status, code, message) => {
+  const dialogue = mountDialogue(app, ctx, (status, code, message) => {
     throw new HttpError(status, code, message);
   });
 
@@ -174,6 +175,6 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl}`);
   });
   app.use(errorHandler);
-  return Object.assign(app, { dialogueTurn });
+  return Object.assign(app, { dialogue });
 }
 

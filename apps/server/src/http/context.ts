@@ -4,6 +4,7 @@ import type { Executor } from '../execution/executor.ts';
 import type { FleetGateway } from '../execution/fleetGateway.ts';
 import type { RequestPolicy } from './requestPolicy.ts';
 import type { LibraryServices } from './libraryRoutes.ts';
+import type { DialogueSessions } from '../dialogue/sessions.ts';
 
 /** What the HTTP routes work on: the loaded scenario and the running services. */
 export interface AppContext {
@@ -20,4 +21,6 @@ export interface AppContext {
   readonly requestPolicy?: RequestPolicy;
   /** The editor's task library API (versioned files, watcher); the server always sets it. */
   readonly libraryServices?: LibraryServices;
+  /** The voice sessions, hearing the executor's events; made by the dialogue routes when not given. */
+  readonly dialogue?: DialogueSessions;
 }

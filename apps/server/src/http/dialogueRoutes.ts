@@ -1,63 +1,50 @@
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type express from 'express';
-import { dialogueExpectsAnswer, dialogueStep, entryOf, initialDialogueState, loadTaskFile, saveTaskFile, validateTask, type DialogueState, type EntryNode, type UtteranceRecord } from '@skillflow/core';
+import { entryOf, loadTaskFile, saveTaskFile, validateTask, type EntryNode } from '@skillflow/core';
 import { buildCorpora } from '@skillflow/nlu-export';
+import { DialogueSessions } from '../dialogue/sessions.ts';
 import type { AppContext } from './context.ts';
-
-/** One conversation per session id (a worker's voice tab), and the utterance records for learning. */
-interface DialogueSessions {
-  readonly states: Map<string, DialogueState>;
-  readonly records: Map<string, UtteranceRecord>;
-}
-
-const MAX_SESSIONS = 1000;
 
 /**
  * The dialogue over HTTP (thesis §5.2): each utterance goes through the NLU engine and the pure
- * dialogue state machine of core; `start_task` effects become task runs of the executor, and the
- * utterance records (parse, outcome, feedback) are kept so misunderstood sentences can be found.
+ * dialogue state machine of core (apps/server/src/dialogue/sessions.ts); `start_task` effects become
+ * task runs of the executor, whose events the session then hears. What the system says between
+ * turns (status speech, the worker's own steps) is in the session's transcript and pushed to its
+ * WebSocket (`/api/dialogue/ws`).
  */
-export type DialogueTurn = (session: string, text: unknown, lang: unknown) => Promise<object>;
-
-export function mountDialogue(app: express.Express, ctx: AppContext, fail: (status: number, code: string, message: string) => never): DialogueTurn {
-  const sessions: DialogueSessions = { states: new Map(), records: new Map() };
-
-  /** One turn of a session, for HTTP and the WebSocket alike. */
-  const turn: DialogueTurn = async (session, text, langIn) => {
-    if (typeof text !== 'string' || text.length === 0 || text.length > 2000) fail(400, 'bad_request', "'text' must be a non-empty string of at most 2000 characters");
-    const lang = typeof langIn === 'string' ? langIn : 'en';
-    if (!sessions.states.has(session) && sessions.states.size >= MAX_SESSIONS) sessions.states.delete(sessions.states.keys().next().value!);
-    const state = sessions.states.get(session) ?? initialDialogueState(lang === 'de' ? 'de' : 'en');
-    const parse = await ctx.nlu.parse(text as string, lang);
-    const input = dialogueExpectsAnswer(state) ? { kind: 'answer' as const, text: text as string, lang, parse } : { kind: 'utterance' as const, text: text as string, lang, parse };
-    const result = dialogueStep(state, input, { kb: ctx.kb, library: ctx.library });
-    sessions.states.set(session, result.state);
-    const started: { run: string | null; task: string; args: Record<string, unknown> }[] = [];
-    for (const effect of result.effects) {
-      if (effect.kind === 'start_task') {
-        const run = ctx.executor?.submit({ task: effect.task, args: effect.args });
-        started.push({ run: run?.id ?? null, task: effect.task, args: { ...effect.args } });
-      } else sessions.records.set(`${session}:${effect.record.request}`, effect.record);
-    }
-    return { replies: result.replies, phase: result.state.phase, started, parse };
+export function mountDialogue(app: express.Express, ctx: AppContext, fail: (status: number, code: string, message: string) => never): DialogueSessions {
+  const sessions = ctx.dialogue ?? new DialogueSessions({ kb: ctx.kb, library: ctx.library, nlu: ctx.nlu });
+  if (!ctx.dialogue && ctx.executor) sessions.attach(ctx.executor);
+  const sessionId = (req: express.Request) => {
+    const id = String(req.params['session']);
+    if (id.length > 200) fail(400, 'bad_request', 'a session id has at most 200 characters');
+    return id;
   };
 
   app.post('/api/dialogue/:session/utterance', async (req, res) => {
     const b = req.body as Record<string, unknown> | undefined;
-    res.json(await turn(req.params['session']!, b?.['text'], b?.['lang']));
+    const text = b?.['text'];
+    if (typeof text !== 'string' || text.length === 0 || text.length > 2000) fail(400, 'bad_request', "'text' must be a non-empty string of at most 2000 characters");
+    res.json(await sessions.turn(sessionId(req), text as string, typeof b?.['lang'] === 'string' ? (b['lang'] as string) : 'en'));
   });
 
   app.post('/api/dialogue/:session/feedback', (req, res) => {
-    const session = req.params['session']!;
-    const state = sessions.states.get(session);
-    if (!state) fail(404, 'unknown_session', `no dialogue session '${session}'`);
+    const session = sessionId(req);
     const correct = (req.body as Record<string, unknown> | undefined)?.['correct'];
+    if (!sessions.has(session)) fail(404, 'unknown_session', `no dialogue session '${session}'`);
     if (typeof correct !== 'boolean') fail(400, 'bad_request', "'correct' must be true or false");
-    const result = dialogueStep(state!, { kind: 'feedback', correct: correct as boolean }, { kb: ctx.kb, library: ctx.library });
-    sessions.states.set(session, result.state);
-    for (const effect of result.effects) if (effect.kind === 'record_utterance') sessions.records.set(`${session}:${effect.record.request}`, effect.record);
-    res.json({ replies: result.replies, phase: result.state.phase });
+    res.json(sessions.feedback(session, correct as boolean));
+  });
+
+  // What the session heard and said, from a transcript position on (a tab that reconnects misses nothing).
+  app.get('/api/dialogue/:session/transcript', (req, res) => {
+    const session = sessionId(req);
+    const after = Number(req.query['after'] ?? 0);
+    if (!Number.isInteger(after) || after < 0) fail(400, 'bad_request', "'after' must be a transcript position (a whole number ≥ 0)");
+    const t = sessions.transcript(session, after);
+    if (!t) fail(404, 'unknown_session', `no dialogue session '${session}'`);
+    res.json(t);
   });
 
   /**
@@ -115,9 +102,7 @@ export function mountDialogue(app: express.Express, ctx: AppContext, fail: (stat
 
   // Learning from use (thesis ch. 8): what was said, how it was understood, and how it ended.
   app.get('/api/dialogue/utterances', (req, res) => {
-    const onlyProblems = req.query['problems'] === 'true';
-    const list = [...sessions.records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
-    res.json(list);
+    res.json(sessions.records(req.query['problems'] === 'true'));
   });
-  return turn;
+  return sessions;
 }

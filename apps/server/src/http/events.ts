@@ -41,34 +41,6 @@ export class EventHub {
 }
 
 /**
- * The dialogue as a WebSocket session (a voice tab): each message `{text, lang}` is one turn of
- * the session named in the URL (`/api/dialogue/ws?session=ID`); the answer is the same JSON as the
- * HTTP route's, and a bad message gets `{code, message}` instead of closing the socket.
- */
-export function dialogueSocket(turn: (session: string, text: unknown, lang: unknown) => Promise<object>): WebSocketServer {
-  const wss = guarded(new WebSocketServer({ noServer: true, maxPayload: 16 * 1024 }));
-  wss.on('connection', (socket, req) => {
-    const session = new URL(req.url ?? '', 'http://x').searchParams.get('session') || `ws-${Math.random().toString(36).slice(2)}`;
-    socket.on('message', async (data) => {
-      let message: { text?: unknown; lang?: unknown };
-      try {
-        message = JSON.parse(String(data)) as { text?: unknown; lang?: unknown };
-      } catch {
-        socket.send(JSON.stringify({ code: 'bad_request', message: 'expected JSON {text, lang}' }));
-        return;
-      }
-      try {
-        socket.send(JSON.stringify(await turn(session, message.text, message.lang)));
-      } catch (e) {
-        const err = e as { code?: string; message?: string };
-        socket.send(JSON.stringify({ code: err.code ?? 'unexpected_error', message: err.message ?? 'error' }));
-      }
-    });
-  });
-  return wss;
-}
-
-/**
  * A malformed frame (too large, bad opcode, unmasked, bad UTF-8, RSV bits, bad close code,
  * fragmented control frame) makes `ws` emit `'error'` on that socket; unheard, that event would
  * end the process. Each such error closes its one connection (ws has already sent the close code

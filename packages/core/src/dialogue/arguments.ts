@@ -299,7 +299,8 @@ function resolveDescription(m: ObjectMention, p: Parameter, env: Env, memory: Di
     const busy = new Set(env.busy ?? []);
     const fresh = candidates.filter((id) => !busy.has(id));
     const ordered = [...fresh.filter((id) => !memory.objects.includes(id)), ...fresh.filter((id) => memory.objects.includes(id))];
-    const chosen = ordered.find(usable);
+    // When none works, the first is taken all the same: the simulation then says why (a taken cell).
+    const chosen = ordered.find(usable) ?? ordered[0];
     return chosen !== undefined ? { kind: 'value', id: chosen, via: 'chosen' } : { kind: 'none', reply: reply('none_free', lang, { description: m.text }) };
   }
   if (candidates.length === 1) return { kind: 'value', id: candidates[0]! };
@@ -307,10 +308,27 @@ function resolveDescription(m: ObjectMention, p: Parameter, env: Env, memory: Di
   if (remembered !== undefined) return { kind: 'value', id: remembered, via: 'context' };
   const workable = candidates.filter(usable);
   if (workable.length === 1) return { kind: 'value', id: workable[0]! };
+  // "the black rectangle" among rectangles that nothing tells apart (same kind, same values, same
+  // place): any of them is meant, as with "a black rectangle".
+  const pool = workable.length ? workable : candidates;
+  if (pool.length > 1 && alike(kb, pool, env.describable)) return resolveDescription({ ...m, determiner: 'indefinite' }, p, env, memory, args, lang);
   const here = (workable.length ? workable : candidates).filter((id) => env.workerLocation !== undefined && kb.locationOf(id) === env.workerLocation);
   if (here.length === 1) return { kind: 'value', id: here[0]! };
   const options = workable.length ? workable : candidates;
   return { kind: 'ambiguous', reply: ambiguousReply(options, kb, lang, env.config.suggestUpTo) };
+}
+
+/** Whether nothing but their names tells the objects apart: the same concepts, place and describable values. */
+function alike(kb: KnowledgeBase, ids: readonly string[], describable: ReadonlySet<string> | undefined): boolean {
+  const signature = (id: string) => {
+    const values = kb
+      .getPropertyNames(id)
+      .map((p) => [p, kb.getProperty(id, p)] as const)
+      .filter(([, v]) => typeof v === 'string' && (describable === undefined || describable.has(v)));
+    return JSON.stringify([[...(kb.getInstance(id)?.concepts ?? [])].sort(), kb.locationOf(id) ?? null, values.sort()]);
+  };
+  const first = signature(ids[0]!);
+  return ids.every((id) => signature(id) === first);
 }
 
 /** "Ball 1 is red, not black." */
@@ -512,21 +530,37 @@ export function describeRequest(entry: EntryNode, taskId: string, args: Readonly
   const subset = sentences
     .filter((s) => [...slots(s)].every((u) => given.has(u)))
     .sort((a, b) => slots(b).size - slots(a).size)[0];
-  const chosen = exact ?? subset;
-  if (chosen !== undefined) return chosen.replace(/\{(\w+)\}/g, (_, name: string) => spokenValue(kb, args[name]!, lang));
+  // Else the sentence that misses the fewest values; what is missing is said by its label.
+  const closest = sentences
+    .map((s) => ({ s, missing: [...slots(s)].filter((u) => !given.has(u)).length, used: [...slots(s)].filter((u) => given.has(u)).length }))
+    .sort((a, b) => a.missing - b.missing || b.used - a.used)[0]?.s;
+  const chosen = exact ?? subset ?? closest;
+  if (chosen !== undefined) return fillPhrase(chosen, entry, args, lang, kb);
   return taskTitle(taskId, args, kb, lang);
+}
+
+/** A phrase with its `{parameter}`s in the worker's words; a parameter without a value is said by its label. */
+function fillPhrase(phrase: string, entry: EntryNode | undefined, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang, kb: KnowledgeBase): string {
+  return phrase.replace(/\{(\w+)\}/g, (_, name: string) => {
+    if (args[name] !== undefined) return spokenValue(kb, args[name]!, lang);
+    const p = entry?.parameters.find((x) => x.name === name);
+    return p ? (spokenLabelOf(kb.vocabulary, p.label, lang) ?? p.label) : name;
+  });
 }
 
 /**
  * The vocabulary's phrase for a task (`will`: "paint Ball 1 red", `done`: "Ball 1 is red now"), the
  * first of its phrases whose placeholders all have values, in the worker's words.
  */
-export function taskSummary(kb: KnowledgeBase, taskId: string, which: 'will' | 'done', args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang): string | undefined {
-  for (const phrase of taskPhrases(kb.vocabulary, taskId, which, lang)) {
-    const slots = [...phrase.matchAll(/\{(\w+)\}/g)].map((m) => m[1]!);
-    if (slots.every((x) => args[x] !== undefined)) return phrase.replace(/\{(\w+)\}/g, (_, name: string) => spokenValue(kb, args[name]!, lang));
-  }
-  return undefined;
+export function taskSummary(kb: KnowledgeBase, taskId: string, which: 'will' | 'done', args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang, incomplete?: EntryNode): string | undefined {
+  const phrases = taskPhrases(kb.vocabulary, taskId, which, lang);
+  const slots = (phrase: string) => [...phrase.matchAll(/\{(\w+)\}/g)].map((m) => m[1]!);
+  const complete = phrases.find((phrase) => slots(phrase).every((x) => args[x] !== undefined));
+  if (complete !== undefined) return fillPhrase(complete, undefined, args, lang, kb);
+  // With the task's entry, a phrase may miss values (a confirmation before the enquiry): the one missing fewest.
+  if (!incomplete || !phrases.length) return undefined;
+  const missing = (phrase: string) => slots(phrase).filter((x) => args[x] === undefined).length;
+  return fillPhrase([...phrases].sort((a, b) => missing(a) - missing(b))[0]!, incomplete, args, lang, kb);
 }
 
 /** Short name of a task for status speech: `bring object (EdelGold B-)`. */

@@ -24,7 +24,7 @@ import { initializeTask, type ArgumentIssue, type ArgumentValue, type Initialize
 import { simulateVariants, type SimulationProblem } from '../task/simulate.ts';
 import type { NluParse } from '../nlu.ts';
 import { argumentsFromUtterance, describeRequest, question, readAnswer, spokenLabel, spokenValue, taskSummary, type Env } from './arguments.ts';
-import { describableValues } from './descriptions.ts';
+import { describableValues, objectMentions } from './descriptions.ts';
 import { EMPTY_MEMORY, fits, nameOf, objectNames, remember } from './grounding.ts';
 import { ACTIVITIES, listOf, message, minutesOf, reply, toLang } from './messages.ts';
 import { modelSpeech, MODEL_LANG } from './modelText.ts';
@@ -232,7 +232,7 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
   const pending: PendingRequest = { ...base, task: task.id, confidence: intent.confidence, args: ex.args, grounded: ex.grounded, asking: null, attempts: 0 };
   if (band === 'confirm') {
     // Tell what was understood (grounded values included) and ask yes or no.
-    const summary = taskSummary(kb, task.id, 'will', ex.args, lang);
+    const summary = taskSummary(kb, task.id, 'will', ex.args, lang, entry);
     out.replies.push(summary ? reply('confirm_will', lang, { summary }) : reply('confirm_intent', lang, { request: describeRequest(entry, task.id, ex.args, lang, kb) }));
     return { ...s, phase: 'confirming_intent', pending };
   }
@@ -537,9 +537,12 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
   }
   const reading = readAnswer(param, text, parse, renv, s.memory, p.args, lang);
   // Speech that gives nothing to the question but is a request is one; so is speech whose value does
-  // not fit when it is confidently a request for another task ("bring me the EdelGold B-" while a watch is asked for).
+  // not fit when it is confidently a request for another task ("bring me the EdelGold B-" while a watch
+  // is asked for), and speech that is confidently another task and says more than an answer would
+  // ("paint a ball green" while a part to attach is asked for).
   const newRequest = reading.kind === 'none' ? supersedes(parse, env) : supersedes(parse, env, env.config.actThreshold) && parse!.intent!.name !== p.task;
   if (reading.kind === 'none' && newRequest) return supersede(s, p, turn, text, lang, parse!, env, out);
+  if (reading.kind === 'value' && newRequest && saysMoreThan(param, text, parse!, env, lang)) return supersede(s, p, turn, text, lang, parse!, env, out);
 
   let refusal: { code: string; reply: SpeechReply };
   if (reading.kind === 'value') {
@@ -600,6 +603,16 @@ function onStopAnswer(s: DialogueState, text: string, lang: DialogueLang, parse:
   }
   out.replies.push(reply('stop_again', lang, { summary: summaryOf(running, env, lang) }));
   return { ...s, stopping: { ...stopping, attempts: stopping.attempts + 1 } };
+}
+
+/** Whether the speech names something besides an answer for `param`: a value of another kind, not part of a description. */
+function saysMoreThan(param: Parameter, text: string, parse: NluParse, env: Ctx, lang: DialogueLang): boolean {
+  const described = objectMentions(text, lang, env.kb, parse.entities, env.describable).flatMap((m) => m.values);
+  return parse.entities.some((e) => {
+    if (described.some((v) => v.start < e.end && e.start < v.end)) return false;
+    const kind = env.kb.getLocation(e.value) ? 'location' : env.kb.getInstance(e.value) ? 'object' : e.entity === 'number' ? 'number' : 'enum';
+    return kind !== param.type || (kind === 'enum' && !(param.values ?? []).includes(e.value));
+  });
 }
 
 /** An analysed answer that is really a new request ("no, bring me the clockwork instead"). */

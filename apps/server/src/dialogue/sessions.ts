@@ -1,0 +1,332 @@
+/**
+ * The dialogue sessions of a running server (thesis §5.2, issue 11): one conversation per voice tab,
+ * fed by the worker's speech and by the executor's events. Each session hears the runs it started
+ * (and the worker steps addressed to its workplace), turned into the dialogue's task events, so
+ * that everything a worker hears is said by the dialogue, in the session's language, with display
+ * names — the executor's own English strings never reach a worker. The dialogue's effects come back
+ * here: task runs started, stopped, worker steps confirmed.
+ */
+import {
+  dialogueExpectsAnswer,
+  dialogueStep,
+  initialDialogueState,
+  type DialogueContext,
+  type DialogueEffect,
+  type DialogueInput,
+  type DialogueLang,
+  type DialogueState,
+  type DialogueTaskEvent,
+  type KnowledgeBase,
+  type NluParse,
+  type Plan,
+  type SpeechReply,
+  type TaskCall,
+  type TaskLibrary,
+  type UtteranceRecord,
+} from '@skillflow/core';
+import type { ExecutionEvent, Executor, TaskRun } from '../execution/executor.ts';
+import type { NluEngine } from '../nlu/engine.ts';
+
+/** One line of a session's transcript: what the worker said, or what the system said and why. */
+export interface TranscriptEntry {
+  readonly seq: number;
+  readonly at: string;
+  readonly from: 'worker' | 'system';
+  readonly text: string;
+  readonly lang: DialogueLang;
+  /** Catalogue key of a system reply. */
+  readonly key?: string;
+  /** The run an event was about. */
+  readonly run?: string;
+}
+
+/** The answer to one turn, over HTTP and the WebSocket alike. */
+export interface TurnResult {
+  readonly replies: readonly SpeechReply[];
+  readonly phase: DialogueState['phase'];
+  readonly started: readonly { readonly run: string | null; readonly task: string; readonly args: Record<string, unknown> }[];
+  readonly parse: NluParse;
+  /** Transcript position after this turn. */
+  readonly seq: number;
+}
+
+/** What a listening voice tab receives between its own turns. */
+export interface SpeechPush {
+  readonly type: 'speech';
+  readonly replies: readonly SpeechReply[];
+  readonly entries: readonly TranscriptEntry[];
+  readonly phase: DialogueState['phase'];
+}
+
+interface Session {
+  state: DialogueState;
+  readonly transcript: TranscriptEntry[];
+  readonly listeners: Set<(push: SpeechPush) => void>;
+  /** Where this tab's worker stands; worker steps addressed there reach it. */
+  readonly workplace: string | undefined;
+}
+
+/** A run the dialogue knows: who started it, and what the executor said about its plan. */
+interface KnownRun {
+  readonly session: string | undefined;
+  readonly request: number | undefined;
+  readonly task: string;
+  plan?: Plan;
+  finished: number;
+}
+
+export interface DialogueSessionsOptions {
+  readonly kb: KnowledgeBase;
+  readonly library: TaskLibrary;
+  readonly nlu: NluEngine;
+  /** The scenario's worker location (workerLocation.ts). */
+  readonly workerLocation?: string | undefined;
+  readonly config?: DialogueContext['config'];
+  /** Clock for transcript times (tests and replays inject one). */
+  readonly now?: () => Date;
+}
+
+const MAX_SESSIONS = 1000;
+const MAX_TRANSCRIPT = 500;
+const MAX_RECORDS = 5000;
+
+/** Metadata the executor records with a run (the runs contract); ignored by an executor that does not know it yet. */
+type Submit = (call: TaskCall, meta?: { readonly startedBy?: { readonly kind: 'voice'; readonly session: string } }) => TaskRun;
+
+export class DialogueSessions {
+  readonly #o: DialogueSessionsOptions;
+  readonly #sessions = new Map<string, Session>();
+  readonly #runs = new Map<string, KnownRun>();
+  readonly #records = new Map<string, UtteranceRecord>();
+  #executor: Executor | undefined;
+  #seq = 0;
+
+  constructor(options: DialogueSessionsOptions) {
+    this.#o = options;
+  }
+
+  /** The executor whose runs the sessions start and hear (set once it exists: it reports to `hear`). */
+  attach(executor: Executor): void {
+    this.#executor = executor;
+  }
+
+  get workerLocation(): string | undefined {
+    return this.#o.workerLocation;
+  }
+
+  #ctx(): DialogueContext {
+    return { kb: this.#o.kb, library: this.#o.library, ...(this.#o.workerLocation !== undefined ? { workerLocation: this.#o.workerLocation } : {}), ...(this.#o.config ? { config: this.#o.config } : {}) };
+  }
+
+  #session(id: string, lang?: string): Session {
+    let s = this.#sessions.get(id);
+    if (s === undefined) {
+      if (this.#sessions.size >= MAX_SESSIONS) {
+        // The oldest session without a listening tab goes first.
+        const idle = [...this.#sessions].find(([, x]) => x.listeners.size === 0)?.[0] ?? this.#sessions.keys().next().value!;
+        this.#sessions.delete(idle);
+      }
+      s = { state: initialDialogueState(lang?.toLowerCase().startsWith('de') ? 'de' : 'en'), transcript: [], listeners: new Set(), workplace: this.#o.workerLocation };
+      this.#sessions.set(id, s);
+    }
+    return s;
+  }
+
+  has(id: string): boolean {
+    return this.#sessions.has(id);
+  }
+
+  /** One turn: the NLU's analysis, the dialogue's step, its effects. */
+  async turn(id: string, text: string, lang: string): Promise<TurnResult> {
+    const parse = await this.#o.nlu.parse(text, lang);
+    // Read the state only now: task events may have changed it while the engine parsed.
+    const s = this.#session(id, lang);
+    const input: DialogueInput = dialogueExpectsAnswer(s.state) ? { kind: 'answer', text, lang, parse } : { kind: 'utterance', text, lang, parse };
+    this.#note(s, { from: 'worker', text, lang: s.state.lang });
+    const { replies, started } = this.#step(id, s, input);
+    return { replies, phase: s.state.phase, started, parse, seq: this.#seq };
+  }
+
+  /** The feedback button (§8.1, Fig. 92). */
+  feedback(id: string, correct: boolean): { replies: readonly SpeechReply[]; phase: DialogueState['phase'] } | undefined {
+    const s = this.#sessions.get(id);
+    if (!s) return undefined;
+    const { replies } = this.#step(id, s, { kind: 'feedback', correct });
+    return { replies, phase: s.state.phase };
+  }
+
+  /** Learning from use (ch. 8): what was said, how it was understood and how it ended. */
+  records(onlyProblems = false): UtteranceRecord[] {
+    return [...this.#records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
+  }
+
+  transcript(id: string, after = 0): { entries: TranscriptEntry[]; last: number; phase: DialogueState['phase'] } | undefined {
+    const s = this.#sessions.get(id);
+    if (!s) return undefined;
+    return { entries: s.transcript.filter((e) => e.seq > after), last: s.transcript.at(-1)?.seq ?? after, phase: s.state.phase };
+  }
+
+  /** A voice tab listening for speech between its turns; returns the unsubscribe. */
+  listen(id: string, lang: string | undefined, listener: (push: SpeechPush) => void): () => void {
+    const s = this.#session(id, lang);
+    s.listeners.add(listener);
+    return () => s.listeners.delete(listener);
+  }
+
+  /**
+   * An executor event: to the session that started the run, as the dialogue's task event; worker
+   * steps of runs no voice session started go to the sessions at the step's workplace.
+   */
+  hear(e: ExecutionEvent): void {
+    const event = e as ExecutionEvent & { readonly startedBy?: { readonly kind?: string; readonly session?: unknown } };
+    if (e.type === 'task_created') {
+      // A run a voice tab started through the API (the runs contract's `startedBy`).
+      const by = (e as { call?: unknown; startedBy?: { kind?: string; session?: unknown } }).startedBy ?? event.startedBy;
+      if (!this.#runs.has(e.task) && by?.kind === 'voice' && typeof by.session === 'string') this.#runs.set(e.task, { session: by.session, request: undefined, task: e.call.task, finished: 0 });
+      else if (!this.#runs.has(e.task)) this.#runs.set(e.task, { session: undefined, request: undefined, task: e.call.task, finished: 0 });
+      return;
+    }
+    const run = this.#runs.get(e.task);
+    if (!run) return;
+    for (const t of this.#translate(e, run)) this.#deliver(run, e.task, t);
+    if (e.type === 'task_state' && ['done', 'failed', 'cancelled'].includes(e.state)) this.#runs.delete(e.task);
+  }
+
+  #deliver(run: KnownRun, runId: string, event: DialogueTaskEvent): void {
+    const targets: [string, Session][] = [];
+    if (run.session !== undefined) {
+      const s = this.#sessions.get(run.session);
+      if (s) targets.push([run.session, s]);
+    } else if (event.type === 'worker_step') {
+      for (const [id, s] of this.#sessions) if (s.listeners.size > 0 && s.workplace !== undefined && s.workplace === this.#o.workerLocation) targets.push([id, s]);
+    }
+    for (const [id, s] of targets) {
+      const withRequest = run.request !== undefined && run.session === id ? ({ ...event, request: run.request } as DialogueTaskEvent) : event;
+      const { replies } = this.#step(id, s, { kind: 'task_event', event: withRequest }, runId);
+      if (replies.length === 0) continue;
+      const entries = s.transcript.slice(-replies.length);
+      for (const l of s.listeners) l({ type: 'speech', replies, entries, phase: s.state.phase });
+    }
+  }
+
+  /** The executor's event as the dialogue's task events (none for what the dialogue does not speak about). */
+  #translate(e: ExecutionEvent, run: KnownRun): DialogueTaskEvent[] {
+    const task = run.task;
+    switch (e.type) {
+      case 'task_planned': {
+        run.plan = e.plan;
+        run.finished = 0;
+        return [
+          { type: 'started', task, estimatedSeconds: e.plan.estimatedDurationS },
+          { type: 'step', task, done: 0, total: e.plan.steps.length, remainingSeconds: e.plan.estimatedDurationS },
+        ];
+      }
+      case 'action_sent': {
+        const step = run.plan?.steps.find((x) => x.key === e.step);
+        const object = typeof step?.inputs['object'] === 'string' ? step.inputs['object'] : undefined;
+        const out: DialogueTaskEvent[] = [
+          {
+            type: 'step',
+            task,
+            done: run.finished,
+            total: run.plan?.steps.length ?? 0,
+            robot: e.robot,
+            skill: e.skill,
+            location: e.location,
+            ...(object !== undefined ? { object } : {}),
+            ...(run.plan && step ? { remainingSeconds: Math.max(0, run.plan.estimatedDurationS - step.startS) } : {}),
+          },
+        ];
+        // §5.2.6: inform before a robot moves near the worker.
+        if (e.skill === 'move' && this.#o.workerLocation !== undefined && e.location === this.#o.workerLocation) out.unshift({ type: 'approaching', robot: e.robot, location: e.location });
+        return out;
+      }
+      case 'action_state':
+        if (e.status === 'finished') run.finished++;
+        return [];
+      case 'speech': {
+        // The model's texts (interaction nodes) are said by the dialogue in the session's language;
+        // the executor's own sentences ("Starting paint part.") match no model text and stay unsaid.
+        const s = e as typeof e & { readonly node?: string; readonly kind?: string; readonly lang?: string };
+        if (s.kind === 'log') return [];
+        return [{ type: 'say', text: e.text, model: { task, text: e.text, ...(s.node !== undefined ? { node: s.node } : {}) } }];
+      }
+      case 'transfer_of_control': {
+        const step = run.plan?.steps.find((x) => x.key === e.step);
+        return step ? [{ type: 'blocked', task, robot: step.robot, location: step.location }] : [];
+      }
+      case 'task_state':
+        if (e.state === 'done') return [{ type: 'completed', task, objects: handledObjects(run.plan) }];
+        if (e.state === 'failed') return [{ type: 'failed', task, reason: e.reason ?? '', model: { task, text: e.reason ?? '' } }];
+        if (e.state === 'cancelled') return [{ type: 'cancelled', task }];
+        return [];
+      default: {
+        const w = e as unknown as { type: string; step?: unknown; node?: unknown; text?: unknown; state?: unknown; expects?: unknown; options?: unknown };
+        if (w.type !== 'worker_step' || typeof w.step !== 'string' || typeof w.state !== 'string') return [];
+        const text = typeof w.text === 'string' || (typeof w.text === 'object' && w.text !== null) ? (w.text as string | Record<string, string>) : '';
+        return [
+          {
+            type: 'worker_step',
+            task,
+            run: e.task,
+            step: w.step,
+            state: w.state as 'waiting',
+            text,
+            ...(typeof w.node === 'string' ? { node: w.node } : {}),
+            expects: w.expects === 'answer' ? 'answer' : 'done',
+            ...(Array.isArray(w.options) ? { options: w.options.filter((o): o is string => typeof o === 'string') } : {}),
+          },
+        ];
+      }
+    }
+  }
+
+  /** Runs one input through the dialogue, keeps the transcript and carries out the effects. */
+  #step(id: string, s: Session, input: DialogueInput, run?: string): { replies: readonly SpeechReply[]; started: TurnResult['started'] } {
+    const result = dialogueStep(s.state, input, this.#ctx());
+    s.state = result.state;
+    for (const r of result.replies) this.#note(s, { from: 'system', text: r.text, lang: r.lang, key: r.key, ...(run !== undefined ? { run } : {}) });
+    return { replies: result.replies, started: this.#effects(id, result.effects) };
+  }
+
+  #effects(id: string, effects: readonly DialogueEffect[]): TurnResult['started'] {
+    const started: { run: string | null; task: string; args: Record<string, unknown> }[] = [];
+    for (const effect of effects) {
+      switch (effect.kind) {
+        case 'start_task': {
+          const submit = this.#executor?.submit.bind(this.#executor) as Submit | undefined;
+          const run = submit?.({ task: effect.task, args: effect.args }, { startedBy: { kind: 'voice', session: id } });
+          if (run) this.#runs.set(run.id, { ...(this.#runs.get(run.id) ?? { finished: 0 }), session: id, request: effect.request, task: effect.task });
+          started.push({ run: run?.id ?? null, task: effect.task, args: { ...effect.args } });
+          break;
+        }
+        case 'cancel_task': {
+          const run = [...this.#runs].find(([, r]) => r.session === id && r.request === effect.request)?.[0];
+          if (run) this.#executor?.cancel(run);
+          break;
+        }
+        case 'worker_step_done': {
+          const done = (this.#executor as { workerStepDone?: (run: string, step: string, answer?: string) => boolean } | undefined)?.workerStepDone;
+          done?.call(this.#executor, effect.run, effect.step, effect.answer);
+          break;
+        }
+        case 'record_utterance': {
+          this.#records.set(`${id}:${effect.record.request}`, effect.record);
+          if (this.#records.size > MAX_RECORDS) this.#records.delete(this.#records.keys().next().value!);
+          break;
+        }
+      }
+    }
+    return started;
+  }
+
+  #note(s: Session, entry: Omit<TranscriptEntry, 'seq' | 'at'>): void {
+    s.transcript.push({ seq: ++this.#seq, at: (this.#o.now?.() ?? new Date()).toISOString(), ...entry });
+    if (s.transcript.length > MAX_TRANSCRIPT) s.transcript.splice(0, s.transcript.length - MAX_TRANSCRIPT);
+  }
+}
+
+/** Objects the robots handled, in order: the last one is what "it" means next (§5.2.5). */
+function handledObjects(plan: Plan | undefined): string[] {
+  return (plan?.steps ?? []).flatMap((s) => (typeof s.inputs['object'] === 'string' ? [s.inputs['object']] : []));
+}
