@@ -59,6 +59,7 @@ export interface SpeechPush {
 }
 
 interface Session {
+  readonly ref: SessionRef;
   state: DialogueState;
   readonly transcript: TranscriptEntry[];
   readonly listeners: Set<(push: SpeechPush) => void>;
@@ -86,12 +87,26 @@ export interface DialogueSessionsOptions {
   readonly now?: () => Date;
 }
 
-const MAX_SESSIONS = 1000;
-const MAX_TRANSCRIPT = 500;
-const MAX_RECORDS = 5000;
+/** Conversations kept at once (a voice tab each); the oldest without a listening tab is forgotten first. */
+export const MAX_SESSIONS = 1000;
+/** Utterance records kept for learning from use; the oldest go first, so memory stays bounded. */
+export const MAX_RECORDS = 5000;
+/** Transcript lines kept per session. */
+export const MAX_TRANSCRIPT = 500;
 
-/** Metadata the executor records with a run (the runs contract); ignored by an executor that does not know it yet. */
-type Submit = (call: TaskCall, meta?: { readonly startedBy?: { readonly kind: 'voice'; readonly session: string } }) => TaskRun;
+/** A session as its voice tab names it; with sign-in on, each user's sessions are their own. */
+export interface SessionRef {
+  readonly user: string | null;
+  readonly session: string;
+}
+
+const keyOf = (ref: SessionRef) => (ref.user ? `${ref.user}\u0000${ref.session}` : ref.session);
+
+/**
+ * Who started a run (the runs contract: `startedBy: {kind: 'voice', session}`); an executor that
+ * does not record it yet ignores it.
+ */
+type Submit = (call: TaskCall, origin: { readonly by?: string | null; readonly startedBy?: { readonly kind: 'voice'; readonly session: string } }) => TaskRun;
 
 export class DialogueSessions {
   readonly #o: DialogueSessionsOptions;
@@ -118,7 +133,8 @@ export class DialogueSessions {
     return { kb: this.#o.kb, library: this.#o.library, ...(this.#o.workerLocation !== undefined ? { workerLocation: this.#o.workerLocation } : {}), ...(this.#o.config ? { config: this.#o.config } : {}) };
   }
 
-  #session(id: string, lang?: string): Session {
+  #session(ref: SessionRef, lang?: string): Session {
+    const id = keyOf(ref);
     let s = this.#sessions.get(id);
     if (s === undefined) {
       if (this.#sessions.size >= MAX_SESSIONS) {
@@ -126,21 +142,18 @@ export class DialogueSessions {
         const idle = [...this.#sessions].find(([, x]) => x.listeners.size === 0)?.[0] ?? this.#sessions.keys().next().value!;
         this.#sessions.delete(idle);
       }
-      s = { state: initialDialogueState(lang?.toLowerCase().startsWith('de') ? 'de' : 'en'), transcript: [], listeners: new Set(), workplace: this.#o.workerLocation };
+      s = { ref, state: initialDialogueState(lang?.toLowerCase().startsWith('de') ? 'de' : 'en'), transcript: [], listeners: new Set(), workplace: this.#o.workerLocation };
       this.#sessions.set(id, s);
     }
     return s;
   }
 
-  has(id: string): boolean {
-    return this.#sessions.has(id);
-  }
-
   /** One turn: the NLU's analysis, the dialogue's step, its effects. */
-  async turn(id: string, text: string, lang: string): Promise<TurnResult> {
+  async turn(ref: SessionRef, text: string, lang: string): Promise<TurnResult> {
     const parse = await this.#o.nlu.parse(text, lang);
     // Read the state only now: task events may have changed it while the engine parsed.
-    const s = this.#session(id, lang);
+    const s = this.#session(ref, lang);
+    const id = keyOf(ref);
     const input: DialogueInput = dialogueExpectsAnswer(s.state) ? { kind: 'answer', text, lang, parse } : { kind: 'utterance', text, lang, parse };
     this.#note(s, { from: 'worker', text, lang: s.state.lang });
     const { replies, started } = this.#step(id, s, input);
@@ -148,10 +161,10 @@ export class DialogueSessions {
   }
 
   /** The feedback button (§8.1, Fig. 92). */
-  feedback(id: string, correct: boolean): { replies: readonly SpeechReply[]; phase: DialogueState['phase'] } | undefined {
-    const s = this.#sessions.get(id);
+  feedback(ref: SessionRef, correct: boolean): { replies: readonly SpeechReply[]; phase: DialogueState['phase'] } | undefined {
+    const s = this.#sessions.get(keyOf(ref));
     if (!s) return undefined;
-    const { replies } = this.#step(id, s, { kind: 'feedback', correct });
+    const { replies } = this.#step(keyOf(ref), s, { kind: 'feedback', correct });
     return { replies, phase: s.state.phase };
   }
 
@@ -160,15 +173,15 @@ export class DialogueSessions {
     return [...this.#records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
   }
 
-  transcript(id: string, after = 0): { entries: TranscriptEntry[]; last: number; phase: DialogueState['phase'] } | undefined {
-    const s = this.#sessions.get(id);
+  transcript(ref: SessionRef, after = 0): { entries: TranscriptEntry[]; last: number; phase: DialogueState['phase'] } | undefined {
+    const s = this.#sessions.get(keyOf(ref));
     if (!s) return undefined;
     return { entries: s.transcript.filter((e) => e.seq > after), last: s.transcript.at(-1)?.seq ?? after, phase: s.state.phase };
   }
 
   /** A voice tab listening for speech between its turns; returns the unsubscribe. */
-  listen(id: string, lang: string | undefined, listener: (push: SpeechPush) => void): () => void {
-    const s = this.#session(id, lang);
+  listen(ref: SessionRef, lang: string | undefined, listener: (push: SpeechPush) => void): () => void {
+    const s = this.#session(ref, lang);
     s.listeners.add(listener);
     return () => s.listeners.delete(listener);
   }
@@ -178,12 +191,13 @@ export class DialogueSessions {
    * steps of runs no voice session started go to the sessions at the step's workplace.
    */
   hear(e: ExecutionEvent): void {
-    const event = e as ExecutionEvent & { readonly startedBy?: { readonly kind?: string; readonly session?: unknown } };
     if (e.type === 'task_created') {
-      // A run a voice tab started through the API (the runs contract's `startedBy`).
-      const by = (e as { call?: unknown; startedBy?: { kind?: string; session?: unknown } }).startedBy ?? event.startedBy;
-      if (!this.#runs.has(e.task) && by?.kind === 'voice' && typeof by.session === 'string') this.#runs.set(e.task, { session: by.session, request: undefined, task: e.call.task, finished: 0 });
-      else if (!this.#runs.has(e.task)) this.#runs.set(e.task, { session: undefined, request: undefined, task: e.call.task, finished: 0 });
+      if (this.#runs.has(e.task)) return;
+      // A run a voice tab started through the API (the runs contract's `startedBy`, with the user's `by`).
+      const origin = e as typeof e & { readonly by?: unknown; readonly startedBy?: { readonly kind?: unknown; readonly session?: unknown } };
+      const by = origin.startedBy;
+      const session = by?.kind === 'voice' && typeof by.session === 'string' ? keyOf({ user: typeof origin.by === 'string' ? origin.by : null, session: by.session }) : undefined;
+      this.#runs.set(e.task, { session, request: undefined, task: e.call.task, finished: 0 });
       return;
     }
     const run = this.#runs.get(e.task);
@@ -295,7 +309,8 @@ export class DialogueSessions {
       switch (effect.kind) {
         case 'start_task': {
           const submit = this.#executor?.submit.bind(this.#executor) as Submit | undefined;
-          const run = submit?.({ task: effect.task, args: effect.args }, { startedBy: { kind: 'voice', session: id } });
+          const ref = this.#sessions.get(id)?.ref;
+          const run = submit?.({ task: effect.task, args: effect.args }, { by: ref?.user ?? null, startedBy: { kind: 'voice', session: ref?.session ?? id } });
           if (run) this.#runs.set(run.id, { ...(this.#runs.get(run.id) ?? { finished: 0 }), session: id, request: effect.request, task: effect.task });
           started.push({ run: run?.id ?? null, task: effect.task, args: { ...effect.args } });
           break;

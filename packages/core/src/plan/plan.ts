@@ -8,7 +8,8 @@ import type { TaskLibrary } from '../task/library.ts';
 import { simulateVariants, type ExecutionVariant, type SimulationOptions, type SimulationProblem } from '../task/simulate.ts';
 import { DEFAULT_PLANNER_CONFIG, type PlannerConfig } from './config.ts';
 import { actionSeconds, assignmentCost, buildFleet, maxFloorDistance, type CostBreakdown, type FleetRobot } from './cost.ts';
-import type { FeasibilityOracle } from './feasibility.ts';
+import { honourRobotConcepts, type FeasibilityOracle } from './feasibility.ts';
+import { explainUnmatched, type UnmatchedRequirement } from './unmatched.ts';
 import { searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
 
 /** One robot action of the plan, with its robot and estimated times (seconds from now). */
@@ -66,7 +67,7 @@ export interface Plan {
 export type PlanIssue =
   | { readonly code: 'invalid_arguments'; readonly message: string; readonly arguments: readonly ArgumentIssue[] }
   | { readonly code: 'simulation_failed'; readonly message: string; readonly problems: readonly SimulationProblem[] }
-  | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats }
+  | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats; readonly unmatched?: UnmatchedRequirement }
   | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: readonly InfeasibleCandidate[]; readonly stats: SearchStats };
 
 export interface PlanningContext {
@@ -93,14 +94,18 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     return { ok: false, issue: { code: 'invalid_arguments', message: init.issues.map((i) => i.message).join('; '), arguments: init.issues } };
   }
   const problems: SimulationProblem[] = [];
+  // The first variants' segments, to say which requirement no robot meets if none does.
+  const seen: { index: number; segments: ExecutionVariant['segments'] }[] = [];
   function* variants(): Generator<ExecutionVariant> {
     for (const o of simulateVariants(ctx.library, ctx.kb, init.ok ? init.value : (undefined as never), ctx.simulation)) {
-      if (o.kind === 'variant') yield o.variant;
-      else problems.push(o.problem);
+      if (o.kind === 'variant') {
+        if (seen.length < 50) seen.push({ index: o.variant.index, segments: o.variant.segments });
+        yield o.variant;
+      } else problems.push(o.problem);
     }
   }
   const fleet = fleetOf(ctx, config);
-  const result = await searchAssignments({ kb: ctx.kb, variants: variants(), fleet, oracle: ctx.oracle, config }, method);
+  const result = await searchAssignments({ kb: ctx.kb, variants: variants(), fleet, oracle: honourRobotConcepts(ctx.kb, ctx.oracle), config }, method);
   if (result.stats.variants === 0) {
     const first = problems[0];
     return { ok: false, issue: { code: 'simulation_failed', message: first ? first.message : 'the task has no way to an end', problems } };
@@ -110,7 +115,8 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
     if (result.infeasible.length) {
       return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible, stats: result.stats } };
     }
-    return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs`, stats: result.stats } };
+    const unmatched = explainUnmatched(seen, fleet.map((r) => ({ id: r.id, skillset: r.robot.skillset })));
+    return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs${unmatched ? `: ${unmatched.message}` : ''}`, stats: result.stats, ...(unmatched ? { unmatched } : {}) } };
   }
   return { ok: true, plan: assemblePlan(ctx, config, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet) };
 }
@@ -229,7 +235,7 @@ export interface PlanningProblem {
     readonly segments: readonly {
       readonly index: number;
       readonly requirement: readonly { readonly capability: string; readonly locations: readonly string[] }[];
-      readonly actions: readonly { readonly key: string; readonly skill: string; readonly location: string; readonly inputs: Readonly<Record<string, PropertyValue>>; readonly dependsOn: readonly string[] }[];
+      readonly actions: readonly { readonly key: string; readonly skill: string; readonly location: string; readonly inputs: Readonly<Record<string, PropertyValue>>; readonly dependsOn: readonly string[]; readonly robots?: readonly string[] }[];
     }[];
     readonly excluded: Readonly<Record<string, readonly string[]>>;
   }[];
@@ -274,7 +280,7 @@ export function planningProblem(ctx: PlanningContext, call: TaskCall): { ok: tru
         segments: v.segments.map((s) => ({
           index: s.index,
           requirement: s.requirement.map((sr) => ({ capability: sr.capability, locations: [...sr.locations] })),
-          actions: s.actions.map((a) => ({ key: a.key, skill: a.skill, location: a.location, inputs: a.inputs, dependsOn: a.dependsOn })),
+          actions: s.actions.map((a) => ({ key: a.key, skill: a.skill, location: a.location, inputs: a.inputs, dependsOn: a.dependsOn, ...(a.robots ? { robots: a.robots } : {}) })),
         })),
         excluded: Object.fromEntries([...v.constraints.excluded].map(([k, s]) => [k, [...s]])),
       })),
@@ -324,7 +330,7 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
       if (isLocationVariable(a.location) && !binding.has(a.location)) return bad(`the answer leaves ${a.location} unbound`);
       const location = isLocationVariable(a.location) ? binding.get(a.location)! : a.location;
       if (isLocationVariable(a.location) && variant.constraints.excluded.get(a.location)?.has(location as LocationId)) return bad(`${a.location} = ${location} contradicts the variant's assumption`);
-      const ok = await ctx.oracle.assess({ robot: robot.id, skill: a.skill, location, inputs: a.inputs });
+      const ok = await honourRobotConcepts(ctx.kb, ctx.oracle).assess({ robot: robot.id, skill: a.skill, location, inputs: a.inputs, ...(a.robots ? { robots: a.robots } : {}) });
       if (!ok.feasible) return bad(`${robot.id} cannot ${a.skill} at ${location}: ${ok.reason}`);
     }
   }
