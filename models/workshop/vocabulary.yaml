@@ -13,8 +13,8 @@ values:
   # attach_part: direction (Snake: beside the part added last)
   left: { en: [left, left side, to the left], de: [links, linke Seite, nach links] }
   right: { en: [right, right side, to the right], de: [rechts, rechte Seite, nach rechts] }
-  top: { en: [top, on top, above, upper side], de: [oben, nach oben, obere Seite, darüber] }
-  bottom: { en: [bottom, below, underneath, lower side], de: [unten, nach unten, untere Seite, darunter] }
+  top: { en: [top, on top, above, upper side], de: [oben, nach oben, obere Seite, darüber, über, oberhalb] }
+  bottom: { en: [bottom, below, underneath, beneath, under, lower side], de: [unten, nach unten, untere Seite, darunter, unter, unterhalb] }
   # attach_part: method
   glue: { en: [glue, glued, gluing, adhesive], de: [Kleber, Klebstoff, kleben, geklebt, Leim] }
   screw: { en: [screw, screws, screwed, screwing], de: [Schrauben, Schraube, schrauben, geschraubt, verschrauben] }

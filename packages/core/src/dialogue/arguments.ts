@@ -42,6 +42,8 @@ export interface Env {
   readonly usable?: ((p: Parameter, id: string, args: Readonly<Record<string, ArgumentValue>>) => boolean) | undefined;
   /** Objects the session's running tasks use: never chosen for "a ball". */
   readonly busy?: readonly string[] | undefined;
+  /** Objects the session has worked with: chosen for "a ball" only when no other will do. */
+  readonly touched?: readonly string[] | undefined;
   /** Property values descriptions may name (descriptions.ts); all of the vocabulary's when not given. */
   readonly describable?: ReadonlySet<string> | undefined;
 }
@@ -297,8 +299,14 @@ function resolveDescription(m: ObjectMention, p: Parameter, env: Env, memory: Di
   const usable = (id: string) => env.usable?.(p, id, args) ?? true;
   if (m.determiner === 'indefinite') {
     const busy = new Set(env.busy ?? []);
-    const fresh = candidates.filter((id) => !busy.has(id));
-    const ordered = [...fresh.filter((id) => !memory.objects.includes(id)), ...fresh.filter((id) => memory.objects.includes(id))];
+    const touched = new Set([...memory.objects, ...(env.touched ?? [])]);
+    // Free first: standing on its own (not part of or carried by another object), not worked with yet.
+    const standalone = (id: string) => {
+      const at = kb.getProperty(id, 'location');
+      return typeof at !== 'string' || kb.getLocation(at) !== undefined;
+    };
+    const rank = (id: string) => (standalone(id) ? 0 : 2) + (touched.has(id) ? 1 : 0);
+    const ordered = candidates.filter((id) => !busy.has(id)).sort((a, b) => rank(a) - rank(b));
     // When none works, the first is taken all the same: the simulation then says why (a taken cell).
     const chosen = ordered.find(usable) ?? ordered[0];
     return chosen !== undefined ? { kind: 'value', id: chosen, via: 'chosen' } : { kind: 'none', reply: reply('none_free', lang, { description: m.text }) };

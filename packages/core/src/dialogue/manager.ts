@@ -57,6 +57,7 @@ export const DEFAULT_DIALOGUE_CONFIG: DialogueConfig = {
   clearWinnerRatio: 10,
   clearWinnerFloor: 0.3,
   clearWinnerMargin: 0.3,
+  descriptionFloor: 0.01,
   maxAttempts: 3,
   memorySize: 8,
   historySize: 200,
@@ -151,7 +152,9 @@ export function step(state: DialogueState, input: DialogueInput, ctx: DialogueCo
   // A state persisted before workers' steps and stop questions existed gets their empty defaults.
   const s0: DialogueState = { ...initialDialogueState(state.lang), ...state };
   const busy = s0.active.flatMap((a) => Object.values(a.args).filter((v): v is string => typeof v === 'string'));
-  const env: Ctx = { kb: ctx.kb, library: ctx.library, grid: ctx.grid, config, workerLocation: ctx.workerLocation, busy, feasible: new Map(), describable: describableValues(ctx.kb, ctx.library) };
+  // What the worker has had done with in this session: "a ball" is one not touched yet, if any.
+  const touched = [...s0.memory.objects, ...s0.history.filter((r) => r.outcome === 'started').flatMap((r) => Object.values(r.args).filter((v): v is string => typeof v === 'string'))];
+  const env: Ctx = { kb: ctx.kb, library: ctx.library, grid: ctx.grid, config, workerLocation: ctx.workerLocation, busy, touched, feasible: new Map(), describable: describableValues(ctx.kb, ctx.library) };
   const out: Out = { replies: [], effects: [] };
   const turn = s0.turn + 1;
   const s: DialogueState = { ...s0, turn };
@@ -203,7 +206,7 @@ export function step(state: DialogueState, input: DialogueInput, ctx: DialogueCo
 // ── Requests ─────────────────────────────────────────────────────────────────────────────────────
 
 function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueLang, parse: NluParse, env: Ctx, out: Out): DialogueState {
-  const { config, library, kb } = env;
+  const { library, kb } = env;
   // The worker answers a step of theirs that asked for one of a few answers.
   const asked = s.workerSteps.find((w) => w.expects === 'answer' && w.options?.length);
   if (asked) {
@@ -212,11 +215,8 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
   }
   const talk = smallTalkOf(text, lang);
   if (talk) return onSmallTalk(s, talk, lang, env, out);
-  const intent = parse.intent;
   const base = { request: turn, text, lang, parse, args: {}, grounded: [], answers: [] };
-  // §5.2.3: below 50 % the intent is discarded and the worker asked to put it differently, unless
-  // it is a clear winner over every plausible other intent (then it is confirmed).
-  const band = confidenceBand(parse, config, (name) => plausibleFor(name, parse, env));
+  const { intent, band } = understood(parse, text, lang, env);
   if (!intent || band === 'rephrase') {
     out.replies.push(reply('rephrase', lang));
     return close(s, { ...base, task: intent?.name ?? null }, 'rephrase', env, out);
@@ -240,19 +240,59 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
 }
 
 /**
- * Whether a ranked intent could mean this utterance at all: its task takes every kind of thing the
- * utterance names (a colour needs a task with a colour, an object one with an object parameter).
+ * The intent taken and its band (§5.2.3): at or above 50 % the engine's best, confirmed below 80 %;
+ * below, a clear winner over the plausible other intents is confirmed. Two things the engine cannot
+ * see count as well (issue 17). An intent whose task cannot take what the utterance names (a
+ * method and a direction for a painting task) is passed over for the best one that can, which is
+ * confirmed. And an utterance that describes an object the task takes ("a rectangle", "die blaue
+ * Kugel") is a request for it even when the engine, which learnt its sentences with names, is
+ * unsure: the best plausible intent is confirmed from `descriptionFloor` on.
  */
-function plausibleFor(name: string, parse: NluParse, env: Ctx): boolean {
+function understood(parse: NluParse, text: string, lang: DialogueLang, env: Ctx): { intent: NluParse['intent']; band: ConfidenceBand } {
+  const mentions = objectMentions(text, lang, env.kb, parse.entities, env.describable).filter((m) => !m.anchor);
+  const described = mentions.flatMap((m) => m.values);
+  const plausible = (name: string) => plausibleFor(name, parse, env, described);
+  const band = confidenceBand(parse, env.config, plausible);
+  const top = parse.intent;
+  if (!top) return { intent: null, band: 'rephrase' };
+  const ranking = parse.ranking.length ? parse.ranking : [top];
+  const best = ranking.find((r) => plausible(r.name));
+  if (!best) return { intent: top, band };
+  const describes = mentions.some((m) => !m.contextual && m.named === undefined && describedFits(m, best.name, env));
+  if (best.name === top.name) return { intent: top, band: band === 'rephrase' && describes && top.confidence >= env.config.descriptionFloor ? 'confirm' : band };
+  // The engine's best cannot be meant: the best that can is asked about.
+  if (band !== 'rephrase' || best.confidence >= env.config.clearWinnerFloor || (describes && best.confidence >= env.config.descriptionFloor)) return { intent: best, band: 'confirm' };
+  return { intent: top, band: 'rephrase' };
+}
+
+/** Whether a description may be meant for one of the task's object parameters. */
+function describedFits(m: ReturnType<typeof objectMentions>[number], task: string, env: Ctx): boolean {
+  const def = env.library.get(task);
+  const entry = def ? entryOf(def) : undefined;
+  return (entry?.parameters ?? []).some(
+    (p) => p.type === 'object' && objectNames(env.kb).some((o) => fits(env.kb, p, o.id) && (m.among ? m.among.includes(o.id) : m.concepts.every((c) => env.kb.isA(o.id, c)))),
+  );
+}
+
+/**
+ * Whether a ranked intent could mean this utterance at all: its task takes every kind of thing the
+ * utterance names (a colour needs a task with a colour, an object one with an object parameter);
+ * property words of a description (`described`) describe an object and need nothing of their own.
+ */
+function plausibleFor(name: string, parse: NluParse, env: Ctx, described: readonly { readonly start: number; readonly end: number }[] = []): boolean {
   const task = env.library.get(name);
   const entry = task ? entryOf(task) : undefined;
   if (!entry?.callable) return false;
   return parse.entities.every((e) => {
+    if (described.some((v) => v.start < e.end && e.start < v.end)) return true;
     if (env.kb.getLocation(e.value)) return entry.parameters.some((p) => p.type === 'location');
     if (env.kb.getInstance(e.value)) return entry.parameters.some((p) => p.type === 'object');
     if (e.entity === 'number') return entry.parameters.some((p) => p.type === 'number');
-    const enumFor = entry.parameters.some((p) => p.type === 'enum' && (p.values?.includes(e.value) || p.name === e.entity));
-    return enumFor || entry.parameters.some((p) => p.type === 'string' || p.type === 'object');
+    const enumFor = (params: readonly Parameter[]) => params.some((p) => p.type === 'enum' && (p.values?.includes(e.value) || p.name === e.entity));
+    if (enumFor(entry.parameters)) return true;
+    // A value some task's enum has (a method, a direction) needs a task with it; other words may be free text or a name.
+    const someTask = env.library.tasks().some((t) => enumFor(entryOf(t)?.parameters ?? []));
+    return !someTask && entry.parameters.some((p) => p.type === 'string' || p.type === 'object');
   });
 }
 

@@ -49,6 +49,12 @@ export interface DialogueConfig {
    * much is confirmed too (0.496 against 0.1 is one plausible intent, not a guess). 0 switches it off.
    */
   readonly clearWinnerMargin: number;
+  /**
+   * An utterance that describes an object the best plausible intent's task takes ("paint a
+   * rectangle green") is confirmed from this confidence on, however unsure the engine is: engines
+   * learn their sentences with names and doubt descriptions. 1 switches it off.
+   */
+  readonly descriptionFloor: number;
   /** Answers tried per question (enquiry or yes/no) before the request is given up. */
   readonly maxAttempts: number;
   /** Objects and locations the discourse memory keeps, each. */
