@@ -19,7 +19,7 @@
 // sentence has the shape of one (nlu-export's `trainingSentencesMatching`, as for the held-out sets).
 // A request counts as done as meant on the first try when its first utterance starts the meant task
 // with the meant arguments, directly or after the dialogue's yes/no question answered "yes".
-import { expect } from 'vitest';
+import { isDeepStrictEqual } from 'node:util';
 import WebSocket from 'ws';
 
 export type Lang = 'en' | 'de';
@@ -175,9 +175,107 @@ export const STUDY_PLANS: readonly StudyPlan[] = [
   },
 ];
 
-/** Every sentence the participant says, per language (for the held-out check). */
+/**
+ * A second participant: the same plans in other words, written after the dialogue was done and
+ * never used to improve it (`npm run bench` reports both; the test plays the first).
+ */
+export const SECOND_PARTICIPANT: readonly StudyPlan[] = [
+  {
+    ...STUDY_PLANS[0]!,
+    requests: {
+      en: [
+        paint('I would like a red ball.', fresh('a1', 'Ball'), 'red'),
+        attach('Glue that one onto the workpiece.', is('a1'), 'glue'),
+        paint('Next I need a rectangle in blue.', fresh('a2', 'Rectangle'), 'blue'),
+        attach('Screw it on above the ball.', is('a2'), 'screw', 'top'),
+        attach('Glue a black ball on the right of it.', fresh('a3', 'Ball'), 'glue', 'right'),
+        paint('Can you paint a rectangle yellow for me?', fresh('a4', 'Rectangle'), 'yellow'),
+        attach('The yellow rectangle goes on the right, glued.', is('a4'), 'glue', 'right'),
+        paint('Paint some ball green.', fresh('a5', 'Ball'), 'green'),
+        attach('Put the green ball at the bottom and screw it.', is('a5'), 'screw', 'bottom'),
+        paint('Give me a white rectangle.', fresh('a6', 'Rectangle'), 'white'),
+        attach('Screw the white rectangle to the left.', is('a6'), 'screw', 'left'),
+        ship('Please ship my workpiece.'),
+      ],
+      de: [
+        paint('Ich möchte eine rote Kugel.', fresh('a1', 'Ball'), 'red'),
+        attach('Kleb die rote Kugel auf das Werkstück.', is('a1'), 'glue'),
+        paint('Jetzt brauche ich ein blaues Rechteck.', fresh('a2', 'Rectangle'), 'blue'),
+        attach('Schraub es oben drauf.', is('a2'), 'screw', 'top'),
+        attach('Kleb eine schwarze Kugel rechts daneben.', fresh('a3', 'Ball'), 'glue', 'right'),
+        paint('Lackiere mir bitte ein Rechteck gelb.', fresh('a4', 'Rectangle'), 'yellow'),
+        attach('Das gelbe Rechteck kommt rechts dran, geklebt.', is('a4'), 'glue', 'right'),
+        paint('Mal irgendeine Kugel grün an.', fresh('a5', 'Ball'), 'green'),
+        attach('Die grüne Kugel unten festschrauben.', is('a5'), 'screw', 'bottom'),
+        paint('Ich brauche ein weißes Rechteck.', fresh('a6', 'Rectangle'), 'white'),
+        attach('Schraub das weiße Rechteck links an.', is('a6'), 'screw', 'left'),
+        ship('Bitte verschick mein Werkstück.'),
+      ],
+    },
+  },
+  {
+    ...STUDY_PLANS[1]!,
+    requests: {
+      en: [
+        paint('Make one of the rectangles green.', fresh('b1', 'Rectangle'), 'green'),
+        attach('Screw the green one onto the workpiece.', is('b1'), 'screw'),
+        paint('Paint a ball in blue.', fresh('b2', 'Ball'), 'blue'),
+        attach('Glue it on the left side.', is('b2'), 'glue', 'left'),
+        paint('I need a red rectangle.', fresh('b3', 'Rectangle'), 'red'),
+        attach('Screw the red rectangle underneath.', is('b3'), 'screw', 'bottom'),
+        attach('Take any black ball and glue it on the left.', fresh('b4', 'Ball'), 'glue', 'left'),
+        paint('Paint a rectangle in yellow please.', fresh('b5', 'Rectangle'), 'yellow'),
+        attach('Glue it to the bottom.', is('b5'), 'glue', 'bottom'),
+        ship('Send the finished workpiece to the customer.'),
+      ],
+      de: [
+        paint('Mach eines der Rechtecke grün.', fresh('b1', 'Rectangle'), 'green'),
+        attach('Schraub das grüne auf das Werkstück.', is('b1'), 'screw'),
+        paint('Lackiere eine Kugel in blau.', fresh('b2', 'Ball'), 'blue'),
+        attach('Kleb sie links an.', is('b2'), 'glue', 'left'),
+        paint('Ich brauche ein rotes Rechteck.', fresh('b3', 'Rectangle'), 'red'),
+        attach('Schraub das rote Rechteck unten dran.', is('b3'), 'screw', 'bottom'),
+        attach('Nimm irgendeine schwarze Kugel und kleb sie links an.', fresh('b4', 'Ball'), 'glue', 'left'),
+        paint('Lackiere bitte ein Rechteck in gelb.', fresh('b5', 'Rectangle'), 'yellow'),
+        attach('Kleb es unten an.', is('b5'), 'glue', 'bottom'),
+        ship('Schick das fertige Werkstück zum Kunden.'),
+      ],
+    },
+  },
+  {
+    ...STUDY_PLANS[2]!,
+    requests: {
+      en: [
+        paint('I want a white ball.', fresh('c1', 'Ball'), 'white'),
+        attach('Glue the white one to the workpiece.', is('c1'), 'glue'),
+        paint('Paint a rectangle red, please.', fresh('c2', 'Rectangle'), 'red'),
+        attach('Screw the red rectangle to the right.', is('c2'), 'screw', 'right'),
+        paint('Could you make a ball yellow?', fresh('c3', 'Ball'), 'yellow'),
+        attach('Screw it on top.', is('c3'), 'screw', 'top'),
+        attach('Glue a black rectangle on the right side.', fresh('c4', 'Rectangle'), 'glue', 'right'),
+        paint('Paint one more ball blue.', fresh('c5', 'Ball'), 'blue'),
+        attach('Glue the blue ball at the bottom.', is('c5'), 'glue', 'bottom'),
+        ship('The workpiece is ready, ship it.'),
+      ],
+      de: [
+        paint('Ich hätte gern eine weiße Kugel.', fresh('c1', 'Ball'), 'white'),
+        attach('Kleb die weiße auf das Werkstück.', is('c1'), 'glue'),
+        paint('Lackiere ein Rechteck in rot.', fresh('c2', 'Rectangle'), 'red'),
+        attach('Schraub das rote Rechteck rechts an.', is('c2'), 'screw', 'right'),
+        paint('Kannst du eine Kugel gelb machen?', fresh('c3', 'Ball'), 'yellow'),
+        attach('Schraub sie oben an.', is('c3'), 'screw', 'top'),
+        attach('Kleb ein schwarzes Rechteck rechts an.', fresh('c4', 'Rectangle'), 'glue', 'right'),
+        paint('Lackiere noch eine Kugel blau.', fresh('c5', 'Ball'), 'blue'),
+        attach('Kleb die blaue Kugel unten an.', is('c5'), 'glue', 'bottom'),
+        ship('Das Werkstück ist fertig, verschick es.'),
+      ],
+    },
+  },
+];
+
+/** Every sentence the participants say, per language (for the held-out check). */
 export function studySentences(lang: Lang): string[] {
-  return STUDY_PLANS.flatMap((p) => p.requests[lang].map((r) => r.say));
+  return [...STUDY_PLANS, ...SECOND_PARTICIPANT].flatMap((p) => p.requests[lang].map((r) => r.say));
 }
 
 /** Grid cells of a plan: the first part is the origin, each next one steps from the last. */
@@ -193,6 +291,15 @@ export function planCells(plan: StudyPlan): Map<string, [number, number]> {
 }
 
 // ── Playing it through the HTTP dialogue API ─────────────────────────────────────────────────────
+// No test framework in here: `npm run bench` plays it too. A broken expectation throws.
+
+function must(ok: boolean, what: string): void {
+  if (!ok) throw new Error(what);
+}
+
+function same(got: unknown, want: unknown, what: string): void {
+  must(isDeepStrictEqual(got, want), `${what}: expected ${JSON.stringify(want)}, got ${JSON.stringify(got)}`);
+}
 
 interface Reply {
   replies: { key: string; text: string; lang: string }[];
@@ -240,7 +347,7 @@ function rephrase(req: StudyRequest, lang: Lang, name: string | undefined, workp
  * own words, so that the workpiece still gets built. Every started task is waited for until the
  * session hears it done (the dialogue's own speech over its WebSocket).
  */
-export async function playStudy(url: string, lang: Lang, session: string, onResult?: (r: RequestResult) => void): Promise<StudyOutcome> {
+export async function playStudy(url: string, lang: Lang, session: string, onResult?: (r: RequestResult) => void, plans: readonly StudyPlan[] = STUDY_PLANS): Promise<StudyOutcome> {
   const heard: { key: string; text: string; lang: string }[] = [];
   const pushes: { key: string; text: string; lang: string }[] = [];
   const waiters = new Set<() => void>();
@@ -275,7 +382,7 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
 
   const say = async (text: string): Promise<Reply> => {
     const res = await fetch(`${url}/api/dialogue/${encodeURIComponent(session)}/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang }) });
-    expect(res.status, text).toBe(200);
+    same(res.status, 200, text);
     const reply = (await res.json()) as Reply;
     heard.push(...reply.replies);
     return reply;
@@ -293,12 +400,12 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
   const used = new Set<string>();
   // The microphone check of the study (§8.2): "Hello robot".
   const hello = await say(lang === 'en' ? 'Hello robot, can you hear me?' : 'Hallo Roboter, hörst du mich?');
-  expect(hello.replies.map((r) => r.key)).toEqual(['greeting']);
+  same(hello.replies.map((r) => r.key), ['greeting'], 'the microphone check');
 
-  for (const plan of STUDY_PLANS) {
+  for (const plan of plans) {
     const benches = [];
     for (const w of await objectsOf('Workpiece')) if ((await instance(w.id)).properties['location'] === 'Workbench') benches.push(w.id);
-    expect(benches, `${plan.name}: one workpiece on the workbench`).toHaveLength(1);
+    same(benches.length, 1, `${plan.name}: one workpiece on the workbench`);
     const workpiece = benches[0]!;
     workpieces.push({ plan: plan.name, id: workpiece });
     const labels = new Map<string, string>();
@@ -322,9 +429,9 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
     };
     const runs = async (reply: Reply, from: number, what: string) => {
       for (const s of reply.started) {
-        expect(s.run, what).toEqual(expect.any(String));
+        must(typeof s.run === 'string', `${what}: a run was started`);
         const end = await hearOne(from, ['task_done', 'task_failed', 'task_failed_plain', 'task_blocked', 'task_cancelled'], what);
-        expect(end.key, `${what}: ${end.text}`).toBe('task_done');
+        same(end.key, 'task_done', `${what}: ${end.text}`);
       }
     };
 
@@ -365,8 +472,8 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
       const at = pushes.length;
       let second = await say(again);
       if (second.phase === 'confirming_intent') second = await say(YES[lang]);
-      expect(second.started, `second try "${again}" after "${req.say}": ${second.replies.map((r) => r.text).join(' | ')}`).toHaveLength(1);
-      expect(await meant(req, second.started[0]), `second try "${again}": ${JSON.stringify(second.started[0])}`).toBe(true);
+      same(second.started.length, 1, `second try "${again}" after "${req.say}": ${second.replies.map((r) => r.text).join(' | ')}`);
+      must(await meant(req, second.started[0]), `second try "${again}": ${JSON.stringify(second.started[0])}`);
       label(req, second.started[0]!);
       await runs(second, at, again);
     }
@@ -374,25 +481,24 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
     // The finished workpiece as the server's KB has it: shipped, every part in its colour, shape,
     // method and grid cell, glued or screwed to this workpiece.
     const wp = await instance(workpiece);
-    expect(wp.location, `${plan.name}: ${workpiece} shipped`).toBe('Shipping');
-    expect(wp.properties['part_count'], `${plan.name}: parts on ${workpiece}`).toBe(plan.parts.length);
+    same(wp.location, 'Shipping', `${plan.name}: ${workpiece} shipped`);
+    same(wp.properties['part_count'], plan.parts.length, `${plan.name}: parts on ${workpiece}`);
     const cells = planCells(plan);
     for (const [i, p] of plan.parts.entries()) {
       const id = labels.get(p.label)!;
       const view = await instance(id);
-      expect(view.concepts, `${plan.name} ${p.label} (${id})`).toContain(p.shape);
-      expect(view.properties, `${plan.name} ${p.label} (${id})`).toEqual(
-        expect.objectContaining({
-          colour: p.colour,
-          attached_to: workpiece,
-          method: p.method,
-          direction: i === 0 ? null : p.direction,
-          neighbour: i === 0 ? null : labels.get(plan.parts[i - 1]!.label),
-          grid_x: cells.get(p.label)![0],
-          grid_y: cells.get(p.label)![1],
-        }),
-      );
-      expect(view.location, `${plan.name} ${p.label} rides with the workpiece`).toBe('Shipping');
+      must(view.concepts.includes(p.shape), `${plan.name} ${p.label} (${id}) is a ${p.shape}`);
+      const want = {
+        colour: p.colour,
+        attached_to: workpiece,
+        method: p.method,
+        direction: i === 0 ? null : p.direction,
+        neighbour: i === 0 ? null : labels.get(plan.parts[i - 1]!.label),
+        grid_x: cells.get(p.label)![0],
+        grid_y: cells.get(p.label)![1],
+      };
+      same(Object.fromEntries(Object.keys(want).map((k) => [k, view.properties[k]])), want, `${plan.name} ${p.label} (${id})`);
+      same(view.location, 'Shipping', `${plan.name} ${p.label} rides with the workpiece`);
     }
   }
   ws.close();

@@ -132,7 +132,10 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
   const said = parse.text || text;
   const entities = oneReadingPerSpan(parse.entities).filter((e) => !isPronounEntity(e, kb, lang));
   const free = (p: Parameter) => args[p.name] === undefined;
-  const mentions = objectMentions(said, lang, kb, entities, env.describable).filter((m) => !m.anchor && !m.contextual);
+  const all = objectMentions(said, lang, kb, entities, env.describable);
+  const mentions = all.filter((m) => !m.anchor && !m.contextual);
+  // "above the ball" says where, so its concept does not narrow what "it" is.
+  const anchors = all.filter((m) => m.anchor);
 
   // Property words of descriptions describe an object; the other entities are arguments.
   let described = mentions.flatMap((m) => m.values);
@@ -199,7 +202,7 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
     }
   }
 
-  const blanked = outsideSpans(said, [...entities, ...resolved]);
+  const blanked = outsideSpans(said, [...entities, ...resolved, ...anchors]);
   const pronoun = hasObjectPronoun(blanked, lang);
   const cue = hasContextCue(blanked, lang);
   if (pronoun || cue) {
