@@ -177,6 +177,11 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
       args[target.name] = id;
       continue;
     }
+    // A shared name of objects none of which fits ("the workpiece" as the part): refused by initialize below.
+    if (mention.among && mention.reading !== undefined && !open.some((p) => mention.among!.some((id) => fits(kb, p, id)))) {
+      unfitting.push(mention.reading);
+      continue;
+    }
     let first: DescriptionResult | undefined;
     for (const p of open) {
       const r = resolveDescription(mention, p, env, memory, args, lang);

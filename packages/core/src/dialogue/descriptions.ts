@@ -45,6 +45,8 @@ export interface ObjectMention {
   readonly named?: string;
   /** A name several objects share ("the workpiece" of each workpiece carrier): one of these is meant. */
   readonly among?: readonly string[];
+  /** For a shared name: the object the NLU engine took it for. */
+  readonly reading?: string;
   /** Says where something goes rather than what ("right of the red ball", "the last part"). */
   readonly anchor: boolean;
   /**
@@ -177,7 +179,7 @@ export function objectMentions(text: string, lang: DialogueLang, kb: KnowledgeBa
     const span = tokenSpan(tokens, e.start, e.end);
     if (!span || taken.slice(span.from, span.to).some(Boolean)) continue;
     const sharing = sharedName(kb, e.text || text.slice(e.start, e.end));
-    if (sharing.length > 1 && sharing.includes(e.value)) heads.push({ span, kind: 'concept', among: sharing, concepts: [] });
+    if (sharing.length > 1 && sharing.includes(e.value)) heads.push({ span, kind: 'concept', among: sharing, id: e.value, concepts: [] });
     else heads.push({ span, kind: 'named', id: e.value, concepts: [] });
     for (let i = span.from; i < span.to; i++) taken[i] = true;
   }
@@ -300,8 +302,7 @@ export function objectMentions(text: string, lang: DialogueLang, kb: KnowledgeBa
       determiner: h.kind === 'named' ? 'definite' : determiner,
       concepts: h.concepts,
       values: said,
-      ...(h.id !== undefined ? { named: h.id } : {}),
-      ...(h.among !== undefined ? { among: h.among } : {}),
+      ...(h.id !== undefined ? (h.among !== undefined ? { among: h.among, reading: h.id } : { named: h.id }) : {}),
       anchor,
       contextual: contextual && h.kind !== 'named',
     });
