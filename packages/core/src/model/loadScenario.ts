@@ -1,9 +1,10 @@
+import { taskWordIssues } from '../dialogue/taskWords.ts';
 import type { CoreIssue } from '../issues.ts';
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { DEFAULT_PLANNER_CONFIG, loadPlannerConfig, type PlannerConfig } from '../plan/config.ts';
 import { loadTaskLibrary, type TaskLibrary } from '../task/library.ts';
 import { loadKnowledgeBase, type KnowledgeBaseSources } from './loadKnowledgeBase.ts';
-import type { SourceFile } from './yamlSource.ts';
+import { parseYaml, type SourceFile } from './yamlSource.ts';
 
 /** The texts of a scenario (`models/<scenario>/`): KB files, planner settings and task files. */
 export interface ScenarioSources extends KnowledgeBaseSources {
@@ -40,7 +41,10 @@ export function loadScenario(sources: ScenarioSources): ScenarioLoad {
   if (!kb.ok) return { ok: false, planner: DEFAULT_PLANNER_CONFIG, issues: kb.issues };
   const { library, issues: taskIssues } = loadTaskLibrary(tasks, kb.value);
   const planner = plannerFile ? loadPlannerConfig(plannerFile) : { ok: true as const, value: DEFAULT_PLANNER_CONFIG };
-  const issues = [...taskIssues, ...(planner.ok ? [] : planner.issues)];
+  // The dialogue speaks the vocabulary's task words: they must name what the library has.
+  const vocabularyYaml = kbSources.vocabulary ? parseYaml(kbSources.vocabulary) : undefined;
+  const wordIssues = taskWordIssues(kb.value.vocabulary, library, kbSources.vocabulary?.path, vocabularyYaml?.ok ? (path) => vocabularyYaml.parsed.lineOf(path) : undefined);
+  const issues = [...taskIssues, ...wordIssues, ...(planner.ok ? [] : planner.issues)];
   return {
     ok: planner.ok && !issues.some((i) => i.severity !== 'warning'),
     kb: kb.value,
