@@ -381,7 +381,38 @@ function proceed(s: DialogueState, p: PendingRequest, entry: EntryNode, env: Ctx
     out.replies.push(reason ? reply('not_possible', s.lang, { reason: sentence(reason) }) : reply('no_way', s.lang));
     return finish(s, p, 'not_possible', env, out);
   }
-  return start(s, p, entry, env, out, found);
+  return start(s, { ...p, args: withoutIgnored(env, entry, p.task, p.args) }, entry, env, out, found);
+}
+
+/**
+ * The arguments without optional ones the task does not use here: a direction said for the
+ * workshop's first part changes nothing the task does, so it is neither passed on nor said back
+ * ("I'll glue Ball 1 to the top of the last part" when there is no last part).
+ */
+function withoutIgnored(env: Ctx, entry: EntryNode, task: string, args: Readonly<Record<string, ArgumentValue>>): Readonly<Record<string, ArgumentValue>> {
+  if (!env.config.simulate) return args;
+  let out = args;
+  for (const q of entry.parameters) {
+    if (!q.optional || out[q.name] === undefined) continue;
+    const { [q.name]: _dropped, ...without } = out;
+    void _dropped;
+    const a = firstVariant(env, task, out);
+    const b = firstVariant(env, task, without);
+    if (a !== undefined && a === b) out = without;
+  }
+  return out;
+}
+
+/** What the first way of doing the task does (actions, KB writes, speech), as a comparable text. */
+function firstVariant(env: Ctx, task: string, args: Readonly<Record<string, ArgumentValue>>): string | undefined {
+  const init = initializeTask(env.library, env.kb, { task, args }, { requireCallable: true });
+  if (!init.ok) return undefined;
+  for (const o of simulateVariants(env.library, env.kb, init.value, env.config.simulation)) {
+    if (o.kind !== 'variant') continue;
+    const v = o.variant;
+    return JSON.stringify([v.actions.map((x) => [x.key, x.skill, x.location, x.inputs]), v.writes.map((w) => [w.change, w.after]), v.messages.map((m) => m.text)]);
+  }
+  return undefined;
 }
 
 function ask(s: DialogueState, p: PendingRequest, param: Parameter, env: Ctx, out: Out, found: readonly GroundedArgument[] = [], options?: readonly string[]): DialogueState {
