@@ -195,7 +195,7 @@ export const SECOND_PARTICIPANT: readonly StudyPlan[] = [
         attach('Put the green ball at the bottom and screw it.', is('a5'), 'screw', 'bottom'),
         paint('Give me a white rectangle.', fresh('a6', 'Rectangle'), 'white'),
         attach('Screw the white rectangle to the left.', is('a6'), 'screw', 'left'),
-        ship('Please ship my workpiece.'),
+        ship('My workpiece is complete, please ship it out.'),
       ],
       de: [
         paint('Ich möchte eine rote Kugel.', fresh('a1', 'Ball'), 'red'),
