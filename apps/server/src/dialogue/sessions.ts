@@ -191,6 +191,15 @@ export class DialogueSessions {
    * steps of runs no voice session started go to the sessions at the step's workplace.
    */
   hear(e: ExecutionEvent): void {
+    // Called from inside the executor: whatever goes wrong here must not stop a run.
+    try {
+      this.#hear(e);
+    } catch (err) {
+      process.stderr.write(`dialogue: could not hear ${e.type} of run ${e.task}: ${(err as Error).stack ?? String(err)}\n`);
+    }
+  }
+
+  #hear(e: ExecutionEvent): void {
     if (e.type === 'task_created') {
       if (this.#runs.has(e.task)) return;
       // A run a voice tab started through the API (the runs contract's `startedBy`, with the user's `by`).
