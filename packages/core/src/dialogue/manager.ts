@@ -529,7 +529,7 @@ function progressReply(s: DialogueState, env: Ctx, lang: DialogueLang): SpeechRe
   }
   const summary = summaryOf(running, env, lang);
   const mine = s.workerSteps.find((w) => w.request === running.request);
-  if (mine) return reply('progress_worker', lang, { summary, text: workerStepText(mine, env, lang) });
+  if (mine) return reply('progress_worker', lang, { summary, text: workerStepText(mine, env, lang, running) });
   const pr = running.progress;
   if (!pr || pr.robot === undefined) return reply('progress_waiting', lang, { summary });
   const object = pr.object !== undefined ? nameOf(kb, pr.object, lang) : undefined;
@@ -544,12 +544,12 @@ function workerStepDone(s: DialogueState, w: WorkerStep, answer: string | undefi
   return { ...s, workerSteps: s.workerSteps.filter((x) => x !== w) };
 }
 
-/** A worker step's text in the session's language. */
-function workerStepText(w: WorkerStep, env: Ctx, lang: DialogueLang): string {
+/** A worker step's text in the session's language; without one in it, what the step is for. */
+function workerStepText(w: WorkerStep, env: Ctx, lang: DialogueLang, running?: RunningRequest): string {
   const said = modelSpeech(env.library, env.kb, { task: w.task, text: w.text, ...(w.node !== undefined ? { node: w.node } : {}) }, lang);
   if (said !== null) return said;
   if (typeof w.text === 'string' && lang === MODEL_LANG) return w.text;
-  return message('worker_step_generic', lang, { summary: w.task });
+  return message('worker_step_generic', lang, { summary: summaryOf(running ?? { task: w.task, args: {} }, env, lang) });
 }
 
 // ── Answers ──────────────────────────────────────────────────────────────────────────────────────
@@ -811,7 +811,7 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
           ...(active ? { request: active.request } : {}),
           ...(event.options?.length ? { options: event.options } : {}),
         };
-        const text = workerStepText(w, env, lang);
+        const text = workerStepText(w, env, lang, active);
         out.replies.push(w.options ? reply('worker_step_answer', lang, { text, options: listOf([...w.options], lang) }) : reply('worker_step', lang, { text }));
         return { ...s, workerSteps: [...s.workerSteps, w] };
       }
