@@ -1,6 +1,6 @@
 import express from 'express';
 import { entryOf } from '@skillflow/core';
-import { languageCheck, mountDialogue, type DialogueTurn } from './dialogueRoutes.ts';
+import { languageCheck, mountDialogue, type DialogueListen, type DialogueTurn } from './dialogueRoutes.ts';
 import { mountLibrary } from './libraryRoutes.ts';
 import { mountRuns } from './runRoutes.ts';
 import { mountPlanning } from './planRoutes.ts';
@@ -18,7 +18,7 @@ import { DEFAULT_RATE_LIMITS, limiter } from './rateLimits.ts';
 export type { AppContext } from './context.ts';
 export { HttpError } from './errors.ts';
 
-export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: DialogueTurn } {
+export function createApp(ctx: AppContext): express.Express & { dialogueTurn: DialogueTurn; dialogueListen: DialogueListen } {
   const app = express();
   app.disable('x-powered-by');
   // Host and Origin first: a request from a foreign page or under a rebound name gets nothing.
@@ -143,7 +143,7 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   if (ctx.libraryServices) mountLibrary(app, ctx, ctx.libraryServices);
   if (ctx.libraryServices?.kbFiles) mountKnowledgeFiles(app, ctx.libraryServices.kbFiles);
 
-  const dialogueTurn = mountDialogue(app, ctx, limits);
+  const { turn: dialogueTurn, listen: dialogueListen } = mountDialogue(app, ctx, limits);
 
   // The browser editor, at `/` and every other path outside `/api` (it routes them itself).
   mountEditorAssets(app);
@@ -152,5 +152,5 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl.slice(0, 200)}`);
   });
   app.use(errorHandler);
-  return Object.assign(app, { dialogueTurn });
+  return Object.assign(app, { dialogueTurn, dialogueListen });
 }

@@ -4,6 +4,7 @@ import type { Executor } from '../execution/executor.ts';
 import type { FleetGateway } from '../execution/fleetGateway.ts';
 import type { FleetAdmission } from '../execution/admission.ts';
 import type { RequestPolicy } from './requestPolicy.ts';
+import type { DialogueSessions } from '../dialogue/sessions.ts';
 import type { Auth } from './auth.ts';
 import type { RateLimits } from './rateLimits.ts';
 import type { LibraryServices } from './libraryRoutes.ts';
@@ -30,4 +31,6 @@ export interface AppContext {
   readonly libraryServices?: LibraryServices;
   /** Retrains the NLU engine if the library's sentences changed; resolves once it knows them. */
   readonly retrainNlu?: () => Promise<void>;
+  /** The voice sessions, hearing the executor's events; made by the dialogue routes when not given. */
+  readonly dialogue?: DialogueSessions;
 }

@@ -1,26 +1,17 @@
 import type express from 'express';
-import { dialogueExpectsAnswer, dialogueStep, entryOf, initialDialogueState, type DialogueState, type EntryNode, type UtteranceRecord } from '@skillflow/core';
+import { entryOf, type EntryNode } from '@skillflow/core';
 import { buildCorpora, corpusLanguages } from '@skillflow/nlu-export';
 import type { AppContext } from './context.ts';
+import { DialogueSessions, type SpeechPush } from '../dialogue/sessions.ts';
 import { AdoptBody, bodyOf, DialogueMessage, FeedbackBody, valid } from './bodies.ts';
 import { HttpError } from './errors.ts';
 import { authOf, type Principal } from './auth.ts';
 import { limiter, type RateLimits } from './rateLimits.ts';
 
-/** Conversations kept at once (a voice tab each); the oldest is forgotten first. */
-export const MAX_SESSIONS = 1000;
-/** Utterance records kept for learning from use; the oldest go first, so memory stays bounded. */
-export const MAX_RECORDS = 5000;
+/** Bounds of the sessions' memory (kept by apps/server/src/dialogue/sessions.ts). */
+export { MAX_RECORDS, MAX_SESSIONS } from '../dialogue/sessions.ts';
 /** Sentences one task may have per language; adopting more is refused (the corpus and the file stay bounded). */
 export const MAX_SENTENCES_PER_LANGUAGE = 200;
-
-/**
- * The dialogue over HTTP (thesis §5.2): each utterance goes through the NLU engine and the pure
- * dialogue state machine of core; `start_task` effects become task runs of the executor, and the
- * utterance records (parse, outcome, feedback) are kept so misunderstood sentences can be found.
- * One turn, for HTTP and the WebSocket alike: `message` is `{text, lang}`, checked here.
- */
-export type DialogueTurn = (who: Principal | null, session: string, message: unknown) => Promise<object>;
 
 /**
  * A language the scenario has sentences in, as a client may name it (`de`, `de-DE`); none given =
@@ -37,57 +28,53 @@ export function languageCheck(library: AppContext['library']): (lang: string | u
   };
 }
 
-/** Bounded insertion-ordered map: setting a new key past `max` drops the oldest. */
-function bounded<K, V>(max: number): Map<K, V> {
-  const m = new Map<K, V>();
-  const set = m.set.bind(m);
-  m.set = (k: K, v: V) => {
-    if (!m.has(k) && m.size >= max) m.delete(m.keys().next().value as K);
-    return set(k, v);
-  };
-  return m;
-}
+/**
+ * The dialogue over HTTP (thesis §5.2): each utterance goes through the NLU engine and the pure
+ * dialogue state machine of core, in a session of `DialogueSessions` (apps/server/src/dialogue),
+ * which also hears the executor's events of the runs it started. What the system says between
+ * turns (status speech, the worker's own steps) is in the session's transcript and pushed to its
+ * WebSocket (`/api/dialogue/ws`). One turn, for HTTP and the WebSocket alike: `message` is
+ * `{text, lang}`, checked here.
+ */
+export type DialogueTurn = (who: Principal | null, session: string, message: unknown) => Promise<object>;
+/** A voice tab listening to its session between turns; returns the unsubscribe. */
+export type DialogueListen = (who: Principal | null, session: string, lang: string | undefined, push: (p: SpeechPush) => void) => () => void;
 
-export function mountDialogue(app: express.Express, ctx: AppContext, limits: RateLimits): DialogueTurn {
-  const states = bounded<string, DialogueState>(MAX_SESSIONS);
-  const records = bounded<string, UtteranceRecord>(MAX_RECORDS);
+/** The dialogue's routes; returns the turn and the listening hook the WebSocket uses. */
+export function mountDialogue(app: express.Express, ctx: AppContext, limits: RateLimits): { turn: DialogueTurn; listen: DialogueListen; sessions: DialogueSessions } {
+  const sessions = ctx.dialogue ?? new DialogueSessions({ kb: ctx.kb, library: ctx.library, nlu: ctx.nlu });
+  if (!ctx.dialogue && ctx.executor) sessions.attach(ctx.executor);
   const scenarioLang = languageCheck(ctx.library);
   // With sign-in on, each user's sessions are their own: another worker cannot speak into them.
-  const sessionKey = (who: Principal | null, session: string) => (who?.user ? `${who.user}\u0000${session}` : session);
+  const id = (who: Principal | null, session: string) => ({ user: who?.user ?? null, session: session.slice(0, 200) });
 
   const turn: DialogueTurn = async (who, session, message) => {
     const { text, lang: asked } = valid(DialogueMessage, message);
-    const lang = scenarioLang(asked);
-    const key = sessionKey(who, session);
-    const state = states.get(key) ?? initialDialogueState(lang === 'de' ? 'de' : 'en');
-    const parse = await ctx.nlu.parse(text, lang);
-    const input = dialogueExpectsAnswer(state) ? { kind: 'answer' as const, text, lang, parse } : { kind: 'utterance' as const, text, lang, parse };
-    const result = dialogueStep(state, input, { kb: ctx.kb, library: ctx.library });
-    states.set(key, result.state);
-    const started: { run: string | null; task: string; args: Record<string, unknown> }[] = [];
-    for (const effect of result.effects) {
-      if (effect.kind === 'start_task') {
-        const run = ctx.executor?.submit({ task: effect.task, args: effect.args }, { by: who?.user ?? null });
-        started.push({ run: run?.id ?? null, task: effect.task, args: { ...effect.args } });
-      } else records.set(`${key}:${effect.record.request}`, effect.record);
-    }
-    return { replies: result.replies, phase: result.state.phase, started, parse };
+    return sessions.turn(id(who, session), text, scenarioLang(asked));
   };
+  const listen: DialogueListen = (who, session, lang, push) => sessions.listen(id(who, session), lang, push);
 
   const dialogueLimit = limiter(limits.dialoguePerMinute, 'dialogue');
   app.post('/api/dialogue/:session/utterance', dialogueLimit, async (req, res) => {
-    res.json(await turn(authOf(req) ?? null, req.params['session']!, req.body));
+    res.json(await turn(authOf(req) ?? null, String(req.params['session']), req.body));
   });
 
   app.post('/api/dialogue/:session/feedback', dialogueLimit, (req, res) => {
-    const key = sessionKey(authOf(req) ?? null, req.params['session']!);
-    const state = states.get(key);
-    if (!state) throw new HttpError(404, 'unknown_session', `no dialogue session '${req.params['session']!.slice(0, 200)}'`);
+    const session = id(authOf(req) ?? null, String(req.params['session']));
     const { correct } = bodyOf(FeedbackBody, req);
-    const result = dialogueStep(state, { kind: 'feedback', correct }, { kb: ctx.kb, library: ctx.library });
-    states.set(key, result.state);
-    for (const effect of result.effects) if (effect.kind === 'record_utterance') records.set(`${key}:${effect.record.request}`, effect.record);
-    res.json({ replies: result.replies, phase: result.state.phase });
+    const result = sessions.feedback(session, correct);
+    if (!result) throw new HttpError(404, 'unknown_session', `no dialogue session '${session.session}'`);
+    res.json(result);
+  });
+
+  // What the session heard and said from a transcript position on: a tab that reconnects misses nothing.
+  app.get('/api/dialogue/:session/transcript', (req, res) => {
+    const session = id(authOf(req) ?? null, String(req.params['session']));
+    const after = Number(req.query['after'] ?? 0);
+    if (!Number.isInteger(after) || after < 0) throw new HttpError(400, 'bad_request', "'after' must be a transcript position (a whole number ≥ 0)");
+    const t = sessions.transcript(session, after);
+    if (!t) throw new HttpError(404, 'unknown_session', `no dialogue session '${session.session}'`);
+    res.json(t);
   });
 
   /**
@@ -142,11 +129,9 @@ export function mountDialogue(app: express.Express, ctx: AppContext, limits: Rat
 
   // Learning from use (thesis ch. 8): what was said, how it was understood, and how it ended.
   app.get('/api/dialogue/utterances', (req, res) => {
-    const onlyProblems = req.query['problems'] === 'true';
-    const list = [...records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
-    res.json(list);
+    res.json(sessions.records(req.query['problems'] === 'true'));
   });
-  return turn;
+  return { turn, listen, sessions };
 }
 
 /** The utterance as a sentence template: each entity span becomes the first free parameter of its kind (objects → object parameters …). */
