@@ -40,7 +40,9 @@ export function baseLanguage(lang: string): string {
 /**
  * Stem of a folded word (see tokens.ts). German words are first given back their umlauts where
  * folding spelt them out (Snowball's "German2" variant: ae/oe/ue → ä/ö/ü except in "que"), so that
- * "gruen" and "grün" get the same stem. Words with digits and languages without a stemmer are
+ * "gruen" and "grün" get the same stem. As in German2, a "u" between vowels is a consonant and
+ * starts no umlaut: "schauen", "neue", "bauen" keep their "ue" (else "schauen" would stem to
+ * "schaun" and miss "schau"). Words with digits and languages without a stemmer are
  * returned unchanged.
  */
 export function stem(folded: string, lang: string): string {
@@ -52,7 +54,7 @@ export function stem(folded: string, lang: string): string {
   if (cache === undefined) caches.set(base, (cache = new Map()));
   const known = cache.get(folded);
   if (known !== undefined) return known;
-  const input = base === 'de' ? folded.replace(/(?<!q)ue/g, 'ü').replace(/ae/g, 'ä').replace(/oe/g, 'ö') : folded;
+  const input = base === 'de' ? folded.replace(/(?<![qaeiouyäöü])ue/g, 'ü').replace(/ae/g, 'ä').replace(/oe/g, 'ö') : folded;
   const out = stemmer.stem(input).normalize('NFD').replace(/[\u0300-\u036f]/g, '');
   if (cache.size >= CACHE_LIMIT) cache.clear();
   cache.set(folded, out);

@@ -73,6 +73,10 @@ describe('Snowball stems', () => {
     expect(new Set(['befestige', 'befestigen'].map((w) => stem(w, 'de')))).toEqual(new Set(['befest']));
     expect(stem('gruen', 'de')).toBe(stem('grün', 'de'));
     expect(stem('goldenes', 'de')).toBe(stem('goldene', 'de'));
+    // A "u" between vowels is no umlaut: "schauen" is the imperative "schau"'s verb, "neue" is "neu".
+    expect(stem('schauen', 'de')).toBe(stem('schau', 'de'));
+    expect(stem('neue', 'de')).toBe(stem('neu', 'de'));
+    expect(stem('pruefen', 'de')).toBe(stem('prüfen', 'de'));
     expect(stem('glued', 'en')).toBe(stem('gluing', 'en'));
     expect(stem('screws', 'en-GB')).toBe('screw');
     // Digits and unknown languages are left alone.
