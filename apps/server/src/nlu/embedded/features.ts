@@ -21,7 +21,8 @@
 // Unknown features are dropped but still count in the group norms, so a sentence that is mostly
 // unknown yields a short vector and a low-confidence, near-prior prediction instead of letting one
 // accidentally known trigram speak for the whole sentence.
-import { baseLanguage, hasDigit, stem, typoDistance, type Token } from '@skillflow/core';
+import { baseLanguage, foldWord, hasDigit, stem, typoDistance, type Token } from '@skillflow/core';
+import type { Lexicon } from '../lexicon/lexicon.ts';
 
 export interface ShapeToken {
   /** Folded word, or the placeholder name for an entity occurrence. */
@@ -33,6 +34,18 @@ export interface ShapeToken {
   readonly stem: string;
   /** Stemmed as German: separable and prefixed verbs give extra features. */
   readonly german?: boolean;
+  /** Lexicon synsets of the word (or of a term it starts, or of its separable verb) with their hypernym level. */
+  readonly concepts?: readonly Concept[];
+  /** The word itself is in the lexicon: a real word, spelt right, so never "corrected" into another. */
+  readonly lexical?: boolean;
+}
+
+export interface Concept {
+  readonly id: number;
+  /** 0: a sense of the word; 1, 2: a hypernym that many levels up. */
+  readonly level: number;
+  /** Of a term of several words or of a joined separable verb, not of the word alone. */
+  readonly phrase?: boolean;
 }
 
 export interface SparseVector {
@@ -51,8 +64,11 @@ export function placeholderFor(entity: string): string {
   return `__${entity.toLowerCase()}__`;
 }
 
-/** Replaces the tokens overlapping each span by one placeholder token per span; stems are taken in `lang`. */
-export function toShape(tokens: readonly Token[], spans: readonly SpanLike[], lang = ''): ShapeToken[] {
+/**
+ * Replaces the tokens overlapping each span by one placeholder token per span; stems are taken in
+ * `lang`, and with a lexicon each word gets its concepts (`withConcepts`).
+ */
+export function toShape(tokens: readonly Token[], spans: readonly SpanLike[], lang = '', lexicon: Lexicon | null = null): ShapeToken[] {
   const german = baseLanguage(lang) === 'de';
   const sorted = [...spans].sort((a, b) => a.start - b.start);
   const shape: ShapeToken[] = [];
@@ -71,7 +87,61 @@ export function toShape(tokens: readonly Token[], spans: readonly SpanLike[], la
     }
     shape.push({ folded: t.folded, norm: t.norm, placeholder: false, stem: lang ? stem(t.folded, lang) : t.folded, ...(german ? { german } : {}) });
   }
-  return shape;
+  return lexicon === null ? shape : withConcepts(shape, lexicon);
+}
+
+/** Hypernym levels above a word's senses that become features. */
+export const CONCEPT_DEPTH = 1;
+/** Shortest head of a German compound looked up for the whole word ("Qualitätsprüfung" → "Prüfung"). */
+const MIN_HEAD = 4;
+
+/**
+ * The lexicon's concepts of each word: its senses and their hypernyms. A term of several words
+ * ("hand over", "pick up") gives its concepts to its first word; in German, a separable verb's
+ * particle at the end of the sentence joins the verb ("schau … an" → "anschauen"), and a compound
+ * the lexicon does not list is looked up by its head.
+ */
+function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
+  const words = shape.filter((t) => !t.placeholder);
+  if (words.length === 0) return shape;
+  const german = words[0]!.german === true;
+  const extra = new Map<ShapeToken, string>();
+  if (german) {
+    const first = words.find((t) => !BEFORE_VERB.has(t.folded));
+    const last = words[words.length - 1]!;
+    if (first !== undefined && first !== last && PARTICLES.has(last.folded)) extra.set(first, stem(last.folded + first.folded, 'de'));
+  }
+  return shape.map((t, i) => {
+    // Politeness, modals, pronouns and articles carry no request, and their homographs would
+    // (German "mal" is also "malen", "paint"; "sich" shares its stem with "sicher").
+    if (t.placeholder || BEFORE_VERB.has(t.folded) || ARTICLES.has(t.folded)) return t;
+    // A particle or preposition alone is no concept ("over" is no cricket term here), only as part of a term ("hand over").
+    const alone = !PARTICLES.has(t.folded) && !PREPOSITIONS.has(t.folded);
+    const found = new Map<number, number>();
+    if (alone) lexicon.concepts(t.stem, CONCEPT_DEPTH, found);
+    // Terms of several words and joined separable verbs are phrases: their concepts count even
+    // where each word is known ("look" and "over" are, "look over" says "examine").
+    const phrase = new Map<number, number>();
+    let key = t.stem;
+    for (let j = i + 1; j < shape.length && j < i + lexicon.maxTermWords && !shape[j]!.placeholder; j++) {
+      key += ' ' + shape[j]!.stem;
+      lexicon.concepts(key, CONCEPT_DEPTH, phrase);
+    }
+    const joined = extra.get(t);
+    if (joined !== undefined && joined !== t.stem) lexicon.concepts(joined, CONCEPT_DEPTH, phrase);
+    if (found.size === 0 && phrase.size === 0 && german && t.norm.length >= 2 * MIN_HEAD && !hasDigit(t.norm)) {
+      // Cut the written word, not the folded one, so that an umlaut stays whole ("gehäuse" is no "…aeuse").
+      for (let k = MIN_HEAD - 1; k <= t.norm.length - MIN_HEAD && found.size === 0; k++) {
+        const head = stem(foldWord(t.norm.slice(k)), 'de');
+        if (head.length >= MIN_HEAD) lexicon.concepts(head, CONCEPT_DEPTH, found);
+      }
+    }
+    const lexical = alone && lexicon.senses(t.stem).length > 0;
+    if (found.size === 0 && phrase.size === 0) return t;
+    const concepts: Concept[] = [...phrase].map(([id, level]) => ({ id, level, phrase: true }));
+    for (const [id, level] of found) if (!phrase.has(id)) concepts.push({ id, level });
+    return { ...t, concepts, ...(lexical ? { lexical } : {}) };
+  });
 }
 
 /** "Two objects" is a feature of its own: gluing one thing to another, screws for two parts. */
@@ -84,6 +154,9 @@ function placeholderCounts(shape: readonly ShapeToken[], out: string[]): void {
 /** German separable-verb particles and verb prefixes ("mal … an" / "anmalen", "bemalen" ~ "malen"). */
 const PARTICLES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'her', 'hin', 'zu', 'mit', 'fest', 'dran', 'drauf', 'rueber', 'vorbei', 'weg', 'zusammen', 'nach', 'los', 'heran', 'herbei', 'hoch', 'runter', 'raus', 'rein']);
 const PREFIXES = [...PARTICLES, 'be', 'ver'].sort((a, b) => b.length - a.length);
+
+/** English particles and prepositions (German ones are PARTICLES). */
+const PREPOSITIONS = new Set(['over', 'up', 'out', 'off', 'in', 'on', 'onto', 'into', 'to', 'for', 'with', 'from', 'at', 'by', 'down', 'away', 'back', 'around', 'about', 'of', 'fuer', 'von', 'vom', 'zum', 'zur', 'im', 'am', 'ins', 'aufs', 'fuers', 'bei', 'beim']);
 
 /** Words before the verb of a request: politeness, modal verbs, pronouns, fillers (folded). */
 const BEFORE_VERB = new Set([
@@ -123,7 +196,9 @@ export function shapeKey(shape: readonly ShapeToken[]): string {
 }
 
 const OOV_INDEX = 0;
-const WEIGHT = { word: 1, bigram: 0.8, char: 1, oov: 1 } as const;
+const WEIGHT = { word: 1, bigram: 0.8, char: 1, concept: 0.7, oov: 1 } as const;
+/** A hypernym counts less than a sense, by this factor per level. */
+const HYPERNYM_DECAY = 0.5;
 const MIN_N = 3;
 const MAX_N = 5;
 /** A correction found for a misspelt word counts half as unknown. */
@@ -135,7 +210,7 @@ const SPACE = 32;
 // Features are identified by a 32-bit FNV-1a hash of their name, computed straight from the
 // characters, so featurising builds no strings (it was the most expensive part of training). A
 // collision merely makes two rare features share a weight; names are recomputed for `explain`.
-const SEED = { word: 0x811c9dc5, bigram: 0x01000193, char: 0x050c5d1f } as const;
+const SEED = { word: 0x811c9dc5, bigram: 0x01000193, char: 0x050c5d1f, concept: 0x2f6b3a91 } as const;
 
 function mix(h: number, code: number): number {
   return Math.imul(h ^ code, 0x01000193) >>> 0;
@@ -145,6 +220,10 @@ function hashWord(seed: number, w: string): number {
   let h = seed;
   for (let i = 0; i < w.length; i++) h = mix(h, w.charCodeAt(i));
   return h;
+}
+
+function hashConcept(id: number): number {
+  return mix(mix(mix(SEED.concept, id & 0xff), (id >>> 8) & 0xff), id >>> 16);
 }
 
 function hashBigram(a: string, b: string): number {
@@ -178,12 +257,13 @@ interface RawFeatures {
   readonly word: Group;
   readonly bigram: Group;
   readonly char: Group;
+  readonly concept: Group;
   readonly oov: number;
 }
 
-function group(all: readonly number[]): Group {
+function group(all: readonly number[], weights?: readonly number[]): Group {
   const counts = new Map<number, number>();
-  for (const h of all) counts.set(h, (counts.get(h) ?? 0) + 1);
+  all.forEach((h, i) => counts.set(h, (counts.get(h) ?? 0) + (weights?.[i] ?? 1)));
   let sumSq = 0;
   for (const c of counts.values()) sumSq += c * c;
   return { hashes: [...counts.keys()], counts: [...counts.values()], norm: Math.sqrt(sumSq) };
@@ -208,10 +288,21 @@ const EOS = '</s>';
 const STEM_MARK = '~';
 const ARTICLES = new Set(['the', 'a', 'an', 'der', 'die', 'das', 'den', 'dem', 'des', 'ein', 'eine', 'einen', 'einem', 'einer', 'eines']);
 
+/**
+ * The corpus word a token stands for: itself, a correction of a misspelling, or undefined. A word the
+ * lexicon knows is no misspelling: German "schauen" is not a typo of the corpus's "schrauben".
+ */
+function correctUnlessWord(t: ShapeToken, correct: (folded: string) => string | undefined): string | undefined {
+  const corrected = correct(t.folded);
+  return corrected !== t.folded && t.lexical === true ? undefined : corrected;
+}
+
 function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): RawFeatures {
   const word: number[] = [];
   const bigram: number[] = [];
   const char: number[] = [];
+  const concept: number[] = [];
+  const conceptWeight: number[] = [];
   let unknown = 0;
   let words = 0;
   let prev = BOS;
@@ -227,7 +318,15 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
       if (t.norm !== t.folded) word.push(hashWord(SEED.word, t.norm));
       if (t.stem !== t.folded) word.push(hashWord(SEED.word, STEM_MARK + t.stem));
       charNgrams(t.folded, char);
-      const corrected = correct(t.folded);
+      const corrected = correctUnlessWord(t, correct);
+      for (const c of t.concepts ?? []) {
+        // A corpus word's own concepts add nothing its word feature does not say, and training
+        // sees them only on words the corpus lacks (withSynonym); a phrase's concepts say more.
+        if (c.phrase === true || corrected === undefined) {
+          concept.push(hashConcept(c.id));
+          conceptWeight.push(HYPERNYM_DECAY ** c.level);
+        }
+      }
       if (corrected === undefined) {
         unknown++;
       } else if (corrected !== t.folded) {
@@ -253,7 +352,7 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
     skipped = false;
     last = t.folded;
   }
-  return { word: group(word), bigram: group(bigram), char: group(char), oov: words === 0 ? 0 : unknown / words };
+  return { word: group(word), bigram: group(bigram), char: group(char), concept: group(concept, conceptWeight), oov: words === 0 ? 0 : unknown / words };
 }
 
 /** Human-readable names of a shape's features by hash, for `explain` (not used in training). */
@@ -273,11 +372,12 @@ function featureNames(shape: readonly ShapeToken[], correct: (folded: string) =>
       const padded = `#${t.folded}#`;
       const hashes: number[] = [];
       charNgrams(t.folded, hashes);
+      for (const c of t.concepts ?? []) names.set(hashConcept(c.id), `s:${c.id + 1}${c.level ? '^' + c.level : ''}(${t.folded})`);
       let h = 0;
       for (let n = MIN_N; n <= MAX_N; n++) {
         for (let i = 0; i + n <= padded.length; i++) names.set(hashes[h++]!, 'c:' + padded.slice(i, i + n));
       }
-      const corrected = correct(t.folded);
+      const corrected = correctUnlessWord(t, correct);
       if (corrected !== undefined && corrected !== t.folded) {
         names.set(hashWord(SEED.word, corrected), 'w:' + corrected);
         effective = corrected;
@@ -322,7 +422,16 @@ export class FeatureSpace {
         list.push(t.folded);
       }
       const raw = plainRawFeatures(shape);
-      for (const g of [raw.word, raw.bigram, raw.char]) {
+      for (const t of shape) {
+        for (const c of t.concepts ?? []) {
+          const h = hashConcept(c.id);
+          if (!space.index.has(h)) {
+            space.index.set(h, space.hashes.length);
+            space.hashes.push(h);
+          }
+        }
+      }
+      for (const g of [raw.word, raw.bigram, raw.char, raw.concept]) {
         for (const h of g.hashes) {
           if (!space.index.has(h)) {
             space.index.set(h, space.hashes.length);
@@ -395,6 +504,7 @@ export class FeatureSpace {
     add(raw.word, WEIGHT.word);
     add(raw.bigram, WEIGHT.bigram);
     add(raw.char, WEIGHT.char);
+    add(raw.concept, WEIGHT.concept);
     if (raw.oov > 0) {
       touched.push(OOV_INDEX);
       acc[OOV_INDEX] = raw.oov * WEIGHT.oov;

@@ -34,9 +34,10 @@
 // is re-chosen with the best intent's preferences (`chooseReading`) and the sentence classified
 // once more. The out-of-scope class is not in the ranking but keeps its probability mass.
 import { fitPlatt, fitTemperature, type CalibrationSample, type PlattScaling, type ScopeSample } from './calibration.ts';
-import { FeatureSpace, shapeKey, toShape, type ShapeToken, type SpanLike } from './features.ts';
-import { GENERIC_OUT_OF_SCOPE, pseudoWords, withUnknownWord, wordSalads } from './noise.ts';
+import { CONCEPT_DEPTH, FeatureSpace, shapeKey, toShape, type ShapeToken, type SpanLike } from './features.ts';
+import { GENERIC_OUT_OF_SCOPE, pseudoWords, withSynonym, withUnknownWord, wordSalads } from './noise.ts';
 import { hashString, Prng } from './prng.ts';
+import { bundledLexicon, type Lexicon } from '../lexicon/lexicon.ts';
 import { softmaxInPlace, trainSoftmax, type LabelledVector, type SoftmaxModel } from './softmax.ts';
 import { EntityMatcher, referenceSpans, tokenize, type AnnotatedSurface, type EntityMatch, type EntityReading, type IntentScore, type NluParse, type ParsedEntity, type Token, type TrainingCorpus } from '@skillflow/core';
 
@@ -53,6 +54,11 @@ export interface EmbeddedNluOptions {
   readonly calibrationFolds?: number;
   /** Train the implicit out-of-scope class. Default true. */
   readonly outOfScope?: boolean;
+  /**
+   * Lexical knowledge per language (synonyms, hypernyms) whose concepts become features; default:
+   * the bundled WordNet / OpenThesaurus lexicons (../lexicon/). `false`: none.
+   */
+  readonly lexicon?: ((lang: string) => Lexicon | null) | false;
 }
 
 export interface FeatureContribution {
@@ -79,6 +85,7 @@ const PARTITIONS = 4;
 const MIN_UPDATES = 15_000;
 const MIN_EPOCHS = 4;
 const AUGMENT_PER_INTENT = 50;
+const SYNONYMS_PER_INTENT = 50;
 const MAX_EPOCHS = 40;
 const KFOLD_LIMIT = 1000;
 
@@ -180,6 +187,7 @@ export class LanguageModel {
     readonly scope: PlattScaling | null,
     /** Entity type whose placeholder a reference word takes ("it" → `__object__`), if the corpus has one. */
     private readonly referenceEntity: string | null,
+    private readonly lexicon: Lexicon | null,
   ) {}
 
   static train(corpus: TrainingCorpus, options: EmbeddedNluOptions = {}): LanguageModel {
@@ -188,6 +196,7 @@ export class LanguageModel {
     const intents = corpus.intents.map((i) => i.name);
     const K = intents.length + 1;
     const oos = intents.length;
+    const lexicon = options.lexicon === false ? null : (options.lexicon ?? bundledLexicon)(corpus.lang);
 
     // 1. Entity matcher.
     const annotated: AnnotatedSurface[] = [];
@@ -228,7 +237,7 @@ export class LanguageModel {
           const { reading } = chooseReading(m.readings, usageByIntent[i]!, globalUsage, filled);
           spans.push({ entity: reading.entity, start: m.start, end: m.end });
         }
-        const shape = toShape(tokens, withReferences(ex.text, tokens, spans, corpus.lang, referenceEntity), corpus.lang);
+        const shape = toShape(tokens, withReferences(ex.text, tokens, spans, corpus.lang, referenceEntity), corpus.lang, lexicon);
         if (shape.length === 0) return;
         const key = shapeKey(shape);
         inDomainKeys.add(key);
@@ -250,19 +259,26 @@ export class LanguageModel {
       for (const phrase of generic) {
         const tokens = tokenize(phrase);
         if (matcher.find(phrase, tokens).length > 0) continue;
-        const shape = toShape(tokens, [], corpus.lang);
+        const shape = toShape(tokens, [], corpus.lang, lexicon);
         if (!inDomainKeys.has(shapeKey(shape))) examples.push({ shape, y: oos, inVocabulary: true });
       }
       for (const shape of wordSalads([...vocabulary.values()], salads, rng)) {
         if (!inDomainKeys.has(shapeKey(shape))) examples.push({ shape, y: oos, inVocabulary: false });
       }
       for (const shape of pseudoWords(Math.ceil(salads / 2), rng)) examples.push({ shape, y: oos, inVocabulary: false });
+      const knownStems = new Set([...vocabulary.values()].map((t) => t.stem));
       // Capped per intent: large corpora have enough natural variety, and training time is linear.
       for (let k = 0; k < intents.length; k++) {
         const members = examples.slice(0, real).flatMap((e, idx) => (e.y === k ? [idx] : []));
         for (const i of rng.shuffle(members).slice(0, AUGMENT_PER_INTENT).sort((a, b) => a - b)) {
           // One to three unknown words: people's paraphrases bring several words a template never had.
           examples.push({ shape: withUnknownWord(examples[i]!.shape, rng, 1 + rng.int(3)), y: k, inVocabulary: false, origin: i });
+        }
+        if (lexicon !== null) {
+          for (const i of rng.shuffle(members).slice(0, SYNONYMS_PER_INTENT).sort((a, b) => a - b)) {
+            const shape = withSynonym(examples[i]!.shape, lexicon, knownStems, rng, CONCEPT_DEPTH);
+            if (shape !== undefined) examples.push({ shape, y: k, inVocabulary: false, origin: i });
+          }
         }
       }
     }
@@ -292,7 +308,7 @@ export class LanguageModel {
     };
 
     if (intents.length === 0 || n === 0) {
-      return new LanguageModel(corpus.lang, intents, FeatureSpace.build([]), null, 1, matcher, usageByIntent, globalUsage, null, referenceEntity);
+      return new LanguageModel(corpus.lang, intents, FeatureSpace.build([]), null, 1, matcher, usageByIntent, globalUsage, null, referenceEntity, lexicon);
     }
 
     // 4. Temperature on held-out folds, stratified by class.
@@ -325,7 +341,7 @@ export class LanguageModel {
 
     // 5. Final model.
     const { space, model } = train(examples, seed);
-    return new LanguageModel(corpus.lang, intents, space, model, temperature, matcher, usageByIntent, globalUsage, scope, referenceEntity);
+    return new LanguageModel(corpus.lang, intents, space, model, temperature, matcher, usageByIntent, globalUsage, scope, referenceEntity, lexicon);
   }
 
   /**
@@ -335,7 +351,7 @@ export class LanguageModel {
   private probabilities(text: string, tokens: readonly Token[], resolved: readonly Resolved[]): Float64Array | null {
     if (this.classifier === null) return null;
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
-    const x = this.space.vectorise(toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang));
+    const x = this.space.vectorise(toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon));
     const logits = this.classifier.logits(x);
     const k = this.intents.length;
     const inScope = this.scope === null ? 1 : sigmoid(this.scope.a * inScopeLogOdds(logits, k) + this.scope.b);
@@ -398,7 +414,7 @@ export class LanguageModel {
     const tokens = tokenize(text);
     const resolved = this.resolve(this.matcher.find(text, tokens), this.globalUsage);
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
-    const shape = toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang);
+    const shape = toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon);
     const x = this.space.vectorise(shape);
     const p = softmaxInPlace(this.classifier.logits(x), this.temperature);
     let k = 0;

@@ -10,6 +10,7 @@
 // has the same shape as a training example.
 import type { Prng } from './prng.ts';
 import type { ShapeToken } from './features.ts';
+import type { Lexicon } from '../lexicon/lexicon.ts';
 
 export const GENERIC_OUT_OF_SCOPE: Readonly<Record<string, readonly string[]>> = {
   en: [
@@ -115,5 +116,31 @@ export function withUnknownWord(shape: readonly ShapeToken[], rng: Prng, count =
     if (words.length > 1 && rng.next() < 0.5) out[rng.pick(words)] = pseudoWord(rng);
     else out.splice(rng.int(out.length + 1), 0, pseudoWord(rng));
   }
+  return out;
+}
+
+/**
+ * An in-domain sentence with one word exchanged for a synonym from the lexicon that the corpus does
+ * not use ("send the X to the customer" → "mail the X to the customer"), carrying the synonym's own
+ * concepts. A template corpus uses few verbs per task, so without these copies the classifier can
+ * learn every sentence from its words alone and leaves the lexicon's concepts, which are all an
+ * unseen verb brings, nearly without weight. Undefined when no word of the sentence has a synonym
+ * outside `known`.
+ */
+export function withSynonym(shape: readonly ShapeToken[], lexicon: Lexicon, known: ReadonlySet<string>, rng: Prng, depth: number): ShapeToken[] | undefined {
+  const candidates: { i: number; key: string }[] = [];
+  shape.forEach((t, i) => {
+    if (t.placeholder) return;
+    for (const c of t.concepts ?? []) {
+      if (c.level !== 0) continue;
+      for (const key of lexicon.members(c.id)) if (key !== t.stem && !key.includes(' ') && !known.has(key)) candidates.push({ i, key });
+    }
+  });
+  if (candidates.length === 0) return undefined;
+  const { i, key } = rng.pick(candidates);
+  const t = shape[i]!;
+  const concepts = [...lexicon.concepts(key, depth)].map(([id, level]) => ({ id, level }));
+  const out = [...shape];
+  out[i] = { folded: key, norm: key, placeholder: false, stem: key, ...(t.german ? { german: true } : {}), concepts };
   return out;
 }
