@@ -81,6 +81,19 @@ describe('embedded engine behaviour', () => {
     expect(parse('prüfe die Feder des Uhrwerks', 'de').entities[0]).toMatchObject({ text: 'Uhrwerks', value: 'Precise Clock A3' });
   });
 
+  it('understands a verb no training sentence uses through the lexicon (WordNet, OpenThesaurus)', async () => {
+    // No sentence of the fixture says "scrutinize" or "begutachten"; their lexicon senses are those of "inspect" and "prüfen".
+    for (const [text, lang] of [['scrutinize the gold housing', 'en'], ['begutachte das Uhrwerk', 'de']] as const) {
+      const p = parse(text, lang);
+      expect(p.intent?.name, text).toBe('inspect_object');
+      expect(confidenceBand(p), text).toBe('act');
+    }
+    const without = new EmbeddedNluEngine({ lexicon: false });
+    await without.train(robotFactoryCorpora);
+    const p = without.parse('scrutinize the gold housing', 'en');
+    expect(p.intent?.name === 'inspect_object' && confidenceBand(p) === 'act').toBe(false);
+  });
+
   it('handles special characters: trailing hyphens, ampersands, quotes, umlauts, digits', () => {
     expect(parse('bring me the "EdelGold B-", please').entities).toMatchObject([{ text: 'EdelGold B-', start: 14, end: 25 }]);
     expect(parse('bring me the EdelGold B minus').entities).toMatchObject([{ value: 'EdelGold B-' }]);
