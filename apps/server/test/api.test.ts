@@ -102,7 +102,9 @@ describe('dialogue over HTTP', () => {
     // scenario's Workplace) is meant.
     const here = await say('w4', 'ship it to the customer please');
     expect(here.started).toEqual([expect.objectContaining({ task: 'ship_object', args: { x: 'Watch 0815' } })]);
-    const vague = await say('w2', 'bring me something please');
+    // A request without its object, which the engine is unsure of (bring_object at about 0.64,
+    // mid-way in the 0.5–0.8 band of §5.2.3): the dialogue confirms the intent, then asks.
+    const vague = await say('w2', 'can you bring me something');
     expect(vague.phase).toBe('confirming_intent');
     const yes = await say('w2', 'yes');
     expect(yes.phase).toBe('asking_parameter');
