@@ -94,7 +94,8 @@ export type {
   TaskDefinition,
   Transition,
 } from './task/model.ts';
-export { nodeId, NODE_TYPES, transitionsOf, entryOf } from './task/model.ts';
+export { nodeId } from './task/model.ts';
+export { NODE_TYPES, transitionsOf, entryOf } from './task/kinds/index.ts';
 // Node kinds (§4.5), declared once each in task/kinds/: schema, transitions, validation, simulation, palette, fields.
 export type { LocalizedText } from './localized.ts';
 export { localized } from './localized.ts';
@@ -151,13 +152,15 @@ export type { LoadedTask } from './task/taskFile.ts';
 export { loadTaskFile, saveTaskFile } from './task/taskFile.ts';
 export { taskFromFileData, taskToFileData, TASK_FILE_HEADER } from './task/taskFile.ts';
 export type { TaskIssue } from './task/taskIssue.ts';
-export { TaskLibrary, loadTaskLibrary } from './task/library.ts';
+export { TaskLibrary } from './task/library.ts';
+export { loadTaskLibrary } from './task/loadTaskLibrary.ts';
 export { validateLibrary, validateTask } from './task/validate.ts';
 export type { TaskLookup, TaskLocator, TaskGraphContext } from './task/validate.ts';
 export { validateTaskGraph, parameterExprType } from './task/validate.ts';
 export type { ITaxClass } from './task/itax.ts';
 export { classifyTask } from './task/itax.ts';
-export type { ArgumentValue, TaskCall, ArgumentIssue, InitializedTask } from './task/initialize.ts';
+export type { ArgumentValue, TaskCall, InitializedTask } from './task/initialize.ts';
+export type { ArgumentIssue } from './task/argumentIssue.ts';
 export { initializeTask, bindArguments, describeParameter } from './task/initialize.ts';
 export { resolveArgumentNames } from './task/argumentNames.ts';
 export type { NamedArgument } from './task/argumentNames.ts';

@@ -19,8 +19,10 @@
  *   task events (the executor's, via the server) ─▶ status speech (§5.2.6), the worker's own steps
  */
 import { exhaustiveSwitchError, fail, ok, type CoreIssue, type Result } from '../issues.ts';
-import { entryOf, type EntryNode, type Parameter } from '../task/model.ts';
-import { initializeTask, type ArgumentIssue, type ArgumentValue, type InitializedTask } from '../task/initialize.ts';
+import { entryOf } from '../task/kinds/index.ts';
+import type { EntryNode, Parameter } from '../task/model.ts';
+import type { ArgumentIssue } from '../task/argumentIssue.ts';
+import { initializeTask, type ArgumentValue, type InitializedTask } from '../task/initialize.ts';
 import { simulateVariants, type SimulationProblem } from '../task/simulate.ts';
 import type { NluParse } from '../nlu.ts';
 import { argumentsFromUtterance, describeRequest, question, readAnswer, spokenLabel, spokenValue, taskSummary, type Env } from './arguments.ts';

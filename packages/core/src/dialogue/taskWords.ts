@@ -7,7 +7,7 @@
 import type { CoreIssue } from '../issues.ts';
 import { parseTemplate } from '../expr/template.ts';
 import type { Vocabulary } from '../kb/vocabulary.ts';
-import { entryOf } from '../task/model.ts';
+import { entryOf } from '../task/kinds/index.ts';
 import type { TaskLibrary } from '../task/library.ts';
 import { spokenTextOf } from '../task/kinds/index.ts';
 

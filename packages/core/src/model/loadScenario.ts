@@ -2,7 +2,8 @@ import { taskWordIssues } from '../dialogue/taskWords.ts';
 import type { CoreIssue } from '../issues.ts';
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { DEFAULT_PLANNER_CONFIG, loadPlannerConfig, type PlannerConfig } from '../plan/config.ts';
-import { loadTaskLibrary, type TaskLibrary } from '../task/library.ts';
+import type { TaskLibrary } from '../task/library.ts';
+import { loadTaskLibrary } from '../task/loadTaskLibrary.ts';
 import { loadKnowledgeBase, type KnowledgeBaseSources } from './loadKnowledgeBase.ts';
 import { parseYaml, type SourceFile } from './yamlSource.ts';
 

@@ -1,5 +1,6 @@
 import type { KbReadLog, KnowledgeBase } from '../kb/knowledgeBase.ts';
-import { initializeTask, type ArgumentIssue, type TaskCall } from '../task/initialize.ts';
+import type { ArgumentIssue } from '../task/argumentIssue.ts';
+import { initializeTask, type TaskCall } from '../task/initialize.ts';
 import type { TaskLibrary } from '../task/library.ts';
 import type { TaskDefinition } from '../task/model.ts';
 import { simulateVariants, type ExecutionVariant, type SimulationOptions, type SimulationProblem } from '../task/simulate.ts';

@@ -3,7 +3,8 @@ import { ROBOT_CONCEPT } from '../kb/builtins.ts';
 import type { KbChange, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { displayName } from '../kb/names.ts';
 import { aggregate, formatTaskRequirement, simpleRequirement } from '../requirements.ts';
-import { initializeTask, type ArgumentIssue, type TaskCall } from '../task/initialize.ts';
+import type { ArgumentIssue } from '../task/argumentIssue.ts';
+import { initializeTask, type TaskCall } from '../task/initialize.ts';
 import type { TaskLibrary } from '../task/library.ts';
 import { simulateVariants, type PlannedAction, type SimulationOptions, type SpeechEvent, type VariantChoice } from '../task/simulate.ts';
 

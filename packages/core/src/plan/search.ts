@@ -2,7 +2,7 @@ import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { isLocationVariable, type LocationId, type LocationVariable } from '../ids.ts';
 import type { LocationDomains } from '../matching.ts';
 import type { ExecutionVariant, PlannedAction, RobotSegment } from '../task/simulate.ts';
-import { AnswerBook, type Question } from './answers.ts';
+import { AnswerBook, type AnswersThen, type Question } from './answers.ts';
 import type { PlannerConfig } from './config.ts';
 import { actionSeconds, assignmentCost, CostBound, walkSegment, workerCost, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
 import type { FeasibilityOracle } from './feasibility.ts';
@@ -164,7 +164,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
   };
   const variantList = Array.isArray(input.variants) ? (input.variants as readonly ExecutionVariant[]) : [...input.variants];
   const times = answerTimes(book);
-  const prepared = await memo.prepared(variantList, fleetKey(fleet, config), book, () => prepare(variantList, fleet, config, book, memo, floor));
+  const prepared = await preparedOnce(memo, variantList, fleetKey(fleet, config), book, () => prepare(variantList, fleet, config, book, memo, floor));
   const { plans, classes } = prepared;
   for (const k of ['variants', 'variantsUnsatisfiable', 'robotsDropped', 'searchSpace'] as const) stats[k] = prepared.stats[k];
   stats.truncated = prepared.stats.truncated;
@@ -310,13 +310,34 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
 }
 
 /** Phases 1–3 of the search, the part that depends only on variants, fleet, config and the answers. */
-export interface Prepared {
+interface Prepared {
   readonly plans: readonly VariantPlan[];
   /** The same, cheapest lower bound first (branch-and-bound's order). */
   readonly byBound: readonly VariantPlan[];
   readonly classes: Classes;
   readonly refusals: { readonly count: number; readonly listed: readonly InfeasibleCandidate[] };
   readonly stats: Pick<SearchStats, 'variants' | 'variantsUnsatisfiable' | 'robotsDropped' | 'searchSpace' | 'truncated'>;
+}
+
+/**
+ * The preparations of a fleet's memo, kept here and not in the memo: only the search knows what a
+ * preparation is. Dropped with the memo (it is the key).
+ */
+const preparations = new WeakMap<FleetMemo, WeakMap<readonly ExecutionVariant[], { key: string; answers: AnswersThen; result: Prepared }>>();
+
+/**
+ * The search's preparation of these variants (options, bounds, refusals), reused while the
+ * fleet's costs, places, queues and durations and the config are as they were (`key`) and every
+ * robot answers each question it rested on as it did; otherwise prepared anew.
+ */
+async function preparedOnce(memo: FleetMemo, variants: readonly ExecutionVariant[], key: string, book: AnswerBook, prepare: () => Promise<Prepared>): Promise<Prepared> {
+  let byVariants = preparations.get(memo);
+  if (!byVariants) preparations.set(memo, (byVariants = new WeakMap()));
+  const then = byVariants.get(variants);
+  if (then && then.key === key && (await book.confirms(then.answers))) return then.result;
+  const result = await prepare();
+  byVariants.set(variants, { key, answers: book.snapshot(), result });
+  return result;
 }
 
 async function prepare(input: readonly ExecutionVariant[], fleet: readonly FleetRobot[], config: PlannerConfig, book: AnswerBook, memo: FleetMemo, floor: Floor): Promise<Prepared> {

@@ -1,8 +1,7 @@
 import { isLocationVariable, type LocationId, type LocationVariable } from '../ids.ts';
 import { robotRequirementDomains, type LocationDomains } from '../matching.ts';
 import type { ExecutionVariant, RobotSegment } from '../task/simulate.ts';
-import { actionKey, type AnswerBook, type AnswersThen } from './answers.ts';
-import type { Prepared } from './search.ts';
+import { actionKey } from './answers.ts';
 import type { FleetRobot } from './cost.ts';
 
 /** A robot that has the skills for a segment under the variant's start domains (Definition 6). */
@@ -56,23 +55,9 @@ export class FleetMemo {
   readonly #keys = new WeakMap<RobotSegment, string>();
   readonly #vars = new WeakMap<RobotSegment, readonly LocationVariable[]>();
   readonly #union = new Map<string, { any: boolean; union: Map<LocationVariable, Set<LocationId>> }>();
-  readonly #prepared = new WeakMap<readonly ExecutionVariant[], { key: string; answers: AnswersThen; result: Prepared }>();
 
   constructor(fleet: readonly FleetRobot[]) {
     this.#fleet = fleet;
-  }
-
-  /**
-   * The search's preparation of these variants (options, bounds, refusals), reused while the
-   * fleet's costs, places, queues and durations and the config are as they were (`key`) and every
-   * robot answers each question it rested on as it did; otherwise prepared anew.
-   */
-  async prepared(variants: readonly ExecutionVariant[], key: string, book: AnswerBook, prepare: () => Promise<Prepared>): Promise<Prepared> {
-    const then = this.#prepared.get(variants);
-    if (then && then.key === key && (await book.confirms(then.answers))) return then.result;
-    const result = await prepare();
-    this.#prepared.set(variants, { key, answers: book.snapshot(), result });
-    return result;
   }
 
   /** Robots that offer at least one of the variant's skills. */

@@ -2,7 +2,8 @@ import { fits, isObject, locationNames, nameOf, objectNames } from '../dialogue/
 import { distinctIds, matchNames, words, type Named } from '../dialogue/text.ts';
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { suggest } from '../model/loadKnowledgeBase.ts';
-import type { ArgumentIssue, ArgumentValue } from './initialize.ts';
+import type { ArgumentIssue } from './argumentIssue.ts';
+import type { ArgumentValue } from './initialize.ts';
 import type { Parameter } from './model.ts';
 
 /** How a name given for an argument was understood. */

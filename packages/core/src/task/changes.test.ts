@@ -13,7 +13,8 @@ import {
   type TaskChange,
 } from './changes.ts';
 import { createNode, handlesOf, transitionsOf } from './kinds/index.ts';
-import { NODE_TYPES, type NodeType, type TaskDefinition } from './model.ts';
+import { NODE_TYPES } from './kinds/index.ts';
+import type { NodeType, TaskDefinition } from './model.ts';
 import { loadTaskFile, saveTaskFile } from './taskFile.ts';
 
 /** One thing a planner does in the editor, with picks resolved against the current graph. */

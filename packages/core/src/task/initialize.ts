@@ -2,7 +2,9 @@ import { instanceRef, locationRef, type Value } from '../expr/index.ts';
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { fail, ok, type Result } from '../issues.ts';
 import type { TaskLibrary } from './library.ts';
-import { entryOf, type Parameter, type TaskDefinition } from './model.ts';
+import { entryOf } from './kinds/index.ts';
+import type { Parameter, TaskDefinition } from './model.ts';
+import type { ArgumentIssue } from './argumentIssue.ts';
 
 /** An argument as the dialogue or an API client gives it: an instance/location id, a number or text. */
 export type ArgumentValue = string | number;
@@ -10,20 +12,6 @@ export type ArgumentValue = string | number;
 export interface TaskCall {
   readonly task: string;
   readonly args: Readonly<Record<string, ArgumentValue>>;
-}
-
-/**
- * Why an argument was refused, in a form the dialogue can speak: which parameter, what it
- * expected, what it got (thesis §6.2.1: the message is used to ask the worker again).
- */
-export interface ArgumentIssue {
-  readonly code: 'unknown_task' | 'not_callable' | 'missing_argument' | 'unknown_argument' | 'wrong_type' | 'unknown_instance' | 'constraint_violated' | 'not_allowed_value';
-  readonly message: string;
-  readonly parameter?: string;
-  /** The parameter's enquiry name ("finished watch"). */
-  readonly label?: string;
-  readonly expected?: string;
-  readonly given?: string;
 }
 
 /** A task ready to run: its definition (never modified) and the start variables, typed. */

@@ -179,9 +179,6 @@ export type TaskNode =
 
 export type NodeType = TaskNode['type'];
 
-/** Every node type, in registry order (the kinds themselves live in `./kinds/`). */
-export { NODE_TYPES } from './kinds/index.ts';
-
 export interface TaskDefinition {
   readonly id: TaskId;
   readonly description?: string;
@@ -200,9 +197,3 @@ export interface Transition {
   /** Where it is written in the node's file data (`['on', 'defect']`). */
   readonly path: readonly (string | number)[];
 }
-
-/**
- * Outgoing transitions of a node, and a task's entry node: declared by the node kinds
- * (`./kinds/`), re-exported here where the rest of core has always found them.
- */
-export { entryOf, transitionsOf } from './kinds/index.ts';

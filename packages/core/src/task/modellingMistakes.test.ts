@@ -2,7 +2,7 @@
 // line, node id and a "did you mean" where a near name exists, before any worker asks.
 import { describe, expect, it } from 'vitest';
 import { formatIssue } from '../issues.ts';
-import { loadTaskLibrary } from './library.ts';
+import { loadTaskLibrary } from './loadTaskLibrary.ts';
 import { loadKnowledgeBase } from '../model/loadKnowledgeBase.ts';
 import { modelOracle } from '../plan/feasibility.ts';
 import { planTask } from '../plan/plan.ts';

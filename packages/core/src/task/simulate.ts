@@ -16,7 +16,8 @@ import { isLocationVariable, type LocationId, type LocationTerm, type LocationVa
 import type { KbChange, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../kb/values.ts';
 import { aggregate, simpleRequirement, type RobotRequirement, type SimpleRequirement, type TaskRequirement } from '../requirements.ts';
-import { bindArguments, type ArgumentIssue, type InitializedTask } from './initialize.ts';
+import type { ArgumentIssue } from './argumentIssue.ts';
+import { bindArguments, type InitializedTask } from './initialize.ts';
 import type { TaskLibrary } from './library.ts';
 import { entryOf, kindOf } from './kinds/index.ts';
 import type { NodeBlock, RecordedAction, SimulationPath, StepContext, WorkerStepSpec } from './kinds/types.ts';

@@ -4,7 +4,8 @@ import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { formatIssue } from '../issues.ts';
 import { formatRobotRequirement, type TaskRequirement } from '../requirements.ts';
 import { initializeTask, type ArgumentValue } from './initialize.ts';
-import { loadTaskLibrary, type TaskLibrary } from './library.ts';
+import type { TaskLibrary } from './library.ts';
+import { loadTaskLibrary } from './loadTaskLibrary.ts';
 import { simulateAll, type SimulationOptions } from './simulate.ts';
 
 export function kbOf(files: { concepts?: string; instances?: string; locations?: string; robots?: string }): KnowledgeBase {

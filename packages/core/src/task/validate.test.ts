@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { formatIssue } from '../issues.ts';
 import { initializeTask } from './initialize.ts';
-import { loadTaskLibrary } from './library.ts';
+import { loadTaskLibrary } from './loadTaskLibrary.ts';
 import { simulateAll } from './simulate.ts';
 import { kbOf, libraryOf } from './testing.ts';
 

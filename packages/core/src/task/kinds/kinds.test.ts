@@ -1,13 +1,13 @@
 // The node-kind registry: every kind declares everything the editor and the shared algorithms need.
 import { describe, expect, it } from 'vitest';
-import { NODE_TYPES, nodeId, type RobotNode, type SelectorNode, type TaskDefinition } from '../model.ts';
+import { nodeId, type RobotNode, type SelectorNode, type TaskDefinition } from '../model.ts';
 import { taskId } from '../../ids.ts';
 import { TaskLibrary } from '../library.ts';
 import { loadTaskFile, saveTaskFile, taskToFileData } from '../taskFile.ts';
 import { kbOf } from '../testing.ts';
 import { validateTaskGraph } from '../validate.ts';
 import { readNodeField, writeNodeField } from './fields.ts';
-import { connectHandle, createNode, handlesOf, kindOf, kindOfType, NODE_KINDS, transitionsOf } from './index.ts';
+import { connectHandle, createNode, handlesOf, kindOf, kindOfType, NODE_KINDS, NODE_TYPES, transitionsOf } from './index.ts';
 import { NODE_CATEGORIES, NODE_ICONS } from './types.ts';
 
 const kb = kbOf({

@@ -3,7 +3,7 @@ import type { ExprType, Value } from '../../expr/index.ts';
 import type { LocationTerm, LocationVariable, TaskId } from '../../ids.ts';
 import type { KbChange, KnowledgeBase } from '../../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../../kb/values.ts';
-import type { ArgumentIssue } from '../initialize.ts';
+import type { ArgumentIssue } from '../argumentIssue.ts';
 import type { SkillInput } from '../skillCatalogue.ts';
 import type { LocalizedText } from '../../localized.ts';
 import type { Expression, NodeId, Parameter, TaskDefinition, TaskNode, Transition } from '../model.ts';
