@@ -24,7 +24,8 @@ import {
   type TaskLibrary,
   type UtteranceRecord,
 } from '@skillflow/core';
-import type { ExecutionEvent, Executor, TaskRun } from '../execution/executor.ts';
+import type { Executor } from '../execution/executor.ts';
+import type { ExecutionEvent, TaskRun } from '../execution/run.ts';
 import type { NluEngine } from '../nlu/engine.ts';
 
 /** One line of a session's transcript: what the worker said, or what the system said and why. */

@@ -1,7 +1,7 @@
 // Work queued on robots by other runs: what a busy robot still has to do before it is free.
 import { describe, expect, it } from 'vitest';
 import type { Plan } from '@skillflow/core';
-import type { StepRecord, TaskRun } from './executor.ts';
+import type { StepRecord, TaskRun } from './run.ts';
 import { queuedWork } from './queue.ts';
 
 function run(id: string, state: TaskRun['state'], steps: [key: string, robot: string, seconds: number, status: StepRecord['status'], sentAt?: number][]): TaskRun {

@@ -1,4 +1,4 @@
-import type { TaskRun } from './executor.ts';
+import type { TaskRun } from './run.ts';
 
 /** Runs that still hold robots: their unfinished steps are work queued on those robots. */
 const HOLDING: ReadonlySet<TaskRun['state']> = new Set(['queued', 'running', 'blocked']);

@@ -5,7 +5,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import Database from 'better-sqlite3';
 import { describe, expect, it } from 'vitest';
-import type { TaskRun } from './executor.ts';
+import type { TaskRun } from './run.ts';
 import { ExecutionStore } from './store.ts';
 
 const run = (state: TaskRun['state']): TaskRun => ({ id: 'run-1', call: { task: 'bring_object', args: { object: 'Precise Clock A3' } }, state, startedBy: { kind: 'api' }, createdAt: '2026-01-01T00:00:00.000Z', steps: [], events: [] });

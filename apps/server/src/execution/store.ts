@@ -2,7 +2,7 @@ import { mkdirSync } from 'node:fs';
 import { dirname } from 'node:path';
 import Database from 'better-sqlite3';
 import type { KbChange } from '@skillflow/core';
-import type { RecordedEvent, TaskRun } from './executor.ts';
+import type { RecordedEvent, TaskRun } from './run.ts';
 
 /**
  * What must survive a crash (issue: nothing lost on restart): every task run as it stands, the

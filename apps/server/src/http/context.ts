@@ -1,4 +1,4 @@
-import type { KnowledgeBase, PlannerConfig, TaskLibrary } from '@skillflow/core';
+import type { KnowledgeBase, PlannerConfig, SourceFile, TaskLibrary } from '@skillflow/core';
 import type { NluEngine } from '../nlu/engine.ts';
 import type { Executor } from '../execution/executor.ts';
 import type { FleetGateway } from '../execution/fleetGateway.ts';
@@ -7,7 +7,18 @@ import type { RequestPolicy } from './requestPolicy.ts';
 import type { DialogueSessions } from '../dialogue/sessions.ts';
 import type { Auth } from './auth.ts';
 import type { RateLimits } from './rateLimits.ts';
-import type { LibraryServices } from './libraryRoutes.ts';
+import type { LibraryStore } from '../library/libraryStore.ts';
+import type { ScenarioFileKind } from '../library/scenarioSources.ts';
+import type { KnowledgeFiles } from '../library/kbFiles.ts';
+
+/** What the library routes work on, besides the app context. */
+export interface LibraryServices {
+  readonly store: LibraryStore;
+  /** The KB and planner files as the server runs on them. */
+  readonly scenarioFiles: Readonly<Record<ScenarioFileKind, SourceFile | null>>;
+  /** The KB files as versioned documents (read, check, save, live swap). */
+  readonly kbFiles?: KnowledgeFiles;
+}
 
 /** What the HTTP routes work on: the loaded scenario and the running services. */
 export interface AppContext {

@@ -1,7 +1,7 @@
 import type { IncomingMessage, Server } from 'node:http';
 import type { Duplex } from 'node:stream';
 import { WebSocketServer, type WebSocket } from 'ws';
-import type { ExecutionEvent } from '../execution/executor.ts';
+import type { ExecutionEvent } from '../execution/run.ts';
 import type { LibraryEvent } from '../library/libraryStore.ts';
 import type { KbFileEvent } from '../library/kbFiles.ts';
 import type { RequestPolicy } from './requestPolicy.ts';

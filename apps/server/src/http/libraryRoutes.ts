@@ -1,21 +1,8 @@
 import type { Express, Request, Response } from 'express';
 import { z } from 'zod';
 import { buildCatalogue } from '../library/catalogue.ts';
-import type { LibraryStore } from '../library/libraryStore.ts';
-import type { ScenarioFileKind } from '../library/scenarioSources.ts';
-import type { KnowledgeFiles } from '../library/kbFiles.ts';
-import type { AppContext } from './context.ts';
+import type { AppContext, LibraryServices } from './context.ts';
 import { HttpError } from './errors.ts';
-import type { SourceFile } from '@skillflow/core';
-
-/** What the library routes work on, besides the app context. */
-export interface LibraryServices {
-  readonly store: LibraryStore;
-  /** The KB and planner files as the server runs on them. */
-  readonly scenarioFiles: Readonly<Record<ScenarioFileKind, SourceFile | null>>;
-  /** The KB files as versioned documents (read, check, save, live swap). */
-  readonly kbFiles?: KnowledgeFiles;
-}
 
 const taskId = z.string().min(1).max(200);
 // A task graph's shape is checked by the store (with the messages and lines a file would get);

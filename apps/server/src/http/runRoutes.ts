@@ -1,7 +1,8 @@
 import type { Express, Request } from 'express';
 import { z } from 'zod';
 import { entryOf } from '@skillflow/core';
-import type { Executor, TaskRun } from '../execution/executor.ts';
+import type { Executor } from '../execution/executor.ts';
+import type { TaskRun } from '../execution/run.ts';
 import type { AppContext } from './context.ts';
 import { HttpError } from './errors.ts';
 import { bodyOf, NoBody, ResolveBody, TaskCallBody, UNSAFE_TEXT } from './bodies.ts';
