@@ -1,11 +1,11 @@
 // Runs every benchmark of the repository: files named `*.bench.ts` under `packages/*/bench/` and
-// `apps/*/bench/`. Each file's default export is a `BenchSuite` (see scripts/bench-kit.ts).
+// `apps/*/bench/`. Each file's default export is a `BenchSuite` (see scripts/benchKit.ts).
 // The machines are shared and noisy, so every suite reports ratios against a reference measured in
 // the same run; absolute times are printed for orientation only.
 import { readdirSync, existsSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import type { BenchSuite, BenchRow } from './bench-kit.ts';
+import type { BenchSuite, BenchRow } from './benchKit.ts';
 
 const root = new URL('..', import.meta.url).pathname;
 const only = process.argv.slice(2);

@@ -4,7 +4,7 @@
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser } from 'playwright-core';
-import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
+import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { launchBrowser, openContext, startScenarioServer } from '../../../e2e/harness.ts';
 import { EditorPage } from '../../../e2e/pages/EditorPage.ts';
 

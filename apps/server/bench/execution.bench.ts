@@ -7,7 +7,7 @@
 //   server's CPU time per action — what one free core could sustain, whatever else runs here.
 import type { Duplex } from 'node:stream';
 import { kbOf } from '../../../packages/core/src/task/testing.ts';
-import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
+import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { FleetGateway } from '../src/execution/fleetGateway.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { startEmbeddedBroker } from '../src/mqtt/broker.ts';

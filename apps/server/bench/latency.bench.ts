@@ -11,7 +11,7 @@ import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
+import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { connectMqtt } from '../src/mqtt/client.ts';
 import { defaultCredentialsPath, readMqttCredentials } from '../src/mqtt/credentials.ts';
 import { startFleetProcess } from './fleetProcess.ts';

@@ -7,7 +7,7 @@ import { cpSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
+import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { startServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { loadScenarioDir } from '../src/scenario.ts';

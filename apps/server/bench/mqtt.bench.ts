@@ -5,8 +5,8 @@
 // with a real state message. Strictly sequential: one command in flight at a time.
 // Note: the embedded broker runs in this process, sharing the event loop with both clients, while
 // Mosquitto is a separate process — part of any difference is that, not the broker.
-import type { BenchRow, BenchSuite } from '../../../scripts/bench-kit.ts';
-import { percentile } from '../../../scripts/bench-kit.ts';
+import type { BenchRow, BenchSuite } from '../../../scripts/benchKit.ts';
+import { percentile } from '../../../scripts/benchKit.ts';
 import { startEmbeddedBroker } from '../src/mqtt/broker.ts';
 import { connectMqtt } from '../src/mqtt/client.ts';
 import { sampleMessages } from '../src/mqtt/fixtures.ts';

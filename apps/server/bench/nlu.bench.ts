@@ -2,13 +2,13 @@
 // calibration of the embedded engine, each against the trivial nearest-neighbour (Jaccard) engine
 // measured in the same run. `nluBenchRows` takes any corpus and held-out list, so the scenarios'
 // own sets can be plugged in next to the robot-factory fixture.
-import { medianMs, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
+import { medianMs, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { NearestNeighbourEngine } from '../src/nlu/baseline.ts';
 import { EmbeddedNluEngine } from '../src/nlu/embedded/index.ts';
 import type { NluEngine } from '../src/nlu/engine.ts';
 import { evaluateEngine, type HeldOutExample } from '../src/nlu/evaluate.ts';
 import type { TrainingCorpus } from '@skillflow/core';
-import { robotFactoryCorpora, robotFactoryHeldOut, robotFactoryOutOfScope } from '../src/nlu/test/robot-factory.fixture.ts';
+import { robotFactoryCorpora, robotFactoryHeldOut, robotFactoryOutOfScope } from '../src/nlu/test/robotFactory.fixture.ts';
 import { syntheticCorpus } from '../src/nlu/test/synthetic.fixture.ts';
 import { readFileSync } from 'node:fs';
 import { buildCorpora, parseHeldOut } from '@skillflow/nlu-export';

@@ -8,7 +8,7 @@
 import { join } from 'node:path';
 import { DEFAULT_PLANNER_CONFIG, initializeTask, modelOracle, planTask, SearchMemo, SimulationCache, simulateVariants, type KnowledgeBase, type PlannerConfig, type TaskLibrary } from '@skillflow/core';
 import { kbOf, libraryOf } from '../../../packages/core/src/task/testing.ts';
-import { medianMs, type BenchRow, type BenchSuite } from '../../../scripts/bench-kit.ts';
+import { medianMs, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { loadScenarioDir } from '../src/scenario.ts';
 
 const REPO = new URL('../../../', import.meta.url).pathname;

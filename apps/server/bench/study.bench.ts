@@ -5,7 +5,7 @@
 // were written after the dialogue was done. The thesis's participants reached 0.65 in free
 // exploration and 0.90 after it (Fig. 98); the ratio is against that 0.90.
 import { join } from 'node:path';
-import type { BenchRow, BenchSuite } from '../../../scripts/bench-kit.ts';
+import type { BenchRow, BenchSuite } from '../../../scripts/benchKit.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { startServer } from '../src/server.ts';
 import { firstTryRate, playStudy, SECOND_PARTICIPANT, STUDY_PLANS, type Lang, type StudyPlan } from '../test/dialogue/study.ts';

@@ -22,17 +22,17 @@ export { checkIntentOverlap, examplePattern } from './overlap.ts';
 
 export type { RasaExport, RasaExportOptions, RasaExportWarning } from './rasa.ts';
 export { exportRasa, renderRasaExample, defaultRasaPipeline } from './rasa.ts';
-export type { RasaEntity, RasaExample, RasaNluData } from './rasa-reader.ts';
-export { readRasaNlu, parseRasaExample, RASA_ENTITY_REGEX } from './rasa-reader.ts';
-export { validateRasaNlu, validateRasaDomain, validateRasaConfig, RASA_TRAINING_DATA_FORMAT_VERSION } from './validate-rasa.ts';
+export type { RasaEntity, RasaExample, RasaNluData } from './rasaReader.ts';
+export { readRasaNlu, parseRasaExample, RASA_ENTITY_REGEX } from './rasaReader.ts';
+export { validateRasaNlu, validateRasaDomain, validateRasaConfig, RASA_TRAINING_DATA_FORMAT_VERSION } from './validateRasa.ts';
 export type { CompiledSchema, SchemaProblem } from './pykwalify.ts';
 export { compilePykwalifySchema, validatePykwalify } from './pykwalify.ts';
-export { NLU_SCHEMA_YAML, RESPONSES_SCHEMA_YAML, DOMAIN_SCHEMA_YAML, MODEL_CONFIG_SCHEMA_YAML } from './rasa-schemas.ts';
+export { NLU_SCHEMA_YAML, RESPONSES_SCHEMA_YAML, DOMAIN_SCHEMA_YAML, MODEL_CONFIG_SCHEMA_YAML } from './rasaSchemas.ts';
 
 export type { TrsxExportOptions, TrsxNames } from './trsx.ts';
 export { exportTrsx, trsxNames, trsxSamples, trsxSegments, mixLocale, mixName, TRSX_NAMESPACE, TRSX_ONTOLOGY_BASE, MIX_CARDINAL_NUMBER } from './trsx.ts';
-export type { TrsxAnnotation, TrsxDocument, TrsxSample } from './trsx-read.ts';
-export { parseTrsx, validateTrsx, isPredefinedConcept } from './trsx-read.ts';
+export type { TrsxAnnotation, TrsxDocument, TrsxSample } from './trsxRead.ts';
+export { parseTrsx, validateTrsx, isPredefinedConcept } from './trsxRead.ts';
 
 export type { ValidationProblem } from './problems.ts';
 

@@ -18,9 +18,9 @@
 import yaml from 'js-yaml';
 import type { EntitySpan, TrainingCorpus, TrainingExample } from '@skillflow/core';
 import { inferEntityKind, spokenForms, type EntityKind } from './corpus.ts';
-import { parseRasaExample } from './rasa-reader.ts';
+import { parseRasaExample } from './rasaReader.ts';
 import { codePointOffset, germanDeclensions, rasaTokenAligned, rasaWhitespaceTokens } from './text.ts';
-import { RASA_TRAINING_DATA_FORMAT_VERSION } from './validate-rasa.ts';
+import { RASA_TRAINING_DATA_FORMAT_VERSION } from './validateRasa.ts';
 
 export interface RasaExportOptions {
   /** Folder of a language's project inside `files` (default: the language tag, e.g. `en`). */

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { checkMessage, createHeaderFactory, type Factsheet } from '../mqtt/vda5050.ts';
 import { buildFactsheet, readSkillflowExtension } from './factsheet.ts';
 import { robotProfile } from './profile.ts';
-import { loadMrk40 } from './test-helpers.ts';
+import { loadMrk40 } from './testHelpers.ts';
 
 const kb = loadMrk40();
 

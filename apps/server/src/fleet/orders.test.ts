@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { checkOrderCapabilities, checkOrderShape } from './orders.ts';
 import { robotProfile } from './profile.ts';
-import { action, loadMrk40, oneNodeOrder, pathOrder, type OrderBody } from './test-helpers.ts';
+import { action, loadMrk40, oneNodeOrder, pathOrder, type OrderBody } from './testHelpers.ts';
 
 const kb = loadMrk40();
 const header = { headerId: 0, timestamp: '2025-01-01T00:00:00.000Z', version: '2.1.0', manufacturer: 'DFKI', serialNumber: 'MobiPick' };

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { queryAction } from '../mqtt/vda5050.ts';
 import { robotProfile } from './profile.ts';
 import { answerQuery } from './queries.ts';
-import { loadMrk40, params } from './test-helpers.ts';
+import { loadMrk40, params } from './testHelpers.ts';
 
 const kb = loadMrk40();
 const ask = (robot: string, actionType: string, p: Record<string, string>, extra: { nodeId?: string; kind?: 'canPerform' | 'estimateDuration' } = {}) =>

@@ -6,11 +6,11 @@ import { fileURLToPath } from 'node:url';
 import { afterEach, describe, expect, it } from 'vitest';
 import { startEmbeddedBroker } from '../mqtt/broker.ts';
 import { freePort, startMosquitto } from '../mqtt/mosquitto.ts';
-import { sleep } from '../mqtt/test-helpers.ts';
+import { sleep } from '../mqtt/testHelpers.ts';
 import type { Connection, Factsheet, State } from '../mqtt/vda5050.ts';
 import { readSkillflowExtension } from './factsheet.ts';
 import { runSimRobotsCommand, startSimFleet } from './simFleet.ts';
-import { action, FleetProbe, MRK40_DIR, oneNodeOrder, statusOf } from './test-helpers.ts';
+import { action, FleetProbe, MRK40_DIR, oneNodeOrder, statusOf } from './testHelpers.ts';
 
 const MODELS = MRK40_DIR;
 const SIM_FLEET = fileURLToPath(new URL('./simFleet.ts', import.meta.url));

@@ -4,11 +4,11 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { startEmbeddedBroker, type EmbeddedBroker } from '../mqtt/broker.ts';
 import { connectMqtt } from '../mqtt/client.ts';
-import { sleep } from '../mqtt/test-helpers.ts';
+import { sleep } from '../mqtt/testHelpers.ts';
 import { buildTopic, queryAction, queryAnswer, type Connection, type State } from '../mqtt/vda5050.ts';
 import { ManualClock } from './clock.ts';
 import { startSimFleet, type SimFleet, type SimFleetOptions } from './simFleet.ts';
-import { action, FleetProbe, loadMrk40, oneNodeOrder, params, pathOrder, statusOf } from './test-helpers.ts';
+import { action, FleetProbe, loadMrk40, oneNodeOrder, params, pathOrder, statusOf } from './testHelpers.ts';
 
 const kb = loadMrk40();
 

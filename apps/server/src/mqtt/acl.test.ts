@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { connectMqtt, type MqttClient } from './client.ts';
 import { startMosquitto, writePasswordFile, type MosquittoHandle } from './mosquitto.ts';
-import { recordMessages, sleep, waitForMessage } from './test-helpers.ts';
+import { recordMessages, sleep, waitForMessage } from './testHelpers.ts';
 import { buildTopic, topicFilter } from './vda5050.ts';
 
 const ACL = fileURLToPath(new URL('../../config/mosquitto/acl', import.meta.url));

@@ -1,7 +1,7 @@
 // Realistic, schema-valid VDA 5050 v2.1.0 messages for tests, benches and fake robots.
 import { createHeaderFactory, type HeaderFactory } from './header.ts';
 import { formatQueryResult, queryAction, QUERY_ACTIONS, SKILL_ACTIONS } from './skills.ts';
-import type { Connection, Factsheet, InstantActions, Order, RobotId, State, Visualization } from './vda5050-types.ts';
+import type { Connection, Factsheet, InstantActions, Order, RobotId, State, Visualization } from './vda5050Types.ts';
 
 export interface SampleMessages {
   order: Order;

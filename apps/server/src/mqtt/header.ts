@@ -1,7 +1,7 @@
 // VDA 5050 header factory (2.1 §6.4): headerId is counted per topic (+1 for every message sent,
 // received or not), timestamp is ISO 8601 UTC. The clock is injected so tests and replays are
 // deterministic.
-import { VDA5050_VERSION, type Header, type RobotId, type TopicMessageMap, type VdaTopic } from './vda5050-types.ts';
+import { VDA5050_VERSION, type Header, type RobotId, type TopicMessageMap, type VdaTopic } from './vda5050Types.ts';
 
 export interface HeaderFactoryOptions {
   readonly now?: () => Date;

@@ -15,7 +15,7 @@ import type {
   AgvActionDeclaration,
   State,
   ValueDataType,
-} from './vda5050-types.ts';
+} from './vda5050Types.ts';
 
 const p = (key: string, valueDataType: ValueDataType, description: string, isOptional = false): ActionParameterDeclaration =>
   isOptional ? { key, valueDataType, description, isOptional } : { key, valueDataType, description };

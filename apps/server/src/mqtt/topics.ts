@@ -1,7 +1,7 @@
 // VDA 5050 topic layout: <interfaceName>/<majorVersion>/<manufacturer>/<serialNumber>/<topic>
 // (2.1 §6.2–6.5; PROTOCOL-NOTES §1.2). interfaceName may span several levels ("the prefix may
 // change for cloud brokers"), so parsing anchors on the last four levels.
-import type { RobotId, VdaTopic } from './vda5050-types.ts';
+import type { RobotId, VdaTopic } from './vda5050Types.ts';
 
 export const DEFAULT_INTERFACE_NAME = 'uagv';
 export const DEFAULT_MAJOR_VERSION = 'v2';

@@ -12,7 +12,7 @@ import { startEmbeddedBroker } from './broker.ts';
 import { connectMqtt, MqttConnectError, type ConnectMqttOptions, type MqttClient } from './client.ts';
 import { sampleMessages } from './fixtures.ts';
 import { startMosquitto } from './mosquitto.ts';
-import { sleep, waitForEvent, waitForMessage } from './test-helpers.ts';
+import { sleep, waitForEvent, waitForMessage } from './testHelpers.ts';
 import { buildTopic, TOPIC_PUBLISH, topicFilter, validateIncoming } from './vda5050.ts';
 
 interface RunningBroker {

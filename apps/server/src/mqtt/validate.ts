@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import Ajv2020Module, { type ErrorObject, type ValidateFunction } from 'ajv/dist/2020.js';
 import addFormatsModule from 'ajv-formats';
 import { parseTopic, type TopicOptions } from './topics.ts';
-import type { RobotId, TopicMessageMap, VdaTopic } from './vda5050-types.ts';
+import type { RobotId, TopicMessageMap, VdaTopic } from './vda5050Types.ts';
 
 export const DEFAULT_MAX_PAYLOAD_BYTES = 256 * 1024;
 

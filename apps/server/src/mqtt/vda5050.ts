@@ -1,5 +1,5 @@
 // Entry point of the VDA 5050 message layer: import from here.
-export * from './vda5050-types.ts';
+export * from './vda5050Types.ts';
 export * from './topics.ts';
 export * from './header.ts';
 export * from './validate.ts';

@@ -25,7 +25,7 @@ export function expectedCalibrationError(outcomes: readonly ConfidenceOutcome[],
   return ece;
 }
 
-/** Nearest-rank percentile (same definition as scripts/bench-kit.ts). */
+/** Nearest-rank percentile (same definition as scripts/benchKit.ts). */
 export function percentile(values: readonly number[], p: number): number {
   if (values.length === 0) return NaN;
   const sorted = [...values].sort((a, b) => a - b);

@@ -25,7 +25,7 @@
 //  - Candidates are chosen greedily, longest (in tokens, then characters) first, then by score;
 //    chosen spans never overlap. Equally good readings of the same span (the same surface form
 //    listed under two entity types or two values) are all returned; the engine decides between
-//    types using the predicted intent (see language-model.ts).
+//    types using the predicted intent (see languageModel.ts).
 import type { EntityType } from '../nlu.ts';
 import { typoDistance } from './editDistance.ts';
 import { baseLanguage, stem } from './stem.ts';

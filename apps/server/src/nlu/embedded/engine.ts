@@ -13,8 +13,8 @@
 // Modules: core's text/ (the tokenizer, Snowball stems, the typo tolerance, the phrase matcher and
 // the reference words, all shared with the dialogue) → features.ts (placeholder shapes, feature
 // vectors) → softmax.ts (classifier) → calibration.ts (temperature, in-scope Platt scaling);
-// noise.ts (out-of-scope negatives); language-model.ts (the pipeline for one language).
-import { LanguageModel, type EmbeddedNluOptions, type FeatureContribution } from './language-model.ts';
+// noise.ts (out-of-scope negatives); languageModel.ts (the pipeline for one language).
+import { LanguageModel, type EmbeddedNluOptions, type FeatureContribution } from './languageModel.ts';
 import type { NluEngine } from '../engine.ts';
 import type { EntityType, NluParse, TrainingCorpus, TrainingIntent } from '@skillflow/core';
 

@@ -1,6 +1,6 @@
 // Lexical knowledge for the embedded engine: which words mean the same or something broader, from
 // real lexical resources (WordNet for English, OpenThesaurus for German; README.md in this folder
-// says where each file comes from and under which licence). `scripts/build-lexicon.ts` writes the
+// says where each file comes from and under which licence). `scripts/buildLexicon.ts` writes the
 // files; the format is described there.
 //
 // Words are looked up by the same key the engine's features use, the Snowball stem of the folded

@@ -3,7 +3,7 @@ import { NearestNeighbourEngine } from '../baseline.ts';
 import type { NluEngine } from '../engine.ts';
 import { evaluateEngine, type HeldOutExample } from '../evaluate.ts';
 import type { NluParse, TrainingCorpus } from '@skillflow/core';
-import { robotFactoryCorpora, robotFactoryHeldOut } from './robot-factory.fixture.ts';
+import { robotFactoryCorpora, robotFactoryHeldOut } from './robotFactory.fixture.ts';
 
 /** Answers from a fixed table, to check the arithmetic of the report. */
 class TableEngine implements NluEngine {

@@ -1,11 +1,11 @@
-// Validation of Rasa 3.x files against Rasa's own schemas (copied verbatim in rasa-schemas.ts) with a
+// Validation of Rasa 3.x files against Rasa's own schemas (copied verbatim in rasaSchemas.ts) with a
 // port of pykwalify, plus the checks RasaYAMLReader makes while reading (format version, examples
 // that do not start with '-', malformed entity annotations, inconsistent synonyms).
 import yaml from 'js-yaml';
 import type { ValidationProblem } from './problems.ts';
 import { compilePykwalifySchema, validatePykwalify, type CompiledSchema } from './pykwalify.ts';
-import { readRasaNlu } from './rasa-reader.ts';
-import { DOMAIN_SCHEMA_YAML, MODEL_CONFIG_SCHEMA_YAML, NLU_SCHEMA_YAML, RESPONSES_SCHEMA_YAML } from './rasa-schemas.ts';
+import { readRasaNlu } from './rasaReader.ts';
+import { DOMAIN_SCHEMA_YAML, MODEL_CONFIG_SCHEMA_YAML, NLU_SCHEMA_YAML, RESPONSES_SCHEMA_YAML } from './rasaSchemas.ts';
 
 /** rasa/shared/constants.py LATEST_TRAINING_DATA_FORMAT_VERSION */
 export const RASA_TRAINING_DATA_FORMAT_VERSION = '3.1';

@@ -10,7 +10,7 @@ import {
   robotFactoryHeldOutDe,
   robotFactoryHeldOutEn,
   robotFactoryOutOfScope,
-} from './robot-factory.fixture.ts';
+} from './robotFactory.fixture.ts';
 
 const engine = new EmbeddedNluEngine();
 let report: EvaluationReport;
