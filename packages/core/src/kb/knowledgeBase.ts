@@ -212,7 +212,7 @@ export class KnowledgeBase {
     const inst = this.getInstance(id);
     if (!inst) return undefined;
     if (Object.hasOwn(inst.properties, property)) return inst.properties[property]!;
-    const lin = this.tbox.linearise(inst.concepts);
+    const lin = this.tbox.linearize(inst.concepts);
     for (const { concept } of lin) {
       const c = this.tbox.getConcept(concept);
       if (c && Object.hasOwn(c.overrides, property)) return c.overrides[property]!;
@@ -234,7 +234,7 @@ export class KnowledgeBase {
   getPropertyOrigins(id: string, property: string): PropertyOrigin[] {
     const inst = this.getInstance(id);
     if (!inst) return [];
-    const lin = this.tbox.linearise(inst.concepts);
+    const lin = this.tbox.linearize(inst.concepts);
     const out: PropertyOrigin[] = [];
     for (const { concept: origin } of lin) {
       const declaring = this.tbox.getConcept(origin);
@@ -262,7 +262,7 @@ export class KnowledgeBase {
     const inst = this.getInstance(id);
     if (!inst) return [];
     const names = new Set<string>();
-    for (const { concept } of this.tbox.linearise(inst.concepts)) {
+    for (const { concept } of this.tbox.linearize(inst.concepts)) {
       for (const p of Object.keys(this.tbox.getConcept(concept)?.properties ?? {})) names.add(p);
     }
     for (const p of Object.keys(inst.properties)) if (!p.includes('.')) names.add(p);

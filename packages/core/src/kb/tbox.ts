@@ -63,7 +63,7 @@ export class TBox {
    * among equally near ones the order in which parents were declared. This order is the lookup
    * order of inherited properties.
    */
-  linearise(roots: readonly ConceptId[]): readonly Ancestor[] {
+  linearize(roots: readonly ConceptId[]): readonly Ancestor[] {
     const key = roots.join('\u0000');
     const cached = this.#linear.get(key);
     if (cached) return cached;
@@ -89,7 +89,7 @@ export class TBox {
     const key = roots.join('\u0000');
     let set = this.#ancestorSets.get(key);
     if (!set) {
-      set = new Set(this.linearise(roots).map((a) => a.concept));
+      set = new Set(this.linearize(roots).map((a) => a.concept));
       this.#ancestorSets.set(key, set);
     }
     return set;

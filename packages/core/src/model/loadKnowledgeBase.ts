@@ -160,7 +160,7 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
         const c = all.get(id)!;
         for (const key of Object.keys(c.overrides)) {
           const [origin, prop] = splitQualified(key);
-          const lin = tbox.linearise(c.parents);
+          const lin = tbox.linearize(c.parents);
           const declared = lin.some(({ concept }) => (origin === undefined || concept === origin) && Object.hasOwn(all.get(concept)?.properties ?? {}, prop));
           if (!declared) {
             parsed.report('override_undeclared', `concept '${id}' overrides '${key}', which none of its ancestors declares`, [id, 'override', key]);
@@ -202,7 +202,7 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
       else concepts.push(c);
     });
     if (concepts.length === conceptNames.length) {
-      const lin = tbox.linearise(concepts);
+      const lin = tbox.linearize(concepts);
       for (const key of Object.keys(properties)) {
         const [origin, prop] = splitQualified(key);
         if (origin === undefined) continue;
@@ -228,7 +228,7 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
       return undefined;
     }
     const provided = new Set<Capability>();
-    for (const { concept } of tbox.linearise(concepts)) {
+    for (const { concept } of tbox.linearize(concepts)) {
       const cap = capabilityOfSkillConcept(concept);
       if (cap) provided.add(cap);
     }

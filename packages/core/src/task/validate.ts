@@ -311,7 +311,7 @@ function propertyProblem(kb: KnowledgeBase, type: { concepts: readonly string[];
   const isLocation = ids.some((c) => kb.tbox.isSubconceptOf(c, 'Location'));
   const declared = new Set<string>(isLocation ? [] : ['location']);
   const everywhere = new Set<string>(declared);
-  for (const { concept } of kb.tbox.linearise(ids)) for (const p of Object.keys(kb.tbox.getConcept(concept)?.properties ?? {})) declared.add(p);
+  for (const { concept } of kb.tbox.linearize(ids)) for (const p of Object.keys(kb.tbox.getConcept(concept)?.properties ?? {})) declared.add(p);
   if (declared.has(property)) return undefined;
   if (ids.length === 0) {
     for (const c of kb.tbox.getConcepts()) for (const p of Object.keys(c.properties)) everywhere.add(p);

@@ -3,7 +3,7 @@ import { foldWord, normalizeWord, tokenize } from './tokens.ts';
 import { allowedEdits, editDistance, typoDistance } from './editDistance.ts';
 import { stem } from './stem.ts';
 
-describe('normalise', () => {
+describe('normalize', () => {
   it('tokenises on non-word characters and keeps offsets into the original text', () => {
     const text = 'Bring mir das "EdelGold B-", bitte!';
     const tokens = tokenize(text);

@@ -482,11 +482,11 @@ export class FeatureSpace {
     return best;
   }
 
-  vectorise(shape: readonly ShapeToken[]): SparseVector {
+  vectorize(shape: readonly ShapeToken[]): SparseVector {
     const allKnown = shape.every((t) => t.placeholder || this.words.has(t.folded));
     const raw = allKnown ? plainRawFeatures(shape) : rawFeatures(shape, (w) => this.correct(w));
     // Accumulate into a dense scratch row and remember which entries were touched: cheaper than
-    // a Map per sentence, and vectorise runs for every training sentence of every fold.
+    // a Map per sentence, and vectorize runs for every training sentence of every fold.
     if (this.scratch.length < this.size) this.scratch = new Float64Array(this.size);
     const acc = this.scratch;
     const touched: number[] = [];

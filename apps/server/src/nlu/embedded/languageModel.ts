@@ -201,7 +201,7 @@ export class LanguageModel {
     // 1. Entity matcher.
     const annotated: AnnotatedSurface[] = [];
     const ordinaryWords = new Set<string>();
-    const tokenised = corpus.intents.map((intent) =>
+    const tokenized = corpus.intents.map((intent) =>
       intent.examples.map((ex) => {
         const tokens = tokenize(ex.text);
         for (const t of tokens) if (!ex.entities.some((s) => overlaps(s, t))) ordinaryWords.add(t.folded);
@@ -229,7 +229,7 @@ export class LanguageModel {
     const inDomainKeys = new Set<string>();
     corpus.intents.forEach((intent, i) =>
       intent.examples.forEach((ex, j) => {
-        const tokens = tokenised[i]![j]!;
+        const tokens = tokenized[i]![j]!;
         const spans: SpanLike[] = [...ex.entities];
         const auto = matcher.find(ex.text, tokens, true).filter((m) => !ex.entities.some((s) => overlaps(s, m)));
         const filled = new Set(ex.entities.map((s) => s.entity));
@@ -293,7 +293,7 @@ export class LanguageModel {
       for (const e of subset) sizes[e.y]! += 1;
       const present = sizes.filter((s) => s > 0).length;
       const data: LabelledVector[] = subset.map((e) => ({
-        x: space.vectorise(e.shape),
+        x: space.vectorize(e.shape),
         y: e.y,
         weight: subset.length / (present * sizes[e.y]!),
       }));
@@ -331,7 +331,7 @@ export class LanguageModel {
       );
       examples.forEach((e, idx) => {
         if (partition[idx] !== f) return;
-        const logits = model.logits(space.vectorise(e.shape));
+        const logits = model.logits(space.vectorize(e.shape));
         if (e.y !== oos) samples.push({ logits: logits.slice(0, intents.length), label: e.y });
         if (withOutOfScope) scopeSamples.push({ z: inScopeLogOdds(logits, intents.length), inScope: e.y !== oos });
       });
@@ -351,7 +351,7 @@ export class LanguageModel {
   private probabilities(text: string, tokens: readonly Token[], resolved: readonly Resolved[]): Float64Array | null {
     if (this.classifier === null) return null;
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
-    const x = this.space.vectorise(toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon));
+    const x = this.space.vectorize(toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon));
     const logits = this.classifier.logits(x);
     const k = this.intents.length;
     const inScope = this.scope === null ? 1 : sigmoid(this.scope.a * inScopeLogOdds(logits, k) + this.scope.b);
@@ -415,7 +415,7 @@ export class LanguageModel {
     const resolved = this.resolve(this.matcher.find(text, tokens), this.globalUsage);
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
     const shape = toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon);
-    const x = this.space.vectorise(shape);
+    const x = this.space.vectorize(shape);
     const p = softmaxInPlace(this.classifier.logits(x), this.temperature);
     let k = 0;
     for (let c = 1; c < p.length; c++) if (p[c]! > p[k]!) k = c;

@@ -1,13 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { fitTemperature, negativeLogLikelihood, type CalibrationSample } from '../embedded/calibration.ts';
 import { FeatureSpace, toShape } from '../embedded/features.ts';
-import { tokenize as tokenise } from '@skillflow/core';
+import { tokenize } from '@skillflow/core';
 import { Prng } from '../embedded/prng.ts';
 import { softmaxInPlace, trainSoftmax } from '../embedded/softmax.ts';
 import { expectedCalibrationError } from '../metrics.ts';
 
 const shapeOf = (text: string, spans: Array<{ entity: string; start: number; end: number }> = []) =>
-  toShape(tokenise(text), spans);
+  toShape(tokenize(text), spans);
 
 describe('features', () => {
   it('replaces entity spans by one placeholder token each', () => {
@@ -21,8 +21,8 @@ describe('features', () => {
 
   it('maps an inflected or misspelt word onto features shared with the known form', () => {
     const space = FeatureSpace.build([shapeOf('bring mir das Uhrwerk')]);
-    const known = space.vectorise(shapeOf('bring mir das Uhrwerk'));
-    const inflected = space.vectorise(shapeOf('bringe mir das Uhrwerk'));
+    const known = space.vectorize(shapeOf('bring mir das Uhrwerk'));
+    const inflected = space.vectorize(shapeOf('bringe mir das Uhrwerk'));
     const overlap = [...inflected.indices].filter((i) => known.indices.includes(i)).length;
     expect(overlap).toBeGreaterThan(inflected.indices.length / 2);
     expect(space.correct('brnig')).toBe('bring');
@@ -31,7 +31,7 @@ describe('features', () => {
 
   it('keeps a mostly unknown sentence short instead of normalising it up', () => {
     const space = FeatureSpace.build([shapeOf('bring me the clock')]);
-    const norm = (text: string) => Math.hypot(...space.vectorise(shapeOf(text)).values);
+    const norm = (text: string) => Math.hypot(...space.vectorize(shapeOf(text)).values);
     expect(norm('qwzx plorf bring vrrk')).toBeLessThan(norm('bring me the clock'));
   });
 });

@@ -2,7 +2,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { EmbeddedNluEngine } from '../embedded/index.ts';
 import { evaluateEngine, type EvaluationReport } from '../evaluate.ts';
 import { shapeKey, toShape } from '../embedded/features.ts';
-import { confidenceBand, tokenize as tokenise } from '@skillflow/core';
+import { confidenceBand, tokenize } from '@skillflow/core';
 import type { EntitySpan, NluParse, TrainingCorpus } from '@skillflow/core';
 import {
   robotFactoryCorpora,
@@ -28,7 +28,7 @@ describe('fixture', () => {
     expect(robotFactoryHeldOutDe.length).toBeGreaterThanOrEqual(20);
     // Shape = the sentence with entity values replaced by placeholders, which is what the
     // classifier sees; a held-out sentence differing only in its values would not be held out.
-    const shape = (text: string, spans: readonly EntitySpan[]) => shapeKey(toShape(tokenise(text), spans));
+    const shape = (text: string, spans: readonly EntitySpan[]) => shapeKey(toShape(tokenize(text), spans));
     const training = new Set(
       robotFactoryCorpora.flatMap((c) => c.intents.flatMap((i) => i.examples.map((e) => shape(e.text, e.entities)))),
     );
