@@ -265,7 +265,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
   const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn, rateLimits.dialoguePerMinute) : undefined;
-  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}) }, requestPolicy, auth);
+  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}), ...(app.speechSocket ? { '/api/speech/ws': app.speechSocket } : {}) }, requestPolicy, auth);
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];

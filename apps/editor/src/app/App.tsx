@@ -11,6 +11,8 @@ import { ComingSoon } from '../shell/ComingSoon.tsx';
 import { SessionGate } from '../shell/SessionGate.tsx';
 import { Toasts } from '../shell/Toasts.tsx';
 import { DialogHost } from '../shell/Dialogs.tsx';
+import { VoicePage } from '../voice/VoicePage.tsx';
+import { FloorPage } from '../floor/FloorPage.tsx';
 
 /** The app shell: header with navigation, one view per route, the status bar. */
 export function App() {
@@ -59,6 +61,8 @@ function Shell() {
     );
   else if (route.name === 'editor') view = <EditorView taskId={route.task} />;
   else if (route.name === 'scenario') view = <ScenarioPage />;
+  else if (route.name === 'voice') view = <VoicePage />;
+  else if (route.name === 'floor') view = <FloorPage />;
   else view = <ComingSoon route={route.name} />;
 
   return (

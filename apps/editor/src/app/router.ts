@@ -10,7 +10,8 @@ export type Route =
   | { readonly name: 'scenario' }
   | { readonly name: 'runs' }
   | { readonly name: 'kb' }
-  | { readonly name: 'voice' };
+  | { readonly name: 'voice' }
+  | { readonly name: 'floor' };
 
 export function parseRoute(pathname: string): Route {
   const parts = pathname.split('/').filter(Boolean).map(decodeURIComponent);
@@ -25,6 +26,8 @@ export function parseRoute(pathname: string): Route {
       return { name: 'kb' };
     case 'voice':
       return { name: 'voice' };
+    case 'floor':
+      return { name: 'floor' };
     default:
       return { name: 'editor' };
   }

@@ -3,6 +3,8 @@
  * named by core's registry; what core does not know (buttons, panels, messages of the app itself)
  * lives here. `de` is typed against `en`, so a missing translation is a type error.
  */
+import { voiceDe, voiceEn } from '../voice/messages.ts';
+
 export const en = {
   'app.title': 'Skillflow',
   'app.loading': 'Loading the scenario…',
@@ -190,6 +192,7 @@ export const en = {
   'toast.pasted': 'Pasted {n} nodes',
   'toast.copied': 'Copied {n} nodes',
   'toast.nothingToPaste': 'Nothing to paste',
+  ...voiceEn,
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -382,6 +385,7 @@ export const de: Catalogue = {
   'toast.pasted': '{n} Knoten eingefügt',
   'toast.copied': '{n} Knoten kopiert',
   'toast.nothingToPaste': 'Nichts zum Einfügen',
+  ...voiceDe,
 };
 
 export type Lang = 'en' | 'de';

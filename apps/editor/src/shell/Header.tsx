@@ -18,7 +18,8 @@ const NAV: readonly NavItem[] = [
   { name: 'scenario', ready: true },
   { name: 'runs', ready: false },
   { name: 'kb', ready: false },
-  { name: 'voice', ready: false },
+  { name: 'voice', ready: true },
+  { name: 'floor', ready: true },
 ];
 
 export function Header({ route }: { readonly route: Route }) {

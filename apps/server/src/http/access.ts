@@ -41,6 +41,7 @@ export const ROUTE_ROLES: readonly RouteRule[] = [
   { method: 'POST', path: '/api/robots/:serial/approve', role: 'planner' },
   { method: 'WS', path: '/api/events', role: 'viewer' },
   { method: 'WS', path: '/api/dialogue/ws', role: 'worker' },
+  { method: 'WS', path: '/api/speech/ws', role: 'worker' },
 ];
 
 /** The rule for a method and path: declared, else the default by method. Paths compare as Express routes them (case-insensitive, trailing slash ignored). */

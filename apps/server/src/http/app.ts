@@ -12,11 +12,12 @@ import { securityHeaders } from './securityHeaders.ts';
 import { accessControl } from './access.ts';
 import { authOf, createAuth, setSessionCookie } from './auth.ts';
 import { DEFAULT_RATE_LIMITS, limiter } from './rateLimits.ts';
+import { mountSpeech } from '../speech/speechRoutes.ts';
 
 export type { AppContext } from './context.ts';
 export { HttpError } from './errors.ts';
 
-export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: DialogueTurn } {
+export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: DialogueTurn; speechSocket?: ReturnType<typeof mountSpeech> } {
   const app = express();
   app.disable('x-powered-by');
   // Host and Origin first: a request from a foreign page or under a rebound name gets nothing.
@@ -195,6 +196,7 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
   if (ctx.libraryServices) mountLibrary(app, ctx, ctx.libraryServices);
 
   const dialogueTurn = mountDialogue(app, ctx, limits);
+  const speechSocket = mountSpeech(app);
 
   // The browser editor, at `/` and every other path outside `/api` (it routes them itself).
   mountEditorAssets(app);
@@ -203,5 +205,5 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn?: D
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl.slice(0, 200)}`);
   });
   app.use(errorHandler);
-  return Object.assign(app, { dialogueTurn });
+  return Object.assign(app, { dialogueTurn, speechSocket });
 }
