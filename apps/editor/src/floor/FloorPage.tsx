@@ -43,6 +43,7 @@ export function FloorPage() {
   }, [placed]);
   const byId = new Map(placed.map((l) => [l.id, l]));
   const robotIds = new Set(robots.map((r) => r.id));
+  const locationIds = new Set(locations.map((l) => l.id));
   // Map x to the right, y upwards (metres), as the model's positions are meant.
   const sx = (x: number) => (x - bounds.minX) * PX;
   const sy = (y: number) => (bounds.maxY - y) * PX;
@@ -56,21 +57,21 @@ export function FloorPage() {
     const place = robotPlace(r);
     if (place && byId.has(place)) robotsAt.set(place, [...(robotsAt.get(place) ?? []), r]);
   }
-  const loose = [...objects.values()].filter((o) => at(o.location));
+  // Locations are instances of the KB too; they are the stations, not things on them.
+  const things = [...objects.values()].filter((o) => !locationIds.has(o.id));
+  const loose = things.filter((o) => at(o.location));
   const objectsAt = new Map<string, FloorObject[]>();
   for (const o of loose) objectsAt.set(o.location!, [...(objectsAt.get(o.location!) ?? []), o]);
   const carried = new Map<string, FloorObject[]>();
-  for (const o of objects.values()) if (o.location && robotIds.has(o.location)) carried.set(o.location, [...(carried.get(o.location) ?? []), o]);
+  for (const o of things) if (o.location && robotIds.has(o.location)) carried.set(o.location, [...(carried.get(o.location) ?? []), o]);
 
+  // Robots stand in a column to the right of their station, names to their right.
   const robotXY = (r: RobotView): [number, number] | null => {
-    const place = robotPlace(r);
-    const l = at(place);
+    const l = at(robotPlace(r));
     if (!l) return null;
     const here = robotsAt.get(l.id) ?? [];
     const i = here.indexOf(r);
-    const angle = -Math.PI / 2 + (i * 2 * Math.PI) / Math.max(here.length, 1) + (here.length > 1 ? 0.35 : 0);
-    const radius = here.length > 1 ? 1.55 : 1.45;
-    return [sx(l.position[0]) + Math.cos(angle) * radius * PX * 1.25, sy(l.position[1]) + Math.sin(angle) * radius * PX];
+    return [sx(l.position[0]) + PX * 1.25 + 18, sy(l.position[1]) - PX * 0.9 + 14 + i * 30];
   };
 
   // Where each object is drawn: in rows at its place, beside the robot carrying it.
@@ -150,11 +151,11 @@ export function FloorPage() {
             return (
               <g key={r.id} className={`robot ${status} ${moving ? 'moving' : ''}`} style={{ transform: `translate(${xy[0]}px, ${xy[1]}px)` }} data-testid={`floor.robot.${r.id}`} data-status={status} data-location={robotPlace(r) ?? ''}>
                 <title>{`${names(r.id)} · ${t(`floor.${status}`)}`}</title>
-                <circle r={13} className="robot-body" />
+                <circle r={12} className="robot-body" />
                 <rect x={-6} y={-5} width={12} height={9} rx={2} className="robot-face" />
                 <circle cx={-2.5} cy={-1} r={1.3} className="robot-eye" />
                 <circle cx={2.5} cy={-1} r={1.3} className="robot-eye" />
-                <text y={25} textAnchor="middle" className="robot-name">
+                <text x={17} y={4} className="robot-name">
                   {names(r.id)}
                 </text>
               </g>
@@ -204,7 +205,7 @@ export function FloorPage() {
             <h2>{t('floor.objects')}</h2>
           </header>
           <ul className="floor-list" data-testid="floor.objects">
-            {[...objects.values()]
+            {things
               .filter((o) => o.location)
               .map((o) => (
                 <li key={o.id} data-testid={`floor.objectItem.${o.id}`} data-location={o.location ?? ''}>

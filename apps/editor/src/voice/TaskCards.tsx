@@ -17,7 +17,8 @@ export function duration(t: Translate, seconds: number): string {
 export function WorkerSteps() {
   const t = useT();
   const lang = useLang((s) => s.lang);
-  const steps = useVoice((s) => s.steps.filter((x) => x.state === 'waiting'));
+  const all = useVoice((s) => s.steps);
+  const steps = all.filter((x) => x.state === 'waiting');
   const done = useVoice((s) => s.stepDone);
   if (!steps.length) return null;
   const text = (x: WorkerStepCard) => (typeof x.text === 'string' ? x.text : (x.text[lang] ?? x.text['en'] ?? Object.values(x.text)[0] ?? ''));

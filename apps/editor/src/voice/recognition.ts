@@ -5,6 +5,8 @@
  * AudioWorklet, the configured engine transcribes). Neither is required: the text field always works.
  */
 import { socketUrl } from '../api/dialogue.ts';
+// Emitted as a file of its own: the CSP allows worklet modules from this origin, not data: URLs.
+import pcm16Worklet from './pcm16.worklet.js?url&no-inline';
 
 export interface RecognitionHandlers {
   /** What was heard so far (live transcript). */
@@ -176,7 +178,7 @@ export function serverRecognizer(): Recognizer {
         try {
           media = await navigator.mediaDevices.getUserMedia({ audio: { channelCount: 1, echoCancellation: true, noiseSuppression: true } });
           audio = new AudioContext();
-          await audio.audioWorklet.addModule(new URL('./pcm16.worklet.js', import.meta.url));
+          await audio.audioWorklet.addModule(pcm16Worklet);
           const source = audio.createMediaStreamSource(media);
           node = new AudioWorkletNode(audio, 'pcm16', { processorOptions: { targetRate: SERVER_SAMPLE_RATE } });
           node.port.onmessage = (e: MessageEvent<ArrayBuffer>) => {
