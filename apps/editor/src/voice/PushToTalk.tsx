@@ -94,7 +94,6 @@ export function PushToTalk({ recognizer }: { readonly recognizer: Recognizer | n
         }}
         onPointerUp={stop}
         onPointerCancel={stop}
-        onLostPointerCapture={stop}
         onContextMenu={(e) => e.preventDefault()}
         // The space bar is handled on the window (held = open); a click from the keyboard does nothing.
         onKeyDown={(e) => {
