@@ -1,18 +1,19 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { hostname, networkInterfaces } from 'node:os';
-import { entryOf, type CoreIssue, type Result } from '@skillflow/core';
+import { entryOf, replayChanges, type CoreIssue, type KnowledgeBase, type Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { displayPath, loadScenarioDir } from './scenario.ts';
 import { LiveTaskLibrary } from './library/liveLibrary.ts';
 import { LibraryStore } from './library/libraryStore.ts';
-import { watchTaskFolder } from './library/libraryWatcher.ts';
-import { readScenarioSources } from './library/scenarioSources.ts';
+import { watchModelFolder } from './library/libraryWatcher.ts';
+import { serveKnowledgeFiles } from './library/kbFiles.ts';
 import { startEmbeddedBroker, type EmbeddedBroker } from './mqtt/broker.ts';
 import { FleetGateway } from './execution/fleetGateway.ts';
 import { FleetAdmission } from './execution/admission.ts';
 import { Executor, type Resolution } from './execution/executor.ts';
 import { DEFAULT_ACTION_TIMEOUT, type ActionTimeoutPolicy } from './execution/actionTimeout.ts';
+import { warmUpPlanner } from './execution/warmup.ts';
 import { dialogueSocket, EventHub, routeUpgrades } from './http/events.ts';
 import { ExecutionStore } from './execution/store.ts';
 import { createRequestPolicy, isLoopbackHost } from './http/requestPolicy.ts';
@@ -150,11 +151,13 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const actionTimeout = { ...DEFAULT_ACTION_TIMEOUT, ...options.actionTimeout };
   let gateway: FleetGateway;
   try {
+    // The server's own gateway talks to the embedded broker through memory, not a socket.
     gateway = await FleetGateway.connect(brokerUrl, {
       log: (l) => process.stderr.write(`${l}\n`),
       actionTimeout,
       ...serverLogin,
       ...('url' in options.mqtt && options.mqtt.tls ? { tls: options.mqtt.tls } : {}),
+      ...(broker ? { stream: broker.connectInProcess } : {}),
     });
   } catch (e) {
     await broker?.close();
@@ -163,11 +166,18 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   }
   const events = new EventHub();
   let store: ExecutionStore | undefined;
+  // The KB as its files say, before execution's changes: what an edit of the files is rebased from.
+  const filesKb = scenario.value.kb.fork();
   if (options.dataDir) {
     store = new ExecutionStore(join(options.dataDir, `${scenarioName}.db`));
-    // The live KB is the scenario's KB plus every change execution made to it.
-    scenario.value.kb.applyChanges(store.loadKbChanges());
+    // The live KB is the scenario's KB plus every change execution made to it (a change of an
+    // instance the files no longer have is skipped: the KB files were edited since).
+    const skipped = replayChanges(scenario.value.kb, store.loadKbChanges());
+    if (skipped.length) process.stderr.write(`${skipped.length} recorded KB change(s) name instances the model no longer has; skipped\n`);
   }
+  // The KB every part of the server works on; the KB files service swaps it when the files change.
+  let liveKb: KnowledgeBase = scenario.value.kb;
+  let kbGeneration = 0;
   const executor = new Executor({
     kb: scenario.value.kb,
     library,
@@ -189,7 +199,9 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   });
   // Only robots the scenario lists, or a planner approved, are part of the fleet.
   const admission = new FleetAdmission({
-    kb: scenario.value.kb,
+    get kb() {
+      return liveKb;
+    },
     ...(store ? { store } : {}),
     joined: (serial) => events.publish({ type: 'robot_joined', robot: serial }),
     log: (l) => process.stderr.write(`${l}\n`),
@@ -216,7 +228,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const log = (line: string) => process.stderr.write(`${line}\n`);
   // Training takes the CPU for a while; only the entry nodes of callable tasks (sentences,
   // parameters) make the corpus, not moving a node or adding a subtask.
-  const corpusKey = () => JSON.stringify(library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : [])));
+  // A KB swap (names, synonyms, enum words edited) counts as a change too.
+  const corpusKey = () => JSON.stringify([kbGeneration, library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : []))]);
   let trainedFor = corpusKey();
   // One training after the other, each only if the sentences changed since the last one; the
   // promise says when the engine knows the library as it is now (adopt waits for it).
@@ -227,7 +240,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
         const key = corpusKey();
         if (key === trainedFor) return;
         trainedFor = key;
-        await nlu.train(buildCorpora(scenario.value.kb, library));
+        await nlu.train(buildCorpora(liveKb, library));
       })
       .catch((e: unknown) => void log(`NLU retraining failed: ${(e as Error).message}`)));
   const retrain = () => void retrainNlu();
@@ -242,9 +255,45 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       if (e.type === 'library_changed') retrain();
     },
   });
-  const taskFolder = watchTaskFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
-  const libraryServices = { store: libraryStore, scenarioFiles: await readScenarioSources(options.modelsDir, displayPath) };
-  const app = createApp({ requestPolicy, auth, rateLimits, scenarioDir: options.modelsDir, kb: scenario.value.kb, library, planner: scenario.value.planner, nlu, brokerUrl, executor, gateway, admission, libraryServices, retrainNlu });
+  const taskFolder = watchModelFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
+  // The KB files in the browser (kbFiles.ts): a save or a hand edit swaps the live KB everywhere.
+  const knowledge = await serveKnowledgeFiles({
+    scenarioDir: options.modelsDir,
+    displayPath,
+    library,
+    store: libraryStore,
+    files: filesKb,
+    live: () => liveKb,
+    swap: (kb) => {
+      liveKb = kb;
+      executor.replaceKnowledgeBase(kb);
+      libraryStore.useKnowledgeBase(kb);
+      kbGeneration++;
+      retrain();
+    },
+    ...(store ? { changeLog: store } : {}),
+    onEvent: (e) => events.publish(e),
+    log,
+  });
+  const libraryServices = { store: libraryStore, scenarioFiles: knowledge.sources, kbFiles: knowledge.files };
+  const app = createApp({
+    requestPolicy,
+    auth,
+    rateLimits,
+    scenarioDir: options.modelsDir,
+    get kb() {
+      return liveKb;
+    },
+    library,
+    planner: scenario.value.planner,
+    nlu,
+    brokerUrl,
+    executor,
+    gateway,
+    admission,
+    libraryServices,
+    retrainNlu,
+  });
   const http: Server = createServer(app);
   // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
   http.headersTimeout = 20_000;
@@ -257,6 +306,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   });
   if (listening) {
     taskFolder.close();
+    knowledge.close();
     store?.close();
     await gateway.close();
     await broker?.close();
@@ -269,7 +319,12 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];
+  // Known (listed, replayable) at once; taken up a moment later.
+  executor.remember(previous);
   const restoring = setTimeout(() => executor.restore(previous), 1000);
+  // The first plan of each task should not pay for compiling and analysing it (warmup.ts).
+  let closing = false;
+  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing).catch((e: Error) => log(`planner warm-up: ${e.message}`));
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {
@@ -283,8 +338,10 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       ...(credentialsFile ? { mqttCredentialsFile: credentialsFile } : {}),
       auth: auth.enabled,
       close: async () => {
+        closing = true;
         clearTimeout(restoring);
         taskFolder.close();
+        knowledge.close();
         await libraryStore.idle();
         events.close();
         for (const c of dialogueWs?.clients ?? []) c.terminate();

@@ -1,4 +1,5 @@
 import { randomUUID } from 'node:crypto';
+import type { Duplex } from 'node:stream';
 import type { ActionAssessment, ActionQuery, FeasibilityOracle, PropertyValue } from '@skillflow/core';
 import { connectMqtt, type MqttClient, type MqttTlsOptions } from '../mqtt/client.ts';
 import { actionLimit, DEFAULT_ACTION_TIMEOUT, type ActionTimeoutPolicy } from './actionTimeout.ts';
@@ -67,12 +68,15 @@ export class FleetGateway {
   readonly #client: MqttClient;
   readonly #robots = new Map<string, RobotPresence>();
   readonly #headers = createHeaderFactory();
-  readonly #waiting = new Map<string, { robot: string; done: (a: ActionAssessment) => void }>();
+  /** Questions waiting for their answer, per robot by actionId (answers come in that robot's state). */
+  readonly #waiting = new Map<string, Map<string, (a: ActionAssessment) => void>>();
   readonly #timeoutMs: number;
   readonly #log: (line: string) => void;
   readonly #actionTimeout: ActionTimeoutPolicy;
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
+  /** The actions in flight, per robot: a state of one robot concerns only its own. */
+  readonly #tracking = new Map<string, Set<(robot: string) => void>>();
   readonly #factsheetListeners = new Set<(p: RobotPresence) => void>();
   /** The robots' latest "yes, it takes this long" answers, by question (bounded). */
   readonly #estimates = new Map<string, number>();
@@ -94,12 +98,13 @@ export class FleetGateway {
     client.on('connect', () => this.#reconnects++);
   }
 
-  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string; username?: string; password?: string; tls?: MqttTlsOptions } = {}): Promise<FleetGateway> {
+  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string; username?: string; password?: string; tls?: MqttTlsOptions; stream?: () => Duplex } = {}): Promise<FleetGateway> {
     const client = await connectMqtt(url, {
       clientId: options.clientId ?? `skillflow-master-${randomUUID().slice(0, 8)}`,
       ...(options.username !== undefined ? { username: options.username } : {}),
       ...(options.password !== undefined ? { password: options.password } : {}),
       ...(options.tls ? { tls: options.tls } : {}),
+      ...(options.stream ? { stream: options.stream } : {}),
     });
     const gateway = new FleetGateway(client, options);
     for (const topic of ['connection', 'factsheet', 'state'] as const) await client.subscribeAsync(topicFilter({ topic }), { qos: 1 });
@@ -146,9 +151,13 @@ export class FleetGateway {
     });
   }
 
-  /** Feasibility over MQTT: the robot service itself answers; no answer in time counts as "no". */
+  /**
+   * Feasibility over MQTT: the robot service itself answers, with its own estimate of how long the
+   * action takes; no answer in time counts as "no". Many questions go out as one instantActions
+   * message per robot (VDA 5050 carries a list of actions), answered in one state.
+   */
   oracle(): FeasibilityOracle {
-    return { assess: (q) => this.#ask(q) };
+    return { name: 'fleet', assess: async (q) => (await this.#askAll([q]))[0]!, assessAll: (qs) => this.#askAll(qs) };
   }
 
   /**
@@ -162,11 +171,9 @@ export class FleetGateway {
     return this.dispatch(serial, request).outcome;
   }
 
-  /** Like `perform`, and says which order and action ids it used (persisted by the executor). */
-  dispatch(serial: string, request: ActionRequest): { orderId: string; actionId: string; outcome: Promise<ActionOutcome> } {
-    const orderId = randomUUID();
-    const actionId = randomUUID();
-    return { orderId, actionId, outcome: this.#track(serial, request, orderId, actionId, true) };
+  /** Like `perform`, with the order and action ids given (persisted by the executor before), or new ones. */
+  dispatch(serial: string, request: ActionRequest, ids: { orderId: string; actionId: string } = { orderId: randomUUID(), actionId: randomUUID() }): { orderId: string; actionId: string; outcome: Promise<ActionOutcome> } {
+    return { ...ids, outcome: this.#track(serial, request, ids.orderId, ids.actionId, true) };
   }
 
   /**
@@ -202,6 +209,8 @@ export class FleetGateway {
     const gapSince = { fleet: this.#reconnects, robot: presence?.announcements ?? 0 };
     const gap = () => this.#reconnects !== gapSince.fleet || (this.#robots.get(serial)?.announcements ?? 0) !== gapSince.robot;
     return new Promise<ActionOutcome>((resolve) => {
+      const tracking = this.#tracking.get(serial) ?? new Set();
+      this.#tracking.set(serial, tracking);
       let accepted = false;
       let started = !sendIt;
       let ended = false;
@@ -212,7 +221,7 @@ export class FleetGateway {
         ended = true;
         clearInterval(resend);
         clearTimeout(timer);
-        this.#watchers.delete(watch);
+        tracking.delete(watch);
         resolve(o);
       };
       const resend = setInterval(() => {
@@ -273,7 +282,7 @@ export class FleetGateway {
           finish({ outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type, detail: e?.errorDescription ?? as.resultDescription ?? '' });
         }
       };
-      this.#watchers.add(watch);
+      tracking.add(watch);
       send();
       // Resuming: decide from the state the robot has already reported, if any.
       if (!sendIt) watch(serial);
@@ -370,35 +379,60 @@ export class FleetGateway {
   }
 
   async close(): Promise<void> {
-    for (const w of this.#waiting.values()) w.done({ feasible: false, reason: 'the fleet connection was closed', durationS: 0 });
+    for (const w of this.#waiting.values()) for (const done of w.values()) done({ feasible: false, reason: 'the fleet connection was closed' });
     this.#waiting.clear();
     await this.#client.endAsync();
   }
 
   #ask(q: ActionQuery): Promise<ActionAssessment> {
-    const presence = this.#robots.get(q.robot);
-    if (!presence?.online) return Promise.resolve({ feasible: false, reason: `${q.robot} is not online`, durationS: 0 });
-    const request =
-      q.skill === 'move'
-        ? { actionType: 'move', actionParameters: [{ key: 'to', value: q.location }, ...(q.from ? [{ key: 'from', value: q.from }] : [])] }
-        : { actionType: q.skill, actionParameters: protocolParameters(q.skill, q.location, q.inputs), nodeId: q.location };
-    const action = queryAction('canPerform', request);
-    return new Promise<ActionAssessment>((resolve) => {
-      const timer = setTimeout(() => {
-        this.#waiting.delete(action.actionId);
-        resolve({ feasible: false, reason: `${q.robot} did not answer within ${this.#timeoutMs} ms`, durationS: 0 });
-      }, this.#timeoutMs);
-      this.#waiting.set(action.actionId, {
-        robot: q.robot,
-        done: (a) => {
-          clearTimeout(timer);
-          if (a.feasible) this.#remember(q, a.durationS);
-          resolve(a);
-        },
-      });
-      const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: [action] });
-      this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
+    return this.#askAll([q]).then((answers) => answers[0]!);
+  }
+
+  #askAll(queries: readonly ActionQuery[]): Promise<ActionAssessment[]> {
+    const byRobot = new Map<string, { action: ReturnType<typeof queryAction>; index: number }[]>();
+    const out: Promise<ActionAssessment>[] = [];
+    queries.forEach((q, index) => {
+      const request =
+        q.skill === 'move'
+          ? { actionType: 'move', actionParameters: [{ key: 'to', value: q.location }, ...(q.from ? [{ key: 'from', value: q.from }] : [])] }
+          : { actionType: q.skill, actionParameters: protocolParameters(q.skill, q.location, q.inputs), nodeId: q.location };
+      const action = queryAction('canPerform', request);
+      const list = byRobot.get(q.robot) ?? [];
+      list.push({ action, index });
+      byRobot.set(q.robot, list);
+      out.push(Promise.resolve({ feasible: false, reason: `${q.robot} is not online` }));
     });
+    for (const [robot, list] of byRobot) {
+      const presence = this.#robots.get(robot);
+      if (!presence?.online) continue;
+      const waiting = this.#waiting.get(robot) ?? new Map<string, (a: ActionAssessment) => void>();
+      this.#waiting.set(robot, waiting);
+      for (const { action, index } of list) {
+        out[index] = new Promise<ActionAssessment>((resolve) => {
+          const timer = setTimeout(() => {
+            waiting.delete(action.actionId);
+            resolve({ feasible: false, reason: `${robot} did not answer within ${this.#timeoutMs} ms` });
+          }, this.#timeoutMs);
+          waiting.set(action.actionId, (a) => {
+            clearTimeout(timer);
+            if (a.feasible && a.durationS !== undefined) this.#remember(queries[index]!, a.durationS);
+            resolve(a);
+          });
+        });
+      }
+      // A robot keeps the last 100 instant-action states: ask at most 50 at once.
+      for (let i = 0; i < list.length; i += 50) {
+        const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: list.slice(i, i + 50).map((x) => x.action) });
+        this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
+      }
+    }
+    return Promise.all(out);
+  }
+
+  #notify(robot: string): void {
+    const tracking = this.#tracking.get(robot);
+    if (tracking?.size) for (const w of [...tracking]) w(robot);
+    for (const w of [...this.#watchers]) w(robot);
   }
 
   #receive(topic: string, payload: Buffer): void {
@@ -437,7 +471,7 @@ export class FleetGateway {
       for (const l of [...this.#factsheetListeners]) l(presence);
     }
     if (v.topic !== 'state') {
-      for (const w of [...this.#watchers]) w(key);
+      this.#notify(key);
       return;
     }
     {
@@ -453,16 +487,21 @@ export class FleetGateway {
         return;
       }
       presence.state = state;
-      for (const [actionId, w] of [...this.#waiting]) {
-        if (w.robot !== key) continue;
-        const answer = queryAnswer(presence.state, actionId);
-        if (!answer || answer.status === 'pending') continue;
-        this.#waiting.delete(actionId);
-        if (answer.status === 'failed') w.done({ feasible: false, reason: answer.message, durationS: 0 });
-        else if (answer.result.feasible) w.done({ feasible: true, durationS: answer.result.durationS ?? 0 });
-        else w.done({ feasible: false, reason: answer.result.detail ?? answer.result.reason, durationS: 0 });
+      const waiting = this.#waiting.get(key);
+      if (waiting?.size) {
+        for (const as of state.actionStates) {
+          const done = waiting.get(as.actionId);
+          if (!done) continue;
+          const answer = queryAnswer(state, as.actionId);
+          if (!answer || answer.status === 'pending') continue;
+          waiting.delete(as.actionId);
+          if (answer.status === 'failed') done({ feasible: false, reason: answer.message });
+          // The robot's own estimate, when it gives one, is what the planner counts (thesis §6.3.2).
+          else if (answer.result.feasible) done(answer.result.durationS !== undefined ? { feasible: true, durationS: answer.result.durationS } : { feasible: true });
+          else done({ feasible: false, reason: answer.result.detail ?? answer.result.reason });
+        }
       }
-      for (const w of [...this.#watchers]) w(key);
+      this.#notify(key);
     }
   }
 }

@@ -83,6 +83,8 @@ export class KnowledgeBase {
   readonly #robots: Map<RobotId, Robot>;
   /** The scenario's words per language (vocabulary.yaml); shared by every fork. */
   readonly vocabulary: Vocabulary;
+  /** Set on a fork made by {@link recordReads} and on its forks: what they read of the original. */
+  #reads: { readonly log: KbReadLog; readonly original: KnowledgeBase } | undefined;
 
   constructor(
     tbox: TBox,
@@ -101,21 +103,87 @@ export class KnowledgeBase {
 
   /** An independent copy that shares all unchanged data with this one. */
   fork(): KnowledgeBase {
-    return new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, this.#robots, this.vocabulary);
+    const copy = new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, this.#robots, this.vocabulary);
+    copy.#reads = this.#reads;
+    return copy;
+  }
+
+  /**
+   * A fork that records what is read through it (and through its own forks) of this KB as it is
+   * now: every instance read, the instance set when one iterates over all, the robots. Whatever
+   * a computation on that fork derives (a simulation) holds as long as
+   * {@link KbReadLog.unchanged} says this KB still answers those reads alike. Writes to the fork
+   * are its own, so reading them back is not a dependency.
+   */
+  recordReads(): { kb: KnowledgeBase; log: KbReadLog } {
+    const log = new KbReadLog();
+    const kb = this.fork();
+    kb.#reads = { log, original: this };
+    return { kb, log };
+  }
+
+  #noteInstance(id: string, seen: Instance | undefined): void {
+    const r = this.#reads;
+    // Instances are replaced, never changed in place: the same object means the same content.
+    if (r && r.original.#instances.get(id as InstanceId) === seen) r.log.instances.set(id, seen);
+  }
+
+  #noteAllInstances(): void {
+    const r = this.#reads;
+    if (r && r.log.instanceCount === undefined) r.log.instanceCount = r.original.#instances.size;
+  }
+
+  #noteRobots(): void {
+    const r = this.#reads;
+    if (r && r.log.robots === undefined) r.log.robots = [...r.original.#robots.values()];
+  }
+
+  *#allInstances(): IterableIterator<Instance> {
+    this.#noteAllInstances();
+    for (const inst of this.#instances.values()) {
+      if (this.#reads) this.#noteInstance(inst.id, inst);
+      yield inst;
+    }
   }
 
   // ── ABox ──────────────────────────────────────────────────────────────────────────────────────
 
   getInstance(id: string): Instance | undefined {
-    return this.#instances.get(id as InstanceId);
+    const inst = this.#instances.get(id as InstanceId);
+    if (this.#reads) this.#noteInstance(id, inst);
+    return inst;
   }
 
   getInstances(): Iterable<Instance> {
-    return this.#instances.values();
+    return this.#reads ? this.#allInstances() : this.#instances.values();
   }
 
   getInstanceCount(): number {
+    this.#noteAllInstances();
     return this.#instances.size;
+  }
+
+  /**
+   * Instances whose own value of `property` is `value` (a string), in model order. What it reads
+   * is its answer: a recording fork logs which instances of the original answered, not every
+   * instance looked at (binding an open location asks "who lies at `$location_B`?", which no
+   * instance of the live KB ever does).
+   */
+  instancesWhere(property: string, value: string): Instance[] {
+    const r = this.#reads;
+    if (r) {
+      const key = `${property}\u0000${value}`;
+      if (!r.log.queries.has(key)) r.log.queries.set(key, { property, value, ids: r.original.#idsWhere(property, value) });
+    }
+    const out: Instance[] = [];
+    for (const inst of this.#instances.values()) if (inst.properties[property] === value) out.push(inst);
+    return out;
+  }
+
+  #idsWhere(property: string, value: string): string[] {
+    const ids: string[] = [];
+    for (const inst of this.#instances.values()) if (inst.properties[property] === value) ids.push(inst.id);
+    return ids;
   }
 
   /** Whether instance `id` is of `concept`, directly or through inheritance. */
@@ -130,7 +198,7 @@ export class KnowledgeBase {
     const target = this.tbox.resolve(concept);
     if (target === undefined) return [];
     const out: Instance[] = [];
-    for (const inst of this.#instances.values()) if (this.tbox.ancestorSet(inst.concepts).has(target)) out.push(inst);
+    for (const inst of this.getInstances()) if (this.tbox.ancestorSet(inst.concepts).has(target)) out.push(inst);
     return out;
   }
 
@@ -280,7 +348,7 @@ export class KnowledgeBase {
     if (targets.some((t) => t === undefined)) return [];
     const props = Object.entries(query.properties ?? {});
     const out: Instance[] = [];
-    for (const inst of this.#instances.values()) {
+    for (const inst of this.getInstances()) {
       const ancestors = this.tbox.ancestorSet(inst.concepts);
       if (!targets.every((t) => ancestors.has(t!))) continue;
       if (!props.every(([p, v]) => valueEquals(this.getProperty(inst.id, p), v))) continue;
@@ -310,10 +378,12 @@ export class KnowledgeBase {
   // ── Robots ────────────────────────────────────────────────────────────────────────────────────
 
   getRobot(id: string): Robot | undefined {
+    this.#noteRobots();
     return this.#robots.get(id as RobotId);
   }
 
   getRobots(): Iterable<Robot> {
+    this.#noteRobots();
     return this.#robots.values();
   }
 
@@ -330,6 +400,7 @@ export class KnowledgeBase {
 
   /** The fleet as a robot collection (Definition 8), e.g. for matching. */
   robotCollection(): CollectionMember[] {
+    this.#noteRobots();
     return [...this.#robots.values()].map((r) => ({ robot: r.id, skillset: r.skillset }));
   }
 
@@ -348,6 +419,47 @@ export class KnowledgeBase {
     }
     return undefined;
   }
+}
+
+/**
+ * What a computation read of a KB (see {@link KnowledgeBase.recordReads}): the instances by id
+ * (as they were, or absent), whether it depended on the whole instance set, and on the robots.
+ */
+export class KbReadLog {
+  readonly instances = new Map<string, Instance | undefined>();
+  /** instancesWhere questions and the ids that answered them. */
+  readonly queries = new Map<string, { readonly property: string; readonly value: string; readonly ids: readonly string[] }>();
+  instanceCount: number | undefined;
+  robots: readonly Robot[] | undefined;
+
+  /**
+   * Whether `kb` still answers every recorded read as it did: each instance the same (the same
+   * object, or one with equal content — a part that went away and came back), each question the
+   * same answer, the same number of instances and the same robots where those were read.
+   */
+  unchanged(kb: KnowledgeBase): boolean {
+    for (const [id, seen] of this.instances) if (!sameInstance(kb.getInstance(id), seen)) return false;
+    for (const q of this.queries.values()) {
+      const now = kb.instancesWhere(q.property, q.value);
+      if (now.length !== q.ids.length || now.some((inst, i) => inst.id !== q.ids[i])) return false;
+    }
+    if (this.instanceCount !== undefined && kb.getInstanceCount() !== this.instanceCount) return false;
+    if (this.robots !== undefined) {
+      let i = 0;
+      for (const r of kb.getRobots()) if (this.robots[i++] !== r) return false;
+      if (i !== this.robots.length) return false;
+    }
+    return true;
+  }
+}
+
+function sameInstance(a: Instance | undefined, b: Instance | undefined): boolean {
+  if (a === b) return true;
+  if (!a || !b || a.id !== b.id || a.name !== b.name || a.concepts.length !== b.concepts.length || a.synonyms.length !== b.synonyms.length) return false;
+  if (a.concepts.some((c, i) => c !== b.concepts[i]) || a.synonyms.some((x, i) => x !== b.synonyms[i])) return false;
+  const ka = Object.keys(a.properties);
+  if (ka.length !== Object.keys(b.properties).length) return false;
+  return ka.every((k) => Object.hasOwn(b.properties, k) && valueEquals(a.properties[k], b.properties[k]));
 }
 
 /** Structural equality of property values (lists and maps compared element by element). */

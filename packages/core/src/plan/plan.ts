@@ -6,11 +6,15 @@ import { formatRobotRequirement } from '../requirements.ts';
 import { initializeTask, type ArgumentIssue, type TaskCall } from '../task/initialize.ts';
 import type { TaskLibrary } from '../task/library.ts';
 import { simulateVariants, type ExecutionVariant, type SimulationOptions, type SimulationProblem } from '../task/simulate.ts';
-import { DEFAULT_PLANNER_CONFIG, type PlannerConfig } from './config.ts';
-import { actionSeconds, assignmentCost, buildFleet, maxFloorDistance, type CostBreakdown, type FleetRobot } from './cost.ts';
-import { honourRobotConcepts, type FeasibilityOracle } from './feasibility.ts';
+import { AnswerBook } from './answers.ts';
+import { DEFAULT_PLANNER_CONFIG, workerLocation, type PlannerConfig } from './config.ts';
+import { actionSeconds, assignmentCost, buildFleet, workerCost, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
+import type { FeasibilityOracle } from './feasibility.ts';
+import { floorOf } from './floor.ts';
+import { orderOf, searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
+import { SearchMemo } from './searchMemo.ts';
+import { SimulationCache } from './cache.ts';
 import { explainUnmatched, type UnmatchedRequirement } from './unmatched.ts';
-import { searchAssignments, type Candidate, type InfeasibleCandidate, type SearchMethod, type SearchStats } from './search.ts';
 
 /** One robot action of the plan, with its robot and estimated times (seconds from now). */
 export interface PlanStep {
@@ -28,6 +32,50 @@ export interface PlanStep {
   readonly endS: number;
   readonly retry?: number;
   readonly timeout?: number;
+}
+
+/** A step the plan asks of the worker (an interaction node that waits for them), with its time and cost. */
+export interface PlanWorkerStep {
+  readonly key: string;
+  readonly task: string;
+  readonly node: string;
+  /** What the worker is asked, per language. */
+  readonly text: Readonly<Record<string, string>>;
+  /** Their time: the step itself plus the walk there and back. */
+  readonly seconds: number;
+  readonly walkS: number;
+  readonly cost: number;
+  readonly dependsOn: readonly string[];
+  readonly startS: number;
+  readonly endS: number;
+}
+
+/** The worker as a participant of the plan: where they stand, what the plan asks of them, and why. */
+export interface PlanWorker {
+  readonly location: string | null;
+  /** What a second of their time costs (planner.yaml `worker.weight`). */
+  readonly weight: number;
+  readonly steps: readonly PlanWorkerStep[];
+  readonly seconds: number;
+  readonly cost: number;
+  /** Why the worker is asked, or why a robot does it instead, when the task has ways with and without them. */
+  readonly note?: string;
+}
+
+/**
+ * A mobile robot driving to where its next action is, as its own entry (a Gantt chart draws it as
+ * its own bar). It happens at the start of the step it is for: that step's `startS`…`endS` spans
+ * the drive, then the action.
+ */
+export interface PlanTravel {
+  readonly robot: string;
+  readonly from: string;
+  readonly to: string;
+  readonly distanceM: number;
+  readonly startS: number;
+  readonly endS: number;
+  /** Key of the step the robot drives for. */
+  readonly beforeStep: string;
 }
 
 export interface RunnerUp {
@@ -53,14 +101,26 @@ export interface Plan {
    * and the other control nodes are gone (§7.4), parallel branches share a `parallelGroup`.
    */
   readonly steps: readonly PlanStep[];
+  /** Robots' runtime × robot cost, plus the worker's time × weight (`worker.cost`). */
+  /** Every drive of a mobile robot to the place of its next step, in step order. */
+  readonly travel: readonly PlanTravel[];
   readonly cost: { readonly total: number; readonly perRobot: readonly CostBreakdown[] };
+  readonly worker: PlanWorker;
   readonly estimatedDurationS: number;
   readonly runnersUp: readonly RunnerUp[];
   readonly infeasible: readonly { readonly variant: number; readonly assignment: readonly string[]; readonly bindings: Readonly<Record<string, string>>; readonly cost: number; readonly reasons: readonly string[] }[];
   readonly messages: readonly { readonly node: string; readonly text: string }[];
   /** KB writes of computation nodes, applied during execution after the actions they follow. */
   readonly writes: ExecutionVariant['writes'];
+  /** Every node of the chosen path in order, each after the actions it waits for (execution reports them live). */
+  readonly visits: ExecutionVariant['visits'];
   readonly stats: SearchStats & { readonly method: SearchMethod; readonly simulationProblems: number };
+  /**
+   * What the plan rests on, so that a plan tried and the plan run can be told apart: which oracle
+   * answered the feasibility questions (`model`: the scenario data; `fleet`: the robot services
+   * online, over MQTT) and which robots it could choose from, with the work already queued on them.
+   */
+  readonly basis: { readonly oracle: string; readonly robots: readonly string[]; readonly queuedS: Readonly<Record<string, number>> };
 }
 
 /** Why no plan could be made, in words for the worker and codes for programs. */
@@ -68,7 +128,7 @@ export type PlanIssue =
   | { readonly code: 'invalid_arguments'; readonly message: string; readonly arguments: readonly ArgumentIssue[] }
   | { readonly code: 'simulation_failed'; readonly message: string; readonly problems: readonly SimulationProblem[] }
   | { readonly code: 'no_capable_robots'; readonly message: string; readonly stats: SearchStats; readonly unmatched?: UnmatchedRequirement }
-  | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: readonly InfeasibleCandidate[]; readonly stats: SearchStats };
+  | { readonly code: 'all_infeasible'; readonly message: string; readonly infeasible: Plan['infeasible']; readonly stats: SearchStats };
 
 export interface PlanningContext {
   readonly kb: KnowledgeBase;
@@ -80,7 +140,14 @@ export interface PlanningContext {
   /** Robots that may be used (e.g. only those connected); default all of the KB. */
   readonly robots?: readonly string[];
   readonly simulation?: SimulationOptions;
+  /** What the search keeps across plans (skill analysis of variants); default one shared memo. */
+  readonly memo?: SearchMemo;
+  /** Simulations kept across plans (exact: see SimulationCache); default one shared cache. */
+  readonly cache?: SimulationCache;
 }
+
+const SHARED_MEMO = new SearchMemo();
+const SHARED_CACHE = new SimulationCache();
 
 /**
  * The whole life cycle up to a plan (thesis Fig. 65): initialize, generate, unfold and simulate,
@@ -89,23 +156,16 @@ export interface PlanningContext {
  */
 export async function planTask(ctx: PlanningContext, call: TaskCall, method: SearchMethod = 'branch-and-bound'): Promise<{ ok: true; plan: Plan } | { ok: false; issue: PlanIssue }> {
   const config = ctx.config ?? DEFAULT_PLANNER_CONFIG;
-  const init = initializeTask(ctx.library, ctx.kb, call);
-  if (!init.ok) {
-    return { ok: false, issue: { code: 'invalid_arguments', message: init.issues.map((i) => i.message).join('; '), arguments: init.issues } };
+  const sim = (ctx.cache ?? SHARED_CACHE).simulate(ctx.library, ctx.kb, call, config.maxVariants, ctx.simulation);
+  if (!sim.ok) {
+    return { ok: false, issue: { code: 'invalid_arguments', message: sim.issues.map((i) => i.message).join('; '), arguments: sim.issues } };
   }
-  const problems: SimulationProblem[] = [];
-  // The first variants' segments, to say which requirement no robot meets if none does.
-  const seen: { index: number; segments: ExecutionVariant['segments'] }[] = [];
-  function* variants(): Generator<ExecutionVariant> {
-    for (const o of simulateVariants(ctx.library, ctx.kb, init.ok ? init.value : (undefined as never), ctx.simulation)) {
-      if (o.kind === 'variant') {
-        if (seen.length < 50) seen.push({ index: o.variant.index, segments: o.variant.segments });
-        yield o.variant;
-      } else problems.push(o.problem);
-    }
-  }
+  const problems = sim.problems;
   const fleet = fleetOf(ctx, config);
-  const result = await searchAssignments({ kb: ctx.kb, variants: variants(), fleet, oracle: honourRobotConcepts(ctx.kb, ctx.oracle), config }, method);
+  // The robots' answers, a robot node's `robots` honoured whoever answers (AnswerBook).
+  const answers = new AnswerBook(ctx.oracle, ctx.kb);
+  const result = await searchAssignments({ kb: ctx.kb, variants: sim.variants, fleet, oracle: ctx.oracle, config, answers, memo: ctx.memo ?? SHARED_MEMO }, method);
+  if (sim.truncated) result.stats.truncated = true;
   if (result.stats.variants === 0) {
     const first = problems[0];
     return { ok: false, issue: { code: 'simulation_failed', message: first ? first.message : 'the task has no way to an end', problems } };
@@ -113,12 +173,29 @@ export async function planTask(ctx: PlanningContext, call: TaskCall, method: Sea
   const best = result.ranked[0];
   if (!best) {
     if (result.infeasible.length) {
-      return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible, stats: result.stats } };
+      return { ok: false, issue: { code: 'all_infeasible', message: `every way that the robots could take was refused: ${result.infeasible[0]!.reasons[0]}`, infeasible: result.infeasible.map(listedInfeasible), stats: result.stats } };
     }
+    // The first variants' segments say which requirement no robot meets.
+    const seen = sim.variants.slice(0, 50).map((v) => ({ index: v.index, segments: v.segments }));
     const unmatched = explainUnmatched(seen, fleet.map((r) => ({ id: r.id, skillset: r.robot.skillset })));
     return { ok: false, issue: { code: 'no_capable_robots', message: `no robot or group of robots has the skills at the places this task needs${unmatched ? `: ${unmatched.message}` : ''}`, stats: result.stats, ...(unmatched ? { unmatched } : {}) } };
   }
-  return { ok: true, plan: assemblePlan(ctx, config, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet) };
+  // The cheapest way that asks the worker (its worker part alone is a lower bound of its cost), so
+  // that a plan without them can say what asking them would have cost, even if the search cut it.
+  const ways: WorkerWays = {};
+  for (const v of sim.variants) {
+    if (v.visits.some((x) => x.workerStep)) {
+      const w = workerCost(ctx.kb, config, v.visits).total;
+      if (!ways.asking || w < ways.asking.cost) ways.asking = { variant: v, cost: w };
+    } else ways.without = true;
+  }
+  return { ok: true, plan: assemblePlan(ctx, config, call, best, result.ranked.slice(1), result.infeasible, { ...result.stats, method, simulationProblems: problems.length }, fleet, ways) };
+}
+
+/** What planning saw of the ways with and without the worker. */
+interface WorkerWays {
+  asking?: { readonly variant: ExecutionVariant; readonly cost: number };
+  without?: boolean;
 }
 
 export function fleetOf(ctx: PlanningContext, config: PlannerConfig): FleetRobot[] {
@@ -139,49 +216,82 @@ function assemblePlan(
   infeasible: readonly InfeasibleCandidate[],
   stats: Plan['stats'],
   fleet: readonly FleetRobot[],
+  ways: WorkerWays = {},
 ): Plan {
   const v = best.variant;
   const resolve = (t: string) => (isLocationVariable(t) ? best.binding.get(t)! : t);
-  const byId = new Map(fleet.map((r) => [r.id, r]));
-  // List scheduling: an action starts when its dependencies are done and its robot is free
-  // (a robot runs one action at a time), plus travel for a mobile robot that is elsewhere.
+  // The timetable the cost was computed from (list scheduling: an action starts when what it
+  // waits for is done and its robot is free), so the plan's times and its cost agree. The worker
+  // is one more participant: their steps one after the other, each after what it waits for; an
+  // action that waits for a worker step moves later by as much, and its robot's later actions too.
+  const index = new Map<string, { readonly i: number; readonly s: ExecutionVariant['segments'][number]; readonly a: ExecutionVariant['segments'][number]['actions'][number] }>();
+  let n = 0;
+  for (const s of v.segments) for (const a of s.actions) index.set(a.key, { i: n++, s, a });
+  const asked = workerCost(ctx.kb, config, v.visits);
+  const askedByKey = new Map(asked.steps.map((w) => [w.key, w]));
   const end = new Map<string, number>();
-  const free = new Map<string, number>();
-  const pos = new Map<string, string | undefined>();
-  const steps: PlanStep[] = [];
-  for (const s of v.segments) {
-    for (const a of s.actions) {
-      const robot = best.assignment[s.index]!;
-      const r = byId.get(robot)!;
-      const location = resolve(a.location);
-      const ready = Math.max(0, ...a.dependsOn.map((d) => end.get(d) ?? 0));
-      const start = Math.max(ready, free.get(robot) ?? r.queuedS);
-      const from = pos.has(robot) ? pos.get(robot) : r.location;
-      const travel = from !== undefined && (a.skill === 'move' || r.mobile) && from !== location ? ctx.kb.distance(from, location) * r.secondsPerMetre : 0;
-      const duration = (Number.isFinite(travel) ? travel : 0) + config.actionOverheadS + (a.skill === 'move' ? 0 : actionSeconds(r, a.skill));
-      const finish = start + duration;
-      end.set(a.key, finish);
-      free.set(robot, finish);
-      pos.set(robot, location);
-      steps.push({
-        key: a.key,
-        task: a.task,
-        node: a.node,
-        skill: a.skill,
-        robot,
-        location,
-        inputs: a.inputs,
-        dependsOn: a.dependsOn,
-        segment: s.index,
-        ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}),
-        startS: round(start),
-        endS: round(finish),
-        ...(a.retry !== undefined ? { retry: a.retry } : {}),
-        ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
-      });
+  const robotFree = new Map<string, number>();
+  const times = new Map<string, { readonly start: number; readonly end: number }>();
+  const workerSteps: PlanWorkerStep[] = [];
+  let workerFree = 0;
+  const timeAction = (key: string) => {
+    const x = index.get(key);
+    if (!x || times.has(key)) return;
+    const robot = best.assignment[x.s.index]!;
+    const planned = best.start[x.i]!;
+    const start = Math.max(planned, robotFree.get(robot) ?? 0, ...x.a.dependsOn.map((d) => end.get(d) ?? 0));
+    const finish = start + (best.end[x.i]! - planned);
+    times.set(key, { start, end: finish });
+    end.set(key, finish);
+    robotFree.set(robot, finish);
+  };
+  for (const visit of v.visits) {
+    const ws = askedByKey.get(visit.key);
+    if (!ws) {
+      timeAction(visit.key);
+      continue;
     }
+    const start = Math.max(workerFree, ...visit.after.map((d) => end.get(d) ?? 0));
+    end.set(ws.key, start + ws.seconds);
+    workerFree = start + ws.seconds;
+    workerSteps.push({ key: ws.key, task: ws.task, node: ws.node, text: visit.workerStep!.text, seconds: round(ws.seconds), walkS: round(ws.walkS), cost: round(ws.cost), dependsOn: visit.after, startS: round(start), endS: round(start + ws.seconds) });
+  }
+  for (const key of index.keys()) timeAction(key);
+  // Listed segment by segment, as robot requirements are.
+  const steps: PlanStep[] = [...index.values()].map(({ s, a }) => ({
+    key: a.key,
+    task: a.task,
+    node: a.node,
+    skill: a.skill,
+    robot: best.assignment[s.index]!,
+    location: resolve(a.location),
+    inputs: a.inputs,
+    dependsOn: a.dependsOn,
+    segment: s.index,
+    ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}),
+    startS: round(times.get(a.key)!.start),
+    endS: round(times.get(a.key)!.end),
+    ...(a.retry !== undefined ? { retry: a.retry } : {}),
+    ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
+  }));
+  // Drives as their own entries: a mobile robot that is elsewhere drives first, at the start of
+  // its step, as the cost model walks it (walkSegment).
+  const byId = new Map(fleet.map((r) => [r.id, r]));
+  const at = new Map<string, string | undefined>();
+  const drives: PlanTravel[] = [];
+  for (const step of steps) {
+    const r = byId.get(step.robot)!;
+    const from = at.has(r.id) ? at.get(r.id) : r.location;
+    at.set(r.id, step.location);
+    if (!r.mobile || from === undefined || from === step.location) continue;
+    const metres = ctx.kb.distance(from, step.location);
+    if (!Number.isFinite(metres) || metres <= 0) continue;
+    drives.push({ robot: r.id, from, to: step.location, distanceM: round(metres), startS: step.startS, endS: round(Math.min(step.endS, step.startS + metres * r.secondsPerMetre)), beforeStep: step.key });
   }
   const bindings = { ...record(best.binding), ...record(v.constraints.bound) };
+  const home = workerLocation(config, ctx.kb);
+  const askedOf = askedOfWith(ctx.kb, config);
+  const note = workerNote(best, others, ways, askedOf);
   return {
     task: call.task,
     args: call.args,
@@ -189,30 +299,87 @@ function assemblePlan(
     bindings,
     segments: v.segments.map((s) => ({ index: s.index, robot: best.assignment[s.index]!, requirement: formatRobotRequirement(s.requirement), ...(s.parallelGroup ? { parallelGroup: s.parallelGroup } : {}) })),
     steps,
-    cost: { total: round(best.cost), perRobot: best.perRobot.map((p) => ({ ...p, runtimeS: round(p.runtimeS), robotCost: round(p.robotCost), cost: round(p.cost) })) },
-    estimatedDurationS: round(Math.max(0, ...steps.map((s) => s.endS))),
+    cost: { total: round(best.cost), perRobot: best.perRobot.map((p) => ({ ...p, runtimeS: round(p.runtimeS), waitingS: round(p.waitingS), robotCost: round(p.robotCost), cost: round(p.cost) })) },
+    travel: drives,
+    worker: {
+      location: home ?? null,
+      weight: config.worker.weight,
+      steps: workerSteps,
+      seconds: round(asked.steps.reduce((t, w) => t + w.seconds, 0)),
+      cost: round(asked.total),
+      ...(note ? { note } : {}),
+    },
+    estimatedDurationS: round(Math.max(0, ...steps.map((s) => s.endS), ...workerSteps.map((w) => w.endS))),
     runnersUp: others.map((c, i) => ({
       rank: i + 2,
       cost: round(c.cost),
       variant: c.variant.index,
       assignment: c.assignment,
       bindings: record(c.binding),
-      why: `costs ${(c.cost - best.cost).toFixed(1)} more (${describeDifference(best, c)})`,
+      why: `costs ${(c.cost - best.cost).toFixed(1)} more (${describeDifference(best, c, askedOf)})`,
     })),
-    infeasible: infeasible.map((c) => ({ variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons })),
+    infeasible: infeasible.map(listedInfeasible),
     messages: v.messages.map((m) => ({ node: m.node, text: m.text })),
     writes: v.writes,
+    visits: v.visits,
     stats,
+    basis: { oracle: ctx.oracle.name ?? 'custom', robots: fleet.map((r) => r.id), queuedS: Object.fromEntries(fleet.filter((r) => r.queuedS > 0).map((r) => [r.id, round(r.queuedS)])) },
   };
 }
 
-function describeDifference(best: Candidate, other: Candidate): string {
+/** A refused candidate as plans and issues list it: bindings as a plain record, so it survives JSON. */
+function listedInfeasible(c: InfeasibleCandidate): Plan['infeasible'][number] {
+  return { variant: c.variant, assignment: c.assignment, bindings: record(c.binding), cost: round(c.cost), reasons: c.reasons };
+}
+
+function describeDifference(best: Candidate, other: Candidate, askedOf: AskedOf): string {
   const robots = (c: Candidate) => [...new Set(c.assignment)].sort().join(', ');
   const a = robots(best);
   const b = robots(other);
-  if (a !== b) return `uses ${b} instead of ${a}`;
+  const asks = (c: Candidate) => c.variant.visits.some((x) => x.workerStep);
+  if (asks(other) && !asks(best)) return `asks the worker: ${askedOf(other.variant)}${a !== b ? `, and uses ${b || 'no robot'} instead of ${a}` : ''}`;
+  if (asks(best) && !asks(other)) return `${b || 'no robot'} instead of asking the worker`;
+  if (a !== b) return a ? `uses ${b || 'no robot'} instead of ${a}` : `uses ${b}`;
   if (best.variant.index !== other.variant.index) return `another way: ${other.variant.choices.map((c) => c.label).join(', ') || 'variant ' + other.variant.index}`;
   return `binds ${record(other.binding) ? Object.entries(record(other.binding)).map(([k, v]) => `${k} = ${v}`).join(', ') : ''}`;
+}
+
+function fmt(n: number): string {
+  return String(Math.round(n * 10) / 10);
+}
+
+/** The worker steps of a way in words, with their time and cost: "'Please fetch the front wheel.' (56 s of their time × weight 10 = 560)". */
+type AskedOf = (v: ExecutionVariant) => string;
+
+function askedOfWith(kb: KnowledgeBase, config: PlannerConfig): AskedOf {
+  return (v) => {
+    const w = workerCost(kb, config, v.visits);
+    const seconds = w.steps.reduce((t, x) => t + x.seconds, 0);
+    return `${askedTexts(v)} (${fmt(seconds)} s of their time × weight ${fmt(config.worker.weight)} = ${fmt(w.total)})`;
+  };
+}
+
+/**
+ * Why the worker is asked, or why a robot does it instead (DESIGN: the worker is a participant of
+ * the plan, and the plan explains the choice either way). Only when the task has both kinds of way.
+ */
+function workerNote(best: Candidate, others: readonly Candidate[], ways: WorkerWays, askedOf: AskedOf): string | undefined {
+  const asks = (c: Candidate) => c.variant.visits.some((x) => x.workerStep);
+  if (asks(best)) {
+    const head = `The worker is asked: ${askedOf(best.variant)}`;
+    if (!ways.without) return `${head}; the task has no way without them.`;
+    const robots = others.find((c) => !asks(c));
+    if (robots) return `${head}; the best way without them (${[...new Set(robots.assignment)].sort().join(', ') || 'no robot'}) costs ${fmt(robots.cost)}, ${fmt(robots.cost - best.cost)} more.`;
+    return `${head}; every way without them costs more, or no robot can do it.`;
+  }
+  if (!ways.asking) return undefined;
+  const rival = others.find(asks);
+  if (rival) return `A robot does it: asking the worker instead, ${askedOf(rival.variant)}, makes the plan cost ${fmt(rival.cost)}, ${fmt(rival.cost - best.cost)} more.`;
+  return `A robot does it: asking the worker instead, ${askedOf(ways.asking.variant)}, costs more than this whole plan (${fmt(best.cost)}).`;
+}
+
+function askedTexts(v: ExecutionVariant): string {
+  return v.visits.flatMap((x) => (x.workerStep ? [`'${x.workerStep.text['en'] ?? Object.values(x.workerStep.text)[0] ?? x.node}'`] : [])).join(', ');
 }
 
 function round(n: number): number {
@@ -322,6 +489,7 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
   const fleet = fleetOf(ctx, config);
   const byId = new Map(fleet.map((r) => [r.id, r]));
   const binding = new Map<LocationVariable, string>(Object.entries(answer.bindings ?? {}) as [LocationVariable, string][]);
+  const answers = new AnswerBook(ctx.oracle, ctx.kb);
   for (const s of variant.segments) {
     const robot = byId.get(answer.assignment[s.index]!);
     if (!robot) return bad(`segment ${s.index}: unknown robot '${answer.assignment[s.index]}'`);
@@ -330,13 +498,21 @@ export async function planWithExternal(ctx: PlanningContext, call: TaskCall, pla
       if (isLocationVariable(a.location) && !binding.has(a.location)) return bad(`the answer leaves ${a.location} unbound`);
       const location = isLocationVariable(a.location) ? binding.get(a.location)! : a.location;
       if (isLocationVariable(a.location) && variant.constraints.excluded.get(a.location)?.has(location as LocationId)) return bad(`${a.location} = ${location} contradicts the variant's assumption`);
-      const ok = await honourRobotConcepts(ctx.kb, ctx.oracle).assess({ robot: robot.id, skill: a.skill, location, inputs: a.inputs, ...(a.robots ? { robots: a.robots } : {}) });
-      if (!ok.feasible) return bad(`${robot.id} cannot ${a.skill} at ${location}: ${ok.reason}`);
     }
   }
-  const resolve = (t: string) => (isLocationVariable(t) ? binding.get(t) : t);
-  const { total, perRobot } = assignmentCost(ctx.kb, config, variant.segments.map((s) => s.actions), answer.assignment.map((id) => byId.get(id)), resolve, maxFloorDistance(ctx.kb));
-  const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: total, perRobot };
-  const stats = { variants: built.variants.length, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, candidatesEvaluated: 1, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
+  const resolve = (t: string) => (isLocationVariable(t) ? binding.get(t)! : t);
+  const robots = answer.assignment.map((id) => byId.get(id)!);
+  await answers.prefetch(variant.segments.flatMap((s) => s.actions.map((a) => ({ robot: robots[s.index]!.id, action: a, location: resolve(a.location) }))));
+  for (const s of variant.segments) {
+    for (const a of s.actions) {
+      const ok = answers.get(robots[s.index]!.id, a, resolve(a.location));
+      if (!ok?.feasible) return bad(`${robots[s.index]!.id} cannot ${a.skill} at ${resolve(a.location)}: ${ok?.reason ?? 'no answer'}`);
+    }
+  }
+  const times: ActionTimes = { seconds: (r, a, at) => (typeof at === 'string' ? (answers.get(r.id, a, at)?.durationS ?? actionSeconds(r, a.skill)) : 0) };
+  const c = assignmentCost(variant.segments.map((s) => s.actions), orderOf(variant), robots, resolve, times, floorOf(ctx.kb), config);
+  const worker = workerCost(ctx.kb, config, variant.visits).total;
+  const candidate: Candidate = { variant, assignment: answer.assignment, binding, cost: c.total + worker, perRobot: c.perRobot, worker, start: c.start, end: c.end };
+  const stats = { variants: built.variants.length, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, symmetricSkipped: 0, candidatesEvaluated: 1, runnersUpPriced: 0, infeasible: 0, feasibilityQueries: answers.asked, robotsDropped: 0, searchSpace: 0, truncated: false };
   return { ok: true, plan: assemblePlan(ctx, config, call, candidate, [], [], { ...stats, method: 'branch-and-bound', simulationProblems: 0 }, fleet) };
 }
