@@ -7,7 +7,7 @@
 import { spawn, type ChildProcess } from 'node:child_process';
 import { cpSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { basename, join } from 'node:path';
 import { ensureEditorBuilt, REPO } from '../harness.ts';
 
 const CLI = join(REPO, 'apps/server/bin/skillflow.js');
@@ -43,12 +43,14 @@ function stopChild(child: ChildProcess): Promise<void> {
   });
 }
 
+/** `scenario`: a bundled scenario's name (`mrk40`), or a folder relative to the repository (a test fixture). */
 export async function startFleetServer(scenario: string, options: { speed?: number; env?: Readonly<Record<string, string>> } = {}): Promise<FleetServer> {
   await ensureEditorBuilt();
   const root = mkdtempSync(join(tmpdir(), 'skillflow-voice-'));
-  cpSync(join(REPO, 'models', scenario), join(root, 'models', scenario), { recursive: true });
+  const source = scenario.includes('/') ? join(REPO, scenario) : join(REPO, 'models', scenario);
+  const dir = join(root, 'models', basename(source));
+  cpSync(source, dir, { recursive: true });
   cpSync(join(REPO, 'models', 'schema'), join(root, 'models', 'schema'), { recursive: true });
-  const dir = join(root, 'models', scenario);
   const dataDir = join(root, 'data');
   const serve = spawn(process.execPath, [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', dataDir], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, ...options.env } });
   const children: ChildProcess[] = [serve];
