@@ -1,7 +1,7 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { hostname, networkInterfaces } from 'node:os';
-import { entryOf, replayChanges, type CoreIssue, type KnowledgeBase, type Result } from '@skillflow/core';
+import { entryOf, replayChanges, workerLocation as workerLocationOf, type CoreIssue, type KnowledgeBase, type Result } from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { displayPath, loadScenarioDir } from './scenario.ts';
 import { LiveTaskLibrary } from './library/liveLibrary.ts';
@@ -15,6 +15,7 @@ import { Executor, type Resolution } from './execution/executor.ts';
 import { DEFAULT_ACTION_TIMEOUT, type ActionTimeoutPolicy } from './execution/actionTimeout.ts';
 import { warmUpPlanner } from './execution/warmup.ts';
 import { dialogueSocket, EventHub, routeUpgrades } from './http/events.ts';
+import { DialogueSessions } from './dialogue/sessions.ts';
 import { ExecutionStore } from './execution/store.ts';
 import { createRequestPolicy, isLoopbackHost } from './http/requestPolicy.ts';
 import { createAuth } from './http/auth.ts';
@@ -178,6 +179,17 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // The KB every part of the server works on; the KB files service swaps it when the files change.
   let liveKb: KnowledgeBase = scenario.value.kb;
   let kbGeneration = 0;
+  // The voice sessions hear every event of the runs they started (issue 11), on the live KB; the
+  // worker stands where the scenario says.
+  const workerLocation = workerLocationOf(scenario.value.planner, scenario.value.kb);
+  const dialogue = new DialogueSessions({
+    get kb() {
+      return liveKb;
+    },
+    library,
+    nlu,
+    workerLocation,
+  });
   const executor = new Executor({
     kb: scenario.value.kb,
     library,
@@ -185,13 +197,15 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     gateway,
     emit: (e) => {
       events.publish(e);
+      dialogue.hear(e);
       // Transfer of control also goes out over MQTT, for software that is not on the WebSocket.
       if (e.type === 'transfer_of_control') gateway.announceBlocked(e.task, { reason: e.reason, step: e.step, options: e.options });
       else if (e.type === 'task_state' && e.state !== 'blocked') gateway.announceBlocked(e.task, null);
     },
-    workerLocation: 'Workplace',
+    ...(workerLocation !== undefined ? { workerLocation } : {}),
     ...(store ? { store } : {}),
   });
+  dialogue.attach(executor);
   // Only what the blocked task offers is taken; the broker lets only the server and supervisors publish here.
   await gateway.listenForResolutions((run, action) => {
     if (executor.options(run)?.includes(action as Resolution)) executor.resolve(run, action as Resolution);
@@ -293,6 +307,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     admission,
     libraryServices,
     retrainNlu,
+    dialogue,
   });
   const http: Server = createServer(app);
   // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
@@ -314,7 +329,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     return { ok: false, issues: [listening] };
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
-  const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn, rateLimits.dialoguePerMinute) : undefined;
+  const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn, rateLimits.dialoguePerMinute, app.dialogueListen) : undefined;
   routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}), ...(app.speechSocket ? { '/api/speech/ws': app.speechSocket } : {}) }, requestPolicy, auth);
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.

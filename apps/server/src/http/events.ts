@@ -55,18 +55,27 @@ export class EventHub {
 
 /**
  * The dialogue as a WebSocket session (a voice tab): each message `{text, lang}` is one turn of
- * the session named in the URL (`/api/dialogue/ws?session=ID`); the answer is the same JSON as the
- * HTTP route's, and a bad message gets `{code, message}` instead of closing the socket.
+ * the session named in the URL (`/api/dialogue/ws?session=ID&lang=de`); the answer is the same JSON
+ * as the HTTP route's with `type: 'turn'`, and a bad message gets `{code, message}` instead of
+ * closing the socket. Between turns the tab receives what the dialogue says on its own (`listen`:
+ * `type: 'speech'` — status speech, the worker's own steps).
  */
-export function dialogueSocket(turn: (who: Principal | null, session: string, message: unknown) => Promise<object>, perMinute: number): WebSocketServer {
+export function dialogueSocket(
+  turn: (who: Principal | null, session: string, message: unknown) => Promise<object>,
+  perMinute: number,
+  listen?: (who: Principal | null, session: string, lang: string | undefined, push: (message: object) => void) => () => void,
+): WebSocketServer {
   const wss = guarded(new WebSocketServer({ noServer: true, maxPayload: 16 * 1024 }));
   wss.on('connection', (socket, req) => {
-    const session = new URL(req.url ?? '', 'http://x').searchParams.get('session') || `ws-${Math.random().toString(36).slice(2)}`;
+    const url = new URL(req.url ?? '', 'http://x');
+    const session = url.searchParams.get('session') || `ws-${Math.random().toString(36).slice(2)}`;
     const who = authOf(req) ?? null;
     const budget = messageBudget(perMinute);
     const reply = (body: object) => {
       if (socket.readyState === socket.OPEN) socket.send(JSON.stringify(body));
     };
+    const unlisten = listen?.(who, session.slice(0, 200), url.searchParams.get('lang') ?? undefined, reply);
+    socket.on('close', () => unlisten?.());
     socket.on('message', async (data) => {
       if (!budget.take()) return reply({ code: 'rate_limited', message: `too many dialogue messages; at most ${perMinute} a minute` });
       let message: unknown;
@@ -76,7 +85,7 @@ export function dialogueSocket(turn: (who: Principal | null, session: string, me
         return reply({ code: 'bad_request', message: 'expected JSON {text, lang}' });
       }
       try {
-        reply(await turn(who, session.slice(0, 200), message));
+        reply({ type: 'turn', ...(await turn(who, session.slice(0, 200), message)) });
       } catch (e) {
         const err = e as { code?: string; message?: string; status?: number };
         if (typeof err.status !== 'number' || err.status >= 500) process.stderr.write(`dialogue socket: ${(e as Error).stack ?? String(e)}\n`);

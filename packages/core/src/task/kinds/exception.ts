@@ -21,6 +21,7 @@ export const exceptionKind: NodeKind<ExceptionNode, typeof schema> = {
     ctx.emit(text, 'say');
     return ctx.raise(text);
   },
+  spoken: (n) => n.message,
   palette: {
     label: localized('Exception', 'Ausnahme'),
     help: localized(

@@ -48,6 +48,11 @@ export function kindOf<N extends TaskNode>(node: N): NodeKind<N> {
 }
 
 /** The kind module of a node type; undefined for a type that does not exist. */
+/** What a node says to a person as written in the model, if it says anything (see NodeKind.spoken). */
+export function spokenTextOf(node: TaskNode): string | undefined {
+  return kindOf(node).spoken?.(node);
+}
+
 export function kindOfType(type: string): NodeKind | undefined {
   return Object.hasOwn(NODE_KINDS, type) ? (NODE_KINDS[type as NodeType] as unknown as NodeKind) : undefined;
 }

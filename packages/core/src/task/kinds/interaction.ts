@@ -78,6 +78,7 @@ export const interactionKind: NodeKind<InteractionNode, typeof schema> = {
     });
     return ctx.goTo(n.next);
   },
+  spoken: (n) => n.say,
   palette: {
     label: localized('Say', 'Sagen'),
     help: localized(

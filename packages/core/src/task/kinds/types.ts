@@ -340,6 +340,11 @@ export interface NodeKind<N extends TaskNode = TaskNode, S extends z.ZodObject =
   calls?(node: N): readonly TaskId[];
   /** The subtask call it makes, with its arguments as written (`$var` or expressions). */
   subtask?(node: N): { readonly task: TaskId; readonly args: Readonly<Record<string, Expression>> } | undefined;
+  /**
+   * What the node says to a person, as written in the model (an interaction's `say`, an
+   * exception's `message`): the text the vocabulary may give in further languages.
+   */
+  spoken?(node: N): string | undefined;
   readonly palette: NodePalette;
   /** The node's editable fields (a robot node's inputs depend on its skill). */
   fields(node: N): readonly FieldDescriptor[];
