@@ -144,7 +144,7 @@ export const voiceDe: Readonly<Record<keyof typeof voiceEn, string>> = {
   'voice.cancelWord': 'abbrechen',
   'voice.question': 'Ihre Antwort',
   'voice.yourStep': 'Ihr Schritt',
-  'voice.stepDone': 'Erledigt',
+  'voice.stepDone': 'Fertig',
   'voice.stepWaiting': 'Die Roboter warten auf Sie',
   'voice.stepFailed': 'Der Schritt konnte nicht gemeldet werden: {message}',
   'voice.tasks': 'Aufgaben',
