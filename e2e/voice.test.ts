@@ -115,7 +115,7 @@ describe('the voice tab on the simulated MRK4.0 fleet (thesis §5.2, ch. 7)', ()
     expect(await voice.micOpen()).toBe(false);
     expect(await voice.spoken()).toEqual([]);
     // A typed answer is an answer like a spoken one; space in the field is a space.
-    await voice.type('no thanks');
+    await voice.type('no, not now');
     await voice.heard('Okay, I will not do that.');
     expect(await voice.micOpen()).toBe(false);
     expect(errors).toEqual([]);

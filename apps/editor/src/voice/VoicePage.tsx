@@ -84,9 +84,11 @@ export function VoicePage() {
 
 /** A sentence of a callable task, for the empty transcript's "say, e.g." hint. */
 function exampleSentence(library: ReturnType<typeof useScenario.getState>['library'], lang: string): string {
-  const task = library.find((x) => x.callable && (x.sentences[lang]?.length ?? 0) > 0);
-  const s = task?.sentences[lang]?.[0] ?? '';
-  return s.replace(/\{(\w+)\}/g, '…');
+  // The sentence with the fewest gaps reads best as an example ("bring mir …", not "befestige … … mit …").
+  const gaps = (x: string) => (x.match(/\{\w+\}/g) ?? []).length;
+  const all = library.filter((x) => x.callable).flatMap((x) => x.sentences[lang] ?? []);
+  const s = all.reduce<string | undefined>((best, x) => (best === undefined || gaps(x) < gaps(best) ? x : best), undefined) ?? '';
+  return s.replace(/\{\w+\}(\s+\{\w+\})*/g, '…');
 }
 
 function StatusRow({ recognizers, choice, engine, onChoose }: { readonly recognizers: readonly RecognizerChoice[]; readonly choice: RecognizerChoice; readonly engine: string | null; readonly onChoose: (c: RecognizerChoice) => void }) {

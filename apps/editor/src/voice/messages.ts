@@ -111,7 +111,7 @@ export const voiceDe: Readonly<Record<keyof typeof voiceEn, string>> = {
   'voice.micDenied': 'Das Mikrofon ist gesperrt: im Browser erlauben oder unten tippen',
   'voice.recognitionError': 'Spracherkennung fehlgeschlagen ({error}); erneut versuchen oder unten tippen',
   'voice.heardNothing': 'Nichts gehört. Halten Sie die Taste, während Sie sprechen.',
-  'voice.type': 'Tippen Sie, was Sie sagen würden',
+  'voice.type': 'Was möchten Sie sagen?',
   'voice.send': 'Senden',
   'voice.mute': 'Gesprochene Antworten stumm schalten',
   'voice.unmute': 'Antworten vorlesen',
