@@ -84,6 +84,10 @@ describe('the voice tab on the simulated MRK4.0 fleet (thesis §5.2, ch. 7)', ()
     expect(await running.getByTestId('voice.task.steps').textContent()).toMatch(/^\d+ of \d+ steps$/);
     await voice.taskEnds('done');
     expect(await voice.task(0).locator('b').textContent()).toBe('hand me the screws');
+    // On a portrait tablet the transcript grows in its own box: the talk button stays on screen.
+    const talk = await page.getByTestId('voice.talk').evaluate((b) => { const r = b.getBoundingClientRect(); return { top: r.top, bottom: r.bottom, height: innerHeight }; });
+    expect(talk.top).toBeGreaterThanOrEqual(0);
+    expect(talk.bottom).toBeLessThanOrEqual(talk.height);
     await voice.answers().waitFor({ state: 'detached' });
     expect(errors).toEqual([]);
     await context.close();

@@ -110,8 +110,8 @@ export function FloorPage() {
 
   return (
     <div className="floor" data-testid="view.floor">
-      <div className="floor-map-wrap">
-        <svg className="floor-map" viewBox={`0 0 ${w} ${h}`} preserveAspectRatio="xMidYMid meet" role="img" aria-label={t('floor.title')} data-testid="floor.map">
+      <div className={`floor-map-wrap ${w >= 2 * h ? 'wide' : ''}`}>
+        <svg className="floor-map" style={{ aspectRatio: `${w} / ${h}` }} viewBox={`0 0 ${w} ${h}`} preserveAspectRatio="xMidYMid meet" role="img" aria-label={t('floor.title')} data-testid="floor.map">
           <defs>
             <pattern id="floor-grid" width={PX} height={PX} patternUnits="userSpaceOnUse" x={sx(Math.ceil(bounds.minX))} y={sy(Math.floor(bounds.maxY))}>
               <path d={`M ${PX} 0 L 0 0 0 ${PX}`} className="grid-line" />

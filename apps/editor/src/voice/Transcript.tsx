@@ -8,9 +8,12 @@ export function Transcript({ example }: { readonly example: string }) {
   const t = useT();
   const items = useVoice((s) => s.items);
   const [details, setDetails] = useState(false);
-  const end = useRef<HTMLDivElement>(null);
+  const list = useRef<HTMLDivElement>(null);
+  // Only the list scrolls to its newest line: scrollIntoView would scroll the page too, and on a
+  // portrait tablet the talk button would leave the screen with every reply.
   useEffect(() => {
-    end.current?.scrollIntoView({ block: 'end' });
+    const el = list.current;
+    if (el) el.scrollTop = el.scrollHeight;
   }, [items.length]);
   return (
     <section className="voice-card transcript" aria-label={t('voice.transcript')}>
@@ -20,12 +23,11 @@ export function Transcript({ example }: { readonly example: string }) {
           {details ? t('voice.hideDetails') : t('voice.details')}
         </button>
       </header>
-      <div className="transcript-list" data-testid="voice.transcript" role="log" aria-live="polite">
+      <div className="transcript-list" ref={list} data-testid="voice.transcript" role="log" aria-live="polite">
         {items.length === 0 ? <p className="muted empty-line">{t('voice.transcript.empty', { example })}</p> : null}
         {items.map((item) => (
           <Line key={item.id} item={item} details={details} />
         ))}
-        <div ref={end} />
       </div>
     </section>
   );
