@@ -39,8 +39,11 @@ export function FloorPage() {
   const bounds = useMemo(() => {
     const xs = placed.map((l) => l.position[0]);
     const ys = placed.map((l) => l.position[1]);
-    return { minX: Math.min(...xs) - MARGIN_M, maxX: Math.max(...xs) + MARGIN_M, minY: Math.min(...ys) - MARGIN_M, maxY: Math.max(...ys) + MARGIN_M };
-  }, [placed]);
+    // Robots' names stand right of their station (robotXY): the rightmost station keeps room for the longest.
+    const label = Math.max(0, ...robots.map((r) => names(r.id).length)) * 7.5;
+    const right = Math.max(MARGIN_M, (PX * 1.25 + 18 + 17 + label + 10) / PX);
+    return { minX: Math.min(...xs) - MARGIN_M, maxX: Math.max(...xs) + right, minY: Math.min(...ys) - MARGIN_M, maxY: Math.max(...ys) + MARGIN_M };
+  }, [placed, robots, names]);
   const byId = new Map(placed.map((l) => [l.id, l]));
   const robotIds = new Set(robots.map((r) => r.id));
   const locationIds = new Set(locations.map((l) => l.id));

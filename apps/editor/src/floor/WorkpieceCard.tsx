@@ -45,7 +45,7 @@ function Workpiece({ workpiece, drawing }: { readonly workpiece: PartLike; reado
     <div className="workpiece" data-testid={`floor.workpiece.${workpiece.id}`} data-parts={drawing.parts.length}>
       <header>
         <h2>{names(workpiece.id)}</h2>
-        <span className="muted">{drawing.parts.length ? t('floor.workpiece.parts', { n: drawing.parts.length }) : t('floor.workpiece.empty')}</span>
+        <span className="muted">{drawing.parts.length ? t(drawing.parts.length === 1 ? 'floor.workpiece.onePart' : 'floor.workpiece.parts', { n: drawing.parts.length }) : t('floor.workpiece.empty')}</span>
       </header>
       <svg viewBox={`0 0 ${w} ${h}`} className="workpiece-svg" style={{ maxWidth: `${Math.max(w, 200)}px` }} role="img" aria-label={names(workpiece.id)}>
         {Array.from({ length: Math.max(3, cols) + 1 }, (_, i) => (
