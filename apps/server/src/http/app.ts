@@ -14,11 +14,12 @@ import { securityHeaders } from './securityHeaders.ts';
 import { accessControl } from './access.ts';
 import { authOf, createAuth, setSessionCookie } from './auth.ts';
 import { DEFAULT_RATE_LIMITS, limiter } from './rateLimits.ts';
+import { mountSpeech } from '../speech/speechRoutes.ts';
 
 export type { AppContext } from './context.ts';
 export { HttpError } from './errors.ts';
 
-export function createApp(ctx: AppContext): express.Express & { dialogueTurn: DialogueTurn; dialogueListen: DialogueListen } {
+export function createApp(ctx: AppContext): express.Express & { dialogueTurn: DialogueTurn; dialogueListen: DialogueListen; speechSocket?: ReturnType<typeof mountSpeech> } {
   const app = express();
   app.disable('x-powered-by');
   // Host and Origin first: a request from a foreign page or under a rebound name gets nothing.
@@ -144,6 +145,7 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn: Di
   if (ctx.libraryServices?.kbFiles) mountKnowledgeFiles(app, ctx.libraryServices.kbFiles);
 
   const { turn: dialogueTurn, listen: dialogueListen } = mountDialogue(app, ctx, limits);
+  const speechSocket = mountSpeech(app);
 
   // The browser editor, at `/` and every other path outside `/api` (it routes them itself).
   mountEditorAssets(app);
@@ -152,5 +154,5 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn: Di
     throw new HttpError(404, 'not_found', `no route ${req.method} ${req.originalUrl.slice(0, 200)}`);
   });
   app.use(errorHandler);
-  return Object.assign(app, { dialogueTurn, dialogueListen });
+  return Object.assign(app, { dialogueTurn, dialogueListen, speechSocket });
 }
