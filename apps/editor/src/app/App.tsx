@@ -11,6 +11,10 @@ import { ComingSoon } from '../shell/ComingSoon.tsx';
 import { SessionGate } from '../shell/SessionGate.tsx';
 import { Toasts } from '../shell/Toasts.tsx';
 import { DialogHost } from '../shell/Dialogs.tsx';
+import { RunsPage } from '../runs/RunsPage.tsx';
+import { RunView } from '../runs/RunView.tsx';
+import { KbPage } from '../kb/KbPage.tsx';
+import { ExportPage } from '../export/ExportPage.tsx';
 
 /** The app shell: header with navigation, one view per route, the status bar. */
 export function App() {
@@ -59,6 +63,10 @@ function Shell() {
     );
   else if (route.name === 'editor') view = <EditorView taskId={route.task} />;
   else if (route.name === 'scenario') view = <ScenarioPage />;
+  else if (route.name === 'runs') view = <RunsPage />;
+  else if (route.name === 'run') view = <RunView id={route.id} />;
+  else if (route.name === 'kb') view = <KbPage tab={route.tab} />;
+  else if (route.name === 'export') view = <ExportPage />;
   else view = <ComingSoon route={route.name} />;
 
   return (

@@ -9,7 +9,10 @@ export type Route =
   | { readonly name: 'editor'; readonly task?: string }
   | { readonly name: 'scenario' }
   | { readonly name: 'runs' }
-  | { readonly name: 'kb' }
+  /** One run: live while it runs, a replay with a timeline once it has ended. */
+  | { readonly name: 'run'; readonly id: string }
+  | { readonly name: 'kb'; readonly tab?: string }
+  | { readonly name: 'export' }
   | { readonly name: 'voice' };
 
 export function parseRoute(pathname: string): Route {
@@ -20,9 +23,11 @@ export function parseRoute(pathname: string): Route {
     case 'scenario':
       return { name: 'scenario' };
     case 'runs':
-      return { name: 'runs' };
+      return parts[1] ? { name: 'run', id: parts[1] } : { name: 'runs' };
     case 'kb':
-      return { name: 'kb' };
+      return parts[1] ? { name: 'kb', tab: parts[1] } : { name: 'kb' };
+    case 'export':
+      return { name: 'export' };
     case 'voice':
       return { name: 'voice' };
     default:
@@ -34,6 +39,10 @@ export function routePath(route: Route): string {
   switch (route.name) {
     case 'editor':
       return route.task ? `/tasks/${encodeURIComponent(route.task)}` : '/tasks';
+    case 'run':
+      return `/runs/${encodeURIComponent(route.id)}`;
+    case 'kb':
+      return route.tab ? `/kb/${encodeURIComponent(route.tab)}` : '/kb';
     default:
       return `/${route.name}`;
   }

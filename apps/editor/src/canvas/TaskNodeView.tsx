@@ -3,6 +3,7 @@ import { Handle, Position, type NodeProps } from '@xyflow/react';
 import { Icon } from '../icons/Icon.tsx';
 import { CONTAINER } from './geometry.ts';
 import type { HandleView, TaskFlowNode, TaskNodeData } from './toFlow.ts';
+import { CanvasOverlay } from '../try/CanvasOverlay.tsx';
 
 function MarksBadge({ data }: { readonly data: TaskNodeData }) {
   const m = data.marks;
@@ -62,6 +63,7 @@ export const TaskNodeView = memo(function TaskNodeView({ id, data, selected }: N
           ))}
         </div>
       ) : null}
+      <CanvasOverlay id={id} />
     </div>
   );
 });
@@ -99,6 +101,7 @@ export const ContainerNodeView = memo(function ContainerNodeView({ id, data, sel
           <OutHandle nodeId={id} h={h} style={{ top: '50%', left: CONTAINER.handleColumn - 22 }} />
         </div>
       ))}
+      <CanvasOverlay id={id} />
     </div>
   );
 });

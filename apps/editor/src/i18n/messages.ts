@@ -3,6 +3,7 @@
  * named by core's registry; what core does not know (buttons, panels, messages of the app itself)
  * lives here. `de` is typed against `en`, so a missing translation is a type error.
  */
+import { studioDe, studioEn } from './studioMessages.ts';
 export const en = {
   'app.title': 'Skillflow',
   'app.loading': 'Loading the scenario…',
@@ -190,6 +191,8 @@ export const en = {
   'toast.pasted': 'Pasted {n} nodes',
   'toast.copied': 'Copied {n} nodes',
   'toast.nothingToPaste': 'Nothing to paste',
+  // Try, Run, Knowledge base, Export (issue 16)
+  ...studioEn,
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -382,6 +385,7 @@ export const de: Catalogue = {
   'toast.pasted': '{n} Knoten eingefügt',
   'toast.copied': '{n} Knoten kopiert',
   'toast.nothingToPaste': 'Nichts zum Einfügen',
+  ...studioDe,
 };
 
 export type Lang = 'en' | 'de';

@@ -19,6 +19,9 @@ import { handlesOf } from '../model/registry.ts';
 import { edgeId } from '../canvas/toFlow.ts';
 import { applyEdits, connectChanges, removeNodesChanges, type TaskChange } from '../model/edits.ts';
 import { useToast } from './Toasts.tsx';
+import { TryPanel } from '../try/TryPanel.tsx';
+import { PlanDock } from '../try/PlanDock.tsx';
+import { useTry } from '../try/tryStore.ts';
 
 /** The editor: task list and palette, canvas with toolbar and problems, inspector. */
 export function EditorView({ taskId }: { readonly taskId: string | undefined }) {
@@ -55,6 +58,7 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
   const flow = useReactFlow();
   const [finding, setFinding] = useState(false);
   const { problems } = useProblems();
+  const trying = useTry((s) => s.open);
 
   // The browser-side KB and library (for validation while typing) are built once the task is on
   // screen: they would compete with layout and first render for the main thread otherwise.
@@ -177,9 +181,16 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
       <div className="main">
         <Toolbar onFind={() => setFinding(true)} onFit={fit} />
         <div className="canvas-wrap">{center}</div>
-        {status === 'ready' && taskId ? <ProblemsPanel problems={problems} /> : <div />}
+        {status === 'ready' && taskId ? (
+          <div className="main-bottom">
+            <PlanDock />
+            <ProblemsPanel problems={problems} />
+          </div>
+        ) : (
+          <div />
+        )}
       </div>
-      <Inspector problems={problems} />
+      {trying && status === 'ready' && task ? <TryPanel /> : <Inspector problems={problems} />}
     </div>
   );
 }

@@ -8,7 +8,7 @@ import { useSession } from './SessionGate.tsx';
 import { useEditor } from '../store/editorStore.ts';
 
 interface NavItem {
-  readonly name: Route['name'];
+  readonly name: Exclude<Route['name'], 'run'>;
   readonly ready: boolean;
 }
 
@@ -16,8 +16,9 @@ interface NavItem {
 const NAV: readonly NavItem[] = [
   { name: 'editor', ready: true },
   { name: 'scenario', ready: true },
-  { name: 'runs', ready: false },
-  { name: 'kb', ready: false },
+  { name: 'runs', ready: true },
+  { name: 'kb', ready: true },
+  { name: 'export', ready: true },
   { name: 'voice', ready: false },
 ];
 
@@ -27,6 +28,8 @@ export function Header({ route }: { readonly route: Route }) {
   const dir = useScenario((s) => s.dir);
   const session = useSession();
   const openTask = useEditor((s) => s.doc?.id);
+  // A run's page belongs to the run list.
+  const current = route.name === 'run' ? 'runs' : route.name;
   const go = (e: MouseEvent, to: Route) => {
     e.preventDefault();
     navigate(to);
@@ -50,8 +53,8 @@ export function Header({ route }: { readonly route: Route }) {
             <a
               key={item.name}
               href={routePath(to)}
-              className={`${route.name === item.name ? 'active' : ''} ${item.ready ? '' : 'disabled'}`}
-              aria-current={route.name === item.name ? 'page' : undefined}
+              className={`${current === item.name ? 'active' : ''} ${item.ready ? '' : 'disabled'}`}
+              aria-current={current === item.name ? 'page' : undefined}
               title={item.ready ? label : `${label} (${t('nav.soon')})`}
               data-testid={`nav.${item.name}`}
               onClick={(e) => go(e, to)}

@@ -2,6 +2,7 @@ import { useMemo, useState, type KeyboardEvent } from 'react';
 import { Icon } from '../icons/Icon.tsx';
 import { useT } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
+import { useTry } from '../try/tryStore.ts';
 
 const mod = typeof navigator !== 'undefined' && /Mac/.test(navigator.platform) ? '⌘' : 'Ctrl+';
 
@@ -9,6 +10,8 @@ const mod = typeof navigator !== 'undefined' && /Mac/.test(navigator.platform) ?
 export function Toolbar({ onFind, onFit }: { readonly onFind: () => void; readonly onFit: () => void }) {
   const t = useT();
   const { doc, dirty, saving, undoStack, redoStack, undo, redo, save, autoLayout } = useEditor();
+  const trying = useTry((s) => s.open);
+  const setTrying = useTry((s) => s.setOpen);
   if (!doc) return <div className="toolbar" />;
   return (
     <div className="toolbar" data-testid="toolbar">
@@ -36,6 +39,10 @@ export function Toolbar({ onFind, onFit }: { readonly onFind: () => void; readon
         <Icon name="search" />
       </button>
       <span className="spacer" />
+      <button className={`btn ${trying ? 'active' : ''}`} onClick={() => setTrying(!trying)} aria-pressed={trying} title={t('try.open')} data-testid="toolbar.try">
+        <Icon name="flask" />
+        {t('try.button')}
+      </button>
       <button className="btn primary" onClick={() => void save()} disabled={!dirty || saving} title={`${t('toolbar.save')} (${mod}S)`} data-testid="toolbar.save">
         <Icon name="save" />
         {saving ? t('toolbar.saving') : t('toolbar.save')}

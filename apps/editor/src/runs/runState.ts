@@ -1,0 +1,185 @@
+/**
+ * A run as the canvas shows it at one moment: the events up to a point of the timeline folded into
+ * the state of every node of the open task, the plan's step states, what was said, what changed in
+ * the KB and whether the task waits for a decision. Pure, so live view and replay are one function
+ * of "events so far" and the scrubber is an index.
+ */
+import type { PlanWire, RunEvent, RunState } from '../api/studio.ts';
+import type { NodeRunState, Resolution } from '../try/overlayStore.ts';
+import { topNodeOf } from '../try/planView.ts';
+
+export interface KeyState {
+  readonly state: NodeRunState;
+  /** Seq of the event that set it (for ordering "the latest thing inside a call"). */
+  readonly seq: number;
+  readonly detail?: string;
+}
+
+export interface RunSnapshot {
+  readonly state: RunState | null;
+  readonly reason: string | null;
+  readonly paused: boolean;
+  readonly plan: PlanWire | null;
+  /** State of every qualified node key the events named. */
+  readonly keys: ReadonlyMap<string, KeyState>;
+  /** Plan step key → its action status (`sent`, `finished`, `failed`, …). */
+  readonly steps: ReadonlyMap<string, string>;
+  readonly speech: readonly { readonly seq: number; readonly node?: string; readonly text: string }[];
+  readonly kbChanges: readonly { readonly seq: number; readonly change: Readonly<Record<string, unknown>> }[];
+  readonly workerSteps: ReadonlyMap<string, { readonly node?: string; readonly text: string; readonly state: string; readonly options?: readonly string[] }>;
+  readonly blocked: { readonly step: string; readonly reason: string; readonly options: readonly Resolution[] } | null;
+}
+
+const ENDED: readonly string[] = ['done', 'failed', 'cancelled'];
+export const isEnded = (s: string | null | undefined) => !!s && ENDED.includes(s);
+
+/** A worker step's text in the UI language (the server sends `{en, de}` or one string). */
+export function textIn(text: unknown, lang: string): string {
+  if (typeof text === 'string') return text;
+  if (text && typeof text === 'object') {
+    const t = text as Record<string, string>;
+    return t[lang] ?? t['en'] ?? Object.values(t)[0] ?? '';
+  }
+  return '';
+}
+
+const ACTION_STATE: Readonly<Record<string, NodeRunState>> = {
+  waiting: 'running',
+  sent: 'running',
+  finished: 'done',
+  failed: 'failed',
+  skipped: 'skipped',
+  cancelled: 'cancelled',
+};
+const NODE_STATE: Readonly<Record<string, NodeRunState>> = { entered: 'running', left: 'done', failed: 'failed' };
+const WORKER_STATE: Readonly<Record<string, NodeRunState>> = { waiting: 'waiting', done: 'done', timed_out: 'failed', cancelled: 'cancelled' };
+
+/** The run after `events` (in `seq` order), as far as they go. */
+export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot {
+  let state: RunState | null = null;
+  let reason: string | null = null;
+  let paused = false;
+  let plan: PlanWire | null = null;
+  let blocked: RunSnapshot['blocked'] = null;
+  const keys = new Map<string, KeyState>();
+  const steps = new Map<string, string>();
+  const speech: { seq: number; node?: string; text: string }[] = [];
+  const kbChanges: { seq: number; change: Record<string, unknown> }[] = [];
+  const workerSteps = new Map<string, { node?: string; text: string; state: string; options?: readonly string[] }>();
+  const set = (key: string, s: NodeRunState, seq: number, detail?: string) => keys.set(key, { state: s, seq, ...(detail ? { detail } : {}) });
+
+  events.forEach((e, i) => {
+    const seq = typeof e.seq === 'number' ? e.seq : i;
+    switch (e.type) {
+      case 'task_state': {
+        state = e['state'] as RunState;
+        reason = typeof e['reason'] === 'string' ? (e['reason'] as string) : null;
+        if (state !== 'blocked') blocked = null;
+        if (typeof e['paused'] === 'boolean') paused = e['paused'] as boolean;
+        break;
+      }
+      case 'task_paused':
+        paused = e['paused'] !== false;
+        break;
+      case 'task_planned':
+        plan = (e['plan'] as PlanWire) ?? null;
+        break;
+      case 'node_state': {
+        const s = NODE_STATE[String(e['state'])];
+        const key = String(e['node']);
+        // A node left after failing stays failed.
+        if (s && !(s === 'done' && keys.get(key)?.state === 'failed')) set(key, s, seq, typeof e['detail'] === 'string' ? (e['detail'] as string) : undefined);
+        break;
+      }
+      case 'action_sent': {
+        const key = String(e['step']);
+        steps.set(key, 'sent');
+        set(key, 'running', seq);
+        break;
+      }
+      case 'action_state': {
+        const key = String(e['step']);
+        const status = String(e['status']);
+        steps.set(key, status);
+        const s = ACTION_STATE[status];
+        const detail = typeof e['detail'] === 'string' ? (e['detail'] as string) : typeof e['outcome'] === 'string' && e['outcome'] !== 'success' ? (e['outcome'] as string) : undefined;
+        if (s) set(key, s, seq, detail);
+        break;
+      }
+      case 'transfer_of_control': {
+        const key = String(e['step']);
+        blocked = { step: key, reason: String(e['reason'] ?? ''), options: (e['options'] as Resolution[]) ?? [] };
+        set(key, 'blocked', seq, blocked.reason);
+        break;
+      }
+      case 'worker_step': {
+        const key = String(e['step']);
+        const node = typeof e['node'] === 'string' ? (e['node'] as string) : key;
+        const ws = String(e['state']);
+        workerSteps.set(key, { node, text: textIn(e['text'], lang), state: ws, ...(Array.isArray(e['options']) ? { options: e['options'] as string[] } : {}) });
+        const s = WORKER_STATE[ws];
+        if (s) set(node, s, seq, textIn(e['text'], lang));
+        break;
+      }
+      case 'speech':
+        speech.push({ seq, ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}), text: textIn(e['text'], lang) });
+        break;
+      case 'kb_change':
+        kbChanges.push({ seq, change: (e['change'] as Record<string, unknown>) ?? {} });
+        break;
+      default:
+        break;
+    }
+  });
+  return { state, reason, paused, plan, keys, steps, speech, kbChanges, workerSteps, blocked };
+}
+
+const RANK: Readonly<Record<NodeRunState, number>> = { failed: 6, blocked: 5, waiting: 4, running: 3, cancelled: 2, skipped: 1, done: 0 };
+
+/**
+ * The state of each node of the open task: its own keys and everything inside it (a call node
+ * runs while any node of its subtask runs). The most pressing state wins (failed, blocked,
+ * waiting, running, …, done); the detail is that of the latest event inside.
+ */
+export function nodeStates(snap: RunSnapshot, nodeIds: Iterable<string>): Map<string, { state: NodeRunState; detail?: string; inner?: string }> {
+  const ids = new Set(nodeIds);
+  const out = new Map<string, { state: NodeRunState; detail?: string; inner?: string; seq: number; rank: number }>();
+  for (const [key, k] of snap.keys) {
+    const id = topNodeOf(key);
+    if (!ids.has(id)) continue;
+    const prev = out.get(id);
+    const rank = RANK[k.state];
+    const inner = key !== id && !key.startsWith(`${id}#`) ? key : undefined;
+    if (!prev || rank > prev.rank || (rank === prev.rank && k.seq > prev.seq)) {
+      out.set(id, { state: k.state, seq: k.seq, rank, ...(k.detail ? { detail: k.detail } : prev?.detail ? { detail: prev.detail } : {}), ...(inner ? { inner } : {}) });
+    }
+  }
+  return new Map([...out].map(([id, v]) => [id, { state: v.state, ...(v.detail ? { detail: v.detail } : {}), ...(v.inner ? { inner: v.inner } : {}) }]));
+}
+
+/** Seconds from the first event to each event (`at` as ISO time); 0 where the server sends none. */
+export function eventTimes(events: readonly RunEvent[]): number[] {
+  const t0 = events.length && events[0]!.at ? Date.parse(events[0]!.at) : NaN;
+  return events.map((e) => (e.at && Number.isFinite(t0) ? Math.max(0, (Date.parse(e.at) - t0) / 1000) : 0));
+}
+
+/** Seconds since the plan's clock started (the first action sent) at event `index`, for the Gantt's "now". */
+export function planClock(events: readonly RunEvent[], index: number): number | undefined {
+  const first = events.findIndex((e) => e.type === 'action_sent' || (e.type === 'node_state' && e['state'] === 'entered'));
+  if (first < 0 || index < first) return undefined;
+  const a = events[first]!.at;
+  const b = events[Math.min(index, events.length - 1)]!.at;
+  if (!a || !b) return undefined;
+  return Math.max(0, (Date.parse(b) - Date.parse(a)) / 1000);
+}
+
+/** Merges a page of events into what is known, by `seq`, dropping repeats; the result is in order. */
+export function mergeEvents(known: readonly RunEvent[], more: readonly RunEvent[]): RunEvent[] {
+  const bySeq = new Map<number, RunEvent>();
+  const unnumbered: RunEvent[] = [];
+  for (const e of [...known, ...more]) {
+    if (typeof e.seq === 'number') bySeq.set(e.seq, e);
+    else if (!unnumbered.includes(e)) unnumbered.push(e);
+  }
+  return [...[...bySeq.values()].sort((a, b) => a.seq! - b.seq!), ...unnumbered];
+}

@@ -1,0 +1,97 @@
+import { useCallback, useEffect, useRef, useState } from 'react';
+import { ApiError } from '../api/client.ts';
+import { useConnection, useServerEvents, type ServerEvent } from '../api/events.ts';
+import { studio, type RunDetail, type RunEvent } from '../api/studio.ts';
+import { mergeEvents } from './runState.ts';
+
+export interface RunEvents {
+  readonly status: 'loading' | 'ready' | 'missing' | 'failed';
+  readonly error?: string;
+  readonly run: RunDetail | null;
+  /** Every event of the run so far, in `seq` order, none twice. */
+  readonly events: readonly RunEvent[];
+  /** The server keeps no event history (`GET /api/tasks/:id/events` is missing): only live events. */
+  readonly noHistory: boolean;
+  refresh(): Promise<void>;
+}
+
+/**
+ * One run's events: its stored history (`GET /api/tasks/:id/events?after=SEQ`), then the live
+ * stream. The socket is listened to before the history is asked for and both are merged by `seq`,
+ * so nothing between the two is lost; after a reconnect the history is asked again from the last
+ * `seq` seen. A reload therefore shows every event of the run.
+ */
+export function useRunEvents(id: string): RunEvents {
+  const [status, setStatus] = useState<RunEvents['status']>('loading');
+  const [error, setError] = useState<string | undefined>();
+  const [run, setRun] = useState<RunDetail | null>(null);
+  const [events, setEvents] = useState<readonly RunEvent[]>([]);
+  const [noHistory, setNoHistory] = useState(false);
+  const last = useRef(0);
+  const opens = useConnection((s) => s.opens);
+
+  useEffect(() => {
+    setStatus('loading');
+    setEvents([]);
+    setRun(null);
+    last.current = 0;
+  }, [id]);
+
+  const add = useCallback((more: readonly RunEvent[]) => {
+    if (!more.length) return;
+    last.current = more.reduce((m, e) => (typeof e.seq === 'number' && e.seq > m ? e.seq : m), last.current);
+    setEvents((known) => mergeEvents(known, more));
+  }, []);
+
+  const onEvent = useCallback(
+    (e: ServerEvent) => {
+      if (e['task'] !== id) return;
+      add([e as RunEvent]);
+      // The run's own fields (state, steps, duration) follow its events.
+      if (e.type === 'task_state' || e.type === 'task_planned') void studio.run(id).then(setRun, () => {});
+    },
+    [id, add],
+  );
+  useServerEvents(onEvent);
+
+  const refresh = useCallback(async () => {
+    try {
+      const detail = await studio.run(id);
+      setRun(detail);
+    } catch (e) {
+      if (e instanceof ApiError && e.status === 404) {
+        setStatus('missing');
+        setError(e.message);
+        return;
+      }
+      setStatus('failed');
+      setError((e as Error).message);
+      return;
+    }
+    try {
+      for (let page = 0; page < 100; page++) {
+        const before = last.current;
+        const r = await studio.runEvents(id, before);
+        add(r.events);
+        // A page that brought nothing new is the end (the route answers everything after `before`).
+        if (!r.events.length || last.current <= before) break;
+      }
+      setNoHistory(false);
+    } catch (e) {
+      if (e instanceof ApiError && e.status === 404 && e.code === 'not_found') setNoHistory(true);
+      else {
+        setStatus('failed');
+        setError((e as Error).message);
+        return;
+      }
+    }
+    setStatus('ready');
+  }, [id, add]);
+
+  // On opening, and again whenever the socket (re)connects: what happened meanwhile.
+  useEffect(() => {
+    void refresh();
+  }, [refresh, opens]);
+
+  return { status, ...(error ? { error } : {}), run, events, noHistory, refresh };
+}
