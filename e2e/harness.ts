@@ -78,6 +78,10 @@ export interface ScenarioServer {
   readonly url: string;
   /** The scenario folder the server works on (a copy; tests may read and change its files). */
   readonly dir: string;
+  /** The server's data folder (database, the robots' broker logins), when started with `data`. */
+  readonly dataDir?: string;
+  /** Where robot services connect (the embedded MQTT broker). */
+  readonly brokerUrl?: string;
   stop(): Promise<void>;
 }
 
@@ -86,14 +90,16 @@ export interface ScenarioServer {
  * `prepare` add or change files there, and starts `skillflow serve` on it with free ports and no
  * database.
  */
-export async function startScenarioServer(scenario = 'mrk40', prepare?: (dir: string) => void): Promise<ScenarioServer> {
+export async function startScenarioServer(scenario = 'mrk40', prepare?: (dir: string) => void, options: { readonly data?: boolean } = {}): Promise<ScenarioServer> {
   await ensureEditorBuilt();
   const root = mkdtempSync(join(tmpdir(), 'skillflow-e2e-'));
+  // A data folder when the test needs what serve keeps there (runs' events, the robots' broker logins for sim-robots).
+  const dataDir = options.data ? join(root, 'data') : '';
   cpSync(join(REPO, 'models', scenario), join(root, 'models', scenario), { recursive: true });
   cpSync(join(REPO, 'models', 'schema'), join(root, 'models', 'schema'), { recursive: true });
   const dir = join(root, 'models', scenario);
   prepare?.(dir);
-  const child: ChildProcess = spawn(process.execPath, [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', ''], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+  const child: ChildProcess = spawn(process.execPath, [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', dataDir], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
   // A test run that ends early (a timeout, Ctrl+C) takes its server with it.
   const orphan = () => child.kill('SIGKILL');
   process.once('exit', orphan);
@@ -108,9 +114,12 @@ export async function startScenarioServer(scenario = 'mrk40', prepare?: (dir: st
     });
     child.once('close', (code) => reject(new Error(`skillflow serve exited with ${code}:\n${out}\n${err}`)));
   });
+  const broker = /robot services: (\S+)/.exec(out)?.[1];
   return {
     url,
     dir,
+    ...(dataDir ? { dataDir } : {}),
+    ...(broker ? { brokerUrl: broker } : {}),
     stop: () =>
       new Promise<void>((done) => {
         if (child.exitCode !== null) {

@@ -42,7 +42,9 @@ export interface TravelWire {
 export interface RefusalWire {
   readonly key: string;
   readonly nodeId?: string;
+  readonly taskId?: string;
   readonly robot: string;
+  readonly location?: string;
   /** In words, with display names ("EdelGold B- weighs 0.35 kg, more than …"). */
   readonly reason: string;
 }
@@ -70,9 +72,12 @@ export interface PlanWire {
   readonly runnersUp: readonly RunnerUpWire[];
   readonly infeasible?: readonly { readonly variant: number; readonly assignment: readonly string[]; readonly reasons: readonly string[] }[];
   readonly messages?: readonly { readonly node: string; readonly text: string }[];
-  /** Which oracle answered and which robots it considered. */
-  readonly oracle?: Oracle | { readonly kind?: Oracle; readonly name?: Oracle; readonly robots?: readonly string[] };
-  readonly robots?: readonly string[];
+  /** Which oracle answered and which robots it had to choose from. */
+  readonly basis?: { readonly oracle: Oracle; readonly robots: readonly string[] };
+  /** Display names (in the language asked for) of the robots, places and objects the plan names. */
+  readonly names?: Readonly<Record<string, string>>;
+  /** Whether the graph as drawn was planned (not the saved one). */
+  readonly draft?: boolean;
 }
 
 export interface NearMissWire {
@@ -206,6 +211,8 @@ export interface ExportPreview {
   readonly intents: readonly { readonly task: string; readonly lang: string; readonly examples: number; readonly samples: readonly string[] }[];
   readonly overlaps: readonly { readonly a: string; readonly b: string; readonly lang: string; readonly sentences?: readonly string[]; readonly message: string }[];
   readonly problems: readonly (string | { readonly message: string; readonly file?: string })[];
+  readonly warnings?: readonly string[];
+  readonly files?: { readonly rasa: readonly string[]; readonly mix: readonly string[] };
 }
 
 /** The JSON export the server has had since issue 5: files with their validation problems. */
@@ -250,9 +257,9 @@ const etag = (version: string) => (version.startsWith('"') || version.startsWith
 
 export const studio = {
   /** Plans the task as drawn (`draft`) or as saved; a refusal (422) is an answer, not an error. */
-  async plan(task: string, args: Readonly<Record<string, unknown>>, options: { oracle?: Oracle; draft?: TaskFileData } = {}): Promise<PlanAnswer> {
+  async plan(task: string, args: Readonly<Record<string, unknown>>, options: { oracle?: Oracle; draft?: TaskFileData; lang?: string } = {}): Promise<PlanAnswer> {
     try {
-      const { value } = await call<PlanWire>('POST', '/api/plan', { task, args, ...(options.oracle ? { oracle: options.oracle } : {}), ...(options.draft ? { draft: options.draft } : {}) });
+      const { value } = await call<PlanWire>('POST', '/api/plan', { task, args, ...(options.oracle ? { oracle: options.oracle } : {}), ...(options.draft ? { draft: options.draft } : {}), ...(options.lang ? { lang: options.lang } : {}) });
       return { ok: true, plan: value };
     } catch (e) {
       if (e instanceof ApiError && (e.status === 422 || e.status === 404)) {
@@ -263,7 +270,7 @@ export const studio = {
       throw e;
     }
   },
-  preflight: async (task: string, args: Readonly<Record<string, unknown>>, draft?: TaskFileData) => (await call<Preflight>('POST', '/api/preflight', { task, args, ...(draft ? { draft } : {}) })).value,
+  preflight: async (task: string, args: Readonly<Record<string, unknown>>, draft?: TaskFileData, lang?: string) => (await call<Preflight>('POST', '/api/preflight', { task, args, ...(draft ? { draft } : {}), ...(lang ? { lang } : {}) })).value,
 
   startRun: async (task: string, args: Readonly<Record<string, unknown>>) => (await call<{ id: string; state: RunState }>('POST', '/api/tasks', { task, args, startedBy: { kind: 'editor' } })).value,
   runs: async () => (await call<RunSummary[]>('GET', '/api/tasks')).value,

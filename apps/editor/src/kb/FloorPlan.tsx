@@ -25,7 +25,7 @@ const SNAP = 0.5;
  * to and the robots standing there. A location can be dragged to a new position (snapped to half
  * metres) when `onMove` is given.
  */
-export function FloorPlan({ locations, robots, selected, onSelect, onMove, height = 360 }: { readonly locations: readonly PlanLocation[]; readonly robots: readonly PlanRobot[]; readonly selected: string | null; readonly onSelect: (id: string) => void; readonly onMove?: (id: string, position: [number, number]) => void; readonly height?: number }) {
+export function FloorPlan({ locations, robots, selected, onSelect, onMove }: { readonly locations: readonly PlanLocation[]; readonly robots: readonly PlanRobot[]; readonly selected: string | null; readonly onSelect: (id: string) => void; readonly onMove?: (id: string, position: [number, number]) => void }) {
   const t = useT();
   const wrap = useRef<HTMLDivElement>(null);
   const [width, setWidth] = useState(0);
@@ -45,10 +45,14 @@ export function FloorPlan({ locations, robots, selected, onSelect, onMove, heigh
   const maxX = Math.ceil(Math.max(10, ...xs)) + 1;
   const minY = Math.floor(Math.min(0, ...ys)) - 1;
   const maxY = Math.ceil(Math.max(10, ...ys)) + 1;
+  // As tall as the floor's proportions ask for at this width, within reason.
+  const height = Math.round(Math.min(520, Math.max(260, ((width - 2 * PAD) * (maxY - minY)) / (maxX - minX) + 2 * PAD)));
   const scale = Math.max(4, Math.min((width - 2 * PAD) / (maxX - minX), (height - 2 * PAD) / (maxY - minY)));
-  const sx = (x: number) => PAD + (x - minX) * scale;
+  // Centred when the height, not the width, limits the scale.
+  const offX = Math.max(0, (width - 2 * PAD - (maxX - minX) * scale) / 2);
+  const sx = (x: number) => PAD + offX + (x - minX) * scale;
   const sy = (y: number) => height - PAD - (y - minY) * scale;
-  const toMetres = (px: number, py: number): [number, number] => [Math.round(((px - PAD) / scale + minX) / SNAP) * SNAP, Math.round(((height - PAD - py) / scale + minY) / SNAP) * SNAP];
+  const toMetres = (px: number, py: number): [number, number] => [Math.round(((px - PAD - offX) / scale + minX) / SNAP) * SNAP, Math.round(((height - PAD - py) / scale + minY) / SNAP) * SNAP];
   const zones = [...new Set(locations.flatMap((l) => l.zones))];
   const zoneColour = (z: string) => ZONE_COLOURS[zones.indexOf(z) % ZONE_COLOURS.length]!;
   const step = scale >= 30 ? 1 : scale >= 14 ? 2 : 5;

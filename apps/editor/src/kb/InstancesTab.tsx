@@ -181,7 +181,7 @@ function Resolved({ id, kb, live }: { id: string; kb: KnowledgeBase | null; live
               <td>
                 {r.origins.length === 0 ? <span className="muted">–</span> : null}
                 {r.origins.map((o, k) => (
-                  <div key={k} className={`origin ${k === 0 ? 'winner' : ''}`}>
+                  <div key={k} className={`origin ${k === r.origins.findIndex((x) => showValue(x.value) === showValue(r.value)) ? 'winner' : ''}`}>
                     <span className="mono">{o.origin === 'instance' ? t('kb.origin.instance') : o.origin}</span>
                     <span className="muted">
                       {' '}

@@ -24,6 +24,7 @@ export function ChipList({ values, onChange, suggestions = [], placeholder, test
   };
   return (
     <div className={`chip-input ${disabled ? 'disabled' : ''}`} data-testid={testid}>
+      {disabled && values.length === 0 ? <span className="muted">{t('kb.none')}</span> : null}
       {values.map((v, i) => (
         <span className="chip" key={v + i} data-testid={`${testid}.chip`}>
           {v}

@@ -10,7 +10,7 @@ import { clearOverlay, useCanvasOverlay, type NodeOverlay, type Resolution } fro
 import { ganttRows, formatSeconds, planByNode } from '../try/planView.ts';
 import { Gantt } from '../try/Gantt.tsx';
 import { robotColour } from '../try/robotColours.ts';
-import { useFleetOrder } from '../try/TryPanel.tsx';
+import { useFleetOrder } from '../try/useFleetOrder.ts';
 import { RunCanvas, useTaskGraph } from './RunCanvas.tsx';
 import { useRunEvents } from './useRunEvents.ts';
 import { eventTimes, isEnded, nodeStates, planClock, snapshot } from './runState.ts';
@@ -30,7 +30,7 @@ export function RunView({ id }: { readonly id: string }) {
   const kb = useKbModel((s) => s.kb);
   const loadKb = useKbModel((s) => s.load);
   const fleet = useFleetOrder();
-  const { status, error, run, events, noHistory } = useRunEvents(id);
+  const { status, error, run, events, noHistory, setRun } = useRunEvents(id);
   const { task, error: taskError } = useTaskGraph(run?.task);
   const [pos, setPos] = useState<number | null>(null);
   const [playing, setPlaying] = useState(false);
@@ -70,7 +70,10 @@ export function RunView({ id }: { readonly id: string }) {
     setBusy(action);
     setActionError(null);
     studio.resolve(id, action).then(
-      () => setBusy(null),
+      (r) => {
+        setBusy(null);
+        setRun(r);
+      },
       (e: Error) => {
         setBusy(null);
         setActionError(e.message);
@@ -109,7 +112,7 @@ export function RunView({ id }: { readonly id: string }) {
     setBusy(verb);
     setActionError(null);
     try {
-      await studio.steer(id, verb);
+      setRun(await studio.steer(id, verb));
     } catch (e) {
       setActionError((e as Error).message);
     } finally {

@@ -135,11 +135,13 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
 }
 
 const RANK: Readonly<Record<NodeRunState, number>> = { failed: 6, blocked: 5, waiting: 4, running: 3, cancelled: 2, skipped: 1, done: 0 };
+const FINISHED: readonly string[] = ['finished', 'skipped', 'cancelled'];
 
 /**
- * The state of each node of the open task: its own keys and everything inside it (a call node
- * runs while any node of its subtask runs). The most pressing state wins (failed, blocked,
- * waiting, running, …, done); the detail is that of the latest event inside.
+ * The state of each node of the open task: its own keys and everything inside it. The most
+ * pressing state wins (failed, blocked, waiting, running, …, done); a node whose plan steps are
+ * not all finished yet is still running once it has started (a subtask call between two of its
+ * actions, a paused run); the detail is that of the latest event inside.
  */
 export function nodeStates(snap: RunSnapshot, nodeIds: Iterable<string>): Map<string, { state: NodeRunState; detail?: string; inner?: string }> {
   const ids = new Set(nodeIds);
@@ -151,7 +153,14 @@ export function nodeStates(snap: RunSnapshot, nodeIds: Iterable<string>): Map<st
     const rank = RANK[k.state];
     const inner = key !== id && !key.startsWith(`${id}#`) ? key : undefined;
     if (!prev || rank > prev.rank || (rank === prev.rank && k.seq > prev.seq)) {
-      out.set(id, { state: k.state, seq: k.seq, rank, ...(k.detail ? { detail: k.detail } : prev?.detail ? { detail: prev.detail } : {}), ...(inner ? { inner } : {}) });
+      out.set(id, { state: k.state, seq: k.seq, rank, ...(k.detail ? { detail: k.detail } : prev?.detail ? { detail: prev.detail } : {}), ...(inner ? { inner } : prev?.inner ? { inner: prev.inner } : {}) });
+    }
+  }
+  if (snap.plan && snap.state !== 'done' && snap.state !== 'cancelled') {
+    for (const step of snap.plan.steps) {
+      const id = topNodeOf(step.key);
+      const v = out.get(id);
+      if (v && v.rank < RANK.running && !FINISHED.includes(snap.steps.get(step.key) ?? '')) out.set(id, { ...v, state: 'running', rank: RANK.running });
     }
   }
   return new Map([...out].map(([id, v]) => [id, { state: v.state, ...(v.detail ? { detail: v.detail } : {}), ...(v.inner ? { inner: v.inner } : {}) }]));
@@ -165,7 +174,7 @@ export function eventTimes(events: readonly RunEvent[]): number[] {
 
 /** Seconds since the plan's clock started (the first action sent) at event `index`, for the Gantt's "now". */
 export function planClock(events: readonly RunEvent[], index: number): number | undefined {
-  const first = events.findIndex((e) => e.type === 'action_sent' || (e.type === 'node_state' && e['state'] === 'entered'));
+  const first = events.findIndex((e) => e.type === 'action_sent');
   if (first < 0 || index < first) return undefined;
   const a = events[first]!.at;
   const b = events[Math.min(index, events.length - 1)]!.at;

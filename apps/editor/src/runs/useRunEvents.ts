@@ -13,6 +13,8 @@ export interface RunEvents {
   /** The server keeps no event history (`GET /api/tasks/:id/events` is missing): only live events. */
   readonly noHistory: boolean;
   refresh(): Promise<void>;
+  /** Takes the run as a steering route answered it. */
+  setRun(run: RunDetail): void;
 }
 
 /**
@@ -47,8 +49,9 @@ export function useRunEvents(id: string): RunEvents {
     (e: ServerEvent) => {
       if (e['task'] !== id) return;
       add([e as RunEvent]);
-      // The run's own fields (state, steps, duration) follow its events.
-      if (e.type === 'task_state' || e.type === 'task_planned') void studio.run(id).then(setRun, () => {});
+      // The run's own fields (state, steps, duration, paused) follow its events; the executor says
+      // "pausing …" in its own words (speech without a node).
+      if (e.type === 'task_state' || e.type === 'task_planned' || (e.type === 'speech' && !e['node'])) void studio.run(id).then(setRun, () => {});
     },
     [id, add],
   );
@@ -93,5 +96,5 @@ export function useRunEvents(id: string): RunEvents {
     void refresh();
   }, [refresh, opens]);
 
-  return { status, ...(error ? { error } : {}), run, events, noHistory, refresh };
+  return { status, ...(error ? { error } : {}), run, events, noHistory, refresh, setRun };
 }

@@ -8,7 +8,7 @@ import { useTry } from './tryStore.ts';
 import { formatSeconds, ganttRows, topNodeOf } from './planView.ts';
 import { Gantt } from './Gantt.tsx';
 import { robotColour } from './robotColours.ts';
-import { useFleetOrder } from './TryPanel.tsx';
+import { useFleetOrder } from './useFleetOrder.ts';
 
 /**
  * The chosen plan over time under the canvas: the Gantt chart of the Try panel's plan, collapsible.

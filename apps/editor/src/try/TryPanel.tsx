@@ -13,13 +13,9 @@ import { useTry, type TryResult } from './tryStore.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay } from './overlayStore.ts';
 import { formatSeconds, pathNodes, planByNode, planRobots, topNodeOf } from './planView.ts';
 import { robotColour } from './robotColours.ts';
+import { useFleetOrder } from './useFleetOrder.ts';
 import type { Lang, MessageKey } from '../i18n/messages.ts';
 import './studio.css';
-
-/** Fleet order for colours: the scenario's robots as the server lists them. */
-export function useFleetOrder(): readonly string[] {
-  return useScenario((s) => s.robots).map((r) => r.id);
-}
 
 /**
  * Try a task before anyone asks for it: its parameters as a form (names and synonyms from the KB
@@ -218,13 +214,17 @@ function ResultView({ result, stale, task, fleet, path, onPath }: { result: TryR
   const t = useT();
   const lang = useLang((s) => s.lang);
   const kb = useKbModel((s) => s.kb);
-  const name = (id: string) => nameOf(kb, id, lang);
   const a = result.answer;
+  // The page's KB names things in the current language; the plan's own names cover what it does not know yet.
+  const name = (id: string) => {
+    const n = nameOf(kb, id, lang);
+    return n === id && a.ok && a.plan.names?.[id] ? a.plan.names[id]! : n;
+  };
   return (
     <div className="try-result" data-testid="try.result" data-ok={a.ok ? 'true' : 'false'}>
       <p className="try-basis" data-testid="try.basis">
-        {t(result.unsaved ? 'try.basis.unsaved' : 'try.basis.saved')} {t(result.oracle === 'fleet' ? 'try.usedOracle.fleet' : 'try.usedOracle.model')}
-        {a.ok ? ` ${t('try.robotsConsidered', { robots: consideredRobots(a.plan).map(name).join(', ') || '–' })}` : ''}
+        {t(result.unsaved ? 'try.basis.unsaved' : 'try.basis.saved')} {t((a.ok && a.plan.basis ? a.plan.basis.oracle : result.oracle) === 'fleet' ? 'try.usedOracle.fleet' : 'try.usedOracle.model')}
+        {a.ok && a.plan.basis ? ` ${t('try.robotsConsidered', { robots: a.plan.basis.robots.map(name).join(', ') || '–' })}` : ''}
       </p>
       {stale ? (
         <p className="try-stale" data-testid="try.stale">
@@ -237,13 +237,6 @@ function ResultView({ result, stale, task, fleet, path, onPath }: { result: TryR
   );
 }
 
-/** The robots the oracle had to choose from, as the plan says (else the ones it used). */
-function consideredRobots(plan: PlanWire): string[] {
-  const o = plan.oracle;
-  if (o && typeof o === 'object' && o.robots) return [...o.robots];
-  if (plan.robots) return [...plan.robots];
-  return planRobots(plan);
-}
 
 function PlanSummary({ plan, fleet, name, lang }: { plan: PlanWire; fleet: readonly string[]; name: (id: string) => string; lang: Lang }) {
   const t = useT();

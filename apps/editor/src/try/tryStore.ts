@@ -4,6 +4,8 @@ import { ApiError } from '../api/client.ts';
 import { studio, type Oracle, type PlanAnswer, type Preflight } from '../api/studio.ts';
 import { fingerprint, toFileData } from '../model/fileData.ts';
 import { useKbModel } from '../kb/kbModel.ts';
+import { useLang } from '../i18n/useT.ts';
+import { useEditor } from '../store/editorStore.ts';
 
 /**
  * The Try panel: arguments as a planner types them (names and synonyms), the oracle, and the last
@@ -83,16 +85,20 @@ export const useTry = create<TryState>((set, get) => ({
     const { args, named } = callArguments(parameters, get().args[task.id] ?? {});
     const oracle = get().oracle;
     const draft = toFileData(task);
+    // Refusals, reasons and names come back in the planner's language.
+    const lang = useLang.getState().lang;
     set({ busy: true, error: null });
     try {
       const [answer, preflight] = await Promise.all([
-        studio.plan(task.id, args, { oracle, draft }),
-        studio.preflight(task.id, args, draft).catch((e: unknown) => ({
+        studio.plan(task.id, args, { oracle, draft, lang }),
+        studio.preflight(task.id, args, draft, lang).catch((e: unknown) => ({
           error: (e as Error).message,
           missing: e instanceof ApiError && e.status === 404 && e.code === 'not_found',
         })),
       ]);
       set({ busy: false, path: null, result: { task: task.id, graph: fingerprint(draft), unsaved, args, named, oracle, answer, preflight } });
+      // The schedule opens under the canvas: show the whole graph again with its new marks.
+      useEditor.getState().requestView({ kind: 'fit' });
     } catch (e) {
       set({ busy: false, error: (e as Error).message });
     }

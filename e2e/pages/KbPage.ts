@@ -1,0 +1,45 @@
+import type { Locator, Page } from 'playwright-core';
+
+/** The knowledge base page: its tabs, the file's save bar, and the tab's lists and forms. */
+export class KbPage {
+  constructor(
+    readonly page: Page,
+    readonly baseUrl: string,
+  ) {}
+
+  async open(tab: 'concepts' | 'instances' | 'locations' | 'robots' | 'vocabulary'): Promise<void> {
+    await this.page.goto(`${this.baseUrl}/kb/${tab}`);
+    await this.page.locator(`[data-testid="view.kb"][data-tab="${tab}"]`).waitFor();
+    await this.page.locator('[data-testid="kb.savebar"]').waitFor();
+  }
+
+  saveBar(): Locator {
+    return this.page.getByTestId('kb.savebar');
+  }
+
+  async save(): Promise<void> {
+    await this.page.getByTestId('kb.save').click();
+  }
+
+  async waitSaved(): Promise<void> {
+    await this.page.locator('[data-testid="kb.savebar"][data-dirty="false"]').waitFor();
+  }
+
+  async waitUnsaved(): Promise<void> {
+    await this.page.locator('[data-testid="kb.savebar"][data-dirty="true"]').waitFor();
+  }
+
+  /** Adds a word to a chip list (Enter commits it). */
+  async addChip(testid: string, word: string): Promise<void> {
+    const input = this.page.getByTestId(`${testid}.input`);
+    await input.fill(word);
+    await input.press('Enter');
+  }
+
+  /** Adds a row to a property table. */
+  async addProperty(testid: string, name: string, value: string): Promise<void> {
+    await this.page.getByTestId(`${testid}.newKey`).fill(name);
+    await this.page.getByTestId(`${testid}.newValue`).fill(value);
+    await this.page.getByTestId(`${testid}.add`).click();
+  }
+}

@@ -1,0 +1,108 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser } from 'playwright-core';
+import { launchBrowser, openContext, startScenarioServer, type ScenarioServer } from './harness.ts';
+import { EditorPage } from './pages/EditorPage.ts';
+import { TryPanel } from './pages/TryPanel.ts';
+
+describe('trying a task in the editor', { timeout: 120_000 }, () => {
+  let server: ScenarioServer;
+  let browser: Browser;
+  beforeAll(async () => {
+    [server, browser] = await Promise.all([startScenarioServer(), launchBrowser()]);
+  });
+  afterAll(async () => {
+    await browser?.close();
+    await server?.stop();
+  });
+
+  it('plans inspect_object(EdelGold B-): Kuka on the inspect node, the Mavic refusing where it was asked, runners-up, the schedule with drives, every path', async () => {
+    const { context, page, errors } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    const tryPanel = new TryPanel(page);
+    await editor.open('inspect_object');
+    await tryPanel.open();
+    // A synonym as a planner would type it; the panel says how it read it.
+    await tryPanel.plan({ object: 'gold housing' });
+    expect(await tryPanel.result().getAttribute('data-ok')).toBe('true');
+    expect(await page.getByTestId('try.arg.object').locator('xpath=../..').textContent()).toContain('EdelGold B-');
+    expect(await page.getByTestId('try.basis').textContent()).toContain('robot models');
+
+    // The inspecting robot on the inspect node, with the place the planner chose for $location_B.
+    await expect.poll(() => tryPanel.robotsOn('inspect').evaluateAll((els) => els.map((e) => e.getAttribute('data-robot')))).toEqual(['Kuka']);
+    expect(await page.getByTestId('canvas.node.inspect.plan').textContent()).toContain('$location_B = Kuka cell');
+    // The subtask call that fetches the object carries MobiPick.
+    expect(await tryPanel.robotsOn('to_station').evaluateAll((els) => els.map((e) => e.getAttribute('data-robot')))).toContain('MobiPick');
+
+    // The drone was asked to grab the housing and refused, on the node where that happens.
+    const refusal = tryPanel.refusals('to_station');
+    await refusal.waitFor();
+    expect(await refusal.textContent()).toMatch(/DJI Mavic 2.*weighs 0\.35 kg, more than the 0\.15 kg/);
+    expect(await page.getByTestId('canvas.node.to_station.refusals').getAttribute('title')).toContain('0.15 kg');
+
+    // Runners-up with why each lost.
+    const runners = page.getByTestId('try.runnersUp').locator('li');
+    expect(await runners.count()).toBeGreaterThan(0);
+    expect(await runners.first().textContent()).toMatch(/costs [\d.]+ more/);
+
+    // The schedule: a row per robot, the inspection on Kuka's row, driving as bars of their own.
+    const gantt = tryPanel.gantt();
+    await gantt.waitFor();
+    await gantt.getByTestId('gantt.row.Kuka').waitFor();
+    expect(await gantt.getByTestId('gantt.step.inspect').getAttribute('data-robot')).toBe('Kuka');
+    const drives = gantt.locator('[data-testid^="gantt.travel."]');
+    expect(await drives.count()).toBeGreaterThan(0);
+    await drives.first().hover();
+    expect(await page.getByTestId('gantt.tip').textContent()).toMatch(/Drives from .+ to .+ m/);
+
+    // Pre-flight: every path listed; one clicked shows its nodes on the canvas, the rest dimmed.
+    const paths = page.getByTestId('try.paths').locator(':scope > li');
+    expect(await paths.count()).toBeGreaterThan(1);
+    await paths.first().locator('button').first().click();
+    await page.getByTestId('canvas.node.start.path').waitFor();
+    await page.getByTestId('canvas.node.to_station.path').waitFor();
+    expect(await page.getByTestId('canvas.node.not_inspectable.path').count()).toBe(0);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('plans the graph as drawn: with inspection moved to the storage, it says which requirement no robot meets and who came closest', async () => {
+    const { context, page, errors } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    const tryPanel = new TryPanel(page);
+    await editor.open('inspect_object');
+    await editor.selectNode('inspect');
+    await editor.setField('location', 'Storage');
+    await editor.waitUnsaved();
+    await tryPanel.open();
+    const result = await tryPanel.plan({ object: 'EdelGold B-' });
+    expect(await result.getAttribute('data-ok')).toBe('false');
+    expect(await page.getByTestId('try.basis').textContent()).toContain('unsaved');
+    expect(await page.getByTestId('try.issue').getAttribute('data-code')).toBe('no_capable_robots');
+    const unmatched = page.getByTestId('try.unmatched');
+    expect(await unmatched.textContent()).toMatch(/inspect, \{Storage\}/);
+    // Kuka inspects, but only in its cell: it is among the closest, lacking inspection at the storage.
+    const kuka = page.getByTestId('try.closest.Kuka');
+    await kuka.waitFor();
+    expect(await kuka.textContent()).toContain('inspect at Storage');
+    // The node that cannot be done is what the canvas points at.
+    await page.getByTestId('canvas.node.inspect.path').waitFor();
+    // Running is for saved tasks: the button says so while the graph has unsaved changes.
+    expect(await page.getByTestId('try.run').isDisabled()).toBe(true);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('speaks German', async () => {
+    const { context, page } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    const tryPanel = new TryPanel(page);
+    await editor.open('inspect_object');
+    await page.getByTestId('lang.de').click();
+    await tryPanel.open();
+    await tryPanel.plan({ object: 'goldenes Gehäuse' });
+    expect(await page.getByTestId('toolbar.try').textContent()).toBe('Ausprobieren');
+    expect(await page.getByTestId('try.basis').textContent()).toContain('Robotermodellen');
+    expect(await page.getByTestId('plan.dock').textContent()).toContain('Zeitplan');
+    await context.close();
+  });
+});
