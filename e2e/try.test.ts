@@ -57,21 +57,27 @@ describe('trying a task in the editor', { timeout: 120_000 }, () => {
     // Pre-flight: every path listed; one clicked shows its nodes on the canvas, the rest dimmed.
     const paths = page.getByTestId('try.paths').locator(':scope > li');
     expect(await paths.count()).toBeGreaterThan(1);
-    await paths.first().locator('button').first().click();
-    await page.getByTestId('canvas.node.start.path').waitFor();
+    const ok = page.locator('[data-testid^="try.path."][data-ok="true"]').first();
+    await ok.locator('button').first().click();
     await page.getByTestId('canvas.node.to_station.path').waitFor();
+    await page.getByTestId('canvas.node.inspect.path').waitFor();
     expect(await page.getByTestId('canvas.node.not_inspectable.path').count()).toBe(0);
+    expect(await page.locator('.ov-veil').count()).toBeGreaterThan(0);
     expect(errors).toEqual([]);
     await context.close();
   });
 
-  it('plans the graph as drawn: with inspection moved to the storage, it says which requirement no robot meets and who came closest', async () => {
+  it('plans the graph as drawn: without the hand-over before the inspection, it says which requirement no robot meets and who came closest', async () => {
     const { context, page, errors } = await openContext(browser);
     const editor = new EditorPage(page, server.url);
     const tryPanel = new TryPanel(page);
     await editor.open('inspect_object');
-    await editor.selectNode('inspect');
-    await editor.setField('location', 'Storage');
+    // The robot that brings the object would have to inspect it too.
+    await editor.selectNode('hand_to_inspector');
+    await editor.shortcut('Delete');
+    await editor.node('hand_to_inspector').waitFor({ state: 'detached' });
+    await editor.selectNode('to_station');
+    await page.getByTestId('inspector.transition.next').selectOption('inspect');
     await editor.waitUnsaved();
     await tryPanel.open();
     const result = await tryPanel.plan({ object: 'EdelGold B-' });
@@ -79,16 +85,17 @@ describe('trying a task in the editor', { timeout: 120_000 }, () => {
     expect(await page.getByTestId('try.basis').textContent()).toContain('unsaved');
     expect(await page.getByTestId('try.issue').getAttribute('data-code')).toBe('no_capable_robots');
     const unmatched = page.getByTestId('try.unmatched');
-    expect(await unmatched.textContent()).toMatch(/inspect, \{Storage\}/);
-    // Kuka inspects, but only in its cell: it is among the closest, lacking inspection at the storage.
-    const kuka = page.getByTestId('try.closest.Kuka');
-    await kuka.waitFor();
-    expect(await kuka.textContent()).toContain('inspect at Storage');
+    expect(await unmatched.textContent()).toMatch(/\(grab, .*\(inspect, /);
+    // MobiPick carries but cannot inspect: it is among the closest, with what it lacks.
+    const mobipick = page.getByTestId('try.closest.MobiPick');
+    await mobipick.waitFor();
+    expect(await mobipick.textContent()).toMatch(/has .*grab.*lacks .*inspect/);
     // The node that cannot be done is what the canvas points at.
     await page.getByTestId('canvas.node.inspect.path').waitFor();
     // Running is for saved tasks: the button says so while the graph has unsaved changes.
     expect(await page.getByTestId('try.run').isDisabled()).toBe(true);
-    expect(errors).toEqual([]);
+    // The planner's refusal is the answer asked for (a 422), nothing else went wrong.
+    expect(errors).toEqual(['POST /api/plan: 422']);
     await context.close();
   });
 
