@@ -1,6 +1,7 @@
 /**
  * Screenshots of the editor in real Chromium against the real server on a copy of models/mrk40:
- * `npm run screenshots` writes the README's `docs/img/editor.png`; `-- --out DIR` writes every
+ * `npm run screenshots` writes the README's `docs/img/editor.png` (and, issue 16, `plan.png`,
+ * `run.png`, `kb.png`: the live run on `skillflow sim-robots`); `-- --out DIR` writes every
  * view at 1440×900 and 1024×768 into DIR instead, for looking at the UI while building it.
  */
 import { mkdirSync } from 'node:fs';
@@ -8,9 +9,18 @@ import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { launchBrowser, openContext, REPO, startScenarioServer } from './harness.ts';
 import { EditorPage } from './pages/EditorPage.ts';
+import { TryPanel } from './pages/TryPanel.ts';
+import { RunPage } from './pages/RunPage.ts';
+import { KbPage } from './pages/KbPage.ts';
+import { startSimRobots, type SimFleet } from './fleet.ts';
+
+/** Shots the README shows, by name (the editor's own first). */
+const README: Readonly<Record<string, string>> = { inspect_object: 'editor.png', plan: 'plan.png', run: 'run.png', 'kb-robots': 'kb.png' };
 
 const { values } = parseArgs({ options: { out: { type: 'string' }, only: { type: 'string' } } });
-const server = await startScenarioServer();
+// A data folder, so that the simulated fleet finds the broker logins serve writes there.
+const server = await startScenarioServer('mrk40', undefined, { data: true });
+let fleet: SimFleet | undefined;
 const browser = await launchBrowser();
 try {
   const sizes = values.out ? [{ width: 1440, height: 900 }, { width: 1024, height: 768 }] : [{ width: 1440, height: 900 }];
@@ -45,6 +55,89 @@ try {
         await editor.setField('location', 'Storage');
         await page.getByTestId('problems.item.fleet_cannot').waitFor();
       }],
+      // Issue 16: try, run, replay, the knowledge base, export.
+      ['plan', async () => {
+        await editor.open('inspect_object');
+        const tryPanel = new TryPanel(page);
+        await tryPanel.open();
+        await tryPanel.plan({ object: 'gold housing' });
+        await page.getByTestId('gantt.row.Kuka').waitFor();
+      }],
+      ['plan-infeasible', async () => {
+        await editor.open('inspect_object');
+        await editor.selectNode('hand_to_inspector');
+        await editor.shortcut('Delete');
+        await editor.selectNode('to_station');
+        await page.getByTestId('inspector.transition.next').selectOption('inspect');
+        const tryPanel = new TryPanel(page);
+        await tryPanel.open();
+        await tryPanel.plan({ object: 'EdelGold B-' });
+        await page.getByTestId('try.unmatched').waitFor();
+        // Leave the task as it was for the shots after this one.
+        await page.evaluate(() => localStorage.clear());
+      }],
+      ['run', async () => {
+        fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
+        await editor.open('inspect_object');
+        const tryPanel = new TryPanel(page);
+        await tryPanel.open();
+        await tryPanel.plan({ object: 'EdelGold B-' }, 'fleet');
+        await page.getByTestId('try.run').click();
+        const run = new RunPage(page);
+        await run.waitLoaded();
+        await run.waitNode('inspect', 'running');
+      }],
+      ['replay', async () => {
+        const run = new RunPage(page);
+        await run.waitState('done');
+        await page.locator('[data-testid="run.event"][data-type="node_state"][data-node="hand_back"][data-state="entered"]').click();
+        await run.waitNode('hand_back', 'running');
+      }],
+      ['runs', async () => {
+        await page.goto(`${server.url}/runs`);
+        await page.getByTestId('runs.table').waitFor();
+      }],
+      ['kb-concepts', async () => {
+        await new KbPage(page, server.url).open('concepts');
+        await page.getByTestId('kb.concept.MobiPick').first().click();
+      }],
+      ['kb-instances', async () => {
+        await new KbPage(page, server.url).open('instances');
+        await page.getByTestId('kb.instance.EdelGold B-').click();
+        await page.getByTestId('kb.resolved.manufacturer').waitFor();
+      }],
+      ['kb-locations', async () => {
+        await new KbPage(page, server.url).open('locations');
+        await page.getByTestId('kb.floorPlan.loc.KukaCell').click();
+      }],
+      ['kb-robots', async () => {
+        await new KbPage(page, server.url).open('robots');
+        await page.getByTestId('kb.robot.Mavic2').click();
+      }],
+      ['kb-vocabulary', async () => {
+        await new KbPage(page, server.url).open('vocabulary');
+      }],
+      ['export', async () => {
+        await page.goto(`${server.url}/export`);
+        await page.getByTestId('export.intents').waitFor();
+        await page.getByTestId('export.intent.inspect_object').click();
+      }],
+      ['de-plan', async () => {
+        await editor.open('inspect_object');
+        await page.getByTestId('lang.de').click();
+        const tryPanel = new TryPanel(page);
+        await tryPanel.open();
+        await tryPanel.plan({ object: 'goldenes Gehäuse' });
+      }],
+      ['de-kb', async () => {
+        await new KbPage(page, server.url).open('instances');
+        await page.getByTestId('kb.instance.EdelGold B-').click();
+      }],
+      ['de-export', async () => {
+        await page.goto(`${server.url}/export`);
+        await page.getByTestId('export.intents').waitFor();
+        await page.getByTestId('lang.en').click();
+      }],
     ];
     for (const [name, show] of shots) {
       if (values.only && !values.only.split(',').includes(name)) continue;
@@ -52,9 +145,9 @@ try {
       if (values.out) {
         mkdirSync(values.out, { recursive: true });
         await page.screenshot({ path: join(values.out, `${name}-${viewport.width}.png`) });
-      } else if (name === 'inspect_object') {
+      } else if (README[name]) {
         mkdirSync(join(REPO, 'docs/img'), { recursive: true });
-        await page.screenshot({ path: join(REPO, 'docs/img/editor.png') });
+        await page.screenshot({ path: join(REPO, 'docs/img', README[name]) });
       }
     }
     if (errors.length) console.error(`page errors at ${viewport.width}×${viewport.height}:\n  ${errors.join('\n  ')}`);
@@ -62,5 +155,6 @@ try {
   }
 } finally {
   await browser.close();
+  await fleet?.stop();
   await server.stop();
 }

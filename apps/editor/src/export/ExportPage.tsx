@@ -1,6 +1,7 @@
 import { useCallback, useEffect, useMemo, useState } from 'react';
 import { Icon } from '../icons/Icon.tsx';
 import { useT } from '../i18n/useT.ts';
+import { LANGS } from '../i18n/messages.ts';
 import { ApiError } from '../api/client.ts';
 import { useServerEvents, type ServerEvent } from '../api/events.ts';
 import { studio, type ExportFiles, type ExportPreview } from '../api/studio.ts';
@@ -8,6 +9,10 @@ import { scenarioName, useScenario } from '../store/scenarioStore.ts';
 import './export.css';
 
 type Format = 'rasa' | 'mix';
+const order = (lang: string) => {
+  const i = (LANGS as readonly string[]).indexOf(lang);
+  return i < 0 ? LANGS.length : i;
+};
 const DOWNLOADS: Readonly<Record<Format, string>> = { rasa: '/api/export/rasa.zip', mix: '/api/export/mix.zip' };
 
 /** `attachment; filename="mrk40-rasa.zip"` → `mrk40-rasa.zip`. */
@@ -85,7 +90,8 @@ export function ExportPage() {
     }
   };
 
-  const langs = useMemo(() => [...new Set(preview?.intents.map((i) => i.lang) ?? [])].sort(), [preview]);
+  // The UI's languages first, in their order; others after them.
+  const langs = useMemo(() => [...new Set(preview?.intents.map((i) => i.lang) ?? [])].sort((a, b) => order(a) - order(b) || a.localeCompare(b)), [preview]);
   const intents = (preview?.intents ?? []).filter((i) => lang === 'all' || i.lang === lang);
   const tasks = [...new Set(intents.map((i) => i.task))].sort();
   const problems = preview ? preview.problems.map((p) => (typeof p === 'string' ? p : p.file ? `${p.file}: ${p.message}` : p.message)) : (legacy?.problems ?? []);
@@ -129,6 +135,47 @@ export function ExportPage() {
           </div>
         ) : null}
 
+        <section className="section" data-testid="export.preview">
+          <header className="row">
+            <div className="grow">
+              <h2>{t('export.examples')}</h2>
+              <p>{preview ? t('export.examplesHelp', { n: total, tasks: tasks.length }) : previewError?.missing ? t('export.previewMissing') : previewError ? t('export.previewFailed', { message: previewError.message }) : t('app.loading')}</p>
+            </div>
+            {langs.length > 1 ? (
+              <div className="segmented" role="radiogroup" aria-label={t('inspector.sentences.language')}>
+                {['all', ...langs].map((l) => (
+                  <button key={l} role="radio" aria-checked={lang === l} className={lang === l ? 'on' : ''} onClick={() => setLang(l)} data-testid={`export.lang.${l}`}>
+                    {l === 'all' ? t('export.allLanguages') : l.toUpperCase()}
+                  </button>
+                ))}
+              </div>
+            ) : null}
+          </header>
+          {preview ? (
+            <div className="table-wrap">
+              <table className="grid" data-testid="export.intents">
+                <thead>
+                  <tr>
+                    <th>{t('export.intent')}</th>
+                    {(lang === 'all' ? langs : [lang]).map((l) => (
+                      <th key={l}>{t('export.examplesIn', { lang: l.toUpperCase() })}</th>
+                    ))}
+                    <th />
+                  </tr>
+                </thead>
+                <tbody>
+                  {tasks.map((task) => {
+                    const rows = intents.filter((i) => i.task === task);
+                    return (
+                      <FragmentRows key={task} task={task} rows={rows} langs={lang === 'all' ? langs : [lang]} open={open === task} onToggle={() => setOpen(open === task ? null : task)} />
+                    );
+                  })}
+                </tbody>
+              </table>
+            </div>
+          ) : null}
+        </section>
+        <div className="export-checks">
         <section className="section" data-testid="export.problems">
           <header>
             <h2>
@@ -187,46 +234,7 @@ export function ExportPage() {
           )}
         </section>
 
-        <section className="section" data-testid="export.preview">
-          <header className="row">
-            <div className="grow">
-              <h2>{t('export.examples')}</h2>
-              <p>{preview ? t('export.examplesHelp', { n: total, tasks: tasks.length }) : previewError?.missing ? t('export.previewMissing') : previewError ? t('export.previewFailed', { message: previewError.message }) : t('app.loading')}</p>
-            </div>
-            {langs.length > 1 ? (
-              <div className="segmented" role="radiogroup" aria-label={t('inspector.sentences.language')}>
-                {['all', ...langs].map((l) => (
-                  <button key={l} role="radio" aria-checked={lang === l} className={lang === l ? 'on' : ''} onClick={() => setLang(l)} data-testid={`export.lang.${l}`}>
-                    {l === 'all' ? t('export.allLanguages') : l.toUpperCase()}
-                  </button>
-                ))}
-              </div>
-            ) : null}
-          </header>
-          {preview ? (
-            <div className="table-wrap">
-              <table className="grid" data-testid="export.intents">
-                <thead>
-                  <tr>
-                    <th>{t('export.intent')}</th>
-                    {(lang === 'all' ? langs : [lang]).map((l) => (
-                      <th key={l}>{t('export.examplesIn', { lang: l.toUpperCase() })}</th>
-                    ))}
-                    <th />
-                  </tr>
-                </thead>
-                <tbody>
-                  {tasks.map((task) => {
-                    const rows = intents.filter((i) => i.task === task);
-                    return (
-                      <FragmentRows key={task} task={task} rows={rows} langs={lang === 'all' ? langs : [lang]} open={open === task} onToggle={() => setOpen(open === task ? null : task)} />
-                    );
-                  })}
-                </tbody>
-              </table>
-            </div>
-          ) : null}
-        </section>
+        </div>
       </div>
     </div>
   );

@@ -106,7 +106,7 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
     <div className={`kb-savebar ${f.dirty ? 'dirty' : ''}`} data-testid="kb.savebar" data-dirty={f.dirty ? 'true' : 'false'}>
       <div className="kb-savebar-row">
         <span className="mono muted" title={f.file}>
-          {f.file}
+          {f.file.split(/[\\/]/).slice(-2).join('/')}
         </span>
         {f.version ? <span className="muted mono">{t('status.version', { version: f.version.slice(0, 10) })}</span> : null}
         {f.status === 'readonly' ? (

@@ -1,5 +1,5 @@
 import { useEffect, useMemo, useState } from 'react';
-import { Background, BackgroundVariant, Controls, MarkerType, ReactFlow, ReactFlowProvider, useReactFlow } from '@xyflow/react';
+import { Background, BackgroundVariant, Controls, MarkerType, ReactFlow, ReactFlowProvider, useReactFlow, useStoreApi } from '@xyflow/react';
 import type { TaskDefinition } from '@skillflow/core';
 import { useLang, useT } from '../i18n/useT.ts';
 import { api } from '../api/client.ts';
@@ -45,23 +45,51 @@ export function useTaskGraph(id: string | undefined): { task: TaskDefinition | n
  * A task graph to look at, not to edit: the editor's node cards and edges (so a run's marks look
  * like the plan's), pan and zoom, no dragging or connecting.
  */
-export function RunCanvas({ task, testid = 'run.canvas' }: { readonly task: TaskDefinition; readonly testid?: string }) {
+export function RunCanvas({ task, follow, testid = 'run.canvas' }: { readonly task: TaskDefinition; readonly follow?: string | undefined; readonly testid?: string }) {
   return (
     <ReactFlowProvider>
-      <Inner task={task} testid={testid} />
+      <Inner task={task} follow={follow} testid={testid} />
     </ReactFlowProvider>
   );
 }
 
-function Inner({ task, testid }: { readonly task: TaskDefinition; readonly testid: string }) {
+/** Below this zoom node text is unreadable (as in the editor): a long task opens at READABLE at its start. */
+const MIN_READABLE = 0.6;
+const READABLE = 0.8;
+
+function Inner({ task, follow, testid }: { readonly task: TaskDefinition; readonly follow: string | undefined; readonly testid: string }) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const flow = useReactFlow();
+  const rf = useStoreApi();
   const projection = useMemo(() => toFlow(task, { lang, more: (n) => t('canvas.more', { n }) }), [task, lang, t]);
   const [ready, setReady] = useState(false);
+  // The whole task when it is readable that way, else its start at a readable zoom.
   useEffect(() => {
-    if (ready) void flow.fitView({ padding: 0.14, maxZoom: 1, duration: 0 });
-  }, [ready, task, flow]);
+    if (!ready) return;
+    const { width, height } = rf.getState();
+    const all = [...projection.rects.values()];
+    if (!all.length || !width || !height) return;
+    const minX = Math.min(...all.map((r) => r.x));
+    const minY = Math.min(...all.map((r) => r.y));
+    const maxX = Math.max(...all.map((r) => r.x + r.width));
+    const maxY = Math.max(...all.map((r) => r.y + r.height));
+    const zoom = Math.min(width / (maxX - minX), height / (maxY - minY)) * 0.86;
+    if (zoom >= MIN_READABLE) void flow.fitView({ padding: 0.14, maxZoom: 1, duration: 0 });
+    else void flow.setViewport({ x: 40 - minX * READABLE, y: height / 2 - ((minY + maxY) / 2) * READABLE, zoom: READABLE }, { duration: 0 });
+  }, [ready, task]); // eslint-disable-line react-hooks/exhaustive-deps
+  // The node the run is at stays in view: the canvas glides to it when it would leave the screen.
+  useEffect(() => {
+    if (!ready || !follow) return;
+    const r = projection.rects.get(follow);
+    if (!r) return;
+    const { width, height, transform } = rf.getState();
+    const [tx, ty, zoom] = transform;
+    const left = r.x * zoom + tx;
+    const top = r.y * zoom + ty;
+    const inside = left > 24 && top > 24 && left + r.width * zoom < width - 24 && top + r.height * zoom < height - 24;
+    if (!inside) void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: Math.max(zoom, READABLE), duration: 300 });
+  }, [ready, follow]); // eslint-disable-line react-hooks/exhaustive-deps
   return (
     <>
       <ReactFlow<TaskFlowNode, TaskFlowEdge>

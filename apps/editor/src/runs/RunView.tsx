@@ -7,13 +7,13 @@ import { studio } from '../api/studio.ts';
 import { useCatalogue } from '../store/catalogue.ts';
 import { nameOf, useKbModel } from '../kb/kbModel.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay, type Resolution } from '../try/overlayStore.ts';
-import { ganttRows, formatSeconds, planByNode } from '../try/planView.ts';
+import { ganttRows, formatSeconds, planByNode, topNodeOf } from '../try/planView.ts';
 import { Gantt } from '../try/Gantt.tsx';
 import { robotColour } from '../try/robotColours.ts';
 import { useFleetOrder } from '../try/useFleetOrder.ts';
 import { RunCanvas, useTaskGraph } from './RunCanvas.tsx';
 import { useRunEvents } from './useRunEvents.ts';
-import { eventTimes, isEnded, nodeStates, planClock, snapshot } from './runState.ts';
+import { eventTimes, isEnded, nodeStates, planProgress, snapshot } from './runState.ts';
 import { describeEvent, formatArgs } from './describeEvent.ts';
 import { startedByText, runDuration } from './RunsPage.tsx';
 import './runs.css';
@@ -36,6 +36,7 @@ export function RunView({ id }: { readonly id: string }) {
   const [playing, setPlaying] = useState(false);
   const [busy, setBusy] = useState<string | null>(null);
   const [actionError, setActionError] = useState<string | null>(null);
+  const [now, setNow] = useState(() => Date.now());
   useEffect(() => {
     void loadKb();
   }, [loadKb]);
@@ -51,6 +52,13 @@ export function RunView({ id }: { readonly id: string }) {
   const ended = isEnded(runState);
   const live = pos === null && !ended;
   const plan = final.plan ?? run?.plan ?? null;
+
+  // While live, the schedule's "now" moves with the clock.
+  useEffect(() => {
+    if (!live) return;
+    const timer = setInterval(() => setNow(Date.now()), 500);
+    return () => clearInterval(timer);
+  }, [live]);
 
   // Replay: step through the events, faster where the run waited long.
   useEffect(() => {
@@ -81,6 +89,19 @@ export function RunView({ id }: { readonly id: string }) {
     );
   };
 
+  // Where the run is: the node of the latest event that named one of the task's nodes.
+  const follow = useMemo(() => {
+    if (!task) return undefined;
+    const ids = new Set<string>(task.nodes.map((n) => n.id));
+    for (let i = shown.length - 1; i >= 0; i--) {
+      const e = shown[i]!;
+      const key = typeof e['node'] === 'string' ? (e['node'] as string) : typeof e['step'] === 'string' ? (e['step'] as string) : undefined;
+      const top = key ? topNodeOf(key) : undefined;
+      if (top && ids.has(top)) return top;
+    }
+    return undefined;
+  }, [shown, task]);
+
   // The run on the canvas: state per node, the chosen robots, a blocked task's choices.
   useEffect(() => {
     if (!task) return;
@@ -103,6 +124,11 @@ export function RunView({ id }: { readonly id: string }) {
     useCanvasOverlay.setState({ task: task.id, nodes, dim: false, resolve: (a) => resolve.current(a) });
   }, [task, snap, plan, live, fleet, kb, lang]); // eslint-disable-line react-hooks/exhaustive-deps
   useEffect(() => () => clearOverlay(), []);
+  // The timeline's current event stays in view (the newest one while live).
+  const list = useRef<HTMLOListElement>(null);
+  useEffect(() => {
+    list.current?.querySelector('li.current')?.scrollIntoView({ block: 'nearest' });
+  }, [at, events.length]);
 
   if (status === 'missing') return <Empty text={t('run.missing', { id })} />;
   if (status === 'failed') return <Empty text={t('run.loadFailed', { message: error ?? '' })} />;
@@ -121,7 +147,8 @@ export function RunView({ id }: { readonly id: string }) {
   };
   const paused = run.paused ?? final.paused;
   const chart = plan ? ganttRows(plan) : null;
-  const clock = planClock(events, at);
+  const shownAt = live ? now : Date.parse(shown.at(-1)?.at ?? '') || now;
+  const clock = planProgress(shown, plan, shownAt);
 
   return (
     <div className="run-view" data-testid="run.view" data-run={id} data-state={runState ?? ''}>
@@ -171,7 +198,7 @@ export function RunView({ id }: { readonly id: string }) {
       <div className="run-body">
         <div className="run-main">
           <div className="run-canvas">
-            {task ? <RunCanvas task={task} /> : <Empty text={taskError ? t('run.taskMissing', { task: run.task, message: taskError }) : t('run.loading')} muted />}
+            {task ? <RunCanvas task={task} follow={follow} /> : <Empty text={taskError ? t('run.taskMissing', { task: run.task, message: taskError }) : t('run.loading')} muted />}
             {noHistory ? <div className="run-note">{t('run.noHistory')}</div> : null}
           </div>
           <div className="run-scrubber" data-testid="run.timeline">
@@ -233,7 +260,7 @@ export function RunView({ id }: { readonly id: string }) {
           <div className="panel-head">
             <span className="grow">{t('run.events', { n: events.length })}</span>
           </div>
-          <ol className="run-events scroll" data-testid="run.events">
+          <ol className="run-events scroll" ref={list} data-testid="run.events">
             {events.map((e, i) => {
               const line = describeEvent(e, t, name, names.skillLabel, lang);
               return (

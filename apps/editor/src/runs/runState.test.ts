@@ -1,13 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import type { PlanWire, RunEvent } from '../api/studio.ts';
-import { mergeEvents, nodeStates, planClock, snapshot } from './runState.ts';
+import { mergeEvents, nodeStates, planProgress, snapshot } from './runState.ts';
 
 const ids = ['start', 'to_station', 'hand_to_inspector', 'inspect', 'done'];
 const plan = {
   steps: [
-    { key: 'to_station:one_go', robot: 'MobiPick' },
-    { key: 'to_station:one_grab', robot: 'MobiPick' },
-    { key: 'inspect', robot: 'Kuka' },
+    { key: 'to_station:one_go', robot: 'MobiPick', startS: 0, endS: 2 },
+    { key: 'to_station:one_grab', robot: 'MobiPick', startS: 2, endS: 24 },
+    { key: 'inspect', robot: 'Kuka', startS: 72, endS: 99 },
   ],
 } as unknown as PlanWire;
 
@@ -78,10 +78,13 @@ describe('a run folded into what the canvas shows', () => {
     expect(merged.map((e) => e.seq)).toEqual(all.slice(0, 16).map((e) => e.seq));
   });
 
-  it('measures the schedule\u2019s "now" from the first action sent', () => {
+  it('puts the schedule\u2019s "now" on the plan\u2019s timeline: through the running step\u2019s bar, never past its end', () => {
     const all = events();
-    const sent = all.findIndex((e) => e.type === 'action_sent');
-    expect(planClock(all, sent - 2)).toBeUndefined();
-    expect(planClock(all, sent + 3)).toBe(6);
+    const grabSent = all.findIndex((e) => e.type === 'action_sent' && e['step'] === 'to_station:one_grab');
+    const at = (i: number) => Date.parse(all[i]!.at!);
+    expect(planProgress(all.slice(0, 7), plan, at(6))).toBeUndefined();
+    // One step done (planned end 2 s), the next sent 4 s ago: 2 + 4 s into its 22 s bar.
+    expect(planProgress(all.slice(0, grabSent + 2), plan, at(grabSent + 2))).toBe(6);
+    expect(planProgress(all.slice(0, grabSent + 1), plan, at(grabSent) + 60_000)).toBe(24);
   });
 });

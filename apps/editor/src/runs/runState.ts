@@ -172,14 +172,31 @@ export function eventTimes(events: readonly RunEvent[]): number[] {
   return events.map((e) => (e.at && Number.isFinite(t0) ? Math.max(0, (Date.parse(e.at) - t0) / 1000) : 0));
 }
 
-/** Seconds since the plan's clock started (the first action sent) at event `index`, for the Gantt's "now". */
-export function planClock(events: readonly RunEvent[], index: number): number | undefined {
-  const first = events.findIndex((e) => e.type === 'action_sent');
-  if (first < 0 || index < first) return undefined;
-  const a = events[first]!.at;
-  const b = events[Math.min(index, events.length - 1)]!.at;
-  if (!a || !b) return undefined;
-  return Math.max(0, (Date.parse(b) - Date.parse(a)) / 1000);
+/**
+ * How far the run has got on the plan's own timeline (seconds, for the schedule's "now" line): a
+ * finished step counts to its planned end, a running one from its planned start by the time it
+ * has run so far (never past its planned end), so a robot faster or slower than planned moves the
+ * line through its bar rather than off the chart. `now` is the moment shown (ms since epoch):
+ * the last applied event's time in a replay, the clock while live.
+ */
+export function planProgress(events: readonly RunEvent[], plan: PlanWire | null, now: number): number | undefined {
+  if (!plan) return undefined;
+  const sent = new Map<string, number>();
+  const done = new Set<string>();
+  for (const e of events) {
+    const step = typeof e['step'] === 'string' ? (e['step'] as string) : undefined;
+    if (!step) continue;
+    if (e.type === 'action_sent' && e.at) sent.set(step, Date.parse(e.at));
+    else if (e.type === 'action_state' && FINISHED.concat('failed').includes(String(e['status']))) done.add(step);
+  }
+  let at: number | undefined;
+  for (const s of plan.steps) {
+    let p: number | undefined;
+    if (done.has(s.key)) p = s.endS;
+    else if (sent.has(s.key)) p = Math.min(s.endS, s.startS + Math.max(0, (now - sent.get(s.key)!) / 1000));
+    if (p !== undefined) at = Math.max(at ?? 0, p);
+  }
+  return at;
 }
 
 /** Merges a page of events into what is known, by `seq`, dropping repeats; the result is in order. */

@@ -184,7 +184,8 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
         {status === 'ready' && taskId ? (
           <div className="main-bottom">
             <PlanDock />
-            <ProblemsPanel problems={problems} />
+            {/* While trying, the schedule needs the room; the problems show up again as soon as there are any. */}
+            {trying && problems.length === 0 ? null : <ProblemsPanel problems={problems} />}
           </div>
         ) : (
           <div />

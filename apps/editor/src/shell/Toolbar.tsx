@@ -41,7 +41,7 @@ export function Toolbar({ onFind, onFit }: { readonly onFind: () => void; readon
       <span className="spacer" />
       <button className={`btn ${trying ? 'active' : ''}`} onClick={() => setTrying(!trying)} aria-pressed={trying} title={t('try.open')} data-testid="toolbar.try">
         <Icon name="flask" />
-        {t('try.button')}
+        <span className="hide-narrow">{t('try.button')}</span>
       </button>
       <button className="btn primary" onClick={() => void save()} disabled={!dirty || saving} title={`${t('toolbar.save')} (${mod}S)`} data-testid="toolbar.save">
         <Icon name="save" />

@@ -383,7 +383,15 @@ function IssueView({ issue, name }: { issue: PlanIssueWire; name: (id: string) =
       <h3>
         <Icon name="error" size={14} /> {t(ISSUE_TITLES[issue.code] ?? 'try.notFeasible')}
       </h3>
-      <p data-testid="try.issue.message">{issue.message}</p>
+      {/* With the structured explanation below, the planner's long sentence is there to expand. */}
+      {u ? (
+        <details className="try-raw">
+          <summary>{t('try.fullMessage')}</summary>
+          <p data-testid="try.issue.message">{issue.message}</p>
+        </details>
+      ) : (
+        <p data-testid="try.issue.message">{issue.message}</p>
+      )}
       {u ? (
         <div className="try-unmatched" data-testid="try.unmatched">
           {u.requirement ? (
