@@ -52,19 +52,21 @@ describe('exporting the training data by button', { timeout: 120_000 }, () => {
     expect(await german.textContent()).toMatch(/prüf/);
     await page.getByTestId('export.problems.none').waitFor();
 
+    // A Rasa project per language, as the CLI's export lays it out.
     const rasa = await unzip(await view.download('rasa'));
     await page.getByTestId('export.rasa.done').waitFor();
-    const nlu = [...rasa.keys()].filter((f) => f.endsWith('nlu.yml'));
-    expect(nlu.length).toBe(2);
-    expect([...rasa.keys()]).toEqual(expect.arrayContaining(['config.yml', 'domain.yml']));
-    for (const f of nlu) {
-      expect(validateRasaNlu(rasa.get(f)!), f).toEqual([]);
-      expect(schemaProblems(rasa.get(f)!, 'nlu.yml'), f).toEqual([]);
+    expect([...rasa.keys()].sort()).toEqual(['de/config.yml', 'de/data/nlu.yml', 'de/domain.yml', 'en/config.yml', 'en/data/nlu.yml', 'en/domain.yml']);
+    for (const lang of ['en', 'de']) {
+      const nlu = rasa.get(`${lang}/data/nlu.yml`)!;
+      expect(validateRasaNlu(nlu), lang).toEqual([]);
+      expect(schemaProblems(nlu, 'nlu.yml'), lang).toEqual([]);
+      expect(validateRasaDomain(rasa.get(`${lang}/domain.yml`)!), lang).toEqual([]);
+      expect(schemaProblems(rasa.get(`${lang}/domain.yml`)!, 'domain.yml'), lang).toEqual([]);
+      expect(validateRasaConfig(rasa.get(`${lang}/config.yml`)!), lang).toEqual([]);
+      expect(schemaProblems(rasa.get(`${lang}/config.yml`)!, 'model_config.yml'), lang).toEqual([]);
     }
-    expect(validateRasaDomain(rasa.get('domain.yml')!)).toEqual([]);
-    expect(schemaProblems(rasa.get('domain.yml')!, 'domain.yml')).toEqual([]);
-    expect(validateRasaConfig(rasa.get('config.yml')!)).toEqual([]);
-    expect(schemaProblems(rasa.get('config.yml')!, 'model_config.yml')).toEqual([]);
+    // The German examples name things in German.
+    expect(rasa.get('de/data/nlu.yml')).toContain('goldenes Gehäuse');
 
     const mix = await unzip(await view.download('mix'));
     await page.getByTestId('export.mix.done').waitFor();

@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import yaml from 'js-yaml';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser } from 'playwright-core';
@@ -28,7 +29,7 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     await rows.first().click();
     const detail = page.getByTestId('kb.conceptDetail.MobiPick');
     expect(await detail.getByTestId('kb.concept.parents.chip').allTextContents()).toEqual(['MiR200', 'UR_Arm', 'StoreSkill']);
-    expect(await detail.getByTestId('kb.concept.override').textContent()).toContain('payload_kg');
+    expect(await detail.getByTestId('kb.concept.override.value.payload_kg').inputValue()).toBe('10');
 
     await kb.open('instances');
     await page.getByTestId('kb.instances.search').fill('goldenes');
@@ -70,22 +71,29 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     await a.page.getByTestId('kb.revert').click();
     await kbA.waitSaved();
 
-    // Two pages edit the same file: the second save is refused, saying what happened.
+    // Two pages edit the same file; the second to save is refused, saying what happened.
+    await b.page.getByTestId('kb.robot.Kuka').click();
+    await kbB.addChip('kb.robot.synonyms', 'camera arm');
+    await kbB.waitUnsaved();
     await a.page.getByTestId('kb.robot.Sawyer').click();
     await kbA.addChip('kb.robot.synonyms', 'shipping arm');
     await kbA.waitUnsaved();
     await kbA.save();
     await kbA.waitSaved();
-    await b.page.getByTestId('kb.robot.Kuka').click();
-    await kbB.addChip('kb.robot.synonyms', 'camera arm');
-    await kbB.waitUnsaved();
     await kbB.save();
     const conflict = b.page.getByTestId('kb.conflict');
     await conflict.waitFor();
     expect(await conflict.textContent()).toMatch(/Someone else saved .*robots\.yaml meanwhile.*Your changes are not saved/);
+    expect(b.errors).toEqual(['PUT /api/kb/files/robots: 409']);
+    // Taking theirs shows the other page's change and drops this one.
     await b.page.getByTestId('kb.conflict.reload').click();
     await kbB.waitSaved();
-    expect(a.errors.filter((e) => !e.includes('409'))).toEqual([]);
+    await b.page.getByTestId('kb.robot.Sawyer').click();
+    expect(await b.page.getByTestId('kb.robot.synonyms.chip').allTextContents()).toContain('shipping arm');
+    const saved = yaml.load(readFileSync(join(server.dir, 'robots.yaml'), 'utf8')) as Record<string, { synonyms?: string[] }>;
+    expect(saved['Sawyer']!.synonyms).toEqual(['shipping arm']);
+    expect(saved['Kuka']!.synonyms).toBeUndefined();
+    expect(a.errors).toEqual([]);
     await a.context.close();
     await b.context.close();
   });
@@ -105,8 +113,10 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     await kb.save();
     await kb.waitSaved();
     const text = readFileSync(join(server.dir, 'robots.yaml'), 'utf8');
+    // Written the comment-keeping way: the header and the other robots' lines as they were.
     expect(text).toContain('# The seven robots of thesis Table 4');
-    expect(text).toMatch(/\nKuka2:\n {2}concepts: \[?\n?.*Kuka/);
+    expect(text).toContain('    durations: { grab: 8, store: 4, move_per_m: 0.25 }\n');
+    expect((yaml.load(text) as Record<string, unknown>)['Kuka2']).toEqual({ concepts: ['Kuka'], name: 'Kuka2', location: 'KukaCell', locations: ['KukaCell'], properties: { durations: { inspect: 15 } } });
     expect(runCli(['validate', '--models', server.dir]).code).toBe(0);
 
     const editor = new EditorPage(page, server.url);
