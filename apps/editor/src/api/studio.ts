@@ -52,10 +52,39 @@ export interface RefusalWire {
 export interface RunnerUpWire {
   readonly rank: number;
   readonly cost: number;
+  /** How much more than the chosen plan it costs. */
+  readonly extraCost?: number;
   readonly variant: number;
   readonly assignment: readonly string[];
   readonly bindings: Readonly<Record<string, string>>;
   readonly why: string;
+}
+
+/** A step the plan asks of the worker (an interaction node that waits for them). */
+export interface WorkerStepWire {
+  readonly key: string;
+  readonly task: string;
+  readonly node: string;
+  /** What the worker is asked, per language. */
+  readonly text: Readonly<Record<string, string>>;
+  /** Their time: the step plus the walk there and back (`walkS`). */
+  readonly seconds: number;
+  readonly walkS: number;
+  readonly cost: number;
+  readonly dependsOn: readonly string[];
+  readonly startS: number;
+  readonly endS: number;
+}
+
+/** The worker as a participant of the plan: where they stand, what they are asked, why. */
+export interface PlanWorkerWire {
+  readonly location: string | null;
+  readonly weight: number;
+  readonly steps: readonly WorkerStepWire[];
+  readonly seconds: number;
+  readonly cost: number;
+  /** Why the worker is asked, or why a robot does it instead (the planner's words, English). */
+  readonly note?: string;
 }
 
 export interface PlanWire {
@@ -70,10 +99,11 @@ export interface PlanWire {
   readonly cost: { readonly total: number; readonly perRobot: readonly { readonly robot: string; readonly runtimeS: number; readonly robotCost: number; readonly cost: number }[] };
   readonly estimatedDurationS: number;
   readonly runnersUp: readonly RunnerUpWire[];
+  readonly worker?: PlanWorkerWire;
   readonly infeasible?: readonly { readonly variant: number; readonly assignment: readonly string[]; readonly reasons: readonly string[] }[];
   readonly messages?: readonly { readonly node: string; readonly text: string }[];
   /** Which oracle answered and which robots it had to choose from. */
-  readonly basis?: { readonly oracle: Oracle; readonly robots: readonly string[] };
+  readonly basis?: { readonly oracle: Oracle; readonly robots: readonly string[]; /** Seconds of work already queued per robot (only robots with some). */ readonly queuedS?: Readonly<Record<string, number>> };
   /** Display names (in the language asked for) of the robots, places and objects the plan names. */
   readonly names?: Readonly<Record<string, string>>;
   /** Whether the graph as drawn was planned (not the saved one). */

@@ -1,6 +1,6 @@
 import { useEffect, useLayoutEffect, useRef, useState, type MouseEvent } from 'react';
-import { useT } from '../i18n/useT.ts';
-import { formatSeconds, timeTicks, type GanttBar, type GanttRow } from './planView.ts';
+import { useLang, useT } from '../i18n/useT.ts';
+import { formatSeconds, textIn, timeTicks, WORKER_ROW, type GanttBar, type GanttRow } from './planView.ts';
 
 const LABEL_W = 150;
 const ROW_H = 30;
@@ -29,6 +29,7 @@ export interface GanttProps {
  */
 export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, onStep, testid = 'gantt' }: GanttProps) {
   const t = useT();
+  const lang = useLang((s) => s.lang);
   const wrap = useRef<HTMLDivElement>(null);
   const [width, setWidth] = useState(0);
   const [hover, setHover] = useState<{ bar: GanttBar; x: number; y: number } | null>(null);
@@ -74,32 +75,36 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
           ))}
           {rows.map((r, i) => {
             const y = AXIS_H + i * ROW_H;
+            // The worker's row: their steps in a colour no robot gets, labelled in the page's language.
+            const hue = r.robot === WORKER_ROW ? WORKER_COLOUR : colour(r.robot);
+            const title = r.robot === WORKER_ROW ? t('gantt.worker') : name(r.robot);
             return (
               <g key={r.robot} data-testid={`${testid}.row.${r.robot}`}>
                 <rect x={0} y={y} width={width} height={ROW_H} className={i % 2 ? 'gantt-band odd' : 'gantt-band'} />
-                <circle cx={12} cy={y + ROW_H / 2} r={5} fill={colour(r.robot)} />
+                <circle cx={12} cy={y + ROW_H / 2} r={5} fill={hue} />
                 <text x={24} y={y + ROW_H / 2 + 4} className="gantt-robot">
-                  {clip(name(r.robot), 17)}
+                  {clip(title, 17)}
                 </text>
                 {r.bars.map((b, k) => {
                   const bx = x(b.startS);
                   const bw = Math.max(x(b.endS) - bx, 2);
                   const by = y + (ROW_H - BAR_H) / 2;
                   const state = b.kind === 'action' ? stepStates?.get(b.step.key) : undefined;
-                  const label = b.kind === 'action' ? skillLabel(b.step.skill) : `${b.travel.distanceM.toFixed(1)} m`;
+                  const label = b.kind === 'action' ? skillLabel(b.step.skill) : b.kind === 'worker' ? textIn(b.step.text, lang) : `${b.travel.distanceM.toFixed(1)} m`;
                   return (
                     <g
                       key={k}
                       className={`gantt-bar ${b.kind} ${state ? `st-${state}` : ''}`}
                       onMouseMove={show(b)}
                       onClick={b.kind === 'action' && onStep ? () => onStep(b.step.key) : undefined}
-                      data-testid={b.kind === 'action' ? `${testid}.step.${b.step.key}` : `${testid}.travel.${b.travel.beforeStep}`}
+                      data-testid={b.kind === 'travel' ? `${testid}.travel.${b.travel.beforeStep}` : `${testid}.${b.kind === 'worker' ? 'worker' : 'step'}.${b.step.key}`}
                       data-robot={r.robot}
                     >
-                      <rect x={bx} y={by} width={bw} height={BAR_H} rx={3} fill={b.kind === 'travel' ? `url(#travel-${cssId(r.robot)})` : colour(r.robot)} stroke={colour(r.robot)} strokeWidth={b.kind === 'travel' ? 1 : 0} />
-                      {bw > label.length * 6.2 + 8 ? (
+                      <rect x={bx} y={by} width={bw} height={BAR_H} rx={3} fill={b.kind === 'travel' ? `url(#travel-${cssId(r.robot)})` : hue} stroke={hue} strokeWidth={b.kind === 'travel' ? 1 : 0} />
+                      {/* A skill or a distance fits or is left to the tooltip; what the worker is asked is clipped to fit. */}
+                      {bw > label.length * 6.2 + 8 || (b.kind === 'worker' && bw > 40) ? (
                         <text x={bx + 5} y={by + BAR_H / 2 + 4} className={b.kind === 'travel' ? 'gantt-label dark' : 'gantt-label'}>
-                          {label}
+                          {b.kind === 'worker' ? clip(label, Math.floor((bw - 8) / 6.2)) : label}
                         </text>
                       ) : null}
                     </g>
@@ -128,6 +133,13 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
                 </div>
               ) : null}
             </>
+          ) : hover.bar.kind === 'worker' ? (
+            <>
+              <b>{t('gantt.workerStep')}</b>
+              <div>“{textIn(hover.bar.step.text, lang)}”</div>
+              <div className="mono muted">{hover.bar.step.key}</div>
+              {hover.bar.step.walkS > 0 ? <div>{t('gantt.walk', { time: formatSeconds(hover.bar.step.walkS) })}</div> : null}
+            </>
           ) : (
             <>
               <b>{t('gantt.travel', { from: name(hover.bar.travel.from), to: name(hover.bar.travel.to) })}</b>
@@ -143,6 +155,9 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
     </div>
   );
 }
+
+/** The worker's colour in the chart: a slate no robot colour uses. */
+const WORKER_COLOUR = '#334155';
 
 const cssId = (s: string) => s.replace(/[^A-Za-z0-9_-]/g, '_');
 const clip = (s: string, n: number) => (s.length > n ? `${s.slice(0, n - 1)}…` : s);

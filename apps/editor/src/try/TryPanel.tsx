@@ -6,12 +6,12 @@ import { useEditor } from '../store/editorStore.ts';
 import { useScenario } from '../store/scenarioStore.ts';
 import { navigate } from '../app/router.ts';
 import { Picker, type PickerGroup } from '../inspector/Picker.tsx';
-import { studio, type PlanIssueWire, type PlanWire, type Preflight, type PreflightPath } from '../api/studio.ts';
+import { studio, type PlanIssueWire, type PlanWire, type Preflight, type PreflightPath, type RunnerUpWire } from '../api/studio.ts';
 import { fingerprint, toFileData } from '../model/fileData.ts';
 import { nameOf, useKbModel, wordsOf } from '../kb/kbModel.ts';
 import { useTry, type TryResult } from './tryStore.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay } from './overlayStore.ts';
-import { formatSeconds, pathNodes, planByNode, planRobots, topNodeOf } from './planView.ts';
+import { formatSeconds, pathNodes, planByNode, planRobots, runnerUpDifference, textIn, topNodeOf } from './planView.ts';
 import { robotColour } from './robotColours.ts';
 import { useFleetOrder } from './useFleetOrder.ts';
 import type { Lang, MessageKey } from '../i18n/messages.ts';
@@ -225,6 +225,12 @@ function ResultView({ result, stale, task, fleet, path, onPath }: { result: TryR
       <p className="try-basis" data-testid="try.basis">
         {t(result.unsaved ? 'try.basis.unsaved' : 'try.basis.saved')} {t((a.ok && a.plan.basis ? a.plan.basis.oracle : result.oracle) === 'fleet' ? 'try.usedOracle.fleet' : 'try.usedOracle.model')}
         {a.ok && a.plan.basis ? ` ${t('try.robotsConsidered', { robots: a.plan.basis.robots.map(name).join(', ') || '–' })}` : ''}
+        {a.ok && a.plan.basis?.queuedS && Object.keys(a.plan.basis.queuedS).length ? (
+          <span data-testid="try.queued">
+            {' '}
+            {t('try.queued', { list: Object.entries(a.plan.basis.queuedS).map(([r, s]) => `${name(r)} ${formatSeconds(s)}`).join(', ') })}
+          </span>
+        ) : null}
       </p>
       {stale ? (
         <p className="try-stale" data-testid="try.stale">
@@ -335,9 +341,9 @@ function PlanSummary({ plan, fleet, name, lang }: { plan: PlanWire; fleet: reado
                     </span>
                   ))}
                 </span>
-                <span className="muted">{r.cost.toFixed(1)}</span>
+                <span className="muted" title={r.cost.toFixed(1)}>+{(r.extraCost ?? r.cost - plan.cost.total).toFixed(1)}</span>
               </div>
-              <div className="why">{r.why}</div>
+              <div className="why" title={r.why}>{lang === 'en' ? r.why : runnerUpWords(plan, r, t, name)}</div>
               {Object.keys(r.bindings).length ? (
                 <div className="muted">
                   {Object.entries(r.bindings)
@@ -349,6 +355,7 @@ function PlanSummary({ plan, fleet, name, lang }: { plan: PlanWire; fleet: reado
           ))}
         </ol>
       )}
+      <WorkerView plan={plan} name={name} lang={lang} />
       {plan.messages?.length ? (
         <>
           <h3 className="try-h">{t('try.spoken')}</h3>
@@ -362,6 +369,61 @@ function PlanSummary({ plan, fleet, name, lang }: { plan: PlanWire; fleet: reado
         </>
       ) : null}
       <span hidden data-lang={lang} />
+    </>
+  );
+}
+
+/**
+ * Why a runner-up lost, in the page's language: the server's reason is an English sentence, so the
+ * other languages say it from the plan's data (extra cost, which robots instead of which, places).
+ */
+function runnerUpWords(plan: PlanWire, r: RunnerUpWire, t: ReturnType<typeof useT>, name: (id: string) => string): string {
+  const d = runnerUpDifference(plan, r);
+  const list = (ids: readonly string[]) => ids.map(name).join(', ');
+  const parts: string[] = [];
+  if (d.insteadOfWorker) parts.push(t('try.runnerUp.insteadOfWorker', { uses: list(d.uses) }));
+  else if (d.uses.length && d.insteadOf.length) parts.push(t('try.runnerUp.uses', { uses: list(d.uses), instead: list(d.insteadOf) }));
+  else if (d.uses.length) parts.push(t('try.runnerUp.also', { uses: list(d.uses) }));
+  else if (d.insteadOf.length) parts.push(t('try.runnerUp.without', { instead: list(d.insteadOf) }));
+  else if (d.otherWay) parts.push(t('try.runnerUp.otherWay'));
+  if (d.otherBindings.length) parts.push(t('try.runnerUp.binds', { bindings: d.otherBindings.map((b) => `${b.variable} = ${name(b.location)}`).join(', ') }));
+  const cost = t('try.runnerUp.costsMore', { cost: formatCost(d.extraCost) });
+  return parts.length ? `${cost} (${parts.join('; ')})` : cost;
+}
+
+const formatCost = (n: number) => (Math.round(n * 10) / 10).toFixed(1);
+
+/** The worker as a participant of the plan: what it asks of them, what that costs, and why. */
+function WorkerView({ plan, name, lang }: { plan: PlanWire; name: (id: string) => string; lang: Lang }) {
+  const t = useT();
+  const w = plan.worker;
+  if (!w || (!w.steps.length && !w.note)) return null;
+  const walk = w.steps.reduce((n, s) => n + s.walkS, 0);
+  return (
+    <>
+      <h3 className="try-h">{t('try.worker')}</h3>
+      <div className="try-worker" data-testid="try.worker" data-asked={w.steps.length ? 'true' : 'false'}>
+        {w.location ? <p className="muted">{t('try.worker.at', { location: name(w.location) })}</p> : null}
+        {w.steps.length ? (
+          <>
+            <ul className="try-list">
+              {w.steps.map((s) => (
+                <li key={s.key} data-testid={`try.worker.step.${s.key}`}>
+                  “{textIn(s.text, lang)}” <span className="muted">{formatSeconds(s.seconds)}</span>
+                </li>
+              ))}
+            </ul>
+            <p data-testid="try.worker.cost">{t('try.worker.asked', { time: formatSeconds(w.seconds), walk: formatSeconds(walk), weight: w.weight, cost: formatCost(w.cost) })}</p>
+          </>
+        ) : (
+          <p data-testid="try.worker.note">{lang === 'en' && w.note ? w.note : t('try.worker.notAsked')}</p>
+        )}
+        {w.steps.length && w.note && lang === 'en' ? (
+          <p className="why" data-testid="try.worker.note">
+            {w.note}
+          </p>
+        ) : null}
+      </div>
     </>
   );
 }

@@ -4,7 +4,7 @@
  * which robots refused there and why, and one row of bars per robot with driving as bars of its own.
  */
 import type { TaskDefinition, TaskNode } from '@skillflow/core';
-import type { PlanStepWire, PlanWire, PreflightPath, RefusalWire, TravelWire } from '../api/studio.ts';
+import type { PlanStepWire, PlanWire, PreflightPath, RefusalWire, RunnerUpWire, TravelWire, WorkerStepWire } from '../api/studio.ts';
 
 /**
  * The node of the open task a qualified key belongs to: the key itself for a node of the task
@@ -78,9 +78,14 @@ export function planRobots(plan: PlanWire): string[] {
 
 export type GanttBar =
   | { readonly kind: 'action'; readonly step: PlanStepWire; readonly startS: number; readonly endS: number }
-  | { readonly kind: 'travel'; readonly travel: TravelWire; readonly startS: number; readonly endS: number };
+  | { readonly kind: 'travel'; readonly travel: TravelWire; readonly startS: number; readonly endS: number }
+  | { readonly kind: 'worker'; readonly step: WorkerStepWire; readonly startS: number; readonly endS: number };
+
+/** The Gantt row of the worker (no robot id can start with `@`). */
+export const WORKER_ROW = '@worker';
 
 export interface GanttRow {
+  /** The robot's id, or `WORKER_ROW` for the worker's own steps. */
   readonly robot: string;
   readonly bars: readonly GanttBar[];
   /** Seconds of work and of driving. */
@@ -112,6 +117,12 @@ export function ganttRows(plan: PlanWire): { rows: GanttRow[]; endS: number } {
     bars.sort((a, b) => a.startS - b.startS || (a.kind === 'travel' ? -1 : 1));
     return { robot, bars, busyS, travelS };
   });
+  // The worker is a participant of the plan: what it asks of them is a row of its own, last.
+  const asked = plan.worker?.steps ?? [];
+  if (asked.length) {
+    const bars: GanttBar[] = asked.map((w) => ({ kind: 'worker', step: w, startS: w.startS, endS: w.endS }));
+    rows.push({ robot: WORKER_ROW, bars, busyS: asked.reduce((n, w) => n + w.endS - w.startS, 0), travelS: 0 });
+  }
   const endS = Math.max(plan.estimatedDurationS || 0, ...rows.flatMap((r) => r.bars.map((b) => b.endS)), 0);
   return { rows, endS };
 }
@@ -146,4 +157,42 @@ export function pathNodes(path: PreflightPath, task: TaskDefinition): string[] {
     if (ids.has(id) && !out.includes(id)) out.push(id);
   }
   return out;
+}
+
+/** What a text per language says in `lang`, else in English, else in any language it has. */
+export function textIn(text: Readonly<Record<string, string>> | string | undefined, lang: string): string {
+  if (text === undefined) return '';
+  if (typeof text === 'string') return text;
+  return text[lang] ?? text['en'] ?? Object.values(text)[0] ?? '';
+}
+
+/** What a runner-up does differently from the plan, as data a sentence in any language is made of. */
+export interface RunnerUpDifference {
+  readonly extraCost: number;
+  /** Robots it uses and the plan does not, and the other way round (ids). */
+  readonly uses: readonly string[];
+  readonly insteadOf: readonly string[];
+  /** The plan leaves it all to the worker and this way has robots do it. */
+  readonly insteadOfWorker: boolean;
+  /** The same robots on another way through the task. */
+  readonly otherWay: boolean;
+  /** Places it binds otherwise than the plan. */
+  readonly otherBindings: readonly { readonly variable: string; readonly location: string }[];
+}
+
+/**
+ * How a runner-up differs from the chosen plan, from the plan's data alone (the server's `why` is
+ * an English sentence; this is what the other languages' sentence is made of).
+ */
+export function runnerUpDifference(plan: PlanWire, r: RunnerUpWire): RunnerUpDifference {
+  const mine = new Set(plan.steps.map((s) => s.robot));
+  const theirs = new Set(r.assignment.filter((x) => x !== '·'));
+  const uses = [...theirs].filter((x) => !mine.has(x)).sort();
+  const insteadOf = [...mine].filter((x) => !theirs.has(x)).sort();
+  const extraCost = r.extraCost ?? Math.round((r.cost - plan.cost.total) * 1000) / 1000;
+  const otherBindings = Object.entries(r.bindings)
+    .filter(([v, l]) => plan.bindings[v] !== l)
+    .map(([variable, location]) => ({ variable, location }));
+  const sameRobots = uses.length === 0 && insteadOf.length === 0;
+  return { extraCost, uses, insteadOf, insteadOfWorker: mine.size === 0 && (plan.worker?.steps.length ?? 0) > 0 && theirs.size > 0, otherWay: sameRobots && r.variant !== plan.variant.index, otherBindings };
 }
