@@ -6,7 +6,7 @@
 import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { basename, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { watch } from 'node:fs';
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
@@ -86,7 +86,7 @@ export interface ScenarioServer {
 }
 
 /**
- * Copies `models/<scenario>` (and the schemas its files point to) into a temp folder, lets
+ * Copies `models/<scenario>` or a fixture folder (and the schemas its files point to) into a temp folder, lets
  * `prepare` add or change files there, and starts `skillflow serve` on it with free ports and no
  * database.
  */
@@ -95,9 +95,11 @@ export async function startScenarioServer(scenario = 'mrk40', prepare?: (dir: st
   const root = mkdtempSync(join(tmpdir(), 'skillflow-e2e-'));
   // A data folder when the test needs what serve keeps there (runs' events, the robots' broker logins for sim-robots).
   const dataDir = options.data ? join(root, 'data') : '';
-  cpSync(join(REPO, 'models', scenario), join(root, 'models', scenario), { recursive: true });
+  // A bundled scenario by name, or a fixture by its path in the repo (`apps/server/test/fixtures/worker-step`).
+  const name = basename(scenario);
+  cpSync(scenario.includes('/') ? join(REPO, scenario) : join(REPO, 'models', scenario), join(root, 'models', name), { recursive: true });
   cpSync(join(REPO, 'models', 'schema'), join(root, 'models', 'schema'), { recursive: true });
-  const dir = join(root, 'models', scenario);
+  const dir = join(root, 'models', name);
   prepare?.(dir);
   const child: ChildProcess = spawn(process.execPath, [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', dataDir], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
   // A test run that ends early (a timeout, Ctrl+C) takes its server with it.

@@ -1,4 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 import type { Browser } from 'playwright-core';
 import { launchBrowser, openContext, startScenarioServer, type ScenarioServer } from './harness.ts';
 import { EditorPage } from './pages/EditorPage.ts';
@@ -110,6 +112,58 @@ describe('trying a task in the editor', { timeout: 120_000 }, () => {
     expect(await page.getByTestId('toolbar.try').textContent()).toBe('Ausprobieren');
     expect(await page.getByTestId('try.basis').textContent()).toContain('Robotermodellen');
     expect(await page.getByTestId('plan.dock').textContent()).toContain('Zeitplan');
+    // Why a runner-up lost, in German with display names (the server's own reason is English).
+    const why = page.getByTestId('try.runnersUp').locator('li .why').first();
+    expect(await why.textContent()).toMatch(/^kostet [\d.]+ mehr \(/);
+    expect(await page.getByTestId('try.runnersUp').textContent()).not.toMatch(/costs|instead of|MiR_Toolbox/);
+    await context.close();
+  });
+});
+
+describe('trying a task that may ask the worker', { timeout: 120_000 }, () => {
+  let server: ScenarioServer;
+  let browser: Browser;
+  beforeAll(async () => {
+    // The worker-step fixture with the worker's time weighing 1: asking them is cheaper than the courier.
+    const cheapWorker = (dir: string) => writeFileSync(join(dir, 'planner.yaml'), 'worker:\n  location: Workplace\n  weight: 1\n');
+    [server, browser] = await Promise.all([startScenarioServer('apps/server/test/fixtures/worker-step', cheapWorker), launchBrowser()]);
+  });
+  afterAll(async () => {
+    await browser?.close();
+    await server?.stop();
+  });
+
+  it('shows what the plan asks of the worker, what their time costs, their row in the schedule, and the courier as the runner-up', async () => {
+    const { context, page, errors } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    const tryPanel = new TryPanel(page);
+    await editor.open('fetch_part');
+    await tryPanel.open();
+    await tryPanel.plan({ part: 'front wheel' });
+    expect(await tryPanel.result().getAttribute('data-ok')).toBe('true');
+    const worker = page.getByTestId('try.worker');
+    expect(await worker.getAttribute('data-asked')).toBe('true');
+    expect(await worker.textContent()).toContain('works at workplace');
+    expect(await page.getByTestId('try.worker.step.ask').textContent()).toContain('Please fetch the front wheel from the storage.');
+    expect(await page.getByTestId('try.worker.cost').textContent()).toBe('56 s of their time (walking 16 s of it) × weight 1 = cost 56.0');
+    expect(await page.getByTestId('try.worker.note').textContent()).toMatch(/the best way without them \(courier\) costs 155\.8/);
+    // The runner-up is the courier, by how much more it costs.
+    const runnerUp = page.getByTestId('try.runnerUp.2');
+    expect(await runnerUp.textContent()).toContain('+99.8');
+    expect(await runnerUp.textContent()).toContain('courier instead of asking the worker');
+    // The worker's step is a bar of its own in the schedule, with what they are asked on hover.
+    const bar = tryPanel.gantt().getByTestId('gantt.worker.ask');
+    await bar.hover();
+    expect(await page.getByTestId('gantt.tip').textContent()).toMatch(/The worker is asked.*Please fetch the front wheel.*walking 16 s of it/);
+    expect(await tryPanel.gantt().textContent()).toContain('Worker');
+
+    await page.getByTestId('lang.de').click();
+    await tryPanel.plan({ part: 'Vorderrad' });
+    expect(await worker.textContent()).toContain('Arbeitsort: Arbeitsplatz');
+    expect(await page.getByTestId('try.worker.cost').textContent()).toBe('56 s seiner Zeit (davon 16 s Weg) × Gewicht 1 = Kosten 56.0');
+    expect(await runnerUp.locator('.why').textContent()).toBe('kostet 99.8 mehr (courier, statt den Werker zu fragen)');
+    expect(await tryPanel.gantt().textContent()).toContain('Werker');
+    expect(errors).toEqual([]);
     await context.close();
   });
 });

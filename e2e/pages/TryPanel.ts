@@ -17,14 +17,11 @@ export class TryPanel {
   async plan(args: Readonly<Record<string, string>>, oracle: 'model' | 'fleet' = 'model'): Promise<Locator> {
     for (const [k, v] of Object.entries(args)) await this.arg(k).fill(v);
     await this.page.getByTestId(`try.oracle.${oracle}`).click();
-    const before = await this.page.getByTestId('try.result').count();
-    const old = before ? await this.page.getByTestId('try.result').elementHandle() : null;
+    const panel = this.page.getByTestId('try');
+    const before = Number(await panel.getAttribute('data-answers'));
     await this.page.getByTestId('try.plan').click();
-    // A new answer replaces the element (or the first one appears).
-    await this.page.waitForFunction((el) => {
-      const now = document.querySelector('[data-testid="try.result"]');
-      return !!now && now !== el && !document.querySelector('[data-testid="try.plan"][disabled]');
-    }, old);
+    // The panel counts the answers: the next one has come when the count moves on.
+    await this.page.waitForFunction((n) => Number(document.querySelector('[data-testid="try"]')?.getAttribute('data-answers')) > n, before);
     return this.result();
   }
 

@@ -28,7 +28,7 @@ export function TryPanel() {
   const lang = useLang((s) => s.lang);
   const task = useEditor((s) => s.task);
   const dirty = useEditor((s) => s.dirty);
-  const { busy, error, result, oracle, setOracle, setOpen, plan, path, selectPath } = useTry();
+  const { busy, error, result, answers, oracle, setOracle, setOpen, plan, path, selectPath } = useTry();
   const kbStatus = useKbModel((s) => s.status);
   const loadKb = useKbModel((s) => s.load);
   const kb = useKbModel((s) => s.kb);
@@ -69,7 +69,7 @@ export function TryPanel() {
   };
 
   return (
-    <aside className="inspector try-panel" data-testid="try">
+    <aside className="inspector try-panel" data-testid="try" data-answers={answers} aria-busy={busy}>
       <div className="panel-head">
         <Icon name="flask" size={14} />
         <span className="grow">{t('try.title', { task: task.id })}</span>

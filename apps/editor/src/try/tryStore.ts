@@ -32,6 +32,8 @@ interface TryState {
   readonly busy: boolean;
   readonly error: string | null;
   readonly result: TryResult | null;
+  /** How many answers (or failures) have come back: a new one is told apart from the last by it. */
+  readonly answers: number;
   /** The pre-flight path shown on the canvas. */
   readonly path: number | null;
   setOpen(open: boolean): void;
@@ -64,6 +66,7 @@ export const useTry = create<TryState>((set, get) => ({
   busy: false,
   error: null,
   result: null,
+  answers: 0,
   path: null,
   setOpen(open) {
     set({ open });
@@ -96,11 +99,11 @@ export const useTry = create<TryState>((set, get) => ({
           missing: e instanceof ApiError && e.status === 404 && e.code === 'not_found',
         })),
       ]);
-      set({ busy: false, path: null, result: { task: task.id, graph: fingerprint(draft), unsaved, args, named, oracle, answer, preflight } });
+      set({ busy: false, answers: get().answers + 1, path: null, result: { task: task.id, graph: fingerprint(draft), unsaved, args, named, oracle, answer, preflight } });
       // The schedule opens under the canvas: show the whole graph again with its new marks.
       useEditor.getState().requestView({ kind: 'fit' });
     } catch (e) {
-      set({ busy: false, error: (e as Error).message });
+      set({ busy: false, answers: get().answers + 1, error: (e as Error).message });
     }
   },
 }));
