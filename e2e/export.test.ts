@@ -87,6 +87,16 @@ describe('exporting the training data by button', { timeout: 120_000 }, () => {
       expect(doc.samples.length).toBeGreaterThan(0);
     }
     expect(real.intents.length).toBeGreaterThan(0);
+
+    // One language alone: the German TRSX file, as the card lists it, the same as in the zip.
+    const germanFile = trsx.find((f) => f.includes('deu'))!;
+    const one = await view.downloadMixFile(germanFile);
+    expect(one.suggestedFilename()).toBe(germanFile);
+    const xml = readFileSync((await one.path())!, 'utf8');
+    expect(validateTrsx(xml)).toEqual([]);
+    expect(attr(rootOf(xml), 'xml:lang')).toBe('deu-DEU');
+    expect(xml).toBe(mix.get(germanFile));
+    expect(await page.getByTestId('export.mix.done').textContent()).toContain(germanFile);
     expect(errors).toEqual([]);
     await context.close();
   });

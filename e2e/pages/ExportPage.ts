@@ -22,4 +22,10 @@ export class ExportPage {
     const [download] = await Promise.all([this.page.waitForEvent('download'), this.page.getByTestId(`export.${format}`).click()]);
     return download;
   }
+
+  /** Clicks one TRSX file of the Mix card (one language) and hands back what the browser saved. */
+  async downloadMixFile(file: string): Promise<Download> {
+    const [download] = await Promise.all([this.page.waitForEvent('download'), this.page.getByTestId(`export.mix.file.${file}`).click()]);
+    return download;
+  }
 }

@@ -241,7 +241,8 @@ export interface ExportPreview {
   readonly intents: readonly { readonly task: string; readonly lang: string; readonly examples: number; readonly samples: readonly string[] }[];
   readonly overlaps: readonly { readonly a: string; readonly b: string; readonly lang: string; readonly sentences?: readonly string[]; readonly message: string }[];
   readonly problems: readonly (string | { readonly message: string; readonly file?: string })[];
-  readonly warnings?: readonly string[];
+  /** Corpus and exporter warnings (a task without sentences, an ambiguous name …). */
+  readonly warnings?: readonly (string | { readonly lang?: string; readonly task?: string; readonly code?: string; readonly message: string })[];
   readonly files?: { readonly rasa: readonly string[]; readonly mix: readonly string[] };
 }
 

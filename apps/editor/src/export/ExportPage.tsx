@@ -59,11 +59,12 @@ export function ExportPage() {
   }, [load]);
   useServerEvents(onEvent);
 
-  const download = async (format: Format) => {
+  /** Downloads the zip of a format, or one file of it (a TRSX file per language). */
+  const download = async (format: Format, file?: string) => {
     setBusy(format);
     setDownloadError(null);
     try {
-      const r = await fetch(DOWNLOADS[format], { credentials: 'same-origin' });
+      const r = await fetch(file ? `/api/export/mix/${encodeURIComponent(file)}` : DOWNLOADS[format], { credentials: 'same-origin' });
       if (!r.ok) {
         let message = `${r.status} ${r.statusText}`;
         try {
@@ -73,7 +74,7 @@ export function ExportPage() {
         }
         throw new Error(message);
       }
-      const name = fileNameOf(r.headers.get('content-disposition'), `${scenarioName(dir) || 'skillflow'}-${format}.zip`);
+      const name = fileNameOf(r.headers.get('content-disposition'), file ?? `${scenarioName(dir) || 'skillflow'}-${format}.zip`);
       const url = URL.createObjectURL(await r.blob());
       const a = document.createElement('a');
       a.href = url;
@@ -96,7 +97,7 @@ export function ExportPage() {
   const tasks = [...new Set(intents.map((i) => i.task))].sort();
   const problems = preview ? preview.problems.map((p) => (typeof p === 'string' ? p : p.file ? `${p.file}: ${p.message}` : p.message)) : (legacy?.problems ?? []);
   const overlaps = preview?.overlaps ?? [];
-  const warnings = preview ? [] : (legacy?.warnings ?? []);
+  const warnings = (preview ? (preview.warnings ?? []) : (legacy?.warnings ?? [])).map((w) => (typeof w === 'string' ? { message: w } : w)).filter((w) => lang === 'all' || !('lang' in w) || !w.lang || w.lang === lang);
   const total = intents.reduce((n, i) => n + i.examples, 0);
 
   return (
@@ -126,6 +127,16 @@ export function ExportPage() {
               <Icon name="download" size={14} />
               {busy === 'mix' ? t('export.preparing') : t('export.download')}
             </button>
+            {preview?.files?.mix.length ? (
+              <div className="export-files" data-testid="export.mix.files">
+                <span className="muted">{t('export.oneFile')}</span>
+                {preview.files.mix.map((f) => (
+                  <button key={f} className="linklike mono" onClick={() => void download('mix', f)} disabled={busy !== null} data-testid={`export.mix.file.${f}`}>
+                    {f}
+                  </button>
+                ))}
+              </div>
+            ) : null}
             {done.mix ? <span className="ok-text" data-testid="export.mix.done">{t('export.downloaded', { file: done.mix })}</span> : null}
           </div>
         </div>
@@ -224,8 +235,12 @@ export function ExportPage() {
                 </li>
               ))}
               {warnings.map((w, i) => (
-                <li key={`w${i}`} className="warn">
-                  <Icon name="warning" size={13} /> {w}
+                <li key={`w${i}`} className="warn" data-testid="export.warning">
+                  <Icon name="warning" size={13} />
+                  <div>
+                    {'task' in w && w.task ? <b className="mono">{w.task}</b> : null} {'lang' in w && w.lang ? <span className="badge neutral">{w.lang}</span> : null}
+                    <div>{w.message}</div>
+                  </div>
                 </li>
               ))}
             </ul>
