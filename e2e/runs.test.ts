@@ -81,6 +81,11 @@ describe('running a task from the editor on the simulated fleet', { timeout: 180
     }
     await expect.poll(() => run.eventSeqs()).toEqual(stored);
     expect(new Set(stored).size).toBe(stored.length);
+    // The timeline names nodes by their labels (a subtask's node after its call) and actions by their skill, not by keys.
+    const grabbed = page.locator('[data-testid="run.event"][data-type="node_state"][data-node="to_station:one_grab"][data-state="entered"]');
+    expect(await grabbed.locator('.x').textContent()).toBe('bring the object to B › one_grab entered');
+    const finished = page.locator('[data-testid="run.event"][data-type="action_state"]').filter({ hasText: 'finished' }).first();
+    expect(await finished.locator('.x').textContent()).toMatch(/^MobiPick: (Move|Grab|Store) finished$/);
 
     // In path order: whenever the page showed a set of lit nodes, it was a beginning of the path.
     const snapshots = await litSnapshots(page);

@@ -27,6 +27,93 @@ try {
   for (const viewport of sizes) {
     const { context, page, errors } = await openContext(browser, viewport);
     const editor = new EditorPage(page, server.url);
+    /** The views of issue 16 in one language (German shots are named `de-…`). */
+    const studioShots = (lang: 'en' | 'de'): [string, () => Promise<void>][] => {
+      const named = (name: string) => (lang === 'en' ? name : `de-${name}`);
+      const object = lang === 'en' ? 'gold housing' : 'goldenes Gehäuse';
+      // The language is the page's own setting (kept in localStorage): set it on every view.
+      const speak = () => page.getByTestId(`lang.${lang}`).click();
+      return [
+        [named('plan'), async () => {
+          await editor.open('inspect_object');
+          await speak();
+          const tryPanel = new TryPanel(page);
+          await tryPanel.open();
+          await tryPanel.plan({ object });
+          await page.getByTestId('gantt.row.Kuka').waitFor();
+        }],
+        [named('plan-infeasible'), async () => {
+          await editor.open('inspect_object');
+          await speak();
+          await editor.selectNode('hand_to_inspector');
+          await editor.shortcut('Delete');
+          await editor.selectNode('to_station');
+          await page.getByTestId('inspector.transition.next').selectOption('inspect');
+          const tryPanel = new TryPanel(page);
+          await tryPanel.open();
+          await tryPanel.plan({ object });
+          await page.getByTestId('try.unmatched').waitFor();
+        }],
+        [named('run'), async () => {
+          // Leave the task as it was before the infeasible shot's edit.
+          await page.evaluate(() => {
+            for (const k of Object.keys(localStorage)) if (!k.includes('lang')) localStorage.removeItem(k);
+          });
+          fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
+          await editor.open('inspect_object');
+          await speak();
+          const tryPanel = new TryPanel(page);
+          await tryPanel.open();
+          await tryPanel.plan({ object }, 'fleet');
+          await page.getByTestId('try.run').click();
+          const run = new RunPage(page);
+          await run.waitLoaded();
+          await run.waitNode('inspect', 'running');
+        }],
+        [named('replay'), async () => {
+          const run = new RunPage(page);
+          await run.waitState('done');
+          await page.locator('[data-testid="run.event"][data-type="node_state"][data-node="hand_back"][data-state="entered"]').click();
+          await run.waitNode('hand_back', 'running');
+        }],
+        [named('runs'), async () => {
+          await page.goto(`${server.url}/runs`);
+          await speak();
+          await page.getByTestId('runs.table').waitFor();
+        }],
+        [named('kb-concepts'), async () => {
+          await new KbPage(page, server.url).open('concepts');
+          await speak();
+          await page.getByTestId('kb.concept.MobiPick').first().click();
+        }],
+        [named('kb-instances'), async () => {
+          await new KbPage(page, server.url).open('instances');
+          await speak();
+          await page.getByTestId('kb.instance.EdelGold B-').click();
+          await page.getByTestId('kb.resolved.manufacturer').waitFor();
+        }],
+        [named('kb-locations'), async () => {
+          await new KbPage(page, server.url).open('locations');
+          await speak();
+          await page.getByTestId('kb.floorPlan.loc.KukaCell').click();
+        }],
+        [named('kb-robots'), async () => {
+          await new KbPage(page, server.url).open('robots');
+          await speak();
+          await page.getByTestId('kb.robot.Mavic2').click();
+        }],
+        [named('kb-vocabulary'), async () => {
+          await new KbPage(page, server.url).open('vocabulary');
+          await speak();
+        }],
+        [named('export'), async () => {
+          await page.goto(`${server.url}/export`);
+          await speak();
+          await page.getByTestId('export.intents').waitFor();
+          await page.getByTestId('export.intent.inspect_object').click();
+        }],
+      ];
+    };
     const shots: [string, () => Promise<void>][] = [
       ['scenario', async () => {
         await page.goto(`${server.url}/scenario`);
@@ -55,89 +142,8 @@ try {
         await editor.setField('location', 'Storage');
         await page.getByTestId('problems.item.fleet_cannot').waitFor();
       }],
-      // Issue 16: try, run, replay, the knowledge base, export.
-      ['plan', async () => {
-        await editor.open('inspect_object');
-        const tryPanel = new TryPanel(page);
-        await tryPanel.open();
-        await tryPanel.plan({ object: 'gold housing' });
-        await page.getByTestId('gantt.row.Kuka').waitFor();
-      }],
-      ['plan-infeasible', async () => {
-        await editor.open('inspect_object');
-        await editor.selectNode('hand_to_inspector');
-        await editor.shortcut('Delete');
-        await editor.selectNode('to_station');
-        await page.getByTestId('inspector.transition.next').selectOption('inspect');
-        const tryPanel = new TryPanel(page);
-        await tryPanel.open();
-        await tryPanel.plan({ object: 'EdelGold B-' });
-        await page.getByTestId('try.unmatched').waitFor();
-        // Leave the task as it was for the shots after this one.
-        await page.evaluate(() => localStorage.clear());
-      }],
-      ['run', async () => {
-        fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
-        await editor.open('inspect_object');
-        const tryPanel = new TryPanel(page);
-        await tryPanel.open();
-        await tryPanel.plan({ object: 'EdelGold B-' }, 'fleet');
-        await page.getByTestId('try.run').click();
-        const run = new RunPage(page);
-        await run.waitLoaded();
-        await run.waitNode('inspect', 'running');
-      }],
-      ['replay', async () => {
-        const run = new RunPage(page);
-        await run.waitState('done');
-        await page.locator('[data-testid="run.event"][data-type="node_state"][data-node="hand_back"][data-state="entered"]').click();
-        await run.waitNode('hand_back', 'running');
-      }],
-      ['runs', async () => {
-        await page.goto(`${server.url}/runs`);
-        await page.getByTestId('runs.table').waitFor();
-      }],
-      ['kb-concepts', async () => {
-        await new KbPage(page, server.url).open('concepts');
-        await page.getByTestId('kb.concept.MobiPick').first().click();
-      }],
-      ['kb-instances', async () => {
-        await new KbPage(page, server.url).open('instances');
-        await page.getByTestId('kb.instance.EdelGold B-').click();
-        await page.getByTestId('kb.resolved.manufacturer').waitFor();
-      }],
-      ['kb-locations', async () => {
-        await new KbPage(page, server.url).open('locations');
-        await page.getByTestId('kb.floorPlan.loc.KukaCell').click();
-      }],
-      ['kb-robots', async () => {
-        await new KbPage(page, server.url).open('robots');
-        await page.getByTestId('kb.robot.Mavic2').click();
-      }],
-      ['kb-vocabulary', async () => {
-        await new KbPage(page, server.url).open('vocabulary');
-      }],
-      ['export', async () => {
-        await page.goto(`${server.url}/export`);
-        await page.getByTestId('export.intents').waitFor();
-        await page.getByTestId('export.intent.inspect_object').click();
-      }],
-      ['de-plan', async () => {
-        await editor.open('inspect_object');
-        await page.getByTestId('lang.de').click();
-        const tryPanel = new TryPanel(page);
-        await tryPanel.open();
-        await tryPanel.plan({ object: 'goldenes Gehäuse' });
-      }],
-      ['de-kb', async () => {
-        await new KbPage(page, server.url).open('instances');
-        await page.getByTestId('kb.instance.EdelGold B-').click();
-      }],
-      ['de-export', async () => {
-        await page.goto(`${server.url}/export`);
-        await page.getByTestId('export.intents').waitFor();
-        await page.getByTestId('lang.en').click();
-      }],
+      // Issue 16: try, run, replay, the knowledge base, export — in English, then all of it in German.
+      ...(['en', 'de'] as const).flatMap((lang) => studioShots(lang)),
     ];
     for (const [name, show] of shots) {
       if (values.only && !values.only.split(',').includes(name)) continue;

@@ -7,7 +7,7 @@ import { studio } from '../api/studio.ts';
 import { useCatalogue } from '../store/catalogue.ts';
 import { nameOf, useKbModel } from '../kb/kbModel.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay, type Resolution } from '../try/overlayStore.ts';
-import { ganttRows, formatSeconds, planByNode, topNodeOf } from '../try/planView.ts';
+import { ganttRows, formatSeconds, nodeKeyLabel, planByNode, topNodeOf } from '../try/planView.ts';
 import { Gantt } from '../try/Gantt.tsx';
 import { robotColour } from '../try/robotColours.ts';
 import { useFleetOrder } from '../try/useFleetOrder.ts';
@@ -52,6 +52,10 @@ export function RunView({ id }: { readonly id: string }) {
   const ended = isEnded(runState);
   const live = pos === null && !ended;
   const plan = final.plan ?? run?.plan ?? null;
+  const eventNames = useMemo(() => {
+    const skills = new Map((plan?.steps ?? []).map((s) => [s.key, s.skill]));
+    return { name, skill: names.skillLabel, node: (key: string) => nodeKeyLabel(key, task), stepSkill: (key: string) => skills.get(key) };
+  }, [plan, task, kb, lang, names.skillLabel]); // eslint-disable-line react-hooks/exhaustive-deps
 
   // While live, the schedule's "now" moves with the clock.
   useEffect(() => {
@@ -262,7 +266,7 @@ export function RunView({ id }: { readonly id: string }) {
           </div>
           <ol className="run-events scroll" ref={list} data-testid="run.events">
             {events.map((e, i) => {
-              const line = describeEvent(e, t, name, names.skillLabel, lang);
+              const line = describeEvent(e, t, eventNames, lang);
               return (
                 <li
                   key={e.seq ?? `i${i}`}

@@ -14,7 +14,21 @@ export interface EventLine {
 
 const str = (v: unknown) => (typeof v === 'string' ? v : v === undefined || v === null ? '' : JSON.stringify(v));
 
-export function describeEvent(e: RunEvent, t: Translate, name: (id: string) => string, skill: (s: string) => string, lang: string): EventLine {
+/** How the timeline names things: display names of KB ids, skills, and nodes by their qualified key. */
+export interface EventNames {
+  readonly name: (id: string) => string;
+  readonly skill: (skill: string) => string;
+  readonly node: (key: string) => string;
+  /** The skill of a plan step, to say "MobiPick: Grab finished" rather than the step's key. */
+  readonly stepSkill?: (key: string) => string | undefined;
+}
+
+export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang: string): EventLine {
+  const { name, skill } = names;
+  const step = (key: string) => {
+    const s = names.stepSkill?.(key);
+    return s ? skill(s) : names.node(key);
+  };
   switch (e.type) {
     case 'task_created': {
       const call = (e['call'] as { task?: string; args?: Record<string, unknown> } | undefined) ?? {};
@@ -36,7 +50,7 @@ export function describeEvent(e: RunEvent, t: Translate, name: (id: string) => s
       const node = str(e['node']);
       const key: MessageKey = state === 'entered' ? 'run.ev.entered' : state === 'left' ? 'run.ev.left' : 'run.ev.nodeFailed';
       const detail = str(e['detail']);
-      return { icon: str(e['kind']) || 'unknown', text: t(key, { node }) + (detail ? ` — ${detail}` : ''), node, ...(state === 'failed' ? { tone: 'bad' as const } : {}) };
+      return { icon: str(e['kind']) || 'unknown', text: t(key, { node: names.node(node) }) + (detail ? ` — ${detail}` : ''), node, ...(state === 'failed' ? { tone: 'bad' as const } : {}) };
     }
     case 'action_sent':
       return { icon: 'robot', text: t('run.ev.sent', { robot: name(str(e['robot'])), skill: skill(str(e['skill'])), location: name(str(e['location'])) }), node: str(e['step']) };
@@ -47,7 +61,7 @@ export function describeEvent(e: RunEvent, t: Translate, name: (id: string) => s
       const tone = status === 'finished' ? 'ok' : status === 'failed' ? 'bad' : undefined;
       return {
         icon: 'robot',
-        text: t('run.ev.action', { robot: name(str(e['robot'])), step: str(e['step']), status: t(`run.action.${status}` as MessageKey) }) + (outcome && outcome !== 'success' ? ` (${outcome})` : '') + (detail ? ` — ${detail}` : ''),
+        text: t('run.ev.action', { robot: name(str(e['robot'])), step: step(str(e['step'])), status: t(`run.action.${status}` as MessageKey) }) + (outcome && outcome !== 'success' ? ` (${outcome})` : '') + (detail ? ` — ${detail}` : ''),
         node: str(e['step']),
         ...(tone ? { tone } : {}),
       };
@@ -61,7 +75,7 @@ export function describeEvent(e: RunEvent, t: Translate, name: (id: string) => s
       return { icon: 'kb', text: t('run.ev.kbOther', { what: str(c['type']) }) };
     }
     case 'kb_conflict':
-      return { icon: 'warning', text: t('run.ev.conflict', { step: str(e['step']), reason: str(e['reason']) }), node: str(e['step']), tone: 'warn' };
+      return { icon: 'warning', text: t('run.ev.conflict', { step: names.node(str(e['step'])), reason: str(e['reason']) }), node: str(e['step']), tone: 'warn' };
     case 'speech':
       return { icon: 'voice', text: `“${textIn(e['text'], lang)}”`, ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}) };
     case 'worker_step': {
@@ -69,7 +83,7 @@ export function describeEvent(e: RunEvent, t: Translate, name: (id: string) => s
       return { icon: 'interaction', text: t('run.ev.worker', { text: textIn(e['text'], lang), state: t(`run.worker.${state}` as MessageKey) }), node: str(e['node']) || str(e['step']), ...(state === 'timed_out' ? { tone: 'warn' as const } : {}) };
     }
     case 'transfer_of_control':
-      return { icon: 'warning', text: t('run.ev.blocked', { step: str(e['step']), reason: str(e['reason']) }), node: str(e['step']), tone: 'warn' };
+      return { icon: 'warning', text: t('run.ev.blocked', { step: names.node(str(e['step'])), reason: str(e['reason']) }), node: str(e['step']), tone: 'warn' };
     default:
       return { icon: 'unknown', text: e.type };
   }

@@ -11,7 +11,7 @@ import { fingerprint, toFileData } from '../model/fileData.ts';
 import { nameOf, useKbModel, wordsOf } from '../kb/kbModel.ts';
 import { useTry, type TryResult } from './tryStore.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay } from './overlayStore.ts';
-import { formatSeconds, pathNodes, planByNode, planRobots, runnerUpDifference, textIn, topNodeOf } from './planView.ts';
+import { formatSeconds, nodeKeyLabel, pathNodes, planByNode, planRobots, runnerUpDifference, textIn, topNodeOf } from './planView.ts';
 import { robotColour } from './robotColours.ts';
 import { useFleetOrder } from './useFleetOrder.ts';
 import type { Lang, MessageKey } from '../i18n/messages.ts';
@@ -237,14 +237,14 @@ function ResultView({ result, stale, task, fleet, path, onPath }: { result: TryR
           <Icon name="warning" size={13} /> {t('try.stale')}
         </p>
       ) : null}
-      {a.ok ? <PlanSummary plan={a.plan} fleet={fleet} name={name} lang={lang} /> : <IssueView issue={a.issue} name={name} />}
+      {a.ok ? <PlanSummary plan={a.plan} task={task} fleet={fleet} name={name} lang={lang} /> : <IssueView issue={a.issue} task={task} name={name} />}
       <PreflightView preflight={result.preflight} task={task} path={path} onPath={onPath} />
     </div>
   );
 }
 
 
-function PlanSummary({ plan, fleet, name, lang }: { plan: PlanWire; fleet: readonly string[]; name: (id: string) => string; lang: Lang }) {
+function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: TaskDefinition; fleet: readonly string[]; name: (id: string) => string; lang: Lang }) {
   const t = useT();
   const select = useEditor((s) => s.select);
   const requestView = useEditor((s) => s.requestView);
@@ -311,8 +311,8 @@ function PlanSummary({ plan, fleet, name, lang }: { plan: PlanWire; fleet: reado
         <ul className="try-list" data-testid="try.refusals">
           {[...byNode].map(([node, list]) => (
             <li key={node} className="try-refusal" data-testid={`try.refusal.${node}`}>
-              <button className="linklike mono" onClick={() => focus(node)}>
-                {node}
+              <button className="linklike" onClick={() => focus(node)} title={node}>
+                {nodeKeyLabel(node, task)}
               </button>
               <ul>
                 {list.map((r) => (
@@ -437,9 +437,14 @@ const ISSUE_TITLES: Readonly<Record<string, MessageKey>> = {
 };
 
 /** Why nothing could be planned: the message, the arguments, and which requirement no robot meets. */
-function IssueView({ issue, name }: { issue: PlanIssueWire; name: (id: string) => string }) {
+function IssueView({ issue, task, name }: { issue: PlanIssueWire; task: TaskDefinition; name: (id: string) => string }) {
   const t = useT();
+  const select = useEditor((s) => s.select);
+  const requestView = useEditor((s) => s.requestView);
   const u = issue.unmatched;
+  // The segment's actions by the node of this task they are in (a subtask call holds several).
+  const where = new Map<string, number>();
+  for (const k of u?.actions ?? []) where.set(topNodeOf(k), (where.get(topNodeOf(k)) ?? 0) + 1);
   return (
     <div className="try-issue" data-testid="try.issue" data-code={issue.code}>
       <h3>
@@ -461,7 +466,20 @@ function IssueView({ issue, name }: { issue: PlanIssueWire; name: (id: string) =
               {t('try.unmatched.segment', { segment: u.segment ?? '–' })} <code>{u.requirement}</code>
             </p>
           ) : null}
-          {u.actions?.length ? <p className="muted">{t('try.unmatched.actions', { actions: u.actions.join(', ') })}</p> : null}
+          {where.size ? (
+            <p className="muted" data-testid="try.unmatched.nodes">
+              {t('try.unmatched.in')}{' '}
+              {[...where].map(([id, n], i) => (
+                <span key={id}>
+                  {i ? ', ' : ''}
+                  <button className="linklike" title={(u.actions ?? []).filter((k) => topNodeOf(k) === id).join(', ')} onClick={() => { select([id]); requestView({ kind: 'focus', ids: [id] }); }}>
+                    {nodeKeyLabel(id, task)}
+                  </button>
+                  {n > 1 ? ` (${t('try.unmatched.count', { n })})` : ''}
+                </span>
+              ))}
+            </p>
+          ) : null}
           {u.closest.length ? (
             <>
               <h3 className="try-h">{t('try.closest')}</h3>

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { PlanWire, RunnerUpWire } from '../api/studio.ts';
-import { ganttRows, runnerUpDifference, textIn, WORKER_ROW } from './planView.ts';
+import type { TaskDefinition } from '@skillflow/core';
+import { ganttRows, nodeKeyLabel, runnerUpDifference, textIn, WORKER_ROW } from './planView.ts';
 
 /** fetch_part of the worker-step fixture with weight 1, as `POST /api/plan` answers: the worker is asked, the courier is the runner-up. */
 const asked = {
@@ -60,5 +61,14 @@ describe('the plan as the Try panel reads it', () => {
     expect(textIn({ en: 'Please fetch it.' }, 'de')).toBe('Please fetch it.');
     expect(textIn({ fr: 'Apporte-le.' }, 'de')).toBe('Apporte-le.');
     expect(textIn('as said', 'de')).toBe('as said');
+  });
+
+  it('names a node by its label, a node inside a subtask after its call, a second visit by its number', () => {
+    const task = { id: 'inspect_object', nodes: [{ id: 'to_station', type: 'call', label: 'bring the object to the station' }, { id: 'inspect', type: 'robot' }] } as unknown as TaskDefinition;
+    expect(nodeKeyLabel('to_station', task)).toBe('bring the object to the station');
+    expect(nodeKeyLabel('to_station:one_grab', task)).toBe('bring the object to the station › one_grab');
+    expect(nodeKeyLabel('to_station/move_object:grab_a#2', task)).toBe('bring the object to the station › grab_a (2)');
+    expect(nodeKeyLabel('inspect#2', task)).toBe('inspect (2)');
+    expect(nodeKeyLabel('inspect', null)).toBe('inspect');
   });
 });

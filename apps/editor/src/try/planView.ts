@@ -196,3 +196,18 @@ export function runnerUpDifference(plan: PlanWire, r: RunnerUpWire): RunnerUpDif
   const sameRobots = uses.length === 0 && insteadOf.length === 0;
   return { extraCost, uses, insteadOf, insteadOfWorker: mine.size === 0 && (plan.worker?.steps.length ?? 0) > 0 && theirs.size > 0, otherWay: sameRobots && r.variant !== plan.variant.index, otherBindings };
 }
+
+/**
+ * A qualified node key as a person reads it: the open task's node by its label (else its id), a
+ * node inside a subtask after it (`bring the object to the station › one_grab`), a second visit
+ * numbered (`inspect (2)`).
+ */
+export function nodeKeyLabel(key: string, task: TaskDefinition | null | undefined): string {
+  const top = topNodeOf(key);
+  const node = task?.nodes.find((n) => n.id === top);
+  const base = node?.label?.trim() || top;
+  const rest = key.slice(key.search(/[:/]/) < 0 ? key.length : key.search(/[:/]/));
+  const visit = /^#(\d+)/.exec(key.slice(top.length))?.[1];
+  const inner = rest ? rest.split(/[:/]/).pop()!.replace(/#(\d+)$/, ' ($1)') : '';
+  return `${base}${visit ? ` (${visit})` : ''}${inner ? ` › ${inner}` : ''}`;
+}

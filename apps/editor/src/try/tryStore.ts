@@ -6,6 +6,7 @@ import { fingerprint, toFileData } from '../model/fileData.ts';
 import { useKbModel } from '../kb/kbModel.ts';
 import { useLang } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
+import { planByNode, topNodeOf } from './planView.ts';
 
 /**
  * The Try panel: arguments as a planner types them (names and synonyms), the oracle, and the last
@@ -100,8 +101,10 @@ export const useTry = create<TryState>((set, get) => ({
         })),
       ]);
       set({ busy: false, answers: get().answers + 1, path: null, result: { task: task.id, graph: fingerprint(draft), unsaved, args, named, oracle, answer, preflight } });
-      // The schedule opens under the canvas: show the whole graph again with its new marks.
-      useEditor.getState().requestView({ kind: 'fit' });
+      // Show what the answer is about: the nodes the plan puts robots or refusals on, or those of the
+      // segment no robot can do (a long task's fit would open at its start, far from them).
+      const marked = answer.ok ? [...planByNode(answer.plan, task).keys()] : (answer.issue.unmatched?.actions ?? []).map(topNodeOf).filter((id) => task.nodes.some((n) => n.id === id));
+      useEditor.getState().requestView(marked.length ? { kind: 'focus', ids: [...new Set(marked)] } : { kind: 'fit' });
     } catch (e) {
       set({ busy: false, answers: get().answers + 1, error: (e as Error).message });
     }
