@@ -39,6 +39,8 @@ describe('trying a task in the editor', { timeout: 120_000 }, () => {
     const refusal = tryPanel.refusals('to_station');
     await refusal.waitFor();
     expect(await refusal.textContent()).toMatch(/DJI Mavic 2.*weighs 0\.35 kg, more than the 0\.15 kg/);
+    // The node is named as the canvas names it (its label), not by its id.
+    expect(await refusal.locator('button').first().textContent()).toBe('bring the object to B');
     expect(await page.getByTestId('canvas.node.to_station.refusals').getAttribute('title')).toContain('0.15 kg');
 
     // Runners-up with why each lost.
@@ -88,6 +90,8 @@ describe('trying a task in the editor', { timeout: 120_000 }, () => {
     expect(await page.getByTestId('try.issue').getAttribute('data-code')).toBe('no_capable_robots');
     const unmatched = page.getByTestId('try.unmatched');
     expect(await unmatched.textContent()).toMatch(/\(grab, .*\(inspect, /);
+    // Where those actions are, by node label: five in the subtask call, and the inspection.
+    expect(await page.getByTestId('try.unmatched.nodes').textContent()).toMatch(/^Its actions are in bring the object to B \(\d+ actions\), inspect$/);
     // MobiPick carries but cannot inspect: it is among the closest, with what it lacks.
     const mobipick = page.getByTestId('try.closest.MobiPick');
     await mobipick.waitFor();
@@ -156,6 +160,10 @@ describe('trying a task that may ask the worker', { timeout: 120_000 }, () => {
     await bar.hover();
     expect(await page.getByTestId('gantt.tip').textContent()).toMatch(/The worker is asked.*Please fetch the front wheel.*walking 16 s of it/);
     expect(await tryPanel.gantt().textContent()).toContain('Worker');
+    // On the canvas the worker is on the node that asks them; what the task says names the part, not its id.
+    await expect.poll(() => tryPanel.robotsOn('ask').evaluateAll((els) => els.map((e) => e.textContent))).toEqual(['Worker']);
+    expect(await tryPanel.result().textContent()).toContain('“The front wheel is at your workplace.”');
+    expect(await tryPanel.result().textContent()).not.toContain('part_17');
 
     await page.getByTestId('lang.de').click();
     await tryPanel.plan({ part: 'Vorderrad' });
@@ -163,6 +171,7 @@ describe('trying a task that may ask the worker', { timeout: 120_000 }, () => {
     expect(await page.getByTestId('try.worker.cost').textContent()).toBe('56 s seiner Zeit (davon 16 s Weg) × Gewicht 1 = Kosten 56.0');
     expect(await runnerUp.locator('.why').textContent()).toBe('kostet 99.8 mehr (courier, statt den Werker zu fragen)');
     expect(await tryPanel.gantt().textContent()).toContain('Werker');
+    await expect.poll(() => tryPanel.robotsOn('ask').evaluateAll((els) => els.map((e) => e.textContent))).toEqual(['Werker']);
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -122,21 +122,21 @@ export function ExportPage() {
             <div>
               <h2>{t('export.mix')}</h2>
               <p>{t('export.mixHelp')}</p>
+              {preview?.files?.mix.length ? (
+                <div className="export-files" data-testid="export.mix.files">
+                  <span className="muted">{t('export.oneFile')}</span>
+                  {preview.files.mix.map((f) => (
+                    <button key={f} className="linklike mono" onClick={() => void download('mix', f)} disabled={busy !== null} data-testid={`export.mix.file.${f}`}>
+                      {f}
+                    </button>
+                  ))}
+                </div>
+              ) : null}
             </div>
             <button className="btn primary" onClick={() => void download('mix')} disabled={busy !== null} data-testid="export.mix">
               <Icon name="download" size={14} />
               {busy === 'mix' ? t('export.preparing') : t('export.download')}
             </button>
-            {preview?.files?.mix.length ? (
-              <div className="export-files" data-testid="export.mix.files">
-                <span className="muted">{t('export.oneFile')}</span>
-                {preview.files.mix.map((f) => (
-                  <button key={f} className="linklike mono" onClick={() => void download('mix', f)} disabled={busy !== null} data-testid={`export.mix.file.${f}`}>
-                    {f}
-                  </button>
-                ))}
-              </div>
-            ) : null}
             {done.mix ? <span className="ok-text" data-testid="export.mix.done">{t('export.downloaded', { file: done.mix })}</span> : null}
           </div>
         </div>

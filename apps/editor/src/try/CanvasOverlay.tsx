@@ -1,4 +1,5 @@
 import { Icon } from '../icons/Icon.tsx';
+import { WORKER_ROW } from './planView.ts';
 import { useT } from '../i18n/useT.ts';
 import type { MessageKey } from '../i18n/messages.ts';
 import { useCanvasOverlay } from './overlayStore.ts';
@@ -30,7 +31,7 @@ export function CanvasOverlay({ id }: { readonly id: string }) {
         <div className="ov-chips" data-testid={`canvas.node.${id}.plan`}>
           {o.robots?.map((r) => (
             <span key={r.id} className="ov-robot" style={{ background: r.colour }} data-robot={r.id} title={t('try.robotOnNode', { robot: r.name })}>
-              <Icon name="robot" size={11} />
+              <Icon name={r.id === WORKER_ROW ? 'interaction' : 'robot'} size={11} />
               {r.name}
             </span>
           ))}

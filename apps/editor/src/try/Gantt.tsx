@@ -1,6 +1,6 @@
 import { useEffect, useLayoutEffect, useRef, useState, type MouseEvent } from 'react';
 import { useLang, useT } from '../i18n/useT.ts';
-import { formatSeconds, textIn, timeTicks, WORKER_ROW, type GanttBar, type GanttRow } from './planView.ts';
+import { formatSeconds, textIn, timeTicks, WORKER_COLOUR, WORKER_ROW, type GanttBar, type GanttRow } from './planView.ts';
 
 const LABEL_W = 150;
 const ROW_H = 30;
@@ -155,9 +155,6 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
     </div>
   );
 }
-
-/** The worker's colour in the chart: a slate no robot colour uses. */
-const WORKER_COLOUR = '#334155';
 
 const cssId = (s: string) => s.replace(/[^A-Za-z0-9_-]/g, '_');
 const clip = (s: string, n: number) => (s.length > n ? `${s.slice(0, n - 1)}…` : s);

@@ -1,5 +1,5 @@
 import { useEffect, useMemo, useState } from 'react';
-import { entryOf, type Parameter, type TaskDefinition } from '@skillflow/core';
+import { entryOf, withDisplayNames, type NamedArgument, type Parameter, type TaskDefinition } from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
@@ -11,7 +11,7 @@ import { fingerprint, toFileData } from '../model/fileData.ts';
 import { nameOf, useKbModel, wordsOf } from '../kb/kbModel.ts';
 import { useTry, type TryResult } from './tryStore.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay } from './overlayStore.ts';
-import { formatSeconds, nodeKeyLabel, pathNodes, planByNode, planRobots, runnerUpDifference, textIn, topNodeOf } from './planView.ts';
+import { formatSeconds, nodeKeyLabel, pathNodes, planByNode, planRobots, runnerUpDifference, textIn, topNodeOf, WORKER_COLOUR, WORKER_ROW } from './planView.ts';
 import { robotColour } from './robotColours.ts';
 import { useFleetOrder } from './useFleetOrder.ts';
 import type { Lang, MessageKey } from '../i18n/messages.ts';
@@ -48,8 +48,8 @@ export function TryPanel() {
       clearOverlay();
       return;
     }
-    useCanvasOverlay.setState(overlayOf(current, task, path, fleet, (id) => nameOf(kb, id, lang)));
-  }, [current, task, path, fleet, kb, lang]);
+    useCanvasOverlay.setState(overlayOf(current, task, path, fleet, (id) => nameOf(kb, id, lang), t('gantt.worker')));
+  }, [current, task, path, fleet, kb, lang, t]);
   useEffect(() => () => clearOverlay(), []);
 
   if (!task) return null;
@@ -88,7 +88,7 @@ export function TryPanel() {
           >
             {parameters.length === 0 ? <p className="muted">{t('try.noParameters')}</p> : null}
             {parameters.map((p) => (
-              <ArgumentField key={p.name} task={task.id} parameter={p} named={current?.named.find((n) => n.parameter === p.name)?.name} problem={argumentProblem(current?.answer.ok === false ? current.answer.issue : undefined, p.name)} />
+              <ArgumentField key={p.name} task={task.id} parameter={p} named={namedIn(current?.named.find((n) => n.parameter === p.name), kb, lang)} problem={argumentProblem(current?.answer.ok === false ? current.answer.issue : undefined, p.name)} />
             ))}
             <div className="field">
               <div className="field-label">{t('try.oracle')}</div>
@@ -134,6 +134,11 @@ export function TryPanel() {
       </div>
     </aside>
   );
+}
+
+/** How the page read an argument, by the name in the page's language (the KB's, not the resolver's default). */
+function namedIn(n: NamedArgument | undefined, kb: ReturnType<typeof useKbModel.getState>['kb'], lang: Lang): string | undefined {
+  return n ? nameOf(kb, n.id, lang) : undefined;
 }
 
 function argumentProblem(issue: PlanIssueWire | undefined, parameter: string): string | undefined {
@@ -183,13 +188,13 @@ function ArgumentField({ task, parameter: p, named, problem }: { task: string; p
 }
 
 /** The canvas overlay of a result: the plan's robots, bindings and refusals, or the selected path. */
-function overlayOf(result: TryResult, task: TaskDefinition, path: number | null, fleet: readonly string[], name: (id: string) => string) {
+function overlayOf(result: TryResult, task: TaskDefinition, path: number | null, fleet: readonly string[], name: (id: string) => string, worker: string) {
   const nodes: Record<string, NodeOverlay> = {};
   const at = (id: string): NodeOverlay => (nodes[id] ??= {});
   if (result.answer.ok) {
     for (const [id, v] of planByNode(result.answer.plan, task)) {
       nodes[id] = {
-        robots: v.robots.map((r) => ({ id: r, name: name(r), colour: robotColour(r, fleet) })),
+        robots: v.robots.map((r) => (r === WORKER_ROW ? { id: r, name: worker, colour: WORKER_COLOUR } : { id: r, name: name(r), colour: robotColour(r, fleet) })),
         bindings: v.bindings.map((b) => ({ variable: b.variable, location: name(b.location) })),
         refusals: v.refusals.map((r) => ({ robot: name(r.robot), reason: r.reason })),
       };
@@ -279,7 +284,7 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
           <span>{t('try.actions')}</span>
         </div>
       </div>
-      <h3 className="try-h">{t('try.legend')}</h3>
+      {robots.length ? <h3 className="try-h">{t('try.legend')}</h3> : null}
       <ul className="try-legend" data-testid="try.legend">
         {robots.map((r) => {
           const cost = plan.cost.perRobot.find((p) => p.robot === r);
@@ -362,7 +367,7 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
           <ul className="try-list">
             {plan.messages.map((m, i) => (
               <li key={i}>
-                <span className="mono muted">{m.node}</span> “{m.text}”
+                <span className="muted">{nodeKeyLabel(m.node, task)}</span> “{plan.names ? withDisplayNames(m.text, plan.names) : m.text}”
               </li>
             ))}
           </ul>

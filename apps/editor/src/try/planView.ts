@@ -30,7 +30,7 @@ export function locationVariablesOf(node: TaskNode): string[] {
 }
 
 export interface PlanNodeView {
-  /** Robots doing the node's actions (a call node: all robots inside), in plan order. */
+  /** Robots doing the node's actions (a call node: all robots inside), in plan order; `WORKER_ROW` when it asks the worker. */
   readonly robots: readonly string[];
   /** Open variables of the node and the location the plan gave each. */
   readonly bindings: readonly { readonly variable: string; readonly location: string }[];
@@ -54,6 +54,13 @@ export function planByNode(plan: PlanWire, task: TaskDefinition): Map<string, Pl
     const e = entry(id);
     e.steps.push(s);
     if (!e.robots.includes(s.robot)) e.robots.push(s.robot);
+  }
+  // The worker is a participant: the nodes that ask them carry them as the robots carry theirs.
+  for (const w of plan.worker?.steps ?? []) {
+    const id = topNodeOf(w.key);
+    if (!ids.has(id)) continue;
+    const e = entry(id);
+    if (!e.robots.includes(WORKER_ROW)) e.robots.push(WORKER_ROW);
   }
   for (const r of plan.refusals ?? []) {
     const id = topNodeOf(r.key);
@@ -81,8 +88,11 @@ export type GanttBar =
   | { readonly kind: 'travel'; readonly travel: TravelWire; readonly startS: number; readonly endS: number }
   | { readonly kind: 'worker'; readonly step: WorkerStepWire; readonly startS: number; readonly endS: number };
 
-/** The Gantt row of the worker (no robot id can start with `@`). */
+/** The Gantt row and canvas chip of the worker (no robot id can start with `@`). */
 export const WORKER_ROW = '@worker';
+
+/** The worker's colour in the chart and on the canvas: a slate no robot colour uses. */
+export const WORKER_COLOUR = '#334155';
 
 export interface GanttRow {
   /** The robot's id, or `WORKER_ROW` for the worker's own steps. */
