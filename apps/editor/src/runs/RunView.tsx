@@ -7,7 +7,7 @@ import { studio } from '../api/studio.ts';
 import { useCatalogue } from '../store/catalogue.ts';
 import { nameOf, useKbModel } from '../kb/kbModel.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay, type Resolution } from '../try/overlayStore.ts';
-import { ganttRows, formatSeconds, nodeKeyLabel, planByNode, topNodeOf } from '../try/planView.ts';
+import { ganttRows, formatSeconds, nodeKeyLabel, planByNode, topNodeOf, WORKER_COLOUR, WORKER_ROW } from '../try/planView.ts';
 import { Gantt } from '../try/Gantt.tsx';
 import { robotColour } from '../try/robotColours.ts';
 import { useFleetOrder } from '../try/useFleetOrder.ts';
@@ -119,14 +119,15 @@ export function RunView({ id }: { readonly id: string }) {
       if (!s && !p) continue;
       const blockedHere = live && snap.blocked && snap.blocked.step && (snap.blocked.step === n || snap.blocked.step.startsWith(`${n}:`) || snap.blocked.step.startsWith(`${n}/`));
       nodes[n] = {
-        ...(p ? { robots: p.robots.map((r: string) => ({ id: r, name: name(r), colour: robotColour(r, fleet) })) } : {}),
+        ...(p ? { robots: p.robots.map((r: string) => (r === WORKER_ROW ? { id: r, name: t('gantt.worker'), colour: WORKER_COLOUR } : { id: r, name: name(r), colour: robotColour(r, fleet) })) } : {}),
         ...(s ? { state: s.state } : {}),
-        ...(s && (s.detail || s.inner) ? { detail: [s.inner, s.detail].filter(Boolean).join(' · ') } : {}),
+        // Where inside a subtask call the run is: the action's skill, else the inner node's id (the card names the call).
+        ...(s && (s.detail || s.inner) ? { detail: [s.inner ? eventNames.stepSkill(s.inner) ? names.skillLabel(eventNames.stepSkill(s.inner)!) : s.inner.split(/[:/]/).pop() : '', s.detail].filter(Boolean).join(' · ') } : {}),
         ...(blockedHere ? { choices: { options: snap.blocked!.options, reason: snap.blocked!.reason } } : {}),
       };
     }
     useCanvasOverlay.setState({ task: task.id, nodes, dim: false, resolve: (a) => resolve.current(a) });
-  }, [task, snap, plan, live, fleet, kb, lang]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [task, snap, plan, live, fleet, kb, lang, eventNames]); // eslint-disable-line react-hooks/exhaustive-deps
   useEffect(() => () => clearOverlay(), []);
   // The timeline's current event stays in view (the newest one while live).
   const list = useRef<HTMLOListElement>(null);
