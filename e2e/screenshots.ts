@@ -41,6 +41,9 @@ try {
           await tryPanel.open();
           await tryPanel.plan({ object });
           await page.getByTestId('gantt.row.Kuka').waitFor();
+          // As a planner reads the plan: the inspection's bar clicked brings its node up readable, with its neighbours.
+          await page.getByTestId('gantt.step.inspect').click();
+          await page.getByTestId('canvas.node.inspect.plan').waitFor();
         }],
         [named('plan-infeasible'), async () => {
           await editor.open('inspect_object');
