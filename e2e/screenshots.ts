@@ -1,6 +1,7 @@
 /**
  * Screenshots of the editor in real Chromium against the real server on a copy of models/mrk40:
- * `npm run screenshots` writes the README's `docs/img/editor.png`; `-- --out DIR` writes every
+ * `npm run screenshots` writes the README's `docs/img/editor.png` (and, issue 16, `plan.png`,
+ * `run.png`, `kb.png`: the live run on `skillflow sim-robots`); `-- --out DIR` writes every
  * view at 1440×900 and 1024×768 into DIR instead, for looking at the UI while building it.
  */
 import { mkdirSync } from 'node:fs';
@@ -8,15 +9,114 @@ import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { launchBrowser, openContext, REPO, startScenarioServer } from './harness.ts';
 import { EditorPage } from './pages/EditorPage.ts';
+import { TryPanel } from './pages/TryPanel.ts';
+import { RunPage } from './pages/RunPage.ts';
+import { KbPage } from './pages/KbPage.ts';
+import { startSimRobots, type SimFleet } from './fleet.ts';
+
+/** Shots the README shows, by name (the editor's own first). */
+const README: Readonly<Record<string, string>> = { inspect_object: 'editor.png', plan: 'plan.png', run: 'run.png', 'kb-robots': 'kb.png' };
 
 const { values } = parseArgs({ options: { out: { type: 'string' }, only: { type: 'string' } } });
-const server = await startScenarioServer();
+// A data folder, so that the simulated fleet finds the broker logins serve writes there.
+const server = await startScenarioServer('mrk40', undefined, { data: true });
+let fleet: SimFleet | undefined;
 const browser = await launchBrowser();
 try {
   const sizes = values.out ? [{ width: 1440, height: 900 }, { width: 1024, height: 768 }] : [{ width: 1440, height: 900 }];
   for (const viewport of sizes) {
     const { context, page, errors } = await openContext(browser, viewport);
     const editor = new EditorPage(page, server.url);
+    /** The views of issue 16 in one language (German shots are named `de-…`). */
+    const studioShots = (lang: 'en' | 'de'): [string, () => Promise<void>][] => {
+      const named = (name: string) => (lang === 'en' ? name : `de-${name}`);
+      const object = lang === 'en' ? 'gold housing' : 'goldenes Gehäuse';
+      // The language is the page's own setting (kept in localStorage): set it on every view.
+      const speak = () => page.getByTestId(`lang.${lang}`).click();
+      return [
+        [named('plan'), async () => {
+          await editor.open('inspect_object');
+          await speak();
+          const tryPanel = new TryPanel(page);
+          await tryPanel.open();
+          await tryPanel.plan({ object });
+          await page.getByTestId('gantt.row.Kuka').waitFor();
+          // As a planner reads the plan: the inspection's bar clicked brings its node up readable, with its neighbours.
+          await page.getByTestId('gantt.step.inspect').click();
+          await page.getByTestId('canvas.node.inspect.plan').waitFor();
+        }],
+        [named('plan-infeasible'), async () => {
+          await editor.open('inspect_object');
+          await speak();
+          await editor.selectNode('hand_to_inspector');
+          await editor.shortcut('Delete');
+          await editor.selectNode('to_station');
+          await page.getByTestId('inspector.transition.next').selectOption('inspect');
+          const tryPanel = new TryPanel(page);
+          await tryPanel.open();
+          await tryPanel.plan({ object });
+          await page.getByTestId('try.unmatched').waitFor();
+        }],
+        [named('run'), async () => {
+          // Leave the task as it was before the infeasible shot's edit.
+          await page.evaluate(() => {
+            for (const k of Object.keys(localStorage)) if (!k.includes('lang')) localStorage.removeItem(k);
+          });
+          fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
+          await editor.open('inspect_object');
+          await speak();
+          const tryPanel = new TryPanel(page);
+          await tryPanel.open();
+          await tryPanel.plan({ object }, 'fleet');
+          await page.getByTestId('try.run').click();
+          const run = new RunPage(page);
+          await run.waitLoaded();
+          await run.waitNode('inspect', 'running');
+        }],
+        [named('replay'), async () => {
+          const run = new RunPage(page);
+          await run.waitState('done');
+          await page.locator('[data-testid="run.event"][data-type="node_state"][data-node="hand_back"][data-state="entered"]').click();
+          await run.waitNode('hand_back', 'running');
+        }],
+        [named('runs'), async () => {
+          await page.goto(`${server.url}/runs`);
+          await speak();
+          await page.getByTestId('runs.table').waitFor();
+        }],
+        [named('kb-concepts'), async () => {
+          await new KbPage(page, server.url).open('concepts');
+          await speak();
+          await page.getByTestId('kb.concept.MobiPick').first().click();
+        }],
+        [named('kb-instances'), async () => {
+          await new KbPage(page, server.url).open('instances');
+          await speak();
+          await page.getByTestId('kb.instance.EdelGold B-').click();
+          await page.getByTestId('kb.resolved.manufacturer').waitFor();
+        }],
+        [named('kb-locations'), async () => {
+          await new KbPage(page, server.url).open('locations');
+          await speak();
+          await page.getByTestId('kb.floorPlan.loc.KukaCell').click();
+        }],
+        [named('kb-robots'), async () => {
+          await new KbPage(page, server.url).open('robots');
+          await speak();
+          await page.getByTestId('kb.robot.Mavic2').click();
+        }],
+        [named('kb-vocabulary'), async () => {
+          await new KbPage(page, server.url).open('vocabulary');
+          await speak();
+        }],
+        [named('export'), async () => {
+          await page.goto(`${server.url}/export`);
+          await speak();
+          await page.getByTestId('export.intents').waitFor();
+          await page.getByTestId('export.intent.inspect_object').click();
+        }],
+      ];
+    };
     const shots: [string, () => Promise<void>][] = [
       ['scenario', async () => {
         await page.goto(`${server.url}/scenario`);
@@ -45,6 +145,8 @@ try {
         await editor.setField('location', 'Storage');
         await page.getByTestId('problems.item.fleet_cannot').waitFor();
       }],
+      // Issue 16: try, run, replay, the knowledge base, export — in English, then all of it in German.
+      ...(['en', 'de'] as const).flatMap((lang) => studioShots(lang)),
     ];
     for (const [name, show] of shots) {
       if (values.only && !values.only.split(',').includes(name)) continue;
@@ -52,9 +154,9 @@ try {
       if (values.out) {
         mkdirSync(values.out, { recursive: true });
         await page.screenshot({ path: join(values.out, `${name}-${viewport.width}.png`) });
-      } else if (name === 'inspect_object') {
+      } else if (README[name]) {
         mkdirSync(join(REPO, 'docs/img'), { recursive: true });
-        await page.screenshot({ path: join(REPO, 'docs/img/editor.png') });
+        await page.screenshot({ path: join(REPO, 'docs/img', README[name]) });
       }
     }
     if (errors.length) console.error(`page errors at ${viewport.width}×${viewport.height}:\n  ${errors.join('\n  ')}`);
@@ -62,5 +164,6 @@ try {
   }
 } finally {
   await browser.close();
+  await fleet?.stop();
   await server.stop();
 }

@@ -7,12 +7,15 @@ import { Header } from '../shell/Header.tsx';
 import { StatusBar } from '../shell/StatusBar.tsx';
 import { ScenarioPage } from '../scenario/ScenarioPage.tsx';
 import { EditorView } from '../shell/EditorView.tsx';
-import { ComingSoon } from '../shell/ComingSoon.tsx';
 import { SessionGate } from '../shell/SessionGate.tsx';
 import { Toasts } from '../shell/Toasts.tsx';
 import { DialogHost } from '../shell/Dialogs.tsx';
 import { VoicePage } from '../voice/VoicePage.tsx';
 import { FloorPage } from '../floor/FloorPage.tsx';
+import { RunsPage } from '../runs/RunsPage.tsx';
+import { RunView } from '../runs/RunView.tsx';
+import { KbPage } from '../kb/KbPage.tsx';
+import { ExportPage } from '../export/ExportPage.tsx';
 
 /** The app shell: header with navigation, one view per route, the status bar. */
 export function App() {
@@ -63,7 +66,10 @@ function Shell() {
   else if (route.name === 'scenario') view = <ScenarioPage />;
   else if (route.name === 'voice') view = <VoicePage />;
   else if (route.name === 'floor') view = <FloorPage />;
-  else view = <ComingSoon route={route.name} />;
+  else if (route.name === 'runs') view = <RunsPage />;
+  else if (route.name === 'run') view = <RunView id={route.id} />;
+  else if (route.name === 'kb') view = <KbPage tab={route.tab} />;
+  else view = <ExportPage />;
 
   return (
     <div className="app">

@@ -4,7 +4,7 @@
  * lives here. `de` is typed against `en`, so a missing translation is a type error.
  */
 import { voiceDe, voiceEn } from '../voice/messages.ts';
-
+import { studioDe, studioEn } from './studioMessages.ts';
 export const en = {
   'app.title': 'Skillflow',
   'app.loading': 'Loading the scenario…',
@@ -193,6 +193,8 @@ export const en = {
   'toast.copied': 'Copied {n} nodes',
   'toast.nothingToPaste': 'Nothing to paste',
   ...voiceEn,
+  // Try, Run, Knowledge base, Export (issue 16)
+  ...studioEn,
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -386,6 +388,7 @@ export const de: Catalogue = {
   'toast.copied': '{n} Knoten kopiert',
   'toast.nothingToPaste': 'Nichts zum Einfügen',
   ...voiceDe,
+  ...studioDe,
 };
 
 export type Lang = 'en' | 'de';
