@@ -43,5 +43,5 @@ for (const file of benchFiles()) {
     all.push({ suite: suite.name, ...r });
   }
 }
-writeFileSync(join(root, 'bench-results.json'), JSON.stringify(all, null, 2) + '\n');
+writeFileSync(join(root, 'bench-results.json'), `${JSON.stringify(all, null, 2)}\n`);
 console.log(`\n${all.length} measurements written to bench-results.json`);

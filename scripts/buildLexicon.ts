@@ -154,7 +154,7 @@ function buildEnglish(dir: string): string {
     const own = words.get(id) ?? [];
     for (const w of own) used.add(w);
     const above = hypernyms.get(id)!;
-    out.push((own.length ? keys(own, 'en').join(',') : NO_WORDS) + (above.length ? '\t' + above.map((h) => number.get(h)).join(' ') : ''));
+    out.push((own.length ? keys(own, 'en').join(',') : NO_WORDS) + (above.length ? `\t${above.map((h) => number.get(h)).join(' ')}` : ''));
   }
   const inflections = new Set<string>();
   for (const [form, lemma] of exceptions) {
@@ -162,7 +162,7 @@ function buildEnglish(dir: string): string {
     if (used.has(lemma) && f !== k && !form.includes(' ')) inflections.add(`=\t${f}\t${k}`);
   }
   out.push(...inflections);
-  return out.join('\n') + '\n';
+  return `${out.join('\n')}\n`;
 }
 
 // ── German: OpenThesaurus ────────────────────────────────────────────────────────────────────────
@@ -208,7 +208,7 @@ function buildGerman(path: string): string {
     seen.add(key);
     out.push(stems.join(','));
   }
-  return out.join('\n') + '\n';
+  return `${out.join('\n')}\n`;
 }
 
 const HEADER = {
@@ -231,6 +231,6 @@ const HEADER = {
 const args = parseArgs(process.argv.slice(2));
 for (const [lang, text] of [['en', buildEnglish(args.wordnet)], ['de', buildGerman(args.openthesaurus)]] as const) {
   const file = `${args.out}${lang}.txt`;
-  writeFileSync(file, HEADER[lang].join('\n') + '\n' + text);
+  writeFileSync(file, `${HEADER[lang].join('\n')}\n${text}`);
   console.log(`${file}: ${text.split('\n').length - 1} lines, ${(Buffer.byteLength(text) / 1024).toFixed(0)} KB`);
 }

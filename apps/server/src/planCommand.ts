@@ -58,7 +58,7 @@ export async function planCommand(args: readonly string[], out = process.stdout,
   const entry = scenario.value.library.get(values.task);
   const named = resolveArgumentNames(kb, entry ? (entryOf(entry)?.parameters ?? []) : [], callArgs);
   if (named.issues.length) {
-    if (values.json) out.write(JSON.stringify({ ok: false, issue: { code: 'invalid_arguments', message: named.issues.map((i) => i.message).join('; '), arguments: named.issues } }, null, 2) + '\n');
+    if (values.json) out.write(`${JSON.stringify({ ok: false, issue: { code: 'invalid_arguments', message: named.issues.map((i) => i.message).join('; '), arguments: named.issues } }, null, 2)}\n`);
     for (const i of named.issues) err.write(`skillflow plan: --arg ${i.parameter}: ${i.message}\n`);
     return 2;
   }
@@ -91,11 +91,11 @@ export async function planCommand(args: readonly string[], out = process.stdout,
   const ms = performance.now() - started;
   await gateway?.close();
   if (!result.ok) {
-    if (values.json) out.write(JSON.stringify({ ok: false, issue: result.issue }, null, 2) + '\n');
+    if (values.json) out.write(`${JSON.stringify({ ok: false, issue: result.issue }, null, 2)}\n`);
     err.write(`skillflow plan: ${result.issue.message} [${result.issue.code}]\n`);
     return 1;
   }
-  out.write(values.json ? JSON.stringify({ ok: true, plan: result.plan, arguments: named.named, ms: Math.round(ms) }, null, 2) + '\n' : formatPlan(result.plan, ms));
+  out.write(values.json ? `${JSON.stringify({ ok: true, plan: result.plan, arguments: named.named, ms: Math.round(ms) }, null, 2)}\n` : formatPlan(result.plan, ms));
   return 0;
 }
 
@@ -167,5 +167,5 @@ export function formatPlan(plan: Plan, ms: number): string {
   lines.push(
     `Search (${st.method}): ${st.variants} variants (${st.variantsPruned} pruned), ${st.nodesExplored} assignments explored, ${st.nodesPruned} pruned by the bound, ${st.candidatesEvaluated} complete candidates, ${st.infeasible} refused, ${st.feasibilityQueries} feasibility queries, ${Math.round(ms)} ms`,
   );
-  return lines.join('\n') + '\n';
+  return `${lines.join('\n')}\n`;
 }

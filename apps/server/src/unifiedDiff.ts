@@ -40,7 +40,7 @@ export function unifiedDiff(before: string, after: string, from: string, to: str
     for (const o of hunk) out.push(`${o.kind}${o.text}`);
     k = end + 1;
   }
-  return out.join('\n') + '\n';
+  return `${out.join('\n')}\n`;
 }
 
 /** Lines without their breaks; a missing final newline is shown as diff shows it. */

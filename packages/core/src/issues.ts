@@ -30,7 +30,7 @@ export function fail<E = CoreIssue[]>(issues: E): { readonly ok: false; readonly
 /** `file:line: message` — the one place issues are turned into text for terminals and logs. */
 export function formatIssue(issue: CoreIssue): string {
   const where = issue.file ? `${issue.file}${issue.line ? `:${issue.line}` : ''}: ` : '';
-  const path = issue.path && issue.path.length ? `${issue.path.join('.')}: ` : '';
+  const path = issue.path?.length ? `${issue.path.join('.')}: ` : '';
   return `${where}${path}${issue.message} [${issue.code}]`;
 }
 

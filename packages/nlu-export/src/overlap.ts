@@ -32,7 +32,7 @@ export function examplePattern(example: TrainingExample): string {
   let out = '';
   let last = 0;
   for (const e of [...example.entities].sort((a, b) => a.start - b.start)) {
-    out += example.text.slice(last, e.start) + `{${e.entity}}`;
+    out += `${example.text.slice(last, e.start)}{${e.entity}}`;
     last = e.end;
   }
   return out + example.text.slice(last);

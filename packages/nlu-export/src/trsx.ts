@@ -247,5 +247,5 @@ export function exportTrsx(corpus: TrainingCorpus, options: TrsxExportOptions = 
   closeLayout(project, 0);
   // The writer puts the root element right after the XML declaration; real exports start it on a new
   // line (whitespace there is insignificant).
-  return doc.end({ prettyPrint: false }).replace(/^(<\?xml[^>]*\?>)/, '$1\n') + '\n';
+  return `${doc.end({ prettyPrint: false }).replace(/^(<\?xml[^>]*\?>)/, '$1\n')}\n`;
 }

@@ -205,7 +205,7 @@ export class Executor {
   /** Answers a blocked task; false when it waits for no decision or does not offer this one. */
   resolve(id: string, resolution: Resolution): boolean {
     const pending = this.#decisions.get(id);
-    if (!pending || !pending.options.includes(resolution)) return false;
+    if (!pending?.options.includes(resolution)) return false;
     this.#decisions.delete(id);
     pending.decide(resolution);
     this.#o.store?.flush();
@@ -606,7 +606,7 @@ export class Executor {
     for (const o of simulateVariants(this.#o.library, base, init.value, { outcomes: new Map(Object.entries(outcomes)), maxTotalSteps: 200_000 })) {
       if (++n > 10_000) break;
       const path = o.kind === 'variant' ? o.variant.actions : o.problem.code === 'exception' ? (o.problem.actions ?? []) : undefined;
-      if (!path || !path.some((a) => a.key === step.key)) continue;
+      if (!path?.some((a) => a.key === step.key)) continue;
       if (!path.every((a) => byKey.has(a.key))) continue;
       if (!run.steps.every((s) => (s.status !== 'finished' && s.status !== 'skipped') || path.some((a) => a.key === s.key))) continue;
       run.outcomes = outcomes;

@@ -3,7 +3,7 @@ import helmet from 'helmet';
 import type { RequestHandler } from 'express';
 
 /** A Host header fit to be written into a header value (the request policy has already checked whose it is). */
-const HOST = /^[A-Za-z0-9.\-]+(?::\d{1,5})?$|^\[[0-9A-Fa-f:.]+\](?::\d{1,5})?$/;
+const HOST = /^[A-Za-z0-9.-]+(?::\d{1,5})?$|^\[[0-9A-Fa-f:.]+\](?::\d{1,5})?$/;
 
 /**
  * Security headers for every response (helmet). The CSP is what a Vite-built single-page app served

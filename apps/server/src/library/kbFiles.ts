@@ -299,7 +299,7 @@ function wire(i: CoreIssue, task?: string): LibraryIssue {
     ...(task !== undefined ? { task } : {}),
     ...(t.node !== undefined ? { node: t.node } : {}),
     ...(t.edge !== undefined ? { edge: t.edge } : {}),
-    ...(i.path && i.path.length ? { path: i.path } : {}),
+    ...(i.path?.length ? { path: i.path } : {}),
     ...(i.line !== undefined ? { line: i.line } : {}),
     ...(i.file !== undefined ? { file: i.file } : {}),
   };

@@ -438,7 +438,7 @@ export class LibraryStore {
           ...(task !== undefined ? { task } : touched.length === 1 ? { task: touched[0]! } : {}),
           ...(node !== undefined ? { node } : {}),
           ...(i.edge !== undefined ? { edge: i.edge } : {}),
-          ...(i.path && i.path.length ? { path: i.path } : {}),
+          ...(i.path?.length ? { path: i.path } : {}),
           ...(i.line !== undefined ? { line: i.line } : {}),
           ...(i.file !== undefined ? { file: i.file } : {}),
         };

@@ -1,6 +1,6 @@
 import type { AedesOptions, AuthenticateError, Client, PublishPacket } from 'aedes';
-import { Acl } from './acl.ts';
-import { CredentialBook, type ClientKind } from './credentials.ts';
+import type { Acl } from './acl.ts';
+import type { CredentialBook, ClientKind } from './credentials.ts';
 import { parseTopic } from './topics.ts';
 import { validateIncoming } from './validate.ts';
 

@@ -106,7 +106,7 @@ export async function startMosquitto(options: MosquittoOptions = {}): Promise<Mo
     ...(options.passwordFile ? ['allow_anonymous false', `password_file ${options.passwordFile}`] : ['allow_anonymous true']),
     ...(options.aclFile ? [`acl_file ${options.aclFile}`] : []),
   ];
-  writeFileSync(configFile, lines.join('\n') + '\n');
+  writeFileSync(configFile, `${lines.join('\n')}\n`);
 
   let child: ChildProcess | undefined;
   let log = '';

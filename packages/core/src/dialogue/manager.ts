@@ -225,7 +225,7 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
   }
   const task = library.get(intent.name);
   const entry = task ? entryOf(task) : undefined;
-  if (!task || !entry || !entry.callable) {
+  if (!task || !entry?.callable) {
     out.replies.push(reply('unknown_task', lang));
     return close(s, { ...base, task: intent.name }, 'unknown_task', env, out);
   }

@@ -420,13 +420,13 @@ describe('evaluate: depth limit', () => {
   });
 
   it('evaluates trees at the limit', () => {
-    expect(evaluate(deepNot(MAX_EXPRESSION_DEPTH - 1), env)).toEqual({ ok: true, value: MAX_EXPRESSION_DEPTH % 2 === 0 ? false : true });
+    expect(evaluate(deepNot(MAX_EXPRESSION_DEPTH - 1), env)).toEqual({ ok: true, value: MAX_EXPRESSION_DEPTH % 2 !== 0 });
     expect(evaluate(deepNot(MAX_EXPRESSION_DEPTH), env).ok).toBe(false);
     expect(evaluate(deepNot(5), env, { maxDepth: 5 }).ok).toBe(false);
   });
 
   it('evaluates whatever the parser accepts', () => {
-    const parsed = parse('1' + '+1'.repeat(MAX_EXPRESSION_DEPTH - 1));
+    const parsed = parse(`1${'+1'.repeat(MAX_EXPRESSION_DEPTH - 1)}`);
     if (!parsed.ok) throw new Error('should parse');
     expect(evaluate(parsed.ast, env)).toEqual({ ok: true, value: MAX_EXPRESSION_DEPTH });
   });

@@ -206,25 +206,25 @@ describe('parse: limits', () => {
 
   it('returns too_deep for nesting within the length limit', () => {
     const n = MAX_EXPRESSION_LENGTH / 2;
-    expect(quick('('.repeat(n) + 'x' + ')'.repeat(n - 1))).toMatchObject({ code: 'too_deep' });
+    expect(quick(`${'('.repeat(n)}x${')'.repeat(n - 1)}`)).toMatchObject({ code: 'too_deep' });
     expect(quick('['.repeat(MAX_EXPRESSION_LENGTH))).toMatchObject({ code: 'too_deep' });
-    expect(quick('-'.repeat(MAX_EXPRESSION_LENGTH - 1) + '1')).toMatchObject({ code: 'too_deep' });
-    expect(quick('not '.repeat(2000) + 'x')).toMatchObject({ code: 'too_deep' });
+    expect(quick(`${'-'.repeat(MAX_EXPRESSION_LENGTH - 1)}1`)).toMatchObject({ code: 'too_deep' });
+    expect(quick(`${'not '.repeat(2000)}x`)).toMatchObject({ code: 'too_deep' });
     expect(quick('f('.repeat(3000))).toMatchObject({ code: 'too_deep' });
   });
 
   it('bounds the height of long left-associative chains too', () => {
-    expect(quick('1+'.repeat(4000) + '1')).toMatchObject({ code: 'too_deep' });
-    expect(quick('x' + '.a'.repeat(3000))).toMatchObject({ code: 'too_deep' });
-    expect(quick('a or '.repeat(1500) + 'a')).toMatchObject({ code: 'too_deep' });
+    expect(quick(`${'1+'.repeat(4000)}1`)).toMatchObject({ code: 'too_deep' });
+    expect(quick(`x${'.a'.repeat(3000)}`)).toMatchObject({ code: 'too_deep' });
+    expect(quick(`${'a or '.repeat(1500)}a`)).toMatchObject({ code: 'too_deep' });
   });
 
   it('accepts nesting up to the limit', () => {
     const d = MAX_EXPRESSION_DEPTH;
-    expect(parse('('.repeat(d) + 'x' + ')'.repeat(d)).ok).toBe(true);
-    expect(parse('('.repeat(d + 1) + 'x' + ')'.repeat(d + 1)).ok).toBe(false);
-    expect(parse('1' + '+1'.repeat(d - 1)).ok).toBe(true); // height d
-    expect(parse('1' + '+1'.repeat(d)).ok).toBe(false);
+    expect(parse(`${'('.repeat(d)}x${')'.repeat(d)}`).ok).toBe(true);
+    expect(parse(`${'('.repeat(d + 1)}x${')'.repeat(d + 1)}`).ok).toBe(false);
+    expect(parse(`1${'+1'.repeat(d - 1)}`).ok).toBe(true); // height d
+    expect(parse(`1${'+1'.repeat(d)}`).ok).toBe(false);
     expect(parse('((x))', { maxDepth: 1 }).ok).toBe(false);
   });
 });

@@ -73,7 +73,7 @@ describe('parseTemplate', () => {
 
   it('limits the template length', () => {
     expect(issues('x'.repeat(20_000))).toMatchObject([{ code: 'too_long' }]);
-    expect(issues('{' + '('.repeat(5000) + '}')).toMatchObject([{ code: 'too_deep' }]);
+    expect(issues(`{${'('.repeat(5000)}}`)).toMatchObject([{ code: 'too_deep' }]);
   });
 });
 

@@ -237,7 +237,7 @@ describe('run-time changes and cheap copies', () => {
 
   it('an object stored on a robot is where the robot is', () => {
     const k = kbFrom({
-      concepts: FIG43_CONCEPTS + '\nBot: { parents: [Robot, MoveSkill] }\n',
+      concepts: `${FIG43_CONCEPTS}\nBot: { parents: [Robot, MoveSkill] }\n`,
       locations: FIG43_LOCATIONS,
       instances: FIG43_INSTANCES,
       robots: 'r1: { concepts: [Bot], location: bench, locations: ["*"] }',

@@ -341,7 +341,7 @@ function describeDifference(best: Candidate, other: Candidate, askedOf: AskedOf)
   if (asks(other) && !asks(best)) return `asks the worker: ${askedOf(other.variant)}${a !== b ? `, and uses ${b || 'no robot'} instead of ${a}` : ''}`;
   if (asks(best) && !asks(other)) return `${b || 'no robot'} instead of asking the worker`;
   if (a !== b) return a ? `uses ${b || 'no robot'} instead of ${a}` : `uses ${b}`;
-  if (best.variant.index !== other.variant.index) return `another way: ${other.variant.choices.map((c) => c.label).join(', ') || 'variant ' + other.variant.index}`;
+  if (best.variant.index !== other.variant.index) return `another way: ${other.variant.choices.map((c) => c.label).join(', ') || `variant ${other.variant.index}`}`;
   return `binds ${record(other.binding) ? Object.entries(record(other.binding)).map(([k, v]) => `${k} = ${v}`).join(', ') : ''}`;
 }
 

@@ -91,7 +91,7 @@ export function timetable(o: ExecutionOrder, robotOf: ArrayLike<number>, seconds
     let ready = 0;
     for (const d of o.waitsFor[i]!) if (end[d]! > ready) ready = end[d]!;
     const r = robotOf[i]!;
-    const s = ready > free[r]! ? ready : free[r]!;
+    const s = Math.max(ready , free[r]!);
     start[i] = s;
     end[i] = s + seconds[i]!;
     free[r] = end[i]!;

@@ -1,5 +1,5 @@
 import { z } from 'zod';
-import { NODE_KIND_LIST, NODE_KINDS } from './kinds/index.ts';
+import { NODE_KIND_LIST, type NODE_KINDS } from './kinds/index.ts';
 import type { NodeType } from './model.ts';
 
 /**

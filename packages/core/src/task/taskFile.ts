@@ -67,7 +67,7 @@ export function taskFromFileData(data: unknown): Result<TaskDefinition, TaskIssu
 
 /** What a planner reads for a node `type` that is no node kind. */
 function unknownType(data: unknown, node: string): string {
-  const type = ((data as { nodes: Record<string, { type?: unknown }> }).nodes[node] ?? {}).type;
+  const type = (data as { nodes: Record<string, { type?: unknown }> }).nodes[node]?.type;
   if (typeof type !== 'string') return `needs a type (one of ${NODE_TYPES.join(', ')})`;
   return `unknown node type '${type}'${suggest(type, NODE_TYPES)} (one of ${NODE_TYPES.join(', ')})`;
 }

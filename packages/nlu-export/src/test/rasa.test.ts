@@ -195,7 +195,7 @@ nlu:
   });
 
   it('reports reader problems: lines without "-", bad entity JSON, unknown items, newer versions, YAML errors', () => {
-    expect(validateRasaNlu(ok + '    hello again\n').map((p) => p.source)).toEqual(['reader']); // a block line without '-'
+    expect(validateRasaNlu(`${ok}    hello again\n`).map((p) => p.source)).toEqual(['reader']); // a block line without '-'
     expect(validateRasaNlu('version: "3.1"\nnlu:\n- intent: greet\n  examples: "- hi\\nhello"\n')[0]!.message).toMatch(/doesn't start with a '-'/);
     expect(validateRasaNlu('version: "3.1"\nnlu:\n- intent: greet\n  examples: |\n    - hi [x]{"entity": 3}\n')[0]!.message).toMatch(/'entity' must be a string/);
     expect(validateRasaNlu('version: "3.1"\nnlu:\n- examples: |\n    - hi\n')[0]!.message).toMatch(/supported key/);

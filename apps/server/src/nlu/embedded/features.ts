@@ -124,7 +124,7 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
     const phrase = new Map<number, number>();
     let key = t.stem;
     for (let j = i + 1; j < shape.length && j < i + lexicon.maxTermWords && !shape[j]!.placeholder; j++) {
-      key += ' ' + shape[j]!.stem;
+      key += ` ${shape[j]!.stem}`;
       lexicon.concepts(key, CONCEPT_DEPTH, phrase);
     }
     const joined = extra.get(t);
@@ -177,17 +177,17 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
   const first = words.find((t) => !BEFORE_VERB.has(t.folded));
   const verbs: ShapeToken[] = first ? [first] : [];
   if (!words[0]!.german) {
-    for (const v of verbs) out.push('v:' + v.stem);
+    for (const v of verbs) out.push(`v:${v.stem}`);
     return;
   }
   const last = words[words.length - 1]!;
   if (last !== first && /(?:en|ern|eln)$/.test(last.folded) && last.folded.length >= 5) verbs.push(last);
-  for (const v of verbs) out.push('v:' + v.stem);
-  if (first && words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2) out.push('v:' + last.folded + first.stem);
+  for (const v of verbs) out.push(`v:${v.stem}`);
+  if (first && words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2) out.push(`v:${last.folded}${first.stem}`);
   for (const t of words) {
     if (t.folded.length < 7) continue;
     const prefix = PREFIXES.find((p) => t.folded.startsWith(p) && t.stem.length - p.length >= 3 && t.stem.startsWith(p));
-    if (prefix !== undefined) out.push('v:' + t.stem.slice(prefix.length));
+    if (prefix !== undefined) out.push(`v:${t.stem.slice(prefix.length)}`);
   }
 }
 
@@ -362,24 +362,24 @@ function featureNames(shape: readonly ShapeToken[], correct: (folded: string) =>
   const extra: string[] = [];
   verbStems(shape, extra);
   placeholderCounts(shape, extra);
-  for (const s of extra) names.set(hashWord(SEED.word, STEM_MARK + s), 'w:~' + s);
+  for (const s of extra) names.set(hashWord(SEED.word, STEM_MARK + s), `w:~${s}`);
   for (const t of shape) {
     let effective = t.folded;
-    names.set(hashWord(SEED.word, t.folded), 'w:' + t.folded);
+    names.set(hashWord(SEED.word, t.folded), `w:${t.folded}`);
     if (!t.placeholder) {
-      names.set(hashWord(SEED.word, t.norm), 'w:' + t.norm);
-      names.set(hashWord(SEED.word, STEM_MARK + t.stem), 'w:~' + t.stem);
+      names.set(hashWord(SEED.word, t.norm), `w:${t.norm}`);
+      names.set(hashWord(SEED.word, STEM_MARK + t.stem), `w:~${t.stem}`);
       const padded = `#${t.folded}#`;
       const hashes: number[] = [];
       charNgrams(t.folded, hashes);
-      for (const c of t.concepts ?? []) names.set(hashConcept(c.id), `s:${c.id + 1}${c.level ? '^' + c.level : ''}(${t.folded})`);
+      for (const c of t.concepts ?? []) names.set(hashConcept(c.id), `s:${c.id + 1}${c.level ? `^${c.level}` : ''}(${t.folded})`);
       let h = 0;
       for (let n = MIN_N; n <= MAX_N; n++) {
-        for (let i = 0; i + n <= padded.length; i++) names.set(hashes[h++]!, 'c:' + padded.slice(i, i + n));
+        for (let i = 0; i + n <= padded.length; i++) names.set(hashes[h++]!, `c:${padded.slice(i, i + n)}`);
       }
       const corrected = correctUnlessWord(t, correct);
       if (corrected !== undefined && corrected !== t.folded) {
-        names.set(hashWord(SEED.word, corrected), 'w:' + corrected);
+        names.set(hashWord(SEED.word, corrected), `w:${corrected}`);
         effective = corrected;
       }
     }
