@@ -30,6 +30,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 npm run --silent typecheck
+# Lint and format check (Biome, biome.json), no writes: `npm run format` fixes the formatting.
+npm run --silent check:style
 # No import cycles, type-only ones included: types → kinds → algorithms, never back.
 npm run --silent check:cycles
 # The browser tests run against the built editor; build it now so they test these sources.
