@@ -54,7 +54,7 @@ export async function startFleetServer(scenario: string, options: { speed?: numb
   const dataDir = join(root, 'data');
   const serve = spawn(process.execPath, [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', dataDir], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, ...options.env } });
   const children: ChildProcess[] = [serve];
-  const orphans = () => children.forEach((c) => c.kill('SIGKILL'));
+  const orphans = () => children.forEach((c) => { c.kill('SIGKILL'); });
   process.once('exit', orphans);
   const stop = async () => {
     for (const c of [...children].reverse()) await stopChild(c);

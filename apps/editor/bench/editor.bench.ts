@@ -28,6 +28,7 @@ export function generatedTask(id: string, size: number): string {
       nodes[`s${i}_b`] = { type: 'robot', skill: 'grab', location: 'Workplace', inputs: { object: 'object' }, next: seg(i + 1) };
     } else {
       nodes[`s${i}_go`] = grab(`s${i}_check`);
+      // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
       nodes[`s${i}_check`] = { type: 'if', condition: 'object.location == location("Storage")', then: seg(i + 1), else: `s${i}_log` };
       nodes[`s${i}_log`] = { type: 'log', message: `segment ${i}: {object}`, next: seg(i + 1) };
     }
@@ -35,7 +36,7 @@ export function generatedTask(id: string, size: number): string {
   for (let k = 0; k < pads; k++) nodes[`pad${k}`] = { type: 'log', message: 'padding', next: k + 1 < pads ? `pad${k + 1}` : 'done' };
   nodes['done'] = { type: 'end' };
   // JSON is YAML: the server reads it like any hand-written task file.
-  return JSON.stringify({ id, nodes }, null, 1) + '\n';
+  return `${JSON.stringify({ id, nodes }, null, 1)}\n`;
 }
 
 async function openTimes(browser: Browser, url: string, task: string, nodes: number): Promise<{ total: number[]; layout: number[] }> {

@@ -76,7 +76,10 @@ function sequentialSelectors(count: number): string {
 /** Deterministic pseudo-random numbers (the bench must be repeatable). */
 function prng(seed: number): () => number {
   let s = seed >>> 0;
-  return () => ((s = (Math.imul(s ^ (s >>> 15), 0x2c1b3c6d) + 0x6d2b79f5) >>> 0) / 2 ** 32);
+  return () => {
+    s = (Math.imul(s ^ (s >>> 15), 0x2c1b3c6d) + 0x6d2b79f5) >>> 0;
+    return s / 2 ** 32;
+  };
 }
 
 /** 200 robots over 40 locations: stationary grabbers, painters, inspectors and presses at every location, plus mobile movers and manipulators. */

@@ -20,7 +20,7 @@ async function play(lang: Lang, plans: readonly StudyPlan[]) {
   const fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 400 });
   try {
     for (;;) {
-      const robots = (await (await fetch(server.url + '/api/robots')).json()) as { ready?: boolean; online: boolean }[];
+      const robots = (await (await fetch(`${server.url}/api/robots`)).json()) as { ready?: boolean; online: boolean }[];
       if (robots.filter((x) => x.ready ?? x.online).length === fleet.robots.size) break;
       await new Promise((done) => setTimeout(done, 25));
     }

@@ -58,7 +58,7 @@ export function robotRequirementDomains(
       const current = (result ?? domains).get(term);
       const next = current ? intersect(current, s.locations) : s.locations;
       if (next.size === 0) return null;
-      if (next !== current) (result ??= new Map(domains)).set(term, next);
+      if (next !== current) { result ??= new Map(domains); result.set(term, next); }
     }
   }
   return result ?? domains;

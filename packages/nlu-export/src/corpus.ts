@@ -355,7 +355,7 @@ function makeWalk(plan: Pick<SentencePlan, 'params' | 'offsets'>, pools: Readonl
 function expandIntent(plan: IntentPlan, target: number): { examples: TrainingExample[]; uncovered: number; capped: boolean } {
   for (const s of plan.sentences) s.walk = makeWalk(s, plan.pools);
   const uncovered = new Set<string>();
-  for (const s of plan.sentences) for (const p of s.params) plan.pools.get(p)!.forEach((_, i) => uncovered.add(`${p}\u0000${i}`));
+  for (const s of plan.sentences) for (const p of s.params) plan.pools.get(p)!.forEach((_, i) => { uncovered.add(`${p}\u0000${i}`); });
   const unused = new Set(plan.sentences.map((_, i) => i));
   const examples: TrainingExample[] = [];
   const seen = new Set<string>();
@@ -373,7 +373,7 @@ function expandIntent(plan: IntentPlan, target: number): { examples: TrainingExa
       progressed = true;
       unused.delete(si);
       const example = realize(s, combo, plan);
-      combo.forEach((idx, k) => uncovered.delete(`${s.params[k]}\u0000${idx}`));
+      combo.forEach((idx, k) => { uncovered.delete(`${s.params[k]}\u0000${idx}`); });
       if (seen.has(example.text)) continue;
       seen.add(example.text);
       examples.push(example);
@@ -484,7 +484,7 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
       const name = names[d.task.id]![p.name]!;
       const kind = entityKindOfParameter(p);
       let reg = registry.get(name);
-      if (reg === undefined) registry.set(name, (reg = { kind, values: new Map() }));
+      if (reg === undefined) { reg = { kind, values: new Map() }; registry.set(name, reg); }
       if (kind !== 'list') continue;
       const values = listValues(kb, p, conceptSyn, lang);
       if (values.length === 0) {

@@ -47,17 +47,17 @@ export function parseHeldOutRequests(yamlText: string): { set: HeldOutRequestSet
   list.forEach((item: unknown, i) => {
     const u = (item ?? {}) as Record<string, unknown>;
     const where = `utterance ${i + 1}${typeof u['text'] === 'string' ? ` ('${u['text']}')` : ''}`;
-    if (typeof u['text'] !== 'string' || !u['text'].trim()) return void problems.push(`${where}: no text`);
-    if (typeof u['lang'] !== 'string') return void problems.push(`${where}: no lang`);
-    if (u['intent'] !== null && typeof u['intent'] !== 'string') return void problems.push(`${where}: intent must be a task id or null`);
+    if (typeof u['text'] !== 'string' || !u['text'].trim()) { problems.push(`${where}: no text`); return; }
+    if (typeof u['lang'] !== 'string') { problems.push(`${where}: no lang`); return; }
+    if (u['intent'] !== null && typeof u['intent'] !== 'string') { problems.push(`${where}: intent must be a task id or null`); return; }
     const args = (u['args'] ?? {}) as Record<string, unknown>;
-    if (typeof args !== 'object' || Array.isArray(args) || !Object.values(args).every((v) => typeof v === 'string')) return void problems.push(`${where}: args must map parameters to values`);
+    if (typeof args !== 'object' || Array.isArray(args) || !Object.values(args).every((v) => typeof v === 'string')) { problems.push(`${where}: args must map parameters to values`); return; }
     const grounded = u['grounded'] ?? [];
     const memory = u['memory'] ?? [];
     const rules = u['rules'] ?? [];
-    if (!strings(grounded) || !strings(memory) || !strings(rules)) return void problems.push(`${where}: grounded, memory and rules must be lists of names`);
+    if (!strings(grounded) || !strings(memory) || !strings(rules)) { problems.push(`${where}: grounded, memory and rules must be lists of names`); return; }
     const missing = grounded.filter((g) => !(g in args));
-    if (missing.length) return void problems.push(`${where}: grounded parameter '${missing[0]}' has no value in args`);
+    if (missing.length) { problems.push(`${where}: grounded parameter '${missing[0]}' has no value in args`); return; }
     utterances.push({ text: u['text'], lang: u['lang'], intent: (u['intent'] as string | null) ?? null, args: args as Record<string, string>, grounded, memory, rules });
   });
   return { set: { ...(workerLocation !== undefined ? { workerLocation } : {}), utterances }, problems };
@@ -115,7 +115,7 @@ export function trainingSentencesMatching(kb: KnowledgeBase, library: TaskLibrar
     const cache = new Map<string, readonly (readonly string[])[] | 'any'>();
     const slot = (param: string) => {
       let f = cache.get(param);
-      if (f === undefined) cache.set(param, (f = fillers(kb, entry.parameters.find((x) => x.name === param))));
+      if (f === undefined) { f = fillers(kb, entry.parameters.find((x) => x.name === param)); cache.set(param, f); }
       return f;
     };
     for (const sentence of entry.sentences[lang] ?? []) if (instanceOf(words, pieces(sentence), slot)) out.push(`${task.id}: ${sentence}`);

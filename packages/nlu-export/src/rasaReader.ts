@@ -126,10 +126,21 @@ function checkEntityDict(data: unknown, json: string, problems: string[]): { ent
   };
 }
 
-/** Python's str.splitlines(): no trailing empty line, all of Python's line boundaries. */
+/** Python's line boundaries (str.splitlines): \n \v \f \r, the file/group/record separators, NEL, LS, PS. */
+const PYTHON_LINE_BREAKS = new Set([0x0a, 0x0b, 0x0c, 0x0d, 0x1c, 0x1d, 0x1e, 0x85, 0x2028, 0x2029]);
+
+/** Python's str.splitlines(): \r\n is one break, no trailing empty line. */
 function splitLines(s: string): string[] {
-  const parts = s.split(/\r\n|[\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029]/);
-  if (parts.length > 0 && parts[parts.length - 1] === '') parts.pop();
+  const parts: string[] = [];
+  let start = 0;
+  for (let i = 0; i < s.length; i++) {
+    const c = s.charCodeAt(i);
+    if (!PYTHON_LINE_BREAKS.has(c)) continue;
+    parts.push(s.slice(start, i));
+    if (c === 0x0d && s.charCodeAt(i + 1) === 0x0a) i++;
+    start = i + 1;
+  }
+  if (start < s.length) parts.push(s.slice(start));
   return parts;
 }
 

@@ -8,7 +8,7 @@ import { editDistance } from '@skillflow/core';
  * whitespace collapsed to one space, and trimmed (Rasa strips examples anyway, NLU-NOTES §1.5).
  */
 export function normalizeText(s: string): string {
-  return s.normalize('NFC').replace(/[\u0000-\u001F\u007F-\u009F\u2028\u2029]/g, ' ').replace(/\s+/g, ' ').trim();
+  return s.normalize('NFC').replace(/[\p{Cc}\u2028\u2029]/gu, ' ').replace(/\s+/g, ' ').trim();
 }
 
 /**

@@ -96,7 +96,7 @@ async function request<T>(method: string, path: string, body?: unknown, headers:
     throw new ApiError(0, 'network_error', `the server cannot be reached (${(e as Error).message})`, {});
   }
   const text = await response.text();
-  let parsed: unknown = undefined;
+  let parsed: unknown ;
   if (text) {
     try {
       parsed = JSON.parse(text);

@@ -30,7 +30,7 @@ function dispatch(e: ServerEvent) {
     if (seq <= lastSeq) return;
     lastSeq = seq;
   }
-  listeners.forEach((l) => l(e));
+  listeners.forEach((l) => { l(e); });
 }
 
 /** Everything after `lastSeq` from `GET /api/events?after=SEQ`, page by page, then what arrived meanwhile. */

@@ -1,4 +1,4 @@
-import { useCallback, useEffect } from 'react';
+import { type ReactNode, useCallback, useEffect } from 'react';
 import { useServerEvents, type ServerEvent } from '../api/events.ts';
 import { useT } from '../i18n/useT.ts';
 import { useScenario } from '../store/scenarioStore.ts';
@@ -47,7 +47,7 @@ function Shell() {
   );
   useServerEvents(onEvent);
 
-  let view;
+  let view: ReactNode;
   // The editor opens its task while the scenario is still loading (its task list fills in).
   if (route.name === 'editor' && status !== 'failed') view = <EditorView taskId={route.task} />;
   else if (status === 'loading') view = <div className="centered muted" data-testid="app.loading">{t('app.loading')}</div>;
@@ -56,7 +56,7 @@ function Shell() {
       <div className="centered">
         <div className="empty" data-testid="app.loadFailed">
           <p>{t('app.loadFailed', { message: error ?? '' })}</p>
-          <button className="btn" onClick={() => void load()}>
+          <button type="button" className="btn" onClick={() => void load()}>
             {t('app.retry')}
           </button>
         </div>

@@ -86,7 +86,7 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
   const rects = new Map<string, Rect>();
   const data = new Map<string, TaskNodeData>();
 
-  const base = (n: TaskNode, handles: readonly NodeHandle[]) => {
+  const base = (n: TaskNode) => {
     const kind = kindOf(n);
     const marks = options.marks?.get(n.id);
     return {
@@ -116,7 +116,7 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
     const handles = handlesOf(n);
     const lines = summaryLines(n, lang, NODE.maxLines, options.more);
     const g = cardGeometry(lines.length, handles.length);
-    const b = base(n, handles);
+    const b = base(n);
     const pos = n.position ?? { x: 0, y: 0 };
     rects.set(n.id, { x: pos.x, y: pos.y, width: g.width, height: g.height });
     const { handleView, ...rest } = b;
@@ -161,7 +161,7 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
       used.push(y);
       return y;
     };
-    const b = base(n, handles);
+    const b = base(n);
     const { handleView, ...rest } = b;
     const views = [
       ...branchHandles.filter((h) => !h.adds).map((h, i) => handleView(h, branchY(h, i))),

@@ -112,7 +112,7 @@ export function ExportPage() {
               <h2>{t('export.rasa')}</h2>
               <p>{t('export.rasaHelp')}</p>
             </div>
-            <button className="btn primary" onClick={() => void download('rasa')} disabled={busy !== null} data-testid="export.rasa">
+            <button type="button" className="btn primary" onClick={() => void download('rasa')} disabled={busy !== null} data-testid="export.rasa">
               <Icon name="download" size={14} />
               {busy === 'rasa' ? t('export.preparing') : t('export.download')}
             </button>
@@ -126,14 +126,14 @@ export function ExportPage() {
                 <div className="export-files" data-testid="export.mix.files">
                   <span className="muted">{t('export.oneFile')}</span>
                   {preview.files.mix.map((f) => (
-                    <button key={f} className="linklike mono" onClick={() => void download('mix', f)} disabled={busy !== null} data-testid={`export.mix.file.${f}`}>
+                    <button type="button" key={f} className="linklike mono" onClick={() => void download('mix', f)} disabled={busy !== null} data-testid={`export.mix.file.${f}`}>
                       {f}
                     </button>
                   ))}
                 </div>
               ) : null}
             </div>
-            <button className="btn primary" onClick={() => void download('mix')} disabled={busy !== null} data-testid="export.mix">
+            <button type="button" className="btn primary" onClick={() => void download('mix')} disabled={busy !== null} data-testid="export.mix">
               <Icon name="download" size={14} />
               {busy === 'mix' ? t('export.preparing') : t('export.download')}
             </button>
@@ -155,7 +155,7 @@ export function ExportPage() {
             {langs.length > 1 ? (
               <div className="segmented" role="radiogroup" aria-label={t('inspector.sentences.language')}>
                 {['all', ...langs].map((l) => (
-                  <button key={l} role="radio" aria-checked={lang === l} className={lang === l ? 'on' : ''} onClick={() => setLang(l)} data-testid={`export.lang.${l}`}>
+                  <button type="button" key={l} role="radio" aria-checked={lang === l} className={lang === l ? 'on' : ''} onClick={() => setLang(l)} data-testid={`export.lang.${l}`}>
                     {l === 'all' ? t('export.allLanguages') : l.toUpperCase()}
                   </button>
                 ))}

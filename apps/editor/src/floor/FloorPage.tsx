@@ -93,12 +93,12 @@ export function FloorPage() {
       const inRow = Math.min(perRow, parts.length - row * perRow);
       objectXY.set(o.id, [x - ((inRow - 1) * 13) / 2 + col * 13, y - 2 + row * 13 - (rows - 1) * 6.5]);
     });
-    wps.forEach((o, i) => objectXY.set(o.id, [x + (i - (wps.length - 1) / 2) * 30, y + PX * 0.55]));
+    wps.forEach((o, i) => { objectXY.set(o.id, [x + (i - (wps.length - 1) / 2) * 30, y + PX * 0.55]); });
   }
   for (const r of robots) {
     const xy = robotXY(r);
     if (!xy) continue;
-    (carried.get(r.id) ?? []).forEach((o, i) => objectXY.set(o.id, [xy[0] + 15 + i * 11, xy[1] - 12]));
+    (carried.get(r.id) ?? []).forEach((o, i) => { objectXY.set(o.id, [xy[0] + 15 + i * 11, xy[1] - 12]); });
   }
 
   const hasWorkpieces = [...objects.values()].some(isWorkpiece);

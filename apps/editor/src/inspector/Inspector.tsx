@@ -66,7 +66,7 @@ function EdgeInfo({ label, source, target, onDisconnect }: { label: { en: string
   return (
     <div className="inspector-body" data-testid="inspector.edge">
       <p>{t('inspector.edge', { label: say(label, lang), source, target })}</p>
-      <button className="btn sm danger" onClick={onDisconnect} data-testid="inspector.edge.disconnect">
+      <button type="button" className="btn sm danger" onClick={onDisconnect} data-testid="inspector.edge.disconnect">
         <Icon name="x" size={14} />
         {t('inspector.disconnect')}
       </button>
@@ -109,7 +109,7 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
     const key = field.path.join('.');
     const prefix = ['nodes', node.id, ...field.filePath];
     const issues = problems.filter((p) => samePrefix(p.path, prefix) && !(p.path!.length === 2 && prefix.length > 2));
-    issues.forEach((p) => used.add(p.id));
+    issues.forEach((p) => { used.add(p.id); });
     const set = (value: unknown) => {
       const current = useEditor.getState().task;
       if (!current?.nodes.some((n) => n.id === node.id)) return;

@@ -79,7 +79,7 @@ export function ConceptsTab() {
     placed.add(id);
     rows.push(
       <li key={`${under ?? ''}>${id}`}>
-        <button className={`tree-row ${selected === id ? 'active' : ''} ${c?.builtin ? 'builtin' : ''} ${q && matches(id) ? 'match' : ''}`} style={{ paddingLeft: 8 + depth * 16 }} onClick={() => setSelected(id)} data-testid={`kb.concept.${id}`} data-under={under ?? ''}>
+        <button type="button" className={`tree-row ${selected === id ? 'active' : ''} ${c?.builtin ? 'builtin' : ''} ${q && matches(id) ? 'match' : ''}`} style={{ paddingLeft: 8 + depth * 16 }} onClick={() => setSelected(id)} data-testid={`kb.concept.${id}`} data-under={under ?? ''}>
           <span className="mono">{id}</span>
           {parents.length > 1 ? (
             <span className="badge neutral" title={t('kb.concept.parents', { parents: parents.join(', ') })} data-testid={`kb.concept.${id}.multi`}>
@@ -111,7 +111,7 @@ export function ConceptsTab() {
             {t('kb.showBuiltins')}
           </label>
           {editable ? (
-            <button className="btn sm" onClick={() => void create()} data-testid="kb.concept.add">
+            <button type="button" className="btn sm" onClick={() => void create()} data-testid="kb.concept.add">
               <Icon name="plus" size={13} />
               {t('kb.concept.new')}
             </button>
@@ -159,7 +159,7 @@ function ConceptDetail({ id, kb, concept, entry, declared, editable, onSelect }:
         {concept?.builtin ? <span className="badge neutral">{t('kb.builtin')}</span> : null}
         <span className="grow" />
         {canEdit ? (
-          <button className="btn sm danger" onClick={() => void remove()} data-testid="kb.concept.delete">
+          <button type="button" className="btn sm danger" onClick={() => void remove()} data-testid="kb.concept.delete">
             <Icon name="trash" size={13} />
             {t('tasks.delete')}
           </button>
@@ -192,7 +192,7 @@ function ConceptDetail({ id, kb, concept, entry, declared, editable, onSelect }:
                     <td className="mono">{p}</td>
                     <td>{showValue(v) || <span className="muted">{t('kb.noValue')}</span>}</td>
                     <td>
-                      <button className="linklike mono" onClick={() => onSelect(a.concept)}>
+                      <button type="button" className="linklike mono" onClick={() => onSelect(a.concept)}>
                         {a.concept}
                       </button>
                     </td>
@@ -206,7 +206,7 @@ function ConceptDetail({ id, kb, concept, entry, declared, editable, onSelect }:
       <Field label={t('kb.concept.subconcepts', { n: subs.length })}>
         <div className="link-list">
           {subs.length ? subs.map((c) => (
-            <button key={c.id} className="linklike mono" onClick={() => onSelect(c.id)}>
+            <button type="button" key={c.id} className="linklike mono" onClick={() => onSelect(c.id)}>
               {c.id}
             </button>
           )) : <span className="muted">–</span>}

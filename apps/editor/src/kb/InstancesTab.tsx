@@ -65,7 +65,7 @@ export function InstancesTab() {
             ))}
           </select>
           {editable ? (
-            <button className="btn sm" onClick={() => void create()} data-testid="kb.instance.add">
+            <button type="button" className="btn sm" onClick={() => void create()} data-testid="kb.instance.add">
               <Icon name="plus" size={13} />
               {t('kb.instance.new')}
             </button>
@@ -74,7 +74,7 @@ export function InstancesTab() {
         <ul className="kb-items scroll" data-testid="kb.instances.list">
           {shown.map((id) => (
             <li key={id}>
-              <button className={selected === id ? 'active' : ''} onClick={() => setSelected(id)} data-testid={`kb.instance.${id}`}>
+              <button type="button" className={selected === id ? 'active' : ''} onClick={() => setSelected(id)} data-testid={`kb.instance.${id}`}>
                 <span className="grow">{nameOf(kb, id, lang)}</span>
                 <span className="muted mono">{(kb?.getInstance(id)?.concepts ?? data[id]?.concepts ?? []).join(', ')}</span>
               </button>
@@ -114,7 +114,7 @@ function InstanceForm({ id, kb, entry, editable, dirty, onGone }: { id: string; 
         {nameOf(kb, id, lang) !== id ? <code className="muted">{id}</code> : null}
         <span className="grow" />
         {editable ? (
-          <button className="btn sm danger" onClick={() => void remove()} data-testid="kb.instance.delete">
+          <button type="button" className="btn sm danger" onClick={() => void remove()} data-testid="kb.instance.delete">
             <Icon name="trash" size={13} />
             {t('tasks.delete')}
           </button>
@@ -161,7 +161,7 @@ function Resolved({ id, kb, live }: { id: string; kb: KnowledgeBase | null; live
   }, [id, live]);
   let rows: ResolvedRow[];
   if (live && server) rows = Object.keys(server.properties).map((p) => ({ property: p, value: server.properties[p], origins: Array.isArray(server.origins[p]) ? (server.origins[p] as PropertyOrigin[]) : [] }));
-  else if (kb && kb.getInstance(id)) rows = kb.getPropertyNames(id).map((p) => ({ property: p, value: kb.getProperty(id, p), origins: kb.getPropertyOrigins(id, p) }));
+  else if (kb?.getInstance(id)) rows = kb.getPropertyNames(id).map((p) => ({ property: p, value: kb.getProperty(id, p), origins: kb.getPropertyOrigins(id, p) }));
   else rows = [];
   return (
     <Field label={t('kb.instance.resolved')} help={live && server ? t('kb.instance.resolvedLive') : t('kb.instance.resolvedEdited')}>

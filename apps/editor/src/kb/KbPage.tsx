@@ -123,12 +123,12 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
         {f.check.busy || local.busy ? <span className="muted">{t('status.validating')}</span> : null}
         <span className="grow" />
         {f.dirty ? (
-          <button className="btn" onClick={() => revert(kind)} disabled={f.saving} data-testid="kb.revert">
+          <button type="button" className="btn" onClick={() => revert(kind)} disabled={f.saving} data-testid="kb.revert">
             <Icon name="undo" size={14} />
             {t('kb.revert')}
           </button>
         ) : null}
-        <button className="btn primary" onClick={() => void save(kind)} disabled={!f.dirty || f.saving || f.status !== 'ready'} data-testid="kb.save">
+        <button type="button" className="btn primary" onClick={() => void save(kind)} disabled={!f.dirty || f.saving || f.status !== 'ready'} data-testid="kb.save">
           <Icon name="save" size={14} />
           {f.saving ? t('toolbar.saving') : t('toolbar.save')}
         </button>
@@ -138,7 +138,7 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
           <b>{t('kb.conflict.title', { file: f.file })}</b>
           <p>{t('kb.conflict.body', { version: f.conflict.version.slice(0, 10) })}</p>
           <div className="row">
-            <button className="btn" onClick={() => void reload(kind)} data-testid="kb.conflict.reload">
+            <button type="button" className="btn" onClick={() => void reload(kind)} data-testid="kb.conflict.reload">
               {t('save.conflict.reload')}
             </button>
           </div>

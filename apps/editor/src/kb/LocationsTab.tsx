@@ -54,7 +54,7 @@ export function LocationsTab() {
         <div className="kb-list-tools">
           <span className="help grow">{editable ? t('kb.location.dragHint') : t('kb.location.planHelp')}</span>
           {editable ? (
-            <button className="btn sm" onClick={() => void create()} data-testid="kb.location.add">
+            <button type="button" className="btn sm" onClick={() => void create()} data-testid="kb.location.add">
               <Icon name="plus" size={13} />
               {t('kb.location.new')}
             </button>
@@ -123,7 +123,7 @@ function LocationForm({ id, entry: e, editable, zones, onGone }: { id: string; e
         <code className="muted">{id}</code>
         <span className="grow" />
         {editable ? (
-          <button className="btn sm danger" onClick={() => void remove()} data-testid="kb.location.delete">
+          <button type="button" className="btn sm danger" onClick={() => void remove()} data-testid="kb.location.delete">
             <Icon name="trash" size={13} />
             {t('tasks.delete')}
           </button>

@@ -73,7 +73,7 @@ export function RobotsTab() {
                       const at = [...r.skillset.values()].find((s) => s.capability === cap)?.locations;
                       return (
                         <td key={r.id} className={selected === r.id ? 'active' : ''}>
-                          {at && at.size ? (
+                          {at?.size ? (
                             <span className="loc-chips">
                               {[...at].map((l) => (
                                 <span className="loc-chip" key={l} title={nameOf(kb, l, lang)}>
@@ -194,7 +194,7 @@ function RobotForm({ id, entry: e, editable, onGone }: { id: string; entry: Robo
         <code className="muted">{id}</code>
         <span className="grow" />
         {editable ? (
-          <button className="btn sm danger" onClick={() => void remove()} data-testid="kb.robot.delete">
+          <button type="button" className="btn sm danger" onClick={() => void remove()} data-testid="kb.robot.delete">
             <Icon name="trash" size={13} />
             {t('tasks.delete')}
           </button>

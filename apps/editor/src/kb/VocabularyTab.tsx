@@ -81,7 +81,7 @@ export function VocabularyTab() {
                   ))}
                   <td>
                     {editable ? (
-                      <button className="btn ghost sm icon" onClick={() => setVocab({ values: Object.fromEntries(Object.entries(values).filter(([k]) => k !== v)) })} aria-label={t('kb.remove', { what: v })} title={t('kb.remove', { what: v })}>
+                      <button type="button" className="btn ghost sm icon" onClick={() => setVocab({ values: Object.fromEntries(Object.entries(values).filter(([k]) => k !== v)) })} aria-label={t('kb.remove', { what: v })} title={t('kb.remove', { what: v })}>
                         <Icon name="trash" size={13} />
                       </button>
                     ) : null}
@@ -145,7 +145,7 @@ export function VocabularyTab() {
                   ))}
                   <td>
                     {editable ? (
-                      <button className="btn ghost sm icon" onClick={() => setVocab({ labels: Object.fromEntries(Object.entries(labels).filter(([k]) => k !== label)) })} aria-label={t('kb.remove', { what: label })} title={t('kb.remove', { what: label })}>
+                      <button type="button" className="btn ghost sm icon" onClick={() => setVocab({ labels: Object.fromEntries(Object.entries(labels).filter(([k]) => k !== label)) })} aria-label={t('kb.remove', { what: label })} title={t('kb.remove', { what: label })}>
                         <Icon name="trash" size={13} />
                       </button>
                     ) : null}

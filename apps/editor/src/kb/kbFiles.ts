@@ -120,7 +120,7 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
       kind,
       setTimeout(async () => {
         const f = get().files[kind];
-        if (!f || !f.dirty || f.status !== 'ready') return patch(kind, { check: { busy: false } });
+        if (!f?.dirty || f.status !== 'ready') return patch(kind, { check: { busy: false } });
         patch(kind, { check: { ...f.check, busy: true } });
         const data = f.data;
         try {
@@ -145,7 +145,7 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
       // No files API on this server: the texts it loaded, read-only.
       const src = useKbModel.getState().sources[kind];
       const parsed = src ? parseYaml(src) : null;
-      const data = (parsed && parsed.ok ? (parsed.parsed.data as KbData | null) : null) ?? {};
+      const data = (parsed?.ok ? (parsed.parsed.data as KbData | null) : null) ?? {};
       return { status: 'readonly', file: src?.path ?? `${kind}.yaml`, version: null, saved: data, data, dirty: false, check: { busy: false }, saving: false };
     }
   }
@@ -166,7 +166,7 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
 
     edit(kind, recipe) {
       const f = get().files[kind];
-      if (!f || f.status !== 'ready') return;
+      if (f?.status !== 'ready') return;
       const data = recipe(f.data);
       patch(kind, { data, dirty: !same(data, f.saved), saveError: undefined });
       checkLocally();
@@ -182,7 +182,7 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
 
     async save(kind) {
       const f = get().files[kind];
-      if (!f || f.status !== 'ready' || !f.version || f.saving) return false;
+      if (f?.status !== 'ready' || !f.version || f.saving) return false;
       patch(kind, { saving: true, saveError: undefined });
       try {
         const r = await studio.saveKbFile(kind, f.version, f.data);

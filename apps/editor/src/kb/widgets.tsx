@@ -119,6 +119,11 @@ export function PropertyTable({ value, onChange, testid, disabled, emptyText }: 
     setKey('');
     setVal('');
   };
+  const onEnter = (e: KeyboardEvent<HTMLInputElement>) => {
+    if (e.key !== 'Enter') return;
+    e.preventDefault();
+    add();
+  };
   return (
     <table className="prop-table" data-testid={testid}>
       <tbody>
@@ -145,10 +150,10 @@ export function PropertyTable({ value, onChange, testid, disabled, emptyText }: 
         {!disabled ? (
           <tr className="new-row">
             <td>
-              <input className="input mono sm" value={key} placeholder={t('kb.propertyName')} onChange={(e) => setKey(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && (e.preventDefault(), add())} data-testid={`${testid}.newKey`} />
+              <input className="input mono sm" value={key} placeholder={t('kb.propertyName')} onChange={(e) => setKey(e.target.value)} onKeyDown={onEnter} data-testid={`${testid}.newKey`} />
             </td>
             <td>
-              <input className="input sm" value={val} placeholder={t('kb.propertyValueHint')} onChange={(e) => setVal(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && (e.preventDefault(), add())} data-testid={`${testid}.newValue`} />
+              <input className="input sm" value={val} placeholder={t('kb.propertyValueHint')} onChange={(e) => setVal(e.target.value)} onKeyDown={onEnter} data-testid={`${testid}.newValue`} />
             </td>
             <td>
               <button type="button" className="btn sm icon" onClick={add} disabled={!key.trim() || key.trim() in value} aria-label={t('kb.addProperty')} title={t('kb.addProperty')} data-testid={`${testid}.add`}>

@@ -41,7 +41,7 @@ export function marksOf(problems: readonly Problem[]): { nodes: Map<string, Node
     if (p.edge) edges.add(p.edge);
     if (!owner) continue;
     let m = nodes.get(owner);
-    if (!m) nodes.set(owner, (m = { errors: [], warnings: [], handles: new Set() }));
+    if (!m) { m = { errors: [], warnings: [], handles: new Set() }; nodes.set(owner, m); }
     (p.severity === 'error' ? m.errors : m.warnings).push(p.message);
     if (p.handle) m.handles.add(p.handle);
   }

@@ -117,7 +117,7 @@ export function RunView({ id }: { readonly id: string }) {
       const s = states.get(n);
       const p = planned.get(n);
       if (!s && !p) continue;
-      const blockedHere = live && snap.blocked && snap.blocked.step && (snap.blocked.step === n || snap.blocked.step.startsWith(`${n}:`) || snap.blocked.step.startsWith(`${n}/`));
+      const blockedHere = live && snap.blocked?.step && (snap.blocked.step === n || snap.blocked.step.startsWith(`${n}:`) || snap.blocked.step.startsWith(`${n}/`));
       nodes[n] = {
         ...(p ? { robots: p.robots.map((r: string) => (r === WORKER_ROW ? { id: r, name: t('gantt.worker'), colour: WORKER_COLOUR } : { id: r, name: name(r), colour: robotColour(r, fleet) })) } : {}),
         ...(s ? { state: s.state } : {}),
@@ -177,17 +177,17 @@ export function RunView({ id }: { readonly id: string }) {
         {!ended ? (
           <>
             {paused ? (
-              <button className="btn" onClick={() => void steer('resume')} disabled={!!busy} data-testid="run.resume">
+              <button type="button" className="btn" onClick={() => void steer('resume')} disabled={!!busy} data-testid="run.resume">
                 <Icon name="start-run" size={14} />
                 {t('run.resume')}
               </button>
             ) : (
-              <button className="btn" onClick={() => void steer('pause')} disabled={!!busy || runState === 'planning'} data-testid="run.pause">
+              <button type="button" className="btn" onClick={() => void steer('pause')} disabled={!!busy || runState === 'planning'} data-testid="run.pause">
                 <Icon name="pause" size={14} />
                 {t('run.pause')}
               </button>
             )}
-            <button className="btn danger" onClick={() => void steer('cancel')} disabled={!!busy} data-testid="run.cancel">
+            <button type="button" className="btn danger" onClick={() => void steer('cancel')} disabled={!!busy} data-testid="run.cancel">
               <Icon name="stop-run" size={14} />
               {t('run.cancel')}
             </button>
@@ -207,10 +207,10 @@ export function RunView({ id }: { readonly id: string }) {
             {noHistory ? <div className="run-note">{t('run.noHistory')}</div> : null}
           </div>
           <div className="run-scrubber" data-testid="run.timeline">
-            <button className="btn ghost sm icon" onClick={() => { setPlaying(false); setPos(0); }} title={t('run.toStart')} aria-label={t('run.toStart')} data-testid="run.toStart">
+            <button type="button" className="btn ghost sm icon" onClick={() => { setPlaying(false); setPos(0); }} title={t('run.toStart')} aria-label={t('run.toStart')} data-testid="run.toStart">
               <Icon name="undo" size={14} />
             </button>
-            <button
+            <button type="button"
               className="btn sm"
               onClick={() => {
                 if (playing) setPlaying(false);
@@ -242,7 +242,7 @@ export function RunView({ id }: { readonly id: string }) {
             <span className="run-pos mono" data-testid="run.position">
               {t('run.position', { at, n: events.length, time: formatSeconds(at ? times[at - 1] ?? 0 : 0) })}
             </span>
-            <button className={`btn sm ${pos === null ? 'on' : ''}`} onClick={() => { setPlaying(false); setPos(null); }} data-testid="run.live" aria-pressed={pos === null}>
+            <button type="button" className={`btn sm ${pos === null ? 'on' : ''}`} onClick={() => { setPlaying(false); setPos(null); }} data-testid="run.live" aria-pressed={pos === null}>
               {ended ? t('run.end') : t('run.live')}
             </button>
           </div>

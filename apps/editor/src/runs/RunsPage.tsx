@@ -99,7 +99,7 @@ export function RunsPage() {
               </option>
             ))}
           </select>
-          <button className="btn ghost icon" onClick={() => void load()} title={t('runs.refresh')} aria-label={t('runs.refresh')}>
+          <button type="button" className="btn ghost icon" onClick={() => void load()} title={t('runs.refresh')} aria-label={t('runs.refresh')}>
             <Icon name="refresh" size={14} />
           </button>
         </div>

@@ -32,18 +32,18 @@ export function ConflictBanner() {
         </h3>
         <p data-testid="conflict.message">{body}</p>
         <div className="actions">
-          <button className="btn sm primary" onClick={() => void reloadFromServer()} data-testid="conflict.reload">
+          <button type="button" className="btn sm primary" onClick={() => void reloadFromServer()} data-testid="conflict.reload">
             <Icon name="refresh" size={14} />
             {conflict.kind === 'changed_elsewhere' ? t('disk.reload') : t('save.conflict.reload')}
           </button>
-          <button className="btn sm" onClick={() => setComparing(true)} data-testid="conflict.compare">
+          <button type="button" className="btn sm" onClick={() => setComparing(true)} data-testid="conflict.compare">
             <Icon name="compare" size={14} />
             {t('save.conflict.compare')}
           </button>
-          <button className="btn sm danger" onClick={() => void save({ force: true })} data-testid="conflict.overwrite">
+          <button type="button" className="btn sm danger" onClick={() => void save({ force: true })} data-testid="conflict.overwrite">
             {t('save.conflict.overwrite')}
           </button>
-          <button className="btn sm ghost" onClick={dismissConflict} data-testid="conflict.dismiss">
+          <button type="button" className="btn sm ghost" onClick={dismissConflict} data-testid="conflict.dismiss">
             {conflict.kind === 'changed_elsewhere' ? t('disk.keep') : t('save.conflict.dismiss')}
           </button>
         </div>
@@ -107,7 +107,7 @@ function CompareDialog({ onClose }: { readonly onClose: () => void }) {
           </div>
         </div>
         <footer>
-          <button className="btn" onClick={onClose} data-testid="compare.close">
+          <button type="button" className="btn" onClick={onClose} data-testid="compare.close">
             {t('save.conflict.dismiss')}
           </button>
         </footer>
@@ -126,7 +126,7 @@ function SaveRefused({ message }: { readonly message: string }) {
       </h3>
       <p>{t('save.invalid', { message })}</p>
       <div className="actions">
-        <button className="btn sm ghost" onClick={() => useEditor.setState({ saveError: null })} data-testid="save.refused.dismiss">
+        <button type="button" className="btn sm ghost" onClick={() => useEditor.setState({ saveError: null })} data-testid="save.refused.dismiss">
           {t('save.conflict.dismiss')}
         </button>
       </div>

@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useState } from 'react';
+import { type ReactNode, useCallback, useEffect, useState } from 'react';
 import { ReactFlowProvider, useReactFlow } from '@xyflow/react';
 import type { TaskDefinition } from '@skillflow/core';
 import { TaskList } from './TaskList.tsx';
@@ -143,7 +143,7 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
     return () => window.removeEventListener('keydown', onKey);
   }, [fit, t, toast]);
 
-  let center;
+  let center: ReactNode;
   if (!taskId)
     center = (
       <div className="empty" style={{ height: '100%' }} data-testid="editor.empty">

@@ -95,7 +95,7 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
     <section className="panel-section" data-testid="tasks">
       <div className="panel-head">
         <span className="grow">{t('tasks.title')}</span>
-        <button className="btn sm ghost" onClick={() => void create()} title={t('tasks.new')} data-testid="tasks.new">
+        <button type="button" className="btn sm ghost" onClick={() => void create()} title={t('tasks.new')} data-testid="tasks.new">
           <Icon name="plus" size={14} />
           <span className="hide-narrow">{t('tasks.new')}</span>
         </button>
@@ -157,7 +157,7 @@ function TaskMenu(props: { id: string; open: boolean; onToggle(open: boolean): v
     return () => document.removeEventListener('mousedown', onDown);
   }, [open, onToggle]);
   const item = (label: string, icon: string, run: () => void, key: string, danger = false) => (
-    <button
+    <button type="button"
       className={danger ? 'danger' : ''}
       onClick={(e) => {
         e.stopPropagation();
@@ -172,7 +172,7 @@ function TaskMenu(props: { id: string; open: boolean; onToggle(open: boolean): v
   );
   return (
     <div ref={ref} style={{ position: 'relative' }} onClick={(e) => e.stopPropagation()}>
-      <button className="btn sm ghost icon menu-btn" aria-haspopup="menu" aria-expanded={open} aria-label={t('tasks.actions', { task: id })} onClick={() => onToggle(!open)} data-testid={`tasks.item.${id}.menu`}>
+      <button type="button" className="btn sm ghost icon menu-btn" aria-haspopup="menu" aria-expanded={open} aria-label={t('tasks.actions', { task: id })} onClick={() => onToggle(!open)} data-testid={`tasks.item.${id}.menu`}>
         <Icon name="more" size={14} />
       </button>
       {open ? (

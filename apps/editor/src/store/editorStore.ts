@@ -137,7 +137,7 @@ export const useEditor = create<EditorState>((set, get) => {
     async open(id) {
       if (get().doc?.id === id && get().status === 'ready') return;
       set({ status: 'loading', drawn: false, doc: null, task: null, undoStack: [], redoStack: [], selectedNodes: [], selectedEdges: [], conflict: null, saveError: null, restoredDraft: false, error: undefined });
-      let server;
+      let server: Awaited<ReturnType<typeof api.task>>;
       try {
         server = await api.task(id);
       } catch (e) {

@@ -57,7 +57,7 @@ export function CanvasOverlay({ id }: { readonly id: string }) {
               <div className="ov-reason">{o.choices.reason}</div>
               <div className="row">
                 {o.choices.options.map((a) => (
-                  <button key={a} className={`btn sm ${a === 'abort' ? 'danger' : a === 'retry' ? 'primary' : ''}`} disabled={!resolve} onClick={() => resolve?.(a)} data-testid={`run.resolve.${a}`}>
+                  <button type="button" key={a} className={`btn sm ${a === 'abort' ? 'danger' : a === 'retry' ? 'primary' : ''}`} disabled={!resolve} onClick={() => resolve?.(a)} data-testid={`run.resolve.${a}`}>
                     {t(`run.resolve.${a}` as MessageKey)}
                   </button>
                 ))}

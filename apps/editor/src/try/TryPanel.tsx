@@ -73,7 +73,7 @@ export function TryPanel() {
       <div className="panel-head">
         <Icon name="flask" size={14} />
         <span className="grow">{t('try.title', { task: task.id })}</span>
-        <button className="btn ghost sm icon" onClick={() => setOpen(false)} title={t('try.close')} aria-label={t('try.close')} data-testid="try.close">
+        <button type="button" className="btn ghost sm icon" onClick={() => setOpen(false)} title={t('try.close')} aria-label={t('try.close')} data-testid="try.close">
           <Icon name="x" size={14} />
         </button>
       </div>
@@ -316,7 +316,7 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
         <ul className="try-list" data-testid="try.refusals">
           {[...byNode].map(([node, list]) => (
             <li key={node} className="try-refusal" data-testid={`try.refusal.${node}`}>
-              <button className="linklike" onClick={() => focus(node)} title={node}>
+              <button type="button" className="linklike" onClick={() => focus(node)} title={node}>
                 {nodeKeyLabel(node, task)}
               </button>
               <ul>
@@ -477,7 +477,7 @@ function IssueView({ issue, task, name }: { issue: PlanIssueWire; task: TaskDefi
               {[...where].map(([id, n], i) => (
                 <span key={id}>
                   {i ? ', ' : ''}
-                  <button className="linklike" title={(u.actions ?? []).filter((k) => topNodeOf(k) === id).join(', ')} onClick={() => { select([id]); requestView({ kind: 'focus', ids: [id] }); }}>
+                  <button type="button" className="linklike" title={(u.actions ?? []).filter((k) => topNodeOf(k) === id).join(', ')} onClick={() => { select([id]); requestView({ kind: 'focus', ids: [id] }); }}>
                     {nodeKeyLabel(id, task)}
                   </button>
                   {n > 1 ? ` (${t('try.unmatched.count', { n })})` : ''}
@@ -556,7 +556,7 @@ function PathItem({ p, task, active, onClick }: { p: PreflightPath; task: TaskDe
   const nodes = pathNodes(p, task);
   return (
     <li className={`try-path ${active ? 'active' : ''} ${p.ok ? 'ok' : 'fail'}`} data-testid={`try.path.${p.index}`} data-ok={p.ok ? 'true' : 'false'}>
-      <button className="try-path-head" onClick={onClick} aria-pressed={active}>
+      <button type="button" className="try-path-head" onClick={onClick} aria-pressed={active}>
         <Icon name={p.ok ? 'check-circle' : 'error'} size={14} />
         <span className="grow">{p.choices.length ? p.choices.join(' · ') : t('try.path.only')}</span>
         <span className="muted">{t('try.path.nodes', { n: nodes.length })}</span>

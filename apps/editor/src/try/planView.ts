@@ -45,7 +45,7 @@ export function planByNode(plan: PlanWire, task: TaskDefinition): Map<string, Pl
   const out = new Map<string, { robots: string[]; bindings: { variable: string; location: string }[]; refusals: RefusalWire[]; steps: PlanStepWire[] }>();
   const entry = (id: string) => {
     let e = out.get(id);
-    if (!e) out.set(id, (e = { robots: [], bindings: [], refusals: [], steps: [] }));
+    if (!e) { e = { robots: [], bindings: [], refusals: [], steps: [] }; out.set(id, e); }
     return e;
   };
   for (const s of plan.steps) {

@@ -165,7 +165,7 @@ export function serverRecognizer(): Recognizer {
       const finish = () => {
         if (finished || !node) return;
         finished = true;
-        media?.getTracks().forEach((t) => t.stop());
+        media?.getTracks().forEach((t) => { t.stop(); });
         node?.port.postMessage('flush');
         // The worklet posts what it still holds, then the end follows it.
         setTimeout(() => {
@@ -191,7 +191,7 @@ export function serverRecognizer(): Recognizer {
           const name = (e as { name?: string }).name;
           finished = true;
           settle(() => h.error(name === 'NotAllowedError' || name === 'SecurityError' ? 'not-allowed' : 'audio-capture', (e as Error).message));
-          media?.getTracks().forEach((t) => t.stop());
+          media?.getTracks().forEach((t) => { t.stop(); });
         }
       })();
     },

@@ -90,7 +90,7 @@ export class FleetGateway {
     this.#timeoutMs = options.queryTimeoutMs ?? 2000;
     const log = options.log ?? (() => {});
     // Log lines quote what robots sent: control characters are escaped, so no message can forge a line.
-    this.#log = (line) => log(line.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`));
+    this.#log = (line) => log(line.replace(/[\p{Cc}\u2028\u2029]/gu, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`));
     this.#actionTimeout = options.actionTimeout ?? DEFAULT_ACTION_TIMEOUT;
     this.#resendMs = options.resendMs ?? 1000;
     client.on('message', (topic, payload) => this.#receive(topic, payload));

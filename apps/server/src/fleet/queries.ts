@@ -45,7 +45,7 @@ export function answerQuery(kb: KnowledgeBase, profile: RobotProfile, query: Act
     if (bad.length) return answered({ feasible: false, reason: 'invalid_parameters', detail: bad.map((i) => i.message).join('; ') });
   }
   const inputs = inputsOf(parameters);
-  let question;
+  let question: Parameters<typeof assessAction>[2];
   if (actionType === MOVE_QUERY_TYPE) {
     const to = inputs['to'];
     const from = typeof inputs['from'] === 'string' ? inputs['from'] : here;

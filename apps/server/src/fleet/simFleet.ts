@@ -94,7 +94,7 @@ export async function startSimFleet(options: SimFleetOptions): Promise<SimFleet>
   return {
     robots,
     injectFault: (id, fault) => robot(id).injectFault(fault),
-    clearFaults: (id) => (id === undefined ? robots.forEach((r) => r.clearFaults()) : robot(id).clearFaults()),
+    clearFaults: (id) => (id === undefined ? robots.forEach((r) => { r.clearFaults(); }) : robot(id).clearFaults()),
     stop,
   };
 }
@@ -127,29 +127,33 @@ Runs one simulated VDA 5050 robot service per robot of the scenario until SIGINT
                  YuMi:hang:glue, Kuka:refuse (kinds: fail, disconnect, hang, refuse)
 `;
 
+function parseSimRobotsArgs(args: string[]) {
+  return parseArgs({
+    args,
+    options: {
+      models: { type: 'string' },
+      broker: { type: 'string' },
+      speed: { type: 'string' },
+      robot: { type: 'string', multiple: true },
+      fault: { type: 'string', multiple: true },
+      'robot-credentials': { type: 'string' },
+      data: { type: 'string' },
+      'broker-ca': { type: 'string' },
+      'broker-cert': { type: 'string' },
+      'broker-key': { type: 'string' },
+      help: { type: 'boolean', short: 'h' },
+    },
+    strict: true,
+  }).values;
+}
+
 /** `skillflow sim-robots …`; resolves to the exit code: 0 after a clean stop, 1 on failure, 2 on bad usage. */
 export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): Promise<number> {
   const out = io.stdout ?? ((t: string) => void process.stdout.write(t));
   const err = io.stderr ?? ((t: string) => void process.stderr.write(t));
-  let values;
+  let values: ReturnType<typeof parseSimRobotsArgs>;
   try {
-    ({ values } = parseArgs({
-      args,
-      options: {
-        models: { type: 'string' },
-        broker: { type: 'string' },
-        speed: { type: 'string' },
-        robot: { type: 'string', multiple: true },
-        fault: { type: 'string', multiple: true },
-        'robot-credentials': { type: 'string' },
-        data: { type: 'string' },
-        'broker-ca': { type: 'string' },
-        'broker-cert': { type: 'string' },
-        'broker-key': { type: 'string' },
-        help: { type: 'boolean', short: 'h' },
-      },
-      strict: true,
-    }));
+    values = parseSimRobotsArgs(args);
   } catch (e) {
     err(`skillflow sim-robots: ${(e as Error).message}\n\n${SIM_ROBOTS_USAGE}`);
     return 2;
@@ -174,7 +178,9 @@ export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): P
       err(`skillflow sim-robots: ${f.message}\n`);
       return 2;
     }
-    (faults[f.robot] ??= []).push(f.fault);
+    const list = faults[f.robot] ?? [];
+    faults[f.robot] = list;
+    list.push(f.fault);
   }
   const brokerUrl = values.broker ?? DEFAULT_BROKER_URL;
   // The robots' passwords: the file serve writes next to its database, unless told otherwise.

@@ -198,7 +198,7 @@ export class SimulatedRobot {
 
   /** Clean shutdown (2.1 §6.14): connection OFFLINE, then DISCONNECT, so the broker sends no will. Idempotent. */
   stop(): Promise<void> {
-    return (this.#stopping ??= (async () => {
+    this.#stopping ??= (async () => {
       this.#heartbeat?.cancel();
       this.#running?.timer?.cancel();
       clearTimeout(this.#reconnectTimer);
@@ -211,7 +211,8 @@ export class SimulatedRobot {
       } else {
         await client.endAsync(true);
       }
-    })());
+    })();
+    return this.#stopping;
   }
 
   injectFault(fault: Fault): void {
@@ -350,15 +351,16 @@ export class SimulatedRobot {
   // ── orders (2.1 §6.6.2 Figure 8) ──────────────────────────────────────────────────────────────
 
   #onOrder(order: Order): void {
-    if (this.#orderId !== '' && order.orderId === this.#orderId) return this.#onOrderUpdate(order);
+    if (this.#orderId !== '' && order.orderId === this.#orderId) { this.#onOrderUpdate(order); return; }
     const shape = checkOrderShape(order); // Figure 8 step 1 comes before "is it new?"
-    if (shape) return this.#reject(shape);
+    if (shape) { this.#reject(shape); return; }
     if (this.#isBusy()) {
       const why = `still executing order ${this.#orderId}; send the new order after it ended or cancel it`;
-      return this.#reject(warning(ERROR_TYPES.order, why, [ref('orderId', order.orderId)]));
+      this.#reject(warning(ERROR_TYPES.order, why, [ref('orderId', order.orderId)]));
+      return;
     }
     const problems = checkOrderCapabilities(this.profile, order, 0, this.#lastNodeId);
-    if (problems.length) return this.#reject(...problems);
+    if (problems.length) { this.#reject(...problems); return; }
 
     // Accept: the previous order's states go, including answered queries (2.1 §6.11: "kept until a new order").
     this.#actionStates.clear();
@@ -380,24 +382,27 @@ export class SimulatedRobot {
   #onOrderUpdate(order: Order): void {
     const refs = [ref('orderId', order.orderId), ref('orderUpdateId', String(order.orderUpdateId))];
     if (order.orderUpdateId < this.#orderUpdateId) {
-      return this.#reject(warning(ERROR_TYPES.orderUpdate, `orderUpdateId ${order.orderUpdateId} is older than ${this.#orderUpdateId}`, refs));
+      this.#reject(warning(ERROR_TYPES.orderUpdate, `orderUpdateId ${order.orderUpdateId} is older than ${this.#orderUpdateId}`, refs));
+      return;
     }
     if (order.orderUpdateId === this.#orderUpdateId) {
       // 2.1 §6.6.4.3: a repeat is ignored. The state goes out again, because the fleet resends only
       // when it has not seen one that reflects the order.
-      return this.#publishState();
+      this.#publishState();
+      return;
     }
-    if (this.#closedOrderId === order.orderId) return this.#reject(warning(ERROR_TYPES.orderUpdate, `order ${order.orderId} was cancelled or aborted`, refs));
+    if (this.#closedOrderId === order.orderId) { this.#reject(warning(ERROR_TYPES.orderUpdate, `order ${order.orderId} was cancelled or aborted`, refs)); return; }
     const shape = checkOrderShape(order);
-    if (shape) return this.#reject(shape);
+    if (shape) { this.#reject(shape); return; }
     const first = order.nodes[0]!;
     const d = this.#decision;
     if (!d || first.nodeId !== d.nodeId || first.sequenceId !== d.sequenceId) {
       const at = d ? `${d.nodeId} (sequenceId ${d.sequenceId})` : 'nothing';
-      return this.#reject(warning(ERROR_TYPES.orderUpdate, `an update must start at the last released node ${at}`, [...refs, ref('nodeId', first.nodeId)]));
+      this.#reject(warning(ERROR_TYPES.orderUpdate, `an update must start at the last released node ${at}`, [...refs, ref('nodeId', first.nodeId)]));
+      return;
     }
     const problems = checkOrderCapabilities(this.profile, order, 1, d.nodeId);
-    if (problems.length) return this.#reject(...problems);
+    if (problems.length) { this.#reject(...problems); return; }
 
     // Accept: the horizon is replaced; the stitching node keeps what the first message said.
     this.#nodeStates = this.#nodeStates.filter((n) => n.released);
@@ -457,7 +462,7 @@ export class SimulatedRobot {
 
   #startTravel(step: Step & { kind: 'travel' }): void {
     const from = this.#lastNodeId;
-    if (from === step.nodeId) return this.#arrive(step); // already there: the node counts as traversed (2.1 §6.6.1)
+    if (from === step.nodeId) { this.#arrive(step); return; } // already there: the node counts as traversed (2.1 §6.6.1)
     const fault = this.#faults.take({ step: 'travel', skill: MOVE_QUERY_TYPE });
     if (fault) this.#log(`sim ${this.id}: fault ${fault.kind} triggers on travel to ${step.nodeId}`);
     const seconds = travelSeconds(this.#kb, this.profile, from, step.nodeId);
@@ -469,7 +474,7 @@ export class SimulatedRobot {
     this.#setStatus(action.actionId, 'INITIALIZING');
     this.#publishState();
     const a = assessAction(this.#kb, this.profile, { skill: action.actionType, location: step.nodeId, inputs: inputsOf(action.actionParameters) });
-    if (!a.feasible) return this.#fail(step, a.reason, a.detail);
+    if (!a.feasible) { this.#fail(step, a.reason, a.detail); return; }
     const fault = this.#faults.take({ step: 'action', skill: action.actionType });
     if (fault) this.#log(`sim ${this.id}: fault ${fault.kind} triggers on ${action.actionType} ${action.actionId}`);
     this.#setStatus(action.actionId, 'RUNNING');
@@ -496,7 +501,7 @@ export class SimulatedRobot {
     if (!Number.isFinite(at)) return; // hang: nothing will happen until cancelOrder
     const wait = at - r.elapsedMs;
     // Something due now happens now: a timer, even of 0 ms, would wait at least a millisecond.
-    if (wait <= 0) return this.#fire(r, at, event);
+    if (wait <= 0) { this.#fire(r, at, event); return; }
     r.timer = this.#clock.schedule(wait, () => {
       this.#fire(r, at, event);
       this.#flushState();
@@ -507,15 +512,16 @@ export class SimulatedRobot {
     if (this.#running !== r) return;
     r.timer = undefined;
     r.elapsedMs = at;
-    if (event === 'end') return this.#complete(r);
+    if (event === 'end') { this.#complete(r); return; }
     r.faultFired = true;
     const fault = r.fault!;
     if (fault.kind === 'disconnect') {
       this.#dropConnection(fault);
-      return this.#arm(); // keep going offline, as a robot that loses the broker does (2.1 §6.14)
+      this.#arm(); // keep going offline, as a robot that loses the broker does (2.1 §6.14)
+      return;
     }
     const outcome = fault.outcome ?? (r.step.kind === 'travel' ? 'navigation_error' : ERROR_TYPES.actionFailed);
-    if (r.step.kind === 'action' && r.skill === 'inspect' && outcome === 'defect') return this.#complete(r, '{"verdict":"fail"}');
+    if (r.step.kind === 'action' && r.skill === 'inspect' && outcome === 'defect') { this.#complete(r, '{"verdict":"fail"}'); return; }
     this.#fail(r.step, outcome, fault.description ?? `injected fault: ${outcome}`);
   }
 
@@ -610,32 +616,39 @@ export class SimulatedRobot {
     if (isQueryAction(action.actionType)) {
       const subject = action.actionParameters?.find((p) => p.key === 'actionType')?.value;
       const fault = this.#faults.take({ step: 'query', skill: typeof subject === 'string' ? subject : '' });
-      if (fault) return done('FINISHED', formatQueryResult({ feasible: false, reason: 'refused', detail: fault.description ?? 'injected fault: refuse' }));
+      if (fault) { done('FINISHED', formatQueryResult({ feasible: false, reason: 'refused', detail: fault.description ?? 'injected fault: refuse' })); return; }
       const answer = answerQuery(this.#kb, this.profile, action, this.getLocation());
-      if (!answer.ok) return failWith(ERROR_TYPES.instantAction, answer.message);
+      if (!answer.ok) { failWith(ERROR_TYPES.instantAction, answer.message); return; }
       // Durations in the robot's own time: a simulation N times faster says so, since the fleet
       // derives its action timeouts from this answer.
       const result = answer.result.feasible && answer.result.durationS !== undefined ? { ...answer.result, durationS: answer.result.durationS / this.#speed } : answer.result;
-      return done('FINISHED', formatQueryResult(result));
+      done('FINISHED', formatQueryResult(result));
+      return;
     }
     switch (action.actionType) {
       case 'cancelOrder':
-        if (!this.#isBusy()) return failWith(ERROR_TYPES.noOrderToCancel, 'there is no order to cancel'); // 2.1 §6.6.3.2
+        if (!this.#isBusy()) { failWith(ERROR_TYPES.noOrderToCancel, 'there is no order to cancel'); return; } // 2.1 §6.6.3.2
         this.#cancelOrder();
-        return done('FINISHED');
+        done('FINISHED');
+        return;
       case 'startPause':
         this.#pause();
-        return done('FINISHED');
+        done('FINISHED');
+        return;
       case 'stopPause':
         this.#resume();
-        return done('FINISHED');
+        done('FINISHED');
+        return;
       case 'stateRequest':
-        return done('FINISHED'); // the state that follows every instantActions message is the answer
+        done('FINISHED'); // the state that follows every instantActions message is the answer
+        return;
       case 'factsheetRequest':
         this.#send('factsheet', () => this.#factsheet());
-        return done('FINISHED');
+        done('FINISHED');
+        return;
       default:
-        return failWith(ERROR_TYPES.instantAction, `'${action.actionType}' is not an instant action of ${this.id} (see its factsheet)`);
+        failWith(ERROR_TYPES.instantAction, `'${action.actionType}' is not an instant action of ${this.id} (see its factsheet)`);
+        return;
     }
   }
 

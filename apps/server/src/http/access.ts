@@ -93,11 +93,11 @@ export function accessControl(options: AccessOptions) {
     rememberPrincipal(req, who);
     const rule = ruleFor(req.method, req.path);
     const no = refusal(who, rule);
-    if (no) return next(new HttpError(no.status, no.code, no.message));
+    if (no) { next(new HttpError(no.status, no.code, no.message)); return; }
     if (rule.own === 'task_run' && who && who.role !== 'planner') {
       const id = safeDecode(req.path.split('/').filter(Boolean)[2] ?? '');
       const owner = options.runOwner(id);
-      if (owner !== undefined && owner !== who.user) return next(new HttpError(403, 'not_your_run', `task run '${id}' was started by someone else; a planner can act on it`));
+      if (owner !== undefined && owner !== who.user) { next(new HttpError(403, 'not_your_run', `task run '${id}' was started by someone else; a planner can act on it`)); return; }
     }
     next();
   };

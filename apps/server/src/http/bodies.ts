@@ -41,8 +41,7 @@ export function jsonBodies(): RequestHandler[] {
 }
 
 /** Characters that have no place in anything a person typed: C0/C1 controls (tab and newline aside), NUL, bidi overrides. */
-// eslint-disable-next-line no-control-regex
-export const UNSAFE_TEXT = /[\u0000-\u0008\u000b\u000c\u000e-\u001f\u007f-\u009f\u202a-\u202e\u2066-\u2069\u200e\u200f\u061c\ufeff]/;
+export const UNSAFE_TEXT = /(?![\t\n\r])[\p{Cc}\u202a-\u202e\u2066-\u2069\u200e\u200f\u061c\ufeff]/u;
 
 const safeText = (max: number, what: string) =>
   z

@@ -34,7 +34,7 @@ export interface RequestPolicyOptions {
 
 export function createRequestPolicy(options: RequestPolicyOptions): RequestPolicy {
   const names = new Set<string>((options.allowedHosts ?? []).map((h) => h.toLowerCase()));
-  if (isLoopbackHost(options.listenHost) || options.listenHost === '0.0.0.0' || options.listenHost === '::') LOOPBACK_NAMES.forEach((n) => names.add(n));
+  if (isLoopbackHost(options.listenHost) || options.listenHost === '0.0.0.0' || options.listenHost === '::') LOOPBACK_NAMES.forEach((n) => { names.add(n); });
   if (options.listenHost !== '0.0.0.0' && options.listenHost !== '::') names.add(options.listenHost.includes(':') ? `[${options.listenHost}]` : options.listenHost.toLowerCase());
   const extraOrigins = new Set((options.allowedOrigins ?? []).map((o) => o.toLowerCase().replace(/\/$/, '')));
 

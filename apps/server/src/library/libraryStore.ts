@@ -259,7 +259,7 @@ export class LibraryStore {
       const fresh: Entry = { id: to, path, file, text: renamed.text, version: versionOf(renamed.text) };
       this.#entries.set(to, fresh);
       this.#options.library.replace(loadedRenamed.value);
-      updated.forEach((u, i) => this.#commit(u.entry, u.text, callersLoaded[i]!));
+      updated.forEach((u, i) => { this.#commit(u.entry, u.text, callersLoaded[i]!); });
       this.#options.onEvent({ type: 'library_changed', task: id, version: entry.version, by: 'editor', deleted: true });
       this.#options.onEvent({ type: 'library_changed', task: to, version: fresh.version, by: 'editor' });
       for (const u of updated) this.#options.onEvent({ type: 'library_changed', task: u.entry.id, version: u.entry.version, by: 'editor' });

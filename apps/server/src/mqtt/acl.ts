@@ -36,13 +36,13 @@ export class Acl {
       const line = raw.trim();
       if (!line || line.startsWith('#')) return;
       const m = /^(user|topic|pattern)\s+(.*)$/.exec(line);
-      if (!m) return void issues.push({ code: 'acl_syntax', file, line: i + 1, message: `expected 'user', 'topic' or 'pattern', got '${line.slice(0, 80)}'` });
+      if (!m) { issues.push({ code: 'acl_syntax', file, line: i + 1, message: `expected 'user', 'topic' or 'pattern', got '${line.slice(0, 80)}'` }); return; }
       if (m[1] === 'user') {
         user = m[2]!.trim();
         return;
       }
       const am = /^(read|write|readwrite|deny)\s+(\S+)$/.exec(m[2]!.trim()) ?? /^()(\S+)$/.exec(m[2]!.trim());
-      if (!am) return void issues.push({ code: 'acl_syntax', file, line: i + 1, message: `expected '${m[1]} [read|write|readwrite|deny] TOPIC'` });
+      if (!am) { issues.push({ code: 'acl_syntax', file, line: i + 1, message: `expected '${m[1]} [read|write|readwrite|deny] TOPIC'` }); return; }
       rules.push({ user: m[1] === 'pattern' ? null : user, pattern: m[1] === 'pattern', access: (am[1] || 'readwrite') as Rule['access'], topic: am[2]! });
     });
     return issues.length ? { ok: false, issues } : { ok: true, value: new Acl(rules) };

@@ -81,7 +81,7 @@ const valueLists = new WeakMap<KnowledgeBase, Map<string, Named[]>>();
 /** Every enum value of the vocabulary with its words in `lang` (and in English, which workers mix in). */
 function valueNames(kb: KnowledgeBase, lang: DialogueLang): Named[] {
   let byLang = valueLists.get(kb);
-  if (byLang === undefined) valueLists.set(kb, (byLang = new Map()));
+  if (byLang === undefined) { byLang = new Map(); valueLists.set(kb, byLang); }
   let out = byLang.get(lang);
   if (out === undefined) {
     out = [...kb.vocabulary.values.keys()].map((v) => ({ id: v, surfaces: [...new Set([v, ...valueSurfaces(kb.vocabulary, v, lang), ...(lang === 'en' ? [] : valueSurfaces(kb.vocabulary, v, 'en'))])] }));
@@ -322,7 +322,7 @@ function sharedName(kb: KnowledgeBase, name: string): string[] {
     for (const o of objectNames(kb)) {
       for (const surface of new Set(o.surfaces.map((x) => words(x).join(' ')))) byName.set(surface, [...(byName.get(surface) ?? []), o.id]);
     }
-    sharedNames.set(kb, (known = { count, byName }));
+    known = { count, byName }; sharedNames.set(kb, known);
   }
   return known.byName.get(words(name).join(' ')) ?? [];
 }

@@ -74,7 +74,7 @@ export function objectNames(kb: KnowledgeBase): Named[] {
 
 export function locationNames(kb: KnowledgeBase): Named[] {
   let out = locationNameLists.get(kb);
-  if (out === undefined) locationNameLists.set(kb, (out = [...kb.getLocations()].map((l) => ({ id: l.id, surfaces: [l.id, ...allNames(l)] }))));
+  if (out === undefined) { out = [...kb.getLocations()].map((l) => ({ id: l.id, surfaces: [l.id, ...allNames(l)] })); locationNameLists.set(kb, out); }
   return out;
 }
 

@@ -770,7 +770,6 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
     case 'step': {
       if (!active) return s;
       const { type: _t, request: _r, task: _k, ...progress } = event;
-      void _t, void _r, void _k;
       return { ...s, active: s.active.map((a, i) => (i === activeIndex ? { ...a, progress } : a)) };
     }
     case 'say': {

@@ -35,14 +35,20 @@ function pieces(template: string): readonly Piece[] | null {
   return out;
 }
 
-const escape = (s: string) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+const escapeRegExp = (s: string) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 
 /** The placeholder values of `text` if it is a rendering of `template`, by expression source. */
 export function readBack(template: string, text: string): Map<string, string> | null {
   const ps = pieces(template);
   if (!ps) return null;
   const sources: string[] = [];
-  const pattern = ps.map((p) => (p.text !== undefined ? escape(p.text) : (sources.push(p.source!), '(.+?)'))).join('');
+  const pattern = ps
+    .map((p) => {
+      if (p.text !== undefined) return escapeRegExp(p.text);
+      sources.push(p.source!);
+      return '(.+?)';
+    })
+    .join('');
   const m = new RegExp(`^${pattern}$`, 's').exec(text.trim());
   if (!m) return null;
   const values = new Map<string, string>();

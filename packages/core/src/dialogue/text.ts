@@ -66,7 +66,7 @@ const matchers = new WeakMap<readonly Named[], Map<string, EntityMatcher>>();
 
 function matcherFor(candidates: readonly Named[], lang: DialogueLang): EntityMatcher {
   let byLang = matchers.get(candidates);
-  if (byLang === undefined) matchers.set(candidates, (byLang = new Map()));
+  if (byLang === undefined) { byLang = new Map(); matchers.set(candidates, byLang); }
   let m = byLang.get(lang);
   if (m === undefined) {
     m = new EntityMatcher({

@@ -317,7 +317,12 @@ describe('evaluate: function calls', () => {
 
   it('gives functions a frozen argument list', () => {
     let seen: readonly Value[] = [];
-    const e = createMapEnv({ functions: { keep: (args) => ((seen = args), null) } });
+    const e = createMapEnv({ functions: { keep: (args) => {
+          seen = args;
+          return null;
+        },
+      },
+     });
     run('keep(1, [2])', e);
     expect(seen).toEqual([1, [2]]);
     expect(Object.isFrozen(seen)).toBe(true);

@@ -122,15 +122,10 @@ export interface ReadableChange {
 
 /** `changes` for people: instances by display name; additions and removals as the whole instance going from/to null. */
 export function readableChanges(changes: readonly KbChange[], name: (id: InstanceId) => string): ReadableChange[] {
-  return changes.map((c) => {
-    switch (c.type) {
-      case 'property_set':
-        return { instance: c.instance, name: name(c.instance), property: c.property, from: c.before ?? null, to: c.after ?? null };
-      case 'instance_add':
-        return { instance: c.instance.id, name: name(c.instance.id), property: '', from: null, to: c.instance.concepts };
-      case 'instance_remove':
-        return { instance: c.instance.id, name: name(c.instance.id), property: '', from: c.instance.concepts, to: null };
-    }
+  return changes.map((c): ReadableChange => {
+    if (c.type === 'property_set') return { instance: c.instance, name: name(c.instance), property: c.property, from: c.before ?? null, to: c.after ?? null };
+    const added = c.type === 'instance_add';
+    return { instance: c.instance.id, name: name(c.instance.id), property: '', from: added ? null : c.instance.concepts, to: added ? c.instance.concepts : null };
   });
 }
 

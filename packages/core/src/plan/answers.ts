@@ -14,7 +14,7 @@ const inputKeys = new WeakMap<PlannedAction, string>();
 /** Skill, inputs and allowed robot concepts of an action as a key (actions of different variants that ask the same share it). */
 export function actionKey(a: PlannedAction): string {
   let k = inputKeys.get(a);
-  if (k === undefined) inputKeys.set(a, (k = `${a.skill}\u0000${JSON.stringify(a.inputs)}\u0000${a.robots?.join(',') ?? ''}`));
+  if (k === undefined) { k = `${a.skill}\u0000${JSON.stringify(a.inputs)}\u0000${a.robots?.join(',') ?? ''}`; inputKeys.set(a, k); }
   return k;
 }
 

@@ -267,7 +267,7 @@ describe('the bound and the cost are one loop (walkSegment)', () => {
             const segs = v.segments.map((s) => s.actions);
             const exact = assignmentCost(segs, orderOf(v), chosen as never, location, MODEL_TIMES, floor, DEFAULT_PLANNER_CONFIG);
             const bound = new CostBound(fleet, segs, orderOf(v), MODEL_TIMES, floor, DEFAULT_PLANNER_CONFIG.actionOverheadS);
-            v.segments.forEach((s, j) => bound.push(fleet.indexOf(chosen[j]!), j, location));
+            v.segments.forEach((_s, j) => { bound.push(fleet.indexOf(chosen[j]!), j, location); });
             expect(bound.total()).toBeLessThanOrEqual(exact.total + 1e-6);
             // Busy time and queue are counted alike by both: what is left is waiting and the location term.
             const floorOfExact = exact.perRobot.reduce((t, r) => t + (r.runtimeS - r.waitingS) * fleet.find((f) => f.id === r.robot)!.staticCost, 0);

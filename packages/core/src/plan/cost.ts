@@ -170,7 +170,7 @@ export class CostBound {
     });
     this.#seconds = new Float64Array(n);
     this.#position = new Int32Array(n);
-    order.order.forEach((action, p) => (this.#position[action] = p));
+    order.order.forEach((action, p) => { this.#position[action] = p; });
     this.#scratch = new Float64Array(n);
   }
 
@@ -281,7 +281,7 @@ export function workerCost(kb: KnowledgeBase, config: PlannerConfig, visits: rea
     const walkS = Number.isFinite(d) ? 2 * d * config.worker.secondsPerMetre : 0;
     const seconds = (w.durationS ?? config.worker.stepS) + walkS;
     const cost = seconds * config.worker.weight;
-    (steps ??= []).push({ key: v.key, task: v.task, node: v.node, seconds, walkS, cost });
+    steps ??= []; steps.push({ key: v.key, task: v.task, node: v.node, seconds, walkS, cost });
     total += cost;
   }
   return { total, steps: steps ?? NO_STEPS };

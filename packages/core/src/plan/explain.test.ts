@@ -44,7 +44,11 @@ describe('Try: what a plan rests on, in words (issue 16)', () => {
 
   it('puts every refusal on its node, in display names, asking each question once', async () => {
     let questions = 0;
-    const counting: FeasibilityOracle = { assess: (q) => (questions++, modelOracle(kb).assess(q)) };
+    const counting: FeasibilityOracle = { assess: (q) => {
+        questions++;
+        return modelOracle(kb).assess(q);
+      },
+    };
     const oracle = memoizedOracle(counting);
     const r = await planTask({ kb, library, oracle }, { task: 'fetch', args: { object: 'crate_7' } });
     if (!r.ok) throw new Error(r.issue.message);

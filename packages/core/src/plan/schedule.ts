@@ -23,7 +23,7 @@ export function executionOrder(actions: readonly Precedence[]): ExecutionOrder {
   const waitsFor = actions.map((a) => a.dependsOn.map((k) => index.get(k)).filter((i): i is number => i !== undefined));
   const waiting = waitsFor.map((w) => w.length);
   const dependents: number[][] = actions.map(() => []);
-  waitsFor.forEach((w, i) => w.forEach((d) => dependents[d]!.push(i)));
+  waitsFor.forEach((w, i) => { w.forEach((d) => { dependents[d]!.push(i); }); });
   // The ready actions, smallest index first (a binary heap): the same order as scanning the
   // list for the first ready action each time, in O(n log n).
   const heap: number[] = [];
@@ -54,7 +54,9 @@ export function executionOrder(actions: readonly Precedence[]): ExecutionOrder {
     }
     return top;
   };
-  waiting.forEach((n, i) => n === 0 && pushReady(i));
+  waiting.forEach((n, i) => {
+    if (n === 0) pushReady(i);
+  });
   const placed = new Array<boolean>(actions.length).fill(false);
   const order: number[] = [];
   while (order.length < actions.length) {

@@ -244,7 +244,7 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
       bound.pop();
     };
     const dfs = (j: number, domains: LocationDomains): void => {
-      if (j === n) return consider(domains);
+      if (j === n) { consider(domains); return; }
       const p = vp.segments[j]!;
       for (const o of vp.order[j]!) {
         if (fixed && fixed[j]! >= 0 && o.i !== fixed[j]) continue;
@@ -332,7 +332,7 @@ const preparations = new WeakMap<FleetMemo, WeakMap<readonly ExecutionVariant[],
  */
 async function preparedOnce(memo: FleetMemo, variants: readonly ExecutionVariant[], key: string, book: AnswerBook, prepare: () => Promise<Prepared>): Promise<Prepared> {
   let byVariants = preparations.get(memo);
-  if (!byVariants) preparations.set(memo, (byVariants = new WeakMap()));
+  if (!byVariants) { byVariants = new WeakMap(); preparations.set(memo, byVariants); }
   const then = byVariants.get(variants);
   if (then && then.key === key && (await book.confirms(then.answers))) return then.result;
   const result = await prepare();
@@ -390,7 +390,7 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
     const segments = v.variant.segments.map((s, j) => {
       const key = keys[j]!;
       let p = segmentPlans.get(key);
-      if (!p) segmentPlans.set(key, (p = segmentPlan(s, v.skill[j]!, v.start, fleet, book, times, floor, config)));
+      if (!p) { p = segmentPlan(s, v.skill[j]!, v.start, fleet, book, times, floor, config); segmentPlans.set(key, p); }
       return p;
     });
     segments.forEach((p, j) => {
@@ -408,7 +408,7 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
       // Variants that share the segment mostly share its context too: sorted once per context.
       const metres = fromEarlier[j]!;
       let byMetres = p.looks.get(metres);
-      if (!byMetres) p.looks.set(metres, (byMetres = new Map()));
+      if (!byMetres) { byMetres = new Map(); p.looks.set(metres, byMetres); }
       const key = waiting[j]?.join(',') ?? '';
       let look = byMetres.get(key);
       if (!look) {
@@ -419,7 +419,7 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
           return { o, g: (r.staticCost + others) * (o.work + travel * r.secondsPerMetre) };
         });
         looks.sort((a, b) => a.g - b.g || a.o.i - b.o.i);
-        byMetres.set(key, (look = { order: looks.map((x) => x.o), min: looks.length ? looks[0]!.g : Infinity }));
+        look = { order: looks.map((x) => x.o), min: looks.length ? looks[0]!.g : Infinity }; byMetres.set(key, look);
       }
       order.push(look.order);
       minWork.push(look.min);
@@ -432,7 +432,7 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
       continue;
     }
     const lastUse = new Map<LocationVariable, number>();
-    segments.forEach((p, j) => p.vars.forEach((x) => lastUse.set(x, j)));
+    segments.forEach((p, j) => { p.vars.forEach((x) => { lastUse.set(x, j); }); });
     const closing = segments.map((p, j) => p.vars.filter((x) => lastUse.get(x) === j));
     plans.push({ variant: v.variant, start: v.start, segments, order, minRest, lowerBound: minRest[0]!, closing });
   }
@@ -504,7 +504,7 @@ function signature(c: Candidate): string {
 const segmentActions = new WeakMap<ExecutionVariant, readonly (readonly PlannedAction[])[]>();
 function actionsOf(v: ExecutionVariant): readonly (readonly PlannedAction[])[] {
   let a = segmentActions.get(v);
-  if (!a) segmentActions.set(v, (a = v.segments.map((s) => s.actions)));
+  if (!a) { a = v.segments.map((s) => s.actions); segmentActions.set(v, a); }
   return a;
 }
 
@@ -512,7 +512,7 @@ const orders = new WeakMap<ExecutionVariant, ExecutionOrder>();
 /** The variant's execution order (assignment-independent, so computed once per variant). */
 export function orderOf(v: ExecutionVariant): ExecutionOrder {
   let o = orders.get(v);
-  if (!o) orders.set(v, (o = executionOrder(v.segments.flatMap((s) => s.actions))));
+  if (!o) { o = executionOrder(v.segments.flatMap((s) => s.actions)); orders.set(v, o); }
   return o;
 }
 
@@ -539,7 +539,7 @@ function narrow(domains: LocationDomains, o: Option, vars: readonly LocationVari
     if (d === allowed) continue;
     const next = intersect(d, allowed);
     if (next.size === 0) return intersect(d, o.skill.get(v)!).size === 0 ? 'skills' : 'refused';
-    if (next.size !== d.size) (out ??= new Map(domains)).set(v, next);
+    if (next.size !== d.size) { out ??= new Map(domains); out.set(v, next); }
   }
   return out ?? domains;
 }
@@ -707,7 +707,10 @@ function boundWhileWaiting(v: ExecutionVariant, segments: readonly SegmentPlan[]
       const from = span[js[x - 1]!]!.hi;
       const to = span[js[x]!]!.lo;
       if (to <= from || chainFrom[to]! > from) continue;
-      for (let k = 0; k < segments.length; k++) if (span[k]!.lo > from && span[k]!.hi < to) (out[k] ??= []).push(robot);
+      for (let k = 0; k < segments.length; k++) if (span[k]!.lo > from && span[k]!.hi < to) {
+          out[k] ??= [];
+          out[k]!.push(robot);
+        }
     }
   }
   return out;
@@ -723,7 +726,7 @@ function chainsOf(v: ExecutionVariant): { chainFrom: Int32Array; span: readonly 
   if (c) return c;
   const { order, waitsFor } = orderOf(v);
   const position = new Int32Array(order.length);
-  order.forEach((a, p) => (position[a] = p));
+  order.forEach((a, p) => { position[a] = p; });
   const chainFrom = new Int32Array(order.length);
   for (let p = 1; p < order.length; p++) chainFrom[p] = waitsFor[order[p]!]!.includes(order[p - 1]!) ? chainFrom[p - 1]! : p;
   let n = 0;
@@ -737,7 +740,7 @@ function chainsOf(v: ExecutionVariant): { chainFrom: Int32Array; span: readonly 
     n += seg.actions.length;
     return { lo, hi };
   });
-  chains.set(v, (c = { chainFrom, span }));
+  c = { chainFrom, span }; chains.set(v, c);
   return c;
 }
 

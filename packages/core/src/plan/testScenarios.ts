@@ -38,7 +38,7 @@ export function scenario(kinds: Kind[], robots: RandomRobot[], parts: RandomPart
       : `  ${id}: { type: robot, skill: ${node.skill}, location: ${node.at}, inputs: { object: '"box_${node.at}"' }, next: ${next} }`;
   const chain = (list: RandomNode[], next: string): string => {
     const ids = list.map(() => `n${n++}`);
-    list.forEach((node, i) => nodes.push(robotNode(ids[i]!, node, ids[i + 1] ?? next)));
+    list.forEach((node, i) => { nodes.push(robotNode(ids[i]!, node, ids[i + 1] ?? next)); });
     return ids[0]!;
   };
   parts.forEach((part, i) => {

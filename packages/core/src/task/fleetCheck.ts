@@ -54,14 +54,14 @@ export function checkAgainstFleet(task: TaskDefinition, kb: KnowledgeBase, looku
   const capable = (a: NodeAction): Robot[] => {
     const k = sig(a);
     let who = capableOf.get(k);
-    if (!who) capableOf.set(k, (who = robots.filter((r) => able(r, [a]))));
+    if (!who) { who = robots.filter((r) => able(r, [a])); capableOf.set(k, who); }
     return who;
   };
   const pairs = new Map<string, boolean>();
   const together = (a: NodeAction, b: NodeAction): boolean => {
     const k = `${sig(a)}\u0001${sig(b)}`;
     let ok = pairs.get(k);
-    if (ok === undefined) pairs.set(k, (ok = robots.some((r) => able(r, [a, b]))));
+    if (ok === undefined) { ok = robots.some((r) => able(r, [a, b])); pairs.set(k, ok); }
     return ok;
   };
 

@@ -446,7 +446,8 @@ class PathStep implements StepContext {
 
   // Built on first use: most nodes evaluate nothing.
   #environment(): ExprEnv {
-    return (this.#env ??= makeEnv(this.s, this.f));
+    this.#env ??= makeEnv(this.s, this.f);
+    return this.#env;
   }
 
   goTo(target: NodeId): 'continue' {
@@ -806,28 +807,29 @@ class Interner {
   action(a: PlannedAction, location: LocationTerm, segment: number): PlannedAction {
     if (a.location === location && a.segment === segment) return a;
     let byPlace = this.#actions.get(a);
-    if (!byPlace) this.#actions.set(a, (byPlace = new Map()));
+    if (!byPlace) { byPlace = new Map(); this.#actions.set(a, byPlace); }
     const key = `${segment}\u0000${location}`;
     let out = byPlace.get(key);
-    if (!out) byPlace.set(key, (out = { ...a, location, segment }));
+    if (!out) { out = { ...a, location, segment }; byPlace.set(key, out); }
     return out;
   }
 
   segment(index: number, actions: PlannedAction[], parallelGroup: string | undefined): RobotSegment {
     const head = `${index}\u0000${parallelGroup ?? ''}`;
     let node: Trie | undefined = this.#segments.get(head);
-    if (!node) this.#segments.set(head, (node = { next: new Map() }));
+    if (!node) { node = { next: new Map() }; this.#segments.set(head, node); }
     for (const a of actions) {
       let child: Trie | undefined = node.next.get(a);
-      if (!child) node.next.set(a, (child = { next: new Map() }));
+      if (!child) { child = { next: new Map() }; node.next.set(a, child); }
       node = child;
     }
-    return (node.segment ??= {
+    node.segment ??= {
       index,
       actions,
       requirement: aggregate(actions.map((a): SimpleRequirement => simpleRequirement(a.skill, [a.location]))),
       ...(parallelGroup ? { parallelGroup } : {}),
-    });
+    };
+    return node.segment;
   }
 }
 
@@ -840,7 +842,9 @@ function finish(s: State, index: number, shared: Interner): ExecutionVariant {
   // Renumber the non-empty segments 0..n-1; ordering lives on the actions, so empty ones just vanish.
   const keep = s.segments.map((g) => g.actions.length > 0);
   const newIndex = new Map<number, number>();
-  s.segments.forEach((_, i) => keep[i] && newIndex.set(i, newIndex.size));
+  s.segments.forEach((_, i) => {
+    if (keep[i]) newIndex.set(i, newIndex.size);
+  });
   const segments: RobotSegment[] = [];
   s.segments.forEach((g, i) => {
     if (!keep[i]) return;

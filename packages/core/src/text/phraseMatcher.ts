@@ -152,14 +152,14 @@ export class EntityMatcher {
         seen.add(key);
         const initial = p.words[0]![0]!;
         let list = this.byInitial.get(initial);
-        if (list === undefined) this.byInitial.set(initial, (list = []));
+        if (list === undefined) { list = []; this.byInitial.set(initial, list); }
         list.push(p);
         let exact = this.byFirstWord.get(p.words[0]!);
-        if (exact === undefined) this.byFirstWord.set(p.words[0]!, (exact = []));
+        if (exact === undefined) { exact = []; this.byFirstWord.set(p.words[0]!, exact); }
         exact.push(p);
         if (p.compound !== null) {
           let list2 = this.compounds.get(p.compound[0]!);
-          if (list2 === undefined) this.compounds.set(p.compound[0]!, (list2 = []));
+          if (list2 === undefined) { list2 = []; this.compounds.set(p.compound[0]!, list2); }
           list2.push(p);
         }
       }

@@ -51,7 +51,7 @@ export function stem(folded: string, lang: string): string {
   const stemmer = stemmerFor(base);
   if (stemmer === null) return folded;
   let cache = caches.get(base);
-  if (cache === undefined) caches.set(base, (cache = new Map()));
+  if (cache === undefined) { cache = new Map(); caches.set(base, cache); }
   const known = cache.get(folded);
   if (known !== undefined) return known;
   const input = base === 'de' ? folded.replace(/(?<![qaeiouyäöü])ue/g, 'ü').replace(/ae/g, 'ä').replace(/oe/g, 'ö') : folded;

@@ -41,7 +41,8 @@ export function loadScenario(name: string): { kb: KnowledgeBase; library: TaskLi
 let mrk40: { kb: KnowledgeBase; library: TaskLibrary } | undefined;
 /** The bundled MRK4.0 scenario, loaded once. */
 export function loadMrk40(): { kb: KnowledgeBase; library: TaskLibrary } {
-  return (mrk40 ??= loadScenario('mrk40'));
+  mrk40 ??= loadScenario('mrk40');
+  return mrk40;
 }
 
 /** A small scenario from YAML texts; `tasks` maps task id → task file text. */

@@ -4,8 +4,20 @@ import { entryOf, type TrainingCorpus } from '@skillflow/core';
 import { buildCorpora, buildCorpusReport, examplePattern, exportTrsx, mixLocale, mixName, parseTrsx, trsxNames, trsxSamples, trsxSegments, validateTrsx } from '../index.ts';
 import { fixture, loadMrk40, readSharedFile, SPECIAL } from './helpers.ts';
 
+/** The parts of a TRSX document these tests read, in fast-xml-parser's plain object form. */
+interface PlainTrsx {
+  project: {
+    '@xml:lang': string;
+    '@xmlns:nuance': string;
+    '@nuance:version': string;
+    ontology: { '@base': string; concepts: { concept: Record<string, string>[] } };
+    samples: { sample: unknown[] };
+    dictionaries: { dictionary: { entry: { '@literal': string }[] }[] };
+  };
+}
+
 /** fast-xml-parser's plain object form, independent of our own reader. */
-function plain(xml: string): Record<string, any> {
+function plain(xml: string): PlainTrsx {
   return new XMLParser({ ignoreAttributes: false, attributeNamePrefix: '@', isArray: (name) => ['intent', 'link', 'concept', 'dictionary', 'entry', 'sample', 'annotation', 'relation'].includes(name) }).parse(xml);
 }
 
@@ -104,7 +116,7 @@ describe('exportTrsx with special characters and every entity kind', () => {
       expect(xml).toContain('literal="Kühlkörper K2"');
       expect(xml).not.toMatch(/&(?!amp;|quot;|lt;|gt;|apos;)/);
       const p = plain(xml);
-      const literals = p['project']['dictionaries']['dictionary'].flatMap((d: any) => d['entry'].map((e: any) => e['@literal']));
+      const literals = p['project']['dictionaries']['dictionary'].flatMap((d) => d['entry'].map((e) => e['@literal']));
       expect(literals).toEqual(expect.arrayContaining(['EdelGold B-', 'Gehäuse #1', 'Nuts & Bolts Kit', 'the "big" kit', 'QA & Test', 'Prüf-Labor']));
     });
   }

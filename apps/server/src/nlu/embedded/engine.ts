@@ -34,7 +34,7 @@ function mergeByLanguage(corpora: readonly TrainingCorpus[]): TrainingCorpus[] {
   for (const c of corpora) {
     const key = langKey(c.lang);
     let m = byLang.get(key);
-    if (m === undefined) byLang.set(key, (m = { lang: c.lang, intents: new Map(), entities: new Map() }));
+    if (m === undefined) { m = { lang: c.lang, intents: new Map(), entities: new Map() }; byLang.set(key, m); }
     for (const i of c.intents) {
       const old = m.intents.get(i.name);
       m.intents.set(i.name, old === undefined ? i : { name: i.name, examples: [...old.examples, ...i.examples] });

@@ -263,7 +263,7 @@ interface RawFeatures {
 
 function group(all: readonly number[], weights?: readonly number[]): Group {
   const counts = new Map<number, number>();
-  all.forEach((h, i) => counts.set(h, (counts.get(h) ?? 0) + (weights?.[i] ?? 1)));
+  all.forEach((h, i) => { counts.set(h, (counts.get(h) ?? 0) + (weights?.[i] ?? 1)); });
   let sumSq = 0;
   for (const c of counts.values()) sumSq += c * c;
   return { hashes: [...counts.keys()], counts: [...counts.values()], norm: Math.sqrt(sumSq) };
@@ -278,7 +278,7 @@ const plainFeatures = new WeakMap<readonly ShapeToken[], RawFeatures>();
 
 function plainRawFeatures(shape: readonly ShapeToken[]): RawFeatures {
   let raw = plainFeatures.get(shape);
-  if (raw === undefined) plainFeatures.set(shape, (raw = rawFeatures(shape, (w) => w)));
+  if (raw === undefined) { raw = rawFeatures(shape, (w) => w); plainFeatures.set(shape, raw); }
   return raw;
 }
 
@@ -418,7 +418,7 @@ export class FeatureSpace {
         if (t.stem.length >= 4 && !space.wordOfStem.has(t.stem)) space.wordOfStem.set(t.stem, t.folded);
         const initial = t.folded[0]!;
         let list = space.wordsByInitial.get(initial);
-        if (list === undefined) space.wordsByInitial.set(initial, (list = []));
+        if (list === undefined) { list = []; space.wordsByInitial.set(initial, list); }
         list.push(t.folded);
       }
       const raw = plainRawFeatures(shape);

@@ -216,18 +216,18 @@ export class LanguageModel {
     //    resolved with the same rule as at parse time.
     const usageByIntent = corpus.intents.map(() => new Map<string, number>());
     const globalUsage = new Map<string, number>();
-    corpus.intents.forEach((intent, i) =>
-      intent.examples.forEach((ex) =>
-        ex.entities.forEach((s) => {
+    corpus.intents.forEach((intent, i) => {
+      for (const ex of intent.examples) {
+        for (const s of ex.entities) {
           count(usageByIntent[i]!, s.entity);
           count(globalUsage, s.entity);
-        }),
-      ),
-    );
+        }
+      }
+    });
     const examples: Example[] = [];
     const seen = new Set<string>();
     const inDomainKeys = new Set<string>();
-    corpus.intents.forEach((intent, i) =>
+    corpus.intents.forEach((intent, i) => {
       intent.examples.forEach((ex, j) => {
         const tokens = tokenized[i]![j]!;
         const spans: SpanLike[] = [...ex.entities];
@@ -244,8 +244,8 @@ export class LanguageModel {
         if (seen.has(`${i}\u0000${key}`)) return;
         seen.add(`${i}\u0000${key}`);
         examples.push({ shape, y: i, inVocabulary: true });
-      }),
-    );
+      });
+    });
 
     // 3. Out-of-scope negatives, and in-domain sentences with an unknown word (noise.ts says why).
     if (options.outOfScope !== false && intents.length > 0) {
@@ -315,7 +315,7 @@ export class LanguageModel {
     const partition = new Array<number>(n).fill(0);
     for (let k = 0; k < K; k++) {
       const members = examples.flatMap((e, idx) => (e.y === k && e.origin === undefined ? [idx] : []));
-      rng.shuffle(members).forEach((idx, pos) => (partition[idx] = pos % PARTITIONS));
+      rng.shuffle(members).forEach((idx, pos) => { partition[idx] = pos % PARTITIONS; });
     }
     examples.forEach((e, idx) => {
       if (e.origin !== undefined) partition[idx] = partition[e.origin]!;

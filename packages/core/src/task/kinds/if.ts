@@ -4,6 +4,7 @@ import type { IfNode, NodeId } from '../model.ts';
 import { asNodeId, common, COMMON_FIELDS, expression, handle, nodeRef, UNCONNECTED } from './shared.ts';
 import type { NodeKind } from './types.ts';
 
+// biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
 const schema = z.object({ type: z.literal('if'), ...common, condition: expression, then: nodeRef, else: nodeRef }).strict();
 
 /**
@@ -13,13 +14,16 @@ const schema = z.object({ type: z.literal('if'), ...common, condition: expressio
 export const ifKind: NodeKind<IfNode, typeof schema> = {
   type: 'if',
   schema,
+  // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
   fromFile: (n, base) => ({ ...base, type: 'if', condition: n.condition, then: asNodeId(n.then), else: asNodeId(n.else) }),
+  // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
   toFile: (n) => ({ condition: n.condition, then: n.then, else: n.else }),
   handles: (n) => [
     handle('then', localized('then', 'dann'), 'flow', ['then'], n.then || undefined, true),
     handle('else', localized('else', 'sonst'), 'flow', ['else'], n.else || undefined, true),
   ],
   connect(n, h, target) {
+    // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
     if (h === 'then') return { ...n, then: target ?? UNCONNECTED };
     if (h === 'else') return { ...n, else: target ?? UNCONNECTED };
     return undefined;
@@ -53,5 +57,6 @@ export const ifKind: NodeKind<IfNode, typeof schema> = {
       required: true,
     },
   ],
+  // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
   create: (id: NodeId, options = {}) => ({ id, type: 'if', condition: '', then: UNCONNECTED, else: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
 };

@@ -34,7 +34,7 @@ export const NODE_KINDS = {
   call: callKind,
   exception: exceptionKind,
   log: logKind,
-} as const satisfies { readonly [T in NodeType]: NodeKind<NodeOfType<T>, any> };
+} as const satisfies { readonly [T in NodeType]: NodeKind<NodeOfType<T>> };
 
 /** Every node type, in registry order. */
 export const NODE_TYPES: readonly NodeType[] = Object.keys(NODE_KINDS) as NodeType[];
