@@ -79,6 +79,7 @@ export function Palette() {
           <div className="palette-group" key={g.category}>
             <h3>{t(`palette.category.${g.category}` as MessageKey)}</h3>
             {g.entries.map((e) => (
+              // biome-ignore lint/a11y/noStaticElementInteractions: a drag source: a node is added by dragging it onto the canvas; a keyboard way to add one is not built yet
               <div
                 key={e.key}
                 className={`palette-item ${e.available ? '' : 'unavailable'}`}

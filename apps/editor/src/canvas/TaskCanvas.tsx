@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useMemo, useRef, useState, type DragEvent } from 'react';
+import { useCallback, useEffect, useEffectEvent, useMemo, useRef, useState, type DragEvent } from 'react';
 import {
   Background,
   BackgroundVariant,
@@ -90,8 +90,9 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
     setEdges((es) => (es.some((e) => !!e.selected !== se.has(e.id)) ? es.map((e) => ({ ...e, selected: se.has(e.id) })) : es));
   }, [selectedNodes, selectedEdges]);
 
-  useEffect(() => {
-    if (!viewRequest || !ready) return;
+  // A view request reads the layout and task of the moment; editing them afterwards must not move the view.
+  const applyViewRequest = useEffectEvent(() => {
+    if (!viewRequest) return;
     if (viewRequest.kind === 'focus') {
       // Centre what is asked for at a readable zoom; zoom out only as far as needed to show it all.
       const rs = viewRequest.ids.map((id) => projection.rects.get(id)).filter((r) => r !== undefined);
@@ -122,7 +123,11 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
       const z = READABLE_ZOOM;
       void flow.setViewport({ x: 32 - minX * z, y: height / 2 - (r.y + r.height / 2) * z, zoom: z }, { duration: 0 });
     }
-  }, [viewSerial, ready]); // eslint-disable-line react-hooks/exhaustive-deps
+  });
+  // Once per request (viewSerial counts them, 0 = none yet), and when the canvas is ready to measure.
+  useEffect(() => {
+    if (ready && viewSerial > 0) applyViewRequest();
+  }, [viewSerial, ready]);
 
   const onNodesChange = useCallback((changes: NodeChange<TaskFlowNode>[]) => {
     // Positions and selection live here while dragging; the task changes once the drag ends.

@@ -4,6 +4,7 @@ import { Icon } from '../icons/Icon.tsx';
 import { CONTAINER } from './geometry.ts';
 import type { HandleView, TaskFlowNode, TaskNodeData } from './toFlow.ts';
 import { CanvasOverlay } from '../try/CanvasOverlay.tsx';
+import { keyed } from '../shell/keyed.ts';
 
 function MarksBadge({ data }: { readonly data: TaskNodeData }) {
   const m = data.marks;
@@ -46,8 +47,8 @@ export const TaskNodeView = memo(function TaskNodeView({ id, data, selected }: N
         <span className="text">{data.title}</span>
         {data.idHint ? <span className="tnode-id">{data.idHint}</span> : null}
       </div>
-      {data.lines.map((l, i) => (
-        <div className="tnode-line" key={i} title={l.label ? `${l.label}: ${l.value}` : l.value}>
+      {keyed(data.lines, (l) => `${l.label ?? ''}:${l.value}`).map(({ key, item: l }) => (
+        <div className="tnode-line" key={key} title={l.label ? `${l.label}: ${l.value}` : l.value}>
           {l.icon ? <Icon name={l.icon} size={12} /> : null}
           {l.label ? <span className="k">{l.label}</span> : null}
           <span className={`v ${l.mono ? 'mono' : ''}`}>{l.value}</span>

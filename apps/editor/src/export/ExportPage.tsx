@@ -7,6 +7,7 @@ import { useServerEvents, type ServerEvent } from '../api/events.ts';
 import { studio, type ExportFiles, type ExportPreview } from '../api/studio.ts';
 import { scenarioName, useScenario } from '../store/scenarioStore.ts';
 import './export.css';
+import { keyed } from '../shell/keyed.ts';
 
 type Format = 'rasa' | 'mix';
 const order = (lang: string) => {
@@ -153,13 +154,13 @@ export function ExportPage() {
               <p>{preview ? t('export.examplesHelp', { n: total, tasks: tasks.length }) : previewError?.missing ? t('export.previewMissing') : previewError ? t('export.previewFailed', { message: previewError.message }) : t('app.loading')}</p>
             </div>
             {langs.length > 1 ? (
-              <div className="segmented" role="radiogroup" aria-label={t('inspector.sentences.language')}>
+              <fieldset className="segmented" aria-label={t('inspector.sentences.language')}>
                 {['all', ...langs].map((l) => (
-                  <button type="button" key={l} role="radio" aria-checked={lang === l} className={lang === l ? 'on' : ''} onClick={() => setLang(l)} data-testid={`export.lang.${l}`}>
+                  <button type="button" key={l} aria-pressed={lang === l} className={lang === l ? 'on' : ''} onClick={() => setLang(l)} data-testid={`export.lang.${l}`}>
                     {l === 'all' ? t('export.allLanguages') : l.toUpperCase()}
                   </button>
                 ))}
-              </div>
+              </fieldset>
             ) : null}
           </header>
           {preview ? (
@@ -196,8 +197,8 @@ export function ExportPage() {
           </header>
           {problems.length ? (
             <ul className="export-list">
-              {problems.map((p, i) => (
-                <li key={i} className="bad">
+              {keyed(problems, (p) => p).map(({ key, item: p }) => (
+                <li key={key} className="bad">
                   <Icon name="error" size={13} /> {p}
                 </li>
               ))}
@@ -218,8 +219,8 @@ export function ExportPage() {
           </header>
           {overlaps.length || warnings.length ? (
             <ul className="export-list">
-              {overlaps.map((o, i) => (
-                <li key={i} className="warn" data-testid="export.overlap">
+              {keyed(overlaps, (o) => `${o.lang}:${o.a}:${o.b}:${o.message}`).map(({ key, item: o }) => (
+                <li key={key} className="warn" data-testid="export.overlap">
                   <Icon name="warning" size={13} />
                   <div>
                     <b className="mono">{o.a}</b> ↔ <b className="mono">{o.b}</b> <span className="badge neutral">{o.lang}</span>
@@ -234,8 +235,8 @@ export function ExportPage() {
                   </div>
                 </li>
               ))}
-              {warnings.map((w, i) => (
-                <li key={`w${i}`} className="warn" data-testid="export.warning">
+              {keyed(warnings, (w) => w.message).map(({ key, item: w }) => (
+                <li key={`w:${key}`} className="warn" data-testid="export.warning">
                   <Icon name="warning" size={13} />
                   <div>
                     {'task' in w && w.task ? <b className="mono">{w.task}</b> : null} {'lang' in w && w.lang ? <span className="badge neutral">{w.lang}</span> : null}
@@ -279,8 +280,8 @@ function FragmentRows({ task, rows, langs, open, onToggle }: { task: string; row
             <div className="samples-grid" style={{ gridTemplateColumns: `repeat(${langs.length}, minmax(0, 1fr))` }}>
               {langs.map((l) => (
                 <ul key={l} className="samples" data-testid={`export.samples.${task}.${l}`}>
-                  {(rows.find((x) => x.lang === l)?.samples ?? []).map((s, i) => (
-                    <li key={i}>{s}</li>
+                  {keyed(rows.find((x) => x.lang === l)?.samples ?? [], (s) => s).map(({ key, item: s }) => (
+                    <li key={key}>{s}</li>
                   ))}
                 </ul>
               ))}

@@ -48,11 +48,11 @@ function Workpiece({ workpiece, drawing }: { readonly workpiece: PartLike; reado
         <span className="muted">{drawing.parts.length ? t(drawing.parts.length === 1 ? 'floor.workpiece.onePart' : 'floor.workpiece.parts', { n: drawing.parts.length }) : t('floor.workpiece.empty')}</span>
       </header>
       <svg viewBox={`0 0 ${w} ${h}`} className="workpiece-svg" style={{ maxWidth: `${Math.max(w, 200)}px` }} role="img" aria-label={names(workpiece.id)}>
-        {Array.from({ length: Math.max(3, cols) + 1 }, (_, i) => (
-          <line key={`v${i}`} x1={i * CELL} x2={i * CELL} y1={0} y2={h} className="cell-line" />
+        {Array.from({ length: Math.max(3, cols) + 1 }, (_, i) => i * CELL).map((x) => (
+          <line key={`v${x}`} x1={x} x2={x} y1={0} y2={h} className="cell-line" />
         ))}
-        {Array.from({ length: Math.max(2, rows) + 1 }, (_, i) => (
-          <line key={`h${i}`} x1={0} x2={w} y1={i * CELL} y2={i * CELL} className="cell-line" />
+        {Array.from({ length: Math.max(2, rows) + 1 }, (_, i) => i * CELL).map((y) => (
+          <line key={`h${y}`} x1={0} x2={w} y1={y} y2={y} className="cell-line" />
         ))}
         {drawing.parts.map((p) => {
           const n = p.neighbour ? byId.get(p.neighbour) : undefined;

@@ -123,9 +123,18 @@ export function hasIcon(name: string): boolean {
 
 export function Icon({ name, size = 16, title }: { readonly name: string; readonly size?: number; readonly title?: string }) {
   const paths = PATHS[name] ?? PATHS[ALIASES[name] ?? ''] ?? PATHS['unknown'];
+  const shape = { width: size, height: size, viewBox: '0 0 24 24', fill: 'none', stroke: 'currentColor', strokeWidth: 2, strokeLinecap: 'round', strokeLinejoin: 'round' } as const;
+  // Without a title the icon is decoration beside its text; with one it is an image of its own.
+  if (!title) {
+    return (
+      <svg {...shape} aria-hidden="true">
+        {paths}
+      </svg>
+    );
+  }
   return (
-    <svg width={size} height={size} viewBox="0 0 24 24" fill="none" stroke="currentColor" strokeWidth={2} strokeLinecap="round" strokeLinejoin="round" aria-hidden={title ? undefined : true} role={title ? 'img' : undefined}>
-      {title ? <title>{title}</title> : null}
+    <svg {...shape} role="img">
+      <title>{title}</title>
       {paths}
     </svg>
   );

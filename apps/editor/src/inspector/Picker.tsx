@@ -1,6 +1,7 @@
 import { useEffect, useMemo, useRef, useState } from 'react';
 import { Icon } from '../icons/Icon.tsx';
 import { useT } from '../i18n/useT.ts';
+import { focusOnMount } from '../shell/focusOnMount.ts';
 
 export interface PickerOption {
   readonly value: string;
@@ -38,7 +39,7 @@ export function Picker({ groups, onPick, testid, label }: { readonly groups: rea
       </button>
       {open ? (
         <div className="menu picker" style={{ right: 0, top: 30 }} data-testid={`${testid}.picker`}>
-          <input className="input" autoFocus placeholder={t('inspector.pick')} value={q} onChange={(e) => setQ(e.target.value)} />
+          <input className="input" ref={focusOnMount} placeholder={t('inspector.pick')} value={q} onChange={(e) => setQ(e.target.value)} />
           <div className="picker-list">
             {shown.map((g) => (
               <div key={g.title}>

@@ -1,4 +1,4 @@
-import { useMemo, type ReactNode } from 'react';
+import { useId, useMemo, type ReactNode } from 'react';
 import { inferType, parseExpression, parseTemplate, freeVariables, type ExprType, type Parameter, type TaskNode } from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT, type Translate } from '../i18n/useT.ts';
@@ -7,6 +7,7 @@ import { useScenario } from '../store/scenarioStore.ts';
 import { navigate } from '../app/router.ts';
 import { Picker, type PickerGroup } from './Picker.tsx';
 import type { ScopeVariable } from './scope.ts';
+import { keyed } from '../shell/keyed.ts';
 
 /** What every field widget gets: its value, a setter, the scope and the problems at its path. */
 export interface FieldProps<V = unknown> {
@@ -69,8 +70,8 @@ export function FieldShell({ field, issues, children, htmlFor, hint }: { readonl
       </label>
       {children}
       {hint}
-      {issues.map((m, i) => (
-        <div className="error-text" key={i}>
+      {keyed(issues, (m) => m).map(({ key, item: m }) => (
+        <div className="error-text" key={key}>
           {m}
         </div>
       ))}
@@ -79,7 +80,7 @@ export function FieldShell({ field, issues, children, htmlFor, hint }: { readonl
   );
 }
 
-export function ExpressionInput({ value, set, scope, expects, testid, invalid, placeholder }: { value: string; set: (v: string) => void; scope: readonly ScopeVariable[]; expects?: ExprType; testid: string; invalid?: boolean; placeholder?: string }) {
+export function ExpressionInput({ id, value, set, scope, expects, testid, invalid, placeholder }: { id?: string; value: string; set: (v: string) => void; scope: readonly ScopeVariable[]; expects?: ExprType; testid: string; invalid?: boolean; placeholder?: string }) {
   const t = useT();
   const groups = usePickerGroups(scope, ['variables', 'instances', 'locations'], true);
   const fb = expressionFeedback(value, scope, expects, t);
@@ -87,6 +88,7 @@ export function ExpressionInput({ value, set, scope, expects, testid, invalid, p
     <>
       <div className="row">
         <input
+          id={id}
           className={`input mono grow ${fb.error || invalid ? 'invalid' : ''}`}
           value={value}
           spellCheck={false}
@@ -317,6 +319,7 @@ function ConceptsField(p: FieldProps) {
 }
 
 function SkillInputsField(p: FieldProps) {
+  const inputId = useId();
   const lang = useLang((s) => s.lang);
   if (p.field.type !== 'skill-inputs') return null;
   const inputs: readonly SkillInput[] = p.field.inputs;
@@ -331,17 +334,17 @@ function SkillInputsField(p: FieldProps) {
     <div className="field-set">
       {inputs.map((i) => (
         <div className="field" key={i.name}>
-          <label>
+          <label htmlFor={`${inputId}-${i.name}`}>
             {say(i.label, lang)}
             {i.required ? <span className="req">*</span> : null}
             <span className="muted mono">{i.expects}</span>
           </label>
-          <ExpressionInput value={value[i.name] ?? ''} set={(v) => set(i.name, v)} scope={p.scope} expects={i.expects} testid={`${p.testid}.${i.name}`} invalid={p.issues.length > 0 && !(i.name in value)} />
+          <ExpressionInput id={`${inputId}-${i.name}`} value={value[i.name] ?? ''} set={(v) => set(i.name, v)} scope={p.scope} expects={i.expects} testid={`${p.testid}.${i.name}`} invalid={p.issues.length > 0 && !(i.name in value)} />
           <div className="help">{say(i.description, lang)}</div>
         </div>
       ))}
-      {p.issues.map((m, k) => (
-        <div className="error-text" key={k}>
+      {keyed(p.issues, (m) => m).map(({ key, item: m }) => (
+        <div className="error-text" key={key}>
           {m}
         </div>
       ))}
@@ -362,18 +365,19 @@ function CallArgumentsField(p: FieldProps) {
     else next[name] = v;
     p.set(next);
   };
+  const inputId = useId();
   return (
     <FieldShell field={p.field} issues={p.issues}>
       {names.map((name) => {
         const param = params.find((x) => x.name === name);
         return (
           <div className="field" key={name} style={{ marginBottom: 8 }}>
-            <label className="sub">
+            <label className="sub" htmlFor={`${inputId}-${name}`}>
               <span className="mono">{name}</span>
               {param && !param.optional ? <span className="req">*</span> : null}
               {param ? <span className="muted">{param.type}</span> : null}
             </label>
-            <ExpressionInput value={value[name] ?? ''} set={(v) => set(name, v)} scope={p.scope} testid={`${p.testid}.${name}`} />
+            <ExpressionInput id={`${inputId}-${name}`} value={value[name] ?? ''} set={(v) => set(name, v)} scope={p.scope} testid={`${p.testid}.${name}`} />
           </div>
         );
       })}

@@ -5,6 +5,8 @@ import { useLang, useT } from '../i18n/useT.ts';
 import { LANGS } from '../i18n/messages.ts';
 import { useEditor } from '../store/editorStore.ts';
 import { ConceptsInput, ExpressionInput, FieldShell, HighlightedText, type FieldProps } from './fields.tsx';
+import { useItemKeys } from './useItemKeys.ts';
+import { focusOnMount } from '../shell/focusOnMount.ts';
 
 const PARAM_TYPES: readonly ParameterType[] = ['object', 'location', 'enum', 'number', 'string'];
 
@@ -12,6 +14,7 @@ const PARAM_TYPES: readonly ParameterType[] = ['object', 'location', 'enum', 'nu
 export function ParametersField(p: FieldProps) {
   const t = useT();
   const list = Array.isArray(p.value) ? (p.value as Parameter[]) : [];
+  const rows = useItemKeys(list.length);
   const put = (i: number, patch: Partial<Parameter>) => p.set(list.map((x, j) => (j === i ? ({ ...x, ...patch } as Parameter) : x)));
   const add = () => {
     let name = 'param';
@@ -22,7 +25,7 @@ export function ParametersField(p: FieldProps) {
     <FieldShell field={p.field} issues={p.issues}>
       <div className="cards-list" data-testid={p.testid}>
         {list.map((x, i) => (
-          <div className="mini-card" key={i} data-testid={`${p.testid}.${i}`}>
+          <div className="mini-card" key={rows.keys[i]} data-testid={`${p.testid}.${i}`}>
             <div className="row">
               <input className="input mono grow" value={x.name} aria-label={t('inspector.parameter.name')} onChange={(e) => put(i, { name: e.target.value, ...(x.label === x.name ? { label: e.target.value } : {}) })} data-testid={`${p.testid}.${i}.name`} />
               <select className="select" style={{ width: 100 }} value={x.type} aria-label={t('inspector.parameter.type')} onChange={(e) => put(i, { type: e.target.value as ParameterType })} data-testid={`${p.testid}.${i}.type`}>
@@ -32,7 +35,10 @@ export function ParametersField(p: FieldProps) {
                   </option>
                 ))}
               </select>
-              <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} title={t('inspector.remove')} onClick={() => p.set(list.filter((_, j) => j !== i))}>
+              <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} title={t('inspector.remove')} onClick={() => {
+                rows.removed(i);
+                p.set(list.filter((_, j) => j !== i));
+              }}>
                 <Icon name="trash" size={14} />
               </button>
             </div>
@@ -77,6 +83,7 @@ export function SentencesField(p: FieldProps) {
   const [editing, setEditing] = useState<number | null>(null);
   const params = new Set((task ? (entryOf(task)?.parameters ?? []) : []).map((x) => x.name));
   const list = value[lang] ?? [];
+  const rows = useItemKeys(list.length);
   const setList = (l: string[]) => {
     const next = { ...value, [lang]: l };
     if (l.length === 0) delete next[lang];
@@ -93,11 +100,11 @@ export function SentencesField(p: FieldProps) {
       </div>
       <ul className="sentences" data-testid={`${p.testid}.${lang}`}>
         {list.map((s, i) => (
-          <li key={i} className={editing === i ? 'editing' : ''}>
+          <li key={rows.keys[i]} className={editing === i ? 'editing' : ''}>
             {editing === i ? (
               <input
                 className="input"
-                autoFocus
+                ref={focusOnMount}
                 value={s}
                 onChange={(e) => setList(list.map((x, j) => (j === i ? e.target.value : x)))}
                 onBlur={() => setEditing(null)}
@@ -109,7 +116,10 @@ export function SentencesField(p: FieldProps) {
                 <HighlightedText text={s} known={(name) => params.has(name)} />
               </button>
             )}
-            <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => setList(list.filter((_, j) => j !== i))}>
+            <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => {
+                rows.removed(i);
+                setList(list.filter((_, j) => j !== i));
+              }}>
               <Icon name="x" size={12} />
             </button>
           </li>
@@ -155,12 +165,13 @@ function blankStep(op: ComputationStep['op']): ComputationStep {
 export function StepsField(p: FieldProps) {
   const t = useT();
   const steps = Array.isArray(p.value) ? (p.value as ComputationStep[]) : [];
+  const rows = useItemKeys(steps.length);
   const put = (i: number, s: ComputationStep) => p.set(steps.map((x, j) => (j === i ? s : x)));
   return (
     <FieldShell field={p.field} issues={p.issues}>
       <div className="cards-list" data-testid={p.testid}>
         {steps.map((s, i) => (
-          <div className="mini-card" key={i}>
+          <div className="mini-card" key={rows.keys[i]}>
             <div className="row">
               <select className="select" style={{ width: 110 }} value={s.op} onChange={(e) => put(i, { ...blankStep(e.target.value as ComputationStep['op']), ...('variable' in s && e.target.value !== 'write' ? { variable: s.variable } : {}) } as ComputationStep)} data-testid={`${p.testid}.${i}.op`}>
                 {OPS.map((o) => (
@@ -170,7 +181,10 @@ export function StepsField(p: FieldProps) {
                 ))}
               </select>
               {s.op !== 'write' ? <input className="input mono grow" placeholder={t('inspector.step.variable')} value={s.variable} onChange={(e) => put(i, { ...s, variable: e.target.value })} data-testid={`${p.testid}.${i}.variable`} /> : <input className="input mono grow" placeholder={t('inspector.step.property')} value={s.property} onChange={(e) => put(i, { ...s, property: e.target.value })} />}
-              <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => p.set(steps.filter((_, j) => j !== i))}>
+              <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => {
+                rows.removed(i);
+                p.set(steps.filter((_, j) => j !== i));
+              }}>
                 <Icon name="trash" size={14} />
               </button>
             </div>
@@ -203,12 +217,13 @@ export function StepsField(p: FieldProps) {
 export function BranchesField(p: FieldProps & { readonly nodes: readonly TaskNode[] }) {
   const t = useT();
   const list = Array.isArray(p.value) ? (p.value as string[]) : [];
+  const rows = useItemKeys(list.length);
   const others = p.nodes.filter((n) => n.id !== p.node.id);
   return (
     <FieldShell field={p.field} issues={p.issues}>
       <div className="cards-list" data-testid={p.testid}>
         {list.map((b, i) => (
-          <div className="row" key={i}>
+          <div className="row" key={rows.keys[i]}>
             <span className="muted" style={{ width: 20 }}>
               {i + 1}
             </span>
@@ -220,7 +235,10 @@ export function BranchesField(p: FieldProps & { readonly nodes: readonly TaskNod
                 </option>
               ))}
             </select>
-            <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => p.set(list.filter((_, j) => j !== i))}>
+            <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => {
+                rows.removed(i);
+                p.set(list.filter((_, j) => j !== i));
+              }}>
               <Icon name="trash" size={14} />
             </button>
           </div>

@@ -1,4 +1,4 @@
-import { useMemo, useState, type ReactNode } from 'react';
+import { useCallback, useMemo, useState, type ReactNode } from 'react';
 import type { Concept, KnowledgeBase } from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT } from '../i18n/useT.ts';
@@ -43,7 +43,7 @@ export function ConceptsTab() {
   }, [concepts, visible]);
   const roots = [...visible].filter((id) => !(byId.get(id)?.parents.length)).sort();
   const q = query.trim().toLowerCase();
-  const matches = (id: string) => !q || id.toLowerCase().includes(q) || (byId.get(id)?.synonyms ?? []).some((s) => s.toLowerCase().includes(q));
+  const matches = useCallback((id: string) => !q || id.toLowerCase().includes(q) || (byId.get(id)?.synonyms ?? []).some((s) => s.toLowerCase().includes(q)), [q, byId]);
   const shownIds = useMemo(() => {
     if (!q) return null;
     const out = new Set<string>();
@@ -54,7 +54,7 @@ export function ConceptsTab() {
     };
     for (const id of visible) if (matches(id)) up(id);
     return out;
-  }, [q, visible]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [q, visible, byId, matches]);
 
   const create = async () => {
     const id = await dialogs.prompt({

@@ -7,6 +7,7 @@ import { studio, type InstanceDetail } from '../api/studio.ts';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
 import { ChipList, Field, NamesEditor, PropertyTable, showValue , type Patch } from './widgets.tsx';
+import { keyed } from '../shell/keyed.ts';
 
 type InstanceEntry = { concepts?: string[]; properties?: Record<string, unknown>; name?: string | Record<string, string>; synonyms?: string[] | Record<string, string[]> };
 
@@ -180,8 +181,8 @@ function Resolved({ id, kb, live }: { id: string; kb: KnowledgeBase | null; live
               <td>{showValue(r.value) || <span className="muted">{t('kb.noValue')}</span>}</td>
               <td>
                 {r.origins.length === 0 ? <span className="muted">–</span> : null}
-                {r.origins.map((o, k) => (
-                  <div key={k} className={`origin ${k === r.origins.findIndex((x) => showValue(x.value) === showValue(r.value)) ? 'winner' : ''}`}>
+                {keyed(r.origins, (o) => `${o.origin}:${showValue(o.value)}`).map(({ key, item: o, index: k }) => (
+                  <div key={key} className={`origin ${k === r.origins.findIndex((x) => showValue(x.value) === showValue(r.value)) ? 'winner' : ''}`}>
                     <span className="mono">{o.origin === 'instance' ? t('kb.origin.instance') : o.origin}</span>
                     <span className="muted">
                       {' '}

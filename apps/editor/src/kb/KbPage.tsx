@@ -13,6 +13,7 @@ import { LocationsTab } from './LocationsTab.tsx';
 import { RobotsTab } from './RobotsTab.tsx';
 import { VocabularyTab } from './VocabularyTab.tsx';
 import './kb.css';
+import { keyed } from '../shell/keyed.ts';
 
 const TAB_ICONS: Readonly<Record<KbKind, string>> = { concepts: 'scenario', instances: 'object', locations: 'map', robots: 'robot', vocabulary: 'voice' };
 
@@ -149,8 +150,8 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
           <b>{t('kb.saveRefused')}</b> {f.saveError.message}
           {f.saveError.issues.length ? (
             <ul>
-              {f.saveError.issues.slice(0, 8).map((i, k) => (
-                <li key={k}>{i.message}</li>
+              {keyed(f.saveError.issues.slice(0, 8), (i) => i.message).map(({ key, item: i }) => (
+                <li key={key}>{i.message}</li>
               ))}
             </ul>
           ) : null}
@@ -160,14 +161,14 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
         <div className="kb-alert warning" data-testid="kb.impact">
           <b>{t('kb.impact.title')}</b>
           <ul>
-            {localErrors.slice(0, 6).map((i, k) => (
-              <li key={`l${k}`} data-testid="kb.impact.local">
+            {keyed(localErrors.slice(0, 6), (i) => `${i.file ?? ''}:${i.line ?? ''}:${i.message}`).map(({ key, item: i }) => (
+              <li key={`l:${key}`} data-testid="kb.impact.local">
                 {i.file ? <span className="mono">{i.file.split('/').pop()}{i.line ? `:${i.line}` : ''} </span> : null}
                 {i.message}
               </li>
             ))}
-            {serverIssues.slice(0, 6).map((i, k) => (
-              <li key={`s${k}`} data-testid="kb.impact.server">
+            {keyed(serverIssues.slice(0, 6), (i) => i.message).map(({ key, item: i }) => (
+              <li key={`s:${key}`} data-testid="kb.impact.server">
                 {i.message}
               </li>
             ))}
@@ -177,8 +178,8 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
               </li>
             ))}
             {!server
-              ? local.breaks.slice(0, 6).map((i, k) => (
-                  <li key={`b${k}`} data-testid={`kb.impact.task.${i.task}`}>
+              ? keyed(local.breaks.slice(0, 6), (i) => `${i.task}:${i.message}`).map(({ key, item: i }) => (
+                  <li key={`b:${key}`} data-testid={`kb.impact.task.${i.task}`}>
                     <span className="mono">{i.task}</span>: {i.message}
                   </li>
                 ))

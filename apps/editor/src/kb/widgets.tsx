@@ -2,6 +2,7 @@ import { useEffect, useId, useState, type KeyboardEvent, type ReactNode } from '
 import { Icon } from '../icons/Icon.tsx';
 import { useT } from '../i18n/useT.ts';
 import { LANGS } from '../i18n/messages.ts';
+import { keyed } from '../shell/keyed.ts';
 
 /** A partial update of a file entry; `undefined` removes the key. */
 export type Patch<T> = { [K in keyof T]?: T[K] | undefined };
@@ -25,8 +26,8 @@ export function ChipList({ values, onChange, suggestions = [], placeholder, test
   return (
     <div className={`chip-input ${disabled ? 'disabled' : ''}`} data-testid={testid}>
       {disabled && values.length === 0 ? <span className="muted">{t('kb.none')}</span> : null}
-      {values.map((v, i) => (
-        <span className="chip" key={v + i} data-testid={`${testid}.chip`}>
+      {keyed(values, (v) => v).map(({ key, item: v, index: i }) => (
+        <span className="chip" key={key} data-testid={`${testid}.chip`}>
           {v}
           {!disabled ? (
             <button type="button" onClick={() => onChange(values.filter((_, k) => k !== i))} aria-label={t('kb.remove', { what: v })} title={t('kb.remove', { what: v })}>

@@ -21,7 +21,7 @@ export function ProblemsPanel({ problems }: { readonly problems: readonly Proble
   };
   return (
     <section className={`problems ${open ? 'open' : ''}`} data-testid="problems">
-      <div className="panel-head" onClick={() => setOpen(!open)} role="button" aria-expanded={open} data-testid="problems.toggle">
+      <button type="button" className="panel-head" onClick={() => setOpen(!open)} aria-expanded={open} data-testid="problems.toggle">
         <Icon name={open ? 'chevron-down' : 'chevron-right'} size={14} />
         <span>{t('problems.title')}</span>
         {errors ? (
@@ -31,7 +31,7 @@ export function ProblemsPanel({ problems }: { readonly problems: readonly Proble
         ) : null}
         {warnings ? <span className="badge warning">{warnings}</span> : null}
         <span className="grow" />
-      </div>
+      </button>
       {open ? (
         <div className="scroll">
           {problems.length === 0 ? (
@@ -42,21 +42,23 @@ export function ProblemsPanel({ problems }: { readonly problems: readonly Proble
           ) : (
             <ul className="problem-list">
               {problems.map((p) => (
-                <li
-                  key={p.id}
-                  className={`problem-item ${p.node && selectedNodes.includes(p.node) ? 'selected' : ''}`}
-                  onClick={() => show(p)}
-                  data-testid={`problems.item.${p.code}`}
-                  data-node={p.node ?? p.edgeSource ?? ''}
-                >
-                  <span className={`sev ${p.severity}`}>
-                    <Icon name={p.severity === 'error' ? 'error' : 'warning'} size={14} />
-                  </span>
-                  <span className="where">{p.node ?? p.edgeSource ?? (p.source === 'fleet' ? t('problems.fleet') : t('problems.task'))}</span>
-                  <span className="msg">
-                    {p.message}
-                    {p.source === 'fleet' ? <span className="badge neutral" style={{ marginLeft: 6 }}>{t('problems.fleet')}</span> : null}
-                  </span>
+                <li key={p.id}>
+                  <button
+                    type="button"
+                    className={`problem-item ${p.node && selectedNodes.includes(p.node) ? 'selected' : ''}`}
+                    onClick={() => show(p)}
+                    data-testid={`problems.item.${p.code}`}
+                    data-node={p.node ?? p.edgeSource ?? ''}
+                  >
+                    <span className={`sev ${p.severity}`}>
+                      <Icon name={p.severity === 'error' ? 'error' : 'warning'} size={14} />
+                    </span>
+                    <span className="where">{p.node ?? p.edgeSource ?? (p.source === 'fleet' ? t('problems.fleet') : t('problems.task'))}</span>
+                    <span className="msg">
+                      {p.message}
+                      {p.source === 'fleet' ? <span className="badge neutral" style={{ marginLeft: 6 }}>{t('problems.fleet')}</span> : null}
+                    </span>
+                  </button>
                 </li>
               ))}
             </ul>

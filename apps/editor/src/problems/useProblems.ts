@@ -1,4 +1,4 @@
-import { useEffect, useMemo, useState } from 'react';
+import { useEffect, useMemo, useRef, useState } from 'react';
 import { useT } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
 import { theValidator, useModel } from '../store/modelStore.ts';
@@ -21,6 +21,8 @@ export function useProblems(): { problems: readonly Problem[]; checking: boolean
   const locations = useScenario((s) => s.locations);
   const names = useCatalogue();
   const [checked, setChecked] = useState<{ task: unknown; problems: readonly Problem[] }>({ task: null, problems: [] });
+  // The first check runs at once; later ones wait for the edits to pause. A ref, as a finished check must not start another.
+  const checkedOnce = useRef(false);
   useEffect(() => {
     if (!task || generation === 0) return;
     let live = true;
@@ -28,13 +30,15 @@ export function useProblems(): { problems: readonly Problem[]; checking: boolean
       void theValidator()
         .validate(task)
         .then((issues) => {
-          if (live && issues) setChecked({ task, problems: [...taskProblems(issues), ...fleetProblems(task, robots, locations, t, names.skillLabel)] });
+          if (!live || !issues) return;
+          checkedOnce.current = true;
+          setChecked({ task, problems: [...taskProblems(issues), ...fleetProblems(task, robots, locations, t, names.skillLabel)] });
         });
-    }, checked.task === null ? 0 : DEBOUNCE_MS);
+    }, checkedOnce.current ? DEBOUNCE_MS : 0);
     return () => {
       live = false;
       clearTimeout(timer);
     };
-  }, [task, generation, robots, locations, t]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [task, generation, robots, locations, t, names.skillLabel]);
   return useMemo(() => ({ problems: checked.problems, checking: checked.task !== task }), [checked, task]);
 }

@@ -77,7 +77,7 @@ function Inner({ task, follow, testid }: { readonly task: TaskDefinition; readon
     const zoom = Math.min(width / (maxX - minX), height / (maxY - minY)) * 0.86;
     if (zoom >= MIN_READABLE) void flow.fitView({ padding: 0.14, maxZoom: 1, duration: 0 });
     else void flow.setViewport({ x: 40 - minX * READABLE, y: height / 2 - ((minY + maxY) / 2) * READABLE, zoom: READABLE }, { duration: 0 });
-  }, [ready, task]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [ready, projection, flow, rf]);
   // The node the run is at stays in view: the canvas glides to it when it would leave the screen.
   useEffect(() => {
     if (!ready || !follow) return;
@@ -89,7 +89,7 @@ function Inner({ task, follow, testid }: { readonly task: TaskDefinition; readon
     const top = r.y * zoom + ty;
     const inside = left > 24 && top > 24 && left + r.width * zoom < width - 24 && top + r.height * zoom < height - 24;
     if (!inside) void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: Math.max(zoom, READABLE), duration: 300 });
-  }, [ready, follow]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [ready, follow, projection, flow, rf]);
   return (
     <>
       <ReactFlow<TaskFlowNode, TaskFlowEdge>

@@ -1,4 +1,4 @@
-import { useEffect, useMemo, useRef, useState } from 'react';
+import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT } from '../i18n/useT.ts';
 import type { MessageKey } from '../i18n/messages.ts';
@@ -40,7 +40,7 @@ export function RunView({ id }: { readonly id: string }) {
   useEffect(() => {
     void loadKb();
   }, [loadKb]);
-  const name = (x: string) => nameOf(kb, x, lang);
+  const name = useCallback((x: string) => nameOf(kb, x, lang), [kb, lang]);
 
   // null = follow the end (live); a number = that many events applied.
   const at = pos === null ? events.length : Math.min(pos, events.length);
@@ -55,7 +55,7 @@ export function RunView({ id }: { readonly id: string }) {
   const eventNames = useMemo(() => {
     const skills = new Map((plan?.steps ?? []).map((s) => [s.key, s.skill]));
     return { name, skill: names.skillLabel, node: (key: string) => nodeKeyLabel(key, task), stepSkill: (key: string) => skills.get(key) };
-  }, [plan, task, kb, lang, names.skillLabel]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [plan, task, name, names.skillLabel]);
 
   // While live, the schedule's "now" moves with the clock.
   useEffect(() => {
@@ -127,13 +127,14 @@ export function RunView({ id }: { readonly id: string }) {
       };
     }
     useCanvasOverlay.setState({ task: task.id, nodes, dim: false, resolve: (a) => resolve.current(a) });
-  }, [task, snap, plan, live, fleet, kb, lang, eventNames]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [task, snap, plan, live, fleet, name, t, names.skillLabel, eventNames]);
   useEffect(() => () => clearOverlay(), []);
   // The timeline's current event stays in view (the newest one while live).
   const list = useRef<HTMLOListElement>(null);
   useEffect(() => {
-    list.current?.querySelector('li.current')?.scrollIntoView({ block: 'nearest' });
-  }, [at, events.length]);
+    // The list's items are the events in order: event `at` (1-based) is the current one.
+    list.current?.children.item(at - 1)?.scrollIntoView({ block: 'nearest' });
+  }, [at]);
 
   if (status === 'missing') return <Empty text={t('run.missing', { id })} />;
   if (status === 'failed') return <Empty text={t('run.loadFailed', { message: error ?? '' })} />;
@@ -269,6 +270,7 @@ export function RunView({ id }: { readonly id: string }) {
             {events.map((e, i) => {
               const line = describeEvent(e, t, eventNames, lang);
               return (
+// biome-ignore lint/a11y/useKeyWithClickEvents: a click on an event is the pointer's way to go to it; the keyboard's is the timeline slider and the player's buttons
                 <li
                   key={e.seq ?? `i${i}`}
                   className={`${i < at ? 'past' : 'future'} ${i === at - 1 ? 'current' : ''} ${line.tone ?? ''}`}

@@ -30,14 +30,6 @@ export function useRunEvents(id: string): RunEvents {
   const [events, setEvents] = useState<readonly RunEvent[]>([]);
   const [noHistory, setNoHistory] = useState(false);
   const last = useRef(0);
-  const opens = useConnection((s) => s.opens);
-
-  useEffect(() => {
-    setStatus('loading');
-    setEvents([]);
-    setRun(null);
-    last.current = 0;
-  }, [id]);
 
   const add = useCallback((more: readonly RunEvent[]) => {
     if (!more.length) return;
@@ -91,10 +83,18 @@ export function useRunEvents(id: string): RunEvents {
     setStatus('ready');
   }, [id, add]);
 
-  // On opening, and again whenever the socket (re)connects: what happened meanwhile.
+  // On opening a run (refresh is per run id), from scratch; again whenever the socket reconnects:
+  // what happened meanwhile.
   useEffect(() => {
+    setStatus('loading');
+    setEvents([]);
+    setRun(null);
+    last.current = 0;
     void refresh();
-  }, [refresh, opens]);
+    return useConnection.subscribe((s, before) => {
+      if (s.opens !== before.opens) void refresh();
+    });
+  }, [refresh]);
 
   return { status, ...(error ? { error } : {}), run, events, noHistory, refresh, setRun };
 }

@@ -5,6 +5,7 @@ import { Icon } from '../icons/Icon.tsx';
 import { useT } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
 import { toFileData } from '../model/fileData.ts';
+import { keyed } from './keyed.ts';
 
 /**
  * What happens when the file moved on under the editor: a save refused with 409, a change on
@@ -79,6 +80,7 @@ function CompareDialog({ onClose }: { readonly onClose: () => void }) {
   const mineChanged = changedLines(mine, other);
   const otherChanged = changedLines(other, mine);
   return (
+    // biome-ignore lint/a11y/noStaticElementInteractions: a press on the backdrop is the pointer's way to close; the keyboard's is the Close button
     <div className="backdrop" onMouseDown={(e) => e.target === e.currentTarget && onClose()}>
       <div className="dialog wide" role="dialog" aria-modal="true" data-testid="compare">
         <header>
@@ -88,8 +90,8 @@ function CompareDialog({ onClose }: { readonly onClose: () => void }) {
           <div>
             <h3>{t('compare.mine')}</h3>
             <pre data-testid="compare.mine">
-              {mine.map((l, i) => (
-                <span key={i} className={mineChanged.has(i) ? 'changed' : undefined}>
+              {keyed(mine, (l) => l).map(({ key, item: l, index: i }) => (
+                <span key={key} className={mineChanged.has(i) ? 'changed' : undefined}>
                   {l || ' '}
                 </span>
               ))}
@@ -98,8 +100,8 @@ function CompareDialog({ onClose }: { readonly onClose: () => void }) {
           <div>
             <h3>{t('compare.theirs', { version: theirs?.version ?? '…' })}</h3>
             <pre data-testid="compare.theirs">
-              {other.map((l, i) => (
-                <span key={i} className={otherChanged.has(i) ? 'changed' : undefined}>
+              {keyed(other, (l) => l).map(({ key, item: l, index: i }) => (
+                <span key={key} className={otherChanged.has(i) ? 'changed' : undefined}>
                   {l || ' '}
                 </span>
               ))}

@@ -36,8 +36,13 @@ function DialogView({ request }: { readonly request: Request }) {
   const [value, setValue] = useState(request.kind === 'prompt' ? request.initial : '');
   const [touched, setTouched] = useState(false);
   const input = useRef<HTMLInputElement>(null);
+  const confirm = useRef<HTMLButtonElement>(null);
+  // The dialog takes the focus: a prompt on its text (selected, to type over), otherwise on its answer.
   useEffect(() => {
-    input.current?.select();
+    if (input.current) {
+      input.current.focus();
+      input.current.select();
+    } else confirm.current?.focus();
   }, []);
   const cancel = () => {
     close();
@@ -62,6 +67,7 @@ function DialogView({ request }: { readonly request: Request }) {
     }
   };
   return (
+    // biome-ignore lint/a11y/noStaticElementInteractions: a press on the backdrop is the pointer's way to cancel; the keyboard's is Escape and the Cancel button
     <div className="backdrop" onMouseDown={(e) => e.target === e.currentTarget && cancel()} onKeyDown={(e) => e.key === 'Escape' && cancel()}>
       <form className="dialog" role="dialog" aria-modal="true" aria-labelledby="dialog-title" onSubmit={submit} data-testid="dialog">
         <header>
@@ -76,7 +82,6 @@ function DialogView({ request }: { readonly request: Request }) {
                 ref={input}
                 className={`input mono ${touched && problem ? 'invalid' : ''}`}
                 value={value}
-                autoFocus
                 spellCheck={false}
                 onChange={(e) => {
                   setValue(e.target.value);
@@ -100,7 +105,7 @@ function DialogView({ request }: { readonly request: Request }) {
               {t('dialog.cancel')}
             </button>
           ) : null}
-          <button type="submit" className={`btn ${request.kind === 'confirm' && request.danger ? 'danger' : 'primary'}`} autoFocus={request.kind !== 'prompt'} data-testid="dialog.confirm">
+          <button type="submit" className={`btn ${request.kind === 'confirm' && request.danger ? 'danger' : 'primary'}`} ref={confirm} data-testid="dialog.confirm">
             {request.kind === 'alert' ? t('dialog.ok') : request.confirm}
           </button>
         </footer>

@@ -65,7 +65,7 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
   const drawn = useEditor((s) => s.drawn);
   useEffect(() => {
     if (modelStatus === 'idle' && (drawn || !taskId)) void loadModel();
-  }, [drawn, taskId]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [drawn, taskId, modelStatus, loadModel]);
   useEffect(() => {
     if (taskId) void open(taskId);
     else close();

@@ -68,13 +68,13 @@ export function Header({ route }: { readonly route: Route }) {
       </nav>
       <div className="spacer" />
       {session?.user ? <span className="header-user">{t('login.signedInAs', { user: session.user })}</span> : null}
-      <div className="lang-switch" role="group" aria-label={t('lang.label')}>
+      <fieldset className="lang-switch" aria-label={t('lang.label')}>
         {LANGS.map((l) => (
           <button type="button" key={l} aria-pressed={lang === l} title={t(`lang.${l}`)} data-testid={`lang.${l}`} onClick={() => setLang(l)}>
             {l.toUpperCase()}
           </button>
         ))}
-      </div>
+      </fieldset>
     </header>
   );
 }

@@ -1,6 +1,7 @@
 import { createContext, useContext, useEffect, useState, type FormEvent, type ReactNode } from 'react';
 import { api, ApiError, type Session } from '../api/client.ts';
 import { useT } from '../i18n/useT.ts';
+import { focusOnMount } from './focusOnMount.ts';
 
 const SessionContext = createContext<Session | null>(null);
 
@@ -60,7 +61,7 @@ function LoginForm({ onDone }: { readonly onDone: (s: Session) => void }) {
         <h1>{t('login.title')}</h1>
         <div className="field">
           <label htmlFor="login-user">{t('login.user')}</label>
-          <input id="login-user" className="input" autoComplete="username" value={user} onChange={(e) => setUser(e.target.value)} data-testid="login.user" autoFocus />
+          <input id="login-user" className="input" autoComplete="username" value={user} onChange={(e) => setUser(e.target.value)} data-testid="login.user" ref={focusOnMount} />
         </div>
         <div className="field">
           <label htmlFor="login-password">{t('login.password')}</label>

@@ -116,14 +116,15 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
                 key={e.id}
                 className={`task-item ${active === e.id ? 'active' : ''}`}
                 title={e.description ?? e.id}
-                onClick={() => navigate({ name: 'editor', task: e.id })}
                 data-testid={`tasks.item.${e.id}`}
-                aria-current={active === e.id ? 'true' : undefined}
               >
-                <span className="name">{e.id}</span>
+                {/* The task's name opens it; its click area covers the row (see .task-item .name::after). */}
+                <button type="button" className="name" onClick={() => navigate({ name: 'editor', task: e.id })} aria-current={active === e.id ? 'true' : undefined}>
+                  {e.id}
+                </button>
                 {draftIds.includes(e.id) ? <span className="dot unsaved" title={t('tasks.draft')} data-testid={`tasks.item.${e.id}.draft`} /> : null}
                 {e.callable ? (
-                  <span className="badge accent icon-badge" title={t('tasks.callableHelp')} aria-label={t('tasks.callableHelp')} data-testid={`tasks.item.${e.id}.callable`}>
+                  <span className="badge accent icon-badge" role="img" title={t('tasks.callableHelp')} aria-label={t('tasks.callableHelp')} data-testid={`tasks.item.${e.id}.callable`}>
                     <Icon name="voice" size={11} />
                   </span>
                 ) : null}
@@ -171,7 +172,7 @@ function TaskMenu(props: { id: string; open: boolean; onToggle(open: boolean): v
     </button>
   );
   return (
-    <div ref={ref} style={{ position: 'relative' }} onClick={(e) => e.stopPropagation()}>
+    <div ref={ref} style={{ position: 'relative' }}>
       <button type="button" className="btn sm ghost icon menu-btn" aria-haspopup="menu" aria-expanded={open} aria-label={t('tasks.actions', { task: id })} onClick={() => onToggle(!open)} data-testid={`tasks.item.${id}.menu`}>
         <Icon name="more" size={14} />
       </button>

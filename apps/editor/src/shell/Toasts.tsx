@@ -18,14 +18,18 @@ export const useToast = create<ToastState>((set) => ({
 
 export function Toasts() {
   const { message, serial, clear } = useToast();
+  // Keyed by serial: the same message shown again is a new toast with its own time on screen.
+  return message ? <Toast key={serial} message={message} onDone={clear} /> : null;
+}
+
+function Toast({ message, onDone }: { readonly message: string; readonly onDone: () => void }) {
   useEffect(() => {
-    if (!message) return;
-    const timer = setTimeout(clear, 2600);
+    const timer = setTimeout(onDone, 2600);
     return () => clearTimeout(timer);
-  }, [message, serial, clear]);
-  return message ? (
+  }, [onDone]);
+  return (
     <div className="toast" role="status" data-testid="toast">
       {message}
     </div>
-  ) : null;
+  );
 }

@@ -3,6 +3,7 @@ import { Icon } from '../icons/Icon.tsx';
 import { useT } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
 import { useTry } from '../try/tryStore.ts';
+import { focusOnMount } from './focusOnMount.ts';
 
 const mod = typeof navigator !== 'undefined' && /Mac/.test(navigator.platform) ? '⌘' : 'Ctrl+';
 
@@ -81,7 +82,7 @@ export function FindBox({ onClose }: { readonly onClose: () => void }) {
     <div className="findbox" data-testid="find">
       <div className="search">
         <Icon name="search" size={14} />
-        <input className="input" autoFocus placeholder={t('toolbar.findPlaceholder')} value={query} onChange={(e) => { setQuery(e.target.value); setActive(0); }} onKeyDown={onKey} onBlur={onClose} data-testid="find.input" />
+        <input className="input" ref={focusOnMount} placeholder={t('toolbar.findPlaceholder')} value={query} onChange={(e) => { setQuery(e.target.value); setActive(0); }} onKeyDown={onKey} onBlur={onClose} data-testid="find.input" />
       </div>
       {query.trim() ? (
         hits.length ? (

@@ -1,6 +1,7 @@
-import { useEffect, useLayoutEffect, useRef, useState, type MouseEvent } from 'react';
+import { useLayoutEffect, useRef, useState, type MouseEvent } from 'react';
 import { useLang, useT } from '../i18n/useT.ts';
 import { formatSeconds, textIn, timeTicks, WORKER_COLOUR, WORKER_ROW, type GanttBar, type GanttRow } from './planView.ts';
+import { keyed } from '../shell/keyed.ts';
 
 const LABEL_W = 150;
 const ROW_H = 30;
@@ -32,7 +33,9 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
   const lang = useLang((s) => s.lang);
   const wrap = useRef<HTMLDivElement>(null);
   const [width, setWidth] = useState(0);
-  const [hover, setHover] = useState<{ bar: GanttBar; x: number; y: number } | null>(null);
+  const [hovered, setHover] = useState<{ bar: GanttBar; x: number; y: number; rows: readonly GanttRow[] } | null>(null);
+  // A tip belongs to the rows it was shown on: a new plan drops it.
+  const hover = hovered?.rows === rows ? hovered : null;
   useLayoutEffect(() => {
     const el = wrap.current;
     if (!el) return;
@@ -41,7 +44,6 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
     ro.observe(el);
     return () => ro.disconnect();
   }, []);
-  useEffect(() => setHover(null), [rows]);
   const span = Math.max(endS, 1);
   const plotW = Math.max(width - LABEL_W - PAD_R, 40);
   const x = (s: number) => LABEL_W + (s / span) * plotW;
@@ -50,10 +52,11 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
 
   const show = (bar: GanttBar) => (e: MouseEvent) => {
     const box = wrap.current!.getBoundingClientRect();
-    setHover({ bar, x: e.clientX - box.left, y: e.clientY - box.top });
+    setHover({ bar, x: e.clientX - box.left, y: e.clientY - box.top, rows });
   };
 
   return (
+    // biome-ignore lint/a11y/noStaticElementInteractions: leaving the chart hides the pointer's hover tip; the chart has no control of its own here
     <div className="gantt" ref={wrap} data-testid={testid} onMouseLeave={() => setHover(null)}>
       {width > 0 ? (
         <svg width={width} height={height} role="img" aria-label={t('gantt.label')}>
@@ -85,15 +88,16 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
                 <text x={24} y={y + ROW_H / 2 + 4} className="gantt-robot">
                   {clip(title, 17)}
                 </text>
-                {r.bars.map((b, k) => {
+                {keyed(r.bars, (b) => (b.kind === 'travel' ? `travel:${b.startS}` : `${b.kind}:${b.step.key}`)).map(({ key, item: b }) => {
                   const bx = x(b.startS);
                   const bw = Math.max(x(b.endS) - bx, 2);
                   const by = y + (ROW_H - BAR_H) / 2;
                   const state = b.kind === 'action' ? stepStates?.get(b.step.key) : undefined;
                   const label = b.kind === 'action' ? skillLabel(b.step.skill) : b.kind === 'worker' ? textIn(b.step.text, lang) : `${b.travel.distanceM.toFixed(1)} m`;
                   return (
+                    // biome-ignore lint/a11y/noStaticElementInteractions: a pointer aid: hovering a bar shows its tip, a click selects its step; keyboard access to the chart is not built yet
                     <g
-                      key={k}
+                      key={key}
                       className={`gantt-bar ${b.kind} ${state ? `st-${state}` : ''}`}
                       onMouseMove={show(b)}
                       onClick={b.kind === 'action' && onStep ? () => onStep(b.step.key) : undefined}

@@ -32,13 +32,13 @@ export function PlanDock() {
   const travelS = chart.rows.reduce((n, r) => n + r.travelS, 0);
   return (
     <section className={`plan-dock ${shown ? 'open' : ''}`} data-testid="plan.dock">
-      <div className="panel-head" onClick={() => setShown(!shown)} role="button" aria-expanded={shown}>
+      <button type="button" className="panel-head" onClick={() => setShown(!shown)} aria-expanded={shown}>
         <Icon name={shown ? 'chevron-down' : 'chevron-right'} size={14} />
         <span>{t('gantt.title')}</span>
         <span className="badge neutral">{formatSeconds(chart.endS)}</span>
         {plan.travel ? <span className="badge neutral">{t('gantt.travelTotal', { time: formatSeconds(travelS) })}</span> : <span className="badge warning">{t('gantt.noTravel')}</span>}
         <span className="grow" />
-      </div>
+      </button>
       {shown ? (
         <div className="scroll">
           <Gantt

@@ -16,6 +16,7 @@ import { robotColour } from './robotColours.ts';
 import { useFleetOrder } from './useFleetOrder.ts';
 import type { Lang, MessageKey } from '../i18n/messages.ts';
 import './studio.css';
+import { keyed } from '../shell/keyed.ts';
 
 /**
  * Try a task before anyone asks for it: its parameters as a form (names and synonyms from the KB
@@ -92,14 +93,14 @@ export function TryPanel() {
             ))}
             <div className="field">
               <div className="field-label">{t('try.oracle')}</div>
-              <div className="segmented" role="radiogroup" aria-label={t('try.oracle')}>
-                <button type="button" role="radio" aria-checked={oracle === 'model'} className={oracle === 'model' ? 'on' : ''} onClick={() => setOracle('model')} data-testid="try.oracle.model">
+              <fieldset className="segmented" aria-label={t('try.oracle')}>
+                <button type="button" aria-pressed={oracle === 'model'} className={oracle === 'model' ? 'on' : ''} onClick={() => setOracle('model')} data-testid="try.oracle.model">
                   {t('try.oracle.model')}
                 </button>
-                <button type="button" role="radio" aria-checked={oracle === 'fleet'} className={oracle === 'fleet' ? 'on' : ''} onClick={() => setOracle('fleet')} data-testid="try.oracle.fleet">
+                <button type="button" aria-pressed={oracle === 'fleet'} className={oracle === 'fleet' ? 'on' : ''} onClick={() => setOracle('fleet')} data-testid="try.oracle.fleet">
                   {t('try.oracle.fleet', { n: online })}
                 </button>
-              </div>
+              </fieldset>
               <div className="help">{oracle === 'model' ? t('try.oracle.modelHelp') : t('try.oracle.fleetHelp')}</div>
             </div>
             <div className="row try-actions">
@@ -365,8 +366,8 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
         <>
           <h3 className="try-h">{t('try.spoken')}</h3>
           <ul className="try-list">
-            {plan.messages.map((m, i) => (
-              <li key={i}>
+            {keyed(plan.messages, (m) => `${m.node}:${m.text}`).map(({ key, item: m }) => (
+              <li key={key}>
                 <span className="muted">{nodeKeyLabel(m.node, task)}</span> “{plan.names ? withDisplayNames(m.text, plan.names) : m.text}”
               </li>
             ))}
@@ -510,8 +511,8 @@ function IssueView({ issue, task, name }: { issue: PlanIssueWire; task: TaskDefi
       ) : null}
       {issue.issues?.length ? (
         <ul className="try-list" data-testid="try.issues">
-          {issue.issues.map((i, k) => (
-            <li key={k}>
+          {keyed(issue.issues, (i) => `${i.node ?? ''}:${i.message}`).map(({ key, item: i }) => (
+            <li key={key}>
               {i.node ? <span className="mono">{i.node}: </span> : null}
               {i.message}
             </li>
@@ -569,8 +570,8 @@ function PathItem({ p, task, active, onClick }: { p: PreflightPath; task: TaskDe
           </div>
           {p.kbChanges.length ? (
             <ul>
-              {p.kbChanges.map((c, i) => (
-                <li key={i}>
+              {keyed(p.kbChanges, (c) => `${c.instance}.${c.property}`).map(({ key, item: c }) => (
+                <li key={key}>
                   {c.name ?? nameOf(kb, c.instance, lang)}.{c.property}: {show(c.from, kb, lang)} → {show(c.to, kb, lang)}
                 </li>
               ))}

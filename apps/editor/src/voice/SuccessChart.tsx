@@ -21,14 +21,21 @@ export function SuccessChart() {
   // The server's records are re-read whenever this session ends a request or gives feedback.
   useEffect(() => {
     let live = true;
-    dialogueApi
-      .utterances()
-      .then((r) => live && setRecords(r))
-      .catch(() => live && setRecords(null));
+    const load = () => {
+      dialogueApi
+        .utterances()
+        .then((r) => live && setRecords(r))
+        .catch(() => live && setRecords(null));
+    };
+    load();
+    const unsubscribe = useVoice.subscribe((s, before) => {
+      if (s.requests !== before.requests) load();
+    });
     return () => {
       live = false;
+      unsubscribe();
     };
-  }, [requests]);
+  }, []);
   const session = useMemo(() => rollingRate(requests.map((r) => r.success), WINDOW), [requests]);
   const all = useMemo(() => rollingRate((records ?? []).map(recordSuccess).filter((x): x is boolean => x !== null), WINDOW), [records]);
   const n = Math.max(session.length, all.length, WINDOW);

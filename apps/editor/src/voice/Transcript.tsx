@@ -2,6 +2,7 @@ import { useEffect, useRef, useState } from 'react';
 import { useT } from '../i18n/useT.ts';
 import type { NluParse } from '../api/dialogue.ts';
 import { useVoice, type TranscriptItem } from './voiceStore.ts';
+import { keyed } from '../shell/keyed.ts';
 
 /** The live transcript (Fig. 93): what the worker said and what the system answered, newest last. */
 export function Transcript({ example }: { readonly example: string }) {
@@ -13,7 +14,7 @@ export function Transcript({ example }: { readonly example: string }) {
   // portrait tablet the talk button would leave the screen with every reply.
   useEffect(() => {
     const el = list.current;
-    if (el) el.scrollTop = el.scrollHeight;
+    if (el && items.length) el.scrollTop = el.scrollHeight;
   }, [items.length]);
   return (
     <section className="voice-card transcript" aria-label={t('voice.transcript')}>
@@ -60,8 +61,8 @@ function Analysis({ parse }: { readonly parse: NluParse }) {
       <dd data-testid="voice.analysis.entities">
         {parse.entities.length === 0
           ? t('voice.noEntities')
-          : parse.entities.map((e, i) => (
-              <span className="entity" key={i} title={pct(e.confidence)}>
+          : keyed(parse.entities, (e) => `${e.entity}=${e.value}`).map(({ key, item: e }) => (
+              <span className="entity" key={key} title={pct(e.confidence)}>
                 <code>{e.entity}</code> {e.value}
               </span>
             ))}
