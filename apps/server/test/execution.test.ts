@@ -2,8 +2,7 @@
 // broker and on a real Mosquitto.
 import { join } from 'node:path';
 import { readFileSync } from 'node:fs';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import WebSocket from 'ws';
+import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, it } from 'vitest';
 import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { startMosquitto } from '../src/mqtt/mosquitto.ts';
@@ -12,26 +11,12 @@ import { addMqttClient } from '../src/mqtt/credentials.ts';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { REPO } from './helpers.ts';
+import { getJson, listen, untilReady, untilRun as until, type RunEvent, type RunView } from './runHelpers.ts';
+import { until as untilTrue, within } from './support/until.ts';
 import { kbOf } from '../../../packages/core/src/task/testing.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
-
-interface RunView {
-  id: string;
-  state: string;
-  reason: string | null;
-  steps: { key: string; robot: string; skill: string; status: string }[];
-}
-
-async function until(url: string, id: string, states: string[], timeoutMs = 30_000): Promise<RunView> {
-  const started = Date.now();
-  for (;;) {
-    const run = (await (await fetch(`${url}/api/tasks/${id}`)).json()) as RunView;
-    if (states.includes(run.state)) return run;
-    if (Date.now() - started > timeoutMs) throw new Error(`task ${id} is ${run.state}, not ${states.join('/')} after ${timeoutMs} ms`);
-    await new Promise((r) => setTimeout(r, 50));
-  }
-}
+const ROBOTS = ['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi'];
 
 const post = (url: string, body: unknown) => fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
 
@@ -40,8 +25,12 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
     let server: RunningServer;
     let fleet: Awaited<ReturnType<typeof startSimFleet>>;
     let stopBroker: () => Promise<void>;
-    const events: { type: string; text?: string; state?: string }[] = [];
-    let ws: WebSocket;
+    let stream: Awaited<ReturnType<typeof listen>>;
+    let events: RunEvent[];
+    /** What was said about one run (another test's run may have said the same). */
+    const said = (id: string) => events.filter((e) => e.type === 'speech' && e.task === id).map((e) => e.text);
+    /** The event stream's word that run `id` reached `state` (after it, every earlier event of the run has arrived). */
+    const reached = (id: string, state: string) => stream.next((e) => e.type === 'task_state' && e.task === id && e.state === state, `run ${id} to be ${state} on /api/events`);
     let supervisorPassword: ReturnType<typeof addMqttClient>;
 
     let credentialsFile: string;
@@ -54,20 +43,18 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: b.mqtt, robotCredentials: credentialsFile });
       if (!r.ok) throw new Error(JSON.stringify(r.issues));
       server = r.value;
-      ws = new WebSocket(server.url.replace('http', 'ws') + '/api/events');
-      ws.on('message', (d) => events.push(JSON.parse(String(d))));
-      await new Promise((r) => ws.once('open', r));
+      stream = await listen(server.url);
+      events = stream.events;
       fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}), speed: 400 });
-      // Wait until the server sees all seven robot services.
-      for (let i = 0; i < 200; i++) {
-        const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
-        if (robots.filter((x) => x.online).length === 7) break;
-        await new Promise((r) => setTimeout(r, 25));
-      }
+      await untilReady(server.url, 7);
     }, 60_000);
 
+    // Each test starts with the whole fleet online and healthy, whatever ran before it.
+    beforeEach(() => untilReady(server.url, 7));
+    afterEach(() => fleet?.clearFaults());
+
     afterAll(async () => {
-      ws?.close();
+      await stream?.close();
       await fleet?.stop();
       await server?.close();
       await stopBroker?.();
@@ -80,27 +67,29 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       const run = await until(server.url, id, ['done', 'failed', 'blocked']);
       expect(run.reason).toBeNull();
       expect(run.state).toBe('done');
+      await reached(id, 'done');
       expect(run.steps.every((s) => s.status === 'finished')).toBe(true);
       expect(run.steps.some((s) => s.skill === 'inspect')).toBe(true);
       const watch = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string };
       expect(watch.location).toBe('Shipping');
-      const types = new Set(events.map((e) => e.type));
+      const types = new Set(events.filter((e) => e.task === id).map((e) => e.type));
       for (const t of ['task_created', 'task_planned', 'action_sent', 'action_state', 'kb_change', 'speech']) expect(types).toContain(t);
       // The fleet came online after the stream opened: each robot announced itself.
-      expect(new Set(events.filter((e) => e.type === 'robot_presence').map((e) => (e as { robot?: string }).robot)).size).toBe(7);
-      expect(events.filter((e) => e.type === 'speech').map((e) => e.text)).toContain('Done: ship object.');
+      const announced = new Set(events.filter((e) => e.type === 'robot_presence').map((e) => e['robot']));
+      expect(ROBOTS.filter((r) => !announced.has(r))).toEqual([]);
+      expect(said(id)).toContain('Done: ship object.');
     }, 60_000);
 
     it('a failed inspection reaches the worker as speech and waits for a decision', async () => {
-      // The watch is at Shipping now; both inspecting robots will fail their inspection.
+      // Both inspecting robots will fail their inspection.
       fleet.injectFault('Kuka', { kind: 'fail', skill: 'inspect' });
       fleet.injectFault('YuMi', { kind: 'fail', skill: 'inspect' });
       const { id } = (await (await post(server.url + '/api/tasks', { task: 'inspect_object', args: { object: 'Watch 0815' } })).json()) as { id: string };
       const blocked = await until(server.url, id, ['blocked', 'done', 'failed']);
       expect(blocked.state).toBe('blocked');
       expect(blocked.reason).toMatch(/could not inspect Watch 0815/);
-      expect(events.some((e) => e.type === 'speech' && /Problem: .*inspect Watch 0815/.test(e.text ?? ''))).toBe(true);
-      expect(events.some((e) => e.type === 'transfer_of_control')).toBe(true);
+      await stream.next((e) => e.type === 'speech' && e.task === id && /Problem: .*inspect Watch 0815/.test(String(e['text'])), 'the worker to hear the problem');
+      await stream.next((e) => e.type === 'transfer_of_control' && e.task === id, 'a transfer of control on /api/events');
       // The same transfer of control is on MQTT, retained, and an answer there is heard.
       const client = await connectMqtt(server.brokerUrl, { clientId: 'control-room', ...(server.embeddedBroker && supervisorPassword.ok ? { username: 'control-room', password: supervisorPassword.value } : {}) });
       const announced = new Promise<{ reason: string; options: string[] }>((resolve) => {
@@ -109,14 +98,13 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
         });
       });
       await client.subscribeAsync(`skillflow/v1/tasks/${id}/blocked`, { qos: 1 });
-      const blockedMessage = await announced;
+      const blockedMessage = await within('the retained transfer of control on MQTT', announced);
       expect(blockedMessage.reason).toMatch(/could not inspect Watch 0815/);
       expect(blockedMessage.options).toEqual(['retry', 'skip', 'replan', 'abort']);
       await client.publishAsync(`skillflow/v1/tasks/${id}/resolve`, JSON.stringify({ action: 'abort' }), { qos: 1 });
       expect((await until(server.url, id, ['failed'])).state).toBe('failed');
       await client.endAsync();
       expect((await post(server.url + `/api/tasks/${id}/resolve`, { action: 'abort' })).status).toBe(409);
-      fleet.clearFaults();
     }, 60_000);
 
     it('a defect found by the inspection follows the model: the watch is brought back, not shipped, and the worker hears why', async () => {
@@ -125,63 +113,81 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       const before = ((await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string }).location;
       const { id } = (await (await post(server.url + '/api/tasks', { task: 'ship_object', args: { x: 'Watch 0815' } })).json()) as { id: string };
       const run = await until(server.url, id, ['done', 'failed', 'blocked']);
-      fleet.clearFaults();
       // ship_object's on_error catches inspect_object's exception (thesis Fig. 88): the task ends
       // normally after telling the worker, and nothing goes to shipping.
       expect(run.state).toBe('done');
       expect(run.steps.some((s) => s.key.startsWith('ship:'))).toBe(false);
       expect(run.steps.find((s) => s.skill === 'inspect')).toMatchObject({ status: 'finished', outcome: 'defect' });
-      const said = events.filter((e) => e.type === 'speech').map((e) => e.text);
-      expect(said).toContain('The inspection found a defect on Watch 0815.');
-      expect(said).toContain('The inspection of Watch 0815 failed, so it was not shipped. Please have a look at it.');
+      await reached(id, 'done');
+      expect(said(id)).toContain('The inspection found a defect on Watch 0815.');
+      expect(said(id)).toContain('The inspection of Watch 0815 failed, so it was not shipped. Please have a look at it.');
       const after = ((await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string }).location;
       expect(after).toBe(before);
     }, 60_000);
 
     it('pauses: actions in flight finish, nothing new starts until it resumes', async () => {
       const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
-      let run: RunView;
-      do run = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
-      while (!run.steps.some((s) => s.status === 'sent') && !['done', 'failed'].includes(run.state));
+      await stream.next((e) => e.type === 'action_sent' && e.task === id, `the first action of run ${id} to be sent`);
       expect((await post(`${server.url}/api/tasks/${id}/pause`, {})).status).toBe(200);
-      await new Promise((r) => setTimeout(r, 400));
-      const held = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
-      await new Promise((r) => setTimeout(r, 400));
-      const still = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
-      expect(still.steps.map((s) => s.status)).toEqual(held.steps.map((s) => s.status));
-      expect(held.steps.some((s) => s.status === 'sent')).toBe(false);
+      // The pause is said at once; the run's events before it tell what was in flight then.
+      const paused = await stream.next((e) => e.type === 'speech' && e.task === id && e.text === 'Pausing bring object.', 'the pause to be said');
+      const before = events.filter((e) => e.task === id && e.seq < paused.seq);
+      const ended = (e: RunEvent) => e.type === 'action_state' && ['finished', 'failed', 'cancelled'].includes(String(e['status']));
+      const inFlight = before.filter((e) => e.type === 'action_sent' && !before.some((f) => ended(f) && f['step'] === e['step'])).map((e) => String(e['step']));
+      expect(inFlight.length).toBeGreaterThan(0);
+      // What was in flight finishes: the robots are not stopped.
+      for (const step of inFlight) {
+        const end = await stream.next((e) => ended(e) && e.task === id && e['step'] === step, `step ${step}, in flight at the pause, to end`);
+        expect(end['status']).toBe('finished');
+      }
+      // Nothing new was sent: a step that became ready would have gone out as the last one ended.
+      const held = await getJson<RunView>(`${server.url}/api/tasks/${id}`);
+      expect(held.state).toBe('running');
+      expect(held.steps.filter((s) => s.status === 'sent')).toEqual([]);
+      expect(held.steps.some((s) => s.status === 'waiting')).toBe(true);
       expect((await post(`${server.url}/api/tasks/${id}/resume`, {})).status).toBe(200);
+      const resumed = await stream.next((e) => e.type === 'speech' && e.task === id && e.text === 'Continuing bring object.', 'the resume to be said');
       expect((await until(server.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
+      await reached(id, 'done');
+      // Over the whole run: no action went out between the pause and the resume, and the rest after it.
+      const sent = events.filter((e) => e.type === 'action_sent' && e.task === id);
+      expect(sent.filter((e) => e.seq > paused.seq && e.seq < resumed.seq)).toEqual([]);
+      expect(sent.filter((e) => e.seq > resumed.seq).length).toBe(held.steps.filter((s) => s.status === 'waiting').length);
     }, 60_000);
 
     it('cancels: robots stop cleanly and the KB reflects only what was finished', async () => {
+      // The band's store never ends by itself (the robot hangs in it): the cancel is what ends it.
+      const planned = (await (await post(server.url + '/api/plan', { task: 'bring_object', args: { object: 'brown leather band' }, oracle: 'fleet' })).json()) as { steps: { robot: string; skill: string }[] };
+      fleet.injectFault(planned.steps.find((s) => s.skill === 'store')!.robot, { kind: 'hang', skill: 'store' });
       const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'brown leather band' } })).json()) as { id: string };
-      let run: RunView;
-      do run = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
-      while (!run.steps.some((s) => s.status === 'sent') && !['done', 'failed'].includes(run.state));
+      const storing = await stream.next((e) => e.type === 'action_sent' && e.task === id && e['skill'] === 'store', `run ${id} to send the store`);
       expect((await post(`${server.url}/api/tasks/${id}/cancel`, {})).status).toBe(200);
-      const ended = await until(server.url, id, ['cancelled']);
-      await new Promise((r) => setTimeout(r, 300));
-      const final = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
-      expect(ended.state).toBe('cancelled');
-      expect(final.steps.some((s) => s.status === 'sent')).toBe(false);
-      // Not at the workplace: the last unload never ran.
-      const band = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('brown leather band'))).json()) as { location: string };
-      expect(band.location).not.toBe('Workplace');
+      // Cancelled once the hanging robot reported its action ended; nothing is left in flight.
+      const ended = await until(server.url, id, ['cancelled'], (r) => !r.steps.some((s) => s.status === 'sent'));
+      expect(ended.steps.find((s) => s.key === storing['step'])!.status).toBe('cancelled');
+      // Steps form a chain: those before the store finished, the store was cancelled, none after it was sent.
+      const at = ended.steps.findIndex((s) => s.key === storing['step']);
+      expect(ended.steps.map((s) => s.status)).toEqual(ended.steps.map((_, i) => (i < at ? 'finished' : i === at ? 'cancelled' : 'waiting')));
+      // The band was picked up and never put down: the robot that grabbed it holds it, still at the
+      // storage (its drive to the workplace never started).
+      const grab = ended.steps.find((s) => s.skill === 'grab')!;
+      const band = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('brown leather band'))).json()) as { location: string; properties: { location: string } };
+      expect(band.properties.location).toBe(grab.robot);
+      expect(band.location).toBe('Storage');
     }, 60_000);
 
     it('a robot that drops mid-action is planned around', async () => {
-      const planned = (await (await post(server.url + '/api/plan', { task: 'bring_object', args: { object: 'Crystalclear 40mm' } })).json()) as { steps: { robot: string; skill: string }[] };
+      const planned = (await (await post(server.url + '/api/plan', { task: 'bring_object', args: { object: 'Crystalclear 40mm' }, oracle: 'fleet' })).json()) as { steps: { robot: string; skill: string }[] };
       const victim = planned.steps.find((s) => s.skill === 'grab')!.robot;
       fleet.injectFault(victim, { kind: 'disconnect', skill: 'grab', reconnectAfterMs: 3000 });
       const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Crystalclear 40mm' } })).json()) as { id: string };
       const run = await until(server.url, id, ['done', 'failed', 'blocked']);
       expect(run.state).toBe('done');
-      expect(events.some((e) => e.type === 'speech' && e.text === `${victim} is not responding; looking for another way.`)).toBe(true);
+      await reached(id, 'done');
+      expect(said(id)).toContain(`${victim} is not responding; looking for another way.`);
       expect(run.steps.filter((s) => s.skill === 'grab').every((s) => s.robot !== victim)).toBe(true);
       const glass = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Crystalclear 40mm'))).json()) as { location: string };
       expect(glass.location).toBe('Workplace');
-      fleet.clearFaults();
     }, 60_000);
 
     it('a robot service the scenario does not know joins the fleet with its factsheet', async () => {
@@ -198,24 +204,16 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       if (!password.ok) throw new Error(JSON.stringify(password.issues));
       const extra = await startSimFleet({ kb: courierKb, brokerUrl: server.brokerUrl, credentials: { ...server.mqttCredentials!, robots: { Courier: password.value } }, speed: 400 });
       try {
-        for (let i = 0; i < 200; i++) {
-          const candidates = (await (await fetch(server.url + '/api/robots/candidates')).json()) as { serial: string }[];
-          if (candidates.some((c) => c.serial === 'Courier')) break;
-          await new Promise((r) => setTimeout(r, 25));
-        }
+        await untilTrue('Courier to be a candidate', async () => ((await (await fetch(server.url + '/api/robots/candidates')).json()) as { serial: string }[]).some((c) => c.serial === 'Courier'));
         // Announced but not part of the fleet: not listed, not planned onto, until approved.
         expect(((await (await fetch(server.url + '/api/robots')).json()) as { id: string }[]).some((r) => r.id === 'Courier')).toBe(false);
         expect(events.some((e) => e.type === 'robot_joined')).toBe(false);
         const approved = await post(server.url + '/api/robots/Courier/approve', {});
         expect(approved.status).toBe(200);
-        let courier: { id: string; online: boolean; skills: Record<string, string[]> } | undefined;
-        for (let i = 0; i < 200 && !courier?.online; i++) {
-          courier = ((await (await fetch(server.url + '/api/robots')).json()) as NonNullable<typeof courier>[]).find((r) => r.id === 'Courier');
-          await new Promise((r) => setTimeout(r, 25));
-        }
-        expect(courier?.online).toBe(true);
-        expect(Object.keys(courier!.skills).sort()).toEqual(['grab', 'move', 'store']);
-        expect(events.some((e) => e.type === 'robot_joined' && (e as { robot?: string }).robot === 'Courier')).toBe(true);
+        type Listed = { id: string; online: boolean; skills: Record<string, string[]> };
+        const courier = await untilTrue('the approved Courier to be listed online', async () => ((await (await fetch(server.url + '/api/robots')).json()) as Listed[]).find((r) => r.id === 'Courier' && r.online));
+        expect(Object.keys(courier.skills).sort()).toEqual(['grab', 'move', 'store']);
+        await stream.next((e) => e.type === 'robot_joined' && e['robot'] === 'Courier', 'Courier to join on /api/events');
         // The fast newcomer is the cheapest way to bring a housing (too heavy for the drone).
         const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'EdelSilver C' } })).json()) as { id: string };
         const run = await until(server.url, id, ['done', 'failed', 'blocked']);
@@ -223,6 +221,8 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
         expect(run.steps.some((s) => s.robot === 'Courier')).toBe(true);
       } finally {
         await extra.stop();
+        // Offline again, so the tests after this one plan with the scenario's fleet only.
+        await untilTrue('Courier to be listed offline after its service stopped', async () => !((await (await fetch(server.url + '/api/robots')).json()) as { id: string; online: boolean }[]).some((r) => r.id === 'Courier' && r.online));
       }
     }, 60_000);
 

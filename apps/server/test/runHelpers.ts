@@ -4,6 +4,7 @@
 import { spawn, type ChildProcess } from 'node:child_process';
 import WebSocket from 'ws';
 import { CLI, REPO, startServe } from './helpers.ts';
+import { until, within, type UntilOptions } from './support/until.ts';
 
 export interface RunEvent {
   readonly type: string;
@@ -55,25 +56,33 @@ export async function startRobots(serve: Serve, models: string, count: number, s
   };
 }
 
-/** Until the server plans with `count` robots (online, factsheet arrived). */
+/** Until the server plans with `count` robots (online, factsheet arrived); fails naming how many are. */
 export async function untilReady(url: string, count: number, broken: () => string | undefined = () => undefined): Promise<void> {
-  for (;;) {
-    const list = await getJson<{ ready: boolean }[]>(`${url}/api/robots`);
-    if (list.filter((x) => x.ready).length >= count) return;
-    const why = broken();
-    if (why) throw new Error(why);
-    await new Promise((r) => setTimeout(r, 50));
-  }
+  let ready: string[] = [];
+  await until(
+    () => `${count} robots ready at ${url} (ready: ${ready.join(', ') || 'none'})`,
+    async () => {
+      const why = broken();
+      if (why) throw new Error(why);
+      ready = (await getJson<{ id: string; ready: boolean }[]>(`${url}/api/robots`)).filter((x) => x.ready).map((x) => x.id);
+      return ready.length >= count;
+    },
+    { everyMs: 50 },
+  );
 }
 
-/** Polls a run until it is in one of `states`. */
-export async function until(url: string, id: string, states: readonly string[], what: (run: RunView) => boolean = () => true): Promise<RunView> {
-  for (;;) {
-    const r = await fetch(`${url}/api/tasks/${id}`);
-    const run = r.status === 200 ? ((await r.json()) as RunView) : undefined;
-    if (run && states.includes(run.state) && what(run)) return run;
-    await new Promise((r2) => setTimeout(r2, 40));
-  }
+/** Until run `id` is in one of `states` (and `what` holds); fails naming the state it is in. */
+export async function untilRun(url: string, id: string, states: readonly string[], what: (run: RunView) => boolean = () => true, options: UntilOptions = {}): Promise<RunView> {
+  let last: RunView | undefined;
+  return until(
+    () => `run ${id} to be ${states.join('/')} (it is ${last ? `${last.state}${last.reason ? `: ${last.reason}` : ''}` : 'not found'})`,
+    async () => {
+      const r = await fetch(`${url}/api/tasks/${id}`);
+      last = r.status === 200 ? ((await r.json()) as RunView) : undefined;
+      return last && states.includes(last.state) && what(last) && last;
+    },
+    { everyMs: 40, ...options },
+  );
 }
 
 export async function start(url: string, task: string, args: Record<string, string>, startedBy?: unknown): Promise<string> {
@@ -94,7 +103,7 @@ export async function runEvents(url: string, id: string, after = 0): Promise<Run
 }
 
 /** The `/api/events` WebSocket, collecting what it receives. */
-export async function listen(url: string): Promise<{ events: RunEvent[]; close(): Promise<void>; next(match: (e: RunEvent) => boolean): Promise<RunEvent> }> {
+export async function listen(url: string): Promise<{ events: RunEvent[]; close(): Promise<void>; next(match: (e: RunEvent) => boolean, what?: string): Promise<RunEvent> }> {
   const ws = new WebSocket(url.replace('http', 'ws') + '/api/events');
   const events: RunEvent[] = [];
   const waiters: { match: (e: RunEvent) => boolean; done: (e: RunEvent) => void }[] = [];
@@ -115,9 +124,9 @@ export async function listen(url: string): Promise<{ events: RunEvent[]; close()
         ws.once('close', () => done());
         ws.close();
       }),
-    next: (match) => {
+    next: (match, what = 'a matching event on /api/events') => {
       const seen = events.find(match);
-      return seen ? Promise.resolve(seen) : new Promise((done) => waiters.push({ match, done }));
+      return seen ? Promise.resolve(seen) : within(what, new Promise((done) => waiters.push({ match, done })));
     },
   };
 }

@@ -4,7 +4,7 @@
 // store, also after the server restarted; the run list says who started a run and how long it took.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startServe } from './helpers.ts';
-import { getJson, listen, post, runEvents, start, startRobots, until, type RunEvent, type RunView, type Serve } from './runHelpers.ts';
+import { getJson, listen, post, runEvents, start, startRobots, untilRun, type RunEvent, type RunView, type Serve } from './runHelpers.ts';
 
 const MODELS = 'models/mrk40';
 
@@ -31,7 +31,7 @@ describe('a run node by node, live and replayed', () => {
 
   it('ship_object: every node of the path is entered and then left, in the order of the path, each after what it waits for', async () => {
     const id = await start(serve.url, 'ship_object', { x: 'Watch 0815' }, { kind: 'editor' });
-    const run = await until(serve.url, id, ['done', 'failed', 'blocked', 'cancelled']);
+    const run = await untilRun(serve.url, id, ['done', 'failed', 'blocked', 'cancelled']);
     expect(run.reason).toBeNull();
     expect(run.state).toBe('done');
     const events = await runEvents(serve.url, id);
@@ -84,7 +84,7 @@ describe('a run node by node, live and replayed', () => {
     await socket.close();
     const seen = socket.events.filter((e) => typeof e.seq === 'number');
     const last = seen.at(-1)!.seq;
-    await until(serve.url, id, ['done', 'failed', 'blocked']);
+    await untilRun(serve.url, id, ['done', 'failed', 'blocked']);
     // Back online: everything after the last event it saw, page by page.
     const missed: RunEvent[] = [];
     for (let after = last; ; ) {
@@ -126,7 +126,7 @@ describe('replay after a restart', () => {
     let before: RunEvent[];
     try {
       id = await start(first.url, 'bring_object', { object: 'Precise Clock A3' }, { kind: 'voice', session: 'tab-1' });
-      expect((await until(first.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
+      expect((await untilRun(first.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
       before = await runEvents(first.url, id);
     } finally {
       await robots.stop();
@@ -145,7 +145,7 @@ describe('replay after a restart', () => {
       const created = (await runEvents(second.url, next))[0]!;
       expect(created.type).toBe('task_created');
       expect(created.seq).toBeGreaterThan(before.at(-1)!.seq);
-      await until(second.url, next, ['done', 'failed', 'blocked']);
+      await untilRun(second.url, next, ['done', 'failed', 'blocked']);
     } finally {
       await robots.stop();
       await second.stop();

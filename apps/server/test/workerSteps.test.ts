@@ -8,7 +8,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { REPO, startServe } from './helpers.ts';
-import { getJson, listen, post, runEvents, start, startRobots, until, type RunEvent, type RunView, type Serve } from './runHelpers.ts';
+import { getJson, listen, post, runEvents, start, startRobots, untilRun, type RunEvent, type RunView, type Serve } from './runHelpers.ts';
+import { until } from './support/until.ts';
 
 const FIXTURE = 'apps/server/test/fixtures/worker-step';
 
@@ -39,7 +40,7 @@ describe('worker steps on the parts desk (the worker’s time weighs 10 per seco
 
   it('a robot able to fetch the part does it, not the worker, and the plan says why', async () => {
     const id = await start(serve.url, 'fetch_part', { part: 'part_17' });
-    const run = await until(serve.url, id, ['done', 'failed', 'blocked']);
+    const run = await untilRun(serve.url, id, ['done', 'failed', 'blocked']);
     expect(run.state).toBe('done');
     const plan = run.plan as unknown as { variant: { choices: string[] }; worker: { steps: unknown[]; note: string }; cost: { total: number } };
     expect(plan.variant.choices).toEqual(['branch 1 of who']);
@@ -76,7 +77,7 @@ describe('worker steps on the parts desk (the worker’s time weighs 10 per seco
       const ok = await done(serve.url, id, 'unpack');
       expect(ok.status).toBe(200);
       expect(((await ok.json()) as RunView).nodes.find((n) => n.key === 'unpack')!.state).toBe('left');
-      expect((await until(serve.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
+      expect((await untilRun(serve.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
       const events = await runEvents(serve.url, id);
       const confirmed = events.find((e) => e.type === 'worker_step' && e['state'] === 'done')!;
       const firstSent = events.find((e) => e.type === 'action_sent')!;
@@ -116,7 +117,7 @@ describe('worker steps on the parts desk (the worker’s time weighs 10 per seco
       expect(wrong.status).toBe(400);
       expect(await wrong.json()).toMatchObject({ code: 'not_an_option', options: ['yes', 'no'] });
       expect((await done(serve.url, id, 'ask', { answer: 'No' })).status).toBe(200);
-      expect((await until(serve.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
+      expect((await untilRun(serve.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
       const events = await runEvents(serve.url, id);
       expect(events.filter((e) => e.type === 'worker_step').map((e) => e['state'])).toEqual(['waiting', 'timed_out', 'waiting', 'done']);
       expect(events.filter((e) => e.type === 'worker_step').at(-1)!['answer']).toBe('no');
@@ -151,7 +152,7 @@ describe('worker steps when the worker’s time weighs less than the robot’s (
       // What the worker does is recorded once they said so, not before.
       expect((await getJson<{ location: string }>(`${serve.url}/api/kb/instances/part_17`)).location).toBe('Storage');
       expect((await done(serve.url, id, 'ask')).status).toBe(200);
-      expect((await until(serve.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
+      expect((await untilRun(serve.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
       expect((await getJson<{ location: string }>(`${serve.url}/api/kb/instances/part_17`)).location).toBe('Workplace');
       const events = await runEvents(serve.url, id);
       const confirmed = events.find((e) => e.type === 'worker_step' && e['state'] === 'done')!;
@@ -176,7 +177,7 @@ describe('worker steps when the worker’s time weighs less than the robot’s (
     let before: RunEvent;
     try {
       id = await start(first.url, 'fetch_part', { part: 'part_17' });
-      await until(first.url, id, ['running'], (r) => r.nodes.some((n) => n.worker?.state === 'waiting'));
+      await untilRun(first.url, id, ['running'], (r) => r.nodes.some((n) => n.worker?.state === 'waiting'));
       before = (await runEvents(first.url, id)).find((e) => e.type === 'worker_step')!;
       first.child.kill('SIGKILL');
       await new Promise((r) => first.child.once('close', r));
@@ -187,14 +188,13 @@ describe('worker steps when the worker’s time weighs less than the robot’s (
     robots = await startRobots(second, models, 1);
     try {
       // Taken up again: the worker is told again, with the same step.
-      const run = await until(second.url, id, ['running'], (r) => r.nodes.some((n) => n.worker?.state === 'waiting'));
+      const run = await untilRun(second.url, id, ['running'], (r) => r.nodes.some((n) => n.worker?.state === 'waiting'));
       expect(run.nodes.find((n) => n.key === 'ask')!.state).toBe('entered');
-      let again: RunEvent | undefined;
-      while (!(again = (await runEvents(second.url, id, before.seq)).find((e) => e.type === 'worker_step' && e['state'] === 'waiting'))) await new Promise((r) => setTimeout(r, 40));
+      const again = await until('the restarted server to tell the worker again', async () => (await runEvents(second.url, id, before.seq)).find((e) => e.type === 'worker_step' && e['state'] === 'waiting'), { everyMs: 40 });
       // Its time runs from when it first began to wait.
       expect(again).toMatchObject({ step: 'ask', text: before['text'] as object, timeoutSeconds: 300, since: before['since'] as string });
       expect((await done(second.url, id, 'ask')).status).toBe(200);
-      expect((await until(second.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
+      expect((await untilRun(second.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
     } finally {
       await robots.stop();
       await second.stop();
