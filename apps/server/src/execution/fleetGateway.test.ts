@@ -7,6 +7,7 @@ import { connectMqtt } from '../mqtt/client.ts';
 import { startSimFleet } from '../fleet/simFleet.ts';
 import { loadScenarioDir } from '../scenario.ts';
 import { FleetGateway } from './fleetGateway.ts';
+import { until } from '../../test/support/until.ts';
 
 const dir = join(new URL('../../../../', import.meta.url).pathname, 'models/mrk40');
 const scenario = loadScenarioDir(dir);
@@ -20,11 +21,13 @@ describe('planning with feasibility asked over MQTT', () => {
   let fleet: Awaited<ReturnType<typeof startSimFleet>>;
   let gateway: FleetGateway;
   const all = ['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi'];
+  /** What the gateway logged: every message it drops is logged. */
+  const logged: string[] = [];
 
   beforeAll(async () => {
     broker = await startEmbeddedBroker();
     fleet = await startSimFleet({ kb: scenario.value.kb, brokerUrl: broker.url, speed: 50 });
-    gateway = await FleetGateway.connect(broker.url);
+    gateway = await FleetGateway.connect(broker.url, { log: (line) => logged.push(line) });
     await gateway.waitForRobots(all);
   });
   afterAll(async () => {
@@ -49,20 +52,52 @@ describe('planning with feasibility asked over MQTT', () => {
   });
 
   it('drops invalid messages and keeps working', async () => {
+    const mavic = () => gateway.robots().find((r) => r.robot.serialNumber === 'Mavic2')!;
+    const rejectedBefore = mavic().rejected;
     const rogue = await connectMqtt(broker.url, { clientId: 'rogue' });
     await rogue.publishAsync('uagv/v2/DJI/Mavic2/state', Buffer.from('{"not": "a state"'));
     await rogue.publishAsync('uagv/v2/Nobody/ghost/connection', Buffer.alloc(1024 * 1024, 120));
     await rogue.endAsync();
+    // Both reached the gateway and were dropped (each drop is logged), before anything is asserted about them.
+    const dropped = (topic: string) => logged.some((l) => l.startsWith(`dropped message on ${topic}: `));
+    await until(() => `the gateway to drop both rogue messages (logged: ${logged.join(' | ') || 'nothing'})`, () => dropped('uagv/v2/DJI/Mavic2/state') && dropped('uagv/v2/Nobody/ghost/connection'));
+    expect(mavic().rejected).toBe(rejectedBefore + 1);
+    expect(gateway.onlineRobots()).toContain('Mavic2');
     const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, { task: 'bring_object', args: { object: 'Precise Clock A3' } });
     expect(p.ok).toBe(true);
     expect(gateway.onlineRobots()).not.toContain('ghost');
   });
 
+});
+
+describe('planning when a robot service goes offline', () => {
+  let broker: EmbeddedBroker;
+  let fleet: Awaited<ReturnType<typeof startSimFleet>>;
+  let gateway: FleetGateway;
+
+  // A fleet of its own: stopping Kuka must not change what the other tests plan with.
+  beforeAll(async () => {
+    broker = await startEmbeddedBroker();
+    fleet = await startSimFleet({ kb: scenario.value.kb, brokerUrl: broker.url, speed: 50 });
+    gateway = await FleetGateway.connect(broker.url);
+    await gateway.waitForRobots([...scenario.value.kb.getRobots()].map((r) => r.id));
+  });
+  afterAll(async () => {
+    await gateway?.close();
+    await fleet?.stop();
+    await broker?.close();
+  });
+
   it('plans without a robot whose service went offline', async () => {
+    const call = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
+    // With Kuka online it is Kuka's inspection (as with the robot models)…
+    const before = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, call);
+    if (!before.ok) throw new Error(before.issue.message);
+    expect(before.plan.steps.find((s) => s.skill === 'inspect')!.robot).toBe('Kuka');
+    // …and once its service says it is gone (its OFFLINE connection message), YuMi's.
     await fleet.robots.get('Kuka')!.stop();
-    await new Promise((r) => setTimeout(r, 200));
-    expect(gateway.onlineRobots()).not.toContain('Kuka');
-    const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, { task: 'inspect_object', args: { object: 'EdelGold B-' } });
+    await until('the gateway to see Kuka offline', () => !gateway.onlineRobots().includes('Kuka'));
+    const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, call);
     if (!p.ok) throw new Error(p.issue.message);
     expect(p.plan.steps.find((s) => s.skill === 'inspect')!.robot).toBe('YuMi');
     expect(p.plan.bindings['$location_B']).toBe('YuMiCell');

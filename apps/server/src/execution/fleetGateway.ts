@@ -120,16 +120,27 @@ export class FleetGateway {
     return this.robots().filter((r) => r.online && r.factsheet).map((r) => r.robot.serialNumber);
   }
 
-  /** Resolves once every robot in `serials` is online (or rejects after `timeoutMs`). */
-  async waitForRobots(serials: readonly string[], timeoutMs = 10_000): Promise<void> {
-    const started = Date.now();
-    while (!serials.every((s) => this.onlineRobots().includes(s))) {
-      if (Date.now() - started > timeoutMs) {
-        const missing = serials.filter((s) => !this.onlineRobots().includes(s));
-        throw new Error(`robot services not online after ${timeoutMs} ms: ${missing.join(', ')}`);
-      }
-      await new Promise((r) => setTimeout(r, 25));
-    }
+  /** Resolves once every robot in `serials` is online with its factsheet (or rejects after `timeoutMs`, naming those missing). */
+  waitForRobots(serials: readonly string[], timeoutMs = 10_000): Promise<void> {
+    const missing = () => serials.filter((s) => !this.onlineRobots().includes(s));
+    return new Promise((resolve, reject) => {
+      // Checked on every connection, factsheet or state message: no polling.
+      const check = () => {
+        if (missing().length > 0) return;
+        finish();
+        resolve();
+      };
+      const timer = setTimeout(() => {
+        finish();
+        reject(new Error(`robot services not online after ${timeoutMs} ms: ${missing().join(', ')}`));
+      }, timeoutMs);
+      const off = this.onRobotChange(check);
+      const finish = () => {
+        clearTimeout(timer);
+        off();
+      };
+      check();
+    });
   }
 
   /** Resolves true once `serial` is online, or false when `stop()` says to give up first. */
