@@ -78,7 +78,9 @@ describe.each(brokers)('MQTT transport on $name', ({ start }) => {
     expect(validateIncoming(m.topic, m.payload)).toEqual({ ok: true, robot, topic: 'state', message: state });
   });
 
-  it('QoS 1 command→reply round trips are fast (TCP_NODELAY on both ends; Nagle stalls ≥ 40 ms)', async () => {
+  // How fast they are (TCP_NODELAY on both ends; Nagle stalls ≥ 40 ms) is measured by `npm run bench`
+  // (apps/server/bench/mqtt.bench.ts, against Nagle on in the same run), not asserted on a shared machine.
+  it('QoS 1 command→reply round trips: each reply answers its own command, in order', async () => {
     const robot = freshRobot();
     const cmd = buildTopic(robot, 'instantActions');
     const reply = buildTopic(robot, 'state');
@@ -87,16 +89,15 @@ describe.each(brokers)('MQTT transport on $name', ({ start }) => {
     agv.on('message', (_t, payload) => agv.publishAsync(reply, payload, { qos: 1 }).catch(() => {})); // may race the final endAsync
     await agv.subscribeAsync(cmd, { qos: 1 });
     await fleet.subscribeAsync(reply, { qos: 1 });
-    const times: number[] = [];
+    const replies: string[] = [];
+    fleet.on('message', (topic, payload) => topic === reply && replies.push(payload.toString()));
     for (let i = 0; i < 30; i++) {
-      const t0 = performance.now();
       const back = waitForMessage(fleet, (m) => m.topic === reply && m.payload.toString() === String(i));
       await fleet.publishAsync(cmd, String(i), { qos: 1 });
-      await back;
-      times.push(performance.now() - t0);
+      expect((await back).packet.qos).toBe(1);
     }
-    times.sort((a, b) => a - b);
-    expect(times[15]).toBeLessThan(25);
+    // One reply per command, none lost or doubled, none overtaking another.
+    expect(replies).toEqual(Array.from({ length: 30 }, (_, i) => String(i)));
   });
 
   it('keeps `connection` retained and delivers the CONNECTIONBROKEN last will when the socket dies', async () => {
