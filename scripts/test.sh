@@ -32,4 +32,8 @@ fi
 npm run --silent typecheck
 # The browser tests run against the built editor; build it now so they test these sources.
 npm run --silent build:editor >/dev/null
-npx vitest run "$@"
+# Tests run in random order, so none can lean on what another left behind. The seed is printed so
+# a failing order can be run again: SKILLFLOW_TEST_SEED=<seed> npm test.
+seed=${SKILLFLOW_TEST_SEED:-$RANDOM}
+echo "Test order: shuffled with seed $seed (again: SKILLFLOW_TEST_SEED=$seed npm test)"
+npx vitest run --sequence.shuffle --sequence.seed="$seed" "$@"

@@ -3,6 +3,7 @@ import { cpSync, mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { REPO, startServe } from './helpers.ts';
+import { untilRun } from './runHelpers.ts';
 import WebSocket from 'ws';
 import { confidenceBand, type NluParse } from '@skillflow/core';
 
@@ -63,9 +64,7 @@ describe('HTTP API', () => {
     const res = await post('/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } });
     expect(res.status).toBe(202);
     const { id } = (await res.json()) as { id: string };
-    let run: { state: string; reason: string };
-    do run = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as typeof run;
-    while (run.state === 'planning' || run.state === 'queued');
+    const run = await untilRun(server.url, id, ['failed', 'done', 'blocked', 'running', 'cancelled']);
     expect(run.state).toBe('failed');
     expect(run.reason).toMatch(/no robot/);
     const resolve = await post(`/api/tasks/${id}/resolve`, { action: 'retry' });

@@ -6,6 +6,7 @@ import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
 import { runCli, startServe } from './helpers.ts';
+import { until } from './support/until.ts';
 
 interface Session {
   cookie?: string;
@@ -225,12 +226,9 @@ describe('beyond loopback', () => {
       expect((await call('/api/robots', carol)).status).toBe(200);
       const r = await runCli(['user', 'remove', 'carol', '--auth', users]);
       expect(r.code).toBe(0);
-      let status = 200;
       // The server looks at the file at most once a second.
-      for (let i = 0; i < 100 && status === 200; i++) {
-        status = (await call('/api/robots', carol)).status;
-        if (status === 200) await new Promise((res) => setTimeout(res, 50));
-      }
+      let status = 200;
+      await until(() => `the removed user to be refused (still ${status})`, async () => (status = (await call('/api/robots', carol)).status) !== 200, { everyMs: 50 });
       expect(status).toBe(401);
     });
   });

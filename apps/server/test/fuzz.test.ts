@@ -10,6 +10,8 @@ import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet, type SimFleet } from '../src/fleet/simFleet.ts';
 import { connectMqtt, type MqttClient } from '../src/mqtt/client.ts';
 import { REPO } from './helpers.ts';
+import { until } from './support/until.ts';
+import { untilRun } from './runHelpers.ts';
 
 const TASKS = ['bring_object', 'ship_object', 'inspect_object', 'glue_objects', 'bring_matching_screws', 'move_object', 'nope', '__proto__'];
 const OBJECTS = ['Precise Clock A3', 'EdelGold B-', 'Watch 0815', 'Crystalclear 45mm', 'Mars rover', ''];
@@ -163,12 +165,16 @@ describe('fuzz: random HTTP requests and MQTT messages', () => {
     expect(sent).toBeGreaterThanOrEqual(5000);
     expect((await fetch(server.url + '/api/health')).status).toBe(200);
     // Every run the fuzz started got past planning: none sits in "planning" or "queued" undriven.
-    for (let i = 0; ; i++) {
-      const runs = (await (await fetch(server.url + '/api/tasks')).json()) as { id: string; state: string }[];
-      if (!runs.some((r) => r.state === 'planning' || r.state === 'queued')) break;
-      if (i > 1200) throw new Error(`runs still waiting to be planned: ${runs.filter((r) => r.state === 'planning' || r.state === 'queued').map((r) => r.id).join(', ')}`);
-      await new Promise((r) => setTimeout(r, 50));
-    }
+    let waiting: string[] = [];
+    await until(
+      () => `every run the fuzz started to get past planning (still waiting: ${waiting.join(', ')})`,
+      async () => {
+        const runs = (await (await fetch(server.url + '/api/tasks')).json()) as { id: string; state: string }[];
+        waiting = runs.filter((r) => r.state === 'planning' || r.state === 'queued').map((r) => r.id);
+        return waiting.length === 0;
+      },
+      { timeoutMs: 60_000, everyMs: 50 },
+    );
   }, 180_000);
 
   it('takes 5000 random MQTT messages on robot and task topics without falling over', async () => {
@@ -197,11 +203,7 @@ describe('fuzz: random HTTP requests and MQTT messages', () => {
     const res = await fetch(server.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'inspect_object', args: { object: 'Precise Clock A3' } }) });
     expect(res.status).toBe(202);
     const { id } = (await res.json()) as { id: string };
-    let state = 'planning';
-    for (let i = 0; i < 1200 && !['done', 'failed', 'blocked'].includes(state); i++) {
-      state = ((await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as { state: string }).state;
-      await new Promise((r) => setTimeout(r, 50));
-    }
+    const { state } = await untilRun(server.url, id, ['done', 'failed', 'blocked'], () => true, { timeoutMs: 60_000 });
     expect(['done', 'blocked']).toContain(state);
   }, 180_000);
 });

@@ -7,6 +7,7 @@ import WebSocket from 'ws';
 import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet, type SimFleet } from '../src/fleet/simFleet.ts';
 import { REPO } from './helpers.ts';
+import { untilReady } from './runHelpers.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 const ROBOTS = ['MobiPick', 'Mavic2', 'Sawyer', 'Kuka', 'MiR_Toolbox', 'Baxter'];
@@ -46,14 +47,7 @@ describe('limits that keep a broken robot from stopping work', () => {
     });
   const post = (path: string, body: unknown) => fetch(server.url + path, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
   const run = async (id: string) => (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
-  const online = async (n: number) => {
-    for (let i = 0; i < 400; i++) {
-      const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
-      if (robots.filter((r) => r.online).length === n) return;
-      await new Promise((r) => setTimeout(r, 25));
-    }
-    throw new Error(`not ${n} robots online`);
-  };
+  const online = (n: number) => untilReady(server.url, n);
 
   beforeAll(async () => {
     // A small floor, so the limit that applies is the one derived from the robots' estimates.

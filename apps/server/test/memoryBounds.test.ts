@@ -6,6 +6,7 @@ import { startServer, type RunningServer } from '../src/server.ts';
 import { MAX_ENDED_RUNS } from '../src/execution/executor.ts';
 import { MAX_RECORDS } from '../src/http/dialogueRoutes.ts';
 import { REPO } from './helpers.ts';
+import { until } from './support/until.ts';
 
 describe('memory stays bounded', () => {
   let server: RunningServer;
@@ -32,11 +33,10 @@ describe('memory stays bounded', () => {
     const ids: string[] = [];
     await many(MAX_ENDED_RUNS + 50, 16, async () => ids.push(((await (await post('/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string }).id));
     let runs: { id: string; state: string }[] = [];
-    for (let i = 0; i < 400; i++) {
-      runs = (await (await fetch(server.url + '/api/tasks')).json()) as typeof runs;
-      if (!runs.some((r) => r.state === 'planning')) break;
-      await new Promise((r) => setTimeout(r, 25));
-    }
+    await until(
+      () => `every run to end planning (${runs.filter((r) => r.state === 'planning').length} still planning)`,
+      async () => !(runs = (await (await fetch(server.url + '/api/tasks')).json()) as typeof runs).some((r) => r.state === 'planning'),
+    );
     // One more submit lets the executor forget what went over the limit meanwhile.
     ids.push(((await (await post('/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string }).id);
     runs = (await (await fetch(server.url + '/api/tasks')).json()) as typeof runs;

@@ -12,6 +12,7 @@ import { connectMqtt, type MqttClient } from '../src/mqtt/client.ts';
 import { buildTopic, createHeaderFactory } from '../src/mqtt/vda5050.ts';
 import { FakeRobot } from './fakeRobot.ts';
 import { REPO } from './helpers.ts';
+import { until as waitUntil } from './support/until.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 const kb = (() => {
@@ -41,14 +42,11 @@ describe('the embedded broker and the fleet', () => {
   };
   const get = async <T>(path: string): Promise<T> => (await (await fetch(server.url + path)).json()) as T;
   const post = (path: string, body: unknown) => fetch(server.url + path, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
-  const until = async <T>(what: () => Promise<T>, ok: (v: T) => boolean, label: string): Promise<T> => {
-    for (let i = 0; i < 400; i++) {
+  const until = async <T>(what: () => Promise<T>, ok: (v: T) => boolean, label: string): Promise<T> =>
+    waitUntil(label, async () => {
       const v = await what();
-      if (ok(v)) return v;
-      await new Promise((r) => setTimeout(r, 25));
-    }
-    throw new Error(`timed out waiting for ${label}`);
-  };
+      return ok(v) ? { v } : undefined;
+    }).then((x) => x.v);
 
   beforeAll(async () => {
     const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 }, dataDir: mkdtempSync(join(tmpdir(), 'skillflow-mqttsec-')) });

@@ -9,6 +9,7 @@ import { startServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { connectMqtt } from '../src/mqtt/client.ts';
 import { REPO } from './helpers.ts';
+import { untilReady, untilRun } from './runHelpers.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 
@@ -31,19 +32,10 @@ describe('every order is on disk before it is on the wire', () => {
     });
     try {
       await wire.subscribeAsync('uagv/v2/+/+/order');
-      for (let i = 0; i < 200; i++) {
-        const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
-        if (robots.filter((x) => x.online).length === 7) break;
-        await new Promise((res) => setTimeout(res, 25));
-      }
+      await untilReady(server.url, 7);
       const res = await fetch(server.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock A3' } }) });
       const { id } = (await res.json()) as { id: string };
-      let state = '';
-      for (let i = 0; i < 600 && !['done', 'failed', 'blocked'].includes(state); i++) {
-        state = ((await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as { state: string }).state;
-        if (!['done', 'failed', 'blocked'].includes(state)) await new Promise((res) => setTimeout(res, 25));
-      }
-      expect(state).toBe('done');
+      expect((await untilRun(server.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
       expect(checked.length).toBeGreaterThan(0);
       expect(checked.filter((c) => !c.onDisk)).toEqual([]);
     } finally {

@@ -7,6 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { CLI, REPO, runCli, startServe } from './helpers.ts';
+import { untilReady, untilRun } from './runHelpers.ts';
 
 const FIXTURE = 'apps/server/test/fixtures/paint-cell';
 
@@ -71,12 +72,7 @@ describe('the paint cell of docs/modelling.md', () => {
       robots.stdout!.on('data', (d) => (robotsOutput += d));
       robots.stderr!.on('data', (d) => (robotsOutput += d));
       // The server plans with a robot service once it is online and its factsheet has arrived.
-      for (;;) {
-        const list = (await (await fetch(`${serve.url}/api/robots`)).json()) as { ready: boolean }[];
-        if (list.filter((x) => x.ready).length === 6) break;
-        if (robots.exitCode !== null) throw new Error(`sim-robots exited: ${robotsOutput}`);
-        await new Promise((r) => setTimeout(r, 50));
-      }
+      await untilReady(serve.url, 6, () => (robots.exitCode !== null ? `sim-robots exited: ${robotsOutput}` : undefined));
     }, 60_000);
 
     afterAll(async () => {
@@ -92,12 +88,7 @@ describe('the paint cell of docs/modelling.md', () => {
       const res = await fetch(`${serve.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'spray_panel', args: { panel: 'door A7', colour: 'blue' } }) });
       expect(res.status).toBe(202);
       const { id } = (await res.json()) as { id: string };
-      let run: { state: string; reason: string | null; steps: { robot: string; skill: string; status: string }[] };
-      for (;;) {
-        run = (await (await fetch(`${serve.url}/api/tasks/${id}`)).json()) as typeof run;
-        if (['done', 'failed', 'blocked', 'cancelled'].includes(run.state)) break;
-        await new Promise((r) => setTimeout(r, 50));
-      }
+      const run = await untilRun(serve.url, id, ['done', 'failed', 'blocked', 'cancelled']);
       expect(run.reason).toBeNull();
       expect(run.state).toBe('done');
       expect(run.steps.every((s) => s.status === 'finished')).toBe(true);

@@ -11,6 +11,8 @@ import { loadScenarioDir } from '../src/scenario.ts';
 import { SHIPPED_ACL } from '../src/mqtt/acl.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { REPO, startServe } from './helpers.ts';
+import { untilReady, untilRun } from './runHelpers.ts';
+import { until } from './support/until.ts';
 
 /**
  * Mosquitto as a factory would run it: no anonymous clients, the shipped ACL, one password per
@@ -66,30 +68,25 @@ describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosqui
     const args = ['--broker', mosquitto.url, '--robot-credentials', credentialsFile, '--data', data];
     const first = await startServe(args);
     const get = async (url: string, path: string) => (await fetch(url + path)).json();
-    for (let i = 0; i < 200 && ((await get(first.url, '/api/robots')) as { online: boolean }[]).filter((r) => r.online).length < 7; i++) await new Promise((r) => setTimeout(r, 25));
+    await untilReady(first.url, 7);
     const res = await fetch(first.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
     const { id } = (await res.json()) as { id: string };
-    let before: RunView;
-    for (;;) {
-      before = (await get(first.url, `/api/tasks/${id}`)) as RunView;
-      // Kill while an action is in flight, after some were confirmed.
-      if (before.steps.filter((s) => s.status === 'finished').length >= 3 && before.steps.some((s) => s.status === 'sent')) break;
-      if (['done', 'failed', 'blocked'].includes(before.state)) throw new Error(`ended before the crash: ${before.state} ${before.reason}`);
-      await new Promise((r) => setTimeout(r, 20));
-    }
+    // Kill while an action is in flight, after some were confirmed.
+    await until(
+      `run ${id} to have an action in flight after three were confirmed`,
+      async () => {
+        const before = (await get(first.url, `/api/tasks/${id}`)) as RunView;
+        if (['done', 'failed', 'blocked'].includes(before.state)) throw new Error(`ended before the crash: ${before.state} ${before.reason}`);
+        return before.steps.filter((s) => s.status === 'finished').length >= 3 && before.steps.some((s) => s.status === 'sent');
+      },
+      { everyMs: 20 },
+    );
     first.child.kill('SIGKILL');
     await new Promise((r) => first.child.once('close', r));
 
     const second = await startServe(args);
     try {
-      let after: RunView;
-      for (let i = 0; ; i++) {
-        const r = await fetch(`${second.url}/api/tasks/${id}`);
-        after = (r.status === 200 ? await r.json() : { state: 'unknown', reason: null, steps: [] }) as RunView;
-        if (['done', 'failed', 'blocked'].includes(after.state)) break;
-        if (i > 1500) throw new Error(`not finished after restart: ${after.state}`);
-        await new Promise((r) => setTimeout(r, 20));
-      }
+      const after = await untilRun(second.url, id, ['done', 'failed', 'blocked'], () => true, { timeoutMs: 60_000 });
       expect(after.reason).toBeNull();
       expect(after.state).toBe('done');
       // Every step was sent under exactly one order id, and each order exactly once: nothing was
@@ -112,15 +109,10 @@ describe('broker restart mid-task', () => {
     const orders = new Map<string, number>();
     let listener: MqttClient | undefined;
     try {
-      for (let i = 0; i < 200 && ((await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[]).filter((r) => r.online).length < 7; i++) await new Promise((r) => setTimeout(r, 25));
+      await untilReady(server.url, 7);
       const res = await fetch(server.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock B5' } }) });
       const { id } = (await res.json()) as { id: string };
-      let atRestart: RunView;
-      for (;;) {
-        atRestart = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
-        if (atRestart.steps.some((s) => s.status === 'sent')) break;
-        await new Promise((r) => setTimeout(r, 10));
-      }
+      const atRestart = await untilRun(server.url, id, ['running'], (r) => r.steps.some((s) => s.status === 'sent'), { everyMs: 10 });
       await mosquitto.restart();
       const waiting = atRestart.steps.filter((s) => s.status === 'waiting').length;
       const inFlight = atRestart.steps.filter((s) => s.status === 'sent').length;
@@ -131,13 +123,7 @@ describe('broker restart mid-task', () => {
         const oid = (JSON.parse(String(p)) as { orderId: string }).orderId;
         orders.set(oid, (orders.get(oid) ?? 0) + 1);
       });
-      let run: RunView;
-      for (let i = 0; ; i++) {
-        run = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
-        if (['done', 'failed', 'blocked'].includes(run.state)) break;
-        if (i > 1500) throw new Error(`still ${run.state} after the broker restart`);
-        await new Promise((r) => setTimeout(r, 20));
-      }
+      const run = await untilRun(server.url, id, ['done', 'failed', 'blocked'], () => true, { timeoutMs: 60_000 });
       expect(run.reason).toBeNull();
       expect(run.state).toBe('done');
       // Every step still waiting went out under one new order id; the one in flight at most

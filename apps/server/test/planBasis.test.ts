@@ -14,19 +14,16 @@ import { Executor, type ExecutionEvent } from '../src/execution/executor.ts';
 import { ExecutionStore } from '../src/execution/store.ts';
 import { loadScenarioDir } from '../src/scenario.ts';
 import { REPO } from './helpers.ts';
+import { getJson, untilRun } from './runHelpers.ts';
+import { until } from './support/until.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 const ALL = ['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi'];
 const post = (url: string, body: unknown) => fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
 
-async function online(url: string, n: number): Promise<void> {
-  for (let i = 0; i < 400; i++) {
-    const robots = (await (await fetch(url + '/api/robots')).json()) as { online: boolean }[];
-    if (robots.filter((r) => r.online).length === n) return;
-    await new Promise((r) => setTimeout(r, 25));
-  }
-  throw new Error(`not ${n} robots online`);
-}
+/** Until exactly `n` robots are online (also after one went offline). */
+const online = (url: string, n: number) =>
+  until(`exactly ${n} robots online at ${url}`, async () => (await getJson<{ online: boolean }[]>(url + '/api/robots')).filter((r) => r.online).length === n);
 
 describe('POST /api/plan: which oracle and robots, and the work queued on them', () => {
   let server: RunningServer;
@@ -66,13 +63,7 @@ describe('POST /api/plan: which oracle and robots, and the work queued on them',
 
   it('a robot busy with another run is as dear as the work queued on it', async () => {
     const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
-    let busy: string | undefined;
-    for (let i = 0; i < 400 && !busy; i++) {
-      const r = (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as { steps: { robot: string; status: string }[] };
-      busy = r.steps.find((s) => s.status === 'sent')?.robot;
-      if (!busy) await new Promise((res) => setTimeout(res, 25));
-    }
-    expect(busy).toBeDefined();
+    const busy = (await untilRun(server.url, id, ['running'], (r) => r.steps.some((s) => s.status === 'sent'))).steps.find((s) => s.status === 'sent')!.robot;
     const plan = (await (await post(server.url + '/api/plan', { task: 'bring_object', args: { object: 'Crystalclear 40mm' }, oracle: 'fleet' })).json()) as Plan;
     expect(plan.basis.queuedS[busy!]).toBeGreaterThan(0);
     const used = plan.cost.perRobot.find((r) => r.robot === busy);

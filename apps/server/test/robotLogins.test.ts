@@ -11,27 +11,17 @@ import { startMosquitto, writePasswordFile } from '../src/mqtt/mosquitto.ts';
 import { SHIPPED_ACL } from '../src/mqtt/acl.ts';
 import { loadScenarioDir } from '../src/scenario.ts';
 import { REPO, runCli, startCli, startServe } from './helpers.ts';
+import { untilReady, untilRun } from './runHelpers.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 
-async function allOnline(url: string): Promise<void> {
-  for (let i = 0; i < 400; i++) {
-    const robots = (await (await fetch(url + '/api/robots')).json()) as { online: boolean }[];
-    if (robots.filter((r) => r.online).length === 7) return;
-    await new Promise((r) => setTimeout(r, 25));
-  }
-  throw new Error('the robots did not come online');
-}
+const allOnline = (url: string) => untilReady(url, 7);
 
 async function shipTheWatch(url: string): Promise<string> {
   const res = await fetch(url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
   const { id } = (await res.json()) as { id: string };
-  for (let i = 0; i < 1200; i++) {
-    const run = (await (await fetch(`${url}/api/tasks/${id}`)).json()) as { state: string; reason: string | null };
-    if (['done', 'failed', 'blocked'].includes(run.state)) return `${run.state}${run.reason ? `: ${run.reason}` : ''}`;
-    await new Promise((r) => setTimeout(r, 50));
-  }
-  throw new Error('the task did not end');
+  const run = await untilRun(url, id, ['done', 'failed', 'blocked']);
+  return `${run.state}${run.reason ? `: ${run.reason}` : ''}`;
 }
 
 describe('robot logins', () => {

@@ -12,6 +12,7 @@ import { validateRasaConfig, validateRasaDomain, validateRasaNlu, validateTrsx }
 import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { REPO } from './helpers.ts';
+import { untilReady } from './runHelpers.ts';
 
 interface ServerEvent {
   type: string;
@@ -382,7 +383,7 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
     it("keeps what runs changed when a KB file is saved, lets the planner's own edit win, and comes back the same after a restart", async () => {
       const fleet = await startSimFleet({ scenarioDir: models, brokerUrl: server.brokerUrl, ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}), speed: 400 });
       try {
-        await waitForReady(server.url, 7);
+        await untilReady(server.url, 7);
         // Tried with the fleet: the robot services online answer, as they will for the run.
         const tried = await plan({ task: 'inspect_object', args: { object: 'EdelGold B-' }, oracle: 'fleet' });
         expect(tried.status).toBe(200);
@@ -425,13 +426,3 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
     }, 120_000);
   });
 });
-
-/** Waits (on the robot list) until `n` robots are ready: online with their factsheet. */
-async function waitForReady(url: string, n: number): Promise<void> {
-  for (let i = 0; i < 400; i++) {
-    const robots = (await (await fetch(url + '/api/robots')).json()) as { ready: boolean }[];
-    if (robots.filter((r) => r.ready).length >= n) return;
-    await new Promise((r) => setTimeout(r, 25));
-  }
-  throw new Error('robots did not become ready');
-}

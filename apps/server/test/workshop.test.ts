@@ -11,6 +11,7 @@ import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { REPO } from './helpers.ts';
 import { firstTryRate, planCells, playStudy, STUDY_PLANS, studySentences, type Lang, type StudyOutcome } from './dialogue/study.ts';
+import { untilReady } from './runHelpers.ts';
 
 const MODELS = join(REPO, 'models/workshop');
 
@@ -36,11 +37,7 @@ for (const lang of ['en', 'de'] as const satisfies readonly Lang[]) {
       if (!r.ok) throw new Error(JSON.stringify(r.issues));
       server = r.value;
       fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 400 });
-      for (;;) {
-        const robots = (await (await fetch(server.url + '/api/robots')).json()) as { ready?: boolean; online: boolean }[];
-        if (robots.filter((x) => x.ready ?? x.online).length === fleet.robots.size) break;
-        await new Promise((done) => setTimeout(done, 25));
-      }
+      await untilReady(server.url, fleet.robots.size);
     }, 30_000);
 
     afterAll(async () => {

@@ -8,6 +8,8 @@ import WebSocket from 'ws';
 import { startServer, type RunningServer } from '../../src/server.ts';
 import { startSimFleet } from '../../src/fleet/simFleet.ts';
 import { REPO } from '../helpers.ts';
+import { untilReady } from '../runHelpers.ts';
+import { until } from '../support/until.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 
@@ -32,11 +34,7 @@ beforeAll(async () => {
   server = r.value;
   // Slow enough that a robot is still on its way when the worker asks how far it is.
   fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 4 });
-  for (;;) {
-    const robots = (await (await fetch(server.url + '/api/robots')).json()) as { ready?: boolean; online: boolean }[];
-    if (robots.filter((x) => x.ready ?? x.online).length === fleet.robots.size) break;
-    await new Promise((done) => setTimeout(done, 25));
-  }
+  await untilReady(server.url, fleet.robots.size);
 }, 30_000);
 
 afterAll(async () => {
@@ -115,12 +113,11 @@ describe('a voice session hears the executor (issue 11)', () => {
     expect(turn.started).toEqual([expect.objectContaining({ task: 'bring_object', args: { object: 'Precise Clock A3' } })]);
     const run = turn.started[0]!.run!;
     // Ask once a robot is on its way.
-    for (;;) {
+    await until(`run ${run} to have a robot on its way`, async () => {
       const view = await runOf(run);
-      if (view.steps.some((s) => s.status === 'sent')) break;
       expect(['planning', 'queued', 'running']).toContain(view.state);
-      await new Promise((done) => setTimeout(done, 25));
-    }
+      return view.steps.some((s) => s.status === 'sent');
+    });
     const progress = await tab.say('Ist es schon da?');
     expect(progress.replies.map((r) => r.key)).toEqual(['progress']);
     expect(progress.replies[0]!.text).toMatch(/^Stand von „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“: \d von \d+ Schritten erledigt; (MobiPick|MiR with toolbox|Baxter with Mobility Base|DJI Mavic 2) (fährt zu|greift|lädt) .+\. Noch etwa \d+ Minuten?\.$/);

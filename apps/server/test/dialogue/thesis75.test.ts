@@ -7,6 +7,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startServer, type RunningServer } from '../../src/server.ts';
 import { startSimFleet } from '../../src/fleet/simFleet.ts';
 import { REPO } from '../helpers.ts';
+import { untilReady, untilRun } from '../runHelpers.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 
@@ -30,11 +31,7 @@ beforeAll(async () => {
   if (!r.ok) throw new Error(JSON.stringify(r.issues));
   server = r.value;
   fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 400 });
-  for (;;) {
-    const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
-    if (robots.filter((x) => x.online).length === fleet.robots.size) break;
-    await new Promise((r) => setTimeout(r, 25));
-  }
+  await untilReady(server.url, fleet.robots.size);
 }, 30_000);
 
 afterAll(async () => {
@@ -46,11 +43,7 @@ const say = async (text: string): Promise<Reply> =>
   (await (await fetch(`${server.url}/api/dialogue/thesis/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang: 'en' }) })).json()) as Reply;
 
 async function finished(run: string): Promise<RunView> {
-  for (;;) {
-    const view = (await (await fetch(`${server.url}/api/tasks/${run}`)).json()) as RunView;
-    if (['done', 'failed', 'blocked'].includes(view.state)) return view;
-    await new Promise((r) => setTimeout(r, 25));
-  }
+  return untilRun(server.url, run, ['done', 'failed', 'blocked']);
 }
 
 /** Says the sentence (answering "yes" when the dialogue confirms) and waits for the task it starts. */
