@@ -54,6 +54,8 @@ describe('beyond loopback', () => {
         ['alice', 'planner', 'alice-secret-1'],
         ['bob', 'worker', 'bob-secret-22'],
         ['carol', 'worker', 'carol-secret-3'],
+        // Only for the removal test: removing a user another test signs in with would make the order matter.
+        ['dora', 'worker', 'dora-secret-44'],
       ] as const) {
         const r = await runCli(['user', 'add', name, '--role', role, '--auth', users], 20_000, `${password}\n`);
         expect(r.code, r.stderr).toBe(0);
@@ -222,13 +224,13 @@ describe('beyond loopback', () => {
     });
 
     it('a user removed from the file is signed out on the next request, no restart needed', async () => {
-      const carol = await login('carol', 'carol-secret-3');
-      expect((await call('/api/robots', carol)).status).toBe(200);
-      const r = await runCli(['user', 'remove', 'carol', '--auth', users]);
+      const dora = await login('dora', 'dora-secret-44');
+      expect((await call('/api/robots', dora)).status).toBe(200);
+      const r = await runCli(['user', 'remove', 'dora', '--auth', users]);
       expect(r.code).toBe(0);
       // The server looks at the file at most once a second.
       let status = 200;
-      await until(() => `the removed user to be refused (still ${status})`, async () => (status = (await call('/api/robots', carol)).status) !== 200, { everyMs: 50 });
+      await until(() => `the removed user to be refused (still ${status})`, async () => (status = (await call('/api/robots', dora)).status) !== 200, { everyMs: 50 });
       expect(status).toBe(401);
     });
   });

@@ -38,17 +38,18 @@ for (const lang of ['en', 'de'] as const satisfies readonly Lang[]) {
       server = r.value;
       fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 400 });
       await untilReady(server.url, fleet.robots.size);
-    }, 30_000);
+      // The study is played once, here: every test below reads its outcome, whichever runs first.
+      outcome = await playStudy(server.url, lang, `study-${lang}`);
+    }, 240_000);
 
     afterAll(async () => {
       await fleet?.stop();
       await server?.close();
     });
 
-    it('builds and ships the three plans; each finished workpiece matches its plan in the KB', async () => {
-      outcome = await playStudy(server.url, lang, `study-${lang}`);
+    it('builds and ships the three plans; each finished workpiece matches its plan in the KB', () => {
       expect(outcome.workpieces.map((w) => w.id)).toEqual(['Workpiece 1', 'Workpiece 2', 'Workpiece 3']);
-    }, 240_000);
+    });
 
     it('does at least 90 % of the requests as meant on the first try (a yes/no confirmation allowed)', () => {
       const misses = outcome.results.filter((r) => !r.firstTry).map((r) => `${r.say} → ${r.heard}`);
