@@ -12,10 +12,11 @@ import { EditorPage } from './pages/EditorPage.ts';
 import { TryPanel } from './pages/TryPanel.ts';
 import { RunPage } from './pages/RunPage.ts';
 import { KbPage } from './pages/KbPage.ts';
+import { VoicePage } from './pages/VoicePage.ts';
 import { startSimRobots, type SimFleet } from './fleet.ts';
 
 /** Shots the README shows, by name (the editor's own first). */
-const README: Readonly<Record<string, string>> = { inspect_object: 'editor.png', plan: 'plan.png', run: 'run.png', 'kb-robots': 'kb.png' };
+const README: Readonly<Record<string, string>> = { inspect_object: 'editor.png', plan: 'plan.png', run: 'run.png', 'kb-robots': 'kb.png', voice: 'voice.png', floor: 'floor.png' };
 
 const { values } = parseArgs({ options: { out: { type: 'string' }, only: { type: 'string' } } });
 // A data folder, so that the simulated fleet finds the broker logins serve writes there.
@@ -147,6 +148,33 @@ try {
       }],
       // Issue 16: try, run, replay, the knowledge base, export — in English, then all of it in German.
       ...(['en', 'de'] as const).flatMap((lang) => studioShots(lang)),
+      // Issue 11: the worker's voice tab after a request that asked back, on the simulated fleet, then
+      // the floor. Once, at the first size: the requests start real runs on the shared fleet.
+      ...(viewport !== sizes[0] ? [] : (['en', 'de'] as const)).flatMap((lang): [string, () => Promise<void>][] => [
+        [lang === 'en' ? 'voice' : 'de-voice', async () => {
+          fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
+          const voice = new VoicePage(page, server.url);
+          await voice.open();
+          await page.getByTestId(`lang.${lang}`).click();
+          // Different parts per shot: a second request for screws that are still on their way cannot be planned.
+          await voice.type(lang === 'en' ? 'bring me the screws for my housing' : 'bring mir bitte ein Gehäuse');
+          // It asks which housing, then which clockwork: the first choice each time, until the task runs.
+          for (let asked = 0; asked < 3; asked++) {
+            const yes = page.getByTestId('voice.yes');
+            await voice.task(0).or(voice.choices().first()).or(yes).waitFor();
+            if (await voice.task(0).isVisible()) break;
+            const questions = await voice.systemLines().count();
+            await ((await yes.isVisible()) ? yes : voice.choices().first()).click();
+            await voice.systemLines().nth(questions).waitFor();
+          }
+          await voice.task(0).waitFor();
+        }],
+        [lang === 'en' ? 'floor' : 'de-floor', async () => {
+          await page.goto(`${server.url}/floor`);
+          await page.getByTestId(`lang.${lang}`).click();
+          await page.getByTestId('view.floor').waitFor();
+        }],
+      ]),
     ];
     for (const [name, show] of shots) {
       if (values.only && !values.only.split(',').includes(name)) continue;
