@@ -11,6 +11,7 @@ import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { REPO } from './helpers.ts';
 import { firstTryRate, planCells, playStudy, STUDY_PLANS, studySentences, type Lang, type StudyOutcome } from './dialogue/study.ts';
+import { untilReady } from './runHelpers.ts';
 
 const MODELS = join(REPO, 'models/workshop');
 
@@ -36,22 +37,19 @@ for (const lang of ['en', 'de'] as const satisfies readonly Lang[]) {
       if (!r.ok) throw new Error(JSON.stringify(r.issues));
       server = r.value;
       fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 400 });
-      for (;;) {
-        const robots = (await (await fetch(server.url + '/api/robots')).json()) as { ready?: boolean; online: boolean }[];
-        if (robots.filter((x) => x.ready ?? x.online).length === fleet.robots.size) break;
-        await new Promise((done) => setTimeout(done, 25));
-      }
-    }, 30_000);
+      await untilReady(server.url, fleet.robots.size);
+      // The study is played once, here: every test below reads its outcome, whichever runs first.
+      outcome = await playStudy(server.url, lang, `study-${lang}`);
+    }, 240_000);
 
     afterAll(async () => {
       await fleet?.stop();
       await server?.close();
     });
 
-    it('builds and ships the three plans; each finished workpiece matches its plan in the KB', async () => {
-      outcome = await playStudy(server.url, lang, `study-${lang}`);
+    it('builds and ships the three plans; each finished workpiece matches its plan in the KB', () => {
       expect(outcome.workpieces.map((w) => w.id)).toEqual(['Workpiece 1', 'Workpiece 2', 'Workpiece 3']);
-    }, 240_000);
+    });
 
     it('does at least 90 % of the requests as meant on the first try (a yes/no confirmation allowed)', () => {
       const misses = outcome.results.filter((r) => !r.firstTry).map((r) => `${r.say} → ${r.heard}`);
