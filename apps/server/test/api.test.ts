@@ -44,14 +44,14 @@ describe('HTTP API', () => {
     expect(arr.status).toBe(400);
     const big = await post('/api/nlu/parse', { text: 'x'.repeat(5000) });
     expect(big.status).toBe(400);
-    expect((await fetch(server.url + '/api/health')).status).toBe(200);
+    expect((await fetch(`${server.url}/api/health`)).status).toBe(200);
   });
 
   it('exports both NLU formats over HTTP', async () => {
-    const rasa = (await (await fetch(server.url + '/api/export/rasa')).json()) as { files: Record<string, string>; problems: string[] };
+    const rasa = (await (await fetch(`${server.url}/api/export/rasa`)).json()) as { files: Record<string, string>; problems: string[] };
     expect(Object.keys(rasa.files)).toContain('en/data/nlu.yml');
     expect(rasa.problems).toEqual([]);
-    const mix = (await (await fetch(server.url + '/api/export/mix')).json()) as { files: Record<string, string>; problems: string[] };
+    const mix = (await (await fetch(`${server.url}/api/export/mix`)).json()) as { files: Record<string, string>; problems: string[] };
     expect(Object.keys(mix.files).sort()).toEqual(['mrk40.deu-DEU.trsx', 'mrk40.eng-USA.trsx']);
     expect(mix.problems).toEqual([]);
   });
@@ -59,7 +59,7 @@ describe('HTTP API', () => {
   it('task runs: unknown tasks, runs and wrong answers get codes, not crashes', async () => {
     expect((await post('/api/tasks', { task: 'move_object', args: {} })).status).toBe(404); // not callable
     expect((await post('/api/tasks', { task: 42 })).status).toBe(400);
-    expect((await fetch(server.url + '/api/tasks/nope')).status).toBe(404);
+    expect((await fetch(`${server.url}/api/tasks/nope`)).status).toBe(404);
     // No robot service is online on this server's broker: the run fails at planning and says why.
     const res = await post('/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } });
     expect(res.status).toBe(202);
@@ -73,7 +73,7 @@ describe('HTTP API', () => {
   });
 
   it('lists the task library', async () => {
-    const tasks = (await (await fetch(server.url + '/api/library')).json()) as { id: string; callable: boolean }[];
+    const tasks = (await (await fetch(`${server.url}/api/library`)).json()) as { id: string; callable: boolean }[];
     expect(tasks.filter((t) => t.callable).map((t) => t.id).sort()).toEqual(['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object']);
   });
 });

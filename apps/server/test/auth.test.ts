@@ -23,10 +23,10 @@ describe('sign-in off: loopback without users', () => {
   });
 
   it('needs no login: the session says so, every route works as before', async () => {
-    expect(await (await fetch(server.url + '/api/session')).json()).toEqual({ user: null, role: 'planner', auth: false });
-    expect((await fetch(server.url + '/api/export/rasa')).status).toBe(200);
-    expect((await fetch(server.url + '/api/robots')).status).toBe(200);
-    const login = await fetch(server.url + '/api/login', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ user: 'x', password: 'y' }) });
+    expect(await (await fetch(`${server.url}/api/session`)).json()).toEqual({ user: null, role: 'planner', auth: false });
+    expect((await fetch(`${server.url}/api/export/rasa`)).status).toBe(200);
+    expect((await fetch(`${server.url}/api/robots`)).status).toBe(200);
+    const login = await fetch(`${server.url}/api/login`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ user: 'x', password: 'y' }) });
     expect(login.status).toBe(409);
   });
 });
@@ -230,7 +230,10 @@ describe('beyond loopback', () => {
       expect(r.code).toBe(0);
       // The server looks at the file at most once a second.
       let status = 200;
-      await until(() => `the removed user to be refused (still ${status})`, async () => (status = (await call('/api/robots', dora)).status) !== 200, { everyMs: 50 });
+      await until(() => `the removed user to be refused (still ${status})`, async () => {
+        status = (await call('/api/robots', dora)).status;
+        return status !== 200;
+      }, { everyMs: 50 });
       expect(status).toBe(401);
     });
   });

@@ -84,18 +84,18 @@ describe('skillflow serve', () => {
       expect(asset.headers.get('cache-control')).toBe('public, max-age=31536000, immutable');
     }
     // A missing asset is a 404, not the app; an unknown API route stays a JSON 404.
-    expect((await fetch(server.url + '/assets/gone-123.js')).status).toBe(404);
-    const api = await fetch(server.url + '/api/nope');
+    expect((await fetch(`${server.url}/assets/gone-123.js`)).status).toBe(404);
+    const api = await fetch(`${server.url}/api/nope`);
     expect(api.status).toBe(404);
     expect(((await api.json()) as { code: string }).code).toBe('not_found');
   });
 
   it('answers the KB API from the live knowledge base', async () => {
-    const inst = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('EdelGold B-'))).json()) as { properties: Record<string, unknown>; concepts: string[] };
+    const inst = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('EdelGold B-')}`)).json()) as { properties: Record<string, unknown>; concepts: string[] };
     expect(inst.properties.location).toBe('Storage');
     expect(inst.properties.manufacturer).toBe('Edelmeier');
     expect(inst.concepts).toEqual(['Edelmeier_Housing', 'GoldFinish']);
-    const missing = await fetch(server.url + '/api/kb/instances/nope');
+    const missing = await fetch(`${server.url}/api/kb/instances/nope`);
     expect(missing.status).toBe(404);
     expect(await missing.json()).toEqual({ code: 'unknown_instance', message: "no instance 'nope'" });
   });

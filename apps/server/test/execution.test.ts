@@ -61,7 +61,7 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
     });
 
     it('ships the finished watch: every action runs, the KB follows, the worker hears it', async () => {
-      const res = await post(server.url + '/api/tasks', { task: 'ship_object', args: { x: 'Watch 0815' } });
+      const res = await post(`${server.url}/api/tasks`, { task: 'ship_object', args: { x: 'Watch 0815' } });
       expect(res.status).toBe(202);
       const { id } = (await res.json()) as { id: string };
       const run = await until(server.url, id, ['done', 'failed', 'blocked']);
@@ -70,7 +70,7 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       await reached(id, 'done');
       expect(run.steps.every((s) => s.status === 'finished')).toBe(true);
       expect(run.steps.some((s) => s.skill === 'inspect')).toBe(true);
-      const watch = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string };
+      const watch = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)).json()) as { location: string };
       expect(watch.location).toBe('Shipping');
       const types = new Set(events.filter((e) => e.task === id).map((e) => e.type));
       for (const t of ['task_created', 'task_planned', 'action_sent', 'action_state', 'kb_change', 'speech']) expect(types).toContain(t);
@@ -84,7 +84,7 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       // Both inspecting robots will fail their inspection.
       fleet.injectFault('Kuka', { kind: 'fail', skill: 'inspect' });
       fleet.injectFault('YuMi', { kind: 'fail', skill: 'inspect' });
-      const { id } = (await (await post(server.url + '/api/tasks', { task: 'inspect_object', args: { object: 'Watch 0815' } })).json()) as { id: string };
+      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'inspect_object', args: { object: 'Watch 0815' } })).json()) as { id: string };
       const blocked = await until(server.url, id, ['blocked', 'done', 'failed']);
       expect(blocked.state).toBe('blocked');
       expect(blocked.reason).toMatch(/could not inspect Watch 0815/);
@@ -104,14 +104,14 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       await client.publishAsync(`skillflow/v1/tasks/${id}/resolve`, JSON.stringify({ action: 'abort' }), { qos: 1 });
       expect((await until(server.url, id, ['failed'])).state).toBe('failed');
       await client.endAsync();
-      expect((await post(server.url + `/api/tasks/${id}/resolve`, { action: 'abort' })).status).toBe(409);
+      expect((await post(`${server.url}/api/tasks/${id}/resolve`, { action: 'abort' })).status).toBe(409);
     }, 60_000);
 
     it('a defect found by the inspection follows the model: the watch is brought back, not shipped, and the worker hears why', async () => {
       fleet.injectFault('Kuka', { kind: 'fail', skill: 'inspect', outcome: 'defect' });
       fleet.injectFault('YuMi', { kind: 'fail', skill: 'inspect', outcome: 'defect' });
-      const before = ((await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string }).location;
-      const { id } = (await (await post(server.url + '/api/tasks', { task: 'ship_object', args: { x: 'Watch 0815' } })).json()) as { id: string };
+      const before = ((await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)).json()) as { location: string }).location;
+      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'ship_object', args: { x: 'Watch 0815' } })).json()) as { id: string };
       const run = await until(server.url, id, ['done', 'failed', 'blocked']);
       // ship_object's on_error catches inspect_object's exception (thesis Fig. 88): the task ends
       // normally after telling the worker, and nothing goes to shipping.
@@ -121,12 +121,12 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       await reached(id, 'done');
       expect(said(id)).toContain('The inspection found a defect on Watch 0815.');
       expect(said(id)).toContain('The inspection of Watch 0815 failed, so it was not shipped. Please have a look at it.');
-      const after = ((await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Watch 0815'))).json()) as { location: string }).location;
+      const after = ((await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)).json()) as { location: string }).location;
       expect(after).toBe(before);
     }, 60_000);
 
     it('pauses: actions in flight finish, nothing new starts until it resumes', async () => {
-      const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
+      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
       await stream.next((e) => e.type === 'action_sent' && e.task === id, `the first action of run ${id} to be sent`);
       expect((await post(`${server.url}/api/tasks/${id}/pause`, {})).status).toBe(200);
       // The pause is said at once; the run's events before it tell what was in flight then.
@@ -157,9 +157,9 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
 
     it('cancels: robots stop cleanly and the KB reflects only what was finished', async () => {
       // The band's store never ends by itself (the robot hangs in it): the cancel is what ends it.
-      const planned = (await (await post(server.url + '/api/plan', { task: 'bring_object', args: { object: 'brown leather band' }, oracle: 'fleet' })).json()) as { steps: { robot: string; skill: string }[] };
+      const planned = (await (await post(`${server.url}/api/plan`, { task: 'bring_object', args: { object: 'brown leather band' }, oracle: 'fleet' })).json()) as { steps: { robot: string; skill: string }[] };
       fleet.injectFault(planned.steps.find((s) => s.skill === 'store')!.robot, { kind: 'hang', skill: 'store' });
-      const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'brown leather band' } })).json()) as { id: string };
+      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'brown leather band' } })).json()) as { id: string };
       const storing = await stream.next((e) => e.type === 'action_sent' && e.task === id && e['skill'] === 'store', `run ${id} to send the store`);
       expect((await post(`${server.url}/api/tasks/${id}/cancel`, {})).status).toBe(200);
       // Cancelled once the hanging robot reported its action ended; nothing is left in flight.
@@ -171,22 +171,22 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       // The band was picked up and never put down: the robot that grabbed it holds it, still at the
       // storage (its drive to the workplace never started).
       const grab = ended.steps.find((s) => s.skill === 'grab')!;
-      const band = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('brown leather band'))).json()) as { location: string; properties: { location: string } };
+      const band = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('brown leather band')}`)).json()) as { location: string; properties: { location: string } };
       expect(band.properties.location).toBe(grab.robot);
       expect(band.location).toBe('Storage');
     }, 60_000);
 
     it('a robot that drops mid-action is planned around', async () => {
-      const planned = (await (await post(server.url + '/api/plan', { task: 'bring_object', args: { object: 'Crystalclear 40mm' }, oracle: 'fleet' })).json()) as { steps: { robot: string; skill: string }[] };
+      const planned = (await (await post(`${server.url}/api/plan`, { task: 'bring_object', args: { object: 'Crystalclear 40mm' }, oracle: 'fleet' })).json()) as { steps: { robot: string; skill: string }[] };
       const victim = planned.steps.find((s) => s.skill === 'grab')!.robot;
       fleet.injectFault(victim, { kind: 'disconnect', skill: 'grab', reconnectAfterMs: 3000 });
-      const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Crystalclear 40mm' } })).json()) as { id: string };
+      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Crystalclear 40mm' } })).json()) as { id: string };
       const run = await until(server.url, id, ['done', 'failed', 'blocked']);
       expect(run.state).toBe('done');
       await reached(id, 'done');
       expect(said(id)).toContain(`${victim} is not responding; looking for another way.`);
       expect(run.steps.filter((s) => s.skill === 'grab').every((s) => s.robot !== victim)).toBe(true);
-      const glass = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Crystalclear 40mm'))).json()) as { location: string };
+      const glass = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Crystalclear 40mm')}`)).json()) as { location: string };
       expect(glass.location).toBe('Workplace');
     }, 60_000);
 
@@ -194,7 +194,7 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       // A robot service of another vendor: it knows the parts and places, not the scenario's robots.
       const file = (f: string) => readFileSync(join(MODELS, f), 'utf8');
       const courierKb = kbOf({
-        concepts: file('concepts.yaml') + '\nCourier: { parents: [Robot, MoveSkill, GrabSkill, StoreSkill] }\n',
+        concepts: `${file('concepts.yaml')}\nCourier: { parents: [Robot, MoveSkill, GrabSkill, StoreSkill] }\n`,
         locations: file('locations.yaml'),
         instances: file('instances.yaml'),
         robots: "Courier: { concepts: [Courier], location: Storage, locations: ['*'], properties: { manufacturer: Acme, payload_kg: 5, gripper: textile, durations: { grab: 1, store: 1, move_per_m: 0.1 } } }",
@@ -204,30 +204,30 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       if (!password.ok) throw new Error(JSON.stringify(password.issues));
       const extra = await startSimFleet({ kb: courierKb, brokerUrl: server.brokerUrl, credentials: { ...server.mqttCredentials!, robots: { Courier: password.value } }, speed: 400 });
       try {
-        await untilTrue('Courier to be a candidate', async () => ((await (await fetch(server.url + '/api/robots/candidates')).json()) as { serial: string }[]).some((c) => c.serial === 'Courier'));
+        await untilTrue('Courier to be a candidate', async () => ((await (await fetch(`${server.url}/api/robots/candidates`)).json()) as { serial: string }[]).some((c) => c.serial === 'Courier'));
         // Announced but not part of the fleet: not listed, not planned onto, until approved.
-        expect(((await (await fetch(server.url + '/api/robots')).json()) as { id: string }[]).some((r) => r.id === 'Courier')).toBe(false);
+        expect(((await (await fetch(`${server.url}/api/robots`)).json()) as { id: string }[]).some((r) => r.id === 'Courier')).toBe(false);
         expect(events.some((e) => e.type === 'robot_joined')).toBe(false);
-        const approved = await post(server.url + '/api/robots/Courier/approve', {});
+        const approved = await post(`${server.url}/api/robots/Courier/approve`, {});
         expect(approved.status).toBe(200);
         type Listed = { id: string; online: boolean; skills: Record<string, string[]> };
-        const courier = await untilTrue('the approved Courier to be listed online', async () => ((await (await fetch(server.url + '/api/robots')).json()) as Listed[]).find((r) => r.id === 'Courier' && r.online));
+        const courier = await untilTrue('the approved Courier to be listed online', async () => ((await (await fetch(`${server.url}/api/robots`)).json()) as Listed[]).find((r) => r.id === 'Courier' && r.online));
         expect(Object.keys(courier.skills).sort()).toEqual(['grab', 'move', 'store']);
         await stream.next((e) => e.type === 'robot_joined' && e['robot'] === 'Courier', 'Courier to join on /api/events');
         // The fast newcomer is the cheapest way to bring a housing (too heavy for the drone).
-        const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'EdelSilver C' } })).json()) as { id: string };
+        const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'EdelSilver C' } })).json()) as { id: string };
         const run = await until(server.url, id, ['done', 'failed', 'blocked']);
         expect(run.state).toBe('done');
         expect(run.steps.some((s) => s.robot === 'Courier')).toBe(true);
       } finally {
         await extra.stop();
         // Offline again, so the tests after this one plan with the scenario's fleet only.
-        await untilTrue('Courier to be listed offline after its service stopped', async () => !((await (await fetch(server.url + '/api/robots')).json()) as { id: string; online: boolean }[]).some((r) => r.id === 'Courier' && r.online));
+        await untilTrue('Courier to be listed offline after its service stopped', async () => !((await (await fetch(`${server.url}/api/robots`)).json()) as { id: string; online: boolean }[]).some((r) => r.id === 'Courier' && r.online));
       }
     }, 60_000);
 
     it('refuses what cannot be done before any robot moves', async () => {
-      const { id } = (await (await post(server.url + '/api/tasks', { task: 'ship_object', args: { x: 'EdelGold B-' } })).json()) as { id: string };
+      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'ship_object', args: { x: 'EdelGold B-' } })).json()) as { id: string };
       const run = await until(server.url, id, ['failed']);
       expect(run.reason).toContain('cannot be used as the finished watch');
       expect(run.steps).toEqual([]);

@@ -108,7 +108,7 @@ const message: fc.Arbitrary<Message> = fc.oneof(
   },
   {
     weight: 2,
-    arbitrary: fc.record({ run: fc.oneof(fc.uuid(), fc.constantFrom('RUN', 'a b', '..'), fc.string({ maxLength: 10 }).filter((s) => !/[+#/\u0000]/.test(s) && s.length > 0)), leaf: fc.constantFrom('resolve', 'resolve', 'blocked'), payload: fc.oneof(fc.record({ action: fc.oneof(fc.constantFrom('retry', 'skip', 'replan', 'abort'), nasty) }).map((o) => JSON.stringify(o)), vdaPayload) }).map(({ run, leaf, payload }) => ({ as: 'server' as const, topic: `skillflow/v1/tasks/${run}/${leaf}`, payload: Buffer.from(payload), retain: false })),
+    arbitrary: fc.record({ run: fc.oneof(fc.uuid(), fc.constantFrom('RUN', 'a b', '..'), fc.string({ maxLength: 10 }).filter((s) => !/[+#/]/.test(s) && !s.includes('\u0000') && s.length > 0)), leaf: fc.constantFrom('resolve', 'resolve', 'blocked'), payload: fc.oneof(fc.record({ action: fc.oneof(fc.constantFrom('retry', 'skip', 'replan', 'abort'), nasty) }).map((o) => JSON.stringify(o)), vdaPayload) }).map(({ run, leaf, payload }) => ({ as: 'server' as const, topic: `skillflow/v1/tasks/${run}/${leaf}`, payload: Buffer.from(payload), retain: false })),
   },
 );
 
@@ -163,13 +163,13 @@ describe('fuzz: random HTTP requests and MQTT messages', () => {
       { numRuns: 100, endOnFailure: true },
     );
     expect(sent).toBeGreaterThanOrEqual(5000);
-    expect((await fetch(server.url + '/api/health')).status).toBe(200);
+    expect((await fetch(`${server.url}/api/health`)).status).toBe(200);
     // Every run the fuzz started got past planning: none sits in "planning" or "queued" undriven.
     let waiting: string[] = [];
     await until(
       () => `every run the fuzz started to get past planning (still waiting: ${waiting.join(', ')})`,
       async () => {
-        const runs = (await (await fetch(server.url + '/api/tasks')).json()) as { id: string; state: string }[];
+        const runs = (await (await fetch(`${server.url}/api/tasks`)).json()) as { id: string; state: string }[];
         waiting = runs.filter((r) => r.state === 'planning' || r.state === 'queued').map((r) => r.id);
         return waiting.length === 0;
       },
@@ -198,9 +198,9 @@ describe('fuzz: random HTTP requests and MQTT messages', () => {
       await master.endAsync(true);
     }
     expect(sent).toBeGreaterThanOrEqual(5000);
-    expect((await fetch(server.url + '/api/health')).status).toBe(200);
+    expect((await fetch(`${server.url}/api/health`)).status).toBe(200);
     // The fleet still works: a real robot (not the one whose topics were flooded) finishes a real task.
-    const res = await fetch(server.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'inspect_object', args: { object: 'Precise Clock A3' } }) });
+    const res = await fetch(`${server.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'inspect_object', args: { object: 'Precise Clock A3' } }) });
     expect(res.status).toBe(202);
     const { id } = (await res.json()) as { id: string };
     const { state } = await untilRun(server.url, id, ['done', 'failed', 'blocked'], () => true, { timeoutMs: 60_000 });

@@ -36,7 +36,7 @@ describe('HTTP hardening', () => {
     }
     // The editor's page itself keeps to its CSP: no inline script or style; scripts and style
     // sheets come from this server.
-    const html = await (await fetch(server.url + '/')).text();
+    const html = await (await fetch(`${server.url}/`)).text();
     expect(html).not.toMatch(/<style|style=/);
     const scripts = [...html.matchAll(/<script\b([^>]*)>/g)].map((m) => m[1]!);
     expect(scripts.length).toBeGreaterThan(0);
@@ -48,30 +48,30 @@ describe('HTTP hardening', () => {
   });
 
   it('refuses args nested 100 000 deep with a 400, and no run is left behind', async () => {
-    const before = ((await (await fetch(server.url + '/api/tasks')).json()) as unknown[]).length;
-    const deep = '{"task":"bring_object","args":{"object":' + '['.repeat(100_000) + ']'.repeat(100_000) + '}}';
-    const res = await json(server.url + '/api/tasks', deep);
+    const before = ((await (await fetch(`${server.url}/api/tasks`)).json()) as unknown[]).length;
+    const deep = `{"task":"bring_object","args":{"object":${'['.repeat(100_000)}${']'.repeat(100_000)}}}`;
+    const res = await json(`${server.url}/api/tasks`, deep);
     expect(res.status).toBe(400);
     expect(((await res.json()) as { code: string }).code).toBe('body_too_complex');
     // Shallow but not what a task call is: refused with the field named.
-    const nested = await json(server.url + '/api/tasks', { task: 'bring_object', args: { object: { id: 'EdelGold B-' } } });
+    const nested = await json(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: { id: 'EdelGold B-' } } });
     expect(nested.status).toBe(400);
     expect(((await nested.json()) as { message: string }).message).toMatch(/argument/);
     for (const body of [{ task: 'bring_object', args: [] }, { task: 'bring_object', args: { 'bad name': 'x' } }, { task: '' }, { task: 'bring_object\u0000' }, { task: 'bring_object', args: { object: 'x'.repeat(501) } }]) {
-      expect((await json(server.url + '/api/tasks', body)).status, JSON.stringify(body).slice(0, 80)).toBe(400);
+      expect((await json(`${server.url}/api/tasks`, body)).status, JSON.stringify(body).slice(0, 80)).toBe(400);
     }
-    const after = (await (await fetch(server.url + '/api/tasks')).json()) as { state: string }[];
+    const after = (await (await fetch(`${server.url}/api/tasks`)).json()) as { state: string }[];
     expect(after.length).toBe(before);
     expect(after.some((r) => r.state === 'planning')).toBe(false);
     expect(server.child.exitCode).toBeNull();
   });
 
   it('takes no form posts and no bodies it does not expect', async () => {
-    const form = await fetch(server.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/x-www-form-urlencoded' }, body: 'task=bring_object' });
+    const form = await fetch(`${server.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/x-www-form-urlencoded' }, body: 'task=bring_object' });
     expect(form.status).toBe(400);
-    const res = await json(server.url + '/api/tasks/nope/resolve', { action: 'dance' });
+    const res = await json(`${server.url}/api/tasks/nope/resolve`, { action: 'dance' });
     expect(res.status).toBe(404);
-    expect((await json(server.url + '/api/nlu/parse', { text: 'bring the gold housing', lang: 'xx' })).status).toBe(400);
+    expect((await json(`${server.url}/api/nlu/parse`, { text: 'bring the gold housing', lang: 'xx' })).status).toBe(400);
   });
 });
 
@@ -165,8 +165,8 @@ describe('limits per task and per client', () => {
       expect(limited.status).toBe(429);
       expect(((await limited.json()) as { code: string }).code).toBe('rate_limited');
       expect(limited.headers.get('ratelimit-policy') ?? limited.headers.get('ratelimit')).toBeTruthy();
-      expect((await fetch(server.url + '/api/health')).status).toBe(200);
-      expect((await json(server.url + '/api/nlu/parse', { text: 'bring the gold housing', lang: 'en' })).status).toBe(200);
+      expect((await fetch(`${server.url}/api/health`)).status).toBe(200);
+      expect((await json(`${server.url}/api/nlu/parse`, { text: 'bring the gold housing', lang: 'en' })).status).toBe(200);
     } finally {
       await server.stop();
     }

@@ -230,6 +230,7 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
       id: 'countdown',
       nodes: {
         start: { type: 'entry', parameters: { n: { type: 'number' } }, next: 'check' },
+        // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); this object is never awaited
         check: { type: 'if', condition: 'n > 0', then: 'again', else: 'end' },
         again: { type: 'call', task: 'countdown', args: { n: 'n - 1' }, next: 'end' },
         end: { type: 'end' },

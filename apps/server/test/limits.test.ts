@@ -54,7 +54,7 @@ describe('limits that keep a broken robot from stopping work', () => {
     const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 }, actionTimeout: { floorS: 0.5 } });
     if (!r.ok) throw new Error(JSON.stringify(r.issues));
     server = r.value;
-    ws = new WebSocket(server.url.replace('http', 'ws') + '/api/events');
+    ws = new WebSocket(`${server.url.replace('http', 'ws')}/api/events`);
     ws.on('message', (d) => {
       events.push(JSON.parse(String(d)) as Event);
       for (const w of [...waiters]) w();

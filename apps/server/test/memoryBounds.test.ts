@@ -35,11 +35,14 @@ describe('memory stays bounded', () => {
     let runs: { id: string; state: string }[] = [];
     await until(
       () => `every run to end planning (${runs.filter((r) => r.state === 'planning').length} still planning)`,
-      async () => !(runs = (await (await fetch(server.url + '/api/tasks')).json()) as typeof runs).some((r) => r.state === 'planning'),
+      async () => {
+        runs = (await (await fetch(`${server.url}/api/tasks`)).json()) as typeof runs;
+        return !runs.some((r) => r.state === 'planning');
+      },
     );
     // One more submit lets the executor forget what went over the limit meanwhile.
     ids.push(((await (await post('/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string }).id);
-    runs = (await (await fetch(server.url + '/api/tasks')).json()) as typeof runs;
+    runs = (await (await fetch(`${server.url}/api/tasks`)).json()) as typeof runs;
     expect(runs.length).toBeLessThanOrEqual(MAX_ENDED_RUNS + 1);
     expect(runs.map((r) => r.id)).toContain(ids.at(-1));
     expect((await fetch(`${server.url}/api/tasks/${ids[0]}`)).status).toBe(404);
@@ -47,7 +50,7 @@ describe('memory stays bounded', () => {
 
   it(`keeps at most ${MAX_RECORDS} utterance records, the newest`, async () => {
     await many(MAX_RECORDS + 20, 16, (i) => post(`/api/dialogue/s${i}/utterance`, { text: `what a nice day number ${i}`, lang: 'en' }));
-    const records = (await (await fetch(server.url + '/api/dialogue/utterances')).json()) as { text: string }[];
+    const records = (await (await fetch(`${server.url}/api/dialogue/utterances`)).json()) as { text: string }[];
     expect(records.length).toBe(MAX_RECORDS);
     expect(records.some((r) => r.text === `what a nice day number ${MAX_RECORDS + 19}`)).toBe(true);
     expect(records.some((r) => r.text === 'what a nice day number 0')).toBe(false);

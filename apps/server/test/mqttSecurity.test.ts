@@ -92,7 +92,7 @@ describe('the embedded broker and the fleet', () => {
       c.publish(topic, JSON.stringify(payload), { qos: 1 });
       await gone;
     }
-    expect((await fetch(server.url + '/api/health')).status).toBe(200);
+    expect((await fetch(`${server.url}/api/health`)).status).toBe(200);
   });
 
   it('keeps the real retained factsheet when garbage is published over it', async () => {

@@ -33,7 +33,7 @@ describe('every order is on disk before it is on the wire', () => {
     try {
       await wire.subscribeAsync('uagv/v2/+/+/order');
       await untilReady(server.url, 7);
-      const res = await fetch(server.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock A3' } }) });
+      const res = await fetch(`${server.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock A3' } }) });
       const { id } = (await res.json()) as { id: string };
       expect((await untilRun(server.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
       expect(checked.length).toBeGreaterThan(0);

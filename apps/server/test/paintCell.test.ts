@@ -45,7 +45,7 @@ describe('the paint cell of docs/modelling.md', () => {
     const dir = mkdtempSync(join(tmpdir(), 'paint-cell-'));
     cpSync(join(REPO, FIXTURE), dir, { recursive: true });
     const file = join(dir, 'tasks/spray_panel.yaml');
-    writeFileSync(file, readFileSync(file, 'utf8').replace('    next: hand_to_sprayer\n', '    next: spray\n').replace(/  hand_to_sprayer:\n    type: turnover\n    next: spray\n/, ''));
+    writeFileSync(file, readFileSync(file, 'utf8').replace('    next: hand_to_sprayer\n', '    next: spray\n').replace(/ {2}hand_to_sprayer:\n {4}type: turnover\n {4}next: spray\n/, ''));
     const v = await runCli(['validate', '--models', dir]);
     expect(v.code).toBe(0);
     expect(v.stderr).toBe(

@@ -69,7 +69,7 @@ describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosqui
     const first = await startServe(args);
     const get = async (url: string, path: string) => (await fetch(url + path)).json();
     await untilReady(first.url, 7);
-    const res = await fetch(first.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
+    const res = await fetch(`${first.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
     const { id } = (await res.json()) as { id: string };
     // Kill while an action is in flight, after some were confirmed.
     await until(
@@ -93,7 +93,7 @@ describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosqui
       // sent twice after the restart, neither under a new id nor again under its own.
       expect(orders.size).toBe(after.steps.length);
       expect([...orders.values()]).toEqual(after.steps.map(() => 1));
-      const watch = (await get(second.url, '/api/kb/instances/' + encodeURIComponent('Watch 0815'))) as { location: string };
+      const watch = (await get(second.url, `/api/kb/instances/${encodeURIComponent('Watch 0815')}`)) as { location: string };
       expect(watch.location).toBe('Shipping');
     } finally {
       await second.stop();
@@ -110,7 +110,7 @@ describe('broker restart mid-task', () => {
     let listener: MqttClient | undefined;
     try {
       await untilReady(server.url, 7);
-      const res = await fetch(server.url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock B5' } }) });
+      const res = await fetch(`${server.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock B5' } }) });
       const { id } = (await res.json()) as { id: string };
       const atRestart = await untilRun(server.url, id, ['running'], (r) => r.steps.some((s) => s.status === 'sent'), { everyMs: 10 });
       await mosquitto.restart();
@@ -131,7 +131,7 @@ describe('broker restart mid-task', () => {
       expect(orders.size).toBeGreaterThanOrEqual(waiting);
       expect(orders.size).toBeLessThanOrEqual(waiting + inFlight);
       expect([...orders.values()].every((n) => n === 1)).toBe(true);
-      const part = (await (await fetch(server.url + '/api/kb/instances/' + encodeURIComponent('Precise Clock B5'))).json()) as { location: string };
+      const part = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Precise Clock B5')}`)).json()) as { location: string };
       expect(part.location).toBe('Workplace');
     } finally {
       await listener?.endAsync();

@@ -24,7 +24,7 @@ const post = (url: string, body: unknown) => fetch(url, { method: 'POST', header
 
 /** Until exactly `n` robots are online (also after one went offline). */
 const online = (url: string, n: number) =>
-  until(`exactly ${n} robots online at ${url}`, async () => (await getJson<{ online: boolean }[]>(url + '/api/robots')).filter((r) => r.online).length === n);
+  until(`exactly ${n} robots online at ${url}`, async () => (await getJson<{ online: boolean }[]>(`${url}/api/robots`)).filter((r) => r.online).length === n);
 
 describe('POST /api/plan: which oracle and robots, and the work queued on them', () => {
   let server: RunningServer;
@@ -45,27 +45,27 @@ describe('POST /api/plan: which oracle and robots, and the work queued on them',
 
   it('plans with the model against all robots by default, with the fleet online when asked, and says so', async () => {
     const call = { task: 'inspect_object', args: { object: 'Watch 0815' } };
-    const model = (await (await post(server.url + '/api/plan', call)).json()) as Plan;
+    const model = (await (await post(`${server.url}/api/plan`, call)).json()) as Plan;
     expect(model.basis.oracle).toBe('model');
     expect(model.basis.robots).toEqual(ALL);
     await fleet.robots.get('Kuka')!.stop();
     await online(server.url, 6);
-    const tried = (await (await post(server.url + '/api/plan', { ...call, oracle: 'model' })).json()) as Plan;
-    const run = (await (await post(server.url + '/api/plan', { ...call, oracle: 'fleet' })).json()) as Plan;
+    const tried = (await (await post(`${server.url}/api/plan`, { ...call, oracle: 'model' })).json()) as Plan;
+    const run = (await (await post(`${server.url}/api/plan`, { ...call, oracle: 'fleet' })).json()) as Plan;
     // Try and run now differ — Kuka is offline — and each plan says why.
     expect(tried.basis.robots).toContain('Kuka');
     expect(run.basis).toMatchObject({ oracle: 'fleet' });
     expect(run.basis.robots).not.toContain('Kuka');
     expect(run.steps.some((s) => s.robot === 'Kuka')).toBe(false);
-    const bad = await post(server.url + '/api/plan', { ...call, oracle: 'crystal ball' });
+    const bad = await post(`${server.url}/api/plan`, { ...call, oracle: 'crystal ball' });
     expect(bad.status).toBe(400);
     expect(await bad.json()).toMatchObject({ code: 'bad_request', message: "'oracle' must be 'model' or 'fleet'" });
   }, 60_000);
 
   it('a robot busy with another run is as dear as the work queued on it', async () => {
-    const { id } = (await (await post(server.url + '/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
+    const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
     const busy = (await untilRun(server.url, id, ['running'], (r) => r.steps.some((s) => s.status === 'sent'))).steps.find((s) => s.status === 'sent')!.robot;
-    const plan = (await (await post(server.url + '/api/plan', { task: 'bring_object', args: { object: 'Crystalclear 40mm' }, oracle: 'fleet' })).json()) as Plan;
+    const plan = (await (await post(`${server.url}/api/plan`, { task: 'bring_object', args: { object: 'Crystalclear 40mm' }, oracle: 'fleet' })).json()) as Plan;
     expect(plan.basis.queuedS[busy!]).toBeGreaterThan(0);
     const used = plan.cost.perRobot.find((r) => r.robot === busy);
     if (used) expect(used.runtimeS).toBeGreaterThanOrEqual(plan.basis.queuedS[busy!]!);

@@ -18,7 +18,7 @@ const MODELS = join(REPO, 'models/mrk40');
 const allOnline = (url: string) => untilReady(url, 7);
 
 async function shipTheWatch(url: string): Promise<string> {
-  const res = await fetch(url + '/api/tasks', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
+  const res = await fetch(`${url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
   const { id } = (await res.json()) as { id: string };
   const run = await untilRun(url, id, ['done', 'failed', 'blocked']);
   return `${run.state}${run.reason ? `: ${run.reason}` : ''}`;

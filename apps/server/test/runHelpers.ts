@@ -3,7 +3,7 @@
 // and their events through the HTTP API.
 import { spawn, type ChildProcess } from 'node:child_process';
 import WebSocket from 'ws';
-import { CLI, REPO, startServe } from './helpers.ts';
+import { CLI, REPO, type startServe } from './helpers.ts';
 import { until, within, type UntilOptions } from './support/until.ts';
 
 export interface RunEvent {
@@ -104,7 +104,7 @@ export async function runEvents(url: string, id: string, after = 0): Promise<Run
 
 /** The `/api/events` WebSocket, collecting what it receives. */
 export async function listen(url: string): Promise<{ events: RunEvent[]; close(): Promise<void>; next(match: (e: RunEvent) => boolean, what?: string): Promise<RunEvent> }> {
-  const ws = new WebSocket(url.replace('http', 'ws') + '/api/events');
+  const ws = new WebSocket(`${url.replace('http', 'ws')}/api/events`);
   const events: RunEvent[] = [];
   const waiters: { match: (e: RunEvent) => boolean; done: (e: RunEvent) => void }[] = [];
   ws.on('message', (d) => {

@@ -55,7 +55,7 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
     const r = await startServer({ modelsDir: models, host: '127.0.0.1', port: 0, mqtt: { port: 0 }, dataDir });
     if (!r.ok) throw new Error(JSON.stringify(r.issues));
     server = r.value;
-    ws = new WebSocket(server.url.replace('http', 'ws') + '/api/events');
+    ws = new WebSocket(`${server.url.replace('http', 'ws')}/api/events`);
     ws.on('message', (d) => {
       const e = JSON.parse(String(d)) as ServerEvent;
       seen.push(e);
@@ -214,7 +214,7 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
       const from = seen.length;
       const snap = await kbFile('robots');
       expect(snap.file).toMatch(/robots\.yaml$/);
-      expect((await fetch(server.url + '/api/kb/files/robots')).headers.get('etag')).toBe(`"${snap.version}"`);
+      expect((await fetch(`${server.url}/api/kb/files/robots`)).headers.get('etag')).toBe(`"${snap.version}"`);
       const data = { ...snap.data, Kuka2: { concepts: ['Kuka'], name: 'Kuka Zwei', location: 'KukaCell', locations: ['KukaCell'], properties: { manufacturer: 'KUKA', durations: { inspect: 5 } } } };
       const saved = await putKb('robots', snap.version, data);
       expect(saved.status).toBe(200);
@@ -295,7 +295,7 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
       const saved = await putKb('instances', snap.version, data);
       expect(saved.status).toBe(200);
       const preview = (await call<{ intents: { task: string; lang: string; samples: string[] }[] }>('GET', '/api/export/preview')).body;
-      const rasa = await JSZip.loadAsync(Buffer.from(await (await fetch(server.url + '/api/export/rasa.zip')).arrayBuffer()));
+      const rasa = await JSZip.loadAsync(Buffer.from(await (await fetch(`${server.url}/api/export/rasa.zip`)).arrayBuffer()));
       const de = await rasa.file('de/data/nlu.yml')!.async('string');
       expect(de).toContain('Lederband in Braun');
       expect(preview.intents.some((i) => i.lang === 'de')).toBe(true);
@@ -319,7 +319,7 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
     }, 60_000);
 
     it('downloads the Rasa project and the Mix TRSX files, and both validate; German text has German names', async () => {
-      const res = await fetch(server.url + '/api/export/rasa.zip');
+      const res = await fetch(`${server.url}/api/export/rasa.zip`);
       expect(res.status).toBe(200);
       expect(res.headers.get('content-type')).toBe('application/zip');
       expect(res.headers.get('content-disposition')).toMatch(/^attachment; filename="mrk40-rasa\.zip"/);
@@ -338,20 +338,20 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
       expect(de).not.toMatch(/\[brown leathe/);
       expect(de).not.toMatch(/^\s+- brown leathe/m);
       expect(de).toMatch(/\{"entity": "object", "value": "brown leather band"\}/);
-      const mix = await fetch(server.url + '/api/export/mix.zip');
+      const mix = await fetch(`${server.url}/api/export/mix.zip`);
       expect(mix.headers.get('content-disposition')).toMatch(/^attachment; filename="mrk40-mix\.zip"/);
       const trsx = await JSZip.loadAsync(Buffer.from(await mix.arrayBuffer()));
       for (const name of ['mrk40.deu-DEU.trsx', 'mrk40.eng-USA.trsx']) {
         const text = await trsx.file(name)!.async('string');
         expect(validateTrsx(text), name).toEqual([]);
-        const one = await fetch(server.url + `/api/export/mix/${name}`);
+        const one = await fetch(`${server.url}/api/export/mix/${name}`);
         expect(one.headers.get('content-disposition')).toMatch(new RegExp(`^attachment; filename="${name.replace(/\./g, '\\.')}"`));
         expect(await one.text()).toBe(text);
       }
       const deTrsx = await trsx.file('mrk40.deu-DEU.trsx')!.async('string');
       expect(deTrsx).toContain('literal="braunes Lederarmband"');
       expect(deTrsx).not.toContain('literal="brown leather band"');
-      expect((await fetch(server.url + '/api/export/mix/secrets.trsx')).status).toBe(404);
+      expect((await fetch(`${server.url}/api/export/mix/secrets.trsx`)).status).toBe(404);
     }, 60_000);
 
     it('gives no merge advice for tasks that only share a frame, and warns on a real collision', async () => {
@@ -375,7 +375,7 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
       expect(found.map((o) => [o.a, o.b, o.kind, o.lang])).toEqual([['centre_again', 'centre_check', 'collision', 'de']]);
       expect(found[0]!.example).toMatch(/^kannst du .+ zentrieren$/);
       expect(found[0]!.message).not.toMatch(/verschicken/);
-      for (const [id, version] of Object.entries(versions)) expect((await fetch(server.url + `/api/library/${id}`, { method: 'DELETE', headers: { 'if-match': `"${version}"` } })).status).toBe(204);
+      for (const [id, version] of Object.entries(versions)) expect((await fetch(`${server.url}/api/library/${id}`, { method: 'DELETE', headers: { 'if-match': `"${version}"` } })).status).toBe(204);
     }, 120_000);
   });
 

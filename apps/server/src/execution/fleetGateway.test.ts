@@ -152,7 +152,10 @@ describe('the robots’ own estimates over MQTT', () => {
     if (!p.ok) throw new Error(p.issue.message);
     // The watcher sees the questions too (it may see them after the answers came back).
     const asked = p.plan.stats.feasibilityQueries;
-    await new Promise<void>((done) => (questions >= asked ? done() : (seen = (n) => n >= asked && done())));
+    await new Promise<void>((done) => {
+      if (questions >= asked) done();
+      else seen = (n) => n >= asked && done();
+    });
     // One round trip per robot: no more messages than robots asked (7), for dozens of questions.
     expect(questions).toBe(asked);
     expect(questions).toBeGreaterThan(20);

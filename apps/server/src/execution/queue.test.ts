@@ -6,7 +6,11 @@ import { queuedWork } from './queue.ts';
 
 function run(id: string, state: TaskRun['state'], steps: [key: string, robot: string, seconds: number, status: StepRecord['status'], sentAt?: number][]): TaskRun {
   let t = 0;
-  const planned = steps.map(([key, robot, seconds]) => ({ key, robot, startS: t, endS: (t += seconds) }));
+  const planned = steps.map(([key, robot, seconds]) => {
+    const startS = t;
+    t += seconds;
+    return { key, robot, startS, endS: t };
+  });
   return {
     id,
     call: { task: 'bring_object', args: {} },

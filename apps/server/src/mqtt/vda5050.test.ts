@@ -55,7 +55,12 @@ describe('topics', () => {
 describe('header factory', () => {
   it('counts headerId per robot and topic and uses the injected clock', () => {
     let t = Date.parse('2025-01-01T00:00:00.000Z');
-    const headers = createHeaderFactory({ now: () => new Date((t += 10)) });
+    const headers = createHeaderFactory({
+      now: () => {
+        t += 10;
+        return new Date(t);
+      },
+    });
     const other = { manufacturer: 'KIT', serialNumber: 'arm-02' };
     expect(headers.next(robot, 'order')).toEqual({
       headerId: 0,
