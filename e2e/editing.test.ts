@@ -25,13 +25,17 @@ describe('editing in the task editor', { timeout: 120_000 }, () => {
     const problem = editor.problem('fleet_cannot', inspect);
     await problem.waitFor();
     // Table 4: only YuMi (cell 2) and Kuka (cell 3) inspect.
-    expect(await problem.textContent()).toContain('No robot offers “Inspect” at Storage; it is offered at YuMi cell, Kuka cell.');
+    expect(await problem.textContent()).toContain(
+      'No robot offers “Inspect” at Storage; it is offered at YuMi cell, Kuka cell.',
+    );
     await editor.setField('location', 'KukaCell');
     await problem.waitFor({ state: 'detached' });
     // Nobody in the fleet places anything: the palette says so, and the node is flagged.
     expect(await page.getByTestId('palette.robot.place').getAttribute('class')).toContain('unavailable');
     const place = await editor.drop('robot.place', { x: 460, y: 40 });
-    await expect.poll(() => editor.problem('fleet_cannot', place).textContent()).toContain('No robot of the fleet offers “Place”.');
+    await expect
+      .poll(() => editor.problem('fleet_cannot', place).textContent())
+      .toContain('No robot of the fleet offers “Place”.');
     await expect.poll(() => editor.nodeProblems(place).getAttribute('title')).toContain('No robot of the fleet offers');
     await context.close();
   });
@@ -43,7 +47,10 @@ describe('editing in the task editor', { timeout: 120_000 }, () => {
     await editor.focusCanvas();
     await editor.shortcut('f');
     await editor.node('hand_back').locator('.tnode-title').click();
-    await editor.node('back').locator('.tnode-title').click({ modifiers: ['Control'] });
+    await editor
+      .node('back')
+      .locator('.tnode-title')
+      .click({ modifiers: ['Control'] });
     await page.getByTestId('inspector.many').waitFor();
     await editor.shortcut('Control+c');
     await page.getByTestId('toast').waitFor();
@@ -76,7 +83,13 @@ describe('editing in the task editor', { timeout: 120_000 }, () => {
     const editor = new EditorPage(page, server.url);
     await editor.open('ship_object');
     await page.getByTestId('status.connection').filter({ hasText: 'Live' }).waitFor();
-    writeFileSync(file, readFileSync(file, 'utf8').replace('  done:\n    type: end\n', '  done:\n    type: end\n    label: shipped and done\n'));
+    writeFileSync(
+      file,
+      readFileSync(file, 'utf8').replace(
+        '  done:\n    type: end\n',
+        '  done:\n    type: end\n    label: shipped and done\n',
+      ),
+    );
     // Nothing unsaved here: the new version is simply shown.
     await editor.node('done').filter({ hasText: 'shipped and done' }).waitFor();
 

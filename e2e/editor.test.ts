@@ -119,10 +119,14 @@ describe('the task editor', { timeout: 120_000 }, () => {
     await pa.save();
     await pa.waitSaved();
     await pb.page.getByTestId('conflict').waitFor();
-    const put = pb.page.waitForResponse((r) => r.request().method() === 'PUT' && r.url().endsWith('/api/library/glue_objects'));
+    const put = pb.page.waitForResponse(
+      (r) => r.request().method() === 'PUT' && r.url().endsWith('/api/library/glue_objects'),
+    );
     await pb.save();
     expect((await put).status()).toBe(409);
-    await expect.poll(() => pb.page.getByTestId('conflict').textContent()).toContain('Someone else saved this task meanwhile');
+    await expect
+      .poll(() => pb.page.getByTestId('conflict').textContent())
+      .toContain('Someone else saved this task meanwhile');
     // Compare shows both versions side by side.
     await pb.page.getByTestId('conflict.compare').click();
     await expect.poll(() => pb.page.getByTestId('compare.theirs').textContent()).toContain('Glue, saved by page A');
@@ -165,7 +169,9 @@ describe('the task editor', { timeout: 120_000 }, () => {
       const v = runCli(['validate', '--models', server.dir]);
       expect(v.stderr).toBe('');
       expect(v.code).toBe(0);
-      expect(readFileSync(join(server.dir, 'tasks/greet_worker.yaml'), 'utf8')).toContain('say: Hello, the cell is ready.');
+      expect(readFileSync(join(server.dir, 'tasks/greet_worker.yaml'), 'utf8')).toContain(
+        'say: Hello, the cell is ready.',
+      );
       expect(errors).toEqual([]);
       await context.close();
     } finally {

@@ -4,7 +4,15 @@ import yaml from 'js-yaml';
 import JSZip from 'jszip';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Download } from 'playwright-core';
-import { compilePykwalifySchema, parseTrsx, validatePykwalify, validateRasaConfig, validateRasaDomain, validateRasaNlu, validateTrsx } from '@skillflow/nlu-export';
+import {
+  compilePykwalifySchema,
+  parseTrsx,
+  validatePykwalify,
+  validateRasaConfig,
+  validateRasaDomain,
+  validateRasaNlu,
+  validateTrsx,
+} from '@skillflow/nlu-export';
 import { launchBrowser, openContext, REPO, startScenarioServer, type ScenarioServer } from './harness.ts';
 import { ExportPage } from './pages/ExportPage.ts';
 
@@ -22,7 +30,10 @@ async function unzip(download: Download): Promise<Map<string, string>> {
 
 /** Validates a YAML file against one of Rasa's pykwalify schemas as vendored (responses merged in, as Rasa does). */
 function schemaProblems(text: string, schemaFile: string) {
-  const schema = compilePykwalifySchema(yaml.load(format(`rasa/${schemaFile}`)), yaml.load(format('rasa/responses.yml')));
+  const schema = compilePykwalifySchema(
+    yaml.load(format(`rasa/${schemaFile}`)),
+    yaml.load(format('rasa/responses.yml')),
+  );
   return validatePykwalify(yaml.load(text), schema);
 }
 
@@ -55,7 +66,14 @@ describe('exporting the training data by button', { timeout: 120_000 }, () => {
     // A Rasa project per language, as the CLI's export lays it out.
     const rasa = await unzip(await view.download('rasa'));
     await page.getByTestId('export.rasa.done').waitFor();
-    expect([...rasa.keys()].sort()).toEqual(['de/config.yml', 'de/data/nlu.yml', 'de/domain.yml', 'en/config.yml', 'en/data/nlu.yml', 'en/domain.yml']);
+    expect([...rasa.keys()].sort()).toEqual([
+      'de/config.yml',
+      'de/data/nlu.yml',
+      'de/domain.yml',
+      'en/config.yml',
+      'en/data/nlu.yml',
+      'en/domain.yml',
+    ]);
     for (const lang of ['en', 'de']) {
       const nlu = rasa.get(`${lang}/data/nlu.yml`)!;
       expect(validateRasaNlu(nlu), lang).toEqual([]);

@@ -17,9 +17,18 @@ export interface SimFleet {
  * Starts one simulated robot service per robot of the server's scenario and resolves once the
  * server reports `count` of them ready (online with their factsheet: the planner gives them work).
  */
-export async function startSimRobots(server: ScenarioServer, count: number, args: readonly string[] = []): Promise<SimFleet> {
-  if (!server.dataDir || !server.brokerUrl) throw new Error('start the server with { data: true } so that sim-robots finds its broker and logins');
-  const child: ChildProcess = spawn(process.execPath, [CLI, 'sim-robots', '--models', server.dir, '--broker', server.brokerUrl, '--data', server.dataDir, ...args], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+export async function startSimRobots(
+  server: ScenarioServer,
+  count: number,
+  args: readonly string[] = [],
+): Promise<SimFleet> {
+  if (!server.dataDir || !server.brokerUrl)
+    throw new Error('start the server with { data: true } so that sim-robots finds its broker and logins');
+  const child: ChildProcess = spawn(
+    process.execPath,
+    [CLI, 'sim-robots', '--models', server.dir, '--broker', server.brokerUrl, '--data', server.dataDir, ...args],
+    { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] },
+  );
   const orphan = () => child.kill('SIGKILL');
   process.once('exit', orphan);
   let out = '';

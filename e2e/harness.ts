@@ -20,10 +20,21 @@ export const CHROMIUM = '/usr/bin/chromium';
  * The flags of the house rules. playwright-core adds `--headless` itself and gives every launch a
  * fresh temporary `--user-data-dir` (it refuses one passed in `args`), removed when the browser closes.
  */
-const CHROMIUM_FLAGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const CHROMIUM_FLAGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
 
 export function launchBrowser(): Promise<Browser> {
-  if (!existsSync(CHROMIUM)) throw new Error(`${CHROMIUM} is missing: run 'npm test' (installs Debian's chromium) or 'apt-get install chromium'`);
+  if (!existsSync(CHROMIUM))
+    throw new Error(
+      `${CHROMIUM} is missing: run 'npm test' (installs Debian's chromium) or 'apt-get install chromium'`,
+    );
   return chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_FLAGS });
 }
 
@@ -46,7 +57,14 @@ function newest(dir: string): number {
  */
 export async function ensureEditorBuilt(): Promise<void> {
   const index = join(EDITOR, 'dist/index.html');
-  const fresh = () => existsSync(index) && statSync(index).mtimeMs >= Math.max(newest(join(EDITOR, 'src')), newest(join(REPO, 'packages/core/src')), statSync(join(EDITOR, 'index.html')).mtimeMs);
+  const fresh = () =>
+    existsSync(index) &&
+    statSync(index).mtimeMs >=
+      Math.max(
+        newest(join(EDITOR, 'src')),
+        newest(join(REPO, 'packages/core/src')),
+        statSync(join(EDITOR, 'index.html')).mtimeMs,
+      );
   if (fresh()) return;
   const lock = join(EDITOR, '.build-lock');
   try {
@@ -67,7 +85,10 @@ export async function ensureEditorBuilt(): Promise<void> {
     return;
   }
   try {
-    const r = spawnSync('npm', ['run', '--silent', 'build', '-w', '@skillflow/editor'], { cwd: REPO, encoding: 'utf8' });
+    const r = spawnSync('npm', ['run', '--silent', 'build', '-w', '@skillflow/editor'], {
+      cwd: REPO,
+      encoding: 'utf8',
+    });
     if (r.status !== 0) throw new Error(`building the editor failed:\n${r.stdout}\n${r.stderr}`);
   } finally {
     rmSync(lock, { recursive: true, force: true });
@@ -90,18 +111,28 @@ export interface ScenarioServer {
  * `prepare` add or change files there, and starts `skillflow serve` on it with free ports and no
  * database.
  */
-export async function startScenarioServer(scenario = 'mrk40', prepare?: (dir: string) => void, options: { readonly data?: boolean } = {}): Promise<ScenarioServer> {
+export async function startScenarioServer(
+  scenario = 'mrk40',
+  prepare?: (dir: string) => void,
+  options: { readonly data?: boolean } = {},
+): Promise<ScenarioServer> {
   await ensureEditorBuilt();
   const root = mkdtempSync(join(tmpdir(), 'skillflow-e2e-'));
   // A data folder when the test needs what serve keeps there (runs' events, the robots' broker logins for sim-robots).
   const dataDir = options.data ? join(root, 'data') : '';
   // A bundled scenario by name, or a fixture by its path in the repo (`apps/server/test/fixtures/worker-step`).
   const name = basename(scenario);
-  cpSync(scenario.includes('/') ? join(REPO, scenario) : join(REPO, 'models', scenario), join(root, 'models', name), { recursive: true });
+  cpSync(scenario.includes('/') ? join(REPO, scenario) : join(REPO, 'models', scenario), join(root, 'models', name), {
+    recursive: true,
+  });
   cpSync(join(REPO, 'models', 'schema'), join(root, 'models', 'schema'), { recursive: true });
   const dir = join(root, 'models', name);
   prepare?.(dir);
-  const child: ChildProcess = spawn(process.execPath, [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', dataDir], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+  const child: ChildProcess = spawn(
+    process.execPath,
+    [CLI, 'serve', '--models', dir, '--port', '0', '--mqtt-port', '0', '--data', dataDir],
+    { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] },
+  );
   // A test run that ends early (a timeout, Ctrl+C) takes its server with it.
   const orphan = () => child.kill('SIGKILL');
   process.once('exit', orphan);
@@ -148,7 +179,10 @@ export function runCli(args: readonly string[]): { code: number | null; stdout: 
  * A browser context of its own (storage, cookies) per test, with the page's console errors and
  * failed requests collected, so a test can assert the app ran cleanly.
  */
-export async function openContext(browser: Browser, viewport = { width: 1440, height: 900 }): Promise<{ context: BrowserContext; page: Page; errors: string[] }> {
+export async function openContext(
+  browser: Browser,
+  viewport = { width: 1440, height: 900 },
+): Promise<{ context: BrowserContext; page: Page; errors: string[] }> {
   const context = await browser.newContext({ viewport, locale: 'en-US' });
   const page = await context.newPage();
   const errors: string[] = [];
@@ -161,7 +195,8 @@ export async function openContext(browser: Browser, viewport = { width: 1440, he
   });
   page.on('response', (r) => {
     const path = new URL(r.url()).pathname;
-    if (r.status() >= 400 && !(path === '/api/session' && r.status() === 404)) errors.push(`${r.request().method()} ${path}: ${r.status()}`);
+    if (r.status() >= 400 && !(path === '/api/session' && r.status() === 404))
+      errors.push(`${r.request().method()} ${path}: ${r.status()}`);
   });
   return { context, page, errors };
 }

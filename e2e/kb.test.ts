@@ -25,10 +25,18 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     await kb.open('concepts');
     // MobiPick is a MiR200, a UR_Arm and a StoreSkill: it stands under each of them.
     const rows = page.getByTestId('kb.concept.MobiPick');
-    expect((await rows.evaluateAll((els) => els.map((e) => e.getAttribute('data-under')))).sort()).toEqual(['MiR200', 'StoreSkill', 'UR_Arm']);
+    expect((await rows.evaluateAll((els) => els.map((e) => e.getAttribute('data-under')))).sort()).toEqual([
+      'MiR200',
+      'StoreSkill',
+      'UR_Arm',
+    ]);
     await rows.first().click();
     const detail = page.getByTestId('kb.conceptDetail.MobiPick');
-    expect(await detail.getByTestId('kb.concept.parents.chip').allTextContents()).toEqual(['MiR200', 'UR_Arm', 'StoreSkill']);
+    expect(await detail.getByTestId('kb.concept.parents.chip').allTextContents()).toEqual([
+      'MiR200',
+      'UR_Arm',
+      'StoreSkill',
+    ]);
     expect(await detail.getByTestId('kb.concept.override.value.payload_kg').inputValue()).toBe('10');
 
     await kb.open('instances');
@@ -38,8 +46,12 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     await resolved.getByTestId('kb.resolved.weight_kg').waitFor();
     expect(await resolved.getByTestId('kb.resolved.weight_kg').textContent()).toContain('0.35');
     // manufacturer comes from the housing concept's override, the gripper from GoldFinish's default.
-    expect(await resolved.getByTestId('kb.resolved.manufacturer').textContent()).toMatch(/Edelmeier.*overridden by Edelmeier_Housing/);
-    expect(await resolved.getByTestId('kb.resolved.required_gripper').textContent()).toMatch(/textile.*GoldFinish.*default/);
+    expect(await resolved.getByTestId('kb.resolved.manufacturer').textContent()).toMatch(
+      /Edelmeier.*overridden by Edelmeier_Housing/,
+    );
+    expect(await resolved.getByTestId('kb.resolved.required_gripper').textContent()).toMatch(
+      /textile.*GoldFinish.*default/,
+    );
 
     await kb.open('locations');
     expect(await page.locator('[data-testid^="kb.floorPlan.loc."]').count()).toBe(5);
@@ -48,8 +60,19 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
 
     await kb.open('robots');
     // Table 4: Kuka inspects at location 3 only.
-    const kukaColumn = await page.getByTestId('kb.robots.matrix').locator('thead th').evaluateAll((ths) => ths.findIndex((th) => th.textContent?.includes('Kuka')));
-    expect((await page.getByTestId('kb.matrix.inspect').locator('td').nth(kukaColumn - 1).textContent())?.trim()).toBe('3');
+    const kukaColumn = await page
+      .getByTestId('kb.robots.matrix')
+      .locator('thead th')
+      .evaluateAll((ths) => ths.findIndex((th) => th.textContent?.includes('Kuka')));
+    expect(
+      (
+        await page
+          .getByTestId('kb.matrix.inspect')
+          .locator('td')
+          .nth(kukaColumn - 1)
+          .textContent()
+      )?.trim(),
+    ).toBe('3');
     expect(errors).toEqual([]);
     await context.close();
   });
@@ -83,14 +106,19 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     await kbB.save();
     const conflict = b.page.getByTestId('kb.conflict');
     await conflict.waitFor();
-    expect(await conflict.textContent()).toMatch(/Someone else saved .*robots\.yaml meanwhile.*Your changes are not saved/);
+    expect(await conflict.textContent()).toMatch(
+      /Someone else saved .*robots\.yaml meanwhile.*Your changes are not saved/,
+    );
     expect(b.errors).toEqual(['PUT /api/kb/files/robots: 409']);
     // Taking theirs shows the other page's change and drops this one.
     await b.page.getByTestId('kb.conflict.reload').click();
     await kbB.waitSaved();
     await b.page.getByTestId('kb.robot.Sawyer').click();
     expect(await b.page.getByTestId('kb.robot.synonyms.chip').allTextContents()).toContain('shipping arm');
-    const saved = yaml.load(readFileSync(join(server.dir, 'robots.yaml'), 'utf8')) as Record<string, { synonyms?: string[] }>;
+    const saved = yaml.load(readFileSync(join(server.dir, 'robots.yaml'), 'utf8')) as Record<
+      string,
+      { synonyms?: string[] }
+    >;
     expect(saved['Sawyer']!.synonyms).toEqual(['shipping arm']);
     expect(saved['Kuka']!.synonyms).toBeUndefined();
     expect(a.errors).toEqual([]);
@@ -116,7 +144,13 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     // Written the comment-keeping way: the header and the other robots' lines as they were.
     expect(text).toContain('# The seven robots of thesis Table 4');
     expect(text).toContain('    durations: { grab: 8, store: 4, move_per_m: 0.25 }\n');
-    expect((yaml.load(text) as Record<string, unknown>)['Kuka2']).toEqual({ concepts: ['Kuka'], name: 'Kuka2', location: 'KukaCell', locations: ['KukaCell'], properties: { durations: { inspect: 15 } } });
+    expect((yaml.load(text) as Record<string, unknown>)['Kuka2']).toEqual({
+      concepts: ['Kuka'],
+      name: 'Kuka2',
+      location: 'KukaCell',
+      locations: ['KukaCell'],
+      properties: { durations: { inspect: 15 } },
+    });
     expect(runCli(['validate', '--models', server.dir]).code).toBe(0);
 
     const editor = new EditorPage(page, server.url);
@@ -125,7 +159,9 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     await tryPanel.open();
     await tryPanel.plan({ object: 'EdelGold B-' });
     expect(await page.getByTestId('try.basis').textContent()).toContain('Kuka2');
-    await expect.poll(() => tryPanel.robotsOn('inspect').evaluateAll((els) => els.map((e) => e.getAttribute('data-robot')))).toEqual(['Kuka2']);
+    await expect
+      .poll(() => tryPanel.robotsOn('inspect').evaluateAll((els) => els.map((e) => e.getAttribute('data-robot'))))
+      .toEqual(['Kuka2']);
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -7,7 +7,18 @@ import { TryPanel } from './pages/TryPanel.ts';
 import { RunPage } from './pages/RunPage.ts';
 
 /** The nodes of inspect_object a run without a defect passes, in the order it reaches them. */
-const PATH = ['start', 'locate', 'inspectable', 'to_station', 'hand_to_inspector', 'inspect', 'hand_back', 'back', 'verdict', 'done'];
+const PATH = [
+  'start',
+  'locate',
+  'inspectable',
+  'to_station',
+  'hand_to_inspector',
+  'inspect',
+  'hand_back',
+  'back',
+  'verdict',
+  'done',
+];
 
 /**
  * Records, after every change of the page, which canvas nodes show a run state: the order in
@@ -18,11 +29,21 @@ async function recordLitNodes(page: Page): Promise<void> {
     const w = window as unknown as { __lit: string[][] };
     w.__lit = [];
     const take = () => {
-      const lit = Array.from(document.querySelectorAll('[data-testid$=".run"][data-run-state]')).map((e) => e.getAttribute('data-testid')!.replace(/^canvas\.node\./, '').replace(/\.run$/, ''));
+      const lit = Array.from(document.querySelectorAll('[data-testid$=".run"][data-run-state]')).map((e) =>
+        e
+          .getAttribute('data-testid')!
+          .replace(/^canvas\.node\./, '')
+          .replace(/\.run$/, ''),
+      );
       const last = w.__lit[w.__lit.length - 1];
       if (!last || last.join() !== lit.join()) w.__lit.push(lit);
     };
-    new MutationObserver(take).observe(document, { subtree: true, childList: true, attributes: true, attributeFilter: ['data-run-state'] });
+    new MutationObserver(take).observe(document, {
+      subtree: true,
+      childList: true,
+      attributes: true,
+      attributeFilter: ['data-run-state'],
+    });
   });
 }
 
@@ -74,7 +95,10 @@ describe('running a task from the editor on the simulated fleet', { timeout: 180
     // Every event of the run, none twice, in order: the timeline is the server's event list.
     const stored: number[] = [];
     for (let after = 0; ; ) {
-      const r = (await (await fetch(`${server.url}/api/tasks/${id}/events?after=${after}`)).json()) as { events: { seq: number }[]; more?: boolean };
+      const r = (await (await fetch(`${server.url}/api/tasks/${id}/events?after=${after}`)).json()) as {
+        events: { seq: number }[];
+        more?: boolean;
+      };
       stored.push(...r.events.map((e) => e.seq));
       if (!r.more || !r.events.length) break;
       after = r.events.at(-1)!.seq;
@@ -82,9 +106,14 @@ describe('running a task from the editor on the simulated fleet', { timeout: 180
     await expect.poll(() => run.eventSeqs()).toEqual(stored);
     expect(new Set(stored).size).toBe(stored.length);
     // The timeline names nodes by their labels (a subtask's node after its call) and actions by their skill, not by keys.
-    const grabbed = page.locator('[data-testid="run.event"][data-type="node_state"][data-node="to_station:one_grab"][data-state="entered"]');
+    const grabbed = page.locator(
+      '[data-testid="run.event"][data-type="node_state"][data-node="to_station:one_grab"][data-state="entered"]',
+    );
     expect(await grabbed.locator('.x').textContent()).toBe('bring the object to B › one_grab entered');
-    const finished = page.locator('[data-testid="run.event"][data-type="action_state"]').filter({ hasText: 'finished' }).first();
+    const finished = page
+      .locator('[data-testid="run.event"][data-type="action_state"]')
+      .filter({ hasText: 'finished' })
+      .first();
     expect(await finished.locator('.x').textContent()).toMatch(/^MobiPick: (Move|Grab|Store) finished$/);
 
     // In path order: whenever the page showed a set of lit nodes, it was a beginning of the path.
@@ -92,7 +121,10 @@ describe('running a task from the editor on the simulated fleet', { timeout: 180
     expect(snapshots.length).toBeGreaterThan(1);
     for (const lit of snapshots) {
       const set = new Set(lit);
-      expect(PATH.slice(0, set.size).every((n) => set.has(n)), `lit ${lit.join(', ')}`).toBe(true);
+      expect(
+        PATH.slice(0, set.size).every((n) => set.has(n)),
+        `lit ${lit.join(', ')}`,
+      ).toBe(true);
     }
 
     // The run list has it, and opening it replays it: from nothing, through the middle, to the end.
@@ -106,7 +138,9 @@ describe('running a task from the editor on the simulated fleet', { timeout: 180
     await run.button('toStart').click();
     await expect.poll(() => run.litNodes()).toEqual([]);
     // Scrub to the event where the inspection begins: the nodes before it are lit, the later ones not.
-    const inspectEntered = page.locator('[data-testid="run.event"][data-type="node_state"][data-node="inspect"][data-state="entered"]');
+    const inspectEntered = page.locator(
+      '[data-testid="run.event"][data-type="node_state"][data-node="inspect"][data-state="entered"]',
+    );
     await inspectEntered.click();
     await run.waitNode('inspect', 'running');
     expect(await run.nodeState('hand_to_inspector')).toBe('done');

@@ -16,7 +16,14 @@ import { VoicePage } from './pages/VoicePage.ts';
 import { startSimRobots, type SimFleet } from './fleet.ts';
 
 /** Shots the README shows, by name (the editor's own first). */
-const README: Readonly<Record<string, string>> = { inspect_object: 'editor.png', plan: 'plan.png', run: 'run.png', 'kb-robots': 'kb.png', voice: 'voice.png', floor: 'floor.png' };
+const README: Readonly<Record<string, string>> = {
+  inspect_object: 'editor.png',
+  plan: 'plan.png',
+  run: 'run.png',
+  'kb-robots': 'kb.png',
+  voice: 'voice.png',
+  floor: 'floor.png',
+};
 
 const { values } = parseArgs({ options: { out: { type: 'string' }, only: { type: 'string' } } });
 // A data folder, so that the simulated fleet finds the broker logins serve writes there.
@@ -24,7 +31,12 @@ const server = await startScenarioServer('mrk40', undefined, { data: true });
 let fleet: SimFleet | undefined;
 const browser = await launchBrowser();
 try {
-  const sizes = values.out ? [{ width: 1440, height: 900 }, { width: 1024, height: 768 }] : [{ width: 1440, height: 900 }];
+  const sizes = values.out
+    ? [
+        { width: 1440, height: 900 },
+        { width: 1024, height: 768 },
+      ]
+    : [{ width: 1440, height: 900 }];
   for (const viewport of sizes) {
     const { context, page, errors } = await openContext(browser, viewport);
     const editor = new EditorPage(page, server.url);
@@ -35,145 +47,204 @@ try {
       // The language is the page's own setting (kept in localStorage): set it on every view.
       const speak = () => page.getByTestId(`lang.${lang}`).click();
       return [
-        [named('plan'), async () => {
-          await editor.open('inspect_object');
-          await speak();
-          const tryPanel = new TryPanel(page);
-          await tryPanel.open();
-          await tryPanel.plan({ object });
-          await page.getByTestId('gantt.row.Kuka').waitFor();
-          // As a planner reads the plan: the inspection's bar clicked brings its node up readable, with its neighbours.
-          await page.getByTestId('gantt.step.inspect').click();
-          await page.getByTestId('canvas.node.inspect.plan').waitFor();
-        }],
-        [named('plan-infeasible'), async () => {
-          await editor.open('inspect_object');
-          await speak();
-          await editor.selectNode('hand_to_inspector');
-          await editor.shortcut('Delete');
-          await editor.selectNode('to_station');
-          await page.getByTestId('inspector.transition.next').selectOption('inspect');
-          const tryPanel = new TryPanel(page);
-          await tryPanel.open();
-          await tryPanel.plan({ object });
-          await page.getByTestId('try.unmatched').waitFor();
-        }],
-        [named('run'), async () => {
-          // Leave the task as it was before the infeasible shot's edit.
-          await page.evaluate(() => {
-            for (const k of Object.keys(localStorage)) if (!k.includes('lang')) localStorage.removeItem(k);
-          });
-          fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
-          await editor.open('inspect_object');
-          await speak();
-          const tryPanel = new TryPanel(page);
-          await tryPanel.open();
-          await tryPanel.plan({ object }, 'fleet');
-          await page.getByTestId('try.run').click();
-          const run = new RunPage(page);
-          await run.waitLoaded();
-          await run.waitNode('inspect', 'running');
-        }],
-        [named('replay'), async () => {
-          const run = new RunPage(page);
-          await run.waitState('done');
-          await page.locator('[data-testid="run.event"][data-type="node_state"][data-node="hand_back"][data-state="entered"]').click();
-          await run.waitNode('hand_back', 'running');
-        }],
-        [named('runs'), async () => {
-          await page.goto(`${server.url}/runs`);
-          await speak();
-          await page.getByTestId('runs.table').waitFor();
-        }],
-        [named('kb-concepts'), async () => {
-          await new KbPage(page, server.url).open('concepts');
-          await speak();
-          await page.getByTestId('kb.concept.MobiPick').first().click();
-        }],
-        [named('kb-instances'), async () => {
-          await new KbPage(page, server.url).open('instances');
-          await speak();
-          await page.getByTestId('kb.instance.EdelGold B-').click();
-          await page.getByTestId('kb.resolved.manufacturer').waitFor();
-        }],
-        [named('kb-locations'), async () => {
-          await new KbPage(page, server.url).open('locations');
-          await speak();
-          await page.getByTestId('kb.floorPlan.loc.KukaCell').click();
-        }],
-        [named('kb-robots'), async () => {
-          await new KbPage(page, server.url).open('robots');
-          await speak();
-          await page.getByTestId('kb.robot.Mavic2').click();
-        }],
-        [named('kb-vocabulary'), async () => {
-          await new KbPage(page, server.url).open('vocabulary');
-          await speak();
-        }],
-        [named('export'), async () => {
-          await page.goto(`${server.url}/export`);
-          await speak();
-          await page.getByTestId('export.intents').waitFor();
-          await page.getByTestId('export.intent.inspect_object').click();
-        }],
+        [
+          named('plan'),
+          async () => {
+            await editor.open('inspect_object');
+            await speak();
+            const tryPanel = new TryPanel(page);
+            await tryPanel.open();
+            await tryPanel.plan({ object });
+            await page.getByTestId('gantt.row.Kuka').waitFor();
+            // As a planner reads the plan: the inspection's bar clicked brings its node up readable, with its neighbours.
+            await page.getByTestId('gantt.step.inspect').click();
+            await page.getByTestId('canvas.node.inspect.plan').waitFor();
+          },
+        ],
+        [
+          named('plan-infeasible'),
+          async () => {
+            await editor.open('inspect_object');
+            await speak();
+            await editor.selectNode('hand_to_inspector');
+            await editor.shortcut('Delete');
+            await editor.selectNode('to_station');
+            await page.getByTestId('inspector.transition.next').selectOption('inspect');
+            const tryPanel = new TryPanel(page);
+            await tryPanel.open();
+            await tryPanel.plan({ object });
+            await page.getByTestId('try.unmatched').waitFor();
+          },
+        ],
+        [
+          named('run'),
+          async () => {
+            // Leave the task as it was before the infeasible shot's edit.
+            await page.evaluate(() => {
+              for (const k of Object.keys(localStorage)) if (!k.includes('lang')) localStorage.removeItem(k);
+            });
+            fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
+            await editor.open('inspect_object');
+            await speak();
+            const tryPanel = new TryPanel(page);
+            await tryPanel.open();
+            await tryPanel.plan({ object }, 'fleet');
+            await page.getByTestId('try.run').click();
+            const run = new RunPage(page);
+            await run.waitLoaded();
+            await run.waitNode('inspect', 'running');
+          },
+        ],
+        [
+          named('replay'),
+          async () => {
+            const run = new RunPage(page);
+            await run.waitState('done');
+            await page
+              .locator('[data-testid="run.event"][data-type="node_state"][data-node="hand_back"][data-state="entered"]')
+              .click();
+            await run.waitNode('hand_back', 'running');
+          },
+        ],
+        [
+          named('runs'),
+          async () => {
+            await page.goto(`${server.url}/runs`);
+            await speak();
+            await page.getByTestId('runs.table').waitFor();
+          },
+        ],
+        [
+          named('kb-concepts'),
+          async () => {
+            await new KbPage(page, server.url).open('concepts');
+            await speak();
+            await page.getByTestId('kb.concept.MobiPick').first().click();
+          },
+        ],
+        [
+          named('kb-instances'),
+          async () => {
+            await new KbPage(page, server.url).open('instances');
+            await speak();
+            await page.getByTestId('kb.instance.EdelGold B-').click();
+            await page.getByTestId('kb.resolved.manufacturer').waitFor();
+          },
+        ],
+        [
+          named('kb-locations'),
+          async () => {
+            await new KbPage(page, server.url).open('locations');
+            await speak();
+            await page.getByTestId('kb.floorPlan.loc.KukaCell').click();
+          },
+        ],
+        [
+          named('kb-robots'),
+          async () => {
+            await new KbPage(page, server.url).open('robots');
+            await speak();
+            await page.getByTestId('kb.robot.Mavic2').click();
+          },
+        ],
+        [
+          named('kb-vocabulary'),
+          async () => {
+            await new KbPage(page, server.url).open('vocabulary');
+            await speak();
+          },
+        ],
+        [
+          named('export'),
+          async () => {
+            await page.goto(`${server.url}/export`);
+            await speak();
+            await page.getByTestId('export.intents').waitFor();
+            await page.getByTestId('export.intent.inspect_object').click();
+          },
+        ],
       ];
     };
     const shots: [string, () => Promise<void>][] = [
-      ['scenario', async () => {
-        await page.goto(`${server.url}/scenario`);
-        await page.getByTestId('view.scenario').waitFor();
-      }],
-      ['empty', async () => {
-        await page.goto(`${server.url}/tasks`);
-        await page.getByTestId('tasks').waitFor();
-      }],
-      ['inspect_object', async () => {
-        await editor.open('inspect_object');
-        await editor.selectNode('inspect');
-      }],
-      ['bring_object', async () => {
-        await editor.open('bring_object');
-      }],
-      ['de', async () => {
-        await editor.open('inspect_object');
-        await page.getByTestId('lang.de').click();
-        await editor.selectNode('start');
-      }],
-      ['problems', async () => {
-        await page.getByTestId('lang.en').click();
-        await editor.open('bring_object');
-        await editor.drop('robot.inspect', { x: 120, y: 40 });
-        await editor.setField('location', 'Storage');
-        await page.getByTestId('problems.item.fleet_cannot').waitFor();
-      }],
+      [
+        'scenario',
+        async () => {
+          await page.goto(`${server.url}/scenario`);
+          await page.getByTestId('view.scenario').waitFor();
+        },
+      ],
+      [
+        'empty',
+        async () => {
+          await page.goto(`${server.url}/tasks`);
+          await page.getByTestId('tasks').waitFor();
+        },
+      ],
+      [
+        'inspect_object',
+        async () => {
+          await editor.open('inspect_object');
+          await editor.selectNode('inspect');
+        },
+      ],
+      [
+        'bring_object',
+        async () => {
+          await editor.open('bring_object');
+        },
+      ],
+      [
+        'de',
+        async () => {
+          await editor.open('inspect_object');
+          await page.getByTestId('lang.de').click();
+          await editor.selectNode('start');
+        },
+      ],
+      [
+        'problems',
+        async () => {
+          await page.getByTestId('lang.en').click();
+          await editor.open('bring_object');
+          await editor.drop('robot.inspect', { x: 120, y: 40 });
+          await editor.setField('location', 'Storage');
+          await page.getByTestId('problems.item.fleet_cannot').waitFor();
+        },
+      ],
       // Issue 16: try, run, replay, the knowledge base, export — in English, then all of it in German.
       ...(['en', 'de'] as const).flatMap((lang) => studioShots(lang)),
       // Issue 11: the worker's voice tab after a request that asked back, on the simulated fleet, then
       // the floor. Once, at the first size: the requests start real runs on the shared fleet.
       ...(viewport !== sizes[0] ? [] : (['en', 'de'] as const)).flatMap((lang): [string, () => Promise<void>][] => [
-        [lang === 'en' ? 'voice' : 'de-voice', async () => {
-          fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
-          const voice = new VoicePage(page, server.url);
-          await voice.open();
-          await page.getByTestId(`lang.${lang}`).click();
-          // Different parts per shot: a second request for screws that are still on their way cannot be planned.
-          await voice.type(lang === 'en' ? 'bring me the screws for my housing' : 'bring mir bitte ein Gehäuse');
-          // It asks which housing, then which clockwork: the first choice each time, until the task runs.
-          for (let asked = 0; asked < 3; asked++) {
-            const yes = page.getByTestId('voice.yes');
-            await voice.task(0).or(voice.choices().first()).or(yes).waitFor();
-            if (await voice.task(0).isVisible()) break;
-            const questions = await voice.systemLines().count();
-            await ((await yes.isVisible()) ? yes : voice.choices().first()).click();
-            await voice.systemLines().nth(questions).waitFor();
-          }
-          await voice.task(0).waitFor();
-        }],
-        [lang === 'en' ? 'floor' : 'de-floor', async () => {
-          await page.goto(`${server.url}/floor`);
-          await page.getByTestId(`lang.${lang}`).click();
-          await page.getByTestId('view.floor').waitFor();
-        }],
+        [
+          lang === 'en' ? 'voice' : 'de-voice',
+          async () => {
+            fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
+            const voice = new VoicePage(page, server.url);
+            await voice.open();
+            await page.getByTestId(`lang.${lang}`).click();
+            // Different parts per shot: a second request for screws that are still on their way cannot be planned.
+            await voice.type(lang === 'en' ? 'bring me the screws for my housing' : 'bring mir bitte ein Gehäuse');
+            // It asks which housing, then which clockwork: the first choice each time, until the task runs.
+            for (let asked = 0; asked < 3; asked++) {
+              const yes = page.getByTestId('voice.yes');
+              await voice.task(0).or(voice.choices().first()).or(yes).waitFor();
+              if (await voice.task(0).isVisible()) break;
+              const questions = await voice.systemLines().count();
+              await ((await yes.isVisible()) ? yes : voice.choices().first()).click();
+              await voice.systemLines().nth(questions).waitFor();
+            }
+            await voice.task(0).waitFor();
+          },
+        ],
+        [
+          lang === 'en' ? 'floor' : 'de-floor',
+          async () => {
+            await page.goto(`${server.url}/floor`);
+            await page.getByTestId(`lang.${lang}`).click();
+            await page.getByTestId('view.floor').waitFor();
+          },
+        ],
       ]),
     ];
     for (const [name, show] of shots) {

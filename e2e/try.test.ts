@@ -30,10 +30,14 @@ describe('trying a task in the editor', { timeout: 120_000 }, () => {
     expect(await page.getByTestId('try.basis').textContent()).toContain('robot models');
 
     // The inspecting robot on the inspect node, with the place the planner chose for $location_B.
-    await expect.poll(() => tryPanel.robotsOn('inspect').evaluateAll((els) => els.map((e) => e.getAttribute('data-robot')))).toEqual(['Kuka']);
+    await expect
+      .poll(() => tryPanel.robotsOn('inspect').evaluateAll((els) => els.map((e) => e.getAttribute('data-robot'))))
+      .toEqual(['Kuka']);
     expect(await page.getByTestId('canvas.node.inspect.plan').textContent()).toContain('$location_B = Kuka cell');
     // The subtask call that fetches the object carries MobiPick.
-    expect(await tryPanel.robotsOn('to_station').evaluateAll((els) => els.map((e) => e.getAttribute('data-robot')))).toContain('MobiPick');
+    expect(
+      await tryPanel.robotsOn('to_station').evaluateAll((els) => els.map((e) => e.getAttribute('data-robot'))),
+    ).toContain('MobiPick');
 
     // The drone was asked to grab the housing and refused, on the node where that happens.
     const refusal = tryPanel.refusals('to_station');
@@ -91,7 +95,9 @@ describe('trying a task in the editor', { timeout: 120_000 }, () => {
     const unmatched = page.getByTestId('try.unmatched');
     expect(await unmatched.textContent()).toMatch(/\(grab, .*\(inspect, /);
     // Where those actions are, by node label: five in the subtask call, and the inspection.
-    expect(await page.getByTestId('try.unmatched.nodes').textContent()).toMatch(/^Its actions are in bring the object to B \(\d+ actions\), inspect$/);
+    expect(await page.getByTestId('try.unmatched.nodes').textContent()).toMatch(
+      /^Its actions are in bring the object to B \(\d+ actions\), inspect$/,
+    );
     // MobiPick carries but cannot inspect: it is among the closest, with what it lacks.
     const mobipick = page.getByTestId('try.closest.MobiPick');
     await mobipick.waitFor();
@@ -129,8 +135,12 @@ describe('trying a task that may ask the worker', { timeout: 120_000 }, () => {
   let browser: Browser;
   beforeAll(async () => {
     // The worker-step fixture with the worker's time weighing 1: asking them is cheaper than the courier.
-    const cheapWorker = (dir: string) => writeFileSync(join(dir, 'planner.yaml'), 'worker:\n  location: Workplace\n  weight: 1\n');
-    [server, browser] = await Promise.all([startScenarioServer('apps/server/test/fixtures/worker-step', cheapWorker), launchBrowser()]);
+    const cheapWorker = (dir: string) =>
+      writeFileSync(join(dir, 'planner.yaml'), 'worker:\n  location: Workplace\n  weight: 1\n');
+    [server, browser] = await Promise.all([
+      startScenarioServer('apps/server/test/fixtures/worker-step', cheapWorker),
+      launchBrowser(),
+    ]);
   });
   afterAll(async () => {
     await browser?.close();
@@ -148,9 +158,15 @@ describe('trying a task that may ask the worker', { timeout: 120_000 }, () => {
     const worker = page.getByTestId('try.worker');
     expect(await worker.getAttribute('data-asked')).toBe('true');
     expect(await worker.textContent()).toContain('works at workplace');
-    expect(await page.getByTestId('try.worker.step.ask').textContent()).toContain('Please fetch the front wheel from the storage.');
-    expect(await page.getByTestId('try.worker.cost').textContent()).toBe('56 s of their time (walking 16 s of it) × weight 1 = cost 56.0');
-    expect(await page.getByTestId('try.worker.note').textContent()).toMatch(/the best way without them \(courier\) costs 155\.8/);
+    expect(await page.getByTestId('try.worker.step.ask').textContent()).toContain(
+      'Please fetch the front wheel from the storage.',
+    );
+    expect(await page.getByTestId('try.worker.cost').textContent()).toBe(
+      '56 s of their time (walking 16 s of it) × weight 1 = cost 56.0',
+    );
+    expect(await page.getByTestId('try.worker.note').textContent()).toMatch(
+      /the best way without them \(courier\) costs 155\.8/,
+    );
     // The runner-up is the courier, by how much more it costs.
     const runnerUp = page.getByTestId('try.runnerUp.2');
     expect(await runnerUp.textContent()).toContain('+99.8');
@@ -158,20 +174,28 @@ describe('trying a task that may ask the worker', { timeout: 120_000 }, () => {
     // The worker's step is a bar of its own in the schedule, with what they are asked on hover.
     const bar = tryPanel.gantt().getByTestId('gantt.worker.ask');
     await bar.hover();
-    expect(await page.getByTestId('gantt.tip').textContent()).toMatch(/The worker is asked.*Please fetch the front wheel.*walking 16 s of it/);
+    expect(await page.getByTestId('gantt.tip').textContent()).toMatch(
+      /The worker is asked.*Please fetch the front wheel.*walking 16 s of it/,
+    );
     expect(await tryPanel.gantt().textContent()).toContain('Worker');
     // On the canvas the worker is on the node that asks them; what the task says names the part, not its id.
-    await expect.poll(() => tryPanel.robotsOn('ask').evaluateAll((els) => els.map((e) => e.textContent))).toEqual(['Worker']);
+    await expect
+      .poll(() => tryPanel.robotsOn('ask').evaluateAll((els) => els.map((e) => e.textContent)))
+      .toEqual(['Worker']);
     expect(await tryPanel.result().textContent()).toContain('“The front wheel is at your workplace.”');
     expect(await tryPanel.result().textContent()).not.toContain('part_17');
 
     await page.getByTestId('lang.de').click();
     await tryPanel.plan({ part: 'Vorderrad' });
     expect(await worker.textContent()).toContain('Arbeitsort: Arbeitsplatz');
-    expect(await page.getByTestId('try.worker.cost').textContent()).toBe('56 s seiner Zeit (davon 16 s Weg) × Gewicht 1 = Kosten 56.0');
+    expect(await page.getByTestId('try.worker.cost').textContent()).toBe(
+      '56 s seiner Zeit (davon 16 s Weg) × Gewicht 1 = Kosten 56.0',
+    );
     expect(await runnerUp.locator('.why').textContent()).toBe('kostet 99.8 mehr (courier, statt den Werker zu fragen)');
     expect(await tryPanel.gantt().textContent()).toContain('Werker');
-    await expect.poll(() => tryPanel.robotsOn('ask').evaluateAll((els) => els.map((e) => e.textContent))).toEqual(['Werker']);
+    await expect
+      .poll(() => tryPanel.robotsOn('ask').evaluateAll((els) => els.map((e) => e.textContent)))
+      .toEqual(['Werker']);
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -56,8 +56,12 @@ describe('the voice tab on the simulated MRK4.0 fleet (thesis §5.2, ch. 7)', ()
     await card.getByTestId('voice.feedback.right').click();
     await voice.heard('Thank you for the feedback.');
     expect(await voice.spoken()).toContainEqual({ text: 'Thank you for the feedback.', lang: 'en-US' });
-    const records = await server.get<{ text: string; outcome: string; feedback: boolean | null }[]>('/api/dialogue/utterances');
-    expect(records.find((r) => r.text === 'bring me the EdelGold B-')).toMatchObject({ outcome: 'started', feedback: true });
+    const records =
+      await server.get<{ text: string; outcome: string; feedback: boolean | null }[]>('/api/dialogue/utterances');
+    expect(records.find((r) => r.text === 'bring me the EdelGold B-')).toMatchObject({
+      outcome: 'started',
+      feedback: true,
+    });
     expect(await page.getByTestId('voice.chart.session').textContent()).toContain('100 % of 1');
     expect(errors).toEqual([]);
     await context.close();
@@ -77,7 +81,7 @@ describe('the voice tab on the simulated MRK4.0 fleet (thesis §5.2, ch. 7)', ()
     await voice.heard('Which clockwork? (Precise Clock A3 or Precise Clock B5)');
     expect(await voice.choices().allTextContents()).toEqual(['Precise Clock A3', 'Precise Clock B5']);
     await voice.choices().filter({ hasText: 'Precise Clock B5' }).click();
-    await voice.heard('I\'ll bring the screws for EdelSilver C and Precise Clock B5.');
+    await voice.heard("I'll bring the screws for EdelSilver C and Precise Clock B5.");
     // Progress while it runs: steps done of all, the robot at work, the time left.
     const running = voice.task(0);
     await running.getByTestId('voice.task.now').first().waitFor();
@@ -85,7 +89,10 @@ describe('the voice tab on the simulated MRK4.0 fleet (thesis §5.2, ch. 7)', ()
     await voice.taskEnds('done');
     expect(await voice.task(0).locator('b').textContent()).toBe('hand me the screws');
     // On a portrait tablet the transcript grows in its own box: the talk button stays on screen.
-    const talk = await page.getByTestId('voice.talk').evaluate((b) => { const r = b.getBoundingClientRect(); return { top: r.top, bottom: r.bottom, height: innerHeight }; });
+    const talk = await page.getByTestId('voice.talk').evaluate((b) => {
+      const r = b.getBoundingClientRect();
+      return { top: r.top, bottom: r.bottom, height: innerHeight };
+    });
     expect(talk.top).toBeGreaterThanOrEqual(0);
     expect(talk.bottom).toBeLessThanOrEqual(talk.height);
     await voice.answers().waitFor({ state: 'detached' });
@@ -110,7 +117,13 @@ describe('the voice tab on the simulated MRK4.0 fleet (thesis §5.2, ch. 7)', ()
   it('the space bar is push-to-talk too, typing always works, and muting stops the speech', async () => {
     const { context, errors, voice, page } = await tab({ width: 1440, height: 900 });
     await page.getByTestId('voice.mute').click();
-    await page.evaluate(() => ((window as unknown as Record<string, unknown>)['__nextSpeech'] = { transcript: 'screws please', confidence: 0.9 }));
+    await page.evaluate(
+      () =>
+        ((window as unknown as Record<string, unknown>)['__nextSpeech'] = {
+          transcript: 'screws please',
+          confidence: 0.9,
+        }),
+    );
     await page.keyboard.down('Space');
     await page.getByTestId('voice.partial').filter({ hasText: 'screws please' }).waitFor();
     expect(await voice.micOpen()).toBe(true);
@@ -127,7 +140,7 @@ describe('the voice tab on the simulated MRK4.0 fleet (thesis §5.2, ch. 7)', ()
   }, 60_000);
 });
 
-describe('the worker\'s own step on the parts desk (issue 11: interaction nodes run for real)', () => {
+describe("the worker's own step on the parts desk (issue 11: interaction nodes run for real)", () => {
   let server: FleetServer;
   let browser: Browser;
   beforeAll(async () => {
@@ -155,10 +168,14 @@ describe('the worker\'s own step on the parts desk (issue 11: interaction nodes 
     await step.waitFor();
     expect(await step.locator('p').first().textContent()).toBe('Please unpack the front wheel in the storage.');
     await voice.heard('Please unpack the front wheel in the storage. Say "done" when you have finished.');
-    expect((await voice.spoken()).map((x) => x.text)).toContain('Please unpack the front wheel in the storage. Say "done" when you have finished.');
+    expect((await voice.spoken()).map((x) => x.text)).toContain(
+      'Please unpack the front wheel in the storage. Say "done" when you have finished.',
+    );
     expect(await page.getByTestId('voice.light.waiting').getAttribute('data-on')).toBe('true');
     // The run waits for the worker: the courier has not been sent anywhere.
-    const run = await server.get<{ state: string; steps: { status: string }[] }>(`/api/tasks/${await voice.task(0).getAttribute('data-run')}`);
+    const run = await server.get<{ state: string; steps: { status: string }[] }>(
+      `/api/tasks/${await voice.task(0).getAttribute('data-run')}`,
+    );
     expect(run.steps.map((x) => x.status)).toEqual(['waiting', 'waiting', 'waiting', 'waiting']);
     await step.getByTestId('voice.step.done').click();
     await step.waitFor({ state: 'detached' });
@@ -185,7 +202,10 @@ describe('the worker\'s own step on the parts desk (issue 11: interaction nodes 
     const step = page.getByTestId('voice.step.unpack');
     await step.waitFor();
     expect(await step.locator('p').first().textContent()).toBe('Bitte packen Sie Hinterrad im Lager aus.');
-    expect(await voice.spoken()).toContainEqual({ text: expect.stringMatching(/^Bitte packen Sie Hinterrad im Lager aus\./), lang: 'de-DE' });
+    expect(await voice.spoken()).toContainEqual({
+      text: expect.stringMatching(/^Bitte packen Sie Hinterrad im Lager aus\./),
+      lang: 'de-DE',
+    });
     const done = step.getByTestId('voice.step.done');
     expect((await done.textContent())?.trim()).toBe('Fertig');
     await done.click();
@@ -230,7 +250,9 @@ describe('the study workshop in German (thesis ch. 8)', () => {
     await voice.heard('Ich werde Rechteck 1 grün lackieren.');
     await voice.heard('Rechteck 1 ist jetzt grün und liegt auf der Werkbank.');
     await voice.taskEnds('done');
-    const rectangle = await server.get<{ properties: { colour: string } }>(`/api/kb/instances/${encodeURIComponent('Rectangle 1')}`);
+    const rectangle = await server.get<{ properties: { colour: string } }>(
+      `/api/kb/instances/${encodeURIComponent('Rectangle 1')}`,
+    );
     expect(rectangle.properties.colour).toBe('green');
     expect(errors).toEqual([]);
     await context.close();

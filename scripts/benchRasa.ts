@@ -34,7 +34,8 @@ function run(cmd: string, args: string[], cwd = root): void {
 function ensureRasa(): void {
   if (existsSync(rasa)) return;
   const pyenvRoot = spawnSync('pyenv', ['root'], { encoding: 'utf8' }).stdout?.trim();
-  const python = process.env['PYTHON310'] ?? (pyenvRoot ? join(pyenvRoot, 'versions', '3.10.13', 'bin', 'python') : 'python3.10');
+  const python =
+    process.env['PYTHON310'] ?? (pyenvRoot ? join(pyenvRoot, 'versions', '3.10.13', 'bin', 'python') : 'python3.10');
   console.log(`installing Rasa 3.6.21 into ${venv} (a few minutes, about 2.7 GB)`);
   run(python, ['-m', 'venv', venv]);
   run(join(venv, 'bin', 'pip'), ['install', '-q', '--upgrade', 'pip', 'setuptools<70', 'wheel']);
@@ -59,7 +60,23 @@ const fmt = (x: number) => (Number.isFinite(x) ? x.toFixed(3) : '  –  ');
 const rows: string[] = [];
 function row(label: string, ours: RequestScores, peer: RequestScores, trainOurs: number, trainPeer: number): void {
   rows.push(
-    [label.padEnd(16), fmt(ours.intentAfterRejection), fmt(peer.intentAfterRejection), fmt(ours.topRanked), fmt(peer.topRanked), fmt(ours.outOfScopeRejected), fmt(peer.outOfScopeRejected), fmt(ours.argumentsRight), fmt(peer.argumentsRight), fmt(ours.objectFound), fmt(peer.objectFound), fmt(ours.ece), fmt(peer.ece), `${(trainOurs / 1000).toFixed(2)} s`.padStart(8), `${(trainPeer / 1000).toFixed(0)} s`.padStart(6)].join(' | '),
+    [
+      label.padEnd(16),
+      fmt(ours.intentAfterRejection),
+      fmt(peer.intentAfterRejection),
+      fmt(ours.topRanked),
+      fmt(peer.topRanked),
+      fmt(ours.outOfScopeRejected),
+      fmt(peer.outOfScopeRejected),
+      fmt(ours.argumentsRight),
+      fmt(peer.argumentsRight),
+      fmt(ours.objectFound),
+      fmt(peer.objectFound),
+      fmt(ours.ece),
+      fmt(peer.ece),
+      `${(trainOurs / 1000).toFixed(2)} s`.padStart(8),
+      `${(trainPeer / 1000).toFixed(0)} s`.padStart(6),
+    ].join(' | '),
   );
 }
 
@@ -81,10 +98,30 @@ try {
       }
       console.log(`\n== ${scenario.name} ${lang}: rasa train nlu`);
       const t1 = performance.now();
-      run(rasa, ['train', 'nlu', '--config', 'config.yml', '--nlu', 'data/nlu.yml', '--out', 'models', '--fixed-model-name', 'model', '--quiet'], dir);
+      run(
+        rasa,
+        [
+          'train',
+          'nlu',
+          '--config',
+          'config.yml',
+          '--nlu',
+          'data/nlu.yml',
+          '--out',
+          'models',
+          '--fixed-model-name',
+          'model',
+          '--quiet',
+        ],
+        dir,
+      );
       const rasaTrainMs = performance.now() - t1;
       const model = readdirSync(join(dir, 'models')).find((f) => f.endsWith('.tar.gz'))!;
-      const server = spawn(rasa, ['run', '--enable-api', '-m', join(dir, 'models', model), '-i', '127.0.0.1', '-p', String(port)], { cwd: dir, stdio: 'ignore' });
+      const server = spawn(
+        rasa,
+        ['run', '--enable-api', '-m', join(dir, 'models', model), '-i', '127.0.0.1', '-p', String(port)],
+        { cwd: dir, stdio: 'ignore' },
+      );
       try {
         const url = `http://127.0.0.1:${port}`;
         await waitForServer(url, server);
@@ -92,7 +129,8 @@ try {
         const mine = await evaluateRequests(ours, scenario, set);
         row(`${scenario.name} ${lang}`, mine.all, peer.all, oursTrainMs, rasaTrainMs);
         console.log(rows.at(-1));
-        for (const e of peer.errors) console.log(`   rasa ${e.problem}: "${e.text}" → ${e.got} ${e.confidence.toFixed(2)} ${e.detail ?? ''}`);
+        for (const e of peer.errors)
+          console.log(`   rasa ${e.problem}: "${e.text}" → ${e.got} ${e.confidence.toFixed(2)} ${e.detail ?? ''}`);
       } finally {
         server.kill('SIGTERM');
         await new Promise((r) => server.once('exit', r));
@@ -102,7 +140,11 @@ try {
 } finally {
   rmSync(work, { recursive: true, force: true });
 }
-console.log('\nembedded vs Rasa 3.6.21 DIET (trained on our Rasa export), same held-out requests, same dialogue decisions');
-console.log('scenario lang    | intent after rejection | top-ranked | out-of-scope rejected | arguments right | object found | ECE | train ours | train Rasa');
+console.log(
+  '\nembedded vs Rasa 3.6.21 DIET (trained on our Rasa export), same held-out requests, same dialogue decisions',
+);
+console.log(
+  'scenario lang    | intent after rejection | top-ranked | out-of-scope rejected | arguments right | object found | ECE | train ours | train Rasa',
+);
 console.log('                 |   ours  |  Rasa        | ours | Rasa');
 for (const r of rows) console.log(r);

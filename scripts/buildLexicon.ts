@@ -66,7 +66,11 @@ interface WnSynset {
  * WordNet's verb and noun synsets, and for each common lemma (one with a sense-tagged occurrence
  * in SemCor, WordNet's measure of use) its first senses.
  */
-function parseWordNet(dir: string): { synsets: Map<string, WnSynset>; senses: Map<string, string[]>; exceptions: [string, string][] } {
+function parseWordNet(dir: string): {
+  synsets: Map<string, WnSynset>;
+  senses: Map<string, string[]>;
+  exceptions: [string, string][];
+} {
   const synsets = new Map<string, WnSynset>();
   const senses = new Map<string, string[]>();
   const exceptions: [string, string][] = [];
@@ -78,11 +82,17 @@ function parseWordNet(dir: string): { synsets: Map<string, WnSynset>; senses: Ma
       const count = parseInt(f[3]!, 16);
       const words: string[] = [];
       // "get_off", "turn(a)" → "get off", "turn"
-      for (let i = 0; i < count; i++) words.push(f[4 + 2 * i]!.toLowerCase().replace(/\(.*\)$/, '').replace(/_/g, ' '));
+      for (let i = 0; i < count; i++)
+        words.push(
+          f[4 + 2 * i]!.toLowerCase()
+            .replace(/\(.*\)$/, '')
+            .replace(/_/g, ' '),
+        );
       let p = 4 + 2 * count;
       const pointers = parseInt(f[p++]!, 10);
       const hypernyms: string[] = [];
-      for (let i = 0; i < pointers; i++, p += 4) if (f[p] === '@' || f[p] === '@i') hypernyms.push(f[p + 2]! + f[p + 1]!);
+      for (let i = 0; i < pointers; i++, p += 4)
+        if (f[p] === '@' || f[p] === '@i') hypernyms.push(f[p + 2]! + f[p + 1]!);
       synsets.set(tag + f[0]!, { words: [...new Set(words)], hypernyms });
     }
     for (const line of read(`${dir}/index.${pos}`, `WordNet index.${pos}`).split('\n')) {
@@ -111,7 +121,10 @@ function parseWordNet(dir: string): { synsets: Map<string, WnSynset>; senses: Ma
  * is not also a "handwriting"), and a hypernym that no kept word has as a sense is a line without
  * words: it still relates its hyponyms ("mail" and "send" are both ways to "transfer").
  */
-function synsetLines(synsets: ReadonlyMap<string, WnSynset>, senses: ReadonlyMap<string, readonly string[]>): { ids: string[]; words: Map<string, string[]>; hypernyms: Map<string, string[]> } {
+function synsetLines(
+  synsets: ReadonlyMap<string, WnSynset>,
+  senses: ReadonlyMap<string, readonly string[]>,
+): { ids: string[]; words: Map<string, string[]>; hypernyms: Map<string, string[]> } {
   const words = new Map<string, string[]>();
   for (const [lemma, ids] of senses) for (const id of ids) (words.get(id) ?? words.set(id, []).get(id)!).push(lemma);
   const hypernyms = new Map<string, string[]>();
@@ -136,7 +149,11 @@ function synsetLines(synsets: ReadonlyMap<string, WnSynset>, senses: ReadonlyMap
         changed = true;
       }
     }
-    for (const [id, hs] of hypernyms) hypernyms.set(id, hs.filter((h) => hypernyms.has(h)));
+    for (const [id, hs] of hypernyms)
+      hypernyms.set(
+        id,
+        hs.filter((h) => hypernyms.has(h)),
+      );
   }
   return { ids: [...hypernyms.keys()].sort(), words, hypernyms };
 }
@@ -154,7 +171,10 @@ function buildEnglish(dir: string): string {
     const own = words.get(id) ?? [];
     for (const w of own) used.add(w);
     const above = hypernyms.get(id)!;
-    out.push((own.length ? keys(own, 'en').join(',') : NO_WORDS) + (above.length ? `\t${above.map((h) => number.get(h)).join(' ')}` : ''));
+    out.push(
+      (own.length ? keys(own, 'en').join(',') : NO_WORDS) +
+        (above.length ? `\t${above.map((h) => number.get(h)).join(' ')}` : ''),
+    );
   }
   const inflections = new Set<string>();
   for (const [form, lemma] of exceptions) {
@@ -168,7 +188,8 @@ function buildEnglish(dir: string): string {
 // ── German: OpenThesaurus ────────────────────────────────────────────────────────────────────────
 
 /** Registers that a worker does not use for a request, or senses that are not the everyday one. */
-const DROPPED_REGISTERS = /\((?:[^)]*\b(?:vulg|derb|abwertend|veraltet|lit|christl|Amtsdeutsch|fachspr|Jargon|scherzh|ironisch|verhüllend|Slang|selten|historisch)\b[^)]*)\)/;
+const DROPPED_REGISTERS =
+  /\((?:[^)]*\b(?:vulg|derb|abwertend|veraltet|lit|christl|Amtsdeutsch|fachspr|Jargon|scherzh|ironisch|verhüllend|Slang|selten|historisch)\b[^)]*)\)/;
 
 /** A German verb is written in lower case and ends like an infinitive ("liefern", "sammeln", "tun"). */
 const GERMAN_VERB = /^\p{Ll}[\p{L}-]*(?:en|rn|ln|tun|sein)$/u;
@@ -188,7 +209,10 @@ function buildGerman(path: string): string {
     const words: string[] = [];
     for (const term of line.split(';')) {
       if (DROPPED_REGISTERS.test(term)) continue;
-      const word = term.replace(/\([^)]*\)/g, ' ').replace(/\s+/g, ' ').trim();
+      const word = term
+        .replace(/\([^)]*\)/g, ' ')
+        .replace(/\s+/g, ' ')
+        .trim();
       // Single words only: a multi-word idiom would need its words in order, which a request rarely keeps.
       if (word === '' || word.includes(' ') || /[^\p{L}-]/u.test(word)) continue;
       if (!words.includes(word)) words.push(word);
@@ -229,7 +253,10 @@ const HEADER = {
 };
 
 const args = parseArgs(process.argv.slice(2));
-for (const [lang, text] of [['en', buildEnglish(args.wordnet)], ['de', buildGerman(args.openthesaurus)]] as const) {
+for (const [lang, text] of [
+  ['en', buildEnglish(args.wordnet)],
+  ['de', buildGerman(args.openthesaurus)],
+] as const) {
   const file = `${args.out}${lang}.txt`;
   writeFileSync(file, `${HEADER[lang].join('\n')}\n${text}`);
   console.log(`${file}: ${text.split('\n').length - 1} lines, ${(Buffer.byteLength(text) / 1024).toFixed(0)} KB`);

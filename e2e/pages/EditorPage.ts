@@ -142,7 +142,9 @@ export class EditorPage {
   }
 
   async version(): Promise<string> {
-    return (await this.page.getByTestId('status.version').getAttribute('title')) !== null ? ((await this.page.getByTestId('status.version').textContent()) ?? '') : '';
+    return (await this.page.getByTestId('status.version').getAttribute('title')) !== null
+      ? ((await this.page.getByTestId('status.version').textContent()) ?? '')
+      : '';
   }
 
   async save(): Promise<void> {

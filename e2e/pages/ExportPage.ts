@@ -19,13 +19,19 @@ export class ExportPage {
 
   /** Clicks a download button and hands back the file the browser saved. */
   async download(format: 'rasa' | 'mix'): Promise<Download> {
-    const [download] = await Promise.all([this.page.waitForEvent('download'), this.page.getByTestId(`export.${format}`).click()]);
+    const [download] = await Promise.all([
+      this.page.waitForEvent('download'),
+      this.page.getByTestId(`export.${format}`).click(),
+    ]);
     return download;
   }
 
   /** Clicks one TRSX file of the Mix card (one language) and hands back what the browser saved. */
   async downloadMixFile(file: string): Promise<Download> {
-    const [download] = await Promise.all([this.page.waitForEvent('download'), this.page.getByTestId(`export.mix.file.${file}`).click()]);
+    const [download] = await Promise.all([
+      this.page.waitForEvent('download'),
+      this.page.getByTestId(`export.mix.file.${file}`).click(),
+    ]);
     return download;
   }
 }

@@ -20,7 +20,9 @@ export class FloorPage {
 
   /** Waits until the object is drawn at `location`. */
   async objectAt(id: string, location: string, timeout = 30_000): Promise<void> {
-    await this.object(id).and(this.page.locator(`[data-location="${location}"]`)).waitFor({ timeout });
+    await this.object(id)
+      .and(this.page.locator(`[data-location="${location}"]`))
+      .waitFor({ timeout });
   }
 
   workpiece(id: string): Locator {

@@ -33,7 +33,14 @@ export class RunPage {
 
   /** Nodes showing any run state, in document order. */
   async litNodes(): Promise<string[]> {
-    return this.page.locator('[data-testid$=".run"][data-run-state]').evaluateAll((els) => els.map((e) => e.getAttribute('data-testid')!.replace(/^canvas\.node\./, '').replace(/\.run$/, '')));
+    return this.page.locator('[data-testid$=".run"][data-run-state]').evaluateAll((els) =>
+      els.map((e) =>
+        e
+          .getAttribute('data-testid')!
+          .replace(/^canvas\.node\./, '')
+          .replace(/\.run$/, ''),
+      ),
+    );
   }
 
   /** Sequence numbers of the events the timeline lists, in order. */

@@ -21,7 +21,10 @@ export class TryPanel {
     const before = Number(await panel.getAttribute('data-answers'));
     await this.page.getByTestId('try.plan').click();
     // The panel counts the answers: the next one has come when the count moves on.
-    await this.page.waitForFunction((n) => Number(document.querySelector('[data-testid="try"]')?.getAttribute('data-answers')) > n, before);
+    await this.page.waitForFunction(
+      (n) => Number(document.querySelector('[data-testid="try"]')?.getAttribute('data-answers')) > n,
+      before,
+    );
     return this.result();
   }
 

@@ -72,7 +72,10 @@ export async function installSpeechStandIns(page: Page): Promise<void> {
 }
 
 export class VoicePage {
-  constructor(readonly page: Page, readonly baseUrl: string) {}
+  constructor(
+    readonly page: Page,
+    readonly baseUrl: string,
+  ) {}
 
   async open(): Promise<void> {
     await this.page.goto(`${this.baseUrl}/voice`);
@@ -84,7 +87,10 @@ export class VoicePage {
   /** Holds the talk button, lets the stand-in hear `sentence`, releases it. */
   async speak(sentence: string, confidence = 0.92): Promise<void> {
     const answered = await this.systemLines().count();
-    await this.page.evaluate(([t, c]) => ((window as unknown as Record<string, unknown>)['__nextSpeech'] = { transcript: t, confidence: c }), [sentence, confidence] as const);
+    await this.page.evaluate(
+      ([t, c]) => ((window as unknown as Record<string, unknown>)['__nextSpeech'] = { transcript: t, confidence: c }),
+      [sentence, confidence] as const,
+    );
     const talk = this.page.getByTestId('voice.talk');
     const box = (await talk.boundingBox())!;
     await this.page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
@@ -114,13 +120,17 @@ export class VoicePage {
   /** Waits until the system has said something matching `text` and returns that line. */
   async heard(text: RegExp | string): Promise<Locator> {
     // The line's own words (its text content also holds the speaker's name).
-    const line = this.systemLines().filter({ has: this.page.locator('p', { hasText: text }) }).last();
+    const line = this.systemLines()
+      .filter({ has: this.page.locator('p', { hasText: text }) })
+      .last();
     await line.waitFor();
     return line;
   }
 
   async spoken(): Promise<{ text: string; lang: string }[]> {
-    return this.page.evaluate(() => (window as unknown as Record<string, unknown>)['__spoken'] as { text: string; lang: string }[]);
+    return this.page.evaluate(
+      () => (window as unknown as Record<string, unknown>)['__spoken'] as { text: string; lang: string }[],
+    );
   }
 
   async micOpen(): Promise<boolean> {

@@ -17,9 +17,12 @@ export interface FleetServer {
 }
 
 /** `scenario`: a bundled scenario's name (`mrk40`), or a folder relative to the repository (a test fixture). */
-export async function startFleetServer(scenario: string, options: { readonly speed?: number } = {}): Promise<FleetServer> {
+export async function startFleetServer(
+  scenario: string,
+  options: { readonly speed?: number } = {},
+): Promise<FleetServer> {
   const server = await startScenarioServer(scenario, undefined, { data: true });
-  const get = async <T,>(path: string): Promise<T> => (await (await fetch(`${server.url}${path}`)).json()) as T;
+  const get = async <T>(path: string): Promise<T> => (await (await fetch(`${server.url}${path}`)).json()) as T;
   try {
     const robots = await get<unknown[]>('/api/robots');
     const fleet = await startSimRobots(server, robots.length, ['--speed', String(options.speed ?? 50)]);

@@ -19,27 +19,54 @@ export function generatedTask(id: string, size: number): string {
   const segments = Math.floor((size - 2) / 3);
   const pads = size - 2 - segments * 3;
   const seg = (i: number) => (i < segments ? (i % 10 === 9 ? `s${i}_sel` : `s${i}_go`) : pads > 0 ? 'pad0' : 'done');
-  nodes['start'] = { type: 'entry', parameters: { object: { type: 'object', concepts: ['GraspableEntity'] } }, next: seg(0) };
-  const grab = (next: string) => ({ type: 'robot', skill: 'grab', location: 'Storage', inputs: { object: 'object' }, next });
+  nodes['start'] = {
+    type: 'entry',
+    parameters: { object: { type: 'object', concepts: ['GraspableEntity'] } },
+    next: seg(0),
+  };
+  const grab = (next: string) => ({
+    type: 'robot',
+    skill: 'grab',
+    location: 'Storage',
+    inputs: { object: 'object' },
+    next,
+  });
   for (let i = 0; i < segments; i++) {
     if (i % 10 === 9) {
       nodes[`s${i}_sel`] = { type: 'selector', branches: [`s${i}_a`, `s${i}_b`], next: seg(i + 1) };
       nodes[`s${i}_a`] = grab(seg(i + 1));
-      nodes[`s${i}_b`] = { type: 'robot', skill: 'grab', location: 'Workplace', inputs: { object: 'object' }, next: seg(i + 1) };
+      nodes[`s${i}_b`] = {
+        type: 'robot',
+        skill: 'grab',
+        location: 'Workplace',
+        inputs: { object: 'object' },
+        next: seg(i + 1),
+      };
     } else {
       nodes[`s${i}_go`] = grab(`s${i}_check`);
       // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
-      nodes[`s${i}_check`] = { type: 'if', condition: 'object.location == location("Storage")', then: seg(i + 1), else: `s${i}_log` };
+      nodes[`s${i}_check`] = {
+        type: 'if',
+        condition: 'object.location == location("Storage")',
+        then: seg(i + 1),
+        else: `s${i}_log`,
+      };
       nodes[`s${i}_log`] = { type: 'log', message: `segment ${i}: {object}`, next: seg(i + 1) };
     }
   }
-  for (let k = 0; k < pads; k++) nodes[`pad${k}`] = { type: 'log', message: 'padding', next: k + 1 < pads ? `pad${k + 1}` : 'done' };
+  for (let k = 0; k < pads; k++)
+    nodes[`pad${k}`] = { type: 'log', message: 'padding', next: k + 1 < pads ? `pad${k + 1}` : 'done' };
   nodes['done'] = { type: 'end' };
   // JSON is YAML: the server reads it like any hand-written task file.
   return `${JSON.stringify({ id, nodes }, null, 1)}\n`;
 }
 
-async function openTimes(browser: Browser, url: string, task: string, nodes: number): Promise<{ total: number[]; layout: number[] }> {
+async function openTimes(
+  browser: Browser,
+  url: string,
+  task: string,
+  nodes: number,
+): Promise<{ total: number[]; layout: number[] }> {
   const total: number[] = [];
   const layout: number[] = [];
   for (let run = 0; run <= RUNS; run++) {
@@ -48,7 +75,10 @@ async function openTimes(browser: Browser, url: string, task: string, nodes: num
     await page.getByTestId(`canvas.ready.${task}`).waitFor({ state: 'attached' });
     await page.waitForFunction((n) => document.querySelectorAll('.react-flow__node').length >= n, nodes);
     // Measured in the page: from the start of navigation to React Flow's first drawing of the task.
-    const [elapsed, l] = await page.evaluate(() => [performance.getEntriesByName('skillflow:drawn')[0]?.startTime ?? NaN, performance.getEntriesByName('skillflow:layout')[0]?.duration ?? NaN]);
+    const [elapsed, l] = await page.evaluate(() => [
+      performance.getEntriesByName('skillflow:drawn')[0]?.startTime ?? NaN,
+      performance.getEntriesByName('skillflow:layout')[0]?.duration ?? NaN,
+    ]);
     if (run > 0) {
       total.push(elapsed);
       layout.push(l);
@@ -99,14 +129,44 @@ const suite: BenchSuite = {
       await context.close();
       return [
         { name: 'open 30-node task (navigation start → laid out and drawn) p50', value: p50(small.total), unit: 'ms' },
-        { name: 'open 300-node task (navigation start → laid out and drawn) p50', value: p50(big.total), unit: 'ms', reference: '30-node task', ratio: p50(big.total) / p50(small.total) },
+        {
+          name: 'open 300-node task (navigation start → laid out and drawn) p50',
+          value: p50(big.total),
+          unit: 'ms',
+          reference: '30-node task',
+          ratio: p50(big.total) / p50(small.total),
+        },
         { name: '  of which elkjs layout, 30 nodes p50', value: p50(small.layout), unit: 'ms' },
-        { name: '  of which elkjs layout, 300 nodes p50', value: p50(big.layout), unit: 'ms', reference: 'layout of 30 nodes', ratio: p50(big.layout) / p50(small.layout) },
-        { name: 'open 300-node task p50 against the 1 s goal', value: p50(big.total) / 1000, unit: 's', reference: 'goal 1 s', ratio: p50(big.total) / 1000 },
+        {
+          name: '  of which elkjs layout, 300 nodes p50',
+          value: p50(big.layout),
+          unit: 'ms',
+          reference: 'layout of 30 nodes',
+          ratio: p50(big.layout) / p50(small.layout),
+        },
+        {
+          name: 'open 300-node task p50 against the 1 s goal',
+          value: p50(big.total) / 1000,
+          unit: 's',
+          reference: 'goal 1 s',
+          ratio: p50(big.total) / 1000,
+        },
         // The machine is shared: the fastest run shows what the editor needs when it gets the cores.
-        { name: 'open 300-node task, fastest of the runs', value: Math.min(...big.total), unit: 'ms', reference: 'fastest 30-node open', ratio: Math.min(...big.total) / Math.min(...small.total) },
+        {
+          name: 'open 300-node task, fastest of the runs',
+          value: Math.min(...big.total),
+          unit: 'ms',
+          reference: 'fastest 30-node open',
+          ratio: Math.min(...big.total) / Math.min(...small.total),
+        },
         { name: '  of which elkjs layout, fastest of the runs', value: Math.min(...big.layout), unit: 'ms' },
-        { name: 'save round trip, 300-node task (click → saved) p50', value: p50(saves), unit: 'ms', reference: 'GET of the same task from the page', ratio: p50(saves) / p50(gets) },
+        {
+          name: 'save round trip, 300-node task (click → saved) p50',
+          value: p50(saves),
+          unit: 'ms',
+          reference: 'GET of the same task from the page',
+          ratio: p50(saves) / p50(gets),
+        },
         { name: 'GET /api/library/:id of the 300-node task from the page p50', value: p50(gets), unit: 'ms' },
       ];
     } finally {

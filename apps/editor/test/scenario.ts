@@ -10,11 +10,23 @@ const file = (name: string) => ({ path: name, text: readFileSync(join(DIR, name)
 
 export function mrk40() {
   const tasks = readdirSync(join(DIR, 'tasks')).map((f) => file(`tasks/${f}`));
-  const r = loadScenario({ concepts: file('concepts.yaml'), instances: file('instances.yaml'), locations: file('locations.yaml'), robots: file('robots.yaml'), tasks });
+  const r = loadScenario({
+    concepts: file('concepts.yaml'),
+    instances: file('instances.yaml'),
+    locations: file('locations.yaml'),
+    robots: file('robots.yaml'),
+    tasks,
+  });
   if (!r.kb || !r.library) throw new Error(r.issues.map((i) => i.message).join('\n'));
   const kb = r.kb;
   // What GET /api/robots and /api/locations answer for this KB.
-  const robots: RobotView[] = [...kb.getRobots()].map((rb) => ({ id: rb.id, online: false, location: kb.getProperty(rb.id, 'location'), currentAction: null, skills: Object.fromEntries([...rb.skillset.values()].map((s) => [s.capability, [...s.locations]])) }));
+  const robots: RobotView[] = [...kb.getRobots()].map((rb) => ({
+    id: rb.id,
+    online: false,
+    location: kb.getProperty(rb.id, 'location'),
+    currentAction: null,
+    skills: Object.fromEntries([...rb.skillset.values()].map((s) => [s.capability, [...s.locations]])),
+  }));
   const locations: LocationView[] = [...kb.getLocations()].map((l) => ({ ...l }));
   return { kb, library: r.library, robots, locations };
 }

@@ -21,17 +21,32 @@ const PER_ROBOT = 20;
 /** 100 stationary press robots, one per station, each with a part to press; presses take no time. */
 const PRESS_SHOP = {
   concepts: 'Part: { parents: [Object, PressableEntity] }\nPressBot: { parents: [Robot, PressSkill] }\n',
-  locations: Array.from({ length: ROBOTS }, (_, i) => `S${i}: { position: [${i % 10}, ${Math.floor(i / 10)}] }`).join('\n'),
-  instances: Array.from({ length: ROBOTS }, (_, i) => `part${i}: { concepts: [Part], properties: { location: S${i} } }`).join('\n'),
-  robots: Array.from({ length: ROBOTS }, (_, i) => `p${String(i).padStart(3, '0')}: { concepts: [PressBot], location: S${i}, locations: [S${i}], properties: { manufacturer: Bench, durations: { press: 0 } } }`).join('\n'),
+  locations: Array.from({ length: ROBOTS }, (_, i) => `S${i}: { position: [${i % 10}, ${Math.floor(i / 10)}] }`).join(
+    '\n',
+  ),
+  instances: Array.from(
+    { length: ROBOTS },
+    (_, i) => `part${i}: { concepts: [Part], properties: { location: S${i} } }`,
+  ).join('\n'),
+  robots: Array.from(
+    { length: ROBOTS },
+    (_, i) =>
+      `p${String(i).padStart(3, '0')}: { concepts: [PressBot], location: S${i}, locations: [S${i}], properties: { manufacturer: Bench, durations: { press: 0 } } }`,
+  ).join('\n'),
 };
 const ids = Array.from({ length: ROBOTS }, (_, i) => `p${String(i).padStart(3, '0')}`);
 
-async function measure(brokerUrl: string, label: string, scenarioDir: string, stream?: () => Duplex): Promise<BenchRow[]> {
+async function measure(
+  brokerUrl: string,
+  label: string,
+  scenarioDir: string,
+  stream?: () => Duplex,
+): Promise<BenchRow[]> {
   const kb = kbOf(PRESS_SHOP);
   // As in `skillflow serve`: the gateway reaches an embedded broker through memory.
   const gateway = await FleetGateway.connect(brokerUrl, stream ? { stream } : {});
-  const press = (i: number) => gateway.perform(ids[i]!, { skill: 'press', location: `S${i}`, inputs: { object: `part${i}` } });
+  const press = (i: number) =>
+    gateway.perform(ids[i]!, { skill: 'press', location: `S${i}`, inputs: { object: `part${i}` } });
   try {
     // Round trip of one command at a time, to one robot of a fleet in this process.
     const local = await startSimFleet({ kb, brokerUrl, speed: 1e9, log: () => {} });
@@ -80,10 +95,32 @@ async function measure(brokerUrl: string, label: string, scenarioDir: string, st
     const actionsPerS = (ROBOTS * PER_ROBOT) / seconds;
     return [
       { name: `${label}: raw MQTT QoS 1 ping-pong p50`, value: rawP50, unit: 'ms' },
-      { name: `${label}: command round trip p50 (order → FINISHED)`, value: percentile(rtt, 50), unit: 'ms', reference: 'raw ping-pong p50', ratio: percentile(rtt, 50) / rawP50 },
-      { name: `${label}: command round trip p99`, value: percentile(rtt, 99), unit: 'ms', reference: 'raw ping-pong p99', ratio: percentile(rtt, 99) / rawP99 },
-      { name: `${label}: sustained actions/s, ${ROBOTS} robots (sim-robots process)`, value: actionsPerS, unit: 'actions/s', reference: 'raw ping-pongs/s on one pair', ratio: actionsPerS / (1000 / rawP50) },
-      { name: `${label}:   server CPU per action (one core's worth: ${Math.round(1e6 / serverCpuUs)}/s)`, value: serverCpuUs, unit: 'µs' },
+      {
+        name: `${label}: command round trip p50 (order → FINISHED)`,
+        value: percentile(rtt, 50),
+        unit: 'ms',
+        reference: 'raw ping-pong p50',
+        ratio: percentile(rtt, 50) / rawP50,
+      },
+      {
+        name: `${label}: command round trip p99`,
+        value: percentile(rtt, 99),
+        unit: 'ms',
+        reference: 'raw ping-pong p99',
+        ratio: percentile(rtt, 99) / rawP99,
+      },
+      {
+        name: `${label}: sustained actions/s, ${ROBOTS} robots (sim-robots process)`,
+        value: actionsPerS,
+        unit: 'actions/s',
+        reference: 'raw ping-pongs/s on one pair',
+        ratio: actionsPerS / (1000 / rawP50),
+      },
+      {
+        name: `${label}:   server CPU per action (one core's worth: ${Math.round(1e6 / serverCpuUs)}/s)`,
+        value: serverCpuUs,
+        unit: 'µs',
+      },
       { name: `${label}:   robot fleet CPU per action`, value: (fleetCpuS * 1e6) / (ROBOTS * PER_ROBOT), unit: 'µs' },
     ];
   } finally {

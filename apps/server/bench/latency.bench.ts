@@ -47,7 +47,11 @@ const SESSION = [
 
 function serve(data: string): Promise<{ url: string; broker: string; child: ChildProcess; stop(): Promise<void> }> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [CLI, 'serve', '--models', MODELS, '--port', '0', '--mqtt-port', '0', '--data', data], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(
+      process.execPath,
+      [CLI, 'serve', '--models', MODELS, '--port', '0', '--mqtt-port', '0', '--data', data],
+      { stdio: ['ignore', 'pipe', 'pipe'] },
+    );
     let out = '';
     let err = '';
     const timer = setTimeout(() => {
@@ -56,7 +60,14 @@ function serve(data: string): Promise<{ url: string; broker: string; child: Chil
     }, 60_000);
     child.stderr!.on('data', (d) => {
       err += d;
-      if (process.env['LATENCY_TRACE']) process.stdout.write(String(d).split('\n').filter((l) => l.startsWith('TRACE')).map((l) => `      ${l}\n`).join(''));
+      if (process.env['LATENCY_TRACE'])
+        process.stdout.write(
+          String(d)
+            .split('\n')
+            .filter((l) => l.startsWith('TRACE'))
+            .map((l) => `      ${l}\n`)
+            .join(''),
+        );
     });
     child.stdout!.on('data', (d) => {
       out += d;
@@ -99,9 +110,17 @@ const suite: BenchSuite = {
     // Only the fleet manager may read every robot's orders (config/mosquitto/acl): listen as it.
     const login = readMqttCredentials(defaultCredentialsPath(data, MODELS));
     const server0 = login.ok && login.value ? login.value.server : undefined;
-    const wire = await connectMqtt(server.broker, { clientId: 'latency-bench', ...(server0 ? { username: server0.username, password: server0.password } : {}) });
+    const wire = await connectMqtt(server.broker, {
+      clientId: 'latency-bench',
+      ...(server0 ? { username: server0.username, password: server0.password } : {}),
+    });
     try {
-      await until(async () => ((await (await fetch(`${server.url}/api/robots`)).json()) as { online: boolean }[]).filter((r) => r.online).length === 7 || undefined, 'seven robots online');
+      await until(
+        async () =>
+          ((await (await fetch(`${server.url}/api/robots`)).json()) as { online: boolean }[]).filter((r) => r.online)
+            .length === 7 || undefined,
+        'seven robots online',
+      );
       let firstOrder: ((at: number) => void) | undefined;
       wire.on('message', () => {
         const f = firstOrder;
@@ -114,12 +133,16 @@ const suite: BenchSuite = {
       for (const [i, text] of SESSION.entries()) {
         const ordered = new Promise<number>((resolve) => (firstOrder = resolve));
         const t0 = performance.now();
-        const res = await fetch(`${server.url}/api/dialogue/worker-${i}/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang: 'en' }) });
+        const res = await fetch(`${server.url}/api/dialogue/worker-${i}/utterance`, {
+          method: 'POST',
+          headers: { 'content-type': 'application/json' },
+          body: JSON.stringify({ text, lang: 'en' }),
+        });
         const turn = (await res.json()) as { started?: { run: string | null }[]; replies?: { text: string }[] };
         const run = turn.started?.[0]?.run;
         if (!run) throw new Error(`'${text}' started no task: ${JSON.stringify(turn.replies)}`);
         latencies.push((await ordered) - t0);
-        if (process.env["LATENCY_TRACE"]) console.log(`    ${text.padEnd(48)} ${latencies.at(-1)!.toFixed(1)} ms`);
+        if (process.env['LATENCY_TRACE']) console.log(`    ${text.padEnd(48)} ${latencies.at(-1)!.toFixed(1)} ms`);
         const end = await until(async () => {
           const state = ((await (await fetch(`${server.url}/api/tasks/${run}`)).json()) as { state: string }).state;
           return ['done', 'failed', 'blocked', 'cancelled'].includes(state) ? state : undefined;
@@ -135,8 +158,20 @@ const suite: BenchSuite = {
       const ref = percentile(health, 50);
       return [
         { name: `HTTP round trip GET /api/health p50 (n=${health.length})`, value: ref, unit: 'ms' },
-        { name: `utterance → first command p50 (n=${latencies.length}, ${failed} tasks not done)`, value: percentile(latencies, 50), unit: 'ms', reference: 'HTTP round trip', ratio: percentile(latencies, 50) / ref },
-        { name: 'utterance → first command p95', value: percentile(latencies, 95), unit: 'ms', reference: 'HTTP round trip', ratio: percentile(latencies, 95) / ref },
+        {
+          name: `utterance → first command p50 (n=${latencies.length}, ${failed} tasks not done)`,
+          value: percentile(latencies, 50),
+          unit: 'ms',
+          reference: 'HTTP round trip',
+          ratio: percentile(latencies, 50) / ref,
+        },
+        {
+          name: 'utterance → first command p95',
+          value: percentile(latencies, 95),
+          unit: 'ms',
+          reference: 'HTTP round trip',
+          ratio: percentile(latencies, 95) / ref,
+        },
         { name: 'utterance → first command max', value: Math.max(...latencies), unit: 'ms' },
       ] satisfies BenchRow[];
     } finally {

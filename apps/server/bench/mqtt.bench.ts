@@ -108,8 +108,20 @@ const suite: BenchSuite = {
       { name: names.mosqP99, value: mosqP99, unit: 'ms' },
       { name: names.embP50, value: embP50, unit: 'ms', reference: names.mosqP50, ratio: embP50 / mosqP50 },
       { name: names.embP99, value: embP99, unit: 'ms', reference: names.mosqP99, ratio: embP99 / mosqP99 },
-      { name: `embedded Nagle on p50 (n=${embNagle.length})`, value: nagleP50, unit: 'ms', reference: names.embP50, ratio: nagleP50 / embP50 },
-      { name: `embedded Nagle on p99 (n=${embNagle.length})`, value: percentile(embNagle, 99), unit: 'ms', reference: names.embP99, ratio: percentile(embNagle, 99) / embP99 },
+      {
+        name: `embedded Nagle on p50 (n=${embNagle.length})`,
+        value: nagleP50,
+        unit: 'ms',
+        reference: names.embP50,
+        ratio: nagleP50 / embP50,
+      },
+      {
+        name: `embedded Nagle on p99 (n=${embNagle.length})`,
+        value: percentile(embNagle, 99),
+        unit: 'ms',
+        reference: names.embP99,
+        ratio: percentile(embNagle, 99) / embP99,
+      },
     ];
   },
 };

@@ -8,7 +8,11 @@ import { EmbeddedNluEngine } from '../src/nlu/embedded/index.ts';
 import type { NluEngine } from '../src/nlu/engine.ts';
 import { evaluateEngine, type HeldOutExample } from '../src/nlu/evaluate.ts';
 import type { TrainingCorpus } from '@skillflow/core';
-import { robotFactoryCorpora, robotFactoryHeldOut, robotFactoryOutOfScope } from '../src/nlu/test/robotFactory.fixture.ts';
+import {
+  robotFactoryCorpora,
+  robotFactoryHeldOut,
+  robotFactoryOutOfScope,
+} from '../src/nlu/test/robotFactory.fixture.ts';
 import { syntheticCorpus } from '../src/nlu/test/synthetic.fixture.ts';
 import { readFileSync } from 'node:fs';
 import { buildCorpora, parseHeldOut } from '@skillflow/nlu-export';
@@ -54,11 +58,20 @@ async function requestRows(s: HeldOutScenario): Promise<BenchRow[]> {
     const r = ref.byLang[lang]!;
     const n = `${name} ${lang} (n=${o.inScope}+${o.outOfScope})`;
     rows.push(
-      row(`${n}: intent after rejection`, o.intentAfterRejection, 'ratio', { name: 'baseline', value: r.intentAfterRejection }),
+      row(`${n}: intent after rejection`, o.intentAfterRejection, 'ratio', {
+        name: 'baseline',
+        value: r.intentAfterRejection,
+      }),
       row(`${n}: top-ranked intent`, o.topRanked, 'ratio', { name: 'baseline', value: r.topRanked }),
-      row(`${n}: out-of-scope rejected`, o.outOfScopeRejected, 'ratio', { name: 'baseline', value: r.outOfScopeRejected }),
+      row(`${n}: out-of-scope rejected`, o.outOfScopeRejected, 'ratio', {
+        name: 'baseline',
+        value: r.outOfScopeRejected,
+      }),
       row(`${n}: arguments right`, o.argumentsRight, 'ratio', { name: 'baseline', value: r.argumentsRight }),
-      row(`${n}: object found (n=${o.namingObjects})`, o.objectFound, 'ratio', { name: 'baseline', value: r.objectFound }),
+      row(`${n}: object found (n=${o.namingObjects})`, o.objectFound, 'ratio', {
+        name: 'baseline',
+        value: r.objectFound,
+      }),
       row(`${n}: ECE`, o.ece, 'ratio', { name: 'baseline', value: r.ece }),
     );
   }
@@ -96,7 +109,9 @@ const ratio = (value: number, reference: number): number | undefined =>
 function row(name: string, value: number, unit: string, reference?: { name: string; value: number }): BenchRow {
   if (reference === undefined) return { name, value, unit };
   const r = ratio(value, reference.value);
-  return r === undefined ? { name, value, unit, reference: reference.name } : { name, value, unit, reference: reference.name, ratio: r };
+  return r === undefined
+    ? { name, value, unit, reference: reference.name }
+    : { name, value, unit, reference: reference.name, ratio: r };
 }
 
 export async function nluBenchRows(
@@ -116,8 +131,14 @@ export async function nluBenchRows(
   const refName = `${reference.kind}`;
   const rows: BenchRow[] = [
     row(`${set.name}: train`, trainMs, 'ms', { name: `${refName} train`, value: refTrainMs }),
-    row(`${set.name}: parse p50`, inScope.latencyMs.p50, 'ms', { name: `${refName} parse p50`, value: refInScope.latencyMs.p50 }),
-    row(`${set.name}: parse p95`, inScope.latencyMs.p95, 'ms', { name: `${refName} parse p95`, value: refInScope.latencyMs.p95 }),
+    row(`${set.name}: parse p50`, inScope.latencyMs.p50, 'ms', {
+      name: `${refName} parse p50`,
+      value: refInScope.latencyMs.p50,
+    }),
+    row(`${set.name}: parse p95`, inScope.latencyMs.p95, 'ms', {
+      name: `${refName} parse p95`,
+      value: refInScope.latencyMs.p95,
+    }),
     row(`${set.name}: held-out accuracy (n=${set.heldOut.length})`, inScope.accuracy, 'ratio', {
       name: `${refName} accuracy`,
       value: refInScope.accuracy,
@@ -150,17 +171,21 @@ const suite: BenchSuite = {
     const rows: BenchRow[] = [];
     for (const scenario of bundledHeldOutScenarios()) rows.push(...(await requestRows(scenario)));
     rows.push(...(await nluBenchRows(mrk40Set())));
-    rows.push(...(await nluBenchRows({
-      name: 'robot-factory en+de',
-      corpora: robotFactoryCorpora,
-      heldOut: robotFactoryHeldOut,
-      outOfScope: robotFactoryOutOfScope,
-    })));
+    rows.push(
+      ...(await nluBenchRows({
+        name: 'robot-factory en+de',
+        corpora: robotFactoryCorpora,
+        heldOut: robotFactoryHeldOut,
+        outOfScope: robotFactoryOutOfScope,
+      })),
+    );
     // Training cost at scenario scale: ~20 intents × 200 examples, 100 entity values.
     const large = [syntheticCorpus()];
     const largeMs = await medianMs(() => new EmbeddedNluEngine().train(large), 3, 1);
     const largeRefMs = await medianMs(() => new NearestNeighbourEngine().train(large), 3, 1);
-    rows.push(row('synthetic 20×200: train', largeMs, 'ms', { name: 'nearest-neighbour-jaccard train', value: largeRefMs }));
+    rows.push(
+      row('synthetic 20×200: train', largeMs, 'ms', { name: 'nearest-neighbour-jaccard train', value: largeRefMs }),
+    );
     return rows;
   },
 };

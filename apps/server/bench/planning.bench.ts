@@ -6,14 +6,31 @@
 //   200 robots, 40 locations and a task with 6 selectors and 4 turnovers, where exhaustive search
 //   is run with a node budget.
 import { join } from 'node:path';
-import { DEFAULT_PLANNER_CONFIG, initializeTask, modelOracle, planTask, SearchMemo, SimulationCache, simulateVariants, type KnowledgeBase, type PlannerConfig, type TaskLibrary } from '@skillflow/core';
+import {
+  DEFAULT_PLANNER_CONFIG,
+  initializeTask,
+  modelOracle,
+  planTask,
+  SearchMemo,
+  SimulationCache,
+  simulateVariants,
+  type KnowledgeBase,
+  type PlannerConfig,
+  type TaskLibrary,
+} from '@skillflow/core';
 import { kbOf, libraryOf } from '../../../packages/core/src/task/testing.ts';
 import { medianMs, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { loadScenarioDir } from '../src/scenario.ts';
 
 const REPO = new URL('../../../', import.meta.url).pathname;
 
-function enumerate(kb: KnowledgeBase, library: TaskLibrary, task: string, args: Record<string, string>, limit = Infinity): number {
+function enumerate(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  task: string,
+  args: Record<string, string>,
+  limit = Infinity,
+): number {
   const init = initializeTask(library, kb, { task, args });
   if (!init.ok) throw new Error(JSON.stringify(init.issues));
   let n = 0;
@@ -25,8 +42,14 @@ function enumerate(kb: KnowledgeBase, library: TaskLibrary, task: string, args: 
 
 /** A small KB where every location has a part that any skill may act on. */
 function genericKb(locations: number, robotsYaml = ''): KnowledgeBase {
-  const locs = Array.from({ length: locations }, (_, i) => `L${i}: { position: [${(i % 8) * 5}, ${Math.floor(i / 8) * 5}] }`).join('\n');
-  const parts = Array.from({ length: locations }, (_, i) => `part${i}: { concepts: [Part], properties: { location: L${i}, weight_kg: 1 } }`).join('\n');
+  const locs = Array.from(
+    { length: locations },
+    (_, i) => `L${i}: { position: [${(i % 8) * 5}, ${Math.floor(i / 8) * 5}] }`,
+  ).join('\n');
+  const parts = Array.from(
+    { length: locations },
+    (_, i) => `part${i}: { concepts: [Part], properties: { location: L${i}, weight_kg: 1 } }`,
+  ).join('\n');
   const concepts = `Part: { parents: [Object, GraspableEntity, StorableEntity, PaintableEntity, InspectableEntity, PressableEntity] }
 Mover: { parents: [Robot, MoveSkill, StoreSkill] }
 Manipulator: { parents: [Robot, MoveSkill, GrabSkill, StoreSkill] }
@@ -45,7 +68,9 @@ function nestedSelectors(depth: number): string {
   const build = (level: number, next: string): string => {
     if (level === depth) {
       const id = `leaf${counter++}`;
-      nodes.push(`  ${id}: { type: robot, skill: press, location: L${counter % 8}, inputs: { object: '"part${counter % 8}"' }, next: ${next} }`);
+      nodes.push(
+        `  ${id}: { type: robot, skill: press, location: L${counter % 8}, inputs: { object: '"part${counter % 8}"' }, next: ${next} }`,
+      );
       return id;
     }
     const id = `s${counter++}`;
@@ -65,10 +90,16 @@ function sequentialSelectors(count: number): string {
   for (let i = 0; i < count; i++) {
     const next = i + 1 < count ? `s${i + 1}` : 'done';
     nodes.push(`  s${i}: { type: selector, branches: [a${i}, b${i}, c${i}], next: ${next} }`);
-    nodes.push(`  a${i}: { type: robot, skill: press, location: L${i}, inputs: { object: '"part${i}"' }, next: ${next} }`);
+    nodes.push(
+      `  a${i}: { type: robot, skill: press, location: L${i}, inputs: { object: '"part${i}"' }, next: ${next} }`,
+    );
     nodes.push(`  b${i}: { type: robot, skill: move, location: L${i}, next: b${i}x }`);
-    nodes.push(`  b${i}x: { type: robot, skill: press, location: L${i}, inputs: { object: '"part${i}"' }, next: ${next} }`);
-    nodes.push(`  c${i}: { type: robot, skill: paint, location: L${i}, inputs: { object: '"part${i}"', colour: '"red"' }, next: ${next} }`);
+    nodes.push(
+      `  b${i}x: { type: robot, skill: press, location: L${i}, inputs: { object: '"part${i}"' }, next: ${next} }`,
+    );
+    nodes.push(
+      `  c${i}: { type: robot, skill: paint, location: L${i}, inputs: { object: '"part${i}"', colour: '"red"' }, next: ${next} }`,
+    );
   }
   return `id: sequential\nnodes:\n${nodes.join('\n')}\n`;
 }
@@ -96,7 +127,9 @@ function factory(robots: number, locations: number): { kb: KnowledgeBase; librar
     const home = station ? `L${Math.floor(i / stationary.length)}` : `L${Math.floor(rnd() * locations)}`;
     const where = mobile ? "['*']" : `[${home}]`;
     const grab = 5 + Math.floor(rnd() * 20);
-    lines.push(`r${String(i).padStart(3, '0')}: { concepts: [${kind}], location: ${home}, locations: ${where}, properties: { payload_kg: ${rnd() < 0.2 ? 0.5 : 20}, durations: { grab: ${grab}, store: ${3 + Math.floor(rnd() * 10)}, paint: 40, inspect: 25, press: 15, move_per_m: ${(0.5 + rnd()).toFixed(2)} } } }`);
+    lines.push(
+      `r${String(i).padStart(3, '0')}: { concepts: [${kind}], location: ${home}, locations: ${where}, properties: { payload_kg: ${rnd() < 0.2 ? 0.5 : 20}, durations: { grab: ${grab}, store: ${3 + Math.floor(rnd() * 10)}, paint: 40, inspect: 25, press: 15, move_per_m: ${(0.5 + rnd()).toFixed(2)} } } }`,
+    );
   }
   const kb = genericKb(locations, lines.join('\n'));
   // 6 selectors, 4 turnovers (5 robot segments), two open locations.
@@ -151,18 +184,36 @@ const suite: BenchSuite = {
     const all = await medianMs(() => enumerate(kb, library, largest.task, largest.args), 7, 1);
     const first = await medianMs(() => enumerate(kb, library, largest.task, largest.args, 1), 15, 2);
     rows.push({ name: `simulate all ${n} variants of glue_objects (largest bundled)`, value: all, unit: 'ms' });
-    rows.push({ name: 'glue_objects: first variant (lazy)', value: first, unit: 'ms', reference: 'all variants', ratio: first / all });
+    rows.push({
+      name: 'glue_objects: first variant (lazy)',
+      value: first,
+      unit: 'ms',
+      reference: 'all variants',
+      ratio: first / all,
+    });
     const g = genericKb(16);
     const nested = libraryOf(g, { nested: nestedSelectors(8) });
     const nn = enumerate(g, nested, 'nested', {});
     const nestedMs = await medianMs(() => enumerate(g, nested, 'nested', {}), 7, 1);
     const nestedFirst = await medianMs(() => enumerate(g, nested, 'nested', {}, 1), 15, 2);
     rows.push({ name: `8 nested selectors: simulate all ${nn} variants`, value: nestedMs, unit: 'ms' });
-    rows.push({ name: '8 nested selectors: first variant (lazy)', value: nestedFirst, unit: 'ms', reference: 'all variants', ratio: nestedFirst / nestedMs });
+    rows.push({
+      name: '8 nested selectors: first variant (lazy)',
+      value: nestedFirst,
+      unit: 'ms',
+      reference: 'all variants',
+      ratio: nestedFirst / nestedMs,
+    });
     const seq = libraryOf(g, { sequential: sequentialSelectors(8) });
     const sn = enumerate(g, seq, 'sequential', {});
     const seqMs = await medianMs(() => enumerate(g, seq, 'sequential', {}), 3, 1);
-    rows.push({ name: `8 sequential selectors × 3: simulate all ${sn} variants`, value: seqMs, unit: 'ms', reference: '8 nested, per variant', ratio: seqMs / sn / (nestedMs / nn) });
+    rows.push({
+      name: `8 sequential selectors × 3: simulate all ${sn} variants`,
+      value: seqMs,
+      unit: 'ms',
+      reference: '8 nested, per variant',
+      ratio: seqMs / sn / (nestedMs / nn),
+    });
 
     // ── planning: MRK4.0 ──
     // Repeated plans of a call, as a running server makes them: simulation and the search's
@@ -179,15 +230,36 @@ const suite: BenchSuite = {
     const ctx = { kb, library, oracle: modelOracle(kb), config: planner };
     for (const [task, args] of calls) {
       let bbStats = '';
-      const cold = await medianMs(() => planTask({ ...ctx, cache: new SimulationCache(), memo: new SearchMemo() }, { task, args }), 5, 1);
-      const bb = await medianMs(async () => {
-        const p = await planTask(ctx, { task, args });
-        if (p.ok) bbStats = `${p.plan.stats.nodesExplored} nodes, ${p.plan.stats.variantsPruned}/${p.plan.stats.variants} variants cut`;
-      }, 25, 3);
+      const cold = await medianMs(
+        () => planTask({ ...ctx, cache: new SimulationCache(), memo: new SearchMemo() }, { task, args }),
+        5,
+        1,
+      );
+      const bb = await medianMs(
+        async () => {
+          const p = await planTask(ctx, { task, args });
+          if (p.ok)
+            bbStats = `${p.plan.stats.nodesExplored} nodes, ${p.plan.stats.variantsPruned}/${p.plan.stats.variants} variants cut`;
+        },
+        25,
+        3,
+      );
       const ex = await medianMs(() => planTask(ctx, { task, args }, 'exhaustive'), 3, 1);
-      rows.push({ name: `plan ${task} p50: branch-and-bound (${bbStats})`, value: bb, unit: 'ms', reference: 'exhaustive', ratio: bb / ex });
+      rows.push({
+        name: `plan ${task} p50: branch-and-bound (${bbStats})`,
+        value: bb,
+        unit: 'ms',
+        reference: 'exhaustive',
+        ratio: bb / ex,
+      });
       rows.push({ name: `  ${task}: exhaustive p50`, value: ex, unit: 'ms' });
-      rows.push({ name: `  ${task}: cold (first plan, empty caches)`, value: cold, unit: 'ms', reference: 'repeated p50', ratio: cold / bb });
+      rows.push({
+        name: `  ${task}: cold (first plan, empty caches)`,
+        value: cold,
+        unit: 'ms',
+        reference: 'repeated p50',
+        ratio: cold / bb,
+      });
     }
 
     // ── planning: generated factory ──
@@ -195,21 +267,54 @@ const suite: BenchSuite = {
     const config: PlannerConfig = { ...DEFAULT_PLANNER_CONFIG, runnersUp: 3 };
     const fctx = { kb: f.kb, library: f.library, oracle: modelOracle(f.kb), config };
     let info = '';
-    const fcold = await medianMs(() => planTask({ ...fctx, cache: new SimulationCache(), memo: new SearchMemo() }, { task: 'factory_job', args: {} }), 3, 1);
-    const bbMs = await medianMs(async () => {
-      const p = await planTask(fctx, { task: 'factory_job', args: {} });
-      if (!p.ok) throw new Error(p.issue.message);
-      info = `${p.plan.stats.variants} variants, ${p.plan.stats.nodesExplored} nodes, ${p.plan.stats.nodesPruned} pruned, space ${p.plan.stats.searchSpace.toExponential(2)}`;
-    }, 15, 3);
+    const fcold = await medianMs(
+      () =>
+        planTask({ ...fctx, cache: new SimulationCache(), memo: new SearchMemo() }, { task: 'factory_job', args: {} }),
+      3,
+      1,
+    );
+    const bbMs = await medianMs(
+      async () => {
+        const p = await planTask(fctx, { task: 'factory_job', args: {} });
+        if (!p.ok) throw new Error(p.issue.message);
+        info = `${p.plan.stats.variants} variants, ${p.plan.stats.nodesExplored} nodes, ${p.plan.stats.nodesPruned} pruned, space ${p.plan.stats.searchSpace.toExponential(2)}`;
+      },
+      15,
+      3,
+    );
     const budget = 200_000;
     let exNodes = 0;
-    const exMs = await medianMs(async () => {
-      const p = await planTask({ ...fctx, config: { ...config, maxNodes: budget } }, { task: 'factory_job', args: {} }, 'exhaustive');
-      if (p.ok) exNodes = p.plan.stats.nodesExplored;
-    }, 1, 0);
-    rows.push({ name: `factory 200 robots/40 locations, 6 selectors/4 turnovers: B&B p50 (${info})`, value: bbMs, unit: 'ms' });
-    rows.push({ name: `  exhaustive, stopped after ${exNodes} nodes (budget)`, value: exMs, unit: 'ms', reference: 'B&B complete', ratio: exMs / bbMs });
-    rows.push({ name: '  factory: cold (first plan, empty caches)', value: fcold, unit: 'ms', reference: 'repeated p50', ratio: fcold / bbMs });
+    const exMs = await medianMs(
+      async () => {
+        const p = await planTask(
+          { ...fctx, config: { ...config, maxNodes: budget } },
+          { task: 'factory_job', args: {} },
+          'exhaustive',
+        );
+        if (p.ok) exNodes = p.plan.stats.nodesExplored;
+      },
+      1,
+      0,
+    );
+    rows.push({
+      name: `factory 200 robots/40 locations, 6 selectors/4 turnovers: B&B p50 (${info})`,
+      value: bbMs,
+      unit: 'ms',
+    });
+    rows.push({
+      name: `  exhaustive, stopped after ${exNodes} nodes (budget)`,
+      value: exMs,
+      unit: 'ms',
+      reference: 'B&B complete',
+      ratio: exMs / bbMs,
+    });
+    rows.push({
+      name: '  factory: cold (first plan, empty caches)',
+      value: fcold,
+      unit: 'ms',
+      reference: 'repeated p50',
+      ratio: fcold / bbMs,
+    });
     return rows;
   },
 };

@@ -135,7 +135,9 @@ async function serve(args: readonly string[]): Promise<number> {
     return 2;
   }
   if (values.broker !== undefined && !/^(mqtts?|wss?):\/\//.test(values.broker)) {
-    process.stderr.write(`skillflow serve: --broker must be an mqtt://, mqtts://, ws:// or wss:// URL, got '${values.broker}'\n`);
+    process.stderr.write(
+      `skillflow serve: --broker must be an mqtt://, mqtts://, ws:// or wss:// URL, got '${values.broker}'\n`,
+    );
     return 2;
   }
   const port = values.port === undefined ? DEFAULT_PORT : Number(values.port);
@@ -144,7 +146,10 @@ async function serve(args: readonly string[]): Promise<number> {
     return 2;
   }
   const timeout: { factor?: number; floorS?: number } = {};
-  for (const [flag, key] of [['action-timeout-factor', 'factor'], ['action-timeout-floor', 'floorS']] as const) {
+  for (const [flag, key] of [
+    ['action-timeout-factor', 'factor'],
+    ['action-timeout-floor', 'floorS'],
+  ] as const) {
     if (values[flag] === undefined) continue;
     const n = Number(values[flag]);
     if (!(n > 0) || !Number.isFinite(n)) {
@@ -159,7 +164,9 @@ async function serve(args: readonly string[]): Promise<number> {
     return 2;
   }
   if (tls.value && values.broker === undefined) {
-    process.stderr.write('skillflow serve: --broker-ca/--broker-cert/--broker-key are for an external broker (--broker mqtts://…)\n');
+    process.stderr.write(
+      'skillflow serve: --broker-ca/--broker-cert/--broker-key are for an external broker (--broker mqtts://…)\n',
+    );
     return 2;
   }
   const models = values.models ?? DEFAULT_MODELS;
@@ -181,7 +188,10 @@ async function serve(args: readonly string[]): Promise<number> {
     modelsDir: resolve(models),
     host: values.host ?? DEFAULT_HOST,
     port,
-    mqtt: values.broker !== undefined ? { url: values.broker, ...(tls.value ? { tls: tls.value } : {}) } : { port: mqttPort },
+    mqtt:
+      values.broker !== undefined
+        ? { url: values.broker, ...(tls.value ? { tls: tls.value } : {}) }
+        : { port: mqttPort },
     nlu,
     // Task runs, the live KB and the event log survive restarts in this folder ('' = nowhere).
     ...(data ? { dataDir: resolve(data) } : {}),
@@ -196,17 +206,21 @@ async function serve(args: readonly string[]): Promise<number> {
     for (const issue of server.issues) process.stderr.write(`${formatIssue(issue)}\n`);
     return 1;
   }
-  process.stdout.write(`MQTT broker for robot services: ${server.value.brokerUrl}${server.value.embeddedBroker ? ' (embedded)' : ''}\n`);
+  process.stdout.write(
+    `MQTT broker for robot services: ${server.value.brokerUrl}${server.value.embeddedBroker ? ' (embedded)' : ''}\n`,
+  );
   if (server.value.embeddedBroker) {
     process.stdout.write(
       server.value.mqttCredentialsFile
         ? `Robot services log in with the credentials in ${server.value.mqttCredentialsFile} (sim-robots reads them from there)\n`
-        : 'Robot credentials are kept in memory only (--data \'\'): pass --robot-credentials FILE to write them for sim-robots\n',
+        : "Robot credentials are kept in memory only (--data ''): pass --robot-credentials FILE to write them for sim-robots\n",
     );
   }
   if (server.value.auth) process.stdout.write('Sign-in is on: users from the users file (skillflow user add)\n');
   if (server.value.embeddedBroker && !isLoopbackHost(values.host ?? DEFAULT_HOST)) {
-    process.stderr.write('warning: the embedded MQTT broker listens on the network without TLS: robot passwords and commands travel in clear text. On a network you do not trust, use Mosquitto with TLS (--broker mqtts://… --broker-ca FILE; SECURITY.md).\n');
+    process.stderr.write(
+      'warning: the embedded MQTT broker listens on the network without TLS: robot passwords and commands travel in clear text. On a network you do not trust, use Mosquitto with TLS (--broker mqtts://… --broker-ca FILE; SECURITY.md).\n',
+    );
   }
   process.stdout.write(`Skillflow serving ${models} on ${server.value.url}\n`);
   await new Promise<void>((done) => {

@@ -2,7 +2,19 @@ import { existsSync, mkdirSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import { formatIssue, type KnowledgeBase, type TaskLibrary } from '@skillflow/core';
-import { buildCorpusReports, checkIntentOverlap, exportRasa, exportTrsx, mixLocale, validateRasaConfig, validateRasaDomain, validateRasaNlu, validateTrsx, type CorpusReport, type OverlapWarning } from '@skillflow/nlu-export';
+import {
+  buildCorpusReports,
+  checkIntentOverlap,
+  exportRasa,
+  exportTrsx,
+  mixLocale,
+  validateRasaConfig,
+  validateRasaDomain,
+  validateRasaNlu,
+  validateTrsx,
+  type CorpusReport,
+  type OverlapWarning,
+} from '@skillflow/nlu-export';
 import { DEFAULT_MODELS, loadScenarioDir } from './scenario.ts';
 
 export type ExportFormat = 'rasa' | 'mix';
@@ -30,7 +42,12 @@ export interface NluExports {
   readonly mix: { readonly files: Record<string, string> };
   readonly problems: readonly ExportProblem[];
   /** Corpus warnings (a task without sentences, an ambiguous name …) and exporter warnings. */
-  readonly warnings: readonly { readonly lang?: string; readonly task?: string; readonly code: string; readonly message: string }[];
+  readonly warnings: readonly {
+    readonly lang?: string;
+    readonly task?: string;
+    readonly code: string;
+    readonly message: string;
+  }[];
 }
 
 /**
@@ -44,7 +61,13 @@ export function buildNluExports(kb: KnowledgeBase, library: TaskLibrary, name = 
   const problems: ExportProblem[] = [];
   const rasa = exportRasa(corpora);
   for (const [path, text] of Object.entries(rasa.files)) {
-    const check = path.endsWith('nlu.yml') ? validateRasaNlu : path.endsWith('domain.yml') ? validateRasaDomain : path.endsWith('config.yml') ? validateRasaConfig : undefined;
+    const check = path.endsWith('nlu.yml')
+      ? validateRasaNlu
+      : path.endsWith('domain.yml')
+        ? validateRasaDomain
+        : path.endsWith('config.yml')
+          ? validateRasaConfig
+          : undefined;
     for (const p of check?.(text) ?? []) problems.push({ format: 'rasa', file: path, message: p.message });
   }
   const mix: Record<string, string> = {};
@@ -60,7 +83,14 @@ export function buildNluExports(kb: KnowledgeBase, library: TaskLibrary, name = 
     mix: { files: mix },
     problems,
     warnings: [
-      ...reports.flatMap((r) => r.warnings.map((w) => ({ ...(w.lang ? { lang: w.lang } : {}), ...(w.task ? { task: w.task } : {}), code: w.code, message: w.message }))),
+      ...reports.flatMap((r) =>
+        r.warnings.map((w) => ({
+          ...(w.lang ? { lang: w.lang } : {}),
+          ...(w.task ? { task: w.task } : {}),
+          code: w.code,
+          message: w.message,
+        })),
+      ),
       ...rasa.warnings.map((w) => ({ lang: w.lang, code: w.code, message: w.message })),
     ],
   };
@@ -72,7 +102,12 @@ export function trsxFileName(name: string, lang: string): string {
 }
 
 /** One format of {@link buildNluExports}, as the CLI writes it. */
-export function exportNlu(kb: KnowledgeBase, library: TaskLibrary, format: ExportFormat, name = 'skillflow'): NluExport {
+export function exportNlu(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  format: ExportFormat,
+  name = 'skillflow',
+): NluExport {
   const all = buildNluExports(kb, library, name);
   return {
     files: format === 'rasa' ? all.rasa.files : all.mix.files,
@@ -88,7 +123,11 @@ export function exportCommand(args: readonly string[], out = process.stdout, err
     err.write("skillflow export: the format is 'rasa' or 'mix'\n");
     return 2;
   }
-  const { values } = parseArgs({ args: rest, options: { models: { type: 'string', default: DEFAULT_MODELS }, out: { type: 'string' } }, strict: true });
+  const { values } = parseArgs({
+    args: rest,
+    options: { models: { type: 'string', default: DEFAULT_MODELS }, out: { type: 'string' } },
+    strict: true,
+  });
   if (!values.out) {
     err.write('skillflow export: --out PATH is required\n');
     return 2;
@@ -122,17 +161,30 @@ export function exportCommand(args: readonly string[], out = process.stdout, err
  * file: that file with one language, or one file per language beside it (`mix.eng-USA.trsx`,
  * said so). A Rasa project is several files, so a file name for it is refused with the reason.
  */
-export function exportTargets(format: ExportFormat, outPath: string, files: readonly string[]): { ok: true; paths: Map<string, string>; note?: string } | { ok: false; message: string } {
+export function exportTargets(
+  format: ExportFormat,
+  outPath: string,
+  files: readonly string[],
+): { ok: true; paths: Map<string, string>; note?: string } | { ok: false; message: string } {
   const asFile = /\.trsx$/i.test(outPath);
   if (format === 'rasa' && /\.(ya?ml|json|zip|tar(\.gz)?|tgz)$/i.test(outPath)) {
-    return { ok: false, message: `a Rasa project is several files (${files.join(', ')}); --out names the folder to write them to, not '${outPath}'` };
+    return {
+      ok: false,
+      message: `a Rasa project is several files (${files.join(', ')}); --out names the folder to write them to, not '${outPath}'`,
+    };
   }
-  if (existsSync(outPath) && !statSync(outPath).isDirectory() && !asFile) return { ok: false, message: `--out '${outPath}' is a file; give a folder` };
+  if (existsSync(outPath) && !statSync(outPath).isDirectory() && !asFile)
+    return { ok: false, message: `--out '${outPath}' is a file; give a folder` };
   if (format !== 'mix' || !asFile) return { ok: true, paths: new Map(files.map((f) => [f, join(outPath, f)])) };
-  if (existsSync(outPath) && statSync(outPath).isDirectory()) return { ok: false, message: `--out '${outPath}' is a folder; name a new .trsx file or the folder without .trsx` };
+  if (existsSync(outPath) && statSync(outPath).isDirectory())
+    return { ok: false, message: `--out '${outPath}' is a folder; name a new .trsx file or the folder without .trsx` };
   if (files.length === 1) return { ok: true, paths: new Map([[files[0]!, outPath]]) };
   // One TRSX file holds one language: name each after the requested file and its locale.
   const base = outPath.replace(/\.trsx$/i, '');
   const paths = new Map(files.map((f) => [f, `${base}.${f.replace(/^.*?\.([^.]+)\.trsx$/, '$1')}.trsx`]));
-  return { ok: true, paths, note: `a TRSX file holds one language and the scenario has ${files.length}: writing ${[...paths.values()].join(' and ')} instead of ${outPath}` };
+  return {
+    ok: true,
+    paths,
+    note: `a TRSX file holds one language and the scenario has ${files.length}: writing ${[...paths.values()].join(' and ')} instead of ${outPath}`,
+  };
 }

@@ -10,7 +10,11 @@ import { unifiedDiff } from './unifiedDiff.ts';
  * `fmt` would change and exits 1 when there is any.
  */
 export function fmtCommand(args: readonly string[], out = process.stdout, err = process.stderr): number {
-  const { values } = parseArgs({ args: [...args], options: { models: { type: 'string' }, check: { type: 'boolean' } }, strict: true });
+  const { values } = parseArgs({
+    args: [...args],
+    options: { models: { type: 'string' }, check: { type: 'boolean' } },
+    strict: true,
+  });
   if (!values.models) {
     err.write('skillflow fmt: --models DIR is required\n');
     return 2;
@@ -22,7 +26,9 @@ export function fmtCommand(args: readonly string[], out = process.stdout, err = 
   }
   let failed = 0;
   let changed = 0;
-  for (const name of readdirSync(dir).filter((f) => f.endsWith('.yaml')).sort()) {
+  for (const name of readdirSync(dir)
+    .filter((f) => f.endsWith('.yaml'))
+    .sort()) {
     const path = join(dir, name);
     const shown = join(values.models, 'tasks', name);
     const text = readFileSync(path, 'utf8');
@@ -35,7 +41,10 @@ export function fmtCommand(args: readonly string[], out = process.stdout, err = 
     const canonical = saveTaskFile(r.value.task);
     if (canonical === text) continue;
     changed++;
-    if (values.check) out.write(`${shown}: not in canonical form (skillflow fmt rewrites it so):\n${unifiedDiff(text, canonical, `${shown}`, `${shown} (canonical)`)}`);
+    if (values.check)
+      out.write(
+        `${shown}: not in canonical form (skillflow fmt rewrites it so):\n${unifiedDiff(text, canonical, `${shown}`, `${shown} (canonical)`)}`,
+      );
     else {
       writeFileSync(path, canonical);
       out.write(`${shown}: rewritten\n`);

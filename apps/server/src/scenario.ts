@@ -1,6 +1,15 @@
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
-import { loadScenario, type PlannerConfig, type CoreIssue, type KnowledgeBase, type Result, type ScenarioSources, type SourceFile, type TaskLibrary } from '@skillflow/core';
+import {
+  loadScenario,
+  type PlannerConfig,
+  type CoreIssue,
+  type KnowledgeBase,
+  type Result,
+  type ScenarioSources,
+  type SourceFile,
+  type TaskLibrary,
+} from '@skillflow/core';
 
 /** The scenario the commands use when no --models is given. */
 export const DEFAULT_MODELS = 'models/mrk40';
@@ -29,7 +38,10 @@ export function loadScenarioDir(dir: string): Result<Scenario> {
     if (file) sources[name] = file;
   }
   if (!KB_FILES.some((name) => sources[name])) {
-    issues.push({ code: 'empty_scenario', message: `scenario folder '${dir}' has none of ${KB_FILES.map((f) => `${f}.yaml`).join(', ')}` });
+    issues.push({
+      code: 'empty_scenario',
+      message: `scenario folder '${dir}' has none of ${KB_FILES.map((f) => `${f}.yaml`).join(', ')}`,
+    });
   }
   if (issues.length) return { ok: false, issues };
   sources.tasks = readTaskFiles(join(dir, 'tasks'), issues);
@@ -40,7 +52,16 @@ export function loadScenarioDir(dir: string): Result<Scenario> {
   // Without a KB the tasks were not checked: its problems first, then the files that could not be read.
   if (!loaded.kb || !loaded.library) return { ok: false, issues: [...errors, ...issues] };
   if (issues.length || !loaded.ok) return { ok: false, issues: [...issues, ...errors] };
-  return { ok: true, value: { dir, kb: loaded.kb, library: loaded.library, planner: loaded.planner, warnings: loaded.issues.filter((i) => i.severity === 'warning') } };
+  return {
+    ok: true,
+    value: {
+      dir,
+      kb: loaded.kb,
+      library: loaded.library,
+      planner: loaded.planner,
+      warnings: loaded.issues.filter((i) => i.severity === 'warning'),
+    },
+  };
 }
 
 /** A file's text, or undefined when it does not exist; unreadable files become issues. */
@@ -58,7 +79,9 @@ function readSource(file: string, issues: CoreIssue[]): SourceFile | undefined {
 function readTaskFiles(dir: string, issues: CoreIssue[]): SourceFile[] {
   if (!existsSync(dir)) return [];
   const out: SourceFile[] = [];
-  for (const name of readdirSync(dir).filter((f) => /\.ya?ml$/.test(f)).sort()) {
+  for (const name of readdirSync(dir)
+    .filter((f) => /\.ya?ml$/.test(f))
+    .sort()) {
     const file = readSource(join(dir, name), issues);
     if (file) out.push(file);
   }

@@ -1,7 +1,14 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { hostname, networkInterfaces } from 'node:os';
-import { entryOf, replayChanges, workerLocation as workerLocationOf, type CoreIssue, type KnowledgeBase, type Result } from '@skillflow/core';
+import {
+  entryOf,
+  replayChanges,
+  workerLocation as workerLocationOf,
+  type CoreIssue,
+  type KnowledgeBase,
+  type Result,
+} from '@skillflow/core';
 import { createApp } from './http/app.ts';
 import { displayPath, loadScenarioDir } from './scenario.ts';
 import { LiveTaskLibrary } from './library/liveLibrary.ts';
@@ -28,7 +35,13 @@ import { WorkerNluEngine } from './nluWorker/index.ts';
 import { RasaHttpEngine } from './nlu/remote.ts';
 import type { NluEngine } from './nlu/engine.ts';
 import type { MqttTlsOptions } from './mqtt/client.ts';
-import { CredentialBook, defaultCredentialsPath, ensureMqttCredentials, readMqttCredentials, type MqttCredentials } from './mqtt/credentials.ts';
+import {
+  CredentialBook,
+  defaultCredentialsPath,
+  ensureMqttCredentials,
+  readMqttCredentials,
+  type MqttCredentials,
+} from './mqtt/credentials.ts';
 import { Acl } from './mqtt/acl.ts';
 import { brokerAccess } from './mqtt/auth.ts';
 
@@ -47,7 +60,9 @@ export interface ServerOptions {
   /** Folder of the execution database (task runs, live KB, event log); none = nothing persists. */
   readonly dataDir?: string;
   /** The NLU engine: embedded (default, trained here) or running Rasa servers, one URL per language. */
-  readonly nlu?: { readonly kind: 'embedded' } | { readonly kind: 'rasa'; readonly urls: Readonly<Record<string, string>> };
+  readonly nlu?:
+    | { readonly kind: 'embedded' }
+    | { readonly kind: 'rasa'; readonly urls: Readonly<Record<string, string>> };
   /** Further names the server is reached under (behind a proxy, a DNS name); loopback names always work on loopback. */
   readonly allowedHosts?: readonly string[];
   /** Further browser origins allowed to use the API (a dev server). */
@@ -84,7 +99,10 @@ export interface RunningServer {
   close(): Promise<void>;
 }
 
-const fail = (code: string, message: string): { ok: false; issues: CoreIssue[] } => ({ ok: false, issues: [{ code, message }] });
+const fail = (code: string, message: string): { ok: false; issues: CoreIssue[] } => ({
+  ok: false,
+  issues: [{ code, message }],
+});
 
 /** Loads the scenario and starts HTTP; refuses to start on a scenario with errors, or beyond loopback without sign-in. */
 export async function startServer(options: ServerOptions): Promise<Result<RunningServer>> {
@@ -118,8 +136,12 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   let credentialsFile: string | undefined;
   let serverLogin: { username?: string; password?: string } = {};
   if ('port' in options.mqtt) {
-    credentialsFile = options.robotCredentials ?? (options.dataDir ? defaultCredentialsPath(options.dataDir, scenarioName) : undefined);
-    const ensured = ensureMqttCredentials(credentialsFile ?? null, [...scenario.value.kb.getRobots()].map((r) => r.id as string));
+    credentialsFile =
+      options.robotCredentials ?? (options.dataDir ? defaultCredentialsPath(options.dataDir, scenarioName) : undefined);
+    const ensured = ensureMqttCredentials(
+      credentialsFile ?? null,
+      [...scenario.value.kb.getRobots()].map((r) => r.id as string),
+    );
     if (!ensured.ok) return ensured;
     credentials = ensured.value;
     const acl = Acl.load(options.mqttAcl);
@@ -130,7 +152,10 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       broker = await startEmbeddedBroker({ host: options.host, port: options.mqtt.port, access });
     } catch (e) {
       const busy = (e as NodeJS.ErrnoException).code === 'EADDRINUSE';
-      return fail('listen_failed', `cannot start the embedded MQTT broker on ${options.host}:${options.mqtt.port}: ${busy ? 'port already in use (another broker? use --mqtt-port or --broker URL)' : (e as Error).message}`);
+      return fail(
+        'listen_failed',
+        `cannot start the embedded MQTT broker on ${options.host}:${options.mqtt.port}: ${busy ? 'port already in use (another broker? use --mqtt-port or --broker URL)' : (e as Error).message}`,
+      );
     }
   } else if (options.robotCredentials) {
     const read = readMqttCredentials(options.robotCredentials);
@@ -175,7 +200,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     // The live KB is the scenario's KB plus every change execution made to it (a change of an
     // instance the files no longer have is skipped: the KB files were edited since).
     const skipped = replayChanges(scenario.value.kb, store.loadKbChanges());
-    if (skipped.length) process.stderr.write(`${skipped.length} recorded KB change(s) name instances the model no longer has; skipped\n`);
+    if (skipped.length)
+      process.stderr.write(`${skipped.length} recorded KB change(s) name instances the model no longer has; skipped\n`);
   }
   // The KB every part of the server works on; the KB files service swaps it when the files change.
   let liveKb: KnowledgeBase = scenario.value.kb;
@@ -200,7 +226,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       events.publish(e);
       dialogue.hear(e);
       // Transfer of control also goes out over MQTT, for software that is not on the WebSocket.
-      if (e.type === 'transfer_of_control') gateway.announceBlocked(e.task, { reason: e.reason, step: e.step, options: e.options });
+      if (e.type === 'transfer_of_control')
+        gateway.announceBlocked(e.task, { reason: e.reason, step: e.step, options: e.options });
       else if (e.type === 'task_state' && e.state !== 'blocked') gateway.announceBlocked(e.task, null);
     },
     ...(workerLocation !== undefined ? { workerLocation } : {}),
@@ -210,7 +237,10 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // Only what the blocked task offers is taken; the broker lets only the server and supervisors publish here.
   await gateway.listenForResolutions((run, action) => {
     if (executor.options(run)?.includes(action as Resolution)) executor.resolve(run, action as Resolution);
-    else process.stderr.write(`ignored MQTT resolution ${JSON.stringify(String(action).slice(0, 40))} for task run ${JSON.stringify(run.slice(0, 80))}: not offered\n`);
+    else
+      process.stderr.write(
+        `ignored MQTT resolution ${JSON.stringify(String(action).slice(0, 40))} for task run ${JSON.stringify(run.slice(0, 80))}: not offered\n`,
+      );
   });
   // Only robots the scenario lists, or a planner approved, are part of the fleet.
   const admission = new FleetAdmission({
@@ -244,7 +274,11 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // Training takes the CPU for a while; only the entry nodes of callable tasks (sentences,
   // parameters) make the corpus, not moving a node or adding a subtask.
   // A KB swap (names, synonyms, enum words edited) counts as a change too.
-  const corpusKey = () => JSON.stringify([kbGeneration, library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : []))]);
+  const corpusKey = () =>
+    JSON.stringify([
+      kbGeneration,
+      library.tasks().flatMap((t) => (entryOf(t)?.callable ? [[t.id, { ...entryOf(t), position: null }]] : [])),
+    ]);
   let trainedFor = corpusKey();
   // One training after the other, each only if the sentences changed since the last one; the
   // promise says when the engine knows the library as it is now (adopt waits for it).
@@ -270,7 +304,11 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       if (e.type === 'library_changed') retrain();
     },
   });
-  const taskFolder = watchModelFolder(tasksDir, (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)), { log });
+  const taskFolder = watchModelFolder(
+    tasksDir,
+    (name) => void libraryStore.fileChanged(name).catch((e: Error) => log(`task file ${name}: ${e.message}`)),
+    { log },
+  );
   // The KB files in the browser (kbFiles.ts): a save or a hand edit swaps the live KB everywhere.
   const knowledge = await serveKnowledgeFiles({
     scenarioDir: options.modelsDir,
@@ -316,7 +354,10 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   http.requestTimeout = 60_000;
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>
-      done({ code: 'listen_failed', message: `cannot listen on ${options.host}:${options.port}: ${e.code === 'EADDRINUSE' ? 'port already in use' : e.message}` }),
+      done({
+        code: 'listen_failed',
+        message: `cannot listen on ${options.host}:${options.port}: ${e.code === 'EADDRINUSE' ? 'port already in use' : e.message}`,
+      }),
     );
     http.listen(options.port, options.host, () => done(null));
   });
@@ -330,8 +371,19 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     return { ok: false, issues: [listening] };
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
-  const dialogueWs = app.dialogueTurn ? dialogueSocket(app.dialogueTurn, rateLimits.dialoguePerMinute, app.dialogueListen) : undefined;
-  routeUpgrades(http, { '/api/events': events.attach(), ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}), ...(app.speechSocket ? { '/api/speech/ws': app.speechSocket } : {}) }, requestPolicy, auth);
+  const dialogueWs = app.dialogueTurn
+    ? dialogueSocket(app.dialogueTurn, rateLimits.dialoguePerMinute, app.dialogueListen)
+    : undefined;
+  routeUpgrades(
+    http,
+    {
+      '/api/events': events.attach(),
+      ...(dialogueWs ? { '/api/dialogue/ws': dialogueWs } : {}),
+      ...(app.speechSocket ? { '/api/speech/ws': app.speechSocket } : {}),
+    },
+    requestPolicy,
+    auth,
+  );
   // Give robot services a moment to report (retained connection, factsheet, state) first; the
   // runs to take up are read now, so that nothing submitted meanwhile is taken for one of them.
   const previous = store?.loadRuns() ?? [];
@@ -340,7 +392,9 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const restoring = setTimeout(() => executor.restore(previous), 1000);
   // The first plan of each task should not pay for compiling and analysing it (warmup.ts).
   let closing = false;
-  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing).catch((e: Error) => log(`planner warm-up: ${e.message}`));
+  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing).catch((e: Error) =>
+    log(`planner warm-up: ${e.message}`),
+  );
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {
@@ -379,6 +433,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
 function ownNames(host: string): string[] {
   if (host !== '0.0.0.0' && host !== '::') return [];
   const names = [hostname().toLowerCase()];
-  for (const list of Object.values(networkInterfaces())) for (const a of list ?? []) names.push(a.family === 'IPv6' ? `[${a.address.split('%')[0]}]` : a.address);
+  for (const list of Object.values(networkInterfaces()))
+    for (const a of list ?? []) names.push(a.family === 'IPv6' ? `[${a.address.split('%')[0]}]` : a.address);
   return names;
 }

@@ -2,7 +2,16 @@ import { parseArgs } from 'node:util';
 import { resolve } from 'node:path';
 import { createInterface } from 'node:readline';
 import { formatIssue } from '@skillflow/core';
-import { hashPassword, isValidName, newToken, readUserFile, ROLES, tokenDigest, writeUserFile, type Role } from './http/users.ts';
+import {
+  hashPassword,
+  isValidName,
+  newToken,
+  readUserFile,
+  ROLES,
+  tokenDigest,
+  writeUserFile,
+  type Role,
+} from './http/users.ts';
 import { addMqttClient, defaultCredentialsPath } from './mqtt/credentials.ts';
 
 export const DEFAULT_USERS_FILE = 'users.yaml';
@@ -24,8 +33,18 @@ const processIo: CommandIo = {
  * `user remove NAME`, `user list`; `skillflow token add NAME --role R` (prints the token once),
  * `token remove NAME`. All take `--auth FILE` (default `<data>/users.yaml`, data default `.data`).
  */
-export async function userCommand(kind: 'user' | 'token', args: readonly string[], defaultDataDir: string, io: CommandIo = processIo): Promise<number> {
-  const { values, positionals } = parseArgs({ args: [...args], options: { role: { type: 'string' }, auth: { type: 'string' }, data: { type: 'string' } }, allowPositionals: true, strict: true });
+export async function userCommand(
+  kind: 'user' | 'token',
+  args: readonly string[],
+  defaultDataDir: string,
+  io: CommandIo = processIo,
+): Promise<number> {
+  const { values, positionals } = parseArgs({
+    args: [...args],
+    options: { role: { type: 'string' }, auth: { type: 'string' }, data: { type: 'string' } },
+    allowPositionals: true,
+    strict: true,
+  });
   const [verb, name] = positionals;
   const file = resolve(values.auth ?? `${values.data ?? defaultDataDir}/${DEFAULT_USERS_FILE}`);
   const usage = `usage: skillflow ${kind} add NAME --role ${ROLES.join('|')} [--auth FILE] | ${kind} remove NAME | ${kind} list`;
@@ -77,32 +96,51 @@ export async function userCommand(kind: 'user' | 'token', args: readonly string[
     users.tokens[name] = { role, sha256: tokenDigest(token) };
     writeUserFile(file, users);
     io.stdout(`${token}\n`);
-    io.stderr(`token '${name}' (${role}) added to ${file}; send it as 'Authorization: Bearer <token>'. It is shown only now.\n`);
+    io.stderr(
+      `token '${name}' (${role}) added to ${file}; send it as 'Authorization: Bearer <token>'. It is shown only now.\n`,
+    );
   }
   return 0;
 }
 
 /** `skillflow mqtt-client add NAME [--supervisor]`: broker credentials for one more robot service or supervisor. */
-export function mqttClientCommand(args: readonly string[], defaultDataDir: string, defaultModels: string, io: CommandIo = processIo): number {
+export function mqttClientCommand(
+  args: readonly string[],
+  defaultDataDir: string,
+  defaultModels: string,
+  io: CommandIo = processIo,
+): number {
   const { values, positionals } = parseArgs({
     args: [...args],
-    options: { supervisor: { type: 'boolean' }, 'robot-credentials': { type: 'string' }, data: { type: 'string' }, models: { type: 'string' } },
+    options: {
+      supervisor: { type: 'boolean' },
+      'robot-credentials': { type: 'string' },
+      data: { type: 'string' },
+      models: { type: 'string' },
+    },
     allowPositionals: true,
     strict: true,
   });
   const [verb, name] = positionals;
   if (verb !== 'add' || !name) {
-    io.stderr('usage: skillflow mqtt-client add NAME [--supervisor] [--robot-credentials FILE | --data DIR --models DIR]\n');
+    io.stderr(
+      'usage: skillflow mqtt-client add NAME [--supervisor] [--robot-credentials FILE | --data DIR --models DIR]\n',
+    );
     return 2;
   }
-  const file = resolve(values['robot-credentials'] ?? defaultCredentialsPath(values.data ?? defaultDataDir, values.models ?? defaultModels));
+  const file = resolve(
+    values['robot-credentials'] ??
+      defaultCredentialsPath(values.data ?? defaultDataDir, values.models ?? defaultModels),
+  );
   const r = addMqttClient(file, name, values.supervisor ? 'supervisor' : 'robot');
   if (!r.ok) {
     for (const i of r.issues) io.stderr(`${formatIssue(i)}\n`);
     return 1;
   }
   io.stdout(`${r.value}\n`);
-  io.stderr(`${values.supervisor ? 'supervisor' : 'robot'} '${name}' added to ${file}; it logs in with user name '${name}' and the password above.\n`);
+  io.stderr(
+    `${values.supervisor ? 'supervisor' : 'robot'} '${name}' added to ${file}; it logs in with user name '${name}' and the password above.\n`,
+  );
   return 0;
 }
 

@@ -16,11 +16,18 @@ describe('HTTP API', () => {
     await server?.stop();
   });
   const post = (path: string, body: unknown) =>
-    fetch(server.url + path, { method: 'POST', headers: { 'content-type': 'application/json' }, body: typeof body === 'string' ? body : JSON.stringify(body) });
+    fetch(server.url + path, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: typeof body === 'string' ? body : JSON.stringify(body),
+    });
 
   it('parses an utterance with the embedded NLU engine', async () => {
     const res = await post('/api/nlu/parse', { text: 'please bring me the gold housing', lang: 'en' });
-    const parse = (await res.json()) as { intent: { name: string; confidence: number }; entities: { value: string; start: number; end: number }[] };
+    const parse = (await res.json()) as {
+      intent: { name: string; confidence: number };
+      entities: { value: string; start: number; end: number }[];
+    };
     expect(parse.intent.name).toBe('bring_object');
     expect(parse.intent.confidence).toBeGreaterThan(0.8);
     expect(parse.entities).toEqual([expect.objectContaining({ value: 'EdelGold B-', start: 20, end: 32 })]);
@@ -48,10 +55,16 @@ describe('HTTP API', () => {
   });
 
   it('exports both NLU formats over HTTP', async () => {
-    const rasa = (await (await fetch(`${server.url}/api/export/rasa`)).json()) as { files: Record<string, string>; problems: string[] };
+    const rasa = (await (await fetch(`${server.url}/api/export/rasa`)).json()) as {
+      files: Record<string, string>;
+      problems: string[];
+    };
     expect(Object.keys(rasa.files)).toContain('en/data/nlu.yml');
     expect(rasa.problems).toEqual([]);
-    const mix = (await (await fetch(`${server.url}/api/export/mix`)).json()) as { files: Record<string, string>; problems: string[] };
+    const mix = (await (await fetch(`${server.url}/api/export/mix`)).json()) as {
+      files: Record<string, string>;
+      problems: string[];
+    };
     expect(Object.keys(mix.files).sort()).toEqual(['mrk40.deu-DEU.trsx', 'mrk40.eng-USA.trsx']);
     expect(mix.problems).toEqual([]);
   });
@@ -74,7 +87,12 @@ describe('HTTP API', () => {
 
   it('lists the task library', async () => {
     const tasks = (await (await fetch(`${server.url}/api/library`)).json()) as { id: string; callable: boolean }[];
-    expect(tasks.filter((t) => t.callable).map((t) => t.id).sort()).toEqual(['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object']);
+    expect(
+      tasks
+        .filter((t) => t.callable)
+        .map((t) => t.id)
+        .sort(),
+    ).toEqual(['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object']);
   });
 });
 
@@ -87,7 +105,13 @@ describe('dialogue over HTTP', () => {
     await server?.stop();
   });
   const say = async (session: string, text: string, lang = 'en') =>
-    (await (await fetch(`${server.url}/api/dialogue/${session}/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang }) })).json()) as {
+    (await (
+      await fetch(`${server.url}/api/dialogue/${session}/utterance`, {
+        method: 'POST',
+        headers: { 'content-type': 'application/json' },
+        body: JSON.stringify({ text, lang }),
+      })
+    ).json()) as {
       replies: { text: string }[];
       phase: string;
       started: { run: string | null; task: string; args: Record<string, string> }[];
@@ -95,7 +119,9 @@ describe('dialogue over HTTP', () => {
 
   it('understands a request, asks back for what is missing, and starts the task', async () => {
     const direct = await say('w1', 'please bring me the gold housing');
-    expect(direct.started).toEqual([expect.objectContaining({ task: 'bring_object', args: { object: 'EdelGold B-' } })]);
+    expect(direct.started).toEqual([
+      expect.objectContaining({ task: 'bring_object', args: { object: 'EdelGold B-' } }),
+    ]);
     expect(direct.started[0]!.run).toEqual(expect.any(String));
     // "it" with nothing talked about yet: the one finished watch at the worker's place (the
     // scenario's Workplace) is meant.
@@ -109,13 +135,18 @@ describe('dialogue over HTTP', () => {
     expect(yes.phase).toBe('asking_parameter');
     expect(yes.replies.map((r) => r.text).join(' ')).toMatch(/which object/i);
     const answered = await say('w2', 'the finished watch');
-    expect(answered.started).toEqual([expect.objectContaining({ task: 'bring_object', args: { object: 'Watch 0815' } })]);
+    expect(answered.started).toEqual([
+      expect.objectContaining({ task: 'bring_object', args: { object: 'Watch 0815' } }),
+    ]);
   });
 
   it('talks over a WebSocket session too', async () => {
     const ws = new WebSocket(`${server.url.replace('http', 'ws')}/api/dialogue/ws?session=voice-tab`);
     await new Promise((r) => ws.once('open', r));
-    const next = () => new Promise<{ replies?: { text: string }[]; started?: { task: string }[]; code?: string }>((r) => ws.once('message', (d) => r(JSON.parse(String(d)))));
+    const next = () =>
+      new Promise<{ replies?: { text: string }[]; started?: { task: string }[]; code?: string }>((r) =>
+        ws.once('message', (d) => r(JSON.parse(String(d)))),
+      );
     ws.send('not json');
     expect((await next()).code).toBe('bad_request');
     ws.send(JSON.stringify({ text: 'bitte bring mir das goldene Gehäuse', lang: 'de' }));
@@ -126,11 +157,28 @@ describe('dialogue over HTTP', () => {
 
   it('keeps records of what was said for learning from use, with feedback', async () => {
     await say('w3', 'hand me the Crystalclear 40mm');
-    const fb = await fetch(`${server.url}/api/dialogue/w3/feedback`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ correct: false }) });
+    const fb = await fetch(`${server.url}/api/dialogue/w3/feedback`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ correct: false }),
+    });
     expect(fb.status).toBe(200);
-    const problems = (await (await fetch(`${server.url}/api/dialogue/utterances?problems=true`)).json()) as { text: string; feedback: boolean | null }[];
-    expect(problems).toContainEqual(expect.objectContaining({ text: 'hand me the Crystalclear 40mm', feedback: false }));
-    expect((await fetch(`${server.url}/api/dialogue/nobody/feedback`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: '{"correct":true}' })).status).toBe(404);
+    const problems = (await (await fetch(`${server.url}/api/dialogue/utterances?problems=true`)).json()) as {
+      text: string;
+      feedback: boolean | null;
+    }[];
+    expect(problems).toContainEqual(
+      expect.objectContaining({ text: 'hand me the Crystalclear 40mm', feedback: false }),
+    );
+    expect(
+      (
+        await fetch(`${server.url}/api/dialogue/nobody/feedback`, {
+          method: 'POST',
+          headers: { 'content-type': 'application/json' },
+          body: '{"correct":true}',
+        })
+      ).status,
+    ).toBe(404);
   });
 });
 
@@ -146,17 +194,36 @@ describe('learning from use: adopting an utterance into a task', () => {
   afterAll(async () => {
     await server?.stop();
   });
-  const adopt = (body: unknown) => fetch(`${server.url}/api/dialogue/utterances/adopt`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
+  const adopt = (body: unknown) =>
+    fetch(`${server.url}/api/dialogue/utterances/adopt`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify(body),
+    });
 
   it('adds the sentence with its entity as the parameter, to the file, and the engine learns it', async () => {
     const parse = async (text: string) =>
-      (await (await fetch(`${server.url}/api/nlu/parse`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang: 'en' }) })).json()) as NluParse;
+      (await (
+        await fetch(`${server.url}/api/nlu/parse`, {
+          method: 'POST',
+          headers: { 'content-type': 'application/json' },
+          body: JSON.stringify({ text, lang: 'en' }),
+        })
+      ).json()) as NluParse;
     // Before: a phrasing no sentence of the model has is not understood as a bring request.
     const before = await parse('toss the steel band across');
-    expect(before.intent?.name === 'bring_object' && confidenceBand(before) === 'act', JSON.stringify(before.intent)).toBe(false);
+    expect(
+      before.intent?.name === 'bring_object' && confidenceBand(before) === 'act',
+      JSON.stringify(before.intent),
+    ).toBe(false);
     const res = await adopt({ text: 'toss the Precise Clock A3 across', lang: 'en', task: 'bring_object' });
     expect(res.status).toBe(200);
-    expect(await res.json()).toEqual({ task: 'bring_object', lang: 'en', sentence: 'toss the {object} across', added: true });
+    expect(await res.json()).toEqual({
+      task: 'bring_object',
+      lang: 'en',
+      sentence: 'toss the {object} across',
+      added: true,
+    });
     expect(readFileSync(join(dir, 'tasks/bring_object.yaml'), 'utf8')).toContain('- toss the {object} across');
     const again = await adopt({ text: 'toss the Precise Clock A3 across', lang: 'en', task: 'bring_object' });
     expect(((await again.json()) as { added: boolean }).added).toBe(false);
@@ -169,7 +236,11 @@ describe('learning from use: adopting an utterance into a task', () => {
 
   it('refuses unknown tasks and entities no parameter takes', async () => {
     expect((await adopt({ text: 'hello', task: 'nope' })).status).toBe(404);
-    const res = await adopt({ text: 'bring Storage', task: 'bring_object', entities: [{ start: 6, end: 13, entity: 'location' }] });
+    const res = await adopt({
+      text: 'bring Storage',
+      task: 'bring_object',
+      entities: [{ start: 6, end: 13, entity: 'location' }],
+    });
     expect(res.status).toBe(422);
     expect(((await res.json()) as { code: string }).code).toBe('unplaceable_entity');
   });

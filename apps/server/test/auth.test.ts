@@ -23,17 +23,35 @@ describe('sign-in off: loopback without users', () => {
   });
 
   it('needs no login: the session says so, every route works as before', async () => {
-    expect(await (await fetch(`${server.url}/api/session`)).json()).toEqual({ user: null, role: 'planner', auth: false });
+    expect(await (await fetch(`${server.url}/api/session`)).json()).toEqual({
+      user: null,
+      role: 'planner',
+      auth: false,
+    });
     expect((await fetch(`${server.url}/api/export/rasa`)).status).toBe(200);
     expect((await fetch(`${server.url}/api/robots`)).status).toBe(200);
-    const login = await fetch(`${server.url}/api/login`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ user: 'x', password: 'y' }) });
+    const login = await fetch(`${server.url}/api/login`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ user: 'x', password: 'y' }),
+    });
     expect(login.status).toBe(409);
   });
 });
 
 describe('beyond loopback', () => {
   it('refuses to start without users and says how to add one', async () => {
-    const r = await runCli(['serve', '--host', '0.0.0.0', '--port', '0', '--mqtt-port', '0', '--data', mkdtempSync(join(tmpdir(), 'skillflow-noauth-'))]);
+    const r = await runCli([
+      'serve',
+      '--host',
+      '0.0.0.0',
+      '--port',
+      '0',
+      '--mqtt-port',
+      '0',
+      '--data',
+      mkdtempSync(join(tmpdir(), 'skillflow-noauth-')),
+    ]);
     expect(r.code).toBe(1);
     expect(r.stderr).toContain('needs sign-in');
     expect(r.stderr).toContain('npx skillflow user add NAME --role planner');
@@ -61,7 +79,11 @@ describe('beyond loopback', () => {
         expect(r.code, r.stderr).toBe(0);
       }
       const tokens: string[] = [];
-      for (const [name, role] of [['line-3', 'worker'], ['wall', 'viewer'], ['studio', 'planner']] as const) {
+      for (const [name, role] of [
+        ['line-3', 'worker'],
+        ['wall', 'viewer'],
+        ['studio', 'planner'],
+      ] as const) {
         const r = await runCli(['token', 'add', name, '--role', role, '--auth', users]);
         expect(r.code, r.stderr).toBe(0);
         tokens.push(r.stdout.trim());
@@ -77,7 +99,11 @@ describe('beyond loopback', () => {
     const call = (path: string, s: Session = {}, body?: unknown, method = body === undefined ? 'GET' : 'POST') =>
       fetch(url + path, {
         method,
-        headers: { ...(body !== undefined ? { 'content-type': 'application/json' } : {}), ...(s.cookie ? { cookie: s.cookie } : {}), ...(s.token ? { authorization: `Bearer ${s.token}` } : {}) },
+        headers: {
+          ...(body !== undefined ? { 'content-type': 'application/json' } : {}),
+          ...(s.cookie ? { cookie: s.cookie } : {}),
+          ...(s.token ? { authorization: `Bearer ${s.token}` } : {}),
+        },
         ...(body !== undefined ? { body: JSON.stringify(body) } : {}),
       });
     const login = async (user: string, password: string): Promise<Session> => {
@@ -99,8 +125,18 @@ describe('beyond loopback', () => {
       const session = await call('/api/session');
       expect(session.status).toBe(401);
       expect(((await session.json()) as { code: string }).code).toBe('unauthenticated');
-      for (const path of ['/api/robots', '/api/tasks', '/api/kb/concepts', '/api/library', '/api/export/rasa', '/api/dialogue/utterances']) expect((await call(path)).status, path).toBe(401);
-      expect((await call('/api/tasks', {}, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).status).toBe(401);
+      for (const path of [
+        '/api/robots',
+        '/api/tasks',
+        '/api/kb/concepts',
+        '/api/library',
+        '/api/export/rasa',
+        '/api/dialogue/utterances',
+      ])
+        expect((await call(path)).status, path).toBe(401);
+      expect(
+        (await call('/api/tasks', {}, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).status,
+      ).toBe(401);
       // The start page shows nothing of the factory.
       const page = await (await call('/')).text();
       expect(page).not.toContain('MobiPick');
@@ -146,7 +182,9 @@ describe('beyond loopback', () => {
       }
       const wall = { token: viewerToken };
       expect((await call('/api/robots', wall)).status).toBe(200);
-      expect((await call('/api/tasks', wall, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).status).toBe(403);
+      expect(
+        (await call('/api/tasks', wall, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).status,
+      ).toBe(403);
       expect((await call('/api/nlu/parse', wall, { text: 'hi', lang: 'en' })).status).toBe(403);
       expect((await call('/api/robots', { token: 'sft_not-a-token' })).status).toBe(401);
     });
@@ -154,7 +192,12 @@ describe('beyond loopback', () => {
     it('covers routes nobody declared: reading needs a viewer, anything else a planner', async () => {
       const bob = await login('bob', 'bob-secret-22');
       // Routes other parts will add (library, validation, catalogue, scenario sources) are safe before they exist.
-      for (const [path, method] of [['/api/library/bring_object', 'PUT'], ['/api/validate', 'POST'], ['/api/catalogue', 'DELETE'], ['/api/scenario/sources', 'POST']] as const) {
+      for (const [path, method] of [
+        ['/api/library/bring_object', 'PUT'],
+        ['/api/validate', 'POST'],
+        ['/api/catalogue', 'DELETE'],
+        ['/api/scenario/sources', 'POST'],
+      ] as const) {
         expect((await call(path, {}, {}, method)).status, `${method} ${path} anonymous`).toBe(401);
         expect((await call(path, bob, {}, method)).status, `${method} ${path} worker`).toBe(403);
       }
@@ -191,7 +234,9 @@ describe('beyond loopback', () => {
       const bob = await login('bob', 'bob-secret-22');
       const carol = await login('carol', 'carol-secret-3');
       const alice = await login('alice', 'alice-secret-1');
-      const { id } = (await (await call('/api/tasks', bob, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
+      const { id } = (await (
+        await call('/api/tasks', bob, { task: 'bring_object', args: { object: 'Precise Clock A3' } })
+      ).json()) as { id: string };
       const run = (await (await call(`/api/tasks/${id}`, carol)).json()) as { startedBy: unknown };
       expect(run.startedBy).toEqual({ kind: 'api', user: 'bob' });
       const theirs = await call(`/api/tasks/${id}/pause`, carol, {});
@@ -230,10 +275,14 @@ describe('beyond loopback', () => {
       expect(r.code).toBe(0);
       // The server looks at the file at most once a second.
       let status = 200;
-      await until(() => `the removed user to be refused (still ${status})`, async () => {
-        status = (await call('/api/robots', dora)).status;
-        return status !== 200;
-      }, { everyMs: 50 });
+      await until(
+        () => `the removed user to be refused (still ${status})`,
+        async () => {
+          status = (await call('/api/robots', dora)).status;
+          return status !== 200;
+        },
+        { everyMs: 50 },
+      );
       expect(status).toBe(401);
     });
   });

@@ -21,7 +21,9 @@ describe('skillflow validate', () => {
     expect(r.code).toBe(1);
     const lines = r.stderr.trim().split('\n');
     expect(lines).toEqual([
-      expect.stringMatching(/concepts\.yaml:2: .*unknown parent concept 'Objekt' \(did you mean 'Object'\?\) \[unknown_parent\]$/),
+      expect.stringMatching(
+        /concepts\.yaml:2: .*unknown parent concept 'Objekt' \(did you mean 'Object'\?\) \[unknown_parent\]$/,
+      ),
       expect.stringMatching(/concepts\.yaml:3: .*'Loop' inherits from itself \[inheritance_cycle\]$/),
       expect.stringMatching(/instances\.yaml:4: .*unknown location 'Nowhere' \[unknown_location\]$/),
       expect.stringMatching(/^3 errors in /),
@@ -63,10 +65,25 @@ describe('skillflow serve', () => {
     const file = /log in with the credentials in (\S+) /.exec(server.output)?.[1];
     expect(file).toMatch(/mrk40\.robots\.json$/);
     const { robots } = JSON.parse(readFileSync(file!, 'utf8')) as { robots: Record<string, string> };
-    expect(Object.keys(robots).sort()).toEqual(['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi']);
-    const client = await connectMqtt(broker!, { clientId: 'cli-test', username: 'MobiPick', password: robots['MobiPick']!, reconnectPeriod: 0 });
+    expect(Object.keys(robots).sort()).toEqual([
+      'Baxter',
+      'Kuka',
+      'Mavic2',
+      'MiR_Toolbox',
+      'MobiPick',
+      'Sawyer',
+      'YuMi',
+    ]);
+    const client = await connectMqtt(broker!, {
+      clientId: 'cli-test',
+      username: 'MobiPick',
+      password: robots['MobiPick']!,
+      reconnectPeriod: 0,
+    });
     await client.endAsync();
-    await expect(connectMqtt(broker!, { clientId: 'cli-anon', reconnectPeriod: 0 })).rejects.toMatchObject({ code: 'bad_credentials' });
+    await expect(connectMqtt(broker!, { clientId: 'cli-anon', reconnectPeriod: 0 })).rejects.toMatchObject({
+      code: 'bad_credentials',
+    });
   });
 
   it('serves the editor at / and at every deep link, its hashed assets cached for good', async () => {
@@ -91,7 +108,9 @@ describe('skillflow serve', () => {
   });
 
   it('answers the KB API from the live knowledge base', async () => {
-    const inst = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('EdelGold B-')}`)).json()) as { properties: Record<string, unknown>; concepts: string[] };
+    const inst = (await (
+      await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('EdelGold B-')}`)
+    ).json()) as { properties: Record<string, unknown>; concepts: string[] };
     expect(inst.properties.location).toBe('Storage');
     expect(inst.properties.manufacturer).toBe('Edelmeier');
     expect(inst.concepts).toEqual(['Edelmeier_Housing', 'GoldFinish']);
@@ -122,8 +141,19 @@ describe('skillflow export', () => {
     const rasa = await runCli(['export', 'rasa', '--models', 'models/mrk40', '--out', join(out, 'rasa')]);
     expect(rasa.code).toBe(0);
     expect(rasa.stderr).not.toContain('invalid:');
-    expect(rasa.stdout.trim().split('\n').map((l) => l.slice(out.length + 1)).sort()).toEqual([
-      'rasa/de/config.yml', 'rasa/de/data/nlu.yml', 'rasa/de/domain.yml', 'rasa/en/config.yml', 'rasa/en/data/nlu.yml', 'rasa/en/domain.yml',
+    expect(
+      rasa.stdout
+        .trim()
+        .split('\n')
+        .map((l) => l.slice(out.length + 1))
+        .sort(),
+    ).toEqual([
+      'rasa/de/config.yml',
+      'rasa/de/data/nlu.yml',
+      'rasa/de/domain.yml',
+      'rasa/en/config.yml',
+      'rasa/en/data/nlu.yml',
+      'rasa/en/domain.yml',
     ]);
     const mix = await runCli(['export', 'mix', '--models', 'models/mrk40', '--out', join(out, 'mix')]);
     expect(mix.code).toBe(0);

@@ -18,9 +18,13 @@ import { kbOf } from '../../../packages/core/src/task/testing.ts';
 const MODELS = join(REPO, 'models/mrk40');
 const ROBOTS = ['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi'];
 
-const post = (url: string, body: unknown) => fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
+const post = (url: string, body: unknown) =>
+  fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
 
-function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } | { url: string }; stop(): Promise<void> }>) {
+function suite(
+  name: string,
+  brokerFor: () => Promise<{ mqtt: { port: number } | { url: string }; stop(): Promise<void> }>,
+) {
   describe(name, () => {
     let server: RunningServer;
     let fleet: Awaited<ReturnType<typeof startSimFleet>>;
@@ -30,7 +34,11 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
     /** What was said about one run (another test's run may have said the same). */
     const said = (id: string) => events.filter((e) => e.type === 'speech' && e.task === id).map((e) => e.text);
     /** The event stream's word that run `id` reached `state` (after it, every earlier event of the run has arrived). */
-    const reached = (id: string, state: string) => stream.next((e) => e.type === 'task_state' && e.task === id && e.state === state, `run ${id} to be ${state} on /api/events`);
+    const reached = (id: string, state: string) =>
+      stream.next(
+        (e) => e.type === 'task_state' && e.task === id && e.state === state,
+        `run ${id} to be ${state} on /api/events`,
+      );
     let supervisorPassword: ReturnType<typeof addMqttClient>;
 
     let credentialsFile: string;
@@ -40,12 +48,23 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       // A supervisor (the control room's software) may see blocked tasks and answer them over MQTT.
       credentialsFile = join(mkdtempSync(join(tmpdir(), 'skillflow-creds-')), 'mrk40.robots.json');
       supervisorPassword = addMqttClient(credentialsFile, 'control-room', 'supervisor');
-      const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: b.mqtt, robotCredentials: credentialsFile });
+      const r = await startServer({
+        modelsDir: MODELS,
+        host: '127.0.0.1',
+        port: 0,
+        mqtt: b.mqtt,
+        robotCredentials: credentialsFile,
+      });
       if (!r.ok) throw new Error(JSON.stringify(r.issues));
       server = r.value;
       stream = await listen(server.url);
       events = stream.events;
-      fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}), speed: 400 });
+      fleet = await startSimFleet({
+        scenarioDir: MODELS,
+        brokerUrl: server.brokerUrl,
+        ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}),
+        speed: 400,
+      });
       await untilReady(server.url, 7);
     }, 60_000);
 
@@ -70,10 +89,13 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       await reached(id, 'done');
       expect(run.steps.every((s) => s.status === 'finished')).toBe(true);
       expect(run.steps.some((s) => s.skill === 'inspect')).toBe(true);
-      const watch = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)).json()) as { location: string };
+      const watch = (await (
+        await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)
+      ).json()) as { location: string };
       expect(watch.location).toBe('Shipping');
       const types = new Set(events.filter((e) => e.task === id).map((e) => e.type));
-      for (const t of ['task_created', 'task_planned', 'action_sent', 'action_state', 'kb_change', 'speech']) expect(types).toContain(t);
+      for (const t of ['task_created', 'task_planned', 'action_sent', 'action_state', 'kb_change', 'speech'])
+        expect(types).toContain(t);
       // The fleet came online after the stream opened: each robot announced itself.
       const announced = new Set(events.filter((e) => e.type === 'robot_presence').map((e) => e['robot']));
       expect(ROBOTS.filter((r) => !announced.has(r))).toEqual([]);
@@ -84,14 +106,27 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       // Both inspecting robots will fail their inspection.
       fleet.injectFault('Kuka', { kind: 'fail', skill: 'inspect' });
       fleet.injectFault('YuMi', { kind: 'fail', skill: 'inspect' });
-      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'inspect_object', args: { object: 'Watch 0815' } })).json()) as { id: string };
+      const { id } = (await (
+        await post(`${server.url}/api/tasks`, { task: 'inspect_object', args: { object: 'Watch 0815' } })
+      ).json()) as { id: string };
       const blocked = await until(server.url, id, ['blocked', 'done', 'failed']);
       expect(blocked.state).toBe('blocked');
       expect(blocked.reason).toMatch(/could not inspect Watch 0815/);
-      await stream.next((e) => e.type === 'speech' && e.task === id && /Problem: .*inspect Watch 0815/.test(String(e['text'])), 'the worker to hear the problem');
-      await stream.next((e) => e.type === 'transfer_of_control' && e.task === id, 'a transfer of control on /api/events');
+      await stream.next(
+        (e) => e.type === 'speech' && e.task === id && /Problem: .*inspect Watch 0815/.test(String(e['text'])),
+        'the worker to hear the problem',
+      );
+      await stream.next(
+        (e) => e.type === 'transfer_of_control' && e.task === id,
+        'a transfer of control on /api/events',
+      );
       // The same transfer of control is on MQTT, retained, and an answer there is heard.
-      const client = await connectMqtt(server.brokerUrl, { clientId: 'control-room', ...(server.embeddedBroker && supervisorPassword.ok ? { username: 'control-room', password: supervisorPassword.value } : {}) });
+      const client = await connectMqtt(server.brokerUrl, {
+        clientId: 'control-room',
+        ...(server.embeddedBroker && supervisorPassword.ok
+          ? { username: 'control-room', password: supervisorPassword.value }
+          : {}),
+      });
       const announced = new Promise<{ reason: string; options: string[] }>((resolve) => {
         client.on('message', (topic, payload) => {
           if (topic === `skillflow/v1/tasks/${id}/blocked` && payload.length) resolve(JSON.parse(String(payload)));
@@ -110,8 +145,14 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
     it('a defect found by the inspection follows the model: the watch is brought back, not shipped, and the worker hears why', async () => {
       fleet.injectFault('Kuka', { kind: 'fail', skill: 'inspect', outcome: 'defect' });
       fleet.injectFault('YuMi', { kind: 'fail', skill: 'inspect', outcome: 'defect' });
-      const before = ((await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)).json()) as { location: string }).location;
-      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'ship_object', args: { x: 'Watch 0815' } })).json()) as { id: string };
+      const before = (
+        (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)).json()) as {
+          location: string;
+        }
+      ).location;
+      const { id } = (await (
+        await post(`${server.url}/api/tasks`, { task: 'ship_object', args: { x: 'Watch 0815' } })
+      ).json()) as { id: string };
       const run = await until(server.url, id, ['done', 'failed', 'blocked']);
       // ship_object's on_error catches inspect_object's exception (thesis Fig. 88): the task ends
       // normally after telling the worker, and nothing goes to shipping.
@@ -120,24 +161,41 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       expect(run.steps.find((s) => s.skill === 'inspect')).toMatchObject({ status: 'finished', outcome: 'defect' });
       await reached(id, 'done');
       expect(said(id)).toContain('The inspection found a defect on Watch 0815.');
-      expect(said(id)).toContain('The inspection of Watch 0815 failed, so it was not shipped. Please have a look at it.');
-      const after = ((await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)).json()) as { location: string }).location;
+      expect(said(id)).toContain(
+        'The inspection of Watch 0815 failed, so it was not shipped. Please have a look at it.',
+      );
+      const after = (
+        (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Watch 0815')}`)).json()) as {
+          location: string;
+        }
+      ).location;
       expect(after).toBe(before);
     }, 60_000);
 
     it('pauses: actions in flight finish, nothing new starts until it resumes', async () => {
-      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
+      const { id } = (await (
+        await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Precise Clock A3' } })
+      ).json()) as { id: string };
       await stream.next((e) => e.type === 'action_sent' && e.task === id, `the first action of run ${id} to be sent`);
       expect((await post(`${server.url}/api/tasks/${id}/pause`, {})).status).toBe(200);
       // The pause is said at once; the run's events before it tell what was in flight then.
-      const paused = await stream.next((e) => e.type === 'speech' && e.task === id && e.text === 'Pausing bring object.', 'the pause to be said');
+      const paused = await stream.next(
+        (e) => e.type === 'speech' && e.task === id && e.text === 'Pausing bring object.',
+        'the pause to be said',
+      );
       const before = events.filter((e) => e.task === id && e.seq < paused.seq);
-      const ended = (e: RunEvent) => e.type === 'action_state' && ['finished', 'failed', 'cancelled'].includes(String(e['status']));
-      const inFlight = before.filter((e) => e.type === 'action_sent' && !before.some((f) => ended(f) && f['step'] === e['step'])).map((e) => String(e['step']));
+      const ended = (e: RunEvent) =>
+        e.type === 'action_state' && ['finished', 'failed', 'cancelled'].includes(String(e['status']));
+      const inFlight = before
+        .filter((e) => e.type === 'action_sent' && !before.some((f) => ended(f) && f['step'] === e['step']))
+        .map((e) => String(e['step']));
       expect(inFlight.length).toBeGreaterThan(0);
       // What was in flight finishes: the robots are not stopped.
       for (const step of inFlight) {
-        const end = await stream.next((e) => ended(e) && e.task === id && e['step'] === step, `step ${step}, in flight at the pause, to end`);
+        const end = await stream.next(
+          (e) => ended(e) && e.task === id && e['step'] === step,
+          `step ${step}, in flight at the pause, to end`,
+        );
         expect(end['status']).toBe('finished');
       }
       // Nothing new was sent: a step that became ready would have gone out as the last one ended.
@@ -146,47 +204,77 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
       expect(held.steps.filter((s) => s.status === 'sent')).toEqual([]);
       expect(held.steps.some((s) => s.status === 'waiting')).toBe(true);
       expect((await post(`${server.url}/api/tasks/${id}/resume`, {})).status).toBe(200);
-      const resumed = await stream.next((e) => e.type === 'speech' && e.task === id && e.text === 'Continuing bring object.', 'the resume to be said');
+      const resumed = await stream.next(
+        (e) => e.type === 'speech' && e.task === id && e.text === 'Continuing bring object.',
+        'the resume to be said',
+      );
       expect((await until(server.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
       await reached(id, 'done');
       // Over the whole run: no action went out between the pause and the resume, and the rest after it.
       const sent = events.filter((e) => e.type === 'action_sent' && e.task === id);
       expect(sent.filter((e) => e.seq > paused.seq && e.seq < resumed.seq)).toEqual([]);
-      expect(sent.filter((e) => e.seq > resumed.seq).length).toBe(held.steps.filter((s) => s.status === 'waiting').length);
+      expect(sent.filter((e) => e.seq > resumed.seq).length).toBe(
+        held.steps.filter((s) => s.status === 'waiting').length,
+      );
     }, 60_000);
 
     it('cancels: robots stop cleanly and the KB reflects only what was finished', async () => {
       // The band's store never ends by itself (the robot hangs in it): the cancel is what ends it.
-      const planned = (await (await post(`${server.url}/api/plan`, { task: 'bring_object', args: { object: 'brown leather band' }, oracle: 'fleet' })).json()) as { steps: { robot: string; skill: string }[] };
+      const planned = (await (
+        await post(`${server.url}/api/plan`, {
+          task: 'bring_object',
+          args: { object: 'brown leather band' },
+          oracle: 'fleet',
+        })
+      ).json()) as { steps: { robot: string; skill: string }[] };
       fleet.injectFault(planned.steps.find((s) => s.skill === 'store')!.robot, { kind: 'hang', skill: 'store' });
-      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'brown leather band' } })).json()) as { id: string };
-      const storing = await stream.next((e) => e.type === 'action_sent' && e.task === id && e['skill'] === 'store', `run ${id} to send the store`);
+      const { id } = (await (
+        await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'brown leather band' } })
+      ).json()) as { id: string };
+      const storing = await stream.next(
+        (e) => e.type === 'action_sent' && e.task === id && e['skill'] === 'store',
+        `run ${id} to send the store`,
+      );
       expect((await post(`${server.url}/api/tasks/${id}/cancel`, {})).status).toBe(200);
       // Cancelled once the hanging robot reported its action ended; nothing is left in flight.
       const ended = await until(server.url, id, ['cancelled'], (r) => !r.steps.some((s) => s.status === 'sent'));
       expect(ended.steps.find((s) => s.key === storing['step'])!.status).toBe('cancelled');
       // Steps form a chain: those before the store finished, the store was cancelled, none after it was sent.
       const at = ended.steps.findIndex((s) => s.key === storing['step']);
-      expect(ended.steps.map((s) => s.status)).toEqual(ended.steps.map((_, i) => (i < at ? 'finished' : i === at ? 'cancelled' : 'waiting')));
+      expect(ended.steps.map((s) => s.status)).toEqual(
+        ended.steps.map((_, i) => (i < at ? 'finished' : i === at ? 'cancelled' : 'waiting')),
+      );
       // The band was picked up and never put down: the robot that grabbed it holds it, still at the
       // storage (its drive to the workplace never started).
       const grab = ended.steps.find((s) => s.skill === 'grab')!;
-      const band = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('brown leather band')}`)).json()) as { location: string; properties: { location: string } };
+      const band = (await (
+        await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('brown leather band')}`)
+      ).json()) as { location: string; properties: { location: string } };
       expect(band.properties.location).toBe(grab.robot);
       expect(band.location).toBe('Storage');
     }, 60_000);
 
     it('a robot that drops mid-action is planned around', async () => {
-      const planned = (await (await post(`${server.url}/api/plan`, { task: 'bring_object', args: { object: 'Crystalclear 40mm' }, oracle: 'fleet' })).json()) as { steps: { robot: string; skill: string }[] };
+      const planned = (await (
+        await post(`${server.url}/api/plan`, {
+          task: 'bring_object',
+          args: { object: 'Crystalclear 40mm' },
+          oracle: 'fleet',
+        })
+      ).json()) as { steps: { robot: string; skill: string }[] };
       const victim = planned.steps.find((s) => s.skill === 'grab')!.robot;
       fleet.injectFault(victim, { kind: 'disconnect', skill: 'grab', reconnectAfterMs: 3000 });
-      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Crystalclear 40mm' } })).json()) as { id: string };
+      const { id } = (await (
+        await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Crystalclear 40mm' } })
+      ).json()) as { id: string };
       const run = await until(server.url, id, ['done', 'failed', 'blocked']);
       expect(run.state).toBe('done');
       await reached(id, 'done');
       expect(said(id)).toContain(`${victim} is not responding; looking for another way.`);
       expect(run.steps.filter((s) => s.skill === 'grab').every((s) => s.robot !== victim)).toBe(true);
-      const glass = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Crystalclear 40mm')}`)).json()) as { location: string };
+      const glass = (await (
+        await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Crystalclear 40mm')}`)
+      ).json()) as { location: string };
       expect(glass.location).toBe('Workplace');
     }, 60_000);
 
@@ -197,37 +285,68 @@ function suite(name: string, brokerFor: () => Promise<{ mqtt: { port: number } |
         concepts: `${file('concepts.yaml')}\nCourier: { parents: [Robot, MoveSkill, GrabSkill, StoreSkill] }\n`,
         locations: file('locations.yaml'),
         instances: file('instances.yaml'),
-        robots: "Courier: { concepts: [Courier], location: Storage, locations: ['*'], properties: { manufacturer: Acme, payload_kg: 5, gripper: textile, durations: { grab: 1, store: 1, move_per_m: 0.1 } } }",
+        robots:
+          "Courier: { concepts: [Courier], location: Storage, locations: ['*'], properties: { manufacturer: Acme, payload_kg: 5, gripper: textile, durations: { grab: 1, store: 1, move_per_m: 0.1 } } }",
       });
       // Its broker login (the embedded broker lets in no one without one), then a planner's approval.
       const password = addMqttClient(credentialsFile, 'Courier', 'robot');
       if (!password.ok) throw new Error(JSON.stringify(password.issues));
-      const extra = await startSimFleet({ kb: courierKb, brokerUrl: server.brokerUrl, credentials: { ...server.mqttCredentials!, robots: { Courier: password.value } }, speed: 400 });
+      const extra = await startSimFleet({
+        kb: courierKb,
+        brokerUrl: server.brokerUrl,
+        credentials: { ...server.mqttCredentials!, robots: { Courier: password.value } },
+        speed: 400,
+      });
       try {
-        await untilTrue('Courier to be a candidate', async () => ((await (await fetch(`${server.url}/api/robots/candidates`)).json()) as { serial: string }[]).some((c) => c.serial === 'Courier'));
+        await untilTrue('Courier to be a candidate', async () =>
+          ((await (await fetch(`${server.url}/api/robots/candidates`)).json()) as { serial: string }[]).some(
+            (c) => c.serial === 'Courier',
+          ),
+        );
         // Announced but not part of the fleet: not listed, not planned onto, until approved.
-        expect(((await (await fetch(`${server.url}/api/robots`)).json()) as { id: string }[]).some((r) => r.id === 'Courier')).toBe(false);
+        expect(
+          ((await (await fetch(`${server.url}/api/robots`)).json()) as { id: string }[]).some(
+            (r) => r.id === 'Courier',
+          ),
+        ).toBe(false);
         expect(events.some((e) => e.type === 'robot_joined')).toBe(false);
         const approved = await post(`${server.url}/api/robots/Courier/approve`, {});
         expect(approved.status).toBe(200);
         type Listed = { id: string; online: boolean; skills: Record<string, string[]> };
-        const courier = await untilTrue('the approved Courier to be listed online', async () => ((await (await fetch(`${server.url}/api/robots`)).json()) as Listed[]).find((r) => r.id === 'Courier' && r.online));
+        const courier = await untilTrue('the approved Courier to be listed online', async () =>
+          ((await (await fetch(`${server.url}/api/robots`)).json()) as Listed[]).find(
+            (r) => r.id === 'Courier' && r.online,
+          ),
+        );
         expect(Object.keys(courier.skills).sort()).toEqual(['grab', 'move', 'store']);
-        await stream.next((e) => e.type === 'robot_joined' && e['robot'] === 'Courier', 'Courier to join on /api/events');
+        await stream.next(
+          (e) => e.type === 'robot_joined' && e['robot'] === 'Courier',
+          'Courier to join on /api/events',
+        );
         // The fast newcomer is the cheapest way to bring a housing (too heavy for the drone).
-        const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'EdelSilver C' } })).json()) as { id: string };
+        const { id } = (await (
+          await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'EdelSilver C' } })
+        ).json()) as { id: string };
         const run = await until(server.url, id, ['done', 'failed', 'blocked']);
         expect(run.state).toBe('done');
         expect(run.steps.some((s) => s.robot === 'Courier')).toBe(true);
       } finally {
         await extra.stop();
         // Offline again, so the tests after this one plan with the scenario's fleet only.
-        await untilTrue('Courier to be listed offline after its service stopped', async () => !((await (await fetch(`${server.url}/api/robots`)).json()) as { id: string; online: boolean }[]).some((r) => r.id === 'Courier' && r.online));
+        await untilTrue(
+          'Courier to be listed offline after its service stopped',
+          async () =>
+            !((await (await fetch(`${server.url}/api/robots`)).json()) as { id: string; online: boolean }[]).some(
+              (r) => r.id === 'Courier' && r.online,
+            ),
+        );
       }
     }, 60_000);
 
     it('refuses what cannot be done before any robot moves', async () => {
-      const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'ship_object', args: { x: 'EdelGold B-' } })).json()) as { id: string };
+      const { id } = (await (
+        await post(`${server.url}/api/tasks`, { task: 'ship_object', args: { x: 'EdelGold B-' } })
+      ).json()) as { id: string };
       const run = await until(server.url, id, ['failed']);
       expect(run.reason).toContain('cannot be used as the finished watch');
       expect(run.steps).toEqual([]);

@@ -6,7 +6,17 @@ import type { KnowledgeBase } from '@skillflow/core';
 import { connectMqtt, type MqttClient } from '../src/mqtt/client.ts';
 import { buildFactsheet } from '../src/fleet/factsheet.ts';
 import { robotProfile } from '../src/fleet/profile.ts';
-import { buildTopic, createHeaderFactory, formatQueryResult, validateIncoming, type ActionState, type InstantActions, type Order, type RobotId, type State } from '../src/mqtt/vda5050.ts';
+import {
+  buildTopic,
+  createHeaderFactory,
+  formatQueryResult,
+  validateIncoming,
+  type ActionState,
+  type InstantActions,
+  type Order,
+  type RobotId,
+  type State,
+} from '../src/mqtt/vda5050.ts';
 
 export type StateBody = Omit<State, 'headerId' | 'timestamp' | 'version' | 'manufacturer' | 'serialNumber'>;
 
@@ -45,7 +55,13 @@ export class FakeRobot {
   }
 
   /** `at`: where it says it is (default where the KB has it). */
-  static async start(kb: KnowledgeBase, id: string, brokerUrl: string, password: string, at?: string): Promise<FakeRobot> {
+  static async start(
+    kb: KnowledgeBase,
+    id: string,
+    brokerUrl: string,
+    password: string,
+    at?: string,
+  ): Promise<FakeRobot> {
     const profile = robotProfile(kb, id);
     const headers = createHeaderFactory();
     const will = headers.stamp(profile.vda, 'connection', { connectionState: 'CONNECTIONBROKEN' });
@@ -58,11 +74,20 @@ export class FakeRobot {
     });
     const robot = new FakeRobot(kb, id, client, profile.vda, at);
     robot.#headers = headers;
-    await client.subscribeAsync([buildTopic(profile.vda, 'order'), buildTopic(profile.vda, 'instantActions')], { qos: 0 });
+    await client.subscribeAsync([buildTopic(profile.vda, 'order'), buildTopic(profile.vda, 'instantActions')], {
+      qos: 0,
+    });
     const factsheet = buildFactsheet(profile, headers, { maxPayloadBytes: 256 * 1024, stateIntervalS: 10 });
-    await client.publishAsync(buildTopic(profile.vda, 'factsheet'), JSON.stringify(factsheet), { qos: 1, retain: true });
+    await client.publishAsync(buildTopic(profile.vda, 'factsheet'), JSON.stringify(factsheet), {
+      qos: 1,
+      retain: true,
+    });
     await robot.publish();
-    await client.publishAsync(buildTopic(profile.vda, 'connection'), JSON.stringify(headers.stamp(profile.vda, 'connection', { connectionState: 'ONLINE' })), { qos: 1, retain: true });
+    await client.publishAsync(
+      buildTopic(profile.vda, 'connection'),
+      JSON.stringify(headers.stamp(profile.vda, 'connection', { connectionState: 'ONLINE' })),
+      { qos: 1, retain: true },
+    );
     return robot;
   }
 
@@ -90,8 +115,16 @@ export class FakeRobot {
   /** Carries out an order correctly: accepted, its actions run one by one, the robot at its node. */
   async carryOut(order: Order): Promise<void> {
     const node = order.nodes.at(-1)!;
-    const actions = node.actions.map((a): ActionState => ({ actionId: a.actionId, actionType: a.actionType, actionStatus: 'WAITING' }));
-    await this.publish({ orderId: order.orderId, orderUpdateId: order.orderUpdateId, nodeStates: order.nodes.map((n) => ({ nodeId: n.nodeId, sequenceId: n.sequenceId, released: true })), actionStates: actions, errors: [] });
+    const actions = node.actions.map(
+      (a): ActionState => ({ actionId: a.actionId, actionType: a.actionType, actionStatus: 'WAITING' }),
+    );
+    await this.publish({
+      orderId: order.orderId,
+      orderUpdateId: order.orderUpdateId,
+      nodeStates: order.nodes.map((n) => ({ nodeId: n.nodeId, sequenceId: n.sequenceId, released: true })),
+      actionStates: actions,
+      errors: [],
+    });
     await this.publish({ lastNodeId: node.nodeId, lastNodeSequenceId: node.sequenceId, nodeStates: [] });
     for (const a of actions) {
       a.actionStatus = 'RUNNING';
@@ -103,7 +136,13 @@ export class FakeRobot {
   }
 
   async stop(): Promise<void> {
-    await this.client.publishAsync(buildTopic(this.vda, 'connection'), JSON.stringify(this.#headers.stamp(this.vda, 'connection', { connectionState: 'OFFLINE' })), { qos: 1, retain: true }).catch(() => {});
+    await this.client
+      .publishAsync(
+        buildTopic(this.vda, 'connection'),
+        JSON.stringify(this.#headers.stamp(this.vda, 'connection', { connectionState: 'OFFLINE' })),
+        { qos: 1, retain: true },
+      )
+      .catch(() => {});
     await this.client.endAsync(true);
   }
 
@@ -120,7 +159,13 @@ export class FakeRobot {
     if (v.topic !== 'instantActions') return;
     const answers = [...this.#state.actionStates];
     for (const a of (v.message as InstantActions).actions) {
-      if (a.actionType === 'canPerform' || a.actionType === 'estimateDuration') answers.push({ actionId: a.actionId, actionType: a.actionType, actionStatus: 'FINISHED', resultDescription: formatQueryResult({ feasible: true, durationS: 0.1 }) });
+      if (a.actionType === 'canPerform' || a.actionType === 'estimateDuration')
+        answers.push({
+          actionId: a.actionId,
+          actionType: a.actionType,
+          actionStatus: 'FINISHED',
+          resultDescription: formatQueryResult({ feasible: true, durationS: 0.1 }),
+        });
       else answers.push({ actionId: a.actionId, actionType: a.actionType, actionStatus: 'FINISHED' });
     }
     await this.publish({ actionStates: answers });

@@ -6,7 +6,12 @@ import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { REPO, startServe } from './helpers.ts';
 
-const json = (url: string, body: unknown, method = 'POST') => fetch(url, { method, headers: { 'content-type': 'application/json' }, body: typeof body === 'string' ? body : JSON.stringify(body) });
+const json = (url: string, body: unknown, method = 'POST') =>
+  fetch(url, {
+    method,
+    headers: { 'content-type': 'application/json' },
+    body: typeof body === 'string' ? body : JSON.stringify(body),
+  });
 
 describe('HTTP hardening', () => {
   let server: Awaited<ReturnType<typeof startServe>>;
@@ -21,7 +26,11 @@ describe('HTTP hardening', () => {
     for (const path of ['/', '/api/health', '/api/nope']) {
       const res = await fetch(server.url + path);
       const csp = res.headers.get('content-security-policy') ?? '';
-      const directive = (name: string) => csp.split(';').map((d) => d.trim()).find((d) => d.startsWith(`${name} `));
+      const directive = (name: string) =>
+        csp
+          .split(';')
+          .map((d) => d.trim())
+          .find((d) => d.startsWith(`${name} `));
       expect(directive('default-src')).toBe("default-src 'self'");
       expect(directive('script-src')).toBe("script-src 'self'");
       expect(directive('style-src')).toBe("style-src 'self'");
@@ -54,10 +63,19 @@ describe('HTTP hardening', () => {
     expect(res.status).toBe(400);
     expect(((await res.json()) as { code: string }).code).toBe('body_too_complex');
     // Shallow but not what a task call is: refused with the field named.
-    const nested = await json(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: { id: 'EdelGold B-' } } });
+    const nested = await json(`${server.url}/api/tasks`, {
+      task: 'bring_object',
+      args: { object: { id: 'EdelGold B-' } },
+    });
     expect(nested.status).toBe(400);
     expect(((await nested.json()) as { message: string }).message).toMatch(/argument/);
-    for (const body of [{ task: 'bring_object', args: [] }, { task: 'bring_object', args: { 'bad name': 'x' } }, { task: '' }, { task: 'bring_object\u0000' }, { task: 'bring_object', args: { object: 'x'.repeat(501) } }]) {
+    for (const body of [
+      { task: 'bring_object', args: [] },
+      { task: 'bring_object', args: { 'bad name': 'x' } },
+      { task: '' },
+      { task: 'bring_object\u0000' },
+      { task: 'bring_object', args: { object: 'x'.repeat(501) } },
+    ]) {
       expect((await json(`${server.url}/api/tasks`, body)).status, JSON.stringify(body).slice(0, 80)).toBe(400);
     }
     const after = (await (await fetch(`${server.url}/api/tasks`)).json()) as { state: string }[];
@@ -67,11 +85,17 @@ describe('HTTP hardening', () => {
   });
 
   it('takes no form posts and no bodies it does not expect', async () => {
-    const form = await fetch(`${server.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/x-www-form-urlencoded' }, body: 'task=bring_object' });
+    const form = await fetch(`${server.url}/api/tasks`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/x-www-form-urlencoded' },
+      body: 'task=bring_object',
+    });
     expect(form.status).toBe(400);
     const res = await json(`${server.url}/api/tasks/nope/resolve`, { action: 'dance' });
     expect(res.status).toBe(404);
-    expect((await json(`${server.url}/api/nlu/parse`, { text: 'bring the gold housing', lang: 'xx' })).status).toBe(400);
+    expect((await json(`${server.url}/api/nlu/parse`, { text: 'bring the gold housing', lang: 'xx' })).status).toBe(
+      400,
+    );
   });
 });
 
@@ -94,7 +118,11 @@ describe('adopting an utterance: abuse is a 400, the task file stays intact', ()
     const original = file();
     const text = 'would you kindly fetch the Precise Clock A3';
     const bad: unknown[] = [
-      ...['__proto__', 'constructor', 'valueOf', 'toString', '../../etc', 'en\nx', 'fr', ''].map((lang) => ({ text, lang, task: 'bring_object' })),
+      ...['__proto__', 'constructor', 'valueOf', 'toString', '../../etc', 'en\nx', 'fr', ''].map((lang) => ({
+        text,
+        lang,
+        task: 'bring_object',
+      })),
       { text, lang: 'en', task: 'bring_object', entities: [null] },
       { text, lang: 'en', task: 'bring_object', entities: [{ start: -1, end: 3, entity: 'object' }] },
       { text, lang: 'en', task: 'bring_object', entities: [{ start: 0, end: 3, entity: '__proto__ x' }] },
@@ -121,8 +149,15 @@ describe('adopting an utterance: abuse is a 400, the task file stays intact', ()
   });
 
   it('two adopts at once both land in the file, and its comments stay', async () => {
-    writeFileSync(join(dir, 'tasks/bring_object.yaml'), file().replace('nodes:\n', 'nodes:\n  # a note by the planner, kept by every save\n'));
-    const texts = ['could you hand over the Precise Clock A3 please', 'may I have the Precise Clock A3 now', 'i need the Precise Clock A3 over here'];
+    writeFileSync(
+      join(dir, 'tasks/bring_object.yaml'),
+      file().replace('nodes:\n', 'nodes:\n  # a note by the planner, kept by every save\n'),
+    );
+    const texts = [
+      'could you hand over the Precise Clock A3 please',
+      'may I have the Precise Clock A3 now',
+      'i need the Precise Clock A3 over here',
+    ];
     const answers = await Promise.all(texts.map((text) => adopt({ text, lang: 'en', task: 'bring_object' })));
     expect(answers.map((r) => r.status)).toEqual([200, 200, 200]);
     const now = file();
@@ -144,7 +179,8 @@ describe('limits per task and per client', () => {
     writeFileSync(path, grown);
     const server = await startServe(['--models', dir]);
     try {
-      const adopt = (t: string) => json(`${server.url}/api/dialogue/utterances/adopt`, { text: t, lang: 'en', task: 'bring_object' });
+      const adopt = (t: string) =>
+        json(`${server.url}/api/dialogue/utterances/adopt`, { text: t, lang: 'en', task: 'bring_object' });
       expect((await adopt('the two hundredth way to ask for the Precise Clock A3')).status).toBe(200);
       const over = await adopt('one way too many to ask for the Precise Clock A3');
       expect(over.status).toBe(409);
@@ -159,14 +195,17 @@ describe('limits per task and per client', () => {
     try {
       const statuses: number[] = [];
       // Invalid bodies cost nothing to refuse, but still count: the limit is on requests.
-      for (let i = 0; i < 31; i++) statuses.push((await json(`${server.url}/api/dialogue/utterances/adopt`, { text: '', task: 'x' })).status);
+      for (let i = 0; i < 31; i++)
+        statuses.push((await json(`${server.url}/api/dialogue/utterances/adopt`, { text: '', task: 'x' })).status);
       expect(statuses.slice(0, 30).every((s) => s === 400)).toBe(true);
       const limited = await json(`${server.url}/api/dialogue/utterances/adopt`, { text: '', task: 'x' });
       expect(limited.status).toBe(429);
       expect(((await limited.json()) as { code: string }).code).toBe('rate_limited');
       expect(limited.headers.get('ratelimit-policy') ?? limited.headers.get('ratelimit')).toBeTruthy();
       expect((await fetch(`${server.url}/api/health`)).status).toBe(200);
-      expect((await json(`${server.url}/api/nlu/parse`, { text: 'bring the gold housing', lang: 'en' })).status).toBe(200);
+      expect((await json(`${server.url}/api/nlu/parse`, { text: 'bring the gold housing', lang: 'en' })).status).toBe(
+        200,
+      );
     } finally {
       await server.stop();
     }

@@ -16,7 +16,10 @@ export interface CliResult {
 /** Runs the real `skillflow` command as a user would, with a hard time limit; `input` goes to its stdin. */
 export function runCli(args: readonly string[], timeoutMs = 20_000, input?: string): Promise<CliResult> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [CLI, ...args], { cwd: REPO, stdio: [input === undefined ? 'ignore' : 'pipe', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, [CLI, ...args], {
+      cwd: REPO,
+      stdio: [input === undefined ? 'ignore' : 'pipe', 'pipe', 'pipe'],
+    });
     if (input !== undefined) child.stdin!.end(input);
     let stdout = '';
     let stderr = '';
@@ -34,7 +37,11 @@ export function runCli(args: readonly string[], timeoutMs = 20_000, input?: stri
 }
 
 /** A long-running `skillflow` command (e.g. sim-robots): resolves once its output matches `ready`. */
-export function startCli(args: readonly string[], ready: RegExp, cwd = REPO): Promise<{ output: () => string; child: ChildProcess; stop(): Promise<void> }> {
+export function startCli(
+  args: readonly string[],
+  ready: RegExp,
+  cwd = REPO,
+): Promise<{ output: () => string; child: ChildProcess; stop(): Promise<void> }> {
   return new Promise((resolve, reject) => {
     const child = spawn(process.execPath, [CLI, ...args], { cwd, stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
@@ -67,11 +74,17 @@ export function startCli(args: readonly string[], ready: RegExp, cwd = REPO): Pr
 }
 
 /** Starts `skillflow serve` on a free port and resolves once it prints its URL (`--data` a fresh folder unless `cwd` is given: then its default). */
-export function startServe(args: readonly string[] = [], cwd?: string): Promise<{ url: string; output: string; child: ChildProcess; dataDir: string | undefined; stop(): Promise<void> }> {
+export function startServe(
+  args: readonly string[] = [],
+  cwd?: string,
+): Promise<{ url: string; output: string; child: ChildProcess; dataDir: string | undefined; stop(): Promise<void> }> {
   return new Promise((resolve, reject) => {
     const dataDir = cwd ? undefined : mkdtempSync(join(tmpdir(), 'skillflow-data-'));
     const data = dataDir ? ['--data', dataDir] : [];
-    const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', '--mqtt-port', '0', ...data, ...args], { cwd: cwd ?? REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, [CLI, 'serve', '--port', '0', '--mqtt-port', '0', ...data, ...args], {
+      cwd: cwd ?? REPO,
+      stdio: ['ignore', 'pipe', 'pipe'],
+    });
     let out = '';
     let err = '';
     const timer = setTimeout(() => {

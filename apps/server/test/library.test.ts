@@ -27,7 +27,9 @@ function lineDiff(before: string, after: string): { removed: string[]; added: st
   const a = before.split('\n');
   const b = after.split('\n');
   const lcs = Array.from({ length: a.length + 1 }, () => new Array<number>(b.length + 1).fill(0));
-  for (let i = a.length - 1; i >= 0; i--) for (let j = b.length - 1; j >= 0; j--) lcs[i]![j] = a[i] === b[j] ? lcs[i + 1]![j + 1]! + 1 : Math.max(lcs[i + 1]![j]!, lcs[i]![j + 1]!);
+  for (let i = a.length - 1; i >= 0; i--)
+    for (let j = b.length - 1; j >= 0; j--)
+      lcs[i]![j] = a[i] === b[j] ? lcs[i + 1]![j + 1]! + 1 : Math.max(lcs[i + 1]![j]!, lcs[i]![j + 1]!);
   const removed: string[] = [];
   const added: string[] = [];
   let i = 0;
@@ -56,7 +58,9 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     cpSync(join(REPO, 'models/mrk40'), models, { recursive: true });
     // What a planner wrote by hand: a comment above a node and one after a value.
     const file = join(models, 'tasks/inspect_object.yaml');
-    const text = readFileSync(file, 'utf8').replace('\n  inspect:\n', '\n  # Hand-written: the inspector looks for scratches only.\n  inspect:\n').replace('    timeout: 120\n', '    timeout: 120   # two minutes, says the quality team\n');
+    const text = readFileSync(file, 'utf8')
+      .replace('\n  inspect:\n', '\n  # Hand-written: the inspector looks for scratches only.\n  inspect:\n')
+      .replace('    timeout: 120\n', '    timeout: 120   # two minutes, says the quality team\n');
     writeFileSync(file, text);
     server = await startServe(['--models', models]);
     ws = new WebSocket(`${server.url.replace('http', 'ws')}/api/events`);
@@ -74,9 +78,14 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
   });
 
   /** The next library event (from now on) that matches. */
-  const nextEvent = (match: (e: LibraryEvent) => boolean) => new Promise<LibraryEvent>((done) => waiting.push({ match, done }));
+  const nextEvent = (match: (e: LibraryEvent) => boolean) =>
+    new Promise<LibraryEvent>((done) => waiting.push({ match, done }));
   const json = (method: string, path: string, body?: unknown, headers: Record<string, string> = {}) =>
-    fetch(server.url + path, { method, headers: { 'content-type': 'application/json', ...headers }, ...(body === undefined ? {} : { body: typeof body === 'string' ? body : JSON.stringify(body) }) });
+    fetch(server.url + path, {
+      method,
+      headers: { 'content-type': 'application/json', ...headers },
+      ...(body === undefined ? {} : { body: typeof body === 'string' ? body : JSON.stringify(body) }),
+    });
   const open = async (id: string): Promise<Snapshot> => {
     const res = await fetch(`${server.url}/api/library/${id}`);
     expect(res.status).toBe(200);
@@ -84,7 +93,8 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     expect(res.headers.get('etag')).toBe(`"${snapshot.version}"`);
     return snapshot;
   };
-  const save = (id: string, version: string | undefined, data: unknown) => json('PUT', `/api/library/${id}`, { data }, version === undefined ? {} : { 'if-match': `"${version}"` });
+  const save = (id: string, version: string | undefined, data: unknown) =>
+    json('PUT', `/api/library/${id}`, { data }, version === undefined ? {} : { 'if-match': `"${version}"` });
   const create = (id: string, copyOf?: string) => json('POST', '/api/library', { id, ...(copyOf ? { copyOf } : {}) });
 
   it('open, edit, save: the file changes only where the graph did, hand-written comments stay', async () => {
@@ -124,7 +134,11 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     const stale = await save('glue_objects', second.version, theirs);
     expect(stale.status).toBe(409);
     const body = (await stale.json()) as { code: string; message: string; version: string };
-    expect(body).toEqual({ code: 'version_mismatch', version, message: expect.stringContaining('was changed since it was opened') });
+    expect(body).toEqual({
+      code: 'version_mismatch',
+      version,
+      message: expect.stringContaining('was changed since it was opened'),
+    });
     expect(body.message).toContain('reload');
     const missing = await save('glue_objects', undefined, theirs);
     expect(missing.status).toBe(409);
@@ -139,7 +153,11 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     const b = structuredClone(opened.data);
     a.nodes['start']!['position'] = { x: 10, y: 10 };
     b.nodes['start']!['position'] = { x: 20, y: 20 };
-    const statuses = (await Promise.all([save('bring_object', opened.version, a), save('bring_object', opened.version, b)])).map((r) => r.status).sort();
+    const statuses = (
+      await Promise.all([save('bring_object', opened.version, a), save('bring_object', opened.version, b)])
+    )
+      .map((r) => r.status)
+      .sort();
     expect(statuses).toEqual([200, 409]);
   });
 
@@ -147,8 +165,16 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     const blank = await create('blank_task');
     expect(blank.status).toBe(201);
     const made = (await blank.json()) as Snapshot;
-    expect(made.data).toEqual({ id: 'blank_task', nodes: { start: { type: 'entry', next: 'end', position: { x: 0, y: 0 } }, end: { type: 'end', position: { x: 0, y: 160 } } } });
-    expect(readFileSync(fileOf('blank_task'), 'utf8')).toMatch(/^# yaml-language-server: \$schema=..\/..\/schema\/task.schema.json\nid: blank_task\n/);
+    expect(made.data).toEqual({
+      id: 'blank_task',
+      nodes: {
+        start: { type: 'entry', next: 'end', position: { x: 0, y: 0 } },
+        end: { type: 'end', position: { x: 0, y: 160 } },
+      },
+    });
+    expect(readFileSync(fileOf('blank_task'), 'utf8')).toMatch(
+      /^# yaml-language-server: \$schema=..\/..\/schema\/task.schema.json\nid: blank_task\n/,
+    );
     expect((await open('blank_task')).version).toBe(made.version);
 
     const copy = await create('inspect_copy', 'inspect_object');
@@ -157,14 +183,20 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     expect(copied.data.id).toBe('inspect_copy');
     expect(Object.keys(copied.data.nodes)).toEqual(Object.keys((await open('inspect_object')).data.nodes));
     const original = readFileSync(fileOf('inspect_object'), 'utf8');
-    expect(lineDiff(original, readFileSync(fileOf('inspect_copy'), 'utf8'))).toEqual({ removed: ['id: inspect_object'], added: ['id: inspect_copy'] });
+    expect(lineDiff(original, readFileSync(fileOf('inspect_copy'), 'utf8'))).toEqual({
+      removed: ['id: inspect_object'],
+      added: ['id: inspect_copy'],
+    });
 
     expect((await create('blank_task')).status).toBe(409);
     const taken = await create('inspect_copy', 'glue_objects');
     expect(((await taken.json()) as { code: string }).code).toBe('task_exists');
     const bad = await create('2 bad');
     expect(bad.status).toBe(400);
-    expect(await bad.json()).toEqual({ code: 'invalid_id', message: expect.stringContaining('a task id is a letter or _') });
+    expect(await bad.json()).toEqual({
+      code: 'invalid_id',
+      message: expect.stringContaining('a task id is a letter or _'),
+    });
     expect((await create('another', 'no_such_task')).status).toBe(404);
     const validated = await runCli(['validate', '--models', models]);
     expect(validated.stderr).toBe('');
@@ -175,17 +207,36 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     expect((await create('callee_d')).status).toBe(201);
     expect((await create('caller_d')).status).toBe(201);
     const caller = await open('caller_d');
-    const data = { id: 'caller_d', nodes: { start: { type: 'entry', next: 'use' }, use: { type: 'call', task: 'callee_d', next: 'end' }, end: { type: 'end' } } };
+    const data = {
+      id: 'caller_d',
+      nodes: {
+        start: { type: 'entry', next: 'use' },
+        use: { type: 'call', task: 'callee_d', next: 'end' },
+        end: { type: 'end' },
+      },
+    };
     expect((await save('caller_d', caller.version, data)).status).toBe(200);
     const callee = await open('callee_d');
     const refused = await json('DELETE', '/api/library/callee_d', undefined, { 'if-match': `"${callee.version}"` });
     expect(refused.status).toBe(409);
-    expect(await refused.json()).toEqual({ code: 'task_in_use', callers: ['caller_d'], message: expect.stringContaining("'caller_d'") });
+    expect(await refused.json()).toEqual({
+      code: 'task_in_use',
+      callers: ['caller_d'],
+      message: expect.stringContaining("'caller_d'"),
+    });
     expect(existsSync(fileOf('callee_d'))).toBe(true);
     const gone = nextEvent((e) => e.task === 'caller_d' && e.deleted === true);
-    expect((await json('DELETE', '/api/library/caller_d', undefined, { 'if-match': `"${(await open('caller_d')).version}"` })).status).toBe(204);
+    expect(
+      (
+        await json('DELETE', '/api/library/caller_d', undefined, {
+          'if-match': `"${(await open('caller_d')).version}"`,
+        })
+      ).status,
+    ).toBe(204);
     expect(await gone).toMatchObject({ type: 'library_changed', by: 'editor' });
-    expect((await json('DELETE', '/api/library/callee_d', undefined, { 'if-match': `"${callee.version}"` })).status).toBe(204);
+    expect(
+      (await json('DELETE', '/api/library/callee_d', undefined, { 'if-match': `"${callee.version}"` })).status,
+    ).toBe(204);
     expect(existsSync(fileOf('callee_d'))).toBe(false);
     expect((await fetch(`${server.url}/api/library/callee_d`)).status).toBe(404);
   });
@@ -196,17 +247,33 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
       .filter((f) => f.endsWith('.yaml') && readFileSync(join(tasks(), f), 'utf8').includes('task: move_object'))
       .map((f) => f.replace('.yaml', ''))
       .sort();
-    expect(callers).toEqual(expect.arrayContaining(['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object']));
+    expect(callers).toEqual(
+      expect.arrayContaining([
+        'bring_matching_screws',
+        'bring_object',
+        'glue_objects',
+        'inspect_object',
+        'ship_object',
+      ]),
+    );
     const before = Object.fromEntries(['move_object', ...callers].map((id) => [id, readFileSync(fileOf(id), 'utf8')]));
     const rename = async (from: string, to: string) => {
-      const res = await json('POST', `/api/library/${from}/rename`, { to }, { 'if-match': `"${(await open(from)).version}"` });
+      const res = await json(
+        'POST',
+        `/api/library/${from}/rename`,
+        { to },
+        { 'if-match': `"${(await open(from)).version}"` },
+      );
       expect(res.status).toBe(200);
       return (await res.json()) as { id: string; version: string; callers: string[] };
     };
     const renamed = await rename('move_object', 'carry_object');
     expect(renamed).toMatchObject({ id: 'carry_object', callers });
     expect(existsSync(fileOf('move_object'))).toBe(false);
-    expect(lineDiff(before['move_object']!, readFileSync(fileOf('carry_object'), 'utf8'))).toEqual({ removed: ['id: move_object'], added: ['id: carry_object'] });
+    expect(lineDiff(before['move_object']!, readFileSync(fileOf('carry_object'), 'utf8'))).toEqual({
+      removed: ['id: move_object'],
+      added: ['id: carry_object'],
+    });
     for (const id of callers) {
       const { removed, added } = lineDiff(before[id]!, readFileSync(fileOf(id), 'utf8'));
       expect(removed.length).toBeGreaterThan(0);
@@ -218,7 +285,16 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     // The live library is whole: planning a caller goes through the renamed task.
     const plan = await json('POST', '/api/plan', { task: 'bring_object', args: { object: 'Precise Clock A3' } });
     expect(plan.status).toBe(200);
-    expect((await json('POST', '/api/library/carry_object/rename', { to: 'glue_objects' }, { 'if-match': `"${renamed.version}"` })).status).toBe(409);
+    expect(
+      (
+        await json(
+          'POST',
+          '/api/library/carry_object/rename',
+          { to: 'glue_objects' },
+          { 'if-match': `"${renamed.version}"` },
+        )
+      ).status,
+    ).toBe(409);
     // Put everything back for the other tests; the texts are as they were.
     await rename('carry_object', 'move_object');
     for (const [id, text] of Object.entries(before)) expect(readFileSync(fileOf(id), 'utf8')).toBe(text);
@@ -239,15 +315,26 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     const saved = await save('countdown', (await open('countdown')).version, data);
     expect(saved.status).toBe(200);
     const before = readFileSync(fileOf('countdown'), 'utf8');
-    const res = await json('POST', '/api/library/countdown/rename', { to: 'count_down' }, { 'if-match': `"${((await saved.json()) as { version: string }).version}"` });
+    const res = await json(
+      'POST',
+      '/api/library/countdown/rename',
+      { to: 'count_down' },
+      { 'if-match': `"${((await saved.json()) as { version: string }).version}"` },
+    );
     expect(res.status).toBe(200);
-    expect(lineDiff(before, readFileSync(fileOf('count_down'), 'utf8'))).toEqual({ removed: ['id: countdown', '    task: countdown'], added: ['id: count_down', '    task: count_down'] });
+    expect(lineDiff(before, readFileSync(fileOf('count_down'), 'utf8'))).toEqual({
+      removed: ['id: countdown', '    task: countdown'],
+      added: ['id: count_down', '    task: count_down'],
+    });
   });
 
   it('a file edited on disk (written in place or replaced by rename) reaches the event stream and the API', async () => {
     const opened = await open('ship_object');
     const text = readFileSync(fileOf('ship_object'), 'utf8');
-    const edited = text.replace(/^description: [\s\S]*?\nnodes:/m, 'description: Ship it, edited in a text editor.\nnodes:');
+    const edited = text.replace(
+      /^description: [\s\S]*?\nnodes:/m,
+      'description: Ship it, edited in a text editor.\nnodes:',
+    );
     const changed = nextEvent((e) => e.task === 'ship_object' && e.type === 'library_changed');
     writeFileSync(fileOf('ship_object'), edited);
     const event = await changed;
@@ -267,9 +354,15 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
 
     // A file added on disk joins the library; removed, it leaves.
     const added = nextEvent((e) => e.task === 'from_disk' && e.type === 'library_changed');
-    writeFileSync(fileOf('from_disk'), 'id: from_disk\nnodes:\n  start: { type: entry, next: end }\n  end: { type: end }\n');
+    writeFileSync(
+      fileOf('from_disk'),
+      'id: from_disk\nnodes:\n  start: { type: entry, next: end }\n  end: { type: end }\n',
+    );
     expect(await added).toMatchObject({ by: 'disk' });
-    expect((await open('from_disk')).data.nodes).toEqual({ start: { type: 'entry', next: 'end' }, end: { type: 'end' } });
+    expect((await open('from_disk')).data.nodes).toEqual({
+      start: { type: 'entry', next: 'end' },
+      end: { type: 'end' },
+    });
     const removed = nextEvent((e) => e.task === 'from_disk' && e.deleted === true);
     renameSync(fileOf('from_disk'), join(tasks(), 'from_disk.bak'));
     expect(await removed).toMatchObject({ type: 'library_changed', by: 'disk' });
@@ -288,7 +381,15 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
 
     const dangling = nextEvent((e) => e.task === 'bring_matching_screws' && e.type === 'library_invalid');
     writeFileSync(fileOf('bring_matching_screws'), text.replace('    then: bring\n', '    then: brnig\n'));
-    expect((await dangling).issues).toEqual(expect.arrayContaining([expect.objectContaining({ code: 'dangling_transition', node: 'long_enough', message: expect.stringContaining("did you mean 'bring'") })]));
+    expect((await dangling).issues).toEqual(
+      expect.arrayContaining([
+        expect.objectContaining({
+          code: 'dangling_transition',
+          node: 'long_enough',
+          message: expect.stringContaining("did you mean 'bring'"),
+        }),
+      ]),
+    );
     expect((await open('bring_matching_screws')).data.nodes['long_enough']!['then']).toBe('bring');
 
     // Put right on disk: the problem is gone, and editors hear so.
@@ -308,11 +409,24 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     };
     const res = await json('POST', '/api/validate', { data: draft });
     expect(res.status).toBe(200);
-    const { issues } = (await res.json()) as { issues: { code: string; node?: string; severity: string; path?: unknown[]; task?: string }[] };
+    const { issues } = (await res.json()) as {
+      issues: { code: string; node?: string; severity: string; path?: unknown[]; task?: string }[];
+    };
     expect(issues).toEqual(
       expect.arrayContaining([
-        expect.objectContaining({ code: 'dangling_transition', node: 'fly', severity: 'error', path: ['nodes', 'fly', 'next'], task: 'draft_task' }),
-        expect.objectContaining({ code: 'unknown_skill', node: 'fly', severity: 'error', path: ['nodes', 'fly', 'skill'] }),
+        expect.objectContaining({
+          code: 'dangling_transition',
+          node: 'fly',
+          severity: 'error',
+          path: ['nodes', 'fly', 'next'],
+          task: 'draft_task',
+        }),
+        expect.objectContaining({
+          code: 'unknown_skill',
+          node: 'fly',
+          severity: 'error',
+          path: ['nodes', 'fly', 'skill'],
+        }),
       ]),
     );
     expect(existsSync(fileOf('draft_task'))).toBe(false);
@@ -322,11 +436,15 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     const entry = Object.values(move.data.nodes).find((n) => n['type'] === 'entry')!;
     const broken = structuredClone(move.data);
     broken.nodes[Object.keys(move.data.nodes).find((k) => move.data.nodes[k] === entry)!]!['parameters'] = {};
-    const callers = (await (await json('POST', '/api/validate', { data: broken })).json()) as { issues: { task?: string; severity: string }[] };
+    const callers = (await (await json('POST', '/api/validate', { data: broken })).json()) as {
+      issues: { task?: string; severity: string }[];
+    };
     expect(callers.issues.some((i) => i.task !== 'move_object' && i.severity === 'error')).toBe(true);
 
     // Shape problems name the node and field too.
-    const shape = (await (await json('POST', '/api/validate', { data: { id: 'draft_task', nodes: { start: { type: 'entry' } } } })).json()) as { issues: { code: string; node?: string }[] };
+    const shape = (await (
+      await json('POST', '/api/validate', { data: { id: 'draft_task', nodes: { start: { type: 'entry' } } } })
+    ).json()) as { issues: { code: string; node?: string }[] };
     expect(shape.issues).toEqual([expect.objectContaining({ code: 'invalid_shape', node: 'start' })]);
   });
 
@@ -339,7 +457,9 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     expect(res.status).toBe(422);
     const body = (await res.json()) as { code: string; message: string; issues: { code: string; node?: string }[] };
     expect(body.code).toBe('invalid_task');
-    expect(body.issues).toEqual(expect.arrayContaining([expect.objectContaining({ code: 'dangling_transition', node: start })]));
+    expect(body.issues).toEqual(
+      expect.arrayContaining([expect.objectContaining({ code: 'dangling_transition', node: start })]),
+    );
     expect((await open('glue_objects')).version).toBe(opened.version);
     expect((await save('glue_objects', opened.version, { ...opened.data, id: 'other' })).status).toBe(400);
   });
@@ -362,7 +482,16 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
     }
     expect((await json('POST', '/api/library', { id: 'x'.repeat(5000) })).status).toBe(400);
     expect((await fetch(`${server.url}/api/library/..%2F..%2Fconcepts`)).status).toBe(404);
-    expect((await json('POST', '/api/library/glue_objects/rename', { to: '../evil' }, { 'if-match': `"${(await open('glue_objects')).version}"` })).status).toBe(400);
+    expect(
+      (
+        await json(
+          'POST',
+          '/api/library/glue_objects/rename',
+          { to: '../evil' },
+          { 'if-match': `"${(await open('glue_objects')).version}"` },
+        )
+      ).status,
+    ).toBe(400);
     const foreign = await json('PUT', '/api/library/glue_objects', { data: {} }, { origin: 'http://evil.example' });
     expect(foreign.status).toBe(403);
     expect((await fetch(`${server.url}/api/health`)).status).toBe(200);
@@ -370,22 +499,49 @@ describe('task library API: versioned, comment-keeping saves of task files', () 
 
   it('serves the skill catalogue and the scenario texts the browser loads the same library from', async () => {
     const catalogue = (await (await fetch(`${server.url}/api/catalogue`)).json()) as {
-      skills: { skill: string; label: unknown; inputs: { name: string; type: string; required: boolean }[]; outcomes: { id: string }[]; objectConcept: string | null; offeredBy: { robot: string }[] }[];
+      skills: {
+        skill: string;
+        label: unknown;
+        inputs: { name: string; type: string; required: boolean }[];
+        outcomes: { id: string }[];
+        objectConcept: string | null;
+        offeredBy: { robot: string }[];
+      }[];
       kinds: { type: string; schema: unknown; palette: unknown; fields: unknown[] }[];
       schemas: Record<string, unknown>;
     };
     const paint = catalogue.skills.find((s) => s.skill === 'paint')!;
     expect(paint.label).toEqual({ en: expect.any(String), de: expect.any(String) });
     expect(paint.objectConcept).toBe('PaintableEntity');
-    expect(paint.inputs).toEqual(expect.arrayContaining([expect.objectContaining({ name: 'object', type: 'object', required: true })]));
-    expect(catalogue.skills.find((s) => s.skill === 'move')!.outcomes.map((o) => o.id)).toEqual(['success', 'navigation_error', 'error']);
+    expect(paint.inputs).toEqual(
+      expect.arrayContaining([expect.objectContaining({ name: 'object', type: 'object', required: true })]),
+    );
+    expect(catalogue.skills.find((s) => s.skill === 'move')!.outcomes.map((o) => o.id)).toEqual([
+      'success',
+      'navigation_error',
+      'error',
+    ]);
     expect(catalogue.skills.find((s) => s.skill === 'inspect')!.offeredBy.map((r) => r.robot)).toContain('Kuka');
     expect(catalogue.kinds.map((k) => k.type)).toContain('robot');
-    expect(catalogue.kinds.find((k) => k.type === 'if')).toMatchObject({ palette: { label: { en: expect.any(String), de: expect.any(String) } }, fields: expect.arrayContaining([expect.objectContaining({ type: 'expression', filePath: ['condition'] })]) });
+    expect(catalogue.kinds.find((k) => k.type === 'if')).toMatchObject({
+      palette: { label: { en: expect.any(String), de: expect.any(String) } },
+      fields: expect.arrayContaining([expect.objectContaining({ type: 'expression', filePath: ['condition'] })]),
+    });
     expect(catalogue.kinds.every((k) => k.schema !== null)).toBe(true);
-    expect(Object.keys(catalogue.schemas).sort()).toEqual(['concepts', 'instances', 'locations', 'planner', 'robots', 'task', 'vocabulary']);
+    expect(Object.keys(catalogue.schemas).sort()).toEqual([
+      'concepts',
+      'instances',
+      'locations',
+      'planner',
+      'robots',
+      'task',
+      'vocabulary',
+    ]);
 
-    const sources = (await (await fetch(`${server.url}/api/scenario/sources`)).json()) as Record<string, { path: string; text: string } | null> & { tasks: { path: string; text: string }[] };
+    const sources = (await (await fetch(`${server.url}/api/scenario/sources`)).json()) as Record<
+      string,
+      { path: string; text: string } | null
+    > & { tasks: { path: string; text: string }[] };
     expect(sources['concepts']!.text).toBe(readFileSync(join(models, 'concepts.yaml'), 'utf8'));
     expect(sources['planner']!.path).toMatch(/planner\.yaml$/);
     const inspect = sources.tasks.find((t) => t.path.endsWith('tasks/inspect_object.yaml'))!;

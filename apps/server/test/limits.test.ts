@@ -45,13 +45,24 @@ describe('limits that keep a broken robot from stopping work', () => {
       waiters.add(check);
       check();
     });
-  const post = (path: string, body: unknown) => fetch(server.url + path, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
+  const post = (path: string, body: unknown) =>
+    fetch(server.url + path, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify(body),
+    });
   const run = async (id: string) => (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as RunView;
   const online = (n: number) => untilReady(server.url, n);
 
   beforeAll(async () => {
     // A small floor, so the limit that applies is the one derived from the robots' estimates.
-    const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 }, actionTimeout: { floorS: 0.5 } });
+    const r = await startServer({
+      modelsDir: MODELS,
+      host: '127.0.0.1',
+      port: 0,
+      mqtt: { port: 0 },
+      actionTimeout: { floorS: 0.5 },
+    });
     if (!r.ok) throw new Error(JSON.stringify(r.issues));
     server = r.value;
     ws = new WebSocket(`${server.url.replace('http', 'ws')}/api/events`);
@@ -60,8 +71,22 @@ describe('limits that keep a broken robot from stopping work', () => {
       for (const w of [...waiters]) w();
     });
     await new Promise((r) => ws.once('open', r));
-    fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, robots: ROBOTS, speed: 40, log: () => {} });
-    yumi = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, robots: ['YuMi'], speed: 40, log: () => {} });
+    fleet = await startSimFleet({
+      scenarioDir: MODELS,
+      brokerUrl: server.brokerUrl,
+      credentials: server.mqttCredentials!,
+      robots: ROBOTS,
+      speed: 40,
+      log: () => {},
+    });
+    yumi = await startSimFleet({
+      scenarioDir: MODELS,
+      brokerUrl: server.brokerUrl,
+      credentials: server.mqttCredentials!,
+      robots: ['YuMi'],
+      speed: 40,
+      log: () => {},
+    });
     await online(7);
   }, 60_000);
   afterAll(async () => {
@@ -72,13 +97,21 @@ describe('limits that keep a broken robot from stopping work', () => {
   });
 
   it('a robot that hangs is given up after 3 × its own estimate, and the task asks what to do', async () => {
-    const planned = (await (await post('/api/plan', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { steps: { robot: string; skill: string }[] };
+    const planned = (await (
+      await post('/api/plan', { task: 'bring_object', args: { object: 'Precise Clock A3' } })
+    ).json()) as { steps: { robot: string; skill: string }[] };
     const grabber = planned.steps.find((s) => s.skill === 'grab')!.robot;
     fleet.injectFault(grabber, { kind: 'hang', skill: 'grab' });
-    const { id } = (await (await post('/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
+    const { id } = (await (
+      await post('/api/tasks', { task: 'bring_object', args: { object: 'Precise Clock A3' } })
+    ).json()) as { id: string };
     const blocked = await event((e) => e.type === 'transfer_of_control' && e.task === id);
     // The robot said how long it takes (its model estimate at 40× speed); three times that passed.
-    expect(blocked.reason).toMatch(new RegExp(`^${grabber} could not grab Precise Clock A3 at \\w+: timeout \\(${grabber} did not finish grab at \\w+ within [\\d.]+ s \\(3 × [\\d.]+ s, its own estimate\\)\\)$`));
+    expect(blocked.reason).toMatch(
+      new RegExp(
+        `^${grabber} could not grab Precise Clock A3 at \\w+: timeout \\(${grabber} did not finish grab at \\w+ within [\\d.]+ s \\(3 × [\\d.]+ s, its own estimate\\)\\)$`,
+      ),
+    );
     expect(blocked.options).toEqual(['retry', 'skip', 'replan', 'abort']);
     expect((await run(id)).state).toBe('blocked');
     // The hanging action was cancelled on the robot; a retry sends it again (the fault is used up).
@@ -90,9 +123,13 @@ describe('limits that keep a broken robot from stopping work', () => {
   it('a robot lost mid-action with nobody to take over blocks for a decision; retry waits until it is back', async () => {
     // Only YuMi glues. Its connection dies half-way through gluing and stays down.
     yumi.injectFault('YuMi', { kind: 'disconnect', skill: 'glue' });
-    const { id } = (await (await post('/api/tasks', { task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } })).json()) as { id: string };
+    const { id } = (await (
+      await post('/api/tasks', { task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } })
+    ).json()) as { id: string };
     const blocked = await event((e) => e.type === 'transfer_of_control' && e.task === id);
-    expect(blocked.reason).toMatch(/^YuMi could not glue Crystalclear 45mm at YuMiCell: disconnected \(no other robot can take over: /);
+    expect(blocked.reason).toMatch(
+      /^YuMi could not glue Crystalclear 45mm at YuMiCell: disconnected \(no other robot can take over: /,
+    );
     // A step whose robot is gone can be retried (once it is back), re-planned, or the task ended — not skipped.
     expect(blocked.options).toEqual(['retry', 'replan', 'abort']);
     const view = await run(id);
@@ -104,10 +141,19 @@ describe('limits that keep a broken robot from stopping work', () => {
     expect((await run(id)).reason).toBe('waiting for YuMi to come back');
     // YuMi's service is restarted.
     await yumi.stop();
-    yumi = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, robots: ['YuMi'], speed: 40, log: () => {} });
+    yumi = await startSimFleet({
+      scenarioDir: MODELS,
+      brokerUrl: server.brokerUrl,
+      credentials: server.mqttCredentials!,
+      robots: ['YuMi'],
+      speed: 40,
+      log: () => {},
+    });
     await event((e) => e.type === 'task_state' && e.task === id && (e.state === 'done' || e.state === 'failed'));
     const done = await run(id);
     expect(done.state).toBe('done');
-    expect(done.steps.filter((s) => s.skill === 'glue').map((s) => [s.robot, s.status])).toEqual([['YuMi', 'finished']]);
+    expect(done.steps.filter((s) => s.skill === 'glue').map((s) => [s.robot, s.status])).toEqual([
+      ['YuMi', 'finished'],
+    ]);
   });
 });

@@ -13,7 +13,13 @@ function table4(): Record<string, Record<string, number[]>> {
   const out: Record<string, Record<string, number[]>> = {};
   for (const robot of kb.getRobots()) {
     out[robot.id] = Object.fromEntries(
-      [...robot.skillset.values()].map((s) => [s.capability, [...s.locations].map(num).filter((n): n is number => n !== undefined).sort()]),
+      [...robot.skillset.values()].map((s) => [
+        s.capability,
+        [...s.locations]
+          .map(num)
+          .filter((n): n is number => n !== undefined)
+          .sort(),
+      ]),
     );
   }
   return out;
@@ -63,9 +69,15 @@ describe('MRK4.0 objects (§7.3.1)', () => {
   });
 
   it('matches clockwork and housing by their size interface, screws by their thread', () => {
-    expect(kb.getProperty('Precise Clock A3', 'clockwork_diameter_mm')).toBe(kb.getProperty('EdelGold B-', 'clockwork_diameter_mm'));
-    expect(kb.getProperty('Crystalclear 45mm', 'glass_diameter_mm')).toBe(kb.getProperty('Precise Clock A3', 'glass_diameter_mm'));
+    expect(kb.getProperty('Precise Clock A3', 'clockwork_diameter_mm')).toBe(
+      kb.getProperty('EdelGold B-', 'clockwork_diameter_mm'),
+    );
+    expect(kb.getProperty('Crystalclear 45mm', 'glass_diameter_mm')).toBe(
+      kb.getProperty('Precise Clock A3', 'glass_diameter_mm'),
+    );
     const thread = kb.getProperty('EdelGold B-', 'thread_diameter_mm');
-    expect(kb.findInstances({ concepts: ['Screw'], properties: { thread_diameter_mm: thread ?? null } }).map((s) => s.id)).toEqual(['Screw M1.0x4', 'Screw M1.0x3']);
+    expect(
+      kb.findInstances({ concepts: ['Screw'], properties: { thread_diameter_mm: thread ?? null } }).map((s) => s.id),
+    ).toEqual(['Screw M1.0x4', 'Screw M1.0x3']);
   });
 });

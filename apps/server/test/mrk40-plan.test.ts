@@ -3,7 +3,16 @@ import { join } from 'node:path';
 import { writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { describe, expect, it } from 'vitest';
-import { collectionMatches, initializeTask, modelOracle, planTask, SearchMemo, SimulationCache, simulateAll, type Plan } from '@skillflow/core';
+import {
+  collectionMatches,
+  initializeTask,
+  modelOracle,
+  planTask,
+  SearchMemo,
+  SimulationCache,
+  simulateAll,
+  type Plan,
+} from '@skillflow/core';
 import { loadScenarioDir } from '../src/scenario.ts';
 import { REPO, runCli } from './helpers.ts';
 
@@ -14,7 +23,11 @@ const atWorkplace = kb.fork();
 atWorkplace.setProperty('EdelGold B-', 'location', 'Workplace');
 const ctx = { kb: atWorkplace, library, oracle: modelOracle(atWorkplace), config: planner };
 
-async function plan(task: string, args: Record<string, string>, method: 'branch-and-bound' | 'exhaustive' = 'branch-and-bound'): Promise<Plan> {
+async function plan(
+  task: string,
+  args: Record<string, string>,
+  method: 'branch-and-bound' | 'exhaustive' = 'branch-and-bound',
+): Promise<Plan> {
   const p = await planTask(ctx, { task, args }, method);
   if (!p.ok) throw new Error(JSON.stringify(p.issue));
   return p.plan;
@@ -24,18 +37,30 @@ describe('§7.4: inspect_object(EdelGold B-) at the Workplace', () => {
   it('the collections for "one robot does both transports" are {MobiPick or Mavic} × {YuMi or Kuka}', () => {
     const init = initializeTask(library, atWorkplace, { task: 'inspect_object', args: { object: 'EdelGold B-' } });
     if (!init.ok) throw new Error('init');
-    const tr1 = simulateAll(library, atWorkplace, init.value).variants.find((v) => v.assumptions.includes('$location_B ≠ Workplace'))!;
+    const tr1 = simulateAll(library, atWorkplace, init.value).variants.find((v) =>
+      v.assumptions.includes('$location_B ≠ Workplace'),
+    )!;
     expect(tr1.requirement).toHaveLength(3);
     const collections = new Set<string>();
-    for (const m of collectionMatches(atWorkplace.robotCollection(), tr1.requirement)) collections.add([...new Set(m.assignment)].sort().join(', '));
+    for (const m of collectionMatches(atWorkplace.robotCollection(), tr1.requirement))
+      collections.add([...new Set(m.assignment)].sort().join(', '));
     // The thesis's list, with Kuka where it names Sawyer (Table 4 lets only Kuka and YuMi inspect).
-    expect([...collections].sort()).toEqual(['Kuka, Mavic2', 'Kuka, Mavic2, MobiPick', 'Kuka, MobiPick', 'Mavic2, MobiPick, YuMi', 'Mavic2, YuMi', 'MobiPick, YuMi']);
+    expect([...collections].sort()).toEqual([
+      'Kuka, Mavic2',
+      'Kuka, Mavic2, MobiPick',
+      'Kuka, MobiPick',
+      'Mavic2, MobiPick, YuMi',
+      'Mavic2, YuMi',
+      'MobiPick, YuMi',
+    ]);
   });
 
   it('rejects the Mavic candidates in the feasibility check: the housing is too heavy', async () => {
     const p = await plan('inspect_object', { object: 'EdelGold B-' });
     const reasons = p.infeasible.flatMap((c) => c.reasons);
-    expect(reasons).toContain('Mavic2: store EdelGold B- at Workplace: EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry');
+    expect(reasons).toContain(
+      'Mavic2: store EdelGold B- at Workplace: EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry',
+    );
     expect(p.steps.some((s) => s.robot === 'Mavic2' && s.skill !== 'move')).toBe(false);
   });
 
@@ -60,7 +85,8 @@ describe('§7.4: inspect_object(EdelGold B-) at the Workplace', () => {
     for (const s of p.steps) for (const d of s.dependsOn) expect(s.startS).toBeGreaterThanOrEqual(end.get(d)!);
     const byRobot = new Map<string, { startS: number; endS: number }[]>();
     for (const s of p.steps) byRobot.set(s.robot, [...(byRobot.get(s.robot) ?? []), s]);
-    for (const list of byRobot.values()) for (let i = 1; i < list.length; i++) expect(list[i]!.startS).toBeGreaterThanOrEqual(list[i - 1]!.endS);
+    for (const list of byRobot.values())
+      for (let i = 1; i < list.length; i++) expect(list[i]!.startS).toBeGreaterThanOrEqual(list[i - 1]!.endS);
     // The execution graph has only robot actions: selectors and turnovers are gone.
     expect(new Set(p.steps.map((s) => s.skill))).toEqual(new Set(['move', 'grab', 'store', 'inspect']));
   });
@@ -79,7 +105,12 @@ describe('branch-and-bound equals exhaustive on every bundled callable task', ()
     it(task, async () => {
       const bb = await plan(task, args);
       const ex = await plan(task, args, 'exhaustive');
-      const summary = (p: Plan) => ({ cost: p.cost.total, variant: p.variant.index, robots: p.segments.map((s) => s.robot), bindings: p.bindings });
+      const summary = (p: Plan) => ({
+        cost: p.cost.total,
+        variant: p.variant.index,
+        robots: p.segments.map((s) => s.robot),
+        bindings: p.bindings,
+      });
       expect(summary(bb)).toEqual(summary(ex));
       expect(bb.stats.candidatesEvaluated).toBeLessThanOrEqual(ex.stats.candidatesEvaluated);
     }, 60_000);
@@ -99,7 +130,17 @@ describe('branch-and-bound equals exhaustive on every bundled callable task', ()
 
 describe('skillflow plan', () => {
   it('prints the plan as a table', async () => {
-    const out = await runCli(['plan', '--models', 'models/mrk40', '--task', 'inspect_object', '--arg', 'object=EdelGold B-', '--at', 'EdelGold B-=Workplace']);
+    const out = await runCli([
+      'plan',
+      '--models',
+      'models/mrk40',
+      '--task',
+      'inspect_object',
+      '--arg',
+      'object=EdelGold B-',
+      '--at',
+      'EdelGold B-=Workplace',
+    ]);
     expect(out.code).toBe(0);
     expect(out.stdout).toContain('Plan for inspect_object(object = EdelGold B-)');
     expect(out.stdout).toMatch(/Bound: \$location_B = (KukaCell|YuMiCell)/);
@@ -115,21 +156,45 @@ describe('skillflow plan', () => {
     expect(json.plan.steps.at(-1)!.location).toBe('Shipping');
     const bad = await runCli(['plan', '--task', 'ship_object', '--arg', 'x=EdelGold B-']);
     expect(bad.code).toBe(1);
-    expect(bad.stderr).toContain("'EdelGold B-' cannot be used as the finished watch: it is not a FinishedWristwatch [invalid_arguments]");
+    expect(bad.stderr).toContain(
+      "'EdelGold B-' cannot be used as the finished watch: it is not a FinishedWristwatch [invalid_arguments]",
+    );
   });
 
   it('plugs in an external planner over stdin/stdout, and refuses a wrong answer', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'planner-'));
     // A trivial external planner: first variant, MobiPick for every segment.
     const good = join(dir, 'good.mjs');
-    writeFileSync(good, `let t='';process.stdin.on('data',d=>t+=d).on('end',()=>{const p=JSON.parse(t);const v=p.variants[0];process.stdout.write(JSON.stringify({variant:v.index,assignment:v.segments.map(()=> 'MobiPick'),bindings:{}}))});`);
-    const ok = await runCli(['plan', '--task', 'bring_object', '--arg', 'object=Precise Clock A3', '--planner-cmd', `node ${good}`]);
+    writeFileSync(
+      good,
+      `let t='';process.stdin.on('data',d=>t+=d).on('end',()=>{const p=JSON.parse(t);const v=p.variants[0];process.stdout.write(JSON.stringify({variant:v.index,assignment:v.segments.map(()=> 'MobiPick'),bindings:{}}))});`,
+    );
+    const ok = await runCli([
+      'plan',
+      '--task',
+      'bring_object',
+      '--arg',
+      'object=Precise Clock A3',
+      '--planner-cmd',
+      `node ${good}`,
+    ]);
     expect(ok.stderr).toBe('');
     expect(ok.code).toBe(0);
     expect(ok.stdout).toMatch(/MobiPick\s+grab Precise Clock A3/);
     const bad = join(dir, 'bad.mjs');
-    writeFileSync(bad, `let t='';process.stdin.on('data',d=>t+=d).on('end',()=>{const p=JSON.parse(t);const v=p.variants[0];process.stdout.write(JSON.stringify({variant:v.index,assignment:v.segments.map(()=> 'Kuka'),bindings:{}}))});`);
-    const refused = await runCli(['plan', '--task', 'bring_object', '--arg', 'object=Precise Clock A3', '--planner-cmd', `node ${bad}`]);
+    writeFileSync(
+      bad,
+      `let t='';process.stdin.on('data',d=>t+=d).on('end',()=>{const p=JSON.parse(t);const v=p.variants[0];process.stdout.write(JSON.stringify({variant:v.index,assignment:v.segments.map(()=> 'Kuka'),bindings:{}}))});`,
+    );
+    const refused = await runCli([
+      'plan',
+      '--task',
+      'bring_object',
+      '--arg',
+      'object=Precise Clock A3',
+      '--planner-cmd',
+      `node ${bad}`,
+    ]);
     expect(refused.code).toBe(1);
     expect(refused.stderr).toMatch(/segment 0: Kuka does not satisfy .* \[invalid_planner_answer\]/);
   });
@@ -141,7 +206,14 @@ describe('the simulation cache on the MRK4.0 tasks', () => {
     live.setProperty('EdelGold B-', 'location', 'Workplace');
     const cache = new SimulationCache();
     const call = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
-    const ctx = () => ({ kb: live, library, oracle: modelOracle(live), config: planner, cache, memo: new SearchMemo() });
+    const ctx = () => ({
+      kb: live,
+      library,
+      oracle: modelOracle(live),
+      config: planner,
+      cache,
+      memo: new SearchMemo(),
+    });
     const first = await planTask(ctx(), call);
     // Robots move (what every executed task does): the simulation did not depend on where they are.
     live.setProperty('MobiPick', 'location', 'Shipping');

@@ -2,7 +2,16 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { classifyTask, formatRobotRequirement, initializeTask, loadTaskFile, saveTaskFile, simulateAll, type ExecutionVariant, type TaskRequirement } from '@skillflow/core';
+import {
+  classifyTask,
+  formatRobotRequirement,
+  initializeTask,
+  loadTaskFile,
+  saveTaskFile,
+  simulateAll,
+  type ExecutionVariant,
+  type TaskRequirement,
+} from '@skillflow/core';
 import { loadScenarioDir } from '../src/scenario.ts';
 import { REPO } from './helpers.ts';
 
@@ -15,7 +24,13 @@ atWorkplace.setProperty('EdelGold B-', 'location', 'Workplace');
 
 /** Task requirement as sets: each robot requirement with sorted capabilities and locations. */
 const sets = (tr: TaskRequirement): string[] =>
-  tr.map((rr) => formatRobotRequirement([...rr].sort((a, b) => a.capability.localeCompare(b.capability)).map((sr) => ({ ...sr, locations: new Set([...sr.locations].sort()) }))));
+  tr.map((rr) =>
+    formatRobotRequirement(
+      [...rr]
+        .sort((a, b) => a.capability.localeCompare(b.capability))
+        .map((sr) => ({ ...sr, locations: new Set([...sr.locations].sort()) })),
+    ),
+  );
 
 function variantsOf(task: string, args: Record<string, string>, k = atWorkplace): ExecutionVariant[] {
   const init = initializeTask(library, k, { task, args });
@@ -33,7 +48,11 @@ const thesisVariants = (b: string) => [
   [`{(grab, {${W}})}`, `{(move, {${[W, b].sort().join(', ')}}), (store, {${W}})}`, `{(grab, {${b}})}`],
   [`{(grab, {${W}})}`, `{(move, {${[W, b].sort().join(', ')}}), (store, {${W}})}`, `{(grab, {${b}}), (move, {${b}})}`],
   [`{(grab, {${W}}), (move, {${W}})}`, `{(move, {${[W, b].sort().join(', ')}}), (store, {${W}})}`, `{(grab, {${b}})}`],
-  [`{(grab, {${W}}), (move, {${W}})}`, `{(move, {${[W, b].sort().join(', ')}}), (store, {${W}})}`, `{(grab, {${b}}), (move, {${b}})}`],
+  [
+    `{(grab, {${W}}), (move, {${W}})}`,
+    `{(move, {${[W, b].sort().join(', ')}}), (store, {${W}})}`,
+    `{(grab, {${b}}), (move, {${b}})}`,
+  ],
 ];
 
 describe('move_object (Fig. 87, §7.4)', () => {
@@ -43,8 +62,18 @@ describe('move_object (Fig. 87, §7.4)', () => {
     // The improvement: mobile grabber and transporter drive to A at the same time; the
     // transporter's approach is its own robot requirement, run in parallel with the grabber's.
     expect(vs.slice(5)).toEqual([
-      [`{(grab, {${W}}), (move, {${W}})}`, `{(move, {${W}})}`, `{(move, {${W}, YuMiCell}), (store, {${W}})}`, '{(grab, {YuMiCell})}'],
-      [`{(grab, {${W}}), (move, {${W}})}`, `{(move, {${W}})}`, `{(move, {${W}, YuMiCell}), (store, {${W}})}`, '{(grab, {YuMiCell}), (move, {YuMiCell})}'],
+      [
+        `{(grab, {${W}}), (move, {${W}})}`,
+        `{(move, {${W}})}`,
+        `{(move, {${W}, YuMiCell}), (store, {${W}})}`,
+        '{(grab, {YuMiCell})}',
+      ],
+      [
+        `{(grab, {${W}}), (move, {${W}})}`,
+        `{(move, {${W}})}`,
+        `{(move, {${W}, YuMiCell}), (store, {${W}})}`,
+        '{(grab, {YuMiCell}), (move, {YuMiCell})}',
+      ],
     ]);
   });
 
@@ -64,7 +93,7 @@ describe('inspect_object(EdelGold B-) at the Workplace (§7.4)', () => {
   const vs = variantsOf('inspect_object', { object: 'EdelGold B-' });
   const transports = vs.filter((v) => v.assumptions.includes(`${B} ≠ ${W}`));
 
-  it('keeps location_B open and reproduces the thesis\'s Task Requirements 1', () => {
+  it("keeps location_B open and reproduces the thesis's Task Requirements 1", () => {
     expect(sets(transports[0]!.requirement)).toEqual([
       `{(grab, {${B}, ${W}}), (move, {${B}, ${W}}), (store, {${W}})}`,
       `{(inspect, {${B}})}`,
@@ -76,7 +105,9 @@ describe('inspect_object(EdelGold B-) at the Workplace (§7.4)', () => {
     // The thesis lists five ways per transport but multiplies 4 × 1 × 4 = 16; by its own
     // definitions five ways give 5 × 1 × 5 = 25 (the sequential ways, counted here), and the
     // parallel approach of our move_object adds two ways per transport: 7 × 1 × 7 = 49.
-    const sequential = transports.filter((v) => !v.choices.some((c) => c.label.includes('load_mobile') && c.branch === 1));
+    const sequential = transports.filter(
+      (v) => !v.choices.some((c) => c.label.includes('load_mobile') && c.branch === 1),
+    );
     expect(sequential).toHaveLength(25);
     expect(transports).toHaveLength(49);
     for (const v of transports) expect(sets(v.requirement)).toContain(`{(inspect, {${B}})}`);

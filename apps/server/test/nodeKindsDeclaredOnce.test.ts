@@ -14,7 +14,11 @@ const KINDS_DIR = 'packages/core/src/task/kinds/';
  * not about task nodes.
  */
 const EXCEPTIONS: readonly { readonly under: string; readonly kind: string; readonly why: string }[] = [
-  { under: 'packages/core/src/expr/', kind: 'call', why: "the expression language's function-call syntax node (`Expr.kind === 'call'`), not a call node" },
+  {
+    under: 'packages/core/src/expr/',
+    kind: 'call',
+    why: "the expression language's function-call syntax node (`Expr.kind === 'call'`), not a call node",
+  },
 ];
 
 const alternatives = NODE_TYPES.join('|');
@@ -27,7 +31,8 @@ const PATTERNS = [
 /** Every `case 'robot':` or `x.type === 'robot'` in a text, as [kind, line]. */
 function kindSwitches(text: string): [string, number][] {
   const out: [string, number][] = [];
-  for (const p of PATTERNS) for (const m of text.matchAll(p)) out.push([m[1]!, text.slice(0, m.index).split('\n').length]);
+  for (const p of PATTERNS)
+    for (const m of text.matchAll(p)) out.push([m[1]!, text.slice(0, m.index).split('\n').length]);
   return out;
 }
 

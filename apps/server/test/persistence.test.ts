@@ -18,12 +18,19 @@ import { until } from './support/until.ts';
  * Mosquitto as a factory would run it: no anonymous clients, the shipped ACL, one password per
  * robot and one for the server, all from the credentials file the server and sim-robots read.
  */
-async function securedMosquitto(): Promise<{ broker: Awaited<ReturnType<typeof startMosquitto>>; credentials: MqttCredentials; file: string }> {
+async function securedMosquitto(): Promise<{
+  broker: Awaited<ReturnType<typeof startMosquitto>>;
+  credentials: MqttCredentials;
+  file: string;
+}> {
   const dir = mkdtempSync(join(tmpdir(), 'skillflow-mosq-auth-'));
   const scenario = loadScenarioDir(join(REPO, 'models/mrk40'));
   if (!scenario.ok) throw new Error('scenario');
   const file = join(dir, 'mrk40.robots.json');
-  const c = ensureMqttCredentials(file, [...scenario.value.kb.getRobots()].map((r) => r.id as string));
+  const c = ensureMqttCredentials(
+    file,
+    [...scenario.value.kb.getRobots()].map((r) => r.id as string),
+  );
   if (!c.ok) throw new Error(JSON.stringify(c.issues));
   const passwordFile = join(dir, 'passwd');
   writePasswordFile(passwordFile, { [c.value.server.username]: c.value.server.password, ...c.value.robots });
@@ -48,8 +55,17 @@ describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosqui
     const secured = await securedMosquitto();
     mosquitto = secured.broker;
     credentialsFile = secured.file;
-    fleet = await startSimFleet({ scenarioDir: join(REPO, 'models/mrk40'), brokerUrl: mosquitto.url, credentials: secured.credentials, speed: 40 });
-    listener = await connectMqtt(mosquitto.url, { clientId: 'order-listener', username: secured.credentials.server.username, password: secured.credentials.server.password });
+    fleet = await startSimFleet({
+      scenarioDir: join(REPO, 'models/mrk40'),
+      brokerUrl: mosquitto.url,
+      credentials: secured.credentials,
+      speed: 40,
+    });
+    listener = await connectMqtt(mosquitto.url, {
+      clientId: 'order-listener',
+      username: secured.credentials.server.username,
+      password: secured.credentials.server.password,
+    });
     await listener.subscribeAsync('uagv/v2/+/+/order', { qos: 1 });
     listener.on('message', (_t, p) => {
       const id = (JSON.parse(String(p)) as { orderId: string }).orderId;
@@ -69,15 +85,23 @@ describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosqui
     const first = await startServe(args);
     const get = async (url: string, path: string) => (await fetch(url + path)).json();
     await untilReady(first.url, 7);
-    const res = await fetch(`${first.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
+    const res = await fetch(`${first.url}/api/tasks`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }),
+    });
     const { id } = (await res.json()) as { id: string };
     // Kill while an action is in flight, after some were confirmed.
     await until(
       `run ${id} to have an action in flight after three were confirmed`,
       async () => {
         const before = (await get(first.url, `/api/tasks/${id}`)) as RunView;
-        if (['done', 'failed', 'blocked'].includes(before.state)) throw new Error(`ended before the crash: ${before.state} ${before.reason}`);
-        return before.steps.filter((s) => s.status === 'finished').length >= 3 && before.steps.some((s) => s.status === 'sent');
+        if (['done', 'failed', 'blocked'].includes(before.state))
+          throw new Error(`ended before the crash: ${before.state} ${before.reason}`);
+        return (
+          before.steps.filter((s) => s.status === 'finished').length >= 3 &&
+          before.steps.some((s) => s.status === 'sent')
+        );
       },
       { everyMs: 20 },
     );
@@ -93,7 +117,9 @@ describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosqui
       // sent twice after the restart, neither under a new id nor again under its own.
       expect(orders.size).toBe(after.steps.length);
       expect([...orders.values()]).toEqual(after.steps.map(() => 1));
-      const watch = (await get(second.url, `/api/kb/instances/${encodeURIComponent('Watch 0815')}`)) as { location: string };
+      const watch = (await get(second.url, `/api/kb/instances/${encodeURIComponent('Watch 0815')}`)) as {
+        location: string;
+      };
       expect(watch.location).toBe('Shipping');
     } finally {
       await second.stop();
@@ -104,20 +130,35 @@ describe('server crash (SIGKILL) mid-task, robots and server logged in to Mosqui
 describe('broker restart mid-task', () => {
   it('robot services and the server reconnect; the task finishes with no action lost or sent twice', async () => {
     const { broker: mosquitto, credentials, file } = await securedMosquitto();
-    const fleet = await startSimFleet({ scenarioDir: join(REPO, 'models/mrk40'), brokerUrl: mosquitto.url, credentials, speed: 40 });
+    const fleet = await startSimFleet({
+      scenarioDir: join(REPO, 'models/mrk40'),
+      brokerUrl: mosquitto.url,
+      credentials,
+      speed: 40,
+    });
     const server = await startServe(['--broker', mosquitto.url, '--robot-credentials', file, '--data', '']);
     const orders = new Map<string, number>();
     let listener: MqttClient | undefined;
     try {
       await untilReady(server.url, 7);
-      const res = await fetch(`${server.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock B5' } }) });
+      const res = await fetch(`${server.url}/api/tasks`, {
+        method: 'POST',
+        headers: { 'content-type': 'application/json' },
+        body: JSON.stringify({ task: 'bring_object', args: { object: 'Precise Clock B5' } }),
+      });
       const { id } = (await res.json()) as { id: string };
-      const atRestart = await untilRun(server.url, id, ['running'], (r) => r.steps.some((s) => s.status === 'sent'), { everyMs: 10 });
+      const atRestart = await untilRun(server.url, id, ['running'], (r) => r.steps.some((s) => s.status === 'sent'), {
+        everyMs: 10,
+      });
       await mosquitto.restart();
       const waiting = atRestart.steps.filter((s) => s.status === 'waiting').length;
       const inFlight = atRestart.steps.filter((s) => s.status === 'sent').length;
       // Count orders from here on: a step sent again would show up under a second order id.
-      listener = await connectMqtt(mosquitto.url, { clientId: 'order-listener-2', username: credentials.server.username, password: credentials.server.password });
+      listener = await connectMqtt(mosquitto.url, {
+        clientId: 'order-listener-2',
+        username: credentials.server.username,
+        password: credentials.server.password,
+      });
       await listener.subscribeAsync('uagv/v2/+/+/order', { qos: 1 });
       listener.on('message', (_t, p) => {
         const oid = (JSON.parse(String(p)) as { orderId: string }).orderId;
@@ -131,7 +172,9 @@ describe('broker restart mid-task', () => {
       expect(orders.size).toBeGreaterThanOrEqual(waiting);
       expect(orders.size).toBeLessThanOrEqual(waiting + inFlight);
       expect([...orders.values()].every((n) => n === 1)).toBe(true);
-      const part = (await (await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Precise Clock B5')}`)).json()) as { location: string };
+      const part = (await (
+        await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Precise Clock B5')}`)
+      ).json()) as { location: string };
       expect(part.location).toBe('Workplace');
     } finally {
       await listener?.endAsync();

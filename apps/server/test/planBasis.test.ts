@@ -20,11 +20,15 @@ import { until } from './support/until.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 const ALL = ['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi'];
-const post = (url: string, body: unknown) => fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
+const post = (url: string, body: unknown) =>
+  fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
 
 /** Until exactly `n` robots are online (also after one went offline). */
 const online = (url: string, n: number) =>
-  until(`exactly ${n} robots online at ${url}`, async () => (await getJson<{ online: boolean }[]>(`${url}/api/robots`)).filter((r) => r.online).length === n);
+  until(
+    `exactly ${n} robots online at ${url}`,
+    async () => (await getJson<{ online: boolean }[]>(`${url}/api/robots`)).filter((r) => r.online).length === n,
+  );
 
 describe('POST /api/plan: which oracle and robots, and the work queued on them', () => {
   let server: RunningServer;
@@ -35,7 +39,13 @@ describe('POST /api/plan: which oracle and robots, and the work queued on them',
     if (!r.ok) throw new Error(JSON.stringify(r.issues));
     server = r.value;
     // Slow robots (real time), so that a run is still busy while another plan is made.
-    fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, speed: 1, log: () => {}, ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}) });
+    fleet = await startSimFleet({
+      scenarioDir: MODELS,
+      brokerUrl: server.brokerUrl,
+      speed: 1,
+      log: () => {},
+      ...(server.mqttCredentials ? { credentials: server.mqttCredentials } : {}),
+    });
     await online(server.url, 7);
   }, 60_000);
   afterAll(async () => {
@@ -63,9 +73,19 @@ describe('POST /api/plan: which oracle and robots, and the work queued on them',
   }, 60_000);
 
   it('a robot busy with another run is as dear as the work queued on it', async () => {
-    const { id } = (await (await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).json()) as { id: string };
-    const busy = (await untilRun(server.url, id, ['running'], (r) => r.steps.some((s) => s.status === 'sent'))).steps.find((s) => s.status === 'sent')!.robot;
-    const plan = (await (await post(`${server.url}/api/plan`, { task: 'bring_object', args: { object: 'Crystalclear 40mm' }, oracle: 'fleet' })).json()) as Plan;
+    const { id } = (await (
+      await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Precise Clock A3' } })
+    ).json()) as { id: string };
+    const busy = (
+      await untilRun(server.url, id, ['running'], (r) => r.steps.some((s) => s.status === 'sent'))
+    ).steps.find((s) => s.status === 'sent')!.robot;
+    const plan = (await (
+      await post(`${server.url}/api/plan`, {
+        task: 'bring_object',
+        args: { object: 'Crystalclear 40mm' },
+        oracle: 'fleet',
+      })
+    ).json()) as Plan;
     expect(plan.basis.queuedS[busy!]).toBeGreaterThan(0);
     const used = plan.cost.perRobot.find((r) => r.robot === busy);
     if (used) expect(used.runtimeS).toBeGreaterThanOrEqual(plan.basis.queuedS[busy!]!);
@@ -99,7 +119,8 @@ describe('usage is learned from finished actions and kept', () => {
       const byskill = (skill: string) => run.steps.filter((s) => s.skill === skill && s.status === 'finished').length;
       for (const skill of new Set(run.steps.map((s) => s.skill))) expect(learned[skill]).toBe(byskill(skill));
       const config = executor.planContext('model').config!;
-      for (const [skill, n] of Object.entries(learned)) expect(config.usage[skill]).toBe((planner.usage[skill] ?? 0) + n);
+      for (const [skill, n] of Object.entries(learned))
+        expect(config.usage[skill]).toBe((planner.usage[skill] ?? 0) + n);
       // Robot costs follow the learned demand.
       const after = buildFleet(kb, config);
       expect(after.map((r) => r.staticCost)).not.toEqual(before.map((r) => r.staticCost));

@@ -18,7 +18,11 @@ const MODELS = join(REPO, 'models/mrk40');
 const allOnline = (url: string) => untilReady(url, 7);
 
 async function shipTheWatch(url: string): Promise<string> {
-  const res = await fetch(`${url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }) });
+  const res = await fetch(`${url}/api/tasks`, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: JSON.stringify({ task: 'ship_object', args: { x: 'Watch 0815' } }),
+  });
   const { id } = (await res.json()) as { id: string };
   const run = await untilRun(url, id, ['done', 'failed', 'blocked']);
   return `${run.state}${run.reason ? `: ${run.reason}` : ''}`;
@@ -32,7 +36,11 @@ describe('robot logins', () => {
     try {
       expect(server.output).toContain(`${join(cwd, '.data', 'mrk40.robots.json')}`);
       const broker = /MQTT broker for robot services: (mqtt:\/\/\S+)/.exec(server.output)![1]!;
-      const sims = await startCli(['sim-robots', '--models', MODELS, '--broker', broker, '--speed', '100'], /Baxter: online/, cwd);
+      const sims = await startCli(
+        ['sim-robots', '--models', MODELS, '--broker', broker, '--speed', '100'],
+        /Baxter: online/,
+        cwd,
+      );
       try {
         await allOnline(server.url);
         expect(await shipTheWatch(server.url)).toBe('done');
@@ -42,7 +50,9 @@ describe('robot logins', () => {
       // Elsewhere (no credentials file) sim-robots says where they are expected and what to do.
       const elsewhere = await runCli(['sim-robots', '--models', MODELS, '--broker', broker, '--robot', 'Kuka'], 20_000);
       expect(elsewhere.code).toBe(1);
-      expect(elsewhere.stderr).toMatch(/the broker wants passwords: skillflow serve writes them to .*mrk40\.robots\.json; start it first, or pass --robot-credentials FILE/);
+      expect(elsewhere.stderr).toMatch(
+        /the broker wants passwords: skillflow serve writes them to .*mrk40\.robots\.json; start it first, or pass --robot-credentials FILE/,
+      );
     } finally {
       await server.stop();
     }
@@ -50,18 +60,55 @@ describe('robot logins', () => {
 
   it('an external Mosquitto over TLS: serve and sim-robots with --broker mqtts://… --broker-ca, passwords and the ACL', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'skillflow-mqtts-'));
-    execFileSync('openssl', ['req', '-x509', '-newkey', 'rsa:2048', '-nodes', '-days', '1', '-subj', '/CN=127.0.0.1', '-addext', 'subjectAltName=IP:127.0.0.1', '-keyout', join(dir, 'key.pem'), '-out', join(dir, 'cert.pem')], { stdio: 'pipe', timeout: 20_000 });
+    execFileSync(
+      'openssl',
+      [
+        'req',
+        '-x509',
+        '-newkey',
+        'rsa:2048',
+        '-nodes',
+        '-days',
+        '1',
+        '-subj',
+        '/CN=127.0.0.1',
+        '-addext',
+        'subjectAltName=IP:127.0.0.1',
+        '-keyout',
+        join(dir, 'key.pem'),
+        '-out',
+        join(dir, 'cert.pem'),
+      ],
+      { stdio: 'pipe', timeout: 20_000 },
+    );
     const scenario = loadScenarioDir(MODELS);
     if (!scenario.ok) throw new Error('scenario');
     const file = join(dir, 'mrk40.robots.json');
-    const c = ensureMqttCredentials(file, [...scenario.value.kb.getRobots()].map((r) => r.id as string));
+    const c = ensureMqttCredentials(
+      file,
+      [...scenario.value.kb.getRobots()].map((r) => r.id as string),
+    );
     if (!c.ok) throw new Error(JSON.stringify(c.issues));
     writePasswordFile(join(dir, 'passwd'), { [c.value.server.username]: c.value.server.password, ...c.value.robots });
-    const mosquitto = await startMosquitto({ passwordFile: join(dir, 'passwd'), aclFile: SHIPPED_ACL, tls: { certFile: join(dir, 'cert.pem'), keyFile: join(dir, 'key.pem') } });
+    const mosquitto = await startMosquitto({
+      passwordFile: join(dir, 'passwd'),
+      aclFile: SHIPPED_ACL,
+      tls: { certFile: join(dir, 'cert.pem'), keyFile: join(dir, 'key.pem') },
+    });
     try {
       expect(mosquitto.url).toMatch(/^mqtts:/);
       // Without the CA the broker's certificate is not trusted: serve says so and stops.
-      const untrusted = await runCli(['serve', '--port', '0', '--data', '', '--broker', mosquitto.url, '--robot-credentials', file]);
+      const untrusted = await runCli([
+        'serve',
+        '--port',
+        '0',
+        '--data',
+        '',
+        '--broker',
+        mosquitto.url,
+        '--robot-credentials',
+        file,
+      ]);
       expect(untrusted.code).toBe(1);
       expect(untrusted.stderr).toMatch(/cannot connect to the MQTT broker mqtts:.*TLS/);
       const tls = ['--broker', mosquitto.url, '--broker-ca', join(dir, 'cert.pem'), '--robot-credentials', file];

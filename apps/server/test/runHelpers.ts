@@ -22,14 +22,22 @@ export interface RunView {
   createdAt: string;
   endedAt?: string;
   durationSeconds?: number;
-  plan: { visits: { key: string; kind: string; after: string[]; task: string; node: string }[]; steps: { key: string; robot: string }[] } | null;
+  plan: {
+    visits: { key: string; kind: string; after: string[]; task: string; node: string }[];
+    steps: { key: string; robot: string }[];
+  } | null;
   steps: { key: string; robot: string; skill: string; status: string }[];
   nodes: { key: string; kind: string; state: string; worker?: { state?: string } }[];
 }
 
 export type Serve = Awaited<ReturnType<typeof startServe>>;
 
-export const post = (url: string, body?: unknown) => fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, ...(body === undefined ? {} : { body: JSON.stringify(body) }) });
+export const post = (url: string, body?: unknown) =>
+  fetch(url, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    ...(body === undefined ? {} : { body: JSON.stringify(body) }),
+  });
 
 export async function getJson<T>(url: string): Promise<T> {
   const r = await fetch(url);
@@ -38,9 +46,18 @@ export async function getJson<T>(url: string): Promise<T> {
 }
 
 /** `skillflow sim-robots` against a running serve, logging in with the credentials serve wrote; resolves once `count` robots are ready. */
-export async function startRobots(serve: Serve, models: string, count: number, speed = 200): Promise<{ child: ChildProcess; stop(): Promise<void> }> {
+export async function startRobots(
+  serve: Serve,
+  models: string,
+  count: number,
+  speed = 200,
+): Promise<{ child: ChildProcess; stop(): Promise<void> }> {
   const broker = /robot services: (\S+)/.exec(serve.output)![1]!;
-  const child = spawn(process.execPath, [CLI, 'sim-robots', '--models', models, '--broker', broker, '--data', serve.dataDir!, '--speed', String(speed)], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(
+    process.execPath,
+    [CLI, 'sim-robots', '--models', models, '--broker', broker, '--data', serve.dataDir!, '--speed', String(speed)],
+    { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] },
+  );
   let output = '';
   child.stdout!.on('data', (d) => (output += d));
   child.stderr!.on('data', (d) => (output += d));
@@ -57,14 +74,20 @@ export async function startRobots(serve: Serve, models: string, count: number, s
 }
 
 /** Until the server plans with `count` robots (online, factsheet arrived); fails naming how many are. */
-export async function untilReady(url: string, count: number, broken: () => string | undefined = () => undefined): Promise<void> {
+export async function untilReady(
+  url: string,
+  count: number,
+  broken: () => string | undefined = () => undefined,
+): Promise<void> {
   let ready: string[] = [];
   await until(
     () => `${count} robots ready at ${url} (ready: ${ready.join(', ') || 'none'})`,
     async () => {
       const why = broken();
       if (why) throw new Error(why);
-      ready = (await getJson<{ id: string; ready: boolean }[]>(`${url}/api/robots`)).filter((x) => x.ready).map((x) => x.id);
+      ready = (await getJson<{ id: string; ready: boolean }[]>(`${url}/api/robots`))
+        .filter((x) => x.ready)
+        .map((x) => x.id);
       return ready.length >= count;
     },
     { everyMs: 50 },
@@ -72,10 +95,17 @@ export async function untilReady(url: string, count: number, broken: () => strin
 }
 
 /** Until run `id` is in one of `states` (and `what` holds); fails naming the state it is in. */
-export async function untilRun(url: string, id: string, states: readonly string[], what: (run: RunView) => boolean = () => true, options: UntilOptions = {}): Promise<RunView> {
+export async function untilRun(
+  url: string,
+  id: string,
+  states: readonly string[],
+  what: (run: RunView) => boolean = () => true,
+  options: UntilOptions = {},
+): Promise<RunView> {
   let last: RunView | undefined;
   return until(
-    () => `run ${id} to be ${states.join('/')} (it is ${last ? `${last.state}${last.reason ? `: ${last.reason}` : ''}` : 'not found'})`,
+    () =>
+      `run ${id} to be ${states.join('/')} (it is ${last ? `${last.state}${last.reason ? `: ${last.reason}` : ''}` : 'not found'})`,
     async () => {
       const r = await fetch(`${url}/api/tasks/${id}`);
       last = r.status === 200 ? ((await r.json()) as RunView) : undefined;
@@ -85,7 +115,12 @@ export async function untilRun(url: string, id: string, states: readonly string[
   );
 }
 
-export async function start(url: string, task: string, args: Record<string, string>, startedBy?: unknown): Promise<string> {
+export async function start(
+  url: string,
+  task: string,
+  args: Record<string, string>,
+  startedBy?: unknown,
+): Promise<string> {
   const res = await post(`${url}/api/tasks`, { task, args, ...(startedBy ? { startedBy } : {}) });
   if (res.status !== 202) throw new Error(`POST /api/tasks: ${res.status} ${await res.text()}`);
   return ((await res.json()) as { id: string }).id;
@@ -95,7 +130,9 @@ export async function start(url: string, task: string, args: Record<string, stri
 export async function runEvents(url: string, id: string, after = 0): Promise<RunEvent[]> {
   const out: RunEvent[] = [];
   for (;;) {
-    const page = await getJson<{ events: RunEvent[]; last: number; more: boolean }>(`${url}/api/tasks/${id}/events?after=${after}`);
+    const page = await getJson<{ events: RunEvent[]; last: number; more: boolean }>(
+      `${url}/api/tasks/${id}/events?after=${after}`,
+    );
     out.push(...page.events);
     after = page.last;
     if (!page.more) return out;
@@ -103,17 +140,22 @@ export async function runEvents(url: string, id: string, after = 0): Promise<Run
 }
 
 /** The `/api/events` WebSocket, collecting what it receives. */
-export async function listen(url: string): Promise<{ events: RunEvent[]; close(): Promise<void>; next(match: (e: RunEvent) => boolean, what?: string): Promise<RunEvent> }> {
+export async function listen(url: string): Promise<{
+  events: RunEvent[];
+  close(): Promise<void>;
+  next(match: (e: RunEvent) => boolean, what?: string): Promise<RunEvent>;
+}> {
   const ws = new WebSocket(`${url.replace('http', 'ws')}/api/events`);
   const events: RunEvent[] = [];
   const waiters: { match: (e: RunEvent) => boolean; done: (e: RunEvent) => void }[] = [];
   ws.on('message', (d) => {
     const e = JSON.parse(String(d)) as RunEvent;
     events.push(e);
-    for (const w of [...waiters]) if (w.match(e)) {
-      waiters.splice(waiters.indexOf(w), 1);
-      w.done(e);
-    }
+    for (const w of [...waiters])
+      if (w.match(e)) {
+        waiters.splice(waiters.indexOf(w), 1);
+        w.done(e);
+      }
   });
   await new Promise((r) => ws.once('open', r));
   return {

@@ -4,14 +4,26 @@
 // store, also after the server restarted; the run list says who started a run and how long it took.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startServe } from './helpers.ts';
-import { getJson, listen, post, runEvents, start, startRobots, untilRun, type RunEvent, type RunView, type Serve } from './runHelpers.ts';
+import {
+  getJson,
+  listen,
+  post,
+  runEvents,
+  start,
+  startRobots,
+  untilRun,
+  type RunEvent,
+  type RunView,
+  type Serve,
+} from './runHelpers.ts';
 
 const MODELS = 'models/mrk40';
 
 /** The node_state events of a run, by node key. */
 function nodeStates(events: readonly RunEvent[]): Map<string, RunEvent[]> {
   const out = new Map<string, RunEvent[]>();
-  for (const e of events) if (e.type === 'node_state') out.set(e['node'] as string, [...(out.get(e['node'] as string) ?? []), e]);
+  for (const e of events)
+    if (e.type === 'node_state') out.set(e['node'] as string, [...(out.get(e['node'] as string) ?? []), e]);
   return out;
 }
 
@@ -41,12 +53,17 @@ describe('a run node by node, live and replayed', () => {
 
     const visits = run.plan!.visits;
     // Every kind on the path is there: the entry, the if, the subtask calls and their nodes, the robot actions, the message, the end.
-    expect(new Set(visits.map((v) => v.kind))).toEqual(new Set(['entry', 'if', 'call', 'computation', 'selector', 'robot', 'turnover', 'interaction', 'end']));
+    expect(new Set(visits.map((v) => v.kind))).toEqual(
+      new Set(['entry', 'if', 'call', 'computation', 'selector', 'robot', 'turnover', 'interaction', 'end']),
+    );
     const states = nodeStates(events);
     expect([...states.keys()].sort()).toEqual(visits.map((v) => v.key).sort());
     const seqOf = (key: string, state: string) => states.get(key)!.find((e) => e['state'] === state)!.seq;
     for (const v of visits) {
-      expect(states.get(v.key)!.map((e) => e['state']), v.key).toEqual(['entered', 'left']);
+      expect(
+        states.get(v.key)!.map((e) => e['state']),
+        v.key,
+      ).toEqual(['entered', 'left']);
       expect(states.get(v.key)![0]).toMatchObject({ taskId: v.task, nodeId: v.node, kind: v.kind });
       // Reached only once what it waits for is done.
       for (const k of v.after) expect(seqOf(v.key, 'entered'), `${v.key} after ${k}`).toBeGreaterThan(seqOf(k, 'left'));
@@ -54,26 +71,42 @@ describe('a run node by node, live and replayed', () => {
     // Nodes that wait for the same actions are entered in the order of the path.
     const entered = events.filter((e) => e.type === 'node_state' && e['state'] === 'entered').map((e) => e['node']);
     for (let i = 1; i < visits.length; i++) {
-      if (visits[i]!.after.join() === visits[i - 1]!.after.join()) expect(entered.indexOf(visits[i]!.key)).toBeGreaterThan(entered.indexOf(visits[i - 1]!.key));
+      if (visits[i]!.after.join() === visits[i - 1]!.after.join())
+        expect(entered.indexOf(visits[i]!.key)).toBeGreaterThan(entered.indexOf(visits[i - 1]!.key));
     }
     // A robot node is entered when its action is sent and left when it finished.
     for (const s of run.steps) {
       const sent = events.find((e) => e.type === 'action_sent' && e['step'] === s.key)!;
-      const finished = events.find((e) => e.type === 'action_state' && e['step'] === s.key && e['status'] === 'finished')!;
+      const finished = events.find(
+        (e) => e.type === 'action_state' && e['step'] === s.key && e['status'] === 'finished',
+      )!;
       expect(seqOf(s.key, 'entered')).toBeGreaterThan(sent.seq);
       expect(seqOf(s.key, 'left')).toBeGreaterThan(finished.seq);
     }
     // The message of the path's interaction node is said at that node.
     const shipped = visits.find((v) => v.node === 'shipped')!;
     const said = events.find((e) => e.type === 'speech' && e['node'] === shipped.key)!;
-    expect(said).toMatchObject({ text: 'The Watch 0815 is at the shipping station.', kind: 'say', taskId: 'ship_object', nodeId: 'shipped' });
+    expect(said).toMatchObject({
+      text: 'The Watch 0815 is at the shipping station.',
+      kind: 'say',
+      taskId: 'ship_object',
+      nodeId: 'shipped',
+    });
     expect(said.seq).toBeGreaterThan(seqOf(shipped.key, 'entered'));
     expect(said.seq).toBeLessThan(seqOf(shipped.key, 'left'));
     // The run list: who started it, when, how long it took.
     const listed = (await getJson<Record<string, unknown>[]>(`${serve.url}/api/tasks`)).find((r) => r['id'] === id)!;
-    expect(listed).toMatchObject({ task: 'ship_object', args: { x: 'Watch 0815' }, state: 'done', startedBy: { kind: 'editor' } });
+    expect(listed).toMatchObject({
+      task: 'ship_object',
+      args: { x: 'Watch 0815' },
+      state: 'done',
+      startedBy: { kind: 'editor' },
+    });
     expect(Date.parse(listed['endedAt'] as string)).toBeGreaterThanOrEqual(Date.parse(listed['createdAt'] as string));
-    expect(listed['durationSeconds']).toBeCloseTo((Date.parse(listed['endedAt'] as string) - Date.parse(listed['createdAt'] as string)) / 1000, 1);
+    expect(listed['durationSeconds']).toBeCloseTo(
+      (Date.parse(listed['endedAt'] as string) - Date.parse(listed['createdAt'] as string)) / 1000,
+      1,
+    );
   }, 120_000);
 
   it('a page that loses its connection mid-run catches up with ?after=SEQ and misses no event', async () => {
@@ -88,7 +121,9 @@ describe('a run node by node, live and replayed', () => {
     // Back online: everything after the last event it saw, page by page.
     const missed: RunEvent[] = [];
     for (let after = last; ; ) {
-      const page = await getJson<{ events: RunEvent[]; last: number; more: boolean }>(`${serve.url}/api/events?after=${after}`);
+      const page = await getJson<{ events: RunEvent[]; last: number; more: boolean }>(
+        `${serve.url}/api/events?after=${after}`,
+      );
       missed.push(...page.events);
       after = page.last;
       if (!page.more) break;
@@ -113,7 +148,11 @@ describe('a run node by node, live and replayed', () => {
     const unknown = await fetch(`${serve.url}/api/tasks/no-such-run/events?after=0`);
     expect(unknown.status).toBe(404);
     expect(((await unknown.json()) as { code: string }).code).toBe('unknown_task_run');
-    const badBy = await post(`${serve.url}/api/tasks`, { task: 'bring_object', args: { object: 'Precise Clock A3' }, startedBy: { kind: 'voice' } });
+    const badBy = await post(`${serve.url}/api/tasks`, {
+      task: 'bring_object',
+      args: { object: 'Precise Clock A3' },
+      startedBy: { kind: 'voice' },
+    });
     expect(badBy.status).toBe(400);
   });
 });

@@ -5,7 +5,11 @@ import WebSocket from 'ws';
 import { startServe } from './helpers.ts';
 
 /** Opens a raw WebSocket handshake to `path` and resolves with the socket once upgraded. */
-function rawUpgrade(url: string, path: string, headers: Record<string, string> = {}): Promise<{ socket: net.Socket; status: number }> {
+function rawUpgrade(
+  url: string,
+  path: string,
+  headers: Record<string, string> = {},
+): Promise<{ socket: net.Socket; status: number }> {
   const u = new URL(url);
   return new Promise((resolve, reject) => {
     const socket = net.connect({ host: u.hostname, port: Number(u.port) });
@@ -15,7 +19,9 @@ function rawUpgrade(url: string, path: string, headers: Record<string, string> =
       const extra = Object.entries({ Host: u.host, ...headers })
         .map(([k, v]) => `${k}: ${v}\r\n`)
         .join('');
-      socket.write(`GET ${path} HTTP/1.1\r\n${extra}Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Version: 13\r\nSec-WebSocket-Key: ${randomBytes(16).toString('base64')}\r\n\r\n`);
+      socket.write(
+        `GET ${path} HTTP/1.1\r\n${extra}Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Version: 13\r\nSec-WebSocket-Key: ${randomBytes(16).toString('base64')}\r\n\r\n`,
+      );
     });
     const onData = (d: Buffer) => {
       head += d.toString('latin1');
@@ -31,12 +37,17 @@ function rawUpgrade(url: string, path: string, headers: Record<string, string> =
 /** A client frame: FIN/RSV/opcode byte, payload, masked unless told otherwise. */
 function frame(first: number, payload: Buffer, masked = true): Buffer {
   const len = payload.length;
-  const lenBytes = len < 126 ? Buffer.from([len | (masked ? 0x80 : 0)]) : len < 65536 ? Buffer.from([126 | (masked ? 0x80 : 0), len >> 8, len & 255]) : (() => {
-    const b = Buffer.alloc(9);
-    b[0] = 127 | (masked ? 0x80 : 0);
-    b.writeBigUInt64BE(BigInt(len), 1);
-    return b;
-  })();
+  const lenBytes =
+    len < 126
+      ? Buffer.from([len | (masked ? 0x80 : 0)])
+      : len < 65536
+        ? Buffer.from([126 | (masked ? 0x80 : 0), len >> 8, len & 255])
+        : (() => {
+            const b = Buffer.alloc(9);
+            b[0] = 127 | (masked ? 0x80 : 0);
+            b.writeBigUInt64BE(BigInt(len), 1);
+            return b;
+          })();
   if (!masked) return Buffer.concat([Buffer.from([first]), lenBytes, payload]);
   const mask = randomBytes(4);
   const body = Buffer.from(payload.map((x, i) => x ^ mask[i % 4]!));
@@ -104,10 +115,18 @@ describe('one bad frame or foreign page must not stop the factory', () => {
   });
 
   it('cross-site form posts are refused: the run is not cancelled', async () => {
-    const started = await fetch(`${server.url}/api/tasks`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ task: 'bring_object', args: { object: 'EdelGold B-' } }) });
+    const started = await fetch(`${server.url}/api/tasks`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ task: 'bring_object', args: { object: 'EdelGold B-' } }),
+    });
     const { id } = (await started.json()) as { id: string };
     for (const action of ['cancel', 'pause', 'resume']) {
-      const res = await fetch(`${server.url}/api/tasks/${id}/${action}`, { method: 'POST', headers: { 'content-type': 'text/plain', origin: 'https://evil.example' }, body: 'x' });
+      const res = await fetch(`${server.url}/api/tasks/${id}/${action}`, {
+        method: 'POST',
+        headers: { 'content-type': 'text/plain', origin: 'https://evil.example' },
+        body: 'x',
+      });
       expect(res.status).toBe(403);
       expect(((await res.json()) as { code: string }).code).toBe('forbidden_origin');
     }
@@ -118,7 +137,9 @@ describe('one bad frame or foreign page must not stop the factory', () => {
   it('a request under a foreign host name (DNS rebinding) is refused', async () => {
     const u = new URL(server.url);
     const status = await new Promise<number>((done, fail) => {
-      const socket = net.connect({ host: u.hostname, port: Number(u.port) }, () => socket.write(`GET /api/robots HTTP/1.1\r\nHost: attacker.example:${u.port}\r\nConnection: close\r\n\r\n`));
+      const socket = net.connect({ host: u.hostname, port: Number(u.port) }, () =>
+        socket.write(`GET /api/robots HTTP/1.1\r\nHost: attacker.example:${u.port}\r\nConnection: close\r\n\r\n`),
+      );
       let text = '';
       socket.on('data', (d) => (text += d));
       socket.on('end', () => done(Number(/^HTTP\/1\.1 (\d+)/.exec(text)?.[1] ?? 0)));

@@ -18,7 +18,9 @@ describe.each(['mrk40', 'workshop'])('the %s tasks as file data', (scenario) => 
       const back = taskFromFileData(JSON.parse(JSON.stringify(taskToFileData(r.value.task))));
       expect(back).toEqual({ ok: true, value: r.value.task });
       const strip = (i: { file?: string; line?: number }) => ({ ...i, file: undefined, line: undefined });
-      expect(validateTaskGraph(r.value.task, { library, kb }).map(strip)).toEqual(validateTask(r.value.task.id, library, kb).map(strip));
+      expect(validateTaskGraph(r.value.task, { library, kb }).map(strip)).toEqual(
+        validateTask(r.value.task.id, library, kb).map(strip),
+      );
     });
   }
 });

@@ -8,19 +8,34 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { REPO, startServe } from './helpers.ts';
-import { getJson, listen, post, runEvents, start, startRobots, untilRun, type RunEvent, type RunView, type Serve } from './runHelpers.ts';
+import {
+  getJson,
+  listen,
+  post,
+  runEvents,
+  start,
+  startRobots,
+  untilRun,
+  type RunEvent,
+  type RunView,
+  type Serve,
+} from './runHelpers.ts';
 import { until } from './support/until.ts';
 
 const FIXTURE = 'apps/server/test/fixtures/worker-step';
 
-const done = (url: string, run: string, step: string, body?: unknown) => post(`${url}/api/tasks/${run}/steps/${encodeURIComponent(step)}/done`, body);
+const done = (url: string, run: string, step: string, body?: unknown) =>
+  post(`${url}/api/tasks/${run}/steps/${encodeURIComponent(step)}/done`, body);
 
 /** The fixture with the worker's time weighing `weight` per second. */
 function withWeight(weight: number): string {
   const dir = mkdtempSync(join(tmpdir(), 'worker-step-'));
   cpSync(join(REPO, FIXTURE), dir, { recursive: true });
   const file = join(dir, 'planner.yaml');
-  writeFileSync(file, readFileSync(file, 'utf8').replace('  location: Workplace\n', `  location: Workplace\n  weight: ${weight}\n`));
+  writeFileSync(
+    file,
+    readFileSync(file, 'utf8').replace('  location: Workplace\n', `  location: Workplace\n  weight: ${weight}\n`),
+  );
   return dir;
 }
 
@@ -42,14 +57,27 @@ describe('worker steps on the parts desk (the worker’s time weighs 10 per seco
     const id = await start(serve.url, 'fetch_part', { part: 'part_17' });
     const run = await untilRun(serve.url, id, ['done', 'failed', 'blocked']);
     expect(run.state).toBe('done');
-    const plan = run.plan as unknown as { variant: { choices: string[] }; worker: { steps: unknown[]; note: string }; cost: { total: number } };
+    const plan = run.plan as unknown as {
+      variant: { choices: string[] };
+      worker: { steps: unknown[]; note: string };
+      cost: { total: number };
+    };
     expect(plan.variant.choices).toEqual(['branch 1 of who']);
-    expect(run.steps.map((s) => `${s.robot} ${s.skill}`)).toEqual(['courier move', 'courier grab', 'courier move', 'courier place']);
+    expect(run.steps.map((s) => `${s.robot} ${s.skill}`)).toEqual([
+      'courier move',
+      'courier grab',
+      'courier move',
+      'courier place',
+    ]);
     expect(plan.worker.steps).toEqual([]);
-    expect(plan.worker.note).toBe(`A robot does it: asking the worker instead, 'Please fetch the front wheel from the storage.' (56 s of their time × weight 10 = 560), makes the plan cost 560, ${Math.round((560 - plan.cost.total) * 10) / 10} more.`);
+    expect(plan.worker.note).toBe(
+      `A robot does it: asking the worker instead, 'Please fetch the front wheel from the storage.' (56 s of their time × weight 10 = 560), makes the plan cost 560, ${Math.round((560 - plan.cost.total) * 10) / 10} more.`,
+    );
     const events = await runEvents(serve.url, id);
     expect(events.some((e) => e.type === 'worker_step')).toBe(false);
-    expect(((await getJson<{ location: string }>(`${serve.url}/api/kb/instances/part_17`)) as { location: string }).location).toBe('Workplace');
+    expect(
+      ((await getJson<{ location: string }>(`${serve.url}/api/kb/instances/part_17`)) as { location: string }).location,
+    ).toBe('Workplace');
   }, 60_000);
 
   it('waits for the worker’s done before the courier moves, then goes on', async () => {
@@ -71,7 +99,10 @@ describe('worker steps on the parts desk (the worker’s time weighs 10 per seco
       const run = await getJson<RunView>(`${serve.url}/api/tasks/${id}`);
       expect(run.state).toBe('running');
       expect(run.steps.every((s) => s.status === 'waiting')).toBe(true);
-      expect(run.nodes.find((n) => n.key === 'unpack')).toMatchObject({ state: 'entered', worker: { state: 'waiting' } });
+      expect(run.nodes.find((n) => n.key === 'unpack')).toMatchObject({
+        state: 'entered',
+        worker: { state: 'waiting' },
+      });
       expect(socket.events.some((e) => e.task === id && e.type === 'action_sent')).toBe(false);
 
       const ok = await done(serve.url, id, 'unpack');
@@ -82,9 +113,16 @@ describe('worker steps on the parts desk (the worker’s time weighs 10 per seco
       const confirmed = events.find((e) => e.type === 'worker_step' && e['state'] === 'done')!;
       const firstSent = events.find((e) => e.type === 'action_sent')!;
       expect(firstSent.seq).toBeGreaterThan(confirmed.seq);
-      expect(events.filter((e) => e.type === 'node_state' && e['node'] === 'unpack').map((e) => e['state'])).toEqual(['entered', 'left']);
+      expect(events.filter((e) => e.type === 'node_state' && e['node'] === 'unpack').map((e) => e['state'])).toEqual([
+        'entered',
+        'left',
+      ]);
       // Said once: the worker step carries its text, no speech repeats it.
-      expect(events.some((e) => e.type === 'speech' && (e['node'] === 'unpack' || String(e['text']).includes('Please unpack')))).toBe(false);
+      expect(
+        events.some(
+          (e) => e.type === 'speech' && (e['node'] === 'unpack' || String(e['text']).includes('Please unpack')),
+        ),
+      ).toBe(false);
       // Once done, it is not waiting any more.
       const again = await done(serve.url, id, 'unpack');
       expect(again.status).toBe(409);
@@ -100,30 +138,52 @@ describe('worker steps on the parts desk (the worker’s time weighs 10 per seco
     try {
       const id = await start(serve.url, 'check_part', { part: 'part_17' });
       const asked = await socket.next((e) => e.task === id && e.type === 'worker_step' && e['state'] === 'waiting');
-      expect(asked).toMatchObject({ step: 'ask', text: { en: 'Is the front wheel scratched?' }, expects: 'answer', options: ['yes', 'no'], timeoutSeconds: 2 });
+      expect(asked).toMatchObject({
+        step: 'ask',
+        text: { en: 'Is the front wheel scratched?' },
+        expects: 'answer',
+        options: ['yes', 'no'],
+        timeoutSeconds: 2,
+      });
       // Nobody answers: after its 2 s the step has timed out and a person is asked what to do.
       const blocked = await socket.next((e) => e.task === id && e.type === 'transfer_of_control');
       expect(blocked).toMatchObject({ step: 'ask', options: ['retry', 'skip', 'abort'] });
-      expect(String(blocked['reason'])).toBe('nobody confirmed the worker\'s step "Is the front wheel scratched?" within 2 s');
-      expect(socket.events.find((e) => e.task === id && e.type === 'worker_step' && e['state'] === 'timed_out')!.seq).toBeLessThan(blocked.seq);
+      expect(String(blocked['reason'])).toBe(
+        'nobody confirmed the worker\'s step "Is the front wheel scratched?" within 2 s',
+      );
+      expect(
+        socket.events.find((e) => e.task === id && e.type === 'worker_step' && e['state'] === 'timed_out')!.seq,
+      ).toBeLessThan(blocked.seq);
       const run = await getJson<RunView>(`${serve.url}/api/tasks/${id}`);
       expect(run.state).toBe('blocked');
       expect(run.nodes.find((n) => n.key === 'ask')).toMatchObject({ state: 'failed', detail: 'timed out' });
       expect((await done(serve.url, id, 'ask', { answer: 'no' })).status).toBe(409);
 
       expect((await post(`${serve.url}/api/tasks/${id}/resolve`, { action: 'retry' })).status).toBe(200);
-      await socket.next((e) => e.task === id && e.type === 'worker_step' && e['state'] === 'waiting' && e.seq > blocked.seq);
+      await socket.next(
+        (e) => e.task === id && e.type === 'worker_step' && e['state'] === 'waiting' && e.seq > blocked.seq,
+      );
       const wrong = await done(serve.url, id, 'ask', { answer: 'maybe' });
       expect(wrong.status).toBe(400);
       expect(await wrong.json()).toMatchObject({ code: 'not_an_option', options: ['yes', 'no'] });
       expect((await done(serve.url, id, 'ask', { answer: 'No' })).status).toBe(200);
       expect((await untilRun(serve.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
       const events = await runEvents(serve.url, id);
-      expect(events.filter((e) => e.type === 'worker_step').map((e) => e['state'])).toEqual(['waiting', 'timed_out', 'waiting', 'done']);
+      expect(events.filter((e) => e.type === 'worker_step').map((e) => e['state'])).toEqual([
+        'waiting',
+        'timed_out',
+        'waiting',
+        'done',
+      ]);
       expect(events.filter((e) => e.type === 'worker_step').at(-1)!['answer']).toBe('no');
-      expect(events.filter((e) => e.type === 'node_state' && e['node'] === 'ask').map((e) => `${e['state']}${e['detail'] ? ` ${e['detail']}` : ''}`)).toEqual(['entered', 'failed timed out', 'entered', 'left no']);
+      expect(
+        events
+          .filter((e) => e.type === 'node_state' && e['node'] === 'ask')
+          .map((e) => `${e['state']}${e['detail'] ? ` ${e['detail']}` : ''}`),
+      ).toEqual(['entered', 'failed timed out', 'entered', 'left no']);
       // The log node after it and the robot after that ran in order.
-      const seqOf = (key: string, state: string) => events.find((e) => e.type === 'node_state' && e['node'] === key && e['state'] === state)!.seq;
+      const seqOf = (key: string, state: string) =>
+        events.find((e) => e.type === 'node_state' && e['node'] === key && e['state'] === state)!.seq;
       expect(seqOf('note', 'entered')).toBeGreaterThan(seqOf('ask', 'left'));
       expect(seqOf('go', 'entered')).toBeGreaterThan(seqOf('note', 'left'));
     } finally {
@@ -141,13 +201,26 @@ describe('worker steps when the worker’s time weighs less than the robot’s (
     try {
       const id = await start(serve.url, 'fetch_part', { part: 'part_17' });
       const waiting = await socket.next((e) => e.task === id && e.type === 'worker_step');
-      expect(waiting).toMatchObject({ step: 'ask', state: 'waiting', text: { en: 'Please fetch the front wheel from the storage.' }, expects: 'done', timeoutSeconds: 300 });
+      expect(waiting).toMatchObject({
+        step: 'ask',
+        state: 'waiting',
+        text: { en: 'Please fetch the front wheel from the storage.' },
+        expects: 'done',
+        timeoutSeconds: 300,
+      });
       const run = await getJson<RunView>(`${serve.url}/api/tasks/${id}`);
-      const plan = run.plan as unknown as { variant: { choices: string[] }; worker: { steps: { key: string; seconds: number; cost: number }[]; note: string }; runnersUp: { why: string; cost: number }[]; steps: unknown[] };
+      const plan = run.plan as unknown as {
+        variant: { choices: string[] };
+        worker: { steps: { key: string; seconds: number; cost: number }[]; note: string };
+        runnersUp: { why: string; cost: number }[];
+        steps: unknown[];
+      };
       expect(plan.variant.choices).toEqual(['branch 2 of who']);
       expect(plan.steps).toEqual([]);
       expect(plan.worker.steps).toMatchObject([{ key: 'ask', seconds: 56, cost: 56 }]);
-      expect(plan.worker.note).toMatch(/^The worker is asked: 'Please fetch the front wheel from the storage\.' \(56 s of their time × weight 1 = 56\); the best way without them \(courier\) costs [\d.]+, [\d.]+ more\.$/);
+      expect(plan.worker.note).toMatch(
+        /^The worker is asked: 'Please fetch the front wheel from the storage\.' \(56 s of their time × weight 1 = 56\); the best way without them \(courier\) costs [\d.]+, [\d.]+ more\.$/,
+      );
       expect(plan.runnersUp[0]!.why).toMatch(/\(courier instead of asking the worker\)$/);
       // What the worker does is recorded once they said so, not before.
       expect((await getJson<{ location: string }>(`${serve.url}/api/kb/instances/part_17`)).location).toBe('Storage');
@@ -188,11 +261,25 @@ describe('worker steps when the worker’s time weighs less than the robot’s (
     robots = await startRobots(second, models, 1);
     try {
       // Taken up again: the worker is told again, with the same step.
-      const run = await untilRun(second.url, id, ['running'], (r) => r.nodes.some((n) => n.worker?.state === 'waiting'));
+      const run = await untilRun(second.url, id, ['running'], (r) =>
+        r.nodes.some((n) => n.worker?.state === 'waiting'),
+      );
       expect(run.nodes.find((n) => n.key === 'ask')!.state).toBe('entered');
-      const again = await until('the restarted server to tell the worker again', async () => (await runEvents(second.url, id, before.seq)).find((e) => e.type === 'worker_step' && e['state'] === 'waiting'), { everyMs: 40 });
+      const again = await until(
+        'the restarted server to tell the worker again',
+        async () =>
+          (await runEvents(second.url, id, before.seq)).find(
+            (e) => e.type === 'worker_step' && e['state'] === 'waiting',
+          ),
+        { everyMs: 40 },
+      );
       // Its time runs from when it first began to wait.
-      expect(again).toMatchObject({ step: 'ask', text: before['text'] as object, timeoutSeconds: 300, since: before['since'] as string });
+      expect(again).toMatchObject({
+        step: 'ask',
+        text: before['text'] as object,
+        timeoutSeconds: 300,
+        since: before['since'] as string,
+      });
       expect((await done(second.url, id, 'ask')).status).toBe(200);
       expect((await untilRun(second.url, id, ['done', 'failed', 'blocked'])).state).toBe('done');
     } finally {

@@ -10,7 +10,15 @@ import { loadScenarioDir } from '../src/scenario.ts';
 import { startServer, type RunningServer } from '../src/server.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { REPO } from './helpers.ts';
-import { firstTryRate, planCells, playStudy, STUDY_PLANS, studySentences, type Lang, type StudyOutcome } from './dialogue/study.ts';
+import {
+  firstTryRate,
+  planCells,
+  playStudy,
+  STUDY_PLANS,
+  studySentences,
+  type Lang,
+  type StudyOutcome,
+} from './dialogue/study.ts';
 import { untilReady } from './runHelpers.ts';
 
 const MODELS = join(REPO, 'models/workshop');
@@ -20,7 +28,8 @@ describe('the study sentences are held out', () => {
   if (!loaded.ok) throw new Error(JSON.stringify(loaded.issues));
   for (const lang of ['en', 'de'] as const) {
     it(`${lang}: none has the shape of a training sentence`, () => {
-      for (const text of studySentences(lang)) expect(trainingSentencesMatching(loaded.value.kb, loaded.value.library, text, lang), text).toEqual([]);
+      for (const text of studySentences(lang))
+        expect(trainingSentencesMatching(loaded.value.kb, loaded.value.library, text, lang), text).toEqual([]);
     });
   }
 });
@@ -36,7 +45,12 @@ for (const lang of ['en', 'de'] as const satisfies readonly Lang[]) {
       const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 } });
       if (!r.ok) throw new Error(JSON.stringify(r.issues));
       server = r.value;
-      fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 400 });
+      fleet = await startSimFleet({
+        scenarioDir: MODELS,
+        brokerUrl: server.brokerUrl,
+        credentials: server.mqttCredentials!,
+        speed: 400,
+      });
       await untilReady(server.url, fleet.robots.size);
       // The study is played once, here: every test below reads its outcome, whichever runs first.
       outcome = await playStudy(server.url, lang, `study-${lang}`);
@@ -58,9 +72,18 @@ for (const lang of ['en', 'de'] as const satisfies readonly Lang[]) {
 
     it(`speaks ${lang === 'en' ? 'English' : 'German'} throughout, with display names, and says what it does`, () => {
       expect(outcome.heard.filter((r) => r.lang !== lang)).toEqual([]);
-      if (lang === 'de') expect(outcome.heard.filter((r) => /\b(Ball|Rectangle|Workpiece) \d|\b(glue|screw|left|right|top|bottom|red|blue|green|yellow|white|black)\b/.test(r.text))).toEqual([]);
+      if (lang === 'de')
+        expect(
+          outcome.heard.filter((r) =>
+            /\b(Ball|Rectangle|Workpiece) \d|\b(glue|screw|left|right|top|bottom|red|blue|green|yellow|white|black)\b/.test(
+              r.text,
+            ),
+          ),
+        ).toEqual([]);
       // Every started task is announced ("I'll paint Ball 1 red") and reported done.
-      expect(outcome.heard.filter((r) => r.key === 'task_will').length).toBe(outcome.heard.filter((r) => r.key === 'task_done').length);
+      expect(outcome.heard.filter((r) => r.key === 'task_will').length).toBe(
+        outcome.heard.filter((r) => r.key === 'task_done').length,
+      );
       expect(outcome.heard.some((r) => r.key === 'task_will_request')).toBe(false);
     });
   });
@@ -80,7 +103,10 @@ describe('the study plans in the task model (simulation)', () => {
   }
   function step(kb: KnowledgeBase, task: string, args: Record<string, string>): KnowledgeBase {
     const r = run(kb, task, args);
-    expect(r.problems.map((p) => p.message), `${task} ${JSON.stringify(args)}`).toEqual([]);
+    expect(
+      r.problems.map((p) => p.message),
+      `${task} ${JSON.stringify(args)}`,
+    ).toEqual([]);
     return r.variants[0]!.finalKb;
   }
 
@@ -88,7 +114,10 @@ describe('the study plans in the task model (simulation)', () => {
   const partsOf = (kb: KnowledgeBase, plan: (typeof STUDY_PLANS)[number], taken: Set<string>) =>
     new Map(
       plan.parts.map((p) => {
-        const id = kb.instancesOf(p.shape).map((i) => i.id).find((x) => !taken.has(x))!;
+        const id = kb
+          .instancesOf(p.shape)
+          .map((i) => i.id)
+          .find((x) => !taken.has(x))!;
         taken.add(id);
         return [p.label, id] as const;
       }),
@@ -103,7 +132,11 @@ describe('the study plans in the task model (simulation)', () => {
       const ids = partsOf(kb, plan, taken);
       for (const p of plan.parts) {
         if (p.colour !== 'black') kb = step(kb, 'paint_part', { part: ids.get(p.label)!, colour: p.colour });
-        kb = step(kb, 'attach_part', { part: ids.get(p.label)!, method: p.method, ...(p.direction ? { direction: p.direction } : {}) });
+        kb = step(kb, 'attach_part', {
+          part: ids.get(p.label)!,
+          method: p.method,
+          ...(p.direction ? { direction: p.direction } : {}),
+        });
       }
       kb = step(kb, 'ship_workpiece', { workpiece: wp });
       const grid = planCells(plan);
@@ -111,7 +144,12 @@ describe('the study plans in the task model (simulation)', () => {
       expect(kb.locationOf(wp)).toBe('Shipping');
       for (const [i, p] of plan.parts.entries()) {
         const id = ids.get(p.label)!;
-        const got = Object.fromEntries(['colour', 'attached_to', 'neighbour', 'direction', 'method', 'grid_x', 'grid_y', 'location'].map((k) => [k, kb.getProperty(id, k)]));
+        const got = Object.fromEntries(
+          ['colour', 'attached_to', 'neighbour', 'direction', 'method', 'grid_x', 'grid_y', 'location'].map((k) => [
+            k,
+            kb.getProperty(id, k),
+          ]),
+        );
         expect(got, `${plan.name} ${p.label}`).toEqual({
           colour: p.colour,
           attached_to: wp,
@@ -140,8 +178,16 @@ describe('the study plans in the task model (simulation)', () => {
 
   it('refuses a cell the snake already occupies, an attached part, and shipping an empty workpiece', () => {
     let kb = loaded.value.kb;
-    expect(run(kb, 'ship_workpiece', { workpiece: 'Workpiece 1' }).problems.map((p) => p.message)).toEqual(['The Workpiece 1 has no parts yet, there is nothing to ship.']);
-    for (const [part, direction] of [['Ball 1', undefined], ['Ball 2', 'right'], ['Ball 3', 'top'], ['Ball 4', 'left']] as const) kb = step(kb, 'attach_part', { part, method: 'glue', ...(direction ? { direction } : {}) });
+    expect(run(kb, 'ship_workpiece', { workpiece: 'Workpiece 1' }).problems.map((p) => p.message)).toEqual([
+      'The Workpiece 1 has no parts yet, there is nothing to ship.',
+    ]);
+    for (const [part, direction] of [
+      ['Ball 1', undefined],
+      ['Ball 2', 'right'],
+      ['Ball 3', 'top'],
+      ['Ball 4', 'left'],
+    ] as const)
+      kb = step(kb, 'attach_part', { part, method: 'glue', ...(direction ? { direction } : {}) });
     // The head is at (0,1); going bottom would land on Ball 1 at (0,0).
     const clash = run(kb, 'attach_part', { part: 'Ball 5', direction: 'bottom', method: 'screw' });
     expect(clash.variants).toEqual([]);

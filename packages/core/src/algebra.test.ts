@@ -1,7 +1,13 @@
 // Reproduces every worked example of thesis §4.2 (Definitions 1–9, Algorithm 1).
 import { describe, expect, it } from 'vitest';
 import { locationVariable, robotId } from './ids.ts';
-import { collectionMatches, collectionSatisfies, robotRequirementDomains, satisfies, skillsetSatisfies } from './matching.ts';
+import {
+  collectionMatches,
+  collectionSatisfies,
+  robotRequirementDomains,
+  satisfies,
+  skillsetSatisfies,
+} from './matching.ts';
 import { aggregate, formatRobotRequirement, simpleRequirement as sr, type RobotRequirement } from './requirements.ts';
 import { skill, skillset } from './skills.ts';
 
@@ -26,7 +32,9 @@ describe('Definition 4: skill satisfies simple requirement (the r1–r3 × s1–
   const expected: Record<string, string[]> = { r1: ['s1', 's2'], r2: ['s2'], r3: ['s4'] };
   for (const [rName, req] of Object.entries(r)) {
     it(`${rName} is satisfied by exactly ${expected[rName]!.join(', ')}`, () => {
-      const satisfied = Object.entries(s).filter(([, sk]) => satisfies(sk, req)).map(([n]) => n);
+      const satisfied = Object.entries(s)
+        .filter(([, sk]) => satisfies(sk, req))
+        .map(([n]) => n);
       expect(satisfied).toEqual(expected[rName]);
     });
   }
@@ -77,7 +85,12 @@ describe('Definition 2: skillset', () => {
 });
 
 describe('Definition 6: skillset satisfies robot requirement', () => {
-  const moveAtoB = aggregate([sr('grab', ['location2']), sr('store', ['location2']), sr('move', ['location3']), sr('grab', ['location3'])]);
+  const moveAtoB = aggregate([
+    sr('grab', ['location2']),
+    sr('store', ['location2']),
+    sr('move', ['location3']),
+    sr('grab', ['location3']),
+  ]);
   it('MobiPick can move an object from 2 to 3 alone', () => {
     expect(skillsetSatisfies(mobiPick, moveAtoB)).toBe(true);
   });
@@ -100,9 +113,21 @@ describe('Definition 6: skillset satisfies robot requirement', () => {
 
 describe('Definitions 7–9: bring_blue_object (Fig. 46)', () => {
   // green = warehouse, purple = painting station, blue = the worker's bench.
-  const takeObject = aggregate([sr('move', ['$green']), sr('grab', ['$green']), sr('store', ['$green']), sr('move', ['$purple']), sr('grab', ['$purple'])]);
+  const takeObject = aggregate([
+    sr('move', ['$green']),
+    sr('grab', ['$green']),
+    sr('store', ['$green']),
+    sr('move', ['$purple']),
+    sr('grab', ['$purple']),
+  ]);
   const paintObject = aggregate([sr('paint', ['$purple'])]);
-  const bringObject = aggregate([sr('move', ['$purple']), sr('grab', ['$purple']), sr('store', ['$purple']), sr('move', ['$blue']), sr('grab', ['$blue'])]);
+  const bringObject = aggregate([
+    sr('move', ['$purple']),
+    sr('grab', ['$purple']),
+    sr('store', ['$purple']),
+    sr('move', ['$blue']),
+    sr('grab', ['$blue']),
+  ]);
   const tr = [takeObject, paintObject, bringObject];
 
   it('has the robot requirements the thesis states', () => {
@@ -120,7 +145,12 @@ describe('Definitions 7–9: bring_blue_object (Fig. 46)', () => {
   });
 
   it('is not satisfied without a painter', () => {
-    expect(collectionSatisfies(workshop.filter((m) => m.robot !== 'PaintRobo'), tr)).toBeNull();
+    expect(
+      collectionSatisfies(
+        workshop.filter((m) => m.robot !== 'PaintRobo'),
+        tr,
+      ),
+    ).toBeNull();
   });
 
   it('is not satisfied when the painting station is bound to a place without a painter', () => {

@@ -22,7 +22,15 @@ export interface CapabilitySpec {
   readonly entityProperties: Readonly<Record<string, PropertyValue>>;
 }
 
-const row = (c: string, skill: string, entity: string | null, description: string, label: [en: string, de: string], helpDe: string, entityProperties: Record<string, PropertyValue> = {}): CapabilitySpec => ({
+const row = (
+  c: string,
+  skill: string,
+  entity: string | null,
+  description: string,
+  label: [en: string, de: string],
+  helpDe: string,
+  entityProperties: Record<string, PropertyValue> = {},
+): CapabilitySpec => ({
   capability: capability(c),
   skillConcept: conceptId(skill),
   entityConcept: entity === null ? null : conceptId(entity),
@@ -35,17 +43,60 @@ const row = (c: string, skill: string, entity: string | null, description: strin
 export const CAPABILITIES: readonly CapabilitySpec[] = [
   row('move', 'MoveSkill', null, 'drive or fly to a location', ['Move', 'Fahren'], 'zu einem Ort fahren oder fliegen'),
   row('grab', 'GrabSkill', 'GraspableEntity', 'pick up an object', ['Grab', 'Greifen'], 'ein Objekt aufnehmen'),
-  row('store', 'StoreSkill', 'StorableEntity', 'carry an object on board', ['Store', 'Mitnehmen'], 'ein Objekt an Bord mitnehmen'),
-  row('place', 'PlaceSkill', 'PlaceableEntity', 'put an object down at a location', ['Place', 'Ablegen'], 'ein Objekt an einem Ort ablegen'),
-  row('paint', 'PaintSkill', 'PaintableEntity', 'paint an object in a colour', ['Paint', 'Lackieren'], 'ein Objekt in einer Farbe lackieren', { colour: null }),
+  row(
+    'store',
+    'StoreSkill',
+    'StorableEntity',
+    'carry an object on board',
+    ['Store', 'Mitnehmen'],
+    'ein Objekt an Bord mitnehmen',
+  ),
+  row(
+    'place',
+    'PlaceSkill',
+    'PlaceableEntity',
+    'put an object down at a location',
+    ['Place', 'Ablegen'],
+    'ein Objekt an einem Ort ablegen',
+  ),
+  row(
+    'paint',
+    'PaintSkill',
+    'PaintableEntity',
+    'paint an object in a colour',
+    ['Paint', 'Lackieren'],
+    'ein Objekt in einer Farbe lackieren',
+    { colour: null },
+  ),
   row('glue', 'GlueSkill', 'GlueableEntity', 'glue two parts together', ['Glue', 'Kleben'], 'zwei Teile verkleben'),
-  row('inspect', 'InspectSkill', 'InspectableEntity', 'inspect an object for a property', ['Inspect', 'Prüfen'], 'ein Objekt auf eine Eigenschaft prüfen'),
-  row('magnetize', 'MagnetizeSkill', 'MagneticEntity', 'lift an object by magnetism', ['Magnetize', 'Magnetisch heben'], 'ein Objekt magnetisch anheben'),
+  row(
+    'inspect',
+    'InspectSkill',
+    'InspectableEntity',
+    'inspect an object for a property',
+    ['Inspect', 'Prüfen'],
+    'ein Objekt auf eine Eigenschaft prüfen',
+  ),
+  row(
+    'magnetize',
+    'MagnetizeSkill',
+    'MagneticEntity',
+    'lift an object by magnetism',
+    ['Magnetize', 'Magnetisch heben'],
+    'ein Objekt magnetisch anheben',
+  ),
   row('press', 'PressSkill', 'PressableEntity', 'press parts together', ['Press', 'Pressen'], 'Teile zusammenpressen'),
   row('drill', 'DrillSkill', 'DrillableEntity', 'drill a hole', ['Drill', 'Bohren'], 'ein Loch bohren'),
   row('screw', 'ScrewSkill', 'ScrewableEntity', 'screw parts together', ['Screw', 'Schrauben'], 'Teile verschrauben'),
   row('cut', 'CutSkill', 'CuttableEntity', 'cut an object', ['Cut', 'Schneiden'], 'ein Objekt schneiden'),
-  row('engrave', 'EngraveSkill', 'EngravableEntity', 'engrave an object', ['Engrave', 'Gravieren'], 'ein Objekt gravieren'),
+  row(
+    'engrave',
+    'EngraveSkill',
+    'EngravableEntity',
+    'engrave an object',
+    ['Engrave', 'Gravieren'],
+    'ein Objekt gravieren',
+  ),
 ];
 
 const byCapability = new Map(CAPABILITIES.map((c) => [c.capability as string, c]));

@@ -4,8 +4,26 @@
 export type { CoreIssue, Result } from './issues.ts';
 export { ok, fail, formatIssue, exhaustiveSwitchError } from './issues.ts';
 
-export type { ConceptId, InstanceId, LocationId, RobotId, Capability, TaskId, LocationVariable, LocationTerm } from './ids.ts';
-export { conceptId, instanceId, locationId, robotId, capability, taskId, locationVariable, isLocationVariable } from './ids.ts';
+export type {
+  ConceptId,
+  InstanceId,
+  LocationId,
+  RobotId,
+  Capability,
+  TaskId,
+  LocationVariable,
+  LocationTerm,
+} from './ids.ts';
+export {
+  conceptId,
+  instanceId,
+  locationId,
+  robotId,
+  capability,
+  taskId,
+  locationVariable,
+  isLocationVariable,
+} from './ids.ts';
 
 export type { CapabilitySpec } from './capabilities.ts';
 export { CAPABILITIES, capabilitySpec, capabilityOfSkillConcept } from './capabilities.ts';
@@ -15,7 +33,13 @@ export { skill, skillset } from './skills.ts';
 export type { SimpleRequirement, RobotRequirement, TaskRequirement } from './requirements.ts';
 export { simpleRequirement, aggregate, formatRobotRequirement, formatTaskRequirement } from './requirements.ts';
 export type { LocationBinding, LocationDomains, CollectionMatch } from './matching.ts';
-export { satisfies, skillsetSatisfies, robotRequirementDomains, collectionMatches, collectionSatisfies } from './matching.ts';
+export {
+  satisfies,
+  skillsetSatisfies,
+  robotRequirementDomains,
+  collectionMatches,
+  collectionSatisfies,
+} from './matching.ts';
 
 export type { PropertyValue } from './kb/values.ts';
 export type { Concept, Ancestor } from './kb/tbox.ts';
@@ -50,7 +74,19 @@ export type {
 } from './nlu.ts';
 
 // Safe expression language of computation/if nodes and speech templates.
-export type { Expr, Value, InstanceRef, LocationRef, ExprEnv, ExprFunction, ExprFailure, ExprIssue, ExprType, Template, ValueType } from './expr/index.ts';
+export type {
+  Expr,
+  Value,
+  InstanceRef,
+  LocationRef,
+  ExprEnv,
+  ExprFunction,
+  ExprFailure,
+  ExprIssue,
+  ExprType,
+  Template,
+  ValueType,
+} from './expr/index.ts';
 export {
   parse as parseExpression,
   printExpression,
@@ -100,7 +136,18 @@ export { NODE_TYPES, transitionsOf, entryOf } from './task/kinds/index.ts';
 export type { LocalizedText } from './localized.ts';
 export { localized } from './localized.ts';
 export type { NodeOfType } from './task/kinds/index.ts';
-export { NODE_KINDS, NODE_KIND_LIST, kindOf, kindOfType, handlesOf, connectHandle, createNode, calledTasks, entriesOf, isEntry } from './task/kinds/index.ts';
+export {
+  NODE_KINDS,
+  NODE_KIND_LIST,
+  kindOf,
+  kindOfType,
+  handlesOf,
+  connectHandle,
+  createNode,
+  calledTasks,
+  entriesOf,
+  isEntry,
+} from './task/kinds/index.ts';
 export type {
   NodeKind,
   NodeCategory,
@@ -141,8 +188,22 @@ export type {
   TaskUpdateChange,
   TaskChange,
 } from './task/changes.ts';
-export { applyTaskChanges, invertTaskChanges, addNodeChanges, removeNodesChanges, connectChanges, updateNodeFieldChanges, pasteNodesChanges } from './task/changes.ts';
-export type { ActionInputType, ActionInputSpec, ActionContext, EffectResult, RobotActionSpec } from './task/robotActions.ts';
+export {
+  applyTaskChanges,
+  invertTaskChanges,
+  addNodeChanges,
+  removeNodesChanges,
+  connectChanges,
+  updateNodeFieldChanges,
+  pasteNodesChanges,
+} from './task/changes.ts';
+export type {
+  ActionInputType,
+  ActionInputSpec,
+  ActionContext,
+  EffectResult,
+  RobotActionSpec,
+} from './task/robotActions.ts';
 export { robotActionSpec, ROBOT_ACTION_SPECS, whereIs } from './task/robotActions.ts';
 export type { ActionLimit } from './task/robotActions.ts';
 export { TASK_FUNCTION_NAMES } from './task/functions.ts';
@@ -182,20 +243,51 @@ export { simulateVariants, simulateAll, toValue, toProperty } from './task/simul
 
 // Skill matching, assignment with costs, plans (§6.3).
 export type { ActionQuery, ActionAssessment, FeasibilityOracle } from './plan/feasibility.ts';
-export { assessFromModel, estimateSeconds, honourRobotConcepts, modelOracle, DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE } from './plan/feasibility.ts';
+export {
+  assessFromModel,
+  estimateSeconds,
+  honourRobotConcepts,
+  modelOracle,
+  DEFAULT_ACTION_SECONDS,
+  DEFAULT_SECONDS_PER_METRE,
+} from './plan/feasibility.ts';
 export type { PlannerConfig } from './plan/config.ts';
 export { plannerConfigSchema, DEFAULT_PLANNER_CONFIG, loadPlannerConfig, workerLocation } from './plan/config.ts';
 export type { FleetRobot, CostBreakdown } from './plan/cost.ts';
 export { buildFleet, assignmentCost, actionSeconds, walkSegment } from './plan/cost.ts';
-export type { Candidate, InfeasibleCandidate, SearchStats, SearchResult, SearchMethod, SearchInput } from './plan/search.ts';
+export type {
+  Candidate,
+  InfeasibleCandidate,
+  SearchStats,
+  SearchResult,
+  SearchMethod,
+  SearchInput,
+} from './plan/search.ts';
 export { searchAssignments, compare as compareCandidates } from './plan/search.ts';
-export type { PlanStep, PlanTravel, RunnerUp, Plan, PlanIssue, PlanningContext, PlanningProblem, PlanningAnswer, ExternalPlanner } from './plan/plan.ts';
+export type {
+  PlanStep,
+  PlanTravel,
+  RunnerUp,
+  Plan,
+  PlanIssue,
+  PlanningContext,
+  PlanningProblem,
+  PlanningAnswer,
+  ExternalPlanner,
+} from './plan/plan.ts';
 export type { NearMiss, UnmatchedRequirement } from './plan/unmatched.ts';
 export { planTask, planningProblem, planWithExternal, fleetOf } from './plan/plan.ts';
 export { SimulationCache, type SimulatedCall } from './plan/cache.ts';
 export { SearchMemo } from './plan/searchMemo.ts';
 export type { NodeRefusal, RunnerUpExplained, ExplainContext } from './plan/explain.ts';
-export { memoizedOracle, refusalsOf, explainRunnersUp, planNames, idsOfPlan, withDisplayNames } from './plan/explain.ts';
+export {
+  memoizedOracle,
+  refusalsOf,
+  explainRunnersUp,
+  planNames,
+  idsOfPlan,
+  withDisplayNames,
+} from './plan/explain.ts';
 export type { Preflight, PreflightPath, PreflightAction, PreflightOptions } from './plan/preflight.ts';
 export { preflightTask } from './plan/preflight.ts';
 
@@ -247,10 +339,31 @@ export {
 } from './dialogue/index.ts';
 export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';
 export type { ReferenceSpan } from './text/index.ts';
-export { tokenize, foldWord, foldedWords, hasDigit, normalizeWord, baseLanguage, stem, allowedEdits, typoDistance, EntityMatcher, referenceSpans, referenceWords } from './text/index.ts';
+export {
+  tokenize,
+  foldWord,
+  foldedWords,
+  hasDigit,
+  normalizeWord,
+  baseLanguage,
+  stem,
+  allowedEdits,
+  typoDistance,
+  EntityMatcher,
+  referenceSpans,
+  referenceWords,
+} from './text/index.ts';
 export type { Nameable } from './kb/names.ts';
 export { displayName, namesIn, allNames, commonSynonyms } from './kb/names.ts';
 export type { Vocabulary, TaskWords } from './kb/vocabulary.ts';
-export { EMPTY_VOCABULARY, valueWords, valueSurfaces, spokenValue, spokenLabelOf, taskPhrases, taskNodeText } from './kb/vocabulary.ts';
+export {
+  EMPTY_VOCABULARY,
+  valueWords,
+  valueSurfaces,
+  spokenValue,
+  spokenLabelOf,
+  taskPhrases,
+  taskNodeText,
+} from './kb/vocabulary.ts';
 export type { VocabularyFile } from './model/schemas.ts';
 export { vocabularyFileSchema } from './model/schemas.ts';

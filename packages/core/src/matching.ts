@@ -58,7 +58,10 @@ export function robotRequirementDomains(
       const current = (result ?? domains).get(term);
       const next = current ? intersect(current, s.locations) : s.locations;
       if (next.size === 0) return null;
-      if (next !== current) { result ??= new Map(domains); result.set(term, next); }
+      if (next !== current) {
+        result ??= new Map(domains);
+        result.set(term, next);
+      }
     }
   }
   return result ?? domains;
@@ -68,7 +71,11 @@ export function robotRequirementDomains(
  * Definition 6: a skillset satisfies a robot requirement iff every simple requirement is satisfied
  * by one of its skills (for some value of each unbound variable).
  */
-export function skillsetSatisfies(sset: Skillset, rr: RobotRequirement, binding: LocationBinding = EMPTY_BINDING): boolean {
+export function skillsetSatisfies(
+  sset: Skillset,
+  rr: RobotRequirement,
+  binding: LocationBinding = EMPTY_BINDING,
+): boolean {
   return robotRequirementDomains(sset, rr, binding) !== null;
 }
 

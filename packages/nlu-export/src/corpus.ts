@@ -39,7 +39,21 @@
 // intent is filled to the same target, the largest coverage need over the intents, clamped to
 // [minExamplesPerIntent, maxExamplesPerIntent]; coverage always wins over the maximum. Everything is
 // deterministic: no randomness, no clock, KB model order and task-id order.
-import { entryOf, namesIn, valueSurfaces, type EntitySpan, type EntityType, type EntityValue, type KnowledgeBase, type Parameter, type TaskDefinition, type TaskLibrary, type TrainingCorpus, type TrainingExample, type TrainingIntent } from '@skillflow/core';
+import {
+  entryOf,
+  namesIn,
+  valueSurfaces,
+  type EntitySpan,
+  type EntityType,
+  type EntityValue,
+  type KnowledgeBase,
+  type Parameter,
+  type TaskDefinition,
+  type TaskLibrary,
+  type TrainingCorpus,
+  type TrainingExample,
+  type TrainingIntent,
+} from '@skillflow/core';
 import { normalizeText } from './text.ts';
 
 export type EntityKind = 'list' | 'number' | 'freetext';
@@ -204,7 +218,8 @@ interface Surface {
 /** Languages that have sentences in at least one callable task, sorted. */
 export function corpusLanguages(library: TaskLibrary): string[] {
   const langs = new Set<string>();
-  for (const t of callableTasks(library)) for (const [lang, s] of Object.entries(entryOf(t)!.sentences)) if (s.length > 0) langs.add(lang);
+  for (const t of callableTasks(library))
+    for (const [lang, s] of Object.entries(entryOf(t)!.sentences)) if (s.length > 0) langs.add(lang);
   return [...langs].sort();
 }
 
@@ -234,11 +249,18 @@ function unambiguousConceptSynonyms(kb: KnowledgeBase): Map<string, string[]> {
 }
 
 /** Allowed canonical values of a list parameter with their raw surface forms in `lang`, in model order. */
-function listValues(kb: KnowledgeBase, p: Parameter, conceptSyn: Map<string, string[]>, lang: string): Array<{ value: string; surfaces: string[] }> {
+function listValues(
+  kb: KnowledgeBase,
+  p: Parameter,
+  conceptSyn: Map<string, string[]>,
+  lang: string,
+): Array<{ value: string; surfaces: string[] }> {
   switch (p.type) {
     case 'object': {
       const concepts = p.concepts.length > 0 ? p.concepts : ['Object'];
-      return kb.findInstances({ concepts }).map((i) => ({ value: i.id, surfaces: [...namesIn(i, lang), ...(conceptSyn.get(i.id) ?? [])] }));
+      return kb
+        .findInstances({ concepts })
+        .map((i) => ({ value: i.id, surfaces: [...namesIn(i, lang), ...(conceptSyn.get(i.id) ?? [])] }));
     }
     case 'location':
       return [...kb.getLocations()].map((l) => ({ value: l.id, surfaces: namesIn(l, lang) }));
@@ -249,7 +271,9 @@ function listValues(kb: KnowledgeBase, p: Parameter, conceptSyn: Map<string, str
   }
 }
 
-export type SentenceSegment = { readonly kind: 'text'; readonly text: string } | { readonly kind: 'slot'; readonly param: string };
+export type SentenceSegment =
+  | { readonly kind: 'text'; readonly text: string }
+  | { readonly kind: 'slot'; readonly param: string };
 type Segment = SentenceSegment;
 
 /** Splits a sentence at `{placeholder}`s (the pattern core's task validation uses). */
@@ -344,7 +368,10 @@ interface IntentPlan {
   readonly multiValued: ReadonlySet<string>;
 }
 
-function makeWalk(plan: Pick<SentencePlan, 'params' | 'offsets'>, pools: ReadonlyMap<string, readonly Surface[]>): CombinationWalk {
+function makeWalk(
+  plan: Pick<SentencePlan, 'params' | 'offsets'>,
+  pools: ReadonlyMap<string, readonly Surface[]>,
+): CombinationWalk {
   return new CombinationWalk(
     plan.params.map((p) => pools.get(p)!.length),
     [...plan.offsets],
@@ -352,10 +379,17 @@ function makeWalk(plan: Pick<SentencePlan, 'params' | 'offsets'>, pools: Readonl
 }
 
 /** Runs the round-robin expansion of one intent up to `target` examples plus full coverage. */
-function expandIntent(plan: IntentPlan, target: number): { examples: TrainingExample[]; uncovered: number; capped: boolean } {
+function expandIntent(
+  plan: IntentPlan,
+  target: number,
+): { examples: TrainingExample[]; uncovered: number; capped: boolean } {
   for (const s of plan.sentences) s.walk = makeWalk(s, plan.pools);
   const uncovered = new Set<string>();
-  for (const s of plan.sentences) for (const p of s.params) plan.pools.get(p)!.forEach((_, i) => { uncovered.add(`${p}\u0000${i}`); });
+  for (const s of plan.sentences)
+    for (const p of s.params)
+      plan.pools.get(p)!.forEach((_, i) => {
+        uncovered.add(`${p}\u0000${i}`);
+      });
   const unused = new Set(plan.sentences.map((_, i) => i));
   const examples: TrainingExample[] = [];
   const seen = new Set<string>();
@@ -373,7 +407,9 @@ function expandIntent(plan: IntentPlan, target: number): { examples: TrainingExa
       progressed = true;
       unused.delete(si);
       const example = realize(s, combo, plan);
-      combo.forEach((idx, k) => { uncovered.delete(`${s.params[k]}\u0000${idx}`); });
+      combo.forEach((idx, k) => {
+        uncovered.delete(`${s.params[k]}\u0000${idx}`);
+      });
       if (seen.has(example.text)) continue;
       seen.add(example.text);
       examples.push(example);
@@ -417,7 +453,12 @@ function realize(s: SentencePlan, combo: readonly number[], plan: IntentPlan): T
     }
     const k = s.params.indexOf(seg.param);
     const surface = plan.pools.get(seg.param)![combo[k]!]!;
-    entities.push({ entity: plan.entityOf[seg.param]!, value: surface.value, start: text.length, end: text.length + surface.text.length });
+    entities.push({
+      entity: plan.entityOf[seg.param]!,
+      value: surface.value,
+      start: text.length,
+      end: text.length + surface.text.length,
+    });
     text += surface.text;
   }
   return { text, entities };
@@ -433,7 +474,12 @@ interface EntityRegistryEntry {
  * Builds the corpus of one language together with what the exporters and the CLI need to know about
  * it (entity kinds, parameter mapping, warnings, counts). `buildCorpus` returns only the corpus.
  */
-export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang: string, options: CorpusOptions = {}): CorpusReport {
+export function buildCorpusReport(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  lang: string,
+  options: CorpusOptions = {},
+): CorpusReport {
   const warnings: CorpusWarning[] = [];
   const names = entityNames(library);
   const conceptSyn = options.conceptSynonyms === 'none' ? new Map<string, string[]>() : unambiguousConceptSynonyms(kb);
@@ -452,16 +498,29 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
     const raw = entry.sentences[lang] ?? [];
     const sentences = uniqueNormalized(raw);
     if (sentences.length === 0) {
-      warnings.push({ code: 'no_sentences', lang, task: task.id, message: `callable task '${task.id}' has no '${lang}' sentences; it is not an intent of the '${lang}' corpus` });
+      warnings.push({
+        code: 'no_sentences',
+        lang,
+        task: task.id,
+        message: `callable task '${task.id}' has no '${lang}' sentences; it is not an intent of the '${lang}' corpus`,
+      });
       continue;
     }
     const byName = new Map(entry.parameters.map((p) => [p.name, p]));
     const parsed: Draft['segments'] = [];
     for (const sentence of sentences) {
       const segments = parseSentence(sentence);
-      const unknown = segments.filter((s) => s.kind === 'slot' && !byName.has(s.param)) as Array<{ kind: 'slot'; param: string }>;
+      const unknown = segments.filter((s) => s.kind === 'slot' && !byName.has(s.param)) as Array<{
+        kind: 'slot';
+        param: string;
+      }>;
       if (unknown.length > 0) {
-        warnings.push({ code: 'unknown_placeholder', lang, task: task.id, message: `sentence '${sentence}' of '${task.id}' names {${unknown[0]!.param}}, which is not a parameter; sentence skipped` });
+        warnings.push({
+          code: 'unknown_placeholder',
+          lang,
+          task: task.id,
+          message: `sentence '${sentence}' of '${task.id}' names {${unknown[0]!.param}}, which is not a parameter; sentence skipped`,
+        });
         continue;
       }
       parsed.push({ sentence, segments });
@@ -469,7 +528,13 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
     if (parsed.length === 0) continue;
     const used = new Set(parsed.flatMap((p) => p.segments.flatMap((s) => (s.kind === 'slot' ? [s.param] : []))));
     for (const p of entry.parameters) {
-      if (!used.has(p.name)) warnings.push({ code: 'unused_parameter', lang, task: task.id, message: `parameter '${p.name}' of '${task.id}' has no placeholder in any '${lang}' sentence; the NLU cannot fill it, the dialogue has to ask` });
+      if (!used.has(p.name))
+        warnings.push({
+          code: 'unused_parameter',
+          lang,
+          task: task.id,
+          message: `parameter '${p.name}' of '${task.id}' has no placeholder in any '${lang}' sentence; the NLU cannot fill it, the dialogue has to ask`,
+        });
     }
     drafts.push({ task, params: entry.parameters, segments: parsed, used });
   }
@@ -484,11 +549,19 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
       const name = names[d.task.id]![p.name]!;
       const kind = entityKindOfParameter(p);
       let reg = registry.get(name);
-      if (reg === undefined) { reg = { kind, values: new Map() }; registry.set(name, reg); }
+      if (reg === undefined) {
+        reg = { kind, values: new Map() };
+        registry.set(name, reg);
+      }
       if (kind !== 'list') continue;
       const values = listValues(kb, p, conceptSyn, lang);
       if (values.length === 0) {
-        warnings.push({ code: 'empty_pool', lang, task: d.task.id, message: `no KB ${p.type === 'enum' ? 'enum value' : p.type === 'location' ? 'location' : 'instance'} satisfies parameter '${p.name}' of '${d.task.id}'${p.concepts.length ? ` (${p.concepts.join(' ∧ ')})` : ''}; its sentences are skipped` });
+        warnings.push({
+          code: 'empty_pool',
+          lang,
+          task: d.task.id,
+          message: `no KB ${p.type === 'enum' ? 'enum value' : p.type === 'location' ? 'location' : 'instance'} satisfies parameter '${p.name}' of '${d.task.id}'${p.concepts.length ? ` (${p.concepts.join(' ∧ ')})` : ''}; its sentences are skipped`,
+        });
       }
       const allowed: string[] = [];
       for (const v of values) {
@@ -519,7 +592,11 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
         const key = surface.toLocaleLowerCase();
         const o = owner.get(key);
         if (o !== undefined && o !== value) {
-          warnings.push({ code: 'ambiguous_surface', lang, message: `'${surface}' names both '${o}' and '${value}' of entity '${name}'; it is kept for '${o}' only` });
+          warnings.push({
+            code: 'ambiguous_surface',
+            lang,
+            message: `'${surface}' names both '${o}' and '${value}' of entity '${name}'; it is kept for '${o}' only`,
+          });
           continue;
         }
         owner.set(key, value);
@@ -543,11 +620,15 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
       let pool: Surface[];
       if (kind === 'list') {
         const perValue = surfacesOf.get(name)!;
-        pool = (paramValues.get(`${d.task.id}\u0000${p.name}`) ?? []).flatMap((value) => (perValue.get(value) ?? []).map((text) => ({ text, value })));
+        pool = (paramValues.get(`${d.task.id}\u0000${p.name}`) ?? []).flatMap((value) =>
+          (perValue.get(value) ?? []).map((text) => ({ text, value })),
+        );
       } else if (kind === 'number') {
         pool = uniqueNormalized(options.numberFillers ?? DEFAULT_NUMBER_FILLERS).map((text) => ({ text, value: text }));
       } else {
-        const fillers = p.values?.length ? p.values : (options.freeTextFillers?.[lang] ?? DEFAULT_FREE_TEXT[lang] ?? DEFAULT_FREE_TEXT['en']!);
+        const fillers = p.values?.length
+          ? p.values
+          : (options.freeTextFillers?.[lang] ?? DEFAULT_FREE_TEXT[lang] ?? DEFAULT_FREE_TEXT['en']!);
         pool = uniqueNormalized(fillers).map((text) => ({ text, value: text }));
       }
       pools.set(p.name, pool);
@@ -556,9 +637,13 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
     // further per position inside the sentence so that two slots of one pool start apart.
     const usersOf = new Map<string, number>();
     const sentences: SentencePlan[] = [];
-    const realizable = d.segments.filter((s) => s.segments.every((seg) => seg.kind === 'text' || pools.get(seg.param)!.length > 0));
+    const realizable = d.segments.filter((s) =>
+      s.segments.every((seg) => seg.kind === 'text' || pools.get(seg.param)!.length > 0),
+    );
     const countUsers = new Map<string, number>();
-    for (const s of realizable) for (const p of new Set(s.segments.flatMap((seg) => (seg.kind === 'slot' ? [seg.param] : [])))) countUsers.set(p, (countUsers.get(p) ?? 0) + 1);
+    for (const s of realizable)
+      for (const p of new Set(s.segments.flatMap((seg) => (seg.kind === 'slot' ? [seg.param] : []))))
+        countUsers.set(p, (countUsers.get(p) ?? 0) + 1);
     for (const s of realizable) {
       const params = [...new Set(s.segments.flatMap((seg) => (seg.kind === 'slot' ? [seg.param] : [])))];
       const offsets = params.map((p, q) => {
@@ -571,7 +656,9 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
       sentences.push({ ...base, walk: makeWalk(base, pools) });
     }
     if (sentences.length === 0) continue;
-    const multiValued = new Set([...pools].filter(([, pool]) => new Set(pool.map((x) => x.value)).size >= 2).map(([p]) => p));
+    const multiValued = new Set(
+      [...pools].filter(([, pool]) => new Set(pool.map((x) => x.value)).size >= 2).map(([p]) => p),
+    );
     plans.push({ task: d.task.id, sentences, pools, entityOf, multiValued });
   }
 
@@ -584,8 +671,20 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
   const parameterEntities: Record<string, Record<string, string>> = {};
   for (const plan of plans) {
     const r = expandIntent(plan, target);
-    if (r.uncovered > 0) warnings.push({ code: 'coverage_incomplete', lang, task: plan.task, message: `${r.uncovered} surface forms of '${plan.task}' could not be placed in any sentence` });
-    if (r.capped) warnings.push({ code: 'example_cap', lang, task: plan.task, message: `'${plan.task}' reached the hard cap of ${HARD_CAP_PER_INTENT} examples` });
+    if (r.uncovered > 0)
+      warnings.push({
+        code: 'coverage_incomplete',
+        lang,
+        task: plan.task,
+        message: `${r.uncovered} surface forms of '${plan.task}' could not be placed in any sentence`,
+      });
+    if (r.capped)
+      warnings.push({
+        code: 'example_cap',
+        lang,
+        task: plan.task,
+        message: `'${plan.task}' reached the hard cap of ${HARD_CAP_PER_INTENT} examples`,
+      });
     intents.push({ name: plan.task, examples: r.examples });
     parameterEntities[plan.task] = { ...plan.entityOf };
   }
@@ -599,7 +698,10 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
       entities.push({ name, values: [] });
       continue;
     }
-    const values: EntityValue[] = [...surfacesOf.get(name)!].map(([value, surfaces]) => ({ value, synonyms: surfaces.filter((s) => s !== value) }));
+    const values: EntityValue[] = [...surfacesOf.get(name)!].map(([value, surfaces]) => ({
+      value,
+      synonyms: surfaces.filter((s) => s !== value),
+    }));
     entities.push({ name, values });
   }
 
@@ -629,17 +731,32 @@ export function buildCorpusReport(kb: KnowledgeBase, library: TaskLibrary, lang:
 }
 
 /** The training corpus of one language: intents = callable tasks, examples expanded from the KB. */
-export function buildCorpus(kb: KnowledgeBase, library: TaskLibrary, lang: string, options: CorpusOptions = {}): TrainingCorpus {
+export function buildCorpus(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  lang: string,
+  options: CorpusOptions = {},
+): TrainingCorpus {
   return buildCorpusReport(kb, library, lang, options).corpus;
 }
 
 /** One corpus per language (default: every language that has sentences), sorted by language. */
-export function buildCorpora(kb: KnowledgeBase, library: TaskLibrary, langs?: readonly string[], options: CorpusOptions = {}): TrainingCorpus[] {
+export function buildCorpora(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  langs?: readonly string[],
+  options: CorpusOptions = {},
+): TrainingCorpus[] {
   return (langs ?? corpusLanguages(library)).map((lang) => buildCorpus(kb, library, lang, options));
 }
 
 /** One corpus report per language (default: every language that has sentences), sorted by language. */
-export function buildCorpusReports(kb: KnowledgeBase, library: TaskLibrary, langs?: readonly string[], options: CorpusOptions = {}): CorpusReport[] {
+export function buildCorpusReports(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  langs?: readonly string[],
+  options: CorpusOptions = {},
+): CorpusReport[] {
   return (langs ?? corpusLanguages(library)).map((lang) => buildCorpusReport(kb, library, lang, options));
 }
 
@@ -653,8 +770,12 @@ export function buildCorpusReports(kb: KnowledgeBase, library: TaskLibrary, lang
  */
 export function spokenForms(corpus: TrainingCorpus, entity: EntityType): Map<string, string[]> {
   const said = new Set<string>();
-  for (const intent of corpus.intents) for (const ex of intent.examples) for (const e of ex.entities) if (e.entity === entity.name) said.add(ex.text.slice(e.start, e.end));
-  return new Map(entity.values.map((v) => [v.value, [...new Set([...(said.has(v.value) ? [v.value] : []), ...v.synonyms])]]));
+  for (const intent of corpus.intents)
+    for (const ex of intent.examples)
+      for (const e of ex.entities) if (e.entity === entity.name) said.add(ex.text.slice(e.start, e.end));
+  return new Map(
+    entity.values.map((v) => [v.value, [...new Set([...(said.has(v.value) ? [v.value] : []), ...v.synonyms])]]),
+  );
 }
 
 /**

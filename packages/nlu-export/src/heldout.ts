@@ -37,12 +37,24 @@ export function parseHeldOut(yamlText: string): { utterances: HeldOutUtterance[]
   list.forEach((item: unknown, i) => {
     const u = item as Record<string, unknown>;
     const where = `utterance ${i + 1}`;
-    if (typeof u?.['text'] !== 'string' || u['text'].trim() === '') { problems.push(`${where}: no text`); return; }
-    if (typeof u['lang'] !== 'string') { problems.push(`${where}: no lang`); return; }
-    if (u['intent'] !== null && typeof u['intent'] !== 'string') { problems.push(`${where}: intent must be a name or null`); return; }
+    if (typeof u?.['text'] !== 'string' || u['text'].trim() === '') {
+      problems.push(`${where}: no text`);
+      return;
+    }
+    if (typeof u['lang'] !== 'string') {
+      problems.push(`${where}: no lang`);
+      return;
+    }
+    if (u['intent'] !== null && typeof u['intent'] !== 'string') {
+      problems.push(`${where}: intent must be a name or null`);
+      return;
+    }
     const text = u['text'];
     const raw = u['entities'] ?? [];
-    if (!Array.isArray(raw)) { problems.push(`${where}: entities must be a list`); return; }
+    if (!Array.isArray(raw)) {
+      problems.push(`${where}: entities must be a list`);
+      return;
+    }
     const entities: EntitySpan[] = [];
     let from = 0;
     for (const e of raw as Array<Record<string, unknown>>) {

@@ -135,7 +135,8 @@ function commonSentence(a: readonly Item[], b: readonly Item[]): string[] | unde
 
 /** The words a sentence can begin and end with: two sentences that share none of either never collide. */
 function edgesOf(items: readonly Item[]): { first: ReadonlySet<string>; last: ReadonlySet<string> } {
-  const words = (item: Item | undefined, at: 'first' | 'last'): string[] => (!item ? [] : 'word' in item ? [item.word] : item.fillers.map((f) => (at === 'first' ? f[0]! : f[f.length - 1]!)));
+  const words = (item: Item | undefined, at: 'first' | 'last'): string[] =>
+    !item ? [] : 'word' in item ? [item.word] : item.fillers.map((f) => (at === 'first' ? f[0]! : f[f.length - 1]!));
   return { first: new Set(words(items[0], 'first')), last: new Set(words(items[items.length - 1], 'last')) };
 }
 
@@ -158,7 +159,9 @@ function difference(a: readonly string[], b: readonly string[]): [string, string
 
 /** A sentence's frame: its words, each placeholder as `{entity}`. */
 function frameOf(template: SentenceTemplate, entityOf: Readonly<Record<string, string>>): string[] {
-  return template.segments.flatMap((s) => (s.kind === 'text' ? simpleTokens(s.text) : [`{${entityOf[s.param] ?? s.param}}`]));
+  return template.segments.flatMap((s) =>
+    s.kind === 'text' ? simpleTokens(s.text) : [`{${entityOf[s.param] ?? s.param}}`],
+  );
 }
 
 /** Words the scenario knows as values in `lang`: names of its things and enum words. */
@@ -166,7 +169,8 @@ function valueWordsOf(report: CorpusReport, vocabulary: Vocabulary | undefined):
   const words = new Set<string>();
   const add = (s: string) => words.add(simpleTokens(s).join(' '));
   for (const e of report.corpus.entities) for (const v of e.values) [v.value, ...v.synonyms].forEach(add);
-  for (const value of vocabulary?.values.keys() ?? []) [value, ...valueWords(vocabulary!, value, report.corpus.lang)].forEach(add);
+  for (const value of vocabulary?.values.keys() ?? [])
+    [value, ...valueWords(vocabulary!, value, report.corpus.lang)].forEach(add);
   words.delete('');
   return words;
 }
@@ -175,7 +179,10 @@ function valueWordsOf(report: CorpusReport, vocabulary: Vocabulary | undefined):
  * Collisions of intents (and hints where an entity would serve better), per language of `reports`,
  * in corpus, intent and sentence order. `vocabulary`: the scenario's enum words, for the hints.
  */
-export function checkIntentOverlap(reports: CorpusReport | readonly CorpusReport[], vocabulary?: Vocabulary): OverlapWarning[] {
+export function checkIntentOverlap(
+  reports: CorpusReport | readonly CorpusReport[],
+  vocabulary?: Vocabulary,
+): OverlapWarning[] {
   const list: readonly CorpusReport[] = Array.isArray(reports) ? reports : [reports as CorpusReport];
   const warnings: OverlapWarning[] = [];
   for (const report of list) {
@@ -194,7 +201,10 @@ export function checkIntentOverlap(reports: CorpusReport | readonly CorpusReport
         const B = intents[y]!;
         for (const sa of A.sentences) {
           for (const sb of B.sentences) {
-            const common = meet(sa.edges.first, sb.edges.first) && meet(sa.edges.last, sb.edges.last) ? commonSentence(sa.items, sb.items) : undefined;
+            const common =
+              meet(sa.edges.first, sb.edges.first) && meet(sa.edges.last, sb.edges.last)
+                ? commonSentence(sa.items, sb.items)
+                : undefined;
             if (common) {
               const example = common.join(' ');
               warnings.push({

@@ -47,18 +47,44 @@ export function parseHeldOutRequests(yamlText: string): { set: HeldOutRequestSet
   list.forEach((item: unknown, i) => {
     const u = (item ?? {}) as Record<string, unknown>;
     const where = `utterance ${i + 1}${typeof u['text'] === 'string' ? ` ('${u['text']}')` : ''}`;
-    if (typeof u['text'] !== 'string' || !u['text'].trim()) { problems.push(`${where}: no text`); return; }
-    if (typeof u['lang'] !== 'string') { problems.push(`${where}: no lang`); return; }
-    if (u['intent'] !== null && typeof u['intent'] !== 'string') { problems.push(`${where}: intent must be a task id or null`); return; }
+    if (typeof u['text'] !== 'string' || !u['text'].trim()) {
+      problems.push(`${where}: no text`);
+      return;
+    }
+    if (typeof u['lang'] !== 'string') {
+      problems.push(`${where}: no lang`);
+      return;
+    }
+    if (u['intent'] !== null && typeof u['intent'] !== 'string') {
+      problems.push(`${where}: intent must be a task id or null`);
+      return;
+    }
     const args = (u['args'] ?? {}) as Record<string, unknown>;
-    if (typeof args !== 'object' || Array.isArray(args) || !Object.values(args).every((v) => typeof v === 'string')) { problems.push(`${where}: args must map parameters to values`); return; }
+    if (typeof args !== 'object' || Array.isArray(args) || !Object.values(args).every((v) => typeof v === 'string')) {
+      problems.push(`${where}: args must map parameters to values`);
+      return;
+    }
     const grounded = u['grounded'] ?? [];
     const memory = u['memory'] ?? [];
     const rules = u['rules'] ?? [];
-    if (!strings(grounded) || !strings(memory) || !strings(rules)) { problems.push(`${where}: grounded, memory and rules must be lists of names`); return; }
+    if (!strings(grounded) || !strings(memory) || !strings(rules)) {
+      problems.push(`${where}: grounded, memory and rules must be lists of names`);
+      return;
+    }
     const missing = grounded.filter((g) => !(g in args));
-    if (missing.length) { problems.push(`${where}: grounded parameter '${missing[0]}' has no value in args`); return; }
-    utterances.push({ text: u['text'], lang: u['lang'], intent: (u['intent'] as string | null) ?? null, args: args as Record<string, string>, grounded, memory, rules });
+    if (missing.length) {
+      problems.push(`${where}: grounded parameter '${missing[0]}' has no value in args`);
+      return;
+    }
+    utterances.push({
+      text: u['text'],
+      lang: u['lang'],
+      intent: (u['intent'] as string | null) ?? null,
+      args: args as Record<string, string>,
+      grounded,
+      memory,
+      rules,
+    });
   });
   return { set: { ...(workerLocation !== undefined ? { workerLocation } : {}), utterances }, problems };
 }
@@ -66,7 +92,9 @@ export function parseHeldOutRequests(yamlText: string): { set: HeldOutRequestSet
 type Piece = { readonly word: string } | { readonly param: string };
 
 function pieces(sentence: string): Piece[] {
-  return parseSentence(sentence).flatMap((seg): Piece[] => (seg.kind === 'slot' ? [{ param: seg.param }] : foldedWords(seg.text).map((word) => ({ word }))));
+  return parseSentence(sentence).flatMap((seg): Piece[] =>
+    seg.kind === 'slot' ? [{ param: seg.param }] : foldedWords(seg.text).map((word) => ({ word })),
+  );
 }
 
 /** Folded word sequences that can stand for a parameter: every name of every fitting thing, in every language. */
@@ -74,14 +102,22 @@ function fillers(kb: KnowledgeBase, p: Parameter | undefined): readonly (readonl
   if (p === undefined || p.type === 'string') return 'any';
   if (p.type === 'number') return 'any';
   const surfaces: string[] = [];
-  if (p.type === 'object') for (const i of kb.findInstances({ concepts: p.concepts.length ? p.concepts : ['Object'] })) surfaces.push(i.id, ...allNames(i));
+  if (p.type === 'object')
+    for (const i of kb.findInstances({ concepts: p.concepts.length ? p.concepts : ['Object'] }))
+      surfaces.push(i.id, ...allNames(i));
   if (p.type === 'location') for (const l of kb.getLocations()) surfaces.push(l.id, ...allNames(l));
-  if (p.type === 'enum') for (const v of p.values ?? []) surfaces.push(v, ...[...kb.vocabulary.values.get(v) ? Object.values(kb.vocabulary.values.get(v)!).flat() : []]);
+  if (p.type === 'enum')
+    for (const v of p.values ?? [])
+      surfaces.push(v, ...[...(kb.vocabulary.values.get(v) ? Object.values(kb.vocabulary.values.get(v)!).flat() : [])]);
   return surfaces.map((x) => foldedWords(x)).filter((w) => w.length > 0);
 }
 
 /** Whether `words` is the template with one of its parameter's names (or, for free text and numbers, any words) for each placeholder. */
-function instanceOf(words: readonly string[], template: readonly Piece[], slot: (param: string) => readonly (readonly string[])[] | 'any'): boolean {
+function instanceOf(
+  words: readonly string[],
+  template: readonly Piece[],
+  slot: (param: string) => readonly (readonly string[])[] | 'any',
+): boolean {
   const memo = new Map<number, boolean>();
   const go = (i: number, j: number): boolean => {
     if (j === template.length) return i === words.length;
@@ -107,7 +143,12 @@ function instanceOf(words: readonly string[], template: readonly Piece[], slot: 
  * placeholders are filled with names of things that parameter takes (in any language), so the
  * utterance is one the corpus generator could produce. Empty for a really held-out utterance.
  */
-export function trainingSentencesMatching(kb: KnowledgeBase, library: TaskLibrary, text: string, lang: string): string[] {
+export function trainingSentencesMatching(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  text: string,
+  lang: string,
+): string[] {
   const words = foldedWords(text);
   const out: string[] = [];
   for (const task of callableTasks(library)) {
@@ -115,10 +156,17 @@ export function trainingSentencesMatching(kb: KnowledgeBase, library: TaskLibrar
     const cache = new Map<string, readonly (readonly string[])[] | 'any'>();
     const slot = (param: string) => {
       let f = cache.get(param);
-      if (f === undefined) { f = fillers(kb, entry.parameters.find((x) => x.name === param)); cache.set(param, f); }
+      if (f === undefined) {
+        f = fillers(
+          kb,
+          entry.parameters.find((x) => x.name === param),
+        );
+        cache.set(param, f);
+      }
       return f;
     };
-    for (const sentence of entry.sentences[lang] ?? []) if (instanceOf(words, pieces(sentence), slot)) out.push(`${task.id}: ${sentence}`);
+    for (const sentence of entry.sentences[lang] ?? [])
+      if (instanceOf(words, pieces(sentence), slot)) out.push(`${task.id}: ${sentence}`);
   }
   return out;
 }

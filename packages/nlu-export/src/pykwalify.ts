@@ -64,11 +64,20 @@ const TYPES = new Set(['str', 'int', 'float', 'number', 'bool', 'map', 'seq', 't
 
 /** Compiles a pykwalify schema (already parsed from YAML) into rules. */
 function compile(schema: unknown, where: string): Rule {
-  if (typeof schema !== 'object' || schema === null || Array.isArray(schema)) throw new Error(`pykwalify schema: rule at ${where} is not a map`);
+  if (typeof schema !== 'object' || schema === null || Array.isArray(schema))
+    throw new Error(`pykwalify schema: rule at ${where} is not a map`);
   const s = schema as Record<string, unknown>;
-  for (const k of Object.keys(s)) if (!KNOWN_KEYS.has(k)) throw new Error(`pykwalify schema: unsupported keyword '${k}' at ${where}`);
+  for (const k of Object.keys(s))
+    if (!KNOWN_KEYS.has(k)) throw new Error(`pykwalify schema: unsupported keyword '${k}' at ${where}`);
   // No `type`: a rule with a mapping is a map, one with a sequence a seq, anything else a str.
-  const type = s['type'] !== undefined ? String(s['type']) : s['mapping'] !== undefined || s['map'] !== undefined ? 'map' : s['sequence'] !== undefined || s['seq'] !== undefined ? 'seq' : 'str';
+  const type =
+    s['type'] !== undefined
+      ? String(s['type'])
+      : s['mapping'] !== undefined || s['map'] !== undefined
+        ? 'map'
+        : s['sequence'] !== undefined || s['seq'] !== undefined
+          ? 'seq'
+          : 'str';
   if (!TYPES.has(type)) throw new Error(`pykwalify schema: unsupported type '${type}' at ${where}`);
   const rule: Rule = {
     type,
@@ -95,7 +104,8 @@ function compile(schema: unknown, where: string): Rule {
       const sub = compile(v, `${where}/${k}`);
       if (k.startsWith('regex;') || k.startsWith('re;')) {
         const body = k.slice(k.indexOf(';') + 1);
-        if (!body.startsWith('(') || !body.endsWith(')')) throw new Error(`pykwalify schema: regex key '${k}' must be 'regex;(…)'`);
+        if (!body.startsWith('(') || !body.endsWith(')'))
+          throw new Error(`pykwalify schema: regex key '${k}' must be 'regex;(…)'`);
         rule.regexMappings.push({ key: k, regex: new RegExp(body.slice(1, -1), 'u'), rule: sub });
       }
       rule.mapping.set(k, sub);
@@ -103,7 +113,8 @@ function compile(schema: unknown, where: string): Rule {
   }
   const seq = s['sequence'] ?? s['seq'];
   if (seq !== undefined) {
-    if (!Array.isArray(seq) || seq.length === 0) throw new Error(`pykwalify schema: sequence at ${where} must list at least one rule`);
+    if (!Array.isArray(seq) || seq.length === 0)
+      throw new Error(`pykwalify schema: sequence at ${where} must list at least one rule`);
     rule.sequence = seq.map((r, i) => compile(r, `${where}/${i}`));
   }
   if (s['range'] !== undefined) {
@@ -212,7 +223,12 @@ class Validator {
         // pykwalify returns from the whole sequence check here (a map item rule without mapping).
         if (r.type === 'map' && r.mapping === null) return;
       }
-      const ok = rule.matching === '*' ? true : rule.matching === 'all' ? perRule.every((e) => e.length === 0) : perRule.some((e) => e.length === 0);
+      const ok =
+        rule.matching === '*'
+          ? true
+          : rule.matching === 'all'
+            ? perRule.every((e) => e.length === 0)
+            : perRule.some((e) => e.length === 0);
       if (!ok) failed.push(perRule.flat());
     }
     if (rule.unique) {
@@ -221,7 +237,11 @@ class Validator {
         if (v === null) return;
         const key = JSON.stringify(v);
         const prev = seen.get(key);
-        if (prev !== undefined) this.errors.push({ path: `${path}/${j}`, message: `Value '${show(v)}' is not unique. Previous path: '${path}/${prev}'. Path: '${path}/${j}'` });
+        if (prev !== undefined)
+          this.errors.push({
+            path: `${path}/${j}`,
+            message: `Value '${show(v)}' is not unique. Previous path: '${path}/${prev}'. Path: '${path}/${j}'`,
+          });
         else seen.set(key, j);
       });
     }
@@ -249,7 +269,8 @@ class Validator {
       }
       const regex = rule.regexMappings.find((m) => m.key === k);
       const present = regex ? Object.keys(value).some((key) => regex.regex.test(key)) : k in value;
-      if (rr.required && !present && k !== '=') this.errors.push({ path, message: `Cannot find required key '${k}'. Path: '${path}'` });
+      if (rr.required && !present && k !== '=')
+        this.errors.push({ path, message: `Cannot find required key '${k}'. Path: '${path}'` });
     }
     for (const [k, v] of Object.entries(value)) {
       const r = rule.mapping.get(k) ?? rule.mapping.get('=');
@@ -266,9 +287,21 @@ class Validator {
           } else results.push(false);
         }
         if (rule.matchingRule === 'any' && !any) {
-          this.errors.push({ path, message: `Key '${k}' does not match any regex '${rule.regexMappings.map((m) => m.regex.source).sort().join("' or '")}'. Path: '${path}'` });
+          this.errors.push({
+            path,
+            message: `Key '${k}' does not match any regex '${rule.regexMappings
+              .map((m) => m.regex.source)
+              .sort()
+              .join("' or '")}'. Path: '${path}'`,
+          });
         } else if (rule.matchingRule === 'all' && !results.every((x) => x)) {
-          this.errors.push({ path, message: `Key '${k}' does not match all regex '${rule.regexMappings.map((m) => m.regex.source).sort().join("' and '")}'. Path: '${path}'` });
+          this.errors.push({
+            path,
+            message: `Key '${k}' does not match all regex '${rule.regexMappings
+              .map((m) => m.regex.source)
+              .sort()
+              .join("' and '")}'. Path: '${path}'`,
+          });
         }
       } else if (!rule.allowemptyMap) {
         this.errors.push({ path, message: `Key '${k}' was not defined. Path: '${path}'` });
@@ -279,23 +312,44 @@ class Validator {
   private scalar(value: unknown, rule: Rule, path: string): void {
     this.func(value, rule, path);
     if (value === null || value === undefined) return;
-    if (rule.enum !== null && !rule.enum.includes(value)) this.errors.push({ path, message: `Enum '${show(value)}' does not exist. Path: '${path}'` });
+    if (rule.enum !== null && !rule.enum.includes(value))
+      this.errors.push({ path, message: `Enum '${show(value)}' does not exist. Path: '${path}'` });
     const check = TYPE_CHECKS[rule.type]!;
     if (!check(value)) {
       this.errors.push({ path, message: `Value '${show(value)}' is not of type '${rule.type}'. Path: '${path}'` });
       return;
     }
     if (rule.pattern !== null && !(typeof value === 'string' && rule.pattern.test(value))) {
-      this.errors.push({ path, message: `Value '${show(value)}' does not match pattern '${rule.pattern.source}'. Path: '${path}'` });
+      this.errors.push({
+        path,
+        message: `Value '${show(value)}' does not match pattern '${rule.pattern.source}'. Path: '${path}'`,
+      });
     }
-    if (rule.range) this.range(rule.range, typeof value === 'string' ? value.length : (value as number), path, 'scalar');
+    if (rule.range)
+      this.range(rule.range, typeof value === 'string' ? value.length : (value as number), path, 'scalar');
   }
 
   private range(r: NonNullable<Rule['range']>, v: number, path: string, prefix: string): void {
-    if (r.max !== undefined && r.max < v) this.errors.push({ path, message: `Type '${prefix}' has size of '${v}', greater than max limit '${r.max}'. Path: '${path}'` });
-    if (r.min !== undefined && r.min > v) this.errors.push({ path, message: `Type '${prefix}' has size of '${v}', less than min limit '${r.min}'. Path: '${path}'` });
-    if (r.maxEx !== undefined && r.maxEx <= v) this.errors.push({ path, message: `Type '${prefix}' has size of '${v}', greater than or equals to max limit(exclusive) '${r.maxEx}'. Path: '${path}'` });
-    if (r.minEx !== undefined && r.minEx >= v) this.errors.push({ path, message: `Type '${prefix}' has size of '${v}', less than or equals to min limit(exclusive) '${r.minEx}'. Path: '${path}'` });
+    if (r.max !== undefined && r.max < v)
+      this.errors.push({
+        path,
+        message: `Type '${prefix}' has size of '${v}', greater than max limit '${r.max}'. Path: '${path}'`,
+      });
+    if (r.min !== undefined && r.min > v)
+      this.errors.push({
+        path,
+        message: `Type '${prefix}' has size of '${v}', less than min limit '${r.min}'. Path: '${path}'`,
+      });
+    if (r.maxEx !== undefined && r.maxEx <= v)
+      this.errors.push({
+        path,
+        message: `Type '${prefix}' has size of '${v}', greater than or equals to max limit(exclusive) '${r.maxEx}'. Path: '${path}'`,
+      });
+    if (r.minEx !== undefined && r.minEx >= v)
+      this.errors.push({
+        path,
+        message: `Type '${prefix}' has size of '${v}', less than or equals to min limit(exclusive) '${r.minEx}'. Path: '${path}'`,
+      });
   }
 }
 

@@ -9,7 +9,8 @@ import { codePointOffset } from './text.ts';
  * it matches a superset of what older 3.x versions match, so text that is plain under it is plain
  * under every 3.x version.
  */
-export const RASA_ENTITY_REGEX = /\[(?<entity_text>[^\]]+?)\](\((?<entity>[^:)]+?)(?::(?<value>[^)]+))?\)|\{(?<entity_dict>[^}]+?)\}|\[(?<list_entity_dicts>.*?)\])/gu;
+export const RASA_ENTITY_REGEX =
+  /\[(?<entity_text>[^\]]+?)\](\((?<entity>[^:)]+?)(?::(?<value>[^)]+))?\)|\{(?<entity_dict>[^}]+?)\}|\[(?<list_entity_dicts>.*?)\])/gu;
 
 export interface RasaEntity {
   readonly entity: string;
@@ -90,7 +91,10 @@ export function parseRasaExample(raw: string): { text: string; entities: RasaEnt
   return { text, entities, problems };
 }
 
-function parseEntityDict(json: string, problems: string[]): { entity: string; value?: string; role?: string; group?: string } | undefined {
+function parseEntityDict(
+  json: string,
+  problems: string[],
+): { entity: string; value?: string; role?: string; group?: string } | undefined {
   let data: unknown;
   try {
     data = JSON.parse(json);
@@ -102,7 +106,11 @@ function parseEntityDict(json: string, problems: string[]): { entity: string; va
 }
 
 /** Rasa's entity_dict_schema (rasa/shared/nlu/training_data/schemas/data_schema.py): entity required, all strings. */
-function checkEntityDict(data: unknown, json: string, problems: string[]): { entity: string; value?: string; role?: string; group?: string } | undefined {
+function checkEntityDict(
+  data: unknown,
+  json: string,
+  problems: string[],
+): { entity: string; value?: string; role?: string; group?: string } | undefined {
   if (typeof data !== 'object' || data === null || Array.isArray(data)) {
     problems.push(`entity annotation '${json}' is not a JSON object`);
     return undefined;
@@ -149,7 +157,9 @@ function multiline(item: string, examples: string, warnings: string[]): string[]
   const out: string[] = [];
   for (const line of splitLines(examples)) {
     if (!line.startsWith('-')) {
-      warnings.push(`the item '${item}' contains an example that doesn't start with a '-' symbol: '${line}'; it is skipped`);
+      warnings.push(
+        `the item '${item}' contains an example that doesn't start with a '-' symbol: '${line}'; it is skipped`,
+      );
       continue;
     }
     out.push(line.slice(1).replace(STRIP, ''));
@@ -218,17 +228,20 @@ export function readRasaNlu(content: unknown): RasaNluData {
       const ex = it['examples'];
       if (!name) warnings.push('a synonym has an empty name; it is skipped');
       else if (!ex) warnings.push(`synonym '${String(name)}' has no examples; it is skipped`);
-      else if (typeof ex !== 'string') warnings.push(`synonym '${String(name)}': unexpected examples block; it is skipped`);
+      else if (typeof ex !== 'string')
+        warnings.push(`synonym '${String(name)}': unexpected examples block; it is skipped`);
       else for (const s of multiline(String(name), ex, warnings)) addSynonym(s, String(name));
     } else if ('regex' in it) {
       const name = it['regex'];
       const ex = it['examples'];
-      if (!name || !ex || typeof ex !== 'string') warnings.push(`regex '${String(name)}' is empty or malformed; it is skipped`);
+      if (!name || !ex || typeof ex !== 'string')
+        warnings.push(`regex '${String(name)}' is empty or malformed; it is skipped`);
       else for (const p of multiline(String(name), ex, warnings)) regexes.push({ name: String(name), pattern: p });
     } else if ('lookup' in it) {
       const name = it['lookup'];
       const ex = it['examples'];
-      if (!name || !ex || typeof ex !== 'string') warnings.push(`lookup '${String(name)}' is empty or malformed; it is skipped`);
+      if (!name || !ex || typeof ex !== 'string')
+        warnings.push(`lookup '${String(name)}' is empty or malformed; it is skipped`);
       else {
         const elements = multiline(String(name), ex, warnings);
         const existing = lookups.find((l) => l.name === String(name));
@@ -236,7 +249,9 @@ export function readRasaNlu(content: unknown): RasaNluData {
         else lookups.push({ name: String(name), elements });
       }
     } else {
-      warnings.push(`could not find a supported key (intent, synonym, regex, lookup) in '${JSON.stringify(it)}'; it is skipped`);
+      warnings.push(
+        `could not find a supported key (intent, synonym, regex, lookup) in '${JSON.stringify(it)}'; it is skipped`,
+      );
     }
   }
   return { ...(version !== undefined ? { version } : {}), intents, synonyms, lookups, regexes, warnings };

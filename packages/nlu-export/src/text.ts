@@ -8,7 +8,11 @@ import { editDistance } from '@skillflow/core';
  * whitespace collapsed to one space, and trimmed (Rasa strips examples anyway, NLU-NOTES §1.5).
  */
 export function normalizeText(s: string): string {
-  return s.normalize('NFC').replace(/[\p{Cc}\u2028\u2029]/gu, ' ').replace(/\s+/g, ' ').trim();
+  return s
+    .normalize('NFC')
+    .replace(/[\p{Cc}\u2028\u2029]/gu, ' ')
+    .replace(/\s+/g, ' ')
+    .trim();
 }
 
 /**
@@ -58,7 +62,10 @@ export interface Token {
  * values.
  */
 export function rasaWhitespaceTokens(text: string): Token[] {
-  let words = text.replace(RASA_WS_CLEANUP, ' ').split(/\s+/).filter((w) => w.length > 0);
+  let words = text
+    .replace(RASA_WS_CLEANUP, ' ')
+    .split(/\s+/)
+    .filter((w) => w.length > 0);
   if (words.length === 0) words = [text];
   const tokens: Token[] = [];
   let offset = 0;
@@ -104,8 +111,12 @@ export function germanDeclensions(surface: string): string[] {
   if (words.length < 2) return [];
   let forms: string[][] = [[]];
   words.forEach((w, i) => {
-    const ending = i < words.length - 1 && /^\p{Ll}+$/u.test(w) ? ADJECTIVE_ENDINGS.find((e) => w.endsWith(e) && w.length - e.length >= 3) : undefined;
-    const variants = ending === undefined ? [w] : ADJECTIVE_ENDINGS.map((e) => w.slice(0, w.length - ending.length) + e);
+    const ending =
+      i < words.length - 1 && /^\p{Ll}+$/u.test(w)
+        ? ADJECTIVE_ENDINGS.find((e) => w.endsWith(e) && w.length - e.length >= 3)
+        : undefined;
+    const variants =
+      ending === undefined ? [w] : ADJECTIVE_ENDINGS.map((e) => w.slice(0, w.length - ending.length) + e);
     forms = forms.flatMap((f) => variants.map((v) => [...f, v]));
   });
   return forms.map((f) => f.join(' ')).filter((f) => f !== surface);

@@ -153,10 +153,18 @@ function closeLayout(node: XMLBuilder, depth: number): void {
 /** The TRSX file of one corpus (one language). */
 export function exportTrsx(corpus: TrainingCorpus, options: TrsxExportOptions = {}): string {
   const locale = options.locale ?? mixLocale(corpus.lang);
-  if (locale === undefined) throw new Error(`exportTrsx: no Mix locale known for '${corpus.lang}'; pass options.locale (e.g. 'fra-FRA')`);
+  if (locale === undefined)
+    throw new Error(`exportTrsx: no Mix locale known for '${corpus.lang}'; pass options.locale (e.g. 'fra-FRA')`);
   const names = trsxNames(corpus);
-  const kindOf = (name: string): EntityKind => options.entityKinds?.[name] ?? inferEntityKind(corpus.entities.find((e) => e.name === name) ?? { name, values: [] });
-  const dynamic = (name: string): boolean => (options.dynamicEntities === true ? true : Array.isArray(options.dynamicEntities) ? options.dynamicEntities.includes(name) : false);
+  const kindOf = (name: string): EntityKind =>
+    options.entityKinds?.[name] ??
+    inferEntityKind(corpus.entities.find((e) => e.name === name) ?? { name, values: [] });
+  const dynamic = (name: string): boolean =>
+    options.dynamicEntities === true
+      ? true
+      : Array.isArray(options.dynamicEntities)
+        ? options.dynamicEntities.includes(name)
+        : false;
   const samples = trsxSamples(corpus);
 
   const doc = create({ version: '1.0', encoding: 'UTF-8', standalone: true });
@@ -168,12 +176,20 @@ export function exportTrsx(corpus: TrainingCorpus, options: TrsxExportOptions = 
   });
 
   const metadata = child(project, 0, 'metadata');
-  child(metadata, 1, 'entry', { key: 'description' }).txt(options.description ?? `Skillflow NLU training data (${corpus.lang}), generated from the task models`);
+  child(metadata, 1, 'entry', { key: 'description' }).txt(
+    options.description ?? `Skillflow NLU training data (${corpus.lang}), generated from the task models`,
+  );
   child(metadata, 1, 'entry', { key: 'created_by' }).txt('@skillflow/nlu-export');
   closeLayout(metadata, 1);
 
   const sources = child(project, 0, 'sources');
-  child(sources, 1, 'source', { name: 'nuance_custom_data', displayName: 'nuance_custom_data', version: '1.0', type: 'CUSTOM', useForOOV: 'true' });
+  child(sources, 1, 'source', {
+    name: 'nuance_custom_data',
+    displayName: 'nuance_custom_data',
+    version: '1.0',
+    type: 'CUSTOM',
+    useForOOV: 'true',
+  });
   closeLayout(sources, 1);
 
   const ontology = child(project, 0, 'ontology', { base: TRSX_ONTOLOGY_BASE });

@@ -36,11 +36,15 @@ function toEl(node: Raw, path: string): El | string | undefined {
   return { name, attrs: { ...attrs }, children, path };
 }
 
-const elements = (el: El, name?: string): El[] => el.children.filter((c): c is El => typeof c !== 'string' && (name === undefined || c.name === name));
+const elements = (el: El, name?: string): El[] =>
+  el.children.filter((c): c is El => typeof c !== 'string' && (name === undefined || c.name === name));
 
 function parseXml(xml: string): { root: El; declaration: boolean } | { problem: ValidationProblem } {
   const valid = XMLValidator.validate(xml, { allowBooleanAttributes: false });
-  if (valid !== true) return { problem: { source: 'xml', path: `line ${valid.err.line}`, message: `not well-formed XML: ${valid.err.msg}` } };
+  if (valid !== true)
+    return {
+      problem: { source: 'xml', path: `line ${valid.err.line}`, message: `not well-formed XML: ${valid.err.msg}` },
+    };
   const parser = new XMLParser({
     preserveOrder: true,
     ignoreAttributes: false,
@@ -55,10 +59,12 @@ function parseXml(xml: string): { root: El; declaration: boolean } | { problem: 
   const nodes = parser.parse(xml) as Raw[];
   const declaration = nodes.some((n) => '?xml' in n);
   const roots = nodes.filter((n) => !('?xml' in n) && !('#text' in n && String(n['#text']).trim() === ''));
-  if (roots.length !== 1) return { problem: { source: 'structure', path: '/', message: `expected one root element, found ${roots.length}` } };
+  if (roots.length !== 1)
+    return { problem: { source: 'structure', path: '/', message: `expected one root element, found ${roots.length}` } };
   const name = Object.keys(roots[0]!).find((k) => k !== ':@')!;
   const root = toEl(roots[0]!, `/${name}`);
-  if (root === undefined || typeof root === 'string') return { problem: { source: 'structure', path: '/', message: 'no root element' } };
+  if (root === undefined || typeof root === 'string')
+    return { problem: { source: 'structure', path: '/', message: 'no root element' } };
   return { root, declaration };
 }
 
@@ -84,8 +90,15 @@ export interface TrsxDocument {
   readonly attrs: Readonly<Record<string, string>>;
   readonly metadata: ReadonlyArray<{ readonly key: string; readonly value: string }>;
   readonly intents: ReadonlyArray<{ readonly name: string; readonly links: readonly string[] }>;
-  readonly concepts: ReadonlyArray<{ readonly name: string; readonly attrs: Readonly<Record<string, string>>; readonly relations: ReadonlyArray<{ readonly type: string; readonly conceptref: string }> }>;
-  readonly dictionaries: ReadonlyArray<{ readonly conceptref: string; readonly entries: ReadonlyArray<{ readonly literal: string; readonly value: string | undefined }> }>;
+  readonly concepts: ReadonlyArray<{
+    readonly name: string;
+    readonly attrs: Readonly<Record<string, string>>;
+    readonly relations: ReadonlyArray<{ readonly type: string; readonly conceptref: string }>;
+  }>;
+  readonly dictionaries: ReadonlyArray<{
+    readonly conceptref: string;
+    readonly entries: ReadonlyArray<{ readonly literal: string; readonly value: string | undefined }>;
+  }>;
   readonly samples: readonly TrsxSample[];
 }
 
@@ -160,7 +173,12 @@ function documentOf(root: El): TrsxDocument {
     ? elements(conceptsEl, 'concept').map((c) => ({
         name: c.attrs['name'] ?? '',
         attrs: c.attrs,
-        relations: elements(c, 'relations').flatMap((r) => elements(r, 'relation').map((x) => ({ type: x.attrs['type'] ?? '', conceptref: x.attrs['conceptref'] ?? '' }))),
+        relations: elements(c, 'relations').flatMap((r) =>
+          elements(r, 'relation').map((x) => ({
+            type: x.attrs['type'] ?? '',
+            conceptref: x.attrs['conceptref'] ?? '',
+          })),
+        ),
       }))
     : [];
   const dictionaries = elements(root, 'dictionaries').flatMap((ds) =>
@@ -170,7 +188,12 @@ function documentOf(root: El): TrsxDocument {
     })),
   );
   const samples = elements(root, 'samples').flatMap((ss) =>
-    elements(ss, 'sample').map((s) => ({ intent: s.attrs['intentref'], count: s.attrs['count'], attrs: s.attrs, ...readSample(s) })),
+    elements(ss, 'sample').map((s) => ({
+      intent: s.attrs['intentref'],
+      count: s.attrs['count'],
+      attrs: s.attrs,
+      ...readSample(s),
+    })),
   );
   return { attrs: root.attrs, metadata, intents, concepts, dictionaries, samples };
 }
@@ -199,11 +222,14 @@ export function validateTrsx(xml: string): ValidationProblem[] {
   if (root.attrs['xmlns:nuance'] !== TRSX_NAMESPACE) report(root.path, `xmlns:nuance must be '${TRSX_NAMESPACE}'`);
   const lang = root.attrs['xml:lang'];
   if (lang === undefined) report(root.path, 'xml:lang is required');
-  else if (!/^[a-z]{3}-[A-Z]{3}$/.test(lang)) report(root.path, `xml:lang '${lang}' is not a Mix locale like 'eng-USA' or 'deu-DEU'`);
+  else if (!/^[a-z]{3}-[A-Z]{3}$/.test(lang))
+    report(root.path, `xml:lang '${lang}' is not a Mix locale like 'eng-USA' or 'deu-DEU'`);
   const version = root.attrs['nuance:version'];
-  if (version !== undefined && !/^2\.\d+$/.test(version)) report(root.path, `nuance:version '${version}' is not a TRSX 2.x version`);
+  if (version !== undefined && !/^2\.\d+$/.test(version))
+    report(root.path, `nuance:version '${version}' is not a TRSX 2.x version`);
   for (const a of Object.keys(root.attrs)) {
-    if (a.includes(':') && !a.startsWith('nuance:') && !a.startsWith('xmlns:') && !a.startsWith('xml:')) report(root.path, `attribute '${a}' has an undeclared namespace prefix`);
+    if (a.includes(':') && !a.startsWith('nuance:') && !a.startsWith('xmlns:') && !a.startsWith('xml:'))
+      report(root.path, `attribute '${a}' has an undeclared namespace prefix`);
   }
 
   // Children and their order.
@@ -219,7 +245,11 @@ export function validateTrsx(xml: string): ValidationProblem[] {
       report(c.path, `<${c.name}> is not allowed in <project> (allowed: ${PROJECT_CHILDREN.join(', ')})`);
       continue;
     }
-    if (idx < lastIndex) report(c.path, `<${c.name}> comes after <${PROJECT_CHILDREN[lastIndex]}>; the order is ${PROJECT_CHILDREN.join(', ')}`);
+    if (idx < lastIndex)
+      report(
+        c.path,
+        `<${c.name}> comes after <${PROJECT_CHILDREN[lastIndex]}>; the order is ${PROJECT_CHILDREN.join(', ')}`,
+      );
     lastIndex = Math.max(lastIndex, idx);
     if (c.name !== 'samples' && c.name !== 'dictionaries') {
       if (seenOnce.has(c.name)) report(c.path, `more than one <${c.name}>`);
@@ -254,8 +284,10 @@ export function validateTrsx(xml: string): ValidationProblem[] {
       const name = required(src, 'name');
       if (name !== undefined) sources.add(name);
       const type = src.attrs['type'];
-      if (type !== undefined && !['CUSTOM', 'PREBUILT', 'REJECTION'].includes(type)) report(src.path, `source type '${type}' is not CUSTOM, PREBUILT or REJECTION`);
-      if (src.attrs['useForOOV'] !== undefined && !BOOL.test(src.attrs['useForOOV'])) report(src.path, "useForOOV must be 'true' or 'false'");
+      if (type !== undefined && !['CUSTOM', 'PREBUILT', 'REJECTION'].includes(type))
+        report(src.path, `source type '${type}' is not CUSTOM, PREBUILT or REJECTION`);
+      if (src.attrs['useForOOV'] !== undefined && !BOOL.test(src.attrs['useForOOV']))
+        report(src.path, "useForOOV must be 'true' or 'false'");
     }
   }
   const checkSourceref = (el: El) => {
@@ -279,14 +311,16 @@ export function validateTrsx(xml: string): ValidationProblem[] {
         if (concepts.has(name)) report(c.path, `concept '${name}' is declared twice`);
         if (isPredefinedConcept(name)) report(c.path, `concept '${name}' has the name of a predefined Mix concept`);
         concepts.set(name, c);
-        for (const a of ['freetext', 'dynamic']) if (c.attrs[a] !== undefined && !BOOL.test(c.attrs[a]!)) report(c.path, `${a} must be 'true' or 'false'`);
+        for (const a of ['freetext', 'dynamic'])
+          if (c.attrs[a] !== undefined && !BOOL.test(c.attrs[a]!)) report(c.path, `${a} must be 'true' or 'false'`);
         onlyElements(c, ['regex', 'settings', 'relations']);
         const rel = new Set<string>();
         for (const rs of elements(c, 'relations')) {
           onlyElements(rs, ['relation']);
           for (const x of elements(rs, 'relation')) {
             const type = required(x, 'type');
-            if (type !== undefined && !['isA', 'hasA', 'hasReferrers'].includes(type)) report(x.path, `relation type '${type}' is not isA, hasA or hasReferrers`);
+            if (type !== undefined && !['isA', 'hasA', 'hasReferrers'].includes(type))
+              report(x.path, `relation type '${type}' is not isA, hasA or hasReferrers`);
             const ref = required(x, 'conceptref');
             if (ref !== undefined) rel.add(ref);
           }
@@ -303,7 +337,9 @@ export function validateTrsx(xml: string): ValidationProblem[] {
     }
     const declared = (ref: string) => concepts.has(ref) || isPredefinedConcept(ref);
     for (const [name, rel] of relationsOf) {
-      for (const ref of rel) if (!declared(ref)) report(concepts.get(name)!.path, `concept '${name}' relates to '${ref}', which is not declared`);
+      for (const ref of rel)
+        if (!declared(ref))
+          report(concepts.get(name)!.path, `concept '${name}' relates to '${ref}', which is not declared`);
     }
     for (const ii of elements(ontology, 'intents')) {
       onlyElements(ii, ['intent']);
@@ -337,7 +373,8 @@ export function validateTrsx(xml: string): ValidationProblem[] {
       const ref = required(d, 'conceptref');
       if (ref === undefined) continue;
       if (!concepts.has(ref)) report(d.path, `dictionary for '${ref}', which is not a declared concept`);
-      else if (concepts.get(ref)!.attrs['freetext'] === 'true') report(d.path, `dictionary for the freetext concept '${ref}'`);
+      else if (concepts.get(ref)!.attrs['freetext'] === 'true')
+        report(d.path, `dictionary for the freetext concept '${ref}'`);
       onlyElements(d, ['entry']);
       const literals = new Map<string, string | undefined>();
       for (const e of elements(d, 'entry')) {
@@ -345,7 +382,8 @@ export function validateTrsx(xml: string): ValidationProblem[] {
         checkSourceref(e);
         if (literal === undefined) continue;
         const value = e.attrs['value'] ?? literal;
-        if (literals.has(literal) && literals.get(literal) !== value) report(e.path, `literal '${literal}' of '${ref}' has two values ('${literals.get(literal)}', '${value}')`);
+        if (literals.has(literal) && literals.get(literal) !== value)
+          report(e.path, `literal '${literal}' of '${ref}' has two values ('${literals.get(literal)}', '${value}')`);
         literals.set(literal, value);
       }
     }
@@ -357,10 +395,13 @@ export function validateTrsx(xml: string): ValidationProblem[] {
     for (const s of elements(ss, 'sample')) {
       checkSourceref(s);
       const intent = s.attrs['intentref'];
-      if (intent !== undefined && intent !== 'NO_INTENT' && !intents.has(intent)) report(s.path, `intentref '${intent}' names no declared intent`);
+      if (intent !== undefined && intent !== 'NO_INTENT' && !intents.has(intent))
+        report(s.path, `intentref '${intent}' names no declared intent`);
       const count = s.attrs['count'];
-      if (count !== undefined && !/^[1-9][0-9]*$/.test(count)) report(s.path, `count '${count}' is not a positive integer`);
-      for (const a of ['excluded', 'fullyVerified', 'protected']) if (s.attrs[a] !== undefined && !BOOL.test(s.attrs[a]!)) report(s.path, `${a} must be 'true' or 'false'`);
+      if (count !== undefined && !/^[1-9][0-9]*$/.test(count))
+        report(s.path, `count '${count}' is not a positive integer`);
+      for (const a of ['excluded', 'fullyVerified', 'protected'])
+        if (s.attrs[a] !== undefined && !BOOL.test(s.attrs[a]!)) report(s.path, `${a} must be 'true' or 'false'`);
       const links = intent !== undefined && intent !== 'NO_INTENT' ? intents.get(intent) : undefined;
       const checkAnnotations = (el: El, outer: string | undefined) => {
         for (const c of el.children) {
@@ -373,7 +414,8 @@ export function validateTrsx(xml: string): ValidationProblem[] {
           if (ref === undefined) continue;
           if (!declaredConcept(ref)) report(c.path, `annotation with '${ref}', which is not declared`);
           if (outer === undefined) {
-            if (links !== undefined && !links.has(ref) && !isPredefinedConcept(ref)) report(c.path, `intent '${intent}' does not link '${ref}', so its samples cannot annotate it`);
+            if (links !== undefined && !links.has(ref) && !isPredefinedConcept(ref))
+              report(c.path, `intent '${intent}' does not link '${ref}', so its samples cannot annotate it`);
           } else if (!isPredefinedConcept(outer) && !(relationsOf.get(outer)?.has(ref) ?? false)) {
             report(c.path, `'${ref}' is nested in '${outer}', which has no relation to it`);
           }

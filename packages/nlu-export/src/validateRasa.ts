@@ -27,7 +27,10 @@ function parse(text: string): { data: unknown } | { problem: ValidationProblem }
   try {
     // Rasa reads YAML 1.2 (ruamel); js-yaml's default schema is YAML 1.2 core, duplicate keys throw in both.
     const data = yaml.load(text);
-    if (data === undefined || data === null) return { problem: { source: 'yaml', path: '', message: 'the file is empty (pykwalify: no source data was loaded)' } };
+    if (data === undefined || data === null)
+      return {
+        problem: { source: 'yaml', path: '', message: 'the file is empty (pykwalify: no source data was loaded)' },
+      };
     return { data };
   } catch (e) {
     return { problem: { source: 'yaml', path: '', message: `YAML syntax error: ${(e as Error).message}` } };
@@ -40,18 +43,34 @@ function schemaProblems(data: unknown, name: 'nlu' | 'domain' | 'config'): Valid
 
 /** rasa/shared/utils/validation.py validate_training_data_format_version */
 function versionProblems(data: unknown): ValidationProblem[] {
-  if (typeof data !== 'object' || data === null || Array.isArray(data)) return [{ source: 'reader', path: '', message: 'the top level of the file is not a mapping' }];
+  if (typeof data !== 'object' || data === null || Array.isArray(data))
+    return [{ source: 'reader', path: '', message: 'the top level of the file is not a mapping' }];
   const v = (data as Record<string, unknown>)['version'];
   if (v === undefined || v === null || v === '') return [];
   const s = String(v).replace(/^["']+|["']+$/g, '');
   const parsed = /^\d+(\.\d+)*$/.test(s) ? s.split('.').map(Number) : undefined;
-  if (parsed === undefined) return [{ source: 'reader', path: '/version', message: `'${s}' is not a valid format version` }];
+  if (parsed === undefined)
+    return [{ source: 'reader', path: '/version', message: `'${s}' is not a valid format version` }];
   const latest = RASA_TRAINING_DATA_FORMAT_VERSION.split('.').map(Number);
   for (let i = 0; i < Math.max(parsed.length, latest.length); i++) {
     const a = parsed[i] ?? 0;
     const b = latest[i] ?? 0;
-    if (a > b) return [{ source: 'reader', path: '/version', message: `format version '${s}' is greater than Rasa 3.x's ${RASA_TRAINING_DATA_FORMAT_VERSION}; Rasa ignores the file` }];
-    if (a < b) return [{ source: 'reader', path: '/version', message: `format version '${s}' is lower than ${RASA_TRAINING_DATA_FORMAT_VERSION}; Rasa warns` }];
+    if (a > b)
+      return [
+        {
+          source: 'reader',
+          path: '/version',
+          message: `format version '${s}' is greater than Rasa 3.x's ${RASA_TRAINING_DATA_FORMAT_VERSION}; Rasa ignores the file`,
+        },
+      ];
+    if (a < b)
+      return [
+        {
+          source: 'reader',
+          path: '/version',
+          message: `format version '${s}' is lower than ${RASA_TRAINING_DATA_FORMAT_VERSION}; Rasa warns`,
+        },
+      ];
   }
   return [];
 }
@@ -63,7 +82,9 @@ export function validateRasaNlu(yamlText: string): ValidationProblem[] {
   const problems = schemaProblems(r.data, 'nlu');
   if (problems.length > 0) return problems; // Rasa stops at a schema error
   problems.push(...versionProblems(r.data));
-  problems.push(...readRasaNlu(r.data).warnings.map((message): ValidationProblem => ({ source: 'reader', path: '/nlu', message })));
+  problems.push(
+    ...readRasaNlu(r.data).warnings.map((message): ValidationProblem => ({ source: 'reader', path: '/nlu', message })),
+  );
   return problems;
 }
 
@@ -86,7 +107,9 @@ export function validateRasaConfig(yamlText: string): ValidationProblem[] {
   const problems = schemaProblems(r.data, 'config');
   if (problems.length > 0) return problems;
   const d = r.data as Record<string, unknown>;
-  if (typeof d['language'] !== 'string' || d['language'] === '') problems.push({ source: 'reader', path: '/language', message: "'rasa train nlu' needs a language" });
-  if (!Array.isArray(d['pipeline']) || d['pipeline'].length === 0) problems.push({ source: 'reader', path: '/pipeline', message: 'the NLU pipeline is empty' });
+  if (typeof d['language'] !== 'string' || d['language'] === '')
+    problems.push({ source: 'reader', path: '/language', message: "'rasa train nlu' needs a language" });
+  if (!Array.isArray(d['pipeline']) || d['pipeline'].length === 0)
+    problems.push({ source: 'reader', path: '/pipeline', message: 'the NLU pipeline is empty' });
   return problems;
 }

@@ -83,20 +83,29 @@ export class ApiError extends Error {
   }
 }
 
-async function request<T>(method: string, path: string, body?: unknown, headers: Record<string, string> = {}): Promise<{ value: T; response: Response }> {
+async function request<T>(
+  method: string,
+  path: string,
+  body?: unknown,
+  headers: Record<string, string> = {},
+): Promise<{ value: T; response: Response }> {
   let response: Response;
   try {
     response = await fetch(path, {
       method,
       credentials: 'same-origin',
-      headers: { accept: 'application/json', ...(body !== undefined ? { 'content-type': 'application/json' } : {}), ...headers },
+      headers: {
+        accept: 'application/json',
+        ...(body !== undefined ? { 'content-type': 'application/json' } : {}),
+        ...headers,
+      },
       ...(body !== undefined ? { body: JSON.stringify(body) } : {}),
     });
   } catch (e) {
     throw new ApiError(0, 'network_error', `the server cannot be reached (${(e as Error).message})`, {});
   }
   const text = await response.text();
-  let parsed: unknown ;
+  let parsed: unknown;
   if (text) {
     try {
       parsed = JSON.parse(text);
@@ -107,7 +116,10 @@ async function request<T>(method: string, path: string, body?: unknown, headers:
   if (!response.ok) {
     const b = (parsed && typeof parsed === 'object' ? parsed : {}) as Record<string, unknown>;
     const code = typeof b['code'] === 'string' ? b['code'] : `http_${response.status}`;
-    const message = typeof b['message'] === 'string' ? b['message'] : `${method} ${path} answered ${response.status} ${response.statusText}`;
+    const message =
+      typeof b['message'] === 'string'
+        ? b['message']
+        : `${method} ${path} answered ${response.status} ${response.statusText}`;
     throw new ApiError(response.status, code, message, b);
   }
   return { value: parsed as T, response };
@@ -120,7 +132,8 @@ const etag = (version: string) => (version.startsWith('"') || version.startsWith
 export const api = {
   health: async () => (await request<Health>('GET', '/api/health')).value,
   session: async () => (await request<Session>('GET', '/api/session')).value,
-  login: async (user: string, password: string) => (await request<Session>('POST', '/api/login', { user, password })).value,
+  login: async (user: string, password: string) =>
+    (await request<Session>('POST', '/api/login', { user, password })).value,
   library: async () => (await request<LibraryEntry[]>('GET', '/api/library')).value,
   task: async (id: string): Promise<TaskDocument> => {
     const { value, response } = await request<TaskDocument>('GET', `/api/library/${enc(id)}`);
@@ -128,13 +141,30 @@ export const api = {
     return { ...value, version: value.version ?? tag ?? '' };
   },
   saveTask: async (id: string, version: string, data: TaskFileData) =>
-    (await request<{ version: string; issues: CoreIssue[] }>('PUT', `/api/library/${enc(id)}`, { data }, { 'if-match': etag(version) })).value,
-  createTask: async (id: string, copyOf?: string) => (await request<TaskDocument>('POST', '/api/library', { id, ...(copyOf ? { copyOf } : {}) })).value,
+    (
+      await request<{ version: string; issues: CoreIssue[] }>(
+        'PUT',
+        `/api/library/${enc(id)}`,
+        { data },
+        { 'if-match': etag(version) },
+      )
+    ).value,
+  createTask: async (id: string, copyOf?: string) =>
+    (await request<TaskDocument>('POST', '/api/library', { id, ...(copyOf ? { copyOf } : {}) })).value,
   deleteTask: async (id: string, version: string) => {
     await request<unknown>('DELETE', `/api/library/${enc(id)}`, undefined, { 'if-match': etag(version) });
   },
-  renameTask: async (id: string, version: string, to: string) => (await request<{ id: string; version: string; callers: string[] }>('POST', `/api/library/${enc(id)}/rename`, { to }, { 'if-match': etag(version) })).value,
-  validate: async (data: TaskFileData) => (await request<{ issues: CoreIssue[] }>('POST', '/api/validate', { data })).value,
+  renameTask: async (id: string, version: string, to: string) =>
+    (
+      await request<{ id: string; version: string; callers: string[] }>(
+        'POST',
+        `/api/library/${enc(id)}/rename`,
+        { to },
+        { 'if-match': etag(version) },
+      )
+    ).value,
+  validate: async (data: TaskFileData) =>
+    (await request<{ issues: CoreIssue[] }>('POST', '/api/validate', { data })).value,
   scenarioSources: async () => (await request<unknown>('GET', '/api/scenario/sources')).value,
   catalogue: async () => (await request<Readonly<Record<string, unknown>>>('GET', '/api/catalogue')).value,
   robots: async () => (await request<RobotView[]>('GET', '/api/robots')).value,

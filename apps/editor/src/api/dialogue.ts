@@ -18,7 +18,14 @@ export interface NluParse {
   readonly lang: string;
   readonly intent: { readonly name: string; readonly confidence: number } | null;
   readonly ranking: readonly { readonly name: string; readonly confidence: number }[];
-  readonly entities: readonly { readonly entity: string; readonly value: string; readonly text: string; readonly start: number; readonly end: number; readonly confidence: number }[];
+  readonly entities: readonly {
+    readonly entity: string;
+    readonly value: string;
+    readonly text: string;
+    readonly start: number;
+    readonly end: number;
+    readonly confidence: number;
+  }[];
 }
 
 export type DialoguePhase = 'idle' | 'confirming_intent' | 'asking_parameter' | 'confirming_stop' | (string & {});
@@ -84,7 +91,10 @@ export interface RunView {
   readonly state: 'planning' | 'queued' | 'running' | 'blocked' | 'done' | 'failed' | 'cancelled' | (string & {});
   readonly reason: string | null;
   readonly startedBy: unknown;
-  readonly plan: { readonly estimatedDurationS: number; readonly steps: readonly { readonly key: string; readonly startS: number; readonly endS: number }[] } | null;
+  readonly plan: {
+    readonly estimatedDurationS: number;
+    readonly steps: readonly { readonly key: string; readonly startS: number; readonly endS: number }[];
+  } | null;
   readonly steps: readonly RunStep[];
 }
 
@@ -114,7 +124,12 @@ async function call<T>(method: string, path: string, body?: unknown): Promise<T>
   }
   if (!response.ok) {
     const b = (parsed && typeof parsed === 'object' ? parsed : {}) as Record<string, unknown>;
-    throw new ApiError(response.status, typeof b['code'] === 'string' ? b['code'] : `http_${response.status}`, typeof b['message'] === 'string' ? b['message'] : `${method} ${path} answered ${response.status}`, b);
+    throw new ApiError(
+      response.status,
+      typeof b['code'] === 'string' ? b['code'] : `http_${response.status}`,
+      typeof b['message'] === 'string' ? b['message'] : `${method} ${path} answered ${response.status}`,
+      b,
+    );
   }
   return parsed as T;
 }
@@ -122,12 +137,21 @@ async function call<T>(method: string, path: string, body?: unknown): Promise<T>
 const enc = encodeURIComponent;
 
 export const dialogueApi = {
-  utterance: (session: string, text: string, lang: string) => call<TurnResult>('POST', `/api/dialogue/${enc(session)}/utterance`, { text, lang }),
-  feedback: (session: string, correct: boolean) => call<{ replies: SpeechReply[]; phase: DialoguePhase }>('POST', `/api/dialogue/${enc(session)}/feedback`, { correct }),
-  transcript: (session: string, after = 0) => call<{ entries: TranscriptLine[]; last: number; phase: DialoguePhase }>('GET', `/api/dialogue/${enc(session)}/transcript?after=${after}`),
+  utterance: (session: string, text: string, lang: string) =>
+    call<TurnResult>('POST', `/api/dialogue/${enc(session)}/utterance`, { text, lang }),
+  feedback: (session: string, correct: boolean) =>
+    call<{ replies: SpeechReply[]; phase: DialoguePhase }>('POST', `/api/dialogue/${enc(session)}/feedback`, {
+      correct,
+    }),
+  transcript: (session: string, after = 0) =>
+    call<{ entries: TranscriptLine[]; last: number; phase: DialoguePhase }>(
+      'GET',
+      `/api/dialogue/${enc(session)}/transcript?after=${after}`,
+    ),
   utterances: () => call<UtteranceRecord[]>('GET', '/api/dialogue/utterances'),
   run: (id: string) => call<RunView>('GET', `/api/tasks/${enc(id)}`),
-  stepDone: (run: string, step: string, answer?: string) => call<unknown>('POST', `/api/tasks/${enc(run)}/steps/${enc(step)}/done`, answer !== undefined ? { answer } : {}),
+  stepDone: (run: string, step: string, answer?: string) =>
+    call<unknown>('POST', `/api/tasks/${enc(run)}/steps/${enc(step)}/done`, answer !== undefined ? { answer } : {}),
   speechEngine: () => call<SpeechEngineInfo>('GET', '/api/speech'),
 };
 

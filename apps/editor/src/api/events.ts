@@ -3,7 +3,12 @@ import { create } from 'zustand';
 
 /** An event of the server's stream this app reacts to; others are ignored. */
 export type ServerEvent =
-  | { readonly type: 'library_changed'; readonly task: string; readonly version: string; readonly by: 'editor' | 'disk' }
+  | {
+      readonly type: 'library_changed';
+      readonly task: string;
+      readonly version: string;
+      readonly by: 'editor' | 'disk';
+    }
   | { readonly type: string; readonly [k: string]: unknown };
 
 /** `opens` counts the times the socket opened, so a view can fetch what it may have missed. */
@@ -30,7 +35,9 @@ function dispatch(e: ServerEvent) {
     if (seq <= lastSeq) return;
     lastSeq = seq;
   }
-  listeners.forEach((l) => { l(e); });
+  listeners.forEach((l) => {
+    l(e);
+  });
 }
 
 /** Everything after `lastSeq` from `GET /api/events?after=SEQ`, page by page, then what arrived meanwhile. */
@@ -38,7 +45,10 @@ async function catchUp() {
   held = [];
   try {
     for (let pages = 0; pages < 50; pages++) {
-      const r = await fetch(`/api/events?after=${lastSeq}`, { credentials: 'same-origin', headers: { accept: 'application/json' } });
+      const r = await fetch(`/api/events?after=${lastSeq}`, {
+        credentials: 'same-origin',
+        headers: { accept: 'application/json' },
+      });
       if (!r.ok) break;
       const body = (await r.json()) as { events?: ServerEvent[]; more?: boolean };
       for (const e of body.events ?? []) if (e && typeof e.type === 'string') dispatch(e);

@@ -90,20 +90,45 @@ export interface PlanWorkerWire {
 export interface PlanWire {
   readonly task: string;
   readonly args: Readonly<Record<string, unknown>>;
-  readonly variant: { readonly index: number; readonly choices: readonly string[]; readonly assumptions: readonly string[] };
+  readonly variant: {
+    readonly index: number;
+    readonly choices: readonly string[];
+    readonly assumptions: readonly string[];
+  };
   readonly bindings: Readonly<Record<string, string>>;
-  readonly segments: readonly { readonly index: number; readonly robot: string; readonly requirement: string; readonly parallelGroup?: string }[];
+  readonly segments: readonly {
+    readonly index: number;
+    readonly robot: string;
+    readonly requirement: string;
+    readonly parallelGroup?: string;
+  }[];
   readonly steps: readonly PlanStepWire[];
   readonly travel?: readonly TravelWire[];
   readonly refusals?: readonly RefusalWire[];
-  readonly cost: { readonly total: number; readonly perRobot: readonly { readonly robot: string; readonly runtimeS: number; readonly robotCost: number; readonly cost: number }[] };
+  readonly cost: {
+    readonly total: number;
+    readonly perRobot: readonly {
+      readonly robot: string;
+      readonly runtimeS: number;
+      readonly robotCost: number;
+      readonly cost: number;
+    }[];
+  };
   readonly estimatedDurationS: number;
   readonly runnersUp: readonly RunnerUpWire[];
   readonly worker?: PlanWorkerWire;
-  readonly infeasible?: readonly { readonly variant: number; readonly assignment: readonly string[]; readonly reasons: readonly string[] }[];
+  readonly infeasible?: readonly {
+    readonly variant: number;
+    readonly assignment: readonly string[];
+    readonly reasons: readonly string[];
+  }[];
   readonly messages?: readonly { readonly node: string; readonly text: string }[];
   /** Which oracle answered and which robots it had to choose from. */
-  readonly basis?: { readonly oracle: Oracle; readonly robots: readonly string[]; /** Seconds of work already queued per robot (only robots with some). */ readonly queuedS?: Readonly<Record<string, number>> };
+  readonly basis?: {
+    readonly oracle: Oracle;
+    readonly robots: readonly string[] /** Seconds of work already queued per robot (only robots with some). */;
+    readonly queuedS?: Readonly<Record<string, number>>;
+  };
   /** Display names (in the language asked for) of the robots, places and objects the plan names. */
   readonly names?: Readonly<Record<string, string>>;
   /** Whether the graph as drawn was planned (not the saved one). */
@@ -129,21 +154,38 @@ export interface PlanIssueWire {
     readonly closest: readonly NearMissWire[];
     readonly message: string;
   };
-  readonly infeasible?: readonly { readonly variant: number; readonly assignment: readonly string[]; readonly reasons: readonly string[] }[];
+  readonly infeasible?: readonly {
+    readonly variant: number;
+    readonly assignment: readonly string[];
+    readonly reasons: readonly string[];
+  }[];
   readonly issues?: readonly { readonly message: string; readonly node?: string; readonly code?: string }[];
   readonly bindings?: Readonly<Record<string, string>>;
 }
 
-export type PlanAnswer = { readonly ok: true; readonly plan: PlanWire } | { readonly ok: false; readonly status: number; readonly issue: PlanIssueWire };
+export type PlanAnswer =
+  | { readonly ok: true; readonly plan: PlanWire }
+  | { readonly ok: false; readonly status: number; readonly issue: PlanIssueWire };
 
 export interface PreflightPath {
   readonly index: number;
   readonly choices: readonly string[];
   readonly ok: boolean;
   readonly problem?: { readonly code: string; readonly message: string; readonly node?: string };
-  readonly kbChanges: readonly { readonly instance: string; readonly name?: string; readonly property: string; readonly from: unknown; readonly to: unknown }[];
+  readonly kbChanges: readonly {
+    readonly instance: string;
+    readonly name?: string;
+    readonly property: string;
+    readonly from: unknown;
+    readonly to: unknown;
+  }[];
   readonly requirement: string;
-  readonly actions: readonly { readonly key: string; readonly nodeId?: string; readonly skill: string; readonly location: string }[];
+  readonly actions: readonly {
+    readonly key: string;
+    readonly nodeId?: string;
+    readonly skill: string;
+    readonly location: string;
+  }[];
   /** Qualified node keys visited, in order. */
   readonly nodes: readonly string[];
 }
@@ -157,7 +199,9 @@ export interface Preflight {
 
 export type RunState = 'planning' | 'queued' | 'running' | 'blocked' | 'done' | 'failed' | 'cancelled';
 
-export type StartedBy = { readonly kind: 'voice'; readonly session?: string } | { readonly kind: 'editor' | 'api'; readonly user?: string | null };
+export type StartedBy =
+  | { readonly kind: 'voice'; readonly session?: string }
+  | { readonly kind: 'editor' | 'api'; readonly user?: string | null };
 
 export interface RunSummary {
   readonly id: string;
@@ -231,18 +275,43 @@ export interface InstanceDetail {
   readonly synonyms: readonly string[];
   readonly properties: Readonly<Record<string, unknown>>;
   /** Per property: the value of every origin (nearest first). */
-  readonly origins: Readonly<Record<string, readonly { readonly origin?: string; readonly concept?: string; readonly value: unknown; readonly kind?: string }[] | unknown>>;
+  readonly origins: Readonly<
+    Record<
+      string,
+      | readonly {
+          readonly origin?: string;
+          readonly concept?: string;
+          readonly value: unknown;
+          readonly kind?: string;
+        }[]
+      | unknown
+    >
+  >;
   readonly location: string | null;
 }
 
 // ── Export ────────────────────────────────────────────────────────────────────────────────────
 
 export interface ExportPreview {
-  readonly intents: readonly { readonly task: string; readonly lang: string; readonly examples: number; readonly samples: readonly string[] }[];
-  readonly overlaps: readonly { readonly a: string; readonly b: string; readonly lang: string; readonly sentences?: readonly string[]; readonly message: string }[];
+  readonly intents: readonly {
+    readonly task: string;
+    readonly lang: string;
+    readonly examples: number;
+    readonly samples: readonly string[];
+  }[];
+  readonly overlaps: readonly {
+    readonly a: string;
+    readonly b: string;
+    readonly lang: string;
+    readonly sentences?: readonly string[];
+    readonly message: string;
+  }[];
   readonly problems: readonly (string | { readonly message: string; readonly file?: string })[];
   /** Corpus and exporter warnings (a task without sentences, an ambiguous name …). */
-  readonly warnings?: readonly (string | { readonly lang?: string; readonly task?: string; readonly code?: string; readonly message: string })[];
+  readonly warnings?: readonly (
+    | string
+    | { readonly lang?: string; readonly task?: string; readonly code?: string; readonly message: string }
+  )[];
   readonly files?: { readonly rasa: readonly string[]; readonly mix: readonly string[] };
 }
 
@@ -255,13 +324,22 @@ export interface ExportFiles {
 
 // ── Transport ─────────────────────────────────────────────────────────────────────────────────
 
-async function call<T>(method: string, path: string, body?: unknown, headers: Record<string, string> = {}): Promise<{ value: T; response: Response }> {
+async function call<T>(
+  method: string,
+  path: string,
+  body?: unknown,
+  headers: Record<string, string> = {},
+): Promise<{ value: T; response: Response }> {
   let response: Response;
   try {
     response = await fetch(path, {
       method,
       credentials: 'same-origin',
-      headers: { accept: 'application/json', ...(body !== undefined ? { 'content-type': 'application/json' } : {}), ...headers },
+      headers: {
+        accept: 'application/json',
+        ...(body !== undefined ? { 'content-type': 'application/json' } : {}),
+        ...headers,
+      },
       ...(body !== undefined ? { body: JSON.stringify(body) } : {}),
     });
   } catch (e) {
@@ -277,7 +355,10 @@ async function call<T>(method: string, path: string, body?: unknown, headers: Re
   if (!response.ok) {
     const b = (parsed && typeof parsed === 'object' ? parsed : {}) as Record<string, unknown>;
     const code = typeof b['code'] === 'string' ? b['code'] : `http_${response.status}`;
-    const message = typeof b['message'] === 'string' ? b['message'] : `${method} ${path} answered ${response.status} ${response.statusText}`;
+    const message =
+      typeof b['message'] === 'string'
+        ? b['message']
+        : `${method} ${path} answered ${response.status} ${response.statusText}`;
     throw new ApiError(response.status, code, message, b);
   }
   return { value: parsed as T, response };
@@ -288,35 +369,78 @@ const etag = (version: string) => (version.startsWith('"') || version.startsWith
 
 export const studio = {
   /** Plans the task as drawn (`draft`) or as saved; a refusal (422) is an answer, not an error. */
-  async plan(task: string, args: Readonly<Record<string, unknown>>, options: { oracle?: Oracle; draft?: TaskFileData; lang?: string } = {}): Promise<PlanAnswer> {
+  async plan(
+    task: string,
+    args: Readonly<Record<string, unknown>>,
+    options: { oracle?: Oracle; draft?: TaskFileData; lang?: string } = {},
+  ): Promise<PlanAnswer> {
     try {
-      const { value } = await call<PlanWire>('POST', '/api/plan', { task, args, ...(options.oracle ? { oracle: options.oracle } : {}), ...(options.draft ? { draft: options.draft } : {}), ...(options.lang ? { lang: options.lang } : {}) });
+      const { value } = await call<PlanWire>('POST', '/api/plan', {
+        task,
+        args,
+        ...(options.oracle ? { oracle: options.oracle } : {}),
+        ...(options.draft ? { draft: options.draft } : {}),
+        ...(options.lang ? { lang: options.lang } : {}),
+      });
       return { ok: true, plan: value };
     } catch (e) {
       if (e instanceof ApiError && (e.status === 422 || e.status === 404)) {
-        const issues = Array.isArray(e.body['issues']) ? (e.body['issues'] as NonNullable<PlanIssueWire['issues']>) : undefined;
-        const issue: PlanIssueWire = (e.body['issue'] as PlanIssueWire | undefined) ?? { code: e.code, message: e.message, ...(issues ? { issues } : {}) };
-        return { ok: false, status: e.status, issue: { ...issue, code: issue.code ?? e.code, message: issue.message ?? e.message } };
+        const issues = Array.isArray(e.body['issues'])
+          ? (e.body['issues'] as NonNullable<PlanIssueWire['issues']>)
+          : undefined;
+        const issue: PlanIssueWire = (e.body['issue'] as PlanIssueWire | undefined) ?? {
+          code: e.code,
+          message: e.message,
+          ...(issues ? { issues } : {}),
+        };
+        return {
+          ok: false,
+          status: e.status,
+          issue: { ...issue, code: issue.code ?? e.code, message: issue.message ?? e.message },
+        };
       }
       throw e;
     }
   },
-  preflight: async (task: string, args: Readonly<Record<string, unknown>>, draft?: TaskFileData, lang?: string) => (await call<Preflight>('POST', '/api/preflight', { task, args, ...(draft ? { draft } : {}), ...(lang ? { lang } : {}) })).value,
+  preflight: async (task: string, args: Readonly<Record<string, unknown>>, draft?: TaskFileData, lang?: string) =>
+    (
+      await call<Preflight>('POST', '/api/preflight', {
+        task,
+        args,
+        ...(draft ? { draft } : {}),
+        ...(lang ? { lang } : {}),
+      })
+    ).value,
 
-  startRun: async (task: string, args: Readonly<Record<string, unknown>>) => (await call<{ id: string; state: RunState }>('POST', '/api/tasks', { task, args, startedBy: { kind: 'editor' } })).value,
+  startRun: async (task: string, args: Readonly<Record<string, unknown>>) =>
+    (await call<{ id: string; state: RunState }>('POST', '/api/tasks', { task, args, startedBy: { kind: 'editor' } }))
+      .value,
   runs: async () => (await call<RunSummary[]>('GET', '/api/tasks')).value,
   run: async (id: string) => (await call<RunDetail>('GET', `/api/tasks/${enc(id)}`)).value,
-  runEvents: async (id: string, after = 0) => (await call<{ events: RunEvent[]; last: number }>('GET', `/api/tasks/${enc(id)}/events?after=${after}`)).value,
-  events: async (after: number) => (await call<{ events: RunEvent[]; more?: boolean }>('GET', `/api/events?after=${after}`)).value,
-  steer: async (id: string, verb: 'cancel' | 'pause' | 'resume') => (await call<RunDetail>('POST', `/api/tasks/${enc(id)}/${verb}`, {})).value,
-  resolve: async (id: string, action: 'retry' | 'skip' | 'replan' | 'abort') => (await call<RunDetail>('POST', `/api/tasks/${enc(id)}/resolve`, { action })).value,
+  runEvents: async (id: string, after = 0) =>
+    (await call<{ events: RunEvent[]; last: number }>('GET', `/api/tasks/${enc(id)}/events?after=${after}`)).value,
+  events: async (after: number) =>
+    (await call<{ events: RunEvent[]; more?: boolean }>('GET', `/api/events?after=${after}`)).value,
+  steer: async (id: string, verb: 'cancel' | 'pause' | 'resume') =>
+    (await call<RunDetail>('POST', `/api/tasks/${enc(id)}/${verb}`, {})).value,
+  resolve: async (id: string, action: 'retry' | 'skip' | 'replan' | 'abort') =>
+    (await call<RunDetail>('POST', `/api/tasks/${enc(id)}/resolve`, { action })).value,
 
   kbFile: async (kind: KbKind): Promise<KbFile> => {
     const { value, response } = await call<KbFile>('GET', `/api/kb/files/${kind}`);
     return { ...value, version: value.version ?? response.headers.get('etag') ?? '' };
   },
-  checkKbFile: async (kind: KbKind, data: unknown) => (await call<KbImpact>('POST', `/api/kb/files/${kind}/check`, { data })).value,
-  saveKbFile: async (kind: KbKind, version: string, data: unknown) => (await call<KbImpact & { version: string }>('PUT', `/api/kb/files/${kind}`, { data }, { 'if-match': etag(version) })).value,
+  checkKbFile: async (kind: KbKind, data: unknown) =>
+    (await call<KbImpact>('POST', `/api/kb/files/${kind}/check`, { data })).value,
+  saveKbFile: async (kind: KbKind, version: string, data: unknown) =>
+    (
+      await call<KbImpact & { version: string }>(
+        'PUT',
+        `/api/kb/files/${kind}`,
+        { data },
+        { 'if-match': etag(version) },
+      )
+    ).value,
   instance: async (id: string) => (await call<InstanceDetail>('GET', `/api/kb/instances/${enc(id)}`)).value,
 
   exportPreview: async () => (await call<ExportPreview>('GET', '/api/export/preview')).value,

@@ -50,7 +50,12 @@ function Shell() {
   let view: ReactNode;
   // The editor opens its task while the scenario is still loading (its task list fills in).
   if (route.name === 'editor' && status !== 'failed') view = <EditorView taskId={route.task} />;
-  else if (status === 'loading') view = <div className="centered muted" data-testid="app.loading">{t('app.loading')}</div>;
+  else if (status === 'loading')
+    view = (
+      <div className="centered muted" data-testid="app.loading">
+        {t('app.loading')}
+      </div>
+    );
   else if (status === 'failed')
     view = (
       <div className="centered">

@@ -66,7 +66,9 @@ export function navigate(route: Route, options: { replace?: boolean } = {}): boo
     if (options.replace) history.replaceState(null, '', path);
     else history.pushState(null, '', path);
   }
-  listeners.forEach((l) => { l(); });
+  listeners.forEach((l) => {
+    l();
+  });
   return true;
 }
 

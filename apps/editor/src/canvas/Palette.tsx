@@ -33,7 +33,17 @@ export function Palette() {
     const entriesOf = (kind: NodeKind): Entry[] => {
       const base = { icon: kind.palette.icon, colour: kind.palette.colour };
       const needsSkill = kind.fields(kind.create('x' as never)).some((f) => f.type === 'skill');
-      if (!needsSkill) return [{ ...base, key: kind.type, drop: { type: kind.type }, label: say(kind.palette.label, lang), help: say(kind.palette.help, lang), available: true }];
+      if (!needsSkill)
+        return [
+          {
+            ...base,
+            key: kind.type,
+            drop: { type: kind.type },
+            label: say(kind.palette.label, lang),
+            help: say(kind.palette.help, lang),
+            available: true,
+          },
+        ];
       return skillCatalogue()
         .map((s): Entry => {
           const by = robots.filter((r) => (r.skills[s.skill]?.length ?? 0) > 0).map((r) => robotName(r.id));
@@ -71,7 +81,14 @@ export function Palette() {
       <div className="panel-tools">
         <div className="search">
           <Icon name="search" size={14} />
-          <input className="input" placeholder={t('palette.search')} value={query} onChange={(e) => setQuery(e.target.value)} aria-label={t('palette.search')} data-testid="palette.search" />
+          <input
+            className="input"
+            placeholder={t('palette.search')}
+            value={query}
+            onChange={(e) => setQuery(e.target.value)}
+            aria-label={t('palette.search')}
+            data-testid="palette.search"
+          />
         </div>
       </div>
       <div className="scroll palette">

@@ -68,7 +68,10 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
   const wide = useStore((s) => s.width >= 720);
 
   const marks = useMemo(() => marksOf(problems), [problems]);
-  const projection = useMemo(() => toFlow(task, { lang, marks: marks.nodes, edgeProblems: marks.edges, more: (n) => t('canvas.more', { n }) }), [task, lang, marks, t]);
+  const projection = useMemo(
+    () => toFlow(task, { lang, marks: marks.nodes, edgeProblems: marks.edges, more: (n) => t('canvas.more', { n }) }),
+    [task, lang, marks, t],
+  );
   const [nodes, setNodes] = useState<TaskFlowNode[]>([]);
   const [edges, setEdges] = useState<TaskFlowEdge[]>([]);
   const selection = useRef({ nodes: selectedNodes, edges: selectedEdges });
@@ -86,8 +89,12 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
   useEffect(() => {
     const sn = new Set(selectedNodes);
     const se = new Set(selectedEdges);
-    setNodes((ns) => (ns.some((n) => !!n.selected !== sn.has(n.id)) ? ns.map((n) => ({ ...n, selected: sn.has(n.id) })) : ns));
-    setEdges((es) => (es.some((e) => !!e.selected !== se.has(e.id)) ? es.map((e) => ({ ...e, selected: se.has(e.id) })) : es));
+    setNodes((ns) =>
+      ns.some((n) => !!n.selected !== sn.has(n.id)) ? ns.map((n) => ({ ...n, selected: sn.has(n.id) })) : ns,
+    );
+    setEdges((es) =>
+      es.some((e) => !!e.selected !== se.has(e.id)) ? es.map((e) => ({ ...e, selected: se.has(e.id) })) : es,
+    );
   }, [selectedNodes, selectedEdges]);
 
   // A view request reads the layout and task of the moment; editing them afterwards must not move the view.
@@ -136,14 +143,23 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
   }, []);
   const onEdgesChange = useCallback((changes: EdgeChange<TaskFlowEdge>[]) => {
     const sel = changes.filter((c) => c.type === 'select');
-    if (sel.length) setEdges((es) => es.map((e) => {
-      const c = sel.find((x) => x.id === e.id);
-      return c && c.type === 'select' ? { ...e, selected: c.selected } : e;
-    }));
+    if (sel.length)
+      setEdges((es) =>
+        es.map((e) => {
+          const c = sel.find((x) => x.id === e.id);
+          return c && c.type === 'select' ? { ...e, selected: c.selected } : e;
+        }),
+      );
   }, []);
-  const onSelectionChange = useCallback(({ nodes: ns, edges: es }: OnSelectionChangeParams) => {
-    select(ns.map((n) => n.id), es.map((e) => e.id));
-  }, [select]);
+  const onSelectionChange = useCallback(
+    ({ nodes: ns, edges: es }: OnSelectionChangeParams) => {
+      select(
+        ns.map((n) => n.id),
+        es.map((e) => e.id),
+      );
+    },
+    [select],
+  );
 
   const onNodeDragStop = useCallback(
     (_e: unknown, _node: TaskFlowNode, dragged: TaskFlowNode[]) => {
@@ -269,7 +285,18 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
         data-testid="canvas"
       >
         <Background variant={BackgroundVariant.Dots} gap={16} size={1.2} color="#c9cfda" />
-        {wide ? <MiniMap style={{ width: 168, height: 112 }} pannable zoomable nodeStrokeWidth={2} nodeColor={(n) => (n.type === 'container' ? 'rgba(173, 20, 87, 0.08)' : (n as TaskFlowNode).data.colour)} nodeStrokeColor={(n) => (n as TaskFlowNode).data.colour} nodeBorderRadius={4} maskColor="rgba(241,243,247,0.7)" /> : null}
+        {wide ? (
+          <MiniMap
+            style={{ width: 168, height: 112 }}
+            pannable
+            zoomable
+            nodeStrokeWidth={2}
+            nodeColor={(n) => (n.type === 'container' ? 'rgba(173, 20, 87, 0.08)' : (n as TaskFlowNode).data.colour)}
+            nodeStrokeColor={(n) => (n as TaskFlowNode).data.colour}
+            nodeBorderRadius={4}
+            maskColor="rgba(241,243,247,0.7)"
+          />
+        ) : null}
         <Controls showInteractive={false} position="bottom-left" />
       </ReactFlow>
       {ready ? <span hidden data-testid={`canvas.ready.${doc.id}`} /> : null}

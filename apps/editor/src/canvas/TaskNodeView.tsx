@@ -12,16 +12,44 @@ function MarksBadge({ data }: { readonly data: TaskNodeData }) {
   const error = m.errors.length > 0;
   const all = [...m.errors, ...m.warnings];
   return (
-    <span className={`tnode-marks ${error ? 'error' : 'warning'}`} title={all.join('\n')} data-testid={`canvas.node.${data.node.id}.problems`}>
+    <span
+      className={`tnode-marks ${error ? 'error' : 'warning'}`}
+      title={all.join('\n')}
+      data-testid={`canvas.node.${data.node.id}.problems`}
+    >
       <Icon name={error ? 'error' : 'warning'} size={12} />
       {all.length}
     </span>
   );
 }
 
-function OutHandle({ nodeId, h, style }: { readonly nodeId: string; readonly h: HandleView; readonly style: CSSProperties }) {
-  const cls = ['thandle', `thandle-${h.kind}`, h.connected ? 'connected' : 'open', h.problem ? 'faulty' : '', h.adds ? 'adds' : ''].join(' ');
-  return <Handle type="source" position={Position.Right} id={h.id} className={cls} style={style} data-testid={`canvas.handle.${nodeId}.${h.id}`} title={h.label} />;
+function OutHandle({
+  nodeId,
+  h,
+  style,
+}: {
+  readonly nodeId: string;
+  readonly h: HandleView;
+  readonly style: CSSProperties;
+}) {
+  const cls = [
+    'thandle',
+    `thandle-${h.kind}`,
+    h.connected ? 'connected' : 'open',
+    h.problem ? 'faulty' : '',
+    h.adds ? 'adds' : '',
+  ].join(' ');
+  return (
+    <Handle
+      type="source"
+      position={Position.Right}
+      id={h.id}
+      className={cls}
+      style={style}
+      data-testid={`canvas.handle.${nodeId}.${h.id}`}
+      title={h.label}
+    />
+  );
 }
 
 /** A node card: kind colour and icon, title, key parameters, one labelled handle per transition. */
@@ -35,7 +63,15 @@ export const TaskNodeView = memo(function TaskNodeView({ id, data, selected }: N
       data-testid={`canvas.node.${id}`}
       data-kind={data.node.type}
     >
-      {data.inputY !== null ? <Handle type="target" position={Position.Left} id="in" className="thandle thandle-in" style={{ top: data.inputY }} /> : null}
+      {data.inputY !== null ? (
+        <Handle
+          type="target"
+          position={Position.Left}
+          id="in"
+          className="thandle thandle-in"
+          style={{ top: data.inputY }}
+        />
+      ) : null}
       <div className="tnode-header">
         <span className="tnode-icon">
           <Icon name={data.icon} size={14} />
@@ -81,7 +117,13 @@ export const ContainerNodeView = memo(function ContainerNodeView({ id, data, sel
       data-testid={`canvas.node.${id}`}
       data-kind={data.node.type}
     >
-      <Handle type="target" position={Position.Left} id="in" className="thandle thandle-in" style={{ top: CONTAINER.header / 2 }} />
+      <Handle
+        type="target"
+        position={Position.Left}
+        id="in"
+        className="thandle thandle-in"
+        style={{ top: CONTAINER.header / 2 }}
+      />
       <div className="container-header">
         <span className="tnode-icon">
           <Icon name={data.icon} size={14} />
@@ -97,7 +139,11 @@ export const ContainerNodeView = memo(function ContainerNodeView({ id, data, sel
         ))}
       </div>
       {branch.map((h) => (
-        <div className={`container-branch ${h.adds ? 'adds' : ''} ${h.problem ? 'faulty' : ''}`} key={h.id} style={{ top: h.y }}>
+        <div
+          className={`container-branch ${h.adds ? 'adds' : ''} ${h.problem ? 'faulty' : ''}`}
+          key={h.id}
+          style={{ top: h.y }}
+        >
           <span>{h.adds ? `+ ${h.label}` : h.label}</span>
           <OutHandle nodeId={id} h={h} style={{ top: '50%', left: CONTAINER.handleColumn - 22 }} />
         </div>

@@ -39,7 +39,10 @@ export interface CardGeometry {
 export function cardGeometry(lines: number, handles: number): CardGeometry {
   const shown = Math.min(lines, NODE.maxLines);
   const body = NODE.header + NODE.titleTop + NODE.title + shown * NODE.line + NODE.bodyBottom;
-  const handleY = Array.from({ length: handles }, (_, i) => body + 1 + NODE.handlesPad + i * NODE.handleRow + NODE.handleRow / 2);
+  const handleY = Array.from(
+    { length: handles },
+    (_, i) => body + 1 + NODE.handlesPad + i * NODE.handleRow + NODE.handleRow / 2,
+  );
   const height = handles ? body + 1 + NODE.handlesPad * 2 + handles * NODE.handleRow : body;
   // The incoming handle is level with the first outgoing one, so a chain of steps lays out as a
   // straight line instead of a staircase.

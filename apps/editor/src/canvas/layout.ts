@@ -19,7 +19,15 @@ function loadElk(): Promise<Elk> {
   elk ??= import('elkjs/lib/elk.bundled.js').then(async (m) => {
     const instance = new m.default() as unknown as Elk;
     // The first layout pays for setting elkjs up; pay it now, on a graph of two nodes.
-    await instance.layout({ id: 'warm', layoutOptions: LAYERED, children: [{ id: 'a', width: 10, height: 10 }, { id: 'b', width: 10, height: 10 }], edges: [{ id: 'e', sources: ['a'], targets: ['b'] }] });
+    await instance.layout({
+      id: 'warm',
+      layoutOptions: LAYERED,
+      children: [
+        { id: 'a', width: 10, height: 10 },
+        { id: 'b', width: 10, height: 10 },
+      ],
+      edges: [{ id: 'e', sources: ['a'], targets: ['b'] }],
+    });
     return instance;
   });
   return elk;
@@ -71,10 +79,25 @@ export async function layoutTask(task: TaskDefinition): Promise<Map<string, { x:
     const size = sizes.get(id) ?? { width: d.width, height: d.height };
     const isBox = childrenOf.has(id);
     const ports: ElkPort[] = [];
-    if (d.inputY !== null) ports.push({ id: `${id}|in`, x: 0, y: isBox ? CONTAINER.header / 2 : d.inputY, width: 1, height: 1, layoutOptions: { 'elk.port.side': 'WEST' } });
+    if (d.inputY !== null)
+      ports.push({
+        id: `${id}|in`,
+        x: 0,
+        y: isBox ? CONTAINER.header / 2 : d.inputY,
+        width: 1,
+        height: 1,
+        layoutOptions: { 'elk.port.side': 'WEST' },
+      });
     for (const h of d.handles) {
       if (isBox && h.kind === 'branch') continue;
-      ports.push({ id: `${id}|${h.id}`, x: size.width - 1, y: isBox ? CONTAINER.header / 2 : h.y, width: 1, height: 1, layoutOptions: { 'elk.port.side': 'EAST' } });
+      ports.push({
+        id: `${id}|${h.id}`,
+        x: size.width - 1,
+        y: isBox ? CONTAINER.header / 2 : h.y,
+        width: 1,
+        height: 1,
+        layoutOptions: { 'elk.port.side': 'EAST' },
+      });
     }
     return { id, width: size.width, height: size.height, ports, layoutOptions: { 'elk.portConstraints': 'FIXED_POS' } };
   };
@@ -97,8 +120,14 @@ export async function layoutTask(task: TaskDefinition): Promise<Map<string, { x:
         const key = `${from}|${port}>${to}`;
         if (seen.has(key)) continue;
         seen.add(key);
-        const sourcePort = children.find((c) => c.id === from)!.ports!.some((p) => p.id === `${from}|${port}`) ? `${from}|${port}` : from;
-        edges.push({ id: `e${edges.length}`, sources: [sourcePort], targets: [data.get(to)!.inputY !== null ? `${to}|in` : to] });
+        const sourcePort = children.find((c) => c.id === from)!.ports!.some((p) => p.id === `${from}|${port}`)
+          ? `${from}|${port}`
+          : from;
+        edges.push({
+          id: `e${edges.length}`,
+          sources: [sourcePort],
+          targets: [data.get(to)!.inputY !== null ? `${to}|in` : to],
+        });
       }
     }
     if (branchStarts) {
@@ -106,12 +135,24 @@ export async function layoutTask(task: TaskDefinition): Promise<Map<string, { x:
         id: BRANCH_SOURCE,
         width: 1,
         height: Math.max(1, branchStarts.length) * CONTAINER.branchRow,
-        ports: branchStarts.map((_, i) => ({ id: `${BRANCH_SOURCE}|${i}`, x: 0, y: i * CONTAINER.branchRow + CONTAINER.branchRow / 2, width: 1, height: 1, layoutOptions: { 'elk.port.side': 'EAST' } })),
+        ports: branchStarts.map((_, i) => ({
+          id: `${BRANCH_SOURCE}|${i}`,
+          x: 0,
+          y: i * CONTAINER.branchRow + CONTAINER.branchRow / 2,
+          width: 1,
+          height: 1,
+          layoutOptions: { 'elk.port.side': 'EAST' },
+        })),
         layoutOptions: { 'elk.portConstraints': 'FIXED_POS', 'elk.layered.layering.layerConstraint': 'FIRST' },
       });
       branchStarts.forEach((start, i) => {
         const to = lift(start, set);
-        if (to) edges.push({ id: `b${i}`, sources: [`${BRANCH_SOURCE}|${i}`], targets: [data.get(to)!.inputY !== null ? `${to}|in` : to] });
+        if (to)
+          edges.push({
+            id: `b${i}`,
+            sources: [`${BRANCH_SOURCE}|${i}`],
+            targets: [data.get(to)!.inputY !== null ? `${to}|in` : to],
+          });
       });
     }
     const out = await ELK.layout({ id: 'root', layoutOptions: LAYERED, children, edges });

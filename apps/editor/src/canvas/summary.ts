@@ -43,16 +43,27 @@ function fieldLines(node: TaskNode, field: FieldDescriptor, lang: Lang): Summary
     case 'concepts':
       return Array.isArray(value) && value.length ? [{ label, value: value.join(', ') }] : [];
     case 'parameters':
-      return Array.isArray(value) && value.length ? [{ label, value: value.map((p) => (isRecord(p) ? String(p['name']) : '')).join(', '), mono: true }] : [];
+      return Array.isArray(value) && value.length
+        ? [{ label, value: value.map((p) => (isRecord(p) ? String(p['name']) : '')).join(', '), mono: true }]
+        : [];
     case 'sentences':
       return isRecord(value) && Object.keys(value).length
-        ? [{ label, value: Object.entries(value).map(([l, s]) => `${l} ${Array.isArray(s) ? s.length : 0}`).join(' · ') }]
+        ? [
+            {
+              label,
+              value: Object.entries(value)
+                .map(([l, s]) => `${l} ${Array.isArray(s) ? s.length : 0}`)
+                .join(' · '),
+            },
+          ]
         : [];
     case 'computation-steps':
       return Array.isArray(value) ? value.map((s) => ({ value: stepText(s), mono: true })) : [];
     case 'skill-inputs':
       return isRecord(value)
-        ? field.inputs.filter((i) => typeof value[i.name] === 'string').map((i) => ({ label: say(i.label, lang), value: String(value[i.name]), mono: true }))
+        ? field.inputs
+            .filter((i) => typeof value[i.name] === 'string')
+            .map((i) => ({ label: say(i.label, lang), value: String(value[i.name]), mono: true }))
         : [];
     case 'call-arguments':
       return isRecord(value) ? Object.entries(value).map(([k, v]) => ({ label: k, value: String(v), mono: true })) : [];

@@ -27,7 +27,12 @@ describe('the canvas projection of a task', () => {
       ['defect', 'defect', true],
       ['error', 'error', false],
     ]);
-    expect(flow.edges.find((e) => e.id === 'inspect:defect')).toMatchObject({ source: 'inspect', sourceHandle: 'defect', target: 'note_defect', data: { kind: 'error' } });
+    expect(flow.edges.find((e) => e.id === 'inspect:defect')).toMatchObject({
+      source: 'inspect',
+      sourceHandle: 'defect',
+      target: 'note_defect',
+      data: { kind: 'error' },
+    });
     // The entry has no incoming handle; every other node has one.
     expect(flow.nodes.find((n) => n.id === 'start')!.data.inputY).toBeNull();
     expect(flow.nodes.filter((n) => n.data.inputY === null)).toHaveLength(1);

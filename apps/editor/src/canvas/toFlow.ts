@@ -146,7 +146,12 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
       const maxY = Math.max(...kids.map((r) => r.y + r.height));
       const x = minX - CONTAINER.handleColumn;
       const y = minY - CONTAINER.header - CONTAINER.padTop;
-      rect = { x, y, width: Math.max(CONTAINER.minWidth, maxX + CONTAINER.padRight - x), height: Math.max(CONTAINER.header + minInner, maxY + CONTAINER.padBottom - y) };
+      rect = {
+        x,
+        y,
+        width: Math.max(CONTAINER.minWidth, maxX + CONTAINER.padRight - x),
+        height: Math.max(CONTAINER.header + minInner, maxY + CONTAINER.padBottom - y),
+      };
     } else {
       const pos = n.position ?? { x: 0, y: 0 };
       rect = { x: pos.x, y: pos.y, width: CONTAINER.minWidth, height: CONTAINER.header + minInner };
@@ -156,7 +161,9 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
     const used: number[] = [];
     const branchY = (h: NodeHandle, i: number): number => {
       const first = h.target && c.parentOf.get(h.target) === id ? rects.get(h.target) : undefined;
-      let y = first ? first.y - rect.y + (data.get(h.target!)?.inputY ?? CONTAINER.header / 2) : CONTAINER.header + CONTAINER.padTop + i * CONTAINER.branchRow + CONTAINER.branchRow / 2;
+      let y = first
+        ? first.y - rect.y + (data.get(h.target!)?.inputY ?? CONTAINER.header / 2)
+        : CONTAINER.header + CONTAINER.padTop + i * CONTAINER.branchRow + CONTAINER.branchRow / 2;
       while (used.some((u) => Math.abs(u - y) < CONTAINER.branchRow - 4)) y += CONTAINER.branchRow;
       used.push(y);
       return y;
@@ -165,7 +172,17 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
     const { handleView, ...rest } = b;
     const views = [
       ...branchHandles.filter((h) => !h.adds).map((h, i) => handleView(h, branchY(h, i))),
-      ...branchHandles.filter((h) => h.adds).map((h) => handleView(h, Math.max(CONTAINER.header + CONTAINER.padTop + CONTAINER.branchRow / 2, ...used.map((u) => u + CONTAINER.branchRow)))),
+      ...branchHandles
+        .filter((h) => h.adds)
+        .map((h) =>
+          handleView(
+            h,
+            Math.max(
+              CONTAINER.header + CONTAINER.padTop + CONTAINER.branchRow / 2,
+              ...used.map((u) => u + CONTAINER.branchRow),
+            ),
+          ),
+        ),
       ...others.map((h) => handleView(h, CONTAINER.header / 2)),
     ];
     const maxHandle = Math.max(...views.map((v) => v.y));
@@ -173,7 +190,14 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
       rect = { ...rect, height: maxHandle + CONTAINER.branchRow / 2 + CONTAINER.padBottom };
       rects.set(id, rect);
     }
-    data.set(id, { ...rest, lines: [], handles: views, inputY: CONTAINER.header / 2, width: rect.width, height: rect.height });
+    data.set(id, {
+      ...rest,
+      lines: [],
+      handles: views,
+      inputY: CONTAINER.header / 2,
+      width: rect.width,
+      height: rect.height,
+    });
   }
 
   // Parents before children, as React Flow requires.

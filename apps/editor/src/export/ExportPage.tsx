@@ -55,9 +55,12 @@ export function ExportPage() {
     void load();
   }, [load]);
   // Sentences and names change with the task library and the KB.
-  const onEvent = useCallback((e: ServerEvent) => {
-    if (e.type === 'library_changed' || e.type === 'kb_file_changed') void load();
-  }, [load]);
+  const onEvent = useCallback(
+    (e: ServerEvent) => {
+      if (e.type === 'library_changed' || e.type === 'kb_file_changed') void load();
+    },
+    [load],
+  );
   useServerEvents(onEvent);
 
   /** Downloads the zip of a format, or one file of it (a TRSX file per language). */
@@ -65,7 +68,9 @@ export function ExportPage() {
     setBusy(format);
     setDownloadError(null);
     try {
-      const r = await fetch(file ? `/api/export/mix/${encodeURIComponent(file)}` : DOWNLOADS[format], { credentials: 'same-origin' });
+      const r = await fetch(file ? `/api/export/mix/${encodeURIComponent(file)}` : DOWNLOADS[format], {
+        credentials: 'same-origin',
+      });
       if (!r.ok) {
         let message = `${r.status} ${r.statusText}`;
         try {
@@ -75,7 +80,10 @@ export function ExportPage() {
         }
         throw new Error(message);
       }
-      const name = fileNameOf(r.headers.get('content-disposition'), file ?? `${scenarioName(dir) || 'skillflow'}-${format}.zip`);
+      const name = fileNameOf(
+        r.headers.get('content-disposition'),
+        file ?? `${scenarioName(dir) || 'skillflow'}-${format}.zip`,
+      );
       const url = URL.createObjectURL(await r.blob());
       const a = document.createElement('a');
       a.href = url;
@@ -86,19 +94,29 @@ export function ExportPage() {
       setTimeout(() => URL.revokeObjectURL(url), 10_000);
       setDone((d) => ({ ...d, [format]: name }));
     } catch (e) {
-      setDownloadError(t('export.downloadFailed', { format: format === 'rasa' ? 'Rasa' : 'Mix', message: (e as Error).message }));
+      setDownloadError(
+        t('export.downloadFailed', { format: format === 'rasa' ? 'Rasa' : 'Mix', message: (e as Error).message }),
+      );
     } finally {
       setBusy(null);
     }
   };
 
   // The UI's languages first, in their order; others after them.
-  const langs = useMemo(() => [...new Set(preview?.intents.map((i) => i.lang) ?? [])].sort((a, b) => order(a) - order(b) || a.localeCompare(b)), [preview]);
+  const langs = useMemo(
+    () =>
+      [...new Set(preview?.intents.map((i) => i.lang) ?? [])].sort((a, b) => order(a) - order(b) || a.localeCompare(b)),
+    [preview],
+  );
   const intents = (preview?.intents ?? []).filter((i) => lang === 'all' || i.lang === lang);
   const tasks = [...new Set(intents.map((i) => i.task))].sort();
-  const problems = preview ? preview.problems.map((p) => (typeof p === 'string' ? p : p.file ? `${p.file}: ${p.message}` : p.message)) : (legacy?.problems ?? []);
+  const problems = preview
+    ? preview.problems.map((p) => (typeof p === 'string' ? p : p.file ? `${p.file}: ${p.message}` : p.message))
+    : (legacy?.problems ?? []);
   const overlaps = preview?.overlaps ?? [];
-  const warnings = (preview ? (preview.warnings ?? []) : (legacy?.warnings ?? [])).map((w) => (typeof w === 'string' ? { message: w } : w)).filter((w) => lang === 'all' || !('lang' in w) || !w.lang || w.lang === lang);
+  const warnings = (preview ? (preview.warnings ?? []) : (legacy?.warnings ?? []))
+    .map((w) => (typeof w === 'string' ? { message: w } : w))
+    .filter((w) => lang === 'all' || !('lang' in w) || !w.lang || w.lang === lang);
   const total = intents.reduce((n, i) => n + i.examples, 0);
 
   return (
@@ -113,11 +131,21 @@ export function ExportPage() {
               <h2>{t('export.rasa')}</h2>
               <p>{t('export.rasaHelp')}</p>
             </div>
-            <button type="button" className="btn primary" onClick={() => void download('rasa')} disabled={busy !== null} data-testid="export.rasa">
+            <button
+              type="button"
+              className="btn primary"
+              onClick={() => void download('rasa')}
+              disabled={busy !== null}
+              data-testid="export.rasa"
+            >
               <Icon name="download" size={14} />
               {busy === 'rasa' ? t('export.preparing') : t('export.download')}
             </button>
-            {done.rasa ? <span className="ok-text" data-testid="export.rasa.done">{t('export.downloaded', { file: done.rasa })}</span> : null}
+            {done.rasa ? (
+              <span className="ok-text" data-testid="export.rasa.done">
+                {t('export.downloaded', { file: done.rasa })}
+              </span>
+            ) : null}
           </div>
           <div className="export-card">
             <div>
@@ -127,18 +155,35 @@ export function ExportPage() {
                 <div className="export-files" data-testid="export.mix.files">
                   <span className="muted">{t('export.oneFile')}</span>
                   {preview.files.mix.map((f) => (
-                    <button type="button" key={f} className="linklike mono" onClick={() => void download('mix', f)} disabled={busy !== null} data-testid={`export.mix.file.${f}`}>
+                    <button
+                      type="button"
+                      key={f}
+                      className="linklike mono"
+                      onClick={() => void download('mix', f)}
+                      disabled={busy !== null}
+                      data-testid={`export.mix.file.${f}`}
+                    >
                       {f}
                     </button>
                   ))}
                 </div>
               ) : null}
             </div>
-            <button type="button" className="btn primary" onClick={() => void download('mix')} disabled={busy !== null} data-testid="export.mix">
+            <button
+              type="button"
+              className="btn primary"
+              onClick={() => void download('mix')}
+              disabled={busy !== null}
+              data-testid="export.mix"
+            >
               <Icon name="download" size={14} />
               {busy === 'mix' ? t('export.preparing') : t('export.download')}
             </button>
-            {done.mix ? <span className="ok-text" data-testid="export.mix.done">{t('export.downloaded', { file: done.mix })}</span> : null}
+            {done.mix ? (
+              <span className="ok-text" data-testid="export.mix.done">
+                {t('export.downloaded', { file: done.mix })}
+              </span>
+            ) : null}
           </div>
         </div>
         {downloadError ? (
@@ -151,12 +196,27 @@ export function ExportPage() {
           <header className="row">
             <div className="grow">
               <h2>{t('export.examples')}</h2>
-              <p>{preview ? t('export.examplesHelp', { n: total, tasks: tasks.length }) : previewError?.missing ? t('export.previewMissing') : previewError ? t('export.previewFailed', { message: previewError.message }) : t('app.loading')}</p>
+              <p>
+                {preview
+                  ? t('export.examplesHelp', { n: total, tasks: tasks.length })
+                  : previewError?.missing
+                    ? t('export.previewMissing')
+                    : previewError
+                      ? t('export.previewFailed', { message: previewError.message })
+                      : t('app.loading')}
+              </p>
             </div>
             {langs.length > 1 ? (
               <fieldset className="segmented" aria-label={t('inspector.sentences.language')}>
                 {['all', ...langs].map((l) => (
-                  <button type="button" key={l} aria-pressed={lang === l} className={lang === l ? 'on' : ''} onClick={() => setLang(l)} data-testid={`export.lang.${l}`}>
+                  <button
+                    type="button"
+                    key={l}
+                    aria-pressed={lang === l}
+                    className={lang === l ? 'on' : ''}
+                    onClick={() => setLang(l)}
+                    data-testid={`export.lang.${l}`}
+                  >
                     {l === 'all' ? t('export.allLanguages') : l.toUpperCase()}
                   </button>
                 ))}
@@ -179,7 +239,14 @@ export function ExportPage() {
                   {tasks.map((task) => {
                     const rows = intents.filter((i) => i.task === task);
                     return (
-                      <FragmentRows key={task} task={task} rows={rows} langs={lang === 'all' ? langs : [lang]} open={open === task} onToggle={() => setOpen(open === task ? null : task)} />
+                      <FragmentRows
+                        key={task}
+                        task={task}
+                        rows={rows}
+                        langs={lang === 'all' ? langs : [lang]}
+                        open={open === task}
+                        onToggle={() => setOpen(open === task ? null : task)}
+                      />
                     );
                   })}
                 </tbody>
@@ -188,75 +255,96 @@ export function ExportPage() {
           ) : null}
         </section>
         <div className="export-checks">
-        <section className="section" data-testid="export.problems">
-          <header>
-            <h2>
-              {t('export.problems')} {problems.length ? <span className="badge danger">{problems.length}</span> : <span className="badge success">0</span>}
-            </h2>
-            <p>{t('export.problemsHelp')}</p>
-          </header>
-          {problems.length ? (
-            <ul className="export-list">
-              {keyed(problems, (p) => p).map(({ key, item: p }) => (
-                <li key={key} className="bad">
-                  <Icon name="error" size={13} /> {p}
-                </li>
-              ))}
-            </ul>
-          ) : (
-            <p className="pad ok-text" data-testid="export.problems.none">
-              <Icon name="check-circle" size={13} /> {t('export.noProblems')}
-            </p>
-          )}
-        </section>
+          <section className="section" data-testid="export.problems">
+            <header>
+              <h2>
+                {t('export.problems')}{' '}
+                {problems.length ? (
+                  <span className="badge danger">{problems.length}</span>
+                ) : (
+                  <span className="badge success">0</span>
+                )}
+              </h2>
+              <p>{t('export.problemsHelp')}</p>
+            </header>
+            {problems.length ? (
+              <ul className="export-list">
+                {keyed(problems, (p) => p).map(({ key, item: p }) => (
+                  <li key={key} className="bad">
+                    <Icon name="error" size={13} /> {p}
+                  </li>
+                ))}
+              </ul>
+            ) : (
+              <p className="pad ok-text" data-testid="export.problems.none">
+                <Icon name="check-circle" size={13} /> {t('export.noProblems')}
+              </p>
+            )}
+          </section>
 
-        <section className="section" data-testid="export.overlaps">
-          <header>
-            <h2>
-              {t('export.overlaps')} {overlaps.length + warnings.length ? <span className="badge warning">{overlaps.length + warnings.length}</span> : null}
-            </h2>
-            <p>{t('export.overlapsHelp')}</p>
-          </header>
-          {overlaps.length || warnings.length ? (
-            <ul className="export-list">
-              {keyed(overlaps, (o) => `${o.lang}:${o.a}:${o.b}:${o.message}`).map(({ key, item: o }) => (
-                <li key={key} className="warn" data-testid="export.overlap">
-                  <Icon name="warning" size={13} />
-                  <div>
-                    <b className="mono">{o.a}</b> ↔ <b className="mono">{o.b}</b> <span className="badge neutral">{o.lang}</span>
-                    <div>{o.message}</div>
-                    {o.sentences?.length ? (
-                      <ul className="samples">
-                        {o.sentences.slice(0, 4).map((s) => (
-                          <li key={s}>“{s}”</li>
-                        ))}
-                      </ul>
-                    ) : null}
-                  </div>
-                </li>
-              ))}
-              {keyed(warnings, (w) => w.message).map(({ key, item: w }) => (
-                <li key={`w:${key}`} className="warn" data-testid="export.warning">
-                  <Icon name="warning" size={13} />
-                  <div>
-                    {'task' in w && w.task ? <b className="mono">{w.task}</b> : null} {'lang' in w && w.lang ? <span className="badge neutral">{w.lang}</span> : null}
-                    <div>{w.message}</div>
-                  </div>
-                </li>
-              ))}
-            </ul>
-          ) : (
-            <p className="pad muted">{t('export.noOverlaps')}</p>
-          )}
-        </section>
-
+          <section className="section" data-testid="export.overlaps">
+            <header>
+              <h2>
+                {t('export.overlaps')}{' '}
+                {overlaps.length + warnings.length ? (
+                  <span className="badge warning">{overlaps.length + warnings.length}</span>
+                ) : null}
+              </h2>
+              <p>{t('export.overlapsHelp')}</p>
+            </header>
+            {overlaps.length || warnings.length ? (
+              <ul className="export-list">
+                {keyed(overlaps, (o) => `${o.lang}:${o.a}:${o.b}:${o.message}`).map(({ key, item: o }) => (
+                  <li key={key} className="warn" data-testid="export.overlap">
+                    <Icon name="warning" size={13} />
+                    <div>
+                      <b className="mono">{o.a}</b> ↔ <b className="mono">{o.b}</b>{' '}
+                      <span className="badge neutral">{o.lang}</span>
+                      <div>{o.message}</div>
+                      {o.sentences?.length ? (
+                        <ul className="samples">
+                          {o.sentences.slice(0, 4).map((s) => (
+                            <li key={s}>“{s}”</li>
+                          ))}
+                        </ul>
+                      ) : null}
+                    </div>
+                  </li>
+                ))}
+                {keyed(warnings, (w) => w.message).map(({ key, item: w }) => (
+                  <li key={`w:${key}`} className="warn" data-testid="export.warning">
+                    <Icon name="warning" size={13} />
+                    <div>
+                      {'task' in w && w.task ? <b className="mono">{w.task}</b> : null}{' '}
+                      {'lang' in w && w.lang ? <span className="badge neutral">{w.lang}</span> : null}
+                      <div>{w.message}</div>
+                    </div>
+                  </li>
+                ))}
+              </ul>
+            ) : (
+              <p className="pad muted">{t('export.noOverlaps')}</p>
+            )}
+          </section>
         </div>
       </div>
     </div>
   );
 }
 
-function FragmentRows({ task, rows, langs, open, onToggle }: { task: string; rows: ExportPreview['intents']; langs: readonly string[]; open: boolean; onToggle: () => void }) {
+function FragmentRows({
+  task,
+  rows,
+  langs,
+  open,
+  onToggle,
+}: {
+  task: string;
+  rows: ExportPreview['intents'];
+  langs: readonly string[];
+  open: boolean;
+  onToggle: () => void;
+}) {
   const t = useT();
   return (
     <>

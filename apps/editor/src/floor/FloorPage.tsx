@@ -35,14 +35,21 @@ export function FloorPage() {
   const heading = useFloor((s) => s.heading);
   const names = useDisplayNames();
   const skills = useCatalogue();
-  const placed = locations.filter((l): l is LocationView & { position: readonly [number, number] } => Array.isArray(l.position));
+  const placed = locations.filter((l): l is LocationView & { position: readonly [number, number] } =>
+    Array.isArray(l.position),
+  );
   const bounds = useMemo(() => {
     const xs = placed.map((l) => l.position[0]);
     const ys = placed.map((l) => l.position[1]);
     // Robots' names stand right of their station (robotXY): the rightmost station keeps room for the longest.
     const label = Math.max(0, ...robots.map((r) => names(r.id).length)) * 7.5;
     const right = Math.max(MARGIN_M, (PX * 1.25 + 18 + 17 + label + 10) / PX);
-    return { minX: Math.min(...xs) - MARGIN_M, maxX: Math.max(...xs) + right, minY: Math.min(...ys) - MARGIN_M, maxY: Math.max(...ys) + MARGIN_M };
+    return {
+      minX: Math.min(...xs) - MARGIN_M,
+      maxX: Math.max(...xs) + right,
+      minY: Math.min(...ys) - MARGIN_M,
+      maxY: Math.max(...ys) + MARGIN_M,
+    };
   }, [placed, robots, names]);
   const byId = new Map(placed.map((l) => [l.id, l]));
   const robotIds = new Set(robots.map((r) => r.id));
@@ -66,7 +73,8 @@ export function FloorPage() {
   const objectsAt = new Map<string, FloorObject[]>();
   for (const o of loose) objectsAt.set(o.location!, [...(objectsAt.get(o.location!) ?? []), o]);
   const carried = new Map<string, FloorObject[]>();
-  for (const o of things) if (o.location && robotIds.has(o.location)) carried.set(o.location, [...(carried.get(o.location) ?? []), o]);
+  for (const o of things)
+    if (o.location && robotIds.has(o.location)) carried.set(o.location, [...(carried.get(o.location) ?? []), o]);
 
   // Robots stand in a column to the right of their station, names to their right.
   const robotXY = (r: RobotView): [number, number] | null => {
@@ -93,12 +101,16 @@ export function FloorPage() {
       const inRow = Math.min(perRow, parts.length - row * perRow);
       objectXY.set(o.id, [x - ((inRow - 1) * 13) / 2 + col * 13, y - 2 + row * 13 - (rows - 1) * 6.5]);
     });
-    wps.forEach((o, i) => { objectXY.set(o.id, [x + (i - (wps.length - 1) / 2) * 30, y + PX * 0.55]); });
+    wps.forEach((o, i) => {
+      objectXY.set(o.id, [x + (i - (wps.length - 1) / 2) * 30, y + PX * 0.55]);
+    });
   }
   for (const r of robots) {
     const xy = robotXY(r);
     if (!xy) continue;
-    (carried.get(r.id) ?? []).forEach((o, i) => { objectXY.set(o.id, [xy[0] + 15 + i * 11, xy[1] - 12]); });
+    (carried.get(r.id) ?? []).forEach((o, i) => {
+      objectXY.set(o.id, [xy[0] + 15 + i * 11, xy[1] - 12]);
+    });
   }
 
   const hasWorkpieces = [...objects.values()].some(isWorkpiece);
@@ -114,9 +126,24 @@ export function FloorPage() {
   return (
     <div className="floor" data-testid="view.floor">
       <div className={`floor-map-wrap ${w >= 2 * h ? 'wide' : ''}`}>
-        <svg className="floor-map" style={{ aspectRatio: `${w} / ${h}` }} viewBox={`0 0 ${w} ${h}`} preserveAspectRatio="xMidYMid meet" role="img" aria-label={t('floor.title')} data-testid="floor.map">
+        <svg
+          className="floor-map"
+          style={{ aspectRatio: `${w} / ${h}` }}
+          viewBox={`0 0 ${w} ${h}`}
+          preserveAspectRatio="xMidYMid meet"
+          role="img"
+          aria-label={t('floor.title')}
+          data-testid="floor.map"
+        >
           <defs>
-            <pattern id="floor-grid" width={PX} height={PX} patternUnits="userSpaceOnUse" x={sx(Math.ceil(bounds.minX))} y={sy(Math.floor(bounds.maxY))}>
+            <pattern
+              id="floor-grid"
+              width={PX}
+              height={PX}
+              patternUnits="userSpaceOnUse"
+              x={sx(Math.ceil(bounds.minX))}
+              y={sy(Math.floor(bounds.maxY))}
+            >
               <path d={`M ${PX} 0 L 0 0 0 ${PX}`} className="grid-line" />
             </pattern>
           </defs>
@@ -134,7 +161,14 @@ export function FloorPage() {
             const y = sy(l.position[1]);
             return (
               <g key={l.id} className="location" data-testid={`floor.location.${l.id}`}>
-                <rect x={x - PX * 1.25} y={y - PX * 0.9} width={PX * 2.5} height={PX * 1.8} rx={10} className="station" />
+                <rect
+                  x={x - PX * 1.25}
+                  y={y - PX * 0.9}
+                  width={PX * 2.5}
+                  height={PX * 1.8}
+                  rx={10}
+                  className="station"
+                />
                 {l.number !== undefined ? (
                   <text x={x - PX * 1.25 + 9} y={y - PX * 0.9 + 17} className="station-number">
                     {l.number}
@@ -152,7 +186,14 @@ export function FloorPage() {
             const status = statusOf(r);
             const moving = heading[r.id] !== undefined;
             return (
-              <g key={r.id} className={`robot ${status} ${moving ? 'moving' : ''}`} style={{ transform: `translate(${xy[0]}px, ${xy[1]}px)` }} data-testid={`floor.robot.${r.id}`} data-status={status} data-location={robotPlace(r) ?? ''}>
+              <g
+                key={r.id}
+                className={`robot ${status} ${moving ? 'moving' : ''}`}
+                style={{ transform: `translate(${xy[0]}px, ${xy[1]}px)` }}
+                data-testid={`floor.robot.${r.id}`}
+                data-status={status}
+                data-location={robotPlace(r) ?? ''}
+              >
                 <title>{`${names(r.id)} · ${t(`floor.${status}`)}`}</title>
                 <circle r={12} className="robot-body" />
                 <rect x={-6} y={-5} width={12} height={9} rx={2} className="robot-face" />
@@ -168,7 +209,13 @@ export function FloorPage() {
           {[...objectXY].map(([id, [x, y]]) => {
             const o = objects.get(id)!;
             return isWorkpiece(o) ? (
-              <g key={id} data-testid={`floor.object.${id}`} data-location={o.location ?? ''} className="object workpiece-glyph" style={{ transform: `translate(${x}px, ${y}px)` }}>
+              <g
+                key={id}
+                data-testid={`floor.object.${id}`}
+                data-location={o.location ?? ''}
+                className="object workpiece-glyph"
+                style={{ transform: `translate(${x}px, ${y}px)` }}
+              >
                 <title>{names(id)}</title>
                 <MiniWorkpiece wp={o} objects={objects} />
               </g>
@@ -195,9 +242,17 @@ export function FloorPage() {
                   <b>{names(r.id)}</b>
                   <span className="muted">
                     {t(`floor.${status}`)}
-                    {heading[r.id] ? ` · ${t('floor.moving', { location: names(heading[r.id]!) })}` : place ? ` · ${t('floor.at', { location: names(place) })}` : ''}
+                    {heading[r.id]
+                      ? ` · ${t('floor.moving', { location: names(heading[r.id]!) })}`
+                      : place
+                        ? ` · ${t('floor.at', { location: names(place) })}`
+                        : ''}
                   </span>
-                  {a ? <span className="action">{t('voice.action', { skill: skills.skillLabel(a.skill), location: names(a.location) })}</span> : null}
+                  {a ? (
+                    <span className="action">
+                      {t('voice.action', { skill: skills.skillLabel(a.skill), location: names(a.location) })}
+                    </span>
+                  ) : null}
                 </li>
               );
             })}
@@ -212,9 +267,16 @@ export function FloorPage() {
               .filter((o) => o.location)
               .map((o) => (
                 <li key={o.id} data-testid={`floor.objectItem.${o.id}`} data-location={o.location ?? ''}>
-                  <span className="swatch" style={{ background: cssColour(String(o.properties['colour'] ?? 'grey')) }} />
+                  <span
+                    className="swatch"
+                    style={{ background: cssColour(String(o.properties['colour'] ?? 'grey')) }}
+                  />
                   <b>{names(o.id)}</b>
-                  <span className="muted">{byId.has(o.location!) ? t('floor.at', { location: names(o.location!) }) : t('floor.on', { object: names(o.location!) })}</span>
+                  <span className="muted">
+                    {byId.has(o.location!)
+                      ? t('floor.at', { location: names(o.location!) })
+                      : t('floor.on', { object: names(o.location!) })}
+                  </span>
                 </li>
               ))}
           </ul>
@@ -224,11 +286,26 @@ export function FloorPage() {
   );
 }
 
-function ObjectGlyph({ o, x, y, name }: { readonly o: FloorObject; readonly x: number; readonly y: number; readonly name: string }) {
+function ObjectGlyph({
+  o,
+  x,
+  y,
+  name,
+}: {
+  readonly o: FloorObject;
+  readonly x: number;
+  readonly y: number;
+  readonly name: string;
+}) {
   const colour = typeof o.properties['colour'] === 'string' ? cssColour(o.properties['colour'] as string) : '#8a93a3';
   const ball = o.concepts.includes('Ball') || o.properties['shape'] === 'ball';
   return (
-    <g className="object" data-testid={`floor.object.${o.id}`} data-location={o.location ?? ''} style={{ transform: `translate(${x}px, ${y}px)` }}>
+    <g
+      className="object"
+      data-testid={`floor.object.${o.id}`}
+      data-location={o.location ?? ''}
+      style={{ transform: `translate(${x}px, ${y}px)` }}
+    >
       <title>{name}</title>
       {ball ? <circle r={5} fill={colour} /> : <rect x={-5} y={-4} width={10} height={8} rx={1.5} fill={colour} />}
     </g>
@@ -236,8 +313,16 @@ function ObjectGlyph({ o, x, y, name }: { readonly o: FloorObject; readonly x: n
 }
 
 /** The workpiece's grid in small, at its place on the map. */
-function MiniWorkpiece({ wp, objects }: { readonly wp: FloorObject; readonly objects: ReadonlyMap<string, FloorObject> }) {
-  const parts = [...objects.values()].filter((p) => p.properties['attached_to'] === wp.id && Number.isFinite(Number(p.properties['grid_x'])));
+function MiniWorkpiece({
+  wp,
+  objects,
+}: {
+  readonly wp: FloorObject;
+  readonly objects: ReadonlyMap<string, FloorObject>;
+}) {
+  const parts = [...objects.values()].filter(
+    (p) => p.properties['attached_to'] === wp.id && Number.isFinite(Number(p.properties['grid_x'])),
+  );
   const c = 6;
   if (!parts.length) return <rect x={-8} y={-5} width={16} height={10} rx={2} className="workpiece-base" />;
   return (
@@ -246,7 +331,11 @@ function MiniWorkpiece({ wp, objects }: { readonly wp: FloorObject; readonly obj
         const gx = Number(p.properties['grid_x']) * c;
         const gy = -Number(p.properties['grid_y']) * c;
         const fill = cssColour(String(p.properties['colour'] ?? 'black'));
-        return p.concepts.includes('Ball') ? <circle key={p.id} cx={gx} cy={gy} r={c / 2} fill={fill} /> : <rect key={p.id} x={gx - c / 2} y={gy - c / 2 + 1} width={c} height={c - 2} fill={fill} />;
+        return p.concepts.includes('Ball') ? (
+          <circle key={p.id} cx={gx} cy={gy} r={c / 2} fill={fill} />
+        ) : (
+          <rect key={p.id} x={gx - c / 2} y={gy - c / 2 + 1} width={c} height={c - 2} fill={fill} />
+        );
       })}
     </g>
   );

@@ -16,7 +16,11 @@ export function WorkpieceCard({ compact = false }: { readonly compact?: boolean 
   const objects = useFloor((s) => s.objects);
   const all = [...objects.values()].filter(isWorkpiece);
   const drawn = all.map((w) => ({ w, d: drawWorkpiece(w, objects.values()) }));
-  const shown = compact ? (drawn.some((x) => x.d.parts.length) ? drawn.filter((x) => x.d.parts.length) : drawn.slice(0, 1)) : drawn;
+  const shown = compact
+    ? drawn.some((x) => x.d.parts.length)
+      ? drawn.filter((x) => x.d.parts.length)
+      : drawn.slice(0, 1)
+    : drawn;
   if (!shown.length) return null;
   return (
     <section className="voice-card workpieces" aria-label={t('floor.workpiece')}>
@@ -45,9 +49,21 @@ function Workpiece({ workpiece, drawing }: { readonly workpiece: PartLike; reado
     <div className="workpiece" data-testid={`floor.workpiece.${workpiece.id}`} data-parts={drawing.parts.length}>
       <header>
         <h2>{names(workpiece.id)}</h2>
-        <span className="muted">{drawing.parts.length ? t(drawing.parts.length === 1 ? 'floor.workpiece.onePart' : 'floor.workpiece.parts', { n: drawing.parts.length }) : t('floor.workpiece.empty')}</span>
+        <span className="muted">
+          {drawing.parts.length
+            ? t(drawing.parts.length === 1 ? 'floor.workpiece.onePart' : 'floor.workpiece.parts', {
+                n: drawing.parts.length,
+              })
+            : t('floor.workpiece.empty')}
+        </span>
       </header>
-      <svg viewBox={`0 0 ${w} ${h}`} className="workpiece-svg" style={{ maxWidth: `${Math.max(w, 200)}px` }} role="img" aria-label={names(workpiece.id)}>
+      <svg
+        viewBox={`0 0 ${w} ${h}`}
+        className="workpiece-svg"
+        style={{ maxWidth: `${Math.max(w, 200)}px` }}
+        role="img"
+        aria-label={names(workpiece.id)}
+      >
         {Array.from({ length: Math.max(3, cols) + 1 }, (_, i) => i * CELL).map((x) => (
           <line key={`v${x}`} x1={x} x2={x} y1={0} y2={h} className="cell-line" />
         ))}
@@ -57,17 +73,41 @@ function Workpiece({ workpiece, drawing }: { readonly workpiece: PartLike; reado
         {drawing.parts.map((p) => {
           const n = p.neighbour ? byId.get(p.neighbour) : undefined;
           if (!n) return null;
-          return <line key={`j${p.id}`} x1={cx(n.x)} y1={cy(n.y)} x2={cx(p.x)} y2={cy(p.y)} className={`joint ${p.method ?? ''}`} />;
+          return (
+            <line
+              key={`j${p.id}`}
+              x1={cx(n.x)}
+              y1={cy(n.y)}
+              x2={cx(p.x)}
+              y2={cy(p.y)}
+              className={`joint ${p.method ?? ''}`}
+            />
+          );
         })}
         {drawing.parts.map((p) => {
           const fill = cssColour(p.colour);
           return (
-            <g key={p.id} className={`part ${p.id === drawing.head ? 'head' : ''}`} data-testid={`floor.part.${p.id}`} data-x={p.x} data-y={p.y} data-colour={p.colour} data-shape={p.shape}>
+            <g
+              key={p.id}
+              className={`part ${p.id === drawing.head ? 'head' : ''}`}
+              data-testid={`floor.part.${p.id}`}
+              data-x={p.x}
+              data-y={p.y}
+              data-colour={p.colour}
+              data-shape={p.shape}
+            >
               <title>{`${names(p.id)} (${p.x}, ${p.y})${p.method ? ` · ${t(p.method === 'screw' ? 'floor.screw' : 'floor.glue')}` : ''}`}</title>
               {p.shape === 'ball' ? (
                 <circle cx={cx(p.x)} cy={cy(p.y)} r={CELL * 0.4} fill={fill} />
               ) : (
-                <rect x={cx(p.x) - CELL * 0.42} y={cy(p.y) - CELL * 0.3} width={CELL * 0.84} height={CELL * 0.6} rx={4} fill={fill} />
+                <rect
+                  x={cx(p.x) - CELL * 0.42}
+                  y={cy(p.y) - CELL * 0.3}
+                  width={CELL * 0.84}
+                  height={CELL * 0.6}
+                  rx={4}
+                  fill={fill}
+                />
               )}
             </g>
           );

@@ -42,10 +42,19 @@ let robotSet = new Set<string>();
 
 async function detail(id: string): Promise<FloorObject | null> {
   try {
-    const res = await fetch(`/api/kb/instances/${encodeURIComponent(id)}`, { credentials: 'same-origin', headers: { accept: 'application/json' } });
+    const res = await fetch(`/api/kb/instances/${encodeURIComponent(id)}`, {
+      credentials: 'same-origin',
+      headers: { accept: 'application/json' },
+    });
     if (!res.ok) return null;
     const d = (await res.json()) as InstanceDetail;
-    return { id: d.id, name: d.name, concepts: d.concepts, location: typeof d.location === 'string' ? d.location : null, properties: d.properties ?? {} };
+    return {
+      id: d.id,
+      name: d.name,
+      concepts: d.concepts,
+      location: typeof d.location === 'string' ? d.location : null,
+      properties: d.properties ?? {},
+    };
   } catch {
     return null;
   }
@@ -106,7 +115,8 @@ export const useFloor = create<FloorState>((set, get) => {
         }
         case 'action_sent': {
           const robot = String(e['robot'] ?? '');
-          if (e['skill'] === 'move' && typeof e['location'] === 'string') set({ heading: { ...get().heading, [robot]: e['location'] }, version: get().version + 1 });
+          if (e['skill'] === 'move' && typeof e['location'] === 'string')
+            set({ heading: { ...get().heading, [robot]: e['location'] }, version: get().version + 1 });
           refreshRobots();
           return;
         }

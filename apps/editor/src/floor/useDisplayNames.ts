@@ -11,27 +11,29 @@ import { useLang } from '../i18n/useT.ts';
  */
 type Nameable = Parameters<typeof displayName>[0];
 
-const useNames = create<{ things: ReadonlyMap<string, Nameable>; loading: boolean; load(): Promise<void> }>((set, get) => ({
-  things: new Map(),
-  loading: false,
-  async load() {
-    if (get().loading || get().things.size) return;
-    set({ loading: true });
-    try {
-      const raw = (await api.scenarioSources()) as Record<string, unknown>;
-      const sources = Object.fromEntries(Object.entries(raw).filter(([, v]) => v !== null)) as ScenarioSources;
-      const r = loadScenario(sources);
-      const things = new Map<string, Nameable>();
-      if (r.kb) {
-        for (const i of r.kb.getInstances()) things.set(i.id, i);
-        for (const l of r.kb.getLocations()) things.set(l.id, l);
+const useNames = create<{ things: ReadonlyMap<string, Nameable>; loading: boolean; load(): Promise<void> }>(
+  (set, get) => ({
+    things: new Map(),
+    loading: false,
+    async load() {
+      if (get().loading || get().things.size) return;
+      set({ loading: true });
+      try {
+        const raw = (await api.scenarioSources()) as Record<string, unknown>;
+        const sources = Object.fromEntries(Object.entries(raw).filter(([, v]) => v !== null)) as ScenarioSources;
+        const r = loadScenario(sources);
+        const things = new Map<string, Nameable>();
+        if (r.kb) {
+          for (const i of r.kb.getInstances()) things.set(i.id, i);
+          for (const l of r.kb.getLocations()) things.set(l.id, l);
+        }
+        set({ things, loading: false });
+      } catch {
+        set({ loading: false });
       }
-      set({ things, loading: false });
-    } catch {
-      set({ loading: false });
-    }
-  },
-}));
+    },
+  }),
+);
 
 /** `name(id)`: the display name in the UI language; the id itself only when the model has nothing. */
 export function useDisplayNames(): (id: string) => string {
@@ -41,8 +43,11 @@ export function useDisplayNames(): (id: string) => string {
   useEffect(() => {
     void load();
   }, [load]);
-  return useMemo(() => (id: string) => {
-    const t = things.get(id);
-    return t ? displayName(t, lang) : id;
-  }, [things, lang]);
+  return useMemo(
+    () => (id: string) => {
+      const t = things.get(id);
+      return t ? displayName(t, lang) : id;
+    },
+    [things, lang],
+  );
 }

@@ -67,8 +67,16 @@ export function drawWorkpiece(workpiece: PartLike, things: Iterable<PartLike>): 
   parts.sort((a, b) => a.y - b.y || a.x - b.x || a.id.localeCompare(b.id));
   const xs = parts.map((p) => p.x);
   const ys = parts.map((p) => p.y);
-  const head = typeof workpiece.properties['last_part'] === 'string' ? (workpiece.properties['last_part'] as string) : null;
-  return { parts, minX: Math.min(0, ...xs), maxX: Math.max(0, ...xs), minY: Math.min(0, ...ys), maxY: Math.max(0, ...ys), head };
+  const head =
+    typeof workpiece.properties['last_part'] === 'string' ? (workpiece.properties['last_part'] as string) : null;
+  return {
+    parts,
+    minX: Math.min(0, ...xs),
+    maxX: Math.max(0, ...xs),
+    minY: Math.min(0, ...ys),
+    maxY: Math.max(0, ...ys),
+    head,
+  };
 }
 
 /** CSS colours of the scenario's colour words (unknown words are used as CSS colours as they are). */

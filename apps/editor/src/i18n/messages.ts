@@ -145,7 +145,8 @@ export const en = {
   'status.disconnected': 'Offline: changes on disk are not shown',
 
   'save.conflict.title': 'Someone else saved this task meanwhile',
-  'save.conflict.body': 'The file on the server is now at version {version}. Your changes are not saved. Reload to get theirs (your changes are lost), or compare first.',
+  'save.conflict.body':
+    'The file on the server is now at version {version}. Your changes are not saved. Reload to get theirs (your changes are lost), or compare first.',
   'save.conflict.reload': 'Reload theirs',
   'save.conflict.compare': 'Compare',
   'save.conflict.overwrite': 'Keep mine and save over it',
@@ -156,7 +157,8 @@ export const en = {
   'save.done': 'Saved version {version}',
   'disk.changed.title': '“{task}” was changed on disk',
   'disk.changed.body': 'The file was edited outside the editor (version {version}).',
-  'disk.changed.bodyDirty': 'The file was edited outside the editor (version {version}) and you have unsaved changes here.',
+  'disk.changed.bodyDirty':
+    'The file was edited outside the editor (version {version}) and you have unsaved changes here.',
   'disk.reload': 'Reload from disk',
   'disk.keep': 'Keep my version',
   'compare.title': 'Your version and the saved one',
@@ -340,7 +342,8 @@ export const de: Catalogue = {
   'status.disconnected': 'Offline: Änderungen auf der Festplatte werden nicht angezeigt',
 
   'save.conflict.title': 'Jemand anderes hat diese Aufgabe inzwischen gespeichert',
-  'save.conflict.body': 'Die Datei auf dem Server ist jetzt in Version {version}. Ihre Änderungen sind nicht gespeichert. Laden Sie die andere Fassung neu (Ihre Änderungen gehen verloren) oder vergleichen Sie zuerst.',
+  'save.conflict.body':
+    'Die Datei auf dem Server ist jetzt in Version {version}. Ihre Änderungen sind nicht gespeichert. Laden Sie die andere Fassung neu (Ihre Änderungen gehen verloren) oder vergleichen Sie zuerst.',
   'save.conflict.reload': 'Andere Fassung laden',
   'save.conflict.compare': 'Vergleichen',
   'save.conflict.overwrite': 'Meine behalten und darüber speichern',
@@ -351,7 +354,8 @@ export const de: Catalogue = {
   'save.done': 'Version {version} gespeichert',
   'disk.changed.title': '„{task}“ wurde auf der Festplatte geändert',
   'disk.changed.body': 'Die Datei wurde außerhalb des Editors bearbeitet (Version {version}).',
-  'disk.changed.bodyDirty': 'Die Datei wurde außerhalb des Editors bearbeitet (Version {version}), und Sie haben hier ungespeicherte Änderungen.',
+  'disk.changed.bodyDirty':
+    'Die Datei wurde außerhalb des Editors bearbeitet (Version {version}), und Sie haben hier ungespeicherte Änderungen.',
   'disk.reload': 'Von der Festplatte laden',
   'disk.keep': 'Meine Fassung behalten',
   'compare.title': 'Ihre Fassung und die gespeicherte',
@@ -366,7 +370,8 @@ export const de: Catalogue = {
   'scenario.locations': 'Orte',
   'scenario.tasks': 'Aufgaben',
   'scenario.fleet': 'Fähigkeiten der Flotte',
-  'scenario.fleetHelp': 'Wo jeder Roboter welche Fähigkeit ausüben kann (Tabelle 4 der Arbeit), aus der laufenden Wissensbasis.',
+  'scenario.fleetHelp':
+    'Wo jeder Roboter welche Fähigkeit ausüben kann (Tabelle 4 der Arbeit), aus der laufenden Wissensbasis.',
   'scenario.skill': 'Fähigkeit',
   'scenario.online': 'online',
   'scenario.offline': 'offline',

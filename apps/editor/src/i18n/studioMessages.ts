@@ -10,7 +10,8 @@ export const studioEn = {
   'try.open': 'Try the task: plan it as drawn, check every path, run it',
   'try.title': 'Try {task}',
   'try.close': 'Close and show the inspector',
-  'try.notCallable': 'Workers cannot ask for this task (it has no callable entry); it can be planned here but only run from a task that calls it.',
+  'try.notCallable':
+    'Workers cannot ask for this task (it has no callable entry); it can be planned here but only run from a task that calls it.',
   'try.noParameters': 'This task takes no arguments.',
   'try.namePlaceholder': 'a name or synonym',
   'try.values': 'Values',
@@ -78,7 +79,8 @@ export const studioEn = {
   'gantt.walk': 'walking {time} of it',
   'try.preflight': 'Pre-flight',
   'try.preflight.count': 'Pre-flight: {n} paths, {failing} failing',
-  'try.preflight.help': 'Every path of the task simulated on a copy of the knowledge base. Click one to see it on the canvas.',
+  'try.preflight.help':
+    'Every path of the task simulated on a copy of the knowledge base. Click one to see it on the canvas.',
   'try.preflight.missing': 'This server has no pre-flight yet (POST /api/preflight).',
   'try.preflight.truncated': 'More paths exist than were simulated.',
   'try.path.only': 'the only path',
@@ -183,7 +185,8 @@ export const studioEn = {
   'kb.revert': 'Discard changes',
   'kb.saveRefused': 'Not saved:',
   'kb.conflict.title': 'Someone else saved {file} meanwhile',
-  'kb.conflict.body': 'The file on the server is now at version {version}. Your changes are not saved. Reload to take theirs (your changes are lost).',
+  'kb.conflict.body':
+    'The file on the server is now at version {version}. Your changes are not saved. Reload to take theirs (your changes are lost).',
   'kb.impact.title': 'This change would break:',
   'kb.impact.none': 'The server checked this change: nothing breaks.',
   'kb.checkFailed': 'The server could not check the change: {message}',
@@ -279,7 +282,8 @@ export const studioEn = {
   'kb.robot.delete': 'Delete robot',
   'kb.robot.deleteConfirm': 'Delete the robot {name}?',
   'kb.vocab.values': 'Enum values',
-  'kb.vocab.valuesHelp': 'What workers say for each value of an enum parameter; the first word is the one the dialogue speaks.',
+  'kb.vocab.valuesHelp':
+    'What workers say for each value of an enum parameter; the first word is the one the dialogue speaks.',
   'kb.vocab.value': 'Value',
   'kb.vocab.wordsHint': 'add a word',
   'kb.vocab.noValues': 'No enum values have words yet.',
@@ -291,7 +295,8 @@ export const studioEn = {
   'kb.vocab.missing': 'Without a translation: {labels}',
 
   'export.title': 'Export training data',
-  'export.help': 'The sentences of every callable task, filled with the names and synonyms of the knowledge base in each language, as a Rasa project or as Cerence Mix TRSX files.',
+  'export.help':
+    'The sentences of every callable task, filled with the names and synonyms of the knowledge base in each language, as a Rasa project or as Cerence Mix TRSX files.',
   'export.rasa': 'Rasa project',
   'export.rasaHelp': 'A zip with nlu.yml per language, config.yml and domain.yml, for Rasa 3.x.',
   'export.mix': 'Cerence Mix (TRSX)',
@@ -305,11 +310,13 @@ export const studioEn = {
   'export.problemsHelp': 'Each exported file checked against its format (Rasa\u2019s own schemas, the TRSX structure).',
   'export.noProblems': 'Every file is valid.',
   'export.overlaps': 'Sentences that collide',
-  'export.overlapsHelp': 'Sentences of two tasks that read the same once filled with names: the NLU cannot tell them apart.',
+  'export.overlapsHelp':
+    'Sentences of two tasks that read the same once filled with names: the NLU cannot tell them apart.',
   'export.noOverlaps': 'No two tasks share a sentence.',
   'export.examples': 'Examples per task',
   'export.examplesHelp': '{n} examples for {tasks} tasks. Click a task to see its examples.',
-  'export.previewMissing': 'This server has no export preview yet (GET /api/export/preview); problems and warnings come from the export itself.',
+  'export.previewMissing':
+    'This server has no export preview yet (GET /api/export/preview); problems and warnings come from the export itself.',
   'export.previewFailed': 'The preview could not be loaded: {message}',
   'export.allLanguages': 'All',
   'export.intent': 'Task (intent)',
@@ -325,7 +332,8 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'try.open': 'Die Aufgabe ausprobieren: so planen, wie sie gezeichnet ist, jeden Weg prüfen, ausführen',
   'try.title': '{task} ausprobieren',
   'try.close': 'Schließen und die Eigenschaften zeigen',
-  'try.notCallable': 'Werker können diese Aufgabe nicht anfordern (kein aufrufbarer Start); sie lässt sich hier planen, ausgeführt wird sie nur aus einer Aufgabe, die sie aufruft.',
+  'try.notCallable':
+    'Werker können diese Aufgabe nicht anfordern (kein aufrufbarer Start); sie lässt sich hier planen, ausgeführt wird sie nur aus einer Aufgabe, die sie aufruft.',
   'try.noParameters': 'Diese Aufgabe hat keine Argumente.',
   'try.namePlaceholder': 'ein Name oder Synonym',
   'try.values': 'Werte',
@@ -386,14 +394,16 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'try.worker': 'Der Werker',
   'try.worker.at': 'Arbeitsort: {location}',
   'try.worker.asked': '{time} seiner Zeit (davon {walk} Weg) × Gewicht {weight} = Kosten {cost}',
-  'try.worker.notAsked': 'Ein Roboter erledigt es, statt den Werker zu fragen: ihn zu fragen kostet mehr (siehe Nächstbeste).',
+  'try.worker.notAsked':
+    'Ein Roboter erledigt es, statt den Werker zu fragen: ihn zu fragen kostet mehr (siehe Nächstbeste).',
   'try.worker.none': 'Dieser Plan verlangt nichts vom Werker.',
   'gantt.worker': 'Werker',
   'gantt.workerStep': 'Der Werker wird gefragt',
   'gantt.walk': 'davon {time} Weg',
   'try.preflight': 'Vorabprüfung',
   'try.preflight.count': 'Vorabprüfung: {n} Wege, {failing} scheitern',
-  'try.preflight.help': 'Jeder Weg der Aufgabe, simuliert auf einer Kopie der Wissensbasis. Klicken Sie einen an, um ihn auf der Fläche zu sehen.',
+  'try.preflight.help':
+    'Jeder Weg der Aufgabe, simuliert auf einer Kopie der Wissensbasis. Klicken Sie einen an, um ihn auf der Fläche zu sehen.',
   'try.preflight.missing': 'Dieser Server hat noch keine Vorabprüfung (POST /api/preflight).',
   'try.preflight.truncated': 'Es gibt mehr Wege, als simuliert wurden.',
   'try.path.only': 'der einzige Weg',
@@ -466,12 +476,14 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'run.said': 'Gesagt',
 
   'runs.title': 'Ausführungen',
-  'runs.help': 'Jede Ausführung dieses Servers, die neueste zuerst. Öffnen Sie eine, um sie live zu verfolgen oder auf ihrer Aufgabe abzuspielen.',
+  'runs.help':
+    'Jede Ausführung dieses Servers, die neueste zuerst. Öffnen Sie eine, um sie live zu verfolgen oder auf ihrer Aufgabe abzuspielen.',
   'runs.filter': 'Zeigen',
   'runs.filter.all': 'alle',
   'runs.refresh': 'Aktualisieren',
   'runs.loadFailed': 'Die Ausführungen konnten nicht geladen werden: {message}',
-  'runs.none': 'Noch keine Ausführung. Probieren Sie im Editor eine Aufgabe aus und drücken Sie „Ausführen“, oder fordern Sie eine per Sprache an.',
+  'runs.none':
+    'Noch keine Ausführung. Probieren Sie im Editor eine Aufgabe aus und drücken Sie „Ausführen“, oder fordern Sie eine per Sprache an.',
   'runs.noneMatch': 'Keine Ausführung in diesem Zustand.',
   'runs.col.state': 'Zustand',
   'runs.col.task': 'Aufgabe',
@@ -498,7 +510,8 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'kb.revert': 'Änderungen verwerfen',
   'kb.saveRefused': 'Nicht gespeichert:',
   'kb.conflict.title': 'Jemand anderes hat {file} inzwischen gespeichert',
-  'kb.conflict.body': 'Die Datei auf dem Server ist jetzt in Version {version}. Ihre Änderungen sind nicht gespeichert. Laden Sie die andere Fassung (Ihre Änderungen gehen verloren).',
+  'kb.conflict.body':
+    'Die Datei auf dem Server ist jetzt in Version {version}. Ihre Änderungen sind nicht gespeichert. Laden Sie die andere Fassung (Ihre Änderungen gehen verloren).',
   'kb.impact.title': 'Diese Änderung würde Folgendes brechen:',
   'kb.impact.none': 'Der Server hat die Änderung geprüft: nichts bricht.',
   'kb.checkFailed': 'Der Server konnte die Änderung nicht prüfen: {message}',
@@ -550,7 +563,8 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'kb.concept.instances': 'Instanzen davon ({n})',
   'kb.concept.delete': 'Konzept löschen',
   'kb.concept.deleteConfirm': 'Das Konzept {id} löschen?',
-  'kb.concept.deleteUsed': '{id} wird verwendet von {users}. Trotzdem löschen? Die Prüfung zeigt vor dem Speichern, was bricht.',
+  'kb.concept.deleteUsed':
+    '{id} wird verwendet von {users}. Trotzdem löschen? Die Prüfung zeigt vor dem Speichern, was bricht.',
   'kb.instance.search': 'Nach Name oder Synonym suchen',
   'kb.instance.byConcept': 'Konzept',
   'kb.instance.allConcepts': 'jedes Konzept',
@@ -560,7 +574,8 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'kb.instance.own': 'Eigene Eigenschaften',
   'kb.instance.ownHelp': 'Werte dieser Instanz; `Konzept.eigenschaft` setzt den Wert einer Herkunft.',
   'kb.instance.resolved': 'Aufgelöste Eigenschaften',
-  'kb.instance.resolvedLive': 'So, wie der Server sie jetzt kennt (Ausführungen bewegen Objekte), mit dem Wert jeder Herkunft.',
+  'kb.instance.resolvedLive':
+    'So, wie der Server sie jetzt kennt (Ausführungen bewegen Objekte), mit dem Wert jeder Herkunft.',
   'kb.instance.resolvedEdited': 'Mit Ihren ungespeicherten Änderungen, in dieser Seite aufgelöst.',
   'kb.instance.delete': 'Instanz löschen',
   'kb.instance.deleteConfirm': '{name} löschen?',
@@ -590,11 +605,13 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'kb.robot.perSkillHelp': 'Wo eine Fähigkeit genutzt werden kann, falls nicht dort, wo alle es können.',
   'kb.robot.sameAsAbove': 'wie oben',
   'kb.robot.durations': 'Aktionszeiten (s)',
-  'kb.robot.durationsHelp': 'Die eigenen Schätzungen des Roboters, für Laufzeitkosten; move_per_m ist Sekunden je Meter.',
+  'kb.robot.durationsHelp':
+    'Die eigenen Schätzungen des Roboters, für Laufzeitkosten; move_per_m ist Sekunden je Meter.',
   'kb.robot.delete': 'Roboter löschen',
   'kb.robot.deleteConfirm': 'Den Roboter {name} löschen?',
   'kb.vocab.values': 'Aufzählungswerte',
-  'kb.vocab.valuesHelp': 'Was Werker für jeden Wert eines Aufzählungsparameters sagen; das erste Wort spricht der Dialog.',
+  'kb.vocab.valuesHelp':
+    'Was Werker für jeden Wert eines Aufzählungsparameters sagen; das erste Wort spricht der Dialog.',
   'kb.vocab.value': 'Wert',
   'kb.vocab.wordsHint': 'Wort hinzufügen',
   'kb.vocab.noValues': 'Noch kein Aufzählungswert hat Wörter.',
@@ -606,7 +623,8 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'kb.vocab.missing': 'Ohne Übersetzung: {labels}',
 
   'export.title': 'Trainingsdaten exportieren',
-  'export.help': 'Die Sätze jeder aufrufbaren Aufgabe, gefüllt mit den Namen und Synonymen der Wissensbasis in jeder Sprache, als Rasa-Projekt oder als Cerence-Mix-TRSX-Dateien.',
+  'export.help':
+    'Die Sätze jeder aufrufbaren Aufgabe, gefüllt mit den Namen und Synonymen der Wissensbasis in jeder Sprache, als Rasa-Projekt oder als Cerence-Mix-TRSX-Dateien.',
   'export.rasa': 'Rasa-Projekt',
   'export.rasaHelp': 'Ein Zip mit nlu.yml je Sprache, config.yml und domain.yml, für Rasa 3.x.',
   'export.mix': 'Cerence Mix (TRSX)',
@@ -620,11 +638,13 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'export.problemsHelp': 'Jede exportierte Datei gegen ihr Format geprüft (Rasas eigene Schemas, die TRSX-Struktur).',
   'export.noProblems': 'Jede Datei ist gültig.',
   'export.overlaps': 'Sätze, die sich gleichen',
-  'export.overlapsHelp': 'Sätze zweier Aufgaben, die sich mit Namen gefüllt gleich lesen: die NLU kann sie nicht unterscheiden.',
+  'export.overlapsHelp':
+    'Sätze zweier Aufgaben, die sich mit Namen gefüllt gleich lesen: die NLU kann sie nicht unterscheiden.',
   'export.noOverlaps': 'Keine zwei Aufgaben teilen einen Satz.',
   'export.examples': 'Beispiele je Aufgabe',
   'export.examplesHelp': '{n} Beispiele für {tasks} Aufgaben. Klicken Sie eine Aufgabe an, um ihre Beispiele zu sehen.',
-  'export.previewMissing': 'Dieser Server hat noch keine Exportvorschau (GET /api/export/preview); Probleme und Warnungen kommen aus dem Export selbst.',
+  'export.previewMissing':
+    'Dieser Server hat noch keine Exportvorschau (GET /api/export/preview); Probleme und Warnungen kommen aus dem Export selbst.',
   'export.previewFailed': 'Die Vorschau konnte nicht geladen werden: {message}',
   'export.allLanguages': 'Alle',
   'export.intent': 'Aufgabe (Intent)',

@@ -11,7 +11,8 @@ import { FIELD_WIDGETS, type FieldProps } from './fields.tsx';
 import { BranchesField, ParametersField, SentencesField, StepsField } from './structured.tsx';
 import { variablesInScope } from './scope.ts';
 
-const samePrefix = (path: readonly (string | number)[] | undefined, prefix: readonly (string | number)[]) => !!path && prefix.every((p, i) => path[i] === p);
+const samePrefix = (path: readonly (string | number)[] | undefined, prefix: readonly (string | number)[]) =>
+  !!path && prefix.every((p, i) => path[i] === p);
 
 /**
  * The selected node's form, generated from its kind's field descriptors (one widget per field
@@ -24,7 +25,13 @@ export function Inspector({ problems }: { readonly problems: readonly Problem[] 
   if (!task) body = null;
   else if (selectedNodes.length === 1 && task.nodes.some((n) => n.id === selectedNodes[0])) {
     const node = task.nodes.find((n) => n.id === selectedNodes[0])!;
-    body = <NodeForm key={node.id} node={node} problems={problems.filter((p) => p.node === node.id || p.edgeSource === node.id)} />;
+    body = (
+      <NodeForm
+        key={node.id}
+        node={node}
+        problems={problems.filter((p) => p.node === node.id || p.edgeSource === node.id)}
+      />
+    );
   } else if (selectedNodes.length > 1) {
     body = (
       <div className="empty" data-testid="inspector.many">
@@ -60,7 +67,17 @@ export function Inspector({ problems }: { readonly problems: readonly Problem[] 
   );
 }
 
-function EdgeInfo({ label, source, target, onDisconnect }: { label: { en: string; de: string }; source: string; target: string; onDisconnect: () => void }) {
+function EdgeInfo({
+  label,
+  source,
+  target,
+  onDisconnect,
+}: {
+  label: { en: string; de: string };
+  source: string;
+  target: string;
+  onDisconnect: () => void;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   return (
@@ -91,7 +108,16 @@ function IdField({ node }: { readonly node: TaskNode }) {
   return (
     <div className="field">
       <label htmlFor="inspector-id">{t('inspector.id')}</label>
-      <input id="inspector-id" className={`input mono ${problem ? 'invalid' : ''}`} value={value} spellCheck={false} onChange={(e) => setValue(e.target.value)} onBlur={commit} onKeyDown={(e) => e.key === 'Enter' && commit()} data-testid="inspector.field.id" />
+      <input
+        id="inspector-id"
+        className={`input mono ${problem ? 'invalid' : ''}`}
+        value={value}
+        spellCheck={false}
+        onChange={(e) => setValue(e.target.value)}
+        onBlur={commit}
+        onKeyDown={(e) => e.key === 'Enter' && commit()}
+        data-testid="inspector.field.id"
+      />
       {problem ? <div className="error-text">{problem}</div> : null}
     </div>
   );
@@ -109,7 +135,9 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
     const key = field.path.join('.');
     const prefix = ['nodes', node.id, ...field.filePath];
     const issues = problems.filter((p) => samePrefix(p.path, prefix) && !(p.path!.length === 2 && prefix.length > 2));
-    issues.forEach((p) => { used.add(p.id); });
+    issues.forEach((p) => {
+      used.add(p.id);
+    });
     const set = (value: unknown) => {
       const current = useEditor.getState().task;
       if (!current?.nodes.some((n) => n.id === node.id)) return;
@@ -170,28 +198,28 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
             {handles
               .filter((h) => !fields.some((f) => f.filePath[0] === h.path[0] && f.type !== 'text'))
               .map((h) => (
-              <li key={h.id}>
-                <span className="muted">{say(h.label, lang)}</span>
-                <select
-                  className={`select mono ${h.required && !h.target ? 'invalid' : ''}`}
-                  value={h.target ?? ''}
-                  onChange={(e) => {
-                    const current = useEditor.getState().task;
-                    if (current) apply(connectChanges(current, node.id, h.id, e.target.value || undefined));
-                  }}
-                  data-testid={`inspector.transition.${h.id}`}
-                >
-                  <option value="">{h.adds ? '+' : t('inspector.unconnected')}</option>
-                  {(task?.nodes ?? [])
-                    .filter((n) => n.id !== node.id)
-                    .map((n) => (
-                      <option key={n.id} value={n.id}>
-                        {n.id}
-                      </option>
-                    ))}
-                </select>
-              </li>
-            ))}
+                <li key={h.id}>
+                  <span className="muted">{say(h.label, lang)}</span>
+                  <select
+                    className={`select mono ${h.required && !h.target ? 'invalid' : ''}`}
+                    value={h.target ?? ''}
+                    onChange={(e) => {
+                      const current = useEditor.getState().task;
+                      if (current) apply(connectChanges(current, node.id, h.id, e.target.value || undefined));
+                    }}
+                    data-testid={`inspector.transition.${h.id}`}
+                  >
+                    <option value="">{h.adds ? '+' : t('inspector.unconnected')}</option>
+                    {(task?.nodes ?? [])
+                      .filter((n) => n.id !== node.id)
+                      .map((n) => (
+                        <option key={n.id} value={n.id}>
+                          {n.id}
+                        </option>
+                      ))}
+                  </select>
+                </li>
+              ))}
           </ul>
         </>
       ) : null}

@@ -17,7 +17,17 @@ export interface PickerGroup {
  * A button that opens a filtered, grouped list (variables in scope, KB instances, locations,
  * concepts, tasks) and hands back the chosen value.
  */
-export function Picker({ groups, onPick, testid, label }: { readonly groups: readonly PickerGroup[]; readonly onPick: (v: string) => void; readonly testid: string; readonly label?: string }) {
+export function Picker({
+  groups,
+  onPick,
+  testid,
+  label,
+}: {
+  readonly groups: readonly PickerGroup[];
+  readonly onPick: (v: string) => void;
+  readonly testid: string;
+  readonly label?: string;
+}) {
   const t = useT();
   const [open, setOpen] = useState(false);
   const [q, setQ] = useState('');
@@ -30,16 +40,36 @@ export function Picker({ groups, onPick, testid, label }: { readonly groups: rea
   }, [open]);
   const shown = useMemo(() => {
     const s = q.trim().toLowerCase();
-    return groups.map((g) => ({ ...g, options: g.options.filter((o) => !s || o.label.toLowerCase().includes(s) || o.value.toLowerCase().includes(s)).slice(0, 80) })).filter((g) => g.options.length);
+    return groups
+      .map((g) => ({
+        ...g,
+        options: g.options
+          .filter((o) => !s || o.label.toLowerCase().includes(s) || o.value.toLowerCase().includes(s))
+          .slice(0, 80),
+      }))
+      .filter((g) => g.options.length);
   }, [groups, q]);
   return (
     <div ref={ref} style={{ position: 'relative', flex: 'none' }}>
-      <button type="button" className="btn sm icon" onClick={() => setOpen(!open)} title={label ?? t('inspector.pick')} aria-label={label ?? t('inspector.pick')} data-testid={`${testid}.pick`}>
+      <button
+        type="button"
+        className="btn sm icon"
+        onClick={() => setOpen(!open)}
+        title={label ?? t('inspector.pick')}
+        aria-label={label ?? t('inspector.pick')}
+        data-testid={`${testid}.pick`}
+      >
         <Icon name="chevron-down" size={14} />
       </button>
       {open ? (
         <div className="menu picker" style={{ right: 0, top: 30 }} data-testid={`${testid}.picker`}>
-          <input className="input" ref={focusOnMount} placeholder={t('inspector.pick')} value={q} onChange={(e) => setQ(e.target.value)} />
+          <input
+            className="input"
+            ref={focusOnMount}
+            placeholder={t('inspector.pick')}
+            value={q}
+            onChange={(e) => setQ(e.target.value)}
+          />
           <div className="picker-list">
             {shown.map((g) => (
               <div key={g.title}>

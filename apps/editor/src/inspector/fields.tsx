@@ -1,5 +1,13 @@
 import { useId, useMemo, type ReactNode } from 'react';
-import { inferType, parseExpression, parseTemplate, freeVariables, type ExprType, type Parameter, type TaskNode } from '@skillflow/core';
+import {
+  inferType,
+  parseExpression,
+  parseTemplate,
+  freeVariables,
+  type ExprType,
+  type Parameter,
+  type TaskNode,
+} from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT, type Translate } from '../i18n/useT.ts';
 import { say, skillCatalogue, type FieldDescriptor, type SkillInput } from '../model/registry.ts';
@@ -24,25 +32,67 @@ export interface FieldProps<V = unknown> {
 
 const isRecord = (v: unknown): v is Record<string, unknown> => v !== null && typeof v === 'object' && !Array.isArray(v);
 
-function usePickerGroups(scope: readonly ScopeVariable[], kinds: readonly ('variables' | 'instances' | 'locations' | 'concepts' | 'tasks')[], asExpression: boolean): PickerGroup[] {
+function usePickerGroups(
+  scope: readonly ScopeVariable[],
+  kinds: readonly ('variables' | 'instances' | 'locations' | 'concepts' | 'tasks')[],
+  asExpression: boolean,
+): PickerGroup[] {
   const t = useT();
   const { instances, locations, concepts, library } = useScenario();
   return useMemo(() => {
     const groups: PickerGroup[] = [];
     for (const k of kinds) {
-      if (k === 'variables') groups.push({ title: t('inspector.group.variables'), options: scope.map((v) => ({ value: v.name, label: v.name, hint: v.type })) });
-      if (k === 'instances') groups.push({ title: t('inspector.group.instances'), options: instances.map((i) => ({ value: asExpression ? JSON.stringify(i.id) : i.id, label: i.name, hint: i.id !== i.name ? i.id : i.concepts.join(', ') })) });
+      if (k === 'variables')
+        groups.push({
+          title: t('inspector.group.variables'),
+          options: scope.map((v) => ({ value: v.name, label: v.name, hint: v.type })),
+        });
+      if (k === 'instances')
+        groups.push({
+          title: t('inspector.group.instances'),
+          options: instances.map((i) => ({
+            value: asExpression ? JSON.stringify(i.id) : i.id,
+            label: i.name,
+            hint: i.id !== i.name ? i.id : i.concepts.join(', '),
+          })),
+        });
       if (k === 'locations')
-        groups.push({ title: t('inspector.group.locations'), options: locations.map((l) => ({ value: asExpression ? `location(${JSON.stringify(l.id)})` : l.id, label: l.name, hint: l.number !== undefined ? String(l.number) : l.id })) });
-      if (k === 'concepts') groups.push({ title: t('inspector.group.concepts'), options: concepts.filter((c) => !c.builtin || /Entity$/.test(c.id)).map((c) => ({ value: c.id, label: c.id })) });
-      if (k === 'tasks') groups.push({ title: t('inspector.group.tasks'), options: library.map((e) => ({ value: e.id, label: e.id, ...(e.description ? { hint: e.description.slice(0, 40) } : {}) })) });
+        groups.push({
+          title: t('inspector.group.locations'),
+          options: locations.map((l) => ({
+            value: asExpression ? `location(${JSON.stringify(l.id)})` : l.id,
+            label: l.name,
+            hint: l.number !== undefined ? String(l.number) : l.id,
+          })),
+        });
+      if (k === 'concepts')
+        groups.push({
+          title: t('inspector.group.concepts'),
+          options: concepts
+            .filter((c) => !c.builtin || /Entity$/.test(c.id))
+            .map((c) => ({ value: c.id, label: c.id })),
+        });
+      if (k === 'tasks')
+        groups.push({
+          title: t('inspector.group.tasks'),
+          options: library.map((e) => ({
+            value: e.id,
+            label: e.id,
+            ...(e.description ? { hint: e.description.slice(0, 40) } : {}),
+          })),
+        });
     }
     return groups;
   }, [kinds, scope, instances, locations, concepts, library, t, asExpression]);
 }
 
 /** Live syntax and type feedback of an expression, before validation has run. */
-function expressionFeedback(source: string, scope: readonly ScopeVariable[], expects: ExprType | undefined, t: Translate): { error?: string; type?: ExprType } {
+function expressionFeedback(
+  source: string,
+  scope: readonly ScopeVariable[],
+  expects: ExprType | undefined,
+  t: Translate,
+): { error?: string; type?: ExprType } {
   if (!source.trim()) return {};
   const r = parseExpression(source);
   if (!r.ok) {
@@ -54,13 +104,34 @@ function expressionFeedback(source: string, scope: readonly ScopeVariable[], exp
   if (unknown.length) return { error: t('inspector.expression.unknownVariable', { name: unknown[0]! }) };
   const inferred = inferType(r.ast, known);
   if (inferred.issues.length) return { error: inferred.issues[0]!.message };
-  if (expects && inferred.type !== 'unknown' && inferred.type !== expects && !(expects === 'instance' && (inferred.type === 'location' || inferred.type === 'string')) && !(expects === 'location' && inferred.type === 'string')) {
-    return { error: t('inspector.expression.expected', { expected: expects, got: inferred.type }), type: inferred.type };
+  if (
+    expects &&
+    inferred.type !== 'unknown' &&
+    inferred.type !== expects &&
+    !(expects === 'instance' && (inferred.type === 'location' || inferred.type === 'string')) &&
+    !(expects === 'location' && inferred.type === 'string')
+  ) {
+    return {
+      error: t('inspector.expression.expected', { expected: expects, got: inferred.type }),
+      type: inferred.type,
+    };
   }
   return { type: inferred.type };
 }
 
-export function FieldShell({ field, issues, children, htmlFor, hint }: { readonly field: FieldDescriptor; readonly issues: readonly string[]; readonly children: ReactNode; readonly htmlFor?: string; readonly hint?: ReactNode }) {
+export function FieldShell({
+  field,
+  issues,
+  children,
+  htmlFor,
+  hint,
+}: {
+  readonly field: FieldDescriptor;
+  readonly issues: readonly string[];
+  readonly children: ReactNode;
+  readonly htmlFor?: string;
+  readonly hint?: ReactNode;
+}) {
   const lang = useLang((s) => s.lang);
   return (
     <div className="field">
@@ -80,7 +151,25 @@ export function FieldShell({ field, issues, children, htmlFor, hint }: { readonl
   );
 }
 
-export function ExpressionInput({ id, value, set, scope, expects, testid, invalid, placeholder }: { id?: string; value: string; set: (v: string) => void; scope: readonly ScopeVariable[]; expects?: ExprType; testid: string; invalid?: boolean; placeholder?: string }) {
+export function ExpressionInput({
+  id,
+  value,
+  set,
+  scope,
+  expects,
+  testid,
+  invalid,
+  placeholder,
+}: {
+  id?: string;
+  value: string;
+  set: (v: string) => void;
+  scope: readonly ScopeVariable[];
+  expects?: ExprType;
+  testid: string;
+  invalid?: boolean;
+  placeholder?: string;
+}) {
   const t = useT();
   const groups = usePickerGroups(scope, ['variables', 'instances', 'locations'], true);
   const fb = expressionFeedback(value, scope, expects, t);
@@ -116,7 +205,14 @@ function ExpressionField(p: FieldProps) {
   const expects = p.field.type === 'expression' ? p.field.expects : undefined;
   return (
     <FieldShell field={p.field} issues={p.issues}>
-      <ExpressionInput value={typeof p.value === 'string' ? p.value : ''} set={(v) => p.set(v)} scope={p.scope} {...(expects ? { expects } : {})} testid={p.testid} invalid={p.issues.length > 0} />
+      <ExpressionInput
+        value={typeof p.value === 'string' ? p.value : ''}
+        set={(v) => p.set(v)}
+        scope={p.scope}
+        {...(expects ? { expects } : {})}
+        testid={p.testid}
+        invalid={p.issues.length > 0}
+      />
     </FieldShell>
   );
 }
@@ -125,17 +221,36 @@ function LocationTermField(p: FieldProps) {
   const t = useT();
   const locations = useScenario((s) => s.locations);
   const value = typeof p.value === 'string' ? p.value : '';
-  const groups = usePickerGroups(p.scope.filter((v) => v.type === 'location' || v.type === 'unknown'), ['locations'], false);
+  const groups = usePickerGroups(
+    p.scope.filter((v) => v.type === 'location' || v.type === 'unknown'),
+    ['locations'],
+    false,
+  );
   const withVars: PickerGroup[] = [
-    { title: t('inspector.group.variables'), options: p.scope.filter((v) => v.type === 'location' || v.type === 'unknown').map((v) => ({ value: `$${v.name}`, label: `$${v.name}`, hint: v.type })) },
+    {
+      title: t('inspector.group.variables'),
+      options: p.scope
+        .filter((v) => v.type === 'location' || v.type === 'unknown')
+        .map((v) => ({ value: `$${v.name}`, label: `$${v.name}`, hint: v.type })),
+    },
     { title: t('inspector.group.openVariable'), options: [{ value: '$location_B', label: '$location_B' }] },
     ...groups,
   ];
   const known = value.startsWith('$') ? t('inspector.group.openVariable') : locations.find((l) => l.id === value)?.name;
   return (
-    <FieldShell field={p.field} issues={p.issues} hint={known && !p.issues.length ? <div className="help">{known}</div> : undefined}>
+    <FieldShell
+      field={p.field}
+      issues={p.issues}
+      hint={known && !p.issues.length ? <div className="help">{known}</div> : undefined}
+    >
       <div className="row">
-        <input className={`input mono grow ${p.issues.length ? 'invalid' : ''}`} value={value} spellCheck={false} onChange={(e) => p.set(e.target.value)} data-testid={p.testid} />
+        <input
+          className={`input mono grow ${p.issues.length ? 'invalid' : ''}`}
+          value={value}
+          spellCheck={false}
+          onChange={(e) => p.set(e.target.value)}
+          data-testid={p.testid}
+        />
         <Picker groups={withVars} onPick={(v) => p.set(v)} testid={p.testid} />
       </div>
     </FieldShell>
@@ -143,14 +258,25 @@ function LocationTermField(p: FieldProps) {
 }
 
 /** `{expression}` placeholders marked in a template or sentence; `known` decides which are fine. */
-export function HighlightedText({ text, known }: { readonly text: string; readonly known: (inner: string) => boolean }) {
+export function HighlightedText({
+  text,
+  known,
+}: {
+  readonly text: string;
+  readonly known: (inner: string) => boolean;
+}) {
   const parts: ReactNode[] = [];
   let last = 0;
   for (const m of text.matchAll(/\{([^{}]*)\}/g)) {
     if (m.index! > last) parts.push(text.slice(last, m.index));
     const ok = known(m[1]!);
     parts.push(
-      <span key={m.index} className={`ph ${ok ? 'ok' : 'bad'}`} data-placeholder={m[1]} data-known={ok ? 'true' : 'false'}>
+      <span
+        key={m.index}
+        className={`ph ${ok ? 'ok' : 'bad'}`}
+        data-placeholder={m[1]}
+        data-known={ok ? 'true' : 'false'}
+      >
         {m[0]}
       </span>,
     );
@@ -171,8 +297,25 @@ function TemplateField(p: FieldProps) {
     return r.ok && freeVariables(r.ast).every((v) => scopeNames.has(v));
   };
   return (
-    <FieldShell field={p.field} issues={local ? [local, ...p.issues] : p.issues} hint={value.includes('{') ? <div className="preview" data-testid={`${p.testid}.preview`}><HighlightedText text={value} known={okExpr} /></div> : undefined}>
-      <textarea className={`textarea ${local || p.issues.length ? 'invalid' : ''}`} rows={2} value={value} onChange={(e) => p.set(e.target.value)} data-testid={p.testid} placeholder={t('inspector.template.help')} />
+    <FieldShell
+      field={p.field}
+      issues={local ? [local, ...p.issues] : p.issues}
+      hint={
+        value.includes('{') ? (
+          <div className="preview" data-testid={`${p.testid}.preview`}>
+            <HighlightedText text={value} known={okExpr} />
+          </div>
+        ) : undefined
+      }
+    >
+      <textarea
+        className={`textarea ${local || p.issues.length ? 'invalid' : ''}`}
+        rows={2}
+        value={value}
+        onChange={(e) => p.set(e.target.value)}
+        data-testid={p.testid}
+        placeholder={t('inspector.template.help')}
+      />
     </FieldShell>
   );
 }
@@ -207,7 +350,15 @@ function NumberField(p: FieldProps) {
           {...(f.min !== undefined ? { min: f.min } : {})}
           {...(f.max !== undefined ? { max: f.max } : {})}
           step={f.integer ? 1 : 'any'}
-          onChange={(e) => p.set(e.target.value === '' ? undefined : f.integer ? Math.round(Number(e.target.value)) : Number(e.target.value))}
+          onChange={(e) =>
+            p.set(
+              e.target.value === ''
+                ? undefined
+                : f.integer
+                  ? Math.round(Number(e.target.value))
+                  : Number(e.target.value),
+            )
+          }
           data-testid={p.testid}
         />
         {f.unit ? <span className="muted">{f.unit}</span> : null}
@@ -221,7 +372,12 @@ function BooleanField(p: FieldProps) {
   return (
     <div className="field">
       <label className="check">
-        <input type="checkbox" checked={p.value === true} onChange={(e) => p.set(e.target.checked)} data-testid={p.testid} />
+        <input
+          type="checkbox"
+          checked={p.value === true}
+          onChange={(e) => p.set(e.target.checked)}
+          data-testid={p.testid}
+        />
         {say(p.field.label, lang)}
       </label>
       <div className="help">{say(p.field.help, lang)}</div>
@@ -236,7 +392,13 @@ function TextField(p: FieldProps) {
   return (
     <FieldShell field={p.field} issues={p.issues}>
       {multiline ? (
-        <textarea className="textarea" rows={2} value={value} onChange={(e) => set(e.target.value)} data-testid={p.testid} />
+        <textarea
+          className="textarea"
+          rows={2}
+          value={value}
+          onChange={(e) => set(e.target.value)}
+          data-testid={p.testid}
+        />
       ) : (
         <input className="input" value={value} onChange={(e) => set(e.target.value)} data-testid={p.testid} />
       )}
@@ -275,7 +437,12 @@ function TaskRefField(p: FieldProps) {
   return (
     <FieldShell field={p.field} issues={p.issues}>
       <div className="row">
-        <select className={`select grow ${p.issues.length ? 'invalid' : ''}`} value={value} onChange={(e) => p.set(e.target.value)} data-testid={p.testid}>
+        <select
+          className={`select grow ${p.issues.length ? 'invalid' : ''}`}
+          value={value}
+          onChange={(e) => p.set(e.target.value)}
+          data-testid={p.testid}
+        >
           {!library.some((e) => e.id === value) ? <option value={value}>{value || t('inspector.pick')}</option> : null}
           {library.map((e) => (
             <option key={e.id} value={e.id}>
@@ -284,7 +451,14 @@ function TaskRefField(p: FieldProps) {
           ))}
         </select>
         {value ? (
-          <button type="button" className="btn sm icon" title={t('inspector.openCalled', { task: value })} aria-label={t('inspector.openCalled', { task: value })} onClick={() => navigate({ name: 'editor', task: value })} data-testid={`${p.testid}.open`}>
+          <button
+            type="button"
+            className="btn sm icon"
+            title={t('inspector.openCalled', { task: value })}
+            aria-label={t('inspector.openCalled', { task: value })}
+            onClick={() => navigate({ name: 'editor', task: value })}
+            data-testid={`${p.testid}.open`}
+          >
             <Icon name="call" size={14} />
           </button>
         ) : null}
@@ -293,7 +467,15 @@ function TaskRefField(p: FieldProps) {
   );
 }
 
-export function ConceptsInput({ value, set, testid }: { value: readonly string[]; set: (v: string[]) => void; testid: string }) {
+export function ConceptsInput({
+  value,
+  set,
+  testid,
+}: {
+  value: readonly string[];
+  set: (v: string[]) => void;
+  testid: string;
+}) {
   const groups = usePickerGroups([], ['concepts'], false);
   return (
     <div className="row" style={{ flexWrap: 'wrap' }}>
@@ -313,7 +495,11 @@ export function ConceptsInput({ value, set, testid }: { value: readonly string[]
 function ConceptsField(p: FieldProps) {
   return (
     <FieldShell field={p.field} issues={p.issues}>
-      <ConceptsInput value={Array.isArray(p.value) ? (p.value as string[]) : []} set={(v) => p.set(v)} testid={p.testid} />
+      <ConceptsInput
+        value={Array.isArray(p.value) ? (p.value as string[]) : []}
+        set={(v) => p.set(v)}
+        testid={p.testid}
+      />
     </FieldShell>
   );
 }
@@ -339,7 +525,15 @@ function SkillInputsField(p: FieldProps) {
             {i.required ? <span className="req">*</span> : null}
             <span className="muted mono">{i.expects}</span>
           </label>
-          <ExpressionInput id={`${inputId}-${i.name}`} value={value[i.name] ?? ''} set={(v) => set(i.name, v)} scope={p.scope} expects={i.expects} testid={`${p.testid}.${i.name}`} invalid={p.issues.length > 0 && !(i.name in value)} />
+          <ExpressionInput
+            id={`${inputId}-${i.name}`}
+            value={value[i.name] ?? ''}
+            set={(v) => set(i.name, v)}
+            scope={p.scope}
+            expects={i.expects}
+            testid={`${p.testid}.${i.name}`}
+            invalid={p.issues.length > 0 && !(i.name in value)}
+          />
           <div className="help">{say(i.description, lang)}</div>
         </div>
       ))}
@@ -357,7 +551,9 @@ function CallArgumentsField(p: FieldProps) {
   const value = isRecord(p.value) ? (p.value as Record<string, string>) : {};
   const ref = typeof p.extra?.calledTask === 'string' ? p.extra.calledTask : undefined;
   // The called task's parameters, as the server lists them (GET /api/library).
-  const params = (ref ? (library.find((e) => e.id === ref)?.parameters ?? []) : []) as readonly (Parameter & { optional?: boolean })[];
+  const params = (ref ? (library.find((e) => e.id === ref)?.parameters ?? []) : []) as readonly (Parameter & {
+    optional?: boolean;
+  })[];
   const names = [...new Set([...params.map((x) => x.name), ...Object.keys(value)])];
   const set = (name: string, v: string) => {
     const next = { ...value };
@@ -377,7 +573,13 @@ function CallArgumentsField(p: FieldProps) {
               {param && !param.optional ? <span className="req">*</span> : null}
               {param ? <span className="muted">{param.type}</span> : null}
             </label>
-            <ExpressionInput id={`${inputId}-${name}`} value={value[name] ?? ''} set={(v) => set(name, v)} scope={p.scope} testid={`${p.testid}.${name}`} />
+            <ExpressionInput
+              id={`${inputId}-${name}`}
+              value={value[name] ?? ''}
+              set={(v) => set(name, v)}
+              scope={p.scope}
+              testid={`${p.testid}.${name}`}
+            />
           </div>
         );
       })}

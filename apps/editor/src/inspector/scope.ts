@@ -1,4 +1,12 @@
-import { entryOf, inferType, kindOf, parameterExprType, parseExpression, type ExprType, type TaskDefinition } from '@skillflow/core';
+import {
+  entryOf,
+  inferType,
+  kindOf,
+  parameterExprType,
+  parseExpression,
+  type ExprType,
+  type TaskDefinition,
+} from '@skillflow/core';
 
 /** A variable a planner can use in the task's expressions, with its static type where known. */
 export interface ScopeVariable {
@@ -13,7 +21,8 @@ export interface ScopeVariable {
  */
 export function variablesInScope(task: TaskDefinition): ScopeVariable[] {
   const out = new Map<string, ScopeVariable>();
-  for (const p of entryOf(task)?.parameters ?? []) out.set(p.name, { name: p.name, type: parameterExprType(p.type), origin: 'parameter' });
+  for (const p of entryOf(task)?.parameters ?? [])
+    out.set(p.name, { name: p.name, type: parameterExprType(p.type), origin: 'parameter' });
   const types = new Map<string, ExprType>([...out.values()].map((v) => [v.name, v.type]));
   for (const n of task.nodes) {
     const declares = kindOf(n).declares;

@@ -15,7 +15,8 @@ export function ParametersField(p: FieldProps) {
   const t = useT();
   const list = Array.isArray(p.value) ? (p.value as Parameter[]) : [];
   const rows = useItemKeys(list.length);
-  const put = (i: number, patch: Partial<Parameter>) => p.set(list.map((x, j) => (j === i ? ({ ...x, ...patch } as Parameter) : x)));
+  const put = (i: number, patch: Partial<Parameter>) =>
+    p.set(list.map((x, j) => (j === i ? ({ ...x, ...patch } as Parameter) : x)));
   const add = () => {
     let name = 'param';
     for (let k = 2; list.some((x) => x.name === name); k++) name = `param${k}`;
@@ -27,35 +28,75 @@ export function ParametersField(p: FieldProps) {
         {list.map((x, i) => (
           <div className="mini-card" key={rows.keys[i]} data-testid={`${p.testid}.${i}`}>
             <div className="row">
-              <input className="input mono grow" value={x.name} aria-label={t('inspector.parameter.name')} onChange={(e) => put(i, { name: e.target.value, ...(x.label === x.name ? { label: e.target.value } : {}) })} data-testid={`${p.testid}.${i}.name`} />
-              <select className="select" style={{ width: 100 }} value={x.type} aria-label={t('inspector.parameter.type')} onChange={(e) => put(i, { type: e.target.value as ParameterType })} data-testid={`${p.testid}.${i}.type`}>
+              <input
+                className="input mono grow"
+                value={x.name}
+                aria-label={t('inspector.parameter.name')}
+                onChange={(e) =>
+                  put(i, { name: e.target.value, ...(x.label === x.name ? { label: e.target.value } : {}) })
+                }
+                data-testid={`${p.testid}.${i}.name`}
+              />
+              <select
+                className="select"
+                style={{ width: 100 }}
+                value={x.type}
+                aria-label={t('inspector.parameter.type')}
+                onChange={(e) => put(i, { type: e.target.value as ParameterType })}
+                data-testid={`${p.testid}.${i}.type`}
+              >
                 {PARAM_TYPES.map((pt) => (
                   <option key={pt} value={pt}>
                     {pt}
                   </option>
                 ))}
               </select>
-              <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} title={t('inspector.remove')} onClick={() => {
-                rows.removed(i);
-                p.set(list.filter((_, j) => j !== i));
-              }}>
+              <button
+                type="button"
+                className="btn sm ghost icon"
+                aria-label={t('inspector.remove')}
+                title={t('inspector.remove')}
+                onClick={() => {
+                  rows.removed(i);
+                  p.set(list.filter((_, j) => j !== i));
+                }}
+              >
                 <Icon name="trash" size={14} />
               </button>
             </div>
             {x.type === 'object' ? (
               <div className="sub-field">
                 <span className="muted">{t('inspector.parameter.concepts')}</span>
-                <ConceptsInput value={x.concepts} set={(c) => put(i, { concepts: c })} testid={`${p.testid}.${i}.concepts`} />
+                <ConceptsInput
+                  value={x.concepts}
+                  set={(c) => put(i, { concepts: c })}
+                  testid={`${p.testid}.${i}.concepts`}
+                />
               </div>
             ) : null}
             {x.type === 'enum' ? (
               <div className="sub-field">
                 <span className="muted">{t('inspector.parameter.values')}</span>
-                <input className="input" value={(x.values ?? []).join(', ')} onChange={(e) => put(i, { values: e.target.value.split(',').map((v) => v.trim()).filter(Boolean) })} />
+                <input
+                  className="input"
+                  value={(x.values ?? []).join(', ')}
+                  onChange={(e) =>
+                    put(i, {
+                      values: e.target.value
+                        .split(',')
+                        .map((v) => v.trim())
+                        .filter(Boolean),
+                    })
+                  }
+                />
               </div>
             ) : null}
             <label className="check">
-              <input type="checkbox" checked={!!x.optional} onChange={(e) => put(i, e.target.checked ? { optional: true } : { optional: undefined as never })} />
+              <input
+                type="checkbox"
+                checked={!!x.optional}
+                onChange={(e) => put(i, e.target.checked ? { optional: true } : { optional: undefined as never })}
+              />
               {t('inspector.parameter.optional')}
             </label>
           </div>
@@ -93,7 +134,18 @@ export function SentencesField(p: FieldProps) {
     <FieldShell field={p.field} issues={p.issues}>
       <div className="tabs" role="tablist" aria-label={t('inspector.sentences.language')}>
         {langs.map((l) => (
-          <button type="button" key={l} role="tab" aria-selected={l === lang} className={l === lang ? 'active' : ''} onClick={() => { setLang(l); setEditing(null); }} data-testid={`${p.testid}.lang.${l}`}>
+          <button
+            type="button"
+            key={l}
+            role="tab"
+            aria-selected={l === lang}
+            className={l === lang ? 'active' : ''}
+            onClick={() => {
+              setLang(l);
+              setEditing(null);
+            }}
+            data-testid={`${p.testid}.lang.${l}`}
+          >
             {l.toUpperCase()} <span className="muted">{(value[l] ?? []).length}</span>
           </button>
         ))}
@@ -112,14 +164,24 @@ export function SentencesField(p: FieldProps) {
                 data-testid={`${p.testid}.${lang}.${i}.input`}
               />
             ) : (
-              <button type="button" className="sentence" onClick={() => setEditing(i)} data-testid={`${p.testid}.${lang}.${i}`}>
+              <button
+                type="button"
+                className="sentence"
+                onClick={() => setEditing(i)}
+                data-testid={`${p.testid}.${lang}.${i}`}
+              >
                 <HighlightedText text={s} known={(name) => params.has(name)} />
               </button>
             )}
-            <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => {
+            <button
+              type="button"
+              className="btn sm ghost icon"
+              aria-label={t('inspector.remove')}
+              onClick={() => {
                 rows.removed(i);
                 setList(list.filter((_, j) => j !== i));
-              }}>
+              }}
+            >
               <Icon name="x" size={12} />
             </button>
           </li>
@@ -127,7 +189,13 @@ export function SentencesField(p: FieldProps) {
       </ul>
       {list.some((s) => [...s.matchAll(/\{([^{}]*)\}/g)].some((m) => !params.has(m[1]!))) ? (
         <div className="error-text" data-testid={`${p.testid}.unknown`}>
-          {[...new Set(list.flatMap((s) => [...s.matchAll(/\{([^{}]*)\}/g)].map((m) => m[1]!).filter((n) => !params.has(n))))].map((n) => t('inspector.sentences.unknown', { name: n })).join(' · ')}
+          {[
+            ...new Set(
+              list.flatMap((s) => [...s.matchAll(/\{([^{}]*)\}/g)].map((m) => m[1]!).filter((n) => !params.has(n))),
+            ),
+          ]
+            .map((n) => t('inspector.sentences.unknown', { name: n }))
+            .join(' · ')}
         </div>
       ) : null}
       <button
@@ -173,38 +241,112 @@ export function StepsField(p: FieldProps) {
         {steps.map((s, i) => (
           <div className="mini-card" key={rows.keys[i]}>
             <div className="row">
-              <select className="select" style={{ width: 110 }} value={s.op} onChange={(e) => put(i, { ...blankStep(e.target.value as ComputationStep['op']), ...('variable' in s && e.target.value !== 'write' ? { variable: s.variable } : {}) } as ComputationStep)} data-testid={`${p.testid}.${i}.op`}>
+              <select
+                className="select"
+                style={{ width: 110 }}
+                value={s.op}
+                onChange={(e) =>
+                  put(i, {
+                    ...blankStep(e.target.value as ComputationStep['op']),
+                    ...('variable' in s && e.target.value !== 'write' ? { variable: s.variable } : {}),
+                  } as ComputationStep)
+                }
+                data-testid={`${p.testid}.${i}.op`}
+              >
                 {OPS.map((o) => (
                   <option key={o} value={o}>
                     {t(`inspector.step.${o}`)}
                   </option>
                 ))}
               </select>
-              {s.op !== 'write' ? <input className="input mono grow" placeholder={t('inspector.step.variable')} value={s.variable} onChange={(e) => put(i, { ...s, variable: e.target.value })} data-testid={`${p.testid}.${i}.variable`} /> : <input className="input mono grow" placeholder={t('inspector.step.property')} value={s.property} onChange={(e) => put(i, { ...s, property: e.target.value })} />}
-              <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => {
-                rows.removed(i);
-                p.set(steps.filter((_, j) => j !== i));
-              }}>
+              {s.op !== 'write' ? (
+                <input
+                  className="input mono grow"
+                  placeholder={t('inspector.step.variable')}
+                  value={s.variable}
+                  onChange={(e) => put(i, { ...s, variable: e.target.value })}
+                  data-testid={`${p.testid}.${i}.variable`}
+                />
+              ) : (
+                <input
+                  className="input mono grow"
+                  placeholder={t('inspector.step.property')}
+                  value={s.property}
+                  onChange={(e) => put(i, { ...s, property: e.target.value })}
+                />
+              )}
+              <button
+                type="button"
+                className="btn sm ghost icon"
+                aria-label={t('inspector.remove')}
+                onClick={() => {
+                  rows.removed(i);
+                  p.set(steps.filter((_, j) => j !== i));
+                }}
+              >
                 <Icon name="trash" size={14} />
               </button>
             </div>
-            {s.op === 'set' ? <ExpressionInput value={s.value} set={(v) => put(i, { ...s, value: v })} scope={p.scope} testid={`${p.testid}.${i}.value`} /> : null}
-            {s.op === 'increment' ? <ExpressionInput value={s.by} set={(v) => put(i, { ...s, by: v })} scope={p.scope} expects="number" testid={`${p.testid}.${i}.by`} /> : null}
+            {s.op === 'set' ? (
+              <ExpressionInput
+                value={s.value}
+                set={(v) => put(i, { ...s, value: v })}
+                scope={p.scope}
+                testid={`${p.testid}.${i}.value`}
+              />
+            ) : null}
+            {s.op === 'increment' ? (
+              <ExpressionInput
+                value={s.by}
+                set={(v) => put(i, { ...s, by: v })}
+                scope={p.scope}
+                expects="number"
+                testid={`${p.testid}.${i}.by`}
+              />
+            ) : null}
             {s.op === 'find' ? (
               <>
-                <ConceptsInput value={s.concepts} set={(c) => put(i, { ...s, concepts: c })} testid={`${p.testid}.${i}.concepts`} />
-                <ExpressionInput value={s.nearestTo ?? ''} set={(v) => put(i, v ? { ...s, nearestTo: v } : (({ nearestTo: _n, ...rest }) => rest)(s))} scope={p.scope} expects="location" testid={`${p.testid}.${i}.nearest`} placeholder={t('inspector.step.nearest')} />
+                <ConceptsInput
+                  value={s.concepts}
+                  set={(c) => put(i, { ...s, concepts: c })}
+                  testid={`${p.testid}.${i}.concepts`}
+                />
+                <ExpressionInput
+                  value={s.nearestTo ?? ''}
+                  set={(v) => put(i, v ? { ...s, nearestTo: v } : (({ nearestTo: _n, ...rest }) => rest)(s))}
+                  scope={p.scope}
+                  expects="location"
+                  testid={`${p.testid}.${i}.nearest`}
+                  placeholder={t('inspector.step.nearest')}
+                />
               </>
             ) : null}
             {s.op === 'write' ? (
               <>
-                <ExpressionInput value={s.instance} set={(v) => put(i, { ...s, instance: v })} scope={p.scope} expects="instance" testid={`${p.testid}.${i}.of`} placeholder={t('inspector.step.of')} />
-                <ExpressionInput value={s.value} set={(v) => put(i, { ...s, value: v })} scope={p.scope} testid={`${p.testid}.${i}.value`} />
+                <ExpressionInput
+                  value={s.instance}
+                  set={(v) => put(i, { ...s, instance: v })}
+                  scope={p.scope}
+                  expects="instance"
+                  testid={`${p.testid}.${i}.of`}
+                  placeholder={t('inspector.step.of')}
+                />
+                <ExpressionInput
+                  value={s.value}
+                  set={(v) => put(i, { ...s, value: v })}
+                  scope={p.scope}
+                  testid={`${p.testid}.${i}.value`}
+                />
               </>
             ) : null}
           </div>
         ))}
-        <button type="button" className="btn sm" onClick={() => p.set([...steps, blankStep('set')])} data-testid={`${p.testid}.add`}>
+        <button
+          type="button"
+          className="btn sm"
+          onClick={() => p.set([...steps, blankStep('set')])}
+          data-testid={`${p.testid}.add`}
+        >
           <Icon name="plus" size={14} />
           {t('inspector.step.add')}
         </button>
@@ -227,7 +369,11 @@ export function BranchesField(p: FieldProps & { readonly nodes: readonly TaskNod
             <span className="muted" style={{ width: 20 }}>
               {i + 1}
             </span>
-            <select className="select grow" value={b} onChange={(e) => p.set(list.map((x, j) => (j === i ? e.target.value : x)))}>
+            <select
+              className="select grow"
+              value={b}
+              onChange={(e) => p.set(list.map((x, j) => (j === i ? e.target.value : x)))}
+            >
               {!others.some((n) => n.id === b) ? <option value={b}>{b || t('inspector.unconnected')}</option> : null}
               {others.map((n) => (
                 <option key={n.id} value={n.id}>
@@ -235,10 +381,15 @@ export function BranchesField(p: FieldProps & { readonly nodes: readonly TaskNod
                 </option>
               ))}
             </select>
-            <button type="button" className="btn sm ghost icon" aria-label={t('inspector.remove')} onClick={() => {
+            <button
+              type="button"
+              className="btn sm ghost icon"
+              aria-label={t('inspector.remove')}
+              onClick={() => {
                 rows.removed(i);
                 p.set(list.filter((_, j) => j !== i));
-              }}>
+              }}
+            >
               <Icon name="trash" size={14} />
             </button>
           </div>

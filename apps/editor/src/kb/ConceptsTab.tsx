@@ -5,10 +5,16 @@ import { useLang, useT } from '../i18n/useT.ts';
 import { dialogs } from '../shell/Dialogs.tsx';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
-import { ChipList, CommitInput, Field, PropertyTable, showValue , type Patch } from './widgets.tsx';
+import { ChipList, CommitInput, Field, PropertyTable, showValue, type Patch } from './widgets.tsx';
 
 const CONCEPT_ID = /^[A-Za-z_][A-Za-z0-9_]*$/;
-type ConceptEntry = { parents?: string[]; properties?: Record<string, unknown>; override?: Record<string, unknown>; synonyms?: string[]; description?: string } | null;
+type ConceptEntry = {
+  parents?: string[];
+  properties?: Record<string, unknown>;
+  override?: Record<string, unknown>;
+  synonyms?: string[];
+  description?: string;
+} | null;
 
 /** Concepts as a tree (a concept with several parents under each, its subtree under the first), and the selected one. */
 export function ConceptsTab() {
@@ -41,9 +47,13 @@ export function ConceptsTab() {
     for (const c of concepts) for (const p of c.parents) if (visible.has(c.id)) m.set(p, [...(m.get(p) ?? []), c.id]);
     return m;
   }, [concepts, visible]);
-  const roots = [...visible].filter((id) => !(byId.get(id)?.parents.length)).sort();
+  const roots = [...visible].filter((id) => !byId.get(id)?.parents.length).sort();
   const q = query.trim().toLowerCase();
-  const matches = useCallback((id: string) => !q || id.toLowerCase().includes(q) || (byId.get(id)?.synonyms ?? []).some((s) => s.toLowerCase().includes(q)), [q, byId]);
+  const matches = useCallback(
+    (id: string) =>
+      !q || id.toLowerCase().includes(q) || (byId.get(id)?.synonyms ?? []).some((s) => s.toLowerCase().includes(q)),
+    [q, byId],
+  );
   const shownIds = useMemo(() => {
     if (!q) return null;
     const out = new Set<string>();
@@ -61,7 +71,12 @@ export function ConceptsTab() {
       title: t('kb.concept.new'),
       label: t('kb.concept.newPrompt'),
       confirm: t('dialog.create'),
-      validate: (v) => (!CONCEPT_ID.test(v) ? t('kb.concept.invalidId') : byId.has(v) || Object.hasOwn(data, v) ? t('kb.exists', { id: v }) : null),
+      validate: (v) =>
+        !CONCEPT_ID.test(v)
+          ? t('kb.concept.invalidId')
+          : byId.has(v) || Object.hasOwn(data, v)
+            ? t('kb.exists', { id: v })
+            : null,
     });
     if (!id) return;
     const parents = selected && byId.has(selected) ? [selected] : ['Object'];
@@ -79,10 +94,21 @@ export function ConceptsTab() {
     placed.add(id);
     rows.push(
       <li key={`${under ?? ''}>${id}`}>
-        <button type="button" className={`tree-row ${selected === id ? 'active' : ''} ${c?.builtin ? 'builtin' : ''} ${q && matches(id) ? 'match' : ''}`} style={{ paddingLeft: 8 + depth * 16 }} onClick={() => setSelected(id)} data-testid={`kb.concept.${id}`} data-under={under ?? ''}>
+        <button
+          type="button"
+          className={`tree-row ${selected === id ? 'active' : ''} ${c?.builtin ? 'builtin' : ''} ${q && matches(id) ? 'match' : ''}`}
+          style={{ paddingLeft: 8 + depth * 16 }}
+          onClick={() => setSelected(id)}
+          data-testid={`kb.concept.${id}`}
+          data-under={under ?? ''}
+        >
           <span className="mono">{id}</span>
           {parents.length > 1 ? (
-            <span className="badge neutral" title={t('kb.concept.parents', { parents: parents.join(', ') })} data-testid={`kb.concept.${id}.multi`}>
+            <span
+              className="badge neutral"
+              title={t('kb.concept.parents', { parents: parents.join(', ') })}
+              data-testid={`kb.concept.${id}.multi`}
+            >
               {t('kb.concept.nParents', { n: parents.length })}
             </span>
           ) : null}
@@ -104,7 +130,13 @@ export function ConceptsTab() {
         <div className="kb-list-tools">
           <div className="search">
             <Icon name="search" size={14} />
-            <input className="input" placeholder={t('kb.concept.search')} value={query} onChange={(e) => setQuery(e.target.value)} data-testid="kb.concepts.search" />
+            <input
+              className="input"
+              placeholder={t('kb.concept.search')}
+              value={query}
+              onChange={(e) => setQuery(e.target.value)}
+              data-testid="kb.concepts.search"
+            />
           </div>
           <label className="check sm-check">
             <input type="checkbox" checked={builtins} onChange={(e) => setBuiltins(e.target.checked)} />
@@ -122,13 +154,42 @@ export function ConceptsTab() {
         </ul>
       </section>
       <section className="kb-detail scroll">
-        {selected ? <ConceptDetail key={selected} id={selected} kb={kb} concept={byId.get(selected)} entry={data[selected]} declared={Object.hasOwn(data, selected)} editable={editable} onSelect={setSelected} /> : <div className="empty">{t('kb.concept.pick')}</div>}
+        {selected ? (
+          <ConceptDetail
+            key={selected}
+            id={selected}
+            kb={kb}
+            concept={byId.get(selected)}
+            entry={data[selected]}
+            declared={Object.hasOwn(data, selected)}
+            editable={editable}
+            onSelect={setSelected}
+          />
+        ) : (
+          <div className="empty">{t('kb.concept.pick')}</div>
+        )}
       </section>
     </div>
   );
 }
 
-function ConceptDetail({ id, kb, concept, entry, declared, editable, onSelect }: { id: string; kb: KnowledgeBase | null; concept: Concept | undefined; entry: ConceptEntry | undefined; declared: boolean; editable: boolean; onSelect: (id: string) => void }) {
+function ConceptDetail({
+  id,
+  kb,
+  concept,
+  entry,
+  declared,
+  editable,
+  onSelect,
+}: {
+  id: string;
+  kb: KnowledgeBase | null;
+  concept: Concept | undefined;
+  entry: ConceptEntry | undefined;
+  declared: boolean;
+  editable: boolean;
+  onSelect: (id: string) => void;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const edit = useKbFiles((s) => s.edit);
@@ -137,13 +198,27 @@ function ConceptDetail({ id, kb, concept, entry, declared, editable, onSelect }:
   const set = (patch: Patch<NonNullable<ConceptEntry>>) =>
     edit('concepts', (d: KbData) => {
       const next: Record<string, unknown> = { ...((d[id] as object | null) ?? {}), ...patch };
-      for (const [k, v] of Object.entries(next)) if (v === undefined || (Array.isArray(v) && !v.length) || (v && typeof v === 'object' && !Array.isArray(v) && !Object.keys(v).length)) delete next[k];
+      for (const [k, v] of Object.entries(next))
+        if (
+          v === undefined ||
+          (Array.isArray(v) && !v.length) ||
+          (v && typeof v === 'object' && !Array.isArray(v) && !Object.keys(v).length)
+        )
+          delete next[k];
       return { ...d, [id]: Object.keys(next).length ? next : null };
     });
   const remove = async () => {
     const users = kb ? [...kb.tbox.getConcepts()].filter((c) => c.parents.includes(id as never)).map((c) => c.id) : [];
     const instances = kb ? kb.instancesOf(id).map((i) => i.id) : [];
-    const ok = await dialogs.confirm({ title: t('kb.concept.delete'), body: users.length || instances.length ? t('kb.concept.deleteUsed', { id, users: [...users, ...instances].slice(0, 8).join(', ') }) : t('kb.concept.deleteConfirm', { id }), confirm: t('tasks.delete'), danger: true });
+    const ok = await dialogs.confirm({
+      title: t('kb.concept.delete'),
+      body:
+        users.length || instances.length
+          ? t('kb.concept.deleteUsed', { id, users: [...users, ...instances].slice(0, 8).join(', ') })
+          : t('kb.concept.deleteConfirm', { id }),
+      confirm: t('tasks.delete'),
+      danger: true,
+    });
     if (!ok) return;
     edit('concepts', (d) => Object.fromEntries(Object.entries(d).filter(([k]) => k !== id)));
     onSelect('');
@@ -167,19 +242,50 @@ function ConceptDetail({ id, kb, concept, entry, declared, editable, onSelect }:
       </header>
       {concept?.builtin ? <p className="help">{t('kb.builtinHelp')}</p> : null}
       <Field label={t('kb.concept.parentsLabel')} help={t('kb.concept.parentsHelp')}>
-        <ChipList values={(canEdit ? e.parents : concept?.parents) ?? []} onChange={(v) => set({ parents: v })} suggestions={all.filter((x) => x !== id)} testid="kb.concept.parents" disabled={!canEdit} placeholder={t('kb.concept.addParent')} />
+        <ChipList
+          values={(canEdit ? e.parents : concept?.parents) ?? []}
+          onChange={(v) => set({ parents: v })}
+          suggestions={all.filter((x) => x !== id)}
+          testid="kb.concept.parents"
+          disabled={!canEdit}
+          placeholder={t('kb.concept.addParent')}
+        />
       </Field>
       <Field label={t('inspector.description')}>
-        {canEdit ? <CommitInput value={e.description ?? ''} onCommit={(v) => set({ description: v || undefined })} testid="kb.concept.description" /> : <p>{concept?.description ?? '–'}</p>}
+        {canEdit ? (
+          <CommitInput
+            value={e.description ?? ''}
+            onCommit={(v) => set({ description: v || undefined })}
+            testid="kb.concept.description"
+          />
+        ) : (
+          <p>{concept?.description ?? '–'}</p>
+        )}
       </Field>
       <Field label={t('kb.synonyms')} help={t('kb.concept.synonymsHelp')}>
-        <ChipList values={(canEdit ? e.synonyms : concept?.synonyms) ?? []} onChange={(v) => set({ synonyms: v })} testid="kb.concept.synonyms" disabled={!canEdit} placeholder={t('kb.synonymsHint')} />
+        <ChipList
+          values={(canEdit ? e.synonyms : concept?.synonyms) ?? []}
+          onChange={(v) => set({ synonyms: v })}
+          testid="kb.concept.synonyms"
+          disabled={!canEdit}
+          placeholder={t('kb.synonymsHint')}
+        />
       </Field>
       <Field label={t('kb.concept.properties')} help={t('kb.concept.propertiesHelp')}>
-        <PropertyTable value={(canEdit ? e.properties : concept?.properties) ?? {}} onChange={(v) => set({ properties: v })} testid="kb.concept.properties" disabled={!canEdit} />
+        <PropertyTable
+          value={(canEdit ? e.properties : concept?.properties) ?? {}}
+          onChange={(v) => set({ properties: v })}
+          testid="kb.concept.properties"
+          disabled={!canEdit}
+        />
       </Field>
       <Field label={t('kb.concept.override')} help={t('kb.concept.overrideHelp')}>
-        <PropertyTable value={(canEdit ? e.override : concept?.overrides) ?? {}} onChange={(v) => set({ override: v })} testid="kb.concept.override" disabled={!canEdit} />
+        <PropertyTable
+          value={(canEdit ? e.override : concept?.overrides) ?? {}}
+          onChange={(v) => set({ override: v })}
+          testid="kb.concept.override"
+          disabled={!canEdit}
+        />
       </Field>
       {inherited.length ? (
         <Field label={t('kb.concept.inherited')} help={t('kb.concept.inheritedHelp')}>
@@ -205,15 +311,25 @@ function ConceptDetail({ id, kb, concept, entry, declared, editable, onSelect }:
       ) : null}
       <Field label={t('kb.concept.subconcepts', { n: subs.length })}>
         <div className="link-list">
-          {subs.length ? subs.map((c) => (
-            <button type="button" key={c.id} className="linklike mono" onClick={() => onSelect(c.id)}>
-              {c.id}
-            </button>
-          )) : <span className="muted">–</span>}
+          {subs.length ? (
+            subs.map((c) => (
+              <button type="button" key={c.id} className="linklike mono" onClick={() => onSelect(c.id)}>
+                {c.id}
+              </button>
+            ))
+          ) : (
+            <span className="muted">–</span>
+          )}
         </div>
       </Field>
       <Field label={t('kb.concept.instances', { n: direct.length })}>
-        <div className="link-list">{direct.length ? direct.map((i) => <span key={i.id}>{nameOf(kb, i.id, lang)}</span>) : <span className="muted">–</span>}</div>
+        <div className="link-list">
+          {direct.length ? (
+            direct.map((i) => <span key={i.id}>{nameOf(kb, i.id, lang)}</span>)
+          ) : (
+            <span className="muted">–</span>
+          )}
+        </div>
       </Field>
     </div>
   );

@@ -25,7 +25,19 @@ const SNAP = 0.5;
  * to and the robots standing there. A location can be dragged to a new position (snapped to half
  * metres) when `onMove` is given.
  */
-export function FloorPlan({ locations, robots, selected, onSelect, onMove }: { readonly locations: readonly PlanLocation[]; readonly robots: readonly PlanRobot[]; readonly selected: string | null; readonly onSelect: (id: string) => void; readonly onMove?: (id: string, position: [number, number]) => void }) {
+export function FloorPlan({
+  locations,
+  robots,
+  selected,
+  onSelect,
+  onMove,
+}: {
+  readonly locations: readonly PlanLocation[];
+  readonly robots: readonly PlanRobot[];
+  readonly selected: string | null;
+  readonly onSelect: (id: string) => void;
+  readonly onMove?: (id: string, position: [number, number]) => void;
+}) {
   const t = useT();
   const wrap = useRef<HTMLDivElement>(null);
   const [width, setWidth] = useState(0);
@@ -46,13 +58,18 @@ export function FloorPlan({ locations, robots, selected, onSelect, onMove }: { r
   const minY = Math.floor(Math.min(0, ...ys)) - 1;
   const maxY = Math.ceil(Math.max(10, ...ys)) + 1;
   // As tall as the floor's proportions ask for at this width, within reason.
-  const height = Math.round(Math.min(520, Math.max(260, ((width - 2 * PAD) * (maxY - minY)) / (maxX - minX) + 2 * PAD)));
+  const height = Math.round(
+    Math.min(520, Math.max(260, ((width - 2 * PAD) * (maxY - minY)) / (maxX - minX) + 2 * PAD)),
+  );
   const scale = Math.max(4, Math.min((width - 2 * PAD) / (maxX - minX), (height - 2 * PAD) / (maxY - minY)));
   // Centred when the height, not the width, limits the scale.
   const offX = Math.max(0, (width - 2 * PAD - (maxX - minX) * scale) / 2);
   const sx = (x: number) => PAD + offX + (x - minX) * scale;
   const sy = (y: number) => height - PAD - (y - minY) * scale;
-  const toMetres = (px: number, py: number): [number, number] => [Math.round(((px - PAD - offX) / scale + minX) / SNAP) * SNAP, Math.round(((height - PAD - py) / scale + minY) / SNAP) * SNAP];
+  const toMetres = (px: number, py: number): [number, number] => [
+    Math.round(((px - PAD - offX) / scale + minX) / SNAP) * SNAP,
+    Math.round(((height - PAD - py) / scale + minY) / SNAP) * SNAP,
+  ];
   const zones = [...new Set(locations.flatMap((l) => l.zones))];
   const zoneColour = (z: string) => ZONE_COLOURS[zones.indexOf(z) % ZONE_COLOURS.length]!;
   const step = scale >= 30 ? 1 : scale >= 14 ? 2 : 5;
@@ -69,11 +86,24 @@ export function FloorPlan({ locations, robots, selected, onSelect, onMove }: { r
   return (
     <div className="floor-plan" ref={wrap} data-testid="kb.floorPlan">
       {width > 0 ? (
-        <svg width={width} height={height} role="img" aria-label={t('kb.location.plan')} onPointerMove={(e) => drag && setDrag({ id: drag.id, pos: point(e) })} onPointerUp={() => {
-          if (drag && onMove) onMove(drag.id, drag.pos);
-          setDrag(null);
-        }}>
-          <rect x={sx(minX)} y={sy(maxY)} width={(maxX - minX) * scale} height={(maxY - minY) * scale} className="fp-floor" />
+        <svg
+          width={width}
+          height={height}
+          role="img"
+          aria-label={t('kb.location.plan')}
+          onPointerMove={(e) => drag && setDrag({ id: drag.id, pos: point(e) })}
+          onPointerUp={() => {
+            if (drag && onMove) onMove(drag.id, drag.pos);
+            setDrag(null);
+          }}
+        >
+          <rect
+            x={sx(minX)}
+            y={sy(maxY)}
+            width={(maxX - minX) * scale}
+            height={(maxY - minY) * scale}
+            className="fp-floor"
+          />
           {gridX.map((x) => (
             <g key={`x${x}`}>
               <line x1={sx(x)} x2={sx(x)} y1={sy(minY)} y2={sy(maxY)} className="fp-grid" />
@@ -144,7 +174,9 @@ export function FloorPlan({ locations, robots, selected, onSelect, onMove }: { r
           </span>
         ))}
         {robots.length ? <span className="muted">{t('kb.location.robotsHint')}</span> : null}
-        {locations.length > placed.length ? <span className="muted">{t('kb.location.unplaced', { n: locations.length - placed.length })}</span> : null}
+        {locations.length > placed.length ? (
+          <span className="muted">{t('kb.location.unplaced', { n: locations.length - placed.length })}</span>
+        ) : null}
       </div>
     </div>
   );

@@ -6,10 +6,15 @@ import { dialogs } from '../shell/Dialogs.tsx';
 import { studio, type InstanceDetail } from '../api/studio.ts';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
-import { ChipList, Field, NamesEditor, PropertyTable, showValue , type Patch } from './widgets.tsx';
+import { ChipList, Field, NamesEditor, PropertyTable, showValue, type Patch } from './widgets.tsx';
 import { keyed } from '../shell/keyed.ts';
 
-type InstanceEntry = { concepts?: string[]; properties?: Record<string, unknown>; name?: string | Record<string, string>; synonyms?: string[] | Record<string, string[]> };
+type InstanceEntry = {
+  concepts?: string[];
+  properties?: Record<string, unknown>;
+  name?: string | Record<string, string>;
+  synonyms?: string[] | Record<string, string[]>;
+};
 
 /** The objects of the KB (robots and locations have tabs of their own): find one, see where each property comes from, edit it. */
 export function InstancesTab() {
@@ -25,24 +30,47 @@ export function InstancesTab() {
   const editable = file.status === 'ready';
 
   const all = useMemo(() => {
-    const fromKb = kb ? [...kb.getInstances()].filter((i) => !kb.getRobot(i.id) && !kb.getLocation(i.id) && !i.id.startsWith('⟨')).map((i) => i.id as string) : [];
-    return [...new Set([...Object.keys(data), ...fromKb])].sort((a, b) => nameOf(kb, a, lang).localeCompare(nameOf(kb, b, lang)));
+    const fromKb = kb
+      ? [...kb.getInstances()]
+          .filter((i) => !kb.getRobot(i.id) && !kb.getLocation(i.id) && !i.id.startsWith('⟨'))
+          .map((i) => i.id as string)
+      : [];
+    return [...new Set([...Object.keys(data), ...fromKb])].sort((a, b) =>
+      nameOf(kb, a, lang).localeCompare(nameOf(kb, b, lang)),
+    );
   }, [kb, data, lang]);
   const q = query.trim().toLowerCase();
   const shown = all.filter((id) => {
     if (concept && !(kb?.isA(id, concept) ?? false)) return false;
     if (!q) return true;
     const inst = kb?.getInstance(id);
-    return id.toLowerCase().includes(q) || (inst ? namesIn(inst, lang).concat(inst.synonyms) : []).some((n) => n.toLowerCase().includes(q));
+    return (
+      id.toLowerCase().includes(q) ||
+      (inst ? namesIn(inst, lang).concat(inst.synonyms) : []).some((n) => n.toLowerCase().includes(q))
+    );
   });
-  const conceptOptions = useMemo(() => (kb ? [...kb.tbox.getConcepts()].filter((c) => !c.builtin || kb.instancesOf(c.id).length).map((c) => c.id as string).sort() : []), [kb]);
+  const conceptOptions = useMemo(
+    () =>
+      kb
+        ? [...kb.tbox.getConcepts()]
+            .filter((c) => !c.builtin || kb.instancesOf(c.id).length)
+            .map((c) => c.id as string)
+            .sort()
+        : [],
+    [kb],
+  );
 
   const create = async () => {
     const id = await dialogs.prompt({
       title: t('kb.instance.new'),
       label: t('kb.instance.newPrompt'),
       confirm: t('dialog.create'),
-      validate: (v) => (!v.trim() ? t('kb.idEmpty') : all.includes(v.trim()) || kb?.getLocation(v.trim()) || kb?.getRobot(v.trim()) ? t('kb.exists', { id: v.trim() }) : null),
+      validate: (v) =>
+        !v.trim()
+          ? t('kb.idEmpty')
+          : all.includes(v.trim()) || kb?.getLocation(v.trim()) || kb?.getRobot(v.trim())
+            ? t('kb.exists', { id: v.trim() })
+            : null,
     });
     if (!id) return;
     edit('instances', (d) => ({ ...d, [id.trim()]: { concepts: [concept || 'Object'], properties: {} } }));
@@ -55,9 +83,21 @@ export function InstancesTab() {
         <div className="kb-list-tools">
           <div className="search">
             <Icon name="search" size={14} />
-            <input className="input" placeholder={t('kb.instance.search')} value={query} onChange={(e) => setQuery(e.target.value)} data-testid="kb.instances.search" />
+            <input
+              className="input"
+              placeholder={t('kb.instance.search')}
+              value={query}
+              onChange={(e) => setQuery(e.target.value)}
+              data-testid="kb.instances.search"
+            />
           </div>
-          <select className="select" value={concept} onChange={(e) => setConcept(e.target.value)} aria-label={t('kb.instance.byConcept')} data-testid="kb.instances.concept">
+          <select
+            className="select"
+            value={concept}
+            onChange={(e) => setConcept(e.target.value)}
+            aria-label={t('kb.instance.byConcept')}
+            data-testid="kb.instances.concept"
+          >
             <option value="">{t('kb.instance.allConcepts')}</option>
             {conceptOptions.map((c) => (
               <option key={c} value={c}>
@@ -75,9 +115,16 @@ export function InstancesTab() {
         <ul className="kb-items scroll" data-testid="kb.instances.list">
           {shown.map((id) => (
             <li key={id}>
-              <button type="button" className={selected === id ? 'active' : ''} onClick={() => setSelected(id)} data-testid={`kb.instance.${id}`}>
+              <button
+                type="button"
+                className={selected === id ? 'active' : ''}
+                onClick={() => setSelected(id)}
+                data-testid={`kb.instance.${id}`}
+              >
                 <span className="grow">{nameOf(kb, id, lang)}</span>
-                <span className="muted mono">{(kb?.getInstance(id)?.concepts ?? data[id]?.concepts ?? []).join(', ')}</span>
+                <span className="muted mono">
+                  {(kb?.getInstance(id)?.concepts ?? data[id]?.concepts ?? []).join(', ')}
+                </span>
               </button>
             </li>
           ))}
@@ -85,13 +132,39 @@ export function InstancesTab() {
         </ul>
       </section>
       <section className="kb-detail scroll">
-        {selected ? <InstanceForm key={selected} id={selected} kb={kb} entry={data[selected]} editable={editable && Object.hasOwn(data, selected)} dirty={file.dirty} onGone={() => setSelected(null)} /> : <div className="empty">{t('kb.instance.pick')}</div>}
+        {selected ? (
+          <InstanceForm
+            key={selected}
+            id={selected}
+            kb={kb}
+            entry={data[selected]}
+            editable={editable && Object.hasOwn(data, selected)}
+            dirty={file.dirty}
+            onGone={() => setSelected(null)}
+          />
+        ) : (
+          <div className="empty">{t('kb.instance.pick')}</div>
+        )}
       </section>
     </div>
   );
 }
 
-function InstanceForm({ id, kb, entry, editable, dirty, onGone }: { id: string; kb: KnowledgeBase | null; entry: InstanceEntry | undefined; editable: boolean; dirty: boolean; onGone: () => void }) {
+function InstanceForm({
+  id,
+  kb,
+  entry,
+  editable,
+  dirty,
+  onGone,
+}: {
+  id: string;
+  kb: KnowledgeBase | null;
+  entry: InstanceEntry | undefined;
+  editable: boolean;
+  dirty: boolean;
+  onGone: () => void;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const edit = useKbFiles((s) => s.edit);
@@ -103,7 +176,15 @@ function InstanceForm({ id, kb, entry, editable, dirty, onGone }: { id: string; 
       return { ...d, [id]: next };
     });
   const remove = async () => {
-    if (!(await dialogs.confirm({ title: t('kb.instance.delete'), body: t('kb.instance.deleteConfirm', { name: nameOf(kb, id, lang) }), confirm: t('tasks.delete'), danger: true }))) return;
+    if (
+      !(await dialogs.confirm({
+        title: t('kb.instance.delete'),
+        body: t('kb.instance.deleteConfirm', { name: nameOf(kb, id, lang) }),
+        confirm: t('tasks.delete'),
+        danger: true,
+      }))
+    )
+      return;
     edit('instances', (d) => Object.fromEntries(Object.entries(d).filter(([k]) => k !== id)));
     onGone();
   };
@@ -115,20 +196,44 @@ function InstanceForm({ id, kb, entry, editable, dirty, onGone }: { id: string; 
         {nameOf(kb, id, lang) !== id ? <code className="muted">{id}</code> : null}
         <span className="grow" />
         {editable ? (
-          <button type="button" className="btn sm danger" onClick={() => void remove()} data-testid="kb.instance.delete">
+          <button
+            type="button"
+            className="btn sm danger"
+            onClick={() => void remove()}
+            data-testid="kb.instance.delete"
+          >
             <Icon name="trash" size={13} />
             {t('tasks.delete')}
           </button>
         ) : null}
       </header>
       <Field label={t('kb.names')} help={t('kb.namesHelp')}>
-        <NamesEditor name={e.name} synonyms={e.synonyms} onChange={(name, synonyms) => set({ name: name as InstanceEntry['name'], synonyms: synonyms as InstanceEntry['synonyms'] })} testid="kb.instance.names" disabled={!editable} />
+        <NamesEditor
+          name={e.name}
+          synonyms={e.synonyms}
+          onChange={(name, synonyms) =>
+            set({ name: name as InstanceEntry['name'], synonyms: synonyms as InstanceEntry['synonyms'] })
+          }
+          testid="kb.instance.names"
+          disabled={!editable}
+        />
       </Field>
       <Field label={t('inspector.parameter.concepts')}>
-        <ChipList values={e.concepts ?? []} onChange={(v) => set({ concepts: v })} suggestions={concepts} testid="kb.instance.concepts" disabled={!editable} />
+        <ChipList
+          values={e.concepts ?? []}
+          onChange={(v) => set({ concepts: v })}
+          suggestions={concepts}
+          testid="kb.instance.concepts"
+          disabled={!editable}
+        />
       </Field>
       <Field label={t('kb.instance.own')} help={t('kb.instance.ownHelp')}>
-        <PropertyTable value={e.properties ?? {}} onChange={(v) => set({ properties: v })} testid="kb.instance.properties" disabled={!editable} />
+        <PropertyTable
+          value={e.properties ?? {}}
+          onChange={(v) => set({ properties: v })}
+          testid="kb.instance.properties"
+          disabled={!editable}
+        />
       </Field>
       <Resolved id={id} kb={kb} live={!dirty} />
     </div>
@@ -161,11 +266,22 @@ function Resolved({ id, kb, live }: { id: string; kb: KnowledgeBase | null; live
     };
   }, [id, live]);
   let rows: ResolvedRow[];
-  if (live && server) rows = Object.keys(server.properties).map((p) => ({ property: p, value: server.properties[p], origins: Array.isArray(server.origins[p]) ? (server.origins[p] as PropertyOrigin[]) : [] }));
-  else if (kb?.getInstance(id)) rows = kb.getPropertyNames(id).map((p) => ({ property: p, value: kb.getProperty(id, p), origins: kb.getPropertyOrigins(id, p) }));
+  if (live && server)
+    rows = Object.keys(server.properties).map((p) => ({
+      property: p,
+      value: server.properties[p],
+      origins: Array.isArray(server.origins[p]) ? (server.origins[p] as PropertyOrigin[]) : [],
+    }));
+  else if (kb?.getInstance(id))
+    rows = kb
+      .getPropertyNames(id)
+      .map((p) => ({ property: p, value: kb.getProperty(id, p), origins: kb.getPropertyOrigins(id, p) }));
   else rows = [];
   return (
-    <Field label={t('kb.instance.resolved')} help={live && server ? t('kb.instance.resolvedLive') : t('kb.instance.resolvedEdited')}>
+    <Field
+      label={t('kb.instance.resolved')}
+      help={live && server ? t('kb.instance.resolvedLive') : t('kb.instance.resolvedEdited')}
+    >
       <table className="prop-table readonly" data-testid="kb.instance.resolved">
         <thead>
           <tr>
@@ -182,11 +298,18 @@ function Resolved({ id, kb, live }: { id: string; kb: KnowledgeBase | null; live
               <td>
                 {r.origins.length === 0 ? <span className="muted">–</span> : null}
                 {keyed(r.origins, (o) => `${o.origin}:${showValue(o.value)}`).map(({ key, item: o, index: k }) => (
-                  <div key={key} className={`origin ${k === r.origins.findIndex((x) => showValue(x.value) === showValue(r.value)) ? 'winner' : ''}`}>
+                  <div
+                    key={key}
+                    className={`origin ${k === r.origins.findIndex((x) => showValue(x.value) === showValue(r.value)) ? 'winner' : ''}`}
+                  >
                     <span className="mono">{o.origin === 'instance' ? t('kb.origin.instance') : o.origin}</span>
                     <span className="muted">
                       {' '}
-                      {o.source === 'override' ? t('kb.origin.override', { by: o.by ?? '' }) : o.source === 'default' ? t('kb.origin.default') : t('kb.origin.own')}
+                      {o.source === 'override'
+                        ? t('kb.origin.override', { by: o.by ?? '' })
+                        : o.source === 'default'
+                          ? t('kb.origin.default')
+                          : t('kb.origin.own')}
                       {r.origins.length > 1 ? ` = ${showValue(o.value) || '∅'}` : ''}
                     </span>
                   </div>

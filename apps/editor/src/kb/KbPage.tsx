@@ -15,7 +15,13 @@ import { VocabularyTab } from './VocabularyTab.tsx';
 import './kb.css';
 import { keyed } from '../shell/keyed.ts';
 
-const TAB_ICONS: Readonly<Record<KbKind, string>> = { concepts: 'scenario', instances: 'object', locations: 'map', robots: 'robot', vocabulary: 'voice' };
+const TAB_ICONS: Readonly<Record<KbKind, string>> = {
+  concepts: 'scenario',
+  instances: 'object',
+  locations: 'map',
+  robots: 'robot',
+  vocabulary: 'voice',
+};
 
 /**
  * The knowledge base in the browser: concepts, instances, locations on the floor plan, robots with
@@ -32,17 +38,14 @@ export function KbPage({ tab }: { readonly tab: string | undefined }) {
     void loadAll();
   }, [loadAll]);
   // Another page (or the disk) saved a KB file: take it where nothing is unsaved here.
-  const onEvent = useCallback(
-    (e: ServerEvent) => {
-      if (e.type === 'kb_file_changed') {
-        const k = e['kind'] as KbKind;
-        const f = useKbFiles.getState().files[k];
-        if (f && !f.dirty && f.version !== e['version']) void useKbFiles.getState().reload(k);
-        else if (!f) void useKbModel.getState().load(true);
-      }
-    },
-    [],
-  );
+  const onEvent = useCallback((e: ServerEvent) => {
+    if (e.type === 'kb_file_changed') {
+      const k = e['kind'] as KbKind;
+      const f = useKbFiles.getState().files[k];
+      if (f && !f.dirty && f.version !== e['version']) void useKbFiles.getState().reload(k);
+      else if (!f) void useKbModel.getState().load(true);
+    }
+  }, []);
   useServerEvents(onEvent);
   const f = files[kind];
   return (
@@ -104,12 +107,18 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
   const impact = server?.impact.tasks.filter((x) => x.issues.length) ?? [];
   const localErrors = local.issues.filter((i) => i.severity !== 'warning');
   return (
-    <div className={`kb-savebar ${f.dirty ? 'dirty' : ''}`} data-testid="kb.savebar" data-dirty={f.dirty ? 'true' : 'false'}>
+    <div
+      className={`kb-savebar ${f.dirty ? 'dirty' : ''}`}
+      data-testid="kb.savebar"
+      data-dirty={f.dirty ? 'true' : 'false'}
+    >
       <div className="kb-savebar-row">
         <span className="mono muted" title={f.file}>
           {f.file.split(/[\\/]/).slice(-2).join('/')}
         </span>
-        {f.version ? <span className="muted mono">{t('status.version', { version: f.version.slice(0, 10) })}</span> : null}
+        {f.version ? (
+          <span className="muted mono">{t('status.version', { version: f.version.slice(0, 10) })}</span>
+        ) : null}
         {f.status === 'readonly' ? (
           <span className="badge warning" data-testid="kb.readonly">
             {t('kb.readonly')}
@@ -124,12 +133,24 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
         {f.check.busy || local.busy ? <span className="muted">{t('status.validating')}</span> : null}
         <span className="grow" />
         {f.dirty ? (
-          <button type="button" className="btn" onClick={() => revert(kind)} disabled={f.saving} data-testid="kb.revert">
+          <button
+            type="button"
+            className="btn"
+            onClick={() => revert(kind)}
+            disabled={f.saving}
+            data-testid="kb.revert"
+          >
             <Icon name="undo" size={14} />
             {t('kb.revert')}
           </button>
         ) : null}
-        <button type="button" className="btn primary" onClick={() => void save(kind)} disabled={!f.dirty || f.saving || f.status !== 'ready'} data-testid="kb.save">
+        <button
+          type="button"
+          className="btn primary"
+          onClick={() => void save(kind)}
+          disabled={!f.dirty || f.saving || f.status !== 'ready'}
+          data-testid="kb.save"
+        >
           <Icon name="save" size={14} />
           {f.saving ? t('toolbar.saving') : t('toolbar.save')}
         </button>
@@ -157,16 +178,24 @@ function SaveBar({ kind }: { readonly kind: KbKind }) {
           ) : null}
         </div>
       ) : null}
-      {f.dirty && (localErrors.length || local.breaks.length || serverIssues.length || impact.length || f.check.error) ? (
+      {f.dirty &&
+      (localErrors.length || local.breaks.length || serverIssues.length || impact.length || f.check.error) ? (
         <div className="kb-alert warning" data-testid="kb.impact">
           <b>{t('kb.impact.title')}</b>
           <ul>
-            {keyed(localErrors.slice(0, 6), (i) => `${i.file ?? ''}:${i.line ?? ''}:${i.message}`).map(({ key, item: i }) => (
-              <li key={`l:${key}`} data-testid="kb.impact.local">
-                {i.file ? <span className="mono">{i.file.split('/').pop()}{i.line ? `:${i.line}` : ''} </span> : null}
-                {i.message}
-              </li>
-            ))}
+            {keyed(localErrors.slice(0, 6), (i) => `${i.file ?? ''}:${i.line ?? ''}:${i.message}`).map(
+              ({ key, item: i }) => (
+                <li key={`l:${key}`} data-testid="kb.impact.local">
+                  {i.file ? (
+                    <span className="mono">
+                      {i.file.split('/').pop()}
+                      {i.line ? `:${i.line}` : ''}{' '}
+                    </span>
+                  ) : null}
+                  {i.message}
+                </li>
+              ),
+            )}
             {keyed(serverIssues.slice(0, 6), (i) => i.message).map(({ key, item: i }) => (
               <li key={`s:${key}`} data-testid="kb.impact.server">
                 {i.message}

@@ -8,9 +8,15 @@ import { robotColour } from '../try/robotColours.ts';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
 import { FloorPlan, type PlanLocation } from './FloorPlan.tsx';
-import { ChipList, CommitInput, Field, NamesEditor , type Patch } from './widgets.tsx';
+import { ChipList, CommitInput, Field, NamesEditor, type Patch } from './widgets.tsx';
 
-type LocationEntry = { name?: string | Record<string, string>; number?: number; position?: [number, number]; zones?: string[]; synonyms?: string[] | Record<string, string[]> };
+type LocationEntry = {
+  name?: string | Record<string, string>;
+  number?: number;
+  position?: [number, number];
+  zones?: string[];
+  synonyms?: string[] | Record<string, string[]>;
+};
 
 /** The places of the scenario on the floor plan (drag one to move it), with their names, numbers and zones. */
 export function LocationsTab() {
@@ -30,21 +36,36 @@ export function LocationsTab() {
     () =>
       Object.entries(data).map(([id, l]) => {
         const known = kb?.getLocation(id);
-        return { id, name: known ? displayName(known, lang) : typeof l.name === 'string' ? l.name : (l.name?.[lang] ?? id), number: l.number, position: l.position, zones: l.zones ?? [] };
+        return {
+          id,
+          name: known ? displayName(known, lang) : typeof l.name === 'string' ? l.name : (l.name?.[lang] ?? id),
+          number: l.number,
+          position: l.position,
+          zones: l.zones ?? [],
+        };
       }),
     [data, kb, lang],
   );
-  const move = (id: string, position: [number, number]) => edit('locations', (d: KbData) => ({ ...d, [id]: { ...(d[id] as object), position } }));
+  const move = (id: string, position: [number, number]) =>
+    edit('locations', (d: KbData) => ({ ...d, [id]: { ...(d[id] as object), position } }));
   const create = async () => {
     const id = await dialogs.prompt({
       title: t('kb.location.new'),
       label: t('kb.location.newPrompt'),
       confirm: t('dialog.create'),
-      validate: (v) => (!/^[A-Za-z_][A-Za-z0-9_]*$/.test(v) ? t('kb.concept.invalidId') : Object.hasOwn(data, v) || kb?.getInstance(v) ? t('kb.exists', { id: v }) : null),
+      validate: (v) =>
+        !/^[A-Za-z_][A-Za-z0-9_]*$/.test(v)
+          ? t('kb.concept.invalidId')
+          : Object.hasOwn(data, v) || kb?.getInstance(v)
+            ? t('kb.exists', { id: v })
+            : null,
     });
     if (!id) return;
     const numbers = Object.values(data).map((l) => l.number ?? 0);
-    edit('locations', (d) => ({ ...d, [id]: { name: id, number: Math.max(0, ...numbers) + 1, position: [1, 1], zones: [] } }));
+    edit('locations', (d) => ({
+      ...d,
+      [id]: { name: id, number: Math.max(0, ...numbers) + 1, position: [1, 1], zones: [] },
+    }));
     setSelected(id);
   };
 
@@ -63,7 +84,14 @@ export function LocationsTab() {
         <div className="pad-x">
           <FloorPlan
             locations={locations}
-            robots={robots.filter((r) => typeof r.location === 'string').map((r) => ({ id: r.id, name: nameOf(kb, r.id, lang), location: r.location as string, colour: robotColour(r.id, fleet) }))}
+            robots={robots
+              .filter((r) => typeof r.location === 'string')
+              .map((r) => ({
+                id: r.id,
+                name: nameOf(kb, r.id, lang),
+                location: r.location as string,
+                colour: robotColour(r.id, fleet),
+              }))}
             selected={selected}
             onSelect={setSelected}
             {...(editable ? { onMove: move } : {})}
@@ -79,7 +107,12 @@ export function LocationsTab() {
             </thead>
             <tbody>
               {locations.map((l) => (
-                <tr key={l.id} className={`clickable ${selected === l.id ? 'active' : ''}`} onClick={() => setSelected(l.id)} data-testid={`kb.location.${l.id}`}>
+                <tr
+                  key={l.id}
+                  className={`clickable ${selected === l.id ? 'active' : ''}`}
+                  onClick={() => setSelected(l.id)}
+                  data-testid={`kb.location.${l.id}`}
+                >
                   <td>{l.number !== undefined ? <span className="loc-chip">{l.number}</span> : null}</td>
                   <th>
                     {l.name} {l.name !== l.id ? <code className="muted">{l.id}</code> : null}
@@ -93,13 +126,36 @@ export function LocationsTab() {
         </div>
       </section>
       <section className="kb-detail scroll">
-        {selected && data[selected] ? <LocationForm key={selected} id={selected} entry={data[selected]!} editable={editable} zones={[...new Set(locations.flatMap((l) => l.zones))]} onGone={() => setSelected(null)} /> : <div className="empty">{t('kb.location.pick')}</div>}
+        {selected && data[selected] ? (
+          <LocationForm
+            key={selected}
+            id={selected}
+            entry={data[selected]!}
+            editable={editable}
+            zones={[...new Set(locations.flatMap((l) => l.zones))]}
+            onGone={() => setSelected(null)}
+          />
+        ) : (
+          <div className="empty">{t('kb.location.pick')}</div>
+        )}
       </section>
     </div>
   );
 }
 
-function LocationForm({ id, entry: e, editable, zones, onGone }: { id: string; entry: LocationEntry; editable: boolean; zones: string[]; onGone: () => void }) {
+function LocationForm({
+  id,
+  entry: e,
+  editable,
+  zones,
+  onGone,
+}: {
+  id: string;
+  entry: LocationEntry;
+  editable: boolean;
+  zones: string[];
+  onGone: () => void;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const kb = useShownKb();
@@ -111,7 +167,15 @@ function LocationForm({ id, entry: e, editable, zones, onGone }: { id: string; e
       return { ...d, [id]: next };
     });
   const remove = async () => {
-    if (!(await dialogs.confirm({ title: t('kb.location.delete'), body: t('kb.location.deleteConfirm', { name: nameOf(kb, id, lang) }), confirm: t('tasks.delete'), danger: true }))) return;
+    if (
+      !(await dialogs.confirm({
+        title: t('kb.location.delete'),
+        body: t('kb.location.deleteConfirm', { name: nameOf(kb, id, lang) }),
+        confirm: t('tasks.delete'),
+        danger: true,
+      }))
+    )
+      return;
     edit('locations', (d) => Object.fromEntries(Object.entries(d).filter(([k]) => k !== id)));
     onGone();
   };
@@ -123,28 +187,65 @@ function LocationForm({ id, entry: e, editable, zones, onGone }: { id: string; e
         <code className="muted">{id}</code>
         <span className="grow" />
         {editable ? (
-          <button type="button" className="btn sm danger" onClick={() => void remove()} data-testid="kb.location.delete">
+          <button
+            type="button"
+            className="btn sm danger"
+            onClick={() => void remove()}
+            data-testid="kb.location.delete"
+          >
             <Icon name="trash" size={13} />
             {t('tasks.delete')}
           </button>
         ) : null}
       </header>
       <Field label={t('kb.names')} help={t('kb.namesHelp')}>
-        <NamesEditor name={e.name} synonyms={e.synonyms} onChange={(name, synonyms) => set({ name: name as LocationEntry['name'], synonyms: synonyms as LocationEntry['synonyms'] })} testid="kb.location.names" disabled={!editable} />
+        <NamesEditor
+          name={e.name}
+          synonyms={e.synonyms}
+          onChange={(name, synonyms) =>
+            set({ name: name as LocationEntry['name'], synonyms: synonyms as LocationEntry['synonyms'] })
+          }
+          testid="kb.location.names"
+          disabled={!editable}
+        />
       </Field>
       <div className="row">
         <Field label={t('scenario.number')}>
-          <CommitInput type="number" value={e.number !== undefined ? String(e.number) : ''} onCommit={(v) => set({ number: num(v) })} disabled={!editable} testid="kb.location.number" />
+          <CommitInput
+            type="number"
+            value={e.number !== undefined ? String(e.number) : ''}
+            onCommit={(v) => set({ number: num(v) })}
+            disabled={!editable}
+            testid="kb.location.number"
+          />
         </Field>
         <Field label="x (m)">
-          <CommitInput type="number" value={e.position ? String(e.position[0]) : ''} onCommit={(v) => set({ position: [num(v) ?? 0, e.position?.[1] ?? 0] })} disabled={!editable} testid="kb.location.x" />
+          <CommitInput
+            type="number"
+            value={e.position ? String(e.position[0]) : ''}
+            onCommit={(v) => set({ position: [num(v) ?? 0, e.position?.[1] ?? 0] })}
+            disabled={!editable}
+            testid="kb.location.x"
+          />
         </Field>
         <Field label="y (m)">
-          <CommitInput type="number" value={e.position ? String(e.position[1]) : ''} onCommit={(v) => set({ position: [e.position?.[0] ?? 0, num(v) ?? 0] })} disabled={!editable} testid="kb.location.y" />
+          <CommitInput
+            type="number"
+            value={e.position ? String(e.position[1]) : ''}
+            onCommit={(v) => set({ position: [e.position?.[0] ?? 0, num(v) ?? 0] })}
+            disabled={!editable}
+            testid="kb.location.y"
+          />
         </Field>
       </div>
       <Field label={t('scenario.zones')} help={t('kb.location.zonesHelp')}>
-        <ChipList values={e.zones ?? []} onChange={(v) => set({ zones: v })} suggestions={zones} disabled={!editable} testid="kb.location.zones" />
+        <ChipList
+          values={e.zones ?? []}
+          onChange={(v) => set({ zones: v })}
+          suggestions={zones}
+          disabled={!editable}
+          testid="kb.location.zones"
+        />
       </Field>
     </div>
   );

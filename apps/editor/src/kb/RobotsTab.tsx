@@ -8,14 +8,25 @@ import { useCatalogue } from '../store/catalogue.ts';
 import { robotColour } from '../try/robotColours.ts';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
-import { ChipList, CommitInput, Field, PropertyTable , type Patch } from './widgets.tsx';
+import { ChipList, CommitInput, Field, PropertyTable, type Patch } from './widgets.tsx';
 
-type RobotEntry = { concepts?: string[]; name?: string; synonyms?: string[]; location?: string; locations?: string[]; skills?: Record<string, string[]>; properties?: Record<string, unknown> };
+type RobotEntry = {
+  concepts?: string[];
+  name?: string;
+  synonyms?: string[];
+  location?: string;
+  locations?: string[];
+  skills?: Record<string, string[]>;
+  properties?: Record<string, unknown>;
+};
 
 /** Robot concepts: everything below `Robot` in the TBox (MobiPick, Kuka, …). */
 function robotConcepts(kb: KnowledgeBase | null): string[] {
   if (!kb) return [];
-  return [...kb.tbox.getConcepts()].filter((c) => c.id !== 'Robot' && kb.tbox.isSubconceptOf(c.id, 'Robot')).map((c) => c.id as string).sort();
+  return [...kb.tbox.getConcepts()]
+    .filter((c) => c.id !== 'Robot' && kb.tbox.isSubconceptOf(c.id, 'Robot'))
+    .map((c) => c.id as string)
+    .sort();
 }
 
 /** Where-to-use words the file allows besides location ids: every location, every location of a zone. */
@@ -43,7 +54,13 @@ export function RobotsTab() {
   const ids = Object.keys(data);
   const fleet = [...new Set([...live.map((r) => r.id), ...ids])];
   const robots = kb ? [...kb.getRobots()] : [];
-  const capabilities = useMemo(() => CAPABILITIES.map((c) => c.capability as string).filter((c) => robots.some((r) => [...r.skillset.values()].some((s) => s.capability === c))), [robots]);
+  const capabilities = useMemo(
+    () =>
+      CAPABILITIES.map((c) => c.capability as string).filter((c) =>
+        robots.some((r) => [...r.skillset.values()].some((s) => s.capability === c)),
+      ),
+    [robots],
+  );
   const locLabel = (id: string) => String(kb?.getLocation(id)?.number ?? nameOf(kb, id, lang));
 
   return (
@@ -59,8 +76,14 @@ export function RobotsTab() {
                 <tr>
                   <th>{t('scenario.skill')}</th>
                   {robots.map((r) => (
-                    <th key={r.id} className={`clickable ${selected === r.id ? 'active' : ''}`} onClick={() => setSelected(r.id)} data-testid={`kb.robot.${r.id}`}>
-                      <span className="swatch" style={{ background: robotColour(r.id, fleet) }} /> {nameOf(kb, r.id, lang)}
+                    <th
+                      key={r.id}
+                      className={`clickable ${selected === r.id ? 'active' : ''}`}
+                      onClick={() => setSelected(r.id)}
+                      data-testid={`kb.robot.${r.id}`}
+                    >
+                      <span className="swatch" style={{ background: robotColour(r.id, fleet) }} />{' '}
+                      {nameOf(kb, r.id, lang)}
                     </th>
                   ))}
                 </tr>
@@ -96,13 +119,31 @@ export function RobotsTab() {
         </div>
       </section>
       <section className="kb-detail scroll">
-        {selected && data[selected] ? <RobotForm key={selected} id={selected} entry={data[selected]!} editable={editable} onGone={() => setSelected(null)} /> : <div className="empty">{t('kb.robot.pick')}</div>}
+        {selected && data[selected] ? (
+          <RobotForm
+            key={selected}
+            id={selected}
+            entry={data[selected]!}
+            editable={editable}
+            onGone={() => setSelected(null)}
+          />
+        ) : (
+          <div className="empty">{t('kb.robot.pick')}</div>
+        )}
       </section>
     </div>
   );
 }
 
-function NewRobot({ kb, taken, onAdded }: { kb: KnowledgeBase | null; taken: readonly string[]; onAdded: (id: string) => void }) {
+function NewRobot({
+  kb,
+  taken,
+  onAdded,
+}: {
+  kb: KnowledgeBase | null;
+  taken: readonly string[];
+  onAdded: (id: string) => void;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const edit = useKbFiles((s) => s.edit);
@@ -111,7 +152,13 @@ function NewRobot({ kb, taken, onAdded }: { kb: KnowledgeBase | null; taken: rea
   const [id, setId] = useState('');
   const [concept, setConcept] = useState('');
   const [location, setLocation] = useState('');
-  const problem = !id ? null : !/^[A-Za-z_][A-Za-z0-9_]*$/.test(id) ? t('kb.concept.invalidId') : taken.includes(id) || kb?.getInstance(id) ? t('kb.exists', { id }) : null;
+  const problem = !id
+    ? null
+    : !/^[A-Za-z_][A-Za-z0-9_]*$/.test(id)
+      ? t('kb.concept.invalidId')
+      : taken.includes(id) || kb?.getInstance(id)
+        ? t('kb.exists', { id })
+        : null;
   const add = () => {
     const c = concept || concepts[0];
     const l = location || (locations[0]?.id as string | undefined);
@@ -133,11 +180,22 @@ function NewRobot({ kb, taken, onAdded }: { kb: KnowledgeBase | null; taken: rea
       <div className="row wrap">
         <label>
           {t('inspector.id')}
-          <input className={`input ${problem ? 'invalid' : ''}`} value={id} onChange={(e) => setId(e.target.value)} placeholder="Kuka2" data-testid="kb.robot.new.id" />
+          <input
+            className={`input ${problem ? 'invalid' : ''}`}
+            value={id}
+            onChange={(e) => setId(e.target.value)}
+            placeholder="Kuka2"
+            data-testid="kb.robot.new.id"
+          />
         </label>
         <label>
           {t('kb.robot.model')}
-          <select className="select" value={concept || concepts[0] || ''} onChange={(e) => setConcept(e.target.value)} data-testid="kb.robot.new.concept">
+          <select
+            className="select"
+            value={concept || concepts[0] || ''}
+            onChange={(e) => setConcept(e.target.value)}
+            data-testid="kb.robot.new.concept"
+          >
             {concepts.map((c) => (
               <option key={c} value={c}>
                 {c}
@@ -147,7 +205,12 @@ function NewRobot({ kb, taken, onAdded }: { kb: KnowledgeBase | null; taken: rea
         </label>
         <label>
           {t('kb.robot.standsAt')}
-          <select className="select" value={location || (locations[0]?.id ?? '')} onChange={(e) => setLocation(e.target.value)} data-testid="kb.robot.new.location">
+          <select
+            className="select"
+            value={location || (locations[0]?.id ?? '')}
+            onChange={(e) => setLocation(e.target.value)}
+            data-testid="kb.robot.new.location"
+          >
             {locations.map((l) => (
               <option key={l.id} value={l.id}>
                 {nameOf(kb, l.id, lang)}
@@ -165,7 +228,17 @@ function NewRobot({ kb, taken, onAdded }: { kb: KnowledgeBase | null; taken: rea
   );
 }
 
-function RobotForm({ id, entry: e, editable, onGone }: { id: string; entry: RobotEntry; editable: boolean; onGone: () => void }) {
+function RobotForm({
+  id,
+  entry: e,
+  editable,
+  onGone,
+}: {
+  id: string;
+  entry: RobotEntry;
+  editable: boolean;
+  onGone: () => void;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const kb = useShownKb();
@@ -174,11 +247,25 @@ function RobotForm({ id, entry: e, editable, onGone }: { id: string; entry: Robo
   const set = (patch: Patch<RobotEntry>) =>
     edit('robots', (d: KbData) => {
       const next: Record<string, unknown> = { ...((d[id] as object) ?? {}), ...patch };
-      for (const [k, v] of Object.entries(next)) if (v === undefined || (Array.isArray(v) && !v.length && k !== 'concepts') || (v && typeof v === 'object' && !Array.isArray(v) && !Object.keys(v).length)) delete next[k];
+      for (const [k, v] of Object.entries(next))
+        if (
+          v === undefined ||
+          (Array.isArray(v) && !v.length && k !== 'concepts') ||
+          (v && typeof v === 'object' && !Array.isArray(v) && !Object.keys(v).length)
+        )
+          delete next[k];
       return { ...d, [id]: next };
     });
   const remove = async () => {
-    if (!(await dialogs.confirm({ title: t('kb.robot.delete'), body: t('kb.robot.deleteConfirm', { name: nameOf(kb, id, lang) }), confirm: t('tasks.delete'), danger: true }))) return;
+    if (
+      !(await dialogs.confirm({
+        title: t('kb.robot.delete'),
+        body: t('kb.robot.deleteConfirm', { name: nameOf(kb, id, lang) }),
+        confirm: t('tasks.delete'),
+        danger: true,
+      }))
+    )
+      return;
     edit('robots', (d) => Object.fromEntries(Object.entries(d).filter(([k]) => k !== id)));
     onGone();
   };
@@ -186,7 +273,8 @@ function RobotForm({ id, entry: e, editable, onGone }: { id: string; entry: Robo
   const places = placeWords(kb);
   const { durations, ...otherProps } = (e.properties ?? {}) as Record<string, unknown>;
   const dur = (durations && typeof durations === 'object' ? durations : {}) as Record<string, unknown>;
-  const setDurations = (v: Record<string, unknown>) => set({ properties: { ...otherProps, ...(Object.keys(v).length ? { durations: v } : {}) } });
+  const setDurations = (v: Record<string, unknown>) =>
+    set({ properties: { ...otherProps, ...(Object.keys(v).length ? { durations: v } : {}) } });
   return (
     <div className="kb-form" data-testid={`kb.robotDetail.${id}`}>
       <header className="kb-form-head">
@@ -201,16 +289,39 @@ function RobotForm({ id, entry: e, editable, onGone }: { id: string; entry: Robo
         ) : null}
       </header>
       <Field label={t('kb.displayName')}>
-        <CommitInput value={e.name ?? ''} onCommit={(v) => set({ name: v.trim() || undefined })} disabled={!editable} testid="kb.robot.name" />
+        <CommitInput
+          value={e.name ?? ''}
+          onCommit={(v) => set({ name: v.trim() || undefined })}
+          disabled={!editable}
+          testid="kb.robot.name"
+        />
       </Field>
       <Field label={t('kb.synonyms')}>
-        <ChipList values={e.synonyms ?? []} onChange={(v) => set({ synonyms: v })} disabled={!editable} testid="kb.robot.synonyms" placeholder={t('kb.synonymsHint')} />
+        <ChipList
+          values={e.synonyms ?? []}
+          onChange={(v) => set({ synonyms: v })}
+          disabled={!editable}
+          testid="kb.robot.synonyms"
+          placeholder={t('kb.synonymsHint')}
+        />
       </Field>
       <Field label={t('kb.robot.models')} help={t('kb.robot.modelsHelp')}>
-        <ChipList values={e.concepts ?? []} onChange={(v) => set({ concepts: v })} suggestions={robotConcepts(kb)} disabled={!editable} testid="kb.robot.concepts" />
+        <ChipList
+          values={e.concepts ?? []}
+          onChange={(v) => set({ concepts: v })}
+          suggestions={robotConcepts(kb)}
+          disabled={!editable}
+          testid="kb.robot.concepts"
+        />
       </Field>
       <Field label={t('kb.robot.standsAt')}>
-        <select className="select" value={e.location ?? ''} onChange={(ev) => set({ location: ev.target.value })} disabled={!editable} data-testid="kb.robot.location">
+        <select
+          className="select"
+          value={e.location ?? ''}
+          onChange={(ev) => set({ location: ev.target.value })}
+          disabled={!editable}
+          data-testid="kb.robot.location"
+        >
           {(kb ? [...kb.getLocations()] : []).map((l) => (
             <option key={l.id} value={l.id}>
               {nameOf(kb, l.id, lang)}
@@ -219,7 +330,13 @@ function RobotForm({ id, entry: e, editable, onGone }: { id: string; entry: Robo
         </select>
       </Field>
       <Field label={t('kb.robot.everywhere')} help={t('kb.robot.everywhereHelp')}>
-        <ChipList values={e.locations ?? []} onChange={(v) => set({ locations: v })} suggestions={places} disabled={!editable} testid="kb.robot.locations" />
+        <ChipList
+          values={e.locations ?? []}
+          onChange={(v) => set({ locations: v })}
+          suggestions={places}
+          disabled={!editable}
+          testid="kb.robot.locations"
+        />
       </Field>
       {caps.length ? (
         <Field label={t('kb.robot.perSkill')} help={t('kb.robot.perSkillHelp')}>
@@ -229,7 +346,14 @@ function RobotForm({ id, entry: e, editable, onGone }: { id: string; entry: Robo
                 <tr key={c}>
                   <td>{names.skillLabel(c)}</td>
                   <td>
-                    <ChipList values={e.skills?.[c] ?? []} onChange={(v) => set({ skills: { ...(e.skills ?? {}), [c]: v } })} suggestions={places} disabled={!editable} testid={`kb.robot.skill.${c}`} placeholder={t('kb.robot.sameAsAbove')} />
+                    <ChipList
+                      values={e.skills?.[c] ?? []}
+                      onChange={(v) => set({ skills: { ...(e.skills ?? {}), [c]: v } })}
+                      suggestions={places}
+                      disabled={!editable}
+                      testid={`kb.robot.skill.${c}`}
+                      placeholder={t('kb.robot.sameAsAbove')}
+                    />
                   </td>
                 </tr>
               ))}
@@ -241,7 +365,12 @@ function RobotForm({ id, entry: e, editable, onGone }: { id: string; entry: Robo
         <PropertyTable value={dur} onChange={setDurations} disabled={!editable} testid="kb.robot.durations" />
       </Field>
       <Field label={t('kb.instance.own')}>
-        <PropertyTable value={otherProps} onChange={(v) => set({ properties: { ...v, ...(durations !== undefined ? { durations } : {}) } })} disabled={!editable} testid="kb.robot.properties" />
+        <PropertyTable
+          value={otherProps}
+          onChange={(v) => set({ properties: { ...v, ...(durations !== undefined ? { durations } : {}) } })}
+          disabled={!editable}
+          testid="kb.robot.properties"
+        />
       </Field>
     </div>
   );

@@ -12,7 +12,8 @@ interface Vocabulary {
   readonly labels?: Readonly<Record<string, Readonly<Record<string, string>>>>;
 }
 
-const asList = (w: string | readonly string[] | undefined): string[] => (w === undefined ? [] : typeof w === 'string' ? [w] : [...w]);
+const asList = (w: string | readonly string[] | undefined): string[] =>
+  w === undefined ? [] : typeof w === 'string' ? [w] : [...w];
 
 /**
  * The scenario's words per language: what workers say for each enum value (the first word is the
@@ -33,7 +34,8 @@ export function VocabularyTab() {
   const setVocab = (patch: Partial<Vocabulary>) =>
     edit('vocabulary', (d: KbData) => {
       const next: Record<string, unknown> = { ...d, ...patch };
-      for (const [k, v] of Object.entries(next)) if (v && typeof v === 'object' && !Object.keys(v).length) delete next[k];
+      for (const [k, v] of Object.entries(next))
+        if (v && typeof v === 'object' && !Object.keys(v).length) delete next[k];
       return next;
     });
   const setWords = (value: string, lang: string, words: string[]) => {
@@ -49,7 +51,10 @@ export function VocabularyTab() {
     setVocab({ labels: { ...labels, [label]: entry } });
   };
   // Labels the tasks use that have no word in some language yet: what a planner should add.
-  const usedLabels = useMemo(() => [...new Set(library.flatMap((e) => e.parameters.map((p) => p.label)).filter(Boolean))].sort(), [library]);
+  const usedLabels = useMemo(
+    () => [...new Set(library.flatMap((e) => e.parameters.map((p) => p.label)).filter(Boolean))].sort(),
+    [library],
+  );
   const missing = usedLabels.filter((l) => !labels[l] || LANGS.some((lang) => lang !== 'en' && !labels[l]![lang]));
 
   return (
@@ -76,12 +81,26 @@ export function VocabularyTab() {
                   <th className="mono">{v}</th>
                   {LANGS.map((l) => (
                     <td key={l} className="wide-cell">
-                      <ChipList values={asList(words[l])} onChange={(w) => setWords(v, l, w)} disabled={!editable} testid={`kb.vocab.value.${v}.${l}`} placeholder={t('kb.vocab.wordsHint')} />
+                      <ChipList
+                        values={asList(words[l])}
+                        onChange={(w) => setWords(v, l, w)}
+                        disabled={!editable}
+                        testid={`kb.vocab.value.${v}.${l}`}
+                        placeholder={t('kb.vocab.wordsHint')}
+                      />
                     </td>
                   ))}
                   <td>
                     {editable ? (
-                      <button type="button" className="btn ghost sm icon" onClick={() => setVocab({ values: Object.fromEntries(Object.entries(values).filter(([k]) => k !== v)) })} aria-label={t('kb.remove', { what: v })} title={t('kb.remove', { what: v })}>
+                      <button
+                        type="button"
+                        className="btn ghost sm icon"
+                        onClick={() =>
+                          setVocab({ values: Object.fromEntries(Object.entries(values).filter(([k]) => k !== v)) })
+                        }
+                        aria-label={t('kb.remove', { what: v })}
+                        title={t('kb.remove', { what: v })}
+                      >
                         <Icon name="trash" size={13} />
                       </button>
                     ) : null}
@@ -109,7 +128,13 @@ export function VocabularyTab() {
               setNewValue('');
             }}
           >
-            <input className="input" value={newValue} onChange={(e) => setNewValue(e.target.value)} placeholder={t('kb.vocab.newValue')} data-testid="kb.vocab.newValue" />
+            <input
+              className="input"
+              value={newValue}
+              onChange={(e) => setNewValue(e.target.value)}
+              placeholder={t('kb.vocab.newValue')}
+              data-testid="kb.vocab.newValue"
+            />
             <button className="btn sm" type="submit" disabled={!newValue.trim() || !!values[newValue.trim()]}>
               <Icon name="plus" size={13} />
               {t('inspector.add')}
@@ -140,12 +165,27 @@ export function VocabularyTab() {
                   <th>{label}</th>
                   {LANGS.map((l) => (
                     <td key={l}>
-                      <CommitInput className="input sm" value={words[l] ?? ''} placeholder={l === 'en' ? label : ''} onCommit={(x) => setLabel(label, l, x)} disabled={!editable} testid={`kb.vocab.label.${label}.${l}`} />
+                      <CommitInput
+                        className="input sm"
+                        value={words[l] ?? ''}
+                        placeholder={l === 'en' ? label : ''}
+                        onCommit={(x) => setLabel(label, l, x)}
+                        disabled={!editable}
+                        testid={`kb.vocab.label.${label}.${l}`}
+                      />
                     </td>
                   ))}
                   <td>
                     {editable ? (
-                      <button type="button" className="btn ghost sm icon" onClick={() => setVocab({ labels: Object.fromEntries(Object.entries(labels).filter(([k]) => k !== label)) })} aria-label={t('kb.remove', { what: label })} title={t('kb.remove', { what: label })}>
+                      <button
+                        type="button"
+                        className="btn ghost sm icon"
+                        onClick={() =>
+                          setVocab({ labels: Object.fromEntries(Object.entries(labels).filter(([k]) => k !== label)) })
+                        }
+                        aria-label={t('kb.remove', { what: label })}
+                        title={t('kb.remove', { what: label })}
+                      >
                         <Icon name="trash" size={13} />
                       </button>
                     ) : null}
@@ -166,7 +206,14 @@ export function VocabularyTab() {
               setNewLabel('');
             }}
           >
-            <input className="input" value={newLabel} onChange={(e) => setNewLabel(e.target.value)} placeholder={t('kb.vocab.newLabel')} list="kb-missing-labels" data-testid="kb.vocab.newLabel" />
+            <input
+              className="input"
+              value={newLabel}
+              onChange={(e) => setNewLabel(e.target.value)}
+              placeholder={t('kb.vocab.newLabel')}
+              list="kb-missing-labels"
+              data-testid="kb.vocab.newLabel"
+            />
             <datalist id="kb-missing-labels">
               {missing.map((l) => (
                 <option key={l} value={l} />
@@ -176,7 +223,9 @@ export function VocabularyTab() {
               <Icon name="plus" size={13} />
               {t('inspector.add')}
             </button>
-            {missing.length ? <span className="help">{t('kb.vocab.missing', { labels: missing.join(', ') })}</span> : null}
+            {missing.length ? (
+              <span className="help">{t('kb.vocab.missing', { labels: missing.join(', ') })}</span>
+            ) : null}
           </form>
         ) : null}
       </section>

@@ -1,5 +1,13 @@
 import { create } from 'zustand';
-import { dumpYaml, loadKnowledgeBase, parseYaml, updateYamlText, type CoreIssue, type KnowledgeBase, type SourceFile } from '@skillflow/core';
+import {
+  dumpYaml,
+  loadKnowledgeBase,
+  parseYaml,
+  updateYamlText,
+  type CoreIssue,
+  type KnowledgeBase,
+  type SourceFile,
+} from '@skillflow/core';
 import { ApiError } from '../api/client.ts';
 import { KB_KINDS, studio, type KbImpact, type KbKind } from '../api/studio.ts';
 import { useScenario } from '../store/scenarioStore.ts';
@@ -19,9 +27,15 @@ export interface KbFileState {
   readonly data: KbData;
   readonly dirty: boolean;
   /** The server's `POST …/check` of the working copy. */
-  readonly check: { readonly busy: boolean; readonly result?: KbImpact | undefined; readonly error?: string | undefined };
+  readonly check: {
+    readonly busy: boolean;
+    readonly result?: KbImpact | undefined;
+    readonly error?: string | undefined;
+  };
   readonly saving: boolean;
-  readonly saveError?: { readonly message: string; readonly issues: readonly { readonly message: string }[] } | undefined;
+  readonly saveError?:
+    | { readonly message: string; readonly issues: readonly { readonly message: string }[] }
+    | undefined;
   /** A save was refused: the file moved on to `version` (409). */
   readonly conflict?: { readonly version: string } | undefined;
 }
@@ -58,7 +72,10 @@ let localTimer: ReturnType<typeof setTimeout> | undefined;
 const serverTimers = new Map<KbKind, ReturnType<typeof setTimeout>>();
 
 function checkInWorker(sources: Record<string, unknown>): Promise<KbCheckReply['issues']> {
-  worker ??= new Worker(new URL('./kbCheck.worker.ts', import.meta.url), { type: 'module', name: 'skillflow-kb-check' });
+  worker ??= new Worker(new URL('./kbCheck.worker.ts', import.meta.url), {
+    type: 'module',
+    name: 'skillflow-kb-check',
+  });
   const id = ++serial;
   return new Promise((resolve) => {
     const w = worker!;
@@ -80,8 +97,13 @@ function editedSources(files: KbFilesState['files']): Record<string, SourceFile 
     const f = files[kind];
     const original = served[kind];
     if (!f) out[kind] = original ?? null;
-    else if (!f.dirty) out[kind] = original ?? (Object.keys(f.data).length ? { path: f.file, text: dumpYaml(f.data) } : null);
-    else out[kind] = { path: original?.path ?? f.file, text: original ? updateYamlText(original.text, f.data) : dumpYaml(f.data) };
+    else if (!f.dirty)
+      out[kind] = original ?? (Object.keys(f.data).length ? { path: f.file, text: dumpYaml(f.data) } : null);
+    else
+      out[kind] = {
+        path: original?.path ?? f.file,
+        text: original ? updateYamlText(original.text, f.data) : dumpYaml(f.data),
+      };
   }
   return out;
 }
@@ -98,17 +120,35 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
     localTimer = setTimeout(async () => {
       const sources = editedSources(get().files);
       const kb = loadKnowledgeBase(kbSources(sources));
-      set({ local: { ...get().local, kb: kb.ok ? kb.value : null, issues: kb.ok ? get().local.issues : kb.issues, breaks: kb.ok ? get().local.breaks : [], busy: kb.ok } });
+      set({
+        local: {
+          ...get().local,
+          kb: kb.ok ? kb.value : null,
+          issues: kb.ok ? get().local.issues : kb.issues,
+          breaks: kb.ok ? get().local.breaks : [],
+          busy: kb.ok,
+        },
+      });
       if (!kb.ok) return;
       const model = useKbModel.getState();
-      const all = { ...Object.fromEntries(Object.entries(sources).filter(([, v]) => v)), tasks: model.tasks, ...(model.planner ? { planner: model.planner } : {}) };
+      const all = {
+        ...Object.fromEntries(Object.entries(sources).filter(([, v]) => v)),
+        tasks: model.tasks,
+        ...(model.planner ? { planner: model.planner } : {}),
+      };
       if (!baseline) {
-        const base = { ...Object.fromEntries(Object.entries(model.sources).filter(([, v]) => v)), tasks: model.tasks, ...(model.planner ? { planner: model.planner } : {}) };
+        const base = {
+          ...Object.fromEntries(Object.entries(model.sources).filter(([, v]) => v)),
+          tasks: model.tasks,
+          ...(model.planner ? { planner: model.planner } : {}),
+        };
         baseline = new Set((await checkInWorker(base)).map(issueKey));
       }
       const issues = await checkInWorker(all);
       const fileIssues = issues.filter((i) => !taskOf(i) && !baseline!.has(issueKey(i)));
-      const breaks = issues.filter((i) => taskOf(i) && !baseline!.has(issueKey(i))).map((i) => ({ ...i, task: taskOf(i)! }));
+      const breaks = issues
+        .filter((i) => taskOf(i) && !baseline!.has(issueKey(i)))
+        .map((i) => ({ ...i, task: taskOf(i)! }));
       set({ local: { kb: kb.value, issues: fileIssues, breaks, busy: false } });
     }, 200);
   };
@@ -127,7 +167,15 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
           const result = await studio.checkKbFile(kind, data);
           if (same(get().files[kind]?.data, data)) patch(kind, { check: { busy: false, result } });
         } catch (e) {
-          patch(kind, { check: { busy: false, error: e instanceof ApiError && e.status === 422 && Array.isArray(e.body['issues']) ? (e.body['issues'] as { message: string }[]).map((i) => i.message).join('; ') : (e as Error).message } });
+          patch(kind, {
+            check: {
+              busy: false,
+              error:
+                e instanceof ApiError && e.status === 422 && Array.isArray(e.body['issues'])
+                  ? (e.body['issues'] as { message: string }[]).map((i) => i.message).join('; ')
+                  : (e as Error).message,
+            },
+          });
         }
       }, 500),
     );
@@ -137,16 +185,44 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
     try {
       const f = await studio.kbFile(kind);
       const data = (f.data ?? {}) as KbData;
-      return { status: 'ready', file: f.file, version: f.version, saved: data, data, dirty: false, check: { busy: false }, saving: false };
+      return {
+        status: 'ready',
+        file: f.file,
+        version: f.version,
+        saved: data,
+        data,
+        dirty: false,
+        check: { busy: false },
+        saving: false,
+      };
     } catch (e) {
       if (!(e instanceof ApiError && e.status === 404 && e.code === 'not_found')) {
-        return { status: 'failed', error: (e as Error).message, file: `${kind}.yaml`, version: null, saved: {}, data: {}, dirty: false, check: { busy: false }, saving: false };
+        return {
+          status: 'failed',
+          error: (e as Error).message,
+          file: `${kind}.yaml`,
+          version: null,
+          saved: {},
+          data: {},
+          dirty: false,
+          check: { busy: false },
+          saving: false,
+        };
       }
       // No files API on this server: the texts it loaded, read-only.
       const src = useKbModel.getState().sources[kind];
       const parsed = src ? parseYaml(src) : null;
       const data = (parsed?.ok ? (parsed.parsed.data as KbData | null) : null) ?? {};
-      return { status: 'readonly', file: src?.path ?? `${kind}.yaml`, version: null, saved: data, data, dirty: false, check: { busy: false }, saving: false };
+      return {
+        status: 'readonly',
+        file: src?.path ?? `${kind}.yaml`,
+        version: null,
+        saved: data,
+        data,
+        dirty: false,
+        check: { busy: false },
+        saving: false,
+      };
     }
   }
 
@@ -187,7 +263,14 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
       try {
         const r = await studio.saveKbFile(kind, f.version, f.data);
         const data = get().files[kind]!.data;
-        patch(kind, { saving: false, version: r.version, saved: f.data, dirty: !same(data, f.data), conflict: undefined, check: { busy: false } });
+        patch(kind, {
+          saving: false,
+          version: r.version,
+          saved: f.data,
+          dirty: !same(data, f.data),
+          conflict: undefined,
+          check: { busy: false },
+        });
         baseline = null;
         // Names, robots and locations everywhere follow the saved file.
         await useKbModel.getState().load(true);
@@ -196,8 +279,16 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
         checkLocally();
         return true;
       } catch (e) {
-        if (e instanceof ApiError && e.status === 409) patch(kind, { saving: false, conflict: { version: String(e.body['version'] ?? '') } });
-        else if (e instanceof ApiError && e.status === 422) patch(kind, { saving: false, saveError: { message: e.message, issues: Array.isArray(e.body['issues']) ? (e.body['issues'] as { message: string }[]) : [] } });
+        if (e instanceof ApiError && e.status === 409)
+          patch(kind, { saving: false, conflict: { version: String(e.body['version'] ?? '') } });
+        else if (e instanceof ApiError && e.status === 422)
+          patch(kind, {
+            saving: false,
+            saveError: {
+              message: e.message,
+              issues: Array.isArray(e.body['issues']) ? (e.body['issues'] as { message: string }[]) : [],
+            },
+          });
         else patch(kind, { saving: false, saveError: { message: (e as Error).message, issues: [] } });
         return false;
       }

@@ -1,5 +1,12 @@
 import { create } from 'zustand';
-import { displayName, loadKnowledgeBase, namesIn, type KnowledgeBase, type KnowledgeBaseSources, type SourceFile } from '@skillflow/core';
+import {
+  displayName,
+  loadKnowledgeBase,
+  namesIn,
+  type KnowledgeBase,
+  type KnowledgeBaseSources,
+  type SourceFile,
+} from '@skillflow/core';
 import { api } from '../api/client.ts';
 import type { Lang } from '../i18n/messages.ts';
 
@@ -25,7 +32,9 @@ const KB_SOURCE_KINDS = ['concepts', 'instances', 'locations', 'robots', 'vocabu
 
 /** Core's loader wants absent files absent, not null. */
 export function kbSources(sources: Readonly<Record<string, SourceFile | null | undefined>>): KnowledgeBaseSources {
-  return Object.fromEntries(KB_SOURCE_KINDS.filter((k) => sources[k]).map((k) => [k, sources[k]!])) as KnowledgeBaseSources;
+  return Object.fromEntries(
+    KB_SOURCE_KINDS.filter((k) => sources[k]).map((k) => [k, sources[k]!]),
+  ) as KnowledgeBaseSources;
 }
 
 let loading: Promise<void> | null = null;
@@ -43,13 +52,22 @@ export const useKbModel = create<KbModelState>((set, get) => ({
     loading = (async () => {
       try {
         const raw = (await api.scenarioSources()) as Record<string, unknown>;
-        const sources = Object.fromEntries(KB_SOURCE_KINDS.map((k) => [k, (raw[k] as SourceFile | null | undefined) ?? null]));
+        const sources = Object.fromEntries(
+          KB_SOURCE_KINDS.map((k) => [k, (raw[k] as SourceFile | null | undefined) ?? null]),
+        );
         const r = loadKnowledgeBase(kbSources(sources));
         if (!r.ok) {
           set({ status: 'failed', error: r.issues.map((i) => i.message).join('\n'), sources });
           return;
         }
-        set({ status: 'ready', kb: r.value, sources, tasks: (raw['tasks'] as SourceFile[] | undefined) ?? [], planner: (raw['planner'] as SourceFile | null | undefined) ?? null, error: undefined });
+        set({
+          status: 'ready',
+          kb: r.value,
+          sources,
+          tasks: (raw['tasks'] as SourceFile[] | undefined) ?? [],
+          planner: (raw['planner'] as SourceFile | null | undefined) ?? null,
+          error: undefined,
+        });
       } catch (e) {
         set({ status: 'failed', error: (e as Error).message });
       } finally {

@@ -8,7 +8,21 @@ import { keyed } from '../shell/keyed.ts';
 export type Patch<T> = { [K in keyof T]?: T[K] | undefined };
 
 /** A list of words as chips, with a field to add one (Enter or comma) and suggestions. */
-export function ChipList({ values, onChange, suggestions = [], placeholder, testid, disabled }: { readonly values: readonly string[]; readonly onChange: (v: string[]) => void; readonly suggestions?: readonly string[]; readonly placeholder?: string; readonly testid: string; readonly disabled?: boolean }) {
+export function ChipList({
+  values,
+  onChange,
+  suggestions = [],
+  placeholder,
+  testid,
+  disabled,
+}: {
+  readonly values: readonly string[];
+  readonly onChange: (v: string[]) => void;
+  readonly suggestions?: readonly string[];
+  readonly placeholder?: string;
+  readonly testid: string;
+  readonly disabled?: boolean;
+}) {
   const t = useT();
   const [text, setText] = useState('');
   const list = useId();
@@ -30,7 +44,12 @@ export function ChipList({ values, onChange, suggestions = [], placeholder, test
         <span className="chip" key={key} data-testid={`${testid}.chip`}>
           {v}
           {!disabled ? (
-            <button type="button" onClick={() => onChange(values.filter((_, k) => k !== i))} aria-label={t('kb.remove', { what: v })} title={t('kb.remove', { what: v })}>
+            <button
+              type="button"
+              onClick={() => onChange(values.filter((_, k) => k !== i))}
+              aria-label={t('kb.remove', { what: v })}
+              title={t('kb.remove', { what: v })}
+            >
               <Icon name="x" size={11} />
             </button>
           ) : null}
@@ -38,12 +57,22 @@ export function ChipList({ values, onChange, suggestions = [], placeholder, test
       ))}
       {!disabled ? (
         <>
-          <input value={text} onChange={(e) => setText(e.target.value)} onKeyDown={onKey} onBlur={add} placeholder={values.length ? '' : placeholder} list={suggestions.length ? list : undefined} data-testid={`${testid}.input`} />
+          <input
+            value={text}
+            onChange={(e) => setText(e.target.value)}
+            onKeyDown={onKey}
+            onBlur={add}
+            placeholder={values.length ? '' : placeholder}
+            list={suggestions.length ? list : undefined}
+            data-testid={`${testid}.input`}
+          />
           {suggestions.length ? (
             <datalist id={list}>
-              {suggestions.filter((s) => !values.includes(s)).map((s) => (
-                <option key={s} value={s} />
-              ))}
+              {suggestions
+                .filter((s) => !values.includes(s))
+                .map((s) => (
+                  <option key={s} value={s} />
+                ))}
             </datalist>
           ) : null}
         </>
@@ -77,7 +106,25 @@ export function showValue(v: unknown): string {
 }
 
 /** Text field that commits on blur or Enter (one edit per field visit, not per key). */
-export function CommitInput({ value, onCommit, testid, placeholder, className = 'input', type = 'text', disabled, ariaLabel }: { readonly value: string; readonly onCommit: (v: string) => void; readonly testid?: string; readonly placeholder?: string; readonly className?: string; readonly type?: string; readonly disabled?: boolean; readonly ariaLabel?: string }) {
+export function CommitInput({
+  value,
+  onCommit,
+  testid,
+  placeholder,
+  className = 'input',
+  type = 'text',
+  disabled,
+  ariaLabel,
+}: {
+  readonly value: string;
+  readonly onCommit: (v: string) => void;
+  readonly testid?: string;
+  readonly placeholder?: string;
+  readonly className?: string;
+  readonly type?: string;
+  readonly disabled?: boolean;
+  readonly ariaLabel?: string;
+}) {
   const [text, setText] = useState(value);
   useEffect(() => setText(value), [value]);
   const commit = () => text !== value && onCommit(text);
@@ -103,7 +150,19 @@ export function CommitInput({ value, onCommit, testid, placeholder, className = 
 }
 
 /** Properties as rows of name and value; a new row at the bottom. */
-export function PropertyTable({ value, onChange, testid, disabled, emptyText }: { readonly value: Readonly<Record<string, unknown>>; readonly onChange: (v: Record<string, unknown>) => void; readonly testid: string; readonly disabled?: boolean; readonly emptyText?: string }) {
+export function PropertyTable({
+  value,
+  onChange,
+  testid,
+  disabled,
+  emptyText,
+}: {
+  readonly value: Readonly<Record<string, unknown>>;
+  readonly onChange: (v: Record<string, unknown>) => void;
+  readonly testid: string;
+  readonly disabled?: boolean;
+  readonly emptyText?: string;
+}) {
   const t = useT();
   const [key, setKey] = useState('');
   const [val, setVal] = useState('');
@@ -137,11 +196,41 @@ export function PropertyTable({ value, onChange, testid, disabled, emptyText }: 
         ) : null}
         {entries.map(([k, v]) => (
           <tr key={k} data-testid={`${testid}.row.${k}`}>
-            <td>{disabled ? <span className="mono">{k}</span> : <CommitInput className="input mono sm" value={k} onCommit={(n) => rename(k, n)} ariaLabel={t('kb.propertyName')} />}</td>
-            <td>{disabled ? <span>{showValue(v)}</span> : <CommitInput className="input sm" value={showValue(v)} placeholder={t('kb.noValue')} onCommit={(x) => onChange({ ...value, [k]: parseValue(x) })} testid={`${testid}.value.${k}`} ariaLabel={t('kb.propertyValue', { name: k })} />}</td>
+            <td>
+              {disabled ? (
+                <span className="mono">{k}</span>
+              ) : (
+                <CommitInput
+                  className="input mono sm"
+                  value={k}
+                  onCommit={(n) => rename(k, n)}
+                  ariaLabel={t('kb.propertyName')}
+                />
+              )}
+            </td>
+            <td>
+              {disabled ? (
+                <span>{showValue(v)}</span>
+              ) : (
+                <CommitInput
+                  className="input sm"
+                  value={showValue(v)}
+                  placeholder={t('kb.noValue')}
+                  onCommit={(x) => onChange({ ...value, [k]: parseValue(x) })}
+                  testid={`${testid}.value.${k}`}
+                  ariaLabel={t('kb.propertyValue', { name: k })}
+                />
+              )}
+            </td>
             <td>
               {!disabled ? (
-                <button type="button" className="btn ghost sm icon" onClick={() => onChange(Object.fromEntries(entries.filter(([x]) => x !== k)))} aria-label={t('kb.remove', { what: k })} title={t('kb.remove', { what: k })}>
+                <button
+                  type="button"
+                  className="btn ghost sm icon"
+                  onClick={() => onChange(Object.fromEntries(entries.filter(([x]) => x !== k)))}
+                  aria-label={t('kb.remove', { what: k })}
+                  title={t('kb.remove', { what: k })}
+                >
                   <Icon name="trash" size={13} />
                 </button>
               ) : null}
@@ -151,13 +240,35 @@ export function PropertyTable({ value, onChange, testid, disabled, emptyText }: 
         {!disabled ? (
           <tr className="new-row">
             <td>
-              <input className="input mono sm" value={key} placeholder={t('kb.propertyName')} onChange={(e) => setKey(e.target.value)} onKeyDown={onEnter} data-testid={`${testid}.newKey`} />
+              <input
+                className="input mono sm"
+                value={key}
+                placeholder={t('kb.propertyName')}
+                onChange={(e) => setKey(e.target.value)}
+                onKeyDown={onEnter}
+                data-testid={`${testid}.newKey`}
+              />
             </td>
             <td>
-              <input className="input sm" value={val} placeholder={t('kb.propertyValueHint')} onChange={(e) => setVal(e.target.value)} onKeyDown={onEnter} data-testid={`${testid}.newValue`} />
+              <input
+                className="input sm"
+                value={val}
+                placeholder={t('kb.propertyValueHint')}
+                onChange={(e) => setVal(e.target.value)}
+                onKeyDown={onEnter}
+                data-testid={`${testid}.newValue`}
+              />
             </td>
             <td>
-              <button type="button" className="btn sm icon" onClick={add} disabled={!key.trim() || key.trim() in value} aria-label={t('kb.addProperty')} title={t('kb.addProperty')} data-testid={`${testid}.add`}>
+              <button
+                type="button"
+                className="btn sm icon"
+                onClick={add}
+                disabled={!key.trim() || key.trim() in value}
+                aria-label={t('kb.addProperty')}
+                title={t('kb.addProperty')}
+                data-testid={`${testid}.add`}
+              >
                 <Icon name="plus" size={13} />
               </button>
             </td>
@@ -175,14 +286,33 @@ type Synonyms = readonly string[] | Readonly<Record<string, readonly string[]>> 
  * Display name and synonyms, for every language or per language (en, de): the two forms the
  * model files allow. Switching to "per language" starts each language from the common words.
  */
-export function NamesEditor({ name, synonyms, onChange, testid, disabled, perLanguageAllowed = true }: { readonly name: Names; readonly synonyms: Synonyms; readonly onChange: (name: Names, synonyms: Synonyms) => void; readonly testid: string; readonly disabled?: boolean; readonly perLanguageAllowed?: boolean }) {
+export function NamesEditor({
+  name,
+  synonyms,
+  onChange,
+  testid,
+  disabled,
+  perLanguageAllowed = true,
+}: {
+  readonly name: Names;
+  readonly synonyms: Synonyms;
+  readonly onChange: (name: Names, synonyms: Synonyms) => void;
+  readonly testid: string;
+  readonly disabled?: boolean;
+  readonly perLanguageAllowed?: boolean;
+}) {
   const t = useT();
-  const perLang = (name !== undefined && typeof name === 'object') || (synonyms !== undefined && !Array.isArray(synonyms));
+  const perLang =
+    (name !== undefined && typeof name === 'object') || (synonyms !== undefined && !Array.isArray(synonyms));
   const nameFor = (lang: string): string => (typeof name === 'string' ? name : (name?.[lang] ?? ''));
-  const synFor = (lang: string): readonly string[] => (Array.isArray(synonyms) ? synonyms : ((synonyms as Record<string, readonly string[]> | undefined)?.[lang] ?? []));
+  const synFor = (lang: string): readonly string[] =>
+    Array.isArray(synonyms) ? synonyms : ((synonyms as Record<string, readonly string[]> | undefined)?.[lang] ?? []);
   const toPerLang = () => {
     const n = Object.fromEntries(LANGS.map((l) => [l, nameFor(l)]).filter(([, v]) => v)) as Record<string, string>;
-    const s = Object.fromEntries(LANGS.map((l) => [l, [...synFor(l)]]).filter(([, v]) => v.length)) as Record<string, string[]>;
+    const s = Object.fromEntries(LANGS.map((l) => [l, [...synFor(l)]]).filter(([, v]) => v.length)) as Record<
+      string,
+      string[]
+    >;
     onChange(Object.keys(n).length ? n : undefined, Object.keys(s).length ? s : undefined);
   };
   const toCommon = () => {
@@ -206,7 +336,12 @@ export function NamesEditor({ name, synonyms, onChange, testid, disabled, perLan
     <div className="names-editor" data-testid={testid}>
       {perLanguageAllowed && !disabled ? (
         <label className="check sm-check">
-          <input type="checkbox" checked={perLang} onChange={(e) => (e.target.checked ? toPerLang() : toCommon())} data-testid={`${testid}.perLanguage`} />
+          <input
+            type="checkbox"
+            checked={perLang}
+            onChange={(e) => (e.target.checked ? toPerLang() : toCommon())}
+            data-testid={`${testid}.perLanguage`}
+          />
           {t('kb.perLanguage')}
         </label>
       ) : null}
@@ -214,8 +349,21 @@ export function NamesEditor({ name, synonyms, onChange, testid, disabled, perLan
         <div className="names-row" key={lang ?? 'all'}>
           <span className="lang-tag">{lang ? lang.toUpperCase() : t('kb.allLanguages')}</span>
           <div className="names-fields">
-            <CommitInput value={lang ? nameFor(lang) : typeof name === 'string' ? name : ''} onCommit={(v) => setName(lang, v)} placeholder={t('kb.displayName')} disabled={!!disabled} testid={`${testid}.name.${lang ?? 'all'}`} ariaLabel={t('kb.displayName')} />
-            <ChipList values={lang ? synFor(lang) : Array.isArray(synonyms) ? synonyms : []} onChange={(v) => setSyn(lang, v)} placeholder={t('kb.synonymsHint')} testid={`${testid}.synonyms.${lang ?? 'all'}`} disabled={!!disabled} />
+            <CommitInput
+              value={lang ? nameFor(lang) : typeof name === 'string' ? name : ''}
+              onCommit={(v) => setName(lang, v)}
+              placeholder={t('kb.displayName')}
+              disabled={!!disabled}
+              testid={`${testid}.name.${lang ?? 'all'}`}
+              ariaLabel={t('kb.displayName')}
+            />
+            <ChipList
+              values={lang ? synFor(lang) : Array.isArray(synonyms) ? synonyms : []}
+              onChange={(v) => setSyn(lang, v)}
+              placeholder={t('kb.synonymsHint')}
+              testid={`${testid}.synonyms.${lang ?? 'all'}`}
+              disabled={!!disabled}
+            />
           </div>
         </div>
       ))}
@@ -224,7 +372,17 @@ export function NamesEditor({ name, synonyms, onChange, testid, disabled, perLan
 }
 
 /** A labelled block of the detail panes. */
-export function Field({ label, help, children, testid }: { readonly label: ReactNode; readonly help?: ReactNode; readonly children: ReactNode; readonly testid?: string }) {
+export function Field({
+  label,
+  help,
+  children,
+  testid,
+}: {
+  readonly label: ReactNode;
+  readonly help?: ReactNode;
+  readonly children: ReactNode;
+  readonly testid?: string;
+}) {
   return (
     <div className="field" data-testid={testid}>
       <div className="field-label">{label}</div>

@@ -17,12 +17,21 @@ describe('containers of selector and parallel nodes', () => {
     // Inner containers come first, so sizes can be computed bottom-up.
     expect(c.innerFirst.indexOf('approach_together')).toBeLessThan(c.innerFirst.indexOf('load_mobile'));
     expect(c.innerFirst.indexOf('load_mobile')).toBeLessThan(c.innerFirst.indexOf('ways'));
-    expect(withDescendants('approach_together', c).sort()).toEqual(['approach_together', 'together_grabber_go', 'together_transporter_go']);
+    expect(withDescendants('approach_together', c).sort()).toEqual([
+      'approach_together',
+      'together_grabber_go',
+      'together_transporter_go',
+    ]);
   });
 
   it('gives a faulty graph a tree too: a branch that loops back does not put the selector inside itself', () => {
     const t = task('move_object');
-    const looped = { ...t, nodes: t.nodes.map((n) => (n.id === 'one_go' ? { ...n, on: { ...(n as { on: Record<string, string> }).on, success: 'ways' } } : n)) } as typeof t;
+    const looped = {
+      ...t,
+      nodes: t.nodes.map((n) =>
+        n.id === 'one_go' ? { ...n, on: { ...(n as { on: Record<string, string> }).on, success: 'ways' } } : n,
+      ),
+    } as typeof t;
     const c = containment(looped);
     expect(c.parentOf.get('ways')).toBeUndefined();
     for (const [child, parent] of c.parentOf) expect(withDescendants(child, c)).not.toContain(parent);

@@ -17,7 +17,12 @@ export interface Containment {
   readonly innerFirst: readonly string[];
 }
 
-function region(start: readonly NodeId[], stop: NodeId, byId: ReadonlyMap<string, TaskNode>, self: string): Set<string> {
+function region(
+  start: readonly NodeId[],
+  stop: NodeId,
+  byId: ReadonlyMap<string, TaskNode>,
+  self: string,
+): Set<string> {
   const seen = new Set<string>();
   const stack: string[] = start.filter((s) => s && s !== stop && s !== self);
   while (stack.length) {

@@ -2,7 +2,9 @@ import { taskFromFileData, taskToFileData, type CoreIssue, type TaskDefinition }
 import type { TaskFileData } from '../api/client.ts';
 
 /** The wire form of a task (its file's data) → the domain task; issues when the data is malformed. */
-export function fromFileData(data: TaskFileData): { ok: true; task: TaskDefinition } | { ok: false; issues: readonly CoreIssue[] } {
+export function fromFileData(
+  data: TaskFileData,
+): { ok: true; task: TaskDefinition } | { ok: false; issues: readonly CoreIssue[] } {
   const r = taskFromFileData(data);
   return r.ok ? { ok: true, task: r.value } : { ok: false, issues: r.issues };
 }

@@ -19,7 +19,17 @@ export {
   skillCatalogue,
   skillInfo,
 } from '@skillflow/core';
-export type { NodeKind, NodeHandle, NodeCategory, FieldDescriptor, FieldSpec, LocalizedText, SkillInfo, SkillInput, TaskIssue } from '@skillflow/core';
+export type {
+  NodeKind,
+  NodeHandle,
+  NodeCategory,
+  FieldDescriptor,
+  FieldSpec,
+  LocalizedText,
+  SkillInfo,
+  SkillInput,
+  TaskIssue,
+} from '@skillflow/core';
 
 /** The branch regions of a selector or parallel node; undefined for every other kind. */
 export function blockOf(node: TaskNode): NodeBlock | undefined {

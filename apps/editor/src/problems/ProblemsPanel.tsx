@@ -21,7 +21,13 @@ export function ProblemsPanel({ problems }: { readonly problems: readonly Proble
   };
   return (
     <section className={`problems ${open ? 'open' : ''}`} data-testid="problems">
-      <button type="button" className="panel-head" onClick={() => setOpen(!open)} aria-expanded={open} data-testid="problems.toggle">
+      <button
+        type="button"
+        className="panel-head"
+        onClick={() => setOpen(!open)}
+        aria-expanded={open}
+        data-testid="problems.toggle"
+      >
         <Icon name={open ? 'chevron-down' : 'chevron-right'} size={14} />
         <span>{t('problems.title')}</span>
         {errors ? (
@@ -53,10 +59,16 @@ export function ProblemsPanel({ problems }: { readonly problems: readonly Proble
                     <span className={`sev ${p.severity}`}>
                       <Icon name={p.severity === 'error' ? 'error' : 'warning'} size={14} />
                     </span>
-                    <span className="where">{p.node ?? p.edgeSource ?? (p.source === 'fleet' ? t('problems.fleet') : t('problems.task'))}</span>
+                    <span className="where">
+                      {p.node ?? p.edgeSource ?? (p.source === 'fleet' ? t('problems.fleet') : t('problems.task'))}
+                    </span>
                     <span className="msg">
                       {p.message}
-                      {p.source === 'fleet' ? <span className="badge neutral" style={{ marginLeft: 6 }}>{t('problems.fleet')}</span> : null}
+                      {p.source === 'fleet' ? (
+                        <span className="badge neutral" style={{ marginLeft: 6 }}>
+                          {t('problems.fleet')}
+                        </span>
+                      ) : null}
                     </span>
                   </button>
                 </li>

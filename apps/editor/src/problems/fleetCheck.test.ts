@@ -13,7 +13,15 @@ const withNode = (base: TaskDefinition, skill: string, location: string): TaskDe
 
 describe('the fleet check of robot nodes (thesis Table 4)', () => {
   it('accepts the bundled tasks as they are', () => {
-    for (const id of ['inspect_object', 'move_object', 'ship_object', 'glue_objects', 'bring_object', 'bring_matching_screws']) expect(fleetProblems(task(id), robots, locations, t, (s) => s)).toEqual([]);
+    for (const id of [
+      'inspect_object',
+      'move_object',
+      'ship_object',
+      'glue_objects',
+      'bring_object',
+      'bring_matching_screws',
+    ])
+      expect(fleetProblems(task(id), robots, locations, t, (s) => s)).toEqual([]);
   });
 
   it('names where the skill is offered when no robot offers it at the node’s location', () => {
@@ -24,7 +32,9 @@ describe('the fleet check of robot nodes (thesis Table 4)', () => {
   });
 
   it('lets an open location variable take any station, and flags a skill nobody has', () => {
-    expect(fleetProblems(withNode(task('inspect_object'), 'inspect', '$location_C'), robots, locations, t, (s) => s)).toEqual([]);
+    expect(
+      fleetProblems(withNode(task('inspect_object'), 'inspect', '$location_C'), robots, locations, t, (s) => s),
+    ).toEqual([]);
     const p = fleetProblems(withNode(task('inspect_object'), 'place', '$location_C'), robots, locations, t, (s) => s);
     expect(p.map((x) => [x.node, x.message])).toEqual([['probe', 'No robot of the fleet offers “place”.']]);
   });

@@ -10,7 +10,13 @@ import type { Problem } from './problems.ts';
  * skill; a `$variable` can take any location, so it needs the skill somewhere. Which fields hold
  * the skill and the location is read from the registry's field descriptors.
  */
-export function fleetProblems(task: TaskDefinition, robots: readonly RobotView[], locations: readonly LocationView[], t: Translate, skillName: (s: string) => string): Problem[] {
+export function fleetProblems(
+  task: TaskDefinition,
+  robots: readonly RobotView[],
+  locations: readonly LocationView[],
+  t: Translate,
+  skillName: (s: string) => string,
+): Problem[] {
   const out: Problem[] = [];
   const locName = (id: string) => locations.find((l) => l.id === id)?.name ?? id;
   for (const n of task.nodes) {
@@ -23,7 +29,15 @@ export function fleetProblems(task: TaskDefinition, robots: readonly RobotView[]
     const at = locField ? readNodeField(n, locField.path) : undefined;
     const offering = robots.filter((r) => (r.skills[skill]?.length ?? 0) > 0);
     const report = (message: string, path: readonly (string | number)[]) =>
-      out.push({ id: `fleet:${n.id}:${path.join('.')}`, source: 'fleet', severity: 'error', code: 'fleet_cannot', message, node: n.id, path: ['nodes', n.id, ...path] });
+      out.push({
+        id: `fleet:${n.id}:${path.join('.')}`,
+        source: 'fleet',
+        severity: 'error',
+        code: 'fleet_cannot',
+        message,
+        node: n.id,
+        path: ['nodes', n.id, ...path],
+      });
     if (offering.length === 0) {
       report(t('fleet.noRobotForSkill', { skill: skillName(skill) }), skillField.filePath);
       continue;
@@ -32,7 +46,10 @@ export function fleetProblems(task: TaskDefinition, robots: readonly RobotView[]
       const here = offering.filter((r) => r.skills[skill]!.includes(at));
       if (here.length === 0) {
         const offered = [...new Set(offering.flatMap((r) => r.skills[skill]!))].map(locName).join(', ');
-        report(t('fleet.noRobotAtLocation', { skill: skillName(skill), location: locName(at), offered }), locField!.filePath);
+        report(
+          t('fleet.noRobotAtLocation', { skill: skillName(skill), location: locName(at), offered }),
+          locField!.filePath,
+        );
       }
     }
   }

@@ -25,7 +25,8 @@ export function taskProblems(issues: readonly TaskIssue[]): Problem[] {
     severity: i.severity === 'warning' ? 'warning' : 'error',
     code: i.code,
     // The panel and the node show which node it is; the message need not repeat it.
-    message: i.node && i.message.startsWith(`node '${i.node}': `) ? i.message.slice(`node '${i.node}': `.length) : i.message,
+    message:
+      i.node && i.message.startsWith(`node '${i.node}': `) ? i.message.slice(`node '${i.node}': `.length) : i.message,
     ...(i.node ? { node: i.node } : {}),
     ...(i.edge ? { edge: edgeId(i.edge.source, i.edge.handle), edgeSource: i.edge.source, handle: i.edge.handle } : {}),
     ...(i.path ? { path: i.path } : {}),
@@ -41,7 +42,10 @@ export function marksOf(problems: readonly Problem[]): { nodes: Map<string, Node
     if (p.edge) edges.add(p.edge);
     if (!owner) continue;
     let m = nodes.get(owner);
-    if (!m) { m = { errors: [], warnings: [], handles: new Set() }; nodes.set(owner, m); }
+    if (!m) {
+      m = { errors: [], warnings: [], handles: new Set() };
+      nodes.set(owner, m);
+    }
     (p.severity === 'error' ? m.errors : m.warnings).push(p.message);
     if (p.handle) m.handles.add(p.handle);
   }

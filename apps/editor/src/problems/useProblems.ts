@@ -26,15 +26,21 @@ export function useProblems(): { problems: readonly Problem[]; checking: boolean
   useEffect(() => {
     if (!task || generation === 0) return;
     let live = true;
-    const timer = setTimeout(() => {
-      void theValidator()
-        .validate(task)
-        .then((issues) => {
-          if (!live || !issues) return;
-          checkedOnce.current = true;
-          setChecked({ task, problems: [...taskProblems(issues), ...fleetProblems(task, robots, locations, t, names.skillLabel)] });
-        });
-    }, checkedOnce.current ? DEBOUNCE_MS : 0);
+    const timer = setTimeout(
+      () => {
+        void theValidator()
+          .validate(task)
+          .then((issues) => {
+            if (!live || !issues) return;
+            checkedOnce.current = true;
+            setChecked({
+              task,
+              problems: [...taskProblems(issues), ...fleetProblems(task, robots, locations, t, names.skillLabel)],
+            });
+          });
+      },
+      checkedOnce.current ? DEBOUNCE_MS : 0,
+    );
     return () => {
       live = false;
       clearTimeout(timer);

@@ -4,7 +4,14 @@
  * library from the model files once (parsing every YAML file of a scenario takes a while), then
  * checks each graph it is sent. Messages are plain data (tasks and issues clone as they are).
  */
-import { loadScenario, validateTaskGraph, type KnowledgeBase, type ScenarioSources, type TaskDefinition, type TaskLibrary } from '@skillflow/core';
+import {
+  loadScenario,
+  validateTaskGraph,
+  type KnowledgeBase,
+  type ScenarioSources,
+  type TaskDefinition,
+  type TaskLibrary,
+} from '@skillflow/core';
 import type { ValidatorReply, ValidatorRequest } from './validator.ts';
 
 let model: { kb: KnowledgeBase; library: TaskLibrary } | null = null;
@@ -23,6 +30,10 @@ self.onmessage = (e: MessageEvent<ValidatorRequest>) => {
     } else reply({ type: 'failed', message: r.issues.map((i) => i.message).join('\n') });
   } else if (m.type === 'validate') {
     if (!model) return reply({ type: 'issues', id: m.id, issues: [] });
-    reply({ type: 'issues', id: m.id, issues: validateTaskGraph(m.task as TaskDefinition, { kb: model.kb, library: model.library }) });
+    reply({
+      type: 'issues',
+      id: m.id,
+      issues: validateTaskGraph(m.task as TaskDefinition, { kb: model.kb, library: model.library }),
+    });
   }
 };

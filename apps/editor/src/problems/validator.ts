@@ -1,7 +1,12 @@
 import type { TaskDefinition, TaskIssue } from '@skillflow/core';
 
-export type ValidatorRequest = { readonly type: 'load'; readonly sources: Readonly<Record<string, unknown>> } | { readonly type: 'validate'; readonly id: number; readonly task: TaskDefinition };
-export type ValidatorReply = { readonly type: 'loaded' } | { readonly type: 'failed'; readonly message: string } | { readonly type: 'issues'; readonly id: number; readonly issues: readonly TaskIssue[] };
+export type ValidatorRequest =
+  | { readonly type: 'load'; readonly sources: Readonly<Record<string, unknown>> }
+  | { readonly type: 'validate'; readonly id: number; readonly task: TaskDefinition };
+export type ValidatorReply =
+  | { readonly type: 'loaded' }
+  | { readonly type: 'failed'; readonly message: string }
+  | { readonly type: 'issues'; readonly id: number; readonly issues: readonly TaskIssue[] };
 
 /**
  * The page's side of the validation worker: load the scenario once, then ask for the problems of
@@ -15,7 +20,10 @@ export class Validator {
   #settle!: { ok: () => void; fail: (e: Error) => void };
 
   constructor() {
-    this.#worker = new Worker(new URL('./validation.worker.ts', import.meta.url), { type: 'module', name: 'skillflow-validation' });
+    this.#worker = new Worker(new URL('./validation.worker.ts', import.meta.url), {
+      type: 'module',
+      name: 'skillflow-validation',
+    });
     this.#loaded = new Promise((ok, fail) => (this.#settle = { ok, fail }));
     this.#worker.onmessage = (e: MessageEvent<ValidatorReply>) => {
       const m = e.data;

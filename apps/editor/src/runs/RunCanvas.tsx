@@ -1,5 +1,14 @@
 import { useEffect, useMemo, useState } from 'react';
-import { Background, BackgroundVariant, Controls, MarkerType, ReactFlow, ReactFlowProvider, useReactFlow, useStoreApi } from '@xyflow/react';
+import {
+  Background,
+  BackgroundVariant,
+  Controls,
+  MarkerType,
+  ReactFlow,
+  ReactFlowProvider,
+  useReactFlow,
+  useStoreApi,
+} from '@xyflow/react';
 import type { TaskDefinition } from '@skillflow/core';
 import { useLang, useT } from '../i18n/useT.ts';
 import { api } from '../api/client.ts';
@@ -15,7 +24,10 @@ const defaultEdgeOptions = { markerEnd: { type: MarkerType.ArrowClosed, width: 1
 
 /** The task of a run, read from the library (laid out when its file has no positions). */
 export function useTaskGraph(id: string | undefined): { task: TaskDefinition | null; error: string | null } {
-  const [state, setState] = useState<{ task: TaskDefinition | null; error: string | null }>({ task: null, error: null });
+  const [state, setState] = useState<{ task: TaskDefinition | null; error: string | null }>({
+    task: null,
+    error: null,
+  });
   useEffect(() => {
     if (!id) return;
     let live = true;
@@ -27,7 +39,10 @@ export function useTaskGraph(id: string | undefined): { task: TaskDefinition | n
         let task = parsed.task;
         if (!task.nodes.every((n) => n.position)) {
           const positions = await layoutTask(task);
-          task = { ...task, nodes: task.nodes.map((n) => (n.position ? n : { ...n, position: positions.get(n.id) ?? { x: 0, y: 0 } })) };
+          task = {
+            ...task,
+            nodes: task.nodes.map((n) => (n.position ? n : { ...n, position: positions.get(n.id) ?? { x: 0, y: 0 } })),
+          };
         }
         if (live) setState({ task, error: null });
       } catch (e) {
@@ -45,7 +60,15 @@ export function useTaskGraph(id: string | undefined): { task: TaskDefinition | n
  * A task graph to look at, not to edit: the editor's node cards and edges (so a run's marks look
  * like the plan's), pan and zoom, no dragging or connecting.
  */
-export function RunCanvas({ task, follow, testid = 'run.canvas' }: { readonly task: TaskDefinition; readonly follow?: string | undefined; readonly testid?: string }) {
+export function RunCanvas({
+  task,
+  follow,
+  testid = 'run.canvas',
+}: {
+  readonly task: TaskDefinition;
+  readonly follow?: string | undefined;
+  readonly testid?: string;
+}) {
   return (
     <ReactFlowProvider>
       <Inner task={task} follow={follow} testid={testid} />
@@ -57,7 +80,15 @@ export function RunCanvas({ task, follow, testid = 'run.canvas' }: { readonly ta
 const MIN_READABLE = 0.6;
 const READABLE = 0.8;
 
-function Inner({ task, follow, testid }: { readonly task: TaskDefinition; readonly follow: string | undefined; readonly testid: string }) {
+function Inner({
+  task,
+  follow,
+  testid,
+}: {
+  readonly task: TaskDefinition;
+  readonly follow: string | undefined;
+  readonly testid: string;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const flow = useReactFlow();
@@ -76,7 +107,11 @@ function Inner({ task, follow, testid }: { readonly task: TaskDefinition; readon
     const maxY = Math.max(...all.map((r) => r.y + r.height));
     const zoom = Math.min(width / (maxX - minX), height / (maxY - minY)) * 0.86;
     if (zoom >= MIN_READABLE) void flow.fitView({ padding: 0.14, maxZoom: 1, duration: 0 });
-    else void flow.setViewport({ x: 40 - minX * READABLE, y: height / 2 - ((minY + maxY) / 2) * READABLE, zoom: READABLE }, { duration: 0 });
+    else
+      void flow.setViewport(
+        { x: 40 - minX * READABLE, y: height / 2 - ((minY + maxY) / 2) * READABLE, zoom: READABLE },
+        { duration: 0 },
+      );
   }, [ready, projection, flow, rf]);
   // The node the run is at stays in view: the canvas glides to it when it would leave the screen.
   useEffect(() => {
@@ -88,7 +123,8 @@ function Inner({ task, follow, testid }: { readonly task: TaskDefinition; readon
     const left = r.x * zoom + tx;
     const top = r.y * zoom + ty;
     const inside = left > 24 && top > 24 && left + r.width * zoom < width - 24 && top + r.height * zoom < height - 24;
-    if (!inside) void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: Math.max(zoom, READABLE), duration: 300 });
+    if (!inside)
+      void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: Math.max(zoom, READABLE), duration: 300 });
   }, [ready, follow, projection, flow, rf]);
   return (
     <>

@@ -7,7 +7,15 @@ import { studio } from '../api/studio.ts';
 import { useCatalogue } from '../store/catalogue.ts';
 import { nameOf, useKbModel } from '../kb/kbModel.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay, type Resolution } from '../try/overlayStore.ts';
-import { ganttRows, formatSeconds, nodeKeyLabel, planByNode, topNodeOf, WORKER_COLOUR, WORKER_ROW } from '../try/planView.ts';
+import {
+  ganttRows,
+  formatSeconds,
+  nodeKeyLabel,
+  planByNode,
+  topNodeOf,
+  WORKER_COLOUR,
+  WORKER_ROW,
+} from '../try/planView.ts';
 import { Gantt } from '../try/Gantt.tsx';
 import { robotColour } from '../try/robotColours.ts';
 import { useFleetOrder } from '../try/useFleetOrder.ts';
@@ -54,7 +62,12 @@ export function RunView({ id }: { readonly id: string }) {
   const plan = final.plan ?? run?.plan ?? null;
   const eventNames = useMemo(() => {
     const skills = new Map((plan?.steps ?? []).map((s) => [s.key, s.skill]));
-    return { name, skill: names.skillLabel, node: (key: string) => nodeKeyLabel(key, task), stepSkill: (key: string) => skills.get(key) };
+    return {
+      name,
+      skill: names.skillLabel,
+      node: (key: string) => nodeKeyLabel(key, task),
+      stepSkill: (key: string) => skills.get(key),
+    };
   }, [plan, task, name, names.skillLabel]);
 
   // While live, the schedule's "now" moves with the clock.
@@ -99,7 +112,12 @@ export function RunView({ id }: { readonly id: string }) {
     const ids = new Set<string>(task.nodes.map((n) => n.id));
     for (let i = shown.length - 1; i >= 0; i--) {
       const e = shown[i]!;
-      const key = typeof e['node'] === 'string' ? (e['node'] as string) : typeof e['step'] === 'string' ? (e['step'] as string) : undefined;
+      const key =
+        typeof e['node'] === 'string'
+          ? (e['node'] as string)
+          : typeof e['step'] === 'string'
+            ? (e['step'] as string)
+            : undefined;
       const top = key ? topNodeOf(key) : undefined;
       if (top && ids.has(top)) return top;
     }
@@ -117,12 +135,36 @@ export function RunView({ id }: { readonly id: string }) {
       const s = states.get(n);
       const p = planned.get(n);
       if (!s && !p) continue;
-      const blockedHere = live && snap.blocked?.step && (snap.blocked.step === n || snap.blocked.step.startsWith(`${n}:`) || snap.blocked.step.startsWith(`${n}/`));
+      const blockedHere =
+        live &&
+        snap.blocked?.step &&
+        (snap.blocked.step === n || snap.blocked.step.startsWith(`${n}:`) || snap.blocked.step.startsWith(`${n}/`));
       nodes[n] = {
-        ...(p ? { robots: p.robots.map((r: string) => (r === WORKER_ROW ? { id: r, name: t('gantt.worker'), colour: WORKER_COLOUR } : { id: r, name: name(r), colour: robotColour(r, fleet) })) } : {}),
+        ...(p
+          ? {
+              robots: p.robots.map((r: string) =>
+                r === WORKER_ROW
+                  ? { id: r, name: t('gantt.worker'), colour: WORKER_COLOUR }
+                  : { id: r, name: name(r), colour: robotColour(r, fleet) },
+              ),
+            }
+          : {}),
         ...(s ? { state: s.state } : {}),
         // Where inside a subtask call the run is: the action's skill, else the inner node's id (the card names the call).
-        ...(s && (s.detail || s.inner) ? { detail: [s.inner ? eventNames.stepSkill(s.inner) ? names.skillLabel(eventNames.stepSkill(s.inner)!) : s.inner.split(/[:/]/).pop() : '', s.detail].filter(Boolean).join(' · ') } : {}),
+        ...(s && (s.detail || s.inner)
+          ? {
+              detail: [
+                s.inner
+                  ? eventNames.stepSkill(s.inner)
+                    ? names.skillLabel(eventNames.stepSkill(s.inner)!)
+                    : s.inner.split(/[:/]/).pop()
+                  : '',
+                s.detail,
+              ]
+                .filter(Boolean)
+                .join(' · '),
+            }
+          : {}),
         ...(blockedHere ? { choices: { options: snap.blocked!.options, reason: snap.blocked!.reason } } : {}),
       };
     }
@@ -159,7 +201,15 @@ export function RunView({ id }: { readonly id: string }) {
   return (
     <div className="run-view" data-testid="run.view" data-run={id} data-state={runState ?? ''}>
       <header className="run-head">
-        <a href={routePath({ name: 'runs' })} className="btn ghost sm" onClick={(e) => { e.preventDefault(); navigate({ name: 'runs' }); }} data-testid="run.back">
+        <a
+          href={routePath({ name: 'runs' })}
+          className="btn ghost sm"
+          onClick={(e) => {
+            e.preventDefault();
+            navigate({ name: 'runs' });
+          }}
+          data-testid="run.back"
+        >
           <Icon name="chevron-right" size={14} />
           {t('runs.title')}
         </a>
@@ -172,46 +222,98 @@ export function RunView({ id }: { readonly id: string }) {
           {paused && !ended ? ` · ${t('run.paused')}` : ''}
         </span>
         <span className="muted run-meta">
-          {startedByText(run, t)} · {run.createdAt ? new Date(run.createdAt).toLocaleString(lang) : ''} · {runDuration(run, t) ?? ''}
+          {startedByText(run, t)} · {run.createdAt ? new Date(run.createdAt).toLocaleString(lang) : ''} ·{' '}
+          {runDuration(run, t) ?? ''}
         </span>
         <span className="grow" />
         {!ended ? (
           <>
             {paused ? (
-              <button type="button" className="btn" onClick={() => void steer('resume')} disabled={!!busy} data-testid="run.resume">
+              <button
+                type="button"
+                className="btn"
+                onClick={() => void steer('resume')}
+                disabled={!!busy}
+                data-testid="run.resume"
+              >
                 <Icon name="start-run" size={14} />
                 {t('run.resume')}
               </button>
             ) : (
-              <button type="button" className="btn" onClick={() => void steer('pause')} disabled={!!busy || runState === 'planning'} data-testid="run.pause">
+              <button
+                type="button"
+                className="btn"
+                onClick={() => void steer('pause')}
+                disabled={!!busy || runState === 'planning'}
+                data-testid="run.pause"
+              >
                 <Icon name="pause" size={14} />
                 {t('run.pause')}
               </button>
             )}
-            <button type="button" className="btn danger" onClick={() => void steer('cancel')} disabled={!!busy} data-testid="run.cancel">
+            <button
+              type="button"
+              className="btn danger"
+              onClick={() => void steer('cancel')}
+              disabled={!!busy}
+              data-testid="run.cancel"
+            >
               <Icon name="stop-run" size={14} />
               {t('run.cancel')}
             </button>
           </>
         ) : null}
-        <a className="btn ghost" href={routePath({ name: 'editor', task: run.task })} onClick={(e) => { e.preventDefault(); navigate({ name: 'editor', task: run.task }); }}>
+        <a
+          className="btn ghost"
+          href={routePath({ name: 'editor', task: run.task })}
+          onClick={(e) => {
+            e.preventDefault();
+            navigate({ name: 'editor', task: run.task });
+          }}
+        >
           <Icon name="editor" size={14} />
           {t('run.openTask')}
         </a>
       </header>
-      {actionError ? <div className="run-error" data-testid="run.actionError">{actionError}</div> : null}
-      {run.reason && ended ? <div className={`run-reason st-${runState}`} data-testid="run.reason">{run.reason}</div> : null}
+      {actionError ? (
+        <div className="run-error" data-testid="run.actionError">
+          {actionError}
+        </div>
+      ) : null}
+      {run.reason && ended ? (
+        <div className={`run-reason st-${runState}`} data-testid="run.reason">
+          {run.reason}
+        </div>
+      ) : null}
       <div className="run-body">
         <div className="run-main">
           <div className="run-canvas">
-            {task ? <RunCanvas task={task} follow={follow} /> : <Empty text={taskError ? t('run.taskMissing', { task: run.task, message: taskError }) : t('run.loading')} muted />}
+            {task ? (
+              <RunCanvas task={task} follow={follow} />
+            ) : (
+              <Empty
+                text={taskError ? t('run.taskMissing', { task: run.task, message: taskError }) : t('run.loading')}
+                muted
+              />
+            )}
             {noHistory ? <div className="run-note">{t('run.noHistory')}</div> : null}
           </div>
           <div className="run-scrubber" data-testid="run.timeline">
-            <button type="button" className="btn ghost sm icon" onClick={() => { setPlaying(false); setPos(0); }} title={t('run.toStart')} aria-label={t('run.toStart')} data-testid="run.toStart">
+            <button
+              type="button"
+              className="btn ghost sm icon"
+              onClick={() => {
+                setPlaying(false);
+                setPos(0);
+              }}
+              title={t('run.toStart')}
+              aria-label={t('run.toStart')}
+              data-testid="run.toStart"
+            >
               <Icon name="undo" size={14} />
             </button>
-            <button type="button"
+            <button
+              type="button"
               className="btn sm"
               onClick={() => {
                 if (playing) setPlaying(false);
@@ -241,9 +343,18 @@ export function RunView({ id }: { readonly id: string }) {
               data-testid="run.scrubber"
             />
             <span className="run-pos mono" data-testid="run.position">
-              {t('run.position', { at, n: events.length, time: formatSeconds(at ? times[at - 1] ?? 0 : 0) })}
+              {t('run.position', { at, n: events.length, time: formatSeconds(at ? (times[at - 1] ?? 0) : 0) })}
             </span>
-            <button type="button" className={`btn sm ${pos === null ? 'on' : ''}`} onClick={() => { setPlaying(false); setPos(null); }} data-testid="run.live" aria-pressed={pos === null}>
+            <button
+              type="button"
+              className={`btn sm ${pos === null ? 'on' : ''}`}
+              onClick={() => {
+                setPlaying(false);
+                setPos(null);
+              }}
+              data-testid="run.live"
+              aria-pressed={pos === null}
+            >
               {ended ? t('run.end') : t('run.live')}
             </button>
           </div>
@@ -270,11 +381,14 @@ export function RunView({ id }: { readonly id: string }) {
             {events.map((e, i) => {
               const line = describeEvent(e, t, eventNames, lang);
               return (
-// biome-ignore lint/a11y/useKeyWithClickEvents: a click on an event is the pointer's way to go to it; the keyboard's is the timeline slider and the player's buttons
+                // biome-ignore lint/a11y/useKeyWithClickEvents: a click on an event is the pointer's way to go to it; the keyboard's is the timeline slider and the player's buttons
                 <li
                   key={e.seq ?? `i${i}`}
                   className={`${i < at ? 'past' : 'future'} ${i === at - 1 ? 'current' : ''} ${line.tone ?? ''}`}
-                  onClick={() => { setPlaying(false); setPos(i + 1 >= events.length ? null : i + 1); }}
+                  onClick={() => {
+                    setPlaying(false);
+                    setPos(i + 1 >= events.length ? null : i + 1);
+                  }}
                   data-testid="run.event"
                   data-seq={e.seq ?? ''}
                   data-type={e.type}

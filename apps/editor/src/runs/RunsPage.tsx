@@ -78,7 +78,9 @@ export function RunsPage() {
   const shown = useMemo(() => {
     const list = [...(runs ?? [])].filter((r) => filter === 'all' || r.state === filter);
     // Newest first when the server says when; otherwise in the server's order, reversed.
-    return list.every((r) => r.createdAt) ? list.sort((a, b) => Date.parse(b.createdAt!) - Date.parse(a.createdAt!)) : list.reverse();
+    return list.every((r) => r.createdAt)
+      ? list.sort((a, b) => Date.parse(b.createdAt!) - Date.parse(a.createdAt!))
+      : list.reverse();
   }, [runs, filter]);
   const name = (id: string) => nameOf(kb, id, lang);
 
@@ -91,7 +93,13 @@ export function RunsPage() {
           <label className="muted" htmlFor="runs-filter">
             {t('runs.filter')}
           </label>
-          <select id="runs-filter" className="select" value={filter} onChange={(e) => setFilter(e.target.value as RunState | 'all')} data-testid="runs.filter">
+          <select
+            id="runs-filter"
+            className="select"
+            value={filter}
+            onChange={(e) => setFilter(e.target.value as RunState | 'all')}
+            data-testid="runs.filter"
+          >
             <option value="all">{t('runs.filter.all')}</option>
             {STATES.map((s) => (
               <option key={s} value={s}>
@@ -99,7 +107,13 @@ export function RunsPage() {
               </option>
             ))}
           </select>
-          <button type="button" className="btn ghost icon" onClick={() => void load()} title={t('runs.refresh')} aria-label={t('runs.refresh')}>
+          <button
+            type="button"
+            className="btn ghost icon"
+            onClick={() => void load()}
+            title={t('runs.refresh')}
+            aria-label={t('runs.refresh')}
+          >
             <Icon name="refresh" size={14} />
           </button>
         </div>
@@ -130,18 +144,32 @@ export function RunsPage() {
                 </thead>
                 <tbody>
                   {shown.map((r) => (
-                    <tr key={r.id} className="clickable" onClick={() => navigate({ name: 'run', id: r.id })} data-testid={`runs.row.${r.id}`} data-state={r.state}>
+                    <tr
+                      key={r.id}
+                      className="clickable"
+                      onClick={() => navigate({ name: 'run', id: r.id })}
+                      data-testid={`runs.row.${r.id}`}
+                      data-state={r.state}
+                    >
                       <td>
                         <span className={`run-state st-${r.state}`}>{t(`run.state.${r.state}` as MessageKey)}</span>
                       </td>
                       <th>
-                        <a href={routePath({ name: 'run', id: r.id })} onClick={(e) => e.preventDefault()} className="mono">
+                        <a
+                          href={routePath({ name: 'run', id: r.id })}
+                          onClick={(e) => e.preventDefault()}
+                          className="mono"
+                        >
                           {r.task}
                         </a>
                       </th>
-                      <td className="runs-args">{r.args ? formatArgs(r.args, name) : <span className="muted">–</span>}</td>
+                      <td className="runs-args">
+                        {r.args ? formatArgs(r.args, name) : <span className="muted">–</span>}
+                      </td>
                       <td>{startedByText(r, t)}</td>
-                      <td>{r.createdAt ? new Date(r.createdAt).toLocaleString(lang) : <span className="muted">–</span>}</td>
+                      <td>
+                        {r.createdAt ? new Date(r.createdAt).toLocaleString(lang) : <span className="muted">–</span>}
+                      </td>
                       <td className="mono">{runDuration(r, t, now) ?? <span className="muted">–</span>}</td>
                     </tr>
                   ))}

@@ -32,7 +32,10 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
   switch (e.type) {
     case 'task_created': {
       const call = (e['call'] as { task?: string; args?: Record<string, unknown> } | undefined) ?? {};
-      return { icon: 'start-run', text: t('run.ev.created', { task: call.task ?? '', args: formatArgs(call.args ?? {}, name) }) };
+      return {
+        icon: 'start-run',
+        text: t('run.ev.created', { task: call.task ?? '', args: formatArgs(call.args ?? {}, name) }),
+      };
     }
     case 'task_planned': {
       const plan = e['plan'] as { steps?: { robot: string }[] } | undefined;
@@ -42,18 +45,43 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
     case 'task_state': {
       const state = str(e['state']);
       const reason = str(e['reason']);
-      const tone = state === 'done' ? 'ok' : state === 'failed' || state === 'cancelled' ? 'bad' : state === 'blocked' ? 'warn' : undefined;
-      return { icon: state === 'done' ? 'check-circle' : state === 'failed' ? 'error' : 'runs', text: t('run.ev.state', { state: t(`run.state.${state}` as MessageKey) }) + (reason ? ` — ${reason}` : ''), ...(tone ? { tone } : {}) };
+      const tone =
+        state === 'done'
+          ? 'ok'
+          : state === 'failed' || state === 'cancelled'
+            ? 'bad'
+            : state === 'blocked'
+              ? 'warn'
+              : undefined;
+      return {
+        icon: state === 'done' ? 'check-circle' : state === 'failed' ? 'error' : 'runs',
+        text: t('run.ev.state', { state: t(`run.state.${state}` as MessageKey) }) + (reason ? ` — ${reason}` : ''),
+        ...(tone ? { tone } : {}),
+      };
     }
     case 'node_state': {
       const state = str(e['state']);
       const node = str(e['node']);
-      const key: MessageKey = state === 'entered' ? 'run.ev.entered' : state === 'left' ? 'run.ev.left' : 'run.ev.nodeFailed';
+      const key: MessageKey =
+        state === 'entered' ? 'run.ev.entered' : state === 'left' ? 'run.ev.left' : 'run.ev.nodeFailed';
       const detail = str(e['detail']);
-      return { icon: str(e['kind']) || 'unknown', text: t(key, { node: names.node(node) }) + (detail ? ` — ${detail}` : ''), node, ...(state === 'failed' ? { tone: 'bad' as const } : {}) };
+      return {
+        icon: str(e['kind']) || 'unknown',
+        text: t(key, { node: names.node(node) }) + (detail ? ` — ${detail}` : ''),
+        node,
+        ...(state === 'failed' ? { tone: 'bad' as const } : {}),
+      };
     }
     case 'action_sent':
-      return { icon: 'robot', text: t('run.ev.sent', { robot: name(str(e['robot'])), skill: skill(str(e['skill'])), location: name(str(e['location'])) }), node: str(e['step']) };
+      return {
+        icon: 'robot',
+        text: t('run.ev.sent', {
+          robot: name(str(e['robot'])),
+          skill: skill(str(e['skill'])),
+          location: name(str(e['location'])),
+        }),
+        node: str(e['step']),
+      };
     case 'action_state': {
       const status = str(e['status']);
       const outcome = str(e['outcome']);
@@ -61,7 +89,14 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
       const tone = status === 'finished' ? 'ok' : status === 'failed' ? 'bad' : undefined;
       return {
         icon: 'robot',
-        text: t('run.ev.action', { robot: name(str(e['robot'])), step: step(str(e['step'])), status: t(`run.action.${status}` as MessageKey) }) + (outcome && outcome !== 'success' ? ` (${outcome})` : '') + (detail ? ` — ${detail}` : ''),
+        text:
+          t('run.ev.action', {
+            robot: name(str(e['robot'])),
+            step: step(str(e['step'])),
+            status: t(`run.action.${status}` as MessageKey),
+          }) +
+          (outcome && outcome !== 'success' ? ` (${outcome})` : '') +
+          (detail ? ` — ${detail}` : ''),
         node: str(e['step']),
         ...(tone ? { tone } : {}),
       };
@@ -69,21 +104,49 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
     case 'kb_change': {
       const c = (e['change'] as Record<string, unknown> | undefined) ?? {};
       if (c['type'] === 'property_set') {
-        const shown = (v: unknown) => (typeof v === 'string' ? name(v) : v === undefined || v === null ? '–' : JSON.stringify(v));
-        return { icon: 'kb', text: t('run.ev.kb', { instance: name(str(c['instance'])), property: str(c['property']), before: shown(c['before']), after: shown(c['after']) }) };
+        const shown = (v: unknown) =>
+          typeof v === 'string' ? name(v) : v === undefined || v === null ? '–' : JSON.stringify(v);
+        return {
+          icon: 'kb',
+          text: t('run.ev.kb', {
+            instance: name(str(c['instance'])),
+            property: str(c['property']),
+            before: shown(c['before']),
+            after: shown(c['after']),
+          }),
+        };
       }
       return { icon: 'kb', text: t('run.ev.kbOther', { what: str(c['type']) }) };
     }
     case 'kb_conflict':
-      return { icon: 'warning', text: t('run.ev.conflict', { step: names.node(str(e['step'])), reason: str(e['reason']) }), node: str(e['step']), tone: 'warn' };
+      return {
+        icon: 'warning',
+        text: t('run.ev.conflict', { step: names.node(str(e['step'])), reason: str(e['reason']) }),
+        node: str(e['step']),
+        tone: 'warn',
+      };
     case 'speech':
-      return { icon: 'voice', text: `“${textIn(e['text'], lang)}”`, ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}) };
+      return {
+        icon: 'voice',
+        text: `“${textIn(e['text'], lang)}”`,
+        ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}),
+      };
     case 'worker_step': {
       const state = str(e['state']);
-      return { icon: 'interaction', text: t('run.ev.worker', { text: textIn(e['text'], lang), state: t(`run.worker.${state}` as MessageKey) }), node: str(e['node']) || str(e['step']), ...(state === 'timed_out' ? { tone: 'warn' as const } : {}) };
+      return {
+        icon: 'interaction',
+        text: t('run.ev.worker', { text: textIn(e['text'], lang), state: t(`run.worker.${state}` as MessageKey) }),
+        node: str(e['node']) || str(e['step']),
+        ...(state === 'timed_out' ? { tone: 'warn' as const } : {}),
+      };
     }
     case 'transfer_of_control':
-      return { icon: 'warning', text: t('run.ev.blocked', { step: names.node(str(e['step'])), reason: str(e['reason']) }), node: str(e['step']), tone: 'warn' };
+      return {
+        icon: 'warning',
+        text: t('run.ev.blocked', { step: names.node(str(e['step'])), reason: str(e['reason']) }),
+        node: str(e['step']),
+        tone: 'warn',
+      };
     default:
       return { icon: 'unknown', text: e.type };
   }

@@ -21,28 +21,91 @@ function events(): RunEvent[] {
     { type: 'node_state', task: 'r1', node: 'start', state: 'left' },
     { type: 'node_state', task: 'r1', node: 'to_station', state: 'entered' },
     { type: 'node_state', task: 'r1', node: 'to_station', state: 'left' },
-    { type: 'action_sent', task: 'r1', step: 'to_station:one_go', robot: 'MobiPick', skill: 'move', location: 'Storage' },
+    {
+      type: 'action_sent',
+      task: 'r1',
+      step: 'to_station:one_go',
+      robot: 'MobiPick',
+      skill: 'move',
+      location: 'Storage',
+    },
     { type: 'node_state', task: 'r1', node: 'to_station:one_go', state: 'entered' },
-    { type: 'action_state', task: 'r1', step: 'to_station:one_go', robot: 'MobiPick', status: 'finished', outcome: 'success' },
+    {
+      type: 'action_state',
+      task: 'r1',
+      step: 'to_station:one_go',
+      robot: 'MobiPick',
+      status: 'finished',
+      outcome: 'success',
+    },
     { type: 'node_state', task: 'r1', node: 'to_station:one_go', state: 'left' },
-    { type: 'action_sent', task: 'r1', step: 'to_station:one_grab', robot: 'MobiPick', skill: 'grab', location: 'Storage' },
+    {
+      type: 'action_sent',
+      task: 'r1',
+      step: 'to_station:one_grab',
+      robot: 'MobiPick',
+      skill: 'grab',
+      location: 'Storage',
+    },
     { type: 'node_state', task: 'r1', node: 'to_station:one_grab', state: 'entered' },
-    { type: 'action_state', task: 'r1', step: 'to_station:one_grab', robot: 'MobiPick', status: 'failed', outcome: 'error', detail: 'gripper jammed' },
-    { type: 'transfer_of_control', task: 'r1', step: 'to_station:one_grab', reason: 'MobiPick reported error', options: ['retry', 'skip', 'abort'] },
+    {
+      type: 'action_state',
+      task: 'r1',
+      step: 'to_station:one_grab',
+      robot: 'MobiPick',
+      status: 'failed',
+      outcome: 'error',
+      detail: 'gripper jammed',
+    },
+    {
+      type: 'transfer_of_control',
+      task: 'r1',
+      step: 'to_station:one_grab',
+      reason: 'MobiPick reported error',
+      options: ['retry', 'skip', 'abort'],
+    },
     { type: 'task_state', task: 'r1', state: 'blocked' },
     { type: 'task_state', task: 'r1', state: 'running' },
-    { type: 'action_state', task: 'r1', step: 'to_station:one_grab', robot: 'MobiPick', status: 'finished', outcome: 'success' },
+    {
+      type: 'action_state',
+      task: 'r1',
+      step: 'to_station:one_grab',
+      robot: 'MobiPick',
+      status: 'finished',
+      outcome: 'success',
+    },
     { type: 'node_state', task: 'r1', node: 'to_station:one_grab', state: 'left' },
-    { type: 'kb_change', task: 'r1', change: { type: 'property_set', instance: 'EdelGold B-', property: 'location', before: 'Storage', after: 'MobiPick' } },
+    {
+      type: 'kb_change',
+      task: 'r1',
+      change: {
+        type: 'property_set',
+        instance: 'EdelGold B-',
+        property: 'location',
+        before: 'Storage',
+        after: 'MobiPick',
+      },
+    },
     { type: 'speech', task: 'r1', node: 'hand_to_inspector', text: { en: 'Handing over', de: 'Übergabe' } },
   ];
-  return raw.map((e, i) => ({ ...e, seq: 100 + i, at: new Date(Date.UTC(2026, 0, 1, 8, 0, i * 2)).toISOString() }) as RunEvent);
+  return raw.map(
+    (e, i) => ({ ...e, seq: 100 + i, at: new Date(Date.UTC(2026, 0, 1, 8, 0, i * 2)).toISOString() }) as RunEvent,
+  );
 }
 
 describe('a run folded into what the canvas shows', () => {
   it('lights up nodes as they are entered and a call node while its subtask still has steps to do', () => {
     const all = events();
-    const upTo = (type: string, node: string, state?: string) => all.slice(0, all.findIndex((e) => e.type === type && (e['node'] ?? e['step']) === node && (state === undefined || e['state'] === state || e['status'] === state)) + 1);
+    const upTo = (type: string, node: string, state?: string) =>
+      all.slice(
+        0,
+        all.findIndex(
+          (e) =>
+            e.type === type &&
+            (e['node'] ?? e['step']) === node &&
+            (state === undefined || e['state'] === state || e['status'] === state),
+        ) + 1,
+      );
     let s = nodeStates(snapshot(upTo('node_state', 'start', 'entered')), ids);
     expect(s.get('start')?.state).toBe('running');
     expect(s.has('to_station')).toBe(false);
@@ -60,7 +123,11 @@ describe('a run folded into what the canvas shows', () => {
     const blockedAt = all.findIndex((e) => e.type === 'task_state' && e['state'] === 'blocked') + 1;
     const blocked = snapshot(all.slice(0, blockedAt));
     expect(blocked.state).toBe('blocked');
-    expect(blocked.blocked).toEqual({ step: 'to_station:one_grab', reason: 'MobiPick reported error', options: ['retry', 'skip', 'abort'] });
+    expect(blocked.blocked).toEqual({
+      step: 'to_station:one_grab',
+      reason: 'MobiPick reported error',
+      options: ['retry', 'skip', 'abort'],
+    });
     expect(nodeStates(blocked, ids).get('to_station')?.state).toBe('blocked');
     const after = snapshot(all);
     expect(after.blocked).toBeNull();

@@ -26,7 +26,10 @@ export interface RunSnapshot {
   readonly steps: ReadonlyMap<string, string>;
   readonly speech: readonly { readonly seq: number; readonly node?: string; readonly text: string }[];
   readonly kbChanges: readonly { readonly seq: number; readonly change: Readonly<Record<string, unknown>> }[];
-  readonly workerSteps: ReadonlyMap<string, { readonly node?: string; readonly text: string; readonly state: string; readonly options?: readonly string[] }>;
+  readonly workerSteps: ReadonlyMap<
+    string,
+    { readonly node?: string; readonly text: string; readonly state: string; readonly options?: readonly string[] }
+  >;
   readonly blocked: { readonly step: string; readonly reason: string; readonly options: readonly Resolution[] } | null;
 }
 
@@ -52,7 +55,12 @@ const ACTION_STATE: Readonly<Record<string, NodeRunState>> = {
   cancelled: 'cancelled',
 };
 const NODE_STATE: Readonly<Record<string, NodeRunState>> = { entered: 'running', left: 'done', failed: 'failed' };
-const WORKER_STATE: Readonly<Record<string, NodeRunState>> = { waiting: 'waiting', done: 'done', timed_out: 'failed', cancelled: 'cancelled' };
+const WORKER_STATE: Readonly<Record<string, NodeRunState>> = {
+  waiting: 'waiting',
+  done: 'done',
+  timed_out: 'failed',
+  cancelled: 'cancelled',
+};
 
 /** The run after `events` (in `seq` order), as far as they go. */
 export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot {
@@ -66,7 +74,8 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
   const speech: { seq: number; node?: string; text: string }[] = [];
   const kbChanges: { seq: number; change: Record<string, unknown> }[] = [];
   const workerSteps = new Map<string, { node?: string; text: string; state: string; options?: readonly string[] }>();
-  const set = (key: string, s: NodeRunState, seq: number, detail?: string) => keys.set(key, { state: s, seq, ...(detail ? { detail } : {}) });
+  const set = (key: string, s: NodeRunState, seq: number, detail?: string) =>
+    keys.set(key, { state: s, seq, ...(detail ? { detail } : {}) });
 
   events.forEach((e, i) => {
     const seq = typeof e.seq === 'number' ? e.seq : i;
@@ -88,7 +97,8 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
         const s = NODE_STATE[String(e['state'])];
         const key = String(e['node']);
         // A node left after failing stays failed.
-        if (s && !(s === 'done' && keys.get(key)?.state === 'failed')) set(key, s, seq, typeof e['detail'] === 'string' ? (e['detail'] as string) : undefined);
+        if (s && !(s === 'done' && keys.get(key)?.state === 'failed'))
+          set(key, s, seq, typeof e['detail'] === 'string' ? (e['detail'] as string) : undefined);
         break;
       }
       case 'action_sent': {
@@ -102,7 +112,12 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
         const status = String(e['status']);
         steps.set(key, status);
         const s = ACTION_STATE[status];
-        const detail = typeof e['detail'] === 'string' ? (e['detail'] as string) : typeof e['outcome'] === 'string' && e['outcome'] !== 'success' ? (e['outcome'] as string) : undefined;
+        const detail =
+          typeof e['detail'] === 'string'
+            ? (e['detail'] as string)
+            : typeof e['outcome'] === 'string' && e['outcome'] !== 'success'
+              ? (e['outcome'] as string)
+              : undefined;
         if (s) set(key, s, seq, detail);
         break;
       }
@@ -116,13 +131,22 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
         const key = String(e['step']);
         const node = typeof e['node'] === 'string' ? (e['node'] as string) : key;
         const ws = String(e['state']);
-        workerSteps.set(key, { node, text: textIn(e['text'], lang), state: ws, ...(Array.isArray(e['options']) ? { options: e['options'] as string[] } : {}) });
+        workerSteps.set(key, {
+          node,
+          text: textIn(e['text'], lang),
+          state: ws,
+          ...(Array.isArray(e['options']) ? { options: e['options'] as string[] } : {}),
+        });
         const s = WORKER_STATE[ws];
         if (s) set(node, s, seq, textIn(e['text'], lang));
         break;
       }
       case 'speech':
-        speech.push({ seq, ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}), text: textIn(e['text'], lang) });
+        speech.push({
+          seq,
+          ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}),
+          text: textIn(e['text'], lang),
+        });
         break;
       case 'kb_change':
         kbChanges.push({ seq, change: (e['change'] as Record<string, unknown>) ?? {} });
@@ -134,7 +158,15 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
   return { state, reason, paused, plan, keys, steps, speech, kbChanges, workerSteps, blocked };
 }
 
-const RANK: Readonly<Record<NodeRunState, number>> = { failed: 6, blocked: 5, waiting: 4, running: 3, cancelled: 2, skipped: 1, done: 0 };
+const RANK: Readonly<Record<NodeRunState, number>> = {
+  failed: 6,
+  blocked: 5,
+  waiting: 4,
+  running: 3,
+  cancelled: 2,
+  skipped: 1,
+  done: 0,
+};
 const FINISHED: readonly string[] = ['finished', 'skipped', 'cancelled'];
 
 /**
@@ -143,7 +175,10 @@ const FINISHED: readonly string[] = ['finished', 'skipped', 'cancelled'];
  * not all finished yet is still running once it has started (a subtask call between two of its
  * actions, a paused run); the detail is that of the latest event inside.
  */
-export function nodeStates(snap: RunSnapshot, nodeIds: Iterable<string>): Map<string, { state: NodeRunState; detail?: string; inner?: string }> {
+export function nodeStates(
+  snap: RunSnapshot,
+  nodeIds: Iterable<string>,
+): Map<string, { state: NodeRunState; detail?: string; inner?: string }> {
   const ids = new Set(nodeIds);
   const out = new Map<string, { state: NodeRunState; detail?: string; inner?: string; seq: number; rank: number }>();
   for (const [key, k] of snap.keys) {
@@ -153,17 +188,29 @@ export function nodeStates(snap: RunSnapshot, nodeIds: Iterable<string>): Map<st
     const rank = RANK[k.state];
     const inner = key !== id && !key.startsWith(`${id}#`) ? key : undefined;
     if (!prev || rank > prev.rank || (rank === prev.rank && k.seq > prev.seq)) {
-      out.set(id, { state: k.state, seq: k.seq, rank, ...(k.detail ? { detail: k.detail } : prev?.detail ? { detail: prev.detail } : {}), ...(inner ? { inner } : prev?.inner ? { inner: prev.inner } : {}) });
+      out.set(id, {
+        state: k.state,
+        seq: k.seq,
+        rank,
+        ...(k.detail ? { detail: k.detail } : prev?.detail ? { detail: prev.detail } : {}),
+        ...(inner ? { inner } : prev?.inner ? { inner: prev.inner } : {}),
+      });
     }
   }
   if (snap.plan && snap.state !== 'done' && snap.state !== 'cancelled') {
     for (const step of snap.plan.steps) {
       const id = topNodeOf(step.key);
       const v = out.get(id);
-      if (v && v.rank < RANK.running && !FINISHED.includes(snap.steps.get(step.key) ?? '')) out.set(id, { ...v, state: 'running', rank: RANK.running });
+      if (v && v.rank < RANK.running && !FINISHED.includes(snap.steps.get(step.key) ?? ''))
+        out.set(id, { ...v, state: 'running', rank: RANK.running });
     }
   }
-  return new Map([...out].map(([id, v]) => [id, { state: v.state, ...(v.detail ? { detail: v.detail } : {}), ...(v.inner ? { inner: v.inner } : {}) }]));
+  return new Map(
+    [...out].map(([id, v]) => [
+      id,
+      { state: v.state, ...(v.detail ? { detail: v.detail } : {}), ...(v.inner ? { inner: v.inner } : {}) },
+    ]),
+  );
 }
 
 /** Seconds from the first event to each event (`at` as ISO time); 0 where the server sends none. */

@@ -43,7 +43,8 @@ export function useRunEvents(id: string): RunEvents {
       add([e as RunEvent]);
       // The run's own fields (state, steps, duration, paused) follow its events; the executor says
       // "pausing …" in its own words (speech without a node).
-      if (e.type === 'task_state' || e.type === 'task_planned' || (e.type === 'speech' && !e['node'])) void studio.run(id).then(setRun, () => {});
+      if (e.type === 'task_state' || e.type === 'task_planned' || (e.type === 'speech' && !e['node']))
+        void studio.run(id).then(setRun, () => {});
     },
     [id, add],
   );

@@ -61,7 +61,9 @@ export function ScenarioPage() {
                         <small>
                           <span className={`dot ${r.online ? 'online' : 'offline'}`} />
                           {r.online ? t('scenario.online') : t('scenario.offline')}
-                          {typeof r.location === 'string' ? ` · ${t('scenario.at', { location: location(r.location)?.name ?? r.location })}` : ''}
+                          {typeof r.location === 'string'
+                            ? ` · ${t('scenario.at', { location: location(r.location)?.name ?? r.location })}`
+                            : ''}
                         </small>
                       </div>
                     </th>

@@ -18,7 +18,8 @@ export function ConflictBanner() {
   const [comparing, setComparing] = useState(false);
   if (!conflict && saveError && doc) return <SaveRefused message={saveError} />;
   if (!conflict || !doc) return null;
-  const title = conflict.kind === 'changed_elsewhere' ? t('disk.changed.title', { task: doc.id }) : t('save.conflict.title');
+  const title =
+    conflict.kind === 'changed_elsewhere' ? t('disk.changed.title', { task: doc.id }) : t('save.conflict.title');
   const body =
     conflict.kind === 'changed_elsewhere'
       ? dirty
@@ -33,7 +34,12 @@ export function ConflictBanner() {
         </h3>
         <p data-testid="conflict.message">{body}</p>
         <div className="actions">
-          <button type="button" className="btn sm primary" onClick={() => void reloadFromServer()} data-testid="conflict.reload">
+          <button
+            type="button"
+            className="btn sm primary"
+            onClick={() => void reloadFromServer()}
+            data-testid="conflict.reload"
+          >
             <Icon name="refresh" size={14} />
             {conflict.kind === 'changed_elsewhere' ? t('disk.reload') : t('save.conflict.reload')}
           </button>
@@ -41,7 +47,12 @@ export function ConflictBanner() {
             <Icon name="compare" size={14} />
             {t('save.conflict.compare')}
           </button>
-          <button type="button" className="btn sm danger" onClick={() => void save({ force: true })} data-testid="conflict.overwrite">
+          <button
+            type="button"
+            className="btn sm danger"
+            onClick={() => void save({ force: true })}
+            data-testid="conflict.overwrite"
+          >
             {t('save.conflict.overwrite')}
           </button>
           <button type="button" className="btn sm ghost" onClick={dismissConflict} data-testid="conflict.dismiss">
@@ -128,7 +139,12 @@ function SaveRefused({ message }: { readonly message: string }) {
       </h3>
       <p>{t('save.invalid', { message })}</p>
       <div className="actions">
-        <button type="button" className="btn sm ghost" onClick={() => useEditor.setState({ saveError: null })} data-testid="save.refused.dismiss">
+        <button
+          type="button"
+          className="btn sm ghost"
+          onClick={() => useEditor.setState({ saveError: null })}
+          data-testid="save.refused.dismiss"
+        >
           {t('save.conflict.dismiss')}
         </button>
       </div>

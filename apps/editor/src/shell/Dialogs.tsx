@@ -7,18 +7,44 @@ import { useT } from '../i18n/useT.ts';
  * `validate` returns the problem with the input in words, or null when it is fine.
  */
 type Request =
-  | { kind: 'prompt'; title: string; label: string; initial: string; confirm: string; validate: (v: string) => string | null; resolve: (v: string | null) => void }
-  | { kind: 'confirm'; title: string; body: ReactNode; confirm: string; danger: boolean; resolve: (ok: boolean) => void }
+  | {
+      kind: 'prompt';
+      title: string;
+      label: string;
+      initial: string;
+      confirm: string;
+      validate: (v: string) => string | null;
+      resolve: (v: string | null) => void;
+    }
+  | {
+      kind: 'confirm';
+      title: string;
+      body: ReactNode;
+      confirm: string;
+      danger: boolean;
+      resolve: (ok: boolean) => void;
+    }
   | { kind: 'alert'; title: string; body: ReactNode; resolve: () => void };
 
 const useDialogs = create<{ current: Request | null }>(() => ({ current: null }));
 
 export const dialogs = {
-  prompt: (o: { title: string; label: string; initial?: string; confirm: string; validate?: (v: string) => string | null }) =>
-    new Promise<string | null>((resolve) => useDialogs.setState({ current: { kind: 'prompt', initial: '', validate: () => null, ...o, resolve } })),
+  prompt: (o: {
+    title: string;
+    label: string;
+    initial?: string;
+    confirm: string;
+    validate?: (v: string) => string | null;
+  }) =>
+    new Promise<string | null>((resolve) =>
+      useDialogs.setState({ current: { kind: 'prompt', initial: '', validate: () => null, ...o, resolve } }),
+    ),
   confirm: (o: { title: string; body: ReactNode; confirm: string; danger?: boolean }) =>
-    new Promise<boolean>((resolve) => useDialogs.setState({ current: { kind: 'confirm', danger: false, ...o, resolve } })),
-  alert: (o: { title: string; body: ReactNode }) => new Promise<void>((resolve) => useDialogs.setState({ current: { kind: 'alert', ...o, resolve } })),
+    new Promise<boolean>((resolve) =>
+      useDialogs.setState({ current: { kind: 'confirm', danger: false, ...o, resolve } }),
+    ),
+  alert: (o: { title: string; body: ReactNode }) =>
+    new Promise<void>((resolve) => useDialogs.setState({ current: { kind: 'alert', ...o, resolve } })),
 };
 
 function close() {
@@ -68,8 +94,19 @@ function DialogView({ request }: { readonly request: Request }) {
   };
   return (
     // biome-ignore lint/a11y/noStaticElementInteractions: a press on the backdrop is the pointer's way to cancel; the keyboard's is Escape and the Cancel button
-    <div className="backdrop" onMouseDown={(e) => e.target === e.currentTarget && cancel()} onKeyDown={(e) => e.key === 'Escape' && cancel()}>
-      <form className="dialog" role="dialog" aria-modal="true" aria-labelledby="dialog-title" onSubmit={submit} data-testid="dialog">
+    <div
+      className="backdrop"
+      onMouseDown={(e) => e.target === e.currentTarget && cancel()}
+      onKeyDown={(e) => e.key === 'Escape' && cancel()}
+    >
+      <form
+        className="dialog"
+        role="dialog"
+        aria-modal="true"
+        aria-labelledby="dialog-title"
+        onSubmit={submit}
+        data-testid="dialog"
+      >
         <header>
           <h2 id="dialog-title">{request.title}</h2>
         </header>
@@ -105,7 +142,12 @@ function DialogView({ request }: { readonly request: Request }) {
               {t('dialog.cancel')}
             </button>
           ) : null}
-          <button type="submit" className={`btn ${request.kind === 'confirm' && request.danger ? 'danger' : 'primary'}`} ref={confirm} data-testid="dialog.confirm">
+          <button
+            type="submit"
+            className={`btn ${request.kind === 'confirm' && request.danger ? 'danger' : 'primary'}`}
+            ref={confirm}
+            data-testid="dialog.confirm"
+          >
             {request.kind === 'alert' ? t('dialog.ok') : request.confirm}
           </button>
         </footer>

@@ -34,7 +34,9 @@ export function EditorView({ taskId }: { readonly taskId: string | undefined }) 
 
 const isTyping = (e: KeyboardEvent) => {
   const el = e.target as HTMLElement | null;
-  return !!el && (el.tagName === 'INPUT' || el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable);
+  return (
+    !!el && (el.tagName === 'INPUT' || el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable)
+  );
 };
 
 /** Changes that delete the selected edges, then the selected nodes (with the transitions into them). */
@@ -43,7 +45,9 @@ function deleteChanges(task: TaskDefinition, nodes: readonly string[], edgesSel:
   const cut: TaskChange[] = [];
   for (const n of task.nodes) {
     // Last slot first, so that the slot numbers of the others stay valid.
-    for (const h of [...handlesOf(n)].reverse()) if (h.target && edgeSet.has(edgeId(n.id, h.id)) && !nodes.includes(n.id)) cut.push(...connectChanges(applyEdits(task, cut).task, n.id, h.id, undefined));
+    for (const h of [...handlesOf(n)].reverse())
+      if (h.target && edgeSet.has(edgeId(n.id, h.id)) && !nodes.includes(n.id))
+        cut.push(...connectChanges(applyEdits(task, cut).task, n.id, h.id, undefined));
   }
   const after = applyEdits(task, cut).task;
   return [...cut, ...(nodes.length ? removeNodesChanges(after, nodes) : [])];
@@ -133,7 +137,8 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
         }
       } else if (mod && key === 'a') s.select(s.task.nodes.map((n) => n.id));
       else if (key === 'delete' || key === 'backspace') {
-        if (s.selectedNodes.length || s.selectedEdges.length) s.apply(deleteChanges(s.task, s.selectedNodes, s.selectedEdges), { select: [] });
+        if (s.selectedNodes.length || s.selectedEdges.length)
+          s.apply(deleteChanges(s.task, s.selectedNodes, s.selectedEdges), { select: [] });
       } else if (key === 'f' && !mod && !e.altKey) fit();
       else if (key === 'escape') s.select([]);
       else return;
@@ -152,9 +157,24 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
         <p>{t('editor.empty.body')}</p>
       </div>
     );
-  else if (status === 'missing') center = <div className="empty" style={{ height: '100%' }}>{t('editor.notFound', { task: taskId })}</div>;
-  else if (status === 'failed') center = <div className="empty" style={{ height: '100%' }}>{error}</div>;
-  else if (status !== 'ready' || !task || !doc) center = <div className="empty muted" style={{ height: '100%' }}>{t('editor.loading', { task: taskId })}</div>;
+  else if (status === 'missing')
+    center = (
+      <div className="empty" style={{ height: '100%' }}>
+        {t('editor.notFound', { task: taskId })}
+      </div>
+    );
+  else if (status === 'failed')
+    center = (
+      <div className="empty" style={{ height: '100%' }}>
+        {error}
+      </div>
+    );
+  else if (status !== 'ready' || !task || !doc)
+    center = (
+      <div className="empty muted" style={{ height: '100%' }}>
+        {t('editor.loading', { task: taskId })}
+      </div>
+    );
   else
     center = (
       <>

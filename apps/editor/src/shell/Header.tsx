@@ -48,7 +48,12 @@ export function Header({ route }: { readonly route: Route }) {
       ) : null}
       <nav className="nav" aria-label="Views">
         {NAV.map((item) => {
-          const to: Route = item.name === 'editor' ? (openTask ? { name: 'editor', task: openTask } : { name: 'editor' }) : ({ name: item.name } as Route);
+          const to: Route =
+            item.name === 'editor'
+              ? openTask
+                ? { name: 'editor', task: openTask }
+                : { name: 'editor' }
+              : ({ name: item.name } as Route);
           const label = t(`nav.${item.name}`);
           return (
             <a
@@ -70,7 +75,14 @@ export function Header({ route }: { readonly route: Route }) {
       {session?.user ? <span className="header-user">{t('login.signedInAs', { user: session.user })}</span> : null}
       <fieldset className="lang-switch" aria-label={t('lang.label')}>
         {LANGS.map((l) => (
-          <button type="button" key={l} aria-pressed={lang === l} title={t(`lang.${l}`)} data-testid={`lang.${l}`} onClick={() => setLang(l)}>
+          <button
+            type="button"
+            key={l}
+            aria-pressed={lang === l}
+            title={t(`lang.${l}`)}
+            data-testid={`lang.${l}`}
+            onClick={() => setLang(l)}
+          >
             {l.toUpperCase()}
           </button>
         ))}

@@ -16,7 +16,9 @@ export function useSession(): Session | null {
  * `/api/session` or answers with `auth: false`, and the app opens straight away.
  */
 export function SessionGate({ children }: { readonly children: ReactNode }) {
-  const [state, setState] = useState<{ kind: 'checking' } | { kind: 'login' } | { kind: 'in'; session: Session | null }>({ kind: 'checking' });
+  const [state, setState] = useState<
+    { kind: 'checking' } | { kind: 'login' } | { kind: 'in'; session: Session | null }
+  >({ kind: 'checking' });
   useEffect(() => {
     let live = true;
     api
@@ -50,7 +52,11 @@ function LoginForm({ onDone }: { readonly onDone: (s: Session) => void }) {
       await api.login(user, password);
       onDone(await api.session());
     } catch (err) {
-      setError(err instanceof ApiError && (err.status === 401 || err.status === 403) ? t('login.failed') : (err as Error).message);
+      setError(
+        err instanceof ApiError && (err.status === 401 || err.status === 403)
+          ? t('login.failed')
+          : (err as Error).message,
+      );
     } finally {
       setBusy(false);
     }
@@ -61,18 +67,40 @@ function LoginForm({ onDone }: { readonly onDone: (s: Session) => void }) {
         <h1>{t('login.title')}</h1>
         <div className="field">
           <label htmlFor="login-user">{t('login.user')}</label>
-          <input id="login-user" className="input" autoComplete="username" value={user} onChange={(e) => setUser(e.target.value)} data-testid="login.user" ref={focusOnMount} />
+          <input
+            id="login-user"
+            className="input"
+            autoComplete="username"
+            value={user}
+            onChange={(e) => setUser(e.target.value)}
+            data-testid="login.user"
+            ref={focusOnMount}
+          />
         </div>
         <div className="field">
           <label htmlFor="login-password">{t('login.password')}</label>
-          <input id="login-password" className="input" type="password" autoComplete="current-password" value={password} onChange={(e) => setPassword(e.target.value)} data-testid="login.password" />
+          <input
+            id="login-password"
+            className="input"
+            type="password"
+            autoComplete="current-password"
+            value={password}
+            onChange={(e) => setPassword(e.target.value)}
+            data-testid="login.password"
+          />
         </div>
         {error ? (
           <p className="error-text" role="alert" data-testid="login.error" style={{ color: 'var(--danger)' }}>
             {error}
           </p>
         ) : null}
-        <button className="btn primary" type="submit" disabled={busy || !user} style={{ width: '100%' }} data-testid="login.submit">
+        <button
+          className="btn primary"
+          type="submit"
+          disabled={busy || !user}
+          style={{ width: '100%' }}
+          data-testid="login.submit"
+        >
           {t('login.submit')}
         </button>
       </form>

@@ -37,10 +37,13 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
   const shown = useMemo(() => {
     const q = query.trim().toLowerCase();
     const list = [...library].sort((a, b) => a.id.localeCompare(b.id));
-    return q ? list.filter((e) => e.id.toLowerCase().includes(q) || (e.description ?? '').toLowerCase().includes(q)) : list;
+    return q
+      ? list.filter((e) => e.id.toLowerCase().includes(q) || (e.description ?? '').toLowerCase().includes(q))
+      : list;
   }, [library, query]);
 
-  const fail = (e: unknown) => void dialogs.alert({ title: t('app.title'), body: e instanceof Error ? e.message : String(e) });
+  const fail = (e: unknown) =>
+    void dialogs.alert({ title: t('app.title'), body: e instanceof Error ? e.message : String(e) });
 
   const create = async (copyOf?: string) => {
     const id = await dialogs.prompt({
@@ -60,7 +63,13 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
     }
   };
   const rename = async (from: string) => {
-    const to = await dialogs.prompt({ title: t('tasks.rename'), label: t('tasks.renamePrompt', { task: from }), initial: from, confirm: t('tasks.rename'), validate: (v) => idProblem(t, ids, v, from) });
+    const to = await dialogs.prompt({
+      title: t('tasks.rename'),
+      label: t('tasks.renamePrompt', { task: from }),
+      initial: from,
+      confirm: t('tasks.rename'),
+      validate: (v) => idProblem(t, ids, v, from),
+    });
     if (!to || to === from) return;
     try {
       await api.renameTask(from, await currentVersion(from), to);
@@ -76,7 +85,12 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
     }
   };
   const remove = async (id: string) => {
-    const ok = await dialogs.confirm({ title: t('tasks.delete'), body: t('tasks.deleteConfirm', { task: id }), confirm: t('tasks.delete'), danger: true });
+    const ok = await dialogs.confirm({
+      title: t('tasks.delete'),
+      body: t('tasks.deleteConfirm', { task: id }),
+      confirm: t('tasks.delete'),
+      danger: true,
+    });
     if (!ok) return;
     try {
       await api.deleteTask(id, await currentVersion(id));
@@ -95,7 +109,13 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
     <section className="panel-section" data-testid="tasks">
       <div className="panel-head">
         <span className="grow">{t('tasks.title')}</span>
-        <button type="button" className="btn sm ghost" onClick={() => void create()} title={t('tasks.new')} data-testid="tasks.new">
+        <button
+          type="button"
+          className="btn sm ghost"
+          onClick={() => void create()}
+          title={t('tasks.new')}
+          data-testid="tasks.new"
+        >
           <Icon name="plus" size={14} />
           <span className="hide-narrow">{t('tasks.new')}</span>
         </button>
@@ -103,7 +123,14 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
       <div className="panel-tools">
         <div className="search">
           <Icon name="search" size={14} />
-          <input className="input" placeholder={t('tasks.search')} value={query} onChange={(e) => setQuery(e.target.value)} aria-label={t('tasks.search')} data-testid="tasks.search" />
+          <input
+            className="input"
+            placeholder={t('tasks.search')}
+            value={query}
+            onChange={(e) => setQuery(e.target.value)}
+            aria-label={t('tasks.search')}
+            data-testid="tasks.search"
+          />
         </div>
       </div>
       <div className="scroll">
@@ -119,12 +146,25 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
                 data-testid={`tasks.item.${e.id}`}
               >
                 {/* The task's name opens it; its click area covers the row (see .task-item .name::after). */}
-                <button type="button" className="name" onClick={() => navigate({ name: 'editor', task: e.id })} aria-current={active === e.id ? 'true' : undefined}>
+                <button
+                  type="button"
+                  className="name"
+                  onClick={() => navigate({ name: 'editor', task: e.id })}
+                  aria-current={active === e.id ? 'true' : undefined}
+                >
                   {e.id}
                 </button>
-                {draftIds.includes(e.id) ? <span className="dot unsaved" title={t('tasks.draft')} data-testid={`tasks.item.${e.id}.draft`} /> : null}
+                {draftIds.includes(e.id) ? (
+                  <span className="dot unsaved" title={t('tasks.draft')} data-testid={`tasks.item.${e.id}.draft`} />
+                ) : null}
                 {e.callable ? (
-                  <span className="badge accent icon-badge" role="img" title={t('tasks.callableHelp')} aria-label={t('tasks.callableHelp')} data-testid={`tasks.item.${e.id}.callable`}>
+                  <span
+                    className="badge accent icon-badge"
+                    role="img"
+                    title={t('tasks.callableHelp')}
+                    aria-label={t('tasks.callableHelp')}
+                    data-testid={`tasks.item.${e.id}.callable`}
+                  >
                     <Icon name="voice" size={11} />
                   </span>
                 ) : null}
@@ -146,7 +186,15 @@ export function TaskList({ active }: { readonly active: string | undefined }) {
   );
 }
 
-function TaskMenu(props: { id: string; open: boolean; onToggle(open: boolean): void; onCopy(): void; onRename(): void; onDelete(): void; t: Translate }) {
+function TaskMenu(props: {
+  id: string;
+  open: boolean;
+  onToggle(open: boolean): void;
+  onCopy(): void;
+  onRename(): void;
+  onDelete(): void;
+  t: Translate;
+}) {
   const { id, open, onToggle, t } = props;
   const ref = useRef<HTMLDivElement>(null);
   useEffect(() => {
@@ -158,7 +206,8 @@ function TaskMenu(props: { id: string; open: boolean; onToggle(open: boolean): v
     return () => document.removeEventListener('mousedown', onDown);
   }, [open, onToggle]);
   const item = (label: string, icon: string, run: () => void, key: string, danger = false) => (
-    <button type="button"
+    <button
+      type="button"
       className={danger ? 'danger' : ''}
       onClick={(e) => {
         e.stopPropagation();
@@ -173,7 +222,15 @@ function TaskMenu(props: { id: string; open: boolean; onToggle(open: boolean): v
   );
   return (
     <div ref={ref} style={{ position: 'relative' }}>
-      <button type="button" className="btn sm ghost icon menu-btn" aria-haspopup="menu" aria-expanded={open} aria-label={t('tasks.actions', { task: id })} onClick={() => onToggle(!open)} data-testid={`tasks.item.${id}.menu`}>
+      <button
+        type="button"
+        className="btn sm ghost icon menu-btn"
+        aria-haspopup="menu"
+        aria-expanded={open}
+        aria-label={t('tasks.actions', { task: id })}
+        onClick={() => onToggle(!open)}
+        data-testid={`tasks.item.${id}.menu`}
+      >
         <Icon name="more" size={14} />
       </button>
       {open ? (

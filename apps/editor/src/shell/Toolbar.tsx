@@ -22,29 +22,79 @@ export function Toolbar({ onFind, onFit }: { readonly onFind: () => void; readon
         {dirty ? <span className="dot unsaved" title={t('status.unsaved')} /> : null}
       </div>
       <span className="sep" />
-      <button type="button" className="btn ghost icon" onClick={undo} disabled={!undoStack.length} title={`${t('toolbar.undo')} (${mod}Z)`} aria-label={t('toolbar.undo')} data-testid="toolbar.undo">
+      <button
+        type="button"
+        className="btn ghost icon"
+        onClick={undo}
+        disabled={!undoStack.length}
+        title={`${t('toolbar.undo')} (${mod}Z)`}
+        aria-label={t('toolbar.undo')}
+        data-testid="toolbar.undo"
+      >
         <Icon name="undo" />
       </button>
-      <button type="button" className="btn ghost icon" onClick={redo} disabled={!redoStack.length} title={`${t('toolbar.redo')} (${mod}Shift+Z)`} aria-label={t('toolbar.redo')} data-testid="toolbar.redo">
+      <button
+        type="button"
+        className="btn ghost icon"
+        onClick={redo}
+        disabled={!redoStack.length}
+        title={`${t('toolbar.redo')} (${mod}Shift+Z)`}
+        aria-label={t('toolbar.redo')}
+        data-testid="toolbar.redo"
+      >
         <Icon name="redo" />
       </button>
       <span className="sep" />
-      <button type="button" className="btn ghost" onClick={() => void autoLayout()} title={t('toolbar.layout')} data-testid="toolbar.layout">
+      <button
+        type="button"
+        className="btn ghost"
+        onClick={() => void autoLayout()}
+        title={t('toolbar.layout')}
+        data-testid="toolbar.layout"
+      >
         <Icon name="layout" />
         <span className="hide-narrow">{t('toolbar.layout')}</span>
       </button>
-      <button type="button" className="btn ghost icon" onClick={onFit} title={`${t('toolbar.fit')} (F)`} aria-label={t('toolbar.fit')} data-testid="toolbar.fit">
+      <button
+        type="button"
+        className="btn ghost icon"
+        onClick={onFit}
+        title={`${t('toolbar.fit')} (F)`}
+        aria-label={t('toolbar.fit')}
+        data-testid="toolbar.fit"
+      >
         <Icon name="fit" />
       </button>
-      <button type="button" className="btn ghost icon" onClick={onFind} title={`${t('toolbar.find')} (${mod}F)`} aria-label={t('toolbar.find')} data-testid="toolbar.find">
+      <button
+        type="button"
+        className="btn ghost icon"
+        onClick={onFind}
+        title={`${t('toolbar.find')} (${mod}F)`}
+        aria-label={t('toolbar.find')}
+        data-testid="toolbar.find"
+      >
         <Icon name="search" />
       </button>
       <span className="spacer" />
-      <button type="button" className={`btn ${trying ? 'active' : ''}`} onClick={() => setTrying(!trying)} aria-pressed={trying} title={t('try.open')} data-testid="toolbar.try">
+      <button
+        type="button"
+        className={`btn ${trying ? 'active' : ''}`}
+        onClick={() => setTrying(!trying)}
+        aria-pressed={trying}
+        title={t('try.open')}
+        data-testid="toolbar.try"
+      >
         <Icon name="flask" />
         <span className="hide-narrow">{t('try.button')}</span>
       </button>
-      <button type="button" className="btn primary" onClick={() => void save()} disabled={!dirty || saving} title={`${t('toolbar.save')} (${mod}S)`} data-testid="toolbar.save">
+      <button
+        type="button"
+        className="btn primary"
+        onClick={() => void save()}
+        disabled={!dirty || saving}
+        title={`${t('toolbar.save')} (${mod}S)`}
+        data-testid="toolbar.save"
+      >
         <Icon name="save" />
         {saving ? t('toolbar.saving') : t('toolbar.save')}
       </button>
@@ -63,7 +113,9 @@ export function FindBox({ onClose }: { readonly onClose: () => void }) {
   const hits = useMemo(() => {
     const q = query.trim().toLowerCase();
     if (!task || !q) return [];
-    return task.nodes.filter((n) => n.id.toLowerCase().includes(q) || (n.label ?? '').toLowerCase().includes(q)).slice(0, 50);
+    return task.nodes
+      .filter((n) => n.id.toLowerCase().includes(q) || (n.label ?? '').toLowerCase().includes(q))
+      .slice(0, 50);
   }, [task, query]);
   const go = (id: string) => {
     select([id]);
@@ -82,14 +134,32 @@ export function FindBox({ onClose }: { readonly onClose: () => void }) {
     <div className="findbox" data-testid="find">
       <div className="search">
         <Icon name="search" size={14} />
-        <input className="input" ref={focusOnMount} placeholder={t('toolbar.findPlaceholder')} value={query} onChange={(e) => { setQuery(e.target.value); setActive(0); }} onKeyDown={onKey} onBlur={onClose} data-testid="find.input" />
+        <input
+          className="input"
+          ref={focusOnMount}
+          placeholder={t('toolbar.findPlaceholder')}
+          value={query}
+          onChange={(e) => {
+            setQuery(e.target.value);
+            setActive(0);
+          }}
+          onKeyDown={onKey}
+          onBlur={onClose}
+          data-testid="find.input"
+        />
       </div>
       {query.trim() ? (
         hits.length ? (
           <ul>
             {hits.map((n, i) => (
               <li key={n.id}>
-                <button type="button" className={i === active ? 'active' : ''} onMouseDown={(e) => e.preventDefault()} onClick={() => go(n.id)} data-testid={`find.hit.${n.id}`}>
+                <button
+                  type="button"
+                  className={i === active ? 'active' : ''}
+                  onMouseDown={(e) => e.preventDefault()}
+                  onClick={() => go(n.id)}
+                  data-testid={`find.hit.${n.id}`}
+                >
                   <span className="mono">{n.id}</span>
                   {n.label ? <span className="muted">{n.label}</span> : null}
                 </button>

@@ -23,7 +23,9 @@ function read(id: string): Draft | undefined {
     const raw = localStorage.getItem(PREFIX + id);
     if (!raw) return undefined;
     const d = JSON.parse(raw) as Draft;
-    return d && typeof d.baseVersion === 'string' && d.task && typeof d.task === 'object' && Array.isArray(d.task.nodes) ? d : undefined;
+    return d && typeof d.baseVersion === 'string' && d.task && typeof d.task === 'object' && Array.isArray(d.task.nodes)
+      ? d
+      : undefined;
   } catch {
     return undefined;
   }
@@ -39,7 +41,9 @@ function listIds(): string[] {
 }
 
 /** Task ids with a draft, for the task list's "unsaved" marks; updated by every write. */
-export const useDrafts = create<{ ids: readonly string[] }>(() => ({ ids: typeof localStorage === 'undefined' ? [] : listIds() }));
+export const useDrafts = create<{ ids: readonly string[] }>(() => ({
+  ids: typeof localStorage === 'undefined' ? [] : listIds(),
+}));
 
 export const drafts = {
   get: read,

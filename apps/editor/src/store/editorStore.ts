@@ -85,7 +85,10 @@ async function withLayout(task: TaskDefinition): Promise<TaskDefinition> {
   const positions = await layoutTask(task);
   // Read by `npm run bench` (apps/editor/bench): how long the automatic layout took on opening.
   performance.measure('skillflow:layout', { start: t0, end: performance.now(), detail: { nodes: task.nodes.length } });
-  return { ...task, nodes: task.nodes.map((n) => (n.position ? n : { ...n, position: positions.get(n.id) ?? { x: 0, y: 0 } })) };
+  return {
+    ...task,
+    nodes: task.nodes.map((n) => (n.position ? n : { ...n, position: positions.get(n.id) ?? { x: 0, y: 0 } })),
+  };
 }
 
 let draftTimer: ReturnType<typeof setTimeout> | undefined;
@@ -136,7 +139,20 @@ export const useEditor = create<EditorState>((set, get) => {
 
     async open(id) {
       if (get().doc?.id === id && get().status === 'ready') return;
-      set({ status: 'loading', drawn: false, doc: null, task: null, undoStack: [], redoStack: [], selectedNodes: [], selectedEdges: [], conflict: null, saveError: null, restoredDraft: false, error: undefined });
+      set({
+        status: 'loading',
+        drawn: false,
+        doc: null,
+        task: null,
+        undoStack: [],
+        redoStack: [],
+        selectedNodes: [],
+        selectedEdges: [],
+        conflict: null,
+        saveError: null,
+        restoredDraft: false,
+        error: undefined,
+      });
       let server: Awaited<ReturnType<typeof api.task>>;
       try {
         server = await api.task(id);
@@ -153,15 +169,41 @@ export const useEditor = create<EditorState>((set, get) => {
       // A file without positions is laid out on opening; that alone is no unsaved change (the
       // positions are written with the first real edit).
       const serverTask = await withLayout(parsed.task);
-      const doc: OpenDocument = { id, file: server.file, version: server.version, savedData: server.data, savedFingerprint: fingerprint(toFileData(serverTask)) };
+      const doc: OpenDocument = {
+        id,
+        file: server.file,
+        version: server.version,
+        savedData: server.data,
+        savedFingerprint: fingerprint(toFileData(serverTask)),
+      };
       const draft = drafts.get(id);
       const task = draft ? await withLayout(draft.task) : serverTask;
-      const conflict: Conflict | null = draft && draft.baseVersion !== server.version ? { kind: 'stale_draft', version: server.version } : null;
-      set({ status: 'ready', doc, task, dirty: isDirty(task, doc), restoredDraft: !!draft, conflict, viewRequest: { kind: 'fit' }, viewSerial: get().viewSerial + 1 });
+      const conflict: Conflict | null =
+        draft && draft.baseVersion !== server.version ? { kind: 'stale_draft', version: server.version } : null;
+      set({
+        status: 'ready',
+        doc,
+        task,
+        dirty: isDirty(task, doc),
+        restoredDraft: !!draft,
+        conflict,
+        viewRequest: { kind: 'fit' },
+        viewSerial: get().viewSerial + 1,
+      });
     },
 
     close() {
-      set({ status: 'idle', doc: null, task: null, dirty: false, undoStack: [], redoStack: [], selectedNodes: [], selectedEdges: [], conflict: null });
+      set({
+        status: 'idle',
+        doc: null,
+        task: null,
+        dirty: false,
+        undoStack: [],
+        redoStack: [],
+        selectedNodes: [],
+        selectedEdges: [],
+        conflict: null,
+      });
     },
 
     apply(changes, options = {}) {
@@ -172,7 +214,12 @@ export const useEditor = create<EditorState>((set, get) => {
       const top = undoStack[undoStack.length - 1];
       const merge = options.key !== undefined && top?.key === options.key && now - top.at < COALESCE_MS;
       const entry: HistoryEntry = merge
-        ? { changes: [...top!.changes, ...changes], inverse: [...r.inverse, ...top!.inverse], key: options.key!, at: now }
+        ? {
+            changes: [...top!.changes, ...changes],
+            inverse: [...r.inverse, ...top!.inverse],
+            key: options.key!,
+            at: now,
+          }
         : { changes, inverse: r.inverse, ...(options.key !== undefined ? { key: options.key } : {}), at: now };
       replaceTask(r.task, {
         undoStack: merge ? [...undoStack.slice(0, -1), entry] : [...undoStack, entry],
@@ -186,7 +233,8 @@ export const useEditor = create<EditorState>((set, get) => {
     seal() {
       const { undoStack } = get();
       const top = undoStack[undoStack.length - 1];
-      if (top?.key !== undefined) set({ undoStack: [...undoStack.slice(0, -1), { changes: top.changes, inverse: top.inverse, at: top.at }] });
+      if (top?.key !== undefined)
+        set({ undoStack: [...undoStack.slice(0, -1), { changes: top.changes, inverse: top.inverse, at: top.at }] });
     },
 
     undo() {
@@ -194,7 +242,10 @@ export const useEditor = create<EditorState>((set, get) => {
       const entry = undoStack[undoStack.length - 1];
       if (!task || !entry) return;
       const r = applyEdits(task, entry.inverse);
-      replaceTask(r.task, { undoStack: undoStack.slice(0, -1), redoStack: [...redoStack, { changes: entry.changes, inverse: entry.inverse, at: 0 }] });
+      replaceTask(r.task, {
+        undoStack: undoStack.slice(0, -1),
+        redoStack: [...redoStack, { changes: entry.changes, inverse: entry.inverse, at: 0 }],
+      });
     },
 
     redo() {
@@ -202,7 +253,10 @@ export const useEditor = create<EditorState>((set, get) => {
       const entry = redoStack[redoStack.length - 1];
       if (!task || !entry) return;
       const r = applyEdits(task, entry.changes);
-      replaceTask(r.task, { redoStack: redoStack.slice(0, -1), undoStack: [...undoStack, { changes: entry.changes, inverse: entry.inverse, at: 0 }] });
+      replaceTask(r.task, {
+        redoStack: redoStack.slice(0, -1),
+        undoStack: [...undoStack, { changes: entry.changes, inverse: entry.inverse, at: 0 }],
+      });
     },
 
     select(nodes, edges = []) {
@@ -223,7 +277,12 @@ export const useEditor = create<EditorState>((set, get) => {
       try {
         const version = options.force && get().conflict ? get().conflict!.version : doc.version;
         const r = await api.saveTask(doc.id, version, data);
-        const saved: OpenDocument = { ...doc, version: r.version, savedData: data, savedFingerprint: fingerprint(data) };
+        const saved: OpenDocument = {
+          ...doc,
+          version: r.version,
+          savedData: data,
+          savedFingerprint: fingerprint(data),
+        };
         set({ doc: saved, saving: false, dirty: isDirty(get().task!, saved), conflict: null, restoredDraft: false });
         persistDraft();
         return true;
@@ -232,8 +291,15 @@ export const useEditor = create<EditorState>((set, get) => {
           set({ saving: false, conflict: { kind: 'stale_save', version: String(e.body['version'] ?? '') } });
         } else if (e instanceof ApiError && e.status === 422) {
           // The server lists every error; the problems panel shows the same ones from the page.
-          const issues = Array.isArray(e.body['issues']) ? (e.body['issues'] as { message?: string }[]).map((i) => i.message).filter(Boolean) : [];
-          set({ saving: false, saveError: issues.length ? issues.slice(0, 3).join(' · ') + (issues.length > 3 ? ` (+${issues.length - 3})` : '') : e.message });
+          const issues = Array.isArray(e.body['issues'])
+            ? (e.body['issues'] as { message?: string }[]).map((i) => i.message).filter(Boolean)
+            : [];
+          set({
+            saving: false,
+            saveError: issues.length
+              ? issues.slice(0, 3).join(' · ') + (issues.length > 3 ? ` (+${issues.length - 3})` : '')
+              : e.message,
+          });
         } else {
           set({ saving: false, saveError: (e as Error).message });
         }

@@ -1,5 +1,13 @@
 import { create } from 'zustand';
-import { api, ApiError, type ConceptView, type InstanceView, type LibraryEntry, type LocationView, type RobotView } from '../api/client.ts';
+import {
+  api,
+  ApiError,
+  type ConceptView,
+  type InstanceView,
+  type LibraryEntry,
+  type LocationView,
+  type RobotView,
+} from '../api/client.ts';
 
 /**
  * What the server knows about the loaded scenario, for every view: the task list, the fleet with
@@ -32,7 +40,14 @@ export const useScenario = create<ScenarioState>((set) => ({
   async load() {
     set({ status: 'loading' });
     try {
-      const [health, library, robots, locations, concepts, instances] = await Promise.all([api.health(), api.library(), api.robots(), api.locations(), api.concepts(), api.instances()]);
+      const [health, library, robots, locations, concepts, instances] = await Promise.all([
+        api.health(),
+        api.library(),
+        api.robots(),
+        api.locations(),
+        api.concepts(),
+        api.instances(),
+      ]);
       set({ status: 'ready', dir: health.scenario, library, robots, locations, concepts, instances });
     } catch (e) {
       set({ status: 'failed', error: e instanceof ApiError ? e.message : String(e) });

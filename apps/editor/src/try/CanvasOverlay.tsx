@@ -21,7 +21,14 @@ export function CanvasOverlay({ id }: { readonly id: string }) {
     <>
       {dimmed ? <div className="ov-veil" /> : null}
       {o?.highlighted && dim ? <div className="ov-path" data-testid={`canvas.node.${id}.path`} /> : null}
-      {o?.state ? <div className={`ov-frame ov-${o.state}`} data-testid={`canvas.node.${id}.run`} data-run-state={o.state} title={t(`run.state.${o.state}` as MessageKey)} /> : null}
+      {o?.state ? (
+        <div
+          className={`ov-frame ov-${o.state}`}
+          data-testid={`canvas.node.${id}.run`}
+          data-run-state={o.state}
+          title={t(`run.state.${o.state}` as MessageKey)}
+        />
+      ) : null}
       {o?.state === 'done' ? (
         <span className="ov-done" aria-hidden>
           <Icon name="check" size={11} />
@@ -30,13 +37,23 @@ export function CanvasOverlay({ id }: { readonly id: string }) {
       {o && (o.robots?.length || o.bindings?.length) ? (
         <div className="ov-chips" data-testid={`canvas.node.${id}.plan`}>
           {o.robots?.map((r) => (
-            <span key={r.id} className="ov-robot" style={{ background: r.colour }} data-robot={r.id} title={t('try.robotOnNode', { robot: r.name })}>
+            <span
+              key={r.id}
+              className="ov-robot"
+              style={{ background: r.colour }}
+              data-robot={r.id}
+              title={t('try.robotOnNode', { robot: r.name })}
+            >
               <Icon name={r.id === WORKER_ROW ? 'interaction' : 'robot'} size={11} />
               {r.name}
             </span>
           ))}
           {o.bindings?.map((b) => (
-            <span key={b.variable} className="ov-binding" title={t('try.bindingHelp', { variable: b.variable, location: b.location })}>
+            <span
+              key={b.variable}
+              className="ov-binding"
+              title={t('try.bindingHelp', { variable: b.variable, location: b.location })}
+            >
               <Icon name="location" size={11} />
               <span className="mono">{b.variable}</span> = {b.location}
             </span>
@@ -44,7 +61,11 @@ export function CanvasOverlay({ id }: { readonly id: string }) {
         </div>
       ) : null}
       {o?.refusals?.length ? (
-        <span className="ov-refusals" title={o.refusals.map((r) => `${r.robot}: ${r.reason}`).join('\n')} data-testid={`canvas.node.${id}.refusals`}>
+        <span
+          className="ov-refusals"
+          title={o.refusals.map((r) => `${r.robot}: ${r.reason}`).join('\n')}
+          data-testid={`canvas.node.${id}.refusals`}
+        >
           <Icon name="x" size={11} />
           {o.refusals.length}
         </span>
@@ -57,7 +78,14 @@ export function CanvasOverlay({ id }: { readonly id: string }) {
               <div className="ov-reason">{o.choices.reason}</div>
               <div className="row">
                 {o.choices.options.map((a) => (
-                  <button type="button" key={a} className={`btn sm ${a === 'abort' ? 'danger' : a === 'retry' ? 'primary' : ''}`} disabled={!resolve} onClick={() => resolve?.(a)} data-testid={`run.resolve.${a}`}>
+                  <button
+                    type="button"
+                    key={a}
+                    className={`btn sm ${a === 'abort' ? 'danger' : a === 'retry' ? 'primary' : ''}`}
+                    disabled={!resolve}
+                    onClick={() => resolve?.(a)}
+                    data-testid={`run.resolve.${a}`}
+                  >
                     {t(`run.resolve.${a}` as MessageKey)}
                   </button>
                 ))}

@@ -1,6 +1,14 @@
 import { useLayoutEffect, useRef, useState, type MouseEvent } from 'react';
 import { useLang, useT } from '../i18n/useT.ts';
-import { formatSeconds, textIn, timeTicks, WORKER_COLOUR, WORKER_ROW, type GanttBar, type GanttRow } from './planView.ts';
+import {
+  formatSeconds,
+  textIn,
+  timeTicks,
+  WORKER_COLOUR,
+  WORKER_ROW,
+  type GanttBar,
+  type GanttRow,
+} from './planView.ts';
 import { keyed } from '../shell/keyed.ts';
 
 const LABEL_W = 150;
@@ -28,7 +36,17 @@ export interface GanttProps {
  * drive a hatched bar of its own (so a planner sees that a robot drives 12 m first), a time axis
  * in seconds, details on hover. Plain SVG: sized to its container.
  */
-export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, onStep, testid = 'gantt' }: GanttProps) {
+export function Gantt({
+  rows,
+  endS,
+  colour,
+  name,
+  skillLabel,
+  nowS,
+  stepStates,
+  onStep,
+  testid = 'gantt',
+}: GanttProps) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const wrap = useRef<HTMLDivElement>(null);
@@ -62,7 +80,14 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
         <svg width={width} height={height} role="img" aria-label={t('gantt.label')}>
           <defs>
             {rows.map((r) => (
-              <pattern key={r.robot} id={`travel-${cssId(r.robot)}`} width="6" height="6" patternUnits="userSpaceOnUse" patternTransform="rotate(45)">
+              <pattern
+                key={r.robot}
+                id={`travel-${cssId(r.robot)}`}
+                width="6"
+                height="6"
+                patternUnits="userSpaceOnUse"
+                patternTransform="rotate(45)"
+              >
                 <rect width="6" height="6" fill="#fff" />
                 <rect width="3" height="6" fill={colour(r.robot)} opacity="0.55" />
               </pattern>
@@ -88,40 +113,77 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
                 <text x={24} y={y + ROW_H / 2 + 4} className="gantt-robot">
                   {clip(title, 17)}
                 </text>
-                {keyed(r.bars, (b) => (b.kind === 'travel' ? `travel:${b.startS}` : `${b.kind}:${b.step.key}`)).map(({ key, item: b }) => {
-                  const bx = x(b.startS);
-                  const bw = Math.max(x(b.endS) - bx, 2);
-                  const by = y + (ROW_H - BAR_H) / 2;
-                  const state = b.kind === 'action' ? stepStates?.get(b.step.key) : undefined;
-                  const label = b.kind === 'action' ? skillLabel(b.step.skill) : b.kind === 'worker' ? textIn(b.step.text, lang) : `${b.travel.distanceM.toFixed(1)} m`;
-                  return (
-                    // biome-ignore lint/a11y/noStaticElementInteractions: a pointer aid: hovering a bar shows its tip, a click selects its step; keyboard access to the chart is not built yet
-                    <g
-                      key={key}
-                      className={`gantt-bar ${b.kind} ${state ? `st-${state}` : ''}`}
-                      onMouseMove={show(b)}
-                      onClick={b.kind === 'action' && onStep ? () => onStep(b.step.key) : undefined}
-                      data-testid={b.kind === 'travel' ? `${testid}.travel.${b.travel.beforeStep}` : `${testid}.${b.kind === 'worker' ? 'worker' : 'step'}.${b.step.key}`}
-                      data-robot={r.robot}
-                    >
-                      <rect x={bx} y={by} width={bw} height={BAR_H} rx={3} fill={b.kind === 'travel' ? `url(#travel-${cssId(r.robot)})` : hue} stroke={hue} strokeWidth={b.kind === 'travel' ? 1 : 0} />
-                      {/* A skill or a distance fits or is left to the tooltip; what the worker is asked is clipped to fit. */}
-                      {bw > label.length * 6.2 + 8 || (b.kind === 'worker' && bw > 40) ? (
-                        <text x={bx + 5} y={by + BAR_H / 2 + 4} className={b.kind === 'travel' ? 'gantt-label dark' : 'gantt-label'}>
-                          {b.kind === 'worker' ? clip(label, Math.floor((bw - 8) / 6.2)) : label}
-                        </text>
-                      ) : null}
-                    </g>
-                  );
-                })}
+                {keyed(r.bars, (b) => (b.kind === 'travel' ? `travel:${b.startS}` : `${b.kind}:${b.step.key}`)).map(
+                  ({ key, item: b }) => {
+                    const bx = x(b.startS);
+                    const bw = Math.max(x(b.endS) - bx, 2);
+                    const by = y + (ROW_H - BAR_H) / 2;
+                    const state = b.kind === 'action' ? stepStates?.get(b.step.key) : undefined;
+                    const label =
+                      b.kind === 'action'
+                        ? skillLabel(b.step.skill)
+                        : b.kind === 'worker'
+                          ? textIn(b.step.text, lang)
+                          : `${b.travel.distanceM.toFixed(1)} m`;
+                    return (
+                      // biome-ignore lint/a11y/noStaticElementInteractions: a pointer aid: hovering a bar shows its tip, a click selects its step; keyboard access to the chart is not built yet
+                      <g
+                        key={key}
+                        className={`gantt-bar ${b.kind} ${state ? `st-${state}` : ''}`}
+                        onMouseMove={show(b)}
+                        onClick={b.kind === 'action' && onStep ? () => onStep(b.step.key) : undefined}
+                        data-testid={
+                          b.kind === 'travel'
+                            ? `${testid}.travel.${b.travel.beforeStep}`
+                            : `${testid}.${b.kind === 'worker' ? 'worker' : 'step'}.${b.step.key}`
+                        }
+                        data-robot={r.robot}
+                      >
+                        <rect
+                          x={bx}
+                          y={by}
+                          width={bw}
+                          height={BAR_H}
+                          rx={3}
+                          fill={b.kind === 'travel' ? `url(#travel-${cssId(r.robot)})` : hue}
+                          stroke={hue}
+                          strokeWidth={b.kind === 'travel' ? 1 : 0}
+                        />
+                        {/* A skill or a distance fits or is left to the tooltip; what the worker is asked is clipped to fit. */}
+                        {bw > label.length * 6.2 + 8 || (b.kind === 'worker' && bw > 40) ? (
+                          <text
+                            x={bx + 5}
+                            y={by + BAR_H / 2 + 4}
+                            className={b.kind === 'travel' ? 'gantt-label dark' : 'gantt-label'}
+                          >
+                            {b.kind === 'worker' ? clip(label, Math.floor((bw - 8) / 6.2)) : label}
+                          </text>
+                        ) : null}
+                      </g>
+                    );
+                  },
+                )}
               </g>
             );
           })}
-          {nowS !== undefined ? <line x1={x(Math.min(nowS, span))} x2={x(Math.min(nowS, span))} y1={AXIS_H - 4} y2={height} className="gantt-now" data-testid={`${testid}.now`} /> : null}
+          {nowS !== undefined ? (
+            <line
+              x1={x(Math.min(nowS, span))}
+              x2={x(Math.min(nowS, span))}
+              y1={AXIS_H - 4}
+              y2={height}
+              className="gantt-now"
+              data-testid={`${testid}.now`}
+            />
+          ) : null}
         </svg>
       ) : null}
       {hover ? (
-        <div className="gantt-tip" style={{ left: Math.min(hover.x + 12, Math.max(width - 260, 0)), top: hover.y + 14 }} data-testid={`${testid}.tip`}>
+        <div
+          className="gantt-tip"
+          style={{ left: Math.min(hover.x + 12, Math.max(width - 260, 0)), top: hover.y + 14 }}
+          data-testid={`${testid}.tip`}
+        >
           {hover.bar.kind === 'action' ? (
             <>
               <b>
@@ -142,7 +204,9 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
               <b>{t('gantt.workerStep')}</b>
               <div>“{textIn(hover.bar.step.text, lang)}”</div>
               <div className="mono muted">{hover.bar.step.key}</div>
-              {hover.bar.step.walkS > 0 ? <div>{t('gantt.walk', { time: formatSeconds(hover.bar.step.walkS) })}</div> : null}
+              {hover.bar.step.walkS > 0 ? (
+                <div>{t('gantt.walk', { time: formatSeconds(hover.bar.step.walkS) })}</div>
+              ) : null}
             </>
           ) : (
             <>
@@ -152,7 +216,8 @@ export function Gantt({ rows, endS, colour, name, skillLabel, nowS, stepStates, 
             </>
           )}
           <div className="muted">
-            {formatSeconds(hover.bar.startS)} – {formatSeconds(hover.bar.endS)} ({formatSeconds(hover.bar.endS - hover.bar.startS)})
+            {formatSeconds(hover.bar.startS)} – {formatSeconds(hover.bar.endS)} (
+            {formatSeconds(hover.bar.endS - hover.bar.startS)})
           </div>
         </div>
       ) : null}

@@ -36,7 +36,11 @@ export function PlanDock() {
         <Icon name={shown ? 'chevron-down' : 'chevron-right'} size={14} />
         <span>{t('gantt.title')}</span>
         <span className="badge neutral">{formatSeconds(chart.endS)}</span>
-        {plan.travel ? <span className="badge neutral">{t('gantt.travelTotal', { time: formatSeconds(travelS) })}</span> : <span className="badge warning">{t('gantt.noTravel')}</span>}
+        {plan.travel ? (
+          <span className="badge neutral">{t('gantt.travelTotal', { time: formatSeconds(travelS) })}</span>
+        ) : (
+          <span className="badge warning">{t('gantt.noTravel')}</span>
+        )}
         <span className="grow" />
       </button>
       {shown ? (

@@ -6,12 +6,30 @@ import { useEditor } from '../store/editorStore.ts';
 import { useScenario } from '../store/scenarioStore.ts';
 import { navigate } from '../app/router.ts';
 import { Picker, type PickerGroup } from '../inspector/Picker.tsx';
-import { studio, type PlanIssueWire, type PlanWire, type Preflight, type PreflightPath, type RunnerUpWire } from '../api/studio.ts';
+import {
+  studio,
+  type PlanIssueWire,
+  type PlanWire,
+  type Preflight,
+  type PreflightPath,
+  type RunnerUpWire,
+} from '../api/studio.ts';
 import { fingerprint, toFileData } from '../model/fileData.ts';
 import { nameOf, useKbModel, wordsOf } from '../kb/kbModel.ts';
 import { useTry, type TryResult } from './tryStore.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay } from './overlayStore.ts';
-import { formatSeconds, nodeKeyLabel, pathNodes, planByNode, planRobots, runnerUpDifference, textIn, topNodeOf, WORKER_COLOUR, WORKER_ROW } from './planView.ts';
+import {
+  formatSeconds,
+  nodeKeyLabel,
+  pathNodes,
+  planByNode,
+  planRobots,
+  runnerUpDifference,
+  textIn,
+  topNodeOf,
+  WORKER_COLOUR,
+  WORKER_ROW,
+} from './planView.ts';
 import { robotColour } from './robotColours.ts';
 import { useFleetOrder } from './useFleetOrder.ts';
 import type { Lang, MessageKey } from '../i18n/messages.ts';
@@ -74,7 +92,14 @@ export function TryPanel() {
       <div className="panel-head">
         <Icon name="flask" size={14} />
         <span className="grow">{t('try.title', { task: task.id })}</span>
-        <button type="button" className="btn ghost sm icon" onClick={() => setOpen(false)} title={t('try.close')} aria-label={t('try.close')} data-testid="try.close">
+        <button
+          type="button"
+          className="btn ghost sm icon"
+          onClick={() => setOpen(false)}
+          title={t('try.close')}
+          aria-label={t('try.close')}
+          data-testid="try.close"
+        >
           <Icon name="x" size={14} />
         </button>
       </div>
@@ -89,22 +114,49 @@ export function TryPanel() {
           >
             {parameters.length === 0 ? <p className="muted">{t('try.noParameters')}</p> : null}
             {parameters.map((p) => (
-              <ArgumentField key={p.name} task={task.id} parameter={p} named={namedIn(current?.named.find((n) => n.parameter === p.name), kb, lang)} problem={argumentProblem(current?.answer.ok === false ? current.answer.issue : undefined, p.name)} />
+              <ArgumentField
+                key={p.name}
+                task={task.id}
+                parameter={p}
+                named={namedIn(
+                  current?.named.find((n) => n.parameter === p.name),
+                  kb,
+                  lang,
+                )}
+                problem={argumentProblem(current?.answer.ok === false ? current.answer.issue : undefined, p.name)}
+              />
             ))}
             <div className="field">
               <div className="field-label">{t('try.oracle')}</div>
               <fieldset className="segmented" aria-label={t('try.oracle')}>
-                <button type="button" aria-pressed={oracle === 'model'} className={oracle === 'model' ? 'on' : ''} onClick={() => setOracle('model')} data-testid="try.oracle.model">
+                <button
+                  type="button"
+                  aria-pressed={oracle === 'model'}
+                  className={oracle === 'model' ? 'on' : ''}
+                  onClick={() => setOracle('model')}
+                  data-testid="try.oracle.model"
+                >
                   {t('try.oracle.model')}
                 </button>
-                <button type="button" aria-pressed={oracle === 'fleet'} className={oracle === 'fleet' ? 'on' : ''} onClick={() => setOracle('fleet')} data-testid="try.oracle.fleet">
+                <button
+                  type="button"
+                  aria-pressed={oracle === 'fleet'}
+                  className={oracle === 'fleet' ? 'on' : ''}
+                  onClick={() => setOracle('fleet')}
+                  data-testid="try.oracle.fleet"
+                >
                   {t('try.oracle.fleet', { n: online })}
                 </button>
               </fieldset>
               <div className="help">{oracle === 'model' ? t('try.oracle.modelHelp') : t('try.oracle.fleetHelp')}</div>
             </div>
             <div className="row try-actions">
-              <button type="submit" className="btn primary" disabled={busy || kbStatus === 'loading'} data-testid="try.plan">
+              <button
+                type="submit"
+                className="btn primary"
+                disabled={busy || kbStatus === 'loading'}
+                data-testid="try.plan"
+              >
                 <Icon name="flask" size={14} />
                 {busy ? t('try.planning') : t('try.plan')}
               </button>
@@ -113,7 +165,9 @@ export function TryPanel() {
                   type="button"
                   className="btn"
                   disabled={!current?.answer.ok || dirty || stale || starting === 'starting'}
-                  title={dirty ? t('try.run.saveFirst') : !current?.answer.ok ? t('try.run.planFirst') : t('try.run.help')}
+                  title={
+                    dirty ? t('try.run.saveFirst') : !current?.answer.ok ? t('try.run.planFirst') : t('try.run.help')
+                  }
                   onClick={() => void run()}
                   data-testid="try.run"
                 >
@@ -123,14 +177,18 @@ export function TryPanel() {
               ) : null}
             </div>
             {dirty ? <p className="help">{t('try.run.saveFirst')}</p> : null}
-            {starting && starting !== 'starting' ? <p className="error-text">{t('try.run.failed', { message: starting })}</p> : null}
+            {starting && starting !== 'starting' ? (
+              <p className="error-text">{t('try.run.failed', { message: starting })}</p>
+            ) : null}
           </form>
           {error ? (
             <div className="try-error" data-testid="try.error">
               {t('try.failed', { message: error })}
             </div>
           ) : null}
-          {current ? <ResultView result={current} stale={stale} task={task} fleet={fleet} path={path} onPath={selectPath} /> : null}
+          {current ? (
+            <ResultView result={current} stale={stale} task={task} fleet={fleet} path={path} onPath={selectPath} />
+          ) : null}
         </div>
       </div>
     </aside>
@@ -138,7 +196,11 @@ export function TryPanel() {
 }
 
 /** How the page read an argument, by the name in the page's language (the KB's, not the resolver's default). */
-function namedIn(n: NamedArgument | undefined, kb: ReturnType<typeof useKbModel.getState>['kb'], lang: Lang): string | undefined {
+function namedIn(
+  n: NamedArgument | undefined,
+  kb: ReturnType<typeof useKbModel.getState>['kb'],
+  lang: Lang,
+): string | undefined {
   return n ? nameOf(kb, n.id, lang) : undefined;
 }
 
@@ -147,19 +209,51 @@ function argumentProblem(issue: PlanIssueWire | undefined, parameter: string): s
 }
 
 /** One parameter: free text (a name or synonym is fine), with the KB's candidates to pick from. */
-function ArgumentField({ task, parameter: p, named, problem }: { task: string; parameter: Parameter; named: string | undefined; problem: string | undefined }) {
+function ArgumentField({
+  task,
+  parameter: p,
+  named,
+  problem,
+}: {
+  task: string;
+  parameter: Parameter;
+  named: string | undefined;
+  problem: string | undefined;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const kb = useKbModel((s) => s.kb);
   const value = useTry((s) => s.args[task]?.[p.name] ?? '');
   const setArg = useTry((s) => s.setArg);
   const groups = useMemo((): PickerGroup[] => {
-    if (p.type === 'enum') return [{ title: t('try.values'), options: (p.values ?? []).map((v) => ({ value: v, label: v })) }];
+    if (p.type === 'enum')
+      return [{ title: t('try.values'), options: (p.values ?? []).map((v) => ({ value: v, label: v })) }];
     if (!kb) return [];
-    if (p.type === 'location') return [{ title: t('inspector.group.locations'), options: [...kb.getLocations()].map((l) => ({ value: nameOf(kb, l.id, lang), label: nameOf(kb, l.id, lang), hint: l.id })) }];
+    if (p.type === 'location')
+      return [
+        {
+          title: t('inspector.group.locations'),
+          options: [...kb.getLocations()].map((l) => ({
+            value: nameOf(kb, l.id, lang),
+            label: nameOf(kb, l.id, lang),
+            hint: l.id,
+          })),
+        },
+      ];
     if (p.type === 'object') {
-      const fits = [...kb.getInstances()].filter((i) => !kb.getLocation(i.id) && !kb.getRobot(i.id) && p.concepts.every((c) => kb.isA(i.id, c)));
-      return [{ title: p.concepts.join(' ∧ ') || t('inspector.group.instances'), options: fits.map((i) => ({ value: nameOf(kb, i.id, lang), label: nameOf(kb, i.id, lang), hint: wordsOf(kb, i.id, lang).slice(1, 3).join(', ') || i.id })) }];
+      const fits = [...kb.getInstances()].filter(
+        (i) => !kb.getLocation(i.id) && !kb.getRobot(i.id) && p.concepts.every((c) => kb.isA(i.id, c)),
+      );
+      return [
+        {
+          title: p.concepts.join(' ∧ ') || t('inspector.group.instances'),
+          options: fits.map((i) => ({
+            value: nameOf(kb, i.id, lang),
+            label: nameOf(kb, i.id, lang),
+            hint: wordsOf(kb, i.id, lang).slice(1, 3).join(', ') || i.id,
+          })),
+        },
+      ];
     }
     return [];
   }, [p, kb, lang, t]);
@@ -181,21 +275,38 @@ function ArgumentField({ task, parameter: p, named, problem }: { task: string; p
           onChange={(e) => setArg(task, p.name, e.target.value)}
           data-testid={`try.arg.${p.name}`}
         />
-        {groups.length ? <Picker groups={groups} onPick={(v) => setArg(task, p.name, v)} testid={`try.arg.${p.name}`} /> : null}
+        {groups.length ? (
+          <Picker groups={groups} onPick={(v) => setArg(task, p.name, v)} testid={`try.arg.${p.name}`} />
+        ) : null}
       </div>
-      {problem ? <div className="error-text">{problem}</div> : named && named !== value.trim() ? <div className="ok-text">{t('try.understood', { name: named })}</div> : null}
+      {problem ? (
+        <div className="error-text">{problem}</div>
+      ) : named && named !== value.trim() ? (
+        <div className="ok-text">{t('try.understood', { name: named })}</div>
+      ) : null}
     </div>
   );
 }
 
 /** The canvas overlay of a result: the plan's robots, bindings and refusals, or the selected path. */
-function overlayOf(result: TryResult, task: TaskDefinition, path: number | null, fleet: readonly string[], name: (id: string) => string, worker: string) {
+function overlayOf(
+  result: TryResult,
+  task: TaskDefinition,
+  path: number | null,
+  fleet: readonly string[],
+  name: (id: string) => string,
+  worker: string,
+) {
   const nodes: Record<string, NodeOverlay> = {};
   const at = (id: string): NodeOverlay => (nodes[id] ??= {});
   if (result.answer.ok) {
     for (const [id, v] of planByNode(result.answer.plan, task)) {
       nodes[id] = {
-        robots: v.robots.map((r) => (r === WORKER_ROW ? { id: r, name: worker, colour: WORKER_COLOUR } : { id: r, name: name(r), colour: robotColour(r, fleet) })),
+        robots: v.robots.map((r) =>
+          r === WORKER_ROW
+            ? { id: r, name: worker, colour: WORKER_COLOUR }
+            : { id: r, name: name(r), colour: robotColour(r, fleet) },
+        ),
         bindings: v.bindings.map((b) => ({ variable: b.variable, location: name(b.location) })),
         refusals: v.refusals.map((r) => ({ robot: name(r.robot), reason: r.reason })),
       };
@@ -208,7 +319,10 @@ function overlayOf(result: TryResult, task: TaskDefinition, path: number | null,
     }
   }
   let dim = !result.answer.ok && Object.keys(nodes).length > 0;
-  const p = path !== null && result.preflight && 'paths' in result.preflight ? result.preflight.paths.find((x) => x.index === path) : undefined;
+  const p =
+    path !== null && result.preflight && 'paths' in result.preflight
+      ? result.preflight.paths.find((x) => x.index === path)
+      : undefined;
   if (p) {
     dim = true;
     for (const id of pathNodes(p, task)) nodes[id] = { ...at(id), highlighted: true };
@@ -216,7 +330,21 @@ function overlayOf(result: TryResult, task: TaskDefinition, path: number | null,
   return { task: task.id, nodes, dim, resolve: null };
 }
 
-function ResultView({ result, stale, task, fleet, path, onPath }: { result: TryResult; stale: boolean; task: TaskDefinition; fleet: readonly string[]; path: number | null; onPath: (i: number | null) => void }) {
+function ResultView({
+  result,
+  stale,
+  task,
+  fleet,
+  path,
+  onPath,
+}: {
+  result: TryResult;
+  stale: boolean;
+  task: TaskDefinition;
+  fleet: readonly string[];
+  path: number | null;
+  onPath: (i: number | null) => void;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const kb = useKbModel((s) => s.kb);
@@ -229,12 +357,23 @@ function ResultView({ result, stale, task, fleet, path, onPath }: { result: TryR
   return (
     <div className="try-result" data-testid="try.result" data-ok={a.ok ? 'true' : 'false'}>
       <p className="try-basis" data-testid="try.basis">
-        {t(result.unsaved ? 'try.basis.unsaved' : 'try.basis.saved')} {t((a.ok && a.plan.basis ? a.plan.basis.oracle : result.oracle) === 'fleet' ? 'try.usedOracle.fleet' : 'try.usedOracle.model')}
-        {a.ok && a.plan.basis ? ` ${t('try.robotsConsidered', { robots: a.plan.basis.robots.map(name).join(', ') || '–' })}` : ''}
+        {t(result.unsaved ? 'try.basis.unsaved' : 'try.basis.saved')}{' '}
+        {t(
+          (a.ok && a.plan.basis ? a.plan.basis.oracle : result.oracle) === 'fleet'
+            ? 'try.usedOracle.fleet'
+            : 'try.usedOracle.model',
+        )}
+        {a.ok && a.plan.basis
+          ? ` ${t('try.robotsConsidered', { robots: a.plan.basis.robots.map(name).join(', ') || '–' })}`
+          : ''}
         {a.ok && a.plan.basis?.queuedS && Object.keys(a.plan.basis.queuedS).length ? (
           <span data-testid="try.queued">
             {' '}
-            {t('try.queued', { list: Object.entries(a.plan.basis.queuedS).map(([r, s]) => `${name(r)} ${formatSeconds(s)}`).join(', ') })}
+            {t('try.queued', {
+              list: Object.entries(a.plan.basis.queuedS)
+                .map(([r, s]) => `${name(r)} ${formatSeconds(s)}`)
+                .join(', '),
+            })}
           </span>
         ) : null}
       </p>
@@ -243,14 +382,29 @@ function ResultView({ result, stale, task, fleet, path, onPath }: { result: TryR
           <Icon name="warning" size={13} /> {t('try.stale')}
         </p>
       ) : null}
-      {a.ok ? <PlanSummary plan={a.plan} task={task} fleet={fleet} name={name} lang={lang} /> : <IssueView issue={a.issue} task={task} name={name} />}
+      {a.ok ? (
+        <PlanSummary plan={a.plan} task={task} fleet={fleet} name={name} lang={lang} />
+      ) : (
+        <IssueView issue={a.issue} task={task} name={name} />
+      )}
       <PreflightView preflight={result.preflight} task={task} path={path} onPath={onPath} />
     </div>
   );
 }
 
-
-function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: TaskDefinition; fleet: readonly string[]; name: (id: string) => string; lang: Lang }) {
+function PlanSummary({
+  plan,
+  task,
+  fleet,
+  name,
+  lang,
+}: {
+  plan: PlanWire;
+  task: TaskDefinition;
+  fleet: readonly string[];
+  name: (id: string) => string;
+  lang: Lang;
+}) {
   const t = useT();
   const select = useEditor((s) => s.select);
   const requestView = useEditor((s) => s.requestView);
@@ -265,7 +419,8 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
   for (const r of refusals) {
     const id = topNodeOf(r.key);
     const list = byNode.get(id) ?? [];
-    if (!list.some((x) => x.robot === r.robot && x.reason === r.reason)) list.push({ robot: r.robot, reason: r.reason, key: r.key });
+    if (!list.some((x) => x.robot === r.robot && x.reason === r.reason))
+      list.push({ robot: r.robot, reason: r.reason, key: r.key });
     byNode.set(id, list);
   }
   const bindings = Object.entries(plan.bindings);
@@ -310,7 +465,9 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
           </ul>
         </>
       ) : null}
-      <h3 className="try-h">{t('try.refusals', { n: refusals.length ? [...byNode.values()].reduce((n, l) => n + l.length, 0) : 0 })}</h3>
+      <h3 className="try-h">
+        {t('try.refusals', { n: refusals.length ? [...byNode.values()].reduce((n, l) => n + l.length, 0) : 0 })}
+      </h3>
       {refusals.length === 0 ? (
         <p className="muted">{plan.refusals ? t('try.noRefusals') : t('try.refusalsMissing')}</p>
       ) : (
@@ -347,9 +504,13 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
                     </span>
                   ))}
                 </span>
-                <span className="muted" title={r.cost.toFixed(1)}>+{(r.extraCost ?? r.cost - plan.cost.total).toFixed(1)}</span>
+                <span className="muted" title={r.cost.toFixed(1)}>
+                  +{(r.extraCost ?? r.cost - plan.cost.total).toFixed(1)}
+                </span>
               </div>
-              <div className="why" title={r.why}>{lang === 'en' ? r.why : runnerUpWords(plan, r, t, name)}</div>
+              <div className="why" title={r.why}>
+                {lang === 'en' ? r.why : runnerUpWords(plan, r, t, name)}
+              </div>
               {Object.keys(r.bindings).length ? (
                 <div className="muted">
                   {Object.entries(r.bindings)
@@ -368,7 +529,8 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
           <ul className="try-list">
             {keyed(plan.messages, (m) => `${m.node}:${m.text}`).map(({ key, item: m }) => (
               <li key={key}>
-                <span className="muted">{nodeKeyLabel(m.node, task)}</span> “{plan.names ? withDisplayNames(m.text, plan.names) : m.text}”
+                <span className="muted">{nodeKeyLabel(m.node, task)}</span> “
+                {plan.names ? withDisplayNames(m.text, plan.names) : m.text}”
               </li>
             ))}
           </ul>
@@ -383,16 +545,27 @@ function PlanSummary({ plan, task, fleet, name, lang }: { plan: PlanWire; task: 
  * Why a runner-up lost, in the page's language: the server's reason is an English sentence, so the
  * other languages say it from the plan's data (extra cost, which robots instead of which, places).
  */
-function runnerUpWords(plan: PlanWire, r: RunnerUpWire, t: ReturnType<typeof useT>, name: (id: string) => string): string {
+function runnerUpWords(
+  plan: PlanWire,
+  r: RunnerUpWire,
+  t: ReturnType<typeof useT>,
+  name: (id: string) => string,
+): string {
   const d = runnerUpDifference(plan, r);
   const list = (ids: readonly string[]) => ids.map(name).join(', ');
   const parts: string[] = [];
   if (d.insteadOfWorker) parts.push(t('try.runnerUp.insteadOfWorker', { uses: list(d.uses) }));
-  else if (d.uses.length && d.insteadOf.length) parts.push(t('try.runnerUp.uses', { uses: list(d.uses), instead: list(d.insteadOf) }));
+  else if (d.uses.length && d.insteadOf.length)
+    parts.push(t('try.runnerUp.uses', { uses: list(d.uses), instead: list(d.insteadOf) }));
   else if (d.uses.length) parts.push(t('try.runnerUp.also', { uses: list(d.uses) }));
   else if (d.insteadOf.length) parts.push(t('try.runnerUp.without', { instead: list(d.insteadOf) }));
   else if (d.otherWay) parts.push(t('try.runnerUp.otherWay'));
-  if (d.otherBindings.length) parts.push(t('try.runnerUp.binds', { bindings: d.otherBindings.map((b) => `${b.variable} = ${name(b.location)}`).join(', ') }));
+  if (d.otherBindings.length)
+    parts.push(
+      t('try.runnerUp.binds', {
+        bindings: d.otherBindings.map((b) => `${b.variable} = ${name(b.location)}`).join(', '),
+      }),
+    );
   const cost = t('try.runnerUp.costsMore', { cost: formatCost(d.extraCost) });
   return parts.length ? `${cost} (${parts.join('; ')})` : cost;
 }
@@ -419,7 +592,14 @@ function WorkerView({ plan, name, lang }: { plan: PlanWire; name: (id: string) =
                 </li>
               ))}
             </ul>
-            <p data-testid="try.worker.cost">{t('try.worker.asked', { time: formatSeconds(w.seconds), walk: formatSeconds(walk), weight: w.weight, cost: formatCost(w.cost) })}</p>
+            <p data-testid="try.worker.cost">
+              {t('try.worker.asked', {
+                time: formatSeconds(w.seconds),
+                walk: formatSeconds(walk),
+                weight: w.weight,
+                cost: formatCost(w.cost),
+              })}
+            </p>
           </>
         ) : (
           <p data-testid="try.worker.note">{lang === 'en' && w.note ? w.note : t('try.worker.notAsked')}</p>
@@ -443,7 +623,15 @@ const ISSUE_TITLES: Readonly<Record<string, MessageKey>> = {
 };
 
 /** Why nothing could be planned: the message, the arguments, and which requirement no robot meets. */
-function IssueView({ issue, task, name }: { issue: PlanIssueWire; task: TaskDefinition; name: (id: string) => string }) {
+function IssueView({
+  issue,
+  task,
+  name,
+}: {
+  issue: PlanIssueWire;
+  task: TaskDefinition;
+  name: (id: string) => string;
+}) {
   const t = useT();
   const select = useEditor((s) => s.select);
   const requestView = useEditor((s) => s.requestView);
@@ -478,7 +666,15 @@ function IssueView({ issue, task, name }: { issue: PlanIssueWire; task: TaskDefi
               {[...where].map(([id, n], i) => (
                 <span key={id}>
                   {i ? ', ' : ''}
-                  <button type="button" className="linklike" title={(u.actions ?? []).filter((k) => topNodeOf(k) === id).join(', ')} onClick={() => { select([id]); requestView({ kind: 'focus', ids: [id] }); }}>
+                  <button
+                    type="button"
+                    className="linklike"
+                    title={(u.actions ?? []).filter((k) => topNodeOf(k) === id).join(', ')}
+                    onClick={() => {
+                      select([id]);
+                      requestView({ kind: 'focus', ids: [id] });
+                    }}
+                  >
                     {nodeKeyLabel(id, task)}
                   </button>
                   {n > 1 ? ` (${t('try.unmatched.count', { n })})` : ''}
@@ -523,7 +719,17 @@ function IssueView({ issue, task, name }: { issue: PlanIssueWire; task: TaskDefi
   );
 }
 
-function PreflightView({ preflight, task, path, onPath }: { preflight: Preflight | { error: string; missing: boolean } | null; task: TaskDefinition; path: number | null; onPath: (i: number | null) => void }) {
+function PreflightView({
+  preflight,
+  task,
+  path,
+  onPath,
+}: {
+  preflight: Preflight | { error: string; missing: boolean } | null;
+  task: TaskDefinition;
+  path: number | null;
+  onPath: (i: number | null) => void;
+}) {
   const t = useT();
   if (!preflight) return null;
   if ('error' in preflight)
@@ -550,13 +756,27 @@ function PreflightView({ preflight, task, path, onPath }: { preflight: Preflight
   );
 }
 
-function PathItem({ p, task, active, onClick }: { p: PreflightPath; task: TaskDefinition; active: boolean; onClick: () => void }) {
+function PathItem({
+  p,
+  task,
+  active,
+  onClick,
+}: {
+  p: PreflightPath;
+  task: TaskDefinition;
+  active: boolean;
+  onClick: () => void;
+}) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const kb = useKbModel((s) => s.kb);
   const nodes = pathNodes(p, task);
   return (
-    <li className={`try-path ${active ? 'active' : ''} ${p.ok ? 'ok' : 'fail'}`} data-testid={`try.path.${p.index}`} data-ok={p.ok ? 'true' : 'false'}>
+    <li
+      className={`try-path ${active ? 'active' : ''} ${p.ok ? 'ok' : 'fail'}`}
+      data-testid={`try.path.${p.index}`}
+      data-ok={p.ok ? 'true' : 'false'}
+    >
       <button type="button" className="try-path-head" onClick={onClick} aria-pressed={active}>
         <Icon name={p.ok ? 'check-circle' : 'error'} size={14} />
         <span className="grow">{p.choices.length ? p.choices.join(' · ') : t('try.path.only')}</span>
@@ -572,7 +792,8 @@ function PathItem({ p, task, active, onClick }: { p: PreflightPath; task: TaskDe
             <ul>
               {keyed(p.kbChanges, (c) => `${c.instance}.${c.property}`).map(({ key, item: c }) => (
                 <li key={key}>
-                  {c.name ?? nameOf(kb, c.instance, lang)}.{c.property}: {show(c.from, kb, lang)} → {show(c.to, kb, lang)}
+                  {c.name ?? nameOf(kb, c.instance, lang)}.{c.property}: {show(c.from, kb, lang)} →{' '}
+                  {show(c.to, kb, lang)}
                 </li>
               ))}
             </ul>

@@ -41,5 +41,6 @@ export const useCanvasOverlay = create<OverlayState>(() => ({ task: null, nodes:
 
 export function clearOverlay(task?: string): void {
   const s = useCanvasOverlay.getState();
-  if (task === undefined || s.task === task) useCanvasOverlay.setState({ task: null, nodes: {}, dim: false, resolve: null });
+  if (task === undefined || s.task === task)
+    useCanvasOverlay.setState({ task: null, nodes: {}, dim: false, resolve: null });
 }

@@ -4,7 +4,15 @@
  * which robots refused there and why, and one row of bars per robot with driving as bars of its own.
  */
 import type { TaskDefinition, TaskNode } from '@skillflow/core';
-import type { PlanStepWire, PlanWire, PreflightPath, RefusalWire, RunnerUpWire, TravelWire, WorkerStepWire } from '../api/studio.ts';
+import type {
+  PlanStepWire,
+  PlanWire,
+  PreflightPath,
+  RefusalWire,
+  RunnerUpWire,
+  TravelWire,
+  WorkerStepWire,
+} from '../api/studio.ts';
 
 /**
  * The node of the open task a qualified key belongs to: the key itself for a node of the task
@@ -42,10 +50,21 @@ export interface PlanNodeView {
 /** What the plan says about each node of `task` that it touches (nodes it does not touch are absent). */
 export function planByNode(plan: PlanWire, task: TaskDefinition): Map<string, PlanNodeView> {
   const ids = new Set<string>(task.nodes.map((n) => n.id));
-  const out = new Map<string, { robots: string[]; bindings: { variable: string; location: string }[]; refusals: RefusalWire[]; steps: PlanStepWire[] }>();
+  const out = new Map<
+    string,
+    {
+      robots: string[];
+      bindings: { variable: string; location: string }[];
+      refusals: RefusalWire[];
+      steps: PlanStepWire[];
+    }
+  >();
   const entry = (id: string) => {
     let e = out.get(id);
-    if (!e) { e = { robots: [], bindings: [], refusals: [], steps: [] }; out.set(id, e); }
+    if (!e) {
+      e = { robots: [], bindings: [], refusals: [], steps: [] };
+      out.set(id, e);
+    }
     return e;
   };
   for (const s of plan.steps) {
@@ -204,7 +223,14 @@ export function runnerUpDifference(plan: PlanWire, r: RunnerUpWire): RunnerUpDif
     .filter(([v, l]) => plan.bindings[v] !== l)
     .map(([variable, location]) => ({ variable, location }));
   const sameRobots = uses.length === 0 && insteadOf.length === 0;
-  return { extraCost, uses, insteadOf, insteadOfWorker: mine.size === 0 && (plan.worker?.steps.length ?? 0) > 0 && theirs.size > 0, otherWay: sameRobots && r.variant !== plan.variant.index, otherBindings };
+  return {
+    extraCost,
+    uses,
+    insteadOf,
+    insteadOfWorker: mine.size === 0 && (plan.worker?.steps.length ?? 0) > 0 && theirs.size > 0,
+    otherWay: sameRobots && r.variant !== plan.variant.index,
+    otherBindings,
+  };
 }
 
 /**
@@ -218,6 +244,11 @@ export function nodeKeyLabel(key: string, task: TaskDefinition | null | undefine
   const base = node?.label?.trim() || top;
   const rest = key.slice(key.search(/[:/]/) < 0 ? key.length : key.search(/[:/]/));
   const visit = /^#(\d+)/.exec(key.slice(top.length))?.[1];
-  const inner = rest ? rest.split(/[:/]/).pop()!.replace(/#(\d+)$/, ' ($1)') : '';
+  const inner = rest
+    ? rest
+        .split(/[:/]/)
+        .pop()!
+        .replace(/#(\d+)$/, ' ($1)')
+    : '';
   return `${base}${visit ? ` (${visit})` : ''}${inner ? ` › ${inner}` : ''}`;
 }

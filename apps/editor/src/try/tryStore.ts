@@ -1,5 +1,12 @@
 import { create } from 'zustand';
-import { entryOf, resolveArgumentNames, type ArgumentValue, type NamedArgument, type Parameter, type TaskDefinition } from '@skillflow/core';
+import {
+  entryOf,
+  resolveArgumentNames,
+  type ArgumentValue,
+  type NamedArgument,
+  type Parameter,
+  type TaskDefinition,
+} from '@skillflow/core';
 import { ApiError } from '../api/client.ts';
 import { studio, type Oracle, type PlanAnswer, type Preflight } from '../api/studio.ts';
 import { fingerprint, toFileData } from '../model/fileData.ts';
@@ -46,7 +53,10 @@ interface TryState {
 }
 
 /** Arguments of a call from what was typed: numbers as numbers, names as the KB ids they mean. */
-export function callArguments(parameters: readonly Parameter[], typed: Readonly<Record<string, string>>): { args: Record<string, ArgumentValue>; named: NamedArgument[] } {
+export function callArguments(
+  parameters: readonly Parameter[],
+  typed: Readonly<Record<string, string>>,
+): { args: Record<string, ArgumentValue>; named: NamedArgument[] } {
   const raw: Record<string, ArgumentValue> = {};
   for (const p of parameters) {
     const v = (typed[p.name] ?? '').trim();
@@ -100,10 +110,17 @@ export const useTry = create<TryState>((set, get) => ({
           missing: e instanceof ApiError && e.status === 404 && e.code === 'not_found',
         })),
       ]);
-      set({ busy: false, answers: get().answers + 1, path: null, result: { task: task.id, graph: fingerprint(draft), unsaved, args, named, oracle, answer, preflight } });
+      set({
+        busy: false,
+        answers: get().answers + 1,
+        path: null,
+        result: { task: task.id, graph: fingerprint(draft), unsaved, args, named, oracle, answer, preflight },
+      });
       // Show what the answer is about: the nodes the plan puts robots or refusals on, or those of the
       // segment no robot can do (a long task's fit would open at its start, far from them).
-      const marked = answer.ok ? [...planByNode(answer.plan, task).keys()] : (answer.issue.unmatched?.actions ?? []).map(topNodeOf).filter((id) => task.nodes.some((n) => n.id === id));
+      const marked = answer.ok
+        ? [...planByNode(answer.plan, task).keys()]
+        : (answer.issue.unmatched?.actions ?? []).map(topNodeOf).filter((id) => task.nodes.some((n) => n.id === id));
       useEditor.getState().requestView(marked.length ? { kind: 'focus', ids: [...new Set(marked)] } : { kind: 'fit' });
     } catch (e) {
       set({ busy: false, answers: get().answers + 1, error: (e as Error).message });

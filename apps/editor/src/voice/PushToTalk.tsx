@@ -41,7 +41,11 @@ export function PushToTalk({ recognizer }: { readonly recognizer: Recognizer | n
       error: (code, message) => {
         held.current = false;
         setMic('off');
-        setNotice(code === 'not-allowed' || code === 'service-not-allowed' ? t('voice.micDenied') : t('voice.recognitionError', { error: message ? `${code}: ${message}` : code }));
+        setNotice(
+          code === 'not-allowed' || code === 'service-not-allowed'
+            ? t('voice.micDenied')
+            : t('voice.recognitionError', { error: message ? `${code}: ${message}` : code }),
+        );
       },
     });
   }, [recognizer, lang, t]);
@@ -104,7 +108,11 @@ export function PushToTalk({ recognizer }: { readonly recognizer: Recognizer | n
         <span>{listening ? t('voice.release') : t('voice.talk')}</span>
       </button>
       <div className="ptt-hint" data-testid="voice.partial" aria-live="polite">
-        {!recognizer ? t('voice.noMic') : listening || mic === 'finishing' ? partial || t('voice.listening') : t('voice.talkHint')}
+        {!recognizer
+          ? t('voice.noMic')
+          : listening || mic === 'finishing'
+            ? partial || t('voice.listening')
+            : t('voice.talkHint')}
       </div>
     </div>
   );

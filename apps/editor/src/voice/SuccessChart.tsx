@@ -36,12 +36,27 @@ export function SuccessChart() {
       unsubscribe();
     };
   }, []);
-  const session = useMemo(() => rollingRate(requests.map((r) => r.success), WINDOW), [requests]);
-  const all = useMemo(() => rollingRate((records ?? []).map(recordSuccess).filter((x): x is boolean => x !== null), WINDOW), [records]);
+  const session = useMemo(
+    () =>
+      rollingRate(
+        requests.map((r) => r.success),
+        WINDOW,
+      ),
+    [requests],
+  );
+  const all = useMemo(
+    () =>
+      rollingRate(
+        (records ?? []).map(recordSuccess).filter((x): x is boolean => x !== null),
+        WINDOW,
+      ),
+    [records],
+  );
   const n = Math.max(session.length, all.length, WINDOW);
   const x = (i: number) => PAD.left + ((i - 1) / Math.max(1, n - 1)) * (W - PAD.left - PAD.right);
   const y = (rate: number) => PAD.top + (1 - rate) * (H - PAD.top - PAD.bottom);
-  const path = (points: readonly RatePoint[]) => points.map((p, i) => `${i ? 'L' : 'M'}${x(p.n).toFixed(1)},${y(p.rate).toFixed(1)}`).join(' ');
+  const path = (points: readonly RatePoint[]) =>
+    points.map((p, i) => `${i ? 'L' : 'M'}${x(p.n).toFixed(1)},${y(p.rate).toFixed(1)}`).join(' ');
   const last = (points: readonly RatePoint[]) => points[points.length - 1];
   const ticks = [0, 0.25, 0.5, 0.75, 1];
   const sLast = last(session);
@@ -52,16 +67,24 @@ export function SuccessChart() {
         <h2>{t('voice.chart')}</h2>
         <div className="chart-legend">
           <span className="key session" data-testid="voice.chart.session">
-            {t('voice.chart.session')}: {sLast ? t('voice.chart.rate', { rate: Math.round(sLast.rate * 100), n: requests.length }) : '–'}
+            {t('voice.chart.session')}:{' '}
+            {sLast ? t('voice.chart.rate', { rate: Math.round(sLast.rate * 100), n: requests.length }) : '–'}
           </span>
           {records ? (
             <span className="key all" data-testid="voice.chart.all">
-              {t('voice.chart.all')}: {aLast ? t('voice.chart.rate', { rate: Math.round(aLast.rate * 100), n: all.length }) : '–'}
+              {t('voice.chart.all')}:{' '}
+              {aLast ? t('voice.chart.rate', { rate: Math.round(aLast.rate * 100), n: all.length }) : '–'}
             </span>
           ) : null}
         </div>
       </header>
-      <svg viewBox={`0 0 ${W} ${H}`} className="chart-svg" role="img" aria-label={t('voice.chart.help', { window: WINDOW })} data-testid="voice.chart">
+      <svg
+        viewBox={`0 0 ${W} ${H}`}
+        className="chart-svg"
+        role="img"
+        aria-label={t('voice.chart.help', { window: WINDOW })}
+        data-testid="voice.chart"
+      >
         {ticks.map((v) => (
           <g key={v}>
             <line x1={PAD.left} x2={W - PAD.right} y1={y(v)} y2={y(v)} className="grid" />
@@ -88,7 +111,13 @@ export function SuccessChart() {
         {all.length ? <path d={path(all)} className="series all" /> : null}
         {session.length ? <path d={path(session)} className="series session" /> : null}
         {session.map((p) => (
-          <circle key={p.n} cx={x(p.n)} cy={y(p.rate)} r={3} className={`dot session ${requests[p.n - 1]?.success ? 'ok' : 'bad'}`} />
+          <circle
+            key={p.n}
+            cx={x(p.n)}
+            cy={y(p.rate)}
+            r={3}
+            className={`dot session ${requests[p.n - 1]?.success ? 'ok' : 'bad'}`}
+          />
         ))}
         {session.length === 0 && all.length === 0 ? (
           <text x={W / 2} y={H / 2} textAnchor="middle" className="tick">

@@ -10,7 +10,9 @@ const ENDED = new Set(['done', 'failed', 'cancelled']);
 
 /** "about 2 min" / "about 40 s". */
 export function duration(t: Translate, seconds: number): string {
-  return seconds >= 90 ? t('voice.minutes', { n: Math.round(seconds / 60) }) : t('voice.seconds', { n: Math.max(1, Math.round(seconds)) });
+  return seconds >= 90
+    ? t('voice.minutes', { n: Math.round(seconds / 60) })
+    : t('voice.seconds', { n: Math.max(1, Math.round(seconds)) });
 }
 
 /** The worker's own steps the robots wait for (interaction nodes): the text and a done button. */
@@ -21,29 +23,43 @@ export function WorkerSteps() {
   const steps = all.filter((x) => x.state === 'waiting');
   const done = useVoice((s) => s.stepDone);
   if (!steps.length) return null;
-  const text = (x: WorkerStepCard) => (typeof x.text === 'string' ? x.text : (x.text[lang] ?? x.text['en'] ?? Object.values(x.text)[0] ?? ''));
+  const text = (x: WorkerStepCard) =>
+    typeof x.text === 'string' ? x.text : (x.text[lang] ?? x.text['en'] ?? Object.values(x.text)[0] ?? '');
   return (
     <section className="voice-card steps" aria-label={t('voice.yourStep')}>
       {steps.map((x) => (
         <div className="worker-step" key={`${x.run}/${x.step}`} data-testid={`voice.step.${x.step}`}>
           <div>
-            <small>{t('voice.yourStep')} · {t('voice.stepWaiting')}</small>
+            <small>
+              {t('voice.yourStep')} · {t('voice.stepWaiting')}
+            </small>
             <p lang={lang}>{text(x)}</p>
             {x.error ? <p className="error-text">{t('voice.stepFailed', { message: x.error })}</p> : null}
           </div>
           <div className="answer-row">
-            {x.expects === 'answer' && x.options?.length
-              ? x.options.map((o) => (
-                  <button key={o} type="button" className="btn big" onClick={() => void done(x.run, x.step, o)} data-testid="voice.step.answer">
-                    {o}
-                  </button>
-                ))
-              : (
-                  <button type="button" className="btn big primary" onClick={() => void done(x.run, x.step)} data-testid="voice.step.done">
-                    <Icon name="check" size={22} />
-                    {t('voice.stepDone')}
-                  </button>
-                )}
+            {x.expects === 'answer' && x.options?.length ? (
+              x.options.map((o) => (
+                <button
+                  key={o}
+                  type="button"
+                  className="btn big"
+                  onClick={() => void done(x.run, x.step, o)}
+                  data-testid="voice.step.answer"
+                >
+                  {o}
+                </button>
+              ))
+            ) : (
+              <button
+                type="button"
+                className="btn big primary"
+                onClick={() => void done(x.run, x.step)}
+                data-testid="voice.step.done"
+              >
+                <Icon name="check" size={22} />
+                {t('voice.stepDone')}
+              </button>
+            )}
           </div>
         </div>
       ))}
@@ -98,38 +114,63 @@ function Task({ run }: { readonly run: RunCard }) {
         </span>
       </header>
       {steps.length ? (
-        <div className="progress" role="progressbar" aria-valuemin={0} aria-valuemax={steps.length} aria-valuenow={finished}>
+        <div
+          className="progress"
+          role="progressbar"
+          aria-valuemin={0}
+          aria-valuemax={steps.length}
+          aria-valuenow={finished}
+        >
           <div style={{ width: `${(100 * finished) / steps.length}%` }} />
         </div>
       ) : null}
       <div className="task-meta">
-        {steps.length ? <span data-testid="voice.task.steps">{t('voice.task.steps', { done: finished, total: steps.length })}</span> : null}
+        {steps.length ? (
+          <span data-testid="voice.task.steps">{t('voice.task.steps', { done: finished, total: steps.length })}</span>
+        ) : null}
         {!ended && current.length
           ? current.map((s) => (
               <span key={s.key} data-testid="voice.task.now">
-                <Icon name="robot" size={14} /> {t('voice.task.now', { robot: names(s.robot), action: t('voice.action', { skill: skills.skillLabel(s.skill), location: names(s.location) }) })}
+                <Icon name="robot" size={14} />{' '}
+                {t('voice.task.now', {
+                  robot: names(s.robot),
+                  action: t('voice.action', { skill: skills.skillLabel(s.skill), location: names(s.location) }),
+                })}
               </span>
             ))
           : null}
-        {!ended && left !== null ? <span data-testid="voice.task.left">{t('voice.task.left', { time: duration(t, left) })}</span> : null}
+        {!ended && left !== null ? (
+          <span data-testid="voice.task.left">{t('voice.task.left', { time: duration(t, left) })}</span>
+        ) : null}
       </div>
       {state === 'failed' && view?.reason ? <p className="error-text">{view.reason}</p> : null}
       {ended && state !== 'cancelled' ? (
         run.feedback === 'none' ? (
           <div className="feedback" data-testid="voice.feedback">
             <span>{t('voice.feedback.ask')}</span>
-            <button type="button" className="btn big good" onClick={() => void feedback(run.id, true)} data-testid="voice.feedback.right">
+            <button
+              type="button"
+              className="btn big good"
+              onClick={() => void feedback(run.id, true)}
+              data-testid="voice.feedback.right"
+            >
               <Icon name="thumbs-up" size={20} />
               {t('voice.feedback.right')}
             </button>
-            <button type="button" className="btn big bad" onClick={() => void feedback(run.id, false)} data-testid="voice.feedback.wrong">
+            <button
+              type="button"
+              className="btn big bad"
+              onClick={() => void feedback(run.id, false)}
+              data-testid="voice.feedback.wrong"
+            >
               <Icon name="thumbs-down" size={20} />
               {t('voice.feedback.wrong')}
             </button>
           </div>
         ) : (
           <p className="muted feedback-given" data-testid="voice.feedback.given" data-feedback={run.feedback}>
-            <Icon name={run.feedback === 'right' ? 'thumbs-up' : 'thumbs-down'} size={14} /> {t('voice.feedback.thanks')}
+            <Icon name={run.feedback === 'right' ? 'thumbs-up' : 'thumbs-down'} size={14} />{' '}
+            {t('voice.feedback.thanks')}
           </p>
         )
       ) : null}
@@ -151,7 +192,8 @@ function timeLeft(run: RunCard): number | null {
     const p = at(s.key);
     if (!p) continue;
     if (s.status === 'finished') position = Math.max(position, p.endS);
-    else if (s.status === 'sent') position = Math.max(position, Math.min(p.endS, p.startS + (now - (run.sentAt[s.key] ?? now)) / 1000));
+    else if (s.status === 'sent')
+      position = Math.max(position, Math.min(p.endS, p.startS + (now - (run.sentAt[s.key] ?? now)) / 1000));
   }
   return Math.max(0, plan.estimatedDurationS - position);
 }

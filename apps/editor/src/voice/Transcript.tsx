@@ -20,7 +20,13 @@ export function Transcript({ example }: { readonly example: string }) {
     <section className="voice-card transcript" aria-label={t('voice.transcript')}>
       <header>
         <h2>{t('voice.transcript')}</h2>
-        <button type="button" className="btn small" aria-pressed={details} onClick={() => setDetails(!details)} data-testid="voice.details">
+        <button
+          type="button"
+          className="btn small"
+          aria-pressed={details}
+          onClick={() => setDetails(!details)}
+          data-testid="voice.details"
+        >
           {details ? t('voice.hideDetails') : t('voice.details')}
         </button>
       </header>
@@ -51,11 +57,22 @@ function Analysis({ parse }: { readonly parse: NluParse }) {
   return (
     <dl className="analysis" data-testid="voice.analysis">
       <dt>{t('voice.intent')}</dt>
-      <dd data-testid="voice.analysis.intent">{parse.intent ? <code>{parse.intent.name}</code> : t('voice.noIntent')}</dd>
+      <dd data-testid="voice.analysis.intent">
+        {parse.intent ? <code>{parse.intent.name}</code> : t('voice.noIntent')}
+      </dd>
       <dt>{t('voice.confidence')}</dt>
       <dd data-testid="voice.analysis.confidence">
         {parse.intent ? pct(parse.intent.confidence) : '–'}
-        {parse.ranking.length > 1 ? <span className="muted"> · {parse.ranking.slice(1, 3).map((r) => `${r.name} ${pct(r.confidence)}`).join(', ')}</span> : null}
+        {parse.ranking.length > 1 ? (
+          <span className="muted">
+            {' '}
+            ·{' '}
+            {parse.ranking
+              .slice(1, 3)
+              .map((r) => `${r.name} ${pct(r.confidence)}`)
+              .join(', ')}
+          </span>
+        ) : null}
       </dd>
       <dt>{t('voice.entities')}</dt>
       <dd data-testid="voice.analysis.entities">

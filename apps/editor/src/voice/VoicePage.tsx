@@ -43,10 +43,19 @@ export function VoicePage() {
     };
   }, []);
   const browser = browserRecognitionAvailable();
-  const offered: RecognizerChoice[] = [...(browser ? (['browser'] as const) : []), ...(engine ? (['server'] as const) : []), 'none'];
-  const [chosen, setChosen] = useState<RecognizerChoice | null>(() => (localStorage.getItem(CHOICE_KEY) as RecognizerChoice | null) ?? null);
+  const offered: RecognizerChoice[] = [
+    ...(browser ? (['browser'] as const) : []),
+    ...(engine ? (['server'] as const) : []),
+    'none',
+  ];
+  const [chosen, setChosen] = useState<RecognizerChoice | null>(
+    () => (localStorage.getItem(CHOICE_KEY) as RecognizerChoice | null) ?? null,
+  );
   const choice: RecognizerChoice = chosen && offered.includes(chosen) ? chosen : offered[0]!;
-  const recognizer: Recognizer | null = useMemo(() => (choice === 'browser' ? browserRecognizer() : choice === 'server' ? serverRecognizer() : null), [choice]);
+  const recognizer: Recognizer | null = useMemo(
+    () => (choice === 'browser' ? browserRecognizer() : choice === 'server' ? serverRecognizer() : null),
+    [choice],
+  );
   const dir = useScenario((s) => s.dir);
   const workshop = useScenario((s) => s.instances.some((i) => i.concepts.includes('Workpiece')));
   const library = useScenario((s) => s.library);
@@ -87,15 +96,32 @@ function exampleSentence(library: ReturnType<typeof useScenario.getState>['libra
   // The sentence with the fewest gaps reads best as an example ("bring mir …", not "befestige … … mit …").
   const gaps = (x: string) => (x.match(/\{\w+\}/g) ?? []).length;
   const all = library.filter((x) => x.callable).flatMap((x) => x.sentences[lang] ?? []);
-  const s = all.reduce<string | undefined>((best, x) => (best === undefined || gaps(x) < gaps(best) ? x : best), undefined) ?? '';
+  const s =
+    all.reduce<string | undefined>((best, x) => (best === undefined || gaps(x) < gaps(best) ? x : best), undefined) ??
+    '';
   return s.replace(/\{\w+\}(\s+\{\w+\})*/g, '…');
 }
 
-function StatusRow({ recognizers, choice, engine, onChoose }: { readonly recognizers: readonly RecognizerChoice[]; readonly choice: RecognizerChoice; readonly engine: string | null; readonly onChoose: (c: RecognizerChoice) => void }) {
+function StatusRow({
+  recognizers,
+  choice,
+  engine,
+  onChoose,
+}: {
+  readonly recognizers: readonly RecognizerChoice[];
+  readonly choice: RecognizerChoice;
+  readonly engine: string | null;
+  readonly onChoose: (c: RecognizerChoice) => void;
+}) {
   const t = useT();
   const state = useVoice();
   const lights = lightsOf(state);
-  const label = (c: RecognizerChoice) => (c === 'browser' ? t('voice.recognizer.browser') : c === 'server' ? t('voice.recognizer.server', { engine: engine ?? '' }) : t('voice.recognizer.none'));
+  const label = (c: RecognizerChoice) =>
+    c === 'browser'
+      ? t('voice.recognizer.browser')
+      : c === 'server'
+        ? t('voice.recognizer.server', { engine: engine ?? '' })
+        : t('voice.recognizer.none');
   return (
     <div className="status-row">
       <div className="lights" data-testid="voice.lights">
@@ -107,7 +133,12 @@ function StatusRow({ recognizers, choice, engine, onChoose }: { readonly recogni
         {recognizers.length > 1 ? (
           <label className="recognizer">
             <span>{t('voice.recognizer')}</span>
-            <select className="input" value={choice} onChange={(e) => onChoose(e.target.value as RecognizerChoice)} data-testid="voice.recognizer">
+            <select
+              className="input"
+              value={choice}
+              onChange={(e) => onChoose(e.target.value as RecognizerChoice)}
+              data-testid="voice.recognizer"
+            >
               {recognizers.map((c) => (
                 <option key={c} value={c}>
                   {label(c)}
@@ -139,7 +170,11 @@ function StatusRow({ recognizers, choice, engine, onChoose }: { readonly recogni
 
 function Light({ on, kind, label }: { readonly on: boolean; readonly kind: string; readonly label: string }) {
   return (
-    <span className={`light ${kind} ${on ? 'on' : ''}`} data-testid={`voice.light.${kind}`} data-on={on ? 'true' : 'false'}>
+    <span
+      className={`light ${kind} ${on ? 'on' : ''}`}
+      data-testid={`voice.light.${kind}`}
+      data-on={on ? 'true' : 'false'}
+    >
       <span className="lamp" aria-hidden />
       {label}
     </span>
@@ -164,15 +199,32 @@ function Answers() {
   const say = useVoice((s) => s.say);
   if (answer.kind === 'none') return null;
   return (
-    <section className="voice-card answers" aria-label={t('voice.question')} data-testid="voice.answers" data-kind={answer.kind}>
+    <section
+      className="voice-card answers"
+      aria-label={t('voice.question')}
+      data-testid="voice.answers"
+      data-kind={answer.kind}
+    >
       <div className="answer-row">
         {answer.kind === 'yes_no' ? (
           <>
-            <button type="button" className="btn big good" disabled={inFlight > 0} onClick={() => say(t('voice.yesWord'))} data-testid="voice.yes">
+            <button
+              type="button"
+              className="btn big good"
+              disabled={inFlight > 0}
+              onClick={() => say(t('voice.yesWord'))}
+              data-testid="voice.yes"
+            >
               <Icon name="check" size={22} />
               {t('voice.yes')}
             </button>
-            <button type="button" className="btn big bad" disabled={inFlight > 0} onClick={() => say(t('voice.noWord'))} data-testid="voice.no">
+            <button
+              type="button"
+              className="btn big bad"
+              disabled={inFlight > 0}
+              onClick={() => say(t('voice.noWord'))}
+              data-testid="voice.no"
+            >
               <Icon name="x" size={22} />
               {t('voice.no')}
             </button>
@@ -180,14 +232,31 @@ function Answers() {
         ) : null}
         {answer.kind === 'choice'
           ? answer.options.map((o) => (
-              <button key={o} type="button" className="btn big choice" disabled={inFlight > 0} onClick={() => say(o)} data-testid="voice.choice">
+              <button
+                key={o}
+                type="button"
+                className="btn big choice"
+                disabled={inFlight > 0}
+                onClick={() => say(o)}
+                data-testid="voice.choice"
+              >
                 {o}
               </button>
             ))
           : null}
-        {answer.kind === 'open' ? <span className="muted">{t('voice.question')}: {t('voice.talkHint')}</span> : null}
+        {answer.kind === 'open' ? (
+          <span className="muted">
+            {t('voice.question')}: {t('voice.talkHint')}
+          </span>
+        ) : null}
         {answer.kind !== 'yes_no' ? (
-          <button type="button" className="btn big ghost" disabled={inFlight > 0} onClick={() => say(t('voice.cancelWord'))} data-testid="voice.cancel">
+          <button
+            type="button"
+            className="btn big ghost"
+            disabled={inFlight > 0}
+            onClick={() => say(t('voice.cancelWord'))}
+            data-testid="voice.cancel"
+          >
             {t('voice.cancel')}
           </button>
         ) : null}
@@ -209,7 +278,16 @@ function TypeBox() {
   };
   return (
     <form className="typebox" onSubmit={submit}>
-      <input className="input" value={text} onChange={(e) => setText(e.target.value)} placeholder={t('voice.type')} aria-label={t('voice.type')} enterKeyHint="send" autoComplete="off" data-testid="voice.input" />
+      <input
+        className="input"
+        value={text}
+        onChange={(e) => setText(e.target.value)}
+        placeholder={t('voice.type')}
+        aria-label={t('voice.type')}
+        enterKeyHint="send"
+        autoComplete="off"
+        data-testid="voice.input"
+      />
       <button type="submit" className="btn big primary" disabled={!text.trim()} data-testid="voice.send">
         <Icon name="send" size={20} />
         {t('voice.send')}

@@ -7,7 +7,11 @@
  */
 import type { DialoguePhase, SpeechReply } from '../api/dialogue.ts';
 
-export type AnswerKind = { readonly kind: 'none' } | { readonly kind: 'yes_no' } | { readonly kind: 'choice'; readonly options: readonly string[] } | { readonly kind: 'open' };
+export type AnswerKind =
+  | { readonly kind: 'none' }
+  | { readonly kind: 'yes_no' }
+  | { readonly kind: 'choice'; readonly options: readonly string[] }
+  | { readonly kind: 'open' };
 
 /** Splits "a, b or c" / "a, b oder c" / "a or b" into its items. */
 export function splitList(list: string): string[] {

@@ -69,7 +69,8 @@ export const voiceEn = {
   'voice.feedback.wrong': 'Wrong',
   'voice.feedback.thanks': 'Feedback saved',
   'voice.chart': 'Success rate',
-  'voice.chart.help': 'Share of requests done as meant (a wrong-button press counts as a failure), over the last {window} requests. The thesis study went from about 65 % to 90 %.',
+  'voice.chart.help':
+    'Share of requests done as meant (a wrong-button press counts as a failure), over the last {window} requests. The thesis study went from about 65 % to 90 %.',
   'voice.chart.session': 'This session',
   'voice.chart.all': 'All sessions',
   'voice.chart.empty': 'No requests yet.',
@@ -92,7 +93,8 @@ export const voiceEn = {
   'floor.workpiece.empty': 'No part attached yet.',
   'floor.workpiece.parts': '{n} parts',
   'floor.workpiece.onePart': '1 part',
-  'floor.noPositions': 'The scenario’s locations have no positions: add `position: [x, y]` in metres to locations.yaml to see the floor plan.',
+  'floor.noPositions':
+    'The scenario’s locations have no positions: add `position: [x, y]` in metres to locations.yaml to see the floor plan.',
   'floor.legend': 'Legend',
   'floor.metres': '{n} m',
   'floor.glue': 'glued',
@@ -166,7 +168,8 @@ export const voiceDe: Readonly<Record<keyof typeof voiceEn, string>> = {
   'voice.feedback.wrong': 'Falsch',
   'voice.feedback.thanks': 'Rückmeldung gespeichert',
   'voice.chart': 'Erfolgsquote',
-  'voice.chart.help': 'Anteil der Anfragen, die wie gemeint erledigt wurden (ein Druck auf „Falsch“ zählt als Fehlschlag), über die letzten {window} Anfragen. In der Studie der Arbeit stieg sie von etwa 65 % auf 90 %.',
+  'voice.chart.help':
+    'Anteil der Anfragen, die wie gemeint erledigt wurden (ein Druck auf „Falsch“ zählt als Fehlschlag), über die letzten {window} Anfragen. In der Studie der Arbeit stieg sie von etwa 65 % auf 90 %.',
   'voice.chart.session': 'Diese Sitzung',
   'voice.chart.all': 'Alle Sitzungen',
   'voice.chart.empty': 'Noch keine Anfragen.',
@@ -189,7 +192,8 @@ export const voiceDe: Readonly<Record<keyof typeof voiceEn, string>> = {
   'floor.workpiece.empty': 'Noch kein Teil angebracht.',
   'floor.workpiece.parts': '{n} Teile',
   'floor.workpiece.onePart': '1 Teil',
-  'floor.noPositions': 'Die Orte des Szenarios haben keine Positionen: tragen Sie `position: [x, y]` in Metern in locations.yaml ein, um den Hallenplan zu sehen.',
+  'floor.noPositions':
+    'Die Orte des Szenarios haben keine Positionen: tragen Sie `position: [x, y]` in Metern in locations.yaml ein, um den Hallenplan zu sehen.',
   'floor.legend': 'Legende',
   'floor.metres': '{n} m',
   'floor.glue': 'geklebt',

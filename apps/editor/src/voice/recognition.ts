@@ -131,7 +131,9 @@ export function serverRecognizer(): Recognizer {
     kind: 'server',
     start(lang, h) {
       stopRequested = false;
-      const socket = new WebSocket(socketUrl(`/api/speech/ws?lang=${encodeURIComponent(lang)}&rate=${SERVER_SAMPLE_RATE}`));
+      const socket = new WebSocket(
+        socketUrl(`/api/speech/ws?lang=${encodeURIComponent(lang)}&rate=${SERVER_SAMPLE_RATE}`),
+      );
       socket.binaryType = 'arraybuffer';
       const queued: ArrayBuffer[] = [];
       let media: MediaStream | null = null;
@@ -165,7 +167,9 @@ export function serverRecognizer(): Recognizer {
       const finish = () => {
         if (finished || !node) return;
         finished = true;
-        media?.getTracks().forEach((t) => { t.stop(); });
+        media?.getTracks().forEach((t) => {
+          t.stop();
+        });
         node?.port.postMessage('flush');
         // The worklet posts what it still holds, then the end follows it.
         setTimeout(() => {
@@ -176,7 +180,9 @@ export function serverRecognizer(): Recognizer {
       release = finish;
       void (async () => {
         try {
-          media = await navigator.mediaDevices.getUserMedia({ audio: { channelCount: 1, echoCancellation: true, noiseSuppression: true } });
+          media = await navigator.mediaDevices.getUserMedia({
+            audio: { channelCount: 1, echoCancellation: true, noiseSuppression: true },
+          });
           audio = new AudioContext();
           await audio.audioWorklet.addModule(pcm16Worklet);
           const source = audio.createMediaStreamSource(media);
@@ -190,8 +196,15 @@ export function serverRecognizer(): Recognizer {
         } catch (e) {
           const name = (e as { name?: string }).name;
           finished = true;
-          settle(() => h.error(name === 'NotAllowedError' || name === 'SecurityError' ? 'not-allowed' : 'audio-capture', (e as Error).message));
-          media?.getTracks().forEach((t) => { t.stop(); });
+          settle(() =>
+            h.error(
+              name === 'NotAllowedError' || name === 'SecurityError' ? 'not-allowed' : 'audio-capture',
+              (e as Error).message,
+            ),
+          );
+          media?.getTracks().forEach((t) => {
+            t.stop();
+          });
         }
       })();
     },

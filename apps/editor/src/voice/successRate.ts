@@ -10,7 +10,16 @@
 const FAILED_OUTCOMES = new Set(['rephrase', 'unknown_task', 'denied', 'gave_up', 'not_possible', 'invalid']);
 
 /** Reply keys that end a request without a task (the same outcomes, as the worker hears them). */
-export const FAILED_REPLY_KEYS = new Set(['rephrase', 'unknown_task', 'denied', 'gave_up', 'gave_up_confirm', 'not_possible', 'invalid', 'no_way']);
+export const FAILED_REPLY_KEYS = new Set([
+  'rephrase',
+  'unknown_task',
+  'denied',
+  'gave_up',
+  'gave_up_confirm',
+  'not_possible',
+  'invalid',
+  'no_way',
+]);
 
 export interface RequestResult {
   /** Order of the request (1, 2, …) in its series. */

@@ -22,7 +22,11 @@ function voiceFor(tag: string): SpeechSynthesisVoice | undefined {
   const voices = synth()?.getVoices() ?? [];
   const lang = tag.slice(0, 2).toLowerCase();
   const fitting = voices.filter((v) => v.lang.toLowerCase().replace('_', '-').startsWith(lang));
-  return fitting.find((v) => v.lang.toLowerCase() === tag.toLowerCase() && v.default) ?? fitting.find((v) => v.lang.toLowerCase() === tag.toLowerCase()) ?? fitting[0];
+  return (
+    fitting.find((v) => v.lang.toLowerCase() === tag.toLowerCase() && v.default) ??
+    fitting.find((v) => v.lang.toLowerCase() === tag.toLowerCase()) ??
+    fitting[0]
+  );
 }
 
 export function speak(text: string, lang: 'en' | 'de'): void {

@@ -1,6 +1,15 @@
 import { create } from 'zustand';
 import { ApiError } from '../api/client.ts';
-import { dialogueApi, socketUrl, type DialoguePhase, type NluParse, type RunView, type SpeechPush, type SpeechReply, type TurnResult } from '../api/dialogue.ts';
+import {
+  dialogueApi,
+  socketUrl,
+  type DialoguePhase,
+  type NluParse,
+  type RunView,
+  type SpeechPush,
+  type SpeechReply,
+  type TurnResult,
+} from '../api/dialogue.ts';
 import type { ServerEvent } from '../api/events.ts';
 import { useLang } from '../i18n/useT.ts';
 import { answerKind, type AnswerKind } from './answers.ts';
@@ -109,7 +118,13 @@ function storedSession(): { id: string; resumed: boolean } {
 function loadRequests(session: string): RequestEntry[] {
   try {
     const raw = JSON.parse(globalThis.localStorage?.getItem(requestsKey(session)) ?? '[]') as unknown;
-    return Array.isArray(raw) ? (raw.filter((r) => r && typeof r === 'object' && typeof (r as RequestEntry).success === 'boolean') as RequestEntry[]).slice(-1000) : [];
+    return Array.isArray(raw)
+      ? (
+          raw.filter(
+            (r) => r && typeof r === 'object' && typeof (r as RequestEntry).success === 'boolean',
+          ) as RequestEntry[]
+        ).slice(-1000)
+      : [];
   } catch {
     return [];
   }
@@ -165,7 +180,8 @@ export const useVoice = create<VoiceState>((set, get) => {
               runs: s.runs.map((r) => {
                 if (r.id !== id) return r;
                 const sentAt = { ...r.sentAt };
-                for (const step of view.steps) if (step.status === 'sent' && sentAt[step.key] === undefined) sentAt[step.key] = now;
+                for (const step of view.steps)
+                  if (step.status === 'sent' && sentAt[step.key] === undefined) sentAt[step.key] = now;
                 return { ...r, view, sentAt };
               }),
             }));
@@ -178,27 +194,50 @@ export const useVoice = create<VoiceState>((set, get) => {
   const onTurn = (result: TurnResult) => {
     unanswered.shift();
     const workerLine = awaitingParse.shift();
-    if (workerLine !== undefined && result.parse) set((s) => ({ items: s.items.map((i) => (i.id === workerLine ? { ...i, parse: result.parse } : i)) }));
+    if (workerLine !== undefined && result.parse)
+      set((s) => ({ items: s.items.map((i) => (i.id === workerLine ? { ...i, parse: result.parse } : i)) }));
     add(result.replies.map((r) => ({ from: 'system' as const, text: r.text, lang: r.lang, key: r.key })));
     speakAll(result.replies);
     const now = Date.now();
     const started = result.started.filter((x): x is typeof x & { run: string } => typeof x.run === 'string');
     if (started.length) {
       const title = opening ?? result.parse?.text ?? '';
-      set((s) => ({ runs: [...s.runs, ...started.map((x) => ({ id: x.run, task: x.task, title, args: x.args, startedAt: now, sentAt: {}, feedback: 'none' as const }))].slice(-MAX_RUNS) }));
+      set((s) => ({
+        runs: [
+          ...s.runs,
+          ...started.map((x) => ({
+            id: x.run,
+            task: x.task,
+            title,
+            args: x.args,
+            startedAt: now,
+            sentAt: {},
+            feedback: 'none' as const,
+          })),
+        ].slice(-MAX_RUNS),
+      }));
       for (const x of started) refreshRun(x.run);
     }
     // A request ends when it starts a task, or when the system gives it up (see successRate.ts).
-    if (result.started.length) record(result.started.map((x) => ({ at: now, success: true, ...(x.run ? { run: x.run } : {}) })));
+    if (result.started.length)
+      record(result.started.map((x) => ({ at: now, success: true, ...(x.run ? { run: x.run } : {}) })));
     else if (result.replies.some((r) => FAILED_REPLY_KEYS.has(r.key))) record([{ at: now, success: false }]);
     if (result.phase === 'idle') opening = null;
-    set((s) => ({ phase: result.phase, answer: answerKind(result.phase, result.replies), inFlight: Math.max(0, s.inFlight - 1) }));
+    set((s) => ({
+      phase: result.phase,
+      answer: answerKind(result.phase, result.replies),
+      inFlight: Math.max(0, s.inFlight - 1),
+    }));
   };
 
   const onPush = (push: SpeechPush) => {
     add(push.replies.map((r) => ({ from: 'system' as const, text: r.text, lang: r.lang, key: r.key })));
     speakAll(push.replies);
-    set({ phase: push.phase, answer: push.phase === get().phase && push.replies.length === 0 ? get().answer : answerKind(push.phase, push.replies) });
+    set({
+      phase: push.phase,
+      answer:
+        push.phase === get().phase && push.replies.length === 0 ? get().answer : answerKind(push.phase, push.replies),
+    });
   };
 
   const sendHttp = (text: string, lang: string) => {
@@ -351,10 +390,15 @@ export const useVoice = create<VoiceState>((set, get) => {
           step: e['step'] as string,
           text: (e['text'] as WorkerStepCard['text']) ?? '',
           expects: e['expects'] === 'answer' ? 'answer' : 'done',
-          ...(Array.isArray(e['options']) ? { options: (e['options'] as unknown[]).filter((o): o is string => typeof o === 'string') } : {}),
+          ...(Array.isArray(e['options'])
+            ? { options: (e['options'] as unknown[]).filter((o): o is string => typeof o === 'string') }
+            : {}),
           state: String(e['state'] ?? 'waiting'),
         };
-        const upsert = () => set((s) => ({ steps: [...s.steps.filter((x) => !(x.run === card.run && x.step === card.step)), card].slice(-50) }));
+        const upsert = () =>
+          set((s) => ({
+            steps: [...s.steps.filter((x) => !(x.run === card.run && x.step === card.step)), card].slice(-50),
+          }));
         if (mine) upsert();
         else if (!foreignRuns.has(run)) {
           // A run this tab did not start: its worker steps are for the workplace, unless another voice session started it.
@@ -374,7 +418,11 @@ export const useVoice = create<VoiceState>((set, get) => {
 });
 
 /** What the status lights show (Fig. 92/93): the microphone, the system working, a question open. */
-export function lightsOf(s: Pick<VoiceState, 'mic' | 'inFlight' | 'phase' | 'steps'>): { listening: boolean; processing: boolean; waiting: boolean } {
+export function lightsOf(s: Pick<VoiceState, 'mic' | 'inFlight' | 'phase' | 'steps'>): {
+  listening: boolean;
+  processing: boolean;
+  waiting: boolean;
+} {
   return {
     listening: s.mic === 'listening',
     processing: s.inFlight > 0 || s.mic === 'finishing',

@@ -45,7 +45,11 @@ export interface TranscriptEntry {
 export interface TurnResult {
   readonly replies: readonly SpeechReply[];
   readonly phase: DialogueState['phase'];
-  readonly started: readonly { readonly run: string | null; readonly task: string; readonly args: Record<string, unknown> }[];
+  readonly started: readonly {
+    readonly run: string | null;
+    readonly task: string;
+    readonly args: Record<string, unknown>;
+  }[];
   readonly parse: NluParse;
   /** Transcript position after this turn. */
   readonly seq: number;
@@ -107,7 +111,10 @@ const keyOf = (ref: SessionRef) => (ref.user ? `${ref.user}\u0000${ref.session}`
  * Who started a run (the runs contract: `startedBy: {kind: 'voice', session}`); an executor that
  * does not record it yet ignores it.
  */
-type Submit = (call: TaskCall, origin: { readonly by?: string | null; readonly startedBy?: { readonly kind: 'voice'; readonly session: string } }) => TaskRun;
+type Submit = (
+  call: TaskCall,
+  origin: { readonly by?: string | null; readonly startedBy?: { readonly kind: 'voice'; readonly session: string } },
+) => TaskRun;
 
 export class DialogueSessions {
   readonly #o: DialogueSessionsOptions;
@@ -131,7 +138,12 @@ export class DialogueSessions {
   }
 
   #ctx(): DialogueContext {
-    return { kb: this.#o.kb, library: this.#o.library, ...(this.#o.workerLocation !== undefined ? { workerLocation: this.#o.workerLocation } : {}), ...(this.#o.config ? { config: this.#o.config } : {}) };
+    return {
+      kb: this.#o.kb,
+      library: this.#o.library,
+      ...(this.#o.workerLocation !== undefined ? { workerLocation: this.#o.workerLocation } : {}),
+      ...(this.#o.config ? { config: this.#o.config } : {}),
+    };
   }
 
   #session(ref: SessionRef, lang?: string): Session {
@@ -140,10 +152,17 @@ export class DialogueSessions {
     if (s === undefined) {
       if (this.#sessions.size >= MAX_SESSIONS) {
         // The oldest session without a listening tab goes first.
-        const idle = [...this.#sessions].find(([, x]) => x.listeners.size === 0)?.[0] ?? this.#sessions.keys().next().value!;
+        const idle =
+          [...this.#sessions].find(([, x]) => x.listeners.size === 0)?.[0] ?? this.#sessions.keys().next().value!;
         this.#sessions.delete(idle);
       }
-      s = { ref, state: initialDialogueState(lang?.toLowerCase().startsWith('de') ? 'de' : 'en'), transcript: [], listeners: new Set(), workplace: this.#o.workerLocation };
+      s = {
+        ref,
+        state: initialDialogueState(lang?.toLowerCase().startsWith('de') ? 'de' : 'en'),
+        transcript: [],
+        listeners: new Set(),
+        workplace: this.#o.workerLocation,
+      };
       this.#sessions.set(id, s);
     }
     return s;
@@ -155,14 +174,19 @@ export class DialogueSessions {
     // Read the state only now: task events may have changed it while the engine parsed.
     const s = this.#session(ref, lang);
     const id = keyOf(ref);
-    const input: DialogueInput = dialogueExpectsAnswer(s.state) ? { kind: 'answer', text, lang, parse } : { kind: 'utterance', text, lang, parse };
+    const input: DialogueInput = dialogueExpectsAnswer(s.state)
+      ? { kind: 'answer', text, lang, parse }
+      : { kind: 'utterance', text, lang, parse };
     this.#note(s, { from: 'worker', text, lang: s.state.lang });
     const { replies, started } = this.#step(id, s, input);
     return { replies, phase: s.state.phase, started, parse, seq: this.#seq };
   }
 
   /** The feedback button (§8.1, Fig. 92). */
-  feedback(ref: SessionRef, correct: boolean): { replies: readonly SpeechReply[]; phase: DialogueState['phase'] } | undefined {
+  feedback(
+    ref: SessionRef,
+    correct: boolean,
+  ): { replies: readonly SpeechReply[]; phase: DialogueState['phase'] } | undefined {
     const s = this.#sessions.get(keyOf(ref));
     if (!s) return undefined;
     const { replies } = this.#step(keyOf(ref), s, { kind: 'feedback', correct });
@@ -174,10 +198,17 @@ export class DialogueSessions {
     return [...this.#records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
   }
 
-  transcript(ref: SessionRef, after = 0): { entries: TranscriptEntry[]; last: number; phase: DialogueState['phase'] } | undefined {
+  transcript(
+    ref: SessionRef,
+    after = 0,
+  ): { entries: TranscriptEntry[]; last: number; phase: DialogueState['phase'] } | undefined {
     const s = this.#sessions.get(keyOf(ref));
     if (!s) return undefined;
-    return { entries: s.transcript.filter((e) => e.seq > after), last: s.transcript.at(-1)?.seq ?? after, phase: s.state.phase };
+    return {
+      entries: s.transcript.filter((e) => e.seq > after),
+      last: s.transcript.at(-1)?.seq ?? after,
+      phase: s.state.phase,
+    };
   }
 
   /** A voice tab listening for speech between its turns; returns the unsubscribe. */
@@ -196,7 +227,9 @@ export class DialogueSessions {
     try {
       this.#hear(e);
     } catch (err) {
-      process.stderr.write(`dialogue: could not hear ${e.type} of run ${e.task}: ${(err as Error).stack ?? String(err)}\n`);
+      process.stderr.write(
+        `dialogue: could not hear ${e.type} of run ${e.task}: ${(err as Error).stack ?? String(err)}\n`,
+      );
     }
   }
 
@@ -204,9 +237,15 @@ export class DialogueSessions {
     if (e.type === 'task_created') {
       if (this.#runs.has(e.task)) return;
       // A run a voice tab started through the API (the runs contract's `startedBy`, with the user's `by`).
-      const origin = e as typeof e & { readonly by?: unknown; readonly startedBy?: { readonly kind?: unknown; readonly session?: unknown } };
+      const origin = e as typeof e & {
+        readonly by?: unknown;
+        readonly startedBy?: { readonly kind?: unknown; readonly session?: unknown };
+      };
       const by = origin.startedBy;
-      const session = by?.kind === 'voice' && typeof by.session === 'string' ? keyOf({ user: typeof origin.by === 'string' ? origin.by : null, session: by.session }) : undefined;
+      const session =
+        by?.kind === 'voice' && typeof by.session === 'string'
+          ? keyOf({ user: typeof origin.by === 'string' ? origin.by : null, session: by.session })
+          : undefined;
       this.#runs.set(e.task, { session, request: undefined, task: e.call.task, finished: 0 });
       return;
     }
@@ -222,10 +261,15 @@ export class DialogueSessions {
       const s = this.#sessions.get(run.session);
       if (s) targets.push([run.session, s]);
     } else if (event.type === 'worker_step') {
-      for (const [id, s] of this.#sessions) if (s.listeners.size > 0 && s.workplace !== undefined && s.workplace === this.#o.workerLocation) targets.push([id, s]);
+      for (const [id, s] of this.#sessions)
+        if (s.listeners.size > 0 && s.workplace !== undefined && s.workplace === this.#o.workerLocation)
+          targets.push([id, s]);
     }
     for (const [id, s] of targets) {
-      const withRequest = run.request !== undefined && run.session === id ? ({ ...event, request: run.request } as DialogueTaskEvent) : event;
+      const withRequest =
+        run.request !== undefined && run.session === id
+          ? ({ ...event, request: run.request } as DialogueTaskEvent)
+          : event;
       const { replies } = this.#step(id, s, { kind: 'task_event', event: withRequest }, runId);
       if (replies.length === 0) continue;
       const entries = s.transcript.slice(-replies.length);
@@ -262,7 +306,8 @@ export class DialogueSessions {
           },
         ];
         // §5.2.6: inform before a robot moves near the worker.
-        if (e.skill === 'move' && this.#o.workerLocation !== undefined && e.location === this.#o.workerLocation) out.unshift({ type: 'approaching', robot: e.robot, location: e.location });
+        if (e.skill === 'move' && this.#o.workerLocation !== undefined && e.location === this.#o.workerLocation)
+          out.unshift({ type: 'approaching', robot: e.robot, location: e.location });
         return out;
       }
       case 'action_state':
@@ -273,7 +318,13 @@ export class DialogueSessions {
         // the executor's own sentences ("Starting paint part.") match no model text and stay unsaid.
         const s = e as typeof e & { readonly node?: string; readonly kind?: string; readonly lang?: string };
         if (s.kind === 'log') return [];
-        return [{ type: 'say', text: e.text, model: { task, text: e.text, ...(s.node !== undefined ? { node: s.node } : {}) } }];
+        return [
+          {
+            type: 'say',
+            text: e.text,
+            model: { task, text: e.text, ...(s.node !== undefined ? { node: s.node } : {}) },
+          },
+        ];
       }
       case 'transfer_of_control': {
         const step = run.plan?.steps.find((x) => x.key === e.step);
@@ -281,13 +332,25 @@ export class DialogueSessions {
       }
       case 'task_state':
         if (e.state === 'done') return [{ type: 'completed', task, objects: handledObjects(run.plan) }];
-        if (e.state === 'failed') return [{ type: 'failed', task, reason: e.reason ?? '', model: { task, text: e.reason ?? '' } }];
+        if (e.state === 'failed')
+          return [{ type: 'failed', task, reason: e.reason ?? '', model: { task, text: e.reason ?? '' } }];
         if (e.state === 'cancelled') return [{ type: 'cancelled', task }];
         return [];
       default: {
-        const w = e as unknown as { type: string; step?: unknown; node?: unknown; text?: unknown; state?: unknown; expects?: unknown; options?: unknown };
+        const w = e as unknown as {
+          type: string;
+          step?: unknown;
+          node?: unknown;
+          text?: unknown;
+          state?: unknown;
+          expects?: unknown;
+          options?: unknown;
+        };
         if (w.type !== 'worker_step' || typeof w.step !== 'string' || typeof w.state !== 'string') return [];
-        const text = typeof w.text === 'string' || (typeof w.text === 'object' && w.text !== null) ? (w.text as string | Record<string, string>) : '';
+        const text =
+          typeof w.text === 'string' || (typeof w.text === 'object' && w.text !== null)
+            ? (w.text as string | Record<string, string>)
+            : '';
         return [
           {
             type: 'worker_step',
@@ -298,7 +361,9 @@ export class DialogueSessions {
             text,
             ...(typeof w.node === 'string' ? { node: w.node } : {}),
             expects: w.expects === 'answer' ? 'answer' : 'done',
-            ...(Array.isArray(w.options) ? { options: w.options.filter((o): o is string => typeof o === 'string') } : {}),
+            ...(Array.isArray(w.options)
+              ? { options: w.options.filter((o): o is string => typeof o === 'string') }
+              : {}),
           },
         ];
       }
@@ -306,10 +371,16 @@ export class DialogueSessions {
   }
 
   /** Runs one input through the dialogue, keeps the transcript and carries out the effects. */
-  #step(id: string, s: Session, input: DialogueInput, run?: string): { replies: readonly SpeechReply[]; started: TurnResult['started'] } {
+  #step(
+    id: string,
+    s: Session,
+    input: DialogueInput,
+    run?: string,
+  ): { replies: readonly SpeechReply[]; started: TurnResult['started'] } {
     const result = dialogueStep(s.state, input, this.#ctx());
     s.state = result.state;
-    for (const r of result.replies) this.#note(s, { from: 'system', text: r.text, lang: r.lang, key: r.key, ...(run !== undefined ? { run } : {}) });
+    for (const r of result.replies)
+      this.#note(s, { from: 'system', text: r.text, lang: r.lang, key: r.key, ...(run !== undefined ? { run } : {}) });
     return { replies: result.replies, started: this.#effects(id, result.effects) };
   }
 
@@ -320,8 +391,17 @@ export class DialogueSessions {
         case 'start_task': {
           const submit = this.#executor?.submit.bind(this.#executor) as Submit | undefined;
           const ref = this.#sessions.get(id)?.ref;
-          const run = submit?.({ task: effect.task, args: effect.args }, { by: ref?.user ?? null, startedBy: { kind: 'voice', session: ref?.session ?? id } });
-          if (run) this.#runs.set(run.id, { ...(this.#runs.get(run.id) ?? { finished: 0 }), session: id, request: effect.request, task: effect.task });
+          const run = submit?.(
+            { task: effect.task, args: effect.args },
+            { by: ref?.user ?? null, startedBy: { kind: 'voice', session: ref?.session ?? id } },
+          );
+          if (run)
+            this.#runs.set(run.id, {
+              ...(this.#runs.get(run.id) ?? { finished: 0 }),
+              session: id,
+              request: effect.request,
+              task: effect.task,
+            });
           started.push({ run: run?.id ?? null, task: effect.task, args: { ...effect.args } });
           break;
         }
@@ -331,7 +411,9 @@ export class DialogueSessions {
           break;
         }
         case 'worker_step_done': {
-          const done = (this.#executor as { workerStepDone?: (run: string, step: string, answer?: string) => boolean } | undefined)?.workerStepDone;
+          const done = (
+            this.#executor as { workerStepDone?: (run: string, step: string, answer?: string) => boolean } | undefined
+          )?.workerStepDone;
           done?.call(this.#executor, effect.run, effect.step, effect.answer);
           break;
         }

@@ -4,7 +4,16 @@
 // `npm run docs` rewrites them; a test fails when the committed file is out of date.
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { BUILTIN_ALIASES, BUILTIN_CONCEPTS, CAPABILITIES, NODE_KIND_LIST, TASK_FUNCTION_NAMES, robotActionSpec, skillCatalogue, type ActionLimit } from '@skillflow/core';
+import {
+  BUILTIN_ALIASES,
+  BUILTIN_CONCEPTS,
+  CAPABILITIES,
+  NODE_KIND_LIST,
+  TASK_FUNCTION_NAMES,
+  robotActionSpec,
+  skillCatalogue,
+  type ActionLimit,
+} from '@skillflow/core';
 
 /** The worked example, relative to the repository. */
 export const EXAMPLE_DIR = 'apps/server/test/fixtures/paint-cell';
@@ -19,7 +28,9 @@ const cell = (s: string) => s.replace(/\|/g, '\\|').replace(/\n/g, ' ');
 function skillsTable(): string {
   const rows = skillCatalogue().map((s) => {
     const spec = robotActionSpec(s.skill)!;
-    const inputs = s.inputs.length ? s.inputs.map((i) => `\`${i.name}\` (${i.type}${i.required ? '' : ', optional'})`).join(', ') : '—';
+    const inputs = s.inputs.length
+      ? s.inputs.map((i) => `\`${i.name}\` (${i.type}${i.required ? '' : ', optional'})`).join(', ')
+      : '—';
     const outcomes = s.outcomes.map((o) => `\`${o.id}\``).join(', ');
     const limits = spec.limits.length ? spec.limits.map((l) => LIMIT_TEXT[l]).join('; ') : '—';
     return `| \`${s.skill}\` | \`${s.skillConcept}\` | ${s.objectConcept ? `\`${s.objectConcept}\`` : '— (acts on the robot)'} | ${inputs} | ${outcomes} | ${limits} | ${cell(spec.effectText)} |`;
@@ -33,22 +44,45 @@ function skillsTable(): string {
 
 function nodeKindsTable(): string {
   const rows = NODE_KIND_LIST.map((k) => {
-    const fields = k.fields(k.create('n' as never)).filter((f) => f.filePath[0] !== 'label' && f.filePath[0] !== 'description');
+    const fields = k
+      .fields(k.create('n' as never))
+      .filter((f) => f.filePath[0] !== 'label' && f.filePath[0] !== 'description');
     const names = fields.map((f) => `\`${String(f.filePath[0])}\`${f.required ? '' : '?'}`).join(', ');
     const node = k.create('n' as never);
-    const transitions = [...new Set(k.handles(node).filter((h) => h.path[0] !== 'branches').map((h) => `\`${String(h.path[0])}\`${h.required ? '' : '?'}`))].join(', ');
+    const transitions = [
+      ...new Set(
+        k
+          .handles(node)
+          .filter((h) => h.path[0] !== 'branches')
+          .map((h) => `\`${String(h.path[0])}\`${h.required ? '' : '?'}`),
+      ),
+    ].join(', ');
     return `| \`${k.type}\` | ${k.palette.label.en} | ${cell(k.palette.help.en)} | ${names || '—'} | ${transitions || '—'} |`;
   });
-  return ['| `type` | in the editor | what it does | fields (`?` = optional) | transitions |', '|---|---|---|---|---|', ...rows].join('\n');
+  return [
+    '| `type` | in the editor | what it does | fields (`?` = optional) | transitions |',
+    '|---|---|---|---|---|',
+    ...rows,
+  ].join('\n');
 }
 
 function builtinsList(): string {
-  const capability = new Set<string>(CAPABILITIES.flatMap((c) => [c.skillConcept, ...(c.entityConcept ? [c.entityConcept] : [])]));
+  const capability = new Set<string>(
+    CAPABILITIES.flatMap((c) => [c.skillConcept, ...(c.entityConcept ? [c.entityConcept] : [])]),
+  );
   const general = BUILTIN_CONCEPTS.filter((c) => !capability.has(c.id));
   const aliases = [...BUILTIN_ALIASES].map(([alias, id]) => `\`${alias}\` is another name for \`${id}\`.`).join(' ');
-  const props = (p: Record<string, unknown>) => (Object.keys(p).length ? ` (declares ${Object.keys(p).map((k) => `\`${k}\``).join(', ')})` : '');
+  const props = (p: Record<string, unknown>) =>
+    Object.keys(p).length
+      ? ` (declares ${Object.keys(p)
+          .map((k) => `\`${k}\``)
+          .join(', ')})`
+      : '';
   return [
-    ...general.map((c) => `- \`${c.id}\`${c.parents.length ? ` ← ${c.parents.map((p) => `\`${p}\``).join(', ')}` : ''}${props(c.properties)}: ${c.description ?? ''}`),
+    ...general.map(
+      (c) =>
+        `- \`${c.id}\`${c.parents.length ? ` ← ${c.parents.map((p) => `\`${p}\``).join(', ')}` : ''}${props(c.properties)}: ${c.description ?? ''}`,
+    ),
     `- one skill concept per skill, parent \`RobotSkill\`: ${CAPABILITIES.map((c) => `\`${c.skillConcept}\``).join(', ')}`,
     `- one capability concept per skill that acts on an object: ${CAPABILITIES.filter((c) => c.entityConcept)
       .map((c) => `\`${c.entityConcept}\`${props(c.entityProperties)}`)
@@ -77,12 +111,20 @@ function exampleFiles(repo: string): string {
       .sort()
       .map((f) => `tasks/${f}`),
   ];
-  return files.map((f) => `\`models/paint-cell/${f}\`:\n\n\`\`\`yaml\n${readFileSync(join(dir, f), 'utf8').trimEnd()}\n\`\`\``).join('\n\n');
+  return files
+    .map((f) => `\`models/paint-cell/${f}\`:\n\n\`\`\`yaml\n${readFileSync(join(dir, f), 'utf8').trimEnd()}\n\`\`\``)
+    .join('\n\n');
 }
 
 /** Every generated section by its marker name. */
 export function generatedSections(repo: string): Record<string, string> {
-  return { skills: skillsTable(), 'node-kinds': nodeKindsTable(), builtins: builtinsList(), functions: functionsList(), example: exampleFiles(repo) };
+  return {
+    skills: skillsTable(),
+    'node-kinds': nodeKindsTable(),
+    builtins: builtinsList(),
+    functions: functionsList(),
+    example: exampleFiles(repo),
+  };
 }
 
 /**

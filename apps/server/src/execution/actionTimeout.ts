@@ -23,12 +23,27 @@ export interface ActionLimit {
   readonly basis: string;
 }
 
-export function actionLimit(policy: ActionTimeoutPolicy, nodeTimeoutS: number | undefined, robotEstimateS: number | undefined, planEstimateS: number | undefined): ActionLimit {
-  if (nodeTimeoutS !== undefined && nodeTimeoutS > 0) return { seconds: nodeTimeoutS, basis: 'the timeout of its node' };
-  const estimate = robotEstimateS !== undefined && Number.isFinite(robotEstimateS) && robotEstimateS >= 0 ? { s: robotEstimateS, whose: 'its own estimate' } : planEstimateS !== undefined && planEstimateS > 0 ? { s: planEstimateS, whose: "the plan's estimate" } : undefined;
+export function actionLimit(
+  policy: ActionTimeoutPolicy,
+  nodeTimeoutS: number | undefined,
+  robotEstimateS: number | undefined,
+  planEstimateS: number | undefined,
+): ActionLimit {
+  if (nodeTimeoutS !== undefined && nodeTimeoutS > 0)
+    return { seconds: nodeTimeoutS, basis: 'the timeout of its node' };
+  const estimate =
+    robotEstimateS !== undefined && Number.isFinite(robotEstimateS) && robotEstimateS >= 0
+      ? { s: robotEstimateS, whose: 'its own estimate' }
+      : planEstimateS !== undefined && planEstimateS > 0
+        ? { s: planEstimateS, whose: "the plan's estimate" }
+        : undefined;
   if (!estimate) return { seconds: policy.fallbackS, basis: 'the default limit (no estimate)' };
   const derived = policy.factor * estimate.s;
-  if (derived < policy.floorS) return { seconds: policy.floorS, basis: `at least ${policy.floorS} s (${policy.factor} × ${round(estimate.s)} s, ${estimate.whose}, is less)` };
+  if (derived < policy.floorS)
+    return {
+      seconds: policy.floorS,
+      basis: `at least ${policy.floorS} s (${policy.factor} × ${round(estimate.s)} s, ${estimate.whose}, is less)`,
+    };
   return { seconds: round(derived), basis: `${policy.factor} × ${round(estimate.s)} s, ${estimate.whose}` };
 }
 

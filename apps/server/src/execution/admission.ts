@@ -13,7 +13,9 @@ export interface Candidate {
   readonly online: boolean;
 }
 
-export type Approval = { readonly ok: true; readonly value: { readonly robot: string; readonly joined: boolean } } | { readonly ok: false; readonly status: 404 | 422; readonly code: string; readonly message: string };
+export type Approval =
+  | { readonly ok: true; readonly value: { readonly robot: string; readonly joined: boolean } }
+  | { readonly ok: false; readonly status: 404 | 422; readonly code: string; readonly message: string };
 
 export interface AdmissionOptions {
   readonly kb: KnowledgeBase;
@@ -49,7 +51,10 @@ export class FleetAdmission {
       this.#join(p);
       return;
     }
-    if (fresh) this.#o.log(`robot service ${JSON.stringify(p.robot.manufacturer)}/${serial} is not in the scenario: not part of the fleet until a planner approves it (POST /api/robots/${encodeURIComponent(serial)}/approve)`);
+    if (fresh)
+      this.#o.log(
+        `robot service ${JSON.stringify(p.robot.manufacturer)}/${serial} is not in the scenario: not part of the fleet until a planner approves it (POST /api/robots/${encodeURIComponent(serial)}/approve)`,
+      );
   }
 
   candidates(): Candidate[] {
@@ -57,15 +62,28 @@ export class FleetAdmission {
       .filter((p) => !this.#o.kb.getRobot(p.robot.serialNumber))
       .map((p) => {
         const ext = p.factsheet ? readSkillflowExtension(p.factsheet) : undefined;
-        return { serial: p.robot.serialNumber, manufacturer: p.robot.manufacturer, name: ext?.name ?? null, skills: ext?.skills.map((s) => s.capability) ?? [], online: p.online };
+        return {
+          serial: p.robot.serialNumber,
+          manufacturer: p.robot.manufacturer,
+          name: ext?.name ?? null,
+          skills: ext?.skills.map((s) => s.capability) ?? [],
+          online: p.online,
+        };
       });
   }
 
   approve(serial: string): Approval {
     if (this.#o.kb.getRobot(serial)) return { ok: true, value: { robot: serial, joined: true } };
     const p = this.#seen.get(serial);
-    if (!p) return { ok: false, status: 404, code: 'unknown_candidate', message: `no robot service '${serial}' has announced itself` };
-    if (!p.factsheet) return { ok: false, status: 422, code: 'no_factsheet', message: `${serial} has not published a factsheet yet` };
+    if (!p)
+      return {
+        ok: false,
+        status: 404,
+        code: 'unknown_candidate',
+        message: `no robot service '${serial}' has announced itself`,
+      };
+    if (!p.factsheet)
+      return { ok: false, status: 422, code: 'no_factsheet', message: `${serial} has not published a factsheet yet` };
     this.#approved.add(serial);
     this.#o.store?.approveRobot(serial);
     const why = this.#join(p);

@@ -15,7 +15,17 @@ import {
 import type { ActionOutcome, FleetGateway } from './fleetGateway.ts';
 import { queuedWork } from './queue.ts';
 import type { ExecutionStore } from './store.ts';
-import type { ExecutionEvent, NodeRecord, RecordedEvent, Resolution, StartedBy, StepRecord, TaskRun, TaskState, WorkerStepRecord } from './run.ts';
+import type {
+  ExecutionEvent,
+  NodeRecord,
+  RecordedEvent,
+  Resolution,
+  StartedBy,
+  StepRecord,
+  TaskRun,
+  TaskState,
+  WorkerStepRecord,
+} from './run.ts';
 import { UsageLedger } from './usage.ts';
 
 export interface ExecutorOptions {
@@ -51,7 +61,10 @@ const MEMORY_EVENTS = 10_000;
 export class Executor {
   #o: ExecutorOptions;
   readonly #runs = new Map<string, TaskRun>();
-  readonly #decisions = new Map<string, { readonly options: readonly Resolution[]; readonly decide: (r: Resolution) => void }>();
+  readonly #decisions = new Map<
+    string,
+    { readonly options: readonly Resolution[]; readonly decide: (r: Resolution) => void }
+  >();
   /** Robots busy with an action, so that a robot runs one action at a time across tasks. */
   readonly #busy = new Set<string>();
   /** The KB as it was when a run was planned: replaying what happened starts from there. */
@@ -59,7 +72,10 @@ export class Executor {
   /** Skill usage learned from finished actions (persisted in the store). */
   readonly usage: UsageLedger;
   /** Worker steps being waited for, by run and step: how to wake the run, and the timeout's timer. */
-  readonly #waiting = new Map<string, { readonly wake: (o: WorkerOutcome) => void; readonly timer: ReturnType<typeof setTimeout> }>();
+  readonly #waiting = new Map<
+    string,
+    { readonly wake: (o: WorkerOutcome) => void; readonly timer: ReturnType<typeof setTimeout> }
+  >();
   /** Stored runs known again after a restart but not taken up yet (`remember`, then `restore`). */
   readonly #dormant = new Set<string>();
   /** Events of this process when there is no store (bounded), for `eventsAfter`. */
@@ -79,8 +95,15 @@ export class Executor {
    * or the robots' models for the whole fleet (`model`).
    */
   planContext(oracle: 'fleet' | 'model', except?: string): PlanningContext {
-    const base = { kb: this.#o.kb, library: this.#o.library, config: this.usage.config(this.#o.planner), queued: queuedWork(this.#runs.values(), Date.now(), except) };
-    return oracle === 'fleet' ? { ...base, oracle: this.#o.gateway.oracle(), robots: this.#o.gateway.onlineRobots() } : { ...base, oracle: modelOracle(this.#o.kb) };
+    const base = {
+      kb: this.#o.kb,
+      library: this.#o.library,
+      config: this.usage.config(this.#o.planner),
+      queued: queuedWork(this.#runs.values(), Date.now(), except),
+    };
+    return oracle === 'fleet'
+      ? { ...base, oracle: this.#o.gateway.oracle(), robots: this.#o.gateway.onlineRobots() }
+      : { ...base, oracle: modelOracle(this.#o.kb) };
   }
 
   /**
@@ -103,7 +126,15 @@ export class Executor {
   submit(call: TaskCall, origin: { readonly by?: string | null; readonly startedBy?: StartedBy } = {}): TaskRun {
     const user = origin.by ?? undefined;
     const startedBy: StartedBy = { ...(origin.startedBy ?? { kind: 'api' }), ...(user ? { user } : {}) };
-    const run: TaskRun = { id: randomUUID(), call, startedBy, createdAt: this.#isoNow(), state: 'planning', steps: [], events: [] };
+    const run: TaskRun = {
+      id: randomUUID(),
+      call,
+      startedBy,
+      createdAt: this.#isoNow(),
+      state: 'planning',
+      steps: [],
+      events: [],
+    };
     this.#runs.set(run.id, run);
     try {
       this.#emit(run, { type: 'task_created', task: run.id, call, startedBy, by: user ?? null });
@@ -192,7 +223,10 @@ export class Executor {
     const run = this.#runs.get(id);
     if (!run || isEnded(run)) return false;
     run.paused = paused;
-    this.#speak(run, paused ? `Pausing ${run.call.task.replaceAll('_', ' ')}.` : `Continuing ${run.call.task.replaceAll('_', ' ')}.`);
+    this.#speak(
+      run,
+      paused ? `Pausing ${run.call.task.replaceAll('_', ' ')}.` : `Continuing ${run.call.task.replaceAll('_', ' ')}.`,
+    );
     this.#o.store?.saveRun(run);
     return true;
   }
@@ -227,7 +261,14 @@ export class Executor {
     const node = run?.nodes?.find((x) => x.key === stepKey);
     const w = node?.worker;
     // A run known again after a restart but not taken up yet takes the done too.
-    if (!run || !node || !w || w.state !== 'waiting' || !(this.#waiting.has(waitKey(run.id, node.key)) || this.#dormant.has(run.id))) return false;
+    if (
+      !run ||
+      !node ||
+      !w ||
+      w.state !== 'waiting' ||
+      !(this.#waiting.has(waitKey(run.id, node.key)) || this.#dormant.has(run.id))
+    )
+      return false;
     let given: string | undefined;
     if (w.expects === 'answer') {
       given = w.options?.find((o) => o.trim().toLowerCase() === answer?.trim().toLowerCase());
@@ -243,7 +284,10 @@ export class Executor {
    * Events after `after` (a `seq`), in order: of one run, or of all runs (at most `limit`, with
    * `more` when there are further ones). From the store, so ended and forgotten runs replay too.
    */
-  eventsAfter(after: number, options: { readonly run?: string; readonly limit?: number } = {}): { events: RecordedEvent[]; more: boolean } {
+  eventsAfter(
+    after: number,
+    options: { readonly run?: string; readonly limit?: number } = {},
+  ): { events: RecordedEvent[]; more: boolean } {
     const limit = options.limit ?? Infinity;
     const store = this.#o.store;
     if (store) return store.eventsAfter(after, options);
@@ -269,13 +313,20 @@ export class Executor {
       if (planned !== 'planned') {
         // Re-planning after a robot dropped out found nobody to take over: a person decides (retry
         // once it is back, re-plan, abort) instead of the task failing a second later.
-        const lost = run.plan ? run.steps.find((s) => s.status === 'failed' && s.outcome === 'disconnected') : undefined;
+        const lost = run.plan
+          ? run.steps.find((s) => s.status === 'failed' && s.outcome === 'disconnected')
+          : undefined;
         if (!lost) {
           this.#speak(run, `I cannot do that: ${planned.message}.`);
           this.#setState(run, 'failed', planned.message);
           return;
         }
-        const decision = await this.#block(run, lost.key, robotProblem(lost, { outcome: 'disconnected', detail: `no other robot can take over: ${planned.message}` }), ['retry', 'replan', 'abort']);
+        const decision = await this.#block(
+          run,
+          lost.key,
+          robotProblem(lost, { outcome: 'disconnected', detail: `no other robot can take over: ${planned.message}` }),
+          ['retry', 'replan', 'abort'],
+        );
         if (decision === 'replan') continue;
         if (decision !== 'retry' || !(await this.#retry(run, lost))) {
           if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
@@ -300,7 +351,15 @@ export class Executor {
     run.plan = result.plan;
     run.writes = result.plan.writes;
     run.appliedWrites = [];
-    run.steps = result.plan.steps.map((s) => ({ key: s.key, robot: s.robot, skill: s.skill, location: s.location, inputs: s.inputs, dependsOn: s.dependsOn, status: 'waiting' }));
+    run.steps = result.plan.steps.map((s) => ({
+      key: s.key,
+      robot: s.robot,
+      skill: s.skill,
+      location: s.location,
+      inputs: s.inputs,
+      dependsOn: s.dependsOn,
+      status: 'waiting',
+    }));
     run.nodes = result.plan.visits.map((v) => this.#nodeRecord(v));
     this.#emit(run, { type: 'task_planned', task: run.id, plan: result.plan });
     this.#setState(run, 'queued');
@@ -317,7 +376,16 @@ export class Executor {
       kind: v.kind,
       after: v.after,
       ...(v.speech ? { speech: v.speech } : {}),
-      ...(w ? { worker: { text: w.text, expects: w.expects, ...(w.options ? { options: w.options } : {}), timeoutS: w.timeoutS ?? this.#o.planner.worker.timeoutS } } : {}),
+      ...(w
+        ? {
+            worker: {
+              text: w.text,
+              expects: w.expects,
+              ...(w.options ? { options: w.options } : {}),
+              timeoutS: w.timeoutS ?? this.#o.planner.worker.timeoutS,
+            },
+          }
+        : {}),
       state: 'pending',
     };
   }
@@ -346,7 +414,8 @@ export class Executor {
   }
 
   async #executePlan(run: TaskRun): Promise<'done' | 'replan' | 'stopped'> {
-    const resuming = run.steps.some((s) => s.status !== 'waiting') || (run.nodes ?? []).some((n) => n.state !== 'pending');
+    const resuming =
+      run.steps.some((s) => s.status !== 'waiting') || (run.nodes ?? []).some((n) => n.state !== 'pending');
     this.#setState(run, 'running');
     if (!resuming) this.#speak(run, `Starting ${run.call.task.replaceAll('_', ' ')}.`);
     const inFlight = new Map<string, Promise<{ step: StepRecord; outcome: ActionOutcome }>>();
@@ -356,15 +425,30 @@ export class Executor {
       if (step.status !== 'sent') continue;
       this.#busy.add(step.robot);
       const request = { skill: step.skill, location: step.location, inputs: step.inputs };
-      const outcome = step.orderId && step.actionId ? this.#o.gateway.resume(step.robot, request, step.orderId, step.actionId) : Promise.resolve({ outcome: 'interrupted' });
-      inFlight.set(step.key, outcome.then((o) => ({ step, outcome: o })));
+      const outcome =
+        step.orderId && step.actionId
+          ? this.#o.gateway.resume(step.robot, request, step.orderId, step.actionId)
+          : Promise.resolve({ outcome: 'interrupted' });
+      inFlight.set(
+        step.key,
+        outcome.then((o) => ({ step, outcome: o })),
+      );
     }
     // Worker steps that were waiting wait again, for the rest of their time.
-    for (const node of run.nodes ?? []) if (node.worker?.state === 'waiting') workers.set(node.key, this.#wait(run, node));
+    for (const node of run.nodes ?? [])
+      if (node.worker?.state === 'waiting') workers.set(node.key, this.#wait(run, node));
     // Blocked when the server stopped: ask again (a timed-out worker step is asked about in the loop).
     const failed = run.steps.find((s) => s.status === 'failed');
     if (failed && inFlight.size === 0) {
-      const decision = await this.#block(run, failed.key, robotProblem(failed, { outcome: failed.outcome ?? 'error', ...(failed.detail ? { detail: failed.detail } : {}) }), failed.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : undefined);
+      const decision = await this.#block(
+        run,
+        failed.key,
+        robotProblem(failed, {
+          outcome: failed.outcome ?? 'error',
+          ...(failed.detail ? { detail: failed.detail } : {}),
+        }),
+        failed.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : undefined,
+      );
       if (decision === 'replan') return 'replan';
       if (decision === 'abort' || (decision === 'retry' && !(await this.#retry(run, failed)))) {
         if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
@@ -388,7 +472,8 @@ export class Executor {
       if (!run.paused) {
         this.#reach(run, finished, workers);
         for (const step of run.steps) {
-          if (step.status !== 'waiting' || this.#busy.has(step.robot) || !step.dependsOn.every((k) => finished.has(k))) continue;
+          if (step.status !== 'waiting' || this.#busy.has(step.robot) || !step.dependsOn.every((k) => finished.has(k)))
+            continue;
           inFlight.set(step.key, this.#send(run, step));
         }
       }
@@ -408,7 +493,10 @@ export class Executor {
         }
         // Left, or where the run's error came from (an exception node); a worker step is never done by failing.
         const settled = (n: NodeRecord) => n.state === 'left' || (n.state === 'failed' && !n.worker);
-        if (run.steps.every((s) => s.status === 'finished' || s.status === 'skipped') && (run.nodes ?? []).every(settled)) {
+        if (
+          run.steps.every((s) => s.status === 'finished' || s.status === 'skipped') &&
+          (run.nodes ?? []).every(settled)
+        ) {
           this.#applyWrites(run, finishedKeys(run));
           if (run.raised !== undefined) {
             this.#setState(run, 'failed', run.raised);
@@ -422,7 +510,10 @@ export class Executor {
         await new Promise((r) => setTimeout(r, 50));
         continue;
       }
-      const next = await Promise.race<{ step: StepRecord; outcome: ActionOutcome } | WorkerOutcome>([...inFlight.values(), ...workers.values()]);
+      const next = await Promise.race<{ step: StepRecord; outcome: ActionOutcome } | WorkerOutcome>([
+        ...inFlight.values(),
+        ...workers.values(),
+      ]);
       if ('node' in next) {
         workers.delete(next.node.key);
         if (next.state !== 'timed_out') continue;
@@ -448,7 +539,14 @@ export class Executor {
       }
       if (outcome.outcome === 'success') {
         step.status = 'finished';
-        this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: 'finished', outcome: 'success' });
+        this.#emit(run, {
+          type: 'action_state',
+          task: run.id,
+          step: step.key,
+          robot: step.robot,
+          status: 'finished',
+          outcome: 'success',
+        });
         this.#applyEffect(run, step);
         this.#nodeState(run, step.key, 'left');
         continue;
@@ -456,12 +554,23 @@ export class Executor {
       step.status = 'failed';
       step.outcome = outcome.outcome;
       if (outcome.detail !== undefined) step.detail = outcome.detail;
-      this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: 'failed', outcome: outcome.outcome, ...(outcome.detail ? { detail: outcome.detail } : {}) });
+      this.#emit(run, {
+        type: 'action_state',
+        task: run.id,
+        step: step.key,
+        robot: step.robot,
+        status: 'failed',
+        outcome: outcome.outcome,
+        ...(outcome.detail ? { detail: outcome.detail } : {}),
+      });
       // Let the other robots finish what they are doing before deciding.
       await this.#drain(run, inFlight);
       // What the robot reported may be an outcome the task model handles (inspect → defect →
       // the caller's on_error): follow the model's transition, with the robots already assigned.
-      if (!['disconnected', 'timeout', 'cancelled', 'rejected', 'interrupted'].includes(outcome.outcome) && this.#followModel(run, step, outcome.outcome)) {
+      if (
+        !['disconnected', 'timeout', 'cancelled', 'rejected', 'interrupted'].includes(outcome.outcome) &&
+        this.#followModel(run, step, outcome.outcome)
+      ) {
         this.#nodeState(run, step.key, 'left', outcome.outcome);
         this.#setState(run, 'running');
         continue;
@@ -475,7 +584,12 @@ export class Executor {
         this.#speak(run, `${step.robot} is not responding; looking for another way.`);
         return 'replan';
       }
-      const decision = await this.#block(run, step.key, robotProblem(step, outcome), outcome.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : undefined);
+      const decision = await this.#block(
+        run,
+        step.key,
+        robotProblem(step, outcome),
+        outcome.outcome === 'disconnected' ? ['retry', 'replan', 'abort'] : undefined,
+      );
       if (decision === 'retry') {
         if (!(await this.#retry(run, step))) {
           if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
@@ -484,7 +598,8 @@ export class Executor {
       } else if (decision === 'skip') this.#skip(run, step);
       else if (decision === 'replan') return 'replan';
       else {
-        if (!cancelled(run)) this.#setState(run, 'failed', `${step.robot}: ${step.skill} at ${step.location}: ${outcome.outcome}`);
+        if (!cancelled(run))
+          this.#setState(run, 'failed', `${step.robot}: ${step.skill} at ${step.location}: ${outcome.outcome}`);
         return 'stopped';
       }
       this.#setState(run, 'running');
@@ -492,7 +607,10 @@ export class Executor {
   }
 
   /** Waits for every action in flight and records how each ended (before a decision is asked for). */
-  async #drain(run: TaskRun, inFlight: Map<string, Promise<{ step: StepRecord; outcome: ActionOutcome }>>): Promise<void> {
+  async #drain(
+    run: TaskRun,
+    inFlight: Map<string, Promise<{ step: StepRecord; outcome: ActionOutcome }>>,
+  ): Promise<void> {
     for (const [, p] of inFlight) {
       const r = await p;
       this.#busy.delete(r.step.robot);
@@ -508,8 +626,20 @@ export class Executor {
   #settleCancelled(run: TaskRun, step: StepRecord, outcome: ActionOutcome): void {
     step.status = outcome.outcome === 'success' ? 'finished' : 'cancelled';
     if (outcome.outcome === 'success') this.#applyEffect(run, step);
-    this.#emit(run, { type: 'action_state', task: run.id, step: step.key, robot: step.robot, status: step.status, outcome: outcome.outcome });
-    this.#nodeState(run, step.key, outcome.outcome === 'success' ? 'left' : 'failed', outcome.outcome === 'success' ? undefined : 'cancelled');
+    this.#emit(run, {
+      type: 'action_state',
+      task: run.id,
+      step: step.key,
+      robot: step.robot,
+      status: step.status,
+      outcome: outcome.outcome,
+    });
+    this.#nodeState(
+      run,
+      step.key,
+      outcome.outcome === 'success' ? 'left' : 'failed',
+      outcome.outcome === 'success' ? undefined : 'cancelled',
+    );
   }
 
   #skip(run: TaskRun, step: StepRecord): void {
@@ -526,7 +656,16 @@ export class Executor {
     for (const node of run.nodes ?? []) {
       if (node.state !== 'pending' || node.kind === 'robot' || !node.after.every((k) => finished.has(k))) continue;
       this.#nodeState(run, node.key, 'entered');
-      if (node.speech) this.#emit(run, { type: 'speech', task: run.id, text: node.speech.text, node: node.key, taskId: node.taskId, nodeId: node.nodeId, kind: node.speech.kind });
+      if (node.speech)
+        this.#emit(run, {
+          type: 'speech',
+          task: run.id,
+          text: node.speech.text,
+          node: node.key,
+          taskId: node.taskId,
+          nodeId: node.nodeId,
+          kind: node.speech.kind,
+        });
       if (node.worker) {
         workers.set(node.key, this.#wait(run, node));
         continue;
@@ -585,7 +724,16 @@ export class Executor {
     node.state = state;
     if (detail !== undefined) node.detail = detail;
     else delete node.detail;
-    this.#emit(run, { type: 'node_state', task: run.id, node: node.key, taskId: node.taskId, nodeId: node.nodeId, kind: node.kind, state, ...(detail !== undefined ? { detail } : {}) });
+    this.#emit(run, {
+      type: 'node_state',
+      task: run.id,
+      node: node.key,
+      taskId: node.taskId,
+      nodeId: node.nodeId,
+      kind: node.kind,
+      state,
+      ...(detail !== undefined ? { detail } : {}),
+    });
   }
 
   /**
@@ -603,12 +751,25 @@ export class Executor {
     if (!init.ok) return false;
     const byKey = new Map(run.steps.map((s) => [s.key, s]));
     let n = 0;
-    for (const o of simulateVariants(this.#o.library, base, init.value, { outcomes: new Map(Object.entries(outcomes)), maxTotalSteps: 200_000 })) {
+    for (const o of simulateVariants(this.#o.library, base, init.value, {
+      outcomes: new Map(Object.entries(outcomes)),
+      maxTotalSteps: 200_000,
+    })) {
       if (++n > 10_000) break;
-      const path = o.kind === 'variant' ? o.variant.actions : o.problem.code === 'exception' ? (o.problem.actions ?? []) : undefined;
+      const path =
+        o.kind === 'variant'
+          ? o.variant.actions
+          : o.problem.code === 'exception'
+            ? (o.problem.actions ?? [])
+            : undefined;
       if (!path?.some((a) => a.key === step.key)) continue;
       if (!path.every((a) => byKey.has(a.key))) continue;
-      if (!run.steps.every((s) => (s.status !== 'finished' && s.status !== 'skipped') || path.some((a) => a.key === s.key))) continue;
+      if (
+        !run.steps.every(
+          (s) => (s.status !== 'finished' && s.status !== 'skipped') || path.some((a) => a.key === s.key),
+        )
+      )
+        continue;
       run.outcomes = outcomes;
       step.status = 'finished';
       step.outcome = outcome;
@@ -651,8 +812,16 @@ export class Executor {
   #send(run: TaskRun, step: StepRecord): Promise<{ step: StepRecord; outcome: ActionOutcome }> {
     this.#busy.add(step.robot);
     step.status = 'sent';
-    if (step.skill === 'move' && step.location === this.#o.workerLocation) this.#speak(run, `${step.robot} is coming to your workplace.`);
-    this.#emit(run, { type: 'action_sent', task: run.id, step: step.key, robot: step.robot, skill: step.skill, location: step.location });
+    if (step.skill === 'move' && step.location === this.#o.workerLocation)
+      this.#speak(run, `${step.robot} is coming to your workplace.`);
+    this.#emit(run, {
+      type: 'action_sent',
+      task: run.id,
+      step: step.key,
+      robot: step.robot,
+      skill: step.skill,
+      location: step.location,
+    });
     this.#nodeState(run, step.key, 'entered');
     const planned = run.plan?.steps.find((s) => s.key === step.key);
     const timeout = planned?.timeout;
@@ -662,7 +831,17 @@ export class Executor {
     step.actionId = randomUUID();
     step.sentAt = Date.now();
     this.#o.store?.saveRun(run);
-    const sent = this.#o.gateway.dispatch(step.robot, { skill: step.skill, location: step.location, inputs: step.inputs, ...(timeout ? { timeoutS: timeout } : {}), ...(planned ? { estimateS: planned.endS - planned.startS } : {}) }, { orderId: step.orderId, actionId: step.actionId });
+    const sent = this.#o.gateway.dispatch(
+      step.robot,
+      {
+        skill: step.skill,
+        location: step.location,
+        inputs: step.inputs,
+        ...(timeout ? { timeoutS: timeout } : {}),
+        ...(planned ? { estimateS: planned.endS - planned.startS } : {}),
+      },
+      { orderId: step.orderId, actionId: step.actionId },
+    );
     return sent.outcome.then((outcome) => ({ step, outcome }));
   }
 
@@ -692,7 +871,12 @@ export class Executor {
   }
 
   /** Blocks the run on one of its steps (a robot action or a worker step) until a person decides. */
-  #block(run: TaskRun, step: string, reason: string, options: readonly Resolution[] = ['retry', 'skip', 'replan', 'abort']): Promise<Resolution> {
+  #block(
+    run: TaskRun,
+    step: string,
+    reason: string,
+    options: readonly Resolution[] = ['retry', 'skip', 'replan', 'abort'],
+  ): Promise<Resolution> {
     this.#setState(run, 'blocked', reason);
     this.#speak(run, `Problem: ${reason}. The task waits for a decision.`);
     this.#emit(run, { type: 'transfer_of_control', task: run.id, step, reason, options });
@@ -797,6 +981,9 @@ function workerStepFields(run: TaskRun, node: NodeRecord) {
 /** A run stored by an older server: `startedBy` was the user's name, and there were no times. */
 function upgradeStored(r: Omit<TaskRun, 'events'>): Omit<TaskRun, 'events'> {
   const by = (r as { startedBy?: unknown }).startedBy;
-  const startedBy: StartedBy = typeof by === 'object' && by !== null ? (by as StartedBy) : { kind: 'api', ...(typeof by === 'string' ? { user: by } : {}) };
+  const startedBy: StartedBy =
+    typeof by === 'object' && by !== null
+      ? (by as StartedBy)
+      : { kind: 'api', ...(typeof by === 'string' ? { user: by } : {}) };
   return { ...r, startedBy, createdAt: r.createdAt ?? new Date(0).toISOString() };
 }

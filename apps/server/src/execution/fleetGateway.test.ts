@@ -42,13 +42,20 @@ describe('planning with feasibility asked over MQTT', () => {
 
   it('makes the same plan as with the robot models, and the drone itself refuses the housing', async () => {
     const call = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
-    const overMqtt = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, call);
+    const overMqtt = await planTask(
+      { kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() },
+      call,
+    );
     const offline = await planTask({ kb, library, config: planner, oracle: modelOracle(kb) }, call);
     if (!overMqtt.ok || !offline.ok) throw new Error('no plan');
     expect(overMqtt.plan.segments.map((s) => s.robot)).toEqual(offline.plan.segments.map((s) => s.robot));
     expect(overMqtt.plan.bindings).toEqual(offline.plan.bindings);
     expect(overMqtt.plan.stats.feasibilityQueries).toBeGreaterThan(0);
-    expect(overMqtt.plan.infeasible.flatMap((c) => c.reasons).some((r) => r.startsWith('Mavic2: ') && /heavy|weighs/.test(r))).toBe(true);
+    expect(
+      overMqtt.plan.infeasible
+        .flatMap((c) => c.reasons)
+        .some((r) => r.startsWith('Mavic2: ') && /heavy|weighs/.test(r)),
+    ).toBe(true);
   });
 
   it('drops invalid messages and keeps working', async () => {
@@ -60,14 +67,19 @@ describe('planning with feasibility asked over MQTT', () => {
     await rogue.endAsync();
     // Both reached the gateway and were dropped (each drop is logged), before anything is asserted about them.
     const dropped = (topic: string) => logged.some((l) => l.startsWith(`dropped message on ${topic}: `));
-    await until(() => `the gateway to drop both rogue messages (logged: ${logged.join(' | ') || 'nothing'})`, () => dropped('uagv/v2/DJI/Mavic2/state') && dropped('uagv/v2/Nobody/ghost/connection'));
+    await until(
+      () => `the gateway to drop both rogue messages (logged: ${logged.join(' | ') || 'nothing'})`,
+      () => dropped('uagv/v2/DJI/Mavic2/state') && dropped('uagv/v2/Nobody/ghost/connection'),
+    );
     expect(mavic().rejected).toBe(rejectedBefore + 1);
     expect(gateway.onlineRobots()).toContain('Mavic2');
-    const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, { task: 'bring_object', args: { object: 'Precise Clock A3' } });
+    const p = await planTask(
+      { kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() },
+      { task: 'bring_object', args: { object: 'Precise Clock A3' } },
+    );
     expect(p.ok).toBe(true);
     expect(gateway.onlineRobots()).not.toContain('ghost');
   });
-
 });
 
 describe('planning when a robot service goes offline', () => {
@@ -91,13 +103,19 @@ describe('planning when a robot service goes offline', () => {
   it('plans without a robot whose service went offline', async () => {
     const call = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
     // With Kuka online it is Kuka's inspection (as with the robot models)…
-    const before = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, call);
+    const before = await planTask(
+      { kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() },
+      call,
+    );
     if (!before.ok) throw new Error(before.issue.message);
     expect(before.plan.steps.find((s) => s.skill === 'inspect')!.robot).toBe('Kuka');
     // …and once its service says it is gone (its OFFLINE connection message), YuMi's.
     await fleet.robots.get('Kuka')!.stop();
     await until('the gateway to see Kuka offline', () => !gateway.onlineRobots().includes('Kuka'));
-    const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, call);
+    const p = await planTask(
+      { kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() },
+      call,
+    );
     if (!p.ok) throw new Error(p.issue.message);
     expect(p.plan.steps.find((s) => s.skill === 'inspect')!.robot).toBe('YuMi');
     expect(p.plan.bindings['$location_B']).toBe('YuMiCell');
@@ -126,10 +144,14 @@ describe('the robots’ own estimates over MQTT', () => {
 
   it('are the durations of the plan, where the model would say otherwise', async () => {
     const call = { task: 'inspect_object', args: { object: 'EdelGold B-' } };
-    const asked = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, call);
+    const asked = await planTask(
+      { kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() },
+      call,
+    );
     const model = await planTask({ kb, library, config: planner, oracle: modelOracle(kb) }, call);
     if (!asked.ok || !model.ok) throw new Error('no plan');
-    const duration = (p: typeof asked.plan, robot: string) => p.steps.filter((s) => s.robot === robot && s.skill === 'inspect').map((s) => s.endS - s.startS);
+    const duration = (p: typeof asked.plan, robot: string) =>
+      p.steps.filter((s) => s.robot === robot && s.skill === 'inspect').map((s) => s.endS - s.startS);
     // With its real 100 s (+2 s command overhead), Kuka loses the inspection to YuMi (30 s).
     expect(duration(model.plan, 'Kuka')).toEqual([27]);
     expect(asked.plan.steps.find((s) => s.skill === 'inspect')!.robot).toBe('YuMi');
@@ -148,7 +170,10 @@ describe('the robots’ own estimates over MQTT', () => {
       seen(questions);
     });
     await watcher.subscribeAsync('uagv/v2/+/+/instantActions');
-    const p = await planTask({ kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() }, { task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } });
+    const p = await planTask(
+      { kb, library, config: planner, oracle: gateway.oracle(), robots: gateway.onlineRobots() },
+      { task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } },
+    );
     if (!p.ok) throw new Error(p.issue.message);
     // The watcher sees the questions too (it may see them after the answers came back).
     const asked = p.plan.stats.feasibilityQueries;

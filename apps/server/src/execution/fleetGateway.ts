@@ -90,7 +90,8 @@ export class FleetGateway {
     this.#timeoutMs = options.queryTimeoutMs ?? 2000;
     const log = options.log ?? (() => {});
     // Log lines quote what robots sent: control characters are escaped, so no message can forge a line.
-    this.#log = (line) => log(line.replace(/[\p{Cc}\u2028\u2029]/gu, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`));
+    this.#log = (line) =>
+      log(line.replace(/[\p{Cc}\u2028\u2029]/gu, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`));
     this.#actionTimeout = options.actionTimeout ?? DEFAULT_ACTION_TIMEOUT;
     this.#resendMs = options.resendMs ?? 1000;
     client.on('message', (topic, payload) => this.#receive(topic, payload));
@@ -98,7 +99,16 @@ export class FleetGateway {
     client.on('connect', () => this.#reconnects++);
   }
 
-  static async connect(url: string, options: FleetGatewayOptions & { clientId?: string; username?: string; password?: string; tls?: MqttTlsOptions; stream?: () => Duplex } = {}): Promise<FleetGateway> {
+  static async connect(
+    url: string,
+    options: FleetGatewayOptions & {
+      clientId?: string;
+      username?: string;
+      password?: string;
+      tls?: MqttTlsOptions;
+      stream?: () => Duplex;
+    } = {},
+  ): Promise<FleetGateway> {
     const client = await connectMqtt(url, {
       clientId: options.clientId ?? `skillflow-master-${randomUUID().slice(0, 8)}`,
       ...(options.username !== undefined ? { username: options.username } : {}),
@@ -107,7 +117,8 @@ export class FleetGateway {
       ...(options.stream ? { stream: options.stream } : {}),
     });
     const gateway = new FleetGateway(client, options);
-    for (const topic of ['connection', 'factsheet', 'state'] as const) await client.subscribeAsync(topicFilter({ topic }), { qos: 1 });
+    for (const topic of ['connection', 'factsheet', 'state'] as const)
+      await client.subscribeAsync(topicFilter({ topic }), { qos: 1 });
     return gateway;
   }
 
@@ -117,7 +128,9 @@ export class FleetGateway {
 
   /** Serial numbers of the robots whose services are online with a factsheet. */
   onlineRobots(): string[] {
-    return this.robots().filter((r) => r.online && r.factsheet).map((r) => r.robot.serialNumber);
+    return this.robots()
+      .filter((r) => r.online && r.factsheet)
+      .map((r) => r.robot.serialNumber);
   }
 
   /** Resolves once every robot in `serials` is online with its factsheet (or rejects after `timeoutMs`, naming those missing). */
@@ -183,7 +196,11 @@ export class FleetGateway {
   }
 
   /** Like `perform`, with the order and action ids given (persisted by the executor before), or new ones. */
-  dispatch(serial: string, request: ActionRequest, ids: { orderId: string; actionId: string } = { orderId: randomUUID(), actionId: randomUUID() }): { orderId: string; actionId: string; outcome: Promise<ActionOutcome> } {
+  dispatch(
+    serial: string,
+    request: ActionRequest,
+    ids: { orderId: string; actionId: string } = { orderId: randomUUID(), actionId: randomUUID() },
+  ): { orderId: string; actionId: string; outcome: Promise<ActionOutcome> } {
     return { ...ids, outcome: this.#track(serial, request, ids.orderId, ids.actionId, true) };
   }
 
@@ -196,15 +213,34 @@ export class FleetGateway {
     return this.#track(serial, request, orderId, actionId, false);
   }
 
-  #track(serial: string, request: ActionRequest, orderId: string, actionId: string, sendIt: boolean): Promise<ActionOutcome> {
+  #track(
+    serial: string,
+    request: ActionRequest,
+    orderId: string,
+    actionId: string,
+    sendIt: boolean,
+  ): Promise<ActionOutcome> {
     const presence = this.#robots.get(serial);
     if (sendIt) this.#cancelled.delete(serial);
-    if (sendIt && !presence?.online) return Promise.resolve({ outcome: 'disconnected', detail: `${serial} is not online` });
+    if (sendIt && !presence?.online)
+      return Promise.resolve({ outcome: 'disconnected', detail: `${serial} is not online` });
     const actions =
       request.skill === 'move'
         ? []
-        : [{ actionType: request.skill, actionId, blockingType: 'HARD' as const, actionParameters: protocolParameters(request.skill, request.location, request.inputs) }];
-    const body = { orderId, orderUpdateId: 0, nodes: [{ nodeId: request.location, sequenceId: 0, released: true, actions }], edges: [] };
+        : [
+            {
+              actionType: request.skill,
+              actionId,
+              blockingType: 'HARD' as const,
+              actionParameters: protocolParameters(request.skill, request.location, request.inputs),
+            },
+          ];
+    const body = {
+      orderId,
+      orderUpdateId: 0,
+      nodes: [{ nodeId: request.location, sequenceId: 0, released: true, actions }],
+      edges: [],
+    };
     const send = () => {
       const p = this.#robots.get(serial);
       if (!sendIt || !p) return;
@@ -218,7 +254,8 @@ export class FleetGateway {
     // state after the gap may rightly be the last one.
     const wasAt = presence?.state?.lastNodeId;
     const gapSince = { fleet: this.#reconnects, robot: presence?.announcements ?? 0 };
-    const gap = () => this.#reconnects !== gapSince.fleet || (this.#robots.get(serial)?.announcements ?? 0) !== gapSince.robot;
+    const gap = () =>
+      this.#reconnects !== gapSince.fleet || (this.#robots.get(serial)?.announcements ?? 0) !== gapSince.robot;
     return new Promise<ActionOutcome>((resolve) => {
       const tracking = this.#tracking.get(serial) ?? new Set();
       this.#tracking.set(serial, tracking);
@@ -243,7 +280,10 @@ export class FleetGateway {
         if (ended) return;
         timer = setTimeout(() => {
           this.cancel(serial);
-          finish({ outcome: 'timeout', detail: `${serial} did not finish ${request.skill} at ${request.location} within ${limit.seconds} s (${limit.basis})` });
+          finish({
+            outcome: 'timeout',
+            detail: `${serial} did not finish ${request.skill} at ${request.location} within ${limit.seconds} s (${limit.basis})`,
+          });
         }, limit.seconds * 1000);
       });
       const watch = (robot: string) => {
@@ -251,14 +291,22 @@ export class FleetGateway {
         const p = this.#robots.get(serial);
         if (!p) return;
         if (!p.online) {
-          if (sendIt || Date.now() - waitedSince > 5000) finish({ outcome: 'disconnected', detail: `the connection to ${serial} broke` });
+          if (sendIt || Date.now() - waitedSince > 5000)
+            finish({ outcome: 'disconnected', detail: `the connection to ${serial} broke` });
           return;
         }
         const st = p.state;
         if (!st) return;
-        if (!sendIt && st.orderId !== orderId) return finish({ outcome: 'interrupted', detail: `${serial} is not working on the order sent before the restart` });
-        const refersTo = (e: { errorReferences?: { referenceKey: string; referenceValue: string }[] }, key: string, value: string) =>
-          (e.errorReferences ?? []).some((r) => r.referenceKey === key && r.referenceValue === value);
+        if (!sendIt && st.orderId !== orderId)
+          return finish({
+            outcome: 'interrupted',
+            detail: `${serial} is not working on the order sent before the restart`,
+          });
+        const refersTo = (
+          e: { errorReferences?: { referenceKey: string; referenceValue: string }[] },
+          key: string,
+          value: string,
+        ) => (e.errorReferences ?? []).some((r) => r.referenceKey === key && r.referenceValue === value);
         if (st.orderId !== orderId) {
           const rejection = st.errors.find((e) => refersTo(e, 'orderId', orderId));
           if (rejection) finish({ outcome: 'rejected', detail: rejection.errorDescription ?? rejection.errorType });
@@ -266,14 +314,25 @@ export class FleetGateway {
         }
         accepted = true;
         if (request.skill === 'move') {
-          if (st.driving || st.nodeStates.some((n) => n.nodeId === request.location) || wasAt === request.location || gap()) started = true;
+          if (
+            st.driving ||
+            st.nodeStates.some((n) => n.nodeId === request.location) ||
+            wasAt === request.location ||
+            gap()
+          )
+            started = true;
           if (!started) return this.#distrust(serial, 'reports the end of a travel it never started');
           const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
           if (failed) return finish({ outcome: failed.errorType, detail: failed.errorDescription ?? '' });
           if (!st.driving && st.nodeStates.length === 0) {
             // The order is over: arrived, or stopped short (cancelOrder, or a failed travel).
             if (st.lastNodeId === request.location) finish({ outcome: 'success' });
-            else finish(this.#cancelled.has(serial) ? { outcome: 'cancelled' } : { outcome: 'navigation_error', detail: `${serial} stopped at ${st.lastNodeId}` });
+            else
+              finish(
+                this.#cancelled.has(serial)
+                  ? { outcome: 'cancelled' }
+                  : { outcome: 'navigation_error', detail: `${serial} stopped at ${st.lastNodeId}` },
+              );
           }
           return;
         }
@@ -283,14 +342,20 @@ export class FleetGateway {
           started = true;
           return;
         }
-        if (!started && !gap()) return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
+        if (!started && !gap())
+          return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
         if (as.actionStatus === 'FINISHED') {
           const verdict = parseVerdict(as.resultDescription);
-          finish(verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' });
+          finish(
+            verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' },
+          );
         } else {
           const e = st.errors.find((x) => refersTo(x, 'actionId', actionId));
           const type = e?.errorType === 'actionFailed' || !e ? 'error' : e.errorType;
-          finish({ outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type, detail: e?.errorDescription ?? as.resultDescription ?? '' });
+          finish({
+            outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type,
+            detail: e?.errorDescription ?? as.resultDescription ?? '',
+          });
         }
       };
       tracking.add(watch);
@@ -305,18 +370,27 @@ export class FleetGateway {
    * there) — the answer it gave when the planner asked, or, if it was never asked, a new question.
    */
   async #limitFor(serial: string, request: ActionRequest) {
-    if (request.timeoutS !== undefined && request.timeoutS > 0) return actionLimit(this.#actionTimeout, request.timeoutS, undefined, undefined);
+    if (request.timeoutS !== undefined && request.timeoutS > 0)
+      return actionLimit(this.#actionTimeout, request.timeoutS, undefined, undefined);
     const here = this.#robots.get(serial)?.state?.lastNodeId;
     const ask = (q: ActionQuery) => {
       const known = this.#estimates.get(estimateKey(q));
       if (known !== undefined) return Promise.resolve(known);
       return this.#ask(q).then((a) => (a.feasible ? a.durationS : undefined));
     };
-    const travel = here && here !== request.location ? await ask({ robot: serial, skill: 'move', location: request.location, from: here, inputs: {} }) : 0;
+    const travel =
+      here && here !== request.location
+        ? await ask({ robot: serial, skill: 'move', location: request.location, from: here, inputs: {} })
+        : 0;
     let estimate: number | undefined;
     if (request.skill === 'move') estimate = travel;
     else {
-      const action = await ask({ robot: serial, skill: request.skill, location: request.location, inputs: request.inputs });
+      const action = await ask({
+        robot: serial,
+        skill: request.skill,
+        location: request.location,
+        inputs: request.inputs,
+      });
       // A stationary robot has no travel to estimate; its action is the whole order.
       estimate = action === undefined ? undefined : action + (travel ?? 0);
     }
@@ -342,12 +416,16 @@ export class FleetGateway {
     const presence = this.#robots.get(serial);
     if (!presence) return;
     this.#cancelled.add(serial);
-    const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: [{ actionType: 'cancelOrder', actionId: randomUUID(), blockingType: 'HARD' }] });
+    const message = this.#headers.stamp(presence.robot, 'instantActions', {
+      actions: [{ actionType: 'cancelOrder', actionId: randomUUID(), blockingType: 'HARD' }],
+    });
     this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
   }
 
   #requestFactsheet(presence: RobotPresence): void {
-    const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: [{ actionType: 'factsheetRequest', actionId: randomUUID(), blockingType: 'NONE' }] });
+    const message = this.#headers.stamp(presence.robot, 'instantActions', {
+      actions: [{ actionType: 'factsheetRequest', actionId: randomUUID(), blockingType: 'NONE' }],
+    });
     this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
   }
 
@@ -374,7 +452,11 @@ export class FleetGateway {
 
   announceBlocked(run: string, blocked: { reason: string; step: string; options: readonly string[] } | null): void {
     const topic = `skillflow/v1/tasks/${run}/blocked`;
-    this.#client.publish(topic, blocked ? JSON.stringify({ run, ...blocked, timestamp: new Date().toISOString() }) : '', { qos: 1, retain: true });
+    this.#client.publish(
+      topic,
+      blocked ? JSON.stringify({ run, ...blocked, timestamp: new Date().toISOString() }) : '',
+      { qos: 1, retain: true },
+    );
   }
 
   /** Called with every factsheet a robot service publishes (how robots join the fleet). */
@@ -390,7 +472,8 @@ export class FleetGateway {
   }
 
   async close(): Promise<void> {
-    for (const w of this.#waiting.values()) for (const done of w.values()) done({ feasible: false, reason: 'the fleet connection was closed' });
+    for (const w of this.#waiting.values())
+      for (const done of w.values()) done({ feasible: false, reason: 'the fleet connection was closed' });
     this.#waiting.clear();
     await this.#client.endAsync();
   }
@@ -405,8 +488,15 @@ export class FleetGateway {
     queries.forEach((q, index) => {
       const request =
         q.skill === 'move'
-          ? { actionType: 'move', actionParameters: [{ key: 'to', value: q.location }, ...(q.from ? [{ key: 'from', value: q.from }] : [])] }
-          : { actionType: q.skill, actionParameters: protocolParameters(q.skill, q.location, q.inputs), nodeId: q.location };
+          ? {
+              actionType: 'move',
+              actionParameters: [{ key: 'to', value: q.location }, ...(q.from ? [{ key: 'from', value: q.from }] : [])],
+            }
+          : {
+              actionType: q.skill,
+              actionParameters: protocolParameters(q.skill, q.location, q.inputs),
+              nodeId: q.location,
+            };
       const action = queryAction('canPerform', request);
       const list = byRobot.get(q.robot) ?? [];
       list.push({ action, index });
@@ -433,7 +523,9 @@ export class FleetGateway {
       }
       // A robot keeps the last 100 instant-action states: ask at most 50 at once.
       for (let i = 0; i < list.length; i += 50) {
-        const message = this.#headers.stamp(presence.robot, 'instantActions', { actions: list.slice(i, i + 50).map((x) => x.action) });
+        const message = this.#headers.stamp(presence.robot, 'instantActions', {
+          actions: list.slice(i, i + 50).map((x) => x.action),
+        });
         this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
       }
     }
@@ -476,8 +568,7 @@ export class FleetGateway {
         this.#client.subscribe(buildTopic(presence.robot, 'factsheet'), { qos: 1 });
         this.#requestFactsheet(presence);
       }
-    }
-    else if (v.topic === 'factsheet') {
+    } else if (v.topic === 'factsheet') {
       presence.factsheet = v.message as Factsheet;
       for (const l of [...this.#factsheetListeners]) l(presence);
     }
@@ -493,7 +584,10 @@ export class FleetGateway {
       const last = presence.state;
       const at = Date.parse(state.timestamp);
       // Nor does one from the future (beyond clock skew): it would make every real state after it look old.
-      if (at > Date.now() + MAX_CLOCK_SKEW_MS || (last && state.headerId <= last.headerId && at <= Date.parse(last.timestamp))) {
+      if (
+        at > Date.now() + MAX_CLOCK_SKEW_MS ||
+        (last && state.headerId <= last.headerId && at <= Date.parse(last.timestamp))
+      ) {
         presence.rejected++;
         return;
       }
@@ -508,7 +602,12 @@ export class FleetGateway {
           waiting.delete(as.actionId);
           if (answer.status === 'failed') done({ feasible: false, reason: answer.message });
           // The robot's own estimate, when it gives one, is what the planner counts (thesis §6.3.2).
-          else if (answer.result.feasible) done(answer.result.durationS !== undefined ? { feasible: true, durationS: answer.result.durationS } : { feasible: true });
+          else if (answer.result.feasible)
+            done(
+              answer.result.durationS !== undefined
+                ? { feasible: true, durationS: answer.result.durationS }
+                : { feasible: true },
+            );
           else done({ feasible: false, reason: answer.result.detail ?? answer.result.reason });
         }
       }
@@ -520,7 +619,13 @@ export class FleetGateway {
 const MAX_ESTIMATES = 10_000;
 
 function estimateKey(q: ActionQuery): string {
-  return JSON.stringify([q.robot, q.skill, q.location, q.from ?? null, Object.entries(q.inputs).sort(([a], [b]) => (a < b ? -1 : 1))]);
+  return JSON.stringify([
+    q.robot,
+    q.skill,
+    q.location,
+    q.from ?? null,
+    Object.entries(q.inputs).sort(([a], [b]) => (a < b ? -1 : 1)),
+  ]);
 }
 
 /** How far ahead of ours a robot's clock may be. */

@@ -1,4 +1,13 @@
-import { capabilitySpec, instanceId, robotId, skill, skillset, type Instance, type KnowledgeBase, type PropertyValue } from '@skillflow/core';
+import {
+  capabilitySpec,
+  instanceId,
+  robotId,
+  skill,
+  skillset,
+  type Instance,
+  type KnowledgeBase,
+  type PropertyValue,
+} from '@skillflow/core';
 import { readSkillflowExtension } from '../fleet/factsheet.ts';
 import type { RobotPresence } from './fleetGateway.ts';
 
@@ -24,7 +33,10 @@ export function joinFleet(kb: KnowledgeBase, presence: RobotPresence): string | 
     if (s.durationS !== undefined) durations[s.capability] = s.durationS;
     if (s.secondsPerMetre !== undefined) durations['move_per_m'] = s.secondsPerMetre;
   }
-  const at = presence.state?.lastNodeId && kb.getLocation(presence.state.lastNodeId) ? presence.state.lastNodeId : skills[0]!.locations[0]!;
+  const at =
+    presence.state?.lastNodeId && kb.getLocation(presence.state.lastNodeId)
+      ? presence.state.lastNodeId
+      : skills[0]!.locations[0]!;
   const instance: Instance = {
     id: instanceId(serial),
     concepts: ['Robot', ...skills.map((s) => capabilitySpec(s.capability)!.skillConcept)] as never,
@@ -38,6 +50,9 @@ export function joinFleet(kb: KnowledgeBase, presence: RobotPresence): string | 
     name: ext.name || serial,
     synonyms: [],
   };
-  kb.addRobot({ id: robotId(serial), skillset: skillset(skills.map((s) => skill(s.capability, s.locations))) }, instance);
+  kb.addRobot(
+    { id: robotId(serial), skillset: skillset(skills.map((s) => skill(s.capability, s.locations))) },
+    instance,
+  );
   return null;
 }

@@ -4,7 +4,11 @@ import type { Plan } from '@skillflow/core';
 import type { StepRecord, TaskRun } from './run.ts';
 import { queuedWork } from './queue.ts';
 
-function run(id: string, state: TaskRun['state'], steps: [key: string, robot: string, seconds: number, status: StepRecord['status'], sentAt?: number][]): TaskRun {
+function run(
+  id: string,
+  state: TaskRun['state'],
+  steps: [key: string, robot: string, seconds: number, status: StepRecord['status'], sentAt?: number][],
+): TaskRun {
   let t = 0;
   const planned = steps.map(([key, robot, seconds]) => {
     const startS = t;
@@ -18,7 +22,16 @@ function run(id: string, state: TaskRun['state'], steps: [key: string, robot: st
     startedBy: { kind: 'api' },
     createdAt: '2026-01-01T00:00:00.000Z',
     plan: { steps: planned } as unknown as Plan,
-    steps: steps.map(([key, robot, , status, sentAt]) => ({ key, robot, skill: 'grab', location: 'Storage', inputs: {}, dependsOn: [], status, ...(sentAt !== undefined ? { sentAt } : {}) })),
+    steps: steps.map(([key, robot, , status, sentAt]) => ({
+      key,
+      robot,
+      skill: 'grab',
+      location: 'Storage',
+      inputs: {},
+      dependsOn: [],
+      status,
+      ...(sentAt !== undefined ? { sentAt } : {}),
+    })),
     events: [],
   };
 }

@@ -19,7 +19,10 @@ export function queuedWork(runs: Iterable<TaskRun>, now: number, except?: string
     for (const step of run.steps) {
       if (step.status !== 'waiting' && step.status !== 'sent') continue;
       const seconds = planned.get(step.key) ?? 0;
-      const left = step.status === 'sent' && step.sentAt !== undefined ? Math.max(0, seconds - (now - step.sentAt) / 1000) : seconds;
+      const left =
+        step.status === 'sent' && step.sentAt !== undefined
+          ? Math.max(0, seconds - (now - step.sentAt) / 1000)
+          : seconds;
       if (left > 0) queued.set(step.robot, (queued.get(step.robot) ?? 0) + left);
     }
   }

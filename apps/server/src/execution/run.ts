@@ -57,20 +57,58 @@ export interface NodeRecord {
 }
 
 /** Who started a run: a voice session, the editor, or other software through the API (with the signed-in user). */
-export type StartedBy = { readonly kind: 'voice'; readonly session: string; readonly user?: string } | { readonly kind: 'editor' | 'api'; readonly user?: string };
+export type StartedBy =
+  | { readonly kind: 'voice'; readonly session: string; readonly user?: string }
+  | { readonly kind: 'editor' | 'api'; readonly user?: string };
 
 /** Every state change, for the WebSocket stream and the log (typed union keyed by `type`). */
 export type ExecutionEvent =
-  | { readonly type: 'task_created'; readonly task: string; readonly call: TaskCall; readonly startedBy: StartedBy; readonly by: string | null }
+  | {
+      readonly type: 'task_created';
+      readonly task: string;
+      readonly call: TaskCall;
+      readonly startedBy: StartedBy;
+      readonly by: string | null;
+    }
   | { readonly type: 'task_state'; readonly task: string; readonly state: TaskState; readonly reason?: string }
   | { readonly type: 'task_planned'; readonly task: string; readonly plan: Plan }
-  | { readonly type: 'action_sent'; readonly task: string; readonly step: string; readonly robot: string; readonly skill: string; readonly location: string }
-  | { readonly type: 'action_state'; readonly task: string; readonly step: string; readonly robot: string; readonly status: StepStatus; readonly outcome?: string; readonly detail?: string }
+  | {
+      readonly type: 'action_sent';
+      readonly task: string;
+      readonly step: string;
+      readonly robot: string;
+      readonly skill: string;
+      readonly location: string;
+    }
+  | {
+      readonly type: 'action_state';
+      readonly task: string;
+      readonly step: string;
+      readonly robot: string;
+      readonly status: StepStatus;
+      readonly outcome?: string;
+      readonly detail?: string;
+    }
   | { readonly type: 'kb_change'; readonly task: string; readonly change: KbChange }
   | { readonly type: 'kb_conflict'; readonly task: string; readonly step: string; readonly reason: string }
   /** The model's texts (with the node that says it: its key, task and id) and the executor's own sentences (no node). */
-  | { readonly type: 'speech'; readonly task: string; readonly text: string; readonly node?: string; readonly taskId?: string; readonly nodeId?: string; readonly kind?: 'say' | 'log'; readonly lang?: string }
-  | { readonly type: 'transfer_of_control'; readonly task: string; readonly step: string; readonly reason: string; readonly options: readonly Resolution[] }
+  | {
+      readonly type: 'speech';
+      readonly task: string;
+      readonly text: string;
+      readonly node?: string;
+      readonly taskId?: string;
+      readonly nodeId?: string;
+      readonly kind?: 'say' | 'log';
+      readonly lang?: string;
+    }
+  | {
+      readonly type: 'transfer_of_control';
+      readonly task: string;
+      readonly step: string;
+      readonly reason: string;
+      readonly options: readonly Resolution[];
+    }
   | {
       readonly type: 'node_state';
       readonly task: string;

@@ -8,12 +8,21 @@ import { describe, expect, it } from 'vitest';
 import type { TaskRun } from './run.ts';
 import { ExecutionStore } from './store.ts';
 
-const run = (state: TaskRun['state']): TaskRun => ({ id: 'run-1', call: { task: 'bring_object', args: { object: 'Precise Clock A3' } }, state, startedBy: { kind: 'api' }, createdAt: '2026-01-01T00:00:00.000Z', steps: [], events: [] });
+const run = (state: TaskRun['state']): TaskRun => ({
+  id: 'run-1',
+  call: { task: 'bring_object', args: { object: 'Precise Clock A3' } },
+  state,
+  startedBy: { kind: 'api' },
+  createdAt: '2026-01-01T00:00:00.000Z',
+  steps: [],
+  events: [],
+});
 
 function reader(path: string) {
   const db = new Database(path, { readonly: true });
   return {
-    runs: () => (db.prepare('SELECT json FROM runs').all() as { json: string }[]).map((r) => JSON.parse(r.json) as TaskRun),
+    runs: () =>
+      (db.prepare('SELECT json FROM runs').all() as { json: string }[]).map((r) => JSON.parse(r.json) as TaskRun),
     events: () => (db.prepare('SELECT COUNT(*) AS n FROM events').get() as { n: number }).n,
     close: () => db.close(),
   };
@@ -25,13 +34,19 @@ describe('ExecutionStore group commit', () => {
     const store = new ExecutionStore(path);
     const other = reader(path);
     const r = run('planning');
-    for (let i = 0; i < 5; i++) store.recordEvent({ type: 'task_state', task: r.id, state: 'planning', seq: i + 1, at: '2026-01-01T00:00:00.000Z' }, r);
+    for (let i = 0; i < 5; i++)
+      store.recordEvent(
+        { type: 'task_state', task: r.id, state: 'planning', seq: i + 1, at: '2026-01-01T00:00:00.000Z' },
+        r,
+      );
     r.state = 'queued';
     store.recordEvent({ type: 'task_state', task: r.id, state: 'queued', seq: 6, at: '2026-01-01T00:00:00.000Z' }, r);
     // Not yet on disk: another reader of the file sees nothing.
     expect(other.runs()).toEqual([]);
     expect(other.events()).toBe(0);
-    const heard = new Promise<{ runs: TaskRun[]; events: number }>((resolve) => store.afterCommit(() => resolve({ runs: other.runs(), events: other.events() })));
+    const heard = new Promise<{ runs: TaskRun[]; events: number }>((resolve) =>
+      store.afterCommit(() => resolve({ runs: other.runs(), events: other.events() })),
+    );
     // The end of the stretch commits by itself.
     const seen = await heard;
     expect(seen.events).toBe(6);
@@ -45,7 +60,10 @@ describe('ExecutionStore group commit', () => {
     const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
     const store = new ExecutionStore(path);
     const other = reader(path);
-    store.recordEvent({ type: 'task_state', task: 'run-1', state: 'running', seq: 3, at: '2026-01-01T00:00:00.000Z' }, run('running'));
+    store.recordEvent(
+      { type: 'task_state', task: 'run-1', state: 'running', seq: 3, at: '2026-01-01T00:00:00.000Z' },
+      run('running'),
+    );
     store.saveRun(run('running'));
     expect(other.runs().map((x) => x.state)).toEqual(['running']);
     expect(other.events()).toBe(1);
@@ -59,8 +77,17 @@ describe('ExecutionStore group commit', () => {
   it('close() commits what is pending; a new store on the file reads it', () => {
     const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
     const store = new ExecutionStore(path);
-    store.recordEvent({ type: 'task_state', task: 'run-1', state: 'blocked', seq: 4, at: '2026-01-01T00:00:00.000Z' }, run('blocked'));
-    store.appendKbChange({ type: 'property_set', instance: 'Precise Clock A3' as never, property: 'location', before: 'Storage', after: 'Workplace' });
+    store.recordEvent(
+      { type: 'task_state', task: 'run-1', state: 'blocked', seq: 4, at: '2026-01-01T00:00:00.000Z' },
+      run('blocked'),
+    );
+    store.appendKbChange({
+      type: 'property_set',
+      instance: 'Precise Clock A3' as never,
+      property: 'location',
+      before: 'Storage',
+      after: 'Workplace',
+    });
     store.close();
     const again = new ExecutionStore(path);
     expect(again.loadRuns().map((x) => x.state)).toEqual(['blocked']);

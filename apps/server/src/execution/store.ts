@@ -39,12 +39,16 @@ export class ExecutionStore {
       CREATE TABLE IF NOT EXISTS usage (capability TEXT PRIMARY KEY, finished INTEGER NOT NULL);
       CREATE INDEX IF NOT EXISTS events_of_run ON events (run, seq);
     `);
-    this.#putRun = this.#db.prepare('INSERT INTO runs (id, json, updated) VALUES (?, ?, ?) ON CONFLICT(id) DO UPDATE SET json = excluded.json, updated = excluded.updated');
+    this.#putRun = this.#db.prepare(
+      'INSERT INTO runs (id, json, updated) VALUES (?, ?, ?) ON CONFLICT(id) DO UPDATE SET json = excluded.json, updated = excluded.updated',
+    );
     // `seq` is given by the executor (the event carries it before it is on disk); AUTOINCREMENT
     // keeps every number ever used, so none is given twice across restarts.
     this.#addEvent = this.#db.prepare('INSERT INTO events (seq, run, type, json, at) VALUES (?, ?, ?, ?, ?)');
     this.#addChange = this.#db.prepare('INSERT INTO kb_changes (json) VALUES (?)');
-    this.#addUsage = this.#db.prepare('INSERT INTO usage (capability, finished) VALUES (?, 1) ON CONFLICT(capability) DO UPDATE SET finished = finished + 1');
+    this.#addUsage = this.#db.prepare(
+      'INSERT INTO usage (capability, finished) VALUES (?, 1) ON CONFLICT(capability) DO UPDATE SET finished = finished + 1',
+    );
     this.#commit = this.#db.transaction((writes: readonly (() => void)[]) => {
       for (const w of writes) w();
     });
@@ -69,7 +73,11 @@ export class ExecutionStore {
   /** Finished actions per skill (learned usage, see execution/usage.ts). */
   loadUsage(): Record<string, number> {
     this.flush();
-    return Object.fromEntries((this.#db.prepare('SELECT capability, finished FROM usage').all() as { capability: string; finished: number }[]).map((r) => [r.capability, r.finished]));
+    return Object.fromEntries(
+      (
+        this.#db.prepare('SELECT capability, finished FROM usage').all() as { capability: string; finished: number }[]
+      ).map((r) => [r.capability, r.finished]),
+    );
   }
 
   /** One more finished action of this skill, committed with the rest of this stretch. */
@@ -125,27 +133,37 @@ export class ExecutionStore {
    * event lost in a crash before its commit was never published (events go out after commit).
    */
   lastSeq(): number {
-    const used = this.#db.prepare("SELECT seq FROM sqlite_sequence WHERE name = 'events'").get() as { seq: number } | undefined;
+    const used = this.#db.prepare("SELECT seq FROM sqlite_sequence WHERE name = 'events'").get() as
+      | { seq: number }
+      | undefined;
     const max = this.#db.prepare('SELECT MAX(seq) AS seq FROM events').get() as { seq: number | null };
     return Math.max(used?.seq ?? 0, max.seq ?? 0);
   }
 
   loadRuns(): Omit<TaskRun, 'events'>[] {
-    return (this.#db.prepare('SELECT json FROM runs ORDER BY rowid').all() as { json: string }[]).map((r) => JSON.parse(r.json) as Omit<TaskRun, 'events'>);
+    return (this.#db.prepare('SELECT json FROM runs ORDER BY rowid').all() as { json: string }[]).map(
+      (r) => JSON.parse(r.json) as Omit<TaskRun, 'events'>,
+    );
   }
 
   loadKbChanges(): KbChange[] {
-    return (this.#db.prepare('SELECT json FROM kb_changes ORDER BY seq').all() as { json: string }[]).map((r) => JSON.parse(r.json) as KbChange);
+    return (this.#db.prepare('SELECT json FROM kb_changes ORDER BY seq').all() as { json: string }[]).map(
+      (r) => JSON.parse(r.json) as KbChange,
+    );
   }
 
   /** Robots a planner admitted to the fleet although the scenario does not list them. */
   approvedRobots(): string[] {
-    return (this.#db.prepare('SELECT serial FROM approved_robots ORDER BY at').all() as { serial: string }[]).map((r) => r.serial);
+    return (this.#db.prepare('SELECT serial FROM approved_robots ORDER BY at').all() as { serial: string }[]).map(
+      (r) => r.serial,
+    );
   }
 
   approveRobot(serial: string): void {
     this.flush();
-    this.#db.prepare('INSERT OR IGNORE INTO approved_robots (serial, at) VALUES (?, ?)').run(serial, new Date().toISOString());
+    this.#db
+      .prepare('INSERT OR IGNORE INTO approved_robots (serial, at) VALUES (?, ?)')
+      .run(serial, new Date().toISOString());
   }
 
   eventsOf(run: string): RecordedEvent[] {
@@ -153,17 +171,28 @@ export class ExecutionStore {
   }
 
   /** Events after `after`, in order: of one run or of all, at most `limit` (then `more`). Commits what is pending first. */
-  eventsAfter(after: number, options: { readonly run?: string; readonly limit?: number } = {}): { events: RecordedEvent[]; more: boolean } {
+  eventsAfter(
+    after: number,
+    options: { readonly run?: string; readonly limit?: number } = {},
+  ): { events: RecordedEvent[]; more: boolean } {
     this.flush();
     const limit = options.limit ?? -1;
     const rows = (
       options.run
-        ? this.#db.prepare('SELECT seq, json, at FROM events WHERE run = ? AND seq > ? ORDER BY seq LIMIT ?').all(options.run, after, limit < 0 ? -1 : limit + 1)
-        : this.#db.prepare('SELECT seq, json, at FROM events WHERE seq > ? ORDER BY seq LIMIT ?').all(after, limit < 0 ? -1 : limit + 1)
+        ? this.#db
+            .prepare('SELECT seq, json, at FROM events WHERE run = ? AND seq > ? ORDER BY seq LIMIT ?')
+            .all(options.run, after, limit < 0 ? -1 : limit + 1)
+        : this.#db
+            .prepare('SELECT seq, json, at FROM events WHERE seq > ? ORDER BY seq LIMIT ?')
+            .all(after, limit < 0 ? -1 : limit + 1)
     ) as { seq: number; json: string; at: string }[];
     const more = limit >= 0 && rows.length > limit;
     // Events written before they carried their number get it from their row.
-    const events = (more ? rows.slice(0, limit) : rows).map((r) => ({ ...(JSON.parse(r.json) as RecordedEvent), seq: r.seq, at: r.at }));
+    const events = (more ? rows.slice(0, limit) : rows).map((r) => ({
+      ...(JSON.parse(r.json) as RecordedEvent),
+      seq: r.seq,
+      at: r.at,
+    }));
     return { events, more };
   }
 

@@ -14,7 +14,13 @@ describe('warmUpPlanner', () => {
     const { kb, library, planner } = s.value;
     const before = [...kb.getInstances()];
     const done = await warmUpPlanner(kb, library, planner);
-    expect(done.map((d) => d.task).sort()).toEqual(['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object']);
+    expect(done.map((d) => d.task).sort()).toEqual([
+      'bring_matching_screws',
+      'bring_object',
+      'glue_objects',
+      'inspect_object',
+      'ship_object',
+    ]);
     expect(done.filter((d) => d.skipped)).toEqual([]);
     expect([...kb.getInstances()]).toEqual(before);
     expect([...kb.getInstances()].every((inst, i) => inst === before[i])).toBe(true);

@@ -1,4 +1,12 @@
-import { entryOf, modelOracle, planTask, type KnowledgeBase, type PlannerConfig, type TaskDefinition, type TaskLibrary } from '@skillflow/core';
+import {
+  entryOf,
+  modelOracle,
+  planTask,
+  type KnowledgeBase,
+  type PlannerConfig,
+  type TaskDefinition,
+  type TaskLibrary,
+} from '@skillflow/core';
 
 /**
  * Plans every callable task once, in the background, right after the server starts: on a fork
@@ -10,7 +18,12 @@ import { entryOf, modelOracle, planTask, type KnowledgeBase, type PlannerConfig,
  * SimulationCache), like any earlier plan would.
  * @returns per task the milliseconds it took, or why it was skipped
  */
-export async function warmUpPlanner(kb: KnowledgeBase, library: TaskLibrary, config: PlannerConfig, stopped: () => boolean = () => false): Promise<{ task: string; ms?: number; skipped?: string }[]> {
+export async function warmUpPlanner(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  config: PlannerConfig,
+  stopped: () => boolean = () => false,
+): Promise<{ task: string; ms?: number; skipped?: string }[]> {
   const out: { task: string; ms?: number; skipped?: string }[] = [];
   for (const task of library.tasks()) {
     if (stopped()) break;
@@ -24,7 +37,10 @@ export async function warmUpPlanner(kb: KnowledgeBase, library: TaskLibrary, con
       if (stopped()) break;
       const snapshot = kb.fork();
       const t0 = performance.now();
-      const r = await planTask({ kb: snapshot, library, oracle: modelOracle(snapshot), config }, { task: task.id, args });
+      const r = await planTask(
+        { kb: snapshot, library, oracle: modelOracle(snapshot), config },
+        { task: task.id, args },
+      );
       done = r.ok ? { task: task.id, ms: performance.now() - t0 } : { task: task.id, skipped: r.issue.code };
       if (r.ok) break;
     }
@@ -34,10 +50,17 @@ export async function warmUpPlanner(kb: KnowledgeBase, library: TaskLibrary, con
 }
 
 /** Up to `max` argument sets in model order: per parameter the instances, locations or values that fit it, objects distinct. */
-function* argumentCombinations(kb: KnowledgeBase, task: TaskDefinition, max: number): Generator<Record<string, string | number>> {
+function* argumentCombinations(
+  kb: KnowledgeBase,
+  task: TaskDefinition,
+  max: number,
+): Generator<Record<string, string | number>> {
   const params = (entryOf(task)?.parameters ?? []).filter((p) => !p.optional);
   const choices = params.map((p): (string | number)[] => {
-    if (p.type === 'object') return [...kb.getInstances()].filter((i) => !kb.getLocation(i.id) && !kb.getRobot(i.id) && p.concepts.every((c) => kb.isA(i.id, c))).map((i) => i.id);
+    if (p.type === 'object')
+      return [...kb.getInstances()]
+        .filter((i) => !kb.getLocation(i.id) && !kb.getRobot(i.id) && p.concepts.every((c) => kb.isA(i.id, c)))
+        .map((i) => i.id);
     if (p.type === 'location') return [...kb.getLocations()].map((l) => l.id);
     if (p.type === 'number') return [1];
     if (p.type === 'enum') return [...(p.values ?? [])];
@@ -45,7 +68,11 @@ function* argumentCombinations(kb: KnowledgeBase, task: TaskDefinition, max: num
   });
   if (choices.some((c) => c.length === 0)) return;
   let n = 0;
-  const pick = function* (i: number, args: Record<string, string | number>, used: Set<string | number>): Generator<Record<string, string | number>> {
+  const pick = function* (
+    i: number,
+    args: Record<string, string | number>,
+    used: Set<string | number>,
+  ): Generator<Record<string, string | number>> {
     if (i === params.length) {
       n++;
       yield { ...args };

@@ -2,7 +2,14 @@
 // and how long will it take. The same function answers canPerform/estimateDuration queries and
 // decides at run time whether an action fails, so "the robot said yes" and "the robot did it"
 // agree in the simulation.
-import { assessFromModel, estimateSeconds, robotActionSpec, type KbChange, type KnowledgeBase, type PropertyValue } from '@skillflow/core';
+import {
+  assessFromModel,
+  estimateSeconds,
+  robotActionSpec,
+  type KbChange,
+  type KnowledgeBase,
+  type PropertyValue,
+} from '@skillflow/core';
 import { MOVE_QUERY_TYPE, type ActionParameter } from '../mqtt/vda5050.ts';
 import type { RobotProfile } from './profile.ts';
 
@@ -20,7 +27,9 @@ export interface ActionQuestion {
  * `reason` is a snake_case code as asyncapi's queryResult asks (unknown_action, out_of_reach,
  * too_heavy, wrong_gripper, unknown_object, not_manipulable, infeasible); `detail` is prose.
  */
-export type Assessment = { readonly feasible: true; readonly durationS: number } | { readonly feasible: false; readonly reason: string; readonly detail: string };
+export type Assessment =
+  | { readonly feasible: true; readonly durationS: number }
+  | { readonly feasible: false; readonly reason: string; readonly detail: string };
 
 /** Action parameters as core inputs: `[{key:"object", value:"EdelGold B-"}]` → `{object: "EdelGold B-"}`. */
 export function inputsOf(parameters: readonly ActionParameter[] | undefined): Record<string, PropertyValue> {
@@ -31,12 +40,22 @@ export function inputsOf(parameters: readonly ActionParameter[] | undefined): Re
 
 export function assessAction(kb: KnowledgeBase, profile: RobotProfile, q: ActionQuestion): Assessment {
   const skill = profile.skills.get(q.skill);
-  if (!skill) return no('unknown_action', `${profile.id} has no ${q.skill} skill (it has ${[...profile.skills.keys()].join(', ')})`);
+  if (!skill)
+    return no(
+      'unknown_action',
+      `${profile.id} has no ${q.skill} skill (it has ${[...profile.skills.keys()].join(', ')})`,
+    );
   if (!skill.locations.includes(q.location)) {
     const where = q.skill === MOVE_QUERY_TYPE ? `go to ${q.location}` : `${q.skill} at ${q.location}`;
     return no('out_of_reach', `${profile.id} cannot ${where}; it can ${q.skill} at ${skill.locations.join(', ')}`);
   }
-  const query = { robot: profile.id, skill: q.skill, location: q.location, inputs: q.inputs, ...(q.from !== undefined ? { from: q.from } : {}) };
+  const query = {
+    robot: profile.id,
+    skill: q.skill,
+    location: q.location,
+    inputs: q.inputs,
+    ...(q.from !== undefined ? { from: q.from } : {}),
+  };
   if (q.skill !== MOVE_QUERY_TYPE) {
     const effect = robotActionSpec(q.skill)?.effect({ kb, robot: profile.id, location: q.location, inputs: q.inputs });
     // object_not_there is not a reason to refuse: each simulated robot has its own fork of the KB
@@ -58,7 +77,13 @@ export function travelSeconds(kb: KnowledgeBase, profile: RobotProfile, from: st
  * belief about an object's location is stale (see assessAction), it first updates the belief to
  * "the object was where I acted on it".
  */
-export function applyEffect(kb: KnowledgeBase, profile: RobotProfile, skill: string, location: string, inputs: Readonly<Record<string, PropertyValue>>): readonly KbChange[] {
+export function applyEffect(
+  kb: KnowledgeBase,
+  profile: RobotProfile,
+  skill: string,
+  location: string,
+  inputs: Readonly<Record<string, PropertyValue>>,
+): readonly KbChange[] {
   const spec = robotActionSpec(skill);
   if (!spec) return [];
   const ctx = { kb, robot: profile.id, location, inputs };

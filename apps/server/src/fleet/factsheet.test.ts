@@ -17,7 +17,10 @@ describe('buildFactsheet', () => {
   });
 
   it('declares YuMi: no payload limit in the model, no travel, its own durations', () => {
-    const f = buildFactsheet(robotProfile(kb, 'YuMi'), createHeaderFactory(), { maxPayloadBytes: 1000, stateIntervalS: 10 });
+    const f = buildFactsheet(robotProfile(kb, 'YuMi'), createHeaderFactory(), {
+      maxPayloadBytes: 1000,
+      stateIntervalS: 10,
+    });
     expect(f.typeSpecification).toMatchObject({ seriesName: 'YuMi', maxLoadMass: 0, navigationTypes: [] });
     expect(f.protocolLimits.maxStringLens).toEqual({ msgLen: 1000 });
     expect(f.skillflow).toEqual({
@@ -34,10 +37,20 @@ describe('buildFactsheet', () => {
 
 describe('readSkillflowExtension', () => {
   it('ignores factsheets without a block it understands', () => {
-    const f = buildFactsheet(robotProfile(kb, 'Kuka'), createHeaderFactory(), { maxPayloadBytes: 1000, stateIntervalS: 10 });
+    const f = buildFactsheet(robotProfile(kb, 'Kuka'), createHeaderFactory(), {
+      maxPayloadBytes: 1000,
+      stateIntervalS: 10,
+    });
     const { skillflow, ...plain } = f;
     expect(readSkillflowExtension(plain as Factsheet)).toBeUndefined();
-    expect(readSkillflowExtension({ ...plain, skillflow: { ...skillflow, schema: 'skillflow-robot/2' } } as Factsheet)).toBeUndefined();
-    expect(readSkillflowExtension({ ...plain, skillflow: { ...skillflow, skills: [{ capability: 'x', locations: 'Storage' }] } } as Factsheet)).toBeUndefined();
+    expect(
+      readSkillflowExtension({ ...plain, skillflow: { ...skillflow, schema: 'skillflow-robot/2' } } as Factsheet),
+    ).toBeUndefined();
+    expect(
+      readSkillflowExtension({
+        ...plain,
+        skillflow: { ...skillflow, skills: [{ capability: 'x', locations: 'Storage' }] },
+      } as Factsheet),
+    ).toBeUndefined();
   });
 });

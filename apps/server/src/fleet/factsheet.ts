@@ -45,7 +45,11 @@ export interface FactsheetOptions {
   readonly stateIntervalS: number;
 }
 
-export function buildFactsheet(profile: RobotProfile, headers: HeaderFactory, options: FactsheetOptions): SkillflowFactsheet {
+export function buildFactsheet(
+  profile: RobotProfile,
+  headers: HeaderFactory,
+  options: FactsheetOptions,
+): SkillflowFactsheet {
   const skills: SkillflowSkill[] = [...profile.skills.values()].map((s) =>
     s.capability === MOVE_QUERY_TYPE
       ? { capability: s.capability, locations: s.locations, secondsPerMetre: s.durationS }
@@ -81,7 +85,10 @@ export function buildFactsheet(profile: RobotProfile, headers: HeaderFactory, op
     },
     protocolFeatures: { optionalParameters: [], agvActions: actionDeclarations(profile) },
     agvGeometry: {},
-    loadSpecification: profile.payloadKg === undefined ? {} : { loadSets: [{ setName: 'DEFAULT', loadType: 'part', maxWeight: profile.payloadKg }] },
+    loadSpecification:
+      profile.payloadKg === undefined
+        ? {}
+        : { loadSets: [{ setName: 'DEFAULT', loadType: 'part', maxWeight: profile.payloadKg }] },
     skillflow: {
       schema: SKILLFLOW_EXTENSION_SCHEMA,
       robotId: profile.id,
@@ -101,10 +108,14 @@ export function readSkillflowExtension(factsheet: Factsheet): SkillflowExtension
   const ext = (factsheet as Factsheet & { skillflow?: unknown }).skillflow;
   if (typeof ext !== 'object' || ext === null) return undefined;
   const e = ext as Record<string, unknown>;
-  if (e['schema'] !== SKILLFLOW_EXTENSION_SCHEMA || typeof e['robotId'] !== 'string' || !Array.isArray(e['skills'])) return undefined;
+  if (e['schema'] !== SKILLFLOW_EXTENSION_SCHEMA || typeof e['robotId'] !== 'string' || !Array.isArray(e['skills']))
+    return undefined;
   const strings = (v: unknown) => Array.isArray(v) && v.every((x) => typeof x === 'string');
   const okSkill = (s: unknown) =>
-    typeof s === 'object' && s !== null && typeof (s as Record<string, unknown>)['capability'] === 'string' && strings((s as Record<string, unknown>)['locations']);
+    typeof s === 'object' &&
+    s !== null &&
+    typeof (s as Record<string, unknown>)['capability'] === 'string' &&
+    strings((s as Record<string, unknown>)['locations']);
   if (!e['skills'].every(okSkill)) return undefined;
   return ext as SkillflowExtension;
 }

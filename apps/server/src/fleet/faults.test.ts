@@ -22,15 +22,33 @@ describe('FaultBook', () => {
 
 describe('parseFaultSpec', () => {
   it('reads robot:kind[:skill[:outcome]]', () => {
-    expect(parseFaultSpec('Mavic2:fail:move:navigation_error')).toEqual({ ok: true, robot: 'Mavic2', fault: { kind: 'fail', skill: 'move', outcome: 'navigation_error' } });
-    expect(parseFaultSpec('MobiPick:disconnect')).toEqual({ ok: true, robot: 'MobiPick', fault: { kind: 'disconnect' } });
-    expect(parseFaultSpec('MobiPick:fail::not_found')).toEqual({ ok: true, robot: 'MobiPick', fault: { kind: 'fail', outcome: 'not_found' } });
+    expect(parseFaultSpec('Mavic2:fail:move:navigation_error')).toEqual({
+      ok: true,
+      robot: 'Mavic2',
+      fault: { kind: 'fail', skill: 'move', outcome: 'navigation_error' },
+    });
+    expect(parseFaultSpec('MobiPick:disconnect')).toEqual({
+      ok: true,
+      robot: 'MobiPick',
+      fault: { kind: 'disconnect' },
+    });
+    expect(parseFaultSpec('MobiPick:fail::not_found')).toEqual({
+      ok: true,
+      robot: 'MobiPick',
+      fault: { kind: 'fail', outcome: 'not_found' },
+    });
   });
 
   it('rejects what it cannot read', () => {
     expect(parseFaultSpec('MobiPick')).toMatchObject({ ok: false, message: expect.stringContaining('robot:kind') });
-    expect(parseFaultSpec('MobiPick:explode')).toMatchObject({ ok: false, message: expect.stringContaining("unknown kind 'explode'") });
-    expect(parseFaultSpec('MobiPick:hang:grab:x')).toMatchObject({ ok: false, message: expect.stringContaining("only 'fail'") });
+    expect(parseFaultSpec('MobiPick:explode')).toMatchObject({
+      ok: false,
+      message: expect.stringContaining("unknown kind 'explode'"),
+    });
+    expect(parseFaultSpec('MobiPick:hang:grab:x')).toMatchObject({
+      ok: false,
+      message: expect.stringContaining("only 'fail'"),
+    });
     expect(parseFaultSpec('a:fail:b:c:d')).toMatchObject({ ok: false });
   });
 });

@@ -78,7 +78,9 @@ export class FaultBook {
   }
 }
 
-export type FaultSpecResult = { readonly ok: true; readonly robot: string; readonly fault: Fault } | { readonly ok: false; readonly message: string };
+export type FaultSpecResult =
+  | { readonly ok: true; readonly robot: string; readonly fault: Fault }
+  | { readonly ok: false; readonly message: string };
 
 /**
  * Parses the CLI form `robot:kind[:skill[:outcome]]`, e.g. `Mavic2:fail:move:navigation_error`,
@@ -87,11 +89,13 @@ export type FaultSpecResult = { readonly ok: true; readonly robot: string; reado
 export function parseFaultSpec(text: string): FaultSpecResult {
   const parts = text.split(':');
   const [robot, kind, skill, outcome, ...rest] = parts;
-  if (!robot || !kind || rest.length > 0) return { ok: false, message: `fault '${text}': expected robot:kind[:skill[:outcome]]` };
+  if (!robot || !kind || rest.length > 0)
+    return { ok: false, message: `fault '${text}': expected robot:kind[:skill[:outcome]]` };
   if (!(FAULT_KINDS as readonly string[]).includes(kind)) {
     return { ok: false, message: `fault '${text}': unknown kind '${kind}' (one of ${FAULT_KINDS.join(', ')})` };
   }
-  if (outcome !== undefined && kind !== 'fail') return { ok: false, message: `fault '${text}': only 'fail' takes an outcome` };
+  if (outcome !== undefined && kind !== 'fail')
+    return { ok: false, message: `fault '${text}': only 'fail' takes an outcome` };
   const fault: Fault = {
     kind: kind as FaultKind,
     ...(skill ? { skill } : {}),

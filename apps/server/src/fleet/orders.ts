@@ -42,7 +42,8 @@ export function checkOrderShape(order: Order): VdaError | undefined {
   const fail = (why: string) => warning(ERROR_TYPES.validation, why, [ref('orderId', order.orderId)]);
   const { nodes, edges } = order;
   if (nodes.length === 0) return fail('an order needs at least one node');
-  if (edges.length !== nodes.length - 1) return fail(`${nodes.length} nodes need ${nodes.length - 1} edges, got ${edges.length}`);
+  if (edges.length !== nodes.length - 1)
+    return fail(`${nodes.length} nodes need ${nodes.length - 1} edges, got ${edges.length}`);
   if (!nodes[0]!.released) return fail('the first node must be released');
   let lastSeq = -1;
   let horizon = false;
@@ -55,12 +56,14 @@ export function checkOrderShape(order: Order): VdaError | undefined {
       }
       if (edge.sequenceId <= lastSeq) return fail(`sequenceId of edge ${edge.edgeId} must be greater than ${lastSeq}`);
       lastSeq = edge.sequenceId;
-      if (edge.released && (horizon || !node.released)) return fail(`edge ${edge.edgeId} is released but a node it touches is not`);
+      if (edge.released && (horizon || !node.released))
+        return fail(`edge ${edge.edgeId} is released but a node it touches is not`);
       horizon ||= !edge.released;
     }
     if (node.sequenceId <= lastSeq) return fail(`sequenceId of node ${node.nodeId} must be greater than ${lastSeq}`);
     lastSeq = node.sequenceId;
-    if (node.released && horizon) return fail(`node ${node.nodeId} (sequenceId ${node.sequenceId}) is released after the horizon began`);
+    if (node.released && horizon)
+      return fail(`node ${node.nodeId} (sequenceId ${node.sequenceId}) is released after the horizon began`);
     horizon ||= !node.released;
   }
   const ids = [...nodes.flatMap((n) => n.actions), ...edges.flatMap((e) => e.actions)].map((a) => a.actionId);
@@ -74,7 +77,12 @@ export function checkOrderShape(order: Order): VdaError | undefined {
  * update, whose first node is the stitching node already on the robot). `start` is where travel to
  * nodes[fromIndex] begins: the robot's position for a new order.
  */
-export function checkOrderCapabilities(profile: RobotProfile, order: Order, fromIndex: number, start: string | undefined): VdaError[] {
+export function checkOrderCapabilities(
+  profile: RobotProfile,
+  order: Order,
+  fromIndex: number,
+  start: string | undefined,
+): VdaError[] {
   const errors: VdaError[] = [];
   const orderRef = ref('orderId', order.orderId);
   const moves = profile.skills.get(MOVE_QUERY_TYPE);
@@ -86,11 +94,18 @@ export function checkOrderCapabilities(profile: RobotProfile, order: Order, from
     const travels = edge !== undefined || node.nodeId !== start;
     if (travels && !moves?.locations.includes(node.nodeId)) {
       const refs = [orderRef, ref('nodeId', node.nodeId), ...(edge ? [ref('edgeId', edge.edgeId)] : [])];
-      const why = moves ? `${profile.id} cannot go to ${node.nodeId}; it moves within ${moves.locations.join(', ')}` : `${profile.id} does not move; it is at ${start ?? 'an unknown place'}`;
+      const why = moves
+        ? `${profile.id} cannot go to ${node.nodeId}; it moves within ${moves.locations.join(', ')}`
+        : `${profile.id} does not move; it is at ${start ?? 'an unknown place'}`;
       errors.push(warning(ERROR_TYPES.order, why, refs));
     }
     if (edge && edge.actions.length > 0) {
-      errors.push(warning(ERROR_TYPES.order, 'edge actions are not supported; put actions on nodes', [orderRef, ref('edgeId', edge.edgeId)]));
+      errors.push(
+        warning(ERROR_TYPES.order, 'edge actions are not supported; put actions on nodes', [
+          orderRef,
+          ref('edgeId', edge.edgeId),
+        ]),
+      );
     }
     for (const action of node.actions) errors.push(...checkNodeAction(profile, action, node.nodeId, order.orderId));
   }
@@ -100,13 +115,19 @@ export function checkOrderCapabilities(profile: RobotProfile, order: Order, from
 function checkNodeAction(profile: RobotProfile, action: Action, nodeId: string, orderId: string): VdaError[] {
   const refs = [ref('orderId', orderId), ref('actionId', action.actionId), ref('nodeId', nodeId)];
   const bad = (why: string) => [warning(ERROR_TYPES.order, why, refs)];
-  if (action.actionType === MOVE_QUERY_TYPE) return bad('move is not an action: send an edge to the target node, or a one-node order at it');
+  if (action.actionType === MOVE_QUERY_TYPE)
+    return bad('move is not an action: send an edge to the target node, or a one-node order at it');
   const skill = profile.skills.get(action.actionType);
   if (!skill) return bad(`${profile.id} has no action '${action.actionType}' (see its factsheet)`);
-  if (!skill.locations.includes(nodeId)) return bad(`${profile.id} cannot ${action.actionType} at ${nodeId}; only at ${skill.locations.join(', ')}`);
+  if (!skill.locations.includes(nodeId))
+    return bad(`${profile.id} cannot ${action.actionType} at ${nodeId}; only at ${skill.locations.join(', ')}`);
   const declaration = skillDeclaration(action.actionType);
   if (declaration.blockingTypes && !declaration.blockingTypes.includes(action.blockingType)) {
-    return bad(`blockingType ${action.blockingType} is not allowed for ${action.actionType} (allowed: ${declaration.blockingTypes.join(', ')})`);
+    return bad(
+      `blockingType ${action.blockingType} is not allowed for ${action.actionType} (allowed: ${declaration.blockingTypes.join(', ')})`,
+    );
   }
-  return checkActionParameters(action, declaration).map((i) => warning(ERROR_TYPES.order, i.message, [...refs, ref('actionParameter', i.key)]));
+  return checkActionParameters(action, declaration).map((i) =>
+    warning(ERROR_TYPES.order, i.message, [...refs, ref('actionParameter', i.key)]),
+  );
 }

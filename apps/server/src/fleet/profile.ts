@@ -2,7 +2,12 @@
 // its skills with the locations where it can use them, payload, gripper and its own durations.
 // Everything the factsheet declares and the order checks enforce comes from here, so the two
 // cannot disagree.
-import { DEFAULT_ACTION_SECONDS, DEFAULT_SECONDS_PER_METRE, type KnowledgeBase, type PropertyValue } from '@skillflow/core';
+import {
+  DEFAULT_ACTION_SECONDS,
+  DEFAULT_SECONDS_PER_METRE,
+  type KnowledgeBase,
+  type PropertyValue,
+} from '@skillflow/core';
 import {
   MOVE_QUERY_TYPE,
   QUERY_ACTIONS,
@@ -42,16 +47,21 @@ export function robotProfile(kb: KnowledgeBase, id: string): RobotProfile {
   const robot = kb.getRobot(id);
   if (!robot) throw new RangeError(`no robot '${id}' in the scenario`);
   const manufacturer = kb.getProperty(id, 'manufacturer');
-  const vda: RobotId = { manufacturer: typeof manufacturer === 'string' && manufacturer ? manufacturer : DEFAULT_MANUFACTURER, serialNumber: id };
+  const vda: RobotId = {
+    manufacturer: typeof manufacturer === 'string' && manufacturer ? manufacturer : DEFAULT_MANUFACTURER,
+    serialNumber: id,
+  };
   const problem = robotIdProblem(vda);
   if (problem) throw new RangeError(`robot '${id}' cannot be simulated: ${problem}`);
 
   const durations = asRecord(kb.getProperty(id, 'durations'));
-  const secondsPerMetre = typeof durations['move_per_m'] === 'number' ? durations['move_per_m'] : DEFAULT_SECONDS_PER_METRE;
+  const secondsPerMetre =
+    typeof durations['move_per_m'] === 'number' ? durations['move_per_m'] : DEFAULT_SECONDS_PER_METRE;
   const skills = new Map<string, SkillProfile>();
   for (const s of robot.skillset.values()) {
     const own = durations[s.capability];
-    const durationS = s.capability === MOVE_QUERY_TYPE ? secondsPerMetre : typeof own === 'number' ? own : DEFAULT_ACTION_SECONDS;
+    const durationS =
+      s.capability === MOVE_QUERY_TYPE ? secondsPerMetre : typeof own === 'number' ? own : DEFAULT_ACTION_SECONDS;
     skills.set(s.capability, { capability: s.capability, locations: [...s.locations], durationS });
   }
   const payload = kb.getProperty(id, 'payload_kg');
@@ -75,8 +85,16 @@ export function robotProfile(kb: KnowledgeBase, id: string): RobotProfile {
  * factsheet like our own, so a fleet manager can see what it may send.
  */
 export const PREDEFINED_INSTANT_ACTIONS: readonly AgvActionDeclaration[] = [
-  { actionType: 'cancelOrder', actionDescription: 'Stop the running order; running and waiting actions end FAILED.', actionScopes: ['INSTANT'] },
-  { actionType: 'startPause', actionDescription: 'Pause: running actions PAUSED, no driving.', actionScopes: ['INSTANT'] },
+  {
+    actionType: 'cancelOrder',
+    actionDescription: 'Stop the running order; running and waiting actions end FAILED.',
+    actionScopes: ['INSTANT'],
+  },
+  {
+    actionType: 'startPause',
+    actionDescription: 'Pause: running actions PAUSED, no driving.',
+    actionScopes: ['INSTANT'],
+  },
   { actionType: 'stopPause', actionDescription: 'Resume after startPause.', actionScopes: ['INSTANT'] },
   { actionType: 'stateRequest', actionDescription: 'Publish a state now.', actionScopes: ['INSTANT'] },
   { actionType: 'factsheetRequest', actionDescription: 'Publish the factsheet now.', actionScopes: ['INSTANT'] },

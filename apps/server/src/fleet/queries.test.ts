@@ -5,19 +5,37 @@ import { answerQuery } from './queries.ts';
 import { loadMrk40, params } from './testHelpers.ts';
 
 const kb = loadMrk40();
-const ask = (robot: string, actionType: string, p: Record<string, string>, extra: { nodeId?: string; kind?: 'canPerform' | 'estimateDuration' } = {}) =>
+const ask = (
+  robot: string,
+  actionType: string,
+  p: Record<string, string>,
+  extra: { nodeId?: string; kind?: 'canPerform' | 'estimateDuration' } = {},
+) =>
   answerQuery(
     kb,
     robotProfile(kb, robot),
-    queryAction(extra.kind ?? 'canPerform', { actionType, actionParameters: params(p), ...(extra.nodeId ? { nodeId: extra.nodeId } : {}) }),
+    queryAction(extra.kind ?? 'canPerform', {
+      actionType,
+      actionParameters: params(p),
+      ...(extra.nodeId ? { nodeId: extra.nodeId } : {}),
+    }),
     kb.locationOf(robot),
   );
 
 describe('answerQuery', () => {
   it('gives durations from the robot’s own estimates', () => {
-    expect(ask('MobiPick', 'grab', { object: 'EdelGold B-' })).toEqual({ ok: true, result: { feasible: true, durationS: 20 } });
-    expect(ask('Baxter', 'move', { to: 'Storage' }, { kind: 'estimateDuration' })).toEqual({ ok: true, result: { feasible: true, durationS: Math.hypot(6, 6) * 1.25 } });
-    expect(ask('Baxter', 'move', { to: 'Storage', from: 'Shipping' })).toEqual({ ok: true, result: { feasible: true, durationS: Math.hypot(16, 10) * 1.25 } });
+    expect(ask('MobiPick', 'grab', { object: 'EdelGold B-' })).toEqual({
+      ok: true,
+      result: { feasible: true, durationS: 20 },
+    });
+    expect(ask('Baxter', 'move', { to: 'Storage' }, { kind: 'estimateDuration' })).toEqual({
+      ok: true,
+      result: { feasible: true, durationS: Math.hypot(6, 6) * 1.25 },
+    });
+    expect(ask('Baxter', 'move', { to: 'Storage', from: 'Shipping' })).toEqual({
+      ok: true,
+      result: { feasible: true, durationS: Math.hypot(16, 10) * 1.25 },
+    });
   });
 
   it('says no with a reason code and prose detail', () => {
@@ -31,13 +49,28 @@ describe('answerQuery', () => {
     expect(no(ask('YuMi', 'glue', { thing: 'x' }))).toBe('invalid_parameters');
     expect(no(ask('Mavic2', 'move', { to: 'Shipping' }))).toBe('out_of_reach');
     expect(no(ask('Mavic2', 'move', { to: 'Storage', from: 'Shipping' }))).toBe('out_of_reach');
-    expect(ask('Mavic2', 'grab', { object: 'EdelGold B-' })).toMatchObject({ result: { detail: 'EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry' } });
+    expect(ask('Mavic2', 'grab', { object: 'EdelGold B-' })).toMatchObject({
+      result: { detail: 'EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry' },
+    });
   });
 
   it('fails only for a question it cannot read', () => {
     const profile = robotProfile(kb, 'YuMi');
-    expect(answerQuery(kb, profile, { actionType: 'canPerform', actionId: 'q', blockingType: 'NONE' }, 'YuMiCell')).toEqual({ ok: false, message: 'parameter "actionType" is required' });
-    const q = { actionType: 'canPerform', actionId: 'q', blockingType: 'NONE' as const, actionParameters: [{ key: 'actionType', value: 'glue' }, { key: 'actionParameters', value: [3] }] };
-    expect(answerQuery(kb, profile, q, 'YuMiCell')).toEqual({ ok: false, message: 'actionParameters must be [{key, value}]' });
+    expect(
+      answerQuery(kb, profile, { actionType: 'canPerform', actionId: 'q', blockingType: 'NONE' }, 'YuMiCell'),
+    ).toEqual({ ok: false, message: 'parameter "actionType" is required' });
+    const q = {
+      actionType: 'canPerform',
+      actionId: 'q',
+      blockingType: 'NONE' as const,
+      actionParameters: [
+        { key: 'actionType', value: 'glue' },
+        { key: 'actionParameters', value: [3] },
+      ],
+    };
+    expect(answerQuery(kb, profile, q, 'YuMiCell')).toEqual({
+      ok: false,
+      message: 'actionParameters must be [{key, value}]',
+    });
   });
 });

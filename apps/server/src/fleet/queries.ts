@@ -14,7 +14,9 @@ import {
 import { assessAction, inputsOf } from './assess.ts';
 import { skillDeclaration, type RobotProfile } from './profile.ts';
 
-export type QueryOutcome = { readonly ok: true; readonly result: QueryResult } | { readonly ok: false; readonly message: string };
+export type QueryOutcome =
+  | { readonly ok: true; readonly result: QueryResult }
+  | { readonly ok: false; readonly message: string };
 
 export function isQueryAction(actionType: string): actionType is 'canPerform' | 'estimateDuration' {
   return actionType === 'canPerform' || actionType === 'estimateDuration';
@@ -24,7 +26,12 @@ export function isQueryAction(actionType: string): actionType is 'canPerform' | 
  * @param here where the robot is (its own belief): the default nodeId, and the default `from` of
  *   move queries.
  */
-export function answerQuery(kb: KnowledgeBase, profile: RobotProfile, query: Action, here: string | undefined): QueryOutcome {
+export function answerQuery(
+  kb: KnowledgeBase,
+  profile: RobotProfile,
+  query: Action,
+  here: string | undefined,
+): QueryOutcome {
   const declaration = QUERY_ACTIONS.find((q) => q.actionType === query.actionType);
   if (!declaration) return { ok: false, message: `'${query.actionType}' is not a query` };
   const issues = checkActionParameters(query, declaration);
@@ -39,10 +46,12 @@ export function answerQuery(kb: KnowledgeBase, profile: RobotProfile, query: Act
 
   // Parameters are checked against the queried action's declaration, exactly as an order would be:
   // a "yes" must mean the same action would be accepted.
-  const subject = actionType === MOVE_QUERY_TYPE ? { actionParameters: [...MOVE_QUERY_PARAMETERS] } : skillDeclaration(actionType);
+  const subject =
+    actionType === MOVE_QUERY_TYPE ? { actionParameters: [...MOVE_QUERY_PARAMETERS] } : skillDeclaration(actionType);
   if (profile.skills.has(actionType)) {
     const bad = checkActionParameters({ actionParameters: parameters }, subject);
-    if (bad.length) return answered({ feasible: false, reason: 'invalid_parameters', detail: bad.map((i) => i.message).join('; ') });
+    if (bad.length)
+      return answered({ feasible: false, reason: 'invalid_parameters', detail: bad.map((i) => i.message).join('; ') });
   }
   const inputs = inputsOf(parameters);
   let question: Parameters<typeof assessAction>[2];
@@ -51,11 +60,25 @@ export function answerQuery(kb: KnowledgeBase, profile: RobotProfile, query: Act
     const from = typeof inputs['from'] === 'string' ? inputs['from'] : here;
     const moves = profile.skills.get(MOVE_QUERY_TYPE);
     if (moves && typeof inputs['from'] === 'string' && !moves.locations.includes(inputs['from'])) {
-      return answered({ feasible: false, reason: 'out_of_reach', detail: `${profile.id} cannot start from ${inputs['from']}; it moves within ${moves.locations.join(', ')}` });
+      return answered({
+        feasible: false,
+        reason: 'out_of_reach',
+        detail: `${profile.id} cannot start from ${inputs['from']}; it moves within ${moves.locations.join(', ')}`,
+      });
     }
-    question = { skill: MOVE_QUERY_TYPE, location: typeof to === 'string' ? to : '', inputs: {}, ...(from !== undefined ? { from } : {}) };
+    question = {
+      skill: MOVE_QUERY_TYPE,
+      location: typeof to === 'string' ? to : '',
+      inputs: {},
+      ...(from !== undefined ? { from } : {}),
+    };
   } else {
-    if (nodeId === undefined) return answered({ feasible: false, reason: 'out_of_reach', detail: `${profile.id} does not know where it is; give nodeId` });
+    if (nodeId === undefined)
+      return answered({
+        feasible: false,
+        reason: 'out_of_reach',
+        detail: `${profile.id} does not know where it is; give nodeId`,
+      });
     question = { skill: actionType, location: nodeId, inputs };
   }
   const a = assessAction(kb, profile, question);

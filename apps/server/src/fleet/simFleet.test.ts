@@ -60,13 +60,33 @@ async function expectFleetOnline(probe: FleetProbe): Promise<void> {
     const types = factsheet.protocolFeatures.agvActions.map((a) => a.actionType);
     const skillTypes = Object.keys(expected.skills).filter((c) => c !== 'move');
     expect(types.slice(0, skillTypes.length).sort()).toEqual(skillTypes.sort());
-    expect(types.slice(skillTypes.length)).toEqual(['canPerform', 'estimateDuration', 'cancelOrder', 'startPause', 'stopPause', 'stateRequest', 'factsheetRequest']);
+    expect(types.slice(skillTypes.length)).toEqual([
+      'canPerform',
+      'estimateDuration',
+      'cancelOrder',
+      'startPause',
+      'stopPause',
+      'stateRequest',
+      'factsheetRequest',
+    ]);
     const grab = factsheet.protocolFeatures.agvActions.find((a) => a.actionType === 'grab');
-    if (grab) expect(grab.actionParameters?.map((p) => [p.key, p.valueDataType])).toEqual([['object', 'STRING'], ['location', 'STRING']]);
+    if (grab)
+      expect(grab.actionParameters?.map((p) => [p.key, p.valueDataType])).toEqual([
+        ['object', 'STRING'],
+        ['location', 'STRING'],
+      ]);
   }
   const mavic = probe.messages('Mavic2', 'factsheet')[0]!.message as Factsheet;
   expect(mavic.typeSpecification.maxLoadMass).toBe(0.15);
-  expect(readSkillflowExtension(mavic)).toMatchObject({ payloadKg: 0.15, gripper: 'textile', skills: [{ capability: 'move', secondsPerMetre: 0.25 }, { capability: 'store', durationS: 4 }, { capability: 'grab', durationS: 8 }] });
+  expect(readSkillflowExtension(mavic)).toMatchObject({
+    payloadKg: 0.15,
+    gripper: 'textile',
+    skills: [
+      { capability: 'move', secondsPerMetre: 0.25 },
+      { capability: 'store', durationS: 4 },
+      { capability: 'grab', durationS: 8 },
+    ],
+  });
   expect(probe.invalid).toEqual([]);
 }
 
@@ -79,7 +99,11 @@ describe('simulated fleet', () => {
     expect([...fleet.robots.keys()].sort()).toEqual(Object.keys(EXPECTED).sort());
     const probe = await lateProbe(broker.url);
     await expectFleetOnline(probe);
-    expect(probe.received.filter((r) => r.valid?.topic === 'connection' || r.valid?.topic === 'factsheet').every((r) => r.payload.length > 0)).toBe(true);
+    expect(
+      probe.received
+        .filter((r) => r.valid?.topic === 'connection' || r.valid?.topic === 'factsheet')
+        .every((r) => r.payload.length > 0),
+    ).toBe(true);
 
     await fleet.stop();
     const after = await lateProbe(broker.url);
@@ -90,9 +114,15 @@ describe('simulated fleet', () => {
   });
 
   it('rejects unknown robots and faults for them', async () => {
-    await expect(startSimFleet({ scenarioDir: MODELS, brokerUrl: 'mqtt://127.0.0.1:1', robots: ['R2D2'] })).rejects.toThrow(/no robot R2D2/);
-    await expect(startSimFleet({ scenarioDir: MODELS, brokerUrl: 'mqtt://127.0.0.1:1', faults: { R2D2: [{ kind: 'fail' }] } })).rejects.toThrow(/unknown robot/);
-    await expect(startSimFleet({ scenarioDir: '/nonexistent', brokerUrl: 'mqtt://127.0.0.1:1' })).rejects.toThrow(/cannot load scenario/);
+    await expect(
+      startSimFleet({ scenarioDir: MODELS, brokerUrl: 'mqtt://127.0.0.1:1', robots: ['R2D2'] }),
+    ).rejects.toThrow(/no robot R2D2/);
+    await expect(
+      startSimFleet({ scenarioDir: MODELS, brokerUrl: 'mqtt://127.0.0.1:1', faults: { R2D2: [{ kind: 'fail' }] } }),
+    ).rejects.toThrow(/unknown robot/);
+    await expect(startSimFleet({ scenarioDir: '/nonexistent', brokerUrl: 'mqtt://127.0.0.1:1' })).rejects.toThrow(
+      /cannot load scenario/,
+    );
   });
 
   it('runs on a real Mosquitto: online, an order, and the last will after a dropped connection', async () => {
@@ -111,7 +141,13 @@ describe('simulated fleet', () => {
 
     fleet.injectFault('Sawyer', { kind: 'disconnect' });
     await probe.sendOrder(sawyer.vda, oneNodeOrder('Shipping', [action('grab', { object: 'Watch 0815' })]));
-    await probe.waitFor((m) => m.topic === 'connection' && m.robot.serialNumber === 'Sawyer' && (m.message as Connection).connectionState === 'CONNECTIONBROKEN', 5000);
+    await probe.waitFor(
+      (m) =>
+        m.topic === 'connection' &&
+        m.robot.serialNumber === 'Sawyer' &&
+        (m.message as Connection).connectionState === 'CONNECTIONBROKEN',
+      5000,
+    );
     const late = await lateProbe(mosquitto.url);
     const retained = await late.waitFor((m) => m.topic === 'connection' && m.robot.serialNumber === 'Sawyer', 3000);
     expect((retained.message as Connection).connectionState).toBe('CONNECTIONBROKEN');
@@ -122,11 +158,19 @@ describe('simulated fleet after a broker crash', () => {
   it('reconnects and announces itself again (retained messages were lost with the broker)', async () => {
     const mosquitto = await startMosquitto();
     cleanups.push(() => mosquitto.stop());
-    const fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: mosquitto.url, robots: ['Kuka'], log: () => {} });
+    const fleet = await startSimFleet({
+      scenarioDir: MODELS,
+      brokerUrl: mosquitto.url,
+      robots: ['Kuka'],
+      log: () => {},
+    });
     cleanups.push(() => fleet.stop());
     await mosquitto.restart();
     const probe = await lateProbe(mosquitto.url);
-    const online = await probe.waitFor((m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'ONLINE', 5000);
+    const online = await probe.waitFor(
+      (m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'ONLINE',
+      5000,
+    );
     expect(online.robot.serialNumber).toBe('Kuka');
     await probe.waitFor((m) => m.topic === 'factsheet', 1000);
     const inspect = action('inspect', { object: 'Precise Clock A3' });
@@ -142,18 +186,35 @@ describe('skillflow sim-robots', () => {
     let out = '';
     let err = '';
     const abort = new AbortController();
-    const run = runSimRobotsCommand(['--models', MODELS, '--broker', broker.url, '--speed', '50', '--fault', 'Kuka:refuse', '--robot', 'Kuka', '--robot', 'YuMi'], {
-      stdout: (t) => (out += t),
-      stderr: (t) => (err += t),
-      signal: abort.signal,
-    });
+    const run = runSimRobotsCommand(
+      [
+        '--models',
+        MODELS,
+        '--broker',
+        broker.url,
+        '--speed',
+        '50',
+        '--fault',
+        'Kuka:refuse',
+        '--robot',
+        'Kuka',
+        '--robot',
+        'YuMi',
+      ],
+      {
+        stdout: (t) => (out += t),
+        stderr: (t) => (err += t),
+        signal: abort.signal,
+      },
+    );
     cleanups.push(async () => {
       abort.abort();
       await run;
     });
     for (let i = 0; i < 100 && out.split('\n').length < 3; i++) await sleep(20);
     expect(out).toBe(
-      `Kuka: online as KUKA/Kuka at KukaCell (inspect) on ${broker.url}\n` + `YuMi: online as ABB/YuMi at YuMiCell (glue, inspect) on ${broker.url}\n`,
+      `Kuka: online as KUKA/Kuka at KukaCell (inspect) on ${broker.url}\n` +
+        `YuMi: online as ABB/YuMi at YuMiCell (glue, inspect) on ${broker.url}\n`,
     );
     const probe = await lateProbe(broker.url);
     await probe.waitFor((m) => m.topic === 'connection' && m.robot.serialNumber === 'YuMi', 3000);
@@ -161,7 +222,13 @@ describe('skillflow sim-robots', () => {
     expect(await run).toBe(0);
     expect(out).toMatch(/stopped 2 simulated robots\n$/);
     expect(err).toBe('');
-    const offline = await probe.waitFor((m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'OFFLINE' && m.robot.serialNumber === 'Kuka', 3000);
+    const offline = await probe.waitFor(
+      (m) =>
+        m.topic === 'connection' &&
+        (m.message as Connection).connectionState === 'OFFLINE' &&
+        m.robot.serialNumber === 'Kuka',
+      3000,
+    );
     expect(offline.robot.manufacturer).toBe('KUKA');
   });
 
@@ -173,7 +240,12 @@ describe('skillflow sim-robots', () => {
     expect(await runSimRobotsCommand(['--models', MODELS, '--bogus'], io)).toBe(2);
     let err = '';
     const port = await freePort();
-    expect(await runSimRobotsCommand(['--models', MODELS, '--broker', `mqtt://127.0.0.1:${port}`], { stdout: () => {}, stderr: (t) => (err += t) })).toBe(1);
+    expect(
+      await runSimRobotsCommand(['--models', MODELS, '--broker', `mqtt://127.0.0.1:${port}`], {
+        stdout: () => {},
+        stderr: (t) => (err += t),
+      }),
+    ).toBe(1);
     expect(err).toMatch(/connection refused/);
   });
 
@@ -181,10 +253,27 @@ describe('skillflow sim-robots', () => {
     const broker = await startEmbeddedBroker();
     cleanups.push(() => broker.close());
     const script = `const m = await import(${JSON.stringify(SIM_FLEET)}); process.exitCode = await m.runSimRobotsCommand(process.argv.slice(1));`;
-    const child = spawn(process.execPath, ['--import', 'tsx', '--input-type=module', '-e', script, '--', '--models', MODELS, '--broker', broker.url, '--robot', 'Sawyer'], {
-      stdio: ['ignore', 'pipe', 'pipe'],
-      cwd: fileURLToPath(new URL('../../../../', import.meta.url)),
-    });
+    const child = spawn(
+      process.execPath,
+      [
+        '--import',
+        'tsx',
+        '--input-type=module',
+        '-e',
+        script,
+        '--',
+        '--models',
+        MODELS,
+        '--broker',
+        broker.url,
+        '--robot',
+        'Sawyer',
+      ],
+      {
+        stdio: ['ignore', 'pipe', 'pipe'],
+        cwd: fileURLToPath(new URL('../../../../', import.meta.url)),
+      },
+    );
     const exited = new Promise<number | null>((resolve) => child.once('exit', (code) => resolve(code)));
     cleanups.push(async () => {
       if (child.exitCode === null && child.signalCode === null) child.kill('SIGKILL');

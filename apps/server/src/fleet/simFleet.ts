@@ -54,8 +54,10 @@ export async function startSimFleet(options: SimFleetOptions): Promise<SimFleet>
   const kb = options.kb ?? loadKb(options.scenarioDir);
   const all = [...kb.getRobots()].map((r) => r.id as string);
   const unknown = (options.robots ?? []).filter((id) => !all.includes(id));
-  if (unknown.length) throw new RangeError(`no robot ${unknown.join(', ')} in the scenario (robots: ${all.join(', ')})`);
-  for (const id of Object.keys(options.faults ?? {})) if (!all.includes(id)) throw new RangeError(`fault for unknown robot '${id}'`);
+  if (unknown.length)
+    throw new RangeError(`no robot ${unknown.join(', ')} in the scenario (robots: ${all.join(', ')})`);
+  for (const id of Object.keys(options.faults ?? {}))
+    if (!all.includes(id)) throw new RangeError(`fault for unknown robot '${id}'`);
   const ids = options.robots ?? all;
   const mapId = options.mapId ?? (options.scenarioDir ? basename(resolve(options.scenarioDir)) : 'skillflow');
 
@@ -70,7 +72,9 @@ export async function startSimFleet(options: SimFleetOptions): Promise<SimFleet>
         speed: options.speed ?? DEFAULT_SPEED,
         faults: options.faults?.[robotId] ?? [],
         mapId,
-        ...(options.credentials?.robots[robotId] !== undefined ? { password: options.credentials.robots[robotId] } : {}),
+        ...(options.credentials?.robots[robotId] !== undefined
+          ? { password: options.credentials.robots[robotId] }
+          : {}),
         ...(options.tls ? { tls: options.tls } : {}),
         ...(options.clock ? { clock: options.clock } : {}),
         ...(options.log ? { log: options.log } : {}),
@@ -94,7 +98,12 @@ export async function startSimFleet(options: SimFleetOptions): Promise<SimFleet>
   return {
     robots,
     injectFault: (id, fault) => robot(id).injectFault(fault),
-    clearFaults: (id) => (id === undefined ? robots.forEach((r) => { r.clearFaults(); }) : robot(id).clearFaults()),
+    clearFaults: (id) =>
+      id === undefined
+        ? robots.forEach((r) => {
+            r.clearFaults();
+          })
+        : robot(id).clearFaults(),
     stop,
   };
 }
@@ -184,7 +193,8 @@ export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): P
   }
   const brokerUrl = values.broker ?? DEFAULT_BROKER_URL;
   // The robots' passwords: the file serve writes next to its database, unless told otherwise.
-  const credentialsFile = values['robot-credentials'] ?? defaultCredentialsPath(values.data ?? DEFAULT_DATA_DIR, resolve(values.models));
+  const credentialsFile =
+    values['robot-credentials'] ?? defaultCredentialsPath(values.data ?? DEFAULT_DATA_DIR, resolve(values.models));
   const read = readMqttCredentials(credentialsFile);
   if (!read.ok) {
     err(`skillflow sim-robots: ${read.issues.map(formatIssue).join('; ')}\n`);
@@ -225,7 +235,9 @@ export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): P
   }
   for (const r of fleet.robots.values()) {
     const skills = [...r.profile.skills.keys()].join(', ');
-    out(`${r.id}: online as ${r.vda.manufacturer}/${r.vda.serialNumber} at ${r.getLocation() ?? '?'} (${skills}) on ${brokerUrl}\n`);
+    out(
+      `${r.id}: online as ${r.vda.manufacturer}/${r.vda.serialNumber} at ${r.getLocation() ?? '?'} (${skills}) on ${brokerUrl}\n`,
+    );
   }
 
   await new Promise<void>((done) => {

@@ -33,7 +33,14 @@ afterEach(async () => {
 
 async function setup(options: Partial<SimFleetOptions> = {}) {
   broker = await startEmbeddedBroker();
-  fleet = await startSimFleet({ kb, brokerUrl: broker.url, speed: 100, log: (l) => logs.push(l), mapId: 'mrk40', ...options });
+  fleet = await startSimFleet({
+    kb,
+    brokerUrl: broker.url,
+    speed: 100,
+    log: (l) => logs.push(l),
+    mapId: 'mrk40',
+    ...options,
+  });
   probe = await FleetProbe.connect(broker.url);
   const robot = (id: string) => fleet!.robots.get(id)!;
   return { fleet, probe, robot };
@@ -59,7 +66,11 @@ describe('simulated robot: queries', () => {
       const a = queryAnswer(s, id);
       return a?.status === 'answered' ? a.result : a;
     };
-    expect(answer(mavic, heavy.actionId)).toEqual({ feasible: false, reason: 'too_heavy', detail: 'EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry' });
+    expect(answer(mavic, heavy.actionId)).toEqual({
+      feasible: false,
+      reason: 'too_heavy',
+      detail: 'EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry',
+    });
     expect(answer(mavic, light.actionId)).toEqual({ feasible: true, durationS: 4 / 100 });
     expect(answer(mavic, fly.actionId)).toEqual({ feasible: true, durationS: (Math.hypot(7, 1) * 0.25) / 100 });
     expect(answer(mavic, shipping.actionId)).toMatchObject({ feasible: false, reason: 'out_of_reach' });
@@ -71,12 +82,23 @@ describe('simulated robot: queries', () => {
   it('a query it cannot read is FAILED with an error referencing it; an unknown skill is a FINISHED "no"', async () => {
     const { probe, robot } = await setup({ robots: ['YuMi'] });
     const bad = { actionType: 'canPerform', actionId: 'q-bad', blockingType: 'NONE' as const, actionParameters: [] };
-    const unknown = queryAction('canPerform', { actionType: 'paint', actionParameters: params({ object: 'EdelGold B-', colour: 'red' }) });
+    const unknown = queryAction('canPerform', {
+      actionType: 'paint',
+      actionParameters: params({ object: 'EdelGold B-', colour: 'red' }),
+    });
     await probe.sendInstantActions(robot('YuMi').vda, [bad, unknown]);
     const s = await probe.state('YuMi', (s) => statusOf(s, unknown.actionId) === 'FINISHED');
     expect(statusOf(s, 'q-bad')).toBe('FAILED');
-    expect(s.errors).toContainEqual(expect.objectContaining({ errorType: 'instantActionError', errorReferences: [{ referenceKey: 'actionId', referenceValue: 'q-bad' }] }));
-    expect(queryAnswer(s, unknown.actionId)).toMatchObject({ status: 'answered', result: { feasible: false, reason: 'unknown_action' } });
+    expect(s.errors).toContainEqual(
+      expect.objectContaining({
+        errorType: 'instantActionError',
+        errorReferences: [{ referenceKey: 'actionId', referenceValue: 'q-bad' }],
+      }),
+    );
+    expect(queryAnswer(s, unknown.actionId)).toMatchObject({
+      status: 'answered',
+      result: { feasible: false, reason: 'unknown_action' },
+    });
   });
 });
 
@@ -98,12 +120,24 @@ describe('simulated robot: orders', () => {
     expect(ids).toEqual([...ids].sort((a, b) => a - b));
     expect(new Set(ids).size).toBe(ids.length);
     const last = states.at(-1)!;
-    expect(last).toMatchObject({ orderId: order.orderId, orderUpdateId: 0, lastNodeId: 'Storage', nodeStates: [], edgeStates: [], errors: [], driving: false });
+    expect(last).toMatchObject({
+      orderId: order.orderId,
+      orderUpdateId: 0,
+      lastNodeId: 'Storage',
+      nodeStates: [],
+      edgeStates: [],
+      errors: [],
+      driving: false,
+    });
     expect(last.manufacturer).toBe('DFKI');
     expect(last.serialNumber).toBe('MobiPick');
     expect(probe.invalid).toEqual([]);
     // The grab's KB effect is in the robot's own view: the part now rides on MobiPick.
-    const store = queryAction('canPerform', { actionType: 'store', actionParameters: params({ object: 'Precise Clock A3', location: 'shelf' }), nodeId: 'Workplace' });
+    const store = queryAction('canPerform', {
+      actionType: 'store',
+      actionParameters: params({ object: 'Precise Clock A3', location: 'shelf' }),
+      nodeId: 'Workplace',
+    });
     await probe.sendInstantActions(robot('MobiPick').vda, [store]);
     const s = await probe.state('MobiPick', (s) => queryAnswer(s, store.actionId)?.status === 'answered');
     expect(queryAnswer(s, store.actionId)).toMatchObject({ result: { feasible: true } });
@@ -114,9 +148,19 @@ describe('simulated robot: orders', () => {
     const order = pathOrder(['Storage', 'Workplace']);
     await probe.sendOrder(robot('MobiPick').vda, order);
     const driving = await probe.state('MobiPick', (s) => s.orderId === order.orderId && s.driving);
-    expect(driving).toMatchObject({ lastNodeId: 'Storage', nodeStates: [{ nodeId: 'Workplace', sequenceId: 2, released: true }], edgeStates: [{ edgeId: 'Storage->Workplace' }] });
+    expect(driving).toMatchObject({
+      lastNodeId: 'Storage',
+      nodeStates: [{ nodeId: 'Workplace', sequenceId: 2, released: true }],
+      edgeStates: [{ edgeId: 'Storage->Workplace' }],
+    });
     const there = await probe.state('MobiPick', (s) => s.orderId === order.orderId && s.lastNodeId === 'Workplace');
-    expect(there).toMatchObject({ lastNodeSequenceId: 2, driving: false, nodeStates: [], edgeStates: [], agvPosition: { x: 8, y: 6, mapId: 'mrk40', positionInitialized: true } });
+    expect(there).toMatchObject({
+      lastNodeSequenceId: 2,
+      driving: false,
+      nodeStates: [],
+      edgeStates: [],
+      agvPosition: { x: 8, y: 6, mapId: 'mrk40', positionInitialized: true },
+    });
     expect(there.agvPosition!.theta).toBeCloseTo(Math.atan2(6 - 12, 8 - 2));
     expect(robot('MobiPick').getLocation()).toBe('Workplace');
   });
@@ -142,11 +186,17 @@ describe('simulated robot: orders', () => {
     const rejected = await probe.state('MobiPick', (s) => s.errors.some((e) => e.errorType === 'orderError'));
     expect(rejected.orderId).toBe(first.orderId);
     expect(rejected.errors).toEqual([
-      expect.objectContaining({ errorLevel: 'WARNING', errorReferences: [{ referenceKey: 'orderId', referenceValue: second.orderId }] }),
+      expect.objectContaining({
+        errorLevel: 'WARNING',
+        errorReferences: [{ referenceKey: 'orderId', referenceValue: second.orderId }],
+      }),
     ]);
     await probe.state('MobiPick', finished(grab.actionId));
     await probe.sendOrder(robot('MobiPick').vda, second);
-    const taken = await probe.state('MobiPick', (s) => s.orderId === second.orderId && s.actionStates.every((a) => a.actionStatus === 'FINISHED'));
+    const taken = await probe.state(
+      'MobiPick',
+      (s) => s.orderId === second.orderId && s.actionStates.every((a) => a.actionStatus === 'FINISHED'),
+    );
     expect(taken.errors).toEqual([]);
   });
 
@@ -155,14 +205,22 @@ describe('simulated robot: orders', () => {
     const move = action('move', { to: 'Storage' });
     await probe.sendOrder(robot('YuMi').vda, oneNodeOrder('YuMiCell', [move]));
     let s = await probe.state('YuMi', (s) => s.errors.length > 0);
-    expect(s.errors[0]).toMatchObject({ errorType: 'orderError', errorDescription: expect.stringContaining('move is not an action') });
+    expect(s.errors[0]).toMatchObject({
+      errorType: 'orderError',
+      errorDescription: expect.stringContaining('move is not an action'),
+    });
     expect(s.orderId).toBe('');
     await probe.sendOrder(robot('YuMi').vda, oneNodeOrder('KukaCell', []));
     s = await probe.nextState('YuMi', (s) => s.errors.some((e) => e.errorDescription?.includes('does not move')));
     const glue = action('glue', { object: 'Crystalclear 45mm', colour: 'red' });
     await probe.sendOrder(robot('YuMi').vda, oneNodeOrder('YuMiCell', [glue]));
-    s = await probe.nextState('YuMi', (s) => s.errors.some((e) => e.errorReferences?.some((r) => r.referenceValue === 'colour')));
-    expect(s.errors.at(-1)).toMatchObject({ errorType: 'orderError', errorReferences: expect.arrayContaining([{ referenceKey: 'actionId', referenceValue: glue.actionId }]) });
+    s = await probe.nextState('YuMi', (s) =>
+      s.errors.some((e) => e.errorReferences?.some((r) => r.referenceValue === 'colour')),
+    );
+    expect(s.errors.at(-1)).toMatchObject({
+      errorType: 'orderError',
+      errorReferences: expect.arrayContaining([{ referenceKey: 'actionId', referenceValue: glue.actionId }]),
+    });
 
     const inspect = action('inspect', { object: 'Precise Clock A3' });
     const order = oneNodeOrder('YuMiCell', [inspect]);
@@ -182,7 +240,12 @@ describe('simulated robot: orders', () => {
     const order = pathOrder(['Storage', 'Workplace'], [[], [grab]], { releasedUpTo: 0 });
     await probe.sendOrder(robot('MobiPick').vda, order);
     const held = await probe.state('MobiPick', (s) => s.orderId === order.orderId && s.nodeStates.length === 1);
-    expect(held).toMatchObject({ lastNodeId: 'Storage', driving: false, nodeStates: [{ nodeId: 'Workplace', released: false }], edgeStates: [{ released: false }] });
+    expect(held).toMatchObject({
+      lastNodeId: 'Storage',
+      driving: false,
+      nodeStates: [{ nodeId: 'Workplace', released: false }],
+      edgeStates: [{ released: false }],
+    });
     expect(statusOf(held, grab.actionId)).toBe('WAITING');
     await sleep(100);
     expect(robot('MobiPick').getState()).toMatchObject({ lastNodeId: 'Storage', driving: false });
@@ -190,7 +253,10 @@ describe('simulated robot: orders', () => {
     // A new order now is rejected: the robot is waiting for an update (Figure 8 step 3).
     await probe.sendOrder(robot('MobiPick').vda, oneNodeOrder('Storage', []));
     await probe.state('MobiPick', (s) => s.errors.some((e) => e.errorType === 'orderError'));
-    const update = { ...pathOrder(['Storage', 'Workplace'], [[], [grab]], { orderId: order.orderId }), orderUpdateId: 1 };
+    const update = {
+      ...pathOrder(['Storage', 'Workplace'], [[], [grab]], { orderId: order.orderId }),
+      orderUpdateId: 1,
+    };
     await probe.sendOrder(robot('MobiPick').vda, update);
     const done = await probe.state('MobiPick', finished(grab.actionId));
     expect(done).toMatchObject({ orderUpdateId: 1, lastNodeId: 'Workplace', nodeStates: [], edgeStates: [] });
@@ -204,8 +270,17 @@ describe('simulated robot: orders', () => {
     await probe.client.publishAsync(topic, JSON.stringify({ headerId: 1, orderId: 'x' }));
     await probe.client.publishAsync(topic, Buffer.alloc(1024 * 1024, 0x7b));
     await probe.client.publishAsync(topic, 'not json at all');
-    const header = { headerId: 1, timestamp: '2025-01-02T03:04:05.678Z', version: '2.1.0', manufacturer: 'Rethink Robotics', serialNumber: 'Sawyer' };
-    await probe.client.publishAsync(buildTopic(robot('Sawyer').vda, 'instantActions'), JSON.stringify({ ...header, actions: 5 }));
+    const header = {
+      headerId: 1,
+      timestamp: '2025-01-02T03:04:05.678Z',
+      version: '2.1.0',
+      manufacturer: 'Rethink Robotics',
+      serialNumber: 'Sawyer',
+    };
+    await probe.client.publishAsync(
+      buildTopic(robot('Sawyer').vda, 'instantActions'),
+      JSON.stringify({ ...header, actions: 5 }),
+    );
     await probe.state('Sawyer', (s) => s.errors.some((e) => e.errorDescription?.startsWith('invalid_json')));
     await probe.state('Sawyer', (s) => s.errors.some((e) => e.errorDescription?.startsWith('wrong_type')));
     expect(logs.filter((l) => l.includes('ignored message'))).toHaveLength(4);
@@ -239,7 +314,13 @@ describe('simulated robot: instant actions', () => {
 
     await probe.sendInstantActions(robot('MobiPick').vda, [action('cancelOrder', {}, 'cancel-2')]);
     const again = await probe.state('MobiPick', (s) => statusOf(s, 'cancel-2') === 'FAILED');
-    expect(again.errors).toContainEqual(expect.objectContaining({ errorType: 'noOrderToCancel', errorLevel: 'WARNING', errorReferences: [{ referenceKey: 'actionId', referenceValue: 'cancel-2' }] }));
+    expect(again.errors).toContainEqual(
+      expect.objectContaining({
+        errorType: 'noOrderToCancel',
+        errorLevel: 'WARNING',
+        errorReferences: [{ referenceKey: 'actionId', referenceValue: 'cancel-2' }],
+      }),
+    );
 
     const next = oneNodeOrder('Storage', []);
     await probe.sendOrder(robot('MobiPick').vda, next);
@@ -341,15 +422,27 @@ describe('simulated robot: faults', () => {
   });
 
   it('refuse: feasibility queries are answered "no" while the fault is armed', async () => {
-    const { fleet, probe, robot } = await setup({ robots: ['YuMi'], faults: { YuMi: [{ kind: 'refuse', skill: 'glue' }] } });
-    const glue = queryAction('canPerform', { actionType: 'glue', actionParameters: params({ object: 'Crystalclear 45mm' }) });
-    const inspect = queryAction('canPerform', { actionType: 'inspect', actionParameters: params({ object: 'Precise Clock A3' }) });
+    const { fleet, probe, robot } = await setup({
+      robots: ['YuMi'],
+      faults: { YuMi: [{ kind: 'refuse', skill: 'glue' }] },
+    });
+    const glue = queryAction('canPerform', {
+      actionType: 'glue',
+      actionParameters: params({ object: 'Crystalclear 45mm' }),
+    });
+    const inspect = queryAction('canPerform', {
+      actionType: 'inspect',
+      actionParameters: params({ object: 'Precise Clock A3' }),
+    });
     await probe.sendInstantActions(robot('YuMi').vda, [glue, inspect]);
     let s = await probe.state('YuMi', (s) => queryAnswer(s, inspect.actionId)?.status === 'answered');
     expect(queryAnswer(s, glue.actionId)).toMatchObject({ result: { feasible: false, reason: 'refused' } });
     expect(queryAnswer(s, inspect.actionId)).toMatchObject({ result: { feasible: true, durationS: 30 / 100 } });
     fleet.clearFaults('YuMi');
-    const again = queryAction('canPerform', { actionType: 'glue', actionParameters: params({ object: 'Crystalclear 45mm' }) });
+    const again = queryAction('canPerform', {
+      actionType: 'glue',
+      actionParameters: params({ object: 'Crystalclear 45mm' }),
+    });
     await probe.sendInstantActions(robot('YuMi').vda, [again]);
     s = await probe.state('YuMi', (s) => queryAnswer(s, again.actionId)?.status === 'answered');
     expect(queryAnswer(s, again.actionId)).toMatchObject({ result: { feasible: true, durationS: 45 / 100 } });
@@ -360,16 +453,26 @@ describe('simulated robot: faults', () => {
     fleet.injectFault('MobiPick', { kind: 'disconnect', skill: 'grab' });
     const grab = action('grab', { object: 'Precise Clock A3' });
     await probe.sendOrder(robot('MobiPick').vda, oneNodeOrder('Storage', [grab]));
-    const will = await probe.waitFor((m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'CONNECTIONBROKEN', 3000);
+    const will = await probe.waitFor(
+      (m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'CONNECTIONBROKEN',
+      3000,
+    );
     expect(will.robot).toEqual({ manufacturer: 'DFKI', serialNumber: 'MobiPick' });
     const late = await connectMqtt(broker!.url, { reconnectPeriod: 0 });
     try {
       const topic = buildTopic(robot('MobiPick').vda, 'connection');
       const got = new Promise<{ retain: boolean; payload: Connection }>((resolve) =>
-        late.on('message', (t, payload, packet) => t === topic && resolve({ retain: packet.retain, payload: JSON.parse(payload.toString()) as Connection })),
+        late.on(
+          'message',
+          (t, payload, packet) =>
+            t === topic && resolve({ retain: packet.retain, payload: JSON.parse(payload.toString()) as Connection }),
+        ),
       );
       await late.subscribeAsync(topic, { qos: 1 });
-      expect(await got).toMatchObject({ retain: true, payload: { connectionState: 'CONNECTIONBROKEN', serialNumber: 'MobiPick' } });
+      expect(await got).toMatchObject({
+        retain: true,
+        payload: { connectionState: 'CONNECTIONBROKEN', serialNumber: 'MobiPick' },
+      });
     } finally {
       await late.endAsync(true);
     }
@@ -381,8 +484,16 @@ describe('simulated robot: faults', () => {
     fleet.injectFault('MobiPick', { kind: 'disconnect', at: 0.1, reconnectAfterMs: 200 });
     const grab = action('grab', { object: 'Precise Clock A3' }); // 1000 ms; offline from 100 ms to ~300 ms
     await probe.sendOrder(robot('MobiPick').vda, oneNodeOrder('Storage', [grab]));
-    await probe.waitFor((m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'CONNECTIONBROKEN', 3000);
-    const back = await probe.waitFor((m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'ONLINE', 3000, 'ONLINE', probe.received.length);
+    await probe.waitFor(
+      (m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'CONNECTIONBROKEN',
+      3000,
+    );
+    const back = await probe.waitFor(
+      (m) => m.topic === 'connection' && (m.message as Connection).connectionState === 'ONLINE',
+      3000,
+      'ONLINE',
+      probe.received.length,
+    );
     expect(back.robot.serialNumber).toBe('MobiPick');
     await probe.state('MobiPick', finished(grab.actionId), 3000);
     // Subscriptions survived the reconnect: a new order is taken.

@@ -89,7 +89,12 @@ export interface SimRobotOptions {
 
 /** One unit of execution: reach a node (travel, possibly zero-length) or run one node action. */
 type Step =
-  | { readonly kind: 'travel'; readonly nodeId: string; readonly sequenceId: number; readonly edge?: { readonly edgeId: string; readonly sequenceId: number } }
+  | {
+      readonly kind: 'travel';
+      readonly nodeId: string;
+      readonly sequenceId: number;
+      readonly edge?: { readonly edgeId: string; readonly sequenceId: number };
+    }
   | { readonly kind: 'action'; readonly action: Action; readonly nodeId: string };
 
 interface Running {
@@ -165,7 +170,8 @@ export class SimulatedRobot {
     this.vda = this.profile.vda;
     this.#clock = options.clock ?? realClock;
     this.#speed = options.speed ?? DEFAULT_SPEED;
-    if (!(this.#speed > 0) || !Number.isFinite(this.#speed)) throw new RangeError(`speed must be a positive number, got ${this.#speed}`);
+    if (!(this.#speed > 0) || !Number.isFinite(this.#speed))
+      throw new RangeError(`speed must be a positive number, got ${this.#speed}`);
     this.#log = options.log ?? ((line) => process.stderr.write(`${line}\n`));
     this.#headers = createHeaderFactory({ now: () => new Date(this.#clock.now()) });
     this.#lastNodeId = this.#kb.locationOf(this.id) ?? '';
@@ -206,7 +212,10 @@ export class SimulatedRobot {
       if (!client) return;
       if (client.connected) {
         const offline = this.#headers.stamp(this.vda, 'connection', { connectionState: 'OFFLINE' });
-        await withTimeout(client.publishAsync(this.#topic('connection'), JSON.stringify(offline), { qos: 1, retain: true }), 2000).catch(() => {});
+        await withTimeout(
+          client.publishAsync(this.#topic('connection'), JSON.stringify(offline), { qos: 1, retain: true }),
+          2000,
+        ).catch(() => {});
         await withTimeout(client.endAsync(), 2000).catch(() => client.endAsync(true));
       } else {
         await client.endAsync(true);
@@ -301,9 +310,11 @@ export class SimulatedRobot {
     const online = this.#headers.stamp(this.vda, 'connection', { connectionState: 'ONLINE' });
     // QoS 1 and awaited: the broker handles one connection's packets in order, so the PUBACK also
     // proves the retained factsheet before it is stored — a subscriber that sees ONLINE sees both.
-    await client.publishAsync(this.#topic('connection'), JSON.stringify(online), { qos: 1, retain: true }).catch((err: Error) => {
-      this.#log(`sim ${this.id}: could not publish ONLINE: ${err.message}`);
-    });
+    await client
+      .publishAsync(this.#topic('connection'), JSON.stringify(online), { qos: 1, retain: true })
+      .catch((err: Error) => {
+        this.#log(`sim ${this.id}: could not publish ONLINE: ${err.message}`);
+      });
   }
 
   #scheduleHeartbeat(): void {
@@ -314,12 +325,17 @@ export class SimulatedRobot {
   }
 
   #onMessage(topic: string, payload: Buffer): void {
-    const v = validateIncoming(topic, payload, { ...this.#options.topic, maxPayloadBytes: this.#options.maxPayloadBytes ?? DEFAULT_MAX_PAYLOAD_BYTES });
+    const v = validateIncoming(topic, payload, {
+      ...this.#options.topic,
+      maxPayloadBytes: this.#options.maxPayloadBytes ?? DEFAULT_MAX_PAYLOAD_BYTES,
+    });
     if (!v.ok) {
       // Not taken into the buffer (2.1 §6.6.4.1); reported as warning until the next accepted order.
       this.#log(`sim ${this.id}: ignored message on ${topic}: ${v.code}: ${v.message.slice(0, 300)}`);
       this.#errors = this.#errors.filter((e) => e.errorType !== ERROR_TYPES.validation);
-      this.#reject(warning(ERROR_TYPES.validation, `${v.code}: ${v.message.slice(0, 300)}`, [ref('topic', topic.slice(0, 200))]));
+      this.#reject(
+        warning(ERROR_TYPES.validation, `${v.code}: ${v.message.slice(0, 300)}`, [ref('topic', topic.slice(0, 200))]),
+      );
       this.#flushState();
       return;
     }
@@ -337,7 +353,9 @@ export class SimulatedRobot {
   #dropConnection(fault: Fault): void {
     const client = this.#client;
     if (!client?.connected) return;
-    this.#log(`sim ${this.id}: fault: dropping the connection${fault.reconnectAfterMs !== undefined ? `, back in ${fault.reconnectAfterMs} ms` : ''}`);
+    this.#log(
+      `sim ${this.id}: fault: dropping the connection${fault.reconnectAfterMs !== undefined ? `, back in ${fault.reconnectAfterMs} ms` : ''}`,
+    );
     client.options.reconnectPeriod = 0; // mqtt.js reads it when the socket closes: no automatic reconnect
     client.stream.destroy();
     if (fault.reconnectAfterMs === undefined) return;
@@ -351,16 +369,25 @@ export class SimulatedRobot {
   // ── orders (2.1 §6.6.2 Figure 8) ──────────────────────────────────────────────────────────────
 
   #onOrder(order: Order): void {
-    if (this.#orderId !== '' && order.orderId === this.#orderId) { this.#onOrderUpdate(order); return; }
+    if (this.#orderId !== '' && order.orderId === this.#orderId) {
+      this.#onOrderUpdate(order);
+      return;
+    }
     const shape = checkOrderShape(order); // Figure 8 step 1 comes before "is it new?"
-    if (shape) { this.#reject(shape); return; }
+    if (shape) {
+      this.#reject(shape);
+      return;
+    }
     if (this.#isBusy()) {
       const why = `still executing order ${this.#orderId}; send the new order after it ended or cancel it`;
       this.#reject(warning(ERROR_TYPES.order, why, [ref('orderId', order.orderId)]));
       return;
     }
     const problems = checkOrderCapabilities(this.profile, order, 0, this.#lastNodeId);
-    if (problems.length) { this.#reject(...problems); return; }
+    if (problems.length) {
+      this.#reject(...problems);
+      return;
+    }
 
     // Accept: the previous order's states go, including answered queries (2.1 §6.11: "kept until a new order").
     this.#actionStates.clear();
@@ -382,7 +409,13 @@ export class SimulatedRobot {
   #onOrderUpdate(order: Order): void {
     const refs = [ref('orderId', order.orderId), ref('orderUpdateId', String(order.orderUpdateId))];
     if (order.orderUpdateId < this.#orderUpdateId) {
-      this.#reject(warning(ERROR_TYPES.orderUpdate, `orderUpdateId ${order.orderUpdateId} is older than ${this.#orderUpdateId}`, refs));
+      this.#reject(
+        warning(
+          ERROR_TYPES.orderUpdate,
+          `orderUpdateId ${order.orderUpdateId} is older than ${this.#orderUpdateId}`,
+          refs,
+        ),
+      );
       return;
     }
     if (order.orderUpdateId === this.#orderUpdateId) {
@@ -391,18 +424,32 @@ export class SimulatedRobot {
       this.#publishState();
       return;
     }
-    if (this.#closedOrderId === order.orderId) { this.#reject(warning(ERROR_TYPES.orderUpdate, `order ${order.orderId} was cancelled or aborted`, refs)); return; }
+    if (this.#closedOrderId === order.orderId) {
+      this.#reject(warning(ERROR_TYPES.orderUpdate, `order ${order.orderId} was cancelled or aborted`, refs));
+      return;
+    }
     const shape = checkOrderShape(order);
-    if (shape) { this.#reject(shape); return; }
+    if (shape) {
+      this.#reject(shape);
+      return;
+    }
     const first = order.nodes[0]!;
     const d = this.#decision;
     if (!d || first.nodeId !== d.nodeId || first.sequenceId !== d.sequenceId) {
       const at = d ? `${d.nodeId} (sequenceId ${d.sequenceId})` : 'nothing';
-      this.#reject(warning(ERROR_TYPES.orderUpdate, `an update must start at the last released node ${at}`, [...refs, ref('nodeId', first.nodeId)]));
+      this.#reject(
+        warning(ERROR_TYPES.orderUpdate, `an update must start at the last released node ${at}`, [
+          ...refs,
+          ref('nodeId', first.nodeId),
+        ]),
+      );
       return;
     }
     const problems = checkOrderCapabilities(this.profile, order, 1, d.nodeId);
-    if (problems.length) { this.#reject(...problems); return; }
+    if (problems.length) {
+      this.#reject(...problems);
+      return;
+    }
 
     // Accept: the horizon is replaced; the stitching node keeps what the first message said.
     this.#nodeStates = this.#nodeStates.filter((n) => n.released);
@@ -433,7 +480,8 @@ export class SimulatedRobot {
   /** Figure 8 step 3: node states left, or actions neither FINISHED nor FAILED. */
   #isBusy(): boolean {
     if (this.#running || this.#steps.length > 0 || this.#nodeStates.length > 0) return true;
-    for (const s of this.#actionStates.values()) if (s.actionStatus !== 'FINISHED' && s.actionStatus !== 'FAILED') return true;
+    for (const s of this.#actionStates.values())
+      if (s.actionStatus !== 'FINISHED' && s.actionStatus !== 'FAILED') return true;
     return false;
   }
 
@@ -462,23 +510,44 @@ export class SimulatedRobot {
 
   #startTravel(step: Step & { kind: 'travel' }): void {
     const from = this.#lastNodeId;
-    if (from === step.nodeId) { this.#arrive(step); return; } // already there: the node counts as traversed (2.1 §6.6.1)
+    if (from === step.nodeId) {
+      this.#arrive(step);
+      return;
+    } // already there: the node counts as traversed (2.1 §6.6.1)
     const fault = this.#faults.take({ step: 'travel', skill: MOVE_QUERY_TYPE });
     if (fault) this.#log(`sim ${this.id}: fault ${fault.kind} triggers on travel to ${step.nodeId}`);
     const seconds = travelSeconds(this.#kb, this.profile, from, step.nodeId);
-    this.#run({ step, skill: MOVE_QUERY_TYPE, durationMs: fault?.kind === 'hang' ? Infinity : this.#ms(seconds), fault, from });
+    this.#run({
+      step,
+      skill: MOVE_QUERY_TYPE,
+      durationMs: fault?.kind === 'hang' ? Infinity : this.#ms(seconds),
+      fault,
+      from,
+    });
   }
 
   #startAction(step: Step & { kind: 'action' }): void {
     const { action } = step;
     this.#setStatus(action.actionId, 'INITIALIZING');
     this.#publishState();
-    const a = assessAction(this.#kb, this.profile, { skill: action.actionType, location: step.nodeId, inputs: inputsOf(action.actionParameters) });
-    if (!a.feasible) { this.#fail(step, a.reason, a.detail); return; }
+    const a = assessAction(this.#kb, this.profile, {
+      skill: action.actionType,
+      location: step.nodeId,
+      inputs: inputsOf(action.actionParameters),
+    });
+    if (!a.feasible) {
+      this.#fail(step, a.reason, a.detail);
+      return;
+    }
     const fault = this.#faults.take({ step: 'action', skill: action.actionType });
     if (fault) this.#log(`sim ${this.id}: fault ${fault.kind} triggers on ${action.actionType} ${action.actionId}`);
     this.#setStatus(action.actionId, 'RUNNING');
-    this.#run({ step, skill: action.actionType, durationMs: fault?.kind === 'hang' ? Infinity : this.#ms(a.durationS), fault });
+    this.#run({
+      step,
+      skill: action.actionType,
+      durationMs: fault?.kind === 'hang' ? Infinity : this.#ms(a.durationS),
+      fault,
+    });
   }
 
   #run(r: Omit<Running, 'elapsedMs' | 'resumedAt' | 'timer' | 'faultFired'>): void {
@@ -495,13 +564,19 @@ export class SimulatedRobot {
     const r = this.#running;
     if (!r || this.#paused) return;
     r.resumedAt = this.#clock.now();
-    const faultAt = r.fault && !r.faultFired && (r.fault.kind === 'fail' || r.fault.kind === 'disconnect') ? clamp01(r.fault.at ?? 0.5) * r.durationMs : Infinity;
+    const faultAt =
+      r.fault && !r.faultFired && (r.fault.kind === 'fail' || r.fault.kind === 'disconnect')
+        ? clamp01(r.fault.at ?? 0.5) * r.durationMs
+        : Infinity;
     const event = faultAt <= r.durationMs ? 'fault' : 'end';
     const at = Math.min(faultAt, r.durationMs);
     if (!Number.isFinite(at)) return; // hang: nothing will happen until cancelOrder
     const wait = at - r.elapsedMs;
     // Something due now happens now: a timer, even of 0 ms, would wait at least a millisecond.
-    if (wait <= 0) { this.#fire(r, at, event); return; }
+    if (wait <= 0) {
+      this.#fire(r, at, event);
+      return;
+    }
     r.timer = this.#clock.schedule(wait, () => {
       this.#fire(r, at, event);
       this.#flushState();
@@ -512,7 +587,10 @@ export class SimulatedRobot {
     if (this.#running !== r) return;
     r.timer = undefined;
     r.elapsedMs = at;
-    if (event === 'end') { this.#complete(r); return; }
+    if (event === 'end') {
+      this.#complete(r);
+      return;
+    }
     r.faultFired = true;
     const fault = r.fault!;
     if (fault.kind === 'disconnect') {
@@ -521,7 +599,10 @@ export class SimulatedRobot {
       return;
     }
     const outcome = fault.outcome ?? (r.step.kind === 'travel' ? 'navigation_error' : ERROR_TYPES.actionFailed);
-    if (r.step.kind === 'action' && r.skill === 'inspect' && outcome === 'defect') { this.#complete(r, '{"verdict":"fail"}'); return; }
+    if (r.step.kind === 'action' && r.skill === 'inspect' && outcome === 'defect') {
+      this.#complete(r, '{"verdict":"fail"}');
+      return;
+    }
     this.#fail(r.step, outcome, fault.description ?? `injected fault: ${outcome}`);
   }
 
@@ -577,7 +658,8 @@ export class SimulatedRobot {
 
   /** Remaining actions FAILED, no node/edge states left: the robot can take a new order. */
   #abortOrder(resultDescription?: string): void {
-    for (const s of this.#actionStates.values()) if (s.actionStatus === 'WAITING') this.#setStatus(s.actionId, 'FAILED', resultDescription);
+    for (const s of this.#actionStates.values())
+      if (s.actionStatus === 'WAITING') this.#setStatus(s.actionId, 'FAILED', resultDescription);
     this.#steps = [];
     this.#nodeStates = [];
     this.#edgeStates = [];
@@ -588,7 +670,11 @@ export class SimulatedRobot {
   #setStatus(actionId: string, actionStatus: ActionStatus, resultDescription?: string): void {
     const s = this.#actionStates.get(actionId);
     if (!s) return;
-    this.#actionStates.set(actionId, { ...s, actionStatus, ...(resultDescription !== undefined ? { resultDescription } : {}) });
+    this.#actionStates.set(actionId, {
+      ...s,
+      actionStatus,
+      ...(resultDescription !== undefined ? { resultDescription } : {}),
+    });
   }
 
   #ms(seconds: number): number {
@@ -608,7 +694,8 @@ export class SimulatedRobot {
   }
 
   #instantAction(action: Action): void {
-    const done = (status: 'FINISHED' | 'FAILED', resultDescription?: string) => this.#recordInstant(action, status, resultDescription);
+    const done = (status: 'FINISHED' | 'FAILED', resultDescription?: string) =>
+      this.#recordInstant(action, status, resultDescription);
     const failWith = (errorType: string, why: string) => {
       done('FAILED');
       this.#addErrors(warning(errorType, why, [ref('actionId', action.actionId)]));
@@ -616,18 +703,37 @@ export class SimulatedRobot {
     if (isQueryAction(action.actionType)) {
       const subject = action.actionParameters?.find((p) => p.key === 'actionType')?.value;
       const fault = this.#faults.take({ step: 'query', skill: typeof subject === 'string' ? subject : '' });
-      if (fault) { done('FINISHED', formatQueryResult({ feasible: false, reason: 'refused', detail: fault.description ?? 'injected fault: refuse' })); return; }
+      if (fault) {
+        done(
+          'FINISHED',
+          formatQueryResult({
+            feasible: false,
+            reason: 'refused',
+            detail: fault.description ?? 'injected fault: refuse',
+          }),
+        );
+        return;
+      }
       const answer = answerQuery(this.#kb, this.profile, action, this.getLocation());
-      if (!answer.ok) { failWith(ERROR_TYPES.instantAction, answer.message); return; }
+      if (!answer.ok) {
+        failWith(ERROR_TYPES.instantAction, answer.message);
+        return;
+      }
       // Durations in the robot's own time: a simulation N times faster says so, since the fleet
       // derives its action timeouts from this answer.
-      const result = answer.result.feasible && answer.result.durationS !== undefined ? { ...answer.result, durationS: answer.result.durationS / this.#speed } : answer.result;
+      const result =
+        answer.result.feasible && answer.result.durationS !== undefined
+          ? { ...answer.result, durationS: answer.result.durationS / this.#speed }
+          : answer.result;
       done('FINISHED', formatQueryResult(result));
       return;
     }
     switch (action.actionType) {
       case 'cancelOrder':
-        if (!this.#isBusy()) { failWith(ERROR_TYPES.noOrderToCancel, 'there is no order to cancel'); return; } // 2.1 §6.6.3.2
+        if (!this.#isBusy()) {
+          failWith(ERROR_TYPES.noOrderToCancel, 'there is no order to cancel');
+          return;
+        } // 2.1 §6.6.3.2
         this.#cancelOrder();
         done('FINISHED');
         return;
@@ -647,7 +753,10 @@ export class SimulatedRobot {
         done('FINISHED');
         return;
       default:
-        failWith(ERROR_TYPES.instantAction, `'${action.actionType}' is not an instant action of ${this.id} (see its factsheet)`);
+        failWith(
+          ERROR_TYPES.instantAction,
+          `'${action.actionType}' is not an instant action of ${this.id} (see its factsheet)`,
+        );
         return;
     }
   }
@@ -712,7 +821,8 @@ export class SimulatedRobot {
     const travel = r?.step.kind === 'travel' ? (r as Running & { step: Step & { kind: 'travel' } }) : undefined;
     const fraction = travel ? Math.min(1, this.#progressMs(travel) / travel.durationMs) : 0;
     const position = this.#position(travel?.step.nodeId, fraction);
-    const distance = travel?.from !== undefined ? this.#kb.distance(travel.from, travel.step.nodeId) * fraction : undefined;
+    const distance =
+      travel?.from !== undefined ? this.#kb.distance(travel.from, travel.step.nodeId) * fraction : undefined;
     const body: StateBody = {
       orderId: this.#orderId,
       orderUpdateId: this.#orderUpdateId,
@@ -757,7 +867,12 @@ function buildSteps(order: Order, fromIndex: number): Step[] {
     const node = order.nodes[i]!;
     const edge = i > 0 ? order.edges[i - 1] : undefined;
     if (!node.released || (edge && !edge.released)) break;
-    steps.push({ kind: 'travel', nodeId: node.nodeId, sequenceId: node.sequenceId, ...(edge ? { edge: { edgeId: edge.edgeId, sequenceId: edge.sequenceId } } : {}) });
+    steps.push({
+      kind: 'travel',
+      nodeId: node.nodeId,
+      sequenceId: node.sequenceId,
+      ...(edge ? { edge: { edgeId: edge.edgeId, sequenceId: edge.sequenceId } } : {}),
+    });
     for (const action of node.actions) steps.push({ kind: 'action', action, nodeId: node.nodeId });
   }
   return steps;

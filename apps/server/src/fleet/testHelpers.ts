@@ -58,7 +58,9 @@ export class FleetProbe {
   }
 
   messages(serialNumber: string, topic: ValidMessage['topic']): ValidMessage[] {
-    return this.received.flatMap((r) => (r.valid && r.valid.topic === topic && r.valid.robot.serialNumber === serialNumber ? [r.valid] : []));
+    return this.received.flatMap((r) =>
+      r.valid && r.valid.topic === topic && r.valid.robot.serialNumber === serialNumber ? [r.valid] : [],
+    );
   }
 
   states(serialNumber: string): State[] {
@@ -66,7 +68,12 @@ export class FleetProbe {
   }
 
   /** Resolves with the first message recorded at index ≥ `fromIndex` (past or future) that matches. */
-  waitFor(match: (m: ValidMessage) => boolean, timeoutMs = 5000, what = 'message', fromIndex = 0): Promise<ValidMessage> {
+  waitFor(
+    match: (m: ValidMessage) => boolean,
+    timeoutMs = 5000,
+    what = 'message',
+    fromIndex = 0,
+  ): Promise<ValidMessage> {
     return new Promise((resolve, reject) => {
       let seen = fromIndex;
       const check = () => {
@@ -93,7 +100,12 @@ export class FleetProbe {
   }
 
   /** The first state of `serialNumber` that satisfies `match`, recorded from now on. */
-  nextState(serialNumber: string, match: (s: State) => boolean, timeoutMs = 5000, what = 'matching state'): Promise<State> {
+  nextState(
+    serialNumber: string,
+    match: (s: State) => boolean,
+    timeoutMs = 5000,
+    what = 'matching state',
+  ): Promise<State> {
     return this.#state(serialNumber, match, timeoutMs, what, this.received.length);
   }
 
@@ -102,17 +114,34 @@ export class FleetProbe {
     return this.#state(serialNumber, match, timeoutMs, what, 0);
   }
 
-  async #state(serialNumber: string, match: (s: State) => boolean, timeoutMs: number, what: string, from: number): Promise<State> {
-    const m = await this.waitFor((v) => v.topic === 'state' && v.robot.serialNumber === serialNumber && match(v.message as State), timeoutMs, `${what} from ${serialNumber}`, from);
+  async #state(
+    serialNumber: string,
+    match: (s: State) => boolean,
+    timeoutMs: number,
+    what: string,
+    from: number,
+  ): Promise<State> {
+    const m = await this.waitFor(
+      (v) => v.topic === 'state' && v.robot.serialNumber === serialNumber && match(v.message as State),
+      timeoutMs,
+      `${what} from ${serialNumber}`,
+      from,
+    );
     return m.message as State;
   }
 
   async sendOrder(robot: RobotId, body: OrderBody): Promise<void> {
-    await this.client.publishAsync(buildTopic(robot, 'order'), JSON.stringify(this.#headers.stamp(robot, 'order', body)));
+    await this.client.publishAsync(
+      buildTopic(robot, 'order'),
+      JSON.stringify(this.#headers.stamp(robot, 'order', body)),
+    );
   }
 
   async sendInstantActions(robot: RobotId, actions: Action[]): Promise<void> {
-    await this.client.publishAsync(buildTopic(robot, 'instantActions'), JSON.stringify(this.#headers.stamp(robot, 'instantActions', { actions })));
+    await this.client.publishAsync(
+      buildTopic(robot, 'instantActions'),
+      JSON.stringify(this.#headers.stamp(robot, 'instantActions', { actions })),
+    );
   }
 
   async close(): Promise<void> {
@@ -120,9 +149,14 @@ export class FleetProbe {
   }
 }
 
-export const params = (p: Record<string, ActionParameter['value']>): ActionParameter[] => Object.entries(p).map(([key, value]) => ({ key, value }));
+export const params = (p: Record<string, ActionParameter['value']>): ActionParameter[] =>
+  Object.entries(p).map(([key, value]) => ({ key, value }));
 
-export function action(actionType: string, parameters: Record<string, ActionParameter['value']> = {}, actionId: string = randomUUID()): Action {
+export function action(
+  actionType: string,
+  parameters: Record<string, ActionParameter['value']> = {},
+  actionId: string = randomUUID(),
+): Action {
   return { actionType, actionId, blockingType: 'HARD', actionParameters: params(parameters) };
 }
 
@@ -138,7 +172,12 @@ export function pathOrder(
   options: { orderId?: string; releasedUpTo?: number } = {},
 ): OrderBody {
   const released = options.releasedUpTo ?? nodeIds.length - 1;
-  const nodes: OrderNode[] = nodeIds.map((nodeId, i) => ({ nodeId, sequenceId: 2 * i, released: i <= released, actions: actions[i] ?? [] }));
+  const nodes: OrderNode[] = nodeIds.map((nodeId, i) => ({
+    nodeId,
+    sequenceId: 2 * i,
+    released: i <= released,
+    actions: actions[i] ?? [],
+  }));
   const edges = nodeIds.slice(1).map((to, i) => ({
     edgeId: `${nodeIds[i]}->${to}`,
     sequenceId: 2 * i + 1,
@@ -150,7 +189,8 @@ export function pathOrder(
   return { orderId: options.orderId ?? randomUUID(), orderUpdateId: 0, nodes, edges };
 }
 
-export const statusOf = (s: State, actionId: string) => s.actionStates.find((a) => a.actionId === actionId)?.actionStatus;
+export const statusOf = (s: State, actionId: string) =>
+  s.actionStates.find((a) => a.actionId === actionId)?.actionStatus;
 
 /** The bundled scenario folder. */
 export const MRK40_DIR = fileURLToPath(new URL('../../../../models/mrk40', import.meta.url));

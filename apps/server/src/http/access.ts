@@ -53,7 +53,8 @@ export function ruleFor(method: string, path: string, rules: readonly RouteRule[
   const found = rules.find((r) => r.method === m && matches(r.path, p));
   if (found) return found;
   // The editor's own files (the single-page app) are public: it asks for sign-in itself.
-  if (!p.startsWith('/api/') && p !== '/api' && m !== 'WS') return { method: m as RouteRule['method'], path: p, role: 'public' };
+  if (!p.startsWith('/api/') && p !== '/api' && m !== 'WS')
+    return { method: m as RouteRule['method'], path: p, role: 'public' };
   return { method: m as RouteRule['method'], path: p, role: m === 'GET' || m === 'WS' ? 'viewer' : 'planner' };
 }
 
@@ -73,10 +74,19 @@ function matches(pattern: string, path: string): boolean {
 }
 
 /** Why `who` may not use `rule`: status, code and message; null when allowed. */
-export function refusal(who: Principal | null, rule: RouteRule): { status: 401 | 403; code: string; message: string } | null {
+export function refusal(
+  who: Principal | null,
+  rule: RouteRule,
+): { status: 401 | 403; code: string; message: string } | null {
   if (rule.role === 'public') return null;
-  if (!who) return { status: 401, code: 'unauthenticated', message: 'sign in first (POST /api/login) or send a bearer token' };
-  if (!roleAtLeast(who.role, rule.role)) return { status: 403, code: 'forbidden_role', message: `this needs the ${rule.role} role; ${who.user ?? 'you'} ${who.via === 'token' ? 'holds a token of' : 'is signed in as'} ${who.role}` };
+  if (!who)
+    return { status: 401, code: 'unauthenticated', message: 'sign in first (POST /api/login) or send a bearer token' };
+  if (!roleAtLeast(who.role, rule.role))
+    return {
+      status: 403,
+      code: 'forbidden_role',
+      message: `this needs the ${rule.role} role; ${who.user ?? 'you'} ${who.via === 'token' ? 'holds a token of' : 'is signed in as'} ${who.role}`,
+    };
   return null;
 }
 
@@ -93,11 +103,19 @@ export function accessControl(options: AccessOptions) {
     rememberPrincipal(req, who);
     const rule = ruleFor(req.method, req.path);
     const no = refusal(who, rule);
-    if (no) { next(new HttpError(no.status, no.code, no.message)); return; }
+    if (no) {
+      next(new HttpError(no.status, no.code, no.message));
+      return;
+    }
     if (rule.own === 'task_run' && who && who.role !== 'planner') {
       const id = safeDecode(req.path.split('/').filter(Boolean)[2] ?? '');
       const owner = options.runOwner(id);
-      if (owner !== undefined && owner !== who.user) { next(new HttpError(403, 'not_your_run', `task run '${id}' was started by someone else; a planner can act on it`)); return; }
+      if (owner !== undefined && owner !== who.user) {
+        next(
+          new HttpError(403, 'not_your_run', `task run '${id}' was started by someone else; a planner can act on it`),
+        );
+        return;
+      }
     }
     next();
   };
@@ -112,7 +130,11 @@ function safeDecode(segment: string): string {
 }
 
 /** For WebSocket upgrades: the same rule and principal, as a refusal or null. */
-export function upgradeRefusal(auth: Auth, req: IncomingMessage, pathname: string): { status: 401 | 403; code: string; message: string } | null {
+export function upgradeRefusal(
+  auth: Auth,
+  req: IncomingMessage,
+  pathname: string,
+): { status: 401 | 403; code: string; message: string } | null {
   const who = auth.identify(req);
   rememberPrincipal(req, who);
   return refusal(who, ruleFor('WS', pathname));

@@ -19,7 +19,11 @@ import { mountSpeech } from '../speech/speechRoutes.ts';
 export type { AppContext } from './context.ts';
 export { HttpError } from './errors.ts';
 
-export function createApp(ctx: AppContext): express.Express & { dialogueTurn: DialogueTurn; dialogueListen: DialogueListen; speechSocket?: ReturnType<typeof mountSpeech> } {
+export function createApp(ctx: AppContext): express.Express & {
+  dialogueTurn: DialogueTurn;
+  dialogueListen: DialogueListen;
+  speechSocket?: ReturnType<typeof mountSpeech>;
+} {
   const app = express();
   app.disable('x-powered-by');
   // Host and Origin first: a request from a foreign page or under a rebound name gets nothing.
@@ -34,7 +38,12 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn: Di
   const auth = ctx.auth ?? createAuth(null);
   const limits = { ...DEFAULT_RATE_LIMITS, ...ctx.rateLimits };
   // Who is asking, and whether their role may use this route (one table: access.ts).
-  app.use(accessControl({ auth, runOwner: (id) => (ctx.executor?.get(id) ? (ctx.executor.get(id)!.startedBy.user ?? null) : undefined) }));
+  app.use(
+    accessControl({
+      auth,
+      runOwner: (id) => (ctx.executor?.get(id) ? (ctx.executor.get(id)!.startedBy.user ?? null) : undefined),
+    }),
+  );
   app.use(jsonBodies());
 
   app.get('/api/health', (_req, res) => {
@@ -50,7 +59,8 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn: Di
   });
   app.post('/api/login', limiter(limits.loginPerMinute, 'sign-in'), async (req, res) => {
     const { user, password } = bodyOf(LoginBody, req);
-    if (!auth.enabled) throw new HttpError(409, 'auth_off', 'this server runs without sign-in (loopback, no users configured)');
+    if (!auth.enabled)
+      throw new HttpError(409, 'auth_off', 'this server runs without sign-in (loopback, no users configured)');
     const session = await auth.login(user, password);
     if (!session) throw new HttpError(401, 'bad_credentials', 'unknown user or wrong password');
     setSessionCookie(req, res, session.sid);
@@ -82,12 +92,26 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn: Di
       properties[p] = ctx.kb.getProperty(id, p);
       origins[p] = ctx.kb.getPropertyOrigins(id, p);
     }
-    res.json({ id: inst.id, name: inst.name, concepts: inst.concepts, synonyms: inst.synonyms, properties, origins, location: ctx.kb.locationOf(id) ?? null });
+    res.json({
+      id: inst.id,
+      name: inst.name,
+      concepts: inst.concepts,
+      synonyms: inst.synonyms,
+      properties,
+      origins,
+      location: ctx.kb.locationOf(id) ?? null,
+    });
   });
 
   app.get('/api/robots', (_req, res) => {
     const presence = new Map((ctx.gateway?.robots() ?? []).map((p) => [p.robot.serialNumber, p]));
-    const running = new Map((ctx.executor?.list() ?? []).flatMap((t) => t.steps.filter((s) => s.status === 'sent').map((s) => [s.robot, { task: t.id, step: s.key, skill: s.skill, location: s.location }] as const)));
+    const running = new Map(
+      (ctx.executor?.list() ?? []).flatMap((t) =>
+        t.steps
+          .filter((s) => s.status === 'sent')
+          .map((s) => [s.robot, { task: t.id, step: s.key, skill: s.skill, location: s.location }] as const),
+      ),
+    );
     res.json(
       [...ctx.kb.getRobots()].map((r) => ({
         id: r.id,
@@ -125,7 +149,13 @@ export function createApp(ctx: AppContext): express.Express & { dialogueTurn: Di
     res.json(
       ctx.library.tasks().map((t) => {
         const entry = entryOf(t);
-        return { id: t.id, description: t.description ?? null, callable: entry?.callable ?? false, parameters: entry?.parameters ?? [], sentences: entry?.sentences ?? {} };
+        return {
+          id: t.id,
+          description: t.description ?? null,
+          callable: entry?.callable ?? false,
+          parameters: entry?.parameters ?? [],
+          sentences: entry?.sentences ?? {},
+        };
       }),
     );
   });

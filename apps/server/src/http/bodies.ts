@@ -23,8 +23,9 @@ export function jsonShapeProblem(value: unknown, maxDepth = MAX_JSON_DEPTH, maxN
     if (++nodes > maxNodes) return `the body has more than ${maxNodes} values`;
     if (v === null || typeof v !== 'object') continue;
     if (depth > maxDepth) return `the body is nested more than ${maxDepth} levels deep`;
-    for (const child of Array.isArray(v) ? v : Object.values(v)) if (child !== null && typeof child === 'object') stack.push([child, depth + 1]);
-    else nodes++;
+    for (const child of Array.isArray(v) ? v : Object.values(v))
+      if (child !== null && typeof child === 'object') stack.push([child, depth + 1]);
+      else nodes++;
   }
   return null;
 }
@@ -59,48 +60,93 @@ const id = (what: string) =>
     .refine((s) => !UNSAFE_TEXT.test(s), `${what} must not contain control characters`);
 
 /** A language tag as the scenario's sentences use them (en, de, en-US); checked against the scenario by the route. */
-export const LangTag = z.string({ error: "'lang' must be a language tag such as 'en'" }).regex(/^[a-z]{2,3}(?:-[A-Za-z0-9]{2,8})?$/, "'lang' must be a language tag such as 'en' or 'de'");
+export const LangTag = z
+  .string({ error: "'lang' must be a language tag such as 'en'" })
+  .regex(/^[a-z]{2,3}(?:-[A-Za-z0-9]{2,8})?$/, "'lang' must be a language tag such as 'en' or 'de'");
 
 /** Task arguments: parameter name → a name of the KB or a number; flat, as TaskCall has them. */
 export const TaskArgs = z
   .record(
-    z.string().min(1).max(100, 'parameter names are at most 100 characters').regex(/^[A-Za-z_][A-Za-z0-9_]*$/, 'parameter names are letters, digits and _'),
-    z.union([safeText(500, 'an argument'), z.number().finite()], { error: 'each argument must be a name (string) or a number' }),
+    z
+      .string()
+      .min(1)
+      .max(100, 'parameter names are at most 100 characters')
+      .regex(/^[A-Za-z_][A-Za-z0-9_]*$/, 'parameter names are letters, digits and _'),
+    z.union([safeText(500, 'an argument'), z.number().finite()], {
+      error: 'each argument must be a name (string) or a number',
+    }),
     { error: "'args' must be an object of parameter → value" },
   )
   .refine((a) => Object.keys(a).length <= 50, 'at most 50 arguments');
 
-export const TaskCallBody = z.object({ task: id("'task'"), args: TaskArgs.optional() }, { error: 'expected a JSON object body' });
+export const TaskCallBody = z.object(
+  { task: id("'task'"), args: TaskArgs.optional() },
+  { error: 'expected a JSON object body' },
+);
 /** A task graph in the task file's data shape (`TaskFile`): checked by core, here only that it is an object. */
-const TaskGraph = z.record(z.string(), z.unknown(), { error: "'draft' must be a task graph object (the task file's data)" });
+const TaskGraph = z.record(z.string(), z.unknown(), {
+  error: "'draft' must be a task graph object (the task file's data)",
+});
 /**
  * POST /api/plan: a task call, which oracle answers (`model`: the robots' models; `fleet`: the
  * robot services online), the graph as drawn in place of the library's task (`draft`), and the
  * language of the display names in the answer.
  */
-export const PlanBody = TaskCallBody.extend({ oracle: z.enum(['model', 'fleet'], { error: "'oracle' must be 'model' or 'fleet'" }).optional(), draft: TaskGraph.optional(), lang: LangTag.optional() }).strict();
+export const PlanBody = TaskCallBody.extend({
+  oracle: z.enum(['model', 'fleet'], { error: "'oracle' must be 'model' or 'fleet'" }).optional(),
+  draft: TaskGraph.optional(),
+  lang: LangTag.optional(),
+}).strict();
 /** POST /api/preflight: a task call, optionally on the graph as drawn. */
 export const PreflightBody = TaskCallBody.extend({ draft: TaskGraph.optional(), lang: LangTag.optional() }).strict();
-export const ResolveBody = z.object({ action: z.enum(['retry', 'skip', 'replan', 'abort'], { error: "'action' must be retry, skip, replan or abort" }) }, { error: 'expected a JSON object body' });
+export const ResolveBody = z.object(
+  { action: z.enum(['retry', 'skip', 'replan', 'abort'], { error: "'action' must be retry, skip, replan or abort" }) },
+  { error: 'expected a JSON object body' },
+);
 /** cancel, pause, resume: nothing to say, but if there is a body it is an object. */
 export const NoBody = z.union([z.undefined(), z.object({})], { error: 'expected no body or a JSON object' });
-export const ParseBody = z.object({ text: safeText(2000, "'text'"), lang: LangTag.optional() }, { error: 'expected a JSON object body' });
+export const ParseBody = z.object(
+  { text: safeText(2000, "'text'"), lang: LangTag.optional() },
+  { error: 'expected a JSON object body' },
+);
 export const UtteranceBody = ParseBody;
-export const FeedbackBody = z.object({ correct: z.boolean({ error: "'correct' must be true or false" }) }, { error: 'expected a JSON object body' });
-export const EntitySpan = z.object({
-  start: z.number().int().min(0).max(500),
-  end: z.number().int().min(1).max(500),
-  entity: z.string().min(1).max(100).regex(/^[A-Za-z_][A-Za-z0-9_]*$/, 'entity names are letters, digits and _'),
-}, { error: 'each entity must be {start, end, entity}' });
-export const AdoptBody = z.object({
-  text: safeText(500, "'text'"),
-  task: id("'task'"),
-  lang: LangTag.optional(),
-  entities: z.array(EntitySpan, { error: "'entities' must be a list of {start, end, entity}" }).max(20, 'at most 20 entities').optional(),
-}, { error: 'expected a JSON object body' });
-export const LoginBody = z.object({ user: id("'user'"), password: z.string({ error: "'password' must be a string" }).min(1).max(1000) }, { error: 'expected a JSON object body' });
+export const FeedbackBody = z.object(
+  { correct: z.boolean({ error: "'correct' must be true or false" }) },
+  { error: 'expected a JSON object body' },
+);
+export const EntitySpan = z.object(
+  {
+    start: z.number().int().min(0).max(500),
+    end: z.number().int().min(1).max(500),
+    entity: z
+      .string()
+      .min(1)
+      .max(100)
+      .regex(/^[A-Za-z_][A-Za-z0-9_]*$/, 'entity names are letters, digits and _'),
+  },
+  { error: 'each entity must be {start, end, entity}' },
+);
+export const AdoptBody = z.object(
+  {
+    text: safeText(500, "'text'"),
+    task: id("'task'"),
+    lang: LangTag.optional(),
+    entities: z
+      .array(EntitySpan, { error: "'entities' must be a list of {start, end, entity}" })
+      .max(20, 'at most 20 entities')
+      .optional(),
+  },
+  { error: 'expected a JSON object body' },
+);
+export const LoginBody = z.object(
+  { user: id("'user'"), password: z.string({ error: "'password' must be a string" }).min(1).max(1000) },
+  { error: 'expected a JSON object body' },
+);
 /** The dialogue over WebSocket: one message is one turn. */
-export const DialogueMessage = z.object({ text: safeText(2000, "'text'"), lang: LangTag.optional() }, { error: 'expected JSON {text, lang}' });
+export const DialogueMessage = z.object(
+  { text: safeText(2000, "'text'"), lang: LangTag.optional() },
+  { error: 'expected JSON {text, lang}' },
+);
 
 /** The route's body, as its schema says, or a 400 naming the first field that is wrong. */
 export function bodyOf<S extends z.ZodType>(schema: S, req: Request): z.output<S> {
@@ -113,6 +159,9 @@ export function valid<S extends z.ZodType>(schema: S, value: unknown): z.output<
   const issue = r.error.issues[0]!;
   const path = issue.path.map(String).join('.');
   // Messages written for a field name it; zod's own ones get the path in front.
-  const message = /^('|each |at most|expected|parameter)/.test(issue.message) || !path ? issue.message : `'${path}': ${issue.message}`;
+  const message =
+    /^('|each |at most|expected|parameter)/.test(issue.message) || !path
+      ? issue.message
+      : `'${path}': ${issue.message}`;
   throw new HttpError(400, 'bad_request', message);
 }

@@ -23,7 +23,12 @@ export function languageCheck(library: AppContext['library']): (lang: string | u
   return (lang) => {
     if (lang === undefined) return fallback;
     const found = languages.find((l) => l === lang) ?? languages.find((l) => l === lang.split('-')[0]);
-    if (!found) throw new HttpError(400, 'unknown_language', `'lang' must be one of ${languages.join(', ')} (the languages of this scenario), got '${lang}'`);
+    if (!found)
+      throw new HttpError(
+        400,
+        'unknown_language',
+        `'lang' must be one of ${languages.join(', ')} (the languages of this scenario), got '${lang}'`,
+      );
     return found;
   };
 }
@@ -38,10 +43,19 @@ export function languageCheck(library: AppContext['library']): (lang: string | u
  */
 export type DialogueTurn = (who: Principal | null, session: string, message: unknown) => Promise<object>;
 /** A voice tab listening to its session between turns; returns the unsubscribe. */
-export type DialogueListen = (who: Principal | null, session: string, lang: string | undefined, push: (p: SpeechPush) => void) => () => void;
+export type DialogueListen = (
+  who: Principal | null,
+  session: string,
+  lang: string | undefined,
+  push: (p: SpeechPush) => void,
+) => () => void;
 
 /** The dialogue's routes; returns the turn and the listening hook the WebSocket uses. */
-export function mountDialogue(app: express.Express, ctx: AppContext, limits: RateLimits): { turn: DialogueTurn; listen: DialogueListen; sessions: DialogueSessions } {
+export function mountDialogue(
+  app: express.Express,
+  ctx: AppContext,
+  limits: RateLimits,
+): { turn: DialogueTurn; listen: DialogueListen; sessions: DialogueSessions } {
   const sessions = ctx.dialogue ?? new DialogueSessions({ kb: ctx.kb, library: ctx.library, nlu: ctx.nlu });
   if (!ctx.dialogue && ctx.executor) sessions.attach(ctx.executor);
   const scenarioLang = languageCheck(ctx.library);
@@ -71,7 +85,8 @@ export function mountDialogue(app: express.Express, ctx: AppContext, limits: Rat
   app.get('/api/dialogue/:session/transcript', (req, res) => {
     const session = id(authOf(req) ?? null, String(req.params['session']));
     const after = Number(req.query['after'] ?? 0);
-    if (!Number.isInteger(after) || after < 0) throw new HttpError(400, 'bad_request', "'after' must be a transcript position (a whole number ≥ 0)");
+    if (!Number.isInteger(after) || after < 0)
+      throw new HttpError(400, 'bad_request', "'after' must be a transcript position (a whole number ≥ 0)");
     const t = sessions.transcript(session, after);
     if (!t) throw new HttpError(404, 'unknown_session', `no dialogue session '${session.session}'`);
     res.json(t);
@@ -89,7 +104,12 @@ export function mountDialogue(app: express.Express, ctx: AppContext, limits: Rat
   app.post('/api/dialogue/utterances/adopt', limiter(limits.adoptPerMinute, 'adopt'), async (req, res) => {
     const b = bodyOf(AdoptBody, req);
     const text = b.text;
-    if (/[{}[\]]/.test(text)) throw new HttpError(400, 'bad_request', "'text' must not contain { } [ ]: they mark parameters and entities in sentences");
+    if (/[{}[\]]/.test(text))
+      throw new HttpError(
+        400,
+        'bad_request',
+        "'text' must not contain { } [ ]: they mark parameters and entities in sentences",
+      );
     if (!text.trim()) throw new HttpError(400, 'bad_request', "'text' must not be blank");
     const lang = scenarioLang(b.lang);
     const taskId = b.task;
@@ -100,7 +120,9 @@ export function mountDialogue(app: express.Express, ctx: AppContext, limits: Rat
       return entry;
     };
     callableEntry();
-    const spans = b.entities ?? (await ctx.nlu.parse(text, lang)).entities.map((e) => ({ start: e.start, end: e.end, entity: e.entity }));
+    const spans =
+      b.entities ??
+      (await ctx.nlu.parse(text, lang)).entities.map((e) => ({ start: e.start, end: e.end, entity: e.entity }));
     const store = ctx.libraryServices?.store;
     if (!store) throw new HttpError(503, 'no_library', 'this server cannot save task files');
     for (let attempt = 0; ; attempt++) {
@@ -108,9 +130,16 @@ export function mountDialogue(app: express.Express, ctx: AppContext, limits: Rat
       const sentence = annotate(text, spans, entry, taskId);
       const existing = entry.sentences[lang] ?? [];
       if (existing.includes(sentence)) return void res.json({ task: taskId, lang, sentence, added: false });
-      if (existing.length >= MAX_SENTENCES_PER_LANGUAGE) throw new HttpError(409, 'too_many_sentences', `'${taskId}' already has ${existing.length} ${lang} sentences, the most one task may have`);
+      if (existing.length >= MAX_SENTENCES_PER_LANGUAGE)
+        throw new HttpError(
+          409,
+          'too_many_sentences',
+          `'${taskId}' already has ${existing.length} ${lang} sentences, the most one task may have`,
+        );
       const snapshot = store.get(taskId);
-      const data = structuredClone(snapshot.data) as { nodes?: Record<string, { sentences?: Record<string, string[]> }> };
+      const data = structuredClone(snapshot.data) as {
+        nodes?: Record<string, { sentences?: Record<string, string[]> }>;
+      };
       const node = data.nodes?.[entry.id];
       if (!node) throw new HttpError(409, 'task_changed', `'${taskId}' has no entry node '${entry.id}' any more`);
       node.sentences = { ...node.sentences, [lang]: [...(node.sentences?.[lang] ?? []), sentence] };
@@ -135,20 +164,32 @@ export function mountDialogue(app: express.Express, ctx: AppContext, limits: Rat
 }
 
 /** The utterance as a sentence template: each entity span becomes the first free parameter of its kind (objects → object parameters …). */
-function annotate(text: string, spans: readonly { start: number; end: number; entity: string }[], entry: EntryNode, taskId: string): string {
-  const kindOf = (p: EntryNode['parameters'][number]) => (p.type === 'object' || p.type === 'location' || p.type === 'number' ? p.type : p.name);
+function annotate(
+  text: string,
+  spans: readonly { start: number; end: number; entity: string }[],
+  entry: EntryNode,
+  taskId: string,
+): string {
+  const kindOf = (p: EntryNode['parameters'][number]) =>
+    p.type === 'object' || p.type === 'location' || p.type === 'number' ? p.type : p.name;
   const used = new Set<string>();
   const placed: { start: number; end: number; name: string }[] = [];
   let lastEnd = 0;
   for (const span of [...spans].sort((x, y) => x.start - y.start)) {
     if (span.start < lastEnd) throw new HttpError(422, 'unplaceable_entity', `entities overlap at ${span.start}`);
     const p = entry.parameters.find((q) => !used.has(q.name) && (kindOf(q) === span.entity || q.name === span.entity));
-    if (!p || span.start < 0 || span.end > text.length || span.start >= span.end) throw new HttpError(422, 'unplaceable_entity', `no free parameter of '${taskId}' takes a '${span.entity}' (at ${span.start}–${span.end})`);
+    if (!p || span.start < 0 || span.end > text.length || span.start >= span.end)
+      throw new HttpError(
+        422,
+        'unplaceable_entity',
+        `no free parameter of '${taskId}' takes a '${span.entity}' (at ${span.start}–${span.end})`,
+      );
     used.add(p.name);
     placed.push({ start: span.start, end: span.end, name: p.name });
     lastEnd = span.end;
   }
   let sentence = text;
-  for (const p of [...placed].sort((x, y) => y.start - x.start)) sentence = `${sentence.slice(0, p.start)}{${p.name}}${sentence.slice(p.end)}`;
+  for (const p of [...placed].sort((x, y) => y.start - x.start))
+    sentence = `${sentence.slice(0, p.start)}{${p.name}}${sentence.slice(p.end)}`;
   return sentence.trim();
 }

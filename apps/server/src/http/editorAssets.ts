@@ -21,7 +21,10 @@ export function mountEditorAssets(app: Express, dir: string = EDITOR_DIST): void
       index: false,
       fallthrough: true,
       setHeaders(res, path) {
-        res.setHeader('cache-control', /[\\/]assets[\\/]/.test(path) ? 'public, max-age=31536000, immutable' : 'no-cache');
+        res.setHeader(
+          'cache-control',
+          /[\\/]assets[\\/]/.test(path) ? 'public, max-age=31536000, immutable' : 'no-cache',
+        );
       },
     }),
   );
@@ -37,7 +40,8 @@ export function mountEditorAssets(app: Express, dir: string = EDITOR_DIST): void
   });
 }
 
-const esc = (s: string) => s.replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]!);
+const esc = (s: string) =>
+  s.replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]!);
 
 /** Shown instead of the editor when its bundle is missing (an install with `--ignore-scripts`). */
 function notBuiltPage(dir: string): string {

@@ -14,7 +14,12 @@ export type ServerEvent =
   | ExecutionEvent
   | LibraryEvent
   | KbFileEvent
-  | { readonly type: 'robot_presence'; readonly robot: string; readonly online: boolean; readonly location: string | null }
+  | {
+      readonly type: 'robot_presence';
+      readonly robot: string;
+      readonly online: boolean;
+      readonly location: string | null;
+    }
   | { readonly type: 'robot_joined'; readonly robot: string };
 
 /** Bytes queued for one events client before it counts as gone. */
@@ -63,7 +68,12 @@ export class EventHub {
 export function dialogueSocket(
   turn: (who: Principal | null, session: string, message: unknown) => Promise<object>,
   perMinute: number,
-  listen?: (who: Principal | null, session: string, lang: string | undefined, push: (message: object) => void) => () => void,
+  listen?: (
+    who: Principal | null,
+    session: string,
+    lang: string | undefined,
+    push: (message: object) => void,
+  ) => () => void,
 ): WebSocketServer {
   const wss = guarded(new WebSocketServer({ noServer: true, maxPayload: 16 * 1024 }));
   wss.on('connection', (socket, req) => {
@@ -77,7 +87,8 @@ export function dialogueSocket(
     const unlisten = listen?.(who, session.slice(0, 200), url.searchParams.get('lang') ?? undefined, reply);
     socket.on('close', () => unlisten?.());
     socket.on('message', async (data) => {
-      if (!budget.take()) return reply({ code: 'rate_limited', message: `too many dialogue messages; at most ${perMinute} a minute` });
+      if (!budget.take())
+        return reply({ code: 'rate_limited', message: `too many dialogue messages; at most ${perMinute} a minute` });
       let message: unknown;
       try {
         message = JSON.parse(String(data));
@@ -88,8 +99,12 @@ export function dialogueSocket(
         reply({ type: 'turn', ...(await turn(who, session.slice(0, 200), message)) });
       } catch (e) {
         const err = e as { code?: string; message?: string; status?: number };
-        if (typeof err.status !== 'number' || err.status >= 500) process.stderr.write(`dialogue socket: ${(e as Error).stack ?? String(e)}\n`);
-        reply({ code: err.code ?? 'unexpected_error', message: typeof err.status === 'number' && err.status < 500 ? (err.message ?? 'error') : 'internal error' });
+        if (typeof err.status !== 'number' || err.status >= 500)
+          process.stderr.write(`dialogue socket: ${(e as Error).stack ?? String(e)}\n`);
+        reply({
+          code: err.code ?? 'unexpected_error',
+          message: typeof err.status === 'number' && err.status < 500 ? (err.message ?? 'error') : 'internal error',
+        });
       }
     });
   });
@@ -114,7 +129,12 @@ function guarded(wss: WebSocketServer): WebSocketServer {
  * One HTTP server, several WebSocket endpoints: each upgrade goes to the server of its path, once
  * the request policy (Host, Origin) accepts it.
  */
-export function routeUpgrades(server: Server, routes: Readonly<Record<string, WebSocketServer>>, policy: RequestPolicy, auth: Auth): void {
+export function routeUpgrades(
+  server: Server,
+  routes: Readonly<Record<string, WebSocketServer>>,
+  policy: RequestPolicy,
+  auth: Auth,
+): void {
   server.on('upgrade', (req: IncomingMessage, socket: Duplex, head: Buffer) => {
     // A client that resets mid-handshake must not take the server down with it.
     socket.on('error', () => socket.destroy());
@@ -134,5 +154,7 @@ const REASONS: Record<number, string> = { 401: 'Unauthorized', 403: 'Forbidden',
 
 function refuse(socket: Duplex, status: 401 | 403 | 404, code: string, message: string): void {
   const body = JSON.stringify({ code, message });
-  socket.end(`HTTP/1.1 ${status} ${REASONS[status]}\r\nContent-Type: application/json\r\nContent-Length: ${Buffer.byteLength(body)}\r\nConnection: close\r\n\r\n${body}`);
+  socket.end(
+    `HTTP/1.1 ${status} ${REASONS[status]}\r\nContent-Type: application/json\r\nContent-Length: ${Buffer.byteLength(body)}\r\nConnection: close\r\n\r\n${body}`,
+  );
 }

@@ -34,14 +34,27 @@ export function mountExport(app: Express, ctx: AppContext): void {
     // Which language the name asks for, before anything is built: `<scenario>.<locale>.trsx`.
     const names = new Map(corpusLanguages(ctx.library).map((lang) => [trsxFileName(scenario(), lang), lang]));
     const lang = names.get(file);
-    if (lang === undefined) throw new HttpError(404, 'unknown_file', `no TRSX file '${file.slice(0, 100)}' (there are ${[...names.keys()].join(', ')})`);
-    res.set('Content-Disposition', attachment(file)).type('application/xml').send(exportTrsx(buildCorpus(ctx.kb, ctx.library, lang)));
+    if (lang === undefined)
+      throw new HttpError(
+        404,
+        'unknown_file',
+        `no TRSX file '${file.slice(0, 100)}' (there are ${[...names.keys()].join(', ')})`,
+      );
+    res
+      .set('Content-Disposition', attachment(file))
+      .type('application/xml')
+      .send(exportTrsx(buildCorpus(ctx.kb, ctx.library, lang)));
   });
 
   // The files as JSON (what the API offered before the downloads).
   app.get('/api/export/:format', (req, res) => {
     const format = req.params['format'];
-    if (format !== 'rasa' && format !== 'mix') throw new HttpError(404, 'unknown_format', `no export format '${String(format).slice(0, 40)}' (rasa, mix, rasa.zip, mix.zip, preview)`);
+    if (format !== 'rasa' && format !== 'mix')
+      throw new HttpError(
+        404,
+        'unknown_format',
+        `no export format '${String(format).slice(0, 40)}' (rasa, mix, rasa.zip, mix.zip, preview)`,
+      );
     res.json(exportNlu(ctx.kb, ctx.library, format, scenario()));
   });
 }
@@ -49,8 +62,24 @@ export function mountExport(app: Express, ctx: AppContext): void {
 /** The preview's JSON: per intent and language its number of examples and a few of them. */
 export function preview(all: NluExports) {
   return {
-    intents: all.reports.flatMap((r) => r.corpus.intents.map((i) => ({ task: i.name, lang: r.corpus.lang, examples: i.examples.length, samples: i.examples.slice(0, PREVIEW_SAMPLES).map((e) => e.text) }))),
-    overlaps: all.overlaps.map((w) => ({ a: w.intents[0], b: w.intents[1], lang: w.lang, kind: w.kind, sentences: w.sentences, ...(w.example ? { example: w.example } : {}), ...(w.words ? { words: w.words } : {}), message: w.message })),
+    intents: all.reports.flatMap((r) =>
+      r.corpus.intents.map((i) => ({
+        task: i.name,
+        lang: r.corpus.lang,
+        examples: i.examples.length,
+        samples: i.examples.slice(0, PREVIEW_SAMPLES).map((e) => e.text),
+      })),
+    ),
+    overlaps: all.overlaps.map((w) => ({
+      a: w.intents[0],
+      b: w.intents[1],
+      lang: w.lang,
+      kind: w.kind,
+      sentences: w.sentences,
+      ...(w.example ? { example: w.example } : {}),
+      ...(w.words ? { words: w.words } : {}),
+      message: w.message,
+    })),
     problems: all.problems,
     warnings: all.warnings,
     files: { rasa: Object.keys(all.rasa.files).sort(), mix: Object.keys(all.mix.files).sort() },

@@ -17,7 +17,11 @@ export function parse<T>(schema: z.ZodType<T>, req: Request): T {
   if (r.success) return r.data;
   const i = r.error.issues[0]!;
   const where = i.path.length ? `'${i.path.join('.')}': ` : '';
-  throw new HttpError(400, 'bad_request', `${where}${i.code === 'unrecognized_keys' ? `unknown field ${i.keys.map((k) => `'${k}'`).join(', ')}` : i.message}`);
+  throw new HttpError(
+    400,
+    'bad_request',
+    `${where}${i.code === 'unrecognized_keys' ? `unknown field ${i.keys.map((k) => `'${k}'`).join(', ')}` : i.message}`,
+  );
 }
 
 /** The version an `If-Match: "<version>"` header names; `*` and weak tags name none. */
@@ -54,7 +58,9 @@ export function mountLibrary(app: Express, ctx: AppContext, services: LibrarySer
   app.post('/api/library', async (req, res) => {
     const { id, copyOf } = parse(createBody, req);
     const created = await store.create(id, copyOf);
-    withVersion(res, created.version).status(201).json({ id: created.id, file: created.file, version: created.version, data: created.data });
+    withVersion(res, created.version)
+      .status(201)
+      .json({ id: created.id, file: created.file, version: created.version, data: created.data });
   });
 
   app.delete('/api/library/:id', async (req, res) => {

@@ -18,7 +18,13 @@ export interface RateLimits {
   readonly planPerMinute: number;
 }
 
-export const DEFAULT_RATE_LIMITS: RateLimits = { parsePerMinute: 600, dialoguePerMinute: 1200, adoptPerMinute: 30, loginPerMinute: 10, planPerMinute: 240 };
+export const DEFAULT_RATE_LIMITS: RateLimits = {
+  parsePerMinute: 600,
+  dialoguePerMinute: 1200,
+  adoptPerMinute: 30,
+  loginPerMinute: 10,
+  planPerMinute: 240,
+};
 
 export function limiter(perMinute: number, what: string): RequestHandler {
   return rateLimit({
@@ -30,7 +36,14 @@ export function limiter(perMinute: number, what: string): RequestHandler {
       const user = authOf(req)?.user;
       return user ? `user:${user}` : ipKeyGenerator(req.ip ?? req.socket.remoteAddress ?? '');
     },
-    handler: (_req, _res, next) => next(new HttpError(429, 'rate_limited', `too many ${what} requests; at most ${perMinute} a minute, try again shortly`)),
+    handler: (_req, _res, next) =>
+      next(
+        new HttpError(
+          429,
+          'rate_limited',
+          `too many ${what} requests; at most ${perMinute} a minute, try again shortly`,
+        ),
+      ),
   });
 }
 

@@ -34,8 +34,12 @@ export interface RequestPolicyOptions {
 
 export function createRequestPolicy(options: RequestPolicyOptions): RequestPolicy {
   const names = new Set<string>((options.allowedHosts ?? []).map((h) => h.toLowerCase()));
-  if (isLoopbackHost(options.listenHost) || options.listenHost === '0.0.0.0' || options.listenHost === '::') LOOPBACK_NAMES.forEach((n) => { names.add(n); });
-  if (options.listenHost !== '0.0.0.0' && options.listenHost !== '::') names.add(options.listenHost.includes(':') ? `[${options.listenHost}]` : options.listenHost.toLowerCase());
+  if (isLoopbackHost(options.listenHost) || options.listenHost === '0.0.0.0' || options.listenHost === '::')
+    LOOPBACK_NAMES.forEach((n) => {
+      names.add(n);
+    });
+  if (options.listenHost !== '0.0.0.0' && options.listenHost !== '::')
+    names.add(options.listenHost.includes(':') ? `[${options.listenHost}]` : options.listenHost.toLowerCase());
   const extraOrigins = new Set((options.allowedOrigins ?? []).map((o) => o.toLowerCase().replace(/\/$/, '')));
 
   /** A `Host` header value is ours if its name is one of ours and its port the one it arrived on. */
@@ -52,7 +56,8 @@ export function createRequestPolicy(options: RequestPolicyOptions): RequestPolic
   return {
     check(req, stateChanging) {
       const port = req.socket.localPort;
-      if (!ownHost(req.headers.host, port)) return `requests must address this server by one of its own names (got Host '${req.headers.host ?? ''}')`;
+      if (!ownHost(req.headers.host, port))
+        return `requests must address this server by one of its own names (got Host '${req.headers.host ?? ''}')`;
       const origin = req.headers.origin;
       if (origin !== undefined) {
         const o = origin.toLowerCase();

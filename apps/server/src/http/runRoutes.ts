@@ -15,7 +15,16 @@ export const EVENTS_PAGE = 1000;
 const StartedByBody = z.discriminatedUnion(
   'kind',
   [
-    z.object({ kind: z.literal('voice'), session: z.string().min(1).max(200).refine((s) => !UNSAFE_TEXT.test(s), 'the session must not contain control characters') }).strict(),
+    z
+      .object({
+        kind: z.literal('voice'),
+        session: z
+          .string()
+          .min(1)
+          .max(200)
+          .refine((s) => !UNSAFE_TEXT.test(s), 'the session must not contain control characters'),
+      })
+      .strict(),
     z.object({ kind: z.literal('editor') }).strict(),
     z.object({ kind: z.literal('api') }).strict(),
   ],
@@ -43,7 +52,8 @@ const StepDoneBody = z.union(
 function afterOf(req: Request): number {
   const raw = req.query['after'];
   if (raw === undefined) return 0;
-  if (typeof raw !== 'string' || !/^\d{1,15}$/.test(raw)) throw new HttpError(400, 'bad_request', "'after' must be a sequence number (a non-negative integer)");
+  if (typeof raw !== 'string' || !/^\d{1,15}$/.test(raw))
+    throw new HttpError(400, 'bad_request', "'after' must be a sequence number (a non-negative integer)");
   return Number(raw);
 }
 
@@ -57,13 +67,22 @@ export function runSummary(t: TaskRun) {
     state: t.state,
     startedBy: t.startedBy,
     createdAt: t.createdAt,
-    ...(t.endedAt !== undefined ? { endedAt: t.endedAt, durationSeconds: Math.round((ended! - Date.parse(t.createdAt)) / 100) / 10 } : {}),
+    ...(t.endedAt !== undefined
+      ? { endedAt: t.endedAt, durationSeconds: Math.round((ended! - Date.parse(t.createdAt)) / 100) / 10 }
+      : {}),
   };
 }
 
 /** A run with its plan, steps and path (`GET /api/tasks/:id` and the answers of the steering routes). */
 function runView(t: TaskRun) {
-  return { ...runSummary(t), paused: t.paused ?? false, reason: t.reason ?? null, plan: t.plan ?? null, steps: t.steps, nodes: t.nodes ?? [] };
+  return {
+    ...runSummary(t),
+    paused: t.paused ?? false,
+    reason: t.reason ?? null,
+    plan: t.plan ?? null,
+    steps: t.steps,
+    nodes: t.nodes ?? [],
+  };
 }
 
 /**
@@ -87,7 +106,10 @@ export function mountRuns(app: Express, ctx: AppContext): void {
     const { task: taskId, args, startedBy } = bodyOf(StartBody, req);
     const task = ctx.library.get(taskId);
     if (!task || !entryOf(task)?.callable) throw new HttpError(404, 'unknown_task', `no callable task '${taskId}'`);
-    const run = executor().submit({ task: taskId, args: args ?? {} }, { by: authOf(req)?.user ?? null, ...(startedBy ? { startedBy } : {}) });
+    const run = executor().submit(
+      { task: taskId, args: args ?? {} },
+      { by: authOf(req)?.user ?? null, ...(startedBy ? { startedBy } : {}) },
+    );
     res.status(202).json({ id: run.id, state: run.state });
   });
   app.get('/api/tasks', (_req, res) => {
@@ -113,7 +135,8 @@ export function mountRuns(app: Express, ctx: AppContext): void {
     const { action } = bodyOf(ResolveBody, req);
     const offered = executor().options(t.id);
     if (!offered) throw new HttpError(409, 'not_blocked', `task run '${t.id}' is ${t.state}, not blocked`);
-    if (!offered.includes(action)) throw new HttpError(409, 'not_offered', `task run '${t.id}' offers ${offered.join(', ')}, not ${action}`);
+    if (!offered.includes(action))
+      throw new HttpError(409, 'not_offered', `task run '${t.id}' offers ${offered.join(', ')}, not ${action}`);
     executor().resolve(t.id, action);
     res.json(runView(t));
   });
@@ -124,11 +147,22 @@ export function mountRuns(app: Express, ctx: AppContext): void {
     const answer = bodyOf(StepDoneBody, req)?.answer;
     const step = executor().workerStep(t.id, key);
     if (!step) throw new HttpError(404, 'unknown_step', `task run '${t.id}' has no worker step '${key}'`);
-    if (step.state !== 'waiting') throw new HttpError(409, 'not_waiting', `the worker step '${key}' is ${step.state ?? 'not reached yet'}, not waiting`);
+    if (step.state !== 'waiting')
+      throw new HttpError(
+        409,
+        'not_waiting',
+        `the worker step '${key}' is ${step.state ?? 'not reached yet'}, not waiting`,
+      );
     if (step.expects === 'answer' && !step.options?.some((o) => o.toLowerCase() === answer?.trim().toLowerCase())) {
-      throw new HttpError(400, 'not_an_option', `the step expects one of ${step.options?.map((o) => `'${o}'`).join(', ')} as its answer`, { options: step.options ?? [] });
+      throw new HttpError(
+        400,
+        'not_an_option',
+        `the step expects one of ${step.options?.map((o) => `'${o}'`).join(', ')} as its answer`,
+        { options: step.options ?? [] },
+      );
     }
-    if (!executor().workerStepDone(t.id, key, answer)) throw new HttpError(409, 'not_waiting', `the worker step '${key}' is not waiting`);
+    if (!executor().workerStepDone(t.id, key, answer))
+      throw new HttpError(409, 'not_waiting', `the worker step '${key}' is not waiting`);
     res.json(runView(t));
   });
 

@@ -29,8 +29,18 @@ export function roleAtLeast(role: Role, needed: Role): boolean {
 const NAME = /^[A-Za-z0-9][A-Za-z0-9_.@-]{0,63}$/;
 const RoleSchema = z.enum(ROLES as [Role, ...Role[]]);
 const FileSchema = z.object({
-  users: z.record(z.string().regex(NAME), z.object({ role: RoleSchema, password: z.string().regex(/^scrypt:\d+:\d+:\d+:[A-Za-z0-9+/=]+:[A-Za-z0-9+/=]+$/) })).default({}),
-  tokens: z.record(z.string().regex(NAME), z.object({ role: RoleSchema, sha256: z.string().regex(/^[0-9a-f]{64}$/) })).default({}),
+  users: z
+    .record(
+      z.string().regex(NAME),
+      z.object({
+        role: RoleSchema,
+        password: z.string().regex(/^scrypt:\d+:\d+:\d+:[A-Za-z0-9+/=]+:[A-Za-z0-9+/=]+$/),
+      }),
+    )
+    .default({}),
+  tokens: z
+    .record(z.string().regex(NAME), z.object({ role: RoleSchema, sha256: z.string().regex(/^[0-9a-f]{64}$/) }))
+    .default({}),
 });
 export type UserFile = z.output<typeof FileSchema>;
 
@@ -45,18 +55,34 @@ export function readUserFile(path: string): Result<UserFile> {
   try {
     data = parse(readFileSync(path, 'utf8')) ?? {};
   } catch (e) {
-    return { ok: false, issues: [{ code: 'users_file_unreadable', file: path, message: `cannot read the users file: ${(e as Error).message}` }] };
+    return {
+      ok: false,
+      issues: [
+        { code: 'users_file_unreadable', file: path, message: `cannot read the users file: ${(e as Error).message}` },
+      ],
+    };
   }
   const r = FileSchema.safeParse(data);
   if (!r.success) {
     const i = r.error.issues[0]!;
-    return { ok: false, issues: [{ code: 'users_file_invalid', file: path, path: i.path.map((p) => (typeof p === 'number' ? p : String(p))), message: i.message }] };
+    return {
+      ok: false,
+      issues: [
+        {
+          code: 'users_file_invalid',
+          file: path,
+          path: i.path.map((p) => (typeof p === 'number' ? p : String(p))),
+          message: i.message,
+        },
+      ],
+    };
   }
   return { ok: true, value: r.data };
 }
 
 export function writeUserFile(path: string, file: UserFile): void {
-  const header = '# Skillflow users and tokens: skillflow user add NAME --role planner|worker|viewer, skillflow token add NAME --role …\n# Password hashes are salted scrypt; tokens are stored as SHA-256. Keep this file private (mode 600).\n';
+  const header =
+    '# Skillflow users and tokens: skillflow user add NAME --role planner|worker|viewer, skillflow token add NAME --role …\n# Password hashes are salted scrypt; tokens are stored as SHA-256. Keep this file private (mode 600).\n';
   const text = /\.json$/i.test(path) ? `${JSON.stringify(file, null, 2)}\n` : header + stringify(file);
   writeFileAtomic(path, text, { mode: 0o600 });
 }
@@ -64,7 +90,9 @@ export function writeUserFile(path: string, file: UserFile): void {
 const SCRYPT = { N: 32768, r: 8, p: 1 };
 
 function scrypt(password: string, salt: Buffer, keylen: number, options: ScryptOptions): Promise<Buffer> {
-  return new Promise((resolve, reject) => scryptCallback(password, salt, keylen, options, (e, key) => (e ? reject(e) : resolve(key))));
+  return new Promise((resolve, reject) =>
+    scryptCallback(password, salt, keylen, options, (e, key) => (e ? reject(e) : resolve(key))),
+  );
 }
 
 /** `scrypt:N:r:p:salt:hash`, the cost kept with the hash so it can be raised later. Runs on libuv's pool, not the event loop. */
@@ -79,7 +107,12 @@ export async function verifyPassword(password: string, stored: string): Promise<
   const N = Number(n);
   const expected = Buffer.from(hash ?? '', 'base64');
   if (!(N > 1) || N > 2 ** 20 || expected.length === 0) return false;
-  const got = await scrypt(password, Buffer.from(salt ?? '', 'base64'), expected.length, { N, r: Number(r), p: Number(p), maxmem: 256 * N * Number(r) });
+  const got = await scrypt(password, Buffer.from(salt ?? '', 'base64'), expected.length, {
+    N,
+    r: Number(r),
+    p: Number(p),
+    maxmem: 256 * N * Number(r),
+  });
   return timingSafeEqual(got, expected);
 }
 
@@ -139,7 +172,8 @@ export class UserDirectory {
     if (m === this.#mtimeMs) return;
     const r = readUserFile(this.path);
     // A half-edited file keeps the last good one in force rather than locking everyone out.
-    if (!r.ok) return void process.stderr.write(`users file ${this.path}: ${r.issues[0]!.message}; keeping the previous one\n`);
+    if (!r.ok)
+      return void process.stderr.write(`users file ${this.path}: ${r.issues[0]!.message}; keeping the previous one\n`);
     this.#file = r.value;
     this.#mtimeMs = m;
     this.#index();

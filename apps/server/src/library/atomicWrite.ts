@@ -11,7 +11,11 @@ import { basename, dirname, join } from 'node:path';
  * With `exclusive`, an existing target is an error (`EEXIST`): creating a task must not replace a
  * file someone just wrote.
  */
-export async function writeFileAtomic(path: string, text: string, options: { exclusive?: boolean } = {}): Promise<void> {
+export async function writeFileAtomic(
+  path: string,
+  text: string,
+  options: { exclusive?: boolean } = {},
+): Promise<void> {
   // Dot-prefixed, so that the library watcher and `ls` pass over it.
   const temp = join(dirname(path), `.${basename(path)}.${process.pid}.${randomBytes(6).toString('hex')}.tmp`);
   const file = await open(temp, 'wx', 0o644);

@@ -1,4 +1,14 @@
-import { createNode, MODEL_FILE_SCHEMAS, modelJsonSchema, NODE_KIND_LIST, skillCatalogue, type FieldDescriptor, type KnowledgeBase, type NodePalette, type SkillInfo } from '@skillflow/core';
+import {
+  createNode,
+  MODEL_FILE_SCHEMAS,
+  modelJsonSchema,
+  NODE_KIND_LIST,
+  skillCatalogue,
+  type FieldDescriptor,
+  type KnowledgeBase,
+  type NodePalette,
+  type SkillInfo,
+} from '@skillflow/core';
 
 /** One skill as the editor's forms need it (core's `SkillInfo`), and who in the fleet offers it where. */
 export interface SkillEntry extends SkillInfo {
@@ -41,8 +51,17 @@ let cached: Pick<Catalogue, 'kinds' | 'schemas'> | undefined;
 /** The kinds and schemas do not change while the server runs; the fleet (who offers which skill) does. */
 function staticParts(): Pick<Catalogue, 'kinds' | 'schemas'> {
   if (cached) return cached;
-  const schemas = Object.fromEntries(Object.keys(MODEL_FILE_SCHEMAS).map((k) => [k, modelJsonSchema(k as keyof typeof MODEL_FILE_SCHEMAS)]));
-  const nodeSchemas = (schemas['task'] as { properties?: { nodes?: { additionalProperties?: { oneOf?: { properties?: { type?: { const?: string } } }[] } } } }).properties?.nodes?.additionalProperties?.oneOf ?? [];
+  const schemas = Object.fromEntries(
+    Object.keys(MODEL_FILE_SCHEMAS).map((k) => [k, modelJsonSchema(k as keyof typeof MODEL_FILE_SCHEMAS)]),
+  );
+  const nodeSchemas =
+    (
+      schemas['task'] as {
+        properties?: {
+          nodes?: { additionalProperties?: { oneOf?: { properties?: { type?: { const?: string } } }[] } };
+        };
+      }
+    ).properties?.nodes?.additionalProperties?.oneOf ?? [];
   const kinds = NODE_KIND_LIST.map(
     (k): KindEntry => ({
       type: k.type,

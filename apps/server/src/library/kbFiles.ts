@@ -34,9 +34,21 @@ export function isKbFileKind(kind: string): kind is KbFileKind {
 
 /** What the event stream carries about the KB files. */
 export type KbFileEvent =
-  | { readonly type: 'kb_file_changed'; readonly kind: KbFileKind; readonly version: string; readonly by: 'editor' | 'disk'; readonly user?: string }
+  | {
+      readonly type: 'kb_file_changed';
+      readonly kind: KbFileKind;
+      readonly version: string;
+      readonly by: 'editor' | 'disk';
+      readonly user?: string;
+    }
   /** A KB file changed on disk into something the server refused; it keeps `version`, the last good one. */
-  | { readonly type: 'kb_file_invalid'; readonly kind: KbFileKind; readonly file: string; readonly version: string; readonly issues: readonly LibraryIssue[] };
+  | {
+      readonly type: 'kb_file_invalid';
+      readonly kind: KbFileKind;
+      readonly file: string;
+      readonly version: string;
+      readonly issues: readonly LibraryIssue[];
+    };
 
 export interface KbFileSnapshot {
   readonly kind: KbFileKind;
@@ -64,7 +76,10 @@ export interface KbSaved {
   readonly issues: readonly LibraryIssue[];
   readonly impact: KbImpact;
   /** What the running system had changed and the new live KB keeps or drops (see `rebaseKnowledgeBase`). */
-  readonly execution: { readonly kept: number; readonly dropped: readonly { readonly instance: string; readonly why: string }[] };
+  readonly execution: {
+    readonly kept: number;
+    readonly dropped: readonly { readonly instance: string; readonly why: string }[];
+  };
 }
 
 /** The changes execution made to the live KB, as the execution store keeps them across restarts. */
@@ -160,7 +175,13 @@ export class KnowledgeFiles {
       if (text !== entry.text || entry.refused !== undefined) {
         await writeFileAtomic(entry.path, text);
         execution = this.#commit(entry, text, candidate.kb);
-        this.#o.onEvent({ type: 'kb_file_changed', kind: entry.kind, version: entry.version, by: 'editor', ...(user ? { user } : {}) });
+        this.#o.onEvent({
+          type: 'kb_file_changed',
+          kind: entry.kind,
+          version: entry.version,
+          by: 'editor',
+          ...(user ? { user } : {}),
+        });
       }
       return { version: entry.version, issues: candidate.check.issues, impact: candidate.check.impact, execution };
     });
@@ -185,7 +206,10 @@ export class KnowledgeFiles {
       const candidate = this.#candidate(entry, text);
       if (!candidate.check.ok || !candidate.kb) {
         entry.refused = text;
-        const issues = [...candidate.check.issues, ...candidate.check.impact.tasks.flatMap((t) => t.issues.filter((i) => i.severity === 'error'))];
+        const issues = [
+          ...candidate.check.issues,
+          ...candidate.check.impact.tasks.flatMap((t) => t.issues.filter((i) => i.severity === 'error')),
+        ];
         this.#o.onEvent({ type: 'kb_file_invalid', kind, file: entry.file, version: entry.version, issues });
         return;
       }
@@ -195,7 +219,8 @@ export class KnowledgeFiles {
   }
 
   #entry(kind: string): Entry {
-    if (!isKbFileKind(kind)) throw new HttpError(404, 'unknown_kb_file', `no KB file kind '${kind.slice(0, 40)}' (${KB_FILES.join(', ')})`);
+    if (!isKbFileKind(kind))
+      throw new HttpError(404, 'unknown_kb_file', `no KB file kind '${kind.slice(0, 40)}' (${KB_FILES.join(', ')})`);
     return this.#entries.get(kind)!;
   }
 
@@ -218,7 +243,10 @@ export class KnowledgeFiles {
       tasks.set(task, [...(tasks.get(task) ?? []), wire(i, task || undefined)]);
     }
     const impact = { tasks: [...tasks].map(([task, issues]) => ({ task, issues })) };
-    return { kb: loaded.value, check: { issues: [], impact, ok: !after.some((i) => (i.severity ?? 'error') === 'error') } };
+    return {
+      kb: loaded.value,
+      check: { issues: [], impact, ok: !after.some((i) => (i.severity ?? 'error') === 'error') },
+    };
   }
 
   /**
@@ -238,7 +266,8 @@ export class KnowledgeFiles {
       const restart = files.fork();
       replayChanges(restart, log.loadKbChanges());
       // Robots that joined at run time come back by their factsheet (admission), not from the log.
-      for (const c of aboxChanges(restart, rebased.kb)) if (!(c.type === 'instance_add' && rebased.kb.getRobot(c.instance.id))) log.appendKbChange(c);
+      for (const c of aboxChanges(restart, rebased.kb))
+        if (!(c.type === 'instance_add' && rebased.kb.getRobot(c.instance.id))) log.appendKbChange(c);
     }
     this.#o.swap(rebased.kb);
     return { kept: rebased.kept.length, dropped: rebased.dropped.map(droppedView) };
@@ -250,12 +279,19 @@ export class KnowledgeFiles {
  * edits, and the scenario's texts (`GET /api/scenario/sources`) always the ones the live KB was
  * loaded from (the planner file as read at start).
  */
-export async function serveKnowledgeFiles(options: KbFilesOptions & { readonly files: KnowledgeBase; readonly log: (line: string) => void }): Promise<{ files: KnowledgeFiles; sources: Record<ScenarioFileKind, SourceFile | null>; close(): void }> {
+export async function serveKnowledgeFiles(
+  options: KbFilesOptions & { readonly files: KnowledgeBase; readonly log: (line: string) => void },
+): Promise<{ files: KnowledgeFiles; sources: Record<ScenarioFileKind, SourceFile | null>; close(): void }> {
   const files = await KnowledgeFiles.open(options, options.files);
-  const watcher = watchModelFolder(options.scenarioDir, (name) => void files.fileChanged(name).catch((e: Error) => options.log(`KB file ${name}: ${e.message}`)), { log: options.log });
+  const watcher = watchModelFolder(
+    options.scenarioDir,
+    (name) => void files.fileChanged(name).catch((e: Error) => options.log(`KB file ${name}: ${e.message}`)),
+    { log: options.log },
+  );
   const read = await readScenarioSources(options.scenarioDir, options.displayPath);
   const sources = { planner: read.planner } as Record<ScenarioFileKind, SourceFile | null>;
-  for (const kind of KB_FILES) Object.defineProperty(sources, kind, { enumerable: true, get: () => files.source(kind) });
+  for (const kind of KB_FILES)
+    Object.defineProperty(sources, kind, { enumerable: true, get: () => files.source(kind) });
   return { files, sources, close: () => watcher.close() };
 }
 
@@ -265,7 +301,8 @@ function droppedView(d: DroppedChange): { instance: string; why: string } {
 
 /** The text a save of `data` writes: the file's text changed only where the data differs. */
 function textFor(entry: Entry, data: unknown): string {
-  if (data === null || typeof data !== 'object' || Array.isArray(data)) throw new HttpError(400, 'bad_request', `'data' must be the ${entry.kind} file's content as an object`);
+  if (data === null || typeof data !== 'object' || Array.isArray(data))
+    throw new HttpError(400, 'bad_request', `'data' must be the ${entry.kind} file's content as an object`);
   return entry.text === '' ? dumpYaml(data) : updateYamlText(entry.text, data);
 }
 
@@ -277,16 +314,33 @@ function dataOf(entry: Entry): unknown {
 
 function checkVersion(entry: Entry, ifMatch: string | undefined): void {
   if (ifMatch === undefined) {
-    throw new HttpError(409, 'version_mismatch', `saving ${entry.file} needs the version it was opened at (If-Match: "<version>" from the ETag of GET /api/kb/files/${entry.kind}); the current version is ${entry.version}`, { version: entry.version });
+    throw new HttpError(
+      409,
+      'version_mismatch',
+      `saving ${entry.file} needs the version it was opened at (If-Match: "<version>" from the ETag of GET /api/kb/files/${entry.kind}); the current version is ${entry.version}`,
+      { version: entry.version },
+    );
   }
   if (ifMatch !== entry.version) {
-    throw new HttpError(409, 'version_mismatch', `${entry.file} was changed since it was opened (version ${ifMatch}; now ${entry.version}), in another editor or on disk; reload it and apply your changes again`, { version: entry.version });
+    throw new HttpError(
+      409,
+      'version_mismatch',
+      `${entry.file} was changed since it was opened (version ${ifMatch}; now ${entry.version}), in another editor or on disk; reload it and apply your changes again`,
+      { version: entry.version },
+    );
   }
 }
 
 function refused(entry: Entry, check: KbCheck): HttpError {
-  const errors = [...check.issues, ...check.impact.tasks.flatMap((t) => t.issues)].filter((i) => i.severity === 'error');
-  return new HttpError(422, 'invalid_kb', `${entry.file} was not saved: ${errors.length} problem${errors.length === 1 ? '' : 's'}${errors[0] ? ` (first: ${errors[0].message})` : ''}`, { issues: check.issues, impact: check.impact });
+  const errors = [...check.issues, ...check.impact.tasks.flatMap((t) => t.issues)].filter(
+    (i) => i.severity === 'error',
+  );
+  return new HttpError(
+    422,
+    'invalid_kb',
+    `${entry.file} was not saved: ${errors.length} problem${errors.length === 1 ? '' : 's'}${errors[0] ? ` (first: ${errors[0].message})` : ''}`,
+    { issues: check.issues, impact: check.impact },
+  );
 }
 
 /** An issue as the API sends it (the task library's shape). */

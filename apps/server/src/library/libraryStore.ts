@@ -46,9 +46,21 @@ export interface LibraryIssue {
 
 /** What the event stream carries about the task library. */
 export type LibraryEvent =
-  | { readonly type: 'library_changed'; readonly task: string; readonly version: string; readonly by: 'editor' | 'disk'; readonly deleted?: true }
+  | {
+      readonly type: 'library_changed';
+      readonly task: string;
+      readonly version: string;
+      readonly by: 'editor' | 'disk';
+      readonly deleted?: true;
+    }
   /** A task file changed on disk into something the server refused; it keeps `version`, the last good one. */
-  | { readonly type: 'library_invalid'; readonly task: string; readonly file: string; readonly version: string | null; readonly issues: readonly LibraryIssue[] };
+  | {
+      readonly type: 'library_invalid';
+      readonly task: string;
+      readonly file: string;
+      readonly version: string | null;
+      readonly issues: readonly LibraryIssue[];
+    };
 
 /** A task graph in the file's data shape (`TaskFile`), as the editor sends and receives it. */
 export type TaskData = Record<string, unknown>;
@@ -144,7 +156,9 @@ export class LibraryStore {
 
   /** The text of every task file the live library holds, for the browser to load the same library. */
   sources(): SourceFile[] {
-    return [...this.#entries.values()].sort((a, b) => a.file.localeCompare(b.file)).map((e) => ({ path: e.file, text: e.text }));
+    return [...this.#entries.values()]
+      .sort((a, b) => a.file.localeCompare(b.file))
+      .map((e) => ({ path: e.file, text: e.text }));
   }
 
   /** Saves an edited graph over version `ifMatch`; warnings come back, errors refuse the save. */
@@ -152,7 +166,12 @@ export class LibraryStore {
     return this.#queue.run(async () => {
       await this.#takeInDisk(id);
       const entry = this.#entry(id);
-      if (!isObject(data) || data['id'] !== id) throw new HttpError(400, 'id_mismatch', `the graph's id (${JSON.stringify(isObject(data) ? data['id'] : undefined)}) must be the task's id '${id}'; use rename to change it`);
+      if (!isObject(data) || data['id'] !== id)
+        throw new HttpError(
+          400,
+          'id_mismatch',
+          `the graph's id (${JSON.stringify(isObject(data) ? data['id'] : undefined)}) must be the task's id '${id}'; use rename to change it`,
+        );
       this.#checkVersion(entry, ifMatch);
       const draft = this.#draft(data, entry);
       if (!draft.ok) throw invalid(id, draft.issues);
@@ -174,7 +193,10 @@ export class LibraryStore {
       checkId(id);
       const path = join(this.#options.tasksDir, `${id}.yaml`);
       await mkdir(this.#options.tasksDir, { recursive: true });
-      if (this.#options.library.getLoaded(id) || (await listTaskFiles(this.#options.tasksDir)).some((n) => idOfFile(n) === id)) {
+      if (
+        this.#options.library.getLoaded(id) ||
+        (await listTaskFiles(this.#options.tasksDir)).some((n) => idOfFile(n) === id)
+      ) {
         throw new HttpError(409, 'task_exists', `a task '${id}' exists already`);
       }
       let text: string;
@@ -194,7 +216,8 @@ export class LibraryStore {
       try {
         await writeFileAtomic(path, text, { exclusive: true });
       } catch (e) {
-        if ((e as NodeJS.ErrnoException).code === 'EEXIST') throw new HttpError(409, 'task_exists', `a task '${id}' exists already`);
+        if ((e as NodeJS.ErrnoException).code === 'EEXIST')
+          throw new HttpError(409, 'task_exists', `a task '${id}' exists already`);
         throw e;
       }
       const entry: Entry = { id, path, file, text, version: versionOf(text) };
@@ -212,7 +235,13 @@ export class LibraryStore {
       const entry = this.#entry(id);
       this.#checkVersion(entry, ifMatch);
       const callers = this.#callersOf(id);
-      if (callers.length) throw new HttpError(409, 'task_in_use', `'${id}' is called by ${callers.map((c) => `'${c}'`).join(', ')}; remove those calls first`, { callers });
+      if (callers.length)
+        throw new HttpError(
+          409,
+          'task_in_use',
+          `'${id}' is called by ${callers.map((c) => `'${c}'`).join(', ')}; remove those calls first`,
+          { callers },
+        );
       await removeFileDurably(entry.path);
       this.#entries.delete(id);
       this.#options.library.remove(id);
@@ -221,14 +250,21 @@ export class LibraryStore {
   }
 
   /** Renames a task (file and id) and points every call of it in other tasks at the new id. */
-  rename(id: string, ifMatch: string | undefined, to: string): Promise<{ id: string; version: string; callers: string[] }> {
+  rename(
+    id: string,
+    ifMatch: string | undefined,
+    to: string,
+  ): Promise<{ id: string; version: string; callers: string[] }> {
     return this.#queue.run(async () => {
       await this.#takeInDisk(id);
       const entry = this.#entry(id);
       checkId(to);
       if (to === id) throw new HttpError(400, 'bad_request', `'${id}' is already called '${to}'`);
       this.#checkVersion(entry, ifMatch);
-      if (this.#options.library.getLoaded(to) || (await listTaskFiles(this.#options.tasksDir)).some((n) => idOfFile(n) === to)) {
+      if (
+        this.#options.library.getLoaded(to) ||
+        (await listTaskFiles(this.#options.tasksDir)).some((n) => idOfFile(n) === to)
+      ) {
         throw new HttpError(409, 'task_exists', `a task '${to}' exists already`);
       }
       for (const c of this.#callersOf(id)) await this.#takeInDisk(c);
@@ -237,16 +273,28 @@ export class LibraryStore {
       const file = this.#options.displayPath(path);
       // Only the id line and the `task:` lines of the calls change (a recursive task's own calls
       // too); everything else stays as written.
-      const renamed = { path, file, text: updateYamlText(entry.text, retargetCalls({ ...rawData(entry.text), id: to }, this.#options.library.get(id)!, id, to)) };
+      const renamed = {
+        path,
+        file,
+        text: updateYamlText(
+          entry.text,
+          retargetCalls({ ...rawData(entry.text), id: to }, this.#options.library.get(id)!, id, to),
+        ),
+      };
       const updated = callers.map((c) => {
         const e = this.#entries.get(c)!;
-        return { entry: e, text: updateYamlText(e.text, retargetCalls(rawData(e.text), this.#options.library.get(c)!, id, to)) };
+        return {
+          entry: e,
+          text: updateYamlText(e.text, retargetCalls(rawData(e.text), this.#options.library.get(c)!, id, to)),
+        };
       });
       const loadedRenamed = loadTaskFile({ path: file, text: renamed.text });
       const loadedCallers = updated.map((u) => loadTaskFile({ path: u.entry.file, text: u.text }));
       const shapeProblems = [loadedRenamed, ...loadedCallers].flatMap((l) => (l.ok ? [] : l.issues));
       if (shapeProblems.length || !loadedRenamed.ok) throw invalid(to, this.#wire(shapeProblems, [to]));
-      const callersLoaded = loadedCallers.map((l) => (l.ok ? l.value : undefined)).filter((l): l is LoadedTask => l !== undefined);
+      const callersLoaded = loadedCallers
+        .map((l) => (l.ok ? l.value : undefined))
+        .filter((l): l is LoadedTask => l !== undefined);
       const issues = this.#check([loadedRenamed.value, ...callersLoaded], [id]);
       if (issues.some(isError)) throw invalid(to, issues);
       // New file first, callers next, the old file last: whatever happens in between, no call
@@ -259,10 +307,13 @@ export class LibraryStore {
       const fresh: Entry = { id: to, path, file, text: renamed.text, version: versionOf(renamed.text) };
       this.#entries.set(to, fresh);
       this.#options.library.replace(loadedRenamed.value);
-      updated.forEach((u, i) => { this.#commit(u.entry, u.text, callersLoaded[i]!); });
+      updated.forEach((u, i) => {
+        this.#commit(u.entry, u.text, callersLoaded[i]!);
+      });
       this.#options.onEvent({ type: 'library_changed', task: id, version: entry.version, by: 'editor', deleted: true });
       this.#options.onEvent({ type: 'library_changed', task: to, version: fresh.version, by: 'editor' });
-      for (const u of updated) this.#options.onEvent({ type: 'library_changed', task: u.entry.id, version: u.entry.version, by: 'editor' });
+      for (const u of updated)
+        this.#options.onEvent({ type: 'library_changed', task: u.entry.id, version: u.entry.version, by: 'editor' });
       return { id: to, version: fresh.version, callers };
     });
   }
@@ -276,7 +327,10 @@ export class LibraryStore {
     const id = typeof data['id'] === 'string' ? data['id'] : '';
     const entry = this.#entries.get(id);
     const path = join(this.#options.tasksDir, `${id || 'draft'}.yaml`);
-    const draft = this.#draft(data, entry ?? { id, path, file: this.#options.displayPath(path), text: '', version: '' });
+    const draft = this.#draft(
+      data,
+      entry ?? { id, path, file: this.#options.displayPath(path), text: '', version: '' },
+    );
     if (!draft.ok) return draft.issues;
     return this.#check([draft.loaded], []);
   }
@@ -321,7 +375,15 @@ export class LibraryStore {
           task: id,
           file: entry.file,
           version: entry.version,
-          issues: [{ code: 'task_in_use', message: `the file was removed on disk, but ${callers.map((c) => `'${c}'`).join(', ')} call it; the server keeps its last version`, severity: 'error', task: id, file: entry.file }],
+          issues: [
+            {
+              code: 'task_in_use',
+              message: `the file was removed on disk, but ${callers.map((c) => `'${c}'`).join(', ')} call it; the server keeps its last version`,
+              severity: 'error',
+              task: id,
+              file: entry.file,
+            },
+          ],
         });
         return;
       }
@@ -348,7 +410,16 @@ export class LibraryStore {
     const loaded = loadTaskFile({ path: file, text });
     if (!loaded.ok) return refuse(this.#wire(loaded.issues, []));
     if (loaded.value.task.id !== id) {
-      return refuse([{ code: 'task_id_mismatch', message: `task id '${loaded.value.task.id}' differs from its file name '${id}'`, severity: 'error', task: id, file, line: 1 }]);
+      return refuse([
+        {
+          code: 'task_id_mismatch',
+          message: `task id '${loaded.value.task.id}' differs from its file name '${id}'`,
+          severity: 'error',
+          task: id,
+          file,
+          line: 1,
+        },
+      ]);
     }
     const issues = this.#check([loaded.value], []);
     if (issues.some(isError)) return refuse(issues);
@@ -368,7 +439,12 @@ export class LibraryStore {
 
   #checkVersion(entry: Entry, ifMatch: string | undefined): void {
     if (ifMatch === undefined) {
-      throw new HttpError(409, 'version_mismatch', `saving '${entry.id}' needs the version it was opened at (If-Match: "<version>" from the ETag of GET /api/library/${entry.id}); the current version is ${entry.version}`, { version: entry.version });
+      throw new HttpError(
+        409,
+        'version_mismatch',
+        `saving '${entry.id}' needs the version it was opened at (If-Match: "<version>" from the ETag of GET /api/library/${entry.id}); the current version is ${entry.version}`,
+        { version: entry.version },
+      );
     }
     if (ifMatch !== entry.version) {
       throw new HttpError(
@@ -392,7 +468,10 @@ export class LibraryStore {
    * first brought to the canonical file shape (defaults left out), then applied to the file's
    * text; shape problems carry the lines of that text.
    */
-  #draft(data: TaskData, entry: Entry): { ok: true; text: string; loaded: LoadedTask } | { ok: false; issues: LibraryIssue[] } {
+  #draft(
+    data: TaskData,
+    entry: Entry,
+  ): { ok: true; text: string; loaded: LoadedTask } | { ok: false; issues: LibraryIssue[] } {
     // A file on disk that the server refused may still hold comments someone just wrote.
     const base = entry.refused && entry.refused.version !== 'removed' ? entry.refused.text : entry.text;
     const apply = (d: unknown) => {
@@ -418,7 +497,11 @@ export class LibraryStore {
     for (const id of removed) tasks.delete(id);
     for (const t of upsert) tasks.set(t.task.id, t);
     const candidate = new TaskLibrary(tasks.values());
-    return this.#wire(validateLibrary(candidate, this.#kb), upsert.map((t) => t.task.id), candidate);
+    return this.#wire(
+      validateLibrary(candidate, this.#kb),
+      upsert.map((t) => t.task.id),
+      candidate,
+    );
   }
 
   /**
@@ -459,7 +542,12 @@ export class LibraryStore {
 function invalid(id: string, issues: readonly LibraryIssue[]): HttpError {
   const errors = issues.filter(isError);
   const first = errors[0] ?? issues[0];
-  return new HttpError(422, 'invalid_task', `'${id}' was not saved: ${errors.length} problem${errors.length === 1 ? '' : 's'}${first ? ` (first: ${first.message})` : ''}`, { issues });
+  return new HttpError(
+    422,
+    'invalid_task',
+    `'${id}' was not saved: ${errors.length} problem${errors.length === 1 ? '' : 's'}${first ? ` (first: ${first.message})` : ''}`,
+    { issues },
+  );
 }
 
 function isError(i: LibraryIssue): boolean {
@@ -472,7 +560,12 @@ function isObject(v: unknown): v is Record<string, unknown> {
 
 function checkId(id: string): void {
   const r = ID_RULE.safeParse(id);
-  if (!r.success) throw new HttpError(400, 'invalid_id', `'${id}' is not a valid task id: ${r.error.issues[0]?.message ?? 'invalid'}`);
+  if (!r.success)
+    throw new HttpError(
+      400,
+      'invalid_id',
+      `'${id}' is not a valid task id: ${r.error.issues[0]?.message ?? 'invalid'}`,
+    );
 }
 
 function idOfFile(name: string): string {

@@ -10,7 +10,11 @@ import { join } from 'node:path';
  * `settleMs` after its last event, and a name that is missing then is looked at once more before it
  * counts as removed. What changed is for `onChange` to find out (it reads the file).
  */
-export function watchModelFolder(dir: string, onChange: (name: string) => void, options: { settleMs?: number; log?: (line: string) => void } = {}): { close(): void } {
+export function watchModelFolder(
+  dir: string,
+  onChange: (name: string) => void,
+  options: { settleMs?: number; log?: (line: string) => void } = {},
+): { close(): void } {
   const settleMs = options.settleMs ?? 60;
   const timers = new Map<string, NodeJS.Timeout>();
   let watcher: FSWatcher | undefined;
@@ -49,4 +53,3 @@ export function watchModelFolder(dir: string, onChange: (name: string) => void, 
     },
   };
 }
-

@@ -20,7 +20,12 @@ describe('Mosquitto ACL for robots', () => {
   let broker: MosquittoHandle | undefined;
   const clients: MqttClient[] = [];
   const login = async (username: string, password = passwords[username]) => {
-    const c = await connectMqtt(broker!.url, { username, ...(password === undefined ? {} : { password }), reconnectPeriod: 0, connectTimeout: 5000 });
+    const c = await connectMqtt(broker!.url, {
+      username,
+      ...(password === undefined ? {} : { password }),
+      reconnectPeriod: 0,
+      connectTimeout: 5000,
+    });
     clients.push(c);
     return c;
   };
@@ -70,7 +75,10 @@ describe('Mosquitto ACL for robots', () => {
     const agv2 = await login(r2.serialNumber);
     const seen1 = recordMessages(agv1);
     // A wildcard subscription is accepted, but the broker filters every delivery through the ACL.
-    await agv1.subscribeAsync([topicFilter({ topic: 'order' }), topicFilter({ topic: 'instantActions' }), topicFilter({ topic: 'state' })], { qos: 1 });
+    await agv1.subscribeAsync(
+      [topicFilter({ topic: 'order' }), topicFilter({ topic: 'instantActions' }), topicFilter({ topic: 'state' })],
+      { qos: 1 },
+    );
     const got2 = waitForMessage(agv2, (m) => m.topic === buildTopic(r2, 'order'));
     await agv2.subscribeAsync(buildTopic(r2, 'order'), { qos: 1 });
 
@@ -86,9 +94,16 @@ describe('Mosquitto ACL for robots', () => {
   });
 
   it('refuses anonymous clients and wrong passwords', async () => {
-    await expect(connectMqtt(broker!.url, { reconnectPeriod: 0, connectTimeout: 5000 })).rejects.toMatchObject({ code: expect.stringMatching(/^(not_authorized|bad_credentials)$/) });
+    await expect(connectMqtt(broker!.url, { reconnectPeriod: 0, connectTimeout: 5000 })).rejects.toMatchObject({
+      code: expect.stringMatching(/^(not_authorized|bad_credentials)$/),
+    });
     await expect(
-      connectMqtt(broker!.url, { username: r1.serialNumber, password: 'wrong', reconnectPeriod: 0, connectTimeout: 5000 }),
+      connectMqtt(broker!.url, {
+        username: r1.serialNumber,
+        password: 'wrong',
+        reconnectPeriod: 0,
+        connectTimeout: 5000,
+      }),
     ).rejects.toMatchObject({ code: expect.stringMatching(/^(not_authorized|bad_credentials)$/) });
   });
 });

@@ -36,14 +36,35 @@ export class Acl {
       const line = raw.trim();
       if (!line || line.startsWith('#')) return;
       const m = /^(user|topic|pattern)\s+(.*)$/.exec(line);
-      if (!m) { issues.push({ code: 'acl_syntax', file, line: i + 1, message: `expected 'user', 'topic' or 'pattern', got '${line.slice(0, 80)}'` }); return; }
+      if (!m) {
+        issues.push({
+          code: 'acl_syntax',
+          file,
+          line: i + 1,
+          message: `expected 'user', 'topic' or 'pattern', got '${line.slice(0, 80)}'`,
+        });
+        return;
+      }
       if (m[1] === 'user') {
         user = m[2]!.trim();
         return;
       }
       const am = /^(read|write|readwrite|deny)\s+(\S+)$/.exec(m[2]!.trim()) ?? /^()(\S+)$/.exec(m[2]!.trim());
-      if (!am) { issues.push({ code: 'acl_syntax', file, line: i + 1, message: `expected '${m[1]} [read|write|readwrite|deny] TOPIC'` }); return; }
-      rules.push({ user: m[1] === 'pattern' ? null : user, pattern: m[1] === 'pattern', access: (am[1] || 'readwrite') as Rule['access'], topic: am[2]! });
+      if (!am) {
+        issues.push({
+          code: 'acl_syntax',
+          file,
+          line: i + 1,
+          message: `expected '${m[1]} [read|write|readwrite|deny] TOPIC'`,
+        });
+        return;
+      }
+      rules.push({
+        user: m[1] === 'pattern' ? null : user,
+        pattern: m[1] === 'pattern',
+        access: (am[1] || 'readwrite') as Rule['access'],
+        topic: am[2]!,
+      });
     });
     return issues.length ? { ok: false, issues } : { ok: true, value: new Acl(rules) };
   }
@@ -53,7 +74,10 @@ export class Acl {
     try {
       text = readFileSync(path, 'utf8');
     } catch (e) {
-      return { ok: false, issues: [{ code: 'acl_unreadable', file: path, message: `cannot read the ACL: ${(e as Error).message}` }] };
+      return {
+        ok: false,
+        issues: [{ code: 'acl_unreadable', file: path, message: `cannot read the ACL: ${(e as Error).message}` }],
+      };
     }
     return Acl.parse(text, path);
   }

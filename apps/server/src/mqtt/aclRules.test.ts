@@ -15,7 +15,8 @@ describe('the shipped ACL, interpreted', () => {
       expect(shipped.allows('AMR-0001', 'c1', 'write', `uagv/v2/KIT/AMR-0001/${leaf}`)).toBe(true);
       expect(shipped.allows('AMR-0001', 'c1', 'write', `uagv/v2/KIT/AMR-0002/${leaf}`)).toBe(false);
     }
-    for (const leaf of ['order', 'instantActions']) expect(shipped.allows('AMR-0001', 'c1', 'write', `uagv/v2/KIT/AMR-0001/${leaf}`)).toBe(false);
+    for (const leaf of ['order', 'instantActions'])
+      expect(shipped.allows('AMR-0001', 'c1', 'write', `uagv/v2/KIT/AMR-0001/${leaf}`)).toBe(false);
     expect(shipped.allows('AMR-0001', 'c1', 'write', 'skillflow/v1/tasks/r1/resolve')).toBe(false);
   });
 
@@ -38,17 +39,27 @@ describe('the shipped ACL, interpreted', () => {
   it('refuses subscriptions wider than what may be read', () => {
     expect(shipped.coversSubscription('AMR-0001', 'c1', 'uagv/v2/+/AMR-0001/order')).toBe(true);
     expect(shipped.coversSubscription('AMR-0001', 'c1', 'uagv/v2/KIT/AMR-0001/order')).toBe(true);
-    for (const f of ['uagv/v2/+/+/order', 'uagv/v2/KIT/AMR-0001/#', 'uagv/v2/KIT/AMR-0001/+', '#', 'uagv/v2/KIT/AMR-0002/order']) expect(shipped.coversSubscription('AMR-0001', 'c1', f), f).toBe(false);
+    for (const f of [
+      'uagv/v2/+/+/order',
+      'uagv/v2/KIT/AMR-0001/#',
+      'uagv/v2/KIT/AMR-0001/+',
+      '#',
+      'uagv/v2/KIT/AMR-0002/order',
+    ])
+      expect(shipped.coversSubscription('AMR-0001', 'c1', f), f).toBe(false);
     expect(shipped.coversSubscription('skillflow', 'm', 'uagv/v2/+/+/state')).toBe(true);
     expect(shipped.coversSubscription('skillflow', 'm', '#')).toBe(false);
   });
 
   it('never widens a pattern with a user name that holds wildcards or separators', () => {
-    for (const name of ['+', '#', 'a/b']) expect(shipped.allows(name, 'c', 'write', `uagv/v2/KIT/${name}/state`)).toBe(false);
+    for (const name of ['+', '#', 'a/b'])
+      expect(shipped.allows(name, 'c', 'write', `uagv/v2/KIT/${name}/state`)).toBe(false);
   });
 
   it('extends with a supervisor block; deny wins over a grant', () => {
-    const r = shipped.extend('user control-room\ntopic read skillflow/v1/tasks/+/blocked\ntopic write skillflow/v1/tasks/+/resolve\n');
+    const r = shipped.extend(
+      'user control-room\ntopic read skillflow/v1/tasks/+/blocked\ntopic write skillflow/v1/tasks/+/resolve\n',
+    );
     if (!r.ok) throw new Error('extend');
     expect(r.value.allows('control-room', 'c', 'write', 'skillflow/v1/tasks/r1/resolve')).toBe(true);
     expect(r.value.allows('control-room', 'c', 'write', 'uagv/v2/KIT/AMR-0001/order')).toBe(false);

@@ -17,7 +17,8 @@ export interface BrokerAccess {
   readonly hooks: Pick<AedesOptions, 'authenticate' | 'authorizePublish' | 'authorizeSubscribe' | 'authorizeForward'>;
 }
 
-const SUPERVISOR_RULES = (name: string) => `user ${name}\ntopic read skillflow/v1/tasks/+/blocked\ntopic write skillflow/v1/tasks/+/resolve\n`;
+const SUPERVISOR_RULES = (name: string) =>
+  `user ${name}\ntopic read skillflow/v1/tasks/+/blocked\ntopic write skillflow/v1/tasks/+/resolve\n`;
 
 export function brokerAccess(book: CredentialBook, acl: Acl): BrokerAccess {
   const who = new WeakMap<Client, { name: string; kind: ClientKind }>();
@@ -33,17 +34,20 @@ export function brokerAccess(book: CredentialBook, acl: Acl): BrokerAccess {
     }
     return effective;
   };
-  const refused = (code: 4 | 5 | 2, message: string): AuthenticateError => Object.assign(new Error(message), { returnCode: code }) as AuthenticateError;
+  const refused = (code: 4 | 5 | 2, message: string): AuthenticateError =>
+    Object.assign(new Error(message), { returnCode: code }) as AuthenticateError;
 
   const hooks: BrokerAccess['hooks'] = {
     authenticate(client, username, password, done) {
       const kind = username ? book.check(username, password ? password.toString('utf8') : '') : null;
-      if (!kind || !username) return done(refused(4, `MQTT client '${client.id}' refused: bad user name or password`), false);
+      if (!kind || !username)
+        return done(refused(4, `MQTT client '${client.id}' refused: bad user name or password`), false);
       // A client id in use by someone else is not taken over (that would disconnect a robot and
       // publish its last will): only the same user may reconnect under it.
       // (Client.broker is there at run time, not in aedes' types.)
       const current = (client as unknown as { broker: { clients: Record<string, Client> } }).broker.clients[client.id];
-      if (current && current !== client && who.get(current)?.name !== username) return done(refused(2, `client id '${client.id}' is in use by another user`), false);
+      if (current && current !== client && who.get(current)?.name !== username)
+        return done(refused(2, `client id '${client.id}' is in use by another user`), false);
       who.set(client, { name: username, kind });
       done(null, true);
     },
@@ -51,7 +55,8 @@ export function brokerAccess(book: CredentialBook, acl: Acl): BrokerAccess {
       // null: the broker publishing a will of a client that is gone; wills were checked at connect.
       if (!client) return done(null);
       const id = who.get(client);
-      if (!id || !rules().allows(id.name, client.id, 'write', packet.topic)) return done(new Error(`${id?.name ?? client.id} may not publish to ${packet.topic.slice(0, 200)}`));
+      if (!id || !rules().allows(id.name, client.id, 'write', packet.topic))
+        return done(new Error(`${id?.name ?? client.id} may not publish to ${packet.topic.slice(0, 200)}`));
       keepRetainedValid(packet);
       done(null);
     },

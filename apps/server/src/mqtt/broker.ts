@@ -41,7 +41,8 @@ export interface EmbeddedBroker {
 
 export async function startEmbeddedBroker(options: EmbeddedBrokerOptions = {}): Promise<EmbeddedBroker> {
   const { host = '127.0.0.1', port = 0, noDelay = true } = options;
-  if (!options.access && !isLoopbackHost(host)) throw new Error(`an embedded MQTT broker on ${host} needs client authentication`);
+  if (!options.access && !isLoopbackHost(host))
+    throw new Error(`an embedded MQTT broker on ${host} needs client authentication`);
   const aedes = await Aedes.createBroker({ maxClientsIdLength: 128, ...options.aedes, ...options.access?.hooks });
   // Track raw sockets: aedes.close() only ends sockets that completed CONNECT, and server.close()
   // waits for every socket, so a half-open connection would otherwise keep the port busy.
@@ -120,7 +121,10 @@ function duplexPair(): [Duplex, Duplex] {
         done(err);
       },
     });
-  sides.push(make(() => sides[1]!), make(() => sides[0]!));
+  sides.push(
+    make(() => sides[1]!),
+    make(() => sides[0]!),
+  );
   return [sides[0]!, sides[1]!];
 }
 

@@ -32,7 +32,12 @@ export interface ConnectMqttOptions {
   /** Used for mqtts:// (or tls://, ssl://) URLs. */
   readonly tls?: MqttTlsOptions;
   /** Last will, e.g. the VDA 5050 CONNECTIONBROKEN message (QoS 1, retained). */
-  readonly will?: { readonly topic: string; readonly payload: string | Buffer; readonly qos?: 0 | 1 | 2; readonly retain?: boolean };
+  readonly will?: {
+    readonly topic: string;
+    readonly payload: string | Buffer;
+    readonly qos?: 0 | 1 | 2;
+    readonly retain?: boolean;
+  };
   /** Seconds; default 30. */
   readonly keepalive?: number;
   /** Default true. */

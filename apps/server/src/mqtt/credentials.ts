@@ -26,7 +26,12 @@ export const CLIENT_NAME = /^[A-Za-z0-9_.:-]{1,64}$/;
 
 const Schema = z.object({
   server: z.object({ username: z.string().regex(CLIENT_NAME), password: z.string().min(16) }),
-  robots: z.record(z.string().regex(CLIENT_NAME, 'robot names are VDA 5050 serial numbers (A-Z a-z 0-9 _ . : -)'), z.string().min(16)).default({}),
+  robots: z
+    .record(
+      z.string().regex(CLIENT_NAME, 'robot names are VDA 5050 serial numbers (A-Z a-z 0-9 _ . : -)'),
+      z.string().min(16),
+    )
+    .default({}),
   supervisors: z.record(z.string().regex(CLIENT_NAME), z.string().min(16)).default({}),
 });
 
@@ -45,18 +50,41 @@ export function readMqttCredentials(path: string): Result<MqttCredentials | null
   try {
     data = JSON.parse(readFileSync(path, 'utf8'));
   } catch (e) {
-    return { ok: false, issues: [{ code: 'credentials_unreadable', file: path, message: `cannot read the MQTT credentials: ${(e as Error).message}` }] };
+    return {
+      ok: false,
+      issues: [
+        {
+          code: 'credentials_unreadable',
+          file: path,
+          message: `cannot read the MQTT credentials: ${(e as Error).message}`,
+        },
+      ],
+    };
   }
   const r = Schema.safeParse(data);
   if (!r.success) {
     const i = r.error.issues[0]!;
-    return { ok: false, issues: [{ code: 'credentials_invalid', file: path, path: i.path.map((p) => (typeof p === 'number' ? p : String(p))), message: i.message }] };
+    return {
+      ok: false,
+      issues: [
+        {
+          code: 'credentials_invalid',
+          file: path,
+          path: i.path.map((p) => (typeof p === 'number' ? p : String(p))),
+          message: i.message,
+        },
+      ],
+    };
   }
   return { ok: true, value: r.data };
 }
 
 export function writeMqttCredentials(path: string, c: MqttCredentials): void {
-  writeFileAtomic(path, `${JSON.stringify({ ...c, note: 'Skillflow MQTT credentials: username = robot serialNumber. Keep private. skillflow mqtt-client add NAME [--supervisor] adds one.' }, null, 2)}\n`, { mode: 0o600 });
+  writeFileAtomic(
+    path,
+    `${JSON.stringify({ ...c, note: 'Skillflow MQTT credentials: username = robot serialNumber. Keep private. skillflow mqtt-client add NAME [--supervisor] adds one.' }, null, 2)}\n`,
+    { mode: 0o600 },
+  );
 }
 
 /**
@@ -70,7 +98,16 @@ export function ensureMqttCredentials(path: string | null, robots: readonly stri
   const before = read.value;
   const missing = robots.filter((r) => !before?.robots[r]);
   const bad = missing.find((r) => !CLIENT_NAME.test(r));
-  if (bad) return { ok: false, issues: [{ code: 'bad_robot_name', message: `robot '${bad}' cannot log in to MQTT: serial numbers use A-Z a-z 0-9 _ . : - only` }] };
+  if (bad)
+    return {
+      ok: false,
+      issues: [
+        {
+          code: 'bad_robot_name',
+          message: `robot '${bad}' cannot log in to MQTT: serial numbers use A-Z a-z 0-9 _ . : - only`,
+        },
+      ],
+    };
   const next: MqttCredentials = {
     server: before?.server ?? { username: SERVER_USERNAME, password: newSecret() },
     robots: { ...before?.robots, ...Object.fromEntries(missing.map((r) => [r, newSecret()])) },
@@ -82,14 +119,35 @@ export function ensureMqttCredentials(path: string | null, robots: readonly stri
 
 /** Adds a robot or a supervisor to the file (created if need be); returns the new password. */
 export function addMqttClient(path: string, name: string, kind: 'robot' | 'supervisor'): Result<string> {
-  if (!CLIENT_NAME.test(name) || name === SERVER_USERNAME) return { ok: false, issues: [{ code: 'bad_name', message: `'${name}' cannot be an MQTT user name: use A-Z a-z 0-9 _ . : - (and not '${SERVER_USERNAME}')` }] };
+  if (!CLIENT_NAME.test(name) || name === SERVER_USERNAME)
+    return {
+      ok: false,
+      issues: [
+        {
+          code: 'bad_name',
+          message: `'${name}' cannot be an MQTT user name: use A-Z a-z 0-9 _ . : - (and not '${SERVER_USERNAME}')`,
+        },
+      ],
+    };
   const base = ensureMqttCredentials(path, []);
   if (!base.ok) return base;
   const password = newSecret();
   const c = base.value;
   const other = kind === 'robot' ? c.supervisors : c.robots;
-  if (Object.hasOwn(other, name)) return { ok: false, issues: [{ code: 'name_taken', message: `'${name}' is already a ${kind === 'robot' ? 'supervisor' : 'robot'}: one name, one kind of client` }] };
-  const next: MqttCredentials = kind === 'robot' ? { ...c, robots: { ...c.robots, [name]: password } } : { ...c, supervisors: { ...c.supervisors, [name]: password } };
+  if (Object.hasOwn(other, name))
+    return {
+      ok: false,
+      issues: [
+        {
+          code: 'name_taken',
+          message: `'${name}' is already a ${kind === 'robot' ? 'supervisor' : 'robot'}: one name, one kind of client`,
+        },
+      ],
+    };
+  const next: MqttCredentials =
+    kind === 'robot'
+      ? { ...c, robots: { ...c.robots, [name]: password } }
+      : { ...c, supervisors: { ...c.supervisors, [name]: password } };
   writeMqttCredentials(path, next);
   return { ok: true, value: password };
 }
@@ -127,13 +185,17 @@ export class CredentialBook {
   /** The kind of client `username` is if `password` is right, else null. */
   check(username: string, password: string): ClientKind | null {
     // A refusal looks at the file again first: the client may have been added a moment ago.
-    return this.#check(this.credentials, username, password) ?? (this.#refresh(true) ? this.#check(this.#c, username, password) : null);
+    return (
+      this.#check(this.credentials, username, password) ??
+      (this.#refresh(true) ? this.#check(this.#c, username, password) : null)
+    );
   }
 
   #check(c: MqttCredentials, username: string, password: string): ClientKind | null {
     if (username === c.server.username) return samePassword(password, c.server.password) ? 'server' : null;
     if (Object.hasOwn(c.robots, username)) return samePassword(password, c.robots[username]!) ? 'robot' : null;
-    if (Object.hasOwn(c.supervisors, username)) return samePassword(password, c.supervisors[username]!) ? 'supervisor' : null;
+    if (Object.hasOwn(c.supervisors, username))
+      return samePassword(password, c.supervisors[username]!) ? 'supervisor' : null;
     // Same work for an unknown name, so timing does not tell which names exist.
     samePassword(password, username);
     return null;

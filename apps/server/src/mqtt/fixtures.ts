@@ -13,7 +13,10 @@ export interface SampleMessages {
   visualization: Visualization;
 }
 
-export function sampleMessages(robot: RobotId, headers: HeaderFactory = createHeaderFactory({ now: () => new Date('2025-01-02T03:04:05.678Z') })): SampleMessages {
+export function sampleMessages(
+  robot: RobotId,
+  headers: HeaderFactory = createHeaderFactory({ now: () => new Date('2025-01-02T03:04:05.678Z') }),
+): SampleMessages {
   const order = headers.stamp(robot, 'order', {
     orderId: 'task-42',
     orderUpdateId: 0,
@@ -49,7 +52,16 @@ export function sampleMessages(robot: RobotId, headers: HeaderFactory = createHe
         ],
       },
     ],
-    edges: [{ edgeId: 'station-a->station-b', sequenceId: 1, released: false, startNodeId: 'station-a', endNodeId: 'station-b', actions: [] }],
+    edges: [
+      {
+        edgeId: 'station-a->station-b',
+        sequenceId: 1,
+        released: false,
+        startNodeId: 'station-a',
+        endNodeId: 'station-b',
+        actions: [],
+      },
+    ],
   });
 
   const query = queryAction('canPerform', {
@@ -60,7 +72,9 @@ export function sampleMessages(robot: RobotId, headers: HeaderFactory = createHe
       { key: 'colour', value: 'RAL 3020' },
     ],
   });
-  const instantActions = headers.stamp(robot, 'instantActions', { actions: [query, { actionType: 'startPause', actionId: 'pause-1', blockingType: 'HARD' }] });
+  const instantActions = headers.stamp(robot, 'instantActions', {
+    actions: [query, { actionType: 'startPause', actionId: 'pause-1', blockingType: 'HARD' }],
+  });
 
   const state = headers.stamp(robot, 'state', {
     orderId: 'task-42',
@@ -76,7 +90,12 @@ export function sampleMessages(robot: RobotId, headers: HeaderFactory = createHe
     actionStates: [
       { actionId: '3f0c6a4e-0d4b-4a8e-9a57-1d3c2b1a0f01', actionType: 'grab', actionStatus: 'PAUSED' },
       { actionId: '3f0c6a4e-0d4b-4a8e-9a57-1d3c2b1a0f02', actionType: 'glue', actionStatus: 'WAITING' },
-      { actionId: query.actionId, actionType: 'canPerform', actionStatus: 'FINISHED', resultDescription: formatQueryResult({ feasible: false, reason: 'colour_unavailable' }) },
+      {
+        actionId: query.actionId,
+        actionType: 'canPerform',
+        actionStatus: 'FINISHED',
+        resultDescription: formatQueryResult({ feasible: false, reason: 'colour_unavailable' }),
+      },
     ],
     batteryState: { batteryCharge: 81.5, charging: false },
     errors: [
@@ -102,8 +121,20 @@ export function sampleMessages(robot: RobotId, headers: HeaderFactory = createHe
       localizationTypes: ['NATURAL'],
       navigationTypes: ['AUTONOMOUS'],
     },
-    physicalParameters: { speedMin: 0, speedMax: 1.2, accelerationMax: 0.5, decelerationMax: 0.8, heightMax: 1.6, width: 0.6, length: 0.8 },
-    protocolLimits: { maxStringLens: {}, maxArrayLens: {}, timing: { minOrderInterval: 0.5, minStateInterval: 0.1, defaultStateInterval: 30 } },
+    physicalParameters: {
+      speedMin: 0,
+      speedMax: 1.2,
+      accelerationMax: 0.5,
+      decelerationMax: 0.8,
+      heightMax: 1.6,
+      width: 0.6,
+      length: 0.8,
+    },
+    protocolLimits: {
+      maxStringLens: {},
+      maxArrayLens: {},
+      timing: { minOrderInterval: 0.5, minStateInterval: 0.1, defaultStateInterval: 30 },
+    },
     protocolFeatures: { optionalParameters: [], agvActions: [...SKILL_ACTIONS, ...QUERY_ACTIONS] },
     agvGeometry: {},
     loadSpecification: {},

@@ -15,10 +15,20 @@ describe('in-process connection to the embedded broker', () => {
       },
     });
     try {
-      const err = await connectMqtt(broker.url, { stream: broker.connectInProcess, username: 'master', password: 'nope', reconnectPeriod: 0 }).catch((e: unknown) => e);
+      const err = await connectMqtt(broker.url, {
+        stream: broker.connectInProcess,
+        username: 'master',
+        password: 'nope',
+        reconnectPeriod: 0,
+      }).catch((e: unknown) => e);
       expect(err).toBeInstanceOf(MqttConnectError);
       expect(err).toMatchObject({ code: 'bad_credentials' });
-      const ok = await connectMqtt(broker.url, { stream: broker.connectInProcess, username: 'master', password: 's3cret', reconnectPeriod: 0 });
+      const ok = await connectMqtt(broker.url, {
+        stream: broker.connectInProcess,
+        username: 'master',
+        password: 's3cret',
+        reconnectPeriod: 0,
+      });
       expect(ok.connected).toBe(true);
       await ok.endAsync();
     } finally {
@@ -28,9 +38,14 @@ describe('in-process connection to the embedded broker', () => {
 
   it('carries messages both ways between it and a TCP client, and closes with the broker', async () => {
     const broker = await startEmbeddedBroker();
-    const inside = await connectMqtt(broker.url, { stream: broker.connectInProcess, clientId: 'inside', reconnectPeriod: 0 });
+    const inside = await connectMqtt(broker.url, {
+      stream: broker.connectInProcess,
+      clientId: 'inside',
+      reconnectPeriod: 0,
+    });
     const outside = await connectMqtt(broker.url, { clientId: 'outside', reconnectPeriod: 0 });
-    const heard = (c: typeof inside, topic: string) => new Promise<string>((resolve) => c.on('message', (t, p) => t === topic && resolve(String(p))));
+    const heard = (c: typeof inside, topic: string) =>
+      new Promise<string>((resolve) => c.on('message', (t, p) => t === topic && resolve(String(p))));
     await inside.subscribeAsync('to/inside', { qos: 1 });
     await outside.subscribeAsync('to/outside', { qos: 1 });
     const a = heard(inside, 'to/inside');

@@ -17,16 +17,27 @@ import type {
   ValueDataType,
 } from './vda5050Types.ts';
 
-const p = (key: string, valueDataType: ValueDataType, description: string, isOptional = false): ActionParameterDeclaration =>
+const p = (
+  key: string,
+  valueDataType: ValueDataType,
+  description: string,
+  isOptional = false,
+): ActionParameterDeclaration =>
   isOptional ? { key, valueDataType, description, isOptional } : { key, valueDataType, description };
 
 // Shared parameter vocabulary, so `object` means the same thing in every skill.
 const object = (isOptional = false) => p('object', 'STRING', 'Id of the object (part) the skill acts on.', isOptional);
-const location = (what: string, isOptional = false) => p('location', 'STRING', `${what} (a named spot reachable from the current node).`, isOptional);
+const location = (what: string, isOptional = false) =>
+  p('location', 'STRING', `${what} (a named spot reachable from the current node).`, isOptional);
 const position = () => p('position', 'OBJECT', '{x, y, z} in metres in the object frame, where on the object.', true);
 const partner = () => p('to', 'STRING', 'Id of the second object the first is joined to.', true);
 
-const skill = (actionType: string, actionDescription: string, actionParameters: ActionParameterDeclaration[], resultDescription?: string): AgvActionDeclaration => ({
+const skill = (
+  actionType: string,
+  actionDescription: string,
+  actionParameters: ActionParameterDeclaration[],
+  resultDescription?: string,
+): AgvActionDeclaration => ({
   actionType,
   actionDescription,
   actionScopes: ['NODE'],
@@ -92,7 +103,12 @@ export const SKILL_ACTIONS: readonly AgvActionDeclaration[] = [
     p('length', 'NUMBER', 'Metres; cut length or cut-off position.', true),
     p('program', 'STRING', 'Robot-side cutting program / path.', true),
   ]),
-  skill('engrave', 'Engrave text into an object.', [object(), p('text', 'STRING', 'Text to engrave.'), p('font', 'STRING', 'Font name.', true), position()]),
+  skill('engrave', 'Engrave text into an object.', [
+    object(),
+    p('text', 'STRING', 'Text to engrave.'),
+    p('font', 'STRING', 'Font name.', true),
+    position(),
+  ]),
 ];
 
 /** Pseudo action type for move queries: parameters `to` (required) and `from` (default: current node). */
@@ -115,7 +131,8 @@ export const QUERY_ACTIONS: readonly AgvActionDeclaration[] = [
     actionDescription: 'Could this robot perform actionType with actionParameters (at nodeId)? Side-effect free.',
     actionScopes: ['INSTANT'],
     actionParameters: queryParameters,
-    resultDescription: 'JSON {"feasible":true,"durationS"?:number} | {"feasible":false,"reason":string,"detail"?:string}',
+    resultDescription:
+      'JSON {"feasible":true,"durationS"?:number} | {"feasible":false,"reason":string,"detail"?:string}',
     blockingTypes: ['NONE'],
   },
   {
@@ -123,7 +140,8 @@ export const QUERY_ACTIONS: readonly AgvActionDeclaration[] = [
     actionDescription: 'How long would actionType with actionParameters (at nodeId) take? Side-effect free.',
     actionScopes: ['INSTANT'],
     actionParameters: queryParameters,
-    resultDescription: 'JSON {"feasible":true,"durationS":number} | {"feasible":false,"reason":string,"detail"?:string}',
+    resultDescription:
+      'JSON {"feasible":true,"durationS":number} | {"feasible":false,"reason":string,"detail"?:string}',
     blockingTypes: ['NONE'],
   },
 ];
@@ -169,13 +187,18 @@ export type QueryAnswer =
 export function queryAnswer(state: Pick<State, 'actionStates'>, actionId: string): QueryAnswer | undefined {
   const s = state.actionStates.find((a) => a.actionId === actionId);
   if (!s) return undefined;
-  if (s.actionStatus === 'FAILED') return { status: 'failed', code: 'query_failed', message: s.resultDescription ?? 'query action FAILED' };
+  if (s.actionStatus === 'FAILED')
+    return { status: 'failed', code: 'query_failed', message: s.resultDescription ?? 'query action FAILED' };
   if (s.actionStatus !== 'FINISHED') return { status: 'pending', actionStatus: s.actionStatus };
   return parseQueryResult(s.resultDescription ?? '');
 }
 
 function parseQueryResult(text: string): QueryAnswer {
-  const bad = (why: string): QueryAnswer => ({ status: 'failed', code: 'invalid_result', message: `${why}: ${text.slice(0, 200)}` });
+  const bad = (why: string): QueryAnswer => ({
+    status: 'failed',
+    code: 'invalid_result',
+    message: `${why}: ${text.slice(0, 200)}`,
+  });
   let v: unknown;
   try {
     v = JSON.parse(text);
@@ -186,7 +209,8 @@ function parseQueryResult(text: string): QueryAnswer {
   const r = v as { feasible?: unknown; durationS?: unknown; reason?: unknown; detail?: unknown };
   if (r.feasible === true) {
     if (r.durationS === undefined) return { status: 'answered', result: { feasible: true } };
-    if (typeof r.durationS !== 'number' || !Number.isFinite(r.durationS) || r.durationS < 0) return bad('durationS must be a number ≥ 0');
+    if (typeof r.durationS !== 'number' || !Number.isFinite(r.durationS) || r.durationS < 0)
+      return bad('durationS must be a number ≥ 0');
     return { status: 'answered', result: { feasible: true, durationS: r.durationS } };
   }
   if (r.feasible === false && typeof r.reason === 'string') {
@@ -196,7 +220,11 @@ function parseQueryResult(text: string): QueryAnswer {
   return bad('expected {"feasible":true,…} or {"feasible":false,"reason":…}');
 }
 
-export type ParameterIssueCode = 'missing_parameter' | 'unknown_parameter' | 'duplicate_parameter' | 'wrong_parameter_type';
+export type ParameterIssueCode =
+  | 'missing_parameter'
+  | 'unknown_parameter'
+  | 'duplicate_parameter'
+  | 'wrong_parameter_type';
 
 export interface ParameterIssue {
   readonly code: ParameterIssueCode;
@@ -226,7 +254,10 @@ function hasType(value: ActionParameterValue, type: ValueDataType): boolean {
  * Checks an action's parameters against its declaration (ours or from a robot's factsheet).
  * The schema cannot do this: it allows any key with any value (PROTOCOL-NOTES §1.9 "gaps").
  */
-export function checkActionParameters(action: Pick<Action, 'actionParameters'>, declaration: Pick<AgvActionDeclaration, 'actionParameters'>): ParameterIssue[] {
+export function checkActionParameters(
+  action: Pick<Action, 'actionParameters'>,
+  declaration: Pick<AgvActionDeclaration, 'actionParameters'>,
+): ParameterIssue[] {
   const issues: ParameterIssue[] = [];
   const declared = new Map((declaration.actionParameters ?? []).map((d) => [d.key, d]));
   const seen = new Set<string>();
@@ -235,10 +266,12 @@ export function checkActionParameters(action: Pick<Action, 'actionParameters'>, 
     seen.add(key);
     const d = declared.get(key);
     if (!d) issues.push({ code: 'unknown_parameter', key, message: `parameter "${key}" is not declared` });
-    else if (!hasType(value, d.valueDataType)) issues.push({ code: 'wrong_parameter_type', key, message: `parameter "${key}" must be ${d.valueDataType}` });
+    else if (!hasType(value, d.valueDataType))
+      issues.push({ code: 'wrong_parameter_type', key, message: `parameter "${key}" must be ${d.valueDataType}` });
   }
   for (const d of declared.values()) {
-    if (!d.isOptional && !seen.has(d.key)) issues.push({ code: 'missing_parameter', key: d.key, message: `parameter "${d.key}" is required` });
+    if (!d.isOptional && !seen.has(d.key))
+      issues.push({ code: 'missing_parameter', key: d.key, message: `parameter "${d.key}" is required` });
   }
   return issues;
 }

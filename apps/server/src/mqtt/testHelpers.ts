@@ -40,7 +40,11 @@ export function recordMessages(client: MqttClient): Received[] {
   return seen;
 }
 
-export function waitForEvent(emitter: MqttClient, event: 'connect' | 'close' | 'offline', timeoutMs = 5000): Promise<void> {
+export function waitForEvent(
+  emitter: MqttClient,
+  event: 'connect' | 'close' | 'offline',
+  timeoutMs = 5000,
+): Promise<void> {
   return new Promise((resolve, reject) => {
     const on = () => {
       clearTimeout(timer);

@@ -7,9 +7,22 @@ import type { MqttTlsOptions } from './client.ts';
  * (else the system's CAs), and a client certificate and key where the broker asks for one.
  * Undefined when no file is given.
  */
-export function readTlsFiles(files: { readonly ca?: string | undefined; readonly cert?: string | undefined; readonly key?: string | undefined }): Result<MqttTlsOptions | undefined> {
+export function readTlsFiles(files: {
+  readonly ca?: string | undefined;
+  readonly cert?: string | undefined;
+  readonly key?: string | undefined;
+}): Result<MqttTlsOptions | undefined> {
   if (!files.ca && !files.cert && !files.key) return { ok: true, value: undefined };
-  if (!!files.cert !== !!files.key) return { ok: false, issues: [{ code: 'tls_incomplete', message: 'a client certificate needs its key: give both --broker-cert and --broker-key' }] };
+  if (!!files.cert !== !!files.key)
+    return {
+      ok: false,
+      issues: [
+        {
+          code: 'tls_incomplete',
+          message: 'a client certificate needs its key: give both --broker-cert and --broker-key',
+        },
+      ],
+    };
   const issues: CoreIssue[] = [];
   const read = (path: string | undefined, what: string) => {
     if (!path) return undefined;

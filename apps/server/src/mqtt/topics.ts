@@ -6,14 +6,23 @@ import type { RobotId, VdaTopic } from './vda5050Types.ts';
 export const DEFAULT_INTERFACE_NAME = 'uagv';
 export const DEFAULT_MAJOR_VERSION = 'v2';
 
-export const VDA_TOPICS = ['order', 'instantActions', 'state', 'connection', 'factsheet', 'visualization'] as const satisfies readonly VdaTopic[];
+export const VDA_TOPICS = [
+  'order',
+  'instantActions',
+  'state',
+  'connection',
+  'factsheet',
+  'visualization',
+] as const satisfies readonly VdaTopic[];
 
 /**
  * Publish settings per topic (2.1 §6.2 table). QoS 0 everywhere except the connection topic: the
  * fleet side resends an order until `state` reflects it, which QoS 1 would not replace anyway
  * (a PUBACK only proves the broker has it, not the robot).
  */
-export const TOPIC_PUBLISH: Readonly<Record<VdaTopic, { readonly qos: 0 | 1; readonly retain: boolean; readonly from: 'fleet' | 'robot' }>> = {
+export const TOPIC_PUBLISH: Readonly<
+  Record<VdaTopic, { readonly qos: 0 | 1; readonly retain: boolean; readonly from: 'fleet' | 'robot' }>
+> = {
   order: { qos: 0, retain: false, from: 'fleet' },
   instantActions: { qos: 0, retain: false, from: 'fleet' },
   state: { qos: 0, retain: false, from: 'robot' },
@@ -38,8 +47,10 @@ export type TopicParseResult =
 
 /** Why a robot id cannot be used in a topic, or undefined if it can. */
 export function robotIdProblem(robot: RobotId): string | undefined {
-  if (!LEVEL_RE.test(robot.manufacturer)) return `manufacturer "${robot.manufacturer}" must be non-empty without / + # $`;
-  if (!SERIAL_RE.test(robot.serialNumber)) return `serialNumber "${robot.serialNumber}" may only use A-Z a-z 0-9 _ . : -`;
+  if (!LEVEL_RE.test(robot.manufacturer))
+    return `manufacturer "${robot.manufacturer}" must be non-empty without / + # $`;
+  if (!SERIAL_RE.test(robot.serialNumber))
+    return `serialNumber "${robot.serialNumber}" may only use A-Z a-z 0-9 _ . : -`;
   return undefined;
 }
 
@@ -65,7 +76,11 @@ export function topicFilter(
 
 export function parseTopic(topic: string, options: TopicOptions = {}): TopicParseResult {
   const { interfaceName = DEFAULT_INTERFACE_NAME, majorVersion = DEFAULT_MAJOR_VERSION } = options;
-  const fail = (why: string): TopicParseResult => ({ ok: false, code: 'unknown_topic', message: `${why}: "${topic.slice(0, 200)}"` });
+  const fail = (why: string): TopicParseResult => ({
+    ok: false,
+    code: 'unknown_topic',
+    message: `${why}: "${topic.slice(0, 200)}"`,
+  });
   const levels = topic.split('/');
   if (levels.length < 5) return fail('expected <interfaceName>/<majorVersion>/<manufacturer>/<serialNumber>/<topic>');
   const [major, manufacturer, serialNumber, leaf] = levels.slice(-4) as [string, string, string, string];

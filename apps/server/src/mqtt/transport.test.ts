@@ -113,12 +113,18 @@ describe.each(brokers)('MQTT transport on $name', ({ start }) => {
     await fleet.subscribeAsync(topic, { qos: 1 });
     const first = await sawOnline;
     expect(first.packet.retain).toBe(true); // retained copy, sent because we subscribed after the publish
-    expect(validateIncoming(first.topic, first.payload)).toMatchObject({ ok: true, message: { connectionState: 'ONLINE' } });
+    expect(validateIncoming(first.topic, first.payload)).toMatchObject({
+      ok: true,
+      message: { connectionState: 'ONLINE' },
+    });
 
     const sawWill = waitForMessage(fleet, (m) => m.topic === topic);
     agv.stream.destroy(); // no DISCONNECT packet: the broker must publish the will
     const will = await sawWill;
-    expect(validateIncoming(will.topic, will.payload)).toMatchObject({ ok: true, message: { connectionState: 'CONNECTIONBROKEN' } });
+    expect(validateIncoming(will.topic, will.payload)).toMatchObject({
+      ok: true,
+      message: { connectionState: 'CONNECTIONBROKEN' },
+    });
 
     // The will replaced the retained ONLINE for anyone subscribing later.
     const late = await connect();
@@ -126,7 +132,10 @@ describe.each(brokers)('MQTT transport on $name', ({ start }) => {
     await late.subscribeAsync(topic, { qos: 1 });
     const retained = await sawRetained;
     expect(retained.packet.retain).toBe(true);
-    expect(validateIncoming(retained.topic, retained.payload)).toMatchObject({ ok: true, message: { connectionState: 'CONNECTIONBROKEN' } });
+    expect(validateIncoming(retained.topic, retained.payload)).toMatchObject({
+      ok: true,
+      message: { connectionState: 'CONNECTIONBROKEN' },
+    });
   });
 
   it('shows a retained factsheet to a subscriber that arrives later', async () => {
@@ -147,7 +156,9 @@ describe.each(brokers)('MQTT transport on $name', ({ start }) => {
     const m = await got;
     expect(m.packet.retain).toBe(true);
     const r = validateIncoming(m.topic, m.payload);
-    expect(r.ok && r.topic === 'factsheet' && r.message.protocolFeatures.agvActions.map((a) => a.actionType)).toContain('glue');
+    expect(r.ok && r.topic === 'factsheet' && r.message.protocolFeatures.agvActions.map((a) => a.actionType)).toContain(
+      'glue',
+    );
   });
 
   it('rejects a connection to a closed port with connection_refused', async () => {
@@ -157,7 +168,9 @@ describe.each(brokers)('MQTT transport on $name', ({ start }) => {
         s.close(() => resolve(p));
       });
     });
-    await expect(connectMqtt(`mqtt://127.0.0.1:${port}`, { connectTimeout: 3000 })).rejects.toMatchObject({ code: 'connection_refused' });
+    await expect(connectMqtt(`mqtt://127.0.0.1:${port}`, { connectTimeout: 3000 })).rejects.toMatchObject({
+      code: 'connection_refused',
+    });
   });
 });
 
@@ -176,7 +189,9 @@ describe('embedded broker lifecycle and auth', () => {
         const s = net.createServer().once('error', reject);
         s.listen(broker.port, '127.0.0.1', () => s.close(() => resolve()));
       });
-      await expect(connectMqtt(broker.url, { connectTimeout: 3000 })).rejects.toMatchObject({ code: 'connection_refused' });
+      await expect(connectMqtt(broker.url, { connectTimeout: 3000 })).rejects.toMatchObject({
+        code: 'connection_refused',
+      });
     } finally {
       await c.endAsync(true);
       half.destroy();
@@ -198,7 +213,9 @@ describe('embedded broker lifecycle and auth', () => {
       const b = await connectMqtt(broker.url.replace('mqtt://', 'mqtt://arm-01:s3cret@'), { reconnectPeriod: 0 });
       expect(a.connected && b.connected).toBe(true);
       await Promise.all([a.endAsync(), b.endAsync()]);
-      const err = await connectMqtt(broker.url, { username: 'arm-01', password: 'nope', reconnectPeriod: 0 }).catch((e: unknown) => e);
+      const err = await connectMqtt(broker.url, { username: 'arm-01', password: 'nope', reconnectPeriod: 0 }).catch(
+        (e: unknown) => e,
+      );
       expect(err).toBeInstanceOf(MqttConnectError);
       expect(err).toMatchObject({ code: 'bad_credentials' });
     } finally {
@@ -224,12 +241,31 @@ describe('mqtts:// with ca/cert/key', () => {
   beforeAll(async () => {
     // Self-signed cert valid for 127.0.0.1, used as server cert, client cert and CA.
     try {
-      execFileSync('openssl', [
-        'req', '-x509', '-newkey', 'rsa:2048', '-nodes', '-days', '1', '-subj', '/CN=127.0.0.1',
-        '-addext', 'subjectAltName=IP:127.0.0.1', '-keyout', join(dir, 'key.pem'), '-out', join(dir, 'cert.pem'),
-      ], { stdio: 'pipe', timeout: 20_000 });
+      execFileSync(
+        'openssl',
+        [
+          'req',
+          '-x509',
+          '-newkey',
+          'rsa:2048',
+          '-nodes',
+          '-days',
+          '1',
+          '-subj',
+          '/CN=127.0.0.1',
+          '-addext',
+          'subjectAltName=IP:127.0.0.1',
+          '-keyout',
+          join(dir, 'key.pem'),
+          '-out',
+          join(dir, 'cert.pem'),
+        ],
+        { stdio: 'pipe', timeout: 20_000 },
+      );
     } catch (err) {
-      throw new Error(`openssl is needed to create a test certificate (apt-get install openssl): ${(err as Error).message}`);
+      throw new Error(
+        `openssl is needed to create a test certificate (apt-get install openssl): ${(err as Error).message}`,
+      );
     }
     cert = readFileSync(join(dir, 'cert.pem'), 'utf8');
     key = readFileSync(join(dir, 'key.pem'), 'utf8');
@@ -262,7 +298,9 @@ describe('mqtts:// with ca/cert/key', () => {
   });
 
   it('refuses an untrusted server certificate with tls_error', async () => {
-    await expect(connectMqtt(`mqtts://127.0.0.1:${port}`, { reconnectPeriod: 0, connectTimeout: 5000 })).rejects.toMatchObject({ code: 'tls_error' });
+    await expect(
+      connectMqtt(`mqtts://127.0.0.1:${port}`, { reconnectPeriod: 0, connectTimeout: 5000 }),
+    ).rejects.toMatchObject({ code: 'tls_error' });
   });
 });
 
@@ -281,7 +319,10 @@ describe('Mosquitto harness', () => {
       const pub = await connectMqtt(m.url, { reconnectPeriod: 0 });
       // The automatic resubscribe races with this publisher; repeat until it lands (bounded by `got`).
       let received = false;
-      void got.then(() => (received = true), () => {});
+      void got.then(
+        () => (received = true),
+        () => {},
+      );
       while (!received) {
         await pub.publishAsync('uagv/v2/KIT/restart/state', 'hello', { qos: 1 });
         await Promise.race([got, sleep(100)]);

@@ -32,7 +32,12 @@ export interface SchemaIssue {
 }
 
 export type ValidMessage = {
-  [T in VdaTopic]: { readonly ok: true; readonly robot: RobotId; readonly topic: T; readonly message: TopicMessageMap[T] };
+  [T in VdaTopic]: {
+    readonly ok: true;
+    readonly robot: RobotId;
+    readonly topic: T;
+    readonly message: TopicMessageMap[T];
+  };
 }[VdaTopic];
 
 export interface ValidationFailure {
@@ -77,7 +82,11 @@ function patchSchemas(topic: VdaTopic, schema: JsonObject): JsonObject {
     const agvAction = at(schema, 'properties', 'protocolFeatures', 'properties', 'agvActions', 'items', 'properties');
     const bt = at(agvAction, 'blockingTypes');
     if (bt['type'] === 'array' && Array.isArray(bt['enum'])) {
-      agvAction['blockingTypes'] = { type: 'array', description: bt['description'], items: { type: 'string', enum: bt['enum'] } };
+      agvAction['blockingTypes'] = {
+        type: 'array',
+        description: bt['description'],
+        items: { type: 'string', enum: bt['enum'] },
+      };
     }
   }
   return schema;
@@ -129,7 +138,11 @@ function codeFor(error: ErrorObject): ValidationErrorCode {
 export function checkMessage(topic: VdaTopic, value: unknown): ValidationFailure | undefined {
   const validate = validators[topic];
   if (validate(value)) return undefined;
-  const issues = (validate.errors ?? []).map((e) => ({ path: e.instancePath || '/', keyword: e.keyword, message: e.message ?? e.keyword }));
+  const issues = (validate.errors ?? []).map((e) => ({
+    path: e.instancePath || '/',
+    keyword: e.keyword,
+    message: e.message ?? e.keyword,
+  }));
   const first = validate.errors?.[0];
   const code = first ? codeFor(first) : 'invalid_value';
   return fail(code, `${topic}: ${issues.map((i) => `${i.path} ${i.message}`).join('; ')}`, issues);
@@ -140,7 +153,8 @@ export function validateIncoming(topic: string, payload: Buffer, options: Valida
   try {
     const max = options.maxPayloadBytes ?? DEFAULT_MAX_PAYLOAD_BYTES;
     // Before decoding: a hostile or broken robot must not make us parse megabytes.
-    if (payload.byteLength > max) return fail('payload_too_large', `payload is ${payload.byteLength} bytes, limit ${max}`);
+    if (payload.byteLength > max)
+      return fail('payload_too_large', `payload is ${payload.byteLength} bytes, limit ${max}`);
 
     const parsed = parseTopic(topic, options);
     if (!parsed.ok) return fail(parsed.code, parsed.message);
@@ -159,11 +173,20 @@ export function validateIncoming(topic: string, payload: Buffer, options: Valida
     // The schema has passed, so header fields are strings where present (visualization may omit them).
     const message = value as { manufacturer?: string; serialNumber?: string; version?: string };
     const { manufacturer, serialNumber } = parsed.robot;
-    if ((message.manufacturer ?? manufacturer) !== manufacturer || (message.serialNumber ?? serialNumber) !== serialNumber) {
-      return fail('topic_mismatch', `payload says ${message.manufacturer}/${message.serialNumber}, topic says ${manufacturer}/${serialNumber}`);
+    if (
+      (message.manufacturer ?? manufacturer) !== manufacturer ||
+      (message.serialNumber ?? serialNumber) !== serialNumber
+    ) {
+      return fail(
+        'topic_mismatch',
+        `payload says ${message.manufacturer}/${message.serialNumber}, topic says ${manufacturer}/${serialNumber}`,
+      );
     }
     if (message.version !== undefined && !/^2\.\d+\.\d+$/.test(message.version)) {
-      return fail('unsupported_version', `version "${message.version}" is not 2.x.y (validated against the 2.1.0 schemas)`);
+      return fail(
+        'unsupported_version',
+        `version "${message.version}" is not 2.x.y (validated against the 2.1.0 schemas)`,
+      );
     }
     return { ok: true, robot: parsed.robot, topic: parsed.topic, message } as ValidMessage;
   } catch (err) {

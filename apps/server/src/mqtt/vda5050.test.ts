@@ -100,7 +100,12 @@ describe('validateIncoming', () => {
 
   it('accepts a visualization message without the optional header fields', () => {
     const message = { agvPosition: samples.visualization.agvPosition! };
-    expect(validateIncoming(buildTopic(robot, 'visualization'), buf(message))).toEqual({ ok: true, robot, topic: 'visualization', message });
+    expect(validateIncoming(buildTopic(robot, 'visualization'), buf(message))).toEqual({
+      ok: true,
+      robot,
+      topic: 'visualization',
+      message,
+    });
   });
 
   it('accepts PAUSED (missing from the 2.1.0 schema enum, listed in the text)', () => {
@@ -111,7 +116,10 @@ describe('validateIncoming', () => {
   it('accepts factsheet blockingTypes arrays and still checks their items', () => {
     const bad = structuredClone(samples.factsheet);
     bad.protocolFeatures.agvActions[0]!.blockingTypes = ['HARD', 'SOMETIMES' as 'HARD'];
-    expect(validateIncoming(buildTopic(robot, 'factsheet'), buf(bad))).toMatchObject({ ok: false, code: 'invalid_value' });
+    expect(validateIncoming(buildTopic(robot, 'factsheet'), buf(bad))).toMatchObject({
+      ok: false,
+      code: 'invalid_value',
+    });
   });
 
   it('rejects a message of the wrong kind (connection on the state topic) as missing_field', () => {
@@ -121,17 +129,30 @@ describe('validateIncoming', () => {
   });
 
   it('rejects wrong types as wrong_type', () => {
-    expect(validateIncoming(buildTopic(robot, 'order'), buf({ ...samples.order, headerId: '7' }))).toMatchObject({ ok: false, code: 'wrong_type' });
-    expect(validateIncoming(buildTopic(robot, 'state'), buf({ ...samples.state, driving: 'no' }))).toMatchObject({ ok: false, code: 'wrong_type' });
-    expect(validateIncoming(buildTopic(robot, 'state'), buf([samples.state]))).toMatchObject({ ok: false, code: 'wrong_type' });
+    expect(validateIncoming(buildTopic(robot, 'order'), buf({ ...samples.order, headerId: '7' }))).toMatchObject({
+      ok: false,
+      code: 'wrong_type',
+    });
+    expect(validateIncoming(buildTopic(robot, 'state'), buf({ ...samples.state, driving: 'no' }))).toMatchObject({
+      ok: false,
+      code: 'wrong_type',
+    });
+    expect(validateIncoming(buildTopic(robot, 'state'), buf([samples.state]))).toMatchObject({
+      ok: false,
+      code: 'wrong_type',
+    });
   });
 
   it('rejects out-of-enum values and bad timestamps as invalid_value', () => {
-    expect(validateIncoming(buildTopic(robot, 'connection'), buf({ ...samples.connection, connectionState: 'BROKEN' }))).toMatchObject({
+    expect(
+      validateIncoming(buildTopic(robot, 'connection'), buf({ ...samples.connection, connectionState: 'BROKEN' })),
+    ).toMatchObject({
       ok: false,
       code: 'invalid_value',
     });
-    expect(validateIncoming(buildTopic(robot, 'connection'), buf({ ...samples.connection, timestamp: 'yesterday' }))).toMatchObject({
+    expect(
+      validateIncoming(buildTopic(robot, 'connection'), buf({ ...samples.connection, timestamp: 'yesterday' })),
+    ).toMatchObject({
       ok: false,
       code: 'invalid_value',
     });
@@ -141,33 +162,58 @@ describe('validateIncoming', () => {
     // Not JSON at all: proves the size check runs first.
     const r = validateIncoming(buildTopic(robot, 'state'), Buffer.alloc(1024 * 1024, 0x7b));
     expect(r).toMatchObject({ ok: false, code: 'payload_too_large' });
-    expect(validateIncoming(buildTopic(robot, 'state'), buf(samples.state), { maxPayloadBytes: 100 })).toMatchObject({ code: 'payload_too_large' });
+    expect(validateIncoming(buildTopic(robot, 'state'), buf(samples.state), { maxPayloadBytes: 100 })).toMatchObject({
+      code: 'payload_too_large',
+    });
   });
 
-  it.each([['{"headerId": 1,'], ['not json'], ['\u0000'], ['{"a":1}{"b":2}']])('rejects malformed JSON %j as invalid_json', (text) => {
-    expect(validateIncoming(buildTopic(robot, 'state'), Buffer.from(text))).toMatchObject({ ok: false, code: 'invalid_json' });
-  });
+  it.each([['{"headerId": 1,'], ['not json'], ['\u0000'], ['{"a":1}{"b":2}']])(
+    'rejects malformed JSON %j as invalid_json',
+    (text) => {
+      expect(validateIncoming(buildTopic(robot, 'state'), Buffer.from(text))).toMatchObject({
+        ok: false,
+        code: 'invalid_json',
+      });
+    },
+  );
 
   it('rejects invalid UTF-8 as invalid_json', () => {
-    expect(validateIncoming(buildTopic(robot, 'state'), Buffer.from([0x22, 0xff, 0xfe, 0x22]))).toMatchObject({ ok: false, code: 'invalid_json' });
+    expect(validateIncoming(buildTopic(robot, 'state'), Buffer.from([0x22, 0xff, 0xfe, 0x22]))).toMatchObject({
+      ok: false,
+      code: 'invalid_json',
+    });
   });
 
   it('rejects an unknown topic layout as unknown_topic', () => {
-    expect(validateIncoming('uagv/v2/KIT/state', buf(samples.state))).toMatchObject({ ok: false, code: 'unknown_topic' });
-    expect(validateIncoming('uagv/v2/KIT/arm-01/telemetry', buf(samples.state))).toMatchObject({ ok: false, code: 'unknown_topic' });
+    expect(validateIncoming('uagv/v2/KIT/state', buf(samples.state))).toMatchObject({
+      ok: false,
+      code: 'unknown_topic',
+    });
+    expect(validateIncoming('uagv/v2/KIT/arm-01/telemetry', buf(samples.state))).toMatchObject({
+      ok: false,
+      code: 'unknown_topic',
+    });
   });
 
   it('reports an empty payload (retained message cleared) as empty_payload', () => {
-    expect(validateIncoming(buildTopic(robot, 'factsheet'), Buffer.alloc(0))).toMatchObject({ ok: false, code: 'empty_payload' });
+    expect(validateIncoming(buildTopic(robot, 'factsheet'), Buffer.alloc(0))).toMatchObject({
+      ok: false,
+      code: 'empty_payload',
+    });
   });
 
   it('rejects a payload whose header names another robot as topic_mismatch', () => {
-    const r = validateIncoming(buildTopic({ manufacturer: 'KIT', serialNumber: 'arm-02' }, 'state'), buf(samples.state));
+    const r = validateIncoming(
+      buildTopic({ manufacturer: 'KIT', serialNumber: 'arm-02' }, 'state'),
+      buf(samples.state),
+    );
     expect(r).toMatchObject({ ok: false, code: 'topic_mismatch' });
   });
 
   it('rejects a non-2.x version as unsupported_version', () => {
-    expect(validateIncoming(buildTopic(robot, 'connection'), buf({ ...samples.connection, version: '3.0.0' }))).toMatchObject({
+    expect(
+      validateIncoming(buildTopic(robot, 'connection'), buf({ ...samples.connection, version: '3.0.0' })),
+    ).toMatchObject({
       ok: false,
       code: 'unsupported_version',
     });
@@ -195,7 +241,20 @@ describe('skills and queries', () => {
 
   it('declares every skill the brief lists, valid as factsheet agvActions', () => {
     expect(SKILL_ACTIONS.map((a) => a.actionType).sort()).toEqual(
-      ['grab', 'store', 'place', 'paint', 'glue', 'inspect', 'magnetize', 'press', 'drill', 'screw', 'cut', 'engrave'].sort(),
+      [
+        'grab',
+        'store',
+        'place',
+        'paint',
+        'glue',
+        'inspect',
+        'magnetize',
+        'press',
+        'drill',
+        'screw',
+        'cut',
+        'engrave',
+      ].sort(),
     );
     expect(checkMessage('factsheet', samples.factsheet)).toBeUndefined();
   });
@@ -208,24 +267,44 @@ describe('skills and queries', () => {
     const end = rest.slice(1).search(/\n {0,4}\S/);
     return end < 0 ? rest : rest.slice(0, end + 1);
   };
-  const jsonType = { BOOL: 'boolean', NUMBER: 'number', FLOAT: 'number', INTEGER: 'integer', STRING: 'string', OBJECT: '', ARRAY: 'array' } as const;
+  const jsonType = {
+    BOOL: 'boolean',
+    NUMBER: 'number',
+    FLOAT: 'number',
+    INTEGER: 'integer',
+    STRING: 'string',
+    OBJECT: '',
+    ARRAY: 'array',
+  } as const;
 
   it('asyncapi.yaml documents the same actions, parameters, types and required sets as skills.ts', () => {
     const entries = [
-      ...[...SKILL_ACTIONS, ...QUERY_ACTIONS].map((a) => ({ block: `${a.actionType}Action`, type: a.actionType as string | undefined, params: a.actionParameters ?? [] })),
+      ...[...SKILL_ACTIONS, ...QUERY_ACTIONS].map((a) => ({
+        block: `${a.actionType}Action`,
+        type: a.actionType as string | undefined,
+        params: a.actionParameters ?? [],
+      })),
       { block: 'moveQuery', type: undefined, params: MOVE_QUERY_PARAMETERS },
     ];
     for (const { block, type, params } of entries) {
       const text = schemaBlock(block);
       if (type) expect(text, block).toContain(`actionType: { const: ${type} }`);
       const listed = [...text.matchAll(/^\s+- \$ref: '#\/components\/schemas\/param_(\w+)'$/gm)].map((m) => m[1]);
-      const required = [...text.matchAll(/contains: \{ \$ref: '#\/components\/schemas\/param_(\w+)' \}/g)].map((m) => m[1]);
+      const required = [...text.matchAll(/contains: \{ \$ref: '#\/components\/schemas\/param_(\w+)' \}/g)].map(
+        (m) => m[1],
+      );
       expect(listed.sort(), `${block} parameters`).toEqual(params.map((p) => p.key).sort());
-      expect(required.sort(), `${block} required parameters`).toEqual(params.filter((p) => !p.isOptional).map((p) => p.key).sort());
+      expect(required.sort(), `${block} required parameters`).toEqual(
+        params
+          .filter((p) => !p.isOptional)
+          .map((p) => p.key)
+          .sort(),
+      );
       for (const p of params) {
         const param = schemaBlock(`param_${p.key}`);
         expect(param, `param_${p.key}`).toContain(`'[${p.valueDataType}]`);
-        if (jsonType[p.valueDataType]) expect(param, `param_${p.key}`).toContain(`value: { type: ${jsonType[p.valueDataType]}`);
+        if (jsonType[p.valueDataType])
+          expect(param, `param_${p.key}`).toContain(`value: { type: ${jsonType[p.valueDataType]}`);
       }
     }
     for (const t of VDA_TOPICS) expect(asyncapi).toContain(`address: uagv/v2/{manufacturer}/{serialNumber}/${t}\n`);
@@ -233,22 +312,50 @@ describe('skills and queries', () => {
 
   it('checks action parameters against a declaration', () => {
     const paint = SKILL_ACTIONS.find((a) => a.actionType === 'paint')!;
-    expect(checkActionParameters({ actionParameters: [{ key: 'object', value: 'p1' }, { key: 'colour', value: 'red' }] }, paint)).toEqual([]);
+    expect(
+      checkActionParameters(
+        {
+          actionParameters: [
+            { key: 'object', value: 'p1' },
+            { key: 'colour', value: 'red' },
+          ],
+        },
+        paint,
+      ),
+    ).toEqual([]);
     const issues = checkActionParameters(
-      { actionParameters: [{ key: 'object', value: 3 }, { key: 'coats', value: 1.5 }, { key: 'gloss', value: true }, { key: 'object', value: 'p' }] },
+      {
+        actionParameters: [
+          { key: 'object', value: 3 },
+          { key: 'coats', value: 1.5 },
+          { key: 'gloss', value: true },
+          { key: 'object', value: 'p' },
+        ],
+      },
       paint,
     );
     expect(issues.map((i) => `${i.code}:${i.key}`).sort()).toEqual(
-      ['duplicate_parameter:object', 'missing_parameter:colour', 'unknown_parameter:gloss', 'wrong_parameter_type:coats', 'wrong_parameter_type:object'].sort(),
+      [
+        'duplicate_parameter:object',
+        'missing_parameter:colour',
+        'unknown_parameter:gloss',
+        'wrong_parameter_type:coats',
+        'wrong_parameter_type:object',
+      ].sort(),
     );
   });
 
   it('correlates canPerform / estimateDuration answers by actionId', () => {
-    const ask = queryAction('estimateDuration', { actionType: 'move', actionParameters: [{ key: 'to', value: 'station-b' }] });
+    const ask = queryAction('estimateDuration', {
+      actionType: 'move',
+      actionParameters: [{ key: 'to', value: 'station-b' }],
+    });
     expect(ask).toMatchObject({ actionType: 'estimateDuration', blockingType: 'NONE' });
     expect(ask.actionId).toMatch(/^[0-9a-f-]{36}$/);
     const state = (actionStatus: 'RUNNING' | 'FINISHED' | 'FAILED', resultDescription?: string) => ({
-      actionStates: [{ actionId: ask.actionId, actionStatus, ...(resultDescription === undefined ? {} : { resultDescription }) }],
+      actionStates: [
+        { actionId: ask.actionId, actionStatus, ...(resultDescription === undefined ? {} : { resultDescription }) },
+      ],
     });
     expect(queryAnswer({ actionStates: [] }, ask.actionId)).toBeUndefined();
     expect(queryAnswer(state('RUNNING'), ask.actionId)).toEqual({ status: 'pending', actionStatus: 'RUNNING' });
@@ -260,7 +367,10 @@ describe('skills and queries', () => {
       status: 'answered',
       result: { feasible: false, reason: 'out_of_reach' },
     });
-    expect(queryAnswer(state('FINISHED', 'yes'), ask.actionId)).toMatchObject({ status: 'failed', code: 'invalid_result' });
+    expect(queryAnswer(state('FINISHED', 'yes'), ask.actionId)).toMatchObject({
+      status: 'failed',
+      code: 'invalid_result',
+    });
     expect(queryAnswer(state('FAILED'), ask.actionId)).toMatchObject({ status: 'failed', code: 'query_failed' });
     // The answer in the sample state message survives a round trip through validation.
     const r = validateIncoming(buildTopic(robot, 'state'), buf(samples.state));

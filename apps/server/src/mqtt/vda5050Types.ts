@@ -202,7 +202,13 @@ export interface State extends Header {
   velocity?: Velocity;
   loads?: Load[];
   actionStates: ActionState[];
-  batteryState: { batteryCharge: number; batteryVoltage?: number; batteryHealth?: number; charging: boolean; reach?: number };
+  batteryState: {
+    batteryCharge: number;
+    batteryVoltage?: number;
+    batteryHealth?: number;
+    charging: boolean;
+    reach?: number;
+  };
   errors: VdaError[];
   information?: Info[];
   safetyState: { eStop: 'AUTOACK' | 'MANUAL' | 'REMOTE' | 'NONE'; fieldViolation: boolean };
@@ -266,7 +272,12 @@ export interface Factsheet {
   protocolLimits: {
     maxStringLens: Loose;
     maxArrayLens: Loose;
-    timing: { minOrderInterval: number; minStateInterval: number; defaultStateInterval?: number; visualizationInterval?: number };
+    timing: {
+      minOrderInterval: number;
+      minStateInterval: number;
+      defaultStateInterval?: number;
+      visualizationInterval?: number;
+    };
   };
   protocolFeatures: {
     optionalParameters: Array<{ parameter: string; support: 'SUPPORTED' | 'REQUIRED'; description?: string }>;

@@ -107,8 +107,9 @@ export async function evaluateEngine(
     if (ex.entities !== undefined) {
       const gold = new Set(ex.entities.map(entityKey));
       const found = new Set(parse.entities.map(entityKey));
-      for (const k of found) if (gold.has(k)) tp++;
-      else fp++;
+      for (const k of found)
+        if (gold.has(k)) tp++;
+        else fp++;
       for (const k of gold) if (!found.has(k)) fn++;
     }
   }

@@ -28,6 +28,8 @@ export function loadHeldOutScenario(dir: string, name = dir.split('/').filter(Bo
 }
 
 /** Both bundled scenarios, from the repository's models folder. */
-export function bundledHeldOutScenarios(modelsDir = new URL('../../../../models/', import.meta.url).pathname): HeldOutScenario[] {
+export function bundledHeldOutScenarios(
+  modelsDir = new URL('../../../../models/', import.meta.url).pathname,
+): HeldOutScenario[] {
   return BUNDLED_SCENARIOS.map((name) => loadHeldOutScenario(join(modelsDir, name), name));
 }

@@ -8,13 +8,24 @@ export interface RasaParseResult {
   readonly text: string;
   readonly intent?: { readonly name: string; readonly confidence: number } | null;
   readonly intent_ranking?: readonly { readonly name: string; readonly confidence: number }[];
-  readonly entities?: readonly { readonly entity: string; readonly start: number; readonly end: number; readonly value: unknown; readonly confidence_entity?: number | null }[];
+  readonly entities?: readonly {
+    readonly entity: string;
+    readonly start: number;
+    readonly end: number;
+    readonly value: unknown;
+    readonly confidence_entity?: number | null;
+  }[];
 }
 
 /** Rasa's result as ours: `end` is exclusive in both; a missing entity confidence counts as 1. */
 export function fromRasa(result: RasaParseResult, lang: string): NluParse {
-  const ranking = (result.intent_ranking ?? (result.intent ? [result.intent] : [])).filter((r) => r.name !== 'nlu_fallback').map((r) => ({ name: r.name, confidence: r.confidence }));
-  const top = result.intent && result.intent.name !== 'nlu_fallback' ? { name: result.intent.name, confidence: result.intent.confidence } : null;
+  const ranking = (result.intent_ranking ?? (result.intent ? [result.intent] : []))
+    .filter((r) => r.name !== 'nlu_fallback')
+    .map((r) => ({ name: r.name, confidence: r.confidence }));
+  const top =
+    result.intent && result.intent.name !== 'nlu_fallback'
+      ? { name: result.intent.name, confidence: result.intent.confidence }
+      : null;
   const entities: ParsedEntity[] = (result.entities ?? []).map((e) => ({
     entity: e.entity,
     value: typeof e.value === 'string' ? e.value : JSON.stringify(e.value),
@@ -44,12 +55,24 @@ export class RasaHttpEngine implements NluEngine {
       if (!url) continue;
       const files = exportRasa(corpus).files;
       const pick = (suffix: string) => Object.entries(files).find(([p]) => p.endsWith(suffix))?.[1] ?? '';
-      const data = { ...(yaml.load(pick('config.yml')) as object), ...(yaml.load(pick('domain.yml')) as object), ...(yaml.load(pick('nlu.yml')) as object) };
-      const trained = await fetch(`${url}/model/train${this.#query()}`, { method: 'POST', headers: { 'content-type': 'application/yaml' }, body: yaml.dump(data) });
+      const data = {
+        ...(yaml.load(pick('config.yml')) as object),
+        ...(yaml.load(pick('domain.yml')) as object),
+        ...(yaml.load(pick('nlu.yml')) as object),
+      };
+      const trained = await fetch(`${url}/model/train${this.#query()}`, {
+        method: 'POST',
+        headers: { 'content-type': 'application/yaml' },
+        body: yaml.dump(data),
+      });
       if (!trained.ok) throw new Error(`Rasa ${url} could not train: ${trained.status} ${await trained.text()}`);
       const model = trained.headers.get('filename');
       if (model) {
-        const loaded = await fetch(`${url}/model${this.#query()}`, { method: 'PUT', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ model_file: `models/${model}` }) });
+        const loaded = await fetch(`${url}/model${this.#query()}`, {
+          method: 'PUT',
+          headers: { 'content-type': 'application/json' },
+          body: JSON.stringify({ model_file: `models/${model}` }),
+        });
         if (!loaded.ok) throw new Error(`Rasa ${url} could not load ${model}: ${loaded.status}`);
       }
     }
@@ -58,7 +81,11 @@ export class RasaHttpEngine implements NluEngine {
   async parse(text: string, lang: string): Promise<NluParse> {
     const url = this.urls[lang] ?? this.urls[lang.slice(0, 2)];
     if (!url) return { text, lang, intent: null, ranking: [], entities: [] };
-    const res = await fetch(`${url}/model/parse${this.#query()}`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text }) });
+    const res = await fetch(`${url}/model/parse${this.#query()}`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ text }),
+    });
     if (!res.ok) throw new Error(`Rasa ${url} answered ${res.status}`);
     return fromRasa((await res.json()) as RasaParseResult, lang);
   }
@@ -75,7 +102,19 @@ export interface MixInterpretResult {
     readonly singleIntentInterpretation?: {
       readonly intent: string;
       readonly confidence: number;
-      readonly entities?: Readonly<Record<string, { readonly entities?: readonly { readonly textRange?: { readonly startIndex: number; readonly endIndex: number }; readonly confidence?: number; readonly stringValue?: string; readonly literal?: string }[] }>>;
+      readonly entities?: Readonly<
+        Record<
+          string,
+          {
+            readonly entities?: readonly {
+              readonly textRange?: { readonly startIndex: number; readonly endIndex: number };
+              readonly confidence?: number;
+              readonly stringValue?: string;
+              readonly literal?: string;
+            }[];
+          }
+        >
+      >;
     };
   }[];
 }
@@ -86,15 +125,26 @@ export interface MixInterpretResult {
  * as a map keyed by entity name; an empty `stringValue` (freeform) falls back to the literal.
  */
 export function fromMix(result: MixInterpretResult, lang: string): NluParse {
-  const interpretations = (result.interpretations ?? []).flatMap((i) => (i.singleIntentInterpretation ? [i.singleIntentInterpretation] : []));
-  const ranking = interpretations.filter((i) => i.intent !== 'NO_MATCH').map((i) => ({ name: i.intent, confidence: i.confidence }));
+  const interpretations = (result.interpretations ?? []).flatMap((i) =>
+    i.singleIntentInterpretation ? [i.singleIntentInterpretation] : [],
+  );
+  const ranking = interpretations
+    .filter((i) => i.intent !== 'NO_MATCH')
+    .map((i) => ({ name: i.intent, confidence: i.confidence }));
   const best = interpretations[0];
   const entities: ParsedEntity[] = [];
   for (const [name, list] of Object.entries(best?.entities ?? {})) {
     for (const e of list.entities ?? []) {
       const start = e.textRange?.startIndex ?? 0;
       const end = e.textRange?.endIndex ?? start;
-      entities.push({ entity: name, value: e.stringValue || e.literal || result.literal.slice(start, end), start, end, text: result.literal.slice(start, end), confidence: e.confidence ?? 1 });
+      entities.push({
+        entity: name,
+        value: e.stringValue || e.literal || result.literal.slice(start, end),
+        start,
+        end,
+        text: result.literal.slice(start, end),
+        confidence: e.confidence ?? 1,
+      });
     }
   }
   return { text: result.literal, lang, intent: ranking[0] ?? null, ranking, entities };

@@ -3,7 +3,16 @@
 // clear-winner rule) and the argument extraction with grounding (§5.2.5), so that "intent right after
 // rejection" and "arguments right" are what the dialogue would do, for any engine behind `NluEngine`
 // (embedded, the nearest-neighbour baseline, Rasa over HTTP).
-import { confidenceBand, EMPTY_MEMORY, requestArguments, type DialogueConfig, type DialogueContext, type KnowledgeBase, type NluParse, type TaskLibrary } from '@skillflow/core';
+import {
+  confidenceBand,
+  EMPTY_MEMORY,
+  requestArguments,
+  type DialogueConfig,
+  type DialogueContext,
+  type KnowledgeBase,
+  type NluParse,
+  type TaskLibrary,
+} from '@skillflow/core';
 import type { HeldOutRequest, HeldOutRequestSet } from '@skillflow/nlu-export';
 import type { NluEngine } from './engine.ts';
 import { expectedCalibrationError, percentile, type ConfidenceOutcome } from './metrics.ts';
@@ -75,7 +84,8 @@ function sameArgs(a: Readonly<Record<string, unknown>>, b: Readonly<Record<strin
 function scores(list: readonly Outcome[]): RequestScores {
   const ins = list.filter((o) => o.inScope);
   const oos = list.filter((o) => !o.inScope);
-  const share = (xs: readonly Outcome[], f: (o: Outcome) => boolean) => (xs.length === 0 ? NaN : xs.filter(f).length / xs.length);
+  const share = (xs: readonly Outcome[], f: (o: Outcome) => boolean) =>
+    xs.length === 0 ? NaN : xs.filter(f).length / xs.length;
   const naming = ins.filter((o) => o.namesObject);
   return {
     inScope: ins.length,
@@ -87,12 +97,20 @@ function scores(list: readonly Outcome[]): RequestScores {
     objectFound: share(naming, (o) => o.objectFound),
     namingObjects: naming.length,
     ece: expectedCalibrationError(list.map((o) => o.calibration)),
-    bands: { act: ins.filter((o) => o.band === 'act').length, confirm: ins.filter((o) => o.band === 'confirm').length, rephrase: ins.filter((o) => o.band === 'rephrase').length },
+    bands: {
+      act: ins.filter((o) => o.band === 'act').length,
+      confirm: ins.filter((o) => o.band === 'confirm').length,
+      rephrase: ins.filter((o) => o.band === 'rephrase').length,
+    },
   };
 }
 
 /** Runs every request of `set` through `engine` (already trained) and the dialogue's decisions. */
-export async function evaluateRequests(engine: NluEngine, scenario: RequestScenario, set: HeldOutRequestSet): Promise<RequestEvaluation> {
+export async function evaluateRequests(
+  engine: NluEngine,
+  scenario: RequestScenario,
+  set: HeldOutRequestSet,
+): Promise<RequestEvaluation> {
   const ctx: DialogueContext = {
     kb: scenario.kb,
     library: scenario.library,
@@ -118,7 +136,13 @@ export async function evaluateRequests(engine: NluEngine, scenario: RequestScena
   };
 }
 
-function judge(u: HeldOutRequest, parse: NluParse, ctx: DialogueContext, scenario: RequestScenario, errors: RequestError[]): Outcome {
+function judge(
+  u: HeldOutRequest,
+  parse: NluParse,
+  ctx: DialogueContext,
+  scenario: RequestScenario,
+  errors: RequestError[],
+): Outcome {
   const band = confidenceBand(parse, scenario.config);
   const accepted = band !== 'rephrase';
   const got = parse.intent?.name ?? null;
@@ -135,8 +159,16 @@ function judge(u: HeldOutRequest, parse: NluParse, ctx: DialogueContext, scenari
     const memory = { ...EMPTY_MEMORY, objects: [...u.memory] };
     const { args } = requestArguments(ctx, u.intent!, parse, memory);
     argsOk = sameArgs(args, u.args);
-    if (!argsOk) errors.push({ ...base, problem: 'arguments', detail: `got ${JSON.stringify(args)}, expected ${JSON.stringify(u.args)}` });
-    const named = Object.entries(u.args).filter(([p, v]) => !u.grounded.includes(p) && scenario.kb.getInstance(v) !== undefined && scenario.kb.getLocation(v) === undefined);
+    if (!argsOk)
+      errors.push({
+        ...base,
+        problem: 'arguments',
+        detail: `got ${JSON.stringify(args)}, expected ${JSON.stringify(u.args)}`,
+      });
+    const named = Object.entries(u.args).filter(
+      ([p, v]) =>
+        !u.grounded.includes(p) && scenario.kb.getInstance(v) !== undefined && scenario.kb.getLocation(v) === undefined,
+    );
     namesObject = named.length > 0;
     const values = new Set(parse.entities.map((e) => e.value));
     objectFound = named.every(([, v]) => values.has(v));
@@ -151,6 +183,9 @@ function judge(u: HeldOutRequest, parse: NluParse, ctx: DialogueContext, scenari
     argsOk,
     namesObject,
     objectFound,
-    calibration: { confidence: Math.min(1, Math.max(0, top?.confidence ?? 0)), correct: inScope && top?.name === u.intent },
+    calibration: {
+      confidence: Math.min(1, Math.max(0, top?.confidence ?? 0)),
+      correct: inScope && top?.name === u.intent,
+    },
   };
 }

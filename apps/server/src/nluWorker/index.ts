@@ -34,7 +34,9 @@ export class WorkerNluEngine implements NluEngine {
     await w?.terminate();
   }
 
-  #call(message: { kind: 'train'; corpora: readonly TrainingCorpus[] } | { kind: 'parse'; text: string; lang: string }): Promise<unknown> {
+  #call(
+    message: { kind: 'train'; corpora: readonly TrainingCorpus[] } | { kind: 'parse'; text: string; lang: string },
+  ): Promise<unknown> {
     if (this.#closed) return Promise.reject(new Error('the NLU engine was closed'));
     const worker = this.#worker ?? this.#start();
     const id = ++this.#next;

@@ -3,7 +3,10 @@ import { parentPort } from 'node:worker_threads';
 import type { TrainingCorpus } from '@skillflow/core';
 import { EmbeddedNluEngine } from '../nlu/embedded/index.ts';
 
-type Request = { readonly id: number } & ({ readonly kind: 'train'; readonly corpora: readonly TrainingCorpus[] } | { readonly kind: 'parse'; readonly text: string; readonly lang: string });
+type Request = { readonly id: number } & (
+  | { readonly kind: 'train'; readonly corpora: readonly TrainingCorpus[] }
+  | { readonly kind: 'parse'; readonly text: string; readonly lang: string }
+);
 
 const engine = new EmbeddedNluEngine();
 const port = parentPort!;

@@ -16,7 +16,12 @@ describe('WorkerNluEngine', () => {
     const worker = new WorkerNluEngine();
     try {
       await worker.train(corpora);
-      for (const [text, lang] of [['please bring me the gold housing', 'en'], ['bitte bring mir das goldene Gehäuse', 'de'], ['what a nice day', 'en'], ['', 'fr']] as const) {
+      for (const [text, lang] of [
+        ['please bring me the gold housing', 'en'],
+        ['bitte bring mir das goldene Gehäuse', 'de'],
+        ['what a nice day', 'en'],
+        ['', 'fr'],
+      ] as const) {
         expect(await worker.parse(text, lang)).toEqual(local.parse(text, lang));
       }
     } finally {

@@ -1,4 +1,10 @@
-import { EngineError, type Recognition, type RecognitionOptions, type RecognitionResult, type SpeechEngine } from './engine.ts';
+import {
+  EngineError,
+  type Recognition,
+  type RecognitionOptions,
+  type RecognitionResult,
+  type SpeechEngine,
+} from './engine.ts';
 import { wavOf } from './wav.ts';
 
 /**
@@ -39,7 +45,11 @@ export function whisperCppEngine(options: WhisperCppOptions): SpeechEngine {
           const pcm = Buffer.concat(chunks);
           if (pcm.length === 0) return { text: '' };
           const form = new FormData();
-          form.append('file', new Blob([new Uint8Array(wavOf(pcm, o.sampleRate))], { type: 'audio/wav' }), 'speech.wav');
+          form.append(
+            'file',
+            new Blob([new Uint8Array(wavOf(pcm, o.sampleRate))], { type: 'audio/wav' }),
+            'speech.wav',
+          );
           form.append('response_format', 'json');
           form.append('temperature', '0.0');
           form.append('language', whisperLanguage(o.lang));
@@ -48,7 +58,12 @@ export function whisperCppEngine(options: WhisperCppOptions): SpeechEngine {
           try {
             res = await fetch(`${base}/inference`, { method: 'POST', body: form, signal: abort.signal });
           } catch (e) {
-            throw new EngineError(abort.signal.aborted ? 'engine_timeout' : 'engine_unreachable', abort.signal.aborted ? `whisper.cpp did not answer within ${timeoutMs / 1000} s` : `whisper.cpp at ${base} cannot be reached: ${(e as Error).message}`);
+            throw new EngineError(
+              abort.signal.aborted ? 'engine_timeout' : 'engine_unreachable',
+              abort.signal.aborted
+                ? `whisper.cpp did not answer within ${timeoutMs / 1000} s`
+                : `whisper.cpp at ${base} cannot be reached: ${(e as Error).message}`,
+            );
           } finally {
             clearTimeout(timer);
           }
@@ -61,9 +76,13 @@ export function whisperCppEngine(options: WhisperCppOptions): SpeechEngine {
           const b = body as { text?: unknown; error?: unknown };
           if (typeof b.error === 'string') throw new EngineError('engine_error', `whisper.cpp: ${b.error}`);
           if (!res.ok) throw new EngineError('engine_error', `whisper.cpp answered ${res.status}`);
-          if (typeof b.text !== 'string') throw new EngineError('engine_bad_answer', 'whisper.cpp answered without a text');
+          if (typeof b.text !== 'string')
+            throw new EngineError('engine_bad_answer', 'whisper.cpp answered without a text');
           // whisper marks silence and noise with bracketed tags ("[BLANK_AUDIO]", "(wind)"): not words.
-          const text = b.text.replace(/\[[^\]]*\]|\([^)]*\)/g, ' ').replace(/\s+/g, ' ').trim();
+          const text = b.text
+            .replace(/\[[^\]]*\]|\([^)]*\)/g, ' ')
+            .replace(/\s+/g, ' ')
+            .trim();
           return { text };
         },
       };

@@ -33,7 +33,12 @@ beforeAll(async () => {
   if (!r.ok) throw new Error(JSON.stringify(r.issues));
   server = r.value;
   // Slow enough that a robot is still on its way when the worker asks how far it is.
-  fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 4 });
+  fleet = await startSimFleet({
+    scenarioDir: MODELS,
+    brokerUrl: server.brokerUrl,
+    credentials: server.mqttCredentials!,
+    speed: 4,
+  });
   await untilReady(server.url, fleet.robots.size);
 }, 30_000);
 
@@ -57,7 +62,11 @@ async function voiceTab(session: string, lang: string) {
     for (const w of waiting) w();
   });
   const say = async (text: string): Promise<Turn> => {
-    const res = await fetch(`${server.url}/api/dialogue/${session}/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang }) });
+    const res = await fetch(`${server.url}/api/dialogue/${session}/utterance`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ text, lang }),
+    });
     expect(res.status).toBe(200);
     return (await res.json()) as Turn;
   };
@@ -78,27 +87,41 @@ async function voiceTab(session: string, lang: string) {
   return { heard, say, hear, close: () => ws.close() };
 }
 
-async function runOf(id: string): Promise<{ state: string; steps: { robot: string; skill: string; status: string }[] }> {
-  return (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as { state: string; steps: { robot: string; skill: string; status: string }[] };
+async function runOf(
+  id: string,
+): Promise<{ state: string; steps: { robot: string; skill: string; status: string }[] }> {
+  return (await (await fetch(`${server.url}/api/tasks/${id}`)).json()) as {
+    state: string;
+    steps: { robot: string; skill: string; status: string }[];
+  };
 }
 
 describe('a voice session hears the executor (issue 11)', () => {
-  it('a German session hears German status speech with display names, never the executor\'s English', async () => {
+  it("a German session hears German status speech with display names, never the executor's English", async () => {
     const tab = await voiceTab('halle-1', 'de');
     const turn = await tab.say('Bring mir bitte das goldene Gehäuse');
     expect(turn.started).toEqual([expect.objectContaining({ task: 'bring_object', args: { object: 'EdelGold B-' } })]);
     expect(turn.replies.map((r) => r.text)).toEqual(['Ich werde EdelGold B- zu Ihrem Arbeitsplatz bringen.']);
     // §5.2.6: told before the robot comes near (the scenario's worker stands at its Workplace), and when it is done.
     const coming = await tab.hear('task_coming');
-    expect(coming.text).toMatch(/^(MobiPick|MiR with toolbox|Baxter with Mobility Base|DJI Mavic 2) kommt zu Ihrem Arbeitsplatz\.$/);
+    expect(coming.text).toMatch(
+      /^(MobiPick|MiR with toolbox|Baxter with Mobility Base|DJI Mavic 2) kommt zu Ihrem Arbeitsplatz\.$/,
+    );
     expect((await tab.hear('task_done')).text).toBe('Erledigt: EdelGold B- ist an Ihrem Arbeitsplatz.');
     expect(tab.heard.every((h) => h.lang === 'de')).toBe(true);
     expect(tab.heard.filter((h) => /Starting|Done:|coming to your|Pausing|I cannot/.test(h.text))).toEqual([]);
     // The transcript has the exchange, for a tab that reconnects.
-    const transcript = (await (await fetch(`${server.url}/api/dialogue/halle-1/transcript?after=0`)).json()) as { entries: { from: string; text: string }[]; last: number };
+    const transcript = (await (await fetch(`${server.url}/api/dialogue/halle-1/transcript?after=0`)).json()) as {
+      entries: { from: string; text: string }[];
+      last: number;
+    };
     expect(transcript.entries[0]).toMatchObject({ from: 'worker', text: 'Bring mir bitte das goldene Gehäuse' });
-    expect(transcript.entries.map((e) => e.text)).toEqual(expect.arrayContaining([coming.text, 'Erledigt: EdelGold B- ist an Ihrem Arbeitsplatz.']));
-    const later = (await (await fetch(`${server.url}/api/dialogue/halle-1/transcript?after=${transcript.last}`)).json()) as { entries: unknown[] };
+    expect(transcript.entries.map((e) => e.text)).toEqual(
+      expect.arrayContaining([coming.text, 'Erledigt: EdelGold B- ist an Ihrem Arbeitsplatz.']),
+    );
+    const later = (await (
+      await fetch(`${server.url}/api/dialogue/halle-1/transcript?after=${transcript.last}`)
+    ).json()) as { entries: unknown[] };
     expect(later.entries).toEqual([]);
     // An English tab hears its own runs only, in English.
     const other = await voiceTab('hall-2', 'en');
@@ -110,7 +133,9 @@ describe('a voice session hears the executor (issue 11)', () => {
   it('answers "is it there yet?" from the run, stops a task only after a yes, and takes thanks', async () => {
     const tab = await voiceTab('halle-3', 'de');
     const turn = await tab.say('Bring mir bitte das Precise Clock A3');
-    expect(turn.started).toEqual([expect.objectContaining({ task: 'bring_object', args: { object: 'Precise Clock A3' } })]);
+    expect(turn.started).toEqual([
+      expect.objectContaining({ task: 'bring_object', args: { object: 'Precise Clock A3' } }),
+    ]);
     const run = turn.started[0]!.run!;
     // Ask once a robot is on its way.
     await until(`run ${run} to have a robot on its way`, async () => {
@@ -120,16 +145,24 @@ describe('a voice session hears the executor (issue 11)', () => {
     });
     const progress = await tab.say('Ist es schon da?');
     expect(progress.replies.map((r) => r.key)).toEqual(['progress']);
-    expect(progress.replies[0]!.text).toMatch(/^Stand von „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“: \d von \d+ Schritten erledigt; (MobiPick|MiR with toolbox|Baxter with Mobility Base|DJI Mavic 2) (fährt zu|greift|lädt) .+\. Noch etwa \d+ Minuten?\.$/);
+    expect(progress.replies[0]!.text).toMatch(
+      /^Stand von „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“: \d von \d+ Schritten erledigt; (MobiPick|MiR with toolbox|Baxter with Mobility Base|DJI Mavic 2) (fährt zu|greift|lädt) .+\. Noch etwa \d+ Minuten?\.$/,
+    );
     // "stop" is confirmed first; "no" keeps the task going.
     const stop = await tab.say('Stopp');
-    expect(stop.replies.map((r) => r.text)).toEqual(['Soll ich den Auftrag „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“ abbrechen?']);
+    expect(stop.replies.map((r) => r.text)).toEqual([
+      'Soll ich den Auftrag „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“ abbrechen?',
+    ]);
     expect((await tab.say('nein')).replies.map((r) => r.key)).toEqual(['stop_kept']);
     expect((await runOf(run)).state).toBe('running');
     await tab.say('abbrechen bitte');
     const yes = await tab.say('ja');
-    expect(yes.replies.map((r) => r.text)).toEqual(['In Ordnung, ich breche „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“ ab.']);
-    expect((await tab.hear('task_cancelled')).text).toBe('Abgebrochen: Precise Clock A3 zu Ihrem Arbeitsplatz bringen.');
+    expect(yes.replies.map((r) => r.text)).toEqual([
+      'In Ordnung, ich breche „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“ ab.',
+    ]);
+    expect((await tab.hear('task_cancelled')).text).toBe(
+      'Abgebrochen: Precise Clock A3 zu Ihrem Arbeitsplatz bringen.',
+    );
     expect((await runOf(run)).state).toBe('cancelled');
     expect((await tab.say('Danke!')).replies.map((r) => r.text)).toEqual(['Gern geschehen.']);
     // Nothing runs any more.

@@ -53,8 +53,18 @@ export interface StudyPlan {
   readonly requests: Readonly<Record<Lang, readonly StudyRequest[]>>;
 }
 
-const paint = (say: string, part: NonNullable<StudyRequest['part']>, colour: string): StudyRequest => ({ say, task: 'paint_part', part, colour });
-const attach = (say: string, part: NonNullable<StudyRequest['part']>, method: Method, direction?: Direction): StudyRequest => ({ say, task: 'attach_part', part, method, ...(direction ? { direction } : {}) });
+const paint = (say: string, part: NonNullable<StudyRequest['part']>, colour: string): StudyRequest => ({
+  say,
+  task: 'paint_part',
+  part,
+  colour,
+});
+const attach = (
+  say: string,
+  part: NonNullable<StudyRequest['part']>,
+  method: Method,
+  direction?: Direction,
+): StudyRequest => ({ say, task: 'attach_part', part, method, ...(direction ? { direction } : {}) });
 const ship = (say: string): StudyRequest => ({ say, task: 'ship_workpiece' });
 const fresh = (label: string, shape: Shape) => ({ new: label, shape });
 const is = (label: string) => ({ is: label });
@@ -332,9 +342,16 @@ const NEVER_MIND: Record<Lang, string> = { en: 'never mind', de: 'vergiss es' };
 /** A sentence in the system's own words, for the participant's second try after a miss. */
 function rephrase(req: StudyRequest, lang: Lang, name: string | undefined, workpiece: string): string {
   const part = name ?? '';
-  const colour = { en: req.colour, de: { red: 'rot', blue: 'blau', green: 'grün', yellow: 'gelb', black: 'schwarz', white: 'weiß' }[req.colour ?? ''] }[lang];
-  const dir = req.direction ? { en: req.direction, de: { left: 'links', right: 'rechts', top: 'oben', bottom: 'unten' }[req.direction] }[lang] : undefined;
-  const method = req.method ? { en: req.method, de: { glue: 'Kleber', screw: 'Schrauben' }[req.method] }[lang] : undefined;
+  const colour = {
+    en: req.colour,
+    de: { red: 'rot', blue: 'blau', green: 'grün', yellow: 'gelb', black: 'schwarz', white: 'weiß' }[req.colour ?? ''],
+  }[lang];
+  const dir = req.direction
+    ? { en: req.direction, de: { left: 'links', right: 'rechts', top: 'oben', bottom: 'unten' }[req.direction] }[lang]
+    : undefined;
+  const method = req.method
+    ? { en: req.method, de: { glue: 'Kleber', screw: 'Schrauben' }[req.method] }[lang]
+    : undefined;
   if (req.task === 'paint_part') return lang === 'en' ? `paint the ${part} ${colour}` : `lackiere ${part} ${colour}`;
   if (req.task === 'ship_workpiece') return lang === 'en' ? `ship the ${workpiece}` : `verschicke ${workpiece}`;
   if (lang === 'en') return dir ? `${method} the ${part} on the ${dir}` : `${method} the ${part} to the workpiece`;
@@ -347,11 +364,19 @@ function rephrase(req: StudyRequest, lang: Lang, name: string | undefined, workp
  * own words, so that the workpiece still gets built. Every started task is waited for until the
  * session hears it done (the dialogue's own speech over its WebSocket).
  */
-export async function playStudy(url: string, lang: Lang, session: string, onResult?: (r: RequestResult) => void, plans: readonly StudyPlan[] = STUDY_PLANS): Promise<StudyOutcome> {
+export async function playStudy(
+  url: string,
+  lang: Lang,
+  session: string,
+  onResult?: (r: RequestResult) => void,
+  plans: readonly StudyPlan[] = STUDY_PLANS,
+): Promise<StudyOutcome> {
   const heard: { key: string; text: string; lang: string }[] = [];
   const pushes: { key: string; text: string; lang: string }[] = [];
   const waiters = new Set<() => void>();
-  const ws = new WebSocket(`${url.replace('http', 'ws')}/api/dialogue/ws?session=${encodeURIComponent(session)}&lang=${lang}`);
+  const ws = new WebSocket(
+    `${url.replace('http', 'ws')}/api/dialogue/ws?session=${encodeURIComponent(session)}&lang=${lang}`,
+  );
   await new Promise<void>((ok, fail) => {
     ws.once('open', () => ok());
     ws.once('error', fail);
@@ -368,7 +393,15 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
   /** Resolves when the session has heard one of `keys` after position `from` of the pushes. */
   const hearOne = (from: number, keys: readonly string[], what: string) =>
     new Promise<{ key: string; text: string }>((ok, fail) => {
-      const timer = setTimeout(() => fail(new Error(`${what}: the session heard no ${keys.join('/')} within 30 s; it heard ${JSON.stringify(pushes.slice(from))}`)), 30_000);
+      const timer = setTimeout(
+        () =>
+          fail(
+            new Error(
+              `${what}: the session heard no ${keys.join('/')} within 30 s; it heard ${JSON.stringify(pushes.slice(from))}`,
+            ),
+          ),
+        30_000,
+      );
       const check = () => {
         const hit = pushes.slice(from).find((p) => keys.includes(p.key));
         if (!hit) return;
@@ -381,18 +414,33 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
     });
 
   const say = async (text: string): Promise<Reply> => {
-    const res = await fetch(`${url}/api/dialogue/${encodeURIComponent(session)}/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang }) });
+    const res = await fetch(`${url}/api/dialogue/${encodeURIComponent(session)}/utterance`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ text, lang }),
+    });
     same(res.status, 200, text);
     const reply = (await res.json()) as Reply;
     heard.push(...reply.replies);
     return reply;
   };
-  const instance = async (id: string) => (await (await fetch(`${url}/api/kb/instances/${encodeURIComponent(id)}`)).json()) as { id: string; name: string; concepts: string[]; properties: Record<string, unknown>; location: string | null };
-  const objectsOf = async (concept: string) => (await (await fetch(`${url}/api/kb/instances?concept=${concept}`)).json()) as { id: string }[];
+  const instance = async (id: string) =>
+    (await (await fetch(`${url}/api/kb/instances/${encodeURIComponent(id)}`)).json()) as {
+      id: string;
+      name: string;
+      concepts: string[];
+      properties: Record<string, unknown>;
+      location: string | null;
+    };
+  const objectsOf = async (concept: string) =>
+    (await (await fetch(`${url}/api/kb/instances?concept=${concept}`)).json()) as { id: string }[];
   const nameIn = async (id: string) => {
     const names = (await instance(id)) as unknown as { name: string };
     if (lang === 'en') return names.name;
-    return id.replace(/^Ball/, 'Kugel').replace(/^Rectangle/, 'Rechteck').replace(/^Workpiece/, 'Werkstück');
+    return id
+      .replace(/^Ball/, 'Kugel')
+      .replace(/^Rectangle/, 'Rechteck')
+      .replace(/^Workpiece/, 'Werkstück');
   };
 
   const results: RequestResult[] = [];
@@ -400,11 +448,16 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
   const used = new Set<string>();
   // The microphone check of the study (§8.2): "Hello robot".
   const hello = await say(lang === 'en' ? 'Hello robot, can you hear me?' : 'Hallo Roboter, hörst du mich?');
-  same(hello.replies.map((r) => r.key), ['greeting'], 'the microphone check');
+  same(
+    hello.replies.map((r) => r.key),
+    ['greeting'],
+    'the microphone check',
+  );
 
   for (const plan of plans) {
     const benches = [];
-    for (const w of await objectsOf('Workpiece')) if ((await instance(w.id)).properties['location'] === 'Workbench') benches.push(w.id);
+    for (const w of await objectsOf('Workpiece'))
+      if ((await instance(w.id)).properties['location'] === 'Workbench') benches.push(w.id);
     same(benches.length, 1, `${plan.name}: one workpiece on the workbench`);
     const workpiece = benches[0]!;
     workpieces.push({ plan: plan.name, id: workpiece });
@@ -414,14 +467,18 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
     const meant = async (req: StudyRequest, s: Reply['started'][number] | undefined): Promise<boolean> => {
       if (!s || s.task !== req.task) return false;
       // The first part needs no direction; one said anyway ("onto the workpiece") is harmless.
-      for (const k of ['colour', 'direction', 'method'] as const) if (req[k] !== undefined && req[k] !== s.args[k]) return false;
+      for (const k of ['colour', 'direction', 'method'] as const)
+        if (req[k] !== undefined && req[k] !== s.args[k]) return false;
       if (req.task === 'ship_workpiece') return s.args['workpiece'] === workpiece;
       const part = s.args['part'];
       if (part === undefined || !req.part) return false;
       if ('is' in req.part) return part === labels.get(req.part.is);
       const view = await instance(part);
       if (used.has(part) || !view.concepts.includes(req.part.shape)) return false;
-      return req.task !== 'attach_part' || view.properties['colour'] === plan.parts.find((p) => p.label === (req.part as { new: string }).new)!.colour;
+      return (
+        req.task !== 'attach_part' ||
+        view.properties['colour'] === plan.parts.find((p) => p.label === (req.part as { new: string }).new)!.colour
+      );
     };
     const label = (req: StudyRequest, s: Reply['started'][number]) => {
       if (req.part && 'new' in req.part) labels.set(req.part.new, s.args['part']!);
@@ -430,7 +487,11 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
     const runs = async (reply: Reply, from: number, what: string) => {
       for (const s of reply.started) {
         must(typeof s.run === 'string', `${what}: a run was started`);
-        const end = await hearOne(from, ['task_done', 'task_failed', 'task_failed_plain', 'task_blocked', 'task_cancelled'], what);
+        const end = await hearOne(
+          from,
+          ['task_done', 'task_failed', 'task_failed_plain', 'task_blocked', 'task_cancelled'],
+          what,
+        );
         same(end.key, 'task_done', `${what}: ${end.text}`);
       }
     };
@@ -462,7 +523,11 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
         const colour = plan.parts.find((p) => p.label === (req.part as { new: string }).new)!.colour;
         for (const o of await objectsOf(req.part.shape)) {
           const v = await instance(o.id);
-          if (!used.has(o.id) && v.properties['attached_to'] === null && (req.task !== 'attach_part' || v.properties['colour'] === colour)) {
+          if (
+            !used.has(o.id) &&
+            v.properties['attached_to'] === null &&
+            (req.task !== 'attach_part' || v.properties['colour'] === colour)
+          ) {
             partName = await nameIn(o.id);
             break;
           }
@@ -472,7 +537,11 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
       const at = pushes.length;
       let second = await say(again);
       if (second.phase === 'confirming_intent') second = await say(YES[lang]);
-      same(second.started.length, 1, `second try "${again}" after "${req.say}": ${second.replies.map((r) => r.text).join(' | ')}`);
+      same(
+        second.started.length,
+        1,
+        `second try "${again}" after "${req.say}": ${second.replies.map((r) => r.text).join(' | ')}`,
+      );
       must(await meant(req, second.started[0]), `second try "${again}": ${JSON.stringify(second.started[0])}`);
       label(req, second.started[0]!);
       await runs(second, at, again);
@@ -497,7 +566,11 @@ export async function playStudy(url: string, lang: Lang, session: string, onResu
         grid_x: cells.get(p.label)![0],
         grid_y: cells.get(p.label)![1],
       };
-      same(Object.fromEntries(Object.keys(want).map((k) => [k, view.properties[k]])), want, `${plan.name} ${p.label} (${id})`);
+      same(
+        Object.fromEntries(Object.keys(want).map((k) => [k, view.properties[k]])),
+        want,
+        `${plan.name} ${p.label} (${id})`,
+      );
       same(view.location, 'Shipping', `${plan.name} ${p.label} rides with the workpiece`);
     }
   }

@@ -30,7 +30,12 @@ beforeAll(async () => {
   const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 } });
   if (!r.ok) throw new Error(JSON.stringify(r.issues));
   server = r.value;
-  fleet = await startSimFleet({ scenarioDir: MODELS, brokerUrl: server.brokerUrl, credentials: server.mqttCredentials!, speed: 400 });
+  fleet = await startSimFleet({
+    scenarioDir: MODELS,
+    brokerUrl: server.brokerUrl,
+    credentials: server.mqttCredentials!,
+    speed: 400,
+  });
   await untilReady(server.url, fleet.robots.size);
 }, 30_000);
 
@@ -40,7 +45,13 @@ afterAll(async () => {
 });
 
 const say = async (text: string): Promise<Reply> =>
-  (await (await fetch(`${server.url}/api/dialogue/thesis/utterance`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ text, lang: 'en' }) })).json()) as Reply;
+  (await (
+    await fetch(`${server.url}/api/dialogue/thesis/utterance`, {
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({ text, lang: 'en' }),
+    })
+  ).json()) as Reply;
 
 async function finished(run: string): Promise<RunView> {
   return untilRun(server.url, run, ['done', 'failed', 'blocked']);
@@ -62,19 +73,34 @@ async function request(text: string): Promise<{ task: string; args: Record<strin
 }
 
 describe('§7.5 over HTTP on the simulated fleet', () => {
-  it('builds the customer\'s watch from the six sentences of the thesis', async () => {
-    expect(await request('Please bring me the EdelGold B-')).toMatchObject({ task: 'bring_object', args: { object: 'EdelGold B-' } });
-    expect(await request('I need a Precise Clock A3')).toMatchObject({ task: 'bring_object', args: { object: 'Precise Clock A3' } });
+  it("builds the customer's watch from the six sentences of the thesis", async () => {
+    expect(await request('Please bring me the EdelGold B-')).toMatchObject({
+      task: 'bring_object',
+      args: { object: 'EdelGold B-' },
+    });
+    expect(await request('I need a Precise Clock A3')).toMatchObject({
+      task: 'bring_object',
+      args: { object: 'Precise Clock A3' },
+    });
     // "Using the KB and discourse memory, correct screws are delivered."
     const screws = await request('Hand me the appropriate screws');
-    expect(screws).toMatchObject({ task: 'bring_matching_screws', args: { housing: 'EdelGold B-', clockwork: 'Precise Clock A3' } });
+    expect(screws).toMatchObject({
+      task: 'bring_matching_screws',
+      args: { housing: 'EdelGold B-', clockwork: 'Precise Clock A3' },
+    });
     expect(screws.replies).toContain("I'll bring the screws for EdelGold B- and Precise Clock A3.");
     // (The worker screws the clockwork to the housing by hand.) The glue request: the §7.5 sentence
     // whose intent used to be refused at 0.45; "my current workpiece" is the housing.
     const glue = await request('Glue a Crystalclear 45mm cover glass to my current workpiece.');
     expect(glue).toMatchObject({ task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } });
     expect(glue.replies.join(' ')).not.toContain('did not understand');
-    expect(await request('Supply me with a set of brown leather band.')).toMatchObject({ task: 'bring_object', args: { object: 'brown leather band' } });
-    expect(await request('Send the finished watch to the customer.')).toMatchObject({ task: 'ship_object', args: { x: 'Watch 0815' } });
+    expect(await request('Supply me with a set of brown leather band.')).toMatchObject({
+      task: 'bring_object',
+      args: { object: 'brown leather band' },
+    });
+    expect(await request('Send the finished watch to the customer.')).toMatchObject({
+      task: 'ship_object',
+      args: { x: 'Watch 0815' },
+    });
   }, 120_000);
 });

@@ -64,7 +64,17 @@ function tab(session: string, lang: string): SpeechPush[] {
 }
 
 const waiting = (run: string, step: string, text: unknown, extra: object = {}) =>
-  ({ type: 'worker_step', task: run, step, node: 'bring_part/arrived', text, state: 'waiting', expects: 'done', timeoutSeconds: 120, ...extra }) as unknown as ExecutionEvent;
+  ({
+    type: 'worker_step',
+    task: run,
+    step,
+    node: 'bring_part/arrived',
+    text,
+    state: 'waiting',
+    expects: 'done',
+    timeoutSeconds: 120,
+    ...extra,
+  }) as unknown as ExecutionEvent;
 
 describe('worker steps through the dialogue sessions', () => {
   it('a German tab hears its step in German, says "fertig", and the executor is told which step is done', async () => {
@@ -76,7 +86,9 @@ describe('worker steps through the dialogue sessions', () => {
     expect(calls.submitted[0]!.origin).toEqual({ by: null, startedBy: { kind: 'voice', session: 'bank-1' } });
     // The step as the executor renders it, with ids and in the model's English.
     sessions.hear(waiting('run-1', 'arrived#1', 'The Ball 3 is on the workbench.'));
-    expect(heard.flatMap((p) => p.replies.map((r) => r.text))).toEqual(['Kugel 3 liegt auf der Werkbank. Sagen Sie „fertig“, wenn Sie so weit sind.']);
+    expect(heard.flatMap((p) => p.replies.map((r) => r.text))).toEqual([
+      'Kugel 3 liegt auf der Werkbank. Sagen Sie „fertig“, wenn Sie so weit sind.',
+    ]);
     const done = await sessions.turn({ user: null, session: 'bank-1' }, 'fertig', 'de');
     expect(done.replies.map((r) => r.text)).toEqual(['Danke, ich mache weiter.']);
     expect(calls.done).toEqual([{ run: 'run-1', step: 'arrived#1' }]);
@@ -90,23 +102,38 @@ describe('worker steps through the dialogue sessions', () => {
     const heard = tab('bank-2', 'en');
     await sessions.turn({ user: null, session: 'bank-2' }, 'bring me ball 4', 'en');
     sessions.hear(waiting('run-1', 'arrived#1', { en: 'Please take the Ball 4.', de: 'Bitte nehmen Sie Kugel 4.' }));
-    sessions.hear({ ...(waiting('run-1', 'arrived#1', '') as object), state: 'timed_out' } as unknown as ExecutionEvent);
+    sessions.hear({
+      ...(waiting('run-1', 'arrived#1', '') as object),
+      state: 'timed_out',
+    } as unknown as ExecutionEvent);
     expect(heard.flatMap((p) => p.replies.map((r) => r.text))).toEqual([
       'Please take the Ball 4. Say "done" when you have finished.',
       'Nobody confirmed the step in time, so "bring Ball 4 to the workbench" waits for a decision.',
     ]);
-    expect((await sessions.turn({ user: null, session: 'bank-2' }, 'done', 'en')).replies.map((r) => r.key)).toEqual(['worker_step_nothing']);
+    expect((await sessions.turn({ user: null, session: 'bank-2' }, 'done', 'en')).replies.map((r) => r.key)).toEqual([
+      'worker_step_nothing',
+    ]);
     expect(calls.done).toEqual([]);
   });
 
-  it('steps of a run no voice tab started reach the tabs at the workplace; other sessions\' runs stay theirs', async () => {
+  it("steps of a run no voice tab started reach the tabs at the workplace; other sessions' runs stay theirs", async () => {
     fresh();
     const here = tab('bank-3', 'de');
     const other = tab('bank-4', 'en');
     // A run from the editor: its worker step goes to every tab at the workbench.
-    sessions.hear({ type: 'task_created', task: 'editor-run', call: { task: 'bring_part', args: { part: 'Ball 5' } }, startedBy: { kind: 'editor' }, by: null } as ExecutionEvent);
-    sessions.hear(waiting('editor-run', 's1', 'The Ball 5 is on the workbench.', { expects: 'answer', options: ['yes', 'no'] }));
-    expect(here.flatMap((p) => p.replies.map((r) => r.text))).toEqual(['Kugel 5 liegt auf der Werkbank. (yes oder no)']);
+    sessions.hear({
+      type: 'task_created',
+      task: 'editor-run',
+      call: { task: 'bring_part', args: { part: 'Ball 5' } },
+      startedBy: { kind: 'editor' },
+      by: null,
+    } as ExecutionEvent);
+    sessions.hear(
+      waiting('editor-run', 's1', 'The Ball 5 is on the workbench.', { expects: 'answer', options: ['yes', 'no'] }),
+    );
+    expect(here.flatMap((p) => p.replies.map((r) => r.text))).toEqual([
+      'Kugel 5 liegt auf der Werkbank. (yes oder no)',
+    ]);
     expect(other.flatMap((p) => p.replies.map((r) => r.text))).toEqual(['The Ball 5 is on the workbench. (yes or no)']);
     const answered = await sessions.turn({ user: null, session: 'bank-4' }, 'yes', 'en');
     expect(answered.replies.map((r) => r.key)).toEqual(['worker_step_thanks']);
@@ -116,6 +143,8 @@ describe('worker steps through the dialogue sessions', () => {
     const before = other.length;
     sessions.hear(waiting('run-1', 'arrived#1', 'The Ball 6 is on the workbench.'));
     expect(other).toHaveLength(before);
-    expect(here.at(-1)!.replies.map((r) => r.text)).toEqual(['Kugel 6 liegt auf der Werkbank. Sagen Sie „fertig“, wenn Sie so weit sind.']);
+    expect(here.at(-1)!.replies.map((r) => r.text)).toEqual([
+      'Kugel 6 liegt auf der Werkbank. Sagen Sie „fertig“, wenn Sie so weit sind.',
+    ]);
   });
 });

@@ -21,7 +21,11 @@ const say = (what: WaitedFor) => (typeof what === 'string' ? what : what());
  * Resolves with the first value of `probe` that is not `undefined`, `null` or `false`, checking
  * every `everyMs`. A probe that throws ends the wait with its error (e.g. "the child exited").
  */
-export async function until<T>(what: WaitedFor, probe: () => T | undefined | null | false | Promise<T | undefined | null | false>, options: UntilOptions = {}): Promise<T> {
+export async function until<T>(
+  what: WaitedFor,
+  probe: () => T | undefined | null | false | Promise<T | undefined | null | false>,
+  options: UntilOptions = {},
+): Promise<T> {
   const timeoutMs = options.timeoutMs ?? WAIT_LIMIT_MS;
   const everyMs = options.everyMs ?? 25;
   const deadline = Date.now() + timeoutMs;

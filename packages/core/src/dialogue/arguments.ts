@@ -26,8 +26,25 @@ import {
 import { listOf, reply } from './messages.ts';
 import type { GridDirection } from './messages.ts';
 import { actualValue, byName, hasValues, objectMentions, type ObjectMention, type ValueWord } from './descriptions.ts';
-import { directionIn, distinctIds, hasContextCue, hasLocationPronoun, hasObjectPronoun, matchNames, numberIn, words } from './text.ts';
-import type { DialogueConfig, DiscourseMemory, GroundedArgument, GroundingKind, DialogueLang, SpeechReply, WorkspaceGrid } from './types.ts';
+import {
+  directionIn,
+  distinctIds,
+  hasContextCue,
+  hasLocationPronoun,
+  hasObjectPronoun,
+  matchNames,
+  numberIn,
+  words,
+} from './text.ts';
+import type {
+  DialogueConfig,
+  DiscourseMemory,
+  GroundedArgument,
+  GroundingKind,
+  DialogueLang,
+  SpeechReply,
+  WorkspaceGrid,
+} from './types.ts';
 
 export interface Env {
   readonly kb: KnowledgeBase;
@@ -79,7 +96,9 @@ function isPronounEntity(e: ParsedEntity, kb: KnowledgeBase, lang: DialogueLang)
  */
 function oneReadingPerSpan(entities: readonly ParsedEntity[]): ParsedEntity[] {
   const kept: ParsedEntity[] = [];
-  for (const e of [...entities].sort((a, b) => a.start - b.start || b.end - b.start - (a.end - a.start) || b.confidence - a.confidence)) {
+  for (const e of [...entities].sort(
+    (a, b) => a.start - b.start || b.end - b.start - (a.end - a.start) || b.confidence - a.confidence,
+  )) {
     if (kept.some((k) => e.start < k.end && k.start < e.end)) continue;
     kept.push(e);
   }
@@ -110,7 +129,8 @@ function entityValue(e: ParsedEntity, kind: Kind): ArgumentValue | undefined {
   return Number.isFinite(n) ? n : undefined;
 }
 
-const overlaps = (a: { start: number; end: number }, b: { start: number; end: number }) => a.start < b.end && b.start < a.end;
+const overlaps = (a: { start: number; end: number }, b: { start: number; end: number }) =>
+  a.start < b.end && b.start < a.end;
 
 /**
  * Arguments of an utterance (§5.1.1, §5.2.5). Objects come from the mentions of the text in text
@@ -123,7 +143,14 @@ const overlaps = (a: { start: number; end: number }, b: { start: number; end: nu
  * screws", "my current workpiece"), locations from relative positions; last, a named object that
  * fits no parameter goes to one of its kind, so that initialize can say why it does not fit.
  */
-export function argumentsFromUtterance(entry: EntryNode, text: string, parse: NluParse, env: Env, memory: DiscourseMemory, lang: DialogueLang): Extraction {
+export function argumentsFromUtterance(
+  entry: EntryNode,
+  text: string,
+  parse: NluParse,
+  env: Env,
+  memory: DiscourseMemory,
+  lang: DialogueLang,
+): Extraction {
   const { kb } = env;
   const params = entry.parameters;
   const args: Record<string, ArgumentValue> = {};
@@ -145,7 +172,10 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
   const released = new Set<ValueWord>();
   for (const p of params) {
     if (p.type !== 'enum' || p.optional || !free(p)) continue;
-    const v = mentions.filter((m) => m.determiner === 'indefinite' && !m.named).flatMap((m) => m.values).find((w) => p.values?.includes(w.value) && !released.has(w));
+    const v = mentions
+      .filter((m) => m.determiner === 'indefinite' && !m.named)
+      .flatMap((m) => m.values)
+      .find((w) => p.values?.includes(w.value) && !released.has(w));
     if (v) {
       args[p.name] = v.value;
       released.add(v);
@@ -178,7 +208,11 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
       continue;
     }
     // A shared name of objects none of which fits ("the workpiece" as the part): refused by initialize below.
-    if (mention.among && mention.reading !== undefined && !open.some((p) => mention.among!.some((id) => fits(kb, p, id)))) {
+    if (
+      mention.among &&
+      mention.reading !== undefined &&
+      !open.some((p) => mention.among!.some((id) => fits(kb, p, id)))
+    ) {
       unfitting.push(mention.reading);
       continue;
     }
@@ -226,7 +260,12 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
     }
   }
   // A named object that fits nothing, and object entities of unknown names: initialize says why.
-  for (const id of [...unfitting, ...entities.filter((e) => e.entity === 'object' && !kb.getInstance(e.value) && !kb.getLocation(e.value)).map((e) => e.value)]) {
+  for (const id of [
+    ...unfitting,
+    ...entities
+      .filter((e) => e.entity === 'object' && !kb.getInstance(e.value) && !kb.getLocation(e.value))
+      .map((e) => e.value),
+  ]) {
     const target = params.find((p) => p.type === 'object' && free(p) && !refused.has(p.name));
     if (target && !Object.values(args).includes(id)) args[target.name] = id;
   }
@@ -252,7 +291,12 @@ export function argumentsFromUtterance(entry: EntryNode, text: string, parse: Nl
 }
 
 /** Non-object entities to parameters: first those whose value fits, then the rest to one of their kind, to be refused with a reason. */
-function assignEntities(entities: readonly ParsedEntity[], params: readonly Parameter[], args: Record<string, ArgumentValue>, kb: KnowledgeBase): void {
+function assignEntities(
+  entities: readonly ParsedEntity[],
+  params: readonly Parameter[],
+  args: Record<string, ArgumentValue>,
+  kb: KnowledgeBase,
+): void {
   const free = (p: Parameter) => args[p.name] === undefined;
   const leftover: { e: ParsedEntity; kind: Kind }[] = [];
   for (const e of entities) {
@@ -293,15 +337,27 @@ function descriptionConcepts(kb: KnowledgeBase, m: ObjectMention, p: Parameter):
  * of the balls"): a free one the system chooses — not used by the request or a running task, one
  * the task can be done with, preferably one not talked about yet — in name order.
  */
-function resolveDescription(m: ObjectMention, p: Parameter, env: Env, memory: DiscourseMemory, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang): DescriptionResult {
+function resolveDescription(
+  m: ObjectMention,
+  p: Parameter,
+  env: Env,
+  memory: DiscourseMemory,
+  args: Readonly<Record<string, ArgumentValue>>,
+  lang: DialogueLang,
+): DescriptionResult {
   const { kb } = env;
   const concepts = descriptionConcepts(kb, m, p);
   const none = (): DescriptionResult => ({ kind: 'none', reply: reply('no_such', lang, { description: m.text }) });
   if (m.concepts.length && !concepts.length) return none();
   if (m.among && !m.among.some((id) => fits(kb, p, id))) return none();
-  const used = Object.entries(args).filter(([k, v]) => k !== p.name && typeof v === 'string').map(([, v]) => v as string);
+  const used = Object.entries(args)
+    .filter(([k, v]) => k !== p.name && typeof v === 'string')
+    .map(([, v]) => v as string);
   const candidates = (m.among ?? objectNames(kb).map((o) => o.id))
-    .filter((id) => fits(kb, p, id) && concepts.every((c) => kb.isA(id, c)) && hasValues(kb, id, m.values) && !used.includes(id))
+    .filter(
+      (id) =>
+        fits(kb, p, id) && concepts.every((c) => kb.isA(id, c)) && hasValues(kb, id, m.values) && !used.includes(id),
+    )
     .sort(byName(kb));
   if (!candidates.length) return none();
   const usable = (id: string) => env.usable?.(p, id, args) ?? true;
@@ -317,7 +373,9 @@ function resolveDescription(m: ObjectMention, p: Parameter, env: Env, memory: Di
     const ordered = candidates.filter((id) => !busy.has(id)).sort((a, b) => rank(a) - rank(b));
     // When none works, the first is taken all the same: the simulation then says why (a taken cell).
     const chosen = ordered.find(usable) ?? ordered[0];
-    return chosen !== undefined ? { kind: 'value', id: chosen, via: 'chosen' } : { kind: 'none', reply: reply('none_free', lang, { description: m.text }) };
+    return chosen !== undefined
+      ? { kind: 'value', id: chosen, via: 'chosen' }
+      : { kind: 'none', reply: reply('none_free', lang, { description: m.text }) };
   }
   if (candidates.length === 1) return { kind: 'value', id: candidates[0]! };
   const remembered = memory.objects.find((id) => candidates.includes(id));
@@ -327,8 +385,11 @@ function resolveDescription(m: ObjectMention, p: Parameter, env: Env, memory: Di
   // "the black rectangle" among rectangles that nothing tells apart (same kind, same values, same
   // place): any of them is meant, as with "a black rectangle".
   const pool = workable.length ? workable : candidates;
-  if (pool.length > 1 && alike(kb, pool, env.describable)) return resolveDescription({ ...m, determiner: 'indefinite' }, p, env, memory, args, lang);
-  const here = (workable.length ? workable : candidates).filter((id) => env.workerLocation !== undefined && kb.locationOf(id) === env.workerLocation);
+  if (pool.length > 1 && alike(kb, pool, env.describable))
+    return resolveDescription({ ...m, determiner: 'indefinite' }, p, env, memory, args, lang);
+  const here = (workable.length ? workable : candidates).filter(
+    (id) => env.workerLocation !== undefined && kb.locationOf(id) === env.workerLocation,
+  );
   if (here.length === 1) return { kind: 'value', id: here[0]! };
   const options = workable.length ? workable : candidates;
   return { kind: 'ambiguous', reply: ambiguousReply(options, kb, lang, env.config.suggestUpTo) };
@@ -351,13 +412,18 @@ function alike(kb: KnowledgeBase, ids: readonly string[], describable: ReadonlyS
 function mismatchReply(kb: KnowledgeBase, id: string, wrong: ValueWord, lang: DialogueLang): SpeechReply {
   const actual = actualValue(kb, id, wrong.value);
   const params = { name: nameOf(kb, id, lang), wanted: vocabularyWord(kb.vocabulary, wrong.value, lang) };
-  return actual !== undefined ? reply('description_mismatch', lang, { ...params, actual: vocabularyWord(kb.vocabulary, actual, lang) }) : reply('description_not', lang, params);
+  return actual !== undefined
+    ? reply('description_mismatch', lang, { ...params, actual: vocabularyWord(kb.vocabulary, actual, lang) })
+    : reply('description_not', lang, params);
 }
 
 function ambiguousReply(ids: readonly string[], kb: KnowledgeBase, lang: DialogueLang, upTo: number): SpeechReply {
   const shown = ids.slice(0, Math.max(upTo, 4));
   const names = shown.map((id) => nameOf(kb, id, lang));
-  return reply(ids.length > shown.length ? 'ambiguous_many' : 'ambiguous', lang, { options: listOf(names, lang), count: ids.length });
+  return reply(ids.length > shown.length ? 'ambiguous_many' : 'ambiguous', lang, {
+    options: listOf(names, lang),
+    count: ids.length,
+  });
 }
 
 function acceptsDirectly(p: Parameter, value: ArgumentValue, kb: KnowledgeBase): boolean {
@@ -375,14 +441,23 @@ function acceptsDirectly(p: Parameter, value: ArgumentValue, kb: KnowledgeBase):
   }
 }
 
-function relativeRefusal(r: Extract<RelativeResult, { ok: false }>, direction: GridDirection, word: string, kb: KnowledgeBase, lang: DialogueLang): SpeechReply {
+function relativeRefusal(
+  r: Extract<RelativeResult, { ok: false }>,
+  direction: GridDirection,
+  word: string,
+  kb: KnowledgeBase,
+  lang: DialogueLang,
+): SpeechReply {
   switch (r.reason) {
     case 'no_grid':
       return reply('relative_no_grid', lang, { direction: word });
     case 'no_reference':
       return reply('relative_no_reference', lang, { direction: word });
     case 'off_grid':
-      return reply('relative_off_grid', lang, { relation: relationWords(direction, lang), name: nameOf(kb, r.reference ?? '', lang) });
+      return reply('relative_off_grid', lang, {
+        relation: relationWords(direction, lang),
+        name: nameOf(kb, r.reference ?? '', lang),
+      });
   }
 }
 
@@ -396,7 +471,15 @@ export type AnswerReading =
   | { readonly kind: 'none' };
 
 /** Reads an answer to "Which {label}?" for parameter `p`; `args` are the values already given. */
-export function readAnswer(p: Parameter, text: string, parse: NluParse | undefined, env: Env, memory: DiscourseMemory, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang): AnswerReading {
+export function readAnswer(
+  p: Parameter,
+  text: string,
+  parse: NluParse | undefined,
+  env: Env,
+  memory: DiscourseMemory,
+  args: Readonly<Record<string, ArgumentValue>>,
+  lang: DialogueLang,
+): AnswerReading {
   const { kb } = env;
   const entities = parse?.entities ?? [];
   const label = spokenLabel(p, lang, env.config, kb);
@@ -406,10 +489,17 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
   switch (p.type) {
     case 'object': {
       // Descriptions ("the blue one", "a ball") and names checked against what is said with them.
-      const mentions = objectMentions(text, lang, kb, parse?.entities.length ? parse.entities : undefined, env.describable).filter((m) => !m.anchor && !m.contextual);
+      const mentions = objectMentions(
+        text,
+        lang,
+        kb,
+        parse?.entities.length ? parse.entities : undefined,
+        env.describable,
+      ).filter((m) => !m.anchor && !m.contextual);
       for (const m of mentions) {
         const wrong = m.named !== undefined ? m.values.find((v) => !hasValues(kb, m.named!, [v])) : undefined;
-        if (wrong) return { kind: 'refused', code: 'description_mismatch', reply: mismatchReply(kb, m.named!, wrong, lang) };
+        if (wrong)
+          return { kind: 'refused', code: 'description_mismatch', reply: mismatchReply(kb, m.named!, wrong, lang) };
       }
       const description = mentions.find((m) => m.named === undefined);
       if (description && !mentions.some((m) => m.named !== undefined)) {
@@ -423,26 +513,50 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
       if (fitting.length === 1) return { kind: 'value', value: fitting[0]! };
       if (fitting.length > 1) return ambiguous(fitting, kb, lang);
       if (freshEntities.length) return { kind: 'value', value: freshEntities[0]!.value };
-      if (objectEntities.length) return { kind: 'refused', code: 'already_used', reply: reply('already_used', lang, { name: nameOf(kb, objectEntities[0]!.value, lang) }) };
+      if (objectEntities.length)
+        return {
+          kind: 'refused',
+          code: 'already_used',
+          reply: reply('already_used', lang, { name: nameOf(kb, objectEntities[0]!.value, lang) }),
+        };
       const objects = matchNames(text, objectNames(kb), lang);
       const fittingNames = distinctIds(objects).filter((id) => fits(kb, p, id) && !exclude.includes(id));
       if (fittingNames.length === 1) return { kind: 'value', value: fittingNames[0]! };
       if (fittingNames.length > 1) return ambiguous(fittingNames, kb, lang);
       const fresh = objects.filter((m) => !exclude.includes(m.id));
       if (fresh.length) return { kind: 'value', value: fresh[0]!.id };
-      if (objects.length) return { kind: 'refused', code: 'already_used', reply: reply('already_used', lang, { name: nameOf(kb, objects[0]!.id, lang) }) };
-      const place = entities.find((e) => kb.getLocation(e.value))?.value ?? matchNames(text, locationNames(kb), lang)[0]?.id;
-      if (place !== undefined) return { kind: 'refused', code: 'wrong_type', reply: reply('location_for_object', lang, { name: nameOf(kb, place, lang), label }) };
+      if (objects.length)
+        return {
+          kind: 'refused',
+          code: 'already_used',
+          reply: reply('already_used', lang, { name: nameOf(kb, objects[0]!.id, lang) }),
+        };
+      const place =
+        entities.find((e) => kb.getLocation(e.value))?.value ?? matchNames(text, locationNames(kb), lang)[0]?.id;
+      if (place !== undefined)
+        return {
+          kind: 'refused',
+          code: 'wrong_type',
+          reply: reply('location_for_object', lang, { name: nameOf(kb, place, lang), label }),
+        };
       const mentioned = conceptsFor(kb, p, mentionedConcepts(kb, text, lang));
       const pronoun = hasObjectPronoun(text, lang);
       const cue = hasContextCue(text, lang);
       if (pronoun || cue || mentioned.length) {
         const id = lastObjectFor(memory, kb, p, exclude, mentioned, env.workerLocation);
-        if (id !== undefined) return { kind: 'value', value: id, via: pronoun ? 'pronoun' : cue ? 'context' : 'concept' };
+        if (id !== undefined)
+          return { kind: 'value', value: id, via: pronoun ? 'pronoun' : cue ? 'context' : 'concept' };
         if (mentioned.length) {
-          const candidates = kb.instancesOf(mentioned[0]!).filter((i) => fits(kb, p, i.id) && mentioned.every((c) => kb.isA(i.id, c)) && !exclude.includes(i.id));
+          const candidates = kb
+            .instancesOf(mentioned[0]!)
+            .filter((i) => fits(kb, p, i.id) && mentioned.every((c) => kb.isA(i.id, c)) && !exclude.includes(i.id));
           if (candidates.length === 1) return { kind: 'value', value: candidates[0]!.id, via: 'concept' };
-          if (candidates.length > 1) return ambiguous(candidates.map((c) => c.id), kb, lang);
+          if (candidates.length > 1)
+            return ambiguous(
+              candidates.map((c) => c.id),
+              kb,
+              lang,
+            );
         }
       }
       return { kind: 'none' };
@@ -457,11 +571,22 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
       if (dir) {
         const r = resolveRelative(dir.direction, memory, kb, env.grid);
         if (r.ok) return { kind: 'value', value: r.location, via: 'relative' };
-        return { kind: 'refused', code: `relative_${r.reason}`, reply: relativeRefusal(r, dir.direction, dir.word, kb, lang) };
+        return {
+          kind: 'refused',
+          code: `relative_${r.reason}`,
+          reply: relativeRefusal(r, dir.direction, dir.word, kb, lang),
+        };
       }
-      if (hasLocationPronoun(text, lang) && memory.locations[0] !== undefined) return { kind: 'value', value: memory.locations[0], via: 'pronoun' };
-      const thing = entities.find((e) => isObject(kb, e.value))?.value ?? matchNames(text, objectNames(kb), lang)[0]?.id;
-      if (thing !== undefined) return { kind: 'refused', code: 'wrong_type', reply: reply('object_for_location', lang, { name: nameOf(kb, thing, lang) }) };
+      if (hasLocationPronoun(text, lang) && memory.locations[0] !== undefined)
+        return { kind: 'value', value: memory.locations[0], via: 'pronoun' };
+      const thing =
+        entities.find((e) => isObject(kb, e.value))?.value ?? matchNames(text, objectNames(kb), lang)[0]?.id;
+      if (thing !== undefined)
+        return {
+          kind: 'refused',
+          code: 'wrong_type',
+          reply: reply('object_for_location', lang, { name: nameOf(kb, thing, lang) }),
+        };
       return { kind: 'none' };
     }
     case 'number': {
@@ -477,9 +602,25 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
       const e = entities.find((x) => values.includes(x.value));
       if (e) return { kind: 'value', value: e.value };
       // The scenario's words for the values in the worker's language, and the values themselves.
-      const hits = distinctIds(matchNames(text, values.map((v) => ({ id: v, surfaces: [v, ...valueSurfaces(kb.vocabulary, v, lang)] })), lang));
+      const hits = distinctIds(
+        matchNames(
+          text,
+          values.map((v) => ({ id: v, surfaces: [v, ...valueSurfaces(kb.vocabulary, v, lang)] })),
+          lang,
+        ),
+      );
       if (hits.length === 1) return { kind: 'value', value: hits[0]! };
-      if (hits.length > 1) return { kind: 'refused', code: 'ambiguous', reply: reply('ambiguous', lang, { options: listOf(hits.map((v) => vocabularyWord(kb.vocabulary, v, lang)), lang) }) };
+      if (hits.length > 1)
+        return {
+          kind: 'refused',
+          code: 'ambiguous',
+          reply: reply('ambiguous', lang, {
+            options: listOf(
+              hits.map((v) => vocabularyWord(kb.vocabulary, v, lang)),
+              lang,
+            ),
+          }),
+        };
       return { kind: 'none' };
     }
     case 'string': {
@@ -492,7 +633,16 @@ export function readAnswer(p: Parameter, text: string, parse: NluParse | undefin
 }
 
 function ambiguous(ids: readonly string[], kb: KnowledgeBase, lang: DialogueLang): AnswerReading {
-  return { kind: 'refused', code: 'ambiguous', reply: reply('ambiguous', lang, { options: listOf(ids.map((id) => nameOf(kb, id, lang)), lang) }) };
+  return {
+    kind: 'refused',
+    code: 'ambiguous',
+    reply: reply('ambiguous', lang, {
+      options: listOf(
+        ids.map((id) => nameOf(kb, id, lang)),
+        lang,
+      ),
+    }),
+  };
 }
 
 // ── What the dialogue says about a task ──────────────────────────────────────────────────────────
@@ -503,21 +653,43 @@ export function spokenLabel(p: Parameter, lang: DialogueLang, config: DialogueCo
 }
 
 /** "Which finished watch?", with the possible answers when there are only a few; `only` restricts them (the values the simulation found to work). */
-export function question(p: Parameter, lang: DialogueLang, env: Env, exclude: readonly string[], only?: readonly string[]): SpeechReply {
+export function question(
+  p: Parameter,
+  lang: DialogueLang,
+  env: Env,
+  exclude: readonly string[],
+  only?: readonly string[],
+): SpeechReply {
   const { kb, config } = env;
   const label = spokenLabel(p, lang, config, kb);
   switch (p.type) {
     case 'object':
     case 'location': {
       const q = reply(p.type === 'object' ? 'ask_object' : 'ask_location', lang, { label });
-      const options = (p.type === 'object' ? objectNames(kb).filter((o) => fits(kb, p, o.id) && !exclude.includes(o.id)) : locationNames(kb)).filter((o) => !only || only.includes(o.id));
+      const options = (
+        p.type === 'object'
+          ? objectNames(kb).filter((o) => fits(kb, p, o.id) && !exclude.includes(o.id))
+          : locationNames(kb)
+      ).filter((o) => !only || only.includes(o.id));
       if (options.length === 0 || options.length > config.suggestUpTo) return q;
-      return { ...q, text: `${q.text.replace(/\?$/, '')}? (${listOf(options.map((o) => nameOf(kb, o.id, lang)), lang)})` };
+      return {
+        ...q,
+        text: `${q.text.replace(/\?$/, '')}? (${listOf(
+          options.map((o) => nameOf(kb, o.id, lang)),
+          lang,
+        )})`,
+      };
     }
     case 'number':
       return reply('ask_number', lang, { label });
     case 'enum':
-      return reply('ask_enum', lang, { label, options: listOf((p.values ?? []).filter((v) => !only || only.includes(v)).map((v) => vocabularyWord(kb.vocabulary, v, lang)), lang) });
+      return reply('ask_enum', lang, {
+        label,
+        options: listOf(
+          (p.values ?? []).filter((v) => !only || only.includes(v)).map((v) => vocabularyWord(kb.vocabulary, v, lang)),
+          lang,
+        ),
+      });
     case 'string':
       return reply('ask_string', lang, { label });
   }
@@ -535,7 +707,13 @@ export function spokenValue(kb: KnowledgeBase, v: ArgumentValue, lang?: Dialogue
  * that uses exactly the given arguments, filled in; a sentence using fewer of them, else the
  * task id with the values.
  */
-export function describeRequest(entry: EntryNode, taskId: string, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang, kb: KnowledgeBase): string {
+export function describeRequest(
+  entry: EntryNode,
+  taskId: string,
+  args: Readonly<Record<string, ArgumentValue>>,
+  lang: DialogueLang,
+  kb: KnowledgeBase,
+): string {
   const given = new Set(Object.keys(args).filter((k) => args[k] !== undefined));
   const sentences = entry.sentences[lang] ?? entry.sentences['en'] ?? [];
   const slots = (s: string) => new Set([...s.matchAll(/\{(\w+)\}/g)].map((m) => m[1]!));
@@ -548,7 +726,11 @@ export function describeRequest(entry: EntryNode, taskId: string, args: Readonly
     .sort((a, b) => slots(b).size - slots(a).size)[0];
   // Else the sentence that misses the fewest values; what is missing is said by its label.
   const closest = sentences
-    .map((s) => ({ s, missing: [...slots(s)].filter((u) => !given.has(u)).length, used: [...slots(s)].filter((u) => given.has(u)).length }))
+    .map((s) => ({
+      s,
+      missing: [...slots(s)].filter((u) => !given.has(u)).length,
+      used: [...slots(s)].filter((u) => given.has(u)).length,
+    }))
     .sort((a, b) => a.missing - b.missing || b.used - a.used)[0]?.s;
   const chosen = exact ?? subset ?? closest;
   if (chosen !== undefined) return fillPhrase(chosen, entry, args, lang, kb);
@@ -556,7 +738,13 @@ export function describeRequest(entry: EntryNode, taskId: string, args: Readonly
 }
 
 /** A phrase with its `{parameter}`s in the worker's words; a parameter without a value is said by its label. */
-function fillPhrase(phrase: string, entry: EntryNode | undefined, args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang, kb: KnowledgeBase): string {
+function fillPhrase(
+  phrase: string,
+  entry: EntryNode | undefined,
+  args: Readonly<Record<string, ArgumentValue>>,
+  lang: DialogueLang,
+  kb: KnowledgeBase,
+): string {
   return phrase.replace(/\{(\w+)\}/g, (_, name: string) => {
     if (args[name] !== undefined) return spokenValue(kb, args[name]!, lang);
     const p = entry?.parameters.find((x) => x.name === name);
@@ -568,7 +756,14 @@ function fillPhrase(phrase: string, entry: EntryNode | undefined, args: Readonly
  * The vocabulary's phrase for a task (`will`: "paint Ball 1 red", `done`: "Ball 1 is red now"), the
  * first of its phrases whose placeholders all have values, in the worker's words.
  */
-export function taskSummary(kb: KnowledgeBase, taskId: string, which: 'will' | 'done', args: Readonly<Record<string, ArgumentValue>>, lang: DialogueLang, incomplete?: EntryNode): string | undefined {
+export function taskSummary(
+  kb: KnowledgeBase,
+  taskId: string,
+  which: 'will' | 'done',
+  args: Readonly<Record<string, ArgumentValue>>,
+  lang: DialogueLang,
+  incomplete?: EntryNode,
+): string | undefined {
   const phrases = taskPhrases(kb.vocabulary, taskId, which, lang);
   const slots = (phrase: string) => [...phrase.matchAll(/\{(\w+)\}/g)].map((m) => m[1]!);
   const complete = phrases.find((phrase) => slots(phrase).every((x) => args[x] !== undefined));
@@ -580,7 +775,12 @@ export function taskSummary(kb: KnowledgeBase, taskId: string, which: 'will' | '
 }
 
 /** Short name of a task for status speech: `bring object (EdelGold B-)`. */
-export function taskTitle(taskId: string, args: Readonly<Record<string, ArgumentValue>>, kb: KnowledgeBase, lang?: DialogueLang): string {
+export function taskTitle(
+  taskId: string,
+  args: Readonly<Record<string, ArgumentValue>>,
+  kb: KnowledgeBase,
+  lang?: DialogueLang,
+): string {
   const values = Object.values(args).map((v) => spokenValue(kb, v, lang));
   const name = taskId.replace(/_/g, ' ');
   return values.length ? `${name} (${values.join(', ')})` : name;

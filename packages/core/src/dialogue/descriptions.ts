@@ -70,7 +70,8 @@ function conceptNames(kb: KnowledgeBase): Named[] {
   let out = conceptLists.get(kb);
   if (out === undefined) {
     out = [];
-    for (const c of kb.tbox.getConcepts()) if (!c.builtin && c.synonyms.length) out.push({ id: c.id, surfaces: c.synonyms });
+    for (const c of kb.tbox.getConcepts())
+      if (!c.builtin && c.synonyms.length) out.push({ id: c.id, surfaces: c.synonyms });
     conceptLists.set(kb, out);
   }
   return out;
@@ -81,10 +82,22 @@ const valueLists = new WeakMap<KnowledgeBase, Map<string, Named[]>>();
 /** Every enum value of the vocabulary with its words in `lang` (and in English, which workers mix in). */
 function valueNames(kb: KnowledgeBase, lang: DialogueLang): Named[] {
   let byLang = valueLists.get(kb);
-  if (byLang === undefined) { byLang = new Map(); valueLists.set(kb, byLang); }
+  if (byLang === undefined) {
+    byLang = new Map();
+    valueLists.set(kb, byLang);
+  }
   let out = byLang.get(lang);
   if (out === undefined) {
-    out = [...kb.vocabulary.values.keys()].map((v) => ({ id: v, surfaces: [...new Set([v, ...valueSurfaces(kb.vocabulary, v, lang), ...(lang === 'en' ? [] : valueSurfaces(kb.vocabulary, v, 'en'))])] }));
+    out = [...kb.vocabulary.values.keys()].map((v) => ({
+      id: v,
+      surfaces: [
+        ...new Set([
+          v,
+          ...valueSurfaces(kb.vocabulary, v, lang),
+          ...(lang === 'en' ? [] : valueSurfaces(kb.vocabulary, v, 'en')),
+        ]),
+      ],
+    }));
     byLang.set(lang, out);
   }
   return out;
@@ -114,7 +127,9 @@ export function describableValues(kb: KnowledgeBase, library?: TaskLibrary): Set
     }
   }
   for (const task of library?.tasks() ?? []) {
-    for (const n of entriesOf(task)) for (const param of n.parameters) if (param.type === 'enum' && properties.has(param.name)) for (const v of param.values ?? []) out.add(v);
+    for (const n of entriesOf(task))
+      for (const param of n.parameters)
+        if (param.type === 'enum' && properties.has(param.name)) for (const v of param.values ?? []) out.add(v);
   }
   return out;
 }
@@ -164,23 +179,43 @@ function punctuationBetween(text: string, a: Token, b: Token): boolean {
  * heads; their enum values are value words as well); `extraValues` are enum values of the task at
  * hand that the vocabulary does not list.
  */
-export function objectMentions(text: string, lang: DialogueLang, kb: KnowledgeBase, entities: readonly ParsedEntity[] | undefined, describable?: ReadonlySet<string>): ObjectMention[] {
+export function objectMentions(
+  text: string,
+  lang: DialogueLang,
+  kb: KnowledgeBase,
+  entities: readonly ParsedEntity[] | undefined,
+  describable?: ReadonlySet<string>,
+): ObjectMention[] {
   const tokens = tokenize(text);
   if (tokens.length === 0) return [];
   const lexicon = DIALOGUE_LEXICON[lang];
   const taken = new Array<boolean>(tokens.length).fill(false);
-  const heads: { span: Span; kind: 'named' | 'concept' | 'pro'; id?: string; among?: readonly string[]; concepts: string[] }[] = [];
+  const heads: {
+    span: Span;
+    kind: 'named' | 'concept' | 'pro';
+    id?: string;
+    among?: readonly string[];
+    concepts: string[];
+  }[] = [];
 
   // Names first: what the NLU found; without a parse (an answer), what the name matcher finds.
   const names =
     entities ??
-    matchNames(text, objectNames(kb), lang).map((m) => ({ entity: 'object', value: m.id, start: tokens[m.start]!.start, end: tokens[m.start + m.length - 1]!.end, text: m.surface, confidence: 1 }));
+    matchNames(text, objectNames(kb), lang).map((m) => ({
+      entity: 'object',
+      value: m.id,
+      start: tokens[m.start]!.start,
+      end: tokens[m.start + m.length - 1]!.end,
+      text: m.surface,
+      confidence: 1,
+    }));
   for (const e of names) {
     if (!isObject(kb, e.value)) continue;
     const span = tokenSpan(tokens, e.start, e.end);
     if (!span || taken.slice(span.from, span.to).some(Boolean)) continue;
     const sharing = sharedName(kb, e.text || text.slice(e.start, e.end));
-    if (sharing.length > 1 && sharing.includes(e.value)) heads.push({ span, kind: 'concept', among: sharing, id: e.value, concepts: [] });
+    if (sharing.length > 1 && sharing.includes(e.value))
+      heads.push({ span, kind: 'concept', among: sharing, id: e.value, concepts: [] });
     else heads.push({ span, kind: 'named', id: e.value, concepts: [] });
     for (let i = span.from; i < span.to; i++) taken[i] = true;
   }
@@ -197,7 +232,8 @@ export function objectMentions(text: string, lang: DialogueLang, kb: KnowledgeBa
   for (const e of entities ?? []) {
     if (isObject(kb, e.value) || kb.getLocation(e.value) || !canDescribe(e.value)) continue;
     const span = tokenSpan(tokens, e.start, e.end);
-    if (!span || span.to - span.from !== 1 || values.some((v) => v.span.from < span.to && span.from < v.span.to)) continue;
+    if (!span || span.to - span.from !== 1 || values.some((v) => v.span.from < span.to && span.from < v.span.to))
+      continue;
     values.push({ span, value: e.value });
   }
   const valueAt = (i: number) => values.find((v) => v.span.to === i);
@@ -242,7 +278,12 @@ export function objectMentions(text: string, lang: DialogueLang, kb: KnowledgeBa
     const before = tokens[v.span.from - 1];
     if (!before || !determiners.includes(before.folded)) continue;
     const after = tokens[next];
-    if (after && !punctuationBetween(text, tokens[next - 1]!, after) && (taken[next] || after.raw[0] !== after.raw[0]!.toLowerCase())) continue;
+    if (
+      after &&
+      !punctuationBetween(text, tokens[next - 1]!, after) &&
+      (taken[next] || after.raw[0] !== after.raw[0]!.toLowerCase())
+    )
+      continue;
     if (heads.some((h) => h.span.from <= v.span.from && v.span.from < h.span.to)) continue;
     heads.push({ span: { from: v.span.to, to: v.span.to }, kind: 'pro', concepts: [] });
   }
@@ -255,14 +296,29 @@ export function objectMentions(text: string, lang: DialogueLang, kb: KnowledgeBa
     for (;;) {
       const v = valueAt(first);
       if (!v || punctuationBetween(text, tokens[v.span.to - 1]!, tokens[first] ?? tokens[v.span.to - 1]!)) break;
-      said.unshift({ value: v.value, word: text.slice(tokens[v.span.from]!.start, tokens[v.span.to - 1]!.end), start: tokens[v.span.from]!.start, end: tokens[v.span.to - 1]!.end });
+      said.unshift({
+        value: v.value,
+        word: text.slice(tokens[v.span.from]!.start, tokens[v.span.to - 1]!.end),
+        start: tokens[v.span.from]!.start,
+        end: tokens[v.span.to - 1]!.end,
+      });
       first = v.span.from;
     }
     if (h.kind === 'pro' && said.length === 0) continue;
     let last = false;
     let contextual = false;
-    const cue = phraseBefore(tokens, first, lexicon.contextCues.filter((c) => !c.endsWith('*')));
-    if (cue !== undefined || (first > 0 && lexicon.contextCues.some((c) => c.endsWith('*') && tokens[first - 1]!.folded.startsWith(words(c.slice(0, -1))[0] ?? '\u0000')))) {
+    const cue = phraseBefore(
+      tokens,
+      first,
+      lexicon.contextCues.filter((c) => !c.endsWith('*')),
+    );
+    if (
+      cue !== undefined ||
+      (first > 0 &&
+        lexicon.contextCues.some(
+          (c) => c.endsWith('*') && tokens[first - 1]!.folded.startsWith(words(c.slice(0, -1))[0] ?? '\u0000'),
+        ))
+    ) {
       contextual = true;
       first = cue ?? first - 1;
     }
@@ -320,9 +376,11 @@ function sharedName(kb: KnowledgeBase, name: string): string[] {
   if (known === undefined || known.count !== count) {
     const byName = new Map<string, string[]>();
     for (const o of objectNames(kb)) {
-      for (const surface of new Set(o.surfaces.map((x) => words(x).join(' ')))) byName.set(surface, [...(byName.get(surface) ?? []), o.id]);
+      for (const surface of new Set(o.surfaces.map((x) => words(x).join(' '))))
+        byName.set(surface, [...(byName.get(surface) ?? []), o.id]);
     }
-    known = { count, byName }; sharedNames.set(kb, known);
+    known = { count, byName };
+    sharedNames.set(kb, known);
   }
   return known.byName.get(words(name).join(' ')) ?? [];
 }

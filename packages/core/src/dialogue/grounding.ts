@@ -20,7 +20,12 @@ function pushFront(list: readonly string[], ids: readonly string[], size: number
 }
 
 /** Remembers objects and locations, the last of `ids` becoming the most recent. */
-export function remember(memory: DiscourseMemory, kb: KnowledgeBase, ids: readonly string[], size: number): DiscourseMemory {
+export function remember(
+  memory: DiscourseMemory,
+  kb: KnowledgeBase,
+  ids: readonly string[],
+  size: number,
+): DiscourseMemory {
   const objects = ids.filter((id) => isObject(kb, id));
   const locations = ids.filter((id) => kb.getLocation(id) !== undefined);
   return {
@@ -45,11 +50,20 @@ export function fits(kb: KnowledgeBase, p: Parameter, id: string): boolean {
  * named: "the housing"), skipping the values other parameters already have; when the memory has
  * none, the one such object at the worker's location (what is in front of them), if exactly one is.
  */
-export function lastObjectFor(memory: DiscourseMemory, kb: KnowledgeBase, p: Parameter, exclude: readonly string[], narrowing: readonly string[] = [], workerLocation?: string): string | undefined {
+export function lastObjectFor(
+  memory: DiscourseMemory,
+  kb: KnowledgeBase,
+  p: Parameter,
+  exclude: readonly string[],
+  narrowing: readonly string[] = [],
+  workerLocation?: string,
+): string | undefined {
   const ok = (id: string) => !exclude.includes(id) && fits(kb, p, id) && narrowing.every((c) => kb.isA(id, c));
   const remembered = memory.objects.find(ok);
   if (remembered !== undefined || workerLocation === undefined) return remembered;
-  const here = [...kb.getInstances()].filter((i) => ok(i.id) && kb.locationOf(i.id) === workerLocation).map((i) => i.id);
+  const here = [...kb.getInstances()]
+    .filter((i) => ok(i.id) && kb.locationOf(i.id) === workerLocation)
+    .map((i) => i.id);
   return here.length === 1 ? here[0] : undefined;
 }
 
@@ -74,7 +88,10 @@ export function objectNames(kb: KnowledgeBase): Named[] {
 
 export function locationNames(kb: KnowledgeBase): Named[] {
   let out = locationNameLists.get(kb);
-  if (out === undefined) { out = [...kb.getLocations()].map((l) => ({ id: l.id, surfaces: [l.id, ...allNames(l)] })); locationNameLists.set(kb, out); }
+  if (out === undefined) {
+    out = [...kb.getLocations()].map((l) => ({ id: l.id, surfaces: [l.id, ...allNames(l)] }));
+    locationNameLists.set(kb, out);
+  }
   return out;
 }
 
@@ -110,7 +127,12 @@ export type RelativeResult =
  * last placed object (its square is where it was put down); without one, the most recent
  * remembered object that is on the grid.
  */
-export function resolveRelative(direction: GridDirection, memory: DiscourseMemory, kb: KnowledgeBase, grid: WorkspaceGrid | undefined): RelativeResult {
+export function resolveRelative(
+  direction: GridDirection,
+  memory: DiscourseMemory,
+  kb: KnowledgeBase,
+  grid: WorkspaceGrid | undefined,
+): RelativeResult {
   if (!grid) return { ok: false, reason: 'no_grid' };
   let reference: string | undefined;
   let cell: GridCell | undefined;

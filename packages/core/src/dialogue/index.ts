@@ -28,7 +28,15 @@ export type {
   DialogueState,
   ConfidenceBand,
 } from './types.ts';
-export { step, initialDialogueState, expectsAnswer, checkDialogueConfig, confidenceBand, requestArguments, DEFAULT_DIALOGUE_CONFIG } from './manager.ts';
+export {
+  step,
+  initialDialogueState,
+  expectsAnswer,
+  checkDialogueConfig,
+  confidenceBand,
+  requestArguments,
+  DEFAULT_DIALOGUE_CONFIG,
+} from './manager.ts';
 export { EMPTY_MEMORY } from './grounding.ts';
 export type { DialogueMessageKey, GridDirection } from './messages.ts';
 export { DIALOGUE_MESSAGES, DIALOGUE_LEXICON } from './messages.ts';

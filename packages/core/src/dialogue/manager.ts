@@ -25,7 +25,16 @@ import type { ArgumentIssue } from '../task/argumentIssue.ts';
 import { initializeTask, type ArgumentValue, type InitializedTask } from '../task/initialize.ts';
 import { simulateVariants, type SimulationProblem } from '../task/simulate.ts';
 import type { NluParse } from '../nlu.ts';
-import { argumentsFromUtterance, describeRequest, question, readAnswer, spokenLabel, spokenValue, taskSummary, type Env } from './arguments.ts';
+import {
+  argumentsFromUtterance,
+  describeRequest,
+  question,
+  readAnswer,
+  spokenLabel,
+  spokenValue,
+  taskSummary,
+  type Env,
+} from './arguments.ts';
 import { describableValues, objectMentions } from './descriptions.ts';
 import { EMPTY_MEMORY, fits, nameOf, objectNames, remember } from './grounding.ts';
 import { ACTIVITIES, listOf, message, minutesOf, reply, toLang } from './messages.ts';
@@ -75,13 +84,29 @@ export function checkDialogueConfig(partial: Partial<DialogueConfig> = {}): Resu
   const c: DialogueConfig = { ...DEFAULT_DIALOGUE_CONFIG, ...partial };
   const issues: CoreIssue[] = [];
   const unit = (v: number) => Number.isFinite(v) && v >= 0 && v <= 1;
-  if (!unit(c.actThreshold) || !unit(c.confirmThreshold)) issues.push({ code: 'bad_threshold', message: 'confidence thresholds must lie in [0, 1]' });
-  else if (c.confirmThreshold > c.actThreshold) issues.push({ code: 'bad_threshold', message: `confirmThreshold (${c.confirmThreshold}) must not exceed actThreshold (${c.actThreshold})` });
+  if (!unit(c.actThreshold) || !unit(c.confirmThreshold))
+    issues.push({ code: 'bad_threshold', message: 'confidence thresholds must lie in [0, 1]' });
+  else if (c.confirmThreshold > c.actThreshold)
+    issues.push({
+      code: 'bad_threshold',
+      message: `confirmThreshold (${c.confirmThreshold}) must not exceed actThreshold (${c.actThreshold})`,
+    });
   for (const k of ['maxAttempts', 'memorySize', 'historySize'] as const) {
-    if (!Number.isInteger(c[k]) || c[k] < 1) issues.push({ code: 'bad_limit', message: `${k} must be a positive whole number, not ${c[k]}` });
+    if (!Number.isInteger(c[k]) || c[k] < 1)
+      issues.push({ code: 'bad_limit', message: `${k} must be a positive whole number, not ${c[k]}` });
   }
-  if (!unit(c.clearWinnerFloor) || !unit(c.clearWinnerMargin) || !Number.isFinite(c.clearWinnerRatio) || c.clearWinnerRatio < 0) issues.push({ code: 'bad_threshold', message: 'clearWinnerFloor and clearWinnerMargin must lie in [0, 1] and clearWinnerRatio be ≥ 0' });
-  if (!Number.isInteger(c.suggestUpTo) || c.suggestUpTo < 0) issues.push({ code: 'bad_limit', message: `suggestUpTo must be a whole number ≥ 0, not ${c.suggestUpTo}` });
+  if (
+    !unit(c.clearWinnerFloor) ||
+    !unit(c.clearWinnerMargin) ||
+    !Number.isFinite(c.clearWinnerRatio) ||
+    c.clearWinnerRatio < 0
+  )
+    issues.push({
+      code: 'bad_threshold',
+      message: 'clearWinnerFloor and clearWinnerMargin must lie in [0, 1] and clearWinnerRatio be ≥ 0',
+    });
+  if (!Number.isInteger(c.suggestUpTo) || c.suggestUpTo < 0)
+    issues.push({ code: 'bad_limit', message: `suggestUpTo must be a whole number ≥ 0, not ${c.suggestUpTo}` });
   return issues.length ? fail(issues) : ok(c);
 }
 
@@ -92,7 +117,11 @@ export function checkDialogueConfig(partial: Partial<DialogueConfig> = {}): Resu
  * `clearWinnerRatio` times the runner-up's confidence or `clearWinnerMargin` ahead of it. Runner-ups
  * that `plausible` rules out (their task cannot take what the utterance names) do not count.
  */
-export function confidenceBand(parse: NluParse | null | undefined, config: Partial<DialogueConfig> = {}, plausible?: (intent: string) => boolean): ConfidenceBand {
+export function confidenceBand(
+  parse: NluParse | null | undefined,
+  config: Partial<DialogueConfig> = {},
+  plausible?: (intent: string) => boolean,
+): ConfidenceBand {
   const c = { ...DEFAULT_DIALOGUE_CONFIG, ...config };
   const intent = parse?.intent;
   if (!intent || !Number.isFinite(intent.confidence)) return 'rephrase';
@@ -122,12 +151,36 @@ export function requestArguments(
   const entry = def ? entryOf(def) : undefined;
   if (!entry) return { args: {}, grounded: [] };
   const config: DialogueConfig = { ...DEFAULT_DIALOGUE_CONFIG, ...ctx.config };
-  const ex = argumentsFromUtterance(entry, parse.text, parse, { kb: ctx.kb, grid: ctx.grid, config, workerLocation: ctx.workerLocation, describable: describableValues(ctx.kb, ctx.library) }, memory, toLang(parse.lang));
+  const ex = argumentsFromUtterance(
+    entry,
+    parse.text,
+    parse,
+    {
+      kb: ctx.kb,
+      grid: ctx.grid,
+      config,
+      workerLocation: ctx.workerLocation,
+      describable: describableValues(ctx.kb, ctx.library),
+    },
+    memory,
+    toLang(parse.lang),
+  );
   return { args: ex.args, grounded: ex.grounded };
 }
 
 export function initialDialogueState(lang: DialogueLang = 'en'): DialogueState {
-  return { phase: 'idle', lang, turn: 0, pending: null, memory: EMPTY_MEMORY, active: [], history: [], workerSteps: [], lastDone: null, stopping: null };
+  return {
+    phase: 'idle',
+    lang,
+    turn: 0,
+    pending: null,
+    memory: EMPTY_MEMORY,
+    active: [],
+    history: [],
+    workerSteps: [],
+    lastDone: null,
+    stopping: null,
+  };
 }
 
 /**
@@ -155,8 +208,23 @@ export function step(state: DialogueState, input: DialogueInput, ctx: DialogueCo
   const s0: DialogueState = { ...initialDialogueState(state.lang), ...state };
   const busy = s0.active.flatMap((a) => Object.values(a.args).filter((v): v is string => typeof v === 'string'));
   // What the worker has had done with in this session: "a ball" is one not touched yet, if any.
-  const touched = [...s0.memory.objects, ...s0.history.filter((r) => r.outcome === 'started').flatMap((r) => Object.values(r.args).filter((v): v is string => typeof v === 'string'))];
-  const env: Ctx = { kb: ctx.kb, library: ctx.library, grid: ctx.grid, config, workerLocation: ctx.workerLocation, busy, touched, feasible: new Map(), describable: describableValues(ctx.kb, ctx.library) };
+  const touched = [
+    ...s0.memory.objects,
+    ...s0.history
+      .filter((r) => r.outcome === 'started')
+      .flatMap((r) => Object.values(r.args).filter((v): v is string => typeof v === 'string')),
+  ];
+  const env: Ctx = {
+    kb: ctx.kb,
+    library: ctx.library,
+    grid: ctx.grid,
+    config,
+    workerLocation: ctx.workerLocation,
+    busy,
+    touched,
+    feasible: new Map(),
+    describable: describableValues(ctx.kb, ctx.library),
+  };
   const out: Out = { replies: [], effects: [] };
   const turn = s0.turn + 1;
   const s: DialogueState = { ...s0, turn };
@@ -165,7 +233,10 @@ export function step(state: DialogueState, input: DialogueInput, ctx: DialogueCo
     case 'utterance': {
       const lang = toLang(input.lang || input.parse.lang, s0.lang);
       const t = { ...s, lang };
-      next = t.phase !== 'idle' ? onAnswer(t, turn, input.text, lang, input.parse, env, out) : onRequest(t, turn, input.text, lang, input.parse, env, out);
+      next =
+        t.phase !== 'idle'
+          ? onAnswer(t, turn, input.text, lang, input.parse, env, out)
+          : onRequest(t, turn, input.text, lang, input.parse, env, out);
       break;
     }
     case 'answer': {
@@ -179,7 +250,13 @@ export function step(state: DialogueState, input: DialogueInput, ctx: DialogueCo
         else {
           // Nothing was asked: take it as an unanalysed request.
           out.replies.push(reply('rephrase', lang));
-          next = close(t, { request: turn, text: input.text, lang, parse: null, task: null, args: {}, grounded: [], answers: [] }, 'rephrase', env, out);
+          next = close(
+            t,
+            { request: turn, text: input.text, lang, parse: null, task: null, args: {}, grounded: [], answers: [] },
+            'rephrase',
+            env,
+            out,
+          );
         }
       }
       break;
@@ -207,12 +284,26 @@ export function step(state: DialogueState, input: DialogueInput, ctx: DialogueCo
 
 // ── Requests ─────────────────────────────────────────────────────────────────────────────────────
 
-function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueLang, parse: NluParse, env: Ctx, out: Out): DialogueState {
+function onRequest(
+  s: DialogueState,
+  turn: number,
+  text: string,
+  lang: DialogueLang,
+  parse: NluParse,
+  env: Ctx,
+  out: Out,
+): DialogueState {
   const { library, kb } = env;
   // The worker answers a step of theirs that asked for one of a few answers.
   const asked = s.workerSteps.find((w) => w.expects === 'answer' && w.options?.length);
   if (asked) {
-    const hits = distinctIds(matchNames(text, asked.options!.map((o) => ({ id: o, surfaces: [o] })), lang));
+    const hits = distinctIds(
+      matchNames(
+        text,
+        asked.options!.map((o) => ({ id: o, surfaces: [o] })),
+        lang,
+      ),
+    );
     if (hits.length === 1) return workerStepDone(s, asked, hits[0], lang, out);
   }
   const talk = smallTalkOf(text, lang);
@@ -231,11 +322,23 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
   }
   const ex = argumentsFromUtterance(entry, text, parse, requestEnv(env, task.id, entry), s.memory, lang);
   out.replies.push(...ex.notes);
-  const pending: PendingRequest = { ...base, task: task.id, confidence: intent.confidence, args: ex.args, grounded: ex.grounded, asking: null, attempts: 0 };
+  const pending: PendingRequest = {
+    ...base,
+    task: task.id,
+    confidence: intent.confidence,
+    args: ex.args,
+    grounded: ex.grounded,
+    asking: null,
+    attempts: 0,
+  };
   if (band === 'confirm') {
     // Tell what was understood (grounded values included) and ask yes or no.
     const summary = taskSummary(kb, task.id, 'will', ex.args, lang, entry);
-    out.replies.push(summary ? reply('confirm_will', lang, { summary }) : reply('confirm_intent', lang, { request: describeRequest(entry, task.id, ex.args, lang, kb) }));
+    out.replies.push(
+      summary
+        ? reply('confirm_will', lang, { summary })
+        : reply('confirm_intent', lang, { request: describeRequest(entry, task.id, ex.args, lang, kb) }),
+    );
     return { ...s, phase: 'confirming_intent', pending };
   }
   return proceed(s, pending, entry, env, out, ex.grounded);
@@ -250,7 +353,12 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
  * Kugel") is a request for it even when the engine, which learnt its sentences with names, is
  * unsure: the best plausible intent is confirmed from `descriptionFloor` on.
  */
-function understood(parse: NluParse, text: string, lang: DialogueLang, env: Ctx): { intent: NluParse['intent']; band: ConfidenceBand } {
+function understood(
+  parse: NluParse,
+  text: string,
+  lang: DialogueLang,
+  env: Ctx,
+): { intent: NluParse['intent']; band: ConfidenceBand } {
   const mentions = objectMentions(text, lang, env.kb, parse.entities, env.describable).filter((m) => !m.anchor);
   const described = mentions.flatMap((m) => m.values);
   const plausible = (name: string) => plausibleFor(name, parse, env, described);
@@ -261,9 +369,18 @@ function understood(parse: NluParse, text: string, lang: DialogueLang, env: Ctx)
   const best = ranking.find((r) => plausible(r.name));
   if (!best) return { intent: top, band };
   const describes = mentions.some((m) => !m.contextual && m.named === undefined && describedFits(m, best.name, env));
-  if (best.name === top.name) return { intent: top, band: band === 'rephrase' && describes && top.confidence >= env.config.descriptionFloor ? 'confirm' : band };
+  if (best.name === top.name)
+    return {
+      intent: top,
+      band: band === 'rephrase' && describes && top.confidence >= env.config.descriptionFloor ? 'confirm' : band,
+    };
   // The engine's best cannot be meant: the best that can is asked about.
-  if (band !== 'rephrase' || best.confidence >= env.config.clearWinnerFloor || (describes && best.confidence >= env.config.descriptionFloor)) return { intent: best, band: 'confirm' };
+  if (
+    band !== 'rephrase' ||
+    best.confidence >= env.config.clearWinnerFloor ||
+    (describes && best.confidence >= env.config.descriptionFloor)
+  )
+    return { intent: best, band: 'confirm' };
   return { intent: top, band: 'rephrase' };
 }
 
@@ -272,7 +389,12 @@ function describedFits(m: ReturnType<typeof objectMentions>[number], task: strin
   const def = env.library.get(task);
   const entry = def ? entryOf(def) : undefined;
   return (entry?.parameters ?? []).some(
-    (p) => p.type === 'object' && objectNames(env.kb).some((o) => fits(env.kb, p, o.id) && (m.among ? m.among.includes(o.id) : m.concepts.every((c) => env.kb.isA(o.id, c)))),
+    (p) =>
+      p.type === 'object' &&
+      objectNames(env.kb).some(
+        (o) =>
+          fits(env.kb, p, o.id) && (m.among ? m.among.includes(o.id) : m.concepts.every((c) => env.kb.isA(o.id, c))),
+      ),
   );
 }
 
@@ -281,7 +403,12 @@ function describedFits(m: ReturnType<typeof objectMentions>[number], task: strin
  * utterance names (a colour needs a task with a colour, an object one with an object parameter);
  * property words of a description (`described`) describe an object and need nothing of their own.
  */
-function plausibleFor(name: string, parse: NluParse, env: Ctx, described: readonly { readonly start: number; readonly end: number }[] = []): boolean {
+function plausibleFor(
+  name: string,
+  parse: NluParse,
+  env: Ctx,
+  described: readonly { readonly start: number; readonly end: number }[] = [],
+): boolean {
   const task = env.library.get(name);
   const entry = task ? entryOf(task) : undefined;
   if (!entry?.callable) return false;
@@ -290,7 +417,8 @@ function plausibleFor(name: string, parse: NluParse, env: Ctx, described: readon
     if (env.kb.getLocation(e.value)) return entry.parameters.some((p) => p.type === 'location');
     if (env.kb.getInstance(e.value)) return entry.parameters.some((p) => p.type === 'object');
     if (e.entity === 'number') return entry.parameters.some((p) => p.type === 'number');
-    const enumFor = (params: readonly Parameter[]) => params.some((p) => p.type === 'enum' && (p.values?.includes(e.value) || p.name === e.entity));
+    const enumFor = (params: readonly Parameter[]) =>
+      params.some((p) => p.type === 'enum' && (p.values?.includes(e.value) || p.name === e.entity));
     if (enumFor(entry.parameters)) return true;
     // A value some task's enum has (a method, a direction) needs a task with it; other words may be free text or a name.
     const someTask = env.library.tasks().some((t) => enumFor(entryOf(t)?.parameters ?? []));
@@ -321,11 +449,18 @@ type Feasibility =
   | { readonly kind: 'impossible'; readonly problem: SimulationProblem | undefined };
 
 /** §5.2.3: can the task be done with these arguments, and if not, would an optional parameter help? */
-function feasibility(env: Ctx, entry: EntryNode, task: string, args: Readonly<Record<string, ArgumentValue>>): Feasibility {
+function feasibility(
+  env: Ctx,
+  entry: EntryNode,
+  task: string,
+  args: Readonly<Record<string, ArgumentValue>>,
+): Feasibility {
   const key = `${task}\u0000${JSON.stringify(Object.entries(args).sort(([a], [b]) => a.localeCompare(b)))}`;
   const known = env.feasible.get(key);
   if (known) return known;
-  const works = (a: Readonly<Record<string, ArgumentValue>>): { ok: true } | { ok: false; problem: SimulationProblem | undefined } => {
+  const works = (
+    a: Readonly<Record<string, ArgumentValue>>,
+  ): { ok: true } | { ok: false; problem: SimulationProblem | undefined } => {
     const init = initializeTask(env.library, env.kb, { task, args: a }, { requireCallable: true });
     if (!init.ok) return { ok: false, problem: undefined };
     if (!env.config.simulate) return { ok: true };
@@ -339,7 +474,15 @@ function feasibility(env: Ctx, entry: EntryNode, task: string, args: Readonly<Re
     result = { kind: 'impossible', problem: first.problem };
     for (const q of entry.parameters) {
       if (!q.optional || args[q.name] !== undefined) continue;
-      const candidates = q.type === 'enum' ? (q.values ?? []) : q.type === 'object' ? objectNames(env.kb).map((o) => o.id).filter((id) => fits(env.kb, q, id)).slice(0, 24) : [];
+      const candidates =
+        q.type === 'enum'
+          ? (q.values ?? [])
+          : q.type === 'object'
+            ? objectNames(env.kb)
+                .map((o) => o.id)
+                .filter((id) => fits(env.kb, q, id))
+                .slice(0, 24)
+            : [];
       const values = candidates.filter((v) => works({ ...args, [q.name]: v }).ok);
       if (values.length) {
         result = { kind: 'needs', param: q, values };
@@ -357,18 +500,34 @@ function feasibility(env: Ctx, entry: EntryNode, task: string, args: Readonly<Re
  * parameter the task needs here, or say why it cannot be done. `found` are the arguments grounded
  * on the way, spoken when the dialogue still has a question (a started task's summary says them).
  */
-function proceed(s: DialogueState, p: PendingRequest, entry: EntryNode, env: Ctx, out: Out, found: readonly GroundedArgument[] = []): DialogueState {
+function proceed(
+  s: DialogueState,
+  p: PendingRequest,
+  entry: EntryNode,
+  env: Ctx,
+  out: Out,
+  found: readonly GroundedArgument[] = [],
+): DialogueState {
   const { library, kb } = env;
   const init = initializeTask(library, kb, { task: p.task, args: p.args }, { requireCallable: true });
   if (!init.ok) {
     // A value the utterance gave does not fit (e.g. the workpiece as the part): say why, ask again.
-    const issue = init.issues.find((i) => i.code !== 'missing_argument' && entry.parameters.some((x) => x.name === i.parameter));
+    const issue = init.issues.find(
+      (i) => i.code !== 'missing_argument' && entry.parameters.some((x) => x.name === i.parameter),
+    );
     const param = issue && entry.parameters.find((x) => x.name === issue.parameter);
     if (issue && param) {
       out.replies.push(issueReply(issue, param, s.lang, env));
       const { [param.name]: _dropped, ...args } = p.args;
       void _dropped;
-      return ask(s, { ...p, args, grounded: p.grounded.filter((g) => g.parameter !== param.name), attempts: 0 }, param, env, out, found);
+      return ask(
+        s,
+        { ...p, args, grounded: p.grounded.filter((g) => g.parameter !== param.name), attempts: 0 },
+        param,
+        env,
+        out,
+        found,
+      );
     }
     const missing = entry.parameters.find((x) => !x.optional && p.args[x.name] === undefined);
     if (missing) return ask(s, { ...p, attempts: 0 }, missing, env, out, found);
@@ -391,7 +550,12 @@ function proceed(s: DialogueState, p: PendingRequest, entry: EntryNode, env: Ctx
  * workshop's first part changes nothing the task does, so it is neither passed on nor said back
  * ("I'll glue Ball 1 to the top of the last part" when there is no last part).
  */
-function withoutIgnored(env: Ctx, entry: EntryNode, task: string, args: Readonly<Record<string, ArgumentValue>>): Readonly<Record<string, ArgumentValue>> {
+function withoutIgnored(
+  env: Ctx,
+  entry: EntryNode,
+  task: string,
+  args: Readonly<Record<string, ArgumentValue>>,
+): Readonly<Record<string, ArgumentValue>> {
   if (!env.config.simulate) return args;
   let out = args;
   for (const q of entry.parameters) {
@@ -412,13 +576,30 @@ function firstVariant(env: Ctx, task: string, args: Readonly<Record<string, Argu
   for (const o of simulateVariants(env.library, env.kb, init.value, env.config.simulation)) {
     if (o.kind !== 'variant') continue;
     const v = o.variant;
-    return JSON.stringify([v.actions.map((x) => [x.key, x.skill, x.location, x.inputs]), v.writes.map((w) => [w.change, w.after]), v.messages.map((m) => m.text)]);
+    return JSON.stringify([
+      v.actions.map((x) => [x.key, x.skill, x.location, x.inputs]),
+      v.writes.map((w) => [w.change, w.after]),
+      v.messages.map((m) => m.text),
+    ]);
   }
   return undefined;
 }
 
-function ask(s: DialogueState, p: PendingRequest, param: Parameter, env: Ctx, out: Out, found: readonly GroundedArgument[] = [], options?: readonly string[]): DialogueState {
-  const g = groundingReply(found, env.library.get(p.task) ? entryOf(env.library.get(p.task)!)! : undefined, s.lang, env);
+function ask(
+  s: DialogueState,
+  p: PendingRequest,
+  param: Parameter,
+  env: Ctx,
+  out: Out,
+  found: readonly GroundedArgument[] = [],
+  options?: readonly string[],
+): DialogueState {
+  const g = groundingReply(
+    found,
+    env.library.get(p.task) ? entryOf(env.library.get(p.task)!)! : undefined,
+    s.lang,
+    env,
+  );
   if (g) out.replies.push(g);
   out.replies.push(question(param, s.lang, env, usedValues(p.args, param.name), options));
   const { options: _old, ...rest } = p;
@@ -427,18 +608,37 @@ function ask(s: DialogueState, p: PendingRequest, param: Parameter, env: Ctx, ou
 }
 
 /** Starts the task and says what will be done ("I'll paint Ball 1 red"). */
-function start(s: DialogueState, p: PendingRequest, entry: EntryNode, env: Ctx, out: Out, found: readonly GroundedArgument[]): DialogueState {
+function start(
+  s: DialogueState,
+  p: PendingRequest,
+  entry: EntryNode,
+  env: Ctx,
+  out: Out,
+  found: readonly GroundedArgument[],
+): DialogueState {
   const { kb, config } = env;
   // Grounded objects the summary does not name are said before it.
   const summary = taskSummary(kb, p.task, 'will', p.args, s.lang);
-  const unnamed = summary ? found.filter((g) => g.via !== 'chosen' && !summary.includes(nameOf(kb, g.value, s.lang))) : found;
+  const unnamed = summary
+    ? found.filter((g) => g.via !== 'chosen' && !summary.includes(nameOf(kb, g.value, s.lang)))
+    : found;
   const g = groundingReply(unnamed, entry, s.lang, env);
   if (g) out.replies.push(g);
   out.effects.push({ kind: 'start_task', request: p.request, task: p.task, args: p.args });
-  out.replies.push(summary ? reply('task_will', s.lang, { summary }) : reply('task_will_request', s.lang, { request: describeRequest(entry, p.task, p.args, s.lang, kb) }));
+  out.replies.push(
+    summary
+      ? reply('task_will', s.lang, { summary })
+      : reply('task_will_request', s.lang, { request: describeRequest(entry, p.task, p.args, s.lang, kb) }),
+  );
   const values = entry.parameters.map((x) => p.args[x.name]).filter((v): v is string => typeof v === 'string');
   const memory = remember(s.memory, kb, values, config.memorySize);
-  return finish({ ...s, memory, active: [...s.active, { request: p.request, task: p.task, args: p.args }] }, p, 'started', env, out);
+  return finish(
+    { ...s, memory, active: [...s.active, { request: p.request, task: p.task, args: p.args }] },
+    p,
+    'started',
+    env,
+    out,
+  );
 }
 
 /**
@@ -456,7 +656,12 @@ function impossibility(env: Ctx, init: InitializedTask): SimulationProblem | und
 
 /** A simulation problem in the worker's language: the model's own message (an exception node) as the vocabulary says it, else null. */
 function problemText(problem: SimulationProblem, env: Ctx, lang: DialogueLang): string | null {
-  const said = modelSpeech(env.library, env.kb, { task: problem.task, node: `${problem.task}:${problem.node}`, text: problem.message }, lang);
+  const said = modelSpeech(
+    env.library,
+    env.kb,
+    { task: problem.task, node: `${problem.task}:${problem.node}`, text: problem.message },
+    lang,
+  );
   if (said !== null) return said;
   return lang === MODEL_LANG ? problem.message : null;
 }
@@ -526,7 +731,10 @@ function progressReply(s: DialogueState, env: Ctx, lang: DialogueLang): SpeechRe
   const { kb } = env;
   const running = s.active.at(-1);
   if (!running) {
-    if (s.lastDone) return reply('progress_done', lang, { summary: taskSummary(kb, s.lastDone.task, 'done', s.lastDone.args, lang) ?? summaryOf(s.lastDone, env, lang) });
+    if (s.lastDone)
+      return reply('progress_done', lang, {
+        summary: taskSummary(kb, s.lastDone.task, 'done', s.lastDone.args, lang) ?? summaryOf(s.lastDone, env, lang),
+      });
     return reply('progress_none', lang);
   }
   const summary = summaryOf(running, env, lang);
@@ -535,12 +743,29 @@ function progressReply(s: DialogueState, env: Ctx, lang: DialogueLang): SpeechRe
   const pr = running.progress;
   if (!pr || pr.robot === undefined) return reply('progress_waiting', lang, { summary });
   const object = pr.object !== undefined ? nameOf(kb, pr.object, lang) : undefined;
-  const template = (object !== undefined || pr.skill === 'move' ? ACTIVITIES[lang][pr.skill ?? ''] : undefined) ?? ACTIVITIES[lang]['at']!;
-  const activity = template.replace('{object}', object ?? '').replace('{location}', pr.location !== undefined ? nameOf(kb, pr.location, lang) : '');
-  return reply('progress', lang, { summary, done: pr.done, total: pr.total, robot: nameOf(kb, pr.robot, lang), activity, minutes: minutesOf(pr.remainingSeconds ?? 0, lang) });
+  const template =
+    (object !== undefined || pr.skill === 'move' ? ACTIVITIES[lang][pr.skill ?? ''] : undefined) ??
+    ACTIVITIES[lang]['at']!;
+  const activity = template
+    .replace('{object}', object ?? '')
+    .replace('{location}', pr.location !== undefined ? nameOf(kb, pr.location, lang) : '');
+  return reply('progress', lang, {
+    summary,
+    done: pr.done,
+    total: pr.total,
+    robot: nameOf(kb, pr.robot, lang),
+    activity,
+    minutes: minutesOf(pr.remainingSeconds ?? 0, lang),
+  });
 }
 
-function workerStepDone(s: DialogueState, w: WorkerStep, answer: string | undefined, lang: DialogueLang, out: Out): DialogueState {
+function workerStepDone(
+  s: DialogueState,
+  w: WorkerStep,
+  answer: string | undefined,
+  lang: DialogueLang,
+  out: Out,
+): DialogueState {
   out.effects.push({ kind: 'worker_step_done', run: w.run, step: w.step, ...(answer !== undefined ? { answer } : {}) });
   out.replies.push(reply('worker_step_thanks', lang));
   return { ...s, workerSteps: s.workerSteps.filter((x) => x !== w) };
@@ -548,7 +773,12 @@ function workerStepDone(s: DialogueState, w: WorkerStep, answer: string | undefi
 
 /** A worker step's text in the session's language; without one in it, what the step is for. */
 function workerStepText(w: WorkerStep, env: Ctx, lang: DialogueLang, running?: RunningRequest): string {
-  const said = modelSpeech(env.library, env.kb, { task: w.task, text: w.text, ...(w.node !== undefined ? { node: w.node } : {}) }, lang);
+  const said = modelSpeech(
+    env.library,
+    env.kb,
+    { task: w.task, text: w.text, ...(w.node !== undefined ? { node: w.node } : {}) },
+    lang,
+  );
   if (said !== null) return said;
   if (typeof w.text === 'string' && lang === MODEL_LANG) return w.text;
   return message('worker_step_generic', lang, { summary: summaryOf(running ?? { task: w.task, args: {} }, env, lang) });
@@ -556,38 +786,72 @@ function workerStepText(w: WorkerStep, env: Ctx, lang: DialogueLang, running?: R
 
 // ── Answers ──────────────────────────────────────────────────────────────────────────────────────
 
-function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLang, parse: NluParse | undefined, env: Ctx, out: Out): DialogueState {
+function onAnswer(
+  s: DialogueState,
+  turn: number,
+  text: string,
+  lang: DialogueLang,
+  parse: NluParse | undefined,
+  env: Ctx,
+  out: Out,
+): DialogueState {
   if (s.phase === 'confirming_stop') return onStopAnswer(s, text, lang, parse, env, out);
   const p = s.pending!;
   const task = env.library.get(p.task);
   const entry = task ? entryOf(task) : undefined;
-  const answered = (question: string, accepted: boolean, refusal?: string): EnquiryAnswer[] => [...p.answers, { turn, text, question, accepted, ...(refusal !== undefined ? { refusal } : {}) }];
+  const answered = (question: string, accepted: boolean, refusal?: string): EnquiryAnswer[] => [
+    ...p.answers,
+    { turn, text, question, accepted, ...(refusal !== undefined ? { refusal } : {}) },
+  ];
   const param = p.asking === null ? undefined : entry?.parameters.find((x) => x.name === p.asking);
   if (!entry || (s.phase !== 'confirming_intent' && !param)) {
     // The library was reloaded under a persisted state and the task or parameter is gone.
     out.replies.push(reply('unknown_task', lang));
-    return finish(s, { ...p, answers: answered(p.asking ?? 'confirmation', false, 'unknown_task') }, 'unknown_task', env, out);
+    return finish(
+      s,
+      { ...p, answers: answered(p.asking ?? 'confirmation', false, 'unknown_task') },
+      'unknown_task',
+      env,
+      out,
+    );
   }
   const talk = smallTalkOf(text, lang);
   if (talk === 'never_mind' || talk === 'correction') {
     out.replies.push(reply(talk === 'never_mind' ? 'never_mind' : 'correction_dropped', lang));
-    return finish(s, { ...p, answers: answered(p.asking ?? 'confirmation', false, 'cancelled') }, 'cancelled', env, out);
+    return finish(
+      s,
+      { ...p, answers: answered(p.asking ?? 'confirmation', false, 'cancelled') },
+      'cancelled',
+      env,
+      out,
+    );
   }
   if (isCancel(text)) {
     out.replies.push(reply('cancelled', lang));
-    return finish(s, { ...p, answers: answered(p.asking ?? 'confirmation', false, 'cancelled') }, 'cancelled', env, out);
+    return finish(
+      s,
+      { ...p, answers: answered(p.asking ?? 'confirmation', false, 'cancelled') },
+      'cancelled',
+      env,
+      out,
+    );
   }
   const renv = requestEnv(env, p.task, entry);
   // Follow-ups in between ("is it there yet?", "done") are answered, and the question asked again.
   if (talk === 'progress' || talk === 'done' || talk === 'thanks' || talk === 'greeting') {
     const after = onSmallTalk(s, talk, lang, env, out);
-    out.replies.push(s.phase === 'confirming_intent' ? reply('confirm_again', lang, { request: describeRequest(entry, p.task, p.args, lang, env.kb) }) : question(param!, lang, renv, usedValues(p.args, param!.name), p.options));
+    out.replies.push(
+      s.phase === 'confirming_intent'
+        ? reply('confirm_again', lang, { request: describeRequest(entry, p.task, p.args, lang, env.kb) })
+        : question(param!, lang, renv, usedValues(p.args, param!.name), p.options),
+    );
     return after;
   }
 
   if (s.phase === 'confirming_intent') {
     const yn = yesOrNo(text, lang) ?? yesNoIntent(parse, env);
-    if (yn === 'yes') return proceed(s, { ...p, answers: answered('confirmation', true) }, entry, renv, out, p.grounded);
+    if (yn === 'yes')
+      return proceed(s, { ...p, answers: answered('confirmation', true) }, entry, renv, out, p.grounded);
     if (yn === 'no') {
       out.replies.push(reply('denied', lang));
       return finish(s, { ...p, answers: answered('confirmation', true) }, 'denied', env, out);
@@ -613,30 +877,57 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
   // not fit when it is confidently a request for another task ("bring me the EdelGold B-" while a watch
   // is asked for), and speech that is confidently another task and says more than an answer would
   // ("paint a ball green" while a part to attach is asked for).
-  const newRequest = reading.kind === 'none' ? supersedes(parse, env) : supersedes(parse, env, env.config.actThreshold) && parse!.intent!.name !== p.task;
+  const newRequest =
+    reading.kind === 'none'
+      ? supersedes(parse, env)
+      : supersedes(parse, env, env.config.actThreshold) && parse!.intent!.name !== p.task;
   if (reading.kind === 'none' && newRequest) return supersede(s, p, turn, text, lang, parse!, env, out);
-  if (reading.kind === 'value' && newRequest && saysMoreThan(param, text, parse!, env, lang)) return supersede(s, p, turn, text, lang, parse!, env, out);
+  if (reading.kind === 'value' && newRequest && saysMoreThan(param, text, parse!, env, lang))
+    return supersede(s, p, turn, text, lang, parse!, env, out);
 
   let refusal: { code: string; reply: SpeechReply };
   if (reading.kind === 'value') {
     // §5.2.3 / §6.2.1: the value must pass initialize's type and concept checks, and be one of the
     // values the simulation found to work when it named them.
-    const check = initializeTask(env.library, env.kb, { task: p.task, args: { ...p.args, [param.name]: reading.value } }, { requireCallable: true });
+    const check = initializeTask(
+      env.library,
+      env.kb,
+      { task: p.task, args: { ...p.args, [param.name]: reading.value } },
+      { requireCallable: true },
+    );
     const issue = check.ok ? undefined : check.issues.find((i) => i.parameter === param.name);
     const offOptions = p.options !== undefined && !p.options.includes(String(reading.value));
     if (!issue && !offOptions) {
-      const found: GroundedArgument[] = reading.via ? [{ parameter: param.name, value: String(reading.value), via: reading.via }] : [];
+      const found: GroundedArgument[] = reading.via
+        ? [{ parameter: param.name, value: String(reading.value), via: reading.via }]
+        : [];
       const { options: _o, ...rest } = p;
       void _o;
-      const q: PendingRequest = { ...rest, args: { ...p.args, [param.name]: reading.value }, grounded: [...p.grounded, ...found], answers: answered(param.name, true), asking: null, attempts: 0 };
+      const q: PendingRequest = {
+        ...rest,
+        args: { ...p.args, [param.name]: reading.value },
+        grounded: [...p.grounded, ...found],
+        answers: answered(param.name, true),
+        asking: null,
+        attempts: 0,
+      };
       return proceed(s, q, entry, renv, out, found);
     }
     if (newRequest) return supersede(s, p, turn, text, lang, parse!, env, out);
-    refusal = issue ? { code: issue.code, reply: issueReply(issue, param, lang, env) } : { code: 'not_possible', reply: reply('option_refused', lang, { value: spokenValue(env.kb, reading.value, lang) }) };
+    refusal = issue
+      ? { code: issue.code, reply: issueReply(issue, param, lang, env) }
+      : {
+          code: 'not_possible',
+          reply: reply('option_refused', lang, { value: spokenValue(env.kb, reading.value, lang) }),
+        };
   } else if (reading.kind === 'refused') {
     if (newRequest) return supersede(s, p, turn, text, lang, parse!, env, out);
     refusal = reading;
-  } else refusal = { code: 'not_understood', reply: reply('not_understood', lang, { label: spokenLabel(param, lang, env.config, env.kb) }) };
+  } else
+    refusal = {
+      code: 'not_understood',
+      reply: reply('not_understood', lang, { label: spokenLabel(param, lang, env.config, env.kb) }),
+    };
 
   const attempts = p.attempts + 1;
   const q: PendingRequest = { ...p, attempts, answers: answered(param.name, false, refusal.code) };
@@ -650,7 +941,14 @@ function onAnswer(s: DialogueState, turn: number, text: string, lang: DialogueLa
 }
 
 /** The answer to "Shall I cancel …?". */
-function onStopAnswer(s: DialogueState, text: string, lang: DialogueLang, parse: NluParse | undefined, env: Ctx, out: Out): DialogueState {
+function onStopAnswer(
+  s: DialogueState,
+  text: string,
+  lang: DialogueLang,
+  parse: NluParse | undefined,
+  env: Ctx,
+  out: Out,
+): DialogueState {
   const stopping = s.stopping;
   const running = stopping ? s.active.find((a) => a.request === stopping.request) : undefined;
   const idle = { ...s, phase: 'idle' as const, stopping: null };
@@ -683,7 +981,13 @@ function saysMoreThan(param: Parameter, text: string, parse: NluParse, env: Ctx,
   const described = objectMentions(text, lang, env.kb, parse.entities, env.describable).flatMap((m) => m.values);
   return parse.entities.some((e) => {
     if (described.some((v) => v.start < e.end && e.start < v.end)) return false;
-    const kind = env.kb.getLocation(e.value) ? 'location' : env.kb.getInstance(e.value) ? 'object' : e.entity === 'number' ? 'number' : 'enum';
+    const kind = env.kb.getLocation(e.value)
+      ? 'location'
+      : env.kb.getInstance(e.value)
+        ? 'object'
+        : e.entity === 'number'
+          ? 'number'
+          : 'enum';
     return kind !== param.type || (kind === 'enum' && !(param.values ?? []).includes(e.value));
   });
 }
@@ -691,12 +995,25 @@ function saysMoreThan(param: Parameter, text: string, parse: NluParse, env: Ctx,
 /** An analysed answer that is really a new request ("no, bring me the clockwork instead"). */
 function supersedes(parse: NluParse | undefined, env: Ctx, threshold?: number): boolean {
   const intent = parse?.intent;
-  if (!intent || (threshold === undefined ? confidenceBand(parse, env.config) === 'rephrase' : !(intent.confidence >= threshold))) return false;
+  if (
+    !intent ||
+    (threshold === undefined ? confidenceBand(parse, env.config) === 'rephrase' : !(intent.confidence >= threshold))
+  )
+    return false;
   const task = env.library.get(intent.name);
   return !!task && entryOf(task)?.callable === true;
 }
 
-function supersede(s: DialogueState, p: PendingRequest, turn: number, text: string, lang: DialogueLang, parse: NluParse, env: Ctx, out: Out): DialogueState {
+function supersede(
+  s: DialogueState,
+  p: PendingRequest,
+  turn: number,
+  text: string,
+  lang: DialogueLang,
+  parse: NluParse,
+  env: Ctx,
+  out: Out,
+): DialogueState {
   const closed = finish(s, p, 'superseded', env, out);
   return onRequest(closed, turn, text, lang, parse, env, out);
 }
@@ -713,7 +1030,10 @@ function yesNoIntent(parse: NluParse | undefined, env: Ctx): YesNo {
 // ── Feedback and task events ─────────────────────────────────────────────────────────────────────
 
 function onFeedback(s: DialogueState, correct: boolean, request: number | undefined, out: Out): DialogueState {
-  const index = request !== undefined ? s.history.findIndex((r) => r.request === request) : findLastIndex(s.history, (r) => r.outcome === 'started');
+  const index =
+    request !== undefined
+      ? s.history.findIndex((r) => r.request === request)
+      : findLastIndex(s.history, (r) => r.outcome === 'started');
   if (index < 0) {
     out.replies.push(reply('feedback_nothing', s.lang));
     return s;
@@ -725,7 +1045,11 @@ function onFeedback(s: DialogueState, correct: boolean, request: number | undefi
 }
 
 /** A running task in the worker's words: the vocabulary's phrase ("paint Ball 1 red"), else its own sentence. */
-function summaryOf(r: { readonly task: string; readonly args: Readonly<Record<string, ArgumentValue>> }, env: Ctx, lang: DialogueLang): string {
+function summaryOf(
+  r: { readonly task: string; readonly args: Readonly<Record<string, ArgumentValue>> },
+  env: Ctx,
+  lang: DialogueLang,
+): string {
   const phrase = taskSummary(env.kb, r.task, 'will', r.args, lang);
   if (phrase) return phrase;
   const task = env.library.get(r.task);
@@ -749,23 +1073,31 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
     ...s,
     active: withoutActive(),
     workerSteps: active ? s.workerSteps.filter((w) => w.request !== active.request) : s.workerSteps,
-    ...(s.stopping && active && s.stopping.request === active.request ? { phase: 'idle' as const, stopping: null } : {}),
+    ...(s.stopping && active && s.stopping.request === active.request
+      ? { phase: 'idle' as const, stopping: null }
+      : {}),
   });
   switch (event.type) {
     case 'started':
-      if (event.estimatedSeconds !== undefined && event.estimatedSeconds >= config.announceDurationFrom) out.replies.push(reply('task_duration', lang, { minutes: minutesOf(event.estimatedSeconds, lang) }));
+      if (event.estimatedSeconds !== undefined && event.estimatedSeconds >= config.announceDurationFrom)
+        out.replies.push(reply('task_duration', lang, { minutes: minutesOf(event.estimatedSeconds, lang) }));
       return s;
     case 'approaching':
       out.replies.push(
         event.location !== undefined && event.location === env.workerLocation
           ? reply('task_coming', lang, { robot: nameOf(kb, event.robot, lang) })
           : event.location !== undefined
-            ? reply('task_approaching_at', lang, { robot: nameOf(kb, event.robot, lang), location: nameOf(kb, event.location, lang) })
+            ? reply('task_approaching_at', lang, {
+                robot: nameOf(kb, event.robot, lang),
+                location: nameOf(kb, event.location, lang),
+              })
             : reply('task_approaching', lang, { robot: nameOf(kb, event.robot, lang) }),
       );
       return s;
     case 'progress':
-      out.replies.push(reply('task_progress', lang, { task: summary(event.task), minutes: minutesOf(event.remainingSeconds, lang) }));
+      out.replies.push(
+        reply('task_progress', lang, { task: summary(event.task), minutes: minutesOf(event.remainingSeconds, lang) }),
+      );
       return s;
     case 'step': {
       if (!active) return s;
@@ -773,25 +1105,50 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
       return { ...s, active: s.active.map((a, i) => (i === activeIndex ? { ...a, progress } : a)) };
     }
     case 'say': {
-      const text = event.model ? modelSpeech(env.library, kb, event.model, lang) : toLang(event.lang, MODEL_LANG) === lang ? event.text : null;
+      const text = event.model
+        ? modelSpeech(env.library, kb, event.model, lang)
+        : toLang(event.lang, MODEL_LANG) === lang
+          ? event.text
+          : null;
       if (text) out.replies.push({ key: 'say', text, lang });
       return s;
     }
     case 'completed': {
       const done = active ? taskSummary(kb, active.task, 'done', active.args, lang) : undefined;
-      out.replies.push(done ? reply('task_done', lang, { summary: done }) : reply('task_completed', lang, { task: summary(event.task) }));
+      out.replies.push(
+        done
+          ? reply('task_done', lang, { summary: done })
+          : reply('task_completed', lang, { task: summary(event.task) }),
+      );
       let memory = remember(s.memory, kb, event.objects ?? [], config.memorySize);
       const placed = event.placed ?? placedBy(active, env);
-      if (placed) memory = { ...remember(memory, kb, [placed.location, placed.object], config.memorySize), lastPlaced: placed };
-      return { ...ended(), memory, lastDone: active ? { request: active.request, task: active.task, args: active.args } : { task: event.task, args: {} } };
+      if (placed)
+        memory = { ...remember(memory, kb, [placed.location, placed.object], config.memorySize), lastPlaced: placed };
+      return {
+        ...ended(),
+        memory,
+        lastDone: active
+          ? { request: active.request, task: active.task, args: active.args }
+          : { task: event.task, args: {} },
+      };
     }
     case 'failed': {
       const reason = event.model ? modelSpeech(env.library, kb, event.model, lang) : null;
-      out.replies.push(reason ? reply('task_failed', lang, { task: summary(event.task), reason: sentence(reason) }) : reply('task_failed_plain', lang, { summary: summary(event.task) }));
+      out.replies.push(
+        reason
+          ? reply('task_failed', lang, { task: summary(event.task), reason: sentence(reason) })
+          : reply('task_failed_plain', lang, { summary: summary(event.task) }),
+      );
       return ended();
     }
     case 'blocked':
-      out.replies.push(reply('task_blocked', lang, { summary: summary(event.task), robot: nameOf(kb, event.robot, lang), location: nameOf(kb, event.location, lang) }));
+      out.replies.push(
+        reply('task_blocked', lang, {
+          summary: summary(event.task),
+          robot: nameOf(kb, event.robot, lang),
+          location: nameOf(kb, event.location, lang),
+        }),
+      );
       return s;
     case 'cancelled':
       if (!active) return s;
@@ -813,12 +1170,17 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
           ...(event.options?.length ? { options: event.options } : {}),
         };
         const text = workerStepText(w, env, lang, active);
-        out.replies.push(w.options ? reply('worker_step_answer', lang, { text, options: listOf([...w.options], lang) }) : reply('worker_step', lang, { text }));
+        out.replies.push(
+          w.options
+            ? reply('worker_step_answer', lang, { text, options: listOf([...w.options], lang) })
+            : reply('worker_step', lang, { text }),
+        );
         return { ...s, workerSteps: [...s.workerSteps, w] };
       }
       if (!known) return s;
       if (event.state === 'done') out.replies.push(reply('worker_step_thanks', lang));
-      else if (event.state === 'timed_out') out.replies.push(reply('worker_step_timed_out', lang, { summary: summary(event.task) }));
+      else if (event.state === 'timed_out')
+        out.replies.push(reply('worker_step_timed_out', lang, { summary: summary(event.task) }));
       return { ...s, workerSteps: rest };
     }
     default:
@@ -827,7 +1189,10 @@ function onTaskEvent(s: DialogueState, event: DialogueTaskEvent, env: Ctx, out: 
 }
 
 /** A finished task with an object and a location parameter has put the object there. */
-function placedBy(active: DialogueState['active'][number] | undefined, env: Ctx): { object: string; location: string } | undefined {
+function placedBy(
+  active: DialogueState['active'][number] | undefined,
+  env: Ctx,
+): { object: string; location: string } | undefined {
   if (!active) return undefined;
   const task = env.library.get(active.task);
   const entry = task ? entryOf(task) : undefined;
@@ -854,7 +1219,12 @@ function finish(s: DialogueState, p: PendingRequest, outcome: RequestOutcome, en
   return close(s, { request, text, lang, parse, task, args, grounded, answers }, outcome, env, out);
 }
 
-function groundingReply(grounded: readonly GroundedArgument[], entry: EntryNode | undefined, lang: DialogueLang, env: Ctx): SpeechReply | null {
+function groundingReply(
+  grounded: readonly GroundedArgument[],
+  entry: EntryNode | undefined,
+  lang: DialogueLang,
+  env: Ctx,
+): SpeechReply | null {
   if (!grounded.length) return null;
   const label = (g: GroundedArgument) => {
     const param = entry?.parameters.find((x) => x.name === g.parameter);
@@ -862,8 +1232,18 @@ function groundingReply(grounded: readonly GroundedArgument[], entry: EntryNode 
   };
   const chosen = grounded.filter((g) => g.via === 'chosen');
   const others = grounded.filter((g) => g.via !== 'chosen');
-  if (!others.length) return reply('grounded_chosen', lang, { name: listOf(chosen.map((g) => nameOf(env.kb, g.value, lang)), lang, 'and'), label: label(chosen[0]!) });
-  const items = grounded.map((g) => message('grounded_item', lang, { name: nameOf(env.kb, g.value, lang), label: label(g) }));
+  if (!others.length)
+    return reply('grounded_chosen', lang, {
+      name: listOf(
+        chosen.map((g) => nameOf(env.kb, g.value, lang)),
+        lang,
+        'and',
+      ),
+      label: label(chosen[0]!),
+    });
+  const items = grounded.map((g) =>
+    message('grounded_item', lang, { name: nameOf(env.kb, g.value, lang), label: label(g) }),
+  );
   return reply('grounded', lang, { list: listOf(items, lang, 'and') });
 }
 
@@ -875,7 +1255,12 @@ function issueReply(issue: ArgumentIssue, param: Parameter, lang: DialogueLang, 
   switch (issue.code) {
     case 'constraint_violated': {
       const missing = param.concepts.filter((c) => !env.kb.isA(given, c));
-      return reply('issue_constraint', lang, { message: msg, name: nameOf(env.kb, given, lang), label, missing: missing.join(lang === 'de' ? ' und kein ' : ' and not ') });
+      return reply('issue_constraint', lang, {
+        message: msg,
+        name: nameOf(env.kb, given, lang),
+        label,
+        missing: missing.join(lang === 'de' ? ' und kein ' : ' and not '),
+      });
     }
     case 'unknown_instance':
       return reply('issue_unknown', lang, { message: msg, given, label });

@@ -28,7 +28,9 @@ function pieces(template: string): readonly Piece[] | null {
   let out = pieceCache.get(template);
   if (out === undefined) {
     const t = parseTemplate(template);
-    out = t.ok ? t.template.segments.map((s) => (s.kind === 'text' ? { text: s.text } : { source: s.source.trim() })) : null;
+    out = t.ok
+      ? t.template.segments.map((s) => (s.kind === 'text' ? { text: s.text } : { source: s.source.trim() }))
+      : null;
     if (pieceCache.size > 2000) pieceCache.clear();
     pieceCache.set(template, out);
   }
@@ -70,7 +72,12 @@ function spoken(kb: KnowledgeBase, value: string, lang: DialogueLang): string {
 }
 
 /** Renders `template` with the values read back; undefined when it needs one that is not there. */
-function fill(template: string, values: ReadonlyMap<string, string>, kb: KnowledgeBase, lang: DialogueLang): string | undefined {
+function fill(
+  template: string,
+  values: ReadonlyMap<string, string>,
+  kb: KnowledgeBase,
+  lang: DialogueLang,
+): string | undefined {
   const ps = pieces(template);
   if (!ps) return undefined;
   let out = '';
@@ -119,7 +126,12 @@ function* templates(library: TaskLibrary, ref: ModelText): Generator<{ task: str
  * The model's text in `lang`, or null when it cannot be said there (no text of that language, or
  * not a text of the model). A text given per language is taken as it is.
  */
-export function modelSpeech(library: TaskLibrary, kb: KnowledgeBase, ref: ModelText, lang: DialogueLang): string | null {
+export function modelSpeech(
+  library: TaskLibrary,
+  kb: KnowledgeBase,
+  ref: ModelText,
+  lang: DialogueLang,
+): string | null {
   if (typeof ref.text !== 'string') return ref.text[lang] ?? null;
   for (const t of templates(library, ref)) {
     const values = readBack(t.template, ref.text);

@@ -3,7 +3,10 @@ import { describe, expect, it } from 'vitest';
 import { formatIssue } from '../issues.ts';
 import { loadScenario } from '../model/loadScenario.ts';
 
-const concepts = { path: 'concepts.yaml', text: 'Box: { parents: [Object, GraspableEntity] }\nGrabber: { parents: [Robot, GrabSkill] }\n' };
+const concepts = {
+  path: 'concepts.yaml',
+  text: 'Box: { parents: [Object, GraspableEntity] }\nGrabber: { parents: [Robot, GrabSkill] }\n',
+};
 const locations = { path: 'locations.yaml', text: 'Storage: { position: [0, 0] }\n' };
 const instances = { path: 'instances.yaml', text: 'box: { concepts: [Box], properties: { location: Storage } }\n' };
 const robots = { path: 'robots.yaml', text: 'arm: { concepts: [Grabber], location: Storage, locations: [Storage] }\n' };
@@ -21,8 +24,11 @@ const fetch = {
 };
 
 describe('task words in vocabulary.yaml', () => {
-  it('load when they name the library\'s tasks, parameters, nodes and placeholders', () => {
-    const vocabulary = { path: 'vocabulary.yaml', text: 'tasks:\n  fetch:\n    will: { en: "fetch {object}", de: "{object} holen" }\n    say:\n      tell: { de: "{object} ist da." }\n' };
+  it("load when they name the library's tasks, parameters, nodes and placeholders", () => {
+    const vocabulary = {
+      path: 'vocabulary.yaml',
+      text: 'tasks:\n  fetch:\n    will: { en: "fetch {object}", de: "{object} holen" }\n    say:\n      tell: { de: "{object} ist da." }\n',
+    };
     const r = loadScenario({ concepts, locations, instances, robots, vocabulary, tasks: [fetch] });
     expect(r.issues.filter((i) => i.severity !== 'warning')).toEqual([]);
     expect(r.kb!.vocabulary.tasks.get('fetch')!.will).toEqual({ en: ['fetch {object}'], de: ['{object} holen'] });
@@ -31,14 +37,24 @@ describe('task words in vocabulary.yaml', () => {
   it('are refused with file and line otherwise', () => {
     const vocabulary = {
       path: 'vocabulary.yaml',
-      text: ['tasks:', '  fetch:', '    will: { en: "fetch {thing}" }', '    say:', '      tel: { de: "Da." }', '      tell: { de: "{object.location} ist da." }', '  carry:', '    will: { en: carry it }', ''].join('\n'),
+      text: [
+        'tasks:',
+        '  fetch:',
+        '    will: { en: "fetch {thing}" }',
+        '    say:',
+        '      tel: { de: "Da." }',
+        '      tell: { de: "{object.location} ist da." }',
+        '  carry:',
+        '    will: { en: carry it }',
+        '',
+      ].join('\n'),
     };
     const r = loadScenario({ concepts, locations, instances, robots, vocabulary, tasks: [fetch] });
     expect(r.ok).toBe(false);
     expect(r.issues.filter((i) => i.severity !== 'warning').map(formatIssue)).toEqual([
       "vocabulary.yaml:3: tasks.fetch.will.en.0: '{thing}' is no parameter of 'fetch' (object) [unknown_parameter]",
       "vocabulary.yaml:5: tasks.fetch.say.tel: 'fetch' has no interaction or exception node 'tel' [unknown_node]",
-      'vocabulary.yaml:6: tasks.fetch.say.tell.de: \'{object.location}\' is not in the node\'s own text "The {object} is here." [unknown_placeholder]',
+      "vocabulary.yaml:6: tasks.fetch.say.tell.de: '{object.location}' is not in the node's own text \"The {object} is here.\" [unknown_placeholder]",
       "vocabulary.yaml:7: tasks.carry: there is no task 'carry' [unknown_task]",
     ]);
   });

@@ -16,11 +16,23 @@ const placeholders = (text: string): string[] => {
   return t.ok ? t.template.segments.flatMap((s) => (s.kind === 'expression' ? [s.source.trim()] : [])) : [];
 };
 
-export function taskWordIssues(vocabulary: Vocabulary, library: TaskLibrary, file?: string, lineOf?: (path: readonly (string | number)[]) => number | undefined): CoreIssue[] {
+export function taskWordIssues(
+  vocabulary: Vocabulary,
+  library: TaskLibrary,
+  file?: string,
+  lineOf?: (path: readonly (string | number)[]) => number | undefined,
+): CoreIssue[] {
   const issues: CoreIssue[] = [];
   const at = (path: (string | number)[], code: string, message: string): void => {
     const line = lineOf?.(['tasks', ...path]);
-    issues.push({ code, message, path: ['tasks', ...path], severity: 'error', ...(file !== undefined ? { file } : {}), ...(line !== undefined ? { line } : {}) });
+    issues.push({
+      code,
+      message,
+      path: ['tasks', ...path],
+      severity: 'error',
+      ...(file !== undefined ? { file } : {}),
+      ...(line !== undefined ? { line } : {}),
+    });
   };
   for (const [taskId, words] of vocabulary.tasks) {
     const task = library.get(taskId);
@@ -33,7 +45,12 @@ export function taskWordIssues(vocabulary: Vocabulary, library: TaskLibrary, fil
       for (const [lang, phrases] of Object.entries(words[which])) {
         phrases.forEach((phrase, i) => {
           for (const name of [...phrase.matchAll(/\{([^}]*)\}/g)].map((m) => m[1]!.trim())) {
-            if (!params.has(name)) at([taskId, which, lang, i], 'unknown_parameter', `'{${name}}' is no parameter of '${taskId}' (${[...params].join(', ') || 'it has none'})`);
+            if (!params.has(name))
+              at(
+                [taskId, which, lang, i],
+                'unknown_parameter',
+                `'{${name}}' is no parameter of '${taskId}' (${[...params].join(', ') || 'it has none'})`,
+              );
           }
         });
       }
@@ -48,7 +65,8 @@ export function taskWordIssues(vocabulary: Vocabulary, library: TaskLibrary, fil
       const known = new Set(placeholders(own));
       for (const [lang, text] of Object.entries(perLang)) {
         for (const p of placeholders(text)) {
-          if (!known.has(p)) at([taskId, 'say', nodeId, lang], 'unknown_placeholder', `'{${p}}' is not in the node's own text "${own}"`);
+          if (!known.has(p))
+            at([taskId, 'say', nodeId, lang], 'unknown_placeholder', `'{${p}}' is not in the node's own text "${own}"`);
         }
       }
     }

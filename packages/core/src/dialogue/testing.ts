@@ -2,13 +2,28 @@
 // driver that threads the state through a conversation.
 import type { NluParse, ParsedEntity } from '../nlu.ts';
 import { initialDialogueState, step } from './manager.ts';
-import type { AnswerInput, DialogueContext, DialogueEffect, DialogueInput, DialogueState, SpeechReply, DialogueStepResult, UtteranceInput } from './types.ts';
+import type {
+  AnswerInput,
+  DialogueContext,
+  DialogueEffect,
+  DialogueInput,
+  DialogueState,
+  SpeechReply,
+  DialogueStepResult,
+  UtteranceInput,
+} from './types.ts';
 
 /** `[surface as said, canonical value, entity name (default 'object')]`. */
 export type EntitySpec = readonly [surface: string, value: string, entity?: string];
 
 /** What an NLU engine would return: the intent with its confidence and entities with their spans. */
-export function nluParse(text: string, intent: string | null, confidence: number, entities: readonly EntitySpec[] = [], lang = 'en'): NluParse {
+export function nluParse(
+  text: string,
+  intent: string | null,
+  confidence: number,
+  entities: readonly EntitySpec[] = [],
+  lang = 'en',
+): NluParse {
   let from = 0;
   const parsed: ParsedEntity[] = entities.map(([surface, value, entity = 'object']) => {
     const start = text.indexOf(surface, from);
@@ -20,7 +35,13 @@ export function nluParse(text: string, intent: string | null, confidence: number
   return { text, lang, intent: top, ranking: top ? [top] : [], entities: parsed };
 }
 
-export function utterance(text: string, intent: string | null, confidence: number, entities: readonly EntitySpec[] = [], lang = 'en'): UtteranceInput {
+export function utterance(
+  text: string,
+  intent: string | null,
+  confidence: number,
+  entities: readonly EntitySpec[] = [],
+  lang = 'en',
+): UtteranceInput {
   return { kind: 'utterance', text, lang, parse: nluParse(text, intent, confidence, entities, lang) };
 }
 

@@ -2,14 +2,24 @@ import { describe, expect, it } from 'vitest';
 import { directionIn, hasContextCue, hasObjectPronoun, matchNames, numberIn, tokenize, yesOrNo } from './text.ts';
 
 describe('dialogue text helpers', () => {
-  it('cuts words with the engine\'s tokenizer (symbols of names are the matcher\'s business)', () => {
-    expect(tokenize('Bring the EdelGold B-, and M1.0x4.').map((t) => t.norm)).toEqual(['bring', 'the', 'edelgold', 'b', 'and', 'm1', '0x4']);
+  it("cuts words with the engine's tokenizer (symbols of names are the matcher's business)", () => {
+    expect(tokenize('Bring the EdelGold B-, and M1.0x4.').map((t) => t.norm)).toEqual([
+      'bring',
+      'the',
+      'edelgold',
+      'b',
+      'and',
+      'm1',
+      '0x4',
+    ]);
   });
 
   it('accepts "EdelGlod" as the engine does: one transposition is one edit', () => {
     const names = [{ id: 'EdelGold B-', surfaces: ['EdelGold B-'] }];
     expect(matchNames('the EdelGlod B-', names, 'en').map((m) => m.id)).toEqual(['EdelGold B-']);
-    expect(matchNames('das Goldgehäuse', [{ id: 'EdelGold B-', surfaces: ['goldenes Gehäuse'] }], 'de').map((m) => m.id)).toEqual(['EdelGold B-']);
+    expect(
+      matchNames('das Goldgehäuse', [{ id: 'EdelGold B-', surfaces: ['goldenes Gehäuse'] }], 'de').map((m) => m.id),
+    ).toEqual(['EdelGold B-']);
   });
 
   it('matches the longest name, inflection-tolerant in German and with one typo', () => {
@@ -17,15 +27,30 @@ describe('dialogue text helpers', () => {
       { id: 'EdelGold B-', surfaces: ['EdelGold B-', 'EdelGold', 'goldenes Gehäuse'] },
       { id: 'leather', surfaces: ['brown leather band'] },
     ];
-    expect(matchNames('the EdelGold B- please', names, 'en').map((m) => [m.id, m.surface])).toEqual([['EdelGold B-', 'EdelGold B-']]);
+    expect(matchNames('the EdelGold B- please', names, 'en').map((m) => [m.id, m.surface])).toEqual([
+      ['EdelGold B-', 'EdelGold B-'],
+    ]);
     expect(matchNames('das goldene Gehäuse', names, 'de').map((m) => m.id)).toEqual(['EdelGold B-']);
     expect(matchNames('the brown leathr band', names, 'en').map((m) => m.id)).toEqual(['leather']);
     expect(matchNames('the silver one', names, 'en')).toEqual([]);
   });
 
   it('reads yes and no in both languages; a no wins', () => {
-    expect(['yes', 'Yes please', 'correct', 'ja', 'Richtig!', 'genau'].map((t) => yesOrNo(t, 'en'))).toEqual(['yes', 'yes', 'yes', 'yes', 'yes', 'yes']);
-    expect(['no', 'nein', 'not correct', 'das ist nicht richtig', 'falsch'].map((t) => yesOrNo(t, 'de'))).toEqual(['no', 'no', 'no', 'no', 'no']);
+    expect(['yes', 'Yes please', 'correct', 'ja', 'Richtig!', 'genau'].map((t) => yesOrNo(t, 'en'))).toEqual([
+      'yes',
+      'yes',
+      'yes',
+      'yes',
+      'yes',
+      'yes',
+    ]);
+    expect(['no', 'nein', 'not correct', 'das ist nicht richtig', 'falsch'].map((t) => yesOrNo(t, 'de'))).toEqual([
+      'no',
+      'no',
+      'no',
+      'no',
+      'no',
+    ]);
     expect(yesOrNo('the housing', 'en')).toBeNull();
   });
 

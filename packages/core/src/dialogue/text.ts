@@ -66,7 +66,10 @@ const matchers = new WeakMap<readonly Named[], Map<string, EntityMatcher>>();
 
 function matcherFor(candidates: readonly Named[], lang: DialogueLang): EntityMatcher {
   let byLang = matchers.get(candidates);
-  if (byLang === undefined) { byLang = new Map(); matchers.set(candidates, byLang); }
+  if (byLang === undefined) {
+    byLang = new Map();
+    matchers.set(candidates, byLang);
+  }
   let m = byLang.get(lang);
   if (m === undefined) {
     m = new EntityMatcher({
@@ -91,7 +94,13 @@ export function matchNames(text: string, candidates: readonly Named[], lang: Dia
   const tokens = tokenize(text);
   const out: NameMatch[] = [];
   for (const m of matcherFor(candidates, lang).find(text, tokens)) {
-    for (const r of m.readings) out.push({ id: r.value, surface: text.slice(m.start, m.end), start: m.tokenStart, length: m.tokenEnd - m.tokenStart });
+    for (const r of m.readings)
+      out.push({
+        id: r.value,
+        surface: text.slice(m.start, m.end),
+        start: m.tokenStart,
+        length: m.tokenEnd - m.tokenStart,
+      });
   }
   return out;
 }
@@ -106,7 +115,8 @@ export type YesNo = 'yes' | 'no' | null;
 /** A yes/no answer in either language; a "no" word wins ("not correct"). */
 export function yesOrNo(text: string, lang: DialogueLang): YesNo {
   const tokens = words(text);
-  const lexicons = lang === 'de' ? [DIALOGUE_LEXICON.de, DIALOGUE_LEXICON.en] : [DIALOGUE_LEXICON.en, DIALOGUE_LEXICON.de];
+  const lexicons =
+    lang === 'de' ? [DIALOGUE_LEXICON.de, DIALOGUE_LEXICON.en] : [DIALOGUE_LEXICON.en, DIALOGUE_LEXICON.de];
   if (lexicons.some((l) => containsAny(tokens, l.no))) return 'no';
   if (lexicons.some((l) => containsAny(tokens, l.yes))) return 'yes';
   return null;
@@ -163,7 +173,9 @@ export function directionIn(text: string, lang: DialogueLang): { direction: Grid
 
 /** A number in digits (`2.5`, German `2,5`) or a small number word. */
 export function numberIn(text: string, lang: DialogueLang): number | null {
-  const digits = text.match(lang === 'de' ? /(?<![\p{L}\d.,])-?\d+(?:[.,]\d+)?(?![\p{L}\d])/u : /(?<![\p{L}\d.])-?\d+(?:\.\d+)?(?![\p{L}\d])/u);
+  const digits = text.match(
+    lang === 'de' ? /(?<![\p{L}\d.,])-?\d+(?:[.,]\d+)?(?![\p{L}\d])/u : /(?<![\p{L}\d.])-?\d+(?:\.\d+)?(?![\p{L}\d])/u,
+  );
   if (digits) return Number(digits[0].replace(',', '.'));
   const tokens = words(text);
   for (const l of lang === 'de' ? [DIALOGUE_LEXICON.de, DIALOGUE_LEXICON.en] : [DIALOGUE_LEXICON.en]) {

@@ -171,7 +171,13 @@ export type DialogueTaskEvent =
   | { readonly type: 'approaching'; readonly request?: number; readonly robot: string; readonly location?: string }
   | { readonly type: 'progress'; readonly request?: number; readonly task: string; readonly remainingSeconds: number }
   /** An interaction node's speech, already rendered by the executor; `model` lets the dialogue say it in the session's language. */
-  | { readonly type: 'say'; readonly request?: number; readonly text: string; readonly lang?: string; readonly model?: ModelText }
+  | {
+      readonly type: 'say';
+      readonly request?: number;
+      readonly text: string;
+      readonly lang?: string;
+      readonly model?: ModelText;
+    }
   | {
       readonly type: 'completed';
       readonly request?: number;
@@ -181,11 +187,23 @@ export type DialogueTaskEvent =
       /** Where an object was put down, for relative positions. */
       readonly placed?: { readonly object: string; readonly location: string };
     }
-  | { readonly type: 'failed'; readonly request?: number; readonly task: string; readonly reason: string; readonly model?: ModelText }
+  | {
+      readonly type: 'failed';
+      readonly request?: number;
+      readonly task: string;
+      readonly reason: string;
+      readonly model?: ModelText;
+    }
   /** Silent: how far the run is (steps done, the action now); kept for "is it there yet?". */
   | ({ readonly type: 'step'; readonly request?: number; readonly task: string } & RunProgress)
   /** A robot could not finish its step; the run waits for a decision (transfer of control). */
-  | { readonly type: 'blocked'; readonly request?: number; readonly task: string; readonly robot: string; readonly location: string }
+  | {
+      readonly type: 'blocked';
+      readonly request?: number;
+      readonly task: string;
+      readonly robot: string;
+      readonly location: string;
+    }
   | { readonly type: 'cancelled'; readonly request?: number; readonly task: string }
   | {
       readonly type: 'worker_step';
@@ -210,7 +228,12 @@ export interface SpeechReply {
 }
 
 export type DialogueEffect =
-  | { readonly kind: 'start_task'; readonly request: number; readonly task: string; readonly args: Readonly<Record<string, ArgumentValue>> }
+  | {
+      readonly kind: 'start_task';
+      readonly request: number;
+      readonly task: string;
+      readonly args: Readonly<Record<string, ArgumentValue>>;
+    }
   /** Learning from use (chapter 8): sent when a request ends and again when feedback arrives; upsert by `record.request`. */
   | { readonly kind: 'record_utterance'; readonly record: UtteranceRecord }
   /** The worker confirmed stopping a task the session started. */
@@ -335,7 +358,11 @@ export interface DialogueState {
   /** Steps of the worker that runs wait for, oldest first. */
   readonly workerSteps: readonly WorkerStep[];
   /** The task that finished last, for "is it there yet?" after the fact. */
-  readonly lastDone: { readonly request?: number; readonly task: string; readonly args: Readonly<Record<string, ArgumentValue>> } | null;
+  readonly lastDone: {
+    readonly request?: number;
+    readonly task: string;
+    readonly args: Readonly<Record<string, ArgumentValue>>;
+  } | null;
   /** The running request a "stop" asks to cancel (phase `confirming_stop`). */
   readonly stopping: { readonly request: number; readonly attempts: number } | null;
 }

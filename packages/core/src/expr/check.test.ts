@@ -1,5 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { freeVariables, inferType, referencedConcepts, referencedFunctions, type ExprType, type VariableTypes } from './check.ts';
+import {
+  freeVariables,
+  inferType,
+  referencedConcepts,
+  referencedFunctions,
+  type ExprType,
+  type VariableTypes,
+} from './check.ts';
 import { parse, type Expr } from './parser.ts';
 
 function ast(source: string): Expr {
@@ -23,7 +30,9 @@ function infer(source: string, vars: VariableTypes = types) {
 }
 
 describe('name collection', () => {
-  const e = ast('object.colour == name and f(count, object) and g() or object is Box and x is not Station and y is Box or f(z)');
+  const e = ast(
+    'object.colour == name and f(count, object) and g() or object is Box and x is not Station and y is Box or f(z)',
+  );
 
   it('lists free variables once, in order of first use', () => {
     expect(freeVariables(e)).toEqual(['object', 'name', 'count', 'x', 'y', 'z']);
@@ -104,7 +113,14 @@ describe('inferType', () => {
   });
 
   it('stays silent when data could make it work', () => {
-    for (const source of ['object.colour < 3', 'object.x + 1', 'undeclared and flag', 'object.a in object.b', 'not object.ok', 'count == name']) {
+    for (const source of [
+      'object.colour < 3',
+      'object.x + 1',
+      'undeclared and flag',
+      'object.a in object.b',
+      'not object.ok',
+      'count == name',
+    ]) {
       expect(infer(source).issues).toEqual([]);
     }
   });

@@ -80,7 +80,10 @@ export function referencedFunctions(ast: Expr): readonly string[] {
   return collect(ast, (e) => (e.kind === 'call' ? e.callee : undefined));
 }
 
-function lookup(table: ReadonlyMap<string, ExprType> | Readonly<Record<string, ExprType>> | undefined, name: string): ExprType {
+function lookup(
+  table: ReadonlyMap<string, ExprType> | Readonly<Record<string, ExprType>> | undefined,
+  name: string,
+): ExprType {
   if (table === undefined) return 'unknown';
   if (table instanceof Map) return (table as ReadonlyMap<string, ExprType>).get(name) ?? 'unknown';
   const record = table as Readonly<Record<string, ExprType>>;
@@ -139,7 +142,8 @@ export function inferType(ast: Expr, varTypes: VariableTypes, options: InferOpti
           }
           return 'boolean';
         }
-        if (known(t) && t !== 'number') report('type_mismatch', { subject: "Unary '-'", expected: 'a number', got: t }, e);
+        if (known(t) && t !== 'number')
+          report('type_mismatch', { subject: "Unary '-'", expected: 'a number', got: t }, e);
         return 'number';
       }
       case 'binary': {
@@ -147,12 +151,15 @@ export function inferType(ast: Expr, varTypes: VariableTypes, options: InferOpti
         const l = infer(e.left, d);
         const r = infer(e.right, d);
         const subject = `Operator '${op}'`;
-        const mismatch = (expected: string): void => report('type_mismatch', { subject, expected, got: `${l} and ${r}` }, e);
+        const mismatch = (expected: string): void =>
+          report('type_mismatch', { subject, expected, got: `${l} and ${r}` }, e);
         switch (op) {
           case 'and':
           case 'or':
-            if (known(l) && l !== 'boolean') report('type_mismatch', { subject, expected: 'a boolean', got: l }, e.left);
-            if (known(r) && r !== 'boolean') report('type_mismatch', { subject, expected: 'a boolean', got: r }, e.right);
+            if (known(l) && l !== 'boolean')
+              report('type_mismatch', { subject, expected: 'a boolean', got: l }, e.left);
+            if (known(r) && r !== 'boolean')
+              report('type_mismatch', { subject, expected: 'a boolean', got: r }, e.right);
             return 'boolean';
           case '==':
           case '!=':
@@ -167,7 +174,8 @@ export function inferType(ast: Expr, varTypes: VariableTypes, options: InferOpti
           }
           case 'in':
           case 'not in':
-            if (known(r) && r !== 'list') report('type_mismatch', { subject, expected: 'a list on the right', got: r }, e.right);
+            if (known(r) && r !== 'list')
+              report('type_mismatch', { subject, expected: 'a list on the right', got: r }, e.right);
             return 'boolean';
           case '+': {
             const addable = (t: ExprType): boolean => t === 'number' || t === 'string' || t === 'list';

@@ -22,7 +22,8 @@ const box2 = instanceRef('box 2');
 const storage = locationRef('Storage');
 
 const functions: Record<string, ExprFunction> = {
-  max: (args) => (args.every((a) => typeof a === 'number') ? Math.max(...(args as number[])) : exprFailure('max needs numbers')),
+  max: (args) =>
+    args.every((a) => typeof a === 'number') ? Math.max(...(args as number[])) : exprFailure('max needs numbers'),
   len: (args) => (Array.isArray(args[0]) ? args[0].length : exprFailure('len needs a list')),
   broken: () => ({ not: 'a value' }) as unknown as Value,
 };
@@ -41,7 +42,15 @@ const env = createMapEnv({
     ['items', [1, 'two', box1]],
   ]),
   properties: new Map([
-    ['box 1', new Map<string, Value>([['colour', 'red'], ['weight', 2.5], ['location', storage], ['storage place', 'shelf 3']])],
+    [
+      'box 1',
+      new Map<string, Value>([
+        ['colour', 'red'],
+        ['weight', 2.5],
+        ['location', storage],
+        ['storage place', 'shelf 3'],
+      ]),
+    ],
     ['Storage', new Map<string, Value>([['capacity', 10]])],
   ]),
   memberships: new Map([
@@ -157,7 +166,12 @@ describe('evaluate: comparison and equality', () => {
 
 describe('evaluate: logic', () => {
   it('implements and, or, not with both spellings', () => {
-    for (const [a, b] of [[true, true], [true, false], [false, true], [false, false]] as const) {
+    for (const [a, b] of [
+      [true, true],
+      [true, false],
+      [false, true],
+      [false, false],
+    ] as const) {
       expect(run(`${a} and ${b}`)).toBe(a && b);
       expect(run(`${a} && ${b}`)).toBe(a && b);
       expect(run(`${a} or ${b}`)).toBe(a || b);
@@ -317,12 +331,14 @@ describe('evaluate: function calls', () => {
 
   it('gives functions a frozen argument list', () => {
     let seen: readonly Value[] = [];
-    const e = createMapEnv({ functions: { keep: (args) => {
+    const e = createMapEnv({
+      functions: {
+        keep: (args) => {
           seen = args;
           return null;
         },
       },
-     });
+    });
     run('keep(1, [2])', e);
     expect(seen).toEqual([1, [2]]);
     expect(Object.isFrozen(seen)).toBe(true);
@@ -332,7 +348,9 @@ describe('evaluate: function calls', () => {
 describe('evaluate: host values are validated', () => {
   const hostile: ExprEnv = {
     getVariable: (name) =>
-      (({ fn: () => 1, nan: Number.NaN, obj: { a: 1 }, inf: Infinity, undef: [undefined] }) as Record<string, unknown>)[name] as Value,
+      (({ fn: () => 1, nan: Number.NaN, obj: { a: 1 }, inf: Infinity, undef: [undefined] }) as Record<string, unknown>)[
+        name
+      ] as Value,
     getProperty: () => ({ ref: 'robot', id: 'r' }) as unknown as Value,
     isA: () => false,
   };
@@ -374,7 +392,10 @@ describe('evaluate: no JavaScript property access driven by model text', () => {
       const { e, propertyCalls } = recordingEnv();
       expect(fails(`x.${prop}`, e)).toMatchObject({ code: 'unknown_property' });
       expect(fails(`x["${prop}"]`, e)).toMatchObject({ code: 'unknown_property' });
-      expect(propertyCalls).toEqual([['box 1', prop], ['box 1', prop]]);
+      expect(propertyCalls).toEqual([
+        ['box 1', prop],
+        ['box 1', prop],
+      ]);
     });
   }
 
@@ -403,7 +424,12 @@ describe('evaluate: no JavaScript property access driven by model text', () => {
 
   it('leaves Object.prototype untouched', () => {
     const { e } = recordingEnv();
-    for (const s of ['x.__proto__.polluted', 'x["__proto__"]["polluted"]', 'x.constructor.prototype', '__proto__.polluted']) {
+    for (const s of [
+      'x.__proto__.polluted',
+      'x["__proto__"]["polluted"]',
+      'x.constructor.prototype',
+      '__proto__.polluted',
+    ]) {
       evaluateSource(s, e);
       evaluateSource(s, env);
     }
@@ -425,7 +451,10 @@ describe('evaluate: depth limit', () => {
   });
 
   it('evaluates trees at the limit', () => {
-    expect(evaluate(deepNot(MAX_EXPRESSION_DEPTH - 1), env)).toEqual({ ok: true, value: MAX_EXPRESSION_DEPTH % 2 !== 0 });
+    expect(evaluate(deepNot(MAX_EXPRESSION_DEPTH - 1), env)).toEqual({
+      ok: true,
+      value: MAX_EXPRESSION_DEPTH % 2 !== 0,
+    });
     expect(evaluate(deepNot(MAX_EXPRESSION_DEPTH), env).ok).toBe(false);
     expect(evaluate(deepNot(5), env, { maxDepth: 5 }).ok).toBe(false);
   });
@@ -445,7 +474,9 @@ describe('evaluateCondition', () => {
     expect(evaluateCondition(ok.ast, env)).toEqual({ ok: true, value: true });
     expect(evaluateCondition(bad.ast, env)).toMatchObject({
       ok: false,
-      issues: [{ code: 'type_mismatch', message: 'A condition expects a boolean, but got number', column: 1, length: 9 }],
+      issues: [
+        { code: 'type_mismatch', message: 'A condition expects a boolean, but got number', column: 1, length: 9 },
+      ],
     });
   });
 });

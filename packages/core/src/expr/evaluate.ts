@@ -150,7 +150,12 @@ export function evaluateCondition(
   if (!result.ok) return result;
   if (typeof result.value === 'boolean') return { ok: true, value: result.value };
   const got = typeOfValue(result.value);
-  return { ok: false, issues: [makeIssue('type_mismatch', { subject: 'A condition', expected: 'a boolean', got }, ast.column, ast.length)] };
+  return {
+    ok: false,
+    issues: [
+      makeIssue('type_mismatch', { subject: 'A condition', expected: 'a boolean', got }, ast.column, ast.length),
+    ],
+  };
 }
 
 class Evaluator {
@@ -200,7 +205,8 @@ class Evaluator {
           this.fail('not_an_instance', { operation: `Reading property '${e.property}'`, got: typeOfValue(target) }, e);
         }
         const v = this.env.getProperty(target.id, e.property, target);
-        if (v === undefined) this.fail('unknown_property', { property: e.property, instance: target.id }, e.propertySpan);
+        if (v === undefined)
+          this.fail('unknown_property', { property: e.property, instance: target.id }, e.propertySpan);
         return this.hostValue(v, `Property '${e.property}' of '${target.id}'`, e.propertySpan);
       }
       case 'call': {
@@ -217,7 +223,8 @@ class Evaluator {
       case 'unary': {
         const v = this.run(e.operand, d);
         if (e.operator === 'not') return !this.boolean(v, "Operator 'not'", e.operand);
-        if (typeof v !== 'number') this.fail('type_mismatch', { subject: "Unary '-'", expected: 'a number', got: typeOfValue(v) }, e);
+        if (typeof v !== 'number')
+          this.fail('type_mismatch', { subject: "Unary '-'", expected: 'a number', got: typeOfValue(v) }, e);
         return -v;
       }
       case 'is': {
@@ -247,7 +254,11 @@ class Evaluator {
     const left = this.run(e.left, d);
     const right = this.run(e.right, d);
     const mismatch = (expected: string): never =>
-      this.fail('type_mismatch', { subject: `Operator '${op}'`, expected, got: `${typeOfValue(left)} and ${typeOfValue(right)}` }, e);
+      this.fail(
+        'type_mismatch',
+        { subject: `Operator '${op}'`, expected, got: `${typeOfValue(left)} and ${typeOfValue(right)}` },
+        e,
+      );
     switch (op) {
       case '==':
         return valueEquals(left, right);
@@ -258,7 +269,8 @@ class Evaluator {
       case '>':
       case '>=': {
         const comparable =
-          (typeof left === 'number' && typeof right === 'number') || (typeof left === 'string' && typeof right === 'string');
+          (typeof left === 'number' && typeof right === 'number') ||
+          (typeof left === 'string' && typeof right === 'string');
         if (!comparable) return mismatch('two numbers or two strings');
         // Strings compare by UTF-16 code units: deterministic, unlike locale collation.
         const l = left as number | string;
@@ -268,7 +280,11 @@ class Evaluator {
       case 'in':
       case 'not in': {
         if (!Array.isArray(right)) {
-          return this.fail('type_mismatch', { subject: `Operator '${op}'`, expected: 'a list on the right', got: typeOfValue(right) }, e.right);
+          return this.fail(
+            'type_mismatch',
+            { subject: `Operator '${op}'`, expected: 'a list on the right', got: typeOfValue(right) },
+            e.right,
+          );
         }
         const found = (right as readonly Value[]).some((item) => valueEquals(left, item));
         return op === 'in' ? found : !found;
@@ -276,7 +292,8 @@ class Evaluator {
       case '+':
         if (typeof left === 'number' && typeof right === 'number') return this.finite(left + right, op, e);
         if (typeof left === 'string' && typeof right === 'string') return left + right;
-        if (Array.isArray(left) && Array.isArray(right)) return [...(left as readonly Value[]), ...(right as readonly Value[])];
+        if (Array.isArray(left) && Array.isArray(right))
+          return [...(left as readonly Value[]), ...(right as readonly Value[])];
         return mismatch('two numbers, two strings or two lists');
       case '-':
       case '*':

@@ -15,7 +15,9 @@ function firstIssue(source: string) {
 
 describe('tokenize', () => {
   it('reads integers, decimals and exponents', () => {
-    const values = tokens('0 42 3.25 1e3 2.5E-2 1e+21').filter((t) => t.kind === 'number').map((t) => t.kind === 'number' && t.value);
+    const values = tokens('0 42 3.25 1e3 2.5E-2 1e+21')
+      .filter((t) => t.kind === 'number')
+      .map((t) => t.kind === 'number' && t.value);
     expect(values).toEqual([0, 42, 3.25, 1000, 0.025, 1e21]);
   });
 
@@ -42,13 +44,20 @@ describe('tokenize', () => {
   });
 
   it('prefers two-character operators', () => {
-    expect(tokens('a<=b>=c==d!=e&&f||!g<h>i').filter((t) => t.kind === 'punct').map((t) => t.text)).toEqual([
-      '<=', '>=', '==', '!=', '&&', '||', '!', '<', '>',
-    ]);
+    expect(
+      tokens('a<=b>=c==d!=e&&f||!g<h>i')
+        .filter((t) => t.kind === 'punct')
+        .map((t) => t.text),
+    ).toEqual(['<=', '>=', '==', '!=', '&&', '||', '!', '<', '>']);
   });
 
   it('reports 1-based columns and lengths, shifted by columnOffset', () => {
-    expect(tokens('  foo + "ab"').map((t) => [t.column, t.length])).toEqual([[3, 3], [7, 1], [9, 4], [13, 0]]);
+    expect(tokens('  foo + "ab"').map((t) => [t.column, t.length])).toEqual([
+      [3, 3],
+      [7, 1],
+      [9, 4],
+      [13, 0],
+    ]);
     const r = tokenize('x', { columnOffset: 10 });
     expect(r.ok && r.tokens[0]!.column).toBe(11);
   });

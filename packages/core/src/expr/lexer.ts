@@ -168,7 +168,9 @@ export function tokenize(source: string, options: LexOptions = {}): LexResult {
       while (i < n && isIdentPart(source.charCodeAt(i))) i++;
       const text = source.slice(start, i);
       const base = { text, column: col(start), length: i - start };
-      tokens.push(isKeyword(text) ? { kind: 'keyword', keyword: text, ...base } : { kind: 'identifier', name: text, ...base });
+      tokens.push(
+        isKeyword(text) ? { kind: 'keyword', keyword: text, ...base } : { kind: 'identifier', name: text, ...base },
+      );
       continue;
     }
 

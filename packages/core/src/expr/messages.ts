@@ -26,8 +26,7 @@ const MESSAGES = {
   unexpected_character: (p: { char: string; hint?: string }) =>
     `Unexpected character ${p.char}${p.hint === undefined ? '' : `; ${p.hint}`}`,
   unterminated_string: (_: NoParams) => 'String is missing its closing quote',
-  invalid_escape: (p: { escape: string }) =>
-    `Unknown escape sequence '${p.escape}' (allowed are \\n \\t \\\\ \\' \\")`,
+  invalid_escape: (p: { escape: string }) => `Unknown escape sequence '${p.escape}' (allowed are \\n \\t \\\\ \\' \\")`,
   number_out_of_range: (p: { what: string }) => `${p.what} is too large to be represented as a number`,
 
   // Parsing

@@ -246,7 +246,7 @@ describe('printExpression', () => {
     ['(a + b).c', '(a + b).c'],
     ['(x is Box) == (y is not "Big box")', 'x is Box == y is not "Big box"'],
     ['x is "and"', 'x is "and"'],
-    ["'say \"hi\"\\n'", '"say \\"hi\\"\\n"'],
+    ['\'say "hi"\\n\'', '"say \\"hi\\"\\n"'],
     ['f( a ,[ 1,2 ], )', 'f(a, [1, 2])'],
     ['a not in [ ]', 'a not in []'],
     ['1.50', '1.5'],
@@ -261,7 +261,14 @@ describe('printExpression', () => {
 
   it('keeps the meaning of hand-built negative literals', () => {
     const negative: Expr = { kind: 'literal', value: -2, column: 0, length: 0 };
-    const member: Expr = { kind: 'member', object: negative, property: 'x', propertySpan: { column: 0, length: 0 }, column: 0, length: 0 };
+    const member: Expr = {
+      kind: 'member',
+      object: negative,
+      property: 'x',
+      propertySpan: { column: 0, length: 0 },
+      column: 0,
+      length: 0,
+    };
     expect(printExpression(member)).toBe('(-2).x');
   });
 });

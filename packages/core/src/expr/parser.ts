@@ -411,7 +411,8 @@ class Parser {
         return this.fail(t, 'an expression');
       case 'identifier': {
         this.next();
-        if (!this.isPunct('(')) return this.finish({ kind: 'variable', name: t.name, column: t.column, length: t.length }, []);
+        if (!this.isPunct('('))
+          return this.finish({ kind: 'variable', name: t.name, column: t.column, length: t.length }, []);
         this.next();
         this.enter(t);
         const args = this.parseItems(')', "',' or ')'");

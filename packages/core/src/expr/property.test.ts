@@ -36,7 +36,23 @@ const number = fc.oneof(
   fc.nat(),
   fc.double({ min: 0, max: Number.MAX_VALUE, noNaN: true, noDefaultInfinity: true }).map((n) => (n === 0 ? 0 : n)),
 );
-const binaryOperators: BinaryOperator[] = ['or', 'and', '==', '!=', '<', '<=', '>', '>=', 'in', 'not in', '+', '-', '*', '/', '%'];
+const binaryOperators: BinaryOperator[] = [
+  'or',
+  'and',
+  '==',
+  '!=',
+  '<',
+  '<=',
+  '>',
+  '>=',
+  'in',
+  'not in',
+  '+',
+  '-',
+  '*',
+  '/',
+  '%',
+];
 
 /** Random trees of the shapes the parser can produce (number literals are never negative). */
 const exprArb: fc.Arbitrary<Expr> = fc.letrec<{ expr: Expr }>((tie) => ({
@@ -49,7 +65,9 @@ const exprArb: fc.Arbitrary<Expr> = fc.letrec<{ expr: Expr }>((tie) => ({
       name.map((n): Expr => ({ kind: 'variable', name: n, ...NO_SPAN })),
     ),
     fc.array(tie('expr'), { maxLength: 3 }).map((items): Expr => ({ kind: 'list', items, ...NO_SPAN })),
-    fc.tuple(name, fc.array(tie('expr'), { maxLength: 3 })).map(([callee, args]): Expr => ({ kind: 'call', callee, args, ...NO_SPAN })),
+    fc
+      .tuple(name, fc.array(tie('expr'), { maxLength: 3 }))
+      .map(([callee, args]): Expr => ({ kind: 'call', callee, args, ...NO_SPAN })),
     fc
       .tuple(tie('expr'), fc.oneof(name, fc.constantFrom('in', 'not', '__proto__', 'constructor'), anyText))
       .map(([object, property]): Expr => ({ kind: 'member', object, property, propertySpan: NO_SPAN, ...NO_SPAN })),
@@ -59,9 +77,16 @@ const exprArb: fc.Arbitrary<Expr> = fc.letrec<{ expr: Expr }>((tie) => ({
     fc
       .tuple(fc.constantFrom(...binaryOperators), tie('expr'), tie('expr'))
       .map(([operator, left, right]): Expr => ({ kind: 'binary', operator, left, right, ...NO_SPAN })),
-    fc
-      .tuple(tie('expr'), fc.oneof(name, anyText), fc.boolean())
-      .map(([subject, concept, negated]): Expr => ({ kind: 'is', subject, concept, negated, conceptSpan: NO_SPAN, ...NO_SPAN })),
+    fc.tuple(tie('expr'), fc.oneof(name, anyText), fc.boolean()).map(
+      ([subject, concept, negated]): Expr => ({
+        kind: 'is',
+        subject,
+        concept,
+        negated,
+        conceptSpan: NO_SPAN,
+        ...NO_SPAN,
+      }),
+    ),
   ),
 })).expr;
 
@@ -69,9 +94,50 @@ const exprArb: fc.Arbitrary<Expr> = fc.letrec<{ expr: Expr }>((tie) => ({
 const tokenSoup = fc
   .array(
     fc.constantFrom(
-      '(', ')', '[', ']', ',', '.', '==', '!=', '<', '<=', '>', '>=', '+', '-', '*', '/', '%', '!', '&&', '||',
-      'and', 'or', 'not', 'is', 'in', 'true', 'false', 'null', 'x', 'y', 'object', 'f', '1', '0', '2.5', '"s"', "'t'", ' ',
-      '{', '}', '"', '\\', '__proto__', 'constructor',
+      '(',
+      ')',
+      '[',
+      ']',
+      ',',
+      '.',
+      '==',
+      '!=',
+      '<',
+      '<=',
+      '>',
+      '>=',
+      '+',
+      '-',
+      '*',
+      '/',
+      '%',
+      '!',
+      '&&',
+      '||',
+      'and',
+      'or',
+      'not',
+      'is',
+      'in',
+      'true',
+      'false',
+      'null',
+      'x',
+      'y',
+      'object',
+      'f',
+      '1',
+      '0',
+      '2.5',
+      '"s"',
+      "'t'",
+      ' ',
+      '{',
+      '}',
+      '"',
+      '\\',
+      '__proto__',
+      'constructor',
     ),
     { maxLength: 40 },
   )
@@ -83,7 +149,11 @@ const tokenSoup = fc
  */
 const acceptedOften = fc.oneof(
   tokenSoup,
-  fc.tuple(exprArb, fc.constantFrom('', ' ', '  ')).map(([ast, pad]) => printExpression(ast).replace(/ /g, pad || ' ').replace(/^/, pad)),
+  fc.tuple(exprArb, fc.constantFrom('', ' ', '  ')).map(([ast, pad]) =>
+    printExpression(ast)
+      .replace(/ /g, pad || ' ')
+      .replace(/^/, pad),
+  ),
 );
 
 const env = createMapEnv({

@@ -22,7 +22,15 @@ const env = createMapEnv({
     ['items', [1, 'two', locationRef('Storage')]],
     ['nothing', null],
   ]),
-  properties: new Map([['EdelGold B-', new Map<string, Value>([['location', locationRef('Storage')], ['weight', 2.5]])]]),
+  properties: new Map([
+    [
+      'EdelGold B-',
+      new Map<string, Value>([
+        ['location', locationRef('Storage')],
+        ['weight', 2.5],
+      ]),
+    ],
+  ]),
   functions: { fail: () => exprFailure('no') },
 });
 
@@ -41,7 +49,12 @@ describe('parseTemplate', () => {
       ' is at ',
       '<object.location>',
     ]);
-    expect(t.segments[1]).toMatchObject({ kind: 'expression', column: 5, length: 8, expr: { kind: 'variable', column: 6 } });
+    expect(t.segments[1]).toMatchObject({
+      kind: 'expression',
+      column: 5,
+      length: 8,
+      expr: { kind: 'variable', column: 6 },
+    });
   });
 
   it('treats {{ and }} as literal braces', () => {

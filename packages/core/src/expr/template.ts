@@ -67,7 +67,10 @@ export function parseTemplate(text: string, options: ParseOptions = {}): Templat
   const offset = options.columnOffset ?? 0;
   const maxLength = options.maxLength ?? MAX_EXPRESSION_LENGTH;
   if (text.length > maxLength) {
-    return { ok: false, issues: [makeIssue('too_long', { length: text.length, max: maxLength }, offset + 1, text.length)] };
+    return {
+      ok: false,
+      issues: [makeIssue('too_long', { length: text.length, max: maxLength }, offset + 1, text.length)],
+    };
   }
   const segments: TemplateSegment[] = [];
   const issues: ExprIssue[] = [];

@@ -3,7 +3,12 @@ import { conceptId, type ConceptId } from '../ids.ts';
 import type { Concept } from './tbox.ts';
 import type { PropertyValue } from './values.ts';
 
-const builtin = (id: string, parents: string[], properties: Record<string, PropertyValue> = {}, description?: string): Concept => ({
+const builtin = (
+  id: string,
+  parents: string[],
+  properties: Record<string, PropertyValue> = {},
+  description?: string,
+): Concept => ({
   id: conceptId(id),
   parents: parents.map(conceptId),
   properties,

@@ -6,7 +6,8 @@ import { aboxChanges, rebaseKnowledgeBase, replayChanges } from './diff.ts';
 
 const concepts = 'Part:\n  parents: [Object, GraspableEntity]\n  properties:\n    colour: null\n';
 const locations = 'Shelf:\n  position: [0, 0]\nBench:\n  position: [5, 0]\nOven:\n  position: [9, 0]\n';
-const instances = (extra = '') => `bolt:\n  concepts: [Part]\n  properties: { location: Shelf, colour: grey }\nnut:\n  concepts: [Part]\n  properties: { location: Shelf }\n${extra}`;
+const instances = (extra = '') =>
+  `bolt:\n  concepts: [Part]\n  properties: { location: Shelf, colour: grey }\nnut:\n  concepts: [Part]\n  properties: { location: Shelf }\n${extra}`;
 const robots = 'arm:\n  concepts: [Robot]\n  location: Bench\n  locations: [Bench]\n';
 
 describe('rebaseKnowledgeBase: a reloaded model keeps what execution changed', () => {
@@ -17,7 +18,12 @@ describe('rebaseKnowledgeBase: a reloaded model keeps what execution changed', (
     live.setProperty('bolt', 'location', 'Bench');
     live.setProperty('nut', 'colour', 'red');
     // The planner adds a washer and changes nothing the runs touched.
-    const edited = kbOf({ concepts, locations, instances: instances('washer:\n  concepts: [Part]\n  properties: { location: Oven }\n'), robots });
+    const edited = kbOf({
+      concepts,
+      locations,
+      instances: instances('washer:\n  concepts: [Part]\n  properties: { location: Oven }\n'),
+      robots,
+    });
     const r = rebaseKnowledgeBase(files, edited, live);
     expect(r.kb.getProperty('bolt', 'location')).toBe('Bench');
     expect(r.kb.getProperty('nut', 'colour')).toBe('red');
@@ -33,18 +39,31 @@ describe('rebaseKnowledgeBase: a reloaded model keeps what execution changed', (
     live.setProperty('bolt', 'location', 'Bench');
     live.setProperty('nut', 'location', 'Bench');
     // The planner put the bolt into the oven by hand and deleted the nut.
-    const edited = kbOf({ concepts, locations, instances: 'bolt:\n  concepts: [Part]\n  properties: { location: Oven, colour: grey }\n', robots });
+    const edited = kbOf({
+      concepts,
+      locations,
+      instances: 'bolt:\n  concepts: [Part]\n  properties: { location: Oven, colour: grey }\n',
+      robots,
+    });
     const r = rebaseKnowledgeBase(files, edited, live);
     expect(r.kb.getProperty('bolt', 'location')).toBe('Oven');
     expect(r.kb.getInstance('nut')).toBeUndefined();
-    expect(r.dropped.map((d) => d.why)).toEqual(['the edit sets bolt.location itself', "the model no longer has 'nut'"]);
+    expect(r.dropped.map((d) => d.why)).toEqual([
+      'the edit sets bolt.location itself',
+      "the model no longer has 'nut'",
+    ]);
   });
 
   it('drops a move to a place the model no longer has', () => {
     const live = files.fork();
     live.setProperty('nut', 'location', 'Oven');
     live.setProperty('bolt', 'colour', 'red');
-    const edited = kbOf({ concepts, locations: 'Shelf:\n  position: [0, 0]\nBench:\n  position: [5, 0]\n', instances: instances(), robots });
+    const edited = kbOf({
+      concepts,
+      locations: 'Shelf:\n  position: [0, 0]\nBench:\n  position: [5, 0]\n',
+      instances: instances(),
+      robots,
+    });
     const r = rebaseKnowledgeBase(files, edited, live);
     expect(r.kb.getProperty('nut', 'location')).toBe('Shelf');
     expect(r.kb.getProperty('bolt', 'colour')).toBe('red');
@@ -53,11 +72,27 @@ describe('rebaseKnowledgeBase: a reloaded model keeps what execution changed', (
 
   it('keeps a robot that joined at run time, unless the model defines it now', () => {
     const live = files.fork();
-    const instance = { id: 'rover' as never, concepts: ['Robot'] as never, properties: { location: 'Bench' }, name: 'rover', synonyms: [] };
+    const instance = {
+      id: 'rover' as never,
+      concepts: ['Robot'] as never,
+      properties: { location: 'Bench' },
+      name: 'rover',
+      synonyms: [],
+    };
     live.addRobot({ id: robotId('rover'), skillset: skillset([skill('grab', ['Bench'])]) }, instance);
     const r = rebaseKnowledgeBase(files, kbOf({ concepts, locations, instances: instances(), robots }), live);
-    expect(r.kb.getRobot('rover')?.skillset.get('grab' as never)?.locations.has('Bench' as never)).toBe(true);
-    const defined = kbOf({ concepts, locations, instances: instances(), robots: `${robots}rover:\n  concepts: [Robot]\n  location: Shelf\n  locations: [Shelf]\n` });
+    expect(
+      r.kb
+        .getRobot('rover')
+        ?.skillset.get('grab' as never)
+        ?.locations.has('Bench' as never),
+    ).toBe(true);
+    const defined = kbOf({
+      concepts,
+      locations,
+      instances: instances(),
+      robots: `${robots}rover:\n  concepts: [Robot]\n  location: Shelf\n  locations: [Shelf]\n`,
+    });
     const again = rebaseKnowledgeBase(files, defined, live);
     expect(again.kb.getRobot('rover')?.skillset.get('grab' as never)).toBeUndefined();
     expect(again.dropped.map((d) => d.why)).toContain("the model defines 'rover' now");
@@ -66,10 +101,15 @@ describe('rebaseKnowledgeBase: a reloaded model keeps what execution changed', (
   it('aboxChanges lists what differs; replayChanges skips changes of instances that are gone', () => {
     const live = files.fork();
     live.setProperty('bolt', 'colour', 'blue');
-    expect(aboxChanges(files, live)).toEqual([{ type: 'property_set', instance: 'bolt', property: 'colour', before: 'grey', after: 'blue' }]);
+    expect(aboxChanges(files, live)).toEqual([
+      { type: 'property_set', instance: 'bolt', property: 'colour', before: 'grey', after: 'blue' },
+    ]);
     expect(aboxChanges(files, files.fork())).toEqual([]);
     const target = kbOf({ concepts, locations, instances: 'bolt:\n  concepts: [Part]\n', robots });
-    const skipped = replayChanges(target, [...aboxChanges(files, live), { type: 'property_set', instance: 'nut' as never, property: 'location', before: 'Shelf', after: 'Bench' }]);
+    const skipped = replayChanges(target, [
+      ...aboxChanges(files, live),
+      { type: 'property_set', instance: 'nut' as never, property: 'location', before: 'Shelf', after: 'Bench' },
+    ]);
     expect(skipped.map((c) => (c.type === 'property_set' ? c.instance : ''))).toEqual(['nut']);
     expect(target.getProperty('bolt', 'colour')).toBe('blue');
   });

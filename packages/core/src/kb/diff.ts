@@ -18,16 +18,23 @@ export function aboxChanges(before: KnowledgeBase, after: KnowledgeBase): KbChan
     for (const p of new Set([...Object.keys(b.properties), ...Object.keys(a.properties)])) {
       const was = Object.hasOwn(b.properties, p) ? b.properties[p] : undefined;
       const is = Object.hasOwn(a.properties, p) ? a.properties[p] : undefined;
-      if (!valueEquals(was, is)) out.push({ type: 'property_set', instance: a.id, property: p, before: was, after: is });
+      if (!valueEquals(was, is))
+        out.push({ type: 'property_set', instance: a.id, property: p, before: was, after: is });
     }
   }
-  for (const b of before.getInstances()) if (!after.getInstance(b.id)) out.push({ type: 'instance_remove', instance: b });
+  for (const b of before.getInstances())
+    if (!after.getInstance(b.id)) out.push({ type: 'instance_remove', instance: b });
   return out;
 }
 
 /** Robots `after` has and `before` has not (joined at run time), with their instances. */
-export function robotsAdded(before: KnowledgeBase, after: KnowledgeBase): { robot: Robot; instance: Instance | undefined }[] {
-  return [...after.getRobots()].filter((r) => !before.getRobot(r.id)).map((robot) => ({ robot, instance: after.getInstance(robot.id) }));
+export function robotsAdded(
+  before: KnowledgeBase,
+  after: KnowledgeBase,
+): { robot: Robot; instance: Instance | undefined }[] {
+  return [...after.getRobots()]
+    .filter((r) => !before.getRobot(r.id))
+    .map((robot) => ({ robot, instance: after.getInstance(robot.id) }));
 }
 
 /** A change of the running system that a reloaded model did not take over, and why. */
@@ -51,7 +58,11 @@ export interface RebasedKnowledgeBase {
  * A property the edit itself changed takes the edit's value (the planner corrected it on purpose);
  * a change of an instance the edit removed, or a move to a place that no longer exists, is dropped.
  */
-export function rebaseKnowledgeBase(files: KnowledgeBase, edited: KnowledgeBase, live: KnowledgeBase): RebasedKnowledgeBase {
+export function rebaseKnowledgeBase(
+  files: KnowledgeBase,
+  edited: KnowledgeBase,
+  live: KnowledgeBase,
+): RebasedKnowledgeBase {
   const touched = new Set<string>();
   const removedByEdit = new Set<string>();
   for (const c of aboxChanges(files, edited)) {
@@ -72,28 +83,46 @@ export function rebaseKnowledgeBase(files: KnowledgeBase, edited: KnowledgeBase,
       case 'property_set': {
         const current = kb.getInstance(change.instance);
         if (!current) {
-          dropped.push({ change, why: removedByEdit.has(change.instance) ? `the model no longer has '${change.instance}'` : `'${change.instance}' is not in the model` });
+          dropped.push({
+            change,
+            why: removedByEdit.has(change.instance)
+              ? `the model no longer has '${change.instance}'`
+              : `'${change.instance}' is not in the model`,
+          });
           break;
         }
         if (touched.has(`${change.instance}\u0000${change.property}`)) {
           dropped.push({ change, why: `the edit sets ${change.instance}.${change.property} itself` });
           break;
         }
-        if (change.property === 'location' && typeof change.after === 'string' && !kb.getLocation(change.after) && !kb.getInstance(change.after)) {
+        if (
+          change.property === 'location' &&
+          typeof change.after === 'string' &&
+          !kb.getLocation(change.after) &&
+          !kb.getInstance(change.after)
+        ) {
           dropped.push({ change, why: `'${change.after}', where ${change.instance} is, is no longer in the model` });
           break;
         }
-        keep({ ...change, before: Object.hasOwn(current.properties, change.property) ? current.properties[change.property] : undefined });
+        keep({
+          ...change,
+          before: Object.hasOwn(current.properties, change.property) ? current.properties[change.property] : undefined,
+        });
         break;
       }
       case 'instance_add':
-        if (kb.getInstance(change.instance.id)) dropped.push({ change, why: `the model defines '${change.instance.id}' now` });
+        if (kb.getInstance(change.instance.id))
+          dropped.push({ change, why: `the model defines '${change.instance.id}' now` });
         // A robot that joined is added with its skills below.
         else if (!joined.has(change.instance.id)) keep(change);
         break;
       case 'instance_remove':
         if (!kb.getInstance(change.instance.id)) break;
-        if (touched.has(`${change.instance.id}\u0000`) || [...touched].some((t) => t.startsWith(`${change.instance.id}\u0000`))) dropped.push({ change, why: `the edit changes '${change.instance.id}'` });
+        if (
+          touched.has(`${change.instance.id}\u0000`) ||
+          [...touched].some((t) => t.startsWith(`${change.instance.id}\u0000`))
+        )
+          dropped.push({ change, why: `the edit changes '${change.instance.id}'` });
         else keep({ ...change, instance: kb.getInstance(change.instance.id)! });
         break;
     }
@@ -101,8 +130,13 @@ export function rebaseKnowledgeBase(files: KnowledgeBase, edited: KnowledgeBase,
   for (const { robot, instance } of robotsAdded(files, live)) {
     const missing = [...robot.skillset.values()].flatMap((s) => [...s.locations]).find((l) => !kb.getLocation(l));
     if (kb.getRobot(robot.id) || kb.getInstance(robot.id) || !instance) {
-      if (instance) dropped.push({ change: { type: 'instance_add', instance }, why: `the model defines '${robot.id}' now` });
-    } else if (missing) dropped.push({ change: { type: 'instance_add', instance }, why: `robot ${robot.id} works at '${missing}', which is no longer in the model` });
+      if (instance)
+        dropped.push({ change: { type: 'instance_add', instance }, why: `the model defines '${robot.id}' now` });
+    } else if (missing)
+      dropped.push({
+        change: { type: 'instance_add', instance },
+        why: `robot ${robot.id} works at '${missing}', which is no longer in the model`,
+      });
     else {
       kb.addRobot(robot, instance);
       kept.push({ type: 'instance_add', instance });
@@ -123,9 +157,22 @@ export interface ReadableChange {
 /** `changes` for people: instances by display name; additions and removals as the whole instance going from/to null. */
 export function readableChanges(changes: readonly KbChange[], name: (id: InstanceId) => string): ReadableChange[] {
   return changes.map((c): ReadableChange => {
-    if (c.type === 'property_set') return { instance: c.instance, name: name(c.instance), property: c.property, from: c.before ?? null, to: c.after ?? null };
+    if (c.type === 'property_set')
+      return {
+        instance: c.instance,
+        name: name(c.instance),
+        property: c.property,
+        from: c.before ?? null,
+        to: c.after ?? null,
+      };
     const added = c.type === 'instance_add';
-    return { instance: c.instance.id, name: name(c.instance.id), property: '', from: added ? null : c.instance.concepts, to: added ? c.instance.concepts : null };
+    return {
+      instance: c.instance.id,
+      name: name(c.instance.id),
+      property: '',
+      from: added ? null : c.instance.concepts,
+      to: added ? c.instance.concepts : null,
+    };
   });
 }
 

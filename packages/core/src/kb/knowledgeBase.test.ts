@@ -3,7 +3,12 @@ import { loadKnowledgeBase, type KnowledgeBaseSources } from '../model/loadKnowl
 import { inverseChange, type KnowledgeBase } from './knowledgeBase.ts';
 
 /** Loads YAML texts given per file; fails the test loudly when the fixture itself is wrong. */
-export function kbFrom(files: { concepts?: string; instances?: string; locations?: string; robots?: string }): KnowledgeBase {
+export function kbFrom(files: {
+  concepts?: string;
+  instances?: string;
+  locations?: string;
+  robots?: string;
+}): KnowledgeBase {
   const sources: Record<string, { path: string; text: string }> = {};
   for (const [k, text] of Object.entries(files)) sources[k] = { path: `${k}.yaml`, text };
   const r = loadKnowledgeBase(sources as KnowledgeBaseSources);
@@ -71,7 +76,9 @@ describe('thesis Fig. 43: concepts and instances in YAML', () => {
   it('keeps the instance values and properties no concept declared', () => {
     expect(kb.getProperty('MScrew_4mm', 'dimension')).toBe('4mm');
     expect(kb.getProperty('WScrew_M6', 'torque')).toBe('10Nm');
-    expect(kb.getPropertyOrigins('WScrew_M6', 'torque')).toEqual([{ origin: 'instance', value: '10Nm', source: 'instance' }]);
+    expect(kb.getPropertyOrigins('WScrew_M6', 'torque')).toEqual([
+      { origin: 'instance', value: '10Nm', source: 'instance' },
+    ]);
   });
 
   it('inherits LocationEntity through the built-in Object', () => {
@@ -251,7 +258,8 @@ describe('run-time changes and cheap copies', () => {
   it('a copy of a 10,000-instance KB shares every instance instead of cloning it', () => {
     const lines = ['bench: { position: [0, 0] }'];
     const inst: string[] = [];
-    for (let i = 0; i < 10_000; i++) inst.push(`s${i}: { concepts: [Metal_screw], properties: { location: bench, dimension: ${i} } }`);
+    for (let i = 0; i < 10_000; i++)
+      inst.push(`s${i}: { concepts: [Metal_screw], properties: { location: bench, dimension: ${i} } }`);
     const big = kbFrom({ concepts: FIG43_CONCEPTS, instances: inst.join('\n'), locations: lines.join('\n') });
     const copy = big.fork();
     expect(copy.getInstanceCount()).toBe(10_001);

@@ -56,7 +56,13 @@ export interface PropertyOrigin {
 
 /** A typed, reversible change of the live KB; simulation, execution and undo all speak it. */
 export type KbChange =
-  | { readonly type: 'property_set'; readonly instance: InstanceId; readonly property: string; readonly before: PropertyValue | undefined; readonly after: PropertyValue | undefined }
+  | {
+      readonly type: 'property_set';
+      readonly instance: InstanceId;
+      readonly property: string;
+      readonly before: PropertyValue | undefined;
+      readonly after: PropertyValue | undefined;
+    }
   | { readonly type: 'instance_add'; readonly instance: Instance }
   | { readonly type: 'instance_remove'; readonly instance: Instance };
 
@@ -95,7 +101,8 @@ export class KnowledgeBase {
   ) {
     this.tbox = tbox;
     this.vocabulary = vocabulary;
-    this.#instances = instances instanceof LayeredMap ? instances : LayeredMap.from([...instances].map((i) => [i.id, i] as const));
+    this.#instances =
+      instances instanceof LayeredMap ? instances : LayeredMap.from([...instances].map((i) => [i.id, i] as const));
     this.#locations = locations;
     // Own copy: a robot joining one KB at run time does not appear in its forks or vice versa.
     this.#robots = new Map(robots);
@@ -173,7 +180,8 @@ export class KnowledgeBase {
     const r = this.#reads;
     if (r) {
       const key = `${property}\u0000${value}`;
-      if (!r.log.queries.has(key)) r.log.queries.set(key, { property, value, ids: r.original.#idsWhere(property, value) });
+      if (!r.log.queries.has(key))
+        r.log.queries.set(key, { property, value, ids: r.original.#idsWhere(property, value) });
     }
     const out: Instance[] = [];
     for (const inst of this.#instances.values()) if (inst.properties[property] === value) out.push(inst);
@@ -409,13 +417,19 @@ export class KnowledgeBase {
     return [...(this.getRobot(id)?.skillset.keys() ?? [])];
   }
 
-  #nearestOverride(lin: readonly { concept: ConceptId }[], origin: ConceptId, property: string): PropertyOrigin | undefined {
+  #nearestOverride(
+    lin: readonly { concept: ConceptId }[],
+    origin: ConceptId,
+    property: string,
+  ): PropertyOrigin | undefined {
     const qualified = `${origin}.${property}`;
     for (const { concept } of lin) {
       const c = this.tbox.getConcept(concept);
       if (!c || !this.tbox.ancestorSet([concept]).has(origin)) continue;
-      if (Object.hasOwn(c.overrides, qualified)) return { origin, value: c.overrides[qualified]!, source: 'override', by: concept };
-      if (Object.hasOwn(c.overrides, property)) return { origin, value: c.overrides[property]!, source: 'override', by: concept };
+      if (Object.hasOwn(c.overrides, qualified))
+        return { origin, value: c.overrides[qualified]!, source: 'override', by: concept };
+      if (Object.hasOwn(c.overrides, property))
+        return { origin, value: c.overrides[property]!, source: 'override', by: concept };
     }
     return undefined;
   }
@@ -428,7 +442,10 @@ export class KnowledgeBase {
 export class KbReadLog {
   readonly instances = new Map<string, Instance | undefined>();
   /** instancesWhere questions and the ids that answered them. */
-  readonly queries = new Map<string, { readonly property: string; readonly value: string; readonly ids: readonly string[] }>();
+  readonly queries = new Map<
+    string,
+    { readonly property: string; readonly value: string; readonly ids: readonly string[] }
+  >();
   instanceCount: number | undefined;
   robots: readonly Robot[] | undefined;
 
@@ -455,7 +472,15 @@ export class KbReadLog {
 
 function sameInstance(a: Instance | undefined, b: Instance | undefined): boolean {
   if (a === b) return true;
-  if (!a || !b || a.id !== b.id || a.name !== b.name || a.concepts.length !== b.concepts.length || a.synonyms.length !== b.synonyms.length) return false;
+  if (
+    !a ||
+    !b ||
+    a.id !== b.id ||
+    a.name !== b.name ||
+    a.concepts.length !== b.concepts.length ||
+    a.synonyms.length !== b.synonyms.length
+  )
+    return false;
   if (a.concepts.some((c, i) => c !== b.concepts[i]) || a.synonyms.some((x, i) => x !== b.synonyms[i])) return false;
   const ka = Object.keys(a.properties);
   if (ka.length !== Object.keys(b.properties).length) return false;
@@ -470,7 +495,10 @@ export function valueEquals(a: PropertyValue | undefined, b: PropertyValue | und
   if (typeof a === 'object' && typeof b === 'object' && !Array.isArray(a) && !Array.isArray(b)) {
     const ka = Object.keys(a);
     const kb = Object.keys(b);
-    return ka.length === kb.length && ka.every((k) => valueEquals((a as Record<string, PropertyValue>)[k], (b as Record<string, PropertyValue>)[k]));
+    return (
+      ka.length === kb.length &&
+      ka.every((k) => valueEquals((a as Record<string, PropertyValue>)[k], (b as Record<string, PropertyValue>)[k]))
+    );
   }
   return false;
 }

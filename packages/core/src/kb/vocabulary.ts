@@ -54,7 +54,12 @@ export function valueSurfaces(vocabulary: Vocabulary, value: string, lang: strin
 }
 
 /** The phrases of a task's `will` or `done` words in `lang` (empty when the vocabulary has none). */
-export function taskPhrases(vocabulary: Vocabulary, task: string, which: 'will' | 'done', lang: string): readonly string[] {
+export function taskPhrases(
+  vocabulary: Vocabulary,
+  task: string,
+  which: 'will' | 'done',
+  lang: string,
+): readonly string[] {
   return forLang(vocabulary.tasks.get(task)?.[which], lang) ?? [];
 }
 

@@ -40,12 +40,19 @@ describe('loadKnowledgeBase: every error names file, line and what is wrong', ()
 
   it('an unknown parent concept, with a suggestion', () => {
     expect(issuesOf({ concepts: 'Screw:\n  parents: [Object]\nWood_screw:\n  parents:\n    - Scerw\n' })).toEqual([
-      { code: 'unknown_parent', file: 'concepts.yaml', line: 5, message: "concept 'Wood_screw': unknown parent concept 'Scerw' (did you mean 'Screw'?)" },
+      {
+        code: 'unknown_parent',
+        file: 'concepts.yaml',
+        line: 5,
+        message: "concept 'Wood_screw': unknown parent concept 'Scerw' (did you mean 'Screw'?)",
+      },
     ]);
   });
 
   it('a cycle in inheritance, and self-inheritance', () => {
-    const issues = issuesOf({ concepts: 'A: { parents: [B] }\nB: { parents: [C] }\nC: { parents: [A] }\nD: { parents: [D] }\n' });
+    const issues = issuesOf({
+      concepts: 'A: { parents: [B] }\nB: { parents: [C] }\nC: { parents: [A] }\nD: { parents: [D] }\n',
+    });
     expect(issues).toEqual([
       { code: 'inheritance_cycle', file: 'concepts.yaml', line: 4, message: "concept 'D' inherits from itself" },
       { code: 'inheritance_cycle', file: 'concepts.yaml', line: 1, message: 'inheritance cycle: A → B → C → A' },
@@ -63,9 +70,17 @@ describe('loadKnowledgeBase: every error names file, line and what is wrong', ()
       concepts: 'Bot: { parents: [Robot, MoveSkill] }',
       locations: 'Storage: {}\n',
       instances: 'Storage: { concepts: [Object] }\n',
-      robots: 'bot: { concepts: [Bot], location: Storage, locations: [Storage] }\nx: { concepts: [Bot], location: Storage, locations: [Storage] }\n',
+      robots:
+        'bot: { concepts: [Bot], location: Storage, locations: [Storage] }\nx: { concepts: [Bot], location: Storage, locations: [Storage] }\n',
     });
-    expect(issues).toEqual([{ code: 'duplicate_id', file: 'instances.yaml', line: 1, message: expect.stringContaining("'Storage' is already defined as a location") }]);
+    expect(issues).toEqual([
+      {
+        code: 'duplicate_id',
+        file: 'instances.yaml',
+        line: 1,
+        message: expect.stringContaining("'Storage' is already defined as a location"),
+      },
+    ]);
   });
 
   it('redefining a built-in concept', () => {
@@ -74,12 +89,20 @@ describe('loadKnowledgeBase: every error names file, line and what is wrong', ()
 
   it('overriding a property no ancestor declares', () => {
     expect(issuesOf({ concepts: 'A:\n  parents: [Object]\n  override:\n    colour: red\n' })).toEqual([
-      { code: 'override_undeclared', file: 'concepts.yaml', line: 4, message: "concept 'A' overrides 'colour', which none of its ancestors declares" },
+      {
+        code: 'override_undeclared',
+        file: 'concepts.yaml',
+        line: 4,
+        message: "concept 'A' overrides 'colour', which none of its ancestors declares",
+      },
     ]);
   });
 
   it('a qualified property naming a concept that does not declare it', () => {
-    expect(issuesOf({ instances: 'x:\n  concepts: [Object]\n  properties:\n    Robot.size: 3\n' })[0]).toMatchObject({ code: 'unknown_origin', line: 4 });
+    expect(issuesOf({ instances: 'x:\n  concepts: [Object]\n  properties:\n    Robot.size: 3\n' })[0]).toMatchObject({
+      code: 'unknown_origin',
+      line: 4,
+    });
   });
 
   it('unknown locations of objects and robots', () => {
@@ -101,7 +124,8 @@ describe('loadKnowledgeBase: every error names file, line and what is wrong', ()
     const issues = issuesOf({
       concepts: 'Bot: { parents: [Robot, MoveSkill, GrabSkill] }\nThing: { parents: [Object] }\n',
       locations: 'L: {}\n',
-      robots: 'a:\n  concepts: [Bot]\n  location: L\n  skills:\n    move: [L]\n    paint: [L]\nb:\n  concepts: [Thing]\n  location: L\n',
+      robots:
+        'a:\n  concepts: [Bot]\n  location: L\n  skills:\n    move: [L]\n    paint: [L]\nb:\n  concepts: [Thing]\n  location: L\n',
     });
     expect(issues.map((i) => i.code)).toEqual(['skill_not_provided', 'skill_without_locations', 'not_a_robot']);
     expect(issues[0]!.message).toBe("robot 'a': lists skill 'paint', but its concepts provide only move, grab");
@@ -116,13 +140,19 @@ describe('loadKnowledgeBase: every error names file, line and what is wrong', ()
     });
     expect(r.ok).toBe(false);
     if (r.ok) return;
-    expect(r.issues.map((i) => `${i.file}:${i.code}`)).toEqual(['locations.yaml:invalid_shape', 'concepts.yaml:unknown_parent', 'instances.yaml:unknown_concept']);
+    expect(r.issues.map((i) => `${i.file}:${i.code}`)).toEqual([
+      'locations.yaml:invalid_shape',
+      'concepts.yaml:unknown_parent',
+      'instances.yaml:unknown_concept',
+    ]);
     expect('value' in r).toBe(false);
   });
 
   it('formats issues as file:line: message [code]', () => {
     const r = load({ concepts: '\nA: { parents: [Nope] }\n' });
-    expect(r.ok ? [] : r.issues.map(formatIssue)).toEqual(["concepts.yaml:2: A.parents.0: concept 'A': unknown parent concept 'Nope' [unknown_parent]"]);
+    expect(r.ok ? [] : r.issues.map(formatIssue)).toEqual([
+      "concepts.yaml:2: A.parents.0: concept 'A': unknown parent concept 'Nope' [unknown_parent]",
+    ]);
   });
 
   it('accepts empty files and comments-only files', () => {

@@ -1,5 +1,14 @@
 import { capabilityOfSkillConcept } from '../capabilities.ts';
-import { conceptId, instanceId, locationId, robotId, type Capability, type ConceptId, type LocationId, type RobotId } from '../ids.ts';
+import {
+  conceptId,
+  instanceId,
+  locationId,
+  robotId,
+  type Capability,
+  type ConceptId,
+  type LocationId,
+  type RobotId,
+} from '../ids.ts';
 import { fail, ok, type CoreIssue, type Result } from '../issues.ts';
 import { BUILTIN_ALIASES, BUILTIN_CONCEPTS, LOCATION_CONCEPT, ROBOT_CONCEPT } from '../kb/builtins.ts';
 import { KnowledgeBase, type Instance, type Location, type Robot } from '../kb/knowledgeBase.ts';
@@ -10,7 +19,13 @@ import { editDistance } from '../editDistance.ts';
 import { checkShape } from './shape.ts';
 import { EMPTY_VOCABULARY } from '../kb/vocabulary.ts';
 import { buildVocabulary } from './loadVocabulary.ts';
-import { conceptsFileSchema, instancesFileSchema, locationsFileSchema, robotsFileSchema, vocabularyFileSchema } from './schemas.ts';
+import {
+  conceptsFileSchema,
+  instancesFileSchema,
+  locationsFileSchema,
+  robotsFileSchema,
+  vocabularyFileSchema,
+} from './schemas.ts';
 import { parseYaml, type ParsedYaml, type SourceFile } from './yamlSource.ts';
 import type { z } from 'zod';
 
@@ -52,7 +67,11 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
   const claim = (id: string, kind: string, parsed: Parsed<unknown>): boolean => {
     const prior = ids.get(id);
     if (prior) {
-      parsed.report('duplicate_id', `'${id}' is already defined as a ${prior.kind}; instance, location and robot ids share one namespace`, [id]);
+      parsed.report(
+        'duplicate_id',
+        `'${id}' is already defined as a ${prior.kind}; instance, location and robot ids share one namespace`,
+        [id],
+      );
       return false;
     }
     ids.set(id, { kind, report: parsed.report, path: [id] });
@@ -70,7 +89,15 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
   if (robots) {
     for (const [id, def] of Object.entries(robots.value)) {
       if (!claim(id, 'robot', robots)) continue;
-      const inst = checkInstance(id, def.concepts, { ...(def.properties ?? {}), location: def.location }, def, tbox, robots.report, [id]);
+      const inst = checkInstance(
+        id,
+        def.concepts,
+        { ...(def.properties ?? {}), location: def.location },
+        def,
+        tbox,
+        robots.report,
+        [id],
+      );
       instanceList.push(inst);
       const robot = checkRobot(id, def, tbox, locationMap, robots.report);
       if (robot) robotMap.set(robot.id, robot);
@@ -99,7 +126,9 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
   const unread = (f: keyof KnowledgeBaseSources, parsed: unknown) => sources[f] !== undefined && parsed === undefined;
   const knockOn = new Set([
     ...(unread('locations', locations) ? ['unknown_location', 'unknown_zone'] : []),
-    ...(unread('concepts', concepts) ? ['unknown_concept', 'not_a_robot', 'skill_not_provided', 'skill_without_locations', 'unknown_origin'] : []),
+    ...(unread('concepts', concepts)
+      ? ['unknown_concept', 'not_a_robot', 'skill_not_provided', 'skill_without_locations', 'unknown_origin']
+      : []),
   ]);
   if (knockOn.size) issues.splice(0, issues.length, ...issues.filter((i) => !knockOn.has(i.code)));
   if (issues.length) return fail(issues);
@@ -128,7 +157,9 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
     if (parsed) {
       for (const [name, def] of Object.entries(parsed.value)) {
         if (builtinIds.has(name) || BUILTIN_ALIASES.has(name)) {
-          parsed.report('builtin_redefined', `concept '${name}' is provided by the system and cannot be redefined`, [name]);
+          parsed.report('builtin_redefined', `concept '${name}' is provided by the system and cannot be redefined`, [
+            name,
+          ]);
           continue;
         }
         const id = conceptId(name);
@@ -146,7 +177,12 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
       for (const id of userIds) {
         const c = all.get(id)!;
         c.parents.forEach((p, i) => {
-          if (!all.has(p)) parsed.report('unknown_parent', `concept '${id}': unknown parent concept '${p}'${suggest(p, all.keys())}`, [id, 'parents', i]);
+          if (!all.has(p))
+            parsed.report('unknown_parent', `concept '${id}': unknown parent concept '${p}'${suggest(p, all.keys())}`, [
+              id,
+              'parents',
+              i,
+            ]);
           if (p === id) parsed.report('inheritance_cycle', `concept '${id}' inherits from itself`, [id, 'parents', i]);
         });
       }
@@ -161,9 +197,16 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
         for (const key of Object.keys(c.overrides)) {
           const [origin, prop] = splitQualified(key);
           const lin = tbox.linearize(c.parents);
-          const declared = lin.some(({ concept }) => (origin === undefined || concept === origin) && Object.hasOwn(all.get(concept)?.properties ?? {}, prop));
+          const declared = lin.some(
+            ({ concept }) =>
+              (origin === undefined || concept === origin) && Object.hasOwn(all.get(concept)?.properties ?? {}, prop),
+          );
           if (!declared) {
-            parsed.report('override_undeclared', `concept '${id}' overrides '${key}', which none of its ancestors declares`, [id, 'override', key]);
+            parsed.report(
+              'override_undeclared',
+              `concept '${id}' overrides '${key}', which none of its ancestors declares`,
+              [id, 'override', key],
+            );
           }
         }
       }
@@ -198,7 +241,15 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
     const concepts: ConceptId[] = [];
     conceptNames.forEach((name, i) => {
       const c = tbox.resolve(name);
-      if (c === undefined) report('unknown_concept', `'${id}': unknown concept '${name}'${suggest(name, [...tbox.getConcepts()].map((x) => x.id))}`, [...path, 'concepts', i]);
+      if (c === undefined)
+        report(
+          'unknown_concept',
+          `'${id}': unknown concept '${name}'${suggest(
+            name,
+            [...tbox.getConcepts()].map((x) => x.id),
+          )}`,
+          [...path, 'concepts', i],
+        );
       else concepts.push(c);
     });
     if (concepts.length === conceptNames.length) {
@@ -206,8 +257,14 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
       for (const key of Object.keys(properties)) {
         const [origin, prop] = splitQualified(key);
         if (origin === undefined) continue;
-        if (!lin.some((a) => a.concept === origin && Object.hasOwn(tbox.getConcept(a.concept)?.properties ?? {}, prop))) {
-          report('unknown_origin', `'${id}': property '${key}' names '${origin}', which is not a concept of '${id}' that declares '${prop}'`, [...path, 'properties', key]);
+        if (
+          !lin.some((a) => a.concept === origin && Object.hasOwn(tbox.getConcept(a.concept)?.properties ?? {}, prop))
+        ) {
+          report(
+            'unknown_origin',
+            `'${id}': property '${key}' names '${origin}', which is not a concept of '${id}' that declares '${prop}'`,
+            [...path, 'properties', key],
+          );
         }
       }
     }
@@ -224,7 +281,10 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
     const concepts = def.concepts.map((c) => tbox.resolve(c)).filter((c): c is ConceptId => c !== undefined);
     if (concepts.length !== def.concepts.length) return undefined;
     if (!tbox.ancestorSet(concepts).has(ROBOT_CONCEPT)) {
-      report('not_a_robot', `robot '${id}': its concepts (${def.concepts.join(', ')}) do not inherit from Robot`, [id, 'concepts']);
+      report('not_a_robot', `robot '${id}': its concepts (${def.concepts.join(', ')}) do not inherit from Robot`, [
+        id,
+        'concepts',
+      ]);
       return undefined;
     }
     const provided = new Set<Capability>();
@@ -246,7 +306,10 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
           }
           out.push(...inZone);
         } else if (!locs.has(locationId(entry))) {
-          report('unknown_location', `robot '${id}': unknown location '${entry}'${suggest(entry, locs.keys())}`, [...path, i]);
+          report('unknown_location', `robot '${id}': unknown location '${entry}'${suggest(entry, locs.keys())}`, [
+            ...path,
+            i,
+          ]);
           good = false;
         } else out.push(locationId(entry));
       });
@@ -268,21 +331,33 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
       const explicit = def.skills?.[cap];
       const locations = explicit ? expand(explicit, [id, 'skills', cap]) : fallback;
       if (!locations) {
-        report('skill_without_locations', `robot '${id}': skill '${cap}' has no locations (give 'skills.${cap}' or 'locations')`, [id]);
+        report(
+          'skill_without_locations',
+          `robot '${id}': skill '${cap}' has no locations (give 'skills.${cap}' or 'locations')`,
+          [id],
+        );
         good = false;
         continue;
       }
       skills.push(skill(cap, locations));
     }
     if (!locs.has(locationId(def.location))) {
-      report('unknown_location', `robot '${id}': current location '${def.location}' is not a known location${suggest(def.location, locs.keys())}`, [id, 'location']);
+      report(
+        'unknown_location',
+        `robot '${id}': current location '${def.location}' is not a known location${suggest(def.location, locs.keys())}`,
+        [id, 'location'],
+      );
       good = false;
     }
     return good ? { id: robotId(id), skillset: skillset(skills) } : undefined;
   }
 
   /** A `location` value must name a location or a carrier instance (an object stored on a robot). */
-  function checkLocationValues(list: Instance[], known: Map<string, { kind: string; report: Reporter; path: string[] }>, locs: ReadonlyMap<LocationId, Location>): void {
+  function checkLocationValues(
+    list: Instance[],
+    known: Map<string, { kind: string; report: Reporter; path: string[] }>,
+    locs: ReadonlyMap<LocationId, Location>,
+  ): void {
     for (const inst of list) {
       const value = inst.properties['location'];
       if (value === undefined || value === null || locs.has(inst.id as LocationId)) continue;
@@ -290,10 +365,20 @@ export function loadKnowledgeBase(sources: KnowledgeBaseSources): Result<Knowled
       // A robot's current location is checked with its skillset.
       if (!where || where.kind === 'robot') continue;
       const path = where.kind === 'robot' ? [...where.path, 'location'] : [...where.path, 'properties', 'location'];
-      if (typeof value !== 'string') where.report('invalid_location', `'${inst.id}': location must be a location id, got ${JSON.stringify(value)}`, path);
-      else if (value === inst.id) where.report('invalid_location', `'${inst.id}': an instance cannot be located at itself`, path);
+      if (typeof value !== 'string')
+        where.report(
+          'invalid_location',
+          `'${inst.id}': location must be a location id, got ${JSON.stringify(value)}`,
+          path,
+        );
+      else if (value === inst.id)
+        where.report('invalid_location', `'${inst.id}': an instance cannot be located at itself`, path);
       else if (!locs.has(value as LocationId) && !known.has(value)) {
-        where.report('unknown_location', `'${inst.id}': unknown location '${value}'${suggest(value, locs.keys())}`, path);
+        where.report(
+          'unknown_location',
+          `'${inst.id}': unknown location '${value}'${suggest(value, locs.keys())}`,
+          path,
+        );
       }
     }
   }
@@ -308,20 +393,38 @@ interface NamesDef {
  * `name` and `synonyms` in either form (names.ts): the default name is the English one, else the
  * first given, else the id; `synonyms` holds every language's, `localSynonyms` says whose they are.
  */
-function localizedNames(id: string, def: NamesDef): { name: string; synonyms: string[]; names?: Record<string, string>; localSynonyms?: Record<string, string[]> } {
+function localizedNames(
+  id: string,
+  def: NamesDef,
+): { name: string; synonyms: string[]; names?: Record<string, string>; localSynonyms?: Record<string, string[]> } {
   const n = def.name;
   const s = def.synonyms;
   const names = n !== undefined && typeof n !== 'string' ? { ...n } : undefined;
   const name = n === undefined ? id : typeof n === 'string' ? n : (names!['en'] ?? Object.values(names!)[0] ?? id);
-  const localSynonyms = s !== undefined && !Array.isArray(s) ? Object.fromEntries(Object.entries(s as Record<string, readonly string[]>).map(([l, list]) => [l, [...list]])) : undefined;
-  const synonyms = s === undefined ? [] : Array.isArray(s) ? [...(s as readonly string[])] : [...new Set(Object.values(localSynonyms!).flat())];
+  const localSynonyms =
+    s !== undefined && !Array.isArray(s)
+      ? Object.fromEntries(Object.entries(s as Record<string, readonly string[]>).map(([l, list]) => [l, [...list]]))
+      : undefined;
+  const synonyms =
+    s === undefined
+      ? []
+      : Array.isArray(s)
+        ? [...(s as readonly string[])]
+        : [...new Set(Object.values(localSynonyms!).flat())];
   return { name, synonyms, ...(names ? { names } : {}), ...(localSynonyms ? { localSynonyms } : {}) };
 }
 
 function reporter(file: SourceFile, parsed: ParsedYaml, sink: CoreIssue[]): Reporter {
   return (code, message, path) => {
     const line = parsed.lineOf(path);
-    sink.push({ code, message, file: file.path, ...(line !== undefined ? { line } : {}), path: [...path], severity: 'error' });
+    sink.push({
+      code,
+      message,
+      file: file.path,
+      ...(line !== undefined ? { line } : {}),
+      path: [...path],
+      severity: 'error',
+    });
   };
 }
 
@@ -364,5 +467,3 @@ export function suggest(name: string, candidates: Iterable<string>): string {
   }
   return best === undefined ? '' : ` (did you mean '${best}'?)`;
 }
-
-

@@ -4,7 +4,10 @@ import { formatIssue } from '../issues.ts';
 import { DEFAULT_PLANNER_CONFIG } from '../plan/config.ts';
 import { loadScenario } from './loadScenario.ts';
 
-const concepts = { path: 'concepts.yaml', text: 'Box: { parents: [Object, GraspableEntity] }\nGrabber: { parents: [Robot, GrabSkill] }\n' };
+const concepts = {
+  path: 'concepts.yaml',
+  text: 'Box: { parents: [Object, GraspableEntity] }\nGrabber: { parents: [Robot, GrabSkill] }\n',
+};
 const locations = { path: 'locations.yaml', text: 'Storage: { position: [0, 0] }\n' };
 const instances = { path: 'instances.yaml', text: 'box: { concepts: [Box], properties: { location: Storage } }\n' };
 const robots = { path: 'robots.yaml', text: 'arm: { concepts: [Grabber], location: Storage, locations: [Storage] }\n' };
@@ -15,18 +18,36 @@ const fetch = {
 
 describe('loadScenario', () => {
   it('builds the KB, the validated library and the planner settings from the texts', () => {
-    const r = loadScenario({ concepts, locations, instances, robots, tasks: [fetch], planner: { path: 'planner.yaml', text: 'actionOverheadS: 7\n' } });
+    const r = loadScenario({
+      concepts,
+      locations,
+      instances,
+      robots,
+      tasks: [fetch],
+      planner: { path: 'planner.yaml', text: 'actionOverheadS: 7\n' },
+    });
     expect(r.ok).toBe(true);
     expect(r.kb?.getInstance('box')?.properties['location']).toBe('Storage');
     expect(r.library?.ids()).toEqual(['fetch']);
     expect(r.planner.actionOverheadS).toBe(7);
     // A callable task without sentences is a warning, not an error.
-    expect(r.issues.map(formatIssue)).toEqual(["tasks/fetch.yaml:3: nodes.start: node 'start': a callable task needs sentences for the NLU [callable_without_sentences]"]);
+    expect(r.issues.map(formatIssue)).toEqual([
+      "tasks/fetch.yaml:3: nodes.start: node 'start': a callable task needs sentences for the NLU [callable_without_sentences]",
+    ]);
   });
 
   it('keeps what loads and reports the rest with file and line', () => {
-    const broken = { path: 'tasks/broken.yaml', text: 'id: broken\nnodes:\n  start: { type: entry, next: gone }\n  done: { type: end }\n' };
-    const r = loadScenario({ concepts, locations, instances, tasks: [fetch, broken], planner: { path: 'planner.yaml', text: 'weights: { speed: 1 }\n' } });
+    const broken = {
+      path: 'tasks/broken.yaml',
+      text: 'id: broken\nnodes:\n  start: { type: entry, next: gone }\n  done: { type: end }\n',
+    };
+    const r = loadScenario({
+      concepts,
+      locations,
+      instances,
+      tasks: [fetch, broken],
+      planner: { path: 'planner.yaml', text: 'weights: { speed: 1 }\n' },
+    });
     expect(r.ok).toBe(false);
     expect(r.library?.ids()).toEqual(['fetch', 'broken']);
     expect(r.planner).toEqual(DEFAULT_PLANNER_CONFIG);
@@ -39,7 +60,10 @@ describe('loadScenario', () => {
   });
 
   it('without a usable KB there is nothing to check the tasks against', () => {
-    const r = loadScenario({ concepts: { path: 'concepts.yaml', text: 'Box: { parents: [Crate] }\n' }, tasks: [fetch] });
+    const r = loadScenario({
+      concepts: { path: 'concepts.yaml', text: 'Box: { parents: [Crate] }\n' },
+      tasks: [fetch],
+    });
     expect([r.ok, r.kb, r.library]).toEqual([false, undefined, undefined]);
     expect(r.issues.map((i) => i.code)).toEqual(['unknown_parent']);
     expect(loadScenario({ tasks: [fetch] }).issues.map((i) => i.code)).toEqual(['empty_scenario']);

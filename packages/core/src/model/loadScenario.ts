@@ -36,15 +36,32 @@ export interface ScenarioLoad {
 export function loadScenario(sources: ScenarioSources): ScenarioLoad {
   const { planner: plannerFile, tasks = [], ...kbSources } = sources;
   if (!Object.values(kbSources).some((f) => f !== undefined)) {
-    return { ok: false, planner: DEFAULT_PLANNER_CONFIG, issues: [{ code: 'empty_scenario', message: 'a scenario needs at least one of concepts.yaml, instances.yaml, locations.yaml, robots.yaml', severity: 'error' }] };
+    return {
+      ok: false,
+      planner: DEFAULT_PLANNER_CONFIG,
+      issues: [
+        {
+          code: 'empty_scenario',
+          message: 'a scenario needs at least one of concepts.yaml, instances.yaml, locations.yaml, robots.yaml',
+          severity: 'error',
+        },
+      ],
+    };
   }
   const kb = loadKnowledgeBase(kbSources);
   if (!kb.ok) return { ok: false, planner: DEFAULT_PLANNER_CONFIG, issues: kb.issues };
   const { library, issues: taskIssues } = loadTaskLibrary(tasks, kb.value);
-  const planner = plannerFile ? loadPlannerConfig(plannerFile, (id) => kb.value.getLocation(id) !== undefined) : { ok: true as const, value: DEFAULT_PLANNER_CONFIG };
+  const planner = plannerFile
+    ? loadPlannerConfig(plannerFile, (id) => kb.value.getLocation(id) !== undefined)
+    : { ok: true as const, value: DEFAULT_PLANNER_CONFIG };
   // The dialogue speaks the vocabulary's task words: they must name what the library has.
   const vocabularyYaml = kbSources.vocabulary ? parseYaml(kbSources.vocabulary) : undefined;
-  const wordIssues = taskWordIssues(kb.value.vocabulary, library, kbSources.vocabulary?.path, vocabularyYaml?.ok ? (path) => vocabularyYaml.parsed.lineOf(path) : undefined);
+  const wordIssues = taskWordIssues(
+    kb.value.vocabulary,
+    library,
+    kbSources.vocabulary?.path,
+    vocabularyYaml?.ok ? (path) => vocabularyYaml.parsed.lineOf(path) : undefined,
+  );
   const issues = [...taskIssues, ...wordIssues, ...(planner.ok ? [] : planner.issues)];
   return {
     ok: planner.ok && !issues.some((i) => i.severity !== 'warning'),

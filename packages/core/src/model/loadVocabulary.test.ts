@@ -22,12 +22,19 @@ describe('words per language in the model files', () => {
           '',
         ].join('\n'),
       },
-      locations: { path: 'locations.yaml', text: 'Bench:\n  name: { en: Workbench, de: Werkbank }\n  synonyms: { de: [Arbeitstisch] }\n' },
+      locations: {
+        path: 'locations.yaml',
+        text: 'Bench:\n  name: { en: Workbench, de: Werkbank }\n  synonyms: { de: [Arbeitstisch] }\n',
+      },
     });
     expect(r.ok).toBe(true);
     if (!r.ok) return;
     const ball = r.value.getInstance('Ball 1')!;
-    expect([displayName(ball, 'en'), displayName(ball, 'de-DE'), displayName(ball, 'fr')]).toEqual(['Ball 1', 'Kugel 1', 'Ball 1']);
+    expect([displayName(ball, 'en'), displayName(ball, 'de-DE'), displayName(ball, 'fr')]).toEqual([
+      'Ball 1',
+      'Kugel 1',
+      'Ball 1',
+    ]);
     expect(namesIn(ball, 'de')).toEqual(['Kugel 1', 'schwarze Kugel 1']);
     expect(namesIn(ball, 'en')).toEqual(['Ball 1', 'black ball 1']);
     expect(ball.synonyms).toEqual(['black ball 1', 'schwarze Kugel 1']);
@@ -40,12 +47,19 @@ describe('words per language in the model files', () => {
 
   it('loads vocabulary.yaml: enum words per language, the first one spoken, and labels', () => {
     const r = loadKnowledgeBase({
-      vocabulary: { path: 'vocabulary.yaml', text: 'values:\n  left: { en: left, de: [links, linke Seite] }\nlabels:\n  direction: { de: Richtung }\n' },
+      vocabulary: {
+        path: 'vocabulary.yaml',
+        text: 'values:\n  left: { en: left, de: [links, linke Seite] }\nlabels:\n  direction: { de: Richtung }\n',
+      },
     });
     expect(r.ok).toBe(true);
     if (!r.ok) return;
     const v = r.value.vocabulary;
-    expect([spokenValue(v, 'left', 'de'), spokenValue(v, 'left', 'en'), spokenValue(v, 'up', 'de')]).toEqual(['links', 'left', 'up']);
+    expect([spokenValue(v, 'left', 'de'), spokenValue(v, 'left', 'en'), spokenValue(v, 'up', 'de')]).toEqual([
+      'links',
+      'left',
+      'up',
+    ]);
     expect(valueSurfaces(v, 'left', 'de-AT')).toEqual(['links', 'linke Seite']);
     expect(spokenLabelOf(v, 'direction', 'de')).toBe('Richtung');
     expect(spokenLabelOf(v, 'direction', 'en')).toBeUndefined();
@@ -55,7 +69,10 @@ describe('words per language in the model files', () => {
 
   it('names file and line of a word two values share, and of a bad language tag', () => {
     const r = loadKnowledgeBase({
-      vocabulary: { path: 'vocabulary.yaml', text: 'values:\n  glue: { de: [Kleber, kleben] }\n  screw:\n    de: [schrauben, Kleben]\n' },
+      vocabulary: {
+        path: 'vocabulary.yaml',
+        text: 'values:\n  glue: { de: [Kleber, kleben] }\n  screw:\n    de: [schrauben, Kleben]\n',
+      },
       instances: { path: 'instances.yaml', text: 'x:\n  concepts: [Object]\n  name: { German: Ding }\n' },
     });
     expect(r.ok).toBe(false);
@@ -64,6 +81,8 @@ describe('words per language in the model files', () => {
       { code: 'invalid_shape', file: 'instances.yaml', line: 3 },
       { code: 'ambiguous_word', file: 'vocabulary.yaml', line: 4 },
     ]);
-    expect(r.issues[1]!.message).toBe("'Kleben' (de) is a word for both 'glue' and 'screw'; a worker saying it could mean either");
+    expect(r.issues[1]!.message).toBe(
+      "'Kleben' (de) is a word for both 'glue' and 'screw'; a worker saying it could mean either",
+    );
   });
 });

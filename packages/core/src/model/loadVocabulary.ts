@@ -15,12 +15,18 @@ export function buildVocabulary(file: VocabularyFile, report: Reporter): Vocabul
   for (const [value, perLang] of Object.entries(file.values ?? {})) {
     const words: Record<string, string[]> = {};
     for (const [lang, given] of Object.entries(perLang)) {
-      const list = [...new Set((typeof given === 'string' ? [given] : given).map((w) => w.trim()).filter((w) => w.length > 0))];
+      const list = [
+        ...new Set((typeof given === 'string' ? [given] : given).map((w) => w.trim()).filter((w) => w.length > 0)),
+      ];
       list.forEach((word, index) => {
         const key = `${lang.split('-')[0]}\u0000${foldedWords(word).join(' ')}`;
         const prior = owner.get(key);
         if (prior !== undefined && prior.value !== value) {
-          report('ambiguous_word', `'${word}' (${lang}) is a word for both '${prior.value}' and '${value}'; a worker saying it could mean either`, ['values', value, lang, ...(typeof given === 'string' ? [] : [index])]);
+          report(
+            'ambiguous_word',
+            `'${word}' (${lang}) is a word for both '${prior.value}' and '${value}'; a worker saying it could mean either`,
+            ['values', value, lang, ...(typeof given === 'string' ? [] : [index])],
+          );
         } else owner.set(key, { value, index });
       });
       words[lang] = list;
@@ -31,9 +37,15 @@ export function buildVocabulary(file: VocabularyFile, report: Reporter): Vocabul
   for (const [label, perLang] of Object.entries(file.labels ?? {})) labels.set(label, { ...perLang });
   const tasks = new Map<string, TaskWords>();
   const phrases = (perLang: Readonly<Record<string, string | readonly string[]>> | undefined) =>
-    Object.fromEntries(Object.entries(perLang ?? {}).map(([lang, given]) => [lang, typeof given === 'string' ? [given] : [...given]]));
+    Object.fromEntries(
+      Object.entries(perLang ?? {}).map(([lang, given]) => [lang, typeof given === 'string' ? [given] : [...given]]),
+    );
   for (const [task, words] of Object.entries(file.tasks ?? {})) {
-    tasks.set(task, { will: phrases(words.will), done: phrases(words.done), say: new Map(Object.entries(words.say ?? {}).map(([node, perLang]) => [node, { ...perLang }])) });
+    tasks.set(task, {
+      will: phrases(words.will),
+      done: phrases(words.done),
+      say: new Map(Object.entries(words.say ?? {}).map(([node, perLang]) => [node, { ...perLang }])),
+    });
   }
   return { values, labels, tasks };
 }

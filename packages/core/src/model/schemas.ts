@@ -31,7 +31,9 @@ const localizedName = z
 /** One list for every language, or a list per language (`{de: [schwarze Kugel 1]}`). */
 const localizedSynonyms = z
   .union([synonyms, z.record(languageTag, synonyms)])
-  .describe('Other words a worker may use for it (NLU synonyms): one list for every language, or a list per language ({en: [...], de: [...]})');
+  .describe(
+    'Other words a worker may use for it (NLU synonyms): one list for every language, or a list per language ({en: [...], de: [...]})',
+  );
 
 export const conceptSchema = z
   .object({
@@ -43,7 +45,9 @@ export const conceptSchema = z
   })
   .strict();
 
-export const conceptsFileSchema = z.record(conceptName, conceptSchema.nullable()).describe('concepts.yaml: the TBox (thesis Fig. 43, left)');
+export const conceptsFileSchema = z
+  .record(conceptName, conceptSchema.nullable())
+  .describe('concepts.yaml: the TBox (thesis Fig. 43, left)');
 
 export const instanceSchema = z
   .object({
@@ -54,7 +58,9 @@ export const instanceSchema = z
   })
   .strict();
 
-export const instancesFileSchema = z.record(z.string().min(1), instanceSchema).describe('instances.yaml: the ABox (thesis Fig. 43, right)');
+export const instancesFileSchema = z
+  .record(z.string().min(1), instanceSchema)
+  .describe('instances.yaml: the ABox (thesis Fig. 43, right)');
 
 export const locationSchema = z
   .object({
@@ -66,7 +72,9 @@ export const locationSchema = z
   })
   .strict();
 
-export const locationsFileSchema = z.record(z.string().min(1), locationSchema).describe('locations.yaml: the places of the floor plan');
+export const locationsFileSchema = z
+  .record(z.string().min(1), locationSchema)
+  .describe('locations.yaml: the places of the floor plan');
 
 const locationList = z
   .array(z.string().min(1))
@@ -84,7 +92,9 @@ export const robotSchema = z
   })
   .strict();
 
-export const robotsFileSchema = z.record(z.string().min(1), robotSchema).describe('robots.yaml: the fleet, with skillsets');
+export const robotsFileSchema = z
+  .record(z.string().min(1), robotSchema)
+  .describe('robots.yaml: the fleet, with skillsets');
 
 const wordList = z.union([z.string().min(1), z.array(z.string().min(1)).min(1)]);
 export const vocabularyFileSchema = z
@@ -92,22 +102,36 @@ export const vocabularyFileSchema = z
     values: z
       .record(z.string().min(1), z.record(languageTag, wordList))
       .optional()
-      .describe('Enum values → per language the words a worker says for them; the first word is the one the dialogue speaks ({left: {en: left, de: [links, linke Seite]}})'),
+      .describe(
+        'Enum values → per language the words a worker says for them; the first word is the one the dialogue speaks ({left: {en: left, de: [links, linke Seite]}})',
+      ),
     labels: z
       .record(z.string().min(1), z.record(languageTag, z.string().min(1)))
       .optional()
-      .describe("Parameter labels as the task models write them → per language the spoken label ({housing: {de: Gehäuse}})"),
+      .describe(
+        'Parameter labels as the task models write them → per language the spoken label ({housing: {de: Gehäuse}})',
+      ),
     tasks: z
       .record(
         z.string().min(1),
         z
           .object({
-            will: z.record(languageTag, wordList).optional().describe("What the dialogue will do, per language, with {parameter} placeholders ({en: 'paint {part} {colour}', de: '{part} {colour} lackieren'}); of several phrases the first whose placeholders all have values is spoken"),
-            done: z.record(languageTag, wordList).optional().describe("What has been done, per language ({en: '{part} is {colour} now'})"),
+            will: z
+              .record(languageTag, wordList)
+              .optional()
+              .describe(
+                "What the dialogue will do, per language, with {parameter} placeholders ({en: 'paint {part} {colour}', de: '{part} {colour} lackieren'}); of several phrases the first whose placeholders all have values is spoken",
+              ),
+            done: z
+              .record(languageTag, wordList)
+              .optional()
+              .describe("What has been done, per language ({en: '{part} is {colour} now'})"),
             say: z
               .record(z.string().min(1), z.record(languageTag, z.string().min(1)))
               .optional()
-              .describe('The texts of the task\'s interaction and exception nodes, by node id, in further languages, with the same {expression} placeholders as the node ({tell: {de: "{part} ist fertig."}})'),
+              .describe(
+                'The texts of the task\'s interaction and exception nodes, by node id, in further languages, with the same {expression} placeholders as the node ({tell: {de: "{part} ist fertig."}})',
+              ),
           })
           .strict(),
       )
@@ -138,4 +162,3 @@ export const MODEL_FILE_SCHEMAS = {
 export function modelJsonSchema(kind: keyof typeof MODEL_FILE_SCHEMAS): unknown {
   return z.toJSONSchema(MODEL_FILE_SCHEMAS[kind], { target: 'draft-2020-12', io: 'input' });
 }
-

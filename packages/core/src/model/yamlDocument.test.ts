@@ -75,7 +75,9 @@ function lineDiff(before: string, after: string): { removed: string[]; added: st
   const a = before.split('\n');
   const b = after.split('\n');
   const lcs = Array.from({ length: a.length + 1 }, () => new Array<number>(b.length + 1).fill(0));
-  for (let i = a.length - 1; i >= 0; i--) for (let j = b.length - 1; j >= 0; j--) lcs[i]![j] = a[i] === b[j] ? lcs[i + 1]![j + 1]! + 1 : Math.max(lcs[i + 1]![j]!, lcs[i]![j + 1]!);
+  for (let i = a.length - 1; i >= 0; i--)
+    for (let j = b.length - 1; j >= 0; j--)
+      lcs[i]![j] = a[i] === b[j] ? lcs[i + 1]![j + 1]! + 1 : Math.max(lcs[i + 1]![j]!, lcs[i]![j + 1]!);
   const removed: string[] = [];
   const added: string[] = [];
   let i = 0;
@@ -90,7 +92,11 @@ function lineDiff(before: string, after: string): { removed: string[]; added: st
   return { removed, added };
 }
 
-const comments = (text: string) => text.split('\n').filter((l) => l.trimStart().startsWith('#') || / #/.test(l)).map((l) => l.slice(l.indexOf('#')));
+const comments = (text: string) =>
+  text
+    .split('\n')
+    .filter((l) => l.trimStart().startsWith('#') || / #/.test(l))
+    .map((l) => l.slice(l.indexOf('#')));
 
 describe('updateYamlText: an editor save keeps what people wrote', () => {
   it('unchanged data gives back the text byte for byte', () => {
@@ -104,8 +110,16 @@ describe('updateYamlText: an editor save keeps what people wrote', () => {
       d.nodes['done']!['position'] = { x: 640, y: 0 };
     });
     expect(lineDiff(HAND_WRITTEN, text)).toEqual({
-      removed: ['    position: { x: 0, y: 0 }', '    position: {x: 200, y: 0}   # position first, on purpose', '      x: 600'],
-      added: ['    position: { x: -10.5, y: 0 }', '    position: {x: 250, y: 40}   # position first, on purpose', '      x: 640'],
+      removed: [
+        '    position: { x: 0, y: 0 }',
+        '    position: {x: 200, y: 0}   # position first, on purpose',
+        '      x: 600',
+      ],
+      added: [
+        '    position: { x: -10.5, y: 0 }',
+        '    position: {x: 250, y: 40}   # position first, on purpose',
+        '      x: 640',
+      ],
     });
   });
 
@@ -115,8 +129,8 @@ describe('updateYamlText: an editor save keeps what people wrote', () => {
       (d.nodes['go']!['inputs'] as Record<string, string>)['for'] = '"dents"';
     });
     expect(lineDiff(HAND_WRITTEN, text)).toEqual({
-      removed: ["      for: '\"scratches\"'", '    condition: "object.scratched == false"'],
-      added: ["      for: '\"dents\"'", '    condition: "object.scratched == true"'],
+      removed: ['      for: \'"scratches"\'', '    condition: "object.scratched == false"'],
+      added: ['      for: \'"dents"\'', '    condition: "object.scratched == true"'],
     });
   });
 
@@ -127,7 +141,17 @@ describe('updateYamlText: an editor save keeps what people wrote', () => {
     });
     expect(lineDiff(HAND_WRITTEN, text)).toEqual({
       removed: ['    then: done'],
-      added: ['    then: note', '', '  note:', '    type: log', '    message: Inspected {object}', '    next: done', '    position:', '      x: 500', '      y: 100'],
+      added: [
+        '    then: note',
+        '',
+        '  note:',
+        '    type: log',
+        '    message: Inspected {object}',
+        '    next: done',
+        '    position:',
+        '      x: 500',
+        '      y: 100',
+      ],
     });
     expect(text.endsWith('      y: 100\n# End of the hand-written part.\n')).toBe(true);
     expect(comments(text)).toEqual(comments(HAND_WRITTEN));
@@ -140,7 +164,16 @@ describe('updateYamlText: an editor save keeps what people wrote', () => {
       (d.nodes['go']!['on'] as Record<string, string>)['navigation_error'] = 'done';
     });
     expect(lineDiff(HAND_WRITTEN, text)).toEqual({
-      removed: ['      navigation_error: failed', '    else: failed', '', '  # Nobody could inspect it.', '  failed:', '    type: exception', '    message: >-', '      The {object} could not be inspected.'],
+      removed: [
+        '      navigation_error: failed',
+        '    else: failed',
+        '',
+        '  # Nobody could inspect it.',
+        '  failed:',
+        '    type: exception',
+        '    message: >-',
+        '      The {object} could not be inspected.',
+      ],
       added: ['      navigation_error: done', '    else: done'],
     });
   });
@@ -159,7 +192,10 @@ describe('updateYamlText: an editor save keeps what people wrote', () => {
       d.nodes = Object.fromEntries(Object.entries({ ...rest, check: verdict! }));
       d.nodes['go']!['next'] = 'check';
     });
-    expect(lineDiff(HAND_WRITTEN, text)).toEqual({ removed: ['    next: verdict', '  verdict:'], added: ['    next: check', '  check:'] });
+    expect(lineDiff(HAND_WRITTEN, text)).toEqual({
+      removed: ['    next: verdict', '  verdict:'],
+      added: ['    next: check', '  check:'],
+    });
   });
 
   it('lists: a removed sentence goes alone, a comment above the next one stays, flow lists stay flow', () => {
@@ -196,11 +232,14 @@ describe('updateYamlText: an editor save keeps what people wrote', () => {
       d['description'] = '12';
       d.nodes['done']!['type'] = 'end: really';
       d.nodes['start']!['callable'] = false;
-      d.nodes['failed']!['message'] = 'The {object} could not be inspected, although three robots tried very hard for a long time, and nobody knows what happened.';
+      d.nodes['failed']!['message'] =
+        'The {object} could not be inspected, although three robots tried very hard for a long time, and nobody knows what happened.';
     });
     expect(text).toContain('id: "on"\ndescription: "12"   # short on purpose\n');
     expect(text).toContain('    type: "end: really"\n');
-    expect(text).toContain('    message: >-\n      The {object} could not be inspected, although three robots tried very hard for a long time, and nobody knows what\n      happened.\n');
+    expect(text).toContain(
+      '    message: >-\n      The {object} could not be inspected, although three robots tried very hard for a long time, and nobody knows what\n      happened.\n',
+    );
   });
 
   it('a value that changes kind (text to list, list to empty) is rewritten in canonical style', () => {
@@ -225,13 +264,33 @@ describe('updateYamlText: an editor save keeps what people wrote', () => {
   });
 
   it('any new data, however different, reads back exactly (and keeps the header comment)', () => {
-    const key = fc.oneof(fc.constantFrom('id', 'nodes', 'start', 'go', 'type', 'next', 'position', 'x', 'y', 'en', 'on', 'yes'), fc.string({ maxLength: 6 }));
-    const scalar = fc.oneof(fc.string({ maxLength: 30 }), fc.integer(), fc.double({ noNaN: true, noDefaultInfinity: true }), fc.boolean(), fc.constant(null), fc.constantFrom('on', '12', 'a: b', '- x', '#c', ' lead', 'x\ny', 'true', ''));
+    const key = fc.oneof(
+      fc.constantFrom('id', 'nodes', 'start', 'go', 'type', 'next', 'position', 'x', 'y', 'en', 'on', 'yes'),
+      fc.string({ maxLength: 6 }),
+    );
+    const scalar = fc.oneof(
+      fc.string({ maxLength: 30 }),
+      fc.integer(),
+      fc.double({ noNaN: true, noDefaultInfinity: true }),
+      fc.boolean(),
+      fc.constant(null),
+      fc.constantFrom('on', '12', 'a: b', '- x', '#c', ' lead', 'x\ny', 'true', ''),
+    );
     const value = fc.letrec<{ v: unknown }>((tie) => ({
-      v: fc.oneof({ depthSize: 'small' }, scalar, fc.array(tie('v'), { maxLength: 4 }), fc.dictionary(key, tie('v'), { maxKeys: 5 })),
+      v: fc.oneof(
+        { depthSize: 'small' },
+        scalar,
+        fc.array(tie('v'), { maxLength: 4 }),
+        fc.dictionary(key, tie('v'), { maxKeys: 5 }),
+      ),
     })).v;
     // Small edits of the hand-written file: set, delete or add at a random path.
-    const edit = fc.tuple(fc.array(fc.nat(), { minLength: 1, maxLength: 4 }), fc.constantFrom('set', 'delete', 'add'), value, key);
+    const edit = fc.tuple(
+      fc.array(fc.nat(), { minLength: 1, maxLength: 4 }),
+      fc.constantFrom('set', 'delete', 'add'),
+      value,
+      key,
+    );
     fc.assert(
       fc.property(fc.array(edit, { minLength: 1, maxLength: 5 }), (edits) => {
         const data = parse(HAND_WRITTEN) as unknown;

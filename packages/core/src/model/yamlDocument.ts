@@ -1,5 +1,26 @@
-import { Composer, CST, Document, isCollection, isMap, isScalar, isSeq, parseDocument, Parser, Scalar, type Node as YamlNode, type Pair, YAMLMap, type YAMLSeq } from 'yaml';
-import { canonicalToStringOptions, dumpYaml, MODEL_YAML_OPTIONS, styleCanonically, YAML11_BOOLEANS } from './yamlSource.ts';
+import {
+  Composer,
+  CST,
+  Document,
+  isCollection,
+  isMap,
+  isScalar,
+  isSeq,
+  parseDocument,
+  Parser,
+  Scalar,
+  type Node as YamlNode,
+  type Pair,
+  YAMLMap,
+  type YAMLSeq,
+} from 'yaml';
+import {
+  canonicalToStringOptions,
+  dumpYaml,
+  MODEL_YAML_OPTIONS,
+  styleCanonically,
+  YAML11_BOOLEANS,
+} from './yamlSource.ts';
 
 /**
  * Saving a hand-edited YAML file without destroying what people wrote there.
@@ -31,7 +52,8 @@ export function updateYamlDocument(originalText: string, newData: unknown): { te
   const tokens = [...new Parser().parse(source)];
   const docs = [...new Composer({ ...MODEL_YAML_OPTIONS, keepSourceTokens: true }).compose(tokens)];
   const doc = docs[0];
-  if (docs.length > 1 || (doc && (doc.errors.length || doc.warnings.length))) return { text: dumpYaml(target), preserved: false };
+  if (docs.length > 1 || (doc && (doc.errors.length || doc.warnings.length)))
+    return { text: dumpYaml(target), preserved: false };
   const docToken = tokens.find((t): t is CST.Document => t.type === 'document');
   if (docs.length === 0 || doc?.contents === null) {
     // Only comments (or nothing): keep them as the file's head.
@@ -99,7 +121,10 @@ function jsonEqual(a: unknown, b: unknown): boolean {
   }
   const ak = Object.keys(a);
   const bo = b as Record<string, unknown>;
-  return ak.length === Object.keys(bo).length && ak.every((k) => Object.hasOwn(bo, k) && jsonEqual((a as Record<string, unknown>)[k], bo[k]));
+  return (
+    ak.length === Object.keys(bo).length &&
+    ak.every((k) => Object.hasOwn(bo, k) && jsonEqual((a as Record<string, unknown>)[k], bo[k]))
+  );
 }
 
 function isScalarValue(v: Json): v is null | boolean | number | string {
@@ -165,13 +190,20 @@ class TextEditor {
     if (token.type === 'flow-collection') {
       // Flow maps are small (`{ x: 1, y: 2 }`); a changed key set rewrites the map in flow style.
       if (removed.length || added.length) return false;
-      return wanted.every((k) => this.patch(byKey.get(k)!.value, value[k]!, { indent: token.indent, inFlow: true, afterKey: false }));
+      return wanted.every((k) =>
+        this.patch(byKey.get(k)!.value, value[k]!, { indent: token.indent, inFlow: true, afterKey: false }),
+      );
     }
     if (wanted.length === 0) return false;
     for (const k of wanted) {
       const pair = byKey.get(k);
       if (!pair) continue;
-      const done = this.patch(pair.value, value[k]!, { indent: token.indent, inFlow: false, afterKey: true, ...(pair.srcToken?.sep ? { lead: pair.srcToken.sep } : {}) });
+      const done = this.patch(pair.value, value[k]!, {
+        indent: token.indent,
+        inFlow: false,
+        afterKey: true,
+        ...(pair.srcToken?.sep ? { lead: pair.srcToken.sep } : {}),
+      });
       if (!done) replaceBlockMapValue(pair.srcToken!, k, value[k]!, token.indent, flowStyleOf(pair.value));
     }
     const gone = new Set(removed.map((p) => p.srcToken!));
@@ -179,11 +211,15 @@ class TextEditor {
     const itemOf = new Map<string, CST.CollectionItem>([...byKey].map(([k, p]) => [k, p.srcToken!]));
     // New entries are spaced like most entries of the map (hand-written maps often have a blank
     // line between nodes).
-    const spaced = token.items.slice(1).filter((i) => i.start[0]?.type === 'newline').length * 2 > token.items.length - 1;
+    const spaced =
+      token.items.slice(1).filter((i) => i.start[0]?.type === 'newline').length * 2 > token.items.length - 1;
     for (const k of added) {
       const item = renderBlockMapItem(k, value[k]!, token.indent);
       if (spaced) item.start.unshift({ type: 'newline', offset: 0, indent: 0, source: '\n' });
-      const before = wanted.slice(0, wanted.indexOf(k)).reverse().find((b) => itemOf.has(b));
+      const before = wanted
+        .slice(0, wanted.indexOf(k))
+        .reverse()
+        .find((b) => itemOf.has(b));
       out.splice(before === undefined ? 0 : out.indexOf(itemOf.get(before)!) + 1, 0, item);
       itemOf.set(k, item);
     }
@@ -199,7 +235,9 @@ class TextEditor {
     const steps = alignLists(before, value);
     if (token.type === 'flow-collection') {
       if (steps.some((s) => s.old === undefined || s.new === undefined)) return false;
-      return steps.every((s) => this.patch(items[s.old!], value[s.new!]!, { indent: token.indent, inFlow: true, afterKey: false }));
+      return steps.every((s) =>
+        this.patch(items[s.old!], value[s.new!]!, { indent: token.indent, inFlow: true, afterKey: false }),
+      );
     }
     if (value.length === 0) return false;
     const out: CST.CollectionItem[] = [];
@@ -228,7 +266,11 @@ function alignLists(before: readonly unknown[], after: readonly unknown[]): { ol
   const n = before.length;
   const m = after.length;
   const lcs: number[][] = Array.from({ length: n + 1 }, () => new Array<number>(m + 1).fill(0));
-  for (let i = n - 1; i >= 0; i--) for (let j = m - 1; j >= 0; j--) lcs[i]![j] = jsonEqual(before[i], after[j]) ? lcs[i + 1]![j + 1]! + 1 : Math.max(lcs[i + 1]![j]!, lcs[i]![j + 1]!);
+  for (let i = n - 1; i >= 0; i--)
+    for (let j = m - 1; j >= 0; j--)
+      lcs[i]![j] = jsonEqual(before[i], after[j])
+        ? lcs[i + 1]![j + 1]! + 1
+        : Math.max(lcs[i + 1]![j]!, lcs[i]![j + 1]!);
   const steps: { old?: number; new?: number }[] = [];
   let i = 0;
   let j = 0;
@@ -260,12 +302,23 @@ function alignLists(before: readonly unknown[], after: readonly unknown[]): { ol
  * quoted stays quoted, a block scalar stays a block scalar; plain becomes double-quoted only when
  * plain text would read back as something else (`'12'`, `'true'`, `'on'`, `'a: b'`).
  */
-function setScalar(token: CST.FlowScalar | CST.BlockScalar, value: null | boolean | number | string, context: { afterKey?: boolean; implicitKey?: boolean; inFlow: boolean; indent: number }): void {
+function setScalar(
+  token: CST.FlowScalar | CST.BlockScalar,
+  value: null | boolean | number | string,
+  context: { afterKey?: boolean; implicitKey?: boolean; inFlow: boolean; indent: number },
+): void {
   if (typeof value !== 'string') {
     CST.setScalarValue(token, scalarSource(value), { ...context, type: Scalar.PLAIN });
     return;
   }
-  const current = token.type === 'single-quoted-scalar' ? Scalar.QUOTE_SINGLE : token.type === 'double-quoted-scalar' ? Scalar.QUOTE_DOUBLE : token.type === 'block-scalar' ? undefined : Scalar.PLAIN;
+  const current =
+    token.type === 'single-quoted-scalar'
+      ? Scalar.QUOTE_SINGLE
+      : token.type === 'double-quoted-scalar'
+        ? Scalar.QUOTE_DOUBLE
+        : token.type === 'block-scalar'
+          ? undefined
+          : Scalar.PLAIN;
   let type: Scalar.Type | undefined = current;
   if (type === undefined && (context.implicitKey || context.inFlow)) type = Scalar.QUOTE_DOUBLE;
   if (type === Scalar.PLAIN && !readsBackAsString(value, context)) type = Scalar.QUOTE_DOUBLE;
@@ -279,7 +332,11 @@ function setScalar(token: CST.FlowScalar | CST.BlockScalar, value: null | boolea
     token.source = doubleQuoted(value);
     return;
   }
-  if (token.type === 'block-scalar' && token.props[0]?.type === 'block-scalar-header' && token.props[0].source.startsWith('>')) {
+  if (
+    token.type === 'block-scalar' &&
+    token.props[0]?.type === 'block-scalar-header' &&
+    token.props[0].source.startsWith('>')
+  ) {
     // `setScalarValue` writes folded text as one line; fold it as `dumpYaml` would.
     const folded = foldedBody(value, context.afterKey ? context.indent + 2 : token.indent);
     if (folded) {
@@ -291,7 +348,10 @@ function setScalar(token: CST.FlowScalar | CST.BlockScalar, value: null | boolea
 
 /** A YAML double-quoted scalar on one line: JSON's escapes, plus those for what YAML may not print. */
 function doubleQuoted(value: string): string {
-  return JSON.stringify(value).replace(/[\u007f-\u0084\u0086-\u009f\ufffe\uffff]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
+  return JSON.stringify(value).replace(
+    /[\u007f-\u0084\u0086-\u009f\ufffe\uffff]/g,
+    (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`,
+  );
 }
 
 function scalarSource(value: null | boolean | number): string {
@@ -302,7 +362,11 @@ function scalarSource(value: null | boolean | number): string {
 function readsBackAsString(value: string, context: { implicitKey?: boolean; inFlow: boolean }): boolean {
   if (YAML11_BOOLEANS.test(value) || value === '' || value.includes('\n')) return false;
   const probe: CST.FlowScalar = { type: 'scalar', offset: 0, indent: 0, source: '' };
-  CST.setScalarValue(probe, value, { implicitKey: context.implicitKey ?? false, inFlow: context.inFlow, type: Scalar.PLAIN });
+  CST.setScalarValue(probe, value, {
+    implicitKey: context.implicitKey ?? false,
+    inFlow: context.inFlow,
+    type: Scalar.PLAIN,
+  });
   if (probe.type !== 'scalar') return true; // the yaml package quoted it already
   const back = parseDocument(context.inFlow ? `[${probe.source}]` : `k: ${probe.source}`, MODEL_YAML_OPTIONS);
   if (back.errors.length || back.warnings.length) return false;
@@ -331,7 +395,9 @@ type FlowStyle = { readonly padded: boolean } | undefined;
 function flowStyleOf(node: unknown): FlowStyle {
   if (!isCollection(node) || !node.flow) return undefined;
   const token = node.srcToken as CST.FlowCollection | undefined;
-  return { padded: token?.type !== 'flow-collection' || token.items[0]?.start.some((t) => t.type === 'space') === true };
+  return {
+    padded: token?.type !== 'flow-collection' || token.items[0]?.start.some((t) => t.type === 'space') === true,
+  };
 }
 
 /**
@@ -339,7 +405,11 @@ function flowStyleOf(node: unknown): FlowStyle {
  * so its items can be spliced into the edited file. The value at `flowAt` keeps the flow style its
  * author wrote it in.
  */
-function renderCollection(what: { readonly entries: readonly (readonly [string, Json])[] } | { readonly items: readonly Json[] }, indent: number, flowAt?: { key: string | number; style: FlowStyle }): CST.BlockMap | CST.BlockSequence {
+function renderCollection(
+  what: { readonly entries: readonly (readonly [string, Json])[] } | { readonly items: readonly Json[] },
+  indent: number,
+  flowAt?: { key: string | number; style: FlowStyle },
+): CST.BlockMap | CST.BlockSequence {
   const doc = new Document(null, { aliasDuplicateObjects: false });
   if ('items' in what) doc.contents = doc.createNode(what.items);
   else {
@@ -358,7 +428,8 @@ function renderCollection(what: { readonly entries: readonly (readonly [string, 
     .join('\n');
   const parsed = [...new Parser().parse(text)].find((t): t is CST.Document => t.type === 'document');
   const value = parsed?.value;
-  if (!value || (value.type !== 'block-map' && value.type !== 'block-seq')) throw new Error(`canonical text did not parse as a block collection: ${text}`);
+  if (!value || (value.type !== 'block-map' && value.type !== 'block-seq'))
+    throw new Error(`canonical text did not parse as a block collection: ${text}`);
   return value;
 }
 
@@ -366,7 +437,18 @@ function renderCollection(what: { readonly entries: readonly (readonly [string, 
 const PLACEHOLDER = '__placeholder__';
 
 function renderBlockMapItem(key: string, value: Json, indent: number, flow?: FlowStyle): CST.CollectionItem {
-  return (renderCollection({ entries: [[PLACEHOLDER, 0], [key, value]] }, indent, { key, style: flow }) as CST.BlockMap).items[1]!;
+  return (
+    renderCollection(
+      {
+        entries: [
+          [PLACEHOLDER, 0],
+          [key, value],
+        ],
+      },
+      indent,
+      { key, style: flow },
+    ) as CST.BlockMap
+  ).items[1]!;
 }
 
 function renderBlockSeqItem(value: Json, indent: number, flow?: FlowStyle): CST.CollectionItem {
@@ -374,7 +456,13 @@ function renderBlockSeqItem(value: Json, indent: number, flow?: FlowStyle): CST.
 }
 
 /** New value for an existing `key: value` entry; the key (and the comments above it) stay. */
-function replaceBlockMapValue(item: CST.CollectionItem, key: string, value: Json, indent: number, flow: FlowStyle): void {
+function replaceBlockMapValue(
+  item: CST.CollectionItem,
+  key: string,
+  value: Json,
+  indent: number,
+  flow: FlowStyle,
+): void {
   const fresh = renderBlockMapItem(key, value, indent, flow);
   const explicit = item.start.findIndex((t) => t.type === 'explicit-key-ind');
   if (explicit >= 0) {
@@ -403,7 +491,11 @@ function replaceBlockSeqValue(item: CST.CollectionItem, value: Json, indent: num
  * it) are written by the parent, every other entry starts with its own, so an entry that moves to
  * or away from the first place gets its leading whitespace adjusted.
  */
-function setBlockItems(token: CST.BlockMap | CST.BlockSequence, items: CST.CollectionItem[], lead: CST.SourceToken[] | undefined): void {
+function setBlockItems(
+  token: CST.BlockMap | CST.BlockSequence,
+  items: CST.CollectionItem[],
+  lead: CST.SourceToken[] | undefined,
+): void {
   const oldFirst = token.items[0];
   // The comment lines right above the first entry are written in the parent's tokens; they go
   // with the entry they describe.

@@ -1,4 +1,17 @@
-import { Document, isCollection, isMap, isPair, isScalar, isSeq, LineCounter, parseDocument, Scalar, visit, type Node as YamlNode, type YAMLError } from 'yaml';
+import {
+  Document,
+  isCollection,
+  isMap,
+  isPair,
+  isScalar,
+  isSeq,
+  LineCounter,
+  parseDocument,
+  Scalar,
+  visit,
+  type Node as YamlNode,
+  type YAMLError,
+} from 'yaml';
 import type { CoreIssue } from '../issues.ts';
 
 /** A model file as the loader sees it: its path (for messages) and its text. No I/O in core. */
@@ -24,7 +37,13 @@ const MAX_ALIAS_COUNT = 100;
  * How model files are read, here and wherever a model file is re-parsed for editing: YAML 1.2
  * core schema (no custom tags, nothing executable), unique keys, no `<<` merges.
  */
-export const MODEL_YAML_OPTIONS = { version: '1.2', schema: 'core', uniqueKeys: true, merge: false, prettyErrors: true } as const;
+export const MODEL_YAML_OPTIONS = {
+  version: '1.2',
+  schema: 'core',
+  uniqueKeys: true,
+  merge: false,
+  prettyErrors: true,
+} as const;
 
 /**
  * Parses YAML with the `yaml` package and keeps the document's node ranges, so that semantic errors
@@ -32,7 +51,10 @@ export const MODEL_YAML_OPTIONS = { version: '1.2', schema: 'core', uniqueKeys: 
  */
 export function parseYaml(file: SourceFile): { ok: true; parsed: ParsedYaml } | { ok: false; issue: CoreIssue } {
   if (file.text.length > MAX_MODEL_FILE_BYTES) {
-    return { ok: false, issue: { code: 'file_too_large', file: file.path, message: `file is larger than ${MAX_MODEL_FILE_BYTES} bytes` } };
+    return {
+      ok: false,
+      issue: { code: 'file_too_large', file: file.path, message: `file is larger than ${MAX_MODEL_FILE_BYTES} bytes` },
+    };
   }
   const lines = new LineCounter();
   const doc = parseDocument(file.text, { ...MODEL_YAML_OPTIONS, lineCounter: lines });
@@ -45,7 +67,10 @@ export function parseYaml(file: SourceFile): { ok: true; parsed: ParsedYaml } | 
     data = doc.contents === null ? undefined : doc.toJS({ maxAliasCount: MAX_ALIAS_COUNT });
   } catch (e) {
     // Unresolved or excessive aliases surface only when the value is built.
-    return { ok: false, issue: { code: 'yaml_syntax', file: file.path, message: `YAML syntax error: ${(e as Error).message}` } };
+    return {
+      ok: false,
+      issue: { code: 'yaml_syntax', file: file.path, message: `YAML syntax error: ${(e as Error).message}` },
+    };
   }
   const lineAt = (offset: number) => lines.linePos(offset).line;
   const top = doc.contents;
@@ -73,14 +98,21 @@ function childAt(node: unknown, segment: string | number): { at: number | undefi
   if (isMap(node)) {
     for (const pair of node.items) {
       const key = isScalar(pair.key) ? pair.key.value : pair.key;
-      if (String(key) === String(segment)) return { at: (pair.key as YamlNode | null)?.range?.[0] ?? (pair.value as YamlNode | null)?.range?.[0], value: pair.value };
+      if (String(key) === String(segment))
+        return {
+          at: (pair.key as YamlNode | null)?.range?.[0] ?? (pair.value as YamlNode | null)?.range?.[0],
+          value: pair.value,
+        };
     }
     return undefined;
   }
   if (isSeq(node) && typeof segment === 'number') {
     const item = node.items[segment];
     if (item === undefined) return undefined;
-    return { at: isPair(item) ? (item.key as YamlNode | null)?.range?.[0] : (item as YamlNode | null)?.range?.[0], value: item };
+    return {
+      at: isPair(item) ? (item.key as YamlNode | null)?.range?.[0] : (item as YamlNode | null)?.range?.[0],
+      value: item,
+    };
   }
   return undefined;
 }
@@ -97,7 +129,12 @@ function syntaxIssue(path: string, e: YAMLError): CoreIssue {
   // yaml's messages end with " at line L, column C:" and a source excerpt; file:line says that.
   const own = e.message.split('\n')[0]!.replace(/ at line \d+, column \d+:?$/, '');
   const message = SYNTAX_MESSAGES[e.code] ? `${SYNTAX_MESSAGES[e.code]} (${own})` : own;
-  return { code: 'yaml_syntax', file: path, ...(line !== undefined ? { line } : {}), message: `YAML syntax error: ${message}` };
+  return {
+    code: 'yaml_syntax',
+    file: path,
+    ...(line !== undefined ? { line } : {}),
+    message: `YAML syntax error: ${message}`,
+  };
 }
 
 /**
@@ -130,14 +167,25 @@ export function styleCanonically(doc: Document, indent = 0): void {
       if (key === 'key') return;
       // Measured like js-yaml measured it when the bundled files were written, so they stay canonical.
       const column = indent + path.filter((p) => isCollection(p)).length * 2;
-      if (value.length > CANONICAL_LINE_WIDTH - column && value.includes(' ') && !value.includes('\n') && value.trim() === value) node.type = Scalar.BLOCK_FOLDED;
+      if (
+        value.length > CANONICAL_LINE_WIDTH - column &&
+        value.includes(' ') &&
+        !value.includes('\n') &&
+        value.trim() === value
+      )
+        node.type = Scalar.BLOCK_FOLDED;
     },
   });
 }
 
 /** The options canonical text is written with (`dumpYaml`, new parts of edited files). */
 export function canonicalToStringOptions(indent = 0) {
-  return { lineWidth: Math.max(40, CANONICAL_LINE_WIDTH - indent), indent: 2, indentSeq: true, singleQuote: false } as const;
+  return {
+    lineWidth: Math.max(40, CANONICAL_LINE_WIDTH - indent),
+    indent: 2,
+    indentSeq: true,
+    singleQuote: false,
+  } as const;
 }
 
 /** Deterministic YAML text for saving models (sorted nothing: keys keep the model's order). */

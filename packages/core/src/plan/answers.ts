@@ -1,6 +1,12 @@
 import type { KbReadLog, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PlannedAction } from '../task/simulate.ts';
-import { assessFromModel, robotConceptRefusal, type ActionAssessment, type ActionQuery, type FeasibilityOracle } from './feasibility.ts';
+import {
+  assessFromModel,
+  robotConceptRefusal,
+  type ActionAssessment,
+  type ActionQuery,
+  type FeasibilityOracle,
+} from './feasibility.ts';
 
 /** One question to a robot service: this robot, this action, at this place. */
 export interface Question {
@@ -14,7 +20,10 @@ const inputKeys = new WeakMap<PlannedAction, string>();
 /** Skill, inputs and allowed robot concepts of an action as a key (actions of different variants that ask the same share it). */
 export function actionKey(a: PlannedAction): string {
   let k = inputKeys.get(a);
-  if (k === undefined) { k = `${a.skill}\u0000${JSON.stringify(a.inputs)}\u0000${a.robots?.join(',') ?? ''}`; inputKeys.set(a, k); }
+  if (k === undefined) {
+    k = `${a.skill}\u0000${JSON.stringify(a.inputs)}\u0000${a.robots?.join(',') ?? ''}`;
+    inputKeys.set(a, k);
+  }
   return k;
 }
 
@@ -99,7 +108,13 @@ export class AnswerBook {
     if (this.needsPrefetch) await this.prefetch(then.answers.map((t) => t.question));
     for (const { question: q, answer } of then.answers) {
       const now = this.get(q.robot, q.action, q.location);
-      if (!now || now.feasible !== answer.feasible || now.durationS !== answer.durationS || now.reason !== answer.reason) return false;
+      if (
+        !now ||
+        now.feasible !== answer.feasible ||
+        now.durationS !== answer.durationS ||
+        now.reason !== answer.reason
+      )
+        return false;
     }
     return true;
   }
@@ -121,7 +136,12 @@ export class AnswerBook {
     }
     const list = ask.map(([, q]) => query(q.robot, q.action, q.location));
     this.#asked += list.length;
-    const answers = list.length === 0 ? [] : this.#oracle.assessAll ? await this.#oracle.assessAll(list) : await Promise.all(list.map((q) => this.#oracle.assess(q)));
+    const answers =
+      list.length === 0
+        ? []
+        : this.#oracle.assessAll
+          ? await this.#oracle.assessAll(list)
+          : await Promise.all(list.map((q) => this.#oracle.assess(q)));
     ask.forEach(([key, q], i) => {
       this.#known.set(key, answers[i] ?? { feasible: false, reason: 'no answer' });
       this.#questions.set(key, q);

@@ -3,7 +3,12 @@ import type { ArgumentIssue } from '../task/argumentIssue.ts';
 import { initializeTask, type TaskCall } from '../task/initialize.ts';
 import type { TaskLibrary } from '../task/library.ts';
 import type { TaskDefinition } from '../task/model.ts';
-import { simulateVariants, type ExecutionVariant, type SimulationOptions, type SimulationProblem } from '../task/simulate.ts';
+import {
+  simulateVariants,
+  type ExecutionVariant,
+  type SimulationOptions,
+  type SimulationProblem,
+} from '../task/simulate.ts';
 
 /** A task call initialized and simulated: its variants (up to a limit) and the paths that fail. */
 export type SimulatedCall =
@@ -41,9 +46,16 @@ export class SimulationCache {
     this.#capacity = capacity;
   }
 
-  simulate(library: TaskLibrary, kb: KnowledgeBase, call: TaskCall, maxVariants: number, options?: SimulationOptions): SimulatedCall {
+  simulate(
+    library: TaskLibrary,
+    kb: KnowledgeBase,
+    call: TaskCall,
+    maxVariants: number,
+    options?: SimulationOptions,
+  ): SimulatedCall {
     // Replayed outcomes and clocks make a simulation one of a kind: never cached.
-    if (options && (options.outcomes || options.now || options.timeBudgetMs !== undefined)) return run(library, kb, call, maxVariants, options);
+    if (options && (options.outcomes || options.now || options.timeBudgetMs !== undefined))
+      return run(library, kb, call, maxVariants, options);
     const key = `${call.task}\u0000${canonical(call.args)}\u0000${maxVariants}\u0000${options ? canonical(options) : ''}`;
     const e = this.#entries.get(key);
     const tasks = library.tasks();
@@ -68,7 +80,13 @@ export class SimulationCache {
   }
 }
 
-function run(library: TaskLibrary, kb: KnowledgeBase, call: TaskCall, maxVariants: number, options?: SimulationOptions): SimulatedCall {
+function run(
+  library: TaskLibrary,
+  kb: KnowledgeBase,
+  call: TaskCall,
+  maxVariants: number,
+  options?: SimulationOptions,
+): SimulatedCall {
   const init = initializeTask(library, kb, call);
   if (!init.ok) return { ok: false, issues: init.issues };
   const variants: ExecutionVariant[] = [];
@@ -94,5 +112,9 @@ function sameTasks(a: readonly TaskDefinition[], b: readonly TaskDefinition[]): 
 
 /** JSON with sorted keys: `{a:1,b:2}` and `{b:2,a:1}` are one call. */
 function canonical(v: unknown): string {
-  return JSON.stringify(v, (_k, x: unknown) => (x && typeof x === 'object' && !Array.isArray(x) ? Object.fromEntries(Object.entries(x as Record<string, unknown>).sort(([p], [q]) => (p < q ? -1 : 1))) : x));
+  return JSON.stringify(v, (_k, x: unknown) =>
+    x && typeof x === 'object' && !Array.isArray(x)
+      ? Object.fromEntries(Object.entries(x as Record<string, unknown>).sort(([p], [q]) => (p < q ? -1 : 1)))
+      : x,
+  );
 }

@@ -53,11 +53,31 @@ export const plannerConfigSchema = z
     maxInfeasibleListed: z.number().int().min(0).default(20),
     worker: z
       .object({
-        location: z.string().min(1).optional().describe('Where the worker stands (a location id); default Workplace when the scenario has one'),
-        weight: z.number().min(0).default(10).describe("Cost per second of the worker's time (a robot's cost value is 1 to about 5)"),
-        stepS: z.number().positive().default(60).describe("Seconds of the worker's time for a step whose node gives no duration"),
-        secondsPerMetre: z.number().min(0).default(0.8).describe('Walking: seconds per metre to a step’s location and back'),
-        timeoutS: z.number().positive().default(300).describe('Seconds a run waits for a worker step whose node gives no timeout'),
+        location: z
+          .string()
+          .min(1)
+          .optional()
+          .describe('Where the worker stands (a location id); default Workplace when the scenario has one'),
+        weight: z
+          .number()
+          .min(0)
+          .default(10)
+          .describe("Cost per second of the worker's time (a robot's cost value is 1 to about 5)"),
+        stepS: z
+          .number()
+          .positive()
+          .default(60)
+          .describe("Seconds of the worker's time for a step whose node gives no duration"),
+        secondsPerMetre: z
+          .number()
+          .min(0)
+          .default(0.8)
+          .describe('Walking: seconds per metre to a step’s location and back'),
+        timeoutS: z
+          .number()
+          .positive()
+          .default(300)
+          .describe('Seconds a run waits for a worker step whose node gives no timeout'),
       })
       .strict()
       .default({ weight: 10, stepS: 60, secondsPerMetre: 0.8, timeoutS: 300 })
@@ -70,7 +90,10 @@ export type PlannerConfig = z.output<typeof plannerConfigSchema>;
 export const DEFAULT_PLANNER_CONFIG: PlannerConfig = plannerConfigSchema.parse({});
 
 /** Reads `planner.yaml`; every problem names file and line. `isLocation` checks the worker's location against the scenario. */
-export function loadPlannerConfig(file: SourceFile, isLocation?: (id: string) => boolean): { ok: true; value: PlannerConfig } | { ok: false; issues: CoreIssue[] } {
+export function loadPlannerConfig(
+  file: SourceFile,
+  isLocation?: (id: string) => boolean,
+): { ok: true; value: PlannerConfig } | { ok: false; issues: CoreIssue[] } {
   const parsed = parseYaml(file);
   if (!parsed.ok) return { ok: false, issues: [parsed.issue] };
   const shape = checkShape(plannerConfigSchema, parsed.parsed.data ?? {});
@@ -82,7 +105,12 @@ export function loadPlannerConfig(file: SourceFile, isLocation?: (id: string) =>
   }
   const where = shape.value.worker.location;
   if (where !== undefined && isLocation && !isLocation(where)) {
-    return { ok: false, issues: shapeIssues(file.path, parsed.parsed, [{ path: ['worker', 'location'], message: `worker.location: no location '${where}' in the scenario` }]) };
+    return {
+      ok: false,
+      issues: shapeIssues(file.path, parsed.parsed, [
+        { path: ['worker', 'location'], message: `worker.location: no location '${where}' in the scenario` },
+      ]),
+    };
   }
   return { ok: true, value: shape.value as PlannerConfig };
 }

@@ -66,7 +66,10 @@ nodes:
   done: { type: end }
 `;
 
-function world(robots: string, box = 'box: { concepts: [Box], properties: { location: A, weight_kg: 1 } }'): { kb: KnowledgeBase; library: TaskLibrary } {
+function world(
+  robots: string,
+  box = 'box: { concepts: [Box], properties: { location: A, weight_kg: 1 } }',
+): { kb: KnowledgeBase; library: TaskLibrary } {
   const kb = kbOf({ concepts: CONCEPTS, locations: LOCATIONS, instances: box, robots });
   return { kb, library: libraryOf(kb, { round_trip: ROUND_TRIP, fetch: FETCH }) };
 }
@@ -95,7 +98,10 @@ describe('runtime counts the wait between a robot’s segments while it is bound
     const busy = own.reduce((t, s) => t + (s.endS - s.startS), 0);
     expect(carrier.runtimeS).toBeCloseTo(busy + 32, 6);
     expect(carrier.runtimeS).toBeCloseTo(own.at(-1)!.endS - own[0]!.startS, 6);
-    expect(p.cost.total).toBeCloseTo(p.cost.perRobot.reduce((t, r) => t + r.runtimeS * r.robotCost, 0), 2);
+    expect(p.cost.total).toBeCloseTo(
+      p.cost.perRobot.reduce((t, r) => t + r.runtimeS * r.robotCost, 0),
+      2,
+    );
   });
 
   it('a second carrier that need not wait wins once waiting costs more than its own travel', async () => {
@@ -225,7 +231,10 @@ spare: { concepts: [Carrier], location: C, locations: [A, B, C], properties: { p
     const caches = fresh();
     const ctx = { kb, library, oracle: modelOracle(kb), ...caches };
     expect((await plan(ctx)).steps.some((s) => s.skill === 'inspect')).toBe(true);
-    const edited = loadTaskFile({ path: 'tasks/round_trip.yaml', text: ROUND_TRIP.replace('next: check }', 'next: load }') });
+    const edited = loadTaskFile({
+      path: 'tasks/round_trip.yaml',
+      text: ROUND_TRIP.replace('next: check }', 'next: load }'),
+    });
     if (!edited.ok) throw new Error('edit');
     library.replace(edited.value);
     const after = await plan(ctx);
@@ -239,17 +248,61 @@ describe('the bound and the cost are one loop (walkSegment)', () => {
     let compared = 0;
     fc.assert(
       fc.property(
-        fc.array(fc.record({ skills: fc.subarray(['move', 'grab', 'store', 'press'], { minLength: 1 }), locations: fc.subarray(['L0', 'L1', 'L2', 'L3'], { minLength: 1 }), payload: fc.constant(10), grab: fc.integer({ min: 1, max: 30 }), perMetre: fc.constantFrom(0.5, 1, 2) }), { minLength: 1, maxLength: 4 }),
-        fc.array(fc.record({ kind: fc.nat(3), at: fc.constantFrom('L0', 'L1', 'L2', 'L3'), queued: fc.constantFrom(0, 20) }), { minLength: 1, maxLength: 5 }),
-        fc.array(fc.oneof(
-          fc.record({ kind: fc.constant('seq' as const), nodes: fc.array(fc.record({ skill: fc.constantFrom('move', 'grab', 'press'), at: fc.constantFrom('L0', 'L1', 'L2', 'L3') }), { minLength: 1, maxLength: 3 }) }),
-          fc.record({ kind: fc.constant('par' as const), branches: fc.array(fc.array(fc.record({ skill: fc.constantFrom('move', 'press'), at: fc.constantFrom('L0', 'L1', 'L2', 'L3') }), { minLength: 1, maxLength: 2 }), { minLength: 2, maxLength: 2 }) }),
-        ), { minLength: 1, maxLength: 3 }),
+        fc.array(
+          fc.record({
+            skills: fc.subarray(['move', 'grab', 'store', 'press'], { minLength: 1 }),
+            locations: fc.subarray(['L0', 'L1', 'L2', 'L3'], { minLength: 1 }),
+            payload: fc.constant(10),
+            grab: fc.integer({ min: 1, max: 30 }),
+            perMetre: fc.constantFrom(0.5, 1, 2),
+          }),
+          { minLength: 1, maxLength: 4 },
+        ),
+        fc.array(
+          fc.record({ kind: fc.nat(3), at: fc.constantFrom('L0', 'L1', 'L2', 'L3'), queued: fc.constantFrom(0, 20) }),
+          { minLength: 1, maxLength: 5 },
+        ),
+        fc.array(
+          fc.oneof(
+            fc.record({
+              kind: fc.constant('seq' as const),
+              nodes: fc.array(
+                fc.record({
+                  skill: fc.constantFrom('move', 'grab', 'press'),
+                  at: fc.constantFrom('L0', 'L1', 'L2', 'L3'),
+                }),
+                { minLength: 1, maxLength: 3 },
+              ),
+            }),
+            fc.record({
+              kind: fc.constant('par' as const),
+              branches: fc.array(
+                fc.array(
+                  fc.record({ skill: fc.constantFrom('move', 'press'), at: fc.constantFrom('L0', 'L1', 'L2', 'L3') }),
+                  { minLength: 1, maxLength: 2 },
+                ),
+                { minLength: 2, maxLength: 2 },
+              ),
+            }),
+          ),
+          { minLength: 1, maxLength: 3 },
+        ),
         fc.array(fc.nat(), { minLength: 8, maxLength: 8 }),
         (kinds, robots, parts, picks) => {
           // One robot can always do everything, so that most variants have a complete assignment.
-          const allRounder = { skills: ['move', 'grab', 'store', 'press'], locations: ['L0', 'L1', 'L2', 'L3'], payload: 10, grab: 7, perMetre: 1 };
-          const { kb, library, queued } = scenario([...kinds, allRounder], [...robots, { kind: kinds.length, at: 'L2', queued: 0 }], parts as never, 1);
+          const allRounder = {
+            skills: ['move', 'grab', 'store', 'press'],
+            locations: ['L0', 'L1', 'L2', 'L3'],
+            payload: 10,
+            grab: 7,
+            perMetre: 1,
+          };
+          const { kb, library, queued } = scenario(
+            [...kinds, allRounder],
+            [...robots, { kind: kinds.length, at: 'L2', queued: 0 }],
+            parts as never,
+            1,
+          );
           const init = initializeTask(library, kb, { task: 'random_task', args: {} });
           if (!init.ok) return;
           const fleet = buildFleet(kb, DEFAULT_PLANNER_CONFIG, queued);
@@ -262,15 +315,38 @@ describe('the bound and the cost are one loop (walkSegment)', () => {
             });
             if (chosen.some((r) => !r) || v.constraints.excluded.size) continue;
             const binding = new Map<string, string>();
-            for (const s of v.segments) for (const a of s.actions) if (isLocationVariable(a.location) && !binding.has(a.location)) binding.set(a.location, [...chosen[s.index]!.robot.skillset.get(a.skill as never)!.locations][0]!);
+            for (const s of v.segments)
+              for (const a of s.actions)
+                if (isLocationVariable(a.location) && !binding.has(a.location))
+                  binding.set(a.location, [...chosen[s.index]!.robot.skillset.get(a.skill as never)!.locations][0]!);
             const location = (t: string) => (isLocationVariable(t) ? binding.get(t)! : t);
             const segs = v.segments.map((s) => s.actions);
-            const exact = assignmentCost(segs, orderOf(v), chosen as never, location, MODEL_TIMES, floor, DEFAULT_PLANNER_CONFIG);
-            const bound = new CostBound(fleet, segs, orderOf(v), MODEL_TIMES, floor, DEFAULT_PLANNER_CONFIG.actionOverheadS);
-            v.segments.forEach((_s, j) => { bound.push(fleet.indexOf(chosen[j]!), j, location); });
+            const exact = assignmentCost(
+              segs,
+              orderOf(v),
+              chosen as never,
+              location,
+              MODEL_TIMES,
+              floor,
+              DEFAULT_PLANNER_CONFIG,
+            );
+            const bound = new CostBound(
+              fleet,
+              segs,
+              orderOf(v),
+              MODEL_TIMES,
+              floor,
+              DEFAULT_PLANNER_CONFIG.actionOverheadS,
+            );
+            v.segments.forEach((_s, j) => {
+              bound.push(fleet.indexOf(chosen[j]!), j, location);
+            });
             expect(bound.total()).toBeLessThanOrEqual(exact.total + 1e-6);
             // Busy time and queue are counted alike by both: what is left is waiting and the location term.
-            const floorOfExact = exact.perRobot.reduce((t, r) => t + (r.runtimeS - r.waitingS) * fleet.find((f) => f.id === r.robot)!.staticCost, 0);
+            const floorOfExact = exact.perRobot.reduce(
+              (t, r) => t + (r.runtimeS - r.waitingS) * fleet.find((f) => f.id === r.robot)!.staticCost,
+              0,
+            );
             expect(bound.total()).toBeGreaterThanOrEqual(floorOfExact - 1e-6);
             compared++;
           }

@@ -38,7 +38,12 @@ export interface CostBreakdown {
  * Robot cost values, computed once per fleet: 1 + skillCount·(skills / most skills) +
  * uniqueness·(Σ 1/holders of each skill, normalised) + usage·(share of demand its skills cover).
  */
-export function buildFleet(kb: KnowledgeBase, config: PlannerConfig, queuedS: ReadonlyMap<string, number> = new Map(), robots: Iterable<Robot> = kb.getRobots()): FleetRobot[] {
+export function buildFleet(
+  kb: KnowledgeBase,
+  config: PlannerConfig,
+  queuedS: ReadonlyMap<string, number> = new Map(),
+  robots: Iterable<Robot> = kb.getRobots(),
+): FleetRobot[] {
   const list = [...robots];
   const holders = new Map<Capability, number>();
   for (const r of list) for (const c of r.skillset.keys()) holders.set(c, (holders.get(c) ?? 0) + 1);
@@ -46,11 +51,16 @@ export function buildFleet(kb: KnowledgeBase, config: PlannerConfig, queuedS: Re
   const rarity = (r: Robot) => [...r.skillset.keys()].reduce((s, c) => s + 1 / holders.get(c)!, 0);
   const maxRarity = Math.max(1e-9, ...list.map(rarity));
   const totalUsage = Object.values(config.usage).reduce((a, b) => a + b, 0);
-  const usageShare = (r: Robot) => (totalUsage > 0 ? [...r.skillset.keys()].reduce((s, c) => s + (config.usage[c] ?? 0), 0) / totalUsage : 0);
+  const usageShare = (r: Robot) =>
+    totalUsage > 0 ? [...r.skillset.keys()].reduce((s, c) => s + (config.usage[c] ?? 0), 0) / totalUsage : 0;
   return list
     .map((robot) => {
       const durations = numericRecord(kb.getProperty(robot.id, 'durations'));
-      const staticCost = 1 + config.weights.skillCount * (robot.skillset.size / maxSkills) + config.weights.uniqueness * (rarity(robot) / maxRarity) + config.weights.usage * usageShare(robot);
+      const staticCost =
+        1 +
+        config.weights.skillCount * (robot.skillset.size / maxSkills) +
+        config.weights.uniqueness * (rarity(robot) / maxRarity) +
+        config.weights.usage * usageShare(robot);
       return {
         robot,
         id: robot.id,
@@ -170,7 +180,9 @@ export class CostBound {
     });
     this.#seconds = new Float64Array(n);
     this.#position = new Int32Array(n);
-    order.order.forEach((action, p) => { this.#position[action] = p; });
+    order.order.forEach((action, p) => {
+      this.#position[action] = p;
+    });
     this.#scratch = new Float64Array(n);
   }
 
@@ -186,10 +198,26 @@ export class CostBound {
   /** Robot `i` takes segment `j`, whose places are as `place` says at this depth (durations from `times`, default the bound's). */
   push(i: number, j: number, place: (term: string) => Place, times: ActionTimes = this.times): void {
     const r = this.robots[i]!;
-    this.#undo.push({ robot: i, segment: j, pos: this.#pos[i], busy: this.#busy[i]!, gaps: this.#gaps[i]!, total: this.#total });
+    this.#undo.push({
+      robot: i,
+      segment: j,
+      pos: this.#pos[i],
+      busy: this.#busy[i]!,
+      gaps: this.#gaps[i]!,
+      total: this.#total,
+    });
     const base = this.#offsets[j]!;
     const seconds = this.#seconds;
-    const walk = walkSegment(r, this.segments[j]!, this.#pos[i], place, times, this.floor, this.overheadS, (k, s) => (seconds[base + k] = s));
+    const walk = walkSegment(
+      r,
+      this.segments[j]!,
+      this.#pos[i],
+      place,
+      times,
+      this.floor,
+      this.overheadS,
+      (k, s) => (seconds[base + k] = s),
+    );
     const mine = this.#mine[i]!;
     for (let k = 0; k < this.segments[j]!.length; k++) mine.push(this.#position[base + k]!);
     // What the robot contributed before this segment: nothing if unused, else queue, work and gaps.
@@ -234,7 +262,8 @@ export class CostBound {
         const z = order[p]!;
         let best = -Infinity;
         for (const d of waitsFor[z]!) {
-          const via = d === a ? 0 : this.#position[d]! > from && this.#position[d]! < to ? reach[this.#position[d]!]! : -Infinity;
+          const via =
+            d === a ? 0 : this.#position[d]! > from && this.#position[d]! < to ? reach[this.#position[d]!]! : -Infinity;
           if (via > best) best = via;
         }
         reach[p] = best === -Infinity ? -Infinity : best + this.#seconds[z]!;
@@ -269,7 +298,11 @@ export interface WorkerStepCost {
  * same for every assignment of a variant and adds to the bound as it adds to the cost. An open
  * location adds no walk (a lower bound, as for robots).
  */
-export function workerCost(kb: KnowledgeBase, config: PlannerConfig, visits: readonly NodeVisit[]): { readonly total: number; readonly steps: readonly WorkerStepCost[] } {
+export function workerCost(
+  kb: KnowledgeBase,
+  config: PlannerConfig,
+  visits: readonly NodeVisit[],
+): { readonly total: number; readonly steps: readonly WorkerStepCost[] } {
   let total = 0;
   let steps: WorkerStepCost[] | undefined;
   let home: string | undefined | null = null;
@@ -277,11 +310,13 @@ export function workerCost(kb: KnowledgeBase, config: PlannerConfig, visits: rea
     const w = v.workerStep;
     if (!w) continue;
     if (home === null) home = workerLocation(config, kb);
-    const d = home !== undefined && w.location !== undefined && !w.location.startsWith('$') ? kb.distance(home, w.location) : 0;
+    const d =
+      home !== undefined && w.location !== undefined && !w.location.startsWith('$') ? kb.distance(home, w.location) : 0;
     const walkS = Number.isFinite(d) ? 2 * d * config.worker.secondsPerMetre : 0;
     const seconds = (w.durationS ?? config.worker.stepS) + walkS;
     const cost = seconds * config.worker.weight;
-    steps ??= []; steps.push({ key: v.key, task: v.task, node: v.node, seconds, walkS, cost });
+    steps ??= [];
+    steps.push({ key: v.key, task: v.task, node: v.node, seconds, walkS, cost });
     total += cost;
   }
   return { total, steps: steps ?? NO_STEPS };
@@ -346,7 +381,12 @@ export function assignmentCost(
       robotOf[base + i] = k;
     }).end;
   }
-  const { start, end } = timetable(order, robotOf, seconds, used.map((r) => r.queuedS));
+  const { start, end } = timetable(
+    order,
+    robotOf,
+    seconds,
+    used.map((r) => r.queuedS),
+  );
   const firstStart = new Float64Array(used.length).fill(Infinity);
   const lastEnd = new Float64Array(used.length);
   const busy = new Float64Array(used.length);
@@ -361,7 +401,10 @@ export function assignmentCost(
   used.forEach((r, k) => {
     const span = firstStart[k] === Infinity ? 0 : lastEnd[k]! - firstStart[k]!;
     const runtimeS = r.queuedS + span;
-    const robotCost = r.staticCost + config.weights.location * (r.location !== undefined && first[k] !== undefined ? floor.remoteness(r.location, first[k]!) : 0);
+    const robotCost =
+      r.staticCost +
+      config.weights.location *
+        (r.location !== undefined && first[k] !== undefined ? floor.remoteness(r.location, first[k]!) : 0);
     const cost = runtimeS * robotCost;
     perRobot.push({ robot: r.id, runtimeS, waitingS: Math.max(0, span - busy[k]!), robotCost, cost });
     total += cost;
@@ -371,6 +414,7 @@ export function assignmentCost(
 
 function numericRecord(v: PropertyValue | undefined): Record<string, number> {
   const out: Record<string, number> = {};
-  if (v !== null && typeof v === 'object' && !Array.isArray(v)) for (const [k, x] of Object.entries(v)) if (typeof x === 'number') out[k] = x;
+  if (v !== null && typeof v === 'object' && !Array.isArray(v))
+    for (const [k, x] of Object.entries(v)) if (typeof x === 'number') out[k] = x;
   return out;
 }

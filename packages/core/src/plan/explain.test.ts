@@ -6,9 +6,12 @@ import { planTask } from './plan.ts';
 import { preflightTask } from './preflight.ts';
 
 const kb = kbOf({
-  concepts: 'Crate:\n  parents: [Object, GraspableEntity, StorableEntity]\nRover:\n  parents: [Robot, MoveSkill, GrabSkill, StoreSkill]\nCrane:\n  parents: [Robot, GrabSkill]\n',
-  locations: 'Dock:\n  name: { en: Loading dock, de: Laderampe }\n  position: [0, 0]\nHall:\n  name: Assembly hall\n  position: [30, 40]\n',
-  instances: 'crate_7:\n  concepts: [Crate]\n  name: { en: crate 7, de: Kiste 7 }\n  properties: { location: Dock, weight_kg: 12 }\n',
+  concepts:
+    'Crate:\n  parents: [Object, GraspableEntity, StorableEntity]\nRover:\n  parents: [Robot, MoveSkill, GrabSkill, StoreSkill]\nCrane:\n  parents: [Robot, GrabSkill]\n',
+  locations:
+    'Dock:\n  name: { en: Loading dock, de: Laderampe }\n  position: [0, 0]\nHall:\n  name: Assembly hall\n  position: [30, 40]\n',
+  instances:
+    'crate_7:\n  concepts: [Crate]\n  name: { en: crate 7, de: Kiste 7 }\n  properties: { location: Dock, weight_kg: 12 }\n',
   robots:
     'rover_1:\n  concepts: [Rover]\n  name: Rover One\n  location: Hall\n  locations: ["*"]\n  properties: { payload_kg: 20, durations: { grab: 5, store: 5, move_per_m: 0.5 } }\n' +
     'crane_1:\n  concepts: [Crane]\n  name: Dock crane\n  location: Dock\n  locations: [Dock]\n  properties: { payload_kg: 5, durations: { grab: 2 } }\n',
@@ -44,7 +47,8 @@ describe('Try: what a plan rests on, in words (issue 16)', () => {
 
   it('puts every refusal on its node, in display names, asking each question once', async () => {
     let questions = 0;
-    const counting: FeasibilityOracle = { assess: (q) => {
+    const counting: FeasibilityOracle = {
+      assess: (q) => {
         questions++;
         return modelOracle(kb).assess(q);
       },
@@ -55,7 +59,16 @@ describe('Try: what a plan rests on, in words (issue 16)', () => {
     const asked = questions;
     const refusals = await refusalsOf({ kb, library, oracle, robots, lang: 'de' }, r.plan);
     // The crane may grab at the dock by its skills, but the crate is too heavy for it.
-    expect(refusals).toEqual([{ key: 'grab', nodeId: 'grab', taskId: 'fetch', robot: 'crane_1', location: 'Dock', reason: 'Kiste 7 weighs 12 kg, more than the 5 kg Dock crane can carry' }]);
+    expect(refusals).toEqual([
+      {
+        key: 'grab',
+        nodeId: 'grab',
+        taskId: 'fetch',
+        robot: 'crane_1',
+        location: 'Dock',
+        reason: 'Kiste 7 weighs 12 kg, more than the 5 kg Dock crane can carry',
+      },
+    ]);
     // The crane was never a candidate of the search (it cannot drive): one new question; asking
     // again asks nothing.
     expect(questions).toBe(asked + 1);
@@ -65,7 +78,9 @@ describe('Try: what a plan rests on, in words (issue 16)', () => {
 
   it('replaces ids standing as words, longest first and once', () => {
     const names = { Kuka: 'Kuka robot', KukaCell: 'Kuka cell', 'EdelGold B-': 'EdelGold B-', 'a.b': 'A dot B' };
-    expect(withDisplayNames('Kuka inspects at KukaCell, not Kukas or KukaCell2', names)).toBe('Kuka robot inspects at Kuka cell, not Kukas or KukaCell2');
+    expect(withDisplayNames('Kuka inspects at KukaCell, not Kukas or KukaCell2', names)).toBe(
+      'Kuka robot inspects at Kuka cell, not Kukas or KukaCell2',
+    );
     expect(withDisplayNames('a.b and axb', names)).toBe('A dot B and axb');
   });
 
@@ -75,8 +90,19 @@ describe('Try: what a plan rests on, in words (issue 16)', () => {
     expect(r.value.truncated).toBe(false);
     const [only] = r.value.paths;
     expect(r.value.paths).toHaveLength(1);
-    expect(only).toMatchObject({ index: 0, ok: true, requirement: '{{(move, {Dock, Hall}), (grab, {Dock}), (store, {Dock})}}', nodes: ['go', 'grab', 'store', 'drive'] });
-    expect(only!.kbChanges).toContainEqual({ instance: 'crate_7', name: 'Kiste 7', property: 'location', from: 'Dock', to: expect.stringMatching(/robot of segment 0/) });
+    expect(only).toMatchObject({
+      index: 0,
+      ok: true,
+      requirement: '{{(move, {Dock, Hall}), (grab, {Dock}), (store, {Dock})}}',
+      nodes: ['go', 'grab', 'store', 'drive'],
+    });
+    expect(only!.kbChanges).toContainEqual({
+      instance: 'crate_7',
+      name: 'Kiste 7',
+      property: 'location',
+      from: 'Dock',
+      to: expect.stringMatching(/robot of segment 0/),
+    });
     expect(only!.actions.map((a) => a.key)).toEqual(['go', 'grab', 'store', 'drive']);
     const capped = preflightTask(library, kb, { task: 'fetch', args: { object: 'crate_7' } }, { maxPaths: 0 });
     expect(capped.ok && capped.value.truncated).toBe(true);

@@ -154,21 +154,42 @@ export async function refusalsOf(ctx: ExplainContext, plan: Plan): Promise<NodeR
     const robots = actionOf(ctx.library, step)?.robots;
     for (const r of fleet) {
       if (r.id === step.robot || !r.skillset.get(step.skill as never)?.locations.has(step.location as never)) continue;
-      const query = { robot: r.id, skill: step.skill, location: step.location, inputs: step.inputs, ...(robots ? { robots } : {}) };
+      const query = {
+        robot: r.id,
+        skill: step.skill,
+        location: step.location,
+        inputs: step.inputs,
+        ...(robots ? { robots } : {}),
+      };
       asked.push(
         oracle.assess(query).then((answer) => {
-          if (!answer.feasible) out.push({ key: step.key, nodeId: step.node, taskId: step.task, robot: r.id, location: step.location, reason: withDisplayNames(answer.reason ?? `${r.id} refused`, names) });
+          if (!answer.feasible)
+            out.push({
+              key: step.key,
+              nodeId: step.node,
+              taskId: step.task,
+              robot: r.id,
+              location: step.location,
+              reason: withDisplayNames(answer.reason ?? `${r.id} refused`, names),
+            });
         }),
       );
     }
   }
   await Promise.all(asked);
   const order = new Map(plan.steps.map((s, i) => [s.key, i]));
-  return out.sort((a, b) => order.get(a.key)! - order.get(b.key)! || (a.robot < b.robot ? -1 : a.robot > b.robot ? 1 : 0));
+  return out.sort(
+    (a, b) => order.get(a.key)! - order.get(b.key)! || (a.robot < b.robot ? -1 : a.robot > b.robot ? 1 : 0),
+  );
 }
 
 /** The runners-up with what each costs more and why it lost, in words with display names. */
-export function explainRunnersUp(kb: KnowledgeBase, plan: Plan, robots: readonly string[], lang?: string): RunnerUpExplained[] {
+export function explainRunnersUp(
+  kb: KnowledgeBase,
+  plan: Plan,
+  robots: readonly string[],
+  lang?: string,
+): RunnerUpExplained[] {
   const names = planNames(kb, idsOfPlan(kb, plan, robots), lang);
   return plan.runnersUp.map((r) => ({
     rank: r.rank,
@@ -181,7 +202,10 @@ export function explainRunnersUp(kb: KnowledgeBase, plan: Plan, robots: readonly
   }));
 }
 
-function actionOf(library: TaskLibrary, step: PlanStep): ReturnType<NonNullable<ReturnType<typeof kindOf>['action']>> | undefined {
+function actionOf(
+  library: TaskLibrary,
+  step: PlanStep,
+): ReturnType<NonNullable<ReturnType<typeof kindOf>['action']>> | undefined {
   const node = library.get(step.task)?.nodes.find((n) => n.id === step.node);
   return node ? kindOf(node).action?.(node) : undefined;
 }

@@ -78,21 +78,33 @@ export function assessFromModel(kb: KnowledgeBase, q: ActionQuery): ActionAssess
     const weight = kb.getProperty(object, 'weight_kg');
     const payload = kb.getProperty(q.robot, 'payload_kg');
     if (typeof weight === 'number' && typeof payload === 'number' && weight > payload) {
-      return { feasible: false, reason: `${object} weighs ${weight} kg, more than the ${payload} kg ${q.robot} can carry`, durationS };
+      return {
+        feasible: false,
+        reason: `${object} weighs ${weight} kg, more than the ${payload} kg ${q.robot} can carry`,
+        durationS,
+      };
     }
   }
   if (object && limits.includes('gripper')) {
     const needed = kb.getProperty(object, 'required_gripper');
     const gripper = kb.getProperty(q.robot, 'gripper');
     if (typeof needed === 'string' && gripper !== needed) {
-      return { feasible: false, reason: `${object} may only be touched with a ${needed} gripper; ${q.robot} has ${typeof gripper === 'string' ? `a ${gripper} one` : 'none'}`, durationS };
+      return {
+        feasible: false,
+        reason: `${object} may only be touched with a ${needed} gripper; ${q.robot} has ${typeof gripper === 'string' ? `a ${gripper} one` : 'none'}`,
+        durationS,
+      };
     }
   }
   return { feasible: true, durationS };
 }
 
 /** Seconds for one action by one robot: its own estimate, travel for moves. */
-export function estimateSeconds(kb: KnowledgeBase, q: ActionQuery, durations = asRecord(kb.getProperty(q.robot, 'durations'))): number {
+export function estimateSeconds(
+  kb: KnowledgeBase,
+  q: ActionQuery,
+  durations = asRecord(kb.getProperty(q.robot, 'durations')),
+): number {
   if (q.skill === 'move') {
     const from = q.from ?? kb.locationOf(q.robot);
     const metres = from === undefined ? 0 : kb.distance(from, q.location);
@@ -111,7 +123,8 @@ export function estimateSeconds(kb: KnowledgeBase, q: ActionQuery, durations = a
  * answers "can you?".
  */
 export function robotConceptRefusal(kb: KnowledgeBase, q: ActionQuery): ActionAssessment | undefined {
-  if (q.robots && !q.robots.some((c) => kb.isA(q.robot, c))) return { feasible: false, reason: `the task allows only ${q.robots.join(' or ')} here, and ${q.robot} is none` };
+  if (q.robots && !q.robots.some((c) => kb.isA(q.robot, c)))
+    return { feasible: false, reason: `the task allows only ${q.robots.join(' or ')} here, and ${q.robot} is none` };
   return undefined;
 }
 

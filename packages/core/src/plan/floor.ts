@@ -21,7 +21,9 @@ export class Floor {
 
   constructor(kb: KnowledgeBase) {
     const ids = [...kb.getLocations()].map((l) => l.id as string);
-    ids.forEach((id, i) => { this.#index.set(id, i); });
+    ids.forEach((id, i) => {
+      this.#index.set(id, i);
+    });
     this.#n = ids.length;
     this.#metres = new Float64Array(this.#n * this.#n);
     let max = 0;
@@ -83,6 +85,9 @@ export function floorOf(kb: KnowledgeBase): Floor {
   const first = kb.getLocations()[Symbol.iterator]().next().value;
   if (!first) return new Floor(kb);
   let f = floors.get(first);
-  if (!f) { f = new Floor(kb); floors.set(first, f); }
+  if (!f) {
+    f = new Floor(kb);
+    floors.set(first, f);
+  }
   return f;
 }

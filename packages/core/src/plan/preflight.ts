@@ -6,7 +6,13 @@ import { aggregate, formatTaskRequirement, simpleRequirement } from '../requirem
 import type { ArgumentIssue } from '../task/argumentIssue.ts';
 import { initializeTask, type TaskCall } from '../task/initialize.ts';
 import type { TaskLibrary } from '../task/library.ts';
-import { simulateVariants, type PlannedAction, type SimulationOptions, type SpeechEvent, type VariantChoice } from '../task/simulate.ts';
+import {
+  simulateVariants,
+  type PlannedAction,
+  type SimulationOptions,
+  type SpeechEvent,
+  type VariantChoice,
+} from '../task/simulate.ts';
 
 /**
  * Pre-flight (issue 16, "Try"): every path of a task simulated on a copy of the KB, before any
@@ -59,9 +65,24 @@ export interface PreflightOptions {
   readonly lang?: string;
 }
 
-export function preflightTask(library: TaskLibrary, kb: KnowledgeBase, call: TaskCall, options: PreflightOptions = {}): { ok: true; value: Preflight } | { ok: false; issue: { code: 'invalid_arguments'; message: string; arguments: readonly ArgumentIssue[] } } {
+export function preflightTask(
+  library: TaskLibrary,
+  kb: KnowledgeBase,
+  call: TaskCall,
+  options: PreflightOptions = {},
+):
+  | { ok: true; value: Preflight }
+  | { ok: false; issue: { code: 'invalid_arguments'; message: string; arguments: readonly ArgumentIssue[] } } {
   const init = initializeTask(library, kb, call);
-  if (!init.ok) return { ok: false, issue: { code: 'invalid_arguments', message: init.issues.map((i) => i.message).join('; '), arguments: init.issues } };
+  if (!init.ok)
+    return {
+      ok: false,
+      issue: {
+        code: 'invalid_arguments',
+        message: init.issues.map((i) => i.message).join('; '),
+        arguments: init.issues,
+      },
+    };
   const maxPaths = options.maxPaths ?? 200;
   const paths: PreflightPath[] = [];
   let truncated = false;
@@ -82,7 +103,10 @@ export function preflightTask(library: TaskLibrary, kb: KnowledgeBase, call: Tas
         variant: v.index,
         choices: v.choices.map((c) => c.label),
         ok: true,
-        kbChanges: readableChanges(aboxChanges(kb, v.finalKb).filter((c) => !standIn(kb, c)), name),
+        kbChanges: readableChanges(
+          aboxChanges(kb, v.finalKb).filter((c) => !standIn(kb, c)),
+          name,
+        ),
         requirement: formatTaskRequirement(v.requirement),
         actions: v.actions.map(actionView),
         nodes: visitedNodes(v.actions, v.choices, v.messages, v.writes),
@@ -91,7 +115,9 @@ export function preflightTask(library: TaskLibrary, kb: KnowledgeBase, call: Tas
       const p = o.problem;
       const actions = p.actions ?? [];
       // Up to the problem: the segments' requirements so far.
-      const segments = [...new Set(actions.map((a) => a.segment))].map((s) => aggregate(actions.filter((a) => a.segment === s).map((a) => simpleRequirement(a.skill, [a.location]))));
+      const segments = [...new Set(actions.map((a) => a.segment))].map((s) =>
+        aggregate(actions.filter((a) => a.segment === s).map((a) => simpleRequirement(a.skill, [a.location]))),
+      );
       paths.push({
         index,
         choices: p.choices.map((c) => c.label),
@@ -112,7 +138,11 @@ export function preflightTask(library: TaskLibrary, kb: KnowledgeBase, call: Tas
  * later); its appearance is no change of the KB a person would see.
  */
 function standIn(kb: KnowledgeBase, c: KbChange): boolean {
-  return c.type !== 'property_set' && !kb.getInstance(c.instance.id) && c.instance.concepts.some((k) => kb.tbox.resolve(k) === kb.tbox.resolve(ROBOT_CONCEPT));
+  return (
+    c.type !== 'property_set' &&
+    !kb.getInstance(c.instance.id) &&
+    c.instance.concepts.some((k) => kb.tbox.resolve(k) === kb.tbox.resolve(ROBOT_CONCEPT))
+  );
 }
 
 function actionView(a: PlannedAction): PreflightAction {
@@ -131,7 +161,12 @@ function prefixOf(key: string): string {
  * and decisions and spoken texts before the first action of the call they sit in.
  * TODO(execution helper): simulation is to record every visited node; use that list when it lands.
  */
-function visitedNodes(actions: readonly PlannedAction[], choices: readonly VariantChoice[], messages: readonly SpeechEvent[], writes: readonly { readonly node: string; readonly after: readonly string[] }[]): string[] {
+function visitedNodes(
+  actions: readonly PlannedAction[],
+  choices: readonly VariantChoice[],
+  messages: readonly SpeechEvent[],
+  writes: readonly { readonly node: string; readonly after: readonly string[] }[],
+): string[] {
   const position = new Map(actions.map((a, i) => [a.key, i] as const));
   // Items placed before action i (i = actions.length: after the last).
   const before = new Map<number, string[]>();
@@ -140,7 +175,12 @@ function visitedNodes(actions: readonly PlannedAction[], choices: readonly Varia
   for (const node of [...choices.map((c) => c.node), ...messages.map((m) => m.node)]) {
     const prefix = prefixOf(node);
     let i = cursor;
-    while (i < actions.length && prefixOf(actions[i]!.key) !== prefix && !(prefix && actions[i]!.key.startsWith(prefix))) i++;
+    while (
+      i < actions.length &&
+      prefixOf(actions[i]!.key) !== prefix &&
+      !(prefix && actions[i]!.key.startsWith(prefix))
+    )
+      i++;
     if (i === actions.length) i = Math.min(cursor, actions.length);
     put(i, node);
     cursor = i;

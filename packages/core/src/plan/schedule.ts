@@ -23,7 +23,11 @@ export function executionOrder(actions: readonly Precedence[]): ExecutionOrder {
   const waitsFor = actions.map((a) => a.dependsOn.map((k) => index.get(k)).filter((i): i is number => i !== undefined));
   const waiting = waitsFor.map((w) => w.length);
   const dependents: number[][] = actions.map(() => []);
-  waitsFor.forEach((w, i) => { w.forEach((d) => { dependents[d]!.push(i); }); });
+  waitsFor.forEach((w, i) => {
+    w.forEach((d) => {
+      dependents[d]!.push(i);
+    });
+  });
   // The ready actions, smallest index first (a binary heap): the same order as scanning the
   // list for the first ready action each time, in O(n log n).
   const heap: number[] = [];
@@ -84,7 +88,12 @@ export interface Timetable {
  * @param seconds duration of each action, travel included
  * @param freeAt per robot index, when it is first free (its queued work)
  */
-export function timetable(o: ExecutionOrder, robotOf: ArrayLike<number>, seconds: ArrayLike<number>, freeAt: ArrayLike<number>): Timetable {
+export function timetable(
+  o: ExecutionOrder,
+  robotOf: ArrayLike<number>,
+  seconds: ArrayLike<number>,
+  freeAt: ArrayLike<number>,
+): Timetable {
   const n = o.order.length;
   const start = new Float64Array(n);
   const end = new Float64Array(n);
@@ -93,7 +102,7 @@ export function timetable(o: ExecutionOrder, robotOf: ArrayLike<number>, seconds
     let ready = 0;
     for (const d of o.waitsFor[i]!) if (end[d]! > ready) ready = end[d]!;
     const r = robotOf[i]!;
-    const s = Math.max(ready , free[r]!);
+    const s = Math.max(ready, free[r]!);
     start[i] = s;
     end[i] = s + seconds[i]!;
     free[r] = end[i]!;

@@ -24,10 +24,27 @@ const nodeArb = fc.oneof(
 const chainArb = fc.array(nodeArb, { minLength: 1, maxLength: 2 });
 const partArb = fc.oneof(
   { weight: 3, arbitrary: fc.record({ kind: fc.constant('seq' as const), nodes: chainArb }) },
-  { weight: 3, arbitrary: fc.record({ kind: fc.constant('sel' as const), branches: fc.array(chainArb, { minLength: 2, maxLength: 3 }) }) },
-  { weight: 1, arbitrary: fc.record({ kind: fc.constant('par' as const), branches: fc.array(chainArb, { minLength: 2, maxLength: 2 }) }) },
+  {
+    weight: 3,
+    arbitrary: fc.record({
+      kind: fc.constant('sel' as const),
+      branches: fc.array(chainArb, { minLength: 2, maxLength: 3 }),
+    }),
+  },
+  {
+    weight: 1,
+    arbitrary: fc.record({
+      kind: fc.constant('par' as const),
+      branches: fc.array(chainArb, { minLength: 2, maxLength: 2 }),
+    }),
+  },
 );
-const summary = (p: Plan) => ({ cost: p.cost.total, variant: p.variant.index, robots: p.segments.map((s) => s.robot), bindings: p.bindings });
+const summary = (p: Plan) => ({
+  cost: p.cost.total,
+  variant: p.variant.index,
+  robots: p.segments.map((s) => s.robot),
+  bindings: p.bindings,
+});
 
 async function same(ctx: PlanningContext, totals: { planned: number; withRunnersUp: number; symmetric: number }) {
   const call = { task: 'random_task', args: {} };
@@ -70,7 +87,10 @@ describe('branch-and-bound equals exhaustive search', () => {
             parts as RandomPart[],
             weight,
           );
-          await same({ kb, library, oracle: modelOracle(kb), config: { ...DEFAULT_PLANNER_CONFIG, runnersUp: 3 } }, totals);
+          await same(
+            { kb, library, oracle: modelOracle(kb), config: { ...DEFAULT_PLANNER_CONFIG, runnersUp: 3 } },
+            totals,
+          );
         },
       ),
       { numRuns: 150, seed: 20261213 },
@@ -85,7 +105,10 @@ describe('branch-and-bound equals exhaustive search', () => {
     await fc.assert(
       fc.asyncProperty(
         fc.array(kindArb, { minLength: 2, maxLength: 4 }),
-        fc.array(fc.record({ kind: fc.nat(3), at: fc.constantFrom(...LOCATIONS), queued: fc.constantFrom(0, 0, 0, 15, 40) }), { minLength: 3, maxLength: 8 }),
+        fc.array(
+          fc.record({ kind: fc.nat(3), at: fc.constantFrom(...LOCATIONS), queued: fc.constantFrom(0, 0, 0, 15, 40) }),
+          { minLength: 3, maxLength: 8 },
+        ),
         fc.array(partArb, { minLength: 1, maxLength: 4 }),
         fc.constantFrom(0.2, 1, 5),
         fc.boolean(),

@@ -4,7 +4,16 @@ import type { LocationDomains } from '../matching.ts';
 import type { ExecutionVariant, PlannedAction, RobotSegment } from '../task/simulate.ts';
 import { AnswerBook, type AnswersThen, type Question } from './answers.ts';
 import type { PlannerConfig } from './config.ts';
-import { actionSeconds, assignmentCost, CostBound, walkSegment, workerCost, type ActionTimes, type CostBreakdown, type FleetRobot } from './cost.ts';
+import {
+  actionSeconds,
+  assignmentCost,
+  CostBound,
+  walkSegment,
+  workerCost,
+  type ActionTimes,
+  type CostBreakdown,
+  type FleetRobot,
+} from './cost.ts';
 import type { FeasibilityOracle } from './feasibility.ts';
 import { floorOf, type Floor, type Place } from './floor.ts';
 import { executionOrder, type ExecutionOrder } from './schedule.ts';
@@ -147,14 +156,31 @@ const EPS = 1e-9;
  * refuses an action at a place removes the place from what the open variable may take, for that
  * robot. Durations in the robots' answers are the actions' durations.
  */
-export async function searchAssignments(input: SearchInput, method: SearchMethod = 'branch-and-bound'): Promise<SearchResult> {
+export async function searchAssignments(
+  input: SearchInput,
+  method: SearchMethod = 'branch-and-bound',
+): Promise<SearchResult> {
   const { fleet, config } = input;
   const bounded = method === 'branch-and-bound';
   const keep = config.runnersUp + 1;
   const floor = floorOf(input.kb);
   const book = input.answers ?? new AnswerBook(input.oracle);
   const memo = (input.memo ?? new SearchMemo()).forFleet(fleet);
-  const stats: SearchStats = { variants: 0, variantsPruned: 0, variantsUnsatisfiable: 0, nodesExplored: 0, nodesPruned: 0, symmetricSkipped: 0, candidatesEvaluated: 0, runnersUpPriced: 0, infeasible: 0, feasibilityQueries: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
+  const stats: SearchStats = {
+    variants: 0,
+    variantsPruned: 0,
+    variantsUnsatisfiable: 0,
+    nodesExplored: 0,
+    nodesPruned: 0,
+    symmetricSkipped: 0,
+    candidatesEvaluated: 0,
+    runnersUpPriced: 0,
+    infeasible: 0,
+    feasibilityQueries: 0,
+    robotsDropped: 0,
+    searchSpace: 0,
+    truncated: false,
+  };
   const ranked: Candidate[] = [];
   const infeasible: InfeasibleCandidate[] = [];
   const best = () => (ranked.length ? ranked[0]!.cost : Infinity);
@@ -162,11 +188,16 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     stats.infeasible++;
     if (infeasible.length < config.maxInfeasibleListed) infeasible.push(entry());
   };
-  const variantList = Array.isArray(input.variants) ? (input.variants as readonly ExecutionVariant[]) : [...input.variants];
+  const variantList = Array.isArray(input.variants)
+    ? (input.variants as readonly ExecutionVariant[])
+    : [...input.variants];
   const times = answerTimes(book);
-  const prepared = await preparedOnce(memo, variantList, fleetKey(fleet, config), book, () => prepare(variantList, fleet, config, book, memo, floor));
+  const prepared = await preparedOnce(memo, variantList, fleetKey(fleet, config), book, () =>
+    prepare(variantList, fleet, config, book, memo, floor),
+  );
   const { plans, classes } = prepared;
-  for (const k of ['variants', 'variantsUnsatisfiable', 'robotsDropped', 'searchSpace'] as const) stats[k] = prepared.stats[k];
+  for (const k of ['variants', 'variantsUnsatisfiable', 'robotsDropped', 'searchSpace'] as const)
+    stats[k] = prepared.stats[k];
   stats.truncated = prepared.stats.truncated;
   stats.infeasible = prepared.refusals.count;
   infeasible.push(...prepared.refusals.listed);
@@ -175,7 +206,11 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
   // The worker's part of a variant (their steps' time × weight) is the same for every assignment of
   // it: it adds to every bound of the variant exactly as to the cost, so the bounds stay admissible.
   const workerOf = new Map<VariantPlan, number>();
-  for (const vp of plans) workerOf.set(vp, vp.variant.visits.some((x) => x.workerStep) ? workerCost(input.kb, config, vp.variant.visits).total : 0);
+  for (const vp of plans)
+    workerOf.set(
+      vp,
+      vp.variant.visits.some((x) => x.workerStep) ? workerCost(input.kb, config, vp.variant.visits).total : 0,
+    );
   const boundOf = (vp: VariantPlan) => vp.lowerBound + workerOf.get(vp)!;
 
   // ── 4. the search: cheapest bound first; the first bound above the best ends it ──
@@ -204,7 +239,16 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
         else stats.candidatesEvaluated++;
         const location = (t: string) => (isLocationVariable(t) ? binding.get(t)! : t);
         const c = assignmentCost(actionsOf(variant), orderOf(variant), robots, location, leafTimes, floor, config);
-        const candidate: Candidate = { variant, assignment: robots.map((r) => r.id), binding, cost: c.total + worker, perRobot: c.perRobot, worker, start: c.start, end: c.end };
+        const candidate: Candidate = {
+          variant,
+          assignment: robots.map((r) => r.id),
+          binding,
+          cost: c.total + worker,
+          perRobot: c.perRobot,
+          worker,
+          start: c.start,
+          end: c.end,
+        };
         if (ranked.length >= keep && compare(candidate, ranked[keep - 1]!) >= 0) continue;
         insertSorted(ranked, candidate);
         if (ranked.length > keep) ranked.length = keep;
@@ -244,7 +288,10 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
       bound.pop();
     };
     const dfs = (j: number, domains: LocationDomains): void => {
-      if (j === n) { consider(domains); return; }
+      if (j === n) {
+        consider(domains);
+        return;
+      }
       const p = vp.segments[j]!;
       for (const o of vp.order[j]!) {
         if (fixed && fixed[j]! >= 0 && o.i !== fixed[j]) continue;
@@ -256,7 +303,14 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
         const next = narrow(domains, o, p.vars);
         if (next === 'skills') continue;
         if (next === 'refused') {
-          if (!fixed) refuse(() => ({ variant: variant.index, assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id], binding: singletons(domains), cost: bound.total() + vp.minRest[j]! + worker, reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book) }));
+          if (!fixed)
+            refuse(() => ({
+              variant: variant.index,
+              assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id],
+              binding: singletons(domains),
+              cost: bound.total() + vp.minRest[j]! + worker,
+              reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book),
+            }));
           continue;
         }
         if (emptiedByExclusion(next, excluded)) continue;
@@ -266,7 +320,11 @@ export async function searchAssignments(input: SearchInput, method: SearchMethod
     dfs(0, vp.start);
   };
   const asksWorker = plans.some((vp) => workerOf.get(vp)! > 0);
-  const visit = !bounded ? plans : asksWorker ? [...prepared.byBound].sort((a, b) => boundOf(a) - boundOf(b) || a.variant.index - b.variant.index) : prepared.byBound;
+  const visit = !bounded
+    ? plans
+    : asksWorker
+      ? [...prepared.byBound].sort((a, b) => boundOf(a) - boundOf(b) || a.variant.index - b.variant.index)
+      : prepared.byBound;
   for (let vi = 0; vi < visit.length && !stats.truncated; vi++) {
     const vp = visit[vi]!;
     if (bounded && boundOf(vp) - EPS > best()) {
@@ -316,23 +374,38 @@ interface Prepared {
   readonly byBound: readonly VariantPlan[];
   readonly classes: Classes;
   readonly refusals: { readonly count: number; readonly listed: readonly InfeasibleCandidate[] };
-  readonly stats: Pick<SearchStats, 'variants' | 'variantsUnsatisfiable' | 'robotsDropped' | 'searchSpace' | 'truncated'>;
+  readonly stats: Pick<
+    SearchStats,
+    'variants' | 'variantsUnsatisfiable' | 'robotsDropped' | 'searchSpace' | 'truncated'
+  >;
 }
 
 /**
  * The preparations of a fleet's memo, kept here and not in the memo: only the search knows what a
  * preparation is. Dropped with the memo (it is the key).
  */
-const preparations = new WeakMap<FleetMemo, WeakMap<readonly ExecutionVariant[], { key: string; answers: AnswersThen; result: Prepared }>>();
+const preparations = new WeakMap<
+  FleetMemo,
+  WeakMap<readonly ExecutionVariant[], { key: string; answers: AnswersThen; result: Prepared }>
+>();
 
 /**
  * The search's preparation of these variants (options, bounds, refusals), reused while the
  * fleet's costs, places, queues and durations and the config are as they were (`key`) and every
  * robot answers each question it rested on as it did; otherwise prepared anew.
  */
-async function preparedOnce(memo: FleetMemo, variants: readonly ExecutionVariant[], key: string, book: AnswerBook, prepare: () => Promise<Prepared>): Promise<Prepared> {
+async function preparedOnce(
+  memo: FleetMemo,
+  variants: readonly ExecutionVariant[],
+  key: string,
+  book: AnswerBook,
+  prepare: () => Promise<Prepared>,
+): Promise<Prepared> {
   let byVariants = preparations.get(memo);
-  if (!byVariants) { byVariants = new WeakMap(); preparations.set(memo, byVariants); }
+  if (!byVariants) {
+    byVariants = new WeakMap();
+    preparations.set(memo, byVariants);
+  }
   const then = byVariants.get(variants);
   if (then && then.key === key && (await book.confirms(then.answers))) return then.result;
   const result = await prepare();
@@ -340,7 +413,14 @@ async function preparedOnce(memo: FleetMemo, variants: readonly ExecutionVariant
   return result;
 }
 
-async function prepare(input: readonly ExecutionVariant[], fleet: readonly FleetRobot[], config: PlannerConfig, book: AnswerBook, memo: FleetMemo, floor: Floor): Promise<Prepared> {
+async function prepare(
+  input: readonly ExecutionVariant[],
+  fleet: readonly FleetRobot[],
+  config: PlannerConfig,
+  book: AnswerBook,
+  memo: FleetMemo,
+  floor: Floor,
+): Promise<Prepared> {
   const stats = { variants: 0, variantsUnsatisfiable: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
   const refusals = { count: 0, listed: [] as InfeasibleCandidate[] };
   const refuse = (entry: () => InfeasibleCandidate) => {
@@ -348,7 +428,8 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
     if (refusals.listed.length < config.maxInfeasibleListed) refusals.listed.push(entry());
   };
   // ── 1. variants, their start domains and the robots that have the skills (no answers needed) ──
-  const variants: { variant: ExecutionVariant; start: LocationDomains; skill: readonly (readonly SkillOption[])[] }[] = [];
+  const variants: { variant: ExecutionVariant; start: LocationDomains; skill: readonly (readonly SkillOption[])[] }[] =
+    [];
   for (const variant of input) {
     if (stats.variants >= config.maxVariants) {
       stats.truncated = true;
@@ -374,7 +455,10 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
       v.variant.segments.forEach((s, j) => {
         if (asked.has(keys[j]!)) return;
         asked.add(keys[j]!);
-        for (const o of v.skill[j]!) for (const a of s.actions) for (const location of placesOf(a.location, o.skill)) questions.push({ robot: fleet[o.i]!.id, action: a, location });
+        for (const o of v.skill[j]!)
+          for (const a of s.actions)
+            for (const location of placesOf(a.location, o.skill))
+              questions.push({ robot: fleet[o.i]!.id, action: a, location });
       });
     }
     await book.prefetch(questions);
@@ -390,11 +474,21 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
     const segments = v.variant.segments.map((s, j) => {
       const key = keys[j]!;
       let p = segmentPlans.get(key);
-      if (!p) { p = segmentPlan(s, v.skill[j]!, v.start, fleet, book, times, floor, config); segmentPlans.set(key, p); }
+      if (!p) {
+        p = segmentPlan(s, v.skill[j]!, v.start, fleet, book, times, floor, config);
+        segmentPlans.set(key, p);
+      }
       return p;
     });
     segments.forEach((p, j) => {
-      for (const r of p.refused) refuse(() => ({ variant: v.variant.index, assignment: [...new Array<string>(j).fill('·'), r.robot], binding: new Map(), cost: NaN, reasons: r.reasons }));
+      for (const r of p.refused)
+        refuse(() => ({
+          variant: v.variant.index,
+          assignment: [...new Array<string>(j).fill('·'), r.robot],
+          binding: new Map(),
+          cost: NaN,
+          reasons: r.reasons,
+        }));
     });
     // Robots that alone can serve two segments are bound to the task from the first to the last
     // of them: along a strict chain (nothing in between runs beside it), every other segment in
@@ -408,18 +502,24 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
       // Variants that share the segment mostly share its context too: sorted once per context.
       const metres = fromEarlier[j]!;
       let byMetres = p.looks.get(metres);
-      if (!byMetres) { byMetres = new Map(); p.looks.set(metres, byMetres); }
+      if (!byMetres) {
+        byMetres = new Map();
+        p.looks.set(metres, byMetres);
+      }
       const key = waiting[j]?.join(',') ?? '';
       let look = byMetres.get(key);
       if (!look) {
         const looks = p.options.map((o) => {
           const r = fleet[o.i]!;
           const travel = r.mobile ? Math.min(o.fromHome, metres) : 0;
-          const others = waiting[j] ? waiting[j]!.reduce((sum, w) => (w === o.i ? sum : sum + fleet[w]!.staticCost), 0) : 0;
+          const others = waiting[j]
+            ? waiting[j]!.reduce((sum, w) => (w === o.i ? sum : sum + fleet[w]!.staticCost), 0)
+            : 0;
           return { o, g: (r.staticCost + others) * (o.work + travel * r.secondsPerMetre) };
         });
         looks.sort((a, b) => a.g - b.g || a.o.i - b.o.i);
-        look = { order: looks.map((x) => x.o), min: looks.length ? looks[0]!.g : Infinity }; byMetres.set(key, look);
+        look = { order: looks.map((x) => x.o), min: looks.length ? looks[0]!.g : Infinity };
+        byMetres.set(key, look);
       }
       order.push(look.order);
       minWork.push(look.min);
@@ -432,7 +532,11 @@ async function prepare(input: readonly ExecutionVariant[], fleet: readonly Fleet
       continue;
     }
     const lastUse = new Map<LocationVariable, number>();
-    segments.forEach((p, j) => { p.vars.forEach((x) => { lastUse.set(x, j); }); });
+    segments.forEach((p, j) => {
+      p.vars.forEach((x) => {
+        lastUse.set(x, j);
+      });
+    });
     const closing = segments.map((p, j) => p.vars.filter((x) => lastUse.get(x) === j));
     plans.push({ variant: v.variant, start: v.start, segments, order, minRest, lowerBound: minRest[0]!, closing });
   }
@@ -457,12 +561,16 @@ function travelFromEarlier(segments: readonly SegmentPlan[], floor: Floor): Floa
 /** What the preparation depends on besides variants and answers: the fleet's costs, places, queues, durations, and the config. */
 function fleetKey(fleet: readonly FleetRobot[], config: PlannerConfig): string {
   let k = JSON.stringify(config);
-  for (const r of fleet) k += `\n${r.id}|${r.staticCost}|${r.location}|${r.queuedS}|${r.secondsPerMetre}|${JSON.stringify(r.durations)}`;
+  for (const r of fleet)
+    k += `\n${r.id}|${r.staticCost}|${r.location}|${r.queuedS}|${r.secondsPerMetre}|${JSON.stringify(r.durations)}`;
   return k;
 }
 
 /** Candidate order: cost, then variant, then robots, then binding — deterministic ties. */
-export function compare(a: Pick<Candidate, 'cost' | 'variant' | 'assignment' | 'binding'>, b: Pick<Candidate, 'cost' | 'variant' | 'assignment' | 'binding'>): number {
+export function compare(
+  a: Pick<Candidate, 'cost' | 'variant' | 'assignment' | 'binding'>,
+  b: Pick<Candidate, 'cost' | 'variant' | 'assignment' | 'binding'>,
+): number {
   if (a.cost !== b.cost) return a.cost < b.cost ? -1 : 1;
   if (a.variant.index !== b.variant.index) return a.variant.index - b.variant.index;
   for (let i = 0; i < Math.min(a.assignment.length, b.assignment.length); i++) {
@@ -475,7 +583,10 @@ export function compare(a: Pick<Candidate, 'cost' | 'variant' | 'assignment' | '
 }
 
 function bindingKey(b: ReadonlyMap<string, string>): string {
-  return [...b].sort(([x], [y]) => (x < y ? -1 : 1)).map(([k, v]) => `${k}=${v}`).join(';');
+  return [...b]
+    .sort(([x], [y]) => (x < y ? -1 : 1))
+    .map(([k, v]) => `${k}=${v}`)
+    .join(';');
 }
 
 /**
@@ -497,14 +608,20 @@ function insertSorted(list: Candidate[], c: Candidate): void {
 
 function signature(c: Candidate): string {
   // Asking the worker or not makes a different plan even with the same robots.
-  const asks = c.variant.visits.filter((v) => v.workerStep).map((v) => v.key).join(',');
+  const asks = c.variant.visits
+    .filter((v) => v.workerStep)
+    .map((v) => v.key)
+    .join(',');
   return `${[...new Set(c.assignment)].sort().join(',')}|${bindingKey(c.binding)}|${asks}`;
 }
 
 const segmentActions = new WeakMap<ExecutionVariant, readonly (readonly PlannedAction[])[]>();
 function actionsOf(v: ExecutionVariant): readonly (readonly PlannedAction[])[] {
   let a = segmentActions.get(v);
-  if (!a) { a = v.segments.map((s) => s.actions); segmentActions.set(v, a); }
+  if (!a) {
+    a = v.segments.map((s) => s.actions);
+    segmentActions.set(v, a);
+  }
   return a;
 }
 
@@ -512,12 +629,18 @@ const orders = new WeakMap<ExecutionVariant, ExecutionOrder>();
 /** The variant's execution order (assignment-independent, so computed once per variant). */
 export function orderOf(v: ExecutionVariant): ExecutionOrder {
   let o = orders.get(v);
-  if (!o) { o = executionOrder(v.segments.flatMap((s) => s.actions)); orders.set(v, o); }
+  if (!o) {
+    o = executionOrder(v.segments.flatMap((s) => s.actions));
+    orders.set(v, o);
+  }
   return o;
 }
 
 /** Every choice of one location per open variable, in sorted order, respecting exclusions. */
-function* bindings(domains: LocationDomains, excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>): Generator<Map<LocationVariable, string>> {
+function* bindings(
+  domains: LocationDomains,
+  excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>,
+): Generator<Map<LocationVariable, string>> {
   const vars = [...domains.keys()].sort();
   const choices = vars.map((v) => [...domains.get(v)!].filter((l) => !excluded.get(v)?.has(l)).sort());
   if (choices.some((c) => c.length === 0)) return;
@@ -531,7 +654,11 @@ function* bindings(domains: LocationDomains, excluded: ReadonlyMap<LocationVaria
 }
 
 /** The robot's option narrows the domains of the segment's variables: why not, if it empties one. */
-function narrow(domains: LocationDomains, o: Option, vars: readonly LocationVariable[]): LocationDomains | 'skills' | 'refused' {
+function narrow(
+  domains: LocationDomains,
+  o: Option,
+  vars: readonly LocationVariable[],
+): LocationDomains | 'skills' | 'refused' {
   let out: Map<LocationVariable, ReadonlySet<LocationId>> | undefined;
   for (const v of vars) {
     const d = domains.get(v)!;
@@ -539,12 +666,18 @@ function narrow(domains: LocationDomains, o: Option, vars: readonly LocationVari
     if (d === allowed) continue;
     const next = intersect(d, allowed);
     if (next.size === 0) return intersect(d, o.skill.get(v)!).size === 0 ? 'skills' : 'refused';
-    if (next.size !== d.size) { out ??= new Map(domains); out.set(v, next); }
+    if (next.size !== d.size) {
+      out ??= new Map(domains);
+      out.set(v, next);
+    }
   }
   return out ?? domains;
 }
 
-function emptiedByExclusion(domains: LocationDomains, excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>): boolean {
+function emptiedByExclusion(
+  domains: LocationDomains,
+  excluded: ReadonlyMap<LocationVariable, ReadonlySet<string>>,
+): boolean {
   if (excluded.size === 0) return false;
   for (const [v, d] of domains) {
     const ex = excluded.get(v);
@@ -580,7 +713,8 @@ function intersect<T>(a: ReadonlySet<T>, b: ReadonlySet<T>): ReadonlySet<T> {
 
 /** Durations from the answers (the robot's own estimate), the model's where a robot gave none. */
 function answerTimes(book: AnswerBook): ActionTimes {
-  const one = (r: FleetRobot, a: PlannedAction, at: string) => book.get(r.id, a, at)?.durationS ?? actionSeconds(r, a.skill);
+  const one = (r: FleetRobot, a: PlannedAction, at: string) =>
+    book.get(r.id, a, at)?.durationS ?? actionSeconds(r, a.skill);
   return {
     seconds(r, a, at) {
       if (at === undefined) return 0;
@@ -597,7 +731,16 @@ function answerTimes(book: AnswerBook): ActionTimes {
  * place (then it is no option), where it can do the actions on each open variable, and a lower
  * bound of its work there.
  */
-function segmentPlan(s: RobotSegment, skill: readonly SkillOption[], start: LocationDomains, fleet: readonly FleetRobot[], book: AnswerBook, times: ActionTimes, floor: Floor, config: PlannerConfig): SegmentPlan {
+function segmentPlan(
+  s: RobotSegment,
+  skill: readonly SkillOption[],
+  start: LocationDomains,
+  fleet: readonly FleetRobot[],
+  book: AnswerBook,
+  times: ActionTimes,
+  floor: Floor,
+  config: PlannerConfig,
+): SegmentPlan {
   const vars = [...new Set(s.actions.map((a) => a.location).filter(isLocationVariable))];
   const options: Option[] = [];
   const refused: { robot: string; reasons: string[] }[] = [];
@@ -628,7 +771,9 @@ function segmentPlan(s: RobotSegment, skill: readonly SkillOption[], start: Loca
     for (const v of vars) {
       if (allowed.get(v)!.size > 0) continue;
       s.actions.forEach((a, k) => {
-        if (a.location === v) for (const l of so.skill.get(v)!) if (!byAction[k]!.at.has(l)) reasons.push(AnswerBook.reason(r.id, a, l, book.get(r.id, a, l)));
+        if (a.location === v)
+          for (const l of so.skill.get(v)!)
+            if (!byAction[k]!.at.has(l)) reasons.push(AnswerBook.reason(r.id, a, l, book.get(r.id, a, l)));
       });
     }
     if (reasons.length) {
@@ -654,7 +799,14 @@ function segmentPlan(s: RobotSegment, skill: readonly SkillOption[], start: Loca
     };
     const place = (term: string): Place => (isLocationVariable(term) ? placeIn(allowed, term) : term);
     const work = walkSegment(r, s.actions, undefined, place, own, floor, config.actionOverheadS).seconds;
-    options.push({ i: so.i, skill: so.skill, allowed, work, fromHome: floor.fewestMetres(r.location, s.actions.length ? place(s.actions[0]!.location) : undefined), times: own });
+    options.push({
+      i: so.i,
+      skill: so.skill,
+      allowed,
+      work,
+      fromHome: floor.fewestMetres(r.location, s.actions.length ? place(s.actions[0]!.location) : undefined),
+      times: own,
+    });
   }
   const startPlace = (term: string): Place => (isLocationVariable(term) ? placeIn(start, term) : term);
   return {
@@ -707,7 +859,8 @@ function boundWhileWaiting(v: ExecutionVariant, segments: readonly SegmentPlan[]
       const from = span[js[x - 1]!]!.hi;
       const to = span[js[x]!]!.lo;
       if (to <= from || chainFrom[to]! > from) continue;
-      for (let k = 0; k < segments.length; k++) if (span[k]!.lo > from && span[k]!.hi < to) {
+      for (let k = 0; k < segments.length; k++)
+        if (span[k]!.lo > from && span[k]!.hi < to) {
           out[k] ??= [];
           out[k]!.push(robot);
         }
@@ -726,9 +879,12 @@ function chainsOf(v: ExecutionVariant): { chainFrom: Int32Array; span: readonly 
   if (c) return c;
   const { order, waitsFor } = orderOf(v);
   const position = new Int32Array(order.length);
-  order.forEach((a, p) => { position[a] = p; });
+  order.forEach((a, p) => {
+    position[a] = p;
+  });
   const chainFrom = new Int32Array(order.length);
-  for (let p = 1; p < order.length; p++) chainFrom[p] = waitsFor[order[p]!]!.includes(order[p - 1]!) ? chainFrom[p - 1]! : p;
+  for (let p = 1; p < order.length; p++)
+    chainFrom[p] = waitsFor[order[p]!]!.includes(order[p - 1]!) ? chainFrom[p - 1]! : p;
   let n = 0;
   const span = v.segments.map((seg) => {
     let lo = Infinity;
@@ -740,7 +896,8 @@ function chainsOf(v: ExecutionVariant): { chainFrom: Int32Array; span: readonly 
     n += seg.actions.length;
     return { lo, hi };
   });
-  c = { chainFrom, span }; chains.set(v, c);
+  c = { chainFrom, span };
+  chains.set(v, c);
   return c;
 }
 
@@ -751,10 +908,21 @@ export interface Classes {
   twins(a: number, b: number): boolean;
 }
 
-function interchangeable(fleet: readonly FleetRobot[], book: AnswerBook, variants: readonly { variant: ExecutionVariant; skill: readonly (readonly SkillOption[])[]; start: LocationDomains }[]): Classes {
+function interchangeable(
+  fleet: readonly FleetRobot[],
+  book: AnswerBook,
+  variants: readonly {
+    variant: ExecutionVariant;
+    skill: readonly (readonly SkillOption[])[];
+    start: LocationDomains;
+  }[],
+): Classes {
   const groups = new Map<string, number[]>();
   fleet.forEach((r, i) => {
-    const skills = [...r.robot.skillset.values()].map((s) => `${s.capability}:${[...s.locations].sort().join(',')}`).sort().join(';');
+    const skills = [...r.robot.skillset.values()]
+      .map((s) => `${s.capability}:${[...s.locations].sort().join(',')}`)
+      .sort()
+      .join(';');
     // Concepts too: a robot node's `robots` tells robots apart by concept.
     const key = `${skills}|${r.location}|${r.mobile}|${r.secondsPerMetre}|${r.queuedS}|${r.staticCost}|${JSON.stringify(Object.entries(r.durations).sort())}|${[...r.concepts].sort().join(',')}`;
     const g = groups.get(key);
@@ -785,7 +953,9 @@ function interchangeable(fleet: readonly FleetRobot[], book: AnswerBook, variant
     // Split the group into classes of robots alike in their answers.
     const classes: number[][] = [];
     for (const i of members) {
-      const c = classes.find((k) => (book.interchangeable ? book.interchangeable(fleet[k[0]!]!.id, fleet[i]!.id) : sameAnswers(k[0]!, i)));
+      const c = classes.find((k) =>
+        book.interchangeable ? book.interchangeable(fleet[k[0]!]!.id, fleet[i]!.id) : sameAnswers(k[0]!, i),
+      );
       if (c) c.push(i);
       else classes.push([i]);
     }

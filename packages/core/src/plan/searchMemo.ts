@@ -27,7 +27,8 @@ export class SearchMemo {
     if (!m) {
       // A handful of fleets in use at once (all robots, the ones online); drop the oldest beyond that.
       if (this.#fleets.size >= 8) this.#fleets.delete(this.#fleets.keys().next().value!);
-      m = new FleetMemo(fleet); this.#fleets.set(key, m);
+      m = new FleetMemo(fleet);
+      this.#fleets.set(key, m);
     }
     return m;
   }
@@ -85,28 +86,40 @@ export class FleetMemo {
    */
   startDomains(v: ExecutionVariant): LocationDomains | null {
     let d = this.#start.get(v);
-    if (d === undefined) { d = this.#propagate(v); this.#start.set(v, d); }
+    if (d === undefined) {
+      d = this.#propagate(v);
+      this.#start.set(v, d);
+    }
     return d;
   }
 
   /** Per segment of the variant, the robots with its skills (kept per variant). */
   variantSkills(v: ExecutionVariant, start: LocationDomains): readonly (readonly SkillOption[])[] {
     let k = this.#variantSkills.get(v);
-    if (!k) { k = v.segments.map((s) => this.skillOptions(s, start)); this.#variantSkills.set(v, k); }
+    if (!k) {
+      k = v.segments.map((s) => this.skillOptions(s, start));
+      this.#variantSkills.set(v, k);
+    }
     return k;
   }
 
   /** Per segment of the variant, the least travel from an earlier one (geometry; kept per variant). */
   fromEarlier(v: ExecutionVariant, compute: () => Float64Array): Float64Array {
     let m = this.#fromEarlier.get(v);
-    if (!m) { m = compute(); this.#fromEarlier.set(v, m); }
+    if (!m) {
+      m = compute();
+      this.#fromEarlier.set(v, m);
+    }
     return m;
   }
 
   /** Per segment of the variant, its {@link segmentKey} (kept per variant). */
   variantKeys(v: ExecutionVariant, start: LocationDomains): readonly string[] {
     let k = this.#variantKeys.get(v);
-    if (!k) { k = v.segments.map((s) => this.segmentKey(s, start)); this.#variantKeys.set(v, k); }
+    if (!k) {
+      k = v.segments.map((s) => this.segmentKey(s, start));
+      this.#variantKeys.set(v, k);
+    }
     return k;
   }
 
@@ -115,7 +128,10 @@ export class FleetMemo {
     // A segment may occur in several variants (simulation shares equal segments); what it offers
     // depends on the domains of its own variables there.
     let byDomains = this.#skill.get(s);
-    if (!byDomains) { byDomains = new Map(); this.#skill.set(s, byDomains); }
+    if (!byDomains) {
+      byDomains = new Map();
+      this.#skill.set(s, byDomains);
+    }
     const k = this.#varsKey(s, start);
     let o = byDomains.get(k);
     if (!o) {
@@ -124,7 +140,8 @@ export class FleetMemo {
         const skill = robotRequirementDomains(r.robot.skillset, s.requirement, new Map(), start);
         if (skill) out.push({ i, skill });
       });
-      o = out; byDomains.set(k, o);
+      o = out;
+      byDomains.set(k, o);
     }
     return o;
   }
@@ -135,14 +152,20 @@ export class FleetMemo {
    */
   segmentKey(s: RobotSegment, start: LocationDomains): string {
     let k = this.#keys.get(s);
-    if (k === undefined) { k = s.actions.map((a) => `${a.location}\u0001${actionKey(a)}`).join('\u0002'); this.#keys.set(s, k); }
+    if (k === undefined) {
+      k = s.actions.map((a) => `${a.location}\u0001${actionKey(a)}`).join('\u0002');
+      this.#keys.set(s, k);
+    }
     return `${k}\u0003${this.#varsKey(s, start)}`;
   }
 
   /** The segment's open variables with their domains, as text. */
   #varsKey(s: RobotSegment, start: LocationDomains): string {
     let vars = this.#vars.get(s);
-    if (!vars) { vars = [...new Set(s.actions.map((a) => a.location).filter(isLocationVariable))].sort(); this.#vars.set(s, vars); }
+    if (!vars) {
+      vars = [...new Set(s.actions.map((a) => a.location).filter(isLocationVariable))].sort();
+      this.#vars.set(s, vars);
+    }
     if (vars.length === 0) return '';
     return vars.map((v) => `${v}=${domainKey(start.get(v))}`).join(';');
   }
@@ -172,7 +195,10 @@ export class FleetMemo {
   }
 
   /** Per variable of `rr`, the places some robot with its skills could give it under `domains` (memoized). */
-  #unionFor(rr: ExecutionVariant['requirement'][number], domains: LocationDomains): { any: boolean; union: Map<LocationVariable, Set<LocationId>> } {
+  #unionFor(
+    rr: ExecutionVariant['requirement'][number],
+    domains: LocationDomains,
+  ): { any: boolean; union: Map<LocationVariable, Set<LocationId>> } {
     const { key: rk, vars } = requirementKey(rr);
     let key = rk;
     for (const x of vars) key += `|${x}=${domains.has(x) ? domainKey(domains.get(x)) : '*'}`;
@@ -191,20 +217,28 @@ export class FleetMemo {
         }
       }
       if (this.#union.size > 50_000) this.#union.clear();
-      u = { any, union }; this.#union.set(key, u);
+      u = { any, union };
+      this.#union.set(key, u);
     }
     return u;
   }
 }
 
-const requirementKeys = new WeakMap<ExecutionVariant['requirement'][number], { key: string; vars: readonly LocationVariable[] }>();
+const requirementKeys = new WeakMap<
+  ExecutionVariant['requirement'][number],
+  { key: string; vars: readonly LocationVariable[] }
+>();
 /** A robot requirement as text, and its open variables (kept per requirement object). */
-function requirementKey(rr: ExecutionVariant['requirement'][number]): { key: string; vars: readonly LocationVariable[] } {
+function requirementKey(rr: ExecutionVariant['requirement'][number]): {
+  key: string;
+  vars: readonly LocationVariable[];
+} {
   let k = requirementKeys.get(rr);
   if (!k) {
     const vars = new Set<LocationVariable>();
     for (const sr of rr) for (const t of sr.locations) if (isLocationVariable(t)) vars.add(t);
-    k = { key: rr.map((sr) => `${sr.capability}@${[...sr.locations].join(',')}`).join(';'), vars: [...vars] }; requirementKeys.set(rr, k);
+    k = { key: rr.map((sr) => `${sr.capability}@${[...sr.locations].join(',')}`).join(';'), vars: [...vars] };
+    requirementKeys.set(rr, k);
   }
   return k;
 }
@@ -214,6 +248,9 @@ const domainKeys = new WeakMap<ReadonlySet<string>, string>();
 function domainKey(d: ReadonlySet<string> | undefined): string {
   if (!d) return '*';
   let k = domainKeys.get(d);
-  if (k === undefined) { k = [...d].sort().join(','); domainKeys.set(d, k); }
+  if (k === undefined) {
+    k = [...d].sort().join(',');
+    domainKeys.set(d, k);
+  }
   return k;
 }

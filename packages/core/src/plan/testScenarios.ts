@@ -6,7 +6,12 @@ import { assessFromModel, type FeasibilityOracle } from './feasibility.ts';
 
 export const LOCATIONS = ['L0', 'L1', 'L2', 'L3'];
 export const SKILLS = ['move', 'grab', 'store', 'press'] as const;
-const SKILL_CONCEPT: Record<string, string> = { move: 'MoveSkill', grab: 'GrabSkill', store: 'StoreSkill', press: 'PressSkill' };
+const SKILL_CONCEPT: Record<string, string> = {
+  move: 'MoveSkill',
+  grab: 'GrabSkill',
+  store: 'StoreSkill',
+  press: 'PressSkill',
+};
 
 export type Kind = { skills: string[]; locations: string[]; payload: number; grab: number; perMetre: number };
 export type RandomRobot = { kind: number; at: string; queued: number };
@@ -19,10 +24,15 @@ export function scenario(kinds: Kind[], robots: RandomRobot[], parts: RandomPart
   const used = [...new Set(robots.map((r) => r.kind % kinds.length))];
   const concepts = [
     'Box: { parents: [Object, GraspableEntity, StorableEntity, PressableEntity] }',
-    ...used.map((k) => `Kind${k}: { parents: [Robot, ${kinds[k]!.skills.map((s) => SKILL_CONCEPT[s]).join(', ')}], properties: { payload_kg: ${kinds[k]!.payload}, durations: { grab: ${kinds[k]!.grab}, move_per_m: ${kinds[k]!.perMetre} } } }`),
+    ...used.map(
+      (k) =>
+        `Kind${k}: { parents: [Robot, ${kinds[k]!.skills.map((s) => SKILL_CONCEPT[s]).join(', ')}], properties: { payload_kg: ${kinds[k]!.payload}, durations: { grab: ${kinds[k]!.grab}, move_per_m: ${kinds[k]!.perMetre} } } }`,
+    ),
   ].join('\n');
   const locations = LOCATIONS.map((l, i) => `${l}: { position: [${i * 3}, ${(i % 2) * 4}] }`).join('\n');
-  const instances = LOCATIONS.map((l) => `box_${l}: { concepts: [Box], properties: { location: ${l}, weight_kg: ${weight} } }`).join('\n');
+  const instances = LOCATIONS.map(
+    (l) => `box_${l}: { concepts: [Box], properties: { location: ${l}, weight_kg: ${weight} } }`,
+  ).join('\n');
   const robotsYaml = robots
     .map((r, i) => {
       const kind = kinds[r.kind % kinds.length]!;
@@ -38,7 +48,9 @@ export function scenario(kinds: Kind[], robots: RandomRobot[], parts: RandomPart
       : `  ${id}: { type: robot, skill: ${node.skill}, location: ${node.at}, inputs: { object: '"box_${node.at}"' }, next: ${next} }`;
   const chain = (list: RandomNode[], next: string): string => {
     const ids = list.map(() => `n${n++}`);
-    list.forEach((node, i) => { nodes.push(robotNode(ids[i]!, node, ids[i + 1] ?? next)); });
+    list.forEach((node, i) => {
+      nodes.push(robotNode(ids[i]!, node, ids[i + 1] ?? next));
+    });
     return ids[0]!;
   };
   parts.forEach((part, i) => {
@@ -48,7 +60,9 @@ export function scenario(kinds: Kind[], robots: RandomRobot[], parts: RandomPart
       nodes.push(`  p${i}: { type: log, message: part, next: ${chain(part.nodes, after)} }`);
     } else {
       const heads = part.branches.map((b) => chain(b, after));
-      nodes.push(`  p${i}: { type: ${part.kind === 'sel' ? 'selector' : 'parallel'}, branches: [${heads.join(', ')}], next: ${after} }`);
+      nodes.push(
+        `  p${i}: { type: ${part.kind === 'sel' ? 'selector' : 'parallel'}, branches: [${heads.join(', ')}], next: ${after} }`,
+      );
     }
   });
   nodes.push('  done: { type: end }');
@@ -61,4 +75,3 @@ export function scenario(kinds: Kind[], robots: RandomRobot[], parts: RandomPart
 export function asyncOnly(kb: Parameters<typeof assessFromModel>[0]): FeasibilityOracle {
   return { name: 'async', assess: async (q) => assessFromModel(kb, q) };
 }
-

@@ -36,7 +36,10 @@ interface SegmentView {
  * simple requirement), over the variants seen; the variant whose best robot lacks least wins, so
  * the message points at the smallest change to the model or the fleet.
  */
-export function explainUnmatched(variants: readonly { readonly index: number; readonly segments: readonly SegmentView[] }[], fleet: readonly { readonly id: string; readonly skillset: Skillset }[]): UnmatchedRequirement | undefined {
+export function explainUnmatched(
+  variants: readonly { readonly index: number; readonly segments: readonly SegmentView[] }[],
+  fleet: readonly { readonly id: string; readonly skillset: Skillset }[],
+): UnmatchedRequirement | undefined {
   let best: (UnmatchedRequirement & { score: number }) | undefined;
   for (const v of variants) {
     for (const s of v.segments) {
@@ -52,13 +55,17 @@ export function explainUnmatched(variants: readonly { readonly index: number; re
           return { robot: r.id, meets, lacks };
         })
         .filter((m) => m.meets.length > 0)
-        .sort((a, b) => a.lacks.length - b.lacks.length || b.meets.length - a.meets.length || (a.robot < b.robot ? -1 : 1))
+        .sort(
+          (a, b) => a.lacks.length - b.lacks.length || b.meets.length - a.meets.length || (a.robot < b.robot ? -1 : 1),
+        )
         .slice(0, 3);
       const score = closest[0]?.lacks.length ?? Infinity;
       if (best && best.score <= score) continue;
       const requirement = formatRobotRequirement(s.requirement);
       const actions = s.actions.map((a) => a.key);
-      const near = closest.length ? `; closest: ${closest.map((m) => `${m.robot} (has ${m.meets.join(' and ')}; lacks ${m.lacks.join(' and ')})`).join(', ')}` : '; no robot has any of these skills there';
+      const near = closest.length
+        ? `; closest: ${closest.map((m) => `${m.robot} (has ${m.meets.join(' and ')}; lacks ${m.lacks.join(' and ')})`).join(', ')}`
+        : '; no robot has any of these skills there';
       best = {
         variant: v.index,
         segment: s.index,
@@ -79,6 +86,7 @@ export function explainUnmatched(variants: readonly { readonly index: number; re
   return {
     variant: first.index,
     closest: [],
-    message: 'every part of the task has robots that can do it, but no choice of them agrees on the places the task leaves open',
+    message:
+      'every part of the task has robots that can do it, but no choice of them agrees on the places the task leaves open',
   };
 }

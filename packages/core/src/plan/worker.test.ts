@@ -49,8 +49,10 @@ nodes:
 `,
 });
 
-const config = (worker: Partial<PlannerConfig['worker']>): PlannerConfig => plannerConfigSchema.parse({ worker: { ...worker } });
-const plan = (task: string, c: PlannerConfig, method: 'branch-and-bound' | 'exhaustive' = 'branch-and-bound') => planTask({ kb, library, oracle: modelOracle(kb), config: c }, { task, args: { part: 'wheel' } }, method);
+const config = (worker: Partial<PlannerConfig['worker']>): PlannerConfig =>
+  plannerConfigSchema.parse({ worker: { ...worker } });
+const plan = (task: string, c: PlannerConfig, method: 'branch-and-bound' | 'exhaustive' = 'branch-and-bound') =>
+  planTask({ kb, library, oracle: modelOracle(kb), config: c }, { task, args: { part: 'wheel' } }, method);
 
 describe('the worker in the planner', () => {
   it('costs a worker step as their time (duration plus the walk there and back) × weight', () => {
@@ -58,7 +60,10 @@ describe('the worker in the planner', () => {
     if (!init.ok) throw new Error('init');
     const asking = simulateAll(library, kb, init.value).variants[1]!;
     // 40 s + 2 × 10 m × 0.8 s/m from the workplace (the default location: the scenario has one).
-    expect(workerCost(kb, DEFAULT_PLANNER_CONFIG, asking.visits)).toEqual({ total: 560, steps: [{ key: 'ask', task: 'fetch', node: 'ask', seconds: 56, walkS: 16, cost: 560 }] });
+    expect(workerCost(kb, DEFAULT_PLANNER_CONFIG, asking.visits)).toEqual({
+      total: 560,
+      steps: [{ key: 'ask', task: 'fetch', node: 'ask', seconds: 56, walkS: 16, cost: 560 }],
+    });
     // Where the worker stands is the scenario's: elsewhere, the walk is longer.
     const atStorage = workerCost(kb, config({ location: 'Storage' }), asking.visits);
     expect(atStorage.steps[0]!.walkS).toBe(0);
@@ -73,7 +78,9 @@ describe('the worker in the planner', () => {
     // The search prices the best way that asks the worker too (a runner-up), so the note says what the plan would cost.
     const asking = r.plan.runnersUp.find((c) => c.variant !== r.plan.variant.index)!;
     expect(asking.cost).toBe(560);
-    expect(r.plan.worker.note).toBe(`A robot does it: asking the worker instead, 'Please fetch the front wheel.' (56 s of their time × weight 10 = 560), makes the plan cost 560, ${Math.round((560 - r.plan.cost.total) * 10) / 10} more.`);
+    expect(r.plan.worker.note).toBe(
+      `A robot does it: asking the worker instead, 'Please fetch the front wheel.' (56 s of their time × weight 10 = 560), makes the plan cost 560, ${Math.round((560 - r.plan.cost.total) * 10) / 10} more.`,
+    );
   });
 
   it('asks the worker when their time weighs less than the robot’s, and says by how much', async () => {
@@ -82,10 +89,22 @@ describe('the worker in the planner', () => {
     expect(r.plan.variant.choices).toEqual(['branch 2 of who']);
     expect(r.plan.steps).toEqual([]);
     expect(r.plan.cost.total).toBe(56);
-    expect(r.plan.worker.steps).toMatchObject([{ key: 'ask', text: { en: 'Please fetch the front wheel.' }, seconds: 56, walkS: 16, cost: 56, startS: 0, endS: 56 }]);
+    expect(r.plan.worker.steps).toMatchObject([
+      {
+        key: 'ask',
+        text: { en: 'Please fetch the front wheel.' },
+        seconds: 56,
+        walkS: 16,
+        cost: 56,
+        startS: 0,
+        endS: 56,
+      },
+    ]);
     const robotWay = r.plan.runnersUp[0]!;
     expect(robotWay.why).toBe(`costs ${(robotWay.cost - 56).toFixed(1)} more (courier instead of asking the worker)`);
-    expect(r.plan.worker.note).toBe(`The worker is asked: 'Please fetch the front wheel.' (56 s of their time × weight 1 = 56); the best way without them (courier) costs ${Math.round(robotWay.cost * 10) / 10}, ${Math.round((robotWay.cost - 56) * 10) / 10} more.`);
+    expect(r.plan.worker.note).toBe(
+      `The worker is asked: 'Please fetch the front wheel.' (56 s of their time × weight 1 = 56); the best way without them (courier) costs ${Math.round(robotWay.cost * 10) / 10}, ${Math.round((robotWay.cost - 56) * 10) / 10} more.`,
+    );
   });
 
   it('a step only the worker can do is planned with them, timed before the robot that waits for it', async () => {
@@ -95,7 +114,9 @@ describe('the worker in the planner', () => {
     expect(r.plan.steps[0]).toMatchObject({ key: 'go', dependsOn: ['hold'] });
     expect(r.plan.steps[0]!.startS).toBe(60);
     expect(r.plan.estimatedDurationS).toBe(r.plan.steps[0]!.endS);
-    expect(r.plan.worker.note).toBe("The worker is asked: 'Please hold the front wheel.' (60 s of their time × weight 10 = 600); the task has no way without them.");
+    expect(r.plan.worker.note).toBe(
+      "The worker is asked: 'Please hold the front wheel.' (60 s of their time × weight 10 = 600); the task has no way without them.",
+    );
   });
 
   it('branch-and-bound stays exact with the worker in the cost: the same plan as exhaustive search, whatever the weight', async () => {

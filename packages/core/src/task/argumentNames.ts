@@ -25,7 +25,11 @@ export interface NamedArgument {
  * instances share is refused, naming them; one that fits nothing is left for `initializeTask` to
  * refuse, with a "did you mean" where a name is near.
  */
-export function resolveArgumentNames(kb: KnowledgeBase, parameters: readonly Parameter[], args: Readonly<Record<string, ArgumentValue>>): { args: Record<string, ArgumentValue>; named: NamedArgument[]; issues: ArgumentIssue[] } {
+export function resolveArgumentNames(
+  kb: KnowledgeBase,
+  parameters: readonly Parameter[],
+  args: Readonly<Record<string, ArgumentValue>>,
+): { args: Record<string, ArgumentValue>; named: NamedArgument[]; issues: ArgumentIssue[] } {
   const out: Record<string, ArgumentValue> = { ...args };
   const named: NamedArgument[] = [];
   const issues: ArgumentIssue[] = [];
@@ -56,7 +60,13 @@ export function resolveArgumentNames(kb: KnowledgeBase, parameters: readonly Par
       });
     } else {
       const all = candidates.flatMap((c) => c.surfaces);
-      issues.push({ code: 'unknown_instance', parameter: p.name, label: p.label, given, message: `I do not know any ${p.label} called '${given}'${suggest(given, all)}` });
+      issues.push({
+        code: 'unknown_instance',
+        parameter: p.name,
+        label: p.label,
+        given,
+        message: `I do not know any ${p.label} called '${given}'${suggest(given, all)}`,
+      });
     }
   }
   return { args: out, named, issues };
@@ -67,7 +77,11 @@ function same(a: string, b: string): boolean {
 }
 
 /** Names equal to `given` (case and spacing aside); else a similar one the dialogue would accept. */
-function lookUp(given: string, candidates: readonly Named[], usable: (id: string) => boolean): { ids: string[]; exact: boolean } {
+function lookUp(
+  given: string,
+  candidates: readonly Named[],
+  usable: (id: string) => boolean,
+): { ids: string[]; exact: boolean } {
   const exact = candidates.filter((c) => c.surfaces.some((s) => same(s, given))).map((c) => c.id);
   const exactUsable = exact.filter(usable);
   if (exactUsable.length) return { ids: [...new Set(exactUsable)], exact: true };

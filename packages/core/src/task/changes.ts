@@ -80,7 +80,14 @@ export interface TaskUpdateChange {
 }
 
 /** Every change of a task graph, keyed by `type`. */
-export type TaskChange = NodeAddChange | NodeRemoveChange | NodeUpdateChange | NodeMoveChange | NodeRenameChange | TransitionSetChange | TaskUpdateChange;
+export type TaskChange =
+  | NodeAddChange
+  | NodeRemoveChange
+  | NodeUpdateChange
+  | NodeMoveChange
+  | NodeRenameChange
+  | TransitionSetChange
+  | TaskUpdateChange;
 
 /**
  * The task after `changes`, applied in order; `task` itself is not changed. Throws when a change
@@ -89,7 +96,10 @@ export type TaskChange = NodeAddChange | NodeRemoveChange | NodeUpdateChange | N
  */
 export function applyTaskChanges(task: TaskDefinition, changes: readonly TaskChange[]): TaskDefinition {
   let nodes = [...task.nodes];
-  let props: TaskProperties = { id: task.id, ...(task.description !== undefined ? { description: task.description } : {}) };
+  let props: TaskProperties = {
+    id: task.id,
+    ...(task.description !== undefined ? { description: task.description } : {}),
+  };
   const indexOf = (id: string, change: TaskChange): number => {
     const i = nodes.findIndex((n) => n.id === id);
     if (i < 0) throw new Error(`${change.type}: task '${props.id}' has no node '${id}'`);
@@ -98,34 +108,41 @@ export function applyTaskChanges(task: TaskDefinition, changes: readonly TaskCha
   for (const c of changes) {
     switch (c.type) {
       case 'node_add':
-        if (nodes.some((n) => n.id === c.node.id)) throw new Error(`node_add: task '${props.id}' already has a node '${c.node.id}'`);
-        if (c.index < 0 || c.index > nodes.length) throw new Error(`node_add: index ${c.index} is outside 0..${nodes.length}`);
+        if (nodes.some((n) => n.id === c.node.id))
+          throw new Error(`node_add: task '${props.id}' already has a node '${c.node.id}'`);
+        if (c.index < 0 || c.index > nodes.length)
+          throw new Error(`node_add: index ${c.index} is outside 0..${nodes.length}`);
         nodes.splice(c.index, 0, c.node);
         break;
       case 'node_remove': {
         const i = indexOf(c.node.id, c);
-        if (i !== c.index || !sameValue(nodes[i], c.node)) throw new Error(`node_remove: node '${c.node.id}' is not the one the change removes`);
+        if (i !== c.index || !sameValue(nodes[i], c.node))
+          throw new Error(`node_remove: node '${c.node.id}' is not the one the change removes`);
         nodes.splice(i, 1);
         break;
       }
       case 'node_update': {
-        if (c.from.id !== c.to.id) throw new Error(`node_update: '${c.from.id}' → '${c.to.id}' changes the id; use node_rename`);
+        if (c.from.id !== c.to.id)
+          throw new Error(`node_update: '${c.from.id}' → '${c.to.id}' changes the id; use node_rename`);
         const i = indexOf(c.from.id, c);
-        if (!sameValue(nodes[i], c.from)) throw new Error(`node_update: node '${c.from.id}' is not what the change updates`);
+        if (!sameValue(nodes[i], c.from))
+          throw new Error(`node_update: node '${c.from.id}' is not what the change updates`);
         nodes[i] = c.to;
         break;
       }
       case 'node_move': {
         const i = indexOf(c.node, c);
         const n = nodes[i]!;
-        if (!sameValue(n.position, c.from)) throw new Error(`node_move: node '${c.node}' is not at the position the change moves it from`);
+        if (!sameValue(n.position, c.from))
+          throw new Error(`node_move: node '${c.node}' is not at the position the change moves it from`);
         const { position: _old, ...rest } = n;
         nodes[i] = (c.to ? { ...rest, position: { x: c.to.x, y: c.to.y } } : rest) as TaskNode;
         break;
       }
       case 'node_rename': {
         const i = indexOf(c.from, c);
-        if (nodes.some((n) => n.id === c.to)) throw new Error(`node_rename: task '${props.id}' already has a node '${c.to}'`);
+        if (nodes.some((n) => n.id === c.to))
+          throw new Error(`node_rename: task '${props.id}' already has a node '${c.to}'`);
         nodes[i] = { ...nodes[i]!, id: c.to };
         nodes = nodes.map((n) => retarget(n, c.from, c.to));
         break;
@@ -136,14 +153,19 @@ export function applyTaskChanges(task: TaskDefinition, changes: readonly TaskCha
         break;
       }
       case 'task_update':
-        if (!sameValue(props, c.from)) throw new Error(`task_update: task '${props.id}' is not what the change updates`);
+        if (!sameValue(props, c.from))
+          throw new Error(`task_update: task '${props.id}' is not what the change updates`);
         props = c.to;
         break;
       default:
         throw new Error(`unknown task change ${JSON.stringify(c satisfies never)}`);
     }
   }
-  return { id: taskId(props.id), ...(props.description !== undefined ? { description: props.description } : {}), nodes };
+  return {
+    id: taskId(props.id),
+    ...(props.description !== undefined ? { description: props.description } : {}),
+    nodes,
+  };
 }
 
 /** The changes that undo `changes` (in reverse order, each inverted). */
@@ -164,7 +186,13 @@ function invert(c: TaskChange): TaskChange {
     case 'node_rename':
       return { type: 'node_rename', from: c.to, to: c.from };
     case 'transition_set':
-      return { type: 'transition_set', node: c.node, handle: c.handle, ...(c.to ? { from: c.to } : {}), ...(c.from ? { to: c.from } : {}) };
+      return {
+        type: 'transition_set',
+        node: c.node,
+        handle: c.handle,
+        ...(c.to ? { from: c.to } : {}),
+        ...(c.from ? { to: c.from } : {}),
+      };
     case 'task_update':
       return { type: 'task_update', from: c.to, to: c.from };
     default:
@@ -174,10 +202,16 @@ function invert(c: TaskChange): TaskChange {
 
 function setTransition(node: TaskNode, c: TransitionSetChange): TaskNode {
   const h = handlesOf(node).find((x) => x.id === c.handle);
-  if (h?.adds) throw new Error(`transition_set: '${c.handle}' of node '${node.id}' stands for a new slot; make the change with connectChanges`);
+  if (h?.adds)
+    throw new Error(
+      `transition_set: '${c.handle}' of node '${node.id}' stands for a new slot; make the change with connectChanges`,
+    );
   // A list slot beyond the last one (or any slot when `from` is empty) is inserted, not replaced.
   const insert = c.from === undefined && (h === undefined || h.slot === true);
-  if (!insert && h?.target !== c.from) throw new Error(`transition_set: '${c.handle}' of node '${node.id}' goes to '${h?.target ?? 'nothing'}', not to '${c.from ?? 'nothing'}'`);
+  if (!insert && h?.target !== c.from)
+    throw new Error(
+      `transition_set: '${c.handle}' of node '${node.id}' goes to '${h?.target ?? 'nothing'}', not to '${c.from ?? 'nothing'}'`,
+    );
   const next = kindOf(node).connect(node, c.handle, c.to, { insert });
   if (!next) throw new Error(`transition_set: node '${node.id}' has no handle '${c.handle}'`);
   return next;
@@ -217,10 +251,17 @@ export function removeNodesChanges(task: TaskDefinition, ids: Iterable<string>):
   for (const n of task.nodes) {
     if (gone.has(n.id)) continue;
     // Last slot first, so that the slot numbers of the others stay valid.
-    for (const h of [...handlesOf(n)].reverse()) if (h.target !== undefined && gone.has(h.target)) changes.push({ type: 'transition_set', node: n.id, handle: h.id, from: h.target });
+    for (const h of [...handlesOf(n)].reverse())
+      if (h.target !== undefined && gone.has(h.target))
+        changes.push({ type: 'transition_set', node: n.id, handle: h.id, from: h.target });
   }
   task.nodes.forEach((n, index) => {
-    if (gone.has(n.id)) changes.push({ type: 'node_remove', node: n, index: index - changes.filter((c) => c.type === 'node_remove').length });
+    if (gone.has(n.id))
+      changes.push({
+        type: 'node_remove',
+        node: n,
+        index: index - changes.filter((c) => c.type === 'node_remove').length,
+      });
   });
   return changes;
 }
@@ -229,7 +270,12 @@ export function removeNodesChanges(task: TaskDefinition, ids: Iterable<string>):
  * Points a node's handle at `target` (undefined deletes the edge): the change an edge drawn on
  * the canvas makes. A selector's "add branch" handle becomes a new slot.
  */
-export function connectChanges(task: TaskDefinition, node: string, handle: string, target: string | undefined): TaskChange[] {
+export function connectChanges(
+  task: TaskDefinition,
+  node: string,
+  handle: string,
+  target: string | undefined,
+): TaskChange[] {
   const n = task.nodes.find((x) => x.id === node);
   if (!n) throw new Error(`connectChanges: task '${task.id}' has no node '${node}'`);
   const h = handlesOf(n).find((x) => x.id === handle);
@@ -242,11 +288,24 @@ export function connectChanges(task: TaskDefinition, node: string, handle: strin
     return [{ type: 'transition_set', node: n.id, handle: slot.id, to }];
   }
   if (h.target === to) return [];
-  return [{ type: 'transition_set', node: n.id, handle: h.id, ...(h.target ? { from: h.target } : {}), ...(to ? { to } : {}) }];
+  return [
+    {
+      type: 'transition_set',
+      node: n.id,
+      handle: h.id,
+      ...(h.target ? { from: h.target } : {}),
+      ...(to ? { to } : {}),
+    },
+  ];
 }
 
 /** Sets one inspector field of a node (undefined clears an optional one). */
-export function updateNodeFieldChanges(task: TaskDefinition, node: string, path: FieldPath, value: unknown): TaskChange[] {
+export function updateNodeFieldChanges(
+  task: TaskDefinition,
+  node: string,
+  path: FieldPath,
+  value: unknown,
+): TaskChange[] {
   const from = task.nodes.find((x) => x.id === node);
   if (!from) throw new Error(`updateNodeFieldChanges: task '${task.id}' has no node '${node}'`);
   const to = writeNodeField(from, path, value);
@@ -258,7 +317,11 @@ export function updateNodeFieldChanges(task: TaskDefinition, node: string, path:
  * transitions between the pasted nodes follow them, transitions to nodes that were not copied
  * are left unconnected, and positions move by `offset`.
  */
-export function pasteNodesChanges(task: TaskDefinition, nodes: readonly TaskNode[], offset: NodePosition = { x: 0, y: 0 }): TaskChange[] {
+export function pasteNodesChanges(
+  task: TaskDefinition,
+  nodes: readonly TaskNode[],
+  offset: NodePosition = { x: 0, y: 0 },
+): TaskChange[] {
   const taken = new Set<string>(task.nodes.map((n) => n.id));
   const ids = new Map<string, NodeId>();
   for (const n of nodes) {

@@ -11,7 +11,11 @@ export type Narrowing = ReadonlyMap<string, ReadonlySet<string>>;
  * forward data-flow over the graph; where ways meet, only what holds on all of them stays. Nodes
  * not reachable from `start` are absent.
  */
-export function narrowingByNode(task: TaskDefinition, byId: ReadonlyMap<string, TaskNode>, start: NodeId): Map<NodeId, Narrowing> {
+export function narrowingByNode(
+  task: TaskDefinition,
+  byId: ReadonlyMap<string, TaskNode>,
+  start: NodeId,
+): Map<NodeId, Narrowing> {
   const facts = new Map<NodeId, Narrowing>([[start, new Map()]]);
   const work: NodeId[] = [start];
   // Each node's fact only shrinks after its first visit, so this ends; the bound is a safety net.
@@ -27,7 +31,8 @@ export function narrowingByNode(task: TaskDefinition, byId: ReadonlyMap<string, 
       if (!h.target || !byId.has(h.target)) continue;
       const out = new Map([...here].map(([k, v]) => [k, new Set(v)]));
       for (const g of guards.filter((x) => x.handle === h.id)) {
-        for (const [variable, concept] of guardFacts(g.condition, g.holds)) out.set(variable, new Set([...(out.get(variable) ?? []), concept]));
+        for (const [variable, concept] of guardFacts(g.condition, g.holds))
+          out.set(variable, new Set([...(out.get(variable) ?? []), concept]));
       }
       const before = facts.get(h.target);
       const met = before === undefined ? out : meet(before, out);
@@ -50,7 +55,8 @@ export function guardFacts(condition: string, holds: boolean): [string, string][
 export function guardFactsOf(ast: Expr, holds: boolean): [string, string][] {
   const out: [string, string][] = [];
   const visit = (e: Expr, positive: boolean): void => {
-    if (e.kind === 'is' && e.subject.kind === 'variable' && e.negated !== positive) out.push([e.subject.name, e.concept]);
+    if (e.kind === 'is' && e.subject.kind === 'variable' && e.negated !== positive)
+      out.push([e.subject.name, e.concept]);
     else if (e.kind === 'unary' && e.operator === 'not') visit(e.operand, !positive);
     // `a and b` holding makes both hold; `a or b` failing makes both fail.
     else if (e.kind === 'binary' && ((positive && e.operator === 'and') || (!positive && e.operator === 'or'))) {

@@ -39,29 +39,44 @@ const MAX_CALL_DEPTH = 4;
  * they are about today's fleet, and robots join and leave at run time; a KB without robots (a
  * fleet that joins at run time) is not checked.
  */
-export function checkAgainstFleet(task: TaskDefinition, kb: KnowledgeBase, lookup: (id: string) => TaskDefinition | undefined, report: Report): void {
+export function checkAgainstFleet(
+  task: TaskDefinition,
+  kb: KnowledgeBase,
+  lookup: (id: string) => TaskDefinition | undefined,
+  report: Report,
+): void {
   const robots = [...kb.getRobots()];
   if (robots.length === 0) return;
   const usable = (a: NodeAction | undefined): a is NodeAction =>
     // Unknown skills, locations and robot concepts are reported by the node's own validation.
-    !!a && !!robotActionSpec(a.skill) && (a.location.startsWith('$') || !!kb.getLocation(a.location)) && !a.robots?.some((c) => kb.tbox.resolve(c) === undefined);
+    !!a &&
+    !!robotActionSpec(a.skill) &&
+    (a.location.startsWith('$') || !!kb.getLocation(a.location)) &&
+    !a.robots?.some((c) => kb.tbox.resolve(c) === undefined);
   const able = (robot: Robot, list: readonly NodeAction[]): boolean =>
     list.every((a) => !a.robots || a.robots.some((c) => kb.isA(robot.id, c))) &&
-    robotRequirementDomains(robot.skillset, aggregate(list.map((a) => simpleRequirement(a.skill, [a.location])))) !== null;
+    robotRequirementDomains(robot.skillset, aggregate(list.map((a) => simpleRequirement(a.skill, [a.location])))) !==
+      null;
   // Long tasks repeat the same few actions: answers are kept per action and per pair.
   const sig = (a: NodeAction) => `${a.skill}\u0000${a.location}\u0000${a.robots?.join(',') ?? ''}`;
   const capableOf = new Map<string, Robot[]>();
   const capable = (a: NodeAction): Robot[] => {
     const k = sig(a);
     let who = capableOf.get(k);
-    if (!who) { who = robots.filter((r) => able(r, [a])); capableOf.set(k, who); }
+    if (!who) {
+      who = robots.filter((r) => able(r, [a]));
+      capableOf.set(k, who);
+    }
     return who;
   };
   const pairs = new Map<string, boolean>();
   const together = (a: NodeAction, b: NodeAction): boolean => {
     const k = `${sig(a)}\u0001${sig(b)}`;
     let ok = pairs.get(k);
-    if (ok === undefined) { ok = robots.some((r) => able(r, [a, b])); pairs.set(k, ok); }
+    if (ok === undefined) {
+      ok = robots.some((r) => able(r, [a, b]));
+      pairs.set(k, ok);
+    }
     return ok;
   };
 
@@ -76,7 +91,12 @@ export function checkAgainstFleet(task: TaskDefinition, kb: KnowledgeBase, looku
     return exposures.get(key);
   };
   /** The robot actions a called task starts and ends with, its locations seen from the caller. */
-  const expose = (callee: TaskDefinition, args: Readonly<Record<string, string>>, prefix: string, depth: number): Exposure => {
+  const expose = (
+    callee: TaskDefinition,
+    args: Readonly<Record<string, string>>,
+    prefix: string,
+    depth: number,
+  ): Exposure => {
     const nodes = new Map(callee.nodes.map((n) => [n.id as string, n]));
     const place = (term: string): string => {
       if (!term.startsWith('$')) return term;
@@ -121,7 +141,13 @@ export function checkAgainstFleet(task: TaskDefinition, kb: KnowledgeBase, looku
   for (const n of task.nodes) {
     const a = kindOf(n).action?.(n);
     if (!usable(a) || capable(a).length) continue;
-    report(n.id, 'no_capable_robot', `no robot${a.robots ? ` that is a ${a.robots.join(' or ')}` : ''} can ${describe(a)}; ${offers(kb, robots, a)}`, a.robots ? ['robots'] : ['location'], 'warning');
+    report(
+      n.id,
+      'no_capable_robot',
+      `no robot${a.robots ? ` that is a ${a.robots.join(' or ')}` : ''} can ${describe(a)}; ${offers(kb, robots, a)}`,
+      a.robots ? ['robots'] : ['location'],
+      'warning',
+    );
   }
   // Pairs in one segment: from each robot node (or the end of each call) to what follows it.
   const reported = new Set<string>();
@@ -138,11 +164,18 @@ export function checkAgainstFleet(task: TaskDefinition, kb: KnowledgeBase, looku
       for (const after of afters) {
         if (!capable(after.action).length) continue;
         // One warning per robot action, naming every earlier one it cannot share a robot with.
-        const clash = sources.filter((b) => b.where !== after.where && !reported.has(`${b.where}\u0000${after.where}`) && !together(b.action, after.action));
+        const clash = sources.filter(
+          (b) =>
+            b.where !== after.where &&
+            !reported.has(`${b.where}\u0000${after.where}`) &&
+            !together(b.action, after.action),
+        );
         if (!clash.length) continue;
         for (const b of clash) reported.add(`${b.where}\u0000${after.where}`);
         const who = new Map<string, Set<string>>();
-        for (const x of [...clash, after]) for (const r of capable(x.action)) who.set(describe(x.action), (who.get(describe(x.action)) ?? new Set()).add(r.id));
+        for (const x of [...clash, after])
+          for (const r of capable(x.action))
+            who.set(describe(x.action), (who.get(describe(x.action)) ?? new Set()).add(r.id));
         report(
           m.id,
           'no_robot_for_segment',
@@ -166,7 +199,12 @@ function walkAfter(from: TaskNode, byId: ReadonlyMap<string, TaskNode>, onward: 
   if (next) for (const t of next) walk(t, byId, onward);
 }
 
-function walk(start: NodeId, byId: ReadonlyMap<string, TaskNode>, onward: (n: TaskNode) => boolean, seen = new Set<string>()): void {
+function walk(
+  start: NodeId,
+  byId: ReadonlyMap<string, TaskNode>,
+  onward: (n: TaskNode) => boolean,
+  seen = new Set<string>(),
+): void {
   const stack: NodeId[] = [start];
   while (stack.length) {
     const id = stack.pop()!;
@@ -185,7 +223,9 @@ function successors(n: TaskNode): NodeId[] | undefined {
   const kind = kindOf(n);
   if (kind.segment === 'hands-over') return undefined;
   const next = transitionsOf(n);
-  return kind.segment === 'forks' ? next.filter((t) => t.handle === 'branch:0').map((t) => t.target) : next.map((t) => t.target);
+  return kind.segment === 'forks'
+    ? next.filter((t) => t.handle === 'branch:0').map((t) => t.target)
+    : next.map((t) => t.target);
 }
 
 function describe(a: NodeAction): string {

@@ -11,15 +11,18 @@ export const TASK_FUNCTION_NAMES = ['location', 'instance', 'count'] as const;
 export function taskFunctions(kb: KnowledgeBase): Record<(typeof TASK_FUNCTION_NAMES)[number], ExprFunction> {
   return {
     location([id]) {
-      if (typeof id !== 'string' || !kb.getLocation(id)) return exprFailure(`location(${JSON.stringify(id)}): no such location`);
+      if (typeof id !== 'string' || !kb.getLocation(id))
+        return exprFailure(`location(${JSON.stringify(id)}): no such location`);
       return locationRef(id);
     },
     instance([id]) {
-      if (typeof id !== 'string' || !kb.getInstance(id) || kb.getLocation(id)) return exprFailure(`instance(${JSON.stringify(id)}): no such instance`);
+      if (typeof id !== 'string' || !kb.getInstance(id) || kb.getLocation(id))
+        return exprFailure(`instance(${JSON.stringify(id)}): no such instance`);
       return instanceRef(id);
     },
     count([concept]) {
-      if (typeof concept !== 'string' || kb.tbox.resolve(concept) === undefined) return exprFailure(`count(${JSON.stringify(concept)}): no such concept`);
+      if (typeof concept !== 'string' || kb.tbox.resolve(concept) === undefined)
+        return exprFailure(`count(${JSON.stringify(concept)}): no such concept`);
       return kb.instancesOf(concept).length;
     },
   };

@@ -9,7 +9,10 @@ import { validateLibrary } from './validate.ts';
  * Loads every task file and validates the whole library against the KB: every problem of every
  * file at once. `errors` empty means the library can be used; warnings do not block.
  */
-export function loadTaskLibrary(files: readonly SourceFile[], kb: KnowledgeBase): { library: TaskLibrary; issues: CoreIssue[] } {
+export function loadTaskLibrary(
+  files: readonly SourceFile[],
+  kb: KnowledgeBase,
+): { library: TaskLibrary; issues: CoreIssue[] } {
   const issues: CoreIssue[] = [];
   const loaded: LoadedTask[] = [];
   const seen = new Map<string, string>();
@@ -23,12 +26,24 @@ export function loadTaskLibrary(files: readonly SourceFile[], kb: KnowledgeBase)
     }
     const prior = seen.get(r.value.task.id);
     if (prior) {
-      issues.push({ code: 'duplicate_task', file: file.path, line: 1, message: `task id '${r.value.task.id}' is already used by ${prior}`, severity: 'error' });
+      issues.push({
+        code: 'duplicate_task',
+        file: file.path,
+        line: 1,
+        message: `task id '${r.value.task.id}' is already used by ${prior}`,
+        severity: 'error',
+      });
       continue;
     }
     const expected = file.path.replace(/^.*[\\/]/, '').replace(/\.ya?ml$/, '');
     if (expected !== r.value.task.id) {
-      issues.push({ code: 'task_id_mismatch', file: file.path, line: 1, message: `task id '${r.value.task.id}' differs from its file name '${expected}'`, severity: 'error' });
+      issues.push({
+        code: 'task_id_mismatch',
+        file: file.path,
+        line: 1,
+        message: `task id '${r.value.task.id}' differs from its file name '${expected}'`,
+        severity: 'error',
+      });
     }
     seen.set(r.value.task.id, file.path);
     loaded.push(r.value);

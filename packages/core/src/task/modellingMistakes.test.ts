@@ -155,7 +155,13 @@ describe('YAML traps get one right message, not a cascade', () => {
     ]);
     // A call of the unreadable task is not reported again as a call of an unknown task.
     const caller = `id: caller\nnodes:\n  start: { type: entry, next: c }\n  c: { type: call, task: t, next: done }\n  done: { type: end }\n`;
-    const { issues } = loadTaskLibrary([{ path: 'tasks/t.yaml', text }, { path: 'tasks/caller.yaml', text: caller }], kb);
+    const { issues } = loadTaskLibrary(
+      [
+        { path: 'tasks/t.yaml', text },
+        { path: 'tasks/caller.yaml', text: caller },
+      ],
+      kb,
+    );
     expect(issues.map((i) => i.code)).toEqual(['invalid_shape']);
   });
 
@@ -171,15 +177,20 @@ describe('YAML traps get one right message, not a cascade', () => {
       robots: { path: 'robots.yaml', text: 'arm: { concepts: [Arm], location: Intake, locations: [Intake, Booth] }\n' },
       concepts: { path: 'concepts.yaml', text: 'Arm: { parents: [Robot, GrabSkill] }\n' },
     });
-    expect(r.ok ? [] : r.issues.map(formatIssue)).toEqual(['locations.yaml:4: YAML syntax error: a tab where YAML needs spaces: indent with spaces only (Tabs are not allowed as indentation) [yaml_syntax]']);
+    expect(r.ok ? [] : r.issues.map(formatIssue)).toEqual([
+      'locations.yaml:4: YAML syntax error: a tab where YAML needs spaces: indent with spaces only (Tabs are not allowed as indentation) [yaml_syntax]',
+    ]);
   });
 });
 
 describe('planning says which requirement no robot meets', () => {
-  it("no_capable_robots names the segment, its nodes and the robots that came closest", async () => {
-    const text = task('      part: { type: object, concepts: [Bracket] }\n', `  a: { type: robot, skill: grab, location: Intake, inputs: { object: part }, next: b }
+  it('no_capable_robots names the segment, its nodes and the robots that came closest', async () => {
+    const text = task(
+      '      part: { type: object, concepts: [Bracket] }\n',
+      `  a: { type: robot, skill: grab, location: Intake, inputs: { object: part }, next: b }
   b: { type: robot, skill: press, location: Booth, inputs: { object: part }, next: done }
-`);
+`,
+    );
     const { library } = loadTaskLibrary([{ path: 'tasks/t.yaml', text }], kb);
     const r = await planTask({ kb, library, oracle: modelOracle(kb) }, { task: 't', args: { part: 'bracket1' } });
     expect(r.ok).toBe(false);

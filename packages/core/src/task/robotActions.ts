@@ -37,7 +37,9 @@ export interface ActionContext {
   readonly inputs: Readonly<Record<string, PropertyValue>>;
 }
 
-export type EffectResult = { readonly ok: true; readonly changes: readonly KbChange[] } | { readonly ok: false; readonly code: string; readonly message: string };
+export type EffectResult =
+  | { readonly ok: true; readonly changes: readonly KbChange[] }
+  | { readonly ok: false; readonly code: string; readonly message: string };
 
 /**
  * The typed schema of a robot node per skill (thesis §4.5.2, Fig. 53): its inputs besides the
@@ -56,7 +58,13 @@ export interface RobotActionSpec {
   effect(ctx: ActionContext): EffectResult;
 }
 
-const input = (type: ActionInputType, required: boolean, label: [en: string, de: string], help: [en: string, de: string], protocolName?: string): ActionInputSpec => ({
+const input = (
+  type: ActionInputType,
+  required: boolean,
+  label: [en: string, de: string],
+  help: [en: string, de: string],
+  protocolName?: string,
+): ActionInputSpec => ({
   type,
   required,
   description: help[0],
@@ -64,7 +72,8 @@ const input = (type: ActionInputType, required: boolean, label: [en: string, de:
   help: localized(...help),
   ...(protocolName ? { protocolName } : {}),
 });
-const object = (): ActionInputSpec => input('object', true, ['Object', 'Objekt'], ['the object to act on', 'das Objekt, an dem gearbeitet wird']);
+const object = (): ActionInputSpec =>
+  input('object', true, ['Object', 'Objekt'], ['the object to act on', 'das Objekt, an dem gearbeitet wird']);
 const okChanges = (changes: KbChange[]): EffectResult => ({ ok: true, changes });
 const set = (kb: KnowledgeBase, instance: string, property: string, after: PropertyValue): KbChange => {
   const inst = kb.getInstance(instance);
@@ -95,10 +104,19 @@ export function whereIs(kb: KnowledgeBase, id: string): string | undefined {
 /** The skill's own precondition shared by all object actions: the object exists, is manipulable this way and is there. */
 function objectAt(ctx: ActionContext, capability: string, needPresence: boolean): EffectResult | string {
   const id = ctx.inputs[OBJECT_INPUT];
-  if (typeof id !== 'string' || !ctx.kb.getInstance(id)) return { ok: false, code: 'unknown_object', message: `${capability}: no object '${String(id)}' in the knowledge base` };
+  if (typeof id !== 'string' || !ctx.kb.getInstance(id))
+    return {
+      ok: false,
+      code: 'unknown_object',
+      message: `${capability}: no object '${String(id)}' in the knowledge base`,
+    };
   const needed = capabilitySpec(capability)?.entityConcept;
   if (needed && !ctx.kb.isA(id, needed)) {
-    return { ok: false, code: 'not_manipulable', message: `'${id}' is not a ${needed}, so it cannot be ${pastTense(capability)}` };
+    return {
+      ok: false,
+      code: 'not_manipulable',
+      message: `'${id}' is not a ${needed}, so it cannot be ${pastTense(capability)}`,
+    };
   }
   if (needPresence) {
     const at = whereIs(ctx.kb, id);
@@ -114,7 +132,15 @@ export const OBJECT_INPUT = 'object';
 
 /** "pressed", "cut": how messages say that a skill was applied. */
 export function pastTense(capability: string): string {
-  const irregular: Record<string, string> = { grab: 'grabbed', cut: 'cut', store: 'stored', place: 'placed', engrave: 'engraved', glue: 'glued', magnetize: 'magnetized' };
+  const irregular: Record<string, string> = {
+    grab: 'grabbed',
+    cut: 'cut',
+    store: 'stored',
+    place: 'placed',
+    engrave: 'engraved',
+    glue: 'glued',
+    magnetize: 'magnetized',
+  };
   return irregular[capability] ?? `${capability}ed`;
 }
 
@@ -124,7 +150,12 @@ interface ObjectActionOptions {
   readonly limits?: ActionLimit[];
 }
 
-function objectAction(capability: string, effectText: string, effect: (ctx: ActionContext, id: string) => KbChange[], options: ObjectActionOptions = {}): RobotActionSpec {
+function objectAction(
+  capability: string,
+  effectText: string,
+  effect: (ctx: ActionContext, id: string) => KbChange[],
+  options: ObjectActionOptions = {},
+): RobotActionSpec {
   return {
     capability: capability as Capability,
     inputs: { object: object(), ...options.inputs },
@@ -140,7 +171,9 @@ function objectAction(capability: string, effectText: string, effect: (ctx: Acti
 
 const attach = (ctx: ActionContext, id: string): KbChange[] => {
   const to = ctx.inputs['to'];
-  return typeof to === 'string' ? [set(ctx.kb, id, 'attached_to', to), set(ctx.kb, id, 'location', ctx.location)] : [set(ctx.kb, id, 'location', ctx.location)];
+  return typeof to === 'string'
+    ? [set(ctx.kb, id, 'attached_to', to), set(ctx.kb, id, 'location', ctx.location)]
+    : [set(ctx.kb, id, 'location', ctx.location)];
 };
 
 const SPECS: readonly RobotActionSpec[] = [
@@ -165,24 +198,74 @@ const SPECS: readonly RobotActionSpec[] = [
     },
     { outcomes: ['success', 'not_found', 'error'], limits: ['payload', 'gripper'] },
   ),
-  objectAction('store', 'the object is on board the robot and travels with it', (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)], { limits: ['payload'] }),
-  objectAction('place', 'the object lies at the location', (ctx, id) => [set(ctx.kb, id, 'location', ctx.location)], { limits: ['payload'] }),
-  objectAction('paint', 'the object has the colour (its `colour` property)', (ctx, id) => [set(ctx.kb, id, 'colour', ctx.inputs['colour'] ?? null)], {
-    inputs: { colour: input('colour', true, ['Colour', 'Farbe'], ['the colour to paint', 'die Farbe, in der lackiert wird']) },
+  objectAction(
+    'store',
+    'the object is on board the robot and travels with it',
+    (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)],
+    { limits: ['payload'] },
+  ),
+  objectAction('place', 'the object lies at the location', (ctx, id) => [set(ctx.kb, id, 'location', ctx.location)], {
+    limits: ['payload'],
   }),
-  objectAction('glue', 'the object is `attached_to` the part given as `to`, at the location', attach, { inputs: { to: input('object', false, ['Glue to', 'Kleben an'], ['the part to glue it to', 'das Teil, an das es geklebt wird']) } }),
-  objectAction('screw', 'the object is `attached_to` the part given as `to`, at the location', attach, { inputs: { to: input('object', false, ['Screw to', 'Schrauben an'], ['the part to screw it to', 'das Teil, an das es geschraubt wird']) } }),
+  objectAction(
+    'paint',
+    'the object has the colour (its `colour` property)',
+    (ctx, id) => [set(ctx.kb, id, 'colour', ctx.inputs['colour'] ?? null)],
+    {
+      inputs: {
+        colour: input('colour', true, ['Colour', 'Farbe'], ['the colour to paint', 'die Farbe, in der lackiert wird']),
+      },
+    },
+  ),
+  objectAction('glue', 'the object is `attached_to` the part given as `to`, at the location', attach, {
+    inputs: {
+      to: input(
+        'object',
+        false,
+        ['Glue to', 'Kleben an'],
+        ['the part to glue it to', 'das Teil, an das es geklebt wird'],
+      ),
+    },
+  }),
+  objectAction('screw', 'the object is `attached_to` the part given as `to`, at the location', attach, {
+    inputs: {
+      to: input(
+        'object',
+        false,
+        ['Screw to', 'Schrauben an'],
+        ['the part to screw it to', 'das Teil, an das es geschraubt wird'],
+      ),
+    },
+  }),
   objectAction('inspect', 'nothing; the outcome `defect` says the object failed', () => [], {
-    inputs: { for: input('string', false, ['Inspect for', 'Prüfen auf'], ['what to inspect for, e.g. scratches', 'worauf geprüft wird, z. B. Kratzer'], 'criteria') },
+    inputs: {
+      for: input(
+        'string',
+        false,
+        ['Inspect for', 'Prüfen auf'],
+        ['what to inspect for, e.g. scratches', 'worauf geprüft wird, z. B. Kratzer'],
+        'criteria',
+      ),
+    },
     outcomes: ['success', 'defect', 'error'],
   }),
-  objectAction('magnetize', 'the object hangs on the robot (as after grab)', (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)], { limits: ['payload'] }),
+  objectAction(
+    'magnetize',
+    'the object hangs on the robot (as after grab)',
+    (ctx, id) => [set(ctx.kb, id, 'location', ctx.robot)],
+    { limits: ['payload'] },
+  ),
   objectAction('press', 'nothing the model records', () => []),
   objectAction('drill', 'nothing the model records', () => []),
   objectAction('cut', 'nothing the model records', () => []),
-  objectAction('engrave', 'the object has the text as its `engraving` property', (ctx, id) => [set(ctx.kb, id, 'engraving', ctx.inputs['text'] ?? null)], {
-    inputs: { text: input('string', true, ['Text', 'Text'], ['the text to engrave', 'der Text, der graviert wird']) },
-  }),
+  objectAction(
+    'engrave',
+    'the object has the text as its `engraving` property',
+    (ctx, id) => [set(ctx.kb, id, 'engraving', ctx.inputs['text'] ?? null)],
+    {
+      inputs: { text: input('string', true, ['Text', 'Text'], ['the text to engrave', 'der Text, der graviert wird']) },
+    },
+  ),
 ];
 
 const BY_CAPABILITY = new Map<string, RobotActionSpec>(SPECS.map((s) => [s.capability, s]));

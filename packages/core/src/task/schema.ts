@@ -12,7 +12,10 @@ export { parameterSchema } from './kinds/entry.ts';
 type KindSchema = (typeof NODE_KINDS)[NodeType]['schema'];
 
 /** One node of a task file, any kind (discriminated by `type`). */
-export const taskNodeSchema = z.discriminatedUnion('type', NODE_KIND_LIST.map((k) => k.schema) as unknown as [KindSchema, ...KindSchema[]]);
+export const taskNodeSchema = z.discriminatedUnion(
+  'type',
+  NODE_KIND_LIST.map((k) => k.schema) as unknown as [KindSchema, ...KindSchema[]],
+);
 
 /** A whole task file. */
 export const taskFileSchema = z

@@ -15,7 +15,13 @@ import {
 import { isLocationVariable, type LocationId, type LocationTerm, type LocationVariable, type TaskId } from '../ids.ts';
 import type { KbChange, KnowledgeBase } from '../kb/knowledgeBase.ts';
 import type { PropertyValue } from '../kb/values.ts';
-import { aggregate, simpleRequirement, type RobotRequirement, type SimpleRequirement, type TaskRequirement } from '../requirements.ts';
+import {
+  aggregate,
+  simpleRequirement,
+  type RobotRequirement,
+  type SimpleRequirement,
+  type TaskRequirement,
+} from '../requirements.ts';
 import type { ArgumentIssue } from './argumentIssue.ts';
 import { bindArguments, type InitializedTask } from './initialize.ts';
 import type { TaskLibrary } from './library.ts';
@@ -165,7 +171,9 @@ export interface SimulationProblem {
   readonly visits?: readonly NodeVisit[];
 }
 
-export type SimulationOutcome = { readonly kind: 'variant'; readonly variant: ExecutionVariant } | { readonly kind: 'problem'; readonly problem: SimulationProblem };
+export type SimulationOutcome =
+  | { readonly kind: 'variant'; readonly variant: ExecutionVariant }
+  | { readonly kind: 'problem'; readonly problem: SimulationProblem };
 
 export interface SimulationOptions {
   /** Steps one path may take before it is declared a probable endless loop. */
@@ -248,7 +256,12 @@ class Abort {
 }
 
 /** Lazily enumerates the execution variants (and failing paths) of an initialized task. */
-export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init: InitializedTask, options: SimulationOptions = {}): Generator<SimulationOutcome> {
+export function* simulateVariants(
+  library: TaskLibrary,
+  kb: KnowledgeBase,
+  init: InitializedTask,
+  options: SimulationOptions = {},
+): Generator<SimulationOutcome> {
   const opts = { ...DEFAULTS, ...options };
   const entry = entryOf(init.task);
   if (!entry) return;
@@ -284,7 +297,11 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
       for (;;) {
         total++;
         state.steps++;
-        if (state.steps > opts.maxStepsPerPath || total > opts.maxTotalSteps || (started !== undefined && opts.timeBudgetMs !== undefined && opts.now!() - started > opts.timeBudgetMs)) {
+        if (
+          state.steps > opts.maxStepsPerPath ||
+          total > opts.maxTotalSteps ||
+          (started !== undefined && opts.timeBudgetMs !== undefined && opts.now!() - started > opts.timeBudgetMs)
+        ) {
           const hottest = [...state.visits].sort((a, b) => b[1] - a[1])[0];
           throw new Abort({
             code: 'probable_endless_loop',
@@ -305,14 +322,27 @@ export function* simulateVariants(library: TaskLibrary, kb: KnowledgeBase, init:
       }
     } catch (e) {
       if (!(e instanceof Abort)) throw e;
-      yield { kind: 'problem', problem: { ...e.problem, choices: [...state.choices], actions: state.segments.flatMap((g) => g.actions), visits: visitsOf(state) } };
+      yield {
+        kind: 'problem',
+        problem: {
+          ...e.problem,
+          choices: [...state.choices],
+          actions: state.segments.flatMap((g) => g.actions),
+          visits: visitsOf(state),
+        },
+      };
       if (e.problem.code === 'probable_endless_loop' && total > opts.maxTotalSteps) return;
     }
   }
 }
 
 /** Collects every variant and problem (tests and small tasks; the planner uses the generator). */
-export function simulateAll(library: TaskLibrary, kb: KnowledgeBase, init: InitializedTask, options: SimulationOptions = {}): { variants: ExecutionVariant[]; problems: SimulationProblem[] } {
+export function simulateAll(
+  library: TaskLibrary,
+  kb: KnowledgeBase,
+  init: InitializedTask,
+  options: SimulationOptions = {},
+): { variants: ExecutionVariant[]; problems: SimulationProblem[] } {
   const variants: ExecutionVariant[] = [];
   const problems: SimulationProblem[] = [];
   for (const o of simulateVariants(library, kb, init, options)) {
@@ -322,7 +352,14 @@ export function simulateAll(library: TaskLibrary, kb: KnowledgeBase, init: Initi
   return { variants, problems };
 }
 
-function frame(task: TaskDefinition, prefix: string, vars: Map<string, Value>, aliases: Map<string, LocationVariable>, returnTo?: NodeId, onError?: NodeId): Frame {
+function frame(
+  task: TaskDefinition,
+  prefix: string,
+  vars: Map<string, Value>,
+  aliases: Map<string, LocationVariable>,
+  returnTo?: NodeId,
+  onError?: NodeId,
+): Frame {
   return {
     task,
     byId: new Map(task.nodes.map((n) => [n.id as string, n])),
@@ -415,7 +452,13 @@ type StepOptions = typeof DEFAULTS & { outcomes?: ReadonlyMap<string, string> };
 function step(s: State, library: TaskLibrary, opts: StepOptions): 'continue' | 'end' | State[] {
   const f = top(s);
   const node = f.byId.get(s.at);
-  if (!node) throw new Abort({ code: 'dangling_transition', message: `no node '${s.at}' in task '${f.task.id}'`, task: f.task.id, node: s.at });
+  if (!node)
+    throw new Abort({
+      code: 'dangling_transition',
+      message: `no node '${s.at}' in task '${f.task.id}'`,
+      task: f.task.id,
+      node: s.at,
+    });
   const v = visit(s, f.task.id, f.prefix, node);
   const result = kindOf(node).step(node, new PathStep(s, f, node, qualify(f, node.id), v, library, opts));
   return typeof result === 'string' ? result : (result as readonly SimulationPath[] as unknown as State[]);
@@ -463,7 +506,8 @@ class PathStep implements StepContext {
     const ast = parseCached(source);
     if (!ast.ok) return this.abort('invalid_expression', `${what}: ${ast.message}`);
     const r = evaluate(ast.ast, this.#environment());
-    if (!r.ok) return this.abort('evaluation_failed', `${what} '${source}': ${r.issues.map((i) => i.message).join('; ')}`);
+    if (!r.ok)
+      return this.abort('evaluation_failed', `${what} '${source}': ${r.issues.map((i) => i.message).join('; ')}`);
     return r.value;
   }
 
@@ -490,7 +534,11 @@ class PathStep implements StepContext {
     const en = render(template, env, spokenFormat(kb, 'en'));
     if (en === undefined) return undefined;
     const out: Record<string, string> = { en };
-    const tasks = (kb.vocabulary as { readonly tasks?: ReadonlyMap<string, { readonly say?: ReadonlyMap<string, Readonly<Record<string, string>>> }> }).tasks;
+    const tasks = (
+      kb.vocabulary as {
+        readonly tasks?: ReadonlyMap<string, { readonly say?: ReadonlyMap<string, Readonly<Record<string, string>>> }>;
+      }
+    ).tasks;
     const more = tasks?.get(this.taskId)?.say?.get(this.node.id);
     for (const [lang, text] of Object.entries(more ?? {})) {
       if (lang === 'en') continue;
@@ -553,8 +601,10 @@ class PathStep implements StepContext {
       });
     }
     const r = evaluate(ast.ast, env);
-    if (!r.ok) return this.abort('evaluation_failed', `condition '${condition}': ${r.issues.map((i) => i.message).join('; ')}`);
-    if (typeof r.value !== 'boolean') return this.abort('type_mismatch', `condition '${condition}' is ${JSON.stringify(r.value)}, not true or false`);
+    if (!r.ok)
+      return this.abort('evaluation_failed', `condition '${condition}': ${r.issues.map((i) => i.message).join('; ')}`);
+    if (typeof r.value !== 'boolean')
+      return this.abort('type_mismatch', `condition '${condition}' is ${JSON.stringify(r.value)}, not true or false`);
     return r.value;
   }
 
@@ -569,7 +619,17 @@ class PathStep implements StepContext {
       // The path itself goes on as the last branch: one copy fewer per branch point.
       const c = branch === last ? this.s : clone(this.s);
       c.choices.push({ node: q, kind: 'selector', branch, label: `branch ${branch + 1} of ${q}` });
-      c.blocks.push({ kind: 'selector', frameDepth: c.frames.length, branches: block.branches, join: block.join, qualified: q, nextBranch: 1, frontierBefore: [], firstSegment: c.current, collected: [] });
+      c.blocks.push({
+        kind: 'selector',
+        frameDepth: c.frames.length,
+        branches: block.branches,
+        join: block.join,
+        qualified: q,
+        nextBranch: 1,
+        frontierBefore: [],
+        firstSegment: c.current,
+        collected: [],
+      });
       c.at = b;
       return c as unknown as SimulationPath;
     });
@@ -578,18 +638,38 @@ class PathStep implements StepContext {
   forkBranches(block: NodeBlock): 'continue' {
     const s = this.s;
     if (block.branches.length === 0) return this.goTo(block.join);
-    s.blocks.push({ kind: 'parallel', frameDepth: s.frames.length, branches: block.branches, join: block.join, qualified: this.qualified, nextBranch: 1, frontierBefore: [...s.frontier], firstSegment: s.current, collected: [] });
+    s.blocks.push({
+      kind: 'parallel',
+      frameDepth: s.frames.length,
+      branches: block.branches,
+      join: block.join,
+      qualified: this.qualified,
+      nextBranch: 1,
+      frontierBefore: [...s.frontier],
+      firstSegment: s.current,
+      collected: [],
+    });
     s.at = block.branches[0]!;
     return 'continue';
   }
 
-  enterTask(callee: TaskDefinition, args: Readonly<Record<string, Value>>, aliases: ReadonlyMap<string, LocationVariable>, returnTo: NodeId, onError?: NodeId): 'continue' {
+  enterTask(
+    callee: TaskDefinition,
+    args: Readonly<Record<string, Value>>,
+    aliases: ReadonlyMap<string, LocationVariable>,
+    returnTo: NodeId,
+    onError?: NodeId,
+  ): 'continue' {
     const entry = entryOf(callee);
     if (!entry) return this.abort('unknown_task', `task '${callee.id}' has no entry node`);
     const params = entry.parameters.filter((p) => !aliases.has(p.name));
     const bound = bindArguments(params, args, this.s.kb);
     if (!bound.ok) {
-      return this.abort('invalid_subtask_arguments', `call of '${callee.id}': ${bound.issues.map((i) => i.message).join('; ')}`, { argumentIssues: bound.issues });
+      return this.abort(
+        'invalid_subtask_arguments',
+        `call of '${callee.id}': ${bound.issues.map((i) => i.message).join('; ')}`,
+        { argumentIssues: bound.issues },
+      );
     }
     const s = this.s;
     s.callCount++;
@@ -661,7 +741,10 @@ class PathStep implements StepContext {
 function segmentRobot(s: State): string {
   const id = `⟨robot of segment ${s.current}⟩`;
   if (!s.kb.getInstance(id)) {
-    s.kb.applyChange({ type: 'instance_add', instance: { id: id as never, concepts: ['Robot' as never], properties: {}, name: id, synonyms: [] } });
+    s.kb.applyChange({
+      type: 'instance_add',
+      instance: { id: id as never, concepts: ['Robot' as never], properties: {}, name: id, synonyms: [] },
+    });
   }
   return id;
 }
@@ -690,17 +773,34 @@ function bindOpen(s: State, variable: LocationVariable, location: LocationId): v
 }
 
 /** The first `a == b` / `a != b` in `ast` comparing an open location variable with a known location. */
-function undecidedComparison(ast: Expr, env: ExprEnv, s: State): { variable: LocationVariable; location: LocationId } | undefined {
+function undecidedComparison(
+  ast: Expr,
+  env: ExprEnv,
+  s: State,
+): { variable: LocationVariable; location: LocationId } | undefined {
   let found: { variable: LocationVariable; location: LocationId } | undefined;
   const visit = (e: Expr): void => {
     if (found) return;
     if (e.kind === 'binary' && (e.operator === '==' || e.operator === '!=')) {
       const l = evaluate(e.left, env);
       const r = evaluate(e.right, env);
-      if (l.ok && r.ok && isRef(l.value) && isRef(r.value) && l.value.ref === 'location' && r.value.ref === 'location') {
+      if (
+        l.ok &&
+        r.ok &&
+        isRef(l.value) &&
+        isRef(r.value) &&
+        l.value.ref === 'location' &&
+        r.value.ref === 'location'
+      ) {
         const [a, b] = [l.value.id, r.value.id];
-        const open = isLocationVariable(a) && !isLocationVariable(b) ? { variable: a, location: b } : isLocationVariable(b) && !isLocationVariable(a) ? { variable: b, location: a } : undefined;
-        if (open && !s.excluded.get(open.variable)?.has(open.location as LocationId)) found = open as { variable: LocationVariable; location: LocationId };
+        const open =
+          isLocationVariable(a) && !isLocationVariable(b)
+            ? { variable: a, location: b }
+            : isLocationVariable(b) && !isLocationVariable(a)
+              ? { variable: b, location: a }
+              : undefined;
+        if (open && !s.excluded.get(open.variable)?.has(open.location as LocationId))
+          found = open as { variable: LocationVariable; location: LocationId };
       }
     }
     for (const child of childrenOf(e)) visit(child);
@@ -708,7 +808,6 @@ function undecidedComparison(ast: Expr, env: ExprEnv, s: State): { variable: Loc
   visit(ast);
   return found;
 }
-
 
 /** Open location variables appear in expressions as location references whose id is `$name`. */
 function makeEnv(s: State, f: Frame): ExprEnv {
@@ -807,20 +906,32 @@ class Interner {
   action(a: PlannedAction, location: LocationTerm, segment: number): PlannedAction {
     if (a.location === location && a.segment === segment) return a;
     let byPlace = this.#actions.get(a);
-    if (!byPlace) { byPlace = new Map(); this.#actions.set(a, byPlace); }
+    if (!byPlace) {
+      byPlace = new Map();
+      this.#actions.set(a, byPlace);
+    }
     const key = `${segment}\u0000${location}`;
     let out = byPlace.get(key);
-    if (!out) { out = { ...a, location, segment }; byPlace.set(key, out); }
+    if (!out) {
+      out = { ...a, location, segment };
+      byPlace.set(key, out);
+    }
     return out;
   }
 
   segment(index: number, actions: PlannedAction[], parallelGroup: string | undefined): RobotSegment {
     const head = `${index}\u0000${parallelGroup ?? ''}`;
     let node: Trie | undefined = this.#segments.get(head);
-    if (!node) { node = { next: new Map() }; this.#segments.set(head, node); }
+    if (!node) {
+      node = { next: new Map() };
+      this.#segments.set(head, node);
+    }
     for (const a of actions) {
       let child: Trie | undefined = node.next.get(a);
-      if (!child) { child = { next: new Map() }; node.next.set(a, child); }
+      if (!child) {
+        child = { next: new Map() };
+        node.next.set(a, child);
+      }
       node = child;
     }
     node.segment ??= {

@@ -42,7 +42,13 @@ export interface SkillInfo {
 }
 
 /** Expression type of each kind of robot-node input. */
-export const INPUT_EXPR_TYPE: Readonly<Record<ActionInputType, ExprType>> = { object: 'instance', location: 'location', string: 'string', number: 'number', colour: 'string' };
+export const INPUT_EXPR_TYPE: Readonly<Record<ActionInputType, ExprType>> = {
+  object: 'instance',
+  location: 'location',
+  string: 'string',
+  number: 'number',
+  colour: 'string',
+};
 
 const OUTCOME_LABELS: Readonly<Record<string, LocalizedText>> = {
   success: localized('success', 'Erfolg'),
@@ -67,7 +73,14 @@ const CATALOGUE: readonly SkillInfo[] = CAPABILITIES.flatMap((c): SkillInfo[] =>
       help: c.help,
       skillConcept: c.skillConcept,
       objectConcept: c.entityConcept,
-      inputs: Object.entries(spec.inputs).map(([name, i]) => ({ name, type: i.type, expects: INPUT_EXPR_TYPE[i.type], required: i.required, label: i.label, description: i.help })),
+      inputs: Object.entries(spec.inputs).map(([name, i]) => ({
+        name,
+        type: i.type,
+        expects: INPUT_EXPR_TYPE[i.type],
+        required: i.required,
+        label: i.label,
+        description: i.help,
+      })),
       outcomes: spec.outcomes.map((id, index) => ({ id, label: outcomeLabel(id), success: index === 0 })),
     },
   ];

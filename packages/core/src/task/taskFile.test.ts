@@ -49,31 +49,75 @@ describe('task file data', () => {
   });
 
   it('names the node and the path of every shape problem', () => {
-    const r = taskFromFileData({ id: 'x', nodes: { a: { type: 'robot', skill: 'grab', colour: 'red' }, b: { type: 'teleport' }, c: { type: 'end' } } });
-    expect(taskFromFileData({ id: 'x', nodes: { a: { type: 'selektor', branches: ['b'], next: 'b' }, b: {} } })).toMatchObject({
+    const r = taskFromFileData({
+      id: 'x',
+      nodes: { a: { type: 'robot', skill: 'grab', colour: 'red' }, b: { type: 'teleport' }, c: { type: 'end' } },
+    });
+    expect(
+      taskFromFileData({ id: 'x', nodes: { a: { type: 'selektor', branches: ['b'], next: 'b' }, b: {} } }),
+    ).toMatchObject({
       issues: [
-        { message: "node 'a': unknown node type 'selektor' (did you mean 'selector'?) (one of entry, end, robot, turnover, interaction, computation, if, selector, parallel, call, exception, log)" },
-        { message: "node 'b': needs a type (one of entry, end, robot, turnover, interaction, computation, if, selector, parallel, call, exception, log)" },
+        {
+          message:
+            "node 'a': unknown node type 'selektor' (did you mean 'selector'?) (one of entry, end, robot, turnover, interaction, computation, if, selector, parallel, call, exception, log)",
+        },
+        {
+          message:
+            "node 'b': needs a type (one of entry, end, robot, turnover, interaction, computation, if, selector, parallel, call, exception, log)",
+        },
       ],
     });
     expect(r).toEqual({
       ok: false,
       issues: [
-        { code: 'invalid_shape', message: "node 'a': expected string, got nothing", path: ['nodes', 'a', 'location'], severity: 'error', node: 'a' },
-        { code: 'invalid_shape', message: "node 'a': expected string, got nothing", path: ['nodes', 'a', 'next'], severity: 'error', node: 'a' },
-        { code: 'invalid_shape', message: "node 'a': unknown key 'colour'", path: ['nodes', 'a', 'colour'], severity: 'error', node: 'a' },
-        { code: 'invalid_shape', message: "node 'b': unknown node type 'teleport' (one of entry, end, robot, turnover, interaction, computation, if, selector, parallel, call, exception, log)", path: ['nodes', 'b', 'type'], severity: 'error', node: 'b' },
+        {
+          code: 'invalid_shape',
+          message: "node 'a': expected string, got nothing",
+          path: ['nodes', 'a', 'location'],
+          severity: 'error',
+          node: 'a',
+        },
+        {
+          code: 'invalid_shape',
+          message: "node 'a': expected string, got nothing",
+          path: ['nodes', 'a', 'next'],
+          severity: 'error',
+          node: 'a',
+        },
+        {
+          code: 'invalid_shape',
+          message: "node 'a': unknown key 'colour'",
+          path: ['nodes', 'a', 'colour'],
+          severity: 'error',
+          node: 'a',
+        },
+        {
+          code: 'invalid_shape',
+          message:
+            "node 'b': unknown node type 'teleport' (one of entry, end, robot, turnover, interaction, computation, if, selector, parallel, call, exception, log)",
+          path: ['nodes', 'b', 'type'],
+          severity: 'error',
+          node: 'b',
+        },
       ],
     });
-    expect(taskFromFileData({ nodes: {} })).toEqual({ ok: false, issues: [{ code: 'invalid_shape', message: 'expected string, got nothing', path: ['id'], severity: 'error' }] });
+    expect(taskFromFileData({ nodes: {} })).toEqual({
+      ok: false,
+      issues: [{ code: 'invalid_shape', message: 'expected string, got nothing', path: ['id'], severity: 'error' }],
+    });
   });
 
   it('never throws, whatever arrives', () => {
     fc.assert(
-      fc.property(fc.oneof(fc.anything(), fc.record({ id: fc.string(), nodes: fc.dictionary(fc.string(), fc.anything()) })), (data) => {
-        const r = taskFromFileData(data);
-        if (!r.ok) for (const i of r.issues) expect(i).toMatchObject({ code: 'invalid_shape', message: expect.any(String), path: expect.any(Array) });
-      }),
+      fc.property(
+        fc.oneof(fc.anything(), fc.record({ id: fc.string(), nodes: fc.dictionary(fc.string(), fc.anything()) })),
+        (data) => {
+          const r = taskFromFileData(data);
+          if (!r.ok)
+            for (const i of r.issues)
+              expect(i).toMatchObject({ code: 'invalid_shape', message: expect.any(String), path: expect.any(Array) });
+        },
+      ),
       { numRuns: 500 },
     );
   });

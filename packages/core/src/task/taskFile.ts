@@ -27,7 +27,15 @@ export function loadTaskFile(file: SourceFile): { ok: true; value: LoadedTask } 
       ok: false,
       issues: r.issues.map((i) => {
         const line = i.path ? parsed.parsed.lineOf(i.path) : undefined;
-        return { code: i.code, message: i.message, file: file.path, ...(line !== undefined ? { line } : {}), ...(i.path ? { path: i.path } : {}), ...(i.severity ? { severity: i.severity } : {}), ...(i.node !== undefined ? { node: i.node } : {}) };
+        return {
+          code: i.code,
+          message: i.message,
+          file: file.path,
+          ...(line !== undefined ? { line } : {}),
+          ...(i.path ? { path: i.path } : {}),
+          ...(i.severity ? { severity: i.severity } : {}),
+          ...(i.node !== undefined ? { node: i.node } : {}),
+        };
       }),
     };
   }
@@ -49,8 +57,15 @@ export function taskFromFileData(data: unknown): Result<TaskDefinition, TaskIssu
       ok: false,
       issues: shape.problems.map((p): TaskIssue => {
         const node = p.path[0] === 'nodes' && typeof p.path[1] === 'string' ? p.path[1] : undefined;
-        const message = node !== undefined && p.path.length === 3 && p.path[2] === 'type' ? unknownType(data, node) : p.message;
-        return { code: 'invalid_shape', message: `${node !== undefined ? `node '${node}': ` : ''}${message}`, path: p.path, severity: 'error', ...(node !== undefined ? { node } : {}) };
+        const message =
+          node !== undefined && p.path.length === 3 && p.path[2] === 'type' ? unknownType(data, node) : p.message;
+        return {
+          code: 'invalid_shape',
+          message: `${node !== undefined ? `node '${node}': ` : ''}${message}`,
+          path: p.path,
+          severity: 'error',
+          ...(node !== undefined ? { node } : {}),
+        };
       }),
     };
   }

@@ -8,7 +8,12 @@ import type { TaskLibrary } from './library.ts';
 import { loadTaskLibrary } from './loadTaskLibrary.ts';
 import { simulateAll, type SimulationOptions } from './simulate.ts';
 
-export function kbOf(files: { concepts?: string; instances?: string; locations?: string; robots?: string }): KnowledgeBase {
+export function kbOf(files: {
+  concepts?: string;
+  instances?: string;
+  locations?: string;
+  robots?: string;
+}): KnowledgeBase {
   const sources: Record<string, { path: string; text: string }> = {};
   for (const [k, text] of Object.entries(files)) sources[k] = { path: `${k}.yaml`, text };
   const r = loadKnowledgeBase(sources);
@@ -27,7 +32,13 @@ export function libraryOf(kb: KnowledgeBase, tasks: Record<string, string>, allo
 }
 
 /** Sorted, readable task requirements of every variant: compare against the thesis's sets. */
-export function requirementsOf(kb: KnowledgeBase, library: TaskLibrary, task: string, args: Record<string, ArgumentValue>, options?: SimulationOptions): string[][] {
+export function requirementsOf(
+  kb: KnowledgeBase,
+  library: TaskLibrary,
+  task: string,
+  args: Record<string, ArgumentValue>,
+  options?: SimulationOptions,
+): string[][] {
   const init = initializeTask(library, kb, { task, args });
   if (!init.ok) throw new Error(JSON.stringify(init.issues));
   const { variants, problems } = simulateAll(library, kb, init.value, options);
@@ -39,7 +50,9 @@ export function requirementsOf(kb: KnowledgeBase, library: TaskLibrary, task: st
 export function canonical(tr: TaskRequirement): string[] {
   return tr.map((rr) =>
     formatRobotRequirement(
-      [...rr].sort((a, b) => a.capability.localeCompare(b.capability)).map((sr) => ({ ...sr, locations: new Set([...sr.locations].sort()) })),
+      [...rr]
+        .sort((a, b) => a.capability.localeCompare(b.capability))
+        .map((sr) => ({ ...sr, locations: new Set([...sr.locations].sort()) })),
     ),
   );
 }

@@ -115,7 +115,10 @@ nodes:
   });
 
   it('has one task requirement per path, as in §4.5.5', () => {
-    expect(requirementsOf(kb, lib, 'red_or_green', {})).toEqual([['{(grab, {bench}), (screw, {bench})}'], ['{(press, {bench})}']]);
+    expect(requirementsOf(kb, lib, 'red_or_green', {})).toEqual([
+      ['{(grab, {bench}), (screw, {bench})}'],
+      ['{(press, {bench})}'],
+    ]);
   });
 
   it('is a complex-dependency (CD) task', () => {
@@ -232,11 +235,21 @@ nodes:
     expect(problems).toEqual([]);
     expect(variants).toHaveLength(1);
     expect(variants[0]!.actions.map((a) => a.key)).toEqual([
-      'bring_first:go', 'bring_first:pick', 'bring_first:load', 'bring_first:drive', 'bring_first:unload',
-      'bring_second:go', 'bring_second:pick', 'bring_second:load', 'bring_second:drive', 'bring_second:unload',
+      'bring_first:go',
+      'bring_first:pick',
+      'bring_first:load',
+      'bring_first:drive',
+      'bring_first:unload',
+      'bring_second:go',
+      'bring_second:pick',
+      'bring_second:load',
+      'bring_second:drive',
+      'bring_second:unload',
     ]);
     // No turnover: one robot does both (one robot requirement, Algorithm 1 over both calls).
-    expect(canonical(variants[0]!.requirement)).toEqual(['{(grab, {Storage, bench}), (move, {Storage, bench}), (store, {Storage})}']);
+    expect(canonical(variants[0]!.requirement)).toEqual([
+      '{(grab, {Storage, bench}), (move, {Storage, bench}), (store, {Storage})}',
+    ]);
     expect(variants[0]!.finalKb.getProperty('ball', 'location')).toBe('bench');
     expect(variants[0]!.finalKb.getProperty('screw', 'location')).toBe('bench');
   });
@@ -316,7 +329,12 @@ nodes:
     expect(init.ok).toBe(false);
     if (init.ok) return;
     expect(init.issues).toEqual([
-      expect.objectContaining({ code: 'constraint_violated', parameter: 'object', given: 'stone', message: "'stone' cannot be used as the object: it is not a PaintableEntity" }),
+      expect.objectContaining({
+        code: 'constraint_violated',
+        parameter: 'object',
+        given: 'stone',
+        message: "'stone' cannot be used as the object: it is not a PaintableEntity",
+      }),
     ]);
   });
 });

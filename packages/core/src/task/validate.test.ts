@@ -6,9 +6,11 @@ import { simulateAll } from './simulate.ts';
 import { kbOf, libraryOf } from './testing.ts';
 
 const kb = kbOf({
-  concepts: 'Box: { parents: [Object, GraspableEntity, StorableEntity] }\nBall: { parents: [Object, PaintableEntity] }\n',
+  concepts:
+    'Box: { parents: [Object, GraspableEntity, StorableEntity] }\nBall: { parents: [Object, PaintableEntity] }\n',
   locations: 'Storage: {}\nbench: {}\n',
-  instances: 'box: { concepts: [Box], properties: { location: Storage } }\nball: { concepts: [Ball], properties: { location: bench } }\n',
+  instances:
+    'box: { concepts: [Box], properties: { location: Storage } }\nball: { concepts: [Ball], properties: { location: bench } }\n',
 });
 
 function problems(tasks: Record<string, string>): string[] {
@@ -63,7 +65,7 @@ ${entry('a')}  a: { type: log, message: again, next: b }
     const out = problems({
       t: `id: t
 nodes:
-${entry('c', "    parameters:\n      object: { type: object, concepts: [Boxx] }\n      n: { type: number }\n")}  c: { type: computation, steps: [{ set: x, value: "n + 'a'" }, { set: y, value: "objcet.location" }], next: i }
+${entry('c', '    parameters:\n      object: { type: object, concepts: [Boxx] }\n      n: { type: number }\n')}  c: { type: computation, steps: [{ set: x, value: "n + 'a'" }, { set: y, value: "objcet.location" }], next: i }
   i: { type: if, condition: object is Sphere, then: call, else: paint }
   call: { type: call, task: move_it, args: { what: object }, next: done }
   paint: { type: robot, skill: paint, location: bench, inputs: { object: n, shade: '"red"' }, next: done }
@@ -151,10 +153,14 @@ ${entry('c')}  c: { type: computation, steps: [{ set: x, value: "1 +" }], next: 
 
   it('a file whose id does not match its name, and a duplicate id', () => {
     const t = `id: other\nnodes:\n${entry('done')}  done: { type: end }\n`;
-    expect(problems({ t })).toEqual(["tasks/t.yaml:1: task id 'other' differs from its file name 't' [task_id_mismatch]"]);
+    expect(problems({ t })).toEqual([
+      "tasks/t.yaml:1: task id 'other' differs from its file name 't' [task_id_mismatch]",
+    ]);
     // A second file claiming an id already taken is refused, naming the file that has it.
     const original = `id: t\nnodes:\n${entry('done')}  done: { type: end }\n`;
-    expect(problems({ t: original, copy: original })).toEqual(["tasks/copy.yaml:1: task id 't' is already used by tasks/t.yaml [duplicate_task]"]);
+    expect(problems({ t: original, copy: original })).toEqual([
+      "tasks/copy.yaml:1: task id 't' is already used by tasks/t.yaml [duplicate_task]",
+    ]);
   });
 });
 
@@ -173,7 +179,9 @@ ${entry('init')}  init: { type: computation, steps: [{ set: i, value: "0" }], ne
     if (!init.ok) throw new Error('init');
     const r = simulateAll(lib, kb, init.value, { maxStepsPerPath: 500 });
     expect(r.variants).toEqual([]);
-    expect(r.problems).toEqual([expect.objectContaining({ code: 'probable_endless_loop', node: expect.stringMatching(/^(loop|test)$/) })]);
+    expect(r.problems).toEqual([
+      expect.objectContaining({ code: 'probable_endless_loop', node: expect.stringMatching(/^(loop|test)$/) }),
+    ]);
   });
 
   it('reports an object that is not where the task expects it, before any robot moves', () => {
@@ -187,14 +195,21 @@ ${entry('grab', '    parameters:\n      object: { type: object }\n')}  grab: { t
     const init = initializeTask(lib, kb, { task: 'fetch', args: { object: 'ball' } });
     if (!init.ok) throw new Error('init');
     expect(simulateAll(lib, kb, init.value).problems).toEqual([
-      expect.objectContaining({ code: 'not_manipulable', node: 'grab', message: "grab at Storage: 'ball' is not a GraspableEntity, so it cannot be grabbed" }),
+      expect.objectContaining({
+        code: 'not_manipulable',
+        node: 'grab',
+        message: "grab at Storage: 'ball' is not a GraspableEntity, so it cannot be grabbed",
+      }),
     ]);
     const init2 = initializeTask(lib, kb, { task: 'fetch', args: { object: 'box' } });
     if (!init2.ok) throw new Error('init');
     const k = kb.fork();
     k.setProperty('box', 'location', 'bench');
     expect(simulateAll(lib, k, init2.value).problems).toEqual([
-      expect.objectContaining({ code: 'object_not_there', message: "grab at Storage: 'box' is at bench, not at Storage" }),
+      expect.objectContaining({
+        code: 'object_not_there',
+        message: "grab at Storage: 'box' is at bench, not at Storage",
+      }),
     ]);
   });
 
@@ -202,7 +217,7 @@ ${entry('grab', '    parameters:\n      object: { type: object }\n')}  grab: { t
     const lib = libraryOf(kb, {
       two: `id: two
 nodes:
-${entry('done', "    parameters:\n      object: { label: box, type: object, concepts: [Box] }\n      colour: { type: enum, values: [red, blue] }\n      count: { type: number }\n")}  done: { type: end }
+${entry('done', '    parameters:\n      object: { label: box, type: object, concepts: [Box] }\n      colour: { type: enum, values: [red, blue] }\n      count: { type: number }\n')}  done: { type: end }
 `,
     });
     const r = initializeTask(lib, kb, { task: 'two', args: { object: 'ball', colour: 'green', extra: 1 } });
@@ -214,7 +229,10 @@ ${entry('done', "    parameters:\n      object: { label: box, type: object, conc
       ['not_allowed_value', 'colour', "the colour must be one of red, blue, not 'green'"],
       ['missing_argument', 'count', 'the count is missing'],
     ]);
-    expect(initializeTask(lib, kb, { task: 'nope', args: {} })).toEqual({ ok: false, issues: [{ code: 'unknown_task', message: "there is no task 'nope'" }] });
+    expect(initializeTask(lib, kb, { task: 'nope', args: {} })).toEqual({
+      ok: false,
+      issues: [{ code: 'unknown_task', message: "there is no task 'nope'" }],
+    });
   });
 });
 

@@ -1,4 +1,14 @@
-import { childrenOf, freeVariables, inferType, parse, parseTemplate, referencedConcepts, referencedFunctions, type Expr, type ExprType } from '../expr/index.ts';
+import {
+  childrenOf,
+  freeVariables,
+  inferType,
+  parse,
+  parseTemplate,
+  referencedConcepts,
+  referencedFunctions,
+  type Expr,
+  type ExprType,
+} from '../expr/index.ts';
 import { guardFactsOf, narrowingByNode, type Narrowing } from './conceptFlow.ts';
 import { checkAgainstFleet } from './fleetCheck.ts';
 import { TASK_FUNCTION_NAMES, TASK_FUNCTION_TYPES } from './functions.ts';
@@ -68,8 +78,20 @@ export function validateTask(id: string, library: TaskLibrary, kb: KnowledgeBase
 export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContext): TaskIssue[] {
   const { kb, library, locate } = context;
   const issues: TaskIssue[] = [];
-  const report = (node: string | undefined, code: string, message: string, field: FieldPath = [], severity: 'error' | 'warning' = 'error', edge?: { source: string; handle: string }) => {
-    const line = locate === undefined ? undefined : node === undefined ? 1 : (locate.lineOf(node, ...field) ?? locate.lineOf(node));
+  const report = (
+    node: string | undefined,
+    code: string,
+    message: string,
+    field: FieldPath = [],
+    severity: 'error' | 'warning' = 'error',
+    edge?: { source: string; handle: string },
+  ) => {
+    const line =
+      locate === undefined
+        ? undefined
+        : node === undefined
+          ? 1
+          : (locate.lineOf(node, ...field) ?? locate.lineOf(node));
     issues.push({
       code,
       message: node === undefined ? message : `node '${node}': ${message}`,
@@ -84,17 +106,36 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
   const byId = new Map(task.nodes.map((n) => [n.id as string, n]));
   const entries = entriesOf(task);
   if (entries.length === 0) report(undefined, 'missing_entry', `task '${task.id}' has no entry node`);
-  for (const extra of entries.slice(1)) report(extra.id, 'multiple_entries', `task '${task.id}' has more than one entry node (first: '${entries[0]!.id}')`);
-  if (!task.nodes.some((n) => kindOf(n).terminates === 'end')) report(undefined, 'missing_end', `task '${task.id}' has no end node`);
+  for (const extra of entries.slice(1))
+    report(extra.id, 'multiple_entries', `task '${task.id}' has more than one entry node (first: '${entries[0]!.id}')`);
+  if (!task.nodes.some((n) => kindOf(n).terminates === 'end'))
+    report(undefined, 'missing_end', `task '${task.id}' has no end node`);
 
   // Transitions, and the ones a graph being drawn has not connected yet.
   for (const n of task.nodes) {
     for (const h of kindOf(n).handles(n)) {
       const edge = { source: n.id as string, handle: h.id };
       if (h.target === undefined) {
-        if (h.required && !h.adds) report(n.id, 'unconnected_transition', `transition '${h.name}' is not connected`, h.path, 'error', edge);
-      } else if (!byId.has(h.target)) report(n.id, 'dangling_transition', `transition '${h.name}' goes to unknown node '${h.target}'${suggest(h.target, byId.keys())}`, h.path, 'error', edge);
-      else if (isEntry(byId.get(h.target)!)) report(n.id, 'transition_to_entry', `transition '${h.name}' goes back to the entry node`, h.path, 'error', edge);
+        if (h.required && !h.adds)
+          report(n.id, 'unconnected_transition', `transition '${h.name}' is not connected`, h.path, 'error', edge);
+      } else if (!byId.has(h.target))
+        report(
+          n.id,
+          'dangling_transition',
+          `transition '${h.name}' goes to unknown node '${h.target}'${suggest(h.target, byId.keys())}`,
+          h.path,
+          'error',
+          edge,
+        );
+      else if (isEntry(byId.get(h.target)!))
+        report(
+          n.id,
+          'transition_to_entry',
+          `transition '${h.name}' goes back to the entry node`,
+          h.path,
+          'error',
+          edge,
+        );
     }
   }
 
@@ -102,10 +143,15 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
   const entry = entryOf(task);
   if (entry) {
     const reachable = reach([entry.id], byId);
-    for (const n of task.nodes) if (!reachable.has(n.id)) report(n.id, 'unreachable_node', 'cannot be reached from the entry node');
+    for (const n of task.nodes)
+      if (!reachable.has(n.id)) report(n.id, 'unreachable_node', 'cannot be reached from the entry node');
     const canEnd = nodesThatCanTerminate(task, byId);
-    if (!canEnd.has(entry.id)) report(entry.id, 'no_reachable_end', `no end node can be reached from the entry of '${task.id}'`);
-    else for (const n of task.nodes) if (reachable.has(n.id) && !canEnd.has(n.id)) report(n.id, 'no_way_to_end', 'no end or exception can be reached from here (endless loop)');
+    if (!canEnd.has(entry.id))
+      report(entry.id, 'no_reachable_end', `no end node can be reached from the entry of '${task.id}'`);
+    else
+      for (const n of task.nodes)
+        if (reachable.has(n.id) && !canEnd.has(n.id))
+          report(n.id, 'no_way_to_end', 'no end or exception can be reached from here (endless loop)');
   }
 
   // Selector and parallel branches are separate regions (§4.5.5: no transitions between paths).
@@ -114,17 +160,33 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
     if (!block) continue;
     const regions = block.branches.map((b) => (byId.has(b) ? reach([b], byId, block.join) : new Set<NodeId>()));
     regions.forEach((region, i) => {
-      if (region.has(n.id)) report(n.id, 'branch_loops_back', `branch ${i + 1} ('${block.branches[i]}') leads back to the ${n.type} itself`, ['branches', i]);
+      if (region.has(n.id))
+        report(
+          n.id,
+          'branch_loops_back',
+          `branch ${i + 1} ('${block.branches[i]}') leads back to the ${n.type} itself`,
+          ['branches', i],
+        );
       for (let j = i + 1; j < regions.length; j++) {
         const shared = [...region].find((x) => regions[j]!.has(x));
-        if (shared) report(n.id, 'cross_branch_transition', `branches ${i + 1} and ${j + 1} both reach node '${shared}'; ${n.type} branches must not be connected`, ['branches', j]);
+        if (shared)
+          report(
+            n.id,
+            'cross_branch_transition',
+            `branches ${i + 1} and ${j + 1} both reach node '${shared}'; ${n.type} branches must not be connected`,
+            ['branches', j],
+          );
       }
       // Entering a branch from outside the selector is a transition between paths as well.
       for (const inner of region) {
         for (const other of task.nodes) {
           if (other.id === n.id || region.has(other.id)) continue;
           if (transitionsOf(other).some((t) => t.target === inner)) {
-            report(other.id, 'cross_branch_transition', `transitions into branch ${i + 1} of ${n.type} '${n.id}' (node '${inner}') from outside it`);
+            report(
+              other.id,
+              'cross_branch_transition',
+              `transitions into branch ${i + 1} of ${n.type} '${n.id}' (node '${inner}') from outside it`,
+            );
           }
         }
       }
@@ -149,24 +211,35 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
 
   // What each variable is known to be: a parameter's or a find's concepts (undefined: nothing known).
   const variableConcepts = new Map<string, readonly string[] | undefined>();
-  const learn = (name: string, concepts: readonly string[] | undefined) => variableConcepts.set(name, variableConcepts.has(name) ? undefined : concepts);
-  for (const p of params) learn(p.name, p.type === 'object' ? p.concepts : p.type === 'location' ? ['Location'] : undefined);
+  const learn = (name: string, concepts: readonly string[] | undefined) =>
+    variableConcepts.set(name, variableConcepts.has(name) ? undefined : concepts);
+  for (const p of params)
+    learn(p.name, p.type === 'object' ? p.concepts : p.type === 'location' ? ['Location'] : undefined);
   for (const d of declarations) learn(d.name, d.concepts);
   const narrowing = entry ? narrowingByNode(task, byId, entry.id) : new Map<NodeId, Narrowing>();
 
   const lookup = (id: string) => (id === task.id ? task : library.get(id));
   const taskIds = () => (library.ids().includes(task.id) ? library.ids() : [...library.ids(), task.id]);
   for (const n of task.nodes) {
-    const at = (code: string, message: string, field: FieldPath = [], severity: 'error' | 'warning' = 'error') => report(n.id, code, message, field, severity);
+    const at = (code: string, message: string, field: FieldPath = [], severity: 'error' | 'warning' = 'error') =>
+      report(n.id, code, message, field, severity);
     const narrowed = narrowing.get(n.id);
     /** What the value of `e` is known to be at this node. */
-    const known = (e: Expr, inside: Narrowing = new Map()): { concepts: readonly string[]; instance?: string } | undefined => {
+    const known = (
+      e: Expr,
+      inside: Narrowing = new Map(),
+    ): { concepts: readonly string[]; instance?: string } | undefined => {
       if (e.kind === 'variable') {
         const base = variableConcepts.get(e.name);
         if (base === undefined) return undefined;
         return { concepts: [...new Set([...base, ...(narrowed?.get(e.name) ?? []), ...(inside.get(e.name) ?? [])])] };
       }
-      const id = e.kind === 'literal' ? e.value : e.kind === 'call' && e.callee === 'instance' && e.args.length === 1 && e.args[0]!.kind === 'literal' ? e.args[0]!.value : undefined;
+      const id =
+        e.kind === 'literal'
+          ? e.value
+          : e.kind === 'call' && e.callee === 'instance' && e.args.length === 1 && e.args[0]!.kind === 'literal'
+            ? e.args[0]!.value
+            : undefined;
       if (typeof id !== 'string') return undefined;
       const inst = kb.getInstance(id);
       return inst ? { concepts: inst.concepts, instance: id } : undefined;
@@ -180,13 +253,31 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
         return;
       }
       for (const v of freeVariables(r.ast)) {
-        if (!assigned.has(v)) at('unknown_variable', `'${source}' uses variable '${v}', which is neither a parameter nor assigned anywhere${suggest(v, assigned)}`, field);
+        if (!assigned.has(v))
+          at(
+            'unknown_variable',
+            `'${source}' uses variable '${v}', which is neither a parameter nor assigned anywhere${suggest(v, assigned)}`,
+            field,
+          );
       }
       for (const c of referencedConcepts(r.ast)) {
-        if (kb.tbox.resolve(c) === undefined) at('unknown_concept', `'${source}' refers to unknown concept '${c}'${suggest(c, [...kb.tbox.getConcepts()].map((x) => x.id))}`, field);
+        if (kb.tbox.resolve(c) === undefined)
+          at(
+            'unknown_concept',
+            `'${source}' refers to unknown concept '${c}'${suggest(
+              c,
+              [...kb.tbox.getConcepts()].map((x) => x.id),
+            )}`,
+            field,
+          );
       }
       for (const fn of referencedFunctions(r.ast)) {
-        if (!(TASK_FUNCTION_NAMES as readonly string[]).includes(fn)) at('unknown_function', `'${source}' calls unknown function '${fn}' (available: ${TASK_FUNCTION_NAMES.join(', ')})`, field);
+        if (!(TASK_FUNCTION_NAMES as readonly string[]).includes(fn))
+          at(
+            'unknown_function',
+            `'${source}' calls unknown function '${fn}' (available: ${TASK_FUNCTION_NAMES.join(', ')})`,
+            field,
+          );
       }
       const said = new Set<string>();
       const once = (code: string, message: string, severity: 'error' | 'warning' = 'error') => {
@@ -196,7 +287,12 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
       for (const [e, inside] of walk(r.ast)) {
         if (e.kind === 'call') checkFixedReference(kb, e, source, (code, message) => once(code, message));
         if (e.kind === 'member') {
-          const problem = propertyProblem(kb, e.object.kind === 'variable' ? known(e.object, inside) : undefined, e.object.kind === 'variable', e.property);
+          const problem = propertyProblem(
+            kb,
+            e.object.kind === 'variable' ? known(e.object, inside) : undefined,
+            e.object.kind === 'variable',
+            e.property,
+          );
           if (problem) once(problem.code, `'${source}': ${problem.message}`, problem.severity);
         }
       }
@@ -205,11 +301,23 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
       // An object input may name a fixed instance by its id, as a string literal.
       if ((expected === 'instance' || expected === 'location') && inferred.type === 'string') {
         if (r.ast.kind === 'literal' && typeof r.ast.value === 'string' && !kb.getInstance(r.ast.value)) {
-          at('unknown_instance', `'${source}' names no instance of the knowledge base${suggest(r.ast.value, [...kb.getInstances()].map((i) => i.id))}`, field);
+          at(
+            'unknown_instance',
+            `'${source}' names no instance of the knowledge base${suggest(
+              r.ast.value,
+              [...kb.getInstances()].map((i) => i.id),
+            )}`,
+            field,
+          );
         }
         return;
       }
-      if (expected && inferred.type !== 'unknown' && inferred.type !== expected && !(expected === 'instance' && inferred.type === 'location')) {
+      if (
+        expected &&
+        inferred.type !== 'unknown' &&
+        inferred.type !== expected &&
+        !(expected === 'instance' && inferred.type === 'location')
+      ) {
         at('type_mismatch', `'${source}' is a ${inferred.type}, expected a ${expected}`, field);
       }
     };
@@ -232,7 +340,12 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
       locationTerm(term, field) {
         if (term === '' || term.startsWith('$')) return; // a variable: bound by a computation, a parameter, or left open for the planner
         if (!kb.getLocation(term)) {
-          const hint = assigned.has(term) ? ` (write $${term} for the variable '${term}')` : suggest(term, [...kb.getLocations()].map((l) => l.id));
+          const hint = assigned.has(term)
+            ? ` (write $${term} for the variable '${term}')`
+            : suggest(
+                term,
+                [...kb.getLocations()].map((l) => l.id),
+              );
           at('unknown_location', `unknown location '${term}'${hint}`, field);
         }
       },
@@ -246,12 +359,16 @@ export function validateTaskGraph(task: TaskDefinition, context: TaskGraphContex
     for (const f of kind.fields(n)) {
       if (!f.required || !MUST_NOT_BE_EMPTY.has(f.type)) continue;
       const value = readNodeField(n, f.path);
-      if (value === undefined || value === '') at('missing_value', `${f.label.en.toLowerCase()} is missing`, f.filePath);
-      else if (Array.isArray(value) && value.length === 0) at('missing_value', `no ${f.label.en.toLowerCase()} yet`, f.filePath);
+      if (value === undefined || value === '')
+        at('missing_value', `${f.label.en.toLowerCase()} is missing`, f.filePath);
+      else if (Array.isArray(value) && value.length === 0)
+        at('missing_value', `no ${f.label.en.toLowerCase()} yet`, f.filePath);
     }
     kind.validate(n, ctx);
   }
-  checkAgainstFleet(task, kb, lookup, (node, code, message, field = [], severity = 'error') => report(node, code, message, field, severity));
+  checkAgainstFleet(task, kb, lookup, (node, code, message, field = [], severity = 'error') =>
+    report(node, code, message, field, severity),
+  );
   if (context.recursion !== false) {
     const withDraft: TaskLookup = { get: lookup, ids: taskIds };
     issues.push(...checkRecursion(withDraft, [task.id], () => locate?.file));
@@ -271,26 +388,42 @@ function* walk(ast: Expr): Generator<[Expr, Narrowing]> {
     yield top;
     if (e.kind === 'binary' && (e.operator === 'and' || e.operator === 'or')) {
       const right = new Map([...facts].map(([k, v]) => [k, new Set(v)]));
-      for (const [v, c] of guardFactsOf(e.left, e.operator === 'and')) right.set(v, new Set([...(right.get(v) ?? []), c]));
+      for (const [v, c] of guardFactsOf(e.left, e.operator === 'and'))
+        right.set(v, new Set([...(right.get(v) ?? []), c]));
       stack.push([e.right, right], [e.left, facts]);
     } else stack.push(...[...childrenOf(e)].reverse().map((c): [Expr, Narrowing] => [c, facts]));
   }
 }
 
 /** `location("Shipping")` / `instance("EdelGold B-")` with a literal: the id must exist. */
-function checkFixedReference(kb: KnowledgeBase, e: Extract<Expr, { kind: 'call' }>, source: string, at: (code: string, message: string) => void): void {
+function checkFixedReference(
+  kb: KnowledgeBase,
+  e: Extract<Expr, { kind: 'call' }>,
+  source: string,
+  at: (code: string, message: string) => void,
+): void {
   const arg = e.args[0];
   if (e.args.length !== 1 || arg?.kind !== 'literal' || typeof arg.value !== 'string') return;
   const id = arg.value;
   if (e.callee === 'location' && !kb.getLocation(id)) {
     const locations = [...kb.getLocations()];
     const byName = locations.find((l) => l.name === id || l.synonyms.includes(id));
-    const hint = byName ? ` ('${id}' is what ${byName.id} is called; location() takes the id: location("${byName.id}"))` : suggest(id, locations.map((l) => l.id));
+    const hint = byName
+      ? ` ('${id}' is what ${byName.id} is called; location() takes the id: location("${byName.id}"))`
+      : suggest(
+          id,
+          locations.map((l) => l.id),
+        );
     at('unknown_location', `'${source}' names no location '${id}'${hint}`);
   } else if (e.callee === 'instance' && (!kb.getInstance(id) || kb.getLocation(id))) {
     const instances = [...kb.getInstances()].filter((i) => !kb.getLocation(i.id));
     const byName = instances.find((i) => i.name === id || i.synonyms.includes(id));
-    const hint = byName ? ` ('${id}' is what ${byName.id} is called; instance() takes the id: instance("${byName.id}"))` : suggest(id, instances.map((i) => i.id));
+    const hint = byName
+      ? ` ('${id}' is what ${byName.id} is called; instance() takes the id: instance("${byName.id}"))`
+      : suggest(
+          id,
+          instances.map((i) => i.id),
+        );
     at('unknown_instance', `'${source}' names no instance '${id}'${hint}`);
   }
 }
@@ -302,7 +435,12 @@ function checkFixedReference(kb: KnowledgeBase, e: Extract<Expr, { kind: 'call' 
  * own concepts or set on the instance); when only some have it, that is a warning, and when none
  * does, an error. Without concept constraints, any property declared or set anywhere counts.
  */
-function propertyProblem(kb: KnowledgeBase, type: { concepts: readonly string[]; instance?: string } | undefined, isVariable: boolean, property: string): { code: string; message: string; severity: 'error' | 'warning' } | undefined {
+function propertyProblem(
+  kb: KnowledgeBase,
+  type: { concepts: readonly string[]; instance?: string } | undefined,
+  isVariable: boolean,
+  property: string,
+): { code: string; message: string; severity: 'error' | 'warning' } | undefined {
   if (!isVariable || type === undefined) return undefined;
   if (type.instance !== undefined) return undefined;
   const concepts = type.concepts.map((c) => kb.tbox.resolve(c));
@@ -311,7 +449,8 @@ function propertyProblem(kb: KnowledgeBase, type: { concepts: readonly string[];
   const isLocation = ids.some((c) => kb.tbox.isSubconceptOf(c, 'Location'));
   const declared = new Set<string>(isLocation ? [] : ['location']);
   const everywhere = new Set<string>(declared);
-  for (const { concept } of kb.tbox.linearize(ids)) for (const p of Object.keys(kb.tbox.getConcept(concept)?.properties ?? {})) declared.add(p);
+  for (const { concept } of kb.tbox.linearize(ids))
+    for (const p of Object.keys(kb.tbox.getConcept(concept)?.properties ?? {})) declared.add(p);
   if (declared.has(property)) return undefined;
   if (ids.length === 0) {
     for (const c of kb.tbox.getConcepts()) for (const p of Object.keys(c.properties)) everywhere.add(p);
@@ -330,12 +469,29 @@ function propertyProblem(kb: KnowledgeBase, type: { concepts: readonly string[];
       severity: 'warning',
     };
   }
-  const candidates = ids.length ? [...declared, ...instances.flatMap((i) => kb.getPropertyNames(i.id))] : [...everywhere];
-  return { code: 'unknown_property', message: `${ids.length ? `a ${what}` : 'no object'} has no property '${property}'${suggest(property, candidates)}`.replace(/^no object has no/, 'no object has a'), severity: 'error' };
+  const candidates = ids.length
+    ? [...declared, ...instances.flatMap((i) => kb.getPropertyNames(i.id))]
+    : [...everywhere];
+  return {
+    code: 'unknown_property',
+    message:
+      `${ids.length ? `a ${what}` : 'no object'} has no property '${property}'${suggest(property, candidates)}`.replace(
+        /^no object has no/,
+        'no object has a',
+      ),
+    severity: 'error',
+  };
 }
 
 /** Field types whose value a complete node must have (the file schema refuses them empty). */
-const MUST_NOT_BE_EMPTY: ReadonlySet<string> = new Set(['expression', 'location-term', 'task-ref', 'skill', 'computation-steps', 'branches']);
+const MUST_NOT_BE_EMPTY: ReadonlySet<string> = new Set([
+  'expression',
+  'location-term',
+  'task-ref',
+  'skill',
+  'computation-steps',
+  'branches',
+]);
 
 /** Nodes reachable from `from` (inclusive), never entering `stop`. */
 export function reach(from: readonly NodeId[], byId: ReadonlyMap<string, TaskNode>, stop?: NodeId): Set<NodeId> {
@@ -363,7 +519,9 @@ function nodesThatCanTerminate(task: TaskDefinition, byId: ReadonlyMap<string, T
     for (const n of task.nodes) {
       if (ok.has(n.id)) continue;
       const block = kindOf(n).block?.(n);
-      const can = block ? ok.has(block.join) && block.branches.some((b) => ok.has(b) || branchReaches(b, block.join, byId)) : transitionsOf(n).some((t) => ok.has(t.target));
+      const can = block
+        ? ok.has(block.join) && block.branches.some((b) => ok.has(b) || branchReaches(b, block.join, byId))
+        : transitionsOf(n).some((t) => ok.has(t.target));
       if (can) {
         ok.add(n.id);
         changed = true;
@@ -383,7 +541,11 @@ function branchReaches(from: NodeId, target: NodeId, byId: ReadonlyMap<string, T
  * without calling back into the cycle, or the unfolding never terminates. Checks the cycles
  * through each of `starts`.
  */
-function checkRecursion(library: TaskLookup, starts: readonly string[], fileOf: (id: string) => string | undefined): TaskIssue[] {
+function checkRecursion(
+  library: TaskLookup,
+  starts: readonly string[],
+  fileOf: (id: string) => string | undefined,
+): TaskIssue[] {
   const issues: TaskIssue[] = [];
   const calls = new Map<string, Set<string>>();
   for (const id of library.ids()) calls.set(id, new Set(calledTasks(library.get(id)!).filter((x) => library.get(x))));

@@ -43,15 +43,40 @@ describe('validateTaskGraph', () => {
         node: 'get',
         edge: { source: 'get', handle: 'next' },
       },
-      { code: 'unreachable_node', message: "node 'done': cannot be reached from the entry node", path: ['nodes', 'done'], severity: 'error', node: 'done' },
-      { code: 'no_reachable_end', message: "node 'start': no end node can be reached from the entry of 'draft'", path: ['nodes', 'start'], severity: 'error', node: 'start' },
-      { code: 'unknown_argument', message: "node 'get': task 'fetch' has no parameter 'objekt' (it has object)", path: ['nodes', 'get', 'args', 'objekt'], severity: 'error', node: 'get' },
-      { code: 'missing_argument', message: "node 'get': task 'fetch' needs argument 'object'", path: ['nodes', 'get', 'args'], severity: 'error', node: 'get' },
+      {
+        code: 'unreachable_node',
+        message: "node 'done': cannot be reached from the entry node",
+        path: ['nodes', 'done'],
+        severity: 'error',
+        node: 'done',
+      },
+      {
+        code: 'no_reachable_end',
+        message: "node 'start': no end node can be reached from the entry of 'draft'",
+        path: ['nodes', 'start'],
+        severity: 'error',
+        node: 'start',
+      },
+      {
+        code: 'unknown_argument',
+        message: "node 'get': task 'fetch' has no parameter 'objekt' (it has object)",
+        path: ['nodes', 'get', 'args', 'objekt'],
+        severity: 'error',
+        node: 'get',
+      },
+      {
+        code: 'missing_argument',
+        message: "node 'get': task 'fetch' needs argument 'object'",
+        path: ['nodes', 'get', 'args'],
+        severity: 'error',
+        node: 'get',
+      },
     ]);
   });
 
   it('gives file and line when the graph has a locator (validateTask is this with the file)', () => {
-    const text = 'id: t\nnodes:\n  start: { type: entry, next: a }\n  a:\n    type: if\n    condition: colour == 3\n    then: done\n    else: done\n  done: { type: end }\n';
+    const text =
+      'id: t\nnodes:\n  start: { type: entry, next: a }\n  a:\n    type: if\n    condition: colour == 3\n    then: done\n    else: done\n  done: { type: end }\n';
     const loaded = loadTaskFile({ path: 'tasks/t.yaml', text });
     if (!loaded.ok) throw new Error('fixture');
     const issues = validateTaskGraph(loaded.value.task, { library, kb, locate: loaded.value });
@@ -86,7 +111,10 @@ describe('validateTaskGraph', () => {
 
   it('a node fresh from the palette: required transitions unconnected, required fields empty, no crash', () => {
     const start = connectHandle(createNode('entry', 'start'), 'next', 'sub' as never)!;
-    const task: TaskDefinition = { id: taskId('new_task'), nodes: [start, createNode('call', 'sub'), createNode('end', 'done')] };
+    const task: TaskDefinition = {
+      id: taskId('new_task'),
+      nodes: [start, createNode('call', 'sub'), createNode('end', 'done')],
+    };
     expect(validateTaskGraph(task, { library, kb }).map((i) => [i.code, i.path?.join('.'), i.edge?.handle])).toEqual([
       ['unconnected_transition', 'nodes.sub.next', 'next'],
       ['unreachable_node', 'nodes.done', undefined],
@@ -97,7 +125,14 @@ describe('validateTaskGraph', () => {
 
   it('validates graphs that came over the wire as file data', () => {
     const wire = JSON.parse(
-      JSON.stringify({ id: 'wired', nodes: { start: { type: 'entry', next: 'get' }, get: { type: 'call', task: 'fetch', args: { object: '"box"' }, next: 'done' }, done: { type: 'end' } } }),
+      JSON.stringify({
+        id: 'wired',
+        nodes: {
+          start: { type: 'entry', next: 'get' },
+          get: { type: 'call', task: 'fetch', args: { object: '"box"' }, next: 'done' },
+          done: { type: 'end' },
+        },
+      }),
     );
     const r = taskFromFileData(wire);
     expect(r.ok && validateTaskGraph(r.value, { library, kb })).toEqual([]);

@@ -82,17 +82,32 @@ describe('node visits of a path', () => {
       'done end [robot_way:put]',
     ]);
     // A robot node's visit has its action's key; the subtask's nodes name their own task.
-    expect(robotWay!.actions.map((a) => a.key)).toEqual(['robot_way:go', 'robot_way:grab', 'robot_way:back', 'robot_way:put']);
+    expect(robotWay!.actions.map((a) => a.key)).toEqual([
+      'robot_way:go',
+      'robot_way:grab',
+      'robot_way:back',
+      'robot_way:put',
+    ]);
     expect(robotWay!.visits.find((v) => v.key === 'robot_way:grab')).toMatchObject({ task: 'fetch', node: 'grab' });
     // What a node says or logs is on its visit.
-    expect(robotWay!.visits.find((v) => v.key === 'robot_way:note')!.speech).toEqual({ node: 'robot_way:note', text: 'took wheel', kind: 'log' });
+    expect(robotWay!.visits.find((v) => v.key === 'robot_way:note')!.speech).toEqual({
+      node: 'robot_way:note',
+      text: 'took wheel',
+      kind: 'log',
+    });
     expect(robotWay!.visits.find((v) => v.key === 'tell')!.speech!.text).toBe('wheel is ready');
   });
 
   it('a worker step is waited for: its text uses display names, and the robot after it depends on it', () => {
     const worker = variants('job')[1]!;
     const ask = worker.visits.find((v) => v.key === 'ask')!;
-    expect(ask.workerStep).toEqual({ text: { en: 'Please fetch the front wheel from the storage.' }, expects: 'done', timeoutS: 120, durationS: 40, location: 'Storage' });
+    expect(ask.workerStep).toEqual({
+      text: { en: 'Please fetch the front wheel from the storage.' },
+      expects: 'done',
+      timeoutS: 120,
+      durationS: 40,
+      location: 'Storage',
+    });
     expect(worker.actions.map((a) => `${a.key} after [${a.dependsOn.join(',')}]`)).toEqual(['paint after [ask]']);
     expect(worker.visits.find((v) => v.key === 'tell')!.after).toEqual(['paint']);
     // A worker step is no message: the dialogue speaks it from the worker step, once.
@@ -121,7 +136,10 @@ nodes:
     const init = initializeTask(lib, kb, { task: 'open', args: {} });
     if (!init.ok) throw new Error('init');
     const { variants: vs } = simulateAll(lib, kb, init.value);
-    expect(vs.map((v) => v.visits.map((x) => x.key).join(' '))).toEqual(['start c c:start c:check c:a c:done done', 'start c c:start c:check c:b c:done done']);
+    expect(vs.map((v) => v.visits.map((x) => x.key).join(' '))).toEqual([
+      'start c c:start c:check c:a c:done done',
+      'start c c:start c:check c:b c:done done',
+    ]);
   });
 
   it('a loop reaches a node again under a new key, the same as its action’s', () => {
@@ -140,7 +158,17 @@ nodes:
     const init = initializeTask(lib, kb, { task: 'twice', args: {} });
     if (!init.ok) throw new Error('init');
     const [v] = simulateAll(lib, kb, init.value).variants;
-    expect(v!.visits.map((x) => x.key)).toEqual(['start', 'init', 'go', 'inc', 'again', 'go#2', 'inc#2', 'again#2', 'done']);
+    expect(v!.visits.map((x) => x.key)).toEqual([
+      'start',
+      'init',
+      'go',
+      'inc',
+      'again',
+      'go#2',
+      'inc#2',
+      'again#2',
+      'done',
+    ]);
     expect(v!.actions.map((a) => a.key)).toEqual(['go', 'go#2']);
   });
 });

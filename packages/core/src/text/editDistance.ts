@@ -19,7 +19,10 @@ export function editDistance<T>(a: ArrayLike<T>, b: ArrayLike<T>, max = Infinity
   const at = typeof a === 'string' && typeof b === 'string' ? null : [a, b];
   const sa = a as unknown as string;
   const sb = b as unknown as string;
-  const same = at === null ? (i: number, j: number) => sa.charCodeAt(i) === sb.charCodeAt(j) : (i: number, j: number) => a[i] === b[j];
+  const same =
+    at === null
+      ? (i: number, j: number) => sa.charCodeAt(i) === sb.charCodeAt(j)
+      : (i: number, j: number) => a[i] === b[j];
   // Three rolling rows: two back is needed for the transposition case.
   let prev2 = new Array<number>(lb + 1).fill(0);
   let prev = new Array<number>(lb + 1);

@@ -20,8 +20,20 @@ const types: EntityType[] = [
       { value: 'Gearbox G7', synonyms: ['gearbox'] },
     ],
   },
-  { name: 'colour', values: [{ value: 'red', synonyms: ['rot'] }, { value: 'blue', synonyms: [] }] },
-  { name: 'direction', values: [{ value: 'left', synonyms: [] }, { value: 'top', synonyms: [] }] },
+  {
+    name: 'colour',
+    values: [
+      { value: 'red', synonyms: ['rot'] },
+      { value: 'blue', synonyms: [] },
+    ],
+  },
+  {
+    name: 'direction',
+    values: [
+      { value: 'left', synonyms: [] },
+      { value: 'top', synonyms: [] },
+    ],
+  },
   { name: 'location', values: [{ value: 'gearbox cell', synonyms: ['gearbox'] }] },
 ];
 
@@ -50,8 +62,12 @@ describe('dictionary entity matching', () => {
   });
 
   it('includes a value’s own trailing symbol in the span and tells B- from B+', () => {
-    expect(find('bring me the EdelGold B-')).toMatchObject([{ text: 'EdelGold B-', value: 'EdelGold B-', confidence: 1 }]);
-    expect(find('bring me the EdelGold B+ now')).toMatchObject([{ text: 'EdelGold B+', value: 'EdelGold B+', confidence: 1 }]);
+    expect(find('bring me the EdelGold B-')).toMatchObject([
+      { text: 'EdelGold B-', value: 'EdelGold B-', confidence: 1 },
+    ]);
+    expect(find('bring me the EdelGold B+ now')).toMatchObject([
+      { text: 'EdelGold B+', value: 'EdelGold B+', confidence: 1 },
+    ]);
     // Without the symbol both are equally good: reported as two readings at lower confidence.
     const text = 'bring the EdelGold B';
     const [m] = matcher().find(text, tokenize(text));
@@ -83,7 +99,9 @@ describe('dictionary entity matching', () => {
   });
 
   it('tolerates misspellings within the edit budget only', () => {
-    expect(find('bring me the EdelGlod B-')).toMatchObject([{ text: 'EdelGlod B-', value: 'EdelGold B-', confidence: 0.9 }]);
+    expect(find('bring me the EdelGlod B-')).toMatchObject([
+      { text: 'EdelGlod B-', value: 'EdelGold B-', confidence: 0.9 },
+    ]);
     expect(find('the Crystalclaer 45mm')).toMatchObject([{ value: 'Crystalclear 45mm' }]); // 12 letters: 1 of 2 edits
     expect(find('the Crsytalclaer 45mm')).toMatchObject([{ value: 'Crystalclear 45mm', confidence: 0.8 }]);
     expect(find('the Crxstxlclxar 45mm')).toEqual([]); // 3 edits
@@ -106,11 +124,20 @@ describe('dictionary entity matching', () => {
   });
 
   it('handles German inflection, umlaut spellings and split/joined compounds', () => {
-    expect(find('die Feder des Uhrwerks', matcher('de'))).toMatchObject([{ text: 'Uhrwerks', value: 'Precise Clock A3', confidence: 0.95 }]);
-    expect(find('das rote Uhrwerk', matcher('de'))).toMatchObject([{ text: 'rote', value: 'red' }, { text: 'Uhrwerk' }]);
-    expect(find('das braune Lederband', matcher('de'))).toMatchObject([{ text: 'braune Lederband', value: 'brown leather band' }]);
+    expect(find('die Feder des Uhrwerks', matcher('de'))).toMatchObject([
+      { text: 'Uhrwerks', value: 'Precise Clock A3', confidence: 0.95 },
+    ]);
+    expect(find('das rote Uhrwerk', matcher('de'))).toMatchObject([
+      { text: 'rote', value: 'red' },
+      { text: 'Uhrwerk' },
+    ]);
+    expect(find('das braune Lederband', matcher('de'))).toMatchObject([
+      { text: 'braune Lederband', value: 'brown leather band' },
+    ]);
     expect(find('den Kuehlkoerper K2', matcher('de'))).toMatchObject([{ text: 'Kuehlkoerper K2', confidence: 1 }]);
-    expect(find('the crystal clear 45 mm')).toMatchObject([{ text: 'crystal clear 45 mm', value: 'Crystalclear 45mm' }]);
+    expect(find('the crystal clear 45 mm')).toMatchObject([
+      { text: 'crystal clear 45 mm', value: 'Crystalclear 45mm' },
+    ]);
     expect(find('the Uhrwrek', matcher('de'))).toMatchObject([{ value: 'Precise Clock A3', confidence: 0.9 }]);
   });
 

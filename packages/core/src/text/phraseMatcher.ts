@@ -81,7 +81,23 @@ interface Pattern {
 const INFLECTED = 0.95;
 const SCORE_CACHE_LIMIT = 50_000;
 /** German separable particles and verb prefixes, for "anschrauben" ~ "schrauben". */
-const VERB_PREFIXES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'fest', 'dran', 'drauf', 'zusammen', 'ver', 'be', 'hin', 'her', 'mit', 'zu']);
+const VERB_PREFIXES = new Set([
+  'an',
+  'auf',
+  'ab',
+  'aus',
+  'ein',
+  'fest',
+  'dran',
+  'drauf',
+  'zusammen',
+  'ver',
+  'be',
+  'hin',
+  'her',
+  'mit',
+  'zu',
+]);
 const FUZZY_PER_EDIT = 0.1;
 const SPLIT_OR_JOIN = 0.97;
 const MISSING_SYMBOL = 0.95;
@@ -152,14 +168,23 @@ export class EntityMatcher {
         seen.add(key);
         const initial = p.words[0]![0]!;
         let list = this.byInitial.get(initial);
-        if (list === undefined) { list = []; this.byInitial.set(initial, list); }
+        if (list === undefined) {
+          list = [];
+          this.byInitial.set(initial, list);
+        }
         list.push(p);
         let exact = this.byFirstWord.get(p.words[0]!);
-        if (exact === undefined) { exact = []; this.byFirstWord.set(p.words[0]!, exact); }
+        if (exact === undefined) {
+          exact = [];
+          this.byFirstWord.set(p.words[0]!, exact);
+        }
         exact.push(p);
         if (p.compound !== null) {
           let list2 = this.compounds.get(p.compound[0]!);
-          if (list2 === undefined) { list2 = []; this.compounds.set(p.compound[0]!, list2); }
+          if (list2 === undefined) {
+            list2 = [];
+            this.compounds.set(p.compound[0]!, list2);
+          }
           list2.push(p);
         }
       }
@@ -231,7 +256,14 @@ export class EntityMatcher {
     const ds = su.length >= 4 ? typoDistance(su, sw) : undefined;
     if (ds !== undefined) return INFLECTED - FUZZY_PER_EDIT * ds;
     // A German verb with a separable particle or prefix: "anschrauben", "festkleben" ~ "schrauben", "kleben".
-    if (this.german && sw.length >= 4 && su.length > sw.length && su.endsWith(sw) && VERB_PREFIXES.has(su.slice(0, su.length - sw.length))) return INFLECTED * INFLECTED;
+    if (
+      this.german &&
+      sw.length >= 4 &&
+      su.length > sw.length &&
+      su.endsWith(sw) &&
+      VERB_PREFIXES.has(su.slice(0, su.length - sw.length))
+    )
+      return INFLECTED * INFLECTED;
     return 0;
   }
 
@@ -314,14 +346,16 @@ export class EntityMatcher {
           const score = SPLIT_OR_JOIN * INFLECTED - FUZZY_PER_EDIT * d;
           const key = `${ui}:${ui + 1}:${t.start}:${t.end}:${p.entity}\u0000${p.value}`;
           const old = candidates.get(key);
-          if (old === undefined || score > old.score) candidates.set(key, { start: t.start, end: t.end, tokenStart: ui, tokenEnd: ui + 1, score, pattern: p });
+          if (old === undefined || score > old.score)
+            candidates.set(key, { start: t.start, end: t.end, tokenStart: ui, tokenEnd: ui + 1, score, pattern: p });
         }
       }
       let patterns = exactOnly ? this.byFirstWord.get(t.folded) : this.byInitial.get(t.folded[0]!);
       if (!exactOnly && this.german) {
         // "anschrauben": also the words that start where the verb after its prefix starts.
         for (const prefix of VERB_PREFIXES) {
-          if (t.folded.length > prefix.length + 3 && t.folded.startsWith(prefix)) patterns = [...(patterns ?? []), ...(this.byInitial.get(t.folded[prefix.length]!) ?? [])];
+          if (t.folded.length > prefix.length + 3 && t.folded.startsWith(prefix))
+            patterns = [...(patterns ?? []), ...(this.byInitial.get(t.folded[prefix.length]!) ?? [])];
         }
       }
       for (const p of patterns ?? []) {
@@ -384,9 +418,14 @@ export class EntityMatcher {
       if (readings.length === 1) {
         for (const o of sorted) {
           if (o.pattern.entity !== c.pattern.entity || o.pattern.value !== c.pattern.value) continue;
-          if (!(o.tokenStart < tokenEnd && tokenStart < o.tokenEnd) || (o.tokenStart >= tokenStart && o.tokenEnd <= tokenEnd)) continue;
+          if (
+            !(o.tokenStart < tokenEnd && tokenStart < o.tokenEnd) ||
+            (o.tokenStart >= tokenStart && o.tokenEnd <= tokenEnd)
+          )
+            continue;
           let free = true;
-          for (let i = o.tokenStart; i < o.tokenEnd; i++) if (used[i] && (i < tokenStart || i >= tokenEnd)) free = false;
+          for (let i = o.tokenStart; i < o.tokenEnd; i++)
+            if (used[i] && (i < tokenStart || i >= tokenEnd)) free = false;
           if (!free) continue;
           for (let i = o.tokenStart; i < o.tokenEnd; i++) used[i] = true;
           tokenStart = Math.min(tokenStart, o.tokenStart);

@@ -21,17 +21,93 @@ interface ReferenceWords {
 
 const WORDS: Readonly<Record<string, ReferenceWords>> = {
   en: {
-    pronouns: ['it', 'them', 'this one', 'that one', 'the same', 'my current workpiece', 'the current workpiece', 'my workpiece'],
+    pronouns: [
+      'it',
+      'them',
+      'this one',
+      'that one',
+      'the same',
+      'my current workpiece',
+      'the current workpiece',
+      'my workpiece',
+    ],
     determiners: ['this', 'that', 'these', 'those'],
-    after: ['to', 'for', 'on', 'onto', 'in', 'into', 'with', 'please', 'again', 'off', 'out', 'over', 'up', 'here', 'there', 'and', 'now', 'too', 'at', 'from', 'one'],
+    after: [
+      'to',
+      'for',
+      'on',
+      'onto',
+      'in',
+      'into',
+      'with',
+      'please',
+      'again',
+      'off',
+      'out',
+      'over',
+      'up',
+      'here',
+      'there',
+      'and',
+      'now',
+      'too',
+      'at',
+      'from',
+      'one',
+    ],
     demonstratives: ['this', 'these', 'those'],
     onlyLowerCase: [],
     expletiveNear: ['is', 's', 'was', 'will', 'gets', 'looks', 'seems', 'rains', 'if', 'that', 'when'],
   },
   de: {
-    pronouns: ['es', 'ihn', 'ihm', 'sie', 'dasselbe', 'dieselbe', 'denselben', 'das da', 'den da', 'die da', 'mein aktuelles werkstueck', 'meinem aktuellen werkstueck', 'das aktuelle werkstueck', 'dem aktuellen werkstueck', 'mein werkstueck', 'meinem werkstueck'],
+    pronouns: [
+      'es',
+      'ihn',
+      'ihm',
+      'sie',
+      'dasselbe',
+      'dieselbe',
+      'denselben',
+      'das da',
+      'den da',
+      'die da',
+      'mein aktuelles werkstueck',
+      'meinem aktuellen werkstueck',
+      'das aktuelle werkstueck',
+      'dem aktuellen werkstueck',
+      'mein werkstueck',
+      'meinem werkstueck',
+    ],
     determiners: ['das', 'dies', 'dieses', 'diese', 'diesen', 'diesem', 'dieser'],
-    after: ['da', 'an', 'auf', 'ab', 'bitte', 'mal', 'noch', 'hier', 'dort', 'mit', 'zu', 'zum', 'zur', 'in', 'ins', 'fest', 'dran', 'drauf', 'und', 'jetzt', 'her', 'rueber', 'fuer', 'oben', 'unten', 'links', 'rechts'],
+    after: [
+      'da',
+      'an',
+      'auf',
+      'ab',
+      'bitte',
+      'mal',
+      'noch',
+      'hier',
+      'dort',
+      'mit',
+      'zu',
+      'zum',
+      'zur',
+      'in',
+      'ins',
+      'fest',
+      'dran',
+      'drauf',
+      'und',
+      'jetzt',
+      'her',
+      'rueber',
+      'fuer',
+      'oben',
+      'unten',
+      'links',
+      'rechts',
+    ],
     demonstratives: ['dieses', 'diese', 'diesen', 'diesem', 'dieser'],
     onlyLowerCase: ['sie'],
     expletiveNear: ['ist', 'war', 'wird', 'gibt', 'geht', 'regnet', 'sind'],
@@ -44,7 +120,22 @@ export function referenceWords(lang: string): readonly string[] {
   return w ? [...w.pronouns, ...w.determiners] : [];
 }
 
-const ARTICLES = new Set(['the', 'a', 'an', 'der', 'die', 'das', 'den', 'dem', 'des', 'ein', 'eine', 'einen', 'einem', 'einer']);
+const ARTICLES = new Set([
+  'the',
+  'a',
+  'an',
+  'der',
+  'die',
+  'das',
+  'den',
+  'dem',
+  'des',
+  'ein',
+  'eine',
+  'einen',
+  'einem',
+  'einer',
+]);
 
 export interface ReferenceSpan {
   readonly tokenStart: number;
@@ -58,11 +149,17 @@ export interface ReferenceSpan {
  * (entity names): a determiner right before a name is that name's article. `text` is the text the
  * tokens were cut from, to see clause punctuation.
  */
-export function referenceSpans(text: string, tokens: readonly Token[], lang: string, taken: readonly boolean[] = []): ReferenceSpan[] {
+export function referenceSpans(
+  text: string,
+  tokens: readonly Token[],
+  lang: string,
+  taken: readonly boolean[] = [],
+): ReferenceSpan[] {
   const w = WORDS[baseLanguage(lang)];
   if (w === undefined) return [];
   const out: ReferenceSpan[] = [];
-  const phrase = (i: number, words: readonly string[]) => words.every((x, k) => tokens[i + k]?.folded === x && !taken[i + k]);
+  const phrase = (i: number, words: readonly string[]) =>
+    words.every((x, k) => tokens[i + k]?.folded === x && !taken[i + k]);
   for (let i = 0; i < tokens.length; i++) {
     if (taken[i]) continue;
     const t = tokens[i]!;
@@ -72,13 +169,24 @@ export function referenceSpans(text: string, tokens: readonly Token[], lang: str
       const parts = p.split(' ');
       if (parts.length > length && phrase(i, parts)) length = parts.length;
     }
-    if (length === 1 && (w.expletiveNear.includes(tokens[i - 1]?.folded ?? '') || w.expletiveNear.includes(tokens[i + 1]?.folded ?? ''))) length = 0;
+    if (
+      length === 1 &&
+      (w.expletiveNear.includes(tokens[i - 1]?.folded ?? '') || w.expletiveNear.includes(tokens[i + 1]?.folded ?? ''))
+    )
+      length = 0;
     if (length === 0 && w.determiners.includes(t.folded)) {
       const next = tokens[i + 1];
       const clauseEnds = next === undefined || /[.,;:!?]/.test(text.slice(t.end, next.start));
       if (clauseEnds || (!taken[i + 1] && w.after.includes(next.folded))) length = 1;
       // "this housing", "diese Kugel": a demonstrative with a noun that is no name (names are taken).
-      else if (w.demonstratives.includes(t.folded) && !taken[i + 1] && !w.expletiveNear.includes(next.folded) && !ARTICLES.has(next.folded) && /^\p{L}{3,}$/u.test(next.folded)) length = 2;
+      else if (
+        w.demonstratives.includes(t.folded) &&
+        !taken[i + 1] &&
+        !w.expletiveNear.includes(next.folded) &&
+        !ARTICLES.has(next.folded) &&
+        /^\p{L}{3,}$/u.test(next.folded)
+      )
+        length = 2;
     }
     if (length > 0) {
       out.push({ tokenStart: i, tokenEnd: i + length, start: t.start, end: tokens[i + length - 1]!.end });

@@ -51,11 +51,23 @@ export function stem(folded: string, lang: string): string {
   const stemmer = stemmerFor(base);
   if (stemmer === null) return folded;
   let cache = caches.get(base);
-  if (cache === undefined) { cache = new Map(); caches.set(base, cache); }
+  if (cache === undefined) {
+    cache = new Map();
+    caches.set(base, cache);
+  }
   const known = cache.get(folded);
   if (known !== undefined) return known;
-  const input = base === 'de' ? folded.replace(/(?<![qaeiouyäöü])ue/g, 'ü').replace(/ae/g, 'ä').replace(/oe/g, 'ö') : folded;
-  const out = stemmer.stem(input).normalize('NFD').replace(/[\u0300-\u036f]/g, '');
+  const input =
+    base === 'de'
+      ? folded
+          .replace(/(?<![qaeiouyäöü])ue/g, 'ü')
+          .replace(/ae/g, 'ä')
+          .replace(/oe/g, 'ö')
+      : folded;
+  const out = stemmer
+    .stem(input)
+    .normalize('NFD')
+    .replace(/[\u0300-\u036f]/g, '');
   if (cache.size >= CACHE_LIMIT) cache.clear();
   cache.set(folded, out);
   return out;

@@ -6,7 +6,9 @@ import { fixture, loadMrk40, SPECIAL } from './helpers.ts';
 const MRK40_INTENTS = ['bring_matching_screws', 'bring_object', 'glue_objects', 'inspect_object', 'ship_object'];
 
 function spansOk(corpus: TrainingCorpus): void {
-  const values = new Map(corpus.entities.map((e) => [e.name, new Map(e.values.map((v) => [v.value, new Set([v.value, ...v.synonyms])]))]));
+  const values = new Map(
+    corpus.entities.map((e) => [e.name, new Map(e.values.map((v) => [v.value, new Set([v.value, ...v.synonyms])]))]),
+  );
   for (const intent of corpus.intents) {
     for (const ex of intent.examples) {
       let last = 0;
@@ -16,7 +18,8 @@ function spansOk(corpus: TrainingCorpus): void {
         const surface = ex.text.slice(s.start, s.end);
         const list = values.get(s.entity);
         expect(list, `entity ${s.entity} declared`).toBeDefined();
-        if (list!.size > 0) expect(list!.get(s.value)?.has(surface), `'${surface}' is a surface of ${s.value}`).toBe(true);
+        if (list!.size > 0)
+          expect(list!.get(s.value)?.has(surface), `'${surface}' is a surface of ${s.value}`).toBe(true);
         else expect(s.value).toBe(surface);
         last = s.end;
       }
@@ -54,11 +57,17 @@ describe('buildCorpus on models/mrk40', () => {
       const corpus = report.corpus;
       expect(report.warnings).toEqual([]);
       spansOk(corpus);
-      const occurring = new Set(corpus.intents.flatMap((i) => i.examples.flatMap((e) => e.entities.map((s) => `${s.value}\u0000${e.text.slice(s.start, s.end)}`))));
+      const occurring = new Set(
+        corpus.intents.flatMap((i) =>
+          i.examples.flatMap((e) => e.entities.map((s) => `${s.value}\u0000${e.text.slice(s.start, s.end)}`)),
+        ),
+      );
       // The value itself is a surface only where it is a name in this language (not `brown leather band` in German).
-      const surfacesOf = (v: { value: string; synonyms: readonly string[] }) => (lang === 'en' ? [v.value, ...v.synonyms] : v.synonyms);
+      const surfacesOf = (v: { value: string; synonyms: readonly string[] }) =>
+        lang === 'en' ? [v.value, ...v.synonyms] : v.synonyms;
       for (const entity of corpus.entities) {
-        for (const v of entity.values) for (const s of surfacesOf(v)) expect(occurring.has(`${v.value}\u0000${s}`), `${v.value} / ${s}`).toBe(true);
+        for (const v of entity.values)
+          for (const s of surfacesOf(v)) expect(occurring.has(`${v.value}\u0000${s}`), `${v.value} / ${s}`).toBe(true);
       }
       // Per intent, every surface form the intent's constraints allow occurs in that intent.
       for (const intent of corpus.intents) {
@@ -73,11 +82,19 @@ describe('buildCorpus on models/mrk40', () => {
 
     it(`${lang}: values respect the parameters' concept constraints`, () => {
       const corpus = buildCorpus(kb, library, lang);
-      const valuesOf = (name: string) => new Set(corpus.intents.find((i) => i.name === name)!.examples.flatMap((e) => e.entities.map((s) => s.value)));
+      const valuesOf = (name: string) =>
+        new Set(corpus.intents.find((i) => i.name === name)!.examples.flatMap((e) => e.entities.map((s) => s.value)));
       expect([...valuesOf('ship_object')]).toEqual(['Watch 0815']); // ObjectEntity ∧ FinishedWristwatch
-      expect([...valuesOf('glue_objects')].sort()).toEqual(['Crystalclear 40mm', 'Crystalclear 45mm', 'EdelGold B-', 'EdelSilver C']);
-      for (const v of valuesOf('bring_matching_screws')) expect(kb.isA(v, 'Housing') || kb.isA(v, 'Clockwork')).toBe(true);
-      for (const v of valuesOf('bring_object')) expect(kb.isA(v, 'GraspableEntity') && kb.isA(v, 'StorableEntity')).toBe(true);
+      expect([...valuesOf('glue_objects')].sort()).toEqual([
+        'Crystalclear 40mm',
+        'Crystalclear 45mm',
+        'EdelGold B-',
+        'EdelSilver C',
+      ]);
+      for (const v of valuesOf('bring_matching_screws'))
+        expect(kb.isA(v, 'Housing') || kb.isA(v, 'Clockwork')).toBe(true);
+      for (const v of valuesOf('bring_object'))
+        expect(kb.isA(v, 'GraspableEntity') && kb.isA(v, 'StorableEntity')).toBe(true);
       expect(valuesOf('bring_object').size).toBe(13);
     });
 
@@ -92,8 +109,13 @@ describe('buildCorpus on models/mrk40', () => {
       for (const task of callableTasks(library)) {
         const intent = report.corpus.intents.find((i) => i.name === task.id)!;
         for (const sentence of entryOf(task)!.sentences[lang] ?? []) {
-          const literal = parseSentence(sentence).filter((s) => s.kind === 'text').map((s) => (s as { text: string }).text);
-          expect(intent.examples.some((e) => literal.every((t) => e.text.includes(t))), sentence).toBe(true);
+          const literal = parseSentence(sentence)
+            .filter((s) => s.kind === 'text')
+            .map((s) => (s as { text: string }).text);
+          expect(
+            intent.examples.some((e) => literal.every((t) => e.text.includes(t))),
+            sentence,
+          ).toBe(true);
         }
       }
       // A sentence without placeholders appears exactly once (Rasa drops duplicates anyway).
@@ -101,7 +123,8 @@ describe('buildCorpus on models/mrk40', () => {
       const fixed = lang === 'en' ? 'hand me the appropriate screws' : 'gib mir die passenden Schrauben';
       expect(screws.examples.filter((e) => e.text === fixed)).toHaveLength(1);
       // No duplicate example in an intent.
-      for (const i of report.corpus.intents) expect(new Set(i.examples.map((e) => e.text)).size).toBe(i.examples.length);
+      for (const i of report.corpus.intents)
+        expect(new Set(i.examples.map((e) => e.text)).size).toBe(i.examples.length);
     });
   }
 
@@ -117,13 +140,19 @@ describe('buildCorpus on models/mrk40', () => {
     const corpus = buildCorpus(kb, library, 'en');
     const values = corpus.entities[0]!.values;
     const watch = values.find((v) => v.value === 'Watch 0815')!;
-    expect(watch.synonyms).toEqual(expect.arrayContaining(['finished wristwatch', 'finished product', 'assembled watch', 'fertige Uhr']));
+    expect(watch.synonyms).toEqual(
+      expect.arrayContaining(['finished wristwatch', 'finished product', 'assembled watch', 'fertige Uhr']),
+    );
     // Housing has three instances: "housing"/"Gehäuse" name none of them.
     for (const v of values) expect(v.synonyms).not.toContain('Gehäuse');
-    const without = buildCorpus(kb, library, 'en', { conceptSynonyms: 'none' }).entities[0]!.values.find((v) => v.value === 'Watch 0815')!;
+    const without = buildCorpus(kb, library, 'en', { conceptSynonyms: 'none' }).entities[0]!.values.find(
+      (v) => v.value === 'Watch 0815',
+    )!;
     expect(without.synonyms).toEqual(['finished watch', 'the watch']);
     // In German the watch is called by its German names (instances.yaml: synonyms per language).
-    const de = buildCorpus(kb, library, 'de', { conceptSynonyms: 'none' }).entities[0]!.values.find((v) => v.value === 'Watch 0815')!;
+    const de = buildCorpus(kb, library, 'de', { conceptSynonyms: 'none' }).entities[0]!.values.find(
+      (v) => v.value === 'Watch 0815',
+    )!;
     expect(de.synonyms).toEqual(['Uhr 0815', 'fertige Uhr', 'die Uhr']);
   });
 
@@ -161,7 +190,13 @@ describe('buildCorpus on a fixture with every parameter type', () => {
       move_part: { item: 'object', target: 'location' },
       paint_part: { item: 'object', colour: 'colour', coats: 'number', note: 'note' },
     });
-    expect(report.entityKinds).toEqual({ object: 'list', location: 'list', colour: 'list', number: 'number', note: 'freetext' });
+    expect(report.entityKinds).toEqual({
+      object: 'list',
+      location: 'list',
+      colour: 'list',
+      number: 'number',
+      note: 'freetext',
+    });
     const byName = new Map(report.corpus.entities.map((e) => [e.name, e]));
     expect(byName.get('location')!.values.map((v) => v.value)).toEqual(['Storage', 'QA & Test']);
     expect(byName.get('colour')!.values.map((v) => v.value)).toEqual(['red', 'blue', 'grün']);
@@ -178,14 +213,23 @@ describe('buildCorpus on a fixture with every parameter type', () => {
     for (const e of twice) expect(e.entities[1]!.value).toBe(e.entities[2]!.value);
     const four = paint.examples.filter((e) => e.entities.length === 4);
     expect(four.length).toBeGreaterThan(0);
-    expect(new Set(four.flatMap((e) => e.entities.filter((s) => s.entity === 'number').map((s) => s.value)))).toEqual(new Set(['1', '2', '3', '5', '10']));
-    expect(new Set(four.flatMap((e) => e.entities.filter((s) => s.entity === 'note').map((s) => s.value)))).toEqual(new Set(['handle with care', 'no rush']));
-    expect(corpus.intents.find((i) => i.name === 'move_part')!.examples.filter((e) => e.text === 'clear the table')).toHaveLength(1);
+    expect(new Set(four.flatMap((e) => e.entities.filter((s) => s.entity === 'number').map((s) => s.value)))).toEqual(
+      new Set(['1', '2', '3', '5', '10']),
+    );
+    expect(new Set(four.flatMap((e) => e.entities.filter((s) => s.entity === 'note').map((s) => s.value)))).toEqual(
+      new Set(['handle with care', 'no rush']),
+    );
+    expect(
+      corpus.intents.find((i) => i.name === 'move_part')!.examples.filter((e) => e.text === 'clear the table'),
+    ).toHaveLength(1);
   });
 
   it('reports parameters without a placeholder in a language', () => {
     const report = buildCorpusReport(f.kb, f.library, 'de');
-    expect(report.warnings.map((w) => `${w.code}:${w.task}`)).toEqual(['unused_parameter:paint_part', 'unused_parameter:paint_part']);
+    expect(report.warnings.map((w) => `${w.code}:${w.task}`)).toEqual([
+      'unused_parameter:paint_part',
+      'unused_parameter:paint_part',
+    ]);
     // Entities nobody can say in German are not part of the German corpus.
     expect(report.corpus.entities.map((e) => e.name)).toEqual(['object', 'location', 'colour']);
     spansOk(report.corpus);

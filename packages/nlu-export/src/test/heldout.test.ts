@@ -21,7 +21,9 @@ describe('models/mrk40/nlu/heldout.yaml', () => {
     expect(de.filter((u) => u.intent === null).length).toBeGreaterThanOrEqual(3);
     // Every callable task is covered in both languages.
     for (const lang of ['en', 'de']) {
-      expect(new Set(utterances.filter((u) => u.lang === lang && u.intent).map((u) => u.intent))).toEqual(new Set(corpora.get(lang)!.intents.map((i) => i.name)));
+      expect(new Set(utterances.filter((u) => u.lang === lang && u.intent).map((u) => u.intent))).toEqual(
+        new Set(corpora.get(lang)!.intents.map((i) => i.name)),
+      );
     }
   });
 
@@ -39,15 +41,22 @@ describe('models/mrk40/nlu/heldout.yaml', () => {
       for (const e of u.entities) {
         const entity = corpus!.entities.find((x) => x.name === e.entity);
         expect(entity, `${u.text}: entity ${e.entity}`).toBeDefined();
-        expect(entity!.values.some((v) => v.value === e.value), `${u.text}: value ${e.value}`).toBe(true);
-        expect(allowed.has(`${e.entity}\u0000${e.value}`), `${u.text}: ${e.value} is a value ${u.intent} takes`).toBe(true);
+        expect(
+          entity!.values.some((v) => v.value === e.value),
+          `${u.text}: value ${e.value}`,
+        ).toBe(true);
+        expect(allowed.has(`${e.entity}\u0000${e.value}`), `${u.text}: ${e.value} is a value ${u.intent} takes`).toBe(
+          true,
+        );
       }
     }
   });
 
   it('is held out: no text equals a generated training example', () => {
     const key = (s: string) => normalizeText(s).toLocaleLowerCase();
-    const training = new Set([...corpora.values()].flatMap((c) => c.intents.flatMap((i) => i.examples.map((e) => key(e.text)))));
+    const training = new Set(
+      [...corpora.values()].flatMap((c) => c.intents.flatMap((i) => i.examples.map((e) => key(e.text)))),
+    );
     const leaked = utterances.filter((u) => training.has(key(u.text))).map((u) => u.text);
     expect(leaked).toEqual([]);
     // And no utterance is in the file twice.

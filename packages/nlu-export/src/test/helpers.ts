@@ -2,7 +2,14 @@
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
-import { loadKnowledgeBase, loadTaskLibrary, type KnowledgeBase, type KnowledgeBaseSources, type SourceFile, type TaskLibrary } from '@skillflow/core';
+import {
+  loadKnowledgeBase,
+  loadTaskLibrary,
+  type KnowledgeBase,
+  type KnowledgeBaseSources,
+  type SourceFile,
+  type TaskLibrary,
+} from '@skillflow/core';
 
 export const REPO = fileURLToPath(new URL('../../../../', import.meta.url));
 /**
@@ -26,12 +33,19 @@ export function readSharedFile(path: string): string {
  */
 export function loadScenario(name: string): { kb: KnowledgeBase; library: TaskLibrary } {
   const dir = join(REPO, 'models', name);
-  const read = (file: string): SourceFile => ({ path: `models/${name}/${file}`, text: readFileSync(join(dir, file), 'utf8') });
+  const read = (file: string): SourceFile => ({
+    path: `models/${name}/${file}`,
+    text: readFileSync(join(dir, file), 'utf8'),
+  });
   const sources: Record<string, SourceFile> = {};
-  for (const kind of ['concepts', 'instances', 'locations', 'robots', 'vocabulary']) if (existsSync(join(dir, `${kind}.yaml`))) sources[kind] = read(`${kind}.yaml`);
+  for (const kind of ['concepts', 'instances', 'locations', 'robots', 'vocabulary'])
+    if (existsSync(join(dir, `${kind}.yaml`))) sources[kind] = read(`${kind}.yaml`);
   const kb = loadKnowledgeBase(sources as KnowledgeBaseSources);
   if (!kb.ok) throw new Error(`${name} does not load: ${JSON.stringify(kb.issues)}`);
-  const tasks = readdirSync(join(dir, 'tasks')).filter((f) => f.endsWith('.yaml')).sort().map((f) => read(`tasks/${f}`));
+  const tasks = readdirSync(join(dir, 'tasks'))
+    .filter((f) => f.endsWith('.yaml'))
+    .sort()
+    .map((f) => read(`tasks/${f}`));
   const { library, issues } = loadTaskLibrary(tasks, kb.value);
   const errors = issues.filter((i) => i.severity !== 'warning');
   if (errors.length) throw new Error(`${name} tasks do not load: ${JSON.stringify(errors)}`);
@@ -46,7 +60,13 @@ export function loadMrk40(): { kb: KnowledgeBase; library: TaskLibrary } {
 }
 
 /** A small scenario from YAML texts; `tasks` maps task id → task file text. */
-export function fixture(files: { concepts?: string; instances?: string; locations?: string; vocabulary?: string; tasks: Record<string, string> }): { kb: KnowledgeBase; library: TaskLibrary } {
+export function fixture(files: {
+  concepts?: string;
+  instances?: string;
+  locations?: string;
+  vocabulary?: string;
+  tasks: Record<string, string>;
+}): { kb: KnowledgeBase; library: TaskLibrary } {
   const kb = loadKnowledgeBase({
     ...(files.concepts !== undefined ? { concepts: { path: 'concepts.yaml', text: files.concepts } } : {}),
     ...(files.instances !== undefined ? { instances: { path: 'instances.yaml', text: files.instances } } : {}),

@@ -35,7 +35,12 @@ function expectRoundTrip(nluYml: string, corpus: TrainingCorpus): void {
       expect(e.entities.map((s) => ({ ...s }))).toEqual(
         [...ex.entities]
           .sort((a, b) => a.start - b.start)
-          .map((s) => ({ entity: s.entity, value: s.value, start: codePointOffset(ex.text, s.start), end: codePointOffset(ex.text, s.end) })),
+          .map((s) => ({
+            entity: s.entity,
+            value: s.value,
+            start: codePointOffset(ex.text, s.start),
+            end: codePointOffset(ex.text, s.end),
+          })),
       );
     });
   }
@@ -44,7 +49,13 @@ function expectRoundTrip(nluYml: string, corpus: TrainingCorpus): void {
   for (const entity of corpus.entities) {
     if (entity.values.length === 0) continue;
     const lookup = data.lookups.find((l) => l.name === entity.name)!;
-    const said = new Set(corpus.intents.flatMap((i) => i.examples.flatMap((e) => e.entities.filter((s) => s.entity === entity.name).map((s) => e.text.slice(s.start, s.end)))));
+    const said = new Set(
+      corpus.intents.flatMap((i) =>
+        i.examples.flatMap((e) =>
+          e.entities.filter((s) => s.entity === entity.name).map((s) => e.text.slice(s.start, s.end)),
+        ),
+      ),
+    );
     for (const v of entity.values) {
       if (said.has(v.value)) expect(lookup.elements).toContain(v.value);
       else expect(lookup.elements).not.toContain(v.value);
@@ -62,7 +73,14 @@ describe('exportRasa on models/mrk40', () => {
   const out = exportRasa(corpora);
 
   it('writes one Rasa project per language', () => {
-    expect(Object.keys(out.files).sort()).toEqual(['de/config.yml', 'de/data/nlu.yml', 'de/domain.yml', 'en/config.yml', 'en/data/nlu.yml', 'en/domain.yml']);
+    expect(Object.keys(out.files).sort()).toEqual([
+      'de/config.yml',
+      'de/data/nlu.yml',
+      'de/domain.yml',
+      'en/config.yml',
+      'en/data/nlu.yml',
+      'en/domain.yml',
+    ]);
     // The only warning: `EdelGold B-` ends in a character WhitespaceTokenizer drops.
     expect(out.warnings.map((w) => [w.lang, w.code])).toEqual([
       ['de', 'misaligned_entity'],
@@ -96,7 +114,17 @@ describe('exportRasa on models/mrk40', () => {
     const config = yaml.load(out.files['de/config.yml']!) as Record<string, unknown>;
     expect(config['language']).toBe('de');
     const names = (config['pipeline'] as Array<{ name: string }>).map((c) => c.name);
-    expect(names).toEqual(['WhitespaceTokenizer', 'RegexFeaturizer', 'LexicalSyntacticFeaturizer', 'CountVectorsFeaturizer', 'CountVectorsFeaturizer', 'DIETClassifier', 'RegexEntityExtractor', 'EntitySynonymMapper', 'FallbackClassifier']);
+    expect(names).toEqual([
+      'WhitespaceTokenizer',
+      'RegexFeaturizer',
+      'LexicalSyntacticFeaturizer',
+      'CountVectorsFeaturizer',
+      'CountVectorsFeaturizer',
+      'DIETClassifier',
+      'RegexEntityExtractor',
+      'EntitySynonymMapper',
+      'FallbackClassifier',
+    ]);
     const domain = yaml.load(out.files['de/domain.yml']!) as Record<string, unknown>;
     expect(domain).toEqual({ version: '3.1', intents: corpora[0]!.intents.map((i) => i.name), entities: ['object'] });
   });
@@ -118,7 +146,8 @@ describe('exportRasa with special characters', () => {
       expect(validateRasaDomain(out.files[`${lang}/domain.yml`]!)).toEqual([]);
       expectRoundTrip(nlu, report.corpus);
       expect(out.warnings.filter((w) => w.code !== 'misaligned_entity')).toEqual([]);
-      for (const literal of ['Kühlkörper K2', 'Nuts & Bolts Kit', 'the "big" kit', "O'Brien's kit", 'Gehäuse #1']) expect(nlu).toContain(literal);
+      for (const literal of ['Kühlkörper K2', 'Nuts & Bolts Kit', 'the "big" kit', "O'Brien's kit", 'Gehäuse #1'])
+        expect(nlu).toContain(literal);
     });
   }
 
@@ -140,7 +169,11 @@ describe('exportRasa with special characters', () => {
       entities: [{ name: 'object', values: [] }],
     };
     const out = exportRasa(corpus, { entityKinds: { object: 'freetext' } });
-    expect(out.warnings.map((w) => w.code)).toEqual(['unrepresentable_example', 'unrepresentable_example', 'unrepresentable_example']);
+    expect(out.warnings.map((w) => w.code)).toEqual([
+      'unrepresentable_example',
+      'unrepresentable_example',
+      'unrepresentable_example',
+    ]);
     const data = readRasaNlu(yaml.load(out.files['en/data/nlu.yml']!));
     // `}` in a value falls back to the deprecated `[text](entity:value)` form.
     expect(data.intents[0]!.examples.map((e) => e.raw)).toEqual(['take the [y](object:v}w) part', 'take it']);
@@ -148,9 +181,15 @@ describe('exportRasa with special characters', () => {
   });
 
   it('renders the short form when the text is the value and JSON otherwise (Rasa writer order)', () => {
-    expect(renderRasaExample({ text: 'a b', entities: [{ entity: 'e', value: 'b', start: 2, end: 3 }] })).toEqual({ line: 'a [b](e)' });
-    expect(renderRasaExample({ text: 'a b', entities: [{ entity: 'e', value: 'B "x"', start: 2, end: 3 }] })).toEqual({ line: 'a [b]{"entity": "e", "value": "B \\"x\\""}' });
-    expect(renderRasaExample({ text: '😀 b', entities: [{ entity: 'e', value: 'b', start: 3, end: 4 }] })).toEqual({ line: '😀 [b](e)' });
+    expect(renderRasaExample({ text: 'a b', entities: [{ entity: 'e', value: 'b', start: 2, end: 3 }] })).toEqual({
+      line: 'a [b](e)',
+    });
+    expect(renderRasaExample({ text: 'a b', entities: [{ entity: 'e', value: 'B "x"', start: 2, end: 3 }] })).toEqual({
+      line: 'a [b]{"entity": "e", "value": "B \\"x\\""}',
+    });
+    expect(renderRasaExample({ text: '😀 b', entities: [{ entity: 'e', value: 'b', start: 3, end: 4 }] })).toEqual({
+      line: '😀 [b](e)',
+    });
   });
 });
 
@@ -184,7 +223,9 @@ nlu:
 
   it('rejects an unquoted version (a float for YAML), like pykwalify does', () => {
     const p = validateRasaNlu(ok.replace('"3.1"', '3.1'));
-    expect(p).toEqual([{ source: 'schema', path: '/version', message: "Value '3.1' is not of type 'str'. Path: '/version'" }]);
+    expect(p).toEqual([
+      { source: 'schema', path: '/version', message: "Value '3.1' is not of type 'str'. Path: '/version'" },
+    ]);
   });
 
   it('rejects an item that matches none of the nlu item schemas', () => {
@@ -196,8 +237,12 @@ nlu:
 
   it('reports reader problems: lines without "-", bad entity JSON, unknown items, newer versions, YAML errors', () => {
     expect(validateRasaNlu(`${ok}    hello again\n`).map((p) => p.source)).toEqual(['reader']); // a block line without '-'
-    expect(validateRasaNlu('version: "3.1"\nnlu:\n- intent: greet\n  examples: "- hi\\nhello"\n')[0]!.message).toMatch(/doesn't start with a '-'/);
-    expect(validateRasaNlu('version: "3.1"\nnlu:\n- intent: greet\n  examples: |\n    - hi [x]{"entity": 3}\n')[0]!.message).toMatch(/'entity' must be a string/);
+    expect(validateRasaNlu('version: "3.1"\nnlu:\n- intent: greet\n  examples: "- hi\\nhello"\n')[0]!.message).toMatch(
+      /doesn't start with a '-'/,
+    );
+    expect(
+      validateRasaNlu('version: "3.1"\nnlu:\n- intent: greet\n  examples: |\n    - hi [x]{"entity": 3}\n')[0]!.message,
+    ).toMatch(/'entity' must be a string/);
     expect(validateRasaNlu('version: "3.1"\nnlu:\n- examples: |\n    - hi\n')[0]!.message).toMatch(/supported key/);
     expect(validateRasaNlu('version: "4.0"\nnlu: []\n')[0]!.message).toMatch(/greater than/);
     expect(validateRasaNlu('version: "3.1"\nnlu:\n- intent: a\n  intent: b\n')[0]!.source).toBe('yaml');
@@ -206,9 +251,15 @@ nlu:
 
   it('checks domains and configs against their schemas', () => {
     expect(validateRasaDomain('version: "3.1"\nintents: greet\n')[0]!.message).toMatch(/is not a list/);
-    expect(validateRasaDomain('version: "3.1"\nintents: [greet]\nentities: [{city: {roles: [from, to]}}]\n')).toEqual([]);
-    expect(validateRasaDomain('responses:\n  utter_hi:\n  - image: x.png\n')[0]!.message).toMatch(/Missing 'text' or 'custom'/);
-    expect(validateRasaConfig('language: en\npipeline:\n- epochs: 3\n')[0]!.message).toMatch(/Cannot find required key 'name'/);
+    expect(validateRasaDomain('version: "3.1"\nintents: [greet]\nentities: [{city: {roles: [from, to]}}]\n')).toEqual(
+      [],
+    );
+    expect(validateRasaDomain('responses:\n  utter_hi:\n  - image: x.png\n')[0]!.message).toMatch(
+      /Missing 'text' or 'custom'/,
+    );
+    expect(validateRasaConfig('language: en\npipeline:\n- epochs: 3\n')[0]!.message).toMatch(
+      /Cannot find required key 'name'/,
+    );
     expect(validateRasaConfig('pipeline:\n- name: WhitespaceTokenizer\n')[0]!.message).toMatch(/needs a language/);
   });
 });
@@ -236,7 +287,9 @@ describe('the pykwalify port', () => {
       "Key 'y' does not match any regex '^x_'. Path: ''",
       "Value 'no' is not of type 'number'. Path: '/x_2'",
     ]);
-    expect(validatePykwalify({ z: 1 }, compilePykwalifySchema({ mapping: { a: {} } }))[0]!.message).toBe("Key 'z' was not defined. Path: ''");
+    expect(validatePykwalify({ z: 1 }, compilePykwalifySchema({ mapping: { a: {} } }))[0]!.message).toBe(
+      "Key 'z' was not defined. Path: ''",
+    );
     expect(validatePykwalify({ z: 1 }, compilePykwalifySchema({ allowempty: true, mapping: { a: {} } }))).toEqual([]);
     expect(() => compilePykwalifySchema({ type: 'timestamp' })).toThrow(/unsupported type/);
   });
@@ -267,10 +320,21 @@ describe('exportRasa in German: what lets Rasa find the object (issue 12)', () =
   });
 
   it('maps declined German names to their instance, as synonyms and in the lookup tables', () => {
-    expect(germanDeclensions('silbernes Gehäuse')).toEqual(['silbernen Gehäuse', 'silberner Gehäuse', 'silbernem Gehäuse', 'silberne Gehäuse']);
+    expect(germanDeclensions('silbernes Gehäuse')).toEqual([
+      'silbernen Gehäuse',
+      'silberner Gehäuse',
+      'silbernem Gehäuse',
+      'silberne Gehäuse',
+    ]);
     expect(germanDeclensions('Stahlarmband')).toEqual([]);
-    expect([data.synonyms.get('silbernes Gehäuse'), data.synonyms.get('silberne Gehäuse'), data.synonyms.get('EdelGold B')]).toEqual(['EdelSilver C', 'EdelSilver C', 'EdelGold B-']);
-    expect(data.lookups.find((l) => l.name === 'object')!.elements).toEqual(expect.arrayContaining(['silberne Gehäuse', 'EdelGold B', 'EdelGold B-']));
+    expect([
+      data.synonyms.get('silbernes Gehäuse'),
+      data.synonyms.get('silberne Gehäuse'),
+      data.synonyms.get('EdelGold B'),
+    ]).toEqual(['EdelSilver C', 'EdelSilver C', 'EdelGold B-']);
+    expect(data.lookups.find((l) => l.name === 'object')!.elements).toEqual(
+      expect.arrayContaining(['silberne Gehäuse', 'EdelGold B', 'EdelGold B-']),
+    );
   });
 
   it('keeps English ids out of the German word lists, and declines only German names', () => {

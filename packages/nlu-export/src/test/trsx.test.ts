@@ -1,7 +1,19 @@
 import { XMLParser } from 'fast-xml-parser';
 import { describe, expect, it } from 'vitest';
 import { entryOf, type TrainingCorpus } from '@skillflow/core';
-import { buildCorpora, buildCorpusReport, examplePattern, exportTrsx, mixLocale, mixName, parseTrsx, trsxNames, trsxSamples, trsxSegments, validateTrsx } from '../index.ts';
+import {
+  buildCorpora,
+  buildCorpusReport,
+  examplePattern,
+  exportTrsx,
+  mixLocale,
+  mixName,
+  parseTrsx,
+  trsxNames,
+  trsxSamples,
+  trsxSegments,
+  validateTrsx,
+} from '../index.ts';
 import { fixture, loadMrk40, readSharedFile, SPECIAL } from './helpers.ts';
 
 /** The parts of a TRSX document these tests read, in fast-xml-parser's plain object form. */
@@ -18,13 +30,28 @@ interface PlainTrsx {
 
 /** fast-xml-parser's plain object form, independent of our own reader. */
 function plain(xml: string): PlainTrsx {
-  return new XMLParser({ ignoreAttributes: false, attributeNamePrefix: '@', isArray: (name) => ['intent', 'link', 'concept', 'dictionary', 'entry', 'sample', 'annotation', 'relation'].includes(name) }).parse(xml);
+  return new XMLParser({
+    ignoreAttributes: false,
+    attributeNamePrefix: '@',
+    isArray: (name) =>
+      ['intent', 'link', 'concept', 'dictionary', 'entry', 'sample', 'annotation', 'relation'].includes(name),
+  }).parse(xml);
 }
 
 /** The sample text the exporter intends: corpus text with single spaces around annotations. */
-function expectedSample(example: TrainingCorpus['intents'][number]['examples'][number]): { text: string; spans: Array<[string, string]> } {
+function expectedSample(example: TrainingCorpus['intents'][number]['examples'][number]): {
+  text: string;
+  spans: Array<[string, string]>;
+} {
   const segs = trsxSegments(example);
-  return { text: segs.map((s) => s.text).join('').replace(/\s+/g, ' ').trim(), spans: segs.flatMap((s) => ('span' in s ? [[s.span.entity, s.text] as [string, string]] : [])) };
+  return {
+    text: segs
+      .map((s) => s.text)
+      .join('')
+      .replace(/\s+/g, ' ')
+      .trim(),
+    spans: segs.flatMap((s) => ('span' in s ? [[s.span.entity, s.text] as [string, string]] : [])),
+  };
 }
 
 function expectComplete(xml: string, corpus: TrainingCorpus): void {
@@ -43,12 +70,23 @@ function expectComplete(xml: string, corpus: TrainingCorpus): void {
     if (entity.values.length === 0) continue;
     const dict = doc.dictionaries.find((d) => d.conceptref === names.concepts.get(entity.name))!;
     // The canonical value is a literal only where the language says it (never a raw id).
-    const said = new Set(corpus.intents.flatMap((i) => i.examples.flatMap((e) => e.entities.filter((s) => s.entity === entity.name).map((s) => e.text.slice(s.start, s.end)))));
+    const said = new Set(
+      corpus.intents.flatMap((i) =>
+        i.examples.flatMap((e) =>
+          e.entities.filter((s) => s.entity === entity.name).map((s) => e.text.slice(s.start, s.end)),
+        ),
+      ),
+    );
     for (const v of entity.values) {
       for (const literal of v.synonyms) expect(dict.entries).toContainEqual({ literal, value: v.value });
       expect(dict.entries.some((e) => e.literal === v.value)).toBe(said.has(v.value));
     }
-    expect(dict.entries).toHaveLength(entity.values.reduce((n, v) => n + (said.has(v.value) ? 1 : 0) + v.synonyms.filter((s) => s !== v.value).length, 0));
+    expect(dict.entries).toHaveLength(
+      entity.values.reduce(
+        (n, v) => n + (said.has(v.value) ? 1 : 0) + v.synonyms.filter((s) => s !== v.value).length,
+        0,
+      ),
+    );
   }
   // One sample per sentence pattern, text and annotation spans exact.
   const samples = trsxSamples(corpus);
@@ -61,7 +99,9 @@ function expectComplete(xml: string, corpus: TrainingCorpus): void {
     expect(s.count).toBe('1');
     const want = expectedSample(example);
     expect(s.text).toBe(want.text);
-    expect(s.annotations.map((a) => [a.concept, a.text])).toEqual(want.spans.map(([e, t]) => [names.concepts.get(e), t]));
+    expect(s.annotations.map((a) => [a.concept, a.text])).toEqual(
+      want.spans.map(([e, t]) => [names.concepts.get(e), t]),
+    );
     for (const a of s.annotations) expect(s.text.slice(a.start, a.end)).toBe(a.text);
   });
 }
@@ -82,7 +122,10 @@ describe('exportTrsx on models/mrk40', () => {
       expect(p['project']['ontology']['@base']).toBe('http://localhost:8080/resources/ontology-1.0.xml');
       expect(p['project']['ontology']['concepts']['concept']).toEqual([{ '@name': 'object', '@dataType': 'alphanum' }]);
       // §5.1.4: no duplication per value: each task sentence is one sample.
-      const sentences = library.tasks().filter((t) => corpus.intents.some((i) => i.name === t.id)).reduce((n, t) => n + (entryOf(t)!.sentences[lang]?.length ?? 0), 0);
+      const sentences = library
+        .tasks()
+        .filter((t) => corpus.intents.some((i) => i.name === t.id))
+        .reduce((n, t) => n + (entryOf(t)!.sentences[lang]?.length ?? 0), 0);
       expect(p['project']['samples']['sample']).toHaveLength(sentences);
     });
   }
@@ -93,7 +136,9 @@ describe('exportTrsx on models/mrk40', () => {
     const lines = xml.split('\n').filter((l) => l.includes('<sample '));
     expect(lines.length).toBeGreaterThan(0);
     for (const l of lines) expect(l.trim()).toMatch(/^<sample [^>]*>.*<\/sample>$/);
-    expect(xml).toContain('which screws fit the <annotation conceptref="object">EdelSilver</annotation> ? bring them</sample>');
+    expect(xml).toContain(
+      'which screws fit the <annotation conceptref="object">EdelSilver</annotation> ? bring them</sample>',
+    );
   });
 
   it('is deterministic', () => {
@@ -112,12 +157,21 @@ describe('exportTrsx with special characters and every entity kind', () => {
       expectComplete(xml, report.corpus);
       expect(xml).toContain('literal="Nuts &amp; Bolts Kit"');
       expect(xml).toContain('literal="the &quot;big&quot; kit"');
-      expect(xml).toContain("literal=\"O'Brien's kit\"");
+      expect(xml).toContain('literal="O\'Brien\'s kit"');
       expect(xml).toContain('literal="Kühlkörper K2"');
       expect(xml).not.toMatch(/&(?!amp;|quot;|lt;|gt;|apos;)/);
       const p = plain(xml);
       const literals = p['project']['dictionaries']['dictionary'].flatMap((d) => d['entry'].map((e) => e['@literal']));
-      expect(literals).toEqual(expect.arrayContaining(['EdelGold B-', 'Gehäuse #1', 'Nuts & Bolts Kit', 'the "big" kit', 'QA & Test', 'Prüf-Labor']));
+      expect(literals).toEqual(
+        expect.arrayContaining([
+          'EdelGold B-',
+          'Gehäuse #1',
+          'Nuts & Bolts Kit',
+          'the "big" kit',
+          'QA & Test',
+          'Prüf-Labor',
+        ]),
+      );
     });
   }
 
@@ -126,9 +180,17 @@ describe('exportTrsx with special characters and every entity kind', () => {
     const xml = exportTrsx(report.corpus, { entityKinds: report.entityKinds, dynamicEntities: ['object'] });
     expect(validateTrsx(xml)).toEqual([]);
     const doc = parseTrsx(xml);
-    expect(doc.concepts.find((c) => c.name === 'number')).toEqual({ name: 'number', attrs: { name: 'number', dataType: 'number' }, relations: [{ type: 'isA', conceptref: 'nuance_CARDINAL_NUMBER' }] });
+    expect(doc.concepts.find((c) => c.name === 'number')).toEqual({
+      name: 'number',
+      attrs: { name: 'number', dataType: 'number' },
+      relations: [{ type: 'isA', conceptref: 'nuance_CARDINAL_NUMBER' }],
+    });
     expect(doc.concepts.find((c) => c.name === 'note')!.attrs).toEqual({ name: 'note', freetext: 'true' });
-    expect(doc.concepts.find((c) => c.name === 'object')!.attrs).toEqual({ name: 'object', dataType: 'alphanum', dynamic: 'true' });
+    expect(doc.concepts.find((c) => c.name === 'object')!.attrs).toEqual({
+      name: 'object',
+      dataType: 'alphanum',
+      dynamic: 'true',
+    });
     expect(doc.dictionaries.map((d) => d.conceptref)).toEqual(['object', 'location', 'colour']);
     const withNumber = doc.samples.find((s) => s.annotations.some((a) => a.concept === 'number'))!;
     const n = withNumber.annotations.find((a) => a.concept === 'number')!;
@@ -139,7 +201,12 @@ describe('exportTrsx with special characters and every entity kind', () => {
 describe('validateTrsx', () => {
   const good = exportTrsx({
     lang: 'en',
-    intents: [{ name: 'bring', examples: [{ text: 'bring the cube', entities: [{ entity: 'object', value: 'cube', start: 10, end: 14 }] }] }],
+    intents: [
+      {
+        name: 'bring',
+        examples: [{ text: 'bring the cube', entities: [{ entity: 'object', value: 'cube', start: 10, end: 14 }] }],
+      },
+    ],
     entities: [{ name: 'object', values: [{ value: 'cube', synonyms: ['Würfel'] }] }],
   });
 
@@ -149,26 +216,72 @@ describe('validateTrsx', () => {
 
   const broken: Array<[string, (x: string) => string, RegExp]> = [
     ['not well-formed', (x) => x.replace('</samples>', ''), /not well-formed/],
-    ['wrong root', (x) => x.replace(/<project /, '<projekt ').replace('</project>', '</projekt>'), /root element must be <project>/],
+    [
+      'wrong root',
+      (x) => x.replace(/<project /, '<projekt ').replace('</project>', '</projekt>'),
+      /root element must be <project>/,
+    ],
     ['wrong namespace', (x) => x.replace('https://developer.nuance.com/mix/nlu/trsx', 'urn:x'), /xmlns:nuance must be/],
     ['bad locale', (x) => x.replace('eng-USA', 'en'), /not a Mix locale/],
-    ['undeclared concept in an annotation', (x) => x.replace('<annotation conceptref="object">', '<annotation conceptref="thing">'), /'thing', which is not declared/],
-    ['concept not linked by the intent', (x) => x.replace('<concepts>', '<concepts><concept name="other"/>').replace('<annotation conceptref="object">', '<annotation conceptref="other">'), /does not link 'other'/],
-    ['unknown intent', (x) => x.replace('intentref="bring"', 'intentref="fetch"'), /intentref 'fetch' names no declared intent/],
+    [
+      'undeclared concept in an annotation',
+      (x) => x.replace('<annotation conceptref="object">', '<annotation conceptref="thing">'),
+      /'thing', which is not declared/,
+    ],
+    [
+      'concept not linked by the intent',
+      (x) =>
+        x
+          .replace('<concepts>', '<concepts><concept name="other"/>')
+          .replace('<annotation conceptref="object">', '<annotation conceptref="other">'),
+      /does not link 'other'/,
+    ],
+    [
+      'unknown intent',
+      (x) => x.replace('intentref="bring"', 'intentref="fetch"'),
+      /intentref 'fetch' names no declared intent/,
+    ],
     ['bad count', (x) => x.replace('count="1"', 'count="0"'), /not a positive integer/],
-    ['dictionary of an undeclared concept', (x) => x.replace('<dictionary conceptref="object">', '<dictionary conceptref="obj">'), /dictionary for 'obj'/],
-    ['one literal, two values', (x) => x.replace('<entry literal="Würfel" value="cube"/>', '<entry literal="Würfel" value="cube"/><entry literal="Würfel" value="ball"/>'), /has two values/],
-    ['wrong order', (x) => x.replace(/<metadata>[\s\S]*?<\/metadata>/, '').replace('</project>', '<metadata/></project>'), /comes after/],
+    [
+      'dictionary of an undeclared concept',
+      (x) => x.replace('<dictionary conceptref="object">', '<dictionary conceptref="obj">'),
+      /dictionary for 'obj'/,
+    ],
+    [
+      'one literal, two values',
+      (x) =>
+        x.replace(
+          '<entry literal="Würfel" value="cube"/>',
+          '<entry literal="Würfel" value="cube"/><entry literal="Würfel" value="ball"/>',
+        ),
+      /has two values/,
+    ],
+    [
+      'wrong order',
+      (x) => x.replace(/<metadata>[\s\S]*?<\/metadata>/, '').replace('</project>', '<metadata/></project>'),
+      /comes after/,
+    ],
     ['unknown element', (x) => x.replace('<samples>', '<samples><example/>'), /<example> is not allowed/],
     ['text in a structural element', (x) => x.replace('<concepts>', '<concepts>hello'), /unexpected text 'hello'/],
-    ['nested annotation without a relation', (x) => x.replace('<annotation conceptref="object">cube</annotation>', '<annotation conceptref="object"><annotation conceptref="object">cube</annotation></annotation>'), /has no relation to it/],
+    [
+      'nested annotation without a relation',
+      (x) =>
+        x.replace(
+          '<annotation conceptref="object">cube</annotation>',
+          '<annotation conceptref="object"><annotation conceptref="object">cube</annotation></annotation>',
+        ),
+      /has no relation to it/,
+    ],
   ];
   for (const [name, mutate, message] of broken) {
     it(`finds: ${name}`, () => {
       const xml = mutate(good);
       expect(xml).not.toBe(good);
       const problems = validateTrsx(xml);
-      expect(problems.some((p) => message.test(p.message)), JSON.stringify(problems)).toBe(true);
+      expect(
+        problems.some((p) => message.test(p.message)),
+        JSON.stringify(problems),
+      ).toBe(true);
     });
   }
 
@@ -179,7 +292,16 @@ describe('validateTrsx', () => {
     expect(mixLocale('xx')).toBeUndefined();
     expect(() => exportTrsx({ lang: 'xx', intents: [], entities: [] })).toThrow(/no Mix locale/);
     expect(mixName('bring object!')).toBe('bring_object_');
-    expect(trsxNames({ lang: 'en', intents: [{ name: 'a-b', examples: [] }, { name: 'a_b', examples: [] }], entities: [{ name: 'DATE', values: [] }] })).toEqual({
+    expect(
+      trsxNames({
+        lang: 'en',
+        intents: [
+          { name: 'a-b', examples: [] },
+          { name: 'a_b', examples: [] },
+        ],
+        entities: [{ name: 'DATE', values: [] }],
+      }),
+    ).toEqual({
       intents: new Map([
         ['a-b', 'a_b'],
         ['a_b', 'a_b_2'],
@@ -190,7 +312,10 @@ describe('validateTrsx', () => {
 });
 
 describe('validateTrsx on real Mix exports', () => {
-  for (const file of ['nuance-quickstart-travel-ivr-digital.en-US.trsx', 'nuance-quickstart-omnichannel-showcase.en-US.trsx']) {
+  for (const file of [
+    'nuance-quickstart-travel-ivr-digital.en-US.trsx',
+    'nuance-quickstart-omnichannel-showcase.en-US.trsx',
+  ]) {
     it(`accepts ${file} and reads its samples like Mix`, () => {
       const xml = readSharedFile(`formats/trsx/${file}`);
       expect(validateTrsx(xml)).toEqual([]);
@@ -205,6 +330,11 @@ describe('validateTrsx on real Mix exports', () => {
     const s = doc.samples[0]!;
     expect(s.text).toBe('Make it on August 5th');
     expect(s.annotations[0]!.concept).toBe('eDepartureDate');
-    expect(s.annotations[0]!.children[0]!.children[0]).toMatchObject({ concept: 'nuance_CALENDARX', text: 'August 5th', start: 11, end: 21 });
+    expect(s.annotations[0]!.children[0]!.children[0]).toMatchObject({
+      concept: 'nuance_CALENDARX',
+      text: 'August 5th',
+      start: 11,
+      end: 21,
+    });
   });
 });

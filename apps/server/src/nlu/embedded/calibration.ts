@@ -121,7 +121,8 @@ export function fitPlatt(samples: readonly ScopeSample[]): PlattScaling {
   // Σ w·(σ(a·z + b) − y) grows with b: bisection finds its zero without overshooting.
   const excess = (bb: number) => {
     let g = 0;
-    for (const s of samples) g += (s.inScope ? wPos : wNeg) * (1 / (1 + Math.exp(-(a * s.z + bb))) - (s.inScope ? 1 : 0));
+    for (const s of samples)
+      g += (s.inScope ? wPos : wNeg) * (1 / (1 + Math.exp(-(a * s.z + bb))) - (s.inScope ? 1 : 0));
     return g;
   };
   let lo = -50;

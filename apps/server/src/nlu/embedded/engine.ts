@@ -30,11 +30,17 @@ function baseLang(lang: string): string {
 
 /** Corpora given twice for one language are concatenated (intents and entity types by name). */
 function mergeByLanguage(corpora: readonly TrainingCorpus[]): TrainingCorpus[] {
-  const byLang = new Map<string, { lang: string; intents: Map<string, TrainingIntent>; entities: Map<string, EntityType> }>();
+  const byLang = new Map<
+    string,
+    { lang: string; intents: Map<string, TrainingIntent>; entities: Map<string, EntityType> }
+  >();
   for (const c of corpora) {
     const key = langKey(c.lang);
     let m = byLang.get(key);
-    if (m === undefined) { m = { lang: c.lang, intents: new Map(), entities: new Map() }; byLang.set(key, m); }
+    if (m === undefined) {
+      m = { lang: c.lang, intents: new Map(), entities: new Map() };
+      byLang.set(key, m);
+    }
     for (const i of c.intents) {
       const old = m.intents.get(i.name);
       m.intents.set(i.name, old === undefined ? i : { name: i.name, examples: [...old.examples, ...i.examples] });
@@ -44,7 +50,11 @@ function mergeByLanguage(corpora: readonly TrainingCorpus[]): TrainingCorpus[] {
       m.entities.set(e.name, old === undefined ? e : { name: e.name, values: [...old.values, ...e.values] });
     }
   }
-  return [...byLang.values()].map((m) => ({ lang: m.lang, intents: [...m.intents.values()], entities: [...m.entities.values()] }));
+  return [...byLang.values()].map((m) => ({
+    lang: m.lang,
+    intents: [...m.intents.values()],
+    entities: [...m.entities.values()],
+  }));
 }
 
 export class EmbeddedNluEngine implements NluEngine {

@@ -68,7 +68,12 @@ export function placeholderFor(entity: string): string {
  * Replaces the tokens overlapping each span by one placeholder token per span; stems are taken in
  * `lang`, and with a lexicon each word gets its concepts (`withConcepts`).
  */
-export function toShape(tokens: readonly Token[], spans: readonly SpanLike[], lang = '', lexicon: Lexicon | null = null): ShapeToken[] {
+export function toShape(
+  tokens: readonly Token[],
+  spans: readonly SpanLike[],
+  lang = '',
+  lexicon: Lexicon | null = null,
+): ShapeToken[] {
   const german = baseLanguage(lang) === 'de';
   const sorted = [...spans].sort((a, b) => a.start - b.start);
   const shape: ShapeToken[] = [];
@@ -85,7 +90,13 @@ export function toShape(tokens: readonly Token[], spans: readonly SpanLike[], la
       }
       continue;
     }
-    shape.push({ folded: t.folded, norm: t.norm, placeholder: false, stem: lang ? stem(t.folded, lang) : t.folded, ...(german ? { german } : {}) });
+    shape.push({
+      folded: t.folded,
+      norm: t.norm,
+      placeholder: false,
+      stem: lang ? stem(t.folded, lang) : t.folded,
+      ...(german ? { german } : {}),
+    });
   }
   return lexicon === null ? shape : withConcepts(shape, lexicon);
 }
@@ -109,7 +120,8 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
   if (german) {
     const first = words.find((t) => !BEFORE_VERB.has(t.folded));
     const last = words[words.length - 1]!;
-    if (first !== undefined && first !== last && PARTICLES.has(last.folded)) extra.set(first, stem(last.folded + first.folded, 'de'));
+    if (first !== undefined && first !== last && PARTICLES.has(last.folded))
+      extra.set(first, stem(last.folded + first.folded, 'de'));
   }
   return shape.map((t, i) => {
     // Politeness, modals, pronouns and articles carry no request, and their homographs would
@@ -152,16 +164,113 @@ function placeholderCounts(shape: readonly ShapeToken[], out: string[]): void {
 }
 
 /** German separable-verb particles and verb prefixes ("mal … an" / "anmalen", "bemalen" ~ "malen"). */
-const PARTICLES = new Set(['an', 'auf', 'ab', 'aus', 'ein', 'her', 'hin', 'zu', 'mit', 'fest', 'dran', 'drauf', 'rueber', 'vorbei', 'weg', 'zusammen', 'nach', 'los', 'heran', 'herbei', 'hoch', 'runter', 'raus', 'rein']);
+const PARTICLES = new Set([
+  'an',
+  'auf',
+  'ab',
+  'aus',
+  'ein',
+  'her',
+  'hin',
+  'zu',
+  'mit',
+  'fest',
+  'dran',
+  'drauf',
+  'rueber',
+  'vorbei',
+  'weg',
+  'zusammen',
+  'nach',
+  'los',
+  'heran',
+  'herbei',
+  'hoch',
+  'runter',
+  'raus',
+  'rein',
+]);
 const PREFIXES = [...PARTICLES, 'be', 'ver'].sort((a, b) => b.length - a.length);
 
 /** English particles and prepositions (German ones are PARTICLES). */
-const PREPOSITIONS = new Set(['over', 'up', 'out', 'off', 'in', 'on', 'onto', 'into', 'to', 'for', 'with', 'from', 'at', 'by', 'down', 'away', 'back', 'around', 'about', 'of', 'fuer', 'von', 'vom', 'zum', 'zur', 'im', 'am', 'ins', 'aufs', 'fuers', 'bei', 'beim']);
+const PREPOSITIONS = new Set([
+  'over',
+  'up',
+  'out',
+  'off',
+  'in',
+  'on',
+  'onto',
+  'into',
+  'to',
+  'for',
+  'with',
+  'from',
+  'at',
+  'by',
+  'down',
+  'away',
+  'back',
+  'around',
+  'about',
+  'of',
+  'fuer',
+  'von',
+  'vom',
+  'zum',
+  'zur',
+  'im',
+  'am',
+  'ins',
+  'aufs',
+  'fuers',
+  'bei',
+  'beim',
+]);
 
 /** Words before the verb of a request: politeness, modal verbs, pronouns, fillers (folded). */
 const BEFORE_VERB = new Set([
-  'please', 'could', 'would', 'can', 'will', 'you', 'i', 'we', 'kindly', 'just', 'so', 'ok', 'okay', 'um', 'uh', 'er', 'hey', 'now', 'then', 'also', 'd', 'll',
-  'bitte', 'kannst', 'koenntest', 'koennten', 'koennen', 'wuerden', 'wuerdest', 'du', 'sie', 'mal', 'aehm', 'aeh', 'also', 'jetzt', 'eben', 'ich', 'mir', 'dir', 'sich',
+  'please',
+  'could',
+  'would',
+  'can',
+  'will',
+  'you',
+  'i',
+  'we',
+  'kindly',
+  'just',
+  'so',
+  'ok',
+  'okay',
+  'um',
+  'uh',
+  'er',
+  'hey',
+  'now',
+  'then',
+  'also',
+  'd',
+  'll',
+  'bitte',
+  'kannst',
+  'koenntest',
+  'koennten',
+  'koennen',
+  'wuerden',
+  'wuerdest',
+  'du',
+  'sie',
+  'mal',
+  'aehm',
+  'aeh',
+  'also',
+  'jetzt',
+  'eben',
+  'ich',
+  'mir',
+  'dir',
+  'sich',
 ]);
 
 /**
@@ -183,10 +292,13 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
   const last = words[words.length - 1]!;
   if (last !== first && /(?:en|ern|eln)$/.test(last.folded) && last.folded.length >= 5) verbs.push(last);
   for (const v of verbs) out.push(`v:${v.stem}`);
-  if (first && words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2) out.push(`v:${last.folded}${first.stem}`);
+  if (first && words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2)
+    out.push(`v:${last.folded}${first.stem}`);
   for (const t of words) {
     if (t.folded.length < 7) continue;
-    const prefix = PREFIXES.find((p) => t.folded.startsWith(p) && t.stem.length - p.length >= 3 && t.stem.startsWith(p));
+    const prefix = PREFIXES.find(
+      (p) => t.folded.startsWith(p) && t.stem.length - p.length >= 3 && t.stem.startsWith(p),
+    );
     if (prefix !== undefined) out.push(`v:${t.stem.slice(prefix.length)}`);
   }
 }
@@ -263,7 +375,9 @@ interface RawFeatures {
 
 function group(all: readonly number[], weights?: readonly number[]): Group {
   const counts = new Map<number, number>();
-  all.forEach((h, i) => { counts.set(h, (counts.get(h) ?? 0) + (weights?.[i] ?? 1)); });
+  all.forEach((h, i) => {
+    counts.set(h, (counts.get(h) ?? 0) + (weights?.[i] ?? 1));
+  });
   let sumSq = 0;
   for (const c of counts.values()) sumSq += c * c;
   return { hashes: [...counts.keys()], counts: [...counts.values()], norm: Math.sqrt(sumSq) };
@@ -278,7 +392,10 @@ const plainFeatures = new WeakMap<readonly ShapeToken[], RawFeatures>();
 
 function plainRawFeatures(shape: readonly ShapeToken[]): RawFeatures {
   let raw = plainFeatures.get(shape);
-  if (raw === undefined) { raw = rawFeatures(shape, (w) => w); plainFeatures.set(shape, raw); }
+  if (raw === undefined) {
+    raw = rawFeatures(shape, (w) => w);
+    plainFeatures.set(shape, raw);
+  }
   return raw;
 }
 
@@ -286,7 +403,23 @@ const BOS = '<s>';
 const EOS = '</s>';
 
 const STEM_MARK = '~';
-const ARTICLES = new Set(['the', 'a', 'an', 'der', 'die', 'das', 'den', 'dem', 'des', 'ein', 'eine', 'einen', 'einem', 'einer', 'eines']);
+const ARTICLES = new Set([
+  'the',
+  'a',
+  'an',
+  'der',
+  'die',
+  'das',
+  'den',
+  'dem',
+  'des',
+  'ein',
+  'eine',
+  'einen',
+  'einem',
+  'einer',
+  'eines',
+]);
 
 /**
  * The corpus word a token stands for: itself, a correction of a misspelling, or undefined. A word the
@@ -352,11 +485,20 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
     skipped = false;
     last = t.folded;
   }
-  return { word: group(word), bigram: group(bigram), char: group(char), concept: group(concept, conceptWeight), oov: words === 0 ? 0 : unknown / words };
+  return {
+    word: group(word),
+    bigram: group(bigram),
+    char: group(char),
+    concept: group(concept, conceptWeight),
+    oov: words === 0 ? 0 : unknown / words,
+  };
 }
 
 /** Human-readable names of a shape's features by hash, for `explain` (not used in training). */
-function featureNames(shape: readonly ShapeToken[], correct: (folded: string) => string | undefined): Map<number, string> {
+function featureNames(
+  shape: readonly ShapeToken[],
+  correct: (folded: string) => string | undefined,
+): Map<number, string> {
   const names = new Map<number, string>();
   let prev = BOS;
   const extra: string[] = [];
@@ -372,7 +514,8 @@ function featureNames(shape: readonly ShapeToken[], correct: (folded: string) =>
       const padded = `#${t.folded}#`;
       const hashes: number[] = [];
       charNgrams(t.folded, hashes);
-      for (const c of t.concepts ?? []) names.set(hashConcept(c.id), `s:${c.id + 1}${c.level ? `^${c.level}` : ''}(${t.folded})`);
+      for (const c of t.concepts ?? [])
+        names.set(hashConcept(c.id), `s:${c.id + 1}${c.level ? `^${c.level}` : ''}(${t.folded})`);
       let h = 0;
       for (let n = MIN_N; n <= MAX_N; n++) {
         for (let i = 0; i + n <= padded.length; i++) names.set(hashes[h++]!, `c:${padded.slice(i, i + n)}`);
@@ -418,7 +561,10 @@ export class FeatureSpace {
         if (t.stem.length >= 4 && !space.wordOfStem.has(t.stem)) space.wordOfStem.set(t.stem, t.folded);
         const initial = t.folded[0]!;
         let list = space.wordsByInitial.get(initial);
-        if (list === undefined) { list = []; space.wordsByInitial.set(initial, list); }
+        if (list === undefined) {
+          list = [];
+          space.wordsByInitial.set(initial, list);
+        }
         list.push(t.folded);
       }
       const raw = plainRawFeatures(shape);

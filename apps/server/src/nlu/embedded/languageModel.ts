@@ -33,13 +33,31 @@
 // corpus-wide most used type) → calibrated class probabilities; if a span was ambiguous, its type
 // is re-chosen with the best intent's preferences (`chooseReading`) and the sentence classified
 // once more. The out-of-scope class is not in the ranking but keeps its probability mass.
-import { fitPlatt, fitTemperature, type CalibrationSample, type PlattScaling, type ScopeSample } from './calibration.ts';
+import {
+  fitPlatt,
+  fitTemperature,
+  type CalibrationSample,
+  type PlattScaling,
+  type ScopeSample,
+} from './calibration.ts';
 import { CONCEPT_DEPTH, FeatureSpace, shapeKey, toShape, type ShapeToken, type SpanLike } from './features.ts';
 import { GENERIC_OUT_OF_SCOPE, pseudoWords, withSynonym, withUnknownWord, wordSalads } from './noise.ts';
 import { hashString, Prng } from './prng.ts';
 import { bundledLexicon, type Lexicon } from '../lexicon/lexicon.ts';
 import { softmaxInPlace, trainSoftmax, type LabelledVector, type SoftmaxModel } from './softmax.ts';
-import { EntityMatcher, referenceSpans, tokenize, type AnnotatedSurface, type EntityMatch, type EntityReading, type IntentScore, type NluParse, type ParsedEntity, type Token, type TrainingCorpus } from '@skillflow/core';
+import {
+  EntityMatcher,
+  referenceSpans,
+  tokenize,
+  type AnnotatedSurface,
+  type EntityMatch,
+  type EntityReading,
+  type IntentScore,
+  type NluParse,
+  type ParsedEntity,
+  type Token,
+  type TrainingCorpus,
+} from '@skillflow/core';
 
 export interface EmbeddedNluOptions {
   /** Base seed; the per-language seed also hashes the language tag. Default 1. */
@@ -166,7 +184,13 @@ function inScopeLogOdds(logits: Float64Array, intents: number): number {
 }
 
 /** Entity spans plus the reference words outside them, as spans of the reference entity. */
-function withReferences(text: string, tokens: readonly Token[], spans: readonly SpanLike[], lang: string, entity: string | null): SpanLike[] {
+function withReferences(
+  text: string,
+  tokens: readonly Token[],
+  spans: readonly SpanLike[],
+  lang: string,
+  entity: string | null,
+): SpanLike[] {
   if (entity === null) return [...spans];
   const taken = tokens.map((t) => spans.some((s) => s.start < t.end && t.start < s.end));
   return [...spans, ...referenceSpans(text, tokens, lang, taken).map((r) => ({ entity, start: r.start, end: r.end }))];
@@ -205,7 +229,8 @@ export class LanguageModel {
       intent.examples.map((ex) => {
         const tokens = tokenize(ex.text);
         for (const t of tokens) if (!ex.entities.some((s) => overlaps(s, t))) ordinaryWords.add(t.folded);
-        for (const s of ex.entities) annotated.push({ entity: s.entity, value: s.value, text: ex.text.slice(s.start, s.end) });
+        for (const s of ex.entities)
+          annotated.push({ entity: s.entity, value: s.value, text: ex.text.slice(s.start, s.end) });
         return tokens;
       }),
     );
@@ -237,7 +262,12 @@ export class LanguageModel {
           const { reading } = chooseReading(m.readings, usageByIntent[i]!, globalUsage, filled);
           spans.push({ entity: reading.entity, start: m.start, end: m.end });
         }
-        const shape = toShape(tokens, withReferences(ex.text, tokens, spans, corpus.lang, referenceEntity), corpus.lang, lexicon);
+        const shape = toShape(
+          tokens,
+          withReferences(ex.text, tokens, spans, corpus.lang, referenceEntity),
+          corpus.lang,
+          lexicon,
+        );
         if (shape.length === 0) return;
         const key = shapeKey(shape);
         inDomainKeys.add(key);
@@ -252,7 +282,8 @@ export class LanguageModel {
       const real = examples.length;
       const vocabulary = new Map<string, ShapeToken>();
       // Salads of ordinary words only: a request names or refers to something, a salad of words does not.
-      for (const e of examples) for (const t of e.shape) if (!t.placeholder && !vocabulary.has(t.folded)) vocabulary.set(t.folded, t);
+      for (const e of examples)
+        for (const t of e.shape) if (!t.placeholder && !vocabulary.has(t.folded)) vocabulary.set(t.folded, t);
       const perIntent = real / intents.length;
       const salads = Math.min(150, Math.max(15, Math.round(perIntent)));
       const generic = GENERIC_OUT_OF_SCOPE[corpus.lang.split('-')[0]!.toLowerCase()] ?? [];
@@ -265,17 +296,29 @@ export class LanguageModel {
       for (const shape of wordSalads([...vocabulary.values()], salads, rng)) {
         if (!inDomainKeys.has(shapeKey(shape))) examples.push({ shape, y: oos, inVocabulary: false });
       }
-      for (const shape of pseudoWords(Math.ceil(salads / 2), rng)) examples.push({ shape, y: oos, inVocabulary: false });
+      for (const shape of pseudoWords(Math.ceil(salads / 2), rng))
+        examples.push({ shape, y: oos, inVocabulary: false });
       const knownStems = new Set([...vocabulary.values()].map((t) => t.stem));
       // Capped per intent: large corpora have enough natural variety, and training time is linear.
       for (let k = 0; k < intents.length; k++) {
         const members = examples.slice(0, real).flatMap((e, idx) => (e.y === k ? [idx] : []));
-        for (const i of rng.shuffle(members).slice(0, AUGMENT_PER_INTENT).sort((a, b) => a - b)) {
+        for (const i of rng
+          .shuffle(members)
+          .slice(0, AUGMENT_PER_INTENT)
+          .sort((a, b) => a - b)) {
           // One to three unknown words: people's paraphrases bring several words a template never had.
-          examples.push({ shape: withUnknownWord(examples[i]!.shape, rng, 1 + rng.int(3)), y: k, inVocabulary: false, origin: i });
+          examples.push({
+            shape: withUnknownWord(examples[i]!.shape, rng, 1 + rng.int(3)),
+            y: k,
+            inVocabulary: false,
+            origin: i,
+          });
         }
         if (lexicon !== null) {
-          for (const i of rng.shuffle(members).slice(0, SYNONYMS_PER_INTENT).sort((a, b) => a - b)) {
+          for (const i of rng
+            .shuffle(members)
+            .slice(0, SYNONYMS_PER_INTENT)
+            .sort((a, b) => a - b)) {
             const shape = withSynonym(examples[i]!.shape, lexicon, knownStems, rng, CONCEPT_DEPTH);
             if (shape !== undefined) examples.push({ shape, y: k, inVocabulary: false, origin: i });
           }
@@ -297,7 +340,8 @@ export class LanguageModel {
         y: e.y,
         weight: subset.length / (present * sizes[e.y]!),
       }));
-      const epochs = options.epochs ?? Math.min(MAX_EPOCHS, Math.max(MIN_EPOCHS, Math.ceil(MIN_UPDATES / Math.max(1, data.length))));
+      const epochs =
+        options.epochs ?? Math.min(MAX_EPOCHS, Math.max(MIN_EPOCHS, Math.ceil(MIN_UPDATES / Math.max(1, data.length))));
       const model = trainSoftmax(data, space.size, K, {
         epochs,
         learningRate: options.learningRate ?? 0.5,
@@ -308,14 +352,28 @@ export class LanguageModel {
     };
 
     if (intents.length === 0 || n === 0) {
-      return new LanguageModel(corpus.lang, intents, FeatureSpace.build([]), null, 1, matcher, usageByIntent, globalUsage, null, referenceEntity, lexicon);
+      return new LanguageModel(
+        corpus.lang,
+        intents,
+        FeatureSpace.build([]),
+        null,
+        1,
+        matcher,
+        usageByIntent,
+        globalUsage,
+        null,
+        referenceEntity,
+        lexicon,
+      );
     }
 
     // 4. Temperature on held-out folds, stratified by class.
     const partition = new Array<number>(n).fill(0);
     for (let k = 0; k < K; k++) {
       const members = examples.flatMap((e, idx) => (e.y === k && e.origin === undefined ? [idx] : []));
-      rng.shuffle(members).forEach((idx, pos) => { partition[idx] = pos % PARTITIONS; });
+      rng.shuffle(members).forEach((idx, pos) => {
+        partition[idx] = pos % PARTITIONS;
+      });
     }
     examples.forEach((e, idx) => {
       if (e.origin !== undefined) partition[idx] = partition[e.origin]!;
@@ -341,7 +399,19 @@ export class LanguageModel {
 
     // 5. Final model.
     const { space, model } = train(examples, seed);
-    return new LanguageModel(corpus.lang, intents, space, model, temperature, matcher, usageByIntent, globalUsage, scope, referenceEntity, lexicon);
+    return new LanguageModel(
+      corpus.lang,
+      intents,
+      space,
+      model,
+      temperature,
+      matcher,
+      usageByIntent,
+      globalUsage,
+      scope,
+      referenceEntity,
+      lexicon,
+    );
   }
 
   /**
@@ -351,7 +421,9 @@ export class LanguageModel {
   private probabilities(text: string, tokens: readonly Token[], resolved: readonly Resolved[]): Float64Array | null {
     if (this.classifier === null) return null;
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
-    const x = this.space.vectorize(toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon));
+    const x = this.space.vectorize(
+      toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon),
+    );
     const logits = this.classifier.logits(x);
     const k = this.intents.length;
     const inScope = this.scope === null ? 1 : sigmoid(this.scope.a * inScopeLogOdds(logits, k) + this.scope.b);
@@ -414,14 +486,21 @@ export class LanguageModel {
     const tokens = tokenize(text);
     const resolved = this.resolve(this.matcher.find(text, tokens), this.globalUsage);
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
-    const shape = toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon);
+    const shape = toShape(
+      tokens,
+      withReferences(text, tokens, spans, this.lang, this.referenceEntity),
+      this.lang,
+      this.lexicon,
+    );
     const x = this.space.vectorize(shape);
     const p = softmaxInPlace(this.classifier.logits(x), this.temperature);
     let k = 0;
     for (let c = 1; c < p.length; c++) if (p[c]! > p[k]!) k = c;
     const K = this.classifier.numClasses;
     const names = this.space.describe(shape, x);
-    const contributions: FeatureContribution[] = [{ feature: '(bias)', weight: this.classifier.bias[k]! / this.temperature }];
+    const contributions: FeatureContribution[] = [
+      { feature: '(bias)', weight: this.classifier.bias[k]! / this.temperature },
+    ];
     for (let n = 0; n < x.indices.length; n++) {
       const weight = (x.values[n]! * this.classifier.weights[x.indices[n]! * K + k]!) / this.temperature;
       contributions.push({ feature: names[n]!, weight });

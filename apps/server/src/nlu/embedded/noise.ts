@@ -127,13 +127,20 @@ export function withUnknownWord(shape: readonly ShapeToken[], rng: Prng, count =
  * unseen verb brings, nearly without weight. Undefined when no word of the sentence has a synonym
  * outside `known`.
  */
-export function withSynonym(shape: readonly ShapeToken[], lexicon: Lexicon, known: ReadonlySet<string>, rng: Prng, depth: number): ShapeToken[] | undefined {
+export function withSynonym(
+  shape: readonly ShapeToken[],
+  lexicon: Lexicon,
+  known: ReadonlySet<string>,
+  rng: Prng,
+  depth: number,
+): ShapeToken[] | undefined {
   const candidates: { i: number; key: string }[] = [];
   shape.forEach((t, i) => {
     if (t.placeholder) return;
     for (const c of t.concepts ?? []) {
       if (c.level !== 0) continue;
-      for (const key of lexicon.members(c.id)) if (key !== t.stem && !key.includes(' ') && !known.has(key)) candidates.push({ i, key });
+      for (const key of lexicon.members(c.id))
+        if (key !== t.stem && !key.includes(' ') && !known.has(key)) candidates.push({ i, key });
     }
   });
   if (candidates.length === 0) return undefined;

@@ -55,13 +55,18 @@ export class Lexicon {
       if (line === '' || line.startsWith('#')) return;
       const cells = line.split('\t');
       if (cells[0] === '=') {
-        if (cells.length !== 3 || !cells[1] || !cells[2]) problems.push({ line: i + 1, message: 'an inflection line is "=", TAB, form, TAB, lemma' });
+        if (cells.length !== 3 || !cells[1] || !cells[2])
+          problems.push({ line: i + 1, message: 'an inflection line is "=", TAB, form, TAB, lemma' });
         else inflections.push([cells[1], cells[2]]);
         return;
       }
       const synset = broader.length;
-      const hypernyms = (cells[1] ?? '').split(' ').filter((s) => s !== '').map(Number);
-      if (hypernyms.some((h) => !Number.isInteger(h) || h < 1)) problems.push({ line: i + 1, message: `hypernyms must be synset line numbers, got "${cells[1]}"` });
+      const hypernyms = (cells[1] ?? '')
+        .split(' ')
+        .filter((s) => s !== '')
+        .map(Number);
+      if (hypernyms.some((h) => !Number.isInteger(h) || h < 1))
+        problems.push({ line: i + 1, message: `hypernyms must be synset line numbers, got "${cells[1]}"` });
       broader.push(hypernyms.filter((h) => Number.isInteger(h) && h >= 1).map((h) => h - 1));
       for (const key of cells[0]!.split(',')) {
         if (key === '' || key === '-') continue;

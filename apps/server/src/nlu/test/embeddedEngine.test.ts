@@ -78,12 +78,18 @@ describe('embedded engine behaviour', () => {
       ['object', 'Precise Clock A3', 'Uhrwerk'],
       ['colour', 'green', 'grüner'],
     ]);
-    expect(parse('prüfe die Feder des Uhrwerks', 'de').entities[0]).toMatchObject({ text: 'Uhrwerks', value: 'Precise Clock A3' });
+    expect(parse('prüfe die Feder des Uhrwerks', 'de').entities[0]).toMatchObject({
+      text: 'Uhrwerks',
+      value: 'Precise Clock A3',
+    });
   });
 
   it('understands a verb no training sentence uses through the lexicon (WordNet, OpenThesaurus)', async () => {
     // No sentence of the fixture says "scrutinize" or "begutachten"; their lexicon senses are those of "inspect" and "prüfen".
-    for (const [text, lang] of [['scrutinize the gold housing', 'en'], ['begutachte das Uhrwerk', 'de']] as const) {
+    for (const [text, lang] of [
+      ['scrutinize the gold housing', 'en'],
+      ['begutachte das Uhrwerk', 'de'],
+    ] as const) {
       const p = parse(text, lang);
       expect(p.intent?.name, text).toBe('inspect_object');
       expect(confidenceBand(p), text).toBe('act');
@@ -95,15 +101,21 @@ describe('embedded engine behaviour', () => {
   });
 
   it('handles special characters: trailing hyphens, ampersands, quotes, umlauts, digits', () => {
-    expect(parse('bring me the "EdelGold B-", please').entities).toMatchObject([{ text: 'EdelGold B-', start: 14, end: 25 }]);
+    expect(parse('bring me the "EdelGold B-", please').entities).toMatchObject([
+      { text: 'EdelGold B-', start: 14, end: 25 },
+    ]);
     expect(parse('bring me the EdelGold B minus').entities).toMatchObject([{ value: 'EdelGold B-' }]);
-    expect(parse('inspect the Nuts & Bolts Kit').entities).toMatchObject([{ text: 'Nuts & Bolts Kit', value: 'Nuts & Bolts Kit' }]);
+    expect(parse('inspect the Nuts & Bolts Kit').entities).toMatchObject([
+      { text: 'Nuts & Bolts Kit', value: 'Nuts & Bolts Kit' },
+    ]);
     expect(parse('ship Kühlkörper K2 to the lab').entities.map((e) => e.text)).toEqual(['Kühlkörper K2', 'lab']);
     expect(parse('paint the crystal clear 45 mm red').entities).toMatchObject([
       { value: 'Crystalclear 45mm', text: 'crystal clear 45 mm' },
       { value: 'red' },
     ]);
-    expect(parse('Bring mir das Goldgehaeuse!', 'de').entities).toMatchObject([{ value: 'EdelGold B-', text: 'Goldgehaeuse' }]);
+    expect(parse('Bring mir das Goldgehaeuse!', 'de').entities).toMatchObject([
+      { value: 'EdelGold B-', text: 'Goldgehaeuse' },
+    ]);
   });
 
   it('resolves a surface form listed under two entity types by the intent', () => {
@@ -161,7 +173,13 @@ describe('embedded engine behaviour', () => {
 
   it('falls back from a regional tag to the language and returns an empty parse for unknown languages', () => {
     expect(parse('Bring mir das Uhrwerk', 'de-DE').intent?.name).toBe('bring_object');
-    expect(parse('Bring mir das Uhrwerk', 'fr')).toEqual({ text: 'Bring mir das Uhrwerk', lang: 'fr', intent: null, ranking: [], entities: [] });
+    expect(parse('Bring mir das Uhrwerk', 'fr')).toEqual({
+      text: 'Bring mir das Uhrwerk',
+      lang: 'fr',
+      intent: null,
+      ranking: [],
+      entities: [],
+    });
   });
 
   it('explains a decision by its strongest features', () => {
@@ -177,7 +195,10 @@ describe('retraining', () => {
     lang: 'en',
     intents: [
       { name: intent, examples: texts.map((text) => ({ text, entities: [] })) },
-      { name: 'stop', examples: ['stop', 'halt', 'stop now', 'stop moving', 'emergency stop'].map((text) => ({ text, entities: [] })) },
+      {
+        name: 'stop',
+        examples: ['stop', 'halt', 'stop now', 'stop moving', 'emergency stop'].map((text) => ({ text, entities: [] })),
+      },
     ],
     entities: [],
   });
@@ -185,11 +206,26 @@ describe('retraining', () => {
   it('swaps the model atomically: parses during training see the old model', async () => {
     const e = new EmbeddedNluEngine();
     await e.train([tiny('greet', ['hello', 'hi there', 'good morning', 'hello robot', 'hey'])]);
-    expect(e.parse('hello robot', 'en').ranking.map((r) => r.name).sort()).toEqual(['greet', 'stop']);
+    expect(
+      e
+        .parse('hello robot', 'en')
+        .ranking.map((r) => r.name)
+        .sort(),
+    ).toEqual(['greet', 'stop']);
     const training = e.train([tiny('wave', ['wave', 'wave at me', 'wave your arm', 'please wave', 'give me a wave'])]);
-    expect(e.parse('hello robot', 'en').ranking.map((r) => r.name).sort()).toEqual(['greet', 'stop']);
+    expect(
+      e
+        .parse('hello robot', 'en')
+        .ranking.map((r) => r.name)
+        .sort(),
+    ).toEqual(['greet', 'stop']);
     await training;
-    expect(e.parse('wave at me', 'en').ranking.map((r) => r.name).sort()).toEqual(['stop', 'wave']);
+    expect(
+      e
+        .parse('wave at me', 'en')
+        .ranking.map((r) => r.name)
+        .sort(),
+    ).toEqual(['stop', 'wave']);
   });
 
   it('installs only the latest of overlapping trainings', async () => {
@@ -197,26 +233,43 @@ describe('retraining', () => {
     const first = e.train([tiny('greet', ['hello', 'hi there', 'good morning'])]);
     const second = e.train([tiny('wave', ['wave', 'wave at me', 'please wave'])]);
     await Promise.all([first, second]);
-    expect(e.parse('wave', 'en').ranking.map((r) => r.name).sort()).toEqual(['stop', 'wave']);
+    expect(
+      e
+        .parse('wave', 'en')
+        .ranking.map((r) => r.name)
+        .sort(),
+    ).toEqual(['stop', 'wave']);
   });
 
   it('learns surface forms of free-text entity types from annotations', async () => {
     const e = new EmbeddedNluEngine();
     const ex = (text: string, surface: string) => {
       const start = text.indexOf(surface);
-      return { text, entities: [{ entity: 'station', value: surface.toLowerCase(), start, end: start + surface.length }] };
+      return {
+        text,
+        entities: [{ entity: 'station', value: surface.toLowerCase(), start, end: start + surface.length }],
+      };
     };
     await e.train([
       {
         lang: 'en',
         intents: [
-          { name: 'goto', examples: [ex('go to Dock 4', 'Dock 4'), ex('drive to O\'Neill bay', "O'Neill bay"), ex('move to the paint shop', 'paint shop')] },
+          {
+            name: 'goto',
+            examples: [
+              ex('go to Dock 4', 'Dock 4'),
+              ex("drive to O'Neill bay", "O'Neill bay"),
+              ex('move to the paint shop', 'paint shop'),
+            ],
+          },
           { name: 'stop', examples: ['stop', 'halt', 'stop now'].map((text) => ({ text, entities: [] })) },
         ],
         entities: [{ name: 'station', values: [] }],
       },
     ]);
-    expect(e.parse("please go to o'neill bay", 'en').entities).toMatchObject([{ entity: 'station', value: "o'neill bay", text: "o'neill bay" }]);
+    expect(e.parse("please go to o'neill bay", 'en').entities).toMatchObject([
+      { entity: 'station', value: "o'neill bay", text: "o'neill bay" },
+    ]);
     expect(e.parse('go to dock 4', 'en').entities).toMatchObject([{ value: 'dock 4' }]);
   });
 

@@ -18,7 +18,12 @@ class TableEngine implements NluEngine {
   }
 }
 
-const answer = (text: string, intent: string | null, confidence: number, entities: NluParse['entities'] = []): NluParse => ({
+const answer = (
+  text: string,
+  intent: string | null,
+  confidence: number,
+  entities: NluParse['entities'] = [],
+): NluParse => ({
   text,
   lang: 'en',
   intent: intent === null ? null : { name: intent, confidence },
@@ -46,7 +51,14 @@ describe('evaluateEngine', () => {
     expect(engine.trained).toEqual([corpus]);
     expect(r.accuracy).toBe(0.75);
     expect(r.accuracyByLang).toEqual({ en: 1, de: 0.5 });
-    expect(r.entities).toMatchObject({ truePositives: 1, falsePositives: 1, falseNegatives: 1, precision: 0.5, recall: 0.5, f1: 0.5 });
+    expect(r.entities).toMatchObject({
+      truePositives: 1,
+      falsePositives: 1,
+      falseNegatives: 1,
+      precision: 0.5,
+      recall: 0.5,
+      f1: 0.5,
+    });
     // Bins: 0.6 (wrong) → 0.6; 0.8 (right, out of scope: 1 − 0.2) → 0.2; 0.9 ×2 (right) → 0.1 each.
     expect(r.ece).toBeCloseTo((0.6 + 0.2 + 0.1 + 0.1) / 4, 10);
     expect(r.errors).toEqual([{ text: 'put X', lang: 'de', expected: 'b', predicted: 'a', confidence: 0.6 }]);

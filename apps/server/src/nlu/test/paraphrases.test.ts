@@ -20,48 +20,66 @@ beforeAll(async () => {
   }
 });
 
-const errorsOf = (r: RequestEvaluation, lang: string) => JSON.stringify(r.errors.filter((e) => e.lang === lang), null, 1);
+const errorsOf = (r: RequestEvaluation, lang: string) =>
+  JSON.stringify(
+    r.errors.filter((e) => e.lang === lang),
+    null,
+    1,
+  );
 
-describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))('held-out requests of %s', (name, scenario) => {
-  it('is held out: no utterance has the shape of a training sentence, and none is an out-of-scope negative of the engine', () => {
-    const negatives = new Set(Object.values(GENERIC_OUT_OF_SCOPE).flat().map((t) => foldedWords(t).join(' ')));
-    for (const u of scenario.set.utterances) {
-      expect(trainingSentencesMatching(scenario.kb, scenario.library, u.text, u.lang), u.text).toEqual([]);
-      expect(negatives.has(foldedWords(u.text).join(' ')), u.text).toBe(false);
-    }
-  });
+describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))(
+  'held-out requests of %s',
+  (name, scenario) => {
+    it('is held out: no utterance has the shape of a training sentence, and none is an out-of-scope negative of the engine', () => {
+      const negatives = new Set(
+        Object.values(GENERIC_OUT_OF_SCOPE)
+          .flat()
+          .map((t) => foldedWords(t).join(' ')),
+      );
+      for (const u of scenario.set.utterances) {
+        expect(trainingSentencesMatching(scenario.kb, scenario.library, u.text, u.lang), u.text).toEqual([]);
+        expect(negatives.has(foldedWords(u.text).join(' ')), u.text).toBe(false);
+      }
+    });
 
-  it('covers both languages, every callable task, every paraphrase rule and out-of-scope requests', () => {
-    const { utterances } = scenario.set;
+    it('covers both languages, every callable task, every paraphrase rule and out-of-scope requests', () => {
+      const { utterances } = scenario.set;
+      for (const lang of ['en', 'de']) {
+        const mine = utterances.filter((u) => u.lang === lang);
+        expect(mine.filter((u) => u.intent !== null).length).toBeGreaterThanOrEqual(30);
+        expect(mine.filter((u) => u.intent === null).length).toBeGreaterThanOrEqual(15);
+        expect(new Set(mine.map((u) => u.intent).filter((i) => i !== null))).toEqual(
+          new Set(scenario.corpora.find((c) => c.lang === lang)!.intents.map((i) => i.name)),
+        );
+      }
+      const rules = new Set(utterances.flatMap((u) => u.rules));
+      for (const r of ['verb', 'order', 'politeness', 'filler', 'typo', 'reference', 'compound', 'separable', 'oos'])
+        if (name === 'mrk40' || !['compound'].includes(r)) expect(rules, r).toContain(r);
+    });
+
     for (const lang of ['en', 'de']) {
-      const mine = utterances.filter((u) => u.lang === lang);
-      expect(mine.filter((u) => u.intent !== null).length).toBeGreaterThanOrEqual(30);
-      expect(mine.filter((u) => u.intent === null).length).toBeGreaterThanOrEqual(15);
-      expect(new Set(mine.map((u) => u.intent).filter((i) => i !== null))).toEqual(new Set(scenario.corpora.find((c) => c.lang === lang)!.intents.map((i) => i.name)));
+      it(`${lang}: turns away at least 90 % of out-of-scope requests`, () => {
+        expect(
+          results.get(name)!.byLang[lang]!.outOfScopeRejected,
+          errorsOf(results.get(name)!, lang),
+        ).toBeGreaterThanOrEqual(0.9);
+      });
+
+      it(`${lang}: gives the task its arguments (objects named or referred to, enum words) in at least 95 % of requests`, () => {
+        const s = results.get(name)!.byLang[lang]!;
+        expect(s.argumentsRight, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.95);
+        expect(s.objectFound).toBeGreaterThanOrEqual(0.95);
+      });
+
+      it(`${lang}: reaches the right task after rejection in at least 90 % of requests, with calibrated confidence (ECE < 0.1)`, () => {
+        const s = results.get(name)!.byLang[lang]!;
+        expect(s.intentAfterRejection, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.9);
+        expect(s.topRanked).toBeGreaterThanOrEqual(0.92);
+        expect(s.ece).toBeLessThan(0.1);
+      });
     }
-    const rules = new Set(utterances.flatMap((u) => u.rules));
-    for (const r of ['verb', 'order', 'politeness', 'filler', 'typo', 'reference', 'compound', 'separable', 'oos']) if (name === 'mrk40' || !['compound'].includes(r)) expect(rules, r).toContain(r);
-  });
-
-  for (const lang of ['en', 'de']) {
-    it(`${lang}: turns away at least 90 % of out-of-scope requests`, () => {
-      expect(results.get(name)!.byLang[lang]!.outOfScopeRejected, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.9);
-    });
-
-    it(`${lang}: gives the task its arguments (objects named or referred to, enum words) in at least 95 % of requests`, () => {
-      const s = results.get(name)!.byLang[lang]!;
-      expect(s.argumentsRight, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.95);
-      expect(s.objectFound).toBeGreaterThanOrEqual(0.95);
-    });
-
-    it(`${lang}: reaches the right task after rejection in at least 90 % of requests, with calibrated confidence (ECE < 0.1)`, () => {
-      const s = results.get(name)!.byLang[lang]!;
-      expect(s.intentAfterRejection, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.9);
-      expect(s.topRanked).toBeGreaterThanOrEqual(0.92);
-      expect(s.ece).toBeLessThan(0.1);
-    });
-  }
-});
+  },
+);
 
 describe('the thesis §7.5 sentence', () => {
   it('is glue_objects, a clear winner: confirmed or taken, never refused', async () => {
@@ -80,10 +98,16 @@ describe('the thesis §7.5 sentence', () => {
     await engine.train(workshop.corpora);
     const attach = engine.parse('befestige Kugel 2 links', 'de');
     expect(attach.intent?.name).toBe('attach_part');
-    expect(attach.entities.map((e) => [e.entity, e.value])).toEqual([['object', 'Ball 2'], ['direction', 'left']]);
+    expect(attach.entities.map((e) => [e.entity, e.value])).toEqual([
+      ['object', 'Ball 2'],
+      ['direction', 'left'],
+    ]);
     const paint = engine.parse('lackiere Rechteck 1 grün', 'de');
     expect(paint.intent?.name).toBe('paint_part');
-    expect(paint.entities.map((e) => [e.entity, e.value])).toEqual([['object', 'Rectangle 1'], ['colour', 'green']]);
+    expect(paint.entities.map((e) => [e.entity, e.value])).toEqual([
+      ['object', 'Rectangle 1'],
+      ['colour', 'green'],
+    ]);
     const separable = engine.parse('male das Rechteck 1 rot an', 'de');
     expect(separable.intent?.name).toBe('paint_part');
     expect(separable.entities.map((e) => e.value)).toEqual(['Rectangle 1', 'red']);

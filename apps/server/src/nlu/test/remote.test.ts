@@ -23,7 +23,9 @@ describe('results of remote NLU engines as ours', () => {
         { name: 'order_coffee', confidence: 0.97 },
         { name: 'goodbye', confidence: 0.03 },
       ],
-      entities: [{ entity: 'coffee_type', value: 'cafe_au_lait', start: 5, end: 16, text: 'Milchkaffee', confidence: 0.99 }],
+      entities: [
+        { entity: 'coffee_type', value: 'cafe_au_lait', start: 5, end: 16, text: 'Milchkaffee', confidence: 0.99 },
+      ],
     });
     expect(fromRasa({ text: 'hm', intent: { name: 'nlu_fallback', confidence: 0.4 } }, 'en').intent).toBeNull();
   });
@@ -37,7 +39,18 @@ describe('results of remote NLU engines as ours', () => {
             singleIntentInterpretation: {
               intent: 'ORDER_COFFEE',
               confidence: 1.0,
-              entities: { COFFEE_TYPE: { entities: [{ textRange: { startIndex: 12, endIndex: 21 }, confidence: 0.9480499, stringValue: 'americano', literal: 'americano' }] } },
+              entities: {
+                COFFEE_TYPE: {
+                  entities: [
+                    {
+                      textRange: { startIndex: 12, endIndex: 21 },
+                      confidence: 0.9480499,
+                      stringValue: 'americano',
+                      literal: 'americano',
+                    },
+                  ],
+                },
+              },
             },
           },
         ],
@@ -45,6 +58,8 @@ describe('results of remote NLU engines as ours', () => {
       'en',
     );
     expect(parse.intent).toEqual({ name: 'ORDER_COFFEE', confidence: 1 });
-    expect(parse.entities).toEqual([{ entity: 'COFFEE_TYPE', value: 'americano', start: 12, end: 21, text: 'americano', confidence: 0.9480499 }]);
+    expect(parse.entities).toEqual([
+      { entity: 'COFFEE_TYPE', value: 'americano', start: 12, end: 21, text: 'americano', confidence: 0.9480499 },
+    ]);
   });
 });

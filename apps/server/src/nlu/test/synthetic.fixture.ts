@@ -15,7 +15,24 @@ export interface SyntheticOptions {
 
 const CONSONANTS = 'bdfgklmnprstvz';
 const VOWELS = 'aeiou';
-const FUNCTION_WORDS = ['the', 'a', 'me', 'please', 'to', 'for', 'now', 'can', 'you', 'would', 'i', 'need', 'this', 'it', 'on', 'with'];
+const FUNCTION_WORDS = [
+  'the',
+  'a',
+  'me',
+  'please',
+  'to',
+  'for',
+  'now',
+  'can',
+  'you',
+  'would',
+  'i',
+  'need',
+  'this',
+  'it',
+  'on',
+  'with',
+];
 
 function word(rng: Prng): string {
   let w = '';

@@ -31,8 +31,16 @@ export const callKind: NodeKind<CallNode, typeof schema> = {
     next: asNodeId(n.next),
     ...(n.on_error ? { onError: asNodeId(n.on_error) } : {}),
   }),
-  toFile: (n) => ({ task: n.task, ...(Object.keys(n.args).length ? { args: { ...n.args } } : {}), next: n.next, ...(n.onError ? { on_error: n.onError } : {}) }),
-  handles: (n) => [nextHandle(n.next), handle('error', localized('on error', 'bei Fehler'), 'error', ['on_error'], n.onError, false)],
+  toFile: (n) => ({
+    task: n.task,
+    ...(Object.keys(n.args).length ? { args: { ...n.args } } : {}),
+    next: n.next,
+    ...(n.onError ? { on_error: n.onError } : {}),
+  }),
+  handles: (n) => [
+    nextHandle(n.next),
+    handle('error', localized('on error', 'bei Fehler'), 'error', ['on_error'], n.onError, false),
+  ],
   connect(n, h, target) {
     if (h === 'next') return { ...n, next: target ?? UNCONNECTED };
     if (h !== 'error') return undefined;
@@ -51,23 +59,34 @@ export const callKind: NodeKind<CallNode, typeof schema> = {
     for (const [name, source] of Object.entries(n.args)) {
       const p = calleeParams.find((x) => x.name === name);
       if (!p) {
-        ctx.report('unknown_argument', `task '${n.task}' has no parameter '${name}' (it has ${calleeParams.map((x) => x.name).join(', ') || 'none'})`, ['args', name]);
+        ctx.report(
+          'unknown_argument',
+          `task '${n.task}' has no parameter '${name}' (it has ${calleeParams.map((x) => x.name).join(', ') || 'none'})`,
+          ['args', name],
+        );
         continue;
       }
       if (source.startsWith('$')) {
-        if (p.type !== 'location') ctx.report('type_mismatch', `argument '${name}': an open location variable can only be passed to a location parameter, '${name}' is a ${p.type}`, ['args', name]);
+        if (p.type !== 'location')
+          ctx.report(
+            'type_mismatch',
+            `argument '${name}': an open location variable can only be passed to a location parameter, '${name}' is a ${p.type}`,
+            ['args', name],
+          );
         continue;
       }
       ctx.expression(source, ['args', name], parameterExprType(p.type));
     }
     for (const p of calleeParams) {
-      if (!p.optional && !n.args[p.name]) ctx.report('missing_argument', `task '${n.task}' needs argument '${p.name}'`, ['args']);
+      if (!p.optional && !n.args[p.name])
+        ctx.report('missing_argument', `task '${n.task}' needs argument '${p.name}'`, ['args']);
     }
   },
   step(n, ctx) {
     const callee = ctx.task(n.task);
     if (!callee) return ctx.abort('unknown_task', `calls unknown task '${n.task}'`);
-    if (ctx.callDepth > ctx.maxCallDepth) ctx.abort('call_depth_exceeded', `subtask calls nested deeper than ${ctx.maxCallDepth} (recursion without end?)`);
+    if (ctx.callDepth > ctx.maxCallDepth)
+      ctx.abort('call_depth_exceeded', `subtask calls nested deeper than ${ctx.maxCallDepth} (recursion without end?)`);
     const args: Record<string, Value> = {};
     const aliases = new Map<string, LocationVariable>();
     for (const [name, source] of Object.entries(n.args)) {
@@ -100,15 +119,32 @@ export const callKind: NodeKind<CallNode, typeof schema> = {
   },
   fields: () => [
     ...COMMON_FIELDS,
-    { type: 'task-ref', path: ['task'], filePath: ['task'], label: localized('Task', 'Aufgabe'), help: localized('The task to run', 'Die Aufgabe, die ausgeführt wird'), required: true },
+    {
+      type: 'task-ref',
+      path: ['task'],
+      filePath: ['task'],
+      label: localized('Task', 'Aufgabe'),
+      help: localized('The task to run', 'Die Aufgabe, die ausgeführt wird'),
+      required: true,
+    },
     {
       type: 'call-arguments',
       path: ['args'],
       filePath: ['args'],
       label: localized('Arguments', 'Argumente'),
-      help: localized("A value per parameter of the called task; $variable passes an open location on", 'Ein Wert je Parameter der aufgerufenen Aufgabe; $Variable gibt einen offenen Ort weiter'),
+      help: localized(
+        'A value per parameter of the called task; $variable passes an open location on',
+        'Ein Wert je Parameter der aufgerufenen Aufgabe; $Variable gibt einen offenen Ort weiter',
+      ),
       required: false,
     },
   ],
-  create: (id: NodeId, options = {}) => ({ id, type: 'call', task: taskId(options.task ?? ''), args: {}, next: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'call',
+    task: taskId(options.task ?? ''),
+    args: {},
+    next: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

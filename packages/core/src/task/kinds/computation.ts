@@ -39,7 +39,12 @@ function stepToFile(s: ComputationStep): Record<string, unknown> {
     case 'increment':
       return { increment: s.variable, ...(s.by !== '1' ? { by: s.by } : {}) };
     case 'find':
-      return { find: s.variable, concepts: [...s.concepts], ...(Object.keys(s.where).length ? { where: { ...s.where } } : {}), ...(s.nearestTo ? { nearest_to: s.nearestTo } : {}) };
+      return {
+        find: s.variable,
+        concepts: [...s.concepts],
+        ...(Object.keys(s.where).length ? { where: { ...s.where } } : {}),
+        ...(s.nearestTo ? { nearest_to: s.nearestTo } : {}),
+      };
     case 'write':
       return { write: s.property, of: s.instance, value: s.value };
     default:
@@ -57,14 +62,24 @@ export const computationKind: NodeKind<ComputationNode, typeof schema> = {
     steps: n.steps.map((s): ComputationStep => {
       if ('set' in s) return { op: 'set', variable: s.set, value: s.value };
       if ('increment' in s) return { op: 'increment', variable: s.increment, by: s.by ?? '1' };
-      if ('find' in s) return { op: 'find', variable: s.find, concepts: s.concepts, where: s.where ?? {}, ...(s.nearest_to ? { nearestTo: s.nearest_to } : {}) };
+      if ('find' in s)
+        return {
+          op: 'find',
+          variable: s.find,
+          concepts: s.concepts,
+          where: s.where ?? {},
+          ...(s.nearest_to ? { nearestTo: s.nearest_to } : {}),
+        };
       return { op: 'write', property: s.write, instance: s.of, value: s.value };
     }),
     next: asNodeId(n.next),
     ...(n.not_found ? { notFound: asNodeId(n.not_found) } : {}),
   }),
   toFile: (n) => ({ steps: n.steps.map(stepToFile), next: n.next, ...(n.notFound ? { not_found: n.notFound } : {}) }),
-  handles: (n) => [nextHandle(n.next), handle('not_found', localized('not found', 'nicht gefunden'), 'error', ['not_found'], n.notFound, false)],
+  handles: (n) => [
+    nextHandle(n.next),
+    handle('not_found', localized('not found', 'nicht gefunden'), 'error', ['not_found'], n.notFound, false),
+  ],
   connect(n, h, target) {
     if (h === 'next') return { ...n, next: target ?? UNCONNECTED };
     if (h !== 'not_found') return undefined;
@@ -96,7 +111,9 @@ export const computationKind: NodeKind<ComputationNode, typeof schema> = {
           ctx.expression(s.by, ['steps', i, 'by'], 'number');
           break;
         case 'find':
-          for (const c of s.concepts) if (ctx.kb.tbox.resolve(c) === undefined) ctx.report('unknown_concept', `find: unknown concept '${c}'`, ['steps', i, 'concepts']);
+          for (const c of s.concepts)
+            if (ctx.kb.tbox.resolve(c) === undefined)
+              ctx.report('unknown_concept', `find: unknown concept '${c}'`, ['steps', i, 'concepts']);
           for (const [p, e] of Object.entries(s.where)) ctx.expression(e, ['steps', i, 'where', p]);
           if (s.nearestTo) ctx.expression(s.nearestTo, ['steps', i, 'nearest_to']);
           break;
@@ -118,7 +135,11 @@ export const computationKind: NodeKind<ComputationNode, typeof schema> = {
         case 'increment': {
           const cur = ctx.getVariable(st.variable) ?? 0;
           const by = ctx.value(st.by, `increment ${st.variable}`);
-          if (typeof cur !== 'number' || typeof by !== 'number') return ctx.abort('type_mismatch', `cannot increment '${st.variable}' (${JSON.stringify(cur)}) by ${JSON.stringify(by)}`);
+          if (typeof cur !== 'number' || typeof by !== 'number')
+            return ctx.abort(
+              'type_mismatch',
+              `cannot increment '${st.variable}' (${JSON.stringify(cur)}) by ${JSON.stringify(by)}`,
+            );
           ctx.setVariable(st.variable, cur + by);
           break;
         }
@@ -129,20 +150,25 @@ export const computationKind: NodeKind<ComputationNode, typeof schema> = {
           if (st.nearestTo) {
             const near = ctx.value(st.nearestTo, `find ${st.variable} nearest to`);
             const from = isRef(near) ? (near.ref === 'location' ? near.id : ctx.kb.locationOf(near.id)) : undefined;
-            if (!from) return ctx.abort('evaluation_failed', `find ${st.variable}: '${st.nearestTo}' is not a location`);
+            if (!from)
+              return ctx.abort('evaluation_failed', `find ${st.variable}: '${st.nearestTo}' is not a location`);
             found = ctx.kb.nearestInstance({ concepts: st.concepts, properties: where }, from);
           } else found = ctx.kb.findInstances({ concepts: st.concepts, properties: where })[0];
           if (!found) {
             if (n.notFound) return ctx.goTo(n.notFound);
             const props = Object.entries(where).map(([k, v]) => `${k} = ${JSON.stringify(v)}`);
-            return ctx.abort('not_found', `no ${st.concepts.join(' and ')}${props.length ? ` with ${props.join(', ')}` : ''} in the knowledge base`);
+            return ctx.abort(
+              'not_found',
+              `no ${st.concepts.join(' and ')}${props.length ? ` with ${props.join(', ')}` : ''} in the knowledge base`,
+            );
           }
           ctx.setVariable(st.variable, ctx.kb.getLocation(found.id) ? locationRef(found.id) : instanceRef(found.id));
           break;
         }
         case 'write': {
           const target = ctx.value(st.instance, `write ${st.property}`);
-          if (!isRef(target)) return ctx.abort('type_mismatch', `write ${st.property}: '${st.instance}' is not an instance`);
+          if (!isRef(target))
+            return ctx.abort('type_mismatch', `write ${st.property}: '${st.instance}' is not an instance`);
           ctx.recordWrite(ctx.kb.setProperty(target.id, st.property, ctx.property(st.value, `write ${st.property}`)));
           break;
         }
@@ -169,9 +195,18 @@ export const computationKind: NodeKind<ComputationNode, typeof schema> = {
       path: ['steps'],
       filePath: ['steps'],
       label: localized('Steps', 'Schritte'),
-      help: localized('Done in order: set, increment, find, write', 'Der Reihe nach: setzen, erhöhen, suchen, schreiben'),
+      help: localized(
+        'Done in order: set, increment, find, write',
+        'Der Reihe nach: setzen, erhöhen, suchen, schreiben',
+      ),
       required: true,
     },
   ],
-  create: (id: NodeId, options = {}) => ({ id, type: 'computation', steps: [], next: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'computation',
+    steps: [],
+    next: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

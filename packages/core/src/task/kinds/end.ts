@@ -19,11 +19,18 @@ export const endKind: NodeKind<EndNode, typeof schema> = {
   step: (_n, ctx) => ctx.leaveTask(),
   palette: {
     label: localized('End', 'Ende'),
-    help: localized('The task is done. In a subtask, the calling task goes on.', 'Die Aufgabe ist fertig. In einer Teilaufgabe geht die aufrufende Aufgabe weiter.'),
+    help: localized(
+      'The task is done. In a subtask, the calling task goes on.',
+      'Die Aufgabe ist fertig. In einer Teilaufgabe geht die aufrufende Aufgabe weiter.',
+    ),
     category: 'start-end',
     icon: 'flag',
     colour: '#455a64',
   },
   fields: () => COMMON_FIELDS,
-  create: (id: NodeId, options = {}) => ({ id, type: 'end', ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'end',
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

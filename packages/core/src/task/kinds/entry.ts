@@ -8,7 +8,11 @@ import type { NodeKind } from './types.ts';
 /** Shape of one start parameter in a task file. */
 export const parameterSchema = z
   .object({
-    label: z.string().min(1).optional().describe('How the dialogue asks for it ("Which object?"); defaults to the name'),
+    label: z
+      .string()
+      .min(1)
+      .optional()
+      .describe('How the dialogue asks for it ("Which object?"); defaults to the name'),
     type: z.enum(['object', 'location', 'enum', 'number', 'string']),
     concepts: z.array(z.string().min(1)).optional().describe('Concepts an object argument must all be'),
     values: z.array(z.string().min(1)).optional().describe('Allowed values of an enum parameter'),
@@ -22,7 +26,10 @@ const schema = z
     ...common,
     callable: z.boolean().optional().describe('Whether workers can ask for it by voice'),
     parameters: z.record(z.string().regex(/^[A-Za-z_][A-Za-z0-9_]*$/), parameterSchema).optional(),
-    sentences: z.record(z.string().min(2), z.array(z.string().min(1))).optional().describe('Annotated NLU sentences per language; {parameter} placeholders'),
+    sentences: z
+      .record(z.string().min(2), z.array(z.string().min(1)))
+      .optional()
+      .describe('Annotated NLU sentences per language; {parameter} placeholders'),
     next: nodeRef,
   })
   .strict();
@@ -95,25 +102,39 @@ export const entryKind: NodeKind<EntryNode, typeof schema> = {
         ]),
       );
     }
-    if (Object.keys(n.sentences).length) body['sentences'] = Object.fromEntries(Object.entries(n.sentences).map(([l, s]) => [l, [...s]]));
+    if (Object.keys(n.sentences).length)
+      body['sentences'] = Object.fromEntries(Object.entries(n.sentences).map(([l, s]) => [l, [...s]]));
     return { ...body, next: n.next };
   },
   handles: (n) => [nextHandle(n.next)],
   connect: (n, handle, target) => (handle === 'next' ? { ...n, next: target ?? UNCONNECTED } : undefined),
   validate(n, ctx) {
     n.parameters.forEach((p) => {
-      for (const c of p.concepts) if (ctx.kb.tbox.resolve(c) === undefined) ctx.report('unknown_concept', `parameter '${p.name}': unknown concept '${c}'`, ['parameters', p.name]);
-      if (p.type === 'enum' && !p.values?.length) ctx.report('enum_without_values', `parameter '${p.name}' is an enum without values`, ['parameters', p.name]);
-      if (p.concepts.length && p.type !== 'object') ctx.report('type_mismatch', `parameter '${p.name}' has concept constraints but is a ${p.type}`, ['parameters', p.name]);
+      for (const c of p.concepts)
+        if (ctx.kb.tbox.resolve(c) === undefined)
+          ctx.report('unknown_concept', `parameter '${p.name}': unknown concept '${c}'`, ['parameters', p.name]);
+      if (p.type === 'enum' && !p.values?.length)
+        ctx.report('enum_without_values', `parameter '${p.name}' is an enum without values`, ['parameters', p.name]);
+      if (p.concepts.length && p.type !== 'object')
+        ctx.report('type_mismatch', `parameter '${p.name}' has concept constraints but is a ${p.type}`, [
+          'parameters',
+          p.name,
+        ]);
     });
     for (const [lang, sentences] of Object.entries(n.sentences)) {
       sentences.forEach((s, i) => {
         for (const m of s.matchAll(/\{([^}]*)\}/g)) {
-          if (!ctx.parameters.some((p) => p.name === m[1])) ctx.report('unknown_placeholder', `sentence '${s}' names '{${m[1]}}', which is not a parameter`, ['sentences', lang, i]);
+          if (!ctx.parameters.some((p) => p.name === m[1]))
+            ctx.report('unknown_placeholder', `sentence '${s}' names '{${m[1]}}', which is not a parameter`, [
+              'sentences',
+              lang,
+              i,
+            ]);
         }
       });
     }
-    if (n.callable && Object.values(n.sentences).every((s) => s.length === 0)) ctx.report('callable_without_sentences', 'a callable task needs sentences for the NLU', [], 'warning');
+    if (n.callable && Object.values(n.sentences).every((s) => s.length === 0))
+      ctx.report('callable_without_sentences', 'a callable task needs sentences for the NLU', [], 'warning');
   },
   step: (n, ctx) => ctx.goTo(n.next),
   palette: {
@@ -133,7 +154,10 @@ export const entryKind: NodeKind<EntryNode, typeof schema> = {
       path: ['callable'],
       filePath: ['callable'],
       label: localized('Callable by voice', 'Per Sprache aufrufbar'),
-      help: localized('Workers can ask for this task; it then needs sentences', 'Werker können die Aufgabe anfordern; sie braucht dann Sätze'),
+      help: localized(
+        'Workers can ask for this task; it then needs sentences',
+        'Werker können die Aufgabe anfordern; sie braucht dann Sätze',
+      ),
       required: false,
     },
     {
@@ -141,7 +165,10 @@ export const entryKind: NodeKind<EntryNode, typeof schema> = {
       path: ['parameters'],
       filePath: ['parameters'],
       label: localized('Parameters', 'Parameter'),
-      help: localized('What the task needs to know when it starts, e.g. the object', 'Was die Aufgabe beim Start wissen muss, z. B. das Objekt'),
+      help: localized(
+        'What the task needs to know when it starts, e.g. the object',
+        'Was die Aufgabe beim Start wissen muss, z. B. das Objekt',
+      ),
       required: false,
     },
     {
@@ -149,9 +176,20 @@ export const entryKind: NodeKind<EntryNode, typeof schema> = {
       path: ['sentences'],
       filePath: ['sentences'],
       label: localized('Sentences', 'Sätze'),
-      help: localized('What workers say, per language; {parameter} marks a parameter', 'Was Werker sagen, je Sprache; {parameter} markiert einen Parameter'),
+      help: localized(
+        'What workers say, per language; {parameter} marks a parameter',
+        'Was Werker sagen, je Sprache; {parameter} markiert einen Parameter',
+      ),
       required: false,
     },
   ],
-  create: (id: NodeId, options = {}) => ({ id, type: 'entry', callable: false, parameters: [], sentences: {}, next: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'entry',
+    callable: false,
+    parameters: [],
+    sentences: {},
+    next: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

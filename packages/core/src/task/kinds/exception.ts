@@ -39,9 +39,17 @@ export const exceptionKind: NodeKind<ExceptionNode, typeof schema> = {
       path: ['message'],
       filePath: ['message'],
       label: localized('Message', 'Meldung'),
-      help: localized('What the worker hears; {expression} inserts a value', 'Was der Werker hört; {Ausdruck} setzt einen Wert ein'),
+      help: localized(
+        'What the worker hears; {expression} inserts a value',
+        'Was der Werker hört; {Ausdruck} setzt einen Wert ein',
+      ),
       required: true,
     },
   ],
-  create: (id: NodeId, options = {}) => ({ id, type: 'exception', message: '', ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'exception',
+    message: '',
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

@@ -17,13 +17,17 @@ export function readNodeField(node: TaskNode, path: FieldPath): unknown {
  */
 export function writeNodeField<N extends TaskNode>(node: N, path: FieldPath, value: unknown): N {
   if (path.length === 0) throw new Error('writeNodeField: empty path');
-  if (path[0] === 'id' || path[0] === 'type') throw new Error(`writeNodeField: '${String(path[0])}' cannot be edited as a field`);
+  if (path[0] === 'id' || path[0] === 'type')
+    throw new Error(`writeNodeField: '${String(path[0])}' cannot be edited as a field`);
   return write(node, path, value) as N;
 }
 
 function write(container: unknown, path: FieldPath, value: unknown): unknown {
   const [key, ...rest] = path as [string | number, ...(string | number)[]];
-  const inner = container !== null && typeof container === 'object' && Object.hasOwn(container, key) ? (container as Record<string | number, unknown>)[key] : undefined;
+  const inner =
+    container !== null && typeof container === 'object' && Object.hasOwn(container, key)
+      ? (container as Record<string | number, unknown>)[key]
+      : undefined;
   const next = rest.length === 0 ? value : write(inner ?? (typeof rest[0] === 'number' ? [] : {}), rest, value);
   if (Array.isArray(container)) {
     const copy = [...container];

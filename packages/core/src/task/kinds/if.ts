@@ -5,7 +5,9 @@ import { asNodeId, common, COMMON_FIELDS, expression, handle, nodeRef, UNCONNECT
 import type { NodeKind } from './types.ts';
 
 // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
-const schema = z.object({ type: z.literal('if'), ...common, condition: expression, then: nodeRef, else: nodeRef }).strict();
+const schema = z
+  .object({ type: z.literal('if'), ...common, condition: expression, then: nodeRef, else: nodeRef })
+  .strict();
 
 /**
  * A condition (§4.5.6). When it compares a location the planner has not chosen yet, both ways are
@@ -15,7 +17,13 @@ export const ifKind: NodeKind<IfNode, typeof schema> = {
   type: 'if',
   schema,
   // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
-  fromFile: (n, base) => ({ ...base, type: 'if', condition: n.condition, then: asNodeId(n.then), else: asNodeId(n.else) }),
+  fromFile: (n, base) => ({
+    ...base,
+    type: 'if',
+    condition: n.condition,
+    then: asNodeId(n.then),
+    else: asNodeId(n.else),
+  }),
   // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
   toFile: (n) => ({ condition: n.condition, then: n.then, else: n.else }),
   handles: (n) => [
@@ -40,7 +48,10 @@ export const ifKind: NodeKind<IfNode, typeof schema> = {
   },
   palette: {
     label: localized('If', 'Wenn'),
-    help: localized('Goes one way or the other depending on a condition, e.g. object.location == target.', 'Geht je nach Bedingung den einen oder anderen Weg, z. B. object.location == target.'),
+    help: localized(
+      'Goes one way or the other depending on a condition, e.g. object.location == target.',
+      'Geht je nach Bedingung den einen oder anderen Weg, z. B. object.location == target.',
+    ),
     category: 'flow',
     icon: 'fork',
     colour: '#f9a825',
@@ -53,10 +64,20 @@ export const ifKind: NodeKind<IfNode, typeof schema> = {
       path: ['condition'],
       filePath: ['condition'],
       label: localized('Condition', 'Bedingung'),
-      help: localized('True or false, e.g. object is InspectableEntity', 'Wahr oder falsch, z. B. object is InspectableEntity'),
+      help: localized(
+        'True or false, e.g. object is InspectableEntity',
+        'Wahr oder falsch, z. B. object is InspectableEntity',
+      ),
       required: true,
     },
   ],
   // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
-  create: (id: NodeId, options = {}) => ({ id, type: 'if', condition: '', then: UNCONNECTED, else: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'if',
+    condition: '',
+    then: UNCONNECTED,
+    else: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

@@ -68,7 +68,8 @@ export function handlesOf(node: TaskNode): readonly NodeHandle[] {
  */
 export function transitionsOf(node: TaskNode): Transition[] {
   const out: Transition[] = [];
-  for (const h of kindOf(node).handles(node)) if (h.target) out.push({ label: h.name, target: h.target, kind: h.kind, handle: h.id, path: h.path });
+  for (const h of kindOf(node).handles(node))
+    if (h.target) out.push({ label: h.name, target: h.target, kind: h.kind, handle: h.id, path: h.path });
   return out;
 }
 
@@ -76,7 +77,12 @@ export function transitionsOf(node: TaskNode): Transition[] {
  * The node with `handle` pointing at `target` (undefined disconnects it; a list slot is then
  * removed); undefined when the node has no such handle. The editor turns a drawn edge into this.
  */
-export function connectHandle<N extends TaskNode>(node: N, handle: string, target: NodeId | undefined, options?: { readonly insert?: boolean }): N | undefined {
+export function connectHandle<N extends TaskNode>(
+  node: N,
+  handle: string,
+  target: NodeId | undefined,
+  options?: { readonly insert?: boolean },
+): N | undefined {
   return kindOf(node).connect(node, handle, target, options);
 }
 

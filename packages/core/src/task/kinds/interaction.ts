@@ -12,11 +12,25 @@ const schema = z
     expects: z
       .enum(['done', 'answer'])
       .optional()
-      .describe('Makes it a step of the worker that the run waits for: done (they say when they have done it) or answer (one of options); absent: a status message'),
+      .describe(
+        'Makes it a step of the worker that the run waits for: done (they say when they have done it) or answer (one of options); absent: a status message',
+      ),
     options: z.array(z.string().min(1)).min(2).optional().describe('The answers the worker may give (expects: answer)'),
-    timeout: z.number().positive().optional().describe('Seconds the run waits for the worker before a person decides what to do; default: the planner’s worker.timeoutS'),
-    duration: z.number().positive().optional().describe('Seconds the step takes the worker, for the planner; default: the planner’s worker.stepS'),
-    location: locationTerm.optional().describe('Where the worker does the step (they walk there from where they stand)'),
+    timeout: z
+      .number()
+      .positive()
+      .optional()
+      .describe(
+        'Seconds the run waits for the worker before a person decides what to do; default: the planner’s worker.timeoutS',
+      ),
+    duration: z
+      .number()
+      .positive()
+      .optional()
+      .describe('Seconds the step takes the worker, for the planner; default: the planner’s worker.stepS'),
+    location: locationTerm
+      .optional()
+      .describe('Where the worker does the step (they walk there from where they stand)'),
     next: nodeRef,
   })
   .strict();
@@ -55,11 +69,28 @@ export const interactionKind: NodeKind<InteractionNode, typeof schema> = {
   connect: (n, handle, target) => (handle === 'next' ? { ...n, next: target ?? UNCONNECTED } : undefined),
   validate(n, ctx) {
     ctx.template(n.say, ['say']);
-    if (n.expects === 'answer' && !n.options?.length) ctx.report('missing_options', 'a step that expects an answer needs the options the worker may answer with', ['options']);
-    if (n.options && n.expects !== 'answer') ctx.report('options_without_answer', "options are only asked for when the node expects an answer (expects: answer)", ['options'], 'warning');
-    if (n.options && new Set(n.options.map((o) => o.toLowerCase())).size < n.options.length) ctx.report('duplicate_option', 'two options are the same', ['options']);
+    if (n.expects === 'answer' && !n.options?.length)
+      ctx.report('missing_options', 'a step that expects an answer needs the options the worker may answer with', [
+        'options',
+      ]);
+    if (n.options && n.expects !== 'answer')
+      ctx.report(
+        'options_without_answer',
+        'options are only asked for when the node expects an answer (expects: answer)',
+        ['options'],
+        'warning',
+      );
+    if (n.options && new Set(n.options.map((o) => o.toLowerCase())).size < n.options.length)
+      ctx.report('duplicate_option', 'two options are the same', ['options']);
     if (!n.expects) {
-      for (const f of STEP_ONLY) if (n[f] !== undefined) ctx.report('not_a_worker_step', `${f} only applies to a step the run waits for (expects: done or answer); this node is a status message`, [f], 'warning');
+      for (const f of STEP_ONLY)
+        if (n[f] !== undefined)
+          ctx.report(
+            'not_a_worker_step',
+            `${f} only applies to a step the run waits for (expects: done or answer); this node is a status message`,
+            [f],
+            'warning',
+          );
     }
     if (n.location !== undefined) ctx.locationTerm(n.location, ['location']);
   },
@@ -91,7 +122,14 @@ export const interactionKind: NodeKind<InteractionNode, typeof schema> = {
   },
   fields: () => [
     ...COMMON_FIELDS,
-    { type: 'template', path: ['say'], filePath: ['say'], label: localized('Text', 'Text'), help: localized('What is said; {expression} inserts a value', 'Was gesagt wird; {Ausdruck} setzt einen Wert ein'), required: true },
+    {
+      type: 'template',
+      path: ['say'],
+      filePath: ['say'],
+      label: localized('Text', 'Text'),
+      help: localized('What is said; {expression} inserts a value', 'Was gesagt wird; {Ausdruck} setzt einen Wert ein'),
+      required: true,
+    },
     {
       type: 'enum',
       options: [
@@ -101,7 +139,10 @@ export const interactionKind: NodeKind<InteractionNode, typeof schema> = {
       path: ['expects'],
       filePath: ['expects'],
       label: localized('Waits for', 'Wartet auf'),
-      help: localized('Empty: a message, the task goes on. Otherwise the worker does a step of their own and the task waits for it', 'Leer: eine Mitteilung, die Aufgabe läuft weiter. Sonst erledigt der Werker einen eigenen Schritt, und die Aufgabe wartet darauf'),
+      help: localized(
+        'Empty: a message, the task goes on. Otherwise the worker does a step of their own and the task waits for it',
+        'Leer: eine Mitteilung, die Aufgabe läuft weiter. Sonst erledigt der Werker einen eigenen Schritt, und die Aufgabe wartet darauf',
+      ),
       required: false,
     },
     {
@@ -111,7 +152,10 @@ export const interactionKind: NodeKind<InteractionNode, typeof schema> = {
       path: ['timeout'],
       filePath: ['timeout'],
       label: localized('Timeout', 'Zeitlimit'),
-      help: localized('Seconds the task waits for the worker before someone is asked what to do', 'Sekunden, die die Aufgabe auf den Werker wartet, bevor jemand gefragt wird, wie es weitergeht'),
+      help: localized(
+        'Seconds the task waits for the worker before someone is asked what to do',
+        'Sekunden, die die Aufgabe auf den Werker wartet, bevor jemand gefragt wird, wie es weitergeht',
+      ),
       required: false,
     },
     {
@@ -121,7 +165,10 @@ export const interactionKind: NodeKind<InteractionNode, typeof schema> = {
       path: ['duration'],
       filePath: ['duration'],
       label: localized('Worker’s time', 'Zeit des Werkers'),
-      help: localized('Seconds the step takes the worker; the planner weighs it against the robots’ time', 'Sekunden, die der Schritt den Werker kostet; die Planung wägt sie gegen die Zeit der Roboter ab'),
+      help: localized(
+        'Seconds the step takes the worker; the planner weighs it against the robots’ time',
+        'Sekunden, die der Schritt den Werker kostet; die Planung wägt sie gegen die Zeit der Roboter ab',
+      ),
       required: false,
     },
     {
@@ -129,9 +176,18 @@ export const interactionKind: NodeKind<InteractionNode, typeof schema> = {
       path: ['location'],
       filePath: ['location'],
       label: localized('Where', 'Wo'),
-      help: localized('Where the worker does the step, if not where they stand; the way there counts as their time', 'Wo der Werker den Schritt erledigt, wenn nicht an seinem Platz; der Weg dorthin zählt als seine Zeit'),
+      help: localized(
+        'Where the worker does the step, if not where they stand; the way there counts as their time',
+        'Wo der Werker den Schritt erledigt, wenn nicht an seinem Platz; der Weg dorthin zählt als seine Zeit',
+      ),
       required: false,
     },
   ],
-  create: (id: NodeId, options = {}) => ({ id, type: 'interaction', say: '', next: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'interaction',
+    say: '',
+    next: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

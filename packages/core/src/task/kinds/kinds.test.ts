@@ -7,7 +7,16 @@ import { loadTaskFile, saveTaskFile, taskToFileData } from '../taskFile.ts';
 import { kbOf } from '../testing.ts';
 import { validateTaskGraph } from '../validate.ts';
 import { readNodeField, writeNodeField } from './fields.ts';
-import { connectHandle, createNode, handlesOf, kindOf, kindOfType, NODE_KINDS, NODE_TYPES, transitionsOf } from './index.ts';
+import {
+  connectHandle,
+  createNode,
+  handlesOf,
+  kindOf,
+  kindOfType,
+  NODE_KINDS,
+  NODE_TYPES,
+  transitionsOf,
+} from './index.ts';
 import { NODE_CATEGORIES, NODE_ICONS } from './types.ts';
 
 const kb = kbOf({
@@ -44,25 +53,47 @@ describe('the node-kind registry', () => {
     for (const t of NODE_TYPES) {
       const node = createNode(t, `n_${t}`, { skill: 'grab', task: 'other', position: { x: 10, y: 20 } });
       expect(node).toMatchObject({ id: `n_${t}`, type: t, position: { x: 10, y: 20 } });
-      expect(kindOf(node).fields(node).every((f) => f.label.en && f.label.de && f.help.en && f.help.de)).toBe(true);
+      expect(
+        kindOf(node)
+          .fields(node)
+          .every((f) => f.label.en && f.label.de && f.help.en && f.help.de),
+      ).toBe(true);
       // Each required field and handle of a fresh node is reported, not crashed on.
       const issues = validateTaskGraph({ id: taskId('t'), nodes: [node] }, { library: emptyLibrary, kb });
-      for (const h of handlesOf(node)) if (h.required && !h.adds) expect(issues).toContainEqual(expect.objectContaining({ code: 'unconnected_transition', node: node.id, edge: { source: node.id, handle: h.id }, path: ['nodes', node.id, ...h.path] }));
+      for (const h of handlesOf(node))
+        if (h.required && !h.adds)
+          expect(issues).toContainEqual(
+            expect.objectContaining({
+              code: 'unconnected_transition',
+              node: node.id,
+              edge: { source: node.id, handle: h.id },
+              path: ['nodes', node.id, ...h.path],
+            }),
+          );
     }
     expect(createNode('robot', 'g', { skill: 'grab' })).toMatchObject({ skill: 'grab', on: { success: '' } });
   });
 });
 
 describe('handles: what the editor draws and connects', () => {
-  const inspect: RobotNode = { id: nodeId('check'), type: 'robot', skill: 'inspect' as never, location: 'bench', inputs: { object: 'box' }, on: { success: nodeId('done') } };
+  const inspect: RobotNode = {
+    id: nodeId('check'),
+    type: 'robot',
+    skill: 'inspect' as never,
+    location: 'bench',
+    inputs: { object: 'box' },
+    on: { success: nodeId('done') },
+  };
 
-  it("a robot node has one handle per outcome of its skill, connected or not, each with the field it is written to", () => {
+  it('a robot node has one handle per outcome of its skill, connected or not, each with the field it is written to', () => {
     expect(handlesOf(inspect).map((h) => [h.id, h.kind, h.path, h.target ?? null, h.label.de])).toEqual([
       ['success', 'flow', ['next'], 'done', 'Erfolg'],
       ['defect', 'error', ['on', 'defect'], null, 'Mangel'],
       ['error', 'error', ['on', 'error'], null, 'Fehler'],
     ]);
-    expect(transitionsOf(inspect)).toEqual([{ label: 'success', target: 'done', kind: 'flow', handle: 'success', path: ['next'] }]);
+    expect(transitionsOf(inspect)).toEqual([
+      { label: 'success', target: 'done', kind: 'flow', handle: 'success', path: ['next'] },
+    ]);
   });
 
   it('connecting and disconnecting an outcome changes only that transition, in the skill’s outcome order', () => {
@@ -76,13 +107,23 @@ describe('handles: what the editor draws and connects', () => {
     expect(connectHandle(withBoth, 'defect', undefined)).toEqual(withError);
     expect(connectHandle(inspect, 'success', undefined)!.on).toEqual({ success: '' });
     // An outcome the skill does not have can be written (validation says so), and goes last.
-    expect(Object.keys(connectHandle(withBoth, 'jammed', nodeId('x'))!.on)).toEqual(['success', 'defect', 'error', 'jammed']);
+    expect(Object.keys(connectHandle(withBoth, 'jammed', nodeId('x'))!.on)).toEqual([
+      'success',
+      'defect',
+      'error',
+      'jammed',
+    ]);
     expect(connectHandle(inspect, 'jammed', undefined)).toBeUndefined();
     expect(inspect.on).toEqual({ success: 'done' });
   });
 
   it('a selector has a handle per branch plus "add branch"; a removed branch slot can be inserted back', () => {
-    const sel: SelectorNode = { id: nodeId('choose'), type: 'selector', branches: [nodeId('a'), nodeId('b')], next: nodeId('join') };
+    const sel: SelectorNode = {
+      id: nodeId('choose'),
+      type: 'selector',
+      branches: [nodeId('a'), nodeId('b')],
+      next: nodeId('join'),
+    };
     expect(handlesOf(sel).map((h) => [h.id, h.name, h.kind, h.path, h.target ?? null, !!h.adds])).toEqual([
       ['branch:0', 'branch 1', 'branch', ['branches', 0], 'a', false],
       ['branch:1', 'branch 2', 'branch', ['branches', 1], 'b', false],
@@ -116,7 +157,9 @@ describe('inspector fields', () => {
       .fields(paint)
       .find((f) => f.type === 'skill-inputs');
     expect(inputs).toMatchObject({ skill: 'paint', path: ['inputs'], filePath: ['inputs'] });
-    expect(inputs?.type === 'skill-inputs' && inputs.inputs.map((i) => [i.name, i.expects, i.required, i.label.de])).toEqual([
+    expect(
+      inputs?.type === 'skill-inputs' && inputs.inputs.map((i) => [i.name, i.expects, i.required, i.label.de]),
+    ).toEqual([
       ['object', 'instance', true, 'Objekt'],
       ['colour', 'string', true, 'Farbe'],
     ]);
@@ -151,7 +194,9 @@ nodes:
     expect(readNodeField(edited, ['condition'])).toBe('n > 1');
     expect(readNodeField(cond, ['condition'])).toBe('n > 0');
     const r = task.nodes.find((n) => n.id === 'r')!;
-    expect(writeNodeField(r, ['inputs', 'for'], '"scratches"')).toMatchObject({ inputs: { object: 'object', for: '"scratches"' } });
+    expect(writeNodeField(r, ['inputs', 'for'], '"scratches"')).toMatchObject({
+      inputs: { object: 'object', for: '"scratches"' },
+    });
     expect('retry' in writeNodeField(r, ['retry'], undefined)).toBe(false);
     expect(() => writeNodeField(r, ['type'], 'end')).toThrow(/cannot be edited/);
   });
@@ -164,7 +209,10 @@ describe('a graph drawn from the palette', () => {
     const check = createNode('if', 'check');
     const done = createNode('end', 'done');
     const draft: TaskDefinition = { id: taskId('draft'), nodes: [start, grab, check, done] };
-    const codes = (t: TaskDefinition) => validateTaskGraph(t, { library: emptyLibrary, kb }).map((i) => `${i.node ?? '-'}:${i.code}${i.edge ? `@${i.edge.handle}` : ''}`);
+    const codes = (t: TaskDefinition) =>
+      validateTaskGraph(t, { library: emptyLibrary, kb }).map(
+        (i) => `${i.node ?? '-'}:${i.code}${i.edge ? `@${i.edge.handle}` : ''}`,
+      );
     expect(codes(draft)).toEqual([
       'start:unconnected_transition@next',
       'grab_box:unconnected_transition@success',
@@ -182,7 +230,11 @@ describe('a graph drawn from the palette', () => {
       ...draft,
       nodes: [
         connectHandle(start, 'next', grab.id)!,
-        writeNodeField(writeNodeField(connectHandle(grab, 'success', check.id)!, ['location'], 'Storage'), ['inputs', 'object'], '"box"'),
+        writeNodeField(
+          writeNodeField(connectHandle(grab, 'success', check.id)!, ['location'], 'Storage'),
+          ['inputs', 'object'],
+          '"box"',
+        ),
         writeNodeField(connectHandle(connectHandle(check, 'then', done.id)!, 'else', done.id)!, ['condition'], 'true'),
         done,
       ],

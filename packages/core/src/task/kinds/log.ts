@@ -5,14 +5,26 @@ import { asNodeId, common, COMMON_FIELDS, nextHandle, nodeRef, template, UNCONNE
 import type { NodeKind } from './types.ts';
 
 const schema = z
-  .object({ type: z.literal('log'), ...common, message: template, level: z.enum(['info', 'warn', 'error']).optional(), next: nodeRef })
+  .object({
+    type: z.literal('log'),
+    ...common,
+    message: template,
+    level: z.enum(['info', 'warn', 'error']).optional(),
+    next: nodeRef,
+  })
   .strict();
 
 /** Writes a line to the task's log; nobody hears it. */
 export const logKind: NodeKind<LogNode, typeof schema> = {
   type: 'log',
   schema,
-  fromFile: (n, base) => ({ ...base, type: 'log', message: n.message, level: n.level ?? 'info', next: asNodeId(n.next) }),
+  fromFile: (n, base) => ({
+    ...base,
+    type: 'log',
+    message: n.message,
+    level: n.level ?? 'info',
+    next: asNodeId(n.next),
+  }),
   toFile: (n) => ({ message: n.message, ...(n.level !== 'info' ? { level: n.level } : {}), next: n.next }),
   handles: (n) => [nextHandle(n.next)],
   connect: (n, handle, target) => (handle === 'next' ? { ...n, next: target ?? UNCONNECTED } : undefined),
@@ -23,14 +35,24 @@ export const logKind: NodeKind<LogNode, typeof schema> = {
   },
   palette: {
     label: localized('Log', 'Protokoll'),
-    help: localized('Writes a line to the task log, for whoever looks into a run later.', 'Schreibt eine Zeile ins Aufgabenprotokoll, für spätere Auswertung.'),
+    help: localized(
+      'Writes a line to the task log, for whoever looks into a run later.',
+      'Schreibt eine Zeile ins Aufgabenprotokoll, für spätere Auswertung.',
+    ),
     category: 'data',
     icon: 'note',
     colour: '#757575',
   },
   fields: () => [
     ...COMMON_FIELDS,
-    { type: 'template', path: ['message'], filePath: ['message'], label: localized('Message', 'Meldung'), help: localized('The line; {expression} inserts a value', 'Die Zeile; {Ausdruck} setzt einen Wert ein'), required: true },
+    {
+      type: 'template',
+      path: ['message'],
+      filePath: ['message'],
+      label: localized('Message', 'Meldung'),
+      help: localized('The line; {expression} inserts a value', 'Die Zeile; {Ausdruck} setzt einen Wert ein'),
+      required: true,
+    },
     {
       type: 'enum',
       options: [
@@ -45,5 +67,12 @@ export const logKind: NodeKind<LogNode, typeof schema> = {
       required: false,
     },
   ],
-  create: (id: NodeId, options = {}) => ({ id, type: 'log', message: '', level: 'info', next: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'log',
+    message: '',
+    level: 'info',
+    next: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

@@ -2,10 +2,27 @@ import { z } from 'zod';
 import { localized } from '../../localized.ts';
 import type { NodeId, ParallelNode } from '../model.ts';
 import { BRANCHES_FIELD } from './selector.ts';
-import { asNodeId, branchHandles, branchList, common, COMMON_FIELDS, connectBranch, nextHandle, nodeRef, UNCONNECTED } from './shared.ts';
+import {
+  asNodeId,
+  branchHandles,
+  branchList,
+  common,
+  COMMON_FIELDS,
+  connectBranch,
+  nextHandle,
+  nodeRef,
+  UNCONNECTED,
+} from './shared.ts';
 import type { NodeKind } from './types.ts';
 
-const schema = z.object({ type: z.literal('parallel'), ...common, branches: branchList, next: nodeRef.describe('Where all branches synchronise') }).strict();
+const schema = z
+  .object({
+    type: z.literal('parallel'),
+    ...common,
+    branches: branchList,
+    next: nodeRef.describe('Where all branches synchronise'),
+  })
+  .strict();
 
 /** Parallel execution (§4.5.5): every branch runs, by other robots where possible; they meet at `next`. */
 export const parallelKind: NodeKind<ParallelNode, typeof schema> = {
@@ -13,7 +30,10 @@ export const parallelKind: NodeKind<ParallelNode, typeof schema> = {
   schema,
   fromFile: (n, base) => ({ ...base, type: 'parallel', branches: n.branches.map(asNodeId), next: asNodeId(n.next) }),
   toFile: (n) => ({ branches: [...n.branches], next: n.next }),
-  handles: (n) => [...branchHandles(n.branches), nextHandle(n.next, localized('when all are done', 'wenn alle fertig'), 'continuation')],
+  handles: (n) => [
+    ...branchHandles(n.branches),
+    nextHandle(n.next, localized('when all are done', 'wenn alle fertig'), 'continuation'),
+  ],
   connect(n, h, target, options) {
     if (h === 'next') return { ...n, next: target ?? UNCONNECTED };
     const branches = connectBranch(n.branches, h, target, options?.insert);
@@ -21,7 +41,8 @@ export const parallelKind: NodeKind<ParallelNode, typeof schema> = {
   },
   block: (n) => ({ branches: n.branches, join: n.next }),
   validate(n, ctx) {
-    if (n.branches.length === 1) ctx.report('single_branch', 'a parallel with one branch is just a sequence', ['branches'], 'warning');
+    if (n.branches.length === 1)
+      ctx.report('single_branch', 'a parallel with one branch is just a sequence', ['branches'], 'warning');
   },
   step: (n, ctx) => ctx.forkBranches({ branches: n.branches, join: n.next }),
   itax: 'XD',
@@ -37,5 +58,11 @@ export const parallelKind: NodeKind<ParallelNode, typeof schema> = {
     colour: '#4527a0',
   },
   fields: () => [...COMMON_FIELDS, BRANCHES_FIELD],
-  create: (id: NodeId, options = {}) => ({ id, type: 'parallel', branches: [], next: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'parallel',
+    branches: [],
+    next: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

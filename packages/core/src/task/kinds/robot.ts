@@ -15,16 +15,30 @@ const schema = z
     type: z.literal('robot'),
     ...common,
     skill: z
-      .string({ error: (issue) => (issue.input === undefined ? undefined : `expected a skill (${CAPABILITIES.map((c) => c.capability).join(', ')}), got ${issue.input === null ? 'nothing' : typeof issue.input === 'boolean' ? `the YAML boolean ${issue.input}` : JSON.stringify(issue.input)}${quoteHint(issue.input, ['skill'])}`) })
+      .string({
+        error: (issue) =>
+          issue.input === undefined
+            ? undefined
+            : `expected a skill (${CAPABILITIES.map((c) => c.capability).join(', ')}), got ${issue.input === null ? 'nothing' : typeof issue.input === 'boolean' ? `the YAML boolean ${issue.input}` : JSON.stringify(issue.input)}${quoteHint(issue.input, ['skill'])}`,
+      })
       .min(1)
       .describe('Capability: move, grab, store, place, paint, glue, inspect, …'),
     location: locationTerm,
     inputs: z.record(z.string(), expression).optional(),
     next: nodeRef.describe('Where to go on success'),
-    on: z.record(z.string(), nodeRef).optional().describe('Transitions for the other outcomes (navigation_error, error, defect, …)'),
+    on: z
+      .record(z.string(), nodeRef)
+      .optional()
+      .describe('Transitions for the other outcomes (navigation_error, error, defect, …)'),
     retry: z.number().int().min(0).max(100).optional(),
     timeout: z.number().positive().optional().describe('Seconds'),
-    robots: z.array(z.string().min(1)).min(1).optional().describe('Only a robot of one of these concepts may do it (e.g. a concept of stationary grabbers); default: any robot'),
+    robots: z
+      .array(z.string().min(1))
+      .min(1)
+      .optional()
+      .describe(
+        'Only a robot of one of these concepts may do it (e.g. a concept of stationary grabbers); default: any robot',
+      ),
   })
   .strict();
 
@@ -60,7 +74,11 @@ function checkActedOn(n: RobotNode, ctx: NodeValidationContext): void {
   const { kb } = ctx;
   const done = pastTense(n.skill);
   if (known.instance !== undefined) {
-    if (!kb.isA(known.instance, needed)) ctx.report('not_manipulable', `'${source}' is not a ${needed}, so it cannot be ${done}`, ['inputs', OBJECT_INPUT]);
+    if (!kb.isA(known.instance, needed))
+      ctx.report('not_manipulable', `'${source}' is not a ${needed}, so it cannot be ${done}`, [
+        'inputs',
+        OBJECT_INPUT,
+      ]);
     return;
   }
   const type = known.concepts.map((c) => kb.tbox.resolve(c)).filter((c) => c !== undefined);
@@ -75,10 +93,18 @@ function checkActedOn(n: RobotNode, ctx: NodeValidationContext): void {
   const able = instances.filter((i) => kb.isA(i.id, needed));
   const hint = `add ${needed} to the concepts of '${source}', or check '${source} is ${needed}' before`;
   if (!conceptCan && able.length === 0) {
-    ctx.report('not_manipulable', `no ${described} is a ${needed}, so '${source}' cannot be ${done} (${hint})`, ['inputs', OBJECT_INPUT]);
+    ctx.report('not_manipulable', `no ${described} is a ${needed}, so '${source}' cannot be ${done} (${hint})`, [
+      'inputs',
+      OBJECT_INPUT,
+    ]);
   } else if (able.length < instances.length) {
     const not = instances.filter((i) => !kb.isA(i.id, needed)).map((i) => `'${i.id}'`);
-    ctx.report('maybe_not_manipulable', `not every ${described} is a ${needed} (${not.slice(0, 3).join(', ')}${not.length > 3 ? ', …' : ''} ${not.length === 1 ? 'is' : 'are'} not), so '${source}' may not be ${done} (${hint})`, ['inputs', OBJECT_INPUT], 'warning');
+    ctx.report(
+      'maybe_not_manipulable',
+      `not every ${described} is a ${needed} (${not.slice(0, 3).join(', ')}${not.length > 3 ? ', …' : ''} ${not.length === 1 ? 'is' : 'are'} not), so '${source}' may not be ${done} (${hint})`,
+      ['inputs', OBJECT_INPUT],
+      'warning',
+    );
   }
 }
 
@@ -88,12 +114,24 @@ function checkRobotConcepts(n: RobotNode, ctx: NodeValidationContext): void {
   (n.robots ?? []).forEach((name, i) => {
     const c = kb.tbox.resolve(name);
     if (c === undefined) {
-      ctx.report('unknown_concept', `robots: unknown concept '${name}'${ctx.suggest(name, [...kb.tbox.getConcepts()].filter((x) => kb.tbox.isSubconceptOf(x.id, 'Robot')).map((x) => x.id))}`, ['robots', i]);
+      ctx.report(
+        'unknown_concept',
+        `robots: unknown concept '${name}'${ctx.suggest(
+          name,
+          [...kb.tbox.getConcepts()].filter((x) => kb.tbox.isSubconceptOf(x.id, 'Robot')).map((x) => x.id),
+        )}`,
+        ['robots', i],
+      );
       return;
     }
     const robots = [...kb.getRobots()];
     if (robots.length && !robots.some((r) => kb.isA(r.id, c))) {
-      ctx.report('no_robot_of_concept', `robots: no robot of the fleet is a ${name} (robots: ${robots.map((r) => r.id).join(', ')})`, ['robots', i], 'warning');
+      ctx.report(
+        'no_robot_of_concept',
+        `robots: no robot of the fleet is a ${name} (robots: ${robots.map((r) => r.id).join(', ')})`,
+        ['robots', i],
+        'warning',
+      );
     }
   });
 }
@@ -108,7 +146,10 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
     skill: capability(n.skill),
     location: n.location,
     inputs: n.inputs ?? {},
-    on: { success: asNodeId(n.next), ...Object.fromEntries(Object.entries(n.on ?? {}).map(([k, v]) => [k, asNodeId(v)])) },
+    on: {
+      success: asNodeId(n.next),
+      ...Object.fromEntries(Object.entries(n.on ?? {}).map(([k, v]) => [k, asNodeId(v)])),
+    },
     ...(n.retry !== undefined ? { retry: n.retry } : {}),
     ...(n.timeout !== undefined ? { timeout: n.timeout } : {}),
     ...(n.robots !== undefined ? { robots: n.robots } : {}),
@@ -127,7 +168,17 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
     };
   },
   handles: (n) =>
-    outcomeIds(n).map((id): NodeHandle => handle(id, outcomeLabel(id), id === 'success' ? 'flow' : 'error', id === 'success' ? ['next'] : ['on', id], n.on[id] || undefined, id === 'success')),
+    outcomeIds(n).map(
+      (id): NodeHandle =>
+        handle(
+          id,
+          outcomeLabel(id),
+          id === 'success' ? 'flow' : 'error',
+          id === 'success' ? ['next'] : ['on', id],
+          n.on[id] || undefined,
+          id === 'success',
+        ),
+    ),
   connect(n, outcome, target) {
     if (outcome === 'success') return { ...n, on: { ...n.on, success: target ?? UNCONNECTED } };
     // Any outcome name may get a transition (validation flags those the skill does not have).
@@ -145,14 +196,25 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
     ctx.locationTerm(n.location, ['location']);
     for (const [name, source] of Object.entries(n.inputs)) {
       const input = spec.inputs[name];
-      if (!input) ctx.report('unknown_input', `skill '${n.skill}' has no input '${name}' (it has ${Object.keys(spec.inputs).join(', ') || 'none besides location'})`, ['inputs', name]);
+      if (!input)
+        ctx.report(
+          'unknown_input',
+          `skill '${n.skill}' has no input '${name}' (it has ${Object.keys(spec.inputs).join(', ') || 'none besides location'})`,
+          ['inputs', name],
+        );
       else ctx.expression(source, ['inputs', name], INPUT_EXPR_TYPE[input.type]);
     }
     for (const [name, input] of Object.entries(spec.inputs)) {
-      if (input.required && !n.inputs[name]) ctx.report('missing_input', `skill '${n.skill}' needs input '${name}' (${input.description})`, ['inputs']);
+      if (input.required && !n.inputs[name])
+        ctx.report('missing_input', `skill '${n.skill}' needs input '${name}' (${input.description})`, ['inputs']);
     }
     for (const outcome of Object.keys(n.on)) {
-      if (!spec.outcomes.includes(outcome)) ctx.report('unknown_outcome', `skill '${n.skill}' has no outcome '${outcome}' (it has ${spec.outcomes.join(', ')})`, ['on', outcome]);
+      if (!spec.outcomes.includes(outcome))
+        ctx.report(
+          'unknown_outcome',
+          `skill '${n.skill}' has no outcome '${outcome}' (it has ${spec.outcomes.join(', ')})`,
+          ['on', outcome],
+        );
     }
     checkActedOn(n, ctx);
     checkRobotConcepts(n, ctx);
@@ -188,7 +250,11 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
     if (failed) {
       // The model's transition for what happened; `error` catches any outcome it does not name.
       const next = n.on[happened] ?? n.on['error'];
-      if (!next) return ctx.abort('unhandled_outcome', `${n.skill} at ${location} ended with '${happened}', and the task has no transition for it`);
+      if (!next)
+        return ctx.abort(
+          'unhandled_outcome',
+          `${n.skill} at ${location} ended with '${happened}', and the task has no transition for it`,
+        );
       return ctx.goTo(next);
     }
     return ctx.goTo(n.on['success']!);
@@ -205,13 +271,23 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
   },
   fields: (n) => [
     ...COMMON_FIELDS,
-    { type: 'skill', path: ['skill'], filePath: ['skill'], label: localized('Skill', 'Fähigkeit'), help: localized('What the robot does', 'Was der Roboter tut'), required: true },
+    {
+      type: 'skill',
+      path: ['skill'],
+      filePath: ['skill'],
+      label: localized('Skill', 'Fähigkeit'),
+      help: localized('What the robot does', 'Was der Roboter tut'),
+      required: true,
+    },
     {
       type: 'location-term',
       path: ['location'],
       filePath: ['location'],
       label: localized('Location', 'Ort'),
-      help: localized('Where it happens: a location, or $variable to let the planner choose', 'Wo es geschieht: ein Ort, oder $Variable, damit die Planung ihn wählt'),
+      help: localized(
+        'Where it happens: a location, or $variable to let the planner choose',
+        'Wo es geschieht: ein Ort, oder $Variable, damit die Planung ihn wählt',
+      ),
       required: true,
     },
     {
@@ -232,7 +308,10 @@ export const robotKind: NodeKind<RobotNode, typeof schema> = {
       path: ['retry'],
       filePath: ['retry'],
       label: localized('Retries', 'Wiederholungen'),
-      help: localized('How often the robot tries again before the outcome counts', 'Wie oft der Roboter es erneut versucht, bevor das Ergebnis zählt'),
+      help: localized(
+        'How often the robot tries again before the outcome counts',
+        'Wie oft der Roboter es erneut versucht, bevor das Ergebnis zählt',
+      ),
       required: false,
     },
     {

@@ -1,10 +1,27 @@
 import { z } from 'zod';
 import { localized } from '../../localized.ts';
 import type { NodeId, SelectorNode } from '../model.ts';
-import { asNodeId, branchHandles, branchList, common, COMMON_FIELDS, connectBranch, nextHandle, nodeRef, UNCONNECTED } from './shared.ts';
+import {
+  asNodeId,
+  branchHandles,
+  branchList,
+  common,
+  COMMON_FIELDS,
+  connectBranch,
+  nextHandle,
+  nodeRef,
+  UNCONNECTED,
+} from './shared.ts';
 import type { FieldDescriptor, NodeKind } from './types.ts';
 
-const schema = z.object({ type: z.literal('selector'), ...common, branches: branchList, next: nodeRef.describe('Where every branch continues') }).strict();
+const schema = z
+  .object({
+    type: z.literal('selector'),
+    ...common,
+    branches: branchList,
+    next: nodeRef.describe('Where every branch continues'),
+  })
+  .strict();
 
 /** The branch-list field of selector and parallel nodes. */
 export const BRANCHES_FIELD: FieldDescriptor = {
@@ -30,7 +47,8 @@ export const selectorKind: NodeKind<SelectorNode, typeof schema> = {
   },
   block: (n) => ({ branches: n.branches, join: n.next }),
   validate(n, ctx) {
-    if (n.branches.length === 1) ctx.report('single_branch', 'a selector with one branch is just a sequence', ['branches'], 'warning');
+    if (n.branches.length === 1)
+      ctx.report('single_branch', 'a selector with one branch is just a sequence', ['branches'], 'warning');
   },
   step: (n, ctx) => ctx.chooseBranch({ branches: n.branches, join: n.next }),
   itax: 'CD',
@@ -45,5 +63,11 @@ export const selectorKind: NodeKind<SelectorNode, typeof schema> = {
     colour: '#ad1457',
   },
   fields: () => [...COMMON_FIELDS, BRANCHES_FIELD],
-  create: (id: NodeId, options = {}) => ({ id, type: 'selector', branches: [], next: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'selector',
+    branches: [],
+    next: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

@@ -10,7 +10,10 @@ export const nodeRef = z.string().min(1).describe('Id of the node to go to');
 /** An expression in the safe expression language. */
 export const expression = z.string().min(1).describe('Expression in the safe expression language');
 /** A location id or `$variable`. */
-export const locationTerm = z.string().min(1).describe('A location id, or $variable (an unassigned one stays open for the planner)');
+export const locationTerm = z
+  .string()
+  .min(1)
+  .describe('A location id, or $variable (an unassigned one stays open for the planner)');
 /** Speech or log text with `{expression}` placeholders. */
 export const template = z.string().describe('Text with {expression} placeholders');
 /** The branch list of selector and parallel nodes. */
@@ -29,20 +32,53 @@ export const UNCONNECTED = '' as NodeId;
 export const asNodeId = (s: string): NodeId => s as NodeId;
 
 /** A handle of a transition stored in one field. */
-export function handle(id: string, label: LocalizedText, kind: HandleKind, path: FieldPath, target: NodeId | undefined, required: boolean, name = id): NodeHandle {
+export function handle(
+  id: string,
+  label: LocalizedText,
+  kind: HandleKind,
+  path: FieldPath,
+  target: NodeId | undefined,
+  required: boolean,
+  name = id,
+): NodeHandle {
   return { id, name, label, kind, path, required, ...(target ? { target } : {}) };
 }
 
 /** The `next` handle most kinds have. */
-export function nextHandle(target: NodeId, label: LocalizedText = localized('next', 'weiter'), kind: HandleKind = 'flow'): NodeHandle {
+export function nextHandle(
+  target: NodeId,
+  label: LocalizedText = localized('next', 'weiter'),
+  kind: HandleKind = 'flow',
+): NodeHandle {
   return handle('next', label, kind, ['next'], target, true);
 }
 
 /** Handles of a branch list (`branch:0` …) plus its "add branch" handle. */
 export function branchHandles(branches: readonly NodeId[]): NodeHandle[] {
   return [
-    ...branches.map((target, i): NodeHandle => ({ ...handle(`branch:${i}`, localized(`branch ${i + 1}`, `Zweig ${i + 1}`), 'branch', ['branches', i], target, true, `branch ${i + 1}`), slot: true })),
-    { id: 'branch:new', name: 'new branch', label: localized('add branch', 'Zweig hinzufügen'), kind: 'branch', path: ['branches', branches.length], required: false, adds: true },
+    ...branches.map(
+      (target, i): NodeHandle => ({
+        ...handle(
+          `branch:${i}`,
+          localized(`branch ${i + 1}`, `Zweig ${i + 1}`),
+          'branch',
+          ['branches', i],
+          target,
+          true,
+          `branch ${i + 1}`,
+        ),
+        slot: true,
+      }),
+    ),
+    {
+      id: 'branch:new',
+      name: 'new branch',
+      label: localized('add branch', 'Zweig hinzufügen'),
+      kind: 'branch',
+      path: ['branches', branches.length],
+      required: false,
+      adds: true,
+    },
   ];
 }
 
@@ -50,19 +86,32 @@ export function branchHandles(branches: readonly NodeId[]): NodeHandle[] {
  * A branch list with one handle connected (`branch:new` appends; `insert` makes a new slot) or
  * disconnected (the slot goes); undefined when `handle` is no slot of it.
  */
-export function connectBranch(branches: readonly NodeId[], handleId: string, target: NodeId | undefined, insert = false): NodeId[] | undefined {
+export function connectBranch(
+  branches: readonly NodeId[],
+  handleId: string,
+  target: NodeId | undefined,
+  insert = false,
+): NodeId[] | undefined {
   if (handleId === 'branch:new') return target ? [...branches, target] : undefined;
   const m = /^branch:(\d+)$/.exec(handleId);
   if (!m) return undefined;
   const i = Number(m[1]);
-  if (insert) return target && i <= branches.length ? [...branches.slice(0, i), target, ...branches.slice(i)] : undefined;
+  if (insert)
+    return target && i <= branches.length ? [...branches.slice(0, i), target, ...branches.slice(i)] : undefined;
   if (i >= branches.length) return i === branches.length && target ? [...branches, target] : undefined;
   return target ? branches.map((b, j) => (j === i ? target : b)) : branches.filter((_, j) => j !== i);
 }
 
 /** The inspector fields every node has. */
 export const COMMON_FIELDS: readonly FieldDescriptor[] = [
-  { type: 'text', path: ['label'], filePath: ['label'], label: localized('Title', 'Titel'), help: localized('Shown on the canvas instead of the node id', 'Wird im Diagramm statt der Knoten-ID angezeigt'), required: false },
+  {
+    type: 'text',
+    path: ['label'],
+    filePath: ['label'],
+    label: localized('Title', 'Titel'),
+    help: localized('Shown on the canvas instead of the node id', 'Wird im Diagramm statt der Knoten-ID angezeigt'),
+    required: false,
+  },
   {
     type: 'text',
     multiline: true,

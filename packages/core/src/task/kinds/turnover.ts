@@ -32,5 +32,10 @@ export const turnoverKind: NodeKind<TurnoverNode, typeof schema> = {
     colour: '#6a1b9a',
   },
   fields: () => COMMON_FIELDS,
-  create: (id: NodeId, options = {}) => ({ id, type: 'turnover', next: UNCONNECTED, ...(options.position ? { position: options.position } : {}) }),
+  create: (id: NodeId, options = {}) => ({
+    id,
+    type: 'turnover',
+    next: UNCONNECTED,
+    ...(options.position ? { position: options.position } : {}),
+  }),
 };

@@ -23,10 +23,35 @@ export type NodeCategory = 'start-end' | 'robot' | 'flow' | 'people' | 'data' | 
 export const NODE_CATEGORIES: readonly NodeCategory[] = ['start-end', 'robot', 'flow', 'structure', 'people', 'data'];
 
 /** The fixed set of node icons; the editor maps each to an inline SVG. */
-export type NodeIcon = 'play' | 'flag' | 'robot' | 'handover' | 'speech' | 'calculator' | 'fork' | 'alternatives' | 'parallel' | 'subtask' | 'alert' | 'note';
+export type NodeIcon =
+  | 'play'
+  | 'flag'
+  | 'robot'
+  | 'handover'
+  | 'speech'
+  | 'calculator'
+  | 'fork'
+  | 'alternatives'
+  | 'parallel'
+  | 'subtask'
+  | 'alert'
+  | 'note';
 
 /** Every node icon name (so the editor can check it has a drawing for each). */
-export const NODE_ICONS: readonly NodeIcon[] = ['play', 'flag', 'robot', 'handover', 'speech', 'calculator', 'fork', 'alternatives', 'parallel', 'subtask', 'alert', 'note'];
+export const NODE_ICONS: readonly NodeIcon[] = [
+  'play',
+  'flag',
+  'robot',
+  'handover',
+  'speech',
+  'calculator',
+  'fork',
+  'alternatives',
+  'parallel',
+  'subtask',
+  'alert',
+  'note',
+];
 
 /** How a node kind shows up in the editor's palette and on the canvas. */
 export interface NodePalette {
@@ -86,7 +111,13 @@ export type FieldSpec =
   | { readonly type: 'location-term' }
   | { readonly type: 'template' }
   | { readonly type: 'enum'; readonly options: readonly FieldOption[] }
-  | { readonly type: 'number'; readonly integer?: boolean; readonly min?: number; readonly max?: number; readonly unit?: string }
+  | {
+      readonly type: 'number';
+      readonly integer?: boolean;
+      readonly min?: number;
+      readonly max?: number;
+      readonly unit?: string;
+    }
   | { readonly type: 'boolean' }
   | { readonly type: 'text'; readonly multiline?: boolean }
   | { readonly type: 'skill' }
@@ -278,7 +309,13 @@ export interface StepContext {
   /** Runs every branch in turn, synchronised at the join (parallel execution). */
   forkBranches(block: NodeBlock): 'continue';
   /** Unfolds a subtask call: a new frame with the bound arguments. */
-  enterTask(callee: TaskDefinition, args: Readonly<Record<string, Value>>, aliases: ReadonlyMap<string, LocationVariable>, returnTo: NodeId, onError?: NodeId): 'continue';
+  enterTask(
+    callee: TaskDefinition,
+    args: Readonly<Record<string, Value>>,
+    aliases: ReadonlyMap<string, LocationVariable>,
+    returnTo: NodeId,
+    onError?: NodeId,
+  ): 'continue';
   /** Number of call frames (1 in the root task). */
   readonly callDepth: number;
   readonly maxCallDepth: number;
