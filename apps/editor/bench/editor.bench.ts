@@ -44,10 +44,10 @@ export function generatedTask(id: string, size: number): string {
       };
     } else {
       nodes[`s${i}_go`] = grab(`s${i}_check`);
-      // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
       nodes[`s${i}_check`] = {
         type: 'if',
         condition: 'object.location == location("Storage")',
+        // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
         then: seg(i + 1),
         else: `s${i}_log`,
       };

@@ -4,8 +4,8 @@ import type { IfNode, NodeId } from '../model.ts';
 import { asNodeId, common, COMMON_FIELDS, expression, handle, nodeRef, UNCONNECTED } from './shared.ts';
 import type { NodeKind } from './types.ts';
 
-// biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
 const schema = z
+  // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
   .object({ type: z.literal('if'), ...common, condition: expression, then: nodeRef, else: nodeRef })
   .strict();
 
@@ -16,11 +16,11 @@ const schema = z
 export const ifKind: NodeKind<IfNode, typeof schema> = {
   type: 'if',
   schema,
-  // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
   fromFile: (n, base) => ({
     ...base,
     type: 'if',
     condition: n.condition,
+    // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
     then: asNodeId(n.then),
     else: asNodeId(n.else),
   }),
@@ -71,11 +71,11 @@ export const ifKind: NodeKind<IfNode, typeof schema> = {
       required: true,
     },
   ],
-  // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
   create: (id: NodeId, options = {}) => ({
     id,
     type: 'if',
     condition: '',
+    // biome-ignore lint/suspicious/noThenProperty: `then` is the if-node's branch in the task file format (thesis: if/then/else); these objects are never awaited
     then: UNCONNECTED,
     else: UNCONNECTED,
     ...(options.position ? { position: options.position } : {}),
