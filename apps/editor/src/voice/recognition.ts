@@ -146,7 +146,7 @@ export function serverRecognizer(): Recognizer {
       };
       socket.onopen = () => {
         for (const chunk of queued.splice(0)) socket.send(chunk);
-        if (stopRequested) socket.send(JSON.stringify({ type: 'end' }));
+        if (stopRequested) socket.send(JSON.stringify({ type: 'released' }));
       };
       socket.onmessage = (m) => {
         let msg: { type?: string; text?: string; code?: string; message?: string; confidence?: number };
@@ -170,7 +170,7 @@ export function serverRecognizer(): Recognizer {
         // The worklet posts what it still holds, then the end follows it.
         setTimeout(() => {
           void audio?.close();
-          if (socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify({ type: 'end' }));
+          if (socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify({ type: 'released' }));
         }, 0);
       };
       release = finish;

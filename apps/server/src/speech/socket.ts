@@ -11,7 +11,7 @@ const LANG = /^[a-z]{2,3}(?:-[A-Za-z]{2,4})?$/;
 /**
  * The voice tab's audio socket, `/api/speech/ws?lang=de-DE&rate=16000` (routed through the same
  * Host/Origin policy and roles as every socket): binary frames are 16-bit mono PCM at `rate`, a text
- * frame `{"type":"end"}` closes the press. The server answers `{"type":"partial","text"}` while a
+ * frame `{"type":"released"}` (the talk button let go) closes the press. The server answers `{"type":"partial","text"}` while a
  * streaming engine hears, then `{"type":"final","text","confidence"?}` or
  * `{"type":"error","code","message"}`, and closes. One socket is one press; a bad frame closes that
  * socket only.
@@ -56,9 +56,9 @@ export function speechSocket(engine: SpeechEngine | null): WebSocketServer {
       try {
         message = JSON.parse(String(data)) as { type?: unknown };
       } catch {
-        return finish(() => refuse('bad_request', 'text frames must be JSON {"type":"end"}'));
+        return finish(() => refuse('bad_request', 'text frames must be JSON {"type":"released"}'));
       }
-      if (message?.type !== 'end') return finish(() => refuse('bad_request', `unknown message type '${String(message?.type).slice(0, 20)}'; expected {"type":"end"}`));
+      if (message?.type !== 'released') return finish(() => refuse('bad_request', `unknown message type '${String(message?.type).slice(0, 20)}'; expected {"type":"released"}`));
       done = true;
       recognition
         .end()
