@@ -74,7 +74,7 @@ const suite: BenchSuite = {
       await new Promise((r) => setTimeout(r, 1000));
       const idleHealth = await idleProbe.stop();
       const idleTurns: number[] = [];
-      for (let i = 0; i < 5; i++) for (const text of ['bring me something please', 'yes', 'thanks']) idleTurns.push((await turn(`idle-${i}`, text)).ms);
+      for (let i = 0; i < 5; i++) for (const text of ['can you bring me something', 'yes', 'thanks']) idleTurns.push((await turn(`idle-${i}`, text)).ms);
 
       const probe = probeHealth(server.url);
       const t0 = performance.now();
@@ -82,7 +82,7 @@ const suite: BenchSuite = {
       const runs: string[] = [];
       const talk = async (i: number) => {
         // Ask vaguely, confirm, name the part: the third turn starts bring_object.
-        for (const text of ['bring me something please', 'yes', `the ${objects[i % objects.length]}`]) {
+        for (const text of ['can you bring me something', 'yes', `the ${objects[i % objects.length]}`]) {
           const r = await turn(`worker-${i}`, text);
           turns.push(r.ms);
           runs.push(...r.runs);
