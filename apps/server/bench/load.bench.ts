@@ -57,7 +57,7 @@ const suite: BenchSuite = {
     };
     const finished = async (ids: readonly string[]) => {
       for (;;) {
-        const runs = (await (await fetch(server.url + '/api/tasks')).json()) as { id: string; state: string }[];
+        const runs = (await (await fetch(`${server.url}/api/tasks`)).json()) as { id: string; state: string }[];
         const open = runs.filter((r) => ids.includes(r.id) && !['done', 'failed', 'cancelled', 'blocked'].includes(r.state));
         if (!open.length) return runs.filter((r) => ids.includes(r.id));
         await new Promise((r) => setTimeout(r, 50));
@@ -65,7 +65,7 @@ const suite: BenchSuite = {
     };
     try {
       for (let i = 0; i < 200; i++) {
-        const robots = (await (await fetch(server.url + '/api/robots')).json()) as { online: boolean }[];
+        const robots = (await (await fetch(`${server.url}/api/robots`)).json()) as { online: boolean }[];
         if (robots.filter((r) => r.online).length === 7) break;
         await new Promise((r) => setTimeout(r, 25));
       }
