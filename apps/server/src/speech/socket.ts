@@ -31,13 +31,26 @@ export function speechSocket(engine: SpeechEngine | null): WebSocketServer {
     const url = new URL(req.url ?? '', 'http://x');
     const lang = url.searchParams.get('lang') ?? 'en-US';
     const rate = Number(url.searchParams.get('rate') ?? 16000);
-    if (!engine) return refuse('no_engine', 'this server has no speech recogniser (set SKILLFLOW_SPEECH_ENGINE and SKILLFLOW_SPEECH_URL)');
-    if (!LANG.test(lang)) return refuse('bad_request', `'lang' must be a language tag such as en-US or de-DE, not '${lang.slice(0, 20)}'`);
-    if (!Number.isInteger(rate) || rate < 8000 || rate > 48000) return refuse('bad_request', `'rate' must be a sample rate between 8000 and 48000 Hz, not '${String(url.searchParams.get('rate')).slice(0, 20)}'`);
+    if (!engine)
+      return refuse(
+        'no_engine',
+        'this server has no speech recogniser (set SKILLFLOW_SPEECH_ENGINE and SKILLFLOW_SPEECH_URL)',
+      );
+    if (!LANG.test(lang))
+      return refuse('bad_request', `'lang' must be a language tag such as en-US or de-DE, not '${lang.slice(0, 20)}'`);
+    if (!Number.isInteger(rate) || rate < 8000 || rate > 48000)
+      return refuse(
+        'bad_request',
+        `'rate' must be a sample rate between 8000 and 48000 Hz, not '${String(url.searchParams.get('rate')).slice(0, 20)}'`,
+      );
     const limit = MAX_SECONDS * rate * 2;
     let bytes = 0;
     let done = false;
-    const recognition: Recognition = engine.open({ lang, sampleRate: rate, onPartial: (text) => send({ type: 'partial', text }) });
+    const recognition: Recognition = engine.open({
+      lang,
+      sampleRate: rate,
+      onPartial: (text) => send({ type: 'partial', text }),
+    });
     socket.on('close', () => {
       if (!done) recognition.abort();
       done = true;
@@ -47,7 +60,8 @@ export function speechSocket(engine: SpeechEngine | null): WebSocketServer {
       if (isBinary) {
         const chunk = Buffer.isBuffer(data) ? data : Array.isArray(data) ? Buffer.concat(data) : Buffer.from(data);
         bytes += chunk.length;
-        if (chunk.length % 2 !== 0) return finish(() => refuse('bad_audio', 'audio frames must be 16-bit samples (an even number of bytes)'));
+        if (chunk.length % 2 !== 0)
+          return finish(() => refuse('bad_audio', 'audio frames must be 16-bit samples (an even number of bytes)'));
         if (bytes > limit) return finish(() => refuse('too_long', `a press may last at most ${MAX_SECONDS} s`));
         recognition.write(chunk);
         return;
@@ -58,7 +72,13 @@ export function speechSocket(engine: SpeechEngine | null): WebSocketServer {
       } catch {
         return finish(() => refuse('bad_request', 'text frames must be JSON {"type":"released"}'));
       }
-      if (message?.type !== 'released') return finish(() => refuse('bad_request', `unknown message type '${String(message?.type).slice(0, 20)}'; expected {"type":"released"}`));
+      if (message?.type !== 'released')
+        return finish(() =>
+          refuse(
+            'bad_request',
+            `unknown message type '${String(message?.type).slice(0, 20)}'; expected {"type":"released"}`,
+          ),
+        );
       done = true;
       recognition
         .end()
@@ -66,7 +86,9 @@ export function speechSocket(engine: SpeechEngine | null): WebSocketServer {
           send({ type: 'final', text: r.text, ...(r.confidence !== undefined ? { confidence: r.confidence } : {}) });
           socket.close(1000);
         })
-        .catch((e: unknown) => refuse(e instanceof EngineError ? e.code : 'engine_error', e instanceof Error ? e.message : String(e)));
+        .catch((e: unknown) =>
+          refuse(e instanceof EngineError ? e.code : 'engine_error', e instanceof Error ? e.message : String(e)),
+        );
     });
     const finish = (fn: () => void) => {
       done = true;
