@@ -6,9 +6,11 @@
  * them — "lackiere Rechteck 1 grün", and "befestige Kugel 2 links" once the workpiece has a part
  * (the method is left open on purpose: the dialogue asks for it).
  */
+import type { Page } from 'playwright-core';
 import { STUDY_PLANS, type Lang, type StudyPlan, type StudyRequest } from '../apps/server/test/dialogue/study.ts';
+import type { VoicePage } from './pages/VoicePage.ts';
 
-export { planCells, type StudyPlan } from '../apps/server/test/dialogue/study.ts';
+export { planCells, type StudyPlan, type StudyRequest } from '../apps/server/test/dialogue/study.ts';
 
 const [HOOK, STAIRS, ZIGZAG] = STUDY_PLANS as [StudyPlan, StudyPlan, StudyPlan];
 
@@ -113,3 +115,36 @@ export const THIRD_PARTICIPANT: Readonly<Record<Lang, readonly StudyPlan[]>> = {
   en: [hook, stairs, zigzag],
   de: [stairs, zigzag, hook],
 };
+
+/** What the worker picks when the dialogue asks how to attach ("Kleber oder Schrauben?"). */
+const METHOD_WORD = { en: { glue: 'glue', screw: 'screws' }, de: { glue: 'Kleber', screw: 'Schrauben' } } as const;
+
+/**
+ * Says one request by push-to-talk (or types it), answers the dialogue's yes/no question with yes and its
+ * question for the method with the meant one's button, and waits until the task it started has
+ * ended as done. Resolves to that run's id; any other question, or a task that does not end as
+ * done, fails.
+ */
+export async function sayRequest(page: Page, voice: VoicePage, req: StudyRequest, lang: Lang, how: 'speak' | 'type' = 'speak'): Promise<string> {
+  const before = (await voice.task(0).count()) ? await voice.task(0).getAttribute('data-run') : null;
+  // The newest card is the first; the list is capped, so a new run is told by its id, not by a count.
+  const fresh = before ? voice.task(0).and(page.locator(`:not([data-run="${before}"])`)) : voice.task(0);
+  if (how === 'speak') await voice.speak(req.say);
+  else await voice.type(req.say);
+  for (;;) {
+    await fresh.or(voice.answers()).first().waitFor();
+    if (await fresh.count()) break;
+    const kind = await voice.answers().getAttribute('data-kind');
+    const asked = await voice.systemLines().count();
+    if (kind === 'yes_no') await page.getByTestId('voice.yes').click();
+    else if (kind === 'choice' && req.method) await voice.choices().filter({ hasText: new RegExp(`^${METHOD_WORD[lang][req.method]}$`, 'i') }).click();
+    else throw new Error(`"${req.say}": unexpected question (${kind}): ${await voice.systemLines().last().textContent()}`);
+    await voice.systemLines().nth(asked).waitFor();
+  }
+  const run = (await fresh.getAttribute('data-run'))!;
+  const card = page.locator(`[data-testid="voice.task"][data-run="${run}"]`);
+  await card.and(page.locator('[data-state="done"], [data-state="failed"], [data-state="cancelled"]')).waitFor({ timeout: 90_000 });
+  const state = await card.getAttribute('data-state');
+  if (state !== 'done') throw new Error(`"${req.say}": the task ended ${state}: ${await card.textContent()}`);
+  return run;
+}

@@ -8,7 +8,7 @@ import { launchBrowser, openContext } from './harness.ts';
 import { startFleetServer, type FleetServer } from './pages/fleet.ts';
 import { installSpeechStandIns, VoicePage } from './pages/VoicePage.ts';
 import { FloorPage } from './pages/FloorPage.ts';
-import { planCells, THIRD_PARTICIPANT, type StudyPlan } from './workshopStudy.ts';
+import { planCells, sayRequest, THIRD_PARTICIPANT, type StudyRequest } from './workshopStudy.ts';
 
 const TABLET = { width: 1024, height: 768 };
 
@@ -23,9 +23,6 @@ interface Run {
   readonly args: Readonly<Record<string, string>>;
   readonly state: string;
 }
-
-/** What the worker picks when the dialogue asks how to attach ("Kleber oder Schrauben?"). */
-const METHOD_WORD = { en: { glue: 'glue', screw: 'screws' }, de: { glue: 'Kleber', screw: 'Schrauben' } } as const;
 
 for (const lang of ['en', 'de'] as const) {
   describe(`the workshop by voice in ${lang === 'en' ? 'English' : 'German'}: three construction plans, each drawn on the floor view as the KB has it`, () => {
@@ -42,23 +39,9 @@ for (const lang of ['en', 'de'] as const) {
     const instance = (id: string) => server.get<Instance>(`/api/kb/instances/${encodeURIComponent(id)}`);
     const all = async (concept: string) => Promise.all((await server.get<{ id: string }[]>(`/api/kb/instances?concept=${concept}`)).map((i) => instance(i.id)));
 
-    /** Says one request, answers the dialogue's yes/no or choice question if it asks, and waits for the task it starts to end. */
-    async function request(page: Page, voice: VoicePage, req: StudyPlan['requests']['en'][number]): Promise<Run> {
-      const before = (await voice.task(0).count()) ? await voice.task(0).getAttribute('data-run') : null;
-      const fresh = before ? voice.task(0).and(page.locator(`:not([data-run="${before}"])`)) : voice.task(0);
-      await voice.speak(req.say);
-      for (;;) {
-        await fresh.or(voice.answers()).first().waitFor();
-        if (await fresh.count()) break;
-        const kind = await voice.answers().getAttribute('data-kind');
-        const asked = await voice.systemLines().count();
-        if (kind === 'yes_no') await page.getByTestId('voice.yes').click();
-        else if (kind === 'choice' && req.method) await voice.choices().filter({ hasText: new RegExp(`^${METHOD_WORD[lang][req.method]}$`, 'i') }).click();
-        else throw new Error(`"${req.say}": unexpected question (${kind}): ${await voice.systemLines().last().textContent()}`);
-        await voice.systemLines().nth(asked).waitFor();
-      }
-      const runId = (await fresh.getAttribute('data-run'))!;
-      await voice.taskEnds('done');
+    /** Says one request (workshopStudy.ts: `sayRequest`) and checks the run it started, once it is done. */
+    async function request(page: Page, voice: VoicePage, req: StudyRequest): Promise<Run> {
+      const runId = await sayRequest(page, voice, req, lang);
       const run = await server.get<Run>(`/api/tasks/${runId}`);
       // The task and every argument the sentence said, as meant.
       expect({ task: run.task, colour: run.args['colour'], direction: run.args['direction'], method: run.args['method'] }, req.say).toEqual({
@@ -126,6 +109,8 @@ for (const lang of ['en', 'de'] as const) {
         const want = parts.map((p) => ({ id: p.id, x: p.properties['grid_x'], y: p.properties['grid_y'], colour: p.properties['colour'], shape: String(p.concepts[0]).toLowerCase() }));
         const order = (a: { id: string }, b: { id: string }) => a.id.localeCompare(b.id);
         expect([...drawn].sort(order)).toEqual([...want].sort(order));
+        // On the map its parts ride on the workpiece's small grid, not drawn a second time beside it.
+        for (const p of parts) expect(await floor.object(p.id).count(), `${p.id} drawn loose on the map`).toBe(0);
         // The snake's head is marked, and a screw head drawn at each screwed joint.
         expect(await floor.workpiece(workpiece).locator('.part.head').getAttribute('data-testid')).toBe(`floor.part.${before}`);
         expect(await floor.workpiece(workpiece).locator('g.screw').count()).toBe(plan.parts.filter((p, i) => i > 0 && p.method === 'screw').length);

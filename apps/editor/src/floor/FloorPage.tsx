@@ -62,11 +62,17 @@ export function FloorPage() {
   }
   // Locations are instances of the KB too; they are the stations, not things on them.
   const things = [...objects.values()].filter((o) => !locationIds.has(o.id));
-  const loose = things.filter((o) => at(o.location));
+  // A part attached to a workpiece is drawn on the workpiece's small grid, not a second time beside it.
+  const onWorkpiece = (o: FloorObject) => {
+    const wp = o.properties['attached_to'];
+    return typeof wp === 'string' && objects.has(wp) && isWorkpiece(objects.get(wp)!);
+  };
+  const mapped = things.filter((o) => !onWorkpiece(o));
+  const loose = mapped.filter((o) => at(o.location));
   const objectsAt = new Map<string, FloorObject[]>();
   for (const o of loose) objectsAt.set(o.location!, [...(objectsAt.get(o.location!) ?? []), o]);
   const carried = new Map<string, FloorObject[]>();
-  for (const o of things) if (o.location && robotIds.has(o.location)) carried.set(o.location, [...(carried.get(o.location) ?? []), o]);
+  for (const o of mapped) if (o.location && robotIds.has(o.location)) carried.set(o.location, [...(carried.get(o.location) ?? []), o]);
 
   // Robots stand in a column to the right of their station, names to their right.
   const robotXY = (r: RobotView): [number, number] | null => {
