@@ -195,3 +195,31 @@ try {
   await fleet?.stop();
   await server.stop();
 }
+
+// Issue 11 on the study workshop (thesis ch. 8): the floor view with a finished workpiece, the
+// "hook" plan built by push-to-talk in the voice tab on the simulated fleet (workshopStudy.ts).
+if (!values.only || values.only.split(',').includes('workshop-floor')) {
+  const { startFleetServer } = await import('./pages/fleet.ts');
+  const { sayRequest, THIRD_PARTICIPANT } = await import('./workshopStudy.ts');
+  const [workshop, shopBrowser] = await Promise.all([startFleetServer('workshop', { speed: 200 }), launchBrowser()]);
+  try {
+    const viewport = { width: 1440, height: 900 };
+    const { page, errors } = await openContext(shopBrowser, viewport);
+    const voice = new VoicePage(page, workshop.url);
+    await voice.open();
+    const hook = THIRD_PARTICIPANT.en[0]!;
+    // Every part attached; not shipped, so the workpiece stays on the workbench between the arms.
+    // Typed: under tsx the speech stand-in's page script does not run (its transpiled source calls a
+    // helper the page lacks), and the shot is of the floor, not of push-to-talk.
+    for (const req of hook.requests.en.filter((r) => r.task !== 'ship_workpiece')) await sayRequest(page, voice, req, 'en', 'type');
+    await page.getByTestId('nav.floor').click();
+    await page.locator(`[data-testid="floor.workpiece.Workpiece 1"][data-parts="${hook.parts.length}"]`).waitFor();
+    const path = values.out ? join(values.out, `workshop-floor-${viewport.width}.png`) : join(REPO, 'docs/img/workshop-floor.png');
+    mkdirSync(join(path, '..'), { recursive: true });
+    await page.screenshot({ path });
+    if (errors.length) console.error(`page errors on the workshop floor:\n  ${errors.join('\n  ')}`);
+  } finally {
+    await shopBrowser.close();
+    await workshop.stop();
+  }
+}

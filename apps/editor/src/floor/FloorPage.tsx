@@ -7,7 +7,7 @@ import { useFloor, type FloorObject } from './floorStore.ts';
 import { useFloorLive } from './useFloorLive.ts';
 import { useDisplayNames } from './useDisplayNames.ts';
 import { WorkpieceCard } from './WorkpieceCard.tsx';
-import { cssColour, isWorkpiece } from './workpiece.ts';
+import { cssColour, drawWorkpiece, isWorkpiece } from './workpiece.ts';
 import './floor.css';
 
 /** Pixels per metre of the floor plan (the SVG scales to its box). */
@@ -241,18 +241,20 @@ function ObjectGlyph({ o, x, y, name }: { readonly o: FloorObject; readonly x: n
   );
 }
 
-/** The workpiece's grid in small, at its place on the map. */
+/** The workpiece's grid in small, at its place on the map, centred on its parts. */
 function MiniWorkpiece({ wp, objects }: { readonly wp: FloorObject; readonly objects: ReadonlyMap<string, FloorObject> }) {
-  const parts = [...objects.values()].filter((p) => p.properties['attached_to'] === wp.id && Number.isFinite(Number(p.properties['grid_x'])));
-  const c = 6;
-  if (!parts.length) return <rect x={-8} y={-5} width={16} height={10} rx={2} className="workpiece-base" />;
+  const drawing = drawWorkpiece(wp, objects.values());
+  const c = 9;
+  if (!drawing.parts.length) return <rect x={-8} y={-5} width={16} height={10} rx={2} className="workpiece-base" />;
+  const mx = (drawing.minX + drawing.maxX) / 2;
+  const my = (drawing.minY + drawing.maxY) / 2;
   return (
     <g>
-      {parts.map((p) => {
-        const gx = Number(p.properties['grid_x']) * c;
-        const gy = -Number(p.properties['grid_y']) * c;
-        const fill = cssColour(String(p.properties['colour'] ?? 'black'));
-        return p.concepts.includes('Ball') ? <circle key={p.id} cx={gx} cy={gy} r={c / 2} fill={fill} /> : <rect key={p.id} x={gx - c / 2} y={gy - c / 2 + 1} width={c} height={c - 2} fill={fill} />;
+      {drawing.parts.map((p) => {
+        const gx = (p.x - mx) * c;
+        const gy = -(p.y - my) * c;
+        const fill = cssColour(p.colour);
+        return p.shape === 'ball' ? <circle key={p.id} cx={gx} cy={gy} r={c / 2 - 0.5} fill={fill} /> : <rect key={p.id} x={gx - c / 2 + 0.5} y={gy - c / 2 + 1.5} width={c - 1} height={c - 3} rx={1} fill={fill} />;
       })}
     </g>
   );
