@@ -125,6 +125,10 @@ describe('what the model says the task needs (issue 17)', () => {
       { task: 'attach_part', args: { part: 'Ball 1', method: 'glue' } },
     ]);
     expect(onto.said).toEqual(["I'll glue Ball 1 to the workpiece."]);
+    // Nor in the yes/no question of a sentence understood less surely.
+    const unsure = new Conversation(workshop());
+    unsure.send({ kind: 'utterance', text: said, lang: 'en', parse: nluParse(said, 'attach_part', 0.6, [['glue', 'glue', 'method'], ['Ball 1', 'Ball 1'], ['top', 'top', 'direction']]) });
+    expect(unsure.said).toEqual(['Shall I glue Ball 1 to the workpiece?']);
     // Ball 1 at (0,0), Ball 2 right of it at (1,0): going left from Ball 2 would land on Ball 1.
     const later = new Conversation(
       workshop([...firstPart, ['Ball 2', 'attached_to', 'Workpiece 1'], ['Ball 2', 'location', 'Workpiece 1'], ['Ball 2', 'grid_x', 1], ['Ball 2', 'grid_y', 0], ['Workpiece 1', 'last_part', 'Ball 2'], ['Workpiece 1', 'part_count', 2], ['Workpiece 1', 'head_x', 1]]),

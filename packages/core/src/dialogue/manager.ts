@@ -233,9 +233,11 @@ function onRequest(s: DialogueState, turn: number, text: string, lang: DialogueL
   out.replies.push(...ex.notes);
   const pending: PendingRequest = { ...base, task: task.id, confidence: intent.confidence, args: ex.args, grounded: ex.grounded, asking: null, attempts: 0 };
   if (band === 'confirm') {
-    // Tell what was understood (grounded values included) and ask yes or no.
-    const summary = taskSummary(kb, task.id, 'will', ex.args, lang, entry);
-    out.replies.push(summary ? reply('confirm_will', lang, { summary }) : reply('confirm_intent', lang, { request: describeRequest(entry, task.id, ex.args, lang, kb) }));
+    // Tell what was understood (grounded values included) and ask yes or no; an argument the task
+    // would not use is not read back, as it is not when the task starts.
+    const told = withoutIgnored(env, entry, task.id, ex.args);
+    const summary = taskSummary(kb, task.id, 'will', told, lang, entry);
+    out.replies.push(summary ? reply('confirm_will', lang, { summary }) : reply('confirm_intent', lang, { request: describeRequest(entry, task.id, told, lang, kb) }));
     return { ...s, phase: 'confirming_intent', pending };
   }
   return proceed(s, pending, entry, env, out, ex.grounded);
