@@ -57,7 +57,7 @@ const hook = said(
 const stairs = said(
   STAIRS,
   [
-    paint('Could you paint a rectangle green?', 'b1', 'Rectangle', 'green'),
+    paint('Paint one rectangle green.', 'b1', 'Rectangle', 'green'),
     attach('Screw the green rectangle onto the workpiece.', 'b1', 'screw'),
     paint('Colour a ball blue now.', 'b2', 'Ball', 'blue'),
     attach('Glue the blue ball to the left of it.', 'b2', 'glue', 'left'),

@@ -93,6 +93,15 @@ describe('references by description (issue 17)', () => {
     expect(starts(done.effects)).toEqual([{ task: 'attach_part', args: { part: 'Ball 2', method: 'glue', direction: 'left' } }]);
   });
 
+  it('"one rectangle" is any rectangle, like "a rectangle": not the one handled last', () => {
+    // Rectangle 1 was just painted and attached: "one rectangle" means a new one.
+    const c = new Conversation(workshop([...firstPart, ['Rectangle 1', 'colour', 'blue'], ['Rectangle 1', 'attached_to', 'Workpiece 1'], ['Rectangle 1', 'location', 'Workpiece 1'], ['Rectangle 1', 'grid_x', 0], ['Rectangle 1', 'grid_y', 1]]));
+    c.send({ kind: 'task_event', event: { type: 'completed', task: 'attach_part', objects: ['Rectangle 1'] } });
+    const text = 'paint one rectangle green';
+    const r = c.send({ kind: 'utterance', text, lang: 'en', parse: nluParse(text, 'paint_part', 0.95, [['green', 'green', 'colour']]) });
+    expect(starts(r.effects)).toEqual([{ task: 'paint_part', args: { part: 'Rectangle 2', colour: 'green' } }]);
+  });
+
   it('a description after a relation word says where, not what: "it" stays the part handled last', () => {
     const c = new Conversation(workshop(firstPart));
     c.send({ kind: 'task_event', event: { type: 'completed', task: 'paint_part', objects: ['Rectangle 1'] } });

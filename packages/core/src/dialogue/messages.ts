@@ -332,7 +332,7 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
     numbers: ['zero', 'one', 'two', 'three', 'four', 'five', 'six', 'seven', 'eight', 'nine', 'ten', 'eleven', 'twelve'],
     definite: ['the', 'this', 'that', 'these', 'those'],
     possessives: ['my', 'our', 'your'],
-    indefinite: ['a', 'an', 'any', 'some', 'another', 'one more', 'a new', 'a further', 'some other', 'any other', 'a fresh'],
+    indefinite: ['a', 'an', 'any', 'some', 'another', 'one', 'one more', 'a new', 'a further', 'some other', 'any other', 'a fresh'],
     anyOf: ['one of the', 'any of the', 'one of', 'any of', 'any one of the', 'one of my', 'some of the'],
     proForms: ['one', 'ones'],
     anchors: ['left of', 'right of', 'top of', 'bottom of', 'side of', 'next to', 'beside', 'besides', 'above', 'below', 'underneath', 'beneath'],
