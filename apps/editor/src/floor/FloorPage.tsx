@@ -7,7 +7,7 @@ import { useFloor, type FloorObject } from './floorStore.ts';
 import { useFloorLive } from './useFloorLive.ts';
 import { useDisplayNames } from './useDisplayNames.ts';
 import { WorkpieceCard } from './WorkpieceCard.tsx';
-import { cssColour, isWorkpiece } from './workpiece.ts';
+import { cssColour, drawWorkpiece, isWorkpiece } from './workpiece.ts';
 import './floor.css';
 
 /** Pixels per metre of the floor plan (the SVG scales to its box). */
@@ -69,11 +69,17 @@ export function FloorPage() {
   }
   // Locations are instances of the KB too; they are the stations, not things on them.
   const things = [...objects.values()].filter((o) => !locationIds.has(o.id));
-  const loose = things.filter((o) => at(o.location));
+  // A part attached to a workpiece is drawn on the workpiece's small grid, not a second time beside it.
+  const onWorkpiece = (o: FloorObject) => {
+    const wp = o.properties['attached_to'];
+    return typeof wp === 'string' && objects.has(wp) && isWorkpiece(objects.get(wp)!);
+  };
+  const mapped = things.filter((o) => !onWorkpiece(o));
+  const loose = mapped.filter((o) => at(o.location));
   const objectsAt = new Map<string, FloorObject[]>();
   for (const o of loose) objectsAt.set(o.location!, [...(objectsAt.get(o.location!) ?? []), o]);
   const carried = new Map<string, FloorObject[]>();
-  for (const o of things)
+  for (const o of mapped)
     if (o.location && robotIds.has(o.location)) carried.set(o.location, [...(carried.get(o.location) ?? []), o]);
 
   // Robots stand in a column to the right of their station, names to their right.
@@ -312,7 +318,7 @@ function ObjectGlyph({
   );
 }
 
-/** The workpiece's grid in small, at its place on the map. */
+/** The workpiece's grid in small, at its place on the map, centred on its parts. */
 function MiniWorkpiece({
   wp,
   objects,
@@ -320,21 +326,21 @@ function MiniWorkpiece({
   readonly wp: FloorObject;
   readonly objects: ReadonlyMap<string, FloorObject>;
 }) {
-  const parts = [...objects.values()].filter(
-    (p) => p.properties['attached_to'] === wp.id && Number.isFinite(Number(p.properties['grid_x'])),
-  );
-  const c = 6;
-  if (!parts.length) return <rect x={-8} y={-5} width={16} height={10} rx={2} className="workpiece-base" />;
+  const drawing = drawWorkpiece(wp, objects.values());
+  const c = 9;
+  if (!drawing.parts.length) return <rect x={-8} y={-5} width={16} height={10} rx={2} className="workpiece-base" />;
+  const mx = (drawing.minX + drawing.maxX) / 2;
+  const my = (drawing.minY + drawing.maxY) / 2;
   return (
     <g>
-      {parts.map((p) => {
-        const gx = Number(p.properties['grid_x']) * c;
-        const gy = -Number(p.properties['grid_y']) * c;
-        const fill = cssColour(String(p.properties['colour'] ?? 'black'));
-        return p.concepts.includes('Ball') ? (
-          <circle key={p.id} cx={gx} cy={gy} r={c / 2} fill={fill} />
+      {drawing.parts.map((p) => {
+        const gx = (p.x - mx) * c;
+        const gy = -(p.y - my) * c;
+        const fill = cssColour(p.colour);
+        return p.shape === 'ball' ? (
+          <circle key={p.id} cx={gx} cy={gy} r={c / 2 - 0.5} fill={fill} />
         ) : (
-          <rect key={p.id} x={gx - c / 2} y={gy - c / 2 + 1} width={c} height={c - 2} fill={fill} />
+          <rect key={p.id} x={gx - c / 2 + 0.5} y={gy - c / 2 + 1.5} width={c - 1} height={c - 3} rx={1} fill={fill} />
         );
       })}
     </g>

@@ -162,6 +162,29 @@ describe('references by description (issue 17)', () => {
     ]);
   });
 
+  it('"one rectangle" is any rectangle, like "a rectangle": not the one handled last', () => {
+    // Rectangle 1 was just painted and attached: "one rectangle" means a new one.
+    const c = new Conversation(
+      workshop([
+        ...firstPart,
+        ['Rectangle 1', 'colour', 'blue'],
+        ['Rectangle 1', 'attached_to', 'Workpiece 1'],
+        ['Rectangle 1', 'location', 'Workpiece 1'],
+        ['Rectangle 1', 'grid_x', 0],
+        ['Rectangle 1', 'grid_y', 1],
+      ]),
+    );
+    c.send({ kind: 'task_event', event: { type: 'completed', task: 'attach_part', objects: ['Rectangle 1'] } });
+    const text = 'paint one rectangle green';
+    const r = c.send({
+      kind: 'utterance',
+      text,
+      lang: 'en',
+      parse: nluParse(text, 'paint_part', 0.95, [['green', 'green', 'colour']]),
+    });
+    expect(starts(r.effects)).toEqual([{ task: 'paint_part', args: { part: 'Rectangle 2', colour: 'green' } }]);
+  });
+
   it('a description after a relation word says where, not what: "it" stays the part handled last', () => {
     const c = new Conversation(workshop(firstPart));
     c.send({ kind: 'task_event', event: { type: 'completed', task: 'paint_part', objects: ['Rectangle 1'] } });
@@ -233,6 +256,19 @@ describe('what the model says the task needs (issue 17)', () => {
       ),
     ).toEqual([{ task: 'attach_part', args: { part: 'Ball 1', method: 'glue' } }]);
     expect(onto.said).toEqual(["I'll glue Ball 1 to the workpiece."]);
+    // Nor in the yes/no question of a sentence understood less surely.
+    const unsure = new Conversation(workshop());
+    unsure.send({
+      kind: 'utterance',
+      text: said,
+      lang: 'en',
+      parse: nluParse(said, 'attach_part', 0.6, [
+        ['glue', 'glue', 'method'],
+        ['Ball 1', 'Ball 1'],
+        ['top', 'top', 'direction'],
+      ]),
+    });
+    expect(unsure.said).toEqual(['Shall I glue Ball 1 to the workpiece?']);
     // Ball 1 at (0,0), Ball 2 right of it at (1,0): going left from Ball 2 would land on Ball 1.
     const later = new Conversation(
       workshop([

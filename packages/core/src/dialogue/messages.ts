@@ -386,6 +386,7 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
       'any',
       'some',
       'another',
+      'one',
       'one more',
       'a new',
       'a further',
