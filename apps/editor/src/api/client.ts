@@ -83,7 +83,8 @@ export class ApiError extends Error {
   }
 }
 
-async function request<T>(
+/** One JSON request to the server: errors as ApiError with the server's code and message. */
+export async function request<T>(
   method: string,
   path: string,
   body?: unknown,
@@ -125,9 +126,10 @@ async function request<T>(
   return { value: parsed as T, response };
 }
 
-const enc = encodeURIComponent;
+export const enc = encodeURIComponent;
 /** Versions travel as strong ETags. */
-const etag = (version: string) => (version.startsWith('"') || version.startsWith('W/') ? version : `"${version}"`);
+export const etag = (version: string) =>
+  version.startsWith('"') || version.startsWith('W/') ? version : `"${version}"`;
 
 export const api = {
   health: async () => (await request<Health>('GET', '/api/health')).value,

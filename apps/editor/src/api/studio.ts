@@ -4,7 +4,7 @@
  * follow the contract; fields a server may leave out are optional, and the views say so
  * rather than guess.
  */
-import { ApiError, type TaskFileData } from './client.ts';
+import { ApiError, enc, etag, request, type TaskFileData } from './client.ts';
 
 // ── Try ───────────────────────────────────────────────────────────────────────────────────────
 
@@ -322,50 +322,8 @@ export interface ExportFiles {
   readonly warnings: readonly string[];
 }
 
-// ── Transport ─────────────────────────────────────────────────────────────────────────────────
-
-async function call<T>(
-  method: string,
-  path: string,
-  body?: unknown,
-  headers: Record<string, string> = {},
-): Promise<{ value: T; response: Response }> {
-  let response: Response;
-  try {
-    response = await fetch(path, {
-      method,
-      credentials: 'same-origin',
-      headers: {
-        accept: 'application/json',
-        ...(body !== undefined ? { 'content-type': 'application/json' } : {}),
-        ...headers,
-      },
-      ...(body !== undefined ? { body: JSON.stringify(body) } : {}),
-    });
-  } catch (e) {
-    throw new ApiError(0, 'network_error', `the server cannot be reached (${(e as Error).message})`, {});
-  }
-  const text = await response.text();
-  let parsed: unknown;
-  try {
-    parsed = text ? JSON.parse(text) : undefined;
-  } catch {
-    parsed = undefined;
-  }
-  if (!response.ok) {
-    const b = (parsed && typeof parsed === 'object' ? parsed : {}) as Record<string, unknown>;
-    const code = typeof b['code'] === 'string' ? b['code'] : `http_${response.status}`;
-    const message =
-      typeof b['message'] === 'string'
-        ? b['message']
-        : `${method} ${path} answered ${response.status} ${response.statusText}`;
-    throw new ApiError(response.status, code, message, b);
-  }
-  return { value: parsed as T, response };
-}
-
-const enc = encodeURIComponent;
-const etag = (version: string) => (version.startsWith('"') || version.startsWith('W/') ? version : `"${version}"`);
+// The transport is the editor's own (client.ts): one request function, one error type.
+const call = request;
 
 export const studio = {
   /** Plans the task as drawn (`draft`) or as saved; a refusal (422) is an answer, not an error. */

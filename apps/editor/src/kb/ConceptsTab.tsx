@@ -5,7 +5,7 @@ import { useLang, useT } from '../i18n/useT.ts';
 import { dialogs } from '../shell/Dialogs.tsx';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
-import { ChipList, CommitInput, Field, PropertyTable, showValue, type Patch } from './widgets.tsx';
+import { ChipList, CommitInput, Field, PropertyTable, showValue, type Patch, FormHead } from './widgets.tsx';
 
 const CONCEPT_ID = /^[A-Za-z_][A-Za-z0-9_]*$/;
 type ConceptEntry = {
@@ -229,17 +229,13 @@ function ConceptDetail({
   const inherited = kb && concept ? kb.tbox.linearize([concept.id]).slice(1) : [];
   return (
     <div className="kb-form" data-testid={`kb.conceptDetail.${id}`}>
-      <header className="kb-form-head">
-        <h2 className="mono">{id}</h2>
+      <FormHead
+        title={<h2 className="mono">{id}</h2>}
+        onDelete={canEdit ? () => void remove() : undefined}
+        deleteTestid="kb.concept.delete"
+      >
         {concept?.builtin ? <span className="badge neutral">{t('kb.builtin')}</span> : null}
-        <span className="grow" />
-        {canEdit ? (
-          <button type="button" className="btn sm danger" onClick={() => void remove()} data-testid="kb.concept.delete">
-            <Icon name="trash" size={13} />
-            {t('tasks.delete')}
-          </button>
-        ) : null}
-      </header>
+      </FormHead>
       {concept?.builtin ? <p className="help">{t('kb.builtinHelp')}</p> : null}
       <Field label={t('kb.concept.parentsLabel')} help={t('kb.concept.parentsHelp')}>
         <ChipList

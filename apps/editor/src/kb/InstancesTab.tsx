@@ -6,7 +6,7 @@ import { dialogs } from '../shell/Dialogs.tsx';
 import { studio, type InstanceDetail } from '../api/studio.ts';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
-import { ChipList, Field, NamesEditor, PropertyTable, showValue, type Patch } from './widgets.tsx';
+import { ChipList, Field, NamesEditor, PropertyTable, showValue, type Patch, FormHead } from './widgets.tsx';
 import { keyed } from '../shell/keyed.ts';
 
 type InstanceEntry = {
@@ -191,22 +191,13 @@ function InstanceForm({
   const concepts = kb ? [...kb.tbox.getConcepts()].map((c) => c.id as string) : [];
   return (
     <div className="kb-form" data-testid={`kb.instanceDetail.${id}`}>
-      <header className="kb-form-head">
-        <h2>{nameOf(kb, id, lang)}</h2>
+      <FormHead
+        title={<h2>{nameOf(kb, id, lang)}</h2>}
+        onDelete={editable ? () => void remove() : undefined}
+        deleteTestid="kb.instance.delete"
+      >
         {nameOf(kb, id, lang) !== id ? <code className="muted">{id}</code> : null}
-        <span className="grow" />
-        {editable ? (
-          <button
-            type="button"
-            className="btn sm danger"
-            onClick={() => void remove()}
-            data-testid="kb.instance.delete"
-          >
-            <Icon name="trash" size={13} />
-            {t('tasks.delete')}
-          </button>
-        ) : null}
-      </header>
+      </FormHead>
       <Field label={t('kb.names')} help={t('kb.namesHelp')}>
         <NamesEditor
           name={e.name}

@@ -8,7 +8,7 @@ import { robotColour } from '../try/robotColours.ts';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
 import { FloorPlan, type PlanLocation } from './FloorPlan.tsx';
-import { ChipList, CommitInput, Field, NamesEditor, type Patch } from './widgets.tsx';
+import { ChipList, CommitInput, Field, NamesEditor, type Patch, FormHead } from './widgets.tsx';
 
 type LocationEntry = {
   name?: string | Record<string, string>;
@@ -182,22 +182,13 @@ function LocationForm({
   const num = (v: string) => (v.trim() === '' ? undefined : Number(v));
   return (
     <div className="kb-form" data-testid={`kb.locationDetail.${id}`}>
-      <header className="kb-form-head">
-        <h2>{nameOf(kb, id, lang)}</h2>
+      <FormHead
+        title={<h2>{nameOf(kb, id, lang)}</h2>}
+        onDelete={editable ? () => void remove() : undefined}
+        deleteTestid="kb.location.delete"
+      >
         <code className="muted">{id}</code>
-        <span className="grow" />
-        {editable ? (
-          <button
-            type="button"
-            className="btn sm danger"
-            onClick={() => void remove()}
-            data-testid="kb.location.delete"
-          >
-            <Icon name="trash" size={13} />
-            {t('tasks.delete')}
-          </button>
-        ) : null}
-      </header>
+      </FormHead>
       <Field label={t('kb.names')} help={t('kb.namesHelp')}>
         <NamesEditor
           name={e.name}

@@ -8,7 +8,7 @@ import { useCatalogue } from '../store/catalogue.ts';
 import { robotColour } from '../try/robotColours.ts';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
-import { ChipList, CommitInput, Field, PropertyTable, type Patch } from './widgets.tsx';
+import { ChipList, CommitInput, Field, PropertyTable, type Patch, FormHead } from './widgets.tsx';
 
 type RobotEntry = {
   concepts?: string[];
@@ -277,17 +277,13 @@ function RobotForm({
     set({ properties: { ...otherProps, ...(Object.keys(v).length ? { durations: v } : {}) } });
   return (
     <div className="kb-form" data-testid={`kb.robotDetail.${id}`}>
-      <header className="kb-form-head">
-        <h2>{nameOf(kb, id, lang)}</h2>
+      <FormHead
+        title={<h2>{nameOf(kb, id, lang)}</h2>}
+        onDelete={editable ? () => void remove() : undefined}
+        deleteTestid="kb.robot.delete"
+      >
         <code className="muted">{id}</code>
-        <span className="grow" />
-        {editable ? (
-          <button type="button" className="btn sm danger" onClick={() => void remove()} data-testid="kb.robot.delete">
-            <Icon name="trash" size={13} />
-            {t('tasks.delete')}
-          </button>
-        ) : null}
-      </header>
+      </FormHead>
       <Field label={t('kb.displayName')}>
         <CommitInput
           value={e.name ?? ''}

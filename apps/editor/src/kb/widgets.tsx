@@ -391,3 +391,32 @@ export function Field({
     </div>
   );
 }
+
+/** The head of a KB entry's form: its name, what else to show beside it, and Delete when it may be edited. */
+export function FormHead({
+  title,
+  children,
+  onDelete,
+  deleteTestid,
+}: {
+  readonly title: ReactNode;
+  readonly children?: ReactNode;
+  /** Absent: the entry cannot be deleted here (read only, or built in). */
+  readonly onDelete?: (() => void) | undefined;
+  readonly deleteTestid: string;
+}) {
+  const t = useT();
+  return (
+    <header className="kb-form-head">
+      {title}
+      {children}
+      <span className="grow" />
+      {onDelete ? (
+        <button type="button" className="btn sm danger" onClick={onDelete} data-testid={deleteTestid}>
+          <Icon name="trash" size={13} />
+          {t('tasks.delete')}
+        </button>
+      ) : null}
+    </header>
+  );
+}
