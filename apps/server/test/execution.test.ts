@@ -252,6 +252,13 @@ function suite(
       ).json()) as { location: string; properties: { location: string } };
       expect(band.properties.location).toBe(grab.robot);
       expect(band.location).toBe('Storage');
+      // Nothing of the cancelled store reached the KB, not even for a moment (the robot that stores
+      // may be the one that grabbed, which would leave the band's location as it is): no KB change of
+      // this run came after the store was sent.
+      await reached(id, 'cancelled');
+      const changes = events.filter((e) => e.type === 'kb_change' && e.task === id);
+      expect(changes.length).toBeGreaterThan(0);
+      expect(changes.filter((e) => e.seq > storing.seq)).toEqual([]);
     }, 60_000);
 
     it('a robot that drops mid-action is planned around', async () => {

@@ -27,7 +27,8 @@ describe('realClock', () => {
     let n = 0;
     realClock.schedule(1, () => n++);
     realClock.schedule(1, () => n++).cancel();
-    await new Promise((r) => setTimeout(r, 20));
+    // Node runs timers in due order: once a later one fires, both earlier ones had their turn.
+    await new Promise<void>((r) => realClock.schedule(5, r));
     expect(n).toBe(1);
   });
 });

@@ -6,11 +6,10 @@ import { fileURLToPath } from 'node:url';
 import { afterEach, describe, expect, it } from 'vitest';
 import { startEmbeddedBroker } from '../mqtt/broker.ts';
 import { freePort, startMosquitto } from '../mqtt/mosquitto.ts';
-import { sleep } from '../mqtt/testHelpers.ts';
 import type { Connection, Factsheet, State } from '../mqtt/vda5050.ts';
 import { readSkillflowExtension } from './factsheet.ts';
 import { runSimRobotsCommand, startSimFleet } from './simFleet.ts';
-import { action, FleetProbe, MRK40_DIR, oneNodeOrder, statusOf } from './testHelpers.ts';
+import { action, FleetProbe, MRK40_DIR, oneNodeOrder, printed, statusOf } from './testHelpers.ts';
 
 const MODELS = MRK40_DIR;
 const SIM_FLEET = fileURLToPath(new URL('./simFleet.ts', import.meta.url));
@@ -183,7 +182,7 @@ describe('skillflow sim-robots', () => {
   it('prints one line per robot, runs until aborted, then goes OFFLINE and returns 0', async () => {
     const broker = await startEmbeddedBroker();
     cleanups.push(() => broker.close());
-    let out = '';
+    const out = printed((t) => t.split('\n').length >= 3);
     let err = '';
     const abort = new AbortController();
     const run = runSimRobotsCommand(
@@ -202,7 +201,7 @@ describe('skillflow sim-robots', () => {
         'YuMi',
       ],
       {
-        stdout: (t) => (out += t),
+        stdout: (t) => out.write(t),
         stderr: (t) => (err += t),
         signal: abort.signal,
       },
@@ -211,8 +210,8 @@ describe('skillflow sim-robots', () => {
       abort.abort();
       await run;
     });
-    for (let i = 0; i < 100 && out.split('\n').length < 3; i++) await sleep(20);
-    expect(out).toBe(
+    await Promise.race([out.ready, run]); // a run that ends early fails below, with what it printed
+    expect(out.text).toBe(
       `Kuka: online as KUKA/Kuka at KukaCell (inspect) on ${broker.url}\n` +
         `YuMi: online as ABB/YuMi at YuMiCell (glue, inspect) on ${broker.url}\n`,
     );
@@ -220,7 +219,7 @@ describe('skillflow sim-robots', () => {
     await probe.waitFor((m) => m.topic === 'connection' && m.robot.serialNumber === 'YuMi', 3000);
     abort.abort();
     expect(await run).toBe(0);
-    expect(out).toMatch(/stopped 2 simulated robots\n$/);
+    expect(out.text).toMatch(/stopped 2 simulated robots\n$/);
     expect(err).toBe('');
     const offline = await probe.waitFor(
       (m) =>
@@ -279,15 +278,15 @@ describe('skillflow sim-robots', () => {
       if (child.exitCode === null && child.signalCode === null) child.kill('SIGKILL');
       await exited;
     });
-    let out = '';
+    const out = printed((t) => t.includes('\n'));
     let err = '';
-    child.stdout.on('data', (d: Buffer) => (out += d.toString()));
+    child.stdout.on('data', (d: Buffer) => out.write(d.toString()));
     child.stderr.on('data', (d: Buffer) => (err += d.toString()));
-    for (let i = 0; i < 300 && !out.includes('\n'); i++) await sleep(50);
-    expect(out, err).toMatch(/^Sawyer: online as Rethink Robotics\/Sawyer at Shipping \(grab\)/);
+    await Promise.race([out.ready, exited]);
+    expect(out.text, err).toMatch(/^Sawyer: online as Rethink Robotics\/Sawyer at Shipping \(grab\)/);
     child.kill('SIGINT');
     expect(await exited).toBe(0);
-    expect(out).toContain('stopped 1 simulated robot\n');
+    expect(out.text).toContain('stopped 1 simulated robot\n');
     const probe = await lateProbe(broker.url);
     const m = await probe.waitFor((m) => m.topic === 'connection' && m.robot.serialNumber === 'Sawyer', 3000);
     expect((m.message as Connection).connectionState).toBe('OFFLINE');

@@ -4,7 +4,6 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { startEmbeddedBroker, type EmbeddedBroker } from '../mqtt/broker.ts';
 import { connectMqtt } from '../mqtt/client.ts';
-import { sleep } from '../mqtt/testHelpers.ts';
 import { buildTopic, queryAction, queryAnswer, type Connection, type State } from '../mqtt/vda5050.ts';
 import { ManualClock } from './clock.ts';
 import { startSimFleet, type SimFleet, type SimFleetOptions } from './simFleet.ts';
@@ -235,7 +234,8 @@ describe('simulated robot: orders', () => {
   });
 
   it('holds at the decision point until an order update releases the horizon', async () => {
-    const { probe, robot } = await setup({ robots: ['MobiPick'] });
+    const clock = new ManualClock();
+    const { probe, robot } = await setup({ robots: ['MobiPick'], clock });
     const grab = action('grab', { object: 'Watch 0815' });
     const order = pathOrder(['Storage', 'Workplace'], [[], [grab]], { releasedUpTo: 0 });
     await probe.sendOrder(robot('MobiPick').vda, order);
@@ -247,7 +247,8 @@ describe('simulated robot: orders', () => {
       edgeStates: [{ released: false }],
     });
     expect(statusOf(held, grab.actionId)).toBe('WAITING');
-    await sleep(100);
+    // However long it waits (ten simulated minutes), it does not drive into the unreleased part.
+    clock.advance(600_000);
     expect(robot('MobiPick').getState()).toMatchObject({ lastNodeId: 'Storage', driving: false });
 
     // A new order now is rejected: the robot is waiting for an update (Figure 8 step 3).
@@ -258,6 +259,8 @@ describe('simulated robot: orders', () => {
       orderUpdateId: 1,
     };
     await probe.sendOrder(robot('MobiPick').vda, update);
+    await probe.state('MobiPick', (s) => s.orderUpdateId === 1);
+    clock.advance(600_000);
     const done = await probe.state('MobiPick', finished(grab.actionId));
     expect(done).toMatchObject({ orderUpdateId: 1, lastNodeId: 'Workplace', nodeStates: [], edgeStates: [] });
     await probe.sendOrder(robot('MobiPick').vda, { ...update, orderUpdateId: 0 });
@@ -410,12 +413,13 @@ describe('simulated robot: faults', () => {
   });
 
   it('hang: accepted, RUNNING and never finished, until cancelOrder', async () => {
-    const { fleet, probe, robot } = await setup({ robots: ['Kuka'] });
+    const clock = new ManualClock();
+    const { fleet, probe, robot } = await setup({ robots: ['Kuka'], clock });
     fleet.injectFault('Kuka', { kind: 'hang' });
     const inspect = action('inspect', { object: 'Precise Clock A3' }); // 25 s / 100 = 250 ms if it ran
     await probe.sendOrder(robot('Kuka').vda, oneNodeOrder('KukaCell', [inspect]));
     await probe.state('Kuka', (s) => statusOf(s, inspect.actionId) === 'RUNNING');
-    await sleep(700);
+    clock.advance(60_000);
     expect(statusOf(robot('Kuka').getState() as State, inspect.actionId)).toBe('RUNNING');
     await probe.sendInstantActions(robot('Kuka').vda, [action('cancelOrder')]);
     await probe.state('Kuka', failed(inspect.actionId));

@@ -201,3 +201,23 @@ export function loadMrk40(): KnowledgeBase {
   if (!scenario.ok) throw new Error(`models/mrk40 does not load: ${scenario.issues.map((i) => i.message).join('; ')}`);
   return scenario.value.kb;
 }
+
+/**
+ * A command's printed text as it arrives, and a promise for the moment it first holds `enough`
+ * (tests wait for output, not for time).
+ */
+export function printed(enough: (text: string) => boolean) {
+  let text = '';
+  let reached!: () => void;
+  const ready = new Promise<void>((resolve) => (reached = resolve));
+  return {
+    write(chunk: string) {
+      text += chunk;
+      if (enough(text)) reached();
+    },
+    ready,
+    get text() {
+      return text;
+    },
+  };
+}

@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { connectMqtt, type MqttClient } from './client.ts';
 import { startMosquitto, writePasswordFile, type MosquittoHandle } from './mosquitto.ts';
-import { recordMessages, sleep, waitForMessage } from './testHelpers.ts';
+import { recordMessages, waitForMessage } from './testHelpers.ts';
 import { buildTopic, topicFilter } from './vda5050.ts';
 
 const ACL = fileURLToPath(new URL('../../config/mosquitto/acl', import.meta.url));
@@ -51,8 +51,9 @@ describe('Mosquitto ACL for robots', () => {
     await agv.publishAsync(buildTopic(r2, 'state'), 'forged', { qos: 1 });
     const own = waitForMessage(fleet, (m) => m.topic === buildTopic(r1, 'state'));
     await agv.publishAsync(buildTopic(r1, 'state'), 'mine', { qos: 1 });
-    await own; // published after the forged one on the same connection, so that one would be here by now
-    await sleep(200);
+    // Published after the forged one on the same connection and delivered in order (MQTT §4.6):
+    // had the broker routed the forged one, it would be here by now.
+    await own;
     expect(seen.map((m) => [m.topic, m.payload.toString()])).toEqual([[buildTopic(r1, 'state'), 'mine']]);
   });
 
@@ -88,8 +89,9 @@ describe('Mosquitto ACL for robots', () => {
     expect((await got2).payload.toString()).toBe('for r2');
     const got1 = waitForMessage(agv1, (m) => m.topic === buildTopic(r1, 'instantActions'));
     await fleet.publishAsync(buildTopic(r1, 'instantActions'), 'for r1', { qos: 1 });
+    // Every forbidden delivery was routed before 'for r1' was published (each publish above was
+    // acknowledged first) and would reach agv1 ahead of it: none did.
     await got1;
-    await sleep(200);
     expect(seen1.map((m) => [m.topic, m.payload.toString()])).toEqual([[buildTopic(r1, 'instantActions'), 'for r1']]);
   });
 
