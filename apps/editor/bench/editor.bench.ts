@@ -66,26 +66,37 @@ async function openTimes(
   url: string,
   task: string,
   nodes: number,
-): Promise<{ total: number[]; layout: number[] }> {
+): Promise<{ total: number[]; layout: number[]; inView: number }> {
   const total: number[] = [];
   const layout: number[] = [];
+  let shown = 0;
   for (let run = 0; run <= RUNS; run++) {
     const { context, page } = await openContext(browser);
     await page.goto(`${url}/tasks/${task}`);
-    await page.getByTestId(`canvas.ready.${task}`).waitFor({ state: 'attached' });
-    await page.waitForFunction((n) => document.querySelectorAll('.react-flow__node').length >= n, nodes);
-    // Measured in the page: from the start of navigation to React Flow's first drawing of the task.
-    const [elapsed, l] = await page.evaluate(() => [
-      performance.getEntriesByName('skillflow:drawn')[0]?.startTime ?? NaN,
-      performance.getEntriesByName('skillflow:layout')[0]?.duration ?? NaN,
-    ]);
+    await page.waitForFunction(() => performance.getEntriesByName('skillflow:drawn').length > 0);
+    // Measured in the page: from the start of navigation to the first frame with the task in view.
+    const [elapsed, l, drawn, inView, start] = await page.evaluate(() => {
+      const mark = performance.getEntriesByName('skillflow:drawn')[0] as PerformanceMark;
+      const detail = mark.detail as { nodes: number; inView: number };
+      return [
+        mark.startTime,
+        performance.getEntriesByName('skillflow:layout')[0]?.duration ?? NaN,
+        detail.nodes,
+        detail.inView,
+        document.querySelector('[data-testid="canvas.node.start"]') ? 1 : 0,
+      ];
+    });
+    // Honest only if the whole task was opened and what the planner looks at, its start, is drawn.
+    if (drawn !== nodes || !start || inView < Math.min(nodes, 3))
+      throw new Error(`opened ${drawn} of ${nodes} nodes, ${inView} drawn in view, start ${start ? '' : 'not '}drawn`);
     if (run > 0) {
       total.push(elapsed);
       layout.push(l);
+      shown = inView;
     }
     await context.close();
   }
-  return { total, layout };
+  return { total, layout, inView: shown };
 }
 
 const suite: BenchSuite = {
@@ -136,6 +147,7 @@ const suite: BenchSuite = {
           reference: '30-node task',
           ratio: p50(big.total) / p50(small.total),
         },
+        { name: '  300-node task: nodes rendered on opening (those in view)', value: big.inView, unit: 'nodes' },
         { name: '  of which elkjs layout, 30 nodes p50', value: p50(small.layout), unit: 'ms' },
         {
           name: '  of which elkjs layout, 300 nodes p50',

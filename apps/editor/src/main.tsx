@@ -1,15 +1,7 @@
-import { StrictMode } from 'react';
-import { createRoot } from 'react-dom/client';
-import '@xyflow/react/dist/style.css';
-import './styles/app.css';
-import './styles/canvas.css';
-import { App } from './app/App.tsx';
-import { preloadLayout } from './canvas/layout.ts';
+// The page's entry is kept tiny on purpose: it starts elkjs in its worker first, so that loading
+// and warming up the layout engine runs beside the download and start of the app's own bundle
+// (opening a task without positions waits for both).
+import { elkEngine } from './canvas/elkEngine.ts';
 
-preloadLayout();
-
-createRoot(document.getElementById('root')!).render(
-  <StrictMode>
-    <App />
-  </StrictMode>,
-);
+void elkEngine();
+void import('./app/start.tsx');

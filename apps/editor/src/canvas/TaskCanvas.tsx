@@ -33,6 +33,8 @@ const edgeTypes = { transition: TransitionEdge };
 /** Below this zoom node text is unreadable; a larger task opens at READABLE_ZOOM at its start. */
 const MIN_READABLE_ZOOM = 0.6;
 const READABLE_ZOOM = 0.8;
+/** From this many nodes on, the canvas renders only the nodes and edges in view. */
+const VISIBLE_ONLY_FROM = 120;
 const defaultEdgeOptions = { markerEnd: { type: MarkerType.ArrowClosed, width: 16, height: 16, color: '#9aa3b2' } };
 
 /** What a palette entry puts on the drag: the node kind and, for robot nodes, the skill. */
@@ -131,9 +133,29 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
       void flow.setViewport({ x: 32 - minX * z, y: height / 2 - (r.y + r.height / 2) * z, zoom: z }, { duration: 0 });
     }
   });
+  // The frame after the first view is set is the task on screen: React Flow has rendered the
+  // nodes in that view by then (a store update renders before the next frame).
+  const drawn = useRef(false);
+  const markDrawn = useEffectEvent(() => {
+    if (drawn.current) return;
+    drawn.current = true;
+    requestAnimationFrame(() => {
+      // Read by `npm run bench`: when the task was first on screen, from the start of the page load.
+      performance.mark('skillflow:drawn', {
+        detail: {
+          task: doc.id,
+          nodes: task.nodes.length,
+          inView: document.querySelectorAll('.react-flow__node').length,
+        },
+      });
+      useEditor.setState({ drawn: true });
+    });
+  });
   // Once per request (viewSerial counts them, 0 = none yet), and when the canvas is ready to measure.
   useEffect(() => {
-    if (ready && viewSerial > 0) applyViewRequest();
+    if (!ready || viewSerial === 0) return;
+    applyViewRequest();
+    markDrawn();
   }, [viewSerial, ready]);
 
   const onNodesChange = useCallback((changes: NodeChange<TaskFlowNode>[]) => {
@@ -267,12 +289,11 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
         onNodeDoubleClick={onNodeDoubleClick}
         onDragOver={onDragOver}
         onDrop={onDrop}
-        onInit={() => {
-          // Read by `npm run bench`: when the task was first on screen, from the start of the page load.
-          performance.mark('skillflow:drawn', { detail: { task: doc.id, nodes: task.nodes.length } });
-          setReady(true);
-          useEditor.setState({ drawn: true });
-        }}
+        onInit={() => setReady(true)}
+        // A large task opens at a readable zoom showing a part of it: only what is in view is
+        // rendered (and what comes into view while panning), so opening does not pay for hundreds
+        // of nodes off screen. Small tasks keep every node in the page.
+        onlyRenderVisibleElements={task.nodes.length > VISIBLE_ONLY_FROM}
         deleteKeyCode={null}
         selectionKeyCode="Shift"
         multiSelectionKeyCode={['Meta', 'Control']}

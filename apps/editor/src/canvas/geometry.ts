@@ -15,6 +15,12 @@ export const NODE = {
   handleRow: 22,
 } as const;
 
+/**
+ * A connection handle: a 10 px square (canvas.css) centred on the inner edge of the card's 1 px
+ * border, left for the incoming one, right for each outgoing one.
+ */
+export const HANDLE = { size: 10, border: 1 } as const;
+
 export const CONTAINER = {
   header: 38,
   /** Room on the left inside for the branch handles and their labels. */
@@ -54,4 +60,34 @@ export interface Rect {
   readonly y: number;
   readonly width: number;
   readonly height: number;
+}
+
+/** Where React Flow finds a card's handles, relative to its corner, without measuring the page. */
+export interface HandleBox {
+  readonly id: string;
+  readonly type: 'source' | 'target';
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+/** The handle boxes of a card `width` wide: the incoming one at `inputY`, outgoing ones at their rows. */
+export function cardHandles(
+  width: number,
+  inputY: number | null,
+  outgoing: readonly { readonly id: string; readonly y: number }[],
+): HandleBox[] {
+  const half = HANDLE.size / 2;
+  const box = (id: string, type: HandleBox['type'], centreX: number, centreY: number): HandleBox => ({
+    id,
+    type,
+    x: centreX - half,
+    y: centreY + HANDLE.border - half,
+    width: HANDLE.size,
+    height: HANDLE.size,
+  });
+  const boxes = outgoing.map((h) => box(h.id, 'source', width - HANDLE.border, h.y));
+  if (inputY !== null) boxes.unshift(box('in', 'target', HANDLE.border, inputY));
+  return boxes;
 }

@@ -1,54 +1,9 @@
 import type { ElkExtendedEdge, ElkNode, ElkPort } from 'elkjs/lib/elk-api';
+import { elkEngine, LAYERED } from './elkEngine.ts';
 import type { TaskDefinition } from '@skillflow/core';
 import { handlesOf } from '../model/registry.ts';
 import { CONTAINER } from './geometry.ts';
 import { toFlow, type TaskNodeData } from './toFlow.ts';
-
-type Elk = { layout(graph: ElkNode): Promise<ElkNode> };
-let elk: Promise<Elk> | undefined;
-
-/**
- * elkjs is large and gets a chunk of its own; the app starts fetching it at start-up
- * (`preloadLayout`), so that opening a task without positions does not wait for the download.
- */
-export function preloadLayout(): void {
-  void loadElk();
-}
-
-function loadElk(): Promise<Elk> {
-  elk ??= import('elkjs/lib/elk.bundled.js').then(async (m) => {
-    const instance = new m.default() as unknown as Elk;
-    // The first layout pays for setting elkjs up; pay it now, on a graph of two nodes.
-    await instance.layout({
-      id: 'warm',
-      layoutOptions: LAYERED,
-      children: [
-        { id: 'a', width: 10, height: 10 },
-        { id: 'b', width: 10, height: 10 },
-      ],
-      edges: [{ id: 'e', sources: ['a'], targets: ['b'] }],
-    });
-    return instance;
-  });
-  return elk;
-}
-
-const LAYERED: Record<string, string> = {
-  'elk.algorithm': 'layered',
-  'elk.direction': 'RIGHT',
-  'elk.spacing.nodeNode': '36',
-  'elk.layered.spacing.nodeNodeBetweenLayers': '72',
-  'elk.layered.spacing.edgeNodeBetweenLayers': '24',
-  'elk.spacing.edgeNode': '20',
-  'elk.layered.nodePlacement.strategy': 'BRANDES_KOEPF',
-  'elk.layered.crossingMinimization.semiInteractive': 'false',
-  // Keep the planner's (file) order where the layering leaves a choice: stable, readable layouts.
-  'elk.layered.considerModelOrder.strategy': 'NODES_AND_EDGES',
-  'elk.layered.cycleBreaking.strategy': 'MODEL_ORDER',
-  'elk.layered.thoroughness': '4',
-  // The canvas draws its own edges; ELK's routes only need to keep edges apart from nodes.
-  'elk.edgeRouting': 'POLYLINE',
-};
 
 const BRANCH_SOURCE = '__branches__';
 
@@ -60,7 +15,7 @@ const BRANCH_SOURCE = '__branches__';
  * position of every node; containers get the top-left corner the canvas draws them at.
  */
 export async function layoutTask(task: TaskDefinition): Promise<Map<string, { x: number; y: number }>> {
-  const ELK = await loadElk();
+  const ELK = await elkEngine();
   const flow = toFlow(task, { lang: 'en', more: (n) => `+${n}` });
   const data = new Map<string, TaskNodeData>(flow.nodes.map((n) => [n.id, n.data]));
   const { parentOf, childrenOf, innerFirst } = flow.containment;

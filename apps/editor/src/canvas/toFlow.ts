@@ -1,9 +1,9 @@
-import type { Edge, Node } from '@xyflow/react';
+import { Position, type Edge, type Node } from '@xyflow/react';
 import { isEntry, type TaskDefinition, type TaskNode } from '@skillflow/core';
 import type { Lang } from '../i18n/messages.ts';
 import { handlesOf, kindOf, say, type NodeHandle } from '../model/registry.ts';
 import { containment, type Containment } from '../model/containment.ts';
-import { cardGeometry, CONTAINER, NODE, type Rect } from './geometry.ts';
+import { cardGeometry, cardHandles, CONTAINER, NODE, type Rect } from './geometry.ts';
 import { headerText, summaryLines, type SummaryLine } from './summary.ts';
 
 /** Problems of one node as the canvas marks them. */
@@ -222,7 +222,18 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
       height: r.height,
       initialWidth: r.width,
       initialHeight: r.height,
-      ...(isContainer(n) ? { dragHandle: '.container-header' } : {}),
+      // A card's size and handles are known from its geometry, so React Flow need not render a
+      // card to measure it (with visible-only rendering, cards off screen are never rendered).
+      // Told both, it does not measure at all. Containers place their handles with CSS and are measured.
+      ...(isContainer(n)
+        ? { dragHandle: '.container-header' }
+        : {
+            measured: { width: r.width, height: r.height },
+            handles: cardHandles(r.width, d.inputY, d.handles).map((h) => ({
+              ...h,
+              position: h.type === 'source' ? Position.Right : Position.Left,
+            })),
+          }),
     };
   });
 
