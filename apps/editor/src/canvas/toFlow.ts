@@ -1,4 +1,4 @@
-import { Position, type Edge, type Node } from '@xyflow/react';
+import type { Edge, Node, Position } from '@xyflow/react';
 import { isEntry, type TaskDefinition, type TaskNode } from '@skillflow/core';
 import type { Lang } from '../i18n/messages.ts';
 import { handlesOf, kindOf, say, type NodeHandle } from '../model/registry.ts';
@@ -231,7 +231,8 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
             measured: { width: r.width, height: r.height },
             handles: cardHandles(r.width, d.inputY, d.handles).map((h) => ({
               ...h,
-              position: h.type === 'source' ? Position.Right : Position.Left,
+              // Position.Right / Position.Left, without loading React Flow where this runs (the layout worker).
+              position: (h.type === 'source' ? 'right' : 'left') as Position,
             })),
           }),
     };

@@ -13,7 +13,7 @@ import type { TaskDefinition } from '@skillflow/core';
 import { useLang, useT } from '../i18n/useT.ts';
 import { api } from '../api/client.ts';
 import { fromFileData } from '../model/fileData.ts';
-import { layoutTask } from '../canvas/layout.ts';
+import { arrange } from '../canvas/layoutService.ts';
 import { toFlow, type TaskFlowEdge, type TaskFlowNode } from '../canvas/toFlow.ts';
 import { ContainerNodeView, TaskNodeView } from '../canvas/TaskNodeView.tsx';
 import { TransitionEdge } from '../canvas/TransitionEdge.tsx';
@@ -38,7 +38,7 @@ export function useTaskGraph(id: string | undefined): { task: TaskDefinition | n
         if (!parsed.ok) throw new Error(parsed.issues.map((i) => i.message).join('\n'));
         let task = parsed.task;
         if (!task.nodes.every((n) => n.position)) {
-          const positions = await layoutTask(task);
+          const positions = await arrange(doc.data, `${doc.id}@${doc.version}`);
           task = {
             ...task,
             nodes: task.nodes.map((n) => (n.position ? n : { ...n, position: positions.get(n.id) ?? { x: 0, y: 0 } })),

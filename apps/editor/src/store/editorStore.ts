@@ -3,7 +3,7 @@ import type { TaskDefinition, TaskNode } from '@skillflow/core';
 import { api, ApiError, type TaskFileData } from '../api/client.ts';
 import { applyEdits, moveChange, type TaskChange } from '../model/edits.ts';
 import { fingerprint, fromFileData, toFileData } from '../model/fileData.ts';
-import { layoutTask } from '../canvas/layout.ts';
+import { arrange, type Positions } from '../canvas/layoutService.ts';
 import { drafts } from './drafts.ts';
 
 /** One undoable step: what was done and what undoes it, both typed task changes. */
@@ -78,13 +78,16 @@ function isDirty(task: TaskDefinition, doc: OpenDocument): boolean {
   return fingerprint(toFileData(task)) !== doc.savedFingerprint;
 }
 
-/** Positions for nodes the file does not place yet (hand-written YAML); none when all are placed. */
-async function withLayout(task: TaskDefinition): Promise<TaskDefinition> {
+/**
+ * Positions for nodes the file does not place yet (hand-written YAML); none when all are placed.
+ * `version` names the server's copy (`id@version`), whose layout the page may have begun already.
+ */
+async function withLayout(task: TaskDefinition, version?: string): Promise<TaskDefinition> {
   if (task.nodes.every((n) => n.position)) return task;
-  const t0 = performance.now();
-  const positions = await layoutTask(task);
-  // Read by `npm run bench` (apps/editor/bench): how long the automatic layout took on opening.
-  performance.measure('skillflow:layout', { start: t0, end: performance.now(), detail: { nodes: task.nodes.length } });
+  return placed(task, await arrange(toFileData(task), version));
+}
+
+function placed(task: TaskDefinition, positions: Positions): TaskDefinition {
   return {
     ...task,
     nodes: task.nodes.map((n) => (n.position ? n : { ...n, position: positions.get(n.id) ?? { x: 0, y: 0 } })),
@@ -168,7 +171,7 @@ export const useEditor = create<EditorState>((set, get) => {
       }
       // A file without positions is laid out on opening; that alone is no unsaved change (the
       // positions are written with the first real edit).
-      const serverTask = await withLayout(parsed.task);
+      const serverTask = await withLayout(parsed.task, `${id}@${server.version}`);
       const doc: OpenDocument = {
         id,
         file: server.file,
@@ -330,7 +333,7 @@ export const useEditor = create<EditorState>((set, get) => {
     async autoLayout() {
       const { task } = get();
       if (!task) return;
-      const positions = await layoutTask(task);
+      const positions = await arrange(toFileData(task));
       const changes: TaskChange[] = [];
       for (const n of task.nodes) {
         const p = positions.get(n.id);
