@@ -38,6 +38,8 @@ export interface ShapeToken {
   readonly concepts?: readonly Concept[];
   /** The word itself is in the lexicon: a real word, spelt right, so never "corrected" into another. */
   readonly lexical?: boolean;
+  /** A placeholder for a pronoun that points back to an object the sentence named before (see languageModel.ts). */
+  readonly anaphoric?: boolean;
 }
 
 export interface Concept {
@@ -58,6 +60,8 @@ export interface SpanLike {
   readonly entity: string;
   readonly start: number;
   readonly end: number;
+  /** A reference to an object named earlier in the sentence: a placeholder, but no object of its own. */
+  readonly anaphoric?: boolean;
 }
 
 export function placeholderFor(entity: string): string {
@@ -85,7 +89,7 @@ export function toShape(
     if (span !== undefined && span.start < t.end && span.end > t.start) {
       if (span !== lastSpan) {
         const p = placeholderFor(span.entity);
-        shape.push({ folded: p, norm: p, placeholder: true, stem: p });
+        shape.push({ folded: p, norm: p, placeholder: true, stem: p, ...(span.anaphoric ? { anaphoric: true } : {}) });
         lastSpan = span;
       }
       continue;
@@ -159,7 +163,7 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
 /** "Two objects" is a feature of its own: gluing one thing to another, screws for two parts. */
 function placeholderCounts(shape: readonly ShapeToken[], out: string[]): void {
   const counts = new Map<string, number>();
-  for (const t of shape) if (t.placeholder) counts.set(t.folded, (counts.get(t.folded) ?? 0) + 1);
+  for (const t of shape) if (t.placeholder && t.anaphoric !== true) counts.set(t.folded, (counts.get(t.folded) ?? 0) + 1);
   for (const [p, n] of counts) if (n >= 2) out.push(`${p}x${Math.min(n, 3)}`);
 }
 

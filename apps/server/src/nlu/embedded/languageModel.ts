@@ -183,8 +183,17 @@ function inScopeLogOdds(logits: Float64Array, intents: number): number {
   return max + Math.log(sum) - logits[intents]!;
 }
 
-/** Entity spans plus the reference words outside them, as spans of the reference entity. */
-function withReferences(
+/** Words that join two clauses: after one, a pronoun may point back to what the first clause named. */
+const CLAUSE_JOINERS = new Set(['and', 'then', 'so', 'und', 'dann', 'also']);
+
+/**
+ * Entity spans plus the reference words outside them, as spans of the reference entity. A one-word
+ * reference in a later clause than a named object of that type ("the watch is done, ship it", "die
+ * Uhr ist fertig, schick sie los") points back to that object, the usual reading of such a pronoun:
+ * it fills the object slot of the shape but is no second object ("two objects" is gluing one thing
+ * to another). In the same clause it stays a referent of its own ("stick the glass onto it").
+ */
+export function withReferences(
   text: string,
   tokens: readonly Token[],
   spans: readonly SpanLike[],
@@ -193,7 +202,18 @@ function withReferences(
 ): SpanLike[] {
   if (entity === null) return [...spans];
   const taken = tokens.map((t) => spans.some((s) => s.start < t.end && t.start < s.end));
-  return [...spans, ...referenceSpans(text, tokens, lang, taken).map((r) => ({ entity, start: r.start, end: r.end }))];
+  const named = spans.filter((s) => s.entity === entity);
+  const clauseBreakBetween = (from: number, to: number): boolean =>
+    /[.,;:!?]/.test(text.slice(from, to)) ||
+    tokens.some((t) => t.start >= from && t.end <= to && CLAUSE_JOINERS.has(t.folded));
+  return [
+    ...spans,
+    ...referenceSpans(text, tokens, lang, taken).map((r) => {
+      const anaphoric =
+        r.tokenEnd - r.tokenStart === 1 && named.some((s) => s.end <= r.start && clauseBreakBetween(s.end, r.start));
+      return { entity, start: r.start, end: r.end, ...(anaphoric ? { anaphoric } : {}) };
+    }),
+  ];
 }
 
 export class LanguageModel {
