@@ -145,11 +145,19 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
     }
     const joined = extra.get(t);
     if (joined !== undefined && joined !== t.stem) lexicon.concepts(joined, CONCEPT_DEPTH, phrase);
-    if (found.size === 0 && phrase.size === 0 && german && t.norm.length >= 2 * MIN_HEAD && !hasDigit(t.norm)) {
-      // Cut the written word, not the folded one, so that an umlaut stays whole ("gehäuse" is no "…aeuse").
-      for (let k = MIN_HEAD - 1; k <= t.norm.length - MIN_HEAD && found.size === 0; k++) {
-        const head = stem(foldWord(t.norm.slice(k)), 'de');
-        if (head.length >= MIN_HEAD) lexicon.concepts(head, CONCEPT_DEPTH, found);
+    if (german && phrase.size === 0 && !hasDigit(t.norm)) {
+      // A noun in -ung names the act of its verb ("Begutachtung" is "begutachten"): the verb's senses join the noun's.
+      const verb = nominalizedVerb(t.norm);
+      if (verb !== undefined) lexicon.concepts(verb, CONCEPT_DEPTH, found);
+      if (found.size === 0 && t.norm.length >= 2 * MIN_HEAD) {
+        // Cut the written word, not the folded one, so that an umlaut stays whole ("gehäuse" is no "…aeuse").
+        for (let k = MIN_HEAD - 1; k <= t.norm.length - MIN_HEAD && found.size === 0; k++) {
+          const head = t.norm.slice(k);
+          const key = stem(foldWord(head), 'de');
+          if (key.length >= MIN_HEAD) lexicon.concepts(key, CONCEPT_DEPTH, found);
+          const headVerb = nominalizedVerb(head);
+          if (headVerb !== undefined) lexicon.concepts(headVerb, CONCEPT_DEPTH, found);
+        }
       }
     }
     const lexical = alone && lexicon.senses(t.stem).length > 0;
@@ -158,6 +166,17 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
     for (const [id, level] of found) if (!phrase.has(id)) concepts.push({ id, level });
     return { ...t, concepts, ...(lexical ? { lexical } : {}) };
   });
+}
+
+/**
+ * The stem of the verb a German noun in -ung is made from ("Prüfung" → "prüfen" → "pruf", "Lieferung"
+ * → "liefer"), the most productive German nominalisation; undefined for other words. Snowball leaves
+ * the suffix on, so without this the noun and its verb share no feature.
+ */
+export function nominalizedVerb(word: string): string | undefined {
+  if (word.length < 6 || !word.endsWith('ung')) return undefined;
+  const verb = stem(foldWord(`${word.slice(0, -3)}en`), 'de');
+  return verb.length >= 3 ? verb : undefined;
 }
 
 /** "Two objects" is a feature of its own: gluing one thing to another, screws for two parts. */
@@ -624,6 +643,14 @@ export class FeatureSpace {
       for (let k = 3; k <= folded.length - 4 && best === undefined; k++) {
         const head = folded.slice(k);
         best = this.words.has(head) ? head : this.wordOfStem.get(stem(head, 'de'));
+      }
+    }
+    // A noun in -ung stands for its verb when the corpus knows the verb ("Qualitätsprüfung" → "prüfe"),
+    // also as the head of a compound.
+    if (best === undefined && this.german && !hasDigit(folded)) {
+      for (let k = 0; k <= folded.length - 6 && best === undefined; k = k === 0 ? 3 : k + 1) {
+        const verb = nominalizedVerb(folded.slice(k));
+        if (verb !== undefined && verb.length >= 4) best = this.wordOfStem.get(verb);
       }
     }
     // Parse-time input is unbounded; keep the cache from growing without limit.
