@@ -4,7 +4,7 @@
 //   en: Princeton WordNet 3.0 (Debian `wordnet-base`, /usr/share/wordnet): the first senses of
 //       common verbs and nouns (those with a sense-tagged occurrence in SemCor), with their hypernyms;
 //   de: OpenThesaurus (Debian `openthesaurus-de-text`, /usr/share/openthesaurus-de): synonym sets
-//       of single verbs and nouns.
+//       of single verbs and nouns, and of verbal idioms by their fixed part ("unter die Lupe").
 // The generated files are committed (the server runs without these packages); rerun this script
 // after `apt-get install wordnet-base openthesaurus-de-text` to refresh them:
 //   npx tsx scripts/buildLexicon.ts [--wordnet DIR] [--openthesaurus FILE]
@@ -202,6 +202,27 @@ const GERMAN_NOUN = /^\p{Lu}/u;
  */
 const MIN_NOUN_SENSES = 2;
 
+/** Words that stand for the idiom's arguments ("etwas unter die Lupe nehmen"), not part of it. */
+const IDIOM_SLOTS = new Set(['etwas', 'jemanden', 'jemandem', 'jemandes', 'sich', 'einem', 'einen', 'jmdn', 'jmdm']);
+
+/**
+ * The fixed part of a verbal idiom, without its verb and argument slots: "etwas unter die Lupe
+ * nehmen" → "unter die Lupe", "auf Herz und Nieren prüfen" → "auf Herz und Nieren". In a request
+ * the verb moves to the front ("nimm das Gehäuse unter die Lupe") or is inflected irregularly, while
+ * the fixed part stays together and in order, so that part is the term the engine looks for; it has
+ * to hold a noun and two words at least, to be a phrase no ordinary sentence has by chance.
+ * Undefined for multi-word terms that are no verbal idiom ("Mittel gegen Erbrechen").
+ */
+function verbalIdiom(term: string): string | undefined {
+  const words = term.split(' ');
+  if (words.length < 3 || !GERMAN_VERB.test(words.at(-1)!)) return undefined;
+  const fixed = words.slice(0, -1);
+  while (fixed.length > 0 && IDIOM_SLOTS.has(fixed[0]!)) fixed.shift();
+  if (fixed.length < 2 || !fixed.some((w) => GERMAN_NOUN.test(w)) || fixed.some((w) => /[^\p{L}-]/u.test(w)))
+    return undefined;
+  return fixed.join(' ');
+}
+
 function buildGerman(path: string): string {
   const sets: string[][] = [];
   for (const line of read(path, 'OpenThesaurus').split('\n')) {
@@ -213,7 +234,11 @@ function buildGerman(path: string): string {
         .replace(/\([^)]*\)/g, ' ')
         .replace(/\s+/g, ' ')
         .trim();
-      // Single words only: a multi-word idiom would need its words in order, which a request rarely keeps.
+      const idiom = word.includes(' ') ? verbalIdiom(word) : undefined;
+      if (idiom !== undefined) {
+        if (!words.includes(idiom)) words.push(idiom);
+        continue;
+      }
       if (word === '' || word.includes(' ') || /[^\p{L}-]/u.test(word)) continue;
       if (!words.includes(word)) words.push(word);
     }
@@ -224,7 +249,9 @@ function buildGerman(path: string): string {
   const out: string[] = [];
   const seen = new Set<string>();
   for (const words of sets) {
-    const kept = words.filter((w) => GERMAN_VERB.test(w) || (GERMAN_NOUN.test(w) && senses.get(w)! >= MIN_NOUN_SENSES));
+    const kept = words.filter(
+      (w) => w.includes(' ') || GERMAN_VERB.test(w) || (GERMAN_NOUN.test(w) && senses.get(w)! >= MIN_NOUN_SENSES),
+    );
     const stems = keys(kept, 'de');
     if (stems.length < 2) continue;
     const key = [...stems].sort().join(',');
@@ -247,7 +274,8 @@ const HEADER = {
     '# (https://www.openthesaurus.de, snapshot 2016-04-24 as packaged by Debian; Copyright (C) 2003-2014',
     '# Daniel Naber and the OpenThesaurus contributors). This file is a modified version of it and is',
     '# distributed under the GNU Lesser General Public License 2.1 or later (COPYING.LGPL-2.1 here).',
-    '# Synonym sets of single verbs and nouns, one per line, words stored as lexicon keys (stems).',
+    '# Synonym sets of single verbs and nouns and of verbal idioms (by their fixed part, "unt die lup"),',
+    '# one per line, words stored as lexicon keys (stems).',
     '# Line format: see the script.',
   ],
 };
