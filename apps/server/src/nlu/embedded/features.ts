@@ -310,6 +310,8 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
   const verbs: ShapeToken[] = first ? [first] : [];
   if (!words[0]!.german) {
     for (const v of verbs) out.push(`v:${v.stem}`);
+    const particle = verbParticle(shape);
+    if (particle >= 0) out.push(`v:${first!.stem} ${shape[particle]!.folded}`);
     return;
   }
   const last = words[words.length - 1]!;
@@ -324,6 +326,22 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
     );
     if (prefix !== undefined) out.push(`v:${t.stem.slice(prefix.length)}`);
   }
+}
+
+/** English adverbial particles that make a phrasal verb with the verb they follow ("look over", "send off"). */
+const VERB_PARTICLES = new Set(['over', 'up', 'out', 'off', 'down', 'away', 'back', 'around', 'through']);
+
+/**
+ * The index of an English particle right after the verb ("look over the …", "check out the …"),
+ * or -1. Such a particle belongs to the verb, as a German separable verb's particle does: it is a
+ * feature of the verb ("v:look over"), not a word of its own, since "over" after a verb means
+ * something else than the "over here" of "bring the … over here" it shares its spelling with.
+ */
+function verbParticle(shape: readonly ShapeToken[]): number {
+  const v = shape.findIndex((t) => !t.placeholder && !BEFORE_VERB.has(t.folded));
+  if (v < 0 || shape[v]!.german === true) return -1;
+  const next = shape[v + 1];
+  return next !== undefined && !next.placeholder && VERB_PARTICLES.has(next.folded) ? v + 1 : -1;
 }
 
 export function shapeKey(shape: readonly ShapeToken[]): string {
@@ -466,8 +484,15 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
   verbStems(shape, extra);
   placeholderCounts(shape, extra);
   for (const s of extra) word.push(hashWord(SEED.word, STEM_MARK + s));
-  for (const t of shape) {
+  const particle = verbParticle(shape);
+  shape.forEach((t, i) => {
     let effective = t.folded;
+    if (i === particle) {
+      // Part of the verb (verbParticle): only its place in the bigrams.
+      bigram.push(hashBigram(prev, effective));
+      prev = effective;
+      return;
+    }
     word.push(hashWord(SEED.word, t.folded));
     if (!t.placeholder) {
       words++;
@@ -494,7 +519,7 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
     }
     bigram.push(hashBigram(prev, effective));
     prev = effective;
-  }
+  });
   bigram.push(hashBigram(prev, EOS));
   // Bigrams without articles; only where an article was skipped, so plain sentences are not counted twice.
   let last = BOS;
