@@ -11,12 +11,15 @@ import { evaluateRequests, type RequestEvaluation } from '../requests.ts';
 
 const scenarios = bundledHeldOutScenarios();
 const results = new Map<string, RequestEvaluation>();
+/** The overfitting checks (unseen*.yaml) by scenario and file name. */
+const checkResults = new Map<string, RequestEvaluation>();
 
 beforeAll(async () => {
   for (const s of scenarios) {
     const engine = new EmbeddedNluEngine();
     await engine.train(s.corpora);
     results.set(s.name, await evaluateRequests(engine, s, s.set));
+    for (const c of s.checks) checkResults.set(`${s.name}/${c.name}`, await evaluateRequests(engine, s, c.set));
   }
 });
 
@@ -36,7 +39,7 @@ describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))(
           .flat()
           .map((t) => foldedWords(t).join(' ')),
       );
-      for (const u of scenario.set.utterances) {
+      for (const u of [...scenario.set.utterances, ...scenario.checks.flatMap((c) => c.set.utterances)]) {
         expect(trainingSentencesMatching(scenario.kb, scenario.library, u.text, u.lang), u.text).toEqual([]);
         expect(negatives.has(foldedWords(u.text).join(' ')), u.text).toBe(false);
       }
@@ -71,12 +74,27 @@ describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))(
         expect(s.objectFound).toBeGreaterThanOrEqual(0.95);
       });
 
-      it(`${lang}: reaches the right task after rejection in at least 90 % of requests, with calibrated confidence (ECE < 0.1)`, () => {
+      it(`${lang}: reaches the right task after rejection in at least 97 % of requests, with calibrated confidence (ECE < 0.1)`, () => {
         const s = results.get(name)!.byLang[lang]!;
-        expect(s.intentAfterRejection, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.9);
-        expect(s.topRanked).toBeGreaterThanOrEqual(0.92);
+        expect(s.intentAfterRejection, errorsOf(results.get(name)!, lang)).toBeGreaterThanOrEqual(0.97);
+        expect(s.topRanked).toBeGreaterThanOrEqual(0.97);
         expect(s.ece).toBeLessThan(0.1);
       });
+    }
+
+    // The overfitting checks were written after the engine had been tuned on paraphrases.yaml, each
+    // before a change: far lower goals than issue 12's, as a floor that a change made for one phrasing
+    // must not break what it was not made for.
+    for (const check of scenario.checks) {
+      for (const lang of ['en', 'de']) {
+        it(`${check.name} ${lang}: at least 3 of 4 requests reach their task, with their arguments`, () => {
+          const r = checkResults.get(`${name}/${check.name}`)!;
+          const s = r.byLang[lang]!;
+          expect(s.inScope).toBeGreaterThanOrEqual(20);
+          expect(s.intentAfterRejection, errorsOf(r, lang)).toBeGreaterThanOrEqual(0.75);
+          expect(s.argumentsRight, errorsOf(r, lang)).toBeGreaterThanOrEqual(0.95);
+        });
+      }
     }
   },
 );
