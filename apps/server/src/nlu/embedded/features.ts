@@ -175,7 +175,7 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
  */
 export function nominalizedVerb(word: string): string | undefined {
   if (word.length < 6 || !word.endsWith('ung')) return undefined;
-  const verb = stem(foldWord(`${word.slice(0, -3)}en`), 'de');
+  const verb = stem(foldWord(`${word.slice(0, -3)}en`.toLowerCase()), 'de');
   return verb.length >= 3 ? verb : undefined;
 }
 
