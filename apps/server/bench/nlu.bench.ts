@@ -35,6 +35,13 @@ async function requestRows(s: HeldOutScenario): Promise<BenchRow[]> {
   await reference.train(s.corpora);
   const ours = await evaluateRequests(engine, s, s.set);
   const ref = await evaluateRequests(reference, s, s.set);
+  const checks = [];
+  for (const c of s.checks)
+    checks.push({
+      name: c.name,
+      ours: await evaluateRequests(engine, s, c.set),
+      ref: await evaluateRequests(reference, s, c.set),
+    });
   const latency = async (e: NluEngine) => {
     const times: number[] = [];
     for (let pass = 0; pass < 11; pass++) {
@@ -74,6 +81,26 @@ async function requestRows(s: HeldOutScenario): Promise<BenchRow[]> {
       }),
       row(`${n}: ECE`, o.ece, 'ratio', { name: 'baseline', value: r.ece }),
     );
+  }
+  // The overfitting checks (unseen*.yaml): written before an engine change, never tuned on.
+  for (const c of checks) {
+    for (const [lang, o] of Object.entries(c.ours.byLang)) {
+      const r = c.ref.byLang[lang]!;
+      const n = `${s.name} ${c.name} ${lang} (n=${o.inScope}+${o.outOfScope})`;
+      rows.push(
+        row(`${n}: intent after rejection`, o.intentAfterRejection, 'ratio', {
+          name: 'baseline',
+          value: r.intentAfterRejection,
+        }),
+        row(`${n}: top-ranked intent`, o.topRanked, 'ratio', { name: 'baseline', value: r.topRanked }),
+        row(`${n}: out-of-scope rejected`, o.outOfScopeRejected, 'ratio', {
+          name: 'baseline',
+          value: r.outOfScopeRejected,
+        }),
+        row(`${n}: arguments right`, o.argumentsRight, 'ratio', { name: 'baseline', value: r.argumentsRight }),
+        row(`${n}: ECE`, o.ece, 'ratio', { name: 'baseline', value: r.ece }),
+      );
+    }
   }
   return rows;
 }
