@@ -182,7 +182,8 @@ export function nominalizedVerb(word: string): string | undefined {
 /** "Two objects" is a feature of its own: gluing one thing to another, screws for two parts. */
 function placeholderCounts(shape: readonly ShapeToken[], out: string[]): void {
   const counts = new Map<string, number>();
-  for (const t of shape) if (t.placeholder && t.anaphoric !== true) counts.set(t.folded, (counts.get(t.folded) ?? 0) + 1);
+  for (const t of shape)
+    if (t.placeholder && t.anaphoric !== true) counts.set(t.folded, (counts.get(t.folded) ?? 0) + 1);
   for (const [p, n] of counts) if (n >= 2) out.push(`${p}x${Math.min(n, 3)}`);
 }
 

@@ -45,7 +45,11 @@ describe('a pronoun after a named object', () => {
     const features = space.describe(shape, space.vectorize(shape));
     expect(features).toContain('w:__object__');
     expect(features).not.toContain('w:~__object__x2');
-    const apart = toShape(tokenize('press the lid onto it'), [...references('press the lid onto it', 'lid', 'en'), named('press the lid onto it', 'lid')], 'en');
+    const apart = toShape(
+      tokenize('press the lid onto it'),
+      [...references('press the lid onto it', 'lid', 'en'), named('press the lid onto it', 'lid')],
+      'en',
+    );
     const spaceApart = FeatureSpace.build([apart]);
     expect(spaceApart.describe(apart, spaceApart.vectorize(apart))).toContain('w:~__object__x2');
   });
@@ -72,8 +76,17 @@ describe('German nouns in -ung', () => {
     const corpus: TrainingCorpus = {
       lang: 'de',
       intents: [
-        { name: 'pack', examples: ['verpacke das Paket', 'bitte verpacken', 'kannst du das verpacken'].map((text) => ({ text, entities: [] })) },
-        { name: 'weigh', examples: ['wiege das Paket', 'bitte wiegen', 'kannst du das wiegen'].map((text) => ({ text, entities: [] })) },
+        {
+          name: 'pack',
+          examples: ['verpacke das Paket', 'bitte verpacken', 'kannst du das verpacken'].map((text) => ({
+            text,
+            entities: [],
+          })),
+        },
+        {
+          name: 'weigh',
+          examples: ['wiege das Paket', 'bitte wiegen', 'kannst du das wiegen'].map((text) => ({ text, entities: [] })),
+        },
       ],
       entities: [],
     };
