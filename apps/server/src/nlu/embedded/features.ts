@@ -38,6 +38,8 @@ export interface ShapeToken {
   readonly concepts?: readonly Concept[];
   /** The word itself is in the lexicon: a real word, spelt right, so never "corrected" into another. */
   readonly lexical?: boolean;
+  /** A placeholder for a pronoun that points back to an object the sentence named before (see languageModel.ts). */
+  readonly anaphoric?: boolean;
 }
 
 export interface Concept {
@@ -58,6 +60,8 @@ export interface SpanLike {
   readonly entity: string;
   readonly start: number;
   readonly end: number;
+  /** A reference to an object named earlier in the sentence: a placeholder, but no object of its own. */
+  readonly anaphoric?: boolean;
 }
 
 export function placeholderFor(entity: string): string {
@@ -85,7 +89,7 @@ export function toShape(
     if (span !== undefined && span.start < t.end && span.end > t.start) {
       if (span !== lastSpan) {
         const p = placeholderFor(span.entity);
-        shape.push({ folded: p, norm: p, placeholder: true, stem: p });
+        shape.push({ folded: p, norm: p, placeholder: true, stem: p, ...(span.anaphoric ? { anaphoric: true } : {}) });
         lastSpan = span;
       }
       continue;
@@ -141,11 +145,19 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
     }
     const joined = extra.get(t);
     if (joined !== undefined && joined !== t.stem) lexicon.concepts(joined, CONCEPT_DEPTH, phrase);
-    if (found.size === 0 && phrase.size === 0 && german && t.norm.length >= 2 * MIN_HEAD && !hasDigit(t.norm)) {
-      // Cut the written word, not the folded one, so that an umlaut stays whole ("gehäuse" is no "…aeuse").
-      for (let k = MIN_HEAD - 1; k <= t.norm.length - MIN_HEAD && found.size === 0; k++) {
-        const head = stem(foldWord(t.norm.slice(k)), 'de');
-        if (head.length >= MIN_HEAD) lexicon.concepts(head, CONCEPT_DEPTH, found);
+    if (german && phrase.size === 0 && !hasDigit(t.norm)) {
+      // A noun in -ung names the act of its verb ("Begutachtung" is "begutachten"): the verb's senses join the noun's.
+      const verb = nominalizedVerb(t.norm);
+      if (verb !== undefined) lexicon.concepts(verb, CONCEPT_DEPTH, found);
+      if (found.size === 0 && t.norm.length >= 2 * MIN_HEAD) {
+        // Cut the written word, not the folded one, so that an umlaut stays whole ("gehäuse" is no "…aeuse").
+        for (let k = MIN_HEAD - 1; k <= t.norm.length - MIN_HEAD && found.size === 0; k++) {
+          const head = t.norm.slice(k);
+          const key = stem(foldWord(head), 'de');
+          if (key.length >= MIN_HEAD) lexicon.concepts(key, CONCEPT_DEPTH, found);
+          const headVerb = nominalizedVerb(head);
+          if (headVerb !== undefined) lexicon.concepts(headVerb, CONCEPT_DEPTH, found);
+        }
       }
     }
     const lexical = alone && lexicon.senses(t.stem).length > 0;
@@ -156,10 +168,22 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
   });
 }
 
+/**
+ * The stem of the verb a German noun in -ung is made from ("Prüfung" → "prüfen" → "pruf", "Lieferung"
+ * → "liefer"), the most productive German nominalisation; undefined for other words. Snowball leaves
+ * the suffix on, so without this the noun and its verb share no feature.
+ */
+export function nominalizedVerb(word: string): string | undefined {
+  if (word.length < 6 || !word.endsWith('ung')) return undefined;
+  const verb = stem(foldWord(`${word.slice(0, -3)}en`.toLowerCase()), 'de');
+  return verb.length >= 3 ? verb : undefined;
+}
+
 /** "Two objects" is a feature of its own: gluing one thing to another, screws for two parts. */
 function placeholderCounts(shape: readonly ShapeToken[], out: string[]): void {
   const counts = new Map<string, number>();
-  for (const t of shape) if (t.placeholder) counts.set(t.folded, (counts.get(t.folded) ?? 0) + 1);
+  for (const t of shape)
+    if (t.placeholder && t.anaphoric !== true) counts.set(t.folded, (counts.get(t.folded) ?? 0) + 1);
   for (const [p, n] of counts) if (n >= 2) out.push(`${p}x${Math.min(n, 3)}`);
 }
 
@@ -287,6 +311,8 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
   const verbs: ShapeToken[] = first ? [first] : [];
   if (!words[0]!.german) {
     for (const v of verbs) out.push(`v:${v.stem}`);
+    const particle = verbParticle(shape);
+    if (particle >= 0) out.push(`v:${first!.stem} ${shape[particle]!.folded}`);
     return;
   }
   const last = words[words.length - 1]!;
@@ -301,6 +327,22 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
     );
     if (prefix !== undefined) out.push(`v:${t.stem.slice(prefix.length)}`);
   }
+}
+
+/** English adverbial particles that make a phrasal verb with the verb they follow ("look over", "send off"). */
+const VERB_PARTICLES = new Set(['over', 'up', 'out', 'off', 'down', 'away', 'back', 'around', 'through']);
+
+/**
+ * The index of an English particle right after the verb ("look over the …", "check out the …"),
+ * or -1. Such a particle belongs to the verb, as a German separable verb's particle does: it is a
+ * feature of the verb ("v:look over"), not a word of its own, since "over" after a verb means
+ * something else than the "over here" of "bring the … over here" it shares its spelling with.
+ */
+function verbParticle(shape: readonly ShapeToken[]): number {
+  const v = shape.findIndex((t) => !t.placeholder && !BEFORE_VERB.has(t.folded));
+  if (v < 0 || shape[v]!.german === true) return -1;
+  const next = shape[v + 1];
+  return next !== undefined && !next.placeholder && VERB_PARTICLES.has(next.folded) ? v + 1 : -1;
 }
 
 export function shapeKey(shape: readonly ShapeToken[]): string {
@@ -443,8 +485,15 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
   verbStems(shape, extra);
   placeholderCounts(shape, extra);
   for (const s of extra) word.push(hashWord(SEED.word, STEM_MARK + s));
-  for (const t of shape) {
+  const particle = verbParticle(shape);
+  shape.forEach((t, i) => {
     let effective = t.folded;
+    if (i === particle) {
+      // Part of the verb (verbParticle): only its place in the bigrams.
+      bigram.push(hashBigram(prev, effective));
+      prev = effective;
+      return;
+    }
     word.push(hashWord(SEED.word, t.folded));
     if (!t.placeholder) {
       words++;
@@ -471,7 +520,7 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
     }
     bigram.push(hashBigram(prev, effective));
     prev = effective;
-  }
+  });
   bigram.push(hashBigram(prev, EOS));
   // Bigrams without articles; only where an article was skipped, so plain sentences are not counted twice.
   let last = BOS;
@@ -620,6 +669,14 @@ export class FeatureSpace {
       for (let k = 3; k <= folded.length - 4 && best === undefined; k++) {
         const head = folded.slice(k);
         best = this.words.has(head) ? head : this.wordOfStem.get(stem(head, 'de'));
+      }
+    }
+    // A noun in -ung stands for its verb when the corpus knows the verb ("Qualitätsprüfung" → "prüfe"),
+    // also as the head of a compound.
+    if (best === undefined && this.german && !hasDigit(folded)) {
+      for (let k = 0; k <= folded.length - 6 && best === undefined; k = k === 0 ? 3 : k + 1) {
+        const verb = nominalizedVerb(folded.slice(k));
+        if (verb !== undefined && verb.length >= 4) best = this.wordOfStem.get(verb);
       }
     }
     // Parse-time input is unbounded; keep the cache from growing without limit.
