@@ -4,13 +4,30 @@
 // server's KB, and the KB against the plan. The sentences are in workshopStudy.ts.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
-import { launchBrowser, openContext } from './harness.ts';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { parse } from 'yaml';
+import { launchBrowser, openContext, REPO } from './harness.ts';
 import { startFleetServer, type FleetServer } from './pages/fleet.ts';
 import { installSpeechStandIns, VoicePage } from './pages/VoicePage.ts';
 import { FloorPage } from './pages/FloorPage.ts';
 import { planCells, sayRequest, THIRD_PARTICIPANT, type StudyRequest } from './workshopStudy.ts';
 
 const TABLET = { width: 1024, height: 768 };
+
+/** The workshop's display names per language, as the model gives them (the API's lists carry one). */
+const MODEL_NAMES = new Map(
+  Object.entries(
+    parse(readFileSync(join(REPO, 'models/workshop/instances.yaml'), 'utf8')) as Record<
+      string,
+      { readonly name?: string | Readonly<Record<string, string>> }
+    >,
+  ).map(([id, v]) => [id, v.name]),
+);
+const nameIn = (id: string, lang: string) => {
+  const n = MODEL_NAMES.get(id);
+  return typeof n === 'string' ? n : (n?.[lang] ?? id);
+};
 
 interface Instance {
   readonly id: string;
@@ -155,6 +172,13 @@ for (const lang of ['en', 'de'] as const) {
         expect(await floor.workpiece(workpiece).locator('g.screw').count()).toBe(
           plan.parts.filter((p, i) => i > 0 && p.method === 'screw').length,
         );
+        // The workpieces still blank are named in one line in the worker's language, not drawn.
+        const blanks = (await all('Workpiece')).filter((w) => !Number(w.properties['part_count'] ?? 0));
+        const blankLine = page.getByTestId('floor.workpieces.blank');
+        for (const b of blanks) {
+          expect(await floor.workpiece(b.id).count(), `${b.id} drawn`).toBe(0);
+          expect(await blankLine.textContent()).toContain(nameIn(b.id, lang));
+        }
         await page.getByTestId('nav.voice').click();
         await page.getByTestId('view.voice').waitFor();
       }

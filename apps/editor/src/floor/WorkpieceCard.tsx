@@ -8,25 +8,30 @@ const CELL = 46;
 
 /**
  * The detailed display of the workpiece (thesis ch. 8, Fig. 93): its parts on the grid as they
- * were attached, in their colours, glued or screwed to their neighbour. `compact` shows only the
- * workpieces that have parts (or the first one), for the voice tab.
+ * were attached, in their colours, glued or screwed to their neighbour. Drawn are the workpieces
+ * that have parts (or the first one, while none has); the blank ones are named in one line, so a
+ * stack of blanks does not push the rest of the panel out of sight. `compact` (the voice tab)
+ * leaves that line out.
  */
 export function WorkpieceCard({ compact = false }: { readonly compact?: boolean }) {
   const t = useT();
+  const names = useDisplayNames();
   const objects = useFloor((s) => s.objects);
   const all = [...objects.values()].filter(isWorkpiece);
   const drawn = all.map((w) => ({ w, d: drawWorkpiece(w, objects.values()) }));
-  const shown = compact
-    ? drawn.some((x) => x.d.parts.length)
-      ? drawn.filter((x) => x.d.parts.length)
-      : drawn.slice(0, 1)
-    : drawn;
+  const shown = drawn.some((x) => x.d.parts.length) ? drawn.filter((x) => x.d.parts.length) : drawn.slice(0, 1);
+  const blank = drawn.filter((x) => !shown.includes(x));
   if (!shown.length) return null;
   return (
     <section className="voice-card workpieces" aria-label={t('floor.workpiece')}>
       {shown.map(({ w, d }) => (
         <Workpiece key={w.id} workpiece={w} drawing={d} />
       ))}
+      {!compact && blank.length ? (
+        <p className="muted workpieces-blank" data-testid="floor.workpieces.blank">
+          {t('floor.workpiece.blank', { names: blank.map(({ w }) => names(w.id)).join(', ') })}
+        </p>
+      ) : null}
     </section>
   );
 }

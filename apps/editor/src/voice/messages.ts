@@ -91,6 +91,7 @@ export const voiceEn = {
   'floor.moving': 'moving to {location}',
   'floor.workpiece': 'Workpiece',
   'floor.workpiece.empty': 'No part attached yet.',
+  'floor.workpiece.blank': 'Without parts yet: {names}',
   'floor.workpiece.parts': '{n} parts',
   'floor.workpiece.onePart': '1 part',
   'floor.noPositions':
@@ -190,6 +191,7 @@ export const voiceDe: Readonly<Record<keyof typeof voiceEn, string>> = {
   'floor.moving': 'fährt zu {location}',
   'floor.workpiece': 'Werkstück',
   'floor.workpiece.empty': 'Noch kein Teil angebracht.',
+  'floor.workpiece.blank': 'Noch ohne Teile: {names}',
   'floor.workpiece.parts': '{n} Teile',
   'floor.workpiece.onePart': '1 Teil',
   'floor.noPositions':
