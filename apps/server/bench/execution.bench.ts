@@ -1,22 +1,34 @@
-// Execution over MQTT, on the embedded broker and on Mosquitto:
+// Execution over MQTT, on the embedded broker and on Mosquitto, each set up as `skillflow serve`
+// runs it: every client logs in with its own name and password, and the shipped ACL decides what
+// it may publish and receive (the embedded broker's hooks; Mosquitto's password file and acl_file).
 // - command round trip (executor → robot service → FINISHED back), one command at a time, next
-//   to the raw MQTT QoS 1 ping-pong on the same broker in the same run (the limit to approach);
+//   to the raw MQTT ping-pong on the same broker, with the same logins, in the same run (the limit
+//   to approach): QoS 1, and QoS 0 as the orders and states themselves go (VDA 5050 2.1 §6.2);
 //   both pairs live in this process, so they are scheduled alike;
 // - sustained actions/s with 100 simulated robots: every robot runs presses back to back, all at
-//   once; the robots are `skillflow sim-robots` in a process of their own, as in use. Also the
+//   once; the robots are `skillflow sim-robots` in a process of their own, as in use. Measured
+//   after a warm-up run of the same load (a process just started runs its first thousands of
+//   actions in the interpreter), so it is the rate the fleet keeps up, not its start. Also the
 //   server's CPU time per action — what one free core could sustain, whatever else runs here.
+//   FLEET_NODE_ARGS (e.g. "--cpu-prof --cpu-prof-dir=/tmp/prof") goes to the fleet process's node.
+import { join } from 'node:path';
 import type { Duplex } from 'node:stream';
 import { kbOf } from '../../../packages/core/src/task/testing.ts';
 import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { FleetGateway } from '../src/execution/fleetGateway.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
+import { Acl, SHIPPED_ACL } from '../src/mqtt/acl.ts';
+import { brokerAccess } from '../src/mqtt/auth.ts';
 import { startEmbeddedBroker } from '../src/mqtt/broker.ts';
-import { startMosquitto } from '../src/mqtt/mosquitto.ts';
+import { CredentialBook, ensureMqttCredentials, type MqttCredentials } from '../src/mqtt/credentials.ts';
+import { startMosquitto, writePasswordFile } from '../src/mqtt/mosquitto.ts';
 import { startFleetProcess, writeScenario } from './fleetProcess.ts';
 import { pingPong } from './mqtt.bench.ts';
 
 const ROBOTS = 100;
-const PER_ROBOT = 20;
+/** Presses per robot in the warm-up run, then in the measured one. */
+const WARMUP_PER_ROBOT = 20;
+const PER_ROBOT = 100;
 
 /** 100 stationary press robots, one per station, each with a part to press; presses take no time. */
 const PRESS_SHOP = {
@@ -36,55 +48,77 @@ const PRESS_SHOP = {
 };
 const ids = Array.from({ length: ROBOTS }, (_, i) => `p${String(i).padStart(3, '0')}`);
 
-async function measure(
-  brokerUrl: string,
-  label: string,
-  scenarioDir: string,
-  stream?: () => Duplex,
-): Promise<BenchRow[]> {
+interface Site {
+  readonly label: string;
+  readonly brokerUrl: string;
+  readonly scenarioDir: string;
+  readonly credentials: MqttCredentials;
+  readonly credentialsFile: string;
+  /** The embedded broker's in-process connection, for the gateway (as in `skillflow serve`). */
+  readonly stream?: () => Duplex;
+}
+
+async function measure(site: Site): Promise<BenchRow[]> {
+  const { label, brokerUrl, scenarioDir, credentials, stream } = site;
   const kb = kbOf(PRESS_SHOP);
-  // As in `skillflow serve`: the gateway reaches an embedded broker through memory.
-  const gateway = await FleetGateway.connect(brokerUrl, stream ? { stream } : {});
+  const gateway = await FleetGateway.connect(brokerUrl, { ...credentials.server, ...(stream ? { stream } : {}) });
   const press = (i: number) =>
     gateway.perform(ids[i]!, { skill: 'press', location: `S${i}`, inputs: { object: `part${i}` } });
   try {
     // Round trip of one command at a time, to one robot of a fleet in this process.
-    const local = await startSimFleet({ kb, brokerUrl, speed: 1e9, log: () => {} });
+    const local = await startSimFleet({ kb, brokerUrl, speed: 1e9, credentials, log: () => {} });
     const rtt: number[] = [];
     try {
       await gateway.waitForRobots(ids, 30_000);
-      for (let k = 0; k < 530; k++) {
+      for (let k = 0; k < 1200; k++) {
         const t0 = performance.now();
         const o = await press(0);
         if (o.outcome !== 'success') throw new Error(`press failed: ${o.outcome} ${o.detail ?? ''}`);
-        if (k >= 30) rtt.push(performance.now() - t0);
+        if (k >= 200) rtt.push(performance.now() - t0);
       }
     } finally {
       await local.stop();
     }
-    const raw = await pingPong(brokerUrl, { noDelay: true, rounds: 500, warmup: 50, maxMs: 20_000 });
+    // The reference: robot p000's own topics, logged in as the server and as p000.
+    const ping = {
+      noDelay: true,
+      rounds: 1000,
+      warmup: 200,
+      maxMs: 20_000,
+      robot: { manufacturer: 'Bench', serialNumber: ids[0]! },
+      fleetLogin: credentials.server,
+      robotLogin: { username: ids[0]!, password: credentials.robots[ids[0]!]! },
+    } as const;
+    const raw = await pingPong(brokerUrl, ping);
+    const raw0 = await pingPong(brokerUrl, { ...ping, qos: 0 });
     const rawP50 = percentile(raw, 50);
     const rawP99 = percentile(raw, 99);
+    const raw0P50 = percentile(raw0, 50);
 
     // Sustained: the fleet as its own process; every robot runs its presses back to back.
-    const fleet = await startFleetProcess(scenarioDir, brokerUrl, ROBOTS, 1e9);
-    let seconds: number;
-    let serverCpuUs: number;
-    let fleetCpuS: number;
-    try {
-      await gateway.waitForRobots(ids, 30_000);
-      await Promise.all(ids.map((_, i) => press(i)));
-      const cpu0 = process.cpuUsage();
-      const fleet0 = fleet.cpuSeconds();
-      const t0 = performance.now();
-      await Promise.all(
+    const fleet = await startFleetProcess(scenarioDir, brokerUrl, ROBOTS, 1e9, [
+      '--robot-credentials',
+      site.credentialsFile,
+    ]);
+    const run = (perRobot: number) =>
+      Promise.all(
         ids.map(async (_, i) => {
-          for (let k = 0; k < PER_ROBOT; k++) {
+          for (let k = 0; k < perRobot; k++) {
             const o = await press(i);
             if (o.outcome !== 'success') throw new Error(`press failed: ${o.outcome} ${o.detail ?? ''}`);
           }
         }),
       );
+    let seconds: number;
+    let serverCpuUs: number;
+    let fleetCpuS: number;
+    try {
+      await gateway.waitForRobots(ids, 30_000);
+      await run(WARMUP_PER_ROBOT);
+      const cpu0 = process.cpuUsage();
+      const fleet0 = fleet.cpuSeconds();
+      const t0 = performance.now();
+      await run(PER_ROBOT);
       seconds = (performance.now() - t0) / 1000;
       const cpu = process.cpuUsage(cpu0);
       serverCpuUs = (cpu.user + cpu.system) / (ROBOTS * PER_ROBOT);
@@ -95,25 +129,33 @@ async function measure(
     const actionsPerS = (ROBOTS * PER_ROBOT) / seconds;
     return [
       { name: `${label}: raw MQTT QoS 1 ping-pong p50`, value: rawP50, unit: 'ms' },
+      { name: `${label}: raw MQTT QoS 0 ping-pong p50`, value: raw0P50, unit: 'ms' },
       {
         name: `${label}: command round trip p50 (order → FINISHED)`,
         value: percentile(rtt, 50),
         unit: 'ms',
-        reference: 'raw ping-pong p50',
+        reference: 'raw QoS 1 ping-pong p50',
         ratio: percentile(rtt, 50) / rawP50,
+      },
+      {
+        name: `${label}: command round trip p50 against QoS 0`,
+        value: percentile(rtt, 50),
+        unit: 'ms',
+        reference: 'raw QoS 0 ping-pong p50',
+        ratio: percentile(rtt, 50) / raw0P50,
       },
       {
         name: `${label}: command round trip p99`,
         value: percentile(rtt, 99),
         unit: 'ms',
-        reference: 'raw ping-pong p99',
+        reference: 'raw QoS 1 ping-pong p99',
         ratio: percentile(rtt, 99) / rawP99,
       },
       {
         name: `${label}: sustained actions/s, ${ROBOTS} robots (sim-robots process)`,
         value: actionsPerS,
         unit: 'actions/s',
-        reference: 'raw ping-pongs/s on one pair',
+        reference: 'raw QoS 1 ping-pongs/s on one pair',
         ratio: actionsPerS / (1000 / rawP50),
       },
       {
@@ -133,15 +175,33 @@ const suite: BenchSuite = {
   async run() {
     const rows: BenchRow[] = [];
     const scenarioDir = writeScenario(PRESS_SHOP);
-    const embedded = await startEmbeddedBroker();
+    // The robots' logins, as serve writes them next to its database; sim-robots reads the file.
+    const credentialsFile = join(scenarioDir, 'press.robots.json');
+    const ensured = ensureMqttCredentials(credentialsFile, ids);
+    if (!ensured.ok) throw new Error(JSON.stringify(ensured.issues));
+    const credentials = ensured.value;
+    const acl = Acl.load();
+    if (!acl.ok) throw new Error(JSON.stringify(acl.issues));
+    const site = { scenarioDir, credentials, credentialsFile };
+
+    const embedded = await startEmbeddedBroker({
+      access: brokerAccess(new CredentialBook(credentials, credentialsFile), acl.value),
+    });
     try {
-      rows.push(...(await measure(embedded.url, 'embedded', scenarioDir, embedded.connectInProcess)));
+      rows.push(
+        ...(await measure({ ...site, label: 'embedded', brokerUrl: embedded.url, stream: embedded.connectInProcess })),
+      );
     } finally {
       await embedded.close();
     }
-    const mosquitto = await startMosquitto();
+    const passwordFile = join(scenarioDir, 'passwd');
+    writePasswordFile(passwordFile, {
+      [credentials.server.username]: credentials.server.password,
+      ...credentials.robots,
+    });
+    const mosquitto = await startMosquitto({ passwordFile, aclFile: SHIPPED_ACL });
     try {
-      rows.push(...(await measure(mosquitto.url, 'mosquitto', scenarioDir)));
+      rows.push(...(await measure({ ...site, label: 'mosquitto', brokerUrl: mosquitto.url })));
     } finally {
       await mosquitto.stop();
     }

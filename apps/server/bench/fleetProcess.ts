@@ -39,7 +39,18 @@ export function startFleetProcess(
   return new Promise((resolve, reject) => {
     const child = spawn(
       process.execPath,
-      [CLI, 'sim-robots', '--models', modelsDir, '--broker', brokerUrl, '--speed', String(speed), ...extraArgs],
+      [
+        ...(process.env['FLEET_NODE_ARGS']?.split(' ').filter(Boolean) ?? []),
+        CLI,
+        'sim-robots',
+        '--models',
+        modelsDir,
+        '--broker',
+        brokerUrl,
+        '--speed',
+        String(speed),
+        ...extraArgs,
+      ],
       { stdio: ['ignore', 'pipe', 'pipe'] },
     );
     let online = 0;

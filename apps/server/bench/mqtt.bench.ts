@@ -11,12 +11,12 @@ import { startEmbeddedBroker } from '../src/mqtt/broker.ts';
 import { connectMqtt } from '../src/mqtt/client.ts';
 import { sampleMessages } from '../src/mqtt/fixtures.ts';
 import { startMosquitto } from '../src/mqtt/mosquitto.ts';
-import { buildTopic } from '../src/mqtt/vda5050.ts';
+import { buildTopic, type RobotId } from '../src/mqtt/vda5050.ts';
 
-const robot = { manufacturer: 'KIT', serialNumber: 'bench-01' };
-const samples = sampleMessages(robot);
-const COMMAND = Buffer.from(JSON.stringify(samples.instantActions));
-const REPLY = Buffer.from(JSON.stringify(samples.state));
+interface Login {
+  readonly username: string;
+  readonly password: string;
+}
 
 interface PingPongOptions {
   readonly noDelay: boolean;
@@ -24,24 +24,36 @@ interface PingPongOptions {
   readonly warmup: number;
   /** Stop early (fewer samples) rather than run unbounded. */
   readonly maxMs: number;
+  /** QoS of both messages (and of both subscriptions); default 1. */
+  readonly qos?: 0 | 1;
+  /** The robot whose topics carry the ping-pong; default KIT/bench-01. */
+  readonly robot?: RobotId;
+  /** Logins on a broker that wants them: the fleet's and the robot's (username = its serialNumber). */
+  readonly fleetLogin?: Login;
+  readonly robotLogin?: Login;
 }
 
 /** Round-trip times in ms. */
 export async function pingPong(url: string, o: PingPongOptions): Promise<number[]> {
+  const robot = o.robot ?? { manufacturer: 'KIT', serialNumber: 'bench-01' };
+  const samples = sampleMessages(robot);
+  const command = Buffer.from(JSON.stringify(samples.instantActions));
+  const reply = Buffer.from(JSON.stringify(samples.state));
+  const qos = o.qos ?? 1;
   const cmdTopic = buildTopic(robot, 'instantActions');
   const replyTopic = buildTopic(robot, 'state');
   const common = { noDelay: o.noDelay, reconnectPeriod: 0 } as const;
-  const fleet = await connectMqtt(url, { ...common, clientId: 'bench-fleet' });
-  const agv = await connectMqtt(url, { ...common, clientId: 'bench-agv' });
+  const fleet = await connectMqtt(url, { ...common, ...o.fleetLogin, clientId: 'bench-fleet' });
+  const agv = await connectMqtt(url, { ...common, ...o.robotLogin, clientId: 'bench-agv' });
   try {
     // Errors only when the connection is ended after the last round; nothing to report then.
-    agv.on('message', () => agv.publishAsync(replyTopic, REPLY, { qos: 1 }).catch(() => {}));
-    await agv.subscribeAsync(cmdTopic, { qos: 1 });
+    agv.on('message', () => agv.publishAsync(replyTopic, reply, { qos }).catch(() => {}));
+    await agv.subscribeAsync(cmdTopic, { qos });
     let onReply: (() => void) | undefined;
     fleet.on('message', () => onReply?.());
-    await fleet.subscribeAsync(replyTopic, { qos: 1 });
+    await fleet.subscribeAsync(replyTopic, { qos });
 
-    const samples: number[] = [];
+    const times: number[] = [];
     const deadline = performance.now() + o.maxMs;
     for (let i = 0; i < o.warmup + o.rounds && performance.now() < deadline; i++) {
       const t0 = performance.now();
@@ -52,11 +64,11 @@ export async function pingPong(url: string, o: PingPongOptions): Promise<number[
           resolve();
         };
       });
-      await fleet.publishAsync(cmdTopic, COMMAND, { qos: 1 });
+      await fleet.publishAsync(cmdTopic, command, { qos });
       await replied;
-      if (i >= o.warmup) samples.push(performance.now() - t0);
+      if (i >= o.warmup) times.push(performance.now() - t0);
     }
-    return samples;
+    return times;
   } finally {
     await Promise.all([fleet.endAsync(true), agv.endAsync(true)]);
   }
