@@ -21,8 +21,16 @@ interface Rule {
 
 export const SHIPPED_ACL = fileURLToPath(new URL('../../config/mosquitto/acl', import.meta.url));
 
+/** Decisions remembered per ACL; beyond this many (topics are the clients' to choose) it starts afresh. */
+const MAX_DECISIONS = 20_000;
+
 export class Acl {
   readonly #rules: readonly Rule[];
+  /**
+   * `allows` is asked twice per message (publish and forward) and always about the same few
+   * topics per client: the rules never change, so each answer is worked out once.
+   */
+  readonly #decisions = new Map<string, boolean>();
 
   private constructor(rules: readonly Rule[]) {
     this.#rules = rules;
@@ -90,6 +98,17 @@ export class Acl {
 
   /** May `username` (null = anonymous) publish to / receive from `topic` (no wildcards)? */
   allows(username: string | null, clientId: string, access: AclAccess, topic: string): boolean {
+    // Lengths first: no user name, client id and topic can spell another's key.
+    const key = `${access}${username === null ? '-' : `${username.length}:${username}`}${clientId.length}:${clientId}${topic}`;
+    let granted = this.#decisions.get(key);
+    if (granted !== undefined) return granted;
+    granted = this.#decide(username, clientId, access, topic);
+    if (this.#decisions.size >= MAX_DECISIONS) this.#decisions.clear();
+    this.#decisions.set(key, granted);
+    return granted;
+  }
+
+  #decide(username: string | null, clientId: string, access: AclAccess, topic: string): boolean {
     let granted = false;
     for (const r of this.#applicable(username, clientId)) {
       if (!topicMatches(r.filter, topic)) continue;

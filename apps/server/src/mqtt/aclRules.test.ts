@@ -36,6 +36,24 @@ describe('the shipped ACL, interpreted', () => {
     expect(shipped.allows(null, 'anon', 'write', 'uagv/v2/KIT/AMR-0001/state')).toBe(false);
   });
 
+  it('answers each client for itself when asked again, even when names run into each other', () => {
+    // "AMR-0001" with client id "1c" and "AMR-00011" with client id "c": one string if glued together.
+    const acl = Acl.parse('pattern write uagv/v2/+/%u/state\npattern read uagv/v2/+/%c/order\n');
+    if (!acl.ok) throw new Error(JSON.stringify(acl.issues));
+    for (let round = 0; round < 2; round++) {
+      expect(acl.value.allows('AMR-0001', '1c', 'write', 'uagv/v2/KIT/AMR-0001/state')).toBe(true);
+      expect(acl.value.allows('AMR-00011', 'c', 'write', 'uagv/v2/KIT/AMR-0001/state')).toBe(false);
+      expect(acl.value.allows('AMR-0001', '1c', 'read', 'uagv/v2/KIT/AMR-0001/state')).toBe(false);
+      expect(acl.value.allows(null, 'AMR-0001', 'write', 'uagv/v2/KIT/AMR-0001/state')).toBe(false);
+      expect(acl.value.allows('', 'AMR-0001', 'read', 'uagv/v2/KIT/AMR-0001/order')).toBe(true);
+      expect(acl.value.allows('AMR-0001', 'other', 'read', 'uagv/v2/KIT/AMR-0001/order')).toBe(false);
+    }
+    // Many topics (each client chooses its own): the answers stay right after the memory starts afresh.
+    for (let i = 0; i < 25_000; i++) acl.value.allows('AMR-0001', '1c', 'write', `uagv/v2/KIT/x${i}/state`);
+    expect(acl.value.allows('AMR-0001', '1c', 'write', 'uagv/v2/KIT/AMR-0001/state')).toBe(true);
+    expect(acl.value.allows('AMR-0002', '1c', 'write', 'uagv/v2/KIT/AMR-0001/state')).toBe(false);
+  });
+
   it('refuses subscriptions wider than what may be read', () => {
     expect(shipped.coversSubscription('AMR-0001', 'c1', 'uagv/v2/+/AMR-0001/order')).toBe(true);
     expect(shipped.coversSubscription('AMR-0001', 'c1', 'uagv/v2/KIT/AMR-0001/order')).toBe(true);
