@@ -2,7 +2,7 @@ import { randomUUID } from 'node:crypto';
 import type { Duplex } from 'node:stream';
 import type { ActionAssessment, ActionQuery, FeasibilityOracle, PropertyValue } from '@skillflow/core';
 import { connectMqtt, type MqttClient, type MqttTlsOptions } from '../mqtt/client.ts';
-import { actionLimit, DEFAULT_ACTION_TIMEOUT, type ActionTimeoutPolicy } from './actionTimeout.ts';
+import { actionLimit, DEFAULT_ACTION_TIMEOUT, type ActionLimit, type ActionTimeoutPolicy } from './actionTimeout.ts';
 import {
   buildTopic,
   createHeaderFactory,
@@ -13,6 +13,8 @@ import {
   validateIncoming,
   type Connection,
   type Factsheet,
+  type Header,
+  type Order,
   type RobotId,
   type State,
 } from '../mqtt/vda5050.ts';
@@ -76,7 +78,7 @@ export class FleetGateway {
   readonly #resendMs: number;
   readonly #watchers = new Set<(robot: string) => void>();
   /** The actions in flight, per robot: a state of one robot concerns only its own. */
-  readonly #tracking = new Map<string, Set<(robot: string) => void>>();
+  readonly #tracking = new Map<string, Set<Tracked>>();
   readonly #factsheetListeners = new Set<(p: RobotPresence) => void>();
   /** The robots' latest "yes, it takes this long" answers, by question (bounded). */
   readonly #estimates = new Map<string, number>();
@@ -235,165 +237,199 @@ export class FleetGateway {
               actionParameters: protocolParameters(request.skill, request.location, request.inputs),
             },
           ];
-    const body = {
-      orderId,
-      orderUpdateId: 0,
-      nodes: [{ nodeId: request.location, sequenceId: 0, released: true, actions }],
-      edges: [],
-    };
-    const send = () => {
-      const p = this.#robots.get(serial);
-      if (!sendIt || !p) return;
-      const message = this.#headers.stamp(p.robot, 'order', body);
-      this.#client.publish(buildTopic(p.robot, 'order'), JSON.stringify(message), { qos: 0 });
-    };
     // A fresh order counts as started only once the robot's state shows it under way (actions
     // WAITING…RUNNING, or the travel's node still ahead): a FINISHED, FAILED or arrival it never
     // reported starting is not believed. A resumed order was seen under way before the restart.
     // Unless states may have been lost since (the robot or the fleet reconnected): then the first
     // state after the gap may rightly be the last one.
-    const wasAt = presence?.state?.lastNodeId;
-    const gapSince = { fleet: this.#reconnects, robot: presence?.announcements ?? 0 };
-    const gap = () =>
-      this.#reconnects !== gapSince.fleet || (this.#robots.get(serial)?.announcements ?? 0) !== gapSince.robot;
-    return new Promise<ActionOutcome>((resolve) => {
-      const tracking = this.#tracking.get(serial) ?? new Set();
-      this.#tracking.set(serial, tracking);
-      let accepted = false;
-      let started = !sendIt;
-      let ended = false;
-      const waitedSince = Date.now();
-      let timer: NodeJS.Timeout | undefined;
-      const finish = (o: ActionOutcome) => {
-        if (ended) return;
-        ended = true;
-        clearInterval(resend);
-        clearTimeout(timer);
-        tracking.delete(watch);
-        resolve(o);
-      };
-      const resend = setInterval(() => {
-        if (!accepted) send();
-      }, this.#resendMs);
-      // The limit runs from when the robot's own estimate is in (it is asked as the order goes out).
-      void this.#limitFor(serial, request).then((limit) => {
-        if (ended) return;
-        timer = setTimeout(() => {
-          this.cancel(serial);
-          finish({
-            outcome: 'timeout',
-            detail: `${serial} did not finish ${request.skill} at ${request.location} within ${limit.seconds} s (${limit.basis})`,
-          });
-        }, limit.seconds * 1000);
-      });
-      const watch = (robot: string) => {
-        if (robot !== serial) return;
-        const p = this.#robots.get(serial);
-        if (!p) return;
-        if (!p.online) {
-          if (sendIt || Date.now() - waitedSince > 5000)
-            finish({ outcome: 'disconnected', detail: `the connection to ${serial} broke` });
-          return;
-        }
-        const st = p.state;
-        if (!st) return;
-        if (!sendIt && st.orderId !== orderId)
-          return finish({
-            outcome: 'interrupted',
-            detail: `${serial} is not working on the order sent before the restart`,
-          });
-        const refersTo = (
-          e: { errorReferences?: { referenceKey: string; referenceValue: string }[] },
-          key: string,
-          value: string,
-        ) => (e.errorReferences ?? []).some((r) => r.referenceKey === key && r.referenceValue === value);
-        if (st.orderId !== orderId) {
-          const rejection = st.errors.find((e) => refersTo(e, 'orderId', orderId));
-          if (rejection) finish({ outcome: 'rejected', detail: rejection.errorDescription ?? rejection.errorType });
-          return;
-        }
-        accepted = true;
-        if (request.skill === 'move') {
-          if (
-            st.driving ||
-            st.nodeStates.some((n) => n.nodeId === request.location) ||
-            wasAt === request.location ||
-            gap()
-          )
-            started = true;
-          if (!started) return this.#distrust(serial, 'reports the end of a travel it never started');
-          const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
-          if (failed) return finish({ outcome: failed.errorType, detail: failed.errorDescription ?? '' });
-          if (!st.driving && st.nodeStates.length === 0) {
-            // The order is over: arrived, or stopped short (cancelOrder, or a failed travel).
-            if (st.lastNodeId === request.location) finish({ outcome: 'success' });
-            else
-              finish(
-                this.#cancelled.has(serial)
-                  ? { outcome: 'cancelled' }
-                  : { outcome: 'navigation_error', detail: `${serial} stopped at ${st.lastNodeId}` },
-              );
-          }
-          return;
-        }
-        const as = st.actionStates.find((a) => a.actionId === actionId);
-        if (!as) return;
-        if (as.actionStatus !== 'FINISHED' && as.actionStatus !== 'FAILED') {
-          started = true;
-          return;
-        }
-        if (!started && !gap())
-          return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
-        if (as.actionStatus === 'FINISHED') {
-          const verdict = parseVerdict(as.resultDescription);
-          finish(
-            verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' },
-          );
-        } else {
-          const e = st.errors.find((x) => refersTo(x, 'actionId', actionId));
-          const type = e?.errorType === 'actionFailed' || !e ? 'error' : e.errorType;
-          finish({
-            outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type,
-            detail: e?.errorDescription ?? as.resultDescription ?? '',
-          });
-        }
-      };
-      tracking.add(watch);
-      send();
-      // Resuming: decide from the state the robot has already reported, if any.
-      if (!sendIt) watch(serial);
+    const t: Tracked = {
+      serial,
+      request,
+      orderId,
+      actionId,
+      sendIt,
+      body: {
+        orderId,
+        orderUpdateId: 0,
+        nodes: [{ nodeId: request.location, sequenceId: 0, released: true, actions }],
+        edges: [],
+      },
+      wasAt: presence?.state?.lastNodeId,
+      gapSince: { fleet: this.#reconnects, robot: presence?.announcements ?? 0 },
+      waitedSince: Date.now(),
+      accepted: false,
+      started: !sendIt,
+      ended: false,
+      resend: undefined,
+      timer: undefined,
+      resolve: undefined!,
+    };
+    const outcome = new Promise<ActionOutcome>((resolve) => {
+      t.resolve = resolve;
     });
+    let tracking = this.#tracking.get(serial);
+    if (!tracking) this.#tracking.set(serial, (tracking = new Set()));
+    t.resend = setInterval(this.#resendTick, this.#resendMs, t);
+    // The limit runs from when the robot's own estimate is in (it is asked as the order goes out).
+    const limit = this.#limitFor(serial, request);
+    if (limit instanceof Promise) void limit.then((l) => this.#armLimit(t, l));
+    else this.#armLimit(t, limit);
+    tracking.add(t);
+    this.#sendOrder(t);
+    // Resuming: decide from the state the robot has already reported, if any.
+    if (!sendIt) this.#judge(t);
+    return outcome;
+  }
+
+  /** Made once: per action, a closure and its name would cost more than the check. */
+  readonly #resendTick = (t: Tracked): void => {
+    if (!t.accepted) this.#sendOrder(t);
+  };
+
+  readonly #timeUp = (t: Tracked, limit: ActionLimit): void => {
+    this.cancel(t.serial);
+    this.#finish(t, {
+      outcome: 'timeout',
+      detail: `${t.serial} did not finish ${t.request.skill} at ${t.request.location} within ${limit.seconds} s (${limit.basis})`,
+    });
+  };
+
+  #armLimit(t: Tracked, limit: ActionLimit): void {
+    if (!t.ended) t.timer = setTimeout(this.#timeUp, limit.seconds * 1000, t, limit);
+  }
+
+  #sendOrder(t: Tracked): void {
+    const p = this.#robots.get(t.serial);
+    if (!t.sendIt || !p) return;
+    const message = this.#headers.stamp(p.robot, 'order', t.body);
+    this.#client.publish(buildTopic(p.robot, 'order'), JSON.stringify(message), { qos: 0 });
+  }
+
+  #finish(t: Tracked, o: ActionOutcome): void {
+    if (t.ended) return;
+    t.ended = true;
+    clearInterval(t.resend);
+    clearTimeout(t.timer);
+    this.#tracking.get(t.serial)?.delete(t);
+    t.resolve(o);
+  }
+
+  /** What the robot's latest state says about the tracked action: under way, over (how), or nothing yet. */
+  #judge(t: Tracked): void {
+    const { serial, request, orderId, actionId, sendIt } = t;
+    const p = this.#robots.get(serial);
+    if (!p) return;
+    if (!p.online) {
+      if (sendIt || Date.now() - t.waitedSince > 5000)
+        this.#finish(t, { outcome: 'disconnected', detail: `the connection to ${serial} broke` });
+      return;
+    }
+    const st = p.state;
+    if (!st) return;
+    if (!sendIt && st.orderId !== orderId)
+      return this.#finish(t, {
+        outcome: 'interrupted',
+        detail: `${serial} is not working on the order sent before the restart`,
+      });
+    if (st.orderId !== orderId) {
+      const rejection = st.errors.find((e) => refersTo(e, 'orderId', orderId));
+      if (rejection)
+        this.#finish(t, { outcome: 'rejected', detail: rejection.errorDescription ?? rejection.errorType });
+      return;
+    }
+    t.accepted = true;
+    if (request.skill === 'move') {
+      if (
+        st.driving ||
+        st.nodeStates.some((n) => n.nodeId === request.location) ||
+        t.wasAt === request.location ||
+        this.#gap(t)
+      )
+        t.started = true;
+      if (!t.started) return this.#distrust(serial, 'reports the end of a travel it never started');
+      const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
+      if (failed) return this.#finish(t, { outcome: failed.errorType, detail: failed.errorDescription ?? '' });
+      if (!st.driving && st.nodeStates.length === 0) {
+        // The order is over: arrived, or stopped short (cancelOrder, or a failed travel).
+        if (st.lastNodeId === request.location) this.#finish(t, { outcome: 'success' });
+        else
+          this.#finish(
+            t,
+            this.#cancelled.has(serial)
+              ? { outcome: 'cancelled' }
+              : { outcome: 'navigation_error', detail: `${serial} stopped at ${st.lastNodeId}` },
+          );
+      }
+      return;
+    }
+    const as = st.actionStates.find((a) => a.actionId === actionId);
+    if (!as) return;
+    if (as.actionStatus !== 'FINISHED' && as.actionStatus !== 'FAILED') {
+      t.started = true;
+      return;
+    }
+    if (!t.started && !this.#gap(t))
+      return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
+    if (as.actionStatus === 'FINISHED') {
+      const verdict = parseVerdict(as.resultDescription);
+      this.#finish(
+        t,
+        verdict === 'fail' ? { outcome: 'defect', detail: as.resultDescription ?? '' } : { outcome: 'success' },
+      );
+    } else {
+      const e = st.errors.find((x) => refersTo(x, 'actionId', actionId));
+      const type = e?.errorType === 'actionFailed' || !e ? 'error' : e.errorType;
+      this.#finish(t, {
+        outcome: as.resultDescription === 'cancelled' ? 'cancelled' : type,
+        detail: e?.errorDescription ?? as.resultDescription ?? '',
+      });
+    }
+  }
+
+  /** Whether states may have been lost since the order went out: the fleet or the robot reconnected. */
+  #gap(t: Tracked): boolean {
+    return (
+      this.#reconnects !== t.gapSince.fleet || (this.#robots.get(t.serial)?.announcements ?? 0) !== t.gapSince.robot
+    );
   }
 
   /**
    * How long this action may take: from the robot's own estimate for it (and for the travel
-   * there) — the answer it gave when the planner asked, or, if it was never asked, a new question.
+   * there) — the answer it gave when the planner asked, or, if it was never asked, a new question
+   * (then the limit comes later; known answers give it at once).
    */
-  async #limitFor(serial: string, request: ActionRequest) {
+  #limitFor(serial: string, request: ActionRequest): ActionLimit | Promise<ActionLimit> {
     if (request.timeoutS !== undefined && request.timeoutS > 0)
       return actionLimit(this.#actionTimeout, request.timeoutS, undefined, undefined);
     const here = this.#robots.get(serial)?.state?.lastNodeId;
+    const travelQuery: ActionQuery | undefined =
+      here && here !== request.location
+        ? { robot: serial, skill: 'move', location: request.location, from: here, inputs: {} }
+        : undefined;
+    const actionQuery: ActionQuery | undefined =
+      request.skill === 'move'
+        ? undefined
+        : { robot: serial, skill: request.skill, location: request.location, inputs: request.inputs };
+    const knownTravel = travelQuery ? this.#estimates.get(estimateKey(travelQuery)) : 0;
+    const knownAction = actionQuery ? this.#estimates.get(estimateKey(actionQuery)) : 0;
+    if (knownTravel !== undefined && knownAction !== undefined)
+      return this.#limitOf(request, knownTravel, actionQuery ? knownAction : undefined);
     const ask = (q: ActionQuery) => {
       const known = this.#estimates.get(estimateKey(q));
       if (known !== undefined) return Promise.resolve(known);
       return this.#ask(q).then((a) => (a.feasible ? a.durationS : undefined));
     };
-    const travel =
-      here && here !== request.location
-        ? await ask({ robot: serial, skill: 'move', location: request.location, from: here, inputs: {} })
-        : 0;
-    let estimate: number | undefined;
-    if (request.skill === 'move') estimate = travel;
-    else {
-      const action = await ask({
-        robot: serial,
-        skill: request.skill,
-        location: request.location,
-        inputs: request.inputs,
-      });
-      // A stationary robot has no travel to estimate; its action is the whole order.
-      estimate = action === undefined ? undefined : action + (travel ?? 0);
-    }
+    return (async () => {
+      const travel = travelQuery ? await ask(travelQuery) : 0;
+      const action = actionQuery ? await ask(actionQuery) : undefined;
+      return this.#limitOf(request, travel, action);
+    })();
+  }
+
+  /** The limit from the robot's estimates: of the travel (undefined: none given), and of the action (undefined for a move). */
+  #limitOf(request: ActionRequest, travel: number | undefined, action: number | undefined): ActionLimit {
+    // A stationary robot has no travel to estimate; its action is the whole order.
+    const estimate = request.skill === 'move' ? travel : action === undefined ? undefined : action + (travel ?? 0);
     return actionLimit(this.#actionTimeout, undefined, estimate, request.estimateS);
   }
 
@@ -534,7 +570,7 @@ export class FleetGateway {
 
   #notify(robot: string): void {
     const tracking = this.#tracking.get(robot);
-    if (tracking?.size) for (const w of [...tracking]) w(robot);
+    if (tracking?.size) for (const t of [...tracking]) this.#judge(t);
     for (const w of [...this.#watchers]) w(robot);
   }
 
@@ -617,6 +653,38 @@ export class FleetGateway {
 }
 
 const MAX_ESTIMATES = 10_000;
+
+/** One action in flight, for `#judge` to decide from the robot's states. */
+interface Tracked {
+  readonly serial: string;
+  readonly request: ActionRequest;
+  readonly orderId: string;
+  readonly actionId: string;
+  /** false: an order sent before a restart, watched but never sent again. */
+  readonly sendIt: boolean;
+  readonly body: Omit<Order, keyof Header>;
+  /** Where the robot was when the order went out: a travel to there needs no driving. */
+  readonly wasAt: string | undefined;
+  /** Reconnects of the fleet and announcements of the robot until then (states may be lost across either). */
+  readonly gapSince: { readonly fleet: number; readonly robot: number };
+  readonly waitedSince: number;
+  /** The robot's state shows the order. */
+  accepted: boolean;
+  /** … and it under way. */
+  started: boolean;
+  ended: boolean;
+  resend: NodeJS.Timeout | undefined;
+  timer: NodeJS.Timeout | undefined;
+  resolve: (o: ActionOutcome) => void;
+}
+
+function refersTo(
+  e: { errorReferences?: { referenceKey: string; referenceValue: string }[] },
+  key: string,
+  value: string,
+): boolean {
+  return (e.errorReferences ?? []).some((r) => r.referenceKey === key && r.referenceValue === value);
+}
 
 function estimateKey(q: ActionQuery): string {
   return JSON.stringify([

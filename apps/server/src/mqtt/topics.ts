@@ -74,8 +74,25 @@ export function topicFilter(
   return `${interfaceName}/${majorVersion}/${parts.manufacturer ?? '+'}/${parts.serialNumber ?? '+'}/${parts.topic ?? '+'}`;
 }
 
+/** Topics parsed before (results are immutable), by interface name, major version and topic. */
+const parsedTopics = new Map<string, TopicParseResult>();
+/** Beyond this many (topics are the senders' to choose) the memory starts afresh. */
+const MAX_PARSED_TOPICS = 10_000;
+
+/** Every message is parsed by topic, and a fleet uses a few topics per robot: each is parsed once. */
 export function parseTopic(topic: string, options: TopicOptions = {}): TopicParseResult {
   const { interfaceName = DEFAULT_INTERFACE_NAME, majorVersion = DEFAULT_MAJOR_VERSION } = options;
+  // Lengths first: no interface name, version and topic can spell another's key.
+  const key = `${interfaceName.length}:${interfaceName}${majorVersion.length}:${majorVersion}${topic}`;
+  let result = parsedTopics.get(key);
+  if (result) return result;
+  result = parseTopicLevels(topic, interfaceName, majorVersion);
+  if (parsedTopics.size >= MAX_PARSED_TOPICS) parsedTopics.clear();
+  parsedTopics.set(key, result);
+  return result;
+}
+
+function parseTopicLevels(topic: string, interfaceName: string, majorVersion: string): TopicParseResult {
   const fail = (why: string): TopicParseResult => ({
     ok: false,
     code: 'unknown_topic',
@@ -87,8 +104,8 @@ export function parseTopic(topic: string, options: TopicOptions = {}): TopicPars
   if (levels.slice(0, -4).join('/') !== interfaceName) return fail(`interface name is not "${interfaceName}"`);
   if (major !== majorVersion) return fail(`major version is not "${majorVersion}"`);
   if (!(VDA_TOPICS as readonly string[]).includes(leaf)) return fail(`unknown topic leaf "${leaf}"`);
-  const robot = { manufacturer, serialNumber };
+  const robot = Object.freeze({ manufacturer, serialNumber });
   const problem = robotIdProblem(robot);
   if (problem) return fail(problem);
-  return { ok: true, robot, topic: leaf as VdaTopic };
+  return Object.freeze({ ok: true, robot, topic: leaf as VdaTopic });
 }
