@@ -826,23 +826,27 @@ export class Executor {
     const planned = run.plan?.steps.find((s) => s.key === step.key);
     const timeout = planned?.timeout;
     // The order's ids are on disk before the order is on the wire: a restarted server asks the
-    // robot about exactly this order.
+    // robot about exactly this order. The orders of one turn of the event loop share one commit.
     step.orderId = randomUUID();
     step.actionId = randomUUID();
     step.sentAt = Date.now();
-    this.#o.store?.saveRun(run);
-    const sent = this.#o.gateway.dispatch(
-      step.robot,
-      {
-        skill: step.skill,
-        location: step.location,
-        inputs: step.inputs,
-        ...(timeout ? { timeoutS: timeout } : {}),
-        ...(planned ? { estimateS: planned.endS - planned.startS } : {}),
-      },
-      { orderId: step.orderId, actionId: step.actionId },
-    );
-    return sent.outcome.then((outcome) => ({ step, outcome }));
+    const request = {
+      skill: step.skill,
+      location: step.location,
+      inputs: step.inputs,
+      ...(timeout ? { timeoutS: timeout } : {}),
+      ...(planned ? { estimateS: planned.endS - planned.startS } : {}),
+    };
+    const ids = { orderId: step.orderId, actionId: step.actionId };
+    const dispatch = (): Promise<ActionOutcome> =>
+      cancelled(run)
+        ? Promise.resolve({ outcome: 'cancelled', detail: 'the task was cancelled before the order went out' })
+        : this.#o.gateway.dispatch(step.robot, request, ids).outcome;
+    const store = this.#o.store;
+    const outcome = store
+      ? new Promise<ActionOutcome>((resolve) => store.saveRunThen(run, () => resolve(dispatch())))
+      : dispatch();
+    return outcome.then((o) => ({ step, outcome: o }));
   }
 
   /** KB effects apply when the robot reports FINISHED, with the robot that actually did it. */

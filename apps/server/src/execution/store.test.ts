@@ -1,5 +1,6 @@
-// Group commit: what one stretch of work records is one transaction on disk, and whoever waits
-// to hear of it hears only once another reader of the file can see it.
+// Group commit: what one turn of the event loop records is one transaction on disk, and whoever
+// waits to hear of it (or to send an order that depends on it) goes on only once another reader of
+// the file can see it.
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -29,7 +30,7 @@ function reader(path: string) {
 }
 
 describe('ExecutionStore group commit', () => {
-  it('events of one stretch of work reach the disk together; a listener hears of them once another reader sees them', async () => {
+  it('events of one turn reach the disk together; a listener hears of them once another reader sees them', async () => {
     const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
     const store = new ExecutionStore(path);
     const other = reader(path);
@@ -47,7 +48,7 @@ describe('ExecutionStore group commit', () => {
     const heard = new Promise<{ runs: TaskRun[]; events: number }>((resolve) =>
       store.afterCommit(() => resolve({ runs: other.runs(), events: other.events() })),
     );
-    // The end of the stretch commits by itself.
+    // The end of the turn commits by itself.
     const seen = await heard;
     expect(seen.events).toBe(6);
     // The run as it stood at its last event.
@@ -70,6 +71,28 @@ describe('ExecutionStore group commit', () => {
     let told = false;
     store.afterCommit(() => (told = true));
     expect(told).toBe(true);
+    other.close();
+    store.close();
+  });
+
+  it('orders of one turn share one commit: each goes out only once another reader sees every run it holds', async () => {
+    const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
+    const store = new ExecutionStore(path);
+    const other = reader(path);
+    const sent: { id: string; onDisk: string[] }[] = [];
+    for (const id of ['run-a', 'run-b', 'run-c']) {
+      const r = { ...run('running'), id };
+      store.saveRunThen(r, () => sent.push({ id, onDisk: other.runs().map((x) => x.id) }));
+      // Changed after it was saved, before the commit: the commit writes it as it stands then.
+      r.state = 'blocked';
+    }
+    expect(sent).toEqual([]);
+    expect(other.runs()).toEqual([]);
+    await new Promise<void>((resolve) => store.afterCommit(resolve));
+    // In the order they were saved, each after all three were on disk: one commit, not three.
+    expect(sent.map((s) => s.id)).toEqual(['run-a', 'run-b', 'run-c']);
+    for (const s of sent) expect(s.onDisk.sort()).toEqual(['run-a', 'run-b', 'run-c']);
+    expect(other.runs().map((x) => x.state)).toEqual(['blocked', 'blocked', 'blocked']);
     other.close();
     store.close();
   });

@@ -10,10 +10,13 @@ import type { RecordedEvent, TaskRun } from './run.ts';
  * log. SQLite in WAL mode with synchronous=FULL: a write that returned is on disk, and a process
  * killed with SIGKILL loses nothing that was committed.
  *
- * Group commit: events and KB changes recorded in one synchronous stretch of work are committed
- * together when it ends (a microtask), in one transaction — one flush to disk instead of one per
- * write, which kept the event loop blocked for milliseconds per event under load. Whoever must
- * know a write is on disk before going on (`afterCommit`, `saveRun`, `flush`) waits for that.
+ * Group commit: events, runs and KB changes recorded in one turn of the event loop — every robot
+ * state that came in meanwhile, with all it set off — are committed together at its end
+ * (setImmediate), in one transaction: one flush to disk instead of one per write or per action,
+ * each of which blocked the event loop for most of a millisecond. A run is serialized once per
+ * commit, as it stands then, however many events it had. Whoever must know a write is on disk
+ * before going on (`afterCommit`, `saveRunThen`, `saveRun`, `flush`) waits for that: nothing that
+ * depends on a write is sent or told before the write is committed.
  */
 export class ExecutionStore {
   readonly #db: Database.Database;
@@ -23,6 +26,8 @@ export class ExecutionStore {
   readonly #addUsage: Database.Statement;
   readonly #commit: (writes: readonly (() => void)[]) => void;
   #pending: (() => void)[] = [];
+  /** Runs to write with the next commit, by id. */
+  readonly #pendingRuns = new Map<string, TaskRun>();
   #afterCommit: (() => void)[] = [];
   #scheduled = false;
 
@@ -56,18 +61,25 @@ export class ExecutionStore {
 
   /** Saves the run now, with everything recorded before it: on disk when this returns (before an order goes out). */
   saveRun(run: TaskRun): void {
-    this.#defer(this.#runWrite(run));
+    this.#pendingRuns.set(run.id, run);
     this.flush();
+  }
+
+  /** Saves the run with this turn's commit, and then runs `then` (e.g. sends the order whose ids it holds). */
+  saveRunThen(run: TaskRun, then: () => void): void {
+    this.#pendingRuns.set(run.id, run);
+    this.#afterCommit.push(then);
+    this.#schedule();
   }
 
   appendEvent(event: RecordedEvent): void {
     this.#defer(this.#eventWrite(event));
   }
 
-  /** The event and the run as it now stands (both serialized now), committed with the rest of this stretch. */
+  /** The event (serialized now) and the run (as it stands at the commit), committed with the rest of this turn. */
   recordEvent(event: RecordedEvent, run: TaskRun): void {
     this.#defer(this.#eventWrite(event));
-    this.#defer(this.#runWrite(run));
+    this.#pendingRuns.set(run.id, run);
   }
 
   /** Finished actions per skill (learned usage, see execution/usage.ts). */
@@ -80,7 +92,7 @@ export class ExecutionStore {
     );
   }
 
-  /** One more finished action of this skill, committed with the rest of this stretch. */
+  /** One more finished action of this skill, committed with the rest of this turn. */
   addUsage(capability: string): void {
     this.#defer(() => this.#addUsage.run(capability));
   }
@@ -92,7 +104,7 @@ export class ExecutionStore {
 
   /** Runs `then` once everything recorded so far is on disk (at once if nothing is pending). */
   afterCommit(then: () => void): void {
-    if (this.#pending.length === 0) then();
+    if (this.#pending.length === 0 && this.#pendingRuns.size === 0) then();
     else this.#afterCommit.push(then);
   }
 
@@ -101,6 +113,8 @@ export class ExecutionStore {
     this.#scheduled = false;
     const writes = this.#pending;
     this.#pending = [];
+    for (const run of this.#pendingRuns.values()) writes.push(this.#runWrite(run));
+    this.#pendingRuns.clear();
     if (writes.length) this.#commit(writes);
     const waiting = this.#afterCommit;
     this.#afterCommit = [];
@@ -109,12 +123,19 @@ export class ExecutionStore {
 
   #defer(write: () => void): void {
     this.#pending.push(write);
+    this.#schedule();
+  }
+
+  #schedule(): void {
     if (this.#scheduled) return;
     this.#scheduled = true;
-    queueMicrotask(() => {
-      if (this.#scheduled) this.flush();
-    });
+    // After this turn's I/O callbacks: the states of many robots, and what each set off, in one commit.
+    setImmediate(this.#flushLater);
   }
+
+  readonly #flushLater = (): void => {
+    if (this.#scheduled) this.flush();
+  };
 
   #runWrite(run: TaskRun): () => void {
     const { events: _events, ...rest } = run;

@@ -40,6 +40,7 @@ import {
   type State,
   type TopicMessageMap,
   type TopicOptions,
+  type ValidateOptions,
   type VdaError,
 } from '../mqtt/vda5050.ts';
 import { applyEffect, assessAction, inputsOf, travelSeconds } from './assess.ts';
@@ -131,6 +132,8 @@ export class SimulatedRobot {
   readonly #faults = new FaultBook();
   readonly #options: SimRobotOptions;
   #client: MqttClient | undefined;
+  readonly #topics: Partial<Record<keyof TopicMessageMap, string>> = {};
+  readonly #validation: ValidateOptions;
 
   // What `state` reports.
   #orderId = '';
@@ -176,6 +179,7 @@ export class SimulatedRobot {
     this.#headers = createHeaderFactory({ now: () => new Date(this.#clock.now()) });
     this.#lastNodeId = this.#kb.locationOf(this.id) ?? '';
     for (const f of options.faults ?? []) this.#faults.add(f);
+    this.#validation = { ...options.topic, maxPayloadBytes: options.maxPayloadBytes ?? DEFAULT_MAX_PAYLOAD_BYTES };
   }
 
   // ── public API ────────────────────────────────────────────────────────────────────────────────
@@ -258,7 +262,8 @@ export class SimulatedRobot {
   // ── MQTT ──────────────────────────────────────────────────────────────────────────────────────
 
   #topic(topic: keyof TopicMessageMap): string {
-    return buildTopic(this.vda, topic, this.#options.topic);
+    this.#topics[topic] ??= buildTopic(this.vda, topic, this.#options.topic);
+    return this.#topics[topic];
   }
 
   #factsheet(): SkillflowFactsheet {
@@ -272,8 +277,8 @@ export class SimulatedRobot {
   #send(topic: 'state' | 'factsheet', body: () => object): void {
     const client = this.#client;
     if (!client?.connected) return;
-    const { qos, retain } = TOPIC_PUBLISH[topic];
-    client.publish(this.#topic(topic), JSON.stringify(body()), { qos, retain }, () => {});
+    // With a callback mqtt.js reports a publish while disconnecting to it instead of throwing.
+    client.publish(this.#topic(topic), JSON.stringify(body()), TOPIC_PUBLISH[topic], ignore);
   }
 
   /**
@@ -325,10 +330,7 @@ export class SimulatedRobot {
   }
 
   #onMessage(topic: string, payload: Buffer): void {
-    const v = validateIncoming(topic, payload, {
-      ...this.#options.topic,
-      maxPayloadBytes: this.#options.maxPayloadBytes ?? DEFAULT_MAX_PAYLOAD_BYTES,
-    });
+    const v = validateIncoming(topic, payload, this.#validation);
     if (!v.ok) {
       // Not taken into the buffer (2.1 §6.6.4.1); reported as warning until the next accepted order.
       this.#log(`sim ${this.id}: ignored message on ${topic}: ${v.code}: ${v.message.slice(0, 300)}`);
@@ -882,6 +884,8 @@ function decisionPoint(order: Order): { nodeId: string; sequenceId: number } {
   const last = order.nodes.filter((n) => n.released).at(-1)!;
   return { nodeId: last.nodeId, sequenceId: last.sequenceId };
 }
+
+function ignore(): void {}
 
 function clamp01(x: number): number {
   return Math.min(1, Math.max(0, x));
