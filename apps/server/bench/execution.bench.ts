@@ -10,12 +10,21 @@
 //   after a warm-up run of the same load (a process just started runs its first thousands of
 //   actions in the interpreter), so it is the rate the fleet keeps up, not its start. Also the
 //   server's CPU time per action — what one free core could sustain, whatever else runs here.
+// - the same robots through the executor, as `skillflow serve` runs tasks: 100 runs at once (one
+//   per press robot, each a task of 20 presses in a row), planned, persisted in the execution
+//   store on disk (each order's ids committed before it goes out), effects applied to the KB.
 //   FLEET_NODE_ARGS (e.g. "--cpu-prof --cpu-prof-dir=/tmp/prof") goes to the fleet process's node.
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Duplex } from 'node:stream';
-import { kbOf } from '../../../packages/core/src/task/testing.ts';
+import { DEFAULT_PLANNER_CONFIG, type KnowledgeBase } from '@skillflow/core';
+import { kbOf, libraryOf } from '../../../packages/core/src/task/testing.ts';
 import { percentile, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
+import { Executor } from '../src/execution/executor.ts';
 import { FleetGateway } from '../src/execution/fleetGateway.ts';
+import type { ExecutionEvent } from '../src/execution/run.ts';
+import { ExecutionStore } from '../src/execution/store.ts';
 import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { Acl, SHIPPED_ACL } from '../src/mqtt/acl.ts';
 import { brokerAccess } from '../src/mqtt/auth.ts';
@@ -47,6 +56,53 @@ const PRESS_SHOP = {
   ).join('\n'),
 };
 const ids = Array.from({ length: ROBOTS }, (_, i) => `p${String(i).padStart(3, '0')}`);
+/** Presses per run through the executor. */
+const PRESSES = 20;
+/** A task of PRESSES presses in a row on the part the caller names, where it lies. */
+const PRESS_TASK = [
+  'id: press_part',
+  'nodes:',
+  '  start: { type: entry, callable: true, parameters: { part: { type: object, concepts: [PressableEntity] } }, next: locate }',
+  '  locate: { type: computation, steps: [{ set: A, value: part.location }], next: p0 }',
+  ...Array.from(
+    { length: PRESSES },
+    (_, k) =>
+      `  p${k}: { type: robot, skill: press, location: $A, inputs: { object: part }, next: ${k + 1 < PRESSES ? `p${k + 1}` : 'done'} }`,
+  ),
+  '  done: { type: end }',
+].join('\n');
+
+/** One run per robot through the executor, all at once, until every one is done; returns seconds and server CPU µs per action. */
+async function throughExecutor(kb: KnowledgeBase, gateway: FleetGateway, rounds: number) {
+  const store = new ExecutionStore(join(mkdtempSync(join(tmpdir(), 'skillflow-bench-store-')), 'press.db'));
+  let ended = 0;
+  let failure: string | undefined;
+  let allEnded = () => {};
+  const emit = (e: ExecutionEvent) => {
+    if (e.type !== 'task_state' || !['done', 'failed', 'blocked'].includes(e.state)) return;
+    if (e.state !== 'done') failure ??= `a press run ended ${e.state}: ${e.reason ?? ''}`;
+    if (++ended === ROBOTS) allEnded();
+  };
+  const library = libraryOf(kb, { press_part: PRESS_TASK });
+  const executor = new Executor({ kb, library, planner: DEFAULT_PLANNER_CONFIG, gateway, store, emit });
+  let last = { seconds: 0, cpuUs: 0 };
+  try {
+    for (let r = 0; r < rounds; r++) {
+      ended = 0;
+      const all = new Promise<void>((resolve) => (allEnded = resolve));
+      const cpu0 = process.cpuUsage();
+      const t0 = performance.now();
+      for (let i = 0; i < ROBOTS; i++) executor.submit({ task: 'press_part', args: { part: `part${i}` } });
+      await all;
+      if (failure) throw new Error(failure);
+      const cpu = process.cpuUsage(cpu0);
+      last = { seconds: (performance.now() - t0) / 1000, cpuUs: (cpu.user + cpu.system) / (ROBOTS * PRESSES) };
+    }
+  } finally {
+    store.close();
+  }
+  return last;
+}
 
 interface Site {
   readonly label: string;
@@ -112,6 +168,7 @@ async function measure(site: Site): Promise<BenchRow[]> {
     let seconds: number;
     let serverCpuUs: number;
     let fleetCpuS: number;
+    let executed: { seconds: number; cpuUs: number };
     try {
       await gateway.waitForRobots(ids, 30_000);
       await run(WARMUP_PER_ROBOT);
@@ -123,6 +180,8 @@ async function measure(site: Site): Promise<BenchRow[]> {
       const cpu = process.cpuUsage(cpu0);
       serverCpuUs = (cpu.user + cpu.system) / (ROBOTS * PER_ROBOT);
       fleetCpuS = fleet.cpuSeconds() - fleet0;
+      // The first round is the warm-up.
+      executed = await throughExecutor(kb, gateway, 2);
     } finally {
       await fleet.stop();
     }
@@ -164,6 +223,18 @@ async function measure(site: Site): Promise<BenchRow[]> {
         unit: 'µs',
       },
       { name: `${label}:   robot fleet CPU per action`, value: (fleetCpuS * 1e6) / (ROBOTS * PER_ROBOT), unit: 'µs' },
+      {
+        name: `${label}: through the executor, actions/s (${ROBOTS} runs × ${PRESSES} presses, store on disk)`,
+        value: (ROBOTS * PRESSES) / executed.seconds,
+        unit: 'actions/s',
+        reference: 'sustained actions/s (gateway only)',
+        ratio: (ROBOTS * PRESSES) / executed.seconds / actionsPerS,
+      },
+      {
+        name: `${label}:   server CPU per action through the executor`,
+        value: executed.cpuUs,
+        unit: 'µs',
+      },
     ];
   } finally {
     await gateway.close();
