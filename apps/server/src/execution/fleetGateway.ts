@@ -268,7 +268,10 @@ export class FleetGateway {
       t.resolve = resolve;
     });
     let tracking = this.#tracking.get(serial);
-    if (!tracking) this.#tracking.set(serial, (tracking = new Set()));
+    if (!tracking) {
+      tracking = new Set();
+      this.#tracking.set(serial, tracking);
+    }
     t.resend = setInterval(this.#resendTick, this.#resendMs, t);
     // The limit runs from when the robot's own estimate is in (it is asked as the order goes out).
     const limit = this.#limitFor(serial, request);
@@ -326,11 +329,13 @@ export class FleetGateway {
     }
     const st = p.state;
     if (!st) return;
-    if (!sendIt && st.orderId !== orderId)
-      return this.#finish(t, {
+    if (!sendIt && st.orderId !== orderId) {
+      this.#finish(t, {
         outcome: 'interrupted',
         detail: `${serial} is not working on the order sent before the restart`,
       });
+      return;
+    }
     if (st.orderId !== orderId) {
       const rejection = st.errors.find((e) => refersTo(e, 'orderId', orderId));
       if (rejection)
@@ -346,9 +351,15 @@ export class FleetGateway {
         this.#gap(t)
       )
         t.started = true;
-      if (!t.started) return this.#distrust(serial, 'reports the end of a travel it never started');
+      if (!t.started) {
+        this.#distrust(serial, 'reports the end of a travel it never started');
+        return;
+      }
       const failed = st.errors.find((e) => refersTo(e, 'orderId', orderId) && e.errorLevel === 'FATAL');
-      if (failed) return this.#finish(t, { outcome: failed.errorType, detail: failed.errorDescription ?? '' });
+      if (failed) {
+        this.#finish(t, { outcome: failed.errorType, detail: failed.errorDescription ?? '' });
+        return;
+      }
       if (!st.driving && st.nodeStates.length === 0) {
         // The order is over: arrived, or stopped short (cancelOrder, or a failed travel).
         if (st.lastNodeId === request.location) this.#finish(t, { outcome: 'success' });
@@ -368,8 +379,10 @@ export class FleetGateway {
       t.started = true;
       return;
     }
-    if (!t.started && !this.#gap(t))
-      return this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
+    if (!t.started && !this.#gap(t)) {
+      this.#distrust(serial, `reports ${request.skill} ${as.actionStatus} without having started it`);
+      return;
+    }
     if (as.actionStatus === 'FINISHED') {
       const verdict = parseVerdict(as.resultDescription);
       this.#finish(
