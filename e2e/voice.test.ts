@@ -138,6 +138,19 @@ describe('the voice tab on the simulated MRK4.0 fleet (thesis §5.2, ch. 7)', ()
     expect(errors).toEqual([]);
     await context.close();
   }, 60_000);
+
+  it('leaving the voice tab with the talk button held closes the microphone', async () => {
+    const { context, errors, voice, page } = await tab({ width: 1440, height: 900 });
+    await page.keyboard.down('Space');
+    await expect.poll(() => voice.micOpen()).toBe(true);
+    // Still held: another view opens (the talk button goes away with the voice tab).
+    await page.getByTestId('nav.floor').click();
+    await page.getByTestId('view.floor').waitFor();
+    expect(await voice.micOpen()).toBe(false);
+    await page.keyboard.up('Space');
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 60_000);
 });
 
 describe("the worker's own step on the parts desk (issue 11: interaction nodes run for real)", () => {

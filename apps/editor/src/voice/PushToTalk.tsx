@@ -81,6 +81,17 @@ export function PushToTalk({ recognizer }: { readonly recognizer: Recognizer | n
     };
   }, [start, stop]);
 
+  // Leaving the voice tab with the button or key held must not leave the microphone open either.
+  useEffect(
+    () => () => {
+      if (!held.current) return;
+      held.current = false;
+      recognizer?.stop();
+      useVoice.getState().setMic('off');
+    },
+    [recognizer],
+  );
+
   const listening = mic === 'listening';
   return (
     <div className="ptt">
