@@ -222,13 +222,15 @@ async function serve(args: readonly string[]): Promise<number> {
       'warning: the embedded MQTT broker listens on the network without TLS: robot passwords and commands travel in clear text. On a network you do not trust, use Mosquitto with TLS (--broker mqtts://… --broker-ca FILE; SECURITY.md).\n',
     );
   }
-  process.stdout.write(`Skillflow serving ${models} on ${server.value.url}\n`);
-  await new Promise<void>((done) => {
+  // Listening for the stop before saying where we serve: whoever reads that line may stop us at once.
+  const stopped = new Promise<void>((done) => {
     const stop = () => {
       void server.value.close().then(done);
     };
     process.once('SIGINT', stop);
     process.once('SIGTERM', stop);
   });
+  process.stdout.write(`Skillflow serving ${models} on ${server.value.url}\n`);
+  await stopped;
   return 0;
 }

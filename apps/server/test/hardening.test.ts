@@ -50,9 +50,13 @@ describe('HTTP hardening', () => {
     const scripts = [...html.matchAll(/<script\b([^>]*)>/g)].map((m) => m[1]!);
     expect(scripts.length).toBeGreaterThan(0);
     for (const attrs of scripts) expect(attrs).toMatch(/\ssrc="\/assets\//);
-    const sheet = /<link rel="stylesheet"[^>]*href="(\/assets\/[^"]+\.css)"/.exec(html)?.[1];
+    // The style sheet comes with the app's bundle, which the page's small entry script loads
+    // (the entry starts the layout worker first): named there, and served from here as CSS.
+    const entry = /<script\b[^>]*\ssrc="(\/assets\/[^"]+\.js)"/.exec(html)?.[1];
+    expect(entry).toBeDefined();
+    const sheet = /assets\/[\w.-]+\.css/.exec(await (await fetch(server.url + entry!)).text())?.[0];
     expect(sheet).toBeDefined();
-    const css = await fetch(server.url + sheet!);
+    const css = await fetch(`${server.url}/${sheet!}`);
     expect(css.headers.get('content-type')).toMatch(/^text\/css/);
   });
 

@@ -233,14 +233,9 @@ export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): P
     err(`skillflow sim-robots: ${(e as Error).message}${hint}\n`);
     return 1;
   }
-  for (const r of fleet.robots.values()) {
-    const skills = [...r.profile.skills.keys()].join(', ');
-    out(
-      `${r.id}: online as ${r.vda.manufacturer}/${r.vda.serialNumber} at ${r.getLocation() ?? '?'} (${skills}) on ${brokerUrl}\n`,
-    );
-  }
-
-  await new Promise<void>((done) => {
+  // Listening for the stop before saying "online": whoever reads that line may stop us at once
+  // (a test, a supervisor script), and a signal with no listener would kill the process unclean.
+  const stopped = new Promise<void>((done) => {
     const finish = () => {
       process.off('SIGINT', finish);
       process.off('SIGTERM', finish);
@@ -252,6 +247,13 @@ export async function runSimRobotsCommand(args: string[], io: CommandIo = {}): P
     if (io.signal?.aborted) finish();
     else io.signal?.addEventListener('abort', finish, { once: true });
   });
+  for (const r of fleet.robots.values()) {
+    const skills = [...r.profile.skills.keys()].join(', ');
+    out(
+      `${r.id}: online as ${r.vda.manufacturer}/${r.vda.serialNumber} at ${r.getLocation() ?? '?'} (${skills}) on ${brokerUrl}\n`,
+    );
+  }
+  await stopped;
   await fleet.stop();
   out(`stopped ${fleet.robots.size} simulated robot${fleet.robots.size === 1 ? '' : 's'}\n`);
   return 0;
