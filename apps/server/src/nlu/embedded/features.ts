@@ -15,6 +15,9 @@
 //       German inflection (bringe/bring/bringen) and misspellings,
 //   #oov: the share of words the training corpus never contained (as NLP.js' "None" feature): it
 //       lets the out-of-scope class recognise unfamiliar input.
+//   #named: in-domain evidence, the same in a sentence of any length: the sentence names an entity
+//       (1) or refers to one (0.5). Without it a long request with many unknown words lost the
+//       weight of its object's placeholder to the group norm and was taken for out of scope.
 // A word the corpus does not know is replaced, for the unigram and bigram features, by the nearest
 // known word within the entity matcher's edit budget ("brnig" → "bring"); its own character
 // n-grams stay. Placeholders cannot collide with user words: the tokeniser drops underscores.
@@ -40,6 +43,8 @@ export interface ShapeToken {
   readonly lexical?: boolean;
   /** A placeholder for a pronoun that points back to an object the sentence named before (see languageModel.ts). */
   readonly anaphoric?: boolean;
+  /** A placeholder for a reference word ("it", "this housing"), not for a name the knowledge base knows. */
+  readonly reference?: boolean;
 }
 
 export interface Concept {
@@ -62,6 +67,8 @@ export interface SpanLike {
   readonly end: number;
   /** A reference to an object named earlier in the sentence: a placeholder, but no object of its own. */
   readonly anaphoric?: boolean;
+  /** A reference word, not a name (see `ShapeToken.reference`). */
+  readonly reference?: boolean;
 }
 
 export function placeholderFor(entity: string): string {
@@ -89,7 +96,14 @@ export function toShape(
     if (span !== undefined && span.start < t.end && span.end > t.start) {
       if (span !== lastSpan) {
         const p = placeholderFor(span.entity);
-        shape.push({ folded: p, norm: p, placeholder: true, stem: p, ...(span.anaphoric ? { anaphoric: true } : {}) });
+        shape.push({
+          folded: p,
+          norm: p,
+          placeholder: true,
+          stem: p,
+          ...(span.anaphoric ? { anaphoric: true } : {}),
+          ...(span.reference ? { reference: true } : {}),
+        });
         lastSpan = span;
       }
       continue;
@@ -350,7 +364,13 @@ export function shapeKey(shape: readonly ShapeToken[]): string {
 }
 
 const OOV_INDEX = 0;
-const WEIGHT = { word: 1, bigram: 0.8, char: 1, concept: 0.7, oov: 1 } as const;
+const NAMED_INDEX = 1;
+// `named` is small: every training request names something and no negative does, so a large value
+// would let the classifier learn "no name, no request" and turn away "bitte verschicken"; chosen as
+// the largest of 1, 0.5, 0.25 that keeps the project's paraphrase sets (paraphrases.yaml) where they were.
+const WEIGHT = { word: 1, bigram: 0.8, char: 1, concept: 0.7, oov: 1, named: 0.25 } as const;
+/** A reference word ("it", "es") is half the evidence of a name: "ich glaube, es schneit bald" names nothing. */
+const REFERENCE_EVIDENCE = 0.5;
 /** A hypernym counts less than a sense, by this factor per level. */
 const HYPERNYM_DECAY = 0.5;
 const MIN_N = 3;
@@ -413,6 +433,11 @@ interface RawFeatures {
   readonly char: Group;
   readonly concept: Group;
   readonly oov: number;
+  /**
+   * In-domain evidence, not normalised by sentence length: 1 when the sentence names something the
+   * knowledge base knows, REFERENCE_EVIDENCE when it only refers to something, else 0.
+   */
+  readonly named: number;
 }
 
 function group(all: readonly number[], weights?: readonly number[]): Group {
@@ -540,6 +565,7 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
     char: group(char),
     concept: group(concept, conceptWeight),
     oov: words === 0 ? 0 : unknown / words,
+    named: shape.some((t) => t.placeholder && t.reference !== true) ? 1 : shape.some((t) => t.placeholder) ? REFERENCE_EVIDENCE : 0,
   };
 }
 
@@ -588,8 +614,8 @@ function featureNames(
  */
 export class FeatureSpace {
   private readonly index = new Map<number, number>();
-  /** Hash of each feature index (index 0, `#oov`, has none). */
-  private readonly hashes: number[] = [0];
+  /** Hash of each feature index (indices 0, `#oov`, and 1, `#named`, have none). */
+  private readonly hashes: number[] = [0, 0];
   private readonly words = new Set<string>();
   /** A known word per stem of 4 letters or more, for the heads of German compounds. */
   private readonly wordOfStem = new Map<string, string>();
@@ -645,7 +671,7 @@ export class FeatureSpace {
   /** A readable name for each feature index of `x`, given the shape it was computed from. */
   describe(shape: readonly ShapeToken[], x: SparseVector): string[] {
     const names = featureNames(shape, (w) => this.correct(w));
-    return Array.from(x.indices, (i) => (i === OOV_INDEX ? '#oov' : (names.get(this.hashes[i]!) ?? `#${i}`)));
+    return Array.from(x.indices, (i) => i === OOV_INDEX ? '#oov' : i === NAMED_INDEX ? '#named' : (names.get(this.hashes[i]!) ?? `#${i}`),);
   }
 
   /** The word itself if known, else the nearest known word within the edit budget, else undefined. */
@@ -711,6 +737,10 @@ export class FeatureSpace {
     if (raw.oov > 0) {
       touched.push(OOV_INDEX);
       acc[OOV_INDEX] = raw.oov * WEIGHT.oov;
+    }
+    if (raw.named > 0) {
+      touched.push(NAMED_INDEX);
+      acc[NAMED_INDEX] = raw.named * WEIGHT.named;
     }
     const indices = Int32Array.from(touched).sort();
     const values = new Float64Array(indices.length);

@@ -18,6 +18,13 @@
 //     in-scope log-odds (in-scope sentences against the out-of-scope negatives).
 //  5. Final classifier on everything.
 //
+// In-domain evidence. The out-of-scope decision rests on what a sentence brings for the domain, not
+// on how much else it says: the features of each group are normalised over the whole sentence, so
+// in a long sentence with many words the corpus never saw ("ich glaube, das Precise Clock A3 ist
+// beschädigt, kann das jemand überprüfen") the name's placeholder weighed little, and the unknown
+// words, through the norm, turned it away. `#named` (features.ts) says "names something the
+// knowledge base knows" with the same value in a sentence of any length.
+//
 // Confidence. An intent's confidence is P(in scope) · P(intent | in scope), each calibrated, so it
 // estimates the chance that the intent is right; the ranking holds every intent this way and sums to
 // P(in scope). The best intent is always returned: whether to act, confirm or turn it away is the
@@ -211,7 +218,7 @@ export function withReferences(
     ...referenceSpans(text, tokens, lang, taken).map((r) => {
       const anaphoric =
         r.tokenEnd - r.tokenStart === 1 && named.some((s) => s.end <= r.start && clauseBreakBetween(s.end, r.start));
-      return { entity, start: r.start, end: r.end, ...(anaphoric ? { anaphoric } : {}) };
+      return { entity, start: r.start, end: r.end, reference: true, ...(anaphoric ? { anaphoric } : {}) };
     }),
   ];
 }
