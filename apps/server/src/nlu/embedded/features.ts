@@ -565,7 +565,11 @@ function rawFeatures(shape: readonly ShapeToken[], correct: (folded: string) => 
     char: group(char),
     concept: group(concept, conceptWeight),
     oov: words === 0 ? 0 : unknown / words,
-    named: shape.some((t) => t.placeholder && t.reference !== true) ? 1 : shape.some((t) => t.placeholder) ? REFERENCE_EVIDENCE : 0,
+    named: shape.some((t) => t.placeholder && t.reference !== true)
+      ? 1
+      : shape.some((t) => t.placeholder)
+        ? REFERENCE_EVIDENCE
+        : 0,
   };
 }
 
@@ -671,7 +675,9 @@ export class FeatureSpace {
   /** A readable name for each feature index of `x`, given the shape it was computed from. */
   describe(shape: readonly ShapeToken[], x: SparseVector): string[] {
     const names = featureNames(shape, (w) => this.correct(w));
-    return Array.from(x.indices, (i) => i === OOV_INDEX ? '#oov' : i === NAMED_INDEX ? '#named' : (names.get(this.hashes[i]!) ?? `#${i}`),);
+    return Array.from(x.indices, (i) =>
+      i === OOV_INDEX ? '#oov' : i === NAMED_INDEX ? '#named' : (names.get(this.hashes[i]!) ?? `#${i}`),
+    );
   }
 
   /** The word itself if known, else the nearest known word within the edit budget, else undefined. */

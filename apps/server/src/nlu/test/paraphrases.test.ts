@@ -84,14 +84,15 @@ describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))(
 
     // The overfitting checks were written after the engine had been tuned on paraphrases.yaml, each
     // before a change: far lower goals than issue 12's, as a floor that a change made for one phrasing
-    // must not break what it was not made for.
+    // must not break what it was not made for. 0.85 is what every check holds since the in-domain
+    // evidence feature (#named, features.ts); issue 12's 0.97 is not reached on them yet.
     for (const check of scenario.checks) {
       for (const lang of ['en', 'de']) {
-        it(`${check.name} ${lang}: at least 3 of 4 requests reach their task, with their arguments`, () => {
+        it(`${check.name} ${lang}: at least 85 % of requests reach their task, with their arguments`, () => {
           const r = checkResults.get(`${name}/${check.name}`)!;
           const s = r.byLang[lang]!;
           expect(s.inScope).toBeGreaterThanOrEqual(20);
-          expect(s.intentAfterRejection, errorsOf(r, lang)).toBeGreaterThanOrEqual(0.75);
+          expect(s.intentAfterRejection, errorsOf(r, lang)).toBeGreaterThanOrEqual(0.85);
           expect(s.argumentsRight, errorsOf(r, lang)).toBeGreaterThanOrEqual(0.95);
         });
       }
