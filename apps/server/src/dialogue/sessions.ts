@@ -27,6 +27,7 @@ import {
 import type { Executor } from '../execution/executor.ts';
 import type { ExecutionEvent, TaskRun } from '../execution/run.ts';
 import type { NluEngine } from '../nlu/engine.ts';
+import { beginTrace } from '../execution/latencyTrace.ts';
 
 /** One line of a session's transcript: what the worker said, or what the system said and why. */
 export interface TranscriptEntry {
@@ -170,7 +171,9 @@ export class DialogueSessions {
 
   /** One turn: the NLU's analysis, the dialogue's step, its effects. */
   async turn(ref: SessionRef, text: string, lang: string): Promise<TurnResult> {
+    const trace = beginTrace(text);
     const parse = await this.#o.nlu.parse(text, lang);
+    trace?.mark('parsed');
     // Read the state only now: task events may have changed it while the engine parsed.
     const s = this.#session(ref, lang);
     const id = keyOf(ref);
@@ -179,6 +182,7 @@ export class DialogueSessions {
       : { kind: 'utterance', text, lang, parse };
     this.#note(s, { from: 'worker', text, lang: s.state.lang });
     const { replies, started } = this.#step(id, s, input);
+    trace?.mark('turn');
     return { replies, phase: s.state.phase, started, parse, seq: this.#seq };
   }
 

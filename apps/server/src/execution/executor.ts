@@ -13,6 +13,7 @@ import {
   type TaskLibrary,
 } from '@skillflow/core';
 import type { ActionOutcome, FleetGateway } from './fleetGateway.ts';
+import { currentTrace, type LatencyTrace } from './latencyTrace.ts';
 import { queuedWork } from './queue.ts';
 import type { ExecutionStore } from './store.ts';
 import type {
@@ -41,6 +42,8 @@ export interface ExecutorOptions {
   /** Injected clock (ms), for the worker steps' waiting. */
   readonly now?: () => number;
 }
+
+type PlanResult = Awaited<ReturnType<typeof planTask>>;
 
 /** How a worker step ended for the run loop. */
 type WorkerOutcome = { readonly node: NodeRecord; readonly state: 'done' | 'timed_out' | 'cancelled' };
@@ -78,6 +81,8 @@ export class Executor {
   >();
   /** Stored runs known again after a restart but not taken up yet (`remember`, then `restore`). */
   readonly #dormant = new Set<string>();
+  /** Runs whose first order is still to go out, with the trace of the turn that started them (LATENCY_TRACE). */
+  readonly #traces = new Map<string, LatencyTrace>();
   /** Events of this process when there is no store (bounded), for `eventsAfter`. */
   readonly #memory: RecordedEvent[] = [];
   #seq = 0;
@@ -136,6 +141,9 @@ export class Executor {
       events: [],
     };
     this.#runs.set(run.id, run);
+    const trace = currentTrace();
+    if (trace) this.#traces.set(run.id, trace);
+    trace?.mark('dialogue');
     try {
       this.#emit(run, { type: 'task_created', task: run.id, call, startedBy, by: user ?? null });
     } catch (e) {
@@ -145,8 +153,10 @@ export class Executor {
     }
     this.#forgetOldRuns();
     void this.#run(run);
+    trace?.mark('started');
     // On disk before the caller answers "202, here is its id".
     this.#o.store?.flush();
+    trace?.mark('committed');
     return run;
   }
 
@@ -308,7 +318,10 @@ export class Executor {
 
   async #run(run: TaskRun): Promise<void> {
     for (;;) {
-      const planned = await this.#plan(run);
+      // The plan is taken and its first orders sent in one synchronous stretch, so that the plan's
+      // events and the first orders' ids are committed together — one write to disk, not two,
+      // before the first robot hears of its order.
+      const planned = this.#adopt(run, await this.#plan(run));
       if (planned === 'cancelled') return;
       if (planned !== 'planned') {
         // Re-planning after a robot dropped out found nobody to take over: a person decides (retry
@@ -339,10 +352,23 @@ export class Executor {
     }
   }
 
-  async #plan(run: TaskRun): Promise<'planned' | 'cancelled' | { readonly message: string }> {
+  /** Plans the run against the online robots; `base` is the KB it was planned on. */
+  async #plan(run: TaskRun): Promise<{ readonly base: KnowledgeBase; readonly result: PlanResult }> {
     this.#setState(run, 'planning');
     const base = this.#o.kb.fork();
-    const result = await planTask(this.planContext('fleet', run.id), run.call);
+    const trace = this.#traces.get(run.id);
+    const result = await planTask(
+      { ...this.planContext('fleet', run.id), ...(trace ? { trace: (phase: string) => trace.mark(phase) } : {}) },
+      run.call,
+    );
+    return { base, result };
+  }
+
+  /** Takes a plan for the run (synchronous: see #run). */
+  #adopt(
+    run: TaskRun,
+    { base, result }: { readonly base: KnowledgeBase; readonly result: PlanResult },
+  ): 'planned' | 'cancelled' | { readonly message: string } {
     if (cancelled(run)) return 'cancelled';
     if (!result.ok) return { message: result.issue.message };
     // Only a plan that exists replaces the one before (a retry after a failed re-plan goes on with it).
@@ -362,6 +388,7 @@ export class Executor {
     }));
     run.nodes = result.plan.visits.map((v) => this.#nodeRecord(v));
     this.#emit(run, { type: 'task_planned', task: run.id, plan: result.plan });
+    this.#traces.get(run.id)?.mark('planned');
     this.#setState(run, 'queued');
     return 'planned';
   }
@@ -830,7 +857,11 @@ export class Executor {
     step.orderId = randomUUID();
     step.actionId = randomUUID();
     step.sentAt = Date.now();
+    const trace = this.#traces.get(run.id);
+    this.#traces.delete(run.id);
+    trace?.mark('sending');
     this.#o.store?.saveRun(run);
+    trace?.mark('saved');
     const sent = this.#o.gateway.dispatch(
       step.robot,
       {
@@ -842,6 +873,7 @@ export class Executor {
       },
       { orderId: step.orderId, actionId: step.actionId },
     );
+    trace?.end('published');
     return sent.outcome.then((outcome) => ({ step, outcome }));
   }
 
@@ -887,6 +919,7 @@ export class Executor {
     run.state = state;
     if (isEnded(run)) {
       this.#planKbs.delete(run.id);
+      this.#traces.delete(run.id);
       run.endedAt ??= this.#isoNow();
     }
     if (reason !== undefined) run.reason = reason;

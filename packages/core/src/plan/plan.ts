@@ -194,6 +194,8 @@ export interface PlanningContext {
   readonly memo?: SearchMemo;
   /** Simulations kept across plans (exact: see SimulationCache); default one shared cache. */
   readonly cache?: SimulationCache;
+  /** Called as each phase ends (`simulated`, then the search's phases), for whoever times them (the core reads no clock). */
+  readonly trace?: (phase: string) => void;
 }
 
 const SHARED_MEMO = new SearchMemo();
@@ -211,6 +213,7 @@ export async function planTask(
 ): Promise<{ ok: true; plan: Plan } | { ok: false; issue: PlanIssue }> {
   const config = ctx.config ?? DEFAULT_PLANNER_CONFIG;
   const sim = (ctx.cache ?? SHARED_CACHE).simulate(ctx.library, ctx.kb, call, config.maxVariants, ctx.simulation);
+  ctx.trace?.('simulated');
   if (!sim.ok) {
     return {
       ok: false,
@@ -222,7 +225,16 @@ export async function planTask(
   // The robots' answers, a robot node's `robots` honoured whoever answers (AnswerBook).
   const answers = new AnswerBook(ctx.oracle, ctx.kb);
   const result = await searchAssignments(
-    { kb: ctx.kb, variants: sim.variants, fleet, oracle: ctx.oracle, config, answers, memo: ctx.memo ?? SHARED_MEMO },
+    {
+      kb: ctx.kb,
+      variants: sim.variants,
+      fleet,
+      oracle: ctx.oracle,
+      config,
+      answers,
+      memo: ctx.memo ?? SHARED_MEMO,
+      ...(ctx.trace ? { trace: ctx.trace } : {}),
+    },
     method,
   );
   if (sim.truncated) result.stats.truncated = true;

@@ -91,6 +91,8 @@ export interface SearchInput {
   readonly answers?: AnswerBook;
   /** What the search learnt about variants and segments that does not change with the answers (kept across calls). */
   readonly memo?: SearchMemo;
+  /** Called as each phase ends (`answered`, `prepared`, `searched`, `ranked`); see PlanningContext.trace. */
+  readonly trace?: (phase: string) => void;
 }
 
 /** A robot that can serve a segment at all, with where it can and what it costs at least. */
@@ -193,8 +195,9 @@ export async function searchAssignments(
     : [...input.variants];
   const times = answerTimes(book);
   const prepared = await preparedOnce(memo, variantList, fleetKey(fleet, config), book, () =>
-    prepare(variantList, fleet, config, book, memo, floor),
+    prepare(variantList, fleet, config, book, memo, floor, input.trace),
   );
+  input.trace?.('prepared');
   const { plans, classes } = prepared;
   for (const k of ['variants', 'variantsUnsatisfiable', 'robotsDropped', 'searchSpace'] as const)
     stats[k] = prepared.stats[k];
@@ -333,6 +336,7 @@ export async function searchAssignments(
     }
     searchVariant(vp, bounded);
   }
+  input.trace?.('searched');
   // Runners-up: exhaustive search met them all; branch-and-bound prices the plan with one
   // segment's robot exchanged for each other robot that could serve it (what a planner asks:
   // "why not the MiR for the transport?"), besides the candidates it met on its way.
@@ -364,6 +368,7 @@ export async function searchAssignments(
       }
     }
   }
+  input.trace?.('ranked');
   return { ranked, infeasible, stats };
 }
 
@@ -420,6 +425,7 @@ async function prepare(
   book: AnswerBook,
   memo: FleetMemo,
   floor: Floor,
+  trace?: (phase: string) => void,
 ): Promise<Prepared> {
   const stats = { variants: 0, variantsUnsatisfiable: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
   const refusals = { count: 0, listed: [] as InfeasibleCandidate[] };
@@ -461,7 +467,9 @@ async function prepare(
               questions.push({ robot: fleet[o.i]!.id, action: a, location });
       });
     }
+    trace?.('asked');
     await book.prefetch(questions);
+    trace?.('answered');
   }
   const times = answerTimes(book);
   const classes = interchangeable(fleet, book, variants);
