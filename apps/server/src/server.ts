@@ -392,9 +392,11 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const restoring = setTimeout(() => executor.restore(previous), 1000);
   // The first plan of each task should not pay for compiling and analysing it (warmup.ts).
   let closing = false;
-  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing).catch((e: Error) =>
-    log(`planner warm-up: ${e.message}`),
-  );
+  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing)
+    .catch((e: Error) => log(`planner warm-up: ${e.message}`))
+    // … and the dialogue's (DialogueSessions.warmUp).
+    .then(() => dialogue.warmUp(() => closing))
+    .catch((e: Error) => log(`dialogue warm-up: ${e.message}`));
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {

@@ -9,6 +9,8 @@
 import {
   dialogueExpectsAnswer,
   dialogueStep,
+  displayName,
+  entryOf,
   initialDialogueState,
   type DialogueContext,
   type DialogueEffect,
@@ -18,6 +20,7 @@ import {
   type DialogueTaskEvent,
   type KnowledgeBase,
   type NluParse,
+  type Parameter,
   type Plan,
   type SpeechReply,
   type TaskCall,
@@ -184,6 +187,60 @@ export class DialogueSessions {
     const { replies, started } = this.#step(id, s, input);
     trace?.mark('turn');
     return { replies, phase: s.state.phase, started, parse, seq: this.#seq };
+  }
+
+  /**
+   * Runs the dialogue once per callable task and language — the task's first sentence with the
+   * first arguments that fit, through the NLU engine, then the start and the end of the run — on
+   * a state of its own that is dropped afterwards: no session is kept, no run is started. The
+   * first time the dialogue handles a request costs several times what it costs afterwards (the
+   * runtime compiles its code), and the first worker after a start should not pay for that, as
+   * `warmUpPlanner` does for the planner.
+   * @returns how many sentences it went through
+   */
+  async warmUp(stopped: () => boolean = () => false): Promise<number> {
+    const kb = this.#o.kb;
+    let n = 0;
+    for (const task of this.#o.library.tasks()) {
+      const entry = entryOf(task);
+      if (!entry?.callable) continue;
+      for (const [lang, sentences] of Object.entries(entry.sentences)) {
+        const template = sentences[0];
+        if (template === undefined) continue;
+        const text = fillSentence(kb, template, entry.parameters, lang);
+        if (text === undefined) continue;
+        // One sentence per turn of the event loop: a request that arrives meanwhile waits for one at most.
+        await new Promise((r) => setImmediate(r));
+        if (stopped()) return n;
+        const parse = await this.#o.nlu.parse(text, lang);
+        const ctx = this.#ctx();
+        let state = initialDialogueState(lang.startsWith('de') ? 'de' : 'en');
+        let result = dialogueStep(state, { kind: 'utterance', text, lang, parse }, ctx);
+        state = result.state;
+        // Asked back ("Shall I …?"): yes.
+        if (dialogueExpectsAnswer(state) && !result.effects.some((e) => e.kind === 'start_task')) {
+          const yes = lang.startsWith('de') ? 'ja' : 'yes';
+          result = dialogueStep(
+            state,
+            { kind: 'answer', text: yes, lang, parse: await this.#o.nlu.parse(yes, lang) },
+            ctx,
+          );
+          state = result.state;
+        }
+        const start = result.effects.find((e) => e.kind === 'start_task');
+        if (start?.kind === 'start_task') {
+          const events: DialogueTaskEvent[] = [
+            { type: 'started', task: start.task, estimatedSeconds: 30 },
+            { type: 'step', task: start.task, done: 0, total: 1, remainingSeconds: 30 },
+            { type: 'completed', task: start.task, objects: [] },
+          ];
+          for (const event of events)
+            state = dialogueStep(state, { kind: 'task_event', event: { ...event, request: start.request } }, ctx).state;
+        }
+        n++;
+      }
+    }
+    return n;
   }
 
   /** The feedback button (§8.1, Fig. 92). */
@@ -440,4 +497,39 @@ export class DialogueSessions {
 /** Objects the robots handled, in order: the last one is what "it" means next (§5.2.5). */
 function handledObjects(plan: Plan | undefined): string[] {
   return (plan?.steps ?? []).flatMap((s) => (typeof s.inputs['object'] === 'string' ? [s.inputs['object']] : []));
+}
+
+/**
+ * A task's sentence with each `{parameter}` filled with the display name of the first instance,
+ * location or value that fits it (objects distinct); undefined when a parameter has none.
+ */
+function fillSentence(
+  kb: KnowledgeBase,
+  template: string,
+  parameters: readonly Parameter[],
+  lang: string,
+): string | undefined {
+  const used = new Set<string>();
+  let text = template;
+  for (const p of parameters) {
+    if (!text.includes(`{${p.name}}`)) continue;
+    let word: string | undefined;
+    if (p.type === 'object') {
+      const fit = [...kb.getInstances()].find(
+        (i) =>
+          !used.has(i.id) && !kb.getLocation(i.id) && !kb.getRobot(i.id) && p.concepts.every((c) => kb.isA(i.id, c)),
+      );
+      if (fit) {
+        used.add(fit.id);
+        word = displayName(fit, lang);
+      }
+    } else if (p.type === 'location') {
+      const [l] = kb.getLocations();
+      word = l ? displayName(l, lang) : undefined;
+    } else if (p.type === 'enum') word = p.values?.[0];
+    else if (p.type === 'number') word = '1';
+    if (word === undefined) return undefined;
+    text = text.replaceAll(`{${p.name}}`, word);
+  }
+  return text;
 }
