@@ -152,11 +152,20 @@ export class CostBound {
   readonly #mine: number[][];
   /** Per action (index in segment order), its seconds once assigned, 0 before. */
   readonly #seconds: Float64Array;
-  readonly #offsets: number[];
+  readonly #offsets: readonly number[];
   /** Execution position of each action, and the action at each position. */
   readonly #position: Int32Array;
   readonly #scratch: Float64Array;
+  /** A robot's positions in execution order, for #forcedGaps (no allocation per push). */
+  readonly #sorted: Int32Array;
+  /** What each push changed, by depth; the records are reused (a search pushes thousands of times). */
   readonly #undo: { robot: number; segment: number; pos: Place; busy: number; gaps: number; total: number }[] = [];
+  #depth = 0;
+  /** Where the segment being pushed starts in segment order, for #record. */
+  #base = 0;
+  readonly #record = (k: number, s: number): void => {
+    this.#seconds[this.#base + k] = s;
+  };
   #total = 0;
 
   constructor(
@@ -172,18 +181,15 @@ export class CostBound {
     this.#gaps = new Float64Array(robots.length);
     this.#uses = new Int32Array(robots.length);
     this.#mine = robots.map(() => []);
-    let n = 0;
-    this.#offsets = segments.map((s) => {
-      const o = n;
-      n += s.length;
-      return o;
-    });
-    this.#seconds = new Float64Array(n);
-    this.#position = new Int32Array(n);
-    order.order.forEach((action, p) => {
-      this.#position[action] = p;
-    });
-    this.#scratch = new Float64Array(n);
+    const { offsets, position } = layoutOf(segments, order);
+    const n = position.length;
+    this.#offsets = offsets;
+    this.#position = position;
+    // One allocation for the per-action numbers (a bound is made per variant searched).
+    const numbers = new Float64Array(2 * n);
+    this.#seconds = numbers.subarray(0, n);
+    this.#scratch = numbers.subarray(n);
+    this.#sorted = new Int32Array(n);
   }
 
   total(): number {
@@ -198,16 +204,26 @@ export class CostBound {
   /** Robot `i` takes segment `j`, whose places are as `place` says at this depth (durations from `times`, default the bound's). */
   push(i: number, j: number, place: (term: string) => Place, times: ActionTimes = this.times): void {
     const r = this.robots[i]!;
-    this.#undo.push({
-      robot: i,
-      segment: j,
-      pos: this.#pos[i],
-      busy: this.#busy[i]!,
-      gaps: this.#gaps[i]!,
-      total: this.#total,
-    });
+    const u = this.#undo[this.#depth];
+    if (u) {
+      u.robot = i;
+      u.segment = j;
+      u.pos = this.#pos[i];
+      u.busy = this.#busy[i]!;
+      u.gaps = this.#gaps[i]!;
+      u.total = this.#total;
+    } else
+      this.#undo.push({
+        robot: i,
+        segment: j,
+        pos: this.#pos[i],
+        busy: this.#busy[i]!,
+        gaps: this.#gaps[i]!,
+        total: this.#total,
+      });
+    this.#depth++;
     const base = this.#offsets[j]!;
-    const seconds = this.#seconds;
+    this.#base = base;
     const walk = walkSegment(
       r,
       this.segments[j]!,
@@ -216,7 +232,7 @@ export class CostBound {
       times,
       this.floor,
       this.overheadS,
-      (k, s) => (seconds[base + k] = s),
+      this.#record,
     );
     const mine = this.#mine[i]!;
     for (let k = 0; k < this.segments[j]!.length; k++) mine.push(this.#position[base + k]!);
@@ -230,8 +246,8 @@ export class CostBound {
   }
 
   pop(): void {
-    const u = this.#undo.pop();
-    if (!u) return;
+    if (this.#depth === 0) return;
+    const u = this.#undo[--this.#depth]!;
     const n = this.segments[u.segment]!.length;
     this.#mine[u.robot]!.length -= n;
     this.#seconds.fill(0, this.#offsets[u.segment]!, this.#offsets[u.segment]! + n);
@@ -248,11 +264,22 @@ export class CostBound {
    * known so far; actions nobody has yet count 0).
    */
   #forcedGaps(positions: readonly number[]): number {
-    const sorted = [...positions].sort((a, b) => a - b);
+    // Sorted by insertion: a robot has a handful of actions, and each segment's come in order.
+    const sorted = this.#sorted;
+    const m = positions.length;
+    for (let k = 0; k < m; k++) {
+      const x = positions[k]!;
+      let q = k;
+      while (q > 0 && sorted[q - 1]! > x) {
+        sorted[q] = sorted[q - 1]!;
+        q--;
+      }
+      sorted[q] = x;
+    }
     const { order, waitsFor } = this.order;
     const reach = this.#scratch;
     let gaps = 0;
-    for (let k = 1; k < sorted.length; k++) {
+    for (let k = 1; k < m; k++) {
       const from = sorted[k - 1]!;
       const to = sorted[k]!;
       if (to === from + 1) continue;
@@ -277,6 +304,37 @@ export class CostBound {
     }
     return gaps;
   }
+}
+
+const layouts = new WeakMap<
+  readonly (readonly PlannedAction[])[],
+  { readonly offsets: readonly number[]; readonly position: Int32Array }
+>();
+/**
+ * Where each segment's actions start in segment order, and each action's execution position: the
+ * variant's alone, so kept per variant's segment list (the search makes a bound per variant, and
+ * the runners-up one per exchanged robot).
+ */
+function layoutOf(
+  segments: readonly (readonly PlannedAction[])[],
+  order: ExecutionOrder,
+): { readonly offsets: readonly number[]; readonly position: Int32Array } {
+  let l = layouts.get(segments);
+  if (!l) {
+    let n = 0;
+    const offsets = segments.map((s) => {
+      const o = n;
+      n += s.length;
+      return o;
+    });
+    const position = new Int32Array(n);
+    order.order.forEach((action, p) => {
+      position[action] = p;
+    });
+    l = { offsets, position };
+    layouts.set(segments, l);
+  }
+  return l;
 }
 
 /** One step of the worker's on a path, with what it costs (the worker as a participant of the plan). */

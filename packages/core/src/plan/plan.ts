@@ -26,6 +26,7 @@ import {
 import type { FeasibilityOracle } from './feasibility.ts';
 import { floorOf } from './floor.ts';
 import {
+  asksTheWorker,
   orderOf,
   searchAssignments,
   type Candidate,
@@ -278,7 +279,7 @@ export async function planTask(
   // that a plan without them can say what asking them would have cost, even if the search cut it.
   const ways: WorkerWays = {};
   for (const v of sim.variants) {
-    if (v.visits.some((x) => x.workerStep)) {
+    if (asksTheWorker(v)) {
       const w = workerCost(ctx.kb, config, v.visits).total;
       if (!ways.asking || w < ways.asking.cost) ways.asking = { variant: v, cost: w };
     } else ways.without = true;

@@ -210,10 +210,7 @@ export async function searchAssignments(
   // it: it adds to every bound of the variant exactly as to the cost, so the bounds stay admissible.
   const workerOf = new Map<VariantPlan, number>();
   for (const vp of plans)
-    workerOf.set(
-      vp,
-      vp.variant.visits.some((x) => x.workerStep) ? workerCost(input.kb, config, vp.variant.visits).total : 0,
-    );
+    workerOf.set(vp, asksTheWorker(vp.variant) ? workerCost(input.kb, config, vp.variant.visits).total : 0);
   const boundOf = (vp: VariantPlan) => vp.lowerBound + workerOf.get(vp)!;
 
   // ── 4. the search: cheapest bound first; the first bound above the best ends it ──
@@ -623,6 +620,17 @@ function signature(c: Candidate): string {
   return `${[...new Set(c.assignment)].sort().join(',')}|${bindingKey(c.binding)}|${asks}`;
 }
 
+const askers = new WeakMap<ExecutionVariant, boolean>();
+/** Whether the variant's path has a worker step (kept per variant: every plan of the call asks it). */
+export function asksTheWorker(v: ExecutionVariant): boolean {
+  let a = askers.get(v);
+  if (a === undefined) {
+    a = v.visits.some((x) => x.workerStep);
+    askers.set(v, a);
+  }
+  return a;
+}
+
 const segmentActions = new WeakMap<ExecutionVariant, readonly (readonly PlannedAction[])[]>();
 function actionsOf(v: ExecutionVariant): readonly (readonly PlannedAction[])[] {
   let a = segmentActions.get(v);
@@ -689,9 +697,14 @@ function emptiedByExclusion(
   if (excluded.size === 0) return false;
   for (const [v, d] of domains) {
     const ex = excluded.get(v);
-    if (ex && [...d].every((l) => ex.has(l))) return true;
+    if (ex && everyIn(d, ex)) return true;
   }
   return false;
+}
+
+function everyIn<T>(d: ReadonlySet<T>, ex: ReadonlySet<T>): boolean {
+  for (const l of d) if (!ex.has(l)) return false;
+  return true;
 }
 
 /** A variable's place: the location once its domain has narrowed to one, else the set it may take. */
