@@ -4,8 +4,11 @@
 // /api/dialogue/:session/utterance to the first VDA 5050 `order` on the wire. A worker's session
 // on the MRK4.0 scenario: fetching parts, inspections, shipping, gluing — each request waits for
 // the previous task to end, as a worker would. Every request counts, the first of each task (its
-// simulation and search analysed for the first time) included. Reference in the same run: the
-// same server's HTTP round trip for GET /api/health.
+// simulation and search analysed for the first time) included. References in the same run, taken
+// before the session (so that the bench's own HTTP and MQTT clients are past their first use when
+// it times the worker): the same server's HTTP round trip for GET /api/health, and a raw MQTT
+// round trip through the same broker (publish, and receive it back, on the listening client).
+// `LATENCY_TRACE=1` prints each utterance's time and the server's spans for it (TRACE lines).
 import { spawn, type ChildProcess } from 'node:child_process';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -121,12 +124,31 @@ const suite: BenchSuite = {
             .length === 7 || undefined,
         'seven robots online',
       );
+      const health: number[] = [];
+      for (let k = 0; k < 50; k++) {
+        const t0 = performance.now();
+        await (await fetch(`${server.url}/api/health`)).json();
+        health.push(performance.now() - t0);
+      }
+      // The fleet manager's login may use skillflow/v1/#; nobody else listens on this topic.
+      const ping = `skillflow/v1/bench/${process.pid}/ping`;
+      let pong: (() => void) | undefined;
       let firstOrder: ((at: number) => void) | undefined;
-      wire.on('message', () => {
+      wire.on('message', (topic) => {
+        if (topic === ping) return void pong?.();
         const f = firstOrder;
         firstOrder = undefined;
         f?.(performance.now());
       });
+      await wire.subscribeAsync(ping);
+      const mqttTrip: number[] = [];
+      for (let k = 0; k < 50; k++) {
+        const back = new Promise<void>((r) => (pong = r));
+        const t0 = performance.now();
+        await wire.publishAsync(ping, JSON.stringify({ k, at: Date.now() }));
+        await back;
+        mqttTrip.push(performance.now() - t0);
+      }
       await wire.subscribeAsync('uagv/v2/+/+/order');
       const latencies: number[] = [];
       let failed = 0;
@@ -149,15 +171,14 @@ const suite: BenchSuite = {
         }, `'${text}' to end`);
         if (end !== 'done') failed++;
       }
-      const health: number[] = [];
-      for (let k = 0; k < 50; k++) {
-        const t0 = performance.now();
-        await (await fetch(`${server.url}/api/health`)).json();
-        health.push(performance.now() - t0);
-      }
       const ref = percentile(health, 50);
       return [
         { name: `HTTP round trip GET /api/health p50 (n=${health.length})`, value: ref, unit: 'ms' },
+        {
+          name: `raw MQTT round trip through the broker p50 (n=${mqttTrip.length})`,
+          value: percentile(mqttTrip, 50),
+          unit: 'ms',
+        },
         {
           name: `utterance → first command p50 (n=${latencies.length}, ${failed} tasks not done)`,
           value: percentile(latencies, 50),
