@@ -224,7 +224,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     gateway,
     emit: (e) => {
       events.publish(e);
-      dialogue.hear(e);
+      dialogue.hearSoon(e);
       // Transfer of control also goes out over MQTT, for software that is not on the WebSocket.
       if (e.type === 'transfer_of_control')
         gateway.announceBlocked(e.task, { reason: e.reason, step: e.step, options: e.options });

@@ -127,6 +127,10 @@ export class DialogueSessions {
   readonly #records = new Map<string, UtteranceRecord>();
   #executor: Executor | undefined;
   #seq = 0;
+  /** Executor events given to `hearSoon` and not heard yet, in order. */
+  readonly #unheard: ExecutionEvent[] = [];
+  #hearing: ReturnType<typeof setImmediate> | undefined;
+  #catching = false;
 
   constructor(options: DialogueSessionsOptions) {
     this.#o = options;
@@ -178,6 +182,7 @@ export class DialogueSessions {
     const parse = await this.#o.nlu.parse(text, lang);
     trace?.mark('parsed');
     // Read the state only now: task events may have changed it while the engine parsed.
+    this.#catchUp();
     const s = this.#session(ref, lang);
     const id = keyOf(ref);
     const input: DialogueInput = dialogueExpectsAnswer(s.state)
@@ -248,6 +253,7 @@ export class DialogueSessions {
     ref: SessionRef,
     correct: boolean,
   ): { replies: readonly SpeechReply[]; phase: DialogueState['phase'] } | undefined {
+    this.#catchUp();
     const s = this.#sessions.get(keyOf(ref));
     if (!s) return undefined;
     const { replies } = this.#step(keyOf(ref), s, { kind: 'feedback', correct });
@@ -256,6 +262,7 @@ export class DialogueSessions {
 
   /** Learning from use (ch. 8): what was said, how it was understood and how it ended. */
   records(onlyProblems = false): UtteranceRecord[] {
+    this.#catchUp();
     return [...this.#records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
   }
 
@@ -263,6 +270,7 @@ export class DialogueSessions {
     ref: SessionRef,
     after = 0,
   ): { entries: TranscriptEntry[]; last: number; phase: DialogueState['phase'] } | undefined {
+    this.#catchUp();
     const s = this.#sessions.get(keyOf(ref));
     if (!s) return undefined;
     return {
@@ -274,6 +282,7 @@ export class DialogueSessions {
 
   /** A voice tab listening for speech between its turns; returns the unsubscribe. */
   listen(ref: SessionRef, lang: string | undefined, listener: (push: SpeechPush) => void): () => void {
+    this.#catchUp();
     const s = this.#session(ref, lang);
     s.listeners.add(listener);
     return () => s.listeners.delete(listener);
@@ -284,6 +293,38 @@ export class DialogueSessions {
    * steps of runs no voice session started go to the sessions at the step's workplace.
    */
   hear(e: ExecutionEvent): void {
+    this.#catchUp();
+    this.#hearNow(e);
+  }
+
+  /**
+   * `hear`, once the event loop is free — in order, and before anything reads or changes the
+   * sessions (a turn, a transcript, a listener). The server's executor reports here: what the
+   * worker hears about a run (the dialogue's step for each event) must not hold up the run's
+   * first orders, which go out in the same stretch of work as the plan's events.
+   */
+  hearSoon(e: ExecutionEvent): void {
+    this.#unheard.push(e);
+    if (!this.#catching) this.#hearing ??= setImmediate(() => this.#catchUp());
+  }
+
+  /** Hears what `hearSoon` was given, in order (events given meanwhile included). */
+  #catchUp(): void {
+    if (this.#hearing !== undefined) {
+      clearImmediate(this.#hearing);
+      this.#hearing = undefined;
+    }
+    // A listener that reads the sessions while they hear must not hear later events first.
+    if (this.#catching) return;
+    this.#catching = true;
+    try {
+      for (let e = this.#unheard.shift(); e !== undefined; e = this.#unheard.shift()) this.#hearNow(e);
+    } finally {
+      this.#catching = false;
+    }
+  }
+
+  #hearNow(e: ExecutionEvent): void {
     // Called from inside the executor: whatever goes wrong here must not stop a run.
     try {
       this.#hear(e);

@@ -97,6 +97,32 @@ describe('worker steps through the dialogue sessions', () => {
     expect(heard).toHaveLength(1);
   });
 
+  it('events heard soon (as the server reports them) are said after the stretch of work, in order, and before the next turn reads the session', async () => {
+    fresh();
+    const heard = tab('bank-1', 'de');
+    await sessions.turn({ user: null, session: 'bank-1' }, 'bring mir Kugel 3', 'de');
+    sessions.hearSoon(waiting('run-1', 'arrived#1', 'The Ball 3 is on the workbench.'));
+    // Not yet: the run's first orders go out in this stretch.
+    expect(heard).toEqual([]);
+    await new Promise((r) => setImmediate(r));
+    expect(heard.flatMap((p) => p.replies.map((r) => r.text))).toEqual([
+      'Kugel 3 liegt auf der Werkbank. Sagen Sie „fertig“, wenn Sie so weit sind.',
+    ]);
+    // The step ends and another begins; the worker's "fertig" comes before the loop is free:
+    // the turn hears both first, so the answer goes to the step that waits now.
+    sessions.hearSoon({ ...(waiting('run-1', 'arrived#1', '') as object), state: 'done' } as unknown as ExecutionEvent);
+    sessions.hearSoon(waiting('run-1', 'arrived#2', 'The Ball 3 is on the workbench.'));
+    const done = await sessions.turn({ user: null, session: 'bank-1' }, 'fertig', 'de');
+    expect(done.replies.map((r) => r.text)).toEqual(['Danke, ich mache weiter.']);
+    expect(calls.done).toEqual([{ run: 'run-1', step: 'arrived#2' }]);
+    // Said in the order the executor reported: the first step done, then the second one.
+    expect(heard.map((p) => p.replies.map((r) => r.text))).toEqual([
+      ['Kugel 3 liegt auf der Werkbank. Sagen Sie „fertig“, wenn Sie so weit sind.'],
+      ['Danke, ich mache weiter.'],
+      ['Kugel 3 liegt auf der Werkbank. Sagen Sie „fertig“, wenn Sie so weit sind.'],
+    ]);
+  });
+
   it('a step nobody confirms in time is said to wait for a decision (transfer of control)', async () => {
     fresh();
     const heard = tab('bank-2', 'en');
