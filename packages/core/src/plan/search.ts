@@ -186,10 +186,6 @@ export async function searchAssignments(
   const ranked: Candidate[] = [];
   const infeasible: InfeasibleCandidate[] = [];
   const best = () => (ranked.length ? ranked[0]!.cost : Infinity);
-  const refuse = (entry: () => InfeasibleCandidate) => {
-    stats.infeasible++;
-    if (infeasible.length < config.maxInfeasibleListed) infeasible.push(entry());
-  };
   const variantList = Array.isArray(input.variants)
     ? (input.variants as readonly ExecutionVariant[])
     : [...input.variants];
@@ -303,14 +299,18 @@ export async function searchAssignments(
         const next = narrow(domains, o, p.vars);
         if (next === 'skills') continue;
         if (next === 'refused') {
-          if (!fixed)
-            refuse(() => ({
-              variant: variant.index,
-              assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id],
-              binding: singletons(domains),
-              cost: bound.total() + vp.minRest[j]! + worker,
-              reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book),
-            }));
+          if (!fixed) {
+            stats.infeasible++;
+            // Described while the list has room (a search meets thousands).
+            if (infeasible.length < config.maxInfeasibleListed)
+              infeasible.push({
+                variant: variant.index,
+                assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id],
+                binding: singletons(domains),
+                cost: bound.total() + vp.minRest[j]! + worker,
+                reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book),
+              });
+          }
           continue;
         }
         if (emptiedByExclusion(next, excluded)) continue;
@@ -680,8 +680,8 @@ function narrow(
     const d = domains.get(v)!;
     const allowed = o.allowed.get(v)!;
     if (d === allowed) continue;
+    if (!meets(d, allowed)) return meets(d, o.skill.get(v)!) ? 'refused' : 'skills';
     const next = intersect(d, allowed);
-    if (next.size === 0) return intersect(d, o.skill.get(v)!).size === 0 ? 'skills' : 'refused';
     if (next.size !== d.size) {
       out ??= new Map(domains);
       out.set(v, next);
@@ -720,6 +720,13 @@ function singletons(domains: LocationDomains): Map<LocationVariable, string> {
 
 function placesOf(term: string, domains: LocationDomains): Iterable<string> {
   return isLocationVariable(term) ? (domains.get(term) ?? []) : [term];
+}
+
+/** Whether two sets have an element in common. */
+function meets<T>(a: ReadonlySet<T>, b: ReadonlySet<T>): boolean {
+  if (a.size > b.size) [a, b] = [b, a];
+  for (const x of a) if (b.has(x)) return true;
+  return false;
 }
 
 function intersect<T>(a: ReadonlySet<T>, b: ReadonlySet<T>): ReadonlySet<T> {
