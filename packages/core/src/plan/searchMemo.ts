@@ -55,7 +55,9 @@ export class FleetMemo {
   readonly #skill = new WeakMap<RobotSegment, Map<string, readonly SkillOption[]>>();
   readonly #keys = new WeakMap<RobotSegment, string>();
   readonly #vars = new WeakMap<RobotSegment, readonly LocationVariable[]>();
-  readonly #union = new Map<string, { any: boolean; union: Map<LocationVariable, Set<LocationId>> }>();
+  /** By requirement (as text), then by the domains of its variables (as text): two short keys, not one long one. */
+  readonly #union = new Map<string, Map<string, { any: boolean; union: Map<LocationVariable, Set<LocationId>> }>>();
+  #unions = 0;
 
   constructor(fleet: readonly FleetRobot[]) {
     this.#fleet = fleet;
@@ -200,9 +202,14 @@ export class FleetMemo {
     domains: LocationDomains,
   ): { any: boolean; union: Map<LocationVariable, Set<LocationId>> } {
     const { key: rk, vars } = requirementKey(rr);
-    let key = rk;
+    let key = '';
     for (const x of vars) key += `|${x}=${domains.has(x) ? domainKey(domains.get(x)) : '*'}`;
-    let u = this.#union.get(key);
+    let byDomains = this.#union.get(rk);
+    if (!byDomains) {
+      byDomains = new Map();
+      this.#union.set(rk, byDomains);
+    }
+    let u = byDomains.get(key);
     if (!u) {
       const union = new Map<LocationVariable, Set<LocationId>>();
       let any = false;
@@ -216,9 +223,12 @@ export class FleetMemo {
           union.set(x, set);
         }
       }
-      if (this.#union.size > 50_000) this.#union.clear();
+      if (++this.#unions > 50_000) {
+        this.#union.clear();
+        this.#unions = 0;
+      }
       u = { any, union };
-      this.#union.set(key, u);
+      byDomains.set(key, u);
     }
     return u;
   }
