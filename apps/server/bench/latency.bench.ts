@@ -48,6 +48,25 @@ const SESSION = [
   'check the EdelGold B-',
 ];
 
+/** The server's TRACE lines (LATENCY_TRACE=1), one per utterance. */
+const traced: string[] = [];
+
+/** Per span of the TRACE lines, the median of its milliseconds since the span before (what each step costs). */
+function spanMedians(lines: readonly string[]): string {
+  const gaps = new Map<string, number[]>();
+  for (const line of lines) {
+    let before = 0;
+    for (const m of line.matchAll(/(\w+)=([\d.]+)/g)) {
+      const at = Number(m[2]);
+      const list = gaps.get(m[1]!) ?? [];
+      list.push(at - before);
+      gaps.set(m[1]!, list);
+      before = at;
+    }
+  }
+  return [...gaps].map(([span, g]) => `${span} +${percentile(g, 50).toFixed(1)}`).join('  ');
+}
+
 function serve(data: string): Promise<{ url: string; broker: string; child: ChildProcess; stop(): Promise<void> }> {
   return new Promise((resolve, reject) => {
     const child = spawn(
@@ -63,14 +82,13 @@ function serve(data: string): Promise<{ url: string; broker: string; child: Chil
     }, 60_000);
     child.stderr!.on('data', (d) => {
       err += d;
-      if (process.env['LATENCY_TRACE'])
-        process.stdout.write(
-          String(d)
-            .split('\n')
-            .filter((l) => l.startsWith('TRACE'))
-            .map((l) => `      ${l}\n`)
-            .join(''),
-        );
+      if (process.env['LATENCY_TRACE']) {
+        const lines = String(d)
+          .split('\n')
+          .filter((l) => l.startsWith('TRACE'));
+        traced.push(...lines);
+        process.stdout.write(lines.map((l) => `      ${l}\n`).join(''));
+      }
     });
     child.stdout!.on('data', (d) => {
       out += d;
@@ -171,6 +189,7 @@ const suite: BenchSuite = {
         }, `'${text}' to end`);
         if (end !== 'done') failed++;
       }
+      if (traced.length) console.log(`    server spans, median ms after the span before: ${spanMedians(traced)}`);
       const ref = percentile(health, 50);
       return [
         { name: `HTTP round trip GET /api/health p50 (n=${health.length})`, value: ref, unit: 'ms' },
