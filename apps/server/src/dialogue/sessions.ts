@@ -191,6 +191,7 @@ export class DialogueSessions {
     this.#note(s, { from: 'worker', text, lang: s.state.lang });
     const { replies, started } = this.#step(id, s, input);
     trace?.mark('turn');
+    trace?.release();
     return { replies, phase: s.state.phase, started, parse, seq: this.#seq };
   }
 

@@ -12,6 +12,8 @@ export interface LatencyTrace {
   mark(span: string): void;
   /** Prints the trace (once) and closes it. */
   end(span: string): void;
+  /** The turn is over: runs started from now on are not this turn's (a turn that started none is never printed). */
+  release(): void;
 }
 
 class Trace implements LatencyTrace {
@@ -28,6 +30,9 @@ class Trace implements LatencyTrace {
     this.#ended = true;
     if (open === this) open = undefined;
     process.stderr.write(`TRACE ${this.#spans.join(' ')}  [${this.label.slice(0, 60)}]\n`);
+  }
+  release(): void {
+    if (open === this) open = undefined;
   }
 }
 
