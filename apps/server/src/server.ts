@@ -224,7 +224,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     gateway,
     emit: (e) => {
       events.publish(e);
-      dialogue.hear(e);
+      dialogue.hearSoon(e);
       // Transfer of control also goes out over MQTT, for software that is not on the WebSocket.
       if (e.type === 'transfer_of_control')
         gateway.announceBlocked(e.task, { reason: e.reason, step: e.step, options: e.options });
@@ -392,9 +392,11 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const restoring = setTimeout(() => executor.restore(previous), 1000);
   // The first plan of each task should not pay for compiling and analysing it (warmup.ts).
   let closing = false;
-  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing).catch((e: Error) =>
-    log(`planner warm-up: ${e.message}`),
-  );
+  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing)
+    .catch((e: Error) => log(`planner warm-up: ${e.message}`))
+    // … and the dialogue's (DialogueSessions.warmUp).
+    .then(() => dialogue.warmUp(() => closing))
+    .catch((e: Error) => log(`dialogue warm-up: ${e.message}`));
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {

@@ -9,6 +9,8 @@
 import {
   dialogueExpectsAnswer,
   dialogueStep,
+  displayName,
+  entryOf,
   initialDialogueState,
   type DialogueContext,
   type DialogueEffect,
@@ -18,6 +20,7 @@ import {
   type DialogueTaskEvent,
   type KnowledgeBase,
   type NluParse,
+  type Parameter,
   type Plan,
   type SpeechReply,
   type TaskCall,
@@ -27,6 +30,7 @@ import {
 import type { Executor } from '../execution/executor.ts';
 import type { ExecutionEvent, TaskRun } from '../execution/run.ts';
 import type { NluEngine } from '../nlu/engine.ts';
+import { beginTrace } from '../execution/latencyTrace.ts';
 
 /** One line of a session's transcript: what the worker said, or what the system said and why. */
 export interface TranscriptEntry {
@@ -123,6 +127,10 @@ export class DialogueSessions {
   readonly #records = new Map<string, UtteranceRecord>();
   #executor: Executor | undefined;
   #seq = 0;
+  /** Executor events given to `hearSoon` and not heard yet, in order. */
+  readonly #unheard: ExecutionEvent[] = [];
+  #hearing: ReturnType<typeof setImmediate> | undefined;
+  #catching = false;
 
   constructor(options: DialogueSessionsOptions) {
     this.#o = options;
@@ -170,8 +178,11 @@ export class DialogueSessions {
 
   /** One turn: the NLU's analysis, the dialogue's step, its effects. */
   async turn(ref: SessionRef, text: string, lang: string): Promise<TurnResult> {
+    const trace = beginTrace(text);
     const parse = await this.#o.nlu.parse(text, lang);
+    trace?.mark('parsed');
     // Read the state only now: task events may have changed it while the engine parsed.
+    this.#catchUp();
     const s = this.#session(ref, lang);
     const id = keyOf(ref);
     const input: DialogueInput = dialogueExpectsAnswer(s.state)
@@ -179,7 +190,63 @@ export class DialogueSessions {
       : { kind: 'utterance', text, lang, parse };
     this.#note(s, { from: 'worker', text, lang: s.state.lang });
     const { replies, started } = this.#step(id, s, input);
+    trace?.mark('turn');
+    trace?.release();
     return { replies, phase: s.state.phase, started, parse, seq: this.#seq };
+  }
+
+  /**
+   * Runs the dialogue once per callable task and language — the task's first sentence with the
+   * first arguments that fit, through the NLU engine, then the start and the end of the run — on
+   * a state of its own that is dropped afterwards: no session is kept, no run is started. The
+   * first time the dialogue handles a request costs several times what it costs afterwards (the
+   * runtime compiles its code), and the first worker after a start should not pay for that, as
+   * `warmUpPlanner` does for the planner.
+   * @returns how many sentences it went through
+   */
+  async warmUp(stopped: () => boolean = () => false): Promise<number> {
+    const kb = this.#o.kb;
+    let n = 0;
+    for (const task of this.#o.library.tasks()) {
+      const entry = entryOf(task);
+      if (!entry?.callable) continue;
+      for (const [lang, sentences] of Object.entries(entry.sentences)) {
+        const template = sentences[0];
+        if (template === undefined) continue;
+        const text = fillSentence(kb, template, entry.parameters, lang);
+        if (text === undefined) continue;
+        // One sentence per turn of the event loop: a request that arrives meanwhile waits for one at most.
+        await new Promise((r) => setImmediate(r));
+        if (stopped()) return n;
+        const parse = await this.#o.nlu.parse(text, lang);
+        const ctx = this.#ctx();
+        let state = initialDialogueState(lang.startsWith('de') ? 'de' : 'en');
+        let result = dialogueStep(state, { kind: 'utterance', text, lang, parse }, ctx);
+        state = result.state;
+        // Asked back ("Shall I …?"): yes.
+        if (dialogueExpectsAnswer(state) && !result.effects.some((e) => e.kind === 'start_task')) {
+          const yes = lang.startsWith('de') ? 'ja' : 'yes';
+          result = dialogueStep(
+            state,
+            { kind: 'answer', text: yes, lang, parse: await this.#o.nlu.parse(yes, lang) },
+            ctx,
+          );
+          state = result.state;
+        }
+        const start = result.effects.find((e) => e.kind === 'start_task');
+        if (start?.kind === 'start_task') {
+          const events: DialogueTaskEvent[] = [
+            { type: 'started', task: start.task, estimatedSeconds: 30 },
+            { type: 'step', task: start.task, done: 0, total: 1, remainingSeconds: 30 },
+            { type: 'completed', task: start.task, objects: [] },
+          ];
+          for (const event of events)
+            state = dialogueStep(state, { kind: 'task_event', event: { ...event, request: start.request } }, ctx).state;
+        }
+        n++;
+      }
+    }
+    return n;
   }
 
   /** The feedback button (§8.1, Fig. 92). */
@@ -187,6 +254,7 @@ export class DialogueSessions {
     ref: SessionRef,
     correct: boolean,
   ): { replies: readonly SpeechReply[]; phase: DialogueState['phase'] } | undefined {
+    this.#catchUp();
     const s = this.#sessions.get(keyOf(ref));
     if (!s) return undefined;
     const { replies } = this.#step(keyOf(ref), s, { kind: 'feedback', correct });
@@ -195,6 +263,7 @@ export class DialogueSessions {
 
   /** Learning from use (ch. 8): what was said, how it was understood and how it ended. */
   records(onlyProblems = false): UtteranceRecord[] {
+    this.#catchUp();
     return [...this.#records.values()].filter((r) => !onlyProblems || r.outcome !== 'started' || r.feedback === false);
   }
 
@@ -202,6 +271,7 @@ export class DialogueSessions {
     ref: SessionRef,
     after = 0,
   ): { entries: TranscriptEntry[]; last: number; phase: DialogueState['phase'] } | undefined {
+    this.#catchUp();
     const s = this.#sessions.get(keyOf(ref));
     if (!s) return undefined;
     return {
@@ -213,6 +283,7 @@ export class DialogueSessions {
 
   /** A voice tab listening for speech between its turns; returns the unsubscribe. */
   listen(ref: SessionRef, lang: string | undefined, listener: (push: SpeechPush) => void): () => void {
+    this.#catchUp();
     const s = this.#session(ref, lang);
     s.listeners.add(listener);
     return () => s.listeners.delete(listener);
@@ -223,6 +294,38 @@ export class DialogueSessions {
    * steps of runs no voice session started go to the sessions at the step's workplace.
    */
   hear(e: ExecutionEvent): void {
+    this.#catchUp();
+    this.#hearNow(e);
+  }
+
+  /**
+   * `hear`, once the event loop is free — in order, and before anything reads or changes the
+   * sessions (a turn, a transcript, a listener). The server's executor reports here: what the
+   * worker hears about a run (the dialogue's step for each event) must not hold up the run's
+   * first orders, which go out in the same stretch of work as the plan's events.
+   */
+  hearSoon(e: ExecutionEvent): void {
+    this.#unheard.push(e);
+    if (!this.#catching) this.#hearing ??= setImmediate(() => this.#catchUp());
+  }
+
+  /** Hears what `hearSoon` was given, in order (events given meanwhile included). */
+  #catchUp(): void {
+    if (this.#hearing !== undefined) {
+      clearImmediate(this.#hearing);
+      this.#hearing = undefined;
+    }
+    // A listener that reads the sessions while they hear must not hear later events first.
+    if (this.#catching) return;
+    this.#catching = true;
+    try {
+      for (let e = this.#unheard.shift(); e !== undefined; e = this.#unheard.shift()) this.#hearNow(e);
+    } finally {
+      this.#catching = false;
+    }
+  }
+
+  #hearNow(e: ExecutionEvent): void {
     // Called from inside the executor: whatever goes wrong here must not stop a run.
     try {
       this.#hear(e);
@@ -436,4 +539,39 @@ export class DialogueSessions {
 /** Objects the robots handled, in order: the last one is what "it" means next (§5.2.5). */
 function handledObjects(plan: Plan | undefined): string[] {
   return (plan?.steps ?? []).flatMap((s) => (typeof s.inputs['object'] === 'string' ? [s.inputs['object']] : []));
+}
+
+/**
+ * A task's sentence with each `{parameter}` filled with the display name of the first instance,
+ * location or value that fits it (objects distinct); undefined when a parameter has none.
+ */
+function fillSentence(
+  kb: KnowledgeBase,
+  template: string,
+  parameters: readonly Parameter[],
+  lang: string,
+): string | undefined {
+  const used = new Set<string>();
+  let text = template;
+  for (const p of parameters) {
+    if (!text.includes(`{${p.name}}`)) continue;
+    let word: string | undefined;
+    if (p.type === 'object') {
+      const fit = [...kb.getInstances()].find(
+        (i) =>
+          !used.has(i.id) && !kb.getLocation(i.id) && !kb.getRobot(i.id) && p.concepts.every((c) => kb.isA(i.id, c)),
+      );
+      if (fit) {
+        used.add(fit.id);
+        word = displayName(fit, lang);
+      }
+    } else if (p.type === 'location') {
+      const [l] = kb.getLocations();
+      word = l ? displayName(l, lang) : undefined;
+    } else if (p.type === 'enum') word = p.values?.[0];
+    else if (p.type === 'number') word = '1';
+    if (word === undefined) return undefined;
+    text = text.replaceAll(`{${p.name}}`, word);
+  }
+  return text;
 }

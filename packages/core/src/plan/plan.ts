@@ -26,6 +26,7 @@ import {
 import type { FeasibilityOracle } from './feasibility.ts';
 import { floorOf } from './floor.ts';
 import {
+  asksTheWorker,
   orderOf,
   searchAssignments,
   type Candidate,
@@ -194,6 +195,8 @@ export interface PlanningContext {
   readonly memo?: SearchMemo;
   /** Simulations kept across plans (exact: see SimulationCache); default one shared cache. */
   readonly cache?: SimulationCache;
+  /** Called as each phase ends (`simulated`, then the search's phases), for whoever times them (the core reads no clock). */
+  readonly trace?: (phase: string) => void;
 }
 
 const SHARED_MEMO = new SearchMemo();
@@ -211,6 +214,7 @@ export async function planTask(
 ): Promise<{ ok: true; plan: Plan } | { ok: false; issue: PlanIssue }> {
   const config = ctx.config ?? DEFAULT_PLANNER_CONFIG;
   const sim = (ctx.cache ?? SHARED_CACHE).simulate(ctx.library, ctx.kb, call, config.maxVariants, ctx.simulation);
+  ctx.trace?.('simulated');
   if (!sim.ok) {
     return {
       ok: false,
@@ -222,7 +226,16 @@ export async function planTask(
   // The robots' answers, a robot node's `robots` honoured whoever answers (AnswerBook).
   const answers = new AnswerBook(ctx.oracle, ctx.kb);
   const result = await searchAssignments(
-    { kb: ctx.kb, variants: sim.variants, fleet, oracle: ctx.oracle, config, answers, memo: ctx.memo ?? SHARED_MEMO },
+    {
+      kb: ctx.kb,
+      variants: sim.variants,
+      fleet,
+      oracle: ctx.oracle,
+      config,
+      answers,
+      memo: ctx.memo ?? SHARED_MEMO,
+      ...(ctx.trace ? { trace: ctx.trace } : {}),
+    },
     method,
   );
   if (sim.truncated) result.stats.truncated = true;
@@ -266,7 +279,7 @@ export async function planTask(
   // that a plan without them can say what asking them would have cost, even if the search cut it.
   const ways: WorkerWays = {};
   for (const v of sim.variants) {
-    if (v.visits.some((x) => x.workerStep)) {
+    if (asksTheWorker(v)) {
       const w = workerCost(ctx.kb, config, v.visits).total;
       if (!ways.asking || w < ways.asking.cost) ways.asking = { variant: v, cost: w };
     } else ways.without = true;

@@ -91,6 +91,8 @@ export interface SearchInput {
   readonly answers?: AnswerBook;
   /** What the search learnt about variants and segments that does not change with the answers (kept across calls). */
   readonly memo?: SearchMemo;
+  /** Called as each phase ends (`answered`, `prepared`, `searched`, `ranked`); see PlanningContext.trace. */
+  readonly trace?: (phase: string) => void;
 }
 
 /** A robot that can serve a segment at all, with where it can and what it costs at least. */
@@ -184,17 +186,14 @@ export async function searchAssignments(
   const ranked: Candidate[] = [];
   const infeasible: InfeasibleCandidate[] = [];
   const best = () => (ranked.length ? ranked[0]!.cost : Infinity);
-  const refuse = (entry: () => InfeasibleCandidate) => {
-    stats.infeasible++;
-    if (infeasible.length < config.maxInfeasibleListed) infeasible.push(entry());
-  };
   const variantList = Array.isArray(input.variants)
     ? (input.variants as readonly ExecutionVariant[])
     : [...input.variants];
   const times = answerTimes(book);
   const prepared = await preparedOnce(memo, variantList, fleetKey(fleet, config), book, () =>
-    prepare(variantList, fleet, config, book, memo, floor),
+    prepare(variantList, fleet, config, book, memo, floor, input.trace),
   );
+  input.trace?.('prepared');
   const { plans, classes } = prepared;
   for (const k of ['variants', 'variantsUnsatisfiable', 'robotsDropped', 'searchSpace'] as const)
     stats[k] = prepared.stats[k];
@@ -207,10 +206,7 @@ export async function searchAssignments(
   // it: it adds to every bound of the variant exactly as to the cost, so the bounds stay admissible.
   const workerOf = new Map<VariantPlan, number>();
   for (const vp of plans)
-    workerOf.set(
-      vp,
-      vp.variant.visits.some((x) => x.workerStep) ? workerCost(input.kb, config, vp.variant.visits).total : 0,
-    );
+    workerOf.set(vp, asksTheWorker(vp.variant) ? workerCost(input.kb, config, vp.variant.visits).total : 0);
   const boundOf = (vp: VariantPlan) => vp.lowerBound + workerOf.get(vp)!;
 
   // ── 4. the search: cheapest bound first; the first bound above the best ends it ──
@@ -303,14 +299,18 @@ export async function searchAssignments(
         const next = narrow(domains, o, p.vars);
         if (next === 'skills') continue;
         if (next === 'refused') {
-          if (!fixed)
-            refuse(() => ({
-              variant: variant.index,
-              assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id],
-              binding: singletons(domains),
-              cost: bound.total() + vp.minRest[j]! + worker,
-              reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book),
-            }));
+          if (!fixed) {
+            stats.infeasible++;
+            // Described while the list has room (a search meets thousands).
+            if (infeasible.length < config.maxInfeasibleListed)
+              infeasible.push({
+                variant: variant.index,
+                assignment: [...Array.from(chosen.subarray(0, j), (i) => fleet[i]!.id), fleet[o.i]!.id],
+                binding: singletons(domains),
+                cost: bound.total() + vp.minRest[j]! + worker,
+                reasons: refusalsAt(segs[j]!, fleet[o.i]!.id, domains, o, book),
+              });
+          }
           continue;
         }
         if (emptiedByExclusion(next, excluded)) continue;
@@ -333,6 +333,7 @@ export async function searchAssignments(
     }
     searchVariant(vp, bounded);
   }
+  input.trace?.('searched');
   // Runners-up: exhaustive search met them all; branch-and-bound prices the plan with one
   // segment's robot exchanged for each other robot that could serve it (what a planner asks:
   // "why not the MiR for the transport?"), besides the candidates it met on its way.
@@ -364,6 +365,7 @@ export async function searchAssignments(
       }
     }
   }
+  input.trace?.('ranked');
   return { ranked, infeasible, stats };
 }
 
@@ -420,6 +422,7 @@ async function prepare(
   book: AnswerBook,
   memo: FleetMemo,
   floor: Floor,
+  trace?: (phase: string) => void,
 ): Promise<Prepared> {
   const stats = { variants: 0, variantsUnsatisfiable: 0, robotsDropped: 0, searchSpace: 0, truncated: false };
   const refusals = { count: 0, listed: [] as InfeasibleCandidate[] };
@@ -461,7 +464,9 @@ async function prepare(
               questions.push({ robot: fleet[o.i]!.id, action: a, location });
       });
     }
+    trace?.('asked');
     await book.prefetch(questions);
+    trace?.('answered');
   }
   const times = answerTimes(book);
   const classes = interchangeable(fleet, book, variants);
@@ -615,6 +620,17 @@ function signature(c: Candidate): string {
   return `${[...new Set(c.assignment)].sort().join(',')}|${bindingKey(c.binding)}|${asks}`;
 }
 
+const askers = new WeakMap<ExecutionVariant, boolean>();
+/** Whether the variant's path has a worker step (kept per variant: every plan of the call asks it). */
+export function asksTheWorker(v: ExecutionVariant): boolean {
+  let a = askers.get(v);
+  if (a === undefined) {
+    a = v.visits.some((x) => x.workerStep);
+    askers.set(v, a);
+  }
+  return a;
+}
+
 const segmentActions = new WeakMap<ExecutionVariant, readonly (readonly PlannedAction[])[]>();
 function actionsOf(v: ExecutionVariant): readonly (readonly PlannedAction[])[] {
   let a = segmentActions.get(v);
@@ -664,8 +680,8 @@ function narrow(
     const d = domains.get(v)!;
     const allowed = o.allowed.get(v)!;
     if (d === allowed) continue;
+    if (!meets(d, allowed)) return meets(d, o.skill.get(v)!) ? 'refused' : 'skills';
     const next = intersect(d, allowed);
-    if (next.size === 0) return intersect(d, o.skill.get(v)!).size === 0 ? 'skills' : 'refused';
     if (next.size !== d.size) {
       out ??= new Map(domains);
       out.set(v, next);
@@ -681,9 +697,14 @@ function emptiedByExclusion(
   if (excluded.size === 0) return false;
   for (const [v, d] of domains) {
     const ex = excluded.get(v);
-    if (ex && [...d].every((l) => ex.has(l))) return true;
+    if (ex && everyIn(d, ex)) return true;
   }
   return false;
+}
+
+function everyIn<T>(d: ReadonlySet<T>, ex: ReadonlySet<T>): boolean {
+  for (const l of d) if (!ex.has(l)) return false;
+  return true;
 }
 
 /** A variable's place: the location once its domain has narrowed to one, else the set it may take. */
@@ -699,6 +720,13 @@ function singletons(domains: LocationDomains): Map<LocationVariable, string> {
 
 function placesOf(term: string, domains: LocationDomains): Iterable<string> {
   return isLocationVariable(term) ? (domains.get(term) ?? []) : [term];
+}
+
+/** Whether two sets have an element in common. */
+function meets<T>(a: ReadonlySet<T>, b: ReadonlySet<T>): boolean {
+  if (a.size > b.size) [a, b] = [b, a];
+  for (const x of a) if (b.has(x)) return true;
+  return false;
 }
 
 function intersect<T>(a: ReadonlySet<T>, b: ReadonlySet<T>): ReadonlySet<T> {
