@@ -42,20 +42,22 @@ export function recordMessages(client: MqttClient): Received[] {
 
 export function waitForEvent(
   emitter: MqttClient,
-  event: 'connect' | 'close' | 'offline',
+  event: 'connect' | 'close' | 'offline' | 'packetreceive',
   timeoutMs = 5000,
+  /** For events with an argument (a packet): which one is waited for. */
+  accept: (arg: { readonly cmd?: string }) => boolean = () => true,
 ): Promise<void> {
   return new Promise((resolve, reject) => {
-    const on = () => {
+    const on = (arg: { readonly cmd?: string }) => {
+      if (!accept(arg)) return;
       clearTimeout(timer);
+      emitter.off(event, on);
       resolve();
     };
     const timer = setTimeout(() => {
       emitter.off(event, on);
       reject(new Error(`no '${event}' within ${timeoutMs} ms`));
     }, timeoutMs);
-    emitter.once(event, on);
+    emitter.on(event, on);
   });
 }
-
-export const sleep = (ms: number) => new Promise<void>((r) => setTimeout(r, ms));

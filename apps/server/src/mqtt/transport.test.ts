@@ -12,7 +12,7 @@ import { startEmbeddedBroker } from './broker.ts';
 import { connectMqtt, MqttConnectError, type ConnectMqttOptions, type MqttClient } from './client.ts';
 import { sampleMessages } from './fixtures.ts';
 import { startMosquitto } from './mosquitto.ts';
-import { sleep, waitForEvent, waitForMessage } from './testHelpers.ts';
+import { waitForEvent, waitForMessage } from './testHelpers.ts';
 import { buildTopic, TOPIC_PUBLISH, topicFilter, validateIncoming } from './vda5050.ts';
 
 interface RunningBroker {
@@ -312,21 +312,14 @@ describe('Mosquitto harness', () => {
       await c.subscribeAsync('uagv/v2/KIT/restart/state', { qos: 1 });
       const offline = waitForEvent(c, 'close');
       const back = offline.then(() => waitForEvent(c, 'connect', 10_000));
+      // The client resubscribes on its own after the reconnect; the broker's SUBACK says it took it.
+      const resubscribed = back.then(() => waitForEvent(c, 'packetreceive', 10_000, (p) => p.cmd === 'suback'));
       await m.restart();
-      await back;
-      // Resubscribed automatically after the reconnect; the new broker process delivers.
+      await resubscribed;
+      // The new broker process delivers to the resubscribed client.
       const got = waitForMessage(c, (msg) => msg.topic === 'uagv/v2/KIT/restart/state');
       const pub = await connectMqtt(m.url, { reconnectPeriod: 0 });
-      // The automatic resubscribe races with this publisher; repeat until it lands (bounded by `got`).
-      let received = false;
-      void got.then(
-        () => (received = true),
-        () => {},
-      );
-      while (!received) {
-        await pub.publishAsync('uagv/v2/KIT/restart/state', 'hello', { qos: 1 });
-        await Promise.race([got, sleep(100)]);
-      }
+      await pub.publishAsync('uagv/v2/KIT/restart/state', 'hello', { qos: 1 });
       expect((await got).payload.toString()).toBe('hello');
       await pub.endAsync();
     } finally {
