@@ -18,7 +18,7 @@ import { readFileSync } from 'node:fs';
 import { buildCorpora, parseHeldOut } from '@skillflow/nlu-export';
 import { loadScenarioDir } from '../src/scenario.ts';
 import { bundledHeldOutScenarios, type HeldOutScenario } from '../src/nlu/heldOutSets.ts';
-import { evaluateRequests } from '../src/nlu/requests.ts';
+import { evaluateRequests, type RequestScores } from '../src/nlu/requests.ts';
 
 /**
  * Issue 12's figures on a scenario's second held-out set (paraphrases.yaml), per language, for the
@@ -61,47 +61,14 @@ async function requestRows(s: HeldOutScenario): Promise<BenchRow[]> {
     row(`${name}: train`, trainMs, 'ms', { name: 'nearest-neighbour train', value: refTrainMs }),
     row(`${name}: parse p95`, p95, 'ms', { name: 'nearest-neighbour parse p95', value: refP95 }),
   ];
-  for (const [lang, o] of Object.entries(ours.byLang)) {
-    const r = ref.byLang[lang]!;
-    const n = `${name} ${lang} (n=${o.inScope}+${o.outOfScope})`;
-    rows.push(
-      row(`${n}: intent after rejection`, o.intentAfterRejection, 'ratio', {
-        name: 'baseline',
-        value: r.intentAfterRejection,
-      }),
-      row(`${n}: top-ranked intent`, o.topRanked, 'ratio', { name: 'baseline', value: r.topRanked }),
-      row(`${n}: out-of-scope rejected`, o.outOfScopeRejected, 'ratio', {
-        name: 'baseline',
-        value: r.outOfScopeRejected,
-      }),
-      row(`${n}: arguments right`, o.argumentsRight, 'ratio', { name: 'baseline', value: r.argumentsRight }),
-      row(`${n}: object found (n=${o.namingObjects})`, o.objectFound, 'ratio', {
-        name: 'baseline',
-        value: r.objectFound,
-      }),
-      row(`${n}: ECE`, o.ece, 'ratio', { name: 'baseline', value: r.ece }),
-    );
-  }
+  for (const [lang, o] of Object.entries(ours.byLang))
+    rows.push(...scoreRows(`${name} ${lang} (n=${o.inScope}+${o.outOfScope})`, o, ref.byLang[lang]!, true));
   // The overfitting checks (unseen*.yaml): written before an engine change, never tuned on.
-  for (const c of checks) {
-    for (const [lang, o] of Object.entries(c.ours.byLang)) {
-      const r = c.ref.byLang[lang]!;
-      const n = `${s.name} ${c.name} ${lang} (n=${o.inScope}+${o.outOfScope})`;
+  for (const c of checks)
+    for (const [lang, o] of Object.entries(c.ours.byLang))
       rows.push(
-        row(`${n}: intent after rejection`, o.intentAfterRejection, 'ratio', {
-          name: 'baseline',
-          value: r.intentAfterRejection,
-        }),
-        row(`${n}: top-ranked intent`, o.topRanked, 'ratio', { name: 'baseline', value: r.topRanked }),
-        row(`${n}: out-of-scope rejected`, o.outOfScopeRejected, 'ratio', {
-          name: 'baseline',
-          value: r.outOfScopeRejected,
-        }),
-        row(`${n}: arguments right`, o.argumentsRight, 'ratio', { name: 'baseline', value: r.argumentsRight }),
-        row(`${n}: ECE`, o.ece, 'ratio', { name: 'baseline', value: r.ece }),
+        ...scoreRows(`${s.name} ${c.name} ${lang} (n=${o.inScope}+${o.outOfScope})`, o, c.ref.byLang[lang]!, false),
       );
-    }
-  }
   return rows;
 }
 
@@ -190,6 +157,21 @@ export async function nluBenchRows(
     rows.push(row(`${set.name}: out-of-scope rejected`, rejected / set.outOfScope!.length, 'ratio'));
   }
   return rows;
+}
+
+/** One set's figures for one language, each beside the nearest-neighbour baseline's. */
+function scoreRows(n: string, o: RequestScores, r: RequestScores, withObjects: boolean): BenchRow[] {
+  const beside = (value: number) => ({ name: 'baseline', value });
+  return [
+    row(`${n}: intent after rejection`, o.intentAfterRejection, 'ratio', beside(r.intentAfterRejection)),
+    row(`${n}: top-ranked intent`, o.topRanked, 'ratio', beside(r.topRanked)),
+    row(`${n}: out-of-scope rejected`, o.outOfScopeRejected, 'ratio', beside(r.outOfScopeRejected)),
+    row(`${n}: arguments right`, o.argumentsRight, 'ratio', beside(r.argumentsRight)),
+    ...(withObjects
+      ? [row(`${n}: object found (n=${o.namingObjects})`, o.objectFound, 'ratio', beside(r.objectFound))]
+      : []),
+    row(`${n}: ECE`, o.ece, 'ratio', beside(r.ece)),
+  ];
 }
 
 const suite: BenchSuite = {
