@@ -375,7 +375,7 @@ export const de: Catalogue = {
   'scenario.skill': 'Fähigkeit',
   'scenario.online': 'online',
   'scenario.offline': 'offline',
-  'scenario.at': 'an {location}',
+  'scenario.at': 'Ort: {location}',
   'scenario.locationList': 'Orte',
   'scenario.number': 'Nr.',
   'scenario.name': 'Name',

@@ -187,8 +187,9 @@ export const voiceDe: Readonly<Record<keyof typeof voiceEn, string>> = {
   'floor.idle': 'frei',
   'floor.busy': 'beschäftigt',
   'floor.offline': 'offline',
-  'floor.at': 'an {location}',
-  'floor.moving': 'fährt zu {location}',
+  // Without an article: a place name takes one of its own (im Lager, am Arbeitsplatz), which the model does not give.
+  'floor.at': 'Ort: {location}',
+  'floor.moving': 'fährt Richtung {location}',
   'floor.workpiece': 'Werkstück',
   'floor.workpiece.empty': 'Noch kein Teil angebracht.',
   'floor.workpiece.blank': 'Noch ohne Teile: {names}',

@@ -146,7 +146,7 @@ describe('a voice session hears the executor (issue 11)', () => {
     const progress = await tab.say('Ist es schon da?');
     expect(progress.replies.map((r) => r.key)).toEqual(['progress']);
     expect(progress.replies[0]!.text).toMatch(
-      /^Stand von „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“: \d von \d+ Schritten erledigt; (MobiPick|MiR with toolbox|Baxter with Mobility Base|DJI Mavic 2) (fährt zu|greift|lädt) .+\. Noch etwa \d+ Minuten?\.$/,
+      /^Stand von „Precise Clock A3 zu Ihrem Arbeitsplatz bringen“: \d von \d+ Schritten erledigt; (MobiPick|MiR with toolbox|Baxter with Mobility Base|DJI Mavic 2) (fährt Richtung|greift|lädt) .+\. Noch etwa \d+ Minuten?\.$/,
     );
     // "stop" is confirmed first; "no" keeps the task going.
     const stop = await tab.say('Stopp');

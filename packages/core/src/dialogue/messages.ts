@@ -128,7 +128,7 @@ export const DIALOGUE_MESSAGES = {
     task_started: 'In Ordnung, ich kümmere mich darum.',
     task_duration: 'Das dauert etwa {minutes}.',
     task_approaching: 'Achtung: {robot} bewegt sich gleich in Ihre Nähe.',
-    task_approaching_at: 'Achtung: {robot} fährt gleich zu {location}, in Ihre Nähe.',
+    task_approaching_at: 'Achtung: {robot} fährt gleich Richtung {location}, in Ihre Nähe.',
     task_progress: 'Stand von {task}: noch etwa {minutes}.',
     task_completed: 'Erledigt: {task}.',
     task_failed: '{task} hat nicht geklappt: {reason}',
@@ -147,7 +147,7 @@ export const DIALOGUE_MESSAGES = {
     task_done: 'Erledigt: {summary}.',
     task_cancelled: 'Abgebrochen: {summary}.',
     task_blocked:
-      'Es gibt ein Problem mit „{summary}“: {robot} konnte seinen Schritt bei {location} nicht beenden. Der Auftrag wartet auf eine Entscheidung.',
+      'Es gibt ein Problem mit „{summary}“: {robot} konnte seinen Schritt (Ort: {location}) nicht beenden. Der Auftrag wartet auf eine Entscheidung.',
     task_failed_plain: 'Leider hat „{summary}“ nicht geklappt.',
     task_coming: '{robot} kommt zu Ihrem Arbeitsplatz.',
     greeting: 'Hallo! Ich höre Sie. Was soll ich tun?',
@@ -243,7 +243,8 @@ export const ACTIVITIES: Readonly<Record<DialogueLang, Readonly<Record<string, s
     at: 'is working at {location}',
   },
   de: {
-    move: 'fährt zu {location}',
+    // "Richtung" takes a place name without the article the model does not give (zum Lager, zur Zelle).
+    move: 'fährt Richtung {location}',
     grab: 'greift {object}',
     store: 'lädt {object} auf',
     place: 'legt {object} ab',
@@ -256,7 +257,7 @@ export const ACTIVITIES: Readonly<Record<DialogueLang, Readonly<Record<string, s
     drill: 'bohrt {object}',
     cut: 'schneidet {object}',
     engrave: 'graviert {object}',
-    at: 'arbeitet bei {location}',
+    at: 'arbeitet (Ort: {location})',
   },
 };
 
