@@ -4,7 +4,8 @@ import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT } from '../i18n/useT.ts';
 import { dialogs } from '../shell/Dialogs.tsx';
 import { nameOf } from './kbModel.ts';
-import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
+import { useKbFiles, useShownKb } from './kbFiles.ts';
+import { patchEntry, withoutEntry } from './kbEntries.ts';
 import { ChipList, CommitInput, Field, PropertyTable, showValue, type Patch, FormHead } from './widgets.tsx';
 
 const CONCEPT_ID = /^[A-Za-z_][A-Za-z0-9_]*$/;
@@ -196,17 +197,7 @@ function ConceptDetail({
   const canEdit = editable && declared;
   const e = entry ?? {};
   const set = (patch: Patch<NonNullable<ConceptEntry>>) =>
-    edit('concepts', (d: KbData) => {
-      const next: Record<string, unknown> = { ...((d[id] as object | null) ?? {}), ...patch };
-      for (const [k, v] of Object.entries(next))
-        if (
-          v === undefined ||
-          (Array.isArray(v) && !v.length) ||
-          (v && typeof v === 'object' && !Array.isArray(v) && !Object.keys(v).length)
-        )
-          delete next[k];
-      return { ...d, [id]: Object.keys(next).length ? next : null };
-    });
+    edit('concepts', (d) => patchEntry(d, id, patch, { dropEmpty: true, nullWhenEmpty: true }));
   const remove = async () => {
     const users = kb ? [...kb.tbox.getConcepts()].filter((c) => c.parents.includes(id as never)).map((c) => c.id) : [];
     const instances = kb ? kb.instancesOf(id).map((i) => i.id) : [];
@@ -220,7 +211,7 @@ function ConceptDetail({
       danger: true,
     });
     if (!ok) return;
-    edit('concepts', (d) => Object.fromEntries(Object.entries(d).filter(([k]) => k !== id)));
+    edit('concepts', (d) => withoutEntry(d, id));
     onSelect('');
   };
   const all = kb ? [...kb.tbox.getConcepts()].map((c) => c.id as string) : [];

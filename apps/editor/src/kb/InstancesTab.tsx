@@ -5,7 +5,8 @@ import { useLang, useT } from '../i18n/useT.ts';
 import { dialogs } from '../shell/Dialogs.tsx';
 import { studio, type InstanceDetail } from '../api/studio.ts';
 import { nameOf } from './kbModel.ts';
-import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
+import { useKbFiles, useShownKb } from './kbFiles.ts';
+import { patchEntry, withoutEntry } from './kbEntries.ts';
 import { ChipList, Field, NamesEditor, PropertyTable, showValue, type Patch, FormHead } from './widgets.tsx';
 import { keyed } from '../shell/keyed.ts';
 
@@ -169,12 +170,7 @@ function InstanceForm({
   const lang = useLang((s) => s.lang);
   const edit = useKbFiles((s) => s.edit);
   const e = entry ?? {};
-  const set = (patch: Patch<InstanceEntry>) =>
-    edit('instances', (d: KbData) => {
-      const next: Record<string, unknown> = { ...((d[id] as object) ?? {}), ...patch };
-      for (const [k, v] of Object.entries(next)) if (v === undefined) delete next[k];
-      return { ...d, [id]: next };
-    });
+  const set = (patch: Patch<InstanceEntry>) => edit('instances', (d) => patchEntry(d, id, patch));
   const remove = async () => {
     if (
       !(await dialogs.confirm({
@@ -185,7 +181,7 @@ function InstanceForm({
       }))
     )
       return;
-    edit('instances', (d) => Object.fromEntries(Object.entries(d).filter(([k]) => k !== id)));
+    edit('instances', (d) => withoutEntry(d, id));
     onGone();
   };
   const concepts = kb ? [...kb.tbox.getConcepts()].map((c) => c.id as string) : [];

@@ -7,6 +7,7 @@ import { useScenario } from '../store/scenarioStore.ts';
 import { robotColour } from '../try/robotColours.ts';
 import { nameOf } from './kbModel.ts';
 import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
+import { patchEntry, withoutEntry } from './kbEntries.ts';
 import { FloorPlan, type PlanLocation } from './FloorPlan.tsx';
 import { ChipList, CommitInput, Field, NamesEditor, type Patch, FormHead } from './widgets.tsx';
 
@@ -160,12 +161,7 @@ function LocationForm({
   const lang = useLang((s) => s.lang);
   const kb = useShownKb();
   const edit = useKbFiles((s) => s.edit);
-  const set = (patch: Patch<LocationEntry>) =>
-    edit('locations', (d: KbData) => {
-      const next: Record<string, unknown> = { ...((d[id] as object) ?? {}), ...patch };
-      for (const [k, v] of Object.entries(next)) if (v === undefined) delete next[k];
-      return { ...d, [id]: next };
-    });
+  const set = (patch: Patch<LocationEntry>) => edit('locations', (d) => patchEntry(d, id, patch));
   const remove = async () => {
     if (
       !(await dialogs.confirm({
@@ -176,7 +172,7 @@ function LocationForm({
       }))
     )
       return;
-    edit('locations', (d) => Object.fromEntries(Object.entries(d).filter(([k]) => k !== id)));
+    edit('locations', (d) => withoutEntry(d, id));
     onGone();
   };
   const num = (v: string) => (v.trim() === '' ? undefined : Number(v));

@@ -7,7 +7,8 @@ import { useScenario } from '../store/scenarioStore.ts';
 import { useCatalogue } from '../store/catalogue.ts';
 import { robotColour } from '../try/robotColours.ts';
 import { nameOf } from './kbModel.ts';
-import { useKbFiles, useShownKb, type KbData } from './kbFiles.ts';
+import { useKbFiles, useShownKb } from './kbFiles.ts';
+import { patchEntry, withoutEntry } from './kbEntries.ts';
 import { ChipList, CommitInput, Field, PropertyTable, type Patch, FormHead } from './widgets.tsx';
 
 type RobotEntry = {
@@ -245,17 +246,7 @@ function RobotForm({
   const names = useCatalogue();
   const edit = useKbFiles((s) => s.edit);
   const set = (patch: Patch<RobotEntry>) =>
-    edit('robots', (d: KbData) => {
-      const next: Record<string, unknown> = { ...((d[id] as object) ?? {}), ...patch };
-      for (const [k, v] of Object.entries(next))
-        if (
-          v === undefined ||
-          (Array.isArray(v) && !v.length && k !== 'concepts') ||
-          (v && typeof v === 'object' && !Array.isArray(v) && !Object.keys(v).length)
-        )
-          delete next[k];
-      return { ...d, [id]: next };
-    });
+    edit('robots', (d) => patchEntry(d, id, patch, { dropEmpty: true, keepEmpty: ['concepts'] }));
   const remove = async () => {
     if (
       !(await dialogs.confirm({
@@ -266,7 +257,7 @@ function RobotForm({
       }))
     )
       return;
-    edit('robots', (d) => Object.fromEntries(Object.entries(d).filter(([k]) => k !== id)));
+    edit('robots', (d) => withoutEntry(d, id));
     onGone();
   };
   const caps = kb?.getRobot(id) ? [...new Set(kb.capabilitiesOf(id))] : [];
