@@ -1,7 +1,6 @@
 // How robot services get their broker logins, with the real commands: the README's two terminals
 // (serve writes the credentials into its data folder, sim-robots finds them there), and an external
 // Mosquitto over TLS (mqtts://) with a CA, passwords and the shipped ACL.
-import { execFileSync } from 'node:child_process';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -9,6 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { ensureMqttCredentials } from '../src/mqtt/credentials.ts';
 import { startMosquitto, writePasswordFile } from '../src/mqtt/mosquitto.ts';
 import { SHIPPED_ACL } from '../src/mqtt/acl.ts';
+import { selfSignedCert } from '../src/mqtt/testHelpers.ts';
 import { loadScenarioDir } from '../src/scenario.ts';
 import { REPO, runCli, startCli, startServe } from './helpers.ts';
 import { untilReady, untilRun } from './runHelpers.ts';
@@ -60,27 +60,7 @@ describe('robot logins', () => {
 
   it('an external Mosquitto over TLS: serve and sim-robots with --broker mqtts://… --broker-ca, passwords and the ACL', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'skillflow-mqtts-'));
-    execFileSync(
-      'openssl',
-      [
-        'req',
-        '-x509',
-        '-newkey',
-        'rsa:2048',
-        '-nodes',
-        '-days',
-        '1',
-        '-subj',
-        '/CN=127.0.0.1',
-        '-addext',
-        'subjectAltName=IP:127.0.0.1',
-        '-keyout',
-        join(dir, 'key.pem'),
-        '-out',
-        join(dir, 'cert.pem'),
-      ],
-      { stdio: 'pipe', timeout: 20_000 },
-    );
+    const { certFile, keyFile } = selfSignedCert(dir);
     const scenario = loadScenarioDir(MODELS);
     if (!scenario.ok) throw new Error('scenario');
     const file = join(dir, 'mrk40.robots.json');
@@ -93,7 +73,7 @@ describe('robot logins', () => {
     const mosquitto = await startMosquitto({
       passwordFile: join(dir, 'passwd'),
       aclFile: SHIPPED_ACL,
-      tls: { certFile: join(dir, 'cert.pem'), keyFile: join(dir, 'key.pem') },
+      tls: { certFile: certFile, keyFile: keyFile },
     });
     try {
       expect(mosquitto.url).toMatch(/^mqtts:/);
@@ -111,7 +91,7 @@ describe('robot logins', () => {
       ]);
       expect(untrusted.code).toBe(1);
       expect(untrusted.stderr).toMatch(/cannot connect to the MQTT broker mqtts:.*TLS/);
-      const tls = ['--broker', mosquitto.url, '--broker-ca', join(dir, 'cert.pem'), '--robot-credentials', file];
+      const tls = ['--broker', mosquitto.url, '--broker-ca', certFile, '--robot-credentials', file];
       const server = await startServe(['--models', MODELS, ...tls]);
       try {
         const sims = await startCli(['sim-robots', '--models', MODELS, '--speed', '100', ...tls], /Baxter: online/);

@@ -1,4 +1,6 @@
 // Helpers shared by the MQTT tests and the bench: bounded waits on real brokers, no mocks.
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
 import type { IPublishPacket } from 'mqtt';
 import type { MqttClient } from './client.ts';
 
@@ -60,4 +62,25 @@ export function waitForEvent(
     }, timeoutMs);
     emitter.on(event, on);
   });
+}
+
+/**
+ * A self-signed certificate for 127.0.0.1 (server certificate, client certificate and CA at once),
+ * written as `cert.pem` and `key.pem` into `dir`; their paths.
+ */
+export function selfSignedCert(dir: string): { readonly certFile: string; readonly keyFile: string } {
+  const certFile = join(dir, 'cert.pem');
+  const keyFile = join(dir, 'key.pem');
+  const args = ['req', '-x509', '-newkey', 'rsa:2048', '-nodes', '-days', '1', '-subj', '/CN=127.0.0.1'];
+  try {
+    execFileSync('openssl', [...args, '-addext', 'subjectAltName=IP:127.0.0.1', '-keyout', keyFile, '-out', certFile], {
+      stdio: 'pipe',
+      timeout: 20_000,
+    });
+  } catch (err) {
+    throw new Error(
+      `openssl is needed to create a test certificate (apt-get install openssl): ${(err as Error).message}`,
+    );
+  }
+  return { certFile, keyFile };
 }

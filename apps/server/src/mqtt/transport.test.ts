@@ -1,6 +1,5 @@
 // The same transport suite against the embedded Aedes broker and a real Mosquitto, plus
 // broker-specific lifecycle tests. Real brokers and sockets, no mocks; everything is torn down.
-import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import net from 'node:net';
 import { tmpdir } from 'node:os';
@@ -12,7 +11,7 @@ import { startEmbeddedBroker } from './broker.ts';
 import { connectMqtt, MqttConnectError, type ConnectMqttOptions, type MqttClient } from './client.ts';
 import { sampleMessages } from './fixtures.ts';
 import { startMosquitto } from './mosquitto.ts';
-import { waitForEvent, waitForMessage } from './testHelpers.ts';
+import { selfSignedCert, waitForEvent, waitForMessage } from './testHelpers.ts';
 import { buildTopic, TOPIC_PUBLISH, topicFilter, validateIncoming } from './vda5050.ts';
 
 interface RunningBroker {
@@ -240,35 +239,9 @@ describe('mqtts:// with ca/cert/key', () => {
 
   beforeAll(async () => {
     // Self-signed cert valid for 127.0.0.1, used as server cert, client cert and CA.
-    try {
-      execFileSync(
-        'openssl',
-        [
-          'req',
-          '-x509',
-          '-newkey',
-          'rsa:2048',
-          '-nodes',
-          '-days',
-          '1',
-          '-subj',
-          '/CN=127.0.0.1',
-          '-addext',
-          'subjectAltName=IP:127.0.0.1',
-          '-keyout',
-          join(dir, 'key.pem'),
-          '-out',
-          join(dir, 'cert.pem'),
-        ],
-        { stdio: 'pipe', timeout: 20_000 },
-      );
-    } catch (err) {
-      throw new Error(
-        `openssl is needed to create a test certificate (apt-get install openssl): ${(err as Error).message}`,
-      );
-    }
-    cert = readFileSync(join(dir, 'cert.pem'), 'utf8');
-    key = readFileSync(join(dir, 'key.pem'), 'utf8');
+    const files = selfSignedCert(dir);
+    cert = readFileSync(files.certFile, 'utf8');
+    key = readFileSync(files.keyFile, 'utf8');
     aedes = await Aedes.createBroker();
     server = tls.createServer({ key, cert, ca: cert, requestCert: true, rejectUnauthorized: false }, (socket) => {
       clientAuthorized.push(socket.authorized);
