@@ -1,5 +1,5 @@
 // The editor in real Chromium against the real server: opening (fetch, parse, automatic layout
-// with elkjs, first render) of a generated 300-node task, beside the same for a 30-node task in
+// with elkjs in the server's warm layout thread, first render) of a generated 300-node task, beside the same for a 30-node task in
 // the same run, and a save round trip (edit → PUT → saved) beside a plain GET of the task.
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -148,9 +148,13 @@ const suite: BenchSuite = {
           ratio: p50(big.total) / p50(small.total),
         },
         { name: '  300-node task: nodes rendered on opening (those in view)', value: big.inView, unit: 'nodes' },
-        { name: '  of which elkjs layout, 30 nodes p50', value: p50(small.layout), unit: 'ms' },
         {
-          name: '  of which elkjs layout, 300 nodes p50',
+          name: '  of which the layout request (POST /api/layout, elkjs), 30 nodes p50',
+          value: p50(small.layout),
+          unit: 'ms',
+        },
+        {
+          name: '  of which the layout request, 300 nodes p50',
           value: p50(big.layout),
           unit: 'ms',
           reference: 'layout of 30 nodes',
@@ -171,7 +175,7 @@ const suite: BenchSuite = {
           reference: 'fastest 30-node open',
           ratio: Math.min(...big.total) / Math.min(...small.total),
         },
-        { name: '  of which elkjs layout, fastest of the runs', value: Math.min(...big.layout), unit: 'ms' },
+        { name: '  of which the layout request, fastest of the runs', value: Math.min(...big.layout), unit: 'ms' },
         {
           name: 'save round trip, 300-node task (click → saved) p50',
           value: p50(saves),

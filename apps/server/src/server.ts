@@ -32,6 +32,7 @@ import { DEFAULT_RATE_LIMITS, type RateLimits } from './http/rateLimits.ts';
 import { basename, join } from 'node:path';
 import { buildCorpora } from '@skillflow/nlu-export';
 import { WorkerNluEngine } from './nluWorker/index.ts';
+import { TaskLayout } from './layout/index.ts';
 import { RasaHttpEngine } from './nlu/remote.ts';
 import type { NluEngine } from './nlu/engine.ts';
 import type { MqttTlsOptions } from './mqtt/client.ts';
@@ -217,6 +218,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     nlu,
     workerLocation,
   });
+  // The editor's automatic layout, warmed below so the first task a planner opens is laid out fast.
+  const layout = new TaskLayout();
   const executor = new Executor({
     kb: scenario.value.kb,
     library,
@@ -347,6 +350,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     libraryServices,
     retrainNlu,
     dialogue,
+    layout,
   });
   const http: Server = createServer(app);
   // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
@@ -368,6 +372,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     await gateway.close();
     await broker?.close();
     await closeNlu();
+    await layout.close();
     return { ok: false, issues: [listening] };
   }
   // Attached only once listening: the WebSocket server re-emits the HTTP server's errors.
@@ -397,6 +402,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     // … and the dialogue's (DialogueSessions.warmUp).
     .then(() => dialogue.warmUp(() => closing))
     .catch((e: Error) => log(`dialogue warm-up: ${e.message}`));
+  void layout.warmUp(library, () => closing).catch((e: Error) => log(`layout warm-up: ${e.message}`));
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {
@@ -421,6 +427,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
         await gateway.close();
         await broker?.close();
         await closeNlu();
+        await layout.close();
         await new Promise<void>((done) => {
           http.closeAllConnections();
           http.close(() => done());

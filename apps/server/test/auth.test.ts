@@ -186,6 +186,9 @@ describe('beyond loopback', () => {
         (await call('/api/tasks', wall, { task: 'bring_object', args: { object: 'Precise Clock A3' } })).status,
       ).toBe(403);
       expect((await call('/api/nlu/parse', wall, { text: 'hi', lang: 'en' })).status).toBe(403);
+      // Laying a task out changes nothing: whoever may watch a run may have it drawn, nobody signed out.
+      expect((await call('/api/layout', wall, { data: {} })).status).toBe(422);
+      expect((await call('/api/layout', {}, { data: {} })).status).toBe(401);
       expect((await call('/api/robots', { token: 'sft_not-a-token' })).status).toBe(401);
     });
 

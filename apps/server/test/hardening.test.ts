@@ -51,7 +51,7 @@ describe('HTTP hardening', () => {
     expect(scripts.length).toBeGreaterThan(0);
     for (const attrs of scripts) expect(attrs).toMatch(/\ssrc="\/assets\//);
     // The style sheet comes with the app's bundle, which the page's small entry script loads
-    // (the entry starts the layout worker first): named there, and served from here as CSS.
+    // (the entry asks for a task's layout first): named there, and served from here as CSS.
     const entry = /<script\b[^>]*\ssrc="(\/assets\/[^"]+\.js)"/.exec(html)?.[1];
     expect(entry).toBeDefined();
     const sheet = /assets\/[\w.-]+\.css/.exec(await (await fetch(server.url + entry!)).text())?.[0];

@@ -1,4 +1,4 @@
-import type { ElkNode } from 'elkjs/lib/elk-api';
+import type { ElkNode } from 'elkjs/lib/elk-api.js';
 
 /** The part of elkjs the editor uses. */
 export interface Elk {
@@ -26,10 +26,11 @@ export const LAYERED: Readonly<Record<string, string>> = {
 let engine: Promise<Elk> | undefined;
 
 /**
- * elkjs (1.6 MB of compiled Java), loaded once, in-process: in the browser this runs inside the
- * layout worker (`layout.worker.ts`), so the page's main thread never parses or runs it.
+ * elkjs (1.5 MB of compiled Java), loaded once, in-process: this runs in the server's layout
+ * thread (`apps/server/src/layout`), where it stays compiled and warm between layouts.
  */
 export function elkEngine(): Promise<Elk> {
-  engine ??= import('elkjs/lib/elk.bundled.js').then(({ default: ELK }) => new ELK() as unknown as Elk);
+  // The bundle is CommonJS: its default export is the constructor, whichever resolver typed it.
+  engine ??= import('elkjs/lib/elk.bundled.js').then(({ default: ELK }) => new (ELK as unknown as new () => Elk)());
   return engine;
 }

@@ -1,15 +1,20 @@
-import type { ElkExtendedEdge, ElkNode, ElkPort } from 'elkjs/lib/elk-api';
+import type { ElkExtendedEdge, ElkNode, ElkPort } from 'elkjs/lib/elk-api.js';
 import { elkEngine, LAYERED } from './elkEngine.ts';
-import type { TaskDefinition } from '@skillflow/core';
+import type { CoreIssue, TaskDefinition } from '@skillflow/core';
 import { handlesOf } from '../model/registry.ts';
 import { CONTAINER } from './geometry.ts';
 import { toFlow, type TaskNodeData } from './toFlow.ts';
+import { fromFileData } from '../model/fileData.ts';
+import type { TaskFileData } from '../api/client.ts';
+
+export type { TaskFileData };
 
 const BRANCH_SOURCE = '__branches__';
 
 /**
  * Automatic layout with elkjs (layered, left to right), one port per transition at the handle it
- * is drawn from, so edges leave in handle order. Containers are laid out from the inside out:
+ * is drawn from, so edges leave in handle order. It reads the card geometry the canvas draws, so
+ * it lives with the canvas, and runs in the server's warm layout thread (`apps/server/src/layout`). Containers are laid out from the inside out:
  * a selector's or parallel's branches first, with a stand-in for its branch handles on the left,
  * then the container as one box of that size in the graph around it. Returns the new absolute
  * position of every node; containers get the top-left corner the canvas draws them at.
@@ -152,4 +157,17 @@ export async function layoutTask(task: TaskDefinition): Promise<Map<string, { x:
     place(id, { x: p.x + margin, y: p.y + margin });
   }
   return result;
+}
+
+/**
+ * The layout of a task as its file holds it (the server's layout thread runs this): positions by
+ * node id, or the file's problems.
+ */
+export async function layoutOfFile(
+  data: TaskFileData,
+): Promise<
+  { ok: true; positions: Map<string, { x: number; y: number }> } | { ok: false; issues: readonly CoreIssue[] }
+> {
+  const parsed = fromFileData(data);
+  return parsed.ok ? { ok: true, positions: await layoutTask(parsed.task) } : parsed;
 }

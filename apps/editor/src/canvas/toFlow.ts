@@ -231,7 +231,7 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
             measured: { width: r.width, height: r.height },
             handles: cardHandles(r.width, d.inputY, d.handles).map((h) => ({
               ...h,
-              // Position.Right / Position.Left, without loading React Flow where this runs (the layout worker).
+              // Position.Right / Position.Left, without loading React Flow where this runs (the server's layout thread).
               position: (h.type === 'source' ? 'right' : 'left') as Position,
             })),
           }),

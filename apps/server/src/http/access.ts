@@ -34,6 +34,8 @@ export const ROUTE_ROLES: readonly RouteRule[] = [
   // The worker at the workplace confirms their step, whoever started the run.
   { method: 'POST', path: '/api/tasks/:id/steps/:step/done', role: 'worker' },
   { method: 'POST', path: '/api/plan', role: 'worker' },
+  // Reads only: whoever may look at a task or a run may have it laid out.
+  { method: 'POST', path: '/api/layout', role: 'viewer' },
   { method: 'POST', path: '/api/nlu/parse', role: 'worker' },
   { method: 'POST', path: '/api/dialogue/:session/utterance', role: 'worker' },
   { method: 'POST', path: '/api/dialogue/:session/feedback', role: 'worker' },

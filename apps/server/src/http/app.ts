@@ -5,6 +5,7 @@ import { mountLibrary } from './libraryRoutes.ts';
 import { mountRuns } from './runRoutes.ts';
 import { mountPlanning } from './planRoutes.ts';
 import { mountExport } from './exportRoutes.ts';
+import { mountLayout } from './layoutRoutes.ts';
 import { mountKnowledgeFiles } from './kbRoutes.ts';
 import { mountEditorAssets } from './editorAssets.ts';
 import type { AppContext } from './context.ts';
@@ -162,6 +163,8 @@ export function createApp(ctx: AppContext): express.Express & {
 
   // Try: plans and pre-flights, of saved tasks or graphs as drawn (planRoutes.ts).
   mountPlanning(app, ctx, limits.planPerMinute);
+  // The editor's automatic layout, run warm on the server (layoutRoutes.ts).
+  mountLayout(app, ctx, limits.layoutPerMinute);
   // NLU corpora: preview, Rasa zip, Mix TRSX (exportRoutes.ts).
   mountExport(app, ctx);
 

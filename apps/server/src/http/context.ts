@@ -10,6 +10,7 @@ import type { RateLimits } from './rateLimits.ts';
 import type { LibraryStore } from '../library/libraryStore.ts';
 import type { ScenarioFileKind } from '../library/scenarioSources.ts';
 import type { KnowledgeFiles } from '../library/kbFiles.ts';
+import type { TaskLayout } from '../layout/index.ts';
 
 /** What the library routes work on, besides the app context. */
 export interface LibraryServices {
@@ -44,4 +45,6 @@ export interface AppContext {
   readonly retrainNlu?: () => Promise<void>;
   /** The voice sessions, hearing the executor's events; made by the dialogue routes when not given. */
   readonly dialogue?: DialogueSessions;
+  /** The editor's automatic layout in its warm thread; made on first use when not given. */
+  readonly layout?: TaskLayout;
 }

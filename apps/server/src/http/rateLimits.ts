@@ -16,6 +16,8 @@ export interface RateLimits {
   readonly loginPerMinute: number;
   /** Plans and pre-flights tried from the editor (each simulates every path of a task). */
   readonly planPerMinute: number;
+  /** Automatic layouts (every opening of a task without positions, Arrange, the run view). */
+  readonly layoutPerMinute: number;
 }
 
 export const DEFAULT_RATE_LIMITS: RateLimits = {
@@ -24,6 +26,7 @@ export const DEFAULT_RATE_LIMITS: RateLimits = {
   adoptPerMinute: 30,
   loginPerMinute: 10,
   planPerMinute: 240,
+  layoutPerMinute: 600,
 };
 
 export function limiter(perMinute: number, what: string): RequestHandler {
