@@ -1,21 +1,24 @@
-import { type ReactNode, useCallback, useEffect } from 'react';
+import { lazy, type ReactNode, Suspense, useCallback, useEffect } from 'react';
 import { useServerEvents, type ServerEvent } from '../api/events.ts';
 import { useT } from '../i18n/useT.ts';
 import { useScenario } from '../store/scenarioStore.ts';
 import { useRoute } from './router.ts';
 import { Header } from '../shell/Header.tsx';
 import { StatusBar } from '../shell/StatusBar.tsx';
-import { ScenarioPage } from '../scenario/ScenarioPage.tsx';
 import { EditorView } from '../shell/EditorView.tsx';
 import { SessionGate } from '../shell/SessionGate.tsx';
 import { Toasts } from '../shell/Toasts.tsx';
 import { DialogHost } from '../shell/Dialogs.tsx';
-import { VoicePage } from '../voice/VoicePage.tsx';
-import { FloorPage } from '../floor/FloorPage.tsx';
-import { RunsPage } from '../runs/RunsPage.tsx';
-import { RunView } from '../runs/RunView.tsx';
-import { KbPage } from '../kb/KbPage.tsx';
-import { ExportPage } from '../export/ExportPage.tsx';
+
+// The other views load when first visited: a planner opening a task waits for the editor's code
+// only, a worker's voice tab does not carry the KB forms.
+const ScenarioPage = lazy(() => import('../scenario/ScenarioPage.tsx').then((m) => ({ default: m.ScenarioPage })));
+const VoicePage = lazy(() => import('../voice/VoicePage.tsx').then((m) => ({ default: m.VoicePage })));
+const FloorPage = lazy(() => import('../floor/FloorPage.tsx').then((m) => ({ default: m.FloorPage })));
+const RunsPage = lazy(() => import('../runs/RunsPage.tsx').then((m) => ({ default: m.RunsPage })));
+const RunView = lazy(() => import('../runs/RunView.tsx').then((m) => ({ default: m.RunView })));
+const KbPage = lazy(() => import('../kb/KbPage.tsx').then((m) => ({ default: m.KbPage })));
+const ExportPage = lazy(() => import('../export/ExportPage.tsx').then((m) => ({ default: m.ExportPage })));
 
 /** The app shell: header with navigation, one view per route, the status bar. */
 export function App() {
@@ -47,15 +50,15 @@ function Shell() {
   );
   useServerEvents(onEvent);
 
+  const loading = (
+    <div className="centered muted" data-testid="app.loading">
+      {t('app.loading')}
+    </div>
+  );
   let view: ReactNode;
   // The editor opens its task while the scenario is still loading (its task list fills in).
   if (route.name === 'editor' && status !== 'failed') view = <EditorView taskId={route.task} />;
-  else if (status === 'loading')
-    view = (
-      <div className="centered muted" data-testid="app.loading">
-        {t('app.loading')}
-      </div>
-    );
+  else if (status === 'loading') view = loading;
   else if (status === 'failed')
     view = (
       <div className="centered">
@@ -79,7 +82,9 @@ function Shell() {
   return (
     <div className="app">
       <Header route={route} />
-      <main style={{ minHeight: 0 }}>{view}</main>
+      <main style={{ minHeight: 0 }}>
+        <Suspense fallback={loading}>{view}</Suspense>
+      </main>
       <StatusBar route={route} />
       <Toasts />
       <DialogHost />
