@@ -339,6 +339,7 @@ export {
 } from './dialogue/index.ts';
 export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';
 export type { ReferenceSpan } from './text/index.ts';
+export type { SelfRepair, TextRange } from './text/index.ts';
 export {
   tokenize,
   foldWord,
@@ -352,6 +353,8 @@ export {
   EntityMatcher,
   referenceSpans,
   referenceWords,
+  selfRepairs,
+  withoutReparanda,
 } from './text/index.ts';
 export type { Nameable } from './kb/names.ts';
 export { displayName, namesIn, allNames, commonSynonyms } from './kb/names.ts';

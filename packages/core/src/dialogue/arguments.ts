@@ -6,6 +6,7 @@
  * colour").
  */
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { selfRepairs, withoutReparanda, type SelfRepair, type TextRange } from '../text/selfRepair.ts';
 import { spokenLabelOf, spokenValue as vocabularyWord, taskPhrases, valueSurfaces } from '../kb/vocabulary.ts';
 import type { NluParse, ParsedEntity } from '../nlu.ts';
 import type { ArgumentValue } from '../task/initialize.ts';
@@ -107,6 +108,35 @@ function oneReadingPerSpan(entities: readonly ParsedEntity[]): ParsedEntity[] {
 
 type Kind = Parameter['type'];
 
+/**
+ * The entities a self-repair leaves (text/selfRepair.ts): none inside a slip, and where only the
+ * editing term is known ("paint ball 2 red, no, yellow"), a value of the repair replaces the values
+ * of the same kind said before it: the same entity type, for objects also a shared concept.
+ */
+function repairedEntities(
+  entities: readonly ParsedEntity[],
+  repairs: readonly SelfRepair[],
+  kb: KnowledgeBase,
+): ParsedEntity[] {
+  if (!repairs.length) return [...entities];
+  const within = (e: ParsedEntity, r: TextRange) => e.start >= r.start && e.end <= r.end;
+  const concepts = (e: ParsedEntity) => kb.getInstance(e.value)?.concepts ?? [];
+  const sameKind = (a: ParsedEntity, b: ParsedEntity) =>
+    a.entity === b.entity &&
+    (a.entity !== 'object' || concepts(a).some((c) => concepts(b).includes(c)) || concepts(a).length === 0);
+  return entities.filter(
+    (e) =>
+      !repairs.some(
+        (r) =>
+          (r.reparandum !== null && within(e, r.reparandum)) ||
+          within(e, r.editing) ||
+          (r.reparandum === null &&
+            e.end <= r.editing.start &&
+            entities.some((f) => within(f, r.repair) && sameKind(e, f))),
+      ),
+  );
+}
+
 function kindOfEntity(e: ParsedEntity, kb: KnowledgeBase, params: readonly Parameter[]): Kind | null {
   if (kb.getLocation(e.value)) return 'location';
   if (isObject(kb, e.value)) return 'object';
@@ -156,8 +186,13 @@ export function argumentsFromUtterance(
   const args: Record<string, ArgumentValue> = {};
   const grounded: GroundedArgument[] = [];
   const notes: SpeechReply[] = [];
-  const said = parse.text || text;
-  const entities = oneReadingPerSpan(parse.entities).filter((e) => !isPronounEntity(e, kb, lang));
+  const repairs = selfRepairs(parse.text || text, lang);
+  const said = withoutReparanda(parse.text || text, lang, repairs);
+  const entities = repairedEntities(
+    oneReadingPerSpan(parse.entities).filter((e) => !isPronounEntity(e, kb, lang)),
+    repairs,
+    kb,
+  );
   const free = (p: Parameter) => args[p.name] === undefined;
   const all = objectMentions(said, lang, kb, entities, env.describable);
   const mentions = all.filter((m) => !m.anchor && !m.contextual);

@@ -8,3 +8,5 @@ export type { AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading }
 export { EntityMatcher } from './phraseMatcher.ts';
 export type { ReferenceSpan } from './references.ts';
 export { referenceSpans, referenceWords } from './references.ts';
+export type { SelfRepair, TextRange } from './selfRepair.ts';
+export { selfRepairs, withoutReparanda } from './selfRepair.ts';

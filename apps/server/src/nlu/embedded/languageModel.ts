@@ -64,6 +64,7 @@ import {
   type ParsedEntity,
   type Token,
   type TrainingCorpus,
+  withoutReparanda,
 } from '@skillflow/core';
 
 export interface EmbeddedNluOptions {
@@ -476,19 +477,22 @@ export class LanguageModel {
   }
 
   parse(text: string, lang: string = this.lang): NluParse {
-    const tokens = tokenize(text);
+    // What a listener keeps: a self-repair's slip ("the EdelGold, sorry, the EdelSilver C") is gone,
+    // blanked so that the offsets still point into what was said.
+    const heard = withoutReparanda(text, this.lang);
+    const tokens = tokenize(heard);
     // Nothing said, nothing recognised.
     if (tokens.length === 0) return { text, lang, intent: null, ranking: [], entities: [] };
-    const matches = this.matcher.find(text, tokens);
+    const matches = this.matcher.find(heard, tokens);
     let resolved = this.resolve(matches, this.globalUsage);
-    let p = this.probabilities(text, tokens, resolved);
+    let p = this.probabilities(heard, tokens, resolved);
     const ambiguous = matches.some((m) => new Set(m.readings.map((r) => r.entity)).size > 1);
     if (p !== null && ambiguous) {
       // Second pass: re-read ambiguous spans with the preferences of the best intent, once.
       const again = this.resolve(matches, this.usageByIntent[this.bestIntent(p)]!);
       if (again.some((r, i) => r.reading !== resolved[i]!.reading)) {
         resolved = again;
-        p = this.probabilities(text, tokens, resolved);
+        p = this.probabilities(heard, tokens, resolved);
       }
     }
     const entities: ParsedEntity[] = resolved.map((r) => ({
@@ -510,12 +514,13 @@ export class LanguageModel {
   /** The features that pushed the best intent (or out-of-scope) most, for debugging a corpus. */
   explain(text: string, limit = 10): { intent: string | null; contributions: FeatureContribution[] } {
     if (this.classifier === null) return { intent: null, contributions: [] };
-    const tokens = tokenize(text);
-    const resolved = this.resolve(this.matcher.find(text, tokens), this.globalUsage);
+    const heard = withoutReparanda(text, this.lang);
+    const tokens = tokenize(heard);
+    const resolved = this.resolve(this.matcher.find(heard, tokens), this.globalUsage);
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
     const shape = toShape(
       tokens,
-      withReferences(text, tokens, spans, this.lang, this.referenceEntity),
+      withReferences(heard, tokens, spans, this.lang, this.referenceEntity),
       this.lang,
       this.lexicon,
     );
