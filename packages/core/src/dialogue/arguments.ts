@@ -220,6 +220,11 @@ export function argumentsFromUtterance(
 
   const refused = new Set<string>();
   const unfitting: string[] = [];
+  const namedLater = (m: ObjectMention) =>
+    m.concepts.length > 0 &&
+    mentions.some(
+      (n) => n.start > m.start && n.named !== undefined && m.concepts.every((c) => kb.isA(n.named!, c)),
+    );
   const resolved: ObjectMention[] = [];
   for (const m of mentions) {
     const mention: ObjectMention = released.size ? { ...m, values: m.values.filter((v) => !released.has(v)) } : m;
@@ -267,7 +272,12 @@ export function argumentsFromUtterance(
       }
     }
     if (first && first.kind === 'value') resolved.push(mention);
-    else if (first && (first.kind === 'ambiguous' || mention.values.length || mention.determiner === 'indefinite')) {
+    else if (first?.kind === 'ambiguous' && namedLater(mention)) {
+      // "before I close the case I need the screws for the silver housing", "once the housing is
+      // clean, glue … onto the Berger Gold A1": a description that fits several objects, and a name
+      // of that kind said later, which is the argument; the description is its background.
+      resolved.push(mention);
+    } else if (first && (first.kind === 'ambiguous' || mention.values.length || mention.determiner === 'indefinite')) {
       // A bare "the housing" that fits nothing by itself is left to the grounding below.
       notes.push(first.reply);
       const p = open.find((q) => descriptionConcepts(kb, mention, q).length || mention.concepts.length === 0);
