@@ -17,6 +17,14 @@ interface ReferenceWords {
   readonly onlyLowerCase: readonly string[];
   /** Next to one of these, a pronoun is the empty subject of the sentence ("what time is it", "wie spät ist es"). */
   readonly expletiveNear: readonly string[];
+  /** Conjunctions that open a clause: a pronoun after one stands first in its clause, as a subject. */
+  readonly clauseOpeners: readonly string[];
+  /** Complementizers: a clause-initial pronoun with one of these later is the placeholder of that clause. */
+  readonly complementizers: readonly string[];
+  /** Auxiliaries (with the clitic of "n't"): auxiliary + pronoun at the end of a clause is a question tag. */
+  readonly auxiliaries: readonly string[];
+  /** Whether nouns are capitalised: then a clause-initial pronoun in a clause without a noun is impersonal ("es schneit bald"). */
+  readonly capitalisedNouns: boolean;
 }
 
 const WORDS: Readonly<Record<string, ReferenceWords>> = {
@@ -58,6 +66,37 @@ const WORDS: Readonly<Record<string, ReferenceWords>> = {
     demonstratives: ['this', 'these', 'those'],
     onlyLowerCase: [],
     expletiveNear: ['is', 's', 'was', 'will', 'gets', 'looks', 'seems', 'rains', 'if', 'that', 'when'],
+    clauseOpeners: ['and', 'but', 'so', 'because', 'if', 'when', 'that', 'maybe', 'or', 'as', 'since', 'though'],
+    complementizers: ['if', 'that', 'whether', 'when'],
+    auxiliaries: [
+      't',
+      'is',
+      'isn',
+      'was',
+      'wasn',
+      'are',
+      'aren',
+      'do',
+      'does',
+      'doesn',
+      'did',
+      'didn',
+      'don',
+      'will',
+      'won',
+      'would',
+      'wouldn',
+      'can',
+      'could',
+      'couldn',
+      'should',
+      'shouldn',
+      'has',
+      'hasn',
+      'have',
+      'haven',
+    ],
+    capitalisedNouns: false,
   },
   de: {
     pronouns: [
@@ -111,6 +150,10 @@ const WORDS: Readonly<Record<string, ReferenceWords>> = {
     demonstratives: ['dieses', 'diese', 'diesen', 'diesem', 'dieser'],
     onlyLowerCase: ['sie'],
     expletiveNear: ['ist', 'war', 'wird', 'gibt', 'geht', 'regnet', 'sind'],
+    clauseOpeners: ['und', 'aber', 'denn', 'weil', 'wenn', 'dass', 'ob', 'oder', 'vielleicht', 'falls', 'obwohl'],
+    complementizers: ['dass', 'wenn', 'ob', 'falls'],
+    auxiliaries: [],
+    capitalisedNouns: true,
   },
 };
 
@@ -136,6 +179,37 @@ const ARTICLES = new Set([
   'einem',
   'einer',
 ]);
+
+const PAUSE = /[,;:.!?\u2013\u2014]/;
+const SENTENCE_END = /[.!?]/;
+
+/**
+ * A pronoun that is the empty subject of its clause, told by its place in the sentence, not by the
+ * verb: first in its clause (at the start, after a pause or a conjunction), with a complementizer
+ * later ("it would be nice if …", "es wäre gut, wenn …") or, in a language that capitalises nouns,
+ * in a clause without a noun ("ich glaube, es schneit bald"); or the subject of a question tag
+ * ("…, isn't it?").
+ */
+function isExpletive(text: string, tokens: readonly Token[], i: number, w: ReferenceWords): boolean {
+  const gap = (a: number) => text.slice(tokens[a]!.end, tokens[a + 1]?.start ?? text.length);
+  const previous = tokens[i - 1];
+  const clauseEnds = i + 1 >= tokens.length || PAUSE.test(gap(i));
+  if (previous !== undefined && clauseEnds && w.auxiliaries.includes(previous.folded)) return true;
+  const initial = previous === undefined || PAUSE.test(gap(i - 1)) || w.clauseOpeners.includes(previous.folded);
+  if (!initial) return false;
+  let sentenceEnd = tokens.length;
+  for (let k = i; k < tokens.length - 1; k++)
+    if (SENTENCE_END.test(gap(k))) {
+      sentenceEnd = k + 1;
+      break;
+    }
+  if (tokens.slice(i + 1, sentenceEnd).some((t) => w.complementizers.includes(t.folded))) return true;
+  if (!w.capitalisedNouns) return false;
+  let clauseEnd = i + 1;
+  while (clauseEnd < tokens.length && !PAUSE.test(gap(clauseEnd - 1))) clauseEnd++;
+  const clause = tokens.slice(i + 1, clauseEnd);
+  return clause.length > 0 && clause.every((t) => t.raw === t.raw.toLowerCase());
+}
 
 export interface ReferenceSpan {
   readonly tokenStart: number;
@@ -171,7 +245,9 @@ export function referenceSpans(
     }
     if (
       length === 1 &&
-      (w.expletiveNear.includes(tokens[i - 1]?.folded ?? '') || w.expletiveNear.includes(tokens[i + 1]?.folded ?? ''))
+      (w.expletiveNear.includes(tokens[i - 1]?.folded ?? '') ||
+        w.expletiveNear.includes(tokens[i + 1]?.folded ?? '') ||
+        isExpletive(text, tokens, i, w))
     )
       length = 0;
     if (length === 0 && w.determiners.includes(t.folded)) {

@@ -1,0 +1,32 @@
+// Reference words against empty subjects: "it" / "es" refers to an object only where it can be one.
+import { describe, expect, it } from 'vitest';
+import { referenceSpans } from './references.ts';
+import { tokenize } from './tokens.ts';
+
+const references = (text: string, lang: string) =>
+  referenceSpans(text, tokenize(text), lang).map((r) => text.slice(r.start, r.end));
+
+describe('reference words', () => {
+  it('are objects after a verb, also in a clause with a complementizer', () => {
+    expect(references('put it on the shelf if you can', 'en')).toEqual(['it']);
+    expect(references('bring es mir, wenn du Zeit hast', 'de')).toEqual(['es']);
+    expect(references('the crate is done, so stack it', 'en')).toEqual(['it']);
+    expect(references('es muss auf die Palette', 'de')).toEqual(['es']);
+  });
+
+  it('are no objects first in a clause that a complementizer continues', () => {
+    expect(references('it would be great if the lift worked again', 'en')).toEqual([]);
+    expect(references('and it seemed to me that nobody came', 'en')).toEqual([]);
+    expect(references('es wäre prima, wenn der Aufzug ginge', 'de')).toEqual([]);
+  });
+
+  it('are no objects as the subject of a question tag', () => {
+    expect(references('the lift works again, doesn’t it?', 'en')).toEqual([]);
+    expect(references('that was a long day, wasn’t it', 'en')).toEqual([]);
+  });
+
+  it('are no objects first in a German clause without a noun', () => {
+    expect(references('ich fürchte, es hagelt morgen', 'de')).toEqual([]);
+    expect(references('ich fürchte, es hat Kratzer', 'de')).toEqual(['es']);
+  });
+});
