@@ -98,4 +98,14 @@ describe('arguments of a request', () => {
     const alone = nluParse('put Lid 1 on the crate', 'fit_lid', 0.9, [['Lid 1', 'Lid 1']]);
     expect(requestArguments(ctx, 'fit_lid', alone).args).toEqual({ lid: 'Lid 1' });
   });
+
+  it('take of two values for one enum parameter the one said in more words', () => {
+    const text = 'green light: stamp Crate A bright red';
+    const parse = nluParse(text, 'stamp_crate', 0.9, [
+      ['green', 'green', 'colour'],
+      ['Crate A', 'Crate A'],
+      ['bright red', 'red', 'colour'],
+    ]);
+    expect(requestArguments(ctx, 'stamp_crate', parse).args).toEqual({ crate: 'Crate A', colour: 'red' });
+  });
 });

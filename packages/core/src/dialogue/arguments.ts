@@ -109,6 +109,25 @@ function oneReadingPerSpan(entities: readonly ParsedEntity[]): ParsedEntity[] {
 type Kind = Parameter['type'];
 
 /**
+ * Of two values of one enum parameter said in one request, the one said in more words: "on the
+ * right side" says more than the "onto" before it, "on top" more than the "right" of "right now".
+ * Only where the task has a single parameter for them; same-length rivals stay for the order to decide.
+ */
+function mostSpecific(entities: readonly ParsedEntity[], params: readonly Parameter[]): ParsedEntity[] {
+  const length = (e: ParsedEntity) => words(e.text || e.value).length;
+  const param = (e: ParsedEntity) => {
+    const ps = params.filter((p) => p.type === 'enum' && p.values?.includes(e.value));
+    return ps.length === 1 ? ps[0]! : undefined;
+  };
+  return entities.filter((e) => {
+    const p = param(e);
+    return (
+      p === undefined || !entities.some((f) => f !== e && f.value !== e.value && param(f) === p && length(f) > length(e))
+    );
+  });
+}
+
+/**
  * The entities a self-repair leaves (text/selfRepair.ts): none inside a slip, and where only the
  * editing term is known ("paint ball 2 red, no, yellow"), a value of the repair replaces the values
  * of the same kind said before it: the same entity type, for objects also a shared concept.
@@ -202,7 +221,7 @@ export function argumentsFromUtterance(
   // Property words of descriptions describe an object; the other entities are arguments.
   let described = mentions.flatMap((m) => m.values);
   const plain = entities.filter((e) => !isObject(kb, e.value) && !described.some((v) => overlaps(v, e)));
-  assignEntities(plain, params, args, kb);
+  assignEntities(mostSpecific(plain, params), params, args, kb);
   // "I need a red ball" for a painting task: the colour is the task's, any ball will do.
   const released = new Set<ValueWord>();
   for (const p of params) {
