@@ -25,6 +25,8 @@ Crate A: { concepts: [Crate], properties: { location: Storage } }
 Crate B: { concepts: [Crate], properties: { location: Shelf } }
 Crate C: { concepts: [Crate], properties: { location: Dock } }
 Lid 1: { concepts: [Lid], properties: { location: Storage } }
+Cap 40mm: { concepts: [Lid], properties: { location: Shelf } }
+Cap 45mm: { concepts: [Lid], properties: { location: Dock } }
 `,
 });
 const library = libraryOf(kb, {
@@ -107,5 +109,10 @@ describe('arguments of a request', () => {
       ['bright red', 'red', 'colour'],
     ]);
     expect(requestArguments(ctx, 'stamp_crate', parse).args).toEqual({ crate: 'Crate A', colour: 'red' });
+  });
+
+  it('narrow a description by a measure said with it to the object whose name has it', () => {
+    const parse = nluParse('put the 45mm lid on Crate B', 'fit_lid', 0.9, [['Crate B', 'Crate B']]);
+    expect(requestArguments(ctx, 'fit_lid', parse).args).toEqual({ lid: 'Cap 45mm', crate: 'Crate B' });
   });
 });

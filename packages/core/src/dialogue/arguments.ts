@@ -7,6 +7,7 @@
  */
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { selfRepairs, withoutReparanda, type SelfRepair, type TextRange } from '../text/selfRepair.ts';
+import { hasDigit, tokenize } from '../text/tokens.ts';
 import { spokenLabelOf, spokenValue as vocabularyWord, taskPhrases, valueSurfaces } from '../kb/vocabulary.ts';
 import type { NluParse, ParsedEntity } from '../nlu.ts';
 import type { ArgumentValue } from '../task/initialize.ts';
@@ -417,10 +418,25 @@ function resolveDescription(
   const used = Object.entries(args)
     .filter(([k, v]) => k !== p.name && typeof v === 'string')
     .map(([, v]) => v as string);
+  // A measure said with the kind ("the 45mm glass") is part of the name of the one meant.
+  const numbers = tokenize(m.text)
+    .filter((t) => hasDigit(t.folded) && /\p{L}/u.test(t.folded))
+    .map((t) => t.folded);
+  const numbered = (id: string) =>
+    numbers.length === 0 ||
+    numbers.every((n) =>
+      objectNames(kb)
+        .find((o) => o.id === id)
+        ?.surfaces.some((s) => tokenize(s).some((t) => t.folded === n)),
+    );
   const candidates = (m.among ?? objectNames(kb).map((o) => o.id))
     .filter(
       (id) =>
-        fits(kb, p, id) && concepts.every((c) => kb.isA(id, c)) && hasValues(kb, id, m.values) && !used.includes(id),
+        fits(kb, p, id) &&
+        concepts.every((c) => kb.isA(id, c)) &&
+        hasValues(kb, id, m.values) &&
+        !used.includes(id) &&
+        numbered(id),
     )
     .sort(byName(kb));
   if (!candidates.length) return none();

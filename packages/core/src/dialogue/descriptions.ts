@@ -304,6 +304,16 @@ export function objectMentions(
       });
       first = v.span.from;
     }
+    // A measure before the kind ("the 45mm glass", "das 45mm Glas") belongs to the mention: a
+    // number with a unit, part of the name of the one meant (a bare number does not: "2 balls").
+    while (
+      h.kind !== 'named' &&
+      first > 0 &&
+      /\p{N}/u.test(tokens[first - 1]!.folded) &&
+      /\p{L}/u.test(tokens[first - 1]!.folded) &&
+      !punctuationBetween(text, tokens[first - 1]!, tokens[first]!)
+    )
+      first--;
     if (h.kind === 'pro' && said.length === 0) continue;
     let last = false;
     let contextual = false;
