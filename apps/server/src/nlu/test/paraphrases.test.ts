@@ -83,23 +83,20 @@ describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))(
     }
 
     // The overfitting checks were written after the engine had been tuned on paraphrases.yaml, each
-    // before a change: far lower goals than issue 12's, as a floor that a change made for one phrasing
-    // must not break what it was not made for. 0.85 is what every check holds since the in-domain
-    // evidence feature (#named, features.ts); issue 12's 0.97 is not reached on them yet.
+    // before a change: a floor that a change made for one phrasing must not break what it was not
+    // made for. Intent after rejection: 0.85 is what every check holds (issue 12's 0.97 is not
+    // reached on them yet); out-of-scope rejection and arguments hold issue 12's 0.90 and 0.95 on
+    // every check since self-repairs, syntactic empty subjects and names over background
+    // descriptions (nlu12c).
     for (const check of scenario.checks) {
       for (const lang of ['en', 'de']) {
-        it(`${check.name} ${lang}: at least 85 % of requests reach their task, with their arguments`, () => {
+        it(`${check.name} ${lang}: at least 85 % of requests reach their task, 95 % with their arguments, 90 % of out-of-scope ones are turned away`, () => {
           const r = checkResults.get(`${name}/${check.name}`)!;
           const s = r.byLang[lang]!;
           expect(s.inScope).toBeGreaterThanOrEqual(20);
           expect(s.intentAfterRejection, errorsOf(r, lang)).toBeGreaterThanOrEqual(0.85);
-          // Issue 12's 0.95 for arguments holds on every check but unseen4, which the engine reads
-          // right and the dialogue's slot filling does not (two of its twenty, both languages: "the
-          // screws for the silver housing" after "the case" fills clockwork; "once the housing is clean,
-          // the Crystalclear 40mm should be glued onto the Berger Gold A1" fills the workpiece with the
-          // glass). Its floor is what it holds, until the slot filling is fixed.
-          const argumentsFloor = check.name === 'unseen4' ? 0.9 : 0.95;
-          expect(s.argumentsRight, errorsOf(r, lang)).toBeGreaterThanOrEqual(argumentsFloor);
+          expect(s.argumentsRight, errorsOf(r, lang)).toBeGreaterThanOrEqual(0.95);
+          expect(s.outOfScopeRejected, errorsOf(r, lang)).toBeGreaterThanOrEqual(0.9);
         });
       }
     }
