@@ -37,4 +37,11 @@ describe('self-repairs', () => {
     const text = 'hol die Schale, sorry, die Schüssel';
     expect(withoutReparanda(text, 'de')).toHaveLength(text.length);
   });
+
+  it('drops a negated clause that a clause of what to do follows, and keeps a negation on its own', () => {
+    expect(kept("don't weigh it, measure the plate", 'en')).toBe(', measure the plate');
+    expect(kept('nicht wiegen, die Platte messen', 'de')).toBe(', die Platte messen');
+    expect(selfRepairs('do not touch the plate', 'en')).toEqual([]);
+    expect(selfRepairs("don't weigh it, don't measure it", 'en')).toEqual([]);
+  });
 });

@@ -18,6 +18,8 @@ interface RepairWords {
   readonly editing: readonly string[];
   /** Editing terms that mark a repair without a pause before them ("the small I mean the large"). */
   readonly phrases: readonly string[];
+  /** What opens a negated clause: "don't inspect it, ship it" says what not to do, then what to do. */
+  readonly negations: readonly string[];
   /** Hesitations that may stand beside an editing term ("äh nein"). */
   readonly hesitations: readonly string[];
   /**
@@ -31,12 +33,14 @@ const WORDS: Readonly<Record<string, RepairWords>> = {
   en: {
     editing: ['sorry', 'no', 'nope', 'wait', 'rather', 'actually', 'oops', 'pardon'],
     phrases: ['i mean', 'i meant', 'or rather', 'that is', 'no wait'],
+    negations: ['don t', 'dont', 'do not', 'not', 'never'],
     hesitations: ['uh', 'um', 'er', 'erm', 'uhm', 'hm'],
     unfinished: ['the', 'a', 'an', 'my', 'your', 'for', 'onto', 'with', 'of', 'and'],
   },
   de: {
     editing: ['nein', 'nee', 'sorry', 'entschuldigung', 'pardon', 'warte', 'halt', 'vielmehr', 'beziehungsweise'],
     phrases: ['ich meine', 'ich mein', 'ich meinte', 'besser gesagt', 'oder besser', 'nein warte'],
+    negations: ['nicht', 'kein', 'keine', 'keinen', 'keinem', 'nie'],
     hesitations: ['aeh', 'aehm', 'oeh', 'hm', 'hmm', 'em'],
     unfinished: [
       'der',
@@ -149,6 +153,40 @@ export function selfRepairs(text: string, lang: string, tokens: readonly Token[]
     });
     from = j;
     i = j - 1;
+  }
+  return [...out, ...negatedClauses(text, tokens, w)].sort((a, b) => a.editing.start - b.editing.start);
+}
+
+/**
+ * A clause that opens with a negation and a clause after it that does not ("don't inspect it, ship
+ * the watch", "nicht prüfen, verschicken"): the first says what not to do, so it counts as a slip
+ * whose repair is the next clause; there is no editing term.
+ */
+function negatedClauses(text: string, tokens: readonly Token[], w: RepairWords): SelfRepair[] {
+  const clauses: { from: number; to: number }[] = [];
+  let from = 0;
+  for (let i = 1; i <= tokens.length; i++) {
+    if (
+      i === tokens.length ||
+      PAUSE.test(text.slice(tokens[i - 1]!.end, tokens[i]!.start)) ||
+      SENTENCE_END.test(text.slice(tokens[i - 1]!.end, tokens[i]!.start))
+    ) {
+      clauses.push({ from, to: i });
+      from = i;
+    }
+  }
+  const negated = (c: { from: number }) => phraseAt(tokens, c.from, w.negations) > 0;
+  const out: SelfRepair[] = [];
+  for (let k = 0; k + 1 < clauses.length; k++) {
+    const c = clauses[k]!;
+    const next = clauses[k + 1]!;
+    if (!negated(c) || negated(next)) continue;
+    const end = tokens[c.to - 1]!.end;
+    out.push({
+      reparandum: { start: tokens[c.from]!.start, end },
+      editing: { start: end, end },
+      repair: { start: tokens[next.from]!.start, end: tokens[next.to - 1]!.end },
+    });
   }
   return out;
 }
