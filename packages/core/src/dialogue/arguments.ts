@@ -123,7 +123,8 @@ function mostSpecific(entities: readonly ParsedEntity[], params: readonly Parame
   return entities.filter((e) => {
     const p = param(e);
     return (
-      p === undefined || !entities.some((f) => f !== e && f.value !== e.value && param(f) === p && length(f) > length(e))
+      p === undefined ||
+      !entities.some((f) => f !== e && f.value !== e.value && param(f) === p && length(f) > length(e))
     );
   });
 }
@@ -242,9 +243,7 @@ export function argumentsFromUtterance(
   const unfitting: string[] = [];
   const namedLater = (m: ObjectMention) =>
     m.concepts.length > 0 &&
-    mentions.some(
-      (n) => n.start > m.start && n.named !== undefined && m.concepts.every((c) => kb.isA(n.named!, c)),
-    );
+    mentions.some((n) => n.start > m.start && n.named !== undefined && m.concepts.every((c) => kb.isA(n.named!, c)));
   const resolved: ObjectMention[] = [];
   for (const m of mentions) {
     const mention: ObjectMention = released.size ? { ...m, values: m.values.filter((v) => !released.has(v)) } : m;
