@@ -355,6 +355,9 @@ export {
   referenceWords,
   selfRepairs,
   withoutReparanda,
+  questionTag,
+  withoutQuestionTag,
+  heardText,
 } from './text/index.ts';
 export type { Nameable } from './kb/names.ts';
 export { displayName, namesIn, allNames, commonSynonyms } from './kb/names.ts';

@@ -6,7 +6,8 @@
  * colour").
  */
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
-import { selfRepairs, withoutReparanda, type SelfRepair, type TextRange } from '../text/selfRepair.ts';
+import { heardText } from '../text/heard.ts';
+import { selfRepairs, type SelfRepair, type TextRange } from '../text/selfRepair.ts';
 import { hasDigit, tokenize } from '../text/tokens.ts';
 import { spokenLabelOf, spokenValue as vocabularyWord, taskPhrases, valueSurfaces } from '../kb/vocabulary.ts';
 import type { NluParse, ParsedEntity } from '../nlu.ts';
@@ -208,7 +209,7 @@ export function argumentsFromUtterance(
   const grounded: GroundedArgument[] = [];
   const notes: SpeechReply[] = [];
   const repairs = selfRepairs(parse.text || text, lang);
-  const said = withoutReparanda(parse.text || text, lang, repairs);
+  const said = heardText(parse.text || text, lang, repairs);
   const entities = repairedEntities(
     oneReadingPerSpan(parse.entities).filter((e) => !isPronounEntity(e, kb, lang)),
     repairs,

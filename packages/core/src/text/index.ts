@@ -10,3 +10,5 @@ export type { ReferenceSpan } from './references.ts';
 export { referenceSpans, referenceWords } from './references.ts';
 export type { SelfRepair, TextRange } from './selfRepair.ts';
 export { selfRepairs, withoutReparanda } from './selfRepair.ts';
+export { questionTag, withoutQuestionTag } from './questionTags.ts';
+export { heardText } from './heard.ts';

@@ -195,7 +195,11 @@ function negatedClauses(text: string, tokens: readonly Token[], w: RepairWords):
  * The text with every reparandum and editing term blanked out by spaces, so that offsets into it
  * are offsets into what was said: what a listener keeps of the utterance.
  */
-export function withoutReparanda(text: string, lang: string, repairs = selfRepairs(text, lang)): string {
+export function withoutReparanda(
+  text: string,
+  lang: string,
+  repairs: readonly SelfRepair[] = selfRepairs(text, lang),
+): string {
   let out = text;
   for (const r of repairs) {
     for (const range of r.reparandum ? [r.reparandum, r.editing] : [r.editing]) {

@@ -64,7 +64,7 @@ import {
   type ParsedEntity,
   type Token,
   type TrainingCorpus,
-  withoutReparanda,
+  heardText,
 } from '@skillflow/core';
 
 export interface EmbeddedNluOptions {
@@ -477,9 +477,9 @@ export class LanguageModel {
   }
 
   parse(text: string, lang: string = this.lang): NluParse {
-    // What a listener keeps: a self-repair's slip ("the EdelGold, sorry, the EdelSilver C") is gone,
-    // blanked so that the offsets still point into what was said.
-    const heard = withoutReparanda(text, this.lang);
+    // What a listener keeps: a self-repair's slip ("the EdelGold, sorry, the EdelSilver C") and a
+    // question tag ("…, won't you?") are gone, blanked so that the offsets still point into what was said.
+    const heard = heardText(text, this.lang);
     const tokens = tokenize(heard);
     // Nothing said, nothing recognised.
     if (tokens.length === 0) return { text, lang, intent: null, ranking: [], entities: [] };
@@ -514,7 +514,7 @@ export class LanguageModel {
   /** The features that pushed the best intent (or out-of-scope) most, for debugging a corpus. */
   explain(text: string, limit = 10): { intent: string | null; contributions: FeatureContribution[] } {
     if (this.classifier === null) return { intent: null, contributions: [] };
-    const heard = withoutReparanda(text, this.lang);
+    const heard = heardText(text, this.lang);
     const tokens = tokenize(heard);
     const resolved = this.resolve(this.matcher.find(heard, tokens), this.globalUsage);
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));

@@ -1,0 +1,12 @@
+// What a listener keeps of an utterance: the slips of self-repairs and a question tag blanked out
+// (offsets kept), for the engine's classification and the dialogue's arguments alike.
+import { withoutQuestionTag } from './questionTags.ts';
+import { selfRepairs, withoutReparanda, type SelfRepair } from './selfRepair.ts';
+
+export function heardText(
+  text: string,
+  lang: string,
+  repairs: readonly SelfRepair[] = selfRepairs(text, lang),
+): string {
+  return withoutQuestionTag(withoutReparanda(text, lang, repairs), lang);
+}
