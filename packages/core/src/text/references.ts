@@ -1,6 +1,7 @@
 // Words that refer to an object instead of naming it ("bring it to me", "kleb es oben an", "hat das
 // da Kratzer?"), shared by the NLU engine, which reads such a word as the object slot of a sentence
 // ("bring __object__ to me" is a bring request), and the dialogue, which grounds it (§5.2.5).
+import { questionTag } from './questionTags.ts';
 import { baseLanguage } from './stem.ts';
 import type { Token } from './tokens.ts';
 
@@ -21,8 +22,6 @@ interface ReferenceWords {
   readonly clauseOpeners: readonly string[];
   /** Complementizers: a clause-initial pronoun with one of these later is the placeholder of that clause. */
   readonly complementizers: readonly string[];
-  /** Auxiliaries (with the clitic of "n't"): auxiliary + pronoun at the end of a clause is a question tag. */
-  readonly auxiliaries: readonly string[];
   /** Whether nouns are capitalised: then a clause-initial pronoun in a clause without a noun is impersonal ("es schneit bald"). */
   readonly capitalisedNouns: boolean;
 }
@@ -68,34 +67,6 @@ const WORDS: Readonly<Record<string, ReferenceWords>> = {
     expletiveNear: ['is', 's', 'was', 'will', 'gets', 'looks', 'seems', 'rains', 'if', 'that', 'when'],
     clauseOpeners: ['and', 'but', 'so', 'because', 'if', 'when', 'that', 'maybe', 'or', 'as', 'since', 'though'],
     complementizers: ['if', 'that', 'whether', 'when'],
-    auxiliaries: [
-      't',
-      'is',
-      'isn',
-      'was',
-      'wasn',
-      'are',
-      'aren',
-      'do',
-      'does',
-      'doesn',
-      'did',
-      'didn',
-      'don',
-      'will',
-      'won',
-      'would',
-      'wouldn',
-      'can',
-      'could',
-      'couldn',
-      'should',
-      'shouldn',
-      'has',
-      'hasn',
-      'have',
-      'haven',
-    ],
     capitalisedNouns: false,
   },
   de: {
@@ -152,7 +123,6 @@ const WORDS: Readonly<Record<string, ReferenceWords>> = {
     expletiveNear: ['ist', 'war', 'wird', 'gibt', 'geht', 'regnet', 'sind'],
     clauseOpeners: ['und', 'aber', 'denn', 'weil', 'wenn', 'dass', 'ob', 'oder', 'vielleicht', 'falls', 'obwohl'],
     complementizers: ['dass', 'wenn', 'ob', 'falls'],
-    auxiliaries: [],
     capitalisedNouns: true,
   },
 };
@@ -190,11 +160,11 @@ const SENTENCE_END = /[.!?]/;
  * in a clause without a noun ("ich glaube, es schneit bald"); or the subject of a question tag
  * ("…, isn't it?").
  */
-function isExpletive(text: string, tokens: readonly Token[], i: number, w: ReferenceWords): boolean {
+function isExpletive(text: string, tokens: readonly Token[], i: number, w: ReferenceWords, lang: string): boolean {
   const gap = (a: number) => text.slice(tokens[a]!.end, tokens[a + 1]?.start ?? text.length);
   const previous = tokens[i - 1];
-  const clauseEnds = i + 1 >= tokens.length || PAUSE.test(gap(i));
-  if (previous !== undefined && clauseEnds && w.auxiliaries.includes(previous.folded)) return true;
+  const tag = questionTag(text, lang, tokens);
+  if (tag !== null && tokens[i]!.start >= tag.start) return true;
   const initial = previous === undefined || PAUSE.test(gap(i - 1)) || w.clauseOpeners.includes(previous.folded);
   if (!initial) return false;
   let sentenceEnd = tokens.length;
@@ -247,7 +217,7 @@ export function referenceSpans(
       length === 1 &&
       (w.expletiveNear.includes(tokens[i - 1]?.folded ?? '') ||
         w.expletiveNear.includes(tokens[i + 1]?.folded ?? '') ||
-        isExpletive(text, tokens, i, w))
+        isExpletive(text, tokens, i, w, lang))
     )
       length = 0;
     if (length === 0 && w.determiners.includes(t.folded)) {
