@@ -6,6 +6,9 @@
  * colour").
  */
 import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { heardText } from '../text/heard.ts';
+import { selfRepairs, type SelfRepair, type TextRange } from '../text/selfRepair.ts';
+import { hasDigit, tokenize } from '../text/tokens.ts';
 import { spokenLabelOf, spokenValue as vocabularyWord, taskPhrases, valueSurfaces } from '../kb/vocabulary.ts';
 import type { NluParse, ParsedEntity } from '../nlu.ts';
 import type { ArgumentValue } from '../task/initialize.ts';
@@ -107,6 +110,55 @@ function oneReadingPerSpan(entities: readonly ParsedEntity[]): ParsedEntity[] {
 
 type Kind = Parameter['type'];
 
+/**
+ * Of two values of one enum parameter said in one request, the one said in more words: "on the
+ * right side" says more than the "onto" before it, "on top" more than the "right" of "right now".
+ * Only where the task has a single parameter for them; same-length rivals stay for the order to decide.
+ */
+function mostSpecific(entities: readonly ParsedEntity[], params: readonly Parameter[]): ParsedEntity[] {
+  const length = (e: ParsedEntity) => words(e.text || e.value).length;
+  const param = (e: ParsedEntity) => {
+    const ps = params.filter((p) => p.type === 'enum' && p.values?.includes(e.value));
+    return ps.length === 1 ? ps[0]! : undefined;
+  };
+  return entities.filter((e) => {
+    const p = param(e);
+    return (
+      p === undefined ||
+      !entities.some((f) => f !== e && f.value !== e.value && param(f) === p && length(f) > length(e))
+    );
+  });
+}
+
+/**
+ * The entities a self-repair leaves (text/selfRepair.ts): none inside a slip, and where only the
+ * editing term is known ("paint ball 2 red, no, yellow"), a value of the repair replaces the values
+ * of the same kind said before it: the same entity type, for objects also a shared concept.
+ */
+function repairedEntities(
+  entities: readonly ParsedEntity[],
+  repairs: readonly SelfRepair[],
+  kb: KnowledgeBase,
+): ParsedEntity[] {
+  if (!repairs.length) return [...entities];
+  const within = (e: ParsedEntity, r: TextRange) => e.start >= r.start && e.end <= r.end;
+  const concepts = (e: ParsedEntity) => kb.getInstance(e.value)?.concepts ?? [];
+  const sameKind = (a: ParsedEntity, b: ParsedEntity) =>
+    a.entity === b.entity &&
+    (a.entity !== 'object' || concepts(a).some((c) => concepts(b).includes(c)) || concepts(a).length === 0);
+  return entities.filter(
+    (e) =>
+      !repairs.some(
+        (r) =>
+          (r.reparandum !== null && within(e, r.reparandum)) ||
+          within(e, r.editing) ||
+          (r.reparandum === null &&
+            e.end <= r.editing.start &&
+            entities.some((f) => within(f, r.repair) && sameKind(e, f))),
+      ),
+  );
+}
+
 function kindOfEntity(e: ParsedEntity, kb: KnowledgeBase, params: readonly Parameter[]): Kind | null {
   if (kb.getLocation(e.value)) return 'location';
   if (isObject(kb, e.value)) return 'object';
@@ -156,8 +208,13 @@ export function argumentsFromUtterance(
   const args: Record<string, ArgumentValue> = {};
   const grounded: GroundedArgument[] = [];
   const notes: SpeechReply[] = [];
-  const said = parse.text || text;
-  const entities = oneReadingPerSpan(parse.entities).filter((e) => !isPronounEntity(e, kb, lang));
+  const repairs = selfRepairs(parse.text || text, lang);
+  const said = heardText(parse.text || text, lang, repairs);
+  const entities = repairedEntities(
+    oneReadingPerSpan(parse.entities).filter((e) => !isPronounEntity(e, kb, lang)),
+    repairs,
+    kb,
+  );
   const free = (p: Parameter) => args[p.name] === undefined;
   const all = objectMentions(said, lang, kb, entities, env.describable);
   const mentions = all.filter((m) => !m.anchor && !m.contextual);
@@ -167,7 +224,7 @@ export function argumentsFromUtterance(
   // Property words of descriptions describe an object; the other entities are arguments.
   let described = mentions.flatMap((m) => m.values);
   const plain = entities.filter((e) => !isObject(kb, e.value) && !described.some((v) => overlaps(v, e)));
-  assignEntities(plain, params, args, kb);
+  assignEntities(mostSpecific(plain, params), params, args, kb);
   // "I need a red ball" for a painting task: the colour is the task's, any ball will do.
   const released = new Set<ValueWord>();
   for (const p of params) {
@@ -185,6 +242,9 @@ export function argumentsFromUtterance(
 
   const refused = new Set<string>();
   const unfitting: string[] = [];
+  const namedLater = (m: ObjectMention) =>
+    m.concepts.length > 0 &&
+    mentions.some((n) => n.start > m.start && n.named !== undefined && m.concepts.every((c) => kb.isA(n.named!, c)));
   const resolved: ObjectMention[] = [];
   for (const m of mentions) {
     const mention: ObjectMention = released.size ? { ...m, values: m.values.filter((v) => !released.has(v)) } : m;
@@ -232,7 +292,12 @@ export function argumentsFromUtterance(
       }
     }
     if (first && first.kind === 'value') resolved.push(mention);
-    else if (first && (first.kind === 'ambiguous' || mention.values.length || mention.determiner === 'indefinite')) {
+    else if (first?.kind === 'ambiguous' && namedLater(mention)) {
+      // "before I close the case I need the screws for the silver housing", "once the housing is
+      // clean, glue … onto the Berger Gold A1": a description that fits several objects, and a name
+      // of that kind said later, which is the argument; the description is its background.
+      resolved.push(mention);
+    } else if (first && (first.kind === 'ambiguous' || mention.values.length || mention.determiner === 'indefinite')) {
       // A bare "the housing" that fits nothing by itself is left to the grounding below.
       notes.push(first.reply);
       const p = open.find((q) => descriptionConcepts(kb, mention, q).length || mention.concepts.length === 0);
@@ -353,10 +418,25 @@ function resolveDescription(
   const used = Object.entries(args)
     .filter(([k, v]) => k !== p.name && typeof v === 'string')
     .map(([, v]) => v as string);
+  // A measure said with the kind ("the 45mm glass") is part of the name of the one meant.
+  const numbers = tokenize(m.text)
+    .filter((t) => hasDigit(t.folded) && /\p{L}/u.test(t.folded))
+    .map((t) => t.folded);
+  const numbered = (id: string) =>
+    numbers.length === 0 ||
+    numbers.every((n) =>
+      objectNames(kb)
+        .find((o) => o.id === id)
+        ?.surfaces.some((s) => tokenize(s).some((t) => t.folded === n)),
+    );
   const candidates = (m.among ?? objectNames(kb).map((o) => o.id))
     .filter(
       (id) =>
-        fits(kb, p, id) && concepts.every((c) => kb.isA(id, c)) && hasValues(kb, id, m.values) && !used.includes(id),
+        fits(kb, p, id) &&
+        concepts.every((c) => kb.isA(id, c)) &&
+        hasValues(kb, id, m.values) &&
+        !used.includes(id) &&
+        numbered(id),
     )
     .sort(byName(kb));
   if (!candidates.length) return none();
