@@ -1,6 +1,7 @@
 import { randomUUID } from 'node:crypto';
 import type { Duplex } from 'node:stream';
 import type { ActionAssessment, ActionQuery, FeasibilityOracle, PropertyValue } from '@skillflow/core';
+import { realClock, type Clock, type Timer } from '../fleet/clock.ts';
 import { connectMqtt, type MqttClient, type MqttTlsOptions } from '../mqtt/client.ts';
 import { actionLimit, DEFAULT_ACTION_TIMEOUT, type ActionLimit, type ActionTimeoutPolicy } from './actionTimeout.ts';
 import {
@@ -51,8 +52,15 @@ export interface ActionRequest {
 export interface FleetGatewayOptions {
   /** How long an action may take when its node sets no timeout. */
   readonly actionTimeout?: ActionTimeoutPolicy;
-  /** How often an order is sent again until the robot's state shows it (VDA 5050: resend). */
-  readonly resendMs?: number;
+  /**
+   * When an order the robot's state does not show yet is sent again (VDA 5050 on QoS 0: resend
+   * until the state reflects it, with backoff): at once when the robot announces itself again
+   * (it may have lost the order while away; the broker may have restarted), and otherwise after
+   * `firstMs`, then twice as long each time, at most `maxMs` apart. Default 2 s and 30 s.
+   */
+  readonly resend?: { readonly firstMs?: number; readonly maxMs?: number };
+  /** Time source of the resend backoff and the action limits; default the wall clock. */
+  readonly clock?: Clock;
   /** How long a feasibility question may wait for its answer. */
   readonly queryTimeoutMs?: number;
   readonly log?: (line: string) => void;
@@ -75,7 +83,8 @@ export class FleetGateway {
   readonly #timeoutMs: number;
   readonly #log: (line: string) => void;
   readonly #actionTimeout: ActionTimeoutPolicy;
-  readonly #resendMs: number;
+  readonly #resend: { readonly firstMs: number; readonly maxMs: number };
+  readonly #clock: Clock;
   readonly #watchers = new Set<(robot: string) => void>();
   /** The actions in flight, per robot: a state of one robot concerns only its own. */
   readonly #tracking = new Map<string, Set<Tracked>>();
@@ -86,6 +95,8 @@ export class FleetGateway {
   #reconnects = 0;
   /** Robots we sent cancelOrder to, until they take a new order. */
   readonly #cancelled = new Set<string>();
+  /** Each robot's last connection message, by serial number. */
+  readonly #lastConnection = new Map<string, Connection>();
 
   private constructor(client: MqttClient, options: FleetGatewayOptions) {
     this.#client = client;
@@ -95,7 +106,9 @@ export class FleetGateway {
     this.#log = (line) =>
       log(line.replace(/[\p{Cc}\u2028\u2029]/gu, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`));
     this.#actionTimeout = options.actionTimeout ?? DEFAULT_ACTION_TIMEOUT;
-    this.#resendMs = options.resendMs ?? 1000;
+    const firstMs = options.resend?.firstMs ?? 2000;
+    this.#resend = { firstMs, maxMs: Math.max(firstMs, options.resend?.maxMs ?? 30_000) };
+    this.#clock = options.clock ?? realClock;
     client.on('message', (topic, payload) => this.#receive(topic, payload));
     // Fires on reconnects only (the first CONNACK came before connect() resolved).
     client.on('connect', () => this.#reconnects++);
@@ -191,7 +204,8 @@ export class FleetGateway {
    * first; `move` is travel only) and resolves with its outcome: success when the action is
    * FINISHED (inspect with a failing verdict is `defect`), the error type when it FAILED, and
    * `disconnected`, `timeout` or `rejected` otherwise. The order is resent until the robot's state
-   * shows it, so a lost message or a broker restart does not lose the command.
+   * shows it (see `FleetGatewayOptions.resend`), so a lost message or a broker restart does not
+   * lose the command.
    */
   perform(serial: string, request: ActionRequest): Promise<ActionOutcome> {
     return this.dispatch(serial, request).outcome;
@@ -260,6 +274,8 @@ export class FleetGateway {
       accepted: false,
       started: !sendIt,
       ended: false,
+      sentUnder: presence?.announcements ?? 0,
+      resendInMs: this.#resend.firstMs,
       resend: undefined,
       timer: undefined,
       resolve: undefined!,
@@ -272,22 +288,44 @@ export class FleetGateway {
       tracking = new Set();
       this.#tracking.set(serial, tracking);
     }
-    t.resend = setInterval(this.#resendTick, this.#resendMs, t);
+    tracking.add(t);
+    this.#sendOrder(t);
+    if (sendIt) this.#armResend(t);
     // The limit runs from when the robot's own estimate is in (it is asked as the order goes out).
     const limit = this.#limitFor(serial, request);
     if (limit instanceof Promise) void limit.then((l) => this.#armLimit(t, l));
     else this.#armLimit(t, limit);
-    tracking.add(t);
-    this.#sendOrder(t);
     // Resuming: decide from the state the robot has already reported, if any.
     if (!sendIt) this.#judge(t);
     return outcome;
   }
 
-  /** Made once: per action, a closure and its name would cost more than the check. */
-  readonly #resendTick = (t: Tracked): void => {
-    if (!t.accepted) this.#sendOrder(t);
-  };
+  /** The backoff: the next resend of an order not shown yet, unless evidence brings it forward. */
+  #armResend(t: Tracked): void {
+    t.resend?.cancel();
+    t.resend = this.#clock.schedule(t.resendInMs, () => {
+      t.resend = undefined;
+      if (t.ended || t.accepted) return;
+      t.resendInMs = Math.min(t.resendInMs * 2, this.#resend.maxMs);
+      this.#sendOrder(t);
+      this.#armResend(t);
+    });
+  }
+
+  /**
+   * The robot announced itself again: what it had not taken before may never have reached it
+   * (it was away, or the broker restarted). Resent once per announcement; the backoff starts over.
+   */
+  #resendOnAnnouncement(serial: string): void {
+    const tracking = this.#tracking.get(serial);
+    if (!tracking?.size) return;
+    const announcements = this.#robots.get(serial)?.announcements ?? 0;
+    for (const t of tracking) {
+      if (!t.sendIt || t.accepted || t.ended || t.sentUnder === announcements) continue;
+      this.#sendOrder(t);
+      this.#armResend(t);
+    }
+  }
 
   readonly #timeUp = (t: Tracked, limit: ActionLimit): void => {
     this.cancel(t.serial);
@@ -298,12 +336,13 @@ export class FleetGateway {
   };
 
   #armLimit(t: Tracked, limit: ActionLimit): void {
-    if (!t.ended) t.timer = setTimeout(this.#timeUp, limit.seconds * 1000, t, limit);
+    if (!t.ended) t.timer = this.#clock.schedule(limit.seconds * 1000, () => this.#timeUp(t, limit));
   }
 
   #sendOrder(t: Tracked): void {
     const p = this.#robots.get(t.serial);
     if (!t.sendIt || !p) return;
+    t.sentUnder = p.announcements ?? 0;
     const message = this.#headers.stamp(p.robot, 'order', t.body);
     this.#client.publish(buildTopic(p.robot, 'order'), JSON.stringify(message), { qos: 0 });
   }
@@ -311,8 +350,8 @@ export class FleetGateway {
   #finish(t: Tracked, o: ActionOutcome): void {
     if (t.ended) return;
     t.ended = true;
-    clearInterval(t.resend);
-    clearTimeout(t.timer);
+    t.resend?.cancel();
+    t.timer?.cancel();
     this.#tracking.get(t.serial)?.delete(t);
     t.resolve(o);
   }
@@ -342,7 +381,11 @@ export class FleetGateway {
         this.#finish(t, { outcome: 'rejected', detail: rejection.errorDescription ?? rejection.errorType });
       return;
     }
-    t.accepted = true;
+    if (!t.accepted) {
+      t.accepted = true;
+      t.resend?.cancel();
+      t.resend = undefined;
+    }
     if (request.skill === 'move') {
       if (
         st.driving ||
@@ -607,8 +650,14 @@ export class FleetGateway {
       this.#robots.set(key, presence);
     }
     if (v.topic === 'connection') {
-      presence.online = (v.message as Connection).connectionState === 'ONLINE';
+      const connection = v.message as Connection;
+      // The same message again (a retained copy after the live one, on resubscribing) is no news.
+      const seen = this.#lastConnection.get(key);
+      if (seen && seen.headerId === connection.headerId && seen.timestamp === connection.timestamp) return;
+      this.#lastConnection.set(key, connection);
+      presence.online = connection.connectionState === 'ONLINE';
       presence.announcements = (presence.announcements ?? 0) + 1;
+      if (presence.online) this.#resendOnAnnouncement(key);
       // A robot that comes online while we listen published its retained factsheet just before.
       // Aedes 1.2 does not forward a retained QoS 0 publish to existing subscribers (measured), so
       // subscribe to that robot's factsheet topic as well: a new subscription gets the retained
@@ -686,8 +735,12 @@ interface Tracked {
   /** … and it under way. */
   started: boolean;
   ended: boolean;
-  resend: NodeJS.Timeout | undefined;
-  timer: NodeJS.Timeout | undefined;
+  /** The robot's announcements when the order last went out: a later one may mean it never got it. */
+  sentUnder: number;
+  /** The backoff until the next resend. */
+  resendInMs: number;
+  resend: Timer | undefined;
+  timer: Timer | undefined;
   resolve: (o: ActionOutcome) => void;
 }
 
