@@ -5,12 +5,36 @@
 // with a real state message. Strictly sequential: one command in flight at a time.
 // Note: the embedded broker runs in this process, sharing the event loop with both clients, while
 // Mosquitto is a separate process — part of any difference is that, not the broker.
+//
+// Then the command round trip of the product, as `skillflow serve` runs it (every client logged
+// in with its own password, the shipped ACL deciding, the gateway on the embedded broker's
+// in-process stream): FleetGateway.perform of a press on a simulated robot, from the call to the
+// outcome, one at a time. Its reference is measured on the same broker with the same logins, the
+// same QoS (0: orders and states go at QoS 0, VDA 5050 2.1 §6.2) and the same bytes: the order
+// and states the product put on the wire, replayed by two bare mqtt.js clients that neither
+// validate nor decide anything. The protocol needs one message more than a ping-pong by design:
+// the robot reports the action RUNNING and then FINISHED (a fleet believes the end only of an
+// action it saw under way), two states in the same tick, so the like-for-like reference answers
+// the order with those two states. The one-reply QoS 0 and QoS 1 ping-pongs are shown too.
+// The reference's fleet side connects as the gateway does (on the embedded broker, through its
+// in-process stream). Product and references run in alternating blocks, so a busy neighbour on this shared machine
+// slows both alike; the gateway and robot are gone while a reference runs.
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Duplex } from 'node:stream';
+import { kbOf } from '../../../packages/core/src/task/testing.ts';
 import type { BenchRow, BenchSuite } from '../../../scripts/benchKit.ts';
 import { percentile } from '../../../scripts/benchKit.ts';
+import { FleetGateway } from '../src/execution/fleetGateway.ts';
+import { startSimFleet } from '../src/fleet/simFleet.ts';
+import { Acl, SHIPPED_ACL } from '../src/mqtt/acl.ts';
+import { brokerAccess } from '../src/mqtt/auth.ts';
 import { startEmbeddedBroker } from '../src/mqtt/broker.ts';
 import { connectMqtt } from '../src/mqtt/client.ts';
+import { CredentialBook, ensureMqttCredentials, type MqttCredentials } from '../src/mqtt/credentials.ts';
 import { sampleMessages } from '../src/mqtt/fixtures.ts';
-import { startMosquitto } from '../src/mqtt/mosquitto.ts';
+import { startMosquitto, writePasswordFile } from '../src/mqtt/mosquitto.ts';
 import { buildTopic, type RobotId } from '../src/mqtt/vda5050.ts';
 
 interface Login {
@@ -31,32 +55,65 @@ interface PingPongOptions {
   /** Logins on a broker that wants them: the fleet's and the robot's (username = its serialNumber). */
   readonly fleetLogin?: Login;
   readonly robotLogin?: Login;
+  /**
+   * What goes over the wire: the command (on the robot's `commandTopic`) and the replies the robot
+   * sends at once, all on its `state` topic; a round ends with the last reply. Default: the sample
+   * instantActions message answered by one sample state.
+   */
+  readonly exchange?: Exchange;
+  /** The fleet side's connection, when it is not TCP (the embedded broker's in-process stream). */
+  readonly fleetStream?: () => Duplex;
+  /** Told the CPU time of this process per measured round, in µs. */
+  readonly onCpu?: (us: number) => void;
+}
+
+export interface Exchange {
+  readonly commandTopic: 'order' | 'instantActions';
+  readonly command: Buffer;
+  readonly replies: readonly Buffer[];
 }
 
 /** Round-trip times in ms. */
 export async function pingPong(url: string, o: PingPongOptions): Promise<number[]> {
   const robot = o.robot ?? { manufacturer: 'KIT', serialNumber: 'bench-01' };
   const samples = sampleMessages(robot);
-  const command = Buffer.from(JSON.stringify(samples.instantActions));
-  const reply = Buffer.from(JSON.stringify(samples.state));
+  const { command, replies, commandTopic } = o.exchange ?? {
+    command: Buffer.from(JSON.stringify(samples.instantActions)),
+    replies: [Buffer.from(JSON.stringify(samples.state))],
+    commandTopic: 'instantActions',
+  };
   const qos = o.qos ?? 1;
-  const cmdTopic = buildTopic(robot, 'instantActions');
+  const cmdTopic = buildTopic(robot, commandTopic);
   const replyTopic = buildTopic(robot, 'state');
   const common = { noDelay: o.noDelay, reconnectPeriod: 0 } as const;
-  const fleet = await connectMqtt(url, { ...common, ...o.fleetLogin, clientId: 'bench-fleet' });
+  const fleet = await connectMqtt(url, {
+    ...common,
+    ...o.fleetLogin,
+    clientId: 'bench-fleet',
+    ...(o.fleetStream ? { stream: o.fleetStream } : {}),
+  });
   const agv = await connectMqtt(url, { ...common, ...o.robotLogin, clientId: 'bench-agv' });
   try {
     // Errors only when the connection is ended after the last round; nothing to report then.
-    agv.on('message', () => agv.publishAsync(replyTopic, reply, { qos }).catch(() => {}));
+    // The replies go out in the same tick, as a robot publishes the states of one event.
+    agv.on('message', () => {
+      for (const reply of replies) agv.publishAsync(replyTopic, reply, { qos }).catch(() => {});
+    });
     await agv.subscribeAsync(cmdTopic, { qos });
     let onReply: (() => void) | undefined;
-    fleet.on('message', () => onReply?.());
+    let pending = 0;
+    fleet.on('message', () => {
+      if (--pending === 0) onReply?.();
+    });
     await fleet.subscribeAsync(replyTopic, { qos });
 
     const times: number[] = [];
     const deadline = performance.now() + o.maxMs;
+    let cpu0 = process.cpuUsage();
     for (let i = 0; i < o.warmup + o.rounds && performance.now() < deadline; i++) {
+      if (i === o.warmup) cpu0 = process.cpuUsage();
       const t0 = performance.now();
+      pending = replies.length;
       const replied = new Promise<void>((resolve, reject) => {
         const timer = setTimeout(() => reject(new Error(`no reply within 5 s on ${url}`)), 5000);
         onReply = () => {
@@ -68,6 +125,8 @@ export async function pingPong(url: string, o: PingPongOptions): Promise<number[
       await replied;
       if (i >= o.warmup) times.push(performance.now() - t0);
     }
+    const cpu = process.cpuUsage(cpu0);
+    if (times.length) o.onCpu?.((cpu.user + cpu.system) / times.length);
     return times;
   } finally {
     await Promise.all([fleet.endAsync(true), agv.endAsync(true)]);
@@ -93,8 +152,210 @@ async function onMosquitto(o: PingPongOptions): Promise<number[]> {
   }
 }
 
+/** A small press shop: presses take no time, so a round trip is all messaging and checking. */
+const PRESSES = 4;
+const PRESS_IDS = Array.from({ length: PRESSES }, (_, i) => `press${i}`);
+const PRESS_SHOP = {
+  concepts: 'Part: { parents: [Object, PressableEntity] }\nPressBot: { parents: [Robot, PressSkill] }\n',
+  locations: PRESS_IDS.map((_, i) => `S${i}: { position: [${i}, 0] }`).join('\n'),
+  instances: PRESS_IDS.map((_, i) => `part${i}: { concepts: [Part], properties: { location: S${i} } }`).join('\n'),
+  robots: PRESS_IDS.map(
+    (id, i) =>
+      `${id}: { concepts: [PressBot], location: S${i}, locations: [S${i}], properties: { manufacturer: Bench, durations: { press: 0 } } }`,
+  ).join('\n'),
+};
+const PRESS_ROBOT: RobotId = { manufacturer: 'Bench', serialNumber: PRESS_IDS[0]! };
+const BLOCKS = 5;
+const PER_BLOCK = 400;
+const WARMUP = 300;
+
+interface Site {
+  readonly url: string;
+  readonly credentials: MqttCredentials;
+  /** The embedded broker's in-process connection, for the gateway (as in `skillflow serve`). */
+  readonly stream?: () => Duplex;
+}
+
+/** The product's round trips of one block (ms), and on the first call the order and states it sent. */
+async function productBlock(
+  site: Site,
+  capture: boolean,
+): Promise<{ times: number[]; cpuUs: number; exchange?: Exchange }> {
+  const kb = kbOf(PRESS_SHOP);
+  const gateway = await FleetGateway.connect(site.url, {
+    ...site.credentials.server,
+    ...(site.stream ? { stream: site.stream } : {}),
+  });
+  const fleet = await startSimFleet({
+    kb,
+    brokerUrl: site.url,
+    speed: 1e9,
+    credentials: site.credentials,
+    log: () => {},
+  });
+  const press = async () => {
+    const o = await gateway.perform(PRESS_ROBOT.serialNumber, {
+      skill: 'press',
+      location: 'S0',
+      inputs: { object: 'part0' },
+    });
+    if (o.outcome !== 'success') throw new Error(`press failed: ${o.outcome} ${o.detail ?? ''}`);
+  };
+  try {
+    await gateway.waitForRobots(PRESS_IDS, 30_000);
+    let exchange: Exchange | undefined;
+    // The first press also asks the robot how long it takes (the answer is remembered).
+    await press();
+    if (capture) {
+      // A listener of its own (the server's login may read both topics) records one command's bytes.
+      const tap = await connectMqtt(site.url, { ...site.credentials.server, reconnectPeriod: 0 });
+      const seen: { topic: string; payload: Buffer }[] = [];
+      tap.on('message', (topic, payload) => seen.push({ topic, payload }));
+      await tap.subscribeAsync([buildTopic(PRESS_ROBOT, 'order'), buildTopic(PRESS_ROBOT, 'state')], { qos: 0 });
+      await press();
+      // A state follows every order; wait until both states of this one have come by.
+      const until = performance.now() + 2000;
+      while (seen.filter((m) => m.topic.endsWith('/state')).length < 2 && performance.now() < until)
+        await new Promise((r) => setImmediate(r));
+      await tap.endAsync(true);
+      const order = seen.find((m) => m.topic.endsWith('/order'));
+      const states = seen.filter((m) => m.topic.endsWith('/state'));
+      if (!order || states.length !== 2)
+        throw new Error(`expected one order and two states per press, saw ${seen.map((m) => m.topic).join(', ')}`);
+      exchange = { commandTopic: 'order', command: order.payload, replies: states.map((m) => m.payload) };
+    }
+    for (let k = 0; k < WARMUP; k++) await press();
+    const times: number[] = [];
+    const cpu0 = process.cpuUsage();
+    for (let k = 0; k < PER_BLOCK; k++) {
+      const t0 = performance.now();
+      await press();
+      times.push(performance.now() - t0);
+    }
+    const cpu = process.cpuUsage(cpu0);
+    const cpuUs = (cpu.user + cpu.system) / PER_BLOCK;
+    return exchange ? { times, cpuUs, exchange } : { times, cpuUs };
+  } finally {
+    await fleet.stop();
+    await gateway.close();
+  }
+}
+
+async function commandRoundTrip(label: string, site: Site): Promise<BenchRow[]> {
+  const product: number[] = [];
+  const twoStates: number[] = [];
+  const oneState: number[] = [];
+  const qos1: number[] = [];
+  const productCpu: number[] = [];
+  const twoStatesCpu: number[] = [];
+  let exchange: Exchange | undefined;
+  const ping = {
+    noDelay: true,
+    rounds: PER_BLOCK,
+    warmup: WARMUP,
+    maxMs: 20_000,
+    robot: PRESS_ROBOT,
+    fleetLogin: site.credentials.server,
+    robotLogin: { username: PRESS_ROBOT.serialNumber, password: site.credentials.robots[PRESS_ROBOT.serialNumber]! },
+    // The same way in as the gateway's: on the embedded broker, its in-process stream.
+    ...(site.stream ? { fleetStream: site.stream } : {}),
+  } as const;
+  for (let b = 0; b < BLOCKS; b++) {
+    const block = await productBlock(site, exchange === undefined);
+    exchange ??= block.exchange!;
+    product.push(...block.times);
+    productCpu.push(block.cpuUs);
+    twoStates.push(...(await pingPong(site.url, { ...ping, qos: 0, exchange, onCpu: (us) => twoStatesCpu.push(us) })));
+    const finished = { ...exchange, replies: exchange.replies.slice(-1) };
+    oneState.push(...(await pingPong(site.url, { ...ping, qos: 0, exchange: finished })));
+    qos1.push(...(await pingPong(site.url, { ...ping, qos: 1, exchange: finished })));
+  }
+  const p50 = percentile(product, 50);
+  const p99 = percentile(product, 99);
+  const ref = {
+    two: `${label}: raw QoS 0 order → 2 states p50`,
+    one: `${label}: raw QoS 0 order → state p50`,
+    qos1: `${label}: raw QoS 1 order → state p50`,
+  };
+  const n = `n=${product.length}`;
+  return [
+    { name: ref.two, value: percentile(twoStates, 50), unit: 'ms' },
+    { name: ref.one, value: percentile(oneState, 50), unit: 'ms' },
+    { name: ref.qos1, value: percentile(qos1, 50), unit: 'ms' },
+    {
+      name: `${label}: command round trip p50 (${n}), like for like`,
+      value: p50,
+      unit: 'ms',
+      reference: ref.two,
+      ratio: p50 / percentile(twoStates, 50),
+    },
+    {
+      name: `${label}: command round trip p50 against one reply`,
+      value: p50,
+      unit: 'ms',
+      reference: ref.one,
+      ratio: p50 / percentile(oneState, 50),
+    },
+    {
+      name: `${label}: command round trip p50 against QoS 1`,
+      value: p50,
+      unit: 'ms',
+      reference: ref.qos1,
+      ratio: p50 / percentile(qos1, 50),
+    },
+    {
+      name: `${label}:   CPU in this process per command round trip`,
+      value: percentile(productCpu, 50),
+      unit: 'µs',
+      reference: `${label}: CPU per raw order → 2 states`,
+      ratio: percentile(productCpu, 50) / percentile(twoStatesCpu, 50),
+    },
+    {
+      name: `${label}: command round trip p99, like for like`,
+      value: p99,
+      unit: 'ms',
+      reference: `${label}: raw QoS 0 order → 2 states p99`,
+      ratio: p99 / percentile(twoStates, 99),
+    },
+  ];
+}
+
+/** The command round trip on both brokers, each set up as `skillflow serve` runs it. */
+async function commandRoundTrips(): Promise<BenchRow[]> {
+  const dir = mkdtempSync(join(tmpdir(), 'skillflow-bench-rtt-'));
+  const credentialsFile = join(dir, 'press.robots.json');
+  const ensured = ensureMqttCredentials(credentialsFile, PRESS_IDS);
+  if (!ensured.ok) throw new Error(JSON.stringify(ensured.issues));
+  const credentials = ensured.value;
+  const acl = Acl.load();
+  if (!acl.ok) throw new Error(JSON.stringify(acl.issues));
+  const rows: BenchRow[] = [];
+  const embedded = await startEmbeddedBroker({
+    access: brokerAccess(new CredentialBook(credentials, credentialsFile), acl.value),
+  });
+  try {
+    rows.push(
+      ...(await commandRoundTrip('embedded', { url: embedded.url, credentials, stream: embedded.connectInProcess })),
+    );
+  } finally {
+    await embedded.close();
+  }
+  const passwordFile = join(dir, 'passwd');
+  writePasswordFile(passwordFile, {
+    [credentials.server.username]: credentials.server.password,
+    ...credentials.robots,
+  });
+  const mosquitto = await startMosquitto({ passwordFile, aclFile: SHIPPED_ACL });
+  try {
+    rows.push(...(await commandRoundTrip('mosquitto', { url: mosquitto.url, credentials })));
+  } finally {
+    await mosquitto.stop();
+  }
+  return rows;
+}
+
 const suite: BenchSuite = {
-  name: 'MQTT QoS 1 round trip (loopback)',
+  name: 'MQTT round trips (loopback): raw, and the command round trip against it',
   async run(): Promise<BenchRow[]> {
     const fast = { noDelay: true, rounds: 2000, warmup: 200, maxMs: 60_000 };
     // ~88 ms per round with Nagle: 40 rounds ≈ 4 s is enough to show the stall.
@@ -134,8 +395,10 @@ const suite: BenchSuite = {
         reference: names.embP99,
         ratio: percentile(embNagle, 99) / embP99,
       },
+      ...(await commandRoundTrips()),
     ];
   },
 };
 
 export default suite;
+export { commandRoundTrips as commandRoundTripsForScratch };

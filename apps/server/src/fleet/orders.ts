@@ -66,9 +66,14 @@ export function checkOrderShape(order: Order): VdaError | undefined {
       return fail(`node ${node.nodeId} (sequenceId ${node.sequenceId}) is released after the horizon began`);
     horizon ||= !node.released;
   }
-  const ids = [...nodes.flatMap((n) => n.actions), ...edges.flatMap((e) => e.actions)].map((a) => a.actionId);
-  const dup = ids.find((id, i) => ids.indexOf(id) !== i);
-  if (dup !== undefined) return fail(`actionId ${dup} occurs twice`);
+  // One pass with a set: every order a robot takes comes through here (and large ones are quadratic otherwise).
+  const ids = new Set<string>();
+  for (const part of [nodes, edges])
+    for (const element of part)
+      for (const action of element.actions) {
+        if (ids.has(action.actionId)) return fail(`actionId ${action.actionId} occurs twice`);
+        ids.add(action.actionId);
+      }
   return undefined;
 }
 

@@ -555,9 +555,9 @@ export class SimulatedRobot {
   #run(r: Omit<Running, 'elapsedMs' | 'resumedAt' | 'timer' | 'faultFired'>): void {
     this.#running = { ...r, elapsedMs: 0, resumedAt: undefined, timer: undefined, faultFired: false };
     // The start is shown before anything can end it, even a step that takes no time: a fleet
-    // believes an end only of what it saw under way.
-    this.#publishState();
-    this.#flushState();
+    // believes an end only of what it saw under way. (Published now, with anything pending.)
+    this.#statePending = false;
+    this.#publishStateNow();
     this.#arm();
   }
 
