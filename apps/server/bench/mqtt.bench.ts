@@ -168,6 +168,8 @@ const PRESS_ROBOT: RobotId = { manufacturer: 'Bench', serialNumber: PRESS_IDS[0]
 const BLOCKS = 5;
 const PER_BLOCK = 400;
 const WARMUP = 300;
+/** The first block warms up longer: V8 compiles the product's many functions fully only after thousands of calls. */
+const FIRST_WARMUP = 3000;
 
 interface Site {
   readonly url: string;
@@ -224,7 +226,7 @@ async function productBlock(
         throw new Error(`expected one order and two states per press, saw ${seen.map((m) => m.topic).join(', ')}`);
       exchange = { commandTopic: 'order', command: order.payload, replies: states.map((m) => m.payload) };
     }
-    for (let k = 0; k < WARMUP; k++) await press();
+    for (let k = 0; k < (capture ? FIRST_WARMUP : WARMUP); k++) await press();
     const times: number[] = [];
     const cpu0 = process.cpuUsage();
     for (let k = 0; k < PER_BLOCK; k++) {

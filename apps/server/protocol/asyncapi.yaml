@@ -32,7 +32,9 @@ info:
     ## Reliability
     QoS 0 on everything except `connection` (QoS 1, retained). There is no ack message in VDA 5050:
     the server resends an order (same `orderId` and `orderUpdateId`) until a `state` shows it, and a
-    robot ignores an exact repeat. Every message carries a `headerId` counted per topic.
+    robot ignores an exact repeat. It resends at once when the robot announces itself again
+    (`connection` ONLINE after a reconnect or a broker restart), otherwise after 2 s, then twice as
+    late each time, at most 30 s apart. Every message carries a `headerId` counted per topic.
 
     ## Feasibility and duration queries
     `canPerform` and `estimateDuration` are instant actions with `blockingType: NONE` and no side
