@@ -403,4 +403,3 @@ const suite: BenchSuite = {
 };
 
 export default suite;
-export { commandRoundTrips as commandRoundTripsForScratch };
