@@ -54,9 +54,11 @@ export interface FleetGatewayOptions {
   readonly actionTimeout?: ActionTimeoutPolicy;
   /**
    * When an order the robot's state does not show yet is sent again (VDA 5050 on QoS 0: resend
-   * until the state reflects it, with backoff): at once when the robot announces itself again
-   * (it may have lost the order while away; the broker may have restarted), and otherwise after
-   * `firstMs`, then twice as long each time, at most `maxMs` apart. Default 2 s and 30 s.
+   * until the state reflects it, with backoff): at once on evidence that it was lost — the robot
+   * announces itself again (it may have lost the order while away; the broker may have
+   * restarted), or its state answers a question sent after the order without showing the order —
+   * and otherwise after `firstMs`, then twice as long each time, at most `maxMs` apart. Default
+   * 2 s and 30 s.
    */
   readonly resend?: { readonly firstMs?: number; readonly maxMs?: number };
   /** Time source of the resend backoff and the action limits; default the wall clock. */
@@ -97,6 +99,12 @@ export class FleetGateway {
   readonly #cancelled = new Set<string>();
   /** Each robot's last connection message, by serial number. */
   readonly #lastConnection = new Map<string, Connection>();
+  /** Counts the orders and questions this gateway sends: which of two went out later. */
+  #sent = 0;
+  /** When each question still waiting for its answer went out (#sent), by actionId. */
+  readonly #askedAt = new Map<string, number>();
+  /** Per robot: the latest question its latest state answers (#sent), 0 for none. */
+  readonly #answeredUpTo = new Map<string, number>();
 
   private constructor(client: MqttClient, options: FleetGatewayOptions) {
     this.#client = client;
@@ -275,6 +283,7 @@ export class FleetGateway {
       started: !sendIt,
       ended: false,
       sentUnder: presence?.announcements ?? 0,
+      sentAt: 0,
       resendInMs: this.#resend.firstMs,
       resend: undefined,
       timer: undefined,
@@ -343,6 +352,7 @@ export class FleetGateway {
     const p = this.#robots.get(t.serial);
     if (!t.sendIt || !p) return;
     t.sentUnder = p.announcements ?? 0;
+    t.sentAt = ++this.#sent;
     const message = this.#headers.stamp(p.robot, 'order', t.body);
     this.#client.publish(buildTopic(p.robot, 'order'), JSON.stringify(message), { qos: 0 });
   }
@@ -379,6 +389,12 @@ export class FleetGateway {
       const rejection = st.errors.find((e) => refersTo(e, 'orderId', orderId));
       if (rejection)
         this.#finish(t, { outcome: 'rejected', detail: rejection.errorDescription ?? rejection.errorType });
+      // A state that answers a question sent after the order but shows nothing of it: the robot
+      // read what came later (one connection's messages arrive in order), so the order was lost.
+      else if (!t.accepted && (this.#answeredUpTo.get(serial) ?? 0) > t.sentAt) {
+        this.#sendOrder(t);
+        this.#armResend(t);
+      }
       return;
     }
     if (!t.accepted) {
@@ -567,6 +583,7 @@ export class FleetGateway {
     for (const w of this.#waiting.values())
       for (const done of w.values()) done({ feasible: false, reason: 'the fleet connection was closed' });
     this.#waiting.clear();
+    this.#askedAt.clear();
     await this.#client.endAsync();
   }
 
@@ -600,10 +617,13 @@ export class FleetGateway {
       if (!presence?.online) continue;
       const waiting = this.#waiting.get(robot) ?? new Map<string, (a: ActionAssessment) => void>();
       this.#waiting.set(robot, waiting);
+      const askedAt = ++this.#sent;
       for (const { action, index } of list) {
+        this.#askedAt.set(action.actionId, askedAt);
         out[index] = new Promise<ActionAssessment>((resolve) => {
           const timer = setTimeout(() => {
             waiting.delete(action.actionId);
+            this.#askedAt.delete(action.actionId);
             resolve({ feasible: false, reason: `${robot} did not answer within ${this.#timeoutMs} ms` });
           }, this.#timeoutMs);
           waiting.set(action.actionId, (a) => {
@@ -691,6 +711,7 @@ export class FleetGateway {
       }
       presence.state = state;
       const waiting = this.#waiting.get(key);
+      let answeredUpTo = 0;
       if (waiting?.size) {
         for (const as of state.actionStates) {
           const done = waiting.get(as.actionId);
@@ -698,6 +719,8 @@ export class FleetGateway {
           const answer = queryAnswer(state, as.actionId);
           if (!answer || answer.status === 'pending') continue;
           waiting.delete(as.actionId);
+          answeredUpTo = Math.max(answeredUpTo, this.#askedAt.get(as.actionId) ?? 0);
+          this.#askedAt.delete(as.actionId);
           if (answer.status === 'failed') done({ feasible: false, reason: answer.message });
           // The robot's own estimate, when it gives one, is what the planner counts (thesis §6.3.2).
           else if (answer.result.feasible)
@@ -709,6 +732,7 @@ export class FleetGateway {
           else done({ feasible: false, reason: answer.result.detail ?? answer.result.reason });
         }
       }
+      if (answeredUpTo > 0 || this.#answeredUpTo.has(key)) this.#answeredUpTo.set(key, answeredUpTo);
       this.#notify(key);
     }
   }
@@ -737,6 +761,8 @@ interface Tracked {
   ended: boolean;
   /** The robot's announcements when the order last went out: a later one may mean it never got it. */
   sentUnder: number;
+  /** When it last went out (FleetGateway #sent): a state answering a later question shows it lost. */
+  sentAt: number;
   /** The backoff until the next resend. */
   resendInMs: number;
   resend: Timer | undefined;

@@ -9,7 +9,14 @@ import { startEmbeddedBroker } from '../mqtt/broker.ts';
 import { connectMqtt, type MqttClient } from '../mqtt/client.ts';
 import { startMosquitto } from '../mqtt/mosquitto.ts';
 import { waitForMessage } from '../mqtt/testHelpers.ts';
-import { buildTopic, createHeaderFactory, type Order, type RobotId } from '../mqtt/vda5050.ts';
+import {
+  buildTopic,
+  createHeaderFactory,
+  formatQueryResult,
+  type ActionState,
+  type Order,
+  type RobotId,
+} from '../mqtt/vda5050.ts';
 import { FleetGateway, type ActionOutcome } from './fleetGateway.ts';
 
 const ROBOT: RobotId = { manufacturer: 'KIT', serialNumber: 'Hand01' };
@@ -21,6 +28,8 @@ class HandRobot {
   readonly orders: Order[] = [];
   /** cancelOrder instant actions received: the gateway's marker that all it sent before has arrived. */
   markers = 0;
+  /** Answer canPerform questions ("yes, at once"), in a state that shows no order: as one that lost it. */
+  answersQuestions = false;
   readonly #headers = createHeaderFactory();
   private constructor(readonly client: MqttClient) {}
 
@@ -31,6 +40,7 @@ class HandRobot {
       const message = JSON.parse(String(payload)) as Order & { actions?: { actionType: string }[] };
       if (topic.endsWith('/order')) robot.orders.push(message);
       else if (message.actions?.some((a) => a.actionType === 'cancelOrder')) robot.markers++;
+      else if (robot.answersQuestions) void robot.answer(message.actions ?? []);
     });
     await client.subscribeAsync([buildTopic(ROBOT, 'order'), buildTopic(ROBOT, 'instantActions')], { qos: 0 });
     await robot.announce();
@@ -46,17 +56,37 @@ class HandRobot {
   /** A state showing `order`'s action in `status`. */
   report(order: Order, status: 'RUNNING' | 'FINISHED'): Promise<unknown> {
     const action = order.nodes[0]!.actions[0]!;
+    return this.publishState(order.orderId, [
+      { actionId: action.actionId, actionType: action.actionType, actionStatus: status },
+    ]);
+  }
+
+  /** The answers to questions, in a state of a robot that has no order. */
+  answer(questions: readonly { actionId?: string; actionType: string }[]): Promise<unknown> {
+    const yes = formatQueryResult({ feasible: true, durationS: 1 });
+    return this.publishState(
+      '',
+      questions.map((q) => ({
+        actionId: q.actionId!,
+        actionType: q.actionType,
+        actionStatus: 'FINISHED',
+        resultDescription: yes,
+      })),
+    );
+  }
+
+  publishState(orderId: string, actionStates: ActionState[]): Promise<unknown> {
     const state = this.#headers.stamp(ROBOT, 'state', {
-      orderId: order.orderId,
-      orderUpdateId: order.orderUpdateId,
-      lastNodeId: order.nodes[0]!.nodeId,
+      orderId,
+      orderUpdateId: 0,
+      lastNodeId: 'Bench',
       lastNodeSequenceId: 0,
       driving: false,
       paused: false,
       operatingMode: 'AUTOMATIC',
       nodeStates: [],
       edgeStates: [],
-      actionStates: [{ actionId: action.actionId, actionType: action.actionType, actionStatus: status }],
+      actionStates,
       batteryState: { batteryCharge: 90, charging: false },
       errors: [],
       safetyState: { eStop: 'NONE', fieldViolation: false },
@@ -151,6 +181,31 @@ describe('resending an order the robot has not taken', () => {
     await robot.announce();
     expect(await ordersSoFar(gateway, robot)).toBe(1);
 
+    await robot.report(order, 'FINISHED');
+    expect(await outcome).toEqual<ActionOutcome>({ outcome: 'success' });
+  });
+
+  it('resends it at once when the robot’s state answers a later question and shows nothing of the order', async () => {
+    const broker = await startEmbeddedBroker();
+    cleanups.push(() => broker.close());
+    const clock = new ManualClock();
+    const { gateway, robot } = await setUp(broker.url, clock);
+
+    const outcome = gateway.perform(ROBOT.serialNumber, PRESS);
+    await robot.untilOrders(1);
+    // A state that answers nothing sent after the order proves nothing (it may have crossed it).
+    await robot.publishState('', []);
+    expect(await ordersSoFar(gateway, robot)).toBe(1);
+    robot.answersQuestions = true;
+    const answer = await gateway
+      .oracle()
+      .assess({ robot: ROBOT.serialNumber, skill: 'press', location: 'Bench', inputs: { object: 'part7' } });
+    expect(answer).toEqual({ feasible: true, durationS: 1 });
+    expect(await ordersSoFar(gateway, robot)).toBe(2);
+    expect(robot.orders[1]!.orderId).toBe(robot.orders[0]!.orderId);
+
+    const order = robot.orders[0]!;
+    await robot.report(order, 'RUNNING');
     await robot.report(order, 'FINISHED');
     expect(await outcome).toEqual<ActionOutcome>({ outcome: 'success' });
   });
