@@ -1,10 +1,7 @@
 // Execution over MQTT, on the embedded broker and on Mosquitto, each set up as `skillflow serve`
 // runs it: every client logs in with its own name and password, and the shipped ACL decides what
 // it may publish and receive (the embedded broker's hooks; Mosquitto's password file and acl_file).
-// - command round trip (executor → robot service → FINISHED back), one command at a time, next
-//   to the raw MQTT ping-pong on the same broker, with the same logins, in the same run (the limit
-//   to approach): QoS 1, and QoS 0 as the orders and states themselves go (VDA 5050 2.1 §6.2);
-//   both pairs live in this process, so they are scheduled alike;
+// (The command round trip, one command at a time against raw MQTT, is measured in mqtt.bench.ts.)
 // - sustained actions/s with 100 simulated robots: every robot runs presses back to back, all at
 //   once; the robots are `skillflow sim-robots` in a process of their own, as in use. Measured
 //   after a warm-up run of the same load (a process just started runs its first thousands of
@@ -25,7 +22,6 @@ import { Executor } from '../src/execution/executor.ts';
 import { FleetGateway } from '../src/execution/fleetGateway.ts';
 import type { ExecutionEvent } from '../src/execution/run.ts';
 import { ExecutionStore } from '../src/execution/store.ts';
-import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { Acl, SHIPPED_ACL } from '../src/mqtt/acl.ts';
 import { brokerAccess } from '../src/mqtt/auth.ts';
 import { startEmbeddedBroker } from '../src/mqtt/broker.ts';
@@ -121,21 +117,7 @@ async function measure(site: Site): Promise<BenchRow[]> {
   const press = (i: number) =>
     gateway.perform(ids[i]!, { skill: 'press', location: `S${i}`, inputs: { object: `part${i}` } });
   try {
-    // Round trip of one command at a time, to one robot of a fleet in this process.
-    const local = await startSimFleet({ kb, brokerUrl, speed: 1e9, credentials, log: () => {} });
-    const rtt: number[] = [];
-    try {
-      await gateway.waitForRobots(ids, 30_000);
-      for (let k = 0; k < 1200; k++) {
-        const t0 = performance.now();
-        const o = await press(0);
-        if (o.outcome !== 'success') throw new Error(`press failed: ${o.outcome} ${o.detail ?? ''}`);
-        if (k >= 200) rtt.push(performance.now() - t0);
-      }
-    } finally {
-      await local.stop();
-    }
-    // The reference: robot p000's own topics, logged in as the server and as p000.
+    // The reference: a raw QoS 1 ping-pong on robot p000's own topics, logged in as the server and as p000.
     const ping = {
       noDelay: true,
       rounds: 1000,
@@ -145,11 +127,7 @@ async function measure(site: Site): Promise<BenchRow[]> {
       fleetLogin: credentials.server,
       robotLogin: { username: ids[0]!, password: credentials.robots[ids[0]!]! },
     } as const;
-    const raw = await pingPong(brokerUrl, ping);
-    const raw0 = await pingPong(brokerUrl, { ...ping, qos: 0 });
-    const rawP50 = percentile(raw, 50);
-    const rawP99 = percentile(raw, 99);
-    const raw0P50 = percentile(raw0, 50);
+    const rawP50 = percentile(await pingPong(brokerUrl, ping), 50);
 
     // Sustained: the fleet as its own process; every robot runs its presses back to back.
     const fleet = await startFleetProcess(scenarioDir, brokerUrl, ROBOTS, 1e9, [
@@ -188,28 +166,6 @@ async function measure(site: Site): Promise<BenchRow[]> {
     const actionsPerS = (ROBOTS * PER_ROBOT) / seconds;
     return [
       { name: `${label}: raw MQTT QoS 1 ping-pong p50`, value: rawP50, unit: 'ms' },
-      { name: `${label}: raw MQTT QoS 0 ping-pong p50`, value: raw0P50, unit: 'ms' },
-      {
-        name: `${label}: command round trip p50 (order → FINISHED)`,
-        value: percentile(rtt, 50),
-        unit: 'ms',
-        reference: 'raw QoS 1 ping-pong p50',
-        ratio: percentile(rtt, 50) / rawP50,
-      },
-      {
-        name: `${label}: command round trip p50 against QoS 0`,
-        value: percentile(rtt, 50),
-        unit: 'ms',
-        reference: 'raw QoS 0 ping-pong p50',
-        ratio: percentile(rtt, 50) / raw0P50,
-      },
-      {
-        name: `${label}: command round trip p99`,
-        value: percentile(rtt, 99),
-        unit: 'ms',
-        reference: 'raw QoS 1 ping-pong p99',
-        ratio: percentile(rtt, 99) / rawP99,
-      },
       {
         name: `${label}: sustained actions/s, ${ROBOTS} robots (sim-robots process)`,
         value: actionsPerS,
