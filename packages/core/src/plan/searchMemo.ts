@@ -52,7 +52,17 @@ export class FleetMemo {
   readonly #variantKeys = new WeakMap<ExecutionVariant, readonly string[]>();
   readonly #fromEarlier = new WeakMap<ExecutionVariant, Float64Array>();
   readonly #usefulByCaps = new Map<string, number>();
-  readonly #skill = new WeakMap<RobotSegment, Map<string, readonly SkillOption[]>>();
+  /**
+   * Start domains by what they are computed from (the variant's requirements as text and its
+   * exclusions): most variants of a task share them, and so do calls with other objects, since a
+   * requirement names skills and places, not objects. Equal domains are then one object, which
+   * keys what is worked out under them.
+   */
+  readonly #startByShape = new Map<string, LocationDomains | null>();
+  /** Under one start-domains object, per requirement (as text): the robots with its skills. */
+  readonly #skill = new WeakMap<LocationDomains, Map<string, readonly SkillOption[]>>();
+  /** Under one start-domains object, per segment: its {@link segmentKey}. */
+  readonly #segmentKeys = new WeakMap<LocationDomains, WeakMap<RobotSegment, string>>();
   readonly #keys = new WeakMap<RobotSegment, string>();
   readonly #vars = new WeakMap<RobotSegment, readonly LocationVariable[]>();
   /** By requirement (as text), then by the domains of its variables (as text): two short keys, not one long one. */
@@ -67,12 +77,13 @@ export class FleetMemo {
   usefulCount(v: ExecutionVariant): number {
     let n = this.#useful.get(v);
     if (n === undefined) {
-      const needed = new Set<string>();
-      for (const rr of v.requirement) for (const sr of rr) needed.add(sr.capability);
-      const key = [...needed].sort().join(',');
+      const key = variantShape(v);
       n = this.#usefulByCaps.get(key);
       if (n === undefined) {
+        const needed = new Set<string>();
+        for (const rr of v.requirement) for (const sr of rr) needed.add(sr.capability);
         n = this.#fleet.filter((r) => [...r.robot.skillset.keys()].some((c) => needed.has(c))).length;
+        if (this.#usefulByCaps.size >= MAX_SHAPES) this.#usefulByCaps.clear();
         this.#usefulByCaps.set(key, n);
       }
       this.#useful.set(v, n);
@@ -89,7 +100,13 @@ export class FleetMemo {
   startDomains(v: ExecutionVariant): LocationDomains | null {
     let d = this.#start.get(v);
     if (d === undefined) {
-      d = this.#propagate(v);
+      const key = `${variantShape(v)}\u0004${exclusionsKey(v.constraints.excluded)}`;
+      d = this.#startByShape.get(key);
+      if (d === undefined) {
+        d = this.#propagate(v);
+        if (this.#startByShape.size >= MAX_SHAPES) this.#startByShape.clear();
+        this.#startByShape.set(key, d);
+      }
       this.#start.set(v, d);
     }
     return d;
@@ -127,15 +144,15 @@ export class FleetMemo {
 
   /** The robots with the skills for segment `s` under `start` (its variant's start domains). */
   skillOptions(s: RobotSegment, start: LocationDomains): readonly SkillOption[] {
-    // A segment may occur in several variants (simulation shares equal segments); what it offers
-    // depends on the domains of its own variables there.
-    let byDomains = this.#skill.get(s);
-    if (!byDomains) {
-      byDomains = new Map();
-      this.#skill.set(s, byDomains);
+    // What a segment offers depends on its requirement and the domains of its variables there:
+    // segments of other variants, and of other calls, with the same requirement share it.
+    let byRequirement = this.#skill.get(start);
+    if (!byRequirement) {
+      byRequirement = new Map();
+      this.#skill.set(start, byRequirement);
     }
-    const k = this.#varsKey(s, start);
-    let o = byDomains.get(k);
+    const k = requirementKey(s.requirement).key;
+    let o = byRequirement.get(k);
     if (!o) {
       const out: SkillOption[] = [];
       this.#fleet.forEach((r, i) => {
@@ -143,7 +160,7 @@ export class FleetMemo {
         if (skill) out.push({ i, skill });
       });
       o = out;
-      byDomains.set(k, o);
+      byRequirement.set(k, o);
     }
     return o;
   }
@@ -153,12 +170,22 @@ export class FleetMemo {
    * segment for the search (most of a task's hundreds of variants share a few segments).
    */
   segmentKey(s: RobotSegment, start: LocationDomains): string {
-    let k = this.#keys.get(s);
-    if (k === undefined) {
-      k = s.actions.map((a) => `${a.location}\u0001${actionKey(a)}`).join('\u0002');
-      this.#keys.set(s, k);
+    let underStart = this.#segmentKeys.get(start);
+    if (!underStart) {
+      underStart = new WeakMap();
+      this.#segmentKeys.set(start, underStart);
     }
-    return `${k}\u0003${this.#varsKey(s, start)}`;
+    let key = underStart.get(s);
+    if (key === undefined) {
+      let k = this.#keys.get(s);
+      if (k === undefined) {
+        k = s.actions.map((a) => `${a.location}\u0001${actionKey(a)}`).join('\u0002');
+        this.#keys.set(s, k);
+      }
+      key = `${k}\u0003${this.#varsKey(s, start)}`;
+      underStart.set(s, key);
+    }
+    return key;
   }
 
   /** The segment's open variables with their domains, as text. */
@@ -251,6 +278,29 @@ function requirementKey(rr: ExecutionVariant['requirement'][number]): {
     requirementKeys.set(rr, k);
   }
   return k;
+}
+
+/** Shape-keyed memos are cleared beyond this many entries (a server sees task edit after edit). */
+const MAX_SHAPES = 20_000;
+
+const shapes = new WeakMap<ExecutionVariant, string>();
+/** The variant's robot requirements as text, in segment order (kept per variant). */
+function variantShape(v: ExecutionVariant): string {
+  let k = shapes.get(v);
+  if (k === undefined) {
+    k = v.requirement.map((rr) => requirementKey(rr).key).join('\n');
+    shapes.set(v, k);
+  }
+  return k;
+}
+
+/** A variant's excluded locations as text (sorted). */
+function exclusionsKey(excluded: ExecutionVariant['constraints']['excluded']): string {
+  if (excluded.size === 0) return '';
+  return [...excluded]
+    .map(([v, ls]) => `${v}=${domainKey(ls)}`)
+    .sort()
+    .join(';');
 }
 
 const domainKeys = new WeakMap<ReadonlySet<string>, string>();

@@ -241,6 +241,8 @@ interface State {
   /** The nodes reached so far, newest first; shared between paths that split (a clone costs nothing). */
   path: PathCell | undefined;
   callCount: number;
+  /** The simulation's interner (shared by all its paths). */
+  readonly shared: Interner;
 }
 
 interface PathCell {
@@ -285,10 +287,11 @@ export function* simulateVariants(
     visits: new Map(),
     path: undefined,
     callCount: 0,
+    shared: new Interner(),
   };
   visit(root, init.task.id, '', entry);
   const stack: State[] = [root];
-  const shared = new Interner();
+  const shared = root.shared;
   let total = 0;
   let index = 0;
   while (stack.length) {
@@ -394,6 +397,7 @@ function clone(s: State): State {
     visits: new Map(s.visits),
     path: s.path,
     callCount: s.callCount,
+    shared: s.shared,
   };
 }
 
@@ -719,7 +723,7 @@ class PathStep implements StepContext {
 
   recordAction(a: RecordedAction): void {
     const s = this.s;
-    s.segments[s.current]!.actions.push({
+    const action: PlannedAction = {
       key: a.key,
       task: this.f.task.id,
       node: this.node.id,
@@ -732,7 +736,8 @@ class PathStep implements StepContext {
       ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
       ...(a.robots !== undefined ? { robots: a.robots } : {}),
       ...(a.outcome !== undefined ? { outcome: a.outcome } : {}),
-    });
+    };
+    s.segments[s.current]!.actions.push(s.shared.recorded(action));
     s.frontier = [a.key];
   }
 }
@@ -859,7 +864,7 @@ export function toProperty(v: Value): PropertyValue {
 }
 
 function render(source: string, env: ExprEnv, format?: (v: Value) => string): string | undefined {
-  const t = parseTemplate(source);
+  const t = templateCached(source);
   if (!t.ok) return undefined;
   const r = renderTemplate(t.template, env, format);
   return r.ok ? r.text : undefined;
@@ -878,6 +883,20 @@ function spokenFormat(kb: KnowledgeBase, lang: string): (v: Value) => string {
     return formatValue(v);
   };
   return say;
+}
+
+// A model's expressions and texts are parsed once, not once per path that reaches them (glue_objects
+// renders its message on each of its 344 paths). Both caches are bounded: the model is finite, but
+// a long-running server sees edit after edit.
+const templates = new Map<string, ReturnType<typeof parseTemplate>>();
+function templateCached(source: string): ReturnType<typeof parseTemplate> {
+  let t = templates.get(source);
+  if (!t) {
+    t = parseTemplate(source);
+    if (templates.size > 10_000) templates.clear();
+    templates.set(source, t);
+  }
+  return t;
 }
 
 const parsed = new Map<string, { ok: true; ast: Expr } | { ok: false; message: string }>();
@@ -900,9 +919,26 @@ function parseCached(source: string): { ok: true; ast: Expr } | { ok: false; mes
  */
 class Interner {
   readonly #actions = new WeakMap<PlannedAction, Map<string, PlannedAction>>();
+  /**
+   * Actions by content. Paths that split at a selector each run the nodes after it, so an action
+   * done alike on many paths (the way back of glue_objects after each of the ways there) is
+   * recorded once per path; here it becomes one object again, and so do the segments made of
+   * such actions (glue_objects: 1,962 recorded actions, 313 distinct).
+   */
+  readonly #byContent = new Map<string, PlannedAction>();
   /** Segments by index, parallel group and then action after action (a trie of objects). */
   readonly #segments = new Map<string, Trie>();
 
+  /** The action a path just recorded, as the one object of its content. */
+  recorded(a: PlannedAction): PlannedAction {
+    const content = `${a.segment}\u0000${a.location}\u0000${contentKey(a)}`;
+    const known = this.#byContent.get(content);
+    if (known) return known;
+    this.#byContent.set(content, a);
+    return a;
+  }
+
+  /** A recorded action in its variant: its segment renumbered, its variable bound (when the path bound it). */
   action(a: PlannedAction, location: LocationTerm, segment: number): PlannedAction {
     if (a.location === location && a.segment === segment) return a;
     let byPlace = this.#actions.get(a);
@@ -910,11 +946,16 @@ class Interner {
       byPlace = new Map();
       this.#actions.set(a, byPlace);
     }
-    const key = `${segment}\u0000${location}`;
-    let out = byPlace.get(key);
+    const place = `${segment}\u0000${location}`;
+    let out = byPlace.get(place);
     if (!out) {
-      out = { ...a, location, segment };
-      byPlace.set(key, out);
+      const content = `${place}\u0000${contentKey(a)}`;
+      out = this.#byContent.get(content);
+      if (!out) {
+        out = { ...a, location, segment };
+        this.#byContent.set(content, out);
+      }
+      byPlace.set(place, out);
     }
     return out;
   }
@@ -942,6 +983,20 @@ class Interner {
     };
     return node.segment;
   }
+}
+
+/**
+ * An action's content besides its place and segment. Its key is the node's qualified id on the
+ * path (a loop's rerun gets `#n`), which fixes task, node, skill, retry, timeout and robots; what
+ * the path adds is what it waits for, the evaluated inputs and a replayed outcome.
+ */
+function contentKey(a: PlannedAction): string {
+  let inputs = '';
+  for (const name in a.inputs) {
+    const v = a.inputs[name];
+    inputs += `${name}\u0001${typeof v === 'string' ? `s${v}` : JSON.stringify(v)}\u0002`;
+  }
+  return `${a.key}\u0000${a.dependsOn.join('\u0001')}\u0000${inputs}\u0000${a.outcome ?? ''}`;
 }
 
 interface Trie {
