@@ -32,4 +32,21 @@ describe('LayeredMap', () => {
     expect(b.size).toBe(0);
     expect(a.get('x')).toBe('one');
   });
+
+  it('forks made one after another without writes in between do not pile up layers, and stay apart', () => {
+    const a = LayeredMap.from<string, number>([['x', 0]]);
+    const depth = a.depth();
+    const forks = Array.from({ length: 50 }, () => a.fork());
+    // Nothing was written to `a` in between: it keeps its one top layer, and so does every fork.
+    expect(a.depth()).toBe(depth);
+    for (const f of forks) expect(f.depth()).toBe(depth);
+    forks.forEach((f, i) => f.set('x', i + 1));
+    a.set('y', 7);
+    forks.forEach((f, i) => {
+      expect(f.get('x')).toBe(i + 1);
+      expect(f.has('y')).toBe(false);
+    });
+    expect(a.get('x')).toBe(0);
+    expect(a.size).toBe(2);
+  });
 });

@@ -56,6 +56,13 @@ export class LayeredMap<K, V> {
 
   /** O(1): both this map and the copy continue on new top layers over the shared, frozen ones. */
   fork(): LayeredMap<K, V> {
+    // An empty top layer (nothing written since the last fork) need not be frozen: this map keeps
+    // it as its own and the copy starts a new one over the same layers below. Simulation forks at
+    // every branch point, mostly right after the last fork, and the layers no longer pile up.
+    if (this.#top().size === 0) {
+      const copy = new LayeredMap<K, V>([...this.#layers.slice(0, -1), new Map()], this.#size);
+      return copy;
+    }
     const shared = this.#layers;
     this.#layers = [...shared, new Map()];
     const copy = new LayeredMap<K, V>([...shared, new Map()], this.#size);

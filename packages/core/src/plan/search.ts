@@ -897,20 +897,28 @@ function boundWhileWaiting(v: ExecutionVariant, segments: readonly SegmentPlan[]
   return out;
 }
 
-const chains = new WeakMap<ExecutionVariant, { chainFrom: Int32Array; span: readonly { lo: number; hi: number }[] }>();
+const chains = new WeakMap<
+  ExecutionVariant,
+  { chainFrom: readonly number[]; span: readonly { lo: number; hi: number }[] }
+>();
 /**
  * Where a variant's actions form chains in execution order (chainFrom[p]: the first position of
  * the chain that ends at position p), and each segment's first and last position.
  */
-function chainsOf(v: ExecutionVariant): { chainFrom: Int32Array; span: readonly { lo: number; hi: number }[] } {
+function chainsOf(v: ExecutionVariant): {
+  chainFrom: readonly number[];
+  span: readonly { lo: number; hi: number }[];
+} {
   let c = chains.get(v);
   if (c) return c;
   const { order, waitsFor } = orderOf(v);
-  const position = new Int32Array(order.length);
+  // Plain arrays: a variant's few dozen actions, for hundreds of variants per plan (typed arrays
+  // cost more to allocate than they save here).
+  const position: number[] = new Array(order.length);
   order.forEach((a, p) => {
     position[a] = p;
   });
-  const chainFrom = new Int32Array(order.length);
+  const chainFrom: number[] = new Array(order.length).fill(0);
   for (let p = 1; p < order.length; p++)
     chainFrom[p] = waitsFor[order[p]!]!.includes(order[p - 1]!) ? chainFrom[p - 1]! : p;
   let n = 0;
