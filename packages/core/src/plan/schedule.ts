@@ -18,60 +18,75 @@ export interface ExecutionOrder {
 }
 
 export function executionOrder(actions: readonly Precedence[]): ExecutionOrder {
-  const index = new Map(actions.map((a, i) => [a.key, i] as const));
+  // Planning computes this for each of a task's hundreds of variants: plain loops, no temporaries.
+  const n = actions.length;
+  const index = new Map<string, number>();
+  for (let i = 0; i < n; i++) index.set(actions[i]!.key, i);
   // A dependency outside the variant (there is none in a simulated path) is taken as done.
-  const waitsFor = actions.map((a) => a.dependsOn.map((k) => index.get(k)).filter((i): i is number => i !== undefined));
-  const waiting = waitsFor.map((w) => w.length);
-  const dependents: number[][] = actions.map(() => []);
-  waitsFor.forEach((w, i) => {
-    w.forEach((d) => {
-      dependents[d]!.push(i);
-    });
-  });
+  const waitsFor: number[][] = new Array(n);
+  const waiting: number[] = new Array(n);
+  const dependents: number[][] = new Array(n);
+  for (let i = 0; i < n; i++) dependents[i] = [];
+  for (let i = 0; i < n; i++) {
+    const w: number[] = [];
+    for (const k of actions[i]!.dependsOn) {
+      const d = index.get(k);
+      if (d !== undefined) {
+        w.push(d);
+        dependents[d]!.push(i);
+      }
+    }
+    waitsFor[i] = w;
+    waiting[i] = w.length;
+  }
   // The ready actions, smallest index first (a binary heap): the same order as scanning the
   // list for the first ready action each time, in O(n log n).
   const heap: number[] = [];
-  const pushReady = (i: number) => {
-    heap.push(i);
-    for (let c = heap.length - 1; c > 0; ) {
-      const p = (c - 1) >> 1;
-      if (heap[p]! <= heap[c]!) break;
-      [heap[p], heap[c]] = [heap[c]!, heap[p]!];
-      c = p;
-    }
-  };
-  const popReady = (): number => {
-    const top = heap[0]!;
-    const last = heap.pop()!;
-    if (heap.length) {
-      heap[0] = last;
-      for (let p = 0; ; ) {
-        const l = 2 * p + 1;
-        const r = l + 1;
-        let m = p;
-        if (l < heap.length && heap[l]! < heap[m]!) m = l;
-        if (r < heap.length && heap[r]! < heap[m]!) m = r;
-        if (m === p) break;
-        [heap[p], heap[m]] = [heap[m]!, heap[p]!];
-        p = m;
-      }
-    }
-    return top;
-  };
-  waiting.forEach((n, i) => {
-    if (n === 0) pushReady(i);
-  });
-  const placed = new Array<boolean>(actions.length).fill(false);
+  for (let i = 0; i < n; i++) if (waiting[i] === 0) pushReady(heap, i);
+  const placed: boolean[] = new Array(n).fill(false);
   const order: number[] = [];
-  while (order.length < actions.length) {
+  while (order.length < n) {
     // A cycle cannot come out of simulation; should one appear, plan order breaks it.
-    const next = heap.length ? popReady() : placed.indexOf(false);
+    const next = heap.length ? popReady(heap) : placed.indexOf(false);
     if (placed[next]) continue;
     placed[next] = true;
     order.push(next);
-    for (const d of dependents[next]!) if (--waiting[d]! === 0) pushReady(d);
+    for (const d of dependents[next]!) if (--waiting[d]! === 0) pushReady(heap, d);
   }
   return { order, waitsFor };
+}
+
+function pushReady(heap: number[], i: number): void {
+  heap.push(i);
+  for (let c = heap.length - 1; c > 0; ) {
+    const p = (c - 1) >> 1;
+    if (heap[p]! <= heap[c]!) break;
+    const t = heap[p]!;
+    heap[p] = heap[c]!;
+    heap[c] = t;
+    c = p;
+  }
+}
+
+function popReady(heap: number[]): number {
+  const top = heap[0]!;
+  const last = heap.pop()!;
+  if (heap.length) {
+    heap[0] = last;
+    for (let p = 0; ; ) {
+      const l = 2 * p + 1;
+      const r = l + 1;
+      let m = p;
+      if (l < heap.length && heap[l]! < heap[m]!) m = l;
+      if (r < heap.length && heap[r]! < heap[m]!) m = r;
+      if (m === p) break;
+      const t = heap[p]!;
+      heap[p] = heap[m]!;
+      heap[m] = t;
+      p = m;
+    }
+  }
+  return top;
 }
 
 /** Start and end of every action (seconds from now), by action index. */

@@ -646,7 +646,8 @@ const orders = new WeakMap<ExecutionVariant, ExecutionOrder>();
 export function orderOf(v: ExecutionVariant): ExecutionOrder {
   let o = orders.get(v);
   if (!o) {
-    o = executionOrder(v.segments.flatMap((s) => s.actions));
+    // `actions` is the segments' actions in segment order (simulation flattens them once).
+    o = executionOrder(v.actions);
     orders.set(v, o);
   }
   return o;

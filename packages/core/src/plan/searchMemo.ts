@@ -263,22 +263,33 @@ export class FleetMemo {
 
 const requirementKeys = new WeakMap<
   ExecutionVariant['requirement'][number],
-  { key: string; vars: readonly LocationVariable[] }
+  { key: string; id: number; vars: readonly LocationVariable[] }
 >();
-/** A robot requirement as text, and its open variables (kept per requirement object). */
+/** A robot requirement as text, its number, and its open variables (kept per requirement object). */
 function requirementKey(rr: ExecutionVariant['requirement'][number]): {
   key: string;
+  id: number;
   vars: readonly LocationVariable[];
 } {
   let k = requirementKeys.get(rr);
   if (!k) {
     const vars = new Set<LocationVariable>();
     for (const sr of rr) for (const t of sr.locations) if (isLocationVariable(t)) vars.add(t);
-    k = { key: rr.map((sr) => `${sr.capability}@${[...sr.locations].join(',')}`).join(';'), vars: [...vars] };
+    const key = rr.map((sr) => `${sr.capability}@${[...sr.locations].join(',')}`).join(';');
+    let id = requirementIds.get(key);
+    if (id === undefined) {
+      // Numbers are never reused: when the table is full it starts over with fresh numbers, and
+      // shapes made of old numbers simply stop matching.
+      if (requirementIds.size >= MAX_SHAPES) requirementIds.clear();
+      id = nextRequirementId++;
+      requirementIds.set(key, id);
+    }
+    k = { key, id, vars: [...vars] };
     requirementKeys.set(rr, k);
   }
   return k;
 }
+let nextRequirementId = 0;
 
 /** Shape-keyed memos are cleared beyond this many entries (a server sees task edit after edit). */
 const MAX_SHAPES = 20_000;
@@ -288,11 +299,15 @@ const shapes = new WeakMap<ExecutionVariant, string>();
 function variantShape(v: ExecutionVariant): string {
   let k = shapes.get(v);
   if (k === undefined) {
-    k = v.requirement.map((rr) => requirementKey(rr).key).join('\n');
+    k = '';
+    for (const rr of v.requirement) k += `${requirementKey(rr).id},`;
     shapes.set(v, k);
   }
   return k;
 }
+
+/** Requirements as text, numbered: a variant's shape is then a short list of numbers. */
+const requirementIds = new Map<string, number>();
 
 /** A variant's excluded locations as text (sorted). */
 function exclusionsKey(excluded: ExecutionVariant['constraints']['excluded']): string {

@@ -14,6 +14,7 @@ import {
 } from '../expr/index.ts';
 import { isLocationVariable, type LocationId, type LocationTerm, type LocationVariable, type TaskId } from '../ids.ts';
 import type { KbChange, KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { LayeredMap } from '../kb/layered.ts';
 import type { PropertyValue } from '../kb/values.ts';
 import {
   aggregate,
@@ -237,7 +238,8 @@ interface State {
   bound: Map<LocationVariable, LocationId>;
   excluded: Map<LocationVariable, Set<LocationId>>;
   steps: number;
-  visits: Map<string, number>;
+  /** Times each node was reached on the path (a loop's reruns get their own keys); forked in O(1) at every branch point. */
+  visits: LayeredMap<string, number>;
   /** The nodes reached so far, newest first; shared between paths that split (a clone costs nothing). */
   path: PathCell | undefined;
   callCount: number;
@@ -284,7 +286,7 @@ export function* simulateVariants(
     bound: new Map(),
     excluded: new Map(),
     steps: 0,
-    visits: new Map(),
+    visits: LayeredMap.from<string, number>([]),
     path: undefined,
     callCount: 0,
     shared: new Interner(),
@@ -305,7 +307,7 @@ export function* simulateVariants(
           total > opts.maxTotalSteps ||
           (started !== undefined && opts.timeBudgetMs !== undefined && opts.now!() - started > opts.timeBudgetMs)
         ) {
-          const hottest = [...state.visits].sort((a, b) => b[1] - a[1])[0];
+          const hottest = [...state.visits.entries()].sort((a, b) => b[1] - a[1])[0];
           throw new Abort({
             code: 'probable_endless_loop',
             message: `simulation stopped after ${state.steps} steps; node '${hottest?.[0] ?? state.at}' ran ${hottest?.[1] ?? 0} times — probably an endless loop`,
@@ -394,7 +396,7 @@ function clone(s: State): State {
     bound: new Map(s.bound),
     excluded: new Map([...s.excluded].map(([k, v]) => [k, new Set(v)])),
     steps: s.steps,
-    visits: new Map(s.visits),
+    visits: s.visits.fork(),
     path: s.path,
     callCount: s.callCount,
     shared: s.shared,
