@@ -28,12 +28,10 @@ export class LayeredMap<K, V> {
   }
 
   get(key: K): V | undefined {
+    // One lookup per layer: a slot is a value or DELETED, never undefined.
     for (let i = this.#layers.length - 1; i >= 0; i--) {
-      const layer = this.#layers[i]!;
-      if (layer.has(key)) {
-        const v = layer.get(key)!;
-        return v === DELETED ? undefined : v;
-      }
+      const v = this.#layers[i]!.get(key);
+      if (v !== undefined) return v === DELETED ? undefined : v;
     }
     return undefined;
   }

@@ -14,7 +14,6 @@ import {
 } from '../expr/index.ts';
 import { isLocationVariable, type LocationId, type LocationTerm, type LocationVariable, type TaskId } from '../ids.ts';
 import type { KbChange, KnowledgeBase } from '../kb/knowledgeBase.ts';
-import { LayeredMap } from '../kb/layered.ts';
 import type { PropertyValue } from '../kb/values.ts';
 import {
   aggregate,
@@ -239,7 +238,7 @@ interface State {
   excluded: Map<LocationVariable, Set<LocationId>>;
   steps: number;
   /** Times each node was reached on the path (a loop's reruns get their own keys); forked in O(1) at every branch point. */
-  visits: LayeredMap<string, number>;
+  visits: Map<string, number>;
   /** The nodes reached so far, newest first; shared between paths that split (a clone costs nothing). */
   path: PathCell | undefined;
   callCount: number;
@@ -286,7 +285,7 @@ export function* simulateVariants(
     bound: new Map(),
     excluded: new Map(),
     steps: 0,
-    visits: LayeredMap.from<string, number>([]),
+    visits: new Map(),
     path: undefined,
     callCount: 0,
     shared: new Interner(),
@@ -307,7 +306,7 @@ export function* simulateVariants(
           total > opts.maxTotalSteps ||
           (started !== undefined && opts.timeBudgetMs !== undefined && opts.now!() - started > opts.timeBudgetMs)
         ) {
-          const hottest = [...state.visits.entries()].sort((a, b) => b[1] - a[1])[0];
+          const hottest = [...state.visits].sort((a, b) => b[1] - a[1])[0];
           throw new Abort({
             code: 'probable_endless_loop',
             message: `simulation stopped after ${state.steps} steps; node '${hottest?.[0] ?? state.at}' ran ${hottest?.[1] ?? 0} times — probably an endless loop`,
@@ -396,7 +395,7 @@ function clone(s: State): State {
     bound: new Map(s.bound),
     excluded: new Map([...s.excluded].map(([k, v]) => [k, new Set(v)])),
     steps: s.steps,
-    visits: s.visits.fork(),
+    visits: new Map(s.visits),
     path: s.path,
     callCount: s.callCount,
     shared: s.shared,
