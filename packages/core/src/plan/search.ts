@@ -465,7 +465,12 @@ async function prepare(
       });
     }
     trace?.('asked');
-    await book.prefetch(questions);
+    const answering = book.prefetch(questions);
+    // The questions are on their way (one round trip over MQTT): meanwhile, what the bounds need
+    // that no answer changes — each variant's execution order and chains, which nearly every
+    // variant needs (boundWhileWaiting) — instead of after the answers are in.
+    for (const v of variants) chainsOf(v.variant);
+    await answering;
     trace?.('answered');
   }
   const times = answerTimes(book);
