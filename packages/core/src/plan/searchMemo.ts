@@ -59,6 +59,7 @@ export class FleetMemo {
    * keys what is worked out under them.
    */
   readonly #startByShape = new Map<string, LocationDomains | null>();
+  readonly #domainsByContent = new Map<string, LocationDomains>();
   /** Under one start-domains object, per requirement (as text): the robots with its skills. */
   readonly #skill = new WeakMap<LocationDomains, Map<string, readonly SkillOption[]>>();
   /** Under one start-domains object, per segment: its {@link segmentKey}. */
@@ -104,6 +105,7 @@ export class FleetMemo {
       d = this.#startByShape.get(key);
       if (d === undefined) {
         d = this.#propagate(v);
+        if (d) d = this.#interned(d);
         if (this.#startByShape.size >= MAX_SHAPES) this.#startByShape.clear();
         this.#startByShape.set(key, d);
       }
@@ -197,6 +199,21 @@ export class FleetMemo {
     }
     if (vars.length === 0) return '';
     return vars.map((v) => `${v}=${domainKey(start.get(v))}`).join(';');
+  }
+
+  /**
+   * Variants of other shapes mostly end up with equal domains (glue_objects: every variant has
+   * `$location_G` ∈ {YuMiCell}); as one object, what is keyed by it (skill options, segment keys)
+   * is worked out once for all of them.
+   */
+  #interned(d: LocationDomains): LocationDomains {
+    let key = '';
+    for (const x of [...d.keys()].sort()) key += `${x}=${domainKey(d.get(x))};`;
+    const known = this.#domainsByContent.get(key);
+    if (known) return known;
+    if (this.#domainsByContent.size >= MAX_SHAPES) this.#domainsByContent.clear();
+    this.#domainsByContent.set(key, d);
+    return d;
   }
 
   #propagate(v: ExecutionVariant): LocationDomains | null {
