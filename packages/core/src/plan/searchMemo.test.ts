@@ -2,6 +2,7 @@
 // the inputs are equal (another call with other objects), never where they differ (another fleet,
 // other exclusions).
 import { describe, expect, it } from 'vitest';
+import type { LocationId, LocationVariable } from '../ids.ts';
 import { initializeTask } from '../task/initialize.ts';
 import { simulateAll } from '../task/simulate.ts';
 import { kbOf, libraryOf } from '../task/testing.ts';
@@ -42,6 +43,8 @@ function variantsOf(robots: string, box: string) {
   return { kb, variants };
 }
 
+const P = '$P' as LocationVariable;
+
 const twoPlaces = `mover: { concepts: [Mover], location: L0, locations: [L0, L1, L2] }
 press: { concepts: [Press], location: L0, locations: [L0] }`;
 const onePlace = `mover: { concepts: [Mover], location: L0, locations: [L0, L1] }
@@ -70,7 +73,7 @@ describe('SearchMemo', () => {
     const fleet = buildFleet(first.kb, DEFAULT_PLANNER_CONFIG);
     const m = memo.forFleet(fleet);
     const start = m.startDomains(first.variants[0]!)!;
-    expect([...start.get('$P' as never)!].sort()).toEqual(['L0', 'L1', 'L2']);
+    expect([...start.get(P)!].sort()).toEqual(['L0', 'L1', 'L2']);
     // Another call (box b): new variant objects, the same requirements, the same analysis.
     expect(memo.forFleet(buildFleet(second.kb, DEFAULT_PLANNER_CONFIG))).toBe(m);
     expect(m.startDomains(second.variants[0]!)).toBe(start);
@@ -86,10 +89,10 @@ describe('SearchMemo', () => {
     const after = variantsOf(onePlace, 'a');
     const m = memo.forFleet(buildFleet(after.kb, DEFAULT_PLANNER_CONFIG));
     const startAfter = m.startDomains(after.variants[0]!)!;
-    expect([...startBefore.get('$P' as never)!].sort()).toEqual(['L0', 'L1', 'L2']);
-    expect([...startAfter.get('$P' as never)!].sort()).toEqual(['L0', 'L1']);
+    expect([...startBefore.get(P)!].sort()).toEqual(['L0', 'L1', 'L2']);
+    expect([...startAfter.get(P)!].sort()).toEqual(['L0', 'L1']);
     const options = m.skillOptions(after.variants[0]!.segments.at(-1)!, startAfter);
-    expect(options.map((o) => [...o.skill.get('$P' as never)!].sort())).toEqual([['L0', 'L1']]);
+    expect(options.map((o) => [...o.skill.get(P)!].sort())).toEqual([['L0', 'L1']]);
   });
 
   it('variants with other exclusions get their own start domains', () => {
@@ -97,10 +100,16 @@ describe('SearchMemo', () => {
     const { kb, variants } = variantsOf(twoPlaces, 'a');
     const m = memo.forFleet(buildFleet(kb, DEFAULT_PLANNER_CONFIG));
     const v = variants[0]!;
-    const excluded = { ...v, constraints: { bound: new Map(), excluded: new Map([['$P', new Set(['L1'])]]) } };
+    const excluded = {
+      ...v,
+      constraints: {
+        bound: new Map<LocationVariable, LocationId>(),
+        excluded: new Map<LocationVariable, ReadonlySet<LocationId>>([[P, new Set(['L1' as LocationId])]]),
+      },
+    };
     const start = m.startDomains(v)!;
-    const startExcluded = m.startDomains(excluded as typeof v)!;
+    const startExcluded = m.startDomains(excluded)!;
     expect(startExcluded).not.toBe(start);
-    expect([...startExcluded.get('$P' as never)!].sort()).toEqual(['L0', 'L2']);
+    expect([...startExcluded.get(P)!].sort()).toEqual(['L0', 'L2']);
   });
 });

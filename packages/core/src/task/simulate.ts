@@ -199,8 +199,10 @@ interface Frame {
   readonly byId: ReadonlyMap<string, TaskNode>;
   readonly prefix: string;
   readonly vars: Map<string, Value>;
-  /** Parameters bound to an open location variable of a caller. */
-  readonly aliases: Map<string, LocationVariable>;
+  /** Parameters bound to an open location variable of a caller (set when the call is entered, then only read). */
+  readonly aliases: ReadonlyMap<string, LocationVariable>;
+  /** Qualified ids of the call's nodes (`prefix:node`), made once per call and shared by the paths that split inside it. */
+  readonly qualified: Map<string, string>;
   /** Where the caller continues, and where it goes on a subtask exception. */
   readonly returnTo?: NodeId;
   readonly onError?: NodeId;
@@ -290,7 +292,7 @@ export function* simulateVariants(
     callCount: 0,
     shared: new Interner(),
   };
-  visit(root, init.task.id, '', entry);
+  visit(root, root.frames[0]!, entry);
   const stack: State[] = [root];
   const shared = root.shared;
   let total = 0;
@@ -356,6 +358,9 @@ export function simulateAll(
   return { variants, problems };
 }
 
+/** A task's nodes by id (definitions are replaced, never changed, by an edit). */
+const nodesById = new WeakMap<TaskDefinition, ReadonlyMap<string, TaskNode>>();
+
 function frame(
   task: TaskDefinition,
   prefix: string,
@@ -364,12 +369,18 @@ function frame(
   returnTo?: NodeId,
   onError?: NodeId,
 ): Frame {
+  let byId = nodesById.get(task);
+  if (!byId) {
+    byId = new Map(task.nodes.map((n) => [n.id as string, n]));
+    nodesById.set(task, byId);
+  }
   return {
     task,
-    byId: new Map(task.nodes.map((n) => [n.id as string, n])),
+    byId,
     prefix,
     vars,
     aliases,
+    qualified: new Map(),
     ...(returnTo ? { returnTo } : {}),
     ...(onError ? { onError } : {}),
   };
@@ -382,7 +393,7 @@ function top(s: State): Frame {
 function clone(s: State): State {
   return {
     kb: s.kb.fork(),
-    frames: s.frames.map((f) => ({ ...f, vars: new Map(f.vars), aliases: new Map(f.aliases) })),
+    frames: s.frames.map((f) => ({ ...f, vars: new Map(f.vars) })),
     blocks: s.blocks.map((b) => ({ ...b, collected: [...b.collected] })),
     at: s.at,
     segments: s.segments.map((g) => ({ ...g, actions: [...g.actions] })),
@@ -403,8 +414,9 @@ function clone(s: State): State {
 }
 
 /** Records that the path reaches `node` now (after what the next action would wait for); returns its key. */
-function visit(s: State, task: TaskId, prefix: string, node: TaskNode): OpenVisit {
-  const q = prefix ? `${prefix}:${node.id}` : node.id;
+function visit(s: State, f: Frame, node: TaskNode): OpenVisit {
+  const q = qualify(f, node.id);
+  const task = f.task.id;
   const runs = (s.visits.get(q) ?? 0) + 1;
   s.visits.set(q, runs);
   // A node run again (a loop) is a new visit, and a robot node a new action, with its own key.
@@ -420,7 +432,13 @@ function visitsOf(s: State): NodeVisit[] {
 }
 
 function qualify(f: Frame, node: string): string {
-  return f.prefix ? `${f.prefix}:${node}` : node;
+  if (!f.prefix) return node;
+  let q = f.qualified.get(node);
+  if (q === undefined) {
+    q = `${f.prefix}:${node}`;
+    f.qualified.set(node, q);
+  }
+  return q;
 }
 
 /** Moves to `target`, closing the selector/parallel blocks whose continuation it is. */
@@ -464,7 +482,7 @@ function step(s: State, library: TaskLibrary, opts: StepOptions): 'continue' | '
       task: f.task.id,
       node: s.at,
     });
-  const v = visit(s, f.task.id, f.prefix, node);
+  const v = visit(s, f, node);
   const result = kindOf(node).step(node, new PathStep(s, f, node, qualify(f, node.id), v, library, opts));
   return typeof result === 'string' ? result : (result as readonly SimulationPath[] as unknown as State[]);
 }
@@ -680,7 +698,7 @@ class PathStep implements StepContext {
     s.callCount++;
     const prefix = `${this.f.prefix ? `${this.f.prefix}/` : ''}${this.node.id}`;
     s.frames.push(frame(callee, prefix, bound.value, new Map(aliases), returnTo, onError));
-    visit(s, callee.id, prefix, entry);
+    visit(s, top(s), entry);
     s.at = entry.next;
     return 'continue';
   }
