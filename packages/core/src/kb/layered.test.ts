@@ -40,7 +40,9 @@ describe('LayeredMap', () => {
     // Nothing was written to `a` in between: it keeps its one top layer, and so does every fork.
     expect(a.depth()).toBe(depth);
     for (const f of forks) expect(f.depth()).toBe(depth);
-    forks.forEach((f, i) => f.set('x', i + 1));
+    forks.forEach((f, i) => {
+      f.set('x', i + 1);
+    });
     a.set('y', 7);
     forks.forEach((f, i) => {
       expect(f.get('x')).toBe(i + 1);
