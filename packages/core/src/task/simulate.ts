@@ -762,8 +762,11 @@ class PathStep implements StepContext {
 }
 
 /** The stand-in instance for "the robot of the current segment" in the simulated KB. */
+/** Stand-in ids by segment (made once, not at every robot node of every path). */
+const standIns: string[] = [];
+
 function segmentRobot(s: State): string {
-  const id = `⟨robot of segment ${s.current}⟩`;
+  const id = (standIns[s.current] ??= `⟨robot of segment ${s.current}⟩`);
   if (!s.kb.getInstance(id)) {
     s.kb.applyChange({
       type: 'instance_add',
@@ -1025,24 +1028,29 @@ interface Trie {
 
 function finish(s: State, index: number, shared: Interner): ExecutionVariant {
   // Renumber the non-empty segments 0..n-1; ordering lives on the actions, so empty ones just vanish.
-  const keep = s.segments.map((g) => g.actions.length > 0);
-  const newIndex = new Map<number, number>();
-  s.segments.forEach((_, i) => {
-    if (keep[i]) newIndex.set(i, newIndex.size);
-  });
+  // Plain loops: this runs once per variant, hundreds of times per plan.
   const segments: RobotSegment[] = [];
-  s.segments.forEach((g, i) => {
-    if (!keep[i]) return;
-    const idx = newIndex.get(i)!;
-    const actions = g.actions.map((a) => shared.action(a, substitute(s, a.location), idx));
-    segments.push(shared.segment(idx, actions, g.parallelGroup));
-  });
+  const requirement: RobotSegment['requirement'][] = [];
+  const all: PlannedAction[] = [];
+  for (const g of s.segments) {
+    if (g.actions.length === 0) continue;
+    const idx = segments.length;
+    const actions: PlannedAction[] = new Array(g.actions.length);
+    for (let k = 0; k < g.actions.length; k++) {
+      const a = g.actions[k]!;
+      actions[k] = shared.action(a, substitute(s, a.location), idx);
+    }
+    const segment = shared.segment(idx, actions, g.parallelGroup);
+    segments.push(segment);
+    requirement.push(segment.requirement);
+    for (const a of segment.actions) all.push(a);
+  }
   return {
     index,
     choices: s.choices,
     segments,
-    requirement: segments.map((g) => g.requirement),
-    actions: segments.flatMap((g) => g.actions),
+    requirement,
+    actions: all,
     messages: s.messages,
     writes: s.writes,
     visits: visitsOf(s),
