@@ -237,7 +237,8 @@ interface State {
   writes: KbWrite[];
   assumptions: string[];
   bound: Map<LocationVariable, LocationId>;
-  excluded: Map<LocationVariable, Set<LocationId>>;
+  /** Sets are replaced, never changed (paths that split share them). */
+  excluded: Map<LocationVariable, ReadonlySet<LocationId>>;
   steps: number;
   /** Times each node was reached on the path (a loop's reruns get their own keys); forked in O(1) at every branch point. */
   visits: Map<string, number>;
@@ -404,7 +405,7 @@ function clone(s: State): State {
     writes: [...s.writes],
     assumptions: [...s.assumptions],
     bound: new Map(s.bound),
-    excluded: new Map([...s.excluded].map(([k, v]) => [k, new Set(v)])),
+    excluded: new Map(s.excluded),
     steps: s.steps,
     visits: new Map(s.visits),
     path: s.path,
@@ -614,9 +615,7 @@ class PathStep implements StepContext {
         c.assumptions.push(label);
         if (branch === 0) bindOpen(c, open.variable, open.location);
         else {
-          const set = c.excluded.get(open.variable) ?? new Set();
-          set.add(open.location);
-          c.excluded.set(open.variable, set);
+          c.excluded.set(open.variable, new Set(c.excluded.get(open.variable)).add(open.location));
         }
         c.visits.set(q, (c.visits.get(q) ?? 1) - 1);
         c.steps--;
