@@ -19,7 +19,7 @@ import {
   type TaskLibrary,
 } from '@skillflow/core';
 import { kbOf, libraryOf } from '../../../packages/core/src/task/testing.ts';
-import { medianMs, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
+import { medianMs, percentile, type BenchRow, type BenchSuite } from '../../../scripts/benchKit.ts';
 import { loadScenarioDir } from '../src/scenario.ts';
 
 const REPO = new URL('../../../', import.meta.url).pathname;
@@ -261,6 +261,56 @@ const suite: BenchSuite = {
         ratio: cold / bb,
       });
     }
+
+    // The first plan of a call with arguments not planned before, as a running server makes it:
+    // the simulation is new, the search memo keeps what earlier calls of the task worked out
+    // (requirements name skills and places, not objects). Timed up to the end of the search's
+    // preparation (the search itself is the rows above and below; these arguments' searches
+    // range from 100 to 492,024 nodes). Each run plans other arguments.
+    const others: Record<string, string>[] = [
+      { part: 'Crystalclear 40mm', workpiece: 'EdelGold B-' },
+      { part: 'Crystalclear 45mm', workpiece: 'EdelSilver C' },
+      { part: 'EdelGold B-', workpiece: 'Crystalclear 45mm' },
+      { part: 'Crystalclear 40mm', workpiece: 'EdelSilver C' },
+    ];
+    const served = { ...ctx, memo: new SearchMemo() };
+    await planTask(served, { task: 'glue_objects', args: { part: 'Crystalclear 45mm', workpiece: 'EdelGold B-' } });
+    const prepared: number[] = [];
+    for (let k = 0; k < 8; k++) {
+      const t0 = performance.now();
+      let at = NaN;
+      await planTask(
+        {
+          ...served,
+          cache: new SimulationCache(),
+          trace: (phase) => {
+            if (phase === 'prepared') at = performance.now() - t0;
+          },
+        },
+        { task: 'glue_objects', args: others[k % others.length]! },
+      );
+      prepared.push(at);
+    }
+    rows.push({
+      name: 'glue_objects: new arguments, simulated and prepared p50 (memo kept)',
+      value: percentile(prepared, 50),
+      unit: 'ms',
+    });
+    // The hard arguments: the silver housing may be grabbed by Baxter's metal gripper (the gold one
+    // only by textile ones), so most transport segments have one robot more and the search space
+    // is 15 times the gold housing's; 337 of 344 variants have a bound below the optimum.
+    const hard = { part: 'Crystalclear 40mm', workpiece: 'EdelSilver C' };
+    let hardStats = '';
+    const hardMs = await medianMs(
+      async () => {
+        const p = await planTask(ctx, { task: 'glue_objects', args: hard });
+        if (p.ok)
+          hardStats = `${p.plan.stats.nodesExplored} nodes, ${p.plan.stats.variantsPruned}/${p.plan.stats.variants} variants cut, space ${p.plan.stats.searchSpace.toExponential(2)}`;
+      },
+      3,
+      1,
+    );
+    rows.push({ name: `plan glue_objects {40mm, EdelSilver C} p50 (${hardStats})`, value: hardMs, unit: 'ms' });
 
     // ── planning: generated factory ──
     const f = factory(200, 40);
