@@ -162,6 +162,7 @@ export class FleetMemo {
         if (skill) out.push({ i, skill });
       });
       o = out;
+      if (byRequirement.size >= MAX_SHAPES) byRequirement.clear();
       byRequirement.set(k, o);
     }
     return o;
