@@ -765,7 +765,11 @@ class PathStep implements StepContext {
 const standIns: string[] = [];
 
 function segmentRobot(s: State): string {
-  const id = (standIns[s.current] ??= `⟨robot of segment ${s.current}⟩`);
+  let id = standIns[s.current];
+  if (id === undefined) {
+    id = `⟨robot of segment ${s.current}⟩`;
+    standIns[s.current] = id;
+  }
   if (!s.kb.getInstance(id)) {
     s.kb.applyChange({
       type: 'instance_add',
