@@ -28,12 +28,10 @@ export class LayeredMap<K, V> {
   }
 
   get(key: K): V | undefined {
+    // One lookup per layer: a slot is a value or DELETED, never undefined.
     for (let i = this.#layers.length - 1; i >= 0; i--) {
-      const layer = this.#layers[i]!;
-      if (layer.has(key)) {
-        const v = layer.get(key)!;
-        return v === DELETED ? undefined : v;
-      }
+      const v = this.#layers[i]!.get(key);
+      if (v !== undefined) return v === DELETED ? undefined : v;
     }
     return undefined;
   }
@@ -56,6 +54,13 @@ export class LayeredMap<K, V> {
 
   /** O(1): both this map and the copy continue on new top layers over the shared, frozen ones. */
   fork(): LayeredMap<K, V> {
+    // An empty top layer (nothing written since the last fork) need not be frozen: this map keeps
+    // it as its own and the copy starts a new one over the same layers below. Simulation forks at
+    // every branch point, mostly right after the last fork, and the layers no longer pile up.
+    if (this.#top().size === 0) {
+      const copy = new LayeredMap<K, V>([...this.#layers.slice(0, -1), new Map()], this.#size);
+      return copy;
+    }
     const shared = this.#layers;
     this.#layers = [...shared, new Map()];
     const copy = new LayeredMap<K, V>([...shared, new Map()], this.#size);

@@ -199,8 +199,10 @@ interface Frame {
   readonly byId: ReadonlyMap<string, TaskNode>;
   readonly prefix: string;
   readonly vars: Map<string, Value>;
-  /** Parameters bound to an open location variable of a caller. */
-  readonly aliases: Map<string, LocationVariable>;
+  /** Parameters bound to an open location variable of a caller (set when the call is entered, then only read). */
+  readonly aliases: ReadonlyMap<string, LocationVariable>;
+  /** Qualified ids of the call's nodes (`prefix:node`), made once per call and shared by the paths that split inside it. */
+  readonly qualified: Map<string, string>;
   /** Where the caller continues, and where it goes on a subtask exception. */
   readonly returnTo?: NodeId;
   readonly onError?: NodeId;
@@ -235,12 +237,16 @@ interface State {
   writes: KbWrite[];
   assumptions: string[];
   bound: Map<LocationVariable, LocationId>;
-  excluded: Map<LocationVariable, Set<LocationId>>;
+  /** Sets are replaced, never changed (paths that split share them). */
+  excluded: Map<LocationVariable, ReadonlySet<LocationId>>;
   steps: number;
+  /** Times each node was reached on the path (a loop's reruns get their own keys); forked in O(1) at every branch point. */
   visits: Map<string, number>;
   /** The nodes reached so far, newest first; shared between paths that split (a clone costs nothing). */
   path: PathCell | undefined;
   callCount: number;
+  /** The simulation's interner (shared by all its paths). */
+  readonly shared: Interner;
 }
 
 interface PathCell {
@@ -285,10 +291,11 @@ export function* simulateVariants(
     visits: new Map(),
     path: undefined,
     callCount: 0,
+    shared: new Interner(),
   };
-  visit(root, init.task.id, '', entry);
+  visit(root, root.frames[0]!, entry);
   const stack: State[] = [root];
-  const shared = new Interner();
+  const shared = root.shared;
   let total = 0;
   let index = 0;
   while (stack.length) {
@@ -352,6 +359,9 @@ export function simulateAll(
   return { variants, problems };
 }
 
+/** A task's nodes by id (definitions are replaced, never changed, by an edit). */
+const nodesById = new WeakMap<TaskDefinition, ReadonlyMap<string, TaskNode>>();
+
 function frame(
   task: TaskDefinition,
   prefix: string,
@@ -360,12 +370,18 @@ function frame(
   returnTo?: NodeId,
   onError?: NodeId,
 ): Frame {
+  let byId = nodesById.get(task);
+  if (!byId) {
+    byId = new Map(task.nodes.map((n) => [n.id as string, n]));
+    nodesById.set(task, byId);
+  }
   return {
     task,
-    byId: new Map(task.nodes.map((n) => [n.id as string, n])),
+    byId,
     prefix,
     vars,
     aliases,
+    qualified: new Map(),
     ...(returnTo ? { returnTo } : {}),
     ...(onError ? { onError } : {}),
   };
@@ -378,7 +394,7 @@ function top(s: State): Frame {
 function clone(s: State): State {
   return {
     kb: s.kb.fork(),
-    frames: s.frames.map((f) => ({ ...f, vars: new Map(f.vars), aliases: new Map(f.aliases) })),
+    frames: s.frames.map((f) => ({ ...f, vars: new Map(f.vars) })),
     blocks: s.blocks.map((b) => ({ ...b, collected: [...b.collected] })),
     at: s.at,
     segments: s.segments.map((g) => ({ ...g, actions: [...g.actions] })),
@@ -389,17 +405,19 @@ function clone(s: State): State {
     writes: [...s.writes],
     assumptions: [...s.assumptions],
     bound: new Map(s.bound),
-    excluded: new Map([...s.excluded].map(([k, v]) => [k, new Set(v)])),
+    excluded: new Map(s.excluded),
     steps: s.steps,
     visits: new Map(s.visits),
     path: s.path,
     callCount: s.callCount,
+    shared: s.shared,
   };
 }
 
 /** Records that the path reaches `node` now (after what the next action would wait for); returns its key. */
-function visit(s: State, task: TaskId, prefix: string, node: TaskNode): OpenVisit {
-  const q = prefix ? `${prefix}:${node.id}` : node.id;
+function visit(s: State, f: Frame, node: TaskNode): OpenVisit {
+  const q = qualify(f, node.id);
+  const task = f.task.id;
   const runs = (s.visits.get(q) ?? 0) + 1;
   s.visits.set(q, runs);
   // A node run again (a loop) is a new visit, and a robot node a new action, with its own key.
@@ -415,7 +433,13 @@ function visitsOf(s: State): NodeVisit[] {
 }
 
 function qualify(f: Frame, node: string): string {
-  return f.prefix ? `${f.prefix}:${node}` : node;
+  if (!f.prefix) return node;
+  let q = f.qualified.get(node);
+  if (q === undefined) {
+    q = `${f.prefix}:${node}`;
+    f.qualified.set(node, q);
+  }
+  return q;
 }
 
 /** Moves to `target`, closing the selector/parallel blocks whose continuation it is. */
@@ -459,7 +483,7 @@ function step(s: State, library: TaskLibrary, opts: StepOptions): 'continue' | '
       task: f.task.id,
       node: s.at,
     });
-  const v = visit(s, f.task.id, f.prefix, node);
+  const v = visit(s, f, node);
   const result = kindOf(node).step(node, new PathStep(s, f, node, qualify(f, node.id), v, library, opts));
   return typeof result === 'string' ? result : (result as readonly SimulationPath[] as unknown as State[]);
 }
@@ -591,9 +615,7 @@ class PathStep implements StepContext {
         c.assumptions.push(label);
         if (branch === 0) bindOpen(c, open.variable, open.location);
         else {
-          const set = c.excluded.get(open.variable) ?? new Set();
-          set.add(open.location);
-          c.excluded.set(open.variable, set);
+          c.excluded.set(open.variable, new Set(c.excluded.get(open.variable)).add(open.location));
         }
         c.visits.set(q, (c.visits.get(q) ?? 1) - 1);
         c.steps--;
@@ -675,7 +697,7 @@ class PathStep implements StepContext {
     s.callCount++;
     const prefix = `${this.f.prefix ? `${this.f.prefix}/` : ''}${this.node.id}`;
     s.frames.push(frame(callee, prefix, bound.value, new Map(aliases), returnTo, onError));
-    visit(s, callee.id, prefix, entry);
+    visit(s, top(s), entry);
     s.at = entry.next;
     return 'continue';
   }
@@ -719,7 +741,7 @@ class PathStep implements StepContext {
 
   recordAction(a: RecordedAction): void {
     const s = this.s;
-    s.segments[s.current]!.actions.push({
+    const action: PlannedAction = {
       key: a.key,
       task: this.f.task.id,
       node: this.node.id,
@@ -732,14 +754,22 @@ class PathStep implements StepContext {
       ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
       ...(a.robots !== undefined ? { robots: a.robots } : {}),
       ...(a.outcome !== undefined ? { outcome: a.outcome } : {}),
-    });
+    };
+    s.segments[s.current]!.actions.push(s.shared.recorded(action));
     s.frontier = [a.key];
   }
 }
 
 /** The stand-in instance for "the robot of the current segment" in the simulated KB. */
+/** Stand-in ids by segment (made once, not at every robot node of every path). */
+const standIns: string[] = [];
+
 function segmentRobot(s: State): string {
-  const id = `⟨robot of segment ${s.current}⟩`;
+  let id = standIns[s.current];
+  if (id === undefined) {
+    id = `⟨robot of segment ${s.current}⟩`;
+    standIns[s.current] = id;
+  }
   if (!s.kb.getInstance(id)) {
     s.kb.applyChange({
       type: 'instance_add',
@@ -859,7 +889,7 @@ export function toProperty(v: Value): PropertyValue {
 }
 
 function render(source: string, env: ExprEnv, format?: (v: Value) => string): string | undefined {
-  const t = parseTemplate(source);
+  const t = templateCached(source);
   if (!t.ok) return undefined;
   const r = renderTemplate(t.template, env, format);
   return r.ok ? r.text : undefined;
@@ -878,6 +908,20 @@ function spokenFormat(kb: KnowledgeBase, lang: string): (v: Value) => string {
     return formatValue(v);
   };
   return say;
+}
+
+// A model's expressions and texts are parsed once, not once per path that reaches them (glue_objects
+// renders its message on each of its 344 paths). Both caches are bounded: the model is finite, but
+// a long-running server sees edit after edit.
+const templates = new Map<string, ReturnType<typeof parseTemplate>>();
+function templateCached(source: string): ReturnType<typeof parseTemplate> {
+  let t = templates.get(source);
+  if (!t) {
+    t = parseTemplate(source);
+    if (templates.size > 10_000) templates.clear();
+    templates.set(source, t);
+  }
+  return t;
 }
 
 const parsed = new Map<string, { ok: true; ast: Expr } | { ok: false; message: string }>();
@@ -900,9 +944,26 @@ function parseCached(source: string): { ok: true; ast: Expr } | { ok: false; mes
  */
 class Interner {
   readonly #actions = new WeakMap<PlannedAction, Map<string, PlannedAction>>();
+  /**
+   * Actions by content. Paths that split at a selector each run the nodes after it, so an action
+   * done alike on many paths (the way back of glue_objects after each of the ways there) is
+   * recorded once per path; here it becomes one object again, and so do the segments made of
+   * such actions (glue_objects: 1,962 recorded actions, 313 distinct).
+   */
+  readonly #byContent = new Map<string, PlannedAction>();
   /** Segments by index, parallel group and then action after action (a trie of objects). */
   readonly #segments = new Map<string, Trie>();
 
+  /** The action a path just recorded, as the one object of its content. */
+  recorded(a: PlannedAction): PlannedAction {
+    const content = `${a.segment}\u0000${a.location}\u0000${contentKey(a)}`;
+    const known = this.#byContent.get(content);
+    if (known) return known;
+    this.#byContent.set(content, a);
+    return a;
+  }
+
+  /** A recorded action in its variant: its segment renumbered, its variable bound (when the path bound it). */
   action(a: PlannedAction, location: LocationTerm, segment: number): PlannedAction {
     if (a.location === location && a.segment === segment) return a;
     let byPlace = this.#actions.get(a);
@@ -910,11 +971,16 @@ class Interner {
       byPlace = new Map();
       this.#actions.set(a, byPlace);
     }
-    const key = `${segment}\u0000${location}`;
-    let out = byPlace.get(key);
+    const place = `${segment}\u0000${location}`;
+    let out = byPlace.get(place);
     if (!out) {
-      out = { ...a, location, segment };
-      byPlace.set(key, out);
+      const content = `${place}\u0000${contentKey(a)}`;
+      out = this.#byContent.get(content);
+      if (!out) {
+        out = { ...a, location, segment };
+        this.#byContent.set(content, out);
+      }
+      byPlace.set(place, out);
     }
     return out;
   }
@@ -944,6 +1010,20 @@ class Interner {
   }
 }
 
+/**
+ * An action's content besides its place and segment. Its key is the node's qualified id on the
+ * path (a loop's rerun gets `#n`), which fixes task, node, skill, retry, timeout and robots; what
+ * the path adds is what it waits for, the evaluated inputs and a replayed outcome.
+ */
+function contentKey(a: PlannedAction): string {
+  let inputs = '';
+  for (const name in a.inputs) {
+    const v = a.inputs[name];
+    inputs += `${name}\u0001${typeof v === 'string' ? `s${v}` : JSON.stringify(v)}\u0002`;
+  }
+  return `${a.key}\u0000${a.dependsOn.join('\u0001')}\u0000${inputs}\u0000${a.outcome ?? ''}`;
+}
+
 interface Trie {
   readonly next: Map<PlannedAction, Trie>;
   segment?: RobotSegment;
@@ -951,24 +1031,29 @@ interface Trie {
 
 function finish(s: State, index: number, shared: Interner): ExecutionVariant {
   // Renumber the non-empty segments 0..n-1; ordering lives on the actions, so empty ones just vanish.
-  const keep = s.segments.map((g) => g.actions.length > 0);
-  const newIndex = new Map<number, number>();
-  s.segments.forEach((_, i) => {
-    if (keep[i]) newIndex.set(i, newIndex.size);
-  });
+  // Plain loops: this runs once per variant, hundreds of times per plan.
   const segments: RobotSegment[] = [];
-  s.segments.forEach((g, i) => {
-    if (!keep[i]) return;
-    const idx = newIndex.get(i)!;
-    const actions = g.actions.map((a) => shared.action(a, substitute(s, a.location), idx));
-    segments.push(shared.segment(idx, actions, g.parallelGroup));
-  });
+  const requirement: RobotSegment['requirement'][] = [];
+  const all: PlannedAction[] = [];
+  for (const g of s.segments) {
+    if (g.actions.length === 0) continue;
+    const idx = segments.length;
+    const actions: PlannedAction[] = new Array(g.actions.length);
+    for (let k = 0; k < g.actions.length; k++) {
+      const a = g.actions[k]!;
+      actions[k] = shared.action(a, substitute(s, a.location), idx);
+    }
+    const segment = shared.segment(idx, actions, g.parallelGroup);
+    segments.push(segment);
+    requirement.push(segment.requirement);
+    for (const a of segment.actions) all.push(a);
+  }
   return {
     index,
     choices: s.choices,
     segments,
-    requirement: segments.map((g) => g.requirement),
-    actions: segments.flatMap((g) => g.actions),
+    requirement,
+    actions: all,
     messages: s.messages,
     writes: s.writes,
     visits: visitsOf(s),
