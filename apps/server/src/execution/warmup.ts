@@ -2,6 +2,7 @@ import {
   entryOf,
   modelOracle,
   planTask,
+  SimulationCache,
   type KnowledgeBase,
   type PlannerConfig,
   type TaskDefinition,
@@ -9,43 +10,61 @@ import {
 } from '@skillflow/core';
 
 /**
- * Plans every callable task once, in the background, right after the server starts: on a fork
- * of the live KB, with the robots' models, for the first arguments that fit. Nothing is executed
- * and the live KB is not touched. The first time a task is planned costs several times what it
- * costs afterwards (the runtime compiles the planner's code for that task's shape, the search
- * analyses its segments) — the worker's first request of a task should not pay for that. What
- * the warm-up simulated stays in the simulation cache as long as it holds (exact: see
- * SimulationCache), like any earlier plan would.
- * @returns per task the milliseconds it took, or why it was skipped
+ * Plans every callable task, in the background, right after the server starts: on a fork of the
+ * live KB, with the robots' models, for the first arguments that fit. Nothing is executed and the
+ * live KB is not touched. The first time a task is planned costs several times what it costs
+ * afterwards (the runtime compiles the planner's code for that task's shape, the search analyses
+ * its segments) — the worker's first request of a task should not pay for that. What this first
+ * plan simulated stays in the simulation cache as long as it holds (exact: see SimulationCache),
+ * like any earlier plan would.
+ *
+ * One plan is not enough for the runtime: simulating glue_objects with new arguments took 73, 46,
+ * 39, 37, 34, 27 and then 14 ms in a row, as V8 optimized the simulation's code. So each task is
+ * planned `rounds` times in all, for further arguments that fit, with a cache of their own that is
+ * dropped afterwards: those plans train the runtime only, and no request finds their results.
+ * `kept` is the cache requests plan with (default: the planner's shared one).
+ * @returns per task the milliseconds its first plan took, or why it was skipped, and how many plans it made
  */
 export async function warmUpPlanner(
   kb: KnowledgeBase,
   library: TaskLibrary,
   config: PlannerConfig,
   stopped: () => boolean = () => false,
-): Promise<{ task: string; ms?: number; skipped?: string }[]> {
-  const out: { task: string; ms?: number; skipped?: string }[] = [];
+  rounds = 6,
+  kept?: SimulationCache,
+): Promise<{ task: string; ms?: number; skipped?: string; plans: number }[]> {
+  const out: { task: string; ms?: number; skipped?: string; plans: number }[] = [];
+  const training = new SimulationCache();
   for (const task of library.tasks()) {
     if (stopped()) break;
     if (!entryOf(task)?.callable) continue;
     // The first arguments that fit may not fit each other (a part too small for the housing):
     // a few combinations, until one makes a plan.
     let done: { task: string; ms?: number; skipped?: string } = { task: task.id, skipped: 'no arguments fit' };
-    for (const args of argumentCombinations(kb, task, 8)) {
+    let planned = 0;
+    for (const args of argumentCombinations(kb, task, 8 + rounds)) {
       // One plan per turn of the event loop: a request that arrives meanwhile waits for one plan at most.
       await new Promise((r) => setImmediate(r));
       if (stopped()) break;
       const snapshot = kb.fork();
       const t0 = performance.now();
       const r = await planTask(
-        { kb: snapshot, library, oracle: modelOracle(snapshot), config },
+        {
+          kb: snapshot,
+          library,
+          oracle: modelOracle(snapshot),
+          config,
+          ...(planned > 0 ? { cache: training } : kept ? { cache: kept } : {}),
+        },
         { task: task.id, args },
       );
-      done = r.ok ? { task: task.id, ms: performance.now() - t0 } : { task: task.id, skipped: r.issue.code };
-      if (r.ok) break;
+      if (planned === 0)
+        done = r.ok ? { task: task.id, ms: performance.now() - t0 } : { task: task.id, skipped: r.issue.code };
+      if (r.ok && ++planned >= rounds) break;
     }
-    out.push(done);
+    out.push({ ...done, plans: planned });
   }
+  training.clear();
   return out;
 }
 
