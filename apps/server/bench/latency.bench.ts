@@ -142,6 +142,12 @@ const suite: BenchSuite = {
             .length === 7 || undefined,
         'seven robots online',
       );
+      // A worker's shift starts after the server's warm-ups (a first request during them may wait for a plan of theirs).
+      await until(
+        async () =>
+          ((await (await fetch(`${server.url}/api/health`)).json()) as { warmedUp: boolean }).warmedUp || undefined,
+        'the server warmed up',
+      );
       const health: number[] = [];
       for (let k = 0; k < 50; k++) {
         const t0 = performance.now();

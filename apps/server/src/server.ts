@@ -219,6 +219,8 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     workerLocation,
   });
   // The editor's automatic layout, warmed below so the first task a planner opens is laid out fast.
+  // Set once the warm-ups below are done; `/api/health` says so (a readiness probe can wait for it).
+  let warmedUp = false;
   const layout = new TaskLayout();
   const executor = new Executor({
     kb: scenario.value.kb,
@@ -351,6 +353,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
     retrainNlu,
     dialogue,
     layout,
+    warmedUp: () => warmedUp,
   });
   const http: Server = createServer(app);
   // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
@@ -397,12 +400,15 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   const restoring = setTimeout(() => executor.restore(previous), 1000);
   // The first plan of each task should not pay for compiling and analysing it (warmup.ts).
   let closing = false;
-  void warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing)
+  const planning = warmUpPlanner(scenario.value.kb, library, scenario.value.planner, () => closing)
     .catch((e: Error) => log(`planner warm-up: ${e.message}`))
     // … and the dialogue's (DialogueSessions.warmUp).
     .then(() => dialogue.warmUp(() => closing))
     .catch((e: Error) => log(`dialogue warm-up: ${e.message}`));
-  void layout.warmUp(library, () => closing).catch((e: Error) => log(`layout warm-up: ${e.message}`));
+  const laying = layout.warmUp(library, () => closing).catch((e: Error) => log(`layout warm-up: ${e.message}`));
+  void Promise.all([planning, laying]).then(() => {
+    warmedUp = true;
+  });
   const { port } = http.address() as AddressInfo;
   const host = options.host.includes(':') ? `[${options.host}]` : options.host;
   return {

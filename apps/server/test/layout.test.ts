@@ -2,6 +2,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { layoutOfFile } from '@skillflow/editor/layout';
 import { startServe } from './helpers.ts';
+import { until } from './support/until.ts';
 
 describe('automatic layout on the server', () => {
   let server: Awaited<ReturnType<typeof startServe>>;
@@ -19,6 +20,13 @@ describe('automatic layout on the server', () => {
     });
   const taskData = async (id: string) =>
     ((await (await fetch(`${server.url}/api/library/${id}`)).json()) as { data: Record<string, unknown> }).data;
+
+  it('tells a readiness probe once its warm-ups (planner, dialogue, layout thread) are done', async () => {
+    const health = async () =>
+      (await (await fetch(`${server.url}/api/health`)).json()) as { status: string; warmedUp: boolean };
+    expect((await health()).status).toBe('ok');
+    await until('/api/health to say warmedUp', async () => (await health()).warmedUp);
+  });
 
   it('places every node of a task as the editor would, each at a place of its own', async () => {
     const data = await taskData('inspect_object');

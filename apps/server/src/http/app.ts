@@ -48,7 +48,7 @@ export function createApp(ctx: AppContext): express.Express & {
   app.use(jsonBodies());
 
   app.get('/api/health', (_req, res) => {
-    res.json({ status: 'ok', scenario: ctx.scenarioDir });
+    res.json({ status: 'ok', scenario: ctx.scenarioDir, warmedUp: ctx.warmedUp?.() ?? true });
   });
 
   // Sign-in (SECURITY.md): a session cookie for browsers; tokens need none of this.

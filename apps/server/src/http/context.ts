@@ -45,6 +45,8 @@ export interface AppContext {
   readonly retrainNlu?: () => Promise<void>;
   /** The voice sessions, hearing the executor's events; made by the dialogue routes when not given. */
   readonly dialogue?: DialogueSessions;
+  /** Whether the start-up warm-ups (planner, dialogue, layout) are done: until then a first request may wait for one. */
+  readonly warmedUp?: () => boolean;
   /** The editor's automatic layout in its warm thread; made on first use when not given. */
   readonly layout?: TaskLayout;
 }
