@@ -22,8 +22,9 @@ export class TaskLayout {
     'layout thread',
   );
 
-  arrange(data: TaskFileData): Promise<LaidOut> {
-    return this.#thread.call({ data });
+  /** A layout that takes longer than `timeoutMs` (a 2,000-node task takes about 2 s) stops the thread; the next one starts it again. */
+  arrange(data: TaskFileData, timeoutMs = 20_000): Promise<LaidOut> {
+    return this.#thread.call({ data }, timeoutMs);
   }
 
   /**

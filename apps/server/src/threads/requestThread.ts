@@ -27,14 +27,28 @@ export class RequestThread<Request, Value> {
     this.#lost = lost;
   }
 
-  call(request: Request): Promise<Value> {
+  /**
+   * `timeoutMs`: a request that takes longer ends the thread (everything waiting on it fails, saying
+   * why) so that one pathological request cannot hold the thread for everyone after it.
+   */
+  call(request: Request, timeoutMs?: number): Promise<Value> {
     if (this.#closed) return Promise.reject(new Error(`the ${this.#name} was closed`));
     const worker = this.#worker ?? this.#start();
     const id = ++this.#next;
-    return new Promise<Value>((resolve, reject) => {
+    const answered = new Promise<Value>((resolve, reject) => {
       this.#pending.set(id, { resolve, reject });
       worker.postMessage({ id, request });
     });
+    if (timeoutMs === undefined) return answered;
+    const timer = setTimeout(() => {
+      if (!this.#pending.has(id)) return;
+      this.#pending.get(id)!.reject(new Error(`the ${this.#name} took longer than ${timeoutMs} ms and was stopped`));
+      this.#pending.delete(id);
+      this.#lose(worker, `a request took longer than ${timeoutMs} ms`);
+      void worker.terminate();
+    }, timeoutMs);
+    timer.unref();
+    return answered.finally(() => clearTimeout(timer));
   }
 
   async close(): Promise<void> {
@@ -55,17 +69,19 @@ export class RequestThread<Request, Value> {
       if (m.ok) p.resolve(m.value as Value);
       else p.reject(new Error(m.message));
     });
-    const lost = (why: string) => {
-      if (this.#worker !== worker) return;
-      this.#worker = undefined;
-      for (const p of this.#pending.values()) p.reject(new Error(`the ${this.#name} stopped: ${why}`));
-      this.#pending.clear();
-      if (!this.#closed) this.#lost?.();
-    };
-    worker.on('error', (e) => lost(e.message));
-    worker.on('exit', (code) => lost(`exit ${code}`));
+    worker.on('error', (e) => this.#lose(worker, e.message));
+    worker.on('exit', (code) => this.#lose(worker, `exit ${code}`));
     this.#worker = worker;
     return worker;
+  }
+
+  /** `worker` is gone (or given up): what waits on it fails, and the next request starts a new one. */
+  #lose(worker: Worker, why: string): void {
+    if (this.#worker !== worker) return;
+    this.#worker = undefined;
+    for (const p of this.#pending.values()) p.reject(new Error(`the ${this.#name} stopped: ${why}`));
+    this.#pending.clear();
+    if (!this.#closed) this.#lost?.();
   }
 }
 
