@@ -36,10 +36,17 @@ export class KbPage {
     await input.press('Enter');
   }
 
-  /** Adds a row to a property table. */
+  /**
+   * Adds a row to a property table, committing with Enter as a typing planner does, and waits for
+   * the row. A click on the add button lost the row twice in full runs under load (the robot was
+   * saved without it), most likely because the check results that render above the table moved it
+   * between Playwright's hit test and its click; a key goes to the focused input.
+   */
   async addProperty(testid: string, name: string, value: string): Promise<void> {
     await this.page.getByTestId(`${testid}.newKey`).fill(name);
-    await this.page.getByTestId(`${testid}.newValue`).fill(value);
-    await this.page.getByTestId(`${testid}.add`).click();
+    const input = this.page.getByTestId(`${testid}.newValue`);
+    await input.fill(value);
+    await input.press('Enter');
+    await this.page.getByTestId(`${testid}.row.${name}`).waitFor();
   }
 }

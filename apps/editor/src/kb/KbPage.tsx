@@ -42,7 +42,7 @@ export function KbPage({ tab }: { readonly tab: string | undefined }) {
     if (e.type === 'kb_file_changed') {
       const k = e['kind'] as KbKind;
       const f = useKbFiles.getState().files[k];
-      if (f && !f.dirty && f.version !== e['version']) void useKbFiles.getState().reload(k);
+      if (f && !f.dirty && f.version !== e['version']) void useKbFiles.getState().reload(k, true);
       else if (!f) void useKbModel.getState().load(true);
     }
   }, []);

@@ -57,8 +57,11 @@ interface KbFilesState {
   edit(kind: KbKind, recipe: (data: KbData) => KbData): void;
   revert(kind: KbKind): void;
   save(kind: KbKind): Promise<boolean>;
-  /** Drops the working copy and takes the server's current file (after a conflict). */
-  reload(kind: KbKind): Promise<void>;
+  /**
+   * Takes the server's current file. After a conflict the planner chose to drop the working copy;
+   * for a change saved elsewhere (`keepEdits`), edits made while the file was on its way stay.
+   */
+  reload(kind: KbKind, keepEdits?: boolean): Promise<void>;
 }
 
 const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
@@ -294,8 +297,9 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
       }
     },
 
-    async reload(kind) {
+    async reload(kind, keepEdits = false) {
       const f = await loadOne(kind);
+      if (keepEdits && get().files[kind]?.dirty) return;
       set({ files: { ...get().files, [kind]: f } });
       baseline = null;
       await useKbModel.getState().load(true);
