@@ -127,12 +127,17 @@ async function setUp(url: string, clock: ManualClock) {
   return { gateway, robot };
 }
 
+/** A gateway on the manual clock and the hand-driven robot, on an embedded broker of their own. */
+async function onEmbeddedBroker() {
+  const broker = await startEmbeddedBroker();
+  cleanups.push(() => broker.close());
+  const clock = new ManualClock();
+  return { ...(await setUp(broker.url, clock)), clock };
+}
+
 describe('resending an order the robot has not taken', () => {
   it('resends it after the backoff and not before, each time twice as late, up to the cap', async () => {
-    const broker = await startEmbeddedBroker();
-    cleanups.push(() => broker.close());
-    const clock = new ManualClock();
-    const { gateway, robot } = await setUp(broker.url, clock);
+    const { gateway, robot, clock } = await onEmbeddedBroker();
 
     const outcome = gateway.perform(ROBOT.serialNumber, PRESS);
     await robot.untilOrders(1);
@@ -159,10 +164,7 @@ describe('resending an order the robot has not taken', () => {
   });
 
   it('never resends an order the robot’s state shows, however long it runs or whoever reconnects', async () => {
-    const broker = await startEmbeddedBroker();
-    cleanups.push(() => broker.close());
-    const clock = new ManualClock();
-    const { gateway, robot } = await setUp(broker.url, clock);
+    const { gateway, robot, clock } = await onEmbeddedBroker();
 
     const outcome = gateway.perform(ROBOT.serialNumber, PRESS);
     await robot.untilOrders(1);
@@ -186,10 +188,7 @@ describe('resending an order the robot has not taken', () => {
   });
 
   it('resends it at once when the robot’s state answers a later question and shows nothing of the order', async () => {
-    const broker = await startEmbeddedBroker();
-    cleanups.push(() => broker.close());
-    const clock = new ManualClock();
-    const { gateway, robot } = await setUp(broker.url, clock);
+    const { gateway, robot } = await onEmbeddedBroker();
 
     const outcome = gateway.perform(ROBOT.serialNumber, PRESS);
     await robot.untilOrders(1);
