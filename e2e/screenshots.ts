@@ -25,7 +25,27 @@ const README: Readonly<Record<string, string>> = {
   floor: 'floor.png',
 };
 
-const { values } = parseArgs({ options: { out: { type: 'string' }, only: { type: 'string' } } });
+const USAGE = `usage: npx tsx e2e/screenshots.ts [--out DIR] [--only NAME,…]
+  (no --out)  rewrites the README's images in docs/img
+  --out DIR   writes every view at 1440×900 and 1024×768 as DIR/<name>-<width>.png
+  --only      just these views; an unknown name is reported with the list of known ones
+              (German views are named de-<name>; workshop-floor is the study workshop's floor)
+`;
+let parsed: ReturnType<typeof parseArgs<{ options: typeof OPTIONS }>>;
+const OPTIONS = { out: { type: 'string' }, only: { type: 'string' }, help: { type: 'boolean' } } as const;
+try {
+  parsed = parseArgs({ options: OPTIONS });
+} catch (err) {
+  process.stderr.write(`screenshots: ${(err as Error).message}\n${USAGE}`);
+  process.exit(2);
+}
+const { values } = parsed;
+if (values.help) {
+  process.stdout.write(USAGE);
+  process.exit(0);
+}
+/** Every view's name, to tell which of --only matched nothing. */
+const known = new Set<string>(['workshop-floor']);
 // A data folder, so that the simulated fleet finds the broker logins serve writes there.
 const server = await startScenarioServer('mrk40', undefined, { data: true });
 let fleet: SimFleet | undefined;
@@ -248,6 +268,7 @@ try {
       ]),
     ];
     for (const [name, show] of shots) {
+      known.add(name);
       if (values.only && !values.only.split(',').includes(name)) continue;
       await show();
       if (values.out) {
@@ -296,4 +317,10 @@ if (!values.only || values.only.split(',').includes('workshop-floor')) {
     await shopBrowser.close();
     await workshop.stop();
   }
+}
+
+const unknown = (values.only?.split(',') ?? []).filter((n) => !known.has(n));
+if (unknown.length) {
+  process.stderr.write(`screenshots: no view named ${unknown.join(', ')}; the views are: ${[...known].join(', ')}\n`);
+  process.exitCode = 2;
 }
