@@ -126,6 +126,38 @@ describe('the knowledge base in the browser', { timeout: 120_000 }, () => {
     await b.context.close();
   });
 
+  it('adds a property to an object with the add button: a number stays a number in instances.yaml, and the object stays open after saving, showing it as its own', async () => {
+    const { context, page, errors } = await openContext(browser);
+    const kb = new KbPage(page, server.url);
+    await kb.open('instances');
+    await page.getByTestId('kb.instance.EdelSilver C').click();
+    await page.getByTestId('kb.instanceDetail.EdelSilver C').waitFor();
+    // Selecting an object edits nothing, so no check result re-renders above the table while it is filled.
+    await kb.addProperty('kb.instance.properties', 'polish_minutes', '12', 'button');
+    await kb.waitUnsaved();
+    // The form is cleared for the next row, and the button waits for a new name.
+    expect(await page.getByTestId('kb.instance.properties.newKey').inputValue()).toBe('');
+    expect(await page.getByTestId('kb.instance.properties.add').isDisabled()).toBe(true);
+    await kb.save();
+    await kb.waitSaved();
+    const text = readFileSync(join(server.dir, 'instances.yaml'), 'utf8');
+    expect(text).toContain('# Housings (Fig. 75)');
+    const saved = yaml.load(text) as Record<string, { properties: Record<string, unknown> }>;
+    expect(saved['EdelSilver C']!.properties).toEqual({
+      location: 'Storage',
+      weight_kg: 0.3,
+      clockwork_diameter_mm: 32,
+      thread_diameter_mm: 1.2,
+      hole_depth_mm: 3.0,
+      polish_minutes: 12,
+    });
+    // The object stays open across the save (the page is not replaced by "Loading…" while the
+    // scenario reloads), and the server's live KB, loaded again, lists the property as its own.
+    await page.getByTestId('kb.resolved.polish_minutes').getByText('12').waitFor();
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('adds a robot that the very next plan offers, written into robots.yaml with its comments kept', async () => {
     const { context, page, errors } = await openContext(browser);
     const kb = new KbPage(page, server.url);

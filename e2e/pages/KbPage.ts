@@ -40,13 +40,15 @@ export class KbPage {
    * Adds a row to a property table, committing with Enter as a typing planner does, and waits for
    * the row. A click on the add button lost the row twice in full runs under load (the robot was
    * saved without it), most likely because the check results that render above the table moved it
-   * between Playwright's hit test and its click; a key goes to the focused input.
+   * between Playwright's hit test and its click; a key goes to the focused input. `button` clicks
+   * the add button: for a form that nothing re-renders above while it is filled.
    */
-  async addProperty(testid: string, name: string, value: string): Promise<void> {
+  async addProperty(testid: string, name: string, value: string, commit: 'enter' | 'button' = 'enter'): Promise<void> {
     await this.page.getByTestId(`${testid}.newKey`).fill(name);
     const input = this.page.getByTestId(`${testid}.newValue`);
     await input.fill(value);
-    await input.press('Enter');
+    if (commit === 'enter') await input.press('Enter');
+    else await this.page.getByTestId(`${testid}.add`).click();
     await this.page.getByTestId(`${testid}.row.${name}`).waitFor();
   }
 }

@@ -38,7 +38,9 @@ export const useScenario = create<ScenarioState>((set) => ({
   concepts: [],
   instances: [],
   async load() {
-    set({ status: 'loading' });
+    // A reload (after a KB save) keeps the views up: "loading" would unmount the page and lose
+    // what the planner had open (the selected object, the search, the scroll position).
+    set((s) => (s.status === 'ready' ? s : { status: 'loading' }));
     try {
       const [health, library, robots, locations, concepts, instances] = await Promise.all([
         api.health(),
