@@ -75,6 +75,26 @@ describe('trying a task in the editor', { timeout: 120_000 }, () => {
     await context.close();
   });
 
+  it('in German, a refusal reads in German with display names, in the list and on the canvas', async () => {
+    const { context, page, errors } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    const tryPanel = new TryPanel(page);
+    await editor.open('inspect_object');
+    await page.getByTestId('lang.de').click();
+    await tryPanel.open();
+    await tryPanel.plan({ object: 'goldenes Gehäuse' });
+    const refusal = tryPanel.refusals('to_station');
+    await refusal.waitFor();
+    // The housing has no German name of its own: its name is the same in both languages.
+    expect(await refusal.textContent()).toContain(
+      'DJI Mavic 2: EdelGold B- wiegt 0,35 kg, mehr als die 0,15 kg, die DJI Mavic 2 tragen kann',
+    );
+    expect(await refusal.textContent()).not.toMatch(/weighs|more than/);
+    expect(await page.getByTestId('canvas.node.to_station.refusals').getAttribute('title')).toContain('wiegt 0,35 kg');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('plans the graph as drawn: without the hand-over before the inspection, it says which requirement no robot meets and who came closest', async () => {
     const { context, page, errors } = await openContext(browser);
     const editor = new EditorPage(page, server.url);

@@ -703,3 +703,28 @@ components:
             feasible: { const: false }
             reason: { type: string, description: 'snake_case code, e.g. unknown_action, out_of_reach, colour_unavailable' }
             detail: { type: string }
+            refusal:
+              description: >-
+                Optional: the reason as data, so that the fleet can say it in its planner's language
+                (packages/core/src/plan/feasibility.ts, Refusal). A refusal the fleet cannot read is
+                dropped; reason and detail still say why.
+              oneOf:
+                - type: object
+                  required: [code, object, weightKg, payloadKg]
+                  properties:
+                    code: { const: too_heavy }
+                    object: { type: string, description: Object id. }
+                    weightKg: { type: number, minimum: 0 }
+                    payloadKg: { type: number, minimum: 0 }
+                - type: object
+                  required: [code, object, needed]
+                  properties:
+                    code: { const: wrong_gripper }
+                    object: { type: string }
+                    needed: { type: string, description: The object's required_gripper. }
+                    has: { type: string, description: "The robot's gripper; absent: it has none." }
+                - type: object
+                  required: [code, allowed]
+                  properties:
+                    code: { const: robot_not_allowed }
+                    allowed: { type: array, items: { type: string }, minItems: 1, description: Concepts the task allows. }

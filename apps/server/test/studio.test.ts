@@ -168,10 +168,12 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
         taskId: 'move_object',
         location: 'Storage',
         reason: 'EdelGold B- weighs 0.35 kg, more than the 0.15 kg DJI Mavic 2 can carry',
+        refusal: { code: 'too_heavy', object: 'EdelGold B-', weightKg: 0.35, payloadKg: 0.15 },
       });
-      expect(p.refusals.find((f) => f.robot === 'Baxter')?.reason).toBe(
-        'EdelGold B- may only be touched with a textile gripper; Baxter with Mobility Base has a metal one',
-      );
+      expect(p.refusals.find((f) => f.robot === 'Baxter')).toMatchObject({
+        reason: 'EdelGold B- may only be touched with a textile gripper; Baxter with Mobility Base has a metal one',
+        refusal: { code: 'wrong_gripper', object: 'EdelGold B-', needed: 'textile', has: 'metal' },
+      });
       // Travel: MobiPick drives 12.4 m from the storage to the Kuka cell, at the start of its move step.
       const drive = p.travel.find((t) => t.to === 'KukaCell')!;
       expect(drive).toMatchObject({ robot: 'MobiPick', from: 'Storage', distanceM: 12.369 });

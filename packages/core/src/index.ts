@@ -242,9 +242,11 @@ export type {
 export { simulateVariants, simulateAll, toValue, toProperty } from './task/simulate.ts';
 
 // Skill matching, assignment with costs, plans (§6.3).
-export type { ActionQuery, ActionAssessment, FeasibilityOracle } from './plan/feasibility.ts';
+export type { ActionQuery, ActionAssessment, FeasibilityOracle, Refusal, RefusalCode } from './plan/feasibility.ts';
 export {
   assessFromModel,
+  refusalText,
+  REFUSAL_CODES,
   estimateSeconds,
   honourRobotConcepts,
   modelOracle,

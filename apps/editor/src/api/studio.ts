@@ -4,6 +4,7 @@
  * follow the contract; fields a server may leave out are optional, and the views say so
  * rather than guess.
  */
+import type { Refusal } from '@skillflow/core';
 import { ApiError, enc, etag, request, type TaskFileData } from './client.ts';
 
 // ── Try ───────────────────────────────────────────────────────────────────────────────────────
@@ -47,6 +48,8 @@ export interface RefusalWire {
   readonly location?: string;
   /** In words, with display names ("EdelGold B- weighs 0.35 kg, more than …"). */
   readonly reason: string;
+  /** The same as data, to be said in the planner's language (absent when the robot gave words only). */
+  readonly refusal?: Refusal;
 }
 
 export interface RunnerUpWire {

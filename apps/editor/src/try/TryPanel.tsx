@@ -12,6 +12,7 @@ import {
   type PlanWire,
   type Preflight,
   type PreflightPath,
+  type RefusalWire,
   type RunnerUpWire,
 } from '../api/studio.ts';
 import { fingerprint, toFileData } from '../model/fileData.ts';
@@ -32,6 +33,7 @@ import {
 } from './planView.ts';
 import { robotColour } from './robotColours.ts';
 import { useFleetOrder } from './useFleetOrder.ts';
+import { refusalText } from './refusalText.ts';
 import type { Lang, MessageKey } from '../i18n/messages.ts';
 import './studio.css';
 import { keyed } from '../shell/keyed.ts';
@@ -67,7 +69,10 @@ export function TryPanel() {
       clearOverlay();
       return;
     }
-    useCanvasOverlay.setState(overlayOf(current, task, path, fleet, (id) => nameOf(kb, id, lang), t('gantt.worker')));
+    const name = (id: string) => nameOf(kb, id, lang);
+    useCanvasOverlay.setState(
+      overlayOf(current, task, path, fleet, name, t('gantt.worker'), (r) => refusalText(r, t, name, kb, lang)),
+    );
   }, [current, task, path, fleet, kb, lang, t]);
   useEffect(() => () => clearOverlay(), []);
 
@@ -296,6 +301,7 @@ function overlayOf(
   fleet: readonly string[],
   name: (id: string) => string,
   worker: string,
+  refusal: (r: RefusalWire) => string,
 ) {
   const nodes: Record<string, NodeOverlay> = {};
   const at = (id: string): NodeOverlay => (nodes[id] ??= {});
@@ -308,7 +314,7 @@ function overlayOf(
             : { id: r, name: name(r), colour: robotColour(r, fleet) },
         ),
         bindings: v.bindings.map((b) => ({ variable: b.variable, location: name(b.location) })),
-        refusals: v.refusals.map((r) => ({ robot: name(r.robot), reason: r.reason })),
+        refusals: v.refusals.map((r) => ({ robot: name(r.robot), reason: refusal(r) })),
       };
     }
   } else {
@@ -406,6 +412,7 @@ function PlanSummary({
   lang: Lang;
 }) {
   const t = useT();
+  const kb = useKbModel((s) => s.kb);
   const select = useEditor((s) => s.select);
   const requestView = useEditor((s) => s.requestView);
   const robots = planRobots(plan);
@@ -415,12 +422,11 @@ function PlanSummary({
     requestView({ kind: 'focus', ids: [id] });
   };
   const refusals = plan.refusals ?? [];
-  const byNode = new Map<string, { robot: string; reason: string; key: string }[]>();
+  const byNode = new Map<string, RefusalWire[]>();
   for (const r of refusals) {
     const id = topNodeOf(r.key);
     const list = byNode.get(id) ?? [];
-    if (!list.some((x) => x.robot === r.robot && x.reason === r.reason))
-      list.push({ robot: r.robot, reason: r.reason, key: r.key });
+    if (!list.some((x) => x.robot === r.robot && x.reason === r.reason)) list.push(r);
     byNode.set(id, list);
   }
   const bindings = Object.entries(plan.bindings);
@@ -480,7 +486,7 @@ function PlanSummary({
               <ul>
                 {list.map((r) => (
                   <li key={r.robot + r.reason}>
-                    <b>{name(r.robot)}</b>: {r.reason}
+                    <b>{name(r.robot)}</b>: {refusalText(r, t, name, kb, lang)}
                   </li>
                 ))}
               </ul>

@@ -56,6 +56,15 @@ describe('planning with feasibility asked over MQTT', () => {
         .flatMap((c) => c.reasons)
         .some((r) => r.startsWith('Mavic2: ') && /heavy|weighs/.test(r)),
     ).toBe(true);
+    // The drone's own answer over MQTT carries its reason as data too, for the planner's language.
+    const asked = await gateway
+      .oracle()
+      .assess({ robot: 'Mavic2', skill: 'grab', location: 'Storage', inputs: { object: 'EdelGold B-' } });
+    expect(asked).toEqual({
+      feasible: false,
+      reason: 'EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry',
+      refusal: { code: 'too_heavy', object: 'EdelGold B-', weightKg: 0.35, payloadKg: 0.15 },
+    });
   });
 
   it('drops invalid messages and keeps working', async () => {

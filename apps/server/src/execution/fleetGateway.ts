@@ -729,7 +729,12 @@ export class FleetGateway {
                 ? { feasible: true, durationS: answer.result.durationS }
                 : { feasible: true },
             );
-          else done({ feasible: false, reason: answer.result.detail ?? answer.result.reason });
+          else
+            done({
+              feasible: false,
+              reason: answer.result.detail ?? answer.result.reason,
+              ...(answer.result.refusal ? { refusal: answer.result.refusal } : {}),
+            });
         }
       }
       if (answeredUpTo > 0 || this.#answeredUpTo.has(key)) this.#answeredUpTo.set(key, answeredUpTo);

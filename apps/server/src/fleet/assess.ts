@@ -9,6 +9,7 @@ import {
   type KbChange,
   type KnowledgeBase,
   type PropertyValue,
+  type Refusal,
 } from '@skillflow/core';
 import { MOVE_QUERY_TYPE, type ActionParameter } from '../mqtt/vda5050.ts';
 import type { RobotProfile } from './profile.ts';
@@ -25,11 +26,12 @@ export interface ActionQuestion {
 
 /**
  * `reason` is a snake_case code as asyncapi's queryResult asks (unknown_action, out_of_reach,
- * too_heavy, wrong_gripper, unknown_object, not_manipulable, infeasible); `detail` is prose.
+ * too_heavy, wrong_gripper, unknown_object, not_manipulable, infeasible); `detail` is prose; `refusal`
+ * is core's reason as data where the model refused (too_heavy, wrong_gripper).
  */
 export type Assessment =
   | { readonly feasible: true; readonly durationS: number }
-  | { readonly feasible: false; readonly reason: string; readonly detail: string };
+  | { readonly feasible: false; readonly reason: string; readonly detail: string; readonly refusal?: Refusal };
 
 /** Action parameters as core inputs: `[{key:"object", value:"EdelGold B-"}]` → `{object: "EdelGold B-"}`. */
 export function inputsOf(parameters: readonly ActionParameter[] | undefined): Record<string, PropertyValue> {
@@ -64,7 +66,9 @@ export function assessAction(kb: KnowledgeBase, profile: RobotProfile, q: Action
   }
   const a = assessFromModel(kb, query);
   if (a.feasible) return { feasible: true, durationS: a.durationS };
-  return no(classify(kb, profile, q), a.reason ?? 'not feasible according to the model');
+  // The model's own reason as data: its code is the queryResult's reason, and it travels along.
+  const detail = a.reason ?? 'not feasible according to the model';
+  return a.refusal ? { feasible: false, reason: a.refusal.code, detail, refusal: a.refusal } : no('infeasible', detail);
 }
 
 /** Seconds of travel from `from` to `to` by the robot's own estimate (move_per_m × distance). */
@@ -95,20 +99,6 @@ export function applyEffect(
   if (!effect.ok) return [];
   kb.applyChanges(effect.changes);
   return effect.changes;
-}
-
-/**
- * Core's assessFromModel answers in prose only; the code is re-derived here from the same two
- * rules (payload, gripper). If core grows reason codes, use those instead.
- */
-function classify(kb: KnowledgeBase, profile: RobotProfile, q: ActionQuestion): string {
-  const object = q.inputs['object'];
-  if (typeof object !== 'string') return 'infeasible';
-  const weight = kb.getProperty(object, 'weight_kg');
-  if (typeof weight === 'number' && profile.payloadKg !== undefined && weight > profile.payloadKg) return 'too_heavy';
-  const needed = kb.getProperty(object, 'required_gripper');
-  if (typeof needed === 'string' && profile.gripper !== needed) return 'wrong_gripper';
-  return 'infeasible';
 }
 
 function no(reason: string, detail: string): Assessment {

@@ -82,7 +82,13 @@ export function answerQuery(
     question = { skill: actionType, location: nodeId, inputs };
   }
   const a = assessAction(kb, profile, question);
-  if (!a.feasible) return answered({ feasible: false, reason: a.reason, detail: a.detail });
+  if (!a.feasible)
+    return answered({
+      feasible: false,
+      reason: a.reason,
+      detail: a.detail,
+      ...(a.refusal ? { refusal: a.refusal } : {}),
+    });
   return answered({ feasible: true, durationS: a.durationS });
 }
 

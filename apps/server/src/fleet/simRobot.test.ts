@@ -69,6 +69,8 @@ describe('simulated robot: queries', () => {
       feasible: false,
       reason: 'too_heavy',
       detail: 'EdelGold B- weighs 0.35 kg, more than the 0.15 kg Mavic2 can carry',
+      // The model's reason as data too: a fleet can say it in its planner's language.
+      refusal: { code: 'too_heavy', object: 'EdelGold B-', weightKg: 0.35, payloadKg: 0.15 },
     });
     expect(answer(mavic, light.actionId)).toEqual({ feasible: true, durationS: 4 / 100 });
     expect(answer(mavic, fly.actionId)).toEqual({ feasible: true, durationS: (Math.hypot(7, 1) * 0.25) / 100 });

@@ -8,6 +8,7 @@
 //
 // Units are SI as everywhere in VDA 5050: metres, seconds, newtons, newton-metres.
 import { randomUUID } from 'node:crypto';
+import type { Refusal } from '@skillflow/core';
 import type {
   Action,
   ActionParameterDeclaration,
@@ -132,7 +133,7 @@ export const QUERY_ACTIONS: readonly AgvActionDeclaration[] = [
     actionScopes: ['INSTANT'],
     actionParameters: queryParameters,
     resultDescription:
-      'JSON {"feasible":true,"durationS"?:number} | {"feasible":false,"reason":string,"detail"?:string}',
+      'JSON {"feasible":true,"durationS"?:number} | {"feasible":false,"reason":string,"detail"?:string,"refusal"?:object}',
     blockingTypes: ['NONE'],
   },
   {
@@ -141,7 +142,7 @@ export const QUERY_ACTIONS: readonly AgvActionDeclaration[] = [
     actionScopes: ['INSTANT'],
     actionParameters: queryParameters,
     resultDescription:
-      'JSON {"feasible":true,"durationS":number} | {"feasible":false,"reason":string,"detail"?:string}',
+      'JSON {"feasible":true,"durationS":number} | {"feasible":false,"reason":string,"detail"?:string,"refusal"?:object}',
     blockingTypes: ['NONE'],
   },
 ];
@@ -167,7 +168,7 @@ export function queryAction(kind: QueryActionType, request: QueryRequest): Actio
 
 export type QueryResult =
   | { readonly feasible: true; readonly durationS?: number }
-  | { readonly feasible: false; readonly reason: string; readonly detail?: string };
+  | { readonly feasible: false; readonly reason: string; readonly detail?: string; readonly refusal?: Refusal };
 
 /** Robot side: the text to put into resultDescription of the FINISHED query action. */
 export function formatQueryResult(result: QueryResult): string {
@@ -215,9 +216,44 @@ function parseQueryResult(text: string): QueryAnswer {
   }
   if (r.feasible === false && typeof r.reason === 'string') {
     const detail = typeof r.detail === 'string' ? { detail: r.detail } : {};
-    return { status: 'answered', result: { feasible: false, reason: r.reason, ...detail } };
+    // A refusal the fleet cannot read is left out: the words (reason, detail) still say why.
+    const refusal = refusalOf((v as { refusal?: unknown }).refusal);
+    return {
+      status: 'answered',
+      result: { feasible: false, reason: r.reason, ...detail, ...(refusal ? { refusal } : {}) },
+    };
   }
   return bad('expected {"feasible":true,…} or {"feasible":false,"reason":…}');
+}
+
+/** A robot's refusal as data, checked field by field (a robot's message is untrusted input); undefined unless well-formed. */
+function refusalOf(v: unknown): Refusal | undefined {
+  if (typeof v !== 'object' || v === null || Array.isArray(v)) return undefined;
+  const r = v as Record<string, unknown>;
+  const text = (x: unknown): x is string => typeof x === 'string' && x.length > 0 && x.length <= 200;
+  const kg = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x) && x >= 0;
+  switch (r['code']) {
+    case 'too_heavy':
+      return text(r['object']) && kg(r['weightKg']) && kg(r['payloadKg'])
+        ? { code: 'too_heavy', object: r['object'], weightKg: r['weightKg'], payloadKg: r['payloadKg'] }
+        : undefined;
+    case 'wrong_gripper':
+      if (!text(r['object']) || !text(r['needed']) || (r['has'] !== undefined && !text(r['has']))) return undefined;
+      return {
+        code: 'wrong_gripper',
+        object: r['object'],
+        needed: r['needed'],
+        ...(r['has'] !== undefined ? { has: r['has'] as string } : {}),
+      };
+    case 'robot_not_allowed': {
+      const allowed = r['allowed'];
+      return Array.isArray(allowed) && allowed.length > 0 && allowed.length <= 20 && allowed.every(text)
+        ? { code: 'robot_not_allowed', allowed: allowed as string[] }
+        : undefined;
+    }
+    default:
+      return undefined;
+  }
 }
 
 export type ParameterIssueCode =

@@ -367,6 +367,33 @@ describe('skills and queries', () => {
       status: 'answered',
       result: { feasible: false, reason: 'out_of_reach' },
     });
+    // A refusal as data is kept when well-formed; one the fleet cannot read is dropped, the words stay.
+    const heavy = { code: 'too_heavy', object: 'EdelGold B-', weightKg: 0.35, payloadKg: 0.15 };
+    const said = (refusal: unknown) =>
+      queryAnswer(
+        state('FINISHED', JSON.stringify({ feasible: false, reason: 'too_heavy', detail: 'too heavy', refusal })),
+        ask.actionId,
+      );
+    expect(said(heavy)).toEqual({
+      status: 'answered',
+      result: { feasible: false, reason: 'too_heavy', detail: 'too heavy', refusal: heavy },
+    });
+    expect(said({ code: 'robot_not_allowed', allowed: ['Kuka'] })).toMatchObject({
+      result: { refusal: { code: 'robot_not_allowed', allowed: ['Kuka'] } },
+    });
+    for (const bad of [
+      { ...heavy, weightKg: '0.35' },
+      { ...heavy, payloadKg: -1 },
+      { code: 'wrong_gripper', object: 'EdelGold B-', needed: 'textile', has: 7 },
+      { code: 'robot_not_allowed', allowed: [] },
+      { code: 'teleported', object: 'EdelGold B-' },
+      'too_heavy',
+      null,
+    ])
+      expect(said(bad), JSON.stringify(bad)).toEqual({
+        status: 'answered',
+        result: { feasible: false, reason: 'too_heavy', detail: 'too heavy' },
+      });
     expect(queryAnswer(state('FINISHED', 'yes'), ask.actionId)).toMatchObject({
       status: 'failed',
       code: 'invalid_result',

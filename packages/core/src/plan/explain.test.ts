@@ -67,6 +67,8 @@ describe('Try: what a plan rests on, in words (issue 16)', () => {
         robot: 'crane_1',
         location: 'Dock',
         reason: 'Kiste 7 weighs 12 kg, more than the 5 kg Dock crane can carry',
+        // The same as data (ids), for a reader in another language.
+        refusal: { code: 'too_heavy', object: 'crate_7', weightKg: 12, payloadKg: 5 },
       },
     ]);
     // The crane was never a candidate of the search (it cannot drive): one new question; asking

@@ -2,7 +2,13 @@ import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
 import { displayName } from '../kb/names.ts';
 import { kindOf } from '../task/kinds/index.ts';
 import type { TaskLibrary } from '../task/library.ts';
-import { honourRobotConcepts, type ActionAssessment, type ActionQuery, type FeasibilityOracle } from './feasibility.ts';
+import {
+  honourRobotConcepts,
+  type ActionAssessment,
+  type ActionQuery,
+  type FeasibilityOracle,
+  type Refusal,
+} from './feasibility.ts';
 import type { Plan, PlanStep } from './plan.ts';
 
 /**
@@ -22,6 +28,8 @@ export interface NodeRefusal {
   readonly location: string;
   /** In words, with display names: "EdelGold B- weighs 0.35 kg, more than the 0.15 kg DJI Mavic 2 can carry". */
   readonly reason: string;
+  /** The same as data (ids), for a reader in another language; absent when the robot said it only in words. */
+  readonly refusal?: Refusal;
 }
 
 export interface RunnerUpExplained {
@@ -171,6 +179,7 @@ export async function refusalsOf(ctx: ExplainContext, plan: Plan): Promise<NodeR
               robot: r.id,
               location: step.location,
               reason: withDisplayNames(answer.reason ?? `${r.id} refused`, names),
+              ...(answer.refusal ? { refusal: answer.refusal } : {}),
             });
         }),
       );

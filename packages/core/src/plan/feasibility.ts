@@ -15,10 +15,47 @@ export interface ActionQuery {
   readonly robots?: readonly string[];
 }
 
+/**
+ * Why a robot cannot do an action, as data, so that every reader gets it in their own language
+ * with display names (the editor's Try panel, a German planner); `reason` is its English text.
+ * A robot service may send one over MQTT too (asyncapi: queryResult `refusal`).
+ */
+export type Refusal =
+  /** The object is heavier than the robot may carry (`weight_kg` > `payload_kg`). */
+  | { readonly code: 'too_heavy'; readonly object: string; readonly weightKg: number; readonly payloadKg: number }
+  /** The object may only be touched with a gripper of one kind (`required_gripper`); `has` is the robot's, if any. */
+  | { readonly code: 'wrong_gripper'; readonly object: string; readonly needed: string; readonly has?: string }
+  /** The task's robot node allows only robots of these concepts (`robots:`). */
+  | { readonly code: 'robot_not_allowed'; readonly allowed: readonly string[] };
+
+export type RefusalCode = Refusal['code'];
+
+/** Every refusal code, for readers that check a robot's answer. */
+export const REFUSAL_CODES: readonly RefusalCode[] = ['too_heavy', 'wrong_gripper', 'robot_not_allowed'];
+
+/** The English sentence of a refusal by `robot` (ids as given; readers swap in display names). */
+export function refusalText(robot: string, r: Refusal): string {
+  switch (r.code) {
+    case 'too_heavy':
+      return `${r.object} weighs ${r.weightKg} kg, more than the ${r.payloadKg} kg ${robot} can carry`;
+    case 'wrong_gripper':
+      return `${r.object} may only be touched with a ${r.needed} gripper; ${robot} has ${r.has !== undefined ? `a ${r.has} one` : 'none'}`;
+    case 'robot_not_allowed':
+      return `the task allows only ${r.allowed.join(' or ')} here, and ${robot} is none`;
+  }
+}
+
+/** A "no" with its reason as data and as English text. */
+function refused(robot: string, refusal: Refusal): { feasible: false; reason: string; refusal: Refusal } {
+  return { feasible: false, reason: refusalText(robot, refusal), refusal };
+}
+
 export interface ActionAssessment {
   readonly feasible: boolean;
   /** Why not, in words a worker or planner understands. */
   readonly reason?: string;
+  /** Why not, as data (when the answer says it in a form the planner knows). */
+  readonly refusal?: Refusal;
   /**
    * The robot's own estimate of how long the action takes, in seconds; the planner uses it for the
    * action's runtime (thesis §6.3.2: "each robot can give an estimate"). Absent when the robot
@@ -77,24 +114,22 @@ export function assessFromModel(kb: KnowledgeBase, q: ActionQuery): ActionAssess
   if (object && limits.includes('payload')) {
     const weight = kb.getProperty(object, 'weight_kg');
     const payload = kb.getProperty(q.robot, 'payload_kg');
-    if (typeof weight === 'number' && typeof payload === 'number' && weight > payload) {
-      return {
-        feasible: false,
-        reason: `${object} weighs ${weight} kg, more than the ${payload} kg ${q.robot} can carry`,
-        durationS,
-      };
-    }
+    if (typeof weight === 'number' && typeof payload === 'number' && weight > payload)
+      return { ...refused(q.robot, { code: 'too_heavy', object, weightKg: weight, payloadKg: payload }), durationS };
   }
   if (object && limits.includes('gripper')) {
     const needed = kb.getProperty(object, 'required_gripper');
     const gripper = kb.getProperty(q.robot, 'gripper');
-    if (typeof needed === 'string' && gripper !== needed) {
+    if (typeof needed === 'string' && gripper !== needed)
       return {
-        feasible: false,
-        reason: `${object} may only be touched with a ${needed} gripper; ${q.robot} has ${typeof gripper === 'string' ? `a ${gripper} one` : 'none'}`,
+        ...refused(q.robot, {
+          code: 'wrong_gripper',
+          object,
+          needed,
+          ...(typeof gripper === 'string' ? { has: gripper } : {}),
+        }),
         durationS,
       };
-    }
   }
   return { feasible: true, durationS };
 }
@@ -124,7 +159,7 @@ export function estimateSeconds(
  */
 export function robotConceptRefusal(kb: KnowledgeBase, q: ActionQuery): ActionAssessment | undefined {
   if (q.robots && !q.robots.some((c) => kb.isA(q.robot, c)))
-    return { feasible: false, reason: `the task allows only ${q.robots.join(' or ')} here, and ${q.robot} is none` };
+    return refused(q.robot, { code: 'robot_not_allowed', allowed: q.robots });
   return undefined;
 }
 
