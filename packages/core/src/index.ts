@@ -335,6 +335,7 @@ export {
   taskTitle,
   confidenceBand,
   requestArguments,
+  requestIntent,
   EMPTY_MEMORY,
 } from './dialogue/index.ts';
 export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';

@@ -1,12 +1,13 @@
 // Scoring an engine the way a worker experiences it (issue 12): each held-out request goes through
 // the engine and then through the dialogue's own decisions, the confidence band (§5.2.3, with the
-// clear-winner rule) and the argument extraction with grounding (§5.2.5), so that "intent right after
+// clear-winner rule and the plausibility of what the utterance names) and the argument extraction with grounding (§5.2.5), so that "intent right after
 // rejection" and "arguments right" are what the dialogue would do, for any engine behind `NluEngine`
 // (embedded, the nearest-neighbour baseline, Rasa over HTTP).
 import {
-  confidenceBand,
   EMPTY_MEMORY,
   requestArguments,
+  requestIntent,
+  type ConfidenceBand,
   type DialogueConfig,
   type DialogueContext,
   type KnowledgeBase,
@@ -35,7 +36,14 @@ export interface RequestScores {
   /** Of the best-ranked intent's confidence against whether it is the right one (out of scope: never), over all. */
   readonly ece: number;
   /** How the dialogue would answer the in-scope requests. */
-  readonly bands: { readonly act: number; readonly confirm: number; readonly rephrase: number };
+  readonly bands: {
+    readonly act: number;
+    readonly confirm: number;
+    readonly choose: number;
+    readonly rephrase: number;
+  };
+  /** In scope: the share the dialogue asks back between two tasks (band `choose`). */
+  readonly askBack: number;
 }
 
 export interface RequestError {
@@ -67,7 +75,7 @@ interface Outcome {
   readonly lang: string;
   readonly inScope: boolean;
   readonly accepted: boolean;
-  readonly band: 'act' | 'confirm' | 'rephrase';
+  readonly band: ConfidenceBand;
   readonly intentOk: boolean;
   readonly topOk: boolean;
   readonly argsOk: boolean;
@@ -97,9 +105,11 @@ function scores(list: readonly Outcome[]): RequestScores {
     objectFound: share(naming, (o) => o.objectFound),
     namingObjects: naming.length,
     ece: expectedCalibrationError(list.map((o) => o.calibration)),
+    askBack: share(ins, (o) => o.band === 'choose'),
     bands: {
       act: ins.filter((o) => o.band === 'act').length,
       confirm: ins.filter((o) => o.band === 'confirm').length,
+      choose: ins.filter((o) => o.band === 'choose').length,
       rephrase: ins.filter((o) => o.band === 'rephrase').length,
     },
   };
@@ -143,13 +153,17 @@ function judge(
   scenario: RequestScenario,
   errors: RequestError[],
 ): Outcome {
-  const band = confidenceBand(parse, scenario.config);
+  // The dialogue's own reading: its band, and the intent it takes when what the utterance names rules
+  // out the engine's best (manager.ts `understood`).
+  const { intent, band, alternative } = requestIntent(ctx, parse);
   const accepted = band !== 'rephrase';
-  const got = parse.intent?.name ?? null;
+  const got = intent?.name ?? null;
+  // A question between two tasks is right when the expected one is among them.
+  const offered = alternative === undefined ? [got] : [got, alternative.name];
   const top = parse.intent ?? parse.ranking[0] ?? null;
   const inScope = u.intent !== null;
-  const intentOk = got === u.intent;
-  const base = { text: u.text, lang: u.lang, expected: u.intent, got, confidence: parse.intent?.confidence ?? 0, band };
+  const intentOk = offered.includes(u.intent);
+  const base = { text: u.text, lang: u.lang, expected: u.intent, got, confidence: intent?.confidence ?? 0, band };
   let argsOk = true;
   let namesObject = false;
   let objectFound = true;

@@ -35,6 +35,7 @@ export {
   checkDialogueConfig,
   confidenceBand,
   requestArguments,
+  requestIntent,
   DEFAULT_DIALOGUE_CONFIG,
 } from './manager.ts';
 export { EMPTY_MEMORY } from './grounding.ts';

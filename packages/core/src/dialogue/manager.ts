@@ -24,7 +24,7 @@ import type { EntryNode, Parameter } from '../task/model.ts';
 import type { ArgumentIssue } from '../task/argumentIssue.ts';
 import { initializeTask, type ArgumentValue, type InitializedTask } from '../task/initialize.ts';
 import { simulateVariants, type SimulationProblem } from '../task/simulate.ts';
-import type { NluParse } from '../nlu.ts';
+import type { IntentScore, NluParse } from '../nlu.ts';
 import {
   argumentsFromUtterance,
   describeRequest,
@@ -37,10 +37,11 @@ import {
 } from './arguments.ts';
 import { describableValues, objectMentions } from './descriptions.ts';
 import { EMPTY_MEMORY, fits, nameOf, objectNames, remember } from './grounding.ts';
-import { ACTIVITIES, listOf, message, minutesOf, reply, toLang } from './messages.ts';
+import { ACTIVITIES, DIALOGUE_LEXICON, listOf, message, minutesOf, reply, toLang } from './messages.ts';
 import { modelSpeech, MODEL_LANG } from './modelText.ts';
 import { smallTalkOf, type SmallTalk } from './smallTalk.ts';
-import { distinctIds, isCancel, matchNames, onlyNo, yesOrNo, type YesNo } from './text.ts';
+import { containsAny, distinctIds, isCancel, matchNames, onlyNo, words, yesOrNo, type YesNo } from './text.ts';
+import { stem } from '../text/stem.ts';
 import type {
   ConfidenceBand,
   DiscourseMemory,
@@ -68,6 +69,7 @@ export const DEFAULT_DIALOGUE_CONFIG: DialogueConfig = {
   clearWinnerRatio: 10,
   clearWinnerFloor: 0.3,
   clearWinnerMargin: 0.3,
+  nearTieRatio: 0.5,
   descriptionFloor: 0.01,
   maxAttempts: 3,
   memorySize: 8,
@@ -309,7 +311,11 @@ function onRequest(
   const talk = smallTalkOf(text, lang);
   if (talk) return onSmallTalk(s, talk, lang, env, out);
   const base = { request: turn, text, lang, parse, args: {}, grounded: [], answers: [] };
-  const { intent, band } = understood(parse, text, lang, env);
+  const { intent, band, alternative } = understood(parse, text, lang, env);
+  if (band === 'choose' && intent && alternative) {
+    const asked = askChoice(s, base, [intent, alternative], env, out);
+    if (asked) return asked;
+  }
   if (!intent || band === 'rephrase') {
     out.replies.push(reply('rephrase', lang));
     return close(s, { ...base, task: intent?.name ?? null }, 'rephrase', env, out);
@@ -331,7 +337,7 @@ function onRequest(
     asking: null,
     attempts: 0,
   };
-  if (band === 'confirm') {
+  if (band === 'confirm' || band === 'choose') {
     // Tell what was understood (grounded values included) and ask yes or no; an argument the task
     // would not use is not read back, as it is not when the task starts.
     const told = withoutIgnored(env, entry, task.id, ex.args);
@@ -350,40 +356,200 @@ function onRequest(
  * The intent taken and its band (§5.2.3): at or above 50 % the engine's best, confirmed below 80 %;
  * below, a clear winner over the plausible other intents is confirmed. Two things the engine cannot
  * see count as well (issue 17). An intent whose task cannot take what the utterance names (a
- * method and a direction for a painting task) is passed over for the best one that can, which is
- * confirmed. And an utterance that describes an object the task takes ("a rectangle", "die blaue
- * Kugel") is a request for it even when the engine, which learnt its sentences with names, is
- * unsure: the best plausible intent is confirmed from `descriptionFloor` on.
+ * method and a direction for a painting task) is passed over for the best
+ * one that can, which is confirmed. And an utterance that describes an object the task takes ("a
+ * rectangle", "die blaue Kugel") is a request for it even when the engine, which learnt its
+ * sentences with names, is unsure: the best plausible intent is confirmed from `descriptionFloor` on.
+ *
+ * What the utterance names is evidence the engine's sentence classifier does not weigh (issue 12):
+ * an intent that cannot take it is ruled out, so the confidences are conditioned on the plausible
+ * intents. The mass the engine put on in-scope intents (its P(in scope)) is shared among the
+ * plausible ones in the engine's own proportions: "Kugel 9 ist oben anzuschrauben" with 0.88 on
+ * shipping, which takes no direction, and 0.08 on attaching is an attaching request of about 0.8.
  */
-function understood(
-  parse: NluParse,
-  text: string,
-  lang: DialogueLang,
-  env: Ctx,
-): { intent: NluParse['intent']; band: ConfidenceBand } {
+function understood(parse: NluParse, text: string, lang: DialogueLang, env: Ctx): Understood {
   const mentions = objectMentions(text, lang, env.kb, parse.entities, env.describable).filter((m) => !m.anchor);
   const described = mentions.flatMap((m) => m.values);
   const plausible = (name: string) => plausibleFor(name, parse, env, described);
-  const band = confidenceBand(parse, env.config, plausible);
   const top = parse.intent;
   if (!top) return { intent: null, band: 'rephrase' };
   const ranking = parse.ranking.length ? parse.ranking : [top];
-  const best = ranking.find((r) => plausible(r.name));
-  if (!best) return { intent: top, band };
+  const conditioned = conditionedOn(parse, ranking, plausible);
+  const band = confidenceBand(conditioned, env.config);
+  const best = conditioned.intent;
+  if (!best) return { intent: top, band: confidenceBand(parse, env.config, plausible) };
   const describes = mentions.some((m) => !m.contextual && m.named === undefined && describedFits(m, best.name, env));
-  if (best.name === top.name)
-    return {
-      intent: top,
-      band: band === 'rephrase' && describes && top.confidence >= env.config.descriptionFloor ? 'confirm' : band,
-    };
-  // The engine's best cannot be meant: the best that can is asked about.
-  if (
-    band !== 'rephrase' ||
-    best.confidence >= env.config.clearWinnerFloor ||
-    (describes && best.confidence >= env.config.descriptionFloor)
-  )
-    return { intent: best, band: 'confirm' };
-  return { intent: top, band: 'rephrase' };
+  const lifted = band === 'rephrase' && describes && best.confidence >= env.config.descriptionFloor ? 'confirm' : band;
+  // The engine is sure of a task that cannot take what the utterance names, or two tasks are about
+  // as likely: the worker is asked which one is meant (the engine's best first).
+  const conflict = best.name !== top.name && top.confidence >= env.config.confirmThreshold;
+  if (conflict && env.config.nearTieRatio > 0) return { intent: top, band: 'choose', alternative: best };
+  const alternative = parse.entities.length > 0 ? nearTie(conditioned.ranking, env.config) : undefined;
+  if (alternative !== undefined) return { intent: best, band: 'choose', alternative };
+  // The engine's best cannot be meant: the best that can is asked about, never taken unasked.
+  if (best.name !== top.name) return { intent: best, band: lifted === 'act' ? 'confirm' : lifted };
+  return { intent: best, band: lifted };
+}
+
+interface Understood {
+  readonly intent: NluParse['intent'];
+  readonly band: ConfidenceBand;
+  /** With band `choose`: the runner-up the worker is asked about beside `intent`. */
+  readonly alternative?: IntentScore;
+}
+
+/**
+ * The runner-up when the best two intents are close and together likely (§5.2.3 asks back when
+ * unsure; between two tasks the worker is asked which one): the best is below `actThreshold`, the
+ * runner-up has at least `nearTieRatio` of its confidence, and the two together reach
+ * `confirmThreshold`. Otherwise undefined.
+ */
+function nearTie(ranking: readonly IntentScore[], config: DialogueConfig): IntentScore | undefined {
+  const [first, second] = ranking;
+  if (first === undefined || second === undefined || config.nearTieRatio <= 0) return undefined;
+  if (!(first.confidence < config.actThreshold)) return undefined;
+  if (!(second.confidence >= config.nearTieRatio * first.confidence)) return undefined;
+  return first.confidence + second.confidence >= config.confirmThreshold ? second : undefined;
+}
+
+/**
+ * The parse with only the plausible intents ranked, their confidences scaled so that together they
+ * keep the in-scope mass of the whole ranking (P(intent | in scope, plausible) · P(in scope)).
+ * Without a plausible intent, none is ranked.
+ */
+function conditionedOn(
+  parse: NluParse,
+  ranking: readonly IntentScore[],
+  plausible: (name: string) => boolean,
+): NluParse {
+  const kept = ranking.filter((r) => plausible(r.name));
+  const total = ranking.reduce((sum, r) => sum + (Number.isFinite(r.confidence) ? r.confidence : 0), 0);
+  const share = kept.reduce((sum, r) => sum + (Number.isFinite(r.confidence) ? r.confidence : 0), 0);
+  const scale = kept.length === ranking.length || share <= 0 ? 1 : Math.min(1, total) / share;
+  const scaled = kept.map((r) => ({ name: r.name, confidence: r.confidence * scale }));
+  return { ...parse, intent: scaled[0] ?? null, ranking: scaled };
+}
+
+/**
+ * The dialogue's reading of a request as it would take it up in the idle state, without running it:
+ * the intent it would act on or confirm and its band (§5.2.3, with the plausibility of what the
+ * utterance names). For evaluation, so that a score counts what the worker would experience.
+ */
+export function requestIntent(ctx: DialogueContext, parse: NluParse): Understood {
+  const config: DialogueConfig = { ...DEFAULT_DIALOGUE_CONFIG, ...ctx.config };
+  const env: Ctx = {
+    kb: ctx.kb,
+    library: ctx.library,
+    grid: ctx.grid,
+    config,
+    workerLocation: ctx.workerLocation,
+    busy: [],
+    touched: [],
+    feasible: new Map(),
+    describable: describableValues(ctx.kb, ctx.library),
+  };
+  return understood(parse, parse.text, toLang(parse.lang), env);
+}
+
+/**
+ * Asks which of two tasks is meant ("Soll ich Kugel 3 zur Werkbank bringen oder Kugel 3 lackieren?"),
+ * each read back with what the utterance gives it. Undefined when one of them is no callable task.
+ */
+function askChoice(
+  s: DialogueState,
+  base: Pick<PendingRequest, 'request' | 'text' | 'lang' | 'parse' | 'answers'>,
+  intents: readonly IntentScore[],
+  env: Ctx,
+  out: Out,
+): DialogueState | undefined {
+  const tasks = intents.map((i) => env.library.get(i.name));
+  if (tasks.some((t) => !t || !entryOf(t)?.callable)) return undefined;
+  const first = tasks[0]!;
+  const entry = entryOf(first)!;
+  const ex = argumentsFromUtterance(
+    entry,
+    base.text,
+    base.parse!,
+    requestEnv(env, first.id, entry),
+    s.memory,
+    base.lang,
+  );
+  const pending: PendingRequest = {
+    ...base,
+    task: first.id,
+    confidence: intents[0]!.confidence,
+    args: ex.args,
+    grounded: ex.grounded,
+    asking: null,
+    attempts: 0,
+    choices: tasks.map((t) => t!.id),
+  };
+  out.replies.push(choiceQuestion('choose_intent', pending, s.memory, base.lang, env));
+  return { ...s, phase: 'choosing_intent', pending };
+}
+
+/** What each choice would do, in the worker's words: the task's "will" phrase with the utterance's values. */
+function choiceSummaries(p: PendingRequest, memory: DiscourseMemory, lang: DialogueLang, env: Ctx): string[] {
+  return (p.choices ?? [p.task]).map((id) => {
+    const def = env.library.get(id);
+    const entry = def ? entryOf(def) : undefined;
+    if (!entry || !p.parse) return id.replace(/_/g, ' ');
+    const ex = argumentsFromUtterance(entry, p.text, p.parse, requestEnv(env, id, entry), memory, p.lang);
+    const told = withoutIgnored(env, entry, id, ex.args);
+    return taskSummary(env.kb, id, 'will', told, lang, entry) ?? describeRequest(entry, id, told, lang, env.kb);
+  });
+}
+
+function choiceQuestion(
+  key: 'choose_intent' | 'choose_again',
+  p: PendingRequest,
+  memory: DiscourseMemory,
+  lang: DialogueLang,
+  env: Ctx,
+): SpeechReply {
+  const [first = '', second = ''] = choiceSummaries(p, memory, lang, env);
+  return reply(key, lang, { first, second });
+}
+
+/**
+ * The task an answer to "Shall I … or …?" picks: "the first" / "the second" (or "die erste",
+ * "Letzteres"), words of one choice's phrase that the other's lacks ("lackieren"), a plain yes for
+ * the first, or an analysed answer whose intent is one of the two. Undefined when it picks none.
+ */
+function chosenTask(
+  text: string,
+  lang: DialogueLang,
+  parse: NluParse | undefined,
+  choices: readonly string[],
+  requestLang: DialogueLang,
+  memory: DiscourseMemory,
+  p: PendingRequest,
+  env: Ctx,
+): string | undefined {
+  const tokens = words(text);
+  const lexicons =
+    lang === 'de' ? [DIALOGUE_LEXICON.de, DIALOGUE_LEXICON.en] : [DIALOGUE_LEXICON.en, DIALOGUE_LEXICON.de];
+  const firstWord = lexicons.some((l) => containsAny(tokens, l.first));
+  const secondWord = lexicons.some((l) => containsAny(tokens, l.second));
+  if (firstWord !== secondWord) return firstWord ? choices[0] : choices[1];
+  const stems = new Set(tokens.map((t) => stem(t, lang)));
+  const phraseStems = [lang, requestLang].map((l) =>
+    choiceSummaries(p, memory, l, env).map(
+      (summary, i) => new Set([...words(summary), ...choices[i]!.split('_')].map((w) => stem(w, l))),
+    ),
+  );
+  const hits = choices.map((_, i) =>
+    phraseStems.some((bySummary) =>
+      [...bySummary[i]!].some(
+        (w) => w.length >= 3 && stems.has(w) && bySummary.every((other, j) => j === i || !other.has(w)),
+      ),
+    ),
+  );
+  if (hits.filter(Boolean).length === 1) return choices[hits.indexOf(true)];
+  if (yesOrNo(text, lang) === 'yes') return choices[0];
+  const intent = parse?.intent;
+  if (intent && choices.includes(intent.name) && confidenceBand(parse, env.config) !== 'rephrase') return intent.name;
+  return undefined;
 }
 
 /** Whether a description may be meant for one of the task's object parameters. */
@@ -416,7 +582,9 @@ function plausibleFor(
   if (!entry?.callable) return false;
   return parse.entities.every((e) => {
     if (described.some((v) => v.start < e.end && e.start < v.end)) return true;
-    if (env.kb.getLocation(e.value)) return entry.parameters.some((p) => p.type === 'location');
+    // A word only like a name ("baue" for "blau") may be meant otherwise, and a place may be where
+    // the task works (bring to the workbench): neither rules a task out.
+    if (!(e.confidence >= 1) || env.kb.getLocation(e.value)) return true;
     if (env.kb.getInstance(e.value)) return entry.parameters.some((p) => p.type === 'object');
     if (e.entity === 'number') return entry.parameters.some((p) => p.type === 'number');
     const enumFor = (params: readonly Parameter[]) =>
@@ -806,7 +974,8 @@ function onAnswer(
     { turn, text, question, accepted, ...(refusal !== undefined ? { refusal } : {}) },
   ];
   const param = p.asking === null ? undefined : entry?.parameters.find((x) => x.name === p.asking);
-  if (!entry || (s.phase !== 'confirming_intent' && !param)) {
+  const yesNoPhase = s.phase === 'confirming_intent' || s.phase === 'choosing_intent';
+  if (!entry || (!yesNoPhase && !param)) {
     // The library was reloaded under a persisted state and the task or parameter is gone.
     out.replies.push(reply('unknown_task', lang));
     return finish(
@@ -843,11 +1012,50 @@ function onAnswer(
   if (talk === 'progress' || talk === 'done' || talk === 'thanks' || talk === 'greeting') {
     const after = onSmallTalk(s, talk, lang, env, out);
     out.replies.push(
-      s.phase === 'confirming_intent'
-        ? reply('confirm_again', lang, { request: describeRequest(entry, p.task, p.args, lang, env.kb) })
-        : question(param!, lang, renv, usedValues(p.args, param!.name), p.options),
+      s.phase === 'choosing_intent'
+        ? choiceQuestion('choose_again', p, s.memory, lang, env)
+        : s.phase === 'confirming_intent'
+          ? reply('confirm_again', lang, { request: describeRequest(entry, p.task, p.args, lang, env.kb) })
+          : question(param!, lang, renv, usedValues(p.args, param!.name), p.options),
     );
     return after;
+  }
+
+  if (s.phase === 'choosing_intent') {
+    const choices = p.choices ?? [p.task];
+    const chosen = chosenTask(text, lang, parse, choices, p.lang, s.memory, p, env);
+    if (chosen !== undefined) {
+      const def = env.library.get(chosen);
+      const chosenEntry = def ? entryOf(def) : undefined;
+      if (chosenEntry) {
+        const cenv = requestEnv(env, chosen, chosenEntry);
+        const ex = argumentsFromUtterance(chosenEntry, p.text, p.parse ?? parse!, cenv, s.memory, p.lang);
+        out.replies.push(...ex.notes);
+        const { choices: _c, ...rest } = p;
+        void _c;
+        const q: PendingRequest = {
+          ...rest,
+          task: chosen,
+          args: ex.args,
+          grounded: ex.grounded,
+          answers: answered('choice', true),
+        };
+        return proceed(s, q, chosenEntry, cenv, out, ex.grounded);
+      }
+    }
+    if (onlyNo(text)) {
+      out.replies.push(reply('denied', lang));
+      return finish(s, { ...p, answers: answered('choice', true) }, 'denied', env, out);
+    }
+    if (supersedes(parse, env)) return supersede(s, p, turn, text, lang, parse!, env, out);
+    const attempts = p.attempts + 1;
+    const q = { ...p, attempts, answers: answered('choice', false, 'no_choice') };
+    if (attempts >= env.config.maxAttempts) {
+      out.replies.push(reply('gave_up_choice', lang));
+      return finish(s, q, 'gave_up', env, out);
+    }
+    out.replies.push(choiceQuestion('choose_again', q, s.memory, lang, env));
+    return { ...s, pending: q };
   }
 
   if (s.phase === 'confirming_intent') {

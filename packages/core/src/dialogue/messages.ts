@@ -33,6 +33,7 @@ export const DIALOGUE_MESSAGES = {
     no_way: 'I found no way to do that.',
     gave_up: 'Sorry, I could not work out the {label}, so I have dropped the request.',
     gave_up_confirm: 'Sorry, I did not get a yes or a no, so I have dropped the request.',
+    gave_up_choice: 'Sorry, I did not get which one you meant, so I have dropped the request.',
     cancelled: 'Okay, I have cancelled that.',
     not_possible: 'That is not possible: {reason}',
     invalid: 'That does not work: {reason}',
@@ -58,6 +59,8 @@ export const DIALOGUE_MESSAGES = {
     ambiguous_many: 'There are {count} that fit, for example {options}. Please name one.',
     grounded_chosen: 'I will take {name} as the {label}.',
     confirm_will: 'Shall I {summary}?',
+    choose_intent: 'Shall I {first} or {second}?',
+    choose_again: 'Please tell me which: {first}, or {second}?',
     task_will: "I'll {summary}.",
     task_will_request: 'Okay, I am on it: {request}.',
     task_done: 'Done: {summary}.',
@@ -117,6 +120,7 @@ export const DIALOGUE_MESSAGES = {
     no_way: 'Ich habe keinen Weg gefunden, das zu tun.',
     gave_up: 'Entschuldigung, ich konnte {label} nicht klären und habe den Auftrag verworfen.',
     gave_up_confirm: 'Entschuldigung, ich habe kein Ja oder Nein verstanden und den Auftrag verworfen.',
+    gave_up_choice: 'Entschuldigung, ich habe nicht verstanden, was davon Sie meinen, und den Auftrag verworfen.',
     cancelled: 'In Ordnung, ich habe das abgebrochen.',
     not_possible: 'Das ist leider nicht möglich: {reason}',
     invalid: 'Das geht leider nicht: {reason}',
@@ -142,6 +146,8 @@ export const DIALOGUE_MESSAGES = {
     ambiguous_many: 'Es passen {count}, zum Beispiel {options}. Bitte nennen Sie eines.',
     grounded_chosen: 'Ich nehme {name} als {label}.',
     confirm_will: 'Soll ich {summary}?',
+    choose_intent: 'Soll ich {first} oder {second}?',
+    choose_again: 'Bitte sagen Sie, was ich tun soll: {first} oder {second}?',
     task_will: 'Ich werde {summary}.',
     task_will_request: 'In Ordnung, ich kümmere mich darum: „{request}“.',
     task_done: 'Erledigt: {summary}.',
@@ -291,6 +297,9 @@ export interface Lexicon {
   readonly anchors: readonly string[];
   /** "the last part": the part placed last, a reference of a position. */
   readonly lastWords: readonly string[];
+  /** The answer to "Shall I … or …?" that picks the first or the second ("the first one", "Letzteres"). */
+  readonly first: readonly string[];
+  readonly second: readonly string[];
   /** "my workpiece": what is mine here is for grounding to find. */
   readonly possessives: readonly string[];
   // Small talk and follow-ups (whole utterances or their start; see smallTalk.ts).
@@ -412,6 +421,8 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
       'beneath',
     ],
     lastWords: ['last', 'previous', 'latest'],
+    first: ['first', 'former', 'number one', 'option one'],
+    second: ['second', 'latter', 'last one', 'other one', 'the other', 'number two', 'option two'],
     greetings: [
       'hello',
       'hi',
@@ -682,6 +693,8 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
       'unterhalb',
     ],
     lastWords: ['letzte', 'letzten', 'letztes', 'letzter', 'letztem', 'vorherige', 'vorherigen', 'zuletzt'],
+    first: ['erste*', 'zuerst', 'Nummer eins', 'Option eins'],
+    second: ['zweite*', 'letzte*', 'das andere', 'Nummer zwei', 'Option zwei'],
     greetings: [
       'hallo',
       'hi',

@@ -50,6 +50,13 @@ export interface DialogueConfig {
    */
   readonly clearWinnerMargin: number;
   /**
+   * A near tie is asked back between the two tasks ("Soll ich Kugel 3 bringen oder lackieren?")
+   * instead of confirming one or refusing both: the best intent is below `actThreshold`, the
+   * runner-up has at least this share of its confidence, and the two together reach
+   * `confirmThreshold`. 0 switches it off.
+   */
+  readonly nearTieRatio: number;
+  /**
    * An utterance that describes an object the best plausible intent's task takes ("paint a
    * rectangle green") is confirmed from this confidence on, however unsure the engine is: engines
    * learn their sentences with names and doubt descriptions. 1 switches it off.
@@ -121,8 +128,11 @@ export interface WorkerStep {
   readonly options?: readonly string[];
 }
 
-/** What the dialogue does with an intent (§5.2.3): take it, ask yes/no, or ask to rephrase. */
-export type ConfidenceBand = 'act' | 'confirm' | 'rephrase';
+/**
+ * What the dialogue does with an intent (§5.2.3): take it, ask yes/no, ask which of two close
+ * intents is meant ("Soll ich … oder …?"), or ask to rephrase.
+ */
+export type ConfidenceBand = 'act' | 'confirm' | 'choose' | 'rephrase';
 
 // ── Input ────────────────────────────────────────────────────────────────────────────────────────
 
@@ -249,7 +259,7 @@ export interface DialogueStepResult {
 
 // ── State ────────────────────────────────────────────────────────────────────────────────────────
 
-export type DialoguePhase = 'idle' | 'confirming_intent' | 'asking_parameter' | 'confirming_stop';
+export type DialoguePhase = 'idle' | 'confirming_intent' | 'choosing_intent' | 'asking_parameter' | 'confirming_stop';
 
 /** How a request ended. */
 export type RequestOutcome =
@@ -326,6 +336,11 @@ export interface PendingRequest {
   readonly options?: readonly string[];
   /** Unusable answers to the current question. */
   readonly attempts: number;
+  /**
+   * Phase `choosing_intent`: the two tasks the worker is asked between, in the order asked (`task`
+   * is the first until one is chosen).
+   */
+  readonly choices?: readonly string[];
 }
 
 /** Discourse memory (§5.2.5): what the last interactions happened with, most recent first. */
