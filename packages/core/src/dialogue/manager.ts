@@ -380,9 +380,13 @@ function understood(parse: NluParse, text: string, lang: DialogueLang, env: Ctx)
   if (!best) return { intent: top, band: confidenceBand(parse, env.config, plausible) };
   const describes = mentions.some((m) => !m.contextual && m.named === undefined && describedFits(m, best.name, env));
   const lifted = band === 'rephrase' && describes && best.confidence >= env.config.descriptionFloor ? 'confirm' : band;
-  // The engine is sure of a task that cannot take what the utterance names, or two tasks are about
-  // as likely: the worker is asked which one is meant (the engine's best first).
-  const conflict = best.name !== top.name && top.confidence >= env.config.confirmThreshold;
+  // The engine is sure of a task that cannot take a value word of the utterance (which may be an
+  // ordinary word: "right away"), or two tasks are about as likely: the worker is asked which one is
+  // meant (the engine's best first). An object of another kind rules the engine's best out for good.
+  const conflict =
+    best.name !== top.name &&
+    top.confidence >= env.config.confirmThreshold &&
+    plausibleFor(top.name, parse, env, described, true);
   if (conflict && env.config.nearTieRatio > 0) return { intent: top, band: 'choose', alternative: best };
   const alternative = parse.entities.length > 0 ? nearTie(conditioned.ranking, env.config) : undefined;
   if (alternative !== undefined) return { intent: best, band: 'choose', alternative };
@@ -576,6 +580,7 @@ function plausibleFor(
   parse: NluParse,
   env: Ctx,
   described: readonly { readonly start: number; readonly end: number }[] = [],
+  namesOnly = false,
 ): boolean {
   const task = env.library.get(name);
   const entry = task ? entryOf(task) : undefined;
@@ -585,7 +590,14 @@ function plausibleFor(
     // A word only like a name ("baue" for "blau") may be meant otherwise, and a place may be where
     // the task works (bring to the workbench): neither rules a task out.
     if (!(e.confidence >= 1) || env.kb.getLocation(e.value)) return true;
-    if (env.kb.getInstance(e.value)) return entry.parameters.some((p) => p.type === 'object');
+    // An object of another kind altogether (a ball for shipping the workpiece) rules the task out;
+    // one that meets some of a parameter's concepts may be meant (the model may lack a capability).
+    if (env.kb.getInstance(e.value))
+      return entry.parameters.some(
+        (p) => p.type === 'object' && (p.concepts.length === 0 || p.concepts.some((c) => env.kb.isA(e.value, c))),
+      );
+    // Only what names an object: a one-word value may be an ordinary word ("right away").
+    if (namesOnly) return true;
     if (e.entity === 'number') return entry.parameters.some((p) => p.type === 'number');
     const enumFor = (params: readonly Parameter[]) =>
       params.some((p) => p.type === 'enum' && (p.values?.includes(e.value) || p.name === e.entity));
