@@ -17,7 +17,7 @@ import { syntheticCorpus } from '../src/nlu/test/synthetic.fixture.ts';
 import { readFileSync } from 'node:fs';
 import { buildCorpora, parseHeldOut } from '@skillflow/nlu-export';
 import { loadScenarioDir } from '../src/scenario.ts';
-import { bundledHeldOutScenarios, type HeldOutScenario } from '../src/nlu/heldOutSets.ts';
+import { bundledHeldOutScenarios, pooledChecks, type HeldOutScenario } from '../src/nlu/heldOutSets.ts';
 import { evaluateRequests, type RequestScores } from '../src/nlu/requests.ts';
 
 /**
@@ -69,6 +69,17 @@ async function requestRows(s: HeldOutScenario): Promise<BenchRow[]> {
       rows.push(
         ...scoreRows(`${s.name} ${c.name} ${lang} (n=${o.inScope}+${o.outOfScope})`, o, c.ref.byLang[lang]!, false),
       );
+  const pooled = await evaluateRequests(engine, s, pooledChecks(s));
+  const pooledRef = await evaluateRequests(reference, s, pooledChecks(s));
+  for (const [lang, o] of Object.entries(pooled.byLang))
+    rows.push(
+      ...scoreRows(
+        `${s.name} unseen pooled ${lang} (n=${o.inScope}+${o.outOfScope})`,
+        o,
+        pooledRef.byLang[lang]!,
+        false,
+      ),
+    );
   return rows;
 }
 
@@ -171,6 +182,8 @@ function scoreRows(n: string, o: RequestScores, r: RequestScores, withObjects: b
       ? [row(`${n}: object found (n=${o.namingObjects})`, o.objectFound, 'ratio', beside(r.objectFound))]
       : []),
     row(`${n}: ECE`, o.ece, 'ratio', beside(r.ece)),
+    // Two-way questions ("Soll ich … oder …?") among the in-scope requests; kept at most 0.10.
+    row(`${n}: asked back between two tasks`, o.askBack, 'ratio', beside(r.askBack)),
   ];
 }
 

@@ -48,3 +48,15 @@ export function bundledHeldOutScenarios(
 ): HeldOutScenario[] {
   return BUNDLED_SCENARIOS.map((name) => loadHeldOutScenario(join(modelsDir, name), name));
 }
+
+/**
+ * All overfitting checks of a scenario as one set (they share the scenario's worker location): the
+ * pooled figure per language, where one miss weighs 1/n of all the checks' requests, not 1/20.
+ */
+export function pooledChecks(s: HeldOutScenario): HeldOutRequestSet {
+  const located = s.checks.find((c) => c.set.workerLocation !== undefined)?.set.workerLocation;
+  return {
+    ...(located !== undefined ? { workerLocation: located } : {}),
+    utterances: s.checks.flatMap((c) => c.set.utterances),
+  };
+}
