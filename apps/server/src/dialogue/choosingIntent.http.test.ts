@@ -1,7 +1,7 @@
 // The two-way question through the HTTP dialogue API (issue 12): the embedded engine trained on the
-// workshop is unsure what "Kugel 3 wird gebraucht" asks for; shipping cannot take a ball, and of the
-// rest bringing and painting are about as likely. The dialogue asks between the two in German with
-// display names, and "das erste" starts the first task on the simulated fleet.
+// workshop ranks "mach mal Kugel 3" about as much a bringing as a shipping request; the dialogue asks
+// between the two in German with display names, and "das erste" starts the first task on the
+// simulated fleet.
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startServer, type RunningServer } from '../server.ts';
@@ -48,11 +48,13 @@ const say = async (session: string, text: string): Promise<Reply> =>
 
 describe('a near tie over HTTP', () => {
   it('asks "Soll ich … oder …?" and the answer starts the task it names', async () => {
-    const asked = await say('tie', 'Kugel 3 wird gebraucht');
+    const asked = await say('tie', 'mach mal Kugel 3');
     expect(asked.phase).toBe('choosing_intent');
     expect(asked.started).toEqual([]);
     expect(asked.replies.map((r) => r.key)).toEqual(['choose_intent']);
-    expect(asked.replies[0]!.text).toBe('Soll ich Kugel 3 zur Werkbank bringen oder Kugel 3 Farbe lackieren?');
+    expect(asked.replies[0]!.text).toMatch(
+      /^Soll ich Kugel 3 zur Werkbank bringen oder .+ an den Kunden verschicken\?$/,
+    );
 
     const chosen = await say('tie', 'das erste');
     expect(chosen.phase).toBe('idle');

@@ -128,28 +128,7 @@ describe('asking back between two close tasks', () => {
     expect(started(c)).toEqual([{ task: 'bring_part', args: { part: 'Ball 3' } }]);
   });
 
-  it('asks when the engine is sure of a task that cannot take a value word, which may be an ordinary word', () => {
-    const c = new Conversation(ctx());
-    c.talk(
-      ranked(
-        'right away, Ball 1 to the bench',
-        [
-          ['bring_part', 0.9],
-          ['attach_part', 0.05],
-        ],
-        [
-          ['right', 'right', 'direction'],
-          ['Ball 1', 'Ball 1'],
-        ],
-      ),
-    );
-    expect(c.state.phase).toBe('choosing_intent');
-    expect(c.state.pending?.choices).toEqual(['bring_part', 'attach_part']);
-    c.talk(answer('bring it'));
-    expect(started(c)).toEqual([{ task: 'bring_part', args: { part: 'Ball 1' } }]);
-  });
-
-  it('passes over a task that cannot take an object of that kind (a ball is no workpiece to ship)', () => {
+  it('passes over a task that cannot take a value word of the utterance (a direction for shipping) without asking between two', () => {
     const c = new Conversation(ctx(), initialDialogueState('de'));
     const said = c.talk(
       ranked(

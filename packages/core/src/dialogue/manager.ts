@@ -380,20 +380,19 @@ function understood(parse: NluParse, text: string, lang: DialogueLang, env: Ctx)
   if (!best) return { intent: top, band: confidenceBand(parse, env.config, plausible) };
   const describes = mentions.some((m) => !m.contextual && m.named === undefined && describedFits(m, best.name, env));
   const lifted = band === 'rephrase' && describes && best.confidence >= env.config.descriptionFloor ? 'confirm' : band;
-  // The engine is sure of a task that cannot take a value word of the utterance (which may be an
-  // ordinary word: "right away"), or two tasks are about as likely: the worker is asked which one is
-  // meant (the engine's best first). An object of another kind rules the engine's best out for good.
-  const conflict =
-    best.name !== top.name &&
-    top.confidence >= env.config.confirmThreshold &&
-    plausibleFor(top.name, parse, env, described, true);
-  if (conflict && env.config.nearTieRatio > 0) return { intent: top, band: 'choose', alternative: best };
+  // Taken unasked only on the engine's own word: what is named may be misheard, so the evidence
+  // lifts a request to a question (confirm, choose), never past it.
+  const engineSure = (ranking.find((r) => r.name === best.name)?.confidence ?? 0) >= env.config.actThreshold;
+  // Two tasks about as likely: the worker is asked which one is meant.
   const alternative = parse.entities.length > 0 ? nearTie(conditioned.ranking, env.config) : undefined;
   if (alternative !== undefined) return { intent: best, band: 'choose', alternative };
   // The engine's best cannot be meant: the best that can is asked about, never taken unasked.
   if (best.name !== top.name) return { intent: best, band: lifted === 'act' ? 'confirm' : lifted };
-  return { intent: best, band: lifted };
+  return { intent: best, band: lifted === 'act' && !engineSure ? 'confirm' : lifted };
 }
+
+/** The phrase matcher's score of a match with one edit (text/phraseMatcher.ts: 1 − 0.1 per edit); inflections score 0.95. */
+const TYPO_MATCH = 0.9;
 
 interface Understood {
   readonly intent: NluParse['intent'];
@@ -580,24 +579,17 @@ function plausibleFor(
   parse: NluParse,
   env: Ctx,
   described: readonly { readonly start: number; readonly end: number }[] = [],
-  namesOnly = false,
 ): boolean {
   const task = env.library.get(name);
   const entry = task ? entryOf(task) : undefined;
   if (!entry?.callable) return false;
   return parse.entities.every((e) => {
     if (described.some((v) => v.start < e.end && e.start < v.end)) return true;
-    // A word only like a name ("baue" for "blau") may be meant otherwise, and a place may be where
-    // the task works (bring to the workbench): neither rules a task out.
-    if (!(e.confidence >= 1) || env.kb.getLocation(e.value)) return true;
-    // An object of another kind altogether (a ball for shipping the workpiece) rules the task out;
-    // one that meets some of a parameter's concepts may be meant (the model may lack a capability).
-    if (env.kb.getInstance(e.value))
-      return entry.parameters.some(
-        (p) => p.type === 'object' && (p.concepts.length === 0 || p.concepts.some((c) => env.kb.isA(e.value, c))),
-      );
-    // Only what names an object: a one-word value may be an ordinary word ("right away").
-    if (namesOnly) return true;
+    // A word only like a name, with a typo ("baue" for "blau"), may be meant otherwise, and a place
+    // may be where the task works (bring to the workbench): neither rules a task out.
+    if (!(e.confidence > TYPO_MATCH) || env.kb.getLocation(e.value)) return true;
+    // Any object: one the task has no parameter for may be where it works ("kleb … auf das Werkstück").
+    if (env.kb.getInstance(e.value)) return entry.parameters.some((p) => p.type === 'object');
     if (e.entity === 'number') return entry.parameters.some((p) => p.type === 'number');
     const enumFor = (params: readonly Parameter[]) =>
       params.some((p) => p.type === 'enum' && (p.values?.includes(e.value) || p.name === e.entity));
