@@ -37,15 +37,17 @@ tasks:
       tell_here: { de: "{part} liegt schon auf der Werkbank." }
       arrived: { de: "{part} liegt auf der Werkbank." }
   paint_part:
-    will: { en: "paint {part} {colour}", de: "{part} {colour} lackieren" }
+    # The second phrase reads the task back while the colour is still open ("Soll ich Kugel 3 lackieren?").
+    will: { en: ["paint {part} {colour}", "paint {part}"], de: ["{part} {colour} lackieren", "{part} lackieren"] }
     done: { en: "{part} is {colour} now", de: "{part} ist jetzt {colour}" }
     say:
       tell_already: { de: "{part} ist schon {colour}." }
       tell: { de: "{part} ist jetzt {colour} und liegt auf der Werkbank." }
   attach_part:
     will:
-      en: ["{method} {part} to the {direction} of the last part", "{method} {part} to the workpiece"]
-      de: ["{part} {direction} mit {method} befestigen", "{part} mit {method} am Werkstück befestigen"]
+      # The last phrases read it back while the method is still open.
+      en: ["{method} {part} to the {direction} of the last part", "{method} {part} to the workpiece", "attach {part} to the {direction} of the last part", "attach {part} to the workpiece"]
+      de: ["{part} {direction} mit {method} befestigen", "{part} mit {method} am Werkstück befestigen", "{part} {direction} befestigen", "{part} am Werkstück befestigen"]
     done:
       en: ["{part} is attached to the {direction}", "{part} is attached"]
       de: ["{part} ist {direction} befestigt", "{part} ist befestigt"]

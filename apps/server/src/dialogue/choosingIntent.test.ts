@@ -66,7 +66,7 @@ describe('asking back between two close tasks', () => {
     const c = new Conversation(ctx(), initialDialogueState('de'));
     const said = c.talk(tie('de'));
     expect(c.state.phase).toBe('choosing_intent');
-    expect(said).toEqual(['Soll ich Kugel 3 zur Werkbank bringen oder Kugel 3 Farbe lackieren?']);
+    expect(said).toEqual(['Soll ich Kugel 3 zur Werkbank bringen oder Kugel 3 lackieren?']);
     c.talk(answer('das zweite', 'de'));
     // Painting needs its colour: the chosen task goes on with its own enquiry.
     expect(c.state.phase).toBe('asking_parameter');
@@ -78,7 +78,7 @@ describe('asking back between two close tasks', () => {
   it('takes "the first one" and a plain "yes" to the first task', () => {
     for (const reply of ['the first one', 'yes']) {
       const c = new Conversation(ctx());
-      expect(c.talk(tie('en'))).toEqual(['Shall I bring Ball 3 to the workbench or paint Ball 3 colour?']);
+      expect(c.talk(tie('en'))).toEqual(['Shall I bring Ball 3 to the workbench or paint Ball 3?']);
       c.talk(answer(reply));
       expect(started(c), reply).toEqual([{ task: 'bring_part', args: { part: 'Ball 3' } }]);
       expect(c.state.phase).toBe('idle');
@@ -104,7 +104,7 @@ describe('asking back between two close tasks', () => {
     const c = new Conversation(ctx(), initialDialogueState('de'));
     c.talk(tie('de'));
     expect(c.talk(answer('hm, keine Ahnung', 'de'))).toEqual([
-      'Bitte sagen Sie, was ich tun soll: Kugel 3 zur Werkbank bringen oder Kugel 3 Farbe lackieren?',
+      'Bitte sagen Sie, was ich tun soll: Kugel 3 zur Werkbank bringen oder Kugel 3 lackieren?',
     ]);
     expect(c.state.phase).toBe('choosing_intent');
     c.talk(answer('nein', 'de'));
@@ -148,6 +148,6 @@ describe('asking back between two close tasks', () => {
     expect(c.state.phase).toBe('confirming_intent');
     expect(c.state.pending).toMatchObject({ task: 'attach_part', args: { part: 'Ball 9', direction: 'top' } });
     expect(said).toHaveLength(1);
-    expect(said[0]).toMatch(/^Soll ich Kugel 9 oben mit .+ befestigen\?$/);
+    expect(said[0]).toBe('Soll ich Kugel 9 oben befestigen?');
   });
 });
