@@ -48,13 +48,14 @@ const say = async (session: string, text: string): Promise<Reply> =>
 
 describe('a near tie over HTTP', () => {
   it('asks "Soll ich … oder …?" and the answer starts the task it names', async () => {
-    const asked = await say('tie', 'mach mal Kugel 3');
+    // "Ball 3 is needed": fetching it and painting it are about as likely (shipping, the engine's
+    // other guess, cannot take a ball).
+    const asked = await say('tie', 'Kugel 3 wird gebraucht');
     expect(asked.phase).toBe('choosing_intent');
     expect(asked.started).toEqual([]);
     expect(asked.replies.map((r) => r.key)).toEqual(['choose_intent']);
-    expect(asked.replies[0]!.text).toMatch(
-      /^Soll ich Kugel 3 zur Werkbank bringen oder .+ an den Kunden verschicken\?$/,
-    );
+    console.log('SAID', asked.replies[0]!.text);
+    expect(asked.replies[0]!.text).toBe('Soll ich Kugel 3 zur Werkbank bringen oder Kugel 3 lackieren?');
 
     const chosen = await say('tie', 'das erste');
     expect(chosen.phase).toBe('idle');

@@ -151,3 +151,41 @@ describe('asking back between two close tasks', () => {
     expect(said[0]).toBe('Soll ich Kugel 9 oben befestigen?');
   });
 });
+
+describe('what the utterance names rules out a task that cannot take it', () => {
+  it('"Kugel 3 holen" is no request to ship a workpiece, however sure the engine is of that', () => {
+    const c = new Conversation(ctx(), initialDialogueState('de'));
+    const said = c.talk(
+      ranked(
+        'Kugel 3 holen',
+        [
+          ['ship_workpiece', 0.92],
+          ['bring_part', 0.05],
+          ['paint_part', 0.02],
+        ],
+        [['Kugel 3', 'Ball 3']],
+        'de',
+      ),
+    );
+    // Shipping takes a workpiece, not a ball: the request is read as the best task that takes it.
+    expect(said).toEqual(['Soll ich Kugel 3 zur Werkbank bringen?']);
+    expect(c.state.pending?.task).toBe('bring_part');
+  });
+
+  it('a task the worker names by its own words stays meant, and the object that does not fit is said', () => {
+    const c = new Conversation(ctx(), initialDialogueState('de'));
+    const said = c.talk(
+      ranked(
+        'Kugel 3 an den Kunden verschicken',
+        [
+          ['ship_workpiece', 0.92],
+          ['bring_part', 0.05],
+        ],
+        [['Kugel 3', 'Ball 3']],
+        'de',
+      ),
+    );
+    expect(said[0]).toBe('„Kugel 3“ kann nicht als Werkstück verwendet werden.');
+    expect(c.state.pending?.task).toBe('ship_workpiece');
+  });
+});

@@ -274,7 +274,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
     c.send(utterance('please ship', 'ship_object', 0.9));
     const r = c.send(answer('the EdelGold B-'));
     expect(r.replies.map((x) => x.text)).toEqual([
-      "'EdelGold B-' cannot be used as the finished watch: it is not a FinishedWristwatch.",
+      "'EdelGold B-' cannot be used as the finished watch.",
       'Which finished watch? (Watch 0815)',
     ]);
     const ok = c.send(answer('the finished watch'));
@@ -289,7 +289,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
     const c = new Conversation(ctx, initialDialogueState('de'));
     c.send(utterance('verschicke bitte', 'ship_object', 0.9, [], 'de'));
     expect(c.send(answer('EdelGold B-', 'de')).replies[0]!.text).toBe(
-      '„EdelGold B-“ kann nicht als fertige Uhr verwendet werden: es ist kein FinishedWristwatch.',
+      '„EdelGold B-“ kann nicht als fertige Uhr verwendet werden.',
     );
   });
 
@@ -297,7 +297,7 @@ describe('further enquiry (§5.2.4) and validated answers (§5.2.3)', () => {
     const c = new Conversation(ctx);
     const r = c.send(utterance('ship the EdelGold B-', 'ship_object', 0.9, [['EdelGold B-', 'EdelGold B-']]));
     expect(r.replies.map((x) => x.text)).toEqual([
-      "'EdelGold B-' cannot be used as the finished watch: it is not a FinishedWristwatch.",
+      "'EdelGold B-' cannot be used as the finished watch.",
       'Which finished watch? (Watch 0815)',
     ]);
     expect(starts(r.effects)).toEqual([]);

@@ -18,6 +18,8 @@
  *   "stop" while a task runs ─▶ confirming_stop ─yes─▶ cancel_task effect
  *   task events (the executor's, via the server) ─▶ status speech (§5.2.6), the worker's own steps
  */
+import type { KnowledgeBase } from '../kb/knowledgeBase.ts';
+import { taskPhrases } from '../kb/vocabulary.ts';
 import { exhaustiveSwitchError, fail, ok, type CoreIssue, type Result } from '../issues.ts';
 import { entryOf } from '../task/kinds/index.ts';
 import type { EntryNode, Parameter } from '../task/model.ts';
@@ -467,6 +469,17 @@ function askChoice(
 ): DialogueState | undefined {
   const tasks = intents.map((i) => env.library.get(i.name));
   if (tasks.some((t) => !t || !entryOf(t)?.callable)) return undefined;
+  // Only tasks that can take what the utterance names are offered: "Kugel 3 an den Kunden
+  // verschicken" is no choice when shipping takes a workpiece, not a ball.
+  const takesWhatIsNamed = tasks.every((t) => {
+    const e = entryOf(t!)!;
+    const { args } = argumentsFromUtterance(e, base.text, base.parse!, requestEnv(env, t!.id, e), s.memory, base.lang);
+    return e.parameters.every((p) => {
+      const v = args[p.name];
+      return p.type !== 'object' || typeof v !== 'string' || fits(env.kb, p, v);
+    });
+  });
+  if (!takesWhatIsNamed) return undefined;
   const first = tasks[0]!;
   const entry = entryOf(first)!;
   const ex = argumentsFromUtterance(
@@ -583,6 +596,27 @@ function plausibleFor(
   const task = env.library.get(name);
   const entry = task ? entryOf(task) : undefined;
   if (!entry?.callable) return false;
+  // The objects the utterance names for sure (no typo, no description, no place): when there are
+  // some and the task takes objects, one of them at least must fit one of its object parameters
+  // (§5.2.3, type checks first). "Kugel 3 holen" is no request to ship a workpiece; one object
+  // that does not fit may still be where the task works ("kleb Kugel 3 auf das Werkstück").
+  const named = parse.entities.filter(
+    (e) =>
+      e.confidence > TYPO_MATCH &&
+      !described.some((v) => v.start < e.end && e.start < v.end) &&
+      !env.kb.getLocation(e.value) &&
+      env.kb.getInstance(e.value),
+  );
+  const objectParams = entry.parameters.filter((p) => p.type === 'object');
+  if (
+    named.length &&
+    objectParams.length &&
+    !named.some((e) => objectParams.some((p) => fits(env.kb, p, e.value))) &&
+    // A task the worker names by its own words ("… kleben") stays meant: the dialogue then says
+    // why the object does not fit, rather than taking the request for another task.
+    !namesTask(parse.text, toLang(parse.lang), name, env.kb)
+  )
+    return false;
   return parse.entities.every((e) => {
     if (described.some((v) => v.start < e.end && e.start < v.end)) return true;
     // A word only like a name, with a typo ("baue" for "blau"), may be meant otherwise, and a place
@@ -598,6 +632,17 @@ function plausibleFor(
     const someTask = env.library.tasks().some((t) => enumFor(entryOf(t)?.parameters ?? []));
     return !someTask && entry.parameters.some((p) => p.type === 'string' || p.type === 'object');
   });
+}
+
+/**
+ * Whether the utterance says a word of the task's own phrases (`tasks.<task>.will` in the
+ * vocabulary, its placeholders left out), stem for stem: "kleb" in "… aufs Gehäuse kleben".
+ */
+function namesTask(text: string, lang: DialogueLang, task: string, kb: KnowledgeBase): boolean {
+  const said = new Set(words(text).map((w) => stem(w, lang)));
+  return taskPhrases(kb.vocabulary, task, 'will', lang).some((phrase) =>
+    words(phrase.replace(/\{[^}]*\}/g, ' ')).some((w) => w.length >= 4 && said.has(stem(w, lang))),
+  );
 }
 
 /** The environment of one request: objects are usable for it when initialize and the simulation agree. */
@@ -1467,15 +1512,10 @@ function issueReply(issue: ArgumentIssue, param: Parameter, lang: DialogueLang, 
   const given = issue.given ?? '';
   const msg = sentence(issue.message);
   switch (issue.code) {
-    case 'constraint_violated': {
-      const missing = param.concepts.filter((c) => !env.kb.isA(given, c));
-      return reply('issue_constraint', lang, {
-        message: msg,
-        name: nameOf(env.kb, given, lang),
-        label,
-        missing: missing.join(lang === 'de' ? ' und kein ' : ' and not '),
-      });
-    }
+    case 'constraint_violated':
+      // The label says what is wanted in the worker's words; the concepts it lacks are model ids
+      // ("FinishedWristwatch"), which a worker is never told.
+      return reply('issue_constraint', lang, { message: msg, name: nameOf(env.kb, given, lang), label });
     case 'unknown_instance':
       return reply('issue_unknown', lang, { message: msg, given, label });
     case 'wrong_type':

@@ -13,10 +13,14 @@ const scenarios = bundledHeldOutScenarios();
 /** Floors of the checks that hold less than the rest (see below), by scenario/check. */
 const CHECK_FLOORS: Record<string, [{ intent?: number; arguments?: number; outOfScope?: number }]> = {
   'mrk40/unseen6': [{ arguments: 0.85, outOfScope: 0.8 }],
-  'workshop/unseen3': [{ intent: 0.8, arguments: 0.85 }],
+  'workshop/unseen3': [{ arguments: 0.85 }],
 };
-/** Intent after rejection over all checks of a scenario, per language (measured: mrk40 0.933 both, workshop en 0.867, de 0.967). */
-const POOLED_FLOORS: Record<string, number> = { mrk40: 0.93, workshop: 0.86 };
+/**
+ * Intent after rejection over all checks of a scenario, per language (measured: mrk40 en 0.950, de
+ * 0.933; workshop en 0.900, de 1.00, since an object that fits none of a task's object parameters
+ * rules the task out).
+ */
+const POOLED_FLOORS: Record<string, number> = { mrk40: 0.93, workshop: 0.9 };
 const results = new Map<string, RequestEvaluation>();
 /** The overfitting checks (unseen*.yaml) by scenario and file name. */
 const checkResults = new Map<string, RequestEvaluation>();
