@@ -7,6 +7,7 @@ import {
   simulateVariants,
   type KnowledgeBase,
   type NodeVisit,
+  type PlanIssue,
   type PlannerConfig,
   type PlanningContext,
   type TaskCall,
@@ -16,6 +17,7 @@ import type { ActionOutcome, FleetGateway } from './fleetGateway.ts';
 import { currentTrace, type LatencyTrace } from './latencyTrace.ts';
 import { queuedWork } from './queue.ts';
 import type { ExecutionStore } from './store.ts';
+import { runMessageText, type RunMessage } from './runMessages.ts';
 import type {
   ExecutionEvent,
   NodeRecord,
@@ -217,7 +219,7 @@ export class Executor {
   cancel(id: string): boolean {
     const run = this.#runs.get(id);
     if (!run || isEnded(run)) return false;
-    this.#setState(run, 'cancelled', 'cancelled on request');
+    this.#setState(run, 'cancelled', { key: 'cancelled_on_request', params: {} });
     // Recorded before the robots hear of it and before the caller is told.
     this.#o.store?.flush();
     for (const s of run.steps) if (s.status === 'sent') this.#o.gateway.cancel(s.robot);
@@ -233,10 +235,7 @@ export class Executor {
     const run = this.#runs.get(id);
     if (!run || isEnded(run)) return false;
     run.paused = paused;
-    this.#speak(
-      run,
-      paused ? `Pausing ${run.call.task.replaceAll('_', ' ')}.` : `Continuing ${run.call.task.replaceAll('_', ' ')}.`,
-    );
+    this.#speak(run, { key: paused ? 'task_pausing' : 'task_continuing', params: { task: run.call.task } });
     this.#o.store?.saveRun(run);
     return true;
   }
@@ -330,19 +329,20 @@ export class Executor {
           ? run.steps.find((s) => s.status === 'failed' && s.outcome === 'disconnected')
           : undefined;
         if (!lost) {
-          this.#speak(run, `I cannot do that: ${planned.message}.`);
-          this.#setState(run, 'failed', planned.message);
+          const refused: RunMessage = { key: 'plan_refused', params: planned };
+          this.#speak(run, { key: 'cannot_do', params: { problem: refused } });
+          this.#setState(run, 'failed', refused);
           return;
         }
         const decision = await this.#block(
           run,
           lost.key,
-          robotProblem(lost, { outcome: 'disconnected', detail: `no other robot can take over: ${planned.message}` }),
+          { key: 'robot_lost', params: { ...actionParams(lost), ...planned } },
           ['retry', 'replan', 'abort'],
         );
         if (decision === 'replan') continue;
         if (decision !== 'retry' || !(await this.#retry(run, lost))) {
-          if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+          this.#abort(run);
           return;
         }
       }
@@ -368,9 +368,9 @@ export class Executor {
   #adopt(
     run: TaskRun,
     { base, result }: { readonly base: KnowledgeBase; readonly result: PlanResult },
-  ): 'planned' | 'cancelled' | { readonly message: string } {
+  ): 'planned' | 'cancelled' | { readonly code: PlanIssue['code']; readonly message: string } {
     if (cancelled(run)) return 'cancelled';
-    if (!result.ok) return { message: result.issue.message };
+    if (!result.ok) return { code: result.issue.code, message: result.issue.message };
     // Only a plan that exists replaces the one before (a retry after a failed re-plan goes on with it).
     this.#planKbs.set(run.id, base);
     run.outcomes = {};
@@ -423,8 +423,8 @@ export class Executor {
    */
   async #retry(run: TaskRun, step: StepRecord): Promise<boolean> {
     if (!this.#o.gateway.onlineRobots().includes(step.robot)) {
-      this.#setState(run, 'running', `waiting for ${step.robot} to come back`);
-      this.#speak(run, `Waiting for ${step.robot} to come back.`);
+      this.#setState(run, 'running', { key: 'waiting_for_robot', params: { robot: step.robot } });
+      this.#speak(run, { key: 'robot_awaited', params: { robot: step.robot } });
       if (!(await this.#o.gateway.whenOnline(step.robot, () => cancelled(run)))) return false;
     }
     step.status = 'waiting';
@@ -444,7 +444,7 @@ export class Executor {
     const resuming =
       run.steps.some((s) => s.status !== 'waiting') || (run.nodes ?? []).some((n) => n.state !== 'pending');
     this.#setState(run, 'running');
-    if (!resuming) this.#speak(run, `Starting ${run.call.task.replaceAll('_', ' ')}.`);
+    if (!resuming) this.#speak(run, { key: 'task_starting', params: { task: run.call.task } });
     const inFlight = new Map<string, Promise<{ step: StepRecord; outcome: ActionOutcome }>>();
     const workers = new Map<string, Promise<WorkerOutcome>>();
     // Resumed after a restart: actions that were in flight are asked about, not sent again.
@@ -478,7 +478,7 @@ export class Executor {
       );
       if (decision === 'replan') return 'replan';
       if (decision === 'abort' || (decision === 'retry' && !(await this.#retry(run, failed)))) {
-        if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+        this.#abort(run);
         return 'stopped';
       }
       if (decision === 'skip') this.#skip(run, failed);
@@ -510,7 +510,7 @@ export class Executor {
         if (late) {
           const decision = await this.#block(run, late.key, workerProblem(late), WORKER_OPTIONS);
           if (decision === 'abort') {
-            if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+            this.#abort(run);
             return 'stopped';
           }
           if (decision === 'retry') workers.set(late.key, this.#waitAgain(run, late));
@@ -526,10 +526,10 @@ export class Executor {
         ) {
           this.#applyWrites(run, finishedKeys(run));
           if (run.raised !== undefined) {
-            this.#setState(run, 'failed', run.raised);
+            this.#setState(run, 'failed', { key: 'task_raised', params: { message: run.raised } });
             return 'stopped';
           }
-          this.#speak(run, `Done: ${run.call.task.replaceAll('_', ' ')}.`);
+          this.#speak(run, { key: 'task_done', params: { task: run.call.task } });
           this.#setState(run, 'done');
           return 'done';
         }
@@ -549,7 +549,7 @@ export class Executor {
         if (cancelled(run)) return 'stopped';
         const decision = await this.#block(run, next.node.key, workerProblem(next.node), WORKER_OPTIONS);
         if (decision === 'abort') {
-          if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+          this.#abort(run);
           return 'stopped';
         }
         if (decision === 'retry') workers.set(next.node.key, this.#waitAgain(run, next.node));
@@ -598,17 +598,17 @@ export class Executor {
         !['disconnected', 'timeout', 'cancelled', 'rejected', 'interrupted'].includes(outcome.outcome) &&
         this.#followModel(run, step, outcome.outcome)
       ) {
-        this.#nodeState(run, step.key, 'left', outcome.outcome);
+        this.#nodeState(run, step.key, 'left', stepOutcome({ outcome: outcome.outcome }));
         this.#setState(run, 'running');
         continue;
       }
-      this.#nodeState(run, step.key, 'failed', describeOutcome(outcome));
+      this.#nodeState(run, step.key, 'failed', stepOutcome(outcome));
       // A robot that dropped out or stopped answering is not coming back for this step: look for
       // another assignment from the current KB (once or twice), otherwise ask a person.
       // A robot that hangs is still online and would be chosen again: that one goes to a person.
       if (outcome.outcome === 'disconnected' && (run.replans ?? 0) < 2) {
         run.replans = (run.replans ?? 0) + 1;
-        this.#speak(run, `${step.robot} is not responding; looking for another way.`);
+        this.#speak(run, { key: 'robot_not_responding', params: { robot: step.robot } });
         return 'replan';
       }
       const decision = await this.#block(
@@ -619,14 +619,17 @@ export class Executor {
       );
       if (decision === 'retry') {
         if (!(await this.#retry(run, step))) {
-          if (!cancelled(run)) this.#setState(run, 'failed', run.reason ?? 'aborted');
+          this.#abort(run);
           return 'stopped';
         }
       } else if (decision === 'skip') this.#skip(run, step);
       else if (decision === 'replan') return 'replan';
       else {
         if (!cancelled(run))
-          this.#setState(run, 'failed', `${step.robot}: ${step.skill} at ${step.location}: ${outcome.outcome}`);
+          this.#setState(run, 'failed', {
+            key: 'action_aborted',
+            params: { robot: step.robot, skill: step.skill, location: step.location, outcome: outcome.outcome },
+          });
         return 'stopped';
       }
       this.#setState(run, 'running');
@@ -645,7 +648,7 @@ export class Executor {
       if (r.outcome.outcome === 'success') {
         this.#applyEffect(run, r.step);
         this.#nodeState(run, r.step.key, 'left');
-      } else this.#nodeState(run, r.step.key, 'failed', describeOutcome(r.outcome));
+      } else this.#nodeState(run, r.step.key, 'failed', stepOutcome(r.outcome));
     }
     inFlight.clear();
   }
@@ -665,13 +668,13 @@ export class Executor {
       run,
       step.key,
       outcome.outcome === 'success' ? 'left' : 'failed',
-      outcome.outcome === 'success' ? undefined : 'cancelled',
+      outcome.outcome === 'success' ? undefined : STEP_CANCELLED,
     );
   }
 
   #skip(run: TaskRun, step: StepRecord): void {
     step.status = 'skipped';
-    this.#nodeState(run, step.key, 'left', 'skipped');
+    this.#nodeState(run, step.key, 'left', STEP_SKIPPED);
   }
 
   /**
@@ -729,7 +732,7 @@ export class Executor {
     node.worker!.state = state;
     this.#emit(run, { type: 'worker_step', ...workerStepFields(run, node), state });
     if (state === 'done') this.#nodeState(run, node.key, 'left', node.worker!.answer);
-    else this.#nodeState(run, node.key, 'failed', state === 'cancelled' ? 'cancelled' : 'timed out');
+    else this.#nodeState(run, node.key, 'failed', state === 'cancelled' ? STEP_CANCELLED : STEP_TIMED_OUT);
     waiting?.wake({ node, state });
   }
 
@@ -741,11 +744,16 @@ export class Executor {
 
   /** "Skip" a timed-out worker step: the run goes on as if it were done. */
   #skipWorker(run: TaskRun, node: NodeRecord): void {
-    this.#nodeState(run, node.key, 'left', 'skipped');
+    this.#nodeState(run, node.key, 'left', STEP_SKIPPED);
   }
 
-  /** Moves a node of the path to `state` and reports it; nothing happens if it is there already. */
-  #nodeState(run: TaskRun, key: string, state: 'entered' | 'left' | 'failed', detail?: string): void {
+  /**
+   * Moves a node of the path to `state` and reports it; nothing happens if it is there already.
+   * `detail` is the model's or the worker's text, or the executor's own as a message.
+   */
+  #nodeState(run: TaskRun, key: string, state: 'entered' | 'left' | 'failed', about?: string | RunMessage): void {
+    const why = typeof about === 'object' ? about : undefined;
+    const detail = why ? runMessageText(why) : (about as string | undefined);
     const node = run.nodes?.find((n) => n.key === key);
     if (!node || (node.state === state && node.detail === detail)) return;
     node.state = state;
@@ -760,6 +768,7 @@ export class Executor {
       kind: node.kind,
       state,
       ...(detail !== undefined ? { detail } : {}),
+      ...(why ? { why } : {}),
     });
   }
 
@@ -840,7 +849,7 @@ export class Executor {
     this.#busy.add(step.robot);
     step.status = 'sent';
     if (step.skill === 'move' && step.location === this.#o.workerLocation)
-      this.#speak(run, `${step.robot} is coming to your workplace.`);
+      this.#speak(run, { key: 'robot_coming', params: { robot: step.robot } });
     this.#emit(run, {
       type: 'action_sent',
       task: run.id,
@@ -898,7 +907,11 @@ export class Executor {
     const effect = spec.effect({ kb: this.#o.kb, robot: step.robot, location: step.location, inputs: step.inputs });
     if (!effect.ok) {
       // The world and the KB disagree (someone moved the part by hand?): say so, change nothing.
-      this.#emit(run, { type: 'kb_conflict', task: run.id, step: step.key, reason: effect.message });
+      const why: RunMessage = {
+        key: 'kb_conflict',
+        params: { ...actionParams(step), code: effect.code, message: effect.message },
+      };
+      this.#emit(run, { type: 'kb_conflict', task: run.id, step: step.key, reason: runMessageText(why), why });
       return;
     }
     for (const change of effect.changes) {
@@ -912,28 +925,48 @@ export class Executor {
   #block(
     run: TaskRun,
     step: string,
-    reason: string,
+    why: RunMessage,
     options: readonly Resolution[] = ['retry', 'skip', 'replan', 'abort'],
   ): Promise<Resolution> {
-    this.#setState(run, 'blocked', reason);
-    this.#speak(run, `Problem: ${reason}. The task waits for a decision.`);
-    this.#emit(run, { type: 'transfer_of_control', task: run.id, step, reason, options });
+    this.#setState(run, 'blocked', why);
+    this.#speak(run, { key: 'decision_needed', params: { problem: why } });
+    this.#emit(run, { type: 'transfer_of_control', task: run.id, step, reason: runMessageText(why), why, options });
     return new Promise((resolve) => this.#decisions.set(run.id, { options, decide: resolve }));
   }
 
-  #setState(run: TaskRun, state: TaskState, reason?: string): void {
+  /** Fails an aborted run (unless it was cancelled meanwhile) with the reason it was blocked for. */
+  #abort(run: TaskRun): void {
+    if (cancelled(run)) return;
+    // A run stored before there were messages has its reason as text only.
+    if (!run.why && run.reason !== undefined) this.#setState(run, 'failed', undefined, run.reason);
+    else this.#setState(run, 'failed', run.why ?? { key: 'aborted', params: {} });
+  }
+
+  /** `why` is the reason as a message; `reason`, its English text (given alone only for an old stored run's). */
+  #setState(run: TaskRun, state: TaskState, why?: RunMessage, reason = why && runMessageText(why)): void {
     run.state = state;
     if (isEnded(run)) {
       this.#planKbs.delete(run.id);
       this.#traces.delete(run.id);
       run.endedAt ??= this.#isoNow();
     }
-    if (reason !== undefined) run.reason = reason;
-    this.#emit(run, { type: 'task_state', task: run.id, state, ...(reason !== undefined ? { reason } : {}) });
+    if (reason !== undefined) {
+      run.reason = reason;
+      if (why) run.why = why;
+      else delete run.why;
+    }
+    this.#emit(run, {
+      type: 'task_state',
+      task: run.id,
+      state,
+      ...(reason !== undefined ? { reason } : {}),
+      ...(why ? { why } : {}),
+    });
   }
 
-  #speak(run: TaskRun, text: string): void {
-    this.#emit(run, { type: 'speech', task: run.id, text });
+  /** The executor's own sentence: its message, and its English text. */
+  #speak(run: TaskRun, message: RunMessage): void {
+    this.#emit(run, { type: 'speech', task: run.id, text: runMessageText(message), message });
   }
 
   #emit(run: TaskRun, payload: ExecutionEvent): void {
@@ -986,18 +1019,35 @@ function finishedKeys(run: TaskRun): Set<string> {
   return out;
 }
 
-function describeOutcome(o: ActionOutcome): string {
-  return o.detail ? `${o.outcome}: ${o.detail}` : o.outcome;
+const STEP_SKIPPED: RunMessage = { key: 'step_skipped', params: {} };
+const STEP_CANCELLED: RunMessage = { key: 'step_cancelled', params: {} };
+const STEP_TIMED_OUT: RunMessage = { key: 'step_timed_out', params: {} };
+
+function stepOutcome(o: ActionOutcome): RunMessage {
+  return { key: 'step_outcome', params: { outcome: o.outcome, ...(o.detail ? { detail: o.detail } : {}) } };
 }
 
-function robotProblem(step: StepRecord, outcome: ActionOutcome): string {
-  return `${step.robot} could not ${step.skill}${typeof step.inputs['object'] === 'string' ? ` ${step.inputs['object']}` : ''} at ${step.location}: ${outcome.outcome}${outcome.detail ? ` (${outcome.detail})` : ''}`;
+/** The robot, skill, object (when the step names one) and location of a step, as messages name them. */
+function actionParams(step: StepRecord): { robot: string; skill: string; object?: string; location: string } {
+  const object = step.inputs['object'];
+  return {
+    robot: step.robot,
+    skill: step.skill,
+    ...(typeof object === 'string' ? { object } : {}),
+    location: step.location,
+  };
 }
 
-function workerProblem(node: NodeRecord): string {
+function robotProblem(step: StepRecord, outcome: ActionOutcome): RunMessage {
+  return {
+    key: 'robot_failed',
+    params: { ...actionParams(step), outcome: outcome.outcome, ...(outcome.detail ? { detail: outcome.detail } : {}) },
+  };
+}
+
+function workerProblem(node: NodeRecord): RunMessage {
   const w = node.worker!;
-  const text = w.text['en'] ?? Object.values(w.text)[0] ?? node.nodeId;
-  return `nobody confirmed the worker's step "${text}" within ${w.timeoutS} s`;
+  return { key: 'worker_unconfirmed', params: { node: node.key, text: w.text, timeoutS: w.timeoutS } };
 }
 
 function workerStepFields(run: TaskRun, node: NodeRecord) {

@@ -1,4 +1,7 @@
 import type { KbChange, NodeVisit, Plan, TaskCall } from '@skillflow/core';
+import type { RunMessage } from './runMessages.ts';
+
+export type { RunMessage } from './runMessages.ts';
 
 /*
  * A task run as the executor keeps, stores and publishes it: its state, its steps and nodes, and
@@ -70,7 +73,14 @@ export type ExecutionEvent =
       readonly startedBy: StartedBy;
       readonly by: string | null;
     }
-  | { readonly type: 'task_state'; readonly task: string; readonly state: TaskState; readonly reason?: string }
+  /** `reason` in English (logs, API clients); `why`, the same as a message the editor says in the planner's words. */
+  | {
+      readonly type: 'task_state';
+      readonly task: string;
+      readonly state: TaskState;
+      readonly reason?: string;
+      readonly why?: RunMessage;
+    }
   | { readonly type: 'task_planned'; readonly task: string; readonly plan: Plan }
   | {
       readonly type: 'action_sent';
@@ -90,12 +100,22 @@ export type ExecutionEvent =
       readonly detail?: string;
     }
   | { readonly type: 'kb_change'; readonly task: string; readonly change: KbChange }
-  | { readonly type: 'kb_conflict'; readonly task: string; readonly step: string; readonly reason: string }
-  /** The model's texts (with the node that says it: its key, task and id) and the executor's own sentences (no node). */
+  | {
+      readonly type: 'kb_conflict';
+      readonly task: string;
+      readonly step: string;
+      readonly reason: string;
+      readonly why: RunMessage;
+    }
+  /**
+   * The model's texts (with the node that says it: its key, task and id) and the executor's own
+   * sentences (no node; `message` is the sentence as data, `text` its English).
+   */
   | {
       readonly type: 'speech';
       readonly task: string;
       readonly text: string;
+      readonly message?: RunMessage;
       readonly node?: string;
       readonly taskId?: string;
       readonly nodeId?: string;
@@ -107,6 +127,7 @@ export type ExecutionEvent =
       readonly task: string;
       readonly step: string;
       readonly reason: string;
+      readonly why: RunMessage;
       readonly options: readonly Resolution[];
     }
   | {
@@ -119,6 +140,8 @@ export type ExecutionEvent =
       readonly kind: NodeVisit['kind'];
       readonly state: 'entered' | 'left' | 'failed';
       readonly detail?: string;
+      /** The detail as a message, when it is the executor's (an outcome, skipped, cancelled, timed out). */
+      readonly why?: RunMessage;
     }
   | {
       readonly type: 'worker_step';
@@ -167,5 +190,7 @@ export interface TaskRun {
   /** The path node by node (robot nodes and worker steps included), as far as the run got. */
   nodes?: NodeRecord[];
   reason?: string;
+  /** `reason` as a message (absent in runs stored before there were messages). */
+  why?: RunMessage;
   readonly events: RecordedEvent[];
 }
