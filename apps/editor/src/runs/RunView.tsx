@@ -5,7 +5,7 @@ import type { MessageKey } from '../i18n/messages.ts';
 import { navigate, routePath } from '../app/router.ts';
 import { studio } from '../api/studio.ts';
 import { useCatalogue } from '../store/catalogue.ts';
-import { nameOf, useKbModel } from '../kb/kbModel.ts';
+import { useKbModel } from '../kb/kbModel.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay, type Resolution } from '../try/overlayStore.ts';
 import {
   ganttRows,
@@ -23,6 +23,8 @@ import { RunCanvas, useTaskGraph } from './RunCanvas.tsx';
 import { useRunEvents } from './useRunEvents.ts';
 import { eventTimes, isEnded, nodeStates, planProgress, snapshot } from './runState.ts';
 import { describeEvent, formatArgs } from './describeEvent.ts';
+import { sayRunMessage } from './runMessage.ts';
+import { parameterName, taskName, valueName } from './runNames.ts';
 import { startedByText, runDuration } from './RunsPage.tsx';
 import './runs.css';
 
@@ -48,7 +50,7 @@ export function RunView({ id }: { readonly id: string }) {
   useEffect(() => {
     void loadKb();
   }, [loadKb]);
-  const name = useCallback((x: string) => nameOf(kb, x, lang), [kb, lang]);
+  const name = useCallback((x: string) => valueName(kb, x, lang), [kb, lang]);
 
   // null = follow the end (live); a number = that many events applied.
   const at = pos === null ? events.length : Math.min(pos, events.length);
@@ -60,6 +62,8 @@ export function RunView({ id }: { readonly id: string }) {
   const ended = isEnded(runState);
   const live = pos === null && !ended;
   const plan = final.plan ?? run?.plan ?? null;
+  const runTask = run?.task;
+  const runArgs = run?.args;
   const eventNames = useMemo(() => {
     const skills = new Map((plan?.steps ?? []).map((s) => [s.key, s.skill]));
     return {
@@ -67,8 +71,16 @@ export function RunView({ id }: { readonly id: string }) {
       skill: names.skillLabel,
       node: (key: string) => nodeKeyLabel(key, task),
       stepSkill: (key: string) => skills.get(key),
+      // The run's own task with its arguments ("Uhr 0815 prüfen"); another one by its words alone.
+      task: (id: string) => taskName(kb, id, id === runTask ? (runArgs ?? {}) : {}, lang),
+      param: (p: string) => parameterName(kb, task, p, lang),
     };
-  }, [plan, task, name, names.skillLabel]);
+  }, [plan, task, name, names.skillLabel, kb, lang, runTask, runArgs]);
+  /** A reason of the run in words: its message when the server sent one, else its text as it is. */
+  const reasonIn = useCallback(
+    (why: unknown, text: string) => sayRunMessage(why, t, eventNames, lang) ?? { text },
+    [t, eventNames, lang],
+  );
 
   // While live, the schedule's "now" moves with the clock.
   useEffect(() => {
@@ -159,17 +171,19 @@ export function RunView({ id }: { readonly id: string }) {
                     ? names.skillLabel(eventNames.stepSkill(s.inner)!)
                     : s.inner.split(/[:/]/).pop()
                   : '',
-                s.detail,
+                s.detail ? reasonIn(s.why, s.detail).text : '',
               ]
                 .filter(Boolean)
                 .join(' · '),
             }
           : {}),
-        ...(blockedHere ? { choices: { options: snap.blocked!.options, reason: snap.blocked!.reason } } : {}),
+        ...(blockedHere
+          ? { choices: { options: snap.blocked!.options, reason: reasonIn(snap.blocked!.why, snap.blocked!.reason).text } }
+          : {}),
       };
     }
     useCanvasOverlay.setState({ task: task.id, nodes, dim: false, resolve: (a) => resolve.current(a) });
-  }, [task, snap, plan, live, fleet, name, t, names.skillLabel, eventNames]);
+  }, [task, snap, plan, live, fleet, name, t, names.skillLabel, eventNames, reasonIn]);
   useEffect(() => () => clearOverlay(), []);
   // The timeline's current event stays in view (the newest one while live).
   const list = useRef<HTMLOListElement>(null);
@@ -197,6 +211,12 @@ export function RunView({ id }: { readonly id: string }) {
   const chart = plan ? ganttRows(plan) : null;
   const shownAt = live ? now : Date.parse(shown.at(-1)?.at ?? '') || now;
   const clock = planProgress(shown, plan, shownAt);
+  // The run's reason from its last state change (with its message); the run's own text without history.
+  const reason = run.reason
+    ? final.reason === run.reason
+      ? reasonIn(final.why, run.reason)
+      : { text: run.reason }
+    : null;
 
   return (
     <div className="run-view" data-testid="run.view" data-run={id} data-state={runState ?? ''}>
@@ -214,8 +234,10 @@ export function RunView({ id }: { readonly id: string }) {
           {t('runs.title')}
         </a>
         <h1>
-          <span className="mono">{run.task}</span>
-          <span className="run-args">{formatArgs(run.args ?? {}, name)}</span>
+          <span title={run.task} data-testid="run.task">
+            {eventNames.task(run.task)}
+          </span>
+          <span className="run-args">{formatArgs(run.args ?? {}, name, eventNames.param)}</span>
         </h1>
         <span className={`run-state st-${runState}`} data-testid="run.state" data-state={runState ?? ''}>
           {runState ? t(`run.state.${runState}` as MessageKey) : '–'}
@@ -280,9 +302,10 @@ export function RunView({ id }: { readonly id: string }) {
           {actionError}
         </div>
       ) : null}
-      {run.reason && ended ? (
+      {reason && ended ? (
         <div className={`run-reason st-${runState}`} data-testid="run.reason">
-          {run.reason}
+          {reason.text}
+          {reason.detail ? <span className="run-detail">{reason.detail}</span> : null}
         </div>
       ) : null}
       <div className="run-body">
@@ -397,7 +420,10 @@ export function RunView({ id }: { readonly id: string }) {
                 >
                   <span className="t mono">{formatSeconds(times[i] ?? 0)}</span>
                   <Icon name={line.icon} size={13} />
-                  <span className="x">{line.text}</span>
+                  <span className="x" {...(line.detail ? { title: line.detail } : {})}>
+                    {line.text}
+                    {line.detail ? <span className="run-detail">{line.detail}</span> : null}
+                  </span>
                 </li>
               );
             })}
@@ -409,7 +435,7 @@ export function RunView({ id }: { readonly id: string }) {
               </div>
               <ul>
                 {snap.speech.slice(-4).map((s) => (
-                  <li key={s.seq}>“{s.text}”</li>
+                  <li key={s.seq}>“{reasonIn(s.message, s.text).text}”</li>
                 ))}
               </ul>
             </div>

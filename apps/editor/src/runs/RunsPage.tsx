@@ -5,9 +5,10 @@ import type { MessageKey } from '../i18n/messages.ts';
 import { navigate, routePath } from '../app/router.ts';
 import { useServerEvents, type ServerEvent } from '../api/events.ts';
 import { studio, type RunState, type RunSummary } from '../api/studio.ts';
-import { nameOf, useKbModel } from '../kb/kbModel.ts';
+import { useKbModel } from '../kb/kbModel.ts';
 import { formatSeconds } from '../try/planView.ts';
 import { formatArgs } from './describeEvent.ts';
+import { parameterName, valueName } from './runNames.ts';
 import { isEnded } from './runState.ts';
 import './runs.css';
 
@@ -82,7 +83,9 @@ export function RunsPage() {
       ? list.sort((a, b) => Date.parse(b.createdAt!) - Date.parse(a.createdAt!))
       : list.reverse();
   }, [runs, filter]);
-  const name = (id: string) => nameOf(kb, id, lang);
+  const name = (id: string) => valueName(kb, id, lang);
+  // The list has no task graphs: a parameter by its name in the scenario's words.
+  const param = (p: string) => parameterName(kb, null, p, lang);
 
   return (
     <div className="page" data-testid="view.runs">
@@ -164,7 +167,7 @@ export function RunsPage() {
                         </a>
                       </th>
                       <td className="runs-args">
-                        {r.args ? formatArgs(r.args, name) : <span className="muted">–</span>}
+                        {r.args ? formatArgs(r.args, name, param) : <span className="muted">–</span>}
                       </td>
                       <td>{startedByText(r, t)}</td>
                       <td>

@@ -2,11 +2,14 @@ import type { RunEvent } from '../api/studio.ts';
 import type { Translate } from '../i18n/useT.ts';
 import type { MessageKey } from '../i18n/messages.ts';
 import { textIn } from './runState.ts';
+import { outcomeText, propertyText, sayRunMessage, type MessageNames, type Said } from './runMessage.ts';
 
 /** How an event reads in the run's timeline, in the UI language with display names. */
 export interface EventLine {
   readonly icon: string;
   readonly text: string;
+  /** What a robot or the planner said about it in its own (English) words: shown beside, muted. */
+  readonly detail?: string;
   readonly tone?: 'ok' | 'bad' | 'warn';
   /** The qualified node key it is about, when there is one. */
   readonly node?: string;
@@ -14,17 +17,19 @@ export interface EventLine {
 
 const str = (v: unknown) => (typeof v === 'string' ? v : v === undefined || v === null ? '' : JSON.stringify(v));
 
-/** How the timeline names things: display names of KB ids, skills, and nodes by their qualified key. */
-export interface EventNames {
-  readonly name: (id: string) => string;
-  readonly skill: (skill: string) => string;
-  readonly node: (key: string) => string;
+/** How the timeline names things: display names of KB ids, skills, the task, and nodes by their qualified key. */
+export interface EventNames extends MessageNames {
   /** The skill of a plan step, to say "MobiPick: Grab finished" rather than the step's key. */
   readonly stepSkill?: (key: string) => string | undefined;
+  /** A parameter of the task by its display name (its label in the UI language). */
+  readonly param?: (name: string) => string;
 }
 
 export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang: string): EventLine {
   const { name, skill } = names;
+  /** The executor's message in words, else (an event of an older server) its English text as it is. */
+  const said = (message: unknown, text: string): Said => sayRunMessage(message, t, names, lang) ?? { text };
+  const detailOf = (s: Said) => (s.detail ? { detail: s.detail } : {});
   const step = (key: string) => {
     const s = names.stepSkill?.(key);
     return s ? skill(s) : names.node(key);
@@ -34,7 +39,10 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
       const call = (e['call'] as { task?: string; args?: Record<string, unknown> } | undefined) ?? {};
       return {
         icon: 'start-run',
-        text: t('run.ev.created', { task: call.task ?? '', args: formatArgs(call.args ?? {}, name) }),
+        text: t('run.ev.created', {
+          task: names.task?.(call.task ?? '') ?? call.task ?? '',
+          args: formatArgs(call.args ?? {}, name, names.param),
+        }),
       };
     }
     case 'task_planned': {
@@ -44,7 +52,7 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
     }
     case 'task_state': {
       const state = str(e['state']);
-      const reason = str(e['reason']);
+      const reason = str(e['reason']) ? said(e['why'], str(e['reason'])) : null;
       const tone =
         state === 'done'
           ? 'ok'
@@ -55,7 +63,8 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
               : undefined;
       return {
         icon: state === 'done' ? 'check-circle' : state === 'failed' ? 'error' : 'runs',
-        text: t('run.ev.state', { state: t(`run.state.${state}` as MessageKey) }) + (reason ? ` — ${reason}` : ''),
+        text: t('run.ev.state', { state: t(`run.state.${state}` as MessageKey) }) + (reason ? ` — ${reason.text}` : ''),
+        ...(reason ? detailOf(reason) : {}),
         ...(tone ? { tone } : {}),
       };
     }
@@ -64,10 +73,11 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
       const node = str(e['node']);
       const key: MessageKey =
         state === 'entered' ? 'run.ev.entered' : state === 'left' ? 'run.ev.left' : 'run.ev.nodeFailed';
-      const detail = str(e['detail']);
+      const detail = str(e['detail']) ? said(e['why'], str(e['detail'])) : null;
       return {
         icon: str(e['kind']) || 'unknown',
-        text: t(key, { node: names.node(node) }) + (detail ? ` — ${detail}` : ''),
+        text: t(key, { node: names.node(node) }) + (detail ? ` — ${detail.text}` : ''),
+        ...(detail ? detailOf(detail) : {}),
         node,
         ...(state === 'failed' ? { tone: 'bad' as const } : {}),
       };
@@ -94,9 +104,8 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
             robot: name(str(e['robot'])),
             step: step(str(e['step'])),
             status: t(`run.action.${status}` as MessageKey),
-          }) +
-          (outcome && outcome !== 'success' ? ` (${outcome})` : '') +
-          (detail ? ` — ${detail}` : ''),
+          }) + (outcome && outcome !== 'success' ? ` (${outcomeText(outcome, t)})` : ''),
+        ...(detail ? { detail } : {}),
         node: str(e['step']),
         ...(tone ? { tone } : {}),
       };
@@ -110,7 +119,7 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
           icon: 'kb',
           text: t('run.ev.kb', {
             instance: name(str(c['instance'])),
-            property: str(c['property']),
+            property: propertyText(str(c['property']), t),
             before: shown(c['before']),
             after: shown(c['after']),
           }),
@@ -118,19 +127,25 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
       }
       return { icon: 'kb', text: t('run.ev.kbOther', { what: str(c['type']) }) };
     }
-    case 'kb_conflict':
+    case 'kb_conflict': {
+      const reason = said(e['why'], str(e['reason']));
       return {
         icon: 'warning',
-        text: t('run.ev.conflict', { step: names.node(str(e['step'])), reason: str(e['reason']) }),
+        text: t('run.ev.conflict', { step: names.node(str(e['step'])), reason: reason.text }),
+        ...detailOf(reason),
         node: str(e['step']),
         tone: 'warn',
       };
-    case 'speech':
+    }
+    case 'speech': {
+      const words = said(e['message'], textIn(e['text'], lang));
       return {
         icon: 'voice',
-        text: `“${textIn(e['text'], lang)}”`,
+        text: `“${words.text}”`,
+        ...detailOf(words),
         ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}),
       };
+    }
     case 'worker_step': {
       const state = str(e['state']);
       return {
@@ -140,20 +155,28 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
         ...(state === 'timed_out' ? { tone: 'warn' as const } : {}),
       };
     }
-    case 'transfer_of_control':
+    case 'transfer_of_control': {
+      const reason = said(e['why'], str(e['reason']));
       return {
         icon: 'warning',
-        text: t('run.ev.blocked', { step: names.node(str(e['step'])), reason: str(e['reason']) }),
+        text: t('run.ev.blocked', { step: names.node(str(e['step'])), reason: reason.text }),
+        ...detailOf(reason),
         node: str(e['step']),
         tone: 'warn',
       };
+    }
     default:
       return { icon: 'unknown', text: e.type };
   }
 }
 
-export function formatArgs(args: Readonly<Record<string, unknown>>, name: (id: string) => string): string {
+/** A task call's arguments: parameters by their display name where the task gives one, values by theirs. */
+export function formatArgs(
+  args: Readonly<Record<string, unknown>>,
+  name: (id: string) => string,
+  param: (name: string) => string = (k) => k,
+): string {
   return Object.entries(args)
-    .map(([k, v]) => `${k} = ${typeof v === 'string' ? name(v) : String(v)}`)
+    .map(([k, v]) => `${param(k)} = ${typeof v === 'string' ? name(v) : String(v)}`)
     .join(', ');
 }

@@ -8,29 +8,54 @@ import type { PlanWire, RunEvent, RunState } from '../api/studio.ts';
 import type { NodeRunState, Resolution } from '../try/overlayStore.ts';
 import { topNodeOf } from '../try/planView.ts';
 
+/** The executor's words about a run as data (`speech.message`, `task_state.why`, …; runMessage.ts says them). */
+export interface RunMessageWire {
+  readonly key: string;
+  readonly params?: Readonly<Record<string, unknown>>;
+}
+
+const messageOf = (v: unknown): RunMessageWire | undefined =>
+  typeof v === 'object' && v !== null && typeof (v as { key?: unknown }).key === 'string'
+    ? (v as RunMessageWire)
+    : undefined;
+
 export interface KeyState {
   readonly state: NodeRunState;
   /** Seq of the event that set it (for ordering "the latest thing inside a call"). */
   readonly seq: number;
   readonly detail?: string;
+  /** The detail as a message, when the executor gave one. */
+  readonly why?: RunMessageWire;
 }
 
 export interface RunSnapshot {
   readonly state: RunState | null;
   readonly reason: string | null;
+  /** `reason` as a message (null for events of a server without messages). */
+  readonly why: RunMessageWire | null;
   readonly paused: boolean;
   readonly plan: PlanWire | null;
   /** State of every qualified node key the events named. */
   readonly keys: ReadonlyMap<string, KeyState>;
   /** Plan step key → its action status (`sent`, `finished`, `failed`, …). */
   readonly steps: ReadonlyMap<string, string>;
-  readonly speech: readonly { readonly seq: number; readonly node?: string; readonly text: string }[];
+  readonly speech: readonly {
+    readonly seq: number;
+    readonly node?: string;
+    readonly text: string;
+    readonly message?: RunMessageWire;
+  }[];
   readonly kbChanges: readonly { readonly seq: number; readonly change: Readonly<Record<string, unknown>> }[];
   readonly workerSteps: ReadonlyMap<
     string,
     { readonly node?: string; readonly text: string; readonly state: string; readonly options?: readonly string[] }
   >;
-  readonly blocked: { readonly step: string; readonly reason: string; readonly options: readonly Resolution[] } | null;
+  readonly blocked: {
+    readonly step: string;
+    readonly reason: string;
+    readonly why?: RunMessageWire;
+    readonly options: readonly Resolution[];
+  } | null;
 }
 
 const ENDED: readonly string[] = ['done', 'failed', 'cancelled'];
@@ -66,16 +91,17 @@ const WORKER_STATE: Readonly<Record<string, NodeRunState>> = {
 export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot {
   let state: RunState | null = null;
   let reason: string | null = null;
+  let why: RunMessageWire | null = null;
   let paused = false;
   let plan: PlanWire | null = null;
   let blocked: RunSnapshot['blocked'] = null;
   const keys = new Map<string, KeyState>();
   const steps = new Map<string, string>();
-  const speech: { seq: number; node?: string; text: string }[] = [];
+  const speech: { seq: number; node?: string; text: string; message?: RunMessageWire }[] = [];
   const kbChanges: { seq: number; change: Record<string, unknown> }[] = [];
   const workerSteps = new Map<string, { node?: string; text: string; state: string; options?: readonly string[] }>();
-  const set = (key: string, s: NodeRunState, seq: number, detail?: string) =>
-    keys.set(key, { state: s, seq, ...(detail ? { detail } : {}) });
+  const set = (key: string, s: NodeRunState, seq: number, detail?: string, about?: RunMessageWire) =>
+    keys.set(key, { state: s, seq, ...(detail ? { detail } : {}), ...(about ? { why: about } : {}) });
 
   events.forEach((e, i) => {
     const seq = typeof e.seq === 'number' ? e.seq : i;
@@ -83,6 +109,7 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
       case 'task_state': {
         state = e['state'] as RunState;
         reason = typeof e['reason'] === 'string' ? (e['reason'] as string) : null;
+        why = reason !== null ? (messageOf(e['why']) ?? null) : null;
         if (state !== 'blocked') blocked = null;
         if (typeof e['paused'] === 'boolean') paused = e['paused'] as boolean;
         break;
@@ -98,7 +125,7 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
         const key = String(e['node']);
         // A node left after failing stays failed.
         if (s && !(s === 'done' && keys.get(key)?.state === 'failed'))
-          set(key, s, seq, typeof e['detail'] === 'string' ? (e['detail'] as string) : undefined);
+          set(key, s, seq, typeof e['detail'] === 'string' ? (e['detail'] as string) : undefined, messageOf(e['why']));
         break;
       }
       case 'action_sent': {
@@ -118,13 +145,24 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
             : typeof e['outcome'] === 'string' && e['outcome'] !== 'success'
               ? (e['outcome'] as string)
               : undefined;
-        if (s) set(key, s, seq, detail);
+        const outcome = typeof e['outcome'] === 'string' && e['outcome'] !== 'success' ? e['outcome'] : undefined;
+        // The outcome as the executor's node details say it, so the canvas shows it in words.
+        const about = outcome
+          ? { key: 'step_outcome', params: { outcome, ...(typeof e['detail'] === 'string' ? { detail: e['detail'] } : {}) } }
+          : undefined;
+        if (s) set(key, s, seq, detail, about);
         break;
       }
       case 'transfer_of_control': {
         const key = String(e['step']);
-        blocked = { step: key, reason: String(e['reason'] ?? ''), options: (e['options'] as Resolution[]) ?? [] };
-        set(key, 'blocked', seq, blocked.reason);
+        const about = messageOf(e['why']);
+        blocked = {
+          step: key,
+          reason: String(e['reason'] ?? ''),
+          ...(about ? { why: about } : {}),
+          options: (e['options'] as Resolution[]) ?? [],
+        };
+        set(key, 'blocked', seq, blocked.reason, about);
         break;
       }
       case 'worker_step': {
@@ -146,6 +184,7 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
           seq,
           ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}),
           text: textIn(e['text'], lang),
+          ...(messageOf(e['message']) ? { message: messageOf(e['message'])! } : {}),
         });
         break;
       case 'kb_change':
@@ -155,7 +194,7 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
         break;
     }
   });
-  return { state, reason, paused, plan, keys, steps, speech, kbChanges, workerSteps, blocked };
+  return { state, reason, why, paused, plan, keys, steps, speech, kbChanges, workerSteps, blocked };
 }
 
 const RANK: Readonly<Record<NodeRunState, number>> = {
@@ -178,9 +217,12 @@ const FINISHED: readonly string[] = ['finished', 'skipped', 'cancelled'];
 export function nodeStates(
   snap: RunSnapshot,
   nodeIds: Iterable<string>,
-): Map<string, { state: NodeRunState; detail?: string; inner?: string }> {
+): Map<string, { state: NodeRunState; detail?: string; why?: RunMessageWire; inner?: string }> {
   const ids = new Set(nodeIds);
-  const out = new Map<string, { state: NodeRunState; detail?: string; inner?: string; seq: number; rank: number }>();
+  const out = new Map<
+    string,
+    { state: NodeRunState; detail?: string; why?: RunMessageWire; inner?: string; seq: number; rank: number }
+  >();
   for (const [key, k] of snap.keys) {
     const id = topNodeOf(key);
     if (!ids.has(id)) continue;
@@ -192,7 +234,11 @@ export function nodeStates(
         state: k.state,
         seq: k.seq,
         rank,
-        ...(k.detail ? { detail: k.detail } : prev?.detail ? { detail: prev.detail } : {}),
+        ...(k.detail
+          ? { detail: k.detail, ...(k.why ? { why: k.why } : {}) }
+          : prev?.detail
+            ? { detail: prev.detail, ...(prev.why ? { why: prev.why } : {}) }
+            : {}),
         ...(inner ? { inner } : prev?.inner ? { inner: prev.inner } : {}),
       });
     }
@@ -208,7 +254,12 @@ export function nodeStates(
   return new Map(
     [...out].map(([id, v]) => [
       id,
-      { state: v.state, ...(v.detail ? { detail: v.detail } : {}), ...(v.inner ? { inner: v.inner } : {}) },
+      {
+        state: v.state,
+        ...(v.detail ? { detail: v.detail } : {}),
+        ...(v.why ? { why: v.why } : {}),
+        ...(v.inner ? { inner: v.inner } : {}),
+      },
     ]),
   );
 }

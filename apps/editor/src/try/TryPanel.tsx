@@ -32,7 +32,8 @@ import {
 } from './planView.ts';
 import { robotColour } from './robotColours.ts';
 import { useFleetOrder } from './useFleetOrder.ts';
-import type { Lang, MessageKey } from '../i18n/messages.ts';
+import { issueTitle } from './issueTitle.ts';
+import type { Lang } from '../i18n/messages.ts';
 import './studio.css';
 import { keyed } from '../shell/keyed.ts';
 
@@ -614,14 +615,6 @@ function WorkerView({ plan, name, lang }: { plan: PlanWire; name: (id: string) =
   );
 }
 
-const ISSUE_TITLES: Readonly<Record<string, MessageKey>> = {
-  invalid_arguments: 'try.issue.invalid_arguments',
-  invalid_task: 'try.issue.invalid_task',
-  simulation_failed: 'try.issue.simulation_failed',
-  no_capable_robots: 'try.issue.no_capable_robots',
-  all_infeasible: 'try.issue.all_infeasible',
-};
-
 /** Why nothing could be planned: the message, the arguments, and which requirement no robot meets. */
 function IssueView({
   issue,
@@ -642,7 +635,7 @@ function IssueView({
   return (
     <div className="try-issue" data-testid="try.issue" data-code={issue.code}>
       <h3>
-        <Icon name="error" size={14} /> {t(ISSUE_TITLES[issue.code] ?? 'try.notFeasible')}
+        <Icon name="error" size={14} /> {t(issueTitle(issue.code))}
       </h3>
       {/* With the structured explanation below, the planner's long sentence is there to expand. */}
       {u ? (
