@@ -55,4 +55,25 @@ export class RunPage {
   button(name: 'pause' | 'resume' | 'cancel' | 'replay' | 'toStart' | 'live'): Locator {
     return this.page.getByTestId(`run.${name}`);
   }
+
+  /** The timeline's events of one type (and state), in order. */
+  eventsOf(type: string, state?: string): Locator {
+    return this.page.locator(`[data-testid="run.event"][data-type="${type}"]${state ? `[data-state="${state}"]` : ''}`);
+  }
+
+  /** What an event of the timeline says, without the robot's or planner's own words shown beside it. */
+  async sentence(event: Locator): Promise<string> {
+    return event.locator('.x').evaluate((x) => x.firstChild?.textContent ?? '');
+  }
+
+  /** The robot's or planner's own words beside an event, or null when it has none. */
+  async detail(event: Locator): Promise<string | null> {
+    const d = event.getByTestId('run.event.detail');
+    return (await d.count()) ? d.textContent() : null;
+  }
+
+  /** Why the run ended, as the header says it (without the detail beside it). */
+  async reason(): Promise<string> {
+    return this.page.getByTestId('run.reason').evaluate((x) => x.firstChild?.textContent ?? '');
+  }
 }

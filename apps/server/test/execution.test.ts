@@ -33,6 +33,12 @@ function suite(
     let events: RunEvent[];
     /** What was said about one run (another test's run may have said the same). */
     const said = (id: string) => events.filter((e) => e.type === 'speech' && e.task === id).map((e) => e.text);
+    /** The executor's own sentences about one run as messages (key and ids), in order. */
+    const messages = (id: string) =>
+      events.filter((e) => e.type === 'speech' && e.task === id && e['message']).map((e) => e['message']);
+    /** The run's state changes with their reasons as messages. */
+    const whys = (id: string, state: string) =>
+      events.filter((e) => e.type === 'task_state' && e.task === id && e.state === state).map((e) => e['why']);
     /** The event stream's word that run `id` reached `state` (after it, every earlier event of the run has arrived). */
     const reached = (id: string, state: string) =>
       stream.next(
@@ -100,6 +106,10 @@ function suite(
       const announced = new Set(events.filter((e) => e.type === 'robot_presence').map((e) => e['robot']));
       expect(ROBOTS.filter((r) => !announced.has(r))).toEqual([]);
       expect(said(id)).toContain('Done: ship object.');
+      // Beside the English text, the sentence as data: the task's id, for the editor to name it in the planner's words.
+      const spoken = messages(id);
+      expect(spoken[0]).toEqual({ key: 'task_starting', params: { task: 'ship_object' } });
+      expect(spoken.at(-1)).toEqual({ key: 'task_done', params: { task: 'ship_object' } });
     }, 60_000);
 
     it('a failed inspection reaches the worker as speech and waits for a decision', async () => {
@@ -116,10 +126,32 @@ function suite(
         (e) => e.type === 'speech' && e.task === id && /Problem: .*inspect Watch 0815/.test(String(e['text'])),
         'the worker to hear the problem',
       );
-      await stream.next(
+      const control = await stream.next(
         (e) => e.type === 'transfer_of_control' && e.task === id,
         'a transfer of control on /api/events',
       );
+      // The reason as a message with ids and the outcome's code, the same on the event, the state and what is said.
+      const inspect = blocked.steps.find((s) => s.status === 'failed') as unknown as {
+        robot: string;
+        location: string;
+        detail?: string;
+      };
+      const why = {
+        key: 'robot_failed',
+        params: {
+          robot: inspect.robot,
+          skill: 'inspect',
+          object: 'Watch 0815',
+          location: inspect.location,
+          outcome: 'error',
+          detail: inspect.detail,
+        },
+      };
+      expect(['Kuka', 'YuMi']).toContain(inspect.robot);
+      expect(control['why']).toEqual(why);
+      expect(control['reason']).toBe(blocked.reason);
+      expect(whys(id, 'blocked')).toEqual([why]);
+      expect(messages(id)).toContainEqual({ key: 'decision_needed', params: { problem: why } });
       // The same transfer of control is on MQTT, retained, and an answer there is heard.
       const client = await connectMqtt(server.brokerUrl, {
         clientId: 'control-room',
@@ -138,6 +170,14 @@ function suite(
       expect(blockedMessage.options).toEqual(['retry', 'skip', 'replan', 'abort']);
       await client.publishAsync(`skillflow/v1/tasks/${id}/resolve`, JSON.stringify({ action: 'abort' }), { qos: 1 });
       expect((await until(server.url, id, ['failed'])).state).toBe('failed');
+      await reached(id, 'failed');
+      // Aborted: it failed on that robot's action, with the outcome's code.
+      expect(whys(id, 'failed')).toEqual([
+        {
+          key: 'action_aborted',
+          params: { robot: inspect.robot, skill: 'inspect', location: inspect.location, outcome: 'error' },
+        },
+      ]);
       await client.endAsync();
       expect((await post(`${server.url}/api/tasks/${id}/resolve`, { action: 'abort' })).status).toBe(409);
     }, 60_000);
@@ -256,6 +296,12 @@ function suite(
       // may be the one that grabbed, which would leave the band's location as it is): no KB change of
       // this run came after the store was sent.
       await reached(id, 'cancelled');
+      expect(whys(id, 'cancelled')).toEqual([{ key: 'cancelled_on_request', params: {} }]);
+      expect(
+        events.find(
+          (e) => e.type === 'node_state' && e.task === id && e['node'] === storing['step'] && e.state === 'failed',
+        )?.['why'],
+      ).toEqual({ key: 'step_cancelled', params: {} });
       const changes = events.filter((e) => e.type === 'kb_change' && e.task === id);
       expect(changes.length).toBeGreaterThan(0);
       expect(changes.filter((e) => e.seq > storing.seq)).toEqual([]);
@@ -278,6 +324,7 @@ function suite(
       expect(run.state).toBe('done');
       await reached(id, 'done');
       expect(said(id)).toContain(`${victim} is not responding; looking for another way.`);
+      expect(messages(id)).toContainEqual({ key: 'robot_not_responding', params: { robot: victim } });
       expect(run.steps.filter((s) => s.skill === 'grab').every((s) => s.robot !== victim)).toBe(true);
       const glass = (await (
         await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Crystalclear 40mm')}`)
@@ -357,6 +404,11 @@ function suite(
       const run = await until(server.url, id, ['failed']);
       expect(run.reason).toContain('cannot be used as the finished watch');
       expect(run.steps).toEqual([]);
+      // The planner's issue code travels with its message, so the run view titles it as the Try panel does.
+      await reached(id, 'failed');
+      const refused = { key: 'plan_refused', params: { code: 'invalid_arguments', message: run.reason } };
+      expect(whys(id, 'failed')).toEqual([refused]);
+      expect(messages(id)).toEqual([{ key: 'cannot_do', params: { problem: refused } }]);
     });
   });
 }

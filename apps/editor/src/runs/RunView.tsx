@@ -305,7 +305,11 @@ export function RunView({ id }: { readonly id: string }) {
       {reason && ended ? (
         <div className={`run-reason st-${runState}`} data-testid="run.reason">
           {reason.text}
-          {reason.detail ? <span className="run-detail">{reason.detail}</span> : null}
+          {reason.detail ? (
+            <span className="run-detail" data-testid="run.reason.detail">
+              {reason.detail}
+            </span>
+          ) : null}
         </div>
       ) : null}
       <div className="run-body">
@@ -422,7 +426,11 @@ export function RunView({ id }: { readonly id: string }) {
                   <Icon name={line.icon} size={13} />
                   <span className="x" {...(line.detail ? { title: line.detail } : {})}>
                     {line.text}
-                    {line.detail ? <span className="run-detail">{line.detail}</span> : null}
+                    {line.detail ? (
+                      <span className="run-detail" data-testid="run.event.detail">
+                        {line.detail}
+                      </span>
+                    ) : null}
                   </span>
                 </li>
               );

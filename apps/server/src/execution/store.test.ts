@@ -7,6 +7,7 @@ import { join } from 'node:path';
 import Database from 'better-sqlite3';
 import { describe, expect, it } from 'vitest';
 import type { TaskRun } from './run.ts';
+import { runMessageText, type RunMessage } from './runMessages.ts';
 import { ExecutionStore } from './store.ts';
 
 const run = (state: TaskRun['state']): TaskRun => ({
@@ -115,6 +116,42 @@ describe('ExecutionStore group commit', () => {
     const again = new ExecutionStore(path);
     expect(again.loadRuns().map((x) => x.state)).toEqual(['blocked']);
     expect(again.loadKbChanges()).toHaveLength(1);
+    again.close();
+  });
+
+  it('keeps a run’s messages across a restart: the run’s reason and its events replay with their ids and codes', () => {
+    const path = join(mkdtempSync(join(tmpdir(), 'store-')), 'x.db');
+    const store = new ExecutionStore(path);
+    const why: RunMessage = {
+      key: 'robot_failed',
+      params: { robot: 'Mavic2', skill: 'grab', object: 'Precise Clock A3', location: 'Storage', outcome: 'timeout' },
+    };
+    const blocked: TaskRun = { ...run('blocked'), reason: runMessageText(why), why };
+    const at = '2026-01-01T00:00:00.000Z';
+    store.recordEvent(
+      { type: 'task_state', task: blocked.id, state: 'blocked', reason: runMessageText(why), why, seq: 1, at },
+      blocked,
+    );
+    store.recordEvent(
+      {
+        type: 'speech',
+        task: blocked.id,
+        text: runMessageText({ key: 'decision_needed', params: { problem: why } }),
+        message: { key: 'decision_needed', params: { problem: why } },
+        seq: 2,
+        at,
+      },
+      blocked,
+    );
+    store.close();
+    const again = new ExecutionStore(path);
+    expect(again.loadRuns()[0]).toMatchObject({ reason: 'Mavic2 could not grab Precise Clock A3 at Storage: timeout', why });
+    const [state, speech] = again.eventsOf(blocked.id);
+    expect(state).toMatchObject({ type: 'task_state', why });
+    expect(speech).toMatchObject({
+      text: 'Problem: Mavic2 could not grab Precise Clock A3 at Storage: timeout. The task waits for a decision.',
+      message: { key: 'decision_needed', params: { problem: why } },
+    });
     again.close();
   });
 });
