@@ -151,3 +151,61 @@ describe('running a task from the editor on the simulated fleet', { timeout: 180
     await context.close();
   });
 });
+
+describe('a failed run in German', { timeout: 180_000 }, () => {
+  let server: ScenarioServer;
+  let browser: Browser;
+  let fleet: SimFleet;
+  beforeAll(async () => {
+    [server, browser] = await Promise.all([startScenarioServer('mrk40', undefined, { data: true }), launchBrowser()]);
+    // The drone does all of bring_object for the small cover glass; its first grab fails.
+    fleet = await startSimRobots(server, 7, ['--speed', '20', '--fault', 'Mavic2:fail:grab']);
+  }, 90_000);
+  afterAll(async () => {
+    await fleet?.stop();
+    await browser?.close();
+    await server?.stop();
+  });
+
+  it('the timeline says why in German with the robot’s display name; the robot’s own words stay aside', async () => {
+    const { context, page, errors } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    const tryPanel = new TryPanel(page);
+    const run = new RunPage(page);
+    await editor.open('bring_object');
+    await page.getByTestId('lang.de').click();
+    await tryPanel.open();
+    await tryPanel.plan({ object: 'Crystalclear 40mm' }, 'fleet');
+    expect(await tryPanel.result().getAttribute('data-ok')).toBe('true');
+    await page.getByTestId('try.run').click();
+    await run.waitLoaded();
+    await run.waitState('blocked');
+
+    // The decision it waits for, in German: the drone by its name (not its id), the skill as a verb, the place by its name.
+    const grabFailed = 'DJI Mavic 2 konnte Crystalclear 40mm am Ort Lager nicht greifen: Fehler';
+    const blocked = run.eventsOf('transfer_of_control').first();
+    await blocked.waitFor();
+    expect(await run.sentence(blocked)).toMatch(new RegExp(`^Braucht eine Entscheidung bei .+: ${grabFailed}$`));
+    // What the robot itself said (English, from the robot) is there, beside the sentence.
+    expect(await run.detail(blocked)).toBe('injected fault: actionFailed');
+    const said = run.eventsOf('speech').filter({ hasText: 'Problem:' });
+    expect(await run.sentence(said)).toBe(`“Problem: ${grabFailed}. Die Aufgabe wartet auf eine Entscheidung.”`);
+    // The choices on the canvas give the same reason.
+    expect(await page.locator('[data-testid$=".choices"] .ov-reason').textContent()).toBe(grabFailed);
+
+    // Aborted: the run fails on the drone's grab, said the same way in the timeline and the header.
+    await page.getByTestId('run.resolve.abort').click();
+    await run.waitState('failed');
+    const failed = run.eventsOf('task_state', 'failed').first();
+    await failed.waitFor();
+    expect(await run.sentence(failed)).toBe('Aufgabe fehlgeschlagen — DJI Mavic 2: Greifen am Ort Lager: Fehler');
+    await page.getByTestId('run.reason').waitFor();
+    expect(await run.reason()).toBe('DJI Mavic 2: Greifen am Ort Lager: Fehler');
+    // Nowhere in the timeline an id of the robot or the place, nor the executor's English.
+    const timeline = (await page.getByTestId('run.events').textContent()) ?? '';
+    for (const id of ['Mavic2', 'Storage', 'bring_object', 'could not', 'Starting']) expect(timeline).not.toContain(id);
+    expect(timeline).toContain('Beginne: Crystalclear 40mm zu Ihrem Arbeitsplatz bringen.');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
