@@ -198,9 +198,10 @@ describe('a failed run in German', { timeout: 180_000 }, () => {
     await run.waitState('failed');
     const failed = run.eventsOf('task_state', 'failed').first();
     await failed.waitFor();
-    expect(await run.sentence(failed)).toBe('Aufgabe fehlgeschlagen — DJI Mavic 2: Greifen am Ort Lager: Fehler');
+    const aborted = 'abgebrochen: DJI Mavic 2 konnte am Ort Lager nicht greifen (Fehler)';
+    expect(await run.sentence(failed)).toBe(`Aufgabe fehlgeschlagen — ${aborted}`);
     await page.getByTestId('run.reason').waitFor();
-    expect(await run.reason()).toBe('DJI Mavic 2: Greifen am Ort Lager: Fehler');
+    expect(await run.reason()).toBe(aborted);
     // Nowhere in the timeline an id of the robot or the place, nor the executor's English.
     const timeline = (await page.getByTestId('run.events').textContent()) ?? '';
     for (const id of ['Mavic2', 'Storage', 'bring_object', 'could not', 'Starting']) expect(timeline).not.toContain(id);

@@ -37,6 +37,13 @@ try {
         { width: 1024, height: 768 },
       ]
     : [{ width: 1440, height: 900 }];
+  // The failed-run shots need the drone's grab to fail once each (the faults are used up in order).
+  const failedShots = ['run-failed', 'de-run-failed'].filter((n) => !values.only || values.only.split(',').includes(n));
+  const faults = Array.from({ length: failedShots.length * sizes.length }, () => [
+    '--fault',
+    'Mavic2:fail:grab',
+  ]).flat();
+  const fleetUp = () => startSimRobots(server, 7, ['--speed', '4', ...faults]);
   for (const viewport of sizes) {
     const { context, page, errors } = await openContext(browser, viewport);
     const editor = new EditorPage(page, server.url);
@@ -83,7 +90,7 @@ try {
             await page.evaluate(() => {
               for (const k of Object.keys(localStorage)) if (!k.includes('lang')) localStorage.removeItem(k);
             });
-            fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
+            fleet ??= await fleetUp();
             await editor.open('inspect_object');
             await speak();
             const tryPanel = new TryPanel(page);
@@ -104,6 +111,25 @@ try {
               .locator('[data-testid="run.event"][data-type="node_state"][data-node="hand_back"][data-state="entered"]')
               .click();
             await run.waitNode('hand_back', 'running');
+          },
+        ],
+        [
+          named('run-failed'),
+          async () => {
+            // The drone's grab fails; the planner aborts: the run view says why in the planner's language.
+            fleet ??= await fleetUp();
+            await editor.open('bring_object');
+            await speak();
+            const tryPanel = new TryPanel(page);
+            await tryPanel.open();
+            await tryPanel.plan({ object: 'Crystalclear 40mm' }, 'fleet');
+            await page.getByTestId('try.run').click();
+            const run = new RunPage(page);
+            await run.waitLoaded();
+            await run.waitState('blocked');
+            await page.getByTestId('run.resolve.abort').click();
+            await run.waitState('failed');
+            await page.getByTestId('run.reason').waitFor();
           },
         ],
         [
@@ -219,7 +245,7 @@ try {
         [
           lang === 'en' ? 'voice' : 'de-voice',
           async () => {
-            fleet ??= await startSimRobots(server, 7, ['--speed', '4']);
+            fleet ??= await fleetUp();
             const voice = new VoicePage(page, server.url);
             await voice.open();
             await page.getByTestId(`lang.${lang}`).click();

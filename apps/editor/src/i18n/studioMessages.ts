@@ -164,10 +164,12 @@ export const studioEn = {
   'run.msg.decision_needed': 'Problem: {problem}. The task waits for a decision.',
   'run.msg.robot_failed': '{robot} could not {skill} {object} at {location}: {outcome}',
   'run.msg.robot_failed.noObject': '{robot} could not {skill} at {location}: {outcome}',
-  'run.msg.robot_lost': '{robot} could not {skill} {object} at {location}: no connection, and no other robot can take over ({problem})',
-  'run.msg.robot_lost.noObject': '{robot} could not {skill} at {location}: no connection, and no other robot can take over ({problem})',
+  'run.msg.robot_lost':
+    '{robot} could not {skill} {object} at {location}: no connection, and no other robot can take over ({problem})',
+  'run.msg.robot_lost.noObject':
+    '{robot} could not {skill} at {location}: no connection, and no other robot can take over ({problem})',
   'run.msg.worker_unconfirmed': 'nobody confirmed the worker’s step “{text}” within {seconds} s',
-  'run.msg.action_aborted': '{robot}: {skill} at {location}: {outcome}',
+  'run.msg.action_aborted': 'aborted: {robot} could not {skill} at {location} ({outcome})',
   'run.msg.aborted': 'aborted',
   'run.msg.cancelled_on_request': 'cancelled on request',
   'run.msg.kb_conflict.object_not_there': 'the knowledge base does not have {object} at {location}',
@@ -528,7 +530,7 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'run.msg.robot_lost.noObject':
     '{robot} konnte am Ort {location} nicht {skill}: keine Verbindung, und kein anderer Roboter kann übernehmen ({problem})',
   'run.msg.worker_unconfirmed': 'niemand hat den Werkerschritt „{text}“ innerhalb von {seconds} s bestätigt',
-  'run.msg.action_aborted': '{robot}: {skill} am Ort {location}: {outcome}',
+  'run.msg.action_aborted': 'abgebrochen: {robot} konnte am Ort {location} nicht {skill} ({outcome})',
   'run.msg.aborted': 'abgebrochen',
   'run.msg.cancelled_on_request': 'auf Wunsch abgebrochen',
   'run.msg.kb_conflict.object_not_there': 'laut Wissensbasis ist {object} nicht am Ort {location}',

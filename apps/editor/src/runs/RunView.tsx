@@ -178,7 +178,12 @@ export function RunView({ id }: { readonly id: string }) {
             }
           : {}),
         ...(blockedHere
-          ? { choices: { options: snap.blocked!.options, reason: reasonIn(snap.blocked!.why, snap.blocked!.reason).text } }
+          ? {
+              choices: {
+                options: snap.blocked!.options,
+                reason: reasonIn(snap.blocked!.why, snap.blocked!.reason).text,
+              },
+            }
           : {}),
       };
     }

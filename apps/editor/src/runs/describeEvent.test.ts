@@ -2,7 +2,6 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { loadKnowledgeBase, type KnowledgeBase } from '@skillflow/core';
-import type { RunEvent } from '../api/studio.ts';
 import { translator } from '../i18n/useT.ts';
 import { say, skillInfo } from '../model/registry.ts';
 import { describeEvent, type EventNames } from './describeEvent.ts';
@@ -35,7 +34,9 @@ const names: EventNames = {
   task: (id) => taskName(kb, id, args, 'de'),
   param: (p) => parameterName(kb, null, p, 'de'),
 };
-const line = (e: Omit<RunEvent, 'task'>) => describeEvent({ task: 'r1', ...e }, de, names, 'de');
+/** An event of run r1 as the server sends it. */
+type Event = { readonly type: string; readonly [k: string]: unknown };
+const line = (e: Event) => describeEvent({ task: 'r1', ...e }, de, names, 'de');
 
 /** Ids and codes of the events below that must never reach a German planner's eyes. */
 const IDS = ['Mavic2', 'Watch 0815', 'Storage', 'KukaCell', 'Workplace', 'inspect_object', 'navigation_error', 'grab'];
@@ -55,15 +56,23 @@ const grabFailed = {
 const refused = { key: 'plan_refused', params: { code: 'no_capable_robots', message: 'no robot can grab Watch 0815' } };
 
 describe('the run timeline in German', () => {
-  const cases: [string, Omit<RunEvent, 'task'>, string, string?][] = [
+  const cases: [string, Event, string, string?][] = [
     [
       'task_starting',
-      { type: 'speech', text: 'Starting inspect object.', message: { key: 'task_starting', params: { task: 'inspect_object' } } },
+      {
+        type: 'speech',
+        text: 'Starting inspect object.',
+        message: { key: 'task_starting', params: { task: 'inspect_object' } },
+      },
       '“Beginne: Uhr 0815 prüfen.”',
     ],
     [
       'task_done',
-      { type: 'speech', text: 'Done: inspect object.', message: { key: 'task_done', params: { task: 'inspect_object' } } },
+      {
+        type: 'speech',
+        text: 'Done: inspect object.',
+        message: { key: 'task_done', params: { task: 'inspect_object' } },
+      },
       '“Fertig: Uhr 0815 prüfen.”',
     ],
     [
@@ -111,7 +120,6 @@ describe('the run timeline in German', () => {
       'cannot_do',
       { type: 'speech', text: '…', message: { key: 'cannot_do', params: { problem: refused } } },
       '“Das kann ich nicht: Kein Roboter kann einen Teil dieser Aufgabe.”',
-      'no robot can grab Watch 0815',
     ],
     [
       'robot_failed',
@@ -123,7 +131,6 @@ describe('the run timeline in German', () => {
       'decision_needed',
       { type: 'speech', text: '…', message: { key: 'decision_needed', params: { problem: grabFailed } } },
       '“Problem: DJI Mavic 2 konnte Uhr 0815 am Ort Lager nicht greifen: Navigationsfehler. Die Aufgabe wartet auf eine Entscheidung.”',
-      'obstacle on the path',
     ],
     [
       'robot_lost',
@@ -164,7 +171,7 @@ describe('the run timeline in German', () => {
           params: { robot: 'Mavic2', skill: 'grab', location: 'Storage', outcome: 'navigation_error' },
         },
       },
-      'Aufgabe fehlgeschlagen — DJI Mavic 2: Greifen am Ort Lager: Navigationsfehler',
+      'Aufgabe fehlgeschlagen — abgebrochen: DJI Mavic 2 konnte am Ort Lager nicht greifen (Navigationsfehler)',
     ],
     [
       'aborted',
@@ -286,7 +293,13 @@ describe('the run timeline in German', () => {
     ).toBe('Kuka: Prüfung fehlgeschlagen (gripper_slipped)');
     const moved = line({
       type: 'kb_change',
-      change: { type: 'property_set', instance: 'Watch 0815', property: 'location', before: 'Storage', after: 'Mavic2' },
+      change: {
+        type: 'property_set',
+        instance: 'Watch 0815',
+        property: 'location',
+        before: 'Storage',
+        after: 'Mavic2',
+      },
     });
     expect(moved.text).toBe('Uhr 0815: Ort Lager → DJI Mavic 2');
     const created = line({ type: 'task_created', call: { task: 'inspect_object', args } });
@@ -305,9 +318,13 @@ describe('the run timeline in German', () => {
       reason: 'Mavic2 could not grab Watch 0815 at Storage: error',
       options: ['retry'],
     });
-    expect(blocked.text).toBe('Braucht eine Entscheidung bei Prüfung: Mavic2 could not grab Watch 0815 at Storage: error');
+    expect(blocked.text).toBe(
+      'Braucht eine Entscheidung bei Prüfung: Mavic2 could not grab Watch 0815 at Storage: error',
+    );
     expect(blocked.detail).toBeUndefined();
     // A message of a newer server this page does not know yet: the English text, not a blank.
-    expect(line({ type: 'speech', text: 'Charging.', message: { key: 'charging', params: {} } }).text).toBe('“Charging.”');
+    expect(line({ type: 'speech', text: 'Charging.', message: { key: 'charging', params: {} } }).text).toBe(
+      '“Charging.”',
+    );
   });
 });

@@ -138,11 +138,11 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
       };
     }
     case 'speech': {
+      // What was said, as it was said: the robot's own words are on the lines about its action.
       const words = said(e['message'], textIn(e['text'], lang));
       return {
         icon: 'voice',
         text: `“${words.text}”`,
-        ...detailOf(words),
         ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}),
       };
     }

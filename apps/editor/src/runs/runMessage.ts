@@ -55,9 +55,7 @@ export function sayRunMessage(m: unknown, t: Translate, names: MessageNames, lan
   const action = (key: 'run.msg.robot_failed' | 'run.msg.robot_lost', more: Record<string, string>) => {
     const object = str('object');
     const params = { robot: names.name(str('robot')), skill: verb(), location: names.name(str('location')), ...more };
-    return object
-      ? t(key, { ...params, object: names.name(object) })
-      : t(`${key}.noObject` as MessageKey, params);
+    return object ? t(key, { ...params, object: names.name(object) }) : t(`${key}.noObject` as MessageKey, params);
   };
   const nested = (key: 'run.msg.cannot_do' | 'run.msg.decision_needed'): Said | null => {
     const inner = sayRunMessage(p['problem'], t, names, lang);
@@ -94,7 +92,7 @@ export function sayRunMessage(m: unknown, t: Translate, names: MessageNames, lan
       return {
         text: t('run.msg.action_aborted', {
           robot: names.name(str('robot')),
-          skill: names.skill(str('skill')),
+          skill: verb(),
           location: names.name(str('location')),
           outcome: outcomeText(str('outcome'), t),
         }),

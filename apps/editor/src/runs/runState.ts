@@ -148,7 +148,10 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
         const outcome = typeof e['outcome'] === 'string' && e['outcome'] !== 'success' ? e['outcome'] : undefined;
         // The outcome as the executor's node details say it, so the canvas shows it in words.
         const about = outcome
-          ? { key: 'step_outcome', params: { outcome, ...(typeof e['detail'] === 'string' ? { detail: e['detail'] } : {}) } }
+          ? {
+              key: 'step_outcome',
+              params: { outcome, ...(typeof e['detail'] === 'string' ? { detail: e['detail'] } : {}) },
+            }
           : undefined;
         if (s) set(key, s, seq, detail, about);
         break;

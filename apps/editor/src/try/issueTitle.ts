@@ -10,5 +10,7 @@ const ISSUE_TITLES: Readonly<Record<string, MessageKey>> = {
 
 /** Why the planner found no plan, as a title by its issue code (the Try panel's, and a run's that was refused). */
 export function issueTitle(code: string | undefined): MessageKey {
-  return (code !== undefined && Object.hasOwn(ISSUE_TITLES, code) ? ISSUE_TITLES[code] : undefined) ?? 'try.notFeasible';
+  return (
+    (code !== undefined && Object.hasOwn(ISSUE_TITLES, code) ? ISSUE_TITLES[code] : undefined) ?? 'try.notFeasible'
+  );
 }

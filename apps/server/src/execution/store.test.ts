@@ -145,7 +145,10 @@ describe('ExecutionStore group commit', () => {
     );
     store.close();
     const again = new ExecutionStore(path);
-    expect(again.loadRuns()[0]).toMatchObject({ reason: 'Mavic2 could not grab Precise Clock A3 at Storage: timeout', why });
+    expect(again.loadRuns()[0]).toMatchObject({
+      reason: 'Mavic2 could not grab Precise Clock A3 at Storage: timeout',
+      why,
+    });
     const [state, speech] = again.eventsOf(blocked.id);
     expect(state).toMatchObject({ type: 'task_state', why });
     expect(speech).toMatchObject({
