@@ -58,11 +58,10 @@ try {
       ]
     : [{ width: 1440, height: 900 }];
   // The failed-run shots need the drone's grab to fail once each (the faults are used up in order).
+  // They are taken at the first size only: after the first pass's runs the objects lie elsewhere
+  // and the plan for the second may not give the grab to the drone at all.
   const failedShots = ['run-failed', 'de-run-failed'].filter((n) => !values.only || values.only.split(',').includes(n));
-  const faults = Array.from({ length: failedShots.length * sizes.length }, () => [
-    '--fault',
-    'Mavic2:fail:grab',
-  ]).flat();
+  const faults = Array.from({ length: failedShots.length }, () => ['--fault', 'Mavic2:fail:grab']).flat();
   const fleetUp = () => startSimRobots(server, 7, ['--speed', '4', ...faults]);
   for (const viewport of sizes) {
     const { context, page, errors } = await openContext(browser, viewport);
@@ -296,6 +295,7 @@ try {
     for (const [name, show] of shots) {
       known.add(name);
       if (values.only && !values.only.split(',').includes(name)) continue;
+      if (failedShots.includes(name) && viewport !== sizes[0]) continue;
       await show();
       if (values.out) {
         mkdirSync(values.out, { recursive: true });
