@@ -17,10 +17,10 @@ const CHECK_FLOORS: Record<string, [{ intent?: number; arguments?: number; outOf
 };
 /**
  * Intent after rejection over all checks of a scenario, per language (measured: mrk40 en 0.950, de
- * 0.933; workshop en 0.900, de 1.00, since an object that fits none of a task's object parameters
- * rules the task out).
+ * 0.933; workshop en 0.950, de 1.00, since an object that fits none of a task's object parameters
+ * rules the task out and "right away" names no side).
  */
-const POOLED_FLOORS: Record<string, number> = { mrk40: 0.93, workshop: 0.9 };
+const POOLED_FLOORS: Record<string, number> = { mrk40: 0.93, workshop: 0.95 };
 const results = new Map<string, RequestEvaluation>();
 /** The overfitting checks (unseen*.yaml) by scenario and file name. */
 const checkResults = new Map<string, RequestEvaluation>();
@@ -98,8 +98,7 @@ describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))(
     // made for. Intent after rejection counts the dialogue's own reading (requestIntent: what the
     // utterance names conditions the intents; a two-way question is right when the expected task is
     // one of the two). Every check before nlu12d holds 0.85 per set and language (issue 12's 0.97
-    // is not reached on each; workshop unseen1 en is 0.85: "right away" is read as the direction
-    // "right", which rules bringing out), out-of-scope rejection 0.90 and arguments 0.95. The checks nlu12d
+    // is not reached on each), out-of-scope rejection 0.90 and arguments 0.95. The checks nlu12d
     // wrote (mrk40 unseen6, workshop unseen3: stories, passives, jargon, regional words, English of
     // a German speaker) hold less, as measured before and after its changes: their floors are what
     // holds, not issue 12's goals.
