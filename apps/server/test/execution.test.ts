@@ -106,6 +106,11 @@ function suite(
       const announced = new Set(events.filter((e) => e.type === 'robot_presence').map((e) => e['robot']));
       expect(ROBOTS.filter((r) => !announced.has(r))).toEqual([]);
       expect(said(id)).toContain('Done: ship object.');
+      // A model text also in the planner's other language, from the scenario's words, with display names.
+      expect(events.find((e) => e.type === 'speech' && e.task === id && e['nodeId'] === 'shipped')).toMatchObject({
+        text: 'The Watch 0815 is at the shipping station.',
+        texts: { en: 'The Watch 0815 is at the shipping station.', de: 'Uhr 0815 ist an der Versandstation.' },
+      });
       // Beside the English text, the sentence as data: the task's id, for the editor to name it in the planner's words.
       const spoken = messages(id);
       expect(spoken[0]).toEqual({ key: 'task_starting', params: { task: 'ship_object' } });

@@ -339,6 +339,7 @@ export {
   requestArguments,
   requestIntent,
   EMPTY_MEMORY,
+  modelSpeech,
 } from './dialogue/index.ts';
 export type { Token, AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './text/index.ts';
 export type { ReferenceSpan } from './text/index.ts';

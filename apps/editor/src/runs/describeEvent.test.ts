@@ -322,6 +322,15 @@ describe('the run timeline in German', () => {
       'Braucht eine Entscheidung bei Prüfung: Mavic2 could not grab Watch 0815 at Storage: error',
     );
     expect(blocked.detail).toBeUndefined();
+    // A model text the server gives in the planner's language too is shown in it.
+    expect(
+      line({
+        type: 'speech',
+        node: 'shipped',
+        text: 'The Watch 0815 is at the shipping station.',
+        texts: { en: 'The Watch 0815 is at the shipping station.', de: 'Uhr 0815 ist an der Versandstation.' },
+      }).text,
+    ).toBe('“Uhr 0815 ist an der Versandstation.”');
     // A message of a newer server this page does not know yet: the English text, not a blank.
     expect(line({ type: 'speech', text: 'Charging.', message: { key: 'charging', params: {} } }).text).toBe(
       '“Charging.”',

@@ -139,7 +139,7 @@ export function describeEvent(e: RunEvent, t: Translate, names: EventNames, lang
     }
     case 'speech': {
       // What was said, as it was said: the robot's own words are on the lines about its action.
-      const words = said(e['message'], textIn(e['text'], lang));
+      const words = said(e['message'], textIn(e['texts'] ?? e['text'], lang));
       return {
         icon: 'voice',
         text: `“${words.text}”`,

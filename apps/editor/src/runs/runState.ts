@@ -186,7 +186,8 @@ export function snapshot(events: readonly RunEvent[], lang = 'en'): RunSnapshot 
         speech.push({
           seq,
           ...(typeof e['node'] === 'string' ? { node: e['node'] as string } : {}),
-          text: textIn(e['text'], lang),
+          // A model text in the planner's language where the server gives it (`texts`), else as said.
+          text: textIn(e['texts'] ?? e['text'], lang),
           ...(messageOf(e['message']) ? { message: messageOf(e['message'])! } : {}),
         });
         break;

@@ -2,6 +2,7 @@ import { randomUUID } from 'node:crypto';
 import {
   initializeTask,
   modelOracle,
+  modelSpeech,
   planTask,
   robotActionSpec,
   simulateVariants,
@@ -691,6 +692,7 @@ export class Executor {
           type: 'speech',
           task: run.id,
           text: node.speech.text,
+          texts: this.#modelTexts(node.taskId, node.nodeId, node.speech.text),
           node: node.key,
           taskId: node.taskId,
           nodeId: node.nodeId,
@@ -965,6 +967,20 @@ export class Executor {
   }
 
   /** The executor's own sentence: its message, and its English text. */
+  /**
+   * A node's text as the planner reads it in each language: the model writes it in English; the
+   * vocabulary's text for the node, with the values read back out of the rendered one, gives the
+   * others (the same as the voice says, core's modelSpeech). A language without words is left out.
+   */
+  #modelTexts(task: string, node: string, text: string): Readonly<Record<string, string>> {
+    const out: Record<string, string> = { en: text };
+    for (const lang of ['de'] as const) {
+      const said = modelSpeech(this.#o.library, this.#o.kb, { task, node, text }, lang);
+      if (said !== null) out[lang] = said;
+    }
+    return out;
+  }
+
   #speak(run: TaskRun, message: RunMessage): void {
     this.#emit(run, { type: 'speech', task: run.id, text: runMessageText(message), message });
   }

@@ -115,6 +115,8 @@ export type ExecutionEvent =
       readonly type: 'speech';
       readonly task: string;
       readonly text: string;
+      /** A model text (a node's) in each language the scenario has words for, `en` as `text`. */
+      readonly texts?: Readonly<Record<string, string>>;
       readonly message?: RunMessage;
       readonly node?: string;
       readonly taskId?: string;

@@ -39,6 +39,7 @@ export {
   DEFAULT_DIALOGUE_CONFIG,
 } from './manager.ts';
 export { EMPTY_MEMORY } from './grounding.ts';
+export { modelSpeech } from './modelText.ts';
 export type { DialogueMessageKey, GridDirection } from './messages.ts';
 export { DIALOGUE_MESSAGES, DIALOGUE_LEXICON } from './messages.ts';
 export { gridFromCells } from './grounding.ts';
