@@ -117,6 +117,24 @@ function suite(
       expect(spoken.at(-1)).toEqual({ key: 'task_done', params: { task: 'ship_object' } });
     }, 60_000);
 
+    it('tells only KB changes that change something: no "location Storage → Storage" for a drive to where the robot is', async () => {
+      const { id } = (await // An object no other test of this file moves: it starts in the storage.
+      (
+        await post(`${server.url}/api/tasks`, { task: 'bring_object', args: { object: 'Precise Clock B5' } })
+      ).json()) as { id: string };
+      await reached(id, 'done');
+      const changes = events
+        .filter((e) => e.type === 'kb_change' && e.task === id)
+        .map((e) => e['change'] as { instance: string; property?: string; before?: unknown; after?: unknown });
+      expect(
+        changes.filter((c) => c.property !== undefined && JSON.stringify(c.before) === JSON.stringify(c.after)),
+      ).toEqual([]);
+      // What did change is told, with the value it had before.
+      expect(changes).toContainEqual(
+        expect.objectContaining({ instance: 'Precise Clock B5', property: 'location', after: 'Workplace' }),
+      );
+    }, 60_000);
+
     it('a failed inspection reaches the worker as speech and waits for a decision', async () => {
       // Both inspecting robots will fail their inspection.
       fleet.injectFault('Kuka', { kind: 'fail', skill: 'inspect' });

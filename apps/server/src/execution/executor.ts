@@ -6,6 +6,9 @@ import {
   planTask,
   robotActionSpec,
   simulateVariants,
+  valueEquals,
+  type InstanceId,
+  type KbChange,
   type KnowledgeBase,
   type NodeVisit,
   type PlanIssue,
@@ -838,11 +841,9 @@ export class Executor {
       const w = writes[i]!;
       // Writes stay in model order: one waiting for an action blocks the ones after it.
       if (!w.after.every((k) => finished.has(k) || !onPath.has(k))) break;
-      this.#o.kb.applyChange(w.change);
-      this.#o.store?.appendKbChange(w.change);
+      this.#recordChange(run, w.change);
       applied.add(i);
       changed = true;
-      this.#emit(run, { type: 'kb_change', task: run.id, change: w.change });
     }
     if (changed) run.appliedWrites = [...applied];
   }
@@ -902,9 +903,13 @@ export class Executor {
     // The robot did it at the step's location, so that is where it is now (a mobile robot drives
     // to the node of a one-node order on its own), and what it carries is there with it.
     if (this.#o.kb.getProperty(step.robot, 'location') !== step.location) {
-      const moved = this.#o.kb.setProperty(step.robot, 'location', step.location);
-      this.#o.store?.appendKbChange(moved);
-      this.#emit(run, { type: 'kb_change', task: run.id, change: moved });
+      this.#recordChange(run, {
+        type: 'property_set',
+        instance: step.robot as InstanceId,
+        property: 'location',
+        before: undefined,
+        after: step.location,
+      });
     }
     const effect = spec.effect({ kb: this.#o.kb, robot: step.robot, location: step.location, inputs: step.inputs });
     if (!effect.ok) {
@@ -916,11 +921,24 @@ export class Executor {
       this.#emit(run, { type: 'kb_conflict', task: run.id, step: step.key, reason: runMessageText(why), why });
       return;
     }
-    for (const change of effect.changes) {
-      this.#o.kb.applyChange(change);
-      this.#o.store?.appendKbChange(change);
-      this.#emit(run, { type: 'kb_change', task: run.id, change });
-    }
+    for (const change of effect.changes) this.#recordChange(run, change);
+  }
+
+  /**
+   * Applies a KB change, stores it and tells it. One that sets a property to the value it has (a
+   * drive to where the robot already is) changes nothing and is not told: the timeline would say
+   * "location Storage → Storage".
+   */
+  #recordChange(run: TaskRun, planned: KbChange): void {
+    // `before` as the live KB has it now (the plan's may be older): what is stored and undone.
+    const change: KbChange =
+      planned.type === 'property_set'
+        ? { ...planned, before: this.#o.kb.getInstance(planned.instance)?.properties[planned.property] }
+        : planned;
+    if (change.type === 'property_set' && valueEquals(change.before, change.after)) return;
+    this.#o.kb.applyChange(change);
+    this.#o.store?.appendKbChange(change);
+    this.#emit(run, { type: 'kb_change', task: run.id, change });
   }
 
   /** Blocks the run on one of its steps (a robot action or a worker step) until a person decides. */
