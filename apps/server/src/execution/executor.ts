@@ -70,6 +70,8 @@ const MEMORY_EVENTS = 10_000;
 export class Executor {
   #o: ExecutorOptions;
   readonly #runs = new Map<string, TaskRun>();
+  /** Per run waiting for its robot to come back (a retry): aborted when the run is cancelled. */
+  readonly #waits = new Map<string, AbortController>();
   readonly #decisions = new Map<
     string,
     { readonly options: readonly Resolution[]; readonly decide: (r: Resolution) => void }
@@ -231,6 +233,7 @@ export class Executor {
     const pending = this.#decisions.get(id);
     this.#decisions.delete(id);
     pending?.decide('abort');
+    this.#waits.get(id)?.abort();
     return true;
   }
 
@@ -429,7 +432,13 @@ export class Executor {
     if (!this.#o.gateway.onlineRobots().includes(step.robot)) {
       this.#setState(run, 'running', { key: 'waiting_for_robot', params: { robot: step.robot } });
       this.#speak(run, { key: 'robot_awaited', params: { robot: step.robot } });
-      if (!(await this.#o.gateway.whenOnline(step.robot, () => cancelled(run)))) return false;
+      if (cancelled(run)) return false;
+      const waiting = new AbortController();
+      this.#waits.set(run.id, waiting);
+      const back = await this.#o.gateway.whenOnline(step.robot, waiting.signal).finally(() => {
+        if (this.#waits.get(run.id) === waiting) this.#waits.delete(run.id);
+      });
+      if (!back) return false;
     }
     step.status = 'waiting';
     return true;

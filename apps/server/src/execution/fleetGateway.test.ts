@@ -67,6 +67,16 @@ describe('planning with feasibility asked over MQTT', () => {
     });
   });
 
+  it('waits for a robot to come online until told to stop', async () => {
+    // Online already: at once. Never online: until the signal aborts (an event, not a poll).
+    expect(await gateway.whenOnline('Mavic2', new AbortController().signal)).toBe(true);
+    const stop = new AbortController();
+    const waiting = gateway.whenOnline('Mavic3', stop.signal);
+    stop.abort();
+    expect(await waiting).toBe(false);
+    expect(await gateway.whenOnline('Mavic3', stop.signal)).toBe(false);
+  });
+
   it('drops invalid messages and keeps working', async () => {
     const mavic = () => gateway.robots().find((r) => r.robot.serialNumber === 'Mavic2')!;
     const rejectedBefore = mavic().rejected;

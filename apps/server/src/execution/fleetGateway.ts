@@ -179,22 +179,22 @@ export class FleetGateway {
     });
   }
 
-  /** Resolves true once `serial` is online, or false when `stop()` says to give up first. */
-  whenOnline(serial: string, stop: () => boolean): Promise<boolean> {
+  /** Resolves true once `serial` is online, or false when `signal` aborts first (told by events: no polling). */
+  whenOnline(serial: string, signal?: AbortSignal): Promise<boolean> {
     return new Promise((resolve) => {
-      const check = (robot?: string) => {
-        if (robot !== undefined && robot !== serial) return;
-        if (stop()) return finish(false);
-        if (this.#robots.get(serial)?.online) finish(true);
+      if (signal?.aborted) return resolve(false);
+      const check = (robot: string) => {
+        if (robot === serial && this.#robots.get(serial)?.online) finish(true);
       };
-      const timer = setInterval(() => check(), 250);
+      const abort = () => finish(false);
       const off = this.onRobotChange(check);
+      signal?.addEventListener('abort', abort, { once: true });
       const finish = (v: boolean) => {
-        clearInterval(timer);
         off();
+        signal?.removeEventListener('abort', abort);
         resolve(v);
       };
-      check();
+      check(serial);
     });
   }
 

@@ -123,7 +123,7 @@ async function setUp(url: string, clock: ManualClock) {
   cleanups.push(() => gateway.close());
   const robot = await HandRobot.connect(url);
   cleanups.push(() => robot.client.endAsync(true));
-  if (!(await gateway.whenOnline(ROBOT.serialNumber, () => false))) throw new Error('robot not online');
+  if (!(await gateway.whenOnline(ROBOT.serialNumber))) throw new Error('robot not online');
   return { gateway, robot };
 }
 
