@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { PlanWire, RunEvent } from '../api/studio.ts';
-import { mergeEvents, nodeStates, planProgress, snapshot } from './runState.ts';
+import { historyFrom, mergeEvents, nodeStates, planProgress, snapshot } from './runState.ts';
 
 const ids = ['start', 'to_station', 'hand_to_inspector', 'inspect', 'done'];
 const plan = {
@@ -153,5 +153,28 @@ describe('a run folded into what the canvas shows', () => {
     // One step done (planned end 2 s), the next sent 4 s ago: 2 + 4 s into its 22 s bar.
     expect(planProgress(all.slice(0, grabSent + 2), plan, at(grabSent + 2))).toBe(6);
     expect(planProgress(all.slice(0, grabSent + 1), plan, at(grabSent) + 60_000)).toBe(24);
+  });
+});
+
+describe('reading a run’s stored history', () => {
+  const ev = (seq: number) => ({ type: 'speech', task: 'r1', text: `#${seq}`, seq });
+  it('pages from its own cursor, which live events that came first do not move', async () => {
+    const stored = [1, 2, 3, 4, 5].map(ev);
+    const asked: number[] = [];
+    const page = async (after: number) => {
+      asked.push(after);
+      return { events: stored.filter((e) => e.seq > after).slice(0, 2) };
+    };
+    let known: RunEvent[] = [ev(5)]; // the live stream brought the latest one before the history was read
+    const cursor = await historyFrom(page, 0, (more) => {
+      known = mergeEvents(known, more);
+    });
+    expect(known.map((e) => e.seq)).toEqual([1, 2, 3, 4, 5]);
+    expect(asked).toEqual([0, 2, 4, 5]);
+    expect(cursor).toBe(5);
+    // Asked again later (after a reconnect): from where the history ended.
+    asked.length = 0;
+    expect(await historyFrom(page, cursor, () => {})).toBe(5);
+    expect(asked).toEqual([5]);
   });
 });

@@ -311,3 +311,27 @@ export function mergeEvents(known: readonly RunEvent[], more: readonly RunEvent[
   }
   return [...[...bySeq.values()].sort((a, b) => a.seq! - b.seq!), ...unnumbered];
 }
+
+/**
+ * A run's stored history from `after` on, page by page (`GET /api/tasks/:id/events?after=SEQ`), and
+ * the cursor to go on from next time. The cursor moves with the history only: a live event that
+ * arrived first must not move it, or the history before that event would never be asked for (a run
+ * opened while it starts showed its timeline from its first failure on).
+ */
+export async function historyFrom(
+  page: (after: number) => Promise<{ readonly events: readonly RunEvent[] }>,
+  after: number,
+  onPage: (events: readonly RunEvent[]) => void,
+  maxPages = 100,
+): Promise<number> {
+  let cursor = after;
+  for (let n = 0; n < maxPages; n++) {
+    const r = await page(cursor);
+    onPage(r.events);
+    const next = r.events.reduce((m, e) => (typeof e.seq === 'number' && e.seq > m ? e.seq : m), cursor);
+    // A page that brought nothing new is the end (the route answers everything after `cursor`).
+    if (!r.events.length || next <= cursor) break;
+    cursor = next;
+  }
+  return cursor;
+}

@@ -2,7 +2,7 @@ import { useCallback, useEffect, useRef, useState } from 'react';
 import { ApiError } from '../api/client.ts';
 import { useConnection, useServerEvents, type ServerEvent } from '../api/events.ts';
 import { studio, type RunDetail, type RunEvent } from '../api/studio.ts';
-import { mergeEvents } from './runState.ts';
+import { historyFrom, mergeEvents } from './runState.ts';
 
 export interface RunEvents {
   readonly status: 'loading' | 'ready' | 'missing' | 'failed';
@@ -20,8 +20,9 @@ export interface RunEvents {
 /**
  * One run's events: its stored history (`GET /api/tasks/:id/events?after=SEQ`), then the live
  * stream. The socket is listened to before the history is asked for and both are merged by `seq`,
- * so nothing between the two is lost; after a reconnect the history is asked again from the last
- * `seq` seen. A reload therefore shows every event of the run.
+ * so nothing between the two is lost; after a reconnect the history is asked again from where its
+ * last page ended (live events that came first do not count: see historyFrom). A reload therefore
+ * shows every event of the run.
  */
 export function useRunEvents(id: string): RunEvents {
   const [status, setStatus] = useState<RunEvents['status']>('loading');
@@ -29,11 +30,11 @@ export function useRunEvents(id: string): RunEvents {
   const [run, setRun] = useState<RunDetail | null>(null);
   const [events, setEvents] = useState<readonly RunEvent[]>([]);
   const [noHistory, setNoHistory] = useState(false);
-  const last = useRef(0);
+  /** How far the stored history has been read (live events do not move it: see historyFrom). */
+  const history = useRef(0);
 
   const add = useCallback((more: readonly RunEvent[]) => {
     if (!more.length) return;
-    last.current = more.reduce((m, e) => (typeof e.seq === 'number' && e.seq > m ? e.seq : m), last.current);
     setEvents((known) => mergeEvents(known, more));
   }, []);
 
@@ -65,13 +66,7 @@ export function useRunEvents(id: string): RunEvents {
       return;
     }
     try {
-      for (let page = 0; page < 100; page++) {
-        const before = last.current;
-        const r = await studio.runEvents(id, before);
-        add(r.events);
-        // A page that brought nothing new is the end (the route answers everything after `before`).
-        if (!r.events.length || last.current <= before) break;
-      }
+      history.current = await historyFrom((after) => studio.runEvents(id, after), history.current, add);
       setNoHistory(false);
     } catch (e) {
       if (e instanceof ApiError && e.status === 404 && e.code === 'not_found') setNoHistory(true);
@@ -90,7 +85,7 @@ export function useRunEvents(id: string): RunEvents {
     setStatus('loading');
     setEvents([]);
     setRun(null);
-    last.current = 0;
+    history.current = 0;
     void refresh();
     return useConnection.subscribe((s, before) => {
       if (s.opens !== before.opens) void refresh();
