@@ -2,7 +2,10 @@
 // (`skillflow serve`, then `skillflow sim-robots --data <serve's data folder>`), and reading runs
 // and their events through the HTTP API.
 import { spawn, type ChildProcess } from 'node:child_process';
+import { afterAll, beforeAll } from 'vitest';
 import WebSocket from 'ws';
+import { startSimFleet } from '../src/fleet/simFleet.ts';
+import { startServer, type RunningServer } from '../src/server.ts';
 import { CLI, REPO, type startServe } from './helpers.ts';
 import { until, within, type UntilOptions } from './support/until.ts';
 
@@ -169,6 +172,37 @@ export async function listen(url: string): Promise<{
     next: (match, what = 'a matching event on /api/events') => {
       const seen = events.find(match);
       return seen ? Promise.resolve(seen) : within(what, new Promise((done) => waiters.push({ match, done })));
+    },
+  };
+}
+
+/**
+ * A server in this process on `models` (embedded broker) with the scenario's simulated fleet, every
+ * robot ready before the file's first test and both stopped after its last.
+ */
+export function inProcessServerWithFleet(models: string, speed: number): { readonly url: string } {
+  let server: RunningServer | undefined;
+  let fleet: Awaited<ReturnType<typeof startSimFleet>> | undefined;
+  beforeAll(async () => {
+    const r = await startServer({ modelsDir: models, host: '127.0.0.1', port: 0, mqtt: { port: 0 } });
+    if (!r.ok) throw new Error(JSON.stringify(r.issues));
+    server = r.value;
+    fleet = await startSimFleet({
+      scenarioDir: models,
+      brokerUrl: server.brokerUrl,
+      credentials: server.mqttCredentials!,
+      speed,
+    });
+    await untilReady(server.url, fleet.robots.size);
+  }, 30_000);
+  afterAll(async () => {
+    await fleet?.stop();
+    await server?.close();
+  });
+  return {
+    get url() {
+      if (!server) throw new Error('the server is not started yet (use it inside a test)');
+      return server.url;
     },
   };
 }

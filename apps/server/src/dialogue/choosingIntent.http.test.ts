@@ -1,12 +1,10 @@
 // The two-way question through the HTTP dialogue API (issue 12): the embedded engine trained on the
-// workshop ranks "mach mal Kugel 3" about as much a bringing as a shipping request; the dialogue asks
-// between the two in German with display names, and "das erste" starts the first task on the
-// simulated fleet.
+// workshop ranks "Kugel 3 wird gebraucht" about as much a bringing as a painting request (its other
+// guess, shipping, cannot take a ball); the dialogue asks between the two in German with display
+// names, and "das erste" starts the first task on the simulated fleet.
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { startServer, type RunningServer } from '../server.ts';
-import { startSimFleet } from '../fleet/simFleet.ts';
-import { untilReady } from '../../test/runHelpers.ts';
+import { describe, expect, it } from 'vitest';
+import { inProcessServerWithFleet } from '../../test/runHelpers.ts';
 
 const MODELS = join(new URL('../../../../models/workshop', import.meta.url).pathname);
 
@@ -16,26 +14,7 @@ interface Reply {
   started: { run: string | null; task: string; args: Record<string, string> }[];
 }
 
-let server: RunningServer;
-let fleet: Awaited<ReturnType<typeof startSimFleet>>;
-
-beforeAll(async () => {
-  const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 } });
-  if (!r.ok) throw new Error(JSON.stringify(r.issues));
-  server = r.value;
-  fleet = await startSimFleet({
-    scenarioDir: MODELS,
-    brokerUrl: server.brokerUrl,
-    credentials: server.mqttCredentials!,
-    speed: 400,
-  });
-  await untilReady(server.url, fleet.robots.size);
-}, 30_000);
-
-afterAll(async () => {
-  await fleet?.stop();
-  await server?.close();
-});
+const server = inProcessServerWithFleet(MODELS, 400);
 
 const say = async (session: string, text: string): Promise<Reply> =>
   (await (

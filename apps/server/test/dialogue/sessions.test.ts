@@ -3,12 +3,10 @@
 // runs it started — in its own language, with display names, never the executor's English strings —
 // and answers the follow-ups "is it there yet?", "stop" (confirmed first) and "thanks".
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
-import { startServer, type RunningServer } from '../../src/server.ts';
-import { startSimFleet } from '../../src/fleet/simFleet.ts';
 import { REPO } from '../helpers.ts';
-import { untilReady } from '../runHelpers.ts';
+import { inProcessServerWithFleet } from '../runHelpers.ts';
 import { until } from '../support/until.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
@@ -25,27 +23,8 @@ interface Turn {
   readonly started: { run: string | null; task: string; args: Record<string, string> }[];
 }
 
-let server: RunningServer;
-let fleet: Awaited<ReturnType<typeof startSimFleet>>;
-
-beforeAll(async () => {
-  const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 } });
-  if (!r.ok) throw new Error(JSON.stringify(r.issues));
-  server = r.value;
-  // Slow enough that a robot is still on its way when the worker asks how far it is.
-  fleet = await startSimFleet({
-    scenarioDir: MODELS,
-    brokerUrl: server.brokerUrl,
-    credentials: server.mqttCredentials!,
-    speed: 4,
-  });
-  await untilReady(server.url, fleet.robots.size);
-}, 30_000);
-
-afterAll(async () => {
-  await fleet?.stop();
-  await server?.close();
-});
+// Slow enough that a robot is still on its way when the worker asks how far it is.
+const server = inProcessServerWithFleet(MODELS, 4);
 
 /** A voice tab: its WebSocket hears what the session says between turns. */
 async function voiceTab(session: string, lang: string) {

@@ -3,11 +3,9 @@
 // its grounding of "the appropriate screws" and "my current workpiece") and the planner to the
 // simulated fleet over MQTT; each task runs to its end before the next sentence is said.
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { startServer, type RunningServer } from '../../src/server.ts';
-import { startSimFleet } from '../../src/fleet/simFleet.ts';
+import { describe, expect, it } from 'vitest';
 import { REPO } from '../helpers.ts';
-import { untilReady, untilRun } from '../runHelpers.ts';
+import { inProcessServerWithFleet, untilRun } from '../runHelpers.ts';
 
 const MODELS = join(REPO, 'models/mrk40');
 
@@ -23,26 +21,7 @@ interface RunView {
   reason: string | null;
 }
 
-let server: RunningServer;
-let fleet: Awaited<ReturnType<typeof startSimFleet>>;
-
-beforeAll(async () => {
-  const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 } });
-  if (!r.ok) throw new Error(JSON.stringify(r.issues));
-  server = r.value;
-  fleet = await startSimFleet({
-    scenarioDir: MODELS,
-    brokerUrl: server.brokerUrl,
-    credentials: server.mqttCredentials!,
-    speed: 400,
-  });
-  await untilReady(server.url, fleet.robots.size);
-}, 30_000);
-
-afterAll(async () => {
-  await fleet?.stop();
-  await server?.close();
-});
+const server = inProcessServerWithFleet(MODELS, 400);
 
 const say = async (text: string): Promise<Reply> =>
   (await (
