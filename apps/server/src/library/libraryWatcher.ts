@@ -7,8 +7,8 @@ import { join } from 'node:path';
  * reports each YAML file that changed, was added or removed, once
  * things have settled: editors save in bursts (truncate + write, several `change` events) or
  * replace the file by renaming a new one over it (the name is briefly gone), so a name is reported
- * `settleMs` after its last event, and a name that is missing then is looked at once more before it
- * counts as removed. What changed is for `onChange` to find out (it reads the file).
+ * `settleMs` after its last event, and a name that is missing or empty then is looked at once more
+ * before it counts as removed or emptied. What changed is for `onChange` to find out (it reads the file).
  */
 export function watchModelFolder(
   dir: string,
@@ -28,7 +28,9 @@ export function watchModelFolder(
         timers.delete(name);
         if (closed) return;
         stat(join(dir, name)).then(
-          () => onChange(name),
+          // An empty file is most likely one being written (truncated, its text not yet there, on a
+          // busy machine longer than `settleMs`): looked at once more before it counts.
+          (s) => (s.size === 0 && !secondLook ? settle(name, true) : onChange(name)),
           () => (secondLook ? onChange(name) : settle(name, true)),
         );
       }, settleMs),
