@@ -3,12 +3,10 @@
 // fleet over MQTT; the finished workpieces are read back from the server's live KB. The plans and the
 // sentences are in test/dialogue/study.ts. Below, the Snake logic of the task model on its own.
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { initializeTask, simulateAll, type KnowledgeBase } from '@skillflow/core';
 import { trainingSentencesMatching } from '@skillflow/nlu-export';
 import { loadScenarioDir } from '../src/scenario.ts';
-import { startServer, type RunningServer } from '../src/server.ts';
-import { startSimFleet } from '../src/fleet/simFleet.ts';
 import { REPO } from './helpers.ts';
 import {
   firstTryRate,
@@ -19,7 +17,7 @@ import {
   type Lang,
   type StudyOutcome,
 } from './dialogue/study.ts';
-import { untilReady } from './runHelpers.ts';
+import { inProcessServerWithFleet } from './runHelpers.ts';
 
 const MODELS = join(REPO, 'models/workshop');
 
@@ -36,30 +34,14 @@ describe('the study sentences are held out', () => {
 
 for (const lang of ['en', 'de'] as const satisfies readonly Lang[]) {
   describe(`the voice study in ${lang === 'en' ? 'English' : 'German'}: three workpieces by voice`, () => {
-    let server: RunningServer;
-    let fleet: Awaited<ReturnType<typeof startSimFleet>>;
+    // A fresh server per language: a full warehouse and a blank workpiece on the workbench.
+    const server = inProcessServerWithFleet(MODELS, 400);
     let outcome: StudyOutcome;
 
     beforeAll(async () => {
-      // A fresh server per language: a full warehouse and a blank workpiece on the workbench.
-      const r = await startServer({ modelsDir: MODELS, host: '127.0.0.1', port: 0, mqtt: { port: 0 } });
-      if (!r.ok) throw new Error(JSON.stringify(r.issues));
-      server = r.value;
-      fleet = await startSimFleet({
-        scenarioDir: MODELS,
-        brokerUrl: server.brokerUrl,
-        credentials: server.mqttCredentials!,
-        speed: 400,
-      });
-      await untilReady(server.url, fleet.robots.size);
       // The study is played once, here: every test below reads its outcome, whichever runs first.
       outcome = await playStudy(server.url, lang, `study-${lang}`);
     }, 240_000);
-
-    afterAll(async () => {
-      await fleet?.stop();
-      await server?.close();
-    });
 
     it('builds and ships the three plans; each finished workpiece matches its plan in the KB', () => {
       expect(outcome.workpieces.map((w) => w.id)).toEqual(['Workpiece 1', 'Workpiece 2', 'Workpiece 3']);

@@ -1022,6 +1022,26 @@ function onAnswer(
     ...p.answers,
     { turn, text, question, accepted, ...(refusal !== undefined ? { refusal } : {}) },
   ];
+  /**
+   * An answer that settles neither "which one?" nor "shall I?": a new request takes the old one's
+   * place; anything else is asked `again`, until `maxAttempts`, then the request is dropped.
+   */
+  const notAnswered = (
+    question: 'choice' | 'confirmation',
+    refusal: string,
+    gaveUp: 'gave_up_choice' | 'gave_up_confirm',
+    again: (q: PendingRequest) => SpeechReply,
+  ): DialogueState => {
+    if (supersedes(parse, env)) return supersede(s, p, turn, text, lang, parse!, env, out);
+    const attempts = p.attempts + 1;
+    const q = { ...p, attempts, answers: answered(question, false, refusal) };
+    if (attempts >= env.config.maxAttempts) {
+      out.replies.push(reply(gaveUp, lang));
+      return finish(s, q, 'gave_up', env, out);
+    }
+    out.replies.push(again(q));
+    return { ...s, pending: q };
+  };
   const param = p.asking === null ? undefined : entry?.parameters.find((x) => x.name === p.asking);
   const yesNoPhase = s.phase === 'confirming_intent' || s.phase === 'choosing_intent';
   if (!entry || (!yesNoPhase && !param)) {
@@ -1096,15 +1116,9 @@ function onAnswer(
       out.replies.push(reply('denied', lang));
       return finish(s, { ...p, answers: answered('choice', true) }, 'denied', env, out);
     }
-    if (supersedes(parse, env)) return supersede(s, p, turn, text, lang, parse!, env, out);
-    const attempts = p.attempts + 1;
-    const q = { ...p, attempts, answers: answered('choice', false, 'no_choice') };
-    if (attempts >= env.config.maxAttempts) {
-      out.replies.push(reply('gave_up_choice', lang));
-      return finish(s, q, 'gave_up', env, out);
-    }
-    out.replies.push(choiceQuestion('choose_again', q, s.memory, lang, env));
-    return { ...s, pending: q };
+    return notAnswered('choice', 'no_choice', 'gave_up_choice', (q) =>
+      choiceQuestion('choose_again', q, s.memory, lang, env),
+    );
   }
 
   if (s.phase === 'confirming_intent') {
@@ -1115,15 +1129,9 @@ function onAnswer(
       out.replies.push(reply('denied', lang));
       return finish(s, { ...p, answers: answered('confirmation', true) }, 'denied', env, out);
     }
-    if (supersedes(parse, env)) return supersede(s, p, turn, text, lang, parse!, env, out);
-    const attempts = p.attempts + 1;
-    const q = { ...p, attempts, answers: answered('confirmation', false, 'not_yes_no') };
-    if (attempts >= env.config.maxAttempts) {
-      out.replies.push(reply('gave_up_confirm', lang));
-      return finish(s, q, 'gave_up', env, out);
-    }
-    out.replies.push(reply('confirm_again', lang, { request: describeRequest(entry, p.task, p.args, lang, env.kb) }));
-    return { ...s, pending: q };
+    return notAnswered('confirmation', 'not_yes_no', 'gave_up_confirm', (q) =>
+      reply('confirm_again', lang, { request: describeRequest(entry, q.task, q.args, lang, env.kb) }),
+    );
   }
 
   if (!param) return s; // unreachable: checked above
