@@ -17,7 +17,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { exportRasa } from '@skillflow/nlu-export';
 import { EmbeddedNluEngine } from '../apps/server/src/nlu/embedded/index.ts';
-import { bundledHeldOutScenarios } from '../apps/server/src/nlu/heldOutSets.ts';
+import { bundledHeldOutScenarios, pooledChecks } from '../apps/server/src/nlu/heldOutSets.ts';
 import { RasaHttpEngine } from '../apps/server/src/nlu/remote.ts';
 import { evaluateRequests, type RequestScores } from '../apps/server/src/nlu/requests.ts';
 
@@ -61,7 +61,7 @@ const rows: string[] = [];
 function row(label: string, ours: RequestScores, peer: RequestScores, trainOurs: number, trainPeer: number): void {
   rows.push(
     [
-      label.padEnd(16),
+      label.padEnd(22),
       fmt(ours.intentAfterRejection),
       fmt(peer.intentAfterRejection),
       fmt(ours.topRanked),
@@ -125,11 +125,22 @@ try {
       try {
         const url = `http://127.0.0.1:${port}`;
         await waitForServer(url, server);
-        const peer = await evaluateRequests(new RasaHttpEngine({ [lang]: url }), scenario, set);
+        const rasaEngine = new RasaHttpEngine({ [lang]: url });
+        const peer = await evaluateRequests(rasaEngine, scenario, set);
         const mine = await evaluateRequests(ours, scenario, set);
         row(`${scenario.name} ${lang}`, mine.all, peer.all, oursTrainMs, rasaTrainMs);
         console.log(rows.at(-1));
         for (const e of peer.errors)
+          console.log(`   rasa ${e.problem}: "${e.text}" → ${e.got} ${e.confidence.toFixed(2)} ${e.detail ?? ''}`);
+        // The overfitting checks (unseen*.yaml, pooled): phrasings neither engine was tuned on, so the
+        // fairest side-by-side of how each carries over to what workers say.
+        const pooled = pooledChecks(scenario);
+        const checks = { ...pooled, utterances: pooled.utterances.filter((u) => u.lang === lang) };
+        const peerChecks = await evaluateRequests(rasaEngine, scenario, checks);
+        const mineChecks = await evaluateRequests(ours, scenario, checks);
+        row(`${scenario.name} ${lang} unseen`, mineChecks.all, peerChecks.all, oursTrainMs, rasaTrainMs);
+        console.log(rows.at(-1));
+        for (const e of peerChecks.errors)
           console.log(`   rasa ${e.problem}: "${e.text}" → ${e.got} ${e.confidence.toFixed(2)} ${e.detail ?? ''}`);
       } finally {
         server.kill('SIGTERM');
