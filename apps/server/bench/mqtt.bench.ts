@@ -17,8 +17,13 @@
 // action it saw under way), two states in the same tick, so the like-for-like reference answers
 // the order with those two states. The one-reply QoS 0 and QoS 1 ping-pongs are shown too.
 // The reference's fleet side connects as the gateway does (on the embedded broker, through its
-// in-process stream). Product and references run in alternating blocks, so a busy neighbour on this shared machine
-// slows both alike; the gateway and robot are gone while a reference runs.
+// in-process stream). The robots run where robot services run, in a process of their own
+// (`skillflow sim-robots`; the reference's bare robot likewise), and once more in the server's
+// process, which shows what one event loop pays for both sides of every message. Product and
+// references run in alternating blocks, so a busy neighbour on this shared machine slows both alike; the gateway is gone while a reference runs. Every robot, the product's and the
+// references' (each on a login and topics of its own), is started once and stays up, idle while
+// the other side measures: a robot process started per block would be measured before its JIT
+// has warmed up (about 570 µs instead of 240 per round trip after 300 presses).
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -36,6 +41,8 @@ import { CredentialBook, ensureMqttCredentials, type MqttCredentials } from '../
 import { sampleMessages } from '../src/mqtt/fixtures.ts';
 import { startMosquitto, writePasswordFile } from '../src/mqtt/mosquitto.ts';
 import { buildTopic, type RobotId } from '../src/mqtt/vda5050.ts';
+import { startBareRobot, startBareRobotProcess } from './bareRobot.ts';
+import { startFleetProcess, writeScenario } from './fleetProcess.ts';
 
 interface Login {
   readonly username: string;
@@ -65,6 +72,8 @@ interface PingPongOptions {
   readonly fleetStream?: () => Duplex;
   /** Told the CPU time of this process per measured round, in µs. */
   readonly onCpu?: (us: number) => void;
+  /** The robot side is already answering (started by the caller, maybe in a process of its own). */
+  readonly answeredElsewhere?: boolean;
 }
 
 export interface Exchange {
@@ -85,21 +94,25 @@ export async function pingPong(url: string, o: PingPongOptions): Promise<number[
   const qos = o.qos ?? 1;
   const cmdTopic = buildTopic(robot, commandTopic);
   const replyTopic = buildTopic(robot, 'state');
-  const common = { noDelay: o.noDelay, reconnectPeriod: 0 } as const;
   const fleet = await connectMqtt(url, {
-    ...common,
+    noDelay: o.noDelay,
+    reconnectPeriod: 0,
     ...o.fleetLogin,
     clientId: 'bench-fleet',
     ...(o.fleetStream ? { stream: o.fleetStream } : {}),
   });
-  const agv = await connectMqtt(url, { ...common, ...o.robotLogin, clientId: 'bench-agv' });
+  const agv = o.answeredElsewhere
+    ? undefined
+    : await startBareRobot({
+        url,
+        robot,
+        ...(o.robotLogin ? { login: o.robotLogin } : {}),
+        commandTopic,
+        replies,
+        qos,
+        noDelay: o.noDelay,
+      });
   try {
-    // Errors only when the connection is ended after the last round; nothing to report then.
-    // The replies go out in the same tick, as a robot publishes the states of one event.
-    agv.on('message', () => {
-      for (const reply of replies) agv.publishAsync(replyTopic, reply, { qos }).catch(() => {});
-    });
-    await agv.subscribeAsync(cmdTopic, { qos });
     let onReply: (() => void) | undefined;
     let pending = 0;
     fleet.on('message', () => {
@@ -129,7 +142,7 @@ export async function pingPong(url: string, o: PingPongOptions): Promise<number[
     if (times.length) o.onCpu?.((cpu.user + cpu.system) / times.length);
     return times;
   } finally {
-    await Promise.all([fleet.endAsync(true), agv.endAsync(true)]);
+    await Promise.all([fleet.endAsync(true), agv?.endAsync(true)]);
   }
 }
 
@@ -165,6 +178,8 @@ const PRESS_SHOP = {
   ).join('\n'),
 };
 const PRESS_ROBOT: RobotId = { manufacturer: 'Bench', serialNumber: PRESS_IDS[0]! };
+/** The references' robots: logins of their own, not in the press shop, serials as long as press0. */
+const REFERENCE_IDS = ['press7', 'press8', 'press9'] as const;
 const BLOCKS = 5;
 const PER_BLOCK = 400;
 const WARMUP = 300;
@@ -176,24 +191,27 @@ interface Site {
   readonly credentials: MqttCredentials;
   /** The embedded broker's in-process connection, for the gateway (as in `skillflow serve`). */
   readonly stream?: () => Duplex;
+  /** Where the robots' passwords are, for `skillflow sim-robots --robot-credentials`. */
+  readonly credentialsFile: string;
+  /** The press shop as a scenario folder, for `skillflow sim-robots --models`. */
+  readonly scenarioDir: string;
 }
+
+/**
+ * Where the robot services run: in a process of their own, as `skillflow sim-robots` runs next to
+ * `skillflow serve` (the figure the goal is about), or in the server's process, which shows what
+ * the server's event loop pays for every message of both sides.
+ */
+type Placement = 'own process' | 'one process';
 
 /** The product's round trips of one block (ms), and on the first call the order and states it sent. */
 async function productBlock(
   site: Site,
   capture: boolean,
 ): Promise<{ times: number[]; cpuUs: number; exchange?: Exchange }> {
-  const kb = kbOf(PRESS_SHOP);
   const gateway = await FleetGateway.connect(site.url, {
     ...site.credentials.server,
     ...(site.stream ? { stream: site.stream } : {}),
-  });
-  const fleet = await startSimFleet({
-    kb,
-    brokerUrl: site.url,
-    speed: 1e9,
-    credentials: site.credentials,
-    log: () => {},
   });
   const press = async () => {
     const o = await gateway.perform(PRESS_ROBOT.serialNumber, {
@@ -238,39 +256,98 @@ async function productBlock(
     const cpuUs = (cpu.user + cpu.system) / PER_BLOCK;
     return exchange ? { times, cpuUs, exchange } : { times, cpuUs };
   } finally {
-    await fleet.stop();
     await gateway.close();
   }
 }
 
-async function commandRoundTrip(label: string, site: Site): Promise<BenchRow[]> {
+/**
+ * The same bytes for a reference robot of its own (a serial of the same length, so that topics and
+ * payloads keep their sizes): the product's robots stay up and warm between blocks, and must not
+ * answer the reference's orders.
+ */
+function forRobot(exchange: Exchange, serial: string): Exchange {
+  const swap = (b: Buffer) =>
+    Buffer.from(b.toString('utf8').replaceAll(`"${PRESS_ROBOT.serialNumber}"`, `"${serial}"`));
+  return { ...exchange, command: swap(exchange.command), replies: exchange.replies.map(swap) };
+}
+
+async function commandRoundTrip(broker: string, site: Site, placement: Placement): Promise<BenchRow[]> {
+  const label = placement === 'own process' ? broker : `${broker}, robots in the server's process`;
   const product: number[] = [];
   const twoStates: number[] = [];
   const oneState: number[] = [];
   const qos1: number[] = [];
   const productCpu: number[] = [];
   const twoStatesCpu: number[] = [];
-  let exchange: Exchange | undefined;
-  const ping = {
-    noDelay: true,
-    rounds: PER_BLOCK,
-    warmup: WARMUP,
-    maxMs: 20_000,
-    robot: PRESS_ROBOT,
-    fleetLogin: site.credentials.server,
-    robotLogin: { username: PRESS_ROBOT.serialNumber, password: site.credentials.robots[PRESS_ROBOT.serialNumber]! },
-    // The same way in as the gateway's: on the embedded broker, its in-process stream.
-    ...(site.stream ? { fleetStream: site.stream } : {}),
-  } as const;
-  for (let b = 0; b < BLOCKS; b++) {
-    const block = await productBlock(site, exchange === undefined);
-    exchange ??= block.exchange!;
-    product.push(...block.times);
-    productCpu.push(block.cpuUs);
-    twoStates.push(...(await pingPong(site.url, { ...ping, qos: 0, exchange, onCpu: (us) => twoStatesCpu.push(us) })));
+  const ownProcess = placement === 'own process';
+  // Started once and kept for every block, so that both sides' robots are as warm as the server.
+  const fleet = ownProcess
+    ? await startFleetProcess(site.scenarioDir, site.url, PRESSES, 1e9, ['--robot-credentials', site.credentialsFile])
+    : await startSimFleet({
+        kb: kbOf(PRESS_SHOP),
+        brokerUrl: site.url,
+        speed: 1e9,
+        credentials: site.credentials,
+        log: () => {},
+      });
+  const references: { stop(): Promise<void> }[] = [];
+  try {
+    const first = await productBlock(site, true);
+    product.push(...first.times);
+    productCpu.push(first.cpuUs);
+    const exchange = first.exchange!;
     const finished = { ...exchange, replies: exchange.replies.slice(-1) };
-    oneState.push(...(await pingPong(site.url, { ...ping, qos: 0, exchange: finished })));
-    qos1.push(...(await pingPong(site.url, { ...ping, qos: 1, exchange: finished })));
+    const kinds = [
+      { serial: REFERENCE_IDS[0], exchange: exchange, qos: 0 as const, times: twoStates, cpu: twoStatesCpu },
+      { serial: REFERENCE_IDS[1], exchange: finished, qos: 0 as const, times: oneState, cpu: [] as number[] },
+      { serial: REFERENCE_IDS[2], exchange: finished, qos: 1 as const, times: qos1, cpu: [] as number[] },
+    ].map((k) => ({
+      ...k,
+      exchange: forRobot(k.exchange, k.serial),
+      robot: { ...PRESS_ROBOT, serialNumber: k.serial },
+    }));
+    for (const k of kinds) {
+      const spec = {
+        url: site.url,
+        robot: k.robot,
+        login: { username: k.serial, password: site.credentials.robots[k.serial]! },
+        commandTopic: k.exchange.commandTopic,
+        replies: k.exchange.replies,
+        qos: k.qos,
+        noDelay: true,
+      };
+      references.push(
+        ownProcess
+          ? await startBareRobotProcess(spec)
+          : await startBareRobot(spec).then((c) => ({ stop: () => c.endAsync(true) })),
+      );
+    }
+    for (let b = 0; b < BLOCKS; b++) {
+      if (b > 0) {
+        const block = await productBlock(site, false);
+        product.push(...block.times);
+        productCpu.push(block.cpuUs);
+      }
+      for (const k of kinds)
+        k.times.push(
+          ...(await pingPong(site.url, {
+            noDelay: true,
+            rounds: PER_BLOCK,
+            warmup: WARMUP,
+            maxMs: 20_000,
+            robot: k.robot,
+            fleetLogin: site.credentials.server,
+            // The same way in as the gateway's: on the embedded broker, its in-process stream.
+            ...(site.stream ? { fleetStream: site.stream } : {}),
+            qos: k.qos,
+            exchange: k.exchange,
+            answeredElsewhere: true,
+            onCpu: (us) => k.cpu.push(us),
+          })),
+        );
+    }
+  } finally {
+    await Promise.all([fleet.stop(), ...references.map((r) => r.stop())]);
   }
   const p50 = percentile(product, 50);
   const p99 = percentile(product, 99);
@@ -326,19 +403,20 @@ async function commandRoundTrip(label: string, site: Site): Promise<BenchRow[]> 
 async function commandRoundTrips(): Promise<BenchRow[]> {
   const dir = mkdtempSync(join(tmpdir(), 'skillflow-bench-rtt-'));
   const credentialsFile = join(dir, 'press.robots.json');
-  const ensured = ensureMqttCredentials(credentialsFile, PRESS_IDS);
+  const ensured = ensureMqttCredentials(credentialsFile, [...PRESS_IDS, ...REFERENCE_IDS]);
   if (!ensured.ok) throw new Error(JSON.stringify(ensured.issues));
   const credentials = ensured.value;
   const acl = Acl.load();
   if (!acl.ok) throw new Error(JSON.stringify(acl.issues));
   const rows: BenchRow[] = [];
+  const scenarioDir = writeScenario(PRESS_SHOP);
   const embedded = await startEmbeddedBroker({
     access: brokerAccess(new CredentialBook(credentials, credentialsFile), acl.value),
   });
   try {
-    rows.push(
-      ...(await commandRoundTrip('embedded', { url: embedded.url, credentials, stream: embedded.connectInProcess })),
-    );
+    const site = { url: embedded.url, credentials, credentialsFile, scenarioDir, stream: embedded.connectInProcess };
+    rows.push(...(await commandRoundTrip('embedded', site, 'own process')));
+    rows.push(...(await commandRoundTrip('embedded', site, 'one process')));
   } finally {
     await embedded.close();
   }
@@ -349,7 +427,9 @@ async function commandRoundTrips(): Promise<BenchRow[]> {
   });
   const mosquitto = await startMosquitto({ passwordFile, aclFile: SHIPPED_ACL });
   try {
-    rows.push(...(await commandRoundTrip('mosquitto', { url: mosquitto.url, credentials })));
+    const site = { url: mosquitto.url, credentials, credentialsFile, scenarioDir };
+    rows.push(...(await commandRoundTrip('mosquitto', site, 'own process')));
+    rows.push(...(await commandRoundTrip('mosquitto', site, 'one process')));
   } finally {
     await mosquitto.stop();
   }
