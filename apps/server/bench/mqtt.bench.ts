@@ -233,16 +233,30 @@ async function productBlock(
       tap.on('message', (topic, payload) => seen.push({ topic, payload }));
       await tap.subscribeAsync([buildTopic(PRESS_ROBOT, 'order'), buildTopic(PRESS_ROBOT, 'state')], { qos: 0 });
       await press();
-      // A state follows every order; wait until both states of this one have come by.
+      // The order's two states: its action RUNNING, then FINISHED. Other states may come by too
+      // (answers to the state requests the gateway sends when it connects), and are left out.
+      const order = () => seen.find((m) => m.topic.endsWith('/order'));
+      const withStatus = (status: string) => {
+        const o = order();
+        const id = o && (JSON.parse(o.payload.toString('utf8')) as { orderId: string }).orderId;
+        return seen.find(
+          (m) =>
+            id !== undefined &&
+            m.topic.endsWith('/state') &&
+            m.payload.includes(`"orderId":"${id}"`) &&
+            m.payload.includes(`"actionStatus":"${status}"`),
+        );
+      };
       const until = performance.now() + 2000;
-      while (seen.filter((m) => m.topic.endsWith('/state')).length < 2 && performance.now() < until)
-        await new Promise((r) => setImmediate(r));
+      while (!withStatus('FINISHED') && performance.now() < until) await new Promise((r) => setImmediate(r));
       await tap.endAsync(true);
-      const order = seen.find((m) => m.topic.endsWith('/order'));
-      const states = seen.filter((m) => m.topic.endsWith('/state'));
-      if (!order || states.length !== 2)
-        throw new Error(`expected one order and two states per press, saw ${seen.map((m) => m.topic).join(', ')}`);
-      exchange = { commandTopic: 'order', command: order.payload, replies: states.map((m) => m.payload) };
+      const sent = order();
+      const states = [withStatus('RUNNING'), withStatus('FINISHED')];
+      if (!sent || !states[0] || !states[1])
+        throw new Error(
+          `expected an order, then its action RUNNING and FINISHED, saw ${seen.map((m) => m.topic).join(', ')}`,
+        );
+      exchange = { commandTopic: 'order', command: sent.payload, replies: [states[0].payload, states[1].payload] };
     }
     for (let k = 0; k < (capture ? FIRST_WARMUP : WARMUP); k++) await press();
     const times: number[] = [];
