@@ -147,6 +147,29 @@ channels:
     messages:
       visualization:
         $ref: '#/components/messages/visualization'
+  taskBlocked:
+    address: skillflow/v1/tasks/{run}/blocked
+    description: |
+      Server → supervisors (transfer of control, thesis §6.4.3). Retained while the run waits for a
+      person; cleared (empty retained payload) as soon as it goes on. Not VDA 5050: Skillflow's own.
+      Robots may not read it; supervisors (`skillflow mqtt-client add NAME --supervisor`) may.
+    parameters:
+      run:
+        $ref: '#/components/parameters/run'
+    messages:
+      taskBlocked:
+        $ref: '#/components/messages/taskBlocked'
+  taskResolve:
+    address: skillflow/v1/tasks/{run}/resolve
+    description: |
+      Supervisor → server: the decision for a blocked run. Taken only if it is one of the options the
+      run's `blocked` message offers; anything else is logged and ignored.
+    parameters:
+      run:
+        $ref: '#/components/parameters/run'
+    messages:
+      taskResolve:
+        $ref: '#/components/messages/taskResolve'
 
 operations:
   sendOrder:
@@ -185,6 +208,18 @@ operations:
       $ref: '#/channels/visualization'
     bindings:
       mqtt: { qos: 0, retain: false, bindingVersion: 0.2.0 }
+  sendTaskBlocked:
+    action: send
+    channel:
+      $ref: '#/channels/taskBlocked'
+    bindings:
+      mqtt: { qos: 1, retain: true, bindingVersion: 0.2.0 }
+  receiveTaskResolve:
+    action: receive
+    channel:
+      $ref: '#/channels/taskResolve'
+    bindings:
+      mqtt: { qos: 1, retain: false, bindingVersion: 0.2.0 }
 
 components:
   securitySchemes:
@@ -197,6 +232,8 @@ components:
       description: 'Robot manufacturer; must not contain / + # $.'
     serialNumber:
       description: "Robot serial number: characters A-Z a-z 0-9 _ . : - only. Also the robot's MQTT username."
+    run:
+      description: Id of a task run (as in `/api/tasks/{id}`).
 
   messages:
     # Payload schemas are the vendored VDA 5050 files. They declare draft 2020-12 but use only
@@ -305,6 +342,53 @@ components:
         schemaFormat: application/schema+json;version=draft-07
         schema:
           $ref: ./vda5050/v2.1.0/visualization.schema
+
+    taskBlocked:
+      name: taskBlocked
+      title: Task blocked
+      payload:
+        type: object
+        required: [run, step, reason, why, options, timestamp]
+        properties:
+          run: { type: string }
+          step: { type: string, description: The step that failed (the run's step key). }
+          reason: { type: string, description: The reason in English. }
+          why:
+            type: object
+            description: |
+              The reason as data, to be said in the reader's language: a run message's `key` (e.g.
+              `robot_failed`, `no_robot`) and its `params`, which name robots and objects by their
+              display names (apps/server/src/execution/runMessages.ts lists every key).
+            required: [key, params]
+            properties:
+              key: { type: string }
+              params: { type: object }
+          options:
+            type: array
+            items: { enum: [retry, skip, replan, abort] }
+          timestamp: { type: string, format: date-time }
+      examples:
+        - name: inspectionFailed
+          payload:
+            run: 6c1f0a52-3a1e-4f53-9c1e-0b7d9f2a4e11
+            step: inspect:0
+            reason: Kuka could not inspect Watch 0815 at KukaCell (error)
+            why:
+              key: robot_failed
+              params: { robot: Kuka, skill: inspect, object: Watch 0815, location: KukaCell, outcome: error }
+            options: [retry, skip, replan, abort]
+            timestamp: '2026-12-15T10:11:12.131Z'
+    taskResolve:
+      name: taskResolve
+      title: Decision for a blocked task
+      payload:
+        type: object
+        required: [action]
+        properties:
+          action: { enum: [retry, skip, replan, abort] }
+      examples:
+        - name: abort
+          payload: { action: abort }
 
   schemas:
     # ---- typed action parameters ----------------------------------------------------------------

@@ -232,7 +232,7 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
       dialogue.hearSoon(e);
       // Transfer of control also goes out over MQTT, for software that is not on the WebSocket.
       if (e.type === 'transfer_of_control')
-        gateway.announceBlocked(e.task, { reason: e.reason, step: e.step, options: e.options });
+        gateway.announceBlocked(e.task, { reason: e.reason, why: e.why, step: e.step, options: e.options });
       else if (e.type === 'task_state' && e.state !== 'blocked') gateway.announceBlocked(e.task, null);
     },
     ...(workerLocation !== undefined ? { workerLocation } : {}),

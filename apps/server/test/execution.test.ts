@@ -14,6 +14,9 @@ import { REPO } from './helpers.ts';
 import { getJson, listen, untilReady, untilRun as until, type RunEvent, type RunView } from './runHelpers.ts';
 import { until as untilTrue, within } from './support/until.ts';
 import { kbOf } from '../../../packages/core/src/task/testing.ts';
+import Ajv2020Module from 'ajv/dist/2020.js';
+import addFormatsModule from 'ajv-formats';
+import yaml from 'js-yaml';
 
 const MODELS = join(REPO, 'models/mrk40');
 const ROBOTS = ['Baxter', 'Kuka', 'Mavic2', 'MiR_Toolbox', 'MobiPick', 'Sawyer', 'YuMi'];
@@ -182,7 +185,7 @@ function suite(
           ? { username: 'control-room', password: supervisorPassword.value }
           : {}),
       });
-      const announced = new Promise<{ reason: string; options: string[] }>((resolve) => {
+      const announced = new Promise<{ reason: string; why: unknown; options: string[] }>((resolve) => {
         client.on('message', (topic, payload) => {
           if (topic === `skillflow/v1/tasks/${id}/blocked` && payload.length) resolve(JSON.parse(String(payload)));
         });
@@ -190,6 +193,17 @@ function suite(
       await client.subscribeAsync(`skillflow/v1/tasks/${id}/blocked`, { qos: 1 });
       const blockedMessage = await within('the retained transfer of control on MQTT', announced);
       expect(blockedMessage.reason).toMatch(/could not inspect Watch 0815/);
+      // … with the reason as data too, for software that says it in its own user's language.
+      expect(blockedMessage.why).toEqual(why);
+      // What is on the wire is what asyncapi.yaml tells supervisors to expect.
+      const api = yaml.load(readFileSync(join(REPO, 'apps/server/protocol/asyncapi.yaml'), 'utf8')) as {
+        components: { messages: Record<string, { payload: object }> };
+      };
+      const ajv = new Ajv2020Module.default({ strict: false });
+      addFormatsModule.default(ajv);
+      const validBlocked = ajv.compile(api.components.messages['taskBlocked']!.payload);
+      expect(validBlocked(blockedMessage), JSON.stringify(validBlocked.errors)).toBe(true);
+      expect(ajv.validate(api.components.messages['taskResolve']!.payload, { action: 'abort' })).toBe(true);
       expect(blockedMessage.options).toEqual(['retry', 'skip', 'replan', 'abort']);
       await client.publishAsync(`skillflow/v1/tasks/${id}/resolve`, JSON.stringify({ action: 'abort' }), { qos: 1 });
       expect((await until(server.url, id, ['failed'])).state).toBe('failed');

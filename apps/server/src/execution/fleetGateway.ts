@@ -1,3 +1,4 @@
+import type { RunMessage } from './runMessages.ts';
 import { randomUUID } from 'node:crypto';
 import type { Duplex } from 'node:stream';
 import type { ActionAssessment, ActionQuery, FeasibilityOracle, PropertyValue } from '@skillflow/core';
@@ -558,7 +559,14 @@ export class FleetGateway {
     await this.#client.subscribeAsync('skillflow/v1/tasks/+/resolve', { qos: 1 });
   }
 
-  announceBlocked(run: string, blocked: { reason: string; step: string; options: readonly string[] } | null): void {
+  /**
+   * `why` is the reason as data (a run message's key and parameters, display names in them), for
+   * software that says it in its user's language; `reason` is its English text.
+   */
+  announceBlocked(
+    run: string,
+    blocked: { reason: string; why: RunMessage; step: string; options: readonly string[] } | null,
+  ): void {
     const topic = `skillflow/v1/tasks/${run}/blocked`;
     this.#client.publish(
       topic,
