@@ -206,15 +206,17 @@ function suite(
       expect(ajv.validate(api.components.messages['taskResolve']!.payload, { action: 'abort' })).toBe(true);
       expect(blockedMessage.options).toEqual(['retry', 'skip', 'replan', 'abort']);
       await client.publishAsync(`skillflow/v1/tasks/${id}/resolve`, JSON.stringify({ action: 'abort' }), { qos: 1 });
-      expect((await until(server.url, id, ['failed'])).state).toBe('failed');
+      const failed = await until(server.url, id, ['failed']);
+      expect(failed.state).toBe('failed');
       await reached(id, 'failed');
-      // Aborted: it failed on that robot's action, with the outcome's code.
-      expect(whys(id, 'failed')).toEqual([
-        {
-          key: 'action_aborted',
-          params: { robot: inspect.robot, skill: 'inspect', location: inspect.location, outcome: 'error' },
-        },
-      ]);
+      // Aborted: it failed on that robot's action, with the outcome's code, in the events and in
+      // the run itself.
+      const aborted = {
+        key: 'action_aborted',
+        params: { robot: inspect.robot, skill: 'inspect', location: inspect.location, outcome: 'error' },
+      };
+      expect(whys(id, 'failed')).toEqual([aborted]);
+      expect(failed.why).toEqual(aborted);
       await client.endAsync();
       expect((await post(`${server.url}/api/tasks/${id}/resolve`, { action: 'abort' })).status).toBe(409);
     }, 60_000);

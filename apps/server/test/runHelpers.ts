@@ -21,6 +21,8 @@ export interface RunView {
   id: string;
   state: string;
   reason: string | null;
+  /** The reason as data (a run message: key and params), or null. */
+  why: { key: string; params: Record<string, unknown> } | null;
   startedBy: Record<string, unknown>;
   createdAt: string;
   endedAt?: string;

@@ -230,6 +230,8 @@ export interface RunStep {
 export interface RunDetail extends RunSummary {
   readonly paused?: boolean;
   readonly reason?: string | null;
+  /** The reason as data (a run message), to say it in the planner's language. */
+  readonly why?: unknown;
   readonly plan?: PlanWire | null;
   readonly steps: readonly RunStep[];
 }

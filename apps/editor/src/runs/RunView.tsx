@@ -216,11 +216,10 @@ export function RunView({ id }: { readonly id: string }) {
   const chart = plan ? ganttRows(plan) : null;
   const shownAt = live ? now : Date.parse(shown.at(-1)?.at ?? '') || now;
   const clock = planProgress(shown, plan, shownAt);
-  // The run's reason from its last state change (with its message); the run's own text without history.
+  // The run's reason, said from its message: the run's own (the server keeps it with the run), or
+  // its last state change's; the English text only for a run stored before there were messages.
   const reason = run.reason
-    ? final.reason === run.reason
-      ? reasonIn(final.why, run.reason)
-      : { text: run.reason }
+    ? reasonIn(run.why ?? (final.reason === run.reason ? final.why : undefined), run.reason)
     : null;
 
   return (

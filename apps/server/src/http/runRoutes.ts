@@ -79,6 +79,8 @@ function runView(t: TaskRun) {
     ...runSummary(t),
     paused: t.paused ?? false,
     reason: t.reason ?? null,
+    // The reason as data (a run message), for a client that says it in its user's language.
+    why: t.why ?? null,
     plan: t.plan ?? null,
     steps: t.steps,
     nodes: t.nodes ?? [],
