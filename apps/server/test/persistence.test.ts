@@ -167,11 +167,19 @@ describe('broker restart mid-task', () => {
       const run = await untilRun(server.url, id, ['done', 'failed', 'blocked'], () => true, { timeoutMs: 60_000 });
       expect(run.reason).toBeNull();
       expect(run.state).toBe('done');
-      // Every step still waiting went out under one new order id; the one in flight at most
-      // again under its own id (resent until the robot's state shows it), never under a new one.
-      expect(orders.size).toBeGreaterThanOrEqual(waiting);
+      // Every step still waiting went out under one new order id, once; the one in flight maybe
+      // again under its own id, never under a new one: resent until the robot's state shows it
+      // (asyncapi.yaml, Reliability; how often depends on how late that state is), and a robot
+      // ignores an exact repeat. What the worker would notice, an action run twice, is checked on
+      // the robots: no robot took any order twice.
+      const inFlightIds = new Set(atRestart.steps.filter((s) => s.status === 'sent').map((s) => s.orderId));
+      const fresh = [...orders].filter(([oid]) => !inFlightIds.has(oid));
+      expect(fresh.length).toBe(waiting);
+      expect(fresh.every(([, n]) => n === 1)).toBe(true);
       expect(orders.size).toBeLessThanOrEqual(waiting + inFlight);
-      expect([...orders.values()].every((n) => n === 1)).toBe(true);
+      const taken = [...fleet.robots.values()].flatMap((r) => r.takenOrders());
+      expect(taken.length).toBe(new Set(taken).size);
+      for (const oid of orders.keys()) expect(taken.filter((t) => t === oid)).toHaveLength(1);
       const part = (await (
         await fetch(`${server.url}/api/kb/instances/${encodeURIComponent('Precise Clock B5')}`)
       ).json()) as { location: string };

@@ -31,7 +31,7 @@ export interface RunView {
     visits: { key: string; kind: string; after: string[]; task: string; node: string }[];
     steps: { key: string; robot: string }[];
   } | null;
-  steps: { key: string; robot: string; skill: string; status: string }[];
+  steps: { key: string; robot: string; skill: string; status: string; orderId?: string }[];
   nodes: { key: string; kind: string; state: string; worker?: { state?: string } }[];
 }
 

@@ -233,6 +233,8 @@ describe('simulated robot: orders', () => {
     s = await probe.nextState('YuMi', () => true);
     expect(probe.states('YuMi').length).toBe(count + 1);
     expect(s).toMatchObject({ orderId: order.orderId, errors: [] });
+    // Taken, and run, once: neither the rejected orders nor the repeat count.
+    expect(robot('YuMi').takenOrders()).toEqual([order.orderId]);
   });
 
   it('holds at the decision point until an order update releases the horizon', async () => {

@@ -137,6 +137,8 @@ export class SimulatedRobot {
 
   // What `state` reports.
   #orderId = '';
+  /** The latest orders taken as new (ids), oldest first: a resend taken again would run its actions twice. */
+  readonly #taken: string[] = [];
   #orderUpdateId = 0;
   #lastNodeId: string;
   #lastNodeSequenceId = 0;
@@ -239,6 +241,14 @@ export class SimulatedRobot {
 
   getFaults(): Fault[] {
     return this.#faults.list();
+  }
+
+  /**
+   * Ids of the orders this robot took as new, oldest first (the last 256): what it ran. An exact
+   * repeat of its current order is not taken again (2.1 §6.6.4.3).
+   */
+  takenOrders(): readonly string[] {
+    return this.#taken;
   }
 
   /** What the next state message would say (without header). */
@@ -398,6 +408,8 @@ export class SimulatedRobot {
     this.#orderId = order.orderId;
     this.#orderUpdateId = order.orderUpdateId;
     this.#closedOrderId = undefined;
+    this.#taken.push(order.orderId);
+    if (this.#taken.length > 256) this.#taken.shift();
     this.#nodeStates = [];
     this.#edgeStates = [];
     this.#horizonActionIds = new Set();
