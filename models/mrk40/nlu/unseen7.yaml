@@ -68,7 +68,7 @@ utterances:
   - { lang: de, text: "Versandwunsch: fertige Uhr an den Kunden", intent: ship_object, args: { x: Watch 0815 }, rules: [actioncompound, telegraphic] }
   - { lang: de, text: "kannst du die fertige Uhr bitte shippen", intent: ship_object, args: { x: Watch 0815 }, rules: [mixed] }
   - { lang: de, text: "darf ich heute früher gehen", intent: null, rules: [oos, permission] }
-  - { lang: de, text: "wie wird das wetter morgen", intent: null, rules: [oos, asr] }
+  - { lang: de, text: "wie warm wird es morgen nachmittag", intent: null, rules: [oos, asr] }
   - { lang: de, text: "Besprechung → 15 Uhr, Raum 2", intent: null, rules: [oos, telegraphic] }
   - { lang: de, text: "nach der Pause machen wir eine kurze Teambesprechung", intent: null, rules: [oos, later] }
   - { lang: de, text: "Reparaturauftrag für den Drucker", intent: null, rules: [oos, actioncompound] }
