@@ -26,6 +26,7 @@
 // accidentally known trigram speak for the whole sentence.
 import { baseLanguage, foldWord, hasDigit, stem, typoDistance, type Token } from '@skillflow/core';
 import type { Lexicon } from '../lexicon/lexicon.ts';
+import { statedRequest } from './requestFrames.ts';
 
 export interface ShapeToken {
   /** Folded word, or the placeholder name for an entity occurrence. */
@@ -77,13 +78,17 @@ export function placeholderFor(entity: string): string {
 
 /**
  * Replaces the tokens overlapping each span by one placeholder token per span; stems are taken in
- * `lang`, and with a lexicon each word gets its concepts (`withConcepts`).
+ * `lang`, and with a lexicon each word gets its concepts (`withConcepts`). With `frames`, a request
+ * wrapped in a wish or plea is read as the request it states (requestFrames.ts): at parse time only,
+ * so that the training sentences keep the shapes they were written in and the classifier weighs
+ * them as before; the stated request is a shape the training sentences teach.
  */
 export function toShape(
   tokens: readonly Token[],
   spans: readonly SpanLike[],
   lang = '',
   lexicon: Lexicon | null = null,
+  frames = false,
 ): ShapeToken[] {
   const german = baseLanguage(lang) === 'de';
   const sorted = [...spans].sort((a, b) => a.start - b.start);
@@ -116,7 +121,8 @@ export function toShape(
       ...(german ? { german } : {}),
     });
   }
-  return lexicon === null ? shape : withConcepts(shape, lexicon);
+  const stated = frames ? statedRequest(shape, lang, lexicon) : shape;
+  return lexicon === null ? stated : withConcepts(stated, lexicon);
 }
 
 /** Hypernym levels above a word's senses that become features. */

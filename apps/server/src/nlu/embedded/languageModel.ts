@@ -450,7 +450,7 @@ export class LanguageModel {
     if (this.classifier === null) return null;
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
     const x = this.space.vectorize(
-      toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon),
+      toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon, true),
     );
     const logits = this.classifier.logits(x);
     const k = this.intents.length;
@@ -523,6 +523,7 @@ export class LanguageModel {
       withReferences(heard, tokens, spans, this.lang, this.referenceEntity),
       this.lang,
       this.lexicon,
+      true,
     );
     const x = this.space.vectorize(shape);
     const p = softmaxInPlace(this.classifier.logits(x), this.temperature);
