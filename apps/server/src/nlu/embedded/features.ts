@@ -717,6 +717,15 @@ export class FeatureSpace {
         if (verb !== undefined && verb.length >= 4) best = this.wordOfStem.get(verb);
       }
     }
+    // A compound whose head the corpus does not know names the act by its modifier: a "Klebejob" is a
+    // job of gluing, a "Versandauftrag" an order to ship (the longest known stem the word begins with,
+    // of 4 letters or more, before a head of 3 or more).
+    if (best === undefined && this.german && folded.length >= 7 && !hasDigit(folded)) {
+      for (let k = folded.length - 3; k >= 4 && best === undefined; k--) {
+        const modifier = folded.slice(0, k);
+        best = this.words.has(modifier) ? modifier : this.wordOfStem.get(stem(modifier, 'de'));
+      }
+    }
     // Parse-time input is unbounded; keep the cache from growing without limit.
     if (this.corrections.size >= CORRECTION_CACHE_LIMIT) this.corrections.clear();
     this.corrections.set(folded, best);

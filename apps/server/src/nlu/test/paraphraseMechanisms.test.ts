@@ -97,6 +97,33 @@ describe('German nouns in -ung', () => {
   });
 });
 
+describe('a German compound whose head the corpus does not know', () => {
+  it('is corrected to the corpus word its modifier begins with', () => {
+    const shapes = ['verpacke das Paket', 'wiege das Paket', 'bring das Paket'].map((t) => toShape(tokenize(t), [], 'de'));
+    const space = FeatureSpace.build(shapes);
+    expect(space.correct('wiegejob')).toBe('wiege');
+    expect(space.correct('verpackauftrag')).toBe('verpacke');
+    // A known head still wins, and a compound of unknown parts stays unknown.
+    expect(space.correct('stapelpaket')).toBe('paket');
+    expect(space.correct('kaffeetasse')).toBeUndefined();
+  });
+
+  it('leads a request to the task of the modifier', async () => {
+    const corpus: TrainingCorpus = {
+      lang: 'de',
+      intents: [
+        { name: 'pack', examples: ['verpacke das Paket', 'bitte verpacken'].map((text) => ({ text, entities: [] })) },
+        { name: 'weigh', examples: ['wiege das Paket', 'bitte wiegen'].map((text) => ({ text, entities: [] })) },
+      ],
+      entities: [],
+    };
+    const engine = new EmbeddedNluEngine({ outOfScope: false });
+    await engine.train([corpus]);
+    expect(engine.parse('ein Wiegeauftrag bitte', 'de').intent?.name).toBe('weigh');
+    expect(engine.parse('ein Verpackjob bitte', 'de').intent?.name).toBe('pack');
+  });
+});
+
 describe('German verbal idioms (OpenThesaurus)', () => {
   const de = bundledLexicon('de')!;
   const shareASense = (a: string, b: string) =>
