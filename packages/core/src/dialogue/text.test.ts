@@ -69,3 +69,11 @@ describe('dialogue text helpers', () => {
     expect(numberIn('none', 'en')).toBeNull();
   });
 });
+
+describe('a reference by what happened to the object', () => {
+  it('is a reference to the last object, as a pronoun is', () => {
+    expect(hasObjectPronoun('stack the one you just labelled', 'en')).toBe(true);
+    expect(hasObjectPronoun('stapel das Ding, das du eben gewogen hast', 'de')).toBe(true);
+    expect(hasObjectPronoun('stack the one on the left', 'en')).toBe(false);
+  });
+});

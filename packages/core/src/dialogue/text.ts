@@ -5,6 +5,7 @@
  * embedded NLU engine uses: a name the engine accepts in a request is accepted in an answer too.
  */
 import { EntityMatcher } from '../text/phraseMatcher.ts';
+import { hasRelativeReference } from '../text/references.ts';
 import { stem } from '../text/stem.ts';
 import { foldedWords, tokenize, type Token } from '../text/tokens.ts';
 import { DIALOGUE_LEXICON, type GridDirection } from './messages.ts';
@@ -134,9 +135,13 @@ export function isCancel(text: string): boolean {
   return containsAny(tokens, DIALOGUE_LEXICON.en.cancel) || containsAny(tokens, DIALOGUE_LEXICON.de.cancel);
 }
 
-/** A word that refers to the last object; German `sie` only in lower case (`Sie` is "you"). */
+/**
+ * A word that refers to the last object, or a reference by what happened to it ("the one you just
+ * brought"); German `sie` only in lower case (`Sie` is "you").
+ */
 export function hasObjectPronoun(text: string, lang: DialogueLang): boolean {
   const tokens = tokenize(text);
+  if (hasRelativeReference(text, lang, tokens)) return true;
   const folded = tokens.map((t) => t.folded);
   const list = DIALOGUE_LEXICON[lang].objectPronouns;
   if (lang === 'de') {

@@ -7,7 +7,7 @@ export { allowedEdits, editDistance, typoDistance } from './editDistance.ts';
 export type { AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './phraseMatcher.ts';
 export { EntityMatcher } from './phraseMatcher.ts';
 export type { ReferenceSpan } from './references.ts';
-export { referenceSpans, referenceWords } from './references.ts';
+export { hasRelativeReference, referenceSpans, referenceWords } from './references.ts';
 export type { SelfRepair, TextRange } from './selfRepair.ts';
 export { selfRepairs, withoutReparanda } from './selfRepair.ts';
 export { questionTag, withoutQuestionTag } from './questionTags.ts';

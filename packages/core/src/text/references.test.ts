@@ -1,6 +1,6 @@
 // Reference words against empty subjects: "it" / "es" refers to an object only where it can be one.
 import { describe, expect, it } from 'vitest';
-import { referenceSpans } from './references.ts';
+import { hasRelativeReference, referenceSpans } from './references.ts';
 import { tokenize } from './tokens.ts';
 
 const references = (text: string, lang: string) =>
@@ -28,5 +28,25 @@ describe('reference words', () => {
   it('are no objects first in a German clause without a noun', () => {
     expect(references('ich fürchte, es hagelt morgen', 'de')).toEqual([]);
     expect(references('ich fürchte, es hat Kratzer', 'de')).toEqual(['es']);
+  });
+});
+
+describe('a reference by what happened to the object', () => {
+  it('is one reference from its head to the end of its relative clause', () => {
+    expect(references('stack the one you just labelled on the pallet', 'en')).toEqual(['the one you just labelled']);
+    expect(references('weigh the part that we sent back', 'en')).toEqual(['the part that we sent back']);
+    expect(references('wieg das Ding, das du vorhin verpackt hast, noch mal', 'de')).toEqual([
+      'das Ding, das du vorhin verpackt hast',
+    ]);
+    expect(references('stapel die, die ich eben gewogen habe', 'de')).toEqual(['die, die ich eben gewogen habe']);
+  });
+
+  it('needs a head, a subject and a past verb', () => {
+    expect(references('the one thing I need is a pallet', 'en')).toEqual([]);
+    expect(references('stack the one on the left', 'en')).toEqual([]);
+    expect(references('die Kiste, die du siehst, ist leer', 'de')).toEqual([]);
+    expect(hasRelativeReference('the one you just labelled', 'en')).toBe(true);
+    expect(hasRelativeReference('das Ding, das du hast', 'de')).toBe(true);
+    expect(hasRelativeReference('the one on the left', 'en')).toBe(false);
   });
 });

@@ -3,7 +3,7 @@
 // ("bring __object__ to me" is a bring request), and the dialogue, which grounds it (§5.2.5).
 import { questionTag } from './questionTags.ts';
 import { baseLanguage } from './stem.ts';
-import type { Token } from './tokens.ts';
+import { tokenize, type Token } from './tokens.ts';
 
 interface ReferenceWords {
   /** Always a reference: "it", "es". Folded words; several words are a phrase. */
@@ -181,6 +181,90 @@ function isExpletive(text: string, tokens: readonly Token[], i: number, w: Refer
   return clause.length > 0 && clause.every((t) => t.raw === t.raw.toLowerCase());
 }
 
+/**
+ * A reference by what happened to the object: a head ("the one", "the part", "die", "das Teil")
+ * with a relative clause in the past ("… you just painted", "…, das du eben gebracht hast"). The
+ * clause's verb tells which object, not what to do with it: in "bring me the one you just painted"
+ * the request is to bring. Per language: heads, words that may open the clause, its subjects and
+ * adverbs, and how its verb ends it.
+ */
+interface RelativeWords {
+  /** Words after an article that make a head ("one", "Teil"); `null`: the article alone is one ("die, die …"). */
+  readonly heads: readonly string[];
+  readonly articles: readonly string[];
+  /** Relative pronouns ("that", "das", "die"); optional in English. */
+  readonly relatives: readonly string[];
+  readonly subjects: readonly string[];
+  /** Words inside the clause around its verb ("just", "eben", "vorhin", "me"). */
+  readonly fillers: readonly string[];
+  /** German: the auxiliary that ends the clause after the participle ("hast"). */
+  readonly auxiliaries: readonly string[];
+  /** English past forms that do not end in -ed. */
+  readonly irregularPast: readonly string[];
+}
+
+const RELATIVE: Readonly<Record<string, RelativeWords>> = {
+  en: {
+    heads: ['one', 'ones', 'part', 'thing', 'piece'],
+    articles: ['the', 'that'],
+    relatives: ['that', 'which'],
+    subjects: ['you', 'we', 'i', 'they', 'it'],
+    fillers: ['just', 'already', 'earlier', 'recently', 'me', 'us', 'over', 'here', 'now', 'before', 'back', 'in'],
+    auxiliaries: [],
+    irregularPast: ['brought', 'sent', 'made', 'put', 'got', 'took', 'gave', 'did', 'stuck', 'held', 'set', 'had'],
+  },
+  de: {
+    heads: ['teil', 'ding', 'stueck'],
+    articles: ['das', 'die', 'den', 'der', 'dem'],
+    relatives: ['das', 'die', 'den', 'der', 'dem', 'welches', 'welche', 'welchen'],
+    subjects: ['du', 'ihr', 'wir', 'ich', 'sie', 'er'],
+    fillers: ['eben', 'gerade', 'vorhin', 'schon', 'mir', 'uns', 'grade', 'zuletzt', 'zuerst', 'her', 'hier'],
+    auxiliaries: ['hast', 'hat', 'habt', 'haben', 'habe', 'hab', 'hattest', 'hatte'],
+    irregularPast: [],
+  },
+};
+
+/** Token count of a relative reference starting at token `i`, or 0. */
+function relativeReferenceAt(text: string, tokens: readonly Token[], i: number, lang: string, taken: readonly boolean[]): number {
+  const w = RELATIVE[baseLanguage(lang)];
+  const free = (k: number) => tokens[k] !== undefined && !taken[k];
+  if (w === undefined || !free(i) || !w.articles.includes(tokens[i]!.folded)) return 0;
+  let j = i + 1;
+  if (free(j) && w.heads.includes(tokens[j]!.folded)) j++;
+  else if (baseLanguage(lang) !== 'de') return 0;
+  const german = baseLanguage(lang) === 'de';
+  if (german) {
+    // "das Teil, das …", "die, die …": a comma, then the relative pronoun.
+    if (!free(j) || !text.slice(tokens[j - 1]!.end, tokens[j]!.start).includes(',')) return 0;
+    if (!w.relatives.includes(tokens[j]!.folded)) return 0;
+    j++;
+  } else if (free(j) && w.relatives.includes(tokens[j]!.folded)) j++;
+  if (!free(j) || !w.subjects.includes(tokens[j]!.folded)) return 0;
+  j++;
+  // The clause: fillers and one verb, at most five words; English ends at its past form (and the
+  // fillers after it), German at the auxiliary after the participle.
+  for (let n = 0; n < 5 && free(j); n++, j++) {
+    const f = tokens[j]!.folded;
+    if (w.fillers.includes(f)) continue;
+    if (german) {
+      if (w.auxiliaries.includes(f)) return j + 1 - i;
+      continue;
+    }
+    if ((f.length >= 5 && f.endsWith('ed')) || w.irregularPast.includes(f)) {
+      let end = j + 1;
+      while (free(end) && w.fillers.includes(tokens[end]!.folded)) end++;
+      return end - i;
+    }
+    return 0;
+  }
+  return 0;
+}
+
+/** Whether the text refers to an object by what happened to it ("the one you just brought"). */
+export function hasRelativeReference(text: string, lang: string, tokens: readonly Token[] = tokenize(text)): boolean {
+  return tokens.some((_, i) => relativeReferenceAt(text, tokens, i, lang, []) > 0);
+}
+
 export interface ReferenceSpan {
   readonly tokenStart: number;
   readonly tokenEnd: number;
@@ -208,7 +292,12 @@ export function referenceSpans(
     if (taken[i]) continue;
     const t = tokens[i]!;
     if (w.onlyLowerCase.includes(t.folded) && t.raw !== t.raw.toLowerCase()) continue;
-    let length = 0;
+    let length = relativeReferenceAt(text, tokens, i, lang, taken);
+    if (length > 0) {
+      out.push({ tokenStart: i, tokenEnd: i + length, start: t.start, end: tokens[i + length - 1]!.end });
+      i += length - 1;
+      continue;
+    }
     for (const p of w.pronouns) {
       const parts = p.split(' ');
       if (parts.length > length && phrase(i, parts)) length = parts.length;

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { tokenize, type TrainingCorpus } from '@skillflow/core';
 import { EmbeddedNluEngine } from '../embedded/index.ts';
-import { FeatureSpace, nominalizedVerb, toShape, type SpanLike } from '../embedded/features.ts';
+import { FeatureSpace, nominalizedVerb, shapeKey, toShape, type SpanLike } from '../embedded/features.ts';
 import { withReferences } from '../embedded/languageModel.ts';
 import { bundledLexicon, lexiconKey } from '../lexicon/lexicon.ts';
 
@@ -52,6 +52,15 @@ describe('a pronoun after a named object', () => {
     );
     const spaceApart = FeatureSpace.build([apart]);
     expect(spaceApart.describe(apart, spaceApart.vectorize(apart))).toContain('w:~__object__x2');
+  });
+});
+
+describe('a reference by what happened to the object', () => {
+  it('is the object slot of the request, and its verb is no word of the request', () => {
+    const shapeOf = (text: string, lang: string) =>
+      shapeKey(toShape(tokenize(text), withReferences(text, tokenize(text), [], lang, 'object'), lang));
+    expect(shapeOf('bring me the one you just weighed', 'en')).toBe('bring me __object__');
+    expect(shapeOf('wieg das Ding, das du eben geholt hast, bitte', 'de')).toBe('wieg __object__ bitte');
   });
 });
 
