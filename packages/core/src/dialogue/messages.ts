@@ -4,6 +4,7 @@
  * Texts that come from the model (task speech, exception messages, initialize's issues) are spoken
  * as they are: the model writes them in one language.
  */
+import { NUMBER_WORDS } from '../text/numberWords.ts';
 import { referenceWords } from '../text/references.ts';
 import type { DialogueLang, SpeechReply } from './types.ts';
 
@@ -373,21 +374,7 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
       below: ['below', 'under', 'underneath', 'beneath', 'bottom', 'lower'],
     },
     relations: { left: 'to the left of', right: 'to the right of', above: 'above', below: 'below' },
-    numbers: [
-      'zero',
-      'one',
-      'two',
-      'three',
-      'four',
-      'five',
-      'six',
-      'seven',
-      'eight',
-      'nine',
-      'ten',
-      'eleven',
-      'twelve',
-    ],
+    numbers: NUMBER_WORDS.en,
     definite: ['the', 'this', 'that', 'these', 'those'],
     possessives: ['my', 'our', 'your'],
     indefinite: [
@@ -602,21 +589,7 @@ export const DIALOGUE_LEXICON: Readonly<Record<DialogueLang, Lexicon>> = {
       below: ['unten', 'unter', 'unterhalb', 'darunter'],
     },
     relations: { left: 'links von', right: 'rechts von', above: 'über', below: 'unter' },
-    numbers: [
-      'null',
-      'eins',
-      'zwei',
-      'drei',
-      'vier',
-      'fünf',
-      'sechs',
-      'sieben',
-      'acht',
-      'neun',
-      'zehn',
-      'elf',
-      'zwölf',
-    ],
+    numbers: NUMBER_WORDS.de,
     definite: ['der', 'die', 'das', 'den', 'dem', 'des', 'dieser', 'diese', 'dieses', 'diesen', 'diesem'],
     possessives: [
       'mein',

@@ -3,6 +3,7 @@
 export type { Token } from './tokens.ts';
 export { foldWord, foldedWords, hasDigit, normalizeWord, tokenize } from './tokens.ts';
 export { baseLanguage, stem } from './stem.ts';
+export { NUMBER_WORDS, numberWordValue } from './numberWords.ts';
 export { allowedEdits, editDistance, typoDistance } from './editDistance.ts';
 export type { AnnotatedSurface, EntityMatch, EntityMatcherInput, EntityReading } from './phraseMatcher.ts';
 export { EntityMatcher } from './phraseMatcher.ts';

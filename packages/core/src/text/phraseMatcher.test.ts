@@ -176,3 +176,36 @@ describe('dictionary entity matching', () => {
     expect(m.find(text, tokenize(text), true).map((e) => text.slice(e.start, e.end))).toEqual(['clockwork']);
   });
 });
+
+describe('what a speech recogniser writes', () => {
+  it('matches a number said as a word to the digits of a name, and only to those', () => {
+    const m = new EntityMatcher({
+      lang: 'de',
+      types: [{ name: 'object', values: [{ value: 'Crate 7', synonyms: ['Kiste 7'] }, { value: 'Crate 1', synonyms: ['Kiste 1'] }] }],
+      annotated: [],
+      ordinaryWords: new Set(),
+    });
+    expect(find('stapel kiste sieben', m)).toMatchObject([{ text: 'kiste sieben', value: 'Crate 7' }]);
+    expect(find('stack crate seven', matcherFor('en'))).toMatchObject([{ text: 'crate seven', value: 'Crate 7' }]);
+    expect(find('stack crate eight', matcherFor('en')).map((e) => e.value)).not.toContain('Crate 7');
+  });
+
+  it('reads a German separable verb with the "zu" of an infinitive as the verb', () => {
+    const m = new EntityMatcher({
+      lang: 'de',
+      types: [{ name: 'method', values: [{ value: 'staple', synonyms: ['tackern'] }] }],
+      annotated: [],
+      ordinaryWords: new Set(),
+    });
+    expect(find('der Deckel ist festzutackern', m)).toMatchObject([{ value: 'staple' }]);
+  });
+});
+
+function matcherFor(lang: string): EntityMatcher {
+  return new EntityMatcher({
+    lang,
+    types: [{ name: 'object', values: [{ value: 'Crate 7', synonyms: [] }, { value: 'Crate 1', synonyms: [] }] }],
+    annotated: [],
+    ordinaryWords: new Set(),
+  });
+}

@@ -29,6 +29,7 @@
 import type { EntityType } from '../nlu.ts';
 import { typoDistance } from './editDistance.ts';
 import { baseLanguage, stem } from './stem.ts';
+import { numberWordValue } from './numberWords.ts';
 import { hasDigit, tokenize, type Token } from './tokens.ts';
 
 export interface EntityReading {
@@ -98,6 +99,11 @@ const VERB_PREFIXES = new Set([
   'mit',
   'zu',
 ]);
+
+/** A separable particle or prefix, also with the "zu" of an infinitive after it ("an", "anzu"). */
+function separablePrefix(prefix: string): boolean {
+  return VERB_PREFIXES.has(prefix) || (prefix.endsWith('zu') && VERB_PREFIXES.has(prefix.slice(0, -2)));
+}
 const FUZZY_PER_EDIT = 0.1;
 const SPLIT_OR_JOIN = 0.97;
 const MISSING_SYMBOL = 0.95;
@@ -234,7 +240,10 @@ export class EntityMatcher {
   /** Similarity of an utterance word to a dictionary word, 0 when they do not match. */
   private tokenScore(u: string, w: string, exactOnly: boolean, composite: boolean): number {
     if (u === w) return 1;
-    if (exactOnly || hasDigit(u) || hasDigit(w)) return 0;
+    if (exactOnly) return 0;
+    // A number said as a word, as a speech recogniser writes it: "block seven" is "Rectangle 7".
+    if (/^\d+$/.test(w) && !hasDigit(u)) return numberWordValue(u, this.lang) === Number(w) ? INFLECTED : 0;
+    if (hasDigit(u) || hasDigit(w)) return 0;
     if (!composite && this.ordinaryWords.has(u)) return 0;
     // The same pairs come up for every pattern and every utterance: remember them (bounded).
     const key = `${u}\u0000${w}`;
@@ -261,7 +270,7 @@ export class EntityMatcher {
       sw.length >= 4 &&
       su.length > sw.length &&
       su.endsWith(sw) &&
-      VERB_PREFIXES.has(su.slice(0, su.length - sw.length))
+      separablePrefix(su.slice(0, su.length - sw.length))
     )
       return INFLECTED * INFLECTED;
     return 0;
@@ -353,9 +362,12 @@ export class EntityMatcher {
       let patterns = exactOnly ? this.byFirstWord.get(t.folded) : this.byInitial.get(t.folded[0]!);
       if (!exactOnly && this.german) {
         // "anschrauben": also the words that start where the verb after its prefix starts.
-        for (const prefix of VERB_PREFIXES) {
-          if (t.folded.length > prefix.length + 3 && t.folded.startsWith(prefix))
-            patterns = [...(patterns ?? []), ...(this.byInitial.get(t.folded[prefix.length]!) ?? [])];
+        for (const particle of VERB_PREFIXES) {
+          // Also with the "zu" of an infinitive between particle and verb ("anzuschrauben").
+          for (const prefix of [particle, `${particle}zu`]) {
+            if (t.folded.length > prefix.length + 3 && t.folded.startsWith(prefix))
+              patterns = [...(patterns ?? []), ...(this.byInitial.get(t.folded[prefix.length]!) ?? [])];
+          }
         }
       }
       for (const p of patterns ?? []) {
