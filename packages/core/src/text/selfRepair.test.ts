@@ -43,5 +43,9 @@ describe('self-repairs', () => {
     expect(kept('nicht wiegen, die Platte messen', 'de')).toBe(', die Platte messen');
     expect(selfRepairs('do not touch the plate', 'en')).toEqual([]);
     expect(selfRepairs("don't weigh it, don't measure it", 'en')).toEqual([]);
+    // "no" with what it rules out; alone it is an editing term.
+    expect(kept('no more weighing, just measure the plate', 'en')).toBe(', just measure the plate');
+    expect(kept('no tape, staple the lid', 'en')).toBe(', staple the lid');
+    expect(kept('set the lamp to green, no, orange', 'en')).toBe('set the lamp to green, , orange');
   });
 });

@@ -18,7 +18,7 @@ interface RepairWords {
   readonly editing: readonly string[];
   /** Editing terms that mark a repair without a pause before them ("the small I mean the large"). */
   readonly phrases: readonly string[];
-  /** What opens a negated clause: "don't inspect it, ship it" says what not to do, then what to do. */
+  /** What opens a negated clause: "don't inspect it, ship it", "no glue, screw it" say what not to do, then what to do. */
   readonly negations: readonly string[];
   /** Hesitations that may stand beside an editing term ("äh nein"). */
   readonly hesitations: readonly string[];
@@ -33,7 +33,7 @@ const WORDS: Readonly<Record<string, RepairWords>> = {
   en: {
     editing: ['sorry', 'no', 'nope', 'wait', 'rather', 'actually', 'oops', 'pardon'],
     phrases: ['i mean', 'i meant', 'or rather', 'that is', 'no wait'],
-    negations: ['don t', 'dont', 'do not', 'not', 'never'],
+    negations: ['don t', 'dont', 'do not', 'not', 'never', 'no'],
     hesitations: ['uh', 'um', 'er', 'erm', 'uhm', 'hm'],
     unfinished: ['the', 'a', 'an', 'my', 'your', 'for', 'onto', 'with', 'of', 'and'],
   },
@@ -175,7 +175,14 @@ function negatedClauses(text: string, tokens: readonly Token[], w: RepairWords):
       from = i;
     }
   }
-  const negated = (c: { from: number }) => phraseAt(tokens, c.from, w.negations) > 0;
+  // A negation with what it negates: "no glue", not the editing terms "no" or "no wait" on their own.
+  const negated = (c: { from: number; to: number }) => {
+    const n = phraseAt(tokens, c.from, w.negations);
+    if (n === 0) return false;
+    for (let k = c.from + n; k < c.to; k++)
+      if (phraseAt(tokens, k, w.editing) === 0 && phraseAt(tokens, k, w.hesitations) === 0) return true;
+    return false;
+  };
   const out: SelfRepair[] = [];
   for (let k = 0; k + 1 < clauses.length; k++) {
     const c = clauses[k]!;
