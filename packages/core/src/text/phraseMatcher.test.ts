@@ -190,6 +190,14 @@ describe('what a speech recogniser writes', () => {
     expect(find('stack crate eight', matcherFor('en')).map((e) => e.value)).not.toContain('Crate 7');
   });
 
+  it('matches the word of a numbered name cut short, with the number said in full', () => {
+    const m = matcherFor('en');
+    expect(find('stack cra 7 on the pallet', m)).toMatchObject([{ text: 'cra 7', value: 'Crate 7' }]);
+    expect(find('stack cra 8', m)).toEqual([]);
+    expect(find('stack cr 7', m)).toEqual([]);
+    expect(find('gearb please', matcher())).toEqual([]);
+  });
+
   it('reads a German separable verb with the "zu" of an infinitive as the verb', () => {
     const m = new EntityMatcher({
       lang: 'de',

@@ -12,7 +12,9 @@
 //    stem of the compound is the stems of the words run together), "Lederarmband" ~ "Leder Armband".
 //  - Words that the corpus uses OUTSIDE entities ("ordinary words") match only exactly: a sentence
 //    word such as "lift" is not a misspelt "left" when the training data says people say "lift".
-//  - Tokens containing digits match only exactly ("A3" is not "A4", "45mm" is not "40mm").
+//  - Tokens containing digits match only exactly ("A3" is not "A4", "45mm" is not "40mm"); a number
+//    said as a word matches its digits ("block seven" ~ "Rectangle 7"), and the word before the
+//    number of a numbered name may be cut short ("rect 5" ~ "Rectangle 5").
 //  - Two adjacent utterance tokens may match one dictionary word and vice versa ("crystal clear
 //    45 mm" ~ "Crystalclear 45mm").
 //  - Symbols that belong to a value ("-" in `EdelGold B-`, "+" in `B+`) are part of its span when
@@ -106,6 +108,8 @@ function separablePrefix(prefix: string): boolean {
 }
 const FUZZY_PER_EDIT = 0.1;
 const SPLIT_OR_JOIN = 0.97;
+/** A word of a numbered name cut short ("rect 5"): less sure than a misspelling of one letter. */
+const ABBREVIATED = 0.85;
 const MISSING_SYMBOL = 0.95;
 const CONFLICTING_SYMBOL = 0.7;
 const MIN_CONFIDENCE = 0.5;
@@ -320,6 +324,18 @@ export class EntityMatcher {
     const w = p.words[pi]!;
     consider(this.tokenScore(t.folded, w, exactOnly, false), pi + 1, ui + 1);
     if (exactOnly) return best;
+    // The word of a numbered name cut short, as shop-floor shorthand does ("rect 5" for
+    // "Rectangle 5"): a start of 3 letters or more, with the number after it said in full.
+    const number = p.words[pi + 1];
+    if (
+      number !== undefined &&
+      /^\d+$/.test(number) &&
+      t.folded.length >= 3 &&
+      w.length >= t.folded.length + 2 &&
+      w.startsWith(t.folded) &&
+      !hasDigit(t.folded)
+    )
+      consider(ABBREVIATED, pi + 1, ui + 1);
     const next = tokens[ui + 1];
     if (next !== undefined && joinable(text, t.end, next.start)) {
       consider(this.tokenScore(t.folded + next.folded, w, false, true) * SPLIT_OR_JOIN, pi + 1, ui + 2);
