@@ -46,6 +46,8 @@ export interface ShapeToken {
   readonly anaphoric?: boolean;
   /** A placeholder for a reference word ("it", "this housing"), not for a name the knowledge base knows. */
   readonly reference?: boolean;
+  /** The first token after a clause pause (, ; :), where the text was given. */
+  readonly clauseStart?: boolean;
 }
 
 export interface Concept {
@@ -89,13 +91,18 @@ export function toShape(
   lang = '',
   lexicon: Lexicon | null = null,
   frames = false,
+  text?: string,
 ): ShapeToken[] {
   const german = baseLanguage(lang) === 'de';
   const sorted = [...spans].sort((a, b) => a.start - b.start);
   const shape: ShapeToken[] = [];
   let s = 0;
   let lastSpan: SpanLike | undefined;
+  let previousEnd = -1;
+  let pause = false;
   for (const t of tokens) {
+    pause = text !== undefined && previousEnd >= 0 && CLAUSE_PAUSE.test(text.slice(previousEnd, t.start));
+    previousEnd = t.end;
     while (s < sorted.length && sorted[s]!.end <= t.start) s++;
     const span = sorted[s];
     if (span !== undefined && span.start < t.end && span.end > t.start) {
@@ -108,6 +115,7 @@ export function toShape(
           stem: p,
           ...(span.anaphoric ? { anaphoric: true } : {}),
           ...(span.reference ? { reference: true } : {}),
+          ...(pause ? { clauseStart: true } : {}),
         });
         lastSpan = span;
       }
@@ -119,10 +127,27 @@ export function toShape(
       placeholder: false,
       stem: lang ? stem(t.folded, lang) : t.folded,
       ...(german ? { german } : {}),
+      ...(pause ? { clauseStart: true } : {}),
     });
   }
   const stated = frames ? statedRequest(shape, lang, lexicon) : shape;
   return lexicon === null ? stated : withConcepts(stated, lexicon);
+}
+
+const CLAUSE_PAUSE = /[,;:]/;
+
+/**
+ * The verb a German separable particle at the end belongs to: the first word of the particle's own
+ * clause after politeness and modals ("ich glaube, es hat was abbekommen, sieh bitte nach" → "sieh"),
+ * of the sentence where no clause pauses are known.
+ */
+function particleVerb(shape: readonly ShapeToken[]): ShapeToken | undefined {
+  const isWord = (t: ShapeToken) => !t.placeholder && !BEFORE_VERB.has(t.folded);
+  let last = shape.length - 1;
+  while (last >= 0 && shape[last]!.placeholder) last--;
+  let from = last;
+  while (from > 0 && shape[from]!.clauseStart !== true) from--;
+  return shape.slice(from, last).find(isWord) ?? shape.find(isWord);
 }
 
 /** Hypernym levels above a word's senses that become features. */
@@ -142,7 +167,7 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
   const german = words[0]!.german === true;
   const extra = new Map<ShapeToken, string>();
   if (german) {
-    const first = words.find((t) => !BEFORE_VERB.has(t.folded));
+    const first = particleVerb(shape);
     const last = words[words.length - 1]!;
     if (first !== undefined && first !== last && PARTICLES.has(last.folded))
       extra.set(first, stem(last.folded + first.folded, 'de'));
@@ -338,8 +363,9 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
   const last = words[words.length - 1]!;
   if (last !== first && /(?:en|ern|eln)$/.test(last.folded) && last.folded.length >= 5) verbs.push(last);
   for (const v of verbs) out.push(`v:${v.stem}`);
-  if (first && words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2)
-    out.push(`v:${last.folded}${first.stem}`);
+  const joined = particleVerb(shape);
+  if (joined && words.length > 1 && PARTICLES.has(last.folded) && joined.stem.length >= 2)
+    out.push(`v:${last.folded}${joined.stem}`);
   for (const t of words) {
     if (t.folded.length < 7) continue;
     const prefix = PREFIXES.find(

@@ -450,7 +450,14 @@ export class LanguageModel {
     if (this.classifier === null) return null;
     const spans = resolved.map((r) => ({ entity: r.reading.entity, start: r.match.start, end: r.match.end }));
     const x = this.space.vectorize(
-      toShape(tokens, withReferences(text, tokens, spans, this.lang, this.referenceEntity), this.lang, this.lexicon, true),
+      toShape(
+        tokens,
+        withReferences(text, tokens, spans, this.lang, this.referenceEntity),
+        this.lang,
+        this.lexicon,
+        true,
+        text,
+      ),
     );
     const logits = this.classifier.logits(x);
     const k = this.intents.length;
@@ -524,6 +531,7 @@ export class LanguageModel {
       this.lang,
       this.lexicon,
       true,
+      heard,
     );
     const x = this.space.vectorize(shape);
     const p = softmaxInPlace(this.classifier.logits(x), this.temperature);

@@ -50,7 +50,19 @@ const DE_FRAME_VERBS = new Set([
   'wuerde',
 ]);
 /** Auxiliaries after the participle at the end of a German passive clause. */
-const DE_PASSIVE_AUX = new Set(['wird', 'werden', 'wuerde', 'wuerden', 'wurde', 'worden']);
+const DE_PASSIVE_AUX = new Set([
+  'wird',
+  'werden',
+  'wuerde',
+  'wuerden',
+  'wurde',
+  'worden',
+  // The recipient passive: "… will die Uhr geschickt bekommen".
+  'bekommen',
+  'bekommt',
+  'kriegen',
+  'kriegt',
+]);
 /** German separable-verb particles that can precede "ge" or "zu" inside a participle or infinitive. */
 const DE_PARTICLES = [
   'zusammen',
@@ -178,11 +190,18 @@ function german(shape: readonly ShapeToken[]): ShapeToken[] | undefined {
   const passive = end < shape.length;
   // Only a clause that is one: after "dass", a zu-infinitive, or a passive auxiliary at the end.
   if (dass < 0 && !zu && !joinedZu && !passive) return undefined;
-  if (passive && dass < 0 && !zu && !joinedZu) return undefined;
   const verb = germanInfinitiveOf(last.folded) ?? (zu ? last.folded : undefined);
   if (verb === undefined) return undefined;
-  const start = dass >= 0 ? dass : f;
-  return rebuild(shape, start, zu ? end - 2 : end - 1, shape.length, verb, 'de');
+  const verbAt = zu ? end - 2 : end - 1;
+  // The complement begins after "dass", or after the last pause before its verb: in "bitte den
+  // Roboter, das Gehäuse zu prüfen" the addressee is no part of the request.
+  let start = dass >= 0 ? dass : f;
+  for (let k = verbAt - 1; k > start; k--)
+    if (shape[k]!.clauseStart === true) {
+      start = k - 1;
+      break;
+    }
+  return rebuild(shape, start, verbAt, shape.length, verb, 'de');
 }
 
 /** The verb first, then what stood between the frame and the verb, then what followed the verb. */

@@ -3,14 +3,14 @@
 import { describe, expect, it } from 'vitest';
 import { stem, tokenize, type TrainingCorpus } from '@skillflow/core';
 import { EmbeddedNluEngine } from '../embedded/index.ts';
-import { shapeKey, toShape, type SpanLike } from '../embedded/features.ts';
+import { FeatureSpace, shapeKey, toShape, type SpanLike } from '../embedded/features.ts';
 import { englishBaseOf, germanInfinitiveOf } from '../embedded/requestFrames.ts';
 import { bundledLexicon } from '../lexicon/lexicon.ts';
 
 function stated(text: string, name: string, lang: string): string {
   const start = text.indexOf(name);
   const spans: SpanLike[] = start < 0 ? [] : [{ entity: 'object', start, end: start + name.length }];
-  return shapeKey(toShape(tokenize(text), spans, lang, bundledLexicon(lang), true));
+  return shapeKey(toShape(tokenize(text), spans, lang, bundledLexicon(lang), true, text));
 }
 
 describe('the verb of a frame complement', () => {
@@ -37,6 +37,9 @@ describe('a request in a frame', () => {
     expect(stated('please have the parcel wrapped', 'parcel', 'en')).toBe('wrap the __object__');
     expect(stated('ich hätte gern, dass das Paket gewogen wird', 'Paket', 'de')).toBe('wogen das __object__');
     expect(stated('darf ich dich bitten, das Paket zu verpacken', 'Paket', 'de')).toBe('verpacken das __object__');
+    // The addressee before the pause is no part of the request; a recipient passive states one too.
+    expect(stated('Tom, bitte den Kollegen, das Paket zu verpacken', 'Paket', 'de')).toBe('verpacken das __object__');
+    expect(stated('er will das Paket geschickt bekommen', 'Paket', 'de')).toBe('schicken das __object__');
   });
 
   it('leaves plain wishes and goals alone', () => {
@@ -66,5 +69,16 @@ describe('a request in a frame', () => {
     expect(engine.parse("I'd like the parcel", 'en').intent?.name).toBe('fetch');
     expect(engine.parse("I'd like the parcel to be weighed", 'en').intent?.name).toBe('weigh');
     expect(engine.parse('I want the parcel weighed', 'en').intent?.name).toBe('weigh');
+  });
+});
+
+describe('a German separable particle at the end', () => {
+  it('joins the verb of its own clause, not the first word of the sentence', () => {
+    const text = 'ich denke, das Paket ist fertig, pack es bitte ein';
+    const shape = toShape(tokenize(text), [], 'de', null, true, text);
+    const space = FeatureSpace.build([shape]);
+    const features = space.describe(shape, space.vectorize(shape));
+    expect(features).toContain('w:~v:einpack');
+    expect(features).not.toContain('w:~v:eindenk');
   });
 });
