@@ -217,3 +217,17 @@ function matcherFor(lang: string): EntityMatcher {
     ordinaryWords: new Set(),
   });
 }
+
+describe('a clock time', () => {
+  it('is no name, though German "Uhr" also names a watch', () => {
+    const m = new EntityMatcher({
+      lang: 'de',
+      types: [{ name: 'object', values: [{ value: 'Wall Clock W1', synonyms: ['Uhr', 'Wanduhr'] }] }],
+      annotated: [],
+      ordinaryWords: new Set(),
+    });
+    expect(find('häng die Uhr auf', m)).toMatchObject([{ text: 'Uhr', value: 'Wall Clock W1' }]);
+    expect(find('Treffen um 15 Uhr', m)).toEqual([]);
+    expect(find('gegen drei Uhr die Uhr aufhängen', m)).toMatchObject([{ text: 'Uhr', start: 19 }]);
+  });
+});

@@ -22,6 +22,7 @@
 //    (transcribed speech drops them), a different symbol costs more. Values with a leading/trailing
 //    or free-standing "-", "+" or "&" also match their spoken form ("EdelGold B minus", "nuts and
 //    bolts"). Quotes, brackets and sentence punctuation are never part of a value.
+//  - German "Uhr" after a number is a clock time ("um 15 Uhr"), never a name; so is "o'clock".
 //  - A match may not cross sentence punctuation (, . ; : ! ?); a "." or "," between two tokens
 //    without spaces ("M1.0x4", "1,5") is part of a value, not punctuation.
 //  - Candidates are chosen greedily, longest (in tokens, then characters) first, then by score;
@@ -346,6 +347,17 @@ export class EntityMatcher {
   }
 
   /**
+   * Whether the word at `i` is the unit of a clock time: German "Uhr" after a number ("um 15 Uhr",
+   * "gegen drei Uhr") is the hour, not the watch the word also names; English "o'clock" likewise.
+   */
+  private clockTime(tokens: readonly Token[], i: number): boolean {
+    const t = tokens[i]!;
+    const unitAt = this.german ? (t.folded === 'uhr' ? i : -1) : t.folded === 'o' && tokens[i + 1]?.folded === 'clock' ? i : -1;
+    const number = tokens[unitAt - 1];
+    return number !== undefined && (/^\d{1,2}$/.test(number.folded) || numberWordValue(number.folded, this.lang) !== undefined);
+  }
+
+  /**
    * Entity spans in `text` (whose tokens are `tokens`), sorted by start. With `exactOnly`, only
    * exact dictionary matches are returned (used to annotate training examples consistently).
    */
@@ -413,7 +425,7 @@ export class EntityMatcher {
         }
       }
     }
-    const sorted = [...candidates.values()].sort(
+    const sorted = [...candidates.values()].filter((c) => !this.clockTime(tokens, c.tokenStart)).sort(
       (a, b) =>
         b.tokenEnd - b.tokenStart - (a.tokenEnd - a.tokenStart) ||
         b.end - b.start - (a.end - a.start) ||
