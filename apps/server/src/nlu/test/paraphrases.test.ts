@@ -12,15 +12,18 @@ import { evaluateRequests, type RequestEvaluation } from '../requests.ts';
 const scenarios = bundledHeldOutScenarios();
 /** Floors of the checks that hold less than the rest (see below), by scenario/check. */
 const CHECK_FLOORS: Record<string, [{ intent?: number; arguments?: number; outOfScope?: number }]> = {
-  'mrk40/unseen6': [{ arguments: 0.85, outOfScope: 0.8 }],
-  'workshop/unseen3': [{ arguments: 0.85 }],
+  'mrk40/unseen6': [{ intent: 0.85, arguments: 0.85, outOfScope: 0.8 }],
 };
 /**
- * Intent after rejection over all checks of a scenario, per language (measured: mrk40 en 0.950, de
- * 0.933; workshop en 0.950, de 1.00, since an object that fits none of a task's object parameters
- * rules the task out and "right away" names no side).
+ * Intent after rejection over all checks of a scenario, per language (measured: mrk40 en 0.971, de
+ * 0.936; workshop en 0.988, de 1.00, since a request in a wish or plea frame states the request of
+ * its complement, a reference by what happened to the object is a reference, "no …," rules a
+ * clause out and "rect 5" is Rectangle 5).
  */
-const POOLED_FLOORS: Record<string, number> = { mrk40: 0.93, workshop: 0.95 };
+const POOLED_FLOORS: Record<string, Record<string, number>> = {
+  mrk40: { en: 0.97, de: 0.93 },
+  workshop: { en: 0.98, de: 0.98 },
+};
 const results = new Map<string, RequestEvaluation>();
 /** The overfitting checks (unseen*.yaml) by scenario and file name. */
 const checkResults = new Map<string, RequestEvaluation>();
@@ -97,12 +100,11 @@ describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))(
     // before a change: a floor that a change made for one phrasing must not break what it was not
     // made for. Intent after rejection counts the dialogue's own reading (requestIntent: what the
     // utterance names conditions the intents; a two-way question is right when the expected task is
-    // one of the two). Every check before nlu12d holds 0.85 per set and language (issue 12's 0.97
-    // is not reached on each), out-of-scope rejection 0.90 and arguments 0.95. The checks nlu12d
-    // wrote (mrk40 unseen6, workshop unseen3: stories, passives, jargon, regional words, English of
-    // a German speaker) hold less, as measured before and after its changes: their floors are what
-    // holds, not issue 12's goals.
-    const floors = { intent: 0.85, arguments: 0.95, outOfScope: 0.9 };
+    // one of the two). Every check holds 0.90 per set and language (issue 12's 0.97 is not reached
+    // on each), out-of-scope rejection 0.90 and arguments 0.95, but mrk40 unseen6 (stories,
+    // passives, jargon, regional words, English of a German speaker), which holds less, as measured
+    // before and after the changes since: its floors are what holds, not issue 12's goals.
+    const floors = { intent: 0.9, arguments: 0.95, outOfScope: 0.9 };
     for (const check of scenario.checks) {
       const f = { ...floors, ...CHECK_FLOORS[`${name}/${check.name}`]?.[0] };
       for (const lang of ['en', 'de']) {
@@ -118,9 +120,9 @@ describe.each(scenarios.map((s) => [s.name, s] as [string, HeldOutScenario]))(
       }
     }
 
-    // Pooled over all of the scenario's checks, one miss weighs 1/120 (mrk40) or 1/60 (workshop).
+    // Pooled over all of the scenario's checks, one miss weighs 1/140 (mrk40) or 1/80 (workshop).
     for (const lang of ['en', 'de']) {
-      const pooledFloor = POOLED_FLOORS[name]!;
+      const pooledFloor = POOLED_FLOORS[name]![lang]!;
       it(`all checks pooled, ${lang}: at least ${pooledFloor * 100} % of requests reach their task`, async () => {
         const engine = new EmbeddedNluEngine();
         await engine.train(scenario.corpora);
