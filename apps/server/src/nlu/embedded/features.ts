@@ -137,6 +137,32 @@ export function toShape(
 const CLAUSE_PAUSE = /[,;:]/;
 
 /**
+ * German strong verbs change their vowel in the imperative ("sieh … nach" is "nachsehen", "gib …
+ * zurück" is "zurückgeben"): the infinitive's stem for the imperatives of the common ones (a closed
+ * class of the grammar), so a separable verb joins to the verb the training sentences use.
+ */
+const STRONG_IMPERATIVES: Readonly<Record<string, string>> = {
+  sieh: 'seh',
+  gib: 'geb',
+  nimm: 'nehm',
+  lies: 'les',
+  hilf: 'helf',
+  wirf: 'werf',
+  miss: 'mess',
+  sprich: 'sprech',
+  brich: 'brech',
+  tritt: 'tret',
+  stich: 'stech',
+  vergiss: 'vergess',
+  befiehl: 'befehl',
+  empfiehl: 'empfehl',
+};
+
+function presentStem(folded: string): string {
+  return STRONG_IMPERATIVES[folded] ?? folded;
+}
+
+/**
  * The verb a German separable particle at the end belongs to: the first word of the particle's own
  * clause after politeness and modals ("ich glaube, es hat was abbekommen, sieh bitte nach" → "sieh"),
  * of the sentence where no clause pauses are known.
@@ -170,7 +196,7 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
     const first = particleVerb(shape);
     const last = words[words.length - 1]!;
     if (first !== undefined && first !== last && PARTICLES.has(last.folded))
-      extra.set(first, stem(last.folded + first.folded, 'de'));
+      extra.set(first, stem(last.folded + presentStem(first.folded), 'de'));
   }
   return shape.map((t, i) => {
     // Politeness, modals, pronouns and articles carry no request, and their homographs would
@@ -365,7 +391,7 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
   for (const v of verbs) out.push(`v:${v.stem}`);
   const joined = particleVerb(shape);
   if (joined && words.length > 1 && PARTICLES.has(last.folded) && joined.stem.length >= 2)
-    out.push(`v:${last.folded}${joined.stem}`);
+    out.push(`v:${last.folded}${stem(presentStem(joined.folded), 'de')}`);
   for (const t of words) {
     if (t.folded.length < 7) continue;
     const prefix = PREFIXES.find(

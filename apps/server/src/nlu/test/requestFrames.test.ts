@@ -81,4 +81,11 @@ describe('a German separable particle at the end', () => {
     expect(features).toContain('w:~v:einpack');
     expect(features).not.toContain('w:~v:eindenk');
   });
+
+  it('joins the infinitive of a strong verb whose imperative changes its vowel', () => {
+    const text = 'das Paket wackelt, sieh bitte nach';
+    const shape = toShape(tokenize(text), [], 'de', null, true, text);
+    const space = FeatureSpace.build([shape]);
+    expect(space.describe(shape, space.vectorize(shape))).toContain(`w:~v:${stem('nachsehen', 'de')}`);
+  });
 });
