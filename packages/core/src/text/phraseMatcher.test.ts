@@ -181,7 +181,15 @@ describe('what a speech recogniser writes', () => {
   it('matches a number said as a word to the digits of a name, and only to those', () => {
     const m = new EntityMatcher({
       lang: 'de',
-      types: [{ name: 'object', values: [{ value: 'Crate 7', synonyms: ['Kiste 7'] }, { value: 'Crate 1', synonyms: ['Kiste 1'] }] }],
+      types: [
+        {
+          name: 'object',
+          values: [
+            { value: 'Crate 7', synonyms: ['Kiste 7'] },
+            { value: 'Crate 1', synonyms: ['Kiste 1'] },
+          ],
+        },
+      ],
       annotated: [],
       ordinaryWords: new Set(),
     });
@@ -212,7 +220,15 @@ describe('what a speech recogniser writes', () => {
 function matcherFor(lang: string): EntityMatcher {
   return new EntityMatcher({
     lang,
-    types: [{ name: 'object', values: [{ value: 'Crate 7', synonyms: [] }, { value: 'Crate 1', synonyms: [] }] }],
+    types: [
+      {
+        name: 'object',
+        values: [
+          { value: 'Crate 7', synonyms: [] },
+          { value: 'Crate 1', synonyms: [] },
+        ],
+      },
+    ],
     annotated: [],
     ordinaryWords: new Set(),
   });

@@ -352,9 +352,18 @@ export class EntityMatcher {
    */
   private clockTime(tokens: readonly Token[], i: number): boolean {
     const t = tokens[i]!;
-    const unitAt = this.german ? (t.folded === 'uhr' ? i : -1) : t.folded === 'o' && tokens[i + 1]?.folded === 'clock' ? i : -1;
+    const unitAt = this.german
+      ? t.folded === 'uhr'
+        ? i
+        : -1
+      : t.folded === 'o' && tokens[i + 1]?.folded === 'clock'
+        ? i
+        : -1;
     const number = tokens[unitAt - 1];
-    return number !== undefined && (/^\d{1,2}$/.test(number.folded) || numberWordValue(number.folded, this.lang) !== undefined);
+    return (
+      number !== undefined &&
+      (/^\d{1,2}$/.test(number.folded) || numberWordValue(number.folded, this.lang) !== undefined)
+    );
   }
 
   /**
@@ -425,14 +434,16 @@ export class EntityMatcher {
         }
       }
     }
-    const sorted = [...candidates.values()].filter((c) => !this.clockTime(tokens, c.tokenStart)).sort(
-      (a, b) =>
-        b.tokenEnd - b.tokenStart - (a.tokenEnd - a.tokenStart) ||
-        b.end - b.start - (a.end - a.start) ||
-        b.score - a.score ||
-        a.start - b.start ||
-        a.pattern.order - b.pattern.order,
-    );
+    const sorted = [...candidates.values()]
+      .filter((c) => !this.clockTime(tokens, c.tokenStart))
+      .sort(
+        (a, b) =>
+          b.tokenEnd - b.tokenStart - (a.tokenEnd - a.tokenStart) ||
+          b.end - b.start - (a.end - a.start) ||
+          b.score - a.score ||
+          a.start - b.start ||
+          a.pattern.order - b.pattern.order,
+      );
     const taken: EntityMatch[] = [];
     const used = new Array<boolean>(tokens.length).fill(false);
     for (const c of sorted) {

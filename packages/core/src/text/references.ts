@@ -225,7 +225,13 @@ const RELATIVE: Readonly<Record<string, RelativeWords>> = {
 };
 
 /** Token count of a relative reference starting at token `i`, or 0. */
-function relativeReferenceAt(text: string, tokens: readonly Token[], i: number, lang: string, taken: readonly boolean[]): number {
+function relativeReferenceAt(
+  text: string,
+  tokens: readonly Token[],
+  i: number,
+  lang: string,
+  taken: readonly boolean[],
+): number {
   const w = RELATIVE[baseLanguage(lang)];
   const free = (k: number) => tokens[k] !== undefined && !taken[k];
   if (w === undefined || !free(i) || !w.articles.includes(tokens[i]!.folded)) return 0;

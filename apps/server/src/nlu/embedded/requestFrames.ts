@@ -13,7 +13,19 @@ import type { ShapeToken } from './features.ts';
 /** English verbs whose complement names the action: a wish, a need, a plea, a causative "have/get". */
 const EN_FRAME_VERBS = new Set(['like', 'want', 'need', 'wish', 'prefer', 'love', 'ask', 'arrange', 'have', 'get']);
 /** Who the plea is addressed to ("ask you to …"): the addressee, not part of the request. */
-const EN_ADDRESSEES = new Set(['you', 'someone', 'somebody', 'anyone', 'anybody', 'one', 'robot', 'a', 'the', 'of', 'robots']);
+const EN_ADDRESSEES = new Set([
+  'you',
+  'someone',
+  'somebody',
+  'anyone',
+  'anybody',
+  'one',
+  'robot',
+  'a',
+  'the',
+  'of',
+  'robots',
+]);
 // (the addressee is left out of the stated request: "ask you to screw …" states "screw …")
 /** Auxiliaries of a passive complement: "to be dispatched", "to get shipped". */
 const EN_PASSIVE_AUX = new Set(['be', 'get', 'been']);
@@ -136,7 +148,8 @@ export function germanInfinitiveOf(form: string): string | undefined {
   const irregular = DE_IRREGULAR[rest];
   if (irregular !== undefined) return particle + irregular;
   if (rest.endsWith('en')) return particle + rest;
-  if ((rest.endsWith('et') || rest.endsWith('st')) && rest.length >= 5) return `${particle}${rest.slice(0, rest.endsWith('est') ? -3 : -2)}en`;
+  if ((rest.endsWith('et') || rest.endsWith('st')) && rest.length >= 5)
+    return `${particle}${rest.slice(0, rest.endsWith('est') ? -3 : -2)}en`;
   if (rest.endsWith('t') && rest.length >= 4) return `${particle}${rest.slice(0, -1)}en`;
   return undefined;
 }

@@ -108,7 +108,9 @@ describe('German nouns in -ung', () => {
 
 describe('a German compound whose head the corpus does not know', () => {
   it('is corrected to the corpus word its modifier begins with', () => {
-    const shapes = ['verpacke das Paket', 'wiege das Paket', 'bring das Paket'].map((t) => toShape(tokenize(t), [], 'de'));
+    const shapes = ['verpacke das Paket', 'wiege das Paket', 'bring das Paket'].map((t) =>
+      toShape(tokenize(t), [], 'de'),
+    );
     const space = FeatureSpace.build(shapes);
     expect(space.correct('wiegejob')).toBe('wiege');
     expect(space.correct('verpackauftrag')).toBe('verpacke');

@@ -16,7 +16,9 @@ function stated(text: string, name: string, lang: string): string {
 describe('the verb of a frame complement', () => {
   it('is the base form of an English past participle, as the stemmer and the lexicon know it', () => {
     const lexicon = bundledLexicon('en');
-    const bases = ['weighed', 'stapled', 'wrapped', 'carried', 'sent', 'labelled'].map((w) => englishBaseOf(w, lexicon)!);
+    const bases = ['weighed', 'stapled', 'wrapped', 'carried', 'sent', 'labelled'].map(
+      (w) => englishBaseOf(w, lexicon)!,
+    );
     expect(bases.map((b) => stem(b, 'en'))).toEqual(
       ['weigh', 'staple', 'wrap', 'carry', 'send', 'label'].map((b) => stem(b, 'en')),
     );
@@ -59,8 +61,14 @@ describe('a request in a frame', () => {
     const corpus: TrainingCorpus = {
       lang: 'en',
       intents: [
-        { name: 'fetch', examples: examples(["I'd like the parcel", 'I want the parcel', 'fetch the parcel', 'bring the parcel']) },
-        { name: 'weigh', examples: examples(['weigh the parcel', 'please weigh the parcel', 'can you weigh the parcel']) },
+        {
+          name: 'fetch',
+          examples: examples(["I'd like the parcel", 'I want the parcel', 'fetch the parcel', 'bring the parcel']),
+        },
+        {
+          name: 'weigh',
+          examples: examples(['weigh the parcel', 'please weigh the parcel', 'can you weigh the parcel']),
+        },
       ],
       entities: [{ name: 'object', values: [{ value: 'parcel', synonyms: [] }] }],
     };
