@@ -8,7 +8,7 @@
 // entities' spans are untouched (they come from the original text).
 import { baseLanguage, stem } from '@skillflow/core';
 import type { Lexicon } from '../lexicon/lexicon.ts';
-import type { ShapeToken } from './features.ts';
+import type { ShapeToken } from './shapeToken.ts';
 
 /** English verbs whose complement names the action: a wish, a need, a plea, a causative "have/get". */
 const EN_FRAME_VERBS = new Set(['like', 'want', 'need', 'wish', 'prefer', 'love', 'ask', 'arrange', 'have', 'get']);
