@@ -176,3 +176,74 @@ describe('dictionary entity matching', () => {
     expect(m.find(text, tokenize(text), true).map((e) => text.slice(e.start, e.end))).toEqual(['clockwork']);
   });
 });
+
+describe('what a speech recogniser writes', () => {
+  it('matches a number said as a word to the digits of a name, and only to those', () => {
+    const m = new EntityMatcher({
+      lang: 'de',
+      types: [
+        {
+          name: 'object',
+          values: [
+            { value: 'Crate 7', synonyms: ['Kiste 7'] },
+            { value: 'Crate 1', synonyms: ['Kiste 1'] },
+          ],
+        },
+      ],
+      annotated: [],
+      ordinaryWords: new Set(),
+    });
+    expect(find('stapel kiste sieben', m)).toMatchObject([{ text: 'kiste sieben', value: 'Crate 7' }]);
+    expect(find('stack crate seven', matcherFor('en'))).toMatchObject([{ text: 'crate seven', value: 'Crate 7' }]);
+    expect(find('stack crate eight', matcherFor('en')).map((e) => e.value)).not.toContain('Crate 7');
+  });
+
+  it('matches the word of a numbered name cut short, with the number said in full', () => {
+    const m = matcherFor('en');
+    expect(find('stack cra 7 on the pallet', m)).toMatchObject([{ text: 'cra 7', value: 'Crate 7' }]);
+    expect(find('stack cra 8', m)).toEqual([]);
+    expect(find('stack cr 7', m)).toEqual([]);
+    expect(find('gearb please', matcher())).toEqual([]);
+  });
+
+  it('reads a German separable verb with the "zu" of an infinitive as the verb', () => {
+    const m = new EntityMatcher({
+      lang: 'de',
+      types: [{ name: 'method', values: [{ value: 'staple', synonyms: ['tackern'] }] }],
+      annotated: [],
+      ordinaryWords: new Set(),
+    });
+    expect(find('der Deckel ist festzutackern', m)).toMatchObject([{ value: 'staple' }]);
+  });
+});
+
+function matcherFor(lang: string): EntityMatcher {
+  return new EntityMatcher({
+    lang,
+    types: [
+      {
+        name: 'object',
+        values: [
+          { value: 'Crate 7', synonyms: [] },
+          { value: 'Crate 1', synonyms: [] },
+        ],
+      },
+    ],
+    annotated: [],
+    ordinaryWords: new Set(),
+  });
+}
+
+describe('a clock time', () => {
+  it('is no name, though German "Uhr" also names a watch', () => {
+    const m = new EntityMatcher({
+      lang: 'de',
+      types: [{ name: 'object', values: [{ value: 'Wall Clock W1', synonyms: ['Uhr', 'Wanduhr'] }] }],
+      annotated: [],
+      ordinaryWords: new Set(),
+    });
+    expect(find('häng die Uhr auf', m)).toMatchObject([{ text: 'Uhr', value: 'Wall Clock W1' }]);
+    expect(find('Treffen um 15 Uhr', m)).toEqual([]);
+    expect(find('gegen drei Uhr die Uhr aufhängen', m)).toMatchObject([{ text: 'Uhr', start: 19 }]);
+  });
+});

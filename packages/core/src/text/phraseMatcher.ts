@@ -12,7 +12,9 @@
 //    stem of the compound is the stems of the words run together), "Lederarmband" ~ "Leder Armband".
 //  - Words that the corpus uses OUTSIDE entities ("ordinary words") match only exactly: a sentence
 //    word such as "lift" is not a misspelt "left" when the training data says people say "lift".
-//  - Tokens containing digits match only exactly ("A3" is not "A4", "45mm" is not "40mm").
+//  - Tokens containing digits match only exactly ("A3" is not "A4", "45mm" is not "40mm"); a number
+//    said as a word matches its digits ("block seven" ~ "Rectangle 7"), and the word before the
+//    number of a numbered name may be cut short ("rect 5" ~ "Rectangle 5").
 //  - Two adjacent utterance tokens may match one dictionary word and vice versa ("crystal clear
 //    45 mm" ~ "Crystalclear 45mm").
 //  - Symbols that belong to a value ("-" in `EdelGold B-`, "+" in `B+`) are part of its span when
@@ -20,6 +22,7 @@
 //    (transcribed speech drops them), a different symbol costs more. Values with a leading/trailing
 //    or free-standing "-", "+" or "&" also match their spoken form ("EdelGold B minus", "nuts and
 //    bolts"). Quotes, brackets and sentence punctuation are never part of a value.
+//  - German "Uhr" after a number is a clock time ("um 15 Uhr"), never a name; so is "o'clock".
 //  - A match may not cross sentence punctuation (, . ; : ! ?); a "." or "," between two tokens
 //    without spaces ("M1.0x4", "1,5") is part of a value, not punctuation.
 //  - Candidates are chosen greedily, longest (in tokens, then characters) first, then by score;
@@ -29,6 +32,7 @@
 import type { EntityType } from '../nlu.ts';
 import { typoDistance } from './editDistance.ts';
 import { baseLanguage, stem } from './stem.ts';
+import { numberWordValue } from './numberWords.ts';
 import { hasDigit, tokenize, type Token } from './tokens.ts';
 
 export interface EntityReading {
@@ -98,8 +102,15 @@ const VERB_PREFIXES = new Set([
   'mit',
   'zu',
 ]);
+
+/** A separable particle or prefix, also with the "zu" of an infinitive after it ("an", "anzu"). */
+function separablePrefix(prefix: string): boolean {
+  return VERB_PREFIXES.has(prefix) || (prefix.endsWith('zu') && VERB_PREFIXES.has(prefix.slice(0, -2)));
+}
 const FUZZY_PER_EDIT = 0.1;
 const SPLIT_OR_JOIN = 0.97;
+/** A word of a numbered name cut short ("rect 5"): less sure than a misspelling of one letter. */
+const ABBREVIATED = 0.85;
 const MISSING_SYMBOL = 0.95;
 const CONFLICTING_SYMBOL = 0.7;
 const MIN_CONFIDENCE = 0.5;
@@ -234,7 +245,10 @@ export class EntityMatcher {
   /** Similarity of an utterance word to a dictionary word, 0 when they do not match. */
   private tokenScore(u: string, w: string, exactOnly: boolean, composite: boolean): number {
     if (u === w) return 1;
-    if (exactOnly || hasDigit(u) || hasDigit(w)) return 0;
+    if (exactOnly) return 0;
+    // A number said as a word, as a speech recogniser writes it: "block seven" is "Rectangle 7".
+    if (/^\d+$/.test(w) && !hasDigit(u)) return numberWordValue(u, this.lang) === Number(w) ? INFLECTED : 0;
+    if (hasDigit(u) || hasDigit(w)) return 0;
     if (!composite && this.ordinaryWords.has(u)) return 0;
     // The same pairs come up for every pattern and every utterance: remember them (bounded).
     const key = `${u}\u0000${w}`;
@@ -261,7 +275,7 @@ export class EntityMatcher {
       sw.length >= 4 &&
       su.length > sw.length &&
       su.endsWith(sw) &&
-      VERB_PREFIXES.has(su.slice(0, su.length - sw.length))
+      separablePrefix(su.slice(0, su.length - sw.length))
     )
       return INFLECTED * INFLECTED;
     return 0;
@@ -311,6 +325,18 @@ export class EntityMatcher {
     const w = p.words[pi]!;
     consider(this.tokenScore(t.folded, w, exactOnly, false), pi + 1, ui + 1);
     if (exactOnly) return best;
+    // The word of a numbered name cut short, as shop-floor shorthand does ("rect 5" for
+    // "Rectangle 5"): a start of 3 letters or more, with the number after it said in full.
+    const number = p.words[pi + 1];
+    if (
+      number !== undefined &&
+      /^\d+$/.test(number) &&
+      t.folded.length >= 3 &&
+      w.length >= t.folded.length + 2 &&
+      w.startsWith(t.folded) &&
+      !hasDigit(t.folded)
+    )
+      consider(ABBREVIATED, pi + 1, ui + 1);
     const next = tokens[ui + 1];
     if (next !== undefined && joinable(text, t.end, next.start)) {
       consider(this.tokenScore(t.folded + next.folded, w, false, true) * SPLIT_OR_JOIN, pi + 1, ui + 2);
@@ -318,6 +344,26 @@ export class EntityMatcher {
     const w2 = p.words[pi + 1];
     if (w2 !== undefined) consider(this.tokenScore(t.folded, w + w2, false, true) * SPLIT_OR_JOIN, pi + 2, ui + 1);
     return best;
+  }
+
+  /**
+   * Whether the word at `i` is the unit of a clock time: German "Uhr" after a number ("um 15 Uhr",
+   * "gegen drei Uhr") is the hour, not the watch the word also names; English "o'clock" likewise.
+   */
+  private clockTime(tokens: readonly Token[], i: number): boolean {
+    const t = tokens[i]!;
+    const unitAt = this.german
+      ? t.folded === 'uhr'
+        ? i
+        : -1
+      : t.folded === 'o' && tokens[i + 1]?.folded === 'clock'
+        ? i
+        : -1;
+    const number = tokens[unitAt - 1];
+    return (
+      number !== undefined &&
+      (/^\d{1,2}$/.test(number.folded) || numberWordValue(number.folded, this.lang) !== undefined)
+    );
   }
 
   /**
@@ -353,9 +399,12 @@ export class EntityMatcher {
       let patterns = exactOnly ? this.byFirstWord.get(t.folded) : this.byInitial.get(t.folded[0]!);
       if (!exactOnly && this.german) {
         // "anschrauben": also the words that start where the verb after its prefix starts.
-        for (const prefix of VERB_PREFIXES) {
-          if (t.folded.length > prefix.length + 3 && t.folded.startsWith(prefix))
-            patterns = [...(patterns ?? []), ...(this.byInitial.get(t.folded[prefix.length]!) ?? [])];
+        for (const particle of VERB_PREFIXES) {
+          // Also with the "zu" of an infinitive between particle and verb ("anzuschrauben").
+          for (const prefix of [particle, `${particle}zu`]) {
+            if (t.folded.length > prefix.length + 3 && t.folded.startsWith(prefix))
+              patterns = [...(patterns ?? []), ...(this.byInitial.get(t.folded[prefix.length]!) ?? [])];
+          }
         }
       }
       for (const p of patterns ?? []) {
@@ -385,14 +434,16 @@ export class EntityMatcher {
         }
       }
     }
-    const sorted = [...candidates.values()].sort(
-      (a, b) =>
-        b.tokenEnd - b.tokenStart - (a.tokenEnd - a.tokenStart) ||
-        b.end - b.start - (a.end - a.start) ||
-        b.score - a.score ||
-        a.start - b.start ||
-        a.pattern.order - b.pattern.order,
-    );
+    const sorted = [...candidates.values()]
+      .filter((c) => !this.clockTime(tokens, c.tokenStart))
+      .sort(
+        (a, b) =>
+          b.tokenEnd - b.tokenStart - (a.tokenEnd - a.tokenStart) ||
+          b.end - b.start - (a.end - a.start) ||
+          b.score - a.score ||
+          a.start - b.start ||
+          a.pattern.order - b.pattern.order,
+      );
     const taken: EntityMatch[] = [];
     const used = new Array<boolean>(tokens.length).fill(false);
     for (const c of sorted) {

@@ -26,34 +26,10 @@
 // accidentally known trigram speak for the whole sentence.
 import { baseLanguage, foldWord, hasDigit, stem, typoDistance, type Token } from '@skillflow/core';
 import type { Lexicon } from '../lexicon/lexicon.ts';
+import type { Concept, ShapeToken } from './shapeToken.ts';
+import { statedRequest } from './requestFrames.ts';
 
-export interface ShapeToken {
-  /** Folded word, or the placeholder name for an entity occurrence. */
-  readonly folded: string;
-  /** NFKC lower-case word (equals `folded` for placeholders). */
-  readonly norm: string;
-  readonly placeholder: boolean;
-  /** Snowball stem of `folded` (equals `folded` for placeholders and unstemmed words). */
-  readonly stem: string;
-  /** Stemmed as German: separable and prefixed verbs give extra features. */
-  readonly german?: boolean;
-  /** Lexicon synsets of the word (or of a term it starts, or of its separable verb) with their hypernym level. */
-  readonly concepts?: readonly Concept[];
-  /** The word itself is in the lexicon: a real word, spelt right, so never "corrected" into another. */
-  readonly lexical?: boolean;
-  /** A placeholder for a pronoun that points back to an object the sentence named before (see languageModel.ts). */
-  readonly anaphoric?: boolean;
-  /** A placeholder for a reference word ("it", "this housing"), not for a name the knowledge base knows. */
-  readonly reference?: boolean;
-}
-
-export interface Concept {
-  readonly id: number;
-  /** 0: a sense of the word; 1, 2: a hypernym that many levels up. */
-  readonly level: number;
-  /** Of a term of several words or of a joined separable verb, not of the word alone. */
-  readonly phrase?: boolean;
-}
+export type { Concept, ShapeToken } from './shapeToken.ts';
 
 export interface SparseVector {
   /** Ascending feature indices. */
@@ -77,20 +53,29 @@ export function placeholderFor(entity: string): string {
 
 /**
  * Replaces the tokens overlapping each span by one placeholder token per span; stems are taken in
- * `lang`, and with a lexicon each word gets its concepts (`withConcepts`).
+ * `lang`, and with a lexicon each word gets its concepts (`withConcepts`). With `frames`, a request
+ * wrapped in a wish or plea is read as the request it states (requestFrames.ts): at parse time only,
+ * so that the training sentences keep the shapes they were written in and the classifier weighs
+ * them as before; the stated request is a shape the training sentences teach.
  */
 export function toShape(
   tokens: readonly Token[],
   spans: readonly SpanLike[],
   lang = '',
   lexicon: Lexicon | null = null,
+  frames = false,
+  text?: string,
 ): ShapeToken[] {
   const german = baseLanguage(lang) === 'de';
   const sorted = [...spans].sort((a, b) => a.start - b.start);
   const shape: ShapeToken[] = [];
   let s = 0;
   let lastSpan: SpanLike | undefined;
+  let previousEnd = -1;
+  let pause = false;
   for (const t of tokens) {
+    pause = text !== undefined && previousEnd >= 0 && CLAUSE_PAUSE.test(text.slice(previousEnd, t.start));
+    previousEnd = t.end;
     while (s < sorted.length && sorted[s]!.end <= t.start) s++;
     const span = sorted[s];
     if (span !== undefined && span.start < t.end && span.end > t.start) {
@@ -103,6 +88,7 @@ export function toShape(
           stem: p,
           ...(span.anaphoric ? { anaphoric: true } : {}),
           ...(span.reference ? { reference: true } : {}),
+          ...(pause ? { clauseStart: true } : {}),
         });
         lastSpan = span;
       }
@@ -114,9 +100,53 @@ export function toShape(
       placeholder: false,
       stem: lang ? stem(t.folded, lang) : t.folded,
       ...(german ? { german } : {}),
+      ...(pause ? { clauseStart: true } : {}),
     });
   }
-  return lexicon === null ? shape : withConcepts(shape, lexicon);
+  const stated = frames ? statedRequest(shape, lang, lexicon) : shape;
+  return lexicon === null ? stated : withConcepts(stated, lexicon);
+}
+
+const CLAUSE_PAUSE = /[,;:]/;
+
+/**
+ * German strong verbs change their vowel in the imperative ("sieh … nach" is "nachsehen", "gib …
+ * zurück" is "zurückgeben"): the infinitive's stem for the imperatives of the common ones (a closed
+ * class of the grammar), so a separable verb joins to the verb the training sentences use.
+ */
+const STRONG_IMPERATIVES: Readonly<Record<string, string>> = {
+  sieh: 'seh',
+  gib: 'geb',
+  nimm: 'nehm',
+  lies: 'les',
+  hilf: 'helf',
+  wirf: 'werf',
+  miss: 'mess',
+  sprich: 'sprech',
+  brich: 'brech',
+  tritt: 'tret',
+  stich: 'stech',
+  vergiss: 'vergess',
+  befiehl: 'befehl',
+  empfiehl: 'empfehl',
+};
+
+function presentStem(folded: string): string {
+  return STRONG_IMPERATIVES[folded] ?? folded;
+}
+
+/**
+ * The verb a German separable particle at the end belongs to: the first word of the particle's own
+ * clause after politeness and modals ("ich glaube, es hat was abbekommen, sieh bitte nach" → "sieh"),
+ * of the sentence where no clause pauses are known.
+ */
+function particleVerb(shape: readonly ShapeToken[]): ShapeToken | undefined {
+  const isWord = (t: ShapeToken) => !t.placeholder && !BEFORE_VERB.has(t.folded);
+  let last = shape.length - 1;
+  while (last >= 0 && shape[last]!.placeholder) last--;
+  let from = last;
+  while (from > 0 && shape[from]!.clauseStart !== true) from--;
+  return shape.slice(from, last).find(isWord) ?? shape.find(isWord);
 }
 
 /** Hypernym levels above a word's senses that become features. */
@@ -136,10 +166,10 @@ function withConcepts(shape: ShapeToken[], lexicon: Lexicon): ShapeToken[] {
   const german = words[0]!.german === true;
   const extra = new Map<ShapeToken, string>();
   if (german) {
-    const first = words.find((t) => !BEFORE_VERB.has(t.folded));
+    const first = particleVerb(shape);
     const last = words[words.length - 1]!;
     if (first !== undefined && first !== last && PARTICLES.has(last.folded))
-      extra.set(first, stem(last.folded + first.folded, 'de'));
+      extra.set(first, stem(last.folded + presentStem(first.folded), 'de'));
   }
   return shape.map((t, i) => {
     // Politeness, modals, pronouns and articles carry no request, and their homographs would
@@ -332,8 +362,9 @@ function verbStems(shape: readonly ShapeToken[], out: string[]): void {
   const last = words[words.length - 1]!;
   if (last !== first && /(?:en|ern|eln)$/.test(last.folded) && last.folded.length >= 5) verbs.push(last);
   for (const v of verbs) out.push(`v:${v.stem}`);
-  if (first && words.length > 1 && PARTICLES.has(last.folded) && first.stem.length >= 2)
-    out.push(`v:${last.folded}${first.stem}`);
+  const joined = particleVerb(shape);
+  if (joined && words.length > 1 && PARTICLES.has(last.folded) && joined.stem.length >= 2)
+    out.push(`v:${last.folded}${stem(presentStem(joined.folded), 'de')}`);
   for (const t of words) {
     if (t.folded.length < 7) continue;
     const prefix = PREFIXES.find(
@@ -709,6 +740,15 @@ export class FeatureSpace {
       for (let k = 0; k <= folded.length - 6 && best === undefined; k = k === 0 ? 3 : k + 1) {
         const verb = nominalizedVerb(folded.slice(k));
         if (verb !== undefined && verb.length >= 4) best = this.wordOfStem.get(verb);
+      }
+    }
+    // A compound whose head the corpus does not know names the act by its modifier: a "Klebejob" is a
+    // job of gluing, a "Versandauftrag" an order to ship (the longest known stem the word begins with,
+    // of 4 letters or more, before a head of 3 or more).
+    if (best === undefined && this.german && folded.length >= 7 && !hasDigit(folded)) {
+      for (let k = folded.length - 3; k >= 4 && best === undefined; k--) {
+        const modifier = folded.slice(0, k);
+        best = this.words.has(modifier) ? modifier : this.wordOfStem.get(stem(modifier, 'de'));
       }
     }
     // Parse-time input is unbounded; keep the cache from growing without limit.

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { tokenize, type TrainingCorpus } from '@skillflow/core';
 import { EmbeddedNluEngine } from '../embedded/index.ts';
-import { FeatureSpace, nominalizedVerb, toShape, type SpanLike } from '../embedded/features.ts';
+import { FeatureSpace, nominalizedVerb, shapeKey, toShape, type SpanLike } from '../embedded/features.ts';
 import { withReferences } from '../embedded/languageModel.ts';
 import { bundledLexicon, lexiconKey } from '../lexicon/lexicon.ts';
 
@@ -55,6 +55,15 @@ describe('a pronoun after a named object', () => {
   });
 });
 
+describe('a reference by what happened to the object', () => {
+  it('is the object slot of the request, and its verb is no word of the request', () => {
+    const shapeOf = (text: string, lang: string) =>
+      shapeKey(toShape(tokenize(text), withReferences(text, tokenize(text), [], lang, 'object'), lang));
+    expect(shapeOf('bring me the one you just weighed', 'en')).toBe('bring me __object__');
+    expect(shapeOf('wieg das Ding, das du eben geholt hast, bitte', 'de')).toBe('wieg __object__ bitte');
+  });
+});
+
 describe('German nouns in -ung', () => {
   it('stand for the stem of their verb', () => {
     expect(nominalizedVerb('Prüfung')).toBe(lexiconKey('prüfen', 'de'));
@@ -94,6 +103,35 @@ describe('German nouns in -ung', () => {
     await engine.train([corpus]);
     expect(engine.parse('eine Verpackung bitte', 'de').intent?.name).toBe('pack');
     expect(engine.parse('eine Geschenkverpackung bitte', 'de').intent?.name).toBe('pack');
+  });
+});
+
+describe('a German compound whose head the corpus does not know', () => {
+  it('is corrected to the corpus word its modifier begins with', () => {
+    const shapes = ['verpacke das Paket', 'wiege das Paket', 'bring das Paket'].map((t) =>
+      toShape(tokenize(t), [], 'de'),
+    );
+    const space = FeatureSpace.build(shapes);
+    expect(space.correct('wiegejob')).toBe('wiege');
+    expect(space.correct('verpackauftrag')).toBe('verpacke');
+    // A known head still wins, and a compound of unknown parts stays unknown.
+    expect(space.correct('stapelpaket')).toBe('paket');
+    expect(space.correct('kaffeetasse')).toBeUndefined();
+  });
+
+  it('leads a request to the task of the modifier', async () => {
+    const corpus: TrainingCorpus = {
+      lang: 'de',
+      intents: [
+        { name: 'pack', examples: ['verpacke das Paket', 'bitte verpacken'].map((text) => ({ text, entities: [] })) },
+        { name: 'weigh', examples: ['wiege das Paket', 'bitte wiegen'].map((text) => ({ text, entities: [] })) },
+      ],
+      entities: [],
+    };
+    const engine = new EmbeddedNluEngine({ outOfScope: false });
+    await engine.train([corpus]);
+    expect(engine.parse('ein Wiegeauftrag bitte', 'de').intent?.name).toBe('weigh');
+    expect(engine.parse('ein Verpackjob bitte', 'de').intent?.name).toBe('pack');
   });
 });
 
