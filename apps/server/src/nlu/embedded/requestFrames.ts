@@ -4,7 +4,7 @@
 // send it, "darf ich dich bitten, das Deckglas aufzukleben" to glue it on. The frame's own verb
 // ("like", "want", "haben") is the verb of a plain "I'd like the …", so left in place it draws the
 // request to bring_object. `statedRequest` rewrites such a shape to the request it states, the
-// complement's verb first ("dispatch the __object__ …"), for training and parsing alike; the
+// complement's verb first ("dispatch the __object__ …"), at parse time (features.ts toShape); the
 // entities' spans are untouched (they come from the original text).
 import { baseLanguage, stem } from '@skillflow/core';
 import type { Lexicon } from '../lexicon/lexicon.ts';
