@@ -58,6 +58,7 @@ export type { KnowledgeBaseSources } from './model/loadKnowledgeBase.ts';
 export { loadKnowledgeBase, suggest } from './model/loadKnowledgeBase.ts';
 export type { ScenarioSources, ScenarioLoad } from './model/loadScenario.ts';
 export { loadScenario } from './model/loadScenario.ts';
+export { taskWordIssues } from './dialogue/taskWords.ts';
 export { editDistance } from './editDistance.ts';
 export { MODEL_FILE_SCHEMAS, modelJsonSchema } from './model/schemas.ts';
 

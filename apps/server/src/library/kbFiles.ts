@@ -7,6 +7,7 @@ import {
   parseYaml,
   rebaseKnowledgeBase,
   replayChanges,
+  taskWordIssues,
   updateYamlText,
   validateLibrary,
   type CoreIssue,
@@ -243,10 +244,26 @@ export class KnowledgeFiles {
       tasks.set(task, [...(tasks.get(task) ?? []), wire(i, task || undefined)]);
     }
     const impact = { tasks: [...tasks].map(([task, issues]) => ({ task, issues })) };
-    return {
-      kb: loaded.value,
-      check: { issues: [], impact, ok: !after.some((i) => (i.severity ?? 'error') === 'error') },
+    // The task words the dialogue speaks (a node's text in German …) must fit the library, as the
+    // loader checks at start: a save the server would refuse to start on is refused here. Only
+    // problems the edit brings: one a task edit left behind does not block saving another file.
+    const words = this.#taskWordIssues(loaded.value, entry.kind === 'vocabulary' ? text : undefined);
+    const ok = !words.length && !after.some((i) => (i.severity ?? 'error') === 'error');
+    return { kb: loaded.value, check: { issues: words.map((i) => wire(i)), impact, ok } };
+  }
+
+  /** Problems of the vocabulary's task words in `kb` that the files as they are do not have. */
+  #taskWordIssues(kb: KnowledgeBase, vocabularyText: string | undefined): CoreIssue[] {
+    const e = this.#entries.get('vocabulary')!;
+    const lines = (text: string) => {
+      const r = text === '' ? undefined : parseYaml({ path: e.file, text });
+      return r?.ok ? (path: readonly (string | number)[]) => r.parsed.lineOf(path) : undefined;
     };
+    const key = (i: CoreIssue) => JSON.stringify([i.code, i.path, i.message]);
+    const before = new Set(taskWordIssues(this.#files.vocabulary, this.#o.library, e.file).map(key));
+    return taskWordIssues(kb.vocabulary, this.#o.library, e.file, lines(vocabularyText ?? e.text))
+      .filter((i) => !before.has(key(i)))
+      .map((i) => ({ ...i, message: `${taskWordPlace(i.path ?? [])}: ${i.message}` }));
   }
 
   /**
@@ -293,6 +310,15 @@ export async function serveKnowledgeFiles(
   for (const kind of KB_FILES)
     Object.defineProperty(sources, kind, { enumerable: true, get: () => files.source(kind) });
   return { files, sources, close: () => watcher.close() };
+}
+
+/** Where in the task words an issue is, as a planner finds it: `task 'x', node 'y', de`. */
+function taskWordPlace(path: readonly (string | number)[]): string {
+  const [, task, which, a, b] = path;
+  const place = [`task '${task}'`];
+  if (which === 'say' && a !== undefined) place.push(`node '${a}'`, ...(b !== undefined ? [String(b)] : []));
+  else if (which !== undefined) place.push(`${which}${a !== undefined ? ` (${a})` : ''}`);
+  return place.join(', ');
 }
 
 function droppedView(d: DroppedChange): { instance: string; why: string } {
