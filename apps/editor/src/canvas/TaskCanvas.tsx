@@ -23,6 +23,7 @@ import { addNodeChanges, connectChanges, type TaskChange } from '../model/edits.
 import { navigate } from '../app/router.ts';
 import { withDescendants } from '../model/containment.ts';
 import { toFlow, type TaskFlowEdge, type TaskFlowNode } from './toFlow.ts';
+import { useCardTranslation } from './useCardTranslation.ts';
 import { ContainerNodeView, TaskNodeView } from './TaskNodeView.tsx';
 import { TransitionEdge } from './TransitionEdge.tsx';
 import { marksOf, type Problem } from '../problems/problems.ts';
@@ -70,9 +71,17 @@ export function TaskCanvas({ problems }: { readonly problems: readonly Problem[]
   const wide = useStore((s) => s.width >= 720);
 
   const marks = useMemo(() => marksOf(problems), [problems]);
+  const translation = useCardTranslation(task.id);
   const projection = useMemo(
-    () => toFlow(task, { lang, marks: marks.nodes, edgeProblems: marks.edges, more: (n) => t('canvas.more', { n }) }),
-    [task, lang, marks, t],
+    () =>
+      toFlow(task, {
+        lang,
+        marks: marks.nodes,
+        edgeProblems: marks.edges,
+        more: (n) => t('canvas.more', { n }),
+        ...(translation ? { translation } : {}),
+      }),
+    [task, lang, marks, t, translation],
   );
   const [nodes, setNodes] = useState<TaskFlowNode[]>([]);
   const [edges, setEdges] = useState<TaskFlowEdge[]>([]);

@@ -84,10 +84,19 @@ export const TaskNodeView = memo(function TaskNodeView({ id, data, selected }: N
         {data.idHint ? <span className="tnode-id">{data.idHint}</span> : null}
       </div>
       {keyed(data.lines, (l) => `${l.label ?? ''}:${l.value}`).map(({ key, item: l }) => (
-        <div className="tnode-line" key={key} title={l.label ? `${l.label}: ${l.value}` : l.value}>
+        <div
+          className="tnode-line"
+          key={key}
+          title={l.label ? `${l.label}: ${l.value}` : l.tagTitle ? `${l.value}\n${l.tagTitle}` : l.value}
+        >
           {l.icon ? <Icon name={l.icon} size={12} /> : null}
           {l.label ? <span className="k">{l.label}</span> : null}
           <span className={`v ${l.mono ? 'mono' : ''}`}>{l.value}</span>
+          {l.tag ? (
+            <span className="tnode-lang" title={l.tagTitle} data-testid={`canvas.node.${id}.lang`}>
+              {l.tag}
+            </span>
+          ) : null}
         </div>
       ))}
       {data.handles.length ? (

@@ -1,6 +1,6 @@
 import type { TaskNode } from '@skillflow/core';
 import type { Lang } from '../i18n/messages.ts';
-import { kindOf, readNodeField, say, skillInfo, type FieldDescriptor } from '../model/registry.ts';
+import { kindOf, readNodeField, say, skillInfo, spokenField, type FieldDescriptor } from '../model/registry.ts';
 
 /** One line of key parameters on a node card. */
 export interface SummaryLine {
@@ -8,6 +8,17 @@ export interface SummaryLine {
   readonly value: string;
   readonly mono?: boolean;
   readonly icon?: string;
+  /** The language of a translated text (a spoken node's text from the vocabulary), shown as a small tag. */
+  readonly tag?: string;
+  readonly tagTitle?: string;
+}
+
+/** A spoken node's text in the UI language, when the vocabulary has it (see `translationOf`). */
+export interface CardTranslation {
+  readonly text: string;
+  readonly lang: string;
+  /** What the tag says when pointed at ("German, from the vocabulary"). */
+  readonly title: string;
 }
 
 const isRecord = (v: unknown): v is Record<string, unknown> => v !== null && typeof v === 'object' && !Array.isArray(v);
@@ -88,10 +99,22 @@ function stepText(s: unknown): string {
 }
 
 /** The key parameters of a node, at most `max` lines (the last one says how many more there are). */
-export function summaryLines(node: TaskNode, lang: Lang, max: number, more: (n: number) => string): SummaryLine[] {
+export function summaryLines(
+  node: TaskNode,
+  lang: Lang,
+  max: number,
+  more: (n: number) => string,
+  translation?: CardTranslation,
+): SummaryLine[] {
+  // The spoken field shows what the worker hears in the UI language, tagged as a translation.
+  const spoken = translation ? spokenField(node)?.path.join('.') : undefined;
   const lines = kindOf(node)
     .fields(node)
-    .flatMap((f) => fieldLines(node, f, lang));
+    .flatMap((f) =>
+      spoken !== undefined && translation && f.path.join('.') === spoken
+        ? [{ value: `“${translation.text}”`, tag: translation.lang.toUpperCase(), tagTitle: translation.title }]
+        : fieldLines(node, f, lang),
+    );
   if (lines.length <= max) return lines;
   return [...lines.slice(0, max - 1), { value: more(lines.length - max + 1) }];
 }

@@ -3,7 +3,8 @@ import { handlesOf } from '@skillflow/core';
 import { toFlow } from './toFlow.ts';
 import { layoutTask } from './layout.ts';
 import { task } from '../../test/scenario.ts';
-import type { TaskDefinition } from '@skillflow/core';
+import { loadKnowledgeBase, type TaskDefinition } from '@skillflow/core';
+import { translationOf } from '../kb/taskTexts.ts';
 
 const more = (n: number) => `+${n}`;
 
@@ -47,6 +48,33 @@ describe('the canvas projection of a task', () => {
     expect(inspect.data.handles.find((h) => h.id === 'defect')!.label).toBe('Mangel');
     const cond = de.nodes.find((n) => n.id === 'inspectable')!;
     expect(cond.data.lines).toEqual([{ label: 'Bedingung', value: 'object is InspectableEntity', mono: true }]);
+  });
+
+  it("shows a spoken node's text in the UI language where the vocabulary has it, tagged, and the model's own otherwise", async () => {
+    const text = 'tasks:\n  bring_object:\n    say:\n      announce: { de: "Ich bringe Ihnen {object}." }\n';
+    const kb = loadKnowledgeBase({ vocabulary: { path: 'vocabulary.yaml', text } });
+    if (!kb.ok) throw new Error(kb.issues.map((i) => i.message).join('\n'));
+    const t = await laidOut('bring_object');
+    const card = (lang: 'en' | 'de', id: string) =>
+      toFlow(t, {
+        lang,
+        more,
+        translation: (n) => {
+          const tr = translationOf(kb.value.vocabulary, t.id, n.id, lang);
+          return tr && { ...tr, title: `from the vocabulary (${lang})` };
+        },
+      }).nodes.find((n) => n.id === id)!.data.lines;
+    expect(card('de', 'announce')).toContainEqual({
+      value: '“Ich bringe Ihnen {object}.”',
+      tag: 'DE',
+      tagTitle: 'from the vocabulary (de)',
+    });
+    // English is the model's own text: no tag, the source as written.
+    expect(card('en', 'announce')).toContainEqual({ value: '“I am bringing you the {object}.”' });
+    expect(card('en', 'announce').some((l) => l.tag)).toBe(false);
+    // Without a German text the card says the model's own, untagged.
+    expect(card('de', 'arrived')).toContainEqual({ value: '“The {object} is at your workplace.”' });
+    expect(card('de', 'arrived').some((l) => l.tag)).toBe(false);
   });
 
   it('draws selector and parallel nodes as containers around their branches, parents before children', async () => {

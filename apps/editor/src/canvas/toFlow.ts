@@ -4,7 +4,7 @@ import type { Lang } from '../i18n/messages.ts';
 import { handlesOf, kindOf, say, type NodeHandle } from '../model/registry.ts';
 import { containment, type Containment } from '../model/containment.ts';
 import { cardGeometry, cardHandles, CONTAINER, NODE, type Rect } from './geometry.ts';
-import { headerText, summaryLines, type SummaryLine } from './summary.ts';
+import { headerText, summaryLines, type CardTranslation, type SummaryLine } from './summary.ts';
 
 /** Problems of one node as the canvas marks them. */
 export interface NodeMarks {
@@ -65,6 +65,8 @@ export interface ProjectionOptions {
   /** Edges (`source:handle`) to draw as faulty. */
   readonly edgeProblems?: ReadonlySet<string>;
   readonly more: (n: number) => string;
+  /** A spoken node's text in the UI language, where the vocabulary has one; else the card shows the model's own. */
+  readonly translation?: (node: TaskNode) => CardTranslation | undefined;
 }
 
 /** The id of the edge drawn for a node's handle; problems name edges this way too. */
@@ -114,7 +116,7 @@ export function toFlow(task: TaskDefinition, options: ProjectionOptions): FlowPr
   for (const n of task.nodes) {
     if (isContainer(n)) continue;
     const handles = handlesOf(n);
-    const lines = summaryLines(n, lang, NODE.maxLines, options.more);
+    const lines = summaryLines(n, lang, NODE.maxLines, options.more, options.translation?.(n));
     const g = cardGeometry(lines.length, handles.length);
     const b = base(n);
     const pos = n.position ?? { x: 0, y: 0 };

@@ -15,6 +15,7 @@ import { api } from '../api/client.ts';
 import { fromFileData } from '../model/fileData.ts';
 import { arrange } from '../canvas/layoutService.ts';
 import { toFlow, type TaskFlowEdge, type TaskFlowNode } from '../canvas/toFlow.ts';
+import { useCardTranslation } from '../canvas/useCardTranslation.ts';
 import { ContainerNodeView, TaskNodeView } from '../canvas/TaskNodeView.tsx';
 import { TransitionEdge } from '../canvas/TransitionEdge.tsx';
 
@@ -93,7 +94,12 @@ function Inner({
   const lang = useLang((s) => s.lang);
   const flow = useReactFlow();
   const rf = useStoreApi();
-  const projection = useMemo(() => toFlow(task, { lang, more: (n) => t('canvas.more', { n }) }), [task, lang, t]);
+  // The cards say what the worker heard: a spoken node's text in the UI language where the scenario's words have it.
+  const translation = useCardTranslation(task.id);
+  const projection = useMemo(
+    () => toFlow(task, { lang, more: (n) => t('canvas.more', { n }), ...(translation ? { translation } : {}) }),
+    [task, lang, t, translation],
+  );
   const [ready, setReady] = useState(false);
   // The whole task when it is readable that way, else its start at a readable zoom.
   useEffect(() => {
