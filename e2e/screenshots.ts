@@ -200,6 +200,22 @@ try {
           },
         ],
         [
+          named('kb-texts'),
+          async () => {
+            // The tasks' texts: a node without its German text (as a planner finds it) and one with a
+            // placeholder the node's own text lacks, flagged where it is typed.
+            const kb = new KbPage(page, server.url);
+            await kb.open('vocabulary');
+            await speak();
+            const announce = page.getByTestId('kb.texts.node.bring_object.announce.de');
+            await announce.fill('');
+            await announce.press('Enter');
+            await page.getByTestId('kb.texts.node.bring_object.arrived.de').fill('{objekt} ist an Ihrem Arbeitsplatz.');
+            await page.getByTestId('kb.texts.node.bring_object.arrived.de.error').waitFor();
+            await page.getByTestId('kb.texts.task.bring_object').evaluate((e) => e.scrollIntoView({ block: 'start' }));
+          },
+        ],
+        [
           named('export'),
           async () => {
             await page.goto(`${server.url}/export`);

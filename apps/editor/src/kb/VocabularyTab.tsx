@@ -5,6 +5,7 @@ import { LANGS } from '../i18n/messages.ts';
 import { useScenario } from '../store/scenarioStore.ts';
 import { useKbFiles, type KbData } from './kbFiles.ts';
 import { ChipList, CommitInput } from './widgets.tsx';
+import { TaskTextsSection } from './TaskTextsSection.tsx';
 
 type Words = Readonly<Record<string, string | readonly string[]>>;
 interface Vocabulary {
@@ -17,8 +18,9 @@ const asList = (w: string | readonly string[] | undefined): string[] =>
 
 /**
  * The scenario's words per language: what workers say for each enum value (the first word is the
- * one the dialogue speaks) and how parameter labels are called in each language. Names and
- * synonyms of instances and locations are edited on their own tabs.
+ * one the dialogue speaks), how parameter labels are called in each language, and the tasks' own
+ * texts (`TaskTextsSection`). Names and synonyms of instances and locations are edited on their
+ * own tabs.
  */
 export function VocabularyTab() {
   const t = useT();
@@ -229,6 +231,8 @@ export function VocabularyTab() {
           </form>
         ) : null}
       </section>
+
+      <TaskTextsSection />
     </div>
   );
 }

@@ -6,6 +6,7 @@ import {
   missingTexts,
   nodeTextIn,
   phrasesIn,
+  taskTitle,
   unknownParameters,
   withNodeText,
   withPhrases,
@@ -100,6 +101,12 @@ describe('the vocabulary patch', () => {
     });
     const none = withPhrases(data, 'fetch', 'done', 'de', []);
     expect(none).toEqual(data);
+  });
+
+  it("names a task by its announcement in the planner's language, its parameters by their labels", () => {
+    expect(taskTitle(data, fetch, 'de')).toBe('Objekt holen');
+    expect(taskTitle(data, fetch, 'en')).toBe('fetch object');
+    expect(taskTitle({}, fetch, 'de')).toBeUndefined();
   });
 
   it('counts what is missing: node texts in every other language, phrases of a callable task in every language', () => {

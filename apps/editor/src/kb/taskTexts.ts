@@ -69,6 +69,24 @@ function withTaskValue(data: KbData, task: string, path: readonly string[], valu
   return out;
 }
 
+/**
+ * What a planner calls a task: its first `will` phrase in `lang` with each `{parameter}` said by
+ * its label in that language ("Objekt zu Ihrem Arbeitsplatz bringen"); undefined without a phrase.
+ */
+export function taskTitle(data: KbData, task: TaskDefinition, lang: string): string | undefined {
+  const phrase = phrasesIn(data, task.id, 'will', lang)[0];
+  if (phrase === undefined) return undefined;
+  const labels = recordAt(data, 'labels');
+  const params = new Map((entryOf(task)?.parameters ?? []).map((p) => [p.name, p.label || p.name]));
+  return phrase.replace(/\{([^{}]*)\}/g, (whole, name: string) => {
+    const label = params.get(name.trim());
+    if (label === undefined) return whole;
+    const perLang = recordAt(labels, label);
+    const said = perLang[langKey(perLang, lang)];
+    return typeof said === 'string' && said ? said : label;
+  });
+}
+
 /** Sets a task's `will` or `done` phrases in `lang`; one is written as a string, several as a list, none removes the language. */
 export function withPhrases(
   data: KbData,
