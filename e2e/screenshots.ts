@@ -216,6 +216,17 @@ try {
           },
         ],
         [
+          named('texts-canvas'),
+          async () => {
+            // A spoken node's card says the text in the UI language (tagged), the inspector edits the source.
+            await editor.open('bring_object');
+            await speak();
+            await editor.find('announce');
+            await editor.selectNode('announce');
+            await page.getByTestId('inspector.translations').waitFor();
+          },
+        ],
+        [
           named('export'),
           async () => {
             await page.goto(`${server.url}/export`);

@@ -81,6 +81,11 @@ function fieldLines(node: TaskNode, field: FieldDescriptor, lang: Lang): Summary
   }
 }
 
+/** A text in the quotation marks of its language (German „…“). */
+function quoted(text: string, lang: string): string {
+  return lang.toLowerCase().startsWith('de') ? `„${text}“` : `“${text}”`;
+}
+
 /** A computation step as one line, in the notation of the file (`A = object.location`). */
 function stepText(s: unknown): string {
   if (!isRecord(s)) return '';
@@ -112,7 +117,13 @@ export function summaryLines(
     .fields(node)
     .flatMap((f) =>
       spoken !== undefined && translation && f.path.join('.') === spoken
-        ? [{ value: `“${translation.text}”`, tag: translation.lang.toUpperCase(), tagTitle: translation.title }]
+        ? [
+            {
+              value: quoted(translation.text, translation.lang),
+              tag: translation.lang.toUpperCase(),
+              tagTitle: translation.title,
+            },
+          ]
         : fieldLines(node, f, lang),
     );
   if (lines.length <= max) return lines;

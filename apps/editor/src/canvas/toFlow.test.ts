@@ -65,7 +65,7 @@ describe('the canvas projection of a task', () => {
         },
       }).nodes.find((n) => n.id === id)!.data.lines;
     expect(card('de', 'announce')).toContainEqual({
-      value: '“Ich bringe Ihnen {object}.”',
+      value: '„Ich bringe Ihnen {object}.“',
       tag: 'DE',
       tagTitle: 'from the vocabulary (de)',
     });

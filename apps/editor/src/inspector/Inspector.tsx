@@ -3,13 +3,14 @@ import type { TaskNode } from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
 import { useLang, useT } from '../i18n/useT.ts';
 import { useEditor } from '../store/editorStore.ts';
-import { handlesOf, kindOf, readNodeField, say, type FieldDescriptor } from '../model/registry.ts';
+import { handlesOf, kindOf, readNodeField, say, spokenField, type FieldDescriptor } from '../model/registry.ts';
 import { connectChanges, renameChange, updateNodeFieldChanges } from '../model/edits.ts';
 import { edgeId } from '../canvas/toFlow.ts';
 import type { Problem } from '../problems/problems.ts';
 import { FIELD_WIDGETS, type FieldProps } from './fields.tsx';
 import { BranchesField, ParametersField, SentencesField, StepsField } from './structured.tsx';
 import { variablesInScope } from './scope.ts';
+import { SpokenTranslations } from './SpokenTranslations.tsx';
 
 const samePrefix = (path: readonly (string | number)[] | undefined, prefix: readonly (string | number)[]) =>
   !!path && prefix.every((p, i) => path[i] === p);
@@ -130,6 +131,7 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
   const kind = kindOf(node);
   const scope = useMemo(() => (task ? variablesInScope(task) : []), [task]);
   const fields = kind.fields(node);
+  const spokenKey = spokenField(node)?.path.join('.');
   const used = new Set<string>();
   const render = (field: FieldDescriptor) => {
     const key = field.path.join('.');
@@ -163,7 +165,14 @@ function NodeForm({ node, problems }: { readonly node: TaskNode; readonly proble
       const W = FIELD_WIDGETS[field.type];
       widget = W ? <W {...props} /> : null;
     }
-    return <div key={key}>{widget}</div>;
+    // The source text is edited here; its other languages are shown beside it (edited in the Wörter tab).
+    const spoken = task && spokenKey === key && typeof props.value === 'string';
+    return (
+      <div key={key}>
+        {widget}
+        {spoken ? <SpokenTranslations task={task.id} node={node.id} source={props.value as string} /> : null}
+      </div>
+    );
   };
   const rendered = fields.map(render);
   const rest = problems.filter((p) => !used.has(p.id));

@@ -1,7 +1,7 @@
 import { useEffect, useMemo, useRef, useState } from 'react';
 import { entryOf, loadTaskFile, type TaskDefinition } from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
-import { useLang, useT, type Translate } from '../i18n/useT.ts';
+import { useLang, useT } from '../i18n/useT.ts';
 import { LANGS, type MessageKey } from '../i18n/messages.ts';
 import { navigate, routePath } from '../app/router.ts';
 import { useEditor } from '../store/editorStore.ts';
@@ -19,7 +19,8 @@ import {
   unknownParameters,
   withNodeText,
   withPhrases,
-  type PlaceholderMismatch,
+  braces,
+  mismatchLines,
 } from './taskTexts.ts';
 import { ChipList } from './widgets.tsx';
 
@@ -48,36 +49,6 @@ function openNode(task: string, node: string): void {
   const stop = useEditor.subscribe(() => {
     if (show()) stop();
   });
-}
-
-/** The placeholders a mismatch is about, as the planner reads them: `{a}, {b}`. */
-const braces = (names: readonly string[]) => names.map((n) => `{${n}}`).join(', ');
-
-/** What is wrong with a translation's placeholders, in the planner's language; errors first. */
-export function mismatchLines(
-  m: PlaceholderMismatch | null,
-  source: string,
-  t: Translate,
-): { readonly error: boolean; readonly text: string }[] {
-  if (!m) return [];
-  if (m.brokenAt !== undefined) return [{ error: true, text: t('kb.texts.broken', { column: m.brokenAt }) }];
-  const known = [...source.matchAll(/\{([^{}]*)\}/g)].map((x) => x[1]!.trim());
-  return [
-    ...(m.unknown.length
-      ? [
-          {
-            error: true,
-            text: t('kb.texts.unknownPlaceholder', {
-              placeholders: braces(m.unknown),
-              known: known.length ? braces([...new Set(known)]) : t('kb.texts.none'),
-            }),
-          },
-        ]
-      : []),
-    ...(m.missing.length
-      ? [{ error: false, text: t('kb.texts.missingPlaceholder', { placeholders: braces(m.missing) }) }]
-      : []),
-  ];
 }
 
 /**

@@ -6,6 +6,7 @@
  */
 import { entryOf, parseTemplate, taskNodeText, type TaskDefinition, type Vocabulary } from '@skillflow/core';
 import { spokenNodes } from '../model/registry.ts';
+import type { Translate } from '../i18n/useT.ts';
 import type { KbData } from './kbFiles.ts';
 
 /**
@@ -139,6 +140,37 @@ export function comparePlaceholders(source: string, translation: string): Placeh
   const unknown = [...used].filter((p) => !known.has(p));
   const missing = [...known].filter((p) => !used.has(p));
   return unknown.length || missing.length ? { unknown, missing } : null;
+}
+
+/** The placeholders a mismatch is about, as the planner reads them: `{a}, {b}`. */
+export const braces = (names: readonly string[]) => names.map((n) => `{${n}}`).join(', ');
+
+/** What is wrong with a translation's placeholders, in the planner's language; errors first. */
+export function mismatchLines(
+  m: PlaceholderMismatch | null,
+  source: string,
+  t: Translate,
+): { readonly error: boolean; readonly text: string }[] {
+  if (!m) return [];
+  if (m.brokenAt !== undefined) return [{ error: true, text: t('kb.texts.broken', { column: m.brokenAt }) }];
+  const own = placeholdersOf(source);
+  const known = own.ok ? [...new Set(own.names)] : [];
+  return [
+    ...(m.unknown.length
+      ? [
+          {
+            error: true,
+            text: t('kb.texts.unknownPlaceholder', {
+              placeholders: braces(m.unknown),
+              known: known.length ? braces(known) : t('kb.texts.none'),
+            }),
+          },
+        ]
+      : []),
+    ...(m.missing.length
+      ? [{ error: false, text: t('kb.texts.missingPlaceholder', { placeholders: braces(m.missing) }) }]
+      : []),
+  ];
 }
 
 /** A `will`/`done` phrase's placeholders that are no parameter of the task (the server refuses these). */
