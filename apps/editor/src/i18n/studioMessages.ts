@@ -342,7 +342,8 @@ export const studioEn = {
   'kb.texts.missing': 'Missing translations: {n}',
   'kb.texts.complete': 'Every text has its translations.',
   'kb.texts.will': 'Announcement',
-  'kb.texts.willHelp': 'What the dialogue says it will do (“I’ll …”); of several phrases, the first whose values are all known is spoken.',
+  'kb.texts.willHelp':
+    'What the dialogue says it will do (“I’ll …”); of several phrases, the first whose values are all known is spoken.',
   'kb.texts.done': 'Done',
   'kb.texts.doneHelp': 'What the dialogue says when the task is done.',
   'kb.texts.phraseHint': 'add a phrase',
@@ -739,7 +740,8 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'kb.texts.missing': 'Fehlende Übersetzungen: {n}',
   'kb.texts.complete': 'Jeder Text hat seine Übersetzungen.',
   'kb.texts.will': 'Ankündigung',
-  'kb.texts.willHelp': 'Was der Dialog ankündigt („Ich werde …“); von mehreren Sätzen wird der erste gesprochen, dessen Werte alle bekannt sind.',
+  'kb.texts.willHelp':
+    'Was der Dialog ankündigt („Ich werde …“); von mehreren Sätzen wird der erste gesprochen, dessen Werte alle bekannt sind.',
   'kb.texts.done': 'Erledigt',
   'kb.texts.doneHelp': 'Was der Dialog sagt, wenn die Aufgabe erledigt ist.',
   'kb.texts.phraseHint': 'Satz hinzufügen',

@@ -33,21 +33,28 @@ export function openTaskText(task: string, node: string, lang: string): void {
   navigate({ name: 'kb', tab: 'vocabulary' });
 }
 
-/** Opens a task in the editor with one node selected and in view. */
+/**
+ * Opens a task in the editor with one node selected and in view, once the canvas has drawn it
+ * (its first render reports React Flow's own, empty, selection).
+ */
 function openNode(task: string, node: string): void {
   if (!navigate({ name: 'editor', task })) return;
+  const ready = () => {
+    const s = useEditor.getState();
+    return s.status === 'ready' && s.doc?.id === task && s.drawn;
+  };
   const show = () => {
     const s = useEditor.getState();
-    if (s.status !== 'ready' || s.doc?.id !== task) return false;
-    if (s.task?.nodes.some((n) => n.id === node)) {
-      s.select([node]);
-      s.requestView({ kind: 'focus', ids: [node] });
-    }
-    return true;
+    if (!s.task?.nodes.some((n) => n.id === node)) return;
+    s.select([node]);
+    s.requestView({ kind: 'focus', ids: [node] });
   };
-  if (show()) return;
+  if (ready()) return show();
+  // Unsubscribed before selecting: the selection is itself a store change.
   const stop = useEditor.subscribe(() => {
-    if (show()) stop();
+    if (!ready()) return;
+    stop();
+    show();
   });
 }
 
