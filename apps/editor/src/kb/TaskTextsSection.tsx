@@ -49,7 +49,10 @@ function openNode(task: string, node: string): void {
     s.select([node]);
     s.requestView({ kind: 'focus', ids: [node] });
   };
-  if (ready()) return show();
+  if (ready()) {
+    show();
+    return;
+  }
   // Unsubscribed before selecting: the selection is itself a store change.
   const stop = useEditor.subscribe(() => {
     if (!ready()) return;
