@@ -338,7 +338,7 @@ export const studioEn = {
   'kb.vocab.missing': 'Without a translation: {labels}',
   'kb.texts.title': 'Task texts',
   'kb.texts.help':
-    'How the dialogue speaks about each task (“I’ll bring … to your workplace”) and what its nodes say to the worker, per language. A node’s own text is written in the task, in English; here it gets its other languages, with the same {placeholders}.',
+    'How the dialogue speaks about each task (“I’ll bring … to your workplace”) and what its nodes say to the worker, per language. A node’s own text is written in the task, in English; here it gets its other languages, with the same {{placeholders}}.',
   'kb.texts.missing': 'Missing translations: {n}',
   'kb.texts.complete': 'Every text has its translations.',
   'kb.texts.will': 'Announcement',
@@ -736,7 +736,7 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'kb.vocab.missing': 'Ohne Übersetzung: {labels}',
   'kb.texts.title': 'Texte der Aufgaben',
   'kb.texts.help':
-    'Wie der Dialog über jede Aufgabe spricht („Ich bringe … zu Ihrem Arbeitsplatz“) und was ihre Knoten dem Werker sagen, je Sprache. Den eigenen Text eines Knotens schreibt die Aufgabe, auf Englisch; hier bekommt er seine weiteren Sprachen, mit denselben {Platzhaltern}.',
+    'Wie der Dialog über jede Aufgabe spricht („Ich bringe … zu Ihrem Arbeitsplatz“) und was ihre Knoten dem Werker sagen, je Sprache. Den eigenen Text eines Knotens schreibt die Aufgabe, auf Englisch; hier bekommt er seine weiteren Sprachen, mit denselben {{Platzhaltern}}.',
   'kb.texts.missing': 'Fehlende Übersetzungen: {n}',
   'kb.texts.complete': 'Jeder Text hat seine Übersetzungen.',
   'kb.texts.will': 'Ankündigung',

@@ -232,6 +232,7 @@ export function TaskTextsSection() {
                                   disabled={!editable}
                                   testid={`kb.texts.${task.id}.${which}.${l}`}
                                   placeholder={t('kb.texts.phraseHint')}
+                                  phrases
                                 />
                                 {wrong.length ? (
                                   <div className="error-text" data-testid={`kb.texts.${task.id}.${which}.${l}.error`}>

@@ -7,7 +7,10 @@ import { keyed } from '../shell/keyed.ts';
 /** A partial update of a file entry; `undefined` removes the key. */
 export type Patch<T> = { [K in keyof T]?: T[K] | undefined };
 
-/** A list of words as chips, with a field to add one (Enter or comma) and suggestions. */
+/**
+ * A list of words as chips, with a field to add one (Enter or comma) and suggestions. Phrases
+ * (`phrases`) may hold a comma, so only Enter adds one.
+ */
 export function ChipList({
   values,
   onChange,
@@ -15,6 +18,7 @@ export function ChipList({
   placeholder,
   testid,
   disabled,
+  phrases = false,
 }: {
   readonly values: readonly string[];
   readonly onChange: (v: string[]) => void;
@@ -22,6 +26,7 @@ export function ChipList({
   readonly placeholder?: string;
   readonly testid: string;
   readonly disabled?: boolean;
+  readonly phrases?: boolean;
 }) {
   const t = useT();
   const [text, setText] = useState('');
@@ -32,7 +37,7 @@ export function ChipList({
     setText('');
   };
   const onKey = (e: KeyboardEvent<HTMLInputElement>) => {
-    if (e.key === 'Enter' || e.key === ',') {
+    if (e.key === 'Enter' || (e.key === ',' && !phrases)) {
       e.preventDefault();
       add();
     } else if (e.key === 'Backspace' && !text && values.length) onChange(values.slice(0, -1));
