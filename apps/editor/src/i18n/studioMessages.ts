@@ -353,7 +353,7 @@ export const studioEn = {
   'kb.texts.translationFor': '{node} in {lang}',
   'kb.texts.unknownPlaceholder':
     '{placeholders} is not in the node’s own text, so the dialogue has no value for it (the server refuses to save this). The node has: {known}',
-  'kb.texts.missingPlaceholder': 'Without {placeholders}: the worker will not hear that value.',
+  'kb.texts.missingPlaceholder': 'Without {placeholders}: the worker will not hear it.',
   'kb.texts.broken': 'Not a text with placeholders: check the brace at character {column}.',
   'kb.texts.unknownParameter': '{placeholders} is no parameter of this task ({params})',
   'kb.texts.none': 'none',
@@ -751,7 +751,7 @@ export const studioDe: Readonly<Record<keyof typeof studioEn, string>> = {
   'kb.texts.translationFor': '{node} auf {lang}',
   'kb.texts.unknownPlaceholder':
     '{placeholders} steht nicht im eigenen Text des Knotens, dafür hat der Dialog keinen Wert (der Server speichert das nicht). Der Knoten hat: {known}',
-  'kb.texts.missingPlaceholder': 'Ohne {placeholders}: der Werker hört diesen Wert nicht.',
+  'kb.texts.missingPlaceholder': 'Ohne {placeholders}: das hört der Werker dann nicht.',
   'kb.texts.broken': 'Kein gültiger Text mit Platzhaltern: Klammer an Zeichen {column} prüfen.',
   'kb.texts.unknownParameter': '{placeholders} ist kein Parameter dieser Aufgabe ({params})',
   'kb.texts.none': 'keine',

@@ -1,8 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { loadTaskFile, type TaskDefinition } from '@skillflow/core';
 import { spokenField, spokenNodes } from '../model/registry.ts';
+import { translator } from '../i18n/useT.ts';
 import {
   comparePlaceholders,
+  mismatchLines,
   missingTexts,
   nodeTextIn,
   phrasesIn,
@@ -62,6 +64,20 @@ describe('placeholders of a translation against its source', () => {
 
   it('say where a translation is no text template', () => {
     expect(comparePlaceholders(source, 'Das {object ist da.')).toMatchObject({ brokenAt: 5 });
+  });
+
+  it("are told in the planner's language, the refused ones first", () => {
+    const m = comparePlaceholders(source, 'Das {objekt} ist da.');
+    expect(mismatchLines(m, source, translator('de'))).toEqual([
+      {
+        error: true,
+        text: '{objekt} steht nicht im eigenen Text des Knotens, dafür hat der Dialog keinen Wert (der Server speichert das nicht). Der Knoten hat: {object}, {object.location}',
+      },
+      { error: false, text: 'Ohne {object}, {object.location}: das hört der Werker dann nicht.' },
+    ]);
+    expect(mismatchLines(comparePlaceholders(source, 'Da {object ist'), source, translator('en'))).toEqual([
+      { error: true, text: 'Not a text with placeholders: check the brace at character 4.' },
+    ]);
   });
 
   it('of a will phrase are checked against the parameters', () => {
