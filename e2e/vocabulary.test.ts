@@ -48,6 +48,7 @@ describe("a task's spoken texts per language in the browser", { timeout: 120_000
     );
     const field = page.getByTestId('kb.texts.node.bring_object.announce.de');
     expect(await field.inputValue()).toBe('');
+    const before = (yaml.load(vocabulary()) as VocabularyFile).tasks['bring_object']!.say;
     await field.fill('Ich bringe Ihnen {object}.');
     await field.press('Enter');
     await kb.waitUnsaved();
@@ -58,12 +59,12 @@ describe("a task's spoken texts per language in the browser", { timeout: 120_000
     const text = vocabulary();
     // Written the comment-keeping way, beside the other texts of the task.
     expect(text).toContain('# How the dialogue speaks about each task ("I\'ll bring EdelGold B- to your workplace").');
+    // The new text beside the task's others, which stay as they were.
     expect((yaml.load(text) as VocabularyFile).tasks['bring_object']!.say).toEqual({
-      tell_here: { de: '{object} ist schon an Ihrem Arbeitsplatz.' },
-      out_of_stock: { de: '{object} ist nicht im Lager, es ist bei {A}.' },
+      ...before,
       announce: { de: 'Ich bringe Ihnen {object}.' },
-      arrived: { de: '{object} ist an Ihrem Arbeitsplatz.' },
     });
+    expect(Object.keys(before!)).toEqual(['tell_here', 'out_of_stock', 'arrived']);
 
     await page.reload();
     await page.getByTestId('kb.texts.task.bring_object').waitFor();
