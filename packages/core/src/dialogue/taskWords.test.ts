@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { formatIssue } from '../issues.ts';
 import { loadScenario } from '../model/loadScenario.ts';
+import { modelSpeech } from './modelText.ts';
 
 const concepts = {
   path: 'concepts.yaml',
@@ -34,7 +35,7 @@ describe('task words in vocabulary.yaml', () => {
     expect(r.kb!.vocabulary.tasks.get('fetch')!.will).toEqual({ en: ['fetch {object}'], de: ['{object} holen'] });
   });
 
-  it('are refused with file and line otherwise', () => {
+  it('are warned about with file and line otherwise, and the scenario still loads', () => {
     const vocabulary = {
       path: 'vocabulary.yaml',
       text: [
@@ -50,12 +51,18 @@ describe('task words in vocabulary.yaml', () => {
       ].join('\n'),
     };
     const r = loadScenario({ concepts, locations, instances, robots, vocabulary, tasks: [fetch] });
-    expect(r.ok).toBe(false);
-    expect(r.issues.filter((i) => i.severity !== 'warning').map(formatIssue)).toEqual([
+    // A task edit can leave task words behind (a node renamed in the editor): the server must still
+    // start, and what no longer fits is not spoken (below).
+    expect(r.ok).toBe(true);
+    expect(r.issues.filter((i) => i.path?.[0] === 'tasks').map(formatIssue)).toEqual([
       "vocabulary.yaml:3: tasks.fetch.will.en.0: '{thing}' is no parameter of 'fetch' (object) [unknown_parameter]",
       "vocabulary.yaml:5: tasks.fetch.say.tel: 'fetch' has no interaction or exception node 'tel' [unknown_node]",
       "vocabulary.yaml:6: tasks.fetch.say.tell.de: '{object.location}' is not in the node's own text \"The {object} is here.\" [unknown_placeholder]",
       "vocabulary.yaml:7: tasks.carry: there is no task 'carry' [unknown_task]",
     ]);
+    // The German text with a placeholder the node's text lacks is not spoken (no value for it).
+    const said = { task: 'fetch', node: 'tell', text: 'The box is here.' };
+    expect(modelSpeech(r.library!, r.kb!, said, 'de')).toBeNull();
+    expect(modelSpeech(r.library!, r.kb!, said, 'en')).toBe('The box is here.');
   });
 });

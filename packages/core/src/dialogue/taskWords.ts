@@ -29,7 +29,10 @@ export function taskWordIssues(
       code,
       message,
       path: ['tasks', ...path],
-      severity: 'error',
+      // A warning, not an error: task words that no longer fit (a node renamed or removed in the
+      // editor, a placeholder taken out of its text) are not spoken, the node's own text is, and
+      // the server still starts. Saving such words in the KB page is refused (kbFiles.ts).
+      severity: 'warning',
       ...(file !== undefined ? { file } : {}),
       ...(line !== undefined ? { line } : {}),
     });
