@@ -359,6 +359,11 @@ export async function startServer(options: ServerOptions): Promise<Result<Runnin
   // Slow or half-open HTTP clients are cut off instead of holding sockets forever.
   http.headersTimeout = 20_000;
   http.requestTimeout = 60_000;
+  // An idle keep-alive socket is closed after 65 s, not Node's 5 s: a client that reuses it as the
+  // server closes it gets ECONNRESET, and a client whose event loop stalled for a few seconds (a
+  // loaded machine) reused it just then (a test's poll of GET /api/tasks/:id did). Clients take the
+  // `Keep-Alive: timeout=65` hint and close first.
+  http.keepAliveTimeout = 65_000;
   const listening = await new Promise<CoreIssue | null>((done) => {
     http.once('error', (e: NodeJS.ErrnoException) =>
       done({
