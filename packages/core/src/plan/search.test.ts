@@ -125,4 +125,40 @@ describe('branch-and-bound equals exhaustive search', () => {
     expect(totals.symmetric).toBeGreaterThan(0);
     // The exhaustive reference is what takes the time here.
   }, 180_000);
+
+  it('on tasks ending in parallel branches and transports, with robots alone for their skill (the bounds of robots bound while waiting)', async () => {
+    // What restFromHere and tailBound reason about: robots that serve several segments and wait
+    // in between (one robot per skill makes that common), blocks of segments that interleave
+    // (parallel branches at the end), queued work and the location term of the robot cost.
+    const totals = { planned: 0, withRunnersUp: 0, symmetric: 0 };
+    const parallelArb = fc.record({
+      kind: fc.constant('par' as const),
+      branches: fc.array(chainArb, { minLength: 2, maxLength: 3 }),
+    });
+    await fc.assert(
+      fc.asyncProperty(
+        fc.array(kindArb, { minLength: 2, maxLength: 4 }),
+        fc.array(fc.record({ kind: fc.nat(3), at: fc.constantFrom(...LOCATIONS), queued: fc.constantFrom(0, 0, 10) }), {
+          minLength: 2,
+          maxLength: 5,
+        }),
+        fc.array(partArb, { minLength: 1, maxLength: 3 }),
+        parallelArb,
+        fc.constantFrom(0.2, 1, 5),
+        fc.constantFrom(0, 0.1, 1),
+        async (kinds, robots, parts, last, weight, location) => {
+          const { kb, library, queued } = scenario(kinds, robots, [...parts, last] as RandomPart[], weight);
+          const config = {
+            ...DEFAULT_PLANNER_CONFIG,
+            runnersUp: 3,
+            weights: { ...DEFAULT_PLANNER_CONFIG.weights, location },
+          };
+          await same({ kb, library, oracle: modelOracle(kb), queued, config }, totals);
+        },
+      ),
+      { numRuns: 600, seed: 20261217 },
+    );
+    expect(totals.planned).toBeGreaterThan(80);
+    expect(totals.withRunnersUp).toBeGreaterThan(30);
+  }, 180_000);
 });
