@@ -1,8 +1,8 @@
-import { useEffect, useMemo } from 'react';
+import { useMemo } from 'react';
 import type { TaskNode } from '@skillflow/core';
 import type { MessageKey } from '../i18n/messages.ts';
 import { useLang, useT } from '../i18n/useT.ts';
-import { useKbModel } from '../kb/kbModel.ts';
+import { useLoadedKb } from '../kb/kbModel.ts';
 import { translationOf } from '../kb/taskTexts.ts';
 import type { CardTranslation } from './summary.ts';
 
@@ -15,11 +15,7 @@ import type { CardTranslation } from './summary.ts';
 export function useCardTranslation(task: string): ((node: TaskNode) => CardTranslation | undefined) | undefined {
   const lang = useLang((s) => s.lang);
   const t = useT();
-  const kb = useKbModel((s) => s.kb);
-  const load = useKbModel((s) => s.load);
-  useEffect(() => {
-    void load();
-  }, [load]);
+  const kb = useLoadedKb();
   return useMemo(() => {
     if (!kb) return undefined;
     const title = t('kb.texts.translated', { lang: t(`kb.texts.lang.${lang}` as MessageKey) });

@@ -1,10 +1,9 @@
-import { useEffect } from 'react';
 import { taskNodeText } from '@skillflow/core';
 import { Icon } from '../icons/Icon.tsx';
 import { useT } from '../i18n/useT.ts';
 import { LANGS, type MessageKey } from '../i18n/messages.ts';
 import { routePath } from '../app/router.ts';
-import { useKbModel } from '../kb/kbModel.ts';
+import { useLoadedKb } from '../kb/kbModel.ts';
 import { comparePlaceholders, mismatchLines, SOURCE_LANG } from '../kb/taskTexts.ts';
 import { openTaskText } from '../kb/TaskTextsSection.tsx';
 
@@ -23,11 +22,7 @@ export function SpokenTranslations({
   readonly source: string;
 }) {
   const t = useT();
-  const kb = useKbModel((s) => s.kb);
-  const load = useKbModel((s) => s.load);
-  useEffect(() => {
-    void load();
-  }, [load]);
+  const kb = useLoadedKb();
   const others = LANGS.filter((l) => l !== SOURCE_LANG);
   if (!others.length) return null;
   return (

@@ -1,3 +1,4 @@
+import { useEffect } from 'react';
 import { create } from 'zustand';
 import {
   displayName,
@@ -93,4 +94,18 @@ export function wordsOf(kb: KnowledgeBase | null, id: string, lang: Lang): strin
   if (!kb) return [id];
   const thing = kb.getLocation(id) ?? kb.getInstance(id);
   return thing ? namesIn(thing, lang) : [id];
+}
+
+/**
+ * The KB the page built from the server's files, loaded here when no view has yet (null until
+ * then): for views that name things (display names, the scenario's words). A save of a KB file
+ * rebuilds it, and the views follow.
+ */
+export function useLoadedKb(): KnowledgeBase | null {
+  const kb = useKbModel((s) => s.kb);
+  const load = useKbModel((s) => s.load);
+  useEffect(() => {
+    void load();
+  }, [load]);
+  return kb;
 }

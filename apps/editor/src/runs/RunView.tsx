@@ -5,7 +5,7 @@ import type { MessageKey } from '../i18n/messages.ts';
 import { navigate, routePath } from '../app/router.ts';
 import { studio } from '../api/studio.ts';
 import { useCatalogue } from '../store/catalogue.ts';
-import { useKbModel } from '../kb/kbModel.ts';
+import { useLoadedKb } from '../kb/kbModel.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay, type Resolution } from '../try/overlayStore.ts';
 import {
   ganttRows,
@@ -37,8 +37,7 @@ export function RunView({ id }: { readonly id: string }) {
   const t = useT();
   const lang = useLang((s) => s.lang);
   const names = useCatalogue();
-  const kb = useKbModel((s) => s.kb);
-  const loadKb = useKbModel((s) => s.load);
+  const kb = useLoadedKb();
   const fleet = useFleetOrder();
   const { status, error, run, events, noHistory, setRun } = useRunEvents(id);
   const { task, error: taskError } = useTaskGraph(run?.task);
@@ -47,9 +46,6 @@ export function RunView({ id }: { readonly id: string }) {
   const [busy, setBusy] = useState<string | null>(null);
   const [actionError, setActionError] = useState<string | null>(null);
   const [now, setNow] = useState(() => Date.now());
-  useEffect(() => {
-    void loadKb();
-  }, [loadKb]);
   const name = useCallback((x: string) => valueName(kb, x, lang), [kb, lang]);
 
   // null = follow the end (live); a number = that many events applied.

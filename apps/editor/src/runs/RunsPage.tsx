@@ -5,7 +5,7 @@ import type { MessageKey } from '../i18n/messages.ts';
 import { navigate, routePath } from '../app/router.ts';
 import { useServerEvents, type ServerEvent } from '../api/events.ts';
 import { studio, type RunState, type RunSummary } from '../api/studio.ts';
-import { useKbModel } from '../kb/kbModel.ts';
+import { useLoadedKb } from '../kb/kbModel.ts';
 import { formatSeconds } from '../try/planView.ts';
 import { formatArgs } from './describeEvent.ts';
 import { parameterName, valueName } from './runNames.ts';
@@ -43,8 +43,7 @@ const STATES: readonly RunState[] = ['planning', 'queued', 'running', 'blocked',
 export function RunsPage() {
   const t = useT();
   const lang = useLang((s) => s.lang);
-  const kb = useKbModel((s) => s.kb);
-  const loadKb = useKbModel((s) => s.load);
+  const kb = useLoadedKb();
   const [runs, setRuns] = useState<readonly RunSummary[] | null>(null);
   const [error, setError] = useState<string | null>(null);
   const [filter, setFilter] = useState<RunState | 'all'>('all');
@@ -59,8 +58,7 @@ export function RunsPage() {
   }, []);
   useEffect(() => {
     void load();
-    void loadKb();
-  }, [load, loadKb]);
+  }, [load]);
   const onEvent = useCallback(
     (e: ServerEvent) => {
       if (e.type === 'task_created' || e.type === 'task_state') void load();

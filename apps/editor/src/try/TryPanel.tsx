@@ -16,7 +16,7 @@ import {
   type RunnerUpWire,
 } from '../api/studio.ts';
 import { fingerprint, toFileData } from '../model/fileData.ts';
-import { nameOf, useKbModel, wordsOf } from '../kb/kbModel.ts';
+import { nameOf, useKbModel, useLoadedKb, wordsOf } from '../kb/kbModel.ts';
 import { useTry, type TryResult } from './tryStore.ts';
 import { clearOverlay, useCanvasOverlay, type NodeOverlay } from './overlayStore.ts';
 import {
@@ -52,14 +52,10 @@ export function TryPanel() {
   const dirty = useEditor((s) => s.dirty);
   const { busy, error, result, answers, oracle, setOracle, setOpen, plan, path, selectPath } = useTry();
   const kbStatus = useKbModel((s) => s.status);
-  const loadKb = useKbModel((s) => s.load);
-  const kb = useKbModel((s) => s.kb);
+  const kb = useLoadedKb();
   const robots = useScenario((s) => s.robots);
   const fleet = useFleetOrder();
   const [starting, setStarting] = useState<string | null>(null);
-  useEffect(() => {
-    void loadKb();
-  }, [loadKb]);
 
   const current = result && task && result.task === task.id ? result : null;
   const stale = !!current && !!task && fingerprint(toFileData(task)) !== current.graph;
