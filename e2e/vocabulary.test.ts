@@ -121,7 +121,8 @@ describe("a task's spoken texts per language in the browser", { timeout: 120_000
     expect(vocabulary()).toBe(before);
     // Put right, the flag goes and the save goes through.
     await field.fill('{object} ist an Ihrem Arbeitsplatz angekommen.');
-    expect(await flag.count()).toBe(0);
+    // (Waited for: the page re-renders after the input event, not within it.)
+    await flag.waitFor({ state: 'detached' });
     await field.press('Enter');
     await kb.save();
     await kb.waitSaved();
