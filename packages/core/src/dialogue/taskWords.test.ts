@@ -44,7 +44,7 @@ describe('task words in vocabulary.yaml', () => {
         '    will: { en: "fetch {thing}" }',
         '    say:',
         '      tel: { de: "Da." }',
-        '      tell: { de: "{object.location} ist da." }',
+        '      tell: { de: "{object.location} ist da.", fr: "{object est là." }',
         '  carry:',
         '    will: { en: carry it }',
         '',
@@ -58,6 +58,7 @@ describe('task words in vocabulary.yaml', () => {
       "vocabulary.yaml:3: tasks.fetch.will.en.0: '{thing}' is no parameter of 'fetch' (object) [unknown_parameter]",
       "vocabulary.yaml:5: tasks.fetch.say.tel: 'fetch' has no interaction or exception node 'tel' [unknown_node]",
       "vocabulary.yaml:6: tasks.fetch.say.tell.de: '{object.location}' is not in the node's own text \"The {object} is here.\" [unknown_placeholder]",
+      "vocabulary.yaml:6: tasks.fetch.say.tell.fr: \"{object est là.\" is not a text with {placeholders}: Placeholder '{' is never closed by '}'; write '{{' for a literal brace (column 1) [invalid_template]",
       "vocabulary.yaml:7: tasks.carry: there is no task 'carry' [unknown_task]",
     ]);
     // The German text with a placeholder the node's text lacks is not spoken (no value for it).

@@ -67,6 +67,18 @@ export function taskWordIssues(
       }
       const known = new Set(placeholders(own));
       for (const [lang, text] of Object.entries(perLang)) {
+        // A text that is no template at all (an unmatched brace) is never spoken: said here, not
+        // silently dropped (its placeholders read as none).
+        const parsed = parseTemplate(text);
+        if (!parsed.ok) {
+          const first = parsed.issues[0];
+          at(
+            [taskId, 'say', nodeId, lang],
+            'invalid_template',
+            `"${text}" is not a text with {placeholders}${first ? `: ${first.message} (column ${first.column})` : ''}`,
+          );
+          continue;
+        }
         for (const p of placeholders(text)) {
           if (!known.has(p))
             at([taskId, 'say', nodeId, lang], 'unknown_placeholder', `'{${p}}' is not in the node's own text "${own}"`);
