@@ -437,6 +437,45 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
       expect((await call('GET', '/api/kb/files/passwords')).status).toBe(404);
     }, 30_000);
 
+    it('refuses task words the dialogue could not speak, naming task, node and language; the file stays as it was', async () => {
+      const vocab = await kbFile('vocabulary');
+      const tasks = vocab.data['tasks'] as Record<string, { say?: Record<string, Record<string, string>> }>;
+      const withSay = (text: string) => ({
+        ...vocab.data,
+        tasks: {
+          ...tasks,
+          bring_object: { ...tasks['bring_object'], say: { ...tasks['bring_object']!.say, arrived: { de: text } } },
+        },
+      });
+      for (const [text, code] of [
+        ['{objekt} ist an Ihrem Arbeitsplatz.', 'unknown_placeholder'],
+        ['{object ist an Ihrem Arbeitsplatz.', 'invalid_template'],
+      ] as const) {
+        const check = await call<{ ok: boolean; issues: { code: string; message: string; line?: number }[] }>(
+          'POST',
+          '/api/kb/files/vocabulary/check',
+          { data: withSay(text) },
+        );
+        expect(check.body.ok, text).toBe(false);
+        expect(check.body.issues).toEqual([
+          expect.objectContaining({
+            code,
+            message: expect.stringMatching(/^task 'bring_object', node 'arrived', de: /),
+          }),
+        ]);
+        const refused = await putKb('vocabulary', vocab.version, withSay(text));
+        expect(refused.status, text).toBe(422);
+      }
+      expect((await kbFile('vocabulary')).version).toBe(vocab.version);
+      // What fits is saved.
+      const saved = await putKb('vocabulary', vocab.version, withSay('{object} ist bei Ihnen angekommen.'));
+      expect(saved.status).toBe(200);
+      const back = (await kbFile('vocabulary')).data['tasks'] as typeof tasks;
+      expect(back['bring_object']!.say!['arrived']).toEqual({ de: '{object} ist bei Ihnen angekommen.' });
+      // Put back for the other tests.
+      expect((await putKb('vocabulary', saved.body.version, vocab.data)).status).toBe(200);
+    }, 30_000);
+
     it('picks up hand edits of a KB file, and reports a broken one while keeping the last good version', async () => {
       const path = join(models, 'locations.yaml');
       const original = readFileSync(path, 'utf8');
