@@ -93,7 +93,7 @@ export const TaskNodeView = memo(function TaskNodeView({ id, data, selected }: N
           {l.label ? <span className="k">{l.label}</span> : null}
           <span className={`v ${l.mono ? 'mono' : ''}`}>{l.value}</span>
           {l.tag ? (
-            <span className="tnode-lang" title={l.tagTitle} data-testid={`canvas.node.${id}.lang`}>
+            <span className="lang-pill tnode-lang" title={l.tagTitle} data-testid={`canvas.node.${id}.lang`}>
               {l.tag}
             </span>
           ) : null}

@@ -33,7 +33,7 @@ export function SpokenTranslations({
         const lines = text ? mismatchLines(comparePlaceholders(source, text), source, t) : [];
         return (
           <div key={l} className="spoken-translation" data-testid={`inspector.translation.${l}`}>
-            <span className="lang-tag" title={t(`kb.texts.lang.${l}` as MessageKey)}>
+            <span className="lang-pill" title={t(`kb.texts.lang.${l}` as MessageKey)}>
               {l.toUpperCase()}
             </span>
             <div className="grow">
