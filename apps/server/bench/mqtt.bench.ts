@@ -180,11 +180,19 @@ const PRESS_SHOP = {
 const PRESS_ROBOT: RobotId = { manufacturer: 'Bench', serialNumber: PRESS_IDS[0]! };
 /** The references' robots: logins of their own, not in the press shop, serials as long as press0. */
 const REFERENCE_IDS = ['press7', 'press8', 'press9'] as const;
-const BLOCKS = 5;
-const PER_BLOCK = 400;
-const WARMUP = 300;
+const BLOCKS = 8;
+const PER_BLOCK = 300;
+/**
+ * Every block connects anew (the gateway must be gone while a reference runs: it listens to every
+ * robot's states), and a new connection is slow for a while: a gateway connected after another had
+ * made 3,200 presses took 1,400–2,600 presses to come down from 400–670 to about 250 µs per round
+ * trip (V8 re-learns the new client's and streams' object shapes), and a new reference client the
+ * same. A running server has one connection for days: each block warms its own up this long, the
+ * references' likewise.
+ */
+const WARMUP = 2500;
 /** The first block warms up longer: V8 compiles the product's many functions fully only after thousands of calls. */
-const FIRST_WARMUP = 3000;
+const FIRST_WARMUP = 4000;
 
 interface Site {
   readonly url: string;
