@@ -226,7 +226,8 @@ export class FleetGateway {
     request: ActionRequest,
     ids: { orderId: string; actionId: string } = { orderId: randomUUID(), actionId: randomUUID() },
   ): { orderId: string; actionId: string; outcome: Promise<ActionOutcome> } {
-    return { ...ids, outcome: this.#track(serial, request, ids.orderId, ids.actionId, true) };
+    const { orderId, actionId } = ids;
+    return { orderId, actionId, outcome: this.#track(serial, request, orderId, actionId, true) };
   }
 
   /**

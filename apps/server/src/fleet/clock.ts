@@ -14,12 +14,22 @@ export interface Clock {
   schedule(ms: number, fn: () => void): Timer;
 }
 
+/** A Node timer. A class, not `{ cancel: () => … }`: two are armed for every command the fleet sends. */
+class NodeTimer implements Timer {
+  readonly #handle: NodeJS.Timeout;
+  constructor(handle: NodeJS.Timeout) {
+    this.#handle = handle;
+  }
+  cancel(): void {
+    clearTimeout(this.#handle);
+  }
+}
+
 /** Wall-clock time and Node timers. */
 export const realClock: Clock = {
   now: () => Date.now(),
   schedule(ms, fn) {
-    const handle = setTimeout(fn, Math.max(0, ms));
-    return { cancel: () => clearTimeout(handle) };
+    return new NodeTimer(setTimeout(fn, Math.max(0, ms)));
   },
 };
 

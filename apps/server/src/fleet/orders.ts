@@ -39,12 +39,17 @@ export function warning(errorType: string, errorDescription: string, errorRefere
  * sequenceIds increase, nothing released follows something unreleased, actionIds are unique.
  */
 export function checkOrderShape(order: Order): VdaError | undefined {
-  const fail = (why: string) => warning(ERROR_TYPES.validation, why, [ref('orderId', order.orderId)]);
+  const why = orderShapeProblem(order);
+  return why === undefined ? undefined : warning(ERROR_TYPES.validation, why, [ref('orderId', order.orderId)]);
+}
+
+/** What is wrong with the order's structure, if anything. (No closure per call: every order comes through here.) */
+function orderShapeProblem(order: Order): string | undefined {
   const { nodes, edges } = order;
-  if (nodes.length === 0) return fail('an order needs at least one node');
+  if (nodes.length === 0) return 'an order needs at least one node';
   if (edges.length !== nodes.length - 1)
-    return fail(`${nodes.length} nodes need ${nodes.length - 1} edges, got ${edges.length}`);
-  if (!nodes[0]!.released) return fail('the first node must be released');
+    return `${nodes.length} nodes need ${nodes.length - 1} edges, got ${edges.length}`;
+  if (!nodes[0]!.released) return 'the first node must be released';
   let lastSeq = -1;
   let horizon = false;
   for (let i = 0; i < nodes.length; i++) {
@@ -52,18 +57,18 @@ export function checkOrderShape(order: Order): VdaError | undefined {
     const edge = i > 0 ? edges[i - 1]! : undefined;
     if (edge) {
       if (edge.startNodeId !== nodes[i - 1]!.nodeId || edge.endNodeId !== node.nodeId) {
-        return fail(`edge ${edge.edgeId} must lead from ${nodes[i - 1]!.nodeId} to ${node.nodeId}`);
+        return `edge ${edge.edgeId} must lead from ${nodes[i - 1]!.nodeId} to ${node.nodeId}`;
       }
-      if (edge.sequenceId <= lastSeq) return fail(`sequenceId of edge ${edge.edgeId} must be greater than ${lastSeq}`);
+      if (edge.sequenceId <= lastSeq) return `sequenceId of edge ${edge.edgeId} must be greater than ${lastSeq}`;
       lastSeq = edge.sequenceId;
       if (edge.released && (horizon || !node.released))
-        return fail(`edge ${edge.edgeId} is released but a node it touches is not`);
+        return `edge ${edge.edgeId} is released but a node it touches is not`;
       horizon ||= !edge.released;
     }
-    if (node.sequenceId <= lastSeq) return fail(`sequenceId of node ${node.nodeId} must be greater than ${lastSeq}`);
+    if (node.sequenceId <= lastSeq) return `sequenceId of node ${node.nodeId} must be greater than ${lastSeq}`;
     lastSeq = node.sequenceId;
     if (node.released && horizon)
-      return fail(`node ${node.nodeId} (sequenceId ${node.sequenceId}) is released after the horizon began`);
+      return `node ${node.nodeId} (sequenceId ${node.sequenceId}) is released after the horizon began`;
     horizon ||= !node.released;
   }
   // One pass with a set: every order a robot takes comes through here (and large ones are quadratic otherwise).
@@ -71,7 +76,7 @@ export function checkOrderShape(order: Order): VdaError | undefined {
   for (const part of [nodes, edges])
     for (const element of part)
       for (const action of element.actions) {
-        if (ids.has(action.actionId)) return fail(`actionId ${action.actionId} occurs twice`);
+        if (ids.has(action.actionId)) return `actionId ${action.actionId} occurs twice`;
         ids.add(action.actionId);
       }
   return undefined;
