@@ -297,6 +297,8 @@ async function commandRoundTrip(broker: string, site: Site, placement: Placement
   const label = placement === 'own process' ? broker : `${broker}, robots in the server's process`;
   const product: number[] = [];
   const twoStates: number[] = [];
+  /** Per block: the product's p50 over the like-for-like reference's p50 of the same block. */
+  const paired: number[] = [];
   const oneState: number[] = [];
   const qos1: number[] = [];
   const productCpu: number[] = [];
@@ -345,28 +347,30 @@ async function commandRoundTrip(broker: string, site: Site, placement: Placement
       );
     }
     for (let b = 0; b < BLOCKS; b++) {
+      const block = b === 0 ? first : await productBlock(site, false);
+      const ours = block.times;
       if (b > 0) {
-        const block = await productBlock(site, false);
-        product.push(...block.times);
+        product.push(...ours);
         productCpu.push(block.cpuUs);
       }
-      for (const k of kinds)
-        k.times.push(
-          ...(await pingPong(site.url, {
-            noDelay: true,
-            rounds: PER_BLOCK,
-            warmup: WARMUP,
-            maxMs: 20_000,
-            robot: k.robot,
-            fleetLogin: site.credentials.server,
-            // The same way in as the gateway's: on the embedded broker, its in-process stream.
-            ...(site.stream ? { fleetStream: site.stream } : {}),
-            qos: k.qos,
-            exchange: k.exchange,
-            answeredElsewhere: true,
-            onCpu: (us) => k.cpu.push(us),
-          })),
-        );
+      for (const k of kinds) {
+        const times = await pingPong(site.url, {
+          noDelay: true,
+          rounds: PER_BLOCK,
+          warmup: WARMUP,
+          maxMs: 20_000,
+          robot: k.robot,
+          fleetLogin: site.credentials.server,
+          // The same way in as the gateway's: on the embedded broker, its in-process stream.
+          ...(site.stream ? { fleetStream: site.stream } : {}),
+          qos: k.qos,
+          exchange: k.exchange,
+          answeredElsewhere: true,
+          onCpu: (us) => k.cpu.push(us),
+        });
+        k.times.push(...times);
+        if (k.times === twoStates) paired.push(percentile(ours, 50) / percentile(times, 50));
+      }
     }
   } finally {
     await Promise.all([fleet.stop(), ...references.map((r) => r.stop())]);
@@ -389,6 +393,13 @@ async function commandRoundTrip(broker: string, site: Site, placement: Placement
       unit: 'ms',
       reference: ref.two,
       ratio: p50 / percentile(twoStates, 50),
+    },
+    {
+      // The same ratio block by block (each product block against the reference block right after it):
+      // how far it moves while this shared machine's load changes during the run.
+      name: `${label}:   like for like, block by block: ${Math.min(...paired).toFixed(2)}–${Math.max(...paired).toFixed(2)}×, median`,
+      value: percentile(paired, 50),
+      unit: '×',
     },
     {
       name: `${label}: command round trip p50 against one reply`,
