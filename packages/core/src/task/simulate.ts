@@ -198,7 +198,10 @@ interface Frame {
   readonly task: TaskDefinition;
   readonly byId: ReadonlyMap<string, TaskNode>;
   readonly prefix: string;
+  /** Written only while `shared` is false (see {@link ownFrame}). */
   readonly vars: Map<string, Value>;
+  /** Set when paths split: the frame then belongs to several paths, and the first to write copies it. */
+  shared: boolean;
   /** Parameters bound to an open location variable of a caller (set when the call is entered, then only read). */
   readonly aliases: ReadonlyMap<string, LocationVariable>;
   /** Qualified ids of the call's nodes (`prefix:node`), made once per call and shared by the paths that split inside it. */
@@ -210,6 +213,8 @@ interface Frame {
 
 interface Block {
   readonly kind: 'selector' | 'parallel';
+  /** As `Frame.shared`: a block of several paths is copied by the first that changes it (see {@link ownBlock}). */
+  shared: boolean;
   readonly frameDepth: number;
   readonly branches: readonly NodeId[];
   /** Where the branches meet again; reaching it closes the block. */
@@ -223,35 +228,123 @@ interface Block {
   readonly collected: string[];
 }
 
+/**
+ * A path's state. Paths split at every branch point (glue_objects: 398 times for 399 variants),
+ * and what the two sides have in common so far they share instead of copying it: lists that only
+ * grow are persistent (newest first, see {@link List}), frames and blocks are copied by the
+ * first side that changes them, maps by the first side that writes. A split then costs a few
+ * small arrays, not a copy of everything the path did (a profile of glue_objects spent a third
+ * of its time in the garbage collector, most of it on such copies).
+ */
 interface State {
   kb: KnowledgeBase;
+  /** The array is the path's own; a frame in it may be shared (see `Frame.shared`). */
   frames: Frame[];
+  /** The array is the path's own; a block in it may be shared (see `Block.shared`). */
   blocks: Block[];
   at: NodeId;
-  segments: { actions: PlannedAction[]; parallelGroup?: string }[];
+  /** The array is the path's own; the segments are values (recording an action replaces its segment). */
+  segments: DraftSegment[];
   current: number;
-  /** Actions the next action must wait for. */
-  frontier: string[];
-  choices: VariantChoice[];
-  messages: SpeechEvent[];
-  writes: KbWrite[];
-  assumptions: string[];
+  /** Actions the next action must wait for; replaced, never changed (visits and paths share it). */
+  frontier: readonly string[];
+  choices: List<VariantChoice>;
+  messages: List<SpeechEvent>;
+  writes: List<KbWrite>;
+  assumptions: List<string>;
+  /** Copied before the path's first write after a split (`ownBound`). */
   bound: Map<LocationVariable, LocationId>;
-  /** Sets are replaced, never changed (paths that split share them). */
+  ownBound: boolean;
+  /** Copied before the path's first write after a split (`ownExcluded`); its sets are replaced, never changed. */
   excluded: Map<LocationVariable, ReadonlySet<LocationId>>;
+  ownExcluded: boolean;
   steps: number;
   /** Times each node was reached on the path (a loop's reruns get their own keys); forked in O(1) at every branch point. */
-  visits: Map<string, number>;
-  /** The nodes reached so far, newest first; shared between paths that split (a clone costs nothing). */
-  path: PathCell | undefined;
+  visits: VisitCounts;
+  /** The nodes reached so far, newest first. */
+  path: List<NodeVisit>;
   callCount: number;
   /** The simulation's interner (shared by all its paths). */
   readonly shared: Interner;
 }
 
-interface PathCell {
-  readonly visit: NodeVisit;
-  readonly prev: PathCell | undefined;
+/** A persistent list, newest first: adding to it shares everything before, so paths that split share their past. */
+type List<T> = Cell<T> | undefined;
+interface Cell<T> {
+  readonly head: T;
+  readonly tail: List<T>;
+}
+
+function cons<T>(head: T, tail: List<T>): Cell<T> {
+  return { head, tail };
+}
+
+/** Oldest first. */
+function toArray<T>(list: List<T>): T[] {
+  let n = 0;
+  for (let c = list; c; c = c.tail) n++;
+  const out: T[] = new Array(n);
+  for (let c = list; c; c = c.tail) out[--n] = c.head;
+  return out;
+}
+
+/**
+ * How often each node was reached on a path, forked in O(1) where paths split: each side writes
+ * into a map of its own over the counts of before the split, which both read and neither
+ * changes. Most reads miss (a node's first visit), so the chain below is kept short: past
+ * {@link VisitCounts.DEPTH} layers it is merged into one map, which both sides then share.
+ */
+class VisitCounts {
+  static readonly DEPTH = 6;
+  #below: readonly Map<string, number>[];
+  #own: Map<string, number>;
+
+  constructor(below: readonly Map<string, number>[], own: Map<string, number>) {
+    this.#below = below;
+    this.#own = own;
+  }
+
+  get(key: string): number | undefined {
+    const n = this.#own.get(key);
+    if (n !== undefined) return n;
+    for (let i = this.#below.length - 1; i >= 0; i--) {
+      const m = this.#below[i]!.get(key);
+      if (m !== undefined) return m;
+    }
+    return undefined;
+  }
+
+  set(key: string, n: number): void {
+    this.#own.set(key, n);
+  }
+
+  /** The other side of a split; this side goes on over the same frozen counts. */
+  fork(): VisitCounts {
+    if (this.#own.size === 0) return new VisitCounts(this.#below, new Map());
+    const below =
+      this.#below.length < VisitCounts.DEPTH ? [...this.#below, this.#own] : [merged([...this.#below, this.#own])];
+    this.#below = below;
+    this.#own = new Map();
+    return new VisitCounts(below, new Map());
+  }
+
+  /** Every count, in the order the nodes were first reached (what `probable_endless_loop` names on a tie). */
+  entries(): [string, number][] {
+    return [...merged([...this.#below, this.#own])];
+  }
+}
+
+/** Layers oldest first into one map: a later layer's count wins, a key keeps its first place. */
+function merged(layers: readonly Map<string, number>[]): Map<string, number> {
+  const out = new Map<string, number>();
+  for (const layer of layers) for (const [k, n] of layer) out.set(k, n);
+  return out;
+}
+
+/** A segment while its path runs: its actions so far (a list shared with the paths that split after them). */
+interface DraftSegment {
+  readonly actions: List<PlannedAction>;
+  readonly parallelGroup?: string;
 }
 
 /** A visit whose speech and worker step its own step fills in. */
@@ -278,17 +371,19 @@ export function* simulateVariants(
     frames: [frame(init.task, '', new Map(init.variables), new Map())],
     blocks: [],
     at: entry.next,
-    segments: [{ actions: [] }],
+    segments: [{ actions: undefined }],
     current: 0,
     frontier: [],
-    choices: [],
-    messages: [],
-    writes: [],
-    assumptions: [],
+    choices: undefined,
+    messages: undefined,
+    writes: undefined,
+    assumptions: undefined,
     bound: new Map(),
+    ownBound: true,
     excluded: new Map(),
+    ownExcluded: true,
     steps: 0,
-    visits: new Map(),
+    visits: new VisitCounts([], new Map()),
     path: undefined,
     callCount: 0,
     shared: new Interner(),
@@ -309,7 +404,7 @@ export function* simulateVariants(
           total > opts.maxTotalSteps ||
           (started !== undefined && opts.timeBudgetMs !== undefined && opts.now!() - started > opts.timeBudgetMs)
         ) {
-          const hottest = [...state.visits].sort((a, b) => b[1] - a[1])[0];
+          const hottest = state.visits.entries().sort((a, b) => b[1] - a[1])[0];
           throw new Abort({
             code: 'probable_endless_loop',
             message: `simulation stopped after ${state.steps} steps; node '${hottest?.[0] ?? state.at}' ran ${hottest?.[1] ?? 0} times — probably an endless loop`,
@@ -333,8 +428,8 @@ export function* simulateVariants(
         kind: 'problem',
         problem: {
           ...e.problem,
-          choices: [...state.choices],
-          actions: state.segments.flatMap((g) => g.actions),
+          choices: toArray(state.choices),
+          actions: state.segments.flatMap((g) => toArray(g.actions)),
           visits: visitsOf(state),
         },
       };
@@ -380,6 +475,7 @@ function frame(
     byId,
     prefix,
     vars,
+    shared: false,
     aliases,
     qualified: new Map(),
     ...(returnTo ? { returnTo } : {}),
@@ -391,27 +487,69 @@ function top(s: State): Frame {
   return s.frames[s.frames.length - 1]!;
 }
 
+/** A second path that goes on from where `s` is; from here on, neither sees what the other does. */
 function clone(s: State): State {
+  for (const f of s.frames) f.shared = true;
+  for (const b of s.blocks) b.shared = true;
+  s.ownBound = false;
+  s.ownExcluded = false;
   return {
     kb: s.kb.fork(),
-    frames: s.frames.map((f) => ({ ...f, vars: new Map(f.vars) })),
-    blocks: s.blocks.map((b) => ({ ...b, collected: [...b.collected] })),
+    frames: s.frames.slice(),
+    blocks: s.blocks.slice(),
     at: s.at,
-    segments: s.segments.map((g) => ({ ...g, actions: [...g.actions] })),
+    segments: s.segments.slice(),
     current: s.current,
-    frontier: [...s.frontier],
-    choices: [...s.choices],
-    messages: [...s.messages],
-    writes: [...s.writes],
-    assumptions: [...s.assumptions],
-    bound: new Map(s.bound),
-    excluded: new Map(s.excluded),
+    frontier: s.frontier,
+    choices: s.choices,
+    messages: s.messages,
+    writes: s.writes,
+    assumptions: s.assumptions,
+    bound: s.bound,
+    ownBound: false,
+    excluded: s.excluded,
+    ownExcluded: false,
     steps: s.steps,
-    visits: new Map(s.visits),
+    visits: s.visits.fork(),
     path: s.path,
     callCount: s.callCount,
     shared: s.shared,
   };
+}
+
+/** The frame at `depth` (0 = root) as the path's own, copied first if other paths share it. */
+function ownFrame(s: State, depth: number): Frame {
+  const f = s.frames[depth]!;
+  if (!f.shared) return f;
+  const own: Frame = { ...f, vars: new Map(f.vars), shared: false };
+  s.frames[depth] = own;
+  return own;
+}
+
+/** The innermost block as the path's own, copied first if other paths share it. */
+function ownBlock(s: State): Block {
+  const i = s.blocks.length - 1;
+  const b = s.blocks[i]!;
+  if (!b.shared) return b;
+  const own: Block = { ...b, collected: [...b.collected], shared: false };
+  s.blocks[i] = own;
+  return own;
+}
+
+function ownBound(s: State): Map<LocationVariable, LocationId> {
+  if (!s.ownBound) {
+    s.bound = new Map(s.bound);
+    s.ownBound = true;
+  }
+  return s.bound;
+}
+
+function ownExcluded(s: State): Map<LocationVariable, ReadonlySet<LocationId>> {
+  if (!s.ownExcluded) {
+    s.excluded = new Map(s.excluded);
+    s.ownExcluded = true;
+  }
+  return s.excluded;
 }
 
 /** Records that the path reaches `node` now (after what the next action would wait for); returns its key. */
@@ -422,14 +560,12 @@ function visit(s: State, f: Frame, node: TaskNode): OpenVisit {
   s.visits.set(q, runs);
   // A node run again (a loop) is a new visit, and a robot node a new action, with its own key.
   const v: OpenVisit = { key: runs > 1 ? `${q}#${runs}` : q, task, node: node.id, kind: node.type, after: s.frontier };
-  s.path = { visit: v, prev: s.path };
+  s.path = cons<NodeVisit>(v, s.path);
   return v;
 }
 
 function visitsOf(s: State): NodeVisit[] {
-  const out: NodeVisit[] = [];
-  for (let c = s.path; c; c = c.prev) out.push(c.visit);
-  return out.reverse();
+  return toArray(s.path);
 }
 
 function qualify(f: Frame, node: string): string {
@@ -445,14 +581,15 @@ function qualify(f: Frame, node: string): string {
 /** Moves to `target`, closing the selector/parallel blocks whose continuation it is. */
 function goTo(s: State, target: NodeId): void {
   for (;;) {
-    const block = s.blocks[s.blocks.length - 1];
-    if (!block || block.frameDepth !== s.frames.length || target !== block.join) break;
-    if (block.kind === 'parallel') {
+    const last = s.blocks[s.blocks.length - 1];
+    if (!last || last.frameDepth !== s.frames.length || target !== last.join) break;
+    if (last.kind === 'parallel') {
+      const block = ownBlock(s);
       block.collected.push(...s.frontier);
       if (block.nextBranch === 1) block.firstSegment = s.current;
       if (block.nextBranch < block.branches.length) {
         s.current = newSegment(s, block.qualified);
-        s.frontier = [...block.frontierBefore];
+        s.frontier = block.frontierBefore;
         s.at = block.branches[block.nextBranch++]!;
         return;
       }
@@ -466,7 +603,7 @@ function goTo(s: State, target: NodeId): void {
 }
 
 function newSegment(s: State, parallelGroup?: string): number {
-  s.segments.push({ actions: [], ...(parallelGroup ? { parallelGroup } : {}) });
+  s.segments.push(parallelGroup ? { actions: undefined, parallelGroup } : { actions: undefined });
   return s.segments.length - 1;
 }
 
@@ -498,7 +635,7 @@ class PathStep implements StepContext {
 
   constructor(
     private readonly s: State,
-    private readonly f: Frame,
+    private f: Frame,
     private readonly node: TaskNode,
     readonly qualified: string,
     private readonly v: OpenVisit,
@@ -545,7 +682,7 @@ class PathStep implements StepContext {
 
   emit(text: string, kind: 'say' | 'log'): void {
     const m = { node: this.qualified, text, kind };
-    this.s.messages.push(m);
+    this.s.messages = cons<SpeechEvent>(m, this.s.messages);
     this.v.speech = m;
   }
 
@@ -583,11 +720,16 @@ class PathStep implements StepContext {
   }
 
   setVariable(name: string, value: Value): void {
+    if (this.f.shared) {
+      // The frame becomes this path's own; the environment read the shared one.
+      this.f = ownFrame(this.s, this.s.frames.lastIndexOf(this.f));
+      this.#env = undefined;
+    }
     this.f.vars.set(name, value);
   }
 
   recordWrite(change: KbChange): void {
-    this.s.writes.push({ node: this.qualified, after: [...this.s.frontier], change });
+    this.s.writes = cons<KbWrite>({ node: this.qualified, after: this.s.frontier, change }, this.s.writes);
   }
 
   resolveLocation(term: string): LocationTerm {
@@ -606,16 +748,16 @@ class PathStep implements StepContext {
     const open = undecidedComparison(ast.ast, env, s);
     if (open) {
       // Each side runs this node again, and reaches it then.
-      s.path = s.path!.prev;
+      s.path = s.path!.tail;
       return [0, 1].map((branch) => {
         // The path itself goes on as the last alternative: one copy fewer per branch point.
         const c = branch === 1 ? s : clone(s);
         const label = `${open.variable} ${branch === 0 ? '=' : '≠'} ${open.location}`;
-        c.choices.push({ node: q, kind: 'assumption', branch, label });
-        c.assumptions.push(label);
+        c.choices = cons<VariantChoice>({ node: q, kind: 'assumption', branch, label }, c.choices);
+        c.assumptions = cons(label, c.assumptions);
         if (branch === 0) bindOpen(c, open.variable, open.location);
         else {
-          c.excluded.set(open.variable, new Set(c.excluded.get(open.variable)).add(open.location));
+          ownExcluded(c).set(open.variable, new Set(c.excluded.get(open.variable)).add(open.location));
         }
         c.visits.set(q, (c.visits.get(q) ?? 1) - 1);
         c.steps--;
@@ -631,7 +773,7 @@ class PathStep implements StepContext {
   }
 
   handOver(): void {
-    if (this.s.segments[this.s.current]!.actions.length) this.s.current = newSegment(this.s);
+    if (this.s.segments[this.s.current]!.actions) this.s.current = newSegment(this.s);
   }
 
   chooseBranch(block: NodeBlock): readonly SimulationPath[] {
@@ -640,9 +782,13 @@ class PathStep implements StepContext {
     return block.branches.map((b, branch) => {
       // The path itself goes on as the last branch: one copy fewer per branch point.
       const c = branch === last ? this.s : clone(this.s);
-      c.choices.push({ node: q, kind: 'selector', branch, label: `branch ${branch + 1} of ${q}` });
+      c.choices = cons<VariantChoice>(
+        { node: q, kind: 'selector', branch, label: `branch ${branch + 1} of ${q}` },
+        c.choices,
+      );
       c.blocks.push({
         kind: 'selector',
+        shared: false,
         frameDepth: c.frames.length,
         branches: block.branches,
         join: block.join,
@@ -662,12 +808,13 @@ class PathStep implements StepContext {
     if (block.branches.length === 0) return this.goTo(block.join);
     s.blocks.push({
       kind: 'parallel',
+      shared: false,
       frameDepth: s.frames.length,
       branches: block.branches,
       join: block.join,
       qualified: this.qualified,
       nextBranch: 1,
-      frontierBefore: [...s.frontier],
+      frontierBefore: s.frontier,
       firstSegment: s.current,
       collected: [],
     });
@@ -755,7 +902,9 @@ class PathStep implements StepContext {
       ...(a.robots !== undefined ? { robots: a.robots } : {}),
       ...(a.outcome !== undefined ? { outcome: a.outcome } : {}),
     };
-    s.segments[s.current]!.actions.push(s.shared.recorded(action));
+    const g = s.segments[s.current]!;
+    const actions = cons(s.shared.recorded(action), g.actions);
+    s.segments[s.current] = g.parallelGroup ? { actions, parallelGroup: g.parallelGroup } : { actions };
     s.frontier = [a.key];
   }
 }
@@ -798,7 +947,7 @@ function substitute(s: State, id: string): LocationTerm {
 
 /** Fixes an open variable for the rest of the path, including where the KB already mentions it. */
 function bindOpen(s: State, variable: LocationVariable, location: LocationId): void {
-  s.bound.set(variable, location);
+  ownBound(s).set(variable, location);
   for (const inst of s.kb.instancesWhere('location', variable)) s.kb.setProperty(inst.id, 'location', location);
 }
 
@@ -1036,11 +1185,11 @@ function finish(s: State, index: number, shared: Interner): ExecutionVariant {
   const requirement: RobotSegment['requirement'][] = [];
   const all: PlannedAction[] = [];
   for (const g of s.segments) {
-    if (g.actions.length === 0) continue;
+    if (!g.actions) continue;
     const idx = segments.length;
-    const actions: PlannedAction[] = new Array(g.actions.length);
-    for (let k = 0; k < g.actions.length; k++) {
-      const a = g.actions[k]!;
+    const actions = toArray(g.actions);
+    for (let k = 0; k < actions.length; k++) {
+      const a = actions[k]!;
       actions[k] = shared.action(a, substitute(s, a.location), idx);
     }
     const segment = shared.segment(idx, actions, g.parallelGroup);
@@ -1050,14 +1199,14 @@ function finish(s: State, index: number, shared: Interner): ExecutionVariant {
   }
   return {
     index,
-    choices: s.choices,
+    choices: toArray(s.choices),
     segments,
     requirement,
     actions: all,
-    messages: s.messages,
-    writes: s.writes,
+    messages: toArray(s.messages),
+    writes: toArray(s.writes),
     visits: visitsOf(s),
-    assumptions: s.assumptions,
+    assumptions: toArray(s.assumptions),
     constraints: { bound: s.bound, excluded: s.excluded },
     finalKb: s.kb,
     steps: s.steps,
