@@ -218,6 +218,31 @@ mobipick:
     expect(kb.isA('l1', 'Location')).toBe(true);
     expect(kb.getProperty('l1', 'zones')).toEqual(['floor']);
   });
+  it('a robot that joins a KB does not join its forks or the KB it was forked from', () => {
+    // Forks share the robots until one side adds one (simulation forks at every branch point).
+    const live = kb.fork();
+    const before = live.fork();
+    const joined = (id: string) => ({
+      robot: { id: id as never, skillset: kb.getRobot('mir')!.skillset },
+      instance: {
+        id: id as never,
+        concepts: ['MiR200'] as never,
+        properties: { location: 'l1' },
+        name: id,
+        synonyms: [],
+      },
+    });
+    const rover = joined('rover');
+    expect(live.addRobot(rover.robot, rover.instance)).toBe(true);
+    const after = live.fork();
+    const drone = joined('drone');
+    expect(after.addRobot(drone.robot, drone.instance)).toBe(true);
+    expect([...live.getRobots()].map((r) => r.id)).toEqual(['mir', 'mobipick', 'rover']);
+    expect([...before.getRobots()].map((r) => r.id)).toEqual(['mir', 'mobipick']);
+    expect([...kb.getRobots()].map((r) => r.id)).toEqual(['mir', 'mobipick']);
+    expect([...after.getRobots()].map((r) => r.id)).toEqual(['mir', 'mobipick', 'rover', 'drone']);
+    expect(live.getRobot('drone')).toBeUndefined();
+  });
 });
 
 describe('run-time changes and cheap copies', () => {

@@ -82,11 +82,18 @@ const MAX_LOCATION_HOPS = 16;
  * painted). `fork()` gives an independent copy in O(1) for simulation; the live KB never sees the
  * copy's writes and vice versa.
  */
+const NO_ROBOTS: ReadonlyMap<RobotId, Robot> = new Map();
+
 export class KnowledgeBase {
   readonly tbox: TBox;
   readonly #instances: LayeredMap<InstanceId, Instance>;
   readonly #locations: ReadonlyMap<LocationId, Location>;
-  readonly #robots: Map<RobotId, Robot>;
+  #robots: Map<RobotId, Robot>;
+  /**
+   * Whether `#robots` is this KB's alone. A fork shares its original's map until either side adds
+   * a robot (simulation forks at every branch point; robots join only the live KB, at run time).
+   */
+  #ownRobots: boolean;
   /** The scenario's words per language (vocabulary.yaml); shared by every fork. */
   readonly vocabulary: Vocabulary;
   /** Set on a fork made by {@link recordReads} and on its forks: what they read of the original. */
@@ -104,13 +111,18 @@ export class KnowledgeBase {
     this.#instances =
       instances instanceof LayeredMap ? instances : LayeredMap.from([...instances].map((i) => [i.id, i] as const));
     this.#locations = locations;
-    // Own copy: a robot joining one KB at run time does not appear in its forks or vice versa.
-    this.#robots = new Map(robots);
+    // Own copy: a robot joining one KB at run time does not appear in its forks or vice versa
+    // (a fork passes NO_ROBOTS and then shares its original's map, see `fork`).
+    this.#ownRobots = robots !== NO_ROBOTS;
+    this.#robots = this.#ownRobots ? new Map(robots) : (robots as Map<RobotId, Robot>);
   }
 
   /** An independent copy that shares all unchanged data with this one. */
   fork(): KnowledgeBase {
-    const copy = new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, this.#robots, this.vocabulary);
+    const copy = new KnowledgeBase(this.tbox, this.#instances.fork(), this.#locations, NO_ROBOTS, this.vocabulary);
+    copy.#robots = this.#robots;
+    copy.#ownRobots = false;
+    this.#ownRobots = false;
     copy.#reads = this.#reads;
     return copy;
   }
@@ -401,6 +413,10 @@ export class KnowledgeBase {
    */
   addRobot(robot: Robot, instance: Instance): boolean {
     if (this.#robots.has(robot.id)) return false;
+    if (!this.#ownRobots) {
+      this.#robots = new Map(this.#robots);
+      this.#ownRobots = true;
+    }
     this.#robots.set(robot.id, robot);
     if (!this.getInstance(instance.id)) this.applyChange({ type: 'instance_add', instance });
     return true;

@@ -896,7 +896,7 @@ class PathStep implements StepContext {
       location: a.location,
       inputs: a.inputs,
       segment: s.current,
-      dependsOn: [...s.frontier],
+      dependsOn: s.frontier,
       ...(a.retry !== undefined ? { retry: a.retry } : {}),
       ...(a.timeout !== undefined ? { timeout: a.timeout } : {}),
       ...(a.robots !== undefined ? { robots: a.robots } : {}),
@@ -1092,46 +1092,51 @@ function parseCached(source: string): { ok: true; ast: Expr } | { ok: false; mes
  * they work out per segment then serves every variant that has it.
  */
 class Interner {
-  readonly #actions = new WeakMap<PlannedAction, Map<string, PlannedAction>>();
   /**
-   * Actions by content. Paths that split at a selector each run the nodes after it, so an action
-   * done alike on many paths (the way back of glue_objects after each of the ways there) is
-   * recorded once per path; here it becomes one object again, and so do the segments made of
-   * such actions (glue_objects: 1,962 recorded actions, 313 distinct).
+   * Actions by key, then by content. Paths that split at a selector each run the nodes after it,
+   * so an action done alike on many paths (the way back of glue_objects after each of the ways
+   * there) is recorded once per path; here it becomes one object again, and so do the segments
+   * made of such actions (glue_objects: 1,962 recorded actions, 313 distinct). A key has a
+   * handful of contents, compared field by field: no content string is built per recorded action.
    */
-  readonly #byContent = new Map<string, PlannedAction>();
+  readonly #byKey = new Map<string, PlannedAction[]>();
+  /** A recorded action at the places variants put it (segment renumbered, variable bound). */
+  readonly #placed = new WeakMap<PlannedAction, PlannedAction[]>();
   /** Segments by index, parallel group and then action after action (a trie of objects). */
   readonly #segments = new Map<string, Trie>();
 
   /** The action a path just recorded, as the one object of its content. */
   recorded(a: PlannedAction): PlannedAction {
-    const content = `${a.segment}\u0000${a.location}\u0000${contentKey(a)}`;
-    const known = this.#byContent.get(content);
-    if (known) return known;
-    this.#byContent.set(content, a);
-    return a;
+    return this.#find(a, a.location, a.segment) ?? this.#add(a);
   }
 
   /** A recorded action in its variant: its segment renumbered, its variable bound (when the path bound it). */
   action(a: PlannedAction, location: LocationTerm, segment: number): PlannedAction {
     if (a.location === location && a.segment === segment) return a;
-    let byPlace = this.#actions.get(a);
-    if (!byPlace) {
-      byPlace = new Map();
-      this.#actions.set(a, byPlace);
+    let placed = this.#placed.get(a);
+    if (placed) {
+      for (const p of placed) if (p.segment === segment && p.location === location) return p;
+    } else {
+      placed = [];
+      this.#placed.set(a, placed);
     }
-    const place = `${segment}\u0000${location}`;
-    let out = byPlace.get(place);
-    if (!out) {
-      const content = `${place}\u0000${contentKey(a)}`;
-      out = this.#byContent.get(content);
-      if (!out) {
-        out = { ...a, location, segment };
-        this.#byContent.set(content, out);
-      }
-      byPlace.set(place, out);
-    }
+    const out = this.#find(a, location, segment) ?? this.#add({ ...a, location, segment });
+    placed.push(out);
     return out;
+  }
+
+  /** The known action with `a`'s content at `location` in `segment`. */
+  #find(a: PlannedAction, location: LocationTerm, segment: number): PlannedAction | undefined {
+    const same = this.#byKey.get(a.key);
+    if (same) for (const b of same) if (b.segment === segment && b.location === location && sameContent(a, b)) return b;
+    return undefined;
+  }
+
+  #add(a: PlannedAction): PlannedAction {
+    const same = this.#byKey.get(a.key);
+    if (same) same.push(a);
+    else this.#byKey.set(a.key, [a]);
+    return a;
   }
 
   segment(index: number, actions: PlannedAction[], parallelGroup: string | undefined): RobotSegment {
@@ -1160,17 +1165,36 @@ class Interner {
 }
 
 /**
- * An action's content besides its place and segment. Its key is the node's qualified id on the
- * path (a loop's rerun gets `#n`), which fixes task, node, skill, retry, timeout and robots; what
- * the path adds is what it waits for, the evaluated inputs and a replayed outcome.
+ * Whether two actions of one key have the same content besides place and segment. The key is the
+ * node's qualified id on the path (a loop's rerun gets `#n`), which fixes task, node, skill,
+ * retry, timeout and robots; what the path adds is what it waits for, the evaluated inputs (in
+ * their order) and a replayed outcome.
  */
-function contentKey(a: PlannedAction): string {
-  let inputs = '';
-  for (const name in a.inputs) {
-    const v = a.inputs[name];
-    inputs += `${name}\u0001${typeof v === 'string' ? `s${v}` : JSON.stringify(v)}\u0002`;
+function sameContent(a: PlannedAction, b: PlannedAction): boolean {
+  if (a === b) return true;
+  if (a.outcome !== b.outcome || !sameStrings(a.dependsOn, b.dependsOn)) return false;
+  const x = a.inputs;
+  const y = b.inputs;
+  if (x === y) return true;
+  const names = Object.keys(x);
+  const others = Object.keys(y);
+  if (names.length !== others.length) return false;
+  for (let i = 0; i < names.length; i++) {
+    const name = names[i]!;
+    if (others[i] !== name) return false;
+    const v = x[name];
+    const w = y[name];
+    if (v === w) continue;
+    if (typeof v === 'string' || typeof w === 'string' || JSON.stringify(v) !== JSON.stringify(w)) return false;
   }
-  return `${a.key}\u0000${a.dependsOn.join('\u0001')}\u0000${inputs}\u0000${a.outcome ?? ''}`;
+  return true;
+}
+
+function sameStrings(a: readonly string[], b: readonly string[]): boolean {
+  if (a === b) return true;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
 }
 
 interface Trie {
