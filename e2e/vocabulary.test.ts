@@ -95,6 +95,37 @@ describe("a task's spoken texts per language in the browser", { timeout: 120_000
     await context.close();
   });
 
+  it('a node renamed in the inspector keeps its German text: the save moves it in vocabulary.yaml, the card still says it', async () => {
+    const { context, page, errors } = await openContext(browser);
+    const editor = new EditorPage(page, server.url);
+    await editor.open('bring_object');
+    await page.getByTestId('lang.de').click();
+    const german = (yaml.load(vocabulary()) as VocabularyFile).tasks['bring_object']!.say!['arrived'];
+    expect(german).toEqual({ de: expect.stringContaining('{object}') });
+    const before = vocabulary();
+    const rename = async (from: string, to: string) => {
+      await editor.selectNode(from);
+      const id = editor.field('id');
+      await id.fill(to);
+      await id.press('Enter');
+      await page.getByTestId(`inspector.node.${to}`).waitFor();
+      await editor.save();
+      await editor.waitSaved();
+    };
+    await rename('arrived', 'arrived_here');
+    const say = (yaml.load(vocabulary()) as VocabularyFile).tasks['bring_object']!.say!;
+    expect(say['arrived_here']).toEqual(german);
+    expect(say['arrived']).toBeUndefined();
+    // The renamed node's card says its German text, tagged, as before the rename.
+    await page.getByTestId('canvas.node.arrived_here.lang').waitFor();
+    expect(await editor.node('arrived_here').textContent()).toContain(german!['de']!.slice(0, 12));
+    // Renamed back (the other tests use the node), the file is as it was.
+    await rename('arrived_here', 'arrived');
+    expect(vocabulary()).toBe(before);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('flags a placeholder the node does not have where it is typed, and the save is refused naming task, node and language', async () => {
     const { context, page, errors } = await openContext(browser);
     const kb = new KbPage(page, server.url);

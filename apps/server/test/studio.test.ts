@@ -476,6 +476,57 @@ describe('Try, KB files and export (issue 16), through the real server', () => {
       expect((await putKb('vocabulary', saved.body.version, vocab.data)).status).toBe(200);
     }, 30_000);
 
+    it('carries a node’s and a task’s words along when the editor renames them, and back, keeping the file as written', async () => {
+      const path = join(models, 'vocabulary.yaml');
+      const original = readFileSync(path, 'utf8');
+      const say = async (task: string) =>
+        ((await kbFile('vocabulary')).data['tasks'] as Record<string, { say?: Record<string, unknown> }>)[task]?.say;
+      const germanAnnounce = (await say('bring_object'))!['announce'];
+      expect(germanAnnounce).toEqual({ de: expect.stringContaining('{object}') });
+      // The editor renames the node `announce` and saves, naming the rename.
+      const renameNode = async (from: string, to: string) => {
+        const snap = (
+          await call<{ version: string; data: Record<string, unknown> }>('GET', '/api/library/bring_object')
+        ).body;
+        const data = JSON.parse(JSON.stringify(snap.data).replaceAll(`"${from}"`, `"${to}"`));
+        return call<{ version: string; words?: { moved: { from: string; to: string }[]; refused?: string } }>(
+          'PUT',
+          '/api/library/bring_object',
+          { data, renames: [{ from, to }] },
+          { 'if-match': `"${snap.version}"` },
+        );
+      };
+      const renamed = await renameNode('announce', 'tell_coming');
+      expect(renamed.status).toBe(200);
+      expect(renamed.body.words).toEqual({
+        moved: [{ from: 'tasks.bring_object.say.announce', to: 'tasks.bring_object.say.tell_coming' }],
+      });
+      const after = (await say('bring_object'))!;
+      expect(after['tell_coming']).toEqual(germanAnnounce);
+      expect(after['announce']).toBeUndefined();
+      // Back again: the file is what it was, comments and order included.
+      expect((await renameNode('tell_coming', 'announce')).status).toBe(200);
+      expect(readFileSync(path, 'utf8')).toBe(original);
+
+      // A renamed task takes its words (spoken phrases and node texts) to its new id.
+      const renameTask = async (from: string, to: string) => {
+        const snap = (await call<{ version: string }>('GET', `/api/library/${from}`)).body;
+        return call<{ id: string; words?: { moved: unknown[] } }>(
+          'POST',
+          `/api/library/${from}/rename`,
+          { to },
+          { 'if-match': `"${snap.version}"` },
+        );
+      };
+      const moved = await renameTask('bring_object', 'fetch_object');
+      expect(moved.status).toBe(200);
+      expect(moved.body.words).toEqual({ moved: [{ from: 'tasks.bring_object', to: 'tasks.fetch_object' }] });
+      expect((await say('fetch_object'))!['announce']).toEqual(germanAnnounce);
+      expect(await say('bring_object')).toBeUndefined();
+      expect((await renameTask('fetch_object', 'bring_object')).status).toBe(200);
+      expect(readFileSync(path, 'utf8')).toBe(original);
+    }, 60_000);
+
     it('picks up hand edits of a KB file, and reports a broken one while keeping the last good version', async () => {
       const path = join(models, 'locations.yaml');
       const original = readFileSync(path, 'utf8');

@@ -378,3 +378,4 @@ export {
 } from './kb/vocabulary.ts';
 export type { VocabularyFile } from './model/schemas.ts';
 export { vocabularyFileSchema } from './model/schemas.ts';
+export { followTaskRenames, type FollowedRenames, type TaskRename } from './kb/taskWordRenames.ts';

@@ -8,6 +8,12 @@ import type { CoreIssue } from '@skillflow/core';
 /** A task in its wire form: the task file's data (`models/schema/task.schema.json`) as JSON. */
 export type TaskFileData = Readonly<Record<string, unknown>>;
 
+/** What a save or rename did to the task's translations in vocabulary.yaml (moved to the new ids, or why not). */
+export interface WordsFollowed {
+  readonly moved: readonly { readonly from: string; readonly to: string }[];
+  readonly refused?: string;
+}
+
 export interface LibraryEntry {
   readonly id: string;
   readonly description: string | null;
@@ -142,12 +148,18 @@ export const api = {
     const tag = response.headers.get('etag');
     return { ...value, version: value.version ?? tag ?? '' };
   },
-  saveTask: async (id: string, version: string, data: TaskFileData) =>
+  /** `renames`: the saved nodes this save renamed, so that their translations move with them. */
+  saveTask: async (
+    id: string,
+    version: string,
+    data: TaskFileData,
+    renames: readonly { from: string; to: string }[] = [],
+  ) =>
     (
-      await request<{ version: string; issues: CoreIssue[] }>(
+      await request<{ version: string; issues: CoreIssue[]; words?: WordsFollowed }>(
         'PUT',
         `/api/library/${enc(id)}`,
-        { data },
+        renames.length ? { data, renames } : { data },
         { 'if-match': etag(version) },
       )
     ).value,

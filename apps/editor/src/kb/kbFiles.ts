@@ -139,18 +139,22 @@ export const useKbFiles = create<KbFilesState>((set, get) => {
         tasks: model.tasks,
         ...(model.planner ? { planner: model.planner } : {}),
       };
-      if (!baseline) {
+      // Held here: a save or a reload while the worker checks drops the module's baseline (it was
+      // read as null after the await: "Cannot read properties of null", a page error in the e2e run).
+      let known = baseline;
+      if (!known) {
         const base = {
           ...Object.fromEntries(Object.entries(model.sources).filter(([, v]) => v)),
           tasks: model.tasks,
           ...(model.planner ? { planner: model.planner } : {}),
         };
-        baseline = new Set((await checkInWorker(base)).map(issueKey));
+        known = new Set((await checkInWorker(base)).map(issueKey));
+        baseline = known;
       }
       const issues = await checkInWorker(all);
-      const fileIssues = issues.filter((i) => !taskOf(i) && !baseline!.has(issueKey(i)));
+      const fileIssues = issues.filter((i) => !taskOf(i) && !known.has(issueKey(i)));
       const breaks = issues
-        .filter((i) => taskOf(i) && !baseline!.has(issueKey(i)))
+        .filter((i) => taskOf(i) && !known.has(issueKey(i)))
         .map((i) => ({ ...i, task: taskOf(i)! }));
       set({ local: { kb: kb.value, issues: fileIssues, breaks, busy: false } });
     }, 200);

@@ -43,3 +43,49 @@ export function applyEdits(
 ): { task: TaskDefinition; inverse: TaskChange[] } {
   return { task: applyTaskChanges(task, changes), inverse: invertTaskChanges(changes) };
 }
+
+/**
+ * Where the working copy's nodes came from: per node id that is not the one it has in the saved
+ * version, the saved node it is (renamed), or null (added since, or its id freed by a rename or a
+ * removal). Ids not listed are the saved nodes of that id. The server moves a renamed node's
+ * translations to its new id (`renames` of a save), so their lineage must survive every edit,
+ * undo and redo between two saves.
+ */
+export type NodeOrigins = ReadonlyMap<string, string | null>;
+
+/** A removed node's origin, for the undo that adds that very node back (changes are values: the undo carries it). */
+const removedOrigins = new WeakMap<TaskNode, string | null>();
+
+/** The origins after `changes` were applied; `saved` are the node ids of the saved version. */
+export function followOrigins(
+  origins: NodeOrigins,
+  changes: readonly TaskChange[],
+  saved: ReadonlySet<string>,
+): NodeOrigins {
+  let next: Map<string, string | null> | undefined;
+  const originOf = (id: string) => ((next ?? origins).has(id) ? (next ?? origins).get(id)! : saved.has(id) ? id : null);
+  for (const c of changes) {
+    if (c.type !== 'node_rename' && c.type !== 'node_add' && c.type !== 'node_remove') continue;
+    next ??= new Map(origins);
+    if (c.type === 'node_rename') {
+      next.set(c.to, originOf(c.from));
+      next.set(c.from, null);
+    } else if (c.type === 'node_remove') {
+      removedOrigins.set(c.node, originOf(c.node.id));
+      next.set(c.node.id, null);
+    } else {
+      // Undoing a removal adds the removed node itself back: it is the node it was.
+      next.set(c.node.id, removedOrigins.get(c.node) ?? null);
+    }
+  }
+  if (!next) return origins;
+  // Back where it started (undo): nothing to say about it.
+  for (const [id, o] of next) if (o === id) next.delete(id);
+  return next;
+}
+
+/** The renames a save names: saved node → its id now, for the nodes the task still has. */
+export function renamesOf(origins: NodeOrigins, task: TaskDefinition): { from: string; to: string }[] {
+  const ids = new Set(task.nodes.map((n) => n.id as string));
+  return [...origins].flatMap(([to, from]) => (from !== null && from !== to && ids.has(to) ? [{ from, to }] : []));
+}

@@ -22,6 +22,7 @@ import { useToast } from './Toasts.tsx';
 import { TryPanel } from '../try/TryPanel.tsx';
 import { PlanDock } from '../try/PlanDock.tsx';
 import { useTry } from '../try/tryStore.ts';
+import { useKbModel } from '../kb/kbModel.ts';
 
 /** The editor: task list and palette, canvas with toolbar and problems, inspector. */
 export function EditorView({ taskId }: { readonly taskId: string | undefined }) {
@@ -89,6 +90,10 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
 
   const onEvent = useCallback(
     (e: ServerEvent) => {
+      // The scenario's words changed (a KB save, or a rename that carried a node's translations
+      // along): the cards say them from the page's KB, so it is built anew.
+      if (e.type === 'kb_file_changed' && useKbModel.getState().status === 'ready')
+        void useKbModel.getState().load(true);
       if (e.type !== 'library_changed') return;
       // The shell refreshes the task list; the editor re-checks against the changed library.
       void loadModel();

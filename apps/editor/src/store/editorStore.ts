@@ -1,7 +1,7 @@
 import { create } from 'zustand';
 import type { TaskDefinition, TaskNode } from '@skillflow/core';
 import { api, ApiError, type TaskFileData } from '../api/client.ts';
-import { applyEdits, moveChange, type TaskChange } from '../model/edits.ts';
+import { applyEdits, followOrigins, moveChange, renamesOf, type NodeOrigins, type TaskChange } from '../model/edits.ts';
 import { fingerprint, fromFileData, toFileData } from '../model/fileData.ts';
 import { arrange, type Positions } from '../canvas/layoutService.ts';
 import { drafts } from './drafts.ts';
@@ -32,6 +32,16 @@ export interface OpenDocument {
   /** What the server has, as last read or written. */
   readonly savedData: TaskFileData;
   readonly savedFingerprint: string;
+  /** The saved nodes the working copy renamed (see NodeOrigins): a save names them, so their words follow. */
+  readonly origins: NodeOrigins;
+}
+
+const NO_ORIGINS: NodeOrigins = new Map();
+
+/** The node ids of a task file's data. */
+function savedIds(data: TaskFileData): ReadonlySet<string> {
+  const nodes = (data as { nodes?: unknown }).nodes;
+  return new Set(nodes && typeof nodes === 'object' ? Object.keys(nodes) : []);
 }
 
 export interface EditorState {
@@ -117,9 +127,11 @@ export const useEditor = create<EditorState>((set, get) => {
     window.addEventListener('beforeunload', flush);
     document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && flush());
   }
-  const replaceTask = (task: TaskDefinition, patch: Partial<EditorState> = {}) => {
-    const doc = get().doc!;
-    set({ task, dirty: isDirty(task, doc), ...patch });
+  const replaceTask = (task: TaskDefinition, changes: readonly TaskChange[], patch: Partial<EditorState> = {}) => {
+    const before = get().doc!;
+    const origins = followOrigins(before.origins, changes, savedIds(before.savedData));
+    const doc = origins === before.origins ? before : { ...before, origins };
+    set({ task, doc, dirty: isDirty(task, doc), ...patch });
     persistDraft();
   };
 
@@ -178,6 +190,7 @@ export const useEditor = create<EditorState>((set, get) => {
         version: server.version,
         savedData: server.data,
         savedFingerprint: fingerprint(toFileData(serverTask)),
+        origins: NO_ORIGINS,
       };
       const draft = drafts.get(id);
       const task = draft ? await withLayout(draft.task) : serverTask;
@@ -224,7 +237,7 @@ export const useEditor = create<EditorState>((set, get) => {
             at: now,
           }
         : { changes, inverse: r.inverse, ...(options.key !== undefined ? { key: options.key } : {}), at: now };
-      replaceTask(r.task, {
+      replaceTask(r.task, changes, {
         undoStack: merge ? [...undoStack.slice(0, -1), entry] : [...undoStack, entry],
         redoStack: [],
         restoredDraft: false,
@@ -245,7 +258,7 @@ export const useEditor = create<EditorState>((set, get) => {
       const entry = undoStack[undoStack.length - 1];
       if (!task || !entry) return;
       const r = applyEdits(task, entry.inverse);
-      replaceTask(r.task, {
+      replaceTask(r.task, entry.inverse, {
         undoStack: undoStack.slice(0, -1),
         redoStack: [...redoStack, { changes: entry.changes, inverse: entry.inverse, at: 0 }],
       });
@@ -256,7 +269,7 @@ export const useEditor = create<EditorState>((set, get) => {
       const entry = redoStack[redoStack.length - 1];
       if (!task || !entry) return;
       const r = applyEdits(task, entry.changes);
-      replaceTask(r.task, {
+      replaceTask(r.task, entry.changes, {
         redoStack: redoStack.slice(0, -1),
         undoStack: [...undoStack, { changes: entry.changes, inverse: entry.inverse, at: 0 }],
       });
@@ -279,12 +292,13 @@ export const useEditor = create<EditorState>((set, get) => {
       const data = toFileData(task);
       try {
         const version = options.force && get().conflict ? get().conflict!.version : doc.version;
-        const r = await api.saveTask(doc.id, version, data);
+        const r = await api.saveTask(doc.id, version, data, renamesOf(doc.origins, task));
         const saved: OpenDocument = {
           ...doc,
           version: r.version,
           savedData: data,
           savedFingerprint: fingerprint(data),
+          origins: NO_ORIGINS,
         };
         set({ doc: saved, saving: false, dirty: isDirty(get().task!, saved), conflict: null, restoredDraft: false });
         persistDraft();

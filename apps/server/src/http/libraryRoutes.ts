@@ -1,6 +1,7 @@
 import type { Express, Request, Response } from 'express';
 import { z } from 'zod';
 import { buildCatalogue } from '../library/catalogue.ts';
+import { authOf } from './auth.ts';
 import type { AppContext, LibraryServices } from './context.ts';
 import { HttpError } from './errors.ts';
 
@@ -9,6 +10,9 @@ const taskId = z.string().min(1).max(200);
 // here only that it is an object, within the JSON body limit of the app.
 const graph = z.record(z.string(), z.unknown());
 const saveBody = z.object({ data: graph }).strict();
+/** A save names the nodes it renamed since the version it was made from, so that their words follow them. */
+const nodeRenames = z.array(z.object({ from: taskId, to: taskId }).strict()).max(1000);
+const putBody = z.object({ data: graph, renames: nodeRenames.optional() }).strict();
 const createBody = z.object({ id: taskId, copyOf: taskId.optional() }).strict();
 const renameBody = z.object({ to: taskId }).strict();
 
@@ -50,9 +54,15 @@ export function mountLibrary(app: Express, ctx: AppContext, services: LibrarySer
   });
 
   app.put('/api/library/:id', async (req, res) => {
-    const { data } = parse(saveBody, req);
-    const saved = await store.save(req.params['id']!, ifMatch(req), data);
-    withVersion(res, saved.version).json(saved);
+    const { data, renames } = parse(putBody, req);
+    const id = req.params['id']!;
+    const saved = await store.save(id, ifMatch(req), data);
+    // After the save: the words are checked against the library with the renamed nodes in it.
+    const words =
+      renames?.length && services.kbFiles
+        ? await services.kbFiles.followRenames({ task: id, nodes: renames }, authOf(req)?.user ?? undefined)
+        : undefined;
+    withVersion(res, saved.version).json(words ? { ...saved, words } : saved);
   });
 
   app.post('/api/library', async (req, res) => {
@@ -70,8 +80,12 @@ export function mountLibrary(app: Express, ctx: AppContext, services: LibrarySer
 
   app.post('/api/library/:id/rename', async (req, res) => {
     const { to } = parse(renameBody, req);
-    const renamed = await store.rename(req.params['id']!, ifMatch(req), to);
-    withVersion(res, renamed.version).json(renamed);
+    const from = req.params['id']!;
+    const renamed = await store.rename(from, ifMatch(req), to);
+    const words = services.kbFiles
+      ? await services.kbFiles.followRenames({ task: from, to }, authOf(req)?.user ?? undefined)
+      : undefined;
+    withVersion(res, renamed.version).json(words?.moved.length || words?.refused ? { ...renamed, words } : renamed);
   });
 
   app.post('/api/validate', (req, res) => {

@@ -3,6 +3,7 @@ import { join } from 'node:path';
 import {
   aboxChanges,
   dumpYaml,
+  followTaskRenames,
   loadKnowledgeBase,
   parseYaml,
   rebaseKnowledgeBase,
@@ -12,11 +13,13 @@ import {
   validateLibrary,
   type CoreIssue,
   type DroppedChange,
+  type FollowedRenames,
   type KbChange,
   type KnowledgeBase,
   type KnowledgeBaseSources,
   type SourceFile,
   type TaskIssue,
+  type TaskRename,
 } from '@skillflow/core';
 import { HttpError } from '../http/errors.ts';
 import { KB_FILES } from '../scenario.ts';
@@ -84,6 +87,13 @@ export interface KbSaved {
 }
 
 /** The changes execution made to the live KB, as the execution store keeps them across restarts. */
+/** What a rename did to the task's words in `vocabulary.yaml`. */
+export interface WordsFollowed {
+  readonly moved: FollowedRenames['moved'];
+  /** Why words that would have moved were left where they were. */
+  readonly refused?: string;
+}
+
 export interface KbChangeLog {
   loadKbChanges(): KbChange[];
   appendKbChange(change: KbChange): void;
@@ -173,19 +183,49 @@ export class KnowledgeFiles {
       const candidate = this.#candidate(entry, text);
       if (!candidate.check.ok || !candidate.kb) throw refused(entry, candidate.check);
       let execution: KbSaved['execution'] = { kept: 0, dropped: [] };
-      if (text !== entry.text || entry.refused !== undefined) {
-        await writeFileAtomic(entry.path, text);
-        execution = this.#commit(entry, text, candidate.kb);
-        this.#o.onEvent({
-          type: 'kb_file_changed',
-          kind: entry.kind,
-          version: entry.version,
-          by: 'editor',
-          ...(user ? { user } : {}),
-        });
-      }
+      if (text !== entry.text || entry.refused !== undefined)
+        execution = await this.#write(entry, text, candidate.kb, user);
       return { version: entry.version, issues: candidate.check.issues, impact: candidate.check.impact, execution };
     });
+  }
+
+  /**
+   * A task's words after the task or its nodes were renamed (a task save, a task rename): moved in
+   * `vocabulary.yaml` to the new ids, checked and made live like any vocabulary save. Words the
+   * renamed nodes no longer fit (a placeholder the new text lacks) are not moved: they stay under
+   * the old id, reported by the load as not spoken, and `refused` says why.
+   */
+  followRenames(rename: TaskRename, user?: string): Promise<WordsFollowed> {
+    return this.#o.store.exclusive(async () => {
+      const entry = this.#entries.get('vocabulary')!;
+      const followed = followTaskRenames(dataOf(entry), rename);
+      if (!followed) return { moved: [] };
+      const text = textFor(entry, followed.data);
+      const candidate = this.#candidate(entry, text);
+      if (!candidate.check.ok || !candidate.kb) {
+        const first = [
+          ...candidate.check.issues,
+          ...candidate.check.impact.tasks.flatMap((t) => t.issues.filter((i) => i.severity === 'error')),
+        ][0];
+        return { moved: [], refused: first?.message ?? 'the words do not fit the renamed nodes' };
+      }
+      await this.#write(entry, text, candidate.kb, user);
+      return { moved: followed.moved };
+    });
+  }
+
+  /** Writes a checked text of the file and makes it live. */
+  async #write(entry: Entry, text: string, kb: KnowledgeBase, user?: string): Promise<KbSaved['execution']> {
+    await writeFileAtomic(entry.path, text);
+    const execution = this.#commit(entry, text, kb);
+    this.#o.onEvent({
+      type: 'kb_file_changed',
+      kind: entry.kind,
+      version: entry.version,
+      by: 'editor',
+      ...(user ? { user } : {}),
+    });
+    return execution;
   }
 
   /** Takes in a KB file changed on disk (the watcher calls this); a broken one is reported, the last good one kept. */
