@@ -113,6 +113,10 @@ describe("a task's spoken texts per language in the browser", { timeout: 120_000
       await editor.waitSaved();
     };
     await rename('arrived', 'arrived_here');
+    // The planner is told, in German.
+    await expect
+      .poll(() => page.getByTestId('toast').textContent())
+      .toBe('Gespeichert. Die Übersetzungen der umbenannten Knoten sind mitgezogen (1)');
     const say = (yaml.load(vocabulary()) as VocabularyFile).tasks['bring_object']!.say!;
     expect(say['arrived_here']).toEqual(german);
     expect(say['arrived']).toBeUndefined();

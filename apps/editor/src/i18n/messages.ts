@@ -155,6 +155,9 @@ export const en = {
   'save.refusedTitle': 'Not saved: the task has errors',
   'save.failed': 'Saving failed: {message}',
   'save.done': 'Saved version {version}',
+  'save.wordsMoved': 'Saved. The translations of the renamed nodes moved along ({n})',
+  'save.wordsStayed':
+    'Saved. The translations of the renamed nodes no longer fit them and stayed under the old ids: see the Words tab',
   'disk.changed.title': '“{task}” was changed on disk',
   'disk.changed.body': 'The file was edited outside the editor (version {version}).',
   'disk.changed.bodyDirty':
@@ -352,6 +355,9 @@ export const de: Catalogue = {
   'save.refusedTitle': 'Nicht gespeichert: die Aufgabe hat Fehler',
   'save.failed': 'Speichern fehlgeschlagen: {message}',
   'save.done': 'Version {version} gespeichert',
+  'save.wordsMoved': 'Gespeichert. Die Übersetzungen der umbenannten Knoten sind mitgezogen ({n})',
+  'save.wordsStayed':
+    'Gespeichert. Die Übersetzungen der umbenannten Knoten passen nicht mehr und blieben unter den alten Namen: siehe Reiter Wörter',
   'disk.changed.title': '„{task}“ wurde auf der Festplatte geändert',
   'disk.changed.body': 'Die Datei wurde außerhalb des Editors bearbeitet (Version {version}).',
   'disk.changed.bodyDirty':

@@ -60,6 +60,12 @@ function Workbench({ taskId }: { readonly taskId: string | undefined }) {
   const modelStatus = useModel((s) => s.status);
   const loadModel = useModel((s) => s.load);
   const toast = useToast((s) => s.show);
+  // A save that carried renamed nodes' translations along (or could not) says so.
+  const savedWords = useEditor((s) => s.savedWords);
+  useEffect(() => {
+    if (savedWords)
+      toast(savedWords.refused ? t('save.wordsStayed') : t('save.wordsMoved', { n: savedWords.moved.length }));
+  }, [savedWords, toast, t]);
   const flow = useReactFlow();
   const [finding, setFinding] = useState(false);
   const { problems } = useProblems();

@@ -1,6 +1,6 @@
 import { create } from 'zustand';
 import type { TaskDefinition, TaskNode } from '@skillflow/core';
-import { api, ApiError, type TaskFileData } from '../api/client.ts';
+import { api, ApiError, type TaskFileData, type WordsFollowed } from '../api/client.ts';
 import { applyEdits, followOrigins, moveChange, renamesOf, type NodeOrigins, type TaskChange } from '../model/edits.ts';
 import { fingerprint, fromFileData, toFileData } from '../model/fileData.ts';
 import { arrange, type Positions } from '../canvas/layoutService.ts';
@@ -58,6 +58,8 @@ export interface EditorState {
   readonly selectedEdges: readonly string[];
   readonly saving: boolean;
   readonly saveError: string | null;
+  /** What the last save did to the renamed nodes' translations (null: it renamed none that had any). */
+  readonly savedWords: WordsFollowed | null;
   readonly conflict: Conflict | null;
   /** Bumped by actions that want the canvas to fit or centre (open, layout, problem click). */
   readonly viewRequest: { readonly kind: 'fit' } | { readonly kind: 'focus'; readonly ids: readonly string[] } | null;
@@ -147,6 +149,7 @@ export const useEditor = create<EditorState>((set, get) => {
     selectedEdges: [],
     saving: false,
     saveError: null,
+    savedWords: null,
     conflict: null,
     viewRequest: null,
     viewSerial: 0,
@@ -165,6 +168,7 @@ export const useEditor = create<EditorState>((set, get) => {
         selectedEdges: [],
         conflict: null,
         saveError: null,
+        savedWords: null,
         restoredDraft: false,
         error: undefined,
       });
@@ -300,7 +304,14 @@ export const useEditor = create<EditorState>((set, get) => {
           savedFingerprint: fingerprint(data),
           origins: NO_ORIGINS,
         };
-        set({ doc: saved, saving: false, dirty: isDirty(get().task!, saved), conflict: null, restoredDraft: false });
+        set({
+          doc: saved,
+          saving: false,
+          dirty: isDirty(get().task!, saved),
+          conflict: null,
+          restoredDraft: false,
+          savedWords: r.words && (r.words.moved.length || r.words.refused) ? r.words : null,
+        });
         persistDraft();
         return true;
       } catch (e) {
