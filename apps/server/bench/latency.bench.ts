@@ -8,7 +8,8 @@
 // before the session (so that the bench's own HTTP and MQTT clients are past their first use when
 // it times the worker): the same server's HTTP round trip for GET /api/health, and a raw MQTT
 // round trip through the same broker (publish, and receive it back, on the listening client).
-// `LATENCY_TRACE=1` prints each utterance's time and the server's spans for it (TRACE lines).
+// `LATENCY_TRACE=1` prints each utterance's time and the server's spans for it (TRACE lines);
+// SERVE_NODE_ARGS and FLEET_NODE_ARGS (e.g. "--cpu-prof --cpu-prof-dir=/tmp/prof") go to the two processes' node.
 import { spawn, type ChildProcess } from 'node:child_process';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -71,7 +72,19 @@ function serve(data: string): Promise<{ url: string; broker: string; child: Chil
   return new Promise((resolve, reject) => {
     const child = spawn(
       process.execPath,
-      [CLI, 'serve', '--models', MODELS, '--port', '0', '--mqtt-port', '0', '--data', data],
+      [
+        ...(process.env['SERVE_NODE_ARGS']?.split(' ').filter(Boolean) ?? []),
+        CLI,
+        'serve',
+        '--models',
+        MODELS,
+        '--port',
+        '0',
+        '--mqtt-port',
+        '0',
+        '--data',
+        data,
+      ],
       { stdio: ['ignore', 'pipe', 'pipe'] },
     );
     let out = '';
