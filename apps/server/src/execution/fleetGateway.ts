@@ -330,12 +330,31 @@ export class FleetGateway {
   #resendOnAnnouncement(serial: string): void {
     const tracking = this.#tracking.get(serial);
     if (!tracking?.size) return;
-    const announcements = this.#robots.get(serial)?.announcements ?? 0;
+    const presence = this.#robots.get(serial);
+    const announcements = presence?.announcements ?? 0;
+    let underWay = false;
     for (const t of tracking) {
-      if (!t.sendIt || t.accepted || t.ended || t.sentUnder === announcements) continue;
+      if (t.ended) continue;
+      if (t.accepted || !t.sendIt) {
+        underWay = true;
+        continue;
+      }
+      if (t.sentUnder === announcements) continue;
       this.#sendOrder(t);
       this.#armResend(t);
     }
+    // What it took before, it may have finished while this gateway did not hear it (the broker
+    // restarted; the state it published on coming back went out before the fleet listened again):
+    // ask now rather than wait for its next heartbeat, which comes as late as an action's limit.
+    if (underWay && presence) this.#requestState(presence);
+  }
+
+  /** VDA 5050 stateRequest: the robot answers with its state now. */
+  #requestState(presence: RobotPresence): void {
+    const message = this.#headers.stamp(presence.robot, 'instantActions', {
+      actions: [{ actionType: 'stateRequest', actionId: randomUUID(), blockingType: 'NONE' }],
+    });
+    this.#client.publish(buildTopic(presence.robot, 'instantActions'), JSON.stringify(message), { qos: 0 });
   }
 
   readonly #timeUp = (t: Tracked, limit: ActionLimit): void => {

@@ -28,6 +28,8 @@ class HandRobot {
   readonly orders: Order[] = [];
   /** cancelOrder instant actions received: the gateway's marker that all it sent before has arrived. */
   markers = 0;
+  /** stateRequest instant actions received. */
+  stateRequests = 0;
   /** Answer canPerform questions ("yes, at once"), in a state that shows no order: as one that lost it. */
   answersQuestions = false;
   readonly #headers = createHeaderFactory();
@@ -40,6 +42,7 @@ class HandRobot {
       const message = JSON.parse(String(payload)) as Order & { actions?: { actionType: string }[] };
       if (topic.endsWith('/order')) robot.orders.push(message);
       else if (message.actions?.some((a) => a.actionType === 'cancelOrder')) robot.markers++;
+      else if (message.actions?.some((a) => a.actionType === 'stateRequest')) robot.stateRequests++;
       else if (robot.answersQuestions) void robot.answer(message.actions ?? []);
     });
     await client.subscribeAsync([buildTopic(ROBOT, 'order'), buildTopic(ROBOT, 'instantActions')], { qos: 0 });
@@ -185,6 +188,34 @@ describe('resending an order the robot has not taken', () => {
 
     await robot.report(order, 'FINISHED');
     expect(await outcome).toEqual<ActionOutcome>({ outcome: 'success' });
+  });
+
+  it('asks a robot that comes back for its state: an end it reported while nobody listened is not waited for until its heartbeat', async () => {
+    const { gateway, robot } = await onEmbeddedBroker();
+
+    const outcome = gateway.perform(ROBOT.serialNumber, PRESS);
+    await robot.untilOrders(1);
+    const order = robot.orders[0]!;
+    const seen = new Promise<void>((resolve) => {
+      const off = gateway.onRobotChange(() => {
+        if (gateway.robots().find((r) => r.robot.serialNumber === ROBOT.serialNumber)?.state?.orderId !== order.orderId)
+          return;
+        off();
+        resolve();
+      });
+    });
+    await robot.report(order, 'RUNNING');
+    await seen;
+    expect(robot.stateRequests).toBe(0);
+    // The action ended while the broker was away: that state is lost. The robot announces itself
+    // again, and is asked for its state; its answer shows the end.
+    const asked = waitForMessage(robot.client, () => robot.stateRequests > 0, 10_000);
+    await robot.announce();
+    await asked;
+    await robot.report(order, 'FINISHED');
+    expect(await outcome).toEqual<ActionOutcome>({ outcome: 'success' });
+    // Asked, not sent again.
+    expect(await ordersSoFar(gateway, robot)).toBe(1);
   });
 
   it('resends it at once when the robot’s state answers a later question and shows nothing of the order', async () => {
