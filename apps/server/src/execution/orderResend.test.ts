@@ -116,6 +116,24 @@ async function ordersSoFar(gateway: FleetGateway, robot: HandRobot): Promise<num
   return robot.orders.length;
 }
 
+/** An order sent, taken and reported RUNNING, once the gateway has seen that state. */
+async function orderUnderWay(gateway: FleetGateway, robot: HandRobot) {
+  const outcome = gateway.perform(ROBOT.serialNumber, PRESS);
+  await robot.untilOrders(1);
+  const order = robot.orders[0]!;
+  const seen = new Promise<void>((resolve) => {
+    const off = gateway.onRobotChange(() => {
+      if (gateway.robots().find((r) => r.robot.serialNumber === ROBOT.serialNumber)?.state?.orderId !== order.orderId)
+        return;
+      off();
+      resolve();
+    });
+  });
+  await robot.report(order, 'RUNNING');
+  await seen;
+  return { outcome, order };
+}
+
 const cleanups: (() => Promise<unknown>)[] = [];
 afterEach(async () => {
   for (const c of cleanups.splice(0).reverse()) await c();
@@ -169,19 +187,7 @@ describe('resending an order the robot has not taken', () => {
   it('never resends an order the robot’s state shows, however long it runs or whoever reconnects', async () => {
     const { gateway, robot, clock } = await onEmbeddedBroker();
 
-    const outcome = gateway.perform(ROBOT.serialNumber, PRESS);
-    await robot.untilOrders(1);
-    const order = robot.orders[0]!;
-    const seen = new Promise<void>((resolve) => {
-      const off = gateway.onRobotChange(() => {
-        if (gateway.robots().find((r) => r.robot.serialNumber === ROBOT.serialNumber)?.state?.orderId !== order.orderId)
-          return;
-        off();
-        resolve();
-      });
-    });
-    await robot.report(order, 'RUNNING');
-    await seen;
+    const { outcome, order } = await orderUnderWay(gateway, robot);
     clock.advance(60 * 60 * 1000 - 1);
     await robot.announce();
     expect(await ordersSoFar(gateway, robot)).toBe(1);
@@ -193,19 +199,7 @@ describe('resending an order the robot has not taken', () => {
   it('asks a robot that comes back for its state: an end it reported while nobody listened is not waited for until its heartbeat', async () => {
     const { gateway, robot } = await onEmbeddedBroker();
 
-    const outcome = gateway.perform(ROBOT.serialNumber, PRESS);
-    await robot.untilOrders(1);
-    const order = robot.orders[0]!;
-    const seen = new Promise<void>((resolve) => {
-      const off = gateway.onRobotChange(() => {
-        if (gateway.robots().find((r) => r.robot.serialNumber === ROBOT.serialNumber)?.state?.orderId !== order.orderId)
-          return;
-        off();
-        resolve();
-      });
-    });
-    await robot.report(order, 'RUNNING');
-    await seen;
+    const { outcome, order } = await orderUnderWay(gateway, robot);
     expect(robot.stateRequests).toBe(0);
     // The action ended while the broker was away: that state is lost. The robot announces itself
     // again, and is asked for its state; its answer shows the end.
