@@ -215,10 +215,13 @@ describe("the worker's own step on the parts desk (issue 11: interaction nodes r
     const step = page.getByTestId('voice.step.unpack');
     await step.waitFor();
     expect(await step.locator('p').first().textContent()).toBe('Bitte packen Sie Hinterrad im Lager aus.');
-    expect(await voice.spoken()).toContainEqual({
-      text: expect.stringMatching(/^Bitte packen Sie Hinterrad im Lager aus\./),
-      lang: 'de-DE',
-    });
+    // Spoken after the sentence before it ends: waited for, as the English test waits for it.
+    await expect
+      .poll(() => voice.spoken())
+      .toContainEqual({
+        text: expect.stringMatching(/^Bitte packen Sie Hinterrad im Lager aus\./),
+        lang: 'de-DE',
+      });
     const done = step.getByTestId('voice.step.done');
     expect((await done.textContent())?.trim()).toBe('Fertig');
     await done.click();
